@@ -1,0 +1,8 @@
+file(GLOB WAYMARK_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(waymark ${WAYMARK_APP_SOURCES})
+target_link_libraries(waymark PRIVATE waymark_core CLI11::CLI11)
+if(WAYMARK_BUILD_UI)
+  target_link_libraries(waymark PRIVATE waymark_ui)
+  target_compile_definitions(waymark PRIVATE WAYMARK_HAVE_UI=1)
+endif()
+install(TARGETS waymark RUNTIME DESTINATION bin)

@@ -1,0 +1,51 @@
+#include "app/output.hpp"
+
+#include <cstdio>
+#include <iostream>
+
+#include "core/estimation/deviation.hpp"
+
+namespace waymark::app {
+
+project::LoadResult load_project_reporting(const std::string& path) {
+  auto r = project::load_project(path);
+  for (const auto& w : r.warnings) std::cerr << "warning: " << w << "\n";
+  return r;
+}
+
+void write_json_output(const std::string& path, const nlohmann::json& j) {
+  if (path == "-") {
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  project::write_file_atomic(path, j.dump(2) + "\n");
+  std::cerr << "wrote " << path << "\n";
+}
+
+void print_analysis_summary(std::ostream& os, const project::Project& p, const estimation::ProjectAnalysis& a) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "project %s: sensor %s, p_min %.4g (c = %.4f), d_max %.3g m, %zu landmarks\n",
+                p.name.c_str(), std::string(model::to_string(p.sensor)).c_str(), p.p_min,
+                estimation::confidence_scale(p.p_min), p.d_max, p.landmarks.size());
+  os << buf;
+  for (const auto& ta : a.trajectories) {
+    const int T = ta.trajectory.T();
+    const auto& xw = ta.trajectory.x[ta.worst_t];
+    std::snprintf(buf, sizeof buf,
+                  "  %-24s T %6d  length %7.2f m  t_max %6d  worst a/d_max %.3f at t %d (%.2f, %.2f)  ",
+                  ("\"" + ta.trajectory.name + "\"").c_str(), T, ta.trajectory.length, ta.apriori.t_max,
+                  ta.worst_ratio, ta.worst_t, xw[0], xw[1]);
+    os << buf;
+    if (ta.guarantee_holds()) {
+      os << "guarantee holds\n";
+    } else {
+      const int f = ta.first_failure();
+      const auto& xf = ta.trajectory.x[f];
+      std::snprintf(buf, sizeof buf, "fails first at t %d (%.2f, %.2f): a %.3f m > d_max %.3f m\n", f, xf[0], xf[1],
+                    ta.apriori.a[f], ta.lin.d_max[f]);
+      os << buf;
+    }
+  }
+}
+
+}  // namespace waymark::app

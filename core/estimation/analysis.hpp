@@ -1,0 +1,33 @@
+#pragma once
+// The a-priori analysis of a whole project: per trajectory its desired states, the covariances,
+// a_t against d_max and where the guarantee first fails.
+#include <string>
+#include <vector>
+
+#include "core/estimation/apriori.hpp"
+#include "core/project/project.hpp"
+
+namespace waymark::estimation {
+
+struct TrajectoryAnalysis {
+  model::Trajectory trajectory;
+  Linearization lin;
+  AprioriResult apriori;  // with visible landmark indices recorded
+  int worst_t = 0;        // the step of the largest a_t / d_max
+  double worst_ratio = 0.0;
+  bool guarantee_holds() const { return apriori.t_max == trajectory.T(); }
+  int first_failure() const { return guarantee_holds() ? -1 : apriori.t_max + 1; }
+};
+
+struct ProjectAnalysis {
+  std::vector<TrajectoryAnalysis> trajectories;
+  bool guarantee_holds() const;
+};
+
+// The desired trajectories and their linearizations (no landmarks needed).
+std::vector<Linearization> linearize_project(const project::Project& p,
+                                             std::vector<model::Trajectory>* trajectories = nullptr);
+
+ProjectAnalysis analyze(const project::Project& p);
+
+}  // namespace waymark::estimation

@@ -1,0 +1,83 @@
+#pragma once
+// The a-priori (expected) distributions Delta x_t ~ N(0, S_t): the decoupled recursion (001 Alg. 1)
+// and the joint recursion of van den Berg et al. (000 eq. 14-15) as its cross-check.
+#include <Eigen/Core>
+#include <span>
+#include <vector>
+
+#include "core/estimation/deviation.hpp"
+#include "core/estimation/linearization.hpp"
+#include "core/estimation/p_visibility.hpp"
+#include "core/model/sensor.hpp"
+
+namespace waymark::estimation {
+
+// The filter state of the decoupled recursion after step t.
+struct FilterState {
+  Eigen::Matrix3d Sigma = Eigen::Matrix3d::Zero();  // posterior covariance of the estimate
+  Eigen::Matrix3d M = Eigen::Matrix3d::Zero();      // covariance of the estimate's deviation mu_t - x*_t
+  static FilterState initial(const Linearization& lin) { return {lin.Sigma0, Eigen::Matrix3d::Zero()}; }
+};
+
+// Observes one landmark at x*_t into the posterior Sigma (sequential scalar updates, which equal the
+// stacked update of 001 Alg. 1 because R is diagonal and W = I).
+inline void observe(const Linearization& lin, int t, const Eigen::Vector2d& l, Eigen::Matrix3d& Sigma) {
+  const auto m = model::measure(lin.sensor, lin.profile, lin.x[t], l);
+  for (int row = 0; row < m.rows; ++row) {
+    const Eigen::RowVector3d h = m.H.row(row);
+    const Eigen::Vector3d Sh = Sigma * h.transpose();
+    const double s = h.dot(Sh) + m.r[row];
+    Sigma.noalias() -= (Sh / s) * Sh.transpose();
+  }
+}
+
+// One step t >= 1 of 001 Alg. 1. Returns S_t (known before z_t) and advances `st` to t.
+// `landmarks` are observed where p-visible from S_t; `extra` (may be null) likewise;
+// the indices of the visible ones in `landmarks` (extra: -1) go to `visible` when it is given.
+inline Eigen::Matrix3d decoupled_step(const Linearization& lin, int t, FilterState& st,
+                                      std::span<const Eigen::Vector2d> landmarks, const Eigen::Vector2d* extra,
+                                      std::vector<int>* visible) {
+  const Eigen::Matrix3d& A = lin.A[t];
+  const Matrix32& B = lin.B[t];
+  const Eigen::Matrix3d ABL = A + B * lin.L[t];
+  const Eigen::Matrix3d Mbar = ABL * st.M * ABL.transpose();                              // line 2
+  const Eigen::Matrix3d Sbar = A * st.Sigma * A.transpose() + B * lin.Q * B.transpose();  // line 3
+  const Eigen::Matrix3d S = Sbar + Mbar;
+  const Eigen::Matrix2d S_pos = S.topLeftCorner<2, 2>();
+  const Eigen::Vector2d centre = lin.x[t].head<2>();
+  Eigen::Matrix3d Sigma = Sbar;
+  for (size_t i = 0; i < landmarks.size(); ++i) {
+    if (!p_visible(S_pos, centre, landmarks[i], lin.c, lin.profile.fov)) continue;
+    observe(lin, t, landmarks[i], Sigma);
+    if (visible) visible->push_back(static_cast<int>(i));
+  }
+  if (extra && p_visible(S_pos, centre, *extra, lin.c, lin.profile.fov)) {
+    observe(lin, t, *extra, Sigma);
+    if (visible) visible->push_back(-1);
+  }
+  Sigma = 0.5 * (Sigma + Sigma.transpose()).eval();
+  st.M = Mbar + (Sbar - Sigma);  // M_t = Mbar_t + K_t H_t Sbar_t
+  st.M = 0.5 * (st.M + st.M.transpose()).eval();
+  st.Sigma = Sigma;
+  return S;
+}
+
+struct AprioriResult {
+  std::vector<Eigen::Matrix3d> S;        // S_0..S_T
+  std::vector<double> a;                 // a_t = c sqrt(lambda_max(S_t^pos))
+  std::vector<std::vector<int>> visible; // p-visible landmark indices per step (when recorded)
+  int t_max = -1;                        // 000 eq. 17
+};
+
+// t_max: the largest t with a_s <= d_max(x*_s) for all s <= t; -1 if it fails at t = 0.
+int t_max(const std::vector<double>& a, const std::vector<double>& d_max);
+
+// 001 Alg. 1 over the whole trajectory.
+AprioriResult apriori_covariances(const Linearization& lin, std::span<const Eigen::Vector2d> landmarks,
+                                  bool record_visible = false);
+
+// The joint recursion J_t = F_t J_{t-1} F_t' + G_t blockdiag(Q, R_t) G_t' (000 eq. 14-15, 001 eq. 20-23).
+AprioriResult apriori_covariances_joint(const Linearization& lin, std::span<const Eigen::Vector2d> landmarks,
+                                        bool record_visible = false);
+
+}  // namespace waymark::estimation

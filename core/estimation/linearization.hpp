@@ -1,0 +1,37 @@
+#pragma once
+// Everything the a-priori recursions need about one trajectory, computed once: the Jacobians at the
+// desired states, the finite-horizon LQR gains, d_max along the path, and the noise models.
+#include <Eigen/Core>
+#include <vector>
+
+#include "core/model/region.hpp"
+#include "core/model/robot_profile.hpp"
+#include "core/model/trajectory.hpp"
+
+namespace waymark::estimation {
+
+using Matrix32 = Eigen::Matrix<double, 3, 2>;
+using Matrix23 = Eigen::Matrix<double, 2, 3>;
+
+struct Linearization {
+  model::RobotProfile profile;
+  model::SensorType sensor = model::SensorType::range_bearing;
+  double c = 0.0;                    // c(p_min)
+  std::vector<model::State> x;       // x*_0..x*_T
+  std::vector<Eigen::Matrix3d> A;    // index t = 1..T (0 unused)
+  std::vector<Matrix32> B;           // = V_t
+  std::vector<Matrix23> L;           // LQR gains
+  std::vector<double> d_max;         // d_max(x*_t), t = 0..T
+  Eigen::Matrix2d Q;
+  Eigen::Matrix3d Sigma0;
+  int T() const { return static_cast<int>(x.size()) - 1; }
+};
+
+// Finite-horizon LQR, backward (MODEL.md): P_T = C; L_t = -(B'PB + D)^-1 B'PA; P_{t-1} = C + A'P(A + BL).
+void lqr_gains(Linearization& lin);
+
+Linearization linearize(const model::Trajectory& traj, const model::RobotProfile& profile,
+                        model::SensorType sensor, double p_min, const std::vector<model::Region>& regions,
+                        double global_d_max);
+
+}  // namespace waymark::estimation

@@ -1,0 +1,147 @@
+#include "core/estimation/p_visibility.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "core/estimation/deviation.hpp"
+
+namespace waymark::estimation {
+namespace {
+
+// Real roots of x^3 + a x^2 + b x + c (Cardano / trigonometric form).
+int solve_monic_cubic(double a, double b, double c, double out[3]) {
+  const double a3 = a / 3.0;
+  const double p = b - a * a3;
+  const double q = 2.0 * a3 * a3 * a3 - a3 * b + c;
+  const double disc = q * q / 4.0 + p * p * p / 27.0;
+  if (disc > 0.0) {
+    const double sq = std::sqrt(disc);
+    out[0] = std::cbrt(-q / 2.0 + sq) + std::cbrt(-q / 2.0 - sq) - a3;
+    return 1;
+  }
+  if (p == 0.0) {
+    out[0] = -a3;
+    return 1;
+  }
+  const double r = std::sqrt(-p / 3.0);
+  const double phi = std::acos(std::clamp(-q / (2.0 * r * r * r), -1.0, 1.0));
+  for (int k = 0; k < 3; ++k) out[k] = 2.0 * r * std::cos((phi - 2.0 * std::numbers::pi * k) / 3.0) - a3;
+  return 3;
+}
+
+int solve_quadratic(double a, double b, double c, double out[2]) {
+  if (a == 0.0) {
+    if (b == 0.0) return 0;
+    out[0] = -c / b;
+    return 1;
+  }
+  const double disc = b * b - 4.0 * a * c;
+  if (disc < 0.0) return 0;
+  const double sq = std::sqrt(disc);
+  const double q = -0.5 * (b + std::copysign(sq, b));
+  if (q == 0.0) {
+    out[0] = 0.0;
+    return 1;
+  }
+  out[0] = q / a;
+  out[1] = c / q;
+  return 2;
+}
+
+double polish(double x, double c4, double c3, double c2, double c1, double c0) {
+  for (int k = 0; k < 3; ++k) {
+    const double f = (((c4 * x + c3) * x + c2) * x + c1) * x + c0;
+    const double df = ((4.0 * c4 * x + 3.0 * c3) * x + 2.0 * c2) * x + c1;
+    if (df == 0.0) break;
+    const double nx = x - f / df;
+    if (!std::isfinite(nx)) break;
+    x = nx;
+  }
+  return x;
+}
+
+}  // namespace
+
+int solve_quartic(double c4, double c3, double c2, double c1, double c0, double out[4]) {
+  const double scale = std::max({std::abs(c4), std::abs(c3), std::abs(c2), std::abs(c1), std::abs(c0)});
+  if (scale == 0.0) return 0;
+  const double eps = 1e-14 * scale;
+  int n = 0;
+  if (std::abs(c4) <= eps) {
+    if (std::abs(c3) <= eps) return solve_quadratic(std::abs(c2) <= eps ? 0.0 : c2, c1, c0, out);
+    n = solve_monic_cubic(c2 / c3, c1 / c3, c0 / c3, out);
+  } else {
+    // Ferrari: depress x = y - a/4, y^4 + p y^2 + q y + r = 0.
+    const double a = c3 / c4, b = c2 / c4, c = c1 / c4, d = c0 / c4;
+    const double a2 = a * a;
+    const double p = b - 3.0 * a2 / 8.0;
+    const double q = c - a * b / 2.0 + a2 * a / 8.0;
+    const double r = d - a * c / 4.0 + a2 * b / 16.0 - 3.0 * a2 * a2 / 256.0;
+    double y[4];
+    int m = 0;
+    if (std::abs(q) < 1e-14 * std::max({1.0, std::abs(p), std::abs(r)})) {
+      double z[2];  // biquadratic in y^2
+      const int k = solve_quadratic(1.0, p, r, z);
+      for (int i = 0; i < k; ++i)
+        if (z[i] >= 0.0) y[m++] = std::sqrt(z[i]), y[m++] = -std::sqrt(z[i]);
+    } else {
+      // Resolvent cubic: m^3 + p m^2 + (p^2/4 - r) m - q^2/8 = 0 has a root m > 0.
+      double res[3];
+      const int k = solve_monic_cubic(p, p * p / 4.0 - r, -q * q / 8.0, res);
+      double mm = res[0];
+      for (int i = 1; i < k; ++i) mm = std::max(mm, res[i]);
+      if (mm > 0.0) {
+        const double s = std::sqrt(2.0 * mm);
+        double z[2];
+        int kk = solve_quadratic(1.0, s, p / 2.0 + mm - q / (2.0 * s), z);
+        for (int i = 0; i < kk; ++i) y[m++] = z[i];
+        kk = solve_quadratic(1.0, -s, p / 2.0 + mm + q / (2.0 * s), z);
+        for (int i = 0; i < kk; ++i) y[m++] = z[i];
+      }
+    }
+    for (int i = 0; i < m; ++i) out[n++] = y[i] - a / 4.0;
+  }
+  for (int i = 0; i < n; ++i) out[i] = polish(out[i], c4, c3, c2, c1, c0);
+  return n;
+}
+
+double farthest_ellipse_distance(double a, double b, double l1, double l2) {
+  // Points (a cos phi, b sin phi). With t = tan(phi/2) the stationarity condition
+  // (b^2 - a^2) sin cos + a l1 sin - b l2 cos = 0 becomes a quartic in t (000 IV-C);
+  // phi = pi (t = infinity) and the axis points are checked directly.
+  auto dist2 = [&](double cs, double sn) {
+    const double dx = a * cs - l1, dy = b * sn - l2;
+    return dx * dx + dy * dy;
+  };
+  double best = std::max({dist2(1, 0), dist2(-1, 0), dist2(0, 1), dist2(0, -1)});
+  const double k = b * b - a * a;
+  double t[4];
+  const int n = solve_quartic(b * l2, 2.0 * a * l1 - 2.0 * k, 0.0, 2.0 * a * l1 + 2.0 * k, -b * l2, t);
+  for (int i = 0; i < n; ++i) {
+    if (!std::isfinite(t[i])) continue;
+    const double t2 = t[i] * t[i];
+    best = std::max(best, dist2((1.0 - t2) / (1.0 + t2), 2.0 * t[i] / (1.0 + t2)));
+  }
+  return std::sqrt(best);
+}
+
+bool p_visible(const Eigen::Matrix2d& S_pos, const Eigen::Vector2d& center, const Eigen::Vector2d& landmark,
+               double c, double fov) {
+  const Eigen::Vector2d rel = landmark - center;
+  const double d2 = rel.squaredNorm();
+  if (d2 > fov * fov) return false;  // the centre itself does not see it
+  const double off = 0.5 * (S_pos(0, 1) + S_pos(1, 0));
+  const Eigen::Vector2d lam = eigenvalues_sym2(S_pos);
+  const double major = c * std::sqrt(lam[0]);
+  const double d = std::sqrt(d2);
+  if (d + major <= fov) return true;  // the whole ellipse lies within `major` of the centre
+  // Principal axes: the major axis direction of [[s00, off], [off, s11]].
+  double angle = 0.5 * std::atan2(2.0 * off, S_pos(0, 0) - S_pos(1, 1));
+  const double cs = std::cos(angle), sn = std::sin(angle);
+  const double l1 = cs * rel.x() + sn * rel.y();
+  const double l2 = -sn * rel.x() + cs * rel.y();
+  return farthest_ellipse_distance(major, c * std::sqrt(lam[1]), l1, l2) <= fov;
+}
+
+}  // namespace waymark::estimation

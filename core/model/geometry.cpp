@@ -1,0 +1,40 @@
+#include "core/model/geometry.hpp"
+
+#include <algorithm>
+
+namespace waymark::model {
+
+double distance_to_segment(const Point& p, const Point& a, const Point& b) {
+  const Point ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double s = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + s * ab - p).norm();
+}
+
+bool contains(const Polygon& poly, const Point& p) {
+  const size_t n = poly.size();
+  if (n < 3) return false;
+  bool inside = false;
+  for (size_t i = 0, j = n - 1; i < n; j = i++) {
+    if (distance_to_segment(p, poly[j], poly[i]) < 1e-12) return true;
+    const Point& a = poly[i];
+    const Point& b = poly[j];
+    if ((a.y() > p.y()) != (b.y() > p.y())) {
+      const double x = a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
+      if (p.x() < x) inside = !inside;
+    }
+  }
+  return inside;
+}
+
+Polygon rectangle(double x0, double y0, double x1, double y1) {
+  return {Point(x0, y0), Point(x1, y0), Point(x1, y1), Point(x0, y1)};
+}
+
+double polyline_length(const std::vector<Point>& pts) {
+  double s = 0.0;
+  for (size_t i = 1; i < pts.size(); ++i) s += (pts[i] - pts[i - 1]).norm();
+  return s;
+}
+
+}  // namespace waymark::model

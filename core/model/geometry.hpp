@@ -1,0 +1,17 @@
+#pragma once
+// Plane geometry on polygons in world metres.
+#include <Eigen/Core>
+#include <vector>
+
+namespace waymark::model {
+
+using Point = Eigen::Vector2d;
+using Polygon = std::vector<Point>;
+
+// Even-odd rule; points on the boundary count as inside.
+bool contains(const Polygon& poly, const Point& p);
+double distance_to_segment(const Point& p, const Point& a, const Point& b);
+Polygon rectangle(double x0, double y0, double x1, double y1);
+double polyline_length(const std::vector<Point>& pts);
+
+}  // namespace waymark::model

@@ -1,0 +1,58 @@
+#include "core/model/robot_profile.hpp"
+
+#include <cmath>
+
+#include "core/error.hpp"
+
+namespace waymark::model {
+
+std::string_view to_string(SensorType s) {
+  switch (s) {
+    case SensorType::range: return "range";
+    case SensorType::bearing: return "bearing";
+    case SensorType::range_bearing: return "range-bearing";
+  }
+  return "range-bearing";
+}
+
+SensorType sensor_from_string(std::string_view name) {
+  if (name == "range") return SensorType::range;
+  if (name == "bearing") return SensorType::bearing;
+  if (name == "range-bearing") return SensorType::range_bearing;
+  throw Error("unknown sensor \"" + std::string(name) + "\" (expected range, bearing or range-bearing)");
+}
+
+RobotProfile reference_profile() { return RobotProfile{}; }
+
+namespace {
+void require(bool ok, const char* what) {
+  if (!ok) throw Error(std::string("robot profile: ") + what);
+}
+bool finite_positive(double v) { return std::isfinite(v) && v > 0.0; }
+bool finite_nonnegative(double v) { return std::isfinite(v) && v >= 0.0; }
+}  // namespace
+
+void validate(const RobotProfile& p) {
+  require(finite_positive(p.dt) && p.dt <= 10.0, "dt must be in (0, 10] s");
+  require(finite_nonnegative(p.sigma_v), "sigma_v must be >= 0");
+  require(finite_nonnegative(p.sigma_omega), "sigma_omega must be >= 0");
+  require(finite_positive(p.sigma_r), "sigma_r must be > 0");
+  require(finite_positive(p.sigma_b), "sigma_b must be > 0");
+  require(finite_positive(p.fov), "fov must be > 0");
+  for (int i = 0; i < 3; ++i) require(finite_nonnegative(p.sigma0[i]), "Sigma0 std devs must be >= 0");
+  for (int i = 0; i < 3; ++i) require(finite_nonnegative(p.lqr_c[i]), "LQR weight C must be >= 0");
+  for (int i = 0; i < 2; ++i) require(finite_positive(p.lqr_d[i]), "LQR weight D must be > 0");
+  require(finite_positive(p.cruise_speed) && p.cruise_speed <= 20.0, "cruise_speed must be in (0, 20] m/s");
+  require(finite_positive(p.max_turn_rate), "max_turn_rate must be > 0");
+  require(finite_positive(p.lookahead), "lookahead must be > 0");
+}
+
+double ceiling_camera_fov(double ceiling_height, double camera_height, double opening_angle) {
+  if (!(std::isfinite(ceiling_height) && std::isfinite(camera_height) && ceiling_height > camera_height))
+    throw Error("ceiling camera: the ceiling must be above the camera");
+  if (!(opening_angle > 0.0 && opening_angle < M_PI))
+    throw Error("ceiling camera: the opening angle must be in (0, 180) degrees");
+  return (ceiling_height - camera_height) * std::tan(0.5 * opening_angle);
+}
+
+}  // namespace waymark::model

@@ -1,0 +1,45 @@
+#pragma once
+// Trajectories from waypoints: desired states x*_0..x*_T and controls u*_1..u*_T with
+// x*_t = f(x*_{t-1}, u*_t, 0) exactly (MODEL.md), at a cruise speed and a bounded turn rate.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/model/geometry.hpp"
+#include "core/model/motion.hpp"
+#include "core/model/robot_profile.hpp"
+
+namespace waymark::model {
+
+struct Waypoint {
+  Point p = Point::Zero();
+  double dwell = 0.0;  // s the robot stops at this waypoint
+};
+
+struct TrajectorySpec {
+  std::string name;
+  std::vector<Waypoint> waypoints;
+  bool closed = false;
+  std::optional<double> cruise_speed;  // m/s; the profile's when empty
+};
+
+struct Trajectory {
+  std::string name;
+  std::vector<State> x;    // x*_0 .. x*_T
+  std::vector<Control> u;  // u[t] = u*_t for t = 1..T; u[0] is unused (zero)
+  double length = 0.0;     // m driven
+  int T() const { return static_cast<int>(x.size()) - 1; }
+};
+
+// Hard limit on generated steps (bounded resources).
+inline constexpr int max_trajectory_steps = 2'000'000;
+
+// Generates the desired states by integrating the controls of a pure-pursuit follower of the
+// waypoint polyline: straight stretches, corners rounded with |omega| <= max_turn_rate.
+// Throws waymark::Error on fewer than two waypoints, a zero-length segment or non-finite input.
+Trajectory generate_trajectory(const TrajectorySpec& spec, const RobotProfile& profile);
+
+// A trajectory from given controls (x*_0 and u*_1..u*_T), integrated with the motion model.
+Trajectory integrate_controls(std::string name, const State& x0, const std::vector<Control>& u1_to_T, double dt);
+
+}  // namespace waymark::model

@@ -1,0 +1,54 @@
+#pragma once
+// Reads a JSON document with errors that name the source and the JSON pointer of the bad value,
+// and warnings for keys nobody asked for.
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+
+namespace waymark::project {
+
+class JsonReader {
+ public:
+  JsonReader(const nlohmann::json& j, std::string source, std::string pointer, std::vector<std::string>* warnings)
+      : j_(j), source_(std::move(source)), pointer_(std::move(pointer)), warnings_(warnings) {}
+  ~JsonReader() noexcept(false);
+
+  [[noreturn]] void fail(const std::string& what) const { throw Error(source_ + ": " + where() + ": " + what); }
+  std::string where() const { return pointer_.empty() ? "/" : pointer_; }
+  const nlohmann::json& value() const { return j_; }
+  bool has(const std::string& key) const { return j_.is_object() && j_.contains(key); }
+
+  JsonReader at(const std::string& key);               // a required member
+  JsonReader at(size_t index) const;                    // an array element
+  size_t size() const;                                  // of an array; fails if not an array
+  void expect_object() const;
+
+  double number() const;
+  double finite_number() const;
+  double positive() const;
+  double nonnegative() const;
+  double probability() const;  // in (0, 1)
+  int integer() const;
+  bool boolean() const;
+  std::string string() const;
+
+  double number(const std::string& key, double fallback);
+  double positive(const std::string& key, double fallback);
+  double nonnegative(const std::string& key, double fallback);
+  bool boolean(const std::string& key, bool fallback);
+  std::string string(const std::string& key, const std::string& fallback);
+  // Marks a key as known without reading it (a section a feature owns).
+  void accept(const std::string& key) { used_.insert(key); }
+
+ private:
+  static std::string escape(const std::string& key);
+  const nlohmann::json& j_;
+  std::string source_, pointer_;
+  std::vector<std::string>* warnings_;
+  std::set<std::string> used_;
+};
+
+}  // namespace waymark::project

@@ -1,0 +1,50 @@
+#pragma once
+// The project: plain data, as the file holds it.
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/model/region.hpp"
+#include "core/model/robot_profile.hpp"
+#include "core/model/trajectory.hpp"
+
+namespace waymark::project {
+
+struct Landmark {
+  std::string id;  // stable across edits and re-plans
+  double x = 0.0, y = 0.0;
+  std::optional<double> height;  // mounting height, m
+  bool fixed = false;            // already installed: placement keeps it
+  std::string label;
+  Eigen::Vector2d position() const { return {x, y}; }
+};
+
+struct MountingConstraints {
+  std::vector<model::Polygon> allowed;    // empty: the whole hall
+  std::vector<model::Polygon> forbidden;  // lights, sprinklers, skylights
+  double min_spacing = 0.0;               // m between landmarks
+};
+
+struct Project {
+  std::string name;
+  std::string description;
+  Eigen::Vector4d bounds{0.0, 0.0, 15.0, 15.0};  // the hall: x0, y0, x1, y1 in m
+  model::RobotProfile robot;
+  model::SensorType sensor = model::SensorType::range_bearing;
+  double p_min = 0.99;
+  double d_max = 0.5;  // m, global
+  std::vector<model::TrajectorySpec> trajectories;
+  std::vector<model::Region> regions;
+  std::vector<Landmark> landmarks;
+  MountingConstraints mounting;
+  // Sections that features own and parse themselves (the project keeps them verbatim).
+  nlohmann::json montecarlo = nlohmann::json::object();
+  nlohmann::json formation = nlohmann::json::object();
+  nlohmann::json floorplan = nlohmann::json::object();
+  nlohmann::json placement = nlohmann::json::object();
+
+  std::vector<Eigen::Vector2d> landmark_positions() const;
+};
+
+}  // namespace waymark::project

@@ -1,0 +1,339 @@
+#include "core/project/project_file.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/project/json_reader.hpp"
+
+namespace waymark::project {
+namespace {
+
+using nlohmann::json;
+constexpr size_t max_waypoints = 100'000;
+constexpr size_t max_landmarks = 10'000;
+constexpr size_t max_trajectories = 1'000;
+
+model::Point read_point(const JsonReader& r) {
+  if (r.size() != 2) r.fail("expected a point [x, y]");
+  return {r.at(0).finite_number(), r.at(1).finite_number()};
+}
+
+model::Polygon read_polygon(const JsonReader& r) {
+  const size_t n = r.size();
+  if (n < 3) r.fail("a polygon needs at least 3 points, has " + std::to_string(n));
+  model::Polygon poly;
+  for (size_t i = 0; i < n; ++i) poly.push_back(read_point(r.at(i)));
+  return poly;
+}
+
+Eigen::Vector4d read_rect(const JsonReader& r) {
+  if (r.size() != 4) r.fail("expected a rectangle [x0, y0, x1, y1]");
+  Eigen::Vector4d v;
+  for (int i = 0; i < 4; ++i) v[i] = r.at(i).finite_number();
+  if (!(v[2] > v[0] && v[3] > v[1])) r.fail("a rectangle needs x1 > x0 and y1 > y0");
+  return v;
+}
+
+template <int N>
+Eigen::Matrix<double, N, 1> read_vector(JsonReader& parent, const std::string& key,
+                                        const Eigen::Matrix<double, N, 1>& fallback) {
+  if (!parent.has(key)) return fallback;
+  JsonReader r = parent.at(key);
+  if (r.size() != N) r.fail("expected " + std::to_string(N) + " numbers");
+  Eigen::Matrix<double, N, 1> v;
+  for (int i = 0; i < N; ++i) v[i] = r.at(i).nonnegative();
+  return v;
+}
+
+model::RobotProfile read_robot(JsonReader r) {
+  r.expect_object();
+  model::RobotProfile p = model::reference_profile();
+  p.name = r.string("profile", p.name);
+  p.dt = r.positive("dt", p.dt);
+  p.sigma_v = r.nonnegative("sigma_v", p.sigma_v);
+  p.sigma_omega = r.nonnegative("sigma_omega", p.sigma_omega);
+  p.sigma_r = r.positive("sigma_r", p.sigma_r);
+  p.sigma_b = r.positive("sigma_b", p.sigma_b);
+  p.fov = r.positive("fov", p.fov);
+  p.sigma0 = read_vector<3>(r, "sigma0", p.sigma0);
+  p.lqr_c = read_vector<3>(r, "lqr_c", p.lqr_c);
+  p.lqr_d = read_vector<2>(r, "lqr_d", p.lqr_d);
+  p.cruise_speed = r.positive("cruise_speed", p.cruise_speed);
+  p.max_turn_rate = r.positive("max_turn_rate", p.max_turn_rate);
+  p.lookahead = r.positive("lookahead", p.lookahead);
+  try {
+    model::validate(p);
+  } catch (const Error& e) {
+    r.fail(e.what());
+  }
+  return p;
+}
+
+model::TrajectorySpec read_trajectory(JsonReader r, size_t index) {
+  r.expect_object();
+  model::TrajectorySpec t;
+  t.name = r.string("name", "trajectory " + std::to_string(index + 1));
+  t.closed = r.boolean("closed", false);
+  if (r.has("cruise_speed")) t.cruise_speed = r.at("cruise_speed").positive();
+  JsonReader w = r.at("waypoints");
+  const size_t n = w.size();
+  if (n < 2) w.fail("a trajectory needs at least two waypoints, has " + std::to_string(n));
+  if (n > max_waypoints) w.fail("more than " + std::to_string(max_waypoints) + " waypoints");
+  for (size_t i = 0; i < n; ++i) {
+    JsonReader wi = w.at(i);
+    wi.expect_object();
+    model::Waypoint wp;
+    wp.p = {wi.at("x").finite_number(), wi.at("y").finite_number()};
+    wp.dwell = wi.nonnegative("dwell", 0.0);
+    if (i > 0 && (wp.p - t.waypoints.back().p).norm() < 1e-6)
+      wi.fail("repeats waypoint " + std::to_string(i - 1) + " (zero-length segment)");
+    t.waypoints.push_back(wp);
+  }
+  if (t.closed && (t.waypoints.front().p - t.waypoints.back().p).norm() < 1e-6)
+    w.at(n - 1).fail("the last waypoint repeats the first; a closed trajectory closes by itself");
+  return t;
+}
+
+model::Region read_region(JsonReader r, size_t index) {
+  r.expect_object();
+  model::Region g;
+  g.name = r.string("name", "region " + std::to_string(index + 1));
+  g.d_max = r.at("d_max").positive();
+  const bool has_rect = r.has("rect"), has_poly = r.has("polygon");
+  if (has_rect == has_poly) r.fail("a region needs exactly one of \"rect\" or \"polygon\"");
+  if (has_rect) {
+    g.rect = read_rect(r.at("rect"));
+    g.polygon = model::rectangle((*g.rect)[0], (*g.rect)[1], (*g.rect)[2], (*g.rect)[3]);
+  } else {
+    g.polygon = read_polygon(r.at("polygon"));
+  }
+  return g;
+}
+
+Landmark read_landmark(JsonReader r) {
+  r.expect_object();
+  Landmark l;
+  l.id = r.at("id").string();
+  if (l.id.empty()) r.at("id").fail("a landmark id must not be empty");
+  l.x = r.at("x").finite_number();
+  l.y = r.at("y").finite_number();
+  if (r.has("height")) l.height = r.at("height").finite_number();
+  l.fixed = r.boolean("fixed", false);
+  l.label = r.string("label", "");
+  return l;
+}
+
+std::vector<model::Polygon> read_polygons(JsonReader r) {
+  std::vector<model::Polygon> out;
+  for (size_t i = 0, n = r.size(); i < n; ++i) out.push_back(read_polygon(r.at(i)));
+  return out;
+}
+
+json section(JsonReader& r, const std::string& key) {
+  if (!r.has(key)) return json::object();
+  JsonReader s = r.at(key);
+  s.expect_object();
+  for (const auto& item : s.value().items()) s.accept(item.key());
+  return s.value();
+}
+
+json point_json(const model::Point& p) { return json::array({p.x(), p.y()}); }
+json polygon_json(const model::Polygon& poly) {
+  json a = json::array();
+  for (const auto& p : poly) a.push_back(point_json(p));
+  return a;
+}
+template <class V>
+json vector_json(const V& v) {
+  json a = json::array();
+  for (int i = 0; i < v.size(); ++i) a.push_back(v[i]);
+  return a;
+}
+
+}  // namespace
+
+LoadResult from_json(const json& j, const std::string& source) {
+  LoadResult out;
+  Project& p = out.project;
+  {
+    JsonReader r(j, source, "", &out.warnings);
+    r.expect_object();
+    if (r.at("format").string() != "waymark-project") r.at("format").fail("not a waymark project");
+    const int version = r.at("version").integer();
+    if (version > project_format_version)
+      r.at("version").fail("written by a newer Waymark (format version " + std::to_string(version) +
+                           "); this build reads version " + std::to_string(project_format_version) +
+                           " and will not half-read it");
+    if (version < 1) r.at("version").fail("unknown format version " + std::to_string(version));
+    p.name = r.string("name", "");
+    p.description = r.string("description", "");
+    if (r.has("bounds")) p.bounds = read_rect(r.at("bounds"));
+    if (r.has("robot")) p.robot = read_robot(r.at("robot"));
+    if (r.has("sensor")) {
+      JsonReader s = r.at("sensor");
+      try {
+        p.sensor = model::sensor_from_string(s.string());
+      } catch (const Error& e) {
+        s.fail(e.what());
+      }
+    }
+    if (r.has("p_min")) p.p_min = r.at("p_min").probability();
+    p.d_max = r.positive("d_max", p.d_max);
+    if (r.has("trajectories")) {
+      JsonReader ts = r.at("trajectories");
+      const size_t n = ts.size();
+      if (n > max_trajectories) ts.fail("more than " + std::to_string(max_trajectories) + " trajectories");
+      for (size_t i = 0; i < n; ++i) p.trajectories.push_back(read_trajectory(ts.at(i), i));
+    }
+    if (r.has("regions")) {
+      JsonReader rs = r.at("regions");
+      for (size_t i = 0, n = rs.size(); i < n; ++i) p.regions.push_back(read_region(rs.at(i), i));
+    }
+    if (r.has("landmarks")) {
+      JsonReader ls = r.at("landmarks");
+      const size_t n = ls.size();
+      if (n > max_landmarks) ls.fail("more than " + std::to_string(max_landmarks) + " landmarks");
+      std::set<std::string> ids;
+      for (size_t i = 0; i < n; ++i) {
+        p.landmarks.push_back(read_landmark(ls.at(i)));
+        if (!ids.insert(p.landmarks.back().id).second)
+          ls.at(i).fail("duplicate landmark id \"" + p.landmarks.back().id + "\"");
+      }
+    }
+    if (r.has("mounting")) {
+      JsonReader m = r.at("mounting");
+      m.expect_object();
+      if (m.has("allowed")) p.mounting.allowed = read_polygons(m.at("allowed"));
+      if (m.has("forbidden")) p.mounting.forbidden = read_polygons(m.at("forbidden"));
+      p.mounting.min_spacing = m.nonnegative("min_spacing", 0.0);
+    }
+    p.montecarlo = section(r, "montecarlo");
+    p.formation = section(r, "formation");
+    p.floorplan = section(r, "floorplan");
+    p.placement = section(r, "placement");
+  }
+  return out;
+}
+
+LoadResult parse_project(const std::string& text, const std::string& source) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw Error(source + ": not valid JSON (byte " + std::to_string(e.byte) + "): " + e.what());
+  }
+  return from_json(j, source);
+}
+
+LoadResult load_project(const std::filesystem::path& path) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec) throw Error(path.string() + ": cannot read: " + ec.message());
+  if (size > 256u * 1024u * 1024u) throw Error(path.string() + ": larger than 256 MiB, refused");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path.string() + ": cannot open for reading");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_project(ss.str(), path.string());
+}
+
+json to_json(const Project& p) {
+  json j;
+  j["format"] = "waymark-project";
+  j["version"] = project_format_version;
+  j["name"] = p.name;
+  if (!p.description.empty()) j["description"] = p.description;
+  j["bounds"] = vector_json(p.bounds);
+  const auto& r = p.robot;
+  j["robot"] = {{"profile", r.name},         {"dt", r.dt},
+                {"sigma_v", r.sigma_v},      {"sigma_omega", r.sigma_omega},
+                {"sigma_r", r.sigma_r},      {"sigma_b", r.sigma_b},
+                {"fov", r.fov},              {"sigma0", vector_json(r.sigma0)},
+                {"lqr_c", vector_json(r.lqr_c)}, {"lqr_d", vector_json(r.lqr_d)},
+                {"cruise_speed", r.cruise_speed}, {"max_turn_rate", r.max_turn_rate},
+                {"lookahead", r.lookahead}};
+  j["sensor"] = std::string(model::to_string(p.sensor));
+  j["p_min"] = p.p_min;
+  j["d_max"] = p.d_max;
+  j["trajectories"] = json::array();
+  for (const auto& t : p.trajectories) {
+    json jt = {{"name", t.name}, {"closed", t.closed}};
+    if (t.cruise_speed) jt["cruise_speed"] = *t.cruise_speed;
+    json w = json::array();
+    for (const auto& wp : t.waypoints) {
+      json jw = {{"x", wp.p.x()}, {"y", wp.p.y()}};
+      if (wp.dwell > 0.0) jw["dwell"] = wp.dwell;
+      w.push_back(jw);
+    }
+    jt["waypoints"] = w;
+    j["trajectories"].push_back(jt);
+  }
+  j["regions"] = json::array();
+  for (const auto& g : p.regions) {
+    json jg = {{"name", g.name}, {"d_max", g.d_max}};
+    if (g.rect) jg["rect"] = vector_json(*g.rect);
+    else jg["polygon"] = polygon_json(g.polygon);
+    j["regions"].push_back(jg);
+  }
+  j["landmarks"] = json::array();
+  for (const auto& l : p.landmarks) {
+    json jl = {{"id", l.id}, {"x", l.x}, {"y", l.y}};
+    if (l.height) jl["height"] = *l.height;
+    if (l.fixed) jl["fixed"] = true;
+    if (!l.label.empty()) jl["label"] = l.label;
+    j["landmarks"].push_back(jl);
+  }
+  json m = {{"min_spacing", p.mounting.min_spacing}};
+  m["allowed"] = json::array();
+  for (const auto& poly : p.mounting.allowed) m["allowed"].push_back(polygon_json(poly));
+  m["forbidden"] = json::array();
+  for (const auto& poly : p.mounting.forbidden) m["forbidden"].push_back(polygon_json(poly));
+  j["mounting"] = m;
+  if (!p.montecarlo.empty()) j["montecarlo"] = p.montecarlo;
+  if (!p.formation.empty()) j["formation"] = p.formation;
+  if (!p.floorplan.empty()) j["floorplan"] = p.floorplan;
+  if (!p.placement.empty()) j["placement"] = p.placement;
+  return j;
+}
+
+std::string serialize_project(const Project& p) { return to_json(p).dump(2) + "\n"; }
+
+void write_file_atomic(const std::filesystem::path& path, const std::string& content) {
+  const std::filesystem::path tmp = path.string() + ".tmp-" + std::to_string(::getpid());
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw Error(path.string() + ": cannot write (" + std::strerror(errno) + ")");
+  size_t done = 0;
+  while (done < content.size()) {
+    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const std::string why = std::strerror(errno);
+      ::close(fd);
+      ::unlink(tmp.c_str());
+      throw Error(path.string() + ": write failed (" + why + "); the old file is untouched");
+    }
+    done += static_cast<size_t>(n);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+    ::unlink(tmp.c_str());
+    throw Error(path.string() + ": flush failed; the old file is untouched");
+  }
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    ::unlink(tmp.c_str());
+    throw Error(path.string() + ": rename failed (" + why + "); the old file is untouched");
+  }
+}
+
+void save_project(const Project& p, const std::filesystem::path& path) { write_file_atomic(path, serialize_project(p)); }
+
+}  // namespace waymark::project

@@ -1,0 +1,112 @@
+// p-visibility in closed form (000 IV-C) against dense sampling of the ellipse.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <random>
+
+#include "core/estimation/deviation.hpp"
+#include "core/estimation/p_visibility.hpp"
+
+using namespace waymark::estimation;
+
+namespace {
+
+double sampled_farthest(const Eigen::Matrix2d& S, const Eigen::Vector2d& centre, const Eigen::Vector2d& l, double c) {
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(S);
+  const Eigen::Matrix2d U = es.eigenvectors();
+  const Eigen::Vector2d ax = c * es.eigenvalues().cwiseMax(0.0).cwiseSqrt();
+  double best = 0.0;
+  const int n = 20000;
+  for (int k = 0; k < n; ++k) {
+    const double phi = 2 * M_PI * k / n;
+    const Eigen::Vector2d p = centre + U * Eigen::Vector2d(ax[0] * std::cos(phi), ax[1] * std::sin(phi));
+    best = std::max(best, (p - l).norm());
+  }
+  return best;
+}
+
+Eigen::Matrix2d covariance(double l1, double l2, double angle) {
+  const Eigen::Matrix2d R = Eigen::Rotation2Dd(angle).toRotationMatrix();
+  return R * Eigen::Vector2d(l1, l2).asDiagonal() * R.transpose();
+}
+
+TEST(PVisibility, FarthestDistanceMatchesSampling) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.0, 1.0);
+  for (int trial = 0; trial < 3000; ++trial) {
+    const double a = 1.5 * pos(rng), b = a * pos(rng);
+    double l1 = 3 * u(rng), l2 = 3 * u(rng);
+    if (trial % 5 == 1) l2 = 0.0;   // on the major axis
+    if (trial % 5 == 2) l1 = 0.0;   // on the minor axis
+    const double exact = farthest_ellipse_distance(a, trial % 7 == 3 ? a : b, l1, l2);
+    double sampled = 0.0;
+    const double bb = trial % 7 == 3 ? a : b;
+    for (int k = 0; k < 20000; ++k) {
+      const double phi = 2 * M_PI * k / 20000;
+      sampled = std::max(sampled, std::hypot(a * std::cos(phi) - l1, bb * std::sin(phi) - l2));
+    }
+    ASSERT_GE(exact, sampled - 1e-9) << a << " " << bb << " " << l1 << " " << l2;
+    ASSERT_LE(exact, sampled + 1e-6) << a << " " << bb << " " << l1 << " " << l2;
+  }
+}
+
+TEST(PVisibility, DegenerateEllipses) {
+  // A circle: farthest distance is |l| + r.
+  EXPECT_NEAR(farthest_ellipse_distance(0.5, 0.5, 1.0, 0.7), std::hypot(1.0, 0.7) + 0.5, 1e-12);
+  // Flat (lambda_2 = 0): a segment of half-length a.
+  EXPECT_NEAR(farthest_ellipse_distance(1.0, 0.0, 0.5, 2.0), std::hypot(1.5, 2.0), 1e-12);
+  // Landmark at the centre: the major semi-axis.
+  EXPECT_NEAR(farthest_ellipse_distance(1.0, 0.3, 0.0, 0.0), 1.0, 1e-12);
+  // A point: distance to the centre.
+  EXPECT_NEAR(farthest_ellipse_distance(0.0, 0.0, 3.0, 4.0), 5.0, 1e-12);
+}
+
+TEST(PVisibility, DecisionMatchesSamplingIncludingBoundary) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.0, 1.0);
+  const double c = confidence_scale(0.99), fov = 2.0;
+  int near_boundary = 0, visible = 0, invisible = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const double l1 = 0.05 * pos(rng) + 1e-6;
+    const double l2 = trial % 4 == 0 ? l1 : l1 * pos(rng);  // circles too
+    const Eigen::Matrix2d S = covariance(l1, l2, M_PI * u(rng));
+    const Eigen::Vector2d centre(5 * u(rng), 5 * u(rng));
+    const double dist = 2.6 * pos(rng);
+    const double dir = M_PI * u(rng);
+    const Eigen::Vector2d l = centre + dist * Eigen::Vector2d(std::cos(dir), std::sin(dir));
+    const double far = sampled_farthest(S, centre, l, c);
+    if (std::abs(far - fov) < 1e-4) {
+      ++near_boundary;
+      continue;  // within the sampling resolution of the boundary
+    }
+    const bool expected = far <= fov;
+    ASSERT_EQ(p_visible(S, centre, l, c, fov), expected) << "trial " << trial << " far " << far;
+    (expected ? visible : invisible)++;
+  }
+  EXPECT_GT(visible, 200);
+  EXPECT_GT(invisible, 200);
+  // Exactly on the boundary: a landmark at distance fov - major along the major axis is visible,
+  // one a hair further is not.
+  const Eigen::Matrix2d S = covariance(0.01, 0.002, 0.3);
+  const double major = c * std::sqrt(0.01);
+  const Eigen::Vector2d dir(std::cos(0.3), std::sin(0.3));
+  EXPECT_TRUE(p_visible(S, Eigen::Vector2d::Zero(), (fov - major - 1e-9) * dir, c, fov));
+  EXPECT_FALSE(p_visible(S, Eigen::Vector2d::Zero(), (fov - major + 1e-6) * dir, c, fov));
+}
+
+TEST(Quartic, KnownRoots) {
+  double r[4];
+  // (x-1)(x-2)(x+3)(x-0.5) = x^4 - 0.5x^3 - 7x^2 + 9.5x - 3
+  const int n = solve_quartic(1, -0.5, -7, 9.5, -3, r);
+  ASSERT_EQ(n, 4);
+  std::vector<double> v(r, r + 4);
+  std::sort(v.begin(), v.end());
+  EXPECT_NEAR(v[0], -3, 1e-10);
+  EXPECT_NEAR(v[1], 0.5, 1e-10);
+  EXPECT_NEAR(v[2], 1, 1e-10);
+  EXPECT_NEAR(v[3], 2, 1e-10);
+  EXPECT_EQ(solve_quartic(0, 0, 0, 2, -1, r), 1);
+  EXPECT_NEAR(r[0], 0.5, 1e-15);
+}
+
+}  // namespace

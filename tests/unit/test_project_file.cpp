@@ -1,0 +1,184 @@
+// The project file: round trip and one test per kind of bad input, with its message.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.hpp"
+#include "core/project/project_file.hpp"
+
+using namespace waymark;
+using namespace waymark::project;
+using nlohmann::json;
+
+namespace {
+
+const std::string examples = std::string(WAYMARK_SOURCE_DIR) + "/projects/";
+
+json minimal() {
+  return json::parse(R"({"format": "waymark-project", "version": 1, "name": "m",
+    "trajectories": [{"name": "a", "waypoints": [{"x": 1, "y": 1}, {"x": 5, "y": 1}, {"x": 5, "y": 4}]}],
+    "landmarks": [{"id": "L1", "x": 2, "y": 2}]})");
+}
+
+std::string error_of(const json& j) {
+  try {
+    from_json(j, "t.json");
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(ProjectFile, ExamplesRoundTripExactly) {
+  int n = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(examples)) {
+    if (entry.path().extension() != ".json") continue;
+    const auto a = load_project(entry.path());
+    const std::string once = serialize_project(a.project);
+    const auto b = parse_project(once, "again");
+    EXPECT_EQ(serialize_project(b.project), once) << entry.path();
+    EXPECT_TRUE(b.warnings.empty());
+    ++n;
+  }
+  EXPECT_GE(n, 15);
+}
+
+TEST(ProjectFile, FullRoundTripKeepsEveryField) {
+  Project p;
+  p.name = "full";
+  p.robot.sigma_b = 0.1234567890123;
+  p.sensor = model::SensorType::bearing;
+  p.p_min = 0.95;
+  model::TrajectorySpec t;
+  t.name = "r";
+  t.closed = true;
+  t.cruise_speed = 0.7;
+  t.waypoints = {{{0.1, 0.2}, 1.5}, {{3.3, 0.2}, 0.0}, {{3.3, 4.4}, 0.0}};
+  p.trajectories.push_back(t);
+  model::Region g;
+  g.name = "zone";
+  g.d_max = 0.2;
+  g.polygon = {{0, 0}, {1, 0}, {0.5, 1}};
+  p.regions.push_back(g);
+  p.landmarks.push_back({"L7", 1.0 / 3.0, 2.0, 3.1, true, "north wall"});
+  p.mounting.allowed.push_back(model::rectangle(0, 0, 15, 15));
+  p.mounting.forbidden.push_back(model::rectangle(4, 4, 5, 5));
+  p.mounting.min_spacing = 0.5;
+  p.montecarlo = {{"episodes", 500}};
+  const auto s = serialize_project(p);
+  const auto back = parse_project(s, "x").project;
+  EXPECT_EQ(serialize_project(back), s);
+  EXPECT_EQ(back.landmarks[0].x, 1.0 / 3.0);
+  EXPECT_EQ(*back.landmarks[0].height, 3.1);
+  EXPECT_TRUE(back.landmarks[0].fixed);
+  EXPECT_EQ(back.trajectories[0].waypoints[0].dwell, 1.5);
+  EXPECT_EQ(back.montecarlo["episodes"], 500);
+}
+
+TEST(ProjectFile, SaveIsAtomicAndLoadable) {
+  const auto dir = std::filesystem::temp_directory_path() / "waymark-save-test";
+  std::filesystem::create_directories(dir);
+  const auto path = dir / "p.json";
+  Project p = from_json(minimal(), "m").project;
+  save_project(p, path);
+  p.name = "second";
+  save_project(p, path);
+  EXPECT_EQ(load_project(path).project.name, "second");
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename(), "p.json") << "a temporary file was left behind";
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ProjectFile, NotANumber) {
+  auto j = minimal();
+  j["trajectories"][0]["waypoints"][2]["x"] = "three";
+  EXPECT_EQ(error_of(j), "t.json: /trajectories/0/waypoints/2/x: expected a number");
+}
+
+TEST(ProjectFile, BrokenJson) {
+  try {
+    parse_project("{\"format\": ", "broken.json");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("broken.json: not valid JSON"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ProjectFile, MissingFile) {
+  try {
+    load_project("/nonexistent/x.json");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/x.json: cannot read"), std::string::npos);
+  }
+}
+
+TEST(ProjectFile, WrongFormatAndNewerVersion) {
+  auto j = minimal();
+  j["format"] = "something";
+  EXPECT_EQ(error_of(j), "t.json: /format: not a waymark project");
+  j = minimal();
+  j["version"] = 2;
+  EXPECT_NE(error_of(j).find("t.json: /version: written by a newer Waymark (format version 2)"), std::string::npos);
+}
+
+TEST(ProjectFile, ZeroLengthSegment) {
+  auto j = minimal();
+  j["trajectories"][0]["waypoints"][2] = {{"x", 5}, {"y", 1}};
+  EXPECT_EQ(error_of(j), "t.json: /trajectories/0/waypoints/2: repeats waypoint 1 (zero-length segment)");
+}
+
+TEST(ProjectFile, EmptyTrajectory) {
+  auto j = minimal();
+  j["trajectories"][0]["waypoints"] = json::array();
+  EXPECT_EQ(error_of(j), "t.json: /trajectories/0/waypoints: a trajectory needs at least two waypoints, has 0");
+}
+
+TEST(ProjectFile, ImpossibleDmaxAndPmin) {
+  auto j = minimal();
+  j["d_max"] = -0.5;
+  EXPECT_EQ(error_of(j), "t.json: /d_max: expected a positive number, got -0.5");
+  j = minimal();
+  j["p_min"] = 1.0;
+  EXPECT_EQ(error_of(j), "t.json: /p_min: expected a probability in (0, 1), got 1.0");
+  j = minimal();
+  j["regions"] = json::parse(R"([{"name": "z", "d_max": 0, "rect": [0, 0, 1, 1]}])");
+  EXPECT_EQ(error_of(j), "t.json: /regions/0/d_max: expected a positive number, got 0");
+}
+
+TEST(ProjectFile, NegativeSigma) {
+  auto j = minimal();
+  j["robot"] = {{"sigma_v", -0.1}};
+  EXPECT_EQ(error_of(j), "t.json: /robot/sigma_v: expected a number >= 0, got -0.1");
+}
+
+TEST(ProjectFile, UnknownSensorAndDuplicateIds) {
+  auto j = minimal();
+  j["sensor"] = "lidar";
+  EXPECT_NE(error_of(j).find("t.json: /sensor: unknown sensor \"lidar\""), std::string::npos);
+  j = minimal();
+  j["landmarks"].push_back({{"id", "L1"}, {"x", 3}, {"y", 3}});
+  EXPECT_EQ(error_of(j), "t.json: /landmarks/1: duplicate landmark id \"L1\"");
+}
+
+TEST(ProjectFile, NanIsRejected) {
+  auto j = minimal();
+  j["landmarks"][0]["x"] = std::nan("");
+  EXPECT_EQ(error_of(j), "t.json: /landmarks/0/x: expected a finite number");
+  j = minimal();
+  j["landmarks"][0]["x"] = nullptr;  // what a NaN becomes in a written file
+  EXPECT_EQ(error_of(j), "t.json: /landmarks/0/x: expected a number");
+}
+
+TEST(ProjectFile, UnknownKeysWarnNotDropSilently) {
+  auto j = minimal();
+  j["colour"] = "red";
+  j["trajectories"][0]["speed"] = 3;
+  const auto r = from_json(j, "t.json");
+  ASSERT_EQ(r.warnings.size(), 2u);
+  EXPECT_EQ(r.warnings[0], "t.json: /trajectories/0/speed: unknown key, ignored");
+  EXPECT_EQ(r.warnings[1], "t.json: /colour: unknown key, ignored");
+}
+
+}  // namespace

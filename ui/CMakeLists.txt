@@ -1,0 +1,1 @@
+add_library(waymark_ui INTERFACE)
