@@ -1,1 +1,11 @@
-add_library(waymark_ui INTERFACE)
+# waymark_ui: the GL scene renderer (GLFW window and EGL headless backends), canvas, panels, editor.
+find_package(glfw3 REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+file(GLOB_RECURSE WAYMARK_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(WAYMARK_UI_SOURCES)
+  add_library(waymark_ui STATIC ${WAYMARK_UI_SOURCES})
+  target_link_libraries(waymark_ui PUBLIC waymark_core PkgConfig::IMGUI glfw OpenGL::OpenGL OpenGL::EGL ${CMAKE_DL_LIBS})
+else()
+  add_library(waymark_ui INTERFACE)
+endif()

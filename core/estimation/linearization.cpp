@@ -31,6 +31,7 @@ Linearization linearize(const model::Trajectory& traj, const model::RobotProfile
   lin.sensor = sensor;
   lin.c = confidence_scale(p_min);
   lin.x = traj.x;
+  lin.u = traj.u;
   const int T = lin.T();
   lin.A.assign(T + 1, Eigen::Matrix3d::Identity());
   lin.B.assign(T + 1, Matrix32::Zero());

@@ -18,6 +18,7 @@ struct Linearization {
   model::SensorType sensor = model::SensorType::range_bearing;
   double c = 0.0;                    // c(p_min)
   std::vector<model::State> x;       // x*_0..x*_T
+  std::vector<model::Control> u;     // u*_t, t = 1..T (u[0] unused)
   std::vector<Eigen::Matrix3d> A;    // index t = 1..T (0 unused)
   std::vector<Matrix32> B;           // = V_t
   std::vector<Matrix23> L;           // LQR gains

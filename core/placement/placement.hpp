@@ -1,0 +1,62 @@
+#pragma once
+// Landmark placement (000 V-A, Algorithm 1), its baselines (000 VI-D), pruning and constraints.
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/jobs/cancel.hpp"
+#include "core/project/project.hpp"
+
+namespace waymark::placement {
+
+enum class Method { greedy, on_trajectory, on_grid, random };
+std::string_view to_string(Method m);
+Method method_from_string(std::string_view name);  // throws waymark::Error
+
+struct Options {
+  Method method = Method::greedy;
+  bool prune = true;          // the pruning pass and local search after the greedy
+  bool redundancy = false;    // the guarantee must hold with any one placed landmark missing
+  int threads = 0;            // 0: all cores; the result does not depend on it
+  int max_landmarks = 300;    // the cap that guards against endless placement
+  double target_scale = 1.0;  // internal target a_t <= target_scale * d_max(x*_t); repair tightens it (< 1)
+  std::optional<double> p_min;  // internal p_min in place of the project's (000 V-B: rerun with a larger p_min)
+  std::uint64_t seed = 1;     // the random baseline
+  jobs::ProgressFn progress;  // landmarks placed, t_max / T per trajectory
+  const jobs::CancelToken* cancel = nullptr;
+};
+
+struct TrajectoryStatus {
+  std::string name;
+  int T = 0;
+  int t_max = -1;
+};
+
+// Why a task cannot be solved: where the guarantee cannot be reached with any single landmark.
+struct Infeasibility {
+  std::string trajectory;
+  int t = 0;
+  Eigen::Vector2d where = Eigen::Vector2d::Zero();
+  double d_max = 0.0;   // asked there
+  double best_a = 0.0;  // the best a_t any candidate landmark reaches there
+  std::string message;  // one sentence for the user
+};
+
+struct Result {
+  std::vector<project::Landmark> landmarks;  // fixed ones first, then the placed ones (new stable ids)
+  bool valid = false;                        // t_max = T on every trajectory
+  std::vector<TrajectoryStatus> trajectories;
+  int fixed_count = 0;
+  int greedy_count = 0;  // placed by the greedy (or the baseline) before pruning
+  int placed_count = 0;  // placed after pruning and local search
+  double seconds = 0.0;
+  std::optional<Infeasibility> infeasible;
+};
+
+// Places landmarks for every trajectory of the project (one shared set). Fixed landmarks are kept and used;
+// landmarks that are not fixed are replaced. Throws jobs::Cancelled when cancelled.
+Result place_landmarks(const project::Project& p, const Options& options);
+
+}  // namespace waymark::placement
