@@ -1,6 +1,68 @@
-// waymark place: not built yet (registers nothing).
+// waymark place PROJECT [-o OUT] [--method greedy|on-trajectory|on-grid|random] [--no-prune] [--threads N]
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
 #include "app/commands.hpp"
+#include "app/output.hpp"
+#include "core/placement/placement.hpp"
 
 namespace waymark::app {
-void register_place(CLI::App&) {}
+
+void print_placement(std::ostream& os, const placement::Result& r, placement::Method method) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "method %s: %d landmarks placed (%d before pruning), %d fixed, %.3f s, %s\n",
+                std::string(placement::to_string(method)).c_str(), r.placed_count, r.greedy_count, r.fixed_count,
+                r.seconds, r.valid ? "guarantee holds on every trajectory" : "NO valid set");
+  os << buf;
+  for (const auto& t : r.trajectories) {
+    std::snprintf(buf, sizeof buf, "  %-24s t_max %6d / T %6d\n", ("\"" + t.name + "\"").c_str(), t.t_max, t.T);
+    os << buf;
+  }
+  if (r.infeasible) os << "  infeasible: " << r.infeasible->message << "\n";
+}
+
+void register_place(CLI::App& app) {
+  auto* sub = app.add_subcommand("place", "Place landmarks so the guarantee holds on every trajectory (000 Alg. 1)");
+  struct Options {
+    std::string path, out, method = "greedy";
+    bool no_prune = false, redundant = false;
+    int threads = 0, cap = 300;
+    std::uint64_t seed = 1;
+  };
+  auto o = std::make_shared<Options>();
+  sub->add_option("project", o->path, "Project file (.json)")->required();
+  sub->add_option("-o,--output", o->out, "Write the project with its landmarks here (atomic)");
+  sub->add_option("--method", o->method, "greedy | on-trajectory | on-grid | random")
+      ->check(CLI::IsMember({"greedy", "on-trajectory", "on-grid", "random"}));
+  sub->add_flag("--no-prune", o->no_prune, "Skip the pruning pass and local search after the greedy");
+  sub->add_flag("--redundant", o->redundant, "The guarantee must hold with any one landmark missing");
+  sub->add_option("--threads", o->threads, "Worker threads (0: all cores); results do not depend on it")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--max-landmarks", o->cap, "Landmark cap")->check(CLI::PositiveNumber);
+  sub->add_option("--seed", o->seed, "Seed of the random baseline");
+  add_command(app, sub, [o]() {
+    auto loaded = load_project_reporting(o->path);
+    placement::Options opt;
+    opt.method = placement::method_from_string(o->method);
+    opt.prune = !o->no_prune;
+    opt.redundancy = o->redundant;
+    opt.threads = o->threads;
+    opt.max_landmarks = o->cap;
+    opt.seed = o->seed;
+    if (isatty(2)) opt.progress = [](const jobs::Progress& p) { std::cerr << "\r" << p.stage << ": " << p.detail << "\033[K"; };
+    const auto r = placement::place_landmarks(loaded.project, opt);
+    if (isatty(2)) std::cerr << "\r\033[K";
+    print_placement(std::cout, r, opt.method);
+    if (!o->out.empty()) {
+      loaded.project.landmarks = r.landmarks;
+      project::save_project(loaded.project, o->out);
+      std::cerr << "wrote " << o->out << "\n";
+    }
+    return r.valid ? exit_ok : exit_guarantee;
+  });
+}
+
 }  // namespace waymark::app

@@ -23,15 +23,15 @@ def tasks():
         "waypoints": sampled(lambda s: 7.5 + 5.0 * math.sin(s), lambda s: 7.5 + 3.0 * math.sin(2 * s), 72)}], [], None)
     yield ("t2", "square", "T2 square", [{
         "name": "square", "closed": True,
-        "waypoints": [wp(2.5, 2.5), wp(12.5, 2.5), wp(12.5, 12.5), wp(2.5, 12.5)]}], [], None)
+        "waypoints": [wp(3.5, 3.5), wp(11.5, 3.5), wp(11.5, 11.5), wp(3.5, 11.5)]}], [], None)
     yield ("t3", "curve", "T3 curved shape", [{
         "name": "curve", "closed": True,
-        "waypoints": sampled(lambda s: 7.5 + (4.5 + 1.5 * math.sin(3 * s)) * math.cos(s),
-                             lambda s: 7.5 + (4.5 + 1.5 * math.sin(3 * s)) * math.sin(s), 90)}], [], None)
-    rows = [2.0, 4.75, 7.5, 10.25, 13.0]
+        "waypoints": sampled(lambda s: 7.5 + (3.5 + 1.0 * math.sin(3 * s)) * math.cos(s),
+                             lambda s: 7.5 + (3.5 + 1.0 * math.sin(3 * s)) * math.sin(s), 72)}], [], None)
+    rows = [3.0, 6.0, 9.0, 12.0]
     sweep = []
     for i, y in enumerate(rows):
-        xs = (2.0, 13.0) if i % 2 == 0 else (13.0, 2.0)
+        xs = (2.5, 12.5) if i % 2 == 0 else (12.5, 2.5)
         sweep += [wp(xs[0], y), wp(xs[1], y)]
     yield ("t4", "sweep", "T4 sweeping", [{"name": "sweep", "closed": False, "waypoints": sweep}], [], None)
     pick, drop = (3.0, 7.5), (12.0, 7.5)

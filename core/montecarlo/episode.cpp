@@ -1,0 +1,137 @@
+#include "core/montecarlo/episode.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+
+#include "core/model/angles.hpp"
+#include "core/model/motion.hpp"
+#include "core/model/sensor.hpp"
+
+namespace waymark::montecarlo {
+namespace {
+
+// A lower-triangular factor of a covariance that may be only semi-definite (a zero noise term).
+template <int N>
+Eigen::Matrix<double, N, N> chol_factor(const Eigen::Matrix<double, N, N>& S) {
+  Eigen::LDLT<Eigen::Matrix<double, N, N>> ldlt(S);
+  const Eigen::Matrix<double, N, 1> d = ldlt.vectorD().cwiseMax(0.0).cwiseSqrt();
+  Eigen::Matrix<double, N, N> Lf = ldlt.matrixL();
+  Eigen::Matrix<double, N, N> out = ldlt.transpositionsP().transpose() * (Lf * d.asDiagonal());
+  return out;
+}
+
+constexpr int cancel_poll_steps = 64;  // ~10 us of work between polls, far inside the 50 ms bound
+
+bool finite3(const Eigen::Vector3d& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
+
+}  // namespace
+
+EpisodeModel make_episode_model(const estimation::Linearization& lin, std::span<const Eigen::Vector2d> landmarks) {
+  EpisodeModel m;
+  m.lin = &lin;
+  m.landmarks = landmarks;
+  m.Q_chol = chol_factor<2>(lin.Q);
+  m.Sigma0_chol = chol_factor<3>(lin.Sigma0);
+  const double reach = lin.profile.fov + m.margin;
+  m.near_begin.reserve(lin.x.size() + 1);
+  for (const auto& xs : lin.x) {
+    m.near_begin.push_back(static_cast<int>(m.near.size()));
+    for (size_t j = 0; j < landmarks.size(); ++j)
+      if ((landmarks[j] - xs.head<2>()).squaredNorm() <= reach * reach) m.near.push_back(static_cast<int>(j));
+  }
+  m.near_begin.push_back(static_cast<int>(m.near.size()));
+  return m;
+}
+
+EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::uint32_t> misses,
+                           const jobs::CancelToken* cancel) {
+  const estimation::Linearization& lin = *model.lin;
+  const model::RobotProfile& prof = lin.profile;
+  const double dt = prof.dt;
+  const double fov2 = prof.fov * prof.fov;
+  const int T = lin.T();
+  EpisodeOutcome out;
+
+  // t = 0: x_0 ~ N(x*_0, Sigma_0), the filter starts at mu_0 = x*_0 with Sigma_0 (so M_0 = 0, MODEL.md).
+  Eigen::Vector3d n3(rng.normal(), rng.normal(), rng.normal());
+  Eigen::Vector3d x = lin.x[0] + model.Sigma0_chol * n3;
+  Eigen::Vector3d mu = lin.x[0];
+  Eigen::Matrix3d Sigma = lin.Sigma0;
+
+  auto diverge = [&](int t) {
+    out.diverged_at = t;
+    for (int s = t; s <= T; ++s) ++misses[s];
+  };
+  auto count = [&](int t) {
+    const double dev = (x.head<2>() - lin.x[t].head<2>()).norm();
+    if (dev <= lin.d_max[t]) ++out.inside;  // a NaN deviation is a miss
+    else ++misses[t];
+  };
+  count(0);
+
+  for (int t = 1; t <= T; ++t) {
+    if (t % cancel_poll_steps == 0) jobs::check(cancel);
+    const Eigen::Vector3d& xs_prev = lin.x[t - 1];
+
+    // LQR on the EKF mean: u_t = u*_t + L_t (mu_{t-1} - x*_{t-1}), heading difference wrapped (MODEL.md, LQR).
+    Eigen::Vector3d e = mu - xs_prev;
+    e[2] = model::wrap_angle(e[2]);
+    const model::Control u = lin.u[t] + lin.L[t] * e;
+
+    // The true state through the non-linear model with sampled noise m ~ N(0, Q).
+    const Eigen::Vector2d mnoise = model.Q_chol * Eigen::Vector2d(rng.normal(), rng.normal());
+    x = model::motion(x, u, mnoise, dt);
+
+    // EKF prediction, linearized at its own estimate mu_{t-1} with the applied control.
+    const Eigen::Matrix3d A = model::motion_jacobian_state(mu, u, dt);
+    const estimation::Matrix32 B = model::motion_jacobian_control(mu, dt);  // = V
+    mu = model::motion(mu, u, dt);
+    Sigma = A * Sigma * A.transpose() + B * lin.Q * B.transpose();
+
+    // The landmarks truly in view of the true position. Stacked EKF update, linearized once at the
+    // prediction mu_bar and applied row by row (R diagonal): each row's innovation is taken against the
+    // linearized prediction h(mu_bar) + H (mu - mu_bar), which equals the stacked update exactly.
+    const Eigen::Vector3d mu_bar = mu;
+    auto observe = [&](int j) {
+      const Eigen::Vector2d& l = model.landmarks[j];
+      const double dx = l[0] - x[0], dy = l[1] - x[1];
+      if (dx * dx + dy * dy > fov2) return;
+      const auto truth = model::measure(lin.sensor, prof, x, l);
+      const auto pred = model::measure(lin.sensor, prof, mu_bar, l);
+      for (int row = 0; row < truth.rows; ++row) {
+        const bool angle = model::row_is_angle(lin.sensor, row);
+        double z = truth.z[row] + std::sqrt(truth.r[row]) * rng.normal();
+        if (angle) z = model::wrap_angle(z);
+        const Eigen::RowVector3d h = pred.H.row(row);
+        double y = z - pred.z[row];
+        if (angle) y = model::wrap_angle(y);
+        y -= h * (mu - mu_bar);
+        if (angle) y = model::wrap_angle(y);
+        const Eigen::Vector3d Sh = Sigma * h.transpose();
+        const double s = h.dot(Sh) + pred.r[row];
+        const Eigen::Vector3d k = Sh / s;
+        mu += k * y;
+        // Joseph form: (I - k h) Sigma (I - k h)' + k r k' stays positive semi-definite in floating point.
+        const Eigen::Matrix3d IKH = Eigen::Matrix3d::Identity() - k * h;
+        Sigma = IKH * Sigma * IKH.transpose() + (pred.r[row] * k) * k.transpose();
+      }
+    };
+    const bool near_path = (x.head<2>() - lin.x[t].head<2>()).norm() <= model.margin;
+    if (near_path) {
+      for (int i = model.near_begin[t]; i < model.near_begin[t + 1]; ++i) observe(model.near[i]);
+    } else {
+      for (int j = 0; j < static_cast<int>(model.landmarks.size()); ++j) observe(j);
+    }
+    Sigma = 0.5 * (Sigma + Sigma.transpose()).eval();
+
+    const double dev = (x.head<2>() - lin.x[t].head<2>()).norm();
+    if (!finite3(x) || !finite3(mu) || !Sigma.allFinite() || !(dev <= divergence_deviation)) {
+      diverge(t);
+      return out;
+    }
+    count(t);
+  }
+  return out;
+}
+
+}  // namespace waymark::montecarlo

@@ -1,0 +1,43 @@
+#pragma once
+// One episode of the true non-linear closed loop (000 V-B; MODEL.md, Monte Carlo validation):
+// the true state under sampled motion noise, measurements of the landmarks truly in view, an EKF
+// linearized at its own estimate, and the LQR feedback on the EKF mean.
+#include <Eigen/Core>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/estimation/linearization.hpp"
+#include "core/jobs/cancel.hpp"
+#include "core/montecarlo/rng.hpp"
+
+namespace waymark::montecarlo {
+
+// What one trajectory needs for its episodes, computed once per run: the noise factors and, per step,
+// the landmarks near x*_t (a superset of those in view while the robot stays within `margin` of x*_t).
+struct EpisodeModel {
+  const estimation::Linearization* lin = nullptr;
+  std::span<const Eigen::Vector2d> landmarks;
+  Eigen::Matrix2d Q_chol = Eigen::Matrix2d::Zero();       // Q = Q_chol Q_chol'
+  Eigen::Matrix3d Sigma0_chol = Eigen::Matrix3d::Zero();  // Sigma_0 likewise
+  double margin = 1.0;                                    // m
+  std::vector<int> near_begin;                            // CSR over t = 0..T
+  std::vector<int> near;
+};
+
+EpisodeModel make_episode_model(const estimation::Linearization& lin, std::span<const Eigen::Vector2d> landmarks);
+
+// A deviation beyond this (m), or any non-finite number, ends the episode as diverged.
+inline constexpr double divergence_deviation = 1e6;
+
+struct EpisodeOutcome {
+  int inside = 0;         // steps t in 0..T with ||x_t^pos - x*_t^pos|| <= d_max(x*_t)
+  int diverged_at = -1;   // the step where the loop diverged, -1 if it did not
+};
+
+// Runs one episode; adds 1 to misses[t] for every step outside d_max (a diverged episode misses every
+// step from its divergence on). Polls `cancel` every few dozen steps and throws jobs::Cancelled.
+EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::uint32_t> misses,
+                           const jobs::CancelToken* cancel);
+
+}  // namespace waymark::montecarlo

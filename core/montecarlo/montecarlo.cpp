@@ -1,0 +1,164 @@
+#include "core/montecarlo/montecarlo.hpp"
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/info.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "core/estimation/analysis.hpp"
+#include "core/montecarlo/episode.hpp"
+
+namespace waymark::montecarlo {
+namespace {
+
+// Integer tallies only: their sums do not depend on the order the episodes finish in, which makes every
+// number of the result bit-identical for any thread count and batch size.
+struct Tally {
+  std::vector<std::uint32_t> misses;
+  std::int64_t inside = 0;
+  std::int64_t inside_sq = 0;  // sum over episodes of inside_k^2, for episode_se
+  std::int64_t diverged = 0;
+  std::int64_t first_diverged = -1;
+};
+
+void merge(Tally& into, const Tally& from) {
+  for (size_t t = 0; t < into.misses.size(); ++t) into.misses[t] += from.misses[t];
+  into.inside += from.inside;
+  into.inside_sq += from.inside_sq;
+  into.diverged += from.diverged;
+  if (from.first_diverged >= 0 && (into.first_diverged < 0 || from.first_diverged < into.first_diverged))
+    into.first_diverged = from.first_diverged;
+}
+
+std::vector<Tally> empty_tallies(const Task& task) {
+  std::vector<Tally> v(task.trajectories.size());
+  for (size_t i = 0; i < v.size(); ++i) v[i].misses.assign(task.trajectories[i].x.size(), 0);
+  return v;
+}
+
+Result summarise(const Task& task, const std::vector<Tally>& tallies, std::int64_t done, std::int64_t total) {
+  Result r;
+  r.episodes_done = done;
+  r.episodes_total = total;
+  r.p_min = task.p_min;
+  for (size_t i = 0; i < tallies.size(); ++i) {
+    const auto& lin = task.trajectories[i];
+    const Tally& ta = tallies[i];
+    TrajectoryResult tr;
+    tr.name = i < task.names.size() ? task.names[i] : std::string();
+    tr.T = lin.T();
+    tr.episodes = done;
+    tr.pairs = done * (lin.T() + 1);
+    tr.inside = ta.inside;
+    tr.p_mc = tr.pairs > 0 ? static_cast<double>(ta.inside) / static_cast<double>(tr.pairs) : 0.0;
+    tr.interval = wilson_interval(ta.inside, tr.pairs);
+    if (done > 1) {
+      // Per-episode fractions f_k = inside_k / (T + 1): sample variance / episodes.
+      const double n = static_cast<double>(done), steps = lin.T() + 1.0;
+      const double mean = static_cast<double>(ta.inside) / n;
+      const double var = std::max(0.0, (static_cast<double>(ta.inside_sq) - n * mean * mean) / (n - 1.0));
+      tr.episode_se = std::sqrt(var / n) / steps;
+    }
+    tr.misses = ta.misses;
+    tr.diverged = ta.diverged;
+    tr.first_diverged = ta.first_diverged;
+    if (done > 0) tr.worst = worst_stretch(tr.miss_share(), task.p_min, lin.x);
+    r.pairs += tr.pairs;
+    r.inside += tr.inside;
+    r.diverged += tr.diverged;
+    r.trajectories.push_back(std::move(tr));
+  }
+  r.p_mc = r.pairs > 0 ? static_cast<double>(r.inside) / static_cast<double>(r.pairs) : 0.0;
+  r.interval = wilson_interval(r.inside, r.pairs);
+  return r;
+}
+
+}  // namespace
+
+std::vector<double> TrajectoryResult::miss_share() const {
+  std::vector<double> s(misses.size(), 0.0);
+  if (episodes > 0)
+    for (size_t t = 0; t < misses.size(); ++t) s[t] = static_cast<double>(misses[t]) / static_cast<double>(episodes);
+  return s;
+}
+
+bool Result::meets_p_min() const {
+  return episodes_done > 0 &&
+         std::all_of(trajectories.begin(), trajectories.end(), [&](const auto& t) { return t.p_mc >= p_min; });
+}
+
+std::shared_ptr<const Task> make_task(const project::Project& p) {
+  auto task = std::make_shared<Task>();
+  task->trajectories = estimation::linearize_project(p);
+  for (const auto& spec : p.trajectories) task->names.push_back(spec.name);
+  task->landmarks = p.landmark_positions();
+  task->p_min = p.p_min;
+  return task;
+}
+
+Result run(std::shared_ptr<const Task> task_ptr, const Settings& settings, const BatchFn& on_batch,
+           const jobs::CancelToken* cancel) {
+  validate(settings);
+  if (!task_ptr) throw Error("montecarlo: no task");
+  const Task& task = *task_ptr;
+  const auto start = std::chrono::steady_clock::now();
+  const int threads = settings.threads > 0 ? settings.threads : tbb::info::default_concurrency();
+  const std::int64_t total = settings.episodes;
+  const std::int64_t batch = settings.batch > 0 ? settings.batch : std::max<std::int64_t>(64, (total + 19) / 20);
+  const std::int64_t n_traj = static_cast<std::int64_t>(task.trajectories.size());
+
+  std::vector<EpisodeModel> models;
+  for (const auto& lin : task.trajectories) models.push_back(make_episode_model(lin, task.landmarks));
+  std::vector<Tally> totals = empty_tallies(task);
+  tbb::task_arena arena(threads);
+
+  auto finish = [&](std::int64_t done) {
+    Result r = summarise(task, totals, done, total);
+    r.threads = threads;
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return r;
+  };
+
+  for (std::int64_t k0 = 0; k0 < total; k0 += batch) {
+    jobs::check(cancel);
+    const std::int64_t k1 = std::min(total, k0 + batch);
+    const std::int64_t per_traj = k1 - k0;
+    // Episodes of all trajectories interleaved, so every batch reports on every trajectory.
+    tbb::enumerable_thread_specific<std::vector<Tally>> local([&] { return empty_tallies(task); });
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<std::int64_t>(0, per_traj * n_traj, 1),
+                        [&](const tbb::blocked_range<std::int64_t>& range) {
+                          auto& mine = local.local();
+                          for (std::int64_t i = range.begin(); i != range.end(); ++i) {
+                            const std::int64_t traj = i % n_traj, k = k0 + i / n_traj;
+                            Rng rng(settings.seed, static_cast<std::uint64_t>(traj), static_cast<std::uint64_t>(k));
+                            Tally& ta = mine[traj];
+                            const EpisodeOutcome o = run_episode(models[traj], rng, ta.misses, cancel);
+                            ta.inside += o.inside;
+                            ta.inside_sq += static_cast<std::int64_t>(o.inside) * o.inside;
+                            if (o.diverged_at >= 0) {
+                              ++ta.diverged;
+                              if (ta.first_diverged < 0 || k < ta.first_diverged) ta.first_diverged = k;
+                            }
+                          }
+                        });
+    });
+    for (const auto& v : local)
+      for (std::int64_t i = 0; i < n_traj; ++i) merge(totals[i], v[i]);
+    if (on_batch && k1 < total) on_batch(finish(k1));
+  }
+  Result r = finish(total);
+  if (on_batch) on_batch(r);
+  return r;
+}
+
+Result validate(const project::Project& p, const Settings& settings, const BatchFn& on_batch,
+                const jobs::CancelToken* cancel) {
+  return run(make_task(p), settings, on_batch, cancel);
+}
+
+}  // namespace waymark::montecarlo

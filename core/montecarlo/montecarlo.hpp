@@ -1,0 +1,82 @@
+#pragma once
+// Monte Carlo validation of a landmark plan (000 V-B; MODEL.md, Monte Carlo validation): p_MC of the true
+// non-linear closed loop with its 95% Wilson interval, per trajectory and over all, the per-step share of
+// episodes outside d_max, and the worst stretch of each path. Deterministic for any thread count and batch
+// size; streams cumulative results after every batch; cancellable.
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/estimation/linearization.hpp"
+#include "core/jobs/cancel.hpp"
+#include "core/montecarlo/settings.hpp"
+#include "core/montecarlo/stretch.hpp"
+#include "core/montecarlo/wilson.hpp"
+#include "core/project/project.hpp"
+
+namespace waymark::montecarlo {
+
+// The immutable input of a run: the linearized trajectories (x*, u*, A, B, L, d_max, noise) and the landmarks.
+struct Task {
+  std::vector<estimation::Linearization> trajectories;
+  std::vector<std::string> names;
+  std::vector<Eigen::Vector2d> landmarks;
+  double p_min = 0.99;
+};
+
+// Linearizes every trajectory of the project; throws waymark::Error on a bad trajectory.
+std::shared_ptr<const Task> make_task(const project::Project& p);
+
+struct TrajectoryResult {
+  std::string name;
+  int T = 0;
+  std::int64_t episodes = 0;
+  std::int64_t pairs = 0;   // episodes * (T + 1)
+  std::int64_t inside = 0;  // (episode, t) pairs within d_max(x*_t)
+  double p_mc = 0.0;        // inside / pairs (0 before any episode)
+  Interval interval;        // 95% Wilson over the pairs, as MODEL.md asks
+  // Standard error of p_MC from the spread between episodes: the pairs of one episode are correlated,
+  // so this is the honest error bar for comparisons; the Wilson interval is the pinned one.
+  double episode_se = 0.0;
+  std::vector<std::uint32_t> misses;  // per step t = 0..T: episodes outside d_max(x*_t)
+  std::int64_t diverged = 0;          // episodes whose loop diverged (counted as misses from there on)
+  std::int64_t first_diverged = -1;   // the lowest such episode index, for reproducing it
+  Stretch worst;                      // the stretch of the path that most exceeds 1 - p_min
+
+  // misses[t] / episodes
+  std::vector<double> miss_share() const;
+};
+
+struct Result {
+  std::vector<TrajectoryResult> trajectories;
+  std::int64_t episodes_done = 0;   // per trajectory
+  std::int64_t episodes_total = 0;  // per trajectory
+  std::int64_t pairs = 0;
+  std::int64_t inside = 0;
+  double p_mc = 0.0;  // over all trajectories: inside / pairs
+  Interval interval;
+  std::int64_t diverged = 0;
+  double p_min = 0.99;
+  double seconds = 0.0;
+  int threads = 0;  // threads actually used
+  bool complete() const { return episodes_done == episodes_total; }
+  // p_MC >= p_min on every trajectory.
+  bool meets_p_min() const;
+};
+
+// Called after every batch with the cumulative result so far, from the thread that called run().
+using BatchFn = std::function<void(const Result&)>;
+
+// Runs settings.episodes episodes per trajectory. Throws jobs::Cancelled (within a few ms of the token
+// being set), waymark::Error on bad settings.
+Result run(std::shared_ptr<const Task> task, const Settings& settings, const BatchFn& on_batch = {},
+           const jobs::CancelToken* cancel = nullptr);
+
+// make_task + run, for callers that hold a project.
+Result validate(const project::Project& p, const Settings& settings, const BatchFn& on_batch = {},
+                const jobs::CancelToken* cancel = nullptr);
+
+}  // namespace waymark::montecarlo

@@ -1,0 +1,42 @@
+#include "core/montecarlo/settings.hpp"
+
+#include "core/error.hpp"
+#include "core/project/json_reader.hpp"
+
+namespace waymark::montecarlo {
+
+void validate(const Settings& s) {
+  if (s.episodes < 1 || s.episodes > max_episodes)
+    throw Error("montecarlo: episodes must be in 1.." + std::to_string(max_episodes) + ", got " +
+                std::to_string(s.episodes));
+  if (s.threads < 0) throw Error("montecarlo: threads must be >= 0 (0: all cores)");
+  if (s.batch < 0) throw Error("montecarlo: batch must be >= 0 (0: automatic)");
+}
+
+Settings read_settings(const nlohmann::json& section, const std::string& source, std::vector<std::string>* warnings) {
+  Settings s;
+  project::JsonReader r(section, source, "/montecarlo", warnings);
+  r.expect_object();
+  auto count = [&](const char* key, long long lo, long long hi) -> long long {
+    auto v = r.at(key);
+    if (!v.value().is_number_integer()) v.fail("expected an integer");
+    const long long n = v.value().get<long long>();
+    if (n < lo || n > hi) v.fail("expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
+    return n;
+  };
+  if (r.has("episodes")) s.episodes = count("episodes", 1, max_episodes);
+  if (r.has("threads")) s.threads = static_cast<int>(count("threads", 0, 4096));
+  if (r.has("batch")) s.batch = static_cast<int>(count("batch", 0, 1'000'000'000));
+  if (r.has("seed")) {
+    auto v = r.at("seed");
+    if (v.value().is_number_unsigned()) s.seed = v.value().get<std::uint64_t>();
+    else v.fail("expected an integer >= 0");
+  }
+  return s;
+}
+
+nlohmann::json to_json(const Settings& s) {
+  return {{"episodes", s.episodes}, {"seed", s.seed}, {"threads", s.threads}, {"batch", s.batch}};
+}
+
+}  // namespace waymark::montecarlo

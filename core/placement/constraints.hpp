@@ -1,0 +1,24 @@
+#pragma once
+// Where a landmark may be mounted: inside the hall and the allowed area, outside forbidden zones,
+// at least min_spacing from every other landmark.
+#include <span>
+#include <vector>
+
+#include "core/project/project.hpp"
+
+namespace waymark::placement {
+
+struct Constraints {
+  Eigen::Vector4d bounds{0, 0, 15, 15};
+  std::vector<model::Polygon> allowed;  // empty: the whole hall
+  std::vector<model::Polygon> forbidden;
+  double min_spacing = 0.0;
+
+  static Constraints of(const project::Project& p);
+  // Position alone (hall, allowed area, forbidden zones).
+  bool mountable(const Eigen::Vector2d& l) const;
+  // Position and spacing to the landmarks already there.
+  bool admissible(const Eigen::Vector2d& l, std::span<const Eigen::Vector2d> others) const;
+};
+
+}  // namespace waymark::placement

@@ -1,0 +1,58 @@
+#pragma once
+// What the placement stages share: the trajectories with their evaluators, the constraints, the
+// options and the thread arena. Internal to core/placement.
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "core/placement/constraints.hpp"
+#include "core/placement/evaluator.hpp"
+#include "core/placement/placement.hpp"
+
+namespace waymark::placement {
+
+struct Context {
+  std::vector<TrajectoryEvaluator> trajectories;
+  std::vector<std::string> names;  // of the trajectories
+  Constraints constraints;
+  const Options& options;
+  tbb::task_arena arena;
+  double fov = 2.0;
+  int fixed_count = 0;
+
+  Context(const project::Project& p, const Options& o);
+
+  void reset_all(std::span<const Eigen::Vector2d> set);
+  // The first trajectory whose guarantee fails with the stored set, or -1.
+  int first_failing() const;
+  void report(const std::string& stage, std::span<const Eigen::Vector2d> set, double fraction) const;
+  void check_cancel() const { jobs::check(options.cancel); }
+  // Runs f(i) for i in [0, n) in the arena; f writes results by index, so they do not depend on threads.
+  template <class F>
+  void parallel(int n, const F& f) {
+    arena.execute([&] {
+      tbb::parallel_for(0, n, [&](int i) {
+        check_cancel();
+        f(i);
+      });
+    });
+  }
+};
+
+// The greedy of 000 Algorithm 1 from `set` (fixed landmarks first). Returns the infeasibility, if any.
+std::optional<Infeasibility> greedy(Context& ctx, std::vector<Eigen::Vector2d>& set);
+// Removes placed landmarks (never the first ctx.fixed_count) while the guarantee holds, then moves
+// single landmarks to allow further removals.
+void prune(Context& ctx, std::vector<Eigen::Vector2d>& set);
+// Adds landmarks until the guarantee holds with any one landmark missing.
+std::optional<Infeasibility> make_redundant(Context& ctx, std::vector<Eigen::Vector2d>& set);
+// The comparison baselines of 000 VI-D; false when no valid set was found within the cap.
+bool baseline(Context& ctx, Method method, std::vector<Eigen::Vector2d>& set);
+
+// Whether the set satisfies what the options ask (guarantee, and redundancy when asked).
+bool acceptable(const Context& ctx, std::span<const Eigen::Vector2d> set);
+
+}  // namespace waymark::placement

@@ -1,0 +1,139 @@
+// 000 Algorithm 1: each step adds the landmark that maximises t_max; when none raises it, the one
+// that minimises a_{t_max+1}. Search within the field of view around x*_{t_max+1}: a grid, then
+// Powell's BOBYQA from the best grid points (000 VI-B).
+#include <nlopt.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "core/placement/context.hpp"
+
+namespace waymark::placement {
+namespace {
+
+struct Candidate {
+  Eigen::Vector2d l = Eigen::Vector2d::Zero();
+  Outcome outcome;
+  bool ok = false;
+};
+
+// Candidates on a square grid inside the disk of radius r around c, admissible under the constraints.
+std::vector<Eigen::Vector2d> disk_grid(const Context& ctx, const Eigen::Vector2d& c, double r, double h,
+                                       std::span<const Eigen::Vector2d> set) {
+  std::vector<Eigen::Vector2d> pts;
+  const int n = static_cast<int>(std::floor(r / h));
+  for (int i = -n; i <= n; ++i)
+    for (int j = -n; j <= n; ++j) {
+      const Eigen::Vector2d q = c + h * Eigen::Vector2d(i, j);
+      if ((q - c).norm() <= r && ctx.constraints.admissible(q, set)) pts.push_back(q);
+    }
+  return pts;
+}
+
+bool better(const Candidate& a, const Candidate& b) { return a.ok && (!b.ok || a.outcome.score() > b.outcome.score()); }
+
+// Powell's BOBYQA on the score inside the box of half-width h around `start`.
+Candidate polish(const Context& ctx, const TrajectoryEvaluator& tr, const Candidate& start, double h,
+                 std::span<const Eigen::Vector2d> set) {
+  Candidate best = start;
+  struct Data {
+    const Context* ctx;
+    const TrajectoryEvaluator* tr;
+    std::span<const Eigen::Vector2d> set;
+    Candidate* best;
+  } data{&ctx, &tr, set, &best};
+  auto objective = [](unsigned, const double* x, double*, void* d) -> double {
+    auto& D = *static_cast<Data*>(d);
+    const Eigen::Vector2d l(x[0], x[1]);
+    if (!D.ctx->constraints.admissible(l, D.set)) return -1.0;  // below every real score
+    const Outcome o = D.tr->with_candidate(l);
+    if (o.score() > D.best->outcome.score()) *D.best = {l, o, true};
+    return o.score();
+  };
+  nlopt::opt opt(nlopt::LN_BOBYQA, 2);
+  opt.set_lower_bounds({start.l.x() - h, start.l.y() - h});
+  opt.set_upper_bounds({start.l.x() + h, start.l.y() + h});
+  opt.set_max_objective(objective, &data);
+  opt.set_maxeval(30);
+  opt.set_xtol_abs(1e-3);
+  opt.set_initial_step(0.5 * h);
+  std::vector<double> x{start.l.x(), start.l.y()};
+  double f = 0.0;
+  try {
+    opt.optimize(x, f);
+  } catch (const std::exception&) {
+    // roundoff or a flat score: the best point seen so far stands
+  }
+  return best;
+}
+
+// The best landmark for trajectory k, searched around x*_{t_max+1}.
+Candidate search(Context& ctx, int k, std::span<const Eigen::Vector2d> set) {
+  const TrajectoryEvaluator& tr = ctx.trajectories[k];
+  const Eigen::Vector2d centre = tr.lin().x[tr.t_max() + 1].head<2>();
+  const double h = ctx.fov / 5.0;
+  const auto grid = disk_grid(ctx, centre, ctx.fov, h, set);
+  std::vector<Candidate> scored(grid.size());
+  ctx.parallel(static_cast<int>(grid.size()), [&](int i) { scored[i] = {grid[i], tr.with_candidate(grid[i]), true}; });
+  std::vector<int> order(scored.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return scored[a].outcome.score() > scored[b].outcome.score(); });
+  const int starts = std::min<int>(3, static_cast<int>(order.size()));
+  std::vector<Candidate> polished(starts);
+  ctx.parallel(starts, [&](int i) { polished[i] = polish(ctx, tr, scored[order[i]], h, set); });
+  Candidate best;
+  for (const auto& c : polished)
+    if (better(c, best)) best = c;
+  return best;
+}
+
+Infeasibility infeasible(const Context& ctx, int k, double best_a, const std::string& why) {
+  const auto& tr = ctx.trajectories[k];
+  const int t = tr.t_max() + 1;
+  Infeasibility f;
+  f.trajectory = ctx.names[k];
+  f.t = t;
+  f.where = tr.lin().x[t].head<2>();
+  f.d_max = tr.lin().d_max[t];
+  f.best_a = best_a;
+  char buf[256];
+  std::snprintf(buf, sizeof buf, " at step %d (%.2f, %.2f): d_max %.3f m asked, the best landmark reaches a = %.3f m",
+                t, f.where.x(), f.where.y(), f.d_max, best_a);
+  f.message = "trajectory \"" + f.trajectory + "\": " + why + buf;
+  return f;
+}
+
+}  // namespace
+
+std::optional<Infeasibility> greedy(Context& ctx, std::vector<Eigen::Vector2d>& set) {
+  ctx.reset_all(set);
+  int stalled = 0;
+  while (true) {
+    ctx.check_cancel();
+    const int k = ctx.first_failing();
+    if (k < 0) return std::nullopt;
+    const auto& tr = ctx.trajectories[k];
+    if (tr.t_max() < 0)
+      return infeasible(ctx, k, tr.a(0), "the initial uncertainty Sigma_0 already exceeds d_max; no landmark helps");
+    if (static_cast<int>(set.size()) - ctx.fixed_count >= ctx.options.max_landmarks)
+      return infeasible(ctx, k, tr.a(tr.t_max() + 1),
+                        "the landmark cap of " + std::to_string(ctx.options.max_landmarks) + " was reached");
+    const Candidate best = search(ctx, k, set);
+    const int t_fail = tr.t_max() + 1;
+    if (!best.ok) return infeasible(ctx, k, tr.a(t_fail), "no admissible mounting position within the field of view");
+    const bool raised = best.outcome.t_max > tr.t_max();
+    const bool lowered = best.outcome.a_fail < tr.a(t_fail) * (1.0 - 1e-6);
+    stalled = raised ? 0 : stalled + 1;
+    if (!raised && (!lowered || stalled > 8))
+      return infeasible(ctx, k, best.outcome.a_fail, "the guarantee cannot be reached here");
+    set.push_back(best.l);
+    ctx.reset_all(set);
+    double done = 0.0, total = 0.0;
+    for (const auto& t : ctx.trajectories) done += std::max(t.t_max(), 0), total += t.T();
+    ctx.report("placing", set, total > 0 ? done / total : 1.0);
+  }
+}
+
+}  // namespace waymark::placement

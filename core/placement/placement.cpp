@@ -1,0 +1,106 @@
+#include "core/placement/placement.hpp"
+
+#include <chrono>
+#include <set>
+
+#include "core/error.hpp"
+#include "core/placement/context.hpp"
+
+namespace waymark::placement {
+
+std::string_view to_string(Method m) {
+  switch (m) {
+    case Method::greedy: return "greedy";
+    case Method::on_trajectory: return "on-trajectory";
+    case Method::on_grid: return "on-grid";
+    case Method::random: return "random";
+  }
+  return "greedy";
+}
+
+Method method_from_string(std::string_view name) {
+  for (Method m : {Method::greedy, Method::on_trajectory, Method::on_grid, Method::random})
+    if (name == to_string(m)) return m;
+  throw Error("unknown placement method \"" + std::string(name) + "\" (greedy, on-trajectory, on-grid, random)");
+}
+
+namespace {
+
+// New landmarks keep the id of a replaced one within 0.25 m (stable marker codes across re-plans),
+// the rest get the next free "L<n>".
+std::vector<project::Landmark> name_landmarks(const project::Project& p, std::span<const Eigen::Vector2d> set,
+                                              int fixed_count) {
+  std::vector<project::Landmark> out;
+  std::set<std::string> used;
+  std::vector<const project::Landmark*> old;
+  for (const auto& l : p.landmarks) {
+    if (l.fixed) {
+      out.push_back(l);
+      used.insert(l.id);
+    } else {
+      old.push_back(&l);
+    }
+  }
+  int next = 1;
+  for (size_t i = fixed_count; i < set.size(); ++i) {
+    project::Landmark l;
+    l.x = set[i].x();
+    l.y = set[i].y();
+    for (auto& o : old)
+      if (o && (o->position() - set[i]).norm() < 0.25 && !used.count(o->id)) {
+        l.id = o->id, l.label = o->label, l.height = o->height;
+        o = nullptr;
+        break;
+      }
+    while (l.id.empty()) {
+      const std::string id = "L" + std::to_string(next++);
+      bool taken = used.count(id) > 0;
+      for (const auto* o : old) taken = taken || (o && o->id == id);
+      if (!taken) l.id = id;
+    }
+    used.insert(l.id);
+    out.push_back(l);
+  }
+  return out;
+}
+
+}  // namespace
+
+Result place_landmarks(const project::Project& p, const Options& options) {
+  const auto start = std::chrono::steady_clock::now();
+  if (p.trajectories.empty()) throw Error("placement needs at least one trajectory");
+  if (!(options.target_scale > 0.0 && options.target_scale <= 1.0))
+    throw Error("placement: target_scale must be in (0, 1]");
+  Context ctx(p, options);
+  std::vector<Eigen::Vector2d> set;
+  for (const auto& l : p.landmarks)
+    if (l.fixed) set.push_back(l.position());
+  ctx.fixed_count = static_cast<int>(set.size());
+
+  Result r;
+  r.fixed_count = ctx.fixed_count;
+  if (options.method == Method::greedy) {
+    r.infeasible = greedy(ctx, set);
+    if (!r.infeasible && options.redundancy) r.infeasible = make_redundant(ctx, set);
+    r.greedy_count = static_cast<int>(set.size()) - ctx.fixed_count;
+    if (!r.infeasible && options.prune) prune(ctx, set);
+  } else {
+    if (!baseline(ctx, options.method, set)) {
+      Infeasibility f;
+      f.message = std::string(to_string(options.method)) + " found no valid set within the cap of " +
+                  std::to_string(options.max_landmarks) + " landmarks";
+      r.infeasible = f;
+    }
+    r.greedy_count = static_cast<int>(set.size()) - ctx.fixed_count;
+  }
+  ctx.reset_all(set);
+  r.placed_count = static_cast<int>(set.size()) - ctx.fixed_count;
+  r.valid = !r.infeasible && acceptable(ctx, set);
+  for (size_t k = 0; k < ctx.trajectories.size(); ++k)
+    r.trajectories.push_back({ctx.names[k], ctx.trajectories[k].T(), ctx.trajectories[k].t_max()});
+  r.landmarks = name_landmarks(p, set, ctx.fixed_count);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+}  // namespace waymark::placement

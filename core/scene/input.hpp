@@ -1,0 +1,44 @@
+#pragma once
+// What the scene is built from: the project, its results (all optional) and the drawing options.
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <vector>
+
+#include "core/estimation/analysis.hpp"
+#include "core/project/project.hpp"
+#include "core/scene/formation_input.hpp"
+#include "core/scene/primitives.hpp"
+
+namespace waymark::scene {
+
+// p_MC as the title block shows it (000 V-B): the fraction with its 95% Wilson interval.
+struct MonteCarloSummary {
+  double p_mc = 0.0;
+  std::optional<Eigen::Vector2d> interval;  // lower, upper
+  long long episodes = 0;                   // 0: unknown
+};
+
+struct SceneInput {
+  const project::Project* project = nullptr;             // required
+  const estimation::ProjectAnalysis* analysis = nullptr;  // null: no ellipses, no failure marks
+  std::optional<MonteCarloSummary> montecarlo;
+  std::optional<FormationInput> formation;
+  std::vector<std::vector<Point>> floorplan;  // outlines of an imported plan, world m (closed or open lines)
+};
+
+struct BuildOptions {
+  int ellipse_every = 10;  // k: the ellipse of every k-th step (and of the last one); 1 = all
+  float px = 1.0f;         // multiplies every pixel size (widths, markers, text): print sizes, high DPI
+};
+
+// Reads what the scene can show from a project's own sections, tolerating their absence:
+//  montecarlo: "p_mc" (or "result"/"results" { "p_mc" }), optional "interval" or "ci" [lo, hi], "episodes";
+//  floorplan:  "outlines" (or "lines"): [[[x, y], ...], ...] in world metres.
+std::optional<MonteCarloSummary> montecarlo_summary(const nlohmann::json& section);
+std::vector<std::vector<Point>> floorplan_outlines(const nlohmann::json& section);
+
+// A SceneInput with everything the project file itself holds; the caller adds analysis and formation.
+SceneInput input_from_project(const project::Project& p, const estimation::ProjectAnalysis* analysis);
+
+}  // namespace waymark::scene

@@ -1,0 +1,90 @@
+#pragma once
+// What a picture shows, as plain primitives. Positions are in world metres (x right, y up) unless a
+// primitive says Space::screen (pixels from the viewport's top-left corner, y down: legends, title,
+// scale bar). Widths and marker and text sizes are always in pixels, so lines stay crisp at any zoom.
+#include <Eigen/Core>
+#include <array>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "core/scene/color.hpp"
+
+namespace waymark::scene {
+
+using Point = Eigen::Vector2d;
+
+enum class Space { world, screen };
+
+struct Stroke {
+  Color color;
+  float width = 1.0f;  // px
+};
+
+struct Polyline {
+  std::vector<Point> points;
+  bool closed = false;
+  Stroke stroke;
+  Space space = Space::world;
+};
+
+// A simple polygon (convex or not). `triangles` indexes `points` (ear clipping, filled by the builder) for
+// sinks that can only fill triangles; sinks with a path filler ignore it.
+struct Polygon {
+  std::vector<Point> points;
+  std::vector<std::array<int, 3>> triangles;
+  std::optional<Color> fill;
+  std::optional<Stroke> outline;
+  Space space = Space::world;
+};
+
+// An ellipse in world metres: semi-axes along `angle` (rad, counter-clockwise from +x) and across it.
+struct Ellipse {
+  Point centre = Point::Zero();
+  double semi_major = 0.0, semi_minor = 0.0;
+  double angle = 0.0;
+  std::optional<Color> fill;
+  std::optional<Stroke> outline;
+};
+
+// A circle: radius in metres (Space::world) or pixels (Space::screen).
+struct Circle {
+  Point centre = Point::Zero();
+  double radius = 0.0;
+  std::optional<Color> fill;
+  std::optional<Stroke> outline;
+  Space space = Space::world;
+};
+
+enum class MarkerShape { triangle, circle, square, diamond, cross, arrow };
+
+// A symbol of a fixed pixel size centred on `position`. `angle` turns arrows (rad, world
+// counter-clockwise from +x); the other shapes ignore it.
+struct Marker {
+  Point position = Point::Zero();
+  MarkerShape shape = MarkerShape::circle;
+  float size = 8.0f;  // px, the symbol's extent
+  double angle = 0.0;
+  std::optional<Color> fill;
+  std::optional<Stroke> outline;
+  Space space = Space::world;
+};
+
+enum class Anchor { top_left, top, top_right, left, centre, right, bottom_left, bottom, bottom_right };
+
+// Text placed so that its `anchor` point sits at `position` + `offset` (offset in px, x right, y down).
+struct Text {
+  Point position = Point::Zero();
+  std::string text;
+  float size = 14.0f;  // px, the line height
+  Color color;
+  Anchor anchor = Anchor::top_left;
+  Eigen::Vector2f offset = Eigen::Vector2f::Zero();
+  std::optional<Color> background;  // a box behind the text, for labels over busy content
+  Space space = Space::world;
+};
+
+using Item = std::variant<Polyline, Polygon, Ellipse, Circle, Marker, Text>;
+
+}  // namespace waymark::scene
