@@ -1,6 +1,44 @@
-// waymark compare: not built yet (registers nothing).
+// waymark compare PROJECT... : 000 Table I, one column per project, one row per method.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
 #include "app/commands.hpp"
+#include "app/output.hpp"
+#include "core/placement/placement.hpp"
+#include "core/placement/compare.hpp"
 
 namespace waymark::app {
-void register_compare(CLI::App&) {}
+
+void register_compare(CLI::App& app) {
+  auto* sub = app.add_subcommand("compare", "Landmark counts (and p_MC) of every placement method, as 000 Table I");
+  struct Options {
+    std::vector<std::string> paths;
+    std::string json_out;
+    int threads = 0;
+    int episodes = 1000;
+    bool no_mc = false;
+    std::uint64_t seed = 1;
+  };
+  auto o = std::make_shared<Options>();
+  sub->add_option("projects", o->paths, "Project files")->required();
+  sub->add_option("--json", o->json_out, "Write the same figures as JSON here; '-' for stdout");
+  sub->add_option("--threads", o->threads, "Worker threads (0: all cores)")->check(CLI::NonNegativeNumber);
+  sub->add_option("--episodes", o->episodes, "Monte Carlo episodes per plan")->check(CLI::PositiveNumber);
+  sub->add_option("--seed", o->seed, "Seed of the random baseline and the Monte Carlo episodes");
+  sub->add_flag("--no-mc", o->no_mc, "Counts only, no Monte Carlo validation");
+  add_command(app, sub, [o]() {
+    std::vector<project::Project> projects;
+    for (const auto& path : o->paths) projects.push_back(load_project_reporting(path).project);
+    placement::CompareOptions opt;
+    opt.threads = o->threads;
+    opt.seed = o->seed;
+    opt.episodes = o->no_mc ? 0 : o->episodes;
+    const auto table = placement::compare_methods(projects, opt);
+    if (!o->json_out.empty()) write_json_output(o->json_out, placement::compare_json(table));
+    if (o->json_out != "-") std::cout << placement::compare_text(table);
+    return exit_ok;
+  });
+}
+
 }  // namespace waymark::app

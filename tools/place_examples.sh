@@ -5,5 +5,6 @@ cd "$(dirname "$0")/.."
 waymark="${1:-build/app/waymark}"
 python3 tools/make_examples.py projects >/dev/null
 for f in projects/t[1-5]-*.json; do
-  "$waymark" place "$f" -o "$f" --threads 1 | head -1
+  summary=$("$waymark" place "$f" -o "$f" --threads 1 2>/dev/null)
+  echo "$f: ${summary%%$'\n'*}"
 done

@@ -53,15 +53,15 @@ AprioriResult apriori_covariances_joint(const Linearization& lin, std::span<cons
     top << A, BL;
     const Eigen::Matrix3d S = top * J * top.transpose() + V * lin.Q * V.transpose();
     vis.clear();
+    const VisibilityTest p_visible(S.topLeftCorner<2, 2>(), lin.x[t].head<2>(), lin.c, lin.profile.fov);
     for (size_t i = 0; i < landmarks.size(); ++i)
-      if (p_visible(S.topLeftCorner<2, 2>(), lin.x[t].head<2>(), landmarks[i], lin.c, lin.profile.fov))
-        vis.push_back(static_cast<int>(i));
+      if (p_visible(landmarks[i])) vis.push_back(static_cast<int>(i));
     const int rows = model::measurement_rows(lin.sensor);
     const int m = rows * static_cast<int>(vis.size());
     MatrixXd H(m, 3);
     Eigen::VectorXd Rdiag(m);
     for (size_t k = 0; k < vis.size(); ++k) {
-      const auto meas = model::measure(lin.sensor, lin.profile, lin.x[t], landmarks[vis[k]]);
+      const auto meas = model::measurement_jacobian(lin.sensor, lin.profile, lin.x[t], landmarks[vis[k]]);
       H.middleRows(rows * k, rows) = meas.H.topRows(rows);
       Rdiag.segment(rows * k, rows) = meas.r.head(rows);
     }

@@ -22,7 +22,7 @@ struct FilterState {
 // Observes one landmark at x*_t into the posterior Sigma (sequential scalar updates, which equal the
 // stacked update of 001 Alg. 1 because R is diagonal and W = I).
 inline void observe(const Linearization& lin, int t, const Eigen::Vector2d& l, Eigen::Matrix3d& Sigma) {
-  const auto m = model::measure(lin.sensor, lin.profile, lin.x[t], l);
+  const auto m = model::measurement_jacobian(lin.sensor, lin.profile, lin.x[t], l);
   for (int row = 0; row < m.rows; ++row) {
     const Eigen::RowVector3d h = m.H.row(row);
     const Eigen::Vector3d Sh = Sigma * h.transpose();
@@ -43,15 +43,14 @@ inline Eigen::Matrix3d decoupled_step(const Linearization& lin, int t, FilterSta
   const Eigen::Matrix3d Mbar = ABL * st.M * ABL.transpose();                              // line 2
   const Eigen::Matrix3d Sbar = A * st.Sigma * A.transpose() + B * lin.Q * B.transpose();  // line 3
   const Eigen::Matrix3d S = Sbar + Mbar;
-  const Eigen::Matrix2d S_pos = S.topLeftCorner<2, 2>();
-  const Eigen::Vector2d centre = lin.x[t].head<2>();
+  const VisibilityTest p_visible(S.topLeftCorner<2, 2>(), lin.x[t].head<2>(), lin.c, lin.profile.fov);
   Eigen::Matrix3d Sigma = Sbar;
   for (size_t i = 0; i < landmarks.size(); ++i) {
-    if (!p_visible(S_pos, centre, landmarks[i], lin.c, lin.profile.fov)) continue;
+    if (!p_visible(landmarks[i])) continue;
     observe(lin, t, landmarks[i], Sigma);
     if (visible) visible->push_back(static_cast<int>(i));
   }
-  if (extra && p_visible(S_pos, centre, *extra, lin.c, lin.profile.fov)) {
+  if (extra && p_visible(*extra)) {
     observe(lin, t, *extra, Sigma);
     if (visible) visible->push_back(-1);
   }

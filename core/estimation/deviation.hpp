@@ -13,7 +13,7 @@ inline Eigen::Vector2d eigenvalues_sym2(const Eigen::Matrix2d& S) {
   const double m = 0.5 * (S(0, 0) + S(1, 1));
   const double h = 0.5 * (S(0, 0) - S(1, 1));
   const double off = 0.5 * (S(0, 1) + S(1, 0));
-  const double r = std::hypot(h, off);
+  const double r = std::sqrt(h * h + off * off);  // not hypot: it is slow and these never overflow
   return Eigen::Vector2d(m + r, std::max(m - r, 0.0));
 }
 

@@ -126,22 +126,48 @@ double farthest_ellipse_distance(double a, double b, double l1, double l2) {
   return std::sqrt(best);
 }
 
+VisibilityTest::VisibilityTest(const Eigen::Matrix2d& S_pos, const Eigen::Vector2d& centre, double c, double fov)
+    : S_(S_pos), centre_(centre), c_(c), fov_(fov), fov2_(fov * fov) {
+  major_ = c * std::sqrt(eigenvalues_sym2(S_pos)[0]);
+}
+
+void VisibilityTest::principal_axes() const {
+  const double a = S_(0, 0), b = 0.5 * (S_(0, 1) + S_(1, 0)), d = S_(1, 1);
+  const Eigen::Vector2d lam = eigenvalues_sym2(S_);
+  minor_ = c_ * std::sqrt(lam[1]);
+  // Eigenvector of the larger eigenvalue; the better conditioned of the two standard forms.
+  Eigen::Vector2d v = (a >= d) ? Eigen::Vector2d(lam[0] - d, b) : Eigen::Vector2d(b, lam[0] - a);
+  const double n = v.norm();
+  if (n > 0.0) v /= n;
+  else v = Eigen::Vector2d(1.0, 0.0);  // a circle: any axes
+  cs_ = v.x();
+  sn_ = v.y();
+  axes_ = true;
+}
+
+bool VisibilityTest::operator()(const Eigen::Vector2d& landmark) const {
+  const Eigen::Vector2d rel = landmark - centre_;
+  const double d2 = rel.squaredNorm();
+  if (d2 > fov2_) return false;  // the centre itself does not see it
+  const double d = std::sqrt(d2);
+  if (d + major_ <= fov_) return true;  // the whole ellipse lies within `major` of the centre
+  if (!axes_) principal_axes();
+  // 000 IV-C: the principal-axis transform of the landmark, then the farthest point of the ellipse.
+  const double l1 = cs_ * rel.x() + sn_ * rel.y();
+  const double l2 = -sn_ * rel.x() + cs_ * rel.y();
+  // The ellipse point straight behind the centre (seen from the landmark) is at least as far as d plus
+  // the ellipse's radius in that direction: a cheap rejection before the quartic.
+  if (d > 0.0 && minor_ > 0.0) {
+    const double u1 = l1 / d, u2 = l2 / d;
+    const double radius = 1.0 / std::sqrt(u1 * u1 / (major_ * major_) + u2 * u2 / (minor_ * minor_));
+    if (d + radius > fov_) return false;
+  }
+  return farthest_ellipse_distance(major_, minor_, l1, l2) <= fov_;
+}
+
 bool p_visible(const Eigen::Matrix2d& S_pos, const Eigen::Vector2d& center, const Eigen::Vector2d& landmark,
                double c, double fov) {
-  const Eigen::Vector2d rel = landmark - center;
-  const double d2 = rel.squaredNorm();
-  if (d2 > fov * fov) return false;  // the centre itself does not see it
-  const double off = 0.5 * (S_pos(0, 1) + S_pos(1, 0));
-  const Eigen::Vector2d lam = eigenvalues_sym2(S_pos);
-  const double major = c * std::sqrt(lam[0]);
-  const double d = std::sqrt(d2);
-  if (d + major <= fov) return true;  // the whole ellipse lies within `major` of the centre
-  // Principal axes: the major axis direction of [[s00, off], [off, s11]].
-  double angle = 0.5 * std::atan2(2.0 * off, S_pos(0, 0) - S_pos(1, 1));
-  const double cs = std::cos(angle), sn = std::sin(angle);
-  const double l1 = cs * rel.x() + sn * rel.y();
-  const double l2 = -sn * rel.x() + cs * rel.y();
-  return farthest_ellipse_distance(major, c * std::sqrt(lam[1]), l1, l2) <= fov;
+  return VisibilityTest(S_pos, center, c, fov)(landmark);
 }
 
 }  // namespace waymark::estimation

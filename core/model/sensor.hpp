@@ -41,6 +41,26 @@ inline Measurement measure(SensorType sensor, const RobotProfile& p, const Eigen
   return m;
 }
 
+// H = dh/dx and the noise variances only (what the a-priori recursions need; no angles computed).
+inline Measurement measurement_jacobian(SensorType sensor, const RobotProfile& p, const Eigen::Vector3d& x,
+                                        const Eigen::Vector2d& l) {
+  const double dx = l[0] - x[0], dy = l[1] - x[1];
+  const double q = std::max(dx * dx + dy * dy, 1e-18);
+  Measurement m;
+  int row = 0;
+  if (sensor != SensorType::bearing) {
+    const double range = std::sqrt(q);
+    m.H.row(row) << -dx / range, -dy / range, 0.0;
+    m.r[row++] = p.sigma_r * p.sigma_r;
+  }
+  if (sensor != SensorType::range) {
+    m.H.row(row) << dy / q, -dx / q, -1.0;
+    m.r[row++] = p.sigma_b * p.sigma_b;
+  }
+  m.rows = row;
+  return m;
+}
+
 // Whether a landmark row measures an angle (its innovation must be wrapped).
 inline bool row_is_angle(SensorType sensor, int row) {
   return sensor == SensorType::bearing || (sensor == SensorType::range_bearing && row == 1);

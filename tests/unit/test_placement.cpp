@@ -1,0 +1,196 @@
+// Landmark placement (000 Algorithm 1), its baselines, pruning and constraints.
+#include <gtest/gtest.h>
+
+#include <array>
+
+#include "core/estimation/analysis.hpp"
+#include "core/placement/placement.hpp"
+#include "core/project/project_file.hpp"
+
+using namespace waymark;
+using placement::Method;
+
+namespace {
+
+const std::string dir = std::string(WAYMARK_SOURCE_DIR) + "/projects/";
+const std::array<std::string, 5> tasks = {"t1-figure-eight", "t2-square", "t3-curve", "t4-sweep", "t5-pick-place"};
+const std::array<std::string, 3> sensors = {"range", "bearing", "range-bearing"};
+
+project::Project load(const std::string& name) { return project::load_project(dir + name + ".json").project; }
+
+bool holds_from_scratch(project::Project p, const std::vector<project::Landmark>& landmarks) {
+  p.landmarks = landmarks;
+  return estimation::analyze(p).guarantee_holds();
+}
+
+placement::Result place(const project::Project& p, Method m = Method::greedy, int threads = 0) {
+  placement::Options o;
+  o.method = m;
+  o.threads = threads;
+  return placement::place_landmarks(p, o);
+}
+
+// 000 Table I, "our approach": range, bearing, range-and-bearing for T1..T5.
+const int table1[3][5] = {{14, 12, 11, 18, 10}, {11, 9, 7, 16, 7}, {9, 8, 6, 13, 5}};
+
+TEST(Placement, GreedyHoldsBeatsBaselinesAndTableI) {
+  for (size_t s = 0; s < sensors.size(); ++s)
+    for (size_t k = 0; k < tasks.size(); ++k) {
+      const std::string name = tasks[k] + "-" + sensors[s];
+      const auto p = load(name);
+      const auto r = place(p);
+      ASSERT_TRUE(r.valid) << name;
+      EXPECT_TRUE(holds_from_scratch(p, r.landmarks)) << name;
+      EXPECT_LE(r.placed_count, r.greedy_count) << name;
+      EXPECT_LE(r.placed_count, table1[s][k]) << name;
+      for (Method m : {Method::on_trajectory, Method::on_grid, Method::random}) {
+        const auto b = place(p, m);
+        if (!b.valid) continue;  // a dash in Table I
+        EXPECT_TRUE(holds_from_scratch(p, b.landmarks)) << name << " " << placement::to_string(m);
+        EXPECT_LE(r.placed_count, b.placed_count) << name << " " << placement::to_string(m);
+      }
+    }
+}
+
+TEST(Placement, ExamplesShipWithValidLandmarks) {
+  for (const auto& t : tasks)
+    for (const auto& s : sensors) {
+      const auto p = load(t + "-" + s);
+      EXPECT_FALSE(p.landmarks.empty()) << t << "-" << s;
+      EXPECT_TRUE(estimation::analyze(p).guarantee_holds()) << t << "-" << s;
+    }
+}
+
+TEST(Placement, SameLandmarksForOneAndTwoThreads) {
+  const auto p = load("t1-figure-eight-range-bearing");
+  const auto a = place(p, Method::greedy, 1), b = place(p, Method::greedy, 2);
+  ASSERT_EQ(a.landmarks.size(), b.landmarks.size());
+  for (size_t i = 0; i < a.landmarks.size(); ++i) {
+    EXPECT_EQ(a.landmarks[i].x, b.landmarks[i].x);
+    EXPECT_EQ(a.landmarks[i].y, b.landmarks[i].y);
+    EXPECT_EQ(a.landmarks[i].id, b.landmarks[i].id);
+  }
+}
+
+TEST(Placement, ConstraintsAreRespected) {
+  auto p = load("t2-square-range-bearing");
+  p.mounting.forbidden = {model::rectangle(2.0, 2.0, 13.0, 5.0)};  // a skylight strip over the south side
+  p.mounting.allowed = {model::rectangle(1.0, 1.0, 14.0, 14.0)};
+  p.mounting.min_spacing = 1.5;
+  const auto r = place(p);
+  ASSERT_TRUE(r.valid) << (r.infeasible ? r.infeasible->message : "");
+  for (const auto& l : r.landmarks) {
+    EXPECT_FALSE(model::contains(p.mounting.forbidden[0], l.position())) << l.id;
+    EXPECT_TRUE(model::contains(p.mounting.allowed[0], l.position())) << l.id;
+    for (const auto& o : r.landmarks)
+      if (&o != &l) EXPECT_GE((o.position() - l.position()).norm(), 1.5 - 1e-12);
+  }
+  EXPECT_TRUE(holds_from_scratch(p, r.landmarks));
+}
+
+TEST(Placement, FixedLandmarksStayAndAreUsed) {
+  auto p = load("t1-figure-eight-range-bearing");
+  const auto free_run = place(p);
+  p.landmarks = {free_run.landmarks[0], free_run.landmarks[1]};
+  p.landmarks[0].fixed = p.landmarks[1].fixed = true;
+  p.landmarks[0].id = "installed-A";
+  p.landmarks[1].id = "installed-B";
+  const auto r = place(p);
+  ASSERT_TRUE(r.valid);
+  EXPECT_EQ(r.fixed_count, 2);
+  EXPECT_EQ(r.landmarks[0].id, "installed-A");
+  EXPECT_EQ(r.landmarks[0].x, p.landmarks[0].x);
+  EXPECT_EQ(r.landmarks[1].y, p.landmarks[1].y);
+  EXPECT_TRUE(r.landmarks[0].fixed);
+}
+
+TEST(Placement, PruningNeverWorse) {
+  for (const char* name : {"t4-sweep-range", "t2-square-bearing"}) {
+    const auto p = load(name);
+    placement::Options o;
+    o.prune = false;
+    const auto plain = placement::place_landmarks(p, o);
+    const auto pruned = place(p);
+    ASSERT_TRUE(plain.valid && pruned.valid);
+    EXPECT_LE(pruned.placed_count, plain.placed_count) << name;
+  }
+}
+
+TEST(Placement, InfeasibleTaskReportsWhereAndWhy) {
+  auto p = load("t2-square-range-bearing");
+  model::Region tiny;
+  tiny.name = "impossible";
+  tiny.d_max = 0.002;
+  tiny.rect = Eigen::Vector4d(8.0, 3.0, 9.0, 4.0);
+  tiny.polygon = model::rectangle(8.0, 3.0, 9.0, 4.0);
+  p.regions.push_back(tiny);
+  const auto r = place(p);
+  EXPECT_FALSE(r.valid);
+  ASSERT_TRUE(r.infeasible);
+  EXPECT_EQ(r.infeasible->trajectory, "square");
+  EXPECT_NEAR(r.infeasible->d_max, 0.002, 1e-12);
+  EXPECT_GT(r.infeasible->best_a, 0.002);
+  EXPECT_GE(r.infeasible->where.x(), 7.9);
+  EXPECT_LE(r.infeasible->where.x(), 9.1);
+  EXPECT_NE(r.infeasible->message.find("trajectory \"square\""), std::string::npos) << r.infeasible->message;
+
+  auto q = load("t2-square-range-bearing");
+  q.d_max = 0.01;  // below the initial uncertainty
+  const auto r0 = place(q);
+  ASSERT_TRUE(r0.infeasible);
+  EXPECT_EQ(r0.infeasible->t, 0);
+  EXPECT_NE(r0.infeasible->message.find("Sigma_0"), std::string::npos);
+}
+
+TEST(Placement, LandmarkCapStopsPlacement) {
+  const auto p = load("t4-sweep-range");
+  placement::Options o;
+  o.max_landmarks = 3;
+  const auto r = placement::place_landmarks(p, o);
+  EXPECT_FALSE(r.valid);
+  ASSERT_TRUE(r.infeasible);
+  EXPECT_NE(r.infeasible->message.find("cap of 3"), std::string::npos);
+  EXPECT_EQ(r.placed_count, 3);
+}
+
+TEST(Placement, ProgressAndCancellation) {
+  const auto p = load("t4-sweep-range");
+  jobs::CancelToken token;
+  placement::Options o;
+  o.cancel = &token;
+  int reports = 0;
+  o.progress = [&](const jobs::Progress& pr) {
+    ++reports;
+    EXPECT_EQ(pr.stage, "placing");
+    if (reports == 2) token.cancel();
+  };
+  EXPECT_THROW(placement::place_landmarks(p, o), jobs::Cancelled);
+  EXPECT_EQ(reports, 2);
+}
+
+TEST(Placement, RedundancySurvivesAnyOneMissing) {
+  const auto p = load("t5-pick-place-range-bearing");
+  placement::Options o;
+  o.redundancy = true;
+  const auto r = placement::place_landmarks(p, o);
+  ASSERT_TRUE(r.valid) << (r.infeasible ? r.infeasible->message : "");
+  EXPECT_GT(r.placed_count, place(p).placed_count);
+  for (size_t j = 0; j < r.landmarks.size(); ++j) {
+    auto rest = r.landmarks;
+    rest.erase(rest.begin() + static_cast<long>(j));
+    EXPECT_TRUE(holds_from_scratch(p, rest)) << "without " << r.landmarks[j].id;
+  }
+}
+
+TEST(Placement, IdsAreStableAcrossReplans) {
+  auto p = load("t1-figure-eight-range-bearing");
+  const auto first = place(p);
+  p.landmarks = first.landmarks;
+  p.landmarks[0].label = "by the door";
+  const auto again = place(p);
+  ASSERT_EQ(again.landmarks.size(), first.landmarks.size());
+  for (size_t i = 0; i < first.landmarks.size(); ++i) EXPECT_EQ(again.landmarks[i].id, first.landmarks[i].id);
+  EXPECT_EQ(again.landmarks[0].label, "by the door");
+}
+
+}  // namespace
