@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "core/model/angles.hpp"
-#include "core/model/motion.hpp"
 #include "core/model/sensor.hpp"
 
 namespace waymark::montecarlo {
@@ -63,8 +62,8 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
     for (int s = t; s <= T; ++s) ++misses[s];
   };
   auto count = [&](int t) {
-    const double dev = (x.head<2>() - lin.x[t].head<2>()).norm();
-    if (dev <= lin.d_max[t]) ++out.inside;  // a NaN deviation is a miss
+    const double dev2 = (x.head<2>() - lin.x[t].head<2>()).squaredNorm();
+    if (dev2 <= lin.d_max[t] * lin.d_max[t]) ++out.inside;  // a NaN deviation is a miss
     else ++misses[t];
   };
   count(0);
@@ -78,15 +77,31 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
     e[2] = model::wrap_angle(e[2]);
     const model::Control u = lin.u[t] + lin.L[t] * e;
 
-    // The true state through the non-linear model with sampled noise m ~ N(0, Q).
+    // The true state through the non-linear model with sampled noise m ~ N(0, Q) (MODEL.md, reference robot).
     const Eigen::Vector2d mnoise = model.Q_chol * Eigen::Vector2d(rng.normal(), rng.normal());
-    x = model::motion(x, u, mnoise, dt);
+    {
+      const double v = u[0] + mnoise[0], c = std::cos(x[2]), s = std::sin(x[2]);
+      x = Eigen::Vector3d(x[0] + dt * v * c, x[1] + dt * v * s, x[2] + dt * (u[1] + mnoise[1]));
+    }
 
-    // EKF prediction, linearized at its own estimate mu_{t-1} with the applied control.
-    const Eigen::Matrix3d A = model::motion_jacobian_state(mu, u, dt);
-    const estimation::Matrix32 B = model::motion_jacobian_control(mu, dt);  // = V
-    mu = model::motion(mu, u, dt);
-    Sigma = A * Sigma * A.transpose() + B * lin.Q * B.transpose();
+    // EKF prediction, linearized at its own estimate mu_{t-1} with the applied control: f, A = df/dx and
+    // B = V = df/dm of model/motion.hpp written out with one cos/sin (the compiler cannot share libm calls).
+    {
+      const double c = std::cos(mu[2]), s = std::sin(mu[2]);
+      // A = I + a e_3' with a = (-dt v s, dt v c, 0): A Sigma A' by two rank-one row/column updates.
+      const double a0 = -dt * u[0] * s, a1 = dt * u[0] * c;
+      Eigen::Matrix3d AS = Sigma;
+      AS.row(0) += a0 * Sigma.row(2);
+      AS.row(1) += a1 * Sigma.row(2);
+      Sigma = AS;
+      Sigma.col(0) += a0 * AS.col(2);
+      Sigma.col(1) += a1 * AS.col(2);
+      // + B Q B' with B = [dt c, 0; dt s, 0; 0, dt].
+      const Eigen::Vector3d b0(dt * c, dt * s, 0.0), b1(0.0, 0.0, dt);
+      Sigma.noalias() += (lin.Q(0, 0) * b0) * b0.transpose() + (lin.Q(1, 1) * b1) * b1.transpose();
+      Sigma.noalias() += (lin.Q(0, 1) * b0) * b1.transpose() + (lin.Q(1, 0) * b1) * b0.transpose();
+      mu = Eigen::Vector3d(mu[0] + dt * u[0] * c, mu[1] + dt * u[0] * s, mu[2] + dt * u[1]);
+    }
 
     // The landmarks truly in view of the true position. Stacked EKF update, linearized once at the
     // prediction mu_bar and applied row by row (R diagonal): each row's innovation is taken against the
@@ -111,12 +126,15 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
         const double s = h.dot(Sh) + pred.r[row];
         const Eigen::Vector3d k = Sh / s;
         mu += k * y;
-        // Joseph form: (I - k h) Sigma (I - k h)' + k r k' stays positive semi-definite in floating point.
-        const Eigen::Matrix3d IKH = Eigen::Matrix3d::Identity() - k * h;
-        Sigma = IKH * Sigma * IKH.transpose() + (pred.r[row] * k) * k.transpose();
+        // Joseph form (I - k h) Sigma (I - k h)' + k r k', which stays positive semi-definite in floating
+        // point; (I - k h) Sigma = Sigma - k (Sigma h')' as Sigma is symmetric.
+        const Eigen::Matrix3d P1 = Sigma - k * Sh.transpose();
+        const Eigen::Vector3d P1h = P1 * h.transpose();
+        Sigma = P1 - P1h * k.transpose() + (pred.r[row] * k) * k.transpose();
       }
     };
-    const bool near_path = (x.head<2>() - lin.x[t].head<2>()).norm() <= model.margin;
+    const double dev2 = (x.head<2>() - lin.x[t].head<2>()).squaredNorm();
+    const bool near_path = dev2 <= model.margin * model.margin;
     if (near_path) {
       for (int i = model.near_begin[t]; i < model.near_begin[t + 1]; ++i) observe(model.near[i]);
     } else {
@@ -124,8 +142,7 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
     }
     Sigma = 0.5 * (Sigma + Sigma.transpose()).eval();
 
-    const double dev = (x.head<2>() - lin.x[t].head<2>()).norm();
-    if (!finite3(x) || !finite3(mu) || !Sigma.allFinite() || !(dev <= divergence_deviation)) {
+    if (!finite3(x) || !finite3(mu) || !Sigma.allFinite() || !(dev2 <= divergence_deviation * divergence_deviation)) {
       diverge(t);
       return out;
     }

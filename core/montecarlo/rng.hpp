@@ -39,33 +39,85 @@ class Rng {
     return result;
   }
 
-  // Uniform in (-1, 1), 53 bits.
-  double symmetric() { return static_cast<double>(static_cast<std::int64_t>(next()) >> 10) * 0x1.0p-53; }
+  // Uniform in (0, 1), 53 bits.
+  double uniform() { return (static_cast<double>(next() >> 11) + 0.5) * 0x1.0p-53; }
 
-  // Standard normal by Marsaglia's polar method; the second value of each pair is kept for the next call.
-  // Own implementation rather than std::normal_distribution so the numbers are the same with every library.
-  double normal() {
-    if (has_spare_) {
-      has_spare_ = false;
-      return spare_;
-    }
-    double u, v, q;
-    do {
-      u = symmetric();
-      v = symmetric();
-      q = u * u + v * v;
-    } while (q >= 1.0 || q == 0.0);
-    const double f = std::sqrt(-2.0 * std::log(q) / q);
-    spare_ = v * f;
-    has_spare_ = true;
-    return u * f;
-  }
+  // Standard normal by the ziggurat method (Marsaglia, Tsang 2000, 128 layers), with the layer index and
+  // the value taken from disjoint bits of one draw (Doornik 2005). Own implementation rather than
+  // std::normal_distribution, so the numbers are the same with every standard library; several times
+  // faster than the polar method (no log on the fast path), which matters at several normals per step.
+  double normal();
 
  private:
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+  double normal_tail_or_wedge(std::int64_t hz, int iz);
   std::uint64_t s_[4];
-  double spare_ = 0.0;
-  bool has_spare_ = false;
 };
+
+namespace detail {
+
+// The ziggurat's tables for the standard normal density f(x) = exp(-x^2 / 2) (Marsaglia, Tsang 2000).
+struct Ziggurat {
+  static constexpr int layers = 128;
+  static constexpr double r = 3.442619855899;              // start of the tail
+  static constexpr double v = 9.91256303526217e-3;         // area of each layer
+  static constexpr double scale = 0x1.0p55;                // hz is a signed 56-bit integer
+  double k[layers];  // |hz| < k[i]: inside the rectangle of layer i
+  double w[layers];  // x = hz * w[i]
+  double f[layers];  // f(x_i)
+  Ziggurat() {
+    double dn = r, tn = r;
+    const double q = v / std::exp(-0.5 * dn * dn);
+    k[0] = (dn / q) * scale;
+    k[1] = 0.0;
+    w[0] = q / scale;
+    w[layers - 1] = dn / scale;
+    f[0] = 1.0;
+    f[layers - 1] = std::exp(-0.5 * dn * dn);
+    for (int i = layers - 2; i >= 1; --i) {
+      dn = std::sqrt(-2.0 * std::log(v / dn + std::exp(-0.5 * dn * dn)));
+      k[i + 1] = (dn / tn) * scale;
+      tn = dn;
+      f[i] = std::exp(-0.5 * dn * dn);
+      w[i] = dn / scale;
+    }
+  }
+};
+
+inline const Ziggurat& ziggurat() {
+  static const Ziggurat z;
+  return z;
+}
+
+}  // namespace detail
+
+inline double Rng::normal() {
+  const auto& z = detail::ziggurat();
+  const std::uint64_t u = next();
+  const int iz = static_cast<int>(u & 127);
+  const std::int64_t hz = static_cast<std::int64_t>(u) >> 8;
+  if (static_cast<double>(hz < 0 ? -hz : hz) < z.k[iz]) return static_cast<double>(hz) * z.w[iz];
+  return normal_tail_or_wedge(hz, iz);
+}
+
+inline double Rng::normal_tail_or_wedge(std::int64_t hz, int iz) {
+  const auto& z = detail::ziggurat();
+  for (;;) {
+    const double x = static_cast<double>(hz) * z.w[iz];
+    if (iz == 0) {  // the tail beyond r (Marsaglia 1964)
+      double xt, y;
+      do {
+        xt = -std::log(uniform()) / detail::Ziggurat::r;
+        y = -std::log(uniform());
+      } while (y + y < xt * xt);
+      return hz > 0 ? detail::Ziggurat::r + xt : -detail::Ziggurat::r - xt;
+    }
+    if (z.f[iz] + uniform() * (z.f[iz - 1] - z.f[iz]) < std::exp(-0.5 * x * x)) return x;
+    const std::uint64_t u = next();
+    iz = static_cast<int>(u & 127);
+    hz = static_cast<std::int64_t>(u) >> 8;
+    if (static_cast<double>(hz < 0 ? -hz : hz) < z.k[iz]) return static_cast<double>(hz) * z.w[iz];
+  }
+}
 
 }  // namespace waymark::montecarlo

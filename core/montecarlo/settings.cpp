@@ -29,7 +29,9 @@ Settings read_settings(const nlohmann::json& section, const std::string& source,
   if (r.has("batch")) s.batch = static_cast<int>(count("batch", 0, 1'000'000'000));
   if (r.has("seed")) {
     auto v = r.at("seed");
-    if (v.value().is_number_unsigned()) s.seed = v.value().get<std::uint64_t>();
+    const auto& j = v.value();
+    if (j.is_number_unsigned()) s.seed = j.get<std::uint64_t>();
+    else if (j.is_number_integer() && j.get<long long>() >= 0) s.seed = static_cast<std::uint64_t>(j.get<long long>());
     else v.fail("expected an integer >= 0");
   }
   return s;

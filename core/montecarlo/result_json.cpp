@@ -1,0 +1,46 @@
+#include "core/montecarlo/result_json.hpp"
+
+namespace waymark::montecarlo {
+
+using nlohmann::json;
+
+json to_json(const Stretch& s) {
+  return {{"t_begin", s.t_begin},     {"t_end", s.t_end},         {"peak_t", s.peak_t},
+          {"peak_miss", s.peak_miss}, {"mean_miss", s.mean_miss}, {"length", s.length},
+          {"from", {s.from[0], s.from[1]}}, {"to", {s.to[0], s.to[1]}}};
+}
+
+json result_json(const Result& r, const Settings& s, bool per_step) {
+  json j;
+  j["waymark_validation"] = 1;
+  j["settings"] = to_json(s);
+  j["p_min"] = r.p_min;
+  j["episodes"] = r.episodes_done;
+  j["p_mc"] = r.p_mc;
+  j["interval"] = {r.interval.lo, r.interval.hi};
+  j["pairs"] = r.pairs;
+  j["inside"] = r.inside;
+  j["diverged"] = r.diverged;
+  j["meets_p_min"] = r.meets_p_min();
+  j["seconds"] = r.seconds;
+  j["threads"] = r.threads;
+  const double episodes = static_cast<double>(r.episodes_done) * static_cast<double>(r.trajectories.size());
+  j["episodes_per_second"] = r.seconds > 0.0 ? episodes / r.seconds : 0.0;
+  j["trajectories"] = json::array();
+  for (const auto& t : r.trajectories) {
+    json jt = {{"name", t.name},
+               {"T", t.T},
+               {"episodes", t.episodes},
+               {"p_mc", t.p_mc},
+               {"interval", {t.interval.lo, t.interval.hi}},
+               {"episode_se", t.episode_se},
+               {"diverged", t.diverged},
+               {"first_diverged", t.first_diverged},
+               {"worst_stretch", to_json(t.worst)}};
+    if (per_step) jt["miss_share"] = t.miss_share();
+    j["trajectories"].push_back(std::move(jt));
+  }
+  return j;
+}
+
+}  // namespace waymark::montecarlo
