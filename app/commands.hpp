@@ -21,6 +21,7 @@ void register_compare(CLI::App& app);
 void register_validate(CLI::App& app);
 void register_formation(CLI::App& app);
 void register_render(CLI::App& app);
+void register_export(CLI::App& app);
 void register_editor(CLI::App& app);
 
 }  // namespace waymark::app

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   register_validate(app);
   register_formation(app);
   register_render(app);
+  register_export(app);
   register_editor(app);
   try {
     app.parse(argc, argv);

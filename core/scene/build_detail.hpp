@@ -1,6 +1,8 @@
 #pragma once
 // Internal to the scene builder: one function per layer, sharing the context below.
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "core/scene/build.hpp"
@@ -14,6 +16,7 @@ struct Ctx {
   const BuildOptions& o;
   float px;  // pixel-size multiplier
   double c;  // c(p_min)
+  Eigen::Vector4d content;  // content_bounds(in)
 };
 
 // Colours used by more than one layer (the legend repeats them).
@@ -44,6 +47,12 @@ void build_grid(const Ctx& c, Layer& out);
 void build_scale_bar(const Ctx& c, Layer& out);
 // The title block and the legend share one panel; `out_title` and `out_legend` may be the same layer.
 void build_panel(const Ctx& c, Layer* out_title, Layer* out_legend);
+
+// Appends a primitive, constructing the variant in place (GCC 12 warns falsely about moved-from variants).
+template <class T>
+void put(std::vector<Item>& items, T&& x) {
+  items.emplace_back(std::in_place_type<std::decay_t<T>>, std::forward<T>(x));
+}
 
 // Rough text width for layout (DejaVu Sans and ImGui's font both average ~0.56 em per character).
 inline double text_width(const std::string& s, double size) { return 0.56 * size * static_cast<double>(s.size()); }

@@ -10,11 +10,12 @@ Color ratio_color(double ratio) {
     double at;
     Color c;
   };
-  // Green (comfortable) -> yellow -> orange (close to the bound) -> red (fails).
+  // Green (comfortable) -> yellow -> orange (close to the bound) up to 1; beyond 1 a distinct red, so a
+  // failing step never looks like one that merely comes close.
   static constexpr std::array<Stop, 4> stops = {
-      {{0.0, rgb(26, 152, 80)}, {0.6, rgb(200, 190, 30)}, {0.9, rgb(245, 130, 30)}, {1.0, rgb(215, 25, 28)}}};
+      {{0.0, rgb(26, 152, 80)}, {0.6, rgb(190, 180, 20)}, {0.85, rgb(240, 150, 30)}, {1.0, rgb(225, 95, 20)}}};
+  if (ratio > 1.0) return rgb(200, 0, 30);
   if (!(ratio > stops.front().at)) return stops.front().c;  // also NaN
-  if (ratio >= stops.back().at) return stops.back().c;
   for (size_t i = 1; i < stops.size(); ++i) {
     if (ratio > stops[i].at) continue;
     const double f = (ratio - stops[i - 1].at) / (stops[i].at - stops[i - 1].at);

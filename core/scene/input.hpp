@@ -30,6 +30,7 @@ struct SceneInput {
 struct BuildOptions {
   int ellipse_every = 10;  // k: the ellipse of every k-th step (and of the last one); 1 = all
   float px = 1.0f;         // multiplies every pixel size (widths, markers, text): print sizes, high DPI
+  bool grid_everywhere = false;  // grid over the whole viewport (the editor) or only over the content (prints)
 };
 
 // Reads what the scene can show from a project's own sections, tolerating their absence:

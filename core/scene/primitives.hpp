@@ -4,7 +4,6 @@
 // scale bar). Widths and marker and text sizes are always in pixels, so lines stay crisp at any zoom.
 #include <Eigen/Core>
 #include <array>
-#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -17,8 +16,12 @@ using Point = Eigen::Vector2d;
 
 enum class Space { world, screen };
 
+// "No fill" and "no outline" are a fully transparent colour (alpha 0): plain values, no optionals.
+inline constexpr Color none{0, 0, 0, 0};
+constexpr bool visible(Color c) { return c.a != 0; }
+
 struct Stroke {
-  Color color;
+  Color color = none;
   float width = 1.0f;  // px
 };
 
@@ -34,8 +37,8 @@ struct Polyline {
 struct Polygon {
   std::vector<Point> points;
   std::vector<std::array<int, 3>> triangles;
-  std::optional<Color> fill;
-  std::optional<Stroke> outline;
+  Color fill = none;
+  Stroke outline;
   Space space = Space::world;
 };
 
@@ -44,16 +47,16 @@ struct Ellipse {
   Point centre = Point::Zero();
   double semi_major = 0.0, semi_minor = 0.0;
   double angle = 0.0;
-  std::optional<Color> fill;
-  std::optional<Stroke> outline;
+  Color fill = none;
+  Stroke outline;
 };
 
 // A circle: radius in metres (Space::world) or pixels (Space::screen).
 struct Circle {
   Point centre = Point::Zero();
   double radius = 0.0;
-  std::optional<Color> fill;
-  std::optional<Stroke> outline;
+  Color fill = none;
+  Stroke outline;
   Space space = Space::world;
 };
 
@@ -66,8 +69,8 @@ struct Marker {
   MarkerShape shape = MarkerShape::circle;
   float size = 8.0f;  // px, the symbol's extent
   double angle = 0.0;
-  std::optional<Color> fill;
-  std::optional<Stroke> outline;
+  Color fill = none;
+  Stroke outline;
   Space space = Space::world;
 };
 
@@ -78,10 +81,10 @@ struct Text {
   Point position = Point::Zero();
   std::string text;
   float size = 14.0f;  // px, the line height
-  Color color;
+  Color color = rgb(0, 0, 0);
   Anchor anchor = Anchor::top_left;
   Eigen::Vector2f offset = Eigen::Vector2f::Zero();
-  std::optional<Color> background;  // a box behind the text, for labels over busy content
+  Color background = none;  // a box behind the text, for labels over busy content
   Space space = Space::world;
 };
 

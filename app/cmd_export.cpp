@@ -1,0 +1,61 @@
+// waymark export PROJECT --config OUT.json: the configuration with its computed results, for pipelines.
+//        waymark export PROJECT --format csv|json|svg|pdf|dxf|gltf|glb|nav350 -o OUT: installation plans (issue 8).
+#include <iostream>
+#include <memory>
+
+#include "app/commands.hpp"
+#include "app/output.hpp"
+#include "core/error.hpp"
+#include "core/estimation/analysis.hpp"
+#include "core/io/config_export.hpp"
+#include "core/io/export_plan.hpp"
+#include "core/project/project_file.hpp"
+
+namespace waymark::app {
+
+void register_export(CLI::App& app) {
+  auto* sub = app.add_subcommand("export", "Write the configuration with computed results (landmarks, t_max, a_t, p_MC)");
+  struct Options {
+    std::string path, config_out;
+    // Issue 8: installation plans; all logic in io::export_plan.
+    std::string format, out, family = "aruco_4x4_50", paper = "A4";
+    int scale = 0;
+    bool fov = false, save_codes = false;
+  };
+  auto o = std::make_shared<Options>();
+  sub->add_option("project", o->path, "Project file (.json)")->required();
+  sub->add_option("--config", o->config_out, "Write the configuration (waymark_config 1) here; '-' for stdout");
+  sub->add_option("--format", o->format, "Installation plan: csv, json, svg, pdf, dxf, gltf, glb, nav350 (with -o)");
+  sub->add_option("-o,--output", o->out, "Where --format writes");
+  sub->add_option("--family", o->family, "Marker code family, e.g. aruco_4x4_50, apriltag_36h11")->capture_default_str();
+  sub->add_option("--paper", o->paper, "svg/pdf: A4 or A3 (landscape)")->capture_default_str();
+  sub->add_option("--scale", o->scale, "svg/pdf: 1:N; 0 picks the largest that fits")->capture_default_str();
+  sub->add_flag("--fov", o->fov, "svg/pdf/dxf: draw the fields of view");
+  sub->add_flag("--save-codes", o->save_codes, "Store the marker code table in the project file");
+  add_command(app, sub, [o]() {
+    const auto loaded = load_project_reporting(o->path);
+    if (o->config_out.empty() == o->format.empty()) throw Error("export: give --config OUT.json or --format F -o OUT");
+    if (!o->format.empty()) {
+      if (o->out.empty()) throw Error("export: --format needs -o OUT");
+      io::ExportOptions eo;
+      eo.sheet.paper = io::parse_paper(o->paper);
+      eo.sheet.scale = o->scale;
+      eo.sheet.fov = o->fov;
+      eo.sheet.installation.family = o->family;
+      const auto rep = io::export_plan(loaded.project, io::parse_export_format(o->format), o->out, eo);
+      for (const auto& n : rep.notes) std::cerr << "note: " << n << "\n";
+      if (o->save_codes && rep.codes.changed) {
+        auto p = loaded.project;
+        io::store_code_table(p, rep.codes);
+        project::save_project(p, o->path);
+      }
+      std::cout << "wrote " << o->out << "\n";
+      return exit_ok;
+    }
+    const auto analysis = estimation::analyze(loaded.project);
+    write_json_output(o->config_out, io::config_export_json(loaded.project, analysis));
+    return exit_ok;
+  });
+}
+
+}  // namespace waymark::app

@@ -1,0 +1,116 @@
+#include "core/scene/build.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/error.hpp"
+#include "core/model/trajectory.hpp"
+#include "core/scene/build_detail.hpp"
+
+namespace waymark::scene {
+namespace detail {
+
+std::vector<std::vector<Eigen::Vector3d>> desired_paths(const SceneInput& in) {
+  std::vector<std::vector<Eigen::Vector3d>> out;
+  if (in.analysis) {
+    for (const auto& ta : in.analysis->trajectories) out.push_back(ta.trajectory.x);
+    return out;
+  }
+  for (const auto& spec : in.project->trajectories) {
+    std::vector<Eigen::Vector3d> x;
+    try {
+      x = model::generate_trajectory(spec, in.project->robot).x;
+    } catch (const Error&) {
+      // A trajectory being edited may be invalid for a moment; show its waypoints as they are.
+      for (const auto& w : spec.waypoints) x.emplace_back(w.p.x(), w.p.y(), 0.0);
+    }
+    out.push_back(std::move(x));
+  }
+  return out;
+}
+
+std::vector<std::string> trajectory_names(const SceneInput& in) {
+  std::vector<std::string> names;
+  for (const auto& spec : in.project->trajectories) names.push_back(spec.name);
+  return names;
+}
+
+double nice_step(double at_least) {
+  if (!(at_least > 0) || !std::isfinite(at_least)) return 1.0;
+  const double p = std::pow(10.0, std::floor(std::log10(at_least)));
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * p >= at_least * (1 - 1e-9)) return m * p;
+  return 10.0 * p;
+}
+
+std::string format(const char* fmt, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return buf;
+}
+
+}  // namespace detail
+
+Eigen::Vector4d content_bounds(const SceneInput& in) {
+  const auto& p = *in.project;
+  Eigen::Vector4d b = p.bounds;
+  auto add = [&b](double x, double y) {
+    if (!std::isfinite(x) || !std::isfinite(y)) return;
+    b[0] = std::min(b[0], x), b[1] = std::min(b[1], y), b[2] = std::max(b[2], x), b[3] = std::max(b[3], y);
+  };
+  for (const auto& path : detail::desired_paths(in))
+    for (const auto& x : path) add(x[0], x[1]);
+  for (const auto& l : p.landmarks) add(l.x, l.y);
+  for (const auto& r : p.regions)
+    for (const auto& q : r.polygon) add(q.x(), q.y());
+  for (const auto& line : in.floorplan)
+    for (const auto& q : line) add(q.x(), q.y());
+  if (in.formation)
+    for (const auto& r : in.formation->robots) add(r.position.x(), r.position.y());
+  return b;
+}
+
+View default_view(const SceneInput& in, const LayerSet& layers, const BuildOptions& o, int width, int height) {
+  const Eigen::Vector4d rect = content_bounds(in);
+  const double margin = 48.0 * o.px;
+  const double panel = panel_width(in, layers, o);
+  const View plain = View::fit(rect, width, height, margin);
+  if (panel <= 0) return plain;
+  const View reserved = View::fit(rect, width, height, margin, panel + 8.0 * o.px);
+  return reserved.px_per_m >= 0.8 * plain.px_per_m ? reserved : plain;
+}
+
+Scene build_scene(const SceneInput& in, const View& view, const LayerSet& layers, const BuildOptions& o) {
+  if (!in.project) throw Error("scene: no project given");
+  Scene s;
+  s.content = content_bounds(in);
+  const detail::Ctx c{in, view, layers, o, o.px, estimation::confidence_scale(in.project->p_min), s.content};
+  const auto paths = detail::desired_paths(in);
+  auto layer = [&s](LayerId id) -> Layer& {
+    s.layers.push_back(Layer{id, {}});
+    return s.layers.back();
+  };
+  if (layers.has(LayerId::floorplan)) detail::build_floorplan(c, layer(LayerId::floorplan));
+  if (layers.has(LayerId::grid)) detail::build_grid(c, layer(LayerId::grid));
+  if (layers.has(LayerId::regions)) detail::build_regions(c, layer(LayerId::regions));
+  if (layers.has(LayerId::fov)) detail::build_fov(c, layer(LayerId::fov));
+  if (layers.has(LayerId::ellipses)) detail::build_ellipses(c, layer(LayerId::ellipses));
+  if (layers.has(LayerId::trajectories)) detail::build_trajectories(c, paths, layer(LayerId::trajectories));
+  if (layers.has(LayerId::failures)) detail::build_failures(c, layer(LayerId::failures));
+  if (layers.has(LayerId::landmarks)) detail::build_landmarks(c, layer(LayerId::landmarks));
+  if (layers.has(LayerId::formation)) detail::build_formation(c, layer(LayerId::formation));
+  if (layers.has(LayerId::scale_bar)) detail::build_scale_bar(c, layer(LayerId::scale_bar));
+  // The title block first: the panel's box goes into the first of the two, under the legend.
+  if (layers.has(LayerId::title)) layer(LayerId::title);
+  if (layers.has(LayerId::legend)) layer(LayerId::legend);
+  Layer* legend = nullptr;
+  Layer* title = nullptr;
+  for (auto& l : s.layers) {
+    if (l.id == LayerId::legend) legend = &l;
+    if (l.id == LayerId::title) title = &l;
+  }
+  if (legend || title) detail::build_panel(c, title, legend);
+  return s;
+}
+
+}  // namespace waymark::scene

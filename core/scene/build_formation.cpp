@@ -1,0 +1,66 @@
+// The formation layer (003): robots, their RPMG edges, the P_inf ellipses and the direction of travel.
+#include <cmath>
+
+#include "core/estimation/deviation.hpp"
+#include "core/scene/build_detail.hpp"
+#include "core/scene/geometry.hpp"
+
+namespace waymark::scene::detail {
+
+void build_formation(const Ctx& c, Layer& out) {
+  if (!c.in.formation) return;
+  const auto& f = *c.in.formation;
+  const int n = static_cast<int>(f.robots.size());
+  for (const auto& [i, j] : f.edges) {
+    if (i < 0 || j < 0 || i >= n || j >= n) continue;
+    Polyline e;
+    e.points = {f.robots[i].position, f.robots[j].position};
+    e.stroke = {rgb(140, 140, 140), 1.5f * c.px};
+    put(out.items, std::move(e));
+  }
+  const double scale = estimation::confidence_scale(f.p);
+  for (const auto& r : f.robots) {
+    if (r.P.isZero()) continue;
+    Ellipse e = covariance_ellipse(r.position, r.P, scale);
+    e.outline = Stroke{with_alpha(robot_color, 220), 1.5f * c.px};
+    e.fill = with_alpha(robot_color, 28);
+    put(out.items, e);
+  }
+  Point mean = Point::Zero();
+  for (const auto& r : f.robots) {
+    Marker m;
+    m.position = r.position;
+    m.shape = MarkerShape::circle;
+    m.size = 14.0f * c.px;
+    m.fill = r.absolute_sensor ? absolute_robot_color : robot_color;
+    m.outline = Stroke{rgb(255, 255, 255), 1.5f * c.px};
+    put(out.items, m);
+    if (r.absolute_sensor) {
+      Marker ring = m;
+      ring.size = 22.0f * c.px;
+      ring.fill = none;
+      ring.outline = Stroke{absolute_robot_color, 2.0f * c.px};
+      put(out.items, ring);
+    }
+    Text t;
+    t.position = r.position;
+    t.text = r.id;
+    t.size = 12.0f * c.px;
+    t.color = ink;
+    t.anchor = Anchor::bottom_left;
+    t.offset = {9.0f * c.px, -7.0f * c.px};
+    put(out.items, std::move(t));
+    mean += r.position;
+  }
+  if (n > 0) {
+    Marker arrow;
+    arrow.position = mean / n;
+    arrow.shape = MarkerShape::arrow;
+    arrow.size = 18.0f * c.px;
+    arrow.angle = f.heading;
+    arrow.fill = rgb(90, 90, 90);
+    put(out.items, arrow);
+  }
+}
+
+}  // namespace waymark::scene::detail

@@ -1,0 +1,232 @@
+// The world layers: hall and floor plan, regions, fields of view, ellipses, paths, failures, landmarks.
+#include <cmath>
+
+#include "core/model/region.hpp"
+#include "core/scene/build_detail.hpp"
+#include "core/scene/geometry.hpp"
+
+namespace waymark::scene::detail {
+namespace {
+
+Polygon shaded(const std::vector<Point>& pts, Color fill, Stroke outline) {
+  Polygon poly;
+  poly.points = pts;
+  poly.triangles = triangulate(pts);
+  poly.fill = fill;
+  poly.outline = outline;
+  return poly;
+}
+
+// The area centroid, where a region's label goes (the vertex mean for degenerate polygons).
+Point centroid(const std::vector<Point>& pts) {
+  double a = 0.0;
+  Point c = Point::Zero(), mean = Point::Zero();
+  for (size_t i = 0; i < pts.size(); ++i) {
+    const Point& p = pts[i];
+    const Point& q = pts[(i + 1) % pts.size()];
+    const double w = p.x() * q.y() - q.x() * p.y();
+    a += w;
+    c += w * (p + q);
+    mean += p;
+  }
+  if (std::abs(a) < 1e-12) return pts.empty() ? Point::Zero() : Point(mean / static_cast<double>(pts.size()));
+  return c / (3.0 * a);
+}
+
+Text label(Point at, std::string s, float size, Color color, Anchor anchor) {
+  Text t;
+  t.position = at;
+  t.text = std::move(s);
+  t.size = size;
+  t.color = color;
+  t.anchor = anchor;
+  return t;
+}
+
+}  // namespace
+
+void build_floorplan(const Ctx& c, Layer& out) {
+  const auto& b = c.in.project->bounds;
+  const std::vector<Point> hall = {{b[0], b[1]}, {b[2], b[1]}, {b[2], b[3]}, {b[0], b[3]}};
+  put(out.items, shaded(hall, hall_fill, {rgb(60, 60, 60), 2.0f * c.px}));
+  for (const auto& line : c.in.floorplan) {
+    Polyline pl;
+    pl.points = line;
+    pl.closed = line.size() > 2 && (line.front() - line.back()).norm() < 1e-9;
+    pl.stroke = {rgb(90, 90, 90), 1.5f * c.px};
+    put(out.items, std::move(pl));
+  }
+}
+
+void build_regions(const Ctx& c, Layer& out) {
+  const auto& p = *c.in.project;
+  for (const auto& r : p.regions) {
+    if (r.polygon.size() < 3) continue;
+    put(out.items, shaded(r.polygon, with_alpha(region_color, 48), {region_color, 1.5f * c.px}));
+    // Above the region's top edge: the path through the region stays visible.
+    double top = r.polygon.front().y();
+    for (const auto& q : r.polygon) top = std::max(top, q.y());
+    Text t = label({centroid(r.polygon).x(), top},
+                   (r.name.empty() ? std::string("region") : r.name) + ", d_max " + format("%.2f m", r.d_max),
+                   12.0f * c.px, rgb(120, 60, 0), Anchor::bottom);
+    t.offset = {0.0f, -4.0f * c.px};
+    t.background = rgb(255, 255, 255, 200);
+    put(out.items, std::move(t));
+  }
+  // Mounting constraints: where landmarks may not go, and the allowed areas when given.
+  for (const auto& f : p.mounting.forbidden) {
+    if (f.size() < 3) continue;
+    put(out.items, shaded(f, with_alpha(forbidden_color, 60), {forbidden_color, 1.0f * c.px}));
+  }
+  for (const auto& a : p.mounting.allowed) {
+    Polyline pl;
+    pl.points = a;
+    pl.closed = true;
+    pl.stroke = {rgb(60, 140, 60, 200), 1.0f * c.px};
+    put(out.items, std::move(pl));
+  }
+}
+
+void build_fov(const Ctx& c, Layer& out) {
+  const double r = c.in.project->robot.fov;
+  for (const auto& l : c.in.project->landmarks) {
+    Circle ci;
+    ci.centre = l.position();
+    ci.radius = r;
+    ci.fill = with_alpha(fov_color, 14);
+    ci.outline = Stroke{with_alpha(fov_color, 130), 1.0f * c.px};
+    put(out.items, ci);
+  }
+}
+
+void build_ellipses(const Ctx& c, Layer& out) {
+  if (!c.in.analysis) return;
+  const int k = std::max(1, c.o.ellipse_every);
+  for (const auto& ta : c.in.analysis->trajectories) {
+    const int T = ta.trajectory.T();
+    const auto& S = ta.apriori.S;
+    for (int t = 0; t <= T && t < static_cast<int>(S.size()); ++t) {
+      if (t % k != 0 && t != T) continue;
+      const double d = ta.lin.d_max.empty() ? c.in.project->d_max : ta.lin.d_max[t];
+      const double ratio = ta.apriori.a[t] / d;
+      Ellipse e = covariance_ellipse(ta.trajectory.x[t].head<2>(), S[t].topLeftCorner<2, 2>(), c.c);
+      e.outline = Stroke{with_alpha(ratio_color(ratio), 210), 1.2f * c.px};
+      put(out.items, e);
+    }
+  }
+}
+
+void build_trajectories(const Ctx& c, const std::vector<std::vector<Eigen::Vector3d>>& paths, Layer& out) {
+  const auto names = trajectory_names(c.in);
+  // Arrows about every 110 px on screen, but not closer than 0.5 m.
+  const double arrow_every = std::max(0.5, 110.0 * c.px / c.view.px_per_m);
+  for (size_t i = 0; i < paths.size(); ++i) {
+    const auto& x = paths[i];
+    if (x.empty()) continue;
+    const Color col = trajectory_color(static_cast<int>(i));
+    Polyline pl;
+    for (const auto& s : x) pl.points.emplace_back(s[0], s[1]);
+    pl.stroke = {col, 2.5f * c.px};
+    // Waypoints, small and hollow: where the path was drawn from.
+    if (i < c.in.project->trajectories.size())
+      for (const auto& w : c.in.project->trajectories[i].waypoints) {
+        Marker m;
+        m.position = w.p;
+        m.shape = MarkerShape::circle;
+        m.size = 7.0f * c.px;
+        m.fill = rgb(255, 255, 255);
+        m.outline = Stroke{with_alpha(col, 200), 1.2f * c.px};
+        put(out.items, m);
+      }
+    put(out.items, std::move(pl));
+    double run = 0.5 * arrow_every;
+    for (size_t t = 1; t < x.size(); ++t) {
+      run += std::hypot(x[t][0] - x[t - 1][0], x[t][1] - x[t - 1][1]);
+      if (run < arrow_every) continue;
+      run = 0.0;
+      Marker m;
+      m.position = {x[t][0], x[t][1]};
+      m.shape = MarkerShape::arrow;
+      m.size = 12.0f * c.px;
+      m.angle = x[t][2];
+      m.fill = col;
+      put(out.items, m);
+    }
+    Marker start;
+    start.position = {x.front()[0], x.front()[1]};
+    start.shape = MarkerShape::circle;
+    start.size = 11.0f * c.px;
+    start.fill = col;
+    start.outline = Stroke{rgb(255, 255, 255), 1.5f * c.px};
+    put(out.items, start);
+    Marker end = start;
+    end.position = {x.back()[0], x.back()[1]};
+    end.shape = MarkerShape::square;
+    end.size = 10.0f * c.px;
+    put(out.items, end);
+    if (i < names.size() && !names[i].empty()) {
+      Text t = label(start.position, names[i], 13.0f * c.px, col, Anchor::top_left);
+      t.offset = {8.0f * c.px, 6.0f * c.px};
+      t.background = rgb(255, 255, 255, 190);
+      put(out.items, std::move(t));
+    }
+  }
+}
+
+void build_failures(const Ctx& c, Layer& out) {
+  if (!c.in.analysis) return;
+  for (const auto& ta : c.in.analysis->trajectories) {
+    const auto& a = ta.apriori.a;
+    const int T = std::min<int>(ta.trajectory.T(), static_cast<int>(a.size()) - 1);
+    auto fails = [&](int t) {
+      const double d = ta.lin.d_max.empty() ? c.in.project->d_max : ta.lin.d_max[t];
+      return a[t] > d;
+    };
+    // Each failing stretch as one translucent red band along the path.
+    for (int t = 0; t <= T;) {
+      if (!fails(t)) {
+        ++t;
+        continue;
+      }
+      Polyline band;
+      band.stroke = {with_alpha(failure_color, 110), 8.0f * c.px};
+      for (; t <= T && fails(t); ++t) band.points.emplace_back(ta.trajectory.x[t][0], ta.trajectory.x[t][1]);
+      if (band.points.size() == 1) band.points.push_back(band.points.front() + Point(1e-3, 0.0));
+      put(out.items, std::move(band));
+    }
+    const int f = ta.first_failure();
+    if (f < 0 || f > T) continue;
+    Marker m;
+    m.position = ta.trajectory.x[f].head<2>();
+    m.shape = MarkerShape::cross;
+    m.size = 16.0f * c.px;
+    m.outline = Stroke{failure_color, 3.0f * c.px};
+    put(out.items, m);
+    const double d = ta.lin.d_max.empty() ? c.in.project->d_max : ta.lin.d_max[f];
+    Text t = label(m.position,
+                   "fails at t " + std::to_string(f) + ": a " + format("%.2f", a[f]) + " > " + format("%.2f m", d),
+                   12.0f * c.px, failure_color, Anchor::bottom_left);
+    t.offset = {10.0f * c.px, -8.0f * c.px};
+    t.background = rgb(255, 255, 255, 210);
+    put(out.items, std::move(t));
+  }
+}
+
+void build_landmarks(const Ctx& c, Layer& out) {
+  for (const auto& l : c.in.project->landmarks) {
+    Marker m;
+    m.position = l.position();
+    m.shape = MarkerShape::triangle;
+    m.size = 16.0f * c.px;
+    m.fill = l.fixed ? fixed_landmark_color : landmark_color;
+    m.outline = Stroke{rgb(255, 255, 255), 1.5f * c.px};
+    put(out.items, m);
+    // The id above and to the right, clear of the triangle so its colour stays at its position.
+    Text t = label(m.position, l.id, 12.0f * c.px, ink, Anchor::bottom_left);
+    t.offset = {9.0f * c.px, -7.0f * c.px};
+    t.background = rgb(255, 255, 255, 170);
+    put(out.items, std::move(t));
+  }
+}
+
+}  // namespace waymark::scene::detail

@@ -1,0 +1,209 @@
+// Building the scene from a project and its results: what each layer holds (no GL).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "core/estimation/analysis.hpp"
+#include "core/io/config_export.hpp"
+#include "core/project/project_file.hpp"
+#include "core/scene/build.hpp"
+
+using namespace waymark;
+using namespace waymark::scene;
+
+namespace {
+
+const std::string examples = std::string(WAYMARK_SOURCE_DIR) + "/projects/";
+
+project::Project t4_with_landmarks() {
+  auto p = project::load_project(examples + "t4-sweep-range-bearing.json").project;
+  p.landmarks.clear();
+  // A landmark every 2.5 m along the sweep lines: enough for the guarantee on most of the path.
+  int id = 1;
+  for (double y : {2.0, 4.75, 7.5, 10.25, 13.0})
+    for (double x = 2.0; x <= 13.0; x += 2.5) p.landmarks.push_back({"L" + std::to_string(id++), x, y + 0.6});
+  return p;
+}
+
+template <class T>
+std::vector<T> items_of(const Scene& s, LayerId id) {
+  std::vector<T> out;
+  if (const Layer* l = s.find(id))
+    for (const auto& it : l->items)
+      if (const T* x = std::get_if<T>(&it)) out.push_back(*x);
+  return out;
+}
+
+bool any_text(const Scene& s, const std::string& needle) {
+  for (const auto& l : s.layers)
+    for (const auto& it : l.items)
+      if (const auto* t = std::get_if<Text>(&it); t && t->text.find(needle) != std::string::npos) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST(SceneBuild, LayersInDrawingOrderAsChosen) {
+  const auto p = t4_with_landmarks();
+  const auto a = estimation::analyze(p);
+  const auto in = input_from_project(p, &a);
+  const auto layers = LayerSet::defaults();
+  const auto s = build_scene(in, default_view(in, layers, {}, 1200, 800), layers);
+  std::vector<LayerId> ids;
+  for (const auto& l : s.layers) ids.push_back(l.id);
+  EXPECT_TRUE(std::is_sorted(ids.begin(), ids.end(), [](LayerId x, LayerId y) {
+    // title and legend come last, in either order
+    auto rank = [](LayerId i) { return i == LayerId::title || i == LayerId::legend ? 100 : static_cast<int>(i); };
+    return rank(x) < rank(y);
+  }));
+  EXPECT_EQ(s.find(LayerId::fov), nullptr);
+  const auto only = build_scene(in, default_view(in, layers, {}, 1200, 800), parse_layers("landmarks"));
+  ASSERT_EQ(only.layers.size(), 1u);
+}
+
+TEST(SceneBuild, LandmarksAsTrianglesWithIds) {
+  const auto p = t4_with_landmarks();
+  const auto in = input_from_project(p, nullptr);
+  const auto s = build_scene(in, View::fit(p.bounds, 800, 800), parse_layers("landmarks"));
+  const auto markers = items_of<Marker>(s, LayerId::landmarks);
+  ASSERT_EQ(markers.size(), p.landmarks.size());
+  for (size_t i = 0; i < markers.size(); ++i) {
+    EXPECT_EQ(markers[i].shape, MarkerShape::triangle);
+    EXPECT_EQ(markers[i].position, p.landmarks[i].position());
+  }
+  EXPECT_TRUE(any_text(s, "L7"));
+}
+
+TEST(SceneBuild, EllipsesEveryKthStepColouredByRatio) {
+  const auto p = t4_with_landmarks();
+  const auto a = estimation::analyze(p);
+  const auto in = input_from_project(p, &a);
+  const int T = a.trajectories[0].trajectory.T();
+  BuildOptions all;
+  all.ellipse_every = 1;
+  const auto s1 = build_scene(in, View::fit(p.bounds, 800, 800), parse_layers("ellipses"), all);
+  const auto e1 = items_of<Ellipse>(s1, LayerId::ellipses);
+  ASSERT_EQ(static_cast<int>(e1.size()), T + 1);
+  // The ellipse's major semi-axis is a_t itself (000 eq. 16) and its colour is a_t / d_max's.
+  const auto& ta = a.trajectories[0];
+  for (int t : {0, T / 3, T}) {
+    EXPECT_NEAR(e1[t].semi_major, ta.apriori.a[t], 1e-9 * (1 + ta.apriori.a[t]));
+    EXPECT_EQ(with_alpha(e1[t].outline.color, 255), ratio_color(ta.apriori.a[t] / ta.lin.d_max[t]));
+  }
+  BuildOptions every10;
+  every10.ellipse_every = 10;
+  const auto s10 = build_scene(in, View::fit(p.bounds, 800, 800), parse_layers("ellipses"), every10);
+  EXPECT_EQ(static_cast<int>(items_of<Ellipse>(s10, LayerId::ellipses).size()), T / 10 + 1 + (T % 10 != 0));
+}
+
+TEST(SceneBuild, FailuresMarkedWhereTheGuaranteeFails) {
+  auto p = t4_with_landmarks();
+  p.landmarks.resize(3);  // too few: the guarantee fails after the first stretch
+  const auto a = estimation::analyze(p);
+  ASSERT_FALSE(a.guarantee_holds());
+  const auto in = input_from_project(p, &a);
+  const auto s = build_scene(in, View::fit(p.bounds, 800, 800), parse_layers("failures,title"));
+  const auto bands = items_of<Polyline>(s, LayerId::failures);
+  ASSERT_FALSE(bands.empty());
+  const int f = a.trajectories[0].first_failure();
+  EXPECT_TRUE(bands.front().points.front().isApprox(a.trajectories[0].trajectory.x[f].head<2>()));
+  EXPECT_EQ(items_of<Marker>(s, LayerId::failures).front().shape, MarkerShape::cross);
+  EXPECT_TRUE(any_text(s, "fails at t " + std::to_string(f)));
+  EXPECT_TRUE(any_text(s, "FAILS"));
+}
+
+TEST(SceneBuild, TitleBlockShowsTheGuaranteeAndPmcWhenKnown) {
+  auto p = t4_with_landmarks();
+  const auto a = estimation::analyze(p);
+  auto in = input_from_project(p, &a);
+  auto s = build_scene(in, View::fit(p.bounds, 1600, 900), parse_layers("title"));
+  EXPECT_TRUE(any_text(s, p.name));
+  EXPECT_TRUE(any_text(s, "p_min 0.99"));
+  EXPECT_TRUE(any_text(s, "d_max 0.50 m"));
+  EXPECT_TRUE(any_text(s, std::to_string(p.landmarks.size()) + " landmarks"));
+  EXPECT_TRUE(any_text(s, "p_MC not run"));
+  p.montecarlo = {{"result", {{"p_mc", 0.99312}, {"interval", {0.991, 0.995}}, {"episodes", 500}}}};
+  in = input_from_project(p, &a);
+  s = build_scene(in, View::fit(p.bounds, 1600, 900), parse_layers("title"));
+  EXPECT_TRUE(any_text(s, "p_MC 0.9931 [0.9910, 0.9950], 500 ep."));
+}
+
+TEST(SceneBuild, PanelBesideTheDrawingWhenThereIsRoom) {
+  const auto p = t4_with_landmarks();
+  const auto a = estimation::analyze(p);
+  const auto in = input_from_project(p, &a);
+  const auto layers = LayerSet::defaults();
+  const View v = default_view(in, layers, {}, 1920, 1080);
+  const auto s = build_scene(in, v, layers);
+  const Layer* title = s.find(LayerId::title);
+  ASSERT_NE(title, nullptr);
+  const auto box = std::get<Polygon>(title->items.front());
+  EXPECT_EQ(box.space, Space::screen);
+  // The panel's left edge lies right of the hall's right edge: it covers no path.
+  EXPECT_GT(box.points[0].x(), v.to_pixel({p.bounds[2], 0}).x());
+  EXPECT_LE(box.points[1].x(), 1920.0);
+}
+
+TEST(SceneBuild, FormationRobotsEdgesAndEllipses) {
+  const auto p = t4_with_landmarks();
+  auto in = input_from_project(p, nullptr);
+  FormationInput f;
+  f.robots = {{"1", {5, 5}, true, Eigen::Matrix2d::Identity() * 0.01},
+              {"2", {5.8, 5}, false, Eigen::Matrix2d::Identity() * 0.02},
+              {"3", {5.4, 5.7}, false, Eigen::Matrix2d::Zero()}};
+  f.edges = {{0, 1}, {1, 2}, {2, 0}, {0, 7}};  // the last is out of range: ignored
+  in.formation = f;
+  const auto s = build_scene(in, View::fit(p.bounds, 800, 800), parse_layers("formation"));
+  EXPECT_EQ(items_of<Polyline>(s, LayerId::formation).size(), 3u);
+  EXPECT_EQ(items_of<Ellipse>(s, LayerId::formation).size(), 2u);
+  // Three robots, a ring for the one with an absolute sensor, and the heading arrow.
+  EXPECT_EQ(items_of<Marker>(s, LayerId::formation).size(), 5u);
+  EXPECT_GE(content_bounds(in)[2], 5.8);
+}
+
+TEST(SceneBuild, FloorPlanAndRegionsFromTheProject) {
+  auto p = project::load_project(examples + "t5-pick-place-range-bearing.json").project;
+  p.floorplan = {{"outlines", {{{0, 0}, {20, 0}, {20, 16}}, {{1, 1}, {"bad"}, {2, 2}}}}};
+  const auto in = input_from_project(p, nullptr);
+  ASSERT_EQ(in.floorplan.size(), 2u);
+  EXPECT_EQ(in.floorplan[1].size(), 2u);  // the bad point is skipped
+  EXPECT_DOUBLE_EQ(content_bounds(in)[2], 20.0);
+  const auto s = build_scene(in, View::fit(content_bounds(in), 800, 800), parse_layers("floorplan,regions"));
+  EXPECT_EQ(items_of<Polyline>(s, LayerId::floorplan).size(), 2u);
+  const auto regions = items_of<Polygon>(s, LayerId::regions);
+  ASSERT_EQ(regions.size(), p.regions.size());
+  EXPECT_EQ(regions[0].triangles.size(), p.regions[0].polygon.size() - 2);
+  EXPECT_TRUE(any_text(s, "d_max 0.20 m"));
+}
+
+TEST(SceneBuild, EveryExampleBuildsWithAllLayers) {
+  for (const auto& entry : std::filesystem::directory_iterator(examples)) {
+    if (entry.path().extension() != ".json") continue;
+    const auto p = project::load_project(entry.path()).project;
+    const auto a = estimation::analyze(p);
+    const auto in = input_from_project(p, &a);
+    const auto s = build_scene(in, default_view(in, LayerSet::all(), {}, 1280, 720), LayerSet::all());
+    EXPECT_GT(s.item_count(), 10u) << entry.path();
+  }
+}
+
+TEST(ConfigExport, CarriesLandmarksTmaxAndASummary) {
+  auto p = t4_with_landmarks();
+  p.montecarlo = {{"p_mc", 0.995}, {"episodes", 100}};
+  const auto a = estimation::analyze(p);
+  const auto j = io::config_export_json(p, a);
+  EXPECT_EQ(j["waymark_config"], 1);
+  EXPECT_EQ(j["landmarks"].size(), p.landmarks.size());
+  EXPECT_EQ(j["landmarks"][0]["id"], "L1");
+  ASSERT_EQ(j["trajectories"].size(), 1u);
+  const auto& t = j["trajectories"][0];
+  EXPECT_EQ(t["t_max"], a.trajectories[0].apriori.t_max);
+  EXPECT_EQ(t["T"], a.trajectories[0].trajectory.T());
+  EXPECT_NEAR(t["a"]["max_m"].get<double>(),
+              *std::max_element(a.trajectories[0].apriori.a.begin(), a.trajectories[0].apriori.a.end()), 1e-12);
+  EXPECT_EQ(j["guarantee_holds"], a.guarantee_holds());
+  EXPECT_DOUBLE_EQ(j["montecarlo"]["p_mc"].get<double>(), 0.995);
+  p.montecarlo = nlohmann::json::object();
+  EXPECT_TRUE(io::config_export_json(p, a)["montecarlo"].is_null());
+}

@@ -1,0 +1,216 @@
+#include "ui/render/draw_scene.hpp"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "core/scene/geometry.hpp"
+#include "ui/render/fonts.hpp"
+
+namespace waymark::render {
+namespace {
+
+using scene::Point;
+using scene::Space;
+
+struct Painter {
+  ImDrawList* dl;
+  const scene::View& view;
+  const DrawOptions& o;
+  std::vector<ImVec2> buf;  // reused between primitives
+
+  ImU32 col(scene::Color c) const {
+    const int a = static_cast<int>(std::lround(c.a * std::clamp(o.alpha, 0.0f, 1.0f)));
+    return IM_COL32(c.r, c.g, c.b, a);
+  }
+  ImVec2 map(const Point& p, Space s) const {
+    if (s == Space::screen) return {o.origin.x + static_cast<float>(p.x()), o.origin.y + static_cast<float>(p.y())};
+    const Eigen::Vector2d q = view.to_pixel(p);
+    return {o.origin.x + static_cast<float>(q.x()), o.origin.y + static_cast<float>(q.y())};
+  }
+  // Whether a pixel-space box [lo, hi] can touch the viewport (culling far-off primitives).
+  bool visible(ImVec2 lo, ImVec2 hi) const {
+    return hi.x >= o.origin.x && hi.y >= o.origin.y && lo.x <= o.origin.x + view.width &&
+           lo.y <= o.origin.y + view.height;
+  }
+
+  void stroke_path(bool closed, const scene::Stroke& s) {
+    if (!scene::visible(s.color) || s.width <= 0 || buf.size() < 2) return;
+    dl->AddPolyline(buf.data(), static_cast<int>(buf.size()), col(s.color), closed ? ImDrawFlags_Closed : 0, s.width);
+  }
+
+  void operator()(const scene::Polyline& l) {
+    buf.clear();
+    for (const auto& p : l.points) buf.push_back(map(p, l.space));
+    stroke_path(l.closed, l.stroke);
+  }
+
+  static bool convex(const std::vector<ImVec2>& v) {
+    int sign = 0;
+    const size_t n = v.size();
+    for (size_t i = 0; i < n; ++i) {
+      const ImVec2 a = v[i], b = v[(i + 1) % n], c = v[(i + 2) % n];
+      const float z = (b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x);
+      if (std::abs(z) < 1e-6f) continue;
+      const int s = z > 0 ? 1 : -1;
+      if (sign && s != sign) return false;
+      sign = s;
+    }
+    return true;
+  }
+
+  void operator()(const scene::Polygon& p) {
+    buf.clear();
+    for (const auto& q : p.points) buf.push_back(map(q, p.space));
+    if (buf.size() < 3) return;
+    if (scene::visible(p.fill)) {
+      if (convex(buf)) {
+        dl->AddConvexPolyFilled(buf.data(), static_cast<int>(buf.size()), col(p.fill));  // AA edges
+      } else {
+        for (const auto& t : p.triangles) dl->AddTriangleFilled(buf[t[0]], buf[t[1]], buf[t[2]], col(p.fill));
+      }
+    }
+    stroke_path(true, p.outline);
+  }
+
+  // Segments for a curve of this on-screen radius: about 3 px each, 16 to 720.
+  static int segments(double radius_px) {
+    return std::clamp(static_cast<int>(std::ceil(2.0 * std::numbers::pi * radius_px / 3.0)), 16, 720);
+  }
+
+  void ellipse(const Point& centre_px, double a_px, double b_px, double angle_screen, scene::Color fill,
+               const scene::Stroke& outline) {
+    const ImVec2 lo(static_cast<float>(centre_px.x() - a_px), static_cast<float>(centre_px.y() - a_px));
+    const ImVec2 hi(static_cast<float>(centre_px.x() + a_px), static_cast<float>(centre_px.y() + a_px));
+    if (!visible(lo, hi)) return;
+    const int n = segments(a_px);
+    buf.clear();
+    const double ca = std::cos(angle_screen), sa = std::sin(angle_screen);
+    for (int i = 0; i < n; ++i) {
+      const double t = 2.0 * std::numbers::pi * i / n;
+      const double u = a_px * std::cos(t), v = b_px * std::sin(t);
+      buf.emplace_back(static_cast<float>(centre_px.x() + ca * u - sa * v),
+                       static_cast<float>(centre_px.y() + sa * u + ca * v));
+    }
+    if (scene::visible(fill)) dl->AddConvexPolyFilled(buf.data(), n, col(fill));
+    stroke_path(true, outline);
+  }
+
+  void operator()(const scene::Ellipse& e) {
+    const ImVec2 c = map(e.centre, Space::world);
+    const double s = view.px_per_m;
+    // World angles turn counter-clockwise with y up; on screen y points down.
+    ellipse(Point(c.x, c.y), e.semi_major * s, e.semi_minor * s, -e.angle, e.fill, e.outline);
+  }
+
+  void operator()(const scene::Circle& ci) {
+    const ImVec2 c = map(ci.centre, ci.space);
+    const double r = ci.space == Space::world ? ci.radius * view.px_per_m : ci.radius;
+    ellipse(Point(c.x, c.y), r, r, 0.0, ci.fill, ci.outline);
+  }
+
+  void operator()(const scene::Marker& m) {
+    const ImVec2 c = map(m.position, m.space);
+    const float h = 0.5f * m.size;
+    if (!visible({c.x - m.size, c.y - m.size}, {c.x + m.size, c.y + m.size})) return;
+    const bool fill = scene::visible(m.fill);
+    const bool line = scene::visible(m.outline.color) && m.outline.width > 0;
+    const ImU32 fc = col(m.fill), lc = col(m.outline.color);
+    const float w = m.outline.width;
+    switch (m.shape) {
+      case scene::MarkerShape::triangle: {
+        // Equilateral, pointing up, centroid on the position; side = size.
+        const float r = m.size / std::sqrt(3.0f);
+        const ImVec2 a(c.x, c.y - r), b(c.x - h, c.y + 0.5f * r), d(c.x + h, c.y + 0.5f * r);
+        if (fill) dl->AddTriangleFilled(a, b, d, fc);
+        if (line) dl->AddTriangle(a, b, d, lc, w);
+        break;
+      }
+      case scene::MarkerShape::circle:
+        if (fill) dl->AddCircleFilled(c, h, fc, segments(h));
+        if (line) dl->AddCircle(c, h, lc, segments(h), w);
+        break;
+      case scene::MarkerShape::square:
+        if (fill) dl->AddRectFilled({c.x - h, c.y - h}, {c.x + h, c.y + h}, fc);
+        if (line) dl->AddRect({c.x - h, c.y - h}, {c.x + h, c.y + h}, lc, 0.0f, 0, w);
+        break;
+      case scene::MarkerShape::diamond:
+        if (fill) dl->AddQuadFilled({c.x, c.y - h}, {c.x + h, c.y}, {c.x, c.y + h}, {c.x - h, c.y}, fc);
+        if (line) dl->AddQuad({c.x, c.y - h}, {c.x + h, c.y}, {c.x, c.y + h}, {c.x - h, c.y}, lc, w);
+        break;
+      case scene::MarkerShape::cross: {
+        const ImU32 k = line ? lc : fc;
+        const float t = line ? w : 2.0f;
+        dl->AddLine({c.x - h, c.y - h}, {c.x + h, c.y + h}, k, t);
+        dl->AddLine({c.x - h, c.y + h}, {c.x + h, c.y - h}, k, t);
+        break;
+      }
+      case scene::MarkerShape::arrow: {
+        // Points along `angle` (world, y up): on screen the y component flips.
+        const float dx = static_cast<float>(std::cos(m.angle)), dy = -static_cast<float>(std::sin(m.angle));
+        const ImVec2 tip(c.x + dx * 0.6f * m.size, c.y + dy * 0.6f * m.size);
+        const ImVec2 back(c.x - dx * 0.4f * m.size, c.y - dy * 0.4f * m.size);
+        const ImVec2 l(back.x - dy * 0.38f * m.size, back.y + dx * 0.38f * m.size);
+        const ImVec2 r(back.x + dy * 0.38f * m.size, back.y - dx * 0.38f * m.size);
+        if (fill) dl->AddTriangleFilled(tip, l, r, fc);
+        if (line) dl->AddTriangle(tip, l, r, lc, w);
+        break;
+      }
+    }
+  }
+
+  void operator()(const scene::Text& t) {
+    if (t.text.empty() || t.size <= 0) return;
+    ImFont* font = pick_font(t.size);
+    const char* b = t.text.data();
+    const char* e = b + t.text.size();
+    const ImVec2 size = font->CalcTextSizeA(t.size, FLT_MAX, 0.0f, b, e);
+    ImVec2 p = map(t.position, t.space);
+    p.x += t.offset.x();
+    p.y += t.offset.y();
+    using A = scene::Anchor;
+    const int col_i = (t.anchor == A::top || t.anchor == A::centre || t.anchor == A::bottom)       ? 1
+                      : (t.anchor == A::top_right || t.anchor == A::right || t.anchor == A::bottom_right) ? 2
+                                                                                                   : 0;
+    const int row_i = (t.anchor == A::left || t.anchor == A::centre || t.anchor == A::right)            ? 1
+                      : (t.anchor == A::bottom_left || t.anchor == A::bottom || t.anchor == A::bottom_right) ? 2
+                                                                                                      : 0;
+    p.x -= 0.5f * col_i * size.x;
+    p.y -= 0.5f * row_i * size.y;
+    // Whole pixels keep glyph edges crisp.
+    p.x = std::round(p.x);
+    p.y = std::round(p.y);
+    if (!visible(p, {p.x + size.x, p.y + size.y})) return;
+    if (scene::visible(t.background)) {
+      const float pad = std::max(2.0f, 0.18f * t.size);
+      dl->AddRectFilled({p.x - pad, p.y - 0.5f * pad}, {p.x + size.x + pad, p.y + size.y + 0.5f * pad},
+                        col(t.background), 0.25f * t.size);
+    }
+    dl->AddText(font, t.size, p, col(t.color), b, e);
+  }
+};
+
+}  // namespace
+
+void draw_layer(ImDrawList* dl, const scene::Layer& layer, const scene::View& view, const DrawOptions& options) {
+  Painter painter{dl, view, options, {}};
+  for (const auto& item : layer.items) std::visit(painter, item);
+}
+
+void draw_scene(ImDrawList* dl, const scene::Scene& s, const scene::View& view, const DrawOptions& options) {
+  const ImVec2 lo = options.origin;
+  const ImVec2 hi(lo.x + static_cast<float>(view.width), lo.y + static_cast<float>(view.height));
+  dl->PushClipRect(lo, hi, true);
+  if (options.background) {
+    const auto& c = s.background;
+    dl->AddRectFilled(lo, hi, IM_COL32(c.r, c.g, c.b, static_cast<int>(c.a * options.alpha)));
+  }
+  Painter painter{dl, view, options, {}};
+  for (const auto& layer : s.layers)
+    for (const auto& item : layer.items) std::visit(painter, item);
+  dl->PopClipRect();
+}
+
+}  // namespace waymark::render

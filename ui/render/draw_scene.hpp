@@ -1,0 +1,25 @@
+#pragma once
+// The GL sink of the scene: translates scene primitives into an ImGui draw list (anti-aliased lines
+// and fills). The editor calls draw_scene each frame into its canvas; the offscreen renderer calls the
+// very same function, so the canvas and the exported PNG are the same picture.
+#include <imgui.h>
+
+#include "core/scene/scene.hpp"
+#include "core/scene/view.hpp"
+
+namespace waymark::render {
+
+struct DrawOptions {
+  ImVec2 origin{0.0f, 0.0f};  // screen position of the viewport's top-left pixel (the canvas corner)
+  float alpha = 1.0f;         // multiplies every colour's alpha: dims results of an older revision
+  bool background = true;     // fill the viewport with the scene's background colour first
+};
+
+// Draws every layer of `scene` as `view` maps it, clipped to the viewport (view.width x view.height at
+// options.origin). Call between ImGui::NewFrame and ImGui::Render; text uses pick_font.
+void draw_scene(ImDrawList* dl, const scene::Scene& scene, const scene::View& view, const DrawOptions& options = {});
+
+// One layer (the editor may draw its own tools between layers).
+void draw_layer(ImDrawList* dl, const scene::Layer& layer, const scene::View& view, const DrawOptions& options = {});
+
+}  // namespace waymark::render

@@ -1,0 +1,12 @@
+#pragma once
+// A rendering failure (no GL context, framebuffer refused, ...): the CLI exits with exit_render for it.
+#include "core/error.hpp"
+
+namespace waymark::render {
+
+class RenderError : public Error {
+ public:
+  using Error::Error;
+};
+
+}  // namespace waymark::render
