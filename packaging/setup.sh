@@ -4,6 +4,7 @@
 #   bash packaging/setup.sh run    the editor when a display is there, else the headless demo
 #   bash packaging/setup.sh test   all tests (ctest)
 #   bash packaging/setup.sh build  set-up and build only
+# With CI=true (or WAYMARK_SANITIZERS=1), `test` also runs the unit tests under ASan+UBSan and TSan.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode="${1:-run}"
@@ -42,6 +43,10 @@ case "$mode" in
   build) ;;
   test)
     ctest --test-dir "$build_dir" --output-on-failure -j"$jobs"
+    # In CI (CI=true) or when asked, the unit tests again under ASan + UBSan and under TSan.
+    if [ -n "${CI:-}${WAYMARK_SANITIZERS:-}" ]; then
+      bash packaging/sanitizers.sh
+    fi
     ;;
   run)
     if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ] && "$build_dir/app/waymark" editor --help >/dev/null 2>&1; then

@@ -1,6 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
-file(GLOB WAYMARK_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+file(GLOB WAYMARK_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/robustness/*.cpp)
 add_executable(waymark_tests ${WAYMARK_UNIT_TESTS})
 target_link_libraries(waymark_tests PRIVATE waymark_core GTest::gtest GTest::gtest_main)
 target_include_directories(waymark_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -18,6 +19,26 @@ if(WAYMARK_BUILD_BENCHMARKS)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(${name} PRIVATE WAYMARK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   endforeach()
+endif()
+
+# Editor tests (issue 7): the document and the headless UI, driven through ImGui's io over EGL; the real
+# window under Xvfb; the editor benchmark.
+if(WAYMARK_BUILD_UI)
+  file(GLOB WAYMARK_EDITOR_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/editor/*.cpp)
+  add_executable(waymark_editor_tests ${WAYMARK_EDITOR_TESTS})
+  target_link_libraries(waymark_editor_tests PRIVATE waymark_ui GTest::gtest GTest::gtest_main)
+  target_include_directories(waymark_editor_tests PRIVATE ${CMAKE_SOURCE_DIR})
+  target_compile_definitions(waymark_editor_tests PRIVATE WAYMARK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  gtest_discover_tests(waymark_editor_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  add_test(NAME editor_xvfb_screenshot
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/editor/xvfb_screenshot.sh $<TARGET_FILE:waymark>
+                   ${CMAKE_SOURCE_DIR}/projects/t1-figure-eight-range-bearing.json
+                   ${CMAKE_CURRENT_BINARY_DIR}/editor_xvfb_screenshot.png)
+  set_tests_properties(editor_xvfb_screenshot PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+  add_executable(bench_editor ${CMAKE_CURRENT_SOURCE_DIR}/editor/bench/bench_editor.cpp)
+  target_link_libraries(bench_editor PRIVATE waymark_ui)
+  target_include_directories(bench_editor PRIVATE ${CMAKE_SOURCE_DIR})
+  target_compile_definitions(bench_editor PRIVATE WAYMARK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
 
 # Headless render tests and benchmarks: they need the GL renderer (waymark_ui) and an EGL driver (Mesa).

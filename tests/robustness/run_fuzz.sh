@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (clang-14, ASan + UBSan) and runs each for SECONDS (default 60), seeded
+# from the example projects and tests/fuzz/corpus. Fails on any crash, leak, timeout or sanitizer report;
+# the crashing input is left in build-fuzz/artifacts/ (add it as a regression test).
+#   bash tests/robustness/run_fuzz.sh [SECONDS] [TARGET...]
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+seconds="${1:-60}"
+shift || true
+build=build-fuzz
+cmake -S . -B "$build" -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWAYMARK_FUZZ=ON \
+  -DWAYMARK_BUILD_UI=OFF -DWAYMARK_BUILD_TESTS=OFF -DWAYMARK_BUILD_BENCHMARKS=OFF >/dev/null
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_project_loader fuzz_survey_csv fuzz_floorplan)
+cmake --build "$build" -j"${WAYMARK_JOBS:-2}" --target "${targets[@]}"
+mkdir -p "$build/artifacts"
+status=0
+for t in "${targets[@]}"; do
+  corpus="$build/corpus/$t"
+  mkdir -p "$corpus"
+  case "$t" in
+    fuzz_project_loader) cp projects/*.json "$corpus/" ;;
+    fuzz_survey_csv) cp tests/fuzz/corpus/survey_csv/* "$corpus/" ;;
+    fuzz_floorplan) cp tests/fuzz/corpus/floorplan/* "$corpus/" ;;
+  esac
+  echo "fuzz: $t for ${seconds}s" >&2
+  if ! "$build/tests/fuzz/$t" "$corpus" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+       -max_len=65536 -print_final_stats=1 -artifact_prefix="$build/artifacts/$t-" 2> "$build/$t.log"; then
+    echo "fuzz: $t FAILED (see $build/$t.log and $build/artifacts/)" >&2
+    tail -30 "$build/$t.log" >&2
+    status=1
+  else
+    grep -E "stat::number_of_executed_units|cov:" "$build/$t.log" | tail -2 >&2
+  fi
+done
+exit $status
