@@ -1,0 +1,31 @@
+// The repair loop (issue 4; 000 V-B): a bearing-only plan that falls short of p_min in the true non-linear
+// loop is tightened until its p_MC reaches p_min.
+#include <gtest/gtest.h>
+
+#include "core/montecarlo/repair.hpp"
+#include "core/project/project_file.hpp"
+
+using namespace waymark;
+
+TEST(MonteCarloRepair, RaisesBearingOnlyPlanToPMin) {
+  auto p = project::load_project(std::string(WAYMARK_SOURCE_DIR) + "/projects/t2-square-bearing.json").project;
+  montecarlo::RepairOptions o;
+  o.validation.episodes = 200;
+  o.validation.seed = 4;
+  o.max_rounds = 6;
+  std::vector<montecarlo::RepairRound> seen;
+  o.on_round = [&](const montecarlo::RepairRound& r) { seen.push_back(r); };
+  const auto r = montecarlo::validate_and_repair(p, o);
+  ASSERT_GE(r.rounds.size(), 2u) << "the plain plan should fall short (000 Table I: bearing-only below p_min)";
+  EXPECT_LT(r.rounds.front().p_mc, p.p_min);
+  EXPECT_TRUE(r.reached) << r.stop_reason;
+  EXPECT_GE(r.validation.p_mc, p.p_min);
+  EXPECT_EQ(seen.size(), r.rounds.size());
+  for (size_t i = 1; i < r.rounds.size(); ++i) {
+    EXPECT_LT(r.rounds[i].target_scale, r.rounds[i - 1].target_scale);
+    EXPECT_GE(r.rounds[i].landmarks, r.rounds[i - 1].landmarks);  // keep_placed: only adds
+  }
+  EXPECT_EQ(static_cast<int>(r.landmarks.size()), r.rounds.back().landmarks);
+  for (const auto& l : r.landmarks) EXPECT_FALSE(l.fixed);  // the project's flags, not the loop's
+  RecordProperty("rounds", std::to_string(r.rounds.size()));
+}
