@@ -27,8 +27,9 @@ std::vector<Edge> preset_edges(const Team& team, const Eigen::VectorXd& X) {
       for (int i = 0; i + 1 < n; ++i) out.push_back({i, i + 1});
       break;
     case GraphPreset::nearest_k: {
-      std::vector<int> order(n);
+      std::vector<int> order;
       for (int i = 0; i < n; ++i) {
+        order.resize(n);
         std::iota(order.begin(), order.end(), 0);
         order.erase(order.begin() + i);
         std::stable_sort(order.begin(), order.end(),

@@ -1,0 +1,30 @@
+#pragma once
+// 003 Fig. 2: the team's EKF run on simulated, non-linear range-and-bearing measurements (with sampled
+// velocity, orientation, range, bearing and absolute-position noise), and its trace(P_k) set against
+// the analytic trace(P_inf). The filter linearizes at its own estimates, as a real one does.
+#include <cstdint>
+#include <vector>
+
+#include "core/formation/team.hpp"
+#include "core/jobs/cancel.hpp"
+
+namespace waymark::formation {
+
+struct EkfCheckOptions {
+  int steps = 600;
+  std::uint64_t seed = 1;
+  double sigma_0 = 0.05;  // m, initial standard deviation of every coordinate
+};
+
+struct EkfCheck {
+  std::vector<double> trace_P;        // trace(P_{k+1|k}) after each propagation (what P_inf describes)
+  std::vector<double> squared_error;  // ||X_hat - X||^2 at the same instants
+  double trace_P_inf = 0.0;
+  double settled_trace = 0.0;         // mean of trace_P over the second half
+  double settled_squared_error = 0.0; // mean of squared_error over the second half
+  double relative_difference = 0.0;   // settled_trace / trace_P_inf - 1
+};
+
+EkfCheck ekf_check(const Team& team, const EkfCheckOptions& options = {}, const jobs::CancelToken* cancel = nullptr);
+
+}  // namespace waymark::formation

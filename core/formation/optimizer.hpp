@@ -1,0 +1,37 @@
+#pragma once
+// The formation minimising trace(P_inf) (003 eq. 22) with every pair at least d_min apart (003 V).
+// 003 used a genetic algorithm; this is a multistart: compact triangular-lattice patches and random
+// scatters as seeds, each polished by SLSQP with the analytic gradient and the pair constraints,
+// then pairwise swaps of robots (the team is heterogeneous, so who stands where matters).
+// Translation is removed by holding the first absolute-sensing robot where it is; the orientation with
+// respect to phi_o is free. Deterministic for a fixed seed (and no time limit hit).
+#include <cstdint>
+#include <optional>
+
+#include "core/formation/team.hpp"
+#include "core/jobs/cancel.hpp"
+
+namespace waymark::formation {
+
+struct OptimizerOptions {
+  std::uint64_t seed = 1;
+  int starts = 0;             // 0: 16 + 8 N
+  double time_limit_s = 0.0;  // 0: none; otherwise no new start after this long
+  int max_evaluations = 500;  // per local polish
+};
+
+struct OptimizationResult {
+  Team team;                          // the input team at the optimised positions
+  double trace = 0.0;                 // trace(P_inf) there
+  std::optional<double> initial_trace;  // at the input positions, where they can be localized
+  int starts = 0, evaluations = 0;
+  double seconds = 0.0;
+  double min_distance = 0.0;          // the closest pair, >= d_min
+};
+
+OptimizationResult optimize_formation(const Team& team, const OptimizerOptions& options = {},
+                                      const jobs::ProgressFn& progress = {}, const jobs::CancelToken* cancel = nullptr);
+
+double min_pair_distance(const Eigen::VectorXd& X);
+
+}  // namespace waymark::formation
