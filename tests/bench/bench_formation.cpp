@@ -36,9 +36,11 @@ Team fig1_team(int n) {
 
 void BM_SteadyState(benchmark::State& state) {
   const Team t = fig1_team(static_cast<int>(state.range(0)));
-  double trace = 0.0;
-  for (auto _ : state) benchmark::DoNotOptimize(trace = steady_state(t).trace);
-  state.counters["trace"] = trace;
+  for (auto _ : state) {
+    SteadyState ss = steady_state(t);
+    benchmark::DoNotOptimize(ss);
+  }
+  state.counters["trace"] = steady_state(t).trace;
 }
 BENCHMARK(BM_SteadyState)->Arg(3)->Arg(6)->Arg(10)->Arg(20)->Unit(benchmark::kMicrosecond);
 
