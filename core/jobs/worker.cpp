@@ -1,0 +1,321 @@
+#include "core/jobs/worker.hpp"
+
+#include <chrono>
+
+#include "core/formation/formation_json.hpp"
+#include "core/montecarlo/settings.hpp"
+
+namespace waymark::jobs {
+
+std::string_view to_string(Stage s) {
+  switch (s) {
+    case Stage::queued: return "queued";
+    case Stage::analysing: return "analysing";
+    case Stage::formation: return "formation";
+    case Stage::montecarlo: return "Monte Carlo";
+    case Stage::done: return "done";
+    case Stage::failed: return "failed";
+    case Stage::cancelled: return "cancelled";
+  }
+  return "?";
+}
+
+namespace {
+
+// Order of the stages one revision passes through; failed and done both end it.
+int rank(Stage s) {
+  switch (s) {
+    case Stage::queued: return 0;
+    case Stage::analysing: return 1;
+    case Stage::formation: return 2;
+    case Stage::montecarlo: return 3;
+    case Stage::done:
+    case Stage::failed:
+    case Stage::cancelled: return 4;
+  }
+  return 0;
+}
+
+bool has_formation_section(const project::Project& p) {
+  return p.formation.is_object() && p.formation.contains("robots");
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+struct Worker::PendingJob {
+  JobKind kind = JobKind::none;
+  std::uint64_t revision = 0;
+  std::shared_ptr<const Snapshot> snapshot;  // placement
+  placement::Options placement;
+  formation::Team team;  // formation optimise
+  formation::OptimizerOptions optimiser;
+};
+
+Worker::Worker() : thread_([this] { loop(); }) {}
+
+Worker::~Worker() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+    live_cancel_.cancel();
+    job_cancel_.cancel();
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+void Worker::submit(std::shared_ptr<const Snapshot> snapshot, std::uint64_t revision) {
+  {
+    std::lock_guard lock(mutex_);
+    if (revision <= last_submitted_) return;
+    last_submitted_ = revision;
+    pending_ = std::move(snapshot);
+    pending_revision_ = revision;
+    live_cancel_.cancel();  // the running revision stops at its next batch boundary
+  }
+  wake_.notify_all();
+}
+
+std::shared_ptr<const Results> Worker::latest() const {
+  std::lock_guard lock(mutex_);
+  return latest_;
+}
+
+Status Worker::status() const {
+  std::lock_guard lock(mutex_);
+  return status_;
+}
+
+bool Worker::start_placement(std::shared_ptr<const Snapshot> snapshot, std::uint64_t revision,
+                             placement::Options options) {
+  {
+    std::lock_guard lock(mutex_);
+    if (job_ || job_active_) return false;
+    job_ = std::make_unique<PendingJob>();
+    job_->kind = JobKind::placement;
+    job_->revision = revision;
+    job_->snapshot = std::move(snapshot);
+    job_->placement = std::move(options);
+    job_cancel_.reset();
+    live_cancel_.cancel();  // the job goes first; the live revision is re-run after it
+  }
+  wake_.notify_all();
+  return true;
+}
+
+bool Worker::start_formation_optimise(formation::Team team, std::uint64_t revision,
+                                      formation::OptimizerOptions options) {
+  {
+    std::lock_guard lock(mutex_);
+    if (job_ || job_active_) return false;
+    job_ = std::make_unique<PendingJob>();
+    job_->kind = JobKind::formation_optimise;
+    job_->revision = revision;
+    job_->team = std::move(team);
+    job_->optimiser = options;
+    job_cancel_.reset();
+    live_cancel_.cancel();
+  }
+  wake_.notify_all();
+  return true;
+}
+
+void Worker::cancel_job() { job_cancel_.cancel(); }
+
+bool Worker::job_running() const {
+  std::lock_guard lock(mutex_);
+  return job_ != nullptr || job_active_;
+}
+
+std::shared_ptr<const JobResult> Worker::take_job_result() {
+  std::lock_guard lock(mutex_);
+  return std::exchange(job_result_, nullptr);
+}
+
+bool Worker::wait_for(std::uint64_t r, Stage at_least, double timeout_s) const {
+  std::unique_lock lock(mutex_);
+  return published_.wait_for(lock, std::chrono::duration<double>(timeout_s), [&] {
+    return latest_ && (latest_->revision > r || (latest_->revision == r && rank(latest_->stage) >= rank(at_least)));
+  });
+}
+
+void Worker::publish(std::shared_ptr<const Results> r) {
+  {
+    std::lock_guard lock(mutex_);
+    latest_ = std::move(r);
+    status_.stage = latest_->stage;
+  }
+  published_.notify_all();
+}
+
+void Worker::set_status(const Status& s) {
+  std::lock_guard lock(mutex_);
+  status_ = s;
+}
+
+void Worker::loop() {
+  for (;;) {
+    std::unique_ptr<PendingJob> job;
+    std::shared_ptr<const Snapshot> snap;
+    std::uint64_t revision = 0;
+    {
+      std::unique_lock lock(mutex_);
+      wake_.wait(lock, [&] { return stop_ || job_ || pending_; });
+      if (stop_) return;
+      if (job_) {
+        job = std::move(job_);
+        job_active_ = true;
+      } else {
+        snap = std::exchange(pending_, nullptr);
+        revision = pending_revision_;
+        live_cancel_.reset();  // under the lock: a submit after this point cancels this revision
+      }
+      status_ = Status{};
+      status_.busy = true;
+      status_.revision = job ? 0 : revision;
+      status_.stage = Stage::analysing;
+      status_.job = job ? job->kind : JobKind::none;
+    }
+    if (job) {
+      run_job(*job);
+    } else {
+      compute(snap, revision);
+      std::lock_guard lock(mutex_);
+      // Cancelled for an explicit job with nothing newer waiting: run this revision again afterwards.
+      if (live_cancel_.cancelled() && !pending_ && !stop_) {
+        pending_ = snap;
+        pending_revision_ = revision;
+      }
+    }
+    std::lock_guard lock(mutex_);
+    status_.busy = false;
+    status_.job = JobKind::none;
+  }
+}
+
+void Worker::compute(const std::shared_ptr<const Snapshot>& snap, std::uint64_t revision) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const project::Project& p = snap->project;
+  auto r = std::make_shared<Results>();
+  r->revision = revision;
+  r->snapshot = snap;
+  r->has_formation = has_formation_section(p);
+
+  // Stage 1: the a-priori analysis, published at once so the ellipses redraw within a frame or two.
+  try {
+    if (!p.trajectories.empty()) r->analysis = std::make_shared<const estimation::ProjectAnalysis>(estimation::analyze(p));
+  } catch (const std::exception& e) {
+    r->analysis_error = e.what();
+  }
+  r->analysis_seconds = seconds_since(t0);
+  if (live_cancel_.cancelled()) return;  // a newer revision is waiting: this one would only flash
+
+  // Stage 2: the formation's steady state (003 eq. 21), cheap enough to go with the analysis.
+  formation::FormationSection section;
+  if (r->has_formation) {
+    try {
+      section = formation::parse_formation_section(p.formation, p.name);
+      r->team = std::make_shared<const formation::Team>(section.team);
+      r->formation = std::make_shared<const formation::SteadyState>(formation::steady_state(section.team));
+    } catch (const std::exception& e) {
+      r->formation_error = e.what();
+    }
+  }
+  const bool mc = snap->run_montecarlo && r->analysis && r->analysis_error.empty();
+  r->stage = !r->analysis_error.empty() && !r->formation ? Stage::failed
+             : r->formation                              ? Stage::formation
+             : mc                                        ? Stage::montecarlo
+                                                         : Stage::done;
+  if (r->stage == Stage::formation && !(snap->run_ekf_check) && !mc) r->stage = Stage::done;
+  publish(r);
+
+  // Stage 3: the EKF check of the formation (003 Fig. 2).
+  if (r->formation && snap->run_ekf_check) {
+    try {
+      auto ekf = std::make_shared<const formation::EkfCheck>(formation::ekf_check(section.team, section.ekf, &live_cancel_));
+      auto next = std::make_shared<Results>(*r);
+      next->ekf = std::move(ekf);
+      next->stage = mc ? Stage::montecarlo : Stage::done;
+      r = next;
+      publish(r);
+    } catch (const Cancelled&) {
+      return;
+    } catch (const std::exception& e) {
+      auto next = std::make_shared<Results>(*r);
+      next->formation_error = e.what();
+      next->stage = mc ? Stage::montecarlo : Stage::done;
+      r = next;
+      publish(r);
+    }
+  }
+  if (!mc) return;
+
+  // Stage 4: Monte Carlo batches (000 V-B), each published as a new immutable result of this revision.
+  try {
+    std::vector<std::string> warnings;
+    const montecarlo::Settings settings =
+        snap->montecarlo ? *snap->montecarlo : montecarlo::read_settings(p.montecarlo, p.name, &warnings);
+    auto task = montecarlo::make_task(p);
+    auto on_batch = [&](const montecarlo::Result& batch) {
+      auto next = std::make_shared<Results>(*r);
+      next->montecarlo = std::make_shared<const montecarlo::Result>(batch);
+      next->stage = batch.complete() ? Stage::done : Stage::montecarlo;
+      r = next;
+      publish(r);
+      std::lock_guard lock(mutex_);
+      status_.progress.stage = "Monte Carlo";
+      status_.progress.fraction =
+          batch.episodes_total > 0 ? double(batch.episodes_done) / double(batch.episodes_total) : -1.0;
+      status_.progress.detail = std::to_string(batch.episodes_done) + " / " + std::to_string(batch.episodes_total) +
+                                " episodes";
+    };
+    const auto final_result = montecarlo::run(task, settings, on_batch, &live_cancel_);
+    if (!r->montecarlo || r->montecarlo->episodes_done != final_result.episodes_done || r->stage != Stage::done) {
+      auto next = std::make_shared<Results>(*r);
+      next->montecarlo = std::make_shared<const montecarlo::Result>(final_result);
+      next->stage = Stage::done;
+      publish(next);
+    }
+  } catch (const Cancelled&) {
+    return;
+  } catch (const std::exception& e) {
+    auto next = std::make_shared<Results>(*r);
+    next->montecarlo_error = e.what();
+    next->stage = Stage::done;
+    publish(next);
+  }
+}
+
+void Worker::run_job(PendingJob& job) {
+  auto result = std::make_shared<JobResult>();
+  result->kind = job.kind;
+  result->revision = job.revision;
+  auto progress = [this, kind = job.kind](const Progress& pr) {
+    std::lock_guard lock(mutex_);
+    status_.busy = true;
+    status_.job = kind;
+    status_.progress = pr;
+  };
+  try {
+    if (job.kind == JobKind::placement) {
+      job.placement.progress = progress;
+      job.placement.cancel = &job_cancel_;
+      result->placement = placement::place_landmarks(job.snapshot->project, job.placement);
+    } else {
+      result->formation = formation::optimize_formation(job.team, job.optimiser, progress, &job_cancel_);
+    }
+  } catch (const Cancelled&) {
+    result->cancelled = true;
+  } catch (const std::exception& e) {
+    result->error = e.what();
+  }
+  std::lock_guard lock(mutex_);
+  job_result_ = std::move(result);
+  job_active_ = false;
+}
+
+}  // namespace waymark::jobs

@@ -1,0 +1,132 @@
+#pragma once
+// The editor's background worker (ARCHITECTURE.md, MuJoCo lesson, simplified): one thread receives
+// immutable snapshots tagged with a revision and publishes immutable results tagged with the same
+// revision. A newer revision cancels the older job between batches. The UI fetches the latest result
+// with a call that only copies a shared_ptr under a short-held mutex: it never waits on the work.
+//
+// Live stages per revision: the a-priori analysis (published at once), the formation's steady state
+// (003) and its EKF check, then the Monte Carlo batches (000 V-B) streamed as they come.
+// Explicit jobs (auto-place, formation optimise) run on the same thread with progress and cancel;
+// while one runs, newer snapshots wait (the newest only) and run when it ends.
+#include <condition_variable>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "core/estimation/analysis.hpp"
+#include "core/formation/ekf_check.hpp"
+#include "core/formation/optimizer.hpp"
+#include "core/formation/steady_state.hpp"
+#include "core/jobs/cancel.hpp"
+#include "core/montecarlo/montecarlo.hpp"
+#include "core/placement/placement.hpp"
+#include "core/project/project.hpp"
+
+namespace waymark::jobs {
+
+// What the worker computes from: a copy of the project and the run's switches.
+struct Snapshot {
+  project::Project project;
+  bool run_montecarlo = true;
+  std::optional<montecarlo::Settings> montecarlo;  // empty: the project's "montecarlo" section
+  bool run_ekf_check = true;                        // formations: trace(P_k) against trace(P_inf)
+};
+
+enum class Stage { queued, analysing, formation, montecarlo, done, failed, cancelled };
+std::string_view to_string(Stage s);
+
+// Everything known about one revision. Never mixes revisions: every field was computed from `snapshot`.
+struct Results {
+  std::uint64_t revision = 0;
+  std::shared_ptr<const Snapshot> snapshot;
+  Stage stage = Stage::queued;
+  std::shared_ptr<const estimation::ProjectAnalysis> analysis;  // null until analysed or on error
+  std::string analysis_error;
+  bool has_formation = false;  // the project holds a formation section
+  std::shared_ptr<const formation::SteadyState> formation;
+  std::shared_ptr<const formation::Team> team;  // the team the steady state holds for
+  std::string formation_error;
+  std::shared_ptr<const formation::EkfCheck> ekf;
+  std::shared_ptr<const montecarlo::Result> montecarlo;  // cumulative so far; null before the first batch
+  std::string montecarlo_error;
+  double analysis_seconds = 0.0;
+};
+
+enum class JobKind { none, placement, formation_optimise };
+
+// An explicit job's outcome; revision: the snapshot it started from (the UI applies it as one command).
+struct JobResult {
+  JobKind kind = JobKind::none;
+  std::uint64_t revision = 0;
+  bool cancelled = false;
+  std::string error;
+  std::optional<placement::Result> placement;
+  std::optional<formation::OptimizationResult> formation;
+};
+
+// What the worker is doing, for the status bar.
+struct Status {
+  bool busy = false;
+  std::uint64_t revision = 0;  // the revision being computed (live stages)
+  Stage stage = Stage::queued;
+  JobKind job = JobKind::none;  // the explicit job running, if any
+  Progress progress;            // of the explicit job, or of the Monte Carlo run
+};
+
+class Worker {
+ public:
+  Worker();
+  ~Worker();  // cancels and joins
+  Worker(const Worker&) = delete;
+  Worker& operator=(const Worker&) = delete;
+
+  // A new revision to compute; an older one still running is cancelled at its next check.
+  // Revisions must increase; an older or equal one is ignored.
+  void submit(std::shared_ptr<const Snapshot> snapshot, std::uint64_t revision);
+
+  // The newest published result (null before the first). Non-blocking in practice: one pointer copy.
+  std::shared_ptr<const Results> latest() const;
+  Status status() const;
+
+  // Explicit jobs: false when one is already running or queued.
+  bool start_placement(std::shared_ptr<const Snapshot> snapshot, std::uint64_t revision, placement::Options options);
+  bool start_formation_optimise(formation::Team team, std::uint64_t revision, formation::OptimizerOptions options);
+  void cancel_job();
+  bool job_running() const;
+  // Hands over a finished job's result once (null when none is waiting).
+  std::shared_ptr<const JobResult> take_job_result();
+
+  // For tests and the screenshot: blocks until revision `r` reached `at_least` (or a later revision was
+  // published) or the timeout passed. The UI thread never calls this.
+  bool wait_for(std::uint64_t r, Stage at_least, double timeout_s) const;
+
+ private:
+  struct PendingJob;
+  void loop();
+  void compute(const std::shared_ptr<const Snapshot>& snap, std::uint64_t revision);
+  void run_job(PendingJob& job);
+  void publish(std::shared_ptr<const Results> r);
+  void set_status(const Status& s);
+
+  mutable std::mutex mutex_;  // guards everything below; held only to swap pointers and flags
+  mutable std::condition_variable wake_;      // the worker sleeps on it
+  mutable std::condition_variable published_;  // wait_for sleeps on it
+  std::shared_ptr<const Snapshot> pending_;
+  std::uint64_t pending_revision_ = 0;
+  std::uint64_t last_submitted_ = 0;
+  std::unique_ptr<PendingJob> job_;
+  bool job_active_ = false;
+  std::shared_ptr<const Results> latest_;
+  std::shared_ptr<const JobResult> job_result_;
+  Status status_;
+  bool stop_ = false;
+
+  CancelToken live_cancel_;  // cancels the live stages of the current revision
+  CancelToken job_cancel_;   // cancels the explicit job
+  std::thread thread_;       // last: starts after every member is ready
+};
+
+}  // namespace waymark::jobs

@@ -1,0 +1,131 @@
+// Headless UI tests: the editor's frame rendered over EGL, mouse and keys fed through ImGui's io,
+// the document checked afterwards.
+#include <GLFW/glfw3.h>  // key codes
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "tests/editor/ui_harness.hpp"
+#include "ui/editor/edits.hpp"
+
+namespace waymark::testing {
+namespace {
+
+const std::string t1 = std::string(WAYMARK_SOURCE_DIR) + "/projects/t1-figure-eight-range-bearing.json";
+
+#define START_OR_SKIP(h) \
+  if (!(h).start()) GTEST_SKIP() << "no EGL/GL context here"
+
+TEST(EditorUi, ClicksAddWaypointsAndUndoRemovesThem) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->open(t1);
+  h.frame();
+  h.frame();
+  auto& s = h.app->state();
+  const size_t before = s.doc.project().trajectories.size();
+  s.canvas.tool = canvas::Tool::trajectory;
+  h.click({1.0, 1.0});
+  h.click({4.0, 1.0});
+  h.click({4.0, 3.0});
+  ASSERT_EQ(s.doc.project().trajectories.size(), before + 1);
+  const auto& w = s.doc.project().trajectories.back().waypoints;
+  ASSERT_EQ(w.size(), 3u);
+  const double tol = 2.0 / s.canvas.view.px_per_m;
+  EXPECT_NEAR(w[1].p.x(), 4.0, tol);
+  EXPECT_NEAR(w[1].p.y(), 1.0, tol);
+  h.key(GLFW_KEY_Z, true);  // Ctrl+Z
+  EXPECT_EQ(s.doc.project().trajectories.back().waypoints.size(), 2u);
+  h.key(GLFW_KEY_Y, true);  // Ctrl+Y
+  EXPECT_EQ(s.doc.project().trajectories.back().waypoints.size(), 3u);
+}
+
+TEST(EditorUi, LandmarkDragIsOneUndoStep) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->open(t1);
+  h.frame();
+  h.frame();
+  auto& s = h.app->state();
+  ASSERT_FALSE(s.doc.project().landmarks.empty());
+  const auto start = s.doc.project().landmarks[0].position();
+  const Eigen::Vector2d to = start + Eigen::Vector2d(1.0, 0.5);
+  h.drag(start, to);
+  const auto moved = s.doc.project().landmarks[0].position();
+  const double tol = 2.0 / s.canvas.view.px_per_m;
+  EXPECT_NEAR(moved.x(), to.x(), tol);
+  EXPECT_NEAR(moved.y(), to.y(), tol);
+  EXPECT_EQ(s.doc.undo_depth(), 1u) << "the drag merged into one step";
+  EXPECT_TRUE(s.doc.dirty());
+  h.key(GLFW_KEY_Z, true);
+  EXPECT_EQ(s.doc.project().landmarks[0].position(), start) << "undo restores it";
+  EXPECT_FALSE(s.doc.dirty());
+}
+
+TEST(EditorUi, LandmarkToolPlacesAndDeleteKeyRemoves) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->open(t1);
+  h.frame();
+  auto& s = h.app->state();
+  const size_t n = s.doc.project().landmarks.size();
+  s.canvas.tool = canvas::Tool::landmark;
+  h.click({0.3, 0.3});
+  ASSERT_EQ(s.doc.project().landmarks.size(), n + 1);
+  EXPECT_EQ(s.doc.selection.kind, editor::Selection::Kind::landmark);
+  h.key(GLFW_KEY_DELETE);
+  EXPECT_EQ(s.doc.project().landmarks.size(), n);
+}
+
+TEST(EditorUi, ResultsArriveWithoutBlockingAndPanelsArePainted) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->open(t1);
+  auto& s = h.app->state();
+  h.frame();
+  ASSERT_TRUE(s.worker->wait_for(s.doc.revision(), jobs::Stage::done, 60.0));
+  h.frame();
+  ASSERT_TRUE(s.results);
+  EXPECT_EQ(s.results->revision, s.doc.revision());
+  ASSERT_FALSE(s.mc_history.empty());
+  // The canvas shows more than its background, and each panel paints its rectangle.
+  const auto& l = h.app->layout();
+  const auto& img = h.last;
+  auto distinct = [&](int x0, int y0, int x1, int y1) {
+    std::set<std::uint32_t> colours;
+    for (int y = y0; y < y1; y += 3)
+      for (int x = x0; x < x1; x += 3) {
+        const auto c = img.at(x, y);
+        colours.insert(c.r << 16 | c.g << 8 | c.b);
+      }
+    return colours.size();
+  };
+  EXPECT_GT(distinct(int(l.canvas_pos.x()), int(l.canvas_pos.y()), int(l.canvas_pos.x() + l.canvas_size.x()),
+                     int(l.canvas_pos.y() + l.canvas_size.y())),
+            20u);
+  EXPECT_GT(distinct(0, int(l.menu_h) + 2, int(l.tools_w), h.height / 2), 3u);
+  EXPECT_GT(distinct(h.width - int(l.panel_w), int(l.menu_h) + 2, h.width, h.height / 2), 3u);
+}
+
+TEST(EditorUi, FormationRobotDragKeepsDMinAndUpdatesPinf) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->open(std::string(WAYMARK_SOURCE_DIR) + "/projects/formation-n3.json");
+  auto& s = h.app->state();
+  h.frame();
+  ASSERT_TRUE(s.worker->wait_for(s.doc.revision(), jobs::Stage::formation, 30.0));
+  h.frame();
+  const double trace0 = s.results->formation->trace;
+  s.canvas.tool = canvas::Tool::robot;
+  const auto f = editor::formation_of(s.doc.project());
+  h.drag(f.team.robots[1].position, f.team.robots[2].position);  // onto robot 3
+  const auto g = editor::formation_of(s.doc.project());
+  EXPECT_GE((g.team.robots[1].position - g.team.robots[2].position).norm(), g.team.d_min * 0.999);
+  ASSERT_TRUE(s.worker->wait_for(s.doc.revision(), jobs::Stage::formation, 30.0));
+  h.frame();
+  EXPECT_EQ(s.results->revision, s.doc.revision());
+  EXPECT_NE(s.results->formation->trace, trace0);
+}
+
+}  // namespace
+}  // namespace waymark::testing

@@ -1,0 +1,84 @@
+#pragma once
+// Drives the editor headlessly: frames rendered by OffscreenRenderer over EGL, input fed through ImGui's io.
+#include <imgui.h>
+
+#include <memory>
+
+#include "ui/editor/editor_app.hpp"
+#include "ui/render/offscreen.hpp"
+
+namespace waymark::testing {
+
+struct UiHarness {
+  std::unique_ptr<render::OffscreenRenderer> renderer;
+  std::unique_ptr<editor::EditorApp> app;
+  int width = 1280, height = 800;
+  double t = 0.0;
+  render::Image last;
+
+  // Returns false (test should skip) when no GL context can be had.
+  bool start() {
+    try {
+      render::RenderOptions o;
+      o.backend = render::Backend::egl;
+      o.samples = 1;
+      renderer = std::make_unique<render::OffscreenRenderer>(o);
+    } catch (const std::exception&) {
+      return false;
+    }
+    editor::AppOptions ao;
+    ao.montecarlo_threads = 1;
+    app = std::make_unique<editor::EditorApp>(ao);
+    app->state().settings.montecarlo_episodes = 20;
+    return true;
+  }
+  void frame() {
+    last = renderer->render_frame(width, height, [&] { app->frame(t); });
+    t += 1.0 / 60.0;
+  }
+  template <class F>
+  void with_io(F f) {
+    ImGuiContext* prev = ImGui::GetCurrentContext();
+    ImGui::SetCurrentContext(renderer->imgui_context());
+    f(ImGui::GetIO());
+    ImGui::SetCurrentContext(prev);
+  }
+  void mouse(const ImVec2& p, bool down) {
+    with_io([&](ImGuiIO& io) {
+      io.MousePos = p;
+      io.MouseDown[0] = down;
+    });
+    frame();
+  }
+  void key(int k, bool ctrl = false) {
+    with_io([&](ImGuiIO& io) {
+      io.KeysDown[k] = true;
+      io.KeyCtrl = ctrl;
+    });
+    frame();
+    with_io([&](ImGuiIO& io) {
+      io.KeysDown[k] = false;
+      io.KeyCtrl = false;
+    });
+    frame();
+  }
+  // Screen position of a world point on the canvas (as of the last frame).
+  ImVec2 screen(const Eigen::Vector2d& w) const {
+    const auto px = app->state().canvas.view.to_pixel(w);
+    const auto& l = app->layout();
+    return {l.canvas_pos.x() + static_cast<float>(px.x()), l.canvas_pos.y() + static_cast<float>(px.y())};
+  }
+  void click(const Eigen::Vector2d& w) {
+    mouse(screen(w), false);
+    mouse(screen(w), true);
+    mouse(screen(w), false);
+  }
+  void drag(const Eigen::Vector2d& a, const Eigen::Vector2d& b, int steps = 6) {
+    mouse(screen(a), false);
+    mouse(screen(a), true);
+    for (int i = 1; i <= steps; ++i) mouse(screen(a + (b - a) * (double(i) / steps)), true);
+    mouse(screen(b), false);
+  }
+};
+
+}  // namespace waymark::testing

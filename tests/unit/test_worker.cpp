@@ -1,0 +1,209 @@
+// The editor's background worker: revisions never mix, the last one always arrives, cancellation works
+// mid-stage, explicit jobs report and cancel. Meant to run under ThreadSanitizer too.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <thread>
+
+#include "core/jobs/worker.hpp"
+#include "core/project/project_file.hpp"
+
+namespace waymark::jobs {
+namespace {
+
+project::Project load(const char* name) {
+  return project::load_project(std::string(WAYMARK_SOURCE_DIR) + "/projects/" + name).project;
+}
+
+montecarlo::Settings small_run(std::int64_t episodes = 40) {
+  montecarlo::Settings s;
+  s.episodes = episodes;
+  s.batch = 10;
+  s.threads = 1;
+  return s;
+}
+
+// A snapshot whose content says which revision it is: the name, and one or two trajectories by parity,
+// so a result mixing two revisions shows up as a count mismatch.
+std::shared_ptr<const Snapshot> tagged(const project::Project& base, std::uint64_t revision, std::int64_t episodes) {
+  auto s = std::make_shared<Snapshot>();
+  s->project = base;
+  s->project.name = std::to_string(revision);
+  if (revision % 2 == 0) {
+    auto copy = base.trajectories.front();
+    copy.name += "-copy";
+    for (auto& w : copy.waypoints) w.p.x() += 0.3;
+    s->project.trajectories.push_back(copy);
+  }
+  if (!s->project.landmarks.empty()) s->project.landmarks.front().x += 0.001 * static_cast<double>(revision % 100);
+  s->montecarlo = small_run(episodes);
+  return s;
+}
+
+void expect_consistent(const Results& r) {
+  ASSERT_TRUE(r.snapshot);
+  EXPECT_EQ(r.snapshot->project.name, std::to_string(r.revision));
+  const size_t n = r.snapshot->project.trajectories.size();
+  if (r.analysis) {
+    EXPECT_EQ(r.analysis->trajectories.size(), n);
+  }
+  if (r.montecarlo) {
+    EXPECT_EQ(r.montecarlo->trajectories.size(), n);
+  }
+}
+
+TEST(Worker, PublishesAnalysisThenMonteCarlo) {
+  const auto p = load("t1-figure-eight-range-bearing.json");
+  Worker w;
+  EXPECT_EQ(w.latest(), nullptr);
+  w.submit(tagged(p, 1, 40), 1);
+  ASSERT_TRUE(w.wait_for(1, Stage::done, 60.0));
+  const auto r = w.latest();
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->revision, 1u);
+  EXPECT_EQ(r->stage, Stage::done);
+  ASSERT_TRUE(r->analysis);
+  ASSERT_TRUE(r->montecarlo);
+  EXPECT_EQ(r->montecarlo->episodes_done, 40);
+  EXPECT_TRUE(r->montecarlo->complete());
+  expect_consistent(*r);
+}
+
+TEST(Worker, RapidEditsNeverMixAndTheLastArrives) {
+  const auto p = load("t1-figure-eight-range-bearing.json");
+  Worker w;
+  std::atomic<bool> done{false};
+  std::atomic<int> seen{0};
+  // The UI thread's role: fetch every "frame", never wait, check what it got.
+  std::thread ui([&] {
+    std::uint64_t last = 0;
+    while (!done.load()) {
+      if (auto r = w.latest()) {
+        EXPECT_GE(r->revision, last);  // never goes back to an older revision
+        last = r->revision;
+        expect_consistent(*r);
+        seen.fetch_add(1);
+      }
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+  });
+  const std::uint64_t n = 400;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (std::uint64_t rev = 1; rev <= n; ++rev) {
+    w.submit(tagged(p, rev, 200), rev);
+    std::this_thread::sleep_for(std::chrono::microseconds(2000));  // a few hundred edits per second
+  }
+  const double submit_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_GT(n / submit_s, 100.0);
+  w.submit(tagged(p, n - 5, 200), n - 5);  // an older revision is ignored
+  ASSERT_TRUE(w.wait_for(n, Stage::done, 120.0));
+  done = true;
+  ui.join();
+  const auto r = w.latest();
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->revision, n);
+  EXPECT_EQ(r->stage, Stage::done);
+  ASSERT_TRUE(r->montecarlo);
+  EXPECT_EQ(r->montecarlo->episodes_done, 200);
+  expect_consistent(*r);
+  EXPECT_GT(seen.load(), 0);
+}
+
+TEST(Worker, NewRevisionCancelsMonteCarloMidRun) {
+  const auto p = load("t1-figure-eight-range-bearing.json");
+  Worker w;
+  w.submit(tagged(p, 1, 2'000'000), 1);  // far too long to finish
+  ASSERT_TRUE(w.wait_for(1, Stage::montecarlo, 60.0));
+  // Wait for at least one batch so the cancel lands in the middle of the stage.
+  for (int i = 0; i < 2000; ++i) {
+    auto r = w.latest();
+    if (r && r->montecarlo) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  w.submit(tagged(p, 2, 20), 2);
+  ASSERT_TRUE(w.wait_for(2, Stage::analysing, 30.0));
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_LT(s, 5.0) << "the old revision was not cancelled between batches";
+  ASSERT_TRUE(w.wait_for(2, Stage::done, 60.0));
+  EXPECT_EQ(w.latest()->revision, 2u);
+  expect_consistent(*w.latest());
+}
+
+TEST(Worker, PlacementJobCancelsAndTheLiveRevisionResumes) {
+  auto p = load("t1-figure-eight-range-bearing.json");
+  for (auto& l : p.landmarks) l.fixed = false;
+  Worker w;
+  auto snap = tagged(p, 1, 20);
+  w.submit(snap, 1);
+  placement::Options o;
+  o.threads = 1;
+  ASSERT_TRUE(w.start_placement(snap, 1, o));
+  EXPECT_FALSE(w.start_placement(snap, 1, o)) << "one explicit job at a time";
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  w.cancel_job();
+  std::shared_ptr<const JobResult> jr;
+  for (int i = 0; i < 6000 && !jr; ++i) {
+    jr = w.take_job_result();
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_TRUE(jr);
+  EXPECT_EQ(jr->kind, JobKind::placement);
+  EXPECT_TRUE(jr->cancelled || jr->placement.has_value());
+  EXPECT_FALSE(w.job_running());
+  ASSERT_TRUE(w.wait_for(1, Stage::done, 60.0)) << "the revision cancelled for the job runs again";
+  EXPECT_EQ(w.take_job_result(), nullptr) << "handed over once";
+}
+
+TEST(Worker, PlacementJobFinishes) {
+  auto p = load("t1-figure-eight-range-bearing.json");
+  Worker w;
+  std::shared_ptr<Snapshot> snap = std::make_shared<Snapshot>();
+  snap->project = p;
+  snap->run_montecarlo = false;
+  placement::Options o;
+  o.prune = false;
+  ASSERT_TRUE(w.start_placement(snap, 7, o));
+  std::shared_ptr<const JobResult> jr;
+  for (int i = 0; i < 24000 && !jr; ++i) {
+    jr = w.take_job_result();
+    if (!jr) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_TRUE(jr);
+  EXPECT_EQ(jr->revision, 7u);
+  EXPECT_TRUE(jr->error.empty()) << jr->error;
+  ASSERT_TRUE(jr->placement);
+  EXPECT_FALSE(jr->placement->landmarks.empty());
+}
+
+TEST(Worker, FormationSteadyStateAndEkfCheck) {
+  const auto p = load("formation-n3.json");
+  Worker w;
+  auto snap = std::make_shared<Snapshot>();
+  snap->project = p;
+  w.submit(snap, 1);
+  ASSERT_TRUE(w.wait_for(1, Stage::done, 60.0));
+  const auto r = w.latest();
+  ASSERT_TRUE(r->has_formation);
+  ASSERT_TRUE(r->formation) << r->formation_error;
+  EXPECT_GT(r->formation->trace, 0.0);
+  ASSERT_TRUE(r->ekf);
+  EXPECT_FALSE(r->ekf->trace_P.empty());
+}
+
+TEST(Worker, BadProjectReportsInsteadOfThrowing) {
+  auto p = load("t1-figure-eight-range-bearing.json");
+  p.trajectories.front().waypoints.resize(1);  // fewer than two waypoints
+  Worker w;
+  auto snap = std::make_shared<Snapshot>();
+  snap->project = p;
+  w.submit(snap, 3);
+  ASSERT_TRUE(w.wait_for(3, Stage::done, 30.0));
+  const auto r = w.latest();
+  EXPECT_EQ(r->stage, Stage::failed);
+  EXPECT_FALSE(r->analysis_error.empty());
+}
+
+}  // namespace
+}  // namespace waymark::jobs

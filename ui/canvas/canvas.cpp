@@ -1,0 +1,454 @@
+#include "ui/canvas/canvas.hpp"
+
+#include <GLFW/glfw3.h>  // key codes only: the GLFW backend fills io.KeysDown with them
+#include <imgui.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "ui/canvas/hit_test.hpp"
+#include "ui/editor/edits.hpp"
+#include "ui/render/draw_scene.hpp"
+
+namespace waymark::canvas {
+
+using K = editor::Selection::Kind;
+using V2 = Eigen::Vector2d;
+
+const char* tool_name(Tool t) {
+  switch (t) {
+    case Tool::select: return "Select";
+    case Tool::trajectory: return "Trajectory";
+    case Tool::region_rect: return "Region (rectangle)";
+    case Tool::region_polygon: return "Region (polygon)";
+    case Tool::landmark: return "Landmark";
+    case Tool::allowed: return "Mounting area";
+    case Tool::forbidden: return "Forbidden zone";
+    case Tool::measure: return "Measure";
+    case Tool::robot: return "Formation";
+  }
+  return "?";
+}
+
+void zoom_at(scene::View& v, const V2& pixel, double factor) {
+  const V2 before = v.to_world(pixel);
+  v.px_per_m = std::clamp(v.px_per_m * factor, 0.5, 20000.0);
+  const V2 after = v.to_world(pixel);
+  v.centre += before - after;
+}
+
+namespace {
+
+bool draggable(K k) {
+  return k == K::waypoint || k == K::landmark || k == K::robot || k == K::region_vertex || k == K::allowed_vertex ||
+         k == K::forbidden_vertex || k == K::region || k == K::allowed || k == K::forbidden;
+}
+
+std::string drag_key(const editor::Selection& s) {
+  return "drag:" + std::to_string(static_cast<int>(s.kind)) + ":" + std::to_string(s.index) + ":" + std::to_string(s.sub);
+}
+
+void start_drag(Canvas& c, const editor::Selection& s, const V2& handle, const V2& world) {
+  c.dragging = true;
+  c.drag_target = s;
+  c.drag_offset = handle - world;
+  c.drag_last = world;
+}
+
+// Applies the drag of the current frame as one merged step (the press started it, release ends it).
+void continue_drag(Canvas& c, editor::Document& doc, const V2& world, const CanvasSettings& s) {
+  const auto t = c.drag_target;
+  const V2 to = s.snap ? editor::snap(world + c.drag_offset, s.grid_step) : V2(world + c.drag_offset);
+  const std::string key = drag_key(t);
+  switch (t.kind) {
+    case K::waypoint:
+      doc.edit("Move waypoint", [&](project::Project& p) { editor::move_waypoint(p, t.index, t.sub, to); }, key);
+      break;
+    case K::landmark:
+      doc.edit("Move landmark", [&](project::Project& p) { editor::move_landmark(p, t.index, to); }, key);
+      break;
+    case K::robot:
+      doc.edit("Move robot", [&](project::Project& p) { editor::move_robot(p, t.index, to); }, key);
+      break;
+    case K::region_vertex:
+    case K::allowed_vertex:
+    case K::forbidden_vertex:
+      doc.edit("Move corner", [&](project::Project& p) { editor::move_vertex(p, t.kind, t.index, t.sub, to); }, key);
+      break;
+    case K::region:
+    case K::allowed:
+    case K::forbidden: {
+      const V2 delta = world - c.drag_last;
+      c.drag_last = world;
+      doc.edit("Move area", [&](project::Project& p) { editor::translate_polygon(p, t.kind, t.index, delta); }, key);
+      break;
+    }
+    default: break;
+  }
+}
+
+void finish_polygon(Canvas& c, editor::Document& doc, const CanvasSettings& s) {
+  if (c.polygon.size() >= 3) {
+    const auto poly = c.polygon;
+    const Tool tool = c.tool;
+    doc.edit(tool == Tool::region_polygon ? "Add region" : tool == Tool::allowed ? "Add mounting area" : "Add forbidden zone",
+             [&](project::Project& p) {
+               if (tool == Tool::region_polygon) {
+                 doc.selection = editor::Selection::of(K::region, editor::add_polygon_region(p, poly, s.region_d_max));
+               } else if (tool == Tool::allowed) {
+                 p.mounting.allowed.push_back(poly);
+                 doc.selection = editor::Selection::of(K::allowed, static_cast<int>(p.mounting.allowed.size()) - 1);
+               } else {
+                 p.mounting.forbidden.push_back(poly);
+                 doc.selection = editor::Selection::of(K::forbidden, static_cast<int>(p.mounting.forbidden.size()) - 1);
+               }
+             });
+  }
+  c.polygon.clear();
+}
+
+void press(Canvas& c, editor::Document& doc, const V2& world, double tol, const CanvasSettings& s) {
+  const auto& p = doc.project();
+  const Hit hit = hit_test(p, world, tol, c.tool == Tool::robot);
+  const V2 pos = s.snap ? editor::snap(world, s.grid_step) : world;
+  switch (c.tool) {
+    case Tool::select:
+      doc.selection = hit.what;
+      if (draggable(hit.what.kind)) start_drag(c, hit.what, hit.handle, world);
+      break;
+    case Tool::trajectory: {
+      if (hit.what.kind == K::waypoint) {
+        const auto& t = p.trajectories[hit.what.index];
+        if (hit.what.index == c.active_trajectory && hit.what.sub == 0 && t.waypoints.size() >= 3 && !t.closed) {
+          const int ti = hit.what.index;
+          doc.edit("Close loop", [&](project::Project& q) { q.trajectories[ti].closed = true; });
+          c.active_trajectory = -1;
+          break;
+        }
+        doc.selection = hit.what;
+        c.active_trajectory = hit.what.index;
+        start_drag(c, hit.what, hit.handle, world);
+        break;
+      }
+      if (hit.what.kind == K::trajectory) {  // a click on a segment inserts a corner there
+        const int ti = hit.what.index, seg = hit.what.sub;
+        const auto sel = editor::Selection::of(K::waypoint, ti, seg + 1);
+        doc.selection = sel;
+        doc.edit("Insert waypoint", [&](project::Project& q) { editor::insert_waypoint(q, ti, seg, pos); }, drag_key(sel));
+        c.active_trajectory = ti;
+        start_drag(c, sel, pos, world);
+        break;
+      }
+      editor::Selection sel;
+      if (c.active_trajectory >= 0 && c.active_trajectory < static_cast<int>(p.trajectories.size()) &&
+          !p.trajectories[c.active_trajectory].closed) {
+        const int ti = c.active_trajectory;
+        sel = editor::Selection::of(K::waypoint, ti, static_cast<int>(p.trajectories[ti].waypoints.size()));
+        doc.selection = sel;
+        doc.edit("Add waypoint", [&](project::Project& q) { editor::add_waypoint(q, ti, pos); }, drag_key(sel));
+      } else {
+        const int ti = static_cast<int>(p.trajectories.size());
+        sel = editor::Selection::of(K::waypoint, ti, 0);
+        doc.selection = sel;
+        // A path of one point is not analysable yet; the worker reports it until the second click.
+        doc.edit("New trajectory", [&](project::Project& q) { editor::add_trajectory(q, pos); }, drag_key(sel));
+        c.active_trajectory = ti;
+      }
+      start_drag(c, sel, pos, world);
+      break;
+    }
+    case Tool::landmark:
+      if (hit.what.kind == K::landmark) {
+        doc.selection = hit.what;
+        start_drag(c, hit.what, hit.handle, world);
+      } else {
+        const auto sel = editor::Selection::of(K::landmark, static_cast<int>(p.landmarks.size()));
+        doc.selection = sel;
+        doc.edit("Add landmark", [&](project::Project& q) { editor::add_landmark(q, pos, s.new_landmark_fixed); },
+                 drag_key(sel));
+        start_drag(c, sel, pos, world);
+      }
+      break;
+    case Tool::region_rect:
+    case Tool::measure:
+      c.drag_start = c.drag_now = pos;
+      if (c.tool == Tool::measure) c.measure_a = c.measure_b = pos;
+      break;
+    case Tool::region_polygon:
+    case Tool::allowed:
+    case Tool::forbidden:
+      if (c.polygon.size() >= 3 && (c.polygon.front() - world).norm() <= tol)
+        finish_polygon(c, doc, s);
+      else
+        c.polygon.push_back(pos);
+      break;
+    case Tool::robot:
+      if (hit.what.kind == K::robot) {
+        if (ImGui::GetIO().KeyShift && c.edge_from >= 0 && c.edge_from != hit.what.index) {
+          const int i = c.edge_from, j = hit.what.index;
+          doc.edit("Toggle edge", [&](project::Project& q) { editor::toggle_edge(q, i, j); });
+        } else {
+          doc.selection = hit.what;
+          c.edge_from = hit.what.index;
+          start_drag(c, hit.what, hit.handle, world);
+        }
+      } else {
+        doc.selection = {};
+        c.edge_from = -1;
+      }
+      break;
+  }
+}
+
+void release(Canvas& c, editor::Document& doc, const CanvasSettings& s) {
+  if (c.tool == Tool::region_rect && c.drag_start && c.drag_now) {
+    const V2 a = *c.drag_start, b = *c.drag_now;
+    if (std::abs(a.x() - b.x()) > 1e-3 && std::abs(a.y() - b.y()) > 1e-3)
+      doc.edit("Add region", [&](project::Project& q) {
+        doc.selection = editor::Selection::of(K::region, editor::add_rect_region(q, a, b, s.region_d_max));
+      });
+  }
+  c.drag_start.reset();
+  c.drag_now.reset();
+  c.dragging = false;
+  doc.end_merge();
+}
+
+void keys(Canvas& c, editor::Document& doc, const CanvasSettings& s) {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput || io.KeyCtrl) return;
+  if (ImGui::IsKeyPressed(GLFW_KEY_F, false)) c.fit();
+  if (ImGui::IsKeyPressed(GLFW_KEY_DELETE, false) || ImGui::IsKeyPressed(GLFW_KEY_BACKSPACE, false)) {
+    const auto sel = doc.selection;
+    if (!c.polygon.empty()) {
+      c.polygon.pop_back();
+    } else if (!sel.empty()) {
+      doc.edit("Delete", [&](project::Project& q) { editor::delete_selected(q, sel); });
+      doc.selection = {};
+    }
+  }
+  if (ImGui::IsKeyPressed(GLFW_KEY_ENTER, false)) {
+    if (!c.polygon.empty()) finish_polygon(c, doc, s);
+    c.active_trajectory = -1;
+  }
+  if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) {
+    // Esc steps back one level: the shape being drawn, then the active path, then the selection.
+    if (!c.polygon.empty() || c.measure_a) {
+      c.polygon.clear();
+      c.measure_a.reset();
+      c.measure_b.reset();
+    } else if (c.active_trajectory >= 0) {
+      c.active_trajectory = -1;
+    } else {
+      doc.selection = {};
+      c.edge_from = -1;
+    }
+  }
+}
+
+// Handles of the selection and the previews of the tool in use, over the scene.
+void draw_overlay(const Canvas& c, const editor::Document& doc, ImDrawList* dl, const ImVec2& origin, float ui) {
+  const auto& v = c.view;
+  auto px = [&](const V2& w) {
+    const V2 q = v.to_pixel(w);
+    return ImVec2(origin.x + static_cast<float>(q.x()), origin.y + static_cast<float>(q.y()));
+  };
+  const ImU32 accent = IM_COL32(255, 140, 0, 255), white = IM_COL32(255, 255, 255, 255);
+  auto handle = [&](const V2& w, bool strong) {
+    const ImVec2 q = px(w);
+    const float h = (strong ? 5.0f : 3.5f) * ui;
+    dl->AddRectFilled(ImVec2(q.x - h, q.y - h), ImVec2(q.x + h, q.y + h), strong ? accent : white);
+    dl->AddRect(ImVec2(q.x - h, q.y - h), ImVec2(q.x + h, q.y + h), accent, 0.0f, 0, 1.5f * ui);
+  };
+  const auto& p = doc.project();
+  const auto& s = doc.selection;
+  auto poly_handles = [&](const model::Polygon* poly, int strong) {
+    if (!poly) return;
+    for (size_t i = 0; i < poly->size(); ++i) {
+      dl->AddLine(px((*poly)[i]), px((*poly)[(i + 1) % poly->size()]), accent, 1.5f * ui);
+      handle((*poly)[i], static_cast<int>(i) == strong);
+    }
+  };
+  switch (s.kind) {
+    case K::trajectory:
+    case K::waypoint:
+      if (s.index >= 0 && s.index < static_cast<int>(p.trajectories.size())) {
+        const auto& w = p.trajectories[s.index].waypoints;
+        for (size_t i = 0; i < w.size(); ++i) handle(w[i].p, s.kind == K::waypoint && static_cast<int>(i) == s.sub);
+      }
+      break;
+    case K::landmark:
+      if (s.index >= 0 && s.index < static_cast<int>(p.landmarks.size())) {
+        const ImVec2 q = px(p.landmarks[s.index].position());
+        dl->AddCircle(q, 11.0f * ui, accent, 24, 2.0f * ui);
+      }
+      break;
+    case K::region:
+    case K::region_vertex:
+    case K::allowed:
+    case K::allowed_vertex:
+    case K::forbidden:
+    case K::forbidden_vertex: {
+      auto copy = p;
+      poly_handles(editor::polygon_of(copy, s.kind, s.index), s.sub);
+      break;
+    }
+    case K::robot:
+      if (editor::has_formation(p)) {
+        try {
+          const auto f = editor::formation_of(p);
+          if (s.index >= 0 && s.index < f.team.size()) {
+            const ImVec2 q = px(f.team.robots[s.index].position);
+            dl->AddCircle(q, 14.0f * ui, accent, 32, 2.0f * ui);
+            // d_min disc: how close the others may come.
+            dl->AddCircle(q, static_cast<float>(f.team.d_min * v.px_per_m), IM_COL32(255, 140, 0, 110), 64, 1.0f * ui);
+          }
+        } catch (const std::exception&) {
+        }
+      }
+      break;
+    default: break;
+  }
+  // The path the trajectory tool extends.
+  if (c.tool == Tool::trajectory && c.active_trajectory >= 0 && c.active_trajectory < static_cast<int>(p.trajectories.size()) &&
+      c.cursor && !p.trajectories[c.active_trajectory].waypoints.empty() && !p.trajectories[c.active_trajectory].closed)
+    dl->AddLine(px(p.trajectories[c.active_trajectory].waypoints.back().p), px(*c.cursor), IM_COL32(255, 140, 0, 160),
+                1.5f * ui);
+  if (!c.polygon.empty()) {
+    for (size_t i = 0; i + 1 < c.polygon.size(); ++i) dl->AddLine(px(c.polygon[i]), px(c.polygon[i + 1]), accent, 2.0f * ui);
+    if (c.cursor) dl->AddLine(px(c.polygon.back()), px(*c.cursor), IM_COL32(255, 140, 0, 150), 1.5f * ui);
+    for (const auto& q : c.polygon) handle(q, false);
+  }
+  if (c.tool == Tool::region_rect && c.drag_start && c.drag_now) {
+    dl->AddRectFilled(px(*c.drag_start), px(*c.drag_now), IM_COL32(255, 140, 0, 50));
+    dl->AddRect(px(*c.drag_start), px(*c.drag_now), accent, 0.0f, 0, 2.0f * ui);
+  }
+  if (c.measure_a && c.measure_b) {
+    const ImVec2 a = px(*c.measure_a), b = px(*c.measure_b);
+    dl->AddLine(a, b, IM_COL32(20, 20, 20, 255), 2.0f * ui);
+    dl->AddCircleFilled(a, 3.0f * ui, IM_COL32(20, 20, 20, 255));
+    dl->AddCircleFilled(b, 3.0f * ui, IM_COL32(20, 20, 20, 255));
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.3f m", (*c.measure_b - *c.measure_a).norm());
+    const ImVec2 mid((a.x + b.x) / 2 + 8 * ui, (a.y + b.y) / 2 - 18 * ui);
+    const ImVec2 ts = ImGui::CalcTextSize(buf);
+    dl->AddRectFilled(mid, ImVec2(mid.x + ts.x + 6, mid.y + ts.y + 2), IM_COL32(255, 255, 255, 220));
+    dl->AddText(ImVec2(mid.x + 3, mid.y + 1), IM_COL32(20, 20, 20, 255), buf);
+  }
+  if (c.locate) {
+    const ImVec2 q = px(*c.locate);
+    dl->AddCircle(q, 12.0f * ui, IM_COL32(200, 0, 200, 255), 24, 2.5f * ui);
+    dl->AddLine(ImVec2(q.x - 18 * ui, q.y), ImVec2(q.x + 18 * ui, q.y), IM_COL32(200, 0, 200, 255), 1.5f * ui);
+    dl->AddLine(ImVec2(q.x, q.y - 18 * ui), ImVec2(q.x, q.y + 18 * ui), IM_COL32(200, 0, 200, 255), 1.5f * ui);
+  }
+}
+
+void refresh_scene(Canvas& c, const editor::Document& doc, const jobs::Results* results, const CanvasSettings& s) {
+  const bool same_view = c.scene_view.centre == c.view.centre && c.scene_view.px_per_m == c.view.px_per_m &&
+                         c.scene_view.width == c.view.width && c.scene_view.height == c.view.height;
+  if (same_view && c.scene_revision == doc.revision() && c.scene_results == results && c.scene_layers == s.layers &&
+      c.scene_every == s.ellipse_every)
+    return;
+  scene::BuildOptions bo;
+  bo.ellipse_every = s.ellipse_every;
+  bo.px = s.ui_scale;
+  bo.grid_everywhere = true;
+  c.scene = build_canvas_scene(doc.project(), doc.revision(), results, c.view, s.layers, bo);
+  c.scene_view = c.view;
+  c.scene_revision = doc.revision();
+  c.scene_results = results;
+  c.scene_layers = s.layers;
+  c.scene_every = s.ellipse_every;
+}
+
+}  // namespace
+
+void draw_canvas(Canvas& c, editor::Document& doc, const jobs::Results* results, const CanvasSettings& s,
+                 Eigen::Vector2f size) {
+  ImGuiIO& io = ImGui::GetIO();
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  const ImVec2 sz(std::max(size.x(), 16.0f), std::max(size.y(), 16.0f));
+  ImGui::InvisibleButton("##canvas", sz,
+                         ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                             ImGuiButtonFlags_MouseButtonMiddle);
+  const bool hovered = ImGui::IsItemHovered();
+  c.view.width = static_cast<int>(sz.x);
+  c.view.height = static_cast<int>(sz.y);
+  if (c.fit_pending) {
+    const auto rect = scene::content_bounds(canvas_input(doc.project(), nullptr, false));
+    c.view = scene::View::fit(rect, c.view.width, c.view.height, 40.0 * s.ui_scale);
+    c.fit_pending = false;
+  }
+  const V2 mouse_px(io.MousePos.x - origin.x, io.MousePos.y - origin.y);
+  const V2 world = c.view.to_world(mouse_px);
+  c.cursor = hovered ? std::optional<V2>(world) : std::nullopt;
+
+  // Pan: middle or right drag, or space + left drag.
+  const bool space = ImGui::IsKeyDown(GLFW_KEY_SPACE) && !io.WantTextInput;
+  if (hovered && (ImGui::IsMouseClicked(ImGuiMouseButton_Middle) || ImGui::IsMouseClicked(ImGuiMouseButton_Right) ||
+                  (space && ImGui::IsMouseClicked(ImGuiMouseButton_Left))))
+    c.panning = true;
+  if (c.panning) {
+    if (ImGui::IsMouseDown(ImGuiMouseButton_Middle) || ImGui::IsMouseDown(ImGuiMouseButton_Right) ||
+        ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+      c.view.centre += V2(-io.MouseDelta.x, io.MouseDelta.y) / c.view.px_per_m;
+    } else {
+      c.panning = false;
+    }
+  }
+  if (hovered && io.MouseWheel != 0.0f) zoom_at(c.view, mouse_px, std::pow(1.2, static_cast<double>(io.MouseWheel)));
+
+  // Tools.
+  const double tol = 8.0 * s.ui_scale / c.view.px_per_m;
+  if (!c.panning && hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) press(c, doc, world, tol, s);
+  if (!c.panning && ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+    if (c.dragging && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 1.0f)) continue_drag(c, doc, world, s);
+    if (c.drag_start) {
+      c.drag_now = s.snap ? editor::snap(world, s.grid_step) : world;
+      if (c.tool == Tool::measure) c.measure_b = c.drag_now;
+    }
+  }
+  if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && (c.dragging || c.drag_start)) release(c, doc, s);
+  if (hovered && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) && c.polygon.size() >= 4) {
+    c.polygon.pop_back();  // the second click of the double click added a corner already
+    finish_polygon(c, doc, s);
+  }
+  if (ImGui::IsWindowFocused() || hovered) keys(c, doc, s);
+
+  // Draw: the current scene, the older revision's results dimmed between the areas and the paths.
+  refresh_scene(c, doc, results, s);
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->PushClipRect(origin, ImVec2(origin.x + sz.x, origin.y + sz.y), true);
+  const auto bg = c.scene.current.background;
+  dl->AddRectFilled(origin, ImVec2(origin.x + sz.x, origin.y + sz.y), IM_COL32(bg.r, bg.g, bg.b, 255));
+  render::DrawOptions o;
+  o.origin = origin;
+  o.background = false;
+  bool stale_drawn = false;
+  for (const auto& layer : c.scene.current.layers) {
+    if (!stale_drawn && c.scene.has_stale && layer.id >= scene::LayerId::trajectories) {
+      render::DrawOptions dim = o;
+      dim.alpha = s.stale_alpha;
+      for (const auto& sl : c.scene.stale.layers) render::draw_layer(dl, sl, c.view, dim);
+      stale_drawn = true;
+    }
+    render::draw_layer(dl, layer, c.view, o);
+  }
+  if (!stale_drawn && c.scene.has_stale) {
+    render::DrawOptions dim = o;
+    dim.alpha = s.stale_alpha;
+    for (const auto& sl : c.scene.stale.layers) render::draw_layer(dl, sl, c.view, dim);
+  }
+  draw_overlay(c, doc, dl, origin, s.ui_scale);
+  if (c.cursor) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "x %.3f m  y %.3f m", c.cursor->x(), c.cursor->y());
+    const ImVec2 at(origin.x + 8 * s.ui_scale, origin.y + sz.y - ImGui::GetTextLineHeight() - 6 * s.ui_scale);
+    const ImVec2 ts = ImGui::CalcTextSize(buf);
+    dl->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + ts.x + 4, at.y + ts.y + 2), IM_COL32(255, 255, 255, 210));
+    dl->AddText(at, IM_COL32(30, 30, 30, 255), buf);
+  }
+  dl->PopClipRect();
+}
+
+}  // namespace waymark::canvas

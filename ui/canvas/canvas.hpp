@@ -1,0 +1,68 @@
+#pragma once
+// The canvas: pan/zoom view of the scene and the editing tools. Drawn inside the current ImGui window
+// with an invisible button covering it, so ImGui's own hover and active logic decides who gets the mouse.
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/jobs/worker.hpp"
+#include "core/scene/layers.hpp"
+#include "core/scene/view.hpp"
+#include "ui/canvas/canvas_scene.hpp"
+#include "ui/editor/document.hpp"
+
+namespace waymark::canvas {
+
+enum class Tool { select, trajectory, region_rect, region_polygon, landmark, allowed, forbidden, measure, robot };
+const char* tool_name(Tool t);
+
+struct CanvasSettings {
+  bool snap = false;
+  double grid_step = 0.5;    // m
+  double region_d_max = 0.2;  // the region tool's d_max: the pick and place preset by default
+  bool new_landmark_fixed = false;
+  int ellipse_every = 10;
+  scene::LayerSet layers = scene::LayerSet::defaults().set(scene::LayerId::title, false);
+  float ui_scale = 1.0f;
+  float stale_alpha = 0.35f;  // results of an older revision
+};
+
+struct Canvas {
+  Tool tool = Tool::select;
+  scene::View view;
+  bool fit_pending = true;  // fit on the next frame (first frame, F, a newly opened file)
+  int active_trajectory = -1;             // the path the trajectory tool extends
+  std::vector<Eigen::Vector2d> polygon;   // a polygon being drawn (region, mounting area, forbidden zone)
+  std::optional<Eigen::Vector2d> drag_start, drag_now;  // rectangle and measuring tool
+  std::optional<Eigen::Vector2d> measure_a, measure_b;
+  bool dragging = false;                  // moving a handle
+  editor::Selection drag_target;
+  Eigen::Vector2d drag_offset{0, 0};      // handle minus cursor at press
+  Eigen::Vector2d drag_last{0, 0};        // last cursor (world), for moving whole polygons
+  bool panning = false;
+  int edge_from = -1;                     // formation: the robot an edge starts at
+  std::optional<Eigen::Vector2d> cursor;  // world position under the mouse (for the status bar)
+  std::optional<Eigen::Vector2d> locate;  // a point a plot asks to show (hover-to-locate)
+  std::string hint;                       // one line about what the tool does next
+
+  // Scene cache: rebuilt when the view, the document or the results change.
+  CanvasScene scene;
+  std::uint64_t scene_revision = 0;
+  const void* scene_results = nullptr;
+  scene::View scene_view;
+  scene::LayerSet scene_layers;
+  int scene_every = 0;
+
+  void fit() { fit_pending = true; }
+};
+
+// Draws the canvas in a region of `size` at the cursor position of the current window and handles its
+// input. `results`: the newest the worker published (may be older than the document).
+void draw_canvas(Canvas& c, editor::Document& doc, const jobs::Results* results, const CanvasSettings& s,
+                 Eigen::Vector2f size);
+
+// Zoom by `factor` keeping the world point under `pixel` fixed.
+void zoom_at(scene::View& v, const Eigen::Vector2d& pixel, double factor);
+
+}  // namespace waymark::canvas

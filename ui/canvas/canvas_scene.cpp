@@ -1,0 +1,64 @@
+#include "ui/canvas/canvas_scene.hpp"
+
+#include "ui/editor/edits.hpp"
+
+namespace waymark::canvas {
+
+scene::FormationInput formation_input(const formation::Team& team, const formation::SteadyState* P, double p) {
+  scene::FormationInput f;
+  for (int i = 0; i < team.size(); ++i) {
+    scene::FormationRobot r;
+    r.id = team.robots[i].id;
+    r.position = team.robots[i].position;
+    r.absolute_sensor = team.robots[i].sigma_alpha.has_value();
+    if (P && P->P_inf.rows() == 2 * team.size()) r.P = P->block(i);
+    f.robots.push_back(r);
+  }
+  if (P)
+    for (const auto& e : P->edges) f.edges.emplace_back(e.i, e.j);
+  f.p = p;
+  f.heading = team.motion.phi_o;
+  f.trace_P = P ? P->trace : -1.0;
+  f.d_min = team.d_min;
+  return f;
+}
+
+scene::SceneInput canvas_input(const project::Project& p, const jobs::Results* r, bool with_results) {
+  const estimation::ProjectAnalysis* analysis = with_results && r ? r->analysis.get() : nullptr;
+  scene::SceneInput in = scene::input_from_project(p, analysis);
+  if (with_results && r && r->montecarlo) {
+    scene::MonteCarloSummary mc;
+    mc.p_mc = r->montecarlo->p_mc;
+    mc.interval = Eigen::Vector2d(r->montecarlo->interval.lo, r->montecarlo->interval.hi);
+    mc.episodes = r->montecarlo->episodes_done;
+    in.montecarlo = mc;
+  }
+  if (with_results && r && r->team) {
+    in.formation = formation_input(*r->team, r->formation.get(), p.p_min);
+  } else if (editor::has_formation(p)) {
+    try {
+      in.formation = formation_input(editor::formation_of(p).team, nullptr, p.p_min);
+    } catch (const std::exception&) {
+    }
+  }
+  return in;
+}
+
+CanvasScene build_canvas_scene(const project::Project& p, std::uint64_t revision, const jobs::Results* results,
+                               const scene::View& view, const scene::LayerSet& layers, const scene::BuildOptions& bo) {
+  CanvasScene out;
+  const bool fresh = results && results->revision == revision;
+  if (fresh || !results) {
+    out.current = scene::build_scene(canvas_input(p, results, true), view, layers, bo);
+    return out;
+  }
+  out.current = scene::build_scene(canvas_input(p, results, false), view, layers, bo);
+  scene::LayerSet only;
+  for (auto id : {scene::LayerId::ellipses, scene::LayerId::failures, scene::LayerId::formation})
+    if (layers.has(id)) only.set(id);
+  out.stale = scene::build_scene(canvas_input(results->snapshot->project, results, true), view, only, bo);
+  out.has_stale = true;
+  return out;
+}
+
+}  // namespace waymark::canvas

@@ -1,0 +1,58 @@
+#include "ui/canvas/hit_test.hpp"
+
+#include "core/model/geometry.hpp"
+#include "ui/editor/edits.hpp"
+
+namespace waymark::canvas {
+
+using K = editor::Selection::Kind;
+
+Hit hit_test(const project::Project& p, const Eigen::Vector2d& at, double tolerance, bool formation_mode) {
+  Hit best;
+  double best_d = tolerance;
+  auto consider = [&](const Eigen::Vector2d& pos, editor::Selection s) {
+    const double d = (pos - at).norm();
+    if (d <= best_d) best_d = d, best = {s, pos};
+  };
+  if (formation_mode) {
+    if (editor::has_formation(p)) {
+      try {
+        const auto f = editor::formation_of(p);
+        for (int i = 0; i < f.team.size(); ++i) consider(f.team.robots[i].position, editor::Selection::of(K::robot, i));
+      } catch (const std::exception&) {
+      }
+    }
+    return best;
+  }
+  // Handles first: a corner or a waypoint wins over the line or area it belongs to.
+  for (int i = 0; i < static_cast<int>(p.landmarks.size()); ++i)
+    consider(p.landmarks[i].position(), editor::Selection::of(K::landmark, i));
+  for (int t = 0; t < static_cast<int>(p.trajectories.size()); ++t)
+    for (int w = 0; w < static_cast<int>(p.trajectories[t].waypoints.size()); ++w)
+      consider(p.trajectories[t].waypoints[w].p, editor::Selection::of(K::waypoint, t, w));
+  auto corners = [&](const std::vector<model::Polygon>& polys, K kind) {
+    for (int i = 0; i < static_cast<int>(polys.size()); ++i)
+      for (int v = 0; v < static_cast<int>(polys[i].size()); ++v) consider(polys[i][v], editor::Selection::of(kind, i, v));
+  };
+  std::vector<model::Polygon> region_polys;
+  for (const auto& r : p.regions) region_polys.push_back(r.polygon);
+  corners(region_polys, K::region_vertex);
+  corners(p.mounting.allowed, K::allowed_vertex);
+  corners(p.mounting.forbidden, K::forbidden_vertex);
+  if (!best.what.empty()) return best;
+
+  for (int t = 0; t < static_cast<int>(p.trajectories.size()); ++t) {
+    const int seg = editor::nearest_segment(p.trajectories[t], at, tolerance);
+    if (seg >= 0) return {editor::Selection::of(K::trajectory, t, seg), at};
+  }
+  // Areas last, the smallest kind of thing on top: forbidden zones, then regions, then mounting areas.
+  for (int i = static_cast<int>(p.mounting.forbidden.size()) - 1; i >= 0; --i)
+    if (model::contains(p.mounting.forbidden[i], at)) return {editor::Selection::of(K::forbidden, i), at};
+  for (int i = static_cast<int>(p.regions.size()) - 1; i >= 0; --i)
+    if (model::contains(p.regions[i].polygon, at)) return {editor::Selection::of(K::region, i), at};
+  for (int i = static_cast<int>(p.mounting.allowed.size()) - 1; i >= 0; --i)
+    if (model::contains(p.mounting.allowed[i], at)) return {editor::Selection::of(K::allowed, i), at};
+  return best;
+}
+
+}  // namespace waymark::canvas

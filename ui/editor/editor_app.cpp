@@ -1,0 +1,373 @@
+#include "ui/editor/editor_app.hpp"
+
+#include <GLFW/glfw3.h>  // key codes only
+#include <imgui.h>
+
+#include <thread>
+
+#include "core/error.hpp"
+#include "ui/editor/edits.hpp"
+#include "ui/panels/panels.hpp"
+
+namespace waymark::editor {
+
+void notify(EditorState& s, std::string text, bool error) {
+  s.message = std::move(text);
+  s.message_is_error = error;
+}
+
+EditorApp::EditorApp(const AppOptions& o) {
+  state_.settings_path = o.settings_path;
+  if (!o.settings_path.empty()) {
+    std::string warning;
+    state_.settings = load_settings(o.settings_path, &warning);
+    if (!warning.empty()) notify(state_, warning, true);
+  }
+  if (!o.recovery_path.empty()) {
+    state_.recovery = Autosave::find(o.recovery_path);
+    state_.autosave.emplace(o.recovery_path, o.autosave_interval_s);
+  }
+  const int hw = static_cast<int>(std::thread::hardware_concurrency());
+  state_.montecarlo_threads = o.montecarlo_threads > 0 ? o.montecarlo_threads : std::max(1, hw - 1);
+  auto& cs = state_.canvas_settings;
+  cs.snap = state_.settings.snap;
+  cs.grid_step = state_.settings.grid_step;
+  cs.ellipse_every = state_.settings.ellipse_every;
+  cs.layers.set(scene::LayerId::fov, state_.settings.show_fov);
+  state_.placement.threads = state_.montecarlo_threads;
+  state_.worker = std::make_unique<jobs::Worker>();
+}
+
+EditorApp::~EditorApp() { shutdown(); }
+
+void EditorApp::shutdown() {
+  if (shut_down_) return;
+  shut_down_ = true;
+  state_.worker.reset();  // cancels and joins before the state it reads goes
+  // A clean quit: keep the recovery file only while it still holds changes the user was never asked about.
+  if (state_.autosave && !state_.recovery) state_.autosave->clear();
+  if (!state_.settings_path.empty()) {
+    auto& st = state_.settings;
+    st.snap = state_.canvas_settings.snap;
+    st.grid_step = state_.canvas_settings.grid_step;
+    st.ellipse_every = state_.canvas_settings.ellipse_every;
+    st.show_fov = state_.canvas_settings.layers.has(scene::LayerId::fov);
+    try {
+      save_settings(st, state_.settings_path);
+    } catch (const std::exception&) {
+    }
+  }
+}
+
+void EditorApp::open(const std::filesystem::path& path) {
+  state_.doc.open(path);
+  add_recent(state_.settings, path);
+  state_.settings.last_directory = std::filesystem::absolute(path).parent_path().string();
+  state_.canvas.fit();
+  state_.canvas.active_trajectory = -1;
+  state_.canvas.polygon.clear();
+  state_.mc_history.clear();
+}
+
+void EditorApp::set_ui_scale(float s) {
+  state_.ui_scale = s;
+  state_.canvas_settings.ui_scale = s;
+}
+
+void EditorApp::request_quit() {
+  if (!state_.doc.dirty()) {
+    state_.quit = true;
+    return;
+  }
+  state_.confirm_discard = true;
+  state_.after_discard = [this] { state_.quit = true; };
+}
+
+// Hands the document to the worker when it changed and picks up what the worker published.
+// Never blocks: latest() and take_job_result() only copy a pointer under a short-held lock.
+void EditorApp::sync_worker() {
+  auto& s = state_;
+  if (s.doc.revision() != s.submitted) {
+    auto snap = std::make_shared<jobs::Snapshot>();
+    snap->project = s.doc.project();
+    montecarlo::Settings mc;
+    try {
+      std::vector<std::string> warnings;
+      mc = montecarlo::read_settings(s.doc.project().montecarlo, s.doc.project().name, &warnings);
+    } catch (const std::exception&) {
+    }
+    mc.episodes = s.settings.montecarlo_episodes > 0 ? s.settings.montecarlo_episodes : mc.episodes;
+    mc.threads = s.montecarlo_threads;
+    snap->montecarlo = mc;
+    snap->run_montecarlo = s.settings.montecarlo_episodes > 0;
+    s.worker->submit(std::move(snap), s.doc.revision());
+    s.submitted = s.doc.revision();
+  }
+  if (auto r = s.worker->latest(); r != s.results) {
+    s.results = r;
+    if (r && r->revision != s.mc_history_revision) {
+      s.mc_history.clear();
+      s.mc_history_revision = r->revision;
+    }
+    if (r && r->montecarlo && (s.mc_history.empty() || s.mc_history.back().episodes < r->montecarlo->episodes_done))
+      s.mc_history.push_back({static_cast<double>(r->montecarlo->episodes_done), r->montecarlo->p_mc,
+                              r->montecarlo->interval.lo, r->montecarlo->interval.hi});
+  }
+  if (auto job = s.worker->take_job_result()) {
+    s.job_progress.reset();
+    if (job->cancelled) {
+      notify(s, "cancelled");
+    } else if (!job->error.empty()) {
+      notify(s, job->error, true);
+    } else if (job->placement) {
+      const auto landmarks = job->placement->landmarks;
+      s.doc.edit("Auto-place", [&](project::Project& p) { p.landmarks = landmarks; });
+      notify(s, std::to_string(job->placement->placed_count) + " landmarks placed" +
+                    (job->placement->valid ? "; the guarantee holds" : "; the guarantee does not hold everywhere") +
+                    (job->placement->infeasible ? " (" + job->placement->infeasible->message + ")" : ""),
+             !job->placement->valid);
+    } else if (job->formation) {
+      const auto team = job->formation->team;
+      s.doc.edit("Optimise formation", [&](project::Project& p) {
+        auto f = formation_of(p);
+        f.team.set_positions(team.stacked_positions());
+        set_formation(p, f);
+      });
+      notify(s, "formation optimised: trace(P_inf) " + std::to_string(job->formation->trace));
+    }
+  }
+}
+
+void EditorApp::shortcuts() {
+  auto& s = state_;
+  const ImGuiIO& io = ImGui::GetIO();
+  if (!io.KeyCtrl || io.WantTextInput) return;
+  if (ImGui::IsKeyPressed(GLFW_KEY_Z, true)) {
+    if (io.KeyShift)
+      s.doc.redo();
+    else
+      s.doc.undo();
+  }
+  if (ImGui::IsKeyPressed(GLFW_KEY_Y, true)) s.doc.redo();
+  if (ImGui::IsKeyPressed(GLFW_KEY_S, false)) {
+    if (s.doc.path().empty() || io.KeyShift) {
+      panels::open_file_browser(s, true);
+    } else {
+      try {
+        s.doc.save();
+        if (s.autosave) s.autosave->clear();
+        notify(s, "saved " + s.doc.path().string());
+      } catch (const std::exception& e) {
+        notify(s, e.what(), true);
+      }
+    }
+  }
+  if (ImGui::IsKeyPressed(GLFW_KEY_O, false)) {
+    auto go = [this] { panels::open_file_browser(state_, false); };
+    if (s.doc.dirty()) {
+      s.confirm_discard = true;
+      s.after_discard = go;
+    } else {
+      go();
+    }
+  }
+  if (ImGui::IsKeyPressed(GLFW_KEY_N, false)) {
+    auto go = [this] {
+      state_.doc.new_project();
+      state_.canvas.fit();
+    };
+    if (s.doc.dirty()) {
+      s.confirm_discard = true;
+      s.after_discard = go;
+    } else {
+      go();
+    }
+  }
+}
+
+void EditorApp::menu_bar() {
+  auto& s = state_;
+  if (!ImGui::BeginMainMenuBar()) return;
+  layout_.menu_h = ImGui::GetWindowSize().y;
+  if (ImGui::BeginMenu("File")) {
+    auto guarded = [this](std::function<void()> go) {
+      if (state_.doc.dirty()) {
+        state_.confirm_discard = true;
+        state_.after_discard = std::move(go);
+      } else {
+        go();
+      }
+    };
+    if (ImGui::MenuItem("New", "Ctrl+N"))
+      guarded([this] {
+        state_.doc.new_project();
+        state_.canvas.fit();
+      });
+    if (ImGui::MenuItem("Open...", "Ctrl+O")) guarded([this] { panels::open_file_browser(state_, false); });
+    if (ImGui::BeginMenu("Open recent", !s.settings.recent.empty())) {
+      for (const auto& r : s.settings.recent)
+        if (ImGui::MenuItem(r.c_str()))
+          guarded([this, r] {
+            try {
+              open(r);
+            } catch (const std::exception& e) {
+              notify(state_, e.what(), true);
+            }
+          });
+      ImGui::EndMenu();
+    }
+    if (ImGui::MenuItem("Save", "Ctrl+S", false, true)) {
+      if (s.doc.path().empty()) {
+        panels::open_file_browser(s, true);
+      } else {
+        try {
+          s.doc.save();
+          if (s.autosave) s.autosave->clear();
+          notify(s, "saved " + s.doc.path().string());
+        } catch (const std::exception& e) {
+          notify(s, e.what(), true);
+        }
+      }
+    }
+    if (ImGui::MenuItem("Save as...", "Ctrl+Shift+S")) panels::open_file_browser(s, true);
+    ImGui::Separator();
+    if (ImGui::MenuItem("Quit")) request_quit();
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Edit")) {
+    const std::string u = "Undo " + s.doc.undo_name(), r = "Redo " + s.doc.redo_name();
+    if (ImGui::MenuItem(u.c_str(), "Ctrl+Z", false, s.doc.can_undo())) s.doc.undo();
+    if (ImGui::MenuItem(r.c_str(), "Ctrl+Y", false, s.doc.can_redo())) s.doc.redo();
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("View")) {
+    if (ImGui::MenuItem("Fit", "F")) s.canvas.fit();
+    ImGui::MenuItem("Snap to grid", nullptr, &s.canvas_settings.snap);
+    for (int i = 0; i < scene::layer_count; ++i) {
+      const auto id = static_cast<scene::LayerId>(i);
+      bool on = s.canvas_settings.layers.has(id);
+      if (ImGui::MenuItem(std::string(scene::layer_name(id)).c_str(), nullptr, &on)) s.canvas_settings.layers.set(id, on);
+    }
+    ImGui::EndMenu();
+  }
+  ImGui::TextDisabled("  %s", s.doc.title().c_str());
+  ImGui::EndMainMenuBar();
+}
+
+void EditorApp::dialogs() {
+  auto& s = state_;
+  if (s.recovery && !ImGui::IsPopupOpen("Recover unsaved work")) ImGui::OpenPopup("Recover unsaved work");
+  if (ImGui::BeginPopupModal("Recover unsaved work", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("The last session ended without saving. Autosaved %s:", s.recovery ? s.recovery->saved_at.c_str() : "");
+    ImGui::Text("%s", s.recovery ? (s.recovery->project.name + "  " + s.recovery->original_path.string()).c_str() : "");
+    if (ImGui::Button("Restore")) {
+      s.doc.restore(s.recovery->project, s.recovery->original_path);
+      s.canvas.fit();
+      s.recovery.reset();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Discard")) {
+      if (s.autosave) s.autosave->clear();
+      s.recovery.reset();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+  if (s.confirm_discard && !ImGui::IsPopupOpen("Unsaved changes")) ImGui::OpenPopup("Unsaved changes");
+  if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("%s has unsaved changes.", s.doc.title().c_str());
+    auto proceed = [&] {
+      s.confirm_discard = false;
+      ImGui::CloseCurrentPopup();
+      if (auto f = std::exchange(s.after_discard, nullptr)) f();
+    };
+    if (ImGui::Button("Save")) {
+      try {
+        if (s.doc.path().empty()) throw Error("no file yet: use Save as first");
+        s.doc.save();
+        if (s.autosave) s.autosave->clear();
+        proceed();
+      } catch (const std::exception& e) {
+        notify(s, e.what(), true);
+        s.confirm_discard = false;
+        ImGui::CloseCurrentPopup();
+      }
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Discard changes")) proceed();
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) {
+      s.confirm_discard = false;
+      s.after_discard = nullptr;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+  panels::draw_file_browser(s);
+}
+
+void EditorApp::frame(double now_s) {
+  auto& s = state_;
+  sync_worker();
+  if (s.autosave && !s.recovery && s.autosave->tick(now_s, s.doc)) notify(s, "autosaved to " + s.autosave->file().string());
+  shortcuts();
+  menu_bar();
+
+  const ImGuiIO& io = ImGui::GetIO();
+  const float ui = s.ui_scale;
+  const float W = io.DisplaySize.x, H = io.DisplaySize.y;
+  layout_.tools_w = 200 * ui;
+  layout_.panel_w = std::min(360 * ui, W * 0.3f);
+  layout_.status_h = ImGui::GetFrameHeight() + 6 * ui;
+  layout_.plots_h = std::min(230 * ui, H * 0.3f);
+  const float top = layout_.menu_h, mid_h = H - top - layout_.plots_h - layout_.status_h;
+  const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus;
+  auto place = [](float x, float y, float w, float h) {
+    ImGui::SetNextWindowPos(ImVec2(x, y), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(std::max(w, 1.0f), std::max(h, 1.0f)), ImGuiCond_Always);
+  };
+
+  place(0, top, layout_.tools_w, mid_h + layout_.plots_h);
+  if (ImGui::Begin("Tools", nullptr, fixed)) panels::draw_tools(s);
+  ImGui::End();
+
+  const float cx = layout_.tools_w, cw = W - layout_.tools_w - layout_.panel_w;
+  place(cx, top, cw, mid_h);
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+  if (ImGui::Begin("Canvas", nullptr, fixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar |
+                                          ImGuiWindowFlags_NoScrollWithMouse)) {
+    const ImVec2 p = ImGui::GetCursorScreenPos(), a = ImGui::GetContentRegionAvail();
+    layout_.canvas_pos = {p.x, p.y};
+    layout_.canvas_size = {a.x, a.y};
+    s.canvas.locate = s.locate;
+    canvas::draw_canvas(s.canvas, s.doc, s.results.get(), s.canvas_settings, layout_.canvas_size);
+  }
+  ImGui::End();
+  ImGui::PopStyleVar();
+
+  place(cx, top + mid_h, cw, layout_.plots_h);
+  s.locate.reset();
+  if (ImGui::Begin("Plots", nullptr, fixed)) panels::draw_plots(s);
+  ImGui::End();
+
+  place(W - layout_.panel_w, top, layout_.panel_w, mid_h + layout_.plots_h);
+  if (ImGui::Begin("Inspector", nullptr, fixed)) {
+    if (ImGui::CollapsingHeader("Selection", ImGuiTreeNodeFlags_DefaultOpen)) panels::draw_inspector(s);
+    if (ImGui::CollapsingHeader("Auto-place and optimise", ImGuiTreeNodeFlags_DefaultOpen)) panels::draw_auto_place(s);
+    if (ImGui::CollapsingHeader("Robot profile and guarantee")) panels::draw_robot_profile(s);
+  }
+  ImGui::End();
+
+  place(0, H - layout_.status_h, W, layout_.status_h);
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(8 * ui, 3 * ui));
+  if (ImGui::Begin("Status", nullptr, fixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar))
+    panels::draw_status_bar(s);
+  ImGui::End();
+  ImGui::PopStyleVar();
+
+  dialogs();
+}
+
+}  // namespace waymark::editor

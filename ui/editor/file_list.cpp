@@ -1,0 +1,24 @@
+#include "ui/editor/file_list.hpp"
+
+#include <algorithm>
+
+namespace waymark::editor {
+
+std::vector<FileEntry> list_directory(const std::filesystem::path& dir, const std::string& extension) {
+  std::vector<FileEntry> out;
+  std::error_code ec;
+  for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.empty() || name[0] == '.') continue;
+    std::error_code ec2;
+    const bool is_dir = it->is_directory(ec2);
+    if (!is_dir && !extension.empty() && it->path().extension() != extension) continue;
+    out.push_back({name, is_dir});
+  }
+  std::sort(out.begin(), out.end(), [](const FileEntry& a, const FileEntry& b) {
+    return a.directory != b.directory ? a.directory : a.name < b.name;
+  });
+  return out;
+}
+
+}  // namespace waymark::editor

@@ -1,0 +1,168 @@
+#include "ui/editor/run.hpp"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "ui/editor/editor_app.hpp"
+#include "ui/render/fonts.hpp"
+#include "ui/render/gl.hpp"
+#include "ui/render/gl_context.hpp"
+#include "ui/render/image.hpp"
+#include "ui/render/offscreen.hpp"
+
+namespace waymark::editor {
+namespace {
+
+void apply_style(float scale) {
+  ImGuiStyle style;
+  ImGui::StyleColorsLight(&style);
+  style.WindowRounding = 0.0f;
+  style.FrameRounding = 2.0f;
+  style.ScaleAllSizes(scale);
+  ImGui::GetStyle() = style;
+}
+
+// Fonts rasterised at the monitor's scale (sharp text on high-DPI screens), not stretched afterwards.
+void rebuild_fonts(float scale, bool backend_ready) {
+  ImGuiIO& io = ImGui::GetIO();
+  if (backend_ready) ImGui_ImplOpenGL3_DestroyFontsTexture();
+  io.Fonts->Clear();
+  render::load_scene_fonts(io.Fonts, scale);
+  io.FontGlobalScale = 1.0f;
+  if (backend_ready) ImGui_ImplOpenGL3_CreateFontsTexture();
+}
+
+render::Image read_back(int w, int h) {
+  render::Image img;
+  img.width = w;
+  img.height = h;
+  img.rgba.resize(static_cast<size_t>(w) * h * 4);
+  std::vector<std::uint8_t> rows(img.rgba.size());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_BACK);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+  for (int y = 0; y < h; ++y)  // GL's first row is the bottom one
+    std::copy_n(&rows[static_cast<size_t>(h - 1 - y) * w * 4], static_cast<size_t>(w) * 4,
+                &img.rgba[static_cast<size_t>(y) * w * 4]);
+  for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
+  return img;
+}
+
+}  // namespace
+
+int run_window(const WindowOptions& o) {
+  AppOptions ao;
+  if (o.use_config) {
+    ao.settings_path = default_settings_path();
+    ao.recovery_path = default_recovery_path();
+  }
+  EditorApp app(ao);
+  auto& st = app.state();
+  render::ContextRequest req;
+  req.backend = render::Backend::window;
+  req.visible = true;
+  req.window_width = o.width.value_or(st.settings.window_width);
+  req.window_height = o.height.value_or(st.settings.window_height);
+  req.title = "Waymark";
+  auto gl = render::create_window_context(req);  // throws RenderError without a display
+  GLFWwindow* win = gl->window();
+  glfwSwapInterval(1);
+
+  ImGuiContext* ctx = ImGui::CreateContext();
+  ImGui::SetCurrentContext(ctx);
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // the layout is fixed; window size lives in settings.json
+  float sx = 1.0f, sy = 1.0f;
+  glfwGetWindowContentScale(win, &sx, &sy);
+  float scale = st.settings.ui_scale > 0 ? st.settings.ui_scale : std::max(1.0f, sx);
+  rebuild_fonts(scale, false);
+  apply_style(scale);
+  app.set_ui_scale(scale);
+  ImGui_ImplGlfw_InitForOpenGL(win, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+
+  if (o.project) {
+    try {
+      app.open(*o.project);
+    } catch (const std::exception& e) {
+      notify(st, e.what(), true);
+    }
+  }
+  glfwSetWindowTitle(win, ("Waymark - " + st.doc.title()).c_str());
+  std::string title = st.doc.title();
+  int frame = 0, code = 0;
+  while (!app.should_quit()) {
+    glfwPollEvents();
+    if (glfwWindowShouldClose(win)) {
+      glfwSetWindowShouldClose(win, GLFW_FALSE);  // the prompt decides
+      app.request_quit();
+    }
+    // A move to a monitor of another scale: rebuild the fonts at the new size.
+    glfwGetWindowContentScale(win, &sx, &sy);
+    if (st.settings.ui_scale <= 0 && std::abs(std::max(1.0f, sx) - scale) > 0.01f) {
+      scale = std::max(1.0f, sx);
+      rebuild_fonts(scale, true);
+      apply_style(scale);
+      app.set_ui_scale(scale);
+    }
+    const bool last = o.screenshot && frame + 1 >= std::max(o.frames, 2);
+    if (last) st.worker->wait_for(st.doc.revision(), jobs::Stage::montecarlo, 20.0);  // capture with results shown
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    app.frame(glfwGetTime());
+    ImGui::Render();
+    int fw = 0, fh = 0;
+    glfwGetFramebufferSize(win, &fw, &fh);
+    glViewport(0, 0, fw, fh);
+    glClearColor(0.94f, 0.94f, 0.94f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    if (last) {
+      render::write_png(read_back(fw, fh), *o.screenshot);
+      std::cout << o.screenshot->string() << " " << fw << "x" << fh << "\n";
+      break;
+    }
+    glfwSwapBuffers(win);
+    if (st.doc.title() != title) {
+      title = st.doc.title();
+      glfwSetWindowTitle(win, ("Waymark - " + title).c_str());
+    }
+    ++frame;
+    if (o.frames > 0 && !o.screenshot && frame >= o.frames) break;
+  }
+  int ww = 0, wh = 0;
+  glfwGetWindowSize(win, &ww, &wh);
+  if (ww > 0 && wh > 0) st.settings.window_width = ww, st.settings.window_height = wh;
+  if (st.doc.path().empty() == false) add_recent(st.settings, st.doc.path());
+  app.shutdown();
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext(ctx);
+  return code;
+}
+
+void write_screenshot(const ScreenshotOptions& o) {
+  render::OffscreenRenderer r;
+  EditorApp app;  // no settings or recovery files: a screenshot must not depend on the user's config
+  app.state().settings.montecarlo_episodes = o.montecarlo_episodes;
+  app.open(o.project);
+  ImGuiContext* previous = ImGui::GetCurrentContext();
+  ImGui::SetCurrentContext(r.imgui_context());
+  apply_style(1.0f);
+  ImGui::SetCurrentContext(previous);
+  auto frame = [&] { app.frame(0.0); };
+  r.render_frame(o.width, o.height, frame);  // submits the snapshot, lays the windows out
+  app.state().worker->wait_for(app.state().doc.revision(), jobs::Stage::done, o.wait_s);
+  r.render_frame(o.width, o.height, frame);
+  const auto img = r.render_frame(o.width, o.height, frame, scene::rgb(240, 240, 240));
+  render::write_png(img, o.output);
+}
+
+}  // namespace waymark::editor

@@ -1,0 +1,67 @@
+#pragma once
+// Everything the editor's panels share, as one plain struct (Dear ImGui's style: data in structs,
+// behaviour in free functions). Only the UI thread touches it; the worker is reached through its API.
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/jobs/worker.hpp"
+#include "ui/canvas/canvas.hpp"
+#include "ui/editor/autosave.hpp"
+#include "ui/editor/document.hpp"
+#include "ui/editor/file_list.hpp"
+#include "ui/editor/settings.hpp"
+
+namespace waymark::editor {
+
+// p_MC after each batch of the shown revision (the plot of p_MC over episodes).
+struct McPoint {
+  double episodes = 0, p = 0, lo = 0, hi = 1;
+};
+
+struct FileBrowser {
+  bool open = false;
+  bool saving = false;  // save-as: a name field; open: pick a file
+  std::filesystem::path directory;
+  std::vector<FileEntry> entries;
+  char name[256] = {};
+  std::string error;
+};
+
+struct EditorState {
+  Document doc;
+  Settings settings;
+  std::filesystem::path settings_path;  // empty: settings are not written (tests)
+  canvas::Canvas canvas;
+  canvas::CanvasSettings canvas_settings;
+  std::unique_ptr<jobs::Worker> worker;
+  std::shared_ptr<const jobs::Results> results;  // the newest published (may be older than the document)
+  std::uint64_t submitted = 0;                   // the document revision last sent to the worker
+  std::vector<McPoint> mc_history;
+  std::uint64_t mc_history_revision = 0;
+  int montecarlo_threads = 0;  // 0: leave one core to the UI
+  std::optional<Autosave> autosave;
+  std::optional<Recovery> recovery;  // offered at start-up after a crash
+  FileBrowser browser;
+  bool confirm_discard = false;           // the unsaved-changes prompt is open
+  std::function<void()> after_discard;    // what to do once the user agreed (new, open, quit)
+  bool quit = false;                      // the window should close now
+  std::string message;                    // the last error or notice, for the status bar
+  bool message_is_error = false;
+  placement::Options placement;           // auto-place options (progress and cancel are set by the worker)
+  std::optional<jobs::Progress> job_progress;
+  float ui_scale = 1.0f;
+  // Hover-to-locate: the plot sets it each frame, the canvas shows it.
+  std::optional<Eigen::Vector2d> locate;
+  // Robot profile panel: the last rejected value's reason, and the ceiling camera's geometry.
+  std::string profile_error;
+  double ceiling_height = 4.0, camera_height = 0.5, opening_angle_deg = 60.0;
+  int plot_trajectory = 0;
+};
+
+void notify(EditorState& s, std::string text, bool error = false);
+
+}  // namespace waymark::editor

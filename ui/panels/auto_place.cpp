@@ -1,0 +1,42 @@
+#include <imgui.h>
+
+#include "ui/editor/edits.hpp"
+#include "ui/panels/panels.hpp"
+
+namespace waymark::panels {
+
+void draw_auto_place(editor::EditorState& s) {
+  auto& w = *s.worker;
+  const bool running = w.job_running();
+  const auto st = w.status();
+  if (running) {
+    const float f = st.progress.fraction >= 0 ? static_cast<float>(st.progress.fraction) : 0.0f;
+    const std::string label = st.progress.stage.empty() ? "starting" : st.progress.stage + " " + st.progress.detail;
+    ImGui::ProgressBar(f, ImVec2(-1, 0), label.c_str());
+    if (ImGui::Button("Cancel", ImVec2(-1, 0))) w.cancel_job();
+    return;
+  }
+  const auto& p = s.doc.project();
+  if (!p.trajectories.empty()) {
+    ImGui::Checkbox("Prune and polish", &s.placement.prune);
+    ImGui::Checkbox("Redundant (any one may fail)", &s.placement.redundancy);
+    if (ImGui::Button("Auto-place landmarks", ImVec2(-1, 0))) {
+      auto snap = std::make_shared<jobs::Snapshot>();
+      snap->project = p;
+      if (!w.start_placement(std::move(snap), s.doc.revision(), s.placement)) editor::notify(s, "a job is running", true);
+    }
+    ImGui::TextDisabled("Fixed landmarks are kept; the others are replaced.");
+  }
+  if (editor::has_formation(p)) {
+    if (ImGui::Button("Optimise formation", ImVec2(-1, 0))) {
+      try {
+        const auto f = editor::formation_of(p);
+        w.start_formation_optimise(f.team, s.doc.revision(), f.optimizer);
+      } catch (const std::exception& e) {
+        editor::notify(s, e.what(), true);
+      }
+    }
+  }
+}
+
+}  // namespace waymark::panels

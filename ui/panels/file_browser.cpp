@@ -1,0 +1,88 @@
+#include <imgui.h>
+
+#include <cstdio>
+
+#include "ui/editor/file_list.hpp"
+#include "ui/panels/panels.hpp"
+
+namespace waymark::panels {
+
+void open_file_browser(editor::EditorState& s, bool saving) {
+  auto& b = s.browser;
+  b.open = true;
+  b.saving = saving;
+  b.error.clear();
+  std::error_code ec;
+  if (!s.doc.path().empty())
+    b.directory = std::filesystem::absolute(s.doc.path(), ec).parent_path();
+  else if (!s.settings.last_directory.empty())
+    b.directory = s.settings.last_directory;
+  else
+    b.directory = std::filesystem::current_path(ec);
+  b.entries = editor::list_directory(b.directory);
+  std::snprintf(b.name, sizeof b.name, "%s",
+                s.doc.path().empty() ? "project.json" : s.doc.path().filename().string().c_str());
+}
+
+void draw_file_browser(editor::EditorState& s) {
+  auto& b = s.browser;
+  const char* title = b.saving ? "Save project as" : "Open project";
+  if (b.open && !ImGui::IsPopupOpen(title)) ImGui::OpenPopup(title);
+  ImGui::SetNextWindowSize(ImVec2(560 * s.ui_scale, 440 * s.ui_scale), ImGuiCond_Appearing);
+  if (!ImGui::BeginPopupModal(title, nullptr)) return;
+  ImGui::TextWrapped("%s", b.directory.string().c_str());
+  auto go = [&](const std::filesystem::path& d) {
+    b.directory = d.lexically_normal();
+    b.entries = editor::list_directory(b.directory);
+  };
+  if (ImGui::Button("Up")) go(b.directory.parent_path());
+  ImGui::BeginChild("entries", ImVec2(0, -ImGui::GetFrameHeightWithSpacing() * 2.5f), true);
+  for (const auto& e : b.entries) {
+    const std::string label = (e.directory ? "[dir] " : "      ") + e.name;
+    if (ImGui::Selectable(label.c_str(), false, ImGuiSelectableFlags_AllowDoubleClick)) {
+      if (e.directory) {
+        go(b.directory / e.name);
+        break;
+      }
+      std::snprintf(b.name, sizeof b.name, "%s", e.name.c_str());
+    }
+  }
+  ImGui::EndChild();
+  ImGui::SetNextItemWidth(-160 * s.ui_scale);
+  const bool enter = ImGui::InputText("##name", b.name, sizeof b.name, ImGuiInputTextFlags_EnterReturnsTrue);
+  ImGui::SameLine();
+  const bool ok = ImGui::Button(b.saving ? "Save" : "Open") || enter;
+  ImGui::SameLine();
+  const bool cancel = ImGui::Button("Cancel");
+  if (!b.error.empty()) ImGui::TextColored(ImVec4(0.85f, 0.1f, 0.1f, 1), "%s", b.error.c_str());
+  if (ok && b.name[0]) {
+    std::filesystem::path target = b.directory / b.name;
+    if (b.saving && target.extension().empty()) target += ".json";
+    try {
+      if (b.saving) {
+        s.doc.save_as(target);
+        if (s.autosave) s.autosave->clear();
+        editor::notify(s, "saved " + target.string());
+      } else {
+        s.doc.open(target);
+        s.canvas.fit();
+        s.canvas.active_trajectory = -1;
+        s.mc_history.clear();
+        editor::notify(s, "opened " + target.string());
+      }
+      editor::add_recent(s.settings, target);
+      s.settings.last_directory = b.directory.string();
+      b.open = false;
+      ImGui::CloseCurrentPopup();
+    } catch (const std::exception& e) {
+      b.error = e.what();  // shown in the dialog; the document is unchanged
+    }
+  }
+  if (cancel || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) {
+    b.open = false;
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+}
+
+}  // namespace waymark::panels

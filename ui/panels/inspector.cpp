@@ -1,0 +1,177 @@
+#include <imgui.h>
+
+#include <cstdio>
+
+#include "ui/editor/edits.hpp"
+#include "ui/panels/panels.hpp"
+
+namespace waymark::panels {
+namespace {
+
+using K = editor::Selection::Kind;
+
+// A field edit as one undo step: a slider or text drag merges until the item is let go.
+void commit(editor::EditorState& s, const char* name, const std::function<void(project::Project&)>& f) {
+  s.doc.edit(name, f, std::string("inspector:") + name);
+  if (ImGui::IsItemDeactivatedAfterEdit() || !ImGui::IsItemActive()) s.doc.end_merge();
+}
+
+bool input_text(const char* label, std::string& value) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%s", value.c_str());
+  if (!ImGui::InputText(label, buf, sizeof buf)) return false;
+  value = buf;
+  return true;
+}
+
+void trajectory(editor::EditorState& s, int ti, int wi) {
+  const auto& t = s.doc.project().trajectories[ti];
+  std::string name = t.name;
+  if (input_text("Name", name)) commit(s, "Rename trajectory", [&](project::Project& p) { p.trajectories[ti].name = name; });
+  bool closed = t.closed;
+  if (ImGui::Checkbox("Closed loop", &closed))
+    commit(s, "Close loop", [&](project::Project& p) { p.trajectories[ti].closed = closed; });
+  bool own = t.cruise_speed.has_value();
+  double v = t.cruise_speed.value_or(s.doc.project().robot.cruise_speed);
+  if (ImGui::Checkbox("Own cruise speed", &own))
+    commit(s, "Cruise speed", [&](project::Project& p) {
+      p.trajectories[ti].cruise_speed = own ? std::optional<double>(v) : std::nullopt;
+    });
+  if (own && ImGui::InputDouble("Speed m/s", &v, 0.05, 0.1, "%.2f") && v > 0.01)
+    commit(s, "Cruise speed", [&](project::Project& p) { p.trajectories[ti].cruise_speed = v; });
+  ImGui::Text("%zu waypoints", t.waypoints.size());
+  if (wi >= 0 && wi < static_cast<int>(t.waypoints.size())) {
+    ImGui::Separator();
+    ImGui::Text("Waypoint %d", wi);
+    double xy[2] = {t.waypoints[wi].p.x(), t.waypoints[wi].p.y()};
+    if (ImGui::InputScalarN("x, y m", ImGuiDataType_Double, xy, 2, nullptr, nullptr, "%.3f"))
+      commit(s, "Move waypoint", [&](project::Project& p) { editor::move_waypoint(p, ti, wi, {xy[0], xy[1]}); });
+    double dwell = t.waypoints[wi].dwell;
+    if (ImGui::InputDouble("Dwell s", &dwell, 0.5, 1.0, "%.1f") && dwell >= 0)
+      commit(s, "Dwell", [&](project::Project& p) { p.trajectories[ti].waypoints[wi].dwell = dwell; });
+  }
+  // Its analysis, when the results belong to this revision.
+  const auto& r = s.results;
+  if (r && r->analysis && ti < static_cast<int>(r->analysis->trajectories.size())) {
+    const auto& a = r->analysis->trajectories[ti];
+    ImGui::Separator();
+    ImGui::Text("T = %d steps, t_max = %d", a.trajectory.T(), a.apriori.t_max);
+    ImGui::TextColored(a.guarantee_holds() ? ImVec4(0.1f, 0.6f, 0.2f, 1) : ImVec4(0.85f, 0.1f, 0.1f, 1), "%s",
+                       a.guarantee_holds() ? "guarantee holds" : "guarantee fails");
+    ImGui::Text("worst a_t / d_max = %.2f at t = %d", a.worst_ratio, a.worst_t);
+  }
+}
+
+void landmark(editor::EditorState& s, int li) {
+  const auto& l = s.doc.project().landmarks[li];
+  ImGui::Text("Landmark %s", l.id.c_str());
+  double xy[2] = {l.x, l.y};
+  if (ImGui::InputScalarN("x, y m", ImGuiDataType_Double, xy, 2, nullptr, nullptr, "%.3f"))
+    commit(s, "Move landmark", [&](project::Project& p) { editor::move_landmark(p, li, {xy[0], xy[1]}); });
+  bool fixed = l.fixed;
+  if (ImGui::Checkbox("Fixed (installed)", &fixed))
+    commit(s, "Fix landmark", [&](project::Project& p) { p.landmarks[li].fixed = fixed; });
+  std::string label = l.label;
+  if (input_text("Label", label)) commit(s, "Label landmark", [&](project::Project& p) { p.landmarks[li].label = label; });
+}
+
+void region(editor::EditorState& s, int ri) {
+  const auto& g = s.doc.project().regions[ri];
+  std::string name = g.name;
+  if (input_text("Name", name)) commit(s, "Rename region", [&](project::Project& p) { p.regions[ri].name = name; });
+  double d = g.d_max;
+  if (ImGui::InputDouble("d_max m", &d, 0.01, 0.1, "%.3f") && d > 0)
+    commit(s, "Region d_max", [&](project::Project& p) { p.regions[ri].d_max = d; });
+  if (ImGui::Button("Pick and place zone (0.2 m)"))
+    commit(s, "Region d_max", [&](project::Project& p) { p.regions[ri].d_max = editor::pick_and_place_d_max; });
+  ImGui::Text("%zu corners%s", g.polygon.size(), g.rect ? " (rectangle)" : "");
+}
+
+void robot(editor::EditorState& s, int i) {
+  formation::FormationSection f;
+  try {
+    f = editor::formation_of(s.doc.project());
+  } catch (const std::exception& e) {
+    ImGui::TextWrapped("%s", e.what());
+    return;
+  }
+  if (i >= f.team.size()) return;
+  auto& r = f.team.robots[i];
+  ImGui::Text("Robot %s", r.id.c_str());
+  bool changed = false;
+  double xy[2] = {r.position.x(), r.position.y()};
+  if (ImGui::InputScalarN("x, y m", ImGuiDataType_Double, xy, 2, nullptr, nullptr, "%.3f")) {
+    r.position = editor::enforce_d_min(f.team, i, {xy[0], xy[1]});
+    changed = true;
+  }
+  auto field = [&](const char* label, double& v, const char* fmt) {
+    double x = v;
+    if (ImGui::InputDouble(label, &x, 0, 0, fmt) && x > 0) v = x, changed = true;
+  };
+  field("sigma_V m/s", r.sigma_V, "%.4f");
+  field("sigma_phi rad", r.sigma_phi, "%.4f");
+  field("sigma_rho m", r.sigma_rho, "%.4f");
+  field("sigma_theta rad", r.sigma_theta, "%.4f");
+  bool abs = r.sigma_alpha.has_value();
+  if (ImGui::Checkbox("Absolute position sensor", &abs)) {
+    r.sigma_alpha = abs ? std::optional<double>(0.2) : std::nullopt;
+    changed = true;
+  }
+  if (r.sigma_alpha) field("sigma_alpha m", *r.sigma_alpha, "%.3f");
+  if (changed) commit(s, "Edit robot", [&](project::Project& p) { editor::set_formation(p, f); });
+  const auto& res = s.results;
+  if (res && res->formation && i < res->formation->P_inf.rows() / 2) {
+    const Eigen::Matrix2d P = res->formation->block(i);
+    ImGui::Text("std dev x %.4f m, y %.4f m", std::sqrt(P(0, 0)), std::sqrt(P(1, 1)));
+  }
+}
+
+}  // namespace
+
+void draw_inspector(editor::EditorState& s) {
+  const auto sel = s.doc.selection;
+  const auto& p = s.doc.project();
+  auto in = [](int i, size_t n) { return i >= 0 && i < static_cast<int>(n); };
+  ImGui::PushItemWidth(-110 * s.ui_scale);
+  switch (sel.kind) {
+    case K::trajectory:
+      if (in(sel.index, p.trajectories.size())) trajectory(s, sel.index, -1);
+      break;
+    case K::waypoint:
+      if (in(sel.index, p.trajectories.size())) trajectory(s, sel.index, sel.sub);
+      break;
+    case K::landmark:
+      if (in(sel.index, p.landmarks.size())) landmark(s, sel.index);
+      break;
+    case K::region:
+    case K::region_vertex:
+      if (in(sel.index, p.regions.size())) region(s, sel.index);
+      break;
+    case K::allowed:
+    case K::allowed_vertex: ImGui::Text("Mounting area %d", sel.index); break;
+    case K::forbidden:
+    case K::forbidden_vertex: ImGui::Text("Forbidden zone %d", sel.index); break;
+    case K::robot: robot(s, sel.index); break;
+    case K::none: {
+      ImGui::Text("%s", p.name.c_str());
+      ImGui::Text("%zu trajectories, %zu landmarks, %zu regions", p.trajectories.size(), p.landmarks.size(),
+                  p.regions.size());
+      if (s.results && s.results->analysis) {
+        const bool ok = s.results->analysis->guarantee_holds();
+        ImGui::TextColored(ok ? ImVec4(0.1f, 0.6f, 0.2f, 1) : ImVec4(0.85f, 0.1f, 0.1f, 1), "%s",
+                           ok ? "the guarantee holds on every path" : "the guarantee fails somewhere");
+      }
+      if (s.results && s.results->formation)
+        ImGui::Text("trace(P_inf) = %.5f m^2", s.results->formation->trace);
+      if (s.results && !s.results->formation_error.empty()) ImGui::TextWrapped("%s", s.results->formation_error.c_str());
+      ImGui::TextDisabled("Click an item on the canvas to edit it.");
+    }
+  }
+  if (!sel.empty() && ImGui::Button("Delete (Del)")) {
+    s.doc.edit("Delete", [&](project::Project& q) { editor::delete_selected(q, sel); });
+    s.doc.selection = {};
+  }
+  ImGui::PopItemWidth();
+}
+
+}  // namespace waymark::panels

@@ -1,0 +1,49 @@
+#include <imgui.h>
+
+#include "ui/panels/panels.hpp"
+
+namespace waymark::panels {
+
+void draw_status_bar(editor::EditorState& s) {
+  const auto st = s.worker->status();
+  const auto& r = s.results;
+  const bool stale = r && r->revision != s.doc.revision();
+  // What the worker is doing, then what is shown, then the last message.
+  if (st.job != jobs::JobKind::none) {
+    ImGui::Text("%s: %s %s", st.job == jobs::JobKind::placement ? "auto-place" : "optimising", st.progress.stage.c_str(),
+                st.progress.detail.c_str());
+  } else if (st.busy) {
+    ImGui::Text("worker: revision %llu, %s %s", static_cast<unsigned long long>(st.revision),
+                std::string(jobs::to_string(st.stage)).c_str(),
+                st.stage == jobs::Stage::montecarlo ? st.progress.detail.c_str() : "");
+  } else {
+    ImGui::TextDisabled("worker idle");
+  }
+  ImGui::SameLine(0, 24 * s.ui_scale);
+  if (r && r->montecarlo) {
+    const auto& m = *r->montecarlo;
+    ImGui::Text("p_MC %.4f [%.4f, %.4f], %lld episodes%s", m.p_mc, m.interval.lo, m.interval.hi,
+                static_cast<long long>(m.episodes_done), stale ? " (older revision)" : "");
+  } else if (r && r->analysis) {
+    ImGui::Text("%s%s", r->analysis->guarantee_holds() ? "guarantee holds" : "guarantee fails", stale ? " (older revision)" : "");
+  }
+  if (r && !r->analysis_error.empty()) {
+    ImGui::SameLine(0, 24 * s.ui_scale);
+    ImGui::TextColored(ImVec4(0.85f, 0.2f, 0.1f, 1), "%s", r->analysis_error.c_str());
+  }
+  if (!s.message.empty()) {
+    ImGui::SameLine(0, 24 * s.ui_scale);
+    ImGui::TextColored(s.message_is_error ? ImVec4(0.85f, 0.2f, 0.1f, 1) : ImVec4(0.3f, 0.3f, 0.3f, 1), "%s",
+                       s.message.c_str());
+  }
+  if (s.canvas.cursor) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.3f, %.3f m   %s", s.canvas.cursor->x(), s.canvas.cursor->y(),
+                  canvas::tool_name(s.canvas.tool));
+    const float w = ImGui::CalcTextSize(buf).x;
+    ImGui::SameLine(std::max(ImGui::GetWindowWidth() - w - 12 * s.ui_scale, ImGui::GetCursorPosX() + 10));
+    ImGui::TextUnformatted(buf);
+  }
+}
+
+}  // namespace waymark::panels

@@ -1,0 +1,57 @@
+#include <imgui.h>
+
+#include "ui/editor/edits.hpp"
+#include "ui/panels/panels.hpp"
+
+namespace waymark::panels {
+
+void draw_tools(editor::EditorState& s) {
+  using canvas::Tool;
+  auto& c = s.canvas;
+  auto& cs = s.canvas_settings;
+  const bool formation = editor::has_formation(s.doc.project());
+  const Tool tools[] = {Tool::select, Tool::trajectory, Tool::landmark, Tool::region_rect, Tool::region_polygon,
+                        Tool::allowed, Tool::forbidden, Tool::measure, Tool::robot};
+  const char* keys[] = {"click: select, drag: move", "click: add waypoint; on a segment: insert; on the first: close",
+                        "click: place, drag: move", "drag a rectangle", "click corners, Enter or the first corner closes",
+                        "click corners, Enter closes", "click corners, Enter closes", "drag to measure",
+                        "drag robots (d_min kept); shift+click: toggle edge"};
+  for (int i = 0; i < 9; ++i) {
+    if (tools[i] == Tool::robot && !formation) continue;
+    if (ImGui::Selectable(canvas::tool_name(tools[i]), c.tool == tools[i])) {
+      c.tool = tools[i];
+      c.polygon.clear();
+      c.active_trajectory = -1;
+    }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", keys[i]);
+  }
+  ImGui::Separator();
+  ImGui::Checkbox("Snap to grid", &cs.snap);
+  ImGui::SetNextItemWidth(-1);
+  ImGui::InputDouble("##grid", &cs.grid_step, 0.05, 0.5, "grid %.2f m");
+  if (cs.grid_step < 0.01) cs.grid_step = 0.01;
+  if (c.tool == Tool::region_rect || c.tool == Tool::region_polygon) {
+    ImGui::SetNextItemWidth(-1);
+    ImGui::InputDouble("##dmax", &cs.region_d_max, 0.01, 0.1, "d_max %.2f m");
+    cs.region_d_max = std::max(cs.region_d_max, 0.01);
+    if (ImGui::Button("Pick and place zone (0.2 m)")) cs.region_d_max = editor::pick_and_place_d_max;
+  }
+  if (c.tool == Tool::landmark) ImGui::Checkbox("New ones fixed", &cs.new_landmark_fixed);
+  ImGui::Separator();
+  ImGui::TextDisabled("Layers");
+  auto layer = [&](scene::LayerId id, const char* label) {
+    bool on = cs.layers.has(id);
+    if (ImGui::Checkbox(label, &on)) cs.layers.set(id, on);
+  };
+  layer(scene::LayerId::ellipses, "Ellipses");
+  layer(scene::LayerId::failures, "Failures");
+  layer(scene::LayerId::fov, "Field of view");
+  layer(scene::LayerId::legend, "Legend");
+  ImGui::SetNextItemWidth(-1);
+  ImGui::SliderInt("##every", &cs.ellipse_every, 1, 50, "ellipse every %d");
+  ImGui::Separator();
+  if (ImGui::Button("Fit (F)", ImVec2(-1, 0))) c.fit();
+  ImGui::TextWrapped("Pan: right/middle drag or space+drag. Zoom: wheel.");
+}
+
+}  // namespace waymark::panels
