@@ -7,6 +7,7 @@
 
 #include "app/commands.hpp"
 #include "app/output.hpp"
+#include "core/montecarlo/repair.hpp"
 #include "core/placement/placement.hpp"
 
 namespace waymark::app {
@@ -24,11 +25,44 @@ void print_placement(std::ostream& os, const placement::Result& r, placement::Me
   if (r.infeasible) os << "  infeasible: " << r.infeasible->message << "\n";
 }
 
+namespace {
+
+template <class O>
+int place_validated(project::Project p, const placement::Options& opt, const O& o) {
+  montecarlo::RepairOptions ro;
+  ro.placement = opt;
+  ro.validation.episodes = o.episodes;
+  ro.validation.seed = o.seed;
+  ro.validation.threads = o.threads;
+  ro.max_rounds = o.rounds;
+  ro.max_landmarks = o.cap;
+  ro.on_round = [](const montecarlo::RepairRound& r) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "round %d: %d landmarks (+%d), target %.3f x d_max, p_MC %.5f [%.5f, %.5f], worst %s %.5f\n",
+                  r.round, r.landmarks, r.added, r.target_scale, r.p_mc, r.interval.lo, r.interval.hi,
+                  r.worst_trajectory.c_str(), r.worst_p_mc);
+    std::cout << buf << std::flush;
+  };
+  const auto r = montecarlo::validate_and_repair(p, ro);
+  std::cout << (r.reached ? "p_MC >= p_min on every trajectory" : "p_MC below p_min: " + r.stop_reason) << "\n";
+  if (!o.out.empty()) {
+    p.landmarks = r.landmarks;
+    project::save_project(p, o.out);
+    std::cerr << "wrote " << o.out << "\n";
+  }
+  return r.reached ? exit_ok : exit_guarantee;
+}
+
+}  // namespace
+
 void register_place(CLI::App& app) {
   auto* sub = app.add_subcommand("place", "Place landmarks so the guarantee holds on every trajectory (000 Alg. 1)");
   struct Options {
     std::string path, out, method = "greedy";
-    bool no_prune = false, redundant = false;
+    bool no_prune = false, redundant = false, validate = false;
+    std::int64_t episodes = 1000;
+    int rounds = 6;
     int threads = 0, cap = 300;
     std::uint64_t seed = 1;
   };
@@ -42,8 +76,13 @@ void register_place(CLI::App& app) {
   sub->add_option("--threads", o->threads, "Worker threads (0: all cores); results do not depend on it")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--max-landmarks", o->cap, "Landmark cap")->check(CLI::PositiveNumber);
-  sub->add_option("--seed", o->seed, "Seed of the random baseline");
-  add_command(app, sub, [o]() {
+  sub->add_option("--seed", o->seed, "Seed of the random baseline and the Monte Carlo episodes");
+  sub->add_flag("--validate", o->validate,
+                "Validate by Monte Carlo (000 V-B) and repair until p_MC >= p_min: tighten the internal target, add landmarks");
+  sub->add_option("--episodes", o->episodes, "Monte Carlo episodes per round (with --validate)")->check(CLI::PositiveNumber);
+  sub->add_option("--rounds", o->rounds, "Repair rounds at most, the plain plan included (with --validate)")
+      ->check(CLI::PositiveNumber);
+  add_command(app, sub, [o]() -> int {
     auto loaded = load_project_reporting(o->path);
     placement::Options opt;
     opt.method = placement::method_from_string(o->method);
@@ -53,6 +92,7 @@ void register_place(CLI::App& app) {
     opt.max_landmarks = o->cap;
     opt.seed = o->seed;
     if (isatty(2)) opt.progress = [](const jobs::Progress& p) { std::cerr << "\r" << p.stage << ": " << p.detail << "\033[K"; };
+    if (o->validate) return place_validated(loaded.project, opt, *o);
     const auto r = placement::place_landmarks(loaded.project, opt);
     if (isatty(2)) std::cerr << "\r\033[K";
     print_placement(std::cout, r, opt.method);
