@@ -1,0 +1,154 @@
+// The facility workflow on the command line:
+//   waymark import-floorplan PROJECT FILE [--units mm] [--origin x,y] [--rotation deg] [--pixels x1,y1,x2,y2
+//                            --distance m] [--opacity a] [--cut-height m] [--up auto|y|z] -o OUT
+//   waymark asbuilt PROJECT SURVEY.csv [--tolerance m] [--json OUT] [-o AS_BUILT_PROJECT]
+// All the work is in core/io; this file parses options and prints.
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "app/commands.hpp"
+#include "app/output.hpp"
+#include "core/error.hpp"
+#include "core/io/asbuilt.hpp"
+#include "core/io/floorplan_import.hpp"
+
+namespace waymark::app {
+namespace {
+
+std::vector<double> numbers(const std::string& s, size_t n, const char* what) {
+  std::vector<double> v;
+  std::stringstream in(s);
+  std::string part;
+  while (std::getline(in, part, ',')) {
+    try {
+      size_t used = 0;
+      v.push_back(std::stod(part, &used));
+      if (used != part.size()) throw std::invalid_argument(part);
+    } catch (const std::logic_error&) {
+      throw Error(std::string(what) + ": \"" + s + "\" is not " + std::to_string(n) + " comma-separated numbers");
+    }
+  }
+  if (v.size() != n) throw Error(std::string(what) + ": expected " + std::to_string(n) + " numbers, got \"" + s + "\"");
+  return v;
+}
+
+void register_import_floorplan(CLI::App& app) {
+  auto* sub = app.add_subcommand("import-floorplan",
+                                 "Import a floor plan (DXF, IFC, OBJ, glTF, STL, PLY, ...; PNG/JPG) into a project");
+  struct Options {
+    std::string project, file, out, units = "m", origin, pixels, up = "auto";
+    double rotation = 0.0, opacity = 0.5;
+    std::optional<double> distance, cut_height;
+    bool quiet = false;
+  };
+  auto o = std::make_shared<Options>();
+  sub->add_option("project", o->project, "Project file (.json)")->required();
+  sub->add_option("file", o->file, "Floor plan: a model assimp reads (DXF: LINE, POLYLINE, 3DFACE, INSERT; no "
+                                    "arcs, circles or text) or an image (PNG, JPG)")
+      ->required();
+  sub->add_option("-o,--output", o->out, "Write the project with the floor plan here (may be PROJECT itself)")
+      ->required();
+  sub->add_option("--units", o->units, "Model units: mm, cm, m, inch")->capture_default_str();
+  sub->add_option("--origin", o->origin, "World position x,y (m) of the plan's origin (images: of the first pixel)");
+  sub->add_option("--rotation", o->rotation, "Rotation, degrees counter-clockwise")->capture_default_str();
+  sub->add_option("--opacity", o->opacity, "Opacity of the layer, 0..1")->capture_default_str();
+  sub->add_option("--up", o->up, "Vertical axis of a 3-D model: auto, y or z")->capture_default_str();
+  sub->add_option("--cut-height", o->cut_height, "Height above the model's floor where walls are cut, m");
+  sub->add_option("--pixels", o->pixels, "Images: two pixels x1,y1,x2,y2 whose real distance is --distance");
+  sub->add_option("--distance", o->distance, "Images: the real distance between the two pixels, m");
+  sub->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
+  add_command(app, sub, [o]() {
+    auto loaded = load_project_reporting(o->project);  // first: a bad project fails before the import
+    io::FloorplanImportOptions io_opts;
+    io_opts.units = o->units;
+    if (!o->origin.empty()) {
+      const auto v = numbers(o->origin, 2, "--origin");
+      io_opts.origin = {v[0], v[1]};
+    }
+    io_opts.rotation_deg = o->rotation;
+    io_opts.opacity = o->opacity;
+    io_opts.up = o->up;
+    io_opts.cut_height = o->cut_height;
+    if (!o->pixels.empty()) {
+      const auto v = numbers(o->pixels, 4, "--pixels");
+      io_opts.pixels = Eigen::Vector4d(v[0], v[1], v[2], v[3]);
+    }
+    io_opts.distance_m = o->distance;
+    jobs::ProgressFn progress;
+    if (!o->quiet)
+      progress = [](const jobs::Progress& p) {
+        if (p.fraction >= 0) std::fprintf(stderr, "\r%-10s %3.0f%%", p.stage.c_str(), 100.0 * p.fraction);
+        if (p.stage == "done") std::fprintf(stderr, "\n");
+      };
+    const io::FloorplanLayer layer = io::import_floorplan(o->file, io_opts, nullptr, progress);
+    project::Project p = loaded.project;
+    io::attach_floorplan(p, layer, o->out);
+    project::save_project(p, o->out);
+    std::size_t points = 0;
+    for (const auto& l : layer.outlines) points += l.size();
+    std::cout << o->out << ": floor plan " << p.floorplan["path"].get<std::string>() << ", " << layer.outlines.size()
+              << " outlines, " << points << " points";
+    if (layer.ceiling_height) std::cout << ", ceiling " << *layer.ceiling_height << " m";
+    std::cout << "\n";
+    for (const auto& n : layer.notes) std::cout << "note: " << n << "\n";
+    return exit_ok;
+  });
+}
+
+void register_asbuilt(CLI::App& app) {
+  auto* sub = app.add_subcommand("asbuilt", "Compare a surveyed as-built CSV with the plan and re-check the guarantee");
+  struct Options {
+    std::string project, survey, json_out, out;
+    double tolerance = 0.10;
+  };
+  auto o = std::make_shared<Options>();
+  sub->add_option("project", o->project, "Project file (.json)")->required();
+  sub->add_option("survey", o->survey, "Surveyed positions: CSV with marker_id (or id) and x_m, y_m (or x, y; x_mm, y_mm)")
+      ->required();
+  sub->add_option("--tolerance", o->tolerance, "A marker further than this from its plan position is moved, m")
+      ->capture_default_str();
+  sub->add_option("--json", o->json_out, "Write the comparison (waymark-asbuilt 1) here; '-' for stdout");
+  sub->add_option("-o,--output", o->out, "Write the project with the as-built positions here");
+  add_command(app, sub, [o]() {
+    const auto loaded = load_project_reporting(o->project);
+    std::ifstream in(o->survey, std::ios::binary);
+    if (!in) throw Error(o->survey + ": cannot open the survey");
+    std::stringstream text;
+    text << in.rdbuf();
+    const auto survey = io::parse_survey_csv(text.str(), o->survey);
+    const auto r = io::check_as_built(loaded.project, survey, o->tolerance);
+    if (!o->json_out.empty()) write_json_output(o->json_out, io::as_built_json(r));
+    if (!o->out.empty()) project::save_project(r.as_built, o->out);
+    if (o->json_out != "-") {
+      for (const auto& m : r.markers) {
+        if (!m.surveyed) std::cout << m.id << ": MISSING from the survey\n";
+        else if (m.moved)
+          std::printf("%s: MOVED %.3f m (planned %.3f, %.3f; surveyed %.3f, %.3f)\n", m.id.c_str(), m.displacement,
+                      m.planned.x(), m.planned.y(), m.surveyed->x(), m.surveyed->y());
+      }
+      for (const auto& u : r.unknown) std::cout << u << ": surveyed but not in the plan, ignored\n";
+      std::printf("%zu markers, %d moved (> %.3f m), %d missing\n", r.markers.size(), r.moved_count(), r.tolerance,
+                  r.missing_count());
+      for (size_t i = 0; i < r.as_built_analysis.trajectories.size(); ++i) {
+        const auto& a = r.as_built_analysis.trajectories[i];
+        std::printf("trajectory %zu: as built t_max %d of T %d (planned %d): %s\n", i, a.apriori.t_max,
+                    a.trajectory.T(), r.planned_analysis.trajectories[i].apriori.t_max,
+                    a.guarantee_holds() ? "holds" : "FAILS");
+      }
+      std::cout << "guarantee as built: " << (r.guarantee_holds() ? "holds" : "FAILS") << "\n";
+    }
+    return r.guarantee_holds() ? exit_ok : exit_guarantee;
+  });
+}
+
+}  // namespace
+
+void register_facility(CLI::App& app) {
+  register_import_floorplan(app);
+  register_asbuilt(app);
+}
+
+}  // namespace waymark::app

@@ -1,0 +1,167 @@
+#include "core/io/cairo_sink.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace waymark::io {
+namespace {
+
+using scene::Point;
+using scene::Space;
+
+void set_color(cairo_t* cr, scene::Color c) { cairo_set_source_rgba(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0, c.a / 255.0); }
+
+Point to_page(const scene::View& v, const Point& p, Space s) { return s == Space::world ? v.to_pixel(p) : p; }
+
+// Fill, then outline, of the current path (kept between the two).
+void paint(cairo_t* cr, scene::Color fill, const scene::Stroke& outline) {
+  if (scene::visible(fill)) {
+    set_color(cr, fill);
+    if (scene::visible(outline.color)) cairo_fill_preserve(cr);
+    else cairo_fill(cr);
+  }
+  if (scene::visible(outline.color)) {
+    set_color(cr, outline.color);
+    cairo_set_line_width(cr, outline.width);
+    cairo_stroke(cr);
+  }
+  cairo_new_path(cr);
+}
+
+void path(cairo_t* cr, const std::vector<Point>& pts, const scene::View& v, Space s, bool closed) {
+  cairo_new_path(cr);
+  for (size_t i = 0; i < pts.size(); ++i) {
+    const Point q = to_page(v, pts[i], s);
+    if (i == 0) cairo_move_to(cr, q.x(), q.y());
+    else cairo_line_to(cr, q.x(), q.y());
+  }
+  if (closed) cairo_close_path(cr);
+}
+
+void draw(cairo_t* cr, const scene::Polyline& l, const scene::View& v) {
+  if (l.points.size() < 2) return;
+  path(cr, l.points, v, l.space, l.closed);
+  paint(cr, scene::none, l.stroke);
+}
+
+void draw(cairo_t* cr, const scene::Polygon& g, const scene::View& v) {
+  if (g.points.size() < 3) return;
+  path(cr, g.points, v, g.space, true);
+  paint(cr, g.fill, g.outline);
+}
+
+void draw(cairo_t* cr, const scene::Ellipse& e, const scene::View& v) {
+  const Point c = v.to_pixel(e.centre);
+  const double a = e.semi_major * v.px_per_m, b = e.semi_minor * v.px_per_m;
+  if (!(a > 0) || !(b > 0)) return;
+  cairo_save(cr);
+  cairo_translate(cr, c.x(), c.y());
+  cairo_rotate(cr, -e.angle);  // page y points down: counter-clockwise in the world is clockwise here
+  cairo_scale(cr, a, b);
+  cairo_new_path(cr);
+  cairo_arc(cr, 0, 0, 1, 0, 2 * std::numbers::pi);
+  cairo_restore(cr);  // the path stays; the stroke width is then in page units, not stretched
+  paint(cr, e.fill, e.outline);
+}
+
+void draw(cairo_t* cr, const scene::Circle& c, const scene::View& v) {
+  const Point p = to_page(v, c.centre, c.space);
+  const double r = c.space == Space::world ? c.radius * v.px_per_m : c.radius;
+  cairo_new_path(cr);
+  cairo_arc(cr, p.x(), p.y(), r, 0, 2 * std::numbers::pi);
+  paint(cr, c.fill, c.outline);
+}
+
+void draw(cairo_t* cr, const scene::Marker& m, const scene::View& v) {
+  const Point p = to_page(v, m.position, m.space);
+  const double h = 0.5 * m.size;
+  cairo_new_path(cr);
+  switch (m.shape) {
+    case scene::MarkerShape::triangle:
+      cairo_move_to(cr, p.x(), p.y() - h);
+      cairo_line_to(cr, p.x() + h * 0.866, p.y() + 0.5 * h);
+      cairo_line_to(cr, p.x() - h * 0.866, p.y() + 0.5 * h);
+      cairo_close_path(cr);
+      break;
+    case scene::MarkerShape::circle: cairo_arc(cr, p.x(), p.y(), h, 0, 2 * std::numbers::pi); break;
+    case scene::MarkerShape::square: cairo_rectangle(cr, p.x() - h, p.y() - h, 2 * h, 2 * h); break;
+    case scene::MarkerShape::diamond:
+      cairo_move_to(cr, p.x(), p.y() - h);
+      cairo_line_to(cr, p.x() + h, p.y());
+      cairo_line_to(cr, p.x(), p.y() + h);
+      cairo_line_to(cr, p.x() - h, p.y());
+      cairo_close_path(cr);
+      break;
+    case scene::MarkerShape::cross: {
+      cairo_move_to(cr, p.x() - h, p.y() - h);
+      cairo_line_to(cr, p.x() + h, p.y() + h);
+      cairo_move_to(cr, p.x() + h, p.y() - h);
+      cairo_line_to(cr, p.x() - h, p.y() + h);
+      // A cross has no inside: its fill colour draws the strokes.
+      scene::Stroke s = m.outline;
+      if (scene::visible(m.fill)) s = {m.fill, std::max(m.outline.width, 1.5f)};
+      paint(cr, scene::none, s);
+      return;
+    }
+    case scene::MarkerShape::arrow: {
+      const double ca = std::cos(m.angle), sa = -std::sin(m.angle);  // world angle, page y down
+      auto at = [&](double f, double s) { return Point(p.x() + f * ca - s * sa, p.y() + f * sa + s * ca); };
+      const Point tip = at(h, 0), l = at(-h, 0.7 * h), r = at(-h, -0.7 * h);
+      cairo_move_to(cr, tip.x(), tip.y());
+      cairo_line_to(cr, l.x(), l.y());
+      cairo_line_to(cr, r.x(), r.y());
+      cairo_close_path(cr);
+      break;
+    }
+  }
+  paint(cr, m.fill, m.outline);
+}
+
+void draw(cairo_t* cr, const scene::Text& t, const scene::View& v) {
+  if (t.text.empty()) return;
+  const Point p = to_page(v, t.position, t.space) + t.offset.cast<double>();
+  cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  // `size` is the line height; DejaVu's line is about 1.16 em.
+  cairo_set_font_size(cr, t.size / 1.16);
+  cairo_text_extents_t te;
+  cairo_font_extents_t fe;
+  cairo_text_extents(cr, t.text.c_str(), &te);
+  cairo_font_extents(cr, &fe);
+  const double w = te.x_advance, h = fe.ascent + fe.descent;
+  double x = p.x(), y = p.y();  // top-left of the text box
+  using A = scene::Anchor;
+  switch (t.anchor) {
+    case A::top: case A::centre: case A::bottom: x -= 0.5 * w; break;
+    case A::top_right: case A::right: case A::bottom_right: x -= w; break;
+    default: break;
+  }
+  switch (t.anchor) {
+    case A::left: case A::centre: case A::right: y -= 0.5 * h; break;
+    case A::bottom_left: case A::bottom: case A::bottom_right: y -= h; break;
+    default: break;
+  }
+  if (scene::visible(t.background)) {
+    const double pad = 0.15 * t.size;
+    cairo_rectangle(cr, x - pad, y - 0.5 * pad, w + 2 * pad, h + pad);
+    set_color(cr, t.background);
+    cairo_fill(cr);
+  }
+  set_color(cr, t.color);
+  cairo_move_to(cr, x, y + fe.ascent);
+  cairo_show_text(cr, t.text.c_str());
+  cairo_new_path(cr);
+}
+
+}  // namespace
+
+void draw_items(cairo_t* cr, const std::vector<scene::Item>& items, const scene::View& view) {
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  for (const auto& item : items) std::visit([&](const auto& x) { draw(cr, x, view); }, item);
+}
+
+void draw_scene(cairo_t* cr, const scene::Scene& s, const scene::View& view) {
+  for (const auto& layer : s.layers) draw_items(cr, layer.items, view);
+}
+
+}  // namespace waymark::io

@@ -1,0 +1,58 @@
+#pragma once
+// Plans out: one entry point for every installation export, so the CLI and the editor make the same call.
+//   csv, json  the installation list (installation_list.hpp)
+//   svg, pdf   the printable plan (plan_sheet.hpp drawn by cairo_sink.hpp)
+//   dxf        the scene's world geometry on CAD layers MARKERS, ROUTES, ZONES, FOV, FLOORPLAN (dxflib)
+//   gltf, glb  the ceiling with the markers for BIM viewers (assimp's exporter)
+//   nav350     a SICK NAV350 reflector layout
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/estimation/analysis.hpp"
+#include "core/io/installation_list.hpp"
+#include "core/io/plan_sheet.hpp"
+#include "core/project/project.hpp"
+
+namespace waymark::io {
+
+enum class ExportFormat { csv, json, svg, pdf, dxf, gltf, glb, nav350 };
+
+// Throws waymark::Error listing the formats.
+ExportFormat parse_export_format(const std::string& s);
+std::string format_name(ExportFormat f);
+
+struct Nav350Options {
+  int type = 1;        // reflector type as the NAV350 layout expects it: 1 flat, 2 cylindrical
+  int subtype = 1;     // e.g. the foil (flat) or the mounting (cylindrical)
+  double size_mm = 80.0;  // width of a flat reflector or diameter of a cylinder
+  int layer = 0;
+};
+
+struct ExportOptions {
+  SheetOptions sheet;  // paper, scale, fov, and the installation options (family, reference points)
+  std::optional<double> ceiling_height;  // glTF: else the floor plan's, else the highest marker, else 4 m
+  Nav350Options nav350;
+};
+
+struct ExportReport {
+  std::filesystem::path path;
+  CodeTable codes;                 // the marker codes used; codes.changed: worth storing in the project
+  std::vector<std::string> notes;  // things the user should know (clipped drawing, ...)
+};
+
+// Writes `path` atomically (temporary name, then rename); throws waymark::Error naming the file.
+// `analysis` may be null: it is computed where a format shows it (svg, pdf).
+ExportReport export_plan(const project::Project& p, ExportFormat f, const std::filesystem::path& path,
+                         const ExportOptions& o = {}, const estimation::ProjectAnalysis* analysis = nullptr);
+
+namespace detail {
+// The writers behind export_plan; each writes `tmp`.
+void write_plan_cairo(const Sheet& sheet, bool pdf, const std::filesystem::path& tmp);
+void write_plan_dxf(const project::Project& p, const InstallationList& list, bool fov, const std::filesystem::path& tmp);
+void write_plan_gltf(const project::Project& p, const InstallationList& list, double ceiling, bool binary,
+                     const std::filesystem::path& tmp);
+std::string nav350_layout(const InstallationList& list, const Nav350Options& o);
+}  // namespace detail
+
+}  // namespace waymark::io

@@ -1,0 +1,110 @@
+#include "core/io/floorplan_import.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "core/error.hpp"
+
+namespace waymark::io {
+
+double metres_per_unit(const std::string& units) {
+  static const std::map<std::string, double> table{{"mm", 0.001}, {"cm", 0.01}, {"m", 1.0},
+                                                   {"inch", 0.0254}, {"in", 0.0254}, {"ft", 0.3048}};
+  auto it = table.find(units);
+  if (it == table.end()) throw Error("unknown units \"" + units + "\": use mm, cm, m, inch (or in, ft)");
+  return it->second;
+}
+
+FloorplanLayer import_floorplan(const std::filesystem::path& file, const FloorplanImportOptions& o,
+                                const jobs::CancelToken* cancel, const jobs::ProgressFn& progress) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  // Checked before anything is read, so a wrong path or a huge file costs nothing and says why.
+  if (!fs::exists(file, ec)) throw Error(file.string() + ": floor plan not found");
+  if (!fs::is_regular_file(file, ec)) throw Error(file.string() + ": floor plan is not a regular file");
+  const auto bytes = fs::file_size(file, ec);
+  if (ec) throw Error(file.string() + ": cannot read the floor plan: " + ec.message());
+  if (bytes > o.max_bytes)
+    throw Error(file.string() + ": floor plan too large (" + std::to_string(bytes >> 20) + " MiB; the limit is " +
+                std::to_string(o.max_bytes >> 20) + " MiB)");
+  if (!(o.opacity >= 0.0 && o.opacity <= 1.0)) throw Error("floor plan: opacity must be in [0, 1]");
+  if (!std::isfinite(o.rotation_deg) || !o.origin.allFinite()) throw Error("floor plan: origin and rotation must be finite");
+  if (progress) progress({"reading", 0.0, file.filename().string()});
+
+  FloorplanLayer l;
+  l.path = file.generic_string();
+  l.opacity = o.opacity;
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  static const std::set<std::string> images{".png", ".jpg", ".jpeg", ".bmp", ".tga"};
+  if (images.count(ext)) {
+    l.kind = FloorplanKind::raster;
+    detail::import_raster(file, o, l);
+  } else {
+    l.kind = FloorplanKind::model;
+    detail::import_model(file, o, l, cancel, progress);
+  }
+  if (progress) progress({"done", 1.0, std::to_string(l.outlines.size()) + " outlines"});
+  return l;
+}
+
+std::future<FloorplanLayer> import_floorplan_async(std::filesystem::path file, FloorplanImportOptions options,
+                                                   std::shared_ptr<const jobs::CancelToken> cancel,
+                                                   jobs::ProgressFn progress) {
+  // Everything is captured by value: the caller may drop its copies while the import runs.
+  return std::async(std::launch::async, [file = std::move(file), options = std::move(options),
+                                         cancel = std::move(cancel), progress = std::move(progress)]() {
+    return import_floorplan(file, options, cancel.get(), progress);
+  });
+}
+
+void attach_floorplan(project::Project& p, FloorplanLayer layer, const std::filesystem::path& project_file) {
+  layer.path = relative_to_project(layer.path, project_file);
+  p.floorplan = floorplan_json(layer, p.floorplan);
+}
+
+namespace detail {
+
+std::vector<std::vector<Eigen::Vector2d>> chain_segments(
+    const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>& segments, double tolerance) {
+  // End points are matched on a grid of `tolerance`; a walk follows unused segments from each end.
+  using Key = std::pair<long long, long long>;
+  auto key = [tolerance](const Eigen::Vector2d& p) {
+    return Key{std::llround(p.x() / tolerance), std::llround(p.y() / tolerance)};
+  };
+  std::multimap<Key, size_t> at;  // end point -> segment index
+  for (size_t i = 0; i < segments.size(); ++i) {
+    at.emplace(key(segments[i].first), i);
+    at.emplace(key(segments[i].second), i);
+  }
+  std::vector<bool> used(segments.size(), false);
+  auto next = [&](const Eigen::Vector2d& end) -> std::optional<std::pair<size_t, Eigen::Vector2d>> {
+    auto [lo, hi] = at.equal_range(key(end));
+    for (auto it = lo; it != hi; ++it) {
+      const size_t s = it->second;
+      if (used[s]) continue;
+      used[s] = true;
+      const bool forward = key(segments[s].first) == key(end);
+      return std::make_pair(s, forward ? segments[s].second : segments[s].first);
+    }
+    return std::nullopt;
+  };
+  std::vector<std::vector<Eigen::Vector2d>> lines;
+  for (size_t i = 0; i < segments.size(); ++i) {
+    if (used[i]) continue;
+    used[i] = true;
+    std::vector<Eigen::Vector2d> fwd{segments[i].first, segments[i].second};
+    while (auto n = next(fwd.back())) fwd.push_back(n->second);
+    std::vector<Eigen::Vector2d> back;
+    while (auto n = next(back.empty() ? fwd.front() : back.back())) back.push_back(n->second);
+    std::vector<Eigen::Vector2d> line(back.rbegin(), back.rend());
+    line.insert(line.end(), fwd.begin(), fwd.end());
+    lines.push_back(std::move(line));
+  }
+  return lines;
+}
+
+}  // namespace detail
+}  // namespace waymark::io

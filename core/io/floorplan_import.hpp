@@ -1,0 +1,63 @@
+#pragma once
+// Floor plans in: CAD and BIM models through assimp (DXF, IFC, OBJ, glTF/GLB, STL, PLY and the rest it reads),
+// raster plans (PNG, JPG) through stb_image. A 3-D model is cut at a height to a top view, so walls become
+// their outlines; line drawings (DXF) are projected as they are.
+//
+// What a DXF gives through assimp 5.2: LINE, POLYLINE/LWPOLYLINE, 3DFACE and INSERT (blocks). ARC, CIRCLE,
+// ELLIPSE, SPLINE, TEXT/MTEXT, HATCH and dimensions are NOT read; the import says so in its notes when the
+// file contains them.
+#include <filesystem>
+#include <future>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "core/io/floorplan_layer.hpp"
+#include "core/jobs/cancel.hpp"
+#include "core/project/project.hpp"
+
+namespace waymark::io {
+
+// Metres per unit of "mm", "cm", "m", "inch" (also "in", "ft"); throws waymark::Error listing them.
+double metres_per_unit(const std::string& units);
+
+struct FloorplanImportOptions {
+  std::string units = "m";  // of a model's coordinates
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();  // world position of the plan's (0, 0) (raster: of p1)
+  double rotation_deg = 0.0;
+  double opacity = 0.5;
+  std::string up = "auto";  // auto: z for DXF (a drawing's plane), y otherwise (assimp's convention)
+  std::optional<double> cut_height;  // m above the model's floor; default min(1.2 m, 0.5 * model height)
+  // Raster plans: two pixels and their real distance in metres. Required for PNG/JPG.
+  std::optional<Eigen::Vector4d> pixels;  // x1, y1, x2, y2
+  std::optional<double> distance_m;
+  std::uintmax_t max_bytes = 256ull << 20;  // files over this are refused before anything is read
+  long long max_pixels = 200'000'000;      // decoded image size limit
+};
+
+// Reads `file` and returns the layer (path stored as given; the caller makes it relative to the project).
+// Throws waymark::Error naming the file for a missing, unreadable, too large or empty plan, and
+// jobs::Cancelled when `cancel` is set (checked between meshes and by assimp's progress callback).
+FloorplanLayer import_floorplan(const std::filesystem::path& file, const FloorplanImportOptions& options,
+                                const jobs::CancelToken* cancel = nullptr, const jobs::ProgressFn& progress = {});
+
+// The same in the background: the future holds the layer or the exception. `cancel` must outlive it.
+std::future<FloorplanLayer> import_floorplan_async(std::filesystem::path file, FloorplanImportOptions options,
+                                                   std::shared_ptr<const jobs::CancelToken> cancel,
+                                                   jobs::ProgressFn progress = {});
+
+// Puts the layer into the project's "floorplan" section, its path relative to `project_file`.
+// Nothing else changes; keys of the section the layer does not own are kept.
+void attach_floorplan(project::Project& p, FloorplanLayer layer, const std::filesystem::path& project_file);
+
+namespace detail {
+// Models (assimp) and images (stb_image): fill the geometry part of the layer.
+void import_model(const std::filesystem::path& file, const FloorplanImportOptions& o, FloorplanLayer& l,
+                  const jobs::CancelToken* cancel, const jobs::ProgressFn& progress);
+void import_raster(const std::filesystem::path& file, const FloorplanImportOptions& o, FloorplanLayer& l);
+// Joins segments that share end points (within `tolerance`) into polylines.
+std::vector<std::vector<Eigen::Vector2d>> chain_segments(
+    const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>& segments, double tolerance);
+}  // namespace detail
+
+}  // namespace waymark::io

@@ -1,0 +1,207 @@
+// Models through assimp: every mesh in world orientation, cut at a height (walls -> outlines) or, for
+// line drawings, projected as they are.
+#include <assimp/Importer.hpp>
+#include <assimp/ProgressHandler.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/io/floorplan_import.hpp"
+
+namespace waymark::io::detail {
+namespace {
+
+using Vec2 = Eigen::Vector2d;
+using Segment = std::pair<Vec2, Vec2>;
+
+// assimp's progress callback: forwards progress and aborts the read when the token is set.
+class Progress : public Assimp::ProgressHandler {
+ public:
+  Progress(const jobs::CancelToken* cancel, const jobs::ProgressFn& fn) : cancel_(cancel), fn_(fn) {}
+  bool Update(float percentage) override {
+    if (fn_) fn_({"reading", percentage < 0 ? -1.0 : 0.8 * std::clamp<double>(percentage, 0, 1), "reading the model"});
+    return !(cancel_ && cancel_->cancelled());
+  }
+
+ private:
+  const jobs::CancelToken* cancel_;
+  const jobs::ProgressFn& fn_;
+};
+
+struct Mesh3 {
+  std::vector<Eigen::Vector3d> v;  // plan x, plan y, height (model units)
+  const aiMesh* mesh = nullptr;
+};
+
+// The vertex in plan axes: for y-up models (assimp's convention) the plan is (x, -z), for z-up (x, y).
+Eigen::Vector3d plan_axes(const aiVector3D& p, bool z_up) {
+  return z_up ? Eigen::Vector3d(p.x, p.y, p.z) : Eigen::Vector3d(p.x, -p.z, p.y);
+}
+
+void collect(const aiScene* s, const aiNode* n, const aiMatrix4x4& parent, bool z_up, std::vector<Mesh3>& out) {
+  const aiMatrix4x4 t = parent * n->mTransformation;  // INSERTs (blocks) arrive as instanced nodes
+  for (unsigned i = 0; i < n->mNumMeshes; ++i) {
+    Mesh3 m;
+    m.mesh = s->mMeshes[n->mMeshes[i]];
+    m.v.reserve(m.mesh->mNumVertices);
+    for (unsigned k = 0; k < m.mesh->mNumVertices; ++k) m.v.push_back(plan_axes(t * m.mesh->mVertices[k], z_up));
+    out.push_back(std::move(m));
+  }
+  for (unsigned i = 0; i < n->mNumChildren; ++i) collect(s, n->mChildren[i], t, z_up, out);
+}
+
+// The segment where a triangle crosses the plane h = cut, if it does.
+bool cut_triangle(const std::array<Eigen::Vector3d, 3>& t, double cut, Segment& seg) {
+  std::array<Vec2, 2> hits;
+  int n = 0;
+  for (int i = 0; i < 3 && n < 2; ++i) {
+    const auto& a = t[i];
+    const auto& b = t[(i + 1) % 3];
+    const double da = a.z() - cut, db = b.z() - cut;
+    if ((da < 0) == (db < 0)) continue;  // both on one side (a vertex exactly on the plane counts as above)
+    const double s = da / (da - db);
+    hits[n++] = (a + s * (b - a)).head<2>();
+  }
+  if (n < 2 || (hits[0] - hits[1]).norm() < 1e-12) return false;
+  seg = {hits[0], hits[1]};
+  return true;
+}
+
+// Edges used by one triangle only: the outline of a flat (2-D) mesh seen from above.
+void boundary_edges(const Mesh3& m, std::vector<Segment>& out) {
+  std::map<std::pair<unsigned, unsigned>, int> count;
+  for (unsigned f = 0; f < m.mesh->mNumFaces; ++f) {
+    const aiFace& face = m.mesh->mFaces[f];
+    for (unsigned k = 0; k < face.mNumIndices && face.mNumIndices >= 3; ++k) {
+      unsigned a = face.mIndices[k], b = face.mIndices[(k + 1) % face.mNumIndices];
+      ++count[{std::min(a, b), std::max(a, b)}];
+    }
+  }
+  for (const auto& [e, c] : count)
+    if (c == 1) out.emplace_back(m.v[e.first].head<2>(), m.v[e.second].head<2>());
+}
+
+std::string lower_extension(const std::filesystem::path& f) {
+  std::string e = f.extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return e;
+}
+
+// DXF entities assimp skips, counted so the user is told what did not come through.
+std::vector<std::string> dxf_unread_entities(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::map<std::string, int> skipped;
+  static const std::array<const char*, 9> names{"ARC", "CIRCLE", "ELLIPSE", "SPLINE", "TEXT", "MTEXT", "HATCH",
+                                                "DIMENSION", "SOLID"};
+  std::string code, value;
+  while (std::getline(in, code) && std::getline(in, value)) {
+    auto trim = [](std::string& s) {
+      s.erase(0, s.find_first_not_of(" \t\r"));
+      s.erase(s.find_last_not_of(" \t\r") + 1);
+    };
+    trim(code);
+    trim(value);
+    if (code != "0") continue;
+    for (const char* n : names)
+      if (value == n) ++skipped[n];
+  }
+  std::vector<std::string> notes;
+  for (const auto& [n, c] : skipped)
+    notes.push_back("DXF: " + std::to_string(c) + " " + n + " entit" + (c == 1 ? "y" : "ies") +
+                    " not read (assimp reads LINE, POLYLINE, LWPOLYLINE, 3DFACE and INSERT only)");
+  return notes;
+}
+
+}  // namespace
+
+void import_model(const std::filesystem::path& file, const FloorplanImportOptions& o, FloorplanLayer& l,
+                  const jobs::CancelToken* cancel, const jobs::ProgressFn& progress) {
+  const std::string ext = lower_extension(file);
+  const double unit = metres_per_unit(o.units);
+  bool z_up = o.up == "z";
+  if (o.up == "auto") {
+    // assimp turns DXF, IFC, OBJ, glTF, FBX, Collada into its y-up frame; STL, PLY, OFF and 3MF carry no
+    // convention and come from CAD or scanners, which are z-up.
+    z_up = ext == ".stl" || ext == ".ply" || ext == ".off" || ext == ".3mf";
+  } else if (o.up != "y" && o.up != "z") {
+    throw Error("floor plan: --up must be auto, y or z, got \"" + o.up + "\"");
+  }
+
+  Assimp::Importer importer;
+  importer.SetProgressHandler(new Progress(cancel, progress));  // the importer owns and deletes it
+  // Joined vertices make shared triangle edges share indices (boundary detection); no triangulation of
+  // lines: aiProcess_Triangulate leaves line and point primitives alone.
+  const aiScene* scene = importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+  jobs::check(cancel);
+  if (!scene || !scene->mRootNode)
+    throw Error(file.string() + ": cannot read this floor plan: " + importer.GetErrorString());
+
+  std::vector<Mesh3> meshes;
+  collect(scene, scene->mRootNode, aiMatrix4x4(), z_up, meshes);
+  double hmin = std::numeric_limits<double>::infinity(), hmax = -hmin;
+  bool any_triangles = false;
+  for (const auto& m : meshes) {
+    for (const auto& v : m.v) hmin = std::min(hmin, v.z()), hmax = std::max(hmax, v.z());
+    if (m.mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) any_triangles = true;
+  }
+  if (meshes.empty() || !std::isfinite(hmin)) throw Error(file.string() + ": the floor plan has no geometry");
+
+  const double height_m = (hmax - hmin) * unit;
+  // A model with real height (walls) has a ceiling; a drawing is flat.
+  if (height_m > 0.5) l.ceiling_height = height_m;
+  const double cut_m = o.cut_height ? *o.cut_height : std::min(1.2, 0.5 * height_m);
+  const double cut = hmin + cut_m / unit;
+  if (any_triangles && height_m > 1e-6) l.cut_height = cut_m;
+
+  std::vector<Segment> segs;
+  for (size_t i = 0; i < meshes.size(); ++i) {
+    jobs::check(cancel);
+    if (progress) progress({"cutting", 0.8 + 0.15 * double(i) / double(meshes.size()), "cutting the model"});
+    const auto& m = meshes[i];
+    std::vector<Segment> cut_segs;
+    for (unsigned f = 0; f < m.mesh->mNumFaces; ++f) {
+      const aiFace& face = m.mesh->mFaces[f];
+      if (face.mNumIndices == 2) {  // a line of a drawing: projected
+        segs.emplace_back(m.v[face.mIndices[0]].head<2>(), m.v[face.mIndices[1]].head<2>());
+      } else if (face.mNumIndices == 3 && height_m > 1e-6) {
+        Segment s;
+        if (cut_triangle({m.v[face.mIndices[0]], m.v[face.mIndices[1]], m.v[face.mIndices[2]]}, cut, s))
+          cut_segs.push_back(s);
+      }
+    }
+    if (!cut_segs.empty()) {
+      segs.insert(segs.end(), cut_segs.begin(), cut_segs.end());
+    } else if (m.mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) {
+      // Flat meshes (a floor slab, 3DFACEs of a drawing) or ones entirely above or below the cut:
+      // their outline from above, so a 2-D plan made of faces still shows.
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (const auto& v : m.v) lo = std::min(lo, v.z()), hi = std::max(hi, v.z());
+      if ((hi - lo) * unit < 0.05) boundary_edges(m, segs);
+    }
+  }
+  if (segs.empty()) throw Error(file.string() + ": the floor plan has no lines or walls to show from above");
+
+  PlanTransform t;
+  t.scale = unit;
+  t.rotation_deg = o.rotation_deg;
+  t.origin = o.origin;
+  l.transform = t;
+  l.units = o.units;
+  l.up = z_up ? "z" : "y";
+  for (auto& line : chain_segments(segs, 1e-6 * std::max(1.0, 1.0 / unit))) {
+    for (auto& p : line) p = t.apply(p);
+    l.outlines.push_back(std::move(line));
+  }
+  if (ext == ".dxf")
+    for (auto& n : dxf_unread_entities(file)) l.notes.push_back(std::move(n));
+}
+
+}  // namespace waymark::io::detail

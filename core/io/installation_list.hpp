@@ -1,0 +1,52 @@
+#pragma once
+// The installation list the installers carry up the ladder: one row per marker with its code, position,
+// mounting height, zone and the distances to two reference points they can measure from.
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/io/marker_codes.hpp"
+#include "core/project/project.hpp"
+
+namespace waymark::io {
+
+struct ReferencePoint {
+  std::string name;
+  Eigen::Vector2d p = Eigen::Vector2d::Zero();
+};
+
+struct InstallationOptions {
+  std::string family = "aruco_4x4_50";
+  // Default: the hall's lower-left (A) and lower-right (B) corners, which a tape reaches from a wall.
+  std::optional<ReferencePoint> ref_a, ref_b;
+};
+
+struct InstallationRow {
+  int number = 0;  // 1.., the number printed beside the marker on the plan
+  std::string id;
+  int code = 0;
+  double x = 0.0, y = 0.0;
+  std::optional<double> height;  // the landmark's own, else the floor plan's ceiling height
+  std::string label, zone;
+  double dist_a = 0.0, dist_b = 0.0;
+};
+
+struct InstallationList {
+  std::string family;
+  ReferencePoint ref_a, ref_b;
+  std::vector<InstallationRow> rows;
+  CodeTable codes;
+};
+
+InstallationList installation_list(const project::Project& p, const InstallationOptions& o = {});
+
+// CSV: a header line, then one row per marker; metres with millimetre precision; RFC 4180 quoting.
+std::string installation_csv(const InstallationList& list);
+nlohmann::json installation_json(const project::Project& p, const InstallationList& list);
+
+// Splits CSV text into rows of fields (RFC 4180: quotes, doubled quotes, CRLF); shared with the as-built reader.
+std::vector<std::vector<std::string>> parse_csv(const std::string& text);
+
+}  // namespace waymark::io

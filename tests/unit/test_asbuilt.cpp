@@ -1,0 +1,107 @@
+// Plan against reality: a surveyed CSV read back, a marker moved out of place flagged, the guarantee
+// re-checked with the as-built positions.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.hpp"
+#include "core/io/asbuilt.hpp"
+#include "core/io/installation_list.hpp"
+#include "core/project/project_file.hpp"
+
+namespace fs = std::filesystem;
+using namespace waymark;
+
+namespace {
+
+project::Project placed() {
+  return project::load_project(fs::path(WAYMARK_SOURCE_DIR) / "projects/t4-sweep-range-bearing.json").project;
+}
+
+}  // namespace
+
+TEST(AsBuilt, SurveyCsvColumnsAndErrors) {
+  const auto s = io::parse_survey_csv("Marker_ID,x_mm,y_mm,note\nL1,1500,-250,ok\n\"L,2\",0,1000,\n", "s.csv");
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_EQ(s[1].id, "L,2");
+  EXPECT_DOUBLE_EQ(s[0].x, 1.5);
+  EXPECT_DOUBLE_EQ(s[0].y, -0.25);
+  try {
+    io::parse_survey_csv("id,x,y\nL1,1.0,abc\n", "s.csv");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("s.csv: line 2"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(io::parse_survey_csv("name,east,north\n", "s.csv"), Error);
+}
+
+TEST(AsBuilt, InstalledAsPlannedKeepsTheGuarantee) {
+  const auto p = placed();
+  // The installation list itself, filled in as surveyed (positions within a few mm).
+  const auto survey = io::parse_survey_csv(io::installation_csv(io::installation_list(p)), "list.csv");
+  const auto r = io::check_as_built(p, survey, 0.05);
+  EXPECT_EQ(r.moved_count(), 0);
+  EXPECT_EQ(r.missing_count(), 0);
+  EXPECT_EQ(r.planned_analysis.guarantee_holds(), r.as_built_analysis.guarantee_holds());
+  ASSERT_EQ(r.as_built_analysis.trajectories.size(), r.planned_analysis.trajectories.size());
+  for (size_t i = 0; i < r.as_built_analysis.trajectories.size(); ++i)
+    EXPECT_EQ(r.as_built_analysis.trajectories[i].apriori.t_max, r.planned_analysis.trajectories[i].apriori.t_max);
+}
+
+TEST(AsBuilt, MovedMarkerIsFlaggedAndTheGuaranteeRechecked) {
+  const auto p = placed();
+  ASSERT_TRUE(estimation::analyze(p).guarantee_holds()) << "the example is a placed, valid plan";
+  std::vector<io::SurveyedMarker> survey;
+  for (const auto& l : p.landmarks) survey.push_back({l.id, l.x + 0.01, l.y - 0.01});  // 1.4 cm: in place
+  // One marker put up 6 m away from its place, one never installed, one extra that is not in the plan.
+  survey[2].x += 6.0;
+  const std::string missing = survey[5].id;
+  survey.erase(survey.begin() + 5);
+  survey.push_back({"STRAY", 1.0, 1.0});
+  const auto r = io::check_as_built(p, survey, 0.10);
+  EXPECT_EQ(r.moved_count(), 1);
+  EXPECT_TRUE(r.markers[2].moved);
+  EXPECT_NEAR(r.markers[2].displacement, std::hypot(6.01, 0.01), 1e-9);
+  EXPECT_FALSE(r.markers[0].moved);
+  EXPECT_EQ(r.missing_count(), 1);
+  EXPECT_FALSE(r.markers[5].surveyed);
+  EXPECT_EQ(r.markers[5].id, missing);
+  ASSERT_EQ(r.unknown.size(), 1u);
+  EXPECT_EQ(r.unknown[0], "STRAY");
+  // The as-built project holds the surveyed positions, without the missing marker.
+  EXPECT_EQ(r.as_built.landmarks.size(), p.landmarks.size() - 1);
+  EXPECT_NEAR(r.as_built.landmarks[2].x, p.landmarks[2].x + 6.01, 1e-12);
+  // The greedy placement keeps no spare marker: with one moved and one missing the guarantee is lost somewhere.
+  EXPECT_FALSE(r.guarantee_holds());
+  const auto j = io::as_built_json(r);
+  EXPECT_EQ(j["moved"], 1);
+  EXPECT_EQ(j["as_built"]["holds"], false);
+}
+
+TEST(AsBuilt, Cli) {
+  const fs::path dir = fs::temp_directory_path() / ("waymark_asbuilt_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const auto p = placed();
+  std::ofstream(dir / "survey.csv") << io::installation_csv(io::installation_list(p));
+  const std::string proj = (fs::path(WAYMARK_SOURCE_DIR) / "projects/t4-sweep-range-bearing.json").string();
+  const std::string base = std::string(WAYMARK_BINARY) + " asbuilt " + proj + " ";
+  EXPECT_EQ(std::system((base + (dir / "survey.csv").string() + " --json " + (dir / "r.json").string() +
+                         " >/dev/null 2>&1").c_str()),
+            0);
+  // Move one marker by 5 m in the survey: flagged, and the exit code says the guarantee fails (3).
+  auto rows = io::parse_csv(io::installation_csv(io::installation_list(p)));
+  std::string text;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    if (i == 1) rows[i][4] = std::to_string(std::stod(rows[i][4]) + 5.0);
+    for (size_t k = 0; k < rows[i].size(); ++k) text += (k ? "," : "") + rows[i][k];
+    text += "\n";
+  }
+  std::ofstream(dir / "moved.csv") << text;
+  const int rc = std::system((base + (dir / "moved.csv").string() + " > " + (dir / "out.txt").string()).c_str());
+  std::ifstream in(dir / "out.txt");
+  const std::string out((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(out.find(p.landmarks[0].id + ": MOVED"), std::string::npos) << out;
+  const auto r = io::check_as_built(p, io::parse_survey_csv(text, "moved.csv"));
+  EXPECT_EQ(WEXITSTATUS(rc), r.guarantee_holds() ? 0 : 3);
+}

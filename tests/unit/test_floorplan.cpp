@@ -1,0 +1,335 @@
+// Floor plans in: files the tests write themselves (ASCII DXF, OBJ, IFC, PNG), imported through core/io,
+// checked for geometry and scale; the layer's place in the project file; errors that leave the project alone.
+#include <cairo.h>
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.hpp"
+#include "core/io/floorplan_import.hpp"
+#include "core/project/project_file.hpp"
+#include "core/scene/input.hpp"
+
+namespace fs = std::filesystem;
+using namespace waymark;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("waymark_floorplan_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d / name;
+}
+
+void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+
+Eigen::Vector4d bbox(const io::FloorplanLayer& l) {
+  Eigen::Vector4d b(1e300, 1e300, -1e300, -1e300);
+  for (const auto& line : l.outlines)
+    for (const auto& p : line)
+      b = {std::min(b[0], p.x()), std::min(b[1], p.y()), std::max(b[2], p.x()), std::max(b[3], p.y())};
+  return b;
+}
+
+std::string dxf_line(double x0, double y0, double x1, double y1) {
+  return "0\nLINE\n8\nWALLS\n10\n" + std::to_string(x0) + "\n20\n" + std::to_string(y0) + "\n30\n0.0\n11\n" +
+         std::to_string(x1) + "\n21\n" + std::to_string(y1) + "\n31\n0.0\n";
+}
+
+// A 10 m x 5 m hall drawn in millimetres as four LINEs, plus a CIRCLE and a TEXT that assimp does not read.
+fs::path hall_dxf() {
+  const fs::path p = scratch("hall.dxf");
+  write(p, "0\nSECTION\n2\nENTITIES\n" + dxf_line(0, 0, 10000, 0) + dxf_line(10000, 0, 10000, 5000) +
+               dxf_line(10000, 5000, 0, 5000) + dxf_line(0, 5000, 0, 0) +
+               "0\nCIRCLE\n8\nWALLS\n10\n5000.0\n20\n2500.0\n30\n0.0\n40\n300.0\n"
+               "0\nTEXT\n8\nWALLS\n10\n100.0\n20\n100.0\n30\n0.0\n40\n250.0\n1\nHall 1\n0\nENDSEC\n0\nEOF\n");
+  return p;
+}
+
+// Four walls 0.2 m thick and 3 m high around a 10 m x 8 m room, y up (OBJ's convention): plan (x, -z).
+fs::path room_obj() {
+  const fs::path p = scratch("room.obj");
+  std::string s = "# room\n";
+  int base = 1;
+  auto box = [&](double x0, double z0, double x1, double z1) {
+    for (double y : {0.0, 3.0})
+      for (auto [x, z] : {std::pair{x0, z0}, {x1, z0}, {x1, z1}, {x0, z1}})
+        s += "v " + std::to_string(x) + " " + std::to_string(y) + " " + std::to_string(z) + "\n";
+    const int b = base;
+    const int quads[6][4] = {{0, 1, 2, 3}, {4, 7, 6, 5}, {0, 4, 5, 1}, {1, 5, 6, 2}, {2, 6, 7, 3}, {3, 7, 4, 0}};
+    for (const auto& q : quads)
+      s += "f " + std::to_string(b + q[0]) + " " + std::to_string(b + q[1]) + " " + std::to_string(b + q[2]) + " " +
+           std::to_string(b + q[3]) + "\n";
+    base += 8;
+  };
+  box(0, 0, 10, 0.2);
+  box(0, 7.8, 10, 8);
+  box(0, 0.2, 0.2, 7.8);
+  box(9.8, 0.2, 10, 7.8);
+  write(p, s);
+  return p;
+}
+
+// One IFC2x3 wall: a 10 m x 0.2 m rectangle extruded 3 m, in metres.
+fs::path wall_ifc() {
+  const fs::path p = scratch("wall.ifc");
+  write(p, R"(ISO-10303-21;
+HEADER;
+FILE_DESCRIPTION(('ViewDefinition [CoordinationView]'),'2;1');
+FILE_NAME('wall.ifc','2024-01-01T00:00:00',('waymark'),('waymark'),'','','');
+FILE_SCHEMA(('IFC2X3'));
+ENDSEC;
+DATA;
+#1=IFCPROJECT('0YvctVUKr0kugbFTf53O9L',#6,'Hall',$,$,$,$,(#20),#10);
+#2=IFCPERSONANDORGANIZATION(#3,#4,$);
+#3=IFCPERSON($,$,'waymark',$,$,$,$,$);
+#4=IFCORGANIZATION($,'waymark',$,$,$);
+#5=IFCAPPLICATION(#4,'1','waymark','waymark');
+#6=IFCOWNERHISTORY(#2,#5,$,.ADDED.,$,$,$,0);
+#10=IFCUNITASSIGNMENT((#11));
+#11=IFCSIUNIT(*,.LENGTHUNIT.,$,.METRE.);
+#20=IFCGEOMETRICREPRESENTATIONCONTEXT($,'Model',3,1.E-05,#21,$);
+#21=IFCAXIS2PLACEMENT3D(#22,$,$);
+#22=IFCCARTESIANPOINT((0.,0.,0.));
+#30=IFCSITE('1YvctVUKr0kugbFTf53O9L',#6,'Site',$,$,#31,$,$,.ELEMENT.,$,$,$,$,$);
+#31=IFCLOCALPLACEMENT($,#21);
+#32=IFCBUILDING('2YvctVUKr0kugbFTf53O9L',#6,'Building',$,$,#33,$,$,.ELEMENT.,$,$,$);
+#33=IFCLOCALPLACEMENT(#31,#21);
+#34=IFCBUILDINGSTOREY('3YvctVUKr0kugbFTf53O9L',#6,'Ground',$,$,#35,$,$,.ELEMENT.,0.);
+#35=IFCLOCALPLACEMENT(#33,#21);
+#40=IFCRELAGGREGATES('4YvctVUKr0kugbFTf53O9L',#6,$,$,#1,(#30));
+#41=IFCRELAGGREGATES('5YvctVUKr0kugbFTf53O9L',#6,$,$,#30,(#32));
+#42=IFCRELAGGREGATES('6YvctVUKr0kugbFTf53O9L',#6,$,$,#32,(#34));
+#43=IFCRELCONTAINEDINSPATIALSTRUCTURE('7YvctVUKr0kugbFTf53O9L',#6,$,$,(#50),#34);
+#50=IFCWALLSTANDARDCASE('8YvctVUKr0kugbFTf53O9L',#6,'Wall',$,$,#51,#60,$);
+#51=IFCLOCALPLACEMENT(#35,#52);
+#52=IFCAXIS2PLACEMENT3D(#53,$,$);
+#53=IFCCARTESIANPOINT((5.,0.1,0.));
+#60=IFCPRODUCTDEFINITIONSHAPE($,$,(#61));
+#61=IFCSHAPEREPRESENTATION(#20,'Body','SweptSolid',(#62));
+#62=IFCEXTRUDEDAREASOLID(#63,#66,#67,3.);
+#63=IFCRECTANGLEPROFILEDEF(.AREA.,$,#64,10.,0.2);
+#64=IFCAXIS2PLACEMENT2D(#65,$);
+#65=IFCCARTESIANPOINT((0.,0.));
+#66=IFCAXIS2PLACEMENT3D(#22,$,$);
+#67=IFCDIRECTION((0.,0.,1.));
+ENDSEC;
+END-ISO-10303-21;
+)");
+  return p;
+}
+
+// A 200 x 100 px plan drawn by cairo (a grey frame) and written as PNG.
+fs::path plan_png() {
+  const fs::path p = scratch("plan.png");
+  cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 200, 100);
+  cairo_t* cr = cairo_create(s);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
+  cairo_rectangle(cr, 5, 5, 190, 90);
+  cairo_stroke(cr);
+  cairo_destroy(cr);
+  EXPECT_EQ(cairo_surface_write_to_png(s, p.c_str()), CAIRO_STATUS_SUCCESS);
+  cairo_surface_destroy(s);
+  return p;
+}
+
+}  // namespace
+
+TEST(Floorplan, UnitsTable) {
+  EXPECT_DOUBLE_EQ(io::metres_per_unit("mm"), 0.001);
+  EXPECT_DOUBLE_EQ(io::metres_per_unit("cm"), 0.01);
+  EXPECT_DOUBLE_EQ(io::metres_per_unit("m"), 1.0);
+  EXPECT_DOUBLE_EQ(io::metres_per_unit("inch"), 0.0254);
+  EXPECT_THROW(io::metres_per_unit("furlong"), Error);
+}
+
+TEST(Floorplan, DxfInMillimetresWithOriginAndRotation) {
+  io::FloorplanImportOptions o;
+  o.units = "mm";
+  o.origin = {1.0, 2.0};
+  o.rotation_deg = 90.0;
+  const auto l = io::import_floorplan(hall_dxf(), o);
+  EXPECT_EQ(l.kind, io::FloorplanKind::model);
+  ASSERT_FALSE(l.outlines.empty());
+  // The four LINEs share corners: one closed outline of five points.
+  ASSERT_EQ(l.outlines.size(), 1u);
+  EXPECT_EQ(l.outlines[0].size(), 5u);
+  EXPECT_LT((l.outlines[0].front() - l.outlines[0].back()).norm(), 1e-9);
+  // 10 m x 5 m turned 90 degrees counter-clockwise about the plan origin, which sits at (1, 2).
+  const auto b = bbox(l);
+  EXPECT_NEAR(b[0], 1.0 - 5.0, 1e-9);
+  EXPECT_NEAR(b[1], 2.0, 1e-9);
+  EXPECT_NEAR(b[2], 1.0, 1e-9);
+  EXPECT_NEAR(b[3], 2.0 + 10.0, 1e-9);
+  EXPECT_FALSE(l.ceiling_height);  // a flat drawing has no ceiling
+  // What assimp skipped is said, by name.
+  std::string notes;
+  for (const auto& n : l.notes) notes += n + "\n";
+  EXPECT_NE(notes.find("CIRCLE"), std::string::npos) << notes;
+  EXPECT_NE(notes.find("TEXT"), std::string::npos) << notes;
+}
+
+TEST(Floorplan, ObjRoomIsCutToWallOutlinesWithCeiling) {
+  const auto l = io::import_floorplan(room_obj(), {});
+  ASSERT_TRUE(l.ceiling_height);
+  EXPECT_NEAR(*l.ceiling_height, 3.0, 1e-6);
+  ASSERT_TRUE(l.cut_height);
+  EXPECT_NEAR(*l.cut_height, 1.2, 1e-9);
+  // Each wall cut at 1.2 m is a 10 x 0.2 (or 0.2 x 7.6) rectangle; where walls touch, their outlines join,
+  // so the test counts length, not pieces: 2 x 20.4 + 2 x 15.6 = 72 m.
+  double length = 0;
+  for (const auto& line : l.outlines)
+    for (size_t i = 1; i < line.size(); ++i) length += (line[i] - line[i - 1]).norm();
+  EXPECT_NEAR(length, 72.0, 1e-6);
+  const auto b = bbox(l);
+  EXPECT_NEAR(b[0], 0.0, 1e-6);
+  EXPECT_NEAR(b[2], 10.0, 1e-6);
+  EXPECT_NEAR(b[1], -8.0, 1e-6);
+  EXPECT_NEAR(b[3], 0.0, 1e-6);
+}
+
+TEST(Floorplan, ObjInCentimetresScales) {
+  io::FloorplanImportOptions o;
+  o.units = "cm";
+  const auto l = io::import_floorplan(room_obj(), o);
+  const auto b = bbox(l);
+  EXPECT_NEAR(b[2] - b[0], 0.10, 1e-8);
+  EXPECT_FALSE(l.ceiling_height) << "3 cm of height is no hall: no ceiling";
+}
+
+TEST(Floorplan, IfcWall) {
+  io::FloorplanLayer l;
+  try {
+    l = io::import_floorplan(wall_ifc(), {});
+  } catch (const Error& e) {
+    FAIL() << e.what();
+  }
+  ASSERT_TRUE(l.ceiling_height);
+  EXPECT_NEAR(*l.ceiling_height, 3.0, 1e-4);
+  const auto b = bbox(l);
+  EXPECT_NEAR(b[2] - b[0], 10.0, 1e-4);
+  EXPECT_NEAR(b[3] - b[1], 0.2, 1e-4);
+}
+
+TEST(Floorplan, PngPlacedByTwoPixelsAndDistance) {
+  io::FloorplanImportOptions o;
+  o.pixels = Eigen::Vector4d(10, 50, 110, 50);  // 100 px apart
+  o.distance_m = 5.0;                           // 0.05 m per pixel
+  o.origin = {3.0, 4.0};                        // where pixel (10, 50) lands
+  const auto l = io::import_floorplan(plan_png(), o);
+  EXPECT_EQ(l.kind, io::FloorplanKind::raster);
+  ASSERT_TRUE(l.raster);
+  EXPECT_EQ(l.raster->width, 200);
+  EXPECT_EQ(l.raster->height, 100);
+  EXPECT_NEAR(l.transform.scale, 0.05, 1e-12);
+  EXPECT_LT((l.transform.apply({10, 50}) - Eigen::Vector2d(3, 4)).norm(), 1e-12);
+  EXPECT_LT((l.transform.apply({110, 50}) - Eigen::Vector2d(8, 4)).norm(), 1e-12);
+  // Image y points down: the top row is north of the clicked point.
+  EXPECT_LT((l.transform.apply({10, 0}) - Eigen::Vector2d(3, 6.5)).norm(), 1e-12);
+  const auto b = bbox(l);
+  EXPECT_NEAR(b[2] - b[0], 10.0, 1e-9);
+  EXPECT_NEAR(b[3] - b[1], 5.0, 1e-9);
+  // Without the two pixels the image cannot be placed.
+  EXPECT_THROW(io::import_floorplan(plan_png(), {}), Error);
+}
+
+TEST(Floorplan, MissingUnreadableAndTooLargeFilesSayWhy) {
+  auto message = [](const fs::path& f, const io::FloorplanImportOptions& o) {
+    try {
+      io::import_floorplan(f, o);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message(scratch("nope.dxf"), {}).find("not found"), std::string::npos);
+  const fs::path junk = scratch("junk.obj");
+  write(junk, "this is not a model\n");
+  EXPECT_NE(message(junk, {}).find("junk.obj"), std::string::npos);
+  io::FloorplanImportOptions small;
+  small.max_bytes = 16;
+  EXPECT_NE(message(hall_dxf(), small).find("too large"), std::string::npos);
+}
+
+TEST(Floorplan, CancelAndBackgroundWithProgress) {
+  auto token = std::make_shared<jobs::CancelToken>();
+  token->cancel();
+  EXPECT_THROW(io::import_floorplan(room_obj(), {}, token.get()), jobs::Cancelled);
+  token->reset();
+  std::atomic<int> calls{0};
+  std::atomic<bool> done{false};
+  auto fut = io::import_floorplan_async(room_obj(), {}, token, [&](const jobs::Progress& p) {
+    ++calls;
+    if (p.stage == "done") done = true;
+  });
+  const auto l = fut.get();
+  EXPECT_FALSE(l.outlines.empty());
+  EXPECT_GT(calls.load(), 1);
+  EXPECT_TRUE(done.load());
+}
+
+TEST(Floorplan, LayerRoundTripsThroughTheProjectFile) {
+  auto loaded = project::load_project(fs::path(WAYMARK_SOURCE_DIR) / "projects/t1-figure-eight-range-bearing.json");
+  project::Project p = loaded.project;
+  p.floorplan["installation"] = {{"family", "aruco_4x4_50"}, {"codes", {{"L1", 3}}}};  // kept beside the layer
+  io::FloorplanImportOptions o;
+  o.units = "mm";
+  o.opacity = 0.3;
+  const fs::path file = hall_dxf();
+  const fs::path proj = file.parent_path() / "sub" / "hall-project.json";
+  fs::create_directories(proj.parent_path());
+  io::attach_floorplan(p, io::import_floorplan(file, o), proj);
+  EXPECT_EQ(p.floorplan["path"], "../hall.dxf");
+  EXPECT_EQ(p.floorplan["installation"]["codes"]["L1"], 3);
+  project::save_project(p, proj);
+  const auto back = project::load_project(proj);
+  std::vector<std::string> warnings;
+  const auto l = io::parse_floorplan(back.project.floorplan, proj.string(), &warnings);
+  EXPECT_TRUE(warnings.empty()) << warnings.front();
+  EXPECT_EQ(l.units, "mm");
+  EXPECT_DOUBLE_EQ(l.opacity, 0.3);
+  EXPECT_DOUBLE_EQ(l.transform.scale, 0.001);
+  EXPECT_EQ(io::resolve_from_project(l.path, proj).lexically_normal(), file.lexically_normal());
+  // The scene reads the same outlines.
+  const auto outlines = scene::floorplan_outlines(back.project.floorplan);
+  ASSERT_EQ(outlines.size(), 1u);
+  EXPECT_NEAR(outlines[0][2].x(), 10.0, 1e-9);
+  // A bad value is named by its JSON pointer.
+  auto bad = back.project.floorplan;
+  bad["opacity"] = 2.0;
+  try {
+    io::parse_floorplan(bad, "x.json");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("x.json: /floorplan/opacity"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Floorplan, CliImportLeavesProjectUntouchedOnError) {
+  const fs::path proj = scratch("cli-project.json");
+  fs::copy_file(fs::path(WAYMARK_SOURCE_DIR) / "projects/t1-figure-eight-range-bearing.json", proj,
+                fs::copy_options::overwrite_existing);
+  std::ifstream before_in(proj);
+  const std::string before((std::istreambuf_iterator<char>(before_in)), {});
+  const std::string bin = WAYMARK_BINARY;
+  const std::string bad = bin + " import-floorplan " + proj.string() + " " + scratch("missing.dxf").string() + " -o " +
+                          proj.string() + " -q 2>" + scratch("err.txt").string();
+  EXPECT_NE(std::system(bad.c_str()), 0);
+  std::ifstream after_in(proj);
+  const std::string after((std::istreambuf_iterator<char>(after_in)), {});
+  EXPECT_EQ(before, after);
+  std::ifstream err(scratch("err.txt"));
+  const std::string msg((std::istreambuf_iterator<char>(err)), {});
+  EXPECT_NE(msg.find("not found"), std::string::npos) << msg;
+  // And a good import writes the layer.
+  const std::string good = bin + " import-floorplan " + proj.string() + " " + hall_dxf().string() +
+                           " --units mm --origin 0,0 --rotation 0 -q -o " + proj.string() + " >/dev/null";
+  ASSERT_EQ(std::system(good.c_str()), 0);
+  const auto p = project::load_project(proj).project;
+  EXPECT_EQ(p.floorplan["path"], "hall.dxf");
+  EXPECT_EQ(scene::floorplan_outlines(p.floorplan).size(), 1u);
+}
