@@ -23,5 +23,6 @@ void register_formation(CLI::App& app);
 void register_render(CLI::App& app);
 void register_export(CLI::App& app);
 void register_editor(CLI::App& app);
+void register_facility(CLI::App& app);  // import-floorplan, asbuilt
 
 }  // namespace waymark::app

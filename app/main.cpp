@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   register_render(app);
   register_export(app);
   register_editor(app);
+  register_facility(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
