@@ -21,7 +21,6 @@ struct Ctx {
 
 // Colours used by more than one layer (the legend repeats them).
 inline constexpr Color ink = rgb(30, 30, 30);
-inline constexpr Color hall_fill = rgb(249, 249, 246);
 inline constexpr Color landmark_color = rgb(20, 20, 20);
 inline constexpr Color fixed_landmark_color = rgb(120, 120, 120);
 inline constexpr Color region_color = rgb(230, 140, 20);

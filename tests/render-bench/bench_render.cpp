@@ -1,10 +1,14 @@
 // Render benchmarks (issue 6): T4 with every ellipse at 3840x2160 into a PNG-ready image (target < 2 s
 // with the software renderer), and the editor canvas frame at 1920x1080 (target < 16 ms): scene build,
-// draw lists and GL draw, without the read-back an editor frame does not do.
+// draw lists and GL draw, without the read-back an editor frame does not do. On llvmpipe every filled
+// pixel is a textured, blended fragment: full-screen fills dominate, so the canvas is cleared to the
+// background colour rather than filled (DrawOptions::background = false), as an editor can do too.
 #include <benchmark/benchmark.h>
 #include <imgui.h>
 
 #include <iostream>
+#include <map>
+#include <memory>
 
 #include "core/estimation/analysis.hpp"
 #include "core/project/project_file.hpp"
@@ -31,15 +35,18 @@ T4& t4() {
   return t;
 }
 
-render::OffscreenRenderer& renderer() {
-  static render::OffscreenRenderer r([] {
+// One renderer per MSAA setting (4x for prints; the editor's window relies on ImGui's anti-aliasing).
+render::OffscreenRenderer& renderer(int samples = 4) {
+  static std::map<int, std::unique_ptr<render::OffscreenRenderer>> rs;
+  auto& r = rs[samples];
+  if (!r) {
     render::RenderOptions o;
     o.backend = render::Backend::egl;
-    return o;
-  }());
-  static bool said = (std::cerr << "renderer: " << r.description() << "\n", true);
-  (void)said;
-  return r;
+    o.samples = samples;
+    r = std::make_unique<render::OffscreenRenderer>(o);
+    std::cerr << "renderer: " << r->description() << "\n";
+  }
+  return *r;
 }
 
 void BM_RenderT4AllEllipses4K(benchmark::State& state) {
@@ -57,11 +64,11 @@ void BM_RenderT4AllEllipses4K(benchmark::State& state) {
     state.counters["items"] = static_cast<double>(s.item_count());
   }
 }
-BENCHMARK(BM_RenderT4AllEllipses4K)->Unit(benchmark::kMillisecond)->Iterations(5);
+BENCHMARK(BM_RenderT4AllEllipses4K)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 
 void BM_CanvasFrameT4_1080p(benchmark::State& state) {
   auto& d = t4();
-  auto& r = renderer();
+  auto& r = renderer(static_cast<int>(state.range(1)));
   scene::BuildOptions bo;
   bo.ellipse_every = static_cast<int>(state.range(0));
   bo.grid_everywhere = true;
@@ -70,10 +77,28 @@ void BM_CanvasFrameT4_1080p(benchmark::State& state) {
   for (auto _ : state) {
     v.centre.x() += 1e-3;  // a pan: the view-dependent layers change every frame
     const auto s = scene::build_scene(d.in, v, layers, bo);
-    r.draw_frame(1920, 1080, [&] { render::draw_scene(ImGui::GetBackgroundDrawList(), s, v); });
+    r.draw_frame(1920, 1080, [&] {
+      render::DrawOptions o;
+      o.background = false;  // draw_frame clears to white, the scene's background
+      render::draw_scene(ImGui::GetBackgroundDrawList(), s, v, o);
+    });
   }
 }
-BENCHMARK(BM_CanvasFrameT4_1080p)->Arg(10)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+// Args: every k-th ellipse, MSAA samples.
+BENCHMARK(BM_CanvasFrameT4_1080p)
+    ->Args({10, 1})
+    ->Args({1, 1})
+    ->Args({10, 4})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(1.0);
+
+// The floor: clearing and resolving an empty 1080p frame on this GL.
+void BM_EmptyFrame1080p(benchmark::State& state) {
+  auto& r = renderer(static_cast<int>(state.range(0)));
+  for (auto _ : state) r.draw_frame(1920, 1080, [] {});
+}
+BENCHMARK(BM_EmptyFrame1080p)->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.5);
 
 }  // namespace
 

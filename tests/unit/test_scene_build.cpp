@@ -22,7 +22,14 @@ project::Project t4_with_landmarks() {
   // A landmark every 2.5 m along the sweep lines: enough for the guarantee on most of the path.
   int id = 1;
   for (double y : {2.0, 4.75, 7.5, 10.25, 13.0})
-    for (double x = 2.0; x <= 13.0; x += 2.5) p.landmarks.push_back({"L" + std::to_string(id++), x, y + 0.6});
+    for (double x = 2.0; x <= 13.0; x += 2.5) {
+      project::Landmark l;
+      l.id = std::to_string(id++);
+      l.id.insert(l.id.begin(), 'L');  // not "L" + s: GCC 12 warns falsely (-Wrestrict)
+      l.x = x;
+      l.y = y + 0.6;
+      p.landmarks.push_back(l);
+    }
   return p;
 }
 

@@ -1,6 +1,8 @@
 // The scene's view, layer choice, colours and geometry helpers (no GL).
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
+
 #include <numbers>
 
 #include "core/error.hpp"

@@ -47,7 +47,8 @@ class EglContext final : public GlContext {
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (surface_ != EGL_NO_SURFACE) eglDestroySurface(display_, surface_);
     eglDestroyContext(display_, context_);
-    eglTerminate(display_);
+    // No eglTerminate: a platform display is one handle per process, shared by every renderer on it, and
+    // terminating it would break the others (eglGetPlatformDisplay returns the same EGLDisplay).
   }
   void make_current() override {
     if (!eglMakeCurrent(display_, surface_, surface_, context_))

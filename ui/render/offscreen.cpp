@@ -50,7 +50,11 @@ OffscreenRenderer::OffscreenRenderer(const RenderOptions& options) : options_(op
 
 OffscreenRenderer::~OffscreenRenderer() {
   if (!imgui_) return;
-  gl_->make_current();
+  try {
+    gl_->make_current();
+  } catch (const RenderError&) {
+    // The context is gone already (process exit): its objects went with it.
+  }
   target_.reset();
   ImGuiScope scope(imgui_);
   ImGui_ImplOpenGL3_Shutdown();
@@ -93,7 +97,13 @@ void OffscreenRenderer::draw_frame(int width, int height, const std::function<vo
 
 Image OffscreenRenderer::render(const scene::Scene& s, const scene::View& view) {
   return render_frame(
-      view.width, view.height, [&] { draw_scene(ImGui::GetBackgroundDrawList(), s, view); }, s.background);
+      view.width, view.height,
+      [&] {
+        DrawOptions o;
+        o.background = false;  // the clear colour is the background: no full-screen quad to fill
+        draw_scene(ImGui::GetBackgroundDrawList(), s, view, o);
+      },
+      s.background);
 }
 
 Image render_to_image(const scene::Scene& scene, const scene::View& view, const RenderOptions& options) {
