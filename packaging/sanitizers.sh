@@ -1,16 +1,23 @@
 #!/usr/bin/env bash
-# The unit tests under AddressSanitizer + UndefinedBehaviorSanitizer and under ThreadSanitizer
-# (core, command line and tests; no GL, so Mesa's own leaks do not count).
+# The unit tests under AddressSanitizer + UndefinedBehaviorSanitizer (all of them), and the tests of the
+# threaded code (worker, Monte Carlo, placement, formation optimiser) under ThreadSanitizer. Core,
+# command line and tests only: no GL, so Mesa's own leaks do not count.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="${WAYMARK_JOBS:-$(nproc)}"
-for s in address thread; do
-  dir="build-$s"
-  echo "sanitizers: $s" >&2
-  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWAYMARK_SANITIZE="$s" -DWAYMARK_BUILD_UI=OFF \
-    -DWAYMARK_BUILD_BENCHMARKS=OFF >/dev/null
-  cmake --build "$dir" -j"$jobs" --target waymark_tests waymark
-  ASAN_OPTIONS=abort_on_error=1:detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
-    ctest --test-dir "$dir" --output-on-failure -j"$jobs"
-done
+configure() {
+  # -O1 with line tables only: quick to build, still readable stack traces.
+  cmake -S . -B "$1" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -g1" -DWAYMARK_SANITIZE="$2" \
+    -DWAYMARK_BUILD_UI=OFF -DWAYMARK_BUILD_BENCHMARKS=OFF >/dev/null
+}
+echo "sanitizers: ASan + UBSan, all unit tests" >&2
+configure build-address address
+cmake --build build-address -j"$jobs" --target waymark_tests waymark
+LSAN_OPTIONS=suppressions=$PWD/packaging/lsan.supp ASAN_OPTIONS=abort_on_error=1:detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir build-address --output-on-failure -j"$jobs"
+
+echo "sanitizers: TSan, the threaded code" >&2
+configure build-thread thread
+cmake --build build-thread -j"$jobs" --target waymark_thread_tests waymark
+TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$PWD/packaging/tsan.supp" \
+  build-thread/tests/waymark_thread_tests

@@ -9,6 +9,14 @@ target_compile_definitions(waymark_tests PRIVATE WAYMARK_SOURCE_DIR="${CMAKE_SOU
                            WAYMARK_BINARY="$<TARGET_FILE:waymark>")
 gtest_discover_tests(waymark_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
+# The tests of the threaded code alone, for ThreadSanitizer runs (packaging/sanitizers.sh).
+add_executable(waymark_thread_tests unit/test_worker.cpp unit/test_montecarlo.cpp unit/test_placement.cpp
+               unit/test_formation_optimizer.cpp support/thread_tests_main.cpp)
+target_link_libraries(waymark_thread_tests PRIVATE waymark_core GTest::gtest)
+target_include_directories(waymark_thread_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(waymark_thread_tests PRIVATE WAYMARK_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                           WAYMARK_BINARY="$<TARGET_FILE:waymark>")
+
 if(WAYMARK_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   file(GLOB WAYMARK_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)

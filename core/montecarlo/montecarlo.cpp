@@ -1,5 +1,7 @@
 #include "core/montecarlo/montecarlo.hpp"
 
+#include "core/jobs/parallel.hpp"
+
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
@@ -129,24 +131,22 @@ Result run(std::shared_ptr<const Task> task_ptr, const Settings& settings, const
     const std::int64_t per_traj = k1 - k0;
     // Episodes of all trajectories interleaved, so every batch reports on every trajectory.
     tbb::enumerable_thread_specific<std::vector<Tally>> local([&] { return empty_tallies(task); });
-    arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<std::int64_t>(0, per_traj * n_traj, 1),
-                        [&](const tbb::blocked_range<std::int64_t>& range) {
-                          auto& mine = local.local();
-                          for (std::int64_t i = range.begin(); i != range.end(); ++i) {
-                            const std::int64_t traj = i % n_traj, k = k0 + i / n_traj;
-                            Rng rng(settings.seed, static_cast<std::uint64_t>(traj), static_cast<std::uint64_t>(k));
-                            Tally& ta = mine[traj];
-                            const EpisodeOutcome o = run_episode(models[traj], rng, ta.misses, cancel);
-                            ta.inside += o.inside;
-                            ta.inside_sq += static_cast<std::int64_t>(o.inside) * o.inside;
-                            if (o.diverged_at >= 0) {
-                              ++ta.diverged;
-                              if (ta.first_diverged < 0 || k < ta.first_diverged) ta.first_diverged = k;
+    jobs::parallel_chunks(arena, std::int64_t{0}, per_traj * n_traj, std::int64_t{1},
+                          [&](const tbb::blocked_range<std::int64_t>& range) {
+                            auto& mine = local.local();
+                            for (std::int64_t i = range.begin(); i != range.end(); ++i) {
+                              const std::int64_t traj = i % n_traj, k = k0 + i / n_traj;
+                              Rng rng(settings.seed, static_cast<std::uint64_t>(traj), static_cast<std::uint64_t>(k));
+                              Tally& ta = mine[traj];
+                              const EpisodeOutcome o = run_episode(models[traj], rng, ta.misses, cancel);
+                              ta.inside += o.inside;
+                              ta.inside_sq += static_cast<std::int64_t>(o.inside) * o.inside;
+                              if (o.diverged_at >= 0) {
+                                ++ta.diverged;
+                                if (ta.first_diverged < 0 || k < ta.first_diverged) ta.first_diverged = k;
+                              }
                             }
-                          }
-                        });
-    });
+                          });
     for (const auto& v : local)
       for (std::int64_t i = 0; i < n_traj; ++i) merge(totals[i], v[i]);
     if (on_batch && k1 < total) on_batch(finish(k1));

@@ -1,13 +1,13 @@
 #pragma once
 // What the placement stages share: the trajectories with their evaluators, the constraints, the
 // options and the thread arena. Internal to core/placement.
-#include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
 #include <optional>
 #include <span>
 #include <vector>
 
+#include "core/jobs/parallel.hpp"
 #include "core/placement/constraints.hpp"
 #include "core/placement/evaluator.hpp"
 #include "core/placement/placement.hpp"
@@ -33,11 +33,9 @@ struct Context {
   // Runs f(i) for i in [0, n) in the arena; f writes results by index, so they do not depend on threads.
   template <class F>
   void parallel(int n, const F& f) {
-    arena.execute([&] {
-      tbb::parallel_for(0, n, [&](int i) {
-        check_cancel();
-        f(i);
-      });
+    jobs::parallel_for(arena, 0, n, [&](int i) {
+      check_cancel();
+      f(i);
     });
   }
 };

@@ -14,6 +14,7 @@
 #include "core/montecarlo/montecarlo.hpp"
 #include "core/montecarlo/rng.hpp"
 #include "support/random_tasks.hpp"
+#include "support/slowdown.hpp"
 
 using namespace waymark;
 
@@ -226,7 +227,7 @@ TEST(MonteCarlo, CancelsWithin50ms) {
   worker.join();
   EXPECT_TRUE(cancelled);
   const double latency = std::chrono::duration<double>(returned - asked).count();
-  EXPECT_LT(latency, 0.05);
+  EXPECT_LT(latency, 0.05 * test_support::slowdown);
   RecordProperty("cancel_latency_ms", std::to_string(latency * 1e3));
 
   // From the callback: the run stops before the next batch.
