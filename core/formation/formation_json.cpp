@@ -147,13 +147,9 @@ FormationSection parse_formation_section(const json& section, const std::string&
   return out;
 }
 
-json formation_section_json(const FormationSection& s) {
-  const Team& t = s.team;
-  json j;
-  j["V_o"] = t.motion.V_o;
-  j["phi_o"] = t.motion.phi_o;
-  j["dt"] = t.motion.dt;
-  j["d_min"] = t.d_min;
+namespace {
+// The robots as both the project section and the waymark_formation document write them.
+json robots_json(const Team& t) {
   json robots = json::array();
   for (const Robot& r : t.robots) {
     json jr{{"id", r.id},           {"x", r.position.x()},         {"y", r.position.y()},
@@ -162,7 +158,18 @@ json formation_section_json(const FormationSection& s) {
     jr["sigma_alpha"] = r.sigma_alpha ? json(*r.sigma_alpha) : json(nullptr);
     robots.push_back(jr);
   }
-  j["robots"] = robots;
+  return robots;
+}
+}  // namespace
+
+json formation_section_json(const FormationSection& s) {
+  const Team& t = s.team;
+  json j;
+  j["V_o"] = t.motion.V_o;
+  j["phi_o"] = t.motion.phi_o;
+  j["dt"] = t.motion.dt;
+  j["d_min"] = t.d_min;
+  j["robots"] = robots_json(t);
   json g;
   g["preset"] = preset_name(t.rpmg.preset);
   if (t.rpmg.preset == GraphPreset::nearest_k) g["k"] = t.rpmg.k;
@@ -186,15 +193,7 @@ json formation_result_json(const Team& t, const SteadyState& ss) {
   j["dt"] = t.motion.dt;
   j["d_min"] = t.d_min;
   j["trace"] = ss.trace;
-  json robots = json::array();
-  for (const Robot& r : t.robots) {
-    json jr{{"id", r.id},           {"x", r.position.x()},         {"y", r.position.y()},
-            {"sigma_V", r.sigma_V}, {"sigma_phi", r.sigma_phi},     {"sigma_rho", r.sigma_rho},
-            {"sigma_theta", r.sigma_theta}};
-    jr["sigma_alpha"] = r.sigma_alpha ? json(*r.sigma_alpha) : json(nullptr);
-    robots.push_back(jr);
-  }
-  j["robots"] = robots;
+  j["robots"] = robots_json(t);
   json edges = json::array();
   for (const Edge& e : ss.edges) edges.push_back({e.i, e.j});
   j["edges"] = edges;

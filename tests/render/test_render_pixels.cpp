@@ -9,6 +9,8 @@
 #include "core/scene/geometry.hpp"
 #include "render_fixture.hpp"
 
+#include "support/t4_fixture.hpp"
+
 using namespace waymark;
 using namespace waymark::scene;
 using waymark::test::channel_distance;
@@ -18,21 +20,7 @@ namespace {
 
 const std::string examples = std::string(WAYMARK_SOURCE_DIR) + "/projects/";
 
-project::Project t4_with_landmarks() {
-  auto p = project::load_project(examples + "t4-sweep-range-bearing.json").project;
-  p.landmarks.clear();
-  int id = 1;
-  for (double y : {2.0, 4.75, 7.5, 10.25, 13.0})
-    for (double x = 2.0; x <= 13.0; x += 2.5) {
-      project::Landmark l;
-      l.id = std::to_string(id++);
-      l.id.insert(l.id.begin(), 'L');  // not "L" + s: GCC 12 warns falsely (-Wrestrict)
-      l.x = x;
-      l.y = y + 0.6;
-      p.landmarks.push_back(l);
-    }
-  return p;
-}
+using test_support::t4_with_landmarks;
 
 long count_not(const render::Image& img, Color bg) {
   long n = 0;
