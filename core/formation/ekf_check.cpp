@@ -13,11 +13,6 @@ namespace waymark::formation {
 
 namespace {
 
-Eigen::Matrix2d rotation(double phi) {
-  Eigen::Matrix2d C;
-  C << std::cos(phi), -std::sin(phi), std::sin(phi), std::cos(phi);
-  return C;
-}
 
 struct Stacked {
   Eigen::VectorXd residual;  // z - z_hat

@@ -7,11 +7,6 @@ namespace waymark::formation {
 
 namespace {
 
-Eigen::Matrix2d rotation(double phi) {
-  Eigen::Matrix2d C;
-  C << std::cos(phi), -std::sin(phi), std::sin(phi), std::cos(phi);
-  return C;
-}
 
 const Eigen::Matrix2d J = (Eigen::Matrix2d() << 0.0, -1.0, 1.0, 0.0).finished();  // 003 eq. 8
 

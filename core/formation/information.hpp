@@ -1,4 +1,5 @@
 #pragma once
+#include <cmath>
 // The constant coefficients of 003's Riccati recursion: Q_o (eq. 4-5) and the information of one update
 // step, Y = H_o' R_o^-1 H_o (eq. 17), with the orientation error correlating each robot's measurements.
 #include <Eigen/Core>
@@ -7,6 +8,13 @@
 #include "core/formation/team.hpp"
 
 namespace waymark::formation {
+
+// C(phi), the rotation by phi (003 eq. 4).
+inline Eigen::Matrix2d rotation(double phi) {
+  Eigen::Matrix2d C;
+  C << std::cos(phi), -std::sin(phi), std::sin(phi), std::cos(phi);
+  return C;
+}
 
 // 003 eq. 4: Q_i_o = C(phi_o) diag(dt^2 sigma_V^2, dt^2 V_o^2 sigma_phi^2) C(phi_o)'.
 Eigen::Matrix2d process_noise_block(const Robot& r, const Motion& m);

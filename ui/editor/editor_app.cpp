@@ -16,6 +16,23 @@ void notify(EditorState& s, std::string text, bool error) {
   s.message_is_error = error;
 }
 
+namespace {
+// Save to the document's file, or ask where (Save As, or a document that has no file yet).
+void save_or_ask(EditorState& s, bool save_as) {
+  if (s.doc.path().empty() || save_as) {
+    panels::open_file_browser(s, true);
+    return;
+  }
+  try {
+    s.doc.save();
+    if (s.autosave) s.autosave->clear();
+    notify(s, "saved " + s.doc.path().string());
+  } catch (const std::exception& e) {
+    notify(s, e.what(), true);
+  }
+}
+}  // namespace
+
 EditorApp::EditorApp(const AppOptions& o) {
   state_.settings_path = o.settings_path;
   if (!o.settings_path.empty()) {
@@ -150,17 +167,7 @@ void EditorApp::shortcuts() {
   }
   if (ImGui::IsKeyPressed(GLFW_KEY_Y, true)) s.doc.redo();
   if (ImGui::IsKeyPressed(GLFW_KEY_S, false)) {
-    if (s.doc.path().empty() || io.KeyShift) {
-      panels::open_file_browser(s, true);
-    } else {
-      try {
-        s.doc.save();
-        if (s.autosave) s.autosave->clear();
-        notify(s, "saved " + s.doc.path().string());
-      } catch (const std::exception& e) {
-        notify(s, e.what(), true);
-      }
-    }
+    save_or_ask(s, io.KeyShift);
   }
   if (ImGui::IsKeyPressed(GLFW_KEY_O, false)) {
     auto go = [this] { panels::open_file_browser(state_, false); };
@@ -217,17 +224,7 @@ void EditorApp::menu_bar() {
       ImGui::EndMenu();
     }
     if (ImGui::MenuItem("Save", "Ctrl+S", false, true)) {
-      if (s.doc.path().empty()) {
-        panels::open_file_browser(s, true);
-      } else {
-        try {
-          s.doc.save();
-          if (s.autosave) s.autosave->clear();
-          notify(s, "saved " + s.doc.path().string());
-        } catch (const std::exception& e) {
-          notify(s, e.what(), true);
-        }
-      }
+      save_or_ask(s, false);
     }
     if (ImGui::MenuItem("Save as...", "Ctrl+Shift+S")) panels::open_file_browser(s, true);
     ImGui::Separator();
