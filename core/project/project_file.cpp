@@ -230,6 +230,8 @@ LoadResult parse_project(const std::string& text, const std::string& source) {
     j = json::parse(text);
   } catch (const json::parse_error& e) {
     throw Error(source + ": not valid JSON (byte " + std::to_string(e.byte) + "): " + e.what());
+  } catch (const json::exception& e) {  // e.g. a number too large for a double (found by fuzzing)
+    throw Error(source + ": not valid JSON: " + e.what());
   }
   return from_json(j, source);
 }

@@ -19,7 +19,7 @@ for t in "${targets[@]}"; do
   corpus="$build/corpus/$t"
   mkdir -p "$corpus"
   case "$t" in
-    fuzz_project_loader) cp projects/*.json "$corpus/" ;;
+    fuzz_project_loader) cp projects/*.json tests/fuzz/regressions/project_loader_* "$corpus/" ;;
     fuzz_survey_csv) cp tests/fuzz/corpus/survey_csv/* "$corpus/" ;;
     fuzz_floorplan) cp tests/fuzz/corpus/floorplan/* "$corpus/" ;;
   esac

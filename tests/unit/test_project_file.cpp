@@ -105,6 +105,16 @@ TEST(ProjectFile, BrokenJson) {
   }
 }
 
+TEST(ProjectFile, NumberOverflowIsBadJsonNotACrash) {
+  // Regression: fuzz_project_loader found json::parse throwing out_of_range, which escaped the loader.
+  try {
+    parse_project(R"({"format": "waymark-project", "version": 1, "d_max": 4.342264628E69124})", "huge.json");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("huge.json: not valid JSON"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ProjectFile, MissingFile) {
   try {
     load_project("/nonexistent/x.json");
