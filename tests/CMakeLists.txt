@@ -43,10 +43,12 @@ if(WAYMARK_BUILD_UI)
                    ${CMAKE_SOURCE_DIR}/projects/t1-figure-eight-range-bearing.json
                    ${CMAKE_CURRENT_BINARY_DIR}/editor_xvfb_screenshot.png)
   set_tests_properties(editor_xvfb_screenshot PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
-  add_executable(bench_editor ${CMAKE_CURRENT_SOURCE_DIR}/editor/bench/bench_editor.cpp)
-  target_link_libraries(bench_editor PRIVATE waymark_ui)
-  target_include_directories(bench_editor PRIVATE ${CMAKE_SOURCE_DIR})
-  target_compile_definitions(bench_editor PRIVATE WAYMARK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  if(WAYMARK_BUILD_BENCHMARKS)
+    add_executable(bench_editor ${CMAKE_CURRENT_SOURCE_DIR}/editor/bench/bench_editor.cpp)
+    target_link_libraries(bench_editor PRIVATE waymark_ui benchmark::benchmark)
+    target_include_directories(bench_editor PRIVATE ${CMAKE_SOURCE_DIR})
+    target_compile_definitions(bench_editor PRIVATE WAYMARK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  endif()
 endif()
 
 # Headless render tests and benchmarks: they need the GL renderer (waymark_ui) and an EGL driver (Mesa).

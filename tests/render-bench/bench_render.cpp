@@ -81,6 +81,7 @@ void BM_CanvasFrameT4_1080p(benchmark::State& state) {
       render::DrawOptions o;
       o.background = false;  // draw_frame clears to white, the scene's background
       render::draw_scene(ImGui::GetBackgroundDrawList(), s, v, o);
+      state.counters["vertices"] = static_cast<double>(ImGui::GetBackgroundDrawList()->VtxBuffer.Size);
     });
   }
 }

@@ -420,7 +420,7 @@ void draw_canvas(Canvas& c, editor::Document& doc, const jobs::Results* results,
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->PushClipRect(origin, ImVec2(origin.x + sz.x, origin.y + sz.y), true);
   const auto bg = c.scene.current.background;
-  dl->AddRectFilled(origin, ImVec2(origin.x + sz.x, origin.y + sz.y), IM_COL32(bg.r, bg.g, bg.b, 255));
+  render::add_clear(dl, origin, ImVec2(origin.x + sz.x, origin.y + sz.y), bg);
   render::DrawOptions o;
   o.origin = origin;
   o.background = false;

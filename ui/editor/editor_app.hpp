@@ -5,9 +5,14 @@
 #include <filesystem>
 #include <memory>
 
+#include "core/scene/color.hpp"
 #include "ui/editor/state.hpp"
 
 namespace waymark::editor {
+
+// The panels draw no background of their own (they tile the window): the frame is cleared to this, the
+// light style's window colour. Every frame's clear uses it (window, screenshot, UI tests).
+inline constexpr scene::Color window_background{240, 240, 240, 255};
 
 struct AppOptions {
   std::filesystem::path settings_path;  // empty: defaults, never written

@@ -121,7 +121,7 @@ int run_window(const WindowOptions& o) {
     int fw = 0, fh = 0;
     glfwGetFramebufferSize(win, &fw, &fh);
     glViewport(0, 0, fw, fh);
-    glClearColor(0.94f, 0.94f, 0.94f, 1.0f);
+    glClearColor(window_background.r / 255.0f, window_background.g / 255.0f, window_background.b / 255.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     if (last) {
@@ -158,10 +158,10 @@ void write_screenshot(const ScreenshotOptions& o) {
   apply_style(1.0f);
   ImGui::SetCurrentContext(previous);
   auto frame = [&] { app.frame(0.0); };
-  r.render_frame(o.width, o.height, frame);  // submits the snapshot, lays the windows out
+  r.render_frame(o.width, o.height, frame, window_background);  // submits the snapshot, lays the windows out
   app.state().worker->wait_for(app.state().doc.revision(), jobs::Stage::done, o.wait_s);
-  r.render_frame(o.width, o.height, frame);
-  const auto img = r.render_frame(o.width, o.height, frame, scene::rgb(240, 240, 240));
+  r.render_frame(o.width, o.height, frame, window_background);
+  const auto img = r.render_frame(o.width, o.height, frame, window_background);
   render::write_png(img, o.output);
 }
 

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <vector>
 
 #include "core/scene/geometry.hpp"
 #include "ui/render/fonts.hpp"
+#include "ui/render/gl.hpp"
 
 namespace waymark::render {
 namespace {
@@ -75,9 +77,13 @@ struct Painter {
     stroke_path(true, p.outline);
   }
 
-  // Segments for a curve of this on-screen radius: about 3 px each, 16 to 720.
+  // Segments for a curve of this on-screen radius: as few as keep the chord within 0.3 px of the true curve
+  // (sagitta r (1 - cos(pi / n))), 12 to 360. Vertex count is what the software renderer pays for.
   static int segments(double radius_px) {
-    return std::clamp(static_cast<int>(std::ceil(2.0 * std::numbers::pi * radius_px / 3.0)), 16, 720);
+    constexpr double tolerance_px = 0.3;
+    if (radius_px <= tolerance_px) return 12;
+    const double n = std::numbers::pi / std::acos(1.0 - tolerance_px / radius_px);
+    return std::clamp(static_cast<int>(std::ceil(n)), 12, 360);
   }
 
   void ellipse(const Point& centre_px, double a_px, double b_px, double angle_screen, scene::Color fill,
@@ -94,8 +100,18 @@ struct Painter {
       buf.emplace_back(static_cast<float>(centre_px.x() + ca * u - sa * v),
                        static_cast<float>(centre_px.y() + sa * u + ca * v));
     }
-    if (scene::visible(fill)) dl->AddConvexPolyFilled(buf.data(), n, col(fill));
-    stroke_path(true, outline);
+    const bool line = scene::visible(outline.color) && outline.width > 0;
+    if (scene::visible(fill)) {
+      // Under an outline the fill's anti-aliased fringe is hidden anyway: skip its extra triangles.
+      const ImDrawListFlags flags = dl->Flags;
+      if (line) dl->Flags &= ~ImDrawListFlags_AntiAliasedFill;
+      dl->AddConvexPolyFilled(buf.data(), n, col(fill));
+      dl->Flags = flags;
+    }
+    if (!line) return;
+    // Whole-pixel widths let ImGui draw the outline from its baked line texture: 2 vertices a point, not 4.
+    const scene::Stroke whole{outline.color, std::max(1.0f, std::round(outline.width))};
+    stroke_path(true, whole);
   }
 
   void operator()(const scene::Ellipse& e) {
@@ -192,7 +208,34 @@ struct Painter {
   }
 };
 
+// Runs inside ImGui_ImplOpenGL3_RenderDrawData with its scissor test on; every later command sets its own
+// scissor rectangle, so nothing needs restoring.
+void clear_callback(const ImDrawList*, const ImDrawCmd* cmd) {
+  const ImDrawData* dd = ImGui::GetDrawData();
+  if (!dd) return;
+  const ImVec2 s = dd->FramebufferScale;
+  const float fb_h = dd->DisplaySize.y * s.y;
+  const ImVec4 r = cmd->ClipRect;
+  const int x0 = static_cast<int>(std::floor((r.x - dd->DisplayPos.x) * s.x));
+  const int y0 = static_cast<int>(std::floor((r.y - dd->DisplayPos.y) * s.y));
+  const int x1 = static_cast<int>(std::ceil((r.z - dd->DisplayPos.x) * s.x));
+  const int y1 = static_cast<int>(std::ceil((r.w - dd->DisplayPos.y) * s.y));
+  if (x1 <= x0 || y1 <= y0) return;
+  const auto c = static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(cmd->UserCallbackData));
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(x0, static_cast<int>(fb_h) - y1, x1 - x0, y1 - y0);
+  glClearColor((c & 0xFF) / 255.0f, ((c >> 8) & 0xFF) / 255.0f, ((c >> 16) & 0xFF) / 255.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+}
+
 }  // namespace
+
+void add_clear(ImDrawList* dl, ImVec2 lo, ImVec2 hi, scene::Color color) {
+  dl->PushClipRect(lo, hi, true);
+  const std::uintptr_t packed = IM_COL32(color.r, color.g, color.b, 255);
+  dl->AddCallback(clear_callback, reinterpret_cast<void*>(packed));
+  dl->PopClipRect();
+}
 
 void draw_layer(ImDrawList* dl, const scene::Layer& layer, const scene::View& view, const DrawOptions& options) {
   Painter painter{dl, view, options, {}};
@@ -205,7 +248,10 @@ void draw_scene(ImDrawList* dl, const scene::Scene& s, const scene::View& view, 
   dl->PushClipRect(lo, hi, true);
   if (options.background) {
     const auto& c = s.background;
-    dl->AddRectFilled(lo, hi, IM_COL32(c.r, c.g, c.b, static_cast<int>(c.a * options.alpha)));
+    if (c.a == 255 && options.alpha >= 1.0f)
+      add_clear(dl, lo, hi, c);
+    else
+      dl->AddRectFilled(lo, hi, IM_COL32(c.r, c.g, c.b, static_cast<int>(c.a * options.alpha)));
   }
   Painter painter{dl, view, options, {}};
   for (const auto& layer : s.layers)

@@ -19,6 +19,11 @@ struct DrawOptions {
 // options.origin). Call between ImGui::NewFrame and ImGui::Render; text uses pick_font.
 void draw_scene(ImDrawList* dl, const scene::Scene& scene, const scene::View& view, const DrawOptions& options = {});
 
+// Fills [lo, hi] (clipped to the draw list's current clip rectangle) with an opaque colour by a scissored
+// glClear instead of a textured quad: on the software renderer a full-canvas quad costs as much as the
+// whole scene on top of it, a clear almost nothing.
+void add_clear(ImDrawList* dl, ImVec2 lo, ImVec2 hi, scene::Color color);
+
 // One layer (the editor may draw its own tools between layers).
 void draw_layer(ImDrawList* dl, const scene::Layer& layer, const scene::View& view, const DrawOptions& options = {});
 
