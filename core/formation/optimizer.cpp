@@ -239,7 +239,7 @@ OptimizationResult optimize_formation(const Team& team, const OptimizerOptions& 
   std::mt19937_64 rng(options.seed);
   const int starts = options.starts > 0 ? options.starts : 16 + 8 * n;
   auto report = [&](double fraction, const std::string& detail) {
-    if (progress) progress({"optimising formation", fraction, detail});
+    if (progress) progress({"optimising formation", fraction, detail, {}});
   };
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
 

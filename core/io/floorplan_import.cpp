@@ -31,7 +31,7 @@ FloorplanLayer import_floorplan(const std::filesystem::path& file, const Floorpl
                 std::to_string(o.max_bytes >> 20) + " MiB)");
   if (!(o.opacity >= 0.0 && o.opacity <= 1.0)) throw Error("floor plan: opacity must be in [0, 1]");
   if (!std::isfinite(o.rotation_deg) || !o.origin.allFinite()) throw Error("floor plan: origin and rotation must be finite");
-  if (progress) progress({"reading", 0.0, file.filename().string()});
+  if (progress) progress({"reading", 0.0, file.filename().string(), {}});
 
   FloorplanLayer l;
   l.path = file.generic_string();
@@ -46,7 +46,7 @@ FloorplanLayer import_floorplan(const std::filesystem::path& file, const Floorpl
     l.kind = FloorplanKind::model;
     detail::import_model(file, o, l, cancel, progress);
   }
-  if (progress) progress({"done", 1.0, std::to_string(l.outlines.size()) + " outlines"});
+  if (progress) progress({"done", 1.0, std::to_string(l.outlines.size()) + " outlines", {}});
   return l;
 }
 

@@ -27,7 +27,7 @@ class Progress : public Assimp::ProgressHandler {
  public:
   Progress(const jobs::CancelToken* cancel, const jobs::ProgressFn& fn) : cancel_(cancel), fn_(fn) {}
   bool Update(float percentage) override {
-    if (fn_) fn_({"reading", percentage < 0 ? -1.0 : 0.8 * std::clamp<double>(percentage, 0, 1), "reading the model"});
+    if (fn_) fn_({"reading", percentage < 0 ? -1.0 : 0.8 * std::clamp<double>(percentage, 0, 1), "reading the model", {}});
     return !(cancel_ && cancel_->cancelled());
   }
 
@@ -164,7 +164,7 @@ void import_model(const std::filesystem::path& file, const FloorplanImportOption
   std::vector<Segment> segs;
   for (size_t i = 0; i < meshes.size(); ++i) {
     jobs::check(cancel);
-    if (progress) progress({"cutting", 0.8 + 0.15 * double(i) / double(meshes.size()), "cutting the model"});
+    if (progress) progress({"cutting", 0.8 + 0.15 * double(i) / double(meshes.size()), "cutting the model", {}});
     const auto& m = meshes[i];
     std::vector<Segment> cut_segs;
     for (unsigned f = 0; f < m.mesh->mNumFaces; ++f) {

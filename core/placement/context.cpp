@@ -34,7 +34,7 @@ void Context::report(const std::string& stage, std::span<const Eigen::Vector2d> 
   std::string detail = std::to_string(set.size() - fixed_count) + " placed";
   for (const auto& tr : trajectories)
     detail += ", t_max " + std::to_string(tr.t_max()) + "/" + std::to_string(tr.T());
-  options.progress({stage, fraction, detail});
+  options.progress({stage, fraction, detail, {set.begin(), set.end()}});
 }
 
 bool acceptable(const Context& ctx, std::span<const Eigen::Vector2d> set) {

@@ -107,6 +107,31 @@ TEST(EditorUi, ResultsArriveWithoutBlockingAndPanelsArePainted) {
   EXPECT_GT(distinct(h.width - int(l.panel_w), int(l.menu_h) + 2, h.width, h.height / 2), 3u);
 }
 
+TEST(EditorUi, AutoPlaceShowsLandmarksAsTheyAreAddedThenAppliesThem) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->open(std::string(WAYMARK_SOURCE_DIR) + "/projects/t4-sweep-range.json");
+  auto& s = h.app->state();
+  h.frame();
+  s.placement.prune = false;
+  auto snap = std::make_shared<jobs::Snapshot>();
+  snap->project = s.doc.project();
+  ASSERT_TRUE(s.worker->start_placement(snap, s.doc.revision(), s.placement));
+  size_t most = 0;
+  int growing = 0;
+  for (int i = 0; i < 20000 && (s.worker->job_running() || most == 0); ++i) {
+    const size_t before = s.canvas.provisional.size();
+    h.draw();
+    if (s.canvas.provisional.size() > before) ++growing;
+    most = std::max(most, s.canvas.provisional.size());
+  }
+  h.frame();
+  EXPECT_GT(growing, 1) << "the canvas saw the set grow while the job ran";
+  EXPECT_TRUE(s.canvas.provisional.empty()) << "cleared once the job ended";
+  // The final report may land after the last frame that saw the job running: the applied set is no smaller.
+  EXPECT_GE(s.doc.project().landmarks.size(), most);
+}
+
 TEST(EditorUi, FormationRobotDragKeepsDMinAndUpdatesPinf) {
   UiHarness h;
   START_OR_SKIP(h);

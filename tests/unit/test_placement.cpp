@@ -82,8 +82,11 @@ TEST(Placement, ConstraintsAreRespected) {
   for (const auto& l : r.landmarks) {
     EXPECT_FALSE(model::contains(p.mounting.forbidden[0], l.position())) << l.id;
     EXPECT_TRUE(model::contains(p.mounting.allowed[0], l.position())) << l.id;
-    for (const auto& o : r.landmarks)
-      if (&o != &l) EXPECT_GE((o.position() - l.position()).norm(), 1.5 - 1e-12);
+    for (const auto& o : r.landmarks) {
+      if (&o != &l) {
+        EXPECT_GE((o.position() - l.position()).norm(), 1.5 - 1e-12);
+      }
+    }
   }
   EXPECT_TRUE(holds_from_scratch(p, r.landmarks));
 }
@@ -166,6 +169,23 @@ TEST(Placement, ProgressAndCancellation) {
   };
   EXPECT_THROW(placement::place_landmarks(p, o), jobs::Cancelled);
   EXPECT_EQ(reports, 2);
+}
+
+// The editor draws the set as it grows: each report carries it, and the greedy's last report is the result.
+TEST(Placement, ProgressCarriesTheGrowingSet) {
+  const auto p = load("t1-figure-eight-range-bearing");
+  placement::Options o;
+  o.prune = false;
+  std::vector<std::vector<Eigen::Vector2d>> seen;
+  o.progress = [&](const jobs::Progress& pr) { seen.push_back(pr.positions); };
+  const auto r = placement::place_landmarks(p, o);
+  ASSERT_GE(seen.size(), 2u);
+  for (size_t i = 1; i < seen.size(); ++i) {
+    ASSERT_GE(seen[i].size(), seen[i - 1].size());
+    for (size_t j = 0; j < seen[i - 1].size(); ++j) EXPECT_EQ(seen[i][j], seen[i - 1][j]) << "the greedy only adds";
+  }
+  ASSERT_EQ(seen.back().size(), r.landmarks.size());
+  for (size_t j = 0; j < r.landmarks.size(); ++j) EXPECT_EQ(seen.back()[j], r.landmarks[j].position());
 }
 
 TEST(Placement, RedundancySurvivesAnyOneMissing) {

@@ -335,6 +335,14 @@ void draw_overlay(const Canvas& c, const editor::Document& doc, ImDrawList* dl, 
     dl->AddRectFilled(mid, ImVec2(mid.x + ts.x + 6, mid.y + ts.y + 2), IM_COL32(255, 255, 255, 220));
     dl->AddText(ImVec2(mid.x + 3, mid.y + 1), IM_COL32(20, 20, 20, 255), buf);
   }
+  // Auto-place in progress: its landmarks so far, hollow (not yet part of the document).
+  for (const auto& w : c.provisional) {
+    const ImVec2 q = px(w);
+    const float r = 8.0f * ui;
+    const ImVec2 a(q.x, q.y - r), b(q.x - 0.87f * r, q.y + 0.5f * r), d(q.x + 0.87f * r, q.y + 0.5f * r);
+    dl->AddTriangleFilled(a, b, d, IM_COL32(255, 255, 255, 200));
+    dl->AddTriangle(a, b, d, accent, 2.0f * ui);
+  }
   if (c.locate) {
     const ImVec2 q = px(*c.locate);
     dl->AddCircle(q, 12.0f * ui, IM_COL32(200, 0, 200, 255), 24, 2.5f * ui);

@@ -45,6 +45,7 @@ struct Canvas {
   std::optional<Eigen::Vector2d> cursor;  // world position under the mouse (for the status bar)
   std::optional<Eigen::Vector2d> locate;  // a point a plot asks to show (hover-to-locate)
   std::string hint;                       // one line about what the tool does next
+  std::vector<Eigen::Vector2d> provisional;  // landmarks of an auto-place still running, as they are added
 
   // Scene cache: rebuilt when the view, the document or the results change.
   CanvasScene scene;

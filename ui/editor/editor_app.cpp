@@ -130,6 +130,13 @@ void EditorApp::sync_worker() {
       s.mc_history.push_back({static_cast<double>(r->montecarlo->episodes_done), r->montecarlo->p_mc,
                               r->montecarlo->interval.lo, r->montecarlo->interval.hi});
   }
+  // Auto-place shows its landmarks as they are added (the worker's progress carries the set so far).
+  if (s.worker->job_running()) {
+    auto st = s.worker->status();
+    if (st.job == jobs::JobKind::placement) s.canvas.provisional = std::move(st.progress.positions);
+  } else {
+    s.canvas.provisional.clear();
+  }
   if (auto job = s.worker->take_job_result()) {
     s.job_progress.reset();
     if (job->cancelled) {
