@@ -1,5 +1,7 @@
 #include "core/model/geometry.hpp"
 
+#include <cmath>
+
 #include <algorithm>
 
 namespace waymark::model {
@@ -35,6 +37,21 @@ double polyline_length(const std::vector<Point>& pts) {
   double s = 0.0;
   for (size_t i = 1; i < pts.size(); ++i) s += (pts[i] - pts[i - 1]).norm();
   return s;
+}
+
+double polygon_area(const Polygon& poly) {
+  double twice = 0.0;
+  for (size_t i = 0, n = poly.size(); i < n; ++i) {
+    const Point& a = poly[i];
+    const Point& b = poly[(i + 1) % n];
+    twice += a.x() * b.y() - b.x() * a.y();
+  }
+  return 0.5 * std::abs(twice);
+}
+
+double polygon_perimeter(const Polygon& poly) {
+  if (poly.size() < 2) return 0.0;
+  return polyline_length(poly) + (poly.back() - poly.front()).norm();
 }
 
 }  // namespace waymark::model

@@ -13,5 +13,8 @@ bool contains(const Polygon& poly, const Point& p);
 double distance_to_segment(const Point& p, const Point& a, const Point& b);
 Polygon rectangle(double x0, double y0, double x1, double y1);
 double polyline_length(const std::vector<Point>& pts);
+// Enclosed area (shoelace formula, absolute) and boundary length of a simple polygon.
+double polygon_area(const Polygon& poly);
+double polygon_perimeter(const Polygon& poly);
 
 }  // namespace waymark::model

@@ -132,6 +132,38 @@ TEST(EditorUi, AutoPlaceShowsLandmarksAsTheyAreAddedThenAppliesThem) {
   EXPECT_GE(s.doc.project().landmarks.size(), most);
 }
 
+// A window manager may resize the window after the first frames: the fit follows until the user moves the view.
+TEST(EditorUi, FitFollowsAResizeUntilTheViewIsMoved) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->open(t1);
+  auto& s = h.app->state();
+  h.width = 800;
+  h.height = 600;
+  h.frame();
+  h.frame();
+  const double small = s.canvas.view.px_per_m;
+  h.width = 1600;
+  h.height = 1200;
+  h.frame();
+  EXPECT_GT(s.canvas.view.px_per_m, 1.5 * small) << "refitted to the larger canvas";
+  const auto& l = h.app->layout();
+  const ImVec2 mid(l.canvas_pos.x() + 0.5f * l.canvas_size.x(), l.canvas_pos.y() + 0.5f * l.canvas_size.y());
+  h.with_io([&](ImGuiIO& io) { io.MouseDown[1] = false; io.MousePos = mid; });
+  h.frame();
+  h.with_io([&](ImGuiIO& io) { io.MouseDown[1] = true; });
+  h.frame();
+  h.with_io([&](ImGuiIO& io) { io.MousePos = ImVec2(mid.x + 40, mid.y + 20); });
+  h.frame();
+  h.with_io([&](ImGuiIO& io) { io.MouseDown[1] = false; });
+  h.frame();
+  const double panned = s.canvas.view.px_per_m;
+  h.width = 1000;
+  h.height = 800;
+  h.frame();
+  EXPECT_EQ(s.canvas.view.px_per_m, panned) << "a view the user moved stays where it is";
+}
+
 TEST(EditorUi, FormationRobotDragKeepsDMinAndUpdatesPinf) {
   UiHarness h;
   START_OR_SKIP(h);

@@ -289,8 +289,7 @@ void draw_overlay(const Canvas& c, const editor::Document& doc, ImDrawList* dl, 
     case K::allowed_vertex:
     case K::forbidden:
     case K::forbidden_vertex: {
-      auto copy = p;
-      poly_handles(editor::polygon_of(copy, s.kind, s.index), s.sub);
+      poly_handles(editor::polygon_of(p, s.kind, s.index), s.sub);
       break;
     }
     case K::robot:
@@ -380,12 +379,16 @@ void draw_canvas(Canvas& c, editor::Document& doc, const jobs::Results* results,
                          ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
                              ImGuiButtonFlags_MouseButtonMiddle);
   const bool hovered = ImGui::IsItemHovered();
+  // A window manager may resize the window after the first frames: a view nobody moved yet follows it.
+  if (c.fitted && (c.view.width != static_cast<int>(sz.x) || c.view.height != static_cast<int>(sz.y)))
+    c.fit_pending = true;
   c.view.width = static_cast<int>(sz.x);
   c.view.height = static_cast<int>(sz.y);
   if (c.fit_pending) {
     const auto rect = scene::content_bounds(canvas_input(doc.project(), nullptr, false));
     c.view = scene::View::fit(rect, c.view.width, c.view.height, 40.0 * s.ui_scale);
     c.fit_pending = false;
+    c.fitted = true;
   }
   const V2 mouse_px(io.MousePos.x - origin.x, io.MousePos.y - origin.y);
   const V2 world = c.view.to_world(mouse_px);
@@ -400,11 +403,15 @@ void draw_canvas(Canvas& c, editor::Document& doc, const jobs::Results* results,
     if (ImGui::IsMouseDown(ImGuiMouseButton_Middle) || ImGui::IsMouseDown(ImGuiMouseButton_Right) ||
         ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
       c.view.centre += V2(-io.MouseDelta.x, io.MouseDelta.y) / c.view.px_per_m;
+      if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) c.fitted = false;
     } else {
       c.panning = false;
     }
   }
-  if (hovered && io.MouseWheel != 0.0f) zoom_at(c.view, mouse_px, std::pow(1.2, static_cast<double>(io.MouseWheel)));
+  if (hovered && io.MouseWheel != 0.0f) {
+    zoom_at(c.view, mouse_px, std::pow(1.2, static_cast<double>(io.MouseWheel)));
+    c.fitted = false;
+  }
 
   // Tools.
   const double tol = 8.0 * s.ui_scale / c.view.px_per_m;

@@ -32,6 +32,7 @@ struct Canvas {
   Tool tool = Tool::select;
   scene::View view;
   bool fit_pending = true;  // fit on the next frame (first frame, F, a newly opened file)
+  bool fitted = false;      // the view is still the fit (no pan or zoom since): it refits when the canvas resizes
   int active_trajectory = -1;             // the path the trajectory tool extends
   std::vector<Eigen::Vector2d> polygon;   // a polygon being drawn (region, mounting area, forbidden zone)
   std::optional<Eigen::Vector2d> drag_start, drag_now;  // rectangle and measuring tool

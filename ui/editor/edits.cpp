@@ -138,6 +138,10 @@ model::Polygon* polygon_of(project::Project& p, Selection::Kind kind, int index)
   }
 }
 
+const model::Polygon* polygon_of(const project::Project& p, Selection::Kind kind, int index) {
+  return polygon_of(const_cast<project::Project&>(p), kind, index);  // the non-const one only looks
+}
+
 namespace {
 // A rectangle region whose corner moves is a polygon from then on (its rect would no longer describe it).
 void drop_rect(project::Project& p, Selection::Kind kind, int index) {

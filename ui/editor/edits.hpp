@@ -33,6 +33,7 @@ void move_landmark(project::Project& p, int landmark, const Point& to);
 int add_rect_region(project::Project& p, const Point& a, const Point& b, double d_max);
 int add_polygon_region(project::Project& p, const model::Polygon& poly, double d_max);
 model::Polygon* polygon_of(project::Project& p, Selection::Kind kind, int index);  // region/allowed/forbidden
+const model::Polygon* polygon_of(const project::Project& p, Selection::Kind kind, int index);
 void move_vertex(project::Project& p, Selection::Kind kind, int index, int vertex, const Point& to);
 void translate_polygon(project::Project& p, Selection::Kind kind, int index, const Point& delta);
 

@@ -1,5 +1,6 @@
 #include <imgui.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "ui/editor/edits.hpp"
@@ -84,7 +85,43 @@ void region(editor::EditorState& s, int ri) {
     commit(s, "Region d_max", [&](project::Project& p) { p.regions[ri].d_max = d; });
   if (ImGui::Button("Pick and place zone (0.2 m)"))
     commit(s, "Region d_max", [&](project::Project& p) { p.regions[ri].d_max = editor::pick_and_place_d_max; });
-  ImGui::Text("%zu corners%s", g.polygon.size(), g.rect ? " (rectangle)" : "");
+  if (g.rect) ImGui::TextDisabled("A rectangle until a corner moves.");
+}
+
+// Any polygon (region, mounting area, forbidden zone): its size, every corner editable, the selected one
+// removable. `vertex`: the selected corner or -1.
+void polygon(editor::EditorState& s, K kind, int index, int vertex) {
+  const model::Polygon* poly = editor::polygon_of(s.doc.project(), kind, index);
+  if (!poly) return;
+  ImGui::Text("%zu corners, area %.2f m^2, perimeter %.2f m", poly->size(), model::polygon_area(*poly),
+              model::polygon_perimeter(*poly));
+  const float row = ImGui::GetFrameHeightWithSpacing();
+  if (ImGui::BeginChild("corners", ImVec2(0, std::min<float>(8.5f, static_cast<float>(poly->size())) * row), true)) {
+    for (int i = 0; i < static_cast<int>(poly->size()); ++i) {
+      ImGui::PushID(i);
+      double xy[2] = {(*poly)[i].x(), (*poly)[i].y()};
+      char label[32];
+      std::snprintf(label, sizeof label, "%s%d", i == vertex ? "> corner " : "corner ", i);
+      if (ImGui::InputScalarN(label, ImGuiDataType_Double, xy, 2, nullptr, nullptr, "%.3f"))
+        commit(s, "Move corner", [&](project::Project& p) { editor::move_vertex(p, kind, index, i, {xy[0], xy[1]}); });
+      ImGui::PopID();
+    }
+  }
+  ImGui::EndChild();
+  if (vertex >= 0 && vertex < static_cast<int>(poly->size()) && poly->size() > 3 && ImGui::Button("Remove corner")) {
+    editor::Selection corner{kind, index, vertex};
+    s.doc.edit("Remove corner", [&](project::Project& p) { editor::delete_selected(p, corner); });
+    const K whole = kind == K::region_vertex ? K::region : kind == K::allowed_vertex ? K::allowed : K::forbidden;
+    s.doc.selection = editor::Selection::of(whole, index);
+  }
+}
+
+void zone(editor::EditorState& s, K kind, int index, int vertex) {
+  const bool allowed = kind == K::allowed || kind == K::allowed_vertex;
+  ImGui::Text("%s %d", allowed ? "Mounting area" : "Forbidden zone", index);
+  ImGui::TextDisabled("%s", allowed ? "Auto-place puts landmarks only inside mounting areas."
+                                    : "Auto-place puts no landmark inside a forbidden zone.");
+  polygon(s, kind, index, vertex);
 }
 
 void robot(editor::EditorState& s, int i) {
@@ -145,12 +182,20 @@ void draw_inspector(editor::EditorState& s) {
       break;
     case K::region:
     case K::region_vertex:
-      if (in(sel.index, p.regions.size())) region(s, sel.index);
+      if (in(sel.index, p.regions.size())) {
+        region(s, sel.index);
+        polygon(s, sel.kind, sel.index, sel.kind == K::region_vertex ? sel.sub : -1);
+      }
       break;
     case K::allowed:
-    case K::allowed_vertex: ImGui::Text("Mounting area %d", sel.index); break;
+    case K::allowed_vertex:
+      if (in(sel.index, p.mounting.allowed.size())) zone(s, sel.kind, sel.index, sel.kind == K::allowed_vertex ? sel.sub : -1);
+      break;
     case K::forbidden:
-    case K::forbidden_vertex: ImGui::Text("Forbidden zone %d", sel.index); break;
+    case K::forbidden_vertex:
+      if (in(sel.index, p.mounting.forbidden.size()))
+        zone(s, sel.kind, sel.index, sel.kind == K::forbidden_vertex ? sel.sub : -1);
+      break;
     case K::robot: robot(s, sel.index); break;
     case K::none: {
       ImGui::Text("%s", p.name.c_str());
