@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "ui/editor/editor_app.hpp"
+#include "ui/editor/run.hpp"
 #include "ui/render/offscreen.hpp"
 
 namespace waymark::testing {
@@ -26,6 +27,7 @@ struct UiHarness {
     } catch (const std::exception&) {
       return false;
     }
+    with_io([](ImGuiIO&) { editor::apply_style(1.0f); });  // the window's and the screenshot's look
     editor::AppOptions ao;
     ao.montecarlo_threads = 1;
     app = std::make_unique<editor::EditorApp>(ao);

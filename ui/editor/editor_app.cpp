@@ -235,6 +235,16 @@ void EditorApp::menu_bar() {
     }
     if (ImGui::MenuItem("Save as...", "Ctrl+Shift+S")) panels::open_file_browser(s, true);
     ImGui::Separator();
+    if (ImGui::MenuItem("Import floor plan...")) {
+      s.floorplan.open = true;
+      s.floorplan.error.clear();
+    }
+    if (ImGui::MenuItem("Export plan...")) {
+      s.exporter.open = true;
+      s.exporter.error.clear();
+      s.exporter.done.clear();
+    }
+    ImGui::Separator();
     if (ImGui::MenuItem("Quit")) request_quit();
     ImGui::EndMenu();
   }
@@ -309,6 +319,8 @@ void EditorApp::dialogs() {
     ImGui::EndPopup();
   }
   panels::draw_file_browser(s);
+  panels::draw_floorplan_import(s);
+  panels::draw_export_plan(s);
 }
 
 void EditorApp::frame(double now_s) {

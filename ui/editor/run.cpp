@@ -19,14 +19,6 @@
 namespace waymark::editor {
 namespace {
 
-void apply_style(float scale) {
-  ImGuiStyle style;
-  ImGui::StyleColorsLight(&style);
-  style.WindowRounding = 0.0f;
-  style.FrameRounding = 2.0f;
-  style.ScaleAllSizes(scale);
-  ImGui::GetStyle() = style;
-}
 
 // Fonts rasterised at the monitor's scale (sharp text on high-DPI screens), not stretched afterwards.
 void rebuild_fonts(float scale, bool backend_ready) {
@@ -55,6 +47,15 @@ render::Image read_back(int w, int h) {
 }
 
 }  // namespace
+
+void apply_style(float scale) {
+  ImGuiStyle style;
+  ImGui::StyleColorsLight(&style);
+  style.WindowRounding = 0.0f;
+  style.FrameRounding = 2.0f;
+  style.ScaleAllSizes(scale);
+  ImGui::GetStyle() = style;
+}
 
 int run_window(const WindowOptions& o) {
   AppOptions ao;

@@ -14,6 +14,9 @@ struct WindowOptions {
   bool use_config = true;                           // settings and recovery files in the config directory
 };
 
+// The editor's look (Dear ImGui's light style, square windows) at a UI scale, into the current ImGui context.
+void apply_style(float scale);
+
 // Returns the exit code. Throws render::RenderError when no window can be opened (no display).
 int run_window(const WindowOptions& o);
 

@@ -29,6 +29,36 @@ struct FileBrowser {
   std::vector<FileEntry> entries;
   char name[256] = {};
   std::string error;
+  // Picking a path for another dialog (floor plan, export) instead of opening or saving the project.
+  std::string title;
+  std::function<void(const std::filesystem::path&)> on_pick;  // null: the project's own open / save as
+  std::function<void()> on_cancel;
+};
+
+// The floor-plan import dialog; the import itself runs in the background (io::import_floorplan_async).
+struct FloorplanDialog {
+  bool open = false;
+  char path[1024] = {};
+  int units = 2;  // index into {"mm", "cm", "m", "inch"}
+  double origin[2] = {0, 0}, rotation_deg = 0, opacity = 0.5;
+  bool own_cut = false;
+  double cut_height = 1.2;
+  double pixels[4] = {0, 0, 100, 0}, distance_m = 10.0;  // raster plans: two pixels and their distance
+  std::string error;
+  struct Running;  // the future, its cancel token and progress
+  std::shared_ptr<Running> running;
+};
+
+// The export dialog: every format of io::export_plan, written in the background.
+struct ExportDialog {
+  bool open = false;
+  char path[1024] = {};
+  int format = 0;  // index into io's formats
+  int family = 0, paper = 0, scale = 0;
+  bool fov = false;
+  std::string error, done;
+  struct Running;
+  std::shared_ptr<Running> running;
 };
 
 struct EditorState {
@@ -46,6 +76,8 @@ struct EditorState {
   std::optional<Autosave> autosave;
   std::optional<Recovery> recovery;  // offered at start-up after a crash
   FileBrowser browser;
+  FloorplanDialog floorplan;
+  ExportDialog exporter;
   bool confirm_discard = false;           // the unsaved-changes prompt is open
   std::function<void()> after_discard;    // what to do once the user agreed (new, open, quit)
   bool quit = false;                      // the window should close now

@@ -1,6 +1,7 @@
 #include <imgui.h>
 
 #include <cstdio>
+#include <utility>
 
 #include "ui/editor/file_list.hpp"
 #include "ui/panels/panels.hpp"
@@ -12,6 +13,9 @@ void open_file_browser(editor::EditorState& s, bool saving) {
   b.open = true;
   b.saving = saving;
   b.error.clear();
+  b.title = saving ? "Save project as" : "Open project";
+  b.on_pick = nullptr;
+  b.on_cancel = nullptr;
   std::error_code ec;
   if (!s.doc.path().empty())
     b.directory = std::filesystem::absolute(s.doc.path(), ec).parent_path();
@@ -24,9 +28,24 @@ void open_file_browser(editor::EditorState& s, bool saving) {
                 s.doc.path().empty() ? "project.json" : s.doc.path().filename().string().c_str());
 }
 
+void pick_file(editor::EditorState& s, std::string title, bool saving, const std::filesystem::path& start,
+               std::function<void(const std::filesystem::path&)> done, std::function<void()> cancelled) {
+  open_file_browser(s, saving);
+  auto& b = s.browser;
+  b.title = std::move(title);
+  b.on_pick = std::move(done);
+  b.on_cancel = std::move(cancelled);
+  std::error_code ec;
+  if (!start.empty() && std::filesystem::is_directory(std::filesystem::absolute(start, ec).parent_path(), ec)) {
+    b.directory = std::filesystem::absolute(start, ec).parent_path();
+    b.entries = editor::list_directory(b.directory);
+  }
+  std::snprintf(b.name, sizeof b.name, "%s", start.filename().string().c_str());
+}
+
 void draw_file_browser(editor::EditorState& s) {
   auto& b = s.browser;
-  const char* title = b.saving ? "Save project as" : "Open project";
+  const char* title = b.title.c_str();
   if (b.open && !ImGui::IsPopupOpen(title)) ImGui::OpenPopup(title);
   ImGui::SetNextWindowSize(ImVec2(560 * s.ui_scale, 440 * s.ui_scale), ImGuiCond_Appearing);
   if (!ImGui::BeginPopupModal(title, nullptr)) return;
@@ -57,9 +76,14 @@ void draw_file_browser(editor::EditorState& s) {
   if (!b.error.empty()) ImGui::TextColored(ImVec4(0.85f, 0.1f, 0.1f, 1), "%s", b.error.c_str());
   if (ok && b.name[0]) {
     std::filesystem::path target = b.directory / b.name;
-    if (b.saving && target.extension().empty()) target += ".json";
+    if (b.saving && !b.on_pick && target.extension().empty()) target += ".json";
     try {
-      if (b.saving) {
+      const bool picking = static_cast<bool>(b.on_pick);
+      if (picking) {
+        const auto pick = std::exchange(b.on_pick, nullptr);
+        b.on_cancel = nullptr;
+        pick(target);
+      } else if (b.saving) {
         s.doc.save_as(target);
         if (s.autosave) s.autosave->clear();
         editor::notify(s, "saved " + target.string());
@@ -70,7 +94,7 @@ void draw_file_browser(editor::EditorState& s) {
         s.mc_history.clear();
         editor::notify(s, "opened " + target.string());
       }
-      editor::add_recent(s.settings, target);
+      if (!picking) editor::add_recent(s.settings, target);
       s.settings.last_directory = b.directory.string();
       b.open = false;
       ImGui::CloseCurrentPopup();
@@ -80,6 +104,8 @@ void draw_file_browser(editor::EditorState& s) {
   }
   if (cancel || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) {
     b.open = false;
+    b.on_pick = nullptr;
+    if (auto f = std::exchange(b.on_cancel, nullptr)) f();
     ImGui::CloseCurrentPopup();
   }
   ImGui::EndPopup();

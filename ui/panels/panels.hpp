@@ -12,5 +12,14 @@ void draw_plots(editor::EditorState& s);         // a_t vs d_max, p_MC over epis
 void draw_status_bar(editor::EditorState& s);    // what the worker is doing
 void draw_file_browser(editor::EditorState& s);  // the in-app open / save-as dialog
 void open_file_browser(editor::EditorState& s, bool saving);
+// The browser as a path picker for another dialog: `done` gets the path, `cancelled` runs on Cancel.
+void pick_file(editor::EditorState& s, std::string title, bool saving, const std::filesystem::path& start,
+               std::function<void(const std::filesystem::path&)> done, std::function<void()> cancelled);
+void draw_floorplan_import(editor::EditorState& s);  // File > Import floor plan (background, cancellable)
+void draw_export_plan(editor::EditorState& s);       // File > Export plan (every installation format)
+// What the dialogs' Import and Export buttons do: start the job from the dialog's fields (the dialog's
+// draw function picks the outcome up on a later frame).
+void start_floorplan_import(editor::EditorState& s);
+void start_export(editor::EditorState& s);
 
 }  // namespace waymark::panels

@@ -1,0 +1,117 @@
+// The editor's facility dialogs (issue 8): a floor plan imported in the background and applied as one undo
+// step, a failed import that leaves the project as it was, and every export written from the editor.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "core/io/floorplan_layer.hpp"
+#include "tests/editor/ui_harness.hpp"
+#include "ui/panels/panels.hpp"
+
+namespace waymark::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string t1 = std::string(WAYMARK_SOURCE_DIR) + "/projects/t1-figure-eight-range-bearing.json";
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("waymark_facility_ui_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d / name;
+}
+
+// A 12 m x 6 m hall in millimetres, as four DXF LINEs.
+fs::path hall_dxf() {
+  auto line = [](int x0, int y0, int x1, int y1) {
+    std::ostringstream s;
+    s << "0\nLINE\n8\nWALLS\n10\n" << x0 << "\n20\n" << y0 << "\n30\n0\n11\n" << x1 << "\n21\n" << y1 << "\n31\n0\n";
+    return s.str();
+  };
+  const fs::path p = scratch("hall.dxf");
+  std::ofstream(p) << "0\nSECTION\n2\nENTITIES\n" << line(0, 0, 12000, 0) << line(12000, 0, 12000, 6000)
+                   << line(12000, 6000, 0, 6000) << line(0, 6000, 0, 0) << "0\nENDSEC\n0\nEOF\n";
+  return p;
+}
+
+template <class Done>
+void frames_until(UiHarness& h, Done done) {
+  for (int i = 0; i < 3000 && !done(); ++i) h.draw();
+}
+
+#define START_OR_SKIP(h) \
+  if (!(h).start()) GTEST_SKIP() << "no EGL/GL context here"
+
+TEST(FacilityDialogs, FloorPlanImportRunsInTheBackgroundAndIsOneUndoStep) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->open(t1);
+  h.frame();
+  auto& s = h.app->state();
+  const auto before = s.doc.project().floorplan;
+  s.floorplan.open = true;
+  std::snprintf(s.floorplan.path, sizeof s.floorplan.path, "%s", hall_dxf().c_str());
+  s.floorplan.units = 0;  // mm
+  panels::start_floorplan_import(s);
+  frames_until(h, [&] { return !s.floorplan.running; });
+  ASSERT_TRUE(s.floorplan.error.empty()) << s.floorplan.error;
+  const auto layer = io::parse_floorplan(s.doc.project().floorplan, "test");
+  ASSERT_FALSE(layer.outlines.empty());
+  double xmax = 0, ymax = 0;
+  for (const auto& o : layer.outlines)
+    for (const auto& p : o) xmax = std::max(xmax, p.x()), ymax = std::max(ymax, p.y());
+  EXPECT_NEAR(xmax, 12.0, 1e-6) << "millimetres became metres";
+  EXPECT_NEAR(ymax, 6.0, 1e-6);
+  EXPECT_FALSE(s.floorplan.open) << "the dialog closes on success";
+  s.doc.undo();
+  EXPECT_EQ(s.doc.project().floorplan, before) << "one undo step takes it out again";
+}
+
+TEST(FacilityDialogs, FailedImportLeavesTheProjectAsItWas) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->open(t1);
+  h.frame();
+  auto& s = h.app->state();
+  const auto revision = s.doc.revision();
+  s.floorplan.open = true;
+  const fs::path missing = scratch("no-such-plan.dxf");
+  std::snprintf(s.floorplan.path, sizeof s.floorplan.path, "%s", missing.c_str());
+  panels::start_floorplan_import(s);
+  frames_until(h, [&] { return !s.floorplan.running; });
+  EXPECT_NE(s.floorplan.error.find("no-such-plan.dxf"), std::string::npos) << s.floorplan.error;
+  EXPECT_EQ(s.doc.revision(), revision) << "nothing changed";
+  EXPECT_TRUE(s.floorplan.open) << "the dialog stays with the message";
+}
+
+TEST(FacilityDialogs, EveryFormatExportsFromTheEditor) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->open(t1);
+  h.frame();
+  auto& s = h.app->state();
+  const char* names[] = {"csv", "json", "svg", "pdf", "dxf", "gltf", "glb", "nav350", "config"};
+  for (int f = 0; f < 9; ++f) {
+    const fs::path out = scratch(std::string("plan.") + names[f]);
+    s.exporter.open = true;
+    s.exporter.format = f;
+    std::snprintf(s.exporter.path, sizeof s.exporter.path, "%s", out.c_str());
+    panels::start_export(s);
+    frames_until(h, [&] { return !s.exporter.running; });
+    EXPECT_TRUE(s.exporter.error.empty()) << names[f] << ": " << s.exporter.error;
+    ASSERT_TRUE(fs::exists(out)) << names[f];
+    EXPECT_GT(fs::file_size(out), 100u) << names[f];
+  }
+  // The CSV lists every landmark of the project, one row each after the header.
+  std::ifstream csv(scratch("plan.csv"));
+  std::string line;
+  int rows = -1;
+  while (std::getline(csv, line))
+    if (!line.empty() && line[0] != '#') ++rows;
+  EXPECT_EQ(rows, static_cast<int>(s.doc.project().landmarks.size()));
+}
+
+}  // namespace
+}  // namespace waymark::testing

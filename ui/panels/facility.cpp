@@ -1,0 +1,311 @@
+// File > Import floor plan and File > Export plan: the facility workflow (issue 8) from the editor, calling
+// the same io functions as `waymark import-floorplan` and `waymark export`. Both run off the UI thread; the
+// dialog polls their futures without waiting, and a failed import leaves the project as it was.
+#include <imgui.h>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <future>
+#include <mutex>
+
+#include "core/io/config_export.hpp"
+#include "core/io/export_plan.hpp"
+#include "core/io/floorplan_import.hpp"
+#include "core/io/marker_codes.hpp"
+#include "core/project/project_file.hpp"
+#include "ui/editor/edits.hpp"
+#include "ui/panels/panels.hpp"
+
+namespace waymark::editor {
+
+// Progress written by the import's thread, read by the UI thread.
+struct ProgressBox {
+  std::mutex m;
+  jobs::Progress p;
+};
+
+struct FloorplanDialog::Running {
+  std::shared_ptr<jobs::CancelToken> cancel = std::make_shared<jobs::CancelToken>();
+  std::shared_ptr<ProgressBox> progress = std::make_shared<ProgressBox>();
+  std::future<io::FloorplanLayer> future;
+};
+
+struct ExportDialog::Running {
+  std::future<io::ExportReport> future;
+};
+
+}  // namespace waymark::editor
+
+namespace waymark::panels {
+namespace {
+
+constexpr std::array<const char*, 4> unit_names = {"mm", "cm", "m", "inch"};
+constexpr std::array<const char*, 9> export_formats = {"csv", "json", "svg", "pdf", "dxf", "gltf", "glb", "nav350",
+                                                       "config"};
+constexpr std::array<const char*, 9> export_extensions = {".csv", ".json", ".svg", ".pdf", ".dxf", ".gltf", ".glb",
+                                                          ".txt", ".config.json"};
+constexpr std::array<const char*, 2> papers = {"A4", "A3"};
+
+template <class T>
+bool ready(const std::future<T>& f) {
+  return f.valid() && f.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+}
+
+// Imports the user walked away from (cancelled, dialog closed) finish here: a std::async future blocks in
+// its destructor, and the UI thread must not.
+struct Abandoned {
+  std::shared_ptr<editor::FloorplanDialog::Running> job;
+};
+std::vector<Abandoned>& abandoned() {
+  static std::vector<Abandoned> jobs;
+  return jobs;
+}
+void drop_finished() {
+  std::erase_if(abandoned(), [](const Abandoned& a) { return ready(a.job->future); });
+}
+
+bool is_raster(const std::filesystem::path& p) {
+  auto e = p.extension().string();
+  for (auto& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e == ".png" || e == ".jpg" || e == ".jpeg" || e == ".bmp" || e == ".tga";
+}
+
+std::filesystem::path project_file(const editor::EditorState& s) {
+  std::error_code ec;
+  return s.doc.path().empty() ? std::filesystem::current_path(ec) / "untitled.json" : s.doc.path();
+}
+
+// One modal at a time: the dialog closes for the browser and comes back when the pick is done or cancelled.
+template <size_t N>
+void browse(editor::EditorState& s, bool& dialog_open, char (&path)[N], const char* title, bool saving) {
+  dialog_open = false;
+  ImGui::CloseCurrentPopup();
+  pick_file(
+      s, title, saving, path,
+      [&dialog_open, &path](const std::filesystem::path& p) {
+        std::snprintf(path, N, "%s", p.string().c_str());
+        dialog_open = true;
+      },
+      [&dialog_open] { dialog_open = true; });
+}
+
+void error_line(const std::string& e) {
+  if (!e.empty()) ImGui::TextColored(ImVec4(0.85f, 0.1f, 0.1f, 1), "%s", e.c_str());
+}
+
+}  // namespace
+
+void start_floorplan_import(editor::EditorState& s) {
+  auto& d = s.floorplan;
+  io::FloorplanImportOptions o;
+  o.units = unit_names[static_cast<size_t>(d.units)];
+  o.origin = {d.origin[0], d.origin[1]};
+  o.rotation_deg = d.rotation_deg;
+  o.opacity = d.opacity;
+  if (d.own_cut) o.cut_height = d.cut_height;
+  if (is_raster(d.path)) {
+    o.pixels = Eigen::Vector4d(d.pixels[0], d.pixels[1], d.pixels[2], d.pixels[3]);
+    o.distance_m = d.distance_m;
+  }
+  auto r = std::make_shared<editor::FloorplanDialog::Running>();
+  std::weak_ptr<editor::ProgressBox> box = r->progress;
+  r->future = io::import_floorplan_async(d.path, o, r->cancel, [box](const jobs::Progress& p) {
+    if (auto b = box.lock()) {
+      std::lock_guard lock(b->m);
+      b->p = p;
+    }
+  });
+  d.running = std::move(r);
+  d.error.clear();
+}
+
+namespace {
+
+// The import's outcome, once: applied as one undo step, or its message shown with the project untouched.
+void finish_import(editor::EditorState& s) {
+  auto& d = s.floorplan;
+  try {
+    auto layer = d.running->future.get();
+    const std::size_t outlines = layer.outlines.size();
+    const auto notes = layer.notes;
+    s.doc.edit("Import floor plan", [&](project::Project& p) { io::attach_floorplan(p, layer, project_file(s)); });
+    std::string msg = "floor plan imported: " + std::to_string(outlines) + " outlines";
+    for (const auto& n : notes) msg += "; " + n;
+    editor::notify(s, msg);
+    s.canvas.fit();
+    d.open = false;
+  } catch (const jobs::Cancelled&) {
+    d.error = "cancelled";
+  } catch (const std::exception& e) {
+    d.error = e.what();
+  }
+  d.running.reset();
+}
+
+}  // namespace
+
+void draw_floorplan_import(editor::EditorState& s) {
+  drop_finished();
+  auto& d = s.floorplan;
+  if (d.running && ready(d.running->future)) finish_import(s);
+  constexpr const char* title = "Import floor plan";
+  if (d.open && !ImGui::IsPopupOpen(title)) ImGui::OpenPopup(title);
+  if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  const float ui = s.ui_scale;
+  ImGui::PushItemWidth(360 * ui);
+  const bool busy = static_cast<bool>(d.running);
+  ImGui::BeginDisabled(busy);
+  ImGui::InputText("File", d.path, sizeof d.path);
+  ImGui::SameLine();
+  if (ImGui::Button("Browse...")) browse(s, d.open, d.path, "Floor plan file", false);
+  ImGui::TextDisabled("DXF (lines, polylines, 3D faces, blocks; no arcs, circles or text), IFC, OBJ, glTF,\n"
+                      "STL, PLY and the other formats assimp reads; PNG or JPG placed by two pixels.");
+  const bool raster = is_raster(d.path);
+  if (!raster) {
+    int u = d.units;
+    if (ImGui::Combo("Units", &u, unit_names.data(), static_cast<int>(unit_names.size()))) d.units = u;
+    ImGui::Checkbox("Cut 3-D walls at", &d.own_cut);
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!d.own_cut);
+    ImGui::SetNextItemWidth(120 * ui);
+    ImGui::InputDouble("m above the floor", &d.cut_height, 0.1, 0.5, "%.2f");
+    ImGui::EndDisabled();
+  } else {
+    ImGui::InputScalarN("Pixel 1 (x, y)", ImGuiDataType_Double, d.pixels, 2, nullptr, nullptr, "%.1f");
+    ImGui::InputScalarN("Pixel 2 (x, y)", ImGuiDataType_Double, d.pixels + 2, 2, nullptr, nullptr, "%.1f");
+    ImGui::InputDouble("Their distance, m", &d.distance_m, 0.1, 1.0, "%.3f");
+  }
+  ImGui::InputScalarN(raster ? "Pixel 1 lands at (m)" : "Origin (m)", ImGuiDataType_Double, d.origin, 2, nullptr,
+                      nullptr, "%.3f");
+  ImGui::InputDouble("Rotation, deg", &d.rotation_deg, 1.0, 15.0, "%.2f");
+  static const double opacity_lo = 0.05, opacity_hi = 1.0;
+  ImGui::SliderScalar("Opacity", ImGuiDataType_Double, &d.opacity, &opacity_lo, &opacity_hi, "%.2f");
+  ImGui::EndDisabled();
+  ImGui::PopItemWidth();
+  error_line(d.error);
+  if (busy) {
+    jobs::Progress p;
+    {
+      std::lock_guard lock(d.running->progress->m);
+      p = d.running->progress->p;
+    }
+    ImGui::ProgressBar(p.fraction >= 0 ? static_cast<float>(p.fraction) : 0.0f, ImVec2(360 * ui, 0),
+                       (p.stage + " " + p.detail).c_str());
+    if (ImGui::Button("Cancel import")) {
+      d.running->cancel->cancel();
+      abandoned().push_back({std::move(d.running)});
+      d.running.reset();
+      d.error = "cancelled";
+    }
+  } else {
+    ImGui::BeginDisabled(d.path[0] == 0);
+    if (ImGui::Button("Import")) start_floorplan_import(s);
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    if (ImGui::Button("Close")) {
+      d.open = false;
+      ImGui::CloseCurrentPopup();
+    }
+  }
+  if (!d.open) ImGui::CloseCurrentPopup();
+  ImGui::EndPopup();
+}
+
+void start_export(editor::EditorState& s) {
+  auto& d = s.exporter;
+  const std::string format = export_formats[static_cast<size_t>(d.format)];
+  const std::filesystem::path out = d.path;
+  io::ExportOptions eo;
+  eo.sheet.paper = io::parse_paper(papers[static_cast<size_t>(d.paper)]);
+  eo.sheet.scale = d.scale;
+  eo.sheet.fov = d.fov;
+  const auto families = io::marker_family_names();
+  if (d.family >= 0 && d.family < static_cast<int>(families.size())) eo.sheet.installation.family = families[d.family];
+  // The analysis already on screen when it belongs to this revision; else the export computes it.
+  std::shared_ptr<const estimation::ProjectAnalysis> analysis;
+  if (s.results && s.results->revision == s.doc.revision()) analysis = s.results->analysis;
+  auto r = std::make_shared<editor::ExportDialog::Running>();
+  r->future = std::async(std::launch::async, [p = s.doc.project(), format, out, eo, analysis]() {
+    if (format == "config") {
+      io::ExportReport rep;
+      rep.path = out;
+      const auto a = analysis ? *analysis : estimation::analyze(p);
+      project::write_file_atomic(out, io::config_export_json(p, a).dump(2) + "\n");
+      return rep;
+    }
+    return io::export_plan(p, io::parse_export_format(format), out, eo, analysis.get());
+  });
+  d.running = std::move(r);
+  d.error.clear();
+  d.done.clear();
+}
+
+void draw_export_plan(editor::EditorState& s) {
+  auto& d = s.exporter;
+  if (d.running && ready(d.running->future)) {
+    try {
+      const auto rep = d.running->future.get();
+      d.done = "wrote " + rep.path.string();
+      for (const auto& n : rep.notes) d.done += "\nnote: " + n;
+      editor::notify(s, "wrote " + rep.path.string());
+    } catch (const std::exception& e) {
+      d.error = e.what();
+    }
+    d.running.reset();
+  }
+  constexpr const char* title = "Export plan";
+  if (d.open && !ImGui::IsPopupOpen(title)) ImGui::OpenPopup(title);
+  if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  const float ui = s.ui_scale;
+  ImGui::PushItemWidth(360 * ui);
+  const bool busy = static_cast<bool>(d.running);
+  ImGui::BeginDisabled(busy);
+  int f = d.format;
+  if (ImGui::Combo("Format", &f, export_formats.data(), static_cast<int>(export_formats.size()))) {
+    // Keep the name, follow the format's extension.
+    std::filesystem::path p = d.path[0] ? d.path : (project_file(s).parent_path() / project_file(s).stem()).string();
+    std::string stem = p.string();
+    const std::string old_ext = export_extensions[static_cast<size_t>(d.format)];
+    if (stem.size() > old_ext.size() && stem.ends_with(old_ext)) stem.resize(stem.size() - old_ext.size());
+    d.format = f;
+    std::snprintf(d.path, sizeof d.path, "%s%s", stem.c_str(), export_extensions[static_cast<size_t>(f)]);
+  }
+  if (d.path[0] == 0) {
+    const auto p = project_file(s);
+    std::snprintf(d.path, sizeof d.path, "%s%s", (p.parent_path() / p.stem()).string().c_str(),
+                  export_extensions[static_cast<size_t>(d.format)]);
+  }
+  ImGui::InputText("File", d.path, sizeof d.path);
+  ImGui::SameLine();
+  if (ImGui::Button("Browse...")) browse(s, d.open, d.path, "Export to", true);
+  static const auto families = io::marker_family_names();
+  std::vector<const char*> names;
+  for (const auto& n : families) names.push_back(n.c_str());
+  ImGui::Combo("Marker codes", &d.family, names.data(), static_cast<int>(names.size()));
+  const std::string fmt = export_formats[static_cast<size_t>(d.format)];
+  if (fmt == "svg" || fmt == "pdf") {
+    ImGui::Combo("Paper", &d.paper, papers.data(), static_cast<int>(papers.size()));
+    ImGui::InputInt("Scale 1:N (0: fit)", &d.scale, 50, 100);
+    d.scale = std::max(0, d.scale);
+  }
+  if (fmt == "svg" || fmt == "pdf" || fmt == "dxf") ImGui::Checkbox("Fields of view", &d.fov);
+  ImGui::EndDisabled();
+  ImGui::PopItemWidth();
+  error_line(d.error);
+  if (!d.done.empty()) ImGui::TextColored(ImVec4(0.1f, 0.5f, 0.2f, 1), "%s", d.done.c_str());
+  if (busy) {
+    ImGui::ProgressBar(-1.0f * static_cast<float>(ImGui::GetTime()), ImVec2(360 * ui, 0), "writing");
+  } else {
+    if (ImGui::Button("Export")) start_export(s);
+    ImGui::SameLine();
+    if (ImGui::Button("Close")) {
+      d.open = false;
+      ImGui::CloseCurrentPopup();
+    }
+  }
+  if (!d.open) ImGui::CloseCurrentPopup();
+  ImGui::EndPopup();
+}
+
+}  // namespace waymark::panels
