@@ -20,11 +20,12 @@ for t in "${targets[@]}"; do
   mkdir -p "$corpus"
   case "$t" in
     fuzz_project_loader) cp projects/*.json tests/fuzz/regressions/project_loader_* "$corpus/" ;;
-    fuzz_survey_csv) cp tests/fuzz/corpus/survey_csv/* "$corpus/" ;;
-    fuzz_floorplan) cp tests/fuzz/corpus/floorplan/* "$corpus/" ;;
+    fuzz_survey_csv) cp tests/fuzz/corpus/survey_csv/* $(ls tests/fuzz/regressions/survey_csv_* 2>/dev/null) "$corpus/" ;;
+    fuzz_floorplan) cp tests/fuzz/corpus/floorplan/* tests/fuzz/regressions/floorplan_* "$corpus/" ;;
   esac
   echo "fuzz: $t for ${seconds}s" >&2
-  if ! "$build/tests/fuzz/$t" "$corpus" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  # packaging/lsan.supp: the third-party leaks we know of (fontconfig caches, assimp's OBJ importer).
+  if ! LSAN_OPTIONS="suppressions=$PWD/packaging/lsan.supp" "$build/tests/fuzz/$t" "$corpus" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
        -max_len=65536 -print_final_stats=1 -artifact_prefix="$build/artifacts/$t-" 2> "$build/$t.log"; then
     echo "fuzz: $t FAILED (see $build/$t.log and $build/artifacts/)" >&2
     tail -30 "$build/$t.log" >&2

@@ -1,0 +1,87 @@
+#pragma once
+// What each fuzz target does with one input, shared by the libFuzzer targets (clang, build-fuzz) and the
+// regression test that replays tests/fuzz/regressions/ in every CI run (tests/robustness). Each returns
+// normally when the input is handled (loaded, or refused with waymark::Error) and aborts on a broken
+// invariant; crashes and sanitizer reports speak for themselves.
+#include <unistd.h>
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "core/error.hpp"
+#include "core/io/asbuilt.hpp"
+#include "core/io/floorplan_import.hpp"
+#include "core/model/trajectory.hpp"
+#include "core/project/project_file.hpp"
+
+namespace waymark::fuzz {
+
+// The project loader: whatever loads serializes and loads again to the same text, and its trajectories
+// generate (or are refused) with finite states.
+inline void project_loader(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  project::LoadResult r;
+  try {
+    r = project::parse_project(text, "fuzz.json");
+  } catch (const Error&) {
+    return;
+  }
+  const std::string once = project::serialize_project(r.project);
+  const std::string twice = project::serialize_project(project::parse_project(once, "again.json").project);
+  if (once != twice) std::abort();
+  for (const auto& spec : r.project.trajectories) {
+    double length = 0.0;
+    for (size_t i = 1; i < spec.waypoints.size(); ++i) length += (spec.waypoints[i].p - spec.waypoints[i - 1].p).norm();
+    if (length > 2000.0) continue;  // keep each run short; the step cap itself is tested elsewhere
+    try {
+      const auto tr = model::generate_trajectory(spec, r.project.robot);
+      for (const auto& x : tr.x)
+        if (!x.allFinite()) std::abort();
+    } catch (const Error&) {
+    }
+  }
+}
+
+// The as-built survey CSV reader: every marker it returns has finite coordinates.
+inline void survey_csv(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    for (const auto& m : io::parse_survey_csv(text, "survey.csv"))
+      if (!std::isfinite(m.x) || !std::isfinite(m.y)) std::abort();
+  } catch (const Error&) {
+  }
+}
+
+// The floor-plan import front end: the first byte picks the file type (DXF, OBJ, PLY, STL, PNG), the rest
+// is the file; it imports with finite outlines or is refused.
+inline void floorplan(const std::uint8_t* data, std::size_t size) {
+  if (size < 1) return;
+  static const char* const extensions[] = {".dxf", ".obj", ".ply", ".stl", ".png"};
+  const char* ext = extensions[data[0] % 5];
+  const auto path = std::filesystem::temp_directory_path() / ("waymark-fuzz-" + std::to_string(::getpid()) + ext);
+  {
+    std::ofstream out(path, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(data + 1), static_cast<std::streamsize>(size - 1));
+  }
+  io::FloorplanImportOptions o;
+  if (std::string(ext) == ".png") {
+    o.pixels = Eigen::Vector4d(0, 0, 10, 0);
+    o.distance_m = 1.0;
+  }
+  o.max_pixels = 4'000'000;
+  try {
+    const auto layer = io::import_floorplan(path, o);
+    for (const auto& line : layer.outlines)
+      for (const auto& p : line)
+        if (!p.allFinite()) std::abort();
+  } catch (const Error&) {
+  }
+  std::filesystem::remove(path);
+}
+
+}  // namespace waymark::fuzz
