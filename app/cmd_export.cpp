@@ -42,6 +42,7 @@ void register_export(CLI::App& app) {
       eo.sheet.scale = o->scale;
       eo.sheet.fov = o->fov;
       eo.sheet.installation.family = o->family;
+      eo.sheet.project_file = o->path;
       const auto rep = io::export_plan(loaded.project, io::parse_export_format(o->format), o->out, eo);
       for (const auto& n : rep.notes) std::cerr << "note: " << n << "\n";
       if (o->save_codes && rep.codes.changed) {

@@ -10,6 +10,7 @@
 #include "app/output.hpp"
 #include "core/error.hpp"
 #include "core/estimation/analysis.hpp"
+#include "core/io/floorplan_layer.hpp"
 #include "core/scene/build.hpp"
 #ifdef WAYMARK_HAVE_UI
 #include "ui/render/image.hpp"
@@ -74,6 +75,7 @@ void register_render(CLI::App& app) {
     const auto& p = loaded.project;
     const auto analysis = estimation::analyze(p);
     auto in = scene::input_from_project(p, &analysis);
+    in.floorplan_picture = io::floorplan_picture(p.floorplan, a->path);
     if (!a->validation.empty()) {
       std::ifstream f(a->validation);
       nlohmann::json j;

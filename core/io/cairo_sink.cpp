@@ -1,6 +1,8 @@
 #include "core/io/cairo_sink.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 namespace waymark::io {
@@ -150,6 +152,41 @@ void draw(cairo_t* cr, const scene::Text& t, const scene::View& v) {
   cairo_move_to(cr, x, y + fe.ascent);
   cairo_show_text(cr, t.text.c_str());
   cairo_new_path(cr);
+}
+
+// The image mapped by the affine transform that sends its pixel corners (0,0), (w,0), (0,h) to the page.
+void draw(cairo_t* cr, const scene::Picture& pic, const scene::View& v) {
+  if (!pic.pixels || pic.pixels->width <= 0 || pic.pixels->height <= 0) return;
+  const auto& px = *pic.pixels;
+  cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, px.width, px.height);
+  if (cairo_surface_status(img) != CAIRO_STATUS_SUCCESS) {
+    cairo_surface_destroy(img);
+    return;
+  }
+  cairo_surface_flush(img);
+  unsigned char* data = cairo_image_surface_get_data(img);
+  const int stride = cairo_image_surface_get_stride(img);
+  for (int y = 0; y < px.height; ++y) {
+    auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);
+    for (int x = 0; x < px.width; ++x) {
+      const std::uint8_t* s = &px.rgba[(static_cast<size_t>(y) * px.width + x) * 4];
+      const std::uint32_t a = s[3];
+      // ARGB32 is premultiplied, native-endian.
+      row[x] = a << 24 | (s[0] * a / 255) << 16 | (s[1] * a / 255) << 8 | (s[2] * a / 255);
+    }
+  }
+  cairo_surface_mark_dirty(img);
+  const Point o = v.to_pixel(pic.corners[0]);
+  const Point ex = (v.to_pixel(pic.corners[1]) - o) / px.width;   // page step per image column
+  const Point ey = (v.to_pixel(pic.corners[3]) - o) / px.height;  // per image row
+  cairo_save(cr);
+  cairo_matrix_t m;
+  cairo_matrix_init(&m, ex.x(), ex.y(), ey.x(), ey.y(), o.x(), o.y());
+  cairo_transform(cr, &m);
+  cairo_set_source_surface(cr, img, 0, 0);
+  cairo_paint_with_alpha(cr, std::clamp(static_cast<double>(pic.opacity), 0.0, 1.0));
+  cairo_restore(cr);
+  cairo_surface_destroy(img);
 }
 
 }  // namespace

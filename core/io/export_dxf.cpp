@@ -68,6 +68,8 @@ class Writer {
     dxf_.writePoint(dw_, DL_PointData(m.position.x(), m.position.y(), 0.0), a);
     dxf_.writeCircle(dw_, DL_CircleData(m.position.x(), m.position.y(), 0.0, marker_radius), a);
   }
+  // A raster plan is the architect's drawing already: CAD users reference the original, not a copy.
+  void put(const scene::Picture&, const DL_Attributes&) {}
   void put(const scene::Text& t, const DL_Attributes& a) {
     if (t.space != scene::Space::world || t.text.empty()) return;
     // The pixel offset has no meaning in metres: text goes beside its point, above right or below.

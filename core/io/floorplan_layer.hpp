@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "core/scene/primitives.hpp"
+
 namespace waymark::io {
 
 enum class FloorplanKind { model, raster };
@@ -56,5 +58,12 @@ nlohmann::json floorplan_json(const FloorplanLayer& layer, const nlohmann::json&
 // The layer's file as it is stored relative to `project_file`'s folder (absolute when on another root).
 std::string relative_to_project(const std::filesystem::path& file, const std::filesystem::path& project_file);
 std::filesystem::path resolve_from_project(const std::string& stored, const std::filesystem::path& project_file);
+
+// A raster plan's pixels laid where its transform puts them, for every sink that draws the scene. Decoded
+// once per file (path, size and modification time) and shared. Null for model plans, or when the file is
+// gone or unreadable (the scene then shows the plan's frame only). With `wait` false it never blocks:
+// the first call starts decoding in the background and returns null until the pixels are ready (the UI).
+std::optional<scene::Picture> floorplan_picture(const nlohmann::json& section, const std::filesystem::path& project_file,
+                                                bool wait = true);
 
 }  // namespace waymark::io

@@ -1,5 +1,6 @@
 // Raster plans: the image read with stb_image and placed by two clicked pixels and their real distance.
-// The layer keeps the placement; its outline is the image's frame in world metres (what the scene draws).
+// The layer keeps the placement; its outline is the image's frame in world metres, and floorplan_picture
+// gives the sinks the pixels themselves.
 // Static: the ui may compile its own copy of stb_image; no symbol clashes.
 #define STB_IMAGE_STATIC
 #define STB_IMAGE_IMPLEMENTATION
@@ -15,7 +16,11 @@
 #include <stb_image.h>
 #pragma GCC diagnostic pop
 
+#include <chrono>
 #include <cmath>
+#include <future>
+#include <map>
+#include <mutex>
 #include <numbers>
 
 #include "core/error.hpp"
@@ -64,3 +69,80 @@ void import_raster(const std::filesystem::path& file, const FloorplanImportOptio
 }
 
 }  // namespace waymark::io::detail
+
+namespace waymark::io {
+namespace {
+
+constexpr int max_side = 8192;  // wider plans are shown averaged down (a GL texture limit; still 1 mm on 8 m)
+
+std::shared_ptr<const scene::Pixels> decode(const std::filesystem::path& file) {
+  int w = 0, h = 0, comp = 0;
+  unsigned char* data = stbi_load(file.string().c_str(), &w, &h, &comp, 4);
+  if (!data) return nullptr;
+  const int f = std::max(1, (std::max(w, h) + max_side - 1) / max_side);  // an integer box filter
+  auto px = std::make_shared<scene::Pixels>();
+  px->width = w / f;
+  px->height = h / f;
+  px->rgba.resize(static_cast<size_t>(px->width) * px->height * 4);
+  for (int y = 0; y < px->height; ++y)
+    for (int x = 0; x < px->width; ++x)
+      for (int c = 0; c < 4; ++c) {
+        int sum = 0;
+        for (int j = 0; j < f; ++j)
+          for (int i = 0; i < f; ++i) sum += data[((static_cast<size_t>(y) * f + j) * w + x * f + i) * 4 + c];
+        px->rgba[(static_cast<size_t>(y) * px->width + x) * 4 + c] = static_cast<std::uint8_t>(sum / (f * f));
+      }
+  stbi_image_free(data);
+  return px;
+}
+
+struct Cache {
+  std::mutex m;
+  std::map<std::string, std::shared_future<std::shared_ptr<const scene::Pixels>>> decoded;
+};
+
+Cache& cache() {
+  static Cache c;
+  return c;
+}
+
+}  // namespace
+
+std::optional<scene::Picture> floorplan_picture(const nlohmann::json& section, const std::filesystem::path& project_file,
+                                                bool wait) {
+  if (!section.is_object() || section.empty()) return std::nullopt;
+  FloorplanLayer layer;
+  try {
+    layer = parse_floorplan(section, project_file.string());
+  } catch (const std::exception&) {
+    return std::nullopt;  // the loader reported it already; the scene shows the outlines it has
+  }
+  if (layer.kind != FloorplanKind::raster || !layer.raster) return std::nullopt;
+  const auto file = resolve_from_project(layer.path, project_file);
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(file, ec);
+  if (ec) return std::nullopt;
+  const auto mtime = std::filesystem::last_write_time(file, ec);
+  if (ec) return std::nullopt;
+  const std::string key = std::filesystem::absolute(file, ec).string() + "|" + std::to_string(size) + "|" +
+                          std::to_string(mtime.time_since_epoch().count());
+  std::shared_future<std::shared_ptr<const scene::Pixels>> job;
+  {
+    std::lock_guard lock(cache().m);
+    auto& slot = cache().decoded[key];
+    if (!slot.valid()) slot = std::async(std::launch::async, decode, file).share();
+    job = slot;
+  }
+  if (!wait && job.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return std::nullopt;
+  auto pixels = job.get();
+  if (!pixels) return std::nullopt;
+  scene::Picture pic;
+  pic.pixels = pixels;
+  const double w = layer.raster->width, h = layer.raster->height;
+  pic.corners = {layer.transform.apply({0, 0}), layer.transform.apply({w, 0}), layer.transform.apply({w, h}),
+                 layer.transform.apply({0, h})};
+  pic.opacity = static_cast<float>(layer.opacity);
+  return pic;
+}
+
+}  // namespace waymark::io

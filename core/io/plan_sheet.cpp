@@ -1,5 +1,7 @@
 #include "core/io/plan_sheet.hpp"
 
+#include "core/io/floorplan_layer.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -176,6 +178,7 @@ Sheet build_sheet(const project::Project& p, const estimation::ProjectAnalysis* 
   const InstallationList list = installation_list(p, o.installation);
 
   scene::SceneInput in = scene::input_from_project(p, analysis);
+  if (!o.project_file.empty()) in.floorplan_picture = floorplan_picture(p.floorplan, o.project_file);
   const Eigen::Vector4d content = scene::content_bounds(in);
   const double cw = content[2] - content[0], ch = content[3] - content[1];
   const double inner = 16.0;  // pt kept free inside the drawing box

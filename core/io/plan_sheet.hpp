@@ -2,6 +2,7 @@
 // The printable installation plan as scene primitives: the drawing (core/scene at a chosen scale) and the
 // page around it (frame, marker table, title block with the guarantee). Cairo draws it to SVG or PDF; a
 // second page (PDF) continues a marker table that does not fit.
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,7 @@ struct SheetOptions {
   int scale = 0;            // 1:scale; 0 picks the largest standard scale at which the hall fits
   bool fov = false;         // the field-of-view circles
   InstallationOptions installation;
+  std::filesystem::path project_file;  // where a raster floor plan's file is found; empty: its frame only
 };
 
 struct SheetPage {

@@ -49,6 +49,7 @@ void build_floorplan(const Ctx& c, Layer& out) {
   const auto& b = c.in.project->bounds;
   const std::vector<Point> hall = {{b[0], b[1]}, {b[2], b[1]}, {b[2], b[3]}, {b[0], b[3]}};
   // The hall as an outline only: a tinted fill would cost a software renderer a full-screen fill per frame.
+  if (c.in.floorplan_picture && c.in.floorplan_picture->pixels) put(out.items, *c.in.floorplan_picture);
   put(out.items, shaded(hall, none, {rgb(60, 60, 60), 2.0f * c.px}));
   for (const auto& line : c.in.floorplan) {
     Polyline pl;

@@ -25,6 +25,7 @@ struct SceneInput {
   std::optional<MonteCarloSummary> montecarlo;
   std::optional<FormationInput> formation;
   std::vector<std::vector<Point>> floorplan;  // outlines of an imported plan, world m (closed or open lines)
+  std::optional<Picture> floorplan_picture;   // a raster plan's pixels (io::floorplan_picture loads them)
 };
 
 struct BuildOptions {

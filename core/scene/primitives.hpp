@@ -4,6 +4,8 @@
 // scale bar). Widths and marker and text sizes are always in pixels, so lines stay crisp at any zoom.
 #include <Eigen/Core>
 #include <array>
+#include <cstdint>
+#include <memory>
 #include <string>
 #include <variant>
 #include <vector>
@@ -88,6 +90,21 @@ struct Text {
   Space space = Space::world;
 };
 
-using Item = std::variant<Polyline, Polygon, Ellipse, Circle, Marker, Text>;
+// Decoded image pixels: RGBA8, row-major, top row first.
+struct Pixels {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgba;
+};
+
+// A raster image laid into the world (a scanned or exported floor plan): where its top-left, top-right,
+// bottom-right and bottom-left corners land, in world metres. The pixels are shared, not copied, as scenes
+// are rebuilt on every view change.
+struct Picture {
+  std::shared_ptr<const Pixels> pixels;
+  std::array<Point, 4> corners;
+  float opacity = 1.0f;
+};
+
+using Item = std::variant<Polyline, Polygon, Ellipse, Circle, Marker, Text, Picture>;
 
 }  // namespace waymark::scene

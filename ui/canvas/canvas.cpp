@@ -8,6 +8,7 @@
 
 #include "ui/canvas/hit_test.hpp"
 #include "ui/editor/edits.hpp"
+#include "core/io/floorplan_layer.hpp"
 #include "ui/render/draw_scene.hpp"
 
 namespace waymark::canvas {
@@ -350,17 +351,32 @@ void draw_overlay(const Canvas& c, const editor::Document& doc, ImDrawList* dl, 
   }
 }
 
+// Never waits: the first look starts the decode, a later frame finds the pixels (and rebuilds the scene).
+bool refresh_picture(Canvas& c, const editor::Document& doc) {
+  if (c.picture_revision == doc.revision() && !c.picture_pending) return false;
+  const bool was = c.picture.has_value();
+  c.picture_revision = doc.revision();
+  const auto& f = doc.project().floorplan;
+  const bool raster = f.is_object() && f.value("kind", std::string()) == "raster";
+  c.picture = raster ? io::floorplan_picture(f, doc.path().empty() ? std::filesystem::path("untitled.json") : doc.path(),
+                                             false)
+                     : std::nullopt;
+  c.picture_pending = raster && !c.picture;
+  return c.picture.has_value() || was;
+}
+
 void refresh_scene(Canvas& c, const editor::Document& doc, const jobs::Results* results, const CanvasSettings& s) {
+  const bool picture_changed = refresh_picture(c, doc);
   const bool same_view = c.scene_view.centre == c.view.centre && c.scene_view.px_per_m == c.view.px_per_m &&
                          c.scene_view.width == c.view.width && c.scene_view.height == c.view.height;
-  if (same_view && c.scene_revision == doc.revision() && c.scene_results == results && c.scene_layers == s.layers &&
-      c.scene_every == s.ellipse_every)
+  if (!picture_changed && same_view && c.scene_revision == doc.revision() && c.scene_results == results &&
+      c.scene_layers == s.layers && c.scene_every == s.ellipse_every)
     return;
   scene::BuildOptions bo;
   bo.ellipse_every = s.ellipse_every;
   bo.px = s.ui_scale;
   bo.grid_everywhere = true;
-  c.scene = build_canvas_scene(doc.project(), doc.revision(), results, c.view, s.layers, bo);
+  c.scene = build_canvas_scene(doc.project(), doc.revision(), results, c.view, s.layers, bo, c.picture);
   c.scene_view = c.view;
   c.scene_revision = doc.revision();
   c.scene_results = results;
@@ -439,6 +455,7 @@ void draw_canvas(Canvas& c, editor::Document& doc, const jobs::Results* results,
   render::DrawOptions o;
   o.origin = origin;
   o.background = false;
+  o.textures = c.textures.get();
   bool stale_drawn = false;
   for (const auto& layer : c.scene.current.layers) {
     if (!stale_drawn && c.scene.has_stale && layer.id >= scene::LayerId::trajectories) {

@@ -10,6 +10,7 @@
 #include "core/scene/layers.hpp"
 #include "core/scene/view.hpp"
 #include "ui/canvas/canvas_scene.hpp"
+#include "ui/render/texture_cache.hpp"
 #include "ui/editor/document.hpp"
 
 namespace waymark::canvas {
@@ -47,6 +48,12 @@ struct Canvas {
   std::optional<Eigen::Vector2d> locate;  // a point a plot asks to show (hover-to-locate)
   std::string hint;                       // one line about what the tool does next
   std::vector<Eigen::Vector2d> provisional;  // landmarks of an auto-place still running, as they are added
+
+  // A raster floor plan's pixels, decoded in the background once per document revision that names them.
+  std::optional<scene::Picture> picture;
+  std::uint64_t picture_revision = ~0ull;
+  bool picture_pending = false;
+  std::shared_ptr<render::TextureCache> textures = std::make_shared<render::TextureCache>();
 
   // Scene cache: rebuilt when the view, the document or the results change.
   CanvasScene scene;

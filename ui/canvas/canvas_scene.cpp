@@ -45,14 +45,20 @@ scene::SceneInput canvas_input(const project::Project& p, const jobs::Results* r
 }
 
 CanvasScene build_canvas_scene(const project::Project& p, std::uint64_t revision, const jobs::Results* results,
-                               const scene::View& view, const scene::LayerSet& layers, const scene::BuildOptions& bo) {
+                               const scene::View& view, const scene::LayerSet& layers, const scene::BuildOptions& bo,
+                               const std::optional<scene::Picture>& floorplan_picture) {
   CanvasScene out;
   const bool fresh = results && results->revision == revision;
+  auto input = [&](bool with_results) {
+    auto in = canvas_input(p, results, with_results);
+    in.floorplan_picture = floorplan_picture;
+    return in;
+  };
   if (fresh || !results) {
-    out.current = scene::build_scene(canvas_input(p, results, true), view, layers, bo);
+    out.current = scene::build_scene(input(true), view, layers, bo);
     return out;
   }
-  out.current = scene::build_scene(canvas_input(p, results, false), view, layers, bo);
+  out.current = scene::build_scene(input(false), view, layers, bo);
   scene::LayerSet only;
   for (auto id : {scene::LayerId::ellipses, scene::LayerId::failures, scene::LayerId::formation})
     if (layers.has(id)) only.set(id);

@@ -21,6 +21,7 @@ scene::FormationInput formation_input(const formation::Team& team, const formati
 scene::SceneInput canvas_input(const project::Project& p, const jobs::Results* r, bool with_results);
 
 CanvasScene build_canvas_scene(const project::Project& p, std::uint64_t revision, const jobs::Results* results,
-                               const scene::View& view, const scene::LayerSet& layers, const scene::BuildOptions& bo);
+                               const scene::View& view, const scene::LayerSet& layers, const scene::BuildOptions& bo,
+                               const std::optional<scene::Picture>& floorplan_picture = std::nullopt);
 
 }  // namespace waymark::canvas

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "core/io/floorplan_layer.hpp"
 #include "ui/editor/editor_app.hpp"
 #include "ui/render/fonts.hpp"
 #include "ui/render/gl.hpp"
@@ -154,6 +155,7 @@ void write_screenshot(const ScreenshotOptions& o) {
   EditorApp app;  // no settings or recovery files: a screenshot must not depend on the user's config
   app.state().settings.montecarlo_episodes = o.montecarlo_episodes;
   app.open(o.project);
+  io::floorplan_picture(app.state().doc.project().floorplan, o.project);  // decoded now: the canvas finds it ready
   ImGuiContext* previous = ImGui::GetCurrentContext();
   ImGui::SetCurrentContext(r.imgui_context());
   apply_style(1.0f);

@@ -220,6 +220,7 @@ void start_export(editor::EditorState& s) {
   eo.sheet.paper = io::parse_paper(papers[static_cast<size_t>(d.paper)]);
   eo.sheet.scale = d.scale;
   eo.sheet.fov = d.fov;
+  if (!s.doc.path().empty()) eo.sheet.project_file = s.doc.path();
   const auto families = io::marker_family_names();
   if (d.family >= 0 && d.family < static_cast<int>(families.size())) eo.sheet.installation.family = families[d.family];
   // The analysis already on screen when it belongs to this revision; else the export computes it.

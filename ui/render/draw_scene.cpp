@@ -1,6 +1,7 @@
 #include "ui/render/draw_scene.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cfloat>
 #include <cmath>
 #include <cstdint>
@@ -10,6 +11,7 @@
 #include "core/scene/geometry.hpp"
 #include "ui/render/fonts.hpp"
 #include "ui/render/gl.hpp"
+#include "ui/render/texture_cache.hpp"
 
 namespace waymark::render {
 namespace {
@@ -175,6 +177,19 @@ struct Painter {
         break;
       }
     }
+  }
+
+  void operator()(const scene::Picture& pic) {
+    std::array<ImVec2, 4> q;
+    for (int i = 0; i < 4; ++i) q[i] = map(pic.corners[i], Space::world);
+    const ImTextureID tex = o.textures ? o.textures->get(pic.pixels) : nullptr;
+    if (!tex) {
+      dl->AddQuad(q[0], q[1], q[2], q[3], col(scene::rgb(150, 150, 150)), 1.0f);
+      return;
+    }
+    const int a = static_cast<int>(std::lround(255.0f * std::clamp(pic.opacity * o.alpha, 0.0f, 1.0f)));
+    dl->AddImageQuad(tex, q[0], q[1], q[2], q[3], ImVec2(0, 0), ImVec2(1, 0), ImVec2(1, 1), ImVec2(0, 1),
+                     IM_COL32(255, 255, 255, a));
   }
 
   void operator()(const scene::Text& t) {

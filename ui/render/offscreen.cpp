@@ -8,6 +8,7 @@
 #include "ui/render/framebuffer.hpp"
 #include "ui/render/gl.hpp"
 #include "ui/render/render_error.hpp"
+#include "ui/render/texture_cache.hpp"
 
 namespace waymark::render {
 namespace {
@@ -38,6 +39,7 @@ OffscreenRenderer::OffscreenRenderer(const RenderOptions& options) : options_(op
   io.IniFilename = nullptr;  // offscreen frames keep no window state on disk
   io.LogFilename = nullptr;
   font_source_ = load_scene_fonts(io.Fonts);
+  textures_ = std::make_unique<TextureCache>();
   const bool ok = ImGui_ImplOpenGL3_Init("#version 330 core");
   ImGui::SetCurrentContext(previous);
   if (!ok) {
@@ -56,6 +58,7 @@ OffscreenRenderer::~OffscreenRenderer() {
     // The context is gone already (process exit): its objects went with it.
   }
   target_.reset();
+  textures_.reset();
   ImGuiScope scope(imgui_);
   ImGui_ImplOpenGL3_Shutdown();
   ImGui::DestroyContext(imgui_);
@@ -101,6 +104,7 @@ Image OffscreenRenderer::render(const scene::Scene& s, const scene::View& view) 
       [&] {
         DrawOptions o;
         o.background = false;  // the clear colour is the background: no full-screen quad to fill
+        o.textures = textures_.get();
         draw_scene(ImGui::GetBackgroundDrawList(), s, view, o);
       },
       s.background);

@@ -16,6 +16,7 @@ struct ImGuiContext;
 namespace waymark::render {
 
 class Framebuffer;
+class TextureCache;
 
 struct RenderOptions {
   Backend backend = Backend::automatic;
@@ -44,6 +45,7 @@ class OffscreenRenderer {
   std::string description() const;
   ImGuiContext* imgui_context() const { return imgui_; }
   GlContext& gl() { return *gl_; }
+  TextureCache& textures() { return *textures_; }
 
  private:
   RenderOptions options_;
@@ -51,6 +53,7 @@ class OffscreenRenderer {
   ImGuiContext* imgui_ = nullptr;
   std::string font_source_;
   std::unique_ptr<Framebuffer> target_;  // the framebuffer of the last size
+  std::unique_ptr<TextureCache> textures_;  // the pictures' textures on this context
 };
 
 // One-shot convenience: a renderer for a single image.
