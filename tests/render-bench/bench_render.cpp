@@ -94,6 +94,31 @@ BENCHMARK(BM_CanvasFrameT4_1080p)
     ->UseRealTime()
     ->MinTime(1.0);
 
+// Where a canvas frame's time goes: T4 with every ellipse, one layer at a time (arg: scene::LayerId).
+void BM_CanvasLayerT4_1080p(benchmark::State& state) {
+  auto& d = t4();
+  auto& r = renderer(1);
+  scene::BuildOptions bo;
+  bo.ellipse_every = 1;
+  bo.grid_everywhere = true;
+  const auto id = static_cast<scene::LayerId>(state.range(0));
+  state.SetLabel(std::string(scene::layer_name(id)));
+  scene::LayerSet layers = scene::LayerSet::none();
+  layers.set(id);
+  scene::View v = scene::default_view(d.in, scene::LayerSet::defaults(), bo, 1920, 1080);
+  for (auto _ : state) {
+    v.centre.x() += 1e-3;
+    const auto s = scene::build_scene(d.in, v, layers, bo);
+    r.draw_frame(1920, 1080, [&] {
+      render::DrawOptions o;
+      o.background = false;
+      render::draw_scene(ImGui::GetBackgroundDrawList(), s, v, o);
+      state.counters["vertices"] = static_cast<double>(ImGui::GetBackgroundDrawList()->VtxBuffer.Size);
+    });
+  }
+}
+BENCHMARK(BM_CanvasLayerT4_1080p)->DenseRange(0, scene::layer_count - 1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // The floor: clearing and resolving an empty 1080p frame on this GL.
 void BM_EmptyFrame1080p(benchmark::State& state) {
   auto& r = renderer(static_cast<int>(state.range(0)));

@@ -367,10 +367,15 @@ bool refresh_picture(Canvas& c, const editor::Document& doc) {
 
 void refresh_scene(Canvas& c, const editor::Document& doc, const jobs::Results* results, const CanvasSettings& s) {
   const bool picture_changed = refresh_picture(c, doc);
+  Canvas::ResultsKey shown;
+  if (results) {
+    shown = {results->analysis.get(), results->formation.get(), results->team.get(),
+             s.layers.has(scene::LayerId::title) ? results->montecarlo.get() : nullptr, results->revision};
+  }
   const bool same_view = c.scene_view.centre == c.view.centre && c.scene_view.px_per_m == c.view.px_per_m &&
                          c.scene_view.width == c.view.width && c.scene_view.height == c.view.height;
-  if (!picture_changed && same_view && c.scene_revision == doc.revision() && c.scene_results == results &&
-      c.scene_layers == s.layers && c.scene_every == s.ellipse_every)
+  if (!picture_changed && same_view && c.scene_revision == doc.revision() && c.scene_results == shown &&
+      c.scene_layers == s.layers && c.scene_every == s.ellipse_every && c.scene_alpha == s.stale_alpha)
     return;
   scene::BuildOptions bo;
   bo.ellipse_every = s.ellipse_every;
@@ -379,9 +384,31 @@ void refresh_scene(Canvas& c, const editor::Document& doc, const jobs::Results* 
   c.scene = build_canvas_scene(doc.project(), doc.revision(), results, c.view, s.layers, bo, c.picture);
   c.scene_view = c.view;
   c.scene_revision = doc.revision();
-  c.scene_results = results;
+  c.scene_results = shown;
   c.scene_layers = s.layers;
   c.scene_every = s.ellipse_every;
+  c.scene_alpha = s.stale_alpha;
+  ++c.scene_serial;
+}
+
+// The scene's layers, the older revision's results dimmed between the areas and the paths.
+void draw_layers(const Canvas& c, ImDrawList* dl, ImVec2 origin, const CanvasSettings& s) {
+  render::DrawOptions o;
+  o.origin = origin;
+  o.background = false;
+  o.textures = c.textures.get();
+  bool stale_drawn = false;
+  auto stale = [&] {
+    render::DrawOptions dim = o;
+    dim.alpha = s.stale_alpha;
+    for (const auto& sl : c.scene.stale.layers) render::draw_layer(dl, sl, c.view, dim);
+    stale_drawn = true;
+  };
+  for (const auto& layer : c.scene.current.layers) {
+    if (!stale_drawn && c.scene.has_stale && layer.id >= scene::LayerId::trajectories) stale();
+    render::draw_layer(dl, layer, c.view, o);
+  }
+  if (!stale_drawn && c.scene.has_stale) stale();
 }
 
 }  // namespace
@@ -446,31 +473,14 @@ void draw_canvas(Canvas& c, editor::Document& doc, const jobs::Results* results,
   }
   if (ImGui::IsWindowFocused() || hovered) keys(c, doc, s);
 
-  // Draw: the current scene, the older revision's results dimmed between the areas and the paths.
+  // Draw: the scene from the cache (redrawn only when it changed), then the live overlay on top.
   refresh_scene(c, doc, results, s);
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->PushClipRect(origin, ImVec2(origin.x + sz.x, origin.y + sz.y), true);
   const auto bg = c.scene.current.background;
-  render::add_clear(dl, origin, ImVec2(origin.x + sz.x, origin.y + sz.y), bg);
-  render::DrawOptions o;
-  o.origin = origin;
-  o.background = false;
-  o.textures = c.textures.get();
-  bool stale_drawn = false;
-  for (const auto& layer : c.scene.current.layers) {
-    if (!stale_drawn && c.scene.has_stale && layer.id >= scene::LayerId::trajectories) {
-      render::DrawOptions dim = o;
-      dim.alpha = s.stale_alpha;
-      for (const auto& sl : c.scene.stale.layers) render::draw_layer(dl, sl, c.view, dim);
-      stale_drawn = true;
-    }
-    render::draw_layer(dl, layer, c.view, o);
-  }
-  if (!stale_drawn && c.scene.has_stale) {
-    render::DrawOptions dim = o;
-    dim.alpha = s.stale_alpha;
-    for (const auto& sl : c.scene.stale.layers) render::draw_layer(dl, sl, c.view, dim);
-  }
+  if (!c.cache->holds(c.scene_serial, origin, sz))
+    draw_layers(c, c.cache->begin(c.scene_serial, origin, sz, IM_COL32(bg.r, bg.g, bg.b, 255)), origin, s);
+  c.cache->show(dl);
   draw_overlay(c, doc, dl, origin, s.ui_scale);
   if (c.cursor) {
     char buf[96];

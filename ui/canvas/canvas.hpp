@@ -10,6 +10,7 @@
 #include "core/scene/layers.hpp"
 #include "core/scene/view.hpp"
 #include "ui/canvas/canvas_scene.hpp"
+#include "ui/render/canvas_cache.hpp"
 #include "ui/render/texture_cache.hpp"
 #include "ui/editor/document.hpp"
 
@@ -58,10 +59,23 @@ struct Canvas {
   // Scene cache: rebuilt when the view, the document or the results change.
   CanvasScene scene;
   std::uint64_t scene_revision = 0;
-  const void* scene_results = nullptr;
+  // What of the results the scene shows: a new Monte Carlo batch alone changes nothing on the canvas
+  // unless the title block (which prints p_MC) is on.
+  struct ResultsKey {
+    const void* analysis = nullptr;
+    const void* formation = nullptr;
+    const void* team = nullptr;
+    const void* montecarlo = nullptr;
+    std::uint64_t revision = 0;
+    friend bool operator==(const ResultsKey&, const ResultsKey&) = default;
+  };
+  ResultsKey scene_results;
   scene::View scene_view;
   scene::LayerSet scene_layers;
   int scene_every = 0;
+  std::uint64_t scene_serial = 0;  // counts rebuilds: the key of the drawn picture
+  float scene_alpha = -1.0f;       // the stale results' alpha it was drawn with
+  std::shared_ptr<render::CanvasCache> cache = std::make_shared<render::CanvasCache>();
 
   void fit() { fit_pending = true; }
 };

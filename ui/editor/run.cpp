@@ -151,7 +151,9 @@ int run_window(const WindowOptions& o) {
 }
 
 void write_screenshot(const ScreenshotOptions& o) {
-  render::OffscreenRenderer r;
+  render::RenderOptions ro;
+  ro.samples = 1;  // as the window: the canvas is copied in by a framebuffer blit, which needs one sample
+  render::OffscreenRenderer r(ro);
   EditorApp app;  // no settings or recovery files: a screenshot must not depend on the user's config
   app.state().settings.montecarlo_episodes = o.montecarlo_episodes;
   app.open(o.project);

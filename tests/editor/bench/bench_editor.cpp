@@ -48,12 +48,16 @@ void BM_EditorFrameT4MonteCarlo(benchmark::State& state) {
   auto* h = harness();
   if (!h) return state.SkipWithError("no GL context");
   auto& s = h->app->state();
-  s.settings.montecarlo_episodes = 10'000'000;  // keeps the worker busy through the measurement
+  // Batches of 1000 episodes stream in through the measurement (T4: about one every half second here).
+  s.settings.montecarlo_episodes = 20'000;
   h->app->open(dir + "t4-sweep-range-bearing.json");
   h->draw();
   s.worker->wait_for(s.doc.revision(), waymark::jobs::Stage::montecarlo, 60.0);
+  const long long before = s.results && s.results->montecarlo ? s.results->montecarlo->episodes_done : 0;
   for (auto _ : state) h->draw();
   const auto st = s.worker->status();
+  state.counters["episodes_during"] =
+      static_cast<double>((s.results && s.results->montecarlo ? s.results->montecarlo->episodes_done : 0) - before);
   state.counters["mc_running"] = st.busy && st.stage == waymark::jobs::Stage::montecarlo ? 1 : 0;
   state.counters["episodes"] = s.results && s.results->montecarlo ? s.results->montecarlo->episodes_done : 0;
   s.settings.montecarlo_episodes = 1000;
@@ -73,6 +77,27 @@ void BM_EditorFrameT4Panning(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_EditorFrameT4Panning)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+
+// Issue 6's scene: T4 with every ellipse (983), steady (the canvas copied from its cache) and panning
+// (redrawn every frame). Arg: 1 = panning.
+void BM_EditorFrameT4EveryEllipse(benchmark::State& state) {
+  auto* h = harness();
+  if (!h) return state.SkipWithError("no GL context");
+  auto& s = h->app->state();
+  s.canvas_settings.ellipse_every = 1;
+  h->app->open(dir + "t4-sweep-range-bearing.json");
+  h->draw();
+  s.worker->wait_for(s.doc.revision(), waymark::jobs::Stage::montecarlo, 60.0);
+  const bool pan = state.range(0) == 1;
+  const auto renders = s.canvas.cache->renders();
+  for (auto _ : state) {
+    if (pan) s.canvas.view.centre.x() += 0.01;
+    h->draw();
+  }
+  state.counters["canvas_redraws"] = static_cast<double>(s.canvas.cache->renders() - renders);
+  s.canvas_settings.ellipse_every = 10;
+}
+BENCHMARK(BM_EditorFrameT4EveryEllipse)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 
 // Manual time: from the edit to the first frame that shows the new revision's ellipses.
 void BM_EditToEllipsesT1(benchmark::State& state) {
