@@ -1,4 +1,6 @@
 // The world layers: hall and floor plan, regions, fields of view, ellipses, paths, failures, landmarks.
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/model/region.hpp"
@@ -60,18 +62,48 @@ void build_floorplan(const Ctx& c, Layer& out) {
   }
 }
 
+// What a label must not cover: each landmark's triangle and its id (build_landmarks' sizes), in pixels.
+std::vector<Eigen::Vector4d> landmark_boxes(const Ctx& c) {
+  std::vector<Eigen::Vector4d> boxes;
+  for (const auto& l : c.in.project->landmarks) {
+    const Eigen::Vector2d q = c.view.to_pixel(l.position());
+    const double h = 9.0 * c.px;
+    boxes.emplace_back(q.x() - h, q.y() - h, q.x() + h, q.y() + h);
+    Text id = label(l.position(), l.id, 12.0f * c.px, ink, Anchor::bottom_left);
+    id.offset = {9.0f * c.px, -7.0f * c.px};
+    boxes.push_back(estimated_text_box(id, c.view));
+  }
+  return boxes;
+}
+
 void build_regions(const Ctx& c, Layer& out) {
   const auto& p = *c.in.project;
+  const auto avoid = landmark_boxes(c);
   for (const auto& r : p.regions) {
     if (r.polygon.size() < 3) continue;
     put(out.items, shaded(r.polygon, with_alpha(region_color, 48), {region_color, 1.5f * c.px}));
-    // Above the region's top edge: the path through the region stays visible.
-    double top = r.polygon.front().y();
-    for (const auto& q : r.polygon) top = std::max(top, q.y());
-    Text t = label({centroid(r.polygon).x(), top},
-                   (r.name.empty() ? std::string("region") : r.name) + ", d_max " + format("%.2f m", r.d_max),
-                   12.0f * c.px, rgb(120, 60, 0), Anchor::bottom);
-    t.offset = {0.0f, -4.0f * c.px};
+    // Above the region's top edge (the path through the region stays visible), else below its bottom
+    // edge, else inside along the top: the first place that covers no landmark or landmark id.
+    double top = r.polygon.front().y(), bottom = top;
+    for (const auto& q : r.polygon) top = std::max(top, q.y()), bottom = std::min(bottom, q.y());
+    const double cx = centroid(r.polygon).x();
+    const std::string text =
+        (r.name.empty() ? std::string("region") : r.name) + ", d_max " + format("%.2f m", r.d_max);
+    const float gap = 4.0f * c.px;
+    const std::array<std::pair<Point, Anchor>, 3> places = {
+        {{{cx, top}, Anchor::bottom}, {{cx, bottom}, Anchor::top}, {{cx, top}, Anchor::top}}};
+    const std::array<float, 3> offsets = {-gap, gap, gap};
+    Text t;
+    for (size_t i = 0; i < places.size(); ++i) {
+      t = label(places[i].first, text, 12.0f * c.px, rgb(120, 60, 0), places[i].second);
+      t.offset = {0.0f, offsets[i]};
+      const auto box = estimated_text_box(t, c.view);
+      if (std::none_of(avoid.begin(), avoid.end(), [&](const auto& b) { return boxes_overlap(box, b); })) break;
+      if (i + 1 == places.size()) {  // nowhere free: the first place, as before
+        t = label(places[0].first, text, 12.0f * c.px, rgb(120, 60, 0), places[0].second);
+        t.offset = {0.0f, offsets[0]};
+      }
+    }
     t.background = rgb(255, 255, 255, 200);
     put(out.items, std::move(t));
   }

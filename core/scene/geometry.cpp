@@ -77,4 +77,16 @@ std::vector<std::array<int, 3>> triangulate(const std::vector<Point>& pts) {
   return tris;
 }
 
+Eigen::Vector4d estimated_text_box(const Text& t, const View& v) {
+  const double w = 0.56 * t.size * static_cast<double>(t.text.size()), h = t.size;
+  Eigen::Vector2d p = t.space == Space::world ? v.to_pixel(t.position) : t.position;
+  p += t.offset.cast<double>();
+  using A = Anchor;
+  if (t.anchor == A::top || t.anchor == A::centre || t.anchor == A::bottom) p.x() -= 0.5 * w;
+  if (t.anchor == A::top_right || t.anchor == A::right || t.anchor == A::bottom_right) p.x() -= w;
+  if (t.anchor == A::left || t.anchor == A::centre || t.anchor == A::right) p.y() -= 0.5 * h;
+  if (t.anchor == A::bottom_left || t.anchor == A::bottom || t.anchor == A::bottom_right) p.y() -= h;
+  return {p.x(), p.y(), p.x() + w, p.y() + h};
+}
+
 }  // namespace waymark::scene

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/scene/primitives.hpp"
+#include "core/scene/view.hpp"
 
 namespace waymark::scene {
 
@@ -18,5 +19,13 @@ std::vector<std::array<int, 3>> triangulate(const std::vector<Point>& pts);
 
 // Points on an ellipse's outline, `n` of them (counter-clockwise, world).
 std::vector<Point> ellipse_points(const Ellipse& e, int n);
+
+// Where a text will sit on screen, x0, y0, x1, y1 in pixels, estimated without font metrics (DejaVu Sans
+// averages 0.56 of the line height per character): enough to keep labels from covering symbols.
+Eigen::Vector4d estimated_text_box(const Text& t, const View& v);
+
+inline bool boxes_overlap(const Eigen::Vector4d& a, const Eigen::Vector4d& b) {
+  return a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3];
+}
 
 }  // namespace waymark::scene

@@ -8,6 +8,7 @@
 #include "core/io/config_export.hpp"
 #include "core/project/project_file.hpp"
 #include "core/scene/build.hpp"
+#include "core/scene/geometry.hpp"
 
 #include "support/t4_fixture.hpp"
 
@@ -154,6 +155,29 @@ TEST(SceneBuild, FormationRobotsEdgesAndEllipses) {
   // Three robots, a ring for the one with an absolute sensor, and the heading arrow.
   EXPECT_EQ(items_of<Marker>(s, LayerId::formation).size(), 5u);
   EXPECT_GE(content_bounds(in)[2], 5.8);
+}
+
+// T5's deposit zone has landmark L2 just above it: its label moves below the zone rather than cover L2.
+TEST(SceneBuild, RegionLabelsKeepClearOfLandmarks) {
+  const auto p = project::load_project(std::string(WAYMARK_SOURCE_DIR) + "/projects/t5-pick-place-range-bearing.json").project;
+  ASSERT_EQ(p.regions.size(), 2u);
+  const auto in = input_from_project(p, nullptr);
+  const auto layers = LayerSet::defaults();
+  for (auto [w, h] : {std::pair{1400, 900}, {1920, 1080}, {800, 600}}) {
+    const View v = default_view(in, layers, {}, w, h);
+    const auto s = build_scene(in, v, layers);
+    std::vector<Eigen::Vector4d> labels;
+    for (const auto& l : s.layers)
+      if (l.id == LayerId::regions)
+        for (const auto& it : l.items)
+          if (const auto* t = std::get_if<Text>(&it)) labels.push_back(estimated_text_box(*t, v));
+    ASSERT_EQ(labels.size(), 2u);
+    for (const auto& lm : p.landmarks) {
+      const Eigen::Vector2d q = v.to_pixel(lm.position());
+      const Eigen::Vector4d symbol(q.x() - 8, q.y() - 8, q.x() + 8, q.y() + 8);
+      for (const auto& b : labels) EXPECT_FALSE(boxes_overlap(b, symbol)) << lm.id << " at " << w << "x" << h;
+    }
+  }
 }
 
 TEST(SceneBuild, FloorPlanAndRegionsFromTheProject) {
