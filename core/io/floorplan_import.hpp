@@ -3,9 +3,10 @@
 // raster plans (PNG, JPG) through stb_image. A 3-D model is cut at a height to a top view, so walls become
 // their outlines; line drawings (DXF) are projected as they are.
 //
-// What a DXF gives through assimp 5.2: LINE, POLYLINE/LWPOLYLINE, 3DFACE and INSERT (blocks). ARC, CIRCLE,
-// ELLIPSE, SPLINE, TEXT/MTEXT, HATCH and dimensions are NOT read; the import says so in its notes when the
-// file contains them.
+// What a DXF gives: LINE, POLYLINE, 3DFACE and INSERT (blocks) through assimp 5.2, and LWPOLYLINE (the
+// polyline of every AutoCAD since R14, which assimp 5.2 skips) read by Waymark itself, straight segments
+// only. ARC, CIRCLE, ELLIPSE, SPLINE, TEXT/MTEXT, HATCH, dimensions and LWPOLYLINE bulges (arc segments)
+// are NOT read; the import says so in its notes when the file contains them.
 #include <filesystem>
 #include <future>
 #include <memory>

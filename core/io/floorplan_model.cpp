@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -95,6 +96,53 @@ std::string lower_extension(const std::filesystem::path& f) {
   return e;
 }
 
+// LWPOLYLINE entities of the ENTITIES section as plan segments (assimp 5.2 does not read them). Group
+// codes: 70 flags (bit 1 closed), each 10 starts a vertex with its 20; a 42 bulge makes an arc segment,
+// drawn straight and counted in `bulges`.
+std::vector<Segment> dxf_lwpolylines(const std::filesystem::path& file, int& bulges) {
+  std::ifstream in(file);
+  std::vector<Segment> segs;
+  std::string code, value;
+  bool entities = false, in_lw = false, closed = false;
+  std::vector<Vec2> pts;
+  auto flush = [&] {
+    if (in_lw && pts.size() >= 2) {
+      for (size_t i = 0; i + 1 < pts.size(); ++i) segs.emplace_back(pts[i], pts[i + 1]);
+      if (closed && pts.size() > 2) segs.emplace_back(pts.back(), pts.front());
+    }
+    pts.clear();
+    in_lw = closed = false;
+  };
+  auto trim = [](std::string& s) {
+    s.erase(0, s.find_first_not_of(" \t\r"));
+    s.erase(s.find_last_not_of(" \t\r") + 1);
+  };
+  auto number = [](const std::string& s, double& out) {
+    char* end = nullptr;
+    out = std::strtod(s.c_str(), &end);
+    return end != s.c_str() && std::isfinite(out);
+  };
+  while (std::getline(in, code) && std::getline(in, value)) {
+    trim(code);
+    trim(value);
+    if (code == "0") {
+      flush();
+      in_lw = entities && value == "LWPOLYLINE";
+      if (value == "ENDSEC") entities = false;
+      continue;
+    }
+    if (code == "2" && value == "ENTITIES") entities = true;
+    if (!in_lw) continue;
+    double v = 0.0;
+    if (code == "70" && number(value, v)) closed = (static_cast<long>(v) & 1) != 0;
+    else if (code == "10" && number(value, v)) pts.emplace_back(v, 0.0);
+    else if (code == "20" && !pts.empty() && number(value, v)) pts.back().y() = v;
+    else if (code == "42" && number(value, v) && v != 0.0) ++bulges;
+  }
+  flush();
+  return segs;
+}
+
 // DXF entities assimp skips, counted so the user is told what did not come through.
 std::vector<std::string> dxf_unread_entities(const std::filesystem::path& file) {
   std::ifstream in(file);
@@ -116,7 +164,7 @@ std::vector<std::string> dxf_unread_entities(const std::filesystem::path& file) 
   std::vector<std::string> notes;
   for (const auto& [n, c] : skipped)
     notes.push_back("DXF: " + std::to_string(c) + " " + n + " entit" + (c == 1 ? "y" : "ies") +
-                    " not read (assimp reads LINE, POLYLINE, LWPOLYLINE, 3DFACE and INSERT only)");
+                    " not read (LINE, POLYLINE, LWPOLYLINE, 3DFACE and INSERT are)");
   return notes;
 }
 
@@ -141,18 +189,23 @@ void import_model(const std::filesystem::path& file, const FloorplanImportOption
   // lines: aiProcess_Triangulate leaves line and point primitives alone.
   const aiScene* scene = importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
   jobs::check(cancel);
-  if (!scene || !scene->mRootNode)
+  int bulges = 0;
+  const std::vector<Segment> lw = ext == ".dxf" ? dxf_lwpolylines(file, bulges) : std::vector<Segment>{};
+  // A drawing of LWPOLYLINEs alone is "no 3d data" to assimp, and still a plan.
+  if ((!scene || !scene->mRootNode) && lw.empty())
     throw Error(file.string() + ": cannot read this floor plan: " + importer.GetErrorString());
 
   std::vector<Mesh3> meshes;
-  collect(scene, scene->mRootNode, aiMatrix4x4(), z_up, meshes);
+  if (scene && scene->mRootNode) collect(scene, scene->mRootNode, aiMatrix4x4(), z_up, meshes);
   double hmin = std::numeric_limits<double>::infinity(), hmax = -hmin;
   bool any_triangles = false;
   for (const auto& m : meshes) {
     for (const auto& v : m.v) hmin = std::min(hmin, v.z()), hmax = std::max(hmax, v.z());
     if (m.mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) any_triangles = true;
   }
-  if (meshes.empty() || !std::isfinite(hmin)) throw Error(file.string() + ": the floor plan has no geometry");
+  if (meshes.empty() && !lw.empty()) hmin = hmax = 0.0;
+  if ((meshes.empty() && lw.empty()) || !std::isfinite(hmin))
+    throw Error(file.string() + ": the floor plan has no geometry");
 
   const double height_m = (hmax - hmin) * unit;
   // A model with real height (walls) has a ceiling; a drawing is flat.
@@ -161,7 +214,7 @@ void import_model(const std::filesystem::path& file, const FloorplanImportOption
   const double cut = hmin + cut_m / unit;
   if (any_triangles && height_m > 1e-6) l.cut_height = cut_m;
 
-  std::vector<Segment> segs;
+  std::vector<Segment> segs = lw;
   for (size_t i = 0; i < meshes.size(); ++i) {
     jobs::check(cancel);
     if (progress) progress({"cutting", 0.8 + 0.15 * double(i) / double(meshes.size()), "cutting the model", {}});
@@ -200,8 +253,12 @@ void import_model(const std::filesystem::path& file, const FloorplanImportOption
     for (auto& p : line) p = t.apply(p);
     l.outlines.push_back(std::move(line));
   }
-  if (ext == ".dxf")
+  if (ext == ".dxf") {
     for (auto& n : dxf_unread_entities(file)) l.notes.push_back(std::move(n));
+    if (bulges > 0)
+      l.notes.push_back("DXF: " + std::to_string(bulges) + " arc segment" + (bulges == 1 ? "" : "s") +
+                        " of LWPOLYLINEs drawn as straight lines");
+  }
 }
 
 }  // namespace waymark::io::detail

@@ -15,6 +15,7 @@
 
 #include "core/error.hpp"
 #include "core/io/export_plan.hpp"
+#include "core/io/floorplan_import.hpp"
 #include "core/io/marker_codes.hpp"
 #include "core/project/project_file.hpp"
 #include "support/xml_check.hpp"
@@ -226,6 +227,30 @@ TEST(Export, DxfReadsBackWithDxflib) {
   // Ids and plan numbers as text.
   EXPECT_NE(std::find(c.text_values.begin(), c.text_values.end(), p.landmarks[0].id), c.text_values.end());
   EXPECT_NE(std::find(c.text_values.begin(), c.text_values.end(), "1"), c.text_values.end());
+}
+
+// A second reader: the floor-plan import (assimp for LINE/POLYLINE, our own for the LWPOLYLINEs dxflib
+// writes in R2000 files) reads the plan back in place; the header names AutoCAD 2000.
+TEST(Export, DxfReadsBackThroughTheFloorPlanImport) {
+  const auto p = example();
+  const fs::path out = scratch("plan-reimport.dxf");
+  io::export_plan(p, io::ExportFormat::dxf, out, {});
+  std::stringstream text;
+  text << std::ifstream(out).rdbuf();
+  EXPECT_NE(text.str().find("$ACADVER"), std::string::npos);
+  EXPECT_NE(text.str().find("AC1015"), std::string::npos);
+  const auto layer = io::import_floorplan(out, {});
+  ASSERT_FALSE(layer.outlines.empty());
+  Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+  for (const auto& o : layer.outlines)
+    for (const auto& q : o) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+  // The hall outline spans the project's bounds; every waypoint lies inside what was read.
+  EXPECT_NEAR(lo.x(), p.bounds[0], 1e-6);
+  EXPECT_NEAR(lo.y(), p.bounds[1], 1e-6);
+  EXPECT_NEAR(hi.x(), p.bounds[2], 1e-6);
+  EXPECT_NEAR(hi.y(), p.bounds[3], 1e-6);
+  for (const auto& t : p.trajectories)
+    for (const auto& w : t.waypoints) EXPECT_TRUE((w.p.array() >= lo.array()).all() && (w.p.array() <= hi.array()).all());
 }
 
 TEST(Export, GltfCeilingWithMarkersReadsBack) {

@@ -333,3 +333,24 @@ TEST(Floorplan, CliImportLeavesProjectUntouchedOnError) {
   EXPECT_EQ(p.floorplan["path"], "hall.dxf");
   EXPECT_EQ(scene::floorplan_outlines(p.floorplan).size(), 1u);
 }
+
+// AutoCAD writes walls as LWPOLYLINEs, which assimp 5.2 skips: they come through all the same, in the same
+// place as the LINEs of the same rectangle, and an arc segment (bulge) is reported.
+TEST(Floorplan, DxfLwpolylinesComeThrough) {
+  const fs::path p = scratch("lw.dxf");
+  write(p, "0\nSECTION\n2\nENTITIES\n0\nLWPOLYLINE\n8\nWALLS\n90\n4\n70\n1\n"
+           "10\n0.0\n20\n0.0\n10\n10000.0\n20\n0.0\n42\n0.5\n10\n10000.0\n20\n5000.0\n10\n0.0\n20\n5000.0\n"
+           "0\nENDSEC\n0\nEOF\n");
+  io::FloorplanImportOptions o;
+  o.units = "mm";
+  const auto lw = io::import_floorplan(p, o);
+  const auto lines = io::import_floorplan(hall_dxf(), o);
+  const Eigen::Vector4d a = bbox(lw), b = bbox(lines);
+  EXPECT_LT((a - b).norm(), 1e-9) << "LWPOLYLINE and LINE drawings of one hall agree";
+  EXPECT_NEAR(a[2], 10.0, 1e-9);
+  EXPECT_NEAR(a[3], 5.0, 1e-9);
+  bool noted = false;
+  for (const auto& n : lw.notes) noted |= n.find("arc segment") != std::string::npos;
+  EXPECT_TRUE(noted);
+}
+
