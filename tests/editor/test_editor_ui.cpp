@@ -164,6 +164,38 @@ TEST(EditorUi, FitFollowsAResizeUntilTheViewIsMoved) {
   EXPECT_EQ(s.canvas.view.px_per_m, panned) << "a view the user moved stays where it is";
 }
 
+// While a pan drags the view, the canvas shows its last picture moved with the mouse and redraws once
+// the button is let go: the landmark's pixels follow it in every frame.
+TEST(EditorUi, PanMovesThePictureAndRedrawsWhenItSettles) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->open(t1);
+  auto& s = h.app->state();
+  h.frame();
+  ASSERT_TRUE(s.worker->wait_for(s.doc.revision(), jobs::Stage::done, 60.0));
+  h.frame();
+  const auto& l = h.app->layout();
+  const ImVec2 start(l.canvas_pos.x() + 0.5f * l.canvas_size.x(), l.canvas_pos.y() + 0.5f * l.canvas_size.y());
+  h.with_io([&](ImGuiIO& io) { io.MousePos = start; });
+  h.frame();
+  h.with_io([&](ImGuiIO& io) { io.MouseDown[1] = true; });
+  h.frame();
+  const auto renders = s.canvas.cache->renders();
+  const Eigen::Vector2d lm = s.doc.project().landmarks[0].position();
+  for (int step = 1; step <= 5; ++step) {
+    h.with_io([&](ImGuiIO& io) { io.MousePos = ImVec2(start.x + 12.0f * step, start.y + 7.0f * step); });
+    h.frame();
+    const ImVec2 q = h.screen(lm);  // where the landmark is in the moved view
+    const auto c = h.last.at(static_cast<int>(q.x), static_cast<int>(q.y) + 2);
+    EXPECT_LT(std::max({c.r, c.g, c.b}), 90) << "step " << step << ": the landmark's dark triangle moved with the view";
+  }
+  EXPECT_EQ(s.canvas.cache->renders(), renders) << "no redraw while the view moves";
+  h.with_io([&](ImGuiIO& io) { io.MouseDown[1] = false; });
+  h.frame();
+  h.frame();
+  EXPECT_EQ(s.canvas.cache->renders(), renders + 1) << "one redraw once it settled";
+}
+
 TEST(EditorUi, FormationRobotDragKeepsDMinAndUpdatesPinf) {
   UiHarness h;
   START_OR_SKIP(h);

@@ -451,7 +451,8 @@ void draw_canvas(Canvas& c, editor::Document& doc, const jobs::Results* results,
       c.panning = false;
     }
   }
-  if (hovered && io.MouseWheel != 0.0f) {
+  const bool zooming = hovered && io.MouseWheel != 0.0f;
+  if (zooming) {
     zoom_at(c.view, mouse_px, std::pow(1.2, static_cast<double>(io.MouseWheel)));
     c.fitted = false;
   }
@@ -473,14 +474,24 @@ void draw_canvas(Canvas& c, editor::Document& doc, const jobs::Results* results,
   }
   if (ImGui::IsWindowFocused() || hovered) keys(c, doc, s);
 
-  // Draw: the scene from the cache (redrawn only when it changed), then the live overlay on top.
-  refresh_scene(c, doc, results, s);
+  // Draw: the scene from the cache (redrawn only when it changed), then the live overlay on top. While the
+  // view moves, the last picture moves with it and the redraw waits until the view settles.
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->PushClipRect(origin, ImVec2(origin.x + sz.x, origin.y + sz.y), true);
-  const auto bg = c.scene.current.background;
-  if (!c.cache->holds(c.scene_serial, origin, sz))
-    draw_layers(c, c.cache->begin(c.scene_serial, origin, sz, IM_COL32(bg.r, bg.g, bg.b, 255)), origin, s);
-  c.cache->show(dl);
+  const bool moving = c.panning || zooming;
+  const bool same_size = c.scene_view.width == c.view.width && c.scene_view.height == c.view.height;
+  if (moving && same_size && c.cache->holds(c.scene_serial, origin, sz)) {
+    const V2 p0 = c.view.to_pixel(c.scene_view.to_world(V2(0, 0)));
+    const V2 p1 = c.view.to_pixel(c.scene_view.to_world(V2(sz.x, sz.y)));
+    c.cache->show_moved(dl, ImVec2(origin.x + static_cast<float>(p0.x()), origin.y + static_cast<float>(p0.y())),
+                        ImVec2(origin.x + static_cast<float>(p1.x()), origin.y + static_cast<float>(p1.y())));
+  } else {
+    refresh_scene(c, doc, results, s);
+    const auto bg = c.scene.current.background;
+    if (!c.cache->holds(c.scene_serial, origin, sz))
+      draw_layers(c, c.cache->begin(c.scene_serial, origin, sz, IM_COL32(bg.r, bg.g, bg.b, 255)), origin, s);
+    c.cache->show(dl);
+  }
   draw_overlay(c, doc, dl, origin, s.ui_scale);
   if (c.cursor) {
     char buf[96];

@@ -46,6 +46,17 @@ void CanvasCache::show(ImDrawList* dl) {
   dl->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
 }
 
+void CanvasCache::show_moved(ImDrawList* dl, ImVec2 lo, ImVec2 hi) {
+  moved_lo_ = lo;
+  moved_hi_ = hi;
+  dl->AddCallback(moved_callback, this);
+  dl->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
+}
+
+void CanvasCache::moved_callback(const ImDrawList*, const ImDrawCmd* cmd) {
+  static_cast<const CanvasCache*>(cmd->UserCallbackData)->copy_moved();
+}
+
 void CanvasCache::render_callback(const ImDrawList*, const ImDrawCmd* cmd) {
   static_cast<CanvasCache*>(cmd->UserCallbackData)->render();
 }
@@ -117,6 +128,28 @@ void CanvasCache::copy() const {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
   glDisable(GL_SCISSOR_TEST);
   glBlitFramebuffer(0, 0, w_, h_, x0, y1 - h_, x0 + w_, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(read));
+}
+
+// The canvas (the command's clip rectangle) cleared, then the old picture scaled onto its new place.
+void CanvasCache::copy_moved() const {
+  const ImDrawData* dd = ImGui::GetDrawData();
+  if (!dd || !fbo_ || w_ <= 0) return;
+  const ImVec2 s = dd->FramebufferScale;
+  const double fb_h = dd->DisplaySize.y * s.y;
+  auto fx = [&](float x) { return static_cast<int>(std::lround((x - dd->DisplayPos.x) * s.x)); };
+  auto fy = [&](float y) { return static_cast<int>(std::lround(fb_h - (y - dd->DisplayPos.y) * s.y)); };
+  const int cx0 = fx(origin_.x), cx1 = fx(origin_.x + size_.x), cy0 = fy(origin_.y + size_.y), cy1 = fy(origin_.y);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(cx0, cy0, cx1 - cx0, cy1 - cy0);
+  const ImVec4 c = ImGui::ColorConvertU32ToFloat4(clear_);
+  glClearColor(c.x, c.y, c.z, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  GLint read = 0;
+  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+  glBlitFramebuffer(0, 0, w_, h_, fx(moved_lo_.x), fy(moved_hi_.y), fx(moved_hi_.x), fy(moved_lo_.y),
+                    GL_COLOR_BUFFER_BIT, GL_LINEAR);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(read));
 }
 

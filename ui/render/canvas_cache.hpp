@@ -27,14 +27,20 @@ class CanvasCache {
   ImDrawList* begin(std::uint64_t key, ImVec2 origin, ImVec2 size, ImU32 clear);
   // Shows the texture at its rectangle in `dl` (renders it first if begin() was called this frame).
   void show(ImDrawList* dl);
+  // Shows the last picture stretched onto [lo, hi] (screen coordinates, may reach past the canvas), the
+  // rest of the canvas cleared: what a pan or zoom shows until the redraw once the view has settled.
+  void show_moved(ImDrawList* dl, ImVec2 lo, ImVec2 hi);
+  bool has_picture() const { return valid_ && w_ > 0; }
 
   std::uint64_t renders() const { return renders_; }  // how many times the texture was redrawn
 
  private:
   static void render_callback(const ImDrawList*, const ImDrawCmd* cmd);
   static void copy_callback(const ImDrawList*, const ImDrawCmd* cmd);
+  static void moved_callback(const ImDrawList*, const ImDrawCmd* cmd);
   void render();
   void copy() const;
+  void copy_moved() const;
   void ensure_target(int w, int h);
 
   ImDrawList* list_ = nullptr;
@@ -44,6 +50,7 @@ class CanvasCache {
   ImVec2 origin_{0, 0}, size_{0, 0};
   ImVec2 scale_{1, 1};  // framebuffer pixels per ImGui unit when last drawn
   ImU32 clear_ = 0;
+  ImVec2 moved_lo_{0, 0}, moved_hi_{0, 0};
   unsigned fbo_ = 0, texture_ = 0;
   int w_ = 0, h_ = 0;
   std::uint64_t renders_ = 0;
