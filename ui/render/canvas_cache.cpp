@@ -112,7 +112,7 @@ void CanvasCache::render() {
   ImGui_ImplOpenGL3_RenderDrawData(&data);  // restores the GL state it changed, but not the framebuffer
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(draw));
   glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(read));
-  ++const_cast<CanvasCache*>(this)->renders_;
+  ++renders_;
 }
 
 // A framebuffer copy, no shading: the software renderer does it as a memory copy where the formats match.
