@@ -76,6 +76,15 @@ std::vector<Eigen::Vector4d> landmark_boxes(const Ctx& c) {
   return boxes;
 }
 
+// The first of the candidate placements of a label that covers none of `avoid`; the first when all do.
+Text first_clear(const std::vector<Text>& candidates, const std::vector<Eigen::Vector4d>& avoid, const View& v) {
+  for (const auto& t : candidates) {
+    const auto box = estimated_text_box(t, v);
+    if (std::none_of(avoid.begin(), avoid.end(), [&](const auto& b) { return boxes_overlap(box, b); })) return t;
+  }
+  return candidates.front();
+}
+
 void build_regions(const Ctx& c, Layer& out) {
   const auto& p = *c.in.project;
   const auto avoid = landmark_boxes(c);
@@ -90,20 +99,14 @@ void build_regions(const Ctx& c, Layer& out) {
     const std::string text =
         (r.name.empty() ? std::string("region") : r.name) + ", d_max " + format("%.2f m", r.d_max);
     const float gap = 4.0f * c.px;
-    const std::array<std::pair<Point, Anchor>, 3> places = {
-        {{{cx, top}, Anchor::bottom}, {{cx, bottom}, Anchor::top}, {{cx, top}, Anchor::top}}};
-    const std::array<float, 3> offsets = {-gap, gap, gap};
-    Text t;
-    for (size_t i = 0; i < places.size(); ++i) {
-      t = label(places[i].first, text, 12.0f * c.px, rgb(120, 60, 0), places[i].second);
-      t.offset = {0.0f, offsets[i]};
-      const auto box = estimated_text_box(t, c.view);
-      if (std::none_of(avoid.begin(), avoid.end(), [&](const auto& b) { return boxes_overlap(box, b); })) break;
-      if (i + 1 == places.size()) {  // nowhere free: the first place, as before
-        t = label(places[0].first, text, 12.0f * c.px, rgb(120, 60, 0), places[0].second);
-        t.offset = {0.0f, offsets[0]};
-      }
-    }
+    auto at = [&](Point p, Anchor a, float dy) {
+      Text t = label(p, text, 12.0f * c.px, rgb(120, 60, 0), a);
+      t.offset = {0.0f, dy};
+      return t;
+    };
+    Text t = first_clear({at({cx, top}, Anchor::bottom, -gap), at({cx, bottom}, Anchor::top, gap),
+                          at({cx, top}, Anchor::top, gap)},
+                         avoid, c.view);
     t.background = rgb(255, 255, 255, 200);
     put(out.items, std::move(t));
   }
@@ -152,6 +155,7 @@ void build_ellipses(const Ctx& c, Layer& out) {
 
 void build_trajectories(const Ctx& c, const std::vector<std::vector<Eigen::Vector3d>>& paths, Layer& out) {
   const auto names = trajectory_names(c.in);
+  const auto avoid = landmark_boxes(c);
   // Arrows about every 110 px on screen, but not closer than 0.5 m.
   const double arrow_every = std::max(0.5, 110.0 * c.px / c.view.px_per_m);
   for (size_t i = 0; i < paths.size(); ++i) {
@@ -199,8 +203,15 @@ void build_trajectories(const Ctx& c, const std::vector<std::vector<Eigen::Vecto
     end.size = 10.0f * c.px;
     put(out.items, end);
     if (i < names.size() && !names[i].empty()) {
-      Text t = label(start.position, names[i], 13.0f * c.px, col, Anchor::top_left);
-      t.offset = {8.0f * c.px, 6.0f * c.px};
+      // Below right of the start, else in another corner around it: clear of landmarks and their ids.
+      auto at = [&](Anchor a, float dx, float dy) {
+        Text t = label(start.position, names[i], 13.0f * c.px, col, a);
+        t.offset = {dx * c.px, dy * c.px};
+        return t;
+      };
+      Text t = first_clear({at(Anchor::top_left, 8, 6), at(Anchor::top_right, -8, 6), at(Anchor::bottom_left, 8, -6),
+                            at(Anchor::bottom_right, -8, -6)},
+                           avoid, c.view);
       t.background = rgb(255, 255, 255, 190);
       put(out.items, std::move(t));
     }

@@ -157,7 +157,8 @@ TEST(SceneBuild, FormationRobotsEdgesAndEllipses) {
   EXPECT_GE(content_bounds(in)[2], 5.8);
 }
 
-// T5's deposit zone has landmark L2 just above it: its label moves below the zone rather than cover L2.
+// T5's deposit zone has landmark L2 just above it: its label moves below the zone rather than cover L2;
+// no path name covers a landmark either.
 TEST(SceneBuild, RegionLabelsKeepClearOfLandmarks) {
   const auto p = project::load_project(std::string(WAYMARK_SOURCE_DIR) + "/projects/t5-pick-place-range-bearing.json").project;
   ASSERT_EQ(p.regions.size(), 2u);
@@ -168,16 +169,39 @@ TEST(SceneBuild, RegionLabelsKeepClearOfLandmarks) {
     const auto s = build_scene(in, v, layers);
     std::vector<Eigen::Vector4d> labels;
     for (const auto& l : s.layers)
-      if (l.id == LayerId::regions)
+      if (l.id == LayerId::regions || l.id == LayerId::trajectories)
         for (const auto& it : l.items)
           if (const auto* t = std::get_if<Text>(&it)) labels.push_back(estimated_text_box(*t, v));
-    ASSERT_EQ(labels.size(), 2u);
+    ASSERT_EQ(labels.size(), 3u) << "two zones and the path's name";
     for (const auto& lm : p.landmarks) {
       const Eigen::Vector2d q = v.to_pixel(lm.position());
       const Eigen::Vector4d symbol(q.x() - 8, q.y() - 8, q.x() + 8, q.y() + 8);
       for (const auto& b : labels) EXPECT_FALSE(boxes_overlap(b, symbol)) << lm.id << " at " << w << "x" << h;
     }
   }
+}
+
+// T1's path starts beside landmark L4: its name goes to a free corner around the start.
+TEST(SceneBuild, PathNameKeepsClearOfLandmarks) {
+  const auto p =
+      project::load_project(std::string(WAYMARK_SOURCE_DIR) + "/projects/t1-figure-eight-range-bearing.json").project;
+  const auto in = input_from_project(p, nullptr);
+  const auto layers = LayerSet::defaults();
+  const View v = default_view(in, layers, {}, 1920, 1080);
+  const auto s = build_scene(in, v, layers);
+  int names = 0;
+  for (const auto& l : s.layers)
+    if (l.id == LayerId::trajectories)
+      for (const auto& it : l.items)
+        if (const auto* t = std::get_if<Text>(&it)) {
+          ++names;
+          for (const auto& lm : p.landmarks) {
+            const Eigen::Vector2d q = v.to_pixel(lm.position());
+            EXPECT_FALSE(boxes_overlap(estimated_text_box(*t, v), {q.x() - 8, q.y() - 8, q.x() + 8, q.y() + 8}))
+                << lm.id;
+          }
+        }
+  EXPECT_EQ(names, 1);
 }
 
 TEST(SceneBuild, FloorPlanAndRegionsFromTheProject) {
