@@ -90,6 +90,17 @@ void browse(editor::EditorState& s, bool& dialog_open, char (&path)[N], const ch
       [&dialog_open] { dialog_open = true; });
 }
 
+// A Close button after the dialog's action (unless a job is running), then the popup's end, closing it
+// when the dialog was closed by either.
+void close_and_end(bool& open, bool busy) {
+  if (!busy) {
+    ImGui::SameLine();
+    if (ImGui::Button("Close")) open = false;
+  }
+  if (!open) ImGui::CloseCurrentPopup();
+  ImGui::EndPopup();
+}
+
 void error_line(const std::string& e) {
   if (!e.empty()) ImGui::TextColored(ImVec4(0.85f, 0.1f, 0.1f, 1), "%s", e.c_str());
 }
@@ -202,14 +213,8 @@ void draw_floorplan_import(editor::EditorState& s) {
     ImGui::BeginDisabled(d.path[0] == 0);
     if (ImGui::Button("Import")) start_floorplan_import(s);
     ImGui::EndDisabled();
-    ImGui::SameLine();
-    if (ImGui::Button("Close")) {
-      d.open = false;
-      ImGui::CloseCurrentPopup();
-    }
   }
-  if (!d.open) ImGui::CloseCurrentPopup();
-  ImGui::EndPopup();
+  close_and_end(d.open, static_cast<bool>(d.running));
 }
 
 void start_export(editor::EditorState& s) {
@@ -297,16 +302,10 @@ void draw_export_plan(editor::EditorState& s) {
   if (!d.done.empty()) ImGui::TextColored(ImVec4(0.1f, 0.5f, 0.2f, 1), "%s", d.done.c_str());
   if (busy) {
     ImGui::ProgressBar(-1.0f * static_cast<float>(ImGui::GetTime()), ImVec2(360 * ui, 0), "writing");
-  } else {
-    if (ImGui::Button("Export")) start_export(s);
-    ImGui::SameLine();
-    if (ImGui::Button("Close")) {
-      d.open = false;
-      ImGui::CloseCurrentPopup();
-    }
+  } else if (ImGui::Button("Export")) {
+    start_export(s);
   }
-  if (!d.open) ImGui::CloseCurrentPopup();
-  ImGui::EndPopup();
+  close_and_end(d.open, busy);
 }
 
 }  // namespace waymark::panels

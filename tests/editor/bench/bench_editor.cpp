@@ -29,6 +29,14 @@ UiHarness* harness() {
   return h.get();
 }
 
+// Opens an example and draws until its analysis is on screen and the Monte Carlo run has begun.
+void open_example(UiHarness& h, const std::string& name) {
+  auto& s = h.app->state();
+  h.app->open(dir + name);
+  h.draw();
+  s.worker->wait_for(s.doc.revision(), waymark::jobs::Stage::montecarlo, 60.0);
+}
+
 void BM_EmptyGlFrame(benchmark::State& state) {
   auto* h = harness();
   if (!h) return state.SkipWithError("no GL context");
@@ -50,9 +58,7 @@ void BM_EditorFrameT4MonteCarlo(benchmark::State& state) {
   auto& s = h->app->state();
   // Batches of 1000 episodes stream in through the measurement (T4: about one every half second here).
   s.settings.montecarlo_episodes = 20'000;
-  h->app->open(dir + "t4-sweep-range-bearing.json");
-  h->draw();
-  s.worker->wait_for(s.doc.revision(), waymark::jobs::Stage::montecarlo, 60.0);
+  open_example(*h, "t4-sweep-range-bearing.json");
   const long long before = s.results && s.results->montecarlo ? s.results->montecarlo->episodes_done : 0;
   for (auto _ : state) h->draw();
   const auto st = s.worker->status();
@@ -68,9 +74,7 @@ void BM_EditorFrameT4Panning(benchmark::State& state) {
   auto* h = harness();
   if (!h) return state.SkipWithError("no GL context");
   auto& s = h->app->state();
-  h->app->open(dir + "t4-sweep-range-bearing.json");
-  h->draw();
-  s.worker->wait_for(s.doc.revision(), waymark::jobs::Stage::montecarlo, 60.0);
+  open_example(*h, "t4-sweep-range-bearing.json");
   for (auto _ : state) {
     s.canvas.view.centre.x() += 0.01;  // the scene is rebuilt every frame
     h->draw();
@@ -85,9 +89,7 @@ void BM_EditorFrameT4EveryEllipse(benchmark::State& state) {
   if (!h) return state.SkipWithError("no GL context");
   auto& s = h->app->state();
   s.canvas_settings.ellipse_every = 1;
-  h->app->open(dir + "t4-sweep-range-bearing.json");
-  h->draw();
-  s.worker->wait_for(s.doc.revision(), waymark::jobs::Stage::montecarlo, 60.0);
+  open_example(*h, "t4-sweep-range-bearing.json");
   const bool pan = state.range(0) == 1;
   const auto renders = s.canvas.cache->renders();
   for (auto _ : state) {
@@ -106,9 +108,7 @@ void BM_EditorFrameT4EveryEllipseDrag(benchmark::State& state) {
   if (!h) return state.SkipWithError("no GL context");
   auto& s = h->app->state();
   s.canvas_settings.ellipse_every = 1;
-  h->app->open(dir + "t4-sweep-range-bearing.json");
-  h->draw();
-  s.worker->wait_for(s.doc.revision(), waymark::jobs::Stage::montecarlo, 60.0);
+  open_example(*h, "t4-sweep-range-bearing.json");
   h->draw();
   const auto& l = h->app->layout();
   ImVec2 at(l.canvas_pos.x() + 0.5f * l.canvas_size.x(), l.canvas_pos.y() + 0.5f * l.canvas_size.y());
@@ -137,9 +137,7 @@ void BM_EditToEllipsesT1(benchmark::State& state) {
   auto& s = h->app->state();
   h->width = 1600;
   h->height = 1000;
-  h->app->open(dir + "t1-figure-eight-range-bearing.json");
-  h->draw();
-  s.worker->wait_for(s.doc.revision(), waymark::jobs::Stage::montecarlo, 60.0);
+  open_example(*h, "t1-figure-eight-range-bearing.json");
   int i = 0, frames = 0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
