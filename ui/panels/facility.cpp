@@ -90,6 +90,12 @@ void browse(editor::EditorState& s, bool& dialog_open, char (&path)[N], const ch
       [&dialog_open] { dialog_open = true; });
 }
 
+// Opens the modal while its dialog is open; true until close_and_end.
+bool begin_dialog(const char* title, bool open) {
+  if (open && !ImGui::IsPopupOpen(title)) ImGui::OpenPopup(title);
+  return ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+}
+
 // A Close button after the dialog's action (unless a job is running), then the popup's end, closing it
 // when the dialog was closed by either.
 void close_and_end(bool& open, bool busy) {
@@ -160,9 +166,7 @@ void draw_floorplan_import(editor::EditorState& s) {
   drop_finished();
   auto& d = s.floorplan;
   if (d.running && ready(d.running->future)) finish_import(s);
-  constexpr const char* title = "Import floor plan";
-  if (d.open && !ImGui::IsPopupOpen(title)) ImGui::OpenPopup(title);
-  if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  if (!begin_dialog("Import floor plan", d.open)) return;
   const float ui = s.ui_scale;
   ImGui::PushItemWidth(360 * ui);
   const bool busy = static_cast<bool>(d.running);
@@ -260,9 +264,7 @@ void draw_export_plan(editor::EditorState& s) {
     }
     d.running.reset();
   }
-  constexpr const char* title = "Export plan";
-  if (d.open && !ImGui::IsPopupOpen(title)) ImGui::OpenPopup(title);
-  if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  if (!begin_dialog("Export plan", d.open)) return;
   const float ui = s.ui_scale;
   ImGui::PushItemWidth(360 * ui);
   const bool busy = static_cast<bool>(d.running);
