@@ -1,5 +1,9 @@
 // waymark: the command line (subcommands) and the editor start-up.
+#include <algorithm>
+#include <filesystem>
 #include <iostream>
+#include <string>
+#include <variant>
 #include <vector>
 
 #include "app/commands.hpp"
@@ -14,6 +18,34 @@ std::vector<std::pair<CLI::App*, Runner>>& runners() {
 }  // namespace
 
 void add_command(CLI::App&, CLI::App* sub, Runner run) { runners().emplace_back(sub, std::move(run)); }
+
+namespace {
+// `waymark FILE [options]`, like any desktop program given a file, means `waymark editor FILE [options]`.
+// Returns the arguments to parse, or an exit code when the first word is neither a subcommand nor a file.
+std::variant<std::vector<std::string>, int> editor_shorthand(const CLI::App& app, int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0].empty() || args[0][0] == '-') return args;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    if (sub->check_name(args[0])) return args;
+  const std::filesystem::path file = args[0];
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(file, ec)) {
+    args.insert(args.begin(), "editor");
+    return args;
+  }
+  if (std::filesystem::exists(file, ec)) {
+    std::cerr << "waymark: " << file.string() << ": not a regular file\n";
+    return exit_error;
+  }
+  const bool looks_like_file = file.has_extension() || file.string().find('/') != std::string::npos;
+  if (looks_like_file) {
+    std::cerr << "waymark: " << file.string() << ": no such file\n";
+    return exit_error;
+  }
+  std::cerr << "waymark: '" << args[0] << "' is neither a subcommand nor a project file (see 'waymark --help')\n";
+  return exit_usage;
+}
+}  // namespace
 
 }  // namespace waymark::app
 
@@ -31,8 +63,12 @@ int main(int argc, char** argv) {
   register_export(app);
   register_editor(app);
   register_facility(app);
+  auto args = editor_shorthand(app, argc, argv);
+  if (const int* code = std::get_if<int>(&args)) return *code;
+  auto& words = std::get<std::vector<std::string>>(args);
+  std::reverse(words.begin(), words.end());  // CLI11 takes the arguments in reverse order
   try {
-    app.parse(argc, argv);
+    app.parse(words);
   } catch (const CLI::ParseError& e) {
     return app.exit(e, std::cout, std::cerr) == 0 ? exit_ok : exit_usage;
   }

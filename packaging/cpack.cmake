@@ -24,16 +24,19 @@ set(CPACK_STRIP_FILES ON)
 
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
-# dpkg-shlibdeps finds every library the binary links; libgl1 is added by hand because the ImGui OpenGL3
-# loader opens libGL at run time (dlopen), which no linker dependency shows.
+# dpkg-shlibdeps (dpkg-dev, which the set-up installs) finds the package of every library the binary
+# links. The rest is added by hand: the ImGui OpenGL3 loader opens libGL at run time (dlopen), and the
+# headless renderer needs Mesa's EGL vendor and its software rasterizer, which no linker dependency shows.
+set(WAYMARK_RUNTIME_DEPENDS "libgl1, libegl1, libegl-mesa0, libgl1-mesa-dri, fonts-dejavu-core")
 find_program(WAYMARK_DPKG_SHLIBDEPS dpkg-shlibdeps)
 if(WAYMARK_DPKG_SHLIBDEPS)
   set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-  set(CPACK_DEBIAN_PACKAGE_DEPENDS "libgl1, libegl1, fonts-dejavu-core")
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS "${WAYMARK_RUNTIME_DEPENDS}")
 else()
-  # Without dpkg-dev the list is written out: Debian 12 names of what waymark links.
+  # Without dpkg-dev the list is written out: the Debian 12 packages of every library waymark links
+  # (test_package.sh checks each NEEDED entry of the binary against it).
   set(CPACK_DEBIAN_PACKAGE_DEPENDS
-      "libc6, libstdc++6, libgcc-s1, libtbb12, libnlopt0, libassimp5, libcairo2, libdxflib3, libglfw3, libgl1, libegl1, fonts-dejavu-core")
+      "libc6, libstdc++6, libgcc-s1, libtbb12, libnlopt0, libassimp5, libdraco7, libcairo2, libdxflib3, libstb0, libglfw3, libopengl0, ${WAYMARK_RUNTIME_DEPENDS}")
 endif()
 
 include(CPack)
@@ -43,4 +46,6 @@ if(WAYMARK_BUILD_TESTS)
   add_test(NAME packaging_deb
            COMMAND ${CMAKE_SOURCE_DIR}/packaging/test_package.sh ${CMAKE_BINARY_DIR})
   set_tests_properties(packaging_deb PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+  add_test(NAME setup_names_missing_package COMMAND sh ${CMAKE_SOURCE_DIR}/packaging/test_setup_diagnosis.sh)
+  set_tests_properties(setup_names_missing_package PROPERTIES TIMEOUT 120)
 endif()

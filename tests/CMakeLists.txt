@@ -7,6 +7,7 @@ target_link_libraries(waymark_tests PRIVATE waymark_core GTest::gtest GTest::gte
 target_include_directories(waymark_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(waymark_tests PRIVATE WAYMARK_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                            WAYMARK_BINARY="$<TARGET_FILE:waymark>")
+add_dependencies(waymark_tests waymark)  # the CLI tests run the binary
 gtest_discover_tests(waymark_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # The tests of the threaded code alone, for ThreadSanitizer runs (packaging/sanitizers.sh).

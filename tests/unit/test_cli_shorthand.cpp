@@ -1,0 +1,58 @@
+// `waymark FILE`: a file and no subcommand opens the editor on it; what is neither a subcommand nor a
+// file is a clear error, never a CLI11 usage dump.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+struct CliRun {
+  int rc;
+  std::string err;
+};
+
+CliRun waymark(const std::string& args) {
+  const std::string err_file = ::testing::TempDir() + "cli_shorthand.err";
+  const std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(WAYMARK_BINARY) + " " + args + " 2>" +
+                          err_file + " >/dev/null";
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(err_file);
+  return {WEXITSTATUS(status), std::string(std::istreambuf_iterator<char>(in), {})};
+}
+
+}  // namespace
+
+TEST(CliShorthand, MissingFileIsAClearError) {
+  const CliRun r = waymark("no-such-plan.json");
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_EQ(r.err, "waymark: no-such-plan.json: no such file\n");
+}
+
+TEST(CliShorthand, UnknownWordIsAUsageErrorNamingIt) {
+  const CliRun r = waymark("analyse");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("'analyse' is neither a subcommand nor a project file"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("Usage"), std::string::npos) << r.err;
+}
+
+TEST(CliShorthand, AFolderIsNotAProject) {
+  const CliRun r = waymark(std::string(WAYMARK_SOURCE_DIR) + "/projects");
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.err.find("not a regular file"), std::string::npos) << r.err;
+}
+
+TEST(CliShorthand, AnExistingFileGoesToTheEditor) {
+  // Without a display the editor says so (exit 4): proof that the file was taken as `editor FILE`.
+  const CliRun r = waymark(std::string(WAYMARK_SOURCE_DIR) + "/projects/t1-figure-eight-range-bearing.json");
+  EXPECT_EQ(r.rc, 4);
+  EXPECT_NE(r.err.find("waymark editor: no display"), std::string::npos) << r.err;
+}
+
+TEST(CliShorthand, SubcommandsStillWin) {
+  EXPECT_EQ(waymark("analyze --help").rc, 0);
+  EXPECT_EQ(waymark("--version").rc, 0);
+}
