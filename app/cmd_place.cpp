@@ -1,12 +1,11 @@
 // waymark place PROJECT [-o OUT] [--method greedy|on-trajectory|on-grid|random] [--no-prune] [--threads N]
-#include <unistd.h>
-
 #include <cstdio>
 #include <iostream>
 #include <memory>
 
 #include "app/commands.hpp"
 #include "app/output.hpp"
+#include "app/progress.hpp"
 #include "core/montecarlo/repair.hpp"
 #include "core/placement/placement.hpp"
 
@@ -63,7 +62,7 @@ void register_place(CLI::App& app) {
     bool no_prune = false, redundant = false, validate = false;
     std::int64_t episodes = 1000;
     int rounds = 6;
-    int threads = 0, cap = 300;
+    int threads = 0, cap = 0;
     std::uint64_t seed = 1;
   };
   auto o = std::make_shared<Options>();
@@ -75,7 +74,8 @@ void register_place(CLI::App& app) {
   sub->add_flag("--redundant", o->redundant, "The guarantee must hold with any one landmark missing");
   sub->add_option("--threads", o->threads, "Worker threads (0: all cores); results do not depend on it")
       ->check(CLI::NonNegativeNumber);
-  sub->add_option("--max-landmarks", o->cap, "Landmark cap")->check(CLI::PositiveNumber);
+  sub->add_option("--max-landmarks", o->cap, "Stop after N placed landmarks (default: no cap)")
+      ->check(CLI::PositiveNumber);
   sub->add_option("--seed", o->seed, "Seed of the random baseline and the Monte Carlo episodes");
   sub->add_flag("--validate", o->validate,
                 "Validate by Monte Carlo (000 V-B) and repair until p_MC >= p_min: tighten the internal target, add landmarks");
@@ -91,10 +91,14 @@ void register_place(CLI::App& app) {
     opt.threads = o->threads;
     opt.max_landmarks = o->cap;
     opt.seed = o->seed;
-    if (isatty(2)) opt.progress = [](const jobs::Progress& p) { std::cerr << "\r" << p.stage << ": " << p.detail << "\033[K"; };
+    // Ctrl-C cancels the placement: the exception ends the command before anything is written.
+    const InterruptToCancel interrupt;
+    opt.cancel = interrupt.token();
+    auto line = std::make_shared<ProgressLine>();
+    opt.progress = [line](const jobs::Progress& p) { (*line)(p); };
     if (o->validate) return place_validated(loaded.project, opt, *o);
     const auto r = placement::place_landmarks(loaded.project, opt);
-    if (isatty(2)) std::cerr << "\r\033[K";
+    line->finish();
     print_placement(std::cout, r, opt.method);
     if (!o->out.empty()) {
       loaded.project.landmarks = r.landmarks;

@@ -8,6 +8,7 @@
 
 #include "app/commands.hpp"
 #include "core/error.hpp"
+#include "core/jobs/cancel.hpp"
 
 namespace waymark::app {
 namespace {
@@ -80,6 +81,9 @@ int main(int argc, char** argv) {
       if (sub->get_name() == "editor") return run();
     std::cerr << app.help();
     return exit_usage;
+  } catch (const waymark::jobs::Cancelled&) {
+    std::cerr << "waymark: interrupted; nothing was written\n";
+    return 130;  // the shell's code for a SIGINT
   } catch (const waymark::Error& e) {
     std::cerr << "waymark: " << e.what() << "\n";
     return exit_error;

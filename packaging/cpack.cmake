@@ -24,12 +24,13 @@ set(CPACK_STRIP_FILES ON)
 
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
-# dpkg-shlibdeps (dpkg-dev, which the set-up installs) finds the package of every library the binary
+# dpkg-shlibdeps (dpkg-dev and file, which the set-up installs) finds the package of every library the binary
 # links. The rest is added by hand: the ImGui OpenGL3 loader opens libGL at run time (dlopen), and the
 # headless renderer needs Mesa's EGL vendor and its software rasterizer, which no linker dependency shows.
 set(WAYMARK_RUNTIME_DEPENDS "libgl1, libegl1, libegl-mesa0, libgl1-mesa-dri, fonts-dejavu-core")
 find_program(WAYMARK_DPKG_SHLIBDEPS dpkg-shlibdeps)
-if(WAYMARK_DPKG_SHLIBDEPS)
+find_program(WAYMARK_FILE_UTILITY file)  # CPack's shlibdeps step needs it too
+if(WAYMARK_DPKG_SHLIBDEPS AND WAYMARK_FILE_UTILITY)
   set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
   set(CPACK_DEBIAN_PACKAGE_DEPENDS "${WAYMARK_RUNTIME_DEPENDS}")
 else()

@@ -14,7 +14,7 @@ build_dir="${WAYMARK_BUILD_DIR:-build}"
 jobs="${WAYMARK_JOBS:-$(nproc)}"
 
 packages=(
-  g++ make cmake pkg-config git ca-certificates dpkg-dev
+  g++ make cmake pkg-config git ca-certificates dpkg-dev file
   libeigen3-dev nlohmann-json3-dev libcli11-dev libnlopt-cxx-dev libtbb-dev
   libassimp-dev libstb-dev libcairo2-dev libdxflib-dev
   libimgui-dev libglfw3-dev libegl-dev libgl-dev libopengl-dev libgles-dev

@@ -21,8 +21,10 @@ AprioriResult apriori_covariances(const Linearization& lin, std::span<const Eige
   FilterState st = FilterState::initial(lin);
   r.S[0] = st.Sigma + st.M;
   r.a[0] = deviation_bound(r.S[0], lin.c);
+  const PointGrid grid(landmarks, lin.profile.fov);
+  const StepLandmarks set{landmarks, &grid};
   for (int t = 1; t <= T; ++t) {
-    r.S[t] = decoupled_step(lin, t, st, landmarks, nullptr, record_visible ? &r.visible[t] : nullptr);
+    r.S[t] = decoupled_step(lin, t, st, set, record_visible ? &r.visible[t] : nullptr);
     r.a[t] = deviation_bound(r.S[t], lin.c);
   }
   r.t_max = t_max(r.a, lin.d_max);

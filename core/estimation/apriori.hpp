@@ -2,12 +2,14 @@
 // The a-priori (expected) distributions Delta x_t ~ N(0, S_t): the decoupled recursion (001 Alg. 1)
 // and the joint recursion of van den Berg et al. (000 eq. 14-15) as its cross-check.
 #include <Eigen/Core>
+#include <array>
 #include <span>
 #include <vector>
 
 #include "core/estimation/deviation.hpp"
 #include "core/estimation/linearization.hpp"
 #include "core/estimation/p_visibility.hpp"
+#include "core/estimation/point_grid.hpp"
 #include "core/model/sensor.hpp"
 
 namespace waymark::estimation {
@@ -31,11 +33,20 @@ inline void observe(const Linearization& lin, int t, const Eigen::Vector2d& l, E
   }
 }
 
+// Which landmarks a step of the decoupled recursion observes: `landmarks` (through `grid` when given, a
+// PointGrid of the same points whose radius is the field of view), less those at the indices `skip`
+// (-1: none), plus `extra` (may be null), which is observed last.
+struct StepLandmarks {
+  std::span<const Eigen::Vector2d> landmarks;
+  const PointGrid* grid = nullptr;
+  std::array<int, 2> skip{-1, -1};
+  const Eigen::Vector2d* extra = nullptr;
+};
+
 // One step t >= 1 of 001 Alg. 1. Returns S_t (known before z_t) and advances `st` to t.
-// `landmarks` are observed where p-visible from S_t; `extra` (may be null) likewise;
-// the indices of the visible ones in `landmarks` (extra: -1) go to `visible` when it is given.
-inline Eigen::Matrix3d decoupled_step(const Linearization& lin, int t, FilterState& st,
-                                      std::span<const Eigen::Vector2d> landmarks, const Eigen::Vector2d* extra,
+// The landmarks are observed where p-visible from S_t, in ascending index order;
+// the indices of the visible ones (extra: -1) go to `visible` when it is given.
+inline Eigen::Matrix3d decoupled_step(const Linearization& lin, int t, FilterState& st, const StepLandmarks& set,
                                       std::vector<int>* visible) {
   const Eigen::Matrix3d& A = lin.A[t];
   const Matrix32& B = lin.B[t];
@@ -45,13 +56,20 @@ inline Eigen::Matrix3d decoupled_step(const Linearization& lin, int t, FilterSta
   const Eigen::Matrix3d S = Sbar + Mbar;
   const VisibilityTest p_visible(S.topLeftCorner<2, 2>(), lin.x[t].head<2>(), lin.c, lin.profile.fov);
   Eigen::Matrix3d Sigma = Sbar;
-  for (size_t i = 0; i < landmarks.size(); ++i) {
-    if (!p_visible(landmarks[i])) continue;
-    observe(lin, t, landmarks[i], Sigma);
-    if (visible) visible->push_back(static_cast<int>(i));
+  auto consider = [&](int i) {
+    if (i == set.skip[0] || i == set.skip[1] || !p_visible(set.landmarks[i])) return;
+    observe(lin, t, set.landmarks[i], Sigma);
+    if (visible) visible->push_back(i);
+  };
+  if (set.grid) {
+    thread_local std::vector<int> near;
+    set.grid->near(lin.x[t].head<2>(), near);
+    for (int i : near) consider(i);
+  } else {
+    for (int i = 0; i < static_cast<int>(set.landmarks.size()); ++i) consider(i);
   }
-  if (extra && p_visible(*extra)) {
-    observe(lin, t, *extra, Sigma);
+  if (set.extra && p_visible(*set.extra)) {
+    observe(lin, t, *set.extra, Sigma);
     if (visible) visible->push_back(-1);
   }
   Sigma = 0.5 * (Sigma + Sigma.transpose()).eval();

@@ -48,7 +48,8 @@ RepairResult validate_and_repair(const project::Project& p, const RepairOptions&
       po.cancel = o.cancel ? o.cancel : po.cancel;
       po.target_scale = scale;
       po.p_min = p_min_internal;
-      po.max_landmarks = std::min(po.max_landmarks, o.max_landmarks);
+      if (o.max_landmarks > 0)
+        po.max_landmarks = po.max_landmarks > 0 ? std::min(po.max_landmarks, o.max_landmarks) : o.max_landmarks;
       project::Project input = work;
       // Later rounds keep what is there: every landmark so far is fixed for the placement, which adds.
       if (round > 0 && o.keep_placed)
@@ -69,7 +70,7 @@ RepairResult validate_and_repair(const project::Project& p, const RepairOptions&
       out.stop_reason = "p_MC >= p_min on every trajectory";
       break;
     }
-    if (static_cast<int>(work.landmarks.size()) >= o.max_landmarks) {
+    if (o.max_landmarks > 0 && static_cast<int>(work.landmarks.size()) >= o.max_landmarks) {
       out.stop_reason = "landmark cap of " + std::to_string(o.max_landmarks) + " reached";
       break;
     }

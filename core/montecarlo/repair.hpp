@@ -31,7 +31,7 @@ struct RepairOptions {
   bool place_first = true;       // false: round 0 validates the project's landmarks as they are
   bool keep_placed = true;       // later rounds keep all landmarks so far and only add (else: re-plan)
   int max_rounds = 6;            // rounds in all, round 0 included
-  int max_landmarks = 300;       // stop when a round's set reaches this
+  int max_landmarks = 0;         // stop when a round's set reaches this (0: no cap)
   double scale_factor = 0.85;    // target_scale *= this per repair round
   double miss_factor = 1.0;      // (1 - p_min_internal) *= this per repair round; 1 keeps p_min
   std::function<void(const RepairRound&)> on_round;  // after each round, from the calling thread

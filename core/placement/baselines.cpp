@@ -57,7 +57,8 @@ std::vector<Eigen::Vector2d> admissible_subset(const Context& ctx, std::span<con
 
 bool baseline(Context& ctx, Method method, std::vector<Eigen::Vector2d>& set) {
   const std::vector<Eigen::Vector2d> fixed(set.begin(), set.begin() + ctx.fixed_count);
-  const int cap = ctx.options.max_landmarks;
+  // The baselines grow denser until a set passes; without a cap of the user's they stop at 300.
+  const int cap = ctx.options.max_landmarks > 0 ? ctx.options.max_landmarks : 300;
   const auto& b = ctx.constraints.bounds;
   auto done = [&](std::vector<Eigen::Vector2d> candidate) {
     ctx.check_cancel();

@@ -1,5 +1,8 @@
 #include "core/placement/context.hpp"
 
+#include <algorithm>
+#include <cstdio>
+
 #include "core/estimation/analysis.hpp"
 
 namespace waymark::placement {
@@ -23,6 +26,17 @@ void Context::reset_all(std::span<const Eigen::Vector2d> set) {
   parallel(static_cast<int>(trajectories.size()), [&](int i) { trajectories[i].reset(set); });
 }
 
+void Context::add_all(const Eigen::Vector2d& l) {
+  parallel(static_cast<int>(trajectories.size()), [&](int i) { trajectories[i].add(l); });
+}
+
+bool Context::holds_with(const Change& change) {
+  std::vector<char> ok(trajectories.size(), 0);
+  parallel(static_cast<int>(trajectories.size()),
+           [&](int i) { ok[i] = trajectories[i].with_change(change).t_max == trajectories[i].T(); });
+  return std::all_of(ok.begin(), ok.end(), [](char c) { return c != 0; });
+}
+
 int Context::first_failing() const {
   for (size_t k = 0; k < trajectories.size(); ++k)
     if (trajectories[k].t_max() < trajectories[k].T()) return static_cast<int>(k);
@@ -31,9 +45,11 @@ int Context::first_failing() const {
 
 void Context::report(const std::string& stage, std::span<const Eigen::Vector2d> set, double fraction) const {
   if (!options.progress) return;
-  std::string detail = std::to_string(set.size() - fixed_count) + " placed";
-  for (const auto& tr : trajectories)
-    detail += ", t_max " + std::to_string(tr.t_max()) + "/" + std::to_string(tr.T());
+  long done = 0, total = 0;
+  for (const auto& tr : trajectories) done += std::max(tr.t_max(), 0), total += tr.T();
+  char covered[64];
+  std::snprintf(covered, sizeof covered, ", %.1f%% of the routes covered", total > 0 ? 100.0 * done / total : 100.0);
+  const std::string detail = std::to_string(set.size() - fixed_count) + " placed" + covered;
   options.progress({stage, fraction, detail, {set.begin(), set.end()}});
 }
 

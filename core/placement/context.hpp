@@ -26,6 +26,10 @@ struct Context {
   Context(const project::Project& p, const Options& o);
 
   void reset_all(std::span<const Eigen::Vector2d> set);
+  // The stored set plus l on every trajectory, each updated from the first step that can see l.
+  void add_all(const Eigen::Vector2d& l);
+  // Whether the stored set with `change` keeps the guarantee on every trajectory (incremental).
+  bool holds_with(const Change& change);
   // The first trajectory whose guarantee fails with the stored set, or -1.
   int first_failing() const;
   void report(const std::string& stage, std::span<const Eigen::Vector2d> set, double fraction) const;

@@ -1,52 +1,138 @@
 #include "core/placement/evaluator.hpp"
 
+#include <algorithm>
+
 namespace waymark::placement {
 
 using estimation::FilterState;
 
+namespace {
+
+// Relative agreement at which a changed recursion counts as back on the stored one: far below anything
+// a_t <= d_max can resolve, and reached within a few filter time constants of leaving the change behind.
+constexpr double converged_tolerance = 1e-10;
+
+bool agrees(const FilterState& a, const FilterState& b) {
+  const double scale = b.Sigma.cwiseAbs().maxCoeff() + b.M.cwiseAbs().maxCoeff();
+  const double tol = converged_tolerance * scale;
+  return (a.Sigma - b.Sigma).cwiseAbs().maxCoeff() <= tol && (a.M - b.M).cwiseAbs().maxCoeff() <= tol;
+}
+
+}  // namespace
+
 TrajectoryEvaluator::TrajectoryEvaluator(estimation::Linearization lin) : lin_(std::move(lin)) {
+  std::vector<Eigen::Vector2d> xy;
+  xy.reserve(lin_.x.size());
+  for (const auto& x : lin_.x) xy.push_back(x.head<2>());
+  steps_ = estimation::PointGrid(xy, lin_.profile.fov);
+  set_ = estimation::PointGrid({}, lin_.profile.fov);
   states_.resize(lin_.T() + 1);
   a_.resize(lin_.T() + 1);
 }
 
 void TrajectoryEvaluator::reset(std::span<const Eigen::Vector2d> set) {
-  set_.assign(set.begin(), set.end());
+  set_ = estimation::PointGrid(set, lin_.profile.fov);
   FilterState st = FilterState::initial(lin_);
   states_[0] = st;
   a_[0] = estimation::deviation_bound(st.Sigma, lin_.c);
+  const estimation::StepLandmarks sl{set_.points(), &set_};
   for (int t = 1; t <= T(); ++t) {
-    const Eigen::Matrix3d S = estimation::decoupled_step(lin_, t, st, set_, nullptr, nullptr);
+    const Eigen::Matrix3d S = estimation::decoupled_step(lin_, t, st, sl, nullptr);
     states_[t] = st;
     a_[t] = estimation::deviation_bound(S, lin_.c);
   }
   t_max_ = estimation::t_max(a_, lin_.d_max);
 }
 
-Outcome TrajectoryEvaluator::with_candidate(const Eigen::Vector2d& l) const {
-  const double fov2 = lin_.profile.fov * lin_.profile.fov;
-  const int t_fail = t_max_ + 1;
-  // Before the first step that has the candidate inside the field of view nothing changes.
-  int t0 = 1;
-  while (t0 <= T() && (lin_.x[t0].head<2>() - l).squaredNorm() > fov2) ++t0;
-  if (t_max_ == T() || t0 > t_fail || t_fail == 0) {
+template <class OnStep>
+Outcome TrajectoryEvaluator::run(const Change& change, bool stop_at_failure, OnStep&& on_step) const {
+  const int t_fail = t_max_ + 1;  // T + 1 when the stored set passes
+  const auto stored = [&]() -> Outcome {
     if (t_max_ == T()) return {T(), 0.0, 1.0};
     return {t_max_, a_[t_fail], lin_.d_max[t_fail]};
+  };
+  // The steps that can see a changed landmark (p-visibility needs it within the field of view of x*_t).
+  std::vector<int> near, more;
+  for (int j : change.removed)
+    if (j >= 0) {
+      steps_.near(set_.points()[j], more);
+      near.insert(near.end(), more.begin(), more.end());
+    }
+  if (change.added) {
+    steps_.near(*change.added, more);
+    near.insert(near.end(), more.begin(), more.end());
   }
-  FilterState st = states_[t0 - 1];
-  for (int t = t0; t <= T(); ++t) {
-    const Eigen::Matrix3d S = estimation::decoupled_step(lin_, t, st, set_, &l, nullptr);
+  std::sort(near.begin(), near.end());
+  near.erase(std::unique(near.begin(), near.end()), near.end());
+  if (!near.empty() && near.front() == 0) near.erase(near.begin());  // x*_0 observes nothing
+  if (near.empty()) return stored();
+  if (stop_at_failure && t_fail < near.front()) return stored();  // t_fail = 0 included
+
+  const estimation::StepLandmarks sl{set_.points(), &set_, change.removed, change.added};
+  size_t k = 0;  // the first entry of `near` after the current step
+  int t = near.front(), last = t;
+  FilterState st = states_[t - 1];
+  while (t <= T()) {
+    const Eigen::Matrix3d S = estimation::decoupled_step(lin_, t, st, sl, nullptr);
     const double a = estimation::deviation_bound(S, lin_.c);
-    if (!(a <= lin_.d_max[t])) return {t - 1, a, lin_.d_max[t]};
+    while (k < near.size() && near[k] <= t) ++k;
+    const bool in_sight = near[k - 1] == t;
+    const bool back_on_stored = !in_sight && agrees(st, states_[t]);
+    on_step(t, st, a);
+    last = t;
+    if (stop_at_failure && !(a <= lin_.d_max[t])) return {t - 1, a, lin_.d_max[t]};
+    if (!back_on_stored) {
+      ++t;
+      continue;
+    }
+    if (k == near.size()) break;  // nothing later can see the change
+    const int next = near[k];
+    if (stop_at_failure && t_fail > t && t_fail < next) return stored();
+    t = next;
+    st = states_[t - 1];
   }
+  if (t_fail > last && t_fail <= T()) return stored();
   return {T(), 0.0, 1.0};
+}
+
+Outcome TrajectoryEvaluator::with_change(const Change& change) const {
+  return run(change, true, [](int, const FilterState&, double) {});
+}
+
+void TrajectoryEvaluator::commit(const Change& change) {
+  int first = T() + 1;
+  run(change, false, [&](int t, const FilterState& st, double a) {
+    first = std::min(first, t);
+    states_[t] = st;
+    a_[t] = a;
+  });
+  // Steps before `first` are unchanged: so is a failure there; otherwise scan from `first`.
+  if (t_max_ + 1 < first) return;
+  int s = first;
+  while (s <= T() && a_[s] <= lin_.d_max[s]) ++s;
+  t_max_ = s - 1;
+}
+
+void TrajectoryEvaluator::add(const Eigen::Vector2d& l) {
+  commit({{-1, -1}, &l});
+  set_.push_back(l);
+}
+
+void TrajectoryEvaluator::remove(int j) {
+  commit({{j, -1}, nullptr});
+  std::vector<Eigen::Vector2d> rest = set_.points();
+  rest.erase(rest.begin() + j);
+  set_ = estimation::PointGrid(rest, lin_.profile.fov);
 }
 
 Outcome TrajectoryEvaluator::evaluate(std::span<const Eigen::Vector2d> set) const {
   FilterState st = FilterState::initial(lin_);
   const double a0 = estimation::deviation_bound(st.Sigma, lin_.c);
   if (!(a0 <= lin_.d_max[0])) return {-1, a0, lin_.d_max[0]};
+  const estimation::PointGrid grid(set, lin_.profile.fov);
+  const estimation::StepLandmarks sl{set, &grid};
   for (int t = 1; t <= T(); ++t) {
-    const Eigen::Matrix3d S = estimation::decoupled_step(lin_, t, st, set, nullptr, nullptr);
+    const Eigen::Matrix3d S = estimation::decoupled_step(lin_, t, st, sl, nullptr);
     const double a = estimation::deviation_bound(S, lin_.c);
     if (!(a <= lin_.d_max[t])) return {t - 1, a, lin_.d_max[t]};
   }

@@ -1,11 +1,16 @@
 #pragma once
-// Incremental evaluation of the guarantee for landmark sets (000 Algorithm 1's inner loop): the
-// recursion state of the current set is kept at every step, so a candidate's recursion starts at
-// the first step it can be visible and stops at the first failure.
+// Incremental evaluation of the guarantee for landmark sets (000 Algorithm 1's inner loop). The
+// recursion state of the current set is kept at every step. A change (a candidate added, a landmark
+// removed or moved) alters S_t only from the first step that can see it: the recursion restarts there
+// from the stored state, and once the changed point is out of sight and the state has come back to the
+// stored one (the filter forgets), it jumps to the next step that can see the point again. So the cost
+// of a change follows the stretch of route near it, not the length of the route.
+#include <array>
 #include <span>
 #include <vector>
 
 #include "core/estimation/apriori.hpp"
+#include "core/estimation/point_grid.hpp"
 
 namespace waymark::placement {
 
@@ -18,6 +23,13 @@ struct Outcome {
   double score() const { return a_fail > 0.0 ? t_max + d_fail / a_fail : t_max + 1.0; }
 };
 
+// A change to the stored set: the landmarks at the indices `removed` (-1: none) taken out, `added`
+// (may be null) put in. A move is one removal and one addition.
+struct Change {
+  std::array<int, 2> removed{-1, -1};
+  const Eigen::Vector2d* added = nullptr;
+};
+
 // One trajectory with the recursion states of the current landmark set.
 class TrajectoryEvaluator {
  public:
@@ -27,17 +39,32 @@ class TrajectoryEvaluator {
   int T() const { return lin_.T(); }
   int t_max() const { return t_max_; }
   double a(int t) const { return a_[t]; }
+  // The steps x*_t within the field of view of p, ascending.
+  void steps_near(const Eigen::Vector2d& p, std::vector<int>& out) const { steps_.near(p, out); }
 
   // Recomputes the stored states for the set (from scratch).
   void reset(std::span<const Eigen::Vector2d> set);
-  // The set plus one candidate, from the stored states. Only valid after reset(set) with the same set.
-  Outcome with_candidate(const Eigen::Vector2d& l) const;
+  // The stored set plus one landmark, updated in place from the first step that can see it.
+  void add(const Eigen::Vector2d& l);
+  // The stored set with one change, from the stored states, stopping at the first failure.
+  Outcome with_change(const Change& change) const;
+  Outcome with_candidate(const Eigen::Vector2d& l) const { return with_change({{-1, -1}, &l}); }
+  // The stored set less landmark j, updated in place (later indices move down by one).
+  void remove(int j);
   // A set evaluated from scratch, stopping at the first failure (no stored state used or changed).
   Outcome evaluate(std::span<const Eigen::Vector2d> set) const;
 
  private:
+  // Runs the recursion with `change` over the steps it can affect, calling on_step(t, state, a_t) for
+  // each step it computes; stops at the first failure when `stop_at_failure`. Returns the outcome
+  // (meaningful when it stops at failures).
+  template <class OnStep>
+  Outcome run(const Change& change, bool stop_at_failure, OnStep&& on_step) const;
+  void commit(const Change& change);
+
   estimation::Linearization lin_;
-  std::vector<Eigen::Vector2d> set_;
+  estimation::PointGrid steps_;  // x*_0..x*_T, radius fov
+  estimation::PointGrid set_;    // the stored landmarks, radius fov
   std::vector<estimation::FilterState> states_;  // after step t
   std::vector<double> a_;
   int t_max_ = -1;

@@ -112,12 +112,17 @@ std::optional<Infeasibility> greedy(Context& ctx, std::vector<Eigen::Vector2d>& 
   int stalled = 0;
   while (true) {
     ctx.check_cancel();
-    const int k = ctx.first_failing();
-    if (k < 0) return std::nullopt;
+    int k = ctx.first_failing();
+    if (k < 0) {
+      // The incremental states agree with a recursion from scratch to 1e-10; confirm with one anyway.
+      ctx.reset_all(set);
+      k = ctx.first_failing();
+      if (k < 0) return std::nullopt;
+    }
     const auto& tr = ctx.trajectories[k];
     if (tr.t_max() < 0)
       return infeasible(ctx, k, tr.a(0), "the initial uncertainty Sigma_0 already exceeds d_max; no landmark helps");
-    if (static_cast<int>(set.size()) - ctx.fixed_count >= ctx.options.max_landmarks)
+    if (ctx.options.max_landmarks > 0 && static_cast<int>(set.size()) - ctx.fixed_count >= ctx.options.max_landmarks)
       return infeasible(ctx, k, tr.a(tr.t_max() + 1),
                         "the landmark cap of " + std::to_string(ctx.options.max_landmarks) + " was reached");
     const Candidate best = search(ctx, k, set);
@@ -129,7 +134,7 @@ std::optional<Infeasibility> greedy(Context& ctx, std::vector<Eigen::Vector2d>& 
     if (!raised && (!lowered || stalled > 8))
       return infeasible(ctx, k, best.outcome.a_fail, "the guarantee cannot be reached here");
     set.push_back(best.l);
-    ctx.reset_all(set);
+    ctx.add_all(best.l);
     double done = 0.0, total = 0.0;
     for (const auto& t : ctx.trajectories) done += std::max(t.t_max(), 0), total += t.T();
     ctx.report("placing", set, total > 0 ? done / total : 1.0);

@@ -88,7 +88,7 @@ Result place_landmarks(const project::Project& p, const Options& options) {
     if (!baseline(ctx, options.method, set)) {
       Infeasibility f;
       f.message = std::string(to_string(options.method)) + " found no valid set within the cap of " +
-                  std::to_string(options.max_landmarks) + " landmarks";
+                  std::to_string(options.max_landmarks > 0 ? options.max_landmarks : 300) + " landmarks";
       r.infeasible = f;
     }
     r.greedy_count = static_cast<int>(set.size()) - ctx.fixed_count;

@@ -2,6 +2,7 @@
 // landmarks so that further removals keep it. Never worse than the greedy alone: every change is
 // accepted only when the whole set still passes.
 #include <algorithm>
+#include <optional>
 
 #include "core/placement/context.hpp"
 
@@ -37,31 +38,53 @@ std::vector<Eigen::Vector2d> without(std::span<const Eigen::Vector2d> set, const
   return out;
 }
 
-// Where `set` fails first: (trajectory, step), or (-1, -1).
-std::pair<int, int> first_failure(const Context& ctx, std::span<const Eigen::Vector2d> set) {
+int index_of(std::span<const Eigen::Vector2d> set, const Eigen::Vector2d& l) {
+  for (size_t i = 0; i < set.size(); ++i)
+    if (set[i] == l) return static_cast<int>(i);
+  return -1;
+}
+
+// Whether every trajectory keeps the guarantee with `change` to the stored set (serial: the callers
+// run it in parallel over candidate changes).
+bool holds_with(const Context& ctx, const Change& change) {
+  for (const auto& tr : ctx.trajectories)
+    if (tr.with_change(change).t_max != tr.T()) return false;
+  return true;
+}
+
+// With landmark j removed from the stored set: (trajectory, step) of the first failure, or (-1, -1).
+std::pair<int, int> first_failure_without(const Context& ctx, int j) {
   for (size_t k = 0; k < ctx.trajectories.size(); ++k) {
-    const auto o = ctx.trajectories[k].evaluate(set);
+    const auto o = ctx.trajectories[k].with_change({{j, -1}, nullptr});
     if (o.t_max < ctx.trajectories[k].T()) return {static_cast<int>(k), o.t_max + 1};
   }
   return {-1, -1};
 }
 
-// Tries to make `trial` (one landmark short) valid by moving one placed landmark near the failure.
-bool repair_by_move(Context& ctx, std::vector<Eigen::Vector2d>& trial) {
-  const auto [k, t] = first_failure(ctx, trial);
-  if (k < 0) return true;
-  if (t <= 0) return false;
+// Tries to make the stored set less landmark j valid by moving one other placed landmark near the
+// failure; returns the new set, or nothing. Every trial is incremental, from the stored states.
+std::optional<std::vector<Eigen::Vector2d>> removal_by_move(Context& ctx, std::span<const Eigen::Vector2d> set, int j) {
+  const auto [k, t] = first_failure_without(ctx, j);
+  auto moved = [&](int i, const Eigen::Vector2d& q) {
+    std::vector<Eigen::Vector2d> out(set.begin(), set.end());
+    if (i >= 0) out[i] = q;
+    out.erase(out.begin() + j);
+    return out;
+  };
+  if (k < 0) return moved(-1, {});
+  if (t <= 0) return std::nullopt;
   const Eigen::Vector2d centre = ctx.trajectories[k].lin().x[t].head<2>();
   std::vector<int> movers;
-  for (int i = ctx.fixed_count; i < static_cast<int>(trial.size()); ++i)
-    if ((trial[i] - centre).norm() <= 2.0 * ctx.fov) movers.push_back(i);
+  for (int i = ctx.fixed_count; i < static_cast<int>(set.size()); ++i)
+    if (i != j && (set[i] - centre).norm() <= 2.0 * ctx.fov) movers.push_back(i);
   std::stable_sort(movers.begin(), movers.end(),
-                   [&](int a, int b) { return (trial[a] - centre).norm() < (trial[b] - centre).norm(); });
+                   [&](int a, int b) { return (set[a] - centre).norm() < (set[b] - centre).norm(); });
   if (movers.size() > 3) movers.resize(3);
   const double h = ctx.fov / 4.0;
   for (int i : movers) {
-    std::vector<Eigen::Vector2d> rest = trial;
-    rest.erase(rest.begin() + i);
+    std::vector<Eigen::Vector2d> rest;
+    for (int m = 0; m < static_cast<int>(set.size()); ++m)
+      if (m != i && m != j) rest.push_back(set[m]);
     std::vector<Eigen::Vector2d> spots;
     const int n = 4;
     for (int a = -n; a <= n; ++a)
@@ -70,28 +93,27 @@ bool repair_by_move(Context& ctx, std::vector<Eigen::Vector2d>& trial) {
         if ((q - centre).norm() <= ctx.fov && ctx.constraints.admissible(q, rest)) spots.push_back(q);
       }
     std::vector<char> ok(spots.size(), 0);
-    ctx.parallel(static_cast<int>(spots.size()), [&](int s) {
-      std::vector<Eigen::Vector2d> moved = rest;
-      moved.insert(moved.begin() + i, spots[s]);
-      ok[s] = acceptable(ctx, moved);
-    });
+    ctx.parallel(static_cast<int>(spots.size()), [&](int s) { ok[s] = holds_with(ctx, {{j, i}, &spots[s]}); });
     for (size_t s = 0; s < spots.size(); ++s)
-      if (ok[s]) {
-        trial[i] = spots[s];
-        return true;
-      }
+      if (ok[s]) return moved(i, spots[s]);
   }
-  return false;
+  return std::nullopt;
 }
 
 }  // namespace
 
 void prune(Context& ctx, std::vector<Eigen::Vector2d>& set) {
-  // Removal pass.
+  const std::vector<Eigen::Vector2d> greedy_set = set;
+  ctx.reset_all(set);
+  // Removal pass: each trial from the stored states of the current set.
   for (const auto& l : by_usefulness(ctx, set)) {
     ctx.check_cancel();
+    const int j = index_of(set, l);
+    if (!ctx.holds_with({{j, -1}, nullptr})) continue;
     auto trial = without(set, l);
-    if (acceptable(ctx, trial)) set = std::move(trial);
+    if (ctx.options.redundancy && !acceptable(ctx, trial)) continue;
+    for (auto& tr : ctx.trajectories) tr.remove(j);
+    set = std::move(trial);
   }
   // Local search: a removal made possible by moving one other landmark.
   bool changed = true;
@@ -99,22 +121,27 @@ void prune(Context& ctx, std::vector<Eigen::Vector2d>& set) {
     changed = false;
     for (const auto& l : by_usefulness(ctx, set)) {
       ctx.check_cancel();
-      auto trial = without(set, l);
-      if (trial.size() == set.size()) continue;
-      if (repair_by_move(ctx, trial) && acceptable(ctx, trial)) {
-        set = std::move(trial);
-        changed = true;
-        ctx.reset_all(set);
-        ctx.report("pruning", set, -1.0);
-        break;
-      }
+      auto trial = removal_by_move(ctx, set, index_of(set, l));
+      if (!trial || (ctx.options.redundancy && !acceptable(ctx, *trial))) continue;
+      set = std::move(*trial);
+      changed = true;
+      ctx.reset_all(set);
+      ctx.report("pruning", set, -1.0);
+      break;
     }
   }
+  // The incremental trials agree with a recursion from scratch to 1e-10; confirm with one, and keep
+  // the greedy's set should a change have passed only within that tolerance.
   ctx.reset_all(set);
+  if (ctx.first_failing() >= 0) {
+    set = greedy_set;
+    ctx.reset_all(set);
+  }
 }
 
 std::optional<Infeasibility> make_redundant(Context& ctx, std::vector<Eigen::Vector2d>& set) {
-  for (int round = 0; round < 4 * ctx.options.max_landmarks; ++round) {
+  const int cap = ctx.options.max_landmarks > 0 ? ctx.options.max_landmarks : 10'000;  // the project limit
+  for (int round = 0; round < 4 * cap; ++round) {
     ctx.check_cancel();
     int weak = -1;
     for (size_t j = 0; j < set.size() && weak < 0; ++j)
@@ -130,9 +157,9 @@ std::optional<Infeasibility> make_redundant(Context& ctx, std::vector<Eigen::Vec
     if (fail) return fail;
     cover.insert(cover.begin() + weak, missing);
     set = std::move(cover);
-    if (static_cast<int>(set.size()) - ctx.fixed_count > ctx.options.max_landmarks) {
+    if (static_cast<int>(set.size()) - ctx.fixed_count > cap) {
       Infeasibility f;
-      f.message = "redundancy needs more than the landmark cap of " + std::to_string(ctx.options.max_landmarks);
+      f.message = "redundancy needs more than the landmark cap of " + std::to_string(cap);
       return f;
     }
   }

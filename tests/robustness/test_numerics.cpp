@@ -28,7 +28,7 @@ TEST(Numerics, CovariancesStaySymmetricPositiveSemiDefinite) {
     if (k % 4 == 1) landmarks.assign(10, landmarks.front());  // ten markers at one spot
     estimation::FilterState st = estimation::FilterState::initial(lin);
     for (int t = 1; t <= lin.T(); ++t) {
-      const Eigen::Matrix3d S = estimation::decoupled_step(lin, t, st, landmarks, nullptr, nullptr);
+      const Eigen::Matrix3d S = estimation::decoupled_step(lin, t, st, {landmarks}, nullptr);
       expect_spd(S, "S", t);
       expect_spd(st.Sigma, "Sigma", t);
       expect_spd(st.M, "M", t);

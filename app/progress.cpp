@@ -1,0 +1,69 @@
+#include "app/progress.hpp"
+
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+
+namespace waymark::app {
+namespace {
+
+std::string duration_text(double s) {
+  char buf[32];
+  if (s < 60.0) std::snprintf(buf, sizeof buf, "%.0f s", s);
+  else if (s < 3600.0) std::snprintf(buf, sizeof buf, "%d min %02d s", static_cast<int>(s) / 60, static_cast<int>(s) % 60);
+  else std::snprintf(buf, sizeof buf, "%.1f h", s / 3600.0);
+  return buf;
+}
+
+jobs::CancelToken interrupt_token;
+void (*previous_handler)(int) = SIG_DFL;
+
+extern "C" void on_interrupt(int) {
+  interrupt_token.cancel();
+  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the process at once
+}
+
+}  // namespace
+
+ProgressLine::ProgressLine() : terminal_(isatty(2) != 0), start_(Clock::now()), last_(start_) {}
+
+ProgressLine::~ProgressLine() { finish(); }
+
+void ProgressLine::operator()(const jobs::Progress& p) {
+  const auto now = Clock::now();
+  const double elapsed = std::chrono::duration<double>(now - start_).count();
+  // Plain lines for logs: one every 5 s at most. The terminal bar: 10 redraws a second at most.
+  const double gap = std::chrono::duration<double>(now - last_).count();
+  if (gap < (terminal_ ? 0.1 : 5.0)) return;
+  last_ = now;
+  std::string text = p.stage + ": " + p.detail + ", " + duration_text(elapsed) + " elapsed";
+  if (p.fraction > 0.02 && p.fraction < 1.0)
+    text += ", about " + duration_text(elapsed * (1.0 - p.fraction) / p.fraction) + " left";
+  if (terminal_) {
+    constexpr int width = 24;
+    const int filled = p.fraction >= 0.0 ? static_cast<int>(p.fraction * width + 0.5) : 0;
+    std::string bar = "[" + std::string(filled, '#') + std::string(width - filled, '-') + "] ";
+    std::cerr << "\r" << bar << text << "\033[K" << std::flush;
+    drawn_ = true;
+  } else {
+    std::cerr << text << "\n";
+  }
+}
+
+void ProgressLine::finish() {
+  if (terminal_ && drawn_) std::cerr << "\r\033[K" << std::flush;
+  drawn_ = false;
+}
+
+InterruptToCancel::InterruptToCancel() {
+  interrupt_token.reset();
+  previous_handler = std::signal(SIGINT, on_interrupt);
+}
+
+InterruptToCancel::~InterruptToCancel() { std::signal(SIGINT, previous_handler); }
+
+const jobs::CancelToken* InterruptToCancel::token() const { return &interrupt_token; }
+
+}  // namespace waymark::app

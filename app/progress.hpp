@@ -1,0 +1,35 @@
+#pragma once
+// Progress of a long command on stderr: a bar redrawn in place on a terminal, plain lines (at most one
+// every few seconds) otherwise; elapsed and estimated time left from the fraction done. And Ctrl-C as a
+// clean stop: the first SIGINT cancels the job through its token, so nothing half-written is left.
+#include <chrono>
+#include <string>
+
+#include "core/jobs/cancel.hpp"
+
+namespace waymark::app {
+
+class ProgressLine {
+ public:
+  ProgressLine();
+  ~ProgressLine();
+  void operator()(const jobs::Progress& p);
+  // Clears the bar (terminal) before the results are printed.
+  void finish();
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  bool terminal_;
+  Clock::time_point start_, last_;
+  bool drawn_ = false;
+};
+
+// While alive, SIGINT cancels `token()` instead of killing the process (a second Ctrl-C kills it).
+class InterruptToCancel {
+ public:
+  InterruptToCancel();
+  ~InterruptToCancel();
+  const jobs::CancelToken* token() const;
+};
+
+}  // namespace waymark::app
