@@ -8,3 +8,11 @@ for f in projects/t[1-5]-*.json; do
   summary=$("$waymark" place "$f" -o "$f" --threads 1 2>/dev/null)
   echo "$f: ${summary%%$'\n'*}"
 done
+# The facility-scale examples: a small warehouse and a distribution centre (tools/make_warehouse.py).
+python3 tools/make_warehouse.py --size 60x40 --aisles 8 -o projects/warehouse-60x40.json 2>/dev/null
+python3 tools/make_warehouse.py --size 240x160 --aisles 28 --blocks 2 --docks 12 \
+  -o projects/distribution-centre-240x160.json 2>/dev/null
+for f in projects/warehouse-60x40.json projects/distribution-centre-240x160.json; do
+  summary=$("$waymark" place "$f" -o "$f" --threads 1 2>/dev/null)
+  echo "$f: ${summary%%$'\n'*}"
+done

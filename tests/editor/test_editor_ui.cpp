@@ -107,6 +107,42 @@ TEST(EditorUi, ResultsArriveWithoutBlockingAndPanelsArePainted) {
   EXPECT_GT(distinct(h.width - int(l.panel_w), int(l.menu_h) + 2, h.width, h.height / 2), 3u);
 }
 
+TEST(EditorUi, AWarehouseCanvasIsDrawnWhole) {
+  // 133 landmarks, 476 m of routes and their ellipses: far more than the 65,536 vertices that 16-bit
+  // indices reach without a vertex offset (the canvas was garbled with smeared triangles before).
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->open(std::string(WAYMARK_SOURCE_DIR) + "/projects/warehouse-60x40.json");
+  auto& s = h.app->state();
+  h.frame();
+  ASSERT_TRUE(s.worker->wait_for(s.doc.revision(), jobs::Stage::done, 120.0));
+  h.frame();
+  h.frame();
+  const auto& l = h.app->layout();
+  const int x0 = int(l.canvas_pos.x()), y0 = int(l.canvas_pos.y());
+  const int x1 = int(l.canvas_pos.x() + l.canvas_size.x()), y1 = int(l.canvas_pos.y() + l.canvas_size.y());
+  // Each landmark's dark triangle is where the landmark is (some lie under the legend or a label).
+  int seen = 0, dark_there = 0;
+  for (const auto& lm : s.doc.project().landmarks) {
+    const ImVec2 q = h.screen(lm.position());
+    if (q.x < x0 + 4 || q.x > x1 - 4 || q.y < y0 + 4 || q.y > y1 - 4) continue;
+    const auto c = h.last.at(static_cast<int>(q.x), static_cast<int>(q.y) + 1);
+    dark_there += std::max({c.r, c.g, c.b}) < 120;
+    ++seen;
+  }
+  EXPECT_GT(seen, 120);
+  EXPECT_GE(dark_there, seen * 3 / 4);  // 4 of 119 when the indices wrapped
+  // Smeared triangles darken large parts of the plan; the real drawing is thin lines and small marks.
+  long dark = 0, all = 0;
+  for (int y = y0; y < y1; y += 2)
+    for (int x = x0; x < x1; x += 2) {
+      const auto c = h.last.at(x, y);
+      dark += std::max({c.r, c.g, c.b}) < 100;
+      ++all;
+    }
+  EXPECT_LT(static_cast<double>(dark) / all, 0.08) << "share of dark canvas pixels";
+}
+
 TEST(EditorUi, AutoPlaceShowsLandmarksAsTheyAreAddedThenAppliesThem) {
   UiHarness h;
   START_OR_SKIP(h);

@@ -26,7 +26,10 @@ ImDrawList* CanvasCache::begin(std::uint64_t key, ImVec2 origin, ImVec2 size, Im
   const ImGuiStyle& style = ImGui::GetStyle();
   list_->Flags = (style.AntiAliasedLines ? ImDrawListFlags_AntiAliasedLines : 0) |
                  (style.AntiAliasedLinesUseTex ? ImDrawListFlags_AntiAliasedLinesUseTex : 0) |
-                 (style.AntiAliasedFill ? ImDrawListFlags_AntiAliasedFill : 0);
+                 (style.AntiAliasedFill ? ImDrawListFlags_AntiAliasedFill : 0) |
+                 // A warehouse canvas has far more than 65,536 vertices: with 16-bit indices the list must
+                 // start a new vertex offset as it grows, as ImGui does for the lists of its windows.
+                 ((ImGui::GetIO().BackendFlags & ImGuiBackendFlags_RendererHasVtxOffset) ? ImDrawListFlags_AllowVtxOffset : 0);
   list_->PushTextureID(ImGui::GetIO().Fonts->TexID);
   list_->PushClipRect(origin, ImVec2(origin.x + size.x, origin.y + size.y));
   key_ = key;
