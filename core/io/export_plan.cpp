@@ -65,8 +65,11 @@ ExportReport export_plan(const project::Project& p, ExportFormat f, const std::f
                          const ExportOptions& o, const estimation::ProjectAnalysis* analysis) {
   ExportReport rep;
   rep.path = path;
-  const InstallationList list = installation_list(p, o.sheet.installation);
+  InstallationOptions io = o.sheet.installation;
+  if (f == ExportFormat::nav350) io.family.clear();  // reflectors carry no code
+  const InstallationList list = installation_list(p, io);
   rep.codes = list.codes;
+  if (list.codes.reused) rep.notes.push_back("marker codes: " + code_rule(list.codes));
   switch (f) {
     case ExportFormat::csv: project::write_file_atomic(path, installation_csv(list)); break;
     case ExportFormat::json: project::write_file_atomic(path, installation_json(p, list).dump(2) + "\n"); break;

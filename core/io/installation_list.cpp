@@ -38,7 +38,7 @@ std::string zone_of(const project::Project& p, const Eigen::Vector2d& q) {
 
 InstallationList installation_list(const project::Project& p, const InstallationOptions& o) {
   InstallationList list;
-  list.codes = assign_marker_codes(p, o.family);
+  if (!o.family.empty()) list.codes = assign_marker_codes(p, o.family);
   list.family = list.codes.family;
   list.ref_a = o.ref_a.value_or(ReferencePoint{"A", {p.bounds[0], p.bounds[1]}});
   list.ref_b = o.ref_b.value_or(ReferencePoint{"B", {p.bounds[2], p.bounds[1]}});
@@ -48,7 +48,7 @@ InstallationList installation_list(const project::Project& p, const Installation
     InstallationRow r;
     r.number = ++n;
     r.id = l.id;
-    r.code = list.codes.codes.at(l.id);
+    if (!o.family.empty()) r.code = list.codes.codes.at(l.id);
     r.x = l.x, r.y = l.y;
     r.height = l.height ? l.height : ceiling;
     r.label = l.label;
@@ -85,6 +85,7 @@ nlohmann::json installation_json(const project::Project& p, const InstallationLi
           {"version", 1},
           {"project", p.name},
           {"family", list.family},
+          {"code_rule", code_rule(list.codes)},
           {"units", "m"},
           {"reference_points", json::array({ref(list.ref_a), ref(list.ref_b)})},
           {"markers", std::move(markers)}};

@@ -18,7 +18,7 @@ struct ReferencePoint {
 };
 
 struct InstallationOptions {
-  std::string family = "aruco_4x4_50";
+  std::string family = "aruco_4x4_50";  // empty: no codes (formats that carry none, such as NAV350)
   // Default: the hall's lower-left (A) and lower-right (B) corners, which a tape reaches from a wall.
   std::optional<ReferencePoint> ref_a, ref_b;
 };
@@ -26,7 +26,7 @@ struct InstallationOptions {
 struct InstallationRow {
   int number = 0;  // 1.., the number printed beside the marker on the plan
   std::string id;
-  int code = 0;
+  int code = -1;  // -1: no code (no family asked)
   double x = 0.0, y = 0.0;
   std::optional<double> height;  // the landmark's own, else the floor plan's ceiling height
   std::string label, zone;

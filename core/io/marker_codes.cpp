@@ -5,6 +5,8 @@
 #include <set>
 
 #include "core/error.hpp"
+#include "core/estimation/analysis.hpp"
+#include "core/estimation/point_grid.hpp"
 
 namespace waymark::io {
 namespace {
@@ -59,11 +61,45 @@ MarkerFamily marker_family(const std::string& name) {
   throw Error("unknown marker family \"" + name + "\"; known: " + known);
 }
 
+std::vector<std::vector<int>> seen_together(const project::Project& p) {
+  const int n = static_cast<int>(p.landmarks.size());
+  std::vector<std::set<int>> adj(n);
+  if (n > 1) {
+    const auto analysis = estimation::analyze(p);
+    double margin = 0.0;
+    for (const auto& ta : analysis.trajectories)
+      for (size_t t = 0; t < ta.apriori.a.size(); ++t)
+        margin = std::max({margin, ta.apriori.a[t], ta.lin.d_max[t]});
+    const estimation::PointGrid grid(p.landmark_positions(), p.robot.fov + margin);
+    std::vector<int> near, seen, last;
+    for (const auto& ta : analysis.trajectories)
+      for (size_t t = 0; t < ta.lin.x.size(); ++t) {
+        // Visible from some point of the ellipse: within fov of it, so within fov + its major semi-axis.
+        const double r = p.robot.fov + std::max(ta.apriori.a[t], ta.lin.d_max[t]);
+        const Eigen::Vector2d x = ta.lin.x[t].head<2>();
+        grid.near(x, near);
+        seen.clear();
+        for (int i : near)
+          if ((p.landmarks[i].position() - x).norm() <= r) seen.push_back(i);
+        if (seen == last) continue;  // consecutive steps mostly see the same markers
+        for (size_t a = 0; a < seen.size(); ++a)
+          for (size_t b = a + 1; b < seen.size(); ++b) adj[seen[a]].insert(seen[b]), adj[seen[b]].insert(seen[a]);
+        last = seen;
+      }
+  }
+  std::vector<std::vector<int>> out(n);
+  for (int i = 0; i < n; ++i) out[i].assign(adj[i].begin(), adj[i].end());
+  return out;
+}
+
+std::string code_rule(const CodeTable& t) {
+  if (!t.reused) return "every marker has its own " + t.family + " code";
+  return "a code of " + t.family + " is used again only by markers that are never seen together from any point of "
+         "any route: the code and the plan identify each marker";
+}
+
 CodeTable assign_marker_codes(const project::Project& p, const std::string& family_name) {
   const MarkerFamily fam = marker_family(family_name);
-  if (static_cast<int>(p.landmarks.size()) > fam.size)
-    throw Error("marker family " + fam.name + " has " + std::to_string(fam.size) + " codes, the plan needs " +
-                std::to_string(p.landmarks.size()));
   CodeTable t;
   t.family = fam.name;
   std::map<std::string, int> previous;
@@ -76,27 +112,65 @@ CodeTable assign_marker_codes(const project::Project& p, const std::string& fami
       for (const auto& [id, code] : (*inst)["codes"].items())
         if (code.is_number_integer()) previous[id] = code.get<int>();
   }
-  std::set<int> taken;
-  std::vector<std::string> fresh;
-  std::set<std::string> ids;
-  for (const auto& l : p.landmarks) ids.insert(l.id);
+  const int n = static_cast<int>(p.landmarks.size());
+  t.reused = n > fam.size;
+  // Which codes a marker may not take: with unique codes every other marker's, else its neighbours'.
+  std::vector<std::vector<int>> together;
+  if (t.reused) together = seen_together(p);
+  std::map<std::string, int> index;
+  for (int i = 0; i < n; ++i) index[p.landmarks[i].id] = i;
+  std::vector<int> code(n, -1);
+  std::set<int> taken;  // unique codes: all codes in use
+  auto allowed = [&](int i, int c) {
+    if (!t.reused) return !taken.count(c);
+    for (int j : together[i])
+      if (code[j] == c) return false;
+    return true;
+  };
+  auto give = [&](int i, int c) {
+    code[i] = c;
+    taken.insert(c);
+  };
   // Sorted ids: the same set of new landmarks gets the same codes whatever their order in the file.
-  for (const auto& id : ids) {
+  std::vector<int> fresh;
+  for (const auto& [id, i] : index) {
     auto it = previous.find(id);
     if (previous_family == fam.name && it != previous.end() && it->second >= 0 && it->second < fam.size &&
-        !taken.count(it->second)) {
-      t.codes[id] = it->second;
-      taken.insert(it->second);
-    } else {
-      fresh.push_back(id);
+        allowed(i, it->second))
+      give(i, it->second);
+    else
+      fresh.push_back(i);
+  }
+  std::vector<int> uncoded;
+  for (int i : fresh) {
+    const int start = static_cast<int>(fnv1a(p.landmarks[i].id) % static_cast<std::uint64_t>(fam.size));
+    for (int k = 0; k < fam.size && code[i] < 0; ++k)
+      if (allowed(i, (start + k) % fam.size)) give(i, (start + k) % fam.size);
+    if (code[i] < 0) uncoded.push_back(i);
+  }
+  if (!uncoded.empty()) {
+    // How many codes a plan needs: a greedy colouring, most constrained markers first.
+    std::vector<int> order(n), colour(n, -1);
+    for (int i = 0; i < n; ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return together[a].size() > together[b].size(); });
+    int needed = 0;
+    for (int i : order) {
+      std::set<int> used;
+      for (int j : together[i]) used.insert(colour[j]);
+      int c = 0;
+      while (used.count(c)) ++c;
+      colour[i] = c;
+      needed = std::max(needed, c + 1);
     }
+    std::string fits;
+    for (const auto& f : families())
+      if (f.size >= needed) fits += (fits.empty() ? "" : ", ") + f.name;
+    throw Error("marker family " + fam.name + " has " + std::to_string(fam.size) + " codes; this plan of " +
+                std::to_string(n) + " markers needs at least " + std::to_string(needed) +
+                " for the markers seen together (" + p.landmarks[uncoded.front()].id + " has none left)" +
+                (fits.empty() ? std::string("; no known family has that many") : "; families that fit: " + fits));
   }
-  for (const auto& id : fresh) {
-    int c = static_cast<int>(fnv1a(id) % static_cast<std::uint64_t>(fam.size));
-    while (taken.count(c)) c = (c + 1) % fam.size;
-    t.codes[id] = c;
-    taken.insert(c);
-  }
+  for (int i = 0; i < n; ++i) t.codes[p.landmarks[i].id] = code[i];
   t.changed = previous_family != fam.name || previous != t.codes;
   return t;
 }

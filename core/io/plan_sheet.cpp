@@ -83,7 +83,9 @@ double title_block(const project::Project& p, const estimation::ProjectAnalysis*
                            std::to_string(ok) + "/" + std::to_string(a->trajectories.size()) + " routes",
                        8.0f);
   }
-  lines.emplace_back(std::to_string(list.rows.size()) + " markers, family " + list.family, 8.0f);
+  lines.emplace_back(std::to_string(list.rows.size()) + " markers, family " + list.family +
+                         (list.codes.reused ? ", codes reused (never two seen together)" : ""),
+                     8.0f);
   lines.emplace_back("Reference points: " + list.ref_a.name + " (" + fmt("%.2f", list.ref_a.p.x()) + ", " +
                          fmt("%.2f", list.ref_a.p.y()) + "), " + list.ref_b.name + " (" +
                          fmt("%.2f", list.ref_b.p.x()) + ", " + fmt("%.2f", list.ref_b.p.y()) + ")",

@@ -6,6 +6,7 @@
 #include <dxflib/dl_dxf.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -14,6 +15,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/estimation/analysis.hpp"
 #include "core/io/export_plan.hpp"
 #include "core/io/floorplan_import.hpp"
 #include "core/io/marker_codes.hpp"
@@ -134,13 +136,57 @@ TEST(Export, MarkerCodesStayForMarkersThatStay) {
   std::set<int> unique;
   for (const auto& [id, code] : again.codes) unique.insert(code);
   EXPECT_EQ(unique.size(), p.landmarks.size());
-  // Too many markers for the family is an error, not a silent duplicate (16h5 has 30 codes).
+  // More markers seen together than the family has codes is an error, not a silent duplicate (16h5 has
+  // 30): 30 more on one spot of the route, all seen together.
+  const Eigen::Vector2d on_route = p.landmarks[0].position();
   for (int i = 0; i < 30; ++i) {
     project::Landmark l;
     l.id = "M" + std::to_string(i);
+    l.x = on_route.x() + 0.01 * i, l.y = on_route.y();
     p.landmarks.push_back(l);
   }
-  EXPECT_THROW(io::assign_marker_codes(p, "apriltag_16h5"), Error);
+  try {
+    io::assign_marker_codes(p, "apriltag_16h5");
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("needs at least"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("families that fit: aruco_4x4_50"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Export, MarkerCodesAreReusedOnlyByMarkersNeverSeenTogether) {
+  // The 60 m x 40 m warehouse: 133 markers, aruco_4x4_50 has 50 codes.
+  const auto p = project::load_project(std::string(WAYMARK_SOURCE_DIR) + "/projects/warehouse-60x40.json").project;
+  const auto t = io::assign_marker_codes(p, "aruco_4x4_50");
+  ASSERT_TRUE(t.reused);
+  EXPECT_EQ(t.codes.size(), p.landmarks.size());
+  const auto together = io::seen_together(p);
+  int pairs = 0;
+  for (size_t i = 0; i < p.landmarks.size(); ++i)
+    for (int j : together[i]) {
+      EXPECT_NE(t.codes.at(p.landmarks[i].id), t.codes.at(p.landmarks[j].id))
+          << p.landmarks[i].id << " and " << p.landmarks[j].id << " are seen together";
+      ++pairs;
+    }
+  EXPECT_GT(pairs, static_cast<int>(p.landmarks.size()));  // the graph is not empty
+  // Seen together means: both within fov + the ellipse of the same desired state. Check one pair by hand.
+  const auto a = estimation::analyze(p);
+  const auto& ta = a.trajectories[0];
+  const Eigen::Vector2d x = ta.lin.x[100].head<2>();
+  std::vector<int> close;
+  for (size_t i = 0; i < p.landmarks.size(); ++i)
+    if ((p.landmarks[i].position() - x).norm() <= p.robot.fov) close.push_back(static_cast<int>(i));
+  ASSERT_GE(close.size(), 2u);
+  const auto& n0 = together[close[0]];
+  EXPECT_TRUE(std::find(n0.begin(), n0.end(), close[1]) != n0.end());
+  // Stable under a local change: one marker moved far away keeps every other code.
+  auto q = p;
+  io::store_code_table(q, t);
+  q.landmarks[5].x += 0.05;
+  const auto again = io::assign_marker_codes(q, "aruco_4x4_50");
+  int kept = 0;
+  for (const auto& [id, c] : t.codes) kept += again.codes.at(id) == c;
+  EXPECT_EQ(kept, static_cast<int>(t.codes.size()));
 }
 
 TEST(Export, JsonList) {

@@ -1,0 +1,110 @@
+// Facility scale: placement time and peak memory against route length on the generated warehouse
+// family (tools/make_warehouse.py: about 150 m, 500 m, 1.7 km and 5.5 km of routes), the fitted growth
+// exponent, and analyze of the largest site. Baseline from the same run: placement of T1 (33 m).
+//   build/tests/bench_facility            (needs python3 for the generator)
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+
+#include "core/estimation/analysis.hpp"
+#include "core/placement/placement.hpp"
+#include "core/project/project_file.hpp"
+
+using namespace waymark;
+
+namespace {
+
+struct Site {
+  const char* args;
+};
+// The generator's arguments per size, smallest first (peak memory is read as the process's maximum).
+const Site sites[] = {{"--size 30x20 --aisles 4"},
+                      {"--size 60x40 --aisles 8"},
+                      {"--size 120x80 --aisles 16 --docks 6"},
+                      {"--size 240x160 --aisles 28 --blocks 2 --docks 12"}};
+
+project::Project site(int i) {
+  static std::map<int, project::Project> made;
+  if (auto it = made.find(i); it != made.end()) return it->second;
+  const auto path = std::filesystem::temp_directory_path() / ("waymark-bench-site-" + std::to_string(i) + ".json");
+  const std::string cmd = std::string("python3 ") + WAYMARK_SOURCE_DIR + "/tools/make_warehouse.py " + sites[i].args +
+                          " -o " + path.string() + " 2>/dev/null";
+  if (std::system(cmd.c_str()) != 0) throw std::runtime_error("tools/make_warehouse.py failed (python3 missing?)");
+  return made[i] = project::load_project(path.string()).project;
+}
+
+double route_length(const project::Project& p) {
+  double len = 0.0;
+  std::vector<model::Trajectory> trajs;
+  estimation::linearize_project(p, &trajs);
+  for (const auto& t : trajs) len += t.length;
+  return len;
+}
+
+double peak_rss_mib() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024.0;
+}
+
+double seconds_t1 = 0.0;
+std::map<int, std::pair<double, double>> measured;  // site -> (route m, s)
+
+double place_seconds(const project::Project& p, int* count) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto r = placement::place_landmarks(p, {});
+  *count = r.placed_count;
+  if (!r.valid) throw std::runtime_error("placement found no valid set");
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void BM_PlaceT1Baseline(benchmark::State& state) {
+  const auto p = project::load_project(std::string(WAYMARK_SOURCE_DIR) + "/projects/t1-figure-eight-range-bearing.json").project;
+  int count = 0;
+  for (auto _ : state) seconds_t1 = place_seconds(p, &count);
+  state.counters["landmarks"] = count;
+}
+
+void BM_PlaceSite(benchmark::State& state) {
+  const int i = static_cast<int>(state.range(0));
+  const auto p = site(i);
+  const double len = route_length(p);
+  int count = 0;
+  double s = 0.0;
+  for (auto _ : state) s = place_seconds(p, &count);
+  measured[i] = {len, s};
+  state.counters["route_m"] = len;
+  state.counters["landmarks"] = count;
+  state.counters["peak_MiB"] = peak_rss_mib();
+  state.counters["over_T1"] = seconds_t1 > 0 ? s / seconds_t1 : 0.0;
+  // The fitted exponent of time against length from the 500 m site on (log-log least squares).
+  if (measured.size() >= 3) {
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    int n = 0;
+    for (const auto& [k, m] : measured) {
+      if (k < 1) continue;
+      const double x = std::log(m.first), y = std::log(m.second);
+      sx += x, sy += y, sxx += x * x, sxy += x * y, ++n;
+    }
+    if (n >= 2) state.counters["growth_exponent"] = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  }
+}
+
+void BM_AnalyzeLargest(benchmark::State& state) {
+  auto p = site(3);
+  p.landmarks = placement::place_landmarks(p, {}).landmarks;
+  for (auto _ : state) benchmark::DoNotOptimize(estimation::analyze(p));
+  state.counters["landmarks"] = static_cast<double>(p.landmarks.size());
+}
+
+}  // namespace
+
+BENCHMARK(BM_PlaceT1Baseline)->Iterations(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlaceSite)->DenseRange(0, 3)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AnalyzeLargest)->Iterations(3)->Unit(benchmark::kMillisecond);
+BENCHMARK_MAIN();
