@@ -1,7 +1,9 @@
 // waymark place PROJECT [-o OUT] [--method greedy|on-trajectory|on-grid|random] [--no-prune] [--threads N]
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <memory>
+#include <utility>
 
 #include "app/commands.hpp"
 #include "app/output.hpp"
@@ -26,8 +28,8 @@ void print_placement(std::ostream& os, const placement::Result& r, placement::Me
 
 namespace {
 
-template <class O>
-int place_validated(project::Project p, const placement::Options& opt, const O& o) {
+template <class O, class Finish>
+int place_validated(project::Project p, const placement::Options& opt, const O& o, const Finish& finish) {
   montecarlo::RepairOptions ro;
   ro.placement = opt;
   ro.validation.episodes = o.episodes;
@@ -46,7 +48,7 @@ int place_validated(project::Project p, const placement::Options& opt, const O& 
   const auto r = montecarlo::validate_and_repair(p, ro);
   std::cout << (r.reached ? "p_MC >= p_min on every trajectory" : "p_MC below p_min: " + r.stop_reason) << "\n";
   if (!o.out.empty()) {
-    p.landmarks = r.landmarks;
+    p.landmarks = finish(r.landmarks);
     project::save_project(p, o.out);
     std::cerr << "wrote " << o.out << "\n";
   }
@@ -59,7 +61,7 @@ void register_place(CLI::App& app) {
   auto* sub = app.add_subcommand("place", "Place landmarks so the guarantee holds on every trajectory (000 Alg. 1)");
   struct Options {
     std::string path, out, method = "greedy";
-    bool no_prune = false, redundant = false, validate = false;
+    bool no_prune = false, redundant = false, validate = false, extend = false;
     std::int64_t episodes = 1000;
     int rounds = 6;
     int threads = 0, cap = 0;
@@ -72,6 +74,9 @@ void register_place(CLI::App& app) {
       ->check(CLI::IsMember({"greedy", "on-trajectory", "on-grid", "random"}));
   sub->add_flag("--no-prune", o->no_prune, "Skip the pruning pass and local search after the greedy");
   sub->add_flag("--redundant", o->redundant, "The guarantee must hold with any one landmark missing");
+  sub->add_flag("--extend", o->extend,
+                "Re-plan a changed site: keep every existing landmark (installed markers cannot move) and add the "
+                "fewest new ones where the guarantee now fails");
   sub->add_option("--threads", o->threads, "Worker threads (0: all cores); results do not depend on it")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--max-landmarks", o->cap, "Stop after N placed landmarks (default: no cap)")
@@ -84,6 +89,15 @@ void register_place(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   add_command(app, sub, [o]() -> int {
     auto loaded = load_project_reporting(o->path);
+    // --extend: every landmark there is kept as if fixed; the file keeps each one's own fixed flag.
+    std::map<std::string, bool> fixed_flags;
+    if (o->extend)
+      for (auto& l : loaded.project.landmarks) fixed_flags[l.id] = std::exchange(l.fixed, true);
+    auto restore_flags = [&](std::vector<project::Landmark> ls) {
+      for (auto& l : ls)
+        if (auto it = fixed_flags.find(l.id); it != fixed_flags.end()) l.fixed = it->second;
+      return ls;
+    };
     placement::Options opt;
     opt.method = placement::method_from_string(o->method);
     opt.prune = !o->no_prune;
@@ -96,12 +110,13 @@ void register_place(CLI::App& app) {
     opt.cancel = interrupt.token();
     auto line = std::make_shared<ProgressLine>();
     opt.progress = [line](const jobs::Progress& p) { (*line)(p); };
-    if (o->validate) return place_validated(loaded.project, opt, *o);
+    if (o->validate) return place_validated(loaded.project, opt, *o, restore_flags);
     const auto r = placement::place_landmarks(loaded.project, opt);
     line->finish();
     print_placement(std::cout, r, opt.method);
+    if (o->extend) std::cout << "extended: " << r.placed_count << " landmarks added to " << r.fixed_count << " kept\n";
     if (!o->out.empty()) {
-      loaded.project.landmarks = r.landmarks;
+      loaded.project.landmarks = restore_flags(r.landmarks);
       project::save_project(loaded.project, o->out);
       std::cerr << "wrote " << o->out << "\n";
     }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <random>
 
 #include "core/estimation/analysis.hpp"
@@ -140,4 +141,32 @@ TEST(PlacementAtScale, WarehouseResultIsValidAndIndependentOfThreads) {
     const auto r = estimation::apriori_covariances(lin, set);
     EXPECT_EQ(r.t_max, lin.T());
   }
+}
+
+TEST(PlaceExtend, KeepsEveryMarkerAndAddsWhereTheChangedSiteFails) {
+  // The placed warehouse with a new aisle loop: `place --extend` keeps all 133 markers as they were
+  // (position, id, fixed flag) and adds only for the new route.
+  auto p = project::load_project(std::string(WAYMARK_SOURCE_DIR) + "/projects/warehouse-60x40.json").project;
+  p.landmarks[0].fixed = true;  // one installed marker: its flag must survive, the others stay unfixed
+  project::Project changed = p;
+  model::TrajectorySpec aisle;
+  aisle.name = "new aisle";
+  aisle.closed = true;
+  for (const auto& [x, y] : {std::pair{20.0, 8.0}, {44.0, 8.0}, {44.0, 10.5}, {20.0, 10.5}})
+    aisle.waypoints.push_back({model::Point(x, y), 0.0});
+  changed.trajectories.push_back(aisle);
+  const std::string in = ::testing::TempDir() + "extend-in.json", out = ::testing::TempDir() + "extend-out.json";
+  project::save_project(changed, in);
+  ASSERT_FALSE(estimation::analyze(changed).guarantee_holds());
+  const std::string cmd = std::string(WAYMARK_BINARY) + " place " + in + " --extend -o " + out + " >/dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const auto r = project::load_project(out).project;
+  ASSERT_GT(r.landmarks.size(), p.landmarks.size());
+  EXPECT_LT(r.landmarks.size(), p.landmarks.size() + 20) << "only the new aisle needs markers";
+  for (size_t i = 0; i < p.landmarks.size(); ++i) {
+    EXPECT_EQ(r.landmarks[i].id, p.landmarks[i].id);
+    EXPECT_EQ(r.landmarks[i].position(), p.landmarks[i].position());
+    EXPECT_EQ(r.landmarks[i].fixed, p.landmarks[i].fixed) << r.landmarks[i].id;
+  }
+  EXPECT_TRUE(estimation::analyze(r).guarantee_holds());
 }
