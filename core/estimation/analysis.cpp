@@ -1,6 +1,8 @@
 #include "core/estimation/analysis.hpp"
 
 #include <algorithm>
+#include <map>
+#include <span>
 
 namespace waymark::estimation {
 
@@ -18,6 +20,26 @@ std::vector<Linearization> linearize_project(const project::Project& p, std::vec
   return out;
 }
 
+namespace {
+
+void run_recursion(TrajectoryAnalysis& ta, std::span<const Eigen::Vector2d> landmarks) {
+  ta.apriori = apriori_covariances(ta.lin, landmarks, true);
+  ta.worst_ratio = 0.0;
+  ta.worst_t = 0;
+  for (int t = 0; t <= ta.lin.T(); ++t) {
+    const double ratio = ta.apriori.a[t] / ta.lin.d_max[t];
+    if (ratio > ta.worst_ratio) ta.worst_ratio = ratio, ta.worst_t = t;
+  }
+}
+
+// Everything but the trajectories and landmarks that the desired states and linearizations depend on.
+bool same_model(const project::Project& a, const project::Project& b) {
+  return a.robot == b.robot && a.sensor == b.sensor && a.p_min == b.p_min && a.d_max == b.d_max &&
+         a.regions == b.regions;
+}
+
+}  // namespace
+
 ProjectAnalysis analyze(const project::Project& p) {
   ProjectAnalysis out;
   std::vector<model::Trajectory> trajectories;
@@ -25,13 +47,63 @@ ProjectAnalysis analyze(const project::Project& p) {
   const auto landmarks = p.landmark_positions();
   for (size_t i = 0; i < lins.size(); ++i) {
     TrajectoryAnalysis ta;
-    ta.apriori = apriori_covariances(lins[i], landmarks, true);
-    for (int t = 0; t <= lins[i].T(); ++t) {
-      const double ratio = ta.apriori.a[t] / lins[i].d_max[t];
-      if (ratio > ta.worst_ratio) ta.worst_ratio = ratio, ta.worst_t = t;
-    }
     ta.trajectory = std::move(trajectories[i]);
     ta.lin = std::move(lins[i]);
+    run_recursion(ta, landmarks);
+    out.trajectories.push_back(std::move(ta));
+  }
+  return out;
+}
+
+ProjectAnalysis analyze(const project::Project& p, const project::Project& before, const ProjectAnalysis& previous) {
+  if (!same_model(p, before) || previous.trajectories.size() != before.trajectories.size()) return analyze(p);
+  const auto landmarks = p.landmark_positions();
+  // Landmarks added, removed or moved: those not present, with the same id and position, on both sides.
+  std::map<std::string, Eigen::Vector2d> old_by_id, new_by_id;
+  for (const auto& l : before.landmarks) old_by_id[l.id] = l.position();
+  for (const auto& l : p.landmarks) new_by_id[l.id] = l.position();
+  std::vector<Eigen::Vector2d> changed;
+  for (const auto& [id, q] : new_by_id)
+    if (auto it = old_by_id.find(id); it == old_by_id.end() || it->second != q) changed.push_back(q);
+  for (const auto& [id, q] : old_by_id)
+    if (auto it = new_by_id.find(id); it == new_by_id.end() || it->second != q) changed.push_back(q);
+  // Where an unchanged landmark now sits in the list (its visible indices are renumbered).
+  std::map<std::string, int> new_index;
+  for (size_t i = 0; i < p.landmarks.size(); ++i) new_index[p.landmarks[i].id] = static_cast<int>(i);
+  std::vector<int> renumber(before.landmarks.size(), -1);
+  for (size_t i = 0; i < before.landmarks.size(); ++i) renumber[i] = new_index.count(before.landmarks[i].id)
+                                                                          ? new_index[before.landmarks[i].id]
+                                                                          : -1;
+
+  ProjectAnalysis out;
+  std::vector<char> used(before.trajectories.size(), 0);
+  for (const auto& spec : p.trajectories) {
+    int match = -1;
+    for (size_t k = 0; k < before.trajectories.size() && match < 0; ++k)
+      if (!used[k] && before.trajectories[k] == spec) match = static_cast<int>(k);
+    if (match < 0) {
+      TrajectoryAnalysis ta;
+      ta.trajectory = model::generate_trajectory(spec, p.robot);
+      ta.lin = linearize(ta.trajectory, p.robot, p.sensor, p.p_min, p.regions, p.d_max);
+      run_recursion(ta, landmarks);
+      out.trajectories.push_back(std::move(ta));
+      continue;
+    }
+    used[match] = 1;
+    TrajectoryAnalysis ta = previous.trajectories[match];
+    bool touched = false;
+    const double fov2 = ta.lin.profile.fov * ta.lin.profile.fov;
+    for (const auto& q : changed)
+      for (size_t t = 0; t < ta.lin.x.size() && !touched; ++t)
+        touched = (ta.lin.x[t].head<2>() - q).squaredNorm() <= fov2;
+    if (touched) {
+      run_recursion(ta, landmarks);
+    } else {
+      for (auto& vis : ta.apriori.visible) {
+        for (int& i : vis) i = renumber[i];
+        std::sort(vis.begin(), vis.end());
+      }
+    }
     out.trajectories.push_back(std::move(ta));
   }
   return out;

@@ -30,4 +30,10 @@ std::vector<Linearization> linearize_project(const project::Project& p,
 
 ProjectAnalysis analyze(const project::Project& p);
 
+// The analysis of `p` from `previous`, the analysis of `before`, recomputing only what p's changes can
+// reach: a trajectory whose inputs are unchanged keeps its desired states and linearization, and its
+// recursion is rerun only when a landmark that was added, removed or moved lies within the field of
+// view of one of its steps. Equal to analyze(p).
+ProjectAnalysis analyze(const project::Project& p, const project::Project& before, const ProjectAnalysis& previous);
+
 }  // namespace waymark::estimation

@@ -207,7 +207,12 @@ void Worker::compute(const std::shared_ptr<const Snapshot>& snap, std::uint64_t 
 
   // Stage 1: the a-priori analysis, published at once so the ellipses redraw within a frame or two.
   try {
-    if (!p.trajectories.empty()) r->analysis = std::make_shared<const estimation::ProjectAnalysis>(estimation::analyze(p));
+    if (!p.trajectories.empty()) {
+      r->analysis = std::make_shared<const estimation::ProjectAnalysis>(
+          analysed_ && analysis_ ? estimation::analyze(p, analysed_->project, *analysis_) : estimation::analyze(p));
+      analysed_ = snap;
+      analysis_ = r->analysis;
+    }
   } catch (const std::exception& e) {
     r->analysis_error = e.what();
   }

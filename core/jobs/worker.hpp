@@ -124,6 +124,11 @@ class Worker {
   Status status_;
   bool stop_ = false;
 
+  // The last analysis and the snapshot it came from, touched by the worker thread alone: an edit
+  // recomputes only what it changes.
+  std::shared_ptr<const Snapshot> analysed_;
+  std::shared_ptr<const estimation::ProjectAnalysis> analysis_;
+
   CancelToken live_cancel_;  // cancels the live stages of the current revision
   CancelToken job_cancel_;   // cancels the explicit job
   std::thread thread_;       // last: starts after every member is ready

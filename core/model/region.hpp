@@ -13,6 +13,7 @@ struct Region {
   Polygon polygon;                    // for a rectangle, its four corners
   std::optional<Eigen::Vector4d> rect;  // x0, y0, x1, y1 when the region was given as a rectangle
   double d_max = 0.2;                 // m
+  bool operator==(const Region&) const = default;
 };
 
 // The smallest d_max of the regions containing p, the global d_max elsewhere (MODEL.md).

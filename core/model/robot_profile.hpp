@@ -28,6 +28,7 @@ struct RobotProfile {
   double cruise_speed = 0.5;     // m/s
   double max_turn_rate = 1.0;    // rad/s, bound on |omega*| of generated trajectories
   double lookahead = 0.4;        // m, how far ahead the trajectory generator steers
+  bool operator==(const RobotProfile&) const = default;
 
   Eigen::Matrix3d Sigma0() const { return sigma0.cwiseAbs2().asDiagonal(); }
   Eigen::Matrix3d C() const { return lqr_c.asDiagonal(); }

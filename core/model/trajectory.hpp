@@ -14,6 +14,7 @@ namespace waymark::model {
 struct Waypoint {
   Point p = Point::Zero();
   double dwell = 0.0;  // s the robot stops at this waypoint
+  bool operator==(const Waypoint&) const = default;
 };
 
 struct TrajectorySpec {
@@ -21,6 +22,7 @@ struct TrajectorySpec {
   std::vector<Waypoint> waypoints;
   bool closed = false;
   std::optional<double> cruise_speed;  // m/s; the profile's when empty
+  bool operator==(const TrajectorySpec&) const = default;
 };
 
 struct Trajectory {

@@ -102,8 +102,32 @@ void BM_AnalyzeLargest(benchmark::State& state) {
   state.counters["landmarks"] = static_cast<double>(p.landmarks.size());
 }
 
+// An edit in the editor: one landmark of the 500 m warehouse moved, the analysis recomputed from the last
+// one (what the worker does), against the full analysis of the same project in the same run.
+void BM_EditToEllipses(benchmark::State& state) {
+  const auto before =
+      project::load_project(std::string(WAYMARK_SOURCE_DIR) + "/projects/warehouse-60x40.json").project;
+  const auto previous = estimation::analyze(before);
+  auto after = before;
+  after.landmarks[40].x += 0.25;
+  double incremental = 0.0, full = 0.0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(estimation::analyze(after, before, previous));
+    const auto t1 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(estimation::analyze(after));
+    const auto t2 = std::chrono::steady_clock::now();
+    incremental = std::chrono::duration<double, std::milli>(t1 - t0).count();
+    full = std::chrono::duration<double, std::milli>(t2 - t1).count();
+  }
+  state.counters["incremental_ms"] = incremental;
+  state.counters["full_ms"] = full;
+  state.counters["full_over_incremental"] = full / incremental;
+}
+
 }  // namespace
 
+BENCHMARK(BM_EditToEllipses)->Iterations(5)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlaceT1Baseline)->Iterations(3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlaceSite)->DenseRange(0, 3)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AnalyzeLargest)->Iterations(3)->Unit(benchmark::kMillisecond);

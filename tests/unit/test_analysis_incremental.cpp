@@ -1,0 +1,55 @@
+// The editor's incremental analysis (an edit recomputes only what it changes) against a full analysis.
+#include <gtest/gtest.h>
+
+#include <functional>
+
+#include "core/estimation/analysis.hpp"
+#include "core/project/project_file.hpp"
+
+using namespace waymark;
+
+namespace {
+
+project::Project warehouse() {
+  return project::load_project(std::string(WAYMARK_SOURCE_DIR) + "/projects/warehouse-60x40.json").project;
+}
+
+void expect_same(const estimation::ProjectAnalysis& got, const estimation::ProjectAnalysis& want, const char* what) {
+  ASSERT_EQ(got.trajectories.size(), want.trajectories.size()) << what;
+  for (size_t k = 0; k < want.trajectories.size(); ++k) {
+    const auto& g = got.trajectories[k].apriori;
+    const auto& w = want.trajectories[k].apriori;
+    EXPECT_EQ(g.t_max, w.t_max) << what << ", trajectory " << k;
+    ASSERT_EQ(g.a.size(), w.a.size()) << what;
+    EXPECT_EQ(g.a, w.a) << what << ", trajectory " << k;  // the same recursion: the same bits
+    EXPECT_EQ(g.visible, w.visible) << what << ", trajectory " << k;
+    EXPECT_EQ(got.trajectories[k].worst_t, want.trajectories[k].worst_t) << what;
+  }
+}
+
+}  // namespace
+
+TEST(IncrementalAnalysis, EveryKindOfEditAgreesWithAFullAnalysis) {
+  const auto before = warehouse();
+  const auto previous = estimation::analyze(before);
+  const std::vector<std::pair<const char*, std::function<void(project::Project&)>>> edits{
+      {"nothing", [](project::Project&) {}},
+      {"landmark moved", [](project::Project& p) { p.landmarks[7].x += 0.3; }},
+      {"landmark removed", [](project::Project& p) { p.landmarks.erase(p.landmarks.begin() + 2); }},
+      {"landmark added",
+       [](project::Project& p) {
+         project::Landmark l;
+         l.id = "NEW";
+         l.x = 30.0, l.y = 20.0;
+         p.landmarks.insert(p.landmarks.begin(), l);
+       }},
+      {"waypoint moved", [](project::Project& p) { p.trajectories[1].waypoints[2].p.x() += 0.5; }},
+      {"trajectory removed", [](project::Project& p) { p.trajectories.erase(p.trajectories.begin()); }},
+      {"robot changed", [](project::Project& p) { p.robot.sigma_r *= 1.1; }},
+  };
+  for (const auto& [what, edit] : edits) {
+    auto p = before;
+    edit(p);
+    expect_same(estimation::analyze(p, before, previous), estimation::analyze(p), what);
+  }
+}
