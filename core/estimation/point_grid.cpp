@@ -5,21 +5,46 @@
 
 namespace waymark::estimation {
 
-PointGrid::PointGrid(std::span<const Eigen::Vector2d> points, double radius) : radius_(radius > 0.0 ? radius : 1.0) {
+PointGrid::PointGrid(std::span<const Eigen::Vector2d> points, double radius, const Eigen::Vector4d* area,
+                     bool area_holds_queries)
+    : radius_(radius > 0.0 && std::isfinite(radius) ? radius : 1.0) {
+  Eigen::Vector4d box(0.0, 0.0, 0.0, 0.0);
+  if (area) {
+    box = *area;
+  } else if (!points.empty()) {
+    box << points[0].x(), points[0].y(), points[0].x(), points[0].y();
+    for (const auto& p : points)
+      box << std::min(box[0], p.x()), std::min(box[1], p.y()), std::max(box[2], p.x()), std::max(box[3], p.y());
+  }
+  const double w = (box[2] - box[0]) / radius_ + 1.0, h = (box[3] - box[1]) / radius_ + 1.0;
+  if (std::isfinite(w) && std::isfinite(h) && w > 0.0 && h > 0.0 && w * h <= static_cast<double>(max_cells)) {
+    x0_ = box[0], y0_ = box[1];
+    nx_ = static_cast<long>(w), ny_ = static_cast<long>(h);
+    cells_.resize(static_cast<size_t>(nx_ * ny_));
+    drop_outside_ = area && area_holds_queries;
+  }
   points_.reserve(points.size());
   for (const auto& p : points) push_back(p);
 }
 
-long PointGrid::cell_of(double v) const {
-  // Coordinates are bounded by the project limits; the clamp keeps a NaN or an absurd value in range.
-  const double c = std::floor(v / radius_);
-  return static_cast<long>(std::clamp(std::isfinite(c) ? c : 0.0, -1e9, 1e9));
+long PointGrid::column(double x) const {
+  const double c = std::floor((x - x0_) / radius_);
+  return std::isfinite(c) ? static_cast<long>(std::clamp(c, -2.0, static_cast<double>(nx_ + 1))) : -2;
+}
+
+long PointGrid::row(double y) const {
+  const double c = std::floor((y - y0_) / radius_);
+  return std::isfinite(c) ? static_cast<long>(std::clamp(c, -2.0, static_cast<double>(ny_ + 1))) : -2;
 }
 
 void PointGrid::push_back(const Eigen::Vector2d& p) {
   const int i = static_cast<int>(points_.size());
   points_.push_back(p);
-  cells_[key(cell_of(p.x()), cell_of(p.y()))].push_back(i);  // ascending within each cell
+  const long cx = column(p.x()), cy = row(p.y());
+  if (cx >= 0 && cx < nx_ && cy >= 0 && cy < ny_)
+    cells_[static_cast<size_t>(cy * nx_ + cx)].push_back(i);  // ascending within each cell
+  else if (!drop_outside_)
+    outside_.push_back(i);
 }
 
 void PointGrid::near(const Eigen::Vector2d& x, std::vector<int>& out) const {
@@ -30,14 +55,13 @@ void PointGrid::near(const Eigen::Vector2d& x, std::vector<int>& out) const {
       if ((points_[i] - x).squaredNorm() <= r2) out.push_back(i);
     return;
   }
-  const long cx = cell_of(x.x()), cy = cell_of(x.y());
-  for (long i = cx - 1; i <= cx + 1; ++i)
-    for (long j = cy - 1; j <= cy + 1; ++j) {
-      const auto it = cells_.find(key(i, j));
-      if (it == cells_.end()) continue;
-      for (int k : it->second)
+  const long cx = column(x.x()), cy = row(x.y());
+  for (long j = std::max(cy - 1, 0L); j <= std::min(cy + 1, ny_ - 1); ++j)
+    for (long i = std::max(cx - 1, 0L); i <= std::min(cx + 1, nx_ - 1); ++i)
+      for (int k : cells_[static_cast<size_t>(j * nx_ + i)])
         if ((points_[k] - x).squaredNorm() <= r2) out.push_back(k);
-    }
+  for (int k : outside_)
+    if ((points_[k] - x).squaredNorm() <= r2) out.push_back(k);
   std::sort(out.begin(), out.end());
 }
 

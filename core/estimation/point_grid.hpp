@@ -14,7 +14,12 @@ namespace waymark::estimation {
 class PointGrid {
  public:
   PointGrid() = default;
-  PointGrid(std::span<const Eigen::Vector2d> points, double radius);
+  // `area` (x0, y0, x1, y1): where the points and the queries mostly are; the cells cover it densely.
+  // Points outside it still count (they are kept in a list of their own), unless `area_holds_queries`:
+  // every query lies at least `radius` inside the area, so points outside can never be near one.
+  // Empty: the points' box.
+  PointGrid(std::span<const Eigen::Vector2d> points, double radius, const Eigen::Vector4d* area = nullptr,
+            bool area_holds_queries = false);
 
   void push_back(const Eigen::Vector2d& p);
   int size() const { return static_cast<int>(points_.size()); }
@@ -27,12 +32,18 @@ class PointGrid {
  private:
   // Below this many points a scan of all of them is faster than the cells.
   static constexpr int linear_below = 24;
-  std::int64_t key(long cx, long cy) const { return (static_cast<std::int64_t>(cx) << 32) ^ (cy & 0xffffffffLL); }
-  long cell_of(double v) const;
+  // More cells than this (a huge area for a small radius) are not allocated: those points go outside.
+  static constexpr long max_cells = 1L << 22;
+  long column(double x) const;
+  long row(double y) const;
 
   std::vector<Eigen::Vector2d> points_;
   double radius_ = 1.0;
-  std::unordered_map<std::int64_t, std::vector<int>> cells_;
+  double x0_ = 0.0, y0_ = 0.0;
+  long nx_ = 0, ny_ = 0;
+  std::vector<std::vector<int>> cells_;  // nx_ * ny_, row-major
+  std::vector<int> outside_;             // points beyond the cells, scanned on every query
+  bool drop_outside_ = false;
 };
 
 }  // namespace waymark::estimation

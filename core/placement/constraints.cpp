@@ -1,9 +1,17 @@
 #include "core/placement/constraints.hpp"
 
+#include <algorithm>
+
 namespace waymark::placement {
 
 Constraints Constraints::of(const project::Project& p) {
-  return Constraints{p.bounds, p.mounting.allowed, p.mounting.forbidden, p.mounting.min_spacing};
+  Constraints c{p.bounds, p.mounting.allowed, p.mounting.forbidden, p.mounting.min_spacing, {}};
+  for (const auto& poly : c.forbidden) {
+    Eigen::Vector4d box(1e300, 1e300, -1e300, -1e300);
+    for (const auto& q : poly) box << std::min(box[0], q.x()), std::min(box[1], q.y()), std::max(box[2], q.x()), std::max(box[3], q.y());
+    c.forbidden_boxes.push_back(box);
+  }
+  return c;
 }
 
 bool Constraints::mountable(const Eigen::Vector2d& l) const {
@@ -13,8 +21,13 @@ bool Constraints::mountable(const Eigen::Vector2d& l) const {
     for (const auto& poly : allowed) in = in || model::contains(poly, l);
     if (!in) return false;
   }
-  for (const auto& poly : forbidden)
-    if (model::contains(poly, l)) return false;
+  for (size_t i = 0; i < forbidden.size(); ++i) {
+    if (i < forbidden_boxes.size()) {
+      const auto& b = forbidden_boxes[i];
+      if (l.x() < b[0] || l.x() > b[2] || l.y() < b[1] || l.y() > b[3]) continue;
+    }
+    if (model::contains(forbidden[i], l)) return false;
+  }
   return true;
 }
 

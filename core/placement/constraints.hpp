@@ -13,6 +13,9 @@ struct Constraints {
   std::vector<model::Polygon> allowed;  // empty: the whole hall
   std::vector<model::Polygon> forbidden;
   double min_spacing = 0.0;
+  // Bounding boxes (x0, y0, x1, y1) of `forbidden`, so most zones are passed by four comparisons: a
+  // distribution centre has hundreds of lights and sprinklers.
+  std::vector<Eigen::Vector4d> forbidden_boxes;
 
   static Constraints of(const project::Project& p);
   // Position alone (hall, allowed area, forbidden zones).

@@ -25,13 +25,19 @@ TrajectoryEvaluator::TrajectoryEvaluator(estimation::Linearization lin) : lin_(s
   xy.reserve(lin_.x.size());
   for (const auto& x : lin_.x) xy.push_back(x.head<2>());
   steps_ = estimation::PointGrid(xy, lin_.profile.fov);
-  set_ = estimation::PointGrid({}, lin_.profile.fov);
+  // Landmarks farther than the field of view from every step are never seen: the cells need not cover them.
+  const double r = lin_.profile.fov;
+  area_ << xy[0].x(), xy[0].y(), xy[0].x(), xy[0].y();
+  for (const auto& q : xy)
+    area_ << std::min(area_[0], q.x()), std::min(area_[1], q.y()), std::max(area_[2], q.x()), std::max(area_[3], q.y());
+  area_ += Eigen::Vector4d(-r, -r, r, r);
+  set_ = estimation::PointGrid({}, r, &area_, true);
   states_.resize(lin_.T() + 1);
   a_.resize(lin_.T() + 1);
 }
 
 void TrajectoryEvaluator::reset(std::span<const Eigen::Vector2d> set) {
-  set_ = estimation::PointGrid(set, lin_.profile.fov);
+  set_ = estimation::PointGrid(set, lin_.profile.fov, &area_, true);
   FilterState st = FilterState::initial(lin_);
   states_[0] = st;
   a_[0] = estimation::deviation_bound(st.Sigma, lin_.c);
@@ -122,7 +128,7 @@ void TrajectoryEvaluator::remove(int j) {
   commit({{j, -1}, nullptr});
   std::vector<Eigen::Vector2d> rest = set_.points();
   rest.erase(rest.begin() + j);
-  set_ = estimation::PointGrid(rest, lin_.profile.fov);
+  set_ = estimation::PointGrid(rest, lin_.profile.fov, &area_, true);
 }
 
 Outcome TrajectoryEvaluator::evaluate(std::span<const Eigen::Vector2d> set) const {
