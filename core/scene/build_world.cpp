@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <unordered_map>
 
 #include "core/model/region.hpp"
 #include "core/scene/build_detail.hpp"
@@ -62,16 +64,60 @@ void build_floorplan(const Ctx& c, Layer& out) {
   }
 }
 
-// What a label must not cover: each landmark's triangle and its id (build_landmarks' sizes), in pixels.
+// Level of detail for a whole site on screen: a landmark's triangle is 16 px, smaller where the view
+// puts less than 1.6 m in 16 px (a marker is a fraction of a metre; 16 px of it would bury a warehouse).
+float landmark_size(const Ctx& c) {
+  return static_cast<float>(std::clamp(1.6 * c.view.px_per_m, 6.0, 16.0)) * c.px;
+}
+
+Text landmark_label(const Ctx& c, const project::Landmark& l) {
+  const float s = landmark_size(c);
+  Text t = label(l.position(), l.id, 12.0f * c.px, ink, Anchor::bottom_left);
+  t.offset = {0.5625f * s, -0.4375f * s};  // 9 and 7 px beside a 16 px triangle
+  return t;
+}
+
+bool overlaps(const Eigen::Vector4d& a, const Eigen::Vector4d& b) {
+  return a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3];
+}
+
+// Which landmarks get their id printed: each unless it would overlap an id printed before it (list
+// order), so a zoomed-out site shows a readable subset instead of a smear. Looked up in 32 px cells.
+std::vector<char> shown_ids(const Ctx& c) {
+  const auto& ls = c.in.project->landmarks;
+  std::vector<char> shown(ls.size(), 0);
+  constexpr double cell = 32.0;
+  std::unordered_map<std::int64_t, std::vector<Eigen::Vector4d>> placed;
+  auto key = [](long i, long j) { return (static_cast<std::int64_t>(i) << 32) ^ (j & 0xffffffffLL); };
+  for (size_t k = 0; k < ls.size(); ++k) {
+    const Eigen::Vector4d box = estimated_text_box(landmark_label(c, ls[k]), c.view);
+    if (!box.allFinite()) continue;
+    const long i0 = static_cast<long>(std::floor(box[0] / cell)), i1 = static_cast<long>(std::floor(box[2] / cell));
+    const long j0 = static_cast<long>(std::floor(box[1] / cell)), j1 = static_cast<long>(std::floor(box[3] / cell));
+    if (i1 - i0 > 64 || j1 - j0 > 64) continue;  // absurd text sizes: leave the label out
+    bool clear = true;
+    for (long i = i0; i <= i1 && clear; ++i)
+      for (long j = j0; j <= j1 && clear; ++j)
+        if (auto it = placed.find(key(i, j)); it != placed.end())
+          for (const auto& b : it->second) clear = clear && !overlaps(b, box);
+    if (!clear) continue;
+    shown[k] = 1;
+    for (long i = i0; i <= i1; ++i)
+      for (long j = j0; j <= j1; ++j) placed[key(i, j)].push_back(box);
+  }
+  return shown;
+}
+
+// What a label must not cover: each landmark's triangle and its id where shown, in pixels.
 std::vector<Eigen::Vector4d> landmark_boxes(const Ctx& c) {
   std::vector<Eigen::Vector4d> boxes;
-  for (const auto& l : c.in.project->landmarks) {
+  const auto shown = shown_ids(c);
+  const double h = 0.5625 * landmark_size(c);
+  for (size_t k = 0; k < c.in.project->landmarks.size(); ++k) {
+    const auto& l = c.in.project->landmarks[k];
     const Eigen::Vector2d q = c.view.to_pixel(l.position());
-    const double h = 9.0 * c.px;
     boxes.emplace_back(q.x() - h, q.y() - h, q.x() + h, q.y() + h);
-    Text id = label(l.position(), l.id, 12.0f * c.px, ink, Anchor::bottom_left);
-    id.offset = {9.0f * c.px, -7.0f * c.px};
-    boxes.push_back(estimated_text_box(id, c.view));
+    if (shown[k]) boxes.push_back(estimated_text_box(landmark_label(c, l), c.view));
   }
   return boxes;
 }
@@ -138,9 +184,12 @@ void build_fov(const Ctx& c, Layer& out) {
 
 void build_ellipses(const Ctx& c, Layer& out) {
   if (!c.in.analysis) return;
-  const int k = std::max(1, c.o.ellipse_every);
   for (const auto& ta : c.in.analysis->trajectories) {
     const int T = ta.trajectory.T();
+    // Level of detail: at least the user's stride, and drawn ellipses at least the asked pixels apart.
+    const double step_px = T > 0 ? ta.trajectory.length / T * c.view.px_per_m : 0.0;
+    const double lod = step_px > 0.0 ? std::ceil(c.o.ellipse_min_spacing_px / step_px) : 1.0;
+    const int k = std::max({1, c.o.ellipse_every, static_cast<int>(std::clamp(lod, 1.0, 1e6))});
     const auto& S = ta.apriori.S;
     for (int t = 0; t <= T && t < static_cast<int>(S.size()); ++t) {
       if (t % k != 0 && t != T) continue;
@@ -163,7 +212,13 @@ void build_trajectories(const Ctx& c, const std::vector<std::vector<Eigen::Vecto
     if (x.empty()) continue;
     const Color col = trajectory_color(static_cast<int>(i));
     Polyline pl;
-    for (const auto& s : x) pl.points.emplace_back(s[0], s[1]);
+    // Points closer than half a pixel to the last one kept add nothing on screen (a 5 km plan has 110,000).
+    const double min_gap = 0.5 / c.view.px_per_m;
+    for (size_t t = 0; t < x.size(); ++t) {
+      const Point q(x[t][0], x[t][1]);
+      if (t + 1 < x.size() && !pl.points.empty() && (q - pl.points.back()).norm() < min_gap) continue;
+      pl.points.push_back(q);
+    }
     pl.stroke = {col, 2.5f * c.px};
     // Waypoints, small and hollow: where the path was drawn from.
     if (i < c.in.project->trajectories.size())
@@ -258,17 +313,19 @@ void build_failures(const Ctx& c, Layer& out) {
 }
 
 void build_landmarks(const Ctx& c, Layer& out) {
-  for (const auto& l : c.in.project->landmarks) {
+  const auto shown = shown_ids(c);
+  for (size_t k = 0; k < c.in.project->landmarks.size(); ++k) {
+    const auto& l = c.in.project->landmarks[k];
     Marker m;
     m.position = l.position();
     m.shape = MarkerShape::triangle;
-    m.size = 16.0f * c.px;
+    m.size = landmark_size(c);
     m.fill = l.fixed ? fixed_landmark_color : landmark_color;
     m.outline = Stroke{rgb(255, 255, 255), 1.5f * c.px};
     put(out.items, m);
+    if (!shown[k]) continue;
     // The id above and to the right, clear of the triangle so its colour stays at its position.
-    Text t = label(m.position, l.id, 12.0f * c.px, ink, Anchor::bottom_left);
-    t.offset = {9.0f * c.px, -7.0f * c.px};
+    Text t = landmark_label(c, l);
     t.background = rgb(255, 255, 255, 170);
     put(out.items, std::move(t));
   }

@@ -30,6 +30,8 @@ struct SceneInput {
 
 struct BuildOptions {
   int ellipse_every = 10;  // k: the ellipse of every k-th step (and of the last one); 1 = all
+  // Level of detail: k grows so that drawn ellipses are at least this far apart on screen (0: off).
+  double ellipse_min_spacing_px = 6.0;
   float px = 1.0f;         // multiplies every pixel size (widths, markers, text): print sizes, high DPI
   bool grid_everywhere = false;  // grid over the whole viewport (the editor) or only over the content (prints)
 };

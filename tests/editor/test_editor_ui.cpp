@@ -146,7 +146,8 @@ TEST(EditorUi, AWarehouseCanvasIsDrawnWhole) {
 TEST(EditorUi, AutoPlaceShowsLandmarksAsTheyAreAddedThenAppliesThem) {
   UiHarness h;
   START_OR_SKIP(h);
-  h.app->open(std::string(WAYMARK_SOURCE_DIR) + "/projects/t4-sweep-range.json");
+  // The warehouse: 133 landmarks over some 0.3 s, so frames see the set grow (T4 now places in 20 ms).
+  h.app->open(std::string(WAYMARK_SOURCE_DIR) + "/projects/warehouse-60x40.json");
   auto& s = h.app->state();
   h.frame();
   s.placement.prune = false;

@@ -77,6 +77,7 @@ TEST(SceneBuild, EllipsesEveryKthStepColouredByRatio) {
   const int T = a.trajectories[0].trajectory.T();
   BuildOptions all;
   all.ellipse_every = 1;
+  all.ellipse_min_spacing_px = 0.0;
   const auto s1 = build_scene(in, View::fit(p.bounds, 800, 800), parse_layers("ellipses"), all);
   const auto e1 = items_of<Ellipse>(s1, LayerId::ellipses);
   ASSERT_EQ(static_cast<int>(e1.size()), T + 1);
@@ -90,6 +91,15 @@ TEST(SceneBuild, EllipsesEveryKthStepColouredByRatio) {
   every10.ellipse_every = 10;
   const auto s10 = build_scene(in, View::fit(p.bounds, 800, 800), parse_layers("ellipses"), every10);
   EXPECT_EQ(static_cast<int>(items_of<Ellipse>(s10, LayerId::ellipses).size()), T / 10 + 1 + (T % 10 != 0));
+  // Level of detail: zoomed out to 100 px for the hall, ellipses at least 6 px apart whatever was asked.
+  BuildOptions lod = all;
+  lod.ellipse_min_spacing_px = 6.0;
+  const View small = View::fit(p.bounds, 100, 100);
+  const auto e = items_of<Ellipse>(build_scene(in, small, parse_layers("ellipses"), lod), LayerId::ellipses);
+  const double step_px = ta.trajectory.length / T * small.px_per_m;
+  const int k = static_cast<int>(std::ceil(6.0 / step_px));
+  ASSERT_GT(k, 1);
+  EXPECT_EQ(static_cast<int>(e.size()), T / k + 1 + (T % k != 0));
 }
 
 TEST(SceneBuild, FailuresMarkedWhereTheGuaranteeFails) {
