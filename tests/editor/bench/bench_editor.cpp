@@ -101,6 +101,29 @@ void BM_EditorFrameT4EveryEllipse(benchmark::State& state) {
 }
 BENCHMARK(BM_EditorFrameT4EveryEllipse)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 
+// Frames while the right button drags the view to and fro (the last picture follows the mouse; one
+// redraw when the button is let go, outside the timing).
+void drag_frames(benchmark::State& state, UiHarness& h) {
+  auto& s = h.app->state();
+  h.draw();
+  const auto& l = h.app->layout();
+  ImVec2 at(l.canvas_pos.x() + 0.5f * l.canvas_size.x(), l.canvas_pos.y() + 0.5f * l.canvas_size.y());
+  h.with_io([&](ImGuiIO& io) { io.MousePos = at; });
+  h.draw();
+  h.with_io([&](ImGuiIO& io) { io.MouseDown[1] = true; });
+  h.draw();
+  const auto renders = s.canvas.cache->renders();
+  int i = 0;
+  for (auto _ : state) {
+    at.x += (++i / 100) % 2 ? -1.0f : 1.0f;
+    h.with_io([&](ImGuiIO& io) { io.MousePos = at; });
+    h.draw();
+  }
+  state.counters["canvas_redraws"] = static_cast<double>(s.canvas.cache->renders() - renders);
+  h.with_io([&](ImGuiIO& io) { io.MouseDown[1] = false; });
+  h.draw();
+}
+
 // A right-button drag across the canvas, every ellipse: the last picture follows the mouse (one redraw
 // when the button is let go, outside the timing).
 void BM_EditorFrameT4EveryEllipseDrag(benchmark::State& state) {
@@ -109,26 +132,27 @@ void BM_EditorFrameT4EveryEllipseDrag(benchmark::State& state) {
   auto& s = h->app->state();
   s.canvas_settings.ellipse_every = 1;
   open_example(*h, "t4-sweep-range-bearing.json");
-  h->draw();
-  const auto& l = h->app->layout();
-  ImVec2 at(l.canvas_pos.x() + 0.5f * l.canvas_size.x(), l.canvas_pos.y() + 0.5f * l.canvas_size.y());
-  h->with_io([&](ImGuiIO& io) { io.MousePos = at; });
-  h->draw();
-  h->with_io([&](ImGuiIO& io) { io.MouseDown[1] = true; });
-  h->draw();
-  const auto renders = s.canvas.cache->renders();
-  int i = 0;
-  for (auto _ : state) {
-    at.x += (++i / 100) % 2 ? -1.0f : 1.0f;
-    h->with_io([&](ImGuiIO& io) { io.MousePos = at; });
-    h->draw();
-  }
-  state.counters["canvas_redraws"] = static_cast<double>(s.canvas.cache->renders() - renders);
-  h->with_io([&](ImGuiIO& io) { io.MouseDown[1] = false; });
-  h->draw();
+  drag_frames(state, *h);
   s.canvas_settings.ellipse_every = 10;
 }
 BENCHMARK(BM_EditorFrameT4EveryEllipseDrag)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+
+// The distribution centre (5.5 km of routes, 1,561 landmarks, default ellipse stride): frames while the
+// view is dragged (arg 0), and the worst case, the whole canvas redrawn every frame (arg 1).
+void BM_EditorFrameDistributionCentre(benchmark::State& state) {
+  auto* h = harness();
+  if (!h) return state.SkipWithError("no GL context");
+  auto& s = h->app->state();
+  open_example(*h, "distribution-centre-240x160.json");
+  if (state.range(0) == 0) return drag_frames(state, *h);
+  const auto renders = s.canvas.cache->renders();
+  for (auto _ : state) {
+    s.canvas.view.centre.x() += 0.01;
+    h->draw();
+  }
+  state.counters["canvas_redraws"] = static_cast<double>(s.canvas.cache->renders() - renders);
+}
+BENCHMARK(BM_EditorFrameDistributionCentre)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
 // Manual time: from the edit to the first frame that shows the new revision's ellipses.
 void BM_EditToEllipsesT1(benchmark::State& state) {
