@@ -4,8 +4,14 @@
 // warehouse size independent of the thread count.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <random>
 
 #include "core/estimation/analysis.hpp"
@@ -169,4 +175,20 @@ TEST(PlaceExtend, KeepsEveryMarkerAndAddsWhereTheChangedSiteFails) {
     EXPECT_EQ(r.landmarks[i].fixed, p.landmarks[i].fixed) << r.landmarks[i].id;
   }
   EXPECT_TRUE(estimation::analyze(r).guarantee_holds());
+}
+
+TEST(PlaceInterrupt, CtrlCStopsCleanlyAndWritesNothing) {
+  // The distribution centre takes seconds to place: a SIGINT after 0.5 s ends it with 130 and no output file.
+  const std::string out = ::testing::TempDir() + "interrupted.json";
+  std::remove(out.c_str());
+  const std::string cmd = "timeout --preserve-status -s INT 0.5 " + std::string(WAYMARK_BINARY) + " place " +
+                          WAYMARK_SOURCE_DIR + "/projects/distribution-centre-240x160.json -o " + out +
+                          " >/dev/null 2>" + out + ".err";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_FALSE(std::filesystem::exists(out));
+  std::ifstream err(out + ".err");
+  const std::string text(std::istreambuf_iterator<char>(err), {});
+  EXPECT_NE(text.find("interrupted; nothing was written"), std::string::npos) << text;
 }
