@@ -1,9 +1,7 @@
 // waymark place PROJECT [-o OUT] [--method greedy|on-trajectory|on-grid|random] [--no-prune] [--threads N]
 #include <cstdio>
 #include <iostream>
-#include <map>
 #include <memory>
-#include <utility>
 
 #include "app/commands.hpp"
 #include "app/output.hpp"
@@ -28,8 +26,8 @@ void print_placement(std::ostream& os, const placement::Result& r, placement::Me
 
 namespace {
 
-template <class O, class Finish>
-int place_validated(project::Project p, const placement::Options& opt, const O& o, const Finish& finish) {
+template <class O>
+int place_validated(project::Project p, const placement::Options& opt, const O& o) {
   montecarlo::RepairOptions ro;
   ro.placement = opt;
   ro.validation.episodes = o.episodes;
@@ -48,7 +46,7 @@ int place_validated(project::Project p, const placement::Options& opt, const O& 
   const auto r = montecarlo::validate_and_repair(p, ro);
   std::cout << (r.reached ? "p_MC >= p_min on every trajectory" : "p_MC below p_min: " + r.stop_reason) << "\n";
   if (!o.out.empty()) {
-    p.landmarks = finish(r.landmarks);
+    p.landmarks = r.landmarks;
     project::save_project(p, o.out);
     std::cerr << "wrote " << o.out << "\n";
   }
@@ -89,16 +87,8 @@ void register_place(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   add_command(app, sub, [o]() -> int {
     auto loaded = load_project_reporting(o->path);
-    // --extend: every landmark there is kept as if fixed; the file keeps each one's own fixed flag.
-    std::map<std::string, bool> fixed_flags;
-    if (o->extend)
-      for (auto& l : loaded.project.landmarks) fixed_flags[l.id] = std::exchange(l.fixed, true);
-    auto restore_flags = [&](std::vector<project::Landmark> ls) {
-      for (auto& l : ls)
-        if (auto it = fixed_flags.find(l.id); it != fixed_flags.end()) l.fixed = it->second;
-      return ls;
-    };
     placement::Options opt;
+    opt.extend = o->extend;
     opt.method = placement::method_from_string(o->method);
     opt.prune = !o->no_prune;
     opt.redundancy = o->redundant;
@@ -110,13 +100,13 @@ void register_place(CLI::App& app) {
     opt.cancel = interrupt.token();
     auto line = std::make_shared<ProgressLine>();
     opt.progress = [line](const jobs::Progress& p) { (*line)(p); };
-    if (o->validate) return place_validated(loaded.project, opt, *o, restore_flags);
+    if (o->validate) return place_validated(loaded.project, opt, *o);
     const auto r = placement::place_landmarks(loaded.project, opt);
     line->finish();
     print_placement(std::cout, r, opt.method);
     if (o->extend) std::cout << "extended: " << r.placed_count << " landmarks added to " << r.fixed_count << " kept\n";
     if (!o->out.empty()) {
-      loaded.project.landmarks = restore_flags(r.landmarks);
+      loaded.project.landmarks = r.landmarks;
       project::save_project(loaded.project, o->out);
       std::cerr << "wrote " << o->out << "\n";
     }

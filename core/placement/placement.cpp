@@ -29,12 +29,12 @@ namespace {
 // New landmarks keep the id of a replaced one within 0.25 m (stable marker codes across re-plans),
 // the rest get the next free "L<n>".
 std::vector<project::Landmark> name_landmarks(const project::Project& p, std::span<const Eigen::Vector2d> set,
-                                              int fixed_count) {
+                                              int fixed_count, bool keep_all) {
   std::vector<project::Landmark> out;
   std::set<std::string> used;
   std::vector<const project::Landmark*> old;
   for (const auto& l : p.landmarks) {
-    if (l.fixed) {
+    if (l.fixed || keep_all) {
       out.push_back(l);
       used.insert(l.id);
     } else {
@@ -74,7 +74,7 @@ Result place_landmarks(const project::Project& p, const Options& options) {
   Context ctx(p, options);
   std::vector<Eigen::Vector2d> set;
   for (const auto& l : p.landmarks)
-    if (l.fixed) set.push_back(l.position());
+    if (l.fixed || options.extend) set.push_back(l.position());
   ctx.fixed_count = static_cast<int>(set.size());
 
   Result r;
@@ -98,7 +98,7 @@ Result place_landmarks(const project::Project& p, const Options& options) {
   r.valid = !r.infeasible && acceptable(ctx, set);
   for (size_t k = 0; k < ctx.trajectories.size(); ++k)
     r.trajectories.push_back({ctx.names[k], ctx.trajectories[k].T(), ctx.trajectories[k].t_max()});
-  r.landmarks = name_landmarks(p, set, ctx.fixed_count);
+  r.landmarks = name_landmarks(p, set, ctx.fixed_count, options.extend);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }

@@ -169,6 +169,45 @@ TEST(EditorUi, AutoPlaceShowsLandmarksAsTheyAreAddedThenAppliesThem) {
   EXPECT_GE(s.doc.project().landmarks.size(), most);
 }
 
+TEST(EditorUi, RepairHereKeepsEveryMarkerAndAddsWhereTheEditBrokeTheGuarantee) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->open(std::string(WAYMARK_SOURCE_DIR) + "/projects/warehouse-60x40.json");
+  auto& s = h.app->state();
+  const auto before = s.doc.project().landmarks;
+  s.doc.edit("New aisle", [](project::Project& p) {
+    model::TrajectorySpec aisle;
+    aisle.name = "new aisle";
+    aisle.closed = true;
+    for (const auto& [x, y] : {std::pair{20.0, 8.0}, {44.0, 8.0}, {44.0, 10.5}, {20.0, 10.5}})
+      aisle.waypoints.push_back({model::Point(x, y), 0.0});
+    p.trajectories.push_back(aisle);
+  });
+  h.frame();
+  ASSERT_TRUE(s.worker->wait_for(s.doc.revision(), jobs::Stage::done, 120.0));
+  h.frame();
+  ASSERT_TRUE(s.results && s.results->analysis);
+  ASSERT_FALSE(s.results->analysis->guarantee_holds());
+  // What the "Repair here" button starts: the placement with every landmark kept.
+  placement::Options o = s.placement;
+  o.extend = true;
+  auto snap = std::make_shared<jobs::Snapshot>();
+  snap->project = s.doc.project();
+  ASSERT_TRUE(s.worker->start_placement(snap, s.doc.revision(), o));
+  for (int i = 0; i < 20000 && s.worker->job_running(); ++i) h.draw();
+  h.frame();
+  const auto& after = s.doc.project().landmarks;
+  ASSERT_GT(after.size(), before.size());
+  for (size_t i = 0; i < before.size(); ++i) {
+    EXPECT_EQ(after[i].id, before[i].id);
+    EXPECT_EQ(after[i].position(), before[i].position());
+  }
+  h.frame();  // submits the applied revision
+  ASSERT_TRUE(s.worker->wait_for(s.doc.revision(), jobs::Stage::done, 120.0));
+  h.frame();
+  EXPECT_TRUE(s.results->analysis->guarantee_holds());
+}
+
 // A window manager may resize the window after the first frames: the fit follows until the user moves the view.
 TEST(EditorUi, FitFollowsAResizeUntilTheViewIsMoved) {
   UiHarness h;

@@ -20,12 +20,24 @@ void draw_auto_place(editor::EditorState& s) {
   if (!p.trajectories.empty()) {
     ImGui::Checkbox("Prune and polish", &s.placement.prune);
     ImGui::Checkbox("Redundant (any one may fail)", &s.placement.redundancy);
-    if (ImGui::Button("Auto-place landmarks", ImVec2(-1, 0))) {
+    auto start = [&](placement::Options o) {
       auto snap = std::make_shared<jobs::Snapshot>();
       snap->project = p;
-      if (!w.start_placement(std::move(snap), s.doc.revision(), s.placement)) editor::notify(s, "a job is running", true);
-    }
+      if (!w.start_placement(std::move(snap), s.doc.revision(), std::move(o))) editor::notify(s, "a job is running", true);
+    };
+    if (ImGui::Button("Auto-place landmarks", ImVec2(-1, 0))) start(s.placement);
     ImGui::TextDisabled("Fixed landmarks are kept; the others are replaced.");
+    // After an edit that breaks the guarantee (a new aisle, a moved rack): keep every marker, add where it fails.
+    const bool fails = s.results && s.results->revision == s.doc.revision() && s.results->analysis &&
+                       !s.results->analysis->guarantee_holds();
+    if (fails && !p.landmarks.empty()) {
+      if (ImGui::Button("Repair here", ImVec2(-1, 0))) {
+        placement::Options o = s.placement;
+        o.extend = true;
+        start(std::move(o));
+      }
+      ImGui::TextDisabled("Keeps every landmark; adds new ones only where the guarantee fails.");
+    }
   }
   if (editor::has_formation(p)) {
     if (ImGui::Button("Optimise formation", ImVec2(-1, 0))) {
