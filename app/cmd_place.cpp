@@ -86,6 +86,9 @@ void register_place(CLI::App& app) {
   sub->add_option("--rounds", o->rounds, "Repair rounds at most, the plain plan included (with --validate)")
       ->check(CLI::PositiveNumber);
   add_command(app, sub, [o]() -> int {
+    // Ctrl-C cancels the placement (from here on, loading included): the exception ends the command
+    // before anything is written.
+    const InterruptToCancel interrupt;
     auto loaded = load_project_reporting(o->path);
     placement::Options opt;
     opt.extend = o->extend;
@@ -95,8 +98,6 @@ void register_place(CLI::App& app) {
     opt.threads = o->threads;
     opt.max_landmarks = o->cap;
     opt.seed = o->seed;
-    // Ctrl-C cancels the placement: the exception ends the command before anything is written.
-    const InterruptToCancel interrupt;
     opt.cancel = interrupt.token();
     auto line = std::make_shared<ProgressLine>();
     opt.progress = [line](const jobs::Progress& p) { (*line)(p); };

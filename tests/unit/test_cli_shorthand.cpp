@@ -46,10 +46,11 @@ TEST(CliShorthand, AFolderIsNotAProject) {
 }
 
 TEST(CliShorthand, AnExistingFileGoesToTheEditor) {
-  // Without a display the editor says so (exit 4): proof that the file was taken as `editor FILE`.
+  // Without a display (or in a build without the editor) the editor says so, exit 4: proof that the
+  // file was taken as `editor FILE`.
   const CliRun r = waymark(std::string(WAYMARK_SOURCE_DIR) + "/projects/t1-figure-eight-range-bearing.json");
   EXPECT_EQ(r.rc, 4);
-  EXPECT_NE(r.err.find("waymark editor: no display"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.rfind("waymark editor: ", 0), 0u) << r.err;
 }
 
 TEST(CliShorthand, SubcommandsStillWin) {
