@@ -30,6 +30,7 @@ template <class O>
 int place_validated(project::Project p, const placement::Options& opt, const O& o) {
   montecarlo::RepairOptions ro;
   ro.placement = opt;
+  ro.cancel = opt.cancel;  // Ctrl-C stops the Monte Carlo rounds too
   ro.validation.episodes = o.episodes;
   ro.validation.seed = o.seed;
   ro.validation.threads = o.threads;
