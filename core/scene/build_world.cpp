@@ -88,7 +88,9 @@ std::vector<char> shown_ids(const Ctx& c) {
   std::vector<char> shown(ls.size(), 0);
   constexpr double cell = 32.0;
   std::unordered_map<std::int64_t, std::vector<Eigen::Vector4d>> placed;
-  auto key = [](long i, long j) { return (static_cast<std::int64_t>(i) << 32) ^ (j & 0xffffffffLL); };
+  auto key = [](long i, long j) {
+    return static_cast<std::int64_t>((std::uint64_t{static_cast<std::uint32_t>(i)} << 32) | static_cast<std::uint32_t>(j));
+  };
   for (size_t k = 0; k < ls.size(); ++k) {
     const Eigen::Vector4d box = estimated_text_box(landmark_label(c, ls[k]), c.view);
     if (!box.allFinite()) continue;
