@@ -16,7 +16,9 @@ struct CliRun {
 };
 
 CliRun waymark(const std::string& args) {
-  const std::string err_file = ::testing::TempDir() + "cli_shorthand.err";
+  // One file per test: ctest runs the tests as parallel processes.
+  const std::string err_file = ::testing::TempDir() + "cli_shorthand-" +
+                               ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".err";
   const std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(WAYMARK_BINARY) + " " + args + " 2>" +
                           err_file + " >/dev/null";
   const int status = std::system(cmd.c_str());
