@@ -6,6 +6,7 @@
 #include <set>
 
 #include "tests/editor/ui_harness.hpp"
+#include "tests/support/new_aisle.hpp"
 #include "ui/editor/edits.hpp"
 
 namespace waymark::testing {
@@ -175,14 +176,7 @@ TEST(EditorUi, RepairHereKeepsEveryMarkerAndAddsWhereTheEditBrokeTheGuarantee) {
   h.app->open(std::string(WAYMARK_SOURCE_DIR) + "/projects/warehouse-60x40.json");
   auto& s = h.app->state();
   const auto before = s.doc.project().landmarks;
-  s.doc.edit("New aisle", [](project::Project& p) {
-    model::TrajectorySpec aisle;
-    aisle.name = "new aisle";
-    aisle.closed = true;
-    for (const auto& [x, y] : {std::pair{20.0, 8.0}, {44.0, 8.0}, {44.0, 10.5}, {20.0, 10.5}})
-      aisle.waypoints.push_back({model::Point(x, y), 0.0});
-    p.trajectories.push_back(aisle);
-  });
+  s.doc.edit("New aisle", [](project::Project& p) { p.trajectories.push_back(test_support::new_aisle()); });
   h.frame();
   ASSERT_TRUE(s.worker->wait_for(s.doc.revision(), jobs::Stage::done, 120.0));
   h.frame();

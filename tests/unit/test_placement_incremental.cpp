@@ -19,6 +19,7 @@
 #include "core/placement/evaluator.hpp"
 #include "core/placement/placement.hpp"
 #include "core/project/project_file.hpp"
+#include "support/new_aisle.hpp"
 #include "support/random_tasks.hpp"
 
 using namespace waymark;
@@ -155,12 +156,7 @@ TEST(PlaceExtend, KeepsEveryMarkerAndAddsWhereTheChangedSiteFails) {
   auto p = project::load_project(std::string(WAYMARK_SOURCE_DIR) + "/projects/warehouse-60x40.json").project;
   p.landmarks[0].fixed = true;  // one installed marker: its flag must survive, the others stay unfixed
   project::Project changed = p;
-  model::TrajectorySpec aisle;
-  aisle.name = "new aisle";
-  aisle.closed = true;
-  for (const auto& [x, y] : {std::pair{20.0, 8.0}, {44.0, 8.0}, {44.0, 10.5}, {20.0, 10.5}})
-    aisle.waypoints.push_back({model::Point(x, y), 0.0});
-  changed.trajectories.push_back(aisle);
+  changed.trajectories.push_back(test_support::new_aisle());
   const std::string in = ::testing::TempDir() + "extend-in.json", out = ::testing::TempDir() + "extend-out.json";
   project::save_project(changed, in);
   ASSERT_FALSE(estimation::analyze(changed).guarantee_holds());
