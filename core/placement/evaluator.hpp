@@ -39,8 +39,6 @@ class TrajectoryEvaluator {
   int T() const { return lin_.T(); }
   int t_max() const { return t_max_; }
   double a(int t) const { return a_[t]; }
-  // The steps x*_t within the field of view of p, ascending.
-  void steps_near(const Eigen::Vector2d& p, std::vector<int>& out) const { steps_.near(p, out); }
 
   // Recomputes the stored states for the set (from scratch).
   void reset(std::span<const Eigen::Vector2d> set);

@@ -44,14 +44,6 @@ int index_of(std::span<const Eigen::Vector2d> set, const Eigen::Vector2d& l) {
   return -1;
 }
 
-// Whether every trajectory keeps the guarantee with `change` to the stored set (serial: the callers
-// run it in parallel over candidate changes).
-bool holds_with(const Context& ctx, const Change& change) {
-  for (const auto& tr : ctx.trajectories)
-    if (tr.with_change(change).t_max != tr.T()) return false;
-  return true;
-}
-
 // With landmark j removed from the stored set: (trajectory, step) of the first failure, or (-1, -1).
 std::pair<int, int> first_failure_without(const Context& ctx, int j) {
   for (size_t k = 0; k < ctx.trajectories.size(); ++k) {
@@ -93,7 +85,7 @@ std::optional<std::vector<Eigen::Vector2d>> removal_by_move(Context& ctx, std::s
         if ((q - centre).norm() <= ctx.fov && ctx.constraints.admissible(q, rest)) spots.push_back(q);
       }
     std::vector<char> ok(spots.size(), 0);
-    ctx.parallel(static_cast<int>(spots.size()), [&](int s) { ok[s] = holds_with(ctx, {{j, i}, &spots[s]}); });
+    ctx.parallel(static_cast<int>(spots.size()), [&](int s) { ok[s] = ctx.holds_with({{j, i}, &spots[s]}); });
     for (size_t s = 0; s < spots.size(); ++s)
       if (ok[s]) return moved(i, spots[s]);
   }
