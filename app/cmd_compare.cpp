@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "app/commands.hpp"
+#include "app/montecarlo_flags.hpp"
 #include "app/output.hpp"
 #include "core/jobs/compare.hpp"
 #include "core/placement/placement.hpp"
@@ -16,7 +17,7 @@ void register_compare(CLI::App& app) {
     std::vector<std::string> paths;
     std::string json_out;
     int threads = 0;
-    int episodes = 1000;
+    MonteCarloFlags mc;
     bool no_mc = false;
     std::uint64_t seed = 1;
   };
@@ -24,7 +25,7 @@ void register_compare(CLI::App& app) {
   sub->add_option("projects", o->paths, "Project files")->required();
   sub->add_option("--json", o->json_out, "Write the same figures as JSON here; '-' for stdout");
   sub->add_option("--threads", o->threads, "Worker threads (0: all cores)")->check(CLI::NonNegativeNumber);
-  sub->add_option("--episodes", o->episodes, "Monte Carlo episodes per plan")->check(CLI::PositiveNumber);
+  o->mc.add_to(sub, "1000");
   sub->add_option("--seed", o->seed, "Seed of the random baseline and the Monte Carlo episodes");
   sub->add_flag("--no-mc", o->no_mc, "Counts only, no Monte Carlo validation");
   add_command(app, sub, [o]() {
@@ -33,7 +34,9 @@ void register_compare(CLI::App& app) {
     jobs::CompareOptions opt;
     opt.threads = o->threads;
     opt.seed = o->seed;
-    opt.episodes = o->no_mc ? 0 : o->episodes;
+    opt.run_montecarlo = !o->no_mc;
+    // The same Monte Carlo settings for every plan: the flags over the defaults, not over any one project's.
+    opt.validation = o->mc.apply(project::Project{});
     const auto table = jobs::compare_methods(projects, opt);
     if (!o->json_out.empty()) write_json_output(o->json_out, jobs::compare_json(table));
     if (o->json_out != "-") std::cout << jobs::compare_text(table);

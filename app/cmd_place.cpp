@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "app/commands.hpp"
+#include "app/montecarlo_flags.hpp"
 #include "app/output.hpp"
 #include "app/progress.hpp"
 #include "core/base/progress.hpp"
@@ -32,7 +33,7 @@ int place_validated(project::Project p, const placement::Options& opt, const O& 
   jobs::RepairOptions ro;
   ro.placement = opt;
   ro.cancel = opt.cancel;  // Ctrl-C stops the Monte Carlo rounds too
-  ro.validation.episodes = o.episodes;
+  ro.validation = o.mc.apply(p);
   ro.validation.seed = o.seed;
   ro.validation.threads = o.threads;
   ro.max_rounds = o.rounds;
@@ -40,21 +41,25 @@ int place_validated(project::Project p, const placement::Options& opt, const O& 
   ro.on_round = [](const jobs::RepairRound& r) {
     char buf[256];
     std::snprintf(buf, sizeof buf,
-                  "round %d: %d landmarks (+%d), target %.3f x d_max, p_MC %.5f [%.5f, %.5f], worst %s %.5f\n", r.round,
-                  r.landmarks, r.added, r.target_scale, r.p_mc, r.interval.lo, r.interval.hi,
+                  "round %d: %d landmarks (+%d), target %.3f x d_max, p_MC %.5f [%.5f, %.5f], p_run %.4f [%.4f, "
+                  "%.4f], %s, worst %s p_MC %.5f\n",
+                  r.round, r.landmarks, r.added, r.target_scale, r.p_mc, r.interval.lo, r.interval.hi, r.p_run,
+                  r.p_run_interval.lo, r.p_run_interval.hi, std::string(montecarlo::to_string(r.verdict)).c_str(),
                   r.worst_trajectory.c_str(), r.worst_p_mc);
     std::cout << buf << std::flush;
   };
   const auto r = jobs::validate_and_repair(p, ro);
   std::cout << (r.reached ? r.stop_reason : "p_min not met: " + r.stop_reason) << "\n";
   if (!o.out.empty() && !r.reached) {
-    std::cerr << o.out << ": not written: the plan does not meet p_min (the file, if any, is as it was)\n";
+    std::cerr << o.out << ": not written: the plan does not meet p_min by Monte Carlo (the file, if any, is as it "
+              << "was)\n";
   } else if (!o.out.empty()) {
     p.landmarks = r.landmarks;
     project::save_project(p, o.out);
     std::cerr << "wrote " << o.out << "\n";
   }
-  return r.reached ? exit_ok : exit_guarantee;
+  if (r.reached) return exit_ok;
+  return r.validation.decisive() == montecarlo::Verdict::undecided ? exit_undecided : exit_guarantee;
 }
 
 }  // namespace
@@ -64,7 +69,7 @@ void register_place(CLI::App& app) {
   struct Options {
     std::string path, out, method = "greedy";
     bool no_prune = false, redundant = false, validate = false, extend = false;
-    std::int64_t episodes = 1000;
+    MonteCarloFlags mc;
     int rounds = 6;
     int threads = 0, cap = 0;
     std::uint64_t seed = 1;
@@ -84,11 +89,12 @@ void register_place(CLI::App& app) {
   sub->add_option("--max-landmarks", o->cap, "Stop after N placed landmarks (default: no cap)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--seed", o->seed, "Seed of the random baseline and the Monte Carlo episodes");
-  sub->add_flag("--validate", o->validate,
-                "Validate by Monte Carlo (000 V-B) and repair until the verdict is meets p_min: tighten the internal "
-                "target, add landmarks");
-  sub->add_option("--episodes", o->episodes, "Monte Carlo episodes per round (with --validate)")
-      ->check(CLI::PositiveNumber);
+  auto* validate = sub->add_flag(
+      "--validate", o->validate,
+      "Validate by Monte Carlo (000 V-B) and repair until the verdict is meets p_min: tighten the internal "
+      "target, add landmarks");
+  o->mc.add_to(sub, "auto");  // with --validate: every round's Monte Carlo run
+  for (auto* flag : {o->mc.episodes_option, o->mc.max_episodes_option, o->mc.guarantee_option}) flag->needs(validate);
   sub->add_option("--rounds", o->rounds, "Repair rounds at most, the plain plan included (with --validate)")
       ->check(CLI::PositiveNumber);
   add_command(app, sub, [o]() -> int {

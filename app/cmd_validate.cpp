@@ -1,4 +1,5 @@
-// waymark validate PROJECT [--episodes N|auto] [--max-episodes N] [--seed S] [--threads N] [--json OUT]
+// waymark validate PROJECT [--episodes N|auto] [--max-episodes N] [--guarantee steps|run] [--seed S] [--threads N]
+//                         [--json OUT]
 // Monte Carlo validation of the project's landmarks in the true non-linear loop (000 V-B), with intervals
 // over episodes and a verdict against p_min (docs/model.md, Confidence). Exit 0 meets, 3 fails, 5 undecided.
 #include <unistd.h>
@@ -8,6 +9,7 @@
 #include <memory>
 
 #include "app/commands.hpp"
+#include "app/montecarlo_flags.hpp"
 #include "app/output.hpp"
 #include "core/base/error.hpp"
 #include "core/montecarlo/montecarlo.hpp"
@@ -15,20 +17,6 @@
 
 namespace waymark::app {
 namespace {
-
-std::int64_t parse_count(const std::string& text, const char* flag, std::int64_t most) {
-  std::size_t used = 0;
-  long long n = 0;
-  try {
-    n = std::stoll(text, &used, 10);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || n < 1 || n > most)
-    throw Error(std::string(flag) + ": expected 'auto' or a whole number in 1.." + std::to_string(most) + ", got '" +
-                text + "'");
-  return n;
-}
 
 const char* verdict_text(montecarlo::Verdict v) {
   switch (v) {
@@ -51,12 +39,14 @@ void print_validation(std::ostream& os, const project::Project& p, const monteca
   for (const auto& t : r.trajectories) {
     const auto& w = t.worst;
     std::snprintf(buf, sizeof buf,
-                  "  %-24s T %6d  p_MC %.5f [%.5f, %.5f]  p_run %.4f [%.4f, %.4f]  %s\n"
+                  "  %-24s T %6d  p_MC %.5f [%.5f, %.5f] %s  p_run %.4f [%.4f, %.4f] %s\n"
                   "  %-24s worst stretch t %d..%d (%.2f, %.2f) -> (%.2f, %.2f), %.2f m: %.2f%% of episodes "
                   "outside d_max (peak %.2f%% at t %d)\n",
-                  ("\"" + t.name + "\"").c_str(), t.T, t.p_mc, t.interval.lo, t.interval.hi, t.p_run,
-                  t.p_run_interval.lo, t.p_run_interval.hi, verdict_text(t.verdict), "", w.t_begin, w.t_end, w.from[0],
-                  w.from[1], w.to[0], w.to[1], w.length, 100.0 * w.mean_miss, 100.0 * w.peak_miss, w.peak_t);
+                  ("\"" + t.name + "\"").c_str(), t.T, t.p_mc, t.interval.lo, t.interval.hi,
+                  std::string(montecarlo::to_string(t.verdict)).c_str(), t.p_run, t.p_run_interval.lo,
+                  t.p_run_interval.hi, std::string(montecarlo::to_string(t.run_verdict)).c_str(), "", w.t_begin,
+                  w.t_end, w.from[0], w.from[1], w.to[0], w.to[1], w.length, 100.0 * w.mean_miss, 100.0 * w.peak_miss,
+                  w.peak_t);
     os << buf;
     if (t.diverged > 0) {
       std::snprintf(buf, sizeof buf, "  %-24s %lld episodes diverged (counted as misses), first: episode %lld\n", "",
@@ -66,10 +56,14 @@ void print_validation(std::ostream& os, const project::Project& p, const monteca
   }
   const double episodes = static_cast<double>(r.episodes_done) * static_cast<double>(r.trajectories.size());
   std::snprintf(buf, sizeof buf,
-                "overall p_MC %.5f [%.5f, %.5f], p_run %.4f [%.4f, %.4f] (95%%, over episodes)  %s\n"
+                "overall p_MC %.5f [%.5f, %.5f] %s, p_run %.4f [%.4f, %.4f] %s (95%%, over episodes)\n"
+                "verdict (%s): %s\n"
                 "time %.3f s, %.0f episodes/s, %d threads\n",
-                r.p_mc, r.interval.lo, r.interval.hi, r.p_run, r.p_run_interval.lo, r.p_run_interval.hi,
-                verdict_text(r.verdict), r.seconds, r.seconds > 0.0 ? episodes / r.seconds : 0.0, r.threads);
+                r.p_mc, r.interval.lo, r.interval.hi, std::string(montecarlo::to_string(r.verdict)).c_str(), r.p_run,
+                r.p_run_interval.lo, r.p_run_interval.hi, std::string(montecarlo::to_string(r.run_verdict)).c_str(),
+                r.guarantee == montecarlo::Guarantee::run ? "guarantee run: p_run against p_min"
+                                                          : "guarantee steps: p_MC against p_min",
+                verdict_text(r.decisive()), r.seconds, r.seconds > 0.0 ? episodes / r.seconds : 0.0, r.threads);
   os << buf;
 }
 
@@ -80,38 +74,24 @@ void register_validate(CLI::App& app) {
       app.add_subcommand("validate", "Monte Carlo p_MC of the landmark plan in the real non-linear loop (000 V-B)");
   struct Options {
     std::string path, json_out;
-    std::string episodes;
-    std::int64_t max_episodes = montecarlo::default_max_episodes;
+    MonteCarloFlags mc;
     std::uint64_t seed = 0;
     int threads = 0;
     bool strict = false;
   };
   auto o = std::make_shared<Options>();
   sub->add_option("project", o->path, "Project file (.json)")->required();
-  auto* episodes = sub->add_option("--episodes", o->episodes,
-                                   "Episodes per trajectory, or 'auto': batches until the verdict is decided at the "
-                                   "99% level (default: the project's, else auto)");
-  auto* max_episodes = sub->add_option("--max-episodes", o->max_episodes, "The cap of an automatic run")
-                           ->check(CLI::Range(std::int64_t{1}, montecarlo::max_episodes));
+  o->mc.add_to(sub, "auto");
   auto* seed = sub->add_option("--seed", o->seed, "Seed (default: the project's, else 1)");
   auto* threads = sub->add_option("--threads", o->threads, "Worker threads (0: all cores); results do not depend on it")
                       ->check(CLI::NonNegativeNumber);
   sub->add_option("--json", o->json_out, "Write the result (waymark_validation 2) here; '-' for stdout");
   sub->add_flag("--strict", o->strict, "Accepted for old scripts: the exit code always carries the verdict");
-  add_command(app, sub, [o, episodes, max_episodes, seed, threads]() {
+  add_command(app, sub, [o, seed, threads]() {
     const auto loaded = load_project_reporting(o->path);
     const auto& p = loaded.project;
     if (p.trajectories.empty()) throw Error(o->path + ": /trajectories: there is no trajectory to validate");
-    auto s = p.montecarlo_settings();
-    const bool project_sets_episodes = p.montecarlo && p.montecarlo->episodes_given;
-    if (episodes->count() ? o->episodes == "auto" : !project_sets_episodes) {
-      s.until_decided = true;
-      s.episodes = o->max_episodes;
-    } else if (episodes->count()) {
-      s.until_decided = false;
-      s.episodes = parse_count(o->episodes, "--episodes", montecarlo::max_episodes);
-    }
-    if (max_episodes->count() && s.until_decided) s.episodes = o->max_episodes;
+    auto s = o->mc.apply(p);
     if (seed->count()) s.seed = o->seed;
     if (threads->count()) s.threads = o->threads;
     montecarlo::BatchFn progress;
@@ -120,13 +100,13 @@ void register_validate(CLI::App& app) {
         std::fprintf(stderr, "\rvalidating: %lld %s %lld episodes, p_MC %.5f [%.5f, %.5f], %s\033[K",
                      static_cast<long long>(b.episodes_done), auto_run ? "of at most" : "/",
                      static_cast<long long>(b.episodes_total), b.p_mc, b.interval.lo, b.interval.hi,
-                     std::string(montecarlo::to_string(b.verdict)).c_str());
+                     std::string(montecarlo::to_string(b.decisive())).c_str());
       };
     const auto r = montecarlo::validate(p, s, progress);
     if (isatty(2)) std::cerr << "\r\033[K";
     if (!o->json_out.empty()) write_json_output(o->json_out, montecarlo::result_json(r, s));
     if (o->json_out != "-") print_validation(std::cout, p, r, s);
-    switch (r.verdict) {
+    switch (r.decisive()) {
       case montecarlo::Verdict::meets: return exit_ok;
       case montecarlo::Verdict::fails: return exit_guarantee;
       case montecarlo::Verdict::undecided: return exit_undecided;

@@ -19,6 +19,9 @@ RepairRound summarise_round(int round, const std::vector<project::Landmark>& set
   r.placement_valid = valid;
   r.p_mc = v.p_mc;
   r.interval = v.interval;
+  r.p_run = v.p_run;
+  r.p_run_interval = v.p_run_interval;
+  r.verdict = v.decisive();
   r.worst_p_mc = 1.0;
   for (const auto& t : v.trajectories)
     if (t.p_mc <= r.worst_p_mc) r.worst_p_mc = t.p_mc, r.worst_trajectory = t.name;
@@ -65,9 +68,12 @@ RepairResult validate_and_repair(const project::Project& p, const RepairOptions&
     out.validation = montecarlo::validate(work, o.validation, {}, o.cancel);
     out.rounds.push_back(summarise_round(round, work.landmarks, added, scale, p_min_internal, valid, out.validation));
     if (o.on_round) o.on_round(out.rounds.back());
-    out.reached = out.validation.meets_p_min();
+    out.reached = out.validation.decisive() == montecarlo::Verdict::meets;
     if (out.reached) {
-      out.stop_reason = "meets p_min: the 95% interval over episodes lies at or above p_min on every trajectory";
+      out.stop_reason = o.validation.guarantee == montecarlo::Guarantee::run
+                            ? "meets p_min for whole runs: p_run's 95% interval lies at or above p_min on every "
+                              "trajectory"
+                            : "meets p_min: the 95% interval over episodes lies at or above p_min on every trajectory";
       break;
     }
     if (o.max_landmarks > 0 && static_cast<int>(work.landmarks.size()) >= o.max_landmarks) {

@@ -1,7 +1,8 @@
 #pragma once
 // The repair loop 000 V-B leaves open: when the Monte Carlo p_MC falls short of p_min, re-run the placement
 // with a tightened internal target (a_t <= s * d_max, and optionally a larger internal p_min), keeping the
-// landmarks placed so far, validate again, and stop at p_MC >= p_min, at a landmark cap or a round limit.
+// landmarks placed so far, validate again, and stop when the verdict is "meets" (of p_MC, or of p_run for
+// the run guarantee), at a landmark cap or a round limit.
 #include <functional>
 #include <optional>
 #include <string>
@@ -21,13 +22,16 @@ struct RepairRound {
   bool placement_valid = false;  // the placement reached its (tightened) target
   double p_mc = 0.0;             // overall
   montecarlo::Interval interval;
-  double worst_p_mc = 0.0;  // of the worst trajectory
+  double p_run = 0.0;  // overall
+  montecarlo::Interval p_run_interval;
+  montecarlo::Verdict verdict = montecarlo::Verdict::undecided;  // of the validation's guarantee
+  double worst_p_mc = 0.0;                                       // of the worst trajectory
   std::string worst_trajectory;
 };
 
 struct RepairOptions {
   placement::Options placement;     // round 0's placement; method, threads, cap and cancel are used throughout
-  montecarlo::Settings validation;  // every round's Monte Carlo run (same seed each round)
+  montecarlo::Settings validation;  // every round's Monte Carlo run (same seed each round); its guarantee decides
   bool place_first = true;          // false: round 0 validates the project's landmarks as they are
   bool keep_placed = true;          // later rounds keep all landmarks so far and only add (else: re-plan)
   int max_rounds = 6;               // rounds in all, round 0 included
@@ -43,7 +47,7 @@ struct RepairResult {
   placement::Result placement;               // the last round's placement (empty when none ran)
   montecarlo::Result validation;             // the last round's Monte Carlo result
   std::vector<RepairRound> rounds;
-  bool reached = false;  // p_MC >= p_min on every trajectory
+  bool reached = false;  // the validation's verdict is "meets" (p_MC, or p_run for the run guarantee)
   std::string stop_reason;
 };
 

@@ -264,10 +264,14 @@ void Worker::compute(const std::shared_ptr<const Snapshot>& snap, std::uint64_t 
       publish(r);
       std::lock_guard lock(mutex_);
       status_.progress.stage = "Monte Carlo";
-      status_.progress.fraction =
-          batch.episodes_total > 0 ? double(batch.episodes_done) / double(batch.episodes_total) : -1.0;
+      // An automatic run stops when its verdict is decided: its cap is no measure of how far it has come.
+      status_.progress.fraction = settings.until_decided || batch.episodes_total <= 0
+                                      ? -1.0
+                                      : double(batch.episodes_done) / double(batch.episodes_total);
       status_.progress.detail =
-          std::to_string(batch.episodes_done) + " / " + std::to_string(batch.episodes_total) + " episodes";
+          std::to_string(batch.episodes_done) +
+          (settings.until_decided ? " episodes, until decided (at most " + std::to_string(batch.episodes_total) + ")"
+                                  : " / " + std::to_string(batch.episodes_total) + " episodes");
     };
     const auto final_result = montecarlo::run(task, settings, on_batch, &live_cancel_);
     if (!r->montecarlo || r->montecarlo->episodes_done != final_result.episodes_done || r->stage != Stage::done) {

@@ -92,6 +92,7 @@ Result summarise(const Task& task, const std::vector<Tally>& tallies, std::int64
     tr.p_run = done > 0 ? static_cast<double>(ta.clean) / static_cast<double>(done) : 0.0;
     tr.p_run_interval = wilson_interval(ta.clean, done);
     tr.verdict = done > 0 ? verdict(tr.interval, task.p_min) : Verdict::undecided;
+    tr.run_verdict = done > 0 ? verdict(tr.p_run_interval, task.p_min) : Verdict::undecided;
     tr.misses = ta.misses;
     tr.diverged = ta.diverged;
     tr.first_diverged = ta.first_diverged;
@@ -107,7 +108,8 @@ Result summarise(const Task& task, const std::vector<Tally>& tallies, std::int64
   const std::int64_t runs = done * static_cast<std::int64_t>(r.trajectories.size());
   r.p_run = runs > 0 ? static_cast<double>(r.clean) / static_cast<double>(runs) : 0.0;
   r.p_run_interval = wilson_interval(r.clean, runs);
-  r.verdict = r.verdict_at(z95);
+  r.verdict = r.verdict_at(z95, Guarantee::steps);
+  r.run_verdict = r.verdict_at(z95, Guarantee::run);
   return r;
 }
 
@@ -120,11 +122,11 @@ std::vector<double> TrajectoryResult::miss_share() const {
   return s;
 }
 
-Verdict Result::verdict_at(double z) const {
+Verdict Result::verdict_at(double z, Guarantee g) const {
   if (episodes_done <= 0 || trajectories.empty()) return Verdict::undecided;
   bool all_meet = true;
   for (const auto& t : trajectories) {
-    const Verdict v = montecarlo::verdict(t.interval_at(z), p_min);
+    const Verdict v = montecarlo::verdict(g == Guarantee::run ? t.p_run_interval_at(z) : t.interval_at(z), p_min);
     if (v == Verdict::fails) return Verdict::fails;
     all_meet = all_meet && v == Verdict::meets;
   }
@@ -160,6 +162,7 @@ Result run(std::shared_ptr<const Task> task_ptr, const Settings& settings, const
 
   auto finish = [&](std::int64_t done) {
     Result r = summarise(task, totals, done, total);
+    r.guarantee = settings.guarantee;
     r.threads = threads;
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return r;
@@ -192,7 +195,7 @@ Result run(std::shared_ptr<const Task> task_ptr, const Settings& settings, const
       for (std::int64_t i = 0; i < n_traj; ++i) merge(totals[i], v[i]);
     if (k1 < total && settings.until_decided) {
       Result so_far = finish(k1);
-      if (so_far.verdict_at(z99) != Verdict::undecided) {
+      if (so_far.verdict_at(z99, settings.guarantee) != Verdict::undecided) {
         so_far.episodes_total = k1;
         so_far.stopped_early = true;
         if (on_batch) on_batch(so_far);

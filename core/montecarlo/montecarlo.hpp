@@ -45,10 +45,12 @@ struct TrajectoryResult {
   std::int64_t clean = 0;      // episodes inside d_max at every step
   double p_run = 0.0;          // clean / episodes
   Interval p_run_interval;     // 95% Wilson over episodes
-  Verdict verdict = Verdict::undecided;  // of `interval` against p_min
+  Verdict verdict = Verdict::undecided;      // of `interval` against p_min
+  Verdict run_verdict = Verdict::undecided;  // of `p_run_interval` against p_min (the run guarantee)
 
   // The interval over episodes at another level (z99: when an automatic run may stop).
   Interval interval_at(double z) const { return episode_interval(episodes, T + 1, inside, inside_sq, z); }
+  Interval p_run_interval_at(double z) const { return wilson_interval(clean, episodes, z); }
   std::vector<std::uint32_t> misses;  // per step t = 0..T: episodes outside d_max(x*_t)
   std::int64_t diverged = 0;          // episodes whose loop diverged (counted as misses from there on)
   std::int64_t first_diverged = -1;   // the lowest such episode index, for reproducing it
@@ -71,15 +73,19 @@ struct Result {
   Interval p_run_interval;  // 95% Wilson over all runs
   // meets: every trajectory meets p_min; fails: some trajectory fails; otherwise undecided.
   Verdict verdict = Verdict::undecided;
+  Verdict run_verdict = Verdict::undecided;  // the same rule on every trajectory's p_run_interval
+  Guarantee guarantee = Guarantee::steps;    // the settings' choice: which of the two decides
   std::int64_t diverged = 0;
   double p_min = 0.99;
   double seconds = 0.0;
   int threads = 0;             // threads actually used
   bool stopped_early = false;  // an automatic run decided before its cap (episodes_total is then episodes_done)
   bool complete() const { return episodes_done == episodes_total; }
-  // The verdict with every trajectory's interval at level z (z95 gives `verdict`).
-  Verdict verdict_at(double z) const;
-  // The verdict is "meets": the lower end of every trajectory's interval is at least p_min.
+  // The verdict with every trajectory's interval at level z (z95 gives `verdict`, or `run_verdict`).
+  Verdict verdict_at(double z, Guarantee g = Guarantee::steps) const;
+  // The verdict of the chosen guarantee: `verdict` (p_MC) or `run_verdict` (p_run).
+  Verdict decisive() const { return guarantee == Guarantee::run ? run_verdict : verdict; }
+  // p_MC's verdict is "meets": the lower end of every trajectory's interval is at least p_min.
   bool meets_p_min() const { return verdict == Verdict::meets; }
 };
 

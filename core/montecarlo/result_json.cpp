@@ -13,7 +13,8 @@ json to_json(const Stretch& s) {
 json result_json(const Result& r, const Settings& s, bool per_step) {
   json j;
   // Version 2: "interval" is over episodes (version 1's was over (episode, t) pairs, far too narrow);
-  // p_run, p_run_interval and verdict are new, overall and per trajectory.
+  // p_run, p_run_interval and verdict are new, overall and per trajectory; so are run_verdict (p_run's
+  // verdict) and "guarantee" (which of the two decides the exit code).
   j["waymark_validation"] = 2;
   j["settings"] = to_json(s);
   j["p_min"] = r.p_min;
@@ -23,6 +24,8 @@ json result_json(const Result& r, const Settings& s, bool per_step) {
   j["p_run"] = r.p_run;
   j["p_run_interval"] = {r.p_run_interval.lo, r.p_run_interval.hi};
   j["verdict"] = std::string(to_string(r.verdict));
+  j["run_verdict"] = std::string(to_string(r.run_verdict));
+  j["guarantee"] = std::string(to_string(r.guarantee));
   j["stopped_early"] = r.stopped_early;
   j["pairs"] = r.pairs;
   j["inside"] = r.inside;
@@ -43,6 +46,7 @@ json result_json(const Result& r, const Settings& s, bool per_step) {
                {"p_run", t.p_run},
                {"p_run_interval", {t.p_run_interval.lo, t.p_run_interval.hi}},
                {"verdict", std::string(to_string(t.verdict))},
+               {"run_verdict", std::string(to_string(t.run_verdict))},
                {"diverged", t.diverged},
                {"first_diverged", t.first_diverged},
                {"worst_stretch", to_json(t.worst)}};

@@ -5,6 +5,14 @@
 
 namespace waymark::montecarlo {
 
+std::string_view to_string(Guarantee g) { return g == Guarantee::run ? "run" : "steps"; }
+
+Guarantee guarantee_from_string(std::string_view text) {
+  if (text == "steps") return Guarantee::steps;
+  if (text == "run") return Guarantee::run;
+  throw Error("guarantee: expected \"steps\" (p_MC) or \"run\" (p_run), got \"" + std::string(text) + "\"");
+}
+
 void validate(const Settings& s) {
   if (s.episodes < 1 || s.episodes > max_episodes)
     throw Error("montecarlo: episodes must be in 1.." + std::to_string(max_episodes) + ", got " +
@@ -50,6 +58,13 @@ Section read_section(const nlohmann::json& section, const std::string& source, s
     else
       v.fail("expected an integer >= 0");
   }
+  if (r.has("guarantee")) {
+    auto v = r.at("guarantee");
+    if (!v.value().is_string()) v.fail("expected \"steps\" or \"run\"");
+    const std::string g = v.value().get<std::string>();
+    if (g != "steps" && g != "run") v.fail("expected \"steps\" (p_MC) or \"run\" (p_run), got \"" + g + "\"");
+    s.guarantee = guarantee_from_string(g);
+  }
   out.extra = r.unread();
   return out;
 }
@@ -57,6 +72,7 @@ Section read_section(const nlohmann::json& section, const std::string& source, s
 nlohmann::json to_json(const Settings& s) {
   nlohmann::json j = {{"episodes", s.episodes}, {"seed", s.seed}, {"threads", s.threads}, {"batch", s.batch}};
   if (s.until_decided) j["episodes"] = "auto", j["max_episodes"] = s.episodes;
+  if (s.guarantee == Guarantee::run) j["guarantee"] = "run";
   return j;
 }
 

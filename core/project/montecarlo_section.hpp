@@ -1,11 +1,13 @@
 #pragma once
 // The settings of a Monte Carlo run and the project's "montecarlo" section, which that feature owns:
-//   "montecarlo": { "episodes": 1000, "seed": 1, "threads": 0, "batch": 0 }
+//   "montecarlo": { "episodes": 1000 | "auto", "max_episodes": 100000, "seed": 1, "threads": 0, "batch": 0,
+//                   "guarantee": "steps" | "run" }
 // The type lives in the project layer because the project file holds it, parsed once at load; the
 // Monte Carlo code (core/montecarlo) reads it from there.
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace waymark::montecarlo {
@@ -15,6 +17,13 @@ inline constexpr std::int64_t max_episodes = 10'000'000;
 inline constexpr std::int64_t default_max_episodes = 100'000;
 inline constexpr int auto_batch = 250;  // episodes per batch of an automatic run
 
+// Which measure must meet p_min (docs/model.md, Confidence): "steps", p_MC, the share of (episode, t) pairs
+// inside d_max (000 V-B); or "run", p_run, the share of whole episodes never outside d_max (stricter, not in
+// the papers).
+enum class Guarantee { steps, run };
+std::string_view to_string(Guarantee g);
+Guarantee guarantee_from_string(std::string_view text);  // throws waymark::Error
+
 struct Settings {
   std::int64_t episodes = 1000;  // per trajectory; 000 VI-C uses 1000; the cap when until_decided
   std::uint64_t seed = 1;
@@ -23,6 +32,7 @@ struct Settings {
   // "episodes": "auto": stop after the first batch whose verdict is decided at the 99% level
   // (docs/model.md, Confidence). Batches are fixed, so the stop does not depend on the thread count.
   bool until_decided = false;
+  Guarantee guarantee = Guarantee::steps;  // the verdict that decides (and stops an automatic run)
 };
 
 // Throws waymark::Error naming the bad setting.

@@ -54,11 +54,16 @@ std::optional<MonteCarloSummary> montecarlo_summary(const json& section) {
       iv && iv->is_array() && iv->size() == 2 && (*iv)[0].is_number() && (*iv)[1].is_number())
     m.p_run_interval = Eigen::Vector2d((*iv)[0].get<double>(), (*iv)[1].get<double>());
   if (const json* v = member(*src, "verdict"); v && v->is_string()) m.verdict = v->get<std::string>();
+  if (const json* g = member(*src, "guarantee"); g && *g == "run") {
+    m.run_guarantee = true;
+    const json* v = member(*src, "run_verdict");
+    m.verdict = v && v->is_string() ? v->get<std::string>() : std::string();
+  }
   return m;
 }
 
 std::string montecarlo_verdict_line(const MonteCarloSummary& m) {
-  std::string s = "Monte Carlo";
+  std::string s = m.run_guarantee ? "Monte Carlo, whole runs," : "Monte Carlo";
   if (m.verdict == "meets")
     s += " meets p_min";
   else if (m.verdict == "fails")

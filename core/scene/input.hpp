@@ -20,7 +20,8 @@ struct MonteCarloSummary {
   long long episodes = 0;                   // 0: unknown
   std::optional<double> p_run;              // the share of episodes never outside d_max
   std::optional<Eigen::Vector2d> p_run_interval;
-  std::string verdict;  // "meets", "fails", "undecided"; empty: not known
+  std::string verdict;         // of the guarantee that decides: "meets", "fails", "undecided"; empty: not known
+  bool run_guarantee = false;  // the verdict is p_run's (whole runs), not p_MC's
 };
 
 // What every sink prints of a Monte Carlo result (the scene's title panel, the plan's title block), in two

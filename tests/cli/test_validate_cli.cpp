@@ -45,3 +45,22 @@ TEST(ValidateCli, AFixedCountAndBadCountsAndNothingToValidate) {
   EXPECT_NE(none.err.find(empty.string() + ": /trajectories: there is no trajectory to validate"), std::string::npos)
       << none.err;
 }
+
+// --guarantee run: p_run's verdict decides the exit code; the JSON says which guarantee decided and keeps
+// p_MC's verdict under "verdict". place --guarantee needs --validate.
+TEST(ValidateCli, TheRunGuaranteeDecidesTheExitCode) {
+  const auto out = scratch("run.json");
+  const auto r = test_cli::waymark("validate " + example("t1-figure-eight-bearing.json") +
+                                   " --guarantee run --episodes 500 --json " + out.string());
+  const json j = json::parse(test_cli::slurp(out));
+  EXPECT_EQ(j["guarantee"], "run");
+  EXPECT_EQ(j["run_verdict"], "fails") << "p_run of the plain bearing plan is far below 0.99";
+  EXPECT_EQ(r.rc, 3) << r.err;
+  EXPECT_NE(r.out.find("verdict (guarantee run: p_run against p_min): FAILS p_min"), std::string::npos) << r.out;
+  for (const auto& t : j["trajectories"]) EXPECT_TRUE(t.contains("run_verdict"));
+  const auto bad = test_cli::waymark("validate " + example("t1-figure-eight-bearing.json") + " --guarantee always");
+  EXPECT_EQ(bad.rc, 2) << bad.err;
+  const auto place = test_cli::waymark("place " + example("t1-figure-eight-bearing.json") + " --guarantee run");
+  EXPECT_EQ(place.rc, 2) << place.err;
+  EXPECT_NE(place.err.find("--validate"), std::string::npos) << place.err;
+}

@@ -108,6 +108,39 @@ TEST(EditorUi, ResultsArriveWithoutBlockingAndPanelsArePainted) {
   EXPECT_GT(distinct(h.width - int(l.panel_w), int(l.menu_h) + 2, h.width, h.height / 2), 3u);
 }
 
+// Unless the project names a count, the live Monte Carlo runs until its verdict is decided; the run
+// guarantee, chosen in the project, decides with p_run, and the choice is one undoable edit.
+TEST(EditorUi, TheLiveMonteCarloRunsUntilDecidedOnTheChosenGuarantee) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->state().settings.montecarlo_episodes = -1;  // the user's default: the project's choice, else auto
+  h.app->open(std::string(WAYMARK_SOURCE_DIR) + "/projects/t1-figure-eight-bearing.json");
+  auto& s = h.app->state();
+  h.frame();
+  ASSERT_TRUE(s.worker->wait_for(s.doc.revision(), jobs::Stage::done, 60.0));
+  h.frame();
+  ASSERT_TRUE(s.results && s.results->montecarlo);
+  const auto& steps = *s.results->montecarlo;
+  EXPECT_TRUE(steps.stopped_early) << steps.episodes_done;
+  EXPECT_EQ(steps.episodes_done % montecarlo::auto_batch, 0);
+  EXPECT_EQ(steps.guarantee, montecarlo::Guarantee::steps);
+  EXPECT_EQ(steps.decisive(), montecarlo::Verdict::fails) << "plain bearing T1: p_MC 0.977 < 0.99";
+  s.doc.edit("guarantee", [](project::Project& p) {
+    montecarlo::Section m = p.montecarlo.value_or(montecarlo::Section{});
+    m.settings.guarantee = montecarlo::Guarantee::run;
+    p.montecarlo = m;
+  });
+  h.frame();
+  ASSERT_TRUE(s.worker->wait_for(s.doc.revision(), jobs::Stage::done, 60.0));
+  h.frame();
+  ASSERT_TRUE(s.results && s.results->montecarlo);
+  EXPECT_EQ(s.results->montecarlo->guarantee, montecarlo::Guarantee::run);
+  EXPECT_EQ(s.results->montecarlo->decisive(), s.results->montecarlo->run_verdict);
+  h.key(GLFW_KEY_Z, true);
+  EXPECT_FALSE(s.doc.project().montecarlo &&
+               s.doc.project().montecarlo->settings.guarantee == montecarlo::Guarantee::run);
+}
+
 TEST(EditorUi, AWarehouseCanvasIsDrawnWhole) {
   // 133 landmarks, 476 m of routes and their ellipses: far more than the 65,536 vertices that 16-bit
   // indices reach without a vertex offset (the canvas was garbled with smeared triangles before).

@@ -76,6 +76,10 @@ TEST(MonteCarlo, WilsonInterval) {
   EXPECT_EQ(all.hi, 1.0);
   EXPECT_NEAR(all.lo, 0.99617, 1e-5);
   EXPECT_EQ(montecarlo::wilson_interval(0, 0).lo, 0.0);
+  for (std::int64_t n : {1, 7, 250, 300, 4999}) {  // exact ends at p = 0 and 1, whatever the rounding
+    EXPECT_EQ(montecarlo::wilson_interval(n, n).hi, 1.0) << n;
+    EXPECT_EQ(montecarlo::wilson_interval(0, n).lo, 0.0) << n;
+  }
 }
 
 TEST(MonteCarlo, RngIsSeededByCounter) {
@@ -401,4 +405,61 @@ TEST(MonteCarloConfidence, AutoStopsEarlyWhenClearAndRunsToTheCapWhenNot) {
   const auto one = montecarlo::run(task, s);
   EXPECT_EQ(one.episodes_done, borderline.episodes_done);
   EXPECT_EQ(one.inside, borderline.inside);
+}
+
+// The run guarantee: p_run's Wilson interval over episodes against p_min decides, and an automatic run
+// stops on that verdict. A plan can meet p_min for steps and still fail it for whole runs.
+TEST(MonteCarloConfidence, TheRunGuaranteeJudgesPRunAndStopsOnIt) {
+  std::mt19937_64 rng(5);
+  auto lin = test_support::random_linearization(rng, 20.0);
+  const auto landmarks = test_support::random_landmarks(rng, 30);
+  auto task = task_of(lin, landmarks);
+  montecarlo::Settings fixed;
+  fixed.episodes = 2000;
+  fixed.seed = 3;
+  const auto full = montecarlo::run(task, fixed);
+  ASSERT_LT(full.p_run, full.p_mc);
+  // p_min between the two: far enough from both that 2000 episodes decide either way.
+  const double gap = full.p_mc - full.p_run;
+  task->p_min = full.p_run + 0.5 * gap;
+  const auto both = montecarlo::run(task, fixed);
+  ASSERT_GT(both.interval.lo, task->p_min) << "p_MC must clearly meet for this test";
+  ASSERT_LT(both.p_run_interval.hi, task->p_min) << "p_run must clearly fail for this test";
+  EXPECT_EQ(both.verdict, montecarlo::Verdict::meets);
+  EXPECT_EQ(both.run_verdict, montecarlo::Verdict::fails);
+  EXPECT_EQ(both.decisive(), montecarlo::Verdict::meets) << "steps is the default";
+  for (const auto& t : both.trajectories) {
+    EXPECT_EQ(t.run_verdict, montecarlo::verdict(t.p_run_interval, task->p_min));
+    EXPECT_EQ(t.p_run_interval.lo, montecarlo::wilson_interval(t.clean, t.episodes).lo);
+  }
+  montecarlo::Settings run = fixed;
+  run.guarantee = montecarlo::Guarantee::run;
+  run.until_decided = true;
+  run.episodes = 100000;
+  const auto automatic = montecarlo::run(task, run);
+  EXPECT_TRUE(automatic.stopped_early);
+  EXPECT_EQ(automatic.decisive(), montecarlo::Verdict::fails);
+  EXPECT_EQ(automatic.verdict_at(montecarlo::z99, montecarlo::Guarantee::run), montecarlo::Verdict::fails);
+  // Stopped at the first batch whose p_run verdict at 99% is decided: the batch before was not.
+  if (automatic.episodes_done > montecarlo::auto_batch) {
+    montecarlo::Settings before = fixed;
+    before.episodes = automatic.episodes_done - montecarlo::auto_batch;
+    EXPECT_EQ(montecarlo::run(task, before).verdict_at(montecarlo::z99, montecarlo::Guarantee::run),
+              montecarlo::Verdict::undecided);
+  }
+}
+
+TEST(MonteCarlo, ReadsAndWritesTheGuarantee) {
+  const auto s = montecarlo::read_settings(nlohmann::json{{"guarantee", "run"}}, "p.json", nullptr);
+  EXPECT_EQ(s.guarantee, montecarlo::Guarantee::run);
+  EXPECT_EQ(montecarlo::to_json(s)["guarantee"], "run");
+  EXPECT_FALSE(montecarlo::to_json(montecarlo::Settings{}).contains("guarantee")) << "steps, the default, is implied";
+  try {
+    montecarlo::read_settings(nlohmann::json{{"guarantee", "episodes"}}, "p.json", nullptr);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("p.json: /montecarlo/guarantee: expected \"steps\" (p_MC) or \"run\""),
+              std::string::npos)
+        << e.what();
+  }
 }

@@ -29,3 +29,26 @@ TEST(MonteCarloRepair, RaisesBearingOnlyPlanToPMin) {
   for (const auto& l : r.landmarks) EXPECT_FALSE(l.fixed);  // the project's flags, not the loop's
   RecordProperty("rounds", std::to_string(r.rounds.size()));
 }
+
+// --guarantee run: the loop goes on until p_run (whole runs never outside d_max) meets p_min, which costs
+// at least as many landmarks as the step guarantee.
+TEST(MonteCarloRepair, TheRunGuaranteeRepairsUntilPRunMeetsPMin) {
+  auto p = project::load_project(std::string(WAYMARK_SOURCE_DIR) + "/projects/t1-figure-eight-bearing.json").project;
+  jobs::RepairOptions o;
+  o.validation.until_decided = true;
+  o.validation.episodes = 20000;
+  o.validation.seed = 1;
+  o.max_rounds = 8;
+  const auto steps = jobs::validate_and_repair(p, o);
+  o.validation.guarantee = montecarlo::Guarantee::run;
+  const auto runs = jobs::validate_and_repair(p, o);
+  ASSERT_TRUE(steps.reached) << steps.stop_reason;
+  ASSERT_TRUE(runs.reached) << runs.stop_reason;
+  EXPECT_EQ(runs.validation.run_verdict, montecarlo::Verdict::meets);
+  EXPECT_GE(runs.validation.p_run_interval.lo, p.p_min);
+  EXPECT_EQ(runs.rounds.back().verdict, montecarlo::Verdict::meets);
+  EXPECT_LT(steps.validation.p_run_interval.lo, p.p_min) << "the step guarantee alone leaves runs short here";
+  EXPECT_GT(runs.landmarks.size(), steps.landmarks.size());
+  RecordProperty("landmarks_steps", std::to_string(steps.landmarks.size()));
+  RecordProperty("landmarks_run", std::to_string(runs.landmarks.size()));
+}

@@ -33,7 +33,8 @@ scene::SceneInput canvas_input(const project::Project& p, const jobs::Results* r
     mc.episodes = r->montecarlo->episodes_done;
     mc.p_run = r->montecarlo->p_run;
     mc.p_run_interval = Eigen::Vector2d(r->montecarlo->p_run_interval.lo, r->montecarlo->p_run_interval.hi);
-    mc.verdict = std::string(montecarlo::to_string(r->montecarlo->verdict));
+    mc.verdict = std::string(montecarlo::to_string(r->montecarlo->decisive()));
+    mc.run_guarantee = r->montecarlo->guarantee == montecarlo::Guarantee::run;
     in.montecarlo = mc;
   }
   if (with_results && r && r->team) {

@@ -37,14 +37,14 @@ Settings load_settings(const std::filesystem::path& path, std::string* warning) 
     get("snap", s.snap);
     get("grid_step", s.grid_step);
     get("ellipse_every", s.ellipse_every);
-    get("montecarlo_episodes", s.montecarlo_episodes);
+    get("montecarlo_override", s.montecarlo_episodes);  // not "montecarlo_episodes": its old 1000 meant "default"
     get("ui_scale", s.ui_scale);
     get("show_fov", s.show_fov);
     get("last_directory", s.last_directory);
     if (s.recent.size() > max_recent) s.recent.resize(max_recent);
     if (!(s.grid_step > 0)) s.grid_step = 0.5;
     s.ellipse_every = std::max(1, s.ellipse_every);
-    s.montecarlo_episodes = std::clamp(s.montecarlo_episodes, 0LL, 10'000'000LL);
+    s.montecarlo_episodes = std::clamp(s.montecarlo_episodes, -1LL, 10'000'000LL);
   } catch (const std::exception& e) {
     if (warning) *warning = path.string() + ": ignored (" + e.what() + ")";
     return Settings{};
@@ -59,7 +59,7 @@ void save_settings(const Settings& s, const std::filesystem::path& path) {
   j["snap"] = s.snap;
   j["grid_step"] = s.grid_step;
   j["ellipse_every"] = s.ellipse_every;
-  j["montecarlo_episodes"] = s.montecarlo_episodes;
+  j["montecarlo_override"] = s.montecarlo_episodes;
   j["ui_scale"] = s.ui_scale;
   j["show_fov"] = s.show_fov;
   j["last_directory"] = s.last_directory;

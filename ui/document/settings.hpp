@@ -14,7 +14,9 @@ struct Settings {
   bool snap = false;
   double grid_step = 0.5;  // m, the snapping grid
   int ellipse_every = 10;  // the canvas draws the ellipse of every k-th step
-  long long montecarlo_episodes = 1000;
+  // Monte Carlo episodes of the live check: -1 the project's choice (else auto, until decided), 0 off,
+  // N always N (the editor's --episodes).
+  long long montecarlo_episodes = -1;
   float ui_scale = 0.0f;  // 0: from the monitor's content scale
   bool show_fov = false;
   std::string last_directory;

@@ -102,11 +102,16 @@ void EditorApp::sync_worker() {
   if (s.doc.revision() != s.submitted) {
     auto snap = std::make_shared<jobs::Snapshot>();
     snap->project = s.doc.project();
-    montecarlo::Settings mc = s.doc.project().montecarlo_settings();  // checked when the file was read
-    mc.episodes = s.settings.montecarlo_episodes > 0 ? s.settings.montecarlo_episodes : mc.episodes;
+    const auto& p = s.doc.project();
+    montecarlo::Settings mc = p.montecarlo_settings();  // checked when the file was read
+    if (s.settings.montecarlo_episodes > 0) {
+      mc.episodes = s.settings.montecarlo_episodes, mc.until_decided = false;
+    } else if (!p.montecarlo || !p.montecarlo->episodes_given) {
+      mc.episodes = montecarlo::default_max_episodes, mc.until_decided = true;  // auto unless the project says
+    }
     mc.threads = s.montecarlo_threads;
     snap->montecarlo = mc;
-    snap->run_montecarlo = s.settings.montecarlo_episodes > 0;
+    snap->run_montecarlo = s.settings.montecarlo_episodes != 0;
     s.worker->submit(std::move(snap), s.doc.revision());
     s.submitted = s.doc.revision();
   }

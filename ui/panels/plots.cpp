@@ -114,8 +114,16 @@ void montecarlo_plot(editor::EditorState& s) {
   double lo = p_min, hi = 1.0;
   for (const auto& q : h) lo = std::min(lo, q.lo);
   lo = std::max(0.0, lo - 0.01);
-  ImGui::Text("p_MC = %.4f  [%.4f, %.4f]  after %.0f episodes (p_min %.3f)", h.back().p, h.back().lo, h.back().hi,
-              h.back().episodes, p_min);
+  ImGui::Text("p_MC = %.4f  [%.4f, %.4f]  after %.0f episodes (p_min %.3f; band: 95%% over episodes)", h.back().p,
+              h.back().lo, h.back().hi, h.back().episodes, p_min);
+  if (s.results && s.results->montecarlo) {
+    const auto& m = *s.results->montecarlo;
+    ImGui::Text("p_run = %.4f  [%.4f, %.4f]: %lld of %lld runs never left d_max. Verdict (%s): %s%s", m.p_run,
+                m.p_run_interval.lo, m.p_run_interval.hi, static_cast<long long>(m.clean),
+                static_cast<long long>(m.episodes_done * static_cast<std::int64_t>(m.trajectories.size())),
+                m.guarantee == montecarlo::Guarantee::run ? "whole runs" : "steps",
+                std::string(montecarlo::to_string(m.decisive())).c_str(), m.complete() ? "" : " so far");
+  }
   const Frame f = begin_frame("##pmc", 0, std::max(h.back().episodes, 1.0), lo, hi, "episodes", "p_MC");
   // The interval as a band: one quad per batch step (the band need not be convex).
   for (size_t i = 1; i < h.size(); ++i)

@@ -28,11 +28,41 @@ void apply(editor::EditorState& s, const project::Project& next, const char* wha
   if (!ImGui::IsItemActive()) s.doc.end_merge();
 }
 
+bool section_gives_episodes(const project::Project& p) { return p.montecarlo && p.montecarlo->episodes_given; }
+
 bool field(const char* label, double& v, const char* fmt, double scale = 1.0) {
   double shown = v / scale;
   if (!ImGui::InputDouble(label, &shown, 0, 0, fmt)) return false;
   v = shown * scale;
   return true;
+}
+
+// What the Monte Carlo check must show against p_min, and how long it runs; both are the project's
+// ("montecarlo" section), so they travel with the file and undo like any edit.
+void montecarlo_choices(editor::EditorState& s, project::Project next) {
+  montecarlo::Section section = next.montecarlo.value_or(montecarlo::Section{});
+  auto& mc = section.settings;
+  const char* guarantees[] = {"steps: p_MC (000)", "whole runs: p_run"};
+  int g = mc.guarantee == montecarlo::Guarantee::run ? 1 : 0;
+  if (ImGui::Combo("guarantee", &g, guarantees, 2)) {
+    mc.guarantee = g == 1 ? montecarlo::Guarantee::run : montecarlo::Guarantee::steps;
+    next.montecarlo = section;
+    apply(s, next, "guarantee");
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "steps: the share of (episode, step) pairs inside d_max must meet p_min (the papers).\n"
+        "whole runs: the share of episodes never outside d_max must meet p_min (stricter).");
+  const char* runs[] = {"auto: until decided", "1000", "10000"};
+  const std::int64_t fixed[] = {0, 1000, 10000};
+  int k = !section_gives_episodes(next) || mc.until_decided ? 0 : mc.episodes >= 10000 ? 2 : 1;
+  if (ImGui::Combo("Monte Carlo episodes", &k, runs, 3)) {
+    mc.until_decided = k == 0;
+    mc.episodes = k == 0 ? montecarlo::default_max_episodes : fixed[k];
+    section.episodes_given = true;
+    next.montecarlo = section;
+    apply(s, next, "Monte Carlo episodes");
+  }
 }
 
 }  // namespace
@@ -48,6 +78,7 @@ void draw_robot_profile(editor::EditorState& s) {
     apply(s, next, "Sensor");
   }
   if (field("p_min", next.p_min, "%.4f")) apply(s, next, "p_min");
+  montecarlo_choices(s, next);
   if (field("d_max m (global)", next.d_max, "%.3f")) apply(s, next, "d_max");
   ImGui::Separator();
   if (field("sigma_v m/s", r.sigma_v, "%.4f")) apply(s, next, "sigma_v");

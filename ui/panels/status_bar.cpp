@@ -40,13 +40,16 @@ void draw_status_bar(editor::EditorState& s) {
   if (r && r->montecarlo) {
     const auto& m = *r->montecarlo;
     ImGui::SameLine(0, 24 * s.ui_scale);
-    const char* what = m.verdict == montecarlo::Verdict::meets   ? "meets"
-                       : m.verdict == montecarlo::Verdict::fails ? "FAILS"
-                                                                 : "undecided";
-    ImGui::TextColored(stale ? ImVec4(0.5f, 0.5f, 0.5f, 1) : verdict_colour(m.verdict),
-                       "Monte Carlo: %s p_min %.4g: p_MC %.4f [%.4f, %.4f], p_run %.3f [%.3f, %.3f], %lld episodes%s",
-                       what, m.p_min, m.p_mc, m.interval.lo, m.interval.hi, m.p_run, m.p_run_interval.lo,
-                       m.p_run_interval.hi, static_cast<long long>(m.episodes_done), stale ? " (older revision)" : "");
+    const montecarlo::Verdict v = m.decisive();
+    const char* what = v == montecarlo::Verdict::meets   ? "meets"
+                       : v == montecarlo::Verdict::fails ? "FAILS"
+                                                         : "undecided";
+    ImGui::TextColored(
+        stale ? ImVec4(0.5f, 0.5f, 0.5f, 1) : verdict_colour(v),
+        "Monte Carlo%s: %s p_min %.4g: p_MC %.4f [%.4f, %.4f], p_run %.3f [%.3f, %.3f], %lld episodes%s%s",
+        m.guarantee == montecarlo::Guarantee::run ? " (whole runs)" : "", what, m.p_min, m.p_mc, m.interval.lo,
+        m.interval.hi, m.p_run, m.p_run_interval.lo, m.p_run_interval.hi, static_cast<long long>(m.episodes_done),
+        m.complete() ? "" : " so far", stale ? " (older revision)" : "");
   }
   if (r && !r->analysis_error.empty()) {
     ImGui::SameLine(0, 24 * s.ui_scale);
