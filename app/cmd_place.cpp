@@ -72,6 +72,7 @@ void register_place(CLI::App& app) {
     MonteCarloFlags mc;
     int rounds = 6;
     int threads = 0, cap = 0;
+    double tolerance = 0.005;
     std::uint64_t seed = 1;
   };
   auto o = std::make_shared<Options>();
@@ -88,6 +89,10 @@ void register_place(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--max-landmarks", o->cap, "Stop after N placed landmarks (default: no cap)")
       ->check(CLI::PositiveNumber);
+  sub->add_option("--install-tolerance", o->tolerance,
+                  "Metres a marker may be installed from its planned spot and still be seen wherever the plan "
+                  "counts on it (default 0.005)")
+      ->check(CLI::Range(0.0, 1.0));
   sub->add_option("--seed", o->seed, "Seed of the random baseline and the Monte Carlo episodes");
   auto* validate = sub->add_flag(
       "--validate", o->validate,
@@ -110,6 +115,7 @@ void register_place(CLI::App& app) {
     opt.threads = o->threads;
     opt.max_landmarks = o->cap;
     opt.seed = o->seed;
+    opt.install_tolerance = o->tolerance;
     opt.cancel = interrupt.token();
     auto line = std::make_shared<ProgressLine>();
     opt.progress = [line](const base::Progress& p) { (*line)(p); };

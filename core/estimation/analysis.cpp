@@ -14,7 +14,7 @@ std::vector<Linearization> linearize_project(const project::Project& p, std::vec
   std::vector<Linearization> out;
   for (const auto& spec : p.trajectories) {
     model::Trajectory tr = model::generate_trajectory(spec, p.robot);
-    out.push_back(linearize(tr, p.robot, p.sensor, p.p_min, p.regions, p.d_max));
+    out.push_back(linearize(tr, p.robot, p.sensor, p.p_min, p.regions, p.d_max, p.default_dz()));
     if (trajectories) trajectories->push_back(std::move(tr));
   }
   return out;
@@ -22,8 +22,8 @@ std::vector<Linearization> linearize_project(const project::Project& p, std::vec
 
 namespace {
 
-void run_recursion(TrajectoryAnalysis& ta, std::span<const Eigen::Vector2d> landmarks) {
-  ta.apriori = apriori_covariances(ta.lin, landmarks, true);
+void run_recursion(TrajectoryAnalysis& ta, std::span<const Eigen::Vector2d> landmarks, std::span<const double> dz) {
+  ta.apriori = apriori_covariances(ta.lin, landmarks, true, dz);
   ta.worst_ratio = 0.0;
   ta.worst_t = 0;
   for (int t = 0; t <= ta.lin.T(); ++t) {
@@ -35,7 +35,7 @@ void run_recursion(TrajectoryAnalysis& ta, std::span<const Eigen::Vector2d> land
 // Everything but the trajectories and landmarks that the desired states and linearizations depend on.
 bool same_model(const project::Project& a, const project::Project& b) {
   return a.robot == b.robot && a.sensor == b.sensor && a.p_min == b.p_min && a.d_max == b.d_max &&
-         a.regions == b.regions;
+         a.regions == b.regions && a.ceiling_height == b.ceiling_height;
 }
 
 }  // namespace
@@ -49,7 +49,7 @@ ProjectAnalysis analyze(const project::Project& p) {
     TrajectoryAnalysis ta;
     ta.trajectory = std::move(trajectories[i]);
     ta.lin = std::move(lins[i]);
-    run_recursion(ta, landmarks);
+    run_recursion(ta, landmarks, p.landmark_dz());
     out.trajectories.push_back(std::move(ta));
   }
   return out;
@@ -58,15 +58,18 @@ ProjectAnalysis analyze(const project::Project& p) {
 ProjectAnalysis analyze(const project::Project& p, const project::Project& before, const ProjectAnalysis& previous) {
   if (!same_model(p, before) || previous.trajectories.size() != before.trajectories.size()) return analyze(p);
   const auto landmarks = p.landmark_positions();
-  // Landmarks added, removed or moved: those not present, with the same id and position, on both sides.
-  std::map<std::string, Eigen::Vector2d> old_by_id, new_by_id;
-  for (const auto& l : before.landmarks) old_by_id[l.id] = l.position();
-  for (const auto& l : p.landmarks) new_by_id[l.id] = l.position();
+  const auto dz = p.landmark_dz();
+  // Landmarks added, removed, moved or raised: those not present, with the same id, position and
+  // height, on both sides.
+  using Placed = std::pair<Eigen::Vector2d, std::optional<double>>;
+  std::map<std::string, Placed> old_by_id, new_by_id;
+  for (const auto& l : before.landmarks) old_by_id[l.id] = {l.position(), l.height};
+  for (const auto& l : p.landmarks) new_by_id[l.id] = {l.position(), l.height};
   std::vector<Eigen::Vector2d> changed;
   for (const auto& [id, q] : new_by_id)
-    if (auto it = old_by_id.find(id); it == old_by_id.end() || it->second != q) changed.push_back(q);
+    if (auto it = old_by_id.find(id); it == old_by_id.end() || it->second != q) changed.push_back(q.first);
   for (const auto& [id, q] : old_by_id)
-    if (auto it = new_by_id.find(id); it == new_by_id.end() || it->second != q) changed.push_back(q);
+    if (auto it = new_by_id.find(id); it == new_by_id.end() || it->second != q) changed.push_back(q.first);
   // Where an unchanged landmark now sits in the list (its visible indices are renumbered).
   std::map<std::string, int> new_index;
   for (size_t i = 0; i < p.landmarks.size(); ++i) new_index[p.landmarks[i].id] = static_cast<int>(i);
@@ -83,20 +86,20 @@ ProjectAnalysis analyze(const project::Project& p, const project::Project& befor
     if (match < 0) {
       TrajectoryAnalysis ta;
       ta.trajectory = model::generate_trajectory(spec, p.robot);
-      ta.lin = linearize(ta.trajectory, p.robot, p.sensor, p.p_min, p.regions, p.d_max);
-      run_recursion(ta, landmarks);
+      ta.lin = linearize(ta.trajectory, p.robot, p.sensor, p.p_min, p.regions, p.d_max, p.default_dz());
+      run_recursion(ta, landmarks, dz);
       out.trajectories.push_back(std::move(ta));
       continue;
     }
     used[match] = 1;
     TrajectoryAnalysis ta = previous.trajectories[match];
     bool touched = false;
-    const double fov2 = ta.lin.profile.fov * ta.lin.profile.fov;
+    const double r = std::max(reach(ta.lin, dz), reach(ta.lin, before.landmark_dz()));
     for (const auto& q : changed)
       for (size_t t = 0; t < ta.lin.x.size() && !touched; ++t)
-        touched = (ta.lin.x[t].head<2>() - q).squaredNorm() <= fov2;
+        touched = (ta.lin.x[t].head<2>() - q).squaredNorm() <= r * r;
     if (touched) {
-      run_recursion(ta, landmarks);
+      run_recursion(ta, landmarks, dz);
     } else {
       for (auto& vis : ta.apriori.visible) {
         for (int& i : vis) i = renumber[i];

@@ -12,7 +12,7 @@ int t_max(const std::vector<double>& a, const std::vector<double>& d_max) {
 }
 
 AprioriResult apriori_covariances(const Linearization& lin, std::span<const Eigen::Vector2d> landmarks,
-                                  bool record_visible) {
+                                  bool record_visible, std::span<const double> dz) {
   const int T = lin.T();
   AprioriResult r;
   r.S.resize(T + 1);
@@ -21,8 +21,8 @@ AprioriResult apriori_covariances(const Linearization& lin, std::span<const Eige
   FilterState st = FilterState::initial(lin);
   r.S[0] = st.Sigma + st.M;
   r.a[0] = deviation_bound(r.S[0], lin.c);
-  const PointGrid grid(landmarks, lin.profile.fov);
-  const StepLandmarks set{landmarks, &grid};
+  const PointGrid grid(landmarks, std::max(reach(lin, dz), 1e-3));
+  const StepLandmarks set{landmarks, &grid, {-1, -1}, nullptr, dz};
   for (int t = 1; t <= T; ++t) {
     r.S[t] = decoupled_step(lin, t, st, set, record_visible ? &r.visible[t] : nullptr);
     r.a[t] = deviation_bound(r.S[t], lin.c);
@@ -32,7 +32,8 @@ AprioriResult apriori_covariances(const Linearization& lin, std::span<const Eige
 }
 
 AprioriResult apriori_covariances_joint(const Linearization& lin, std::span<const Eigen::Vector2d> landmarks,
-                                        bool record_visible) {
+                                        bool record_visible, std::span<const double> dz) {
+  auto dz_of = [&](size_t i) { return dz.empty() ? lin.dz : dz[i]; };
   using Eigen::MatrixXd;
   const int T = lin.T();
   AprioriResult r;
@@ -55,15 +56,15 @@ AprioriResult apriori_covariances_joint(const Linearization& lin, std::span<cons
     top << A, BL;
     const Eigen::Matrix3d S = top * J * top.transpose() + V * lin.Q * V.transpose();
     vis.clear();
-    const VisibilityTest p_visible(S.topLeftCorner<2, 2>(), lin.x[t].head<2>(), lin.c, lin.profile.fov);
+    const VisibilityTest p_visible(S.topLeftCorner<2, 2>(), lin.x[t].head<2>(), lin.c, lin.view);
     for (size_t i = 0; i < landmarks.size(); ++i)
-      if (p_visible(landmarks[i])) vis.push_back(static_cast<int>(i));
-    const int rows = model::measurement_rows(lin.sensor);
+      if (p_visible(landmarks[i], lin.view_at(dz_of(i)))) vis.push_back(static_cast<int>(i));
+    const int rows = model::measurement_rows(lin.sensor, lin.profile);
     const int m = rows * static_cast<int>(vis.size());
     MatrixXd H(m, 3);
     Eigen::VectorXd Rdiag(m);
     for (size_t k = 0; k < vis.size(); ++k) {
-      const auto meas = model::measurement_jacobian(lin.sensor, lin.profile, lin.x[t], landmarks[vis[k]]);
+      const auto meas = model::measurement_jacobian(lin.sensor, lin.profile, lin.x[t], landmarks[vis[k]], dz_of(vis[k]));
       H.middleRows(rows * k, rows) = meas.H.topRows(rows);
       Rdiag.segment(rows * k, rows) = meas.r.head(rows);
     }

@@ -2,6 +2,7 @@
 // The a-priori (expected) distributions Delta x_t ~ N(0, S_t): the decoupled recursion (001 Alg. 1)
 // and the joint recursion of van den Berg et al. (000 eq. 14-15) as its cross-check.
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <span>
 #include <vector>
@@ -23,8 +24,8 @@ struct FilterState {
 
 // Observes one landmark at x*_t into the posterior Sigma (sequential scalar updates, which equal the
 // stacked update of 001 Alg. 1 because R is diagonal and W = I).
-inline void observe(const Linearization& lin, int t, const Eigen::Vector2d& l, Eigen::Matrix3d& Sigma) {
-  const auto m = model::measurement_jacobian(lin.sensor, lin.profile, lin.x[t], l);
+inline void observe(const Linearization& lin, int t, const Eigen::Vector2d& l, double dz, Eigen::Matrix3d& Sigma) {
+  const auto m = model::measurement_jacobian(lin.sensor, lin.profile, lin.x[t], l, dz);
   for (int row = 0; row < m.rows; ++row) {
     const Eigen::RowVector3d h = m.H.row(row);
     const Eigen::Vector3d Sh = Sigma * h.transpose();
@@ -34,14 +35,24 @@ inline void observe(const Linearization& lin, int t, const Eigen::Vector2d& l, E
 }
 
 // Which landmarks a step of the decoupled recursion observes: `landmarks` (through `grid` when given, a
-// PointGrid of the same points whose radius is the field of view), less those at the indices `skip`
-// (-1: none), plus `extra` (may be null), which is observed last.
+// PointGrid of the same points whose radius is the reach), less those at the indices `skip` (-1: none),
+// plus `extra` (may be null, at the default height lin.dz), which is observed last. `dz`: each landmark's
+// height above the sensor; empty: all at lin.dz.
 struct StepLandmarks {
   std::span<const Eigen::Vector2d> landmarks;
   const PointGrid* grid = nullptr;
   std::array<int, 2> skip{-1, -1};
   const Eigen::Vector2d* extra = nullptr;
+  std::span<const double> dz = {};
 };
+
+// The largest horizontal distance at which any of the landmarks (heights dz; empty: all at lin.dz) can be
+// seen: the radius of their PointGrid.
+inline double reach(const Linearization& lin, std::span<const double> dz = {}) {
+  double r = lin.view.r_max;
+  for (double h : dz) r = std::max(r, lin.view_at(h).r_max);
+  return std::max(r, 0.0);
+}
 
 // One step t >= 1 of 001 Alg. 1. Returns S_t (known before z_t) and advances `st` to t.
 // The landmarks are observed where p-visible from S_t, in ascending index order;
@@ -54,11 +65,15 @@ inline Eigen::Matrix3d decoupled_step(const Linearization& lin, int t, FilterSta
   const Eigen::Matrix3d Mbar = ABL * st.M * ABL.transpose();                              // line 2
   const Eigen::Matrix3d Sbar = A * st.Sigma * A.transpose() + B * lin.Q * B.transpose();  // line 3
   const Eigen::Matrix3d S = Sbar + Mbar;
-  const VisibilityTest p_visible(S.topLeftCorner<2, 2>(), lin.x[t].head<2>(), lin.c, lin.profile.fov);
+  const VisibilityTest p_visible(S.topLeftCorner<2, 2>(), lin.x[t].head<2>(), lin.c, lin.view);
   Eigen::Matrix3d Sigma = Sbar;
+  const bool own_heights = !set.dz.empty();
   auto consider = [&](int i) {
-    if (i == set.skip[0] || i == set.skip[1] || !p_visible(set.landmarks[i])) return;
-    observe(lin, t, set.landmarks[i], Sigma);
+    if (i == set.skip[0] || i == set.skip[1]) return;
+    const double dz = own_heights ? set.dz[i] : lin.dz;
+    if (!(own_heights && dz != lin.dz ? p_visible(set.landmarks[i], lin.view_at(dz)) : p_visible(set.landmarks[i])))
+      return;
+    observe(lin, t, set.landmarks[i], dz, Sigma);
     if (visible) visible->push_back(i);
   };
   if (set.grid) {
@@ -69,7 +84,7 @@ inline Eigen::Matrix3d decoupled_step(const Linearization& lin, int t, FilterSta
     for (int i = 0; i < static_cast<int>(set.landmarks.size()); ++i) consider(i);
   }
   if (set.extra && p_visible(*set.extra)) {
-    observe(lin, t, *set.extra, Sigma);
+    observe(lin, t, *set.extra, lin.dz, Sigma);
     if (visible) visible->push_back(-1);
   }
   Sigma = 0.5 * (Sigma + Sigma.transpose()).eval();
@@ -89,12 +104,12 @@ struct AprioriResult {
 // t_max: the largest t with a_s <= d_max(x*_s) for all s <= t; -1 if it fails at t = 0.
 int t_max(const std::vector<double>& a, const std::vector<double>& d_max);
 
-// 001 Alg. 1 over the whole trajectory.
+// 001 Alg. 1 over the whole trajectory; `dz` as in StepLandmarks.
 AprioriResult apriori_covariances(const Linearization& lin, std::span<const Eigen::Vector2d> landmarks,
-                                  bool record_visible = false);
+                                  bool record_visible = false, std::span<const double> dz = {});
 
 // The joint recursion J_t = F_t J_{t-1} F_t' + G_t blockdiag(Q, R_t) G_t' (000 eq. 14-15, 001 eq. 20-23).
 AprioriResult apriori_covariances_joint(const Linearization& lin, std::span<const Eigen::Vector2d> landmarks,
-                                        bool record_visible = false);
+                                        bool record_visible = false, std::span<const double> dz = {});
 
 }  // namespace waymark::estimation

@@ -24,10 +24,12 @@ void lqr_gains(Linearization& lin) {
 }
 
 Linearization linearize(const model::Trajectory& traj, const model::RobotProfile& profile, model::SensorType sensor,
-                        double p_min, const std::vector<model::Region>& regions, double global_d_max) {
+                        double p_min, const std::vector<model::Region>& regions, double global_d_max, double dz) {
   Linearization lin;
   lin.profile = profile;
   lin.sensor = sensor;
+  lin.dz = dz;
+  lin.view = lin.view_at(dz);
   lin.c = confidence_scale(p_min);
   lin.x = traj.x;
   lin.u = traj.u;

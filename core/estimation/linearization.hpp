@@ -6,6 +6,7 @@
 
 #include "core/model/region.hpp"
 #include "core/model/robot_profile.hpp"
+#include "core/model/sensor.hpp"
 #include "core/model/trajectory.hpp"
 
 namespace waymark::estimation {
@@ -25,13 +26,18 @@ struct Linearization {
   std::vector<double> d_max;       // d_max(x*_t), t = 0..T
   Eigen::Matrix2d Q;
   Eigen::Matrix3d Sigma0;
+  double dz = 0.0;      // height above the sensor of a landmark without its own (0: planar)
+  model::Annulus view;  // the field of view of such a landmark
+  model::Annulus view_at(double landmark_dz) const { return model::field_of_view(sensor, profile, landmark_dz); }
   int T() const { return static_cast<int>(x.size()) - 1; }
 };
 
 // Finite-horizon LQR, backward (docs/model.md): P_T = C; L_t = -(B'PB + D)^-1 B'PA; P_{t-1} = C + A'P(A + BL).
 void lqr_gains(Linearization& lin);
 
+// `dz`: the height above the sensor of landmarks without their own (docs/model.md, Hardware sensors).
 Linearization linearize(const model::Trajectory& traj, const model::RobotProfile& profile, model::SensorType sensor,
-                        double p_min, const std::vector<model::Region>& regions, double global_d_max);
+                        double p_min, const std::vector<model::Region>& regions, double global_d_max,
+                        double dz = 0.0);
 
 }  // namespace waymark::estimation

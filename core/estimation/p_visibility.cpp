@@ -126,8 +126,29 @@ double farthest_ellipse_distance(double a, double b, double l1, double l2) {
   return std::sqrt(best);
 }
 
-VisibilityTest::VisibilityTest(const Eigen::Matrix2d& S_pos, const Eigen::Vector2d& centre, double c, double fov)
-    : S_(S_pos), centre_(centre), c_(c), fov_(fov), fov2_(fov * fov) {
+double nearest_ellipse_distance(double a, double b, double l1, double l2) {
+  const double y0 = std::abs(l1), y1 = std::abs(l2);  // the first quadrant, by symmetry
+  if (b <= 0.0) return std::hypot(std::max(0.0, y0 - a), y1);  // a segment (or a point)
+  if ((y0 / a) * (y0 / a) + (y1 / b) * (y1 / b) <= 1.0) return 0.0;
+  // The nearest point x = (a^2 y0 / (t + a^2), b^2 y1 / (t + b^2)) for the root t > 0 of
+  // F(t) = (a y0 / (t + a^2))^2 + (b y1 / (t + b^2))^2 - 1, decreasing from F(0) > 0 (Eberly 2013).
+  const double a2 = a * a, b2 = b * b;
+  auto F = [&](double t) {
+    const double u = a * y0 / (t + a2), v = b * y1 / (t + b2);
+    return u * u + v * v - 1.0;
+  };
+  double lo = 0.0, hi = std::hypot(a * y0, b * y1);
+  for (int i = 0; i < 200 && hi - lo > 1e-15 * hi; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (F(mid) > 0.0 ? lo : hi) = mid;
+  }
+  const double t = 0.5 * (lo + hi);
+  return std::hypot(y0 - a2 * y0 / (t + a2), y1 - b2 * y1 / (t + b2));
+}
+
+VisibilityTest::VisibilityTest(const Eigen::Matrix2d& S_pos, const Eigen::Vector2d& centre, double c,
+                               const model::Annulus& view)
+    : S_(S_pos), centre_(centre), c_(c), view_(view) {
   major_ = c * std::sqrt(eigenvalues_sym2(S_pos)[0]);
 }
 
@@ -147,29 +168,44 @@ void VisibilityTest::principal_axes() const {
   axes_ = true;
 }
 
-bool VisibilityTest::operator()(const Eigen::Vector2d& landmark) const {
+bool VisibilityTest::operator()(const Eigen::Vector2d& landmark, const model::Annulus& view) const {
+  const double fov = view.r_max - view.margin;
+  if (!(fov > 0.0)) return false;
   const Eigen::Vector2d rel = landmark - centre_;
   const double d2 = rel.squaredNorm();
-  if (d2 > fov2_) return false;  // the centre itself does not see it
+  if (d2 > fov * fov) return false;  // the centre itself does not see it
   const double d = std::sqrt(d2);
-  if (d + major_ <= fov_) return true;  // the whole ellipse lies within `major` of the centre
+  const double r_min = view.r_min > 0.0 ? view.r_min + view.margin : 0.0;
+  const bool near = d <= major_ + view.margin;  // may lie inside the ellipse (or within the margin of it)
+  const bool inner = r_min > 0.0 && d - major_ < r_min;
+  const bool far = d + major_ > fov;
+  if (!near && !inner && !far) return true;  // the whole ellipse lies within `major` of the centre
   if (!axes_) principal_axes();
-  // 000 IV-C: the principal-axis transform of the landmark, then the farthest point of the ellipse.
+  // 000 IV-C: the principal-axis transform of the landmark, then the nearest and farthest ellipse points.
   const double l1 = cs_ * rel.x() + sn_ * rel.y();
   const double l2 = -sn_ * rel.x() + cs_ * rel.y();
+  if (near && view.exclude_inside) {
+    // docs/model.md: inside or on the ellipse, a bearing or planar range row is undefined somewhere.
+    const bool inside = view.margin > 0.0 ? nearest_ellipse_distance(major_, minor_, l1, l2) < view.margin
+                        : minor_ > 0.0    ? (l1 / major_) * (l1 / major_) + (l2 / minor_) * (l2 / minor_) <= 1.0
+                                          : l2 == 0.0 && std::abs(l1) <= major_;
+    if (inside) return false;
+  }
+  if (inner && nearest_ellipse_distance(major_, minor_, l1, l2) < r_min) return false;
+  if (!far) return true;
   // The ellipse point straight behind the centre (seen from the landmark) is at least as far as d plus
   // the ellipse's radius in that direction: a cheap rejection before the quartic.
   if (d > 0.0 && minor_ > 0.0) {
     const double u1 = l1 / d, u2 = l2 / d;
     const double radius = 1.0 / std::sqrt(u1 * u1 / (major_ * major_) + u2 * u2 / (minor_ * minor_));
-    if (d + radius > fov_) return false;
+    if (d + radius > fov) return false;
   }
-  return farthest_ellipse_distance(major_, minor_, l1, l2) <= fov_;
+  return farthest_ellipse_distance(major_, minor_, l1, l2) <= fov;
 }
 
 bool p_visible(const Eigen::Matrix2d& S_pos, const Eigen::Vector2d& centre, const Eigen::Vector2d& landmark, double c,
-               double fov) {
-  return VisibilityTest(S_pos, centre, c, fov)(landmark);
+               const model::Annulus& view) {
+  return VisibilityTest(S_pos, centre, c, view)(landmark);
 }
 
 }  // namespace waymark::estimation

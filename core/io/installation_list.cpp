@@ -21,6 +21,7 @@ std::string quoted(const std::string& s) {
 }
 
 std::optional<double> ceiling_of(const project::Project& p) {
+  if (p.ceiling_height) return *p.ceiling_height;  // the project's setting first
   if (p.floorplan.is_object() && p.floorplan.contains("ceiling_height") && p.floorplan["ceiling_height"].is_number())
     return p.floorplan["ceiling_height"].get<double>();
   return std::nullopt;

@@ -11,6 +11,7 @@ std::string_view to_string(SensorType s) {
     case SensorType::range: return "range";
     case SensorType::bearing: return "bearing";
     case SensorType::range_bearing: return "range-bearing";
+    case SensorType::camera_marker: return "camera-marker";
   }
   return "range-bearing";
 }
@@ -19,7 +20,9 @@ SensorType sensor_from_string(std::string_view name) {
   if (name == "range") return SensorType::range;
   if (name == "bearing") return SensorType::bearing;
   if (name == "range-bearing") return SensorType::range_bearing;
-  throw Error("unknown sensor \"" + std::string(name) + "\" (expected range, bearing or range-bearing)");
+  if (name == "camera-marker") return SensorType::camera_marker;
+  throw Error("unknown sensor \"" + std::string(name) +
+              "\" (expected range, bearing, range-bearing or camera-marker)");
 }
 
 RobotProfile reference_profile() { return RobotProfile{}; }
@@ -45,6 +48,18 @@ void validate(const RobotProfile& p) {
   require(finite_positive(p.cruise_speed) && p.cruise_speed <= 20.0, "cruise_speed must be in (0, 20] m/s");
   require(finite_positive(p.max_turn_rate), "max_turn_rate must be > 0");
   require(finite_positive(p.lookahead), "lookahead must be > 0");
+  require(finite_nonnegative(p.r_min) && p.r_min < p.fov, "r_min must be >= 0 and below fov");
+  require(std::isfinite(p.sensor_height), "sensor_height must be finite");
+  require(!p.landmark_height || std::isfinite(*p.landmark_height), "landmark_height must be finite");
+  require(finite_nonnegative(p.opening_angle) && p.opening_angle < M_PI, "opening_angle must be in [0, 180) deg");
+  require(finite_nonnegative(p.marker_size), "marker_size must be >= 0");
+  require(finite_positive(p.sigma_p), "sigma_p must be > 0");
+  require(finite_positive(p.sigma_psi), "sigma_psi must be > 0");
+}
+
+double camera_visible_radius(const RobotProfile& p, double dz) {
+  if (!(p.opening_angle > 0.0)) return p.fov;
+  return dz * std::tan(0.5 * p.opening_angle) - p.marker_size / std::sqrt(2.0);
 }
 
 double ceiling_camera_fov(double ceiling_height, double camera_height, double opening_angle) {

@@ -1,18 +1,19 @@
 #pragma once
 // A robot profile: every parameter of docs/model.md's reference robot, editable.
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <string_view>
 
 namespace waymark::model {
 
-enum class SensorType { range, bearing, range_bearing };
+// The papers' planar sensors, and camera_marker: an upward camera reading square fiducials (ArUco,
+// AprilTag) that measures the marker's position in the robot frame (docs/model.md, Hardware sensors).
+enum class SensorType { range, bearing, range_bearing, camera_marker };
 
 std::string_view to_string(SensorType s);
 // Throws waymark::Error for an unknown name.
 SensorType sensor_from_string(std::string_view name);
-// Rows of one landmark's measurement (1 or 2).
-inline int measurement_rows(SensorType s) { return s == SensorType::range_bearing ? 2 : 1; }
 
 struct RobotProfile {
   std::string name = "reference";
@@ -28,6 +29,17 @@ struct RobotProfile {
   double cruise_speed = 0.5;                                 // m/s
   double max_turn_rate = 1.0;                                // rad/s, bound on |omega*| of generated trajectories
   double lookahead = 0.4;                                    // m, how far ahead the trajectory generator steers
+  // Hardware (docs/model.md, Hardware sensors). The reference values keep the papers' planar models.
+  double r_min = 0.0;                     // m, inner radius of the annulus field of view (r_max is fov)
+  double sensor_height = 0.0;             // m, h_s above the floor
+  std::optional<double> landmark_height;  // m, of landmarks without their own (else the project's ceiling)
+  double opening_angle = 0.0;             // rad, camera-marker lens; 0: the visible radius is fov
+  double marker_size = 0.0;               // m, camera-marker: the side of a fiducial
+  double sigma_p = 0.02;                  // m, camera-marker: position noise per axis
+  double sigma_psi = 0.03490658503988659;  // rad (2 deg), camera-marker: yaw noise
+  bool marker_yaw = false;                // camera-marker: the marker's yaw is measured too
+  bool paper_visibility = false;          // 000's p-visibility: no inside-the-ellipse rule (to reproduce 000)
+  std::string source;                     // where the figures come from: a datasheet, a measurement, "assumed"
   bool operator==(const RobotProfile&) const = default;
 
   Eigen::Matrix3d Sigma0() const { return sigma0.cwiseAbs2().asDiagonal(); }
@@ -44,5 +56,10 @@ void validate(const RobotProfile& p);
 
 // fov of a camera looking up at ceiling markers (docs/model.md, reference sensors).
 double ceiling_camera_fov(double ceiling_height, double camera_height, double opening_angle);
+
+// The camera-marker's visible radius of a marker dz above the camera: dz tan(alpha / 2) less the
+// marker's half diagonal, so that the whole marker is in the image (docs/model.md, Hardware sensors);
+// fov when the profile gives no opening angle. Negative: never visible.
+double camera_visible_radius(const RobotProfile& p, double dz);
 
 }  // namespace waymark::model

@@ -25,13 +25,22 @@ bool finite3(const Eigen::Vector3d& v) { return std::isfinite(v[0]) && std::isfi
 
 }  // namespace
 
-EpisodeModel make_episode_model(const estimation::Linearization& lin, std::span<const Eigen::Vector2d> landmarks) {
+EpisodeModel make_episode_model(const estimation::Linearization& lin, std::span<const Eigen::Vector2d> landmarks,
+                                std::span<const double> dz) {
   EpisodeModel m;
   m.lin = &lin;
   m.landmarks = landmarks;
+  double widest = 0.0;
+  for (size_t j = 0; j < landmarks.size(); ++j) {
+    m.dz.push_back(dz.empty() ? lin.dz : dz[j]);
+    m.views.push_back(lin.view_at(m.dz.back()));
+    // Whatever the visibility rule, a row undefined at r = 0 is never evaluated there.
+    m.singular.push_back(model::singular_at_zero(lin.sensor, m.dz.back()) ? 1 : 0);
+    widest = std::max(widest, m.views.back().r_max);
+  }
   m.Q_chol = chol_factor<2>(lin.Q);
   m.Sigma0_chol = chol_factor<3>(lin.Sigma0);
-  const double reach = lin.profile.fov + m.margin;
+  const double reach = widest + m.margin;
   m.near_begin.reserve(lin.x.size() + 1);
   for (const auto& xs : lin.x) {
     m.near_begin.push_back(static_cast<int>(m.near.size()));
@@ -47,7 +56,6 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
   const estimation::Linearization& lin = *model.lin;
   const model::RobotProfile& prof = lin.profile;
   const double dt = prof.dt;
-  const double fov2 = prof.fov * prof.fov;
   const int T = lin.T();
   EpisodeOutcome out;
 
@@ -111,10 +119,13 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
     const Eigen::Vector3d mu_bar = mu;
     auto observe = [&](int j) {
       const Eigen::Vector2d& l = model.landmarks[j];
-      const double dx = l[0] - x[0], dy = l[1] - x[1];
-      if (dx * dx + dy * dy > fov2) return;
-      const auto truth = model::measure(lin.sensor, prof, x, l);
-      const auto pred = model::measure(lin.sensor, prof, mu_bar, l);
+      const model::Annulus& view = model.views[j];
+      // True visibility: the landmark's horizontal distance from the true position (docs/model.md, Monte Carlo).
+      const double dx = l[0] - x[0], dy = l[1] - x[1], d2 = dx * dx + dy * dy;
+      if (d2 > view.r_max * view.r_max || d2 < view.r_min * view.r_min) return;
+      if (model.singular[j] && (d2 == 0.0 || (l - mu_bar.head<2>()).squaredNorm() == 0.0)) return;
+      const auto truth = model::measure(lin.sensor, prof, x, l, model.dz[j]);
+      const auto pred = model::measure(lin.sensor, prof, mu_bar, l, model.dz[j]);
       for (int row = 0; row < truth.rows; ++row) {
         const bool angle = model::row_is_angle(lin.sensor, row);
         double z = truth.z[row] + std::sqrt(truth.r[row]) * rng.normal();

@@ -138,6 +138,7 @@ std::shared_ptr<const Task> make_task(const project::Project& p) {
   task->trajectories = estimation::linearize_project(p);
   for (const auto& spec : p.trajectories) task->names.push_back(spec.name);
   task->landmarks = p.landmark_positions();
+  task->dz = p.landmark_dz();
   task->p_min = p.p_min;
   return task;
 }
@@ -156,7 +157,7 @@ Result run(std::shared_ptr<const Task> task_ptr, const Settings& settings, const
   const std::int64_t n_traj = static_cast<std::int64_t>(task.trajectories.size());
 
   std::vector<EpisodeModel> models;
-  for (const auto& lin : task.trajectories) models.push_back(make_episode_model(lin, task.landmarks));
+  for (const auto& lin : task.trajectories) models.push_back(make_episode_model(lin, task.landmarks, task.dz));
   std::vector<Tally> totals = empty_tallies(task);
   tbb::task_arena arena(threads);
 

@@ -26,6 +26,7 @@ struct Task {
   std::vector<estimation::Linearization> trajectories;
   std::vector<std::string> names;
   std::vector<Eigen::Vector2d> landmarks;
+  std::vector<double> dz;  // each landmark's height above the sensor (empty: all at the default)
   double p_min = 0.99;
 };
 

@@ -18,6 +18,8 @@ Context::Context(const project::Project& p, const Options& o)
   for (const auto& t : p.trajectories) names.push_back(t.name);
   for (auto& lin : estimation::linearize_project(target)) {
     for (double& d : lin.d_max) d *= o.target_scale;
+    lin.view.margin = o.install_tolerance;
+    fov = std::max(estimation::reach(lin), 1e-3);  // the default height's outer radius (all share it)
     trajectories.emplace_back(std::move(lin));
   }
 }

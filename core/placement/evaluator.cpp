@@ -24,9 +24,10 @@ TrajectoryEvaluator::TrajectoryEvaluator(estimation::Linearization lin) : lin_(s
   std::vector<Eigen::Vector2d> xy;
   xy.reserve(lin_.x.size());
   for (const auto& x : lin_.x) xy.push_back(x.head<2>());
-  steps_ = estimation::PointGrid(xy, lin_.profile.fov);
+  reach_ = std::max(estimation::reach(lin_), 1e-3);  // every landmark placed here is at the default height
+  steps_ = estimation::PointGrid(xy, reach_);
   // Landmarks farther than the field of view from every step are never seen: the cells need not cover them.
-  const double r = lin_.profile.fov;
+  const double r = reach_;
   area_ << xy[0].x(), xy[0].y(), xy[0].x(), xy[0].y();
   for (const auto& q : xy)
     area_ << std::min(area_[0], q.x()), std::min(area_[1], q.y()), std::max(area_[2], q.x()), std::max(area_[3], q.y());
@@ -37,7 +38,7 @@ TrajectoryEvaluator::TrajectoryEvaluator(estimation::Linearization lin) : lin_(s
 }
 
 void TrajectoryEvaluator::reset(std::span<const Eigen::Vector2d> set) {
-  set_ = estimation::PointGrid(set, lin_.profile.fov, &area_, true);
+  set_ = estimation::PointGrid(set, reach_, &area_, true);
   FilterState st = FilterState::initial(lin_);
   states_[0] = st;
   a_[0] = estimation::deviation_bound(st.Sigma, lin_.c);
@@ -128,14 +129,14 @@ void TrajectoryEvaluator::remove(int j) {
   commit({{j, -1}, nullptr});
   std::vector<Eigen::Vector2d> rest = set_.points();
   rest.erase(rest.begin() + j);
-  set_ = estimation::PointGrid(rest, lin_.profile.fov, &area_, true);
+  set_ = estimation::PointGrid(rest, reach_, &area_, true);
 }
 
 Outcome TrajectoryEvaluator::evaluate(std::span<const Eigen::Vector2d> set) const {
   FilterState st = FilterState::initial(lin_);
   const double a0 = estimation::deviation_bound(st.Sigma, lin_.c);
   if (!(a0 <= lin_.d_max[0])) return {-1, a0, lin_.d_max[0]};
-  const estimation::PointGrid grid(set, lin_.profile.fov);
+  const estimation::PointGrid grid(set, reach_);
   const estimation::StepLandmarks sl{set, &grid};
   for (int t = 1; t <= T(); ++t) {
     const Eigen::Matrix3d S = estimation::decoupled_step(lin_, t, st, sl, nullptr);

@@ -33,6 +33,9 @@ struct Options {
   double target_scale = 1.0;    // internal target a_t <= target_scale * d_max(x*_t); repair tightens it (< 1)
   std::optional<double> p_min;  // internal p_min in place of the project's (000 V-B: rerun with a larger p_min)
   std::uint64_t seed = 1;       // the random baseline
+  // m: a marker installed this far from its planned position is still seen wherever the plan counts on it
+  // (every field-of-view boundary is moved inwards by it while placing; the analysis uses the exact rule).
+  double install_tolerance = 0.005;
   GrowthFn progress;            // landmarks placed and the share of the route steps covered (fraction)
   const base::CancelToken* cancel = nullptr;
 };

@@ -9,4 +9,21 @@ std::vector<Eigen::Vector2d> Project::landmark_positions() const {
   return out;
 }
 
+std::optional<double> Project::default_landmark_height() const {
+  return robot.landmark_height ? robot.landmark_height : ceiling_height;
+}
+
+double Project::default_dz() const {
+  const auto h = default_landmark_height();
+  return h ? *h - robot.sensor_height : 0.0;
+}
+
+std::vector<double> Project::landmark_dz() const {
+  std::vector<double> out;
+  out.reserve(landmarks.size());
+  const double fallback = default_dz();
+  for (const auto& l : landmarks) out.push_back(l.height ? *l.height - robot.sensor_height : fallback);
+  return out;
+}
+
 }  // namespace waymark::project

@@ -16,7 +16,8 @@ namespace waymark::project {
 struct Landmark {
   std::string id;  // stable across edits and re-plans
   double x = 0.0, y = 0.0;
-  std::optional<double> height;  // mounting height, m
+  std::optional<double> height;  // mounting height, m (else the project's default_landmark_height)
+  std::optional<double> yaw;     // rad, the marker's orientation in the plan (square fiducials)
   bool fixed = false;            // already installed: placement keeps it
   std::string label;
   Eigen::Vector2d position() const { return {x, y}; }
@@ -37,6 +38,7 @@ struct Project {
   model::SensorType sensor = model::SensorType::range_bearing;
   double p_min = 0.99;
   double d_max = 0.5;  // m, global
+  std::optional<double> ceiling_height;  // m: ceiling markers, the camera model, glTF, installation list
   std::vector<model::TrajectorySpec> trajectories;
   std::vector<model::Region> regions;
   std::vector<Landmark> landmarks;
@@ -54,6 +56,12 @@ struct Project {
   }
 
   std::vector<Eigen::Vector2d> landmark_positions() const;
+  // The mounting height of a landmark without its own: the profile's, else the ceiling's.
+  std::optional<double> default_landmark_height() const;
+  // Heights above the sensor (docs/model.md, Hardware sensors): of a landmark without its own height, and
+  // of each landmark; 0 where no height is known (the planar models).
+  double default_dz() const;
+  std::vector<double> landmark_dz() const;
 };
 
 }  // namespace waymark::project

@@ -14,6 +14,7 @@
 #include "core/base/atomic_file.hpp"
 #include "core/base/error.hpp"
 #include "core/base/json_reader.hpp"
+#include "core/model/hardware_profiles.hpp"
 
 namespace waymark::project {
 namespace {
@@ -58,8 +59,10 @@ Eigen::Matrix<double, N, 1> read_vector(JsonReader& parent, const std::string& k
 
 model::RobotProfile read_robot(JsonReader r) {
   r.expect_object();
-  model::RobotProfile p = model::reference_profile();
-  p.name = r.string("profile", p.name);
+  // A named hardware profile gives the defaults; the file's keys override them.
+  const std::string name = r.string("profile", "reference");
+  model::RobotProfile p = model::hardware_profile(name).value_or(model::reference_profile());
+  p.name = name;
   p.dt = r.positive("dt", p.dt);
   p.sigma_v = r.nonnegative("sigma_v", p.sigma_v);
   p.sigma_omega = r.nonnegative("sigma_omega", p.sigma_omega);
@@ -72,6 +75,16 @@ model::RobotProfile read_robot(JsonReader r) {
   p.cruise_speed = r.positive("cruise_speed", p.cruise_speed);
   p.max_turn_rate = r.positive("max_turn_rate", p.max_turn_rate);
   p.lookahead = r.positive("lookahead", p.lookahead);
+  p.r_min = r.nonnegative("r_min", p.r_min);
+  if (r.has("sensor_height")) p.sensor_height = r.at("sensor_height").finite_number();
+  if (r.has("landmark_height")) p.landmark_height = r.at("landmark_height").finite_number();
+  p.opening_angle = r.nonnegative("opening_angle", p.opening_angle);
+  p.marker_size = r.nonnegative("marker_size", p.marker_size);
+  p.sigma_p = r.positive("sigma_p", p.sigma_p);
+  p.sigma_psi = r.positive("sigma_psi", p.sigma_psi);
+  p.marker_yaw = r.boolean("marker_yaw", p.marker_yaw);
+  p.paper_visibility = r.boolean("paper_visibility", p.paper_visibility);
+  p.source = r.string("source", p.source);
   try {
     model::validate(p);
   } catch (const Error& e) {
@@ -129,6 +142,7 @@ Landmark read_landmark(JsonReader r) {
   l.x = r.at("x").finite_number();
   l.y = r.at("y").finite_number();
   if (r.has("height")) l.height = r.at("height").finite_number();
+  if (r.has("yaw")) l.yaw = r.at("yaw").finite_number();
   l.fixed = r.boolean("fixed", false);
   l.label = r.string("label", "");
   return l;
@@ -190,6 +204,20 @@ LoadResult from_json(const json& j, const std::string& source) {
     }
     if (r.has("p_min")) p.p_min = r.at("p_min").probability();
     p.d_max = r.positive("d_max", p.d_max);
+    if (r.has("ceiling_height")) p.ceiling_height = r.at("ceiling_height").positive();
+    if (p.sensor == model::SensorType::camera_marker) {
+      // The camera sees a marker within a circle set by its height: without one it sees nothing.
+      const auto h = p.default_landmark_height();
+      const char* key = r.has("ceiling_height") ? "ceiling_height" : r.has("robot") ? "robot" : "sensor";
+      if (!h)
+        r.at(key).fail("the camera-marker sensor needs the markers' height: set ceiling_height (or "
+                       "robot.landmark_height)");
+      const double radius = model::camera_visible_radius(p.robot, *h - p.robot.sensor_height);
+      if (!(radius > 0.0))
+        r.at(key).fail("a marker " + std::to_string(*h - p.robot.sensor_height) +
+                       " m above the camera is never wholly in view (visible radius " + std::to_string(radius) +
+                       " m): raise the ceiling height, widen the opening angle or use smaller markers");
+    }
     if (r.has("trajectories")) {
       JsonReader ts = r.at("trajectories");
       const size_t n = ts.size();
@@ -278,9 +306,29 @@ json to_json(const Project& p) {
                 {"cruise_speed", r.cruise_speed},
                 {"max_turn_rate", r.max_turn_rate},
                 {"lookahead", r.lookahead}};
+  const model::RobotProfile ref = model::reference_profile();
+  const bool hardware = r.r_min != ref.r_min || r.sensor_height != ref.sensor_height ||
+                        r.landmark_height != ref.landmark_height || r.opening_angle != ref.opening_angle ||
+                        r.marker_size != ref.marker_size || r.sigma_p != ref.sigma_p || r.sigma_psi != ref.sigma_psi ||
+                        r.marker_yaw != ref.marker_yaw || r.paper_visibility != ref.paper_visibility ||
+                        r.source != ref.source || r.name != ref.name;
+  if (hardware) {  // written in full, so that a named profile's later defaults never change this file's meaning
+    auto& jr = j["robot"];
+    jr["r_min"] = r.r_min;
+    jr["sensor_height"] = r.sensor_height;
+    if (r.landmark_height) jr["landmark_height"] = *r.landmark_height;
+    jr["opening_angle"] = r.opening_angle;
+    jr["marker_size"] = r.marker_size;
+    jr["sigma_p"] = r.sigma_p;
+    jr["sigma_psi"] = r.sigma_psi;
+    jr["marker_yaw"] = r.marker_yaw;
+    jr["paper_visibility"] = r.paper_visibility;
+    if (!r.source.empty()) jr["source"] = r.source;
+  }
   j["sensor"] = std::string(model::to_string(p.sensor));
   j["p_min"] = p.p_min;
   j["d_max"] = p.d_max;
+  if (p.ceiling_height) j["ceiling_height"] = *p.ceiling_height;
   j["trajectories"] = json::array();
   for (const auto& t : p.trajectories) {
     json jt = {{"name", t.name}, {"closed", t.closed}};
@@ -307,6 +355,7 @@ json to_json(const Project& p) {
   for (const auto& l : p.landmarks) {
     json jl = {{"id", l.id}, {"x", l.x}, {"y", l.y}};
     if (l.height) jl["height"] = *l.height;
+    if (l.yaw) jl["yaw"] = *l.yaw;
     if (l.fixed) jl["fixed"] = true;
     if (!l.label.empty()) jl["label"] = l.label;
     j["landmarks"].push_back(jl);

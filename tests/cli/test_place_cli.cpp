@@ -17,7 +17,7 @@
 using namespace waymark;
 
 TEST(PlaceExtend, KeepsEveryMarkerAndAddsWhereTheChangedSiteFails) {
-  // The placed warehouse with a new aisle loop: `place --extend` keeps all 133 markers as they were
+  // The placed warehouse with a new aisle loop: `place --extend` keeps all 139 markers as they were
   // (position, id, fixed flag) and adds only for the new route.
   auto p = project::load_project(std::string(WAYMARK_SOURCE_DIR) + "/projects/warehouse-60x40.json").project;
   p.landmarks[0].fixed = true;  // one installed marker: its flag must survive, the others stay unfixed

@@ -155,7 +155,7 @@ TEST(Export, MarkerCodesStayForMarkersThatStay) {
 }
 
 TEST(Export, MarkerCodesAreReusedOnlyByMarkersNeverSeenTogether) {
-  // The 60 m x 40 m warehouse: 133 markers, aruco_4x4_50 has 50 codes.
+  // The 60 m x 40 m warehouse: 139 markers, aruco_4x4_50 has 50 codes.
   const auto p = project::load_project(std::string(WAYMARK_SOURCE_DIR) + "/projects/warehouse-60x40.json").project;
   const auto t = io::assign_marker_codes(p, "aruco_4x4_50");
   ASSERT_TRUE(t.reused);

@@ -53,7 +53,7 @@ TEST_P(SensorJacobian, MatchesFiniteDifferences) {
     const Eigen::Vector2d l(u(rng), u(rng));
     if ((l - x.head<2>()).norm() < 0.2) continue;
     const auto m = measure(sensor, p, x, l);
-    ASSERT_EQ(m.rows, measurement_rows(sensor));
+    ASSERT_EQ(m.rows, measurement_rows(sensor, p));
     for (int k = 0; k < 3; ++k) {
       State xp = x, xm = x;
       xp[k] += h, xm[k] -= h;
@@ -68,7 +68,68 @@ TEST_P(SensorJacobian, MatchesFiniteDifferences) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllSensors, SensorJacobian,
-                         ::testing::Values(SensorType::range, SensorType::bearing, SensorType::range_bearing));
+                         ::testing::Values(SensorType::range, SensorType::bearing, SensorType::range_bearing,
+                                           SensorType::camera_marker));
+
+// docs/model.md, Hardware sensors: slant range with a landmark dz above the sensor, and the camera-marker
+// with the marker's yaw; finite differences everywhere, straight overhead included (no singularity).
+TEST(HardwareSensorJacobian, SlantRangeAndCameraWithYawMatchFiniteDifferences) {
+  auto p = reference_profile();
+  p.marker_yaw = true;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const State x(u(rng), u(rng), u(rng));
+    const Eigen::Vector2d l = trial % 10 == 0 ? Eigen::Vector2d(x.head<2>()) : Eigen::Vector2d(u(rng), u(rng));
+    const double dz = 3.0 + 0.3 * u(rng);
+    for (SensorType sensor : {SensorType::range, SensorType::camera_marker}) {
+      const auto m = measure(sensor, p, x, l, dz);
+      ASSERT_EQ(m.rows, sensor == SensorType::range ? 1 : 3);
+      ASSERT_TRUE(m.H.allFinite() && m.z.allFinite()) << "defined straight overhead";
+      for (int k = 0; k < 3; ++k) {
+        State xp = x, xm = x;
+        xp[k] += h, xm[k] -= h;
+        const auto mp = measure(sensor, p, xp, l, dz), mm = measure(sensor, p, xm, l, dz);
+        for (int row = 0; row < m.rows; ++row) {
+          double d = mp.z[row] - mm.z[row];
+          if (row_is_angle(sensor, row)) d = wrap_angle(d);
+          EXPECT_NEAR(m.H(row, k), d / (2 * h), 1e-6) << to_string(sensor) << " row " << row << " col " << k;
+        }
+      }
+    }
+    const auto slant = measure(SensorType::range, p, x, l, dz);
+    EXPECT_NEAR(slant.z[0], std::sqrt((l - x.head<2>()).squaredNorm() + dz * dz), 1e-12);
+  }
+  // The camera's z_p is the marker in the robot frame: a marker 1 m ahead of a robot facing +y is at (1, 0).
+  const auto ahead = measure(SensorType::camera_marker, p, State(2.0, 3.0, M_PI / 2), Eigen::Vector2d(2.0, 4.0), 3.0);
+  EXPECT_NEAR(ahead.z[0], 1.0, 1e-12);
+  EXPECT_NEAR(ahead.z[1], 0.0, 1e-12);
+  EXPECT_EQ(ahead.r[0], p.sigma_p * p.sigma_p);
+  EXPECT_EQ(ahead.r[2], p.sigma_psi * p.sigma_psi);
+}
+
+TEST(HardwareSensor, TheFieldOfViewIsAnAnnulusAndTheCameraSeesByHeight) {
+  auto p = reference_profile();
+  p.r_min = 0.5;
+  auto a = field_of_view(SensorType::range_bearing, p, 0.0);
+  EXPECT_EQ(a.r_min, 0.5);
+  EXPECT_EQ(a.r_max, p.fov);
+  EXPECT_TRUE(a.exclude_inside);
+  EXPECT_FALSE(field_of_view(SensorType::range, p, 3.0).exclude_inside) << "slant range is defined overhead";
+  EXPECT_TRUE(field_of_view(SensorType::range, p, 0.0).exclude_inside) << "planar range is not";
+  EXPECT_TRUE(field_of_view(SensorType::bearing, p, 3.0).exclude_inside) << "bearing never is";
+  p.paper_visibility = true;
+  EXPECT_FALSE(field_of_view(SensorType::bearing, p, 0.0).exclude_inside) << "000's rule on request";
+  // 60 deg lens, marker 0.2 m: dz tan(30 deg) - 0.2 / sqrt(2).
+  p.opening_angle = M_PI / 3;
+  p.marker_size = 0.2;
+  const auto cam = field_of_view(SensorType::camera_marker, p, 3.6);
+  EXPECT_NEAR(cam.r_max, 3.6 * std::tan(M_PI / 6) - 0.2 / std::sqrt(2.0), 1e-12);
+  EXPECT_FALSE(cam.exclude_inside);
+  EXPECT_NEAR(field_of_view(SensorType::camera_marker, p, 1.8).r_max, 1.8 * std::tan(M_PI / 6) - 0.2 / std::sqrt(2.0),
+              1e-12)
+      << "a lower marker is seen from less far";
+}
 
 TEST(Angles, WrapIsInHalfOpenInterval) {
   EXPECT_DOUBLE_EQ(wrap_angle(M_PI), M_PI);

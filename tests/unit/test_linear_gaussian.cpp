@@ -23,7 +23,7 @@ TEST(LinearGaussian, SampleCovarianceMatchesApriori) {
   std::vector<Eigen::VectorXd> R(T + 1);
   Eigen::Matrix3d Sigma = lin.Sigma0;
   for (int t = 1; t <= T; ++t) {
-    const int rows = model::measurement_rows(lin.sensor);
+    const int rows = model::measurement_rows(lin.sensor, lin.profile);
     const int m = rows * static_cast<int>(ap.visible[t].size());
     H[t].resize(m, 3);
     R[t].resize(m);

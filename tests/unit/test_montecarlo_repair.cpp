@@ -9,6 +9,9 @@ using namespace waymark;
 
 TEST(MonteCarloRepair, RaisesBearingOnlyPlanToPMin) {
   auto p = project::load_project(std::string(WAYMARK_SOURCE_DIR) + "/projects/t2-square-bearing.json").project;
+  // 000's p-visibility lets the plan lean on landmarks inside the deviation ellipse, where the bearing
+  // linearization fails: such a plan falls short in the real loop (000 Table I), and repair must raise it.
+  p.robot.paper_visibility = true;
   jobs::RepairOptions o;
   o.validation.episodes = 200;
   o.validation.seed = 4;
@@ -18,6 +21,15 @@ TEST(MonteCarloRepair, RaisesBearingOnlyPlanToPMin) {
   const auto r = jobs::validate_and_repair(p, o);
   ASSERT_GE(r.rounds.size(), 2u) << "the plain plan should fall short (000 Table I: bearing-only below p_min)";
   EXPECT_LT(r.rounds.front().p_mc, p.p_min);
+  // docs/model.md's rule (the default) needs no repair for the same task: its plan meets p_min as placed.
+  p.robot.paper_visibility = false;
+  auto plain_options = o;
+  plain_options.on_round = {};
+  plain_options.validation.until_decided = true;
+  plain_options.validation.episodes = 20000;
+  const auto plain = jobs::validate_and_repair(p, plain_options);
+  EXPECT_TRUE(plain.reached) << plain.stop_reason;
+  EXPECT_EQ(plain.rounds.size(), 1u);
   EXPECT_TRUE(r.reached) << r.stop_reason;
   EXPECT_GE(r.validation.p_mc, p.p_min);
   EXPECT_EQ(seen.size(), r.rounds.size());

@@ -94,6 +94,78 @@ TEST(PVisibility, DecisionMatchesSamplingIncludingBoundary) {
   EXPECT_FALSE(p_visible(S, Eigen::Vector2d::Zero(), (fov - major + 1e-6) * dir, c, fov));
 }
 
+// The nearest distance to the filled ellipse, against a dense sampling of its boundary.
+TEST(PVisibility, NearestEllipseDistanceMatchesSampling) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.0, 1.0);
+  for (int trial = 0; trial < 500; ++trial) {
+    const double a = 0.01 + pos(rng), b = a * (trial % 5 == 0 ? 1.0 : pos(rng));
+    const double l1 = 3.0 * u(rng), l2 = 3.0 * u(rng);
+    const bool inside = (l1 / a) * (l1 / a) + (l2 / b) * (l2 / b) <= 1.0;
+    double best = 1e300;
+    for (int k = 0; k < 20000; ++k) {
+      const double phi = 2 * M_PI * k / 20000.0;
+      best = std::min(best, std::hypot(a * std::cos(phi) - l1, b * std::sin(phi) - l2));
+    }
+    const double d = nearest_ellipse_distance(a, b, l1, l2);
+    if (inside)
+      EXPECT_EQ(d, 0.0);
+    else
+      EXPECT_NEAR(d, best, 1e-6 + 2e-4 * a) << a << " " << b << " " << l1 << " " << l2;
+  }
+  EXPECT_NEAR(nearest_ellipse_distance(2.0, 0.0, 3.0, 0.0), 1.0, 1e-12) << "a segment";
+  EXPECT_NEAR(nearest_ellipse_distance(0.0, 0.0, 3.0, 4.0), 5.0, 1e-12) << "a point";
+}
+
+// docs/model.md, p-visibility: the annulus [r_min, r_max] from every point of the ellipse, and never a
+// landmark inside or on the ellipse for rows undefined at r = 0 (the singularity 000's rule lets in).
+TEST(PVisibility, TheAnnulusAndTheInsideRuleMatchSampling) {
+  std::mt19937_64 rng(19);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.0, 1.0);
+  const double c = confidence_scale(0.99);
+  const waymark::model::Annulus view{0.5, 2.0, true};
+  int seen = 0, excluded_inside = 0, excluded_inner = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const double s1 = 0.05 * pos(rng) + 1e-6, s2 = s1 * pos(rng);
+    const Eigen::Matrix2d S = covariance(s1, s2, M_PI * u(rng));
+    const Eigen::Vector2d centre(5 * u(rng), 5 * u(rng));
+    const double dist = trial % 3 == 0 ? 0.8 * pos(rng) : 2.6 * pos(rng);
+    const double dir = M_PI * u(rng);
+    const Eigen::Vector2d l = centre + dist * Eigen::Vector2d(std::cos(dir), std::sin(dir));
+    // Sample the filled ellipse: its boundary and centre give the extremes of the distance.
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(S);
+    double near = 1e300, far = 0.0;
+    for (int k = 0; k < 4000; ++k) {
+      const double phi = 2 * M_PI * k / 4000.0;
+      const Eigen::Vector2d q = centre + c * es.eigenvectors() *
+                                             Eigen::Vector2d(std::sqrt(es.eigenvalues()[0]) * std::cos(phi),
+                                                             std::sqrt(es.eigenvalues()[1]) * std::sin(phi));
+      near = std::min(near, (q - l).norm());
+      far = std::max(far, (q - l).norm());
+    }
+    const Eigen::Vector2d rel = es.eigenvectors().transpose() * (l - centre);
+    const bool inside = std::pow(rel[0], 2) / (c * c * es.eigenvalues()[0]) +
+                            std::pow(rel[1], 2) / (c * c * es.eigenvalues()[1]) <=
+                        1.0;
+    if (inside) near = 0.0;
+    if (std::abs(far - view.r_max) < 1e-4 || std::abs(near - view.r_min) < 1e-4) continue;
+    const bool expected = !inside && near >= view.r_min && far <= view.r_max;
+    ASSERT_EQ(p_visible(S, centre, l, c, view), expected) << "trial " << trial << " near " << near << " far " << far;
+    seen += expected;
+    excluded_inside += inside;
+    excluded_inner += !inside && near < view.r_min;
+  }
+  EXPECT_GT(seen, 300);
+  EXPECT_GT(excluded_inside, 20);
+  EXPECT_GT(excluded_inner, 100);
+  // The T4 case of the issue: a landmark 2.3e-14 m from x*_t. 000's rule counts it; ours does not.
+  const Eigen::Matrix2d S = covariance(0.004, 0.001, 0.2);
+  const Eigen::Vector2d x(3.0, 4.0), l = x + Eigen::Vector2d(2.3e-14, 0.0);
+  EXPECT_TRUE(p_visible(S, x, l, c, 2.0));
+  EXPECT_FALSE(p_visible(S, x, l, c, waymark::model::Annulus{0.0, 2.0, true}));
+  EXPECT_TRUE(p_visible(S, x, l, c, waymark::model::Annulus{0.0, 2.0, false})) << "camera: straight overhead is seen";
+}
+
 TEST(Quartic, KnownRoots) {
   double r[4];
   // (x-1)(x-2)(x+3)(x-0.5) = x^4 - 0.5x^3 - 7x^2 + 9.5x - 3

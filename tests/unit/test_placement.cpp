@@ -33,6 +33,10 @@ placement::Result place(const project::Project& p, Method m = Method::greedy, in
 
 // 000 Table I, "our approach": range, bearing, range-and-bearing for T1..T5.
 const int table1[3][5] = {{14, 12, 11, 18, 10}, {11, 9, 7, 16, 7}, {9, 8, 6, 13, 5}};
+// Ours, with docs/model.md's rule that a landmark inside the deviation ellipse is never p-visible for a
+// bearing or planar range row: bearing-only needs one more landmark on T1-T4 than with 000's rule.
+// Placed with the default 5 mm installation tolerance.
+const int counts[3][5] = {{11, 11, 8, 17, 7}, {10, 10, 8, 15, 5}, {8, 8, 6, 12, 4}};
 
 TEST(Placement, GreedyHoldsBeatsBaselinesAndTableI) {
   for (size_t s = 0; s < sensors.size(); ++s)
@@ -43,7 +47,13 @@ TEST(Placement, GreedyHoldsBeatsBaselinesAndTableI) {
       ASSERT_TRUE(r.valid) << name;
       EXPECT_TRUE(holds_from_scratch(p, r.landmarks)) << name;
       EXPECT_LE(r.placed_count, r.greedy_count) << name;
-      EXPECT_LE(r.placed_count, table1[s][k]) << name;
+      EXPECT_EQ(r.placed_count, counts[s][k]) << name << ": the counts the README reports";
+      // 000's own p-visibility rule (a landmark inside the ellipse may count) reproduces Table I or beats it.
+      auto paper = p;
+      paper.robot.paper_visibility = true;
+      placement::Options exact;
+      exact.install_tolerance = 0.0;
+      EXPECT_LE(placement::place_landmarks(paper, exact).placed_count, table1[s][k]) << name << " with 000's rule";
       for (Method m : {Method::on_trajectory, Method::on_grid, Method::random}) {
         const auto b = place(p, m);
         if (!b.valid) continue;  // a dash in Table I
