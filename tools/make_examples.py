@@ -59,5 +59,22 @@ def main():
             path = OUT / f"{key}-{shape}-{sensor}.json"
             path.write_text(json.dumps(doc, indent=2) + "\n")
             print(path)
+        if key in ("t1", "t5"):
+            # The same task for an upward camera reading AprilTags on a 4 m ceiling (docs/model.md, Hardware
+            # sensors): the profile brings the lens, the marker size and the camera noise.
+            motion = {k: v for k, v in (robot or {}).items() if k in ("sigma_v", "sigma_omega")}
+            doc = {
+                "format": "waymark-project", "version": 1,
+                "name": f"{title} (ceiling camera)",
+                "description": f"000 Fig. 2-3 task {key.upper()} in a 15 m x 15 m hall, an upward camera reading "
+                               "AprilTag 36h11 markers on a 4 m ceiling",
+                "bounds": [0, 0, 15, 15],
+                "robot": dict({"profile": "ceiling-camera-apriltag"}, **motion),
+                "sensor": "camera-marker", "p_min": 0.99, "d_max": 0.5, "ceiling_height": 4.0,
+                "trajectories": trajectories, "regions": regions, "landmarks": [],
+            }
+            path = OUT / f"{key}-{shape}-camera-marker.json"
+            path.write_text(json.dumps(doc, indent=2) + "\n")
+            print(path)
 
 main()

@@ -12,7 +12,10 @@ done
 python3 tools/make_warehouse.py --size 60x40 --aisles 8 -o projects/warehouse-60x40.json 2>/dev/null
 python3 tools/make_warehouse.py --size 240x160 --aisles 28 --blocks 2 --docks 12 \
   -o projects/distribution-centre-240x160.json 2>/dev/null
-for f in projects/warehouse-60x40.json projects/distribution-centre-240x160.json; do
+# The small warehouse with UWB anchors: slant range to anchors 3.5 m up (the uwb-anchors profile).
+python3 tools/make_warehouse.py --size 60x40 --aisles 8 --sensor range --profile uwb-anchors --ceiling 8 \
+  --name "Warehouse 60 m x 40 m (UWB anchors)" -o projects/warehouse-60x40-uwb.json 2>/dev/null
+for f in projects/warehouse-60x40.json projects/distribution-centre-240x160.json projects/warehouse-60x40-uwb.json; do
   summary=$("$waymark" place "$f" -o "$f" --threads 1 2>/dev/null)
   echo "$f: ${summary%%$'\n'*}"
 done

@@ -15,7 +15,7 @@ for f in projects/t[1-5]-*.json; do
   name=$(basename "$f" .json)
   task=${name%%-*}
   sensor=${name##*-}
-  case "$name" in *range-bearing) sensor=range-bearing ;; esac
+  case "$name" in *range-bearing) sensor=range-bearing ;; *camera-marker) sensor=camera-marker ;; esac
   "$waymark" validate "$f" --episodes 1000 --seed 1 --json "$scratch/v.json" >/dev/null || true
   read -r pmc lo hi prun rlo rhi < <(python3 -c 'import json,sys; j=json.load(open(sys.argv[1]));
 print(j["p_mc"], *j["interval"], j["p_run"], *j["p_run_interval"])' "$scratch/v.json")

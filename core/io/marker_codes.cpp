@@ -69,12 +69,12 @@ std::vector<std::vector<int>> seen_together(const project::Project& p) {
     double margin = 0.0;
     for (const auto& ta : analysis.trajectories)
       for (size_t t = 0; t < ta.apriori.a.size(); ++t) margin = std::max({margin, ta.apriori.a[t], ta.lin.d_max[t]});
-    const estimation::PointGrid grid(p.landmark_positions(), p.robot.fov + margin);
+    const estimation::PointGrid grid(p.landmark_positions(), p.view().r_max + margin);
     std::vector<int> near, seen, last;
     for (const auto& ta : analysis.trajectories)
       for (size_t t = 0; t < ta.lin.x.size(); ++t) {
         // Visible from some point of the ellipse: within fov of it, so within fov + its major semi-axis.
-        const double r = p.robot.fov + std::max(ta.apriori.a[t], ta.lin.d_max[t]);
+        const double r = p.view().r_max + std::max(ta.apriori.a[t], ta.lin.d_max[t]);
         const Eigen::Vector2d x = ta.lin.x[t].head<2>();
         grid.near(x, near);
         seen.clear();

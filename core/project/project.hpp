@@ -8,6 +8,7 @@
 #include "core/formation/formation_json.hpp"
 #include "core/model/region.hpp"
 #include "core/model/robot_profile.hpp"
+#include "core/model/sensor.hpp"
 #include "core/model/trajectory.hpp"
 #include "core/project/montecarlo_section.hpp"
 
@@ -62,6 +63,8 @@ struct Project {
   // of each landmark; 0 where no height is known (the planar models).
   double default_dz() const;
   std::vector<double> landmark_dz() const;
+  // The field of view of a landmark at the default height (its r_max: how far the sensor reaches).
+  model::Annulus view() const { return model::field_of_view(sensor, robot, default_dz()); }
 };
 
 }  // namespace waymark::project

@@ -78,7 +78,9 @@ std::vector<Entry> entries(const SceneInput& in, const LayerSet& layers, const B
   std::vector<Entry> e;
   if (layers.has(LayerId::title)) {
     e.push_back({p.name.empty() ? std::string("(unnamed project)") : p.name, 18.0f});
-    e.push_back({"sensor " + std::string(model::to_string(p.sensor)) + ", fov " + format("%.2g m", p.robot.fov)});
+    e.push_back({"sensor " + std::string(model::to_string(p.sensor)) + ", fov " +
+                 (p.robot.r_min > 0.0 ? format("%.2g", p.robot.r_min) + "-" : std::string()) +
+                 format("%.2g m", p.view().r_max)});
     std::string guarantee = "p_min " + format("%.4g", p.p_min) + ", d_max " + format("%.2f m", p.d_max);
     if (!p.regions.empty()) guarantee += " (regions own)";
     e.push_back({guarantee});
@@ -126,7 +128,7 @@ std::vector<Entry> entries(const SceneInput& in, const LayerSet& layers, const B
   if (layers.has(LayerId::failures) && in.analysis && !in.analysis->guarantee_holds())
     add("a_t > d_max (fails)", line_symbol(with_alpha(failure_color, 110), 8.0f));
   if (layers.has(LayerId::fov) && !p.landmarks.empty())
-    add("field of view " + format("%.2g m", p.robot.fov),
+    add("field of view " + format("%.2g m", p.view().r_max),
         marker_symbol(MarkerShape::circle, with_alpha(fov_color, 14), with_alpha(fov_color, 130), 18.0f));
   if (layers.has(LayerId::formation) && in.formation) {
     add("robot", marker_symbol(MarkerShape::circle, robot_color, none, 14.0f));

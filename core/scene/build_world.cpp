@@ -171,7 +171,7 @@ void build_regions(const Ctx& c, Layer& out) {
 }
 
 void build_fov(const Ctx& c, Layer& out) {
-  const double r = c.in.project->robot.fov;
+  const double r = c.in.project->view().r_max;
   for (const auto& l : c.in.project->landmarks) {
     Circle ci;
     ci.centre = l.position();

@@ -10,7 +10,9 @@
 #include <random>
 #include <thread>
 
+#include "core/estimation/analysis.hpp"
 #include "core/estimation/apriori.hpp"
+#include "core/model/hardware_profiles.hpp"
 #include "core/montecarlo/montecarlo.hpp"
 #include "core/montecarlo/rng.hpp"
 #include "support/random_tasks.hpp"
@@ -462,4 +464,61 @@ TEST(MonteCarlo, ReadsAndWritesTheGuarantee) {
               std::string::npos)
         << e.what();
   }
+}
+
+// docs/model.md, Hardware sensors: the camera-marker is defined straight overhead, so markers right on
+// the path are seen both a priori and in the real loop; a bearing sensor counts none of them a priori
+// (inside the ellipse) and never measures one from exactly overhead.
+TEST(MonteCarlo, ACameraSeesMarkersStraightOverhead) {
+  project::Project p;
+  p.robot = *model::hardware_profile("ceiling-camera-apriltag");
+  p.sensor = model::SensorType::camera_marker;
+  p.ceiling_height = 4.0;
+  model::TrajectorySpec spec;
+  spec.name = "aisle";
+  spec.waypoints = {{{1.0, 5.0}, 0.0}, {{13.0, 5.0}, 0.0}};
+  p.trajectories = {spec};
+  for (int i = 0; i < 9; ++i) p.landmarks.push_back({"L" + std::to_string(i + 1), 1.5 + 1.5 * i, 5.0});
+  // The step nearest each marker: the marker lies inside that step's deviation ellipse.
+  auto nearest_step = [](const estimation::TrajectoryAnalysis& ta, const Eigen::Vector2d& l) {
+    int best = 0;
+    for (int t = 0; t <= ta.lin.T(); ++t)
+      if ((ta.lin.x[t].head<2>() - l).norm() < (ta.lin.x[best].head<2>() - l).norm()) best = t;
+    return best;
+  };
+  auto seen_overhead = [&](const estimation::ProjectAnalysis& a) {
+    int n = 0;
+    for (size_t i = 0; i < p.landmarks.size(); ++i) {
+      const auto& ta = a.trajectories[0];
+      const auto& v = ta.apriori.visible[nearest_step(ta, p.landmarks[i].position())];
+      n += std::count(v.begin(), v.end(), static_cast<int>(i)) > 0;
+    }
+    return n;
+  };
+  const auto a = estimation::analyze(p);
+  ASSERT_EQ(a.trajectories.size(), 1u);
+  EXPECT_EQ(seen_overhead(a), 9) << "the camera sees every marker from right below it";
+  EXPECT_TRUE(a.guarantee_holds());
+  montecarlo::Settings s;
+  s.episodes = 300;
+  const auto r = montecarlo::validate(p, s);
+  EXPECT_EQ(r.diverged, 0);
+  EXPECT_GE(r.p_mc, 0.99);
+  EXPECT_TRUE(std::isfinite(r.interval.lo));
+  // The same markers for a bearing sensor: none counts at a step whose ellipse holds it, so most are
+  // lost from right below (the first, passed while the ellipse is still a few cm, may lie outside it).
+  p.robot = model::reference_profile();
+  p.sensor = model::SensorType::bearing;
+  const auto b = estimation::analyze(p);
+  EXPECT_LE(seen_overhead(b), 1);
+  const auto& tb = b.trajectories[0];
+  const double c = tb.lin.c;
+  for (int t = 0; t <= tb.lin.T(); ++t)
+    for (int i : tb.apriori.visible[t]) {
+      const Eigen::Vector2d d = p.landmarks[i].position() - tb.lin.x[t].head<2>();
+      const Eigen::Matrix2d S = tb.apriori.S[t].topLeftCorner<2, 2>();
+      ASSERT_GT(d.dot(S.ldlt().solve(d)), c * c) << "landmark " << i << " counted inside the ellipse at t " << t;
+    }
+  const auto rb = montecarlo::validate(p, s);
+  EXPECT_TRUE(std::isfinite(rb.p_mc));
 }

@@ -195,3 +195,51 @@ TEST(ProjectFile, UnknownKeysWarnNotDropSilently) {
 }
 
 }  // namespace
+
+// Hardware profiles (docs/model.md, Hardware sensors): a named profile gives its figures, the file's keys
+// override them, everything round-trips, and a camera without a height to look at is refused by name.
+TEST(ProjectFile, HardwareProfilesHeightsAndTheCamera) {
+  auto j = minimal();
+  j["robot"] = {{"profile", "uwb-anchors"}, {"sigma_r", 0.2}};
+  j["sensor"] = "range";
+  j["ceiling_height"] = 9.0;
+  j["landmarks"] = json::array({{{"id", "A1"}, {"x", 1.0}, {"y", 2.0}, {"height", 4.0}, {"yaw", 0.5}}});
+  const auto p = from_json(j, "u.json").project;
+  EXPECT_EQ(p.robot.name, "uwb-anchors");
+  EXPECT_EQ(p.robot.fov, 25.0) << "from the profile";
+  EXPECT_EQ(p.robot.sigma_r, 0.2) << "the file overrides the profile";
+  EXPECT_EQ(p.robot.landmark_height, 3.5);
+  EXPECT_FALSE(p.robot.source.empty());
+  EXPECT_EQ(p.ceiling_height, 9.0);
+  EXPECT_EQ(p.landmarks[0].yaw, 0.5);
+  EXPECT_EQ(p.landmark_dz(), std::vector<double>{4.0 - 0.5});
+  EXPECT_EQ(p.default_dz(), 3.5 - 0.5) << "the profile's mounting height before the ceiling";
+  const auto back = from_json(to_json(p), "u.json").project;
+  EXPECT_EQ(back.robot, p.robot);
+  EXPECT_EQ(back.ceiling_height, p.ceiling_height);
+  EXPECT_EQ(back.landmarks, p.landmarks);
+  EXPECT_FALSE(to_json(from_json(minimal(), "m").project)["robot"].contains("r_min"))
+      << "a reference project is written as before";
+
+  auto cam = minimal();
+  cam["robot"] = {{"profile", "ceiling-camera-apriltag"}};
+  cam["sensor"] = "camera-marker";
+  try {
+    from_json(cam, "c.json");
+    FAIL() << "a camera with no ceiling height";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("c.json: /robot: the camera-marker sensor needs the markers' height"),
+              std::string::npos)
+        << e.what();
+  }
+  cam["ceiling_height"] = 0.5;  // below the camera
+  try {
+    from_json(cam, "c.json");
+    FAIL() << "a ceiling below the camera";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("c.json: /ceiling_height: a marker"), std::string::npos) << e.what();
+  }
+  cam["ceiling_height"] = 4.0;
+  const auto c = from_json(cam, "c.json").project;
+  EXPECT_NEAR(c.view().r_max, 3.6 * std::tan(M_PI / 6) - 0.2 / std::sqrt(2.0), 1e-12);
+}

@@ -43,6 +43,40 @@ INSTANTIATE_TEST_SUITE_P(AllSensors, Recursions,
                          ::testing::Values(model::SensorType::range, model::SensorType::bearing,
                                            model::SensorType::range_bearing));
 
+// The hardware sensors (docs/model.md): slant range and the camera-marker with its yaw, landmarks at their
+// own heights, an annulus with r_min; the two recursions must still agree step by step.
+TEST(Recursions, HardwareSensorsAgreeWithTheirOwnHeights) {
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> length(25.0, 200.0), height(2.5, 4.5);
+  double worst = 0.0;
+  long visible_total = 0;
+  for (model::SensorType sensor : {model::SensorType::range, model::SensorType::camera_marker}) {
+    auto profile = model::reference_profile();
+    profile.sensor_height = 0.4;
+    profile.r_min = sensor == model::SensorType::range ? 0.5 : 0.0;
+    profile.opening_angle = sensor == model::SensorType::camera_marker ? 1.2 : 0.0;
+    profile.marker_size = 0.15;
+    profile.marker_yaw = true;
+    for (int k = 0; k < 20; ++k) {
+      const auto traj = model::generate_trajectory(test_support::random_spec(rng, length(rng)), profile);
+      const auto lin = estimation::linearize(traj, profile, sensor, 0.99, {}, 0.5, 3.6);
+      const auto landmarks = test_support::random_landmarks(rng, 20);
+      std::vector<double> dz;
+      for (size_t i = 0; i < landmarks.size(); ++i) dz.push_back(height(rng) - profile.sensor_height);
+      const auto d = estimation::apriori_covariances(lin, landmarks, true, dz);
+      const auto j = estimation::apriori_covariances_joint(lin, landmarks, true, dz);
+      for (size_t t = 0; t < d.S.size(); ++t) {
+        worst = std::max(worst, relative_difference(d.S[t], j.S[t]));
+        ASSERT_EQ(d.visible[t], j.visible[t]) << "t " << t;
+        visible_total += static_cast<long>(d.visible[t].size());
+      }
+      EXPECT_EQ(d.t_max, j.t_max);
+    }
+  }
+  EXPECT_LE(worst, 1e-9);
+  EXPECT_GT(visible_total, 1000);
+}
+
 TEST(Recursions, NoLandmarksIsOpenLoopPropagation) {
   // Without observations the estimate never moves (M_t = 0), so S_t = A S_{t-1} A' + V Q V'.
   std::mt19937_64 rng(5);

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "core/base/error.hpp"
+#include "core/model/hardware_profiles.hpp"
 #include "core/model/robot_profile.hpp"
 #include "ui/panels/panels.hpp"
 
@@ -19,6 +20,9 @@ void apply(editor::EditorState& s, const project::Project& next, const char* wha
     model::validate(next.robot);
     if (!(next.p_min > 0.0 && next.p_min < 1.0)) throw Error("p_min must lie in (0, 1)");
     if (!(next.d_max > 0.0)) throw Error("d_max must be positive");
+    if (next.sensor == model::SensorType::camera_marker && !(next.view().r_max > 0.0))
+      throw Error("the camera sees no marker whole: set the ceiling height above the camera, widen the opening "
+                  "angle or use smaller markers");
     s.profile_error.clear();
     s.doc.edit(
         what, [&](project::Project& p) { p = next; }, std::string("profile:") + what);
@@ -67,13 +71,79 @@ void montecarlo_choices(editor::EditorState& s, project::Project next) {
 
 }  // namespace
 
+// The named hardware profiles (core/model/hardware_profiles): picking one sets the sensor, every figure
+// of the profile and, for a camera, the ceiling it was sized for (kept if the project has one).
+void hardware_picker(editor::EditorState& s, project::Project next) {
+  const auto& all = model::hardware_profiles();
+  int current = -1;
+  for (size_t i = 0; i < all.size(); ++i)
+    if (all[i].profile.name == next.robot.name) current = static_cast<int>(i);
+  const std::string preview = current >= 0 ? all[current].title : next.robot.name + " (custom)";
+  if (ImGui::BeginCombo("hardware", preview.c_str())) {
+    for (size_t i = 0; i < all.size(); ++i)
+      if (ImGui::Selectable(all[i].title.c_str(), static_cast<int>(i) == current)) {
+        next.robot = all[i].profile;
+        next.sensor = all[i].sensor;
+        if (!next.ceiling_height) next.ceiling_height = all[i].ceiling_height;
+        apply(s, next, "hardware profile");
+        s.doc.end_merge();
+      }
+    ImGui::EndCombo();
+  }
+  if (!next.robot.source.empty()) {
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextDisabled("figures: %s", next.robot.source.c_str());
+    ImGui::PopTextWrapPos();
+  }
+}
+
+// A height that may be unset: a checkbox beside the number.
+bool optional_field(const char* label, std::optional<double>& v, double fallback) {
+  bool on = v.has_value();
+  double shown = v.value_or(fallback);
+  ImGui::PushID(label);
+  bool changed = ImGui::Checkbox("##on", &on);
+  ImGui::SameLine();
+  if (!on) ImGui::BeginDisabled();
+  changed |= ImGui::InputDouble(label, &shown, 0, 0, "%.2f");
+  if (!on) ImGui::EndDisabled();
+  ImGui::PopID();
+  if (changed) v = on ? std::optional<double>(shown) : std::nullopt;
+  return changed;
+}
+
+void hardware_fields(editor::EditorState& s, project::Project& next) {
+  auto& r = next.robot;
+  if (optional_field("ceiling height m", next.ceiling_height, 4.0)) apply(s, next, "ceiling height");
+  if (field("sensor height m", r.sensor_height, "%.2f")) apply(s, next, "sensor height");
+  if (optional_field("landmark height m", r.landmark_height, next.ceiling_height.value_or(3.5)))
+    apply(s, next, "landmark height");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Markers without their own height; off: the ceiling height.");
+  if (field("r_min m", r.r_min, "%.2f")) apply(s, next, "r_min");
+  if (next.sensor == model::SensorType::camera_marker) {
+    if (field("opening angle deg", r.opening_angle, "%.1f", deg)) apply(s, next, "opening angle");
+    if (field("marker size m", r.marker_size, "%.3f")) apply(s, next, "marker size");
+    if (field("sigma_p m", r.sigma_p, "%.4f")) apply(s, next, "sigma_p");
+    if (ImGui::Checkbox("marker yaw measured", &r.marker_yaw)) apply(s, next, "marker yaw");
+    if (r.marker_yaw && field("sigma_psi deg", r.sigma_psi, "%.2f", deg)) apply(s, next, "sigma_psi");
+    const double radius = next.view().r_max;
+    ImGui::TextDisabled(radius > 0.0 ? "visible radius at the default height: %.2f m" : "markers never wholly in view",
+                        radius);
+  }
+  if (ImGui::Checkbox("000's p-visibility (reproduce Table I)", &r.paper_visibility)) apply(s, next, "visibility rule");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Off (docs/model.md): a landmark inside the deviation ellipse never counts for a bearing or\n"
+                      "planar range row, where their linearization fails. On: 000's rule, which counts it.");
+}
+
 void draw_robot_profile(editor::EditorState& s) {
   project::Project next = s.doc.project();
   auto& r = next.robot;
   ImGui::PushItemWidth(-150 * s.ui_scale);
-  const char* sensors[] = {"range", "bearing", "range_bearing"};
+  hardware_picker(s, next);
+  const char* sensors[] = {"range", "bearing", "range_bearing", "camera-marker"};
   int sensor = static_cast<int>(next.sensor);
-  if (ImGui::Combo("Sensor", &sensor, sensors, 3)) {
+  if (ImGui::Combo("Sensor", &sensor, sensors, 4)) {
     next.sensor = static_cast<model::SensorType>(sensor);
     apply(s, next, "Sensor");
   }
@@ -83,25 +153,15 @@ void draw_robot_profile(editor::EditorState& s) {
   ImGui::Separator();
   if (field("sigma_v m/s", r.sigma_v, "%.4f")) apply(s, next, "sigma_v");
   if (field("sigma_omega rad/s", r.sigma_omega, "%.4f")) apply(s, next, "sigma_omega");
-  if (field("sigma_r m", r.sigma_r, "%.4f")) apply(s, next, "sigma_r");
-  if (field("sigma_b deg", r.sigma_b, "%.3f", deg)) apply(s, next, "sigma_b");
-  if (field("fov m", r.fov, "%.3f")) apply(s, next, "fov");
+  if (next.sensor != model::SensorType::camera_marker) {
+    if (field("sigma_r m", r.sigma_r, "%.4f")) apply(s, next, "sigma_r");
+    if (field("sigma_b deg", r.sigma_b, "%.3f", deg)) apply(s, next, "sigma_b");
+    if (field("fov m (r_max)", r.fov, "%.3f")) apply(s, next, "fov");
+  }
   if (field("cruise speed m/s", r.cruise_speed, "%.3f")) apply(s, next, "cruise speed");
   if (field("dt s", r.dt, "%.3f")) apply(s, next, "dt");
   ImGui::Separator();
-  ImGui::TextDisabled("fov of a camera looking up at the ceiling");
-  ImGui::InputDouble("ceiling height m", &s.ceiling_height, 0, 0, "%.2f");
-  ImGui::InputDouble("camera height m", &s.camera_height, 0, 0, "%.2f");
-  ImGui::InputDouble("opening angle deg", &s.opening_angle_deg, 0, 0, "%.1f");
-  if (ImGui::Button("Set fov from the camera")) {
-    try {
-      r.fov = model::ceiling_camera_fov(s.ceiling_height, s.camera_height, s.opening_angle_deg * deg);
-      apply(s, next, "fov");
-      s.doc.end_merge();
-    } catch (const std::exception& e) {
-      s.profile_error = e.what();
-    }
-  }
+  hardware_fields(s, next);
   if (!s.profile_error.empty()) ImGui::TextColored(ImVec4(0.85f, 0.1f, 0.1f, 1), "%s", s.profile_error.c_str());
   ImGui::PopItemWidth();
 }

@@ -92,7 +92,6 @@ struct EditorState {
   std::optional<Eigen::Vector2d> locate;
   // Robot profile panel: the last rejected value's reason, and the ceiling camera's geometry.
   std::string profile_error;
-  double ceiling_height = 4.0, camera_height = 0.5, opening_angle_deg = 60.0;
   int plot_trajectory = 0;
 };
 
