@@ -64,7 +64,8 @@ AprioriResult apriori_covariances_joint(const Linearization& lin, std::span<cons
     MatrixXd H(m, 3);
     Eigen::VectorXd Rdiag(m);
     for (size_t k = 0; k < vis.size(); ++k) {
-      const auto meas = model::measurement_jacobian(lin.sensor, lin.profile, lin.x[t], landmarks[vis[k]], dz_of(vis[k]));
+      const auto meas =
+          model::measurement_jacobian(lin.sensor, lin.profile, lin.x[t], landmarks[vis[k]], dz_of(vis[k]));
       H.middleRows(rows * k, rows) = meas.H.topRows(rows);
       Rdiag.segment(rows * k, rows) = meas.r.head(rows);
     }

@@ -37,7 +37,6 @@ void lqr_gains(Linearization& lin);
 
 // `dz`: the height above the sensor of landmarks without their own (docs/model.md, Hardware sensors).
 Linearization linearize(const model::Trajectory& traj, const model::RobotProfile& profile, model::SensorType sensor,
-                        double p_min, const std::vector<model::Region>& regions, double global_d_max,
-                        double dz = 0.0);
+                        double p_min, const std::vector<model::Region>& regions, double global_d_max, double dz = 0.0);
 
 }  // namespace waymark::estimation

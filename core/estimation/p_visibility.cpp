@@ -127,7 +127,7 @@ double farthest_ellipse_distance(double a, double b, double l1, double l2) {
 }
 
 double nearest_ellipse_distance(double a, double b, double l1, double l2) {
-  const double y0 = std::abs(l1), y1 = std::abs(l2);  // the first quadrant, by symmetry
+  const double y0 = std::abs(l1), y1 = std::abs(l2);           // the first quadrant, by symmetry
   if (b <= 0.0) return std::hypot(std::max(0.0, y0 - a), y1);  // a segment (or a point)
   if ((y0 / a) * (y0 / a) + (y1 / b) * (y1 / b) <= 1.0) return 0.0;
   // The nearest point x = (a^2 y0 / (t + a^2), b^2 y1 / (t + b^2)) for the root t > 0 of

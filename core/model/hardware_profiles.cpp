@@ -33,14 +33,15 @@ HardwareProfile ceiling_camera(const char* name, const char* title, double marke
 HardwareProfile nav350() {
   RobotProfile p = reference_profile();
   p.name = "sick-nav350";
-  p.r_min = 0.5;             // SICK NAV350 operating instructions: reflectors from 0.5 m
-  p.fov = 30.0;              // assumed planning figure, well inside the datasheet's reflector range
-  p.sigma_r = 0.015;         // assumed from the datasheet's systematic error class
-  p.sigma_b = 0.1 * deg;     // assumed
-  p.sensor_height = 2.0;     // reflectors are mounted in the scanner's plane (walls, posts): dz = 0
+  p.r_min = 0.5;          // SICK NAV350 operating instructions: reflectors from 0.5 m
+  p.fov = 30.0;           // assumed planning figure, well inside the datasheet's reflector range
+  p.sigma_r = 0.015;      // assumed from the datasheet's systematic error class
+  p.sigma_b = 0.1 * deg;  // assumed
+  p.sensor_height = 2.0;  // reflectors are mounted in the scanner's plane (walls, posts): dz = 0
   p.landmark_height = 2.0;
-  p.source = "SICK NAV350 operating instructions (reflectors from 0.5 m); 30 m range, sigma_r 15 mm, sigma_b 0.1 "
-             "deg and the 2.0 m scan plane assumed";
+  p.source =
+      "SICK NAV350 operating instructions (reflectors from 0.5 m); 30 m range, sigma_r 15 mm, sigma_b 0.1 "
+      "deg and the 2.0 m scan plane assumed";
   return {p, SensorType::range_bearing, "SICK NAV350 reflectors (range-bearing, 0.5-30 m)", std::nullopt};
 }
 
@@ -51,8 +52,9 @@ HardwareProfile uwb() {
   p.sigma_r = 0.10;         // assumed: two-way ranging, line of sight
   p.sensor_height = 0.5;    // assumed: the tag on the robot
   p.landmark_height = 3.5;  // anchors are mounted 3-4 m high (docs/model.md)
-  p.source = "docs/model.md: anchors 3-4 m high, 25-30 m planning range; sigma_r 0.10 m and the tag at 0.5 m "
-             "assumed";
+  p.source =
+      "docs/model.md: anchors 3-4 m high, 25-30 m planning range; sigma_r 0.10 m and the tag at 0.5 m "
+      "assumed";
   return {p, SensorType::range, "UWB anchors (slant range, 25 m)", std::nullopt};
 }
 

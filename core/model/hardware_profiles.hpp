@@ -11,9 +11,9 @@
 namespace waymark::model {
 
 struct HardwareProfile {
-  RobotProfile profile;  // profile.name is the key, profile.source says where the figures come from
-  SensorType sensor;     // the sensor this hardware is (the project's "sensor")
-  std::string title;     // for menus
+  RobotProfile profile;                  // profile.name is the key, profile.source says where the figures come from
+  SensorType sensor;                     // the sensor this hardware is (the project's "sensor")
+  std::string title;                     // for menus
   std::optional<double> ceiling_height;  // m, the hall this profile was sized for (camera profiles)
 };
 

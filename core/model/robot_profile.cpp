@@ -21,8 +21,7 @@ SensorType sensor_from_string(std::string_view name) {
   if (name == "bearing") return SensorType::bearing;
   if (name == "range-bearing") return SensorType::range_bearing;
   if (name == "camera-marker") return SensorType::camera_marker;
-  throw Error("unknown sensor \"" + std::string(name) +
-              "\" (expected range, bearing, range-bearing or camera-marker)");
+  throw Error("unknown sensor \"" + std::string(name) + "\" (expected range, bearing, range-bearing or camera-marker)");
 }
 
 RobotProfile reference_profile() { return RobotProfile{}; }

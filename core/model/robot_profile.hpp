@@ -30,16 +30,16 @@ struct RobotProfile {
   double max_turn_rate = 1.0;                                // rad/s, bound on |omega*| of generated trajectories
   double lookahead = 0.4;                                    // m, how far ahead the trajectory generator steers
   // Hardware (docs/model.md, Hardware sensors). The reference values keep the papers' planar models.
-  double r_min = 0.0;                     // m, inner radius of the annulus field of view (r_max is fov)
-  double sensor_height = 0.0;             // m, h_s above the floor
-  std::optional<double> landmark_height;  // m, of landmarks without their own (else the project's ceiling)
-  double opening_angle = 0.0;             // rad, camera-marker lens; 0: the visible radius is fov
-  double marker_size = 0.0;               // m, camera-marker: the side of a fiducial
-  double sigma_p = 0.02;                  // m, camera-marker: position noise per axis
+  double r_min = 0.0;                      // m, inner radius of the annulus field of view (r_max is fov)
+  double sensor_height = 0.0;              // m, h_s above the floor
+  std::optional<double> landmark_height;   // m, of landmarks without their own (else the project's ceiling)
+  double opening_angle = 0.0;              // rad, camera-marker lens; 0: the visible radius is fov
+  double marker_size = 0.0;                // m, camera-marker: the side of a fiducial
+  double sigma_p = 0.02;                   // m, camera-marker: position noise per axis
   double sigma_psi = 0.03490658503988659;  // rad (2 deg), camera-marker: yaw noise
-  bool marker_yaw = false;                // camera-marker: the marker's yaw is measured too
-  bool paper_visibility = false;          // 000's p-visibility: no inside-the-ellipse rule (to reproduce 000)
-  std::string source;                     // where the figures come from: a datasheet, a measurement, "assumed"
+  bool marker_yaw = false;                 // camera-marker: the marker's yaw is measured too
+  bool paper_visibility = false;           // 000's p-visibility: no inside-the-ellipse rule (to reproduce 000)
+  std::string source;                      // where the figures come from: a datasheet, a measurement, "assumed"
   bool operator==(const RobotProfile&) const = default;
 
   Eigen::Matrix3d Sigma0() const { return sigma0.cwiseAbs2().asDiagonal(); }

@@ -18,9 +18,9 @@ namespace waymark::montecarlo {
 struct EpisodeModel {
   const estimation::Linearization* lin = nullptr;
   std::span<const Eigen::Vector2d> landmarks;
-  std::vector<double> dz;               // per landmark, its height above the sensor
-  std::vector<model::Annulus> views;    // per landmark, its field of view
-  std::vector<char> singular;           // per landmark: a row undefined straight overhead
+  std::vector<double> dz;                                 // per landmark, its height above the sensor
+  std::vector<model::Annulus> views;                      // per landmark, its field of view
+  std::vector<char> singular;                             // per landmark: a row undefined straight overhead
   Eigen::Matrix2d Q_chol = Eigen::Matrix2d::Zero();       // Q = Q_chol Q_chol'
   Eigen::Matrix3d Sigma0_chol = Eigen::Matrix3d::Zero();  // Sigma_0 likewise
   double margin = 1.0;                                    // m

@@ -61,7 +61,7 @@ class TrajectoryEvaluator {
   void commit(const Change& change);
 
   estimation::Linearization lin_;
-  double reach_ = 0.0;  // the radius of the grids: the field of view's outer radius
+  double reach_ = 0.0;                           // the radius of the grids: the field of view's outer radius
   estimation::PointGrid steps_;                  // x*_0..x*_T, radius fov
   Eigen::Vector4d area_;                         // the steps' box grown by the field of view
   estimation::PointGrid set_;                    // the stored landmarks, radius fov, cells over area_

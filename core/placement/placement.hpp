@@ -36,7 +36,7 @@ struct Options {
   // m: a marker installed this far from its planned position is still seen wherever the plan counts on it
   // (every field-of-view boundary is moved inwards by it while placing; the analysis uses the exact rule).
   double install_tolerance = 0.005;
-  GrowthFn progress;            // landmarks placed and the share of the route steps covered (fraction)
+  GrowthFn progress;  // landmarks placed and the share of the route steps covered (fraction)
   const base::CancelToken* cancel = nullptr;
 };
 

@@ -38,7 +38,7 @@ struct Project {
   model::RobotProfile robot;
   model::SensorType sensor = model::SensorType::range_bearing;
   double p_min = 0.99;
-  double d_max = 0.5;  // m, global
+  double d_max = 0.5;                    // m, global
   std::optional<double> ceiling_height;  // m: ceiling markers, the camera model, glTF, installation list
   std::vector<model::TrajectorySpec> trajectories;
   std::vector<model::Region> regions;

@@ -210,8 +210,9 @@ LoadResult from_json(const json& j, const std::string& source) {
       const auto h = p.default_landmark_height();
       const char* key = r.has("ceiling_height") ? "ceiling_height" : r.has("robot") ? "robot" : "sensor";
       if (!h)
-        r.at(key).fail("the camera-marker sensor needs the markers' height: set ceiling_height (or "
-                       "robot.landmark_height)");
+        r.at(key).fail(
+            "the camera-marker sensor needs the markers' height: set ceiling_height (or "
+            "robot.landmark_height)");
       const double radius = model::camera_visible_radius(p.robot, *h - p.robot.sensor_height);
       if (!(radius > 0.0))
         r.at(key).fail("a marker " + std::to_string(*h - p.robot.sensor_height) +

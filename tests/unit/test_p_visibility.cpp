@@ -144,9 +144,9 @@ TEST(PVisibility, TheAnnulusAndTheInsideRuleMatchSampling) {
       far = std::max(far, (q - l).norm());
     }
     const Eigen::Vector2d rel = es.eigenvectors().transpose() * (l - centre);
-    const bool inside = std::pow(rel[0], 2) / (c * c * es.eigenvalues()[0]) +
-                            std::pow(rel[1], 2) / (c * c * es.eigenvalues()[1]) <=
-                        1.0;
+    const bool inside =
+        std::pow(rel[0], 2) / (c * c * es.eigenvalues()[0]) + std::pow(rel[1], 2) / (c * c * es.eigenvalues()[1]) <=
+        1.0;
     if (inside) near = 0.0;
     if (std::abs(far - view.r_max) < 1e-4 || std::abs(near - view.r_min) < 1e-4) continue;
     const bool expected = !inside && near >= view.r_min && far <= view.r_max;

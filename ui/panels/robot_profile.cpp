@@ -21,8 +21,9 @@ void apply(editor::EditorState& s, const project::Project& next, const char* wha
     if (!(next.p_min > 0.0 && next.p_min < 1.0)) throw Error("p_min must lie in (0, 1)");
     if (!(next.d_max > 0.0)) throw Error("d_max must be positive");
     if (next.sensor == model::SensorType::camera_marker && !(next.view().r_max > 0.0))
-      throw Error("the camera sees no marker whole: set the ceiling height above the camera, widen the opening "
-                  "angle or use smaller markers");
+      throw Error(
+          "the camera sees no marker whole: set the ceiling height above the camera, widen the opening "
+          "angle or use smaller markers");
     s.profile_error.clear();
     s.doc.edit(
         what, [&](project::Project& p) { p = next; }, std::string("profile:") + what);
@@ -132,8 +133,9 @@ void hardware_fields(editor::EditorState& s, project::Project& next) {
   }
   if (ImGui::Checkbox("000's p-visibility (reproduce Table I)", &r.paper_visibility)) apply(s, next, "visibility rule");
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("Off (docs/model.md): a landmark inside the deviation ellipse never counts for a bearing or\n"
-                      "planar range row, where their linearization fails. On: 000's rule, which counts it.");
+    ImGui::SetTooltip(
+        "Off (docs/model.md): a landmark inside the deviation ellipse never counts for a bearing or\n"
+        "planar range row, where their linearization fails. On: 000's rule, which counts it.");
 }
 
 void draw_robot_profile(editor::EditorState& s) {

@@ -90,7 +90,7 @@ struct EditorState {
   float ui_scale = 1.0f;
   // Hover-to-locate: the plot sets it each frame, the canvas shows it.
   std::optional<Eigen::Vector2d> locate;
-  // Robot profile panel: the last rejected value's reason, and the ceiling camera's geometry.
+  // Robot profile panel: the last rejected value's reason.
   std::string profile_error;
   int plot_trajectory = 0;
 };
