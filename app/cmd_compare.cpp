@@ -24,9 +24,9 @@ void register_compare(CLI::App& app) {
   auto o = std::make_shared<Options>();
   sub->add_option("projects", o->paths, "Project files")->required();
   sub->add_option("--json", o->json_out, "Write the same figures as JSON here; '-' for stdout");
-  sub->add_option("--threads", o->threads, "Worker threads (0: all cores)")->check(CLI::NonNegativeNumber);
+  sub->add_option("--threads", o->threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 4096));
   o->mc.add_to(sub, "1000");
-  sub->add_option("--seed", o->seed, "Seed of the random baseline and the Monte Carlo episodes");
+  sub->add_option("--seed", o->seed, "Seed of the random baseline and the Monte Carlo episodes")->check(whole_number);
   sub->add_flag("--no-mc", o->no_mc, "Counts only, no Monte Carlo validation");
   add_command(app, sub, [o]() {
     std::vector<project::Project> projects;

@@ -56,7 +56,8 @@ void register_formation(CLI::App& app) {
   auto o = std::make_shared<Options>();
   sub->add_option("project", o->path, "Project file (.json) with a \"formation\" section")->required();
   sub->add_flag("--optimize", o->optimize, "Search the formation with the least trace(P_inf), every pair >= d_min");
-  sub->add_option("--seed", o->seed, "Seed of the formation search (default: the project's, else 1)");
+  sub->add_option("--seed", o->seed, "Seed of the formation search (default: the project's, else 1)")
+      ->check(whole_number);
   sub->add_option("--starts", o->starts, "Number of multistart seeds (default: the project's, else 16 + 8 N)")
       ->check(CLI::Range(1, 100000));
   sub->add_flag("--ekf", o->ekf, "Also run the team's EKF (003 Fig. 2) and compare trace(P_k) with trace(P_inf)");

@@ -86,14 +86,14 @@ void register_place(CLI::App& app) {
                 "Re-plan a changed site: keep every existing landmark (installed markers cannot move) and add the "
                 "fewest new ones where the guarantee now fails");
   sub->add_option("--threads", o->threads, "Worker threads (0: all cores); results do not depend on it")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 4096));
   sub->add_option("--max-landmarks", o->cap, "Stop after N placed landmarks (default: no cap)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 10000));
   sub->add_option("--install-tolerance", o->tolerance,
                   "Metres a marker may be installed from its planned spot and still be seen wherever the plan "
                   "counts on it (default 0.005)")
       ->check(CLI::Range(0.0, 1.0));
-  sub->add_option("--seed", o->seed, "Seed of the random baseline and the Monte Carlo episodes");
+  sub->add_option("--seed", o->seed, "Seed of the random baseline and the Monte Carlo episodes")->check(whole_number);
   auto* validate = sub->add_flag(
       "--validate", o->validate,
       "Validate by Monte Carlo (000 V-B) and repair until the verdict is meets p_min: tighten the internal "
@@ -101,7 +101,7 @@ void register_place(CLI::App& app) {
   o->mc.add_to(sub, "auto");  // with --validate: every round's Monte Carlo run
   for (auto* flag : {o->mc.episodes_option, o->mc.max_episodes_option, o->mc.guarantee_option}) flag->needs(validate);
   sub->add_option("--rounds", o->rounds, "Repair rounds at most, the plain plan included (with --validate)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 100));
   add_command(app, sub, [o]() -> int {
     // Ctrl-C cancels the placement (from here on, loading included): the exception ends the command
     // before anything is written.

@@ -9,6 +9,7 @@
 #include "app/commands.hpp"
 #include "app/output.hpp"
 #include "core/base/error.hpp"
+#include "core/base/json_reader.hpp"
 #include "core/estimation/analysis.hpp"
 #include "core/io/floorplan_layer.hpp"
 #include "core/scene/build.hpp"
@@ -79,12 +80,7 @@ void register_render(CLI::App& app) {
     in.floorplan_picture = io::floorplan_picture(p.floorplan, a->path);
     if (!a->validation.empty()) {
       std::ifstream f(a->validation);
-      nlohmann::json j;
-      try {
-        f >> j;
-      } catch (const std::exception& e) {
-        throw Error(a->validation + ": not a JSON document (" + e.what() + ")");
-      }
+      const nlohmann::json j = base::parse_json(f, a->validation);
       in.montecarlo = scene::montecarlo_summary(j);
       if (!in.montecarlo) throw Error(a->validation + ": no p_mc in it");
     }

@@ -82,9 +82,9 @@ void register_validate(CLI::App& app) {
   auto o = std::make_shared<Options>();
   sub->add_option("project", o->path, "Project file (.json)")->required();
   o->mc.add_to(sub, "auto");
-  auto* seed = sub->add_option("--seed", o->seed, "Seed (default: the project's, else 1)");
+  auto* seed = sub->add_option("--seed", o->seed, "Seed (default: the project's, else 1)")->check(whole_number);
   auto* threads = sub->add_option("--threads", o->threads, "Worker threads (0: all cores); results do not depend on it")
-                      ->check(CLI::NonNegativeNumber);
+                      ->check(CLI::Range(0, 4096));
   sub->add_option("--json", o->json_out, "Write the result (waymark_validation 2) here; '-' for stdout");
   sub->add_flag("--strict", o->strict, "Accepted for old scripts: the exit code always carries the verdict");
   add_command(app, sub, [o, seed, threads]() {

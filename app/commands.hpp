@@ -8,16 +8,19 @@ namespace waymark::app {
 
 // Exit codes: 0 success, 1 bad input or failed computation, 2 usage, 3 the guarantee does not hold
 // (validate: p_min fails), 4 rendering failure, 5 validate: not yet decided (more episodes needed).
-enum ExitCode {
-  exit_ok = 0,
-  exit_error = 1,
-  exit_usage = 2,
-  exit_guarantee = 3,
-  exit_render = 4,
-  exit_undecided = 5
-};
+enum ExitCode { exit_ok = 0, exit_error = 1, exit_usage = 2, exit_guarantee = 3, exit_render = 4, exit_undecided = 5 };
 
 using Runner = std::function<int()>;
+
+// A whole number 0..2^64-1 written in decimal digits (a seed): "-1" is refused, not wrapped, and the
+// message names the range in words CLI11's numeric validators would print as 309 digits.
+inline const CLI::Validator whole_number(
+    [](std::string& s) -> std::string {
+      const bool digits = !s.empty() && s.size() <= 20 && s.find_first_not_of("0123456789") == std::string::npos;
+      if (digits && (s.size() < 20 || s <= "18446744073709551615")) return {};
+      return "expected a whole number from 0 to 18446744073709551615, got '" + s + "'";
+    },
+    "UINT64");
 
 // Registers a subcommand; `run` is called when it was chosen.
 void add_command(CLI::App& app, CLI::App* sub, Runner run);

@@ -1,9 +1,35 @@
 #include "core/base/json_reader.hpp"
 
+#include <sstream>
+
+#include <climits>
 #include <cmath>
+#include <cstdint>
 #include <exception>
 
 namespace waymark::base {
+
+void check_json_depth(std::string_view text, const std::string& source, int limit) {
+  int depth = 0;
+  bool in_string = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\')
+        ++i;  // the escaped character, whatever it is
+      else if (c == '"')
+        in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > limit)
+        throw Error(source + ": nested deeper than " + std::to_string(limit) + " levels at byte " + std::to_string(i) +
+                    ": not a Waymark file");
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+}
 
 JsonReader::~JsonReader() noexcept(false) {
   if (!warnings_ || !j_.is_object() || std::uncaught_exceptions() > 0) return;
@@ -35,6 +61,23 @@ std::string JsonReader::escape(const std::string& key) {
   return out;
 }
 
+nlohmann::json parse_json(const std::string& text, const std::string& source) {
+  check_json_depth(text, source);  // before parsing: the copies of a deep document recurse
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw Error(source + ": not valid JSON (byte " + std::to_string(e.byte) + "): " + e.what());
+  } catch (const nlohmann::json::exception& e) {  // e.g. a number too large for a double (found by fuzzing)
+    throw Error(source + ": not valid JSON: " + e.what());
+  }
+}
+
+nlohmann::json parse_json(std::istream& in, const std::string& source) {
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_json(text.str(), source);
+}
+
 void JsonReader::expect_object() const {
   if (!j_.is_object()) fail("expected an object");
 }
@@ -64,6 +107,12 @@ double JsonReader::finite_number() const {
   if (!std::isfinite(v)) fail("expected a finite number");
   return v;
 }
+double JsonReader::coordinate() const {
+  const double v = finite_number();
+  if (!(std::abs(v) <= max_coordinate))
+    fail("expected metres within +-1,000 km (1e6 m), got " + j_.dump() + " (wrong units?)");
+  return v;
+}
 double JsonReader::positive() const {
   const double v = finite_number();
   if (!(v > 0.0)) fail("expected a positive number, got " + j_.dump());
@@ -81,7 +130,12 @@ double JsonReader::probability() const {
 }
 int JsonReader::integer() const {
   if (!j_.is_number_integer()) fail("expected an integer");
-  return j_.get<int>();
+  // get<int>() would wrap 2^32 + 1 to 1: out of range is an error, not another number.
+  const bool fits = j_.is_number_unsigned() ? j_.get<std::uint64_t>() <= static_cast<std::uint64_t>(INT_MAX)
+                                            : j_.get<std::int64_t>() >= INT_MIN && j_.get<std::int64_t>() <= INT_MAX;
+  if (!fits)
+    fail("expected an integer in " + std::to_string(INT_MIN) + ".." + std::to_string(INT_MAX) + ", got " + j_.dump());
+  return static_cast<int>(j_.get<std::int64_t>());
 }
 bool JsonReader::boolean() const {
   if (!j_.is_boolean()) fail("expected true or false");

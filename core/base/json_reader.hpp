@@ -1,14 +1,31 @@
 #pragma once
 // Reads a JSON document with errors that name the source and the JSON pointer of the bad value,
 // and warnings for keys nobody asked for.
+#include <istream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/base/error.hpp"
 
 namespace waymark::base {
+
+// Deepest nesting of arrays and objects a document may have: far beyond any Waymark file, and far
+// below what recursive copies of a nlohmann::json survive on a default stack.
+inline constexpr int max_json_depth = 256;
+inline constexpr double max_coordinate = 1e6;  // m: 1,000 km, beyond any site
+
+// Throws waymark::Error "<source>: nested deeper than 256 levels at byte N" before the text is parsed,
+// when its arrays and objects nest deeper than `limit` (strings and their escapes are skipped).
+void check_json_depth(std::string_view text, const std::string& source, int limit = max_json_depth);
+
+// check_json_depth, then the parse; every failure is a waymark::Error naming the source ("<source>: not
+// valid JSON (byte N): ...").
+nlohmann::json parse_json(const std::string& text, const std::string& source);
+// The same for a whole stream (a file opened by the caller).
+nlohmann::json parse_json(std::istream& in, const std::string& source);
 
 class JsonReader {
  public:
@@ -28,6 +45,9 @@ class JsonReader {
 
   double number() const;
   double finite_number() const;
+  // A length or coordinate in metres: finite and within +-max_coordinate, so that every sink (DXF, PDF,
+  // NAV350 millimetres, glTF) can write it.
+  double coordinate() const;
   double positive() const;
   double nonnegative() const;
   double probability() const;  // in (0, 1)

@@ -27,7 +27,7 @@ constexpr size_t max_trajectories = 1'000;
 
 model::Point read_point(const JsonReader& r) {
   if (r.size() != 2) r.fail("expected a point [x, y]");
-  return {r.at(0).finite_number(), r.at(1).finite_number()};
+  return {r.at(0).coordinate(), r.at(1).coordinate()};
 }
 
 model::Polygon read_polygon(const JsonReader& r) {
@@ -41,7 +41,7 @@ model::Polygon read_polygon(const JsonReader& r) {
 Eigen::Vector4d read_rect(const JsonReader& r) {
   if (r.size() != 4) r.fail("expected a rectangle [x0, y0, x1, y1]");
   Eigen::Vector4d v;
-  for (int i = 0; i < 4; ++i) v[i] = r.at(i).finite_number();
+  for (int i = 0; i < 4; ++i) v[i] = r.at(i).coordinate();
   if (!(v[2] > v[0] && v[3] > v[1])) r.fail("a rectangle needs x1 > x0 and y1 > y0");
   return v;
 }
@@ -76,8 +76,8 @@ model::RobotProfile read_robot(JsonReader r) {
   p.max_turn_rate = r.positive("max_turn_rate", p.max_turn_rate);
   p.lookahead = r.positive("lookahead", p.lookahead);
   p.r_min = r.nonnegative("r_min", p.r_min);
-  if (r.has("sensor_height")) p.sensor_height = r.at("sensor_height").finite_number();
-  if (r.has("landmark_height")) p.landmark_height = r.at("landmark_height").finite_number();
+  if (r.has("sensor_height")) p.sensor_height = r.at("sensor_height").coordinate();
+  if (r.has("landmark_height")) p.landmark_height = r.at("landmark_height").coordinate();
   p.opening_angle = r.nonnegative("opening_angle", p.opening_angle);
   p.marker_size = r.nonnegative("marker_size", p.marker_size);
   p.sigma_p = r.positive("sigma_p", p.sigma_p);
@@ -107,7 +107,7 @@ model::TrajectorySpec read_trajectory(JsonReader r, size_t index) {
     JsonReader wi = w.at(i);
     wi.expect_object();
     model::Waypoint wp;
-    wp.p = {wi.at("x").finite_number(), wi.at("y").finite_number()};
+    wp.p = {wi.at("x").coordinate(), wi.at("y").coordinate()};
     wp.dwell = wi.nonnegative("dwell", 0.0);
     if (i > 0 && (wp.p - t.waypoints.back().p).norm() < 1e-6)
       wi.fail("repeats waypoint " + std::to_string(i - 1) + " (zero-length segment)");
@@ -139,9 +139,9 @@ Landmark read_landmark(JsonReader r) {
   Landmark l;
   l.id = r.at("id").string();
   if (l.id.empty()) r.at("id").fail("a landmark id must not be empty");
-  l.x = r.at("x").finite_number();
-  l.y = r.at("y").finite_number();
-  if (r.has("height")) l.height = r.at("height").finite_number();
+  l.x = r.at("x").coordinate();
+  l.y = r.at("y").coordinate();
+  if (r.has("height")) l.height = r.at("height").coordinate();
   if (r.has("yaw")) l.yaw = r.at("yaw").finite_number();
   l.fixed = r.boolean("fixed", false);
   l.label = r.string("label", "");
@@ -204,7 +204,11 @@ LoadResult from_json(const json& j, const std::string& source) {
     }
     if (r.has("p_min")) p.p_min = r.at("p_min").probability();
     p.d_max = r.positive("d_max", p.d_max);
-    if (r.has("ceiling_height")) p.ceiling_height = r.at("ceiling_height").positive();
+    if (r.has("ceiling_height")) {
+      const auto h = r.at("ceiling_height");
+      if (!(h.coordinate() > 0.0)) h.fail("expected a positive height in metres");
+      p.ceiling_height = h.coordinate();
+    }
     if (p.sensor == model::SensorType::camera_marker) {
       // The camera sees a marker within a circle set by its height: without one it sees nothing.
       const auto h = p.default_landmark_height();
@@ -263,15 +267,7 @@ LoadResult from_json(const json& j, const std::string& source) {
 }
 
 LoadResult parse_project(const std::string& text, const std::string& source) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw Error(source + ": not valid JSON (byte " + std::to_string(e.byte) + "): " + e.what());
-  } catch (const json::exception& e) {  // e.g. a number too large for a double (found by fuzzing)
-    throw Error(source + ": not valid JSON: " + e.what());
-  }
-  return from_json(j, source);
+  return from_json(base::parse_json(text, source), source);
 }
 
 LoadResult load_project(const std::filesystem::path& path) {

@@ -64,3 +64,15 @@ TEST(ValidateCli, TheRunGuaranteeDecidesTheExitCode) {
   EXPECT_EQ(place.rc, 2) << place.err;
   EXPECT_NE(place.err.find("--validate"), std::string::npos) << place.err;
 }
+
+// Issue 19: a negative seed is refused (it used to wrap to 2^64 - 1), with a message that names the range
+// in words, not in 309 digits.
+TEST(ValidateCli, ASeedIsAWholeNumber) {
+  const auto r = test_cli::waymark("validate " + example("t5-pick-place-range.json") + " --seed -1");
+  EXPECT_EQ(r.rc, 2) << r.err;
+  EXPECT_NE(r.err.find("--seed: expected a whole number from 0 to 18446744073709551615, got '-1'"), std::string::npos)
+      << r.err;
+  const auto threads = test_cli::waymark("validate " + example("t5-pick-place-range.json") + " --threads -3");
+  EXPECT_EQ(threads.rc, 2);
+  EXPECT_EQ(threads.err.find("179769313486"), std::string::npos) << threads.err;
+}

@@ -57,3 +57,44 @@ TEST(Limits, HugeDwellIsBoundedToo) {
 }
 
 }  // namespace
+
+// Issue 19: nesting deep enough to overflow the stack of a recursive copy is refused before parsing, in a
+// section a feature owns as much as under an unknown key.
+TEST(Limits, DeepNestingIsRefusedBeforeParsing) {
+  const std::string deep(100'000, '[');
+  for (const char* key : {"placement", "floorplan", "montecarlo", "whatever"}) {
+    const std::string text =
+        std::string(R"({"format": "waymark-project", "version": 1, ")") + key + R"(": {"x": )" + deep + "}}";
+    try {
+      project::parse_project(text, "deep.json");
+      FAIL() << key;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("deep.json: nested deeper than 256 levels at byte"), std::string::npos)
+          << e.what();
+    }
+  }
+  // Brackets inside strings are text, not nesting.
+  const std::string in_string = R"({"format": "waymark-project", "version": 1, "name": ")" + deep + R"("})";
+  EXPECT_EQ(project::parse_project(in_string, "s.json").project.name, deep);
+}
+
+// Issue 19: coordinates every sink can write (NAV350 millimetres in an int64, DXF text, PDF), and
+// integers that do not wrap.
+TEST(Limits, CoordinatesAndIntegersAreBounded) {
+  auto j = json{{"format", "waymark-project"}, {"version", 1}};
+  j["landmarks"] = json::array({{{"id", "L1"}, {"x", 1e250}, {"y", 0.0}}});
+  EXPECT_NE(error_of(j).find("big.json: /landmarks/0/x: expected metres within +-1,000 km"), std::string::npos)
+      << error_of(j);
+  j = json{{"format", "waymark-project"}, {"version", 1}};
+  j["bounds"] = {0, 0, 1e7, 10};
+  EXPECT_NE(error_of(j).find("big.json: /bounds/2: expected metres within"), std::string::npos) << error_of(j);
+  j = json{{"format", "waymark-project"}, {"version", 1}};
+  j["trajectories"] = json::array({{{"waypoints", {{{"x", 0}, {"y", 0}}, {{"x", -2e6}, {"y", 0}}}}}});
+  EXPECT_NE(error_of(j).find("/trajectories/0/waypoints/1/x: expected metres within"), std::string::npos)
+      << error_of(j);
+  for (long long v : {4294967297LL, -4294967297LL}) {
+    j = json{{"format", "waymark-project"}, {"version", 1}};
+    j["version"] = v;
+    EXPECT_NE(error_of(j).find("big.json: /version: expected an integer in"), std::string::npos) << error_of(j);
+  }
+}

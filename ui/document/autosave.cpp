@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "core/base/atomic_file.hpp"
+#include "core/base/json_reader.hpp"
 #include "core/project/project_file.hpp"
 #include "ui/document/settings.hpp"
 
@@ -48,8 +49,7 @@ std::optional<Recovery> Autosave::find(const std::filesystem::path& file) {
   std::ifstream f(file);
   if (!f) return std::nullopt;
   try {
-    nlohmann::json j;
-    f >> j;
+    const nlohmann::json j = base::parse_json(f, file.string());
     Recovery r;
     r.project = project::from_json(j.at("project"), file.string()).project;
     r.original_path = j.value("original_path", std::string());

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/base/atomic_file.hpp"
+#include "core/base/json_reader.hpp"
 #include "core/project/project_file.hpp"
 
 namespace waymark::editor {
@@ -24,8 +25,7 @@ Settings load_settings(const std::filesystem::path& path, std::string* warning) 
   std::ifstream f(path);
   if (!f) return s;
   try {
-    nlohmann::json j;
-    f >> j;
+    const nlohmann::json j = base::parse_json(f, path.string());
     auto get = [&](const char* key, auto& into) {
       if (j.contains(key)) into = j.at(key).get<std::decay_t<decltype(into)>>();
     };
