@@ -3,6 +3,7 @@
 //                            --distance m] [--opacity a] [--cut-height m] [--up auto|y|z] -o OUT
 //   waymark asbuilt PROJECT SURVEY.csv [--tolerance m] [--json OUT] [-o AS_BUILT_PROJECT]
 // All the work is in core/io; this file parses options and prints.
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -124,7 +125,16 @@ void register_asbuilt(CLI::App& app) {
     const auto survey = io::parse_survey_csv(text.str(), o->survey);
     const auto r = io::check_as_built(loaded.project, survey, o->tolerance);
     if (!o->json_out.empty()) write_json_output(o->json_out, io::as_built_json(r));
-    if (!o->out.empty()) project::save_project(r.as_built, o->out);
+    if (!o->out.empty()) {
+      // A survey that matches no planned marker is the wrong file, not a site with none installed: writing
+      // it would remove every marker (issue 19).
+      const bool none_matched = !r.markers.empty() && std::none_of(r.markers.begin(), r.markers.end(),
+                                                                   [](const auto& m) { return m.surveyed; });
+      if (none_matched)
+        throw Error(o->survey + ": none of its " + std::to_string(survey.size()) + " ids is a marker of " + o->project +
+                    " (wrong survey?); " + o->out + " not written");
+      project::save_project(r.as_built, o->out);
+    }
     if (o->json_out != "-") {
       for (const auto& m : r.markers) {
         if (!m.surveyed)

@@ -122,7 +122,7 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
       const model::Annulus& view = model.views[j];
       // True visibility: the landmark's horizontal distance from the true position (docs/model.md, Monte Carlo).
       const double dx = l[0] - x[0], dy = l[1] - x[1], d2 = dx * dx + dy * dy;
-      if (d2 > view.r_max * view.r_max || d2 < view.r_min * view.r_min) return;
+      if (!(view.r_max > 0.0) || d2 > view.r_max * view.r_max || d2 < view.r_min * view.r_min) return;
       if (model.singular[j] && (d2 == 0.0 || (l - mu_bar.head<2>()).squaredNorm() == 0.0)) return;
       const auto truth = model::measure(lin.sensor, prof, x, l, model.dz[j]);
       const auto pred = model::measure(lin.sensor, prof, mu_bar, l, model.dz[j]);

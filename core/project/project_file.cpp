@@ -308,7 +308,7 @@ json to_json(const Project& p) {
                         r.landmark_height != ref.landmark_height || r.opening_angle != ref.opening_angle ||
                         r.marker_size != ref.marker_size || r.sigma_p != ref.sigma_p || r.sigma_psi != ref.sigma_psi ||
                         r.marker_yaw != ref.marker_yaw || r.paper_visibility != ref.paper_visibility ||
-                        r.source != ref.source || r.name != ref.name;
+                        r.source != ref.source || (r.name != ref.name && model::hardware_profile(r.name).has_value());
   if (hardware) {  // written in full, so that a named profile's later defaults never change this file's meaning
     auto& jr = j["robot"];
     jr["r_min"] = r.r_min;

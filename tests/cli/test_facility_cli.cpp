@@ -51,6 +51,20 @@ TEST(AsBuilt, Cli) {
   EXPECT_EQ(WEXITSTATUS(rc), r.guarantee_holds() ? 0 : 3);
 }
 
+// Issue 19: a survey none of whose ids is in the plan is the wrong file: -o, even onto the project
+// itself, is not written (it used to remove every marker).
+TEST(AsBuilt, AForeignSurveyNeverWipesTheProject) {
+  const auto copy = scratch("plan.json");
+  fs::copy_file(example("t5-pick-place-range.json"), copy, fs::copy_options::overwrite_existing);
+  const auto survey = scratch("foreign.csv");
+  std::ofstream(survey) << "id,x,y\nX1,1.0,2.0\nX2,3.0,4.0\n";
+  const std::string before = test_cli::slurp(copy);
+  const auto r = test_cli::waymark("asbuilt " + copy.string() + " " + survey.string() + " -o " + copy.string());
+  EXPECT_EQ(r.rc, 1) << r.err;
+  EXPECT_NE(r.err.find("none of its 2 ids is a marker of"), std::string::npos) << r.err;
+  EXPECT_EQ(test_cli::slurp(copy), before);
+}
+
 TEST(Export, CliWritesEveryFormat) {
   const fs::path proj = scratch("cli.json");
   fs::copy_file(fs::path(WAYMARK_SOURCE_DIR) / "projects/t5-pick-place-range-bearing.json", proj,
