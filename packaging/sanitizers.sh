@@ -12,7 +12,7 @@ configure() {
 }
 # The coverage test runs 200,000 episodes of plain arithmetic: a statistics check, not a memory one, and
 # minutes under ASan. The same code paths run under ASan in every other Monte Carlo test.
-slow_statistics='MonteCarloConfidence.(EpisodeIntervalCoversTheTrueValue|AutoStopsEarly)'
+slow_statistics='MonteCarloConfidence.(EpisodeIntervalCoversTheTrueValue|AutoStopsEarly|TheRunGuarantee)|MonteCarloRepair.TheRunGuarantee'
 echo "sanitizers: ASan + UBSan, all unit tests but the slow statistics" >&2
 configure build-address address
 cmake --build build-address -j"$jobs" --target waymark_tests waymark_cli_tests waymark
