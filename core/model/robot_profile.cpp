@@ -35,25 +35,30 @@ bool finite_nonnegative(double v) { return std::isfinite(v) && v >= 0.0; }
 }  // namespace
 
 void validate(const RobotProfile& p) {
+  // Upper bounds far beyond any robot, so that no product of them overflows to inf or NaN (issue 19:
+  // sigma_v or lqr_c of 1e308 gave "a -nan m").
   require(finite_positive(p.dt) && p.dt <= 10.0, "dt must be in (0, 10] s");
-  require(finite_nonnegative(p.sigma_v), "sigma_v must be >= 0");
-  require(finite_nonnegative(p.sigma_omega), "sigma_omega must be >= 0");
-  require(finite_positive(p.sigma_r), "sigma_r must be > 0");
-  require(finite_positive(p.sigma_b), "sigma_b must be > 0");
-  require(finite_positive(p.fov), "fov must be > 0");
-  for (int i = 0; i < 3; ++i) require(finite_nonnegative(p.sigma0[i]), "Sigma0 std devs must be >= 0");
-  for (int i = 0; i < 3; ++i) require(finite_nonnegative(p.lqr_c[i]), "LQR weight C must be >= 0");
-  for (int i = 0; i < 2; ++i) require(finite_positive(p.lqr_d[i]), "LQR weight D must be > 0");
+  require(finite_nonnegative(p.sigma_v) && p.sigma_v <= 10.0, "sigma_v must be in [0, 10] m/s");
+  require(finite_nonnegative(p.sigma_omega) && p.sigma_omega <= 10.0, "sigma_omega must be in [0, 10] rad/s");
+  require(finite_positive(p.sigma_r) && p.sigma_r <= 1000.0, "sigma_r must be in (0, 1000] m");
+  require(finite_positive(p.sigma_b) && p.sigma_b <= M_PI, "sigma_b must be in (0, 180] deg");
+  require(finite_positive(p.fov) && p.fov <= 1e4, "fov must be in (0, 10 km]");
+  for (int i = 0; i < 3; ++i)
+    require(finite_nonnegative(p.sigma0[i]) && p.sigma0[i] <= 1000.0, "Sigma0 std devs must be in [0, 1000]");
+  for (int i = 0; i < 3; ++i)
+    require(finite_nonnegative(p.lqr_c[i]) && p.lqr_c[i] <= 1e6, "LQR weight C must be in [0, 1e6]");
+  for (int i = 0; i < 2; ++i)
+    require(finite_positive(p.lqr_d[i]) && p.lqr_d[i] <= 1e6, "LQR weight D must be in (0, 1e6]");
   require(finite_positive(p.cruise_speed) && p.cruise_speed <= 20.0, "cruise_speed must be in (0, 20] m/s");
   require(finite_positive(p.max_turn_rate), "max_turn_rate must be > 0");
-  require(finite_positive(p.lookahead), "lookahead must be > 0");
+  require(finite_positive(p.lookahead) && p.lookahead <= 100.0, "lookahead must be in (0, 100] m");
   require(finite_nonnegative(p.r_min) && p.r_min < p.fov, "r_min must be >= 0 and below fov");
   require(std::isfinite(p.sensor_height), "sensor_height must be finite");
   require(!p.landmark_height || std::isfinite(*p.landmark_height), "landmark_height must be finite");
   require(finite_nonnegative(p.opening_angle) && p.opening_angle < M_PI, "opening_angle must be in [0, 180) deg");
   require(finite_nonnegative(p.marker_size), "marker_size must be >= 0");
-  require(finite_positive(p.sigma_p), "sigma_p must be > 0");
-  require(finite_positive(p.sigma_psi), "sigma_psi must be > 0");
+  require(finite_positive(p.sigma_p) && p.sigma_p <= 1000.0, "sigma_p must be in (0, 1000] m");
+  require(finite_positive(p.sigma_psi) && p.sigma_psi <= M_PI, "sigma_psi must be in (0, 180] deg");
 }
 
 double camera_visible_radius(const RobotProfile& p, double dz) {

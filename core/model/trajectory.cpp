@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "core/base/error.hpp"
 #include "core/model/angles.hpp"
@@ -96,6 +97,14 @@ Trajectory generate_trajectory(const TrajectorySpec& spec, const RobotProfile& p
 
   std::vector<Control> controls;
   const double total = line.total();
+  // A follower that looks past the end from the start cuts the whole route (issue 19: a 40 m lookahead
+  // made a 33 m path T = 0 and "guarantee holds").
+  if (!(2.0 * lookahead < total)) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "the route is %.2f m long, not more than twice the lookahead of %.2f m", total,
+                  lookahead);
+    throw Error("trajectory \"" + spec.name + "\": " + buf + ", so the follower would cut it: shorten robot.lookahead");
+  }
   double dwell_total = 0.0;
   for (const auto& w : spec.waypoints) dwell_total += w.dwell;
   const double cap = 4.0 * total / step + dwell_total / dt + 1000.0;

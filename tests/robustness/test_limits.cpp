@@ -98,3 +98,28 @@ TEST(Limits, CoordinatesAndIntegersAreBounded) {
     EXPECT_NE(error_of(j).find("big.json: /version: expected an integer in"), std::string::npos) << error_of(j);
   }
 }
+
+// Issue 19: profile values whose products overflow are refused at load, and a lookahead longer than half
+// the route is an error, not a route of length 0 that "holds".
+TEST(Limits, ProfileValuesThatWouldOverflowAndALookaheadPastTheEnd) {
+  auto j = json{{"format", "waymark-project"}, {"version", 1}};
+  j["robot"] = {{"sigma_v", 1e308}};
+  EXPECT_NE(error_of(j).find("big.json: /robot: robot profile: sigma_v must be in [0, 10] m/s"), std::string::npos)
+      << error_of(j);
+  j["robot"] = {{"lqr_c", {1e308, 1, 1}}};
+  EXPECT_NE(error_of(j).find("LQR weight C must be in [0, 1e6]"), std::string::npos) << error_of(j);
+  model::TrajectorySpec spec;
+  spec.name = "short";
+  spec.waypoints = {{{0.0, 0.0}, 0.0}, {{10.0, 0.0}, 0.0}};
+  auto profile = model::reference_profile();
+  profile.lookahead = 40.0;
+  try {
+    model::generate_trajectory(spec, profile);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("trajectory \"short\": the route is 10.00 m long, not more than twice the "
+                                         "lookahead of 40.00 m"),
+              std::string::npos)
+        << e.what();
+  }
+}
