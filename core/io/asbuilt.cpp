@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <map>
+#include <string_view>
 
 #include "core/base/error.hpp"
 #include "core/io/installation_list.hpp"
@@ -19,20 +20,28 @@ std::string lower(std::string s) {
 }
 
 double number(const std::string& s, const std::string& where) {
+  // Decimal only: strtod would also read "0x1A" as 26 and "inf" (issue 19).
+  const auto first = s.find_first_not_of(" \t"), last = s.find_last_not_of(" \t");
+  const std::string t = first == std::string::npos ? std::string() : s.substr(first, last - first + 1);
+  const bool decimal = !t.empty() && t.find_first_not_of("+-0123456789.eE") == std::string::npos &&
+                       t.find_first_of("0123456789") != std::string::npos;
   try {
     size_t used = 0;
-    const double v = std::stod(s, &used);
-    if (used != s.size() && s.find_first_not_of(" \t", used) != std::string::npos) throw std::invalid_argument(s);
-    if (!std::isfinite(v)) throw std::invalid_argument(s);
+    const double v = decimal ? std::stod(t, &used) : 0.0;
+    if (!decimal || used != t.size() || !std::isfinite(v)) throw std::invalid_argument(s);
+    if (!(std::abs(v) <= 1e9)) throw std::invalid_argument(s);  // 1,000 km even in millimetres
     return v;
   } catch (const std::logic_error&) {
-    throw Error(where + ": \"" + s + "\" is not a number");
+    throw Error(where + ": \"" + s + "\" is not a decimal number");
   }
 }
 
 }  // namespace
 
-std::vector<SurveyedMarker> parse_survey_csv(const std::string& text, const std::string& source) {
+std::vector<SurveyedMarker> parse_survey_csv(const std::string& text_in, const std::string& source) {
+  // Excel's "CSV UTF-8" starts with a byte order mark; it is not part of the first column's name.
+  const std::string_view bom = "\xEF\xBB\xBF";
+  const std::string text = text_in.compare(0, bom.size(), bom) == 0 ? text_in.substr(bom.size()) : text_in;
   const auto rows = parse_csv(text);
   if (rows.empty()) throw Error(source + ": the survey is empty");
   std::map<std::string, size_t> col;
@@ -59,6 +68,10 @@ std::vector<SurveyedMarker> parse_survey_csv(const std::string& text, const std:
     if (row.size() == 1 && lower(row[0]).empty()) continue;  // blank line
     const std::string where = source + ": line " + std::to_string(r + 1);
     if (row.size() <= std::max({*id, *x, *y})) throw Error(where + ": too few fields");
+    // One field too many shifts nothing here, but it means the row is not what its header says (issue 19).
+    if (row.size() > rows[0].size())
+      throw Error(where + ": " + std::to_string(row.size()) + " fields, the header has " +
+                  std::to_string(rows[0].size()) + " (a comma inside an unquoted field?)");
     SurveyedMarker m;
     m.id = row[*id];
     if (m.id.empty()) throw Error(where + ": empty marker id");

@@ -36,6 +36,29 @@ TEST(AsBuilt, SurveyCsvColumnsAndErrors) {
   EXPECT_THROW(io::parse_survey_csv("name,east,north\n", "s.csv"), Error);
 }
 
+// Issues 17 and 19: Excel's byte order mark is no part of the header; hexadecimal, infinities and rows
+// with more fields than the header are errors that name the line, never numbers read shifted.
+TEST(AsBuilt, SurveyBomHexAndExtraFields) {
+  const auto bom = io::parse_survey_csv("\xEF\xBB\xBFid,x,y\nS\xC3\xA4ule 1,1.5,2\n", "excel.csv");
+  ASSERT_EQ(bom.size(), 1u);
+  EXPECT_EQ(bom[0].id, "S\xC3\xA4ule 1");
+  EXPECT_DOUBLE_EQ(bom[0].x, 1.5);
+  auto error = [](const std::string& text) {
+    try {
+      io::parse_survey_csv(text, "s.csv");
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_EQ(error("id,x,y\nL1,0x1A,2\n"), "s.csv: line 2: \"0x1A\" is not a decimal number");
+  EXPECT_EQ(error("id,x,y\nL1,inf,2\n"), "s.csv: line 2: \"inf\" is not a decimal number");
+  EXPECT_EQ(error("id,x,y\nL1,1e300,2\n"), "s.csv: line 2: \"1e300\" is not a decimal number");
+  EXPECT_EQ(error("id,x,y\nL1,10,32,7\n"),
+            "s.csv: line 2: 4 fields, the header has 3 (a comma inside an unquoted field?)");
+  EXPECT_DOUBLE_EQ(io::parse_survey_csv("id,x,y\nL1, -2.5e1 ,3\n", "s.csv")[0].x, -25.0) << "spaces around";
+}
+
 TEST(AsBuilt, InstalledAsPlannedKeepsTheGuarantee) {
   const auto p = placed();
   // The installation list itself, filled in as surveyed (positions within a few mm).
