@@ -58,7 +58,7 @@ ProjectAnalysis analyze(const project::Project& p) {
 ProjectAnalysis analyze(const project::Project& p, const project::Project& before, const ProjectAnalysis& previous) {
   if (!same_model(p, before) || previous.trajectories.size() != before.trajectories.size()) return analyze(p);
   const auto landmarks = p.landmark_positions();
-  const auto dz = p.landmark_dz();
+  const auto dz = p.landmark_dz(), dz_before = before.landmark_dz();
   // Landmarks added, removed, moved or raised: those not present, with the same id, position and
   // height, on both sides.
   using Placed = std::pair<Eigen::Vector2d, std::optional<double>>;
@@ -94,7 +94,7 @@ ProjectAnalysis analyze(const project::Project& p, const project::Project& befor
     used[match] = 1;
     TrajectoryAnalysis ta = previous.trajectories[match];
     bool touched = false;
-    const double r = std::max(reach(ta.lin, dz), reach(ta.lin, before.landmark_dz()));
+    const double r = std::max(reach(ta.lin, dz), reach(ta.lin, dz_before));
     for (const auto& q : changed)
       for (size_t t = 0; t < ta.lin.x.size() && !touched; ++t)
         touched = (ta.lin.x[t].head<2>() - q).squaredNorm() <= r * r;

@@ -12,9 +12,7 @@ namespace {
 
 double ceiling_for(const project::Project& p, const ExportOptions& o) {
   if (o.ceiling_height) return *o.ceiling_height;
-  if (p.ceiling_height) return *p.ceiling_height;  // the project's setting first
-  if (p.floorplan.is_object() && p.floorplan.contains("ceiling_height") && p.floorplan["ceiling_height"].is_number())
-    return p.floorplan["ceiling_height"].get<double>();
+  if (const auto c = ceiling_of(p)) return *c;
   double h = 0.0;
   for (const auto& l : p.landmarks)
     if (l.height) h = std::max(h, *l.height);

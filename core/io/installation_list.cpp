@@ -20,13 +20,6 @@ std::string quoted(const std::string& s) {
   return o + "\"";
 }
 
-std::optional<double> ceiling_of(const project::Project& p) {
-  if (p.ceiling_height) return *p.ceiling_height;  // the project's setting first
-  if (p.floorplan.is_object() && p.floorplan.contains("ceiling_height") && p.floorplan["ceiling_height"].is_number())
-    return p.floorplan["ceiling_height"].get<double>();
-  return std::nullopt;
-}
-
 std::string zone_of(const project::Project& p, const Eigen::Vector2d& q) {
   std::string z;
   for (const auto& r : p.regions)
@@ -36,6 +29,13 @@ std::string zone_of(const project::Project& p, const Eigen::Vector2d& q) {
 }
 
 }  // namespace
+
+std::optional<double> ceiling_of(const project::Project& p) {
+  if (p.ceiling_height) return *p.ceiling_height;  // the project's setting first
+  if (p.floorplan.is_object() && p.floorplan.contains("ceiling_height") && p.floorplan["ceiling_height"].is_number())
+    return p.floorplan["ceiling_height"].get<double>();
+  return std::nullopt;
+}
 
 InstallationList installation_list(const project::Project& p, const InstallationOptions& o) {
   InstallationList list;

@@ -42,6 +42,9 @@ struct InstallationList {
 
 InstallationList installation_list(const project::Project& p, const InstallationOptions& o = {});
 
+// The ceiling height: the project's setting, else the imported floor plan's; none when neither says.
+std::optional<double> ceiling_of(const project::Project& p);
+
 // CSV: a header line, then one row per marker; metres with millimetre precision; RFC 4180 quoting.
 std::string installation_csv(const InstallationList& list);
 nlohmann::json installation_json(const project::Project& p, const InstallationList& list);

@@ -43,7 +43,6 @@ struct Annulus {
   // Placement only: every boundary moved inwards by this much (m), so that a marker installed within it
   // of its planned position is seen where the plan counts on it.
   double margin = 0.0;
-  bool contains(double r) const { return r >= r_min && r <= r_max && (!exclude_inside || r > 0.0); }
 };
 
 // The annulus of a landmark dz above the sensor. `exclude_inside` follows singular_at_zero unless the

@@ -47,6 +47,14 @@ std::shared_ptr<montecarlo::Task> task_of(estimation::Linearization lin, std::ve
   return task;
 }
 
+// A 20 m random path and 30 random landmarks: the plan the verdict and auto-stop tests judge.
+std::shared_ptr<montecarlo::Task> twenty_metre_task() {
+  std::mt19937_64 rng(5);
+  auto lin = test_support::random_linearization(rng, 20.0);
+  const auto landmarks = test_support::random_landmarks(rng, 30);
+  return task_of(lin, landmarks);
+}
+
 // The reference robot with 1/50 of its noise: the closed loop is linear to first order, so the true
 // deviation at t is N(0, S_t) and Monte Carlo can be held against closed forms.
 model::RobotProfile quiet_profile() {
@@ -382,10 +390,7 @@ TEST(MonteCarloConfidence, VerdictAtTheBoundaries) {
 // --episodes auto: a clear case stops after its first batches; a borderline one runs to the cap. Either
 // way the result is the same for any thread count.
 TEST(MonteCarloConfidence, AutoStopsEarlyWhenClearAndRunsToTheCapWhenNot) {
-  std::mt19937_64 rng(5);
-  auto lin = test_support::random_linearization(rng, 20.0);
-  const auto landmarks = test_support::random_landmarks(rng, 30);
-  auto task = task_of(lin, landmarks);
+  auto task = twenty_metre_task();
   montecarlo::Settings s;
   s.until_decided = true;
   s.episodes = 5000;
@@ -412,10 +417,7 @@ TEST(MonteCarloConfidence, AutoStopsEarlyWhenClearAndRunsToTheCapWhenNot) {
 // The run guarantee: p_run's Wilson interval over episodes against p_min decides, and an automatic run
 // stops on that verdict. A plan can meet p_min for steps and still fail it for whole runs.
 TEST(MonteCarloConfidence, TheRunGuaranteeJudgesPRunAndStopsOnIt) {
-  std::mt19937_64 rng(5);
-  auto lin = test_support::random_linearization(rng, 20.0);
-  const auto landmarks = test_support::random_landmarks(rng, 30);
-  auto task = task_of(lin, landmarks);
+  auto task = twenty_metre_task();
   montecarlo::Settings fixed;
   fixed.episodes = 2000;
   fixed.seed = 3;

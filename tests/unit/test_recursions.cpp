@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <span>
 
 #include "core/estimation/apriori.hpp"
 #include "support/random_tasks.hpp"
@@ -14,6 +15,21 @@ double relative_difference(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
   return (a - b).norm() / std::max(b.norm(), 1e-300);
 }
 
+// Both recursions over one trajectory: every S_t and visible set must agree; adds the largest relative
+// difference of S_t to `worst` and the landmarks seen to `visible_total`.
+void expect_agreement(const estimation::Linearization& lin, std::span<const Eigen::Vector2d> landmarks,
+                      std::span<const double> dz, double& worst, long& visible_total) {
+  const auto d = estimation::apriori_covariances(lin, landmarks, true, dz);
+  const auto j = estimation::apriori_covariances_joint(lin, landmarks, true, dz);
+  ASSERT_EQ(d.S.size(), j.S.size());
+  for (size_t t = 0; t < d.S.size(); ++t) {
+    worst = std::max(worst, relative_difference(d.S[t], j.S[t]));
+    ASSERT_EQ(d.visible[t], j.visible[t]) << "t " << t;
+    visible_total += static_cast<long>(d.visible[t].size());
+  }
+  EXPECT_EQ(d.t_max, j.t_max);
+}
+
 class Recursions : public ::testing::TestWithParam<model::SensorType> {};
 
 TEST_P(Recursions, DecoupledAgreesWithJointOnRandomTrajectories) {
@@ -24,15 +40,7 @@ TEST_P(Recursions, DecoupledAgreesWithJointOnRandomTrajectories) {
   for (int k = 0; k < 40; ++k) {  // 3 sensors x 40 = 120 trajectories
     const auto lin = test_support::random_linearization(rng, length(rng), GetParam());
     const auto landmarks = test_support::random_landmarks(rng, 20);
-    const auto d = estimation::apriori_covariances(lin, landmarks, true);
-    const auto j = estimation::apriori_covariances_joint(lin, landmarks, true);
-    ASSERT_EQ(d.S.size(), j.S.size());
-    for (size_t t = 0; t < d.S.size(); ++t) {
-      worst = std::max(worst, relative_difference(d.S[t], j.S[t]));
-      ASSERT_EQ(d.visible[t], j.visible[t]) << "t " << t;
-      visible_total += static_cast<long>(d.visible[t].size());
-    }
-    EXPECT_EQ(d.t_max, j.t_max);
+    expect_agreement(lin, landmarks, {}, worst, visible_total);
   }
   EXPECT_LE(worst, 1e-9);
   EXPECT_GT(visible_total, 1000);  // the landmarks were really used
@@ -63,14 +71,7 @@ TEST(Recursions, HardwareSensorsAgreeWithTheirOwnHeights) {
       const auto landmarks = test_support::random_landmarks(rng, 20);
       std::vector<double> dz;
       for (size_t i = 0; i < landmarks.size(); ++i) dz.push_back(height(rng) - profile.sensor_height);
-      const auto d = estimation::apriori_covariances(lin, landmarks, true, dz);
-      const auto j = estimation::apriori_covariances_joint(lin, landmarks, true, dz);
-      for (size_t t = 0; t < d.S.size(); ++t) {
-        worst = std::max(worst, relative_difference(d.S[t], j.S[t]));
-        ASSERT_EQ(d.visible[t], j.visible[t]) << "t " << t;
-        visible_total += static_cast<long>(d.visible[t].size());
-      }
-      EXPECT_EQ(d.t_max, j.t_max);
+      expect_agreement(lin, landmarks, dz, worst, visible_total);
     }
   }
   EXPECT_LE(worst, 1e-9);
