@@ -30,7 +30,11 @@ void register_compare(CLI::App& app) {
   sub->add_flag("--no-mc", o->no_mc, "Counts only, no Monte Carlo validation");
   add_command(app, sub, [o]() {
     std::vector<project::Project> projects;
-    for (const auto& path : o->paths) projects.push_back(load_project_reporting(path).project);
+    // Every route drivable before any placement runs, so an error names its file.
+    for (const auto& path : o->paths) {
+      projects.push_back(load_project_reporting(path).project);
+      estimation::linearize_project(projects.back(), nullptr);
+    }
     jobs::CompareOptions opt;
     opt.threads = o->threads;
     opt.seed = o->seed;

@@ -12,6 +12,7 @@
 
 #include "app/commands.hpp"
 #include "app/output.hpp"
+#include "app/progress.hpp"
 #include "core/base/error.hpp"
 #include "core/base/progress.hpp"
 #include "core/io/asbuilt.hpp"
@@ -80,13 +81,13 @@ void register_import_floorplan(CLI::App& app) {
       io_opts.pixels = Eigen::Vector4d(v[0], v[1], v[2], v[3]);
     }
     io_opts.distance_m = o->distance;
+    // A bar on a terminal, plain lines in a log; cleared (its destructor) before any error is printed.
+    ProgressLine line;
     base::ProgressFn progress;
-    if (!o->quiet)
-      progress = [](const base::Progress& p) {
-        if (p.fraction >= 0) std::fprintf(stderr, "\r%-10s %3.0f%%", p.stage.c_str(), 100.0 * p.fraction);
-        if (p.stage == "done") std::fprintf(stderr, "\n");
-      };
-    const io::FloorplanLayer layer = io::import_floorplan(o->file, io_opts, nullptr, progress);
+    if (!o->quiet) progress = [&line](const base::Progress& p) { line(p); };
+    InterruptToCancel interrupt;
+    const io::FloorplanLayer layer = io::import_floorplan(o->file, io_opts, interrupt.token(), progress);
+    line.finish();
     project::Project p = loaded.project;
     io::attach_floorplan(p, layer, o->out);
     project::save_project(p, o->out);

@@ -69,6 +69,7 @@ void register_formation(CLI::App& app) {
     if (!p.formation) throw Error(o->path + ": the project has no \"formation\" section");
     formation::FormationSection section = *p.formation;
     formation::validate_section(section, o->path);
+    if (o->ekf) formation::check_ekf_work(section.team.size(), section.ekf);  // before anything is printed
     std::ostream& os = o->json_out == "-" ? std::cerr : std::cout;
     formation::Team& team = section.team;
     char buf[256];

@@ -43,6 +43,7 @@ scene::View choose_view(const RenderArgs& a, bool size_given, const scene::Scene
     size = {static_cast<int>(std::ceil((rect[2] - rect[0]) * a.scale + margin + (panel > 0 ? panel + 24 : 0))),
             static_cast<int>(std::ceil((rect[3] - rect[1]) * a.scale + margin))};
     size = size.cwiseMax(Eigen::Vector2i(64, 64)).cwiseMin(Eigen::Vector2i(16384, 16384));
+    scene::check_pixels(size, "--scale: the drawing at this scale");
   }
   // Print sizes: line widths and text grow with the image (1x at 1080 lines).
   bo.px = static_cast<float>(std::max(1.0, std::min(size.x(), size.y()) / 1080.0));

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/output.hpp"
 #include "core/base/cancel.hpp"
 #include "core/base/error.hpp"
 
@@ -85,7 +86,7 @@ int main(int argc, char** argv) {
     std::cerr << "waymark: interrupted; nothing was written\n";
     return 130;  // the shell's code for a SIGINT
   } catch (const waymark::Error& e) {
-    std::cerr << "waymark: " << e.what() << "\n";
+    std::cerr << "waymark: " << waymark::app::with_subject(e.what()) << "\n";
     return exit_error;
   } catch (const std::exception& e) {
     std::cerr << "waymark: internal error: " << e.what() << "\n";

@@ -8,8 +8,23 @@
 
 namespace waymark::app {
 
+namespace {
+std::string& subject() {
+  static std::string path;
+  return path;
+}
+}  // namespace
+
+void set_subject(const std::string& path) { subject() = path; }
+
+std::string with_subject(const std::string& message) {
+  if (subject().empty() || message.empty() || message[0] != '/') return message;
+  return subject() + ": " + message;
+}
+
 project::LoadResult load_project_reporting(const std::string& path) {
   auto r = project::load_project(path);
+  set_subject(path);
   for (const auto& w : r.warnings) std::cerr << "warning: " << w << "\n";
   return r;
 }

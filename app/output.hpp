@@ -9,8 +9,13 @@
 
 namespace waymark::app {
 
-// Loads a project and prints its warnings to stderr; throws waymark::Error.
+// Loads a project and prints its warnings to stderr; throws waymark::Error. The path becomes the
+// subject of later errors (see with_subject).
 project::LoadResult load_project_reporting(const std::string& path);
+// The project a command works on. A core error found after loading names its place as a JSON pointer
+// ("/trajectories/2: ..."); shown to the user, it gets the file in front, as the loader's errors have.
+void set_subject(const std::string& path);
+std::string with_subject(const std::string& message);
 // '-' writes to stdout; anything else atomically to that file.
 void write_json_output(const std::string& path, const nlohmann::json& j);
 void print_analysis_summary(std::ostream& os, const project::Project& p, const estimation::ProjectAnalysis& a);

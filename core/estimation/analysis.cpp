@@ -4,16 +4,40 @@
 #include <map>
 #include <span>
 
+#include "core/base/error.hpp"
+
 namespace waymark::estimation {
 
 bool ProjectAnalysis::guarantee_holds() const {
   return std::all_of(trajectories.begin(), trajectories.end(), [](const auto& t) { return t.guarantee_holds(); });
 }
 
+namespace {
+
+// Errors name the trajectory's place in the project ("/trajectories/2: ..."); the caller adds the file.
+void check_work(const project::Project& p) {
+  try {
+    model::check_project_steps(p.trajectories, p.robot);
+  } catch (const Error& e) {
+    throw Error(std::string("/trajectories: ") + e.what());
+  }
+}
+
+model::Trajectory desired_trajectory(const project::Project& p, size_t i) {
+  try {
+    return model::generate_trajectory(p.trajectories[i], p.robot);
+  } catch (const Error& e) {
+    throw Error("/trajectories/" + std::to_string(i) + ": " + e.what());
+  }
+}
+
+}  // namespace
+
 std::vector<Linearization> linearize_project(const project::Project& p, std::vector<model::Trajectory>* trajectories) {
+  check_work(p);
   std::vector<Linearization> out;
-  for (const auto& spec : p.trajectories) {
-    model::Trajectory tr = model::generate_trajectory(spec, p.robot);
+  for (size_t i = 0; i < p.trajectories.size(); ++i) {
+    model::Trajectory tr = desired_trajectory(p, i);
     out.push_back(linearize(tr, p.robot, p.sensor, p.p_min, p.regions, p.d_max, p.default_dz()));
     if (trajectories) trajectories->push_back(std::move(tr));
   }
@@ -77,15 +101,17 @@ ProjectAnalysis analyze(const project::Project& p, const project::Project& befor
   for (size_t i = 0; i < before.landmarks.size(); ++i)
     renumber[i] = new_index.count(before.landmarks[i].id) ? new_index[before.landmarks[i].id] : -1;
 
+  check_work(p);
   ProjectAnalysis out;
   std::vector<char> used(before.trajectories.size(), 0);
-  for (const auto& spec : p.trajectories) {
+  for (size_t i = 0; i < p.trajectories.size(); ++i) {
+    const auto& spec = p.trajectories[i];
     int match = -1;
     for (size_t k = 0; k < before.trajectories.size() && match < 0; ++k)
       if (!used[k] && before.trajectories[k] == spec) match = static_cast<int>(k);
     if (match < 0) {
       TrajectoryAnalysis ta;
-      ta.trajectory = model::generate_trajectory(spec, p.robot);
+      ta.trajectory = desired_trajectory(p, i);
       ta.lin = linearize(ta.trajectory, p.robot, p.sensor, p.p_min, p.regions, p.d_max, p.default_dz());
       run_recursion(ta, landmarks, dz);
       out.trajectories.push_back(std::move(ta));

@@ -26,6 +26,13 @@ struct EkfCheck {
   double relative_difference = 0.0;    // settled_trace / trace_P_inf - 1
 };
 
+// Floating-point operations of a check (two 2N x 2N inversions a step), and the most one may take,
+// checked before anything is allocated.
+double ekf_check_work(int robots, int steps);
+inline constexpr double max_ekf_check_work = 2e11;
+// Throws waymark::Error ("/formation/ekf: ...", what to change) past that limit.
+void check_ekf_work(int robots, const EkfCheckOptions& options);
+
 EkfCheck ekf_check(const Team& team, const EkfCheckOptions& options = {}, const base::CancelToken* cancel = nullptr);
 
 }  // namespace waymark::formation

@@ -48,8 +48,9 @@ Rpmg read_rpmg(JsonReader r, const std::vector<Robot>& robots) {
   const int n = static_cast<int>(robots.size());
   if (r.has("preset")) {
     JsonReader p = r.at("preset");
+    const std::string name = p.string();  // its own error already names the place
     try {
-      g.preset = preset_from_string(p.string());
+      g.preset = preset_from_string(name);
     } catch (const Error& e) {
       p.fail(e.what());
     }

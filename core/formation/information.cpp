@@ -7,7 +7,6 @@ namespace waymark::formation {
 
 namespace {
 
-const Eigen::Matrix2d J = (Eigen::Matrix2d() << 0.0, -1.0, 1.0, 0.0).finished();  // 003 eq. 8
 
 }  // namespace
 

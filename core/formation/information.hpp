@@ -9,6 +9,9 @@
 
 namespace waymark::formation {
 
+// J, the rotation by 90 degrees (003 eq. 8).
+inline const Eigen::Matrix2d J = (Eigen::Matrix2d() << 0.0, -1.0, 1.0, 0.0).finished();
+
 // C(phi), the rotation by phi (003 eq. 4).
 inline Eigen::Matrix2d rotation(double phi) {
   Eigen::Matrix2d C;

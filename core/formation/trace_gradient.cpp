@@ -11,8 +11,6 @@ namespace waymark::formation {
 
 namespace {
 
-const Eigen::Matrix2d J = (Eigen::Matrix2d() << 0.0, -1.0, 1.0, 0.0).finished();  // 003 eq. 8
-
 // d trace(P_inf) / dY. With P = Q^1/2 U diag(x) U' Q^1/2 (003 eq. 21) and S = (P^-1 + Y)^-1, differentiating
 // eq. 20 gives dP = A dP A' - S dY S with A = S P^-1, so d trace P = -trace(S Lambda S dY) where
 // Lambda = A' Lambda A + I. In U's basis A is diagonal, d_k = (x_k - 1) / x_k, which solves the Stein equation

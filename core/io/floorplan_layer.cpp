@@ -13,7 +13,7 @@ using nlohmann::json;
 
 Eigen::Vector2d read_point(const base::JsonReader& r) {
   if (r.size() != 2) r.fail("expected [x, y]");
-  return {r.at(0).finite_number(), r.at(1).finite_number()};
+  return {r.at(0).coordinate(), r.at(1).coordinate()};
 }
 
 json point_json(const Eigen::Vector2d& p) { return json::array({p.x(), p.y()}); }
@@ -64,13 +64,14 @@ FloorplanLayer parse_floorplan(const json& section, const std::string& source, s
     auto t = r.at("transform");
     t.expect_object();
     l.transform.scale = t.positive("scale", 1.0);
+    if (l.transform.scale > 1e6) t.at("scale").fail("expected a scale of at most 1e6 (metres per unit)");
     l.transform.rotation_deg = t.number("rotation_deg", 0.0);
     if (t.has("origin")) l.transform.origin = read_point(t.at("origin"));
     l.transform.flip_y = t.boolean("flip_y", l.kind == FloorplanKind::raster);
   }
   l.opacity = r.nonnegative("opacity", 0.5);
   if (l.opacity > 1.0) r.at("opacity").fail("expected an opacity in [0, 1]");
-  if (r.has("ceiling_height")) l.ceiling_height = r.at("ceiling_height").positive();
+  if (r.has("ceiling_height")) l.ceiling_height = r.at("ceiling_height").coordinate();
   if (r.has("cut_height")) l.cut_height = r.at("cut_height").nonnegative();
   if (r.has("raster")) {
     auto q = r.at("raster");

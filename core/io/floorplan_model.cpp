@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "core/base/error.hpp"
+#include "core/base/json_reader.hpp"
 #include "core/base/progress.hpp"
 #include "core/io/floorplan_import.hpp"
 
@@ -202,6 +203,14 @@ void import_model(const std::filesystem::path& file, const FloorplanImportOption
 
   std::vector<Mesh3> meshes;
   if (scene && scene->mRootNode) collect(scene, scene->mRootNode, aiMatrix4x4(), z_up, meshes);
+  // Every vertex a number within the coordinates a project can hold, so no NaN reaches the plan.
+  for (const auto& m : meshes)
+    for (size_t k = 0; k < m.v.size(); ++k)
+      if (!m.v[k].allFinite() || m.v[k].cwiseAbs().maxCoeff() * unit > base::max_coordinate)
+        throw Error(file.string() + ": mesh \"" + std::string(m.mesh->mName.C_Str()) + "\", vertex " +
+                    std::to_string(k + 1) + ": " +
+                    (m.v[k].allFinite() ? "farther than 1,000 km from the origin" : "not a number (NaN or infinite)") +
+                    "; nothing was imported");
   double hmin = std::numeric_limits<double>::infinity(), hmax = -hmin;
   bool any_triangles = false;
   for (const auto& m : meshes) {

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "core/base/json_reader.hpp"
 #include "core/model/geometry.hpp"
 
 namespace waymark::io {
@@ -33,7 +34,7 @@ std::string zone_of(const project::Project& p, const Eigen::Vector2d& q) {
 std::optional<double> ceiling_of(const project::Project& p) {
   if (p.ceiling_height) return *p.ceiling_height;  // the project's setting first
   if (p.floorplan.is_object() && p.floorplan.contains("ceiling_height") && p.floorplan["ceiling_height"].is_number())
-    return p.floorplan["ceiling_height"].get<double>();
+    if (const double h = p.floorplan["ceiling_height"].get<double>(); h > 0.0 && h <= base::max_coordinate) return h;
   return std::nullopt;
 }
 

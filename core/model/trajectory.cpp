@@ -60,7 +60,57 @@ void check_spec(const TrajectorySpec& spec) {
     throw Error(who + ": cruise_speed must be a positive number");
 }
 
+double polyline_length(const TrajectorySpec& spec) {
+  const auto& w = spec.waypoints;
+  double total = 0.0;
+  for (size_t i = 1; i < w.size(); ++i) total += (w[i].p - w[i - 1].p).norm();
+  if (spec.closed && w.size() > 1) total += (w.front().p - w.back().p).norm();
+  return total;
+}
+
 }  // namespace
+
+StepBound step_bound(const TrajectorySpec& spec, const RobotProfile& profile) {
+  const double dt = profile.dt;
+  const double step = spec.cruise_speed.value_or(profile.cruise_speed) * dt;
+  StepBound b;
+  // Four steps per cruise step of length covers slowing in corners; the 1000 the approach to the end.
+  b.drive = 4.0 * polyline_length(spec) / step + 1000.0;
+  // A closed loop stops at its first waypoint twice (leaving and arriving).
+  for (size_t i = 0; i < spec.waypoints.size(); ++i)
+    b.dwell += spec.waypoints[i].dwell / dt * (spec.closed && i == 0 ? 2.0 : 1.0);
+  return b;
+}
+
+void check_step_bound(const TrajectorySpec& spec, const RobotProfile& profile) {
+  const StepBound b = step_bound(spec, profile);
+  if (!(b.total() > max_trajectory_steps)) return;
+  char buf[320];
+  if (b.dwell > b.drive)
+    std::snprintf(buf, sizeof buf,
+                  "its dwell times need %.3g steps at dt %g s, more than the %d a trajectory may have: shorten "
+                  "the dwells (waypoints' \"dwell\") or lengthen robot.dt",
+                  b.dwell, profile.dt, max_trajectory_steps);
+  else
+    std::snprintf(buf, sizeof buf,
+                  "%.0f m of route needs %.3g steps at %g m/s and dt %g s, more than the %d a trajectory may "
+                  "have: split it into shorter trajectories",
+                  polyline_length(spec), b.drive, spec.cruise_speed.value_or(profile.cruise_speed), profile.dt,
+                  max_trajectory_steps);
+  throw Error("trajectory \"" + spec.name + "\": " + buf);
+}
+
+void check_project_steps(const std::vector<TrajectorySpec>& specs, const RobotProfile& profile) {
+  double steps = 0.0;
+  for (const auto& spec : specs) steps += step_bound(spec, profile).total();
+  if (!(steps > max_project_steps)) return;
+  char buf[200];
+  std::snprintf(buf, sizeof buf,
+                "the trajectories need up to %.3g steps in all, more than the %.3g a project may have: split the "
+                "site into several projects, or lengthen robot.dt",
+                steps, max_project_steps);
+  throw Error(buf);
+}
 
 Trajectory integrate_controls(std::string name, const State& x0, const std::vector<Control>& u1_to_T, double dt) {
   Trajectory tr;
@@ -105,12 +155,8 @@ Trajectory generate_trajectory(const TrajectorySpec& spec, const RobotProfile& p
                   lookahead);
     throw Error("trajectory \"" + spec.name + "\": " + buf + ", so the follower would cut it: shorten robot.lookahead");
   }
-  double dwell_total = 0.0;
-  for (const auto& w : spec.waypoints) dwell_total += w.dwell;
-  const double cap = 4.0 * total / step + dwell_total / dt + 1000.0;
-  if (cap > max_trajectory_steps)
-    throw Error("trajectory \"" + spec.name + "\": more than " + std::to_string(max_trajectory_steps) +
-                " steps (length " + std::to_string(total) + " m at dt " + std::to_string(dt) + " s)");
+  check_step_bound(spec, profile);
+  const double cap = step_bound(spec, profile).total();
 
   auto dwell = [&](double seconds) {
     const int n = static_cast<int>(std::lround(seconds / dt));

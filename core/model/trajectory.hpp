@@ -33,8 +33,25 @@ struct Trajectory {
   int T() const { return static_cast<int>(x.size()) - 1; }
 };
 
-// Hard limit on generated steps (bounded resources).
+// Hard limits on generated steps (bounded resources): per trajectory, and over all of a project's
+// trajectories (about 250 km of routes at the reference profile; a large warehouse has 5 km).
 inline constexpr int max_trajectory_steps = 2'000'000;
+inline constexpr double max_project_steps = 5'000'000;
+
+// An upper bound on the steps generate_trajectory makes, found without allocating: the drive along
+// the polyline (corners and the approach to the end included) and the dwells.
+struct StepBound {
+  double drive = 0.0;
+  double dwell = 0.0;
+  double total() const { return drive + dwell; }
+};
+StepBound step_bound(const TrajectorySpec& spec, const RobotProfile& profile);
+
+// Throws waymark::Error, saying which of length or dwell to change, when spec needs more than
+// max_trajectory_steps.
+void check_step_bound(const TrajectorySpec& spec, const RobotProfile& profile);
+// Throws waymark::Error when all of them together need more than max_project_steps.
+void check_project_steps(const std::vector<TrajectorySpec>& specs, const RobotProfile& profile);
 
 // Generates the desired states by integrating the controls of a pure-pursuit follower of the
 // waypoint polyline: straight stretches, corners rounded with |omega| <= max_turn_rate.

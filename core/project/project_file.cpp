@@ -24,6 +24,7 @@ using nlohmann::json;
 constexpr size_t max_waypoints = 100'000;
 constexpr size_t max_landmarks = 10'000;
 constexpr size_t max_trajectories = 1'000;
+constexpr std::uintmax_t max_project_bytes = 32u << 20;
 
 model::Point read_point(const JsonReader& r) {
   if (r.size() != 2) r.fail("expected a point [x, y]");
@@ -162,6 +163,23 @@ json section(JsonReader& r, const std::string& key) {
   return s.value();
 }
 
+// The floor plan's outlines are cached geometry that every sink draws as it is: each number a coordinate.
+void check_outlines(const json& floorplan, const std::string& source) {
+  if (!floorplan.contains("outlines") || !floorplan["outlines"].is_array()) return;
+  const json& lines = floorplan["outlines"];
+  for (size_t i = 0; i < lines.size(); ++i) {
+    if (!lines[i].is_array()) continue;
+    for (size_t k = 0; k < lines[i].size(); ++k) {
+      const json& q = lines[i][k];
+      if (!q.is_array()) continue;
+      for (size_t c = 0; c < q.size(); ++c)
+        JsonReader(q[c], source, "/floorplan/outlines/" + std::to_string(i) + "/" + std::to_string(k) + "/" +
+                                     std::to_string(c), nullptr)
+            .coordinate();
+    }
+  }
+}
+
 json point_json(const model::Point& p) { return json::array({p.x(), p.y()}); }
 json polygon_json(const model::Polygon& poly) {
   json a = json::array();
@@ -196,8 +214,9 @@ LoadResult from_json(const json& j, const std::string& source) {
     if (r.has("robot")) p.robot = read_robot(r.at("robot"));
     if (r.has("sensor")) {
       JsonReader s = r.at("sensor");
+      const std::string name = s.string();  // its own error already names the place
       try {
-        p.sensor = model::sensor_from_string(s.string());
+        p.sensor = model::sensor_from_string(name);
       } catch (const Error& e) {
         s.fail(e.what());
       }
@@ -227,7 +246,20 @@ LoadResult from_json(const json& j, const std::string& source) {
       JsonReader ts = r.at("trajectories");
       const size_t n = ts.size();
       if (n > max_trajectories) ts.fail("more than " + std::to_string(max_trajectories) + " trajectories");
-      for (size_t i = 0; i < n; ++i) p.trajectories.push_back(read_trajectory(ts.at(i), i));
+      // Bounded work before anything is generated: per trajectory, then over the project.
+      for (size_t i = 0; i < n; ++i) {
+        p.trajectories.push_back(read_trajectory(ts.at(i), i));
+        try {
+          model::check_step_bound(p.trajectories.back(), p.robot);
+        } catch (const Error& e) {
+          ts.at(i).fail(e.what());
+        }
+      }
+      try {
+        model::check_project_steps(p.trajectories, p.robot);
+      } catch (const Error& e) {
+        ts.fail(e.what());
+      }
     }
     if (r.has("regions")) {
       JsonReader rs = r.at("regions");
@@ -260,6 +292,7 @@ LoadResult from_json(const json& j, const std::string& source) {
       p.formation = formation::parse_formation_section(j["formation"], source, &out.warnings);
     }
     p.floorplan = section(r, "floorplan");
+    check_outlines(p.floorplan, source);
     p.placement = section(r, "placement");
     p.extra = r.unread();
   }
@@ -272,9 +305,16 @@ LoadResult parse_project(const std::string& text, const std::string& source) {
 
 LoadResult load_project(const std::filesystem::path& path) {
   std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status)) throw Error(path.string() + ": no such file");
+  if (std::filesystem::is_directory(status)) throw Error(path.string() + ": is a folder, not a project file");
+  if (!std::filesystem::is_regular_file(status))
+    throw Error(path.string() + ": not a regular file (a device, pipe or socket); give a project file");
   const auto size = std::filesystem::file_size(path, ec);
   if (ec) throw Error(path.string() + ": cannot read: " + ec.message());
-  if (size > 256u * 1024u * 1024u) throw Error(path.string() + ": larger than 256 MiB, refused");
+  // A distribution centre of 5 km of routes is 0.3 MB; 32 MiB parses in a few seconds and under 0.5 GB.
+  if (size > max_project_bytes)
+    throw Error(path.string() + ": " + std::to_string(size >> 20) + " MiB, larger than the 32 MiB a project may be; refused");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path.string() + ": cannot open for reading");
   std::ostringstream ss;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -84,7 +85,19 @@ Eigen::Vector2i parse_size(std::string_view s) {
   }
   if (!ok || w < 16 || h < 16 || w > 16384 || h > 16384)
     throw Error("--size: expected WxH in pixels, each from 16 to 16384 (e.g. 1920x1080), got '" + std::string(s) + "'");
+  check_pixels({w, h}, "--size");
   return {w, h};
+}
+
+void check_pixels(const Eigen::Vector2i& size, const std::string& what) {
+  const long long pixels = static_cast<long long>(size.x()) * size.y();
+  if (pixels <= max_image_pixels) return;
+  char buf[240];
+  std::snprintf(buf, sizeof buf,
+                ": %dx%d is %.0f megapixels, more than the %.0f (8192x8192) an image may have; for a print "
+                "at this size export a PDF or SVG",
+                size.x(), size.y(), pixels / 1e6, max_image_pixels / 1e6);
+  throw Error(what + buf);
 }
 
 }  // namespace waymark::scene

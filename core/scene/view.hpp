@@ -2,6 +2,7 @@
 // The view: which world rectangle lands on which pixels. One uniform scale (px per m), world y up,
 // pixel y down; pixel (i, j) covers [i, i+1) x [j, j+1) of the continuous pixel coordinates.
 #include <Eigen/Core>
+#include <string>
 #include <string_view>
 
 namespace waymark::scene {
@@ -36,7 +37,11 @@ struct ViewSpec {
 };
 // Throws waymark::Error with what was expected.
 ViewSpec parse_view_spec(std::string_view s);
-// "--size": "WxH", each in 16..16384.
+// "--size": "WxH", each in 16..16384, at most max_image_pixels in all.
 Eigen::Vector2i parse_size(std::string_view s);
+// 8192 x 8192: 256 MB of RGBA and about 2 GB while drawing it multisampled.
+inline constexpr long long max_image_pixels = 8192LL * 8192LL;
+// Throws waymark::Error, starting with `what`, for an image over max_image_pixels.
+void check_pixels(const Eigen::Vector2i& size, const std::string& what);
 
 }  // namespace waymark::scene

@@ -32,7 +32,7 @@ inline std::string slurp(const std::filesystem::path& p) {
 }
 
 // `waymark ARGS` with no display, so that nothing opens a window.
-inline CliRun waymark(const std::string& args) {
+inline CliRun run_waymark(const std::string& args) {
   const auto out = scratch("stdout"), err = scratch("stderr");
   const std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(WAYMARK_BINARY) + " " + args + " >" +
                           out.string() + " 2>" + err.string();

@@ -13,7 +13,7 @@ using test_cli::scratch;
 TEST(CompareCli, EveryValidPlanCarriesPMcPRunAndTheirVerdicts) {
   const auto out = scratch("compare.json");
   const auto r =
-      test_cli::waymark("compare " + example("t5-pick-place-range.json") + " --episodes 300 --json " + out.string());
+      test_cli::run_waymark("compare " + example("t5-pick-place-range.json") + " --episodes 300 --json " + out.string());
   ASSERT_EQ(r.rc, 0) << r.err;
   const json j = json::parse(test_cli::slurp(out));
   EXPECT_EQ(j["episodes"], 300);
@@ -49,7 +49,7 @@ TEST(CompareCli, EveryValidPlanCarriesPMcPRunAndTheirVerdicts) {
 
 TEST(CompareCli, CountsOnly) {
   const auto out = scratch("counts.json");
-  const auto r = test_cli::waymark("compare " + example("t3-curve-range.json") + " --no-mc --json " + out.string());
+  const auto r = test_cli::run_waymark("compare " + example("t3-curve-range.json") + " --no-mc --json " + out.string());
   ASSERT_EQ(r.rc, 0) << r.err;
   const json j = json::parse(test_cli::slurp(out));
   EXPECT_EQ(j["episodes"], 0);

@@ -59,7 +59,7 @@ TEST(AsBuilt, AForeignSurveyNeverWipesTheProject) {
   const auto survey = scratch("foreign.csv");
   std::ofstream(survey) << "id,x,y\nX1,1.0,2.0\nX2,3.0,4.0\n";
   const std::string before = test_cli::slurp(copy);
-  const auto r = test_cli::waymark("asbuilt " + copy.string() + " " + survey.string() + " -o " + copy.string());
+  const auto r = test_cli::run_waymark("asbuilt " + copy.string() + " " + survey.string() + " -o " + copy.string());
   EXPECT_EQ(r.rc, 1) << r.err;
   EXPECT_NE(r.err.find("none of its 2 ids is a marker of"), std::string::npos) << r.err;
   EXPECT_EQ(test_cli::slurp(copy), before);

@@ -15,7 +15,7 @@ using nlohmann::json;
 namespace {
 
 int run(const std::string& args, std::string* err = nullptr) {
-  const auto r = test_cli::waymark(args);
+  const auto r = test_cli::run_waymark(args);
   if (err) *err = r.err;
   return r.rc;
 }

@@ -61,7 +61,7 @@ TEST(PlaceCli, AFailedPlacementNeverReplacesTheFile) {
   std::filesystem::copy_file(test_cli::example("t4-sweep-range-bearing.json"), p,
                              std::filesystem::copy_options::overwrite_existing);
   const std::string before = test_cli::slurp(p);
-  const auto r = test_cli::waymark("place " + p.string() + " --max-landmarks 1 -o " + p.string());
+  const auto r = test_cli::run_waymark("place " + p.string() + " --max-landmarks 1 -o " + p.string());
   EXPECT_EQ(r.rc, 3);
   EXPECT_NE(r.err.find("not written"), std::string::npos) << r.err;
   EXPECT_EQ(test_cli::slurp(p), before);

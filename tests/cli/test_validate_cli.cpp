@@ -12,7 +12,7 @@ using test_cli::scratch;
 
 TEST(ValidateCli, JsonVersion2CarriesTheVerdictAndTheExitCodeFollowsIt) {
   const auto out = scratch("v.json");
-  const auto r = test_cli::waymark("validate " + example("t1-figure-eight-range-bearing.json") + " --json " +
+  const auto r = test_cli::run_waymark("validate " + example("t1-figure-eight-range-bearing.json") + " --json " +
                                    out.string() + " --seed 2");
   const json j = json::parse(test_cli::slurp(out));
   EXPECT_EQ(j["waymark_validation"], 2);
@@ -32,15 +32,15 @@ TEST(ValidateCli, JsonVersion2CarriesTheVerdictAndTheExitCodeFollowsIt) {
 }
 
 TEST(ValidateCli, AFixedCountAndBadCountsAndNothingToValidate) {
-  const auto fixed = test_cli::waymark("validate " + example("t5-pick-place-range-bearing.json") + " --episodes 50");
+  const auto fixed = test_cli::run_waymark("validate " + example("t5-pick-place-range-bearing.json") + " --episodes 50");
   EXPECT_NE(fixed.out.find("50 episodes"), std::string::npos) << fixed.out;
   EXPECT_TRUE(fixed.rc == 0 || fixed.rc == 3 || fixed.rc == 5) << fixed.rc;
-  const auto bad = test_cli::waymark("validate " + example("t5-pick-place-range-bearing.json") + " --episodes 0x1A");
+  const auto bad = test_cli::run_waymark("validate " + example("t5-pick-place-range-bearing.json") + " --episodes 0x1A");
   EXPECT_EQ(bad.rc, 1);
   EXPECT_NE(bad.err.find("--episodes: expected 'auto' or a whole number"), std::string::npos) << bad.err;
   const auto empty = scratch("empty.json");
   std::ofstream(empty) << R"({"format": "waymark-project", "version": 1, "name": "empty"})";
-  const auto none = test_cli::waymark("validate " + empty.string());
+  const auto none = test_cli::run_waymark("validate " + empty.string());
   EXPECT_EQ(none.rc, 1);
   EXPECT_NE(none.err.find(empty.string() + ": /trajectories: there is no trajectory to validate"), std::string::npos)
       << none.err;
@@ -50,7 +50,7 @@ TEST(ValidateCli, AFixedCountAndBadCountsAndNothingToValidate) {
 // p_MC's verdict under "verdict". place --guarantee needs --validate.
 TEST(ValidateCli, TheRunGuaranteeDecidesTheExitCode) {
   const auto out = scratch("run.json");
-  const auto r = test_cli::waymark("validate " + example("t1-figure-eight-bearing.json") +
+  const auto r = test_cli::run_waymark("validate " + example("t1-figure-eight-bearing.json") +
                                    " --guarantee run --episodes 500 --json " + out.string());
   const json j = json::parse(test_cli::slurp(out));
   EXPECT_EQ(j["guarantee"], "run");
@@ -58,9 +58,9 @@ TEST(ValidateCli, TheRunGuaranteeDecidesTheExitCode) {
   EXPECT_EQ(r.rc, 3) << r.err;
   EXPECT_NE(r.out.find("verdict (guarantee run: p_run against p_min): FAILS p_min"), std::string::npos) << r.out;
   for (const auto& t : j["trajectories"]) EXPECT_TRUE(t.contains("run_verdict"));
-  const auto bad = test_cli::waymark("validate " + example("t1-figure-eight-bearing.json") + " --guarantee always");
+  const auto bad = test_cli::run_waymark("validate " + example("t1-figure-eight-bearing.json") + " --guarantee always");
   EXPECT_EQ(bad.rc, 2) << bad.err;
-  const auto place = test_cli::waymark("place " + example("t1-figure-eight-bearing.json") + " --guarantee run");
+  const auto place = test_cli::run_waymark("place " + example("t1-figure-eight-bearing.json") + " --guarantee run");
   EXPECT_EQ(place.rc, 2) << place.err;
   EXPECT_NE(place.err.find("--validate"), std::string::npos) << place.err;
 }
@@ -68,11 +68,11 @@ TEST(ValidateCli, TheRunGuaranteeDecidesTheExitCode) {
 // Issue 19: a negative seed is refused (it used to wrap to 2^64 - 1), with a message that names the range
 // in words, not in 309 digits.
 TEST(ValidateCli, ASeedIsAWholeNumber) {
-  const auto r = test_cli::waymark("validate " + example("t5-pick-place-range.json") + " --seed -1");
+  const auto r = test_cli::run_waymark("validate " + example("t5-pick-place-range.json") + " --seed -1");
   EXPECT_EQ(r.rc, 2) << r.err;
   EXPECT_NE(r.err.find("--seed: expected a whole number from 0 to 18446744073709551615, got '-1'"), std::string::npos)
       << r.err;
-  const auto threads = test_cli::waymark("validate " + example("t5-pick-place-range.json") + " --threads -3");
+  const auto threads = test_cli::run_waymark("validate " + example("t5-pick-place-range.json") + " --threads -3");
   EXPECT_EQ(threads.rc, 2);
   EXPECT_EQ(threads.err.find("179769313486"), std::string::npos) << threads.err;
 }

@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 
 #include "core/base/error.hpp"
+#include "core/formation/ekf_check.hpp"
 #include "core/model/trajectory.hpp"
 #include "core/project/project_file.hpp"
+#include "core/scene/view.hpp"
 
 using namespace waymark;
 using nlohmann::json;
@@ -45,7 +47,9 @@ TEST(Limits, TenMillionStepTrajectoryIsRefused) {
     model::generate_trajectory(s, model::reference_profile());
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("more than 2000000 steps"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()),
+              "trajectory \"to the moon\": 1000000 m of route needs 8e+07 steps at 0.5 m/s and dt 0.1 s, more than "
+              "the 2000000 a trajectory may have: split it into shorter trajectories");
   }
 }
 
@@ -53,7 +57,51 @@ TEST(Limits, HugeDwellIsBoundedToo) {
   model::TrajectorySpec s;
   s.name = "long nap";
   s.waypoints = {{{0, 0}, 1e9}, {{1, 0}, 0.0}};
-  EXPECT_THROW(model::generate_trajectory(s, model::reference_profile()), Error);
+  // The message blames the dwell, not the 1 m of route (issue 19).
+  try {
+    model::generate_trajectory(s, model::reference_profile());
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("\"long nap\": its dwell times need 1e+10 steps at dt 0.1 s"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// Issue 19: the step limit is over all trajectories too, checked at load before anything is generated
+// (1,000 trajectories of 24 km made analyze grow to 4 GB).
+TEST(Limits, TheProjectsTotalStepsAreBoundedAtLoad) {
+  auto j = base();
+  j["bounds"] = {-10, -10, 25000, 200};
+  json ts = json::array();
+  for (int i = 0; i < 1000; ++i)
+    ts.push_back({{"name", "t" + std::to_string(i)},
+                  {"waypoints", {{{"x", 0.0}, {"y", i * 0.1}}, {{"x", 24000.0}, {"y", i * 0.1}}}}});
+  j["trajectories"] = ts;
+  EXPECT_EQ(error_of(j),
+            "big.json: /trajectories: the trajectories need up to 1.92e+09 steps in all, more than the 5e+06 a project "
+            "may have: split the site into several projects, or lengthen robot.dt");
+  // One trajectory over its own limit is named by its pointer.
+  j["trajectories"] = json::array({ts[0], {{"name", "nap"},
+                                           {"waypoints", {{{"x", 0.0}, {"y", 0.0}, {"dwell", 1e9}}, {{"x", 5.0}, {"y", 0.0}}}}}});
+  EXPECT_NE(error_of(j).find("big.json: /trajectories/1: trajectory \"nap\": its dwell times need"), std::string::npos)
+      << error_of(j);
+}
+
+// Issue 19: a floor plan's cached outlines reach every sink as they are, so they are coordinates too.
+TEST(Limits, FloorPlanOutlinesAreCoordinates) {
+  auto j = base();
+  j["floorplan"] = {{"path", "hall.dxf"}, {"outlines", {{{0.0, 0.0}, {1e250, 0.0}}}}};
+  EXPECT_NE(error_of(j).find("big.json: /floorplan/outlines/0/1/0: expected metres within +-1,000 km"),
+            std::string::npos)
+      << error_of(j);
+}
+
+// Issue 19: "in/x.json: /sensor: in/x.json: /sensor: expected a string" said the place twice.
+TEST(Limits, AWrongTypeNamesItsPlaceOnce) {
+  auto j = base();
+  j["sensor"] = 5;
+  EXPECT_EQ(error_of(j), "big.json: /sensor: expected a string");
 }
 
 }  // namespace
@@ -121,5 +169,31 @@ TEST(Limits, ProfileValuesThatWouldOverflowAndALookaheadPastTheEnd) {
                                          "lookahead of 40.00 m"),
               std::string::npos)
         << e.what();
+  }
+}
+
+// Issue 19: robots x EKF size and pixels are bounded before anything is allocated (formation --ekf died
+// of bad_alloc at 100 robots; screenshot at 16384 x 16384 at 3.3 GB).
+TEST(Limits, EkfWorkAndImagePixelsAreBounded) {
+  formation::EkfCheckOptions o;
+  EXPECT_NO_THROW(formation::check_ekf_work(100, o));
+  try {
+    formation::check_ekf_work(500, o);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "/formation/ekf: the EKF check of 500 robots over 600 steps is about 1.2e+12 operations, more than "
+              "the 2e+11 it may take (about a minute): lower formation.ekf.steps to 100 or check a smaller team");
+  }
+  EXPECT_EQ(formation::ekf_check_work(500, 100), 100 * 2.0 * 1000.0 * 1000.0 * 1000.0);
+  EXPECT_EQ(scene::parse_size("8192x8192"), Eigen::Vector2i(8192, 8192));
+  EXPECT_EQ(scene::parse_size("16384x4096"), Eigen::Vector2i(16384, 4096));
+  try {
+    scene::parse_size("16384x16384");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "--size: 16384x16384 is 268 megapixels, more than the 67 (8192x8192) an image may have; for a print "
+              "at this size export a PDF or SVG");
   }
 }

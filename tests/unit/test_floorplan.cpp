@@ -254,6 +254,13 @@ TEST(Floorplan, MissingUnreadableAndTooLargeFilesSayWhy) {
   io::FloorplanImportOptions small;
   small.max_bytes = 16;
   EXPECT_NE(message(hall_dxf(), small).find("too large"), std::string::npos);
+  // Issue 19: an OBJ with NaN vertices imported with exit 0 and wrote null coordinates.
+  const fs::path nan_obj = scratch("nan.obj");
+  write(nan_obj, "v 0 0 0\nv 10 0 0\nv nan 0 -5\nv 0 0 -5\nf 1 2 3\nf 1 3 4\n");
+  const std::string nan_message = message(nan_obj, {});
+  EXPECT_NE(nan_message.find("nan.obj: mesh"), std::string::npos) << nan_message;
+  EXPECT_NE(nan_message.find("vertex 3: not a number (NaN or infinite); nothing was imported"), std::string::npos)
+      << nan_message;
 }
 
 TEST(Floorplan, CancelAndBackgroundWithProgress) {

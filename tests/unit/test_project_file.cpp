@@ -121,7 +121,19 @@ TEST(ProjectFile, MissingFile) {
     load_project("/nonexistent/x.json");
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/x.json: cannot read"), std::string::npos);
+    EXPECT_EQ(std::string(e.what()), "/nonexistent/x.json: no such file");
+  }
+  // A folder or a device is not "Operation not supported" (issue 19).
+  for (const char* path : {"/tmp", "/dev/null"}) {
+    try {
+      load_project(path);
+      FAIL() << path;
+    } catch (const Error& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(std::string(path) + ": ", 0), 0u) << e.what();
+      EXPECT_NE(std::string(e.what()).find(path == std::string("/tmp") ? "is a folder" : "not a regular file"),
+                std::string::npos)
+          << e.what();
+    }
   }
 }
 

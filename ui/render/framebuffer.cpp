@@ -1,6 +1,7 @@
 #include "ui/render/framebuffer.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <string>
 
@@ -10,10 +11,15 @@
 namespace waymark::render {
 namespace {
 
-void check_complete(const char* what) {
+void check_complete(const char* what, int w, int h) {
   const GLenum s = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-  if (s != GL_FRAMEBUFFER_COMPLETE)
-    throw RenderError(std::string("framebuffer (") + what + ") incomplete: status 0x" + std::to_string(s));
+  if (s == GL_FRAMEBUFFER_COMPLETE) return;
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "the OpenGL driver could not make a %dx%d %s image (framebuffer status 0x%x; most often out of "
+                "memory): use a smaller --size",
+                w, h, what, static_cast<unsigned>(s));
+  throw RenderError(buf);
 }
 
 unsigned make_color_buffer(int w, int h, int samples) {
@@ -41,13 +47,13 @@ Framebuffer::Framebuffer(int width, int height, int samples) : width_(width), he
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
   color_ = make_color_buffer(width, height, 1);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
-  check_complete("resolve");
+  check_complete("colour", width, height);
   if (samples_ > 1) {
     glGenFramebuffers(1, &msaa_fbo_);
     glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
     msaa_color_ = make_color_buffer(width, height, samples_);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color_);
-    check_complete("multisampled");
+    check_complete("multisampled", width, height);
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
