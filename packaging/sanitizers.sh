@@ -17,7 +17,7 @@ echo "sanitizers: ASan + UBSan, all unit tests but the slow statistics" >&2
 configure build-address address
 cmake --build build-address -j"$jobs" --target waymark_tests waymark_cli_tests waymark
 LSAN_OPTIONS=suppressions=$PWD/packaging/lsan.supp ASAN_OPTIONS=abort_on_error=1:detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build-address --output-on-failure -j"$jobs" -E "$slow_statistics"
+  ctest --test-dir build-address --output-on-failure -j"$jobs" -E "$slow_statistics|_NOT_BUILT"
 
 echo "sanitizers: TSan, the threaded code" >&2
 configure build-thread thread

@@ -18,6 +18,15 @@ target_compile_definitions(waymark_cli_tests PRIVATE WAYMARK_SOURCE_DIR="${CMAKE
 add_dependencies(waymark_cli_tests waymark)
 gtest_discover_tests(waymark_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
+# Issue 19's corpus of hostile inputs through every subcommand: it runs the release binary some 600
+# times, so the sanitizer passes leave it out (their unit tests cover the same loaders).
+add_executable(waymark_robustness_tests robustness/corpus/test_corpus.cpp)
+target_link_libraries(waymark_robustness_tests PRIVATE GTest::gtest GTest::gtest_main)
+target_compile_definitions(waymark_robustness_tests PRIVATE WAYMARK_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                           WAYMARK_BINARY="$<TARGET_FILE:waymark>")
+add_dependencies(waymark_robustness_tests waymark)
+gtest_discover_tests(waymark_robustness_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
 # The layer check itself: an upward include must fail it (cmake/check_layer.cmake).
 add_test(NAME layer_check_rejects_an_upward_include
          COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/support/layer_fixture -DDIR=core/low

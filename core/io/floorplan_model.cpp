@@ -13,6 +13,7 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <string_view>
 
 #include "core/base/error.hpp"
 #include "core/base/json_reader.hpp"
@@ -90,6 +91,24 @@ void boundary_edges(const Mesh3& m, std::vector<Segment>& out) {
   }
   for (const auto& [e, c] : count)
     if (c == 1) out.emplace_back(m.v[e.first].head<2>(), m.v[e.second].head<2>());
+}
+
+// An ASCII DXF ends with the group "0" / "EOF"; a file cut short (a copy or download that stopped)
+// lacks it, and assimp would import the part before the cut without a word.
+bool dxf_truncated(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  char buf[64] = {};
+  in.read(buf, 18);
+  if (std::string_view(buf, static_cast<size_t>(in.gcount())) == "AutoCAD Binary DXF") return false;  // own framing
+  in.clear();
+  in.seekg(0, std::ios::end);
+  const std::streamoff n = std::min<std::streamoff>(in.tellg(), sizeof buf);
+  in.seekg(-n, std::ios::end);
+  in.read(buf, n);
+  std::istringstream lines(std::string(buf, static_cast<size_t>(in.gcount())));
+  std::string last, before;
+  for (std::string w; lines >> w;) before = std::move(last), last = std::move(w);
+  return last != "EOF" || before != "0";
 }
 
 std::string lower_extension(const std::filesystem::path& f) {
@@ -189,6 +208,9 @@ void import_model(const std::filesystem::path& file, const FloorplanImportOption
     throw Error("floor plan: --up must be auto, y or z, got \"" + o.up + "\"");
   }
 
+  if (ext == ".dxf" && dxf_truncated(file))
+    throw Error(file.string() + ": the DXF is truncated (it does not end with EOF); nothing was imported: copy or "
+                "export the file again");
   Assimp::Importer importer;
   importer.SetProgressHandler(new Progress(cancel, progress));  // the importer owns and deletes it
   // Joined vertices make shared triangle edges share indices (boundary detection); no triangulation of

@@ -261,6 +261,12 @@ TEST(Floorplan, MissingUnreadableAndTooLargeFilesSayWhy) {
   EXPECT_NE(nan_message.find("nan.obj: mesh"), std::string::npos) << nan_message;
   EXPECT_NE(nan_message.find("vertex 3: not a number (NaN or infinite); nothing was imported"), std::string::npos)
       << nan_message;
+  // Issue 17: a DXF cut short imported the part before the cut without a word.
+  const fs::path cut = scratch("cut.dxf");
+  write(cut, "0\nSECTION\n2\nENTITIES\n" + dxf_line(0, 0, 10, 0) + dxf_line(10, 0, 10, 5));
+  EXPECT_EQ(message(cut, {}),
+            cut.string() + ": the DXF is truncated (it does not end with EOF); nothing was imported: copy or export "
+                           "the file again");
 }
 
 TEST(Floorplan, CancelAndBackgroundWithProgress) {

@@ -96,7 +96,8 @@ TEST(FormationErrors, UnlocalizableTeamsAreNamed) {
   EXPECT_EQ(error_of(t), "robots r3 and r4 cannot be localized: no path to an absolute sensor");
   t.rpmg.preset = GraphPreset::complete;
   t.robots[0].sigma_alpha.reset();
-  EXPECT_EQ(error_of(t), "no robot has an absolute position sensor (sigma_alpha): the team cannot be localized");
+  EXPECT_EQ(error_of(t),
+            "/formation/robots: no robot has an absolute position sensor (sigma_alpha): the team cannot be localized");
   t = parse_formation_section(fig1_section(4), "n4").team;
   t.robots[3].position = t.robots[2].position;
   EXPECT_EQ(error_of(t), "robots r3 and r4 coincide: the bearing between them is undefined");
