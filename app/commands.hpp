@@ -3,6 +3,8 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
+#include <variant>
+#include <vector>
 
 namespace waymark::app {
 
@@ -24,6 +26,13 @@ inline const CLI::Validator whole_number(
 
 // Registers a subcommand; `run` is called when it was chosen.
 void add_command(CLI::App& app, CLI::App* sub, Runner run);
+// Every subcommand and --version on `app` (forgetting those of an earlier app).
+void register_all(CLI::App& app);
+// `waymark FILE [options]` means `waymark editor FILE [options]`: the words to parse, or an exit code when
+// the first word is neither a subcommand nor a file.
+std::variant<std::vector<std::string>, int> editor_shorthand(const CLI::App& app, int argc, char** argv);
+// Runs the subcommand `app` parsed (the editor when none): its exit code, errors printed as messages.
+int run_parsed(CLI::App& app);
 
 void register_analyze(CLI::App& app);
 void register_place(CLI::App& app);

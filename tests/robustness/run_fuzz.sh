@@ -11,7 +11,7 @@ build=build-fuzz
 cmake -S . -B "$build" -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWAYMARK_FUZZ=ON \
   -DWAYMARK_BUILD_UI=OFF -DWAYMARK_BUILD_TESTS=OFF -DWAYMARK_BUILD_BENCHMARKS=OFF >/dev/null
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(fuzz_project_loader fuzz_survey_csv fuzz_floorplan)
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_project_loader fuzz_survey_csv fuzz_floorplan fuzz_cli)
 cmake --build "$build" -j"${WAYMARK_JOBS:-2}" --target "${targets[@]}"
 mkdir -p "$build/artifacts"
 status=0
@@ -22,6 +22,7 @@ for t in "${targets[@]}"; do
     fuzz_project_loader) cp projects/*.json tests/fuzz/regressions/project_loader_* "$corpus/" ;;
     fuzz_survey_csv) cp tests/fuzz/corpus/survey_csv/* $(ls tests/fuzz/regressions/survey_csv_* 2>/dev/null) "$corpus/" ;;
     fuzz_floorplan) cp tests/fuzz/corpus/floorplan/* tests/fuzz/regressions/floorplan_* "$corpus/" ;;
+    fuzz_cli) cp tests/fuzz/corpus/cli/* "$corpus/" ;;
   esac
   echo "fuzz: $t for ${seconds}s" >&2
   # packaging/lsan.supp: the third-party leaks we know of (fontconfig caches, assimp's OBJ importer).
