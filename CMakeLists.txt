@@ -4,6 +4,7 @@ project(waymark VERSION 0.1.0 LANGUAGES CXX)
 option(WAYMARK_BUILD_UI "Build the editor and the GL renderer (ImGui, GLFW, EGL)" ON)
 option(WAYMARK_BUILD_TESTS "Build the unit tests" ON)
 option(WAYMARK_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(WAYMARK_UNITY "Compile the libraries in unity batches (quicker clean builds)" OFF)
 option(WAYMARK_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; implies ASan + UBSan)" OFF)
 set(WAYMARK_SANITIZE "" CACHE STRING "Sanitizer build: '', 'address' (ASan+UBSan) or 'thread' (TSan)")
 

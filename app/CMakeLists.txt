@@ -2,6 +2,7 @@
 file(GLOB WAYMARK_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM WAYMARK_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(waymark_cli STATIC ${WAYMARK_CLI_SOURCES})
+waymark_unity(waymark_cli)
 target_link_libraries(waymark_cli PUBLIC waymark_core CLI11::CLI11)
 if(WAYMARK_BUILD_UI)
   target_link_libraries(waymark_cli PUBLIC waymark_ui)

@@ -34,6 +34,7 @@ void register_all(CLI::App& app) {
   register_export(app);
   register_editor(app);
   register_facility(app);
+  register_import_layout(app);
 }
 
 // `waymark FILE [options]`, like any desktop program given a file, means `waymark editor FILE [options]`.

@@ -2,6 +2,7 @@
 //        waymark export PROJECT --format csv|json|svg|pdf|dxf|gltf|glb|nav350 -o OUT: installation plans (issue 8).
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "app/commands.hpp"
 #include "app/output.hpp"
@@ -19,17 +20,23 @@ void register_export(CLI::App& app) {
   struct Options {
     std::string path, config_out;
     // Issue 8: installation plans; all logic in io::export_plan.
-    std::string format, out, family = "aruco_4x4_50", paper = "A4";
+    std::string format, out, family, paper = "A4";
+    std::optional<double> marker_size;
     int scale = 0;
     bool fov = false, save_codes = false;
   };
   auto o = std::make_shared<Options>();
   sub->add_option("project", o->path, "Project file (.json)")->required();
   sub->add_option("--config", o->config_out, "Write the configuration (waymark_config 1) here; '-' for stdout");
-  sub->add_option("--format", o->format, "Installation plan: csv, json, svg, pdf, dxf, gltf, glb, nav350 (with -o)");
+  sub->add_option("--format", o->format,
+                  "Installation plan: csv, json, svg, pdf, dxf, gltf, glb, nav350; marker map for a localizer: "
+                  "apriltag-ros, apriltag-ros2, fiducial-slam (with -o)");
   sub->add_option("-o,--output", o->out, "Where --format writes");
-  sub->add_option("--family", o->family, "Marker code family, e.g. aruco_4x4_50, apriltag_36h11")
-      ->capture_default_str();
+  sub->add_option("--family", o->family,
+                  "Marker code family, e.g. aruco_4x4_50, apriltag_36h11 (default: the project's code table, else "
+                  "apriltag_36h11 for AprilTag cameras and apriltag-ros, else aruco_4x4_50)");
+  sub->add_option("--marker-size", o->marker_size, "apriltag-ros: the tags' side in metres (default robot.marker_size)")
+      ->check(CLI::Range(0.001, 10.0));
   sub->add_option("--paper", o->paper, "svg/pdf: A4 or A3 (landscape)")->capture_default_str();
   sub->add_option("--scale", o->scale, "svg/pdf: 1:N; 0 picks the largest that fits")->capture_default_str();
   sub->add_flag("--fov", o->fov, "svg/pdf/dxf: draw the fields of view");
@@ -43,9 +50,13 @@ void register_export(CLI::App& app) {
       eo.sheet.paper = io::parse_paper(o->paper);
       eo.sheet.scale = o->scale;
       eo.sheet.fov = o->fov;
-      eo.sheet.installation.family = o->family;
+      const auto format = io::parse_export_format(o->format);
+      const bool apriltag = format == io::ExportFormat::apriltag_ros || format == io::ExportFormat::apriltag_ros2;
+      eo.sheet.installation.family =
+          o->family.empty() ? io::default_marker_family(loaded.project, apriltag) : o->family;
+      eo.localizer.marker_size = o->marker_size;
       eo.sheet.project_file = o->path;
-      const auto rep = io::export_plan(loaded.project, io::parse_export_format(o->format), o->out, eo);
+      const auto rep = io::export_plan(loaded.project, format, o->out, eo);
       for (const auto& n : rep.notes) std::cerr << "note: " << n << "\n";
       if (o->save_codes && rep.codes.changed) {
         auto p = loaded.project;

@@ -45,13 +45,13 @@ void register_import_floorplan(CLI::App& app) {
     std::string project, file, out, units = "m", origin, pixels, up = "auto";
     double rotation = 0.0, opacity = 0.5;
     std::optional<double> distance, cut_height;
-    bool quiet = false;
+    bool quiet = false, forbid_occupied = false;
   };
   auto o = std::make_shared<Options>();
   sub->add_option("project", o->project, "Project file (.json)")->required();
   sub->add_option("file", o->file,
                   "Floor plan: a model assimp reads (DXF: LINE, POLYLINE, 3DFACE, INSERT; no "
-                  "arcs, circles or text) or an image (PNG, JPG)")
+                  "arcs, circles or text), an image (PNG, JPG) or a ROS map (map_server YAML with its PGM/PNG)")
       ->required();
   sub->add_option("-o,--output", o->out, "Write the project with the floor plan here (may be PROJECT itself)")
       ->required();
@@ -63,6 +63,8 @@ void register_import_floorplan(CLI::App& app) {
   sub->add_option("--cut-height", o->cut_height, "Height above the model's floor where walls are cut, m");
   sub->add_option("--pixels", o->pixels, "Images: two pixels x1,y1,x2,y2 whose real distance is --distance");
   sub->add_option("--distance", o->distance, "Images: the real distance between the two pixels, m");
+  sub->add_flag("--forbid-occupied", o->forbid_occupied,
+                "ROS maps: the occupied cells become areas where no marker may be mounted");
   sub->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
   add_command(app, sub, [o]() {
     auto loaded = load_project_reporting(o->project);  // first: a bad project fails before the import
@@ -81,6 +83,7 @@ void register_import_floorplan(CLI::App& app) {
       io_opts.pixels = Eigen::Vector4d(v[0], v[1], v[2], v[3]);
     }
     io_opts.distance_m = o->distance;
+    io_opts.occupied_areas = o->forbid_occupied;
     // A bar on a terminal, plain lines in a log; cleared (its destructor) before any error is printed.
     ProgressLine line;
     base::ProgressFn progress;
@@ -90,6 +93,11 @@ void register_import_floorplan(CLI::App& app) {
     line.finish();
     project::Project p = loaded.project;
     io::attach_floorplan(p, layer, o->out);
+    if (o->forbid_occupied) {
+      if (layer.occupied.empty()) throw Error(o->file + ": --forbid-occupied: the plan has no occupied cells (a ROS map has)");
+      for (const auto& rect : layer.occupied) p.mounting.forbidden.push_back(rect);
+      std::cout << o->out << ": " << layer.occupied.size() << " occupied areas forbidden for mounting\n";
+    }
     project::save_project(p, o->out);
     std::size_t points = 0;
     for (const auto& l : layer.outlines) points += l.size();

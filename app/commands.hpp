@@ -43,5 +43,6 @@ void register_render(CLI::App& app);
 void register_export(CLI::App& app);
 void register_editor(CLI::App& app);
 void register_facility(CLI::App& app);  // import-floorplan, asbuilt
+void register_import_layout(CLI::App& app);
 
 }  // namespace waymark::app

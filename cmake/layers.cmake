@@ -3,6 +3,14 @@
 # folder or one below it: an upward include fails the build, not just the review.
 set(WAYMARK_LAYER_CHECK ${CMAKE_CURRENT_LIST_DIR}/check_layer.cmake)
 
+# With WAYMARK_UNITY a library compiles its files in batches (one parse of Eigen and nlohmann-json per
+# batch instead of per file): quicker clean builds, as in CI's three of them.
+function(waymark_unity target)
+  if(WAYMARK_UNITY)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  endif()
+endfunction()
+
 # waymark_layer(<name> DIR <folder> [DEPS <layer>...] [LIBS <target>...] [FORBID <regex>])
 # FORBID: system includes the layer must not use (e.g. ImGui or GL in an ImGui-free layer).
 function(waymark_layer name)
@@ -11,6 +19,7 @@ function(waymark_layer name)
   file(GLOB headers CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${L_DIR}/*.hpp)
   if(sources)
     add_library(waymark_${name} STATIC ${sources})
+    waymark_unity(waymark_${name})
     set(scope PUBLIC)
   else()
     add_library(waymark_${name} INTERFACE)

@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 jobs="${WAYMARK_JOBS:-$(nproc)}"
 configure() {
   # -O1 with line tables only: quick to build, still readable stack traces.
-  cmake -S . -B "$1" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -g1" -DWAYMARK_SANITIZE="$2" \
+  cmake -S . -B "$1" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -g1" -DWAYMARK_SANITIZE="$2" -DWAYMARK_UNITY=ON \
     -DWAYMARK_BUILD_UI=OFF -DWAYMARK_BUILD_BENCHMARKS=OFF >/dev/null
 }
 # The coverage test runs 200,000 episodes of plain arithmetic: a statistics check, not a memory one, and

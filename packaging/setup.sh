@@ -69,7 +69,7 @@ fi
 configure_log=$(mktemp)
 trap 'rm -f "$configure_log"' EXIT
 # shellcheck disable=SC2086
-if ! cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release ${WAYMARK_CMAKE_ARGS:-} >"$configure_log" 2>&1; then
+if ! cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DWAYMARK_UNITY=ON ${WAYMARK_CMAKE_ARGS:-} >"$configure_log" 2>&1; then
   names=$(grep -oE "Could NOT find [A-Za-z0-9_]+|provided by \"[A-Za-z0-9_]+\"|No package '[^']+' found|Package '[^']+'[^,]*, not found|Could not find [A-Za-z0-9_]+ using|missing: [A-Za-z0-9_ ]+\)" "$configure_log" |
           sed -E "s/Could NOT find //; s/provided by \"(.*)\"/\1/; s/No package '(.*)' found/\1/; s/Package '([^']+)'.*/\1/; s/Could not find (.*) using/\1/; s/missing: (.*)\)/\1/" |
           tr ' ' '\n' | sort -u)

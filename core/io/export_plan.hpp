@@ -5,7 +5,10 @@
 //   dxf        the scene's world geometry on CAD layers MARKERS, ROUTES, ZONES, FOV, FLOORPLAN (dxflib)
 //   gltf, glb  the ceiling with the markers for BIM viewers (assimp's exporter)
 //   nav350     a SICK NAV350 reflector layout
+//   apriltag-ros, apriltag-ros2, fiducial-slam  marker maps for the localizers (export_localizer.cpp)
+#include <Eigen/Geometry>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,7 +19,7 @@
 
 namespace waymark::io {
 
-enum class ExportFormat { csv, json, svg, pdf, dxf, gltf, glb, nav350 };
+enum class ExportFormat { csv, json, svg, pdf, dxf, gltf, glb, nav350, apriltag_ros, apriltag_ros2, fiducial_slam };
 
 struct FormatInfo {
   ExportFormat format;
@@ -27,7 +30,9 @@ struct FormatInfo {
 inline constexpr FormatInfo export_formats[] = {
     {ExportFormat::csv, "csv", ".csv"}, {ExportFormat::json, "json", ".json"},   {ExportFormat::svg, "svg", ".svg"},
     {ExportFormat::pdf, "pdf", ".pdf"}, {ExportFormat::dxf, "dxf", ".dxf"},      {ExportFormat::gltf, "gltf", ".gltf"},
-    {ExportFormat::glb, "glb", ".glb"}, {ExportFormat::nav350, "nav350", ".txt"}};
+    {ExportFormat::glb, "glb", ".glb"}, {ExportFormat::nav350, "nav350", ".txt"},
+    {ExportFormat::apriltag_ros, "apriltag-ros", ".yaml"}, {ExportFormat::apriltag_ros2, "apriltag-ros2", ".yaml"},
+    {ExportFormat::fiducial_slam, "fiducial-slam", ".txt"}};
 
 // Throws waymark::Error listing the formats.
 ExportFormat parse_export_format(const std::string& s);
@@ -39,10 +44,16 @@ struct Nav350Options {
   int layer = 0;
 };
 
+struct LocalizerOptions {
+  std::optional<double> marker_size;  // m, a tag's side; default the profile's marker_size
+  double position_sd = 0.005;         // m, fiducial_slam's variance is its square (placement's tolerance)
+};
+
 struct ExportOptions {
   SheetOptions sheet;                    // paper, scale, fov, and the installation options (family, reference points)
   std::optional<double> ceiling_height;  // glTF: else the floor plan's, else the highest marker, else 4 m
   Nav350Options nav350;
+  LocalizerOptions localizer;
 };
 
 struct ExportReport {
@@ -65,5 +76,20 @@ void write_plan_gltf(const project::Project& p, const InstallationList& list, do
                      const std::filesystem::path& tmp);
 std::string nav350_layout(const InstallationList& list, const Nav350Options& o);
 }  // namespace detail
+
+// A marker's pose in the plan's frame, as the localizers take it.
+struct MarkerPose {
+  int code = -1;
+  std::string name;  // the landmark id: the frame name
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  bool facing_down = false;                          // above the sensor: on the ceiling
+  Eigen::Vector3d rpy_deg = Eigen::Vector3d::Zero();  // roll, pitch, yaw (R = Rz Ry Rx)
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+};
+std::vector<MarkerPose> marker_poses(const project::Project& p, const InstallationList& list);
+// The text of an apriltag-ros, apriltag-ros2 or fiducial-slam map; throws waymark::Error for a family
+// the localizer cannot read or a tag size that is not known.
+std::string localizer_map(const project::Project& p, const InstallationList& list, ExportFormat f,
+                          const LocalizerOptions& o);
 
 }  // namespace waymark::io

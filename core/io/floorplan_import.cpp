@@ -45,6 +45,9 @@ FloorplanLayer import_floorplan(const std::filesystem::path& file, const Floorpl
   if (images.count(ext)) {
     l.kind = FloorplanKind::raster;
     detail::import_raster(file, o, l);
+  } else if (ext == ".yaml" || ext == ".yml") {
+    l.kind = FloorplanKind::model;  // its outlines are the plan; the map image is not drawn under them
+    detail::import_ros_map(file, o, l);
   } else {
     l.kind = FloorplanKind::model;
     detail::import_model(file, o, l, cancel, progress);

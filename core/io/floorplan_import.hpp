@@ -1,6 +1,6 @@
 #pragma once
 // Floor plans in: CAD and BIM models through assimp (DXF, IFC, OBJ, glTF/GLB, STL, PLY and the rest it reads),
-// raster plans (PNG, JPG) through stb_image. A 3-D model is cut at a height to a top view, so walls become
+// raster plans (PNG, JPG) through stb_image, and the maps robots build (ROS map_server YAML + PGM/PNG). A 3-D model is cut at a height to a top view, so walls become
 // their outlines; line drawings (DXF) are projected as they are.
 //
 // What a DXF gives: LINE, POLYLINE, 3DFACE and INSERT (blocks) through assimp 5.2, and LWPOLYLINE (the
@@ -30,6 +30,8 @@ struct FloorplanImportOptions {
   double opacity = 0.5;
   std::string up = "auto";           // auto: z for DXF (a drawing's plane), y otherwise (assimp's convention)
   std::optional<double> cut_height;  // m above the model's floor; default min(1.2 m, 0.5 * model height)
+    // ROS maps: also return the occupied cells as rectangles (FloorplanLayer::occupied), for mounting.
+  bool occupied_areas = false;
   // Raster plans: two pixels and their real distance in metres. Required for PNG/JPG.
   std::optional<Eigen::Vector4d> pixels;  // x1, y1, x2, y2
   std::optional<double> distance_m;
@@ -57,6 +59,14 @@ namespace detail {
 void import_model(const std::filesystem::path& file, const FloorplanImportOptions& o, FloorplanLayer& l,
                   const base::CancelToken* cancel, const base::ProgressFn& progress);
 void import_raster(const std::filesystem::path& file, const FloorplanImportOptions& o, FloorplanLayer& l);
+// ROS maps (nav2 / map_server YAML and its PGM or PNG): occupied cells as outlines (floorplan_rosmap.cpp).
+void import_ros_map(const std::filesystem::path& yaml, const FloorplanImportOptions& o, FloorplanLayer& l);
+// An image as 8-bit grey, row 0 at the top (stb_image: PNG, JPG, BMP, TGA, PGM).
+struct GreyImage {
+  int width = 0, height = 0;
+  std::vector<unsigned char> pixels;
+};
+GreyImage load_grey(const std::filesystem::path& file, long long max_pixels);
 // Joins segments that share end points (within `tolerance`) into polylines.
 std::vector<std::vector<Eigen::Vector2d>> chain_segments(
     const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>& segments, double tolerance);

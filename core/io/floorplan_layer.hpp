@@ -46,6 +46,8 @@ struct FloorplanLayer {
   std::optional<RasterPlacement> raster;
   std::vector<std::vector<Eigen::Vector2d>> outlines;  // world m
   std::vector<std::string> notes;                      // what the import could not read, for the user
+  // ROS maps, when asked: the occupied cells as rectangles in world m (not stored in the layer).
+  std::vector<std::vector<Eigen::Vector2d>> occupied;
 };
 
 // Throws waymark::Error "<source>: /floorplan/...: <problem>".

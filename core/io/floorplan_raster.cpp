@@ -8,6 +8,7 @@
 #define STBI_ONLY_JPEG
 #define STBI_ONLY_BMP
 #define STBI_ONLY_TGA
+#define STBI_ONLY_PNM  // ROS maps: PGM
 #define STBI_FAILURE_USERMSG
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wunused-function"
@@ -27,6 +28,21 @@
 #include "core/io/floorplan_import.hpp"
 
 namespace waymark::io::detail {
+
+GreyImage load_grey(const std::filesystem::path& file, long long max_pixels) {
+  GreyImage g;
+  int comp = 0;
+  if (!stbi_info(file.string().c_str(), &g.width, &g.height, &comp))
+    throw Error(file.string() + ": cannot read this image: " + stbi_failure_reason());
+  if (static_cast<long long>(g.width) * g.height > max_pixels)
+    throw Error(file.string() + ": image too large (" + std::to_string(g.width) + " x " + std::to_string(g.height) +
+                " px)");
+  unsigned char* data = stbi_load(file.string().c_str(), &g.width, &g.height, &comp, 1);
+  if (!data) throw Error(file.string() + ": cannot read this image: " + stbi_failure_reason());
+  g.pixels.assign(data, data + static_cast<size_t>(g.width) * g.height);
+  stbi_image_free(data);
+  return g;
+}
 
 void import_raster(const std::filesystem::path& file, const FloorplanImportOptions& o, FloorplanLayer& l) {
   if (!o.pixels || !o.distance_m)

@@ -98,6 +98,15 @@ std::string code_rule(const CodeTable& t) {
          "any route: the code and the plan identify each marker";
 }
 
+std::string default_marker_family(const project::Project& p, bool apriltag) {
+  if (p.floorplan.is_object() && p.floorplan.contains("installation") && p.floorplan["installation"].is_object()) {
+    const std::string stored = p.floorplan["installation"].value("family", "");
+    if (!stored.empty() && (!apriltag || stored.rfind("apriltag_", 0) == 0)) return stored;
+  }
+  if (apriltag || p.robot.name.find("apriltag") != std::string::npos) return "apriltag_36h11";
+  return "aruco_4x4_50";
+}
+
 CodeTable assign_marker_codes(const project::Project& p, const std::string& family_name) {
   const MarkerFamily fam = marker_family(family_name);
   CodeTable t;

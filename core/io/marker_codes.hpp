@@ -45,6 +45,11 @@ std::vector<std::vector<int>> seen_together(const project::Project& p);
 // the codes the plan needs and the families that fit, when even reuse cannot code the plan.
 CodeTable assign_marker_codes(const project::Project& p, const std::string& family);
 
+// The family a plan uses when none is asked for: the one its stored code table has, else AprilTag 36h11
+// for an AprilTag camera profile (or when `apriltag` is asked: a localizer that reads only AprilTags),
+// else ArUco 4x4_50.
+std::string default_marker_family(const project::Project& p, bool apriltag = false);
+
 // The table as the project stores it, and back into the project (the rest of the section untouched).
 nlohmann::json code_table_json(const CodeTable& t);
 void store_code_table(project::Project& p, const CodeTable& t);

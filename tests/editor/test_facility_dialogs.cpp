@@ -1,6 +1,8 @@
 // The editor's facility dialogs (issue 8): a floor plan imported in the background and applied as one undo
 // step, a failed import that leaves the project as it was, and every export written from the editor.
 #include <gtest/gtest.h>
+
+#include "core/io/export_plan.hpp"
 #include <unistd.h>
 
 #include <fstream>
@@ -93,8 +95,13 @@ TEST(FacilityDialogs, EveryFormatExportsFromTheEditor) {
   h.app->open(t1);
   h.frame();
   auto& s = h.app->state();
-  const char* names[] = {"csv", "json", "svg", "pdf", "dxf", "gltf", "glb", "nav350", "config"};
-  for (int f = 0; f < 9; ++f) {
+  // Every format of io's table, then the configuration; the localizers' maps with the family chosen
+  // automatically (AprilTag for apriltag_ros) and the tag size given by the project.
+  std::vector<std::string> names;
+  for (const auto& f : io::export_formats) names.push_back(f.name);
+  names.push_back("config");
+  s.doc.edit("tag size", [](project::Project& p) { p.robot.marker_size = 0.16; });
+  for (int f = 0; f < static_cast<int>(names.size()); ++f) {
     const fs::path out = scratch(std::string("plan.") + names[f]);
     s.exporter.open = true;
     s.exporter.format = f;

@@ -244,7 +244,11 @@ void start_export(editor::EditorState& s) {
   eo.sheet.fov = d.fov;
   if (!s.doc.path().empty()) eo.sheet.project_file = s.doc.path();
   const auto families = io::marker_family_names();
-  if (d.family >= 0 && d.family < static_cast<int>(families.size())) eo.sheet.installation.family = families[d.family];
+  if (d.family >= 0 && d.family < static_cast<int>(families.size()))
+    eo.sheet.installation.family = families[d.family];
+  else  // automatic: the project's code table, else what its camera or the localizer reads
+    eo.sheet.installation.family =
+        io::default_marker_family(s.doc.project(), format == "apriltag-ros" || format == "apriltag-ros2");
   // The analysis already on screen when it belongs to this revision; else the export computes it.
   std::shared_ptr<const estimation::ProjectAnalysis> analysis;
   if (s.results && s.results->revision == s.doc.revision()) analysis = s.results->analysis;
@@ -304,9 +308,11 @@ void draw_export_plan(editor::EditorState& s) {
   ImGui::SameLine();
   if (ImGui::Button("Browse...")) browse(s, d.open, d.path, "Export to", true);
   static const auto families = io::marker_family_names();
-  std::vector<const char*> names;
+  std::vector<const char*> names{"automatic"};
   for (const auto& n : families) names.push_back(n.c_str());
-  ImGui::Combo("Marker codes", &d.family, names.data(), static_cast<int>(names.size()));
+  int choice = d.family + 1;  // 0: automatic
+  ImGui::Combo("Marker codes", &choice, names.data(), static_cast<int>(names.size()));
+  d.family = choice - 1;
   const std::string fmt = formats[static_cast<size_t>(d.format)].name;
   if (fmt == "svg" || fmt == "pdf") {
     ImGui::Combo("Paper", &d.paper, papers.data(), static_cast<int>(papers.size()));

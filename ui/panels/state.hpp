@@ -55,7 +55,7 @@ struct ExportDialog {
   bool open = false;
   char path[1024] = {};
   int format = 0;  // index into io's formats
-  int family = 0, paper = 0, scale = 0;
+  int family = -1, paper = 0, scale = 0;  // family -1: automatic (io::default_marker_family)
   bool fov = false;
   std::string error, done;
   struct Running;

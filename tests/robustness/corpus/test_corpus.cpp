@@ -235,6 +235,10 @@ TEST_P(Corpus, EverySubcommandEndsWellAndLosesNothing) {
     if (r.rc == 0 && !c.writes.empty() && fs::path(c.writes).extension() == ".json") {
       EXPECT_FALSE(has_nan(slurp(c.writes))) << command_line(c);
     }
+    // Issue 19: place -o dropped the unknown keys it had only warned about.
+    if (k.name == "unknown-key" && r.rc == 0 && c.writes == project.string()) {
+      EXPECT_NE(slurp(project).find("whatever_new_key"), std::string::npos) << command_line(c) << " dropped a key";
+    }
     for (const auto& e : fs::directory_iterator(dir))
       EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos)
           << command_line(c) << " left " << e.path();

@@ -1,0 +1,66 @@
+// waymark import-layout PROJECT LAYOUT.json [--layout ID] [--vehicle-type ID] [--zone-d-max M]
+//                       [--zone-size M] -o OUT: routes from a VDMA LIF layout (core/io/lif_import.hpp).
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "app/commands.hpp"
+#include "app/output.hpp"
+#include "core/io/lif_import.hpp"
+#include "core/project/project_file.hpp"
+
+namespace waymark::app {
+
+void register_import_layout(CLI::App& app) {
+  auto* sub = app.add_subcommand("import-layout",
+                                 "Routes from a VDMA LIF layout (edges, NURBS trajectories, stations) into a project");
+  struct Options {
+    std::string project, layout, out;
+    std::optional<std::string> layout_id, vehicle_type;
+    double zone_d_max = 0.2, zone_size = 1.0;
+  };
+  auto o = std::make_shared<Options>();
+  sub->add_option("project", o->project, "Project file (.json)")->required();
+  sub->add_option("layout", o->layout, "LIF file (.json): LIF 1.0.0 or the 2.0 draft")->required();
+  sub->add_option("-o,--output", o->out, "Write the project with the layout's routes here (may be PROJECT itself)")
+      ->required();
+  sub->add_option("--layout", o->layout_id, "The layoutId to import, when the file has several");
+  sub->add_option("--vehicle-type", o->vehicle_type, "Whose edge properties (speed, trajectory), when edges name several");
+  sub->add_option("--zone-d-max", o->zone_d_max, "d_max of the pick-and-place zone at each station, m")
+      ->check(CLI::Range(0.001, 100.0))
+      ->capture_default_str();
+  sub->add_option("--zone-size", o->zone_size, "Side of the square zone around each station, m")
+      ->check(CLI::Range(0.01, 1000.0))
+      ->capture_default_str();
+  add_command(app, sub, [o]() {
+    auto loaded = load_project_reporting(o->project);  // first: a bad project fails before the import
+    io::LayoutImportOptions lo;
+    lo.layout_id = o->layout_id;
+    lo.vehicle_type = o->vehicle_type;
+    lo.zone_d_max = o->zone_d_max;
+    lo.zone_size = o->zone_size;
+    auto layout = io::import_lif(o->layout, lo);
+    project::Project p = loaded.project;
+    io::apply_layout(p, layout);
+    project::save_project(p, o->out);
+    std::cout << o->out << ": layout " << layout.layout_id
+              << (layout.vehicle_type.empty() ? "" : " (vehicle type " + layout.vehicle_type + ")") << ", "
+              << p.trajectories.size() << " routes, " << layout.zones.size() << " station zones\n";
+    for (const auto& t : p.trajectories) {
+      double length = 0.0;
+      for (size_t i = 1; i < t.waypoints.size(); ++i) length += (t.waypoints[i].p - t.waypoints[i - 1].p).norm();
+      if (t.closed) length += (t.waypoints.front().p - t.waypoints.back().p).norm();
+      char buf[256];
+      std::snprintf(buf, sizeof buf, "  %-40s %8.2f m%s", ("\"" + t.name + "\"").c_str(), length,
+                    t.closed ? ", closed" : "");
+      std::cout << buf;
+      if (t.cruise_speed) std::snprintf(buf, sizeof buf, ", %.2f m/s", *t.cruise_speed), std::cout << buf;
+      std::cout << "\n";
+    }
+    for (const auto& n : layout.notes) std::cout << "note: " << n << "\n";
+    return exit_ok;
+  });
+}
+
+}  // namespace waymark::app
