@@ -12,7 +12,8 @@ configure() {
 }
 # The coverage test runs 200,000 episodes of plain arithmetic: a statistics check, not a memory one, and
 # minutes under ASan. The same code paths run under ASan in every other Monte Carlo test.
-slow_statistics='MonteCarloConfidence.(EpisodeIntervalCoversTheTrueValue|AutoStopsEarly|TheRunGuarantee)|MonteCarloRepair.TheRunGuarantee'
+# The packaging tests build a .deb and run the set-up script: nothing of ours for a sanitizer to see.
+slow_statistics='MonteCarloConfidence.(EpisodeIntervalCoversTheTrueValue|AutoStopsEarly|TheRunGuarantee)|MonteCarloRepair.TheRunGuarantee|LinearGaussian.SampleCovarianceMatchesApriori|packaging_|setup_'
 echo "sanitizers: ASan + UBSan, all unit tests but the slow statistics" >&2
 configure build-address address
 cmake --build build-address -j"$jobs" --target waymark_tests waymark_cli_tests waymark

@@ -1,13 +1,12 @@
 // The editor's facility dialogs (issue 8): a floor plan imported in the background and applied as one undo
 // step, a failed import that leaves the project as it was, and every export written from the editor.
 #include <gtest/gtest.h>
-
-#include "core/io/export_plan.hpp"
 #include <unistd.h>
 
 #include <fstream>
 #include <sstream>
 
+#include "core/io/export_plan.hpp"
 #include "core/io/floorplan_layer.hpp"
 #include "tests/editor/ui_harness.hpp"
 #include "ui/panels/panels.hpp"
@@ -119,6 +118,36 @@ TEST(FacilityDialogs, EveryFormatExportsFromTheEditor) {
   while (std::getline(csv, line))
     if (!line.empty() && line[0] != '#') ++rows;
   EXPECT_EQ(rows, static_cast<int>(s.doc.project().landmarks.size()));
+}
+
+// Issue 18: File > Import layout reads a LIF file in the background and applies its routes and stations as
+// one undo step; a layout that fails leaves the project as it was, with the message in the dialog.
+TEST(FacilityDialogs, LayoutImportReplacesTheRoutesAsOneUndoStep) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->open(t1);
+  h.frame();
+  auto& s = h.app->state();
+  const auto before = s.doc.project();
+  s.layout.open = true;
+  std::snprintf(s.layout.path, sizeof s.layout.path, "%s/projects/layouts/example-hall.lif.json", WAYMARK_SOURCE_DIR);
+  panels::start_layout_import(s);
+  frames_until(h, [&] { return !s.layout.running; });
+  EXPECT_TRUE(s.layout.error.empty()) << s.layout.error;
+  ASSERT_EQ(s.doc.project().trajectories.size(), 2u);
+  EXPECT_EQ(s.doc.project().trajectories[0].name, "hall-1: loop at E");
+  EXPECT_EQ(s.doc.project().regions.back().name, "deposit");
+  EXPECT_FALSE(s.layout.open);
+  s.doc.undo();
+  EXPECT_EQ(s.doc.project().trajectories, before.trajectories);
+  // A layout id the file does not hold: an error in the dialog, nothing changed.
+  s.layout.open = true;
+  std::snprintf(s.layout.layout_id, sizeof s.layout.layout_id, "hall-9");
+  panels::start_layout_import(s);
+  frames_until(h, [&] { return !s.layout.running; });
+  EXPECT_NE(s.layout.error.find("no layout \"hall-9\"; the file holds hall-1"), std::string::npos) << s.layout.error;
+  EXPECT_EQ(s.doc.project().trajectories, before.trajectories);
+  EXPECT_TRUE(s.layout.open);
 }
 
 }  // namespace

@@ -243,6 +243,10 @@ void EditorApp::menu_bar() {
       s.floorplan.open = true;
       s.floorplan.error.clear();
     }
+    if (ImGui::MenuItem("Import layout (VDMA LIF)...")) {
+      s.layout.open = true;
+      s.layout.error.clear();
+    }
     if (ImGui::MenuItem("Export plan...")) {
       s.exporter.open = true;
       s.exporter.error.clear();
@@ -325,6 +329,7 @@ void EditorApp::dialogs() {
   }
   panels::draw_file_browser(s);
   panels::draw_floorplan_import(s);
+  panels::draw_layout_import(s);
   panels::draw_export_plan(s);
 }
 

@@ -333,3 +333,69 @@ void draw_export_plan(editor::EditorState& s) {
 }
 
 }  // namespace waymark::panels
+
+namespace waymark::panels {
+
+void start_layout_import(editor::EditorState& s) {
+  auto& d = s.layout;
+  io::LayoutImportOptions o;
+  if (d.layout_id[0]) o.layout_id = std::string(d.layout_id);
+  if (d.vehicle_type[0]) o.vehicle_type = std::string(d.vehicle_type);
+  o.zone_d_max = d.zone_d_max;
+  o.zone_size = d.zone_size;
+  d.running = std::make_shared<std::future<io::ImportedLayout>>(
+      std::async(std::launch::async, [file = std::string(d.path), o] { return io::import_lif(file, o); }));
+  d.error.clear();
+}
+
+void draw_layout_import(editor::EditorState& s) {
+  auto& d = s.layout;
+  if (d.running && ready(*d.running)) {
+    // Applied to a copy first: a layout with no drivable route leaves the project as it was.
+    try {
+      auto layout = d.running->get();
+      project::Project p = s.doc.project();
+      io::apply_layout(p, layout);
+      s.doc.edit("Import layout", [&](project::Project& q) { q = p; });
+      std::string msg = "layout " + layout.layout_id + " imported: " + std::to_string(p.trajectories.size()) +
+                        " routes, " + std::to_string(layout.zones.size()) + " station zones";
+      for (const auto& n : layout.notes) msg += "; " + n;
+      editor::notify(s, msg);
+      s.canvas.fit();
+      d.open = false;
+    } catch (const std::exception& e) {
+      d.error = e.what();
+    }
+    d.running.reset();
+  }
+  if (!begin_dialog("Import layout", d.open)) return;
+  const float ui = s.ui_scale;
+  ImGui::PushItemWidth(360 * ui);
+  const bool busy = static_cast<bool>(d.running);
+  ImGui::BeginDisabled(busy);
+  ImGui::InputText("File", d.path, sizeof d.path);
+  ImGui::SameLine();
+  if (ImGui::Button("Browse...")) browse(s, d.open, d.path, "LIF layout file", false);
+  ImGui::TextDisabled(
+      "A VDMA LIF layout (1.0 or the 2.0 draft): its edges become the routes (they replace the\n"
+      "project's), its stations pick-and-place zones. NURBS edges are followed exactly.");
+  ImGui::InputText("Layout id (if several)", d.layout_id, sizeof d.layout_id);
+  ImGui::InputText("Vehicle type (if several)", d.vehicle_type, sizeof d.vehicle_type);
+  ImGui::InputDouble("Station zone d_max, m", &d.zone_d_max, 0.05, 0.1, "%.3f");
+  ImGui::InputDouble("Station zone side, m", &d.zone_size, 0.1, 0.5, "%.2f");
+  d.zone_d_max = std::clamp(d.zone_d_max, 0.001, 100.0);
+  d.zone_size = std::clamp(d.zone_size, 0.01, 1000.0);
+  ImGui::EndDisabled();
+  ImGui::PopItemWidth();
+  error_line(d.error);
+  if (busy) {
+    ImGui::TextUnformatted("reading the layout...");
+  } else {
+    ImGui::BeginDisabled(d.path[0] == 0);
+    if (ImGui::Button("Import")) start_layout_import(s);
+    ImGui::EndDisabled();
+  }
+  close_and_end(d.open, busy);
+}
+
+}  // namespace waymark::panels

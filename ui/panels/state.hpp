@@ -3,12 +3,14 @@
 // behaviour in free functions). Only the UI thread touches it; the worker is reached through its API.
 #include <filesystem>
 #include <functional>
+#include <future>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/base/progress.hpp"
+#include "core/io/lif_import.hpp"
 #include "core/jobs/worker.hpp"
 #include "ui/canvas/canvas.hpp"
 #include "ui/document/autosave.hpp"
@@ -50,6 +52,16 @@ struct FloorplanDialog {
   std::shared_ptr<Running> running;
 };
 
+// File > Import layout: a VDMA LIF file's routes and stations, read in the background.
+struct LayoutDialog {
+  bool open = false;
+  char path[1024] = {};
+  char layout_id[128] = {}, vehicle_type[128] = {};  // empty: the file's only one
+  double zone_d_max = 0.2, zone_size = 1.0;
+  std::string error;
+  std::shared_ptr<std::future<io::ImportedLayout>> running;
+};
+
 // The export dialog: every format of io::export_plan, written in the background.
 struct ExportDialog {
   bool open = false;
@@ -79,6 +91,7 @@ struct EditorState {
   std::optional<Recovery> recovery;  // offered at start-up after a crash
   FileBrowser browser;
   FloorplanDialog floorplan;
+  LayoutDialog layout;
   ExportDialog exporter;
   bool confirm_discard = false;         // the unsaved-changes prompt is open
   std::function<void()> after_discard;  // what to do once the user agreed (new, open, quit)
