@@ -222,6 +222,14 @@ TEST(FileList, DirectoriesFirstJsonOnly) {
   ASSERT_EQ(e.size(), 2u);
   EXPECT_TRUE(e[0].directory);
   EXPECT_EQ(e[1].name, "b.json");
+  // A floor plan's browser lists what the import reads, in any case (issue 21); empty lists everything.
+  std::ofstream(dir / "Hall.DXF") << "";
+  std::ofstream(dir / "map.yaml") << "";
+  const auto plans = list_directory(dir, {".dxf", ".yaml"});
+  ASSERT_EQ(plans.size(), 3u);
+  EXPECT_EQ(plans[1].name, "Hall.DXF");
+  EXPECT_EQ(plans[2].name, "map.yaml");
+  EXPECT_EQ(list_directory(dir, {}).size(), 5u);
   fs::remove_all(dir);
 }
 

@@ -1,10 +1,11 @@
 #include "ui/document/file_list.hpp"
 
 #include <algorithm>
+#include <cctype>
 
 namespace waymark::editor {
 
-std::vector<FileEntry> list_directory(const std::filesystem::path& dir, const std::string& extension) {
+std::vector<FileEntry> list_directory(const std::filesystem::path& dir, const std::vector<std::string>& extensions) {
   std::vector<FileEntry> out;
   std::error_code ec;
   for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
@@ -12,7 +13,10 @@ std::vector<FileEntry> list_directory(const std::filesystem::path& dir, const st
     if (name.empty() || name[0] == '.') continue;
     std::error_code ec2;
     const bool is_dir = it->is_directory(ec2);
-    if (!is_dir && !extension.empty() && it->path().extension() != extension) continue;
+    std::string ext = it->path().extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (!is_dir && !extensions.empty() && std::find(extensions.begin(), extensions.end(), ext) == extensions.end())
+      continue;
     out.push_back({name, is_dir});
   }
   std::sort(out.begin(), out.end(), [](const FileEntry& a, const FileEntry& b) {

@@ -13,6 +13,8 @@ struct FileEntry {
 
 // Directories first, then files ending in `extension` (empty: all), each sorted by name; hidden entries
 // (leading dot) left out; unreadable directories give an empty list.
-std::vector<FileEntry> list_directory(const std::filesystem::path& dir, const std::string& extension = ".json");
+// Folders first, then the files whose extension (any case) is one of `extensions`; all files when empty.
+std::vector<FileEntry> list_directory(const std::filesystem::path& dir,
+                                      const std::vector<std::string>& extensions = {".json"});
 
 }  // namespace waymark::editor

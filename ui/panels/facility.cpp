@@ -90,7 +90,8 @@ std::filesystem::path project_file(const editor::EditorState& s) {
 
 // One modal at a time: the dialog closes for the browser and comes back when the pick is done or cancelled.
 template <size_t N>
-void browse(editor::EditorState& s, bool& dialog_open, char (&path)[N], const char* title, bool saving) {
+void browse(editor::EditorState& s, bool& dialog_open, char (&path)[N], const char* title, bool saving,
+            std::vector<std::string> extensions = {}) {
   dialog_open = false;
   ImGui::CloseCurrentPopup();
   pick_file(
@@ -99,8 +100,13 @@ void browse(editor::EditorState& s, bool& dialog_open, char (&path)[N], const ch
         std::snprintf(path, N, "%s", p.string().c_str());
         dialog_open = true;
       },
-      [&dialog_open] { dialog_open = true; });
+      [&dialog_open] { dialog_open = true; }, std::move(extensions));
 }
+
+// What File > Import floor plan reads (issue 21: the browser listed only .json).
+const std::vector<std::string> floorplan_extensions = {".dxf", ".ifc", ".obj", ".gltf", ".glb", ".stl", ".ply",
+                                                       ".fbx", ".dae", ".3ds", ".off", ".3mf", ".png", ".jpg",
+                                                       ".jpeg", ".bmp", ".tga", ".yaml", ".yml"};
 
 // Opens the modal while its dialog is open; true until close_and_end.
 bool begin_dialog(const char* title, bool open) {
@@ -185,10 +191,11 @@ void draw_floorplan_import(editor::EditorState& s) {
   ImGui::BeginDisabled(busy);
   ImGui::InputText("File", d.path, sizeof d.path);
   ImGui::SameLine();
-  if (ImGui::Button("Browse...")) browse(s, d.open, d.path, "Floor plan file", false);
+  if (ImGui::Button("Browse...")) browse(s, d.open, d.path, "Floor plan file", false, floorplan_extensions);
   ImGui::TextDisabled(
       "DXF (lines, polylines, 3D faces, blocks; no arcs, circles or text), IFC, OBJ, glTF,\n"
-      "STL, PLY and the other formats assimp reads; PNG or JPG placed by two pixels.");
+      "STL, PLY and the other formats assimp reads; PNG or JPG placed by two pixels;\n"
+      "a ROS map (its map_server .yaml), placed by its resolution and origin.");
   const bool raster = is_raster(d.path);
   if (!raster) {
     int u = d.units;
@@ -375,7 +382,7 @@ void draw_layout_import(editor::EditorState& s) {
   ImGui::BeginDisabled(busy);
   ImGui::InputText("File", d.path, sizeof d.path);
   ImGui::SameLine();
-  if (ImGui::Button("Browse...")) browse(s, d.open, d.path, "LIF layout file", false);
+  if (ImGui::Button("Browse...")) browse(s, d.open, d.path, "LIF layout file", false, {".json", ".lif"});
   ImGui::TextDisabled(
       "A VDMA LIF layout (1.0 or the 2.0 draft): its edges become the routes (they replace the\n"
       "project's), its stations pick-and-place zones. NURBS edges are followed exactly.");

@@ -23,22 +23,26 @@ void open_file_browser(editor::EditorState& s, bool saving) {
     b.directory = s.settings.last_directory;
   else
     b.directory = std::filesystem::current_path(ec);
-  b.entries = editor::list_directory(b.directory);
+  b.extensions = {".json"};
+  b.entries = editor::list_directory(b.directory, b.extensions);
   std::snprintf(b.name, sizeof b.name, "%s",
                 s.doc.path().empty() ? "project.json" : s.doc.path().filename().string().c_str());
 }
 
 void pick_file(editor::EditorState& s, std::string title, bool saving, const std::filesystem::path& start,
-               std::function<void(const std::filesystem::path&)> done, std::function<void()> cancelled) {
+               std::function<void(const std::filesystem::path&)> done, std::function<void()> cancelled,
+               std::vector<std::string> extensions) {
   open_file_browser(s, saving);
   auto& b = s.browser;
+  b.extensions = std::move(extensions);
+  b.entries = editor::list_directory(b.directory, b.extensions);
   b.title = std::move(title);
   b.on_pick = std::move(done);
   b.on_cancel = std::move(cancelled);
   std::error_code ec;
   if (!start.empty() && std::filesystem::is_directory(std::filesystem::absolute(start, ec).parent_path(), ec)) {
     b.directory = std::filesystem::absolute(start, ec).parent_path();
-    b.entries = editor::list_directory(b.directory);
+    b.entries = editor::list_directory(b.directory, b.extensions);
   }
   std::snprintf(b.name, sizeof b.name, "%s", start.filename().string().c_str());
 }
@@ -50,9 +54,14 @@ void draw_file_browser(editor::EditorState& s) {
   ImGui::SetNextWindowSize(ImVec2(560 * s.ui_scale, 440 * s.ui_scale), ImGuiCond_Appearing);
   if (!ImGui::BeginPopupModal(title, nullptr)) return;
   ImGui::TextWrapped("%s", b.directory.string().c_str());
+  if (!b.extensions.empty()) {
+    std::string shown;
+    for (const auto& e : b.extensions) shown += (shown.empty() ? "" : " ") + e;
+    ImGui::TextDisabled("showing %s", shown.c_str());
+  }
   auto go = [&](const std::filesystem::path& d) {
     b.directory = d.lexically_normal();
-    b.entries = editor::list_directory(b.directory);
+    b.entries = editor::list_directory(b.directory, b.extensions);
   };
   if (ImGui::Button("Up")) go(b.directory.parent_path());
   ImGui::BeginChild("entries", ImVec2(0, -ImGui::GetFrameHeightWithSpacing() * 2.5f), true);

@@ -12,9 +12,11 @@ void draw_plots(editor::EditorState& s);          // a_t vs d_max, p_MC over epi
 void draw_status_bar(editor::EditorState& s);     // what the worker is doing
 void draw_file_browser(editor::EditorState& s);   // the in-app open / save-as dialog
 void open_file_browser(editor::EditorState& s, bool saving);
-// The browser as a path picker for another dialog: `done` gets the path, `cancelled` runs on Cancel.
+// The browser as a path picker for another dialog: `done` gets the path, `cancelled` runs on Cancel; it
+// lists the files with one of `extensions` (lower case, with the dot), every file when empty.
 void pick_file(editor::EditorState& s, std::string title, bool saving, const std::filesystem::path& start,
-               std::function<void(const std::filesystem::path&)> done, std::function<void()> cancelled);
+               std::function<void(const std::filesystem::path&)> done, std::function<void()> cancelled,
+               std::vector<std::string> extensions = {});
 void draw_floorplan_import(editor::EditorState& s);  // File > Import floor plan (background, cancellable)
 void draw_layout_import(editor::EditorState& s);     // File > Import layout (VDMA LIF, background)
 void start_layout_import(editor::EditorState& s);

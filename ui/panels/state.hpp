@@ -36,6 +36,7 @@ struct FileBrowser {
   std::string title;
   std::function<void(const std::filesystem::path&)> on_pick;  // null: the project's own open / save as
   std::function<void()> on_cancel;
+  std::vector<std::string> extensions{".json"};  // what it lists (lower case); empty: every file
 };
 
 // The floor-plan import dialog; the import itself runs in the background (io::import_floorplan_async).
