@@ -85,4 +85,3 @@ int run_parsed(CLI::App& app) {
 }
 
 }  // namespace waymark::app
-

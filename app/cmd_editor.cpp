@@ -29,6 +29,7 @@ struct ScreenshotArgs {
   double wait = 20.0;
 };
 
+#ifdef WAYMARK_HAVE_UI
 bool have_display() {
   auto set = [](const char* v) {
     const char* s = std::getenv(v);
@@ -36,6 +37,7 @@ bool have_display() {
   };
   return set("DISPLAY") || set("WAYLAND_DISPLAY");
 }
+#endif
 
 }  // namespace
 

@@ -39,8 +39,9 @@ std::vector<double> numbers(const std::string& s, size_t n, const char* what) {
 }
 
 void register_import_floorplan(CLI::App& app) {
-  auto* sub = app.add_subcommand("import-floorplan",
-                                 "Import a floor plan (DXF, IFC, OBJ, glTF, STL, PLY, ...; PNG/JPG) into a project");
+  auto* sub = app.add_subcommand(
+      "import-floorplan",
+      "Import a floor plan (DXF, IFC, OBJ, glTF, STL, PLY, ...; PNG/JPG; ROS map YAML) into a project");
   struct Options {
     std::string project, file, out, units = "m", origin, pixels, up = "auto";
     double rotation = 0.0, opacity = 0.5;
@@ -94,7 +95,8 @@ void register_import_floorplan(CLI::App& app) {
     project::Project p = loaded.project;
     io::attach_floorplan(p, layer, o->out);
     if (o->forbid_occupied) {
-      if (layer.occupied.empty()) throw Error(o->file + ": --forbid-occupied: the plan has no occupied cells (a ROS map has)");
+      if (layer.occupied.empty())
+        throw Error(o->file + ": --forbid-occupied: the plan has no occupied cells (a ROS map has)");
       for (const auto& rect : layer.occupied) p.mounting.forbidden.push_back(rect);
       std::cout << o->out << ": " << layer.occupied.size() << " occupied areas forbidden for mounting\n";
     }

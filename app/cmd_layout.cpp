@@ -26,7 +26,8 @@ void register_import_layout(CLI::App& app) {
   sub->add_option("-o,--output", o->out, "Write the project with the layout's routes here (may be PROJECT itself)")
       ->required();
   sub->add_option("--layout", o->layout_id, "The layoutId to import, when the file has several");
-  sub->add_option("--vehicle-type", o->vehicle_type, "Whose edge properties (speed, trajectory), when edges name several");
+  sub->add_option("--vehicle-type", o->vehicle_type,
+                  "Whose edge properties (speed, trajectory), when edges name several");
   sub->add_option("--zone-d-max", o->zone_d_max, "d_max of the pick-and-place zone at each station, m")
       ->check(CLI::Range(0.001, 100.0))
       ->capture_default_str();

@@ -78,11 +78,12 @@ double ekf_check_work(int robots, int steps) {
 void check_ekf_work(int robots, const EkfCheckOptions& options) {
   if (const double work = ekf_check_work(robots, options.steps); work > max_ekf_check_work) {
     char buf[320];
-    std::snprintf(buf, sizeof buf,
-                  "/formation/ekf: the EKF check of %d robots over %d steps is about %.2g operations, more than the %.2g it may "
-                  "take (about a minute): lower formation.ekf.steps to %d or check a smaller team",
-                  robots, options.steps, work, max_ekf_check_work,
-                  std::max(2, static_cast<int>(max_ekf_check_work / ekf_check_work(robots, 1))));
+    std::snprintf(
+        buf, sizeof buf,
+        "/formation/ekf: the EKF check of %d robots over %d steps is about %.2g operations, more than the %.2g it may "
+        "take (about a minute): lower formation.ekf.steps to %d or check a smaller team",
+        robots, options.steps, work, max_ekf_check_work,
+        std::max(2, static_cast<int>(max_ekf_check_work / ekf_check_work(robots, 1))));
     throw Error(buf);
   }
 }

@@ -5,10 +5,7 @@
 
 namespace waymark::formation {
 
-namespace {
-
-
-}  // namespace
+namespace {}  // namespace
 
 Eigen::Matrix2d process_noise_block(const Robot& r, const Motion& m) {
   const Eigen::Matrix2d C = rotation(m.phi_o);

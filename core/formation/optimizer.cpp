@@ -223,7 +223,9 @@ OptimizationResult optimize_formation(const Team& team, const OptimizerOptions& 
   int anchor = -1;
   for (int r = 0; r < n && anchor < 0; ++r)
     if (team.robots[r].sigma_alpha) anchor = r;
-  if (anchor < 0) throw Error("/formation/robots: no robot has an absolute position sensor (sigma_alpha): the team cannot be localized");
+  if (anchor < 0)
+    throw Error(
+        "/formation/robots: no robot has an absolute position sensor (sigma_alpha): the team cannot be localized");
   if (team.rpmg.preset == GraphPreset::free) {
     // The graph does not depend on the positions (up to the sensing range): a structural failure is final.
     Team probe = team;
@@ -259,7 +261,8 @@ OptimizationResult optimize_formation(const Team& team, const OptimizerOptions& 
     report(0.9 * (s + 1) / starts, "start " + std::to_string(s + 1) + "/" + std::to_string(starts) +
                                        ", best trace(P_inf) " + std::to_string(best.trace));
   }
-  if (!std::isfinite(best.trace)) throw Error("/formation: the formation search found no formation that can be localized");
+  if (!std::isfinite(best.trace))
+    throw Error("/formation: the formation search found no formation that can be localized");
 
   // Local search over who stands where: pairwise swaps of robots, each polished where it comes close
   // (a swap may only pay off once polished).

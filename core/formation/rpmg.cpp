@@ -79,7 +79,8 @@ void require_localizable(const Team& team, const Eigen::VectorXd& X, const std::
   for (int i = 0; i < n; ++i)
     if (team.robots[i].sigma_alpha) anchored[root(i)] = any_absolute = true;
   if (!any_absolute)
-    throw Error("/formation/robots: no robot has an absolute position sensor (sigma_alpha): the team cannot be localized");
+    throw Error(
+        "/formation/robots: no robot has an absolute position sensor (sigma_alpha): the team cannot be localized");
   std::vector<std::string> lost;
   for (int i = 0; i < n; ++i)
     if (!anchored[root(i)]) lost.push_back(team.robots[i].id);

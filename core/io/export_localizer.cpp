@@ -74,14 +74,15 @@ std::string localizer_map(const project::Project& p, const InstallationList& lis
       s += "# apriltag_ros tags.yaml from Waymark: family " + list.family + ", " + std::to_string(poses.size()) +
            " tags of " + num(marker_size) + " m\nstandalone_tags:\n  [\n";
       for (const auto& m : poses)
-        s += "    {id: " + std::to_string(m.code) + ", size: " + num(marker_size) + ", name: " + quoted(m.name) +
-             "},\n";
+        s +=
+            "    {id: " + std::to_string(m.code) + ", size: " + num(marker_size) + ", name: " + quoted(m.name) + "},\n";
       s += "  ]\ntag_bundles:\n  [\n    {\n      name: " + quoted(p.name.empty() ? "waymark" : p.name) +
            ",\n      layout:\n        [\n";
       for (const auto& m : poses)
-        s += "          {id: " + std::to_string(m.code) + ", size: " + num(marker_size) + ", x: " + num(m.position.x()) +
-             ", y: " + num(m.position.y()) + ", z: " + num(m.position.z()) + ", qw: " + num(m.q.w()) +
-             ", qx: " + num(m.q.x()) + ", qy: " + num(m.q.y()) + ", qz: " + num(m.q.z()) + "},\n";
+        s += "          {id: " + std::to_string(m.code) + ", size: " + num(marker_size) +
+             ", x: " + num(m.position.x()) + ", y: " + num(m.position.y()) + ", z: " + num(m.position.z()) +
+             ", qw: " + num(m.q.w()) + ", qx: " + num(m.q.x()) + ", qy: " + num(m.q.y()) + ", qz: " + num(m.q.z()) +
+             "},\n";
       s += "        ]\n    }\n  ]\n";
       break;
     }
@@ -104,8 +105,8 @@ std::string localizer_map(const project::Project& p, const InstallationList& lis
       const double variance = o.position_sd * o.position_sd;
       for (const auto& m : poses) {
         char b[256];
-        std::snprintf(b, sizeof b, "%d %.4f %.4f %.4f %.3f %.3f %.3f %.6g 1\n", m.code, m.position.x(),
-                      m.position.y(), m.position.z(), m.rpy_deg.x(), m.rpy_deg.y(), m.rpy_deg.z(), variance);
+        std::snprintf(b, sizeof b, "%d %.4f %.4f %.4f %.3f %.3f %.3f %.6g 1\n", m.code, m.position.x(), m.position.y(),
+                      m.position.z(), m.rpy_deg.x(), m.rpy_deg.y(), m.rpy_deg.z(), variance);
         s += b;
       }
       break;

@@ -47,9 +47,7 @@ ExportReport export_plan(const project::Project& p, ExportFormat f, const std::f
     case ExportFormat::nav350: base::write_file_atomic(path, detail::nav350_layout(list, o.nav350)); break;
     case ExportFormat::apriltag_ros:
     case ExportFormat::apriltag_ros2:
-    case ExportFormat::fiducial_slam:
-      base::write_file_atomic(path, localizer_map(p, list, f, o.localizer));
-      break;
+    case ExportFormat::fiducial_slam: base::write_file_atomic(path, localizer_map(p, list, f, o.localizer)); break;
     case ExportFormat::svg:
     case ExportFormat::pdf: {
       estimation::ProjectAnalysis own;

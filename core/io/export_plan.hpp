@@ -27,12 +27,17 @@ struct FormatInfo {
   const char* extension;  // of the file it writes
 };
 // Every format, in the order the command line and the editor list them.
-inline constexpr FormatInfo export_formats[] = {
-    {ExportFormat::csv, "csv", ".csv"}, {ExportFormat::json, "json", ".json"},   {ExportFormat::svg, "svg", ".svg"},
-    {ExportFormat::pdf, "pdf", ".pdf"}, {ExportFormat::dxf, "dxf", ".dxf"},      {ExportFormat::gltf, "gltf", ".gltf"},
-    {ExportFormat::glb, "glb", ".glb"}, {ExportFormat::nav350, "nav350", ".txt"},
-    {ExportFormat::apriltag_ros, "apriltag-ros", ".yaml"}, {ExportFormat::apriltag_ros2, "apriltag-ros2", ".yaml"},
-    {ExportFormat::fiducial_slam, "fiducial-slam", ".txt"}};
+inline constexpr FormatInfo export_formats[] = {{ExportFormat::csv, "csv", ".csv"},
+                                                {ExportFormat::json, "json", ".json"},
+                                                {ExportFormat::svg, "svg", ".svg"},
+                                                {ExportFormat::pdf, "pdf", ".pdf"},
+                                                {ExportFormat::dxf, "dxf", ".dxf"},
+                                                {ExportFormat::gltf, "gltf", ".gltf"},
+                                                {ExportFormat::glb, "glb", ".glb"},
+                                                {ExportFormat::nav350, "nav350", ".txt"},
+                                                {ExportFormat::apriltag_ros, "apriltag-ros", ".yaml"},
+                                                {ExportFormat::apriltag_ros2, "apriltag-ros2", ".yaml"},
+                                                {ExportFormat::fiducial_slam, "fiducial-slam", ".txt"}};
 
 // Throws waymark::Error listing the formats.
 ExportFormat parse_export_format(const std::string& s);
@@ -82,7 +87,7 @@ struct MarkerPose {
   int code = -1;
   std::string name;  // the landmark id: the frame name
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
-  bool facing_down = false;                          // above the sensor: on the ceiling
+  bool facing_down = false;                           // above the sensor: on the ceiling
   Eigen::Vector3d rpy_deg = Eigen::Vector3d::Zero();  // roll, pitch, yaw (R = Rz Ry Rx)
   Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
 };

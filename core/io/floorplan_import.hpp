@@ -1,7 +1,7 @@
 #pragma once
 // Floor plans in: CAD and BIM models through assimp (DXF, IFC, OBJ, glTF/GLB, STL, PLY and the rest it reads),
-// raster plans (PNG, JPG) through stb_image, and the maps robots build (ROS map_server YAML + PGM/PNG). A 3-D model is cut at a height to a top view, so walls become
-// their outlines; line drawings (DXF) are projected as they are.
+// raster plans (PNG, JPG) through stb_image, and the maps robots build (ROS map_server YAML + PGM/PNG). A 3-D model is
+// cut at a height to a top view, so walls become their outlines; line drawings (DXF) are projected as they are.
 //
 // What a DXF gives: LINE, POLYLINE, 3DFACE and INSERT (blocks) through assimp 5.2, and LWPOLYLINE (the
 // polyline of every AutoCAD since R14, which assimp 5.2 skips) read by Waymark itself, straight segments
@@ -28,9 +28,10 @@ struct FloorplanImportOptions {
   Eigen::Vector2d origin = Eigen::Vector2d::Zero();  // world position of the plan's (0, 0) (raster: of p1)
   double rotation_deg = 0.0;
   double opacity = 0.5;
-  std::string up = "auto";           // auto: z for DXF (a drawing's plane), y otherwise (assimp's convention)
-  std::optional<double> cut_height;  // m above the model's floor; default min(1.2 m, 0.5 * model height)
-    // ROS maps: also return the occupied cells as rectangles (FloorplanLayer::occupied), for mounting.
+  std::string up = "auto";  // auto: z for DXF (a drawing's plane), y otherwise (assimp's convention)
+  std::optional<double>
+      cut_height;  // m above the model's floor; default min(1.2 m, 0.5 * model height)
+                   // ROS maps: also return the occupied cells as rectangles (FloorplanLayer::occupied), for mounting.
   bool occupied_areas = false;
   // Raster plans: two pixels and their real distance in metres. Required for PNG/JPG.
   std::optional<Eigen::Vector4d> pixels;  // x1, y1, x2, y2

@@ -209,7 +209,8 @@ void import_model(const std::filesystem::path& file, const FloorplanImportOption
   }
 
   if (ext == ".dxf" && dxf_truncated(file))
-    throw Error(file.string() + ": the DXF is truncated (it does not end with EOF); nothing was imported: copy or "
+    throw Error(file.string() +
+                ": the DXF is truncated (it does not end with EOF); nothing was imported: copy or "
                 "export the file again");
   Assimp::Importer importer;
   importer.SetProgressHandler(new Progress(cancel, progress));  // the importer owns and deletes it

@@ -92,7 +92,8 @@ MapYaml read_yaml(const std::filesystem::path& file) {
   if (!has_origin) throw Error(f + ": the map needs an origin [x, y, yaw]");
   if (m.origin.head<2>().cwiseAbs().maxCoeff() > base::max_coordinate)
     throw Error(f + ": the map's origin lies farther than 1,000 km");
-  if (!(m.occupied_thresh > 0.0 && m.occupied_thresh <= 1.0 && m.free_thresh >= 0.0 && m.free_thresh < m.occupied_thresh))
+  if (!(m.occupied_thresh > 0.0 && m.occupied_thresh <= 1.0 && m.free_thresh >= 0.0 &&
+        m.free_thresh < m.occupied_thresh))
     throw Error(f + ": expected 0 <= free_thresh < occupied_thresh <= 1");
   if (m.mode != "trinary" && m.mode != "scale" && m.mode != "raw")
     throw Error(f + ": mode must be trinary, scale or raw, got \"" + m.mode + "\"");

@@ -40,8 +40,8 @@ Vec2 position(JsonReader r) {
 
 struct Edge {
   std::string id, from, to;
-  std::vector<Vec2> path;            // from the start node to the end node
-  std::optional<double> max_speed;   // m/s
+  std::vector<Vec2> path;           // from the start node to the end node
+  std::optional<double> max_speed;  // m/s
   bool curved = false;
 };
 
@@ -177,7 +177,8 @@ std::vector<model::Waypoint> waypoints_of(const std::vector<const Edge*>& chain)
 Eigen::Vector2d nurbs_point(int degree, const std::vector<double>& knots, const std::vector<Eigen::Vector2d>& points,
                             const std::vector<double>& weights, double u) {
   std::vector<Eigen::Vector3d> Pw;
-  for (size_t i = 0; i < points.size(); ++i) Pw.emplace_back(weights[i] * points[i].x(), weights[i] * points[i].y(), weights[i]);
+  for (size_t i = 0; i < points.size(); ++i)
+    Pw.emplace_back(weights[i] * points[i].x(), weights[i] * points[i].y(), weights[i]);
   u = std::clamp(u, knots[degree], knots[knots.size() - 1 - degree]);
   const Eigen::Vector3d h = de_boor(degree, knots, Pw, u);
   return h.head<2>() / h.z();
@@ -226,7 +227,8 @@ ImportedLayout read_lif(const json& j, const std::string& source, const LayoutIm
     JsonReader n = nodes.at(i);
     n.expect_object();
     const std::string id = id_of(n, "nodeId");
-    if (!node_at.emplace(id, position(n.at("nodePosition"))).second) n.at("nodeId").fail("duplicate node \"" + id + "\"");
+    if (!node_at.emplace(id, position(n.at("nodePosition"))).second)
+      n.at("nodeId").fail("duplicate node \"" + id + "\"");
   }
   JsonReader edges = L.at("edges");
   const std::set<std::string> types = vehicle_types(edges);
@@ -269,8 +271,8 @@ ImportedLayout read_lif(const json& j, const std::string& source, const LayoutIm
         // The curve runs between the two nodes: its ends are put exactly on them.
         if ((edge.path.front() - a).norm() > 0.01 || (edge.path.back() - b).norm() > 0.01) {
           char buf[200];
-          std::snprintf(buf, sizeof buf, "edge %s: its trajectory ends %.3f m and %.3f m from its nodes", edge.id.c_str(),
-                        (edge.path.front() - a).norm(), (edge.path.back() - b).norm());
+          std::snprintf(buf, sizeof buf, "edge %s: its trajectory ends %.3f m and %.3f m from its nodes",
+                        edge.id.c_str(), (edge.path.front() - a).norm(), (edge.path.back() - b).norm());
           out.notes.push_back(buf);
         }
         edge.path.front() = a;
@@ -283,7 +285,8 @@ ImportedLayout read_lif(const json& j, const std::string& source, const LayoutIm
     all.push_back(std::move(edge));
   }
   if (skipped > 0)
-    out.notes.push_back(std::to_string(skipped) + " edge" + (skipped == 1 ? "" : "s") + " for other vehicle types left out");
+    out.notes.push_back(std::to_string(skipped) + " edge" + (skipped == 1 ? "" : "s") +
+                        " for other vehicle types left out");
 
   // An edge and its reverse along the same path are one stretch of route: driven both ways, seen the same.
   std::vector<const Edge*> kept;
@@ -355,9 +358,8 @@ ImportedLayout read_lif(const json& j, const std::string& source, const LayoutIm
         if (ns.size() == 0) ns.fail("a station needs a stationPosition or interaction nodes");
         c.setZero();
         for (size_t k = 0; k < ns.size(); ++k) {
-          const std::string n = ns.at(k).value().is_number_integer()
-                                    ? std::to_string(ns.at(k).value().get<long long>())
-                                    : ns.at(k).string();
+          const std::string n = ns.at(k).value().is_number_integer() ? std::to_string(ns.at(k).value().get<long long>())
+                                                                     : ns.at(k).string();
           if (!node_at.count(n)) ns.at(k).fail("no node \"" + n + "\"");
           c += node_at[n];
         }
@@ -411,7 +413,8 @@ void apply_layout(project::Project& p, ImportedLayout& layout) {
   }
   Eigen::Vector4d b = p.bounds;
   auto grow = [&](const Vec2& q) {
-    b = {std::min(b[0], q.x() - 2.0), std::min(b[1], q.y() - 2.0), std::max(b[2], q.x() + 2.0), std::max(b[3], q.y() + 2.0)};
+    b = {std::min(b[0], q.x() - 2.0), std::min(b[1], q.y() - 2.0), std::max(b[2], q.x() + 2.0),
+         std::max(b[3], q.y() + 2.0)};
   };
   for (const auto& t : p.trajectories)
     for (const auto& w : t.waypoints) grow(w.p);

@@ -173,8 +173,9 @@ void check_outlines(const json& floorplan, const std::string& source) {
       const json& q = lines[i][k];
       if (!q.is_array()) continue;
       for (size_t c = 0; c < q.size(); ++c)
-        JsonReader(q[c], source, "/floorplan/outlines/" + std::to_string(i) + "/" + std::to_string(k) + "/" +
-                                     std::to_string(c), nullptr)
+        JsonReader(q[c], source,
+                   "/floorplan/outlines/" + std::to_string(i) + "/" + std::to_string(k) + "/" + std::to_string(c),
+                   nullptr)
             .coordinate();
     }
   }
@@ -314,7 +315,8 @@ LoadResult load_project(const std::filesystem::path& path) {
   if (ec) throw Error(path.string() + ": cannot read: " + ec.message());
   // A distribution centre of 5 km of routes is 0.3 MB; 32 MiB parses in a few seconds and under 0.5 GB.
   if (size > max_project_bytes)
-    throw Error(path.string() + ": " + std::to_string(size >> 20) + " MiB, larger than the 32 MiB a project may be; refused");
+    throw Error(path.string() + ": " + std::to_string(size >> 20) +
+                " MiB, larger than the 32 MiB a project may be; refused");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path.string() + ": cannot open for reading");
   std::ostringstream ss;

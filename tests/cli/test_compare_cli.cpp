@@ -12,8 +12,8 @@ using test_cli::scratch;
 
 TEST(CompareCli, EveryValidPlanCarriesPMcPRunAndTheirVerdicts) {
   const auto out = scratch("compare.json");
-  const auto r =
-      test_cli::run_waymark("compare " + example("t5-pick-place-range.json") + " --episodes 300 --json " + out.string());
+  const auto r = test_cli::run_waymark("compare " + example("t5-pick-place-range.json") + " --episodes 300 --json " +
+                                       out.string());
   ASSERT_EQ(r.rc, 0) << r.err;
   const json j = json::parse(test_cli::slurp(out));
   EXPECT_EQ(j["episodes"], 300);

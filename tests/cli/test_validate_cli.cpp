@@ -13,7 +13,7 @@ using test_cli::scratch;
 TEST(ValidateCli, JsonVersion2CarriesTheVerdictAndTheExitCodeFollowsIt) {
   const auto out = scratch("v.json");
   const auto r = test_cli::run_waymark("validate " + example("t1-figure-eight-range-bearing.json") + " --json " +
-                                   out.string() + " --seed 2");
+                                       out.string() + " --seed 2");
   const json j = json::parse(test_cli::slurp(out));
   EXPECT_EQ(j["waymark_validation"], 2);
   for (const char* key : {"p_mc", "interval", "p_run", "p_run_interval", "verdict", "meets_p_min", "stopped_early"})
@@ -32,10 +32,12 @@ TEST(ValidateCli, JsonVersion2CarriesTheVerdictAndTheExitCodeFollowsIt) {
 }
 
 TEST(ValidateCli, AFixedCountAndBadCountsAndNothingToValidate) {
-  const auto fixed = test_cli::run_waymark("validate " + example("t5-pick-place-range-bearing.json") + " --episodes 50");
+  const auto fixed =
+      test_cli::run_waymark("validate " + example("t5-pick-place-range-bearing.json") + " --episodes 50");
   EXPECT_NE(fixed.out.find("50 episodes"), std::string::npos) << fixed.out;
   EXPECT_TRUE(fixed.rc == 0 || fixed.rc == 3 || fixed.rc == 5) << fixed.rc;
-  const auto bad = test_cli::run_waymark("validate " + example("t5-pick-place-range-bearing.json") + " --episodes 0x1A");
+  const auto bad =
+      test_cli::run_waymark("validate " + example("t5-pick-place-range-bearing.json") + " --episodes 0x1A");
   EXPECT_EQ(bad.rc, 1);
   EXPECT_NE(bad.err.find("--episodes: expected 'auto' or a whole number"), std::string::npos) << bad.err;
   const auto empty = scratch("empty.json");
@@ -51,7 +53,7 @@ TEST(ValidateCli, AFixedCountAndBadCountsAndNothingToValidate) {
 TEST(ValidateCli, TheRunGuaranteeDecidesTheExitCode) {
   const auto out = scratch("run.json");
   const auto r = test_cli::run_waymark("validate " + example("t1-figure-eight-bearing.json") +
-                                   " --guarantee run --episodes 500 --json " + out.string());
+                                       " --guarantee run --episodes 500 --json " + out.string());
   const json j = json::parse(test_cli::slurp(out));
   EXPECT_EQ(j["guarantee"], "run");
   EXPECT_EQ(j["run_verdict"], "fails") << "p_run of the plain bearing plan is far below 0.99";

@@ -82,8 +82,8 @@ TEST(Limits, TheProjectsTotalStepsAreBoundedAtLoad) {
             "big.json: /trajectories: the trajectories need up to 1.92e+09 steps in all, more than the 5e+06 a project "
             "may have: split the site into several projects, or lengthen robot.dt");
   // One trajectory over its own limit is named by its pointer.
-  j["trajectories"] = json::array({ts[0], {{"name", "nap"},
-                                           {"waypoints", {{{"x", 0.0}, {"y", 0.0}, {"dwell", 1e9}}, {{"x", 5.0}, {"y", 0.0}}}}}});
+  j["trajectories"] = json::array(
+      {ts[0], {{"name", "nap"}, {"waypoints", {{{"x", 0.0}, {"y", 0.0}, {"dwell", 1e9}}, {{"x", 5.0}, {"y", 0.0}}}}}});
   EXPECT_NE(error_of(j).find("big.json: /trajectories/1: trajectory \"nap\": its dwell times need"), std::string::npos)
       << error_of(j);
 }

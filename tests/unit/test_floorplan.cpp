@@ -265,8 +265,9 @@ TEST(Floorplan, MissingUnreadableAndTooLargeFilesSayWhy) {
   const fs::path cut = scratch("cut.dxf");
   write(cut, "0\nSECTION\n2\nENTITIES\n" + dxf_line(0, 0, 10, 0) + dxf_line(10, 0, 10, 5));
   EXPECT_EQ(message(cut, {}),
-            cut.string() + ": the DXF is truncated (it does not end with EOF); nothing was imported: copy or export "
-                           "the file again");
+            cut.string() +
+                ": the DXF is truncated (it does not end with EOF); nothing was imported: copy or export "
+                "the file again");
 }
 
 TEST(Floorplan, CancelAndBackgroundWithProgress) {

@@ -60,10 +60,12 @@ TEST(Lif, NurbsIsEvaluatedExactly) {
   const std::vector<double> w{1, std::sqrt(0.5), 1};
   for (double u = 0.0; u <= 1.0; u += 0.05)
     EXPECT_NEAR((io::nurbs_point(2, U, P, w, u) - Eigen::Vector2d(22, 5)).norm(), 3.0, 1e-12) << u;
-  EXPECT_NEAR((io::nurbs_point(2, U, P, w, 0.5) - Eigen::Vector2d(22 + 3 * std::sqrt(0.5), 5 - 3 * std::sqrt(0.5))).norm(),
-              0.0, 1e-12);
+  EXPECT_NEAR(
+      (io::nurbs_point(2, U, P, w, 0.5) - Eigen::Vector2d(22 + 3 * std::sqrt(0.5), 5 - 3 * std::sqrt(0.5))).norm(), 0.0,
+      1e-12);
   // Degree 1 is the control polygon itself.
-  EXPECT_NEAR((io::nurbs_point(1, {0, 0, 1, 1}, {{0, 0}, {4, 2}}, {1, 1}, 0.25) - Eigen::Vector2d(1, 0.5)).norm(), 0, 1e-12);
+  EXPECT_NEAR((io::nurbs_point(1, {0, 0, 1, 1}, {{0, 0}, {4, 2}}, {1, 1}, 0.25) - Eigen::Vector2d(1, 0.5)).norm(), 0,
+              1e-12);
 }
 
 TEST(Lif, TheExampleHallBecomesALoopASpurAndAZone) {
@@ -121,12 +123,12 @@ TEST(Lif, ImportedRoutesAreAnalyzedInAProject) {
 // The 2.0 draft's names give the same routes.
 TEST(Lif, TheTwoPointZeroDraftReadsTheSame) {
   std::string text = hall().dump();
-  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
-           {"vehicleTypeEdgeProperties", "mobileRobotTypeEdgeProperties"},
-           {"vehicleTypeNodeProperties", "mobileRobotTypeNodeProperties"},
-           {"vehicleTypeId", "mobileRobotTypeId"},
-           {"maxSpeed", "maximumSpeed"},
-           {"layoutDescription", "layoutDescriptor"}})
+  for (const auto& [from, to] :
+       std::vector<std::pair<std::string, std::string>>{{"vehicleTypeEdgeProperties", "mobileRobotTypeEdgeProperties"},
+                                                        {"vehicleTypeNodeProperties", "mobileRobotTypeNodeProperties"},
+                                                        {"vehicleTypeId", "mobileRobotTypeId"},
+                                                        {"maxSpeed", "maximumSpeed"},
+                                                        {"layoutDescription", "layoutDescriptor"}})
     text = std::regex_replace(text, std::regex(from), to);
   json v2 = json::parse(text);
   v2 = {{"metaInformation", v2["metaInformation"]}, {"origins", {{{"originId", "site"}, {"layouts", v2["layouts"]}}}}};
@@ -181,14 +183,16 @@ TEST(RosMap, OccupiedCellsArePlacedByResolutionAndOrigin) {
       pgm += static_cast<char>(wall ? 0 : (r == 5 && c == 10 ? 205 : 254));  // 205: unknown
     }
   std::ofstream(scratch("map.pgm"), std::ios::binary) << pgm;
-  std::ofstream(scratch("map.yaml")) << "image: map.pgm  # beside the YAML\nmode: trinary\nresolution: 0.5\n"
-                                        "origin: [-1.0, 2.0, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.25\n";
+  std::ofstream(scratch("map.yaml"))
+      << "image: map.pgm  # beside the YAML\nmode: trinary\nresolution: 0.5\n"
+         "origin: [-1.0, 2.0, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.25\n";
   io::FloorplanImportOptions o;
   o.occupied_areas = true;
   const auto l = io::import_floorplan(scratch("map.yaml"), o);
   Eigen::Vector4d box(1e9, 1e9, -1e9, -1e9);
   for (const auto& line : l.outlines)
-    for (const auto& q : line) box = {std::min(box[0], q.x()), std::min(box[1], q.y()), std::max(box[2], q.x()), std::max(box[3], q.y())};
+    for (const auto& q : line)
+      box = {std::min(box[0], q.x()), std::min(box[1], q.y()), std::max(box[2], q.x()), std::max(box[3], q.y())};
   EXPECT_NEAR(box[0], -1.0, 1e-9);
   EXPECT_NEAR(box[1], 2.0, 1e-9);
   EXPECT_NEAR(box[2], -1.0 + W * 0.5, 1e-9);
@@ -202,7 +206,8 @@ TEST(RosMap, OccupiedCellsArePlacedByResolutionAndOrigin) {
   double area = 0.0;
   for (const auto& r : l.occupied) area += (r[1] - r[0]).norm() * (r[3] - r[0]).norm();
   EXPECT_NEAR(area, occupied * 0.25, 1e-9);
-  EXPECT_NE(l.notes.front().find("20 x 10 cells of 0.5 m, " + std::to_string(occupied) + " occupied"), std::string::npos)
+  EXPECT_NE(l.notes.front().find("20 x 10 cells of 0.5 m, " + std::to_string(occupied) + " occupied"),
+            std::string::npos)
       << l.notes.front();
   // Rotated by the map's yaw about its origin: the far corner turns with it.
   std::ofstream(scratch("turned.yaml")) << "image: map.pgm\nresolution: 0.5\norigin: [0, 0, 1.5707963267948966]\n"
@@ -229,9 +234,11 @@ TEST(RosMap, BadMapsSayWhy) {
             f + ": the map needs a resolution in metres per cell, above 0 and at most 100");
   EXPECT_EQ(message("image: map.pgm\nresolution: 0.05\norigin: [0, 0]\n"),
             f + ": line 3 (origin): expected [x, y, yaw], three numbers");
-  EXPECT_EQ(message("image: map.pgm\nresolution: fine\n"), f + ": line 2 (resolution): expected a number, got \"fine\"");
-  EXPECT_NE(message("image: missing.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n").find("missing.pgm: cannot read this image"),
-            std::string::npos);
+  EXPECT_EQ(message("image: map.pgm\nresolution: fine\n"),
+            f + ": line 2 (resolution): expected a number, got \"fine\"");
+  EXPECT_NE(
+      message("image: missing.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n").find("missing.pgm: cannot read this image"),
+      std::string::npos);
   EXPECT_EQ(message("image: map.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nmode: fancy\n"),
             f + ": mode must be trinary, scale or raw, got \"fancy\"");
 }
@@ -332,6 +339,7 @@ TEST(LocalizerMaps, AFamilyTheLocalizerCannotReadIsAnError) {
   EXPECT_NO_THROW(
       io::localizer_map(no_size, list_of(p, "apriltag_36h11"), io::ExportFormat::apriltag_ros, {.marker_size = 0.2}));
   // An AprilTag camera's project defaults to AprilTags.
-  EXPECT_EQ(io::default_marker_family(p), p.robot.name.find("apriltag") != std::string::npos ? "apriltag_36h11" : "aruco_4x4_50");
+  EXPECT_EQ(io::default_marker_family(p),
+            p.robot.name.find("apriltag") != std::string::npos ? "apriltag_36h11" : "aruco_4x4_50");
   EXPECT_EQ(io::default_marker_family(p, true), "apriltag_36h11");
 }

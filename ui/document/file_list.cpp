@@ -14,7 +14,8 @@ std::vector<FileEntry> list_directory(const std::filesystem::path& dir, const st
     std::error_code ec2;
     const bool is_dir = it->is_directory(ec2);
     std::string ext = it->path().extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     if (!is_dir && !extensions.empty() && std::find(extensions.begin(), extensions.end(), ext) == extensions.end())
       continue;
     out.push_back({name, is_dir});

@@ -104,8 +104,8 @@ void browse(editor::EditorState& s, bool& dialog_open, char (&path)[N], const ch
 }
 
 // What File > Import floor plan reads (issue 21: the browser listed only .json).
-const std::vector<std::string> floorplan_extensions = {".dxf", ".ifc", ".obj", ".gltf", ".glb", ".stl", ".ply",
-                                                       ".fbx", ".dae", ".3ds", ".off", ".3mf", ".png", ".jpg",
+const std::vector<std::string> floorplan_extensions = {".dxf",  ".ifc", ".obj", ".gltf", ".glb", ".stl", ".ply",
+                                                       ".fbx",  ".dae", ".3ds", ".off",  ".3mf", ".png", ".jpg",
                                                        ".jpeg", ".bmp", ".tga", ".yaml", ".yml"};
 
 // Opens the modal while its dialog is open; true until close_and_end.

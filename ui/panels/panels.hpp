@@ -20,7 +20,7 @@ void pick_file(editor::EditorState& s, std::string title, bool saving, const std
 void draw_floorplan_import(editor::EditorState& s);  // File > Import floor plan (background, cancellable)
 void draw_layout_import(editor::EditorState& s);     // File > Import layout (VDMA LIF, background)
 void start_layout_import(editor::EditorState& s);
-void draw_export_plan(editor::EditorState& s);       // File > Export plan (every installation format)
+void draw_export_plan(editor::EditorState& s);  // File > Export plan (every installation format)
 // What the dialogs' Import and Export buttons do: start the job from the dialog's fields (the dialog's
 // draw function picks the outcome up on a later frame).
 void start_floorplan_import(editor::EditorState& s);

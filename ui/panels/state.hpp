@@ -67,7 +67,7 @@ struct LayoutDialog {
 struct ExportDialog {
   bool open = false;
   char path[1024] = {};
-  int format = 0;  // index into io's formats
+  int format = 0;                         // index into io's formats
   int family = -1, paper = 0, scale = 0;  // family -1: automatic (io::default_marker_family)
   bool fov = false;
   std::string error, done;

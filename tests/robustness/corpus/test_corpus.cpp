@@ -156,7 +156,7 @@ fs::path make_project(const std::string& name, const fs::path& dir) {
 
 struct Command {
   std::vector<std::string> args;
-  std::string writes;         // the file it replaces ("" when none): untouched unless it exits with
+  std::string writes;                // the file it replaces ("" when none): untouched unless it exits with
   std::set<int> writes_on{0, 3, 5};  // one of these: a report says "fails" (3) or "undecided" (5) too
 };
 
