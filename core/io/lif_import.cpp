@@ -68,7 +68,7 @@ std::vector<Vec2> sample_nurbs(int p, const std::vector<double>& U, const std::v
   auto at = [&](double u) { return nurbs_point(p, U, P, w, u); };
   const double u0 = U[p], u1 = U[U.size() - 1 - p];
   std::vector<double> breaks;
-  for (size_t i = p; i + p + 1 < U.size() + 0; ++i)
+  for (size_t i = p; i + p + 1 < U.size(); ++i)  // the spans [U[p], U[n+1]]
     if (U[i + 1] > U[i])
       for (int q = 0; q < 4; ++q) breaks.push_back(U[i] + (U[i + 1] - U[i]) * q / 4.0);
   breaks.push_back(u1);

@@ -41,6 +41,28 @@ TEST(EditorUi, ClicksAddWaypointsAndUndoRemovesThem) {
   EXPECT_EQ(s.doc.project().trajectories.back().waypoints.size(), 3u);
 }
 
+// Issue 21: Escape during a drag kept the move.
+TEST(EditorUi, EscapeDuringADragPutsItBack) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->open(t1);
+  h.frame();
+  h.frame();
+  auto& s = h.app->state();
+  const auto start = s.doc.project().landmarks[0].position();
+  const bool could_undo = s.doc.can_undo();
+  h.mouse(h.screen(start), false);
+  h.mouse(h.screen(start), true);
+  for (int i = 1; i <= 4; ++i) h.mouse(h.screen(start + Eigen::Vector2d(0.5 * i, 0.0)), true);
+  ASSERT_GT((s.doc.project().landmarks[0].position() - start).norm(), 1.0) << "the drag moves it";
+  h.key(GLFW_KEY_ESCAPE);
+  h.mouse(h.screen(start + Eigen::Vector2d(3.0, 0.0)), true);  // the mouse moves on, still down
+  h.mouse(h.screen(start + Eigen::Vector2d(3.0, 0.0)), false);
+  EXPECT_NEAR((s.doc.project().landmarks[0].position() - start).norm(), 0.0, 1e-12);
+  EXPECT_EQ(s.doc.can_undo(), could_undo) << "no step is left behind";
+  EXPECT_FALSE(s.canvas.dragging);
+}
+
 TEST(EditorUi, LandmarkDragIsOneUndoStep) {
   UiHarness h;
   START_OR_SKIP(h);

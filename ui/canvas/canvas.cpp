@@ -53,6 +53,7 @@ std::string drag_key(const editor::Selection& s) {
 
 void start_drag(Canvas& c, const editor::Selection& s, const V2& handle, const V2& world) {
   c.dragging = true;
+  c.drag_moved = false;
   c.drag_target = s;
   c.drag_offset = handle - world;
   c.drag_last = world;
@@ -63,6 +64,7 @@ void continue_drag(Canvas& c, editor::Document& doc, const V2& world, const Canv
   const auto t = c.drag_target;
   const V2 to = s.snap ? editor::snap(world + c.drag_offset, s.grid_step) : V2(world + c.drag_offset);
   const std::string key = drag_key(t);
+  const auto revision = doc.revision();
   switch (t.kind) {
     case K::waypoint:
       doc.edit(
@@ -93,6 +95,7 @@ void continue_drag(Canvas& c, editor::Document& doc, const V2& world, const Canv
     }
     default: break;
   }
+  c.drag_moved = c.drag_moved || doc.revision() != revision;
 }
 
 void finish_polygon(Canvas& c, editor::Document& doc, const CanvasSettings& s) {
@@ -406,6 +409,14 @@ void draw_canvas(Canvas& c, editor::Document& doc, const jobs::Results* results,
   // Tools.
   const double tol = 8.0 * s.ui_scale / c.view.px_per_m;
   if (!c.panning && hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) press(c, doc, world, tol, s);
+  // Escape during a drag puts back what the drag moved and ends it; the release then does nothing.
+  if ((c.dragging || c.drag_start) && ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) {
+    if (c.dragging && c.drag_moved) doc.undo();
+    c.dragging = c.drag_moved = false;
+    c.drag_start.reset();
+    c.drag_now.reset();
+    doc.end_merge();
+  }
   if (!c.panning && ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
     if (c.dragging && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 1.0f)) continue_drag(c, doc, world, s);
     if (c.drag_start) {
