@@ -2,6 +2,7 @@
 // the document checked afterwards.
 #include <GLFW/glfw3.h>  // key codes
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <set>
 
@@ -296,6 +297,34 @@ TEST(EditorUi, AFailingAutosaveIsShown) {
   for (int i = 0; i < 90; ++i) h.frame();
   EXPECT_TRUE(s.message_is_error);
   EXPECT_NE(s.message.find("autosave failed"), std::string::npos) << s.message;
+}
+
+// Issue 21: messages stayed across projects, and "autosaved" covered the optimizer's result.
+TEST(EditorUi, MessagesBelongToTheirProjectAndAutosaveCoversNone) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->open(t1);
+  auto& s = h.app->state();
+  h.frame();
+  s.profile_error = "d_max must be positive";
+  s.layout.error = "no layout";
+  editor::notify(s, "optimized: trace 0.0123");
+  const auto dir = std::filesystem::temp_directory_path() / ("waymark_msg_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  s.autosave.emplace(dir / "recovery.json", 0.2);
+  s.doc.edit("Move landmark", [](project::Project& p) { p.landmarks[0].x += 0.1; });
+  for (int i = 0; i < 60; ++i) h.frame();
+  ASSERT_TRUE(std::filesystem::exists(dir / "recovery.json")) << "the autosave ran";
+  EXPECT_EQ(s.message, "optimized: trace 0.0123") << "an autosave does not cover it";
+  h.app->open(t1);
+  editor::notify(s, "opened again");
+  h.frame();
+  EXPECT_EQ(s.message, "opened again") << "a notice about the new project stays";
+  EXPECT_TRUE(s.profile_error.empty());
+  EXPECT_TRUE(s.layout.error.empty());
+  h.app->open(t1);
+  h.frame();
+  EXPECT_TRUE(s.message.empty()) << s.message;
 }
 
 // A window manager may resize the window after the first frames: the fit follows until the user moves the view.

@@ -96,6 +96,7 @@ void Document::reset(project::Project p, std::filesystem::path path, bool clean)
   state_ = next_state_++;
   saved_state_ = clean ? state_ : 0;
   ++revision_;
+  ++generation_;
 }
 
 void Document::new_project() { reset(blank_project(), {}, true); }

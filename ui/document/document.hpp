@@ -38,6 +38,8 @@ class Document {
   bool dirty() const { return state_ != saved_state_; }
   // Increases with every change of the project, undo and redo included: the worker's revision.
   std::uint64_t revision() const { return revision_; }
+  // Increases when another project is opened, created or restored (messages about the last one go).
+  std::uint64_t generation() const { return generation_; }
 
   // One undoable step. `change` edits a copy; nothing happens when it leaves the project equal.
   // A non-empty merge_key equal to the last step's (and no end_merge in between) extends that step.
@@ -73,6 +75,7 @@ class Document {
   size_t limit_ = default_history;
   bool merge_open_ = false;
   std::uint64_t revision_ = 1;
+  std::uint64_t generation_ = 0;
   std::uint64_t state_ = 1, saved_state_ = 1, next_state_ = 2;
 };
 

@@ -335,10 +335,13 @@ void EditorApp::dialogs() {
 
 void EditorApp::frame(double now_s) {
   auto& s = state_;
+  forget_other_projects_messages(s);
   sync_worker();
   if (s.autosave && !s.recovery) {
     if (s.autosave->tick(now_s, s.doc)) {
-      notify(s, "autosaved to " + s.autosave->file().string());
+      // A quiet notice: it never covers a result or an error the user has not read (issue 21).
+      if (s.message.empty() || s.message.rfind("autosaved to ", 0) == 0)
+        notify(s, "autosaved to " + s.autosave->file().string());
       s.autosave_error_shown.clear();
     } else if (const auto& e = s.autosave->last_error(); !e.empty() && e != s.autosave_error_shown) {
       notify(s, e, true);  // once per new failure: the user must know their work is not being kept

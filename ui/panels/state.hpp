@@ -99,7 +99,9 @@ struct EditorState {
   bool quit = false;                    // the window should close now
   std::string message;                  // the last error or notice, for the status bar
   bool message_is_error = false;
-  placement::Options placement;  // auto-place options (progress and cancel are set by the worker)
+  std::uint64_t message_generation = 0;  // the document generation the message is about
+  std::uint64_t seen_generation = 0;     // the last one the frame cleared messages for
+  placement::Options placement;          // auto-place options (progress and cancel are set by the worker)
   std::optional<base::Progress> job_progress;
   float ui_scale = 1.0f;
   // Hover-to-locate: the plot sets it each frame, the canvas shows it.
@@ -110,5 +112,8 @@ struct EditorState {
 };
 
 void notify(EditorState& s, std::string text, bool error = false);
+// Once per opened project: the messages and dialog errors about the one before are cleared (issue 21:
+// "d_max must be positive" stayed on screen across projects); a notice about the new one stays.
+void forget_other_projects_messages(EditorState& s);
 
 }  // namespace waymark::editor
