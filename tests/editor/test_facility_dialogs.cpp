@@ -120,6 +120,30 @@ TEST(FacilityDialogs, EveryFormatExportsFromTheEditor) {
   EXPECT_EQ(rows, static_cast<int>(s.doc.project().landmarks.size()));
 }
 
+// Issue 21: the plan exported from the editor said "p_MC: not computed" right after the editor showed it.
+TEST(FacilityDialogs, TheMonteCarloResultOnScreenGoesIntoTheExport) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->open(t1);
+  auto& s = h.app->state();
+  h.frame();  // submits the document to the worker
+  ASSERT_TRUE(s.worker->wait_for(s.doc.revision(), jobs::Stage::done, 120.0));
+  for (int i = 0; i < 3; ++i) h.frame();
+  ASSERT_TRUE(s.results && s.results->montecarlo);
+  const fs::path out = scratch("with-mc.config.json");
+  s.exporter.open = true;
+  s.exporter.format = static_cast<int>(std::size(io::export_formats));  // the configuration, after io's formats
+  std::snprintf(s.exporter.path, sizeof s.exporter.path, "%s", out.c_str());
+  panels::start_export(s);
+  frames_until(h, [&] { return !s.exporter.running; });
+  ASSERT_TRUE(s.exporter.error.empty()) << s.exporter.error;
+  std::ifstream in(out);
+  const auto j = nlohmann::json::parse(in);
+  ASSERT_TRUE(j["montecarlo"].is_object()) << j["montecarlo"].dump();
+  EXPECT_DOUBLE_EQ(j["montecarlo"]["p_mc"].get<double>(), s.results->montecarlo->p_mc);
+  EXPECT_EQ(j["montecarlo"]["episodes"].get<long long>(), s.results->montecarlo->episodes_done);
+}
+
 // Issue 18: File > Import layout reads a LIF file in the background and applies its routes and stations as
 // one undo step; a layout that fails leaves the project as it was, with the message in the dialog.
 TEST(FacilityDialogs, LayoutImportReplacesTheRoutesAsOneUndoStep) {

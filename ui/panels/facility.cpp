@@ -15,6 +15,7 @@
 #include "core/io/export_plan.hpp"
 #include "core/io/floorplan_import.hpp"
 #include "core/io/marker_codes.hpp"
+#include "core/montecarlo/result_json.hpp"
 #include "core/project/project_file.hpp"
 #include "ui/document/edits.hpp"
 #include "ui/panels/panels.hpp"
@@ -258,9 +259,17 @@ void start_export(editor::EditorState& s) {
         io::default_marker_family(s.doc.project(), format == "apriltag-ros" || format == "apriltag-ros2");
   // The analysis already on screen when it belongs to this revision; else the export computes it.
   std::shared_ptr<const estimation::ProjectAnalysis> analysis;
-  if (s.results && s.results->revision == s.doc.revision()) analysis = s.results->analysis;
+  project::Project p = s.doc.project();
+  if (s.results && s.results->revision == s.doc.revision()) {
+    analysis = s.results->analysis;
+    // The Monte Carlo result on screen goes on the plan too (issue 21: the PDF said "not computed").
+    if (s.results->montecarlo) {
+      if (!p.montecarlo) p.montecarlo = montecarlo::Section{};
+      p.montecarlo->extra["result"] = montecarlo::result_json(*s.results->montecarlo, p.montecarlo->settings, false);
+    }
+  }
   auto r = std::make_shared<editor::ExportDialog::Running>();
-  r->future = std::async(std::launch::async, [p = s.doc.project(), format, out, eo, analysis]() {
+  r->future = std::async(std::launch::async, [p = std::move(p), format, out, eo, analysis]() {
     if (format == "config") {
       io::ExportReport rep;
       rep.path = out;
