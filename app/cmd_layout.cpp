@@ -49,9 +49,7 @@ void register_import_layout(CLI::App& app) {
               << (layout.vehicle_type.empty() ? "" : " (vehicle type " + layout.vehicle_type + ")") << ", "
               << p.trajectories.size() << " routes, " << layout.zones.size() << " station zones\n";
     for (const auto& t : p.trajectories) {
-      double length = 0.0;
-      for (size_t i = 1; i < t.waypoints.size(); ++i) length += (t.waypoints[i].p - t.waypoints[i - 1].p).norm();
-      if (t.closed) length += (t.waypoints.front().p - t.waypoints.back().p).norm();
+      const double length = model::route_length(t);
       char buf[256];
       std::snprintf(buf, sizeof buf, "  %-40s %8.2f m%s", ("\"" + t.name + "\"").c_str(), length,
                     t.closed ? ", closed" : "");

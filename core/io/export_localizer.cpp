@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <unordered_map>
 
 #include "core/base/error.hpp"
 #include "core/io/export_plan.hpp"
@@ -41,14 +42,16 @@ void check_family(const InstallationList& list, ExportFormat f) {
 std::vector<MarkerPose> marker_poses(const project::Project& p, const InstallationList& list) {
   std::vector<MarkerPose> out;
   const double sensor_z = p.robot.sensor_height;
+  std::unordered_map<std::string, double> yaw_of;
+  for (const auto& l : p.landmarks)
+    if (l.yaw) yaw_of[l.id] = *l.yaw;
   for (const auto& r : list.rows) {
     MarkerPose m;
     m.code = r.code;
     m.name = r.id;
     m.position = {r.x, r.y, r.height.value_or(p.default_landmark_height().value_or(0.0))};
-    double yaw = 0.0;
-    for (const auto& l : p.landmarks)
-      if (l.id == r.id && l.yaw) yaw = *l.yaw;
+    const auto it = yaw_of.find(r.id);
+    const double yaw = it == yaw_of.end() ? 0.0 : it->second;
     m.facing_down = m.position.z() > sensor_z;
     // A tag's z axis leaves its printed face. Facing down: R = Rz(yaw) Rx(pi); else R = Rz(yaw).
     m.rpy_deg = {m.facing_down ? 180.0 : 0.0, 0.0, yaw * 180.0 / std::numbers::pi};

@@ -390,9 +390,7 @@ ImportedLayout import_lif(const std::filesystem::path& file, const LayoutImportO
 void apply_layout(project::Project& p, ImportedLayout& layout) {
   std::vector<model::TrajectorySpec> routes;
   for (auto& t : layout.trajectories) {
-    double length = 0.0;
-    for (size_t i = 1; i < t.waypoints.size(); ++i) length += (t.waypoints[i].p - t.waypoints[i - 1].p).norm();
-    if (t.closed) length += (t.waypoints.front().p - t.waypoints.back().p).norm();
+    const double length = model::route_length(t);
     if (!(length > 2.0 * p.robot.lookahead) || t.waypoints.size() < 2) {
       char buf[240];
       std::snprintf(buf, sizeof buf, "route \"%s\" (%.2f m) is shorter than twice the lookahead (%.2f m): left out",

@@ -60,7 +60,9 @@ void check_spec(const TrajectorySpec& spec) {
     throw Error(who + ": cruise_speed must be a positive number");
 }
 
-double polyline_length(const TrajectorySpec& spec) {
+}  // namespace
+
+double route_length(const TrajectorySpec& spec) {
   const auto& w = spec.waypoints;
   double total = 0.0;
   for (size_t i = 1; i < w.size(); ++i) total += (w[i].p - w[i - 1].p).norm();
@@ -68,14 +70,12 @@ double polyline_length(const TrajectorySpec& spec) {
   return total;
 }
 
-}  // namespace
-
 StepBound step_bound(const TrajectorySpec& spec, const RobotProfile& profile) {
   const double dt = profile.dt;
   const double step = spec.cruise_speed.value_or(profile.cruise_speed) * dt;
   StepBound b;
   // Four steps per cruise step of length covers slowing in corners; the 1000 the approach to the end.
-  b.drive = 4.0 * polyline_length(spec) / step + 1000.0;
+  b.drive = 4.0 * route_length(spec) / step + 1000.0;
   // A closed loop stops at its first waypoint twice (leaving and arriving).
   for (size_t i = 0; i < spec.waypoints.size(); ++i)
     b.dwell += spec.waypoints[i].dwell / dt * (spec.closed && i == 0 ? 2.0 : 1.0);
@@ -95,7 +95,7 @@ void check_step_bound(const TrajectorySpec& spec, const RobotProfile& profile) {
     std::snprintf(buf, sizeof buf,
                   "%.0f m of route needs %.3g steps at %g m/s and dt %g s, more than the %d a trajectory may "
                   "have: split it into shorter trajectories",
-                  polyline_length(spec), b.drive, spec.cruise_speed.value_or(profile.cruise_speed), profile.dt,
+                  route_length(spec), b.drive, spec.cruise_speed.value_or(profile.cruise_speed), profile.dt,
                   max_trajectory_steps);
   throw Error("trajectory \"" + spec.name + "\": " + buf);
 }

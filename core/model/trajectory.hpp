@@ -46,6 +46,8 @@ struct StepBound {
   double total() const { return drive + dwell; }
 };
 StepBound step_bound(const TrajectorySpec& spec, const RobotProfile& profile);
+// The length of the waypoint polyline, the closing segment of a closed route included.
+double route_length(const TrajectorySpec& spec);
 
 // Throws waymark::Error, saying which of length or dwell to change, when spec needs more than
 // max_trajectory_steps.
