@@ -27,6 +27,7 @@ void register_all(CLI::App& app) {
   app.require_subcommand(0, 1);
   register_analyze(app);
   register_place(app);
+  register_renumber(app);
   register_compare(app);
   register_validate(app);
   register_formation(app);

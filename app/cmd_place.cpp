@@ -1,4 +1,5 @@
 // waymark place PROJECT [-o OUT] [--method greedy|on-trajectory|on-grid|random] [--no-prune] [--threads N]
+// waymark renumber PROJECT -o OUT: marker numbers 1..n along the routes (core/project/numbering.hpp)
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -10,6 +11,8 @@
 #include "core/base/progress.hpp"
 #include "core/jobs/repair.hpp"
 #include "core/placement/placement.hpp"
+#include "core/project/numbering.hpp"
+#include "core/project/project_file.hpp"
 
 namespace waymark::app {
 
@@ -134,6 +137,34 @@ void register_place(CLI::App& app) {
       std::cerr << "wrote " << o->out << "\n";
     }
     return r.valid ? exit_ok : exit_guarantee;
+  });
+}
+
+void register_renumber(CLI::App& app) {
+  auto* sub = app.add_subcommand("renumber",
+                                 "Number the markers 1..n in the order an installer walks the routes, closing gaps");
+  struct Options {
+    std::string project, out;
+  };
+  auto o = std::make_shared<Options>();
+  sub->add_option("project", o->project, "Project file (.json)")->required();
+  sub->add_option("-o,--output", o->out, "Write the renumbered project here (may be PROJECT itself)")->required();
+  add_command(app, sub, [o]() {
+    auto loaded = load_project_reporting(o->project);
+    project::Project& p = loaded.project;
+    std::vector<int> before;
+    for (const auto& l : p.landmarks) before.push_back(l.number);
+    const int changed = project::renumber_landmarks(p);
+    project::save_project(p, o->out);
+    // stdout: the new numbering, one marker a line, for a crew's list of what changed.
+    for (int i : project::walk_order(p)) {
+      const auto& l = p.landmarks[i];
+      std::cout << l.number << "\t" << l.id << "\t"
+                << (before[i] == l.number ? "unchanged" : before[i] > 0 ? "was " + std::to_string(before[i]) : "new")
+                << "\n";
+    }
+    std::cerr << o->out << ": " << p.landmarks.size() << " markers, " << changed << " renumbered\n";
+    return exit_ok;
   });
 }
 

@@ -36,6 +36,7 @@ int run_parsed(CLI::App& app);
 
 void register_analyze(CLI::App& app);
 void register_place(CLI::App& app);
+void register_renumber(CLI::App& app);
 void register_compare(CLI::App& app);
 void register_validate(CLI::App& app);
 void register_formation(CLI::App& app);

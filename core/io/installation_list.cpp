@@ -1,9 +1,12 @@
 #include "core/io/installation_list.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <numeric>
 
 #include "core/base/json_reader.hpp"
 #include "core/model/geometry.hpp"
+#include "core/project/numbering.hpp"
 
 namespace waymark::io {
 namespace {
@@ -45,10 +48,17 @@ InstallationList installation_list(const project::Project& p, const Installation
   list.ref_a = o.ref_a.value_or(ReferencePoint{"A", {p.bounds[0], p.bounds[1]}});
   list.ref_b = o.ref_b.value_or(ReferencePoint{"B", {p.bounds[2], p.bounds[1]}});
   const auto ceiling = ceiling_of(p);
-  int n = 0;
-  for (const auto& l : p.landmarks) {
+  // Markers the project has not numbered yet get the numbers they would get there, so a list is never
+  // without numbers; the rows follow the numbers, which follow the installer's walk.
+  std::vector<project::Landmark> numbered = p.landmarks;
+  project::number_landmarks(numbered, p.trajectories);
+  std::vector<int> order(numbered.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return numbered[a].number < numbered[b].number; });
+  for (int i : order) {
+    const auto& l = numbered[i];
     InstallationRow r;
-    r.number = ++n;
+    r.number = l.number;
     r.id = l.id;
     if (!o.family.empty()) r.code = list.codes.codes.at(l.id);
     r.x = l.x, r.y = l.y;

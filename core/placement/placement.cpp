@@ -5,6 +5,7 @@
 
 #include "core/base/error.hpp"
 #include "core/placement/context.hpp"
+#include "core/project/numbering.hpp"
 
 namespace waymark::placement {
 
@@ -37,6 +38,7 @@ std::vector<project::Landmark> name_landmarks(const project::Project& p, std::sp
     if (l.fixed || keep_all) {
       out.push_back(l);
       used.insert(l.id);
+      // A fresh plan is numbered afresh around the installed markers; an extension keeps every number.
     } else {
       old.push_back(&l);
     }
@@ -48,7 +50,7 @@ std::vector<project::Landmark> name_landmarks(const project::Project& p, std::sp
     l.y = set[i].y();
     for (auto& o : old)
       if (o && (o->position() - set[i]).norm() < 0.25 && !used.count(o->id)) {
-        l.id = o->id, l.label = o->label, l.height = o->height;
+        l.id = o->id, l.label = o->label, l.height = o->height;  // the code follows the id; the number is new
         o = nullptr;
         break;
       }
@@ -61,6 +63,7 @@ std::vector<project::Landmark> name_landmarks(const project::Project& p, std::sp
     used.insert(l.id);
     out.push_back(l);
   }
+  project::number_landmarks(out, p.trajectories);
   return out;
 }
 

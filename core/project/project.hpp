@@ -21,6 +21,7 @@ struct Landmark {
   std::optional<double> yaw;     // rad, the marker's orientation in the plan (square fiducials)
   bool fixed = false;            // already installed: placement keeps it
   std::string label;
+  int number = 0;  // 1..: the number on the plan and the NAV350 id (numbering.hpp); 0: not numbered yet
   Eigen::Vector2d position() const { return {x, y}; }
   friend bool operator==(const Landmark&, const Landmark&) = default;
 };

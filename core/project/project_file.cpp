@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -23,6 +24,7 @@ using base::JsonReader;
 using nlohmann::json;
 constexpr size_t max_waypoints = 100'000;
 constexpr size_t max_landmarks = 10'000;
+constexpr int max_marker_number = 999'999;
 constexpr size_t max_trajectories = 1'000;
 constexpr std::uintmax_t max_project_bytes = 32u << 20;
 
@@ -140,6 +142,11 @@ Landmark read_landmark(JsonReader r) {
   Landmark l;
   l.id = r.at("id").string();
   if (l.id.empty()) r.at("id").fail("a landmark id must not be empty");
+  if (r.has("number")) {
+    l.number = r.at("number").integer();
+    if (l.number < 1 || l.number > max_marker_number)
+      r.at("number").fail("a marker number must be from 1 to " + std::to_string(max_marker_number));
+  }
   l.x = r.at("x").coordinate();
   l.y = r.at("y").coordinate();
   if (r.has("height")) l.height = r.at("height").coordinate();
@@ -271,10 +278,13 @@ LoadResult from_json(const json& j, const std::string& source) {
       const size_t n = ls.size();
       if (n > max_landmarks) ls.fail("more than " + std::to_string(max_landmarks) + " landmarks");
       std::set<std::string> ids;
+      std::map<int, std::string> numbers;
       for (size_t i = 0; i < n; ++i) {
-        p.landmarks.push_back(read_landmark(ls.at(i)));
-        if (!ids.insert(p.landmarks.back().id).second)
-          ls.at(i).fail("duplicate landmark id \"" + p.landmarks.back().id + "\"");
+        const Landmark& l = p.landmarks.emplace_back(read_landmark(ls.at(i)));
+        if (!ids.insert(l.id).second) ls.at(i).fail("duplicate landmark id \"" + l.id + "\"");
+        if (l.number > 0 && !numbers.emplace(l.number, l.id).second)
+          ls.at(i).at("number").fail("marker number " + std::to_string(l.number) + " is also " +
+                                     numbers[l.number] + "'s");
       }
     }
     if (r.has("mounting")) {
@@ -392,7 +402,10 @@ json to_json(const Project& p) {
   }
   j["landmarks"] = json::array();
   for (const auto& l : p.landmarks) {
-    json jl = {{"id", l.id}, {"x", l.x}, {"y", l.y}};
+    json jl = {{"id", l.id}};
+    if (l.number > 0) jl["number"] = l.number;
+    jl["x"] = l.x;
+    jl["y"] = l.y;
     if (l.height) jl["height"] = *l.height;
     if (l.yaw) jl["yaw"] = *l.yaw;
     if (l.fixed) jl["fixed"] = true;

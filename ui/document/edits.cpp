@@ -7,6 +7,7 @@
 
 #include "core/base/error.hpp"
 #include "core/formation/rpmg.hpp"
+#include "core/project/numbering.hpp"
 
 namespace waymark::editor {
 namespace {
@@ -92,6 +93,7 @@ int add_landmark(project::Project& p, const Point& at, bool fixed) {
   l.y = at.y();
   l.fixed = fixed;
   p.landmarks.push_back(l);
+  project::number_landmarks(p);
   return static_cast<int>(p.landmarks.size()) - 1;
 }
 
@@ -235,6 +237,7 @@ int rebase_placement(std::vector<project::Landmark>& current, const std::vector<
   int kept = 0;
   std::vector<project::Landmark> out;
   std::set<std::string> taken;
+  std::set<int> numbers;  // a number the user's set holds stays theirs; a clashing addition is numbered anew
   // The user's set first, in its order: untouched landmarks follow the placement (moved or pruned).
   for (const auto& l : current) {
     const auto* b = find(in_base, l.id);
@@ -246,6 +249,7 @@ int rebase_placement(std::vector<project::Landmark>& current, const std::vector<
     out.push_back(l);
     taken.insert(l.id);
   }
+  for (const auto& l : out) numbers.insert(l.number);
   for (const auto& b : base)
     if (!find(in_current, b.id)) ++kept;  // deleted by the user: stays deleted
   // Then what the placement added.
@@ -254,6 +258,7 @@ int rebase_placement(std::vector<project::Landmark>& current, const std::vector<
     project::Landmark l = p;
     for (int n = 2; taken.count(l.id); ++n) l.id = p.id + "-" + std::to_string(n);
     taken.insert(l.id);
+    if (l.number > 0 && !numbers.insert(l.number).second) l.number = 0;
     out.push_back(l);
   }
   current = std::move(out);

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "core/base/error.hpp"
+#include "core/project/numbering.hpp"
 #include "ui/document/edits.hpp"
 #include "ui/panels/panels.hpp"
 
@@ -148,6 +149,7 @@ void EditorApp::sync_worker() {
           p.landmarks = placed;
         else
           kept = rebase_placement(p.landmarks, job->snapshot->project.landmarks, placed);
+        project::number_landmarks(p);  // the merge leaves the placement's additions clashing with none
       });
       notify(s,
              std::to_string(job->placement->placed_count) + " landmarks placed" +
