@@ -115,17 +115,22 @@ void register_import_floorplan(CLI::App& app) {
 void register_asbuilt(CLI::App& app) {
   auto* sub = app.add_subcommand("asbuilt", "Compare a surveyed as-built CSV with the plan and re-check the guarantee");
   struct Options {
-    std::string project, survey, json_out, out;
+    std::string project, survey, json_out, out, family;
     double tolerance = 0.10;
   };
   auto o = std::make_shared<Options>();
   sub->add_option("project", o->project, "Project file (.json)")->required();
   sub->add_option("survey", o->survey,
-                  "Surveyed positions: CSV with marker_id (or id) and x_m, y_m (or x, y; x_mm, y_mm)")
+                  "Surveyed positions: CSV with marker_id (or id) and/or code, and x_m, y_m (or x, y; x_mm, y_mm)")
       ->required();
   sub->add_option("--tolerance", o->tolerance, "A marker further than this from its plan position is moved, m")
       ->capture_default_str();
   sub->add_option("--json", o->json_out, "Write the comparison (waymark-asbuilt 1) here; '-' for stdout");
+  sub->add_option("--family", o->family, "The marker codes' family (default: the project's code table)");
+  sub->footer(
+      "Rows match planned markers by id, else by their code column. Exit status: 0 as built the guarantee "
+      "holds; 6 a marker carries a code not its own (swapped or wrong); 7 one code is on two markers; 8 a marker "
+      "not in the plan carries a planned code; 3 the guarantee fails as built; 1 bad input.");
   sub->add_option("-o,--output", o->out, "Write the project with the as-built positions here");
   add_command(app, sub, [o]() {
     const auto loaded = load_project_reporting(o->project);
@@ -134,7 +139,7 @@ void register_asbuilt(CLI::App& app) {
     std::stringstream text;
     text << in.rdbuf();
     const auto survey = io::parse_survey_csv(text.str(), o->survey);
-    const auto r = io::check_as_built(loaded.project, survey, o->tolerance);
+    const auto r = io::check_as_built(loaded.project, survey, o->tolerance, o->family);
     if (!o->json_out.empty()) write_json_output(o->json_out, io::as_built_json(r));
     if (!o->out.empty()) {
       // A survey that matches no planned marker is the wrong file, not a site with none installed: writing
@@ -147,24 +152,60 @@ void register_asbuilt(CLI::App& app) {
       project::save_project(r.as_built, o->out);
     }
     if (o->json_out != "-") {
+      auto code = [](std::optional<int> c) { return c ? std::to_string(*c) : std::string("none"); };
       for (const auto& m : r.markers) {
-        if (!m.surveyed)
-          std::cout << m.id << ": MISSING from the survey\n";
-        else if (m.moved)
-          std::printf("%s: MOVED %.3f m (planned %.3f, %.3f; surveyed %.3f, %.3f)\n", m.id.c_str(), m.displacement,
+        const std::string who = m.id + " (#" + std::to_string(m.number) + ", code " + std::to_string(m.planned_code) + ")";
+        if (!m.surveyed) {
+          std::cout << who << ": MISSING from the survey\n";
+          continue;
+        }
+        if (m.moved)
+          std::printf("%s: MOVED %.3f m (planned %.3f, %.3f; surveyed %.3f, %.3f)\n", who.c_str(), m.displacement,
                       m.planned.x(), m.planned.y(), m.surveyed->x(), m.surveyed->y());
+        if (m.code == io::CodeCheck::swapped || m.code == io::CodeCheck::wrong)
+          std::cout << who << ": carries code " << code(m.surveyed_code)
+                    << (m.code == io::CodeCheck::swapped ? ", SWAPPED with the marker planned with that code"
+                                                         : ", WRONG CODE")
+                    << "; counted as not installed\n";
+        if (m.by_code) std::cout << who << ": found by its code (the survey names it otherwise)\n";
       }
-      for (const auto& u : r.unknown) std::cout << u << ": surveyed but not in the plan, ignored\n";
-      std::printf("%zu markers, %d moved (> %.3f m), %d missing\n", r.markers.size(), r.moved_count(), r.tolerance,
-                  r.missing_count());
+      for (const auto& s : r.strays) {
+        const std::string who = "line " + std::to_string(s.line) + (s.id.empty() ? "" : " (" + s.id + ")");
+        if (!s.carries.empty())
+          std::printf("%s: STRAY at %.3f, %.3f carries code %s, planned for %s\n", who.c_str(), s.at.x(), s.at.y(),
+                      code(s.code).c_str(), s.carries.c_str());
+        else
+          std::cout << who << ": surveyed but not in the plan, ignored\n";
+      }
+      for (const auto& [c, lines] : r.duplicate_codes) {
+        std::cout << "code " << c << ": DUPLICATE on lines";
+        for (int l : lines) std::cout << " " << l;
+        std::cout << "\n";
+      }
+      std::printf("%zu markers, %d moved (> %.3f m), %d missing, %d with a code not theirs\n", r.markers.size(),
+                  r.moved_count(), r.tolerance, r.missing_count(), r.code_problem_count());
       for (size_t i = 0; i < r.as_built_analysis.trajectories.size(); ++i) {
         const auto& a = r.as_built_analysis.trajectories[i];
         std::printf("trajectory %zu: as built t_max %d of T %d (planned %d): %s\n", i, a.apriori.t_max,
                     a.trajectory.T(), r.planned_analysis.trajectories[i].apriori.t_max,
                     a.guarantee_holds() ? "holds" : "FAILS");
       }
+      for (const auto& f : r.failures) {
+        std::printf("trajectory %d: fails first at t %d (x %.2f, y %.2f)", f.trajectory, f.t, f.at.x(), f.at.y());
+        if (f.causes.empty()) {
+          std::cout << "; no single marker put back mends it\n";
+        } else {
+          std::cout << "; put back as planned, each of these mends or delays it:";
+          for (const auto& c : f.causes) std::cout << " " << c;
+          std::cout << "\n";
+        }
+      }
       std::cout << "guarantee as built: " << (r.guarantee_holds() ? "holds" : "FAILS") << "\n";
     }
+    // The identity problems first: a marker read as another misleads the robot even where the guarantee holds.
+    if (r.code_problem_count() > 0) return exit_code_mismatch;
+    if (!r.duplicate_codes.empty()) return exit_duplicate_code;
+    if (r.planned_code_strays() > 0) return exit_stray_code;
     return r.guarantee_holds() ? exit_ok : exit_guarantee;
   });
 }

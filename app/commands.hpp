@@ -9,8 +9,20 @@
 namespace waymark::app {
 
 // Exit codes: 0 success, 1 bad input or failed computation, 2 usage, 3 the guarantee does not hold
-// (validate: p_min fails), 4 rendering failure, 5 validate: not yet decided (more episodes needed).
-enum ExitCode { exit_ok = 0, exit_error = 1, exit_usage = 2, exit_guarantee = 3, exit_render = 4, exit_undecided = 5 };
+// (validate: p_min fails), 4 rendering failure, 5 validate: not yet decided (more episodes needed);
+// asbuilt, before 3: 6 markers carry a code not theirs (swapped or wrong), 7 a code is on two markers the
+// plan gives it to one, 8 a marker not in the plan carries a planned code.
+enum ExitCode {
+  exit_ok = 0,
+  exit_error = 1,
+  exit_usage = 2,
+  exit_guarantee = 3,
+  exit_render = 4,
+  exit_undecided = 5,
+  exit_code_mismatch = 6,
+  exit_duplicate_code = 7,
+  exit_stray_code = 8
+};
 
 using Runner = std::function<int()>;
 

@@ -8,6 +8,7 @@
 
 #include "core/base/error.hpp"
 #include "core/io/installation_list.hpp"
+#include "core/io/marker_codes.hpp"
 
 namespace waymark::io {
 namespace {
@@ -42,7 +43,21 @@ std::vector<SurveyedMarker> parse_survey_csv(const std::string& text_in, const s
   // Excel's "CSV UTF-8" starts with a byte order mark; it is not part of the first column's name.
   const std::string_view bom = "\xEF\xBB\xBF";
   const std::string text = text_in.compare(0, bom.size(), bom) == 0 ? text_in.substr(bom.size()) : text_in;
-  const auto rows = parse_csv(text);
+  // A German or French Excel separates with ';' and writes decimal commas: the header line tells.
+  size_t header_at = 0;
+  while (header_at < text.size() && text[header_at] == '#') {
+    const size_t eol = text.find('\n', header_at);
+    header_at = eol == std::string::npos ? text.size() : eol + 1;
+  }
+  const std::string header = text.substr(header_at, text.find('\n', header_at) - header_at);
+  const char delimiter =
+      std::count(header.begin(), header.end(), ';') > std::count(header.begin(), header.end(), ',') ? ';' : ',';
+  auto all = parse_csv(text, delimiter);
+  // Line numbers as an editor shows them: note lines count, and rows are numbered from 1.
+  size_t skipped = 0;
+  while (skipped < all.size() && !all[skipped].empty() && !all[skipped][0].empty() && all[skipped][0][0] == '#')
+    ++skipped;
+  const std::vector<std::vector<std::string>> rows(all.begin() + static_cast<long>(skipped), all.end());
   if (rows.empty()) throw Error(source + ": the survey is empty");
   std::map<std::string, size_t> col;
   for (size_t i = 0; i < rows[0].size(); ++i) col.emplace(lower(rows[0][i]), i);
@@ -52,31 +67,47 @@ std::vector<SurveyedMarker> parse_survey_csv(const std::string& text_in, const s
     return std::nullopt;
   };
   const auto id = find({"marker_id", "id", "landmark"});
+  const auto code = find({"code"});
   auto x = find({"x_m", "x"}), y = find({"y_m", "y"});
   double scale = 1.0;
   if (!x || !y) {
     x = find({"x_mm"}), y = find({"y_mm"});
     scale = 0.001;
   }
-  if (!id || !x || !y)
-    throw Error(source +
-                ": line 1: the header needs an id column (marker_id or id) and x, y columns "
+  const std::string header_line = source + ": line " + std::to_string(skipped + 1);
+  if ((!id && !code) || !x || !y)
+    throw Error(header_line +
+                ": the header needs an id column (marker_id or id) or a code column, and x, y columns "
                 "(x_m/y_m, x/y or x_mm/y_mm)");
+  auto field = [&](const std::string& s) {
+    std::string t = s;
+    if (delimiter == ';') std::replace(t.begin(), t.end(), ',', '.');
+    return t;
+  };
   std::vector<SurveyedMarker> out;
   for (size_t r = 1; r < rows.size(); ++r) {
     const auto& row = rows[r];
     if (row.size() == 1 && lower(row[0]).empty()) continue;  // blank line
-    const std::string where = source + ": line " + std::to_string(r + 1);
-    if (row.size() <= std::max({*id, *x, *y})) throw Error(where + ": too few fields");
+    const int line = static_cast<int>(skipped + r + 1);
+    const std::string where = source + ": line " + std::to_string(line);
+    const size_t needed = std::max({id.value_or(0), code.value_or(0), *x, *y});
+    if (row.size() <= needed) throw Error(where + ": too few fields");
     // One field too many shifts nothing here, but it means the row is not what its header says (issue 19).
     if (row.size() > rows[0].size())
       throw Error(where + ": " + std::to_string(row.size()) + " fields, the header has " +
-                  std::to_string(rows[0].size()) + " (a comma inside an unquoted field?)");
+                  std::to_string(rows[0].size()) + " (a " + (delimiter == ';' ? "';'" : "comma") +
+                  " inside an unquoted field?)");
     SurveyedMarker m;
-    m.id = row[*id];
-    if (m.id.empty()) throw Error(where + ": empty marker id");
-    m.x = scale * number(row[*x], where);
-    m.y = scale * number(row[*y], where);
+    m.line = line;
+    if (id) m.id = row[*id];
+    if (code && !lower(row[*code]).empty()) {
+      const double c = number(row[*code], where);
+      if (c < 0 || c != std::floor(c) || c > 1e6) throw Error(where + ": code \"" + row[*code] + "\" is not a code");
+      m.code = static_cast<int>(c);
+    }
+    if (m.id.empty() && !m.code) throw Error(where + ": neither a marker id nor a code");
+    m.x = scale * number(field(row[*x]), where);
+    m.y = scale * number(field(row[*y]), where);
     out.push_back(std::move(m));
   }
   return out;
@@ -88,55 +119,200 @@ int AsBuiltReport::moved_count() const {
 int AsBuiltReport::missing_count() const {
   return static_cast<int>(std::count_if(markers.begin(), markers.end(), [](const auto& m) { return !m.surveyed; }));
 }
+int AsBuiltReport::code_problem_count() const {
+  return static_cast<int>(std::count_if(markers.begin(), markers.end(), [](const auto& m) {
+    return m.code == CodeCheck::swapped || m.code == CodeCheck::wrong;
+  }));
+}
+int AsBuiltReport::planned_code_strays() const {
+  return static_cast<int>(std::count_if(strays.begin(), strays.end(), [](const auto& s) { return !s.carries.empty(); }));
+}
+
+namespace {
+
+// For each failing route, the markers (moved, missing or wrongly coded) whose planned position alone
+// delays or ends the first failure: what to fix first. Candidates nearest to the failure are tried first.
+void explain_failures(const project::Project& plan, AsBuiltReport& r) {
+  constexpr size_t max_tries = 24;  // each try is one analysis of the route
+  for (size_t i = 0; i < r.as_built_analysis.trajectories.size(); ++i) {
+    const auto& ta = r.as_built_analysis.trajectories[i];
+    const int f = ta.first_failure();
+    if (f < 0) continue;
+    AsBuiltFailure fail;
+    fail.trajectory = static_cast<int>(i);
+    fail.t = f;
+    fail.at = ta.trajectory.x[f].head<2>();
+    std::vector<std::pair<double, const AsBuiltMarker*>> off;
+    for (const auto& m : r.markers)
+      if (!m.counts() || m.moved) off.emplace_back((m.planned - fail.at).norm(), &m);
+    std::sort(off.begin(), off.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    project::Project one = r.as_built;
+    one.trajectories = {plan.trajectories[i]};
+    for (size_t k = 0; k < off.size() && k < max_tries; ++k) {
+      project::Project q = one;
+      const auto* m = off[k].second;
+      auto it = std::find_if(q.landmarks.begin(), q.landmarks.end(), [&](const auto& l) { return l.id == m->id; });
+      if (it == q.landmarks.end()) {
+        auto pl = std::find_if(plan.landmarks.begin(), plan.landmarks.end(), [&](const auto& l) { return l.id == m->id; });
+        q.landmarks.push_back(*pl);
+      } else {
+        it->x = m->planned.x(), it->y = m->planned.y();
+      }
+      const auto a = estimation::analyze(q);
+      const int g = a.trajectories[0].first_failure();
+      if (g < 0 || g > f) fail.causes.push_back(m->id);
+    }
+    r.failures.push_back(std::move(fail));
+  }
+}
+
+}  // namespace
 
 AsBuiltReport check_as_built(const project::Project& plan, const std::vector<SurveyedMarker>& survey,
-                             double tolerance) {
+                             double tolerance, const std::string& family) {
   if (!(tolerance >= 0)) throw Error("as-built: the tolerance must be >= 0");
   AsBuiltReport r;
   r.tolerance = tolerance;
-  std::map<std::string, Eigen::Vector2d> surveyed;
+  InstallationOptions io;
+  io.family = family.empty() ? default_marker_family(plan) : family;
+  const InstallationList list = installation_list(plan, io);
+  r.family = list.family;
+  std::map<std::string, const InstallationRow*> row_of;
+  std::map<int, std::vector<std::string>> planned_with_code;  // a reused code has several markers
+  for (const auto& row : list.rows) row_of[row.id] = &row, planned_with_code[row.code].push_back(row.id);
+
+  // Each row to a planned marker: by id first; a row without a planned id by its code, when that code's
+  // marker is not surveyed by id already.
+  std::map<std::string, const SurveyedMarker*> matched;
+  std::map<std::string, bool> via_code;
+  std::vector<const SurveyedMarker*> rest;
   for (const auto& s : survey) {
-    if (surveyed.count(s.id)) throw Error("as-built: marker " + s.id + " surveyed twice");
-    surveyed[s.id] = {s.x, s.y};
+    if (!s.id.empty() && row_of.count(s.id)) {
+      if (matched.count(s.id))
+        throw Error("as-built: marker " + s.id + " surveyed twice (lines " + std::to_string(matched[s.id]->line) +
+                    " and " + std::to_string(s.line) + ")");
+      matched[s.id] = &s;
+    } else {
+      rest.push_back(&s);
+    }
   }
+  for (const auto* s : rest) {
+    std::string carries;
+    if (s->code) {
+      const auto it = planned_with_code.find(*s->code);
+      if (it != planned_with_code.end()) {
+        carries = it->second.front();
+        // A reused code names the nearest planned marker with it.
+        for (const auto& id : it->second)
+          if ((row_of[id]->x - s->x) * (row_of[id]->x - s->x) + (row_of[id]->y - s->y) * (row_of[id]->y - s->y) <
+              (row_of[carries]->x - s->x) * (row_of[carries]->x - s->x) +
+                  (row_of[carries]->y - s->y) * (row_of[carries]->y - s->y))
+            carries = id;
+        if (!matched.count(carries)) {
+          matched[carries] = s;
+          via_code[carries] = true;
+          continue;
+        }
+      }
+    }
+    r.strays.push_back({s->line, s->id, {s->x, s->y}, s->code, carries});
+  }
+  // Duplicate codes: two rows with one code that the plan gives to one marker only.
+  std::map<int, std::vector<int>> lines_with;
+  for (const auto& s : survey)
+    if (s.code) lines_with[*s.code].push_back(s.line);
+  for (const auto& [code, lines] : lines_with) {
+    const auto it = planned_with_code.find(code);
+    const size_t planned = it == planned_with_code.end() ? 0 : it->second.size();
+    if (lines.size() > std::max<size_t>(planned, 1)) r.duplicate_codes.emplace_back(code, lines);
+  }
+
   r.as_built = plan;
   r.as_built.landmarks.clear();
   for (const auto& l : plan.landmarks) {
+    const InstallationRow& row = *row_of.at(l.id);
     AsBuiltMarker m;
     m.id = l.id;
+    m.number = row.number;
+    m.planned_code = row.code;
     m.planned = l.position();
-    if (auto it = surveyed.find(l.id); it != surveyed.end()) {
-      m.surveyed = it->second;
-      m.displacement = (it->second - m.planned).norm();
+    if (auto it = matched.find(l.id); it != matched.end()) {
+      const SurveyedMarker& s = *it->second;
+      m.surveyed = Eigen::Vector2d(s.x, s.y);
+      m.displacement = (*m.surveyed - m.planned).norm();
       m.moved = m.displacement > tolerance;
-      project::Landmark b = l;
-      b.x = it->second.x(), b.y = it->second.y();
-      b.fixed = true;  // it is installed now
-      r.as_built.landmarks.push_back(std::move(b));
-      surveyed.erase(it);
+      m.by_code = via_code.count(l.id) > 0;
+      m.surveyed_code = s.code;
+      if (s.code) m.code = *s.code == row.code ? CodeCheck::matches : CodeCheck::wrong;
     }
     r.markers.push_back(std::move(m));
   }
-  for (const auto& [id, p] : surveyed) r.unknown.push_back(id);
+  // Swapped: A carries B's planned code and B carries A's.
+  std::map<int, const AsBuiltMarker*> by_planned_code;
+  for (const auto& m : r.markers) by_planned_code[m.planned_code] = &m;
+  for (auto& m : r.markers)
+    if (m.code == CodeCheck::wrong)
+      if (const auto it = by_planned_code.find(*m.surveyed_code);
+          it != by_planned_code.end() && it->second->surveyed_code == m.planned_code)
+        m.code = CodeCheck::swapped;
+  for (size_t i = 0; i < plan.landmarks.size(); ++i) {
+    const auto& m = r.markers[i];
+    if (!m.counts()) continue;
+    project::Landmark b = plan.landmarks[i];
+    b.x = m.surveyed->x(), b.y = m.surveyed->y();
+    b.fixed = true;  // it is installed now
+    r.as_built.landmarks.push_back(std::move(b));
+  }
   r.planned_analysis = estimation::analyze(plan);
   r.as_built_analysis = estimation::analyze(r.as_built);
+  explain_failures(plan, r);
   return r;
 }
 
 nlohmann::json as_built_json(const AsBuiltReport& r) {
   using nlohmann::json;
+  auto code_check = [](CodeCheck c) {
+    switch (c) {
+      case CodeCheck::not_surveyed: return "not surveyed";
+      case CodeCheck::matches: return "matches";
+      case CodeCheck::swapped: return "swapped";
+      case CodeCheck::wrong: return "wrong";
+    }
+    return "";
+  };
   json markers = json::array();
   for (const auto& m : r.markers) {
-    json j{{"id", m.id}, {"planned", {m.planned.x(), m.planned.y()}}, {"moved", m.moved}};
+    json j{{"id", m.id},
+           {"number", m.number},
+           {"planned", {m.planned.x(), m.planned.y()}},
+           {"moved", m.moved},
+           {"planned_code", m.planned_code},
+           {"code", code_check(m.code)}};
     if (m.surveyed) {
       j["surveyed"] = {m.surveyed->x(), m.surveyed->y()};
       j["displacement"] = m.displacement;
+      j["matched_by"] = m.by_code ? "code" : "id";
+      j["surveyed_code"] = m.surveyed_code ? json(*m.surveyed_code) : json(nullptr);
     } else {
       j["surveyed"] = nullptr;
       j["missing"] = true;
     }
     markers.push_back(std::move(j));
   }
+  json strays = json::array(), unknown = json::array();
+  for (const auto& s : r.strays) {
+    strays.push_back({{"line", s.line},
+                      {"id", s.id},
+                      {"at", {s.at.x(), s.at.y()}},
+                      {"code", s.code ? json(*s.code) : json(nullptr)},
+                      {"carries_code_of", s.carries.empty() ? json(nullptr) : json(s.carries)}});
+    if (!s.id.empty()) unknown.push_back(s.id);
+  }
+  json duplicates = json::array();
+  for (const auto& [code, lines] : r.duplicate_codes) duplicates.push_back({{"code", code}, {"lines", lines}});
+  json failures = json::array();
+  for (const auto& f : r.failures)
+    failures.push_back({{"trajectory", f.trajectory}, {"t", f.t}, {"at", {f.at.x(), f.at.y()}}, {"causes", f.causes}});
   auto trajectories = [](const estimation::ProjectAnalysis& a) {
     json t = json::array();
     for (const auto& ta : a.trajectories)
@@ -146,10 +322,15 @@ nlohmann::json as_built_json(const AsBuiltReport& r) {
   return {{"format", "waymark-asbuilt"},
           {"version", 1},
           {"tolerance", r.tolerance},
+          {"family", r.family},
           {"moved", r.moved_count()},
           {"missing", r.missing_count()},
-          {"unknown", r.unknown},
+          {"code_problems", r.code_problem_count()},
+          {"unknown", unknown},
+          {"strays", std::move(strays)},
+          {"duplicate_codes", std::move(duplicates)},
           {"markers", std::move(markers)},
+          {"failures", std::move(failures)},
           {"planned",
            {{"holds", r.planned_analysis.guarantee_holds()}, {"trajectories", trajectories(r.planned_analysis)}}},
           {"as_built",

@@ -17,8 +17,8 @@ std::string mm(double v) {
   return b;
 }
 
-std::string quoted(const std::string& s) {
-  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
+std::string quoted(const std::string& s, char delimiter = ',') {
+  if (s.find_first_of(std::string(1, delimiter) + "\"\r\n") == std::string::npos) return s;
   std::string o = "\"";
   for (char c : s) o += c == '"' ? std::string("\"\"") : std::string(1, c);
   return o + "\"";
@@ -47,6 +47,8 @@ InstallationList installation_list(const project::Project& p, const Installation
   list.family = list.codes.family;
   list.ref_a = o.ref_a.value_or(ReferencePoint{"A", {p.bounds[0], p.bounds[1]}});
   list.ref_b = o.ref_b.value_or(ReferencePoint{"B", {p.bounds[2], p.bounds[1]}});
+  list.marker_size = o.marker_size;
+  if (!list.marker_size && p.robot.marker_size > 0.0) list.marker_size = p.robot.marker_size;
   const auto ceiling = ceiling_of(p);
   // Markers the project has not numbered yet get the numbers they would get there, so a list is never
   // without numbers; the rows follow the numbers, which follow the installer's walk.
@@ -63,6 +65,7 @@ InstallationList installation_list(const project::Project& p, const Installation
     if (!o.family.empty()) r.code = list.codes.codes.at(l.id);
     r.x = l.x, r.y = l.y;
     r.height = l.height ? l.height : ceiling;
+    r.yaw = l.yaw;
     r.label = l.label;
     r.zone = zone_of(p, l.position());
     r.dist_a = (l.position() - list.ref_a.p).norm();
@@ -72,13 +75,41 @@ InstallationList installation_list(const project::Project& p, const Installation
   return list;
 }
 
-std::string installation_csv(const InstallationList& list) {
-  std::string s = "number,marker_id,family,code,x_m,y_m,height_m,label,zone,dist_" + list.ref_a.name + "_m,dist_" +
-                  list.ref_b.name + "_m\n";
+std::string installation_csv(const InstallationList& list, const CsvOptions& o) {
+  const char d = o.decimal_comma ? ';' : ',';
+  const std::string eol = o.excel ? "\r\n" : "\n";
+  auto num = [&](double v) {
+    std::string s = mm(v);
+    if (o.decimal_comma) std::replace(s.begin(), s.end(), '.', ',');
+    return s;
+  };
+  auto point = [&](const ReferencePoint& q) { return q.name + " at x " + num(q.p.x()) + " y " + num(q.p.y()); };
+  std::string s = o.excel ? "\xEF\xBB\xBF" : "";
+  // The notes say what the numbers mean, so a printed list stands on its own (no delimiter in them).
+  s += quoted("# units: metres. x and y in the plan's frame (x to the right and y up on the plan). height above "
+              "the floor. size: a marker's side",
+              d) + eol;
+  s += quoted("# reference points: " + point(list.ref_a) + " / " + point(list.ref_b) + ". dist_" + list.ref_a.name +
+                  "_m and dist_" + list.ref_b.name + "_m are straight distances from them on the floor",
+              d) + eol;
+  const char* head[] = {"number", "marker_id", "family", "code", "x_m", "y_m", "height_m", "size_m", "label", "zone"};
+  for (const char* h : head) s += std::string(h) + d;
+  s += "dist_" + list.ref_a.name + "_m" + d + "dist_" + list.ref_b.name + "_m" + eol;
+  const std::string size = list.marker_size ? num(*list.marker_size) : "";
   for (const auto& r : list.rows) {
-    s += std::to_string(r.number) + "," + quoted(r.id) + "," + list.family + "," + std::to_string(r.code) + "," +
-         mm(r.x) + "," + mm(r.y) + "," + (r.height ? mm(*r.height) : "") + "," + quoted(r.label) + "," +
-         quoted(r.zone) + "," + mm(r.dist_a) + "," + mm(r.dist_b) + "\n";
+    const std::string fields[] = {std::to_string(r.number),
+                                  quoted(r.id, d),
+                                  list.family,
+                                  r.code >= 0 ? std::to_string(r.code) : "",
+                                  num(r.x),
+                                  num(r.y),
+                                  r.height ? num(*r.height) : "",
+                                  size,
+                                  quoted(r.label, d),
+                                  quoted(r.zone, d),
+                                  num(r.dist_a),
+                                  num(r.dist_b)};
+    for (size_t i = 0; i < std::size(fields); ++i) s += fields[i] + (i + 1 < std::size(fields) ? std::string(1, d) : eol);
   }
   return s;
 }
@@ -92,6 +123,7 @@ nlohmann::json installation_json(const project::Project& p, const InstallationLi
            {"y", r.y},           {"label", r.label},
            {"zone", r.zone},     {"distances", {{list.ref_a.name, r.dist_a}, {list.ref_b.name, r.dist_b}}}};
     m["height"] = r.height ? json(*r.height) : json(nullptr);
+    m["size"] = list.marker_size ? json(*list.marker_size) : json(nullptr);
     markers.push_back(std::move(m));
   }
   auto ref = [](const ReferencePoint& q) { return json{{"name", q.name}, {"x", q.p.x()}, {"y", q.p.y()}}; };
@@ -105,7 +137,7 @@ nlohmann::json installation_json(const project::Project& p, const InstallationLi
           {"markers", std::move(markers)}};
 }
 
-std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
+std::vector<std::vector<std::string>> parse_csv(const std::string& text, char delimiter) {
   std::vector<std::vector<std::string>> rows;
   std::vector<std::string> row;
   std::string field;
@@ -127,7 +159,7 @@ std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
         field += c;
     } else if (c == '"' && field.empty() && !quoted_field) {
       in_quotes = quoted_field = true;
-    } else if (c == ',') {
+    } else if (c == delimiter) {
       end_field();
     } else if (c == '\n' || c == '\r') {
       if (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;

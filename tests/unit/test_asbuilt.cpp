@@ -8,6 +8,7 @@
 #include "core/base/error.hpp"
 #include "core/io/asbuilt.hpp"
 #include "core/io/installation_list.hpp"
+#include "core/io/marker_codes.hpp"
 #include "core/project/project_file.hpp"
 
 namespace fs = std::filesystem;
@@ -90,8 +91,9 @@ TEST(AsBuilt, MovedMarkerIsFlaggedAndTheGuaranteeRechecked) {
   EXPECT_EQ(r.missing_count(), 1);
   EXPECT_FALSE(r.markers[5].surveyed);
   EXPECT_EQ(r.markers[5].id, missing);
-  ASSERT_EQ(r.unknown.size(), 1u);
-  EXPECT_EQ(r.unknown[0], "STRAY");
+  ASSERT_EQ(r.strays.size(), 1u);
+  EXPECT_EQ(r.strays[0].id, "STRAY");
+  EXPECT_EQ(r.strays[0].carries, "") << "it has no code";
   // The as-built project holds the surveyed positions, without the missing marker.
   EXPECT_EQ(r.as_built.landmarks.size(), p.landmarks.size() - 1);
   EXPECT_NEAR(r.as_built.landmarks[2].x, p.landmarks[2].x + 6.01, 1e-12);
@@ -100,4 +102,67 @@ TEST(AsBuilt, MovedMarkerIsFlaggedAndTheGuaranteeRechecked) {
   const auto j = io::as_built_json(r);
   EXPECT_EQ(j["moved"], 1);
   EXPECT_EQ(j["as_built"]["holds"], false);
+}
+
+// Issue 17: the code on each marker is checked against the plan; rows without a planned id are matched by
+// their code; a second marker with a planned code is a stray, and a code on two markers a duplicate.
+TEST(AsBuilt, CodesSwappedWrongDuplicateAndStray) {
+  const auto p = placed();
+  const auto list = io::installation_list(p, {io::default_marker_family(p)});
+  auto survey_of = [&]() {
+    std::vector<io::SurveyedMarker> s;
+    int line = 2;
+    for (const auto& r : list.rows) s.push_back({r.id, r.x, r.y, r.code, line++});
+    return s;
+  };
+  auto as_planned = io::check_as_built(p, survey_of(), 0.05);
+  EXPECT_EQ(as_planned.code_problem_count(), 0);
+  for (const auto& m : as_planned.markers) EXPECT_EQ(m.code, io::CodeCheck::matches) << m.id;
+
+  auto s = survey_of();
+  std::swap(s[0].code, s[3].code);  // the crew swapped the prints of markers 1 and 4
+  s[5].code = 999;                  // a print no marker of the plan has
+  s[6].id.clear();                  // the crew wrote no id: the code finds the marker
+  s.push_back({"", s[1].x + 5.0, s[1].y, list.rows[1].code, 99});  // a second marker with 2's code
+  s.push_back({"X1", 1.0, 1.0, s[2].code, 100});                    // and another, named, with 3's code
+  const auto r = io::check_as_built(p, s, 0.05);
+  auto marker = [&](const std::string& id) {
+    return *std::find_if(r.markers.begin(), r.markers.end(), [&](const auto& m) { return m.id == id; });
+  };
+  EXPECT_EQ(marker(list.rows[0].id).code, io::CodeCheck::swapped);
+  EXPECT_EQ(marker(list.rows[3].id).code, io::CodeCheck::swapped);
+  EXPECT_EQ(marker(list.rows[5].id).code, io::CodeCheck::wrong);
+  EXPECT_EQ(r.code_problem_count(), 3);
+  EXPECT_TRUE(marker(list.rows[6].id).by_code);
+  EXPECT_EQ(marker(list.rows[6].id).code, io::CodeCheck::matches);
+  ASSERT_EQ(r.strays.size(), 2u);
+  EXPECT_EQ(r.strays[0].carries, list.rows[1].id);
+  EXPECT_EQ(r.strays[0].line, 99);
+  EXPECT_EQ(r.strays[1].carries, list.rows[2].id);
+  EXPECT_EQ(r.planned_code_strays(), 2);
+  ASSERT_EQ(r.duplicate_codes.size(), 2u);
+  EXPECT_EQ(r.duplicate_codes[0].second.size(), 2u);
+  // Wrongly coded markers count as not installed.
+  EXPECT_EQ(r.as_built.landmarks.size(), p.landmarks.size() - 3);
+  const auto j = io::as_built_json(r);
+  EXPECT_EQ(j["code_problems"], 3);
+  EXPECT_EQ(j["strays"][0]["carries_code_of"], list.rows[1].id);
+}
+
+// Where the as-built guarantee fails, the report names the place and the markers whose return mends it.
+TEST(AsBuilt, SaysWhereTheGuaranteeFailsAndWhichMarkersCauseIt) {
+  const auto p = placed();
+  std::vector<io::SurveyedMarker> survey;
+  for (const auto& l : p.landmarks) survey.push_back({l.id, l.x, l.y});
+  survey[2].x += 6.0;
+  const auto r = io::check_as_built(p, survey, 0.10);
+  ASSERT_FALSE(r.guarantee_holds());
+  ASSERT_FALSE(r.failures.empty());
+  for (const auto& f : r.failures) {
+    const auto& ta = r.as_built_analysis.trajectories[f.trajectory];
+    EXPECT_EQ(f.t, ta.first_failure());
+    EXPECT_EQ(f.at, Eigen::Vector2d(ta.trajectory.x[f.t].head<2>()));
+    // Only one marker is off: it is the cause.
+    EXPECT_EQ(f.causes, std::vector<std::string>{p.landmarks[2].id});
+  }
 }

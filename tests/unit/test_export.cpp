@@ -16,6 +16,7 @@
 
 #include "core/base/error.hpp"
 #include "core/estimation/analysis.hpp"
+#include "core/io/asbuilt.hpp"
 #include "core/io/export_plan.hpp"
 #include "core/io/floorplan_import.hpp"
 #include "core/io/marker_codes.hpp"
@@ -26,6 +27,12 @@ namespace fs = std::filesystem;
 using namespace waymark;
 
 namespace {
+
+std::string fmt3(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3f", v);
+  return b;
+}
 
 fs::path scratch(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("waymark_export_" + std::to_string(::getpid()));
@@ -77,18 +84,25 @@ TEST(Export, CsvMatchesTheProject) {
   io::ExportOptions o;
   o.sheet.installation.family = "apriltag_36h11";
   io::export_plan(p, io::ExportFormat::csv, out, o);
-  const auto rows = io::parse_csv(slurp(out));
-  ASSERT_EQ(rows.size(), p.landmarks.size() + 1);
+  auto rows = io::parse_csv(slurp(out));
+  // Two note lines: the units and frame, and where the reference points are.
+  ASSERT_EQ(rows.size(), p.landmarks.size() + 3);
+  EXPECT_EQ(rows[0][0].rfind("# units: metres", 0), 0u) << rows[0][0];
+  EXPECT_NE(rows[1][0].find("A at x " + fmt3(p.bounds[0]) + " y " + fmt3(p.bounds[1])), std::string::npos) << rows[1][0];
+  EXPECT_NE(rows[1][0].find("B at x " + fmt3(p.bounds[2]) + " y " + fmt3(p.bounds[1])), std::string::npos) << rows[1][0];
+  rows.erase(rows.begin(), rows.begin() + 2);
   const auto& head = rows[0];
   auto col = [&](const std::string& n) { return std::find(head.begin(), head.end(), n) - head.begin(); };
   ASSERT_LT(col("dist_B_m"), static_cast<long>(head.size()));
+  ASSERT_LT(col("size_m"), static_cast<long>(head.size()));
   std::set<int> codes;
   for (size_t i = 0; i < p.landmarks.size(); ++i) {
     const auto& r = rows[i + 1];
-    const auto& l = p.landmarks[i];
     ASSERT_EQ(r.size(), head.size());
-    EXPECT_EQ(r[col("number")], std::to_string(i + 1));
-    EXPECT_EQ(r[col("marker_id")], l.id);
+    EXPECT_EQ(r[col("number")], std::to_string(i + 1)) << "rows by number";
+    const auto it = std::find_if(p.landmarks.begin(), p.landmarks.end(), [&](const auto& l) { return l.id == r[col("marker_id")]; });
+    ASSERT_NE(it, p.landmarks.end());
+    const auto& l = *it;
     EXPECT_EQ(r[col("family")], "apriltag_36h11");
     EXPECT_NEAR(std::stod(r[col("x_m")]), l.x, 5e-4);
     EXPECT_NEAR(std::stod(r[col("y_m")]), l.y, 5e-4);
@@ -106,6 +120,34 @@ TEST(Export, CsvMatchesTheProject) {
     EXPECT_EQ(r[col("zone")], zone);
   }
   EXPECT_EQ(codes.size(), p.landmarks.size()) << "codes are unique";
+}
+
+// Issue 17: Excel opens the list with its umlauts and, where asked, with ';' and decimal commas; the
+// as-built reader takes the list back in either form.
+TEST(Export, CsvForExcel) {
+  auto p = example();
+  p.landmarks[0].label = "S\xC3\xA4ule 3; Halle 2";
+  auto list = io::installation_list(p, {});
+  io::CsvOptions o;
+  o.excel = true;
+  const std::string a = io::installation_csv(list, o);
+  EXPECT_EQ(a.rfind("\xEF\xBB\xBF# units", 0), 0u);
+  EXPECT_NE(a.find("\r\n"), std::string::npos);
+  o.decimal_comma = true;
+  const std::string b = io::installation_csv(list, o);
+  EXPECT_NE(b.find("number;marker_id;"), std::string::npos);
+  EXPECT_NE(b.find("\"S\xC3\xA4ule 3; Halle 2\""), std::string::npos) << "a ';' in a field is quoted";
+  for (const std::string& text : {a, b}) {
+    const auto survey = io::parse_survey_csv(text, "excel.csv");
+    ASSERT_EQ(survey.size(), p.landmarks.size());
+    for (const auto& row : list.rows) {
+      const auto it = std::find_if(survey.begin(), survey.end(), [&](const auto& s) { return s.id == row.id; });
+      ASSERT_NE(it, survey.end());
+      EXPECT_NEAR(it->x, row.x, 5e-4);
+      EXPECT_NEAR(it->y, row.y, 5e-4);
+      EXPECT_EQ(it->code, row.code);
+    }
+  }
 }
 
 TEST(Export, MarkerCodesStayForMarkersThatStay) {

@@ -262,6 +262,14 @@ void EditorApp::menu_bar() {
     const std::string u = "Undo " + s.doc.undo_name(), r = "Redo " + s.doc.redo_name();
     if (ImGui::MenuItem(u.c_str(), "Ctrl+Z", false, s.doc.can_undo())) s.doc.undo();
     if (ImGui::MenuItem(r.c_str(), "Ctrl+Y", false, s.doc.can_redo())) s.doc.redo();
+    ImGui::Separator();
+    if (ImGui::MenuItem("Renumber markers along the routes", nullptr, false, !s.doc.project().landmarks.empty())) {
+      int changed = 0;
+      s.doc.edit("Renumber markers", [&](project::Project& p) { changed = project::renumber_landmarks(p); });
+      notify(s, changed == 0 ? "marker numbers already follow the routes"
+                             : std::to_string(changed) + " markers renumbered 1.." +
+                                   std::to_string(s.doc.project().landmarks.size()) + " along the routes");
+    }
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {

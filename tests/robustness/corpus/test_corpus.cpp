@@ -191,7 +191,7 @@ std::string command_line(const Command& c) {
 void expect_well_behaved(const CliRun& r, const Command& c, const std::vector<std::string>& inputs) {
   const std::string what = command_line(c);
   EXPECT_FALSE(r.signalled) << what << "\n" << r.err;
-  const std::set<int> documented = {0, 1, 3, 4, 5};  // 2 is a usage error, and no command here has one
+  const std::set<int> documented = {0, 1, 3, 4, 5, 6, 7, 8};  // 2 is a usage error, and no command here has one
   EXPECT_TRUE(documented.count(r.rc)) << what << ": exit " << r.rc << "\n" << r.err;
   EXPECT_LE(r.max_rss_kib, max_rss_kib) << what;
   EXPECT_EQ(r.err.find("internal error"), std::string::npos) << what << "\n" << r.err;
