@@ -21,9 +21,10 @@ void register_export(CLI::App& app) {
     std::string path, config_out;
     // Issue 8: installation plans; all logic in io::export_plan.
     std::string format, out, family, paper = "A4";
-    std::optional<double> marker_size;
-    int scale = 0;
-    bool fov = false, save_codes = false;
+    std::optional<double> marker_size, reflector_size;
+    std::string units = "m", reflector_type = "flat", revision, author;
+    int scale = 0, layer = 0, subtype = 1;
+    bool fov = false, save_codes = false, excel = false, decimal_comma = false;
   };
   auto o = std::make_shared<Options>();
   sub->add_option("project", o->path, "Project file (.json)")->required();
@@ -35,8 +36,29 @@ void register_export(CLI::App& app) {
   sub->add_option("--family", o->family,
                   "Marker code family, e.g. aruco_4x4_50, apriltag_36h11 (default: the project's code table, else "
                   "apriltag_36h11 for AprilTag cameras and apriltag-ros, else aruco_4x4_50)");
-  sub->add_option("--marker-size", o->marker_size, "apriltag-ros: the tags' side in metres (default robot.marker_size)")
+  sub->add_option("--marker-size", o->marker_size,
+                  "The markers' side in metres, in every plan and marker map (default robot.marker_size)")
       ->check(CLI::Range(0.001, 10.0));
+  sub->add_option("--units", o->units, "dxf: drawing units, m or mm ($INSUNITS); mm plots at 1:100 in CAD")
+      ->check(CLI::IsMember({"m", "mm"}))
+      ->capture_default_str();
+  sub->add_flag("--excel", o->excel, "csv: a UTF-8 byte order mark and CRLF line ends, for Excel");
+  sub->add_flag("--decimal-comma", o->decimal_comma,
+                "csv: ';' between fields and decimal commas, as a German or French Excel reads (implies --excel)");
+  sub->add_option("--reflector-type", o->reflector_type, "nav350: flat or cylindrical reflectors")
+      ->check(CLI::IsMember({"flat", "cylindrical"}))
+      ->capture_default_str();
+  sub->add_option("--reflector-subtype", o->subtype, "nav350: the reflector subtype SOPAS lists (foil or mounting)")
+      ->check(CLI::Range(0, 65535))
+      ->capture_default_str();
+  sub->add_option("--size,--reflector-size", o->reflector_size,
+                  "nav350: a flat reflector's width or a cylinder's diameter, mm (default 80)")
+      ->check(CLI::Range(10.0, 2000.0));
+  sub->add_option("--layer", o->layer, "nav350: the layer the reflectors are stored in")
+      ->check(CLI::Range(0, 255))
+      ->capture_default_str();
+  sub->add_option("--revision", o->revision, "svg/pdf: the revision in the title block (default the project's)");
+  sub->add_option("--author", o->author, "svg/pdf: the author in the title block (default the project's)");
   sub->add_option("--paper", o->paper, "svg/pdf: A4 or A3 (landscape)")->capture_default_str();
   sub->add_option("--scale", o->scale, "svg/pdf: 1:N; 0 picks the largest that fits")->capture_default_str();
   sub->add_flag("--fov", o->fov, "svg/pdf/dxf: draw the fields of view");
@@ -54,7 +76,16 @@ void register_export(CLI::App& app) {
       const bool apriltag = format == io::ExportFormat::apriltag_ros || format == io::ExportFormat::apriltag_ros2;
       eo.sheet.installation.family =
           o->family.empty() ? io::default_marker_family(loaded.project, apriltag) : o->family;
-      eo.localizer.marker_size = o->marker_size;
+      eo.sheet.installation.marker_size = o->marker_size;
+      eo.dxf.millimetres = o->units == "mm";
+      eo.csv.excel = o->excel || o->decimal_comma;
+      eo.csv.decimal_comma = o->decimal_comma;
+      eo.nav350.type = o->reflector_type == "cylindrical" ? 2 : 1;
+      if (o->reflector_size) eo.nav350.size_mm = *o->reflector_size;
+      eo.nav350.layer = o->layer;
+      eo.nav350.subtype = o->subtype;
+      eo.sheet.revision = o->revision;
+      eo.sheet.author = o->author;
       eo.sheet.project_file = o->path;
       const auto rep = io::export_plan(loaded.project, format, o->out, eo);
       for (const auto& n : rep.notes) std::cerr << "note: " << n << "\n";

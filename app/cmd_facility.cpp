@@ -164,8 +164,9 @@ void register_asbuilt(CLI::App& app) {
                       m.planned.x(), m.planned.y(), m.surveyed->x(), m.surveyed->y());
         if (m.code == io::CodeCheck::swapped || m.code == io::CodeCheck::wrong)
           std::cout << who << ": carries code " << code(m.surveyed_code)
-                    << (m.code == io::CodeCheck::swapped ? ", SWAPPED with the marker planned with that code"
-                                                         : ", WRONG CODE")
+                    << (m.code == io::CodeCheck::swapped ? ", SWAPPED with " + m.code_of
+                        : m.code_of.empty()              ? ", WRONG CODE (none of the plan's)"
+                                                         : ", WRONG CODE (" + m.code_of + "'s)")
                     << "; counted as not installed\n";
         if (m.by_code) std::cout << who << ": found by its code (the survey names it otherwise)\n";
       }

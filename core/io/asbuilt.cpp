@@ -252,9 +252,10 @@ AsBuiltReport check_as_built(const project::Project& plan, const std::vector<Sur
   for (const auto& m : r.markers) by_planned_code[m.planned_code] = &m;
   for (auto& m : r.markers)
     if (m.code == CodeCheck::wrong)
-      if (const auto it = by_planned_code.find(*m.surveyed_code);
-          it != by_planned_code.end() && it->second->surveyed_code == m.planned_code)
-        m.code = CodeCheck::swapped;
+      if (const auto it = by_planned_code.find(*m.surveyed_code); it != by_planned_code.end()) {
+        m.code_of = it->second->id;
+        if (it->second->surveyed_code == m.planned_code) m.code = CodeCheck::swapped;
+      }
   for (size_t i = 0; i < plan.landmarks.size(); ++i) {
     const auto& m = r.markers[i];
     if (!m.counts()) continue;
@@ -293,6 +294,7 @@ nlohmann::json as_built_json(const AsBuiltReport& r) {
       j["displacement"] = m.displacement;
       j["matched_by"] = m.by_code ? "code" : "id";
       j["surveyed_code"] = m.surveyed_code ? json(*m.surveyed_code) : json(nullptr);
+      if (!m.code_of.empty()) j["carries_code_of"] = m.code_of;
     } else {
       j["surveyed"] = nullptr;
       j["missing"] = true;

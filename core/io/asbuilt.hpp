@@ -42,6 +42,7 @@ struct AsBuiltMarker {
   bool by_code = false;                     // the row named no planned id; its code found the marker
   std::optional<int> surveyed_code;
   CodeCheck code = CodeCheck::not_surveyed;
+  std::string code_of;  // swapped or wrong: the planned marker whose code it carries, if any
   bool counts() const { return surveyed && code != CodeCheck::swapped && code != CodeCheck::wrong; }
 };
 

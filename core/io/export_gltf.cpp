@@ -1,11 +1,20 @@
 // The ceiling with the markers as a glTF 2.0 scene (assimp's exporter) for BIM viewers. glTF is y-up in
-// metres: the world's plan (x, y) becomes (x, -z) and heights go along +y. Each marker is its own node,
-// named by its landmark id and code, so a viewer lists them.
+// metres: the world's plan (x, y) becomes (x, -z) and heights go along +y. Each marker is a node of its own
+// with its transform (position at its height, yaw, scale = its side) over one shared unit-square mesh, so its
+// pivot is its centre; nodes are named "number id (family code)" so a viewer lists them as the plan does.
+// assimp declares extensions it does not use (KHR_materials_volume, FB_ngon_encoding); they are dropped.
 #include <assimp/material.h>
 #include <assimp/scene.h>
 #include <assimp/Exporter.hpp>
 
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <iterator>
 #include <memory>
+#include <nlohmann/json.hpp>
+#include <set>
 
 #include "core/base/error.hpp"
 #include "core/io/export_plan.hpp"
@@ -49,6 +58,66 @@ aiMaterial* material(const char* name, float r, float g, float b) {
   return mat;
 }
 
+// Keeps in extensionsUsed only the extensions some "extensions" object of the document names.
+void prune(nlohmann::json& j) {
+  if (!j.contains("extensionsUsed")) return;
+  std::set<std::string> named;
+  std::function<void(const nlohmann::json&)> walk = [&](const nlohmann::json& v) {
+    if (v.is_object()) {
+      for (auto it = v.begin(); it != v.end(); ++it) {
+        if (it.key() == "extensions" && it->is_object())
+          for (auto e = it->begin(); e != it->end(); ++e) named.insert(e.key());
+        if (it.key() != "extensionsUsed" && it.key() != "extensionsRequired") walk(*it);
+      }
+    } else if (v.is_array()) {
+      for (const auto& e : v) walk(e);
+    }
+  };
+  walk(j);
+  nlohmann::json used = nlohmann::json::array();
+  for (const auto& e : j["extensionsUsed"])
+    if (named.count(e.get<std::string>())) used.push_back(e);
+  if (used.empty())
+    j.erase("extensionsUsed");
+  else
+    j["extensionsUsed"] = used;
+}
+
+void drop_unused_extensions(const std::filesystem::path& file, bool binary) {
+  std::ifstream in(file, std::ios::binary);
+  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  auto u32 = [&](size_t at) {
+    std::uint32_t v;
+    std::memcpy(&v, data.data() + at, 4);
+    return v;
+  };
+  std::string out;
+  if (!binary) {
+    auto j = nlohmann::json::parse(data);
+    prune(j);
+    out = j.dump(2);
+  } else {
+    // GLB: a 12-byte header, then the JSON chunk (length, "JSON", text padded with spaces), then the rest.
+    if (data.size() < 20 || u32(16) != 0x4E4F534Au) throw Error(file.string() + ": assimp wrote no GLB JSON chunk");
+    const std::uint32_t json_len = u32(12);
+    auto j = nlohmann::json::parse(data.substr(20, json_len));
+    prune(j);
+    std::string text = j.dump();
+    text.append((4 - text.size() % 4) % 4, ' ');
+    const std::string rest = data.substr(20 + json_len);
+    auto put = [&](std::uint32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); };
+    out = data.substr(0, 8);
+    put(static_cast<std::uint32_t>(12 + 8 + text.size() + rest.size()));
+    put(static_cast<std::uint32_t>(text.size()));
+    put(0x4E4F534Au);
+    out += text + rest;
+  }
+  std::ofstream o(file, std::ios::binary | std::ios::trunc);
+  o << out;
+  if (!o.flush()) throw Error(file.string() + ": cannot rewrite the glTF");
+}
+
 }  // namespace
 
 void write_plan_gltf(const project::Project& p, const InstallationList& list, double ceiling, bool binary,
@@ -58,17 +127,11 @@ void write_plan_gltf(const project::Project& p, const InstallationList& list, do
   s->mMaterials =
       new aiMaterial* [2] { material("ceiling", 0.85f, 0.85f, 0.82f), material("marker", 0.05f, 0.05f, 0.05f) };
   const size_t n = list.rows.size();
-  s->mNumMeshes = static_cast<unsigned>(n + 1);
-  s->mMeshes = new aiMesh*[n + 1];
+  s->mMeshes = new aiMesh*[2];
   const auto& b = p.bounds;
   s->mMeshes[0] = quad(b[0], b[1], b[2], b[3], ceiling, 0, "ceiling");
-  constexpr double half = 0.10;  // m: a 20 cm marker, visible at hall scale
-  for (size_t i = 0; i < n; ++i) {
-    const auto& r = list.rows[i];
-    // Just below the ceiling (or at its own height), so it is not hidden inside the ceiling plane.
-    const double h = (r.height ? *r.height : ceiling) - 0.01;
-    s->mMeshes[i + 1] = quad(r.x - half, r.y - half, r.x + half, r.y + half, h, 1, r.id);
-  }
+  s->mMeshes[1] = quad(-0.5, -0.5, 0.5, 0.5, 0.0, 1, "marker");  // a unit square at its node's origin
+  s->mNumMeshes = 2;
   s->mRootNode = new aiNode("waymark");
   s->mRootNode->mNumChildren = static_cast<unsigned>(n + 1);
   s->mRootNode->mChildren = new aiNode*[n + 1];
@@ -80,13 +143,26 @@ void write_plan_gltf(const project::Project& p, const InstallationList& list, do
     return node;
   };
   s->mRootNode->mChildren[0] = child(0, "ceiling");
-  for (size_t i = 0; i < n; ++i)
-    s->mRootNode->mChildren[i + 1] = child(static_cast<unsigned>(i + 1), list.rows[i].id + " (" + list.family + " " +
-                                                                             std::to_string(list.rows[i].code) + ")");
+  const double side = list.marker_size.value_or(0.20);  // drawn at 20 cm when no size is known
+  for (size_t i = 0; i < n; ++i) {
+    const auto& r = list.rows[i];
+    std::string name = std::to_string(r.number) + " " + r.id;
+    if (r.code >= 0) name += " (" + list.family + " " + std::to_string(r.code) + ")";
+    aiNode* node = child(1, name);
+    // Just below the ceiling (or at its own height), so it is not hidden inside the ceiling plane.
+    const double h = (r.height ? *r.height : ceiling) - 0.01;
+    aiMatrix4x4 scale, turn, move;
+    aiMatrix4x4::Scaling(aiVector3D(static_cast<float>(side), 1.0f, static_cast<float>(side)), scale);
+    aiMatrix4x4::RotationY(static_cast<float>(r.yaw.value_or(0.0)), turn);  // plan yaw about +z is glTF yaw about +y
+    aiMatrix4x4::Translation(to_gltf(r.x, r.y, h), move);
+    node->mTransformation = move * turn * scale;
+    s->mRootNode->mChildren[i + 1] = node;
+  }
 
   Assimp::Exporter ex;
   if (ex.Export(s.get(), binary ? "glb2" : "gltf2", tmp.string()) != aiReturn_SUCCESS)
     throw Error(tmp.string() + ": glTF export failed: " + ex.GetErrorString());
+  drop_unused_extensions(tmp, binary);
 }
 
 }  // namespace waymark::io::detail

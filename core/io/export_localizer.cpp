@@ -64,7 +64,7 @@ std::vector<MarkerPose> marker_poses(const project::Project& p, const Installati
 
 std::string localizer_map(const project::Project& p, const InstallationList& list, ExportFormat f,
                           const LocalizerOptions& o) {
-  const double marker_size = o.marker_size.value_or(p.robot.marker_size);
+  const double marker_size = list.marker_size.value_or(0.0);
   check_family(list, f);
   if (f != ExportFormat::fiducial_slam && !(marker_size > 0.0))
     throw Error("/robot/marker_size: apriltag_ros needs the tags' size: set it in the project or give --marker-size");

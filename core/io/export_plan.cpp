@@ -5,6 +5,7 @@
 
 #include "core/base/atomic_file.hpp"
 #include "core/base/error.hpp"
+#include "core/io/svg_sink.hpp"
 #include "core/project/project_file.hpp"
 
 namespace waymark::io {
@@ -16,7 +17,9 @@ double ceiling_for(const project::Project& p, const ExportOptions& o) {
   double h = 0.0;
   for (const auto& l : p.landmarks)
     if (l.height) h = std::max(h, *l.height);
-  return h > 0 ? h : 4.0;
+  if (h > 0) return h;
+  if (const auto d = p.default_landmark_height()) return *d;
+  return 4.0;  // export_plan says so in a note
 }
 
 }  // namespace
@@ -42,9 +45,14 @@ ExportReport export_plan(const project::Project& p, ExportFormat f, const std::f
   rep.codes = list.codes;
   if (list.codes.reused) rep.notes.push_back("marker codes: " + code_rule(list.codes));
   switch (f) {
-    case ExportFormat::csv: base::write_file_atomic(path, installation_csv(list)); break;
+    case ExportFormat::csv: base::write_file_atomic(path, installation_csv(list, o.csv)); break;
     case ExportFormat::json: base::write_file_atomic(path, installation_json(p, list).dump(2) + "\n"); break;
-    case ExportFormat::nav350: base::write_file_atomic(path, detail::nav350_layout(list, o.nav350)); break;
+    case ExportFormat::nav350: {
+      base::write_file_atomic(path, detail::nav350_layout(list, o.nav350));
+      const auto n = detail::nav350_notes(p, list);
+      rep.notes.insert(rep.notes.end(), n.begin(), n.end());
+      break;
+    }
     case ExportFormat::apriltag_ros:
     case ExportFormat::apriltag_ros2:
     case ExportFormat::fiducial_slam: base::write_file_atomic(path, localizer_map(p, list, f, o.localizer)); break;
@@ -58,19 +66,30 @@ ExportReport export_plan(const project::Project& p, ExportFormat f, const std::f
       const Sheet sheet = build_sheet(p, analysis, o.sheet);
       rep.notes = sheet.notes;
       if (f == ExportFormat::svg && sheet.pages.size() > 1)
-        rep.notes.push_back("the marker table continues beyond this page; the PDF and the CSV hold all of it");
-      base::write_via_temporary(path,
-                                [&](const auto& tmp) { detail::write_plan_cairo(sheet, f == ExportFormat::pdf, tmp); });
+        rep.notes.push_back("an SVG holds sheet 1 of " + std::to_string(sheet.pages.size()) +
+                            (sheet.tiles > 0 ? " (the overview)" : "") + "; the PDF holds every sheet");
+      if (sheet.fails) rep.notes.push_back("the plan carries a FAILS banner: its guarantee or Monte Carlo check fails");
+      if (f == ExportFormat::svg)
+        base::write_file_atomic(path, sheet_svg(sheet));
+      else
+        base::write_via_temporary(path, [&](const auto& tmp) { detail::write_plan_pdf(sheet, tmp); });
       break;
     }
     case ExportFormat::dxf:
-      base::write_via_temporary(path, [&](const auto& tmp) { detail::write_plan_dxf(p, list, o.sheet.fov, tmp); });
+      base::write_via_temporary(path, [&](const auto& tmp) {
+        DxfOptions d = o.dxf;
+        d.fov = d.fov || o.sheet.fov;
+        detail::write_plan_dxf(p, list, d, tmp);
+      });
       break;
     case ExportFormat::gltf:
     case ExportFormat::glb:
       base::write_via_temporary(path, [&](const auto& tmp) {
         detail::write_plan_gltf(p, list, ceiling_for(p, o), f == ExportFormat::glb, tmp);
       });
+      if (!o.ceiling_height && !ceiling_of(p) && !p.default_landmark_height() &&
+          std::none_of(p.landmarks.begin(), p.landmarks.end(), [](const auto& l) { return l.height.has_value(); }))
+        rep.notes.push_back("the project gives no ceiling height: the ceiling is drawn at 4 m (set ceiling_height)");
       break;
   }
   return rep;

@@ -49,8 +49,12 @@ struct Nav350Options {
   int layer = 0;
 };
 
+struct DxfOptions {
+  bool millimetres = false;  // drawing units mm ($INSUNITS 4), as CAD users plot at 1:100; else m (6)
+  bool fov = false;
+};
+
 struct LocalizerOptions {
-  std::optional<double> marker_size;  // m, a tag's side; default the profile's marker_size
   double position_sd = 0.005;         // m, fiducial_slam's variance is its square (placement's tolerance)
 };
 
@@ -59,6 +63,8 @@ struct ExportOptions {
   std::optional<double> ceiling_height;  // glTF: else the floor plan's, else the highest marker, else 4 m
   Nav350Options nav350;
   LocalizerOptions localizer;
+  DxfOptions dxf;  // its fov follows sheet.fov
+  CsvOptions csv;
 };
 
 struct ExportReport {
@@ -74,12 +80,13 @@ ExportReport export_plan(const project::Project& p, ExportFormat f, const std::f
 
 namespace detail {
 // The writers behind export_plan; each writes `tmp`.
-void write_plan_cairo(const Sheet& sheet, bool pdf, const std::filesystem::path& tmp);
-void write_plan_dxf(const project::Project& p, const InstallationList& list, bool fov,
+void write_plan_pdf(const Sheet& sheet, const std::filesystem::path& tmp);
+void write_plan_dxf(const project::Project& p, const InstallationList& list, const DxfOptions& o,
                     const std::filesystem::path& tmp);
 void write_plan_gltf(const project::Project& p, const InstallationList& list, double ceiling, bool binary,
                      const std::filesystem::path& tmp);
 std::string nav350_layout(const InstallationList& list, const Nav350Options& o);
+std::vector<std::string> nav350_notes(const project::Project& p, const InstallationList& list);
 }  // namespace detail
 
 // A marker's pose in the plan's frame, as the localizers take it.

@@ -1,8 +1,13 @@
 #pragma once
-// The printable installation plan as scene primitives: the drawing (core/scene at a chosen scale) and the
-// page around it (frame, marker table, title block with the guarantee). Cairo draws it to SVG or PDF; a
-// second page (PDF) continues a marker table that does not fit.
+// The printable installation plan as scene primitives: the drawing (core/scene at a chosen scale, each
+// marker a group of its own), and the page around it: frame, legend, north arrow, axis titles, the marker
+// table and a title block with the guarantee, date, revision, author and sheet number. A plan that fails
+// its guarantee or its Monte Carlo check carries a FAILS banner. Where the hall does not fit at the scale
+// asked for, page 1 is an overview with the tiles marked and every tile follows on a sheet of its own,
+// never clipped. Cairo draws the sheets to PDF; svg_sink.hpp writes page 1 as SVG with text kept as text.
+#include <Eigen/Core>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,24 +28,39 @@ struct SheetOptions {
   bool fov = false;         // the field-of-view circles
   InstallationOptions installation;
   std::filesystem::path project_file;  // where a raster floor plan's file is found; empty: its frame only
+  // The title block's fields; empty: the project's "sheet" section (project::SheetInfo).
+  std::string revision, author, date;
+};
+
+// Items that belong together (a marker with its label, a reference point), kept as one group by sinks
+// that can (SVG <g id="...">).
+struct SheetGroup {
+  std::string id;  // "marker-12", "reference-A"
+  std::vector<scene::Item> items;
+};
+
+// A drawing on a page: the scene seen through `view`, clipped to `box`.
+struct SheetDrawing {
+  Eigen::Vector4d box = Eigen::Vector4d::Zero();  // x, y, w, h on the page, pt
+  scene::View view;                               // world -> the box (pt, from its top-left)
+  scene::Scene scene;
+  std::vector<SheetGroup> groups;  // world items drawn over the scene
 };
 
 struct SheetPage {
-  std::vector<scene::Item> items;  // page coordinates, pt from the top-left
+  std::optional<SheetDrawing> drawing;
+  std::vector<scene::Item> items;  // page coordinates, pt from the top-left, drawn over the drawing
 };
 
 struct Sheet {
   double width = 0.0, height = 0.0;  // pt
-  int scale = 0;                     // the 1:scale used
-  Eigen::Vector4d drawing_box;       // x, y, w, h on page 1, pt: the drawing's viewport
-  scene::View view;                  // world -> drawing viewport (pt)
-  scene::Scene drawing;
-  std::vector<SheetPage> pages;    // pages[0] holds the frame, title block and the table's start
-  std::vector<std::string> notes;  // e.g. "does not fit at 1:100"
+  int scale = 0;                     // the 1:scale of the drawing (of the tiles where tiled)
+  int overview_scale = 0;            // tiled: the overview's scale; else 0
+  int tiles = 0;                     // sheets after the overview that hold the drawing's tiles
+  bool fails = false;                // the FAILS banner is on
+  std::vector<SheetPage> pages;      // overview or drawing, tiles, then the marker table's continuation
+  std::vector<std::string> notes;    // e.g. "tiled over 6 sheets at 1:50"
 };
-
-// The number of each marker's table row beside it (red, below the symbol), added to the landmarks layer.
-void add_marker_numbers(scene::Scene& s, const InstallationList& list);
 
 // `analysis` may be null (the title block then says the guarantee was not checked).
 Sheet build_sheet(const project::Project& p, const estimation::ProjectAnalysis* analysis, const SheetOptions& o);

@@ -32,9 +32,17 @@ struct MountingConstraints {
   double min_spacing = 0.0;               // m between landmarks
 };
 
+// What the printed plan's title block says of the document (JSON "sheet").
+struct SheetInfo {
+  std::string author, revision, date;  // date as the user writes it (ISO 8601 recommended); empty: export day
+  double north_deg = 0.0;              // where north is on the plan, degrees counter-clockwise from +y
+  friend bool operator==(const SheetInfo&, const SheetInfo&) = default;
+};
+
 struct Project {
   std::string name;
   std::string description;
+  SheetInfo sheet;
   Eigen::Vector4d bounds{0.0, 0.0, 15.0, 15.0};  // the hall: x0, y0, x1, y1 in m
   model::RobotProfile robot;
   model::SensorType sensor = model::SensorType::range_bearing;

@@ -218,6 +218,14 @@ LoadResult from_json(const json& j, const std::string& source) {
     if (version < 1) r.at("version").fail("unknown format version " + std::to_string(version));
     p.name = r.string("name", "");
     p.description = r.string("description", "");
+    if (r.has("sheet")) {
+      JsonReader sh = r.at("sheet");
+      sh.expect_object();
+      p.sheet.author = sh.string("author", "");
+      p.sheet.revision = sh.string("revision", "");
+      p.sheet.date = sh.string("date", "");
+      if (sh.has("north")) p.sheet.north_deg = sh.at("north").finite_number();
+    }
     if (r.has("bounds")) p.bounds = read_rect(r.at("bounds"));
     if (r.has("robot")) p.robot = read_robot(r.at("robot"));
     if (r.has("sensor")) {
@@ -340,6 +348,14 @@ json to_json(const Project& p) {
   j["version"] = project_format_version;
   j["name"] = p.name;
   if (!p.description.empty()) j["description"] = p.description;
+  if (p.sheet != SheetInfo{}) {
+    json sh = json::object();
+    if (!p.sheet.author.empty()) sh["author"] = p.sheet.author;
+    if (!p.sheet.revision.empty()) sh["revision"] = p.sheet.revision;
+    if (!p.sheet.date.empty()) sh["date"] = p.sheet.date;
+    if (p.sheet.north_deg != 0.0) sh["north"] = p.sheet.north_deg;
+    j["sheet"] = sh;
+  }
   j["bounds"] = vector_json(p.bounds);
   const auto& r = p.robot;
   j["robot"] = {{"profile", r.name},

@@ -123,6 +123,23 @@ std::vector<Eigen::Vector4d> landmark_boxes(const Ctx& c) {
   return boxes;
 }
 
+// The drawn routes as small boxes every 4 px (pixels), so that a label can keep off the path.
+void add_route_boxes(const Ctx& c, std::vector<Eigen::Vector4d>& boxes) {
+  const double w = c.view.width, h = c.view.height;
+  for (const auto& t : c.in.project->trajectories) {
+    const size_t n = t.waypoints.size();
+    for (size_t i = 0; i + 1 < n + (t.closed && n > 2 ? 1 : 0); ++i) {
+      const Point a = c.view.to_pixel(t.waypoints[i].p), b = c.view.to_pixel(t.waypoints[(i + 1) % n].p);
+      const int steps = std::min(20000, static_cast<int>((b - a).norm() / 4.0) + 1);
+      for (int k = 0; k <= steps; ++k) {
+        const Point q = a + (b - a) * (static_cast<double>(k) / steps);
+        if (q.x() > -20 && q.y() > -20 && q.x() < w + 20 && q.y() < h + 20)
+          boxes.emplace_back(q.x() - 2, q.y() - 2, q.x() + 2, q.y() + 2);
+      }
+    }
+  }
+}
+
 // The first of the candidate placements of a label that covers none of `avoid`; the first when all do.
 Text first_clear(const std::vector<Text>& candidates, const std::vector<Eigen::Vector4d>& avoid, const View& v) {
   for (const auto& t : candidates) {
@@ -134,7 +151,8 @@ Text first_clear(const std::vector<Text>& candidates, const std::vector<Eigen::V
 
 void build_regions(const Ctx& c, Layer& out) {
   const auto& p = *c.in.project;
-  const auto avoid = landmark_boxes(c);
+  auto avoid = landmark_boxes(c);
+  if (!p.regions.empty()) add_route_boxes(c, avoid);
   for (const auto& r : p.regions) {
     if (r.polygon.size() < 3) continue;
     put(out.items, shaded(r.polygon, with_alpha(region_color, 48), {region_color, 1.5f * c.px}));
@@ -150,9 +168,20 @@ void build_regions(const Ctx& c, Layer& out) {
       t.offset = {0.0f, dy};
       return t;
     };
-    Text t = first_clear(
-        {at({cx, top}, Anchor::bottom, -gap), at({cx, bottom}, Anchor::top, gap), at({cx, top}, Anchor::top, gap)},
-        avoid, c.view);
+    double left = r.polygon.front().x(), right = left;
+    for (const auto& q : r.polygon) left = std::min(left, q.x()), right = std::max(right, q.x());
+    auto side = [&](Point p, Anchor a, float dx) {
+      Text t = label(p, text, 12.0f * c.px, rgb(120, 60, 0), a);
+      t.offset = {dx, 0.0f};
+      return t;
+    };
+    // Above, below, then beside the region; inside along its top edge last.
+    Text t = first_clear({at({cx, top}, Anchor::bottom, -gap), at({cx, bottom}, Anchor::top, gap),
+                          at({left, top}, Anchor::bottom_right, -gap), at({right, top}, Anchor::bottom_left, -gap),
+                          at({left, bottom}, Anchor::top_right, gap), at({right, bottom}, Anchor::top_left, gap),
+                          side({right, 0.5 * (top + bottom)}, Anchor::left, gap),
+                          side({left, 0.5 * (top + bottom)}, Anchor::right, -gap), at({cx, top}, Anchor::top, gap)},
+                         avoid, c.view);
     t.background = rgb(255, 255, 255, 200);
     put(out.items, std::move(t));
   }

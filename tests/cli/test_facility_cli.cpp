@@ -37,16 +37,19 @@ TEST(AsBuilt, Cli) {
   // Move one marker by 5 m in the survey: flagged, and the exit code says the guarantee fails (3).
   auto rows = io::parse_csv(io::installation_csv(io::installation_list(p)));
   std::string text;
+  // Rows 0 and 1 are the notes, 2 the header: move the first marker's x.
   for (size_t i = 0; i < rows.size(); ++i) {
-    if (i == 1) rows[i][4] = std::to_string(std::stod(rows[i][4]) + 5.0);
+    if (i == 3) rows[i][4] = std::to_string(std::stod(rows[i][4]) + 5.0);
     for (size_t k = 0; k < rows[i].size(); ++k) text += (k ? "," : "") + rows[i][k];
     text += "\n";
   }
+  const std::string moved_id = rows[3][1];
   std::ofstream(dir / "moved.csv") << text;
   const int rc = std::system((base + (dir / "moved.csv").string() + " > " + (dir / "out.txt").string()).c_str());
   std::ifstream in(dir / "out.txt");
   const std::string out((std::istreambuf_iterator<char>(in)), {});
-  EXPECT_NE(out.find(p.landmarks[0].id + ": MOVED"), std::string::npos) << out;
+  EXPECT_NE(out.find(moved_id + " (#1, code "), std::string::npos) << out;
+  EXPECT_NE(out.find("): MOVED 5.000 m"), std::string::npos) << out;
   const auto r = io::check_as_built(p, io::parse_survey_csv(text, "moved.csv"));
   EXPECT_EQ(WEXITSTATUS(rc), r.guarantee_holds() ? 0 : 3);
 }

@@ -21,6 +21,7 @@
 #include "core/io/floorplan_import.hpp"
 #include "core/io/marker_codes.hpp"
 #include "core/project/project_file.hpp"
+#include "core/scene/geometry.hpp"
 #include "support/xml_check.hpp"
 
 namespace fs = std::filesystem;
@@ -53,7 +54,20 @@ project::Project example(const char* name = "t5-pick-place-range-bearing.json") 
 
 // Everything dxflib hands us, by layer.
 struct DxfCollector : DL_CreationAdapter {
-  std::set<std::string> layers;
+  std::set<std::string> layers, blocks;
+  std::vector<DL_InsertData> inserts;
+  std::vector<std::map<std::string, std::string>> attributes;  // per insert, tag -> value
+  bool in_block = false;
+  void addBlock(const DL_BlockData& d) override { blocks.insert(d.name), in_block = true; }
+  void endBlock() override { in_block = false; }
+  void addInsert(const DL_InsertData& d) override {
+    if (in_block) return;
+    inserts.push_back(d);
+    attributes.emplace_back();
+  }
+  void addAttribute(const DL_AttributeData& d) override {
+    if (!attributes.empty() && !in_block) attributes.back()[d.tag] = d.text;
+  }
   std::map<std::string, std::vector<Eigen::Vector2d>> points;
   std::map<std::string, int> polylines, circles, texts;
   std::vector<std::string> text_values;
@@ -257,13 +271,106 @@ TEST(Export, SvgIsWellFormedXmlOnA4) {
   // A4 landscape in pt.
   EXPECT_NEAR(std::stod(els[0].attributes["width"]), 841.89, 0.1);
   EXPECT_NEAR(std::stod(els[0].attributes["height"]), 595.28, 0.1);
-  int paths = 0;
-  for (const auto& e : els) paths += e.name == "path";
-  EXPECT_GT(paths, 50);                                 // hall, routes, zones, markers, table, title block
+  int shapes = 0;
+  std::set<std::string> groups;
+  for (auto& e : els) {
+    shapes += e.name == "polygon" || e.name == "polyline" || e.name == "circle" || e.name == "rect";
+    if (e.name == "g") groups.insert(e.attributes["id"]);
+  }
+  EXPECT_GT(shapes, 50);  // hall, routes, zones, markers, table, title block
+  // Issue 17: text is text (searchable), and each marker is a group with its number and code beside it.
+  const auto list = io::installation_list(p, o.sheet.installation);
+  for (const auto& r : list.rows) {
+    EXPECT_TRUE(groups.count("marker-" + std::to_string(r.number))) << r.number;
+    EXPECT_NE(svg.find(">" + std::to_string(r.number) + " #" + std::to_string(r.code) + "</text>"), std::string::npos)
+        << r.number;
+  }
+  for (const char* g : {"reference-A", "reference-B", "layer-trajectories"}) EXPECT_TRUE(groups.count(g)) << g;
+  for (const char* t : {">Legend<", ">x (m)<", ">y (m)<", ">N<", ">Sheet 1 of 1<", "Drawn by"})
+    EXPECT_NE(svg.find(t), std::string::npos) << t;
   EXPECT_TRUE(rep.notes.empty()) << rep.notes.front();  // 15 m fits at 1:100 on A4
-  // At 1:20 the 15 m hall does not fit: said, and clipped.
-  o.sheet.scale = 20;
-  EXPECT_FALSE(io::export_plan(p, io::ExportFormat::svg, out, o).notes.empty());
+}
+
+// Issue 17: a scale at which the hall does not fit is tiled, never clipped: an overview with the tiles
+// marked, one sheet per tile, every sheet numbered.
+TEST(Export, ALargeScaleIsTiledWithAnOverview) {
+  const auto p = example();
+  io::SheetOptions o;
+  o.scale = 50;
+  o.revision = "C";
+  o.date = "2026-12-16";
+  const auto s = io::build_sheet(p, nullptr, o);
+  EXPECT_EQ(s.scale, 50);
+  EXPECT_GT(s.overview_scale, 50);
+  ASSERT_GE(s.tiles, 2);
+  ASSERT_GE(s.pages.size(), static_cast<size_t>(s.tiles + 1));
+  // Every marker is on some tile's drawing, inside its box.
+  const auto list = io::installation_list(p, o.installation);
+  for (const auto& r : list.rows) {
+    int on = 0;
+    for (int t = 1; t <= s.tiles; ++t) {
+      const auto& d = *s.pages[t].drawing;
+      const auto q = d.view.to_pixel({r.x, r.y});
+      on += q.x() >= 0 && q.y() >= 0 && q.x() <= d.box[2] && q.y() <= d.box[3];
+    }
+    EXPECT_GE(on, 1) << r.id;
+  }
+  auto texts = [](const io::SheetPage& pg) {
+    std::string all;
+    for (const auto& it : pg.items)
+      if (const auto* t = std::get_if<scene::Text>(&it)) all += t->text + "\n";
+    return all;
+  };
+  const std::string n = std::to_string(s.pages.size());
+  EXPECT_NE(texts(s.pages[0]).find("Sheet 1 of " + n), std::string::npos);
+  EXPECT_NE(texts(s.pages[0]).find("sheet 2"), std::string::npos) << "the overview names its tiles";
+  for (size_t i = 1; i < s.pages.size(); ++i) {
+    EXPECT_NE(texts(s.pages[i]).find("Sheet " + std::to_string(i + 1) + " of " + n), std::string::npos) << i;
+    EXPECT_NE(texts(s.pages[i]).find("Revision C"), std::string::npos) << i;
+  }
+  EXPECT_NE(texts(s.pages[0]).find("Date 2026-12-16"), std::string::npos);
+}
+
+// A plan whose guarantee fails says so across its drawing.
+TEST(Export, AFailingPlanCarriesABanner) {
+  auto p = example();
+  p.landmarks.resize(1);
+  const auto a = estimation::analyze(p);
+  ASSERT_FALSE(a.guarantee_holds());
+  const auto s = io::build_sheet(p, &a, {});
+  EXPECT_TRUE(s.fails);
+  bool banner = false;
+  for (const auto& it : s.pages[0].items)
+    if (const auto* t = std::get_if<scene::Text>(&it)) banner |= t->text.rfind("FAILS:", 0) == 0;
+  EXPECT_TRUE(banner);
+  EXPECT_FALSE(io::build_sheet(example(), nullptr, {}).fails);
+}
+
+// Labels are placed where they cover no route, zone outline, symbol or other label, on the paper examples.
+TEST(Export, MarkerLabelsCoverNothing) {
+  for (const char* name : {"t1-figure-eight-range", "t5-pick-place-range", "t2-square-bearing"}) {
+    const auto p = project::load_project(fs::path(WAYMARK_SOURCE_DIR) / "projects" / (std::string(name) + ".json")).project;
+    const auto s = io::build_sheet(p, nullptr, {});
+    const auto& d = *s.pages[0].drawing;
+    std::vector<Eigen::Vector4d> labels;
+    for (const auto& g : d.groups)
+      for (const auto& it : g.items)
+        if (const auto* t = std::get_if<scene::Text>(&it); t && g.id.rfind("marker-", 0) == 0)
+          labels.push_back(scene::estimated_text_box(*t, d.view));
+    EXPECT_EQ(labels.size(), p.landmarks.size()) << name;
+    for (size_t i = 0; i < labels.size(); ++i)
+      for (size_t j = i + 1; j < labels.size(); ++j) EXPECT_FALSE(scene::boxes_overlap(labels[i], labels[j])) << name;
+    // No label covers a route's drawn polyline (sampled every 0.05 m).
+    for (const auto& t : p.trajectories)
+      for (size_t i = 0; i + 1 < t.waypoints.size() + (t.closed ? 1 : 0); ++i) {
+        const Eigen::Vector2d a = t.waypoints[i].p, b = t.waypoints[(i + 1) % t.waypoints.size()].p;
+        for (double u = 0; u <= 1.0; u += 0.05 / std::max(0.05, (b - a).norm())) {
+          const auto q = d.view.to_pixel(a + u * (b - a));
+          for (const auto& l : labels)
+            EXPECT_FALSE(q.x() > l[0] && q.x() < l[2] && q.y() > l[1] && q.y() < l[3]) << name << " route " << t.name;
+        }
+      }
+  }
 }
 
 TEST(Export, PdfHasItsPagesAndTableContinues) {
@@ -304,17 +411,56 @@ TEST(Export, DxfReadsBackWithDxflib) {
   DL_Dxf dxf;
   ASSERT_TRUE(dxf.in(out.string(), &c));
   for (const char* l : {"MARKERS", "ROUTES", "ZONES", "FOV", "FLOORPLAN"}) EXPECT_TRUE(c.layers.count(l)) << l;
-  ASSERT_EQ(c.points["MARKERS"].size(), p.landmarks.size());
-  for (size_t i = 0; i < p.landmarks.size(); ++i)
-    EXPECT_LT((c.points["MARKERS"][i] - p.landmarks[i].position()).norm(), 1e-6);
-  EXPECT_EQ(c.circles["MARKERS"], static_cast<int>(p.landmarks.size()));
+  EXPECT_TRUE(c.blocks.count("MARKER"));
   EXPECT_EQ(c.circles["FOV"], static_cast<int>(p.landmarks.size()));
   EXPECT_GE(c.polylines["ROUTES"], static_cast<int>(p.trajectories.size()));
   EXPECT_GE(c.polylines["ZONES"], static_cast<int>(p.regions.size()));
   EXPECT_GE(c.polylines["FLOORPLAN"], 1);
-  // Ids and plan numbers as text.
-  EXPECT_NE(std::find(c.text_values.begin(), c.text_values.end(), p.landmarks[0].id), c.text_values.end());
-  EXPECT_NE(std::find(c.text_values.begin(), c.text_values.end(), "1"), c.text_values.end());
+  // One MARKER insert per marker at its position, with its number and code as attributes.
+  const auto list = io::installation_list(p, o.sheet.installation);
+  ASSERT_EQ(c.inserts.size(), list.rows.size());
+  for (size_t i = 0; i < list.rows.size(); ++i) {
+    const auto& r = list.rows[i];
+    EXPECT_EQ(c.inserts[i].name, "MARKER");
+    EXPECT_NEAR(c.inserts[i].ipx, r.x, 1e-6);
+    EXPECT_NEAR(c.inserts[i].ipy, r.y, 1e-6);
+    EXPECT_EQ(c.attributes[i]["ID"], std::to_string(r.number));
+    EXPECT_EQ(c.attributes[i]["CODE"], std::to_string(r.code));
+    EXPECT_EQ(c.attributes[i]["NAME"], r.id);
+    EXPECT_EQ(c.attributes[i]["FAMILY"], list.family);
+  }
+}
+
+// Issue 17: in millimetres ($INSUNITS 4), with Z the mounting height and the view on the drawing.
+TEST(Export, DxfInMillimetresWithHeights) {
+  auto p = example();
+  p.ceiling_height = 6.5;
+  p.robot.marker_size = 0.16;
+  const fs::path out = scratch("plan-mm.dxf");
+  io::ExportOptions o;
+  o.dxf.millimetres = true;
+  io::export_plan(p, io::ExportFormat::dxf, out, o);
+  const std::string text = slurp(out);
+  EXPECT_NE(text.find("$INSUNITS\n 70\n4\n"), std::string::npos);
+  DxfCollector c;
+  DL_Dxf dxf;
+  ASSERT_TRUE(dxf.in(out.string(), &c));
+  const auto list = io::installation_list(p, o.sheet.installation);
+  ASSERT_EQ(c.inserts.size(), list.rows.size());
+  for (size_t i = 0; i < list.rows.size(); ++i) {
+    EXPECT_NEAR(c.inserts[i].ipx, 1000 * list.rows[i].x, 1e-3);
+    EXPECT_NEAR(c.inserts[i].ipz, 6500.0, 1e-6);
+    EXPECT_NEAR(c.inserts[i].sx, 160.0, 1e-6);
+    EXPECT_EQ(c.attributes[i]["HEIGHT"], "6.500");
+    EXPECT_EQ(c.attributes[i]["SIZE"], "0.160");
+  }
+  // The extents hold the hall (in mm).
+  const auto ext = text.find("$EXTMAX");
+  ASSERT_NE(ext, std::string::npos);
+  std::istringstream in(text.substr(ext));
+  std::string tag, code, x;
+  in >> tag >> code >> x;
+  EXPECT_GE(std::stod(x), 1000 * p.bounds[2] - 1e-6);
 }
 
 // A second reader: the floor-plan import (assimp for LINE/POLYLINE, our own for the LWPOLYLINEs dxflib
@@ -344,6 +490,7 @@ TEST(Export, DxfReadsBackThroughTheFloorPlanImport) {
 
 TEST(Export, GltfCeilingWithMarkersReadsBack) {
   const auto p = example();
+  const auto list = io::installation_list(p, {});
   for (auto fmt : {io::ExportFormat::gltf, io::ExportFormat::glb}) {
     const fs::path out = scratch(fmt == io::ExportFormat::glb ? "ceiling.glb" : "ceiling.gltf");
     io::ExportOptions o;
@@ -352,22 +499,29 @@ TEST(Export, GltfCeilingWithMarkersReadsBack) {
     Assimp::Importer imp;
     const aiScene* s = imp.ReadFile(out.string(), 0);
     ASSERT_TRUE(s) << imp.GetErrorString();
-    EXPECT_EQ(s->mNumMeshes, p.landmarks.size() + 1);
-    std::set<std::string> names;
+    EXPECT_EQ(s->mNumMeshes, 2u) << "the ceiling and one marker mesh that every marker node shares";
+    // Each marker is a node whose transform puts its pivot at the marker's centre, just below the ceiling.
+    std::map<std::string, aiMatrix4x4> nodes;
     std::function<void(const aiNode*)> walk = [&](const aiNode* n) {
-      names.insert(n->mName.C_Str());
+      nodes[n->mName.C_Str()] = n->mTransformation;
       for (unsigned i = 0; i < n->mNumChildren; ++i) walk(n->mChildren[i]);
     };
     walk(s->mRootNode);
-    bool found = false;
-    for (const auto& n : names) found |= n.rfind(p.landmarks[0].id + " (", 0) == 0;
-    EXPECT_TRUE(found);
-    // Heights along +y: the ceiling at 6 m, markers just below.
+    for (const auto& r : list.rows) {
+      const std::string name =
+          std::to_string(r.number) + " " + r.id + " (" + list.family + " " + std::to_string(r.code) + ")";
+      ASSERT_TRUE(nodes.count(name)) << name;
+      const auto& m = nodes[name];
+      EXPECT_NEAR(m.a4, r.x, 1e-5);
+      EXPECT_NEAR(m.b4, 5.99, 1e-5);
+      EXPECT_NEAR(m.c4, -r.y, 1e-5);
+    }
     double ymax = -1;
-    for (unsigned m = 0; m < s->mNumMeshes; ++m)
-      for (unsigned v = 0; v < s->mMeshes[m]->mNumVertices; ++v)
-        ymax = std::max<double>(ymax, s->mMeshes[m]->mVertices[v].y);
+    for (unsigned v = 0; v < s->mMeshes[0]->mNumVertices; ++v)
+      ymax = std::max<double>(ymax, s->mMeshes[0]->mVertices[v].y);
     EXPECT_NEAR(ymax, 6.0, 1e-5);
+    // No extension is declared that nothing uses.
+    if (fmt == io::ExportFormat::gltf) EXPECT_EQ(slurp(out).find("extensionsUsed"), std::string::npos);
   }
 }
 
@@ -376,21 +530,33 @@ TEST(Export, Nav350Layout) {
   const fs::path out = scratch("layout.txt");
   io::ExportOptions o;
   o.nav350.type = 2;
+  o.nav350.subtype = 3;
   o.nav350.size_mm = 80;
-  io::export_plan(p, io::ExportFormat::nav350, out, o);
+  o.nav350.layer = 4;
+  const auto rep = io::export_plan(p, io::ExportFormat::nav350, out, o);
+  const auto list = io::installation_list(p, {});
   std::istringstream in(slurp(out));
   std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  EXPECT_EQ(line.rfind("globID x_mm y_mm type subtype size_mm", 0), 0u) << "the header SOPAS writes";
   size_t n = 0;
   while (std::getline(in, line)) {
     std::istringstream f(line);
     long id, x, y, type, sub, size, layer;
     ASSERT_TRUE(f >> id >> x >> y >> type >> sub >> size >> layer) << line;
-    EXPECT_EQ(id, static_cast<long>(n + 1));
-    EXPECT_EQ(x, std::lround(p.landmarks[n].x * 1000));
-    EXPECT_EQ(y, std::lround(p.landmarks[n].y * 1000));
+    const auto& r = list.rows[n];
+    EXPECT_EQ(id, r.number);
+    EXPECT_EQ(x, std::lround(r.x * 1000));
+    EXPECT_EQ(y, std::lround(r.y * 1000));
     EXPECT_EQ(type, 2);
+    EXPECT_EQ(sub, 3);
     EXPECT_EQ(size, 80);
+    EXPECT_EQ(layer, 4);
     ++n;
   }
   EXPECT_EQ(n, p.landmarks.size());
+  // The example's profile is no laser scanner: said; and reflectors go in the scan plane.
+  ASSERT_EQ(rep.notes.size(), 2u);
+  EXPECT_NE(rep.notes[0].find("not a laser scanner's"), std::string::npos);
+  EXPECT_NE(rep.notes[1].find("scanner's plane"), std::string::npos);
 }

@@ -335,9 +335,13 @@ TEST(LocalizerMaps, AFamilyTheLocalizerCannotReadIsAnError) {
   }
   auto no_size = p;
   no_size.robot.marker_size = 0.0;
-  EXPECT_THROW(io::localizer_map(no_size, list_of(p, "apriltag_36h11"), io::ExportFormat::apriltag_ros, {}), Error);
+  EXPECT_THROW(io::localizer_map(no_size, list_of(no_size, "apriltag_36h11"), io::ExportFormat::apriltag_ros, {}),
+               Error);
+  io::InstallationOptions sized;
+  sized.family = "apriltag_36h11";
+  sized.marker_size = 0.2;
   EXPECT_NO_THROW(
-      io::localizer_map(no_size, list_of(p, "apriltag_36h11"), io::ExportFormat::apriltag_ros, {.marker_size = 0.2}));
+      io::localizer_map(no_size, io::installation_list(no_size, sized), io::ExportFormat::apriltag_ros, {}));
   // An AprilTag camera's project defaults to AprilTags.
   EXPECT_EQ(io::default_marker_family(p),
             p.robot.name.find("apriltag") != std::string::npos ? "apriltag_36h11" : "aruco_4x4_50");
