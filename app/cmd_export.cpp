@@ -7,6 +7,7 @@
 #include "app/commands.hpp"
 #include "app/output.hpp"
 #include "core/base/error.hpp"
+#include "core/base/today.hpp"
 #include "core/estimation/analysis.hpp"
 #include "core/io/config_export.hpp"
 #include "core/io/export_plan.hpp"
@@ -86,6 +87,7 @@ void register_export(CLI::App& app) {
       eo.nav350.subtype = o->subtype;
       eo.sheet.revision = o->revision;
       eo.sheet.author = o->author;
+      eo.sheet.date = loaded.project.sheet.date.empty() ? base::today_utc() : loaded.project.sheet.date;
       eo.sheet.project_file = o->path;
       const auto rep = io::export_plan(loaded.project, format, o->out, eo);
       for (const auto& n : rep.notes) std::cerr << "note: " << n << "\n";

@@ -70,7 +70,8 @@ float landmark_size(const Ctx& c) { return static_cast<float>(std::clamp(1.6 * c
 
 Text landmark_label(const Ctx& c, const project::Landmark& l) {
   const float s = landmark_size(c);
-  Text t = label(l.position(), l.id, 12.0f * c.px, ink, Anchor::bottom_left);
+  // The marker's number where it has one (the plan's and the installation list's identity), else its id.
+  Text t = label(l.position(), l.number > 0 ? std::to_string(l.number) : l.id, 12.0f * c.px, ink, Anchor::bottom_left);
   t.offset = {0.5625f * s, -0.4375f * s};  // 9 and 7 px beside a 16 px triangle
   return t;
 }

@@ -11,6 +11,7 @@
 
 #include "core/base/atomic_file.hpp"
 #include "core/base/progress.hpp"
+#include "core/base/today.hpp"
 #include "core/io/config_export.hpp"
 #include "core/io/export_plan.hpp"
 #include "core/io/floorplan_import.hpp"
@@ -250,6 +251,10 @@ void start_export(editor::EditorState& s) {
   eo.sheet.paper = io::parse_paper(papers[static_cast<size_t>(d.paper)]);
   eo.sheet.scale = d.scale;
   eo.sheet.fov = d.fov;
+  eo.dxf.millimetres = d.millimetres;
+  eo.csv.excel = d.excel || d.decimal_comma;
+  eo.csv.decimal_comma = d.decimal_comma;
+  eo.sheet.date = s.doc.project().sheet.date.empty() ? base::today_utc() : s.doc.project().sheet.date;
   if (!s.doc.path().empty()) eo.sheet.project_file = s.doc.path();
   const auto families = io::marker_family_names();
   if (d.family >= 0 && d.family < static_cast<int>(families.size()))
@@ -336,6 +341,11 @@ void draw_export_plan(editor::EditorState& s) {
     d.scale = std::max(0, d.scale);
   }
   if (fmt == "svg" || fmt == "pdf" || fmt == "dxf") ImGui::Checkbox("Fields of view", &d.fov);
+  if (fmt == "dxf") ImGui::Checkbox("Millimetres (plots at 1:100 in CAD)", &d.millimetres);
+  if (fmt == "csv") {
+    ImGui::Checkbox("For Excel (byte order mark)", &d.excel);
+    ImGui::Checkbox("Decimal comma and ';'", &d.decimal_comma);
+  }
   ImGui::EndDisabled();
   ImGui::PopItemWidth();
   error_line(d.error);

@@ -69,7 +69,7 @@ struct ExportDialog {
   char path[1024] = {};
   int format = 0;                         // index into io's formats
   int family = -1, paper = 0, scale = 0;  // family -1: automatic (io::default_marker_family)
-  bool fov = false;
+  bool fov = false, millimetres = false, excel = false, decimal_comma = false;
   std::string error, done;
   struct Running;
   std::shared_ptr<Running> running;
