@@ -43,7 +43,9 @@ void register_import_floorplan(CLI::App& app) {
       "import-floorplan",
       "Import a floor plan (DXF, IFC, OBJ, glTF, STL, PLY, ...; PNG/JPG; ROS map YAML) into a project");
   struct Options {
-    std::string project, file, out, units = "m", origin, pixels, up = "auto";
+    std::string project, file, out, units = "auto", origin, pixels, up = "auto";
+    std::vector<std::string> layers;
+    bool list_layers = false;
     double rotation = 0.0, opacity = 0.5;
     std::optional<double> distance, cut_height;
     bool quiet = false, forbid_occupied = false;
@@ -56,7 +58,11 @@ void register_import_floorplan(CLI::App& app) {
       ->required();
   sub->add_option("-o,--output", o->out, "Write the project with the floor plan here (may be PROJECT itself)")
       ->required();
-  sub->add_option("--units", o->units, "Model units: mm, cm, m, inch")->capture_default_str();
+  sub->add_option("--units", o->units, "Model units: mm, cm, m, inch, ft; auto: a DXF's $INSUNITS, else m")
+      ->capture_default_str();
+  sub->add_option("--layers", o->layers, "DXF: the layers to read, comma-separated (default all; of a Waymark DXF its FLOORPLAN)")
+      ->delimiter(',');
+  sub->add_flag("--list-layers", o->list_layers, "DXF: print its layers with their entity counts and stop");
   sub->add_option("--origin", o->origin, "World position x,y (m) of the plan's origin (images: of the first pixel)");
   sub->add_option("--rotation", o->rotation, "Rotation, degrees counter-clockwise")->capture_default_str();
   sub->add_option("--opacity", o->opacity, "Opacity of the layer, 0..1")->capture_default_str();
@@ -68,9 +74,14 @@ void register_import_floorplan(CLI::App& app) {
                 "ROS maps: the occupied cells become areas where no marker may be mounted");
   sub->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
   add_command(app, sub, [o]() {
+    if (o->list_layers) {
+      for (const auto& [name, count] : io::dxf_layer_counts(o->file)) std::cout << name << "\t" << count << "\n";
+      return exit_ok;
+    }
     auto loaded = load_project_reporting(o->project);  // first: a bad project fails before the import
     io::FloorplanImportOptions io_opts;
     io_opts.units = o->units;
+    io_opts.layers = o->layers;
     if (!o->origin.empty()) {
       const auto v = numbers(o->origin, 2, "--origin");
       io_opts.origin = {v[0], v[1]};

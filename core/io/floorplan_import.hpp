@@ -9,9 +9,11 @@
 // are NOT read; the import says so in its notes when the file contains them.
 #include <filesystem>
 #include <future>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/base/cancel.hpp"
 #include "core/base/progress.hpp"
@@ -24,7 +26,12 @@ namespace waymark::io {
 double metres_per_unit(const std::string& units);
 
 struct FloorplanImportOptions {
-  std::string units = "m";                           // of a model's coordinates
+  // Of a model's coordinates: mm, cm, m, inch, ft, or "auto": a DXF's $INSUNITS (metres, with a note,
+  // where the header has none), metres for every other model.
+  std::string units = "auto";
+  // DXF: the layers to read (case-insensitive); empty: all of them, except that a drawing Waymark wrote
+  // gives only its FLOORPLAN layer (its routes, zones and markers are no walls).
+  std::vector<std::string> layers;
   Eigen::Vector2d origin = Eigen::Vector2d::Zero();  // world position of the plan's (0, 0) (raster: of p1)
   double rotation_deg = 0.0;
   double opacity = 0.5;
@@ -39,6 +46,10 @@ struct FloorplanImportOptions {
   std::uintmax_t max_bytes = 256ull << 20;  // files over this are refused before anything is read
   long long max_pixels = 200'000'000;       // decoded image size limit
 };
+
+// A DXF's layers with the number of entities on each (of the ENTITIES section), for choosing which to read.
+// Throws waymark::Error naming the file when it cannot be read.
+std::map<std::string, int> dxf_layer_counts(const std::filesystem::path& file);
 
 // Reads `file` and returns the layer (path stored as given; the caller makes it relative to the project).
 // Throws waymark::Error naming the file for a missing, unreadable, too large or empty plan, and

@@ -84,6 +84,10 @@ FloorplanLayer parse_floorplan(const json& section, const std::string& source, s
     l.raster = rp;
   }
   if (r.has("outlines")) l.outlines = read_outlines(r.at("outlines"));
+  if (r.has("layers")) {
+    auto n = r.at("layers");
+    for (size_t i = 0; i < n.size(); ++i) l.layers.push_back(n.at(i).string());
+  }
   if (r.has("notes")) {
     auto n = r.at("notes");
     for (size_t i = 0; i < n.size(); ++i) l.notes.push_back(n.at(i).string());
@@ -103,7 +107,8 @@ json floorplan_json(const FloorplanLayer& l, const json& previous) {
                     {"origin", point_json(l.transform.origin)},
                     {"flip_y", l.transform.flip_y}};
   j["opacity"] = l.opacity;
-  for (const char* k : {"ceiling_height", "cut_height", "raster", "notes"}) j.erase(k);
+  for (const char* k : {"ceiling_height", "cut_height", "raster", "notes", "layers"}) j.erase(k);
+  if (!l.layers.empty()) j["layers"] = l.layers;
   if (l.ceiling_height) j["ceiling_height"] = *l.ceiling_height;
   if (l.cut_height) j["cut_height"] = *l.cut_height;
   if (l.raster)

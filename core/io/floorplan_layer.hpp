@@ -39,6 +39,7 @@ struct FloorplanLayer {
   FloorplanKind kind = FloorplanKind::model;
   std::string units = "m";  // mm, cm, m, inch (models); "px" for images
   std::string up = "y";     // the model's vertical axis: y (assimp's convention) or z
+  std::vector<std::string> layers;  // DXF: the layers read (upper case); empty: all
   PlanTransform transform;
   double opacity = 0.5;
   std::optional<double> ceiling_height;  // m above the model's floor, from its extent

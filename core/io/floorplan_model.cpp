@@ -12,6 +12,9 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <optional>
+#include <set>
+#include <functional>
 #include <sstream>
 #include <string_view>
 
@@ -120,18 +123,20 @@ std::string lower_extension(const std::filesystem::path& f) {
 // LWPOLYLINE entities of the ENTITIES section as plan segments (assimp 5.2 does not read them). Group
 // codes: 70 flags (bit 1 closed), each 10 starts a vertex with its 20; a 42 bulge makes an arc segment,
 // drawn straight and counted in `bulges`.
-std::vector<Segment> dxf_lwpolylines(const std::filesystem::path& file, int& bulges) {
+std::vector<Segment> dxf_lwpolylines(const std::filesystem::path& file, int& bulges,
+                                     const std::function<bool(const std::string&)>& wanted) {
   std::ifstream in(file);
   std::vector<Segment> segs;
-  std::string code, value;
+  std::string code, value, layer;
   bool entities = false, in_lw = false, closed = false;
   std::vector<Vec2> pts;
   auto flush = [&] {
-    if (in_lw && pts.size() >= 2) {
+    if (in_lw && pts.size() >= 2 && wanted(layer)) {
       for (size_t i = 0; i + 1 < pts.size(); ++i) segs.emplace_back(pts[i], pts[i + 1]);
       if (closed && pts.size() > 2) segs.emplace_back(pts.back(), pts.front());
     }
     pts.clear();
+    layer.clear();
     in_lw = closed = false;
   };
   auto trim = [](std::string& s) {
@@ -155,7 +160,9 @@ std::vector<Segment> dxf_lwpolylines(const std::filesystem::path& file, int& bul
     if (code == "2" && value == "ENTITIES") entities = true;
     if (!in_lw) continue;
     double v = 0.0;
-    if (code == "70" && number(value, v))
+    if (code == "8")
+      layer = value;
+    else if (code == "70" && number(value, v))
       closed = (static_cast<long>(v) & 1) != 0;
     else if (code == "10" && number(value, v))
       pts.emplace_back(v, 0.0);
@@ -193,12 +200,62 @@ std::vector<std::string> dxf_unread_entities(const std::filesystem::path& file) 
   return notes;
 }
 
+std::string upper(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+  return s;
+}
+
+// The header's $INSUNITS: 0 unitless, 1 inch, 2 ft, 4 mm, 5 cm, 6 m (and rarer ones); none when absent.
+std::optional<int> dxf_insunits(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::string code, value;
+  bool next = false;
+  while (std::getline(in, code) && std::getline(in, value)) {
+    auto trim = [](std::string& s) {
+      s.erase(0, s.find_first_not_of(" \t\r"));
+      s.erase(s.find_last_not_of(" \t\r") + 1);
+    };
+    trim(code);
+    trim(value);
+    if (code == "0" && value == "ENDSEC") return std::nullopt;  // the header is over
+    if (code == "9") next = value == "$INSUNITS";
+    else if (next && code == "70") {
+      char* end = nullptr;
+      const long u = std::strtol(value.c_str(), &end, 10);
+      return end != value.c_str() ? std::optional<int>(static_cast<int>(u)) : std::nullopt;
+    }
+  }
+  return std::nullopt;
+}
+
+// The units to read a model in, with a note where the file and the user disagree or the file says nothing.
+std::string model_units(const std::filesystem::path& file, bool dxf, const std::string& asked,
+                        std::vector<std::string>& notes) {
+  if (!dxf) return asked == "auto" ? "m" : asked;
+  static const std::map<int, std::string> insunits = {{1, "inch"}, {2, "ft"}, {4, "mm"}, {5, "cm"}, {6, "m"}};
+  const auto u = dxf_insunits(file);
+  const auto it = u ? insunits.find(*u) : insunits.end();
+  if (asked != "auto") {
+    if (it != insunits.end() && it->second != asked)
+      notes.push_back("DXF: its header says " + it->second + " ($INSUNITS " + std::to_string(*u) + "); read in " + asked +
+                      " as asked");
+    return asked;
+  }
+  if (it != insunits.end()) return it->second;
+  notes.push_back(u ? "DXF: $INSUNITS " + std::to_string(*u) + " is no unit Waymark reads; read as metres (give --units)"
+                    : "DXF: the header has no $INSUNITS; read as metres (give --units mm if it is drawn in millimetres)");
+  return "m";
+}
+
 }  // namespace
 
 void import_model(const std::filesystem::path& file, const FloorplanImportOptions& o, FloorplanLayer& l,
                   const base::CancelToken* cancel, const base::ProgressFn& progress) {
   const std::string ext = lower_extension(file);
-  const double unit = metres_per_unit(o.units);
+  const bool dxf = ext == ".dxf";
+  std::vector<std::string> unit_notes;
+  const std::string units = model_units(file, dxf, o.units, unit_notes);
+  const double unit = metres_per_unit(units);
   bool z_up = o.up == "z";
   if (o.up == "auto") {
     // assimp turns DXF, IFC, OBJ, glTF, FBX, Collada into its y-up frame; STL, PLY, OFF and 3MF carry no
@@ -218,14 +275,38 @@ void import_model(const std::filesystem::path& file, const FloorplanImportOption
   // lines: aiProcess_Triangulate leaves line and point primitives alone.
   const aiScene* scene = importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
   base::check(cancel);
+  // DXF layers: those asked for; by default all, but of a drawing Waymark wrote only its floor plan.
+  std::set<std::string> layers;
+  for (const auto& n : o.layers) layers.insert(upper(n));
+  std::vector<std::string> layer_notes;
+  if (dxf) {
+    const auto counts = dxf_layer_counts(file);
+    std::set<std::string> present;
+    for (const auto& [n, c] : counts) present.insert(upper(n));
+    std::string all;
+    for (const auto& [n, c] : counts) all += (all.empty() ? "" : ", ") + n + " (" + std::to_string(c) + ")";
+    for (const auto& n : o.layers)
+      if (!present.count(upper(n)))
+        throw Error(file.string() + ": no layer \"" + n + "\" in the DXF; its layers: " + (all.empty() ? "none" : all));
+    if (layers.empty() && present.count("FLOORPLAN") && present.count("ROUTES") && present.count("MARKERS")) {
+      layers.insert("FLOORPLAN");
+      layer_notes.push_back("DXF: a Waymark drawing: only its FLOORPLAN layer read (give --layers for others)");
+    }
+  }
+  auto wanted = [&](const std::string& layer) { return layers.empty() || layers.count(upper(layer)) > 0; };
   int bulges = 0;
-  const std::vector<Segment> lw = ext == ".dxf" ? dxf_lwpolylines(file, bulges) : std::vector<Segment>{};
+  const std::vector<Segment> lw = dxf ? dxf_lwpolylines(file, bulges, wanted) : std::vector<Segment>{};
   // A drawing of LWPOLYLINEs alone is "no 3d data" to assimp, and still a plan.
   if ((!scene || !scene->mRootNode) && lw.empty())
     throw Error(file.string() + ": cannot read this floor plan: " + importer.GetErrorString());
 
   std::vector<Mesh3> meshes;
   if (scene && scene->mRootNode) collect(scene, scene->mRootNode, aiMatrix4x4(), z_up, meshes);
+  // assimp names each DXF mesh after its layer.
+  if (dxf)
+    meshes.erase(std::remove_if(meshes.begin(), meshes.end(),
+                                [&](const Mesh3& m) { return !wanted(m.mesh->mName.C_Str()); }),
+                 meshes.end());
   // Every vertex a number within the coordinates a project can hold, so no NaN reaches the plan.
   for (const auto& m : meshes)
     for (size_t k = 0; k < m.v.size(); ++k)
@@ -242,7 +323,8 @@ void import_model(const std::filesystem::path& file, const FloorplanImportOption
   }
   if (meshes.empty() && !lw.empty()) hmin = hmax = 0.0;
   if ((meshes.empty() && lw.empty()) || !std::isfinite(hmin))
-    throw Error(file.string() + ": the floor plan has no geometry");
+    throw Error(file.string() + (layers.empty() ? ": the floor plan has no geometry"
+                                                : ": the layers chosen hold no lines the import reads"));
 
   const double height_m = (hmax - hmin) * unit;
   // A model with real height (walls) has a ceiling; a drawing is flat.
@@ -284,8 +366,11 @@ void import_model(const std::filesystem::path& file, const FloorplanImportOption
   t.rotation_deg = o.rotation_deg;
   t.origin = o.origin;
   l.transform = t;
-  l.units = o.units;
+  l.units = units;
   l.up = z_up ? "z" : "y";
+  if (dxf) l.layers = std::vector<std::string>(layers.begin(), layers.end());
+  for (auto& n : unit_notes) l.notes.push_back(std::move(n));
+  for (auto& n : layer_notes) l.notes.push_back(std::move(n));
   for (auto& line : chain_segments(segs, 1e-6 * std::max(1.0, 1.0 / unit))) {
     for (auto& p : line) p = t.apply(p);
     l.outlines.push_back(std::move(line));
@@ -299,3 +384,35 @@ void import_model(const std::filesystem::path& file, const FloorplanImportOption
 }
 
 }  // namespace waymark::io::detail
+
+namespace waymark::io {
+
+std::map<std::string, int> dxf_layer_counts(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw Error(file.string() + ": cannot open the DXF");
+  std::map<std::string, int> counts;
+  std::string code, value;
+  bool entities = false, in_entity = false;
+  auto trim = [](std::string& s) {
+    s.erase(0, s.find_first_not_of(" \t\r"));
+    s.erase(s.find_last_not_of(" \t\r") + 1);
+  };
+  while (std::getline(in, code) && std::getline(in, value)) {
+    trim(code);
+    trim(value);
+    if (code == "0") {
+      if (value == "ENDSEC") entities = false;
+      // Sub-entities (VERTEX, SEQEND, ATTRIB) belong to their parent.
+      in_entity = entities && value != "VERTEX" && value != "SEQEND" && value != "ATTRIB";
+      continue;
+    }
+    if (code == "2" && value == "ENTITIES") entities = true;
+    if (in_entity && code == "8") {
+      ++counts[value];
+      in_entity = false;
+    }
+  }
+  return counts;
+}
+
+}  // namespace waymark::io

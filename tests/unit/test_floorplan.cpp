@@ -9,6 +9,7 @@
 
 #include "core/base/error.hpp"
 #include "core/base/progress.hpp"
+#include "core/io/export_plan.hpp"
 #include "core/io/floorplan_import.hpp"
 #include "core/project/project_file.hpp"
 #include "core/scene/input.hpp"
@@ -343,4 +344,70 @@ TEST(Floorplan, DxfLwpolylinesComeThrough) {
   bool noted = false;
   for (const auto& n : lw.notes) noted |= n.find("arc segment") != std::string::npos;
   EXPECT_TRUE(noted);
+}
+
+// Issue 17: a DXF says its units in $INSUNITS; the import follows it, warns where it is missing, and keeps
+// the user's choice where they gave one.
+TEST(Floorplan, DxfUnitsFromTheHeader) {
+  auto dxf = [](const std::string& header) {
+    std::string s = header.empty() ? "" : "0\nSECTION\n2\nHEADER\n" + header + "0\nENDSEC\n";
+    s += "0\nSECTION\n2\nENTITIES\n" + dxf_line(0, 0, 15000, 0) + dxf_line(15000, 0, 15000, 10000) +
+         "0\nENDSEC\n0\nEOF\n";
+    return s;
+  };
+  const auto mm = scratch("insunits-mm.dxf");
+  write(mm, dxf("9\n$INSUNITS\n70\n4\n"));
+  auto l = io::import_floorplan(mm, {});
+  EXPECT_EQ(l.units, "mm");
+  EXPECT_NEAR(bbox(l)[2], 15.0, 1e-9) << "15,000 mm is 15 m, not a 15 km hall";
+  EXPECT_TRUE(l.notes.empty() || l.notes[0].find("INSUNITS") == std::string::npos);
+  const auto bare = scratch("insunits-none.dxf");
+  write(bare, dxf(""));
+  l = io::import_floorplan(bare, {});
+  EXPECT_EQ(l.units, "m");
+  ASSERT_FALSE(l.notes.empty());
+  EXPECT_NE(l.notes[0].find("no $INSUNITS"), std::string::npos) << l.notes[0];
+  io::FloorplanImportOptions o;
+  o.units = "cm";
+  l = io::import_floorplan(mm, o);
+  EXPECT_NEAR(bbox(l)[2], 150.0, 1e-9);
+  EXPECT_NE(l.notes[0].find("its header says mm"), std::string::npos) << l.notes[0];
+}
+
+// Issue 17: the layers to read are chosen; a Waymark drawing comes back as its floor plan, not its routes.
+TEST(Floorplan, DxfLayersAreChosen) {
+  const auto f = scratch("layers.dxf");
+  auto on = [](const std::string& layer, double x0, double y0, double x1, double y1) {
+    std::string s = dxf_line(x0, y0, x1, y1);
+    return s.replace(s.find("WALLS"), 5, layer);
+  };
+  write(f, "0\nSECTION\n2\nENTITIES\n" + on("WALLS", 0, 0, 10, 0) + on("WALLS", 10, 0, 10, 5) +
+               on("Racks", 2, 2, 4, 2) + on("TEXT", 50, 50, 60, 60) + "0\nENDSEC\n0\nEOF\n");
+  const auto counts = io::dxf_layer_counts(f);
+  EXPECT_EQ(counts, (std::map<std::string, int>{{"Racks", 1}, {"TEXT", 1}, {"WALLS", 2}}));
+  io::FloorplanImportOptions o;
+  o.layers = {"walls", "RACKS"};
+  auto l = io::import_floorplan(f, o);
+  EXPECT_NEAR(bbox(l)[2], 10.0, 1e-9) << "the TEXT layer's line at x 60 is left out";
+  EXPECT_EQ(l.layers, (std::vector<std::string>{"RACKS", "WALLS"}));
+  o.layers = {"DOORS"};
+  try {
+    io::import_floorplan(f, o);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no layer \"DOORS\" in the DXF; its layers: Racks (1), TEXT (1), WALLS (2)"),
+              std::string::npos)
+        << e.what();
+  }
+  // A plan exported by Waymark: its FLOORPLAN layer, not ROUTES, ZONES or MARKERS.
+  auto p = project::load_project(fs::path(WAYMARK_SOURCE_DIR) / "projects/t5-pick-place-range.json").project;
+  const auto out = scratch("waymark.dxf");
+  io::export_plan(p, io::ExportFormat::dxf, out, {});
+  l = io::import_floorplan(out, {});
+  EXPECT_EQ(l.layers, std::vector<std::string>{"FLOORPLAN"});
+  const auto b = bbox(l);
+  EXPECT_NEAR(b[0], p.bounds[0], 1e-6);
+  EXPECT_NEAR(b[2], p.bounds[2], 1e-6);
+  // Only the hall's outline: no route polyline came back as a wall.
+  EXPECT_EQ(l.outlines.size(), 1u);
 }

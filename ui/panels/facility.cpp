@@ -3,6 +3,7 @@
 // dialog polls their futures without waiting, and a failed import leaves the project as it was.
 #include <imgui.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -44,7 +45,14 @@ struct ExportDialog::Running {
 namespace waymark::panels {
 namespace {
 
-constexpr std::array<const char*, 4> unit_names = {"mm", "cm", "m", "inch"};
+constexpr std::array<const char*, 5> unit_names = {"auto", "mm", "cm", "m", "inch"};
+
+bool is_dxf(const std::string& path) {
+  std::string e = std::filesystem::path(path).extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return e == ".dxf";
+}
+
 // The dialog's formats: io's, then the configuration export.
 struct DialogFormat {
   const char* name;
@@ -64,6 +72,33 @@ constexpr std::array<const char*, 2> papers = {"A4", "A3"};
 template <class T>
 bool ready(const std::future<T>& f) {
   return f.valid() && f.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+}
+
+// The DXF's layer list, scanned in the background whenever the path changes; all layers on, except that
+// of a Waymark drawing only FLOORPLAN is (its routes and markers are no walls).
+void follow_layers(editor::FloorplanDialog& d) {
+  const std::string path = d.path;
+  if (path != d.layers_of) {
+    d.layers_of = path;
+    d.layer_counts.clear();
+    d.layer_on.clear();
+    d.layer_scan.reset();
+    std::error_code ec;
+    if (is_dxf(path) && std::filesystem::is_regular_file(path, ec))
+      d.layer_scan = std::make_shared<std::future<std::map<std::string, int>>>(
+          std::async(std::launch::async, [path] { return io::dxf_layer_counts(path); }));
+  }
+  if (d.layer_scan && ready(*d.layer_scan)) {
+    try {
+      d.layer_counts = d.layer_scan->get();
+    } catch (const std::exception& e) {
+      d.error = e.what();
+    }
+    d.layer_scan.reset();
+    const bool waymark = d.layer_counts.count("FLOORPLAN") && d.layer_counts.count("ROUTES") &&
+                         d.layer_counts.count("MARKERS");
+    for (const auto& [name, count] : d.layer_counts) d.layer_on[name] = !waymark || name == "FLOORPLAN";
+  }
 }
 
 // Imports the user walked away from (cancelled, dialog closed) finish here: a std::async future blocks in
@@ -141,6 +176,13 @@ void start_floorplan_import(editor::EditorState& s) {
   o.rotation_deg = d.rotation_deg;
   o.opacity = d.opacity;
   if (d.own_cut) o.cut_height = d.cut_height;
+  if (is_dxf(d.path) && !d.layer_on.empty()) {
+    bool all = true;
+    for (const auto& [name, on] : d.layer_on) all = all && on;
+    if (!all)
+      for (const auto& [name, on] : d.layer_on)
+        if (on) o.layers.push_back(name);
+  }
   if (is_raster(d.path)) {
     o.pixels = Eigen::Vector4d(d.pixels[0], d.pixels[1], d.pixels[2], d.pixels[3]);
     o.distance_m = d.distance_m;
@@ -199,9 +241,22 @@ void draw_floorplan_import(editor::EditorState& s) {
       "STL, PLY and the other formats assimp reads; PNG or JPG placed by two pixels;\n"
       "a ROS map (its map_server .yaml), placed by its resolution and origin.");
   const bool raster = is_raster(d.path);
+  follow_layers(d);
   if (!raster) {
     int u = d.units;
     if (ImGui::Combo("Units", &u, unit_names.data(), static_cast<int>(unit_names.size()))) d.units = u;
+    if (d.units == 0) ImGui::TextDisabled("auto: a DXF's $INSUNITS (metres when it has none), metres otherwise");
+    if (d.layer_scan) ImGui::TextDisabled("reading the DXF's layers...");
+    if (!d.layer_counts.empty()) {
+      ImGui::TextUnformatted("Layers to read:");
+      ImGui::BeginChild("layers", ImVec2(360 * ui, std::min(160.0f, 24.0f * d.layer_counts.size() + 8) * ui), true);
+      for (const auto& [name, count] : d.layer_counts) {
+        const std::string label = name + "  (" + std::to_string(count) + (count == 1 ? " entity)" : " entities)");
+        bool on = d.layer_on[name];
+        if (ImGui::Checkbox(label.c_str(), &on)) d.layer_on[name] = on;
+      }
+      ImGui::EndChild();
+    }
     ImGui::Checkbox("Cut 3-D walls at", &d.own_cut);
     ImGui::SameLine();
     ImGui::BeginDisabled(!d.own_cut);
@@ -236,7 +291,9 @@ void draw_floorplan_import(editor::EditorState& s) {
       d.error = "cancelled";
     }
   } else {
-    ImGui::BeginDisabled(d.path[0] == 0);
+    bool any_layer = d.layer_on.empty();
+    for (const auto& [name, on] : d.layer_on) any_layer = any_layer || on;
+    ImGui::BeginDisabled(d.path[0] == 0 || !any_layer);
     if (ImGui::Button("Import")) start_floorplan_import(s);
     ImGui::EndDisabled();
   }

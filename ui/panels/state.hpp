@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <functional>
 #include <future>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -43,8 +44,14 @@ struct FileBrowser {
 struct FloorplanDialog {
   bool open = false;
   char path[1024] = {};
-  int units = 2;  // index into {"mm", "cm", "m", "inch"}
+  int units = 0;  // index into {"auto", "mm", "cm", "m", "inch"}; auto: a DXF's $INSUNITS, else m
   double origin[2] = {0, 0}, rotation_deg = 0, opacity = 0.5;
+  // DXF: its layers with their entity counts (scanned in the background when the path changes), and which
+  // of them the import reads.
+  std::string layers_of;
+  std::shared_ptr<std::future<std::map<std::string, int>>> layer_scan;
+  std::map<std::string, int> layer_counts;
+  std::map<std::string, bool> layer_on;
   bool own_cut = false;
   double cut_height = 1.2;
   double pixels[4] = {0, 0, 100, 0}, distance_m = 10.0;  // raster plans: two pixels and their distance
