@@ -1,0 +1,227 @@
+// Every installation format read back by an independent reader from Debian's packages, as a CAD user,
+// a printer or a spreadsheet would (issue 17): ezdxf for DXF (python3-ezdxf), qpdf and poppler for PDF,
+// librsvg for SVG, Python's csv for the list. A test whose reader is missing is skipped with its package
+// named; `packaging/setup.sh test` installs them all.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include "cli/cli_run.hpp"
+#include "core/io/installation_list.hpp"
+#include "core/io/marker_codes.hpp"
+#include "core/project/project_file.hpp"
+
+using namespace waymark;
+using test_cli::example;
+using test_cli::run_waymark;
+using test_cli::scratch;
+using test_cli::slurp;
+
+namespace {
+
+bool have(const std::string& tool) { return std::system(("command -v " + tool + " >/dev/null 2>&1").c_str()) == 0; }
+
+// stdout of a shell command and its exit status.
+std::pair<int, std::string> shell(const std::string& cmd) {
+  const auto out = scratch("shell.out");
+  const int st = std::system((cmd + " >" + out.string() + " 2>&1").c_str());
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, slurp(out)};
+}
+
+const std::string python = "/usr/bin/python3";
+
+io::InstallationList list_of(const project::Project& p) {
+  io::InstallationOptions o;
+  o.family = io::default_marker_family(p);
+  return io::installation_list(p, o);
+}
+
+}  // namespace
+
+TEST(ExportReaders, DxfThroughEzdxf) {
+  if (shell(python + " -c 'import ezdxf'").first != 0) GTEST_SKIP() << "python3-ezdxf is not installed";
+  auto p = project::load_project(example("warehouse-60x40.json")).project;
+  const auto list = list_of(p);
+  for (const std::string units : {"m", "mm"}) {
+    const auto dxf = scratch("plan-" + units + ".dxf");
+    ASSERT_EQ(run_waymark("export " + example("warehouse-60x40.json") + " --format dxf --units " + units + " -o " +
+                          dxf.string())
+                  .rc,
+              0);
+    const auto [rc, out] = shell(python + " " + WAYMARK_SOURCE_DIR + "/tests/readers/check_dxf.py " + dxf.string());
+    ASSERT_EQ(rc, 0) << out;
+    const double k = units == "mm" ? 1000.0 : 1.0;
+    std::istringstream in(out);
+    std::map<int, std::vector<std::string>> markers;
+    double ext[4] = {}, view[3] = {};
+    for (std::string line; std::getline(in, line);) {
+      std::istringstream f(line);
+      std::string key;
+      f >> key;
+      if (key == "errors") {
+        int n = -1;
+        f >> n;
+        EXPECT_EQ(n, 0) << "ezdxf's audit";
+      } else if (key == "insunits") {
+        int u = 0;
+        f >> u;
+        EXPECT_EQ(u, units == "mm" ? 4 : 6);
+      } else if (key == "extmin") {
+        f >> ext[0] >> ext[1];
+      } else if (key == "extmax") {
+        f >> ext[2] >> ext[3];
+      } else if (key == "view") {
+        f >> view[0] >> view[1] >> view[2];
+      } else if (key == "block") {
+        std::string b;
+        f >> b;
+        EXPECT_EQ(b, "True");
+      } else if (key == "marker") {
+        std::vector<std::string> v;
+        std::istringstream fields(line.substr(line.find('\t') + 1));
+        for (std::string w; std::getline(fields, w, '\t');) v.push_back(w);
+        ASSERT_EQ(v.size(), 10u) << line;
+        markers[std::stoi(v[0])] = v;
+      }
+    }
+    // The extents hold the hall and the view looks at it, whole.
+    EXPECT_LE(ext[0], k * p.bounds[0] + 1e-6);
+    EXPECT_GE(ext[2], k * p.bounds[2] - 1e-6);
+    EXPECT_NEAR(view[0], 0.5 * (ext[0] + ext[2]), 1e-6);
+    EXPECT_NEAR(view[1], 0.5 * (ext[1] + ext[3]), 1e-6);
+    EXPECT_GE(view[2], ext[3] - ext[1]);
+    ASSERT_EQ(markers.size(), list.rows.size());
+    for (const auto& r : list.rows) {
+      const auto& m = markers.at(r.number);
+      EXPECT_EQ(m[1], std::to_string(r.code));
+      EXPECT_EQ(m[2], r.id);
+      EXPECT_NEAR(std::stod(m[3]), k * r.x, 1e-6 * k);
+      EXPECT_NEAR(std::stod(m[4]), k * r.y, 1e-6 * k);
+      EXPECT_EQ(m[9], list.family);
+    }
+  }
+}
+
+TEST(ExportReaders, PdfThroughQpdfAndPoppler) {
+  if (!have("qpdf") || !have("pdftotext")) GTEST_SKIP() << "qpdf or poppler-utils is not installed";
+  const auto p = project::load_project(example("t5-pick-place-range.json")).project;
+  const auto list = list_of(p);
+  const auto pdf = scratch("plan.pdf");
+  ASSERT_EQ(run_waymark("export " + example("t5-pick-place-range.json") + " --format pdf --revision B --author 'J. Ng' -o " +
+                        pdf.string())
+                .rc,
+            0);
+  const auto [qrc, qout] = shell("qpdf --check " + pdf.string());
+  EXPECT_EQ(qrc, 0) << qout;
+  EXPECT_NE(qout.find("No syntax or stream encoding errors"), std::string::npos) << qout;
+  const auto [rc, text] = shell("pdftotext -layout " + pdf.string() + " -");
+  ASSERT_EQ(rc, 0);
+  for (const auto& r : list.rows)
+    EXPECT_NE(text.find(std::to_string(r.number) + " #" + std::to_string(r.code)), std::string::npos) << r.number;
+  for (const char* s : {"Legend", "x (m)", "y (m)", "Revision B", "Drawn by J. Ng", "Sheet 1 of 1", "deposit zone"})
+    EXPECT_NE(text.find(s), std::string::npos) << s << "\n" << text;
+  // At 1:50 the hall is tiled: every sheet numbered, and the marker labels all come through somewhere.
+  const auto tiled = scratch("tiled.pdf");
+  ASSERT_EQ(run_waymark("export " + example("t5-pick-place-range.json") + " --format pdf --scale 50 -o " +
+                        tiled.string())
+                .rc,
+            0);
+  const auto [prc, info] = shell("pdfinfo " + tiled.string());
+  const auto at = info.find("Pages:");
+  ASSERT_NE(at, std::string::npos);
+  const int pages = std::stoi(info.substr(at + 6));
+  EXPECT_GE(pages, 3);
+  const auto [trc, all] = shell("pdftotext -layout " + tiled.string() + " -");
+  for (int i = 1; i <= pages; ++i)
+    EXPECT_NE(all.find("Sheet " + std::to_string(i) + " of " + std::to_string(pages)), std::string::npos) << i;
+  for (const auto& r : list.rows)
+    EXPECT_NE(all.find(std::to_string(r.number) + " #" + std::to_string(r.code)), std::string::npos) << r.number;
+}
+
+TEST(ExportReaders, SvgThroughLibrsvg) {
+  if (!have("rsvg-convert")) GTEST_SKIP() << "librsvg2-bin is not installed";
+  const auto svg = scratch("plan.svg"), png = scratch("plan.png");
+  ASSERT_EQ(run_waymark("export " + example("t1-figure-eight-range.json") + " --format svg -o " + svg.string()).rc, 0);
+  const auto [rc, out] = shell("rsvg-convert " + svg.string() + " -o " + png.string());
+  EXPECT_EQ(rc, 0) << out;
+  EXPECT_GT(slurp(png).size(), 10000u);
+}
+
+TEST(ExportReaders, CsvThroughPython) {
+  if (!have(python)) GTEST_SKIP() << "python3 is not installed";
+  const auto p = project::load_project(example("t2-square-range.json")).project;
+  const auto list = list_of(p);
+  for (const std::string flags : {"", "--excel", "--decimal-comma"}) {
+    const auto csv = scratch("list.csv");
+    ASSERT_EQ(run_waymark("export " + example("t2-square-range.json") + " --format csv " + flags + " -o " + csv.string())
+                  .rc,
+              0);
+    // What a spreadsheet user's script does: utf-8-sig drops Excel's byte order mark; '#' lines are notes.
+    const std::string script =
+        "import csv,sys\n"
+        "d = ';' if sys.argv[2] == '--decimal-comma' else ','\n"
+        "rows = [r for r in csv.reader(open(sys.argv[1], encoding='utf-8-sig', newline=''), delimiter=d) "
+        "if r and not r[0].startswith('#')]\n"
+        "h = rows[0]\n"
+        "for r in rows[1:]:\n"
+        "    print(r[h.index('number')], r[h.index('code')], r[h.index('x_m')].replace(',', '.'), "
+        "r[h.index('y_m')].replace(',', '.'))\n";
+    const auto py = scratch("read.py");
+    std::ofstream(py) << script;
+    const auto [rc, out] = shell(python + " " + py.string() + " " + csv.string() + " '" + flags + "'");
+    ASSERT_EQ(rc, 0) << out;
+    std::istringstream in(out);
+    for (const auto& r : list.rows) {
+      int number = 0, code = 0;
+      double x = 0, y = 0;
+      ASSERT_TRUE(in >> number >> code >> x >> y) << flags << "\n" << out;
+      EXPECT_EQ(number, r.number);
+      EXPECT_EQ(code, r.code);
+      EXPECT_NEAR(x, r.x, 5e-4);
+      EXPECT_NEAR(y, r.y, 5e-4);
+    }
+    if (flags.empty()) EXPECT_NE(slurp(csv).substr(0, 3), "\xEF\xBB\xBF");
+    else EXPECT_EQ(slurp(csv).substr(0, 3), "\xEF\xBB\xBF");
+  }
+}
+
+// The as-built check's exit statuses, one per identity problem (asbuilt --help states them).
+TEST(ExportReaders, AsBuiltExitStatusesNameTheProblem) {
+  const auto p = project::load_project(example("t4-sweep-range-bearing.json")).project;
+  const auto list = list_of(p);
+  auto survey = [&](auto edit) {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& r : list.rows) rows.push_back({r.id, std::to_string(r.code), std::to_string(r.x), std::to_string(r.y)});
+    edit(rows);
+    std::string s = "marker_id,code,x_m,y_m\n";
+    for (const auto& r : rows) s += r[0] + "," + r[1] + "," + r[2] + "," + r[3] + "\n";
+    const auto f = scratch("survey.csv");
+    std::ofstream(f) << s;
+    return run_waymark("asbuilt " + example("t4-sweep-range-bearing.json") + " " + f.string());
+  };
+  EXPECT_EQ(survey([](auto&) {}).rc, 0);
+  const auto swapped = survey([](auto& rows) { std::swap(rows[0][1], rows[1][1]); });
+  EXPECT_EQ(swapped.rc, 6) << swapped.out;
+  EXPECT_NE(swapped.out.find("SWAPPED with " + list.rows[1].id), std::string::npos) << swapped.out;
+  const auto dup = survey([](auto& rows) { rows.push_back({"", rows[0][1], "1.0", "1.0"}); });
+  EXPECT_EQ(dup.rc, 7) << dup.out;
+  EXPECT_NE(dup.out.find("DUPLICATE"), std::string::npos) << dup.out;
+  EXPECT_NE(dup.out.find("STRAY"), std::string::npos) << dup.out;
+  // Marker 1 surveyed without its code, and a marker not in the plan that carries that code.
+  const auto planned_code = survey([](auto& rows) {
+    rows.push_back({"", rows[0][1], "2.0", "2.0"});
+    rows[0][1] = "";
+  });
+  EXPECT_EQ(planned_code.rc, 8) << planned_code.out;
+  EXPECT_NE(planned_code.out.find("STRAY at 2.000, 2.000 carries code " + std::to_string(list.rows[0].code) +
+                                  ", planned for " + list.rows[0].id),
+            std::string::npos)
+      << planned_code.out;
+  const auto stray = survey([](auto& rows) {
+    rows[0][0] = "X9";  // the crew wrote a wrong id on marker 1's row; its code finds it
+  });
+  EXPECT_EQ(stray.rc, 0) << stray.out;
+  EXPECT_NE(stray.out.find("found by its code"), std::string::npos) << stray.out;
+}
