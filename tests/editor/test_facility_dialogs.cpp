@@ -55,7 +55,7 @@ TEST(FacilityDialogs, FloorPlanImportRunsInTheBackgroundAndIsOneUndoStep) {
   const auto before = s.doc.project().floorplan;
   s.floorplan.open = true;
   std::snprintf(s.floorplan.path, sizeof s.floorplan.path, "%s", hall_dxf().c_str());
-  s.floorplan.units = 0;  // mm
+  s.floorplan.units = 1;  // mm
   panels::start_floorplan_import(s);
   frames_until(h, [&] { return !s.floorplan.running; });
   ASSERT_TRUE(s.floorplan.error.empty()) << s.floorplan.error;
@@ -69,6 +69,39 @@ TEST(FacilityDialogs, FloorPlanImportRunsInTheBackgroundAndIsOneUndoStep) {
   EXPECT_FALSE(s.floorplan.open) << "the dialog closes on success";
   s.doc.undo();
   EXPECT_EQ(s.doc.project().floorplan, before) << "one undo step takes it out again";
+}
+
+// Issue 17: the import dialog lists a DXF's layers with their entity counts; the import reads those ticked.
+TEST(FacilityDialogs, TheDxfLayersAreListedWithCountsAndChosen) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->open(t1);
+  h.frame();
+  auto& s = h.app->state();
+  const fs::path f = scratch("two-layers.dxf");
+  auto line = [](const char* layer, int x0, int y0, int x1, int y1) {
+    std::ostringstream o;
+    o << "0\nLINE\n8\n" << layer << "\n10\n" << x0 << "\n20\n" << y0 << "\n30\n0\n11\n" << x1 << "\n21\n" << y1
+      << "\n31\n0\n";
+    return o.str();
+  };
+  std::ofstream(f) << "0\nSECTION\n2\nHEADER\n9\n$INSUNITS\n70\n4\n0\nENDSEC\n0\nSECTION\n2\nENTITIES\n"
+                   << line("WALLS", 0, 0, 12000, 0) << line("WALLS", 12000, 0, 12000, 6000)
+                   << line("FURNITURE", 3000, 3000, 4000, 3000) << "0\nENDSEC\n0\nEOF\n";
+  s.floorplan.open = true;
+  std::snprintf(s.floorplan.path, sizeof s.floorplan.path, "%s", f.c_str());
+  frames_until(h, [&] { return !s.floorplan.layer_counts.empty(); });
+  EXPECT_EQ(s.floorplan.layer_counts, (std::map<std::string, int>{{"FURNITURE", 1}, {"WALLS", 2}}));
+  EXPECT_TRUE(s.floorplan.layer_on["FURNITURE"] && s.floorplan.layer_on["WALLS"]) << "all ticked at first";
+  s.floorplan.layer_on["FURNITURE"] = false;
+  panels::start_floorplan_import(s);
+  frames_until(h, [&] { return !s.floorplan.running; });
+  ASSERT_TRUE(s.floorplan.error.empty()) << s.floorplan.error;
+  const auto layer = io::parse_floorplan(s.doc.project().floorplan, "test");
+  EXPECT_EQ(layer.layers, std::vector<std::string>{"WALLS"});
+  EXPECT_EQ(layer.units, "mm") << "auto units follow $INSUNITS";
+  for (const auto& o : layer.outlines)
+    for (const auto& q : o) EXPECT_FALSE(std::abs(q.y() - 3.0) < 1e-9) << "the FURNITURE line at y 3 m is out";
 }
 
 TEST(FacilityDialogs, FailedImportLeavesTheProjectAsItWas) {
