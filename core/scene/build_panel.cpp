@@ -110,7 +110,7 @@ std::vector<Entry> entries(const SceneInput& in, const LayerSet& layers, const B
     if (!names.empty()) add("direction of travel", marker_symbol(MarkerShape::arrow, ink, none, 12.0f));
   }
   if (layers.has(LayerId::landmarks)) {
-    add("landmark (id)", marker_symbol(MarkerShape::triangle, landmark_color, none, 14.0f));
+    add("marker (number)", marker_symbol(MarkerShape::triangle, landmark_color, none, 14.0f));
     bool any_fixed = false;
     for (const auto& l : p.landmarks) any_fixed |= l.fixed;
     if (any_fixed) add("installed landmark", marker_symbol(MarkerShape::triangle, fixed_landmark_color, none, 14.0f));

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <unordered_map>
 
+#include "core/base/compare_text.hpp"
 #include "core/model/region.hpp"
 #include "core/scene/build_detail.hpp"
 #include "core/scene/geometry.hpp"
@@ -334,7 +335,7 @@ void build_failures(const Ctx& c, Layer& out) {
     put(out.items, m);
     const double d = ta.lin.d_max.empty() ? c.in.project->d_max : ta.lin.d_max[f];
     Text t = label(m.position,
-                   "fails at t " + std::to_string(f) + ": a " + format("%.2f", a[f]) + " > " + format("%.2f m", d),
+                   "fails at t " + std::to_string(f) + ": a " + base::compare_text(a[f], ">", d, "m"),
                    12.0f * c.px, failure_color, Anchor::bottom_left);
     t.offset = {10.0f * c.px, -8.0f * c.px};
     t.background = rgb(255, 255, 255, 210);

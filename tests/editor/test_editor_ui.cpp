@@ -6,6 +6,7 @@
 
 #include <set>
 
+#include "core/project/project_file.hpp"
 #include "tests/editor/ui_harness.hpp"
 #include "tests/support/new_aisle.hpp"
 #include "ui/document/edits.hpp"
@@ -412,6 +413,36 @@ TEST(EditorUi, FormationRobotDragKeepsDMinAndUpdatesPinf) {
   h.frame();
   EXPECT_EQ(s.results->revision, s.doc.revision());
   EXPECT_NE(s.results->formation->trace, trace0);
+}
+
+// Issue 21: the verdict panel is on screen whatever is selected, and its "show" button, pressed through
+// the event path, brings the canvas to where the guarantee first fails and selects that route.
+TEST(EditorUi, TheVerdictPanelShowsWhereTheGuaranteeFails) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  auto p = project::load_project(std::string(WAYMARK_SOURCE_DIR) + "/projects/t2-square-range.json").project;
+  p.landmarks.resize(2);
+  const auto file = std::filesystem::temp_directory_path() / ("verdict_" + std::to_string(::getpid()) + ".json");
+  project::save_project(p, file);
+  h.app->open(file);
+  h.frame();
+  auto& s = h.app->state();
+  ASSERT_TRUE(s.worker->wait_for(s.doc.revision(), jobs::Stage::done, 60.0));
+  h.frame();
+  h.frame();
+  ASSERT_TRUE(s.results && s.results->analysis);
+  const auto& ta = s.results->analysis->trajectories[0];
+  ASSERT_FALSE(ta.guarantee_holds());
+  ASSERT_FALSE(s.verdict_buttons.empty()) << "a failing route has its show button";
+  const auto b = s.verdict_buttons.front();  // the overall row's: the first failing route
+  const ImVec2 at{0.5f * (b[0] + b[2]), 0.5f * (b[1] + b[3])};
+  h.mouse(at, false);
+  h.mouse(at, true);
+  h.mouse(at, false);
+  const Eigen::Vector2d fail = ta.trajectory.x[ta.first_failure()].head<2>();
+  EXPECT_LT((s.canvas.view.centre - fail).norm(), 1e-9);
+  EXPECT_EQ(s.doc.selection.kind, editor::Selection::Kind::trajectory);
+  std::filesystem::remove(file);
 }
 
 }  // namespace

@@ -113,6 +113,11 @@ void Document::save() {
 }
 
 void Document::save_as(const std::filesystem::path& path) {
+  // A project still called "Untitled" takes its file's name, as the plans it prints carry the name.
+  if (project_.name.empty() || project_.name == "Untitled") {
+    const std::string stem = path.stem().string();
+    edit("Name the project", [&](project::Project& p) { p.name = stem; });
+  }
   project::save_project(project_, path);
   path_ = path;
   saved_state_ = state_;

@@ -404,6 +404,9 @@ void EditorApp::frame(double now_s) {
 
   place(W - layout_.panel_w, top, layout_.panel_w, mid_h + layout_.plots_h);
   if (ImGui::Begin("Inspector", nullptr, fixed)) {
+    ImGui::TextUnformatted("Verdict");
+    ImGui::Separator();
+    panels::draw_verdict(s);
     if (ImGui::CollapsingHeader("Selection", ImGuiTreeNodeFlags_DefaultOpen)) panels::draw_inspector(s);
     if (ImGui::CollapsingHeader("Auto-place and optimize", ImGuiTreeNodeFlags_DefaultOpen)) panels::draw_auto_place(s);
     if (ImGui::CollapsingHeader("Robot profile and guarantee")) panels::draw_robot_profile(s);

@@ -1,8 +1,10 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
+#include "core/base/compare_text.hpp"
 #include "ui/document/edits.hpp"
 #include "ui/panels/panels.hpp"
 
@@ -60,13 +62,16 @@ void trajectory(editor::EditorState& s, int ti, int wi) {
     ImGui::Text("T = %d steps, t_max = %d", a.trajectory.T(), a.apriori.t_max);
     ImGui::TextColored(a.guarantee_holds() ? ImVec4(0.1f, 0.6f, 0.2f, 1) : ImVec4(0.85f, 0.1f, 0.1f, 1), "%s",
                        a.guarantee_holds() ? "guarantee holds" : "guarantee fails");
-    ImGui::Text("worst a_t / d_max = %.2f at t = %d", a.worst_ratio, a.worst_t);
+    ImGui::Text("worst a_t / d_max = %s at t = %d", base::compare_text(a.worst_ratio, a.worst_ratio > 1.0 ? ">" : "<=", 1.0).c_str(), a.worst_t);
   }
 }
 
 void landmark(editor::EditorState& s, int li) {
   const auto& l = s.doc.project().landmarks[li];
-  ImGui::Text("Landmark %s", l.id.c_str());
+  if (l.number > 0)
+    ImGui::Text("Marker %d (landmark %s)", l.number, l.id.c_str());
+  else
+    ImGui::Text("Landmark %s", l.id.c_str());
   double xy[2] = {l.x, l.y};
   if (ImGui::InputScalarN("x, y m", ImGuiDataType_Double, xy, 2, nullptr, nullptr, "%.3f"))
     commit(s, "Move landmark", [&](project::Project& p) { editor::move_landmark(p, li, {xy[0], xy[1]}); });
@@ -196,7 +201,21 @@ void draw_inspector(editor::EditorState& s) {
       break;
     case K::robot: robot(s, sel.index); break;
     case K::none: {
-      ImGui::Text("%s", p.name.c_str());
+      std::string name = p.name;
+      if (input_text("Project", name)) commit(s, "Rename project", [&](project::Project& q) { q.name = name; });
+      if (ImGui::CollapsingHeader("Title block of the plans")) {
+        auto field = [&](const char* label, const std::string& value, std::string project::SheetInfo::*member) {
+          std::string v = value;
+          if (input_text(label, v)) commit(s, "Title block", [&](project::Project& q) { q.sheet.*member = v; });
+        };
+        field("Author", p.sheet.author, &project::SheetInfo::author);
+        field("Revision", p.sheet.revision, &project::SheetInfo::revision);
+        field("Date", p.sheet.date, &project::SheetInfo::date);
+        if (p.sheet.date.empty()) ImGui::TextDisabled("no date: the day of the export");
+        double north = p.sheet.north_deg;
+        if (ImGui::InputDouble("North, deg", &north, 1.0, 15.0, "%.1f") && std::isfinite(north))
+          commit(s, "North", [&](project::Project& q) { q.sheet.north_deg = north; });
+      }
       ImGui::Text("%zu trajectories, %zu landmarks, %zu regions", p.trajectories.size(), p.landmarks.size(),
                   p.regions.size());
       if (s.results && s.results->analysis) {

@@ -6,6 +6,7 @@ namespace waymark::panels {
 
 void draw_tools(editor::EditorState& s);          // tool buttons, snapping, layers
 void draw_inspector(editor::EditorState& s);      // the selected item
+void draw_verdict(editor::EditorState& s);        // pass or fail, per route and overall, always visible
 void draw_robot_profile(editor::EditorState& s);  // the robot profile and the guarantee, with validation
 void draw_auto_place(editor::EditorState& s);     // auto-place with progress and cancel; formation optimizer
 void draw_plots(editor::EditorState& s);          // a_t vs d_max, p_MC over episodes, trace(P_k) vs trace(P_inf)

@@ -1,6 +1,7 @@
 #pragma once
 // Everything the editor's panels share, as one plain struct (Dear ImGui's style: data in structs,
 // behaviour in free functions). Only the UI thread touches it; the worker is reached through its API.
+#include <array>
 #include <filesystem>
 #include <functional>
 #include <future>
@@ -113,6 +114,8 @@ struct EditorState {
   float ui_scale = 1.0f;
   // Hover-to-locate: the plot sets it each frame, the canvas shows it.
   std::optional<Eigen::Vector2d> locate;
+  // The verdict panel's "show" buttons of the last frame (screen rectangles), so UI tests can press them.
+  std::vector<std::array<float, 4>> verdict_buttons;
   // Robot profile panel: the last rejected value's reason.
   std::string profile_error;
   int plot_trajectory = 0;

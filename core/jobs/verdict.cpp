@@ -1,0 +1,131 @@
+#include "core/jobs/verdict.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/base/compare_text.hpp"
+
+namespace waymark::jobs {
+namespace {
+
+std::string fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+std::string interval(const montecarlo::Interval& i, const char* f) {
+  return "[" + fmt(f, i.lo) + ", " + fmt(f, i.hi) + "]";
+}
+
+Tone tone(montecarlo::Verdict v) {
+  switch (v) {
+    case montecarlo::Verdict::meets: return Tone::good;
+    case montecarlo::Verdict::fails: return Tone::bad;
+    case montecarlo::Verdict::undecided: return Tone::open;
+  }
+  return Tone::unknown;
+}
+
+const char* word(montecarlo::Verdict v) {
+  return v == montecarlo::Verdict::meets ? "meets" : v == montecarlo::Verdict::fails ? "FAILS" : "undecided";
+}
+
+std::string numbers(double p_mc, const montecarlo::Interval& i, double p_run, const montecarlo::Interval& ri) {
+  return "p_MC " + fmt("%.4f", p_mc) + " " + interval(i, "%.4f") + ", p_run " + fmt("%.3f", p_run) + " " +
+         interval(ri, "%.3f");
+}
+
+}  // namespace
+
+std::vector<VerdictRow> verdict_rows(const project::Project& p, const estimation::ProjectAnalysis* analysis,
+                                     const montecarlo::Result* mc) {
+  std::vector<VerdictRow> rows;
+  const size_t n = analysis ? analysis->trajectories.size() : p.trajectories.size();
+  const bool run_decides = mc && mc->guarantee == montecarlo::Guarantee::run;
+  for (size_t i = 0; i < n; ++i) {
+    VerdictRow r;
+    r.trajectory = static_cast<int>(i);
+    r.scope = i < p.trajectories.size() && !p.trajectories[i].name.empty() ? p.trajectories[i].name
+                                                                           : "route " + std::to_string(i + 1);
+    if (analysis) {
+      const auto& ta = analysis->trajectories[i];
+      if (ta.guarantee_holds()) {
+        r.apriori_tone = Tone::good;
+        const int w = ta.worst_t;
+        const double d = ta.lin.d_max.empty() ? p.d_max : ta.lin.d_max[w];
+        r.apriori = "holds (closest at t " + std::to_string(w) + ": a " + base::compare_text(ta.apriori.a[w], "<=", d, "m") + ")";
+      } else {
+        const int f = ta.first_failure();
+        const double a = ta.apriori.a[f];
+        const double d = ta.lin.d_max.empty() ? p.d_max : ta.lin.d_max[f];
+        r.apriori_tone = Tone::bad;
+        r.fails_t = f;
+        r.fails_at = Eigen::Vector2d(ta.trajectory.x[f].head<2>());
+        r.apriori = "FAILS at t " + std::to_string(f) + " (x " + fmt("%.2f", r.fails_at->x()) + ", y " +
+                    fmt("%.2f", r.fails_at->y()) + "): a " + base::compare_text(a, ">", d, "m");
+      }
+    }
+    if (mc && i < mc->trajectories.size()) {
+      const auto& t = mc->trajectories[i];
+      const montecarlo::Verdict v = run_decides ? t.run_verdict : t.verdict;
+      r.montecarlo_tone = tone(v);
+      r.montecarlo = std::string(word(v)) + " p_min " + fmt("%.4g", mc->p_min) + (run_decides ? " (whole runs)" : "") +
+                     ": " + numbers(t.p_mc, t.interval, t.p_run, t.p_run_interval);
+      // Disagreement: the a-priori check is the linearized model's; Monte Carlo runs the real loop.
+      const bool apriori_ok = r.apriori_tone == Tone::good, apriori_bad = r.apriori_tone == Tone::bad;
+      if (apriori_bad && v == montecarlo::Verdict::meets) {
+        r.why = "the linearization is pessimistic here: the ellipse leaves d_max at t " + std::to_string(r.fails_t) +
+                ", but the simulated robot stays inside; look at t " + std::to_string(r.fails_t) + " before relying on it";
+        r.look_at = r.fails_at;
+      } else if (apriori_ok && v == montecarlo::Verdict::fails) {
+        r.why = "the linearization is optimistic here: the real loop leaves d_max more often than the ellipse says; "
+                "look at t " + std::to_string(t.worst.t_begin) + "-" + std::to_string(t.worst.t_end) + " (" +
+                fmt("%.1f", 100.0 * t.worst.peak_miss) + "% of episodes outside at t " +
+                std::to_string(t.worst.peak_t) + ")";
+        r.look_at = t.worst.from;
+      }
+    }
+    rows.push_back(std::move(r));
+  }
+  // Overall: every route must hold; the Monte Carlo verdict is per route too, so an overall interval that
+  // contains p_min can sit beside a failing verdict: the line says which route decides.
+  VerdictRow all;
+  all.scope = "overall";
+  if (analysis) {
+    int ok = 0;
+    for (const auto& ta : analysis->trajectories) ok += ta.guarantee_holds();
+    all.apriori_tone = ok == static_cast<int>(n) ? Tone::good : Tone::bad;
+    all.apriori = (ok == static_cast<int>(n) ? "holds on all " : "FAILS: holds on ") + std::to_string(ok) + " of " +
+                  std::to_string(n) + " routes";
+    for (const auto& r : rows)
+      if (r.fails_at && !all.fails_at) all.fails_at = r.fails_at, all.fails_t = r.fails_t, all.trajectory = r.trajectory;
+  }
+  if (mc) {
+    const montecarlo::Verdict v = mc->decisive();
+    all.montecarlo_tone = tone(v);
+    all.montecarlo = std::string(word(v)) + " p_min " + fmt("%.4g", mc->p_min) + (run_decides ? " (whole runs)" : "") +
+                     ": " + numbers(mc->p_mc, mc->interval, mc->p_run, mc->p_run_interval) + ", " +
+                     std::to_string(mc->episodes_done) + " episodes" + (mc->complete() ? "" : " so far");
+    const montecarlo::Interval& overall = run_decides ? mc->p_run_interval : mc->interval;
+    if (v == montecarlo::Verdict::fails && overall.hi >= mc->p_min) {
+      for (size_t i = 0; i < mc->trajectories.size() && all.why.empty(); ++i) {
+        const auto& t = mc->trajectories[i];
+        if ((run_decides ? t.run_verdict : t.verdict) != montecarlo::Verdict::fails) continue;
+        const auto& ti = run_decides ? t.p_run_interval : t.interval;
+        all.why = "the verdict is per route: " + rows[i].scope + " fails (" + (run_decides ? "p_run " : "p_MC ") +
+                  interval(ti, "%.4f") + " < " + fmt("%.4g", mc->p_min) + ") though the routes together reach it";
+        all.look_at = t.worst.from;
+      }
+    } else if (all.apriori_tone == Tone::bad && v == montecarlo::Verdict::meets) {
+      all.why = "Monte Carlo meets p_min where the a-priori check fails: the linearization is pessimistic on the "
+                "failing routes; the a-priori guarantee is the one the plan promises";
+    } else if (all.apriori_tone == Tone::good && v == montecarlo::Verdict::fails) {
+      all.why = "the a-priori check holds but the real loop fails: the linearization is optimistic; see the routes";
+    }
+  }
+  rows.insert(rows.begin(), std::move(all));
+  return rows;
+}
+
+}  // namespace waymark::jobs

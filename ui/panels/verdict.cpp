@@ -1,0 +1,82 @@
+// The verdict panel: always on screen above the inspector, per route and overall (jobs::verdict_rows), in
+// colour; a failing place is a button that brings the canvas to it.
+#include <imgui.h>
+
+#include "core/jobs/verdict.hpp"
+#include "ui/panels/panels.hpp"
+
+namespace waymark::panels {
+namespace {
+
+ImVec4 colour(jobs::Tone t, bool stale) {
+  if (stale) return {0.5f, 0.5f, 0.5f, 1};
+  switch (t) {
+    case jobs::Tone::good: return {0.1f, 0.55f, 0.2f, 1};
+    case jobs::Tone::bad: return {0.85f, 0.15f, 0.1f, 1};
+    case jobs::Tone::open: return {0.8f, 0.5f, 0.0f, 1};
+    case jobs::Tone::unknown: break;
+  }
+  return {0.45f, 0.45f, 0.45f, 1};
+}
+
+void go_to(editor::EditorState& s, const Eigen::Vector2d& at, int trajectory) {
+  s.canvas.view.centre = at;
+  s.locate = at;
+  if (trajectory >= 0 && trajectory < static_cast<int>(s.doc.project().trajectories.size()))
+    s.doc.selection = {editor::Selection::Kind::trajectory, trajectory, -1};
+}
+
+}  // namespace
+
+void draw_verdict(editor::EditorState& s) {
+  const auto& r = s.results;
+  const bool stale = r && r->revision != s.doc.revision();
+  const auto rows = jobs::verdict_rows(s.doc.project(), r ? r->analysis.get() : nullptr,
+                                       r ? r->montecarlo.get() : nullptr);
+  if (stale) ImGui::TextDisabled("(results of an older revision; computing)");
+  if (r && !r->analysis_error.empty())
+    ImGui::TextColored(colour(jobs::Tone::bad, false), "analysis: %s", r->analysis_error.c_str());
+  // Overall first, then the routes; a long list scrolls, failing routes first.
+  std::vector<const jobs::VerdictRow*> order;
+  for (const auto& row : rows)
+    if (row.trajectory < 0) order.push_back(&row);
+  for (const auto& row : rows)
+    if (row.trajectory >= 0 && (row.apriori_tone == jobs::Tone::bad || row.montecarlo_tone == jobs::Tone::bad))
+      order.push_back(&row);
+  for (const auto& row : rows)
+    if (row.trajectory >= 0 && row.apriori_tone != jobs::Tone::bad && row.montecarlo_tone != jobs::Tone::bad)
+      order.push_back(&row);
+  const float ui = s.ui_scale;
+  s.verdict_buttons.clear();
+  ImGui::BeginChild("verdict", ImVec2(0, std::min(260.0f, 30.0f + 80.0f * order.size()) * ui), false);
+  int id = 0;
+  for (const auto* row : order) {
+    ImGui::PushID(id++);
+    ImGui::TextUnformatted(row->scope == "overall" ? "Overall" : ("Route \"" + row->scope + "\"").c_str());
+    ImGui::Indent(10 * ui);
+    ImGui::TextColored(colour(row->apriori_tone, stale), "a priori: %s",
+                       row->apriori.empty() ? "not computed yet" : row->apriori.c_str());
+    if (row->fails_at) {
+      ImGui::SameLine();
+      if (ImGui::SmallButton("show")) go_to(s, *row->fails_at, row->trajectory);
+      const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+      s.verdict_buttons.push_back({a.x, a.y, b.x, b.y});
+    }
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextColored(colour(row->montecarlo_tone, stale), "Monte Carlo: %s",
+                       row->montecarlo.empty() ? "not run yet" : row->montecarlo.c_str());
+    if (!row->why.empty()) {
+      ImGui::TextColored(colour(jobs::Tone::open, stale), "why: %s", row->why.c_str());
+      if (row->look_at) {
+        ImGui::SameLine();
+        if (ImGui::SmallButton("look")) go_to(s, *row->look_at, row->trajectory);
+      }
+    }
+    ImGui::PopTextWrapPos();
+    ImGui::Unindent(10 * ui);
+    ImGui::PopID();
+  }
+  ImGui::EndChild();
+}
+
+}  // namespace waymark::panels
