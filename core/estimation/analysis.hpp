@@ -15,8 +15,11 @@ struct TrajectoryAnalysis {
   AprioriResult apriori;  // with visible landmark indices recorded
   int worst_t = 0;        // the step of the largest a_t / d_max
   double worst_ratio = 0.0;
-  bool guarantee_holds() const { return apriori.t_max == trajectory.T(); }
-  int first_failure() const { return guarantee_holds() ? -1 : apriori.t_max + 1; }
+  // Why the route could not be analysed ("/trajectories/2: needs at least two waypoints"); empty: it was.
+  // The editor analyses the other routes around such a one; it neither holds nor fails anywhere.
+  std::string broken;
+  bool guarantee_holds() const { return broken.empty() && apriori.t_max == trajectory.T(); }
+  int first_failure() const { return broken.empty() && !guarantee_holds() ? apriori.t_max + 1 : -1; }
 };
 
 struct ProjectAnalysis {

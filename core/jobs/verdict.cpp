@@ -48,6 +48,15 @@ std::vector<VerdictRow> verdict_rows(const project::Project& p, const estimation
     r.trajectory = static_cast<int>(i);
     r.scope = i < p.trajectories.size() && !p.trajectories[i].name.empty() ? p.trajectories[i].name
                                                                            : "route " + std::to_string(i + 1);
+    if (analysis && !analysis->trajectories[i].broken.empty()) {
+      r.apriori_tone = Tone::bad;
+      r.apriori = "NOT ANALYSED: " + analysis->trajectories[i].broken;
+      r.broken = true;
+      if (i < p.trajectories.size() && !p.trajectories[i].waypoints.empty())
+        r.fails_at = p.trajectories[i].waypoints.front().p;
+      rows.push_back(std::move(r));
+      continue;
+    }
     if (analysis) {
       const auto& ta = analysis->trajectories[i];
       if (ta.guarantee_holds()) {
@@ -93,11 +102,12 @@ std::vector<VerdictRow> verdict_rows(const project::Project& p, const estimation
   VerdictRow all;
   all.scope = "overall";
   if (analysis) {
-    int ok = 0;
-    for (const auto& ta : analysis->trajectories) ok += ta.guarantee_holds();
+    int ok = 0, broken = 0;
+    for (const auto& ta : analysis->trajectories) ok += ta.guarantee_holds(), broken += !ta.broken.empty();
     all.apriori_tone = ok == static_cast<int>(n) ? Tone::good : Tone::bad;
     all.apriori = (ok == static_cast<int>(n) ? "holds on all " : "FAILS: holds on ") + std::to_string(ok) + " of " +
-                  std::to_string(n) + " routes";
+                  std::to_string(n) + " routes" +
+                  (broken ? "; " + std::to_string(broken) + " cannot be analysed (fix or delete them)" : "");
     for (const auto& r : rows)
       if (r.fails_at && !all.fails_at) all.fails_at = r.fails_at, all.fails_t = r.fails_t, all.trajectory = r.trajectory;
   }

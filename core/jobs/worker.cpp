@@ -188,6 +188,50 @@ void Worker::loop() {
   }
 }
 
+namespace {
+
+// The routes whose desired trajectory cannot be generated, each with why ("/trajectories/N: ...").
+std::vector<std::pair<int, std::string>> broken_routes(const project::Project& p) {
+  std::vector<std::pair<int, std::string>> out;
+  for (size_t i = 0; i < p.trajectories.size(); ++i) {
+    try {
+      (void)model::generate_trajectory(p.trajectories[i], p.robot);
+    } catch (const std::exception& e) {
+      out.emplace_back(static_cast<int>(i), "/trajectories/" + std::to_string(i) + ": " + e.what());
+    }
+  }
+  return out;
+}
+
+project::Project without_broken(const project::Project& p, const std::vector<std::pair<int, std::string>>& broken) {
+  project::Project q = p;
+  for (auto it = broken.rbegin(); it != broken.rend(); ++it) q.trajectories.erase(q.trajectories.begin() + it->first);
+  return q;
+}
+
+// Placeholders at the broken routes' places, so that results are indexed as the project's routes are.
+estimation::ProjectAnalysis with_placeholders(estimation::ProjectAnalysis a,
+                                              const std::vector<std::pair<int, std::string>>& broken) {
+  for (const auto& [i, why] : broken) {
+    estimation::TrajectoryAnalysis ta;
+    ta.broken = why;
+    a.trajectories.insert(a.trajectories.begin() + i, std::move(ta));
+  }
+  return a;
+}
+
+montecarlo::Result with_placeholders(montecarlo::Result r, const std::vector<std::pair<int, std::string>>& broken) {
+  for (const auto& [i, why] : broken) {
+    if (i > static_cast<int>(r.trajectories.size())) break;
+    montecarlo::TrajectoryResult t;
+    t.name = why;
+    r.trajectories.insert(r.trajectories.begin() + i, std::move(t));
+  }
+  return r;
+}
+
+}  // namespace
+
 void Worker::compute(const std::shared_ptr<const Snapshot>& snap, std::uint64_t revision) {
   const auto t0 = std::chrono::steady_clock::now();
   const project::Project& p = snap->project;
@@ -197,6 +241,7 @@ void Worker::compute(const std::shared_ptr<const Snapshot>& snap, std::uint64_t 
   r->has_formation = p.formation.has_value();
 
   // Stage 1: the a-priori analysis, published at once so the ellipses redraw within a frame or two.
+  project::Project sound;  // without the broken routes, when there are some
   try {
     if (!p.trajectories.empty()) {
       r->analysis = std::make_shared<const estimation::ProjectAnalysis>(
@@ -205,7 +250,19 @@ void Worker::compute(const std::shared_ptr<const Snapshot>& snap, std::uint64_t 
       analysis_ = r->analysis;
     }
   } catch (const std::exception& e) {
-    r->analysis_error = e.what();
+    // One stray click (a one-point route) must not stop the analysis of every other route.
+    r->broken = broken_routes(p);
+    if (r->broken.empty() || r->broken.size() == p.trajectories.size()) {
+      r->analysis_error = e.what();
+    } else {
+      try {
+        sound = without_broken(p, r->broken);
+        r->analysis = std::make_shared<const estimation::ProjectAnalysis>(
+            with_placeholders(estimation::analyze(sound), r->broken));
+      } catch (const std::exception& again) {
+        r->analysis_error = again.what();
+      }
+    }
   }
   r->analysis_seconds = seconds_since(t0);
   if (live_cancel_.cancelled()) return;  // a newer revision is waiting: this one would only flash
@@ -255,10 +312,10 @@ void Worker::compute(const std::shared_ptr<const Snapshot>& snap, std::uint64_t 
   // Stage 4: Monte Carlo batches (000 V-B), each published as a new immutable result of this revision.
   try {
     const montecarlo::Settings settings = snap->montecarlo ? *snap->montecarlo : p.montecarlo_settings();
-    auto task = montecarlo::make_task(p);
+    auto task = montecarlo::make_task(r->broken.empty() ? p : sound);
     auto on_batch = [&](const montecarlo::Result& batch) {
       auto next = std::make_shared<Results>(*r);
-      next->montecarlo = std::make_shared<const montecarlo::Result>(batch);
+      next->montecarlo = std::make_shared<const montecarlo::Result>(with_placeholders(batch, r->broken));
       next->stage = batch.complete() ? Stage::done : Stage::montecarlo;
       r = next;
       publish(r);
@@ -276,7 +333,7 @@ void Worker::compute(const std::shared_ptr<const Snapshot>& snap, std::uint64_t 
     const auto final_result = montecarlo::run(task, settings, on_batch, &live_cancel_);
     if (!r->montecarlo || r->montecarlo->episodes_done != final_result.episodes_done || r->stage != Stage::done) {
       auto next = std::make_shared<Results>(*r);
-      next->montecarlo = std::make_shared<const montecarlo::Result>(final_result);
+      next->montecarlo = std::make_shared<const montecarlo::Result>(with_placeholders(final_result, r->broken));
       next->stage = Stage::done;
       publish(next);
     }

@@ -45,6 +45,9 @@ struct Results {
   Stage stage = Stage::queued;
   std::shared_ptr<const estimation::ProjectAnalysis> analysis;  // null until analysed or on error
   std::string analysis_error;
+  // Routes that cannot be analysed (index, why): the others are analysed without them, and their entries in
+  // `analysis` and `montecarlo` are placeholders that say so (TrajectoryAnalysis::broken).
+  std::vector<std::pair<int, std::string>> broken;
   bool has_formation = false;  // the project holds a formation section
   std::shared_ptr<const formation::SteadyState> formation;
   std::shared_ptr<const formation::Team> team;  // the team the steady state holds for

@@ -240,6 +240,25 @@ void build_trajectories(const Ctx& c, const std::vector<std::vector<Eigen::Vecto
   const double arrow_every = std::max(0.5, 110.0 * c.px / c.view.px_per_m);
   for (size_t i = 0; i < paths.size(); ++i) {
     const auto& x = paths[i];
+    // A route that cannot be analysed is flagged where it is drawn, with why (the others are analysed).
+    if (c.in.analysis && i < c.in.analysis->trajectories.size() && !c.in.analysis->trajectories[i].broken.empty() &&
+        i < c.in.project->trajectories.size() && !c.in.project->trajectories[i].waypoints.empty()) {
+      const auto& w = c.in.project->trajectories[i].waypoints;
+      for (const auto& q : w) {
+        Marker m;
+        m.position = q.p;
+        m.shape = MarkerShape::cross;
+        m.size = 12.0f * c.px;
+        m.outline = Stroke{failure_color, 2.5f * c.px};
+        put(out.items, m);
+      }
+      std::string why = c.in.analysis->trajectories[i].broken;
+      if (const auto colon = why.find(": "); colon != std::string::npos) why = why.substr(colon + 2);
+      Text t = label(w.front().p, "not analysed: " + why, 12.0f * c.px, failure_color, Anchor::bottom_left);
+      t.offset = {9.0f * c.px, -7.0f * c.px};
+      t.background = rgb(255, 255, 255, 210);
+      put(out.items, std::move(t));
+    }
     if (x.empty()) continue;
     const Color col = trajectory_color(static_cast<int>(i));
     Polyline pl;

@@ -445,5 +445,40 @@ TEST(EditorUi, TheVerdictPanelShowsWhereTheGuaranteeFails) {
   std::filesystem::remove(file);
 }
 
+// Issue 21: a stray click with the Trajectory tool leaves a one-point route; the other route keeps its
+// analysis, the broken one is flagged in the verdict panel, and its "delete" button removes it.
+TEST(EditorUi, AStrayClickNeverStopsTheAnalysisAndIsDeletedInOneClick) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->open(t1);
+  h.frame();
+  auto& s = h.app->state();
+  ASSERT_TRUE(s.worker->wait_for(s.doc.revision(), jobs::Stage::done, 60.0));
+  const size_t before = s.doc.project().trajectories.size();
+  s.canvas.tool = canvas::Tool::trajectory;
+  h.click({1.0, 1.0});
+  ASSERT_EQ(s.doc.project().trajectories.size(), before + 1);
+  s.canvas.tool = canvas::Tool::select;
+  h.frame();
+  ASSERT_TRUE(s.worker->wait_for(s.doc.revision(), jobs::Stage::analysing, 60.0) ||
+              s.worker->wait_for(s.doc.revision(), jobs::Stage::done, 60.0));
+  for (int i = 0; i < 200 && !(s.results && s.results->revision == s.doc.revision()); ++i) h.draw();
+  ASSERT_TRUE(s.results && s.results->analysis) << (s.results ? s.results->analysis_error : "no results");
+  EXPECT_TRUE(s.results->analysis_error.empty()) << s.results->analysis_error;
+  ASSERT_EQ(s.results->analysis->trajectories.size(), before + 1);
+  EXPECT_TRUE(s.results->analysis->trajectories.front().broken.empty()) << "the good route is analysed";
+  EXPECT_FALSE(s.results->analysis->trajectories.back().broken.empty());
+  h.frame();
+  // The broken route's buttons: "show", then "delete" (the last one the panel drew).
+  ASSERT_GE(s.verdict_buttons.size(), 2u);
+  const auto b = s.verdict_buttons.back();
+  const ImVec2 at{0.5f * (b[0] + b[2]), 0.5f * (b[1] + b[3])};
+  h.mouse(at, false);
+  h.mouse(at, true);
+  h.mouse(at, false);
+  EXPECT_EQ(s.doc.project().trajectories.size(), before);
+  EXPECT_EQ(s.doc.undo_name(), "Delete broken route");
+}
+
 }  // namespace
 }  // namespace waymark::testing

@@ -70,6 +70,39 @@ TEST(Worker, PublishesAnalysisThenMonteCarlo) {
   expect_consistent(*r);
 }
 
+// Issue 21: one stray click (a one-point route) never stops the analysis of the others; the broken route
+// keeps its place with a placeholder that says why, in the analysis and in the Monte Carlo result.
+TEST(Worker, ABrokenRouteNeverStopsTheOthers) {
+  const auto p = load("t1-figure-eight-range-bearing.json");
+  auto snap = std::make_shared<Snapshot>();
+  snap->project = p;
+  model::TrajectorySpec stray;
+  stray.name = "stray click";
+  stray.waypoints = {{{3.0, 3.0}}};
+  snap->project.trajectories.insert(snap->project.trajectories.begin(), stray);
+  snap->montecarlo = small_run(20);
+  Worker w;
+  w.submit(snap, 1);
+  ASSERT_TRUE(w.wait_for(1, Stage::done, 60.0));
+  const auto r = w.latest();
+  ASSERT_TRUE(r && r->analysis);
+  EXPECT_TRUE(r->analysis_error.empty()) << r->analysis_error;
+  ASSERT_EQ(r->broken.size(), 1u);
+  EXPECT_EQ(r->broken[0].first, 0);
+  EXPECT_NE(r->broken[0].second.find("/trajectories/0: "), std::string::npos) << r->broken[0].second;
+  ASSERT_EQ(r->analysis->trajectories.size(), 2u);
+  EXPECT_FALSE(r->analysis->trajectories[0].broken.empty());
+  EXPECT_FALSE(r->analysis->trajectories[0].guarantee_holds());
+  EXPECT_EQ(r->analysis->trajectories[0].first_failure(), -1);
+  // The good route is analysed as it is alone.
+  const auto alone = estimation::analyze(p);
+  EXPECT_EQ(r->analysis->trajectories[1].apriori.t_max, alone.trajectories[0].apriori.t_max);
+  ASSERT_TRUE(r->montecarlo);
+  ASSERT_EQ(r->montecarlo->trajectories.size(), 2u);
+  EXPECT_EQ(r->montecarlo->trajectories[0].episodes, 0);
+  EXPECT_EQ(r->montecarlo->trajectories[1].episodes, 20);
+}
+
 TEST(Worker, RapidEditsNeverMixAndTheLastArrives) {
   const auto p = load("t1-figure-eight-range-bearing.json");
   Worker w;

@@ -59,6 +59,10 @@ void trajectory(editor::EditorState& s, int ti, int wi) {
   if (r && r->analysis && ti < static_cast<int>(r->analysis->trajectories.size())) {
     const auto& a = r->analysis->trajectories[ti];
     ImGui::Separator();
+    if (!a.broken.empty()) {
+      ImGui::TextColored(ImVec4(0.85f, 0.1f, 0.1f, 1), "cannot be analysed: %s", a.broken.c_str());
+      return;
+    }
     ImGui::Text("T = %d steps, t_max = %d", a.trajectory.T(), a.apriori.t_max);
     ImGui::TextColored(a.guarantee_holds() ? ImVec4(0.1f, 0.6f, 0.2f, 1) : ImVec4(0.85f, 0.1f, 0.1f, 1), "%s",
                        a.guarantee_holds() ? "guarantee holds" : "guarantee fails");

@@ -72,6 +72,10 @@ void guarantee_plot(editor::EditorState& s) {
       sel.index < static_cast<int>(list.size()))
     s.plot_trajectory = sel.index;
   const auto& a = list[s.plot_trajectory];
+  if (!a.broken.empty()) {
+    ImGui::TextColored(ImVec4(0.85f, 0.15f, 0.1f, 1), "This route cannot be analysed: %s", a.broken.c_str());
+    return;
+  }
   const int T = a.trajectory.T();
   const double dt = r->snapshot->project.robot.dt;
   std::vector<double> ts(T + 1), at(a.apriori.a.begin(), a.apriori.a.end()),

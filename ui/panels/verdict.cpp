@@ -54,11 +54,25 @@ void draw_verdict(editor::EditorState& s) {
     ImGui::PushID(id++);
     ImGui::TextUnformatted(row->scope == "overall" ? "Overall" : ("Route \"" + row->scope + "\"").c_str());
     ImGui::Indent(10 * ui);
+    ImGui::PushTextWrapPos(0.0f);
     ImGui::TextColored(colour(row->apriori_tone, stale), "a priori: %s",
                        row->apriori.empty() ? "not computed yet" : row->apriori.c_str());
+    ImGui::PopTextWrapPos();
     if (row->fails_at) {
-      ImGui::SameLine();
       if (ImGui::SmallButton("show")) go_to(s, *row->fails_at, row->trajectory);
+      const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+      s.verdict_buttons.push_back({a.x, a.y, b.x, b.y});
+    }
+    if (row->broken) {
+      // The one-click fixes: delete it, or select it to add the waypoints it lacks.
+      ImGui::SameLine();
+      if (ImGui::SmallButton("delete")) {
+        const int ti = row->trajectory;
+        s.doc.edit("Delete broken route", [ti](project::Project& p) {
+          if (ti >= 0 && ti < static_cast<int>(p.trajectories.size())) p.trajectories.erase(p.trajectories.begin() + ti);
+        });
+        s.doc.selection = {};
+      }
       const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
       s.verdict_buttons.push_back({a.x, a.y, b.x, b.y});
     }
