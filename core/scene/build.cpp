@@ -53,6 +53,16 @@ std::string format(const char* fmt, double v) {
 
 Eigen::Vector4d content_bounds(const SceneInput& in) {
   const auto& p = *in.project;
+  // A formation on its own (no routes, no markers): the team is the content, not the empty hall around
+  // it, so it opens large enough to arrange and F fits it.
+  if (in.formation && !in.formation->robots.empty() && p.trajectories.empty() && p.landmarks.empty()) {
+    Eigen::Vector4d t(1e300, 1e300, -1e300, -1e300);
+    for (const auto& r : in.formation->robots)
+      t << std::min(t[0], r.position.x()), std::min(t[1], r.position.y()), std::max(t[2], r.position.x()),
+          std::max(t[3], r.position.y());
+    const double pad = std::max(1.0, 0.25 * std::max(t[2] - t[0], t[3] - t[1]));
+    if ((t.array().isFinite()).all()) return {t[0] - pad, t[1] - pad, t[2] + pad, t[3] + pad};
+  }
   Eigen::Vector4d b = p.bounds;
   auto add = [&b](double x, double y) {
     if (!std::isfinite(x) || !std::isfinite(y)) return;

@@ -325,7 +325,15 @@ TEST(EditorUi, MessagesBelongToTheirProjectAndAutosaveCoversNone) {
   EXPECT_TRUE(s.layout.error.empty());
   h.app->open(t1);
   h.frame();
-  EXPECT_TRUE(s.message.empty()) << s.message;
+  // Opening names the file just opened (issue 21: it named the previous one after Open recent).
+  EXPECT_EQ(s.message, "opened " + t1) << s.message;
+  s.layout.error = "no layout";
+  editor::notify(s, "optimized again");
+  const std::string other = std::string(WAYMARK_SOURCE_DIR) + "/projects/t2-square-range.json";
+  h.app->open(other);
+  h.frame();
+  EXPECT_EQ(s.message, "opened " + other);
+  EXPECT_TRUE(s.layout.error.empty());
 }
 
 // A window manager may resize the window after the first frames: the fit follows until the user moves the view.

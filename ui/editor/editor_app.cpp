@@ -72,15 +72,7 @@ void EditorApp::shutdown() {
   }
 }
 
-void EditorApp::open(const std::filesystem::path& path) {
-  state_.doc.open(path);
-  add_recent(state_.settings, path);
-  state_.settings.last_directory = std::filesystem::absolute(path).parent_path().string();
-  state_.canvas.fit();
-  state_.canvas.active_trajectory = -1;
-  state_.canvas.polygon.clear();
-  state_.mc_history.clear();
-}
+void EditorApp::open(const std::filesystem::path& path) { open_project(state_, path); }
 
 void EditorApp::set_ui_scale(float s) {
   state_.ui_scale = s;

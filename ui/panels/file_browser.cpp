@@ -97,11 +97,7 @@ void draw_file_browser(editor::EditorState& s) {
         if (s.autosave) s.autosave->clear();
         editor::notify(s, "saved " + target.string());
       } else {
-        s.doc.open(target);
-        s.canvas.fit();
-        s.canvas.active_trajectory = -1;
-        s.mc_history.clear();
-        editor::notify(s, "opened " + target.string());
+        editor::open_project(s, target);
       }
       if (!picking) editor::add_recent(s.settings, target);
       s.settings.last_directory = b.directory.string();

@@ -19,4 +19,16 @@ void forget_other_projects_messages(EditorState& s) {
   s.exporter.done.clear();
 }
 
+void open_project(EditorState& s, const std::filesystem::path& path) {
+  s.doc.open(path);
+  add_recent(s.settings, path);
+  s.settings.last_directory = std::filesystem::absolute(path).parent_path().string();
+  s.canvas.fit();
+  s.canvas.active_trajectory = -1;
+  s.canvas.polygon.clear();
+  s.mc_history.clear();
+  // The status bar names the file just opened, whichever way it was opened (Open, Open recent, a file given).
+  notify(s, "opened " + path.string());
+}
+
 }  // namespace waymark::editor

@@ -122,6 +122,9 @@ struct EditorState {
 };
 
 void notify(EditorState& s, std::string text, bool error = false);
+// Opens a project into the editor: the document, the recent list, the view fitted, the last one's state gone.
+// Throws waymark::Error as Document::open does, leaving everything as it was.
+void open_project(EditorState& s, const std::filesystem::path& path);
 // Once per opened project: the messages and dialog errors about the one before are cleared (issue 21:
 // "d_max must be positive" stayed on screen across projects); a notice about the new one stays.
 void forget_other_projects_messages(EditorState& s);

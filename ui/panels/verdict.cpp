@@ -30,6 +30,11 @@ void go_to(editor::EditorState& s, const Eigen::Vector2d& at, int trajectory) {
 
 void draw_verdict(editor::EditorState& s) {
   const auto& r = s.results;
+  if (s.doc.project().trajectories.empty()) {
+    ImGui::TextDisabled(s.doc.project().formation ? "A formation: its trace(P_inf) is under Selection; no routes."
+                                                  : "No routes yet: draw one with the Trajectory tool.");
+    return;
+  }
   const bool stale = r && r->revision != s.doc.revision();
   const auto rows = jobs::verdict_rows(s.doc.project(), r ? r->analysis.get() : nullptr,
                                        r ? r->montecarlo.get() : nullptr);
@@ -89,6 +94,26 @@ void draw_verdict(editor::EditorState& s) {
     ImGui::PopTextWrapPos();
     ImGui::Unindent(10 * ui);
     ImGui::PopID();
+  }
+  // Markers dropped outside the workspace: no route reaches them there, and a crew cannot set them out.
+  const auto& p = s.doc.project();
+  std::string outside;
+  int first = -1, count = 0;
+  for (size_t i = 0; i < p.landmarks.size(); ++i) {
+    const auto& l = p.landmarks[i];
+    if (l.x >= p.bounds[0] && l.x <= p.bounds[2] && l.y >= p.bounds[1] && l.y <= p.bounds[3]) continue;
+    if (++count <= 5) outside += (outside.empty() ? "" : ", ") + (l.number > 0 ? std::to_string(l.number) : l.id);
+    if (first < 0) first = static_cast<int>(i);
+  }
+  if (count > 0) {
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextColored(colour(jobs::Tone::open, false), "%d marker%s outside the workspace: %s%s", count,
+                       count == 1 ? "" : "s", outside.c_str(), count > 5 ? ", ..." : "");
+    ImGui::PopTextWrapPos();
+    if (ImGui::SmallButton("show marker")) {
+      s.canvas.view.centre = p.landmarks[first].position();
+      s.doc.selection = editor::Selection::of(editor::Selection::Kind::landmark, first);
+    }
   }
   ImGui::EndChild();
 }
