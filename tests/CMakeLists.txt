@@ -68,7 +68,7 @@ if(WAYMARK_BUILD_UI)
   file(GLOB WAYMARK_EDITOR_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/editor/*.cpp)
   add_executable(waymark_editor_tests ${WAYMARK_EDITOR_TESTS})
   target_link_libraries(waymark_editor_tests PRIVATE waymark_ui GTest::gtest GTest::gtest_main)
-  target_include_directories(waymark_editor_tests PRIVATE ${CMAKE_SOURCE_DIR})
+  target_include_directories(waymark_editor_tests PRIVATE ${CMAKE_SOURCE_DIR} ${STB_INCLUDE_DIR})
   target_compile_definitions(waymark_editor_tests PRIVATE WAYMARK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   gtest_discover_tests(waymark_editor_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
   add_test(NAME editor_xvfb_screenshot

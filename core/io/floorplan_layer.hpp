@@ -69,4 +69,8 @@ std::filesystem::path resolve_from_project(const std::string& stored, const std:
 std::optional<scene::Picture> floorplan_picture(const nlohmann::json& section,
                                                 const std::filesystem::path& project_file, bool wait = true);
 
+// An image file's pixels for a preview (the import dialog), from the same cache; never blocks: null until
+// decoded in the background, and for a file that cannot be read.
+std::shared_ptr<const scene::Pixels> raster_preview(const std::filesystem::path& file);
+
 }  // namespace waymark::io

@@ -99,6 +99,8 @@ std::shared_ptr<const scene::Pixels> decode(const std::filesystem::path& file) {
   auto px = std::make_shared<scene::Pixels>();
   px->width = w / f;
   px->height = h / f;
+  px->source_width = w;
+  px->source_height = h;
   px->rgba.resize(static_cast<size_t>(px->width) * px->height * 4);
   for (int y = 0; y < px->height; ++y)
     for (int x = 0; x < px->width; ++x)
@@ -122,7 +124,31 @@ Cache& cache() {
   return c;
 }
 
+// Decoded once per file (path, size and modification time) and shared; `wait` false never blocks.
+std::shared_ptr<const scene::Pixels> cached_pixels(const std::filesystem::path& file, bool wait) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(file, ec);
+  if (ec) return nullptr;
+  const auto mtime = std::filesystem::last_write_time(file, ec);
+  if (ec) return nullptr;
+  const std::string key = std::filesystem::absolute(file, ec).string() + "|" + std::to_string(size) + "|" +
+                          std::to_string(mtime.time_since_epoch().count());
+  std::shared_future<std::shared_ptr<const scene::Pixels>> job;
+  {
+    std::lock_guard lock(cache().m);
+    auto& slot = cache().decoded[key];
+    if (!slot.valid()) slot = std::async(std::launch::async, decode, file).share();
+    job = slot;
+  }
+  if (!wait && job.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return nullptr;
+  return job.get();
+}
+
 }  // namespace
+
+std::shared_ptr<const scene::Pixels> raster_preview(const std::filesystem::path& file) {
+  return cached_pixels(file, false);
+}
 
 std::optional<scene::Picture> floorplan_picture(const nlohmann::json& section,
                                                 const std::filesystem::path& project_file, bool wait) {
@@ -135,22 +161,7 @@ std::optional<scene::Picture> floorplan_picture(const nlohmann::json& section,
   }
   if (layer.kind != FloorplanKind::raster || !layer.raster) return std::nullopt;
   const auto file = resolve_from_project(layer.path, project_file);
-  std::error_code ec;
-  const auto size = std::filesystem::file_size(file, ec);
-  if (ec) return std::nullopt;
-  const auto mtime = std::filesystem::last_write_time(file, ec);
-  if (ec) return std::nullopt;
-  const std::string key = std::filesystem::absolute(file, ec).string() + "|" + std::to_string(size) + "|" +
-                          std::to_string(mtime.time_since_epoch().count());
-  std::shared_future<std::shared_ptr<const scene::Pixels>> job;
-  {
-    std::lock_guard lock(cache().m);
-    auto& slot = cache().decoded[key];
-    if (!slot.valid()) slot = std::async(std::launch::async, decode, file).share();
-    job = slot;
-  }
-  if (!wait && job.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return std::nullopt;
-  auto pixels = job.get();
+  auto pixels = cached_pixels(file, wait);
   if (!pixels) return std::nullopt;
   scene::Picture pic;
   pic.pixels = pixels;

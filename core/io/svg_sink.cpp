@@ -6,9 +6,13 @@
 #include <cstdio>
 #include <numbers>
 
+// Static, so it cannot clash with the editor's own copy; the functions this file does not call are unused.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wunused-function"
 #define STB_IMAGE_WRITE_STATIC
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #include <stb_image_write.h>
+#pragma GCC diagnostic pop
 
 #include "core/scene/layers.hpp"
 #include "core/scene/marker_geometry.hpp"

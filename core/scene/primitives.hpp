@@ -94,6 +94,7 @@ struct Text {
 struct Pixels {
   int width = 0, height = 0;
   std::vector<std::uint8_t> rgba;
+  int source_width = 0, source_height = 0;  // of the image file, where these pixels average it down
 };
 
 // A raster image laid into the world (a scanned or exported floor plan): where its top-left, top-right,

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <stb_image_write.h>
+
 #include "core/io/export_plan.hpp"
 #include "core/io/floorplan_layer.hpp"
 #include "tests/editor/ui_harness.hpp"
@@ -102,6 +104,46 @@ TEST(FacilityDialogs, TheDxfLayersAreListedWithCountsAndChosen) {
   EXPECT_EQ(layer.units, "mm") << "auto units follow $INSUNITS";
   for (const auto& o : layer.outlines)
     for (const auto& q : o) EXPECT_FALSE(std::abs(q.y() - 3.0) < 1e-9) << "the FURNITURE line at y 3 m is out";
+}
+
+// Issue 21: a PNG plan is placed by clicking its two points on a preview, through the event path.
+TEST(FacilityDialogs, APngPlanIsPlacedByClickingTwoPointsOnItsPreview) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->open(t1);
+  h.frame();
+  auto& s = h.app->state();
+  const fs::path png = scratch("plan.png");
+  const int w = 400, hgt = 200;
+  std::vector<unsigned char> px(static_cast<size_t>(w) * hgt * 4, 255);
+  ASSERT_TRUE(stbi_write_png(png.c_str(), w, hgt, 4, px.data(), w * 4));
+  s.floorplan.open = true;
+  std::snprintf(s.floorplan.path, sizeof s.floorplan.path, "%s", png.c_str());
+  for (int i = 0; i < 300 && s.floorplan.preview_rect[2] <= 0; ++i) h.draw();
+  const auto r = s.floorplan.preview_rect;
+  ASSERT_GT(r[2], r[0]) << "the preview is drawn";
+  const float k = (r[2] - r[0]) / w;
+  auto click = [&](float x, float y) {
+    const ImVec2 at{r[0] + x * k, r[1] + y * k};
+    h.mouse(at, false);
+    h.mouse(at, true);
+    h.mouse(at, false);
+  };
+  click(50, 100);   // pixel 1
+  click(350, 100);  // pixel 2: 300 px apart
+  EXPECT_NEAR(s.floorplan.pixels[0], 50, 1.0 / k + 1e-6);
+  EXPECT_NEAR(s.floorplan.pixels[1], 100, 1.0 / k + 1e-6);
+  EXPECT_NEAR(s.floorplan.pixels[2], 350, 1.0 / k + 1e-6);
+  EXPECT_NEAR(s.floorplan.pixels[3], 100, 1.0 / k + 1e-6);
+  s.floorplan.distance_m = 15.0;
+  panels::start_floorplan_import(s);
+  frames_until(h, [&] { return !s.floorplan.running; });
+  ASSERT_TRUE(s.floorplan.error.empty()) << s.floorplan.error;
+  const auto layer = io::parse_floorplan(s.doc.project().floorplan, "test");
+  ASSERT_TRUE(layer.raster);
+  // 15 m over the 300 px clicked: 0.05 m a pixel, whatever the preview's own scale.
+  const double mpp = 15.0 / (layer.raster->p2 - layer.raster->p1).norm();
+  EXPECT_NEAR(mpp, 0.05, 0.05 * 2.0 / (300 * k));
 }
 
 TEST(FacilityDialogs, FailedImportLeavesTheProjectAsItWas) {

@@ -16,11 +16,13 @@
 #include "core/io/config_export.hpp"
 #include "core/io/export_plan.hpp"
 #include "core/io/floorplan_import.hpp"
+#include "core/io/floorplan_layer.hpp"
 #include "core/io/marker_codes.hpp"
 #include "core/montecarlo/result_json.hpp"
 #include "core/project/project_file.hpp"
 #include "ui/document/edits.hpp"
 #include "ui/panels/panels.hpp"
+#include "ui/render/texture_cache.hpp"
 
 namespace waymark::editor {
 
@@ -224,6 +226,47 @@ void finish_import(editor::EditorState& s) {
 
 }  // namespace
 
+namespace {
+
+// The image with the two points the user clicks on it: pixel 1, then pixel 2, then pixel 1 again.
+void raster_preview(editor::EditorState& s, editor::FloorplanDialog& d) {
+  ImGui::TextWrapped(
+      "Click two points on the plan whose real distance you know, then type it. Pixels count x from the left "
+      "and y down from the top; pixel 1 lands at the position below, and the image's up is +y (north up).");
+  const auto px = io::raster_preview(d.path);
+  if (!px) {
+    ImGui::TextDisabled("reading the image...");
+    return;
+  }
+  const float ui = s.ui_scale;
+  const float sw = static_cast<float>(px->source_width > 0 ? px->source_width : px->width);
+  const float sh = static_cast<float>(px->source_height > 0 ? px->source_height : px->height);
+  const float k = std::min(420.0f * ui / sw, 280.0f * ui / sh);
+  const ImVec2 size(sw * k, sh * k);
+  ImGui::Image(s.canvas.textures->get(px), size);
+  const ImVec2 lo = ImGui::GetItemRectMin();
+  d.preview_rect = {lo.x, lo.y, lo.x + size.x, lo.y + size.y};
+  if (ImGui::IsItemClicked()) {
+    const ImVec2 m = ImGui::GetIO().MousePos;
+    double* p = d.pixels + 2 * d.next_pixel;
+    p[0] = std::clamp<double>((m.x - lo.x) / k, 0.0, sw);
+    p[1] = std::clamp<double>((m.y - lo.y) / k, 0.0, sh);
+    d.next_pixel = 1 - d.next_pixel;
+  }
+  // The two points and the line between them, over the image.
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImVec2 a(lo.x + static_cast<float>(d.pixels[0]) * k, lo.y + static_cast<float>(d.pixels[1]) * k);
+  const ImVec2 b(lo.x + static_cast<float>(d.pixels[2]) * k, lo.y + static_cast<float>(d.pixels[3]) * k);
+  dl->AddLine(a, b, IM_COL32(215, 25, 28, 255), 2.0f * ui);
+  for (const auto& [q, name] : {std::pair{a, "1"}, std::pair{b, "2"}}) {
+    dl->AddCircleFilled(q, 5.0f * ui, IM_COL32(215, 25, 28, 255));
+    dl->AddText(ImVec2(q.x + 6 * ui, q.y - 16 * ui), IM_COL32(215, 25, 28, 255), name);
+  }
+  ImGui::Text("%d x %d pixels; next click sets pixel %d", static_cast<int>(sw), static_cast<int>(sh), d.next_pixel + 1);
+}
+
+}  // namespace
+
 void draw_floorplan_import(editor::EditorState& s) {
   drop_finished();
   auto& d = s.floorplan;
@@ -264,6 +307,7 @@ void draw_floorplan_import(editor::EditorState& s) {
     ImGui::InputDouble("m above the floor", &d.cut_height, 0.1, 0.5, "%.2f");
     ImGui::EndDisabled();
   } else {
+    raster_preview(s, d);
     ImGui::InputScalarN("Pixel 1 (x, y)", ImGuiDataType_Double, d.pixels, 2, nullptr, nullptr, "%.1f");
     ImGui::InputScalarN("Pixel 2 (x, y)", ImGuiDataType_Double, d.pixels + 2, 2, nullptr, nullptr, "%.1f");
     ImGui::InputDouble("Their distance, m", &d.distance_m, 0.1, 1.0, "%.3f");
