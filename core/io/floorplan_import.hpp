@@ -66,6 +66,10 @@ std::future<FloorplanLayer> import_floorplan_async(std::filesystem::path file, F
 // Nothing else changes; keys of the section the layer does not own are kept.
 void attach_floorplan(project::Project& p, FloorplanLayer layer, const std::filesystem::path& project_file);
 
+// Moves, turns or scales the project's floor plan after its import: the layer gets `t` (its flip kept) and
+// its outlines follow. Throws waymark::Error when there is no floor plan or `t` is not a placement.
+void place_floorplan(project::Project& p, const PlanTransform& t);
+
 namespace detail {
 // Models (assimp) and images (stb_image): fill the geometry part of the layer.
 void import_model(const std::filesystem::path& file, const FloorplanImportOptions& o, FloorplanLayer& l,

@@ -411,3 +411,28 @@ TEST(Floorplan, DxfLayersAreChosen) {
   // Only the hall's outline: no route polyline came back as a wall.
   EXPECT_EQ(l.outlines.size(), 1u);
 }
+
+// Issue 21: a plan placed wrongly is moved, turned and scaled afterwards, and lands where an import with
+// those settings would have put it.
+TEST(Floorplan, PlacedAgainAfterTheImport) {
+  io::FloorplanImportOptions o;
+  o.units = "mm";
+  project::Project p;
+  io::attach_floorplan(p, io::import_floorplan(hall_dxf(), o), scratch("p.json"));
+  io::PlanTransform t = io::parse_floorplan(p.floorplan, "p").transform;
+  t.origin = {1.0, 2.0};
+  t.rotation_deg = 90.0;
+  io::place_floorplan(p, t);
+  o.origin = {1.0, 2.0};
+  o.rotation_deg = 90.0;
+  const auto direct = io::import_floorplan(hall_dxf(), o);
+  const auto moved = io::parse_floorplan(p.floorplan, "p");
+  const auto a = bbox(moved), b = bbox(direct);
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(a[i], b[i], 1e-9) << i;
+  t.scale *= 2.0;
+  io::place_floorplan(p, t);
+  const auto c = bbox(io::parse_floorplan(p.floorplan, "p"));
+  EXPECT_NEAR(c[3] - c[1], 2.0 * (b[3] - b[1]), 1e-9);
+  project::Project none;
+  EXPECT_THROW(io::place_floorplan(none, t), Error);
+}

@@ -5,6 +5,8 @@
 #include <cstdio>
 
 #include "core/base/compare_text.hpp"
+#include "core/io/floorplan_import.hpp"
+#include "core/io/floorplan_layer.hpp"
 #include "ui/document/edits.hpp"
 #include "ui/panels/panels.hpp"
 
@@ -169,6 +171,37 @@ void robot(editor::EditorState& s, int i) {
   }
 }
 
+// The imported floor plan moved, turned or scaled afterwards; each change is one undo step.
+void floorplan(editor::EditorState& s) {
+  io::FloorplanLayer layer;
+  try {
+    layer = io::parse_floorplan(s.doc.project().floorplan, "project");
+  } catch (const std::exception& e) {
+    ImGui::TextWrapped("%s", e.what());
+    return;
+  }
+  io::PlanTransform t = layer.transform;
+  bool changed = false;
+  double origin[2] = {t.origin.x(), t.origin.y()};
+  if (ImGui::InputScalarN("Origin x, y m", ImGuiDataType_Double, origin, 2, nullptr, nullptr, "%.3f"))
+    t.origin = {origin[0], origin[1]}, changed = true;
+  changed |= ImGui::InputDouble("Rotation deg", &t.rotation_deg, 0.5, 5.0, "%.2f");
+  double scale = t.scale;
+  if (ImGui::InputDouble(layer.kind == io::FloorplanKind::raster ? "m per pixel" : "m per unit", &scale, 0.0, 0.0,
+                         "%.6g") &&
+      scale > 0.0)
+    t.scale = scale, changed = true;
+  ImGui::TextDisabled("%s, %zu outlines; origin: where the plan's (0, 0) lands", layer.path.c_str(),
+                      layer.outlines.size());
+  if (changed) {
+    try {
+      commit(s, "Place floor plan", [&](project::Project& q) { io::place_floorplan(q, t); });
+    } catch (const std::exception& e) {
+      editor::notify(s, e.what(), true);
+    }
+  }
+}
+
 }  // namespace
 
 void draw_inspector(editor::EditorState& s) {
@@ -207,6 +240,7 @@ void draw_inspector(editor::EditorState& s) {
     case K::none: {
       std::string name = p.name;
       if (input_text("Project", name)) commit(s, "Rename project", [&](project::Project& q) { q.name = name; });
+      if (p.floorplan.is_object() && !p.floorplan.empty() && ImGui::CollapsingHeader("Floor plan")) floorplan(s);
       if (ImGui::CollapsingHeader("Title block of the plans")) {
         auto field = [&](const char* label, const std::string& value, std::string project::SheetInfo::*member) {
           std::string v = value;
