@@ -270,16 +270,27 @@ void build_trajectories(const Ctx& c, const std::vector<std::vector<Eigen::Vecto
       pl.points.push_back(q);
     }
     pl.stroke = {col, 2.5f * c.px};
-    // Waypoints, small and hollow: where the path was drawn from.
+    // Waypoints, small and hollow: where the path was drawn from; a dwell is a filled square with its time.
     if (i < c.in.project->trajectories.size())
       for (const auto& w : c.in.project->trajectories[i].waypoints) {
         Marker m;
         m.position = w.p;
-        m.shape = MarkerShape::circle;
-        m.size = 7.0f * c.px;
-        m.fill = rgb(255, 255, 255);
+        m.shape = w.dwell > 0 ? MarkerShape::square : MarkerShape::circle;
+        m.size = (w.dwell > 0 ? 10.0f : 7.0f) * c.px;
+        m.fill = w.dwell > 0 ? with_alpha(col, 160) : rgb(255, 255, 255);
         m.outline = Stroke{with_alpha(col, 200), 1.2f * c.px};
         put(out.items, m);
+        if (w.dwell > 0) {
+          auto at = [&](Anchor a, float dx, float dy) {
+            Text t = label(w.p, "dwell " + format("%.3g s", w.dwell), 11.0f * c.px, col, a);
+            t.offset = {dx * c.px, dy * c.px};
+            t.background = rgb(255, 255, 255, 190);
+            return t;
+          };
+          put(out.items, first_clear({at(Anchor::top_left, 7, 5), at(Anchor::bottom_left, 7, -5),
+                                      at(Anchor::top_right, -7, 5), at(Anchor::bottom_right, -7, -5)},
+                                     avoid, c.view));
+        }
       }
     put(out.items, std::move(pl));
     double run = 0.5 * arrow_every;

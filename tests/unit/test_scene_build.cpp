@@ -70,6 +70,22 @@ TEST(SceneBuild, LandmarksAsTrianglesWithIds) {
   EXPECT_TRUE(any_text(s, "L7"));
 }
 
+// Issue 21: a marker shows its number where it has one (the plans' identity); a dwell is drawn with its time.
+TEST(SceneBuild, MarkerNumbersAndDwells) {
+  auto p = t4_with_landmarks();
+  p.landmarks[0].number = 42;
+  p.trajectories[0].waypoints[1].dwell = 1.5;
+  const auto in = input_from_project(p, nullptr);
+  const auto s = build_scene(in, View::fit(p.bounds, 800, 800), parse_layers("landmarks,trajectories"));
+  EXPECT_TRUE(any_text(s, "42"));
+  EXPECT_FALSE(any_text(s, p.landmarks[0].id + " ")) << "its id is not printed beside it";
+  EXPECT_TRUE(any_text(s, "dwell 1.5 s"));
+  bool square = false;
+  for (const auto& m : items_of<Marker>(s, LayerId::trajectories))
+    square |= m.shape == MarkerShape::square && m.position == p.trajectories[0].waypoints[1].p;
+  EXPECT_TRUE(square);
+}
+
 TEST(SceneBuild, EllipsesEveryKthStepColouredByRatio) {
   const auto p = t4_with_landmarks();
   const auto a = estimation::analyze(p);
@@ -187,7 +203,7 @@ TEST(SceneBuild, RegionLabelsKeepClearOfLandmarks) {
       if (l.id == LayerId::regions || l.id == LayerId::trajectories)
         for (const auto& it : l.items)
           if (const auto* t = std::get_if<Text>(&it)) labels.push_back(estimated_text_box(*t, v));
-    ASSERT_EQ(labels.size(), 3u) << "two zones and the path's name";
+    ASSERT_EQ(labels.size(), 5u) << "two zones, the path's name and its two dwells";
     for (const auto& lm : p.landmarks) {
       const Eigen::Vector2d q = v.to_pixel(lm.position());
       const Eigen::Vector4d symbol(q.x() - 8, q.y() - 8, q.x() + 8, q.y() + 8);
