@@ -488,5 +488,28 @@ TEST(EditorUi, AStrayClickNeverStopsTheAnalysisAndIsDeletedInOneClick) {
   EXPECT_EQ(s.doc.undo_name(), "Delete broken route");
 }
 
+// Issue 21: a formation opens large enough to arrange, fitted to its robots; leaving formation mode leaves
+// no tool active that the tool list no longer shows.
+TEST(EditorUi, AFormationOpensOnItsRobotsAndItsToolGoesWithIt) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->open(std::string(WAYMARK_SOURCE_DIR) + "/projects/formation-n5.json");
+  for (int i = 0; i < 5; ++i) h.frame();
+  auto& s = h.app->state();
+  ASSERT_TRUE(s.doc.project().formation);
+  // Every robot on the canvas, and the team spans a good part of it (it used to open as a speck).
+  double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+  for (const auto& r : s.doc.project().formation->team.robots) {
+    const auto q = s.canvas.view.to_pixel(r.position);
+    EXPECT_TRUE(q.x() >= 0 && q.y() >= 0 && q.x() <= s.canvas.view.width && q.y() <= s.canvas.view.height);
+    x0 = std::min(x0, q.x()), x1 = std::max(x1, q.x()), y0 = std::min(y0, q.y()), y1 = std::max(y1, q.y());
+  }
+  EXPECT_GT(std::max((x1 - x0) / s.canvas.view.width, (y1 - y0) / s.canvas.view.height), 0.3);
+  s.canvas.tool = canvas::Tool::robot;
+  h.app->open(t1);
+  h.frame();
+  EXPECT_EQ(s.canvas.tool, canvas::Tool::select);
+}
+
 }  // namespace
 }  // namespace waymark::testing
