@@ -56,8 +56,8 @@ void register_import_floorplan(CLI::App& app) {
                   "Floor plan: a model assimp reads (DXF: LINE, POLYLINE, 3DFACE, INSERT; no "
                   "arcs, circles or text), an image (PNG, JPG) or a ROS map (map_server YAML with its PGM/PNG)")
       ->required();
-  sub->add_option("-o,--output", o->out, "Write the project with the floor plan here (may be PROJECT itself)")
-      ->required();
+  // Required unless --list-layers only looks (checked when it runs).
+  sub->add_option("-o,--output", o->out, "Write the project with the floor plan here (may be PROJECT itself)");
   sub->add_option("--units", o->units, "Model units: mm, cm, m, inch, ft; auto: a DXF's $INSUNITS, else m")
       ->capture_default_str();
   sub->add_option("--layers", o->layers, "DXF: the layers to read, comma-separated (default all; of a Waymark DXF its FLOORPLAN)")
@@ -77,6 +77,10 @@ void register_import_floorplan(CLI::App& app) {
     if (o->list_layers) {
       for (const auto& [name, count] : io::dxf_layer_counts(o->file)) std::cout << name << "\t" << count << "\n";
       return exit_ok;
+    }
+    if (o->out.empty()) {
+      std::cerr << "waymark import-floorplan: -o,--output is required (only --list-layers goes without)\n";
+      return exit_usage;
     }
     auto loaded = load_project_reporting(o->project);  // first: a bad project fails before the import
     io::FloorplanImportOptions io_opts;

@@ -225,3 +225,16 @@ TEST(ExportReaders, AsBuiltExitStatusesNameTheProblem) {
   EXPECT_EQ(stray.rc, 0) << stray.out;
   EXPECT_NE(stray.out.find("found by its code"), std::string::npos) << stray.out;
 }
+
+// A DXF's layers listed with their entity counts (no -o needed), and -o required for an import.
+TEST(ExportReaders, ImportListsTheLayersOfADxf) {
+  const auto dxf = scratch("plan.dxf");
+  ASSERT_EQ(run_waymark("export " + example("t5-pick-place-range.json") + " --format dxf -o " + dxf.string()).rc, 0);
+  const auto p = project::load_project(example("t5-pick-place-range.json")).project;
+  const auto r = run_waymark("import-floorplan " + example("t5-pick-place-range.json") + " " + dxf.string() +
+                             " --list-layers");
+  EXPECT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.out.find("MARKERS\t" + std::to_string(p.landmarks.size()) + "\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("FLOORPLAN\t1\n"), std::string::npos) << r.out;
+  EXPECT_EQ(run_waymark("import-floorplan " + example("t5-pick-place-range.json") + " " + dxf.string()).rc, 2);
+}
