@@ -60,7 +60,8 @@ void register_import_floorplan(CLI::App& app) {
   sub->add_option("-o,--output", o->out, "Write the project with the floor plan here (may be PROJECT itself)");
   sub->add_option("--units", o->units, "Model units: mm, cm, m, inch, ft; auto: a DXF's $INSUNITS, else m")
       ->capture_default_str();
-  sub->add_option("--layers", o->layers, "DXF: the layers to read, comma-separated (default all; of a Waymark DXF its FLOORPLAN)")
+  sub->add_option("--layers", o->layers,
+                  "DXF: the layers to read, comma-separated (default all; of a Waymark DXF its FLOORPLAN)")
       ->delimiter(',');
   sub->add_flag("--list-layers", o->list_layers, "DXF: print its layers with their entity counts and stop");
   sub->add_option("--origin", o->origin, "World position x,y (m) of the plan's origin (images: of the first pixel)");
@@ -169,7 +170,8 @@ void register_asbuilt(CLI::App& app) {
     if (o->json_out != "-") {
       auto code = [](std::optional<int> c) { return c ? std::to_string(*c) : std::string("none"); };
       for (const auto& m : r.markers) {
-        const std::string who = m.id + " (#" + std::to_string(m.number) + ", code " + std::to_string(m.planned_code) + ")";
+        const std::string who =
+            m.id + " (#" + std::to_string(m.number) + ", code " + std::to_string(m.planned_code) + ")";
         if (!m.surveyed) {
           std::cout << who << ": MISSING from the survey\n";
           continue;

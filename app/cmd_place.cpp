@@ -160,7 +160,9 @@ void register_renumber(CLI::App& app) {
     for (int i : project::walk_order(p)) {
       const auto& l = p.landmarks[i];
       std::cout << l.number << "\t" << l.id << "\t"
-                << (before[i] == l.number ? "unchanged" : before[i] > 0 ? "was " + std::to_string(before[i]) : "new")
+                << (before[i] == l.number ? "unchanged"
+                    : before[i] > 0       ? "was " + std::to_string(before[i])
+                                          : "new")
                 << "\n";
     }
     std::cerr << o->out << ": " << p.landmarks.size() << " markers, " << changed << " renumbered\n";

@@ -125,7 +125,8 @@ int AsBuiltReport::code_problem_count() const {
   }));
 }
 int AsBuiltReport::planned_code_strays() const {
-  return static_cast<int>(std::count_if(strays.begin(), strays.end(), [](const auto& s) { return !s.carries.empty(); }));
+  return static_cast<int>(
+      std::count_if(strays.begin(), strays.end(), [](const auto& s) { return !s.carries.empty(); }));
 }
 
 namespace {
@@ -153,7 +154,8 @@ void explain_failures(const project::Project& plan, AsBuiltReport& r) {
       const auto* m = off[k].second;
       auto it = std::find_if(q.landmarks.begin(), q.landmarks.end(), [&](const auto& l) { return l.id == m->id; });
       if (it == q.landmarks.end()) {
-        auto pl = std::find_if(plan.landmarks.begin(), plan.landmarks.end(), [&](const auto& l) { return l.id == m->id; });
+        auto pl =
+            std::find_if(plan.landmarks.begin(), plan.landmarks.end(), [&](const auto& l) { return l.id == m->id; });
         q.landmarks.push_back(*pl);
       } else {
         it->x = m->planned.x(), it->y = m->planned.y();
@@ -168,8 +170,8 @@ void explain_failures(const project::Project& plan, AsBuiltReport& r) {
 
 }  // namespace
 
-AsBuiltReport check_as_built(const project::Project& plan, const std::vector<SurveyedMarker>& survey,
-                             double tolerance, const std::string& family) {
+AsBuiltReport check_as_built(const project::Project& plan, const std::vector<SurveyedMarker>& survey, double tolerance,
+                             const std::string& family) {
   if (!(tolerance >= 0)) throw Error("as-built: the tolerance must be >= 0");
   AsBuiltReport r;
   r.tolerance = tolerance;

@@ -13,7 +13,7 @@
 namespace waymark::io {
 
 struct SurveyedMarker {
-  std::string id;  // may be empty where the row has a code
+  std::string id;           // may be empty where the row has a code
   double x = 0.0, y = 0.0;  // m
   std::optional<int> code;  // the code read off the marker, where the survey has a code column
   int line = 0;             // in the survey file, for messages
@@ -60,21 +60,22 @@ struct AsBuiltFailure {
   int trajectory = 0;
   int t = 0;  // the first step that fails
   Eigen::Vector2d at = Eigen::Vector2d::Zero();
-  std::vector<std::string> causes;  // ids, nearest first: put back as planned, each one alone delays or ends the failure
+  std::vector<std::string>
+      causes;  // ids, nearest first: put back as planned, each one alone delays or ends the failure
 };
 
 struct AsBuiltReport {
   double tolerance = 0.0;
-  std::string family;                  // of the codes checked
-  std::vector<AsBuiltMarker> markers;  // in the project's order
-  std::vector<StrayMarker> strays;     // surveyed rows that are no planned marker
+  std::string family;                                             // of the codes checked
+  std::vector<AsBuiltMarker> markers;                             // in the project's order
+  std::vector<StrayMarker> strays;                                // surveyed rows that are no planned marker
   std::vector<std::pair<int, std::vector<int>>> duplicate_codes;  // code -> survey lines, where the plan has it once
   project::Project as_built;  // the surveyed positions; missing and wrongly coded markers removed
   estimation::ProjectAnalysis planned_analysis, as_built_analysis;
   std::vector<AsBuiltFailure> failures;
   int moved_count() const;
   int missing_count() const;
-  int code_problem_count() const;  // swapped or wrong
+  int code_problem_count() const;   // swapped or wrong
   int planned_code_strays() const;  // strays that carry a planned code
   bool guarantee_holds() const { return as_built_analysis.guarantee_holds(); }
 };

@@ -165,7 +165,8 @@ void marker_block(DL_Dxf& dxf, DL_WriterA& dw) {
   dxf.writeLine(dw, DL_LineData(-0.5, 0.0, 0.0, 0.5, 0.0, 0.0), by_block);
   dxf.writeLine(dw, DL_LineData(0.0, -0.5, 0.0, 0.0, 0.5, 0.0), by_block);
   for (const char* tag : {"ID", "CODE", "FAMILY", "HEIGHT", "SIZE", "NAME", "LABEL"})
-    attribute_text(dw, "ATTDEF", "0", 0.6, 0.6, 0.0, 0.2, "", tag, tag == std::string("ID") || tag == std::string("CODE"));
+    attribute_text(dw, "ATTDEF", "0", 0.6, 0.6, 0.0, 0.2, "", tag,
+                   tag == std::string("ID") || tag == std::string("CODE"));
   dxf.writeEndBlock(dw, "MARKER");
 }
 

@@ -55,7 +55,7 @@ struct DxfOptions {
 };
 
 struct LocalizerOptions {
-  double position_sd = 0.005;         // m, fiducial_slam's variance is its square (placement's tolerance)
+  double position_sd = 0.005;  // m, fiducial_slam's variance is its square (placement's tolerance)
 };
 
 struct ExportOptions {

@@ -37,8 +37,8 @@ struct RasterPlacement {
 struct FloorplanLayer {
   std::string path;  // as written in the project: relative to the project file where possible
   FloorplanKind kind = FloorplanKind::model;
-  std::string units = "m";  // mm, cm, m, inch (models); "px" for images
-  std::string up = "y";     // the model's vertical axis: y (assimp's convention) or z
+  std::string units = "m";          // mm, cm, m, inch (models); "px" for images
+  std::string up = "y";             // the model's vertical axis: y (assimp's convention) or z
   std::vector<std::string> layers;  // DXF: the layers read (upper case); empty: all
   PlanTransform transform;
   double opacity = 0.5;

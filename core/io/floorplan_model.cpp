@@ -10,11 +10,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <map>
 #include <optional>
 #include <set>
-#include <functional>
 #include <sstream>
 #include <string_view>
 
@@ -218,7 +218,8 @@ std::optional<int> dxf_insunits(const std::filesystem::path& file) {
     trim(code);
     trim(value);
     if (code == "0" && value == "ENDSEC") return std::nullopt;  // the header is over
-    if (code == "9") next = value == "$INSUNITS";
+    if (code == "9")
+      next = value == "$INSUNITS";
     else if (next && code == "70") {
       char* end = nullptr;
       const long u = std::strtol(value.c_str(), &end, 10);
@@ -237,13 +238,14 @@ std::string model_units(const std::filesystem::path& file, bool dxf, const std::
   const auto it = u ? insunits.find(*u) : insunits.end();
   if (asked != "auto") {
     if (it != insunits.end() && it->second != asked)
-      notes.push_back("DXF: its header says " + it->second + " ($INSUNITS " + std::to_string(*u) + "); read in " + asked +
-                      " as asked");
+      notes.push_back("DXF: its header says " + it->second + " ($INSUNITS " + std::to_string(*u) + "); read in " +
+                      asked + " as asked");
     return asked;
   }
   if (it != insunits.end()) return it->second;
-  notes.push_back(u ? "DXF: $INSUNITS " + std::to_string(*u) + " is no unit Waymark reads; read as metres (give --units)"
-                    : "DXF: the header has no $INSUNITS; read as metres (give --units mm if it is drawn in millimetres)");
+  notes.push_back(
+      u ? "DXF: $INSUNITS " + std::to_string(*u) + " is no unit Waymark reads; read as metres (give --units)"
+        : "DXF: the header has no $INSUNITS; read as metres (give --units mm if it is drawn in millimetres)");
   return "m";
 }
 
@@ -304,9 +306,9 @@ void import_model(const std::filesystem::path& file, const FloorplanImportOption
   if (scene && scene->mRootNode) collect(scene, scene->mRootNode, aiMatrix4x4(), z_up, meshes);
   // assimp names each DXF mesh after its layer.
   if (dxf)
-    meshes.erase(std::remove_if(meshes.begin(), meshes.end(),
-                                [&](const Mesh3& m) { return !wanted(m.mesh->mName.C_Str()); }),
-                 meshes.end());
+    meshes.erase(
+        std::remove_if(meshes.begin(), meshes.end(), [&](const Mesh3& m) { return !wanted(m.mesh->mName.C_Str()); }),
+        meshes.end());
   // Every vertex a number within the coordinates a project can hold, so no NaN reaches the plan.
   for (const auto& m : meshes)
     for (size_t k = 0; k < m.v.size(); ++k)

@@ -86,12 +86,15 @@ std::string installation_csv(const InstallationList& list, const CsvOptions& o) 
   auto point = [&](const ReferencePoint& q) { return q.name + " at x " + num(q.p.x()) + " y " + num(q.p.y()); };
   std::string s = o.excel ? "\xEF\xBB\xBF" : "";
   // The notes say what the numbers mean, so a printed list stands on its own (no delimiter in them).
-  s += quoted("# units: metres. x and y in the plan's frame (x to the right and y up on the plan). height above "
-              "the floor. size: a marker's side",
-              d) + eol;
+  s += quoted(
+           "# units: metres. x and y in the plan's frame (x to the right and y up on the plan). height above "
+           "the floor. size: a marker's side",
+           d) +
+       eol;
   s += quoted("# reference points: " + point(list.ref_a) + " / " + point(list.ref_b) + ". dist_" + list.ref_a.name +
                   "_m and dist_" + list.ref_b.name + "_m are straight distances from them on the floor",
-              d) + eol;
+              d) +
+       eol;
   const char* head[] = {"number", "marker_id", "family", "code", "x_m", "y_m", "height_m", "size_m", "label", "zone"};
   for (const char* h : head) s += std::string(h) + d;
   s += "dist_" + list.ref_a.name + "_m" + d + "dist_" + list.ref_b.name + "_m" + eol;
@@ -109,7 +112,8 @@ std::string installation_csv(const InstallationList& list, const CsvOptions& o) 
                                   quoted(r.zone, d),
                                   num(r.dist_a),
                                   num(r.dist_b)};
-    for (size_t i = 0; i < std::size(fields); ++i) s += fields[i] + (i + 1 < std::size(fields) ? std::string(1, d) : eol);
+    for (size_t i = 0; i < std::size(fields); ++i)
+      s += fields[i] + (i + 1 < std::size(fields) ? std::string(1, d) : eol);
   }
   return s;
 }

@@ -155,8 +155,7 @@ Occupancy obstacles(const Document& d, const scene::View& v, const scene::Scene&
 // Each marker's group: its symbol and "number #code" beside it, at the first of eight places around it that
 // covers nothing, else the one that covers least. `all_labels` false (an overview): a label that would
 // cover something is left out; the tiles and the table carry it.
-std::vector<SheetGroup> marker_groups(const Document& d, const scene::View& v, const scene::Scene& s,
-                                      bool all_labels) {
+std::vector<SheetGroup> marker_groups(const Document& d, const scene::View& v, const scene::Scene& s, bool all_labels) {
   Occupancy occ = obstacles(d, v, s);
   std::vector<SheetGroup> out;
   const double gap = 0.5 * marker_pt + 1.0;
@@ -164,8 +163,8 @@ std::vector<SheetGroup> marker_groups(const Document& d, const scene::View& v, c
     Anchor anchor;
     float dx, dy;
   };
-  const Place places[] = {{Anchor::bottom_left, 1, -1}, {Anchor::top_left, 1, 1},   {Anchor::bottom_right, -1, -1},
-                          {Anchor::top_right, -1, 1},   {Anchor::left, 1.4f, 0},    {Anchor::right, -1.4f, 0},
+  const Place places[] = {{Anchor::bottom_left, 1, -1}, {Anchor::top_left, 1, 1}, {Anchor::bottom_right, -1, -1},
+                          {Anchor::top_right, -1, 1},   {Anchor::left, 1.4f, 0},  {Anchor::right, -1.4f, 0},
                           {Anchor::bottom, 0, -1.4f},   {Anchor::top, 0, 1.4f}};
   for (const auto& r : d.list.rows) {
     SheetGroup g;
@@ -279,7 +278,8 @@ double title_block(const Document& d, int scale, int page, int pages, double x, 
   lines.emplace_back(p.name.empty() ? std::string("Waymark project") : p.name, 12.0f);
   lines.emplace_back("Marker installation plan", 9.0f);
   lines.emplace_back("Scale 1:" + std::to_string(scale) + " on " + (d.paper == Paper::a3 ? "A3" : "A4") +
-                         " landscape; metres; north " + (p.sheet.north_deg == 0.0 ? "up the sheet" : fmt("%.1f deg", p.sheet.north_deg) + " from up"),
+                         " landscape; metres; north " +
+                         (p.sheet.north_deg == 0.0 ? "up the sheet" : fmt("%.1f deg", p.sheet.north_deg) + " from up"),
                      8.0f);
   lines.emplace_back("Guarantee: p_min " + fmt("%.3g", p.p_min) + ", d_max " + fmt("%.2f m", p.d_max) +
                          (p.regions.empty() ? "" : " (zones: their own d_max)"),
@@ -307,9 +307,8 @@ double title_block(const Document& d, int scale, int page, int pages, double x, 
                          fmt("%.2f", d.list.ref_b.p.x()) + ", " + fmt("%.2f", d.list.ref_b.p.y()) + ")",
                      8.0f);
   auto or_dash = [](const std::string& s) { return s.empty() ? std::string("-") : s; };
-  lines.emplace_back("Drawn by " + or_dash(d.author) + "   Revision " + or_dash(d.revision) + "   Date " +
-                         or_dash(d.date),
-                     8.0f);
+  lines.emplace_back(
+      "Drawn by " + or_dash(d.author) + "   Revision " + or_dash(d.revision) + "   Date " + or_dash(d.date), 8.0f);
   lines.emplace_back("Sheet " + std::to_string(page) + " of " + std::to_string(pages), 9.0f);
   double h = 8.0;
   for (const auto& l : lines) h += l.second + 3.0;
@@ -324,8 +323,8 @@ double title_block(const Document& d, int scale, int page, int pages, double x, 
 }
 
 // A title strip for the sheets after the first: name, sheet number, revision and date, in the bottom right.
-void title_strip(const Document& d, const std::string& what, int page, int pages, double right, double bottom,
-                 double w, std::vector<scene::Item>& out) {
+void title_strip(const Document& d, const std::string& what, int page, int pages, double right, double bottom, double w,
+                 std::vector<scene::Item>& out) {
   const double h = 42.0, x = right - w, y = bottom - h;
   out.emplace_back(box(x, y, w, h, scene::rgb(255, 255, 255), {ink, 1.0f}));
   out.emplace_back(text(x + 6.0, y + 4.0, d.p->name.empty() ? std::string("Waymark project") : d.p->name, 9.0f));
@@ -370,9 +369,8 @@ size_t table(const InstallationList& list, size_t first, double x, double y, dou
     const auto& r = list.rows[i];
     if ((i - first) % 2 == 1) out.emplace_back(box(x, yy, w, row_h, scene::rgb(246, 246, 243), {scene::none, 0}));
     row(yy,
-        {std::to_string(r.number), r.code >= 0 ? std::to_string(r.code) : "-", r.id, fmt("%.3f", r.x),
-         fmt("%.3f", r.y), r.height ? fmt("%.2f", *r.height) : std::string("-"), fmt("%.3f", r.dist_a),
-         fmt("%.3f", r.dist_b)},
+        {std::to_string(r.number), r.code >= 0 ? std::to_string(r.code) : "-", r.id, fmt("%.3f", r.x), fmt("%.3f", r.y),
+         r.height ? fmt("%.2f", *r.height) : std::string("-"), fmt("%.3f", r.dist_a), fmt("%.3f", r.dist_b)},
         false);
   }
   out.emplace_back(line({x, yy}, {x + w, yy}, 0.8f));
@@ -474,13 +472,14 @@ Sheet build_sheet(const project::Project& p_in, const estimation::ProjectAnalysi
   };
   std::vector<Tile> tiles;
   if (tiled) {
-    const double tw = (drawing_box[2] - 2 * inner) / ppm_of(s.scale), th = (drawing_box[3] - 2 * inner) / ppm_of(s.scale);
+    const double tw = (drawing_box[2] - 2 * inner) / ppm_of(s.scale),
+                 th = (drawing_box[3] - 2 * inner) / ppm_of(s.scale);
     const int nx = static_cast<int>(std::ceil(cw / tw - 1e-9)), ny = static_cast<int>(std::ceil(ch / th - 1e-9));
     constexpr int max_tiles = 400;
     if (static_cast<long>(nx) * ny > max_tiles)
       throw Error("plan: at 1:" + std::to_string(s.scale) + " the site needs " + std::to_string(nx * ny) +
-                  " sheets (more than " + std::to_string(max_tiles) + "); choose a smaller scale such as 1:" +
-                  std::to_string(fit_scale));
+                  " sheets (more than " + std::to_string(max_tiles) +
+                  "); choose a smaller scale such as 1:" + std::to_string(fit_scale));
     // Centred: the tiles' grid overhangs the content equally on both sides.
     const double x0 = middle.x() - 0.5 * nx * tw, y1 = middle.y() + 0.5 * ny * th;
     for (int r = 0; r < ny; ++r)
@@ -504,8 +503,8 @@ Sheet build_sheet(const project::Project& p_in, const estimation::ProjectAnalysi
       const Point a = v.to_pixel({t.rect[0], t.rect[3]}) + drawing_box.head<2>(),
                   b = v.to_pixel({t.rect[2], t.rect[1]}) + drawing_box.head<2>();
       first.items.emplace_back(box(a.x(), a.y(), b.x() - a.x(), b.y() - a.y(), scene::none, {reference_ink, 0.8f}));
-      first.items.emplace_back(text(a.x() + 3, a.y() + 3, "sheet " + std::to_string(i + 2), 7.0f, Anchor::top_left,
-                                    reference_ink));
+      first.items.emplace_back(
+          text(a.x() + 3, a.y() + 3, "sheet " + std::to_string(i + 2), 7.0f, Anchor::top_left, reference_ink));
     }
   }
   const double cx = s.width - margin - column;
@@ -513,8 +512,8 @@ Sheet build_sheet(const project::Project& p_in, const estimation::ProjectAnalysi
   // The number of sheets depends on how the table runs on; the title blocks are written once it is known.
   std::vector<scene::Item> scratch;
   const double tb_height = title_block(d, s.scale, 1, 1, cx, s.height - margin, column, scratch);
-  size_t next = table(d.list, 0, cx, margin + lh + 18, column, s.height - 2 * margin - lh - 18 - tb_height - 8,
-                      first.items);
+  size_t next =
+      table(d.list, 0, cx, margin + lh + 18, column, s.height - 2 * margin - lh - 18 - tb_height - 8, first.items);
   first.items.emplace_back(text(cx, margin + lh + 4, "Markers", 10.0f));
   s.pages.push_back(std::move(first));
 
@@ -526,8 +525,8 @@ Sheet build_sheet(const project::Project& p_in, const estimation::ProjectAnalysi
     decorate(page);
     legend(d, cx, margin, column, page.items);
     s.pages.push_back(std::move(page));
-    what.push_back("Tile: row " + std::to_string(t.row + 1) + ", column " + std::to_string(t.col + 1) + " at 1:" +
-                   std::to_string(s.scale) + " (overview: sheet 1)");
+    what.push_back("Tile: row " + std::to_string(t.row + 1) + ", column " + std::to_string(t.col + 1) +
+                   " at 1:" + std::to_string(s.scale) + " (overview: sheet 1)");
   }
   while (next < d.list.rows.size()) {
     SheetPage more;

@@ -113,8 +113,8 @@ class Writer {
   void put(const scene::Circle& c, const scene::View& v) {
     const Point p = at(v, c.centre, c.space);
     const double r = c.space == Space::world ? c.radius * v.px_per_m : c.radius;
-    o_ += "<circle cx=\"" + num(p.x()) + "\" cy=\"" + num(p.y()) + "\" r=\"" + num(r) + "\"" + style(c.fill, c.outline) +
-          "/>\n";
+    o_ += "<circle cx=\"" + num(p.x()) + "\" cy=\"" + num(p.y()) + "\" r=\"" + num(r) + "\"" +
+          style(c.fill, c.outline) + "/>\n";
   }
   void put(const scene::Marker& m, const scene::View& v) {
     const auto g = scene::marker_geometry(m, at(v, m.position, m.space));
@@ -196,8 +196,8 @@ std::string sheet_svg(const Sheet& sheet, size_t page) {
   Writer w(o);
   if (pg.drawing) {
     const auto& d = *pg.drawing;
-    o += "<clipPath id=\"drawing-box\"><rect x=\"0\" y=\"0\" width=\"" + num(d.box[2]) + "\" height=\"" + num(d.box[3]) +
-         "\"/></clipPath>\n";
+    o += "<clipPath id=\"drawing-box\"><rect x=\"0\" y=\"0\" width=\"" + num(d.box[2]) + "\" height=\"" +
+         num(d.box[3]) + "\"/></clipPath>\n";
     o += "<g id=\"drawing\" transform=\"translate(" + num(d.box[0]) + " " + num(d.box[1]) +
          ")\" clip-path=\"url(#drawing-box)\">\n";
     for (const auto& layer : d.scene.layers) {

@@ -63,7 +63,8 @@ std::vector<VerdictRow> verdict_rows(const project::Project& p, const estimation
         r.apriori_tone = Tone::good;
         const int w = ta.worst_t;
         const double d = ta.lin.d_max.empty() ? p.d_max : ta.lin.d_max[w];
-        r.apriori = "holds (closest at t " + std::to_string(w) + ": a " + base::compare_text(ta.apriori.a[w], "<=", d, "m") + ")";
+        r.apriori = "holds (closest at t " + std::to_string(w) + ": a " +
+                    base::compare_text(ta.apriori.a[w], "<=", d, "m") + ")";
       } else {
         const int f = ta.first_failure();
         const double a = ta.apriori.a[f];
@@ -85,13 +86,16 @@ std::vector<VerdictRow> verdict_rows(const project::Project& p, const estimation
       const bool apriori_ok = r.apriori_tone == Tone::good, apriori_bad = r.apriori_tone == Tone::bad;
       if (apriori_bad && v == montecarlo::Verdict::meets) {
         r.why = "the linearization is pessimistic here: the ellipse leaves d_max at t " + std::to_string(r.fails_t) +
-                ", but the simulated robot stays inside; look at t " + std::to_string(r.fails_t) + " before relying on it";
+                ", but the simulated robot stays inside; look at t " + std::to_string(r.fails_t) +
+                " before relying on it";
         r.look_at = r.fails_at;
       } else if (apriori_ok && v == montecarlo::Verdict::fails) {
-        r.why = "the linearization is optimistic here: the real loop leaves d_max more often than the ellipse says; "
-                "look at t " + std::to_string(t.worst.t_begin) + "-" + std::to_string(t.worst.t_end) + " (" +
-                fmt("%.1f", 100.0 * t.worst.peak_miss) + "% of episodes outside at t " +
-                std::to_string(t.worst.peak_t) + ")";
+        r.why =
+            "the linearization is optimistic here: the real loop leaves d_max more often than the ellipse says; "
+            "look at t " +
+            std::to_string(t.worst.t_begin) + "-" + std::to_string(t.worst.t_end) + " (" +
+            fmt("%.1f", 100.0 * t.worst.peak_miss) + "% of episodes outside at t " + std::to_string(t.worst.peak_t) +
+            ")";
         r.look_at = t.worst.from;
       }
     }
@@ -109,7 +113,8 @@ std::vector<VerdictRow> verdict_rows(const project::Project& p, const estimation
                   std::to_string(n) + " routes" +
                   (broken ? "; " + std::to_string(broken) + " cannot be analysed (fix or delete them)" : "");
     for (const auto& r : rows)
-      if (r.fails_at && !all.fails_at) all.fails_at = r.fails_at, all.fails_t = r.fails_t, all.trajectory = r.trajectory;
+      if (r.fails_at && !all.fails_at)
+        all.fails_at = r.fails_at, all.fails_t = r.fails_t, all.trajectory = r.trajectory;
   }
   if (mc) {
     const montecarlo::Verdict v = mc->decisive();
@@ -128,8 +133,9 @@ std::vector<VerdictRow> verdict_rows(const project::Project& p, const estimation
         all.look_at = t.worst.from;
       }
     } else if (all.apriori_tone == Tone::bad && v == montecarlo::Verdict::meets) {
-      all.why = "Monte Carlo meets p_min where the a-priori check fails: the linearization is pessimistic on the "
-                "failing routes; the a-priori guarantee is the one the plan promises";
+      all.why =
+          "Monte Carlo meets p_min where the a-priori check fails: the linearization is pessimistic on the "
+          "failing routes; the a-priori guarantee is the one the plan promises";
     } else if (all.apriori_tone == Tone::good && v == montecarlo::Verdict::fails) {
       all.why = "the a-priori check holds but the real loop fails: the linearization is optimistic; see the routes";
     }

@@ -291,8 +291,8 @@ LoadResult from_json(const json& j, const std::string& source) {
         const Landmark& l = p.landmarks.emplace_back(read_landmark(ls.at(i)));
         if (!ids.insert(l.id).second) ls.at(i).fail("duplicate landmark id \"" + l.id + "\"");
         if (l.number > 0 && !numbers.emplace(l.number, l.id).second)
-          ls.at(i).at("number").fail("marker number " + std::to_string(l.number) + " is also " +
-                                     numbers[l.number] + "'s");
+          ls.at(i).at("number").fail("marker number " + std::to_string(l.number) + " is also " + numbers[l.number] +
+                                     "'s");
       }
     }
     if (r.has("mounting")) {

@@ -364,8 +364,7 @@ void build_failures(const Ctx& c, Layer& out) {
     m.outline = Stroke{failure_color, 3.0f * c.px};
     put(out.items, m);
     const double d = ta.lin.d_max.empty() ? c.in.project->d_max : ta.lin.d_max[f];
-    Text t = label(m.position,
-                   "fails at t " + std::to_string(f) + ": a " + base::compare_text(a[f], ">", d, "m"),
+    Text t = label(m.position, "fails at t " + std::to_string(f) + ": a " + base::compare_text(a[f], ">", d, "m"),
                    12.0f * c.px, failure_color, Anchor::bottom_left);
     t.offset = {10.0f * c.px, -8.0f * c.px};
     t.background = rgb(255, 255, 255, 210);

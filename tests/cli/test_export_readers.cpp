@@ -109,8 +109,8 @@ TEST(ExportReaders, PdfThroughQpdfAndPoppler) {
   const auto p = project::load_project(example("t5-pick-place-range.json")).project;
   const auto list = list_of(p);
   const auto pdf = scratch("plan.pdf");
-  ASSERT_EQ(run_waymark("export " + example("t5-pick-place-range.json") + " --format pdf --revision B --author 'J. Ng' -o " +
-                        pdf.string())
+  ASSERT_EQ(run_waymark("export " + example("t5-pick-place-range.json") +
+                        " --format pdf --revision B --author 'J. Ng' -o " + pdf.string())
                 .rc,
             0);
   const auto [qrc, qout] = shell("qpdf --check " + pdf.string());
@@ -124,10 +124,9 @@ TEST(ExportReaders, PdfThroughQpdfAndPoppler) {
     EXPECT_NE(text.find(s), std::string::npos) << s << "\n" << text;
   // At 1:50 the hall is tiled: every sheet numbered, and the marker labels all come through somewhere.
   const auto tiled = scratch("tiled.pdf");
-  ASSERT_EQ(run_waymark("export " + example("t5-pick-place-range.json") + " --format pdf --scale 50 -o " +
-                        tiled.string())
-                .rc,
-            0);
+  ASSERT_EQ(
+      run_waymark("export " + example("t5-pick-place-range.json") + " --format pdf --scale 50 -o " + tiled.string()).rc,
+      0);
   const auto [prc, info] = shell("pdfinfo " + tiled.string());
   const auto at = info.find("Pages:");
   ASSERT_NE(at, std::string::npos);
@@ -155,9 +154,9 @@ TEST(ExportReaders, CsvThroughPython) {
   const auto list = list_of(p);
   for (const std::string flags : {"", "--excel", "--decimal-comma"}) {
     const auto csv = scratch("list.csv");
-    ASSERT_EQ(run_waymark("export " + example("t2-square-range.json") + " --format csv " + flags + " -o " + csv.string())
-                  .rc,
-              0);
+    ASSERT_EQ(
+        run_waymark("export " + example("t2-square-range.json") + " --format csv " + flags + " -o " + csv.string()).rc,
+        0);
     // What a spreadsheet user's script does: utf-8-sig drops Excel's byte order mark; '#' lines are notes.
     const std::string script =
         "import csv,sys\n"
@@ -182,8 +181,10 @@ TEST(ExportReaders, CsvThroughPython) {
       EXPECT_NEAR(x, r.x, 5e-4);
       EXPECT_NEAR(y, r.y, 5e-4);
     }
-    if (flags.empty()) EXPECT_NE(slurp(csv).substr(0, 3), "\xEF\xBB\xBF");
-    else EXPECT_EQ(slurp(csv).substr(0, 3), "\xEF\xBB\xBF");
+    if (flags.empty())
+      EXPECT_NE(slurp(csv).substr(0, 3), "\xEF\xBB\xBF");
+    else
+      EXPECT_EQ(slurp(csv).substr(0, 3), "\xEF\xBB\xBF");
   }
 }
 
@@ -193,7 +194,8 @@ TEST(ExportReaders, AsBuiltExitStatusesNameTheProblem) {
   const auto list = list_of(p);
   auto survey = [&](auto edit) {
     std::vector<std::vector<std::string>> rows;
-    for (const auto& r : list.rows) rows.push_back({r.id, std::to_string(r.code), std::to_string(r.x), std::to_string(r.y)});
+    for (const auto& r : list.rows)
+      rows.push_back({r.id, std::to_string(r.code), std::to_string(r.x), std::to_string(r.y)});
     edit(rows);
     std::string s = "marker_id,code,x_m,y_m\n";
     for (const auto& r : rows) s += r[0] + "," + r[1] + "," + r[2] + "," + r[3] + "\n";
@@ -231,8 +233,8 @@ TEST(ExportReaders, ImportListsTheLayersOfADxf) {
   const auto dxf = scratch("plan.dxf");
   ASSERT_EQ(run_waymark("export " + example("t5-pick-place-range.json") + " --format dxf -o " + dxf.string()).rc, 0);
   const auto p = project::load_project(example("t5-pick-place-range.json")).project;
-  const auto r = run_waymark("import-floorplan " + example("t5-pick-place-range.json") + " " + dxf.string() +
-                             " --list-layers");
+  const auto r =
+      run_waymark("import-floorplan " + example("t5-pick-place-range.json") + " " + dxf.string() + " --list-layers");
   EXPECT_EQ(r.rc, 0) << r.err;
   EXPECT_NE(r.out.find("MARKERS\t" + std::to_string(p.landmarks.size()) + "\n"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("FLOORPLAN\t1\n"), std::string::npos) << r.out;

@@ -83,8 +83,12 @@ TEST(FacilityDialogs, TheDxfLayersAreListedWithCountsAndChosen) {
   const fs::path f = scratch("two-layers.dxf");
   auto line = [](const char* layer, int x0, int y0, int x1, int y1) {
     std::ostringstream o;
-    o << "0\nLINE\n8\n" << layer << "\n10\n" << x0 << "\n20\n" << y0 << "\n30\n0\n11\n" << x1 << "\n21\n" << y1
-      << "\n31\n0\n";
+    o << "0\nLINE\n8\n"
+      << layer << "\n10\n"
+      << x0 << "\n20\n"
+      << y0 << "\n30\n0\n11\n"
+      << x1 << "\n21\n"
+      << y1 << "\n31\n0\n";
     return o.str();
   };
   std::ofstream(f) << "0\nSECTION\n2\nHEADER\n9\n$INSUNITS\n70\n4\n0\nENDSEC\n0\nSECTION\n2\nENTITIES\n"

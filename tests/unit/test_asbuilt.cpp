@@ -120,11 +120,11 @@ TEST(AsBuilt, CodesSwappedWrongDuplicateAndStray) {
   for (const auto& m : as_planned.markers) EXPECT_EQ(m.code, io::CodeCheck::matches) << m.id;
 
   auto s = survey_of();
-  std::swap(s[0].code, s[3].code);  // the crew swapped the prints of markers 1 and 4
-  s[5].code = 999;                  // a print no marker of the plan has
-  s[6].id.clear();                  // the crew wrote no id: the code finds the marker
+  std::swap(s[0].code, s[3].code);                                 // the crew swapped the prints of markers 1 and 4
+  s[5].code = 999;                                                 // a print no marker of the plan has
+  s[6].id.clear();                                                 // the crew wrote no id: the code finds the marker
   s.push_back({"", s[1].x + 5.0, s[1].y, list.rows[1].code, 99});  // a second marker with 2's code
-  s.push_back({"X1", 1.0, 1.0, s[2].code, 100});                    // and another, named, with 3's code
+  s.push_back({"X1", 1.0, 1.0, s[2].code, 100});                   // and another, named, with 3's code
   const auto r = io::check_as_built(p, s, 0.05);
   auto marker = [&](const std::string& id) {
     return *std::find_if(r.markers.begin(), r.markers.end(), [&](const auto& m) { return m.id == id; });

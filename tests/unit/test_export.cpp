@@ -102,8 +102,10 @@ TEST(Export, CsvMatchesTheProject) {
   // Two note lines: the units and frame, and where the reference points are.
   ASSERT_EQ(rows.size(), p.landmarks.size() + 3);
   EXPECT_EQ(rows[0][0].rfind("# units: metres", 0), 0u) << rows[0][0];
-  EXPECT_NE(rows[1][0].find("A at x " + fmt3(p.bounds[0]) + " y " + fmt3(p.bounds[1])), std::string::npos) << rows[1][0];
-  EXPECT_NE(rows[1][0].find("B at x " + fmt3(p.bounds[2]) + " y " + fmt3(p.bounds[1])), std::string::npos) << rows[1][0];
+  EXPECT_NE(rows[1][0].find("A at x " + fmt3(p.bounds[0]) + " y " + fmt3(p.bounds[1])), std::string::npos)
+      << rows[1][0];
+  EXPECT_NE(rows[1][0].find("B at x " + fmt3(p.bounds[2]) + " y " + fmt3(p.bounds[1])), std::string::npos)
+      << rows[1][0];
   rows.erase(rows.begin(), rows.begin() + 2);
   const auto& head = rows[0];
   auto col = [&](const std::string& n) { return std::find(head.begin(), head.end(), n) - head.begin(); };
@@ -114,7 +116,8 @@ TEST(Export, CsvMatchesTheProject) {
     const auto& r = rows[i + 1];
     ASSERT_EQ(r.size(), head.size());
     EXPECT_EQ(r[col("number")], std::to_string(i + 1)) << "rows by number";
-    const auto it = std::find_if(p.landmarks.begin(), p.landmarks.end(), [&](const auto& l) { return l.id == r[col("marker_id")]; });
+    const auto it = std::find_if(p.landmarks.begin(), p.landmarks.end(),
+                                 [&](const auto& l) { return l.id == r[col("marker_id")]; });
     ASSERT_NE(it, p.landmarks.end());
     const auto& l = *it;
     EXPECT_EQ(r[col("family")], "apriltag_36h11");
@@ -349,7 +352,8 @@ TEST(Export, AFailingPlanCarriesABanner) {
 // Labels are placed where they cover no route, zone outline, symbol or other label, on the paper examples.
 TEST(Export, MarkerLabelsCoverNothing) {
   for (const char* name : {"t1-figure-eight-range", "t5-pick-place-range", "t2-square-bearing"}) {
-    const auto p = project::load_project(fs::path(WAYMARK_SOURCE_DIR) / "projects" / (std::string(name) + ".json")).project;
+    const auto p =
+        project::load_project(fs::path(WAYMARK_SOURCE_DIR) / "projects" / (std::string(name) + ".json")).project;
     const auto s = io::build_sheet(p, nullptr, {});
     const auto& d = *s.pages[0].drawing;
     std::vector<Eigen::Vector4d> labels;

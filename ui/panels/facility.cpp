@@ -97,8 +97,8 @@ void follow_layers(editor::FloorplanDialog& d) {
       d.error = e.what();
     }
     d.layer_scan.reset();
-    const bool waymark = d.layer_counts.count("FLOORPLAN") && d.layer_counts.count("ROUTES") &&
-                         d.layer_counts.count("MARKERS");
+    const bool waymark =
+        d.layer_counts.count("FLOORPLAN") && d.layer_counts.count("ROUTES") && d.layer_counts.count("MARKERS");
     for (const auto& [name, count] : d.layer_counts) d.layer_on[name] = !waymark || name == "FLOORPLAN";
   }
 }

@@ -68,7 +68,8 @@ void trajectory(editor::EditorState& s, int ti, int wi) {
     ImGui::Text("T = %d steps, t_max = %d", a.trajectory.T(), a.apriori.t_max);
     ImGui::TextColored(a.guarantee_holds() ? ImVec4(0.1f, 0.6f, 0.2f, 1) : ImVec4(0.85f, 0.1f, 0.1f, 1), "%s",
                        a.guarantee_holds() ? "guarantee holds" : "guarantee fails");
-    ImGui::Text("worst a_t / d_max = %s at t = %d", base::compare_text(a.worst_ratio, a.worst_ratio > 1.0 ? ">" : "<=", 1.0).c_str(), a.worst_t);
+    ImGui::Text("worst a_t / d_max = %s at t = %d",
+                base::compare_text(a.worst_ratio, a.worst_ratio > 1.0 ? ">" : "<=", 1.0).c_str(), a.worst_t);
   }
 }
 

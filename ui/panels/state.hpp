@@ -56,8 +56,8 @@ struct FloorplanDialog {
   bool own_cut = false;
   double cut_height = 1.2;
   double pixels[4] = {0, 0, 100, 0}, distance_m = 10.0;  // raster plans: two pixels and their distance
-  int next_pixel = 0;                       // the preview's next click sets pixel 1 (0) or pixel 2 (1)
-  std::array<float, 4> preview_rect{};      // where the preview was drawn (screen), for UI tests
+  int next_pixel = 0;                                    // the preview's next click sets pixel 1 (0) or pixel 2 (1)
+  std::array<float, 4> preview_rect{};                   // where the preview was drawn (screen), for UI tests
   std::string error;
   struct Running;  // the future, its cancel token and progress
   std::shared_ptr<Running> running;

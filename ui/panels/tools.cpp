@@ -49,7 +49,8 @@ void draw_tools(editor::EditorState& s) {
           sel.index >= 0 && sel.index < static_cast<int>(s.doc.project().regions.size())) {
         s.doc.edit("Pick-and-place zone",
                    [&](project::Project& p) { p.regions[sel.index].d_max = editor::pick_and_place_d_max; });
-        editor::notify(s, "region \"" + s.doc.project().regions[sel.index].name + "\" is a pick-and-place zone: d_max 0.20 m");
+        editor::notify(
+            s, "region \"" + s.doc.project().regions[sel.index].name + "\" is a pick-and-place zone: d_max 0.20 m");
       } else {
         editor::notify(s, "drag a rectangle on the canvas: it becomes a pick-and-place zone with d_max 0.20 m");
       }

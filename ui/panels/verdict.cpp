@@ -36,8 +36,8 @@ void draw_verdict(editor::EditorState& s) {
     return;
   }
   const bool stale = r && r->revision != s.doc.revision();
-  const auto rows = jobs::verdict_rows(s.doc.project(), r ? r->analysis.get() : nullptr,
-                                       r ? r->montecarlo.get() : nullptr);
+  const auto rows =
+      jobs::verdict_rows(s.doc.project(), r ? r->analysis.get() : nullptr, r ? r->montecarlo.get() : nullptr);
   if (stale) ImGui::TextDisabled("(results of an older revision; computing)");
   if (r && !r->analysis_error.empty())
     ImGui::TextColored(colour(jobs::Tone::bad, false), "analysis: %s", r->analysis_error.c_str());
@@ -74,7 +74,8 @@ void draw_verdict(editor::EditorState& s) {
       if (ImGui::SmallButton("delete")) {
         const int ti = row->trajectory;
         s.doc.edit("Delete broken route", [ti](project::Project& p) {
-          if (ti >= 0 && ti < static_cast<int>(p.trajectories.size())) p.trajectories.erase(p.trajectories.begin() + ti);
+          if (ti >= 0 && ti < static_cast<int>(p.trajectories.size()))
+            p.trajectories.erase(p.trajectories.begin() + ti);
         });
         s.doc.selection = {};
       }
