@@ -104,7 +104,9 @@ model::TrajectorySpec read_trajectory(JsonReader r, size_t index) {
   if (r.has("cruise_speed")) t.cruise_speed = r.at("cruise_speed").positive();
   JsonReader w = r.at("waypoints");
   const size_t n = w.size();
-  if (n < 2) w.fail("a trajectory needs at least two waypoints, has " + std::to_string(n));
+  // One waypoint loads (a route being drawn, saved or autosaved half way) and is reported when analysed;
+  // an empty list is no route at all.
+  if (n < 1) w.fail("a trajectory needs at least two waypoints, has 0");
   if (n > max_waypoints) w.fail("more than " + std::to_string(max_waypoints) + " waypoints");
   for (size_t i = 0; i < n; ++i) {
     JsonReader wi = w.at(i);
@@ -116,7 +118,7 @@ model::TrajectorySpec read_trajectory(JsonReader r, size_t index) {
       wi.fail("repeats waypoint " + std::to_string(i - 1) + " (zero-length segment)");
     t.waypoints.push_back(wp);
   }
-  if (t.closed && (t.waypoints.front().p - t.waypoints.back().p).norm() < 1e-6)
+  if (t.closed && n > 1 && (t.waypoints.front().p - t.waypoints.back().p).norm() < 1e-6)
     w.at(n - 1).fail("the last waypoint repeats the first; a closed trajectory closes by itself");
   return t;
 }

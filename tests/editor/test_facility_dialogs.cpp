@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include <stb_image_write.h>
 
@@ -123,7 +125,13 @@ TEST(FacilityDialogs, APngPlanIsPlacedByClickingTwoPointsOnItsPreview) {
   ASSERT_TRUE(stbi_write_png(png.c_str(), w, hgt, 4, px.data(), w * 4));
   s.floorplan.open = true;
   std::snprintf(s.floorplan.path, sizeof s.floorplan.path, "%s", png.c_str());
-  for (int i = 0; i < 300 && s.floorplan.preview_rect[2] <= 0; ++i) h.draw();
+  // The image decodes in the background: wait for it by the clock, not by a frame count (a loaded machine).
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (s.floorplan.preview_rect[2] <= 0 && std::chrono::steady_clock::now() < deadline) {
+    h.draw();
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  h.draw();  // one more frame at the final layout before clicking
   const auto r = s.floorplan.preview_rect;
   ASSERT_GT(r[2], r[0]) << "the preview is drawn";
   const float k = (r[2] - r[0]) / w;

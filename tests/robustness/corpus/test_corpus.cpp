@@ -103,7 +103,7 @@ const std::vector<Case>& cases() {
       {"lqr-1e308", true},
       {"montecarlo-negative", true},
       {"nan-literal", true},
-      {"one-point-route", true},
+      {"one-point-route", false},  // loads (a route drawn half way); the analysing commands refuse it
       {"p-min-one", true},
       {"region-1e300", true},
       {"sensor-wrong-type", true},
