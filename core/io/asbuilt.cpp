@@ -203,13 +203,10 @@ AsBuiltReport check_as_built(const project::Project& plan, const std::vector<Sur
     if (s->code) {
       const auto it = planned_with_code.find(*s->code);
       if (it != planned_with_code.end()) {
-        carries = it->second.front();
         // A reused code names the nearest planned marker with it.
-        for (const auto& id : it->second)
-          if ((row_of[id]->x - s->x) * (row_of[id]->x - s->x) + (row_of[id]->y - s->y) * (row_of[id]->y - s->y) <
-              (row_of[carries]->x - s->x) * (row_of[carries]->x - s->x) +
-                  (row_of[carries]->y - s->y) * (row_of[carries]->y - s->y))
-            carries = id;
+        auto distance = [&](const std::string& id) { return std::hypot(row_of[id]->x - s->x, row_of[id]->y - s->y); };
+        carries = *std::min_element(it->second.begin(), it->second.end(),
+                                    [&](const auto& a, const auto& b) { return distance(a) < distance(b); });
         if (!matched.count(carries)) {
           matched[carries] = s;
           via_code[carries] = true;

@@ -11,15 +11,16 @@
 namespace waymark::io {
 namespace {
 
-double ceiling_for(const project::Project& p, const ExportOptions& o) {
-  if (o.ceiling_height) return *o.ceiling_height;
-  if (const auto c = ceiling_of(p)) return *c;
+// The ceiling the glTF draws: asked for, the project's or the floor plan's, the highest marker's, the
+// profile's landmark height; none when nothing says (the caller draws 4 m and says so).
+std::optional<double> ceiling_for(const project::Project& p, const ExportOptions& o) {
+  if (o.ceiling_height) return o.ceiling_height;
+  if (const auto c = ceiling_of(p)) return c;
   double h = 0.0;
   for (const auto& l : p.landmarks)
     if (l.height) h = std::max(h, *l.height);
   if (h > 0) return h;
-  if (const auto d = p.default_landmark_height()) return *d;
-  return 4.0;  // export_plan says so in a note
+  return p.default_landmark_height();
 }
 
 }  // namespace
@@ -83,14 +84,15 @@ ExportReport export_plan(const project::Project& p, ExportFormat f, const std::f
       });
       break;
     case ExportFormat::gltf:
-    case ExportFormat::glb:
+    case ExportFormat::glb: {
+      const auto ceiling = ceiling_for(p, o);
       base::write_via_temporary(path, [&](const auto& tmp) {
-        detail::write_plan_gltf(p, list, ceiling_for(p, o), f == ExportFormat::glb, tmp);
+        detail::write_plan_gltf(p, list, ceiling.value_or(4.0), f == ExportFormat::glb, tmp);
       });
-      if (!o.ceiling_height && !ceiling_of(p) && !p.default_landmark_height() &&
-          std::none_of(p.landmarks.begin(), p.landmarks.end(), [](const auto& l) { return l.height.has_value(); }))
+      if (!ceiling)
         rep.notes.push_back("the project gives no ceiling height: the ceiling is drawn at 4 m (set ceiling_height)");
       break;
+    }
   }
   return rep;
 }

@@ -120,14 +120,28 @@ std::string lower_extension(const std::filesystem::path& f) {
   return e;
 }
 
+// An ASCII DXF's (group code, value) pairs in order, both trimmed; `f` returns false to stop early.
+template <class F>
+void for_each_dxf_group(const std::filesystem::path& file, F f) {
+  std::ifstream in(file);
+  auto trim = [](std::string& s) {
+    s.erase(0, s.find_first_not_of(" \t\r"));
+    s.erase(s.find_last_not_of(" \t\r") + 1);
+  };
+  for (std::string code, value; std::getline(in, code) && std::getline(in, value);) {
+    trim(code);
+    trim(value);
+    if (!f(code, value)) return;
+  }
+}
+
 // LWPOLYLINE entities of the ENTITIES section as plan segments (assimp 5.2 does not read them). Group
 // codes: 70 flags (bit 1 closed), each 10 starts a vertex with its 20; a 42 bulge makes an arc segment,
 // drawn straight and counted in `bulges`.
 std::vector<Segment> dxf_lwpolylines(const std::filesystem::path& file, int& bulges,
                                      const std::function<bool(const std::string&)>& wanted) {
-  std::ifstream in(file);
   std::vector<Segment> segs;
-  std::string code, value, layer;
+  std::string layer;
   bool entities = false, in_lw = false, closed = false;
   std::vector<Vec2> pts;
   auto flush = [&] {
@@ -139,26 +153,20 @@ std::vector<Segment> dxf_lwpolylines(const std::filesystem::path& file, int& bul
     layer.clear();
     in_lw = closed = false;
   };
-  auto trim = [](std::string& s) {
-    s.erase(0, s.find_first_not_of(" \t\r"));
-    s.erase(s.find_last_not_of(" \t\r") + 1);
-  };
   auto number = [](const std::string& s, double& out) {
     char* end = nullptr;
     out = std::strtod(s.c_str(), &end);
     return end != s.c_str() && std::isfinite(out);
   };
-  while (std::getline(in, code) && std::getline(in, value)) {
-    trim(code);
-    trim(value);
+  for_each_dxf_group(file, [&](const std::string& code, const std::string& value) {
     if (code == "0") {
       flush();
       in_lw = entities && value == "LWPOLYLINE";
       if (value == "ENDSEC") entities = false;
-      continue;
+      return true;
     }
     if (code == "2" && value == "ENTITIES") entities = true;
-    if (!in_lw) continue;
+    if (!in_lw) return true;
     double v = 0.0;
     if (code == "8")
       layer = value;
@@ -170,29 +178,23 @@ std::vector<Segment> dxf_lwpolylines(const std::filesystem::path& file, int& bul
       pts.back().y() = v;
     else if (code == "42" && number(value, v) && v != 0.0)
       ++bulges;
-  }
+    return true;
+  });
   flush();
   return segs;
 }
 
 // DXF entities assimp skips, counted so the user is told what did not come through.
 std::vector<std::string> dxf_unread_entities(const std::filesystem::path& file) {
-  std::ifstream in(file);
   std::map<std::string, int> skipped;
   static const std::array<const char*, 9> names{"ARC",   "CIRCLE", "ELLIPSE",   "SPLINE", "TEXT",
                                                 "MTEXT", "HATCH",  "DIMENSION", "SOLID"};
-  std::string code, value;
-  while (std::getline(in, code) && std::getline(in, value)) {
-    auto trim = [](std::string& s) {
-      s.erase(0, s.find_first_not_of(" \t\r"));
-      s.erase(s.find_last_not_of(" \t\r") + 1);
-    };
-    trim(code);
-    trim(value);
-    if (code != "0") continue;
-    for (const char* n : names)
-      if (value == n) ++skipped[n];
-  }
+  for_each_dxf_group(file, [&](const std::string& code, const std::string& value) {
+    if (code == "0")
+      for (const char* n : names)
+        if (value == n) ++skipped[n];
+    return true;
+  });
   std::vector<std::string> notes;
   for (const auto& [n, c] : skipped)
     notes.push_back("DXF: " + std::to_string(c) + " " + n + " entit" + (c == 1 ? "y" : "ies") +
@@ -207,26 +209,21 @@ std::string upper(std::string s) {
 
 // The header's $INSUNITS: 0 unitless, 1 inch, 2 ft, 4 mm, 5 cm, 6 m (and rarer ones); none when absent.
 std::optional<int> dxf_insunits(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::string code, value;
+  std::optional<int> units;
   bool next = false;
-  while (std::getline(in, code) && std::getline(in, value)) {
-    auto trim = [](std::string& s) {
-      s.erase(0, s.find_first_not_of(" \t\r"));
-      s.erase(s.find_last_not_of(" \t\r") + 1);
-    };
-    trim(code);
-    trim(value);
-    if (code == "0" && value == "ENDSEC") return std::nullopt;  // the header is over
-    if (code == "9")
+  for_each_dxf_group(file, [&](const std::string& code, const std::string& value) {
+    if (code == "0" && value == "ENDSEC") return false;  // the header is over
+    if (code == "9") {
       next = value == "$INSUNITS";
-    else if (next && code == "70") {
+    } else if (next && code == "70") {
       char* end = nullptr;
       const long u = std::strtol(value.c_str(), &end, 10);
-      return end != value.c_str() ? std::optional<int>(static_cast<int>(u)) : std::nullopt;
+      if (end != value.c_str()) units = static_cast<int>(u);
+      return false;
     }
-  }
-  return std::nullopt;
+    return true;
+  });
+  return units;
 }
 
 // The units to read a model in, with a note where the file and the user disagree or the file says nothing.
@@ -390,30 +387,23 @@ void import_model(const std::filesystem::path& file, const FloorplanImportOption
 namespace waymark::io {
 
 std::map<std::string, int> dxf_layer_counts(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw Error(file.string() + ": cannot open the DXF");
+  if (!std::ifstream(file)) throw Error(file.string() + ": cannot open the DXF");
   std::map<std::string, int> counts;
-  std::string code, value;
   bool entities = false, in_entity = false;
-  auto trim = [](std::string& s) {
-    s.erase(0, s.find_first_not_of(" \t\r"));
-    s.erase(s.find_last_not_of(" \t\r") + 1);
-  };
-  while (std::getline(in, code) && std::getline(in, value)) {
-    trim(code);
-    trim(value);
+  detail::for_each_dxf_group(file, [&](const std::string& code, const std::string& value) {
     if (code == "0") {
       if (value == "ENDSEC") entities = false;
       // Sub-entities (VERTEX, SEQEND, ATTRIB) belong to their parent.
       in_entity = entities && value != "VERTEX" && value != "SEQEND" && value != "ATTRIB";
-      continue;
+      return true;
     }
     if (code == "2" && value == "ENTITIES") entities = true;
     if (in_entity && code == "8") {
       ++counts[value];
       in_entity = false;
     }
-  }
+    return true;
+  });
   return counts;
 }
 
