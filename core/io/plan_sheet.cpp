@@ -238,7 +238,7 @@ void fails_banner(const Document& d, const Eigen::Vector4d& frame, std::vector<s
 }
 
 // The legend: each symbol of the drawing with what it means. Returns its height.
-double legend(const Document& d, double x, double y, double w, std::vector<scene::Item>& out) {
+double legend(const Document& d, double x, double y, std::vector<scene::Item>& out) {
   out.emplace_back(text(x, y, "Legend", 10.0f));
   double yy = y + 15.0;
   auto row = [&](auto&& draw_symbol, const std::string& what) {
@@ -266,7 +266,6 @@ double legend(const Document& d, double x, double y, double w, std::vector<scene
           out.emplace_back(m);
         },
         "where the guarantee first fails on a route");
-  (void)w;
   return yy - y;
 }
 
@@ -508,7 +507,7 @@ Sheet build_sheet(const project::Project& p_in, const estimation::ProjectAnalysi
     }
   }
   const double cx = s.width - margin - column;
-  const double lh = legend(d, cx, margin, column, first.items);
+  const double lh = legend(d, cx, margin, first.items);
   // The number of sheets depends on how the table runs on; the title blocks are written once it is known.
   std::vector<scene::Item> scratch;
   const double tb_height = title_block(d, s.scale, 1, 1, cx, s.height - margin, column, scratch);
@@ -523,7 +522,7 @@ Sheet build_sheet(const project::Project& p_in, const estimation::ProjectAnalysi
     SheetPage page;
     page.drawing = drawing(s.scale, {0.5 * (t.rect[0] + t.rect[2]), 0.5 * (t.rect[1] + t.rect[3])}, true);
     decorate(page);
-    legend(d, cx, margin, column, page.items);
+    legend(d, cx, margin, page.items);
     s.pages.push_back(std::move(page));
     what.push_back("Tile: row " + std::to_string(t.row + 1) + ", column " + std::to_string(t.col + 1) +
                    " at 1:" + std::to_string(s.scale) + " (overview: sheet 1)");
