@@ -48,9 +48,10 @@ void print_analysis_summary(std::ostream& os, const project::Project& p, const e
     const int T = ta.trajectory.T();
     const auto& xw = ta.trajectory.x[ta.worst_t];
     std::snprintf(buf, sizeof buf,
-                  "  %-24s T %6d  length %7.2f m  t_max %6d  worst a/d_max %.3f at t %d (%.2f, %.2f)  ",
-                  ("\"" + ta.trajectory.name + "\"").c_str(), T, ta.trajectory.length, ta.apriori.t_max, ta.worst_ratio,
-                  ta.worst_t, xw[0], xw[1]);
+                  "  %-24s T %6d  length %7.2f m  off the drawing %.3f m  t_max %6d  worst a/d_max %.3f at t %d "
+                  "(%.2f, %.2f)  ",
+                  ("\"" + ta.trajectory.name + "\"").c_str(), T, ta.trajectory.length, ta.trajectory.max_deviation,
+                  ta.apriori.t_max, ta.worst_ratio, ta.worst_t, xw[0], xw[1]);
     os << buf;
     if (ta.guarantee_holds()) {
       os << "guarantee holds\n";

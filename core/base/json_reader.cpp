@@ -39,6 +39,12 @@ JsonReader::~JsonReader() noexcept(false) {
                            (kept_ ? ": unknown key, not used (kept when saved)" : ": unknown key, ignored"));
 }
 
+void JsonReader::retire(const std::string& key, const std::string& why) {
+  if (!has(key)) return;
+  used_.insert(key);
+  if (warnings_) warnings_->push_back(source_ + ": " + pointer_ + "/" + escape(key) + ": " + why);
+}
+
 nlohmann::json JsonReader::unread() const {
   kept_ = true;
   nlohmann::json out = nlohmann::json::object();

@@ -62,6 +62,8 @@ class JsonReader {
   std::string string(const std::string& key, const std::string& fallback);
   // Marks a key as known without reading it (a section a feature owns).
   void accept(const std::string& key) { used_.insert(key); }
+  // A key that is known but no longer used: a warning naming its place, and it is not kept on save.
+  void retire(const std::string& key, const std::string& why);
   // The members of an object nobody has read so far, verbatim (kept so that a save loses nothing).
   nlohmann::json unread() const;
 

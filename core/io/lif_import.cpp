@@ -390,17 +390,13 @@ ImportedLayout import_lif(const std::filesystem::path& file, const LayoutImportO
 void apply_layout(project::Project& p, ImportedLayout& layout) {
   std::vector<model::TrajectorySpec> routes;
   for (auto& t : layout.trajectories) {
-    const double length = model::route_length(t);
-    if (!(length > 2.0 * p.robot.lookahead) || t.waypoints.size() < 2) {
-      char buf[240];
-      std::snprintf(buf, sizeof buf, "route \"%s\" (%.2f m) is shorter than twice the lookahead (%.2f m): left out",
-                    t.name.c_str(), length, 2.0 * p.robot.lookahead);
-      layout.notes.push_back(buf);
+    if (t.waypoints.size() < 2) {
+      layout.notes.push_back("route \"" + t.name + "\" has a single point, nothing to drive: left out");
       continue;
     }
     routes.push_back(t);
   }
-  if (routes.empty()) throw Error("layout \"" + layout.layout_id + "\": no route long enough for the robot to drive");
+  if (routes.empty()) throw Error("layout \"" + layout.layout_id + "\": no route with two points or more for the robot to drive");
   p.trajectories = std::move(routes);
   for (const auto& z : layout.zones) {
     auto it = std::find_if(p.regions.begin(), p.regions.end(), [&](const auto& r) { return r.name == z.name; });

@@ -42,8 +42,8 @@ Eigen::Vector2d nurbs_point(int degree, const std::vector<double>& knots, const 
                             const std::vector<double>& weights, double u);
 
 // The layout's routes replace the project's trajectories; its zones replace regions of the same name and
-// are added otherwise; the bounds grow to hold everything. Routes too short for the robot's follower
-// (twice its lookahead) are left out, with a note.
+// are added otherwise; the bounds grow to hold everything. A route of a single point is left out, with
+// a note.
 void apply_layout(project::Project& p, ImportedLayout& layout);
 
 }  // namespace waymark::io

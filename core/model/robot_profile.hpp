@@ -28,7 +28,7 @@ struct RobotProfile {
   Eigen::Vector2d lqr_d{1.0, 1.0};                           // diagonal of D
   double cruise_speed = 0.5;                                 // m/s
   double max_turn_rate = 1.0;                                // rad/s, bound on |omega*| of generated trajectories
-  double lookahead = 0.4;                                    // m, how far ahead the trajectory generator steers
+  double path_tolerance = 0.25;  // m, how far the driven path may leave the drawn one in a corner
   // Hardware (docs/model.md, Hardware sensors). The reference values keep the papers' planar models.
   double r_min = 0.0;                      // m, inner radius of the annulus field of view (r_max is fov)
   double sensor_height = 0.0;              // m, h_s above the floor

@@ -5,41 +5,99 @@
 #include <cstdio>
 
 #include "core/base/error.hpp"
-#include "core/model/angles.hpp"
+#include "core/model/route_plan.hpp"
 
 namespace waymark::model {
 namespace {
 
 constexpr double min_segment = 1e-6;  // m; shorter segments are zero-length
 
-struct Polyline {
-  std::vector<Point> p;
-  std::vector<double> s;  // arc length at each vertex
-  double total() const { return s.back(); }
-
-  Point at(double arc) const {
-    arc = std::clamp(arc, 0.0, total());
-    const auto it = std::upper_bound(s.begin(), s.end(), arc);
-    const size_t i = std::min<size_t>(std::max<ptrdiff_t>(it - s.begin() - 1, 0), p.size() - 2);
-    const double len = s[i + 1] - s[i];
-    return p[i] + (p[i + 1] - p[i]) * ((arc - s[i]) / len);
-  }
-
-  // Arc length of the nearest point within [lo, hi].
-  double project(const Point& q, double lo, double hi) const {
-    double best_d = INFINITY, best_s = lo;
-    for (size_t i = 0; i + 1 < p.size(); ++i) {
-      if (s[i + 1] < lo || s[i] > hi) continue;
-      const Point ab = p[i + 1] - p[i];
-      const double len = s[i + 1] - s[i];
-      double t = std::clamp((q - p[i]).dot(ab) / (len * len), 0.0, 1.0);
-      double arc = std::clamp(s[i] + t * len, lo, hi);
-      const double d = (at(arc) - q).squaredNorm();
-      if (d < best_d) best_d = d, best_s = arc;
-    }
-    return best_s;
-  }
+// One step of the drive: it travels `distance` along `heading`, the heading the step starts with
+// (docs/model.md's motion model moves along theta_{t-1}).
+struct Move {
+  double heading, distance;
 };
+
+// `count` moves; the j-th has heading + j turn.
+struct Run {
+  double heading = 0.0, turn = 0.0, distance = 0.0;
+  long count = 0;
+  bool dwell = false;
+};
+
+long steps_for(double amount, double per_step) {
+  const double n = std::ceil(amount / per_step - 1e-9);
+  return n < 1.0 ? 1L : n < 1e15 ? static_cast<long>(n) : 1'000'000'000'000'000L;
+}
+
+// The moves of a planned route, as runs, in driving order; returns the heading it ends with.
+// A straight stretch is cut into equal steps no longer than a cruise step. An arc of m steps turns
+// phi / m per step, and each step travels the chord of its m-th of the arc along the chord's own
+// direction, so that every state lies on the arc exactly: the turn by half a step before the arc and
+// after it does that. A turn on the spot is m steps without travel.
+template <class Emit>
+double walk(const RoutePlan& plan, const RobotProfile& profile, Emit&& emit) {
+  const auto& v = plan.vertex;
+  const double step = plan.speed * profile.dt;
+  const double turn_step = profile.max_turn_rate * profile.dt;
+  auto dwell = [&](size_t i, double h) {
+    const long n = std::lround(plan.dwell[i] / profile.dt);
+    if (n > 0) emit(Run{h, 0.0, 0.0, n, true});
+    return n > 0;
+  };
+  double h = std::atan2(v[1].y() - v[0].y(), v[1].x() - v[0].x());
+  dwell(0, h);
+  for (size_t k = 0; k + 1 < v.size(); ++k) {
+    const double length = (v[k + 1] - v[k]).norm() - plan.corner[k].tangent - plan.corner[k + 1].tangent;
+    if (length > 1e-12) {
+      const long n = steps_for(length, step);
+      emit(Run{h, 0.0, length / static_cast<double>(n), n, false});
+    }
+    if (k + 2 == v.size()) {
+      dwell(k + 1, h);
+      break;
+    }
+    const Corner& c = plan.corner[k + 1];
+    // An arc takes an even number of steps: its middle, the point nearest the drawn corner, is a state.
+    long m = steps_for(std::abs(c.turn), turn_step);
+    if (!c.stop && c.radius > 0.0) m += m % 2;
+    const double per = c.turn / static_cast<double>(m);
+    if (c.stop) {
+      // After a dwell the turn takes steps of its own, so that the dwell's are still; else it begins in
+      // the step that arrives.
+      if (dwell(k + 1, h)) {
+        if (c.turn != 0.0) emit(Run{h, per, 0.0, m, false});
+      } else if (m > 1) {
+        emit(Run{h + per, per, 0.0, m - 1, false});
+      }
+    } else if (c.radius > 0.0) {
+      emit(Run{h + 0.5 * per, per, 2.0 * c.radius * std::sin(0.5 * std::abs(per)), m, false});
+    }
+    h += c.turn;
+  }
+  return h;
+}
+
+// Controls that drive the moves: u_k = (distance_k / dt, (heading_{k+1} - heading_k) / dt), the last
+// turning to the final heading. A turn of more than the turn-rate limit in one step (where an arc's last
+// half step meets a turn on the spot) is spread over added steps without travel.
+Trajectory to_controls(const std::string& name, const Point& start, const std::vector<Move>& moves,
+                       double final_heading, const RobotProfile& profile) {
+  const double dt = profile.dt;
+  const double turn_step = profile.max_turn_rate * dt;
+  const double h0 = moves.empty() ? final_heading : moves.front().heading;
+  std::vector<Control> u;
+  u.reserve(moves.size() + 16);
+  for (size_t k = 0; k < moves.size(); ++k) {
+    const double next = k + 1 < moves.size() ? moves[k + 1].heading : final_heading;
+    double turn = next - moves[k].heading;
+    const long extra = steps_for(std::abs(turn), turn_step) - 1;
+    const double per = turn / static_cast<double>(extra + 1);
+    u.emplace_back(moves[k].distance / dt, per / dt);
+    for (long j = 0; j < extra; ++j) u.emplace_back(0.0, per / dt);
+  }
+  return integrate_controls(name, State(start.x(), start.y(), h0), u, dt);
+}
 
 void check_spec(const TrajectorySpec& spec) {
   const std::string who = "trajectory \"" + spec.name + "\"";
@@ -71,14 +129,23 @@ double route_length(const TrajectorySpec& spec) {
 }
 
 StepBound step_bound(const TrajectorySpec& spec, const RobotProfile& profile) {
-  const double dt = profile.dt;
-  const double step = spec.cruise_speed.value_or(profile.cruise_speed) * dt;
   StepBound b;
-  // Four steps per cruise step of length covers slowing in corners; the 1000 the approach to the end.
-  b.drive = 4.0 * route_length(spec) / step + 1000.0;
-  // A closed loop stops at its first waypoint twice (leaving and arriving).
+  // Beyond the limit, or with input the generator refuses anyway, a rough count says enough (and keeps
+  // the step counts below within range of an integer).
   for (size_t i = 0; i < spec.waypoints.size(); ++i)
-    b.dwell += spec.waypoints[i].dwell / dt * (spec.closed && i == 0 ? 2.0 : 1.0);
+    b.dwell += spec.waypoints[i].dwell / profile.dt * (spec.closed && i == 0 ? 2.0 : 1.0);
+  b.drive = route_length(spec) / (spec.cruise_speed.value_or(profile.cruise_speed) * profile.dt);
+  if (!(b.total() <= max_trajectory_steps)) return b;
+  try {
+    check_spec(spec);
+  } catch (const Error&) {
+    return b;
+  }
+  const RoutePlan plan = plan_route(spec, profile);
+  b = {};
+  walk(plan, profile, [&](const Run& run) { (run.dwell ? b.dwell : b.drive) += static_cast<double>(run.count); });
+  // A turn spread where an arc meets a turn on the spot (to_controls) adds at most one step per corner.
+  b.drive += 2.0 * static_cast<double>(plan.corner.size());
   return b;
 }
 
@@ -129,81 +196,17 @@ Trajectory integrate_controls(std::string name, const State& x0, const std::vect
 
 Trajectory generate_trajectory(const TrajectorySpec& spec, const RobotProfile& profile) {
   check_spec(spec);
-  const double dt = profile.dt;
-  const double v = spec.cruise_speed.value_or(profile.cruise_speed);
-  const double omega_max = profile.max_turn_rate;
-  const double step = v * dt;
-  const double lookahead = std::max(profile.lookahead, 2.0 * step);
-
-  Polyline line;
-  for (const auto& w : spec.waypoints) line.p.push_back(w.p);
-  if (spec.closed) line.p.push_back(spec.waypoints.front().p);
-  line.s.assign(1, 0.0);
-  for (size_t i = 1; i < line.p.size(); ++i) line.s.push_back(line.s.back() + (line.p[i] - line.p[i - 1]).norm());
-
-  const Point start = line.p.front();
-  const Point first_dir = line.p[1] - line.p[0];
-  State x0(start.x(), start.y(), std::atan2(first_dir.y(), first_dir.x()));
-
-  std::vector<Control> controls;
-  const double total = line.total();
-  // A follower that looks past the end from the start cuts the whole route (issue 19: a 40 m lookahead
-  // made a 33 m path T = 0 and "guarantee holds").
-  if (!(2.0 * lookahead < total)) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "the route is %.2f m long, not more than twice the lookahead of %.2f m", total,
-                  lookahead);
-    throw Error("trajectory \"" + spec.name + "\": " + buf + ", so the follower would cut it: shorten robot.lookahead");
-  }
   check_step_bound(spec, profile);
-  const double cap = step_bound(spec, profile).total();
-
-  auto dwell = [&](double seconds) {
-    const int n = static_cast<int>(std::lround(seconds / dt));
-    for (int k = 0; k < n; ++k) controls.push_back(Control::Zero());
-  };
-
-  // Dwell stops in the order they are passed: waypoint index -> its arc length.
-  std::vector<std::pair<double, double>> stops;  // (arc, seconds)
-  for (size_t i = 0; i < spec.waypoints.size(); ++i)
-    if (spec.waypoints[i].dwell > 0.0) stops.emplace_back(line.s[i], spec.waypoints[i].dwell);
-  if (spec.closed && !spec.waypoints.empty() && spec.waypoints.front().dwell > 0.0)
-    stops.emplace_back(total, spec.waypoints.front().dwell);  // a closed loop stops again where it started
-  size_t next_stop = 0;
-
-  State x = x0;
-  double s = 0.0;
-  const Point end = line.p.back();
-  double prev_end_distance = INFINITY;
-  while (true) {
-    while (next_stop < stops.size() && s >= stops[next_stop].first - 0.5 * step &&
-           stops[next_stop].first < total - 0.5 * step) {
-      dwell(stops[next_stop].second);
-      ++next_stop;
-    }
-    const double end_distance = (end - x.head<2>()).norm();
-    if (s > total - lookahead && (end_distance <= 0.5 * step || end_distance > prev_end_distance)) break;
-    prev_end_distance = s > total - lookahead ? end_distance : INFINITY;
-    if (static_cast<double>(controls.size()) > cap)
-      throw Error("trajectory \"" + spec.name +
-                  "\": the follower cannot reach the end of the waypoints; "
-                  "raise max_turn_rate or space the waypoints further apart");
-
-    const Point target = line.at(s + lookahead);
-    const Point d = target - x.head<2>();
-    const double dist = d.norm();
-    double omega = 0.0;
-    if (dist > 1e-9) {
-      const double alpha = wrap_angle(std::atan2(d.y(), d.x()) - x[2]);
-      omega = std::clamp(v * 2.0 * std::sin(alpha) / dist, -omega_max, omega_max);  // pure pursuit curvature
-    }
-    const Control u(v, omega);
-    controls.push_back(u);
-    x = motion(x, u, dt);
-    s = std::max(s, line.project(x.head<2>(), s - step, s + lookahead + 2.0 * step));
-  }
-  while (next_stop < stops.size()) dwell(stops[next_stop++].second);
-  return integrate_controls(spec.name, x0, controls, dt);
+  const RoutePlan plan = plan_route(spec, profile);
+  std::vector<Move> moves;
+  const double final_heading = walk(plan, profile, [&](const Run& run) {
+    for (long j = 0; j < run.count; ++j)
+      moves.push_back({run.heading + static_cast<double>(j) * run.turn, run.distance});
+  });
+  Trajectory tr = to_controls(spec.name, plan.vertex.front(), moves, final_heading, profile);
+  tr.max_deviation = plan.max_deviation();
+  tr.tolerance = profile.path_tolerance;
+  return tr;
 }
 
 }  // namespace waymark::model

@@ -30,6 +30,9 @@ struct Trajectory {
   std::vector<State> x;    // x*_0 .. x*_T
   std::vector<Control> u;  // u[t] = u*_t for t = 1..T; u[0] is unused (zero)
   double length = 0.0;     // m driven
+  // The largest distance of the driven path from the drawn polyline, and the profile's bound on it (m).
+  double max_deviation = 0.0;
+  double tolerance = 0.0;
   int T() const { return static_cast<int>(x.size()) - 1; }
 };
 
@@ -38,8 +41,8 @@ struct Trajectory {
 inline constexpr int max_trajectory_steps = 2'000'000;
 inline constexpr double max_project_steps = 5'000'000;
 
-// An upper bound on the steps generate_trajectory makes, found without allocating: the drive along
-// the polyline (corners and the approach to the end included) and the dwells.
+// An upper bound on the steps generate_trajectory makes, found without generating them: the drive
+// along the route plan (arcs and turns on the spot included) and the dwells.
 struct StepBound {
   double drive = 0.0;
   double dwell = 0.0;
@@ -55,8 +58,9 @@ void check_step_bound(const TrajectorySpec& spec, const RobotProfile& profile);
 // Throws waymark::Error when all of them together need more than max_project_steps.
 void check_project_steps(const std::vector<TrajectorySpec>& specs, const RobotProfile& profile);
 
-// Generates the desired states by integrating the controls of a pure-pursuit follower of the
-// waypoint polyline: straight stretches, corners rounded with |omega| <= max_turn_rate.
+// Generates the desired states by integrating the controls that drive the route plan (route_plan.hpp):
+// straight along the drawn segments, corners rounded inside at |omega| <= max_turn_rate within
+// path_tolerance of the drawing, stops on dwell waypoints and turns on the spot where a corner is sharper.
 // Throws waymark::Error on fewer than two waypoints, a zero-length segment or non-finite input.
 Trajectory generate_trajectory(const TrajectorySpec& spec, const RobotProfile& profile);
 

@@ -77,7 +77,9 @@ model::RobotProfile read_robot(JsonReader r) {
   p.lqr_d = read_vector<2>(r, "lqr_d", p.lqr_d);
   p.cruise_speed = r.positive("cruise_speed", p.cruise_speed);
   p.max_turn_rate = r.positive("max_turn_rate", p.max_turn_rate);
-  p.lookahead = r.positive("lookahead", p.lookahead);
+  p.path_tolerance = r.nonnegative("path_tolerance", p.path_tolerance);
+  // Before routes followed the drawing, a pure-pursuit follower steered this far ahead.
+  r.retire("lookahead", "no longer used: routes follow the drawing within robot.path_tolerance");
   p.r_min = r.nonnegative("r_min", p.r_min);
   if (r.has("sensor_height")) p.sensor_height = r.at("sensor_height").coordinate();
   if (r.has("landmark_height")) p.landmark_height = r.at("landmark_height").coordinate();
@@ -372,7 +374,7 @@ json to_json(const Project& p) {
                 {"lqr_d", vector_json(r.lqr_d)},
                 {"cruise_speed", r.cruise_speed},
                 {"max_turn_rate", r.max_turn_rate},
-                {"lookahead", r.lookahead}};
+                {"path_tolerance", r.path_tolerance}};
   const model::RobotProfile ref = model::reference_profile();
   const bool hardware = r.r_min != ref.r_min || r.sensor_height != ref.sensor_height ||
                         r.landmark_height != ref.landmark_height || r.opening_angle != ref.opening_angle ||

@@ -488,6 +488,61 @@ TEST(EditorUi, AStrayClickNeverStopsTheAnalysisAndIsDeletedInOneClick) {
   EXPECT_EQ(s.doc.undo_name(), "Delete broken route");
 }
 
+// Issue 21: a route drawn with the tool is driven along what was drawn: a rectangle's corners rounded
+// inside at the turn-rate limit (0.5 (sqrt 2 - 1) = 0.207 m from each corner, within the 0.25 m
+// tolerance), a dwell waypoint stood on exactly, and a hairpin between aisles 0.6 m apart kept between them.
+TEST(EditorUi, ADrawnRouteIsDrivenAlongTheDrawing) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->open(t1);
+  h.frame();
+  auto& s = h.app->state();
+  const size_t before = s.doc.project().trajectories.size();
+  s.canvas.tool = canvas::Tool::trajectory;
+  for (const Eigen::Vector2d& w : {Eigen::Vector2d(1.0, 1.0), {6.0, 1.0}, {6.0, 4.0}, {6.6, 4.0}, {6.6, 1.5}})
+    h.click(w);
+  s.canvas.tool = canvas::Tool::select;
+  h.frame();
+  ASSERT_EQ(s.doc.project().trajectories.size(), before + 1);
+  const auto drawn = s.doc.project().trajectories.back();
+  ASSERT_EQ(drawn.waypoints.size(), 5u);
+  for (int i = 0; i < 600 && !(s.results && s.results->revision == s.doc.revision() && s.results->analysis); ++i) {
+    h.draw();
+    usleep(10000);
+  }
+  ASSERT_TRUE(s.results && s.results->analysis && s.results->revision == s.doc.revision());
+  const auto& tr = s.results->analysis->trajectories.back().trajectory;
+  EXPECT_EQ(tr.tolerance, 0.25);
+  EXPECT_NEAR(tr.max_deviation, 0.5 * (std::sqrt(2.0) - 1.0), 1e-9) << "the rectangle's corners set it";
+  double worst = 0.0;
+  for (const auto& x : tr.x) {
+    double d = INFINITY;
+    for (size_t i = 0; i + 1 < drawn.waypoints.size(); ++i)
+      d = std::min(d, model::distance_to_segment(x.head<2>(), drawn.waypoints[i].p, drawn.waypoints[i + 1].p));
+    worst = std::max(worst, d);
+    EXPECT_LT(x[0], 6.6 + 1e-9) << "never past the second aisle";
+  }
+  EXPECT_LE(worst, 0.25);
+  EXPECT_LE((tr.x.back().head<2>() - drawn.waypoints.back().p).norm(), 1e-9);
+  // A dwell on the second corner: the robot stands on the waypoint itself.
+  const int ti = static_cast<int>(before);
+  s.doc.edit("Dwell", [&](project::Project& p) { p.trajectories[ti].waypoints[1].dwell = 2.0; });
+  h.frame();
+  for (int i = 0; i < 600 && !(s.results && s.results->revision == s.doc.revision() && s.results->analysis); ++i) {
+    h.draw();
+    usleep(10000);
+  }
+  ASSERT_TRUE(s.results && s.results->analysis && s.results->revision == s.doc.revision());
+  const auto& dwelt = s.results->analysis->trajectories.back().trajectory;
+  int still = 0;
+  for (int t = 1; t <= dwelt.T(); ++t)
+    if (dwelt.u[t][0] == 0.0 && dwelt.u[t][1] == 0.0) {
+      ++still;
+      EXPECT_LE((dwelt.x[t].head<2>() - drawn.waypoints[1].p).norm(), 1e-9);
+    }
+  EXPECT_EQ(still, 20);
+}
+
 // Issue 21: a formation opens large enough to arrange, fitted to its robots; leaving formation mode leaves
 // no tool active that the tool list no longer shows.
 TEST(EditorUi, AFormationOpensOnItsRobotsAndItsToolGoesWithIt) {

@@ -48,7 +48,7 @@ TEST(Limits, TenMillionStepTrajectoryIsRefused) {
     FAIL();
   } catch (const Error& e) {
     EXPECT_EQ(std::string(e.what()),
-              "trajectory \"to the moon\": 1000000 m of route needs 8e+07 steps at 0.5 m/s and dt 0.1 s, more than "
+              "trajectory \"to the moon\": 1000000 m of route needs 2e+07 steps at 0.5 m/s and dt 0.1 s, more than "
               "the 2000000 a trajectory may have: split it into shorter trajectories");
   }
 }
@@ -79,7 +79,7 @@ TEST(Limits, TheProjectsTotalStepsAreBoundedAtLoad) {
                   {"waypoints", {{{"x", 0.0}, {"y", i * 0.1}}, {{"x", 24000.0}, {"y", i * 0.1}}}}});
   j["trajectories"] = ts;
   EXPECT_EQ(error_of(j),
-            "big.json: /trajectories: the trajectories need up to 1.92e+09 steps in all, more than the 5e+06 a project "
+            "big.json: /trajectories: the trajectories need up to 4.8e+08 steps in all, more than the 5e+06 a project "
             "may have: split the site into several projects, or lengthen robot.dt");
   // One trajectory over its own limit is named by its pointer.
   j["trajectories"] = json::array(
@@ -147,9 +147,10 @@ TEST(Limits, CoordinatesAndIntegersAreBounded) {
   }
 }
 
-// Issue 19: profile values whose products overflow are refused at load, and a lookahead longer than half
-// the route is an error, not a route of length 0 that "holds".
-TEST(Limits, ProfileValuesThatWouldOverflowAndALookaheadPastTheEnd) {
+// Issue 19: profile values whose products overflow are refused at load. A route no longer depends on a
+// follower's lookahead (which made a 10 m route T = 0 and "holds"): it is driven to its last waypoint,
+// and the retired key only warns.
+TEST(Limits, ProfileValuesThatWouldOverflowAndAShortRoute) {
   auto j = json{{"format", "waymark-project"}, {"version", 1}};
   j["robot"] = {{"sigma_v", 1e308}};
   EXPECT_NE(error_of(j).find("big.json: /robot: robot profile: sigma_v must be in [0, 10] m/s"), std::string::npos)
@@ -159,17 +160,17 @@ TEST(Limits, ProfileValuesThatWouldOverflowAndALookaheadPastTheEnd) {
   model::TrajectorySpec spec;
   spec.name = "short";
   spec.waypoints = {{{0.0, 0.0}, 0.0}, {{10.0, 0.0}, 0.0}};
-  auto profile = model::reference_profile();
-  profile.lookahead = 40.0;
-  try {
-    model::generate_trajectory(spec, profile);
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("trajectory \"short\": the route is 10.00 m long, not more than twice the "
-                                         "lookahead of 40.00 m"),
-              std::string::npos)
-        << e.what();
-  }
+  const auto tr = model::generate_trajectory(spec, model::reference_profile());
+  EXPECT_EQ(tr.T(), 200);
+  EXPECT_LE((tr.x.back().head<2>() - Eigen::Vector2d(10.0, 0.0)).norm(), 1e-12);
+  j["robot"] = {{"path_tolerance", -0.1}};
+  EXPECT_NE(error_of(j).find("big.json: /robot/path_tolerance: expected a number >= 0"), std::string::npos)
+      << error_of(j);
+  j["robot"] = {{"lookahead", 40}};
+  const auto loaded = project::from_json(j, "old.json");
+  ASSERT_EQ(loaded.warnings.size(), 1u);
+  EXPECT_EQ(loaded.warnings[0],
+            "old.json: /robot/lookahead: no longer used: routes follow the drawing within robot.path_tolerance");
 }
 
 // Issue 19: robots x EKF size and pixels are bounded before anything is allocated (formation --ekf died

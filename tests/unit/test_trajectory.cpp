@@ -1,10 +1,18 @@
-// Trajectories from waypoints: the model identity, the turn-rate bound, closed loops, bad input.
+// Trajectories from waypoints: the model identity, the turn-rate bound, routes that follow the drawing
+// (corners rounded inside within path_tolerance, slowing or turning on the spot where sharper), closed
+// loops, dwells, bad input.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <numbers>
 #include <random>
 
 #include "core/base/error.hpp"
+#include "core/model/route_plan.hpp"
 #include "core/model/trajectory.hpp"
+#include "core/project/project_file.hpp"
 #include "support/random_tasks.hpp"
 
 using namespace waymark;
@@ -12,13 +20,16 @@ using namespace waymark::model;
 
 namespace {
 
-TrajectorySpec square(bool closed) {
+TrajectorySpec polyline(std::string name, std::vector<Point> pts, bool closed = false) {
   TrajectorySpec s;
-  s.name = "square";
+  s.name = std::move(name);
   s.closed = closed;
-  for (auto [x, y] : {std::pair{2.5, 2.5}, {12.5, 2.5}, {12.5, 12.5}, {2.5, 12.5}})
-    s.waypoints.push_back({{x, y}, 0.0});
+  for (const auto& p : pts) s.waypoints.push_back({p, 0.0});
   return s;
+}
+
+TrajectorySpec square(bool closed) {
+  return polyline("square", {{2.5, 2.5}, {12.5, 2.5}, {12.5, 12.5}, {2.5, 12.5}}, closed);
 }
 
 void expect_model_identity(const Trajectory& tr, double dt) {
@@ -28,51 +39,225 @@ void expect_model_identity(const Trajectory& tr, double dt) {
   }
 }
 
-TEST(Trajectory, ModelIdentityAndTurnRate) {
+// Segments of a polyline bucketed in 1 m cells: the distance of a point to the polyline, when under 1 m.
+class Segments {
+ public:
+  explicit Segments(std::vector<Point> p) : p_(std::move(p)) {
+    for (size_t i = 0; i + 1 < p_.size(); ++i) {
+      const Point lo = p_[i].cwiseMin(p_[i + 1]), hi = p_[i].cwiseMax(p_[i + 1]);
+      for (long x = cell(lo.x()); x <= cell(hi.x()); ++x)
+        for (long y = cell(lo.y()); y <= cell(hi.y()); ++y) cells_[{x, y}].push_back(i);
+    }
+  }
+  double distance(const Point& q) const {
+    double d = INFINITY;
+    for (long x = cell(q.x()) - 1; x <= cell(q.x()) + 1; ++x)
+      for (long y = cell(q.y()) - 1; y <= cell(q.y()) + 1; ++y) {
+        const auto it = cells_.find({x, y});
+        if (it == cells_.end()) continue;
+        for (size_t i : it->second) d = std::min(d, distance_to_segment(q, p_[i], p_[i + 1]));
+      }
+    return d;
+  }
+
+ private:
+  static long cell(double v) { return static_cast<long>(std::floor(v)); }
+  std::vector<Point> p_;
+  std::map<std::pair<long, long>, std::vector<size_t>> cells_;
+};
+
+// The distance between the drawn polyline (its closing segment included) and the driven path (the states
+// joined): the larger of the farthest state from the drawing and the farthest drawn point (every waypoint,
+// and every 2 cm between) from the driven path. At a rounded corner the second is the waypoint itself.
+double drawn_vs_driven(const TrajectorySpec& spec, const Trajectory& tr) {
+  std::vector<Point> line, driven;
+  for (const auto& w : spec.waypoints) line.push_back(w.p);
+  if (spec.closed) line.push_back(line.front());
+  for (const auto& x : tr.x) driven.push_back(x.head<2>());
+  const Segments drawn_segments(line), driven_segments(driven);
+  double worst = 0.0;
+  for (const auto& q : driven) worst = std::max(worst, drawn_segments.distance(q));
+  for (size_t i = 0; i + 1 < line.size(); ++i) {
+    const int n = static_cast<int>(std::ceil((line[i + 1] - line[i]).norm() / 0.02));
+    for (int k = 0; k <= n; ++k) worst = std::max(worst, driven_segments.distance(line[i] + (line[i + 1] - line[i]) * (double(k) / n)));
+  }
+  return worst;
+}
+
+// Every property a generated trajectory keeps: the model identity, |omega| within the turn rate, a speed
+// between 0 and cruise, the driven path within the tolerance of the drawing (and of the plan's own
+// figure), from the first waypoint to the last, in no more steps than step_bound says.
+void expect_follows(const TrajectorySpec& spec, const RobotProfile& p, const std::string& what) {
+  SCOPED_TRACE(what);
+  const Trajectory tr = generate_trajectory(spec, p);
+  expect_model_identity(tr, p.dt);
+  const double v = spec.cruise_speed.value_or(p.cruise_speed);
+  for (int t = 1; t <= tr.T(); ++t) {
+    ASSERT_LE(std::abs(tr.u[t][1]), p.max_turn_rate * (1.0 + 1e-12)) << "t " << t;
+    ASSERT_GE(tr.u[t][0], 0.0) << "t " << t;
+    ASSERT_LE(tr.u[t][0], v * (1.0 + 1e-12)) << "t " << t;
+  }
+  const double measured = drawn_vs_driven(spec, tr);
+  EXPECT_LE(measured, p.path_tolerance + 1e-9);
+  EXPECT_LE(measured, tr.max_deviation + 1e-9);
+  EXPECT_EQ(tr.tolerance, p.path_tolerance);
+  EXPECT_LE((tr.x.front().head<2>() - spec.waypoints.front().p).norm(), 1e-12);
+  const Point end = spec.closed ? spec.waypoints.front().p : spec.waypoints.back().p;
+  EXPECT_LE((tr.x.back().head<2>() - end).norm(), 1e-9);
+  EXPECT_LE(tr.T(), step_bound(spec, p).total());
+}
+
+// A route back and forth through aisles `pitch` apart: hairpins of two corners and a short cross segment.
+TrajectorySpec serpentine(double pitch, int aisles, double length) {
+  std::vector<Point> pts;
+  for (int a = 0; a < aisles; ++a) {
+    const double x = 2.0 + pitch * a;
+    const bool up = a % 2 == 0;
+    pts.emplace_back(x, up ? 2.0 : 2.0 + length);
+    pts.emplace_back(x, up ? 2.0 + length : 2.0);
+  }
+  return polyline("serpentine", pts);
+}
+
+TEST(Trajectory, ModelIdentityTurnRateAndTheDrawingOnRandomRoutes) {
   const auto p = reference_profile();
   std::mt19937_64 rng(9);
-  for (int k = 0; k < 20; ++k) {
-    const auto tr = generate_trajectory(test_support::random_spec(rng, 60.0), p);
-    expect_model_identity(tr, p.dt);
-    for (int t = 1; t <= tr.T(); ++t) {
-      ASSERT_LE(std::abs(tr.u[t][1]), p.max_turn_rate + 1e-12);
-      ASSERT_NEAR(tr.u[t][0], p.cruise_speed, 1e-12);
+  for (int k = 0; k < 20; ++k) expect_follows(test_support::random_spec(rng, 60.0), p, "random " + std::to_string(k));
+}
+
+// Random polygons, closed and open, at tolerances from 0 (every corner a turn on the spot) upwards and at
+// another cruise speed and turn rate.
+TEST(Trajectory, RandomPolygonsStayWithinTheTolerance) {
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> u(0.0, 30.0), n(3.0, 12.0);
+  for (double tol : {0.0, 0.05, 0.25, 0.8}) {
+    auto p = reference_profile();
+    p.path_tolerance = tol;
+    for (int k = 0; k < 12; ++k) {
+      if (k % 3 == 2) p.cruise_speed = 1.2, p.max_turn_rate = 0.6;
+      std::vector<Point> pts;
+      for (int i = 0, m = static_cast<int>(n(rng)); i < m; ++i) {
+        Point q(u(rng), u(rng));
+        if (!pts.empty() && (q - pts.back()).norm() < 0.05) continue;
+        pts.push_back(q);
+      }
+      expect_follows(polyline("polygon", pts, k % 2 == 0), p, "tolerance " + std::to_string(tol) + " #" + std::to_string(k));
     }
-    EXPECT_NEAR(tr.length, tr.T() * p.cruise_speed * p.dt, 1e-9);
   }
+}
+
+// The issue's cases: hairpins between aisles 0.6 m apart, a zigzag, T5-like turnarounds.
+TEST(Trajectory, HairpinsAndZigzagsStayWithinTheTolerance) {
+  const auto p = reference_profile();
+  for (double pitch : {0.3, 0.6, 1.0, 2.5}) expect_follows(serpentine(pitch, 6, 8.0), p, "pitch " + std::to_string(pitch));
+  std::vector<Point> zig;
+  for (int i = 0; i < 12; ++i) zig.emplace_back(1.0 + 0.8 * i, i % 2 == 0 ? 1.0 : 5.0);
+  expect_follows(polyline("zigzag", zig), p, "zigzag");
+  expect_follows(polyline("turnaround", {{1, 1}, {8, 1}, {1, 1.01}}), p, "turnaround");
+  expect_follows(polyline("reverse", {{1, 1}, {8, 1}, {1, 1}}), p, "straight back");
+}
+
+TEST(Trajectory, EveryExampleFollowsItsDrawing) {
+  int routes = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(WAYMARK_SOURCE_DIR) / "projects")) {
+    if (entry.path().extension() != ".json") continue;
+    const auto project = project::load_project(entry.path()).project;
+    for (const auto& spec : project.trajectories) {
+      expect_follows(spec, project.robot, entry.path().filename().string() + " " + spec.name);
+      ++routes;
+    }
+  }
+  EXPECT_GT(routes, 30);
+}
+
+// A 90-degree corner at the reference turn rate: an arc of v / omega_max = 0.5 m inside the corner,
+// 0.5 (sqrt 2 - 1) = 0.207 m from it, at (nearly) cruise speed: within the 0.25 m default.
+TEST(Trajectory, ARightAngleIsAnArcAtTheTurnRateLimit) {
+  const auto p = reference_profile();
+  const auto plan = plan_route(square(false), p);
+  EXPECT_FALSE(plan.corner[1].stop);
+  EXPECT_DOUBLE_EQ(plan.corner[1].radius, 0.5);
+  EXPECT_NEAR(plan.corner[1].tangent, 0.5, 1e-12);
+  EXPECT_NEAR(plan.max_deviation(), 0.5 * (std::sqrt(2.0) - 1.0), 1e-12);
+  const auto tr = generate_trajectory(square(false), p);
+  EXPECT_NEAR(drawn_vs_driven(square(false), tr), 0.5 * (std::sqrt(2.0) - 1.0), 1e-9);
+  // Each arc state lies on the circle of radius 0.5 about (12.0, 3.0).
+  int on_arc = 0;
+  for (const auto& x : tr.x)
+    if (x[0] > 12.0 + 1e-9 && x[1] > 2.5 + 1e-9 && x[1] < 3.0 - 1e-9) {
+      EXPECT_NEAR((x.head<2>() - Point(12.0, 3.0)).norm(), 0.5, 1e-9);
+      ++on_arc;
+    }
+  EXPECT_GE(on_arc, 7);
+  double slowest = INFINITY;
+  for (int t = 1; t <= tr.T(); ++t) slowest = std::min(slowest, tr.u[t][0]);
+  EXPECT_GT(slowest, 0.49);  // chords of the arc: no stop, no crawl
+  EXPECT_NEAR(tr.length, 30.0 - 2 * (2 * 0.5 - 0.25 * std::numbers::pi), 1e-3);
+}
+
+// Sharper than the tolerance allows at cruise: a smaller arc at a lower speed (omega_max r), and where even
+// that would crawl, a stop on the waypoint and a turn on the spot.
+TEST(Trajectory, SharpCornersSlowDownOrTurnOnTheSpot) {
+  const auto p = reference_profile();
+  // 150 degrees of deflection: r = 0.25 / (1 / cos 75 - 1) = 0.0873 m, driven at 0.0873 m/s.
+  const auto zig = polyline("zig", {{0, 0}, {5, 0}, {5 - 5 * std::cos(M_PI / 6), 5 * std::sin(M_PI / 6)}});
+  const auto plan = plan_route(zig, p);
+  const double r = 0.25 / (1.0 / std::cos(75.0 * M_PI / 180.0) - 1.0);
+  EXPECT_NEAR(plan.corner[1].radius, r, 1e-12);
+  EXPECT_NEAR(plan.corner[1].deviation, 0.25, 1e-12);
+  const auto tr = generate_trajectory(zig, p);
+  double slowest = INFINITY;
+  for (int t = 1; t <= tr.T(); ++t) slowest = std::min(slowest, tr.u[t][0]);
+  EXPECT_NEAR(slowest, p.max_turn_rate * r, 0.01);
+  EXPECT_GT(slowest, 0.0);
+  // Straight back: the robot drives onto the waypoint and turns pi on the spot in ceil(pi / 0.1) = 32 steps.
+  const auto back = polyline("back", {{0, 0}, {5, 0}, {0, 0}});
+  EXPECT_TRUE(plan_route(back, p).corner[1].stop);
+  const auto tb = generate_trajectory(back, p);
+  int spot = 0;
+  for (int t = 1; t <= tb.T(); ++t)
+    if (tb.u[t][0] == 0.0) {
+      ++spot;
+      EXPECT_LE((tb.x[t].head<2>() - Point(5, 0)).norm(), 1e-12);
+      EXPECT_NEAR(std::abs(tb.u[t][1]), M_PI / 32 / p.dt, 1e-12);
+    }
+  EXPECT_EQ(spot, 31);
+  EXPECT_LE(drawn_vs_driven(back, tb), 1e-12);
 }
 
 TEST(Trajectory, ClosedLoopCloses) {
   const auto p = reference_profile();
   const auto tr = generate_trajectory(square(true), p);
   expect_model_identity(tr, p.dt);
-  EXPECT_LE((tr.x.back().head<2>() - tr.x.front().head<2>()).norm(), p.cruise_speed * p.dt);
-  EXPECT_NEAR(tr.length, 40.0, 1.5);  // corners are rounded
+  EXPECT_LE((tr.x.back().head<2>() - tr.x.front().head<2>()).norm(), 1e-9);
+  EXPECT_NEAR(tr.length, 40.0 - 3 * (2 * 0.5 - 0.25 * std::numbers::pi), 1e-3);  // the start is not rounded
   const auto open = generate_trajectory(square(false), p);
-  EXPECT_LE((open.x.back().head<2>() - Point(2.5, 12.5)).norm(), p.cruise_speed * p.dt);
-  EXPECT_NEAR(open.length, 30.0, 1.5);
+  EXPECT_LE((open.x.back().head<2>() - Point(2.5, 12.5)).norm(), 1e-9);
 }
 
-TEST(Trajectory, DwellStopsAtWaypoint) {
+TEST(Trajectory, DwellStopsOnTheWaypoint) {
   auto p = reference_profile();
   auto spec = square(false);
   spec.waypoints[1].dwell = 2.0;
+  EXPECT_TRUE(plan_route(spec, p).corner[1].stop);
   const auto tr = generate_trajectory(spec, p);
   expect_model_identity(tr, p.dt);
-  int stopped = 0;
+  int still = 0;
   for (int t = 1; t <= tr.T(); ++t)
-    if (tr.u[t][0] == 0.0) {
-      ++stopped;
-      EXPECT_LE((tr.x[t].head<2>() - Point(12.5, 2.5)).norm(), 0.3);
+    if (tr.u[t][0] == 0.0 && tr.u[t][1] == 0.0) {
+      ++still;
+      EXPECT_LE((tr.x[t].head<2>() - Point(12.5, 2.5)).norm(), 1e-12);
     }
-  EXPECT_EQ(stopped, 20);
+  EXPECT_EQ(still, 20);
 }
 
 TEST(Trajectory, CruiseSpeedPerTrajectory) {
   auto spec = square(false);
   spec.cruise_speed = 1.0;
   const auto tr = generate_trajectory(spec, reference_profile());
-  EXPECT_NEAR(tr.u[1][0], 1.0, 1e-15);
+  EXPECT_LE(tr.u[1][0], 1.0);
+  EXPECT_NEAR(tr.u[1][0], 1.0, 0.01);
+  expect_follows(spec, reference_profile(), "1 m/s");
 }
 
 TEST(Trajectory, BadInputGivesClearMessages) {

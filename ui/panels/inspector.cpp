@@ -66,6 +66,8 @@ void trajectory(editor::EditorState& s, int ti, int wi) {
       return;
     }
     ImGui::Text("T = %d steps, t_max = %d", a.trajectory.T(), a.apriori.t_max);
+    ImGui::Text("driven within %.3f m of the drawing (tolerance %.3f m)", a.trajectory.max_deviation,
+                a.trajectory.tolerance);
     ImGui::TextColored(a.guarantee_holds() ? ImVec4(0.1f, 0.6f, 0.2f, 1) : ImVec4(0.85f, 0.1f, 0.1f, 1), "%s",
                        a.guarantee_holds() ? "guarantee holds" : "guarantee fails");
     ImGui::Text("worst a_t / d_max = %s at t = %d",
