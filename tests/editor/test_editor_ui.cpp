@@ -14,10 +14,6 @@
 namespace waymark::testing {
 namespace {
 
-const std::string t1 = std::string(WAYMARK_SOURCE_DIR) + "/projects/t1-figure-eight-range-bearing.json";
-
-#define START_OR_SKIP(h) \
-  if (!(h).start()) GTEST_SKIP() << "no EGL/GL context here"
 
 TEST(EditorUi, ClicksAddWaypointsAndUndoRemovesThem) {
   UiHarness h;

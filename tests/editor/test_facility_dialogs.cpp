@@ -20,7 +20,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string t1 = std::string(WAYMARK_SOURCE_DIR) + "/projects/t1-figure-eight-range-bearing.json";
 
 fs::path scratch(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("waymark_facility_ui_" + std::to_string(::getpid()));
@@ -46,9 +45,6 @@ template <class Done>
 void frames_until(UiHarness& h, Done done) {
   for (int i = 0; i < 3000 && !done(); ++i) h.draw();
 }
-
-#define START_OR_SKIP(h) \
-  if (!(h).start()) GTEST_SKIP() << "no EGL/GL context here"
 
 TEST(FacilityDialogs, FloorPlanImportRunsInTheBackgroundAndIsOneUndoStep) {
   UiHarness h;

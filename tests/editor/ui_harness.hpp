@@ -3,12 +3,20 @@
 #include <imgui.h>
 
 #include <memory>
+#include <string>
 
 #include "ui/editor/editor_app.hpp"
 #include "ui/editor/run.hpp"
 #include "ui/render/offscreen.hpp"
 
+// A test that needs the harness skips where no GL context can be had.
+#define START_OR_SKIP(h) \
+  if (!(h).start()) GTEST_SKIP() << "no EGL/GL context here"
+
 namespace waymark::testing {
+
+// The project most UI tests open.
+inline const std::string t1 = std::string(WAYMARK_SOURCE_DIR) + "/projects/t1-figure-eight-range-bearing.json";
 
 struct UiHarness {
   std::unique_ptr<render::OffscreenRenderer> renderer;

@@ -8,9 +8,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-namespace {
+#include "support/examples.hpp"
 
-const std::string examples = std::string(WAYMARK_SOURCE_DIR) + "/projects/";
+namespace {
 
 struct Run {
   int rc;
@@ -51,7 +51,7 @@ const std::string bin = WAYMARK_BINARY;
 TEST(RenderCli, WritesThePngAndPrintsPathAndSize) {
   const auto out = temp_dir() / "t5.png";
   // No display even where the test runs on a desktop.
-  const auto r = run("env -u DISPLAY -u WAYLAND_DISPLAY " + bin + " render " + examples +
+  const auto r = run("env -u DISPLAY -u WAYLAND_DISPLAY " + bin + " render " + waymark::test_support::examples_dir +
                      "t5-pick-place-range-bearing.json -o " + out.string() + " --size 640x360 --headless");
   ASSERT_EQ(r.rc, 0) << r.out;
   EXPECT_EQ(r.out, out.string() + " 640x360\n");
@@ -60,7 +60,7 @@ TEST(RenderCli, WritesThePngAndPrintsPathAndSize) {
 
 TEST(RenderCli, ScaleSizesTheImageToTheView) {
   const auto out = temp_dir() / "scaled.png";
-  const auto r = run(bin + " render " + examples + "t2-square-range.json -o " + out.string() +
+  const auto r = run(bin + " render " + waymark::test_support::examples_dir + "t2-square-range.json -o " + out.string() +
                      " --headless --scale 20 --view 0,0,10,5 --layers trajectories,grid --samples 1");
   ASSERT_EQ(r.rc, 0) << r.out;
   EXPECT_EQ(png_size(out), std::make_pair(200, 100));
@@ -68,22 +68,22 @@ TEST(RenderCli, ScaleSizesTheImageToTheView) {
 
 TEST(RenderCli, BadArgumentsAreUsageOrInputErrors) {
   const auto out = temp_dir() / "bad.png";
-  EXPECT_EQ(run(bin + " render " + examples + "t1-figure-eight-range.json -o " + out.string() +
+  EXPECT_EQ(run(bin + " render " + waymark::test_support::examples_dir + "t1-figure-eight-range.json -o " + out.string() +
                 " --headless --layers nonsense 2>/dev/null")
                 .rc,
             1);
-  EXPECT_EQ(run(bin + " render " + examples + "t1-figure-eight-range.json -o " + out.string() +
+  EXPECT_EQ(run(bin + " render " + waymark::test_support::examples_dir + "t1-figure-eight-range.json -o " + out.string() +
                 " --headless --view 1,2,3 2>/dev/null")
                 .rc,
             1);
-  EXPECT_EQ(run(bin + " render " + examples + "t1-figure-eight-range.json 2>/dev/null").rc, 2);  // no -o
+  EXPECT_EQ(run(bin + " render " + waymark::test_support::examples_dir + "t1-figure-eight-range.json 2>/dev/null").rc, 2);  // no -o
 }
 
 TEST(RenderCli, EglFailureSaysWhatWasTriedAndExitsWithTheRenderCode) {
   const auto out = temp_dir() / "none.png";
   // No EGL vendor library at all: GLVND finds nothing to load.
   const auto r = run("env -u DISPLAY -u WAYLAND_DISPLAY __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json " + bin +
-                     " render " + examples + "t1-figure-eight-range.json -o " + out.string() + " --headless 2>&1");
+                     " render " + waymark::test_support::examples_dir + "t1-figure-eight-range.json -o " + out.string() + " --headless 2>&1");
   EXPECT_EQ(r.rc, 4) << r.out;
   EXPECT_NE(r.out.find("Tried:"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("surfaceless"), std::string::npos) << r.out;
@@ -93,7 +93,7 @@ TEST(RenderCli, EglFailureSaysWhatWasTriedAndExitsWithTheRenderCode) {
 
 TEST(ExportCli, ConfigWithComputedResults) {
   const auto out = temp_dir() / "config.json";
-  const auto r = run(bin + " export " + examples + "t4-sweep-range-bearing.json --config " + out.string() + " 2>&1");
+  const auto r = run(bin + " export " + waymark::test_support::examples_dir + "t4-sweep-range-bearing.json --config " + out.string() + " 2>&1");
   ASSERT_EQ(r.rc, 0) << r.out;
   std::ifstream f(out);
   const auto j = nlohmann::json::parse(f);

@@ -10,6 +10,7 @@
 #include "render_fixture.hpp"
 
 #include "support/t4_fixture.hpp"
+#include "support/examples.hpp"
 
 using namespace waymark;
 using namespace waymark::scene;
@@ -17,8 +18,6 @@ using waymark::test::channel_distance;
 using waymark::test::headless_renderer;
 
 namespace {
-
-const std::string examples = std::string(WAYMARK_SOURCE_DIR) + "/projects/";
 
 using test_support::t4_with_landmarks;
 
@@ -33,7 +32,7 @@ long count_not(const render::Image& img, Color bg) {
 
 TEST(RenderPixels, EveryExampleHeadlessWithBackgroundCorners) {
   int rendered = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(examples)) {
+  for (const auto& entry : std::filesystem::directory_iterator(waymark::test_support::examples_dir)) {
     if (entry.path().extension() != ".json") continue;
     const auto p = project::load_project(entry.path()).project;
     const auto a = estimation::analyze(p);

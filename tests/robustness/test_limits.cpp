@@ -12,7 +12,7 @@ using nlohmann::json;
 
 namespace {
 
-std::string error_of(const json& j) {
+std::string load_error_of(const json& j) {
   try {
     project::from_json(j, "big.json");
   } catch (const Error& e) {
@@ -28,7 +28,7 @@ TEST(Limits, MillionsOfWaypointsAreRefused) {
   for (int i = 0; i < 100'001; ++i) w.push_back({{"x", i * 0.1}, {"y", 0.0}});
   auto j = base();
   j["trajectories"] = json::array({{{"name", "huge"}, {"waypoints", w}}});
-  EXPECT_EQ(error_of(j), "big.json: /trajectories/0/waypoints: more than 100000 waypoints");
+  EXPECT_EQ(load_error_of(j), "big.json: /trajectories/0/waypoints: more than 100000 waypoints");
 }
 
 TEST(Limits, HundredThousandLandmarksAreRefused) {
@@ -36,7 +36,7 @@ TEST(Limits, HundredThousandLandmarksAreRefused) {
   for (int i = 0; i < 100'000; ++i) l.push_back({{"id", "L" + std::to_string(i)}, {"x", 1.0}, {"y", 1.0}});
   auto j = base();
   j["landmarks"] = l;
-  EXPECT_EQ(error_of(j), "big.json: /landmarks: more than 10000 landmarks");
+  EXPECT_EQ(load_error_of(j), "big.json: /landmarks: more than 10000 landmarks");
 }
 
 TEST(Limits, TenMillionStepTrajectoryIsRefused) {
@@ -78,30 +78,30 @@ TEST(Limits, TheProjectsTotalStepsAreBoundedAtLoad) {
     ts.push_back({{"name", "t" + std::to_string(i)},
                   {"waypoints", {{{"x", 0.0}, {"y", i * 0.1}}, {{"x", 24000.0}, {"y", i * 0.1}}}}});
   j["trajectories"] = ts;
-  EXPECT_EQ(error_of(j),
+  EXPECT_EQ(load_error_of(j),
             "big.json: /trajectories: the trajectories need up to 4.8e+08 steps in all, more than the 5e+06 a project "
             "may have: split the site into several projects, or lengthen robot.dt");
   // One trajectory over its own limit is named by its pointer.
   j["trajectories"] = json::array(
       {ts[0], {{"name", "nap"}, {"waypoints", {{{"x", 0.0}, {"y", 0.0}, {"dwell", 1e9}}, {{"x", 5.0}, {"y", 0.0}}}}}});
-  EXPECT_NE(error_of(j).find("big.json: /trajectories/1: trajectory \"nap\": its dwell times need"), std::string::npos)
-      << error_of(j);
+  EXPECT_NE(load_error_of(j).find("big.json: /trajectories/1: trajectory \"nap\": its dwell times need"), std::string::npos)
+      << load_error_of(j);
 }
 
 // Issue 19: a floor plan's cached outlines reach every sink as they are, so they are coordinates too.
 TEST(Limits, FloorPlanOutlinesAreCoordinates) {
   auto j = base();
   j["floorplan"] = {{"path", "hall.dxf"}, {"outlines", {{{0.0, 0.0}, {1e250, 0.0}}}}};
-  EXPECT_NE(error_of(j).find("big.json: /floorplan/outlines/0/1/0: expected metres within +-1,000 km"),
+  EXPECT_NE(load_error_of(j).find("big.json: /floorplan/outlines/0/1/0: expected metres within +-1,000 km"),
             std::string::npos)
-      << error_of(j);
+      << load_error_of(j);
 }
 
 // Issue 19: "in/x.json: /sensor: in/x.json: /sensor: expected a string" said the place twice.
 TEST(Limits, AWrongTypeNamesItsPlaceOnce) {
   auto j = base();
   j["sensor"] = 5;
-  EXPECT_EQ(error_of(j), "big.json: /sensor: expected a string");
+  EXPECT_EQ(load_error_of(j), "big.json: /sensor: expected a string");
 }
 
 }  // namespace
@@ -131,19 +131,19 @@ TEST(Limits, DeepNestingIsRefusedBeforeParsing) {
 TEST(Limits, CoordinatesAndIntegersAreBounded) {
   auto j = json{{"format", "waymark-project"}, {"version", 1}};
   j["landmarks"] = json::array({{{"id", "L1"}, {"x", 1e250}, {"y", 0.0}}});
-  EXPECT_NE(error_of(j).find("big.json: /landmarks/0/x: expected metres within +-1,000 km"), std::string::npos)
-      << error_of(j);
+  EXPECT_NE(load_error_of(j).find("big.json: /landmarks/0/x: expected metres within +-1,000 km"), std::string::npos)
+      << load_error_of(j);
   j = json{{"format", "waymark-project"}, {"version", 1}};
   j["bounds"] = {0, 0, 1e7, 10};
-  EXPECT_NE(error_of(j).find("big.json: /bounds/2: expected metres within"), std::string::npos) << error_of(j);
+  EXPECT_NE(load_error_of(j).find("big.json: /bounds/2: expected metres within"), std::string::npos) << load_error_of(j);
   j = json{{"format", "waymark-project"}, {"version", 1}};
   j["trajectories"] = json::array({{{"waypoints", {{{"x", 0}, {"y", 0}}, {{"x", -2e6}, {"y", 0}}}}}});
-  EXPECT_NE(error_of(j).find("/trajectories/0/waypoints/1/x: expected metres within"), std::string::npos)
-      << error_of(j);
+  EXPECT_NE(load_error_of(j).find("/trajectories/0/waypoints/1/x: expected metres within"), std::string::npos)
+      << load_error_of(j);
   for (long long v : {4294967297LL, -4294967297LL}) {
     j = json{{"format", "waymark-project"}, {"version", 1}};
     j["version"] = v;
-    EXPECT_NE(error_of(j).find("big.json: /version: expected an integer in"), std::string::npos) << error_of(j);
+    EXPECT_NE(load_error_of(j).find("big.json: /version: expected an integer in"), std::string::npos) << load_error_of(j);
   }
 }
 
@@ -153,10 +153,10 @@ TEST(Limits, CoordinatesAndIntegersAreBounded) {
 TEST(Limits, ProfileValuesThatWouldOverflowAndAShortRoute) {
   auto j = json{{"format", "waymark-project"}, {"version", 1}};
   j["robot"] = {{"sigma_v", 1e308}};
-  EXPECT_NE(error_of(j).find("big.json: /robot: robot profile: sigma_v must be in [0, 10] m/s"), std::string::npos)
-      << error_of(j);
+  EXPECT_NE(load_error_of(j).find("big.json: /robot: robot profile: sigma_v must be in [0, 10] m/s"), std::string::npos)
+      << load_error_of(j);
   j["robot"] = {{"lqr_c", {1e308, 1, 1}}};
-  EXPECT_NE(error_of(j).find("LQR weight C must be in [0, 1e6]"), std::string::npos) << error_of(j);
+  EXPECT_NE(load_error_of(j).find("LQR weight C must be in [0, 1e6]"), std::string::npos) << load_error_of(j);
   model::TrajectorySpec spec;
   spec.name = "short";
   spec.waypoints = {{{0.0, 0.0}, 0.0}, {{10.0, 0.0}, 0.0}};
@@ -164,8 +164,8 @@ TEST(Limits, ProfileValuesThatWouldOverflowAndAShortRoute) {
   EXPECT_EQ(tr.T(), 200);
   EXPECT_LE((tr.x.back().head<2>() - Eigen::Vector2d(10.0, 0.0)).norm(), 1e-12);
   j["robot"] = {{"path_tolerance", -0.1}};
-  EXPECT_NE(error_of(j).find("big.json: /robot/path_tolerance: expected a number >= 0"), std::string::npos)
-      << error_of(j);
+  EXPECT_NE(load_error_of(j).find("big.json: /robot/path_tolerance: expected a number >= 0"), std::string::npos)
+      << load_error_of(j);
   j["robot"] = {{"lookahead", 40}};
   const auto loaded = project::from_json(j, "old.json");
   ASSERT_EQ(loaded.warnings.size(), 1u);

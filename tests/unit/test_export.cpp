@@ -23,6 +23,7 @@
 #include "core/project/project_file.hpp"
 #include "core/scene/geometry.hpp"
 #include "support/xml_check.hpp"
+#include "support/examples.hpp"
 
 namespace fs = std::filesystem;
 using namespace waymark;
@@ -33,12 +34,6 @@ std::string fmt3(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.3f", v);
   return b;
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("waymark_export_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d / name;
 }
 
 std::string slurp(const fs::path& p) {
@@ -94,7 +89,7 @@ TEST(Export, FormatsParse) {
 
 TEST(Export, CsvMatchesTheProject) {
   const auto p = example();
-  const fs::path out = scratch("list.csv");
+  const fs::path out = test_support::scratch_file("export", "list.csv");
   io::ExportOptions o;
   o.sheet.installation.family = "apriltag_36h11";
   io::export_plan(p, io::ExportFormat::csv, out, o);
@@ -250,7 +245,7 @@ TEST(Export, MarkerCodesAreReusedOnlyByMarkersNeverSeenTogether) {
 
 TEST(Export, JsonList) {
   const auto p = example();
-  const fs::path out = scratch("list.json");
+  const fs::path out = test_support::scratch_file("export", "list.json");
   io::export_plan(p, io::ExportFormat::json, out);
   const auto j = nlohmann::json::parse(slurp(out));
   EXPECT_EQ(j["format"], "waymark-installation");
@@ -262,7 +257,7 @@ TEST(Export, JsonList) {
 
 TEST(Export, SvgIsWellFormedXmlOnA4) {
   const auto p = example();
-  const fs::path out = scratch("plan.svg");
+  const fs::path out = test_support::scratch_file("export", "plan.svg");
   io::ExportOptions o;
   o.sheet.scale = 100;
   const auto rep = io::export_plan(p, io::ExportFormat::svg, out, o);
@@ -379,7 +374,7 @@ TEST(Export, MarkerLabelsCoverNothing) {
 
 TEST(Export, PdfHasItsPagesAndTableContinues) {
   auto p = example();
-  const fs::path out = scratch("plan.pdf");
+  const fs::path out = test_support::scratch_file("export", "plan.pdf");
   io::export_plan(p, io::ExportFormat::pdf, out);
   std::string pdf = slurp(out);
   EXPECT_EQ(pdf.rfind("%PDF-1.", 0), 0u);
@@ -407,7 +402,7 @@ TEST(Export, PdfHasItsPagesAndTableContinues) {
 
 TEST(Export, DxfReadsBackWithDxflib) {
   const auto p = example();
-  const fs::path out = scratch("plan.dxf");
+  const fs::path out = test_support::scratch_file("export", "plan.dxf");
   io::ExportOptions o;
   o.sheet.fov = true;
   io::export_plan(p, io::ExportFormat::dxf, out, o);
@@ -440,7 +435,7 @@ TEST(Export, DxfInMillimetresWithHeights) {
   auto p = example();
   p.ceiling_height = 6.5;
   p.robot.marker_size = 0.16;
-  const fs::path out = scratch("plan-mm.dxf");
+  const fs::path out = test_support::scratch_file("export", "plan-mm.dxf");
   io::ExportOptions o;
   o.dxf.millimetres = true;
   io::export_plan(p, io::ExportFormat::dxf, out, o);
@@ -471,7 +466,7 @@ TEST(Export, DxfInMillimetresWithHeights) {
 // writes in R2000 files) reads the plan back in place; the header names AutoCAD 2000.
 TEST(Export, DxfReadsBackThroughTheFloorPlanImport) {
   const auto p = example();
-  const fs::path out = scratch("plan-reimport.dxf");
+  const fs::path out = test_support::scratch_file("export", "plan-reimport.dxf");
   io::export_plan(p, io::ExportFormat::dxf, out, {});
   std::stringstream text;
   text << std::ifstream(out).rdbuf();
@@ -496,7 +491,7 @@ TEST(Export, GltfCeilingWithMarkersReadsBack) {
   const auto p = example();
   const auto list = io::installation_list(p, {});
   for (auto fmt : {io::ExportFormat::gltf, io::ExportFormat::glb}) {
-    const fs::path out = scratch(fmt == io::ExportFormat::glb ? "ceiling.glb" : "ceiling.gltf");
+    const fs::path out = test_support::scratch_file("export", fmt == io::ExportFormat::glb ? "ceiling.glb" : "ceiling.gltf");
     io::ExportOptions o;
     o.ceiling_height = 6.0;
     io::export_plan(p, fmt, out, o);
@@ -531,7 +526,7 @@ TEST(Export, GltfCeilingWithMarkersReadsBack) {
 
 TEST(Export, Nav350Layout) {
   const auto p = example();
-  const fs::path out = scratch("layout.txt");
+  const fs::path out = test_support::scratch_file("export", "layout.txt");
   io::ExportOptions o;
   o.nav350.type = 2;
   o.nav350.subtype = 3;

@@ -13,17 +13,12 @@
 #include "core/io/floorplan_import.hpp"
 #include "core/project/project_file.hpp"
 #include "core/scene/input.hpp"
+#include "support/examples.hpp"
 
 namespace fs = std::filesystem;
 using namespace waymark;
 
 namespace {
-
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("waymark_floorplan_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d / name;
-}
 
 void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
 
@@ -42,7 +37,7 @@ std::string dxf_line(double x0, double y0, double x1, double y1) {
 
 // A 10 m x 5 m hall drawn in millimetres as four LINEs, plus a CIRCLE and a TEXT that assimp does not read.
 fs::path hall_dxf() {
-  const fs::path p = scratch("hall.dxf");
+  const fs::path p = test_support::scratch_file("floorplan", "hall.dxf");
   write(p, "0\nSECTION\n2\nENTITIES\n" + dxf_line(0, 0, 10000, 0) + dxf_line(10000, 0, 10000, 5000) +
                dxf_line(10000, 5000, 0, 5000) + dxf_line(0, 5000, 0, 0) +
                "0\nCIRCLE\n8\nWALLS\n10\n5000.0\n20\n2500.0\n30\n0.0\n40\n300.0\n"
@@ -52,7 +47,7 @@ fs::path hall_dxf() {
 
 // Four walls 0.2 m thick and 3 m high around a 10 m x 8 m room, y up (OBJ's convention): plan (x, -z).
 fs::path room_obj() {
-  const fs::path p = scratch("room.obj");
+  const fs::path p = test_support::scratch_file("floorplan", "room.obj");
   std::string s = "# room\n";
   int base = 1;
   auto box = [&](double x0, double z0, double x1, double z1) {
@@ -76,7 +71,7 @@ fs::path room_obj() {
 
 // One IFC2x3 wall: a 10 m x 0.2 m rectangle extruded 3 m, in metres.
 fs::path wall_ifc() {
-  const fs::path p = scratch("wall.ifc");
+  const fs::path p = test_support::scratch_file("floorplan", "wall.ifc");
   write(p, R"(ISO-10303-21;
 HEADER;
 FILE_DESCRIPTION(('ViewDefinition [CoordinationView]'),'2;1');
@@ -125,7 +120,7 @@ END-ISO-10303-21;
 
 // A 200 x 100 px plan drawn by cairo (a grey frame) and written as PNG.
 fs::path plan_png() {
-  const fs::path p = scratch("plan.png");
+  const fs::path p = test_support::scratch_file("floorplan", "plan.png");
   cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 200, 100);
   cairo_t* cr = cairo_create(s);
   cairo_set_source_rgb(cr, 1, 1, 1);
@@ -248,22 +243,22 @@ TEST(Floorplan, MissingUnreadableAndTooLargeFilesSayWhy) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(message(scratch("nope.dxf"), {}).find("not found"), std::string::npos);
-  const fs::path junk = scratch("junk.obj");
+  EXPECT_NE(message(test_support::scratch_file("floorplan", "nope.dxf"), {}).find("not found"), std::string::npos);
+  const fs::path junk = test_support::scratch_file("floorplan", "junk.obj");
   write(junk, "this is not a model\n");
   EXPECT_NE(message(junk, {}).find("junk.obj"), std::string::npos);
   io::FloorplanImportOptions small;
   small.max_bytes = 16;
   EXPECT_NE(message(hall_dxf(), small).find("too large"), std::string::npos);
   // Issue 19: an OBJ with NaN vertices imported with exit 0 and wrote null coordinates.
-  const fs::path nan_obj = scratch("nan.obj");
+  const fs::path nan_obj = test_support::scratch_file("floorplan", "nan.obj");
   write(nan_obj, "v 0 0 0\nv 10 0 0\nv nan 0 -5\nv 0 0 -5\nf 1 2 3\nf 1 3 4\n");
   const std::string nan_message = message(nan_obj, {});
   EXPECT_NE(nan_message.find("nan.obj: mesh"), std::string::npos) << nan_message;
   EXPECT_NE(nan_message.find("vertex 3: not a number (NaN or infinite); nothing was imported"), std::string::npos)
       << nan_message;
   // Issue 17: a DXF cut short imported the part before the cut without a word.
-  const fs::path cut = scratch("cut.dxf");
+  const fs::path cut = test_support::scratch_file("floorplan", "cut.dxf");
   write(cut, "0\nSECTION\n2\nENTITIES\n" + dxf_line(0, 0, 10, 0) + dxf_line(10, 0, 10, 5));
   EXPECT_EQ(message(cut, {}),
             cut.string() +
@@ -328,7 +323,7 @@ TEST(Floorplan, LayerRoundTripsThroughTheProjectFile) {
 // AutoCAD writes walls as LWPOLYLINEs, which assimp 5.2 skips: they come through all the same, in the same
 // place as the LINEs of the same rectangle, and an arc segment (bulge) is reported.
 TEST(Floorplan, DxfLwpolylinesComeThrough) {
-  const fs::path p = scratch("lw.dxf");
+  const fs::path p = test_support::scratch_file("floorplan", "lw.dxf");
   write(p,
         "0\nSECTION\n2\nENTITIES\n0\nLWPOLYLINE\n8\nWALLS\n90\n4\n70\n1\n"
         "10\n0.0\n20\n0.0\n10\n10000.0\n20\n0.0\n42\n0.5\n10\n10000.0\n20\n5000.0\n10\n0.0\n20\n5000.0\n"
@@ -355,13 +350,13 @@ TEST(Floorplan, DxfUnitsFromTheHeader) {
          "0\nENDSEC\n0\nEOF\n";
     return s;
   };
-  const auto mm = scratch("insunits-mm.dxf");
+  const auto mm = test_support::scratch_file("floorplan", "insunits-mm.dxf");
   write(mm, dxf("9\n$INSUNITS\n70\n4\n"));
   auto l = io::import_floorplan(mm, {});
   EXPECT_EQ(l.units, "mm");
   EXPECT_NEAR(bbox(l)[2], 15.0, 1e-9) << "15,000 mm is 15 m, not a 15 km hall";
   EXPECT_TRUE(l.notes.empty() || l.notes[0].find("INSUNITS") == std::string::npos);
-  const auto bare = scratch("insunits-none.dxf");
+  const auto bare = test_support::scratch_file("floorplan", "insunits-none.dxf");
   write(bare, dxf(""));
   l = io::import_floorplan(bare, {});
   EXPECT_EQ(l.units, "m");
@@ -376,7 +371,7 @@ TEST(Floorplan, DxfUnitsFromTheHeader) {
 
 // Issue 17: the layers to read are chosen; a Waymark drawing comes back as its floor plan, not its routes.
 TEST(Floorplan, DxfLayersAreChosen) {
-  const auto f = scratch("layers.dxf");
+  const auto f = test_support::scratch_file("floorplan", "layers.dxf");
   auto on = [](const std::string& layer, double x0, double y0, double x1, double y1) {
     std::string s = dxf_line(x0, y0, x1, y1);
     return s.replace(s.find("WALLS"), 5, layer);
@@ -401,7 +396,7 @@ TEST(Floorplan, DxfLayersAreChosen) {
   }
   // A plan exported by Waymark: its FLOORPLAN layer, not ROUTES, ZONES or MARKERS.
   auto p = project::load_project(fs::path(WAYMARK_SOURCE_DIR) / "projects/t5-pick-place-range.json").project;
-  const auto out = scratch("waymark.dxf");
+  const auto out = test_support::scratch_file("floorplan", "waymark.dxf");
   io::export_plan(p, io::ExportFormat::dxf, out, {});
   l = io::import_floorplan(out, {});
   EXPECT_EQ(l.layers, std::vector<std::string>{"FLOORPLAN"});
@@ -418,7 +413,7 @@ TEST(Floorplan, PlacedAgainAfterTheImport) {
   io::FloorplanImportOptions o;
   o.units = "mm";
   project::Project p;
-  io::attach_floorplan(p, io::import_floorplan(hall_dxf(), o), scratch("p.json"));
+  io::attach_floorplan(p, io::import_floorplan(hall_dxf(), o), test_support::scratch_file("floorplan", "p.json"));
   io::PlanTransform t = io::parse_floorplan(p.floorplan, "p").transform;
   t.origin = {1.0, 2.0};
   t.rotation_deg = 90.0;

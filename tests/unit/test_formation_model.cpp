@@ -13,6 +13,7 @@
 #include "core/formation/steady_state.hpp"
 #include "core/formation/trace_gradient.hpp"
 #include "core/project/project_file.hpp"
+#include "support/examples.hpp"
 
 using namespace waymark;
 using namespace waymark::formation;
@@ -51,12 +52,6 @@ Team random_team(std::mt19937_64& rng) {
           std::find(t.rpmg.edges.begin(), t.rpmg.edges.end(), Edge{i, j}) == t.rpmg.edges.end())
         t.rpmg.edges.push_back({i, j});
   return t;
-}
-
-Team fig1_team(int n) {
-  const std::string path = std::string(WAYMARK_SOURCE_DIR) + "/projects/formation-n" + std::to_string(n) + ".json";
-  const auto loaded = project::load_project(path);
-  return loaded.project.formation->team;
 }
 
 }  // namespace
@@ -120,7 +115,7 @@ TEST(FormationModel, GradientMatchesFiniteDifferences) {
 
 TEST(FormationModel, TraceGrowsWhenSpread) {
   for (int n : {3, 6}) {
-    Team t = fig1_team(n);
+    Team t = test_support::fig1_team(n);
     const Eigen::VectorXd X = t.stacked_positions();
     double previous = 0.0;
     for (double s : {1.0, 1.5, 2.0, 3.0, 5.0}) {
@@ -132,7 +127,7 @@ TEST(FormationModel, TraceGrowsWhenSpread) {
 }
 
 TEST(FormationModel, PerRobotBlocksAndGraphPresets) {
-  Team t = fig1_team(6);
+  Team t = test_support::fig1_team(6);
   const SteadyState ss = steady_state(t);
   double sum = 0.0;
   for (int r = 0; r < t.size(); ++r) {

@@ -11,16 +11,12 @@
 #include "core/formation/optimizer.hpp"
 #include "core/formation/steady_state.hpp"
 #include "core/project/project_file.hpp"
+#include "support/examples.hpp"
 
 using namespace waymark;
 using namespace waymark::formation;
 
 namespace {
-
-Team fig1_team(int n) {
-  const std::string path = std::string(WAYMARK_SOURCE_DIR) + "/projects/formation-n" + std::to_string(n) + ".json";
-  return project::load_project(path).project.formation->team;
-}
 
 double dist(const Team& t, int a, int b) { return (t.robots[a].position - t.robots[b].position).norm(); }
 
@@ -32,7 +28,7 @@ class Fig1 : public ::testing::TestWithParam<int> {};
 
 TEST_P(Fig1, OptimumIsTheTriangularLatticeWithTheAbsoluteRobotMostCentral) {
   const int n = GetParam();
-  const Team given = fig1_team(n);
+  const Team given = test_support::fig1_team(n);
   const OptimizationResult opt = optimize_formation(given, {});
   const Team& t = opt.team;
   const double d_min = t.d_min;
@@ -74,7 +70,7 @@ TEST_P(Fig1, OptimumIsTheTriangularLatticeWithTheAbsoluteRobotMostCentral) {
 INSTANTIATE_TEST_SUITE_P(N3to6, Fig1, ::testing::Values(3, 4, 5, 6));
 
 TEST(FormationOptimizer, DeterministicForASeed) {
-  const Team t = fig1_team(4);
+  const Team t = test_support::fig1_team(4);
   OptimizerOptions o;
   o.seed = 42;
   o.starts = 12;
@@ -86,7 +82,7 @@ TEST(FormationOptimizer, DeterministicForASeed) {
 }
 
 TEST(FormationOptimizer, ReportsProgressAndCancels) {
-  const Team t = fig1_team(5);
+  const Team t = test_support::fig1_team(5);
   base::CancelToken token;
   int calls = 0;
   double last = -1.0;

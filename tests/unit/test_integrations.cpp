@@ -15,6 +15,7 @@
 #include "core/io/floorplan_import.hpp"
 #include "core/io/lif_import.hpp"
 #include "core/project/project_file.hpp"
+#include "support/examples.hpp"
 
 namespace fs = std::filesystem;
 using namespace waymark;
@@ -25,18 +26,12 @@ namespace {
 const fs::path source = WAYMARK_SOURCE_DIR;
 const fs::path hall_lif = source / "projects/layouts/example-hall.lif.json";
 
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("waymark_integrations_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d / name;
-}
-
 json hall() {
   std::ifstream in(hall_lif);
   return json::parse(in);
 }
 
-std::string error_of(const json& j, const io::LayoutImportOptions& o = {}) {
+std::string layout_error_of(const json& j, const io::LayoutImportOptions& o = {}) {
   try {
     io::read_lif(j, "hall.lif.json", o);
   } catch (const Error& e) {
@@ -141,34 +136,34 @@ TEST(Lif, TheTwoPointZeroDraftReadsTheSame) {
 TEST(Lif, BadLayoutsNameTheirPlace) {
   json j = hall();
   j["layouts"][0]["edges"][2]["endNodeId"] = "Z";
-  EXPECT_EQ(error_of(j), "hall.lif.json: /layouts/0/edges/2/endNodeId: no node \"Z\" in layout \"hall-1\"");
+  EXPECT_EQ(layout_error_of(j), "hall.lif.json: /layouts/0/edges/2/endNodeId: no node \"Z\" in layout \"hall-1\"");
   j = hall();
   j["layouts"][0]["edges"][1]["vehicleTypeEdgeProperties"][0]["trajectory"]["knotVector"] = {0, 0, 1, 1};
-  EXPECT_EQ(error_of(j),
+  EXPECT_EQ(layout_error_of(j),
             "hall.lif.json: /layouts/0/edges/1/vehicleTypeEdgeProperties/0/trajectory/knotVector: expected 6 knots "
             "(control points + degree + 1), got 4");
   j = hall();
   j["layouts"][0]["nodes"][1]["nodePosition"]["x"] = "22";
-  EXPECT_EQ(error_of(j), "hall.lif.json: /layouts/0/nodes/1/nodePosition/x: expected a number");
+  EXPECT_EQ(layout_error_of(j), "hall.lif.json: /layouts/0/nodes/1/nodePosition/x: expected a number");
   j = hall();
   j["layouts"][0]["nodes"][3]["nodeId"] = "C";
-  EXPECT_EQ(error_of(j), "hall.lif.json: /layouts/0/nodes/3/nodeId: duplicate node \"C\"");
+  EXPECT_EQ(layout_error_of(j), "hall.lif.json: /layouts/0/nodes/3/nodeId: duplicate node \"C\"");
   j = hall();
   j["layouts"].push_back(j["layouts"][0]);
   j["layouts"][1]["layoutId"] = "hall-2";
-  EXPECT_EQ(error_of(j), "hall.lif.json: /: the file holds the layouts hall-1, hall-2: choose one with --layout");
+  EXPECT_EQ(layout_error_of(j), "hall.lif.json: /: the file holds the layouts hall-1, hall-2: choose one with --layout");
   EXPECT_EQ(io::read_lif(j, "x", {.layout_id = "hall-2"}).layout_id, "hall-2");
   // Edges for two vehicle types: one must be chosen; the other's edges are left out.
   j = hall();
   j["layouts"][0]["edges"][5]["vehicleTypeEdgeProperties"][0]["vehicleTypeId"] = "forklift";
   j["layouts"][0]["edges"][6]["vehicleTypeEdgeProperties"][0]["vehicleTypeId"] = "forklift";
-  EXPECT_EQ(error_of(j),
+  EXPECT_EQ(layout_error_of(j),
             "hall.lif.json: /layouts/0/edges: the edges name the vehicle types agv-1, forklift: choose one with "
             "--vehicle-type");
   const auto agv = io::read_lif(j, "x", {.vehicle_type = "agv-1"});
   EXPECT_EQ(agv.trajectories.size(), 1u);
   EXPECT_EQ(agv.notes.front(), "2 edges for other vehicle types left out");
-  EXPECT_NE(error_of(json{{"layouts", json::array()}}).find("no layouts"), std::string::npos);
+  EXPECT_NE(layout_error_of(json{{"layouts", json::array()}}).find("no layouts"), std::string::npos);
 }
 
 // A map_server map: 20 x 10 cells of 0.5 m, a wall around it and a pillar, origin (-1, 2).
@@ -182,13 +177,13 @@ TEST(RosMap, OccupiedCellsArePlacedByResolutionAndOrigin) {
       occupied += wall;
       pgm += static_cast<char>(wall ? 0 : (r == 5 && c == 10 ? 205 : 254));  // 205: unknown
     }
-  std::ofstream(scratch("map.pgm"), std::ios::binary) << pgm;
-  std::ofstream(scratch("map.yaml"))
+  std::ofstream(test_support::scratch_file("integrations", "map.pgm"), std::ios::binary) << pgm;
+  std::ofstream(test_support::scratch_file("integrations", "map.yaml"))
       << "image: map.pgm  # beside the YAML\nmode: trinary\nresolution: 0.5\n"
          "origin: [-1.0, 2.0, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.25\n";
   io::FloorplanImportOptions o;
   o.occupied_areas = true;
-  const auto l = io::import_floorplan(scratch("map.yaml"), o);
+  const auto l = io::import_floorplan(test_support::scratch_file("integrations", "map.yaml"), o);
   Eigen::Vector4d box(1e9, 1e9, -1e9, -1e9);
   for (const auto& line : l.outlines)
     for (const auto& q : line)
@@ -210,9 +205,9 @@ TEST(RosMap, OccupiedCellsArePlacedByResolutionAndOrigin) {
             std::string::npos)
       << l.notes.front();
   // Rotated by the map's yaw about its origin: the far corner turns with it.
-  std::ofstream(scratch("turned.yaml")) << "image: map.pgm\nresolution: 0.5\norigin: [0, 0, 1.5707963267948966]\n"
+  std::ofstream(test_support::scratch_file("integrations", "turned.yaml")) << "image: map.pgm\nresolution: 0.5\norigin: [0, 0, 1.5707963267948966]\n"
                                            "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.25\n";
-  const auto t = io::import_floorplan(scratch("turned.yaml"), {});
+  const auto t = io::import_floorplan(test_support::scratch_file("integrations", "turned.yaml"), {});
   double min_x = 1e9;
   for (const auto& line : t.outlines)
     for (const auto& q : line) min_x = std::min(min_x, q.x());
@@ -221,15 +216,15 @@ TEST(RosMap, OccupiedCellsArePlacedByResolutionAndOrigin) {
 
 TEST(RosMap, BadMapsSayWhy) {
   auto message = [](const std::string& yaml) {
-    std::ofstream(scratch("bad.yaml")) << yaml;
+    std::ofstream(test_support::scratch_file("integrations", "bad.yaml")) << yaml;
     try {
-      io::import_floorplan(scratch("bad.yaml"), {});
+      io::import_floorplan(test_support::scratch_file("integrations", "bad.yaml"), {});
     } catch (const Error& e) {
       return std::string(e.what());
     }
     return std::string("(no error)");
   };
-  const std::string f = scratch("bad.yaml").string();
+  const std::string f = test_support::scratch_file("integrations", "bad.yaml").string();
   EXPECT_EQ(message("image: map.pgm\norigin: [0, 0, 0]\n"),
             f + ": the map needs a resolution in metres per cell, above 0 and at most 100");
   EXPECT_EQ(message("image: map.pgm\nresolution: 0.05\norigin: [0, 0]\n"),
@@ -263,7 +258,7 @@ io::InstallationList list_of(const project::Project& p, const std::string& famil
 // height within 1 mm, facing down, with its code and its yaw.
 TEST(LocalizerMaps, AprilTagRosRoundTrip) {
   const auto p = ceiling_plan();
-  const fs::path out = scratch("tags.yaml");
+  const fs::path out = test_support::scratch_file("integrations", "tags.yaml");
   io::ExportOptions o;
   o.sheet.installation.family = "apriltag_36h11";
   io::export_plan(p, io::ExportFormat::apriltag_ros, out, o);

@@ -10,12 +10,12 @@
 #include "core/placement/placement.hpp"
 #include "core/project/numbering.hpp"
 #include "core/project/project_file.hpp"
+#include "support/examples.hpp"
 
 using namespace waymark;
 
 namespace {
 
-const std::string dir = std::string(WAYMARK_SOURCE_DIR) + "/projects/";
 
 // An L-shaped route (0,0) -> (10,0) -> (10,8) and markers beside it, listed out of walk order.
 project::Project l_route() {
@@ -88,7 +88,7 @@ TEST(Numbering, TheProjectFileKeepsThemAndRefusesClashes) {
 }
 
 TEST(Numbering, TheInstallationListFollowsTheNumbersAndAnAdditionMovesNone) {
-  auto p = project::load_project(dir + "t2-square-range.json").project;
+  auto p = project::load_project(test_support::examples_dir + "t2-square-range.json").project;
   for (auto& l : p.landmarks) l.number = 0;
   project::number_landmarks(p);
   const auto before = io::installation_list(p, {});
@@ -105,7 +105,7 @@ TEST(Numbering, TheInstallationListFollowsTheNumbersAndAnAdditionMovesNone) {
 }
 
 TEST(Numbering, APlacementIsGapFreeAlongTheRouteAndAnExtensionKeepsEveryNumber) {
-  auto p = project::load_project(dir + "t2-square-range.json").project;
+  auto p = project::load_project(test_support::examples_dir + "t2-square-range.json").project;
   p.landmarks.clear();
   placement::Options o;
   auto r = placement::place_landmarks(p, o);

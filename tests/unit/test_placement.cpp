@@ -7,17 +7,17 @@
 #include "core/estimation/analysis.hpp"
 #include "core/placement/placement.hpp"
 #include "core/project/project_file.hpp"
+#include "support/examples.hpp"
 
 using namespace waymark;
 using placement::Method;
 
 namespace {
 
-const std::string dir = std::string(WAYMARK_SOURCE_DIR) + "/projects/";
 const std::array<std::string, 5> tasks = {"t1-figure-eight", "t2-square", "t3-curve", "t4-sweep", "t5-pick-place"};
 const std::array<std::string, 3> sensors = {"range", "bearing", "range-bearing"};
 
-project::Project load(const std::string& name) { return project::load_project(dir + name + ".json").project; }
+project::Project load(const std::string& name) { return test_support::load_example(name); }
 
 bool holds_from_scratch(project::Project p, const std::vector<project::Landmark>& landmarks) {
   p.landmarks = landmarks;

@@ -6,6 +6,7 @@
 
 #include "core/base/error.hpp"
 #include "core/project/project_file.hpp"
+#include "support/examples.hpp"
 
 using namespace waymark;
 using namespace waymark::project;
@@ -13,7 +14,6 @@ using nlohmann::json;
 
 namespace {
 
-const std::string examples = std::string(WAYMARK_SOURCE_DIR) + "/projects/";
 
 json minimal() {
   return json::parse(R"({"format": "waymark-project", "version": 1, "name": "m",
@@ -32,7 +32,7 @@ std::string error_of(const json& j) {
 
 TEST(ProjectFile, ExamplesRoundTripExactly) {
   int n = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(examples)) {
+  for (const auto& entry : std::filesystem::directory_iterator(test_support::examples_dir)) {
     if (entry.path().extension() != ".json") continue;
     const auto a = load_project(entry.path());
     const std::string once = serialize_project(a.project);

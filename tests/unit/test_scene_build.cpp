@@ -11,13 +11,13 @@
 #include "core/scene/geometry.hpp"
 
 #include "support/t4_fixture.hpp"
+#include "support/examples.hpp"
 
 using namespace waymark;
 using namespace waymark::scene;
 
 namespace {
 
-const std::string examples = std::string(WAYMARK_SOURCE_DIR) + "/projects/";
 
 using test_support::t4_with_landmarks;
 
@@ -236,7 +236,7 @@ TEST(SceneBuild, PathNameKeepsClearOfLandmarks) {
 }
 
 TEST(SceneBuild, FloorPlanAndRegionsFromTheProject) {
-  auto p = project::load_project(examples + "t5-pick-place-range-bearing.json").project;
+  auto p = project::load_project(test_support::examples_dir + "t5-pick-place-range-bearing.json").project;
   p.floorplan = {{"outlines", {{{0, 0}, {20, 0}, {20, 16}}, {{1, 1}, {"bad"}, {2, 2}}}}};
   const auto in = input_from_project(p, nullptr);
   ASSERT_EQ(in.floorplan.size(), 2u);
@@ -251,7 +251,7 @@ TEST(SceneBuild, FloorPlanAndRegionsFromTheProject) {
 }
 
 TEST(SceneBuild, EveryExampleBuildsWithAllLayers) {
-  for (const auto& entry : std::filesystem::directory_iterator(examples)) {
+  for (const auto& entry : std::filesystem::directory_iterator(test_support::examples_dir)) {
     if (entry.path().extension() != ".json") continue;
     const auto p = project::load_project(entry.path()).project;
     const auto a = estimation::analyze(p);
