@@ -1,5 +1,6 @@
 #include "core/io/floorplan_layer.hpp"
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
 
@@ -43,6 +44,17 @@ Eigen::Vector2d PlanTransform::inverse(const Eigen::Vector2d& w) const {
   const Eigen::Vector2d d = w - origin;
   const Eigen::Vector2d s(std::cos(a) * d.x() + std::sin(a) * d.y(), -std::sin(a) * d.x() + std::cos(a) * d.y());
   return {s.x() / scale, s.y() / (flip_y ? -scale : scale)};
+}
+
+PlanTransform PlanTransform::moved(const Eigen::Vector2d& delta, double angle, double factor,
+                                   const Eigen::Vector2d& pivot) const {
+  // w' = pivot + factor R(angle) (w - pivot) + delta for every placed point w = apply(p).
+  const Eigen::Rotation2Dd turn(angle);
+  PlanTransform t = *this;
+  t.origin = pivot + factor * (turn * (origin - pivot)) + delta;
+  t.rotation_deg = rotation_deg + angle * 180.0 / std::numbers::pi;
+  t.scale = scale * factor;
+  return t;
 }
 
 FloorplanLayer parse_floorplan(const json& section, const std::string& source, std::vector<std::string>* warnings) {

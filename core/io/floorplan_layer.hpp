@@ -25,6 +25,9 @@ struct PlanTransform {
   bool flip_y = false;                               // images
   Eigen::Vector2d apply(const Eigen::Vector2d& p) const;
   Eigen::Vector2d inverse(const Eigen::Vector2d& w) const;
+  // The placement after the placed plan is turned by `angle` (rad, counter-clockwise) and scaled by
+  // `factor` about the world point `pivot`, then moved by `delta` (m): the plan drawn on the canvas.
+  PlanTransform moved(const Eigen::Vector2d& delta, double angle, double factor, const Eigen::Vector2d& pivot) const;
 };
 
 // A raster plan placed by two clicked pixels and their real distance (as RTLS planning tools do).

@@ -396,7 +396,8 @@ void apply_layout(project::Project& p, ImportedLayout& layout) {
     }
     routes.push_back(t);
   }
-  if (routes.empty()) throw Error("layout \"" + layout.layout_id + "\": no route with two points or more for the robot to drive");
+  if (routes.empty())
+    throw Error("layout \"" + layout.layout_id + "\": no route with two points or more for the robot to drive");
   p.trajectories = std::move(routes);
   for (const auto& z : layout.zones) {
     auto it = std::find_if(p.regions.begin(), p.regions.end(), [&](const auto& r) { return r.name == z.name; });

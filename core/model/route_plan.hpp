@@ -21,10 +21,10 @@ struct Corner {
 };
 
 struct RoutePlan {
-  std::vector<Point> vertex;    // the drawn polyline; a closed route repeats its first waypoint at the end
-  std::vector<double> dwell;    // s at each vertex (a closed loop dwells at its start twice)
-  std::vector<Corner> corner;   // one per vertex; the two ends have none
-  double speed = 0.0;           // cruise speed, m/s
+  std::vector<Point> vertex;     // the drawn polyline; a closed route repeats its first waypoint at the end
+  std::vector<double> dwell;     // s at each vertex (a closed loop dwells at its start twice)
+  std::vector<Corner> corner;    // one per vertex; the two ends have none
+  double speed = 0.0;            // cruise speed, m/s
   double max_deviation() const;  // of the whole driven path from the drawn polyline, m
 };
 

@@ -14,7 +14,6 @@
 namespace waymark::testing {
 namespace {
 
-
 TEST(EditorUi, ClicksAddWaypointsAndUndoRemovesThem) {
   UiHarness h;
   START_OR_SKIP(h);

@@ -1,8 +1,10 @@
 // The editor's facility dialogs (issue 8): a floor plan imported in the background and applied as one undo
 // step, a failed import that leaves the project as it was, and every export written from the editor.
+#include <GLFW/glfw3.h>  // key codes
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <Eigen/Geometry>
 #include <chrono>
 #include <fstream>
 #include <sstream>
@@ -19,7 +21,6 @@ namespace waymark::testing {
 namespace {
 
 namespace fs = std::filesystem;
-
 
 fs::path scratch(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("waymark_facility_ui_" + std::to_string(::getpid()));
@@ -46,6 +47,16 @@ void frames_until(UiHarness& h, Done done) {
   for (int i = 0; i < 3000 && !done(); ++i) h.draw();
 }
 
+// The hall imported through the dialog's own start, in millimetres; frames run until it is done.
+void import_hall(UiHarness& h) {
+  auto& s = h.app->state();
+  s.floorplan.open = true;
+  std::snprintf(s.floorplan.path, sizeof s.floorplan.path, "%s", hall_dxf().c_str());
+  s.floorplan.units = 1;  // mm
+  panels::start_floorplan_import(s);
+  frames_until(h, [&] { return !s.floorplan.running; });
+}
+
 TEST(FacilityDialogs, FloorPlanImportRunsInTheBackgroundAndIsOneUndoStep) {
   UiHarness h;
   START_OR_SKIP(h);
@@ -53,11 +64,7 @@ TEST(FacilityDialogs, FloorPlanImportRunsInTheBackgroundAndIsOneUndoStep) {
   h.frame();
   auto& s = h.app->state();
   const auto before = s.doc.project().floorplan;
-  s.floorplan.open = true;
-  std::snprintf(s.floorplan.path, sizeof s.floorplan.path, "%s", hall_dxf().c_str());
-  s.floorplan.units = 1;  // mm
-  panels::start_floorplan_import(s);
-  frames_until(h, [&] { return !s.floorplan.running; });
+  import_hall(h);
   ASSERT_TRUE(s.floorplan.error.empty()) << s.floorplan.error;
   const auto layer = io::parse_floorplan(s.doc.project().floorplan, "test");
   ASSERT_FALSE(layer.outlines.empty());
@@ -69,6 +76,70 @@ TEST(FacilityDialogs, FloorPlanImportRunsInTheBackgroundAndIsOneUndoStep) {
   EXPECT_FALSE(s.floorplan.open) << "the dialog closes on success";
   s.doc.undo();
   EXPECT_EQ(s.doc.project().floorplan, before) << "one undo step takes it out again";
+}
+
+// Issue 21: the imported plan is moved, turned and scaled on the canvas with the Floor plan tool, each drag
+// one undo step, Escape during a drag putting it back.
+TEST(FacilityDialogs, TheFloorPlanIsMovedTurnedAndScaledOnTheCanvas) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->open(t1);
+  h.frame();
+  auto& s = h.app->state();
+  import_hall(h);
+  ASSERT_TRUE(s.floorplan.error.empty()) << s.floorplan.error;
+  auto box = [&] {
+    const auto layer = io::parse_floorplan(s.doc.project().floorplan, "test");
+    Eigen::AlignedBox2d b;
+    for (const auto& o : layer.outlines)
+      for (const auto& q : o) b.extend(q);
+    return std::pair{b, layer.transform};
+  };
+  h.frame();
+  const double px = 2.0 / s.canvas.view.px_per_m;  // two pixels
+  s.canvas.tool = canvas::Tool::floorplan;
+  h.frame();
+  h.drag({6.0, 3.0}, {8.0, 4.0});
+  auto [moved, tm] = box();
+  EXPECT_NEAR(moved.min().x(), 2.0, px);
+  EXPECT_NEAR(moved.min().y(), 1.0, px);
+  EXPECT_NEAR(moved.max().x(), 14.0, px);
+  EXPECT_NEAR(tm.rotation_deg, 0.0, 1e-12);
+  EXPECT_EQ(s.doc.undo_name(), "Place floor plan");
+  // Shift: a quarter turn about the plan's centre (8, 4).
+  h.with_io([](ImGuiIO& io) { io.KeyShift = true; });
+  h.drag({11.0, 4.0}, {8.0, 7.0}, 12);
+  h.with_io([](ImGuiIO& io) { io.KeyShift = false; });
+  auto [turned, tt] = box();
+  EXPECT_NEAR(tt.rotation_deg, 90.0, 1.0);
+  EXPECT_NEAR(turned.min().x(), 5.0, 0.15);
+  EXPECT_NEAR(turned.max().y(), 10.0, 0.15);
+  EXPECT_NEAR((turned.center() - moved.center()).norm(), 0.0, 1e-3) << "turned about its centre";
+  // Ctrl: twice the size about the centre.
+  h.with_io([](ImGuiIO& io) { io.KeyCtrl = true; });
+  h.drag({9.0, 4.0}, {10.0, 4.0});
+  h.with_io([](ImGuiIO& io) { io.KeyCtrl = false; });
+  auto [scaled, ts] = box();
+  const Eigen::Vector2d c = turned.center();
+  const double factor = (Eigen::Vector2d(10.0, 4.0) - c).norm() / (Eigen::Vector2d(9.0, 4.0) - c).norm();
+  EXPECT_NEAR(ts.scale / tt.scale, factor, 0.03);                                   // about 2, as far as pixels allow
+  EXPECT_NEAR(scaled.sizes().y(), turned.sizes().y() * ts.scale / tt.scale, 1e-3);  // outlines keep 0.1 mm
+  EXPECT_NEAR((scaled.center() - c).norm(), 0.0, 1e-3);
+  // Escape during a drag puts the plan back where the drag found it; one undo step per drag before it.
+  h.mouse(h.screen({8.0, 4.0}), false);
+  h.mouse(h.screen({8.0, 4.0}), true);
+  h.mouse(h.screen({12.0, 9.0}), true);
+  h.with_io([](ImGuiIO& io) { io.KeysDown[GLFW_KEY_ESCAPE] = true; });
+  h.frame();
+  h.with_io([](ImGuiIO& io) { io.KeysDown[GLFW_KEY_ESCAPE] = false; });
+  h.mouse(h.screen({12.0, 9.0}), false);
+  EXPECT_NEAR(box().second.origin.x(), ts.origin.x(), 1e-9);
+  ASSERT_TRUE(s.doc.undo());
+  EXPECT_NEAR(box().second.scale, tt.scale, 1e-12);
+  ASSERT_TRUE(s.doc.undo());
+  EXPECT_NEAR(box().second.rotation_deg, 0.0, 1e-12);
+  ASSERT_TRUE(s.doc.undo());
+  EXPECT_NEAR(box().first.min().x(), 0.0, 1e-9);
 }
 
 // Issue 17: the import dialog lists a DXF's layers with their entity counts; the import reads those ticked.

@@ -60,30 +60,32 @@ TEST(RenderCli, WritesThePngAndPrintsPathAndSize) {
 
 TEST(RenderCli, ScaleSizesTheImageToTheView) {
   const auto out = temp_dir() / "scaled.png";
-  const auto r = run(bin + " render " + waymark::test_support::examples_dir + "t2-square-range.json -o " + out.string() +
-                     " --headless --scale 20 --view 0,0,10,5 --layers trajectories,grid --samples 1");
+  const auto r = run(bin + " render " + waymark::test_support::examples_dir + "t2-square-range.json -o " +
+                     out.string() + " --headless --scale 20 --view 0,0,10,5 --layers trajectories,grid --samples 1");
   ASSERT_EQ(r.rc, 0) << r.out;
   EXPECT_EQ(png_size(out), std::make_pair(200, 100));
 }
 
 TEST(RenderCli, BadArgumentsAreUsageOrInputErrors) {
   const auto out = temp_dir() / "bad.png";
-  EXPECT_EQ(run(bin + " render " + waymark::test_support::examples_dir + "t1-figure-eight-range.json -o " + out.string() +
-                " --headless --layers nonsense 2>/dev/null")
+  EXPECT_EQ(run(bin + " render " + waymark::test_support::examples_dir + "t1-figure-eight-range.json -o " +
+                out.string() + " --headless --layers nonsense 2>/dev/null")
                 .rc,
             1);
-  EXPECT_EQ(run(bin + " render " + waymark::test_support::examples_dir + "t1-figure-eight-range.json -o " + out.string() +
-                " --headless --view 1,2,3 2>/dev/null")
+  EXPECT_EQ(run(bin + " render " + waymark::test_support::examples_dir + "t1-figure-eight-range.json -o " +
+                out.string() + " --headless --view 1,2,3 2>/dev/null")
                 .rc,
             1);
-  EXPECT_EQ(run(bin + " render " + waymark::test_support::examples_dir + "t1-figure-eight-range.json 2>/dev/null").rc, 2);  // no -o
+  EXPECT_EQ(run(bin + " render " + waymark::test_support::examples_dir + "t1-figure-eight-range.json 2>/dev/null").rc,
+            2);  // no -o
 }
 
 TEST(RenderCli, EglFailureSaysWhatWasTriedAndExitsWithTheRenderCode) {
   const auto out = temp_dir() / "none.png";
   // No EGL vendor library at all: GLVND finds nothing to load.
-  const auto r = run("env -u DISPLAY -u WAYLAND_DISPLAY __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json " + bin +
-                     " render " + waymark::test_support::examples_dir + "t1-figure-eight-range.json -o " + out.string() + " --headless 2>&1");
+  const auto r =
+      run("env -u DISPLAY -u WAYLAND_DISPLAY __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json " + bin + " render " +
+          waymark::test_support::examples_dir + "t1-figure-eight-range.json -o " + out.string() + " --headless 2>&1");
   EXPECT_EQ(r.rc, 4) << r.out;
   EXPECT_NE(r.out.find("Tried:"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("surfaceless"), std::string::npos) << r.out;
@@ -93,7 +95,8 @@ TEST(RenderCli, EglFailureSaysWhatWasTriedAndExitsWithTheRenderCode) {
 
 TEST(ExportCli, ConfigWithComputedResults) {
   const auto out = temp_dir() / "config.json";
-  const auto r = run(bin + " export " + waymark::test_support::examples_dir + "t4-sweep-range-bearing.json --config " + out.string() + " 2>&1");
+  const auto r = run(bin + " export " + waymark::test_support::examples_dir + "t4-sweep-range-bearing.json --config " +
+                     out.string() + " 2>&1");
   ASSERT_EQ(r.rc, 0) << r.out;
   std::ifstream f(out);
   const auto j = nlohmann::json::parse(f);

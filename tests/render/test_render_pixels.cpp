@@ -9,8 +9,8 @@
 #include "core/scene/geometry.hpp"
 #include "render_fixture.hpp"
 
-#include "support/t4_fixture.hpp"
 #include "support/examples.hpp"
+#include "support/t4_fixture.hpp"
 
 using namespace waymark;
 using namespace waymark::scene;

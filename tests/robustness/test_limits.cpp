@@ -84,7 +84,8 @@ TEST(Limits, TheProjectsTotalStepsAreBoundedAtLoad) {
   // One trajectory over its own limit is named by its pointer.
   j["trajectories"] = json::array(
       {ts[0], {{"name", "nap"}, {"waypoints", {{{"x", 0.0}, {"y", 0.0}, {"dwell", 1e9}}, {{"x", 5.0}, {"y", 0.0}}}}}});
-  EXPECT_NE(load_error_of(j).find("big.json: /trajectories/1: trajectory \"nap\": its dwell times need"), std::string::npos)
+  EXPECT_NE(load_error_of(j).find("big.json: /trajectories/1: trajectory \"nap\": its dwell times need"),
+            std::string::npos)
       << load_error_of(j);
 }
 
@@ -135,7 +136,8 @@ TEST(Limits, CoordinatesAndIntegersAreBounded) {
       << load_error_of(j);
   j = json{{"format", "waymark-project"}, {"version", 1}};
   j["bounds"] = {0, 0, 1e7, 10};
-  EXPECT_NE(load_error_of(j).find("big.json: /bounds/2: expected metres within"), std::string::npos) << load_error_of(j);
+  EXPECT_NE(load_error_of(j).find("big.json: /bounds/2: expected metres within"), std::string::npos)
+      << load_error_of(j);
   j = json{{"format", "waymark-project"}, {"version", 1}};
   j["trajectories"] = json::array({{{"waypoints", {{{"x", 0}, {"y", 0}}, {{"x", -2e6}, {"y", 0}}}}}});
   EXPECT_NE(load_error_of(j).find("/trajectories/0/waypoints/1/x: expected metres within"), std::string::npos)
@@ -143,7 +145,8 @@ TEST(Limits, CoordinatesAndIntegersAreBounded) {
   for (long long v : {4294967297LL, -4294967297LL}) {
     j = json{{"format", "waymark-project"}, {"version", 1}};
     j["version"] = v;
-    EXPECT_NE(load_error_of(j).find("big.json: /version: expected an integer in"), std::string::npos) << load_error_of(j);
+    EXPECT_NE(load_error_of(j).find("big.json: /version: expected an integer in"), std::string::npos)
+        << load_error_of(j);
   }
 }
 

@@ -22,8 +22,8 @@
 #include "core/io/marker_codes.hpp"
 #include "core/project/project_file.hpp"
 #include "core/scene/geometry.hpp"
-#include "support/xml_check.hpp"
 #include "support/examples.hpp"
+#include "support/xml_check.hpp"
 
 namespace fs = std::filesystem;
 using namespace waymark;
@@ -491,7 +491,8 @@ TEST(Export, GltfCeilingWithMarkersReadsBack) {
   const auto p = example();
   const auto list = io::installation_list(p, {});
   for (auto fmt : {io::ExportFormat::gltf, io::ExportFormat::glb}) {
-    const fs::path out = test_support::scratch_file("export", fmt == io::ExportFormat::glb ? "ceiling.glb" : "ceiling.gltf");
+    const fs::path out =
+        test_support::scratch_file("export", fmt == io::ExportFormat::glb ? "ceiling.glb" : "ceiling.gltf");
     io::ExportOptions o;
     o.ceiling_height = 6.0;
     io::export_plan(p, fmt, out, o);

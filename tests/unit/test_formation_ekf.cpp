@@ -19,10 +19,10 @@ using nlohmann::json;
 
 namespace {
 
-
 json fig1_section(int n) {
   return formation_section_json(
-      *project::load_project(test_support::examples_dir + "formation-n" + std::to_string(n) + ".json").project.formation);
+      *project::load_project(test_support::examples_dir + "formation-n" + std::to_string(n) + ".json")
+           .project.formation);
 }
 
 std::string ekf_error_of(const json& section) {

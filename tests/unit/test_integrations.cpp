@@ -151,7 +151,8 @@ TEST(Lif, BadLayoutsNameTheirPlace) {
   j = hall();
   j["layouts"].push_back(j["layouts"][0]);
   j["layouts"][1]["layoutId"] = "hall-2";
-  EXPECT_EQ(layout_error_of(j), "hall.lif.json: /: the file holds the layouts hall-1, hall-2: choose one with --layout");
+  EXPECT_EQ(layout_error_of(j),
+            "hall.lif.json: /: the file holds the layouts hall-1, hall-2: choose one with --layout");
   EXPECT_EQ(io::read_lif(j, "x", {.layout_id = "hall-2"}).layout_id, "hall-2");
   // Edges for two vehicle types: one must be chosen; the other's edges are left out.
   j = hall();
@@ -205,8 +206,9 @@ TEST(RosMap, OccupiedCellsArePlacedByResolutionAndOrigin) {
             std::string::npos)
       << l.notes.front();
   // Rotated by the map's yaw about its origin: the far corner turns with it.
-  std::ofstream(test_support::scratch_file("integrations", "turned.yaml")) << "image: map.pgm\nresolution: 0.5\norigin: [0, 0, 1.5707963267948966]\n"
-                                           "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.25\n";
+  std::ofstream(test_support::scratch_file("integrations", "turned.yaml"))
+      << "image: map.pgm\nresolution: 0.5\norigin: [0, 0, 1.5707963267948966]\n"
+         "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.25\n";
   const auto t = io::import_floorplan(test_support::scratch_file("integrations", "turned.yaml"), {});
   double min_x = 1e9;
   for (const auto& line : t.outlines)

@@ -16,7 +16,6 @@ using namespace waymark;
 
 namespace {
 
-
 // An L-shaped route (0,0) -> (10,0) -> (10,8) and markers beside it, listed out of walk order.
 project::Project l_route() {
   project::Project p;

@@ -14,7 +14,6 @@ using nlohmann::json;
 
 namespace {
 
-
 json minimal() {
   return json::parse(R"({"format": "waymark-project", "version": 1, "name": "m",
     "trajectories": [{"name": "a", "waypoints": [{"x": 1, "y": 1}, {"x": 5, "y": 1}, {"x": 5, "y": 4}]}],

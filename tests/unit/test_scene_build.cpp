@@ -10,14 +10,13 @@
 #include "core/scene/build.hpp"
 #include "core/scene/geometry.hpp"
 
-#include "support/t4_fixture.hpp"
 #include "support/examples.hpp"
+#include "support/t4_fixture.hpp"
 
 using namespace waymark;
 using namespace waymark::scene;
 
 namespace {
-
 
 using test_support::t4_with_landmarks;
 

@@ -79,7 +79,8 @@ double drawn_vs_driven(const TrajectorySpec& spec, const Trajectory& tr) {
   for (const auto& q : driven) worst = std::max(worst, drawn_segments.distance(q));
   for (size_t i = 0; i + 1 < line.size(); ++i) {
     const int n = static_cast<int>(std::ceil((line[i + 1] - line[i]).norm() / 0.02));
-    for (int k = 0; k <= n; ++k) worst = std::max(worst, driven_segments.distance(line[i] + (line[i + 1] - line[i]) * (double(k) / n)));
+    for (int k = 0; k <= n; ++k)
+      worst = std::max(worst, driven_segments.distance(line[i] + (line[i + 1] - line[i]) * (double(k) / n)));
   }
   return worst;
 }
@@ -141,7 +142,8 @@ TEST(Trajectory, RandomPolygonsStayWithinTheTolerance) {
         if (!pts.empty() && (q - pts.back()).norm() < 0.05) continue;
         pts.push_back(q);
       }
-      expect_follows(polyline("polygon", pts, k % 2 == 0), p, "tolerance " + std::to_string(tol) + " #" + std::to_string(k));
+      expect_follows(polyline("polygon", pts, k % 2 == 0), p,
+                     "tolerance " + std::to_string(tol) + " #" + std::to_string(k));
     }
   }
 }
@@ -149,7 +151,8 @@ TEST(Trajectory, RandomPolygonsStayWithinTheTolerance) {
 // The issue's cases: hairpins between aisles 0.6 m apart, a zigzag, T5-like turnarounds.
 TEST(Trajectory, HairpinsAndZigzagsStayWithinTheTolerance) {
   const auto p = reference_profile();
-  for (double pitch : {0.3, 0.6, 1.0, 2.5}) expect_follows(serpentine(pitch, 6, 8.0), p, "pitch " + std::to_string(pitch));
+  for (double pitch : {0.3, 0.6, 1.0, 2.5})
+    expect_follows(serpentine(pitch, 6, 8.0), p, "pitch " + std::to_string(pitch));
   std::vector<Point> zig;
   for (int i = 0; i < 12; ++i) zig.emplace_back(1.0 + 0.8 * i, i % 2 == 0 ? 1.0 : 5.0);
   expect_follows(polyline("zigzag", zig), p, "zigzag");
@@ -159,7 +162,8 @@ TEST(Trajectory, HairpinsAndZigzagsStayWithinTheTolerance) {
 
 TEST(Trajectory, EveryExampleFollowsItsDrawing) {
   int routes = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(WAYMARK_SOURCE_DIR) / "projects")) {
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::filesystem::path(WAYMARK_SOURCE_DIR) / "projects")) {
     if (entry.path().extension() != ".json") continue;
     const auto project = project::load_project(entry.path()).project;
     for (const auto& spec : project.trajectories) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/io/floorplan_import.hpp"
 #include "core/io/floorplan_layer.hpp"
 #include "ui/canvas/hit_test.hpp"
 #include "ui/canvas/overlay.hpp"
@@ -28,6 +29,7 @@ const char* tool_name(Tool t) {
     case Tool::forbidden: return "Forbidden zone";
     case Tool::measure: return "Measure";
     case Tool::robot: return "Formation";
+    case Tool::floorplan: return "Floor plan";
   }
   return "?";
 }
@@ -59,8 +61,31 @@ void start_drag(Canvas& c, const editor::Selection& s, const V2& handle, const V
   c.drag_last = world;
 }
 
+// The floor-plan tool: a drag moves the plan, with Shift it turns and with Ctrl it scales about the
+// plan's centre, from where the press found it (so the drag is one merged step, and Escape puts it back).
+void drag_floorplan(Canvas& c, editor::Document& doc, const V2& world) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const V2 from = c.plan_press - c.plan_pivot, to = world - c.plan_pivot;
+  io::PlanTransform t;
+  if (io.KeyShift && from.norm() > 0.0 && to.norm() > 0.0)
+    t = c.plan_start->moved(V2::Zero(), std::atan2(to.y(), to.x()) - std::atan2(from.y(), from.x()), 1.0, c.plan_pivot);
+  else if (io.KeyCtrl && from.norm() > 0.0 && to.norm() > 0.0)
+    t = c.plan_start->moved(V2::Zero(), 0.0, to.norm() / from.norm(), c.plan_pivot);
+  else
+    t = c.plan_start->moved(world - c.plan_press, 0.0, 1.0, c.plan_pivot);
+  const auto revision = doc.revision();
+  try {
+    doc.edit(
+        "Place floor plan", [&](project::Project& p) { io::place_floorplan(p, t); }, "drag:floorplan");
+  } catch (const std::exception&) {
+    return;  // a scale of 0 on the way through the pivot: the last good placement stays
+  }
+  c.drag_moved = c.drag_moved || doc.revision() != revision;
+}
+
 // Applies the drag of the current frame as one merged step (the press started it, release ends it).
 void continue_drag(Canvas& c, editor::Document& doc, const V2& world, const CanvasSettings& s) {
+  if (c.tool == Tool::floorplan) return c.plan_start ? drag_floorplan(c, doc, world) : void();
   const auto t = c.drag_target;
   const V2 to = s.snap ? editor::snap(world + c.drag_offset, s.grid_step) : V2(world + c.drag_offset);
   const std::string key = drag_key(t);
@@ -213,6 +238,24 @@ void press_polygon(const Press& e) {
     e.c.polygon.push_back(e.pos);
 }
 
+// The floor plan as it is at the press, and its centre: the pivot for turning and scaling.
+void press_floorplan(const Press& e) {
+  auto& c = e.c;
+  c.plan_start.reset();
+  try {
+    const auto layer = io::parse_floorplan(e.doc.project().floorplan, "project");
+    V2 lo = V2::Constant(INFINITY), hi = V2::Constant(-INFINITY);
+    for (const auto& line : layer.outlines)
+      for (const auto& q : line) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+    c.plan_pivot = lo.allFinite() && hi.allFinite() ? V2(0.5 * (lo + hi)) : layer.transform.origin;
+    c.plan_start = layer.transform;
+  } catch (const std::exception&) {
+    return;  // no floor plan (the tool list offers the tool only with one)
+  }
+  c.plan_press = e.world;
+  start_drag(c, {}, e.world, e.world);
+}
+
 // Formation mode: drag a robot; shift-click a second robot toggles the edge between them.
 void press_robot(const Press& e) {
   auto& c = e.c;
@@ -250,6 +293,7 @@ void press(Canvas& c, editor::Document& doc, const V2& world, double tol, const 
     case Tool::allowed:
     case Tool::forbidden: return press_polygon(e);
     case Tool::robot: return press_robot(e);
+    case Tool::floorplan: return press_floorplan(e);
   }
 }
 

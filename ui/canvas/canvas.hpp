@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/io/floorplan_layer.hpp"
 #include "core/jobs/worker.hpp"
 #include "core/scene/layers.hpp"
 #include "core/scene/view.hpp"
@@ -16,7 +17,18 @@
 
 namespace waymark::canvas {
 
-enum class Tool { select, trajectory, region_rect, region_polygon, landmark, allowed, forbidden, measure, robot };
+enum class Tool {
+  select,
+  trajectory,
+  region_rect,
+  region_polygon,
+  landmark,
+  allowed,
+  forbidden,
+  measure,
+  robot,
+  floorplan
+};
 const char* tool_name(Tool t);
 
 struct CanvasSettings {
@@ -45,10 +57,12 @@ struct Canvas {
   Eigen::Vector2d drag_offset{0, 0};  // handle minus cursor at press
   Eigen::Vector2d drag_last{0, 0};    // last cursor (world), for moving whole polygons
   bool panning = false;
-  int edge_from = -1;                        // formation: the robot an edge starts at
+  int edge_from = -1;  // formation: the robot an edge starts at
+  // The floor-plan tool's drag: the placement and the plan's centre at the press, and where it was.
+  std::optional<io::PlanTransform> plan_start;
+  Eigen::Vector2d plan_pivot{0, 0}, plan_press{0, 0};
   std::optional<Eigen::Vector2d> cursor;     // world position under the mouse (for the status bar)
   std::optional<Eigen::Vector2d> locate;     // a point a plot asks to show (hover-to-locate)
-  std::string hint;                          // one line about what the tool does next
   std::vector<Eigen::Vector2d> provisional;  // landmarks of an auto-place still running, as they are added
 
   // A raster floor plan's pixels, decoded in the background once per document revision that names them.

@@ -196,6 +196,7 @@ void floorplan(editor::EditorState& s) {
     t.scale = scale, changed = true;
   ImGui::TextDisabled("%s, %zu outlines; origin: where the plan's (0, 0) lands", layer.path.c_str(),
                       layer.outlines.size());
+  ImGui::TextDisabled("On the canvas: the Floor plan tool (drag moves, shift turns, ctrl scales)");
   if (changed) {
     try {
       commit(s, "Place floor plan", [&](project::Project& q) { io::place_floorplan(q, t); });

@@ -164,8 +164,9 @@ void draw_robot_profile(editor::EditorState& s) {
   if (field("turn rate rad/s", r.max_turn_rate, "%.3f")) apply(s, next, "turn rate");
   if (field("path tolerance m", r.path_tolerance, "%.3f")) apply(s, next, "path tolerance");
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("How far the driven path may leave the drawn route in a corner. Sharper corners are\n"
-                      "driven slower on a tighter arc, or the robot stops and turns on the spot.");
+    ImGui::SetTooltip(
+        "How far the driven path may leave the drawn route in a corner. Sharper corners are\n"
+        "driven slower on a tighter arc, or the robot stops and turns on the spot.");
   if (field("dt s", r.dt, "%.3f")) apply(s, next, "dt");
   ImGui::Separator();
   hardware_fields(s, next);

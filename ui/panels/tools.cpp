@@ -10,10 +10,12 @@ void draw_tools(editor::EditorState& s) {
   auto& c = s.canvas;
   auto& cs = s.canvas_settings;
   const bool formation = s.doc.project().formation.has_value();
+  const auto& plan = s.doc.project().floorplan;
+  const bool floorplan = plan.is_object() && !plan.empty();
   // Leaving formation mode (undo, another project) leaves no tool active that the list no longer shows.
-  if (c.tool == canvas::Tool::robot && !formation) c.tool = canvas::Tool::select;
+  if ((c.tool == Tool::robot && !formation) || (c.tool == Tool::floorplan && !floorplan)) c.tool = Tool::select;
   const Tool tools[] = {Tool::select,  Tool::trajectory, Tool::landmark, Tool::region_rect, Tool::region_polygon,
-                        Tool::allowed, Tool::forbidden,  Tool::measure,  Tool::robot};
+                        Tool::allowed, Tool::forbidden,  Tool::measure,  Tool::robot,       Tool::floorplan};
   const char* keys[] = {"click: select, drag: move",
                         "click: add waypoint; on a segment: insert; on the first: close",
                         "click: place, drag: move",
@@ -22,9 +24,11 @@ void draw_tools(editor::EditorState& s) {
                         "click corners, Enter closes",
                         "click corners, Enter closes",
                         "drag to measure",
-                        "drag robots (d_min kept); shift+click: toggle edge"};
-  for (int i = 0; i < 9; ++i) {
-    if (tools[i] == Tool::robot && !formation) continue;
+                        "drag robots (d_min kept); shift+click: toggle edge",
+                        "drag: move the floor plan; shift+drag: turn it, ctrl+drag: scale it, about its centre; "
+                        "Esc during the drag puts it back"};
+  for (int i = 0; i < 10; ++i) {
+    if ((tools[i] == Tool::robot && !formation) || (tools[i] == Tool::floorplan && !floorplan)) continue;
     if (ImGui::Selectable(canvas::tool_name(tools[i]), c.tool == tools[i])) {
       c.tool = tools[i];
       c.polygon.clear();
