@@ -5,23 +5,51 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="${WAYMARK_JOBS:-$(nproc)}"
+# Each phase says when it starts (seconds since the script began), so that a slow CI run shows where.
+phase() { echo "sanitizers: $* (at ${SECONDS} s)" >&2; }
 configure() {
+  # Ninja for a new folder, as in setup.sh: it compiles a layer while the one below still links.
+  local generator=()
+  if [ ! -f "$1/CMakeCache.txt" ] && command -v ninja >/dev/null 2>&1; then generator=(-G Ninja); fi
   # -O1 with line tables only: quick to build, still readable stack traces.
-  cmake -S . -B "$1" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -g1" -DWAYMARK_SANITIZE="$2" -DWAYMARK_UNITY=ON \
-    -DWAYMARK_BUILD_UI=OFF -DWAYMARK_BUILD_BENCHMARKS=OFF >/dev/null
+  cmake -S . -B "$1" "${generator[@]}" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -g1" -DWAYMARK_SANITIZE="$2" \
+    -DWAYMARK_UNITY=ON -DWAYMARK_BUILD_UI=OFF -DWAYMARK_BUILD_BENCHMARKS=OFF >/dev/null
 }
 # The coverage test runs 200,000 episodes of plain arithmetic: a statistics check, not a memory one, and
 # minutes under ASan. The same code paths run under ASan in every other Monte Carlo test.
 # The packaging tests build a .deb and run the set-up script: nothing of ours for a sanitizer to see.
 slow_statistics='MonteCarloConfidence.(EpisodeIntervalCoversTheTrueValue|AutoStopsEarly|TheRunGuarantee)|MonteCarloRepair.TheRunGuarantee|LinearGaussian.SampleCovarianceMatchesApriori|packaging_|setup_'
-echo "sanitizers: ASan + UBSan, all unit tests but the slow statistics" >&2
+phase "ASan + UBSan: build"
 configure build-address address
 cmake --build build-address -j"$jobs" --target waymark_tests waymark_cli_tests waymark
+phase "ASan + UBSan: all unit tests but the slow statistics"
 LSAN_OPTIONS=suppressions=$PWD/packaging/lsan.supp ASAN_OPTIONS=abort_on_error=1:detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-address --output-on-failure -j"$jobs" -E "$slow_statistics|_NOT_BUILT"
 
-echo "sanitizers: TSan, the threaded code" >&2
+phase "TSan: build"
 configure build-thread thread
 cmake --build build-thread -j"$jobs" --target waymark_thread_tests
-TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$PWD/packaging/tsan.supp" \
-  build-thread/tests/waymark_thread_tests --gtest_filter='-MonteCarloConfidence.*' 
+# Table I places 15 tasks (a minute under TSan) on one thread: oneTBB runs on the caller here
+# (thread_tests_main.cpp), so it shares nothing the placement tests beside it do not. The shards run
+# side by side.
+phase "TSan: the threaded code, in $jobs shards"
+pids=()
+for ((shard = 0; shard < jobs; ++shard)); do
+  GTEST_TOTAL_SHARDS=$jobs GTEST_SHARD_INDEX=$shard \
+    TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$PWD/packaging/tsan.supp" \
+    build-thread/tests/waymark_thread_tests \
+    --gtest_filter='-MonteCarloConfidence.*:Placement.GreedyHoldsBeatsBaselinesAndTableI' \
+    >"build-thread/shard-$shard.log" 2>&1 &
+  pids+=($!)
+done
+failed=0
+for ((shard = 0; shard < jobs; ++shard)); do
+  if ! wait "${pids[$shard]}"; then
+    failed=1
+    echo "sanitizers: TSan shard $shard failed:" >&2
+    cat "build-thread/shard-$shard.log" >&2
+  fi
+  grep -E "^\[  (PASSED|FAILED) " "build-thread/shard-$shard.log" | sed "s/^/shard $shard: /" >&2 || true
+done
+[ "$failed" -eq 0 ] || exit 1
+phase "done"

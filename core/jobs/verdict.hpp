@@ -23,7 +23,7 @@ struct VerdictRow {
   std::string apriori;  // "holds (worst a_t / d_max 0.83)" or "fails at t 344 (x 3.20, y 4.10): a 0.5003 > 0.5000 m"
   std::optional<Eigen::Vector2d> fails_at;  // where to look: the first failing step's position
   int fails_t = -1;
-  bool broken = false;  // the route cannot be analysed: the panel offers to delete it
+  bool broken = false;  // the route cannot be analysed: the panel offers to finish or delete it
   Tone montecarlo_tone = Tone::unknown;
   std::string montecarlo;  // "meets p_min 0.99: p_MC 0.9934 [0.9912, 0.9951], p_run 0.962 [0.950, 0.972]"
   std::string why;         // when a priori and Monte Carlo disagree: one line of why, and where to look

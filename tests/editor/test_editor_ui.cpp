@@ -483,6 +483,41 @@ TEST(EditorUi, AStrayClickNeverStopsTheAnalysisAndIsDeletedInOneClick) {
   EXPECT_EQ(s.doc.undo_name(), "Delete broken route");
 }
 
+// Issue 21: the other one-click fix: "finish" goes on drawing the half-drawn route, and the next click
+// makes it a route that is analysed.
+TEST(EditorUi, AHalfDrawnRouteIsFinishedInOneClick) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->open(t1);
+  h.frame();
+  auto& s = h.app->state();
+  ASSERT_TRUE(s.worker->wait_for(s.doc.revision(), jobs::Stage::done, 60.0));
+  const size_t before = s.doc.project().trajectories.size();
+  s.canvas.tool = canvas::Tool::trajectory;
+  h.click({1.0, 1.0});
+  s.canvas.tool = canvas::Tool::select;
+  s.canvas.active_trajectory = -1;
+  h.frame();
+  h.wait_for_analysis();
+  ASSERT_TRUE(s.results && s.results->analysis);
+  ASSERT_FALSE(s.results->analysis->trajectories.back().broken.empty());
+  h.frame();
+  ASSERT_GE(s.verdict_buttons.size(), 3u);  // show, finish, delete
+  const auto b = s.verdict_buttons[s.verdict_buttons.size() - 2];
+  const ImVec2 at{0.5f * (b[0] + b[2]), 0.5f * (b[1] + b[3])};
+  h.mouse(at, false);
+  h.mouse(at, true);
+  h.mouse(at, false);
+  EXPECT_EQ(s.canvas.tool, canvas::Tool::trajectory);
+  h.click({4.0, 1.0});
+  ASSERT_EQ(s.doc.project().trajectories.size(), before + 1) << "the click went to the half-drawn route";
+  EXPECT_EQ(s.doc.project().trajectories.back().waypoints.size(), 2u);
+  h.wait_for_analysis();
+  ASSERT_TRUE(s.results && s.results->analysis && s.results->revision == s.doc.revision());
+  EXPECT_TRUE(s.results->analysis->trajectories.back().broken.empty())
+      << s.results->analysis->trajectories.back().broken;
+}
+
 // Issue 21: a route drawn with the tool is driven along what was drawn: a rectangle's corners rounded
 // inside at the turn-rate limit (0.5 (sqrt 2 - 1) = 0.207 m from each corner, within the 0.25 m
 // tolerance), a dwell waypoint stood on exactly, and a hairpin between aisles 0.6 m apart kept between them.
@@ -501,10 +536,7 @@ TEST(EditorUi, ADrawnRouteIsDrivenAlongTheDrawing) {
   ASSERT_EQ(s.doc.project().trajectories.size(), before + 1);
   const auto drawn = s.doc.project().trajectories.back();
   ASSERT_EQ(drawn.waypoints.size(), 5u);
-  for (int i = 0; i < 600 && !(s.results && s.results->revision == s.doc.revision() && s.results->analysis); ++i) {
-    h.draw();
-    usleep(10000);
-  }
+  h.wait_for_analysis();
   ASSERT_TRUE(s.results && s.results->analysis && s.results->revision == s.doc.revision());
   const auto& tr = s.results->analysis->trajectories.back().trajectory;
   EXPECT_EQ(tr.tolerance, 0.25);
@@ -523,10 +555,7 @@ TEST(EditorUi, ADrawnRouteIsDrivenAlongTheDrawing) {
   const int ti = static_cast<int>(before);
   s.doc.edit("Dwell", [&](project::Project& p) { p.trajectories[ti].waypoints[1].dwell = 2.0; });
   h.frame();
-  for (int i = 0; i < 600 && !(s.results && s.results->revision == s.doc.revision() && s.results->analysis); ++i) {
-    h.draw();
-    usleep(10000);
-  }
+  h.wait_for_analysis();
   ASSERT_TRUE(s.results && s.results->analysis && s.results->revision == s.doc.revision());
   const auto& dwelt = s.results->analysis->trajectories.back().trajectory;
   int still = 0;

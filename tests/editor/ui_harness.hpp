@@ -2,8 +2,10 @@
 // Drives the editor headlessly: frames rendered by OffscreenRenderer over EGL, input fed through ImGui's io.
 #include <imgui.h>
 
+#include <chrono>
 #include <memory>
 #include <string>
+#include <thread>
 
 #include "ui/editor/editor_app.hpp"
 #include "ui/editor/run.hpp"
@@ -78,6 +80,18 @@ struct UiHarness {
       io.KeyCtrl = false;
     });
     frame();
+  }
+  // Frames until the results of the document's revision hold an analysis, for up to `seconds` by the
+  // clock (the worker's speed, not a frame count, decides).
+  bool wait_for_analysis(double seconds = 10.0) {
+    auto& s = app->state();
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (!(s.results && s.results->revision == s.doc.revision() && s.results->analysis)) {
+      if (std::chrono::steady_clock::now() > until) return false;
+      draw();
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return true;
   }
   // Screen position of a world point on the canvas (as of the last frame).
   ImVec2 screen(const Eigen::Vector2d& w) const {

@@ -69,10 +69,23 @@ void draw_verdict(editor::EditorState& s) {
       s.verdict_buttons.push_back({a.x, a.y, b.x, b.y});
     }
     if (row->broken) {
-      // The one-click fixes: delete it, or select it to add the waypoints it lacks.
+      // The one-click fixes: finish a route drawn half way (the Trajectory tool goes on adding to it), or
+      // delete it.
+      const int ti = row->trajectory;
+      const auto& routes = s.doc.project().trajectories;
+      if (ti >= 0 && ti < static_cast<int>(routes.size()) && routes[ti].waypoints.size() < 2) {
+        ImGui::SameLine();
+        if (ImGui::SmallButton("finish")) {
+          s.canvas.tool = canvas::Tool::trajectory;
+          s.canvas.active_trajectory = ti;
+          s.doc.selection = editor::Selection::of(editor::Selection::Kind::trajectory, ti);
+          editor::notify(s, "click on the canvas to add waypoints to \"" + routes[ti].name + "\"");
+        }
+        const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+        s.verdict_buttons.push_back({a.x, a.y, b.x, b.y});
+      }
       ImGui::SameLine();
       if (ImGui::SmallButton("delete")) {
-        const int ti = row->trajectory;
         s.doc.edit("Delete broken route", [ti](project::Project& p) {
           if (ti >= 0 && ti < static_cast<int>(p.trajectories.size()))
             p.trajectories.erase(p.trajectories.begin() + ti);
