@@ -18,8 +18,13 @@ double heading(const Point& from, const Point& to) {
   return std::atan2(d.y(), d.x());
 }
 
-// The largest distance of an arc of radius r from the corner it rounds: r (1 / cos(phi / 2) - 1).
-double corner_deviation(double r, double turn) { return r * (1.0 / std::cos(0.5 * std::abs(turn)) - 1.0); }
+// How far the driven corner passes from the drawn one, per metre of radius: the states of an arc of m steps
+// are its chords' ends, so the waypoint's nearest driven point is the arc's middle when m is even, and the
+// middle chord's midpoint, r cos(phi / 2m) from the centre, when m is odd.
+double deviation_per_radius(double turn, long m) {
+  const double half = 0.5 * std::abs(turn);
+  return 1.0 / std::cos(half) - (m % 2 == 1 ? std::cos(half / static_cast<double>(m)) : 1.0);
+}
 
 }  // namespace
 
@@ -27,6 +32,11 @@ double RoutePlan::max_deviation() const {
   double worst = 0.0;
   for (const auto& c : corner) worst = std::max(worst, c.deviation);
   return worst;
+}
+
+long turn_steps(double turn, const RobotProfile& profile) {
+  const double n = std::ceil(std::abs(turn) / (profile.max_turn_rate * profile.dt) - 1e-9);
+  return n < 1.0 ? 1L : n < 1e15 ? static_cast<long>(n) : 1'000'000'000'000'000L;
 }
 
 RoutePlan plan_route(const TrajectorySpec& spec, const RobotProfile& profile) {
@@ -42,22 +52,26 @@ RoutePlan plan_route(const TrajectorySpec& spec, const RobotProfile& profile) {
   const size_t n = plan.vertex.size();
   plan.corner.assign(n, Corner{});
   plan.speed = spec.cruise_speed.value_or(profile.cruise_speed);
-  const double r_cruise = plan.speed / profile.max_turn_rate;  // the turn radius at the turn-rate limit
-  const double r_spot = spot_radius_share * r_cruise;
+  const double step = plan.speed * profile.dt;
+  const double r_spot = spot_radius_share * plan.speed / profile.max_turn_rate;
   const double tolerance = profile.path_tolerance;
 
-  // Each corner's wish: the cruise radius, or the radius that keeps the arc within the tolerance.
+  // Each corner's wish: the arc of ceil(|phi| / (max_turn_rate dt)) steps that are each a full cruise step
+  // (its radius v dt / (2 sin(phi / 2m)) is v / max_turn_rate where the turn takes several steps), or the
+  // smaller one that keeps the driven corner within the tolerance.
   std::vector<double> want(n, 0.0);
   for (size_t i = 1; i + 1 < n; ++i) {
     Corner& c = plan.corner[i];
     c.turn = wrap_angle(heading(plan.vertex[i], plan.vertex[i + 1]) - heading(plan.vertex[i - 1], plan.vertex[i]));
+    c.steps = turn_steps(c.turn, profile);
     if (plan.dwell[i] > 0.0) {
       c.stop = true;
       continue;
     }
     if (std::abs(c.turn) < straight_turn) continue;
-    const double excess = 1.0 / std::cos(0.5 * std::abs(c.turn)) - 1.0;
-    const double r = std::min(r_cruise, tolerance / excess);
+    const double per_step = std::abs(c.turn) / static_cast<double>(c.steps);
+    const double r_full = step / (2.0 * std::sin(0.5 * per_step));
+    const double r = std::min(r_full, tolerance / deviation_per_radius(c.turn, c.steps));
     if (!(r >= r_spot)) {
       c.stop = true;
       continue;
@@ -80,7 +94,7 @@ RoutePlan plan_route(const TrajectorySpec& spec, const RobotProfile& profile) {
     }
     c.tangent = t;
     c.radius = r;
-    c.deviation = corner_deviation(r, c.turn);
+    c.deviation = r * deviation_per_radius(c.turn, c.steps);
   }
   return plan;
 }

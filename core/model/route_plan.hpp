@@ -16,7 +16,8 @@ struct Corner {
   double turn = 0.0;       // signed deflection at the waypoint, rad (wrapped, left positive)
   double tangent = 0.0;    // m of each adjacent segment the arc replaces; 0 on a stop
   double radius = 0.0;     // of the arc, m; 0 on a stop or a straight pass
-  double deviation = 0.0;  // largest distance of the arc from the drawn corner, m
+  double deviation = 0.0;  // distance of the driven path (the arc's chords) from the drawn corner, m
+  long steps = 0;          // of the arc or the turn on the spot: ceil(|turn| / (max_turn_rate dt))
   bool stop = false;       // the robot stops on the waypoint (a dwell, or a turn on the spot)
 };
 

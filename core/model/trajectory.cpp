@@ -39,7 +39,6 @@ template <class Emit>
 double walk(const RoutePlan& plan, const RobotProfile& profile, Emit&& emit) {
   const auto& v = plan.vertex;
   const double step = plan.speed * profile.dt;
-  const double turn_step = profile.max_turn_rate * profile.dt;
   auto dwell = [&](size_t i, double h) {
     const long n = std::lround(plan.dwell[i] / profile.dt);
     if (n > 0) emit(Run{h, 0.0, 0.0, n, true});
@@ -58,9 +57,7 @@ double walk(const RoutePlan& plan, const RobotProfile& profile, Emit&& emit) {
       break;
     }
     const Corner& c = plan.corner[k + 1];
-    // An arc takes an even number of steps: its middle, the point nearest the drawn corner, is a state.
-    long m = steps_for(std::abs(c.turn), turn_step);
-    if (!c.stop && c.radius > 0.0) m += m % 2;
+    const long m = c.steps;
     const double per = c.turn / static_cast<double>(m);
     if (c.stop) {
       // After a dwell the turn takes steps of its own, so that the dwell's are still; else it begins in

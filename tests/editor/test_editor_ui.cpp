@@ -519,8 +519,8 @@ TEST(EditorUi, AHalfDrawnRouteIsFinishedInOneClick) {
 }
 
 // Issue 21: a route drawn with the tool is driven along what was drawn: a rectangle's corners rounded
-// inside at the turn-rate limit (0.5 (sqrt 2 - 1) = 0.207 m from each corner, within the 0.25 m
-// tolerance), a dwell waypoint stood on exactly, and a hairpin between aisles 0.6 m apart kept between them.
+// inside at the turn-rate limit (0.211 m from each corner, within the 0.25 m tolerance), a dwell waypoint stood on
+// exactly, and a hairpin between aisles 0.6 m apart kept between them.
 TEST(EditorUi, ADrawnRouteIsDrivenAlongTheDrawing) {
   UiHarness h;
   START_OR_SKIP(h);
@@ -540,7 +540,10 @@ TEST(EditorUi, ADrawnRouteIsDrivenAlongTheDrawing) {
   ASSERT_TRUE(s.results && s.results->analysis && s.results->revision == s.doc.revision());
   const auto& tr = s.results->analysis->trajectories.back().trajectory;
   EXPECT_EQ(tr.tolerance, 0.25);
-  EXPECT_NEAR(tr.max_deviation, 0.5 * (std::sqrt(2.0) - 1.0), 1e-9) << "the rectangle's corners set it";
+  // 16 cruise steps round a right angle: r = 0.05 / (2 sin(pi / 64)), r (sqrt 2 - 1) = 0.211 m from the corner
+  // (the clicked corners are right angles to a pixel).
+  EXPECT_NEAR(tr.max_deviation, 0.05 / (2.0 * std::sin(M_PI / 64.0)) * (std::sqrt(2.0) - 1.0), 2e-3)
+      << "the rectangle's corners set it";
   double worst = 0.0;
   for (const auto& x : tr.x) {
     double d = INFINITY;

@@ -21,13 +21,14 @@ TEST(MonteCarloRepair, RaisesBearingOnlyPlanToPMin) {
   const auto r = jobs::validate_and_repair(p, o);
   ASSERT_GE(r.rounds.size(), 2u) << "the plain plan should fall short (000 Table I: bearing-only below p_min)";
   EXPECT_LT(r.rounds.front().p_mc, p.p_min);
-  // docs/model.md's rule (the default) needs no repair for the same task: its plan meets p_min as placed.
-  p.robot.paper_visibility = false;
+  // docs/model.md's rule (the default) needs no repair on T1: its plan meets p_min as placed. (T2's own is
+  // undecided, p_MC 0.9882 [0.9849, 0.9915] at 1000 episodes: see the README.)
+  auto t1 = project::load_project(std::string(WAYMARK_SOURCE_DIR) + "/projects/t1-figure-eight-bearing.json").project;
   auto plain_options = o;
   plain_options.on_round = {};
   plain_options.validation.until_decided = true;
   plain_options.validation.episodes = 20000;
-  const auto plain = jobs::validate_and_repair(p, plain_options);
+  const auto plain = jobs::validate_and_repair(t1, plain_options);
   EXPECT_TRUE(plain.reached) << plain.stop_reason;
   EXPECT_EQ(plain.rounds.size(), 1u);
   EXPECT_TRUE(r.reached) << r.stop_reason;

@@ -37,11 +37,9 @@ const int table1[3][5] = {{14, 12, 11, 18, 10}, {11, 9, 7, 16, 7}, {9, 8, 6, 13,
 // bearing or planar range row: bearing-only needs one more landmark on T1-T4 than with 000's rule.
 // Placed with the default 5 mm installation tolerance, on routes that follow the drawing (docs/model.md).
 const int counts[3][5] = {{11, 11, 8, 16, 6}, {10, 10, 8, 15, 5}, {8, 8, 6, 12, 4}};
-// With 000's rule and no installation tolerance. Every task and sensor meets or beats Table I but T3 with
-// bearings, one above: its route is the drawn 72-point polygon, corners rounded at the turn-rate limit,
-// where the paper's robot drives the smooth curve (the count is 7 when the same curve is drawn with 48
-// points). In all, 133 against the paper's 156.
-const int paper_rule_counts[3][5] = {{11, 11, 8, 16, 6}, {9, 9, 8, 14, 4}, {8, 8, 6, 11, 4}};
+// With 000's rule and no installation tolerance: every task and sensor meets or beats Table I, 133
+// landmarks against the paper's 156.
+const int paper_rule_counts[3][5] = {{11, 11, 8, 16, 6}, {9, 9, 7, 14, 4}, {8, 8, 6, 12, 4}};
 
 TEST(Placement, GreedyHoldsBeatsBaselinesAndTableI) {
   for (size_t s = 0; s < sensors.size(); ++s)
@@ -60,7 +58,7 @@ TEST(Placement, GreedyHoldsBeatsBaselinesAndTableI) {
       exact.install_tolerance = 0.0;
       const int with_paper_rule = placement::place_landmarks(paper, exact).placed_count;
       EXPECT_EQ(with_paper_rule, paper_rule_counts[s][k]) << name << " with 000's rule";
-      if (!(s == 1 && k == 2)) EXPECT_LE(with_paper_rule, table1[s][k]) << name << " with 000's rule";
+      EXPECT_LE(with_paper_rule, table1[s][k]) << name << " with 000's rule";
       for (Method m : {Method::on_trajectory, Method::on_grid, Method::random}) {
         const auto b = place(p, m);
         if (!b.valid) continue;  // a dash in Table I

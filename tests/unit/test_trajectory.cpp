@@ -6,7 +6,6 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
-#include <numbers>
 #include <random>
 
 #include "core/base/error.hpp"
@@ -174,39 +173,59 @@ TEST(Trajectory, EveryExampleFollowsItsDrawing) {
   EXPECT_GT(routes, 30);
 }
 
-// A 90-degree corner at the reference turn rate: an arc of v / omega_max = 0.5 m inside the corner,
-// 0.5 (sqrt 2 - 1) = 0.207 m from it, at (nearly) cruise speed: within the 0.25 m default.
+// A 90-degree corner at the reference turn rate: ceil((pi/2) / 0.1) = 16 steps of full cruise length, on an
+// arc of 0.05 / (2 sin(pi/64)) = 0.5095 m (v / omega_max = 0.5 m, to the chord), r (sqrt 2 - 1) = 0.211 m
+// from the corner: within the 0.25 m default.
 TEST(Trajectory, ARightAngleIsAnArcAtTheTurnRateLimit) {
   const auto p = reference_profile();
+  const double r = 0.05 / (2.0 * std::sin(M_PI / 64.0));
   const auto plan = plan_route(square(false), p);
   EXPECT_FALSE(plan.corner[1].stop);
-  EXPECT_DOUBLE_EQ(plan.corner[1].radius, 0.5);
-  EXPECT_NEAR(plan.corner[1].tangent, 0.5, 1e-12);
-  EXPECT_NEAR(plan.max_deviation(), 0.5 * (std::sqrt(2.0) - 1.0), 1e-12);
+  EXPECT_EQ(plan.corner[1].steps, 16);
+  EXPECT_NEAR(plan.corner[1].radius, r, 1e-12);
+  EXPECT_NEAR(plan.corner[1].tangent, r, 1e-12);
+  EXPECT_NEAR(plan.max_deviation(), r * (std::sqrt(2.0) - 1.0), 1e-12);
   const auto tr = generate_trajectory(square(false), p);
-  EXPECT_NEAR(drawn_vs_driven(square(false), tr), 0.5 * (std::sqrt(2.0) - 1.0), 1e-9);
-  // Each arc state lies on the circle of radius 0.5 about (12.0, 3.0).
+  EXPECT_NEAR(drawn_vs_driven(square(false), tr), r * (std::sqrt(2.0) - 1.0), 1e-9);
+  // Each arc state lies on the circle of radius r about (12.5 - r, 2.5 + r), each step a cruise step.
   int on_arc = 0;
+  const Point centre(12.5 - r, 2.5 + r);
   for (const auto& x : tr.x)
-    if (x[0] > 12.0 + 1e-9 && x[1] > 2.5 + 1e-9 && x[1] < 3.0 - 1e-9) {
-      EXPECT_NEAR((x.head<2>() - Point(12.0, 3.0)).norm(), 0.5, 1e-9);
+    if (x[0] > centre.x() + 1e-9 && x[1] > 2.5 + 1e-9 && x[1] < centre.y() - 1e-9) {
+      EXPECT_NEAR((x.head<2>() - centre).norm(), r, 1e-9);
       ++on_arc;
     }
-  EXPECT_GE(on_arc, 7);
+  EXPECT_EQ(on_arc, 15);
   double slowest = INFINITY;
   for (int t = 1; t <= tr.T(); ++t) slowest = std::min(slowest, tr.u[t][0]);
-  EXPECT_GT(slowest, 0.49);  // chords of the arc: no stop, no crawl
-  EXPECT_NEAR(tr.length, 30.0 - 2 * (2 * 0.5 - 0.25 * std::numbers::pi), 1e-3);
+  EXPECT_GT(slowest, 0.49);  // no stop, no crawl
+  EXPECT_NEAR(tr.length, 30.0 - 2 * (2 * r - 16 * 0.05), 1e-9);
+}
+
+// A bend of a curve drawn as many points turns in one step and keeps cruise speed.
+TEST(Trajectory, ASlightBendKeepsCruiseSpeed) {
+  const auto p = reference_profile();
+  const double bend = 5.0 * M_PI / 180.0;
+  const auto spec = polyline("bend", {{0, 0}, {0.3, 0}, {0.3 + 0.3 * std::cos(bend), 0.3 * std::sin(bend)}});
+  const auto plan = plan_route(spec, p);
+  EXPECT_EQ(plan.corner[1].steps, 1);
+  EXPECT_NEAR(plan.corner[1].radius, 0.05 / (2.0 * std::sin(0.5 * bend)), 1e-12);
+  const auto tr = generate_trajectory(spec, p);
+  for (int t = 1; t <= tr.T(); ++t) EXPECT_GT(tr.u[t][0], 0.45) << "t " << t;
+  expect_follows(spec, p, "5 degrees");
 }
 
 // Sharper than the tolerance allows at cruise: a smaller arc at a lower speed (omega_max r), and where even
 // that would crawl, a stop on the waypoint and a turn on the spot.
 TEST(Trajectory, SharpCornersSlowDownOrTurnOnTheSpot) {
   const auto p = reference_profile();
-  // 150 degrees of deflection: r = 0.25 / (1 / cos 75 - 1) = 0.0873 m, driven at 0.0873 m/s.
+  // 150 degrees of deflection in 27 steps (odd): r = 0.25 / (1 / cos 75 - cos(75 / 27)) = 0.0873 m, driven at
+  // about 0.0873 m/s.
   const auto zig = polyline("zig", {{0, 0}, {5, 0}, {5 - 5 * std::cos(M_PI / 6), 5 * std::sin(M_PI / 6)}});
   const auto plan = plan_route(zig, p);
-  const double r = 0.25 / (1.0 / std::cos(75.0 * M_PI / 180.0) - 1.0);
+  const double half = 75.0 * M_PI / 180.0;
+  EXPECT_EQ(plan.corner[1].steps, 27);
+  const double r = 0.25 / (1.0 / std::cos(half) - std::cos(half / 27.0));
   EXPECT_NEAR(plan.corner[1].radius, r, 1e-12);
   EXPECT_NEAR(plan.corner[1].deviation, 0.25, 1e-12);
   const auto tr = generate_trajectory(zig, p);
@@ -234,7 +253,8 @@ TEST(Trajectory, ClosedLoopCloses) {
   const auto tr = generate_trajectory(square(true), p);
   expect_model_identity(tr, p.dt);
   EXPECT_LE((tr.x.back().head<2>() - tr.x.front().head<2>()).norm(), 1e-9);
-  EXPECT_NEAR(tr.length, 40.0 - 3 * (2 * 0.5 - 0.25 * std::numbers::pi), 1e-3);  // the start is not rounded
+  const double r = 0.05 / (2.0 * std::sin(M_PI / 64.0));
+  EXPECT_NEAR(tr.length, 40.0 - 3 * (2 * r - 16 * 0.05), 1e-9);  // the start is not rounded
   const auto open = generate_trajectory(square(false), p);
   EXPECT_LE((open.x.back().head<2>() - Point(2.5, 12.5)).norm(), 1e-9);
 }
