@@ -73,12 +73,17 @@ void attach_floorplan(project::Project& p, FloorplanLayer layer, const std::file
 
 void place_floorplan(project::Project& p, const PlanTransform& t) {
   if (!p.floorplan.is_object() || p.floorplan.empty()) throw Error("the project has no floor plan to move");
-  FloorplanLayer layer = parse_floorplan(p.floorplan, "project");
+  place_floorplan(p, parse_floorplan(p.floorplan, "project"), t);
+}
+
+void place_floorplan(project::Project& p, FloorplanLayer layer, const PlanTransform& t) {
   if (!(t.scale > 0.0 && t.scale <= 1e6) || !std::isfinite(t.rotation_deg) || !t.origin.allFinite())
     throw Error("floor plan: the scale must be positive and the position and rotation numbers");
   // The outlines are stored in the world: back to the plan's own units, then out through the new transform.
   for (auto& line : layer.outlines)
     for (auto& q : line) q = t.apply(layer.transform.inverse(q));
+  // The two clicked pixels keep their meaning: their distance grows with the scale.
+  if (layer.raster) layer.raster->distance_m *= t.scale / layer.transform.scale;
   PlanTransform next = t;
   next.flip_y = layer.transform.flip_y;
   layer.transform = next;

@@ -69,6 +69,9 @@ void attach_floorplan(project::Project& p, FloorplanLayer layer, const std::file
 // Moves, turns or scales the project's floor plan after its import: the layer gets `t` (its flip kept) and
 // its outlines follow. Throws waymark::Error when there is no floor plan or `t` is not a placement.
 void place_floorplan(project::Project& p, const PlanTransform& t);
+// The same from `layer` as it was (a drag maps the outlines found at its press, so that rounding never adds
+// up over its frames).
+void place_floorplan(project::Project& p, FloorplanLayer layer, const PlanTransform& t);
 
 namespace detail {
 // Models (assimp) and images (stb_image): fill the geometry part of the layer.

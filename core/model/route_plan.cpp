@@ -34,9 +34,11 @@ double RoutePlan::max_deviation() const {
   return worst;
 }
 
-long turn_steps(double turn, const RobotProfile& profile) {
-  const double n = std::ceil(std::abs(turn) / (profile.max_turn_rate * profile.dt) - 1e-9);
-  return n < 1.0 ? 1L : n < 1e15 ? static_cast<long>(n) : 1'000'000'000'000'000L;
+long steps_for(double amount, double per_step) {
+  const double n = std::ceil(amount / per_step - 1e-9);
+  long m = n < 1.0 ? 1L : n < 1e15 ? static_cast<long>(n) : 1'000'000'000'000'000L;
+  if (amount / static_cast<double>(m) > per_step) ++m;  // the slack above never passes the bound
+  return m;
 }
 
 RoutePlan plan_route(const TrajectorySpec& spec, const RobotProfile& profile) {
@@ -63,7 +65,7 @@ RoutePlan plan_route(const TrajectorySpec& spec, const RobotProfile& profile) {
   for (size_t i = 1; i + 1 < n; ++i) {
     Corner& c = plan.corner[i];
     c.turn = wrap_angle(heading(plan.vertex[i], plan.vertex[i + 1]) - heading(plan.vertex[i - 1], plan.vertex[i]));
-    c.steps = turn_steps(c.turn, profile);
+    c.steps = steps_for(std::abs(c.turn), profile.max_turn_rate * profile.dt);
     if (plan.dwell[i] > 0.0) {
       c.stop = true;
       continue;

@@ -29,6 +29,9 @@ struct RoutePlan {
   double max_deviation() const;  // of the whole driven path from the drawn polyline, m
 };
 
+// The fewest steps of at most `per_step` each that cover `amount` (at least one; capped at 1e15).
+long steps_for(double amount, double per_step);
+
 // Throws nothing: the spec is checked by the caller (at least two waypoints, no zero-length segment).
 RoutePlan plan_route(const TrajectorySpec& spec, const RobotProfile& profile);
 

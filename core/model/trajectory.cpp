@@ -25,11 +25,6 @@ struct Run {
   bool dwell = false;
 };
 
-long steps_for(double amount, double per_step) {
-  const double n = std::ceil(amount / per_step - 1e-9);
-  return n < 1.0 ? 1L : n < 1e15 ? static_cast<long>(n) : 1'000'000'000'000'000L;
-}
-
 // The moves of a planned route, as runs, in driving order; returns the heading it ends with.
 // A straight stretch is cut into equal steps no longer than a cruise step. An arc of m steps turns
 // phi / m per step, and each step travels the chord of its m-th of the arc along the chord's own

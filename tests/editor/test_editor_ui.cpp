@@ -502,14 +502,18 @@ TEST(EditorUi, AHalfDrawnRouteIsFinishedInOneClick) {
   ASSERT_TRUE(s.results && s.results->analysis);
   ASSERT_FALSE(s.results->analysis->trajectories.back().broken.empty());
   h.frame();
-  ASSERT_GE(s.verdict_buttons.size(), 3u);  // show, finish, delete
+  ASSERT_GE(s.verdict_buttons.size(), 3u);      // show, finish, delete
+  s.canvas.polygon = {{5, 5}, {6, 5}, {6, 6}};  // a forbidden zone half drawn with another tool
+  const size_t zones = s.doc.project().mounting.forbidden.size();
   const auto b = s.verdict_buttons[s.verdict_buttons.size() - 2];
   const ImVec2 at{0.5f * (b[0] + b[2]), 0.5f * (b[1] + b[3])};
   h.mouse(at, false);
   h.mouse(at, true);
   h.mouse(at, false);
   EXPECT_EQ(s.canvas.tool, canvas::Tool::trajectory);
+  EXPECT_TRUE(s.canvas.polygon.empty()) << "the other tool's half-drawn shape goes, as on a tool change";
   h.click({4.0, 1.0});
+  EXPECT_EQ(s.doc.project().mounting.forbidden.size(), zones);
   ASSERT_EQ(s.doc.project().trajectories.size(), before + 1) << "the click went to the half-drawn route";
   EXPECT_EQ(s.doc.project().trajectories.back().waypoints.size(), 2u);
   h.wait_for_analysis();

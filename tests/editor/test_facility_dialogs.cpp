@@ -140,6 +140,20 @@ TEST(FacilityDialogs, TheFloorPlanIsMovedTurnedAndScaledOnTheCanvas) {
   EXPECT_NEAR(box().second.rotation_deg, 0.0, 1e-12);
   ASSERT_TRUE(s.doc.undo());
   EXPECT_NEAR(box().first.min().x(), 0.0, 1e-9);
+  // A scale drag through the centre and back maps the outlines found at the press on every frame: nothing
+  // is lost on the way (0.1 mm rounding never adds up, a tiny plan on the way grows back whole).
+  const auto [plan, tp] = box();
+  const Eigen::Vector2d c0 = plan.center();
+  h.with_io([](ImGuiIO& io) { io.KeyCtrl = true; });
+  h.mouse(h.screen(c0 + Eigen::Vector2d(2.0, 0.0)), false);
+  h.mouse(h.screen(c0 + Eigen::Vector2d(2.0, 0.0)), true);
+  for (double d : {1.0, 0.1, 0.02, 0.5, 2.0}) h.mouse(h.screen(c0 + Eigen::Vector2d(d, 0.0)), true);
+  h.mouse(h.screen(c0 + Eigen::Vector2d(2.0, 0.0)), false);
+  h.with_io([](ImGuiIO& io) { io.KeyCtrl = false; });
+  const auto [back, tb] = box();
+  EXPECT_NEAR(tb.scale, tp.scale, 1e-12);
+  EXPECT_NEAR((back.min() - plan.min()).norm(), 0.0, 1e-3);
+  EXPECT_NEAR((back.max() - plan.max()).norm(), 0.0, 1e-3);
 }
 
 // Issue 17: the import dialog lists a DXF's layers with their entity counts; the import reads those ticked.

@@ -147,6 +147,16 @@ TEST(Trajectory, RandomPolygonsStayWithinTheTolerance) {
   }
 }
 
+// A turn a hair over a multiple of the turn-rate step (0.2 (1 + 5e-10) rad) takes one step more, never a turn
+// rate a hair over the limit.
+TEST(Trajectory, ATurnJustOverAStepMultipleStaysWithinTheTurnRate) {
+  const auto p = reference_profile();
+  const double a = 0.2 * (1.0 + 5e-10);
+  const auto spec = polyline("hair", {{0, 0}, {1, 0}, {1 + std::cos(a), std::sin(a)}});
+  EXPECT_EQ(plan_route(spec, p).corner[1].steps, 3);
+  expect_follows(spec, p, "0.2 rad and a hair");
+}
+
 // The cases: hairpins between aisles 0.6 m apart, a zigzag, T5-like turnarounds.
 TEST(Trajectory, HairpinsAndZigzagsStayWithinTheTolerance) {
   const auto p = reference_profile();

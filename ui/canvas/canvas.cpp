@@ -66,19 +66,23 @@ void start_drag(Canvas& c, const editor::Selection& s, const V2& handle, const V
 void drag_floorplan(Canvas& c, editor::Document& doc, const V2& world) {
   const ImGuiIO& io = ImGui::GetIO();
   const V2 from = c.plan_press - c.plan_pivot, to = world - c.plan_pivot;
+  const io::PlanTransform& start = c.plan_start->transform;
   io::PlanTransform t;
-  if (io.KeyShift && from.norm() > 0.0 && to.norm() > 0.0)
-    t = c.plan_start->moved(V2::Zero(), std::atan2(to.y(), to.x()) - std::atan2(from.y(), from.x()), 1.0, c.plan_pivot);
-  else if (io.KeyCtrl && from.norm() > 0.0 && to.norm() > 0.0)
-    t = c.plan_start->moved(V2::Zero(), 0.0, to.norm() / from.norm(), c.plan_pivot);
-  else
-    t = c.plan_start->moved(world - c.plan_press, 0.0, 1.0, c.plan_pivot);
+  if (io.KeyShift || io.KeyCtrl) {
+    // On the pivot itself a turn or a scale has no direction: the plan stays as the last frame left it.
+    if (!(from.norm() > 1e-9 && to.norm() > 1e-9)) return;
+    t = io.KeyShift
+            ? start.moved(V2::Zero(), std::atan2(to.y(), to.x()) - std::atan2(from.y(), from.x()), 1.0, c.plan_pivot)
+            : start.moved(V2::Zero(), 0.0, to.norm() / from.norm(), c.plan_pivot);
+  } else {
+    t = start.moved(world - c.plan_press, 0.0, 1.0, c.plan_pivot);
+  }
   const auto revision = doc.revision();
   try {
     doc.edit(
-        "Place floor plan", [&](project::Project& p) { io::place_floorplan(p, t); }, "drag:floorplan");
+        "Place floor plan", [&](project::Project& p) { io::place_floorplan(p, *c.plan_start, t); }, "drag:floorplan");
   } catch (const std::exception&) {
-    return;  // a scale of 0 on the way through the pivot: the last good placement stays
+    return;  // a scale beyond what a plan may have: the last good placement stays
   }
   c.drag_moved = c.drag_moved || doc.revision() != revision;
 }
@@ -243,12 +247,15 @@ void press_floorplan(const Press& e) {
   auto& c = e.c;
   c.plan_start.reset();
   try {
-    const auto layer = io::parse_floorplan(e.doc.project().floorplan, "project");
+    auto layer = io::parse_floorplan(e.doc.project().floorplan, "project");
     V2 lo = V2::Constant(INFINITY), hi = V2::Constant(-INFINITY);
     for (const auto& line : layer.outlines)
       for (const auto& q : line) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
-    c.plan_pivot = lo.allFinite() && hi.allFinite() ? V2(0.5 * (lo + hi)) : layer.transform.origin;
-    c.plan_start = layer.transform;
+    if (layer.raster)  // an image: the middle of its pixels
+      c.plan_pivot = layer.transform.apply(V2(0.5 * layer.raster->width, 0.5 * layer.raster->height));
+    else
+      c.plan_pivot = lo.allFinite() && hi.allFinite() ? V2(0.5 * (lo + hi)) : layer.transform.origin;
+    c.plan_start = std::move(layer);
   } catch (const std::exception&) {
     return;  // no floor plan (the tool list offers the tool only with one)
   }

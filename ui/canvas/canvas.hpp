@@ -58,8 +58,8 @@ struct Canvas {
   Eigen::Vector2d drag_last{0, 0};    // last cursor (world), for moving whole polygons
   bool panning = false;
   int edge_from = -1;  // formation: the robot an edge starts at
-  // The floor-plan tool's drag: the placement and the plan's centre at the press, and where it was.
-  std::optional<io::PlanTransform> plan_start;
+  // The floor-plan tool's drag: the plan and its centre at the press, and where the press was.
+  std::optional<io::FloorplanLayer> plan_start;
   Eigen::Vector2d plan_pivot{0, 0}, plan_press{0, 0};
   std::optional<Eigen::Vector2d> cursor;     // world position under the mouse (for the status bar)
   std::optional<Eigen::Vector2d> locate;     // a point a plot asks to show (hover-to-locate)

@@ -76,8 +76,15 @@ void draw_verdict(editor::EditorState& s) {
       if (ti >= 0 && ti < static_cast<int>(routes.size()) && routes[ti].waypoints.size() < 2) {
         ImGui::SameLine();
         if (ImGui::SmallButton("finish")) {
+          // As a tool change from the list: nothing half drawn by the last tool goes on into this one.
+          s.canvas.polygon.clear();
+          s.canvas.measure_a.reset();
+          s.canvas.measure_b.reset();
           s.canvas.tool = canvas::Tool::trajectory;
           s.canvas.active_trajectory = ti;
+          // A closed loop of one point is extended only once it is open again.
+          if (routes[ti].closed)
+            s.doc.edit("Finish route", [ti](project::Project& p) { p.trajectories[ti].closed = false; });
           s.doc.selection = editor::Selection::of(editor::Selection::Kind::trajectory, ti);
           editor::notify(s, "click on the canvas to add waypoints to \"" + routes[ti].name + "\"");
         }
