@@ -40,10 +40,12 @@ TEST(PlaceExtend, KeepsEveryMarkerAndAddsWhereTheChangedSiteFails) {
 }
 
 TEST(PlaceInterrupt, CtrlCStopsCleanlyAndWritesNothing) {
-  // The distribution centre takes seconds to place: a SIGINT after 0.5 s ends it with 130 and no output file.
+  // The distribution centre takes seconds to place: a SIGINT after 1.5 s ends it with 130 and no output file.
+  // (0.5 s was at times before the handler, under ASan's start-up beside a parallel test run: the default
+  // action then ended it silently.)
   const std::string out = ::testing::TempDir() + "interrupted.json";
   std::remove(out.c_str());
-  const std::string cmd = "timeout --preserve-status -s INT 0.5 " + std::string(WAYMARK_BINARY) + " place " +
+  const std::string cmd = "timeout --preserve-status -s INT 1.5 " + std::string(WAYMARK_BINARY) + " place " +
                           WAYMARK_SOURCE_DIR + "/projects/distribution-centre-240x160.json -o " + out +
                           " >/dev/null 2>" + out + ".err";
   const int status = std::system(cmd.c_str());
