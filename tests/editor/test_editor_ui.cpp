@@ -437,15 +437,28 @@ TEST(EditorUi, TheVerdictPanelShowsWhereTheGuaranteeFails) {
   const auto& ta = s.results->analysis->trajectories[0];
   ASSERT_FALSE(ta.guarantee_holds());
   ASSERT_FALSE(s.verdict_buttons.empty()) << "a failing route has its show button";
-  const auto b = s.verdict_buttons.front();  // the overall row's: the first failing route
-  const ImVec2 at{0.5f * (b[0] + b[2]), 0.5f * (b[1] + b[3])};
-  h.mouse(at, false);
-  h.mouse(at, true);
-  h.mouse(at, false);
+  h.press(s.verdict_buttons.front());  // the overall row's: the first failing route
   const Eigen::Vector2d fail = ta.trajectory.x[ta.first_failure()].head<2>();
   EXPECT_LT((s.canvas.view.centre - fail).norm(), 1e-9);
   EXPECT_EQ(s.doc.selection.kind, editor::Selection::Kind::trajectory);
   std::filesystem::remove(file);
+}
+
+// T1 analysed, then a stray click with the Trajectory tool, and the Select tool again: returns how many
+// routes there were before the click.
+size_t leave_a_one_point_route(UiHarness& h) {
+  h.app->open(t1);
+  h.frame();
+  auto& s = h.app->state();
+  EXPECT_TRUE(s.worker->wait_for(s.doc.revision(), jobs::Stage::done, 60.0));
+  const size_t before = s.doc.project().trajectories.size();
+  s.canvas.tool = canvas::Tool::trajectory;
+  h.click({1.0, 1.0});
+  EXPECT_EQ(s.doc.project().trajectories.size(), before + 1);
+  s.canvas.tool = canvas::Tool::select;
+  s.canvas.active_trajectory = -1;
+  h.frame();
+  return before;
 }
 
 // Issue 21: a stray click with the Trajectory tool leaves a one-point route; the other route keeps its
@@ -453,16 +466,8 @@ TEST(EditorUi, TheVerdictPanelShowsWhereTheGuaranteeFails) {
 TEST(EditorUi, AStrayClickNeverStopsTheAnalysisAndIsDeletedInOneClick) {
   UiHarness h;
   START_OR_SKIP(h);
-  h.app->open(t1);
-  h.frame();
   auto& s = h.app->state();
-  ASSERT_TRUE(s.worker->wait_for(s.doc.revision(), jobs::Stage::done, 60.0));
-  const size_t before = s.doc.project().trajectories.size();
-  s.canvas.tool = canvas::Tool::trajectory;
-  h.click({1.0, 1.0});
-  ASSERT_EQ(s.doc.project().trajectories.size(), before + 1);
-  s.canvas.tool = canvas::Tool::select;
-  h.frame();
+  const size_t before = leave_a_one_point_route(h);
   ASSERT_TRUE(s.worker->wait_for(s.doc.revision(), jobs::Stage::analysing, 60.0) ||
               s.worker->wait_for(s.doc.revision(), jobs::Stage::done, 60.0));
   for (int i = 0; i < 200 && !(s.results && s.results->revision == s.doc.revision()); ++i) h.draw();
@@ -474,11 +479,7 @@ TEST(EditorUi, AStrayClickNeverStopsTheAnalysisAndIsDeletedInOneClick) {
   h.frame();
   // The broken route's buttons: "show", then "delete" (the last one the panel drew).
   ASSERT_GE(s.verdict_buttons.size(), 2u);
-  const auto b = s.verdict_buttons.back();
-  const ImVec2 at{0.5f * (b[0] + b[2]), 0.5f * (b[1] + b[3])};
-  h.mouse(at, false);
-  h.mouse(at, true);
-  h.mouse(at, false);
+  h.press(s.verdict_buttons.back());
   EXPECT_EQ(s.doc.project().trajectories.size(), before);
   EXPECT_EQ(s.doc.undo_name(), "Delete broken route");
 }
@@ -488,16 +489,8 @@ TEST(EditorUi, AStrayClickNeverStopsTheAnalysisAndIsDeletedInOneClick) {
 TEST(EditorUi, AHalfDrawnRouteIsFinishedInOneClick) {
   UiHarness h;
   START_OR_SKIP(h);
-  h.app->open(t1);
-  h.frame();
   auto& s = h.app->state();
-  ASSERT_TRUE(s.worker->wait_for(s.doc.revision(), jobs::Stage::done, 60.0));
-  const size_t before = s.doc.project().trajectories.size();
-  s.canvas.tool = canvas::Tool::trajectory;
-  h.click({1.0, 1.0});
-  s.canvas.tool = canvas::Tool::select;
-  s.canvas.active_trajectory = -1;
-  h.frame();
+  const size_t before = leave_a_one_point_route(h);
   h.wait_for_analysis();
   ASSERT_TRUE(s.results && s.results->analysis);
   ASSERT_FALSE(s.results->analysis->trajectories.back().broken.empty());
@@ -505,11 +498,7 @@ TEST(EditorUi, AHalfDrawnRouteIsFinishedInOneClick) {
   ASSERT_GE(s.verdict_buttons.size(), 3u);      // show, finish, delete
   s.canvas.polygon = {{5, 5}, {6, 5}, {6, 6}};  // a forbidden zone half drawn with another tool
   const size_t zones = s.doc.project().mounting.forbidden.size();
-  const auto b = s.verdict_buttons[s.verdict_buttons.size() - 2];
-  const ImVec2 at{0.5f * (b[0] + b[2]), 0.5f * (b[1] + b[3])};
-  h.mouse(at, false);
-  h.mouse(at, true);
-  h.mouse(at, false);
+  h.press(s.verdict_buttons[s.verdict_buttons.size() - 2]);
   EXPECT_EQ(s.canvas.tool, canvas::Tool::trajectory);
   EXPECT_TRUE(s.canvas.polygon.empty()) << "the other tool's half-drawn shape goes, as on a tool change";
   h.click({4.0, 1.0});

@@ -28,17 +28,25 @@ fs::path scratch(const std::string& name) {
   return d / name;
 }
 
+// One DXF LINE on `layer`.
+std::string dxf_line(const char* layer, int x0, int y0, int x1, int y1) {
+  std::ostringstream o;
+  o << "0\nLINE\n8\n"
+    << layer << "\n10\n"
+    << x0 << "\n20\n"
+    << y0 << "\n30\n0\n11\n"
+    << x1 << "\n21\n"
+    << y1 << "\n31\n0\n";
+  return o.str();
+}
+
 // A 12 m x 6 m hall in millimetres, as four DXF LINEs.
 fs::path hall_dxf() {
-  auto line = [](int x0, int y0, int x1, int y1) {
-    std::ostringstream s;
-    s << "0\nLINE\n8\nWALLS\n10\n" << x0 << "\n20\n" << y0 << "\n30\n0\n11\n" << x1 << "\n21\n" << y1 << "\n31\n0\n";
-    return s.str();
-  };
   const fs::path p = scratch("hall.dxf");
   std::ofstream(p) << "0\nSECTION\n2\nENTITIES\n"
-                   << line(0, 0, 12000, 0) << line(12000, 0, 12000, 6000) << line(12000, 6000, 0, 6000)
-                   << line(0, 6000, 0, 0) << "0\nENDSEC\n0\nEOF\n";
+                   << dxf_line("WALLS", 0, 0, 12000, 0) << dxf_line("WALLS", 12000, 0, 12000, 6000)
+                   << dxf_line("WALLS", 12000, 6000, 0, 6000) << dxf_line("WALLS", 0, 6000, 0, 0)
+                   << "0\nENDSEC\n0\nEOF\n";
   return p;
 }
 
@@ -164,19 +172,9 @@ TEST(FacilityDialogs, TheDxfLayersAreListedWithCountsAndChosen) {
   h.frame();
   auto& s = h.app->state();
   const fs::path f = scratch("two-layers.dxf");
-  auto line = [](const char* layer, int x0, int y0, int x1, int y1) {
-    std::ostringstream o;
-    o << "0\nLINE\n8\n"
-      << layer << "\n10\n"
-      << x0 << "\n20\n"
-      << y0 << "\n30\n0\n11\n"
-      << x1 << "\n21\n"
-      << y1 << "\n31\n0\n";
-    return o.str();
-  };
   std::ofstream(f) << "0\nSECTION\n2\nHEADER\n9\n$INSUNITS\n70\n4\n0\nENDSEC\n0\nSECTION\n2\nENTITIES\n"
-                   << line("WALLS", 0, 0, 12000, 0) << line("WALLS", 12000, 0, 12000, 6000)
-                   << line("FURNITURE", 3000, 3000, 4000, 3000) << "0\nENDSEC\n0\nEOF\n";
+                   << dxf_line("WALLS", 0, 0, 12000, 0) << dxf_line("WALLS", 12000, 0, 12000, 6000)
+                   << dxf_line("FURNITURE", 3000, 3000, 4000, 3000) << "0\nENDSEC\n0\nEOF\n";
   s.floorplan.open = true;
   std::snprintf(s.floorplan.path, sizeof s.floorplan.path, "%s", f.c_str());
   frames_until(h, [&] { return !s.floorplan.layer_counts.empty(); });

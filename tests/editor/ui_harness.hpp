@@ -2,6 +2,7 @@
 // Drives the editor headlessly: frames rendered by OffscreenRenderer over EGL, input fed through ImGui's io.
 #include <imgui.h>
 
+#include <array>
 #include <chrono>
 #include <memory>
 #include <string>
@@ -98,6 +99,13 @@ struct UiHarness {
     const auto px = app->state().canvas.view.to_pixel(w);
     const auto& l = app->layout();
     return {l.canvas_pos.x() + static_cast<float>(px.x()), l.canvas_pos.y() + static_cast<float>(px.y())};
+  }
+  // A click in the middle of a rectangle the UI recorded (x0, y0, x1, y1 on the screen), such as a button.
+  void press(const std::array<float, 4>& r) {
+    const ImVec2 at{0.5f * (r[0] + r[2]), 0.5f * (r[1] + r[3])};
+    mouse(at, false);
+    mouse(at, true);
+    mouse(at, false);
   }
   void click(const Eigen::Vector2d& w) {
     mouse(screen(w), false);
