@@ -1,6 +1,9 @@
 // waymark place PROJECT [-o OUT] [--method greedy|on-trajectory|on-grid|random] [--no-prune] [--threads N]
 // waymark renumber PROJECT -o OUT: marker numbers 1..n along the routes (core/project/numbering.hpp)
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <optional>
 #include <iostream>
 #include <memory>
 
@@ -9,6 +12,8 @@
 #include "app/output.hpp"
 #include "app/progress.hpp"
 #include "core/base/progress.hpp"
+#include "core/base/error.hpp"
+#include "core/jobs/place.hpp"
 #include "core/jobs/repair.hpp"
 #include "core/placement/placement.hpp"
 #include "core/project/numbering.hpp"
@@ -31,10 +36,42 @@ void print_placement(std::ostream& os, const placement::Result& r, placement::Me
 
 namespace {
 
+// "auto" (nullopt) or metres in [0, 10].
+std::optional<double> parse_radius(const std::string& text) {
+  if (text == "auto") return std::nullopt;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end != '\0' || !std::isfinite(v) || v < 0.0 || v > 10.0)
+    throw Error("--linearization-radius: expected 'auto' or metres in 0..10, got '" + text + "'");
+  return v;
+}
+
+void print_linearization_radius(std::ostream& os, double radius, const std::optional<montecarlo::LinearizationRadius>& pilot,
+                                int plain_landmarks) {
+  char buf[512];
+  if (!pilot) {
+    std::snprintf(buf, sizeof buf, "linearization radius %.2f m (given)\n", radius);
+  } else if (radius > 0.0) {
+    std::snprintf(buf, sizeof buf,
+                  "linearization radius %.2f m, from a pilot of the real loop (%lld episodes per route on the plain "
+                  "plan of %d landmarks): updates nearer than it broke a consistent filter at %.3f%%, those in the "
+                  "outer half of the view at %.3f%%; placed again with it (%.1f s for the pilot)\n",
+                  radius, static_cast<long long>(pilot->episodes), plain_landmarks, 100.0 * pilot->near_rate,
+                  100.0 * pilot->baseline_rate, pilot->seconds);
+  } else {
+    std::snprintf(buf, sizeof buf,
+                  "linearization radius 0: a pilot of the real loop (%lld episodes per route) found no distance at "
+                  "which the filter's updates break it more often than in the outer half of the view (%.3f%%)\n",
+                  static_cast<long long>(pilot->episodes), 100.0 * pilot->baseline_rate);
+  }
+  os << buf;
+}
+
 template <class O>
-int place_validated(project::Project p, const placement::Options& opt, const O& o) {
+int place_validated(project::Project p, const placement::Options& opt, std::optional<double> radius, const O& o) {
   jobs::RepairOptions ro;
   ro.placement = opt;
+  ro.linearization_radius = radius;
   ro.cancel = opt.cancel;  // Ctrl-C stops the Monte Carlo rounds too
   ro.validation = o.mc.apply(p);
   ro.validation.seed = o.seed;
@@ -52,6 +89,8 @@ int place_validated(project::Project p, const placement::Options& opt, const O& 
     std::cout << buf << std::flush;
   };
   const auto r = jobs::validate_and_repair(p, ro);
+  print_linearization_radius(std::cout, r.linearization_radius, r.pilot,
+                             r.plain_landmarks);
   std::cout << (r.reached ? r.stop_reason : "p_min not met: " + r.stop_reason) << "\n";
   if (!o.out.empty() && !r.reached) {
     std::cerr << o.out << ": not written: the plan does not meet p_min by Monte Carlo (the file, if any, is as it "
@@ -76,6 +115,7 @@ void register_place(CLI::App& app) {
     int rounds = 6;
     int threads = 0, cap = 0;
     double tolerance = 0.005;
+    std::string linearization_radius = "auto";
     std::uint64_t seed = 1;
   };
   auto o = std::make_shared<Options>();
@@ -96,6 +136,11 @@ void register_place(CLI::App& app) {
                   "Metres a marker may be installed from its planned spot and still be seen wherever the plan "
                   "counts on it (default 0.005)")
       ->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--linearization-radius", o->linearization_radius,
+                  "auto: measure in a short pilot of the real loop the distance below which the filter's updates "
+                  "break it, and keep bearing and planar-range landmarks that far from the deviation ellipse; or "
+                  "metres (0: 000's plain rule)")
+      ->default_str("auto");
   sub->add_option("--seed", o->seed, "Seed of the random baseline and the Monte Carlo episodes")->check(whole_number);
   auto* validate = sub->add_flag(
       "--validate", o->validate,
@@ -122,10 +167,13 @@ void register_place(CLI::App& app) {
     opt.cancel = interrupt.token();
     auto line = std::make_shared<ProgressLine>();
     opt.progress = [line](const base::Progress& p) { (*line)(p); };
-    if (o->validate) return place_validated(loaded.project, opt, *o);
-    const auto r = placement::place_landmarks(loaded.project, opt);
+    const auto radius = parse_radius(o->linearization_radius);
+    if (o->validate) return place_validated(loaded.project, opt, radius, *o);
+    const auto plan = jobs::place(loaded.project, {opt, radius, o->seed});
+    const auto& r = plan.result;
     line->finish();
     print_placement(std::cout, r, opt.method);
+    print_linearization_radius(std::cout, plan.linearization_radius, plan.pilot, plan.plain_landmarks);
     if (o->extend) std::cout << "extended: " << r.placed_count << " landmarks added to " << r.fixed_count << " kept\n";
     if (!o->out.empty() && !r.valid) {
       // An incomplete plan never replaces a file: with -o equal to the input it would wipe the markers.

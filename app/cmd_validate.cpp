@@ -12,6 +12,7 @@
 #include "app/montecarlo_flags.hpp"
 #include "app/output.hpp"
 #include "core/base/error.hpp"
+#include "core/montecarlo/diagnosis.hpp"
 #include "core/montecarlo/montecarlo.hpp"
 #include "core/montecarlo/result_json.hpp"
 
@@ -67,6 +68,38 @@ void print_validation(std::ostream& os, const project::Project& p, const monteca
   os << buf;
 }
 
+void print_diagnosis(std::ostream& os, const montecarlo::Diagnosis& d) {
+  char buf[768];
+  std::snprintf(buf, sizeof buf,
+                "diagnosis over the first %lld episodes of each route (seed %llu): shares of the steps outside d_max\n",
+                static_cast<long long>(d.episodes), static_cast<unsigned long long>(d.seed));
+  os << buf;
+  for (const auto& t : d.trajectories) {
+    std::snprintf(buf, sizeof buf,
+                  "  %-24s outside %lld of %lld steps: blind %.1f%% (the plan counts a landmark at %.1f%%), NEES over "
+                  "the 99.9%% quantile %.1f%% (inside: blind %.2f%%, NEES %.2f%%)\n"
+                  "  %-24s mean NEES %.2f in the first quarter, %.2f in the last (3 when consistent); rms heading "
+                  "error %.2f deg inside, %.2f deg outside\n"
+                  "  %-24s %lld excursions, %lld came back, %.0f steps each on average; the plan's best landmark "
+                  "has a slack of %.2f m (median), under d_max at %.1f%% of the steps\n",
+                  ("\"" + t.name + "\"").c_str(), static_cast<long long>(t.outside), static_cast<long long>(t.steps),
+                  100.0 * t.outside_blind, 100.0 * t.outside_planned_blind, 100.0 * t.outside_inconsistent,
+                  100.0 * t.inside_blind, 100.0 * t.inside_inconsistent, "", t.mean_nees_first_quarter,
+                  t.mean_nees_last_quarter, t.rms_heading_inside_deg, t.rms_heading_outside_deg, "",
+                  static_cast<long long>(t.exits), static_cast<long long>(t.recovered), t.mean_excursion_steps,
+                  t.slack_median, 100.0 * t.steps_slack_below_d_max);
+    os << buf;
+    std::string line = "  " + std::string(24, ' ') + " updates that broke the filter, by the landmark's distance:";
+    for (size_t b = 0; b < t.updates_by_range.size(); ++b) {
+      if (t.updates_by_range[b] == 0) continue;
+      std::snprintf(buf, sizeof buf, " %.2f-%.2f m %lld/%lld", b * montecarlo::range_bin, (b + 1) * montecarlo::range_bin,
+                    static_cast<long long>(t.breaks_by_range[b]), static_cast<long long>(t.updates_by_range[b]));
+      line += buf;
+    }
+    os << line << "\n";
+  }
+}
+
 }  // namespace
 
 void register_validate(CLI::App& app) {
@@ -78,6 +111,7 @@ void register_validate(CLI::App& app) {
     std::uint64_t seed = 0;
     int threads = 0;
     bool strict = false;
+    std::int64_t diagnose = 0;
   };
   auto o = std::make_shared<Options>();
   sub->add_option("project", o->path, "Project file (.json)")->required();
@@ -86,6 +120,10 @@ void register_validate(CLI::App& app) {
   auto* threads = sub->add_option("--threads", o->threads, "Worker threads (0: all cores); results do not depend on it")
                       ->check(CLI::Range(0, 4096));
   sub->add_option("--json", o->json_out, "Write the result (waymark_validation 2) here; '-' for stdout");
+  sub->add_option("--diagnose", o->diagnose,
+                  "After the verdict, instrument the first N episodes of each route and say why they leave d_max "
+                  "(blind, filter inconsistent, heading, the plan's slack)")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{100000}));
   sub->add_flag("--strict", o->strict, "Accepted for old scripts: the exit code always carries the verdict");
   add_command(app, sub, [o, seed, threads]() {
     const auto loaded = load_project_reporting(o->path);
@@ -106,6 +144,8 @@ void register_validate(CLI::App& app) {
     if (isatty(2)) std::cerr << "\r\033[K";
     if (!o->json_out.empty()) write_json_output(o->json_out, montecarlo::result_json(r, s));
     if (o->json_out != "-") print_validation(std::cout, p, r, s);
+    if (o->diagnose > 0 && o->json_out != "-")
+      print_diagnosis(std::cout, montecarlo::diagnose(montecarlo::make_task(p), o->diagnose, s.seed, s.threads));
     switch (r.decisive()) {
       case montecarlo::Verdict::meets: return exit_ok;
       case montecarlo::Verdict::fails: return exit_guarantee;

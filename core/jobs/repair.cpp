@@ -59,7 +59,17 @@ RepairResult validate_and_repair(const project::Project& p, const RepairOptions&
         for (auto& l : input.landmarks) l.fixed = true;
       const int before = static_cast<int>(
           std::count_if(input.landmarks.begin(), input.landmarks.end(), [](const auto& l) { return l.fixed; }));
-      out.placement = placement::place_landmarks(input, po);
+      if (round == 0) {
+        PlaceOptions first{po, o.linearization_radius, o.validation.seed};
+        PlacedPlan plan = place(input, first);
+        out.placement = std::move(plan.result);
+        out.linearization_radius = plan.linearization_radius;
+        out.pilot = std::move(plan.pilot);
+        out.plain_landmarks = plan.plain_landmarks;
+      } else {
+        po.linearization_radius = out.linearization_radius;
+        out.placement = placement::place_landmarks(input, po);
+      }
       valid = out.placement.valid;
       added = static_cast<int>(out.placement.landmarks.size()) - before;
       work.landmarks = out.placement.landmarks;

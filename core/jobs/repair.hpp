@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/jobs/place.hpp"
 #include "core/montecarlo/montecarlo.hpp"
 #include "core/placement/placement.hpp"
 
@@ -33,6 +34,9 @@ struct RepairOptions {
   placement::Options placement;     // round 0's placement; method, threads, cap and cancel are used throughout
   montecarlo::Settings validation;  // every round's Monte Carlo run (same seed each round); its guarantee decides
   bool place_first = true;          // false: round 0 validates the project's landmarks as they are
+  // Round 0's placement measures it in a pilot of the real loop (jobs::place) unless it is given; every
+  // later round places with the same radius.
+  std::optional<double> linearization_radius;
   bool keep_placed = true;          // later rounds keep all landmarks so far and only add (else: re-plan)
   int max_rounds = 6;               // rounds in all, round 0 included
   int max_landmarks = 0;            // stop when a round's set reaches this (0: no cap)
@@ -47,6 +51,9 @@ struct RepairResult {
   placement::Result placement;               // the last round's placement (empty when none ran)
   montecarlo::Result validation;             // the last round's Monte Carlo result
   std::vector<RepairRound> rounds;
+  double linearization_radius = 0.0;                      // the one every placement used
+  int plain_landmarks = 0;                                 // round 0's first plan, before the radius
+  std::optional<montecarlo::LinearizationRadius> pilot;  // round 0's pilot, when it ran
   bool reached = false;  // the validation's verdict is "meets" (p_MC, or p_run for the run guarantee)
   std::string stop_reason;
 };

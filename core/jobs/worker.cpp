@@ -1,5 +1,7 @@
 #include "core/jobs/worker.hpp"
 
+#include "core/jobs/place.hpp"
+
 #include <chrono>
 
 #include "core/formation/formation_json.hpp"
@@ -366,7 +368,8 @@ void Worker::run_job(PendingJob& job) {
         status_.provisional = g.positions;
       };
       job.placement.cancel = &job_cancel_;
-      result->placement = placement::place_landmarks(job.snapshot->project, job.placement);
+      // Through the real-loop pilot, as `place` does (jobs/place.hpp).
+      result->placement = place(job.snapshot->project, {job.placement, std::nullopt, job.placement.seed}).result;
     } else {
       result->formation = formation::optimize_formation(job.team, job.optimizer, progress, &job_cancel_);
     }

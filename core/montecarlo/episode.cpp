@@ -52,7 +52,7 @@ EpisodeModel make_episode_model(const estimation::Linearization& lin, std::span<
 }
 
 EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::uint32_t> misses,
-                           const base::CancelToken* cancel) {
+                           const base::CancelToken* cancel, EpisodeProbe* probe) {
   const estimation::Linearization& lin = *model.lin;
   const model::RobotProfile& prof = lin.profile;
   const double dt = prof.dt;
@@ -69,7 +69,29 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
     out.diverged_at = t;
     for (int s = t; s <= T; ++s) ++misses[s];
   };
+  int seen = 0;  // landmarks truly in view at the current step
+  if (probe) {
+    probe->deviation.assign(T + 1, 0.0f);
+    probe->nees.assign(T + 1, 0.0f);
+    probe->heading_error.assign(T + 1, 0.0f);
+    probe->in_view.assign(T + 1, 0);
+    probe->steps = 0;
+    probe->updates.clear();
+  }
+  auto nees = [&] {
+    Eigen::Vector3d err = x - mu;
+    err[2] = model::wrap_angle(err[2]);
+    return err.dot(Sigma.ldlt().solve(err));
+  };
+  auto record = [&](int t) {
+    probe->deviation[t] = static_cast<float>((x.head<2>() - lin.x[t].head<2>()).norm());
+    probe->nees[t] = static_cast<float>(nees());
+    probe->heading_error[t] = static_cast<float>(model::wrap_angle(x[2] - lin.x[t][2]));
+    probe->in_view[t] = static_cast<std::uint16_t>(std::min(seen, 65535));
+    probe->steps = t + 1;
+  };
   auto count = [&](int t) {
+    if (probe) record(t);
     const double dev2 = (x.head<2>() - lin.x[t].head<2>()).squaredNorm();
     if (dev2 <= lin.d_max[t] * lin.d_max[t])
       ++out.inside;  // a NaN deviation is a miss
@@ -124,6 +146,8 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
       const double dx = l[0] - x[0], dy = l[1] - x[1], d2 = dx * dx + dy * dy;
       if (!(view.r_max > 0.0) || d2 > view.r_max * view.r_max || d2 < view.r_min * view.r_min) return;
       if (model.singular[j] && (d2 == 0.0 || (l - mu_bar.head<2>()).squaredNorm() == 0.0)) return;
+      ++seen;
+      const double nees_before = probe ? nees() : 0.0;
       const auto truth = model::measure(lin.sensor, prof, x, l, model.dz[j]);
       const auto pred = model::measure(lin.sensor, prof, mu_bar, l, model.dz[j]);
       for (int row = 0; row < truth.rows; ++row) {
@@ -145,9 +169,13 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
         const Eigen::Vector3d P1h = P1 * h.transpose();
         Sigma = P1 - P1h * k.transpose() + (pred.r[row] * k) * k.transpose();
       }
+      if (probe)
+        probe->updates.push_back({static_cast<float>(std::sqrt(d2)),
+                                  nees_before <= nees_q999_3dof && !(nees() <= nees_q999_3dof)});
     };
     const double dev2 = (x.head<2>() - lin.x[t].head<2>()).squaredNorm();
     const bool near_path = dev2 <= model.margin * model.margin;
+    seen = 0;
     if (near_path) {
       for (int i = model.near_begin[t]; i < model.near_begin[t + 1]; ++i) observe(model.near[i]);
     } else {

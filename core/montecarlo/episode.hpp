@@ -40,9 +40,29 @@ struct EpisodeOutcome {
   int diverged_at = -1;  // the step where the loop diverged, -1 if it did not
 };
 
+// chi-square with 3 degrees of freedom, its 99.9% quantile: a NEES above it is an inconsistent filter.
+inline constexpr double nees_q999_3dof = 16.266236196238;
+
+// What one episode did at each step t = 0..T, recorded only when asked for (validate --diagnose): the
+// quantities that tell a filter gone inconsistent from a robot gone blind.
+struct EpisodeProbe {
+  std::vector<float> deviation;      // ||x_t^pos - x*_t^pos||
+  std::vector<float> nees;           // (x_t - mu_t)' Sigma_t^-1 (x_t - mu_t), heading wrapped
+  std::vector<float> heading_error;  // wrap(theta_t - theta*_t)
+  std::vector<std::uint16_t> in_view;  // landmarks truly in view of the true position at t
+  int steps = 0;                       // steps recorded (fewer than T + 1 when the episode diverged)
+  // Every landmark update: the landmark's true horizontal distance and whether the update turned a
+  // consistent filter (NEES at most the 99.9% quantile) into an inconsistent one.
+  struct Update {
+    float range = 0.0f;
+    bool broke = false;
+  };
+  std::vector<Update> updates;
+};
+
 // Runs one episode; adds 1 to misses[t] for every step outside d_max (a diverged episode misses every
 // step from its divergence on). Polls `cancel` every few dozen steps and throws base::Cancelled.
 EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::uint32_t> misses,
-                           const base::CancelToken* cancel);
+                           const base::CancelToken* cancel, EpisodeProbe* probe = nullptr);
 
 }  // namespace waymark::montecarlo

@@ -19,6 +19,7 @@ Context::Context(const project::Project& p, const Options& o)
   for (auto& lin : estimation::linearize_project(target)) {
     for (double& d : lin.d_max) d *= o.target_scale;
     lin.view.margin = o.install_tolerance;
+    if (lin.view.exclude_inside) lin.view.r_min = std::max(lin.view.r_min, o.linearization_radius);
     fov = std::max(estimation::reach(lin), 1e-3);  // the default height's outer radius (all share it)
     trajectories.emplace_back(std::move(lin));
   }

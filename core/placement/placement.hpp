@@ -36,6 +36,11 @@ struct Options {
   // m: a marker installed this far from its planned position is still seen wherever the plan counts on it
   // (every field-of-view boundary is moved inwards by it while placing; the analysis uses the exact rule).
   double install_tolerance = 0.005;
+  // m: a landmark whose measurement is undefined straight overhead (bearing, planar range) counts only where
+  // it is at least this far from every point of the deviation ellipse. Nearer, the real EKF's update is far
+  // from linear and breaks the filter (docs/model.md, Linearization radius); jobs::place derives it from a
+  // pilot of the real loop. 0: the plain rule.
+  double linearization_radius = 0.0;
   GrowthFn progress;  // landmarks placed and the share of the route steps covered (fraction)
   const base::CancelToken* cancel = nullptr;
 };

@@ -1,0 +1,40 @@
+#include "core/jobs/place.hpp"
+
+#include <cstdio>
+
+namespace waymark::jobs {
+
+PlacedPlan place(const project::Project& p, const PlaceOptions& o) {
+  PlacedPlan out;
+  placement::Options po = o.placement;
+  if (o.linearization_radius) {
+    po.linearization_radius = *o.linearization_radius;
+    out.result = placement::place_landmarks(p, po);
+    out.linearization_radius = po.linearization_radius;
+    out.plain_landmarks = out.result.placed_count;
+    out.plain_seconds = out.result.seconds;
+    return out;
+  }
+  po.linearization_radius = 0.0;
+  out.result = placement::place_landmarks(p, po);
+  out.plain_landmarks = out.result.placed_count;
+  out.plain_seconds = out.result.seconds;
+  if (!out.result.valid || p.trajectories.empty()) return out;
+
+  project::Project plain = p;
+  plain.landmarks = out.result.landmarks;
+  const auto task = montecarlo::make_task(plain);
+  if (!montecarlo::has_singular_rows(*task)) return out;
+  if (po.progress) po.progress({{"real-loop pilot", -1.0, "measuring where the filter's updates stay linear"}, {}});
+  out.pilot = montecarlo::measure_linearization_radius(task, o.pilot_seed, po.threads, po.cancel);
+  out.linearization_radius = out.pilot->radius;
+  if (out.linearization_radius <= 0.0) return out;
+
+  po.linearization_radius = out.linearization_radius;
+  const double first = out.result.seconds;
+  out.result = placement::place_landmarks(p, po);
+  out.result.seconds += first + out.pilot->seconds;
+  return out;
+}
+
+}  // namespace waymark::jobs

@@ -1,0 +1,155 @@
+#include "core/montecarlo/diagnosis.hpp"
+
+#include <tbb/info.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "core/base/error.hpp"
+#include "core/base/parallel.hpp"
+#include "core/estimation/apriori.hpp"
+#include "core/montecarlo/episode.hpp"
+
+namespace waymark::montecarlo {
+namespace {
+
+// One episode's tallies; summed in episode order, so the result is the same for any thread count.
+struct EpisodeTally {
+  std::int64_t steps = 0, outside = 0, outside_blind = 0, outside_inconsistent = 0, outside_planned_blind = 0;
+  std::int64_t inside_blind = 0, inside_inconsistent = 0, exits = 0, recovered = 0, excursion_steps = 0;
+  double nees_first = 0.0, nees_last = 0.0, heading_in_sq = 0.0, heading_out_sq = 0.0;
+  std::int64_t n_first = 0, n_last = 0;
+  std::vector<std::int64_t> updates, breaks;
+};
+
+EpisodeTally tally(const EpisodeProbe& pr, const std::vector<double>& d_max, const std::vector<char>& planned, int T) {
+  EpisodeTally e;
+  bool out_before = false;
+  for (int t = 0; t < pr.steps; ++t) {
+    const bool out = !(pr.deviation[t] <= d_max[t]);
+    const bool blind = pr.in_view[t] == 0;
+    const bool inconsistent = !(pr.nees[t] <= nees_q999_3dof);
+    const double h2 = static_cast<double>(pr.heading_error[t]) * pr.heading_error[t];
+    ++e.steps;
+    if (out) {
+      ++e.outside;
+      e.outside_blind += blind;
+      e.outside_inconsistent += inconsistent;
+      e.outside_planned_blind += blind && planned[t];
+      e.heading_out_sq += h2;
+      ++e.excursion_steps;
+      if (!out_before) ++e.exits;
+    } else {
+      e.inside_blind += blind;
+      e.inside_inconsistent += inconsistent;
+      e.heading_in_sq += h2;
+      if (out_before) ++e.recovered;
+    }
+    if (4 * t < T + 1) e.nees_first += pr.nees[t], ++e.n_first;
+    if (4 * t >= 3 * (T + 1)) e.nees_last += pr.nees[t], ++e.n_last;
+    out_before = out;
+  }
+  for (const auto& u : pr.updates) {
+    const size_t bin = static_cast<size_t>(std::max(0.0f, u.range) / range_bin);
+    if (bin >= e.updates.size()) e.updates.resize(bin + 1, 0), e.breaks.resize(bin + 1, 0);
+    ++e.updates[bin];
+    e.breaks[bin] += u.broke;
+  }
+  // A diverged episode stays out to the end.
+  if (pr.steps < T + 1) {
+    if (!out_before) ++e.exits;
+    e.excursion_steps += T + 1 - pr.steps;
+  }
+  return e;
+}
+
+double share(std::int64_t a, std::int64_t b) { return b > 0 ? static_cast<double>(a) / static_cast<double>(b) : 0.0; }
+
+}  // namespace
+
+Diagnosis diagnose(std::shared_ptr<const Task> task_ptr, std::int64_t episodes, std::uint64_t seed, int threads,
+                   const base::CancelToken* cancel) {
+  if (!task_ptr) throw Error("montecarlo: no task");
+  if (episodes < 1) throw Error("diagnose: at least one episode is needed");
+  const Task& task = *task_ptr;
+  tbb::task_arena arena(threads > 0 ? threads : tbb::info::default_concurrency());
+  Diagnosis out;
+  out.episodes = episodes;
+  out.seed = seed;
+  for (size_t i = 0; i < task.trajectories.size(); ++i) {
+    const auto& lin = task.trajectories[i];
+    const int T = lin.T();
+    const EpisodeModel model = make_episode_model(lin, task.landmarks, task.dz);
+    const auto apriori = estimation::apriori_covariances(lin, task.landmarks, true, task.dz);
+
+    // The plan's counted landmarks and the slack of the best one at each step.
+    std::vector<char> planned(T + 1, 0);
+    std::vector<double> slack;
+    std::int64_t tight = 0;
+    for (int t = 0; t <= T; ++t) {
+      if (apriori.visible[t].empty()) continue;
+      planned[t] = 1;
+      double best = -1e300;
+      for (int j : apriori.visible[t]) {
+        const double r_max = model.views[j].r_max;
+        best = std::max(best, r_max - (task.landmarks[j] - lin.x[t].head<2>()).norm());
+      }
+      slack.push_back(best);
+      tight += best < lin.d_max[t];
+    }
+
+    std::vector<EpisodeTally> per(static_cast<size_t>(episodes));
+    base::parallel_for(arena, std::int64_t{0}, episodes, [&](std::int64_t k) {
+      Rng rng(seed, static_cast<std::uint64_t>(i), static_cast<std::uint64_t>(k));
+      std::vector<std::uint32_t> misses(T + 1, 0);
+      EpisodeProbe probe;
+      run_episode(model, rng, misses, cancel, &probe);
+      per[static_cast<size_t>(k)] = tally(probe, lin.d_max, planned, T);
+    });
+
+    EpisodeTally s;
+    for (const auto& e : per) {
+      s.steps += e.steps, s.outside += e.outside, s.outside_blind += e.outside_blind;
+      s.outside_inconsistent += e.outside_inconsistent, s.outside_planned_blind += e.outside_planned_blind;
+      s.inside_blind += e.inside_blind, s.inside_inconsistent += e.inside_inconsistent;
+      s.exits += e.exits, s.recovered += e.recovered, s.excursion_steps += e.excursion_steps;
+      s.nees_first += e.nees_first, s.nees_last += e.nees_last, s.n_first += e.n_first, s.n_last += e.n_last;
+      s.heading_in_sq += e.heading_in_sq, s.heading_out_sq += e.heading_out_sq;
+      if (e.updates.size() > s.updates.size()) s.updates.resize(e.updates.size(), 0), s.breaks.resize(e.updates.size(), 0);
+      for (size_t b = 0; b < e.updates.size(); ++b) s.updates[b] += e.updates[b], s.breaks[b] += e.breaks[b];
+    }
+    TrajectoryDiagnosis d;
+    d.name = i < task.names.size() ? task.names[i] : std::string();
+    d.T = T;
+    d.episodes = episodes;
+    d.steps = s.steps;
+    d.outside = s.outside;
+    const std::int64_t inside = s.steps - s.outside;
+    d.outside_blind = share(s.outside_blind, s.outside);
+    d.outside_inconsistent = share(s.outside_inconsistent, s.outside);
+    d.outside_planned_blind = share(s.outside_planned_blind, s.outside);
+    d.inside_blind = share(s.inside_blind, inside);
+    d.inside_inconsistent = share(s.inside_inconsistent, inside);
+    d.mean_nees_first_quarter = s.n_first > 0 ? s.nees_first / static_cast<double>(s.n_first) : 0.0;
+    d.mean_nees_last_quarter = s.n_last > 0 ? s.nees_last / static_cast<double>(s.n_last) : 0.0;
+    const double deg = 180.0 / std::numbers::pi;
+    d.rms_heading_inside_deg = inside > 0 ? deg * std::sqrt(s.heading_in_sq / static_cast<double>(inside)) : 0.0;
+    d.rms_heading_outside_deg = s.outside > 0 ? deg * std::sqrt(s.heading_out_sq / static_cast<double>(s.outside)) : 0.0;
+    d.exits = s.exits;
+    d.recovered = s.recovered;
+    d.mean_excursion_steps = s.exits > 0 ? static_cast<double>(s.excursion_steps) / static_cast<double>(s.exits) : 0.0;
+    if (!slack.empty()) {
+      std::nth_element(slack.begin(), slack.begin() + slack.size() / 2, slack.end());
+      d.slack_median = slack[slack.size() / 2];
+    }
+    d.steps_slack_below_d_max = share(tight, T + 1);
+    d.updates_by_range = s.updates;
+    d.breaks_by_range = s.breaks;
+    out.trajectories.push_back(std::move(d));
+  }
+  return out;
+}
+
+}  // namespace waymark::montecarlo
