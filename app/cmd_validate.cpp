@@ -40,12 +40,13 @@ void print_validation(std::ostream& os, const project::Project& p, const monteca
   for (const auto& t : r.trajectories) {
     const auto& w = t.worst;
     std::snprintf(buf, sizeof buf,
-                  "  %-24s T %6d  p_MC %.5f [%.5f, %.5f] %s  p_run %.4f [%.4f, %.4f] %s\n"
+                  "  %-24s T %6d  p_MC %.5f [%.5f, %.5f] %s  p_run %.4f [%.4f, %.4f] %s  variance reduction %.1f\n"
                   "  %-24s worst stretch t %d..%d (%.2f, %.2f) -> (%.2f, %.2f), %.2f m: %.2f%% of episodes "
                   "outside d_max (peak %.2f%% at t %d)\n",
                   ("\"" + t.name + "\"").c_str(), t.T, t.p_mc, t.interval.lo, t.interval.hi,
                   std::string(montecarlo::to_string(t.verdict)).c_str(), t.p_run, t.p_run_interval.lo,
-                  t.p_run_interval.hi, std::string(montecarlo::to_string(t.run_verdict)).c_str(), "", w.t_begin,
+                  t.p_run_interval.hi, std::string(montecarlo::to_string(t.run_verdict)).c_str(), t.variance_reduction,
+                  "", w.t_begin,
                   w.t_end, w.from[0], w.from[1], w.to[0], w.to[1], w.length, 100.0 * w.mean_miss, 100.0 * w.peak_miss,
                   w.peak_t);
     os << buf;
@@ -58,10 +59,13 @@ void print_validation(std::ostream& os, const project::Project& p, const monteca
   const double episodes = static_cast<double>(r.episodes_done) * static_cast<double>(r.trajectories.size());
   std::snprintf(buf, sizeof buf,
                 "overall p_MC %.5f [%.5f, %.5f] %s, p_run %.4f [%.4f, %.4f] %s (95%%, over episodes)\n"
+                "control variate: %s (plain p_MC %.5f [%.5f, %.5f], variance reduction %.1f)\n"
                 "verdict (%s): %s\n"
                 "time %.3f s, %.0f episodes/s, %d threads\n",
                 r.p_mc, r.interval.lo, r.interval.hi, std::string(montecarlo::to_string(r.verdict)).c_str(), r.p_run,
                 r.p_run_interval.lo, r.p_run_interval.hi, std::string(montecarlo::to_string(r.run_verdict)).c_str(),
+                s.control_variate ? "the linearized loop on the same draws" : "off", r.p_mc_plain, r.interval_plain.lo,
+                r.interval_plain.hi, r.variance_reduction,
                 r.guarantee == montecarlo::Guarantee::run ? "guarantee run: p_run against p_min"
                                                           : "guarantee steps: p_MC against p_min",
                 verdict_text(r.decisive()), r.seconds, r.seconds > 0.0 ? episodes / r.seconds : 0.0, r.threads);

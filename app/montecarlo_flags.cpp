@@ -30,6 +30,9 @@ void MonteCarloFlags::add_to(CLI::App* sub, const std::string& fallback) {
                                      "What must meet p_min: steps (p_MC, 000 V-B) or run (p_run: whole episodes never "
                                      "outside d_max); default: the project's, else steps")
                          ->check(CLI::IsMember({"steps", "run"}));
+  no_cv_option = sub->add_flag("--no-control-variate", no_control_variate,
+                               "The plain estimate of p_MC: without the linearized loop beside each episode (the "
+                               "same expectation, a wider interval, more episodes to decide)");
 }
 
 montecarlo::Settings MonteCarloFlags::apply(const project::Project& p) const {
@@ -46,6 +49,7 @@ montecarlo::Settings MonteCarloFlags::apply(const project::Project& p) const {
   }
   if (max_episodes_option && max_episodes_option->count() && s.until_decided) s.episodes = max_episodes;
   if (guarantee_option && guarantee_option->count()) s.guarantee = montecarlo::guarantee_from_string(guarantee);
+  if (no_control_variate) s.control_variate = false;
   return s;
 }
 

@@ -16,6 +16,8 @@ struct MonteCarloFlags {
   CLI::Option* episodes_option = nullptr;
   CLI::Option* max_episodes_option = nullptr;
   CLI::Option* guarantee_option = nullptr;
+  bool no_control_variate = false;
+  CLI::Option* no_cv_option = nullptr;
 
   // `fallback`: what --episodes means when neither the flag nor the project gives it ("auto" or a count).
   void add_to(CLI::App* sub, const std::string& fallback);

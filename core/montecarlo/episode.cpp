@@ -23,10 +23,29 @@ constexpr int cancel_poll_steps = 64;  // ~10 us of work between polls, far insi
 
 bool finite3(const Eigen::Vector3d& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
 
+// One scalar EKF update of (mu, Sigma) with the row h, innovation y and noise variance r, in the Joseph form
+// (I - k h) Sigma (I - k h)' + k r k', which stays positive semi-definite in floating point;
+// (I - k h) Sigma = Sigma - k (Sigma h')' as Sigma is symmetric.
+inline void scalar_update(const Eigen::Vector3d& h, double y, double r, Eigen::Vector3d& mu, Eigen::Matrix3d& Sigma) {
+  const Eigen::Vector3d Sh = Sigma * h;
+  const double s = h.dot(Sh) + r;
+  const Eigen::Vector3d k = Sh / s;
+  mu += k * y;
+  const Eigen::Matrix3d P1 = Sigma - k * Sh.transpose();
+  const Eigen::Vector3d P1h = P1 * h;
+  Sigma = P1 - P1h * k.transpose() + (r * k) * k.transpose();
+}
+
+// A standard normal the real loop drew for one row of one landmark at the current step.
+struct Draw {
+  int landmark = 0, row = 0;
+  double xi = 0.0;
+};
+
 }  // namespace
 
 EpisodeModel make_episode_model(const estimation::Linearization& lin, std::span<const Eigen::Vector2d> landmarks,
-                                std::span<const double> dz) {
+                                std::span<const double> dz, bool control_variate) {
   EpisodeModel m;
   m.lin = &lin;
   m.landmarks = landmarks;
@@ -40,23 +59,32 @@ EpisodeModel make_episode_model(const estimation::Linearization& lin, std::span<
   }
   m.Q_chol = chol_factor<2>(lin.Q);
   m.Sigma0_chol = chol_factor<3>(lin.Sigma0);
-  const double reach = widest + m.margin;
+  // The landmarks near each x*_t from a grid: O(steps) where a scan of every landmark is O(steps x landmarks).
+  const estimation::PointGrid near_path(landmarks, std::max(widest + m.margin, 1e-3));
+  m.grid = estimation::PointGrid(landmarks, std::max(widest, 1e-3));
   m.near_begin.reserve(lin.x.size() + 1);
+  std::vector<int> near;
   for (const auto& xs : lin.x) {
     m.near_begin.push_back(static_cast<int>(m.near.size()));
-    for (size_t j = 0; j < landmarks.size(); ++j)
-      if ((landmarks[j] - xs.head<2>()).squaredNorm() <= reach * reach) m.near.push_back(static_cast<int>(j));
+    near_path.near(xs.head<2>(), near);
+    m.near.insert(m.near.end(), near.begin(), near.end());
   }
   m.near_begin.push_back(static_cast<int>(m.near.size()));
+  if (control_variate) m.linear = make_linear_loop(lin, landmarks, dz);
   return m;
 }
 
 EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::uint32_t> misses,
-                           const base::CancelToken* cancel, EpisodeProbe* probe) {
+                           const base::CancelToken* cancel, EpisodeProbe* probe, Rng* fresh) {
   const estimation::Linearization& lin = *model.lin;
   const model::RobotProfile& prof = lin.profile;
   const double dt = prof.dt;
   const int T = lin.T();
+  const bool cv = fresh && !model.linear.row_begin.empty();
+  const bool planar_rows = lin.sensor == model::SensorType::range || lin.sensor == model::SensorType::bearing ||
+                           lin.sensor == model::SensorType::range_bearing;
+  const bool has_range = lin.sensor != model::SensorType::bearing, has_bearing = lin.sensor != model::SensorType::range;
+  const double var_r = prof.sigma_r * prof.sigma_r, var_b = prof.sigma_b * prof.sigma_b;
   EpisodeOutcome out;
 
   // t = 0: x_0 ~ N(x*_0, Sigma_0), the filter starts at mu_0 = x*_0 with Sigma_0 (so M_0 = 0, docs/model.md).
@@ -64,9 +92,19 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
   Eigen::Vector3d x = lin.x[0] + model.Sigma0_chol * n3;
   Eigen::Vector3d mu = lin.x[0];
   Eigen::Matrix3d Sigma = lin.Sigma0;
+  // The linearized loop on the same draws: e_0 = x_0 - x*_0, f_0 = 0 (docs/model.md, Control variate).
+  Eigen::Vector3d e_lin = model.Sigma0_chol * n3, f_lin = Eigen::Vector3d::Zero();
+  auto count_linear = [&](int t) {
+    if (e_lin.head<2>().squaredNorm() <= lin.d_max[t] * lin.d_max[t]) ++out.inside_linear;
+  };
+  if (cv) count_linear(0);
+  thread_local std::vector<Draw> draws;
+  thread_local std::vector<int> off_path;
+  bool alive = true;  // the real loop has not diverged
 
   auto diverge = [&](int t) {
     out.diverged_at = t;
+    alive = false;
     for (int s = t; s <= T; ++s) ++misses[s];
   };
   int seen = 0;  // landmarks truly in view at the current step
@@ -102,92 +140,139 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
 
   for (int t = 1; t <= T; ++t) {
     if (t % cancel_poll_steps == 0) base::check(cancel);
-    const Eigen::Vector3d& xs_prev = lin.x[t - 1];
-
-    // LQR on the EKF mean: u_t = u*_t + L_t (mu_{t-1} - x*_{t-1}), heading difference wrapped (docs/model.md, LQR).
-    Eigen::Vector3d e = mu - xs_prev;
-    e[2] = model::wrap_angle(e[2]);
-    const model::Control u = lin.u[t] + lin.L[t] * e;
-
-    // The true state through the non-linear model with sampled noise m ~ N(0, Q) (docs/model.md, reference robot).
+    draws.clear();
     const Eigen::Vector2d mnoise = model.Q_chol * Eigen::Vector2d(rng.normal(), rng.normal());
-    {
-      const double v = u[0] + mnoise[0], c = std::cos(x[2]), s = std::sin(x[2]);
-      x = Eigen::Vector3d(x[0] + dt * v * c, x[1] + dt * v * s, x[2] + dt * (u[1] + mnoise[1]));
-    }
 
-    // EKF prediction, linearized at its own estimate mu_{t-1} with the applied control: f, A = df/dx and
-    // B = V = df/dm of model/motion.hpp written out with one cos/sin (the compiler cannot share libm calls).
-    {
-      const double c = std::cos(mu[2]), s = std::sin(mu[2]);
-      // A = I + a e_3' with a = (-dt v s, dt v c, 0): A Sigma A' by two rank-one row/column updates.
-      const double a0 = -dt * u[0] * s, a1 = dt * u[0] * c;
-      Eigen::Matrix3d AS = Sigma;
-      AS.row(0) += a0 * Sigma.row(2);
-      AS.row(1) += a1 * Sigma.row(2);
-      Sigma = AS;
-      Sigma.col(0) += a0 * AS.col(2);
-      Sigma.col(1) += a1 * AS.col(2);
-      // + B Q B' with B = [dt c, 0; dt s, 0; 0, dt].
-      const Eigen::Vector3d b0(dt * c, dt * s, 0.0), b1(0.0, 0.0, dt);
-      Sigma.noalias() += (lin.Q(0, 0) * b0) * b0.transpose() + (lin.Q(1, 1) * b1) * b1.transpose();
-      Sigma.noalias() += (lin.Q(0, 1) * b0) * b1.transpose() + (lin.Q(1, 0) * b1) * b0.transpose();
-      mu = Eigen::Vector3d(mu[0] + dt * u[0] * c, mu[1] + dt * u[0] * s, mu[2] + dt * u[1]);
-    }
+    if (alive) {
+      const Eigen::Vector3d& xs_prev = lin.x[t - 1];
+      // LQR on the EKF mean: u_t = u*_t + L_t (mu_{t-1} - x*_{t-1}), heading difference wrapped (docs/model.md, LQR).
+      Eigen::Vector3d e = mu - xs_prev;
+      e[2] = model::wrap_angle(e[2]);
+      const model::Control u = lin.u[t] + lin.L[t] * e;
 
-    // The landmarks truly in view of the true position. Stacked EKF update, linearized once at the
-    // prediction mu_bar and applied row by row (R diagonal): each row's innovation is taken against the
-    // linearized prediction h(mu_bar) + H (mu - mu_bar), which equals the stacked update exactly.
-    const Eigen::Vector3d mu_bar = mu;
-    auto observe = [&](int j) {
-      const Eigen::Vector2d& l = model.landmarks[j];
-      const model::Annulus& view = model.views[j];
-      // True visibility: the landmark's horizontal distance from the true position (docs/model.md, Monte Carlo).
-      const double dx = l[0] - x[0], dy = l[1] - x[1], d2 = dx * dx + dy * dy;
-      if (!(view.r_max > 0.0) || d2 > view.r_max * view.r_max || d2 < view.r_min * view.r_min) return;
-      if (model.singular[j] && (d2 == 0.0 || (l - mu_bar.head<2>()).squaredNorm() == 0.0)) return;
-      ++seen;
-      const double nees_before = probe ? nees() : 0.0;
-      const auto truth = model::measure(lin.sensor, prof, x, l, model.dz[j]);
-      const auto pred = model::measure(lin.sensor, prof, mu_bar, l, model.dz[j]);
-      for (int row = 0; row < truth.rows; ++row) {
-        const bool angle = model::row_is_angle(lin.sensor, row);
-        double z = truth.z[row] + std::sqrt(truth.r[row]) * rng.normal();
-        if (angle) z = model::wrap_angle(z);
-        const Eigen::RowVector3d h = pred.H.row(row);
-        double y = z - pred.z[row];
-        if (angle) y = model::wrap_angle(y);
-        y -= h * (mu - mu_bar);
-        if (angle) y = model::wrap_angle(y);
-        const Eigen::Vector3d Sh = Sigma * h.transpose();
-        const double s = h.dot(Sh) + pred.r[row];
-        const Eigen::Vector3d k = Sh / s;
-        mu += k * y;
-        // Joseph form (I - k h) Sigma (I - k h)' + k r k', which stays positive semi-definite in floating
-        // point; (I - k h) Sigma = Sigma - k (Sigma h')' as Sigma is symmetric.
-        const Eigen::Matrix3d P1 = Sigma - k * Sh.transpose();
-        const Eigen::Vector3d P1h = P1 * h.transpose();
-        Sigma = P1 - P1h * k.transpose() + (pred.r[row] * k) * k.transpose();
+      // The true state through the non-linear model with sampled noise m ~ N(0, Q) (docs/model.md, reference robot).
+      {
+        const double v = u[0] + mnoise[0], c = std::cos(x[2]), s = std::sin(x[2]);
+        x = Eigen::Vector3d(x[0] + dt * v * c, x[1] + dt * v * s, x[2] + dt * (u[1] + mnoise[1]));
       }
-      if (probe)
-        probe->updates.push_back({static_cast<float>(std::sqrt(d2)),
-                                  nees_before <= nees_q999_3dof && !(nees() <= nees_q999_3dof)});
-    };
-    const double dev2 = (x.head<2>() - lin.x[t].head<2>()).squaredNorm();
-    const bool near_path = dev2 <= model.margin * model.margin;
-    seen = 0;
-    if (near_path) {
-      for (int i = model.near_begin[t]; i < model.near_begin[t + 1]; ++i) observe(model.near[i]);
-    } else {
-      for (int j = 0; j < static_cast<int>(model.landmarks.size()); ++j) observe(j);
-    }
-    Sigma = 0.5 * (Sigma + Sigma.transpose()).eval();
 
-    if (!finite3(x) || !finite3(mu) || !Sigma.allFinite() || !(dev2 <= divergence_deviation * divergence_deviation)) {
-      diverge(t);
-      return out;
+      // EKF prediction, linearized at its own estimate mu_{t-1} with the applied control: f, A = df/dx and
+      // B = V = df/dm of model/motion.hpp written out with one cos/sin (the compiler cannot share libm calls).
+      {
+        const double c = std::cos(mu[2]), s = std::sin(mu[2]);
+        // A = I + a e_3' with a = (-dt v s, dt v c, 0): A Sigma A' by two rank-one row/column updates.
+        const double a0 = -dt * u[0] * s, a1 = dt * u[0] * c;
+        Eigen::Matrix3d AS = Sigma;
+        AS.row(0) += a0 * Sigma.row(2);
+        AS.row(1) += a1 * Sigma.row(2);
+        Sigma = AS;
+        Sigma.col(0) += a0 * AS.col(2);
+        Sigma.col(1) += a1 * AS.col(2);
+        // + B Q B' with B = [dt c, 0; dt s, 0; 0, dt].
+        const Eigen::Vector3d b0(dt * c, dt * s, 0.0), b1(0.0, 0.0, dt);
+        Sigma.noalias() += (lin.Q(0, 0) * b0) * b0.transpose() + (lin.Q(1, 1) * b1) * b1.transpose();
+        Sigma.noalias() += (lin.Q(0, 1) * b0) * b1.transpose() + (lin.Q(1, 0) * b1) * b0.transpose();
+        mu = Eigen::Vector3d(mu[0] + dt * u[0] * c, mu[1] + dt * u[0] * s, mu[2] + dt * u[1]);
+      }
+
+      // The landmarks truly in view of the true position. Stacked EKF update, linearized once at the
+      // prediction mu_bar and applied row by row (R diagonal): each row's innovation is taken against the
+      // linearized prediction h(mu_bar) + H (mu - mu_bar), which equals the stacked update exactly.
+      const Eigen::Vector3d mu_bar = mu;
+      auto observe = [&](int j) {
+        const Eigen::Vector2d& l = model.landmarks[j];
+        const model::Annulus& view = model.views[j];
+        // True visibility: the landmark's horizontal distance from the true position (docs/model.md, Monte Carlo).
+        const double dx = l[0] - x[0], dy = l[1] - x[1], d2 = dx * dx + dy * dy;
+        if (!(view.r_max > 0.0) || d2 > view.r_max * view.r_max || d2 < view.r_min * view.r_min) return;
+        const double px = l[0] - mu_bar[0], py = l[1] - mu_bar[1], q = px * px + py * py;
+        if (model.singular[j] && (d2 == 0.0 || q == 0.0)) return;
+        ++seen;
+        const double nees_before = probe ? nees() : 0.0;
+        if (planar_rows) {
+          // Range and bearing written out: z - h(mu_bar) needs one atan2, the angle from the predicted to
+          // the true direction of the landmark, where two bearings would need two.
+          const double dz2 = model.dz[j] * model.dz[j];
+          int row = 0;
+          if (has_range) {
+            const double xi = rng.normal();
+            draws.push_back({j, row++, xi});
+            const double r_true = std::sqrt(d2 + dz2), r_pred = std::sqrt(q + dz2);
+            const Eigen::Vector3d h(-px / r_pred, -py / r_pred, 0.0);
+            scalar_update(h, r_true + std::sqrt(var_r) * xi - r_pred - h.dot(mu - mu_bar), var_r, mu, Sigma);
+          }
+          if (has_bearing) {
+            const double xi = rng.normal();
+            draws.push_back({j, row, xi});
+            const Eigen::Vector3d h(py / q, -px / q, -1.0);
+            const double turn = std::atan2(px * dy - py * dx, px * dx + py * dy);  // from (px, py) to (dx, dy)
+            double y = model::wrap_angle(turn - (x[2] - mu_bar[2]) + std::sqrt(var_b) * xi);
+            y = model::wrap_angle(y - h.dot(mu - mu_bar));
+            scalar_update(h, y, var_b, mu, Sigma);
+          }
+        } else {
+          const auto truth = model::measure(lin.sensor, prof, x, l, model.dz[j]);
+          const auto pred = model::measure(lin.sensor, prof, mu_bar, l, model.dz[j]);
+          for (int row = 0; row < truth.rows; ++row) {
+            const bool angle = model::row_is_angle(lin.sensor, row);
+            const double xi = rng.normal();
+            draws.push_back({j, row, xi});
+            double z = truth.z[row] + std::sqrt(truth.r[row]) * xi;
+            if (angle) z = model::wrap_angle(z);
+            const Eigen::Vector3d h = pred.H.row(row).transpose();
+            double y = z - pred.z[row];
+            if (angle) y = model::wrap_angle(y);
+            y -= h.dot(mu - mu_bar);
+            if (angle) y = model::wrap_angle(y);
+            scalar_update(h, y, pred.r[row], mu, Sigma);
+          }
+        }
+        if (probe)
+          probe->updates.push_back({static_cast<float>(std::sqrt(d2)),
+                                    nees_before <= nees_q999_3dof && !(nees() <= nees_q999_3dof)});
+      };
+      const double dev2 = (x.head<2>() - lin.x[t].head<2>()).squaredNorm();
+      seen = 0;
+      if (dev2 <= model.margin * model.margin) {
+        for (int i = model.near_begin[t]; i < model.near_begin[t + 1]; ++i) observe(model.near[i]);
+      } else {
+        model.grid.near(x.head<2>(), off_path);  // off its path: the landmarks near where it truly is
+        for (int j : off_path) observe(j);
+      }
+      Sigma = 0.5 * (Sigma + Sigma.transpose()).eval();
+
+      if (!finite3(x) || !finite3(mu) || !Sigma.allFinite() || !(dev2 <= divergence_deviation * divergence_deviation))
+        diverge(t);
+      else
+        count(t);
     }
-    count(t);
+
+    if (cv) {
+      // e_t = A e + B L f + V m, f_t- = (A + B L) f, f_t = f_t- + K (H e + n - H f_t-) with the a-priori
+      // gains; n's entries are the real loop's draws where it measured the same (landmark, row).
+      const Eigen::Matrix3d& A = lin.A[t];
+      const estimation::Matrix32& B = lin.B[t];
+      const Eigen::Vector2d Lf = lin.L[t] * f_lin;
+      e_lin = A * e_lin + B * (Lf + mnoise);
+      const Eigen::Vector3d f_pred = A * f_lin + B * Lf;
+      const Eigen::Vector3d gap = e_lin - f_pred;
+      f_lin = f_pred;
+      const auto& rows = model.linear.rows;
+      for (int i = model.linear.row_begin[t]; i < model.linear.row_begin[t + 1]; ++i) {
+        const LinearLoop::Row& r = rows[i];
+        double xi = 0.0;
+        bool shared = false;
+        for (const Draw& d : draws)
+          if (d.landmark == r.landmark && d.row == r.row) {
+            xi = d.xi, shared = true;
+            break;
+          }
+        if (!shared) xi = fresh->normal();
+        f_lin += r.k * (r.h.dot(gap) + r.sqrt_r * xi);
+      }
+      count_linear(t);
+    }
+    if (!alive && !cv) break;
   }
   return out;
 }

@@ -9,6 +9,8 @@
 
 #include "core/base/cancel.hpp"
 #include "core/estimation/linearization.hpp"
+#include "core/estimation/point_grid.hpp"
+#include "core/montecarlo/linear_loop.hpp"
 #include "core/montecarlo/rng.hpp"
 
 namespace waymark::montecarlo {
@@ -26,11 +28,14 @@ struct EpisodeModel {
   double margin = 1.0;                                    // m
   std::vector<int> near_begin;                            // CSR over t = 0..T
   std::vector<int> near;
+  estimation::PointGrid grid;  // all landmarks, radius the widest view: for a robot off its path
+  LinearLoop linear;           // the control variate's loop; empty: none is run
 };
 
-// `dz`: each landmark's height above the sensor; empty: all at lin.dz.
+// `dz`: each landmark's height above the sensor; empty: all at lin.dz. `control_variate`: also prepare
+// the linearized loop that runs beside every episode (docs/model.md, Control variate).
 EpisodeModel make_episode_model(const estimation::Linearization& lin, std::span<const Eigen::Vector2d> landmarks,
-                                std::span<const double> dz = {});
+                                std::span<const double> dz = {}, bool control_variate = false);
 
 // A deviation beyond this (m), or any non-finite number, ends the episode as diverged.
 inline constexpr double divergence_deviation = 1e6;
@@ -38,6 +43,7 @@ inline constexpr double divergence_deviation = 1e6;
 struct EpisodeOutcome {
   int inside = 0;        // steps t in 0..T with ||x_t^pos - x*_t^pos|| <= d_max(x*_t)
   int diverged_at = -1;  // the step where the loop diverged, -1 if it did not
+  int inside_linear = 0;  // the same count of the linearized loop on the same draws (0 when none ran)
 };
 
 // chi-square with 3 degrees of freedom, its 99.9% quantile: a NEES above it is an inconsistent filter.
@@ -61,8 +67,10 @@ struct EpisodeProbe {
 };
 
 // Runs one episode; adds 1 to misses[t] for every step outside d_max (a diverged episode misses every
-// step from its divergence on). Polls `cancel` every few dozen steps and throws base::Cancelled.
+// step from its divergence on). Polls `cancel` every few dozen steps and throws base::Cancelled. With
+// `fresh` and a model with its linear loop, the linearized loop runs beside it on the same draws, and
+// `fresh` gives the draws the real loop did not make (landmarks the plan counts but the robot missed).
 EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::uint32_t> misses,
-                           const base::CancelToken* cancel, EpisodeProbe* probe = nullptr);
+                           const base::CancelToken* cancel, EpisodeProbe* probe = nullptr, Rng* fresh = nullptr);
 
 }  // namespace waymark::montecarlo

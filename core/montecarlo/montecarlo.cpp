@@ -17,12 +17,15 @@
 namespace waymark::montecarlo {
 namespace {
 
+constexpr std::uint64_t fresh_stream = 1ull << 63;
+
 // Integer tallies only: their sums do not depend on the order the episodes finish in, which makes every
 // number of the result bit-identical for any thread count and batch size.
 struct Tally {
   std::vector<std::uint32_t> misses;
   std::int64_t inside = 0;
   std::int64_t inside_sq = 0;  // sum over episodes of inside_k^2, for the interval over episodes
+  std::int64_t linear = 0, linear_sq = 0, cross = 0;  // the linearized loop's counts (control variate)
   std::int64_t clean = 0;      // episodes inside at every step
   std::int64_t diverged = 0;
   std::int64_t first_diverged = -1;
@@ -32,6 +35,9 @@ void merge(Tally& into, const Tally& from) {
   for (size_t t = 0; t < into.misses.size(); ++t) into.misses[t] += from.misses[t];
   into.inside += from.inside;
   into.inside_sq += from.inside_sq;
+  into.linear += from.linear;
+  into.linear_sq += from.linear_sq;
+  into.cross += from.cross;
   into.clean += from.clean;
   into.diverged += from.diverged;
   if (from.first_diverged >= 0 && (into.first_diverged < 0 || from.first_diverged < into.first_diverged))
@@ -47,24 +53,28 @@ std::vector<Tally> empty_tallies(const Task& task) {
 // The trajectories' estimates are independent (their episodes are seeded apart), so the variance of the
 // pooled p_MC = sum w_i p_i, w_i = pairs_i / pairs, is sum w_i^2 se_i^2; with no spread anywhere, the
 // Wilson interval of that many episodes all inside (or all outside).
-Interval overall_interval(const Result& r, double z) {
+// `plain`: from the plain estimates and their standard errors instead.
+Interval overall_interval(const Result& r, double z, bool plain = false) {
   if (r.pairs <= 0) return {0.0, 1.0};
   double var = 0.0;
   for (const auto& t : r.trajectories) {
     const double w = static_cast<double>(t.pairs) / static_cast<double>(r.pairs);
-    var += w * w * t.episode_se * t.episode_se;
+    const double se = plain ? control_variate(t.sums()).plain_se : t.episode_se;
+    var += w * w * se * se;
   }
+  const double p = plain ? r.p_mc_plain : r.p_mc;
   if (var <= 0.0) {
     const std::int64_t runs = r.episodes_done * static_cast<std::int64_t>(r.trajectories.size());
     if (r.inside == r.pairs) return wilson_interval(runs, runs, z);
     if (r.inside == 0) return wilson_interval(0, runs, z);
-    return {r.p_mc, r.p_mc};
+    return {p, p};
   }
   const double half = z * std::sqrt(var);
-  return {std::max(0.0, r.p_mc - half), std::min(1.0, r.p_mc + half)};
+  return {std::max(0.0, p - half), std::min(1.0, p + half)};
 }
 
-Result summarise(const Task& task, const std::vector<Tally>& tallies, std::int64_t done, std::int64_t total) {
+Result summarise(const Task& task, const std::vector<Tally>& tallies, const std::vector<double>& gamma,
+                 std::int64_t done, std::int64_t total) {
   Result r;
   r.episodes_done = done;
   r.episodes_total = total;
@@ -78,16 +88,20 @@ Result summarise(const Task& task, const std::vector<Tally>& tallies, std::int64
     tr.episodes = done;
     tr.pairs = done * (lin.T() + 1);
     tr.inside = ta.inside;
-    tr.p_mc = tr.pairs > 0 ? static_cast<double>(ta.inside) / static_cast<double>(tr.pairs) : 0.0;
     tr.inside_sq = ta.inside_sq;
+    tr.control_variate = !gamma.empty();
+    tr.inside_linear = ta.linear;
+    tr.inside_linear_sq = ta.linear_sq;
+    tr.inside_cross = ta.cross;
+    tr.gamma = gamma.empty() ? 1.0 : gamma[i];
+    const ControlVariateEstimate cv = control_variate(tr.sums());
+    tr.p_mc = cv.p;
+    tr.p_mc_plain = cv.plain;
+    tr.episode_se = cv.se;
+    tr.beta = cv.beta;
+    tr.variance_reduction = cv.variance_reduction;
     tr.interval = tr.interval_at(z95);
-    if (done > 1) {
-      // Per-episode fractions f_k = inside_k / (T + 1): sample variance / episodes.
-      const double n = static_cast<double>(done), steps = lin.T() + 1.0;
-      const double mean = static_cast<double>(ta.inside) / n;
-      const double var = std::max(0.0, (static_cast<double>(ta.inside_sq) - n * mean * mean) / (n - 1.0));
-      tr.episode_se = std::sqrt(var / n) / steps;
-    }
+    tr.interval_plain = episode_interval(done, lin.T() + 1, ta.inside, ta.inside_sq, z95);
     tr.clean = ta.clean;
     tr.p_run = done > 0 ? static_cast<double>(ta.clean) / static_cast<double>(done) : 0.0;
     tr.p_run_interval = wilson_interval(ta.clean, done);
@@ -103,8 +117,18 @@ Result summarise(const Task& task, const std::vector<Tally>& tallies, std::int64
     r.clean += tr.clean;
     r.trajectories.push_back(std::move(tr));
   }
-  r.p_mc = r.pairs > 0 ? static_cast<double>(r.inside) / static_cast<double>(r.pairs) : 0.0;
+  r.p_mc_plain = r.pairs > 0 ? static_cast<double>(r.inside) / static_cast<double>(r.pairs) : 0.0;
+  double var = 0.0, var_plain = 0.0;
+  for (const auto& t : r.trajectories) {
+    const double w = r.pairs > 0 ? static_cast<double>(t.pairs) / static_cast<double>(r.pairs) : 0.0;
+    r.p_mc += w * t.p_mc;
+    const double se_plain = control_variate(t.sums()).plain_se;
+    var += w * w * t.episode_se * t.episode_se;
+    var_plain += w * w * se_plain * se_plain;
+  }
+  r.variance_reduction = var > 0.0 ? var_plain / var : 1.0;
   r.interval = overall_interval(r, z95);
+  r.interval_plain = overall_interval(r, z95, true);
   const std::int64_t runs = done * static_cast<std::int64_t>(r.trajectories.size());
   r.p_run = runs > 0 ? static_cast<double>(r.clean) / static_cast<double>(runs) : 0.0;
   r.p_run_interval = wilson_interval(r.clean, runs);
@@ -114,6 +138,20 @@ Result summarise(const Task& task, const std::vector<Tally>& tallies, std::int64
 }
 
 }  // namespace
+
+EpisodeSums TrajectoryResult::sums() const {
+  EpisodeSums s;
+  s.n = episodes;
+  s.steps = T + 1;
+  s.inside = inside;
+  s.inside_sq = inside_sq;
+  s.linear = inside_linear;
+  s.linear_sq = inside_linear_sq;
+  s.cross = inside_cross;
+  s.gamma = gamma;
+  s.has_linear = control_variate;
+  return s;
+}
 
 std::vector<double> TrajectoryResult::miss_share() const {
   std::vector<double> s(misses.size(), 0.0);
@@ -157,12 +195,16 @@ Result run(std::shared_ptr<const Task> task_ptr, const Settings& settings, const
   const std::int64_t n_traj = static_cast<std::int64_t>(task.trajectories.size());
 
   std::vector<EpisodeModel> models;
-  for (const auto& lin : task.trajectories) models.push_back(make_episode_model(lin, task.landmarks, task.dz));
+  std::vector<double> gamma;
+  for (const auto& lin : task.trajectories) {
+    models.push_back(make_episode_model(lin, task.landmarks, task.dz, settings.control_variate));
+    if (settings.control_variate) gamma.push_back(models.back().linear.gamma);
+  }
   std::vector<Tally> totals = empty_tallies(task);
   tbb::task_arena arena(threads);
 
   auto finish = [&](std::int64_t done) {
-    Result r = summarise(task, totals, done, total);
+    Result r = summarise(task, totals, gamma, done, total);
     r.guarantee = settings.guarantee;
     r.threads = threads;
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -181,10 +223,18 @@ Result run(std::shared_ptr<const Task> task_ptr, const Settings& settings, const
                             for (std::int64_t i = range.begin(); i != range.end(); ++i) {
                               const std::int64_t traj = i % n_traj, k = k0 + i / n_traj;
                               Rng rng(settings.seed, static_cast<std::uint64_t>(traj), static_cast<std::uint64_t>(k));
+                              // The linear loop's own draws come from a stream of their own, so the real
+                              // loop's draws are the same with and without the control variate.
+                              Rng fresh(settings.seed, static_cast<std::uint64_t>(traj) | fresh_stream,
+                                        static_cast<std::uint64_t>(k));
                               Tally& ta = mine[traj];
-                              const EpisodeOutcome o = run_episode(models[traj], rng, ta.misses, cancel);
+                              const EpisodeOutcome o =
+                                  run_episode(models[traj], rng, ta.misses, cancel, nullptr, &fresh);
                               ta.inside += o.inside;
                               ta.inside_sq += static_cast<std::int64_t>(o.inside) * o.inside;
+                              ta.linear += o.inside_linear;
+                              ta.linear_sq += static_cast<std::int64_t>(o.inside_linear) * o.inside_linear;
+                              ta.cross += static_cast<std::int64_t>(o.inside) * o.inside_linear;
                               if (o.inside == static_cast<std::int64_t>(ta.misses.size())) ++ta.clean;
                               if (o.diverged_at >= 0) {
                                 ++ta.diverged;

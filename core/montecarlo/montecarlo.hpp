@@ -40,9 +40,18 @@ struct TrajectoryResult {
   std::int64_t pairs = 0;      // episodes * (T + 1)
   std::int64_t inside = 0;     // (episode, t) pairs within d_max(x*_t)
   std::int64_t inside_sq = 0;  // sum over episodes of their inside count squared
-  double p_mc = 0.0;           // inside / pairs (0 before any episode)
-  Interval interval;           // 95%, over episodes: mean(f) +- 1.96 s(f) / sqrt(n) (docs/model.md, Confidence)
-  double episode_se = 0.0;     // s(f) / sqrt(n), the standard error of p_MC
+  // The linearized loop beside each episode (docs/model.md, Control variate): its inside counts, their
+  // squares, their products with the real loop's, and its known mean share gamma.
+  bool control_variate = false;
+  std::int64_t inside_linear = 0, inside_linear_sq = 0, inside_cross = 0;
+  double gamma = 1.0;
+  double p_mc = 0.0;           // mean(f) - beta (mean(g) - gamma); without the control variate inside / pairs
+  Interval interval;           // 95%, over episodes: p_MC +- 1.96 s(r) / sqrt(n) (docs/model.md, Confidence)
+  double episode_se = 0.0;     // s(r) / sqrt(n), the standard error of p_MC
+  double p_mc_plain = 0.0;     // inside / pairs, the plain estimate
+  Interval interval_plain;     // mean(f) +- 1.96 s(f) / sqrt(n)
+  double beta = 0.0;
+  double variance_reduction = 1.0;  // var(f) / var(r)
   std::int64_t clean = 0;      // episodes inside d_max at every step
   double p_run = 0.0;          // clean / episodes
   Interval p_run_interval;     // 95% Wilson over episodes
@@ -50,7 +59,8 @@ struct TrajectoryResult {
   Verdict run_verdict = Verdict::undecided;  // of `p_run_interval` against p_min (the run guarantee)
 
   // The interval over episodes at another level (z99: when an automatic run may stop).
-  Interval interval_at(double z) const { return episode_interval(episodes, T + 1, inside, inside_sq, z); }
+  Interval interval_at(double z) const { return control_variate_interval(sums(), z); }
+  EpisodeSums sums() const;
   Interval p_run_interval_at(double z) const { return wilson_interval(clean, episodes, z); }
   std::vector<std::uint32_t> misses;  // per step t = 0..T: episodes outside d_max(x*_t)
   std::int64_t diverged = 0;          // episodes whose loop diverged (counted as misses from there on)
@@ -67,8 +77,11 @@ struct Result {
   std::int64_t episodes_total = 0;  // per trajectory
   std::int64_t pairs = 0;
   std::int64_t inside = 0;
-  double p_mc = 0.0;        // over all trajectories: inside / pairs
+  double p_mc = 0.0;        // over all trajectories: their p_MC weighted by their steps
   Interval interval;        // 95%, from the trajectories' intervals over episodes, weighted by their steps
+  double p_mc_plain = 0.0;  // inside / pairs
+  Interval interval_plain;  // the same from the plain estimates
+  double variance_reduction = 1.0;  // of the pooled estimate: its plain variance over its control-variate one
   std::int64_t clean = 0;   // (trajectory, episode) runs inside d_max at every step
   double p_run = 0.0;       // clean over all runs
   Interval p_run_interval;  // 95% Wilson over all runs

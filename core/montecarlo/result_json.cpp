@@ -19,8 +19,14 @@ json result_json(const Result& r, const Settings& s, bool per_step) {
   j["settings"] = to_json(s);
   j["p_min"] = r.p_min;
   j["episodes"] = r.episodes_done;
+  // p_mc and interval: the control-variate estimate when it ran (docs/model.md, Control variate); the plain
+  // share of (episode, t) pairs and its interval beside them.
   j["p_mc"] = r.p_mc;
   j["interval"] = {r.interval.lo, r.interval.hi};
+  j["control_variate"] = s.control_variate;
+  j["variance_reduction"] = r.variance_reduction;
+  j["p_mc_plain"] = r.p_mc_plain;
+  j["interval_plain"] = {r.interval_plain.lo, r.interval_plain.hi};
   j["p_run"] = r.p_run;
   j["p_run_interval"] = {r.p_run_interval.lo, r.p_run_interval.hi};
   j["verdict"] = std::string(to_string(r.verdict));
@@ -43,6 +49,12 @@ json result_json(const Result& r, const Settings& s, bool per_step) {
                {"p_mc", t.p_mc},
                {"interval", {t.interval.lo, t.interval.hi}},
                {"episode_se", t.episode_se},
+               {"variance_reduction", t.variance_reduction},
+               {"p_mc_plain", t.p_mc_plain},
+               {"interval_plain", {t.interval_plain.lo, t.interval_plain.hi}},
+               {"gamma", t.gamma},
+               {"p_linear", t.pairs > 0 ? static_cast<double>(t.inside_linear) / static_cast<double>(t.pairs) : 0.0},
+               {"beta", t.beta},
                {"p_run", t.p_run},
                {"p_run_interval", {t.p_run_interval.lo, t.p_run_interval.hi}},
                {"verdict", std::string(to_string(t.verdict))},

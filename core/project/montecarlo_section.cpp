@@ -65,6 +65,11 @@ Section read_section(const nlohmann::json& section, const std::string& source, s
     if (g != "steps" && g != "run") v.fail("expected \"steps\" (p_MC) or \"run\" (p_run), got \"" + g + "\"");
     s.guarantee = guarantee_from_string(g);
   }
+  if (r.has("control_variate")) {
+    auto v = r.at("control_variate");
+    if (!v.value().is_boolean()) v.fail("expected true or false");
+    s.control_variate = v.value().get<bool>();
+  }
   out.extra = r.unread();
   return out;
 }
@@ -73,6 +78,7 @@ nlohmann::json to_json(const Settings& s) {
   nlohmann::json j = {{"episodes", s.episodes}, {"seed", s.seed}, {"threads", s.threads}, {"batch", s.batch}};
   if (s.until_decided) j["episodes"] = "auto", j["max_episodes"] = s.episodes;
   if (s.guarantee == Guarantee::run) j["guarantee"] = "run";
+  if (!s.control_variate) j["control_variate"] = false;
   return j;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // The settings of a Monte Carlo run and the project's "montecarlo" section, which that feature owns:
 //   "montecarlo": { "episodes": 1000 | "auto", "max_episodes": 100000, "seed": 1, "threads": 0, "batch": 0,
-//                   "guarantee": "steps" | "run" }
+//                   "guarantee": "steps" | "run", "control_variate": true }
 // The type lives in the project layer because the project file holds it, parsed once at load; the
 // Monte Carlo code (core/montecarlo) reads it from there.
 #include <cstdint>
@@ -33,6 +33,8 @@ struct Settings {
   // (docs/model.md, Confidence). Batches are fixed, so the stop does not depend on the thread count.
   bool until_decided = false;
   Guarantee guarantee = Guarantee::steps;  // the verdict that decides (and stops an automatic run)
+  // p_MC by the control variate (docs/model.md, Control variate): the same expectation, a narrower interval.
+  bool control_variate = true;
 };
 
 // Throws waymark::Error naming the bad setting.
