@@ -21,19 +21,45 @@ Eigen::Matrix<double, N, N> chol_factor(const Eigen::Matrix<double, N, N>& S) {
 
 constexpr int cancel_poll_steps = 64;  // ~10 us of work between polls, far inside the 50 ms bound
 
+// cos and sin of b from those of a, for |b - a| <= 0.25: the angle-sum formulas with cos and sin of the
+// difference by their Taylor series to the 12th and 13th power (the next terms are below 1e-17), one libm
+// call fewer where the estimate's heading is close to the true one.
+inline void sincos_near(double b, double a, double ca, double sa, double& cb, double& sb) {
+  const double d = b - a;
+  if (!(std::abs(d) <= 0.25)) {
+    cb = std::cos(b), sb = std::sin(b);
+    return;
+  }
+  const double d2 = d * d;
+  const double cd =
+      1.0 + d2 * (-1.0 / 2 + d2 * (1.0 / 24 + d2 * (-1.0 / 720 + d2 * (1.0 / 40320 + d2 * (-1.0 / 3628800 + d2 / 479001600.0)))));
+  const double sd =
+      d * (1.0 + d2 * (-1.0 / 6 + d2 * (1.0 / 120 + d2 * (-1.0 / 5040 + d2 * (1.0 / 362880 + d2 * (-1.0 / 39916800 + d2 / 6227020800.0))))));
+  cb = ca * cd - sa * sd;
+  sb = sa * cd + ca * sd;
+}
+
+// atan2(y, x), by the series of atan(y / x) where the angle is below 0.1 rad (the usual case: the predicted
+// and the true direction of a landmark differ little), the next term below 1e-20; else libm.
+inline double small_atan2(double y, double x) {
+  if (!(x > 0.0 && std::abs(y) <= 0.1 * x)) return std::atan2(y, x);
+  const double z = y / x, z2 = z * z;
+  double s = 1.0 / 17;
+  for (double k : {15.0, 13.0, 11.0, 9.0, 7.0, 5.0, 3.0}) s = 1.0 / k - z2 * s;
+  return z * (1.0 - z2 * s);
+}
+
 bool finite3(const Eigen::Vector3d& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
 
-// One scalar EKF update of (mu, Sigma) with the row h, innovation y and noise variance r, in the Joseph form
-// (I - k h) Sigma (I - k h)' + k r k', which stays positive semi-definite in floating point;
-// (I - k h) Sigma = Sigma - k (Sigma h')' as Sigma is symmetric.
+// One scalar EKF update of (mu, Sigma) with the row h, innovation y and noise variance r > 0:
+// Sigma - (Sigma h')(Sigma h')' / s, a symmetric rank-one downdate (the Joseph form with the optimal gain
+// equals it; the step symmetrises Sigma once all its rows are in).
 inline void scalar_update(const Eigen::Vector3d& h, double y, double r, Eigen::Vector3d& mu, Eigen::Matrix3d& Sigma) {
   const Eigen::Vector3d Sh = Sigma * h;
   const double s = h.dot(Sh) + r;
   const Eigen::Vector3d k = Sh / s;
   mu += k * y;
-  const Eigen::Matrix3d P1 = Sigma - k * Sh.transpose();
-  const Eigen::Vector3d P1h = P1 * h;
-  Sigma = P1 - P1h * k.transpose() + (r * k) * k.transpose();
+  Sigma.noalias() -= k * Sh.transpose();
 }
 
 // A standard normal the real loop drew for one row of one landmark at the current step.
@@ -151,15 +177,18 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
       const model::Control u = lin.u[t] + lin.L[t] * e;
 
       // The true state through the non-linear model with sampled noise m ~ N(0, Q) (docs/model.md, reference robot).
+      const double c_mu = std::cos(mu[2]), s_mu = std::sin(mu[2]);
       {
-        const double v = u[0] + mnoise[0], c = std::cos(x[2]), s = std::sin(x[2]);
+        const double v = u[0] + mnoise[0];
+        double c, s;
+        sincos_near(x[2], mu[2], c_mu, s_mu, c, s);
         x = Eigen::Vector3d(x[0] + dt * v * c, x[1] + dt * v * s, x[2] + dt * (u[1] + mnoise[1]));
       }
 
       // EKF prediction, linearized at its own estimate mu_{t-1} with the applied control: f, A = df/dx and
       // B = V = df/dm of model/motion.hpp written out with one cos/sin (the compiler cannot share libm calls).
       {
-        const double c = std::cos(mu[2]), s = std::sin(mu[2]);
+        const double c = c_mu, s = s_mu;
         // A = I + a e_3' with a = (-dt v s, dt v c, 0): A Sigma A' by two rank-one row/column updates.
         const double a0 = -dt * u[0] * s, a1 = dt * u[0] * c;
         Eigen::Matrix3d AS = Sigma;
@@ -205,7 +234,7 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
             const double xi = rng.normal();
             draws.push_back({j, row, xi});
             const Eigen::Vector3d h(py / q, -px / q, -1.0);
-            const double turn = std::atan2(px * dy - py * dx, px * dx + py * dy);  // from (px, py) to (dx, dy)
+            const double turn = small_atan2(px * dy - py * dx, px * dx + py * dy);  // from (px, py) to (dx, dy)
             double y = model::wrap_angle(turn - (x[2] - mu_bar[2]) + std::sqrt(var_b) * xi);
             y = model::wrap_angle(y - h.dot(mu - mu_bar));
             scalar_update(h, y, var_b, mu, Sigma);

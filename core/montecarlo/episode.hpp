@@ -25,7 +25,7 @@ struct EpisodeModel {
   std::vector<char> singular;                             // per landmark: a row undefined straight overhead
   Eigen::Matrix2d Q_chol = Eigen::Matrix2d::Zero();       // Q = Q_chol Q_chol'
   Eigen::Matrix3d Sigma0_chol = Eigen::Matrix3d::Zero();  // Sigma_0 likewise
-  double margin = 1.0;                                    // m
+  double margin = 0.5;                                    // m
   std::vector<int> near_begin;                            // CSR over t = 0..T
   std::vector<int> near;
   estimation::PointGrid grid;  // all landmarks, radius the widest view: for a robot off its path

@@ -194,14 +194,15 @@ Result run(std::shared_ptr<const Task> task_ptr, const Settings& settings, const
                                                       : std::max<std::int64_t>(64, (total + 19) / 20);
   const std::int64_t n_traj = static_cast<std::int64_t>(task.trajectories.size());
 
-  std::vector<EpisodeModel> models;
-  std::vector<double> gamma;
-  for (const auto& lin : task.trajectories) {
-    models.push_back(make_episode_model(lin, task.landmarks, task.dz, settings.control_variate));
-    if (settings.control_variate) gamma.push_back(models.back().linear.gamma);
-  }
-  std::vector<Tally> totals = empty_tallies(task);
   tbb::task_arena arena(threads);
+  std::vector<EpisodeModel> models(task.trajectories.size());
+  base::parallel_for(arena, std::size_t{0}, models.size(), [&](std::size_t i) {
+    models[i] = make_episode_model(task.trajectories[i], task.landmarks, task.dz, settings.control_variate);
+  });
+  std::vector<double> gamma;
+  if (settings.control_variate)
+    for (const auto& m : models) gamma.push_back(m.linear.gamma);
+  std::vector<Tally> totals = empty_tallies(task);
 
   auto finish = [&](std::int64_t done) {
     Result r = summarise(task, totals, gamma, done, total);
@@ -215,13 +216,13 @@ Result run(std::shared_ptr<const Task> task_ptr, const Settings& settings, const
     base::check(cancel);
     const std::int64_t k1 = std::min(total, k0 + batch);
     const std::int64_t per_traj = k1 - k0;
-    // Episodes of all trajectories interleaved, so every batch reports on every trajectory.
+    // Every batch runs every trajectory; a trajectory's episodes are neighbours, so a thread keeps its path data in cache.
     tbb::enumerable_thread_specific<std::vector<Tally>> local([&] { return empty_tallies(task); });
     base::parallel_chunks(arena, std::int64_t{0}, per_traj * n_traj, std::int64_t{1},
                           [&](const tbb::blocked_range<std::int64_t>& range) {
                             auto& mine = local.local();
                             for (std::int64_t i = range.begin(); i != range.end(); ++i) {
-                              const std::int64_t traj = i % n_traj, k = k0 + i / n_traj;
+                              const std::int64_t traj = i / per_traj, k = k0 + i % per_traj;
                               Rng rng(settings.seed, static_cast<std::uint64_t>(traj), static_cast<std::uint64_t>(k));
                               // The linear loop's own draws come from a stream of their own, so the real
                               // loop's draws are the same with and without the control variate.

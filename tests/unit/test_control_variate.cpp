@@ -1,0 +1,164 @@
+// The control variate (docs/model.md, Control variate): the inside probability against closed forms and
+// sampling, the linearized loop against its exact mean, and the estimator's interval against the truth over
+// independent seeds, in a nearly linear loop and in a strongly non-linear one.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "core/estimation/apriori.hpp"
+#include "core/montecarlo/episode.hpp"
+#include "core/montecarlo/inside_probability.hpp"
+#include "core/montecarlo/montecarlo.hpp"
+
+using namespace waymark;
+
+namespace {
+
+std::shared_ptr<montecarlo::Task> cv_task(estimation::Linearization lin, std::vector<Eigen::Vector2d> landmarks) {
+  auto task = std::make_shared<montecarlo::Task>();
+  task->names.push_back("test");
+  task->trajectories.push_back(std::move(lin));
+  task->landmarks = std::move(landmarks);
+  return task;
+}
+
+// A 1.2 m route among a grid of landmarks, with the reference robot's noise scaled by `noise`.
+estimation::Linearization short_route(double noise, model::SensorType sensor, std::vector<Eigen::Vector2d>& landmarks) {
+  auto profile = model::reference_profile();
+  profile.sigma_v *= noise, profile.sigma_omega *= noise, profile.sigma_r *= noise, profile.sigma_b *= noise;
+  profile.sigma0 *= noise;
+  model::TrajectorySpec spec;
+  spec.name = "short";
+  spec.waypoints = {{{1.0, 1.0}, 0.0}, {{2.2, 1.0}, 0.0}};
+  const auto traj = model::generate_trajectory(spec, profile);
+  landmarks.clear();
+  for (int i = 0; i <= 3; ++i)
+    for (int j = 0; j <= 2; ++j) landmarks.emplace_back(i + 0.37, j + 0.21);
+  return estimation::linearize(traj, profile, sensor, 0.99, {}, 0.5);
+}
+
+}  // namespace
+
+TEST(InsideProbability, CircleAndLineInClosedForm) {
+  for (double sigma : {0.01, 0.1, 0.3, 1.0, 5.0})
+    for (double d : {0.05, 0.5, 2.0}) {
+      const double circle = -std::expm1(-d * d / (2.0 * sigma * sigma));
+      EXPECT_NEAR(montecarlo::inside_probability(sigma * sigma, sigma * sigma, d), circle, 1e-12);
+      // A hair off the circle goes through the quadrature and must land on the same value.
+      EXPECT_NEAR(montecarlo::inside_probability(sigma * sigma, sigma * sigma * (1.0 - 1e-9), d), circle, 1e-9);
+      // A flat ellipse is the 1-D normal: P(|N(0, l1)| <= d) = erf(d / sqrt(2 l1)).
+      EXPECT_NEAR(montecarlo::inside_probability(sigma * sigma, 0.0, d), std::erf(d / (std::sqrt(2.0) * sigma)), 1e-9);
+    }
+  EXPECT_EQ(montecarlo::inside_probability(0.0, 0.0, 0.1), 1.0);
+  EXPECT_EQ(montecarlo::inside_probability(1.0, 1.0, 0.0), 0.0);
+}
+
+// Against sampling, down to an eigenvalue ratio of 1e-6, and with a rotated covariance.
+TEST(InsideProbability, AgreesWithSamplingForFlatEllipses) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> n01;
+  constexpr int samples = 400'000;
+  for (double ratio : {1.0, 0.3, 1e-2, 6.5e-5, 1e-6}) {
+    const double l1 = 0.04, l2 = l1 * ratio, angle = 0.7;
+    const Eigen::Matrix2d R = Eigen::Rotation2Dd(angle).toRotationMatrix();
+    const Eigen::Matrix2d S = R * Eigen::Vector2d(l1, l2).asDiagonal() * R.transpose();
+    for (double d : {0.05, 0.2, 0.4}) {
+      int inside = 0;
+      for (int k = 0; k < samples; ++k) {
+        const Eigen::Vector2d z(std::sqrt(l1) * n01(rng), std::sqrt(l2) * n01(rng));
+        inside += (R * z).norm() <= d;
+      }
+      const double p = montecarlo::inside_probability(S, d), sampled = static_cast<double>(inside) / samples;
+      const double se = std::sqrt(std::max(p * (1.0 - p), 1e-12) / samples);
+      EXPECT_NEAR(sampled, p, 5.0 * se + 1e-6) << "ratio " << ratio << ", d " << d;
+    }
+  }
+}
+
+// The linearized loop beside the episodes is the 001 model exactly: the share of its steps inside d_max
+// matches gamma, the mean of the closed-form inside probabilities, within its own sampling error.
+TEST(ControlVariate, TheLinearLoopHasTheKnownMean) {
+  std::vector<Eigen::Vector2d> landmarks;
+  auto lin = short_route(1.0, model::SensorType::range_bearing, landmarks);
+  for (auto& d : lin.d_max) d = 0.02;  // tight, so that the share is far from 1 and the test can fail
+  const auto task = cv_task(lin, landmarks);
+  montecarlo::Settings s;
+  s.episodes = 4000;
+  s.seed = 5;
+  const auto r = montecarlo::run(task, s);
+  const auto& t = r.trajectories[0];
+  ASSERT_TRUE(t.control_variate);
+  const double n = static_cast<double>(t.episodes), steps = t.T + 1.0;
+  const double g = static_cast<double>(t.inside_linear) / (n * steps);
+  const double var_g = (static_cast<double>(t.inside_linear_sq) / (steps * steps) - n * g * g) / (n - 1.0);
+  EXPECT_LT(t.gamma, 0.9);
+  EXPECT_NEAR(g, t.gamma, 4.0 * std::sqrt(var_g / n)) << "gamma " << t.gamma;
+  // The real loop of a low-noise robot is nearly linear: the two loops agree closely, and the estimate with
+  // the control variate is much tighter than the plain one.
+  EXPECT_GT(t.variance_reduction, 3.0);
+  EXPECT_LT(t.interval.hi - t.interval.lo, t.interval_plain.hi - t.interval_plain.lo);
+}
+
+TEST(ControlVariate, OffGivesThePlainEstimateAndTheSameRealLoop) {
+  std::vector<Eigen::Vector2d> landmarks;
+  auto lin = short_route(1.0, model::SensorType::bearing, landmarks);
+  const auto task = cv_task(lin, landmarks);
+  montecarlo::Settings on, off;
+  on.episodes = off.episodes = 300;
+  off.control_variate = false;
+  const auto a = montecarlo::run(task, on), b = montecarlo::run(task, off);
+  // The linear loop draws from a stream of its own: the real loop's counts do not change.
+  EXPECT_EQ(a.inside, b.inside);
+  EXPECT_EQ(a.trajectories[0].misses, b.trajectories[0].misses);
+  EXPECT_EQ(b.trajectories[0].p_mc, b.trajectories[0].p_mc_plain);
+  EXPECT_DOUBLE_EQ(a.trajectories[0].p_mc_plain, b.trajectories[0].p_mc);
+  EXPECT_EQ(b.variance_reduction, 1.0);
+}
+
+// The interval with the control variate covers the true p_MC for about 95% of independent seeds, in the
+// nearly linear loop (the truth in closed form) and in a strongly non-linear one (the truth from a run 40x
+// longer, whose own error is a sixth of one seed's).
+TEST(ControlVariate, IntervalCoversTheTruthOverSeeds) {
+  struct Case {
+    const char* name;
+    double noise;
+    model::SensorType sensor;
+    double d_scale;
+  };
+  for (const Case c : {Case{"nearly linear", 0.02, model::SensorType::range_bearing, 1.6},
+                       Case{"non-linear", 2.5, model::SensorType::bearing, 1.2}}) {
+    std::vector<Eigen::Vector2d> landmarks;
+    auto lin = short_route(c.noise, c.sensor, landmarks);
+    const auto ap = estimation::apriori_covariances(lin, landmarks);
+    for (int t = 0; t <= lin.T(); ++t) lin.d_max[t] = c.d_scale * std::sqrt(ap.S[t].topLeftCorner<2, 2>().trace());
+    const auto task = cv_task(lin, landmarks);
+    double truth = 0.0;
+    if (c.noise < 0.1) {
+      for (int t = 0; t <= lin.T(); ++t)
+        truth += montecarlo::inside_probability(ap.S[t].topLeftCorner<2, 2>(), lin.d_max[t]) / (lin.T() + 1);
+    } else {
+      montecarlo::Settings big;
+      big.episodes = 40'000;
+      big.seed = 999'999;
+      truth = montecarlo::run(task, big).p_mc;
+    }
+    int covered = 0;
+    double reduction = 0.0;
+    constexpr int seeds = 200;
+    for (int k = 0; k < seeds; ++k) {
+      montecarlo::Settings s;
+      s.episodes = 1000;
+      s.seed = 5000 + k;
+      const auto& t = montecarlo::run(task, s).trajectories[0];
+      covered += t.interval.lo <= truth && truth <= t.interval.hi;
+      reduction += t.variance_reduction / seeds;
+    }
+    const double coverage = static_cast<double>(covered) / seeds;
+    std::printf("%s: coverage %.3f, mean variance reduction %.2f (truth %.5f)\n", c.name, coverage, reduction, truth);
+    EXPECT_GE(coverage, 0.93) << c.name;
+    EXPECT_LE(coverage, 0.97) << c.name;
+    EXPECT_GT(reduction, 1.0) << c.name;
+  }
+}
