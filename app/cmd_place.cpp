@@ -47,15 +47,17 @@ std::optional<double> parse_radius(const std::string& text) {
 }
 
 void print_linearization_radius(std::ostream& os, double radius, const std::optional<montecarlo::LinearizationRadius>& pilot,
-                                int plain_landmarks) {
+                                int plain_landmarks, bool applies) {
   char buf[512];
-  if (!pilot) {
+  if (!applies) {
+    std::snprintf(buf, sizeof buf, "linearization radius: not needed (no measurement row is undefined at r = 0)\n");
+  } else if (!pilot) {
     std::snprintf(buf, sizeof buf, "linearization radius %.2f m (given)\n", radius);
   } else if (radius > 0.0) {
     std::snprintf(buf, sizeof buf,
                   "linearization radius %.2f m, from a pilot of the real loop (%lld episodes per route on the plain "
                   "plan of %d landmarks): updates nearer than it broke a consistent filter at %.3f%%, those in the "
-                  "outer half of the view at %.3f%%; placed again with it (%.1f s for the pilot)\n",
+                  "outer half of the view at %.3f%%; placed again with it, no landmark that near any route (%.1f s for the pilot)\n",
                   radius, static_cast<long long>(pilot->episodes), plain_landmarks, 100.0 * pilot->near_rate,
                   100.0 * pilot->baseline_rate, pilot->seconds);
   } else {
@@ -90,7 +92,7 @@ int place_validated(project::Project p, const placement::Options& opt, std::opti
   };
   const auto r = jobs::validate_and_repair(p, ro);
   print_linearization_radius(std::cout, r.linearization_radius, r.pilot,
-                             r.plain_landmarks);
+                             r.plain_landmarks, r.radius_applies);
   std::cout << (r.reached ? r.stop_reason : "p_min not met: " + r.stop_reason) << "\n";
   if (!o.out.empty() && !r.reached) {
     std::cerr << o.out << ": not written: the plan does not meet p_min by Monte Carlo (the file, if any, is as it "
@@ -173,7 +175,8 @@ void register_place(CLI::App& app) {
     const auto& r = plan.result;
     line->finish();
     print_placement(std::cout, r, opt.method);
-    print_linearization_radius(std::cout, plan.linearization_radius, plan.pilot, plan.plain_landmarks);
+    print_linearization_radius(std::cout, plan.linearization_radius, plan.pilot, plan.plain_landmarks,
+                               plan.radius_applies);
     if (o->extend) std::cout << "extended: " << r.placed_count << " landmarks added to " << r.fixed_count << " kept\n";
     if (!o->out.empty() && !r.valid) {
       // An incomplete plan never replaces a file: with -o equal to the input it would wipe the markers.

@@ -24,7 +24,10 @@ PlacedPlan place(const project::Project& p, const PlaceOptions& o) {
   project::Project plain = p;
   plain.landmarks = out.result.landmarks;
   const auto task = montecarlo::make_task(plain);
-  if (!montecarlo::has_singular_rows(*task)) return out;
+  if (!montecarlo::has_singular_rows(*task)) {
+    out.radius_applies = false;
+    return out;
+  }
   if (po.progress) po.progress({{"real-loop pilot", -1.0, "measuring where the filter's updates stay linear"}, {}});
   out.pilot = montecarlo::measure_linearization_radius(task, o.pilot_seed, po.threads, po.cancel);
   out.linearization_radius = out.pilot->radius;

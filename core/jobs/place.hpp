@@ -22,6 +22,7 @@ struct PlaceOptions {
 struct PlacedPlan {
   placement::Result result;  // the plan (the second one where the pilot found a radius)
   double linearization_radius = 0.0;
+  bool radius_applies = true;  // false: no landmark row is undefined straight overhead (camera, slant range)
   std::optional<montecarlo::LinearizationRadius> pilot;  // what the pilot measured, when it ran
   int plain_landmarks = 0;      // the first plan's size, before the radius
   double plain_seconds = 0.0;   // the first plan's time

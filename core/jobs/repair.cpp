@@ -66,6 +66,7 @@ RepairResult validate_and_repair(const project::Project& p, const RepairOptions&
         out.linearization_radius = plan.linearization_radius;
         out.pilot = std::move(plan.pilot);
         out.plain_landmarks = plan.plain_landmarks;
+        out.radius_applies = plan.radius_applies;
       } else {
         po.linearization_radius = out.linearization_radius;
         out.placement = placement::place_landmarks(input, po);

@@ -5,7 +5,7 @@
 namespace waymark::placement {
 
 Constraints Constraints::of(const project::Project& p) {
-  Constraints c{p.bounds, p.mounting.allowed, p.mounting.forbidden, p.mounting.min_spacing, {}};
+  Constraints c{p.bounds, p.mounting.allowed, p.mounting.forbidden, p.mounting.min_spacing, {}, {}, 0.0};
   for (const auto& poly : c.forbidden) {
     Eigen::Vector4d box(1e300, 1e300, -1e300, -1e300);
     for (const auto& q : poly)
@@ -28,6 +28,11 @@ bool Constraints::mountable(const Eigen::Vector2d& l) const {
       if (l.x() < b[0] || l.x() > b[2] || l.y() < b[1] || l.y() > b[3]) continue;
     }
     if (model::contains(forbidden[i], l)) return false;
+  }
+  if (path_clearance > 0.0) {
+    thread_local std::vector<int> near;
+    path.near(l, near);
+    if (!near.empty()) return false;
   }
   return true;
 }

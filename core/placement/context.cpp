@@ -23,6 +23,18 @@ Context::Context(const project::Project& p, const Options& o)
     fov = std::max(estimation::reach(lin), 1e-3);  // the default height's outer radius (all share it)
     trajectories.emplace_back(std::move(lin));
   }
+  if (o.linearization_radius > 0.0) {
+    std::vector<Eigen::Vector2d> states;
+    bool singular = false;
+    for (const auto& tr : trajectories) {
+      singular = singular || tr.lin().view.exclude_inside;
+      for (const auto& x : tr.lin().x) states.push_back(x.head<2>());
+    }
+    if (singular) {
+      constraints.path = estimation::PointGrid(states, o.linearization_radius);
+      constraints.path_clearance = o.linearization_radius;
+    }
+  }
 }
 
 void Context::reset_all(std::span<const Eigen::Vector2d> set) {
