@@ -316,6 +316,7 @@ void Worker::compute(const std::shared_ptr<const Snapshot>& snap, std::uint64_t 
     const montecarlo::Settings settings = snap->montecarlo ? *snap->montecarlo : p.montecarlo_settings();
     auto task = montecarlo::make_task(r->broken.empty() ? p : sound);
     auto on_batch = [&](const montecarlo::Result& batch) {
+      montecarlo_memo_ = batch.memo;
       auto next = std::make_shared<Results>(*r);
       next->montecarlo = std::make_shared<const montecarlo::Result>(with_placeholders(batch, r->broken));
       next->stage = batch.complete() ? Stage::done : Stage::montecarlo;
@@ -332,7 +333,8 @@ void Worker::compute(const std::shared_ptr<const Snapshot>& snap, std::uint64_t 
           (settings.until_decided ? " episodes, until decided (at most " + std::to_string(batch.episodes_total) + ")"
                                   : " / " + std::to_string(batch.episodes_total) + " episodes");
     };
-    const auto final_result = montecarlo::run(task, settings, on_batch, &live_cancel_);
+    const auto final_result = montecarlo::run(task, settings, on_batch, &live_cancel_, montecarlo_memo_);
+    montecarlo_memo_ = final_result.memo;
     if (!r->montecarlo || r->montecarlo->episodes_done != final_result.episodes_done || r->stage != Stage::done) {
       auto next = std::make_shared<Results>(*r);
       next->montecarlo = std::make_shared<const montecarlo::Result>(with_placeholders(final_result, r->broken));

@@ -132,6 +132,8 @@ class Worker {
   // recomputes only what it changes.
   std::shared_ptr<const Snapshot> analysed_;
   std::shared_ptr<const estimation::ProjectAnalysis> analysis_;
+  // The last Monte Carlo run's memo: after an edit, only the routes whose inputs changed run their episodes.
+  std::shared_ptr<const montecarlo::RunMemo> montecarlo_memo_;
 
   base::CancelToken live_cancel_;  // cancels the live stages of the current revision
   base::CancelToken job_cancel_;   // cancels the explicit job

@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <cmath>
+#include <limits>
 
 #include "core/model/angles.hpp"
 #include "core/model/sensor.hpp"
@@ -130,6 +131,7 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
 
   auto diverge = [&](int t) {
     out.diverged_at = t;
+    out.max_deviation = std::numeric_limits<double>::infinity();
     alive = false;
     for (int s = t; s <= T; ++s) ++misses[s];
   };
@@ -157,6 +159,7 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
   auto count = [&](int t) {
     if (probe) record(t);
     const double dev2 = (x.head<2>() - lin.x[t].head<2>()).squaredNorm();
+    out.max_deviation = std::max(out.max_deviation, std::sqrt(dev2));
     if (dev2 <= lin.d_max[t] * lin.d_max[t])
       ++out.inside;  // a NaN deviation is a miss
     else

@@ -44,6 +44,7 @@ struct EpisodeOutcome {
   int inside = 0;        // steps t in 0..T with ||x_t^pos - x*_t^pos|| <= d_max(x*_t)
   int diverged_at = -1;  // the step where the loop diverged, -1 if it did not
   int inside_linear = 0;  // the same count of the linearized loop on the same draws (0 when none ran)
+  double max_deviation = 0.0;  // the largest ||x_t^pos - x*_t^pos|| of the episode (infinite when it diverged)
 };
 
 // chi-square with 3 degrees of freedom, its 99.9% quantile: a NEES above it is an inconsistent filter.

@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Dense>
+#include <algorithm>
 
 #include "core/estimation/apriori.hpp"
 #include "core/montecarlo/inside_probability.hpp"
@@ -56,6 +57,7 @@ LinearLoop make_linear_loop(const estimation::Linearization& lin, std::span<cons
     out.row_begin.push_back(static_cast<int>(out.rows.size()));
   }
   out.gamma = gamma / (T + 1.0);
+  for (double a : apriori.a) out.widest_ellipse = std::max(out.widest_ellipse, a);
   return out;
 }
 

@@ -15,9 +15,7 @@
 #include "core/montecarlo/episode.hpp"
 
 namespace waymark::montecarlo {
-namespace {
-
-constexpr std::uint64_t fresh_stream = 1ull << 63;
+namespace detail {
 
 // Integer tallies only: their sums do not depend on the order the episodes finish in, which makes every
 // number of the result bit-identical for any thread count and batch size.
@@ -29,7 +27,70 @@ struct Tally {
   std::int64_t clean = 0;      // episodes inside at every step
   std::int64_t diverged = 0;
   std::int64_t first_diverged = -1;
+  double max_deviation = 0.0;  // over the episodes' steps (a maximum: the same in any order)
 };
+
+}  // namespace detail
+
+struct RunMemo::Route {
+  std::uint64_t key = 0;  // the linearization, the route's index and the settings
+  double reach = 0.0;     // m from the path within which a landmark can have touched an episode
+  double gamma = 1.0, widest_ellipse = 0.0;  // of its linear loop
+  std::vector<std::shared_ptr<const detail::Tally>> after_batch;  // cumulative, one per batch
+};
+
+namespace {
+
+using detail::Tally;
+constexpr std::uint64_t fresh_stream = 1ull << 63;
+
+// FNV-1a over raw bytes: a key of inputs, compared for equality only.
+struct Hasher {
+  std::uint64_t h = 1469598103934665603ull;
+  void bytes(const void* p, std::size_t n) {
+    const auto* c = static_cast<const unsigned char*>(p);
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ c[i]) * 1099511628211ull;
+  }
+  template <class T>
+  void value(const T& v) {
+    bytes(&v, sizeof v);
+  }
+  template <class M>
+  void matrices(const std::vector<M>& v) {
+    for (const auto& m : v) bytes(m.data(), sizeof(typename M::Scalar) * static_cast<std::size_t>(m.size()));
+  }
+};
+
+std::uint64_t route_key(const Task& task, std::size_t i, const Settings& s, std::int64_t batch) {
+  const auto& lin = task.trajectories[i];
+  const auto& pr = lin.profile;
+  Hasher h;
+  h.value(i), h.value(s.seed), h.value(s.control_variate), h.value(s.episodes), h.value(batch);
+  h.value(lin.sensor), h.value(lin.c), h.value(lin.dz), h.value(pr.dt);
+  h.value(pr.sigma_r), h.value(pr.sigma_b), h.value(pr.sigma_p), h.value(pr.sigma_psi), h.value(pr.marker_yaw);
+  h.value(lin.view.r_min), h.value(lin.view.r_max), h.value(lin.view.exclude_inside), h.value(lin.view.margin);
+  h.matrices(lin.x), h.matrices(lin.u), h.matrices(lin.A), h.matrices(lin.B), h.matrices(lin.L);
+  h.bytes(lin.d_max.data(), lin.d_max.size() * sizeof(double));
+  h.bytes(lin.Q.data(), sizeof(double) * 4), h.bytes(lin.Sigma0.data(), sizeof(double) * 9);
+  return h.h;
+}
+
+// The landmarks (position, height) within `reach` of the route's path, in index order: all an episode that
+// never strayed farther can have measured, in the order it measured them.
+std::vector<Eigen::Vector3d> landmarks_within(const Task& task, std::size_t i, double reach) {
+  const auto& lin = task.trajectories[i];
+  std::vector<Eigen::Vector2d> path;
+  path.reserve(lin.x.size());
+  for (const auto& x : lin.x) path.push_back(x.head<2>());
+  const estimation::PointGrid grid(path, std::max(reach, 1e-3));
+  std::vector<Eigen::Vector3d> out;
+  std::vector<int> near;
+  for (std::size_t j = 0; j < task.landmarks.size(); ++j) {
+    grid.near(task.landmarks[j], near);
+    if (!near.empty()) out.emplace_back(task.landmarks[j].x(), task.landmarks[j].y(), task.dz.empty() ? lin.dz : task.dz[j]);
+  }
+  return out;
+}
 
 void merge(Tally& into, const Tally& from) {
   for (size_t t = 0; t < into.misses.size(); ++t) into.misses[t] += from.misses[t];
@@ -39,6 +100,7 @@ void merge(Tally& into, const Tally& from) {
   into.linear_sq += from.linear_sq;
   into.cross += from.cross;
   into.clean += from.clean;
+  into.max_deviation = std::max(into.max_deviation, from.max_deviation);
   into.diverged += from.diverged;
   if (from.first_diverged >= 0 && (into.first_diverged < 0 || from.first_diverged < into.first_diverged))
     into.first_diverged = from.first_diverged;
@@ -182,7 +244,7 @@ std::shared_ptr<const Task> make_task(const project::Project& p) {
 }
 
 Result run(std::shared_ptr<const Task> task_ptr, const Settings& settings, const BatchFn& on_batch,
-           const base::CancelToken* cancel) {
+           const base::CancelToken* cancel, std::shared_ptr<const RunMemo> reuse) {
   validate(settings);
   if (!task_ptr) throw Error("montecarlo: no task");
   const Task& task = *task_ptr;
@@ -195,34 +257,84 @@ Result run(std::shared_ptr<const Task> task_ptr, const Settings& settings, const
   const std::int64_t n_traj = static_cast<std::int64_t>(task.trajectories.size());
 
   tbb::task_arena arena(threads);
+  // A route whose inputs are those of the previous run takes its batches from the memo.
+  std::vector<std::uint64_t> keys(task.trajectories.size());
+  std::vector<std::shared_ptr<const RunMemo::Route>> reused(task.trajectories.size());
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    keys[i] = route_key(task, i, settings, batch);
+    if (!reuse || !reuse->task || i >= reuse->routes.size() || !reuse->routes[i]) continue;
+    const auto& old = reuse->routes[i];
+    if (old->key != keys[i] || !std::isfinite(old->reach)) continue;
+    if (landmarks_within(task, i, old->reach) == landmarks_within(*reuse->task, i, old->reach)) reused[i] = old;
+  }
+  auto cached = [&](std::size_t i, std::size_t b) { return reused[i] && b < reused[i]->after_batch.size(); };
+
   std::vector<EpisodeModel> models(task.trajectories.size());
-  base::parallel_for(arena, std::size_t{0}, models.size(), [&](std::size_t i) {
-    models[i] = make_episode_model(task.trajectories[i], task.landmarks, task.dz, settings.control_variate);
-  });
-  std::vector<double> gamma;
-  if (settings.control_variate)
-    for (const auto& m : models) gamma.push_back(m.linear.gamma);
+  std::vector<char> made(models.size(), 0);
+  auto make_models = [&](std::size_t b) {
+    std::vector<std::size_t> need;
+    for (std::size_t i = 0; i < models.size(); ++i)
+      if (!made[i] && !cached(i, b)) need.push_back(i);
+    base::parallel_for(arena, std::size_t{0}, need.size(), [&](std::size_t n) {
+      const std::size_t i = need[n];
+      models[i] = make_episode_model(task.trajectories[i], task.landmarks, task.dz, settings.control_variate);
+      made[i] = 1;
+    });
+  };
+  make_models(0);
+  // A reused route brings its linear loop's figures; the others have them from their models.
+  std::vector<double> gamma, widest(models.size(), 0.0);
+  for (std::size_t i = 0; i < models.size(); ++i) {
+    const bool from_memo = !made[i] && reused[i];
+    if (settings.control_variate) gamma.push_back(from_memo ? reused[i]->gamma : models[i].linear.gamma);
+    widest[i] = from_memo ? reused[i]->widest_ellipse : models[i].linear.widest_ellipse;
+  }
   std::vector<Tally> totals = empty_tallies(task);
+  std::vector<std::vector<std::shared_ptr<const Tally>>> after_batch(task.trajectories.size());
+  int reused_count = 0;
+  for (const auto& r : reused) reused_count += r != nullptr;
 
   auto finish = [&](std::int64_t done) {
     Result r = summarise(task, totals, gamma, done, total);
     r.guarantee = settings.guarantee;
     r.threads = threads;
+    r.reused_trajectories = reused_count;
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    auto memo = std::make_shared<RunMemo>();
+    memo->task = task_ptr;
+    for (std::size_t i = 0; i < after_batch.size(); ++i) {
+      auto route = std::make_shared<RunMemo::Route>();
+      route->key = keys[i];
+      double view = 0.0;
+      const auto& lin = task.trajectories[i];
+      for (std::size_t j = 0; j < task.landmarks.size(); ++j)
+        view = std::max(view, lin.view_at(task.dz.empty() ? lin.dz : task.dz[j]).r_max);
+      route->reach = view + std::max(totals[i].max_deviation, widest[i]) + 1e-6;
+      route->gamma = settings.control_variate ? gamma[i] : 1.0;
+      route->widest_ellipse = widest[i];
+      route->after_batch = after_batch[i];
+      memo->routes.push_back(std::move(route));
+    }
+    r.memo = std::move(memo);
     return r;
   };
 
-  for (std::int64_t k0 = 0; k0 < total; k0 += batch) {
+  for (std::int64_t k0 = 0, b = 0; k0 < total; k0 += batch, ++b) {
     base::check(cancel);
     const std::int64_t k1 = std::min(total, k0 + batch);
     const std::int64_t per_traj = k1 - k0;
+    make_models(static_cast<std::size_t>(b));
+    std::vector<std::int64_t> active;
+    for (std::int64_t i = 0; i < n_traj; ++i)
+      if (!cached(static_cast<std::size_t>(i), static_cast<std::size_t>(b))) active.push_back(i);
+    const std::int64_t n_active = static_cast<std::int64_t>(active.size());
     // Every batch runs every trajectory; a trajectory's episodes are neighbours, so a thread keeps its path data in cache.
     tbb::enumerable_thread_specific<std::vector<Tally>> local([&] { return empty_tallies(task); });
-    base::parallel_chunks(arena, std::int64_t{0}, per_traj * n_traj, std::int64_t{1},
+    base::parallel_chunks(arena, std::int64_t{0}, per_traj * n_active, std::int64_t{1},
                           [&](const tbb::blocked_range<std::int64_t>& range) {
                             auto& mine = local.local();
                             for (std::int64_t i = range.begin(); i != range.end(); ++i) {
-                              const std::int64_t traj = i / per_traj, k = k0 + i % per_traj;
+                              const std::int64_t traj = active[i / per_traj], k = k0 + i % per_traj;
                               Rng rng(settings.seed, static_cast<std::uint64_t>(traj), static_cast<std::uint64_t>(k));
                               // The linear loop's own draws come from a stream of their own, so the real
                               // loop's draws are the same with and without the control variate.
@@ -237,6 +349,7 @@ Result run(std::shared_ptr<const Task> task_ptr, const Settings& settings, const
                               ta.linear_sq += static_cast<std::int64_t>(o.inside_linear) * o.inside_linear;
                               ta.cross += static_cast<std::int64_t>(o.inside) * o.inside_linear;
                               if (o.inside == static_cast<std::int64_t>(ta.misses.size())) ++ta.clean;
+                              ta.max_deviation = std::max(ta.max_deviation, o.max_deviation);
                               if (o.diverged_at >= 0) {
                                 ++ta.diverged;
                                 if (ta.first_diverged < 0 || k < ta.first_diverged) ta.first_diverged = k;
@@ -244,7 +357,11 @@ Result run(std::shared_ptr<const Task> task_ptr, const Settings& settings, const
                             }
                           });
     for (const auto& v : local)
-      for (std::int64_t i = 0; i < n_traj; ++i) merge(totals[i], v[i]);
+      for (std::int64_t i : active) merge(totals[i], v[i]);
+    for (std::size_t i = 0; i < totals.size(); ++i) {
+      if (cached(i, static_cast<std::size_t>(b))) totals[i] = *reused[i]->after_batch[static_cast<std::size_t>(b)];
+      after_batch[i].push_back(std::make_shared<const Tally>(totals[i]));
+    }
     if (k1 < total && settings.until_decided) {
       Result so_far = finish(k1);
       if (so_far.verdict_at(z99, settings.guarantee) != Verdict::undecided) {

@@ -30,6 +30,18 @@ struct Task {
   double p_min = 0.99;
 };
 
+// What a run leaves for the next one (the editor's live run after an edit): per trajectory, a key of every
+// input its episodes can depend on, and its tallies after every batch. A trajectory whose key is the same
+// in the next run takes its tallies from here instead of running its episodes again, with the same result
+// to the bit: the key covers its linearization, its index (the random stream), the settings, and the
+// landmarks, in order, within its farthest reach (the widest view plus the largest deviation any of its
+// episodes had, or the largest ellipse); a diverged episode makes it never reusable.
+struct RunMemo {
+  struct Route;
+  std::vector<std::shared_ptr<const Route>> routes;
+  std::shared_ptr<const Task> task;  // the landmarks the routes were run with
+};
+
 // Linearizes every trajectory of the project; throws waymark::Error on a bad trajectory.
 std::shared_ptr<const Task> make_task(const project::Project& p);
 
@@ -94,6 +106,8 @@ struct Result {
   double seconds = 0.0;
   int threads = 0;             // threads actually used
   bool stopped_early = false;  // an automatic run decided before its cap (episodes_total is then episodes_done)
+  std::shared_ptr<const RunMemo> memo;  // for the next run's `reuse`
+  int reused_trajectories = 0;          // trajectories whose episodes came from `reuse` (none ran again)
   bool complete() const { return episodes_done == episodes_total; }
   // The verdict with every trajectory's interval at level z (z95 gives `verdict`, or `run_verdict`).
   Verdict verdict_at(double z, Guarantee g = Guarantee::steps) const;
@@ -107,9 +121,10 @@ struct Result {
 using BatchFn = std::function<void(const Result&)>;
 
 // Runs settings.episodes episodes per trajectory. Throws base::Cancelled (within a few ms of the token
-// being set), waymark::Error on bad settings.
+// being set), waymark::Error on bad settings. `reuse`: a previous run's memo; the trajectories whose inputs
+// did not change take their batches from it.
 Result run(std::shared_ptr<const Task> task, const Settings& settings, const BatchFn& on_batch = {},
-           const base::CancelToken* cancel = nullptr);
+           const base::CancelToken* cancel = nullptr, std::shared_ptr<const RunMemo> reuse = nullptr);
 
 // make_task + run, for callers that hold a project.
 Result validate(const project::Project& p, const Settings& settings, const BatchFn& on_batch = {},

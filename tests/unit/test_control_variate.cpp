@@ -162,3 +162,54 @@ TEST(ControlVariate, IntervalCoversTheTruthOverSeeds) {
     EXPECT_GT(reduction, 1.0) << c.name;
   }
 }
+
+// After an edit only the routes whose inputs changed run their episodes again (the editor's live run), and
+// the result is the one a fresh run gives, to the bit.
+TEST(MonteCarloReuse, OnlyTheRouteNearAnEditRunsAgainAndTheResultIsTheSame) {
+  const auto profile = model::reference_profile();
+  auto route = [&](double y) {
+    model::TrajectorySpec spec;
+    spec.waypoints = {{{1.0, y}, 0.0}, {{9.0, y}, 0.0}};
+    auto lin = estimation::linearize(model::generate_trajectory(spec, profile), profile,
+                                     model::SensorType::range_bearing, 0.99, {}, 0.5);
+    for (auto& d : lin.d_max) d = 0.05;  // tight, so that an edit shows in the counts
+    return lin;
+  };
+  auto task = std::make_shared<montecarlo::Task>();
+  task->trajectories = {route(1.0), route(40.0)};
+  task->names = {"south", "north"};
+  for (double x = 1.5; x < 9.0; x += 1.5) task->landmarks.emplace_back(x, 2.0), task->landmarks.emplace_back(x, 39.0);
+  montecarlo::Settings s;
+  s.episodes = 600;
+  s.batch = 200;
+  const auto first = montecarlo::run(task, s);
+  ASSERT_TRUE(first.memo);
+
+  // Move a landmark beside the north route: the south route keeps its episodes.
+  auto edited = std::make_shared<montecarlo::Task>(*task);
+  edited->landmarks[1] += Eigen::Vector2d(0.3, 0.0);
+  const auto again = montecarlo::run(edited, s, {}, nullptr, first.memo);
+  const auto fresh = montecarlo::run(edited, s);
+  EXPECT_EQ(again.reused_trajectories, 1);
+  EXPECT_EQ(fresh.reused_trajectories, 0);
+  for (size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(again.trajectories[i].inside, fresh.trajectories[i].inside) << i;
+    EXPECT_EQ(again.trajectories[i].inside_sq, fresh.trajectories[i].inside_sq) << i;
+    EXPECT_EQ(again.trajectories[i].inside_linear, fresh.trajectories[i].inside_linear) << i;
+    EXPECT_EQ(again.trajectories[i].misses, fresh.trajectories[i].misses) << i;
+    EXPECT_EQ(again.trajectories[i].p_mc, fresh.trajectories[i].p_mc) << i;
+  }
+  EXPECT_EQ(again.p_mc, fresh.p_mc);
+  EXPECT_NE(again.trajectories[1].inside_linear + again.trajectories[1].inside,
+            first.trajectories[1].inside_linear + first.trajectories[1].inside)
+      << "the edit changes the north route";
+
+  // A landmark far from both routes changes neither.
+  auto far = std::make_shared<montecarlo::Task>(*task);
+  far->landmarks.emplace_back(100.0, 100.0);
+  EXPECT_EQ(montecarlo::run(far, s, {}, nullptr, first.memo).reused_trajectories, 2);
+  // Other settings (a seed) reuse nothing.
+  auto seeded = s;
+  seeded.seed = 2;
+  EXPECT_EQ(montecarlo::run(task, seeded, {}, nullptr, first.memo).reused_trajectories, 0);
+}
