@@ -28,7 +28,7 @@ void print_placement(std::ostream& os, const placement::Result& r, placement::Me
                 r.seconds, r.valid ? "guarantee holds on every trajectory" : "NO valid set");
   os << buf;
   for (const auto& t : r.trajectories) {
-    std::snprintf(buf, sizeof buf, "  %-24s t_max %6d / T %6d\n", ("\"" + t.name + "\"").c_str(), t.t_max, t.T);
+    std::snprintf(buf, sizeof buf, "  %-24s t_max %6d / T %6d\n", quoted_name(t.name).c_str(), t.t_max, t.T);
     os << buf;
   }
   if (r.infeasible) os << "  infeasible: " << r.infeasible->message << "\n";
@@ -47,8 +47,17 @@ std::optional<double> parse_radius(const std::string& text) {
 }
 
 void print_linearization_radius(std::ostream& os, double radius, const std::optional<montecarlo::LinearizationRadius>& pilot,
-                                int plain_landmarks, bool applies) {
+                                int plain_landmarks, bool applies, bool given, const std::string& note) {
   char buf[512];
+  if (!note.empty()) {
+    os << "linearization radius: " << note << "\n";
+    return;
+  }
+  if (!given && !pilot) {
+    if (applies) os << "linearization radius: no pilot (the plain plan does not hold a priori)\n";
+    else os << "linearization radius: not needed (no measurement row is undefined at r = 0)\n";
+    return;
+  }
   if (!applies) {
     std::snprintf(buf, sizeof buf, "linearization radius: not needed (no measurement row is undefined at r = 0)\n");
   } else if (!pilot) {
@@ -81,18 +90,18 @@ int place_validated(project::Project p, const placement::Options& opt, std::opti
   ro.max_rounds = o.rounds;
   ro.max_landmarks = o.cap;
   ro.on_round = [](const jobs::RepairRound& r) {
-    char buf[256];
+    char buf[512];
     std::snprintf(buf, sizeof buf,
                   "round %d: %d landmarks (+%d), target %.3f x d_max, p_MC %.5f [%.5f, %.5f], p_run %.4f [%.4f, "
                   "%.4f], %s, worst %s p_MC %.5f\n",
                   r.round, r.landmarks, r.added, r.target_scale, r.p_mc, r.interval.lo, r.interval.hi, r.p_run,
                   r.p_run_interval.lo, r.p_run_interval.hi, std::string(montecarlo::to_string(r.verdict)).c_str(),
-                  r.worst_trajectory.c_str(), r.worst_p_mc);
+                  quoted_name(r.worst_trajectory).c_str(), r.worst_p_mc);
     std::cout << buf << std::flush;
   };
   const auto r = jobs::validate_and_repair(p, ro);
   print_linearization_radius(std::cout, r.linearization_radius, r.pilot,
-                             r.plain_landmarks, r.radius_applies);
+                             r.plain_landmarks, r.radius_applies, r.radius_given, r.radius_note);
   std::cout << (r.reached ? r.stop_reason : "p_min not met: " + r.stop_reason) << "\n";
   if (!o.out.empty() && !r.reached) {
     std::cerr << o.out << ": not written: the plan does not meet p_min by Monte Carlo (the file, if any, is as it "
@@ -176,7 +185,7 @@ void register_place(CLI::App& app) {
     line->finish();
     print_placement(std::cout, r, opt.method);
     print_linearization_radius(std::cout, plan.linearization_radius, plan.pilot, plan.plain_landmarks,
-                               plan.radius_applies);
+                               plan.radius_applies, plan.radius_given, plan.note);
     if (o->extend) std::cout << "extended: " << r.placed_count << " landmarks added to " << r.fixed_count << " kept\n";
     if (!o->out.empty() && !r.valid) {
       // An incomplete plan never replaces a file: with -o equal to the input it would wipe the markers.

@@ -30,7 +30,7 @@ const char* verdict_text(montecarlo::Verdict v) {
 
 void print_validation(std::ostream& os, const project::Project& p, const montecarlo::Result& r,
                       const montecarlo::Settings& s) {
-  char buf[512];
+  char buf[1024];
   std::snprintf(buf, sizeof buf, "project %s: sensor %s, p_min %.4g, %zu landmarks, %lld episodes%s, seed %llu\n",
                 p.name.c_str(), std::string(model::to_string(p.sensor)).c_str(), p.p_min, p.landmarks.size(),
                 static_cast<long long>(r.episodes_done),
@@ -43,7 +43,7 @@ void print_validation(std::ostream& os, const project::Project& p, const monteca
                   "  %-24s T %6d  p_MC %.5f [%.5f, %.5f] %s  p_run %.4f [%.4f, %.4f] %s  variance reduction %.1f\n"
                   "  %-24s worst stretch t %d..%d (%.2f, %.2f) -> (%.2f, %.2f), %.2f m: %.2f%% of episodes "
                   "outside d_max (peak %.2f%% at t %d)\n",
-                  ("\"" + t.name + "\"").c_str(), t.T, t.p_mc, t.interval.lo, t.interval.hi,
+                  quoted_name(t.name).c_str(), t.T, t.p_mc, t.interval.lo, t.interval.hi,
                   std::string(montecarlo::to_string(t.verdict)).c_str(), t.p_run, t.p_run_interval.lo,
                   t.p_run_interval.hi, std::string(montecarlo::to_string(t.run_verdict)).c_str(), t.variance_reduction,
                   "", w.t_begin,
@@ -73,7 +73,7 @@ void print_validation(std::ostream& os, const project::Project& p, const monteca
 }
 
 void print_diagnosis(std::ostream& os, const montecarlo::Diagnosis& d) {
-  char buf[768];
+  char buf[1536];
   std::snprintf(buf, sizeof buf,
                 "diagnosis over the first %lld episodes of each route (seed %llu): shares of the steps outside d_max\n",
                 static_cast<long long>(d.episodes), static_cast<unsigned long long>(d.seed));
@@ -86,7 +86,7 @@ void print_diagnosis(std::ostream& os, const montecarlo::Diagnosis& d) {
                   "error %.2f deg inside, %.2f deg outside\n"
                   "  %-24s %lld excursions, %lld came back, %.0f steps each on average; the plan's best landmark "
                   "has a slack of %.2f m (median), under d_max at %.1f%% of the steps\n",
-                  ("\"" + t.name + "\"").c_str(), static_cast<long long>(t.outside), static_cast<long long>(t.steps),
+                  quoted_name(t.name).c_str(), static_cast<long long>(t.outside), static_cast<long long>(t.steps),
                   100.0 * t.outside_blind, 100.0 * t.outside_planned_blind, 100.0 * t.outside_inconsistent,
                   100.0 * t.inside_blind, 100.0 * t.inside_inconsistent, "", t.mean_nees_first_quarter,
                   t.mean_nees_last_quarter, t.rms_heading_inside_deg, t.rms_heading_outside_deg, "",

@@ -18,6 +18,8 @@ void set_subject(const std::string& path);
 std::string with_subject(const std::string& message);
 // '-' writes to stdout; anything else atomically to that file.
 void write_json_output(const std::string& path, const nlohmann::json& j);
+// A route's name in quotes for a table line, cut to `most` characters (with "...") so the line fits its buffer.
+std::string quoted_name(const std::string& name, std::size_t most = 60);
 void print_analysis_summary(std::ostream& os, const project::Project& p, const estimation::ProjectAnalysis& a);
 
 }  // namespace waymark::app

@@ -11,6 +11,7 @@ PlacedPlan place(const project::Project& p, const PlaceOptions& o) {
     po.linearization_radius = *o.linearization_radius;
     out.result = placement::place_landmarks(p, po);
     out.linearization_radius = po.linearization_radius;
+    out.radius_given = true;
     out.plain_landmarks = out.result.placed_count;
     out.plain_seconds = out.result.seconds;
     return out;
@@ -35,8 +36,19 @@ PlacedPlan place(const project::Project& p, const PlaceOptions& o) {
 
   po.linearization_radius = out.linearization_radius;
   const double first = out.result.seconds;
-  out.result = placement::place_landmarks(p, po);
-  out.result.seconds += first + out.pilot->seconds;
+  placement::Result again = placement::place_landmarks(p, po);
+  const double seconds = first + out.pilot->seconds + again.seconds;
+  if (again.valid) {
+    out.result = std::move(again);
+  } else {
+    // A narrow site may leave no room for landmarks that far from every route: keep 000's plan.
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "no valid plan keeps landmarks %.2f m from the routes: 000's plain plan kept",
+                  out.linearization_radius);
+    out.note = buf;
+    out.linearization_radius = 0.0;
+  }
+  out.result.seconds = seconds;
   return out;
 }
 

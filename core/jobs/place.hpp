@@ -6,6 +6,7 @@
 // through here.
 #include <cstdint>
 #include <optional>
+#include <string>
 
 #include "core/montecarlo/linearization_radius.hpp"
 #include "core/placement/placement.hpp"
@@ -24,6 +25,8 @@ struct PlacedPlan {
   double linearization_radius = 0.0;
   bool radius_applies = true;  // false: no landmark row is undefined straight overhead (camera, slant range)
   std::optional<montecarlo::LinearizationRadius> pilot;  // what the pilot measured, when it ran
+  bool radius_given = false;   // the caller gave the radius (no pilot ran)
+  std::string note;            // why the radius plan was not taken, when it was not
   int plain_landmarks = 0;      // the first plan's size, before the radius
   double plain_seconds = 0.0;   // the first plan's time
 };

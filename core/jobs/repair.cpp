@@ -42,6 +42,7 @@ RepairResult validate_and_repair(const project::Project& p, const RepairOptions&
   project::Project work = p;  // its landmarks: the set of the current round
   double scale = o.placement.target_scale;
   double p_min_internal = o.placement.p_min.value_or(p.p_min);
+  bool placed_once = false;  // the first round that places runs the pilot (jobs::place)
   for (int round = 0; round < o.max_rounds; ++round) {
     base::check(o.cancel);
     int added = 0;
@@ -59,7 +60,8 @@ RepairResult validate_and_repair(const project::Project& p, const RepairOptions&
         for (auto& l : input.landmarks) l.fixed = true;
       const int before = static_cast<int>(
           std::count_if(input.landmarks.begin(), input.landmarks.end(), [](const auto& l) { return l.fixed; }));
-      if (round == 0) {
+      if (!placed_once) {
+        placed_once = true;
         PlaceOptions first{po, o.linearization_radius, o.validation.seed};
         PlacedPlan plan = place(input, first);
         out.placement = std::move(plan.result);
@@ -67,6 +69,8 @@ RepairResult validate_and_repair(const project::Project& p, const RepairOptions&
         out.pilot = std::move(plan.pilot);
         out.plain_landmarks = plan.plain_landmarks;
         out.radius_applies = plan.radius_applies;
+        out.radius_given = plan.radius_given;
+        out.radius_note = plan.note;
       } else {
         po.linearization_radius = out.linearization_radius;
         out.placement = placement::place_landmarks(input, po);

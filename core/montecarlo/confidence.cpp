@@ -50,12 +50,14 @@ ControlVariateEstimate control_variate(const EpisodeSums& s) {
   const ld var_f = std::max<ld>(0.0L, (static_cast<ld>(s.inside_sq) / (m * m) - n * f * f) / (n - 1.0L));
   c.plain_se = static_cast<double>(std::sqrt(var_f / n));
   c.se = c.plain_se;
-  if (!s.has_linear) return c;
+  // beta is fitted on the same episodes: below a few dozen the estimate of var(r) is no better than var(f).
+  if (!s.has_linear || s.n < min_control_variate_episodes) return c;
   const ld var_g = std::max<ld>(0.0L, (static_cast<ld>(s.linear_sq) / (m * m) - n * g * g) / (n - 1.0L));
   const ld cov = (static_cast<ld>(s.cross) / (m * m) - n * f * g) / (n - 1.0L);
   if (var_g <= 0.0L) return c;
   const ld beta = cov / var_g;
-  const ld var_r = std::max<ld>(0.0L, var_f - 2.0L * beta * cov + beta * beta * var_g);
+  // The residuals' variance with beta fitted from the same episodes: one degree of freedom fewer.
+  const ld var_r = std::max<ld>(0.0L, var_f - 2.0L * beta * cov + beta * beta * var_g) * (n - 1.0L) / (n - 2.0L);
   c.beta = static_cast<double>(beta);
   c.p = std::clamp(static_cast<double>(f - beta * (g - static_cast<ld>(s.gamma))), 0.0, 1.0);
   c.se = static_cast<double>(std::sqrt(var_r / n));

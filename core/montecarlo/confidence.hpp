@@ -44,6 +44,8 @@ struct ControlVariateEstimate {
   double beta = 0.0;  // cov(f, g) / var(g), 0 when var(g) = 0
   double variance_reduction = 1.0;  // var(f) / var(r); 1 without the linear loop or without spread
 };
+// Fewer episodes than this give the plain estimate (beta is fitted on the same episodes).
+inline constexpr std::int64_t min_control_variate_episodes = 20;
 ControlVariateEstimate control_variate(const EpisodeSums& s);
 
 // p +- z se clipped to [0, 1]; with se = 0 the Wilson interval of n episodes all inside (or all outside).

@@ -57,7 +57,7 @@ bool finite3(const Eigen::Vector3d& v) { return std::isfinite(v[0]) && std::isfi
 // equals it; the step symmetrises Sigma once all its rows are in).
 inline void scalar_update(const Eigen::Vector3d& h, double y, double r, Eigen::Vector3d& mu, Eigen::Matrix3d& Sigma) {
   const Eigen::Vector3d Sh = Sigma * h;
-  const double s = h.dot(Sh) + r;
+  const double s = std::max(h.dot(Sh), 0.0) + r;  // at least r even where rounding left Sigma indefinite
   const Eigen::Vector3d k = Sh / s;
   mu += k * y;
   Sigma.noalias() -= k * Sh.transpose();

@@ -34,7 +34,7 @@ struct Tally {
 
 struct RunMemo::Route {
   std::uint64_t key = 0;  // the linearization, the route's index and the settings
-  double reach = 0.0;     // m from the path within which a landmark can have touched an episode
+  double reach = 0.0;     // m beyond its view within which a landmark can have touched an episode
   double gamma = 1.0, widest_ellipse = 0.0;  // of its linear loop
   std::vector<std::shared_ptr<const detail::Tally>> after_batch;  // cumulative, one per batch
 };
@@ -68,6 +68,7 @@ std::uint64_t route_key(const Task& task, std::size_t i, const Settings& s, std:
   h.value(i), h.value(s.seed), h.value(s.control_variate), h.value(s.episodes), h.value(batch);
   h.value(lin.sensor), h.value(lin.c), h.value(lin.dz), h.value(pr.dt);
   h.value(pr.sigma_r), h.value(pr.sigma_b), h.value(pr.sigma_p), h.value(pr.sigma_psi), h.value(pr.marker_yaw);
+  h.value(pr.paper_visibility);
   h.value(lin.view.r_min), h.value(lin.view.r_max), h.value(lin.view.exclude_inside), h.value(lin.view.margin);
   h.matrices(lin.x), h.matrices(lin.u), h.matrices(lin.A), h.matrices(lin.B), h.matrices(lin.L);
   h.bytes(lin.d_max.data(), lin.d_max.size() * sizeof(double));
@@ -75,19 +76,39 @@ std::uint64_t route_key(const Task& task, std::size_t i, const Settings& s, std:
   return h.h;
 }
 
-// The landmarks (position, height) within `reach` of the route's path, in index order: all an episode that
-// never strayed farther can have measured, in the order it measured them.
-std::vector<Eigen::Vector3d> landmarks_within(const Task& task, std::size_t i, double reach) {
+// A landmark as an episode sees it: position, height and field of view.
+struct SeenLandmark {
+  double x, y, dz, r_min, r_max;
+  bool exclude_inside;
+  bool operator==(const SeenLandmark&) const = default;
+};
+
+// The landmarks whose field of view comes within `slack` of the route's path, in index order: all an episode
+// that never strayed farther than `slack` can have measured, in the order it measured them.
+std::vector<SeenLandmark> landmarks_within(const Task& task, std::size_t i, double slack) {
   const auto& lin = task.trajectories[i];
   std::vector<Eigen::Vector2d> path;
   path.reserve(lin.x.size());
   for (const auto& x : lin.x) path.push_back(x.head<2>());
-  const estimation::PointGrid grid(path, std::max(reach, 1e-3));
-  std::vector<Eigen::Vector3d> out;
-  std::vector<int> near;
+  std::vector<SeenLandmark> all;
+  double widest = 0.0;
   for (std::size_t j = 0; j < task.landmarks.size(); ++j) {
+    const double dz = task.dz.empty() ? lin.dz : task.dz[j];
+    const auto v = lin.view_at(dz);
+    all.push_back({task.landmarks[j].x(), task.landmarks[j].y(), dz, v.r_min, v.r_max, v.exclude_inside});
+    widest = std::max(widest, v.r_max);
+  }
+  const estimation::PointGrid grid(path, std::max(widest + slack, 1e-3));
+  std::vector<SeenLandmark> out;
+  std::vector<int> near;
+  for (std::size_t j = 0; j < all.size(); ++j) {
     grid.near(task.landmarks[j], near);
-    if (!near.empty()) out.emplace_back(task.landmarks[j].x(), task.landmarks[j].y(), task.dz.empty() ? lin.dz : task.dz[j]);
+    const double reach = all[j].r_max + slack;
+    for (int k : near)
+      if ((path[k] - task.landmarks[j]).squaredNorm() <= reach * reach) {
+        out.push_back(all[j]);
+        break;
+      }
   }
   return out;
 }
@@ -305,11 +326,7 @@ Result run(std::shared_ptr<const Task> task_ptr, const Settings& settings, const
     for (std::size_t i = 0; i < after_batch.size(); ++i) {
       auto route = std::make_shared<RunMemo::Route>();
       route->key = keys[i];
-      double view = 0.0;
-      const auto& lin = task.trajectories[i];
-      for (std::size_t j = 0; j < task.landmarks.size(); ++j)
-        view = std::max(view, lin.view_at(task.dz.empty() ? lin.dz : task.dz[j]).r_max);
-      route->reach = view + std::max(totals[i].max_deviation, widest[i]) + 1e-6;
+      route->reach = std::max(totals[i].max_deviation, widest[i]) + 1e-6;
       route->gamma = settings.control_variate ? gamma[i] : 1.0;
       route->widest_ellipse = widest[i];
       route->after_batch = after_batch[i];

@@ -52,11 +52,12 @@ TEST(ValidateCli, AFixedCountAndBadCountsAndNothingToValidate) {
 // p_MC's verdict under "verdict". place --guarantee needs --validate.
 TEST(ValidateCli, TheRunGuaranteeDecidesTheExitCode) {
   const auto out = scratch("run.json");
-  const auto r = test_cli::run_waymark("validate " + example("t1-figure-eight-bearing.json") +
+  // The warehouse's perimeter runs 183 m: p_run near 0.92, far below 0.99, while its p_MC meets p_min.
+  const auto r = test_cli::run_waymark("validate " + example("warehouse-60x40.json") +
                                        " --guarantee run --episodes 500 --json " + out.string());
   const json j = json::parse(test_cli::slurp(out));
   EXPECT_EQ(j["guarantee"], "run");
-  EXPECT_EQ(j["run_verdict"], "fails") << "p_run of the plain bearing plan is far below 0.99";
+  EXPECT_EQ(j["run_verdict"], "fails") << "p_run of the warehouse is far below 0.99";
   EXPECT_EQ(r.rc, 3) << r.err;
   EXPECT_NE(r.out.find("verdict (guarantee run: p_run against p_min): FAILS p_min"), std::string::npos) << r.out;
   for (const auto& t : j["trajectories"]) EXPECT_TRUE(t.contains("run_verdict"));

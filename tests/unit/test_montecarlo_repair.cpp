@@ -46,7 +46,7 @@ TEST(MonteCarloRepair, RaisesBearingOnlyPlanToPMin) {
 // --guarantee run: the loop goes on until p_run (whole runs never outside d_max) meets p_min, which costs
 // at least as many landmarks as the step guarantee.
 TEST(MonteCarloRepair, TheRunGuaranteeRepairsUntilPRunMeetsPMin) {
-  auto p = project::load_project(std::string(WAYMARK_SOURCE_DIR) + "/projects/t1-figure-eight-bearing.json").project;
+  auto p = project::load_project(std::string(WAYMARK_SOURCE_DIR) + "/projects/t1-figure-eight-range.json").project;
   jobs::RepairOptions o;
   o.validation.until_decided = true;
   o.validation.episodes = 20000;
