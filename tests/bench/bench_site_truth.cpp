@@ -22,30 +22,39 @@ std::shared_ptr<montecarlo::Task> route_task(const std::string& example, const s
   return std::const_pointer_cast<montecarlo::Task>(montecarlo::make_task(p));
 }
 
-// Episodes until decided at the 99% level, with p_min set just below the route's p_MC (half the plain
-// interval's half-width of 1000 episodes), so that the decision takes more than one batch.
+// Episodes until decided at the 99% level, averaged over 5 seeds, with p_min set below the route's p_MC so
+// that the plain estimate needs about 2000 episodes (batches of 100): the same decision with and without
+// the control variate.
 void BM_EpisodesToDecide(benchmark::State& state, const std::string& example, const std::string& route) {
   auto task = route_task(example, route);
   montecarlo::Settings probe;
-  probe.episodes = 1000;
+  probe.episodes = 2000;
   probe.control_variate = false;
+  probe.seed = 99;
   const auto first = montecarlo::run(task, probe);
-  task->p_min = first.p_mc - 0.25 * (first.interval.hi - first.interval.lo);
-  std::int64_t with = 0, without = 0;
-  double reduction = 0.0;
+  const double half_width_2000 = 0.5 * (first.interval.hi - first.interval.lo) * montecarlo::z99 / montecarlo::z95;
+  task->p_min = first.p_mc - half_width_2000;
+  double with = 0.0, without = 0.0, reduction = 0.0;
+  constexpr int seeds = 5;
   for (auto _ : state) {
-    montecarlo::Settings s;
-    s.until_decided = true;
-    s.episodes = 40'000;
-    s.seed = 7;
-    const auto on = montecarlo::run(task, s);
-    s.control_variate = false;
-    const auto off = montecarlo::run(task, s);
-    with = on.episodes_done, without = off.episodes_done, reduction = on.variance_reduction;
+    with = without = reduction = 0.0;
+    for (int k = 0; k < seeds; ++k) {
+      montecarlo::Settings s;
+      s.until_decided = true;
+      s.episodes = 20'000;
+      s.batch = 100;
+      s.seed = 7 + k;
+      const auto on = montecarlo::run(task, s);
+      s.control_variate = false;
+      const auto off = montecarlo::run(task, s);
+      with += static_cast<double>(on.episodes_done) / seeds;
+      without += static_cast<double>(off.episodes_done) / seeds;
+      reduction += on.variance_reduction / seeds;
+    }
   }
-  state.counters["episodes_with_cv"] = static_cast<double>(with);
-  state.counters["episodes_without_cv"] = static_cast<double>(without);
-  state.counters["ratio_without_to_with"] = with > 0 ? static_cast<double>(without) / static_cast<double>(with) : 0.0;
+  state.counters["episodes_with_cv"] = with;
+  state.counters["episodes_without_cv"] = without;
+  state.counters["ratio_without_to_with"] = with > 0.0 ? without / with : 0.0;
   state.counters["variance_reduction"] = reduction;
 }
 BENCHMARK_CAPTURE(BM_EpisodesToDecide, aisle_loop, "distribution-centre-240x160", "block 1 aisles 1-2")
