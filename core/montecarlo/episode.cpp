@@ -83,6 +83,9 @@ EpisodeModel make_episode_model(const estimation::Linearization& lin, std::span<
     // Whatever the visibility rule, a row undefined at r = 0 is never evaluated there.
     m.singular.push_back(model::singular_at_zero(lin.sensor, m.dz.back()) ? 1 : 0);
     widest = std::max(widest, m.views.back().r_max);
+    const auto& v = m.views.back();
+    m.seen.push_back({landmarks[j].x(), landmarks[j].y(), v.r_min * v.r_min, v.r_max * v.r_max, m.dz.back(),
+                      v.r_max > 0.0, m.singular.back() != 0});
   }
   m.Q_chol = chol_factor<2>(lin.Q);
   m.Sigma0_chol = chol_factor<3>(lin.Sigma0);
@@ -97,7 +100,23 @@ EpisodeModel make_episode_model(const estimation::Linearization& lin, std::span<
     m.near.insert(m.near.end(), near.begin(), near.end());
   }
   m.near_begin.push_back(static_cast<int>(m.near.size()));
-  if (control_variate) m.linear = make_linear_loop(lin, landmarks, dz);
+  if (control_variate) {
+    m.linear = make_linear_loop(lin, landmarks, dz);
+    m.motion.assign(lin.x.size(), Eigen::Vector3d::Zero());
+    for (int t = 1; t <= lin.T(); ++t) {
+      const double dt = lin.profile.dt, c = std::cos(lin.x[t - 1][2]), s = std::sin(lin.x[t - 1][2]);
+      const double v = lin.u[t][0];
+      m.motion[t] = Eigen::Vector3d(dt * c, dt * s, v);
+      Eigen::Matrix3d A = Eigen::Matrix3d::Identity();
+      A(0, 2) = -dt * v * s, A(1, 2) = dt * v * c;
+      estimation::Matrix32 B = estimation::Matrix32::Zero();
+      B(0, 0) = dt * c, B(1, 0) = dt * s, B(2, 1) = dt;
+      if (!((A - lin.A[t]).cwiseAbs().maxCoeff() <= 1e-12 && (B - lin.B[t]).cwiseAbs().maxCoeff() <= 1e-12)) {
+        m.motion.clear();
+        break;
+      }
+    }
+  }
   return m;
 }
 
@@ -129,6 +148,7 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
   thread_local std::vector<int> off_path;
   bool alive = true;  // the real loop has not diverged
 
+  double max_dev2 = 0.0;  // the largest squared deviation so far
   auto diverge = [&](int t) {
     out.diverged_at = t;
     out.max_deviation = std::numeric_limits<double>::infinity();
@@ -159,7 +179,7 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
   auto count = [&](int t) {
     if (probe) record(t);
     const double dev2 = (x.head<2>() - lin.x[t].head<2>()).squaredNorm();
-    out.max_deviation = std::max(out.max_deviation, std::sqrt(dev2));
+    max_dev2 = std::max(max_dev2, dev2);
     if (dev2 <= lin.d_max[t] * lin.d_max[t])
       ++out.inside;  // a NaN deviation is a miss
     else
@@ -212,19 +232,19 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
       // linearized prediction h(mu_bar) + H (mu - mu_bar), which equals the stacked update exactly.
       const Eigen::Vector3d mu_bar = mu;
       auto observe = [&](int j) {
-        const Eigen::Vector2d& l = model.landmarks[j];
-        const model::Annulus& view = model.views[j];
+        const EpisodeModel::Seen& lm = model.seen[j];
         // True visibility: the landmark's horizontal distance from the true position (docs/model.md, Monte Carlo).
-        const double dx = l[0] - x[0], dy = l[1] - x[1], d2 = dx * dx + dy * dy;
-        if (!(view.r_max > 0.0) || d2 > view.r_max * view.r_max || d2 < view.r_min * view.r_min) return;
-        const double px = l[0] - mu_bar[0], py = l[1] - mu_bar[1], q = px * px + py * py;
-        if (model.singular[j] && (d2 == 0.0 || q == 0.0)) return;
+        const double dx = lm.x - x[0], dy = lm.y - x[1], d2 = dx * dx + dy * dy;
+        if (!lm.visible || d2 > lm.r_max2 || d2 < lm.r_min2) return;
+        const Eigen::Vector2d& l = model.landmarks[j];
+        const double px = lm.x - mu_bar[0], py = lm.y - mu_bar[1], q = px * px + py * py;
+        if (lm.singular && (d2 == 0.0 || q == 0.0)) return;
         ++seen;
         const double nees_before = probe ? nees() : 0.0;
         if (planar_rows) {
           // Range and bearing written out: z - h(mu_bar) needs one atan2, the angle from the predicted to
           // the true direction of the landmark, where two bearings would need two.
-          const double dz2 = model.dz[j] * model.dz[j];
+          const double dz2 = lm.dz * lm.dz;
           int row = 0;
           if (has_range) {
             const double xi = rng.normal();
@@ -282,11 +302,23 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
     if (cv) {
       // e_t = A e + B L f + V m, f_t- = (A + B L) f, f_t = f_t- + K (H e + n - H f_t-) with the a-priori
       // gains; n's entries are the real loop's draws where it measured the same (landmark, row).
-      const Eigen::Matrix3d& A = lin.A[t];
-      const estimation::Matrix32& B = lin.B[t];
       const Eigen::Vector2d Lf = lin.L[t] * f_lin;
-      e_lin = A * e_lin + B * (Lf + mnoise);
-      const Eigen::Vector3d f_pred = A * f_lin + B * Lf;
+      Eigen::Vector3d f_pred;
+      if (!model.motion.empty()) {
+        // A = I + (-dt v s, dt v c, 0) e_3', B = [dt c, 0; dt s, 0; 0, dt] (model/motion.hpp).
+        const Eigen::Vector3d& mo = model.motion[t];
+        const double dtc = mo[0], dts = mo[1], v = mo[2], w0 = Lf[0] + mnoise[0], w1 = Lf[1] + mnoise[1];
+        const double dt = prof.dt;
+        e_lin = Eigen::Vector3d(e_lin[0] - dts * v * e_lin[2] + dtc * w0, e_lin[1] + dtc * v * e_lin[2] + dts * w0,
+                                e_lin[2] + dt * w1);
+        f_pred = Eigen::Vector3d(f_lin[0] - dts * v * f_lin[2] + dtc * Lf[0],
+                                 f_lin[1] + dtc * v * f_lin[2] + dts * Lf[0], f_lin[2] + dt * Lf[1]);
+      } else {
+        const Eigen::Matrix3d& A = lin.A[t];
+        const estimation::Matrix32& B = lin.B[t];
+        e_lin = A * e_lin + B * (Lf + mnoise);
+        f_pred = A * f_lin + B * Lf;
+      }
       const Eigen::Vector3d gap = e_lin - f_pred;
       f_lin = f_pred;
       const auto& rows = model.linear.rows;
@@ -306,6 +338,7 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
     }
     if (!alive && !cv) break;
   }
+  if (alive) out.max_deviation = std::sqrt(max_dev2);
   return out;
 }
 

@@ -28,8 +28,20 @@ struct EpisodeModel {
   double margin = 0.5;                                    // m
   std::vector<int> near_begin;                            // CSR over t = 0..T
   std::vector<int> near;
+  // What the loop reads of landmark j at every step, side by side: position, squared view radii, height,
+  // and whether a row is undefined straight overhead (the vectors above, packed for the cache).
+  struct Seen {
+    double x = 0.0, y = 0.0, r_min2 = 0.0, r_max2 = 0.0, dz = 0.0;
+    bool visible = false;  // r_max > 0
+    bool singular = false;
+  };
+  std::vector<Seen> seen;
   estimation::PointGrid grid;  // all landmarks, radius the widest view: for a robot off its path
   LinearLoop linear;           // the control variate's loop; empty: none is run
+  // Per step t, (dt cos theta*_{t-1}, dt sin theta*_{t-1}, v*_t): A_t and B_t of the differential drive in
+  // three numbers (checked against the linearization's own matrices when the model is made; where they
+  // differ, `motion` is empty and the loop reads A_t and B_t).
+  std::vector<Eigen::Vector3d> motion;
 };
 
 // `dz`: each landmark's height above the sensor; empty: all at lin.dz. `control_variate`: also prepare

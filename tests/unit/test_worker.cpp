@@ -70,6 +70,42 @@ TEST(Worker, PublishesAnalysisThenMonteCarlo) {
   expect_consistent(*r);
 }
 
+// Issue 30: after an edit only the routes it touches run their episodes again; the others come from the
+// last run's memo, and the result equals a fresh run's.
+TEST(Worker, AnEditRerunsOnlyTheRoutesItTouches) {
+  auto p = load("warehouse-60x40.json");
+  Worker w;
+  auto first = std::make_shared<Snapshot>();
+  first->project = p;
+  first->montecarlo = small_run(60);
+  first->montecarlo->threads = 0;
+  w.submit(first, 1);
+  ASSERT_TRUE(w.wait_for(1, Stage::done, 120.0));
+  ASSERT_TRUE(w.latest()->montecarlo);
+  EXPECT_EQ(w.latest()->montecarlo->reused_trajectories, 0);
+
+  // Move the marker nearest the first aisle loop's start a little: the perimeter and the other loops keep theirs.
+  auto edited = std::make_shared<Snapshot>(*first);
+  const Eigen::Vector2d start = edited->project.trajectories.front().waypoints.front().p;
+  auto nearest = std::min_element(edited->project.landmarks.begin(), edited->project.landmarks.end(),
+                                  [&](const auto& a, const auto& b) {
+                                    return (Eigen::Vector2d(a.x, a.y) - start).norm() < (Eigen::Vector2d(b.x, b.y) - start).norm();
+                                  });
+  nearest->x += 0.05;
+  w.submit(edited, 2);
+  ASSERT_TRUE(w.wait_for(2, Stage::done, 120.0));
+  const auto r = w.latest();
+  ASSERT_TRUE(r->montecarlo);
+  const int routes = static_cast<int>(p.trajectories.size());
+  EXPECT_GE(r->montecarlo->reused_trajectories, 1);
+  EXPECT_LT(r->montecarlo->reused_trajectories, routes);
+  const auto fresh = montecarlo::validate(edited->project, *edited->montecarlo);
+  for (int i = 0; i < routes; ++i) {
+    EXPECT_EQ(r->montecarlo->trajectories[i].inside, fresh.trajectories[i].inside) << i;
+    EXPECT_EQ(r->montecarlo->trajectories[i].misses, fresh.trajectories[i].misses) << i;
+  }
+}
+
 // Issue 21: one stray click (a one-point route) never stops the analysis of the others; the broken route
 // keeps its place with a placeholder that says why, in the analysis and in the Monte Carlo result.
 TEST(Worker, ABrokenRouteNeverStopsTheOthers) {
