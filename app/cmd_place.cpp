@@ -3,16 +3,16 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <optional>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "app/commands.hpp"
 #include "app/montecarlo_flags.hpp"
 #include "app/output.hpp"
 #include "app/progress.hpp"
-#include "core/base/progress.hpp"
 #include "core/base/error.hpp"
+#include "core/base/progress.hpp"
 #include "core/jobs/place.hpp"
 #include "core/jobs/repair.hpp"
 #include "core/placement/placement.hpp"
@@ -46,16 +46,19 @@ std::optional<double> parse_radius(const std::string& text) {
   return v;
 }
 
-void print_linearization_radius(std::ostream& os, double radius, const std::optional<montecarlo::LinearizationRadius>& pilot,
-                                int plain_landmarks, bool applies, bool given, const std::string& note) {
+void print_linearization_radius(std::ostream& os, double radius,
+                                const std::optional<montecarlo::LinearizationRadius>& pilot, int plain_landmarks,
+                                bool applies, bool given, const std::string& note) {
   char buf[512];
   if (!note.empty()) {
     os << "linearization radius: " << note << "\n";
     return;
   }
   if (!given && !pilot) {
-    if (applies) os << "linearization radius: no pilot (the plain plan does not hold a priori)\n";
-    else os << "linearization radius: not needed (no measurement row is undefined at r = 0)\n";
+    if (applies)
+      os << "linearization radius: no pilot (the plain plan does not hold a priori)\n";
+    else
+      os << "linearization radius: not needed (no measurement row is undefined at r = 0)\n";
     return;
   }
   if (!applies) {
@@ -66,7 +69,8 @@ void print_linearization_radius(std::ostream& os, double radius, const std::opti
     std::snprintf(buf, sizeof buf,
                   "linearization radius %.2f m, from a pilot of the real loop (%lld episodes per route on the plain "
                   "plan of %d landmarks): updates nearer than it broke a consistent filter at %.3f%%, those in the "
-                  "outer half of the view at %.3f%%; placed again with it, no landmark that near any route (%.1f s for the pilot)\n",
+                  "outer half of the view at %.3f%%; placed again with it, no landmark that near any route (%.1f s for "
+                  "the pilot)\n",
                   radius, static_cast<long long>(pilot->episodes), plain_landmarks, 100.0 * pilot->near_rate,
                   100.0 * pilot->baseline_rate, pilot->seconds);
   } else {
@@ -100,8 +104,8 @@ int place_validated(project::Project p, const placement::Options& opt, std::opti
     std::cout << buf << std::flush;
   };
   const auto r = jobs::validate_and_repair(p, ro);
-  print_linearization_radius(std::cout, r.linearization_radius, r.pilot,
-                             r.plain_landmarks, r.radius_applies, r.radius_given, r.radius_note);
+  print_linearization_radius(std::cout, r.linearization_radius, r.pilot, r.plain_landmarks, r.radius_applies,
+                             r.radius_given, r.radius_note);
   std::cout << (r.reached ? r.stop_reason : "p_min not met: " + r.stop_reason) << "\n";
   if (!o.out.empty() && !r.reached) {
     std::cerr << o.out << ": not written: the plan does not meet p_min by Monte Carlo (the file, if any, is as it "

@@ -46,9 +46,8 @@ void print_validation(std::ostream& os, const project::Project& p, const monteca
                   quoted_name(t.name).c_str(), t.T, t.p_mc, t.interval.lo, t.interval.hi,
                   std::string(montecarlo::to_string(t.verdict)).c_str(), t.p_run, t.p_run_interval.lo,
                   t.p_run_interval.hi, std::string(montecarlo::to_string(t.run_verdict)).c_str(), t.variance_reduction,
-                  "", w.t_begin,
-                  w.t_end, w.from[0], w.from[1], w.to[0], w.to[1], w.length, 100.0 * w.mean_miss, 100.0 * w.peak_miss,
-                  w.peak_t);
+                  "", w.t_begin, w.t_end, w.from[0], w.from[1], w.to[0], w.to[1], w.length, 100.0 * w.mean_miss,
+                  100.0 * w.peak_miss, w.peak_t);
     os << buf;
     if (t.diverged > 0) {
       std::snprintf(buf, sizeof buf, "  %-24s %lld episodes diverged (counted as misses), first: episode %lld\n", "",
@@ -96,8 +95,9 @@ void print_diagnosis(std::ostream& os, const montecarlo::Diagnosis& d) {
     std::string line = "  " + std::string(24, ' ') + " updates that broke the filter, by the landmark's distance:";
     for (size_t b = 0; b < t.updates_by_range.size(); ++b) {
       if (t.updates_by_range[b] == 0) continue;
-      std::snprintf(buf, sizeof buf, " %.2f-%.2f m %lld/%lld", b * montecarlo::range_bin, (b + 1) * montecarlo::range_bin,
-                    static_cast<long long>(t.breaks_by_range[b]), static_cast<long long>(t.updates_by_range[b]));
+      std::snprintf(buf, sizeof buf, " %.2f-%.2f m %lld/%lld", b * montecarlo::range_bin,
+                    (b + 1) * montecarlo::range_bin, static_cast<long long>(t.breaks_by_range[b]),
+                    static_cast<long long>(t.updates_by_range[b]));
       line += buf;
     }
     os << line << "\n";

@@ -25,10 +25,10 @@ struct PlacedPlan {
   double linearization_radius = 0.0;
   bool radius_applies = true;  // false: no landmark row is undefined straight overhead (camera, slant range)
   std::optional<montecarlo::LinearizationRadius> pilot;  // what the pilot measured, when it ran
-  bool radius_given = false;   // the caller gave the radius (no pilot ran)
-  std::string note;            // why the radius plan was not taken, when it was not
-  int plain_landmarks = 0;      // the first plan's size, before the radius
-  double plain_seconds = 0.0;   // the first plan's time
+  bool radius_given = false;                             // the caller gave the radius (no pilot ran)
+  std::string note;                                      // why the radius plan was not taken, when it was not
+  int plain_landmarks = 0;                               // the first plan's size, before the radius
+  double plain_seconds = 0.0;                            // the first plan's time
 };
 
 // Throws base::Cancelled, waymark::Error.

@@ -37,11 +37,11 @@ struct RepairOptions {
   // Round 0's placement measures it in a pilot of the real loop (jobs::place) unless it is given; every
   // later round places with the same radius.
   std::optional<double> linearization_radius;
-  bool keep_placed = true;          // later rounds keep all landmarks so far and only add (else: re-plan)
-  int max_rounds = 6;               // rounds in all, round 0 included
-  int max_landmarks = 0;            // stop when a round's set reaches this (0: no cap)
-  double scale_factor = 0.85;       // target_scale *= this per repair round
-  double miss_factor = 1.0;         // (1 - p_min_internal) *= this per repair round; 1 keeps p_min
+  bool keep_placed = true;     // later rounds keep all landmarks so far and only add (else: re-plan)
+  int max_rounds = 6;          // rounds in all, round 0 included
+  int max_landmarks = 0;       // stop when a round's set reaches this (0: no cap)
+  double scale_factor = 0.85;  // target_scale *= this per repair round
+  double miss_factor = 1.0;    // (1 - p_min_internal) *= this per repair round; 1 keeps p_min
   std::function<void(const RepairRound&)> on_round;  // after each round, from the calling thread
   const base::CancelToken* cancel = nullptr;
 };
@@ -51,8 +51,8 @@ struct RepairResult {
   placement::Result placement;               // the last round's placement (empty when none ran)
   montecarlo::Result validation;             // the last round's Monte Carlo result
   std::vector<RepairRound> rounds;
-  double linearization_radius = 0.0;                      // the one every placement used
-  int plain_landmarks = 0;                                 // round 0's first plan, before the radius
+  double linearization_radius = 0.0;  // the one every placement used
+  int plain_landmarks = 0;            // round 0's first plan, before the radius
   bool radius_applies = true;
   bool radius_given = false;
   std::string radius_note;

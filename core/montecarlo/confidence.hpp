@@ -37,11 +37,11 @@ struct EpisodeSums {
 };
 
 struct ControlVariateEstimate {
-  double p = 0.0;     // mean(f) - beta (mean(g) - gamma), clipped to [0, 1]
-  double plain = 0.0; // mean(f)
-  double se = 0.0;    // s(r) / sqrt(n), r_k = f_k - beta g_k
-  double plain_se = 0.0;  // s(f) / sqrt(n)
-  double beta = 0.0;  // cov(f, g) / var(g), 0 when var(g) = 0
+  double p = 0.0;                   // mean(f) - beta (mean(g) - gamma), clipped to [0, 1]
+  double plain = 0.0;               // mean(f)
+  double se = 0.0;                  // s(r) / sqrt(n), r_k = f_k - beta g_k
+  double plain_se = 0.0;            // s(f) / sqrt(n)
+  double beta = 0.0;                // cov(f, g) / var(g), 0 when var(g) = 0
   double variance_reduction = 1.0;  // var(f) / var(r); 1 without the linear loop or without spread
 };
 // Fewer episodes than this give the plain estimate (beta is fitted on the same episodes).

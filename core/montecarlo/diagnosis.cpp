@@ -117,7 +117,8 @@ Diagnosis diagnose(std::shared_ptr<const Task> task_ptr, std::int64_t episodes, 
       s.exits += e.exits, s.recovered += e.recovered, s.excursion_steps += e.excursion_steps;
       s.nees_first += e.nees_first, s.nees_last += e.nees_last, s.n_first += e.n_first, s.n_last += e.n_last;
       s.heading_in_sq += e.heading_in_sq, s.heading_out_sq += e.heading_out_sq;
-      if (e.updates.size() > s.updates.size()) s.updates.resize(e.updates.size(), 0), s.breaks.resize(e.updates.size(), 0);
+      if (e.updates.size() > s.updates.size())
+        s.updates.resize(e.updates.size(), 0), s.breaks.resize(e.updates.size(), 0);
       for (size_t b = 0; b < e.updates.size(); ++b) s.updates[b] += e.updates[b], s.breaks[b] += e.breaks[b];
     }
     TrajectoryDiagnosis d;
@@ -136,7 +137,8 @@ Diagnosis diagnose(std::shared_ptr<const Task> task_ptr, std::int64_t episodes, 
     d.mean_nees_last_quarter = s.n_last > 0 ? s.nees_last / static_cast<double>(s.n_last) : 0.0;
     const double deg = 180.0 / std::numbers::pi;
     d.rms_heading_inside_deg = inside > 0 ? deg * std::sqrt(s.heading_in_sq / static_cast<double>(inside)) : 0.0;
-    d.rms_heading_outside_deg = s.outside > 0 ? deg * std::sqrt(s.heading_out_sq / static_cast<double>(s.outside)) : 0.0;
+    d.rms_heading_outside_deg =
+        s.outside > 0 ? deg * std::sqrt(s.heading_out_sq / static_cast<double>(s.outside)) : 0.0;
     d.exits = s.exits;
     d.recovered = s.recovered;
     d.mean_excursion_steps = s.exits > 0 ? static_cast<double>(s.excursion_steps) / static_cast<double>(s.exits) : 0.0;

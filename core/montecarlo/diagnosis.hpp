@@ -20,15 +20,15 @@ struct TrajectoryDiagnosis {
   std::int64_t steps = 0;    // (episode, t) pairs recorded
   std::int64_t outside = 0;  // of them outside d_max
   // Shares of the outside steps (and, for comparison, of the inside ones):
-  double outside_blind = 0.0;         // no landmark in the true field of view
-  double outside_inconsistent = 0.0;  // NEES above the 99.9% quantile
+  double outside_blind = 0.0;          // no landmark in the true field of view
+  double outside_inconsistent = 0.0;   // NEES above the 99.9% quantile
   double outside_planned_blind = 0.0;  // blind although the plan counts a landmark at that step
   double inside_blind = 0.0;
   double inside_inconsistent = 0.0;
   double mean_nees_first_quarter = 0.0, mean_nees_last_quarter = 0.0;  // 3 for a consistent filter
   double rms_heading_inside_deg = 0.0, rms_heading_outside_deg = 0.0;
-  std::int64_t exits = 0;      // inside -> outside transitions
-  std::int64_t recovered = 0;  // exits after which the episode came back inside d_max
+  std::int64_t exits = 0;             // inside -> outside transitions
+  std::int64_t recovered = 0;         // exits after which the episode came back inside d_max
   double mean_excursion_steps = 0.0;  // length of an excursion, the unfinished ones counted to T
   // Of the plan, a priori: at each step, the slack of its best counted landmark, r_max - |l - x*_t|, the
   // deviation away from it the robot may have before it loses the last landmark it counts.

@@ -33,9 +33,12 @@ inline void sincos_near(double b, double a, double ca, double sa, double& cb, do
   }
   const double d2 = d * d;
   const double cd =
-      1.0 + d2 * (-1.0 / 2 + d2 * (1.0 / 24 + d2 * (-1.0 / 720 + d2 * (1.0 / 40320 + d2 * (-1.0 / 3628800 + d2 / 479001600.0)))));
+      1.0 + d2 * (-1.0 / 2 +
+                  d2 * (1.0 / 24 + d2 * (-1.0 / 720 + d2 * (1.0 / 40320 + d2 * (-1.0 / 3628800 + d2 / 479001600.0)))));
   const double sd =
-      d * (1.0 + d2 * (-1.0 / 6 + d2 * (1.0 / 120 + d2 * (-1.0 / 5040 + d2 * (1.0 / 362880 + d2 * (-1.0 / 39916800 + d2 / 6227020800.0))))));
+      d * (1.0 + d2 * (-1.0 / 6 +
+                       d2 * (1.0 / 120 +
+                             d2 * (-1.0 / 5040 + d2 * (1.0 / 362880 + d2 * (-1.0 / 39916800 + d2 / 6227020800.0))))));
   cb = ca * cd - sa * sd;
   sb = sa * cd + ca * sd;
 }
@@ -280,8 +283,8 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
           }
         }
         if (probe)
-          probe->updates.push_back({static_cast<float>(std::sqrt(d2)),
-                                    nees_before <= nees_q999_3dof && !(nees() <= nees_q999_3dof)});
+          probe->updates.push_back(
+              {static_cast<float>(std::sqrt(d2)), nees_before <= nees_q999_3dof && !(nees() <= nees_q999_3dof)});
       };
       const double dev2 = (x.head<2>() - lin.x[t].head<2>()).squaredNorm();
       seen = 0;

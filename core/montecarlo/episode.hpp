@@ -53,9 +53,9 @@ EpisodeModel make_episode_model(const estimation::Linearization& lin, std::span<
 inline constexpr double divergence_deviation = 1e6;
 
 struct EpisodeOutcome {
-  int inside = 0;        // steps t in 0..T with ||x_t^pos - x*_t^pos|| <= d_max(x*_t)
-  int diverged_at = -1;  // the step where the loop diverged, -1 if it did not
-  int inside_linear = 0;  // the same count of the linearized loop on the same draws (0 when none ran)
+  int inside = 0;              // steps t in 0..T with ||x_t^pos - x*_t^pos|| <= d_max(x*_t)
+  int diverged_at = -1;        // the step where the loop diverged, -1 if it did not
+  int inside_linear = 0;       // the same count of the linearized loop on the same draws (0 when none ran)
   double max_deviation = 0.0;  // the largest ||x_t^pos - x*_t^pos|| of the episode (infinite when it diverged)
 };
 
@@ -65,9 +65,9 @@ inline constexpr double nees_q999_3dof = 16.266236196238;
 // What one episode did at each step t = 0..T, recorded only when asked for (validate --diagnose): the
 // quantities that tell a filter gone inconsistent from a robot gone blind.
 struct EpisodeProbe {
-  std::vector<float> deviation;      // ||x_t^pos - x*_t^pos||
-  std::vector<float> nees;           // (x_t - mu_t)' Sigma_t^-1 (x_t - mu_t), heading wrapped
-  std::vector<float> heading_error;  // wrap(theta_t - theta*_t)
+  std::vector<float> deviation;        // ||x_t^pos - x*_t^pos||
+  std::vector<float> nees;             // (x_t - mu_t)' Sigma_t^-1 (x_t - mu_t), heading wrapped
+  std::vector<float> heading_error;    // wrap(theta_t - theta*_t)
   std::vector<std::uint16_t> in_view;  // landmarks truly in view of the true position at t
   int steps = 0;                       // steps recorded (fewer than T + 1 when the episode diverged)
   // Every landmark update: the landmark's true horizontal distance and whether the update turned a

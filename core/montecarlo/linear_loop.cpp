@@ -36,8 +36,8 @@ LinearLoop make_linear_loop(const estimation::Linearization& lin, std::span<cons
     Eigen::VectorXd Rdiag(m);
     for (size_t i = 0; i < vis.size(); ++i) {
       const int j = vis[i];
-      const auto meas = model::measurement_jacobian(lin.sensor, lin.profile, lin.x[t], landmarks[j],
-                                                    dz.empty() ? lin.dz : dz[j]);
+      const auto meas =
+          model::measurement_jacobian(lin.sensor, lin.profile, lin.x[t], landmarks[j], dz.empty() ? lin.dz : dz[j]);
       H.middleRows(per * static_cast<int>(i), per) = meas.H.topRows(per);
       Rdiag.segment(per * static_cast<int>(i), per) = meas.r.head(per);
     }

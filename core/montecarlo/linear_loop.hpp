@@ -26,7 +26,7 @@ struct LinearLoop {
   };
   std::vector<int> row_begin;  // CSR over t = 0..T (t = 0 has none)
   std::vector<Row> rows;
-  double gamma = 1.0;  // (1 / (T + 1)) sum_t P(||N(0, S_t^pos)|| <= d_max(t))
+  double gamma = 1.0;           // (1 / (T + 1)) sum_t P(||N(0, S_t^pos)|| <= d_max(t))
   double widest_ellipse = 0.0;  // max_t a_t: the gains depend on no landmark farther than this plus the view
 };
 

@@ -15,13 +15,13 @@
 namespace waymark::montecarlo {
 
 struct LinearizationRadius {
-  double radius = 0.0;           // m; 0 when no distance stands out (or no row is undefined at r = 0)
-  std::int64_t episodes = 0;     // per trajectory in the pilot
-  double bin = 0.05;             // m, the width of the distance bins
+  double radius = 0.0;                        // m; 0 when no distance stands out (or no row is undefined at r = 0)
+  std::int64_t episodes = 0;                  // per trajectory in the pilot
+  double bin = 0.05;                          // m, the width of the distance bins
   std::vector<std::int64_t> updates, breaks;  // per bin: updates, and those that broke a consistent filter
-  double baseline_rate = 0.0;    // the break rate in the outer half of the field of view
-  double threshold = 0.0;        // a bin is too near when its rate's lower 95% bound exceeds this
-  double near_rate = 0.0;        // the break rate of the updates nearer than `radius`
+  double baseline_rate = 0.0;                 // the break rate in the outer half of the field of view
+  double threshold = 0.0;                     // a bin is too near when its rate's lower 95% bound exceeds this
+  double near_rate = 0.0;                     // the break rate of the updates nearer than `radius`
   double seconds = 0.0;
 };
 

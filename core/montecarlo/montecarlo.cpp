@@ -22,9 +22,9 @@ namespace detail {
 struct Tally {
   std::vector<std::uint32_t> misses;
   std::int64_t inside = 0;
-  std::int64_t inside_sq = 0;  // sum over episodes of inside_k^2, for the interval over episodes
+  std::int64_t inside_sq = 0;                         // sum over episodes of inside_k^2, for the interval over episodes
   std::int64_t linear = 0, linear_sq = 0, cross = 0;  // the linearized loop's counts (control variate)
-  std::int64_t clean = 0;      // episodes inside at every step
+  std::int64_t clean = 0;                             // episodes inside at every step
   std::int64_t diverged = 0;
   std::int64_t first_diverged = -1;
   double max_deviation = 0.0;  // over the episodes' steps (a maximum: the same in any order)
@@ -33,8 +33,8 @@ struct Tally {
 }  // namespace detail
 
 struct RunMemo::Route {
-  std::uint64_t key = 0;  // the linearization, the route's index and the settings
-  double reach = 0.0;     // m beyond its view within which a landmark can have touched an episode
+  std::uint64_t key = 0;                     // the linearization, the route's index and the settings
+  double reach = 0.0;                        // m beyond its view within which a landmark can have touched an episode
   double gamma = 1.0, widest_ellipse = 0.0;  // of its linear loop
   std::vector<std::shared_ptr<const detail::Tally>> after_batch;  // cumulative, one per batch
 };
@@ -345,34 +345,34 @@ Result run(std::shared_ptr<const Task> task_ptr, const Settings& settings, const
     for (std::int64_t i = 0; i < n_traj; ++i)
       if (!cached(static_cast<std::size_t>(i), static_cast<std::size_t>(b))) active.push_back(i);
     const std::int64_t n_active = static_cast<std::int64_t>(active.size());
-    // Every batch runs every trajectory; a trajectory's episodes are neighbours, so a thread keeps its path data in cache.
+    // Every batch runs every trajectory; a trajectory's episodes are neighbours, so a thread keeps its path data in
+    // cache.
     tbb::enumerable_thread_specific<std::vector<Tally>> local([&] { return empty_tallies(task); });
-    base::parallel_chunks(arena, std::int64_t{0}, per_traj * n_active, std::int64_t{1},
-                          [&](const tbb::blocked_range<std::int64_t>& range) {
-                            auto& mine = local.local();
-                            for (std::int64_t i = range.begin(); i != range.end(); ++i) {
-                              const std::int64_t traj = active[i / per_traj], k = k0 + i % per_traj;
-                              Rng rng(settings.seed, static_cast<std::uint64_t>(traj), static_cast<std::uint64_t>(k));
-                              // The linear loop's own draws come from a stream of their own, so the real
-                              // loop's draws are the same with and without the control variate.
-                              Rng fresh(settings.seed, static_cast<std::uint64_t>(traj) | fresh_stream,
-                                        static_cast<std::uint64_t>(k));
-                              Tally& ta = mine[traj];
-                              const EpisodeOutcome o =
-                                  run_episode(models[traj], rng, ta.misses, cancel, nullptr, &fresh);
-                              ta.inside += o.inside;
-                              ta.inside_sq += static_cast<std::int64_t>(o.inside) * o.inside;
-                              ta.linear += o.inside_linear;
-                              ta.linear_sq += static_cast<std::int64_t>(o.inside_linear) * o.inside_linear;
-                              ta.cross += static_cast<std::int64_t>(o.inside) * o.inside_linear;
-                              if (o.inside == static_cast<std::int64_t>(ta.misses.size())) ++ta.clean;
-                              ta.max_deviation = std::max(ta.max_deviation, o.max_deviation);
-                              if (o.diverged_at >= 0) {
-                                ++ta.diverged;
-                                if (ta.first_diverged < 0 || k < ta.first_diverged) ta.first_diverged = k;
-                              }
-                            }
-                          });
+    base::parallel_chunks(
+        arena, std::int64_t{0}, per_traj * n_active, std::int64_t{1},
+        [&](const tbb::blocked_range<std::int64_t>& range) {
+          auto& mine = local.local();
+          for (std::int64_t i = range.begin(); i != range.end(); ++i) {
+            const std::int64_t traj = active[i / per_traj], k = k0 + i % per_traj;
+            Rng rng(settings.seed, static_cast<std::uint64_t>(traj), static_cast<std::uint64_t>(k));
+            // The linear loop's own draws come from a stream of their own, so the real
+            // loop's draws are the same with and without the control variate.
+            Rng fresh(settings.seed, static_cast<std::uint64_t>(traj) | fresh_stream, static_cast<std::uint64_t>(k));
+            Tally& ta = mine[traj];
+            const EpisodeOutcome o = run_episode(models[traj], rng, ta.misses, cancel, nullptr, &fresh);
+            ta.inside += o.inside;
+            ta.inside_sq += static_cast<std::int64_t>(o.inside) * o.inside;
+            ta.linear += o.inside_linear;
+            ta.linear_sq += static_cast<std::int64_t>(o.inside_linear) * o.inside_linear;
+            ta.cross += static_cast<std::int64_t>(o.inside) * o.inside_linear;
+            if (o.inside == static_cast<std::int64_t>(ta.misses.size())) ++ta.clean;
+            ta.max_deviation = std::max(ta.max_deviation, o.max_deviation);
+            if (o.diverged_at >= 0) {
+              ++ta.diverged;
+              if (ta.first_diverged < 0 || k < ta.first_diverged) ta.first_diverged = k;
+            }
+          }
+        });
     for (const auto& v : local)
       for (std::int64_t i : active) merge(totals[i], v[i]);
     for (std::size_t i = 0; i < totals.size(); ++i) {

@@ -57,16 +57,16 @@ struct TrajectoryResult {
   bool control_variate = false;
   std::int64_t inside_linear = 0, inside_linear_sq = 0, inside_cross = 0;
   double gamma = 1.0;
-  double p_mc = 0.0;           // mean(f) - beta (mean(g) - gamma); without the control variate inside / pairs
-  Interval interval;           // 95%, over episodes: p_MC +- 1.96 s(r) / sqrt(n) (docs/model.md, Confidence)
-  double episode_se = 0.0;     // s(r) / sqrt(n), the standard error of p_MC
-  double p_mc_plain = 0.0;     // inside / pairs, the plain estimate
-  Interval interval_plain;     // mean(f) +- 1.96 s(f) / sqrt(n)
+  double p_mc = 0.0;        // mean(f) - beta (mean(g) - gamma); without the control variate inside / pairs
+  Interval interval;        // 95%, over episodes: p_MC +- 1.96 s(r) / sqrt(n) (docs/model.md, Confidence)
+  double episode_se = 0.0;  // s(r) / sqrt(n), the standard error of p_MC
+  double p_mc_plain = 0.0;  // inside / pairs, the plain estimate
+  Interval interval_plain;  // mean(f) +- 1.96 s(f) / sqrt(n)
   double beta = 0.0;
-  double variance_reduction = 1.0;  // var(f) / var(r)
-  std::int64_t clean = 0;      // episodes inside d_max at every step
-  double p_run = 0.0;          // clean / episodes
-  Interval p_run_interval;     // 95% Wilson over episodes
+  double variance_reduction = 1.0;           // var(f) / var(r)
+  std::int64_t clean = 0;                    // episodes inside d_max at every step
+  double p_run = 0.0;                        // clean / episodes
+  Interval p_run_interval;                   // 95% Wilson over episodes
   Verdict verdict = Verdict::undecided;      // of `interval` against p_min
   Verdict run_verdict = Verdict::undecided;  // of `p_run_interval` against p_min (the run guarantee)
 
@@ -89,14 +89,14 @@ struct Result {
   std::int64_t episodes_total = 0;  // per trajectory
   std::int64_t pairs = 0;
   std::int64_t inside = 0;
-  double p_mc = 0.0;        // over all trajectories: their p_MC weighted by their steps
-  Interval interval;        // 95%, from the trajectories' intervals over episodes, weighted by their steps
-  double p_mc_plain = 0.0;  // inside / pairs
-  Interval interval_plain;  // the same from the plain estimates
+  double p_mc = 0.0;                // over all trajectories: their p_MC weighted by their steps
+  Interval interval;                // 95%, from the trajectories' intervals over episodes, weighted by their steps
+  double p_mc_plain = 0.0;          // inside / pairs
+  Interval interval_plain;          // the same from the plain estimates
   double variance_reduction = 1.0;  // of the pooled estimate: its plain variance over its control-variate one
-  std::int64_t clean = 0;   // (trajectory, episode) runs inside d_max at every step
-  double p_run = 0.0;       // clean over all runs
-  Interval p_run_interval;  // 95% Wilson over all runs
+  std::int64_t clean = 0;           // (trajectory, episode) runs inside d_max at every step
+  double p_run = 0.0;               // clean over all runs
+  Interval p_run_interval;          // 95% Wilson over all runs
   // meets: every trajectory meets p_min; fails: some trajectory fails; otherwise undecided.
   Verdict verdict = Verdict::undecided;
   Verdict run_verdict = Verdict::undecided;  // the same rule on every trajectory's p_run_interval

@@ -58,10 +58,14 @@ void BM_EpisodesToDecide(benchmark::State& state, const std::string& example, co
   state.counters["variance_reduction"] = reduction;
 }
 BENCHMARK_CAPTURE(BM_EpisodesToDecide, aisle_loop, "distribution-centre-240x160", "block 1 aisles 1-2")
-    ->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_EpisodesToDecide, perimeter, "warehouse-60x40", "perimeter")->Unit(benchmark::kSecond)->Iterations(1);
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(BM_EpisodesToDecide, perimeter, "warehouse-60x40", "perimeter")
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
 BENCHMARK_CAPTURE(BM_EpisodesToDecide, figure_eight_bearing, "t1-figure-eight-bearing", "figure eight")
-    ->Unit(benchmark::kSecond)->Iterations(1);
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
 
 // 1000 episodes of every route of the distribution centre (5.5 km, 110,000 steps an episode set).
 void BM_DistributionCentre1000(benchmark::State& state) {

@@ -87,10 +87,10 @@ TEST(Worker, AnEditRerunsOnlyTheRoutesItTouches) {
   // Move the marker nearest the first aisle loop's start a little: the perimeter and the other loops keep theirs.
   auto edited = std::make_shared<Snapshot>(*first);
   const Eigen::Vector2d start = edited->project.trajectories.front().waypoints.front().p;
-  auto nearest = std::min_element(edited->project.landmarks.begin(), edited->project.landmarks.end(),
-                                  [&](const auto& a, const auto& b) {
-                                    return (Eigen::Vector2d(a.x, a.y) - start).norm() < (Eigen::Vector2d(b.x, b.y) - start).norm();
-                                  });
+  auto nearest = std::min_element(
+      edited->project.landmarks.begin(), edited->project.landmarks.end(), [&](const auto& a, const auto& b) {
+        return (Eigen::Vector2d(a.x, a.y) - start).norm() < (Eigen::Vector2d(b.x, b.y) - start).norm();
+      });
   nearest->x += 0.05;
   w.submit(edited, 2);
   ASSERT_TRUE(w.wait_for(2, Stage::done, 120.0));
