@@ -18,7 +18,7 @@ configure() {
 # The coverage test runs 200,000 episodes of plain arithmetic: a statistics check, not a memory one, and
 # minutes under ASan. The same code paths run under ASan in every other Monte Carlo test.
 # The packaging tests build a .deb and run the set-up script: nothing of ours for a sanitizer to see.
-slow_statistics='MonteCarloConfidence.(EpisodeIntervalCoversTheTrueValue|AutoStopsEarly|TheRunGuarantee)|MonteCarloRepair.TheRunGuarantee|LinearGaussian.SampleCovarianceMatchesApriori|packaging_|setup_'
+slow_statistics='MonteCarloConfidence.(EpisodeIntervalCoversTheTrueValue|AutoStopsEarly|TheRunGuarantee)|ControlVariate.IntervalCoversTheTruthOverSeeds|MonteCarloRepair.TheRunGuarantee|LinearGaussian.SampleCovarianceMatchesApriori|packaging_|setup_'
 phase "ASan + UBSan: build"
 configure build-address address
 cmake --build build-address -j"$jobs" --target waymark_tests waymark_cli_tests waymark
