@@ -1,23 +1,53 @@
-# Fails when a file of layer DIR includes a project header outside ALLOWED ("|"-separated folders), or a
-# system header matching FORBID. Run by the build for each layer (cmake/layers.cmake), and by a test.
+# Fails when a file of layer DIR (any depth below it) includes a project header outside ALLOWED
+# ("|"-separated folders), or a header matching FORBID. Run by the build for each layer
+# (cmake/layers.cmake), and by tests.
 #   cmake -DROOT=<source dir> -DDIR=core/placement -DALLOWED="core/placement|core/base" [-DFORBID=regex]
 #         [-DSTAMP=file] -P check_layer.cmake
+# Every include form counts: "core/x/y.hpp" and <core/x/y.hpp> name a project header by its path from the
+# root; a quoted path that exists beside the including file ("y.hpp", "../x/y.hpp") is resolved to its
+# folder; any other include is a library's, checked against FORBID whether quoted ("imgui.h") or not.
 string(REPLACE "|" ";" allowed "${ALLOWED}")
-file(GLOB files ${ROOT}/${DIR}/*.cpp ${ROOT}/${DIR}/*.hpp)
+file(GLOB_RECURSE files ${ROOT}/${DIR}/*.cpp ${ROOT}/${DIR}/*.hpp)
 set(errors 0)
+
+# The layer folder a path from the root lies in: core/x and ui/x, else its first component.
+function(layer_of path out)
+  if(path MATCHES "^((core|ui)/[^/]+)/")
+    set(${out} "${CMAKE_MATCH_1}" PARENT_SCOPE)
+  elseif(path MATCHES "^([^/]+)/")
+    set(${out} "${CMAKE_MATCH_1}" PARENT_SCOPE)
+  else()
+    set(${out} "" PARENT_SCOPE)
+  endif()
+endfunction()
+
 foreach(f ${files})
   file(STRINGS ${f} includes REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"]")
   file(RELATIVE_PATH rel ${ROOT} ${f})
+  get_filename_component(here ${f} DIRECTORY)
   foreach(line ${includes})
-    if(line MATCHES "#[ \t]*include[ \t]*\"((core|ui|app|tests)/[^/\"]+)/")
-      list(FIND allowed "${CMAKE_MATCH_1}" found)
+    if(NOT line MATCHES "#[ \t]*include[ \t]*([<\"])([^>\"]+)[>\"]")
+      continue()
+    endif()
+    set(quote "${CMAKE_MATCH_1}")
+    set(target "${CMAKE_MATCH_2}")
+    set(project_path "")
+    if(target MATCHES "^(core|ui|app|tests)/")
+      set(project_path "${target}")
+    elseif(quote STREQUAL "\"" AND EXISTS "${here}/${target}")
+      get_filename_component(resolved "${here}/${target}" ABSOLUTE)
+      file(RELATIVE_PATH project_path ${ROOT} ${resolved})
+    endif()
+    if(project_path)
+      layer_of("${project_path}" layer)
+      list(FIND allowed "${layer}" found)
       if(found EQUAL -1)
-        message(SEND_ERROR "${rel}: '${line}' reaches ${CMAKE_MATCH_1}, which is not below ${DIR}. "
+        message(SEND_ERROR "${rel}: '${line}' reaches ${layer}, which is not below ${DIR}. "
                            "${DIR} may include: ${allowed} (docs/architecture.md)")
         math(EXPR errors "${errors} + 1")
       endif()
-    elseif(FORBID AND line MATCHES "#[ \t]*include[ \t]*<(${FORBID})")
-      message(SEND_ERROR "${rel}: '${line}': ${DIR} must not include <${CMAKE_MATCH_1}...> (docs/architecture.md)")
+    elseif(FORBID AND target MATCHES "^(${FORBID})")
+      message(SEND_ERROR "${rel}: '${line}': ${DIR} must not include ${target} (docs/architecture.md)")
       math(EXPR errors "${errors} + 1")
     endif()
   endforeach()

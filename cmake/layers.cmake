@@ -41,11 +41,15 @@ function(waymark_layer name)
   target_link_libraries(waymark_${name} ${scope} ${linked} ${L_LIBS})
 
   string(REPLACE ";" "|" allowed_arg "${allowed}")
+  # For the table test (cmake/check_layer_doc.cmake): each layer's folder and what it may include.
+  set_property(GLOBAL APPEND PROPERTY WAYMARK_LAYER_TABLE "${L_DIR}=${allowed_arg}")
+  # The check reads every file below the folder, subfolders too, so a change to any of them reruns it.
+  file(GLOB_RECURSE checked CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${L_DIR}/*.cpp ${CMAKE_SOURCE_DIR}/${L_DIR}/*.hpp)
   set(stamp ${CMAKE_CURRENT_BINARY_DIR}/layer_${name}.checked)
   add_custom_command(OUTPUT ${stamp}
     COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR} -DDIR=${L_DIR} -DALLOWED=${allowed_arg}
             -DFORBID=${L_FORBID} -DSTAMP=${stamp} -P ${WAYMARK_LAYER_CHECK}
-    DEPENDS ${sources} ${headers} ${WAYMARK_LAYER_CHECK}
+    DEPENDS ${checked} ${WAYMARK_LAYER_CHECK}
     COMMENT "Checking the includes of ${L_DIR} against its layer" VERBATIM)
   add_custom_target(waymark_${name}_layer_check DEPENDS ${stamp})
   add_dependencies(waymark_${name} waymark_${name}_layer_check)

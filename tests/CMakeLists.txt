@@ -37,6 +37,26 @@ set_tests_properties(layer_check_rejects_an_upward_include PROPERTIES WILL_FAIL 
 add_test(NAME layer_check_accepts_the_tree
          COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/support/layer_fixture -DDIR=core/low
                  -DALLOWED=core/low|core/high -P ${CMAKE_SOURCE_DIR}/cmake/check_layer.cmake)
+# Every include form is checked: angle brackets, a relative path, a file in a subfolder, a quoted library
+# header against FORBID; includes beside the file and of the standard library pass.
+foreach(form angle relative sub ui)
+  add_test(NAME layer_check_rejects_the_${form}_form
+           COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/support/layer_fixture -DDIR=core/low_${form}
+                   -DALLOWED=core/low_${form} -DFORBID=imgui|backends/ -P ${CMAKE_SOURCE_DIR}/cmake/check_layer.cmake)
+  set_tests_properties(layer_check_rejects_the_${form}_form PROPERTIES WILL_FAIL TRUE)
+endforeach()
+add_test(NAME layer_check_accepts_includes_beside_the_file
+         COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/support/layer_fixture -DDIR=core/low_same
+                 -DALLOWED=core/low_same -DFORBID=imgui|backends/ -P ${CMAKE_SOURCE_DIR}/cmake/check_layer.cmake)
+# The table of docs/architecture.md is the build's layer order: neither can change without the other.
+get_property(layer_table GLOBAL PROPERTY WAYMARK_LAYER_TABLE)
+file(WRITE ${CMAKE_BINARY_DIR}/layer_table.txt "")
+foreach(entry ${layer_table})
+  file(APPEND ${CMAKE_BINARY_DIR}/layer_table.txt "${entry}\n")
+endforeach()
+add_test(NAME layer_table_of_the_architecture_doc_matches_the_build
+         COMMAND ${CMAKE_COMMAND} -DDOC=${CMAKE_SOURCE_DIR}/docs/architecture.md -DTABLE=${CMAKE_BINARY_DIR}/layer_table.txt
+                 -P ${CMAKE_SOURCE_DIR}/cmake/check_layer_doc.cmake)
 
 # The tests of the threaded code alone, for ThreadSanitizer runs (packaging/sanitizers.sh).
 add_executable(waymark_thread_tests unit/test_worker.cpp unit/test_montecarlo.cpp unit/test_placement.cpp
