@@ -30,12 +30,37 @@ json analysis_json(const project::Project& p, const estimation::ProjectAnalysis&
                 {"sigma_r", r.sigma_r},
                 {"sigma_b", r.sigma_b},
                 {"fov", r.fov},
+                // The hardware sensors' figures (docs/model.md, Hardware sensors): what an outside check
+                // needs to recompute the slant-range and camera-marker recursions.
+                {"r_min", r.r_min},
+                {"sensor_height", r.sensor_height},
+                {"sigma_p", r.sigma_p},
+                {"sigma_psi", r.sigma_psi},
+                {"marker_yaw", r.marker_yaw},
+                {"opening_angle", r.opening_angle},
+                {"marker_size", r.marker_size},
+                {"paper_visibility", r.paper_visibility},
                 {"sensor", std::string(model::to_string(p.sensor))},
                 {"Sigma0", matrix_json(r.Sigma0())},
                 {"C", matrix_json(r.C())},
                 {"D", matrix_json(r.D())}};
   j["landmarks"] = json::array();
-  for (const auto& l : p.landmarks) j["landmarks"].push_back({{"id", l.id}, {"x", l.x}, {"y", l.y}});
+  // z: the mounting height the analysis used (its own, else the project's default; null: planar, at the
+  // sensor's height); r_min, r_max: its field of view, the horizontal annulus it is seen from.
+  const auto dz = p.landmark_dz();
+  const auto default_height = p.default_landmark_height();
+  for (size_t i = 0; i < p.landmarks.size(); ++i) {
+    const auto& l = p.landmarks[i];
+    const auto view = model::field_of_view(p.sensor, r, dz[i]);
+    const auto z = l.height ? l.height : default_height;
+    j["landmarks"].push_back({{"id", l.id},
+                              {"x", l.x},
+                              {"y", l.y},
+                              {"z", z ? json(*z) : json(nullptr)},
+                              {"yaw", l.yaw ? json(*l.yaw) : json(nullptr)},
+                              {"r_min", view.r_min},
+                              {"r_max", view.r_max}});
+  }
   j["trajectories"] = json::array();
   for (const auto& ta : a.trajectories) {
     json steps = json::array();
