@@ -84,6 +84,12 @@ std::string installation_csv(const InstallationList& list, const CsvOptions& o) 
     return s;
   };
   auto point = [&](const ReferencePoint& q) { return q.name + " at x " + num(q.p.x()) + " y " + num(q.p.y()); };
+  // For Excel a text cell that begins like a formula (=, +, -, @, a tab or a carriage return) is written
+  // after an apostrophe, which Excel reads as "this is text" and does not show.
+  auto text = [&](const std::string& v) {
+    const bool formula = o.excel && !v.empty() && std::string("=+-@\t\r").find(v[0]) != std::string::npos;
+    return quoted(formula ? "'" + v : v, d);
+  };
   std::string s = o.excel ? "\xEF\xBB\xBF" : "";
   // The notes say what the numbers mean, so a printed list stands on its own (no delimiter in them).
   s += quoted(
@@ -101,15 +107,15 @@ std::string installation_csv(const InstallationList& list, const CsvOptions& o) 
   const std::string size = list.marker_size ? num(*list.marker_size) : "";
   for (const auto& r : list.rows) {
     const std::string fields[] = {std::to_string(r.number),
-                                  quoted(r.id, d),
+                                  text(r.id),
                                   list.family,
                                   r.code >= 0 ? std::to_string(r.code) : "",
                                   num(r.x),
                                   num(r.y),
                                   r.height ? num(*r.height) : "",
                                   size,
-                                  quoted(r.label, d),
-                                  quoted(r.zone, d),
+                                  text(r.label),
+                                  text(r.zone),
                                   num(r.dist_a),
                                   num(r.dist_b)};
     for (size_t i = 0; i < std::size(fields); ++i)

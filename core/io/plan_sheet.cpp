@@ -291,9 +291,12 @@ double title_block(const Document& d, int scale, int page, int pages, double x, 
   if (d.analysis) {
     int ok = 0;
     for (const auto& t : d.analysis->trajectories) ok += t.guarantee_holds();
-    lines.emplace_back("A-priori check: guarantee " + std::string(d.analysis->guarantee_holds() ? "holds" : "FAILS") +
-                           " on " + std::to_string(ok) + "/" + std::to_string(d.analysis->trajectories.size()) +
-                           " routes",
+    const int all = static_cast<int>(d.analysis->trajectories.size());
+    // The count that goes with the word: the routes it holds on, or the routes it fails on, of all.
+    lines.emplace_back("A-priori check: guarantee " +
+                           (d.analysis->guarantee_holds() ? "holds on " + std::to_string(ok)
+                                                          : "FAILS on " + std::to_string(all - ok)) +
+                           " of " + std::to_string(all) + (all == 1 ? " route" : " routes"),
                        8.0f);
   }
   lines.emplace_back(std::to_string(d.list.rows.size()) + " markers" +

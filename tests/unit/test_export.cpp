@@ -162,6 +162,38 @@ TEST(Export, CsvForExcel) {
   }
 }
 
+// Issue 32 point 8: for Excel a label that begins like a formula is text, not evaluated; the plain CSV
+// keeps it as written.
+TEST(Export, CsvForExcelWritesFormulaLikeCellsAsText) {
+  auto p = example();
+  const std::vector<std::string> labels = {"=SUM(A1:A9)", "-2 m", "@here", "plain"};
+  ASSERT_GE(p.landmarks.size(), labels.size());
+  for (size_t i = 0; i < labels.size(); ++i) p.landmarks[i].label = labels[i];
+  const auto list = io::installation_list(p, {});
+  io::CsvOptions excel;
+  excel.excel = true;
+  const std::string a = io::installation_csv(list, excel), plain = io::installation_csv(list, {});
+  for (const auto& l : labels) {
+    const bool formula = l[0] != 'p';
+    EXPECT_NE(a.find("," + (formula ? "'" + l : l) + ","), std::string::npos) << l;
+    EXPECT_NE(plain.find("," + l + ","), std::string::npos) << l;
+    EXPECT_EQ(plain.find("'" + l), std::string::npos) << l;
+  }
+}
+
+// Issue 32 point 8: the title block counts the routes its word is about, of all of them.
+TEST(Export, TitleBlockCountsTheFailingRoutesOfAll) {
+  auto p = example();
+  p.landmarks.clear();  // nothing to localize by: the guarantee fails on every route
+  const fs::path out = test_support::scratch_file("export", "failing.svg");
+  io::ExportOptions o;
+  o.sheet.scale = 100;
+  io::export_plan(p, io::ExportFormat::svg, out, o);
+  const std::string svg = slurp(out), n = std::to_string(p.trajectories.size());
+  EXPECT_NE(svg.find("guarantee FAILS on " + n + " of " + n + " route"), std::string::npos);
+  EXPECT_EQ(svg.find("FAILS on 0"), std::string::npos);
+}
+
 TEST(Export, MarkerCodesStayForMarkersThatStay) {
   auto p = example("t4-sweep-range-bearing.json");
   const auto first = io::assign_marker_codes(p, "aruco_4x4_50");
