@@ -46,32 +46,28 @@ std::optional<double> parse_radius(const std::string& text) {
   return v;
 }
 
-void print_linearization_radius(std::ostream& os, double radius,
-                                const std::optional<montecarlo::LinearizationRadius>& pilot, int plain_landmarks,
-                                bool applies, bool given, const std::string& note) {
+void print_linearization_radius(std::ostream& os, const jobs::RadiusReport& r) {
   char buf[512];
-  if (!note.empty()) {
-    os << "linearization radius: " << note << "\n";
+  if (!r.note.empty()) {
+    os << "linearization radius: " << r.note << "\n";
     return;
   }
-  if (!given && !pilot) {
-    if (applies)
-      os << "linearization radius: no pilot (the plain plan does not hold a priori)\n";
-    else
-      os << "linearization radius: not needed (no measurement row is undefined at r = 0)\n";
+  if (!r.applies) {
+    os << "linearization radius: not needed (no measurement row is undefined at r = 0)\n";
     return;
   }
-  if (!applies) {
-    std::snprintf(buf, sizeof buf, "linearization radius: not needed (no measurement row is undefined at r = 0)\n");
+  const auto& pilot = r.pilot;
+  if (r.given) {
+    std::snprintf(buf, sizeof buf, "linearization radius %.2f m (given)\n", r.radius);
   } else if (!pilot) {
-    std::snprintf(buf, sizeof buf, "linearization radius %.2f m (given)\n", radius);
-  } else if (radius > 0.0) {
+    std::snprintf(buf, sizeof buf, "linearization radius: no pilot (the plain plan does not hold a priori)\n");
+  } else if (r.radius > 0.0) {
     std::snprintf(buf, sizeof buf,
                   "linearization radius %.2f m, from a pilot of the real loop (%lld episodes per route on the plain "
                   "plan of %d landmarks): updates nearer than it broke a consistent filter at %.3f%%, those in the "
                   "outer half of the view at %.3f%%; placed again with it, no landmark that near any route (%.1f s for "
                   "the pilot)\n",
-                  radius, static_cast<long long>(pilot->episodes), plain_landmarks, 100.0 * pilot->near_rate,
+                  r.radius, static_cast<long long>(pilot->episodes), r.plain_landmarks, 100.0 * pilot->near_rate,
                   100.0 * pilot->baseline_rate, pilot->seconds);
   } else {
     std::snprintf(buf, sizeof buf,
@@ -104,8 +100,7 @@ int place_validated(project::Project p, const placement::Options& opt, std::opti
     std::cout << buf << std::flush;
   };
   const auto r = jobs::validate_and_repair(p, ro);
-  print_linearization_radius(std::cout, r.linearization_radius, r.pilot, r.plain_landmarks, r.radius_applies,
-                             r.radius_given, r.radius_note);
+  print_linearization_radius(std::cout, r.radius);
   std::cout << (r.reached ? r.stop_reason : "p_min not met: " + r.stop_reason) << "\n";
   if (!o.out.empty() && !r.reached) {
     std::cerr << o.out << ": not written: the plan does not meet p_min by Monte Carlo (the file, if any, is as it "
@@ -188,8 +183,7 @@ void register_place(CLI::App& app) {
     const auto& r = plan.result;
     line->finish();
     print_placement(std::cout, r, opt.method);
-    print_linearization_radius(std::cout, plan.linearization_radius, plan.pilot, plan.plain_landmarks,
-                               plan.radius_applies, plan.radius_given, plan.note);
+    print_linearization_radius(std::cout, plan.radius);
     if (o->extend) std::cout << "extended: " << r.placed_count << " landmarks added to " << r.fixed_count << " kept\n";
     if (!o->out.empty() && !r.valid) {
       // An incomplete plan never replaces a file: with -o equal to the input it would wipe the markers.

@@ -20,15 +20,20 @@ struct PlaceOptions {
   std::uint64_t pilot_seed = 1;
 };
 
-struct PlacedPlan {
-  placement::Result result;  // the plan (the second one where the pilot found a radius)
-  double linearization_radius = 0.0;
-  bool radius_applies = true;  // false: no landmark row is undefined straight overhead (camera, slant range)
+// How the plan's linearization radius came about, for the front ends to say.
+struct RadiusReport {
+  double radius = 0.0;  // the one the plan was made with
+  bool applies = true;  // false: no landmark row is undefined straight overhead (camera, slant range)
+  bool given = false;   // the caller gave the radius (no pilot ran)
   std::optional<montecarlo::LinearizationRadius> pilot;  // what the pilot measured, when it ran
-  bool radius_given = false;                             // the caller gave the radius (no pilot ran)
   std::string note;                                      // why the radius plan was not taken, when it was not
   int plain_landmarks = 0;                               // the first plan's size, before the radius
   double plain_seconds = 0.0;                            // the first plan's time
+};
+
+struct PlacedPlan {
+  placement::Result result;  // the plan (the second one where the pilot found a radius)
+  RadiusReport radius;
 };
 
 // Throws base::Cancelled, waymark::Error.

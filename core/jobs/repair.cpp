@@ -65,14 +65,9 @@ RepairResult validate_and_repair(const project::Project& p, const RepairOptions&
         PlaceOptions first{po, o.linearization_radius, o.validation.seed};
         PlacedPlan plan = place(input, first);
         out.placement = std::move(plan.result);
-        out.linearization_radius = plan.linearization_radius;
-        out.pilot = std::move(plan.pilot);
-        out.plain_landmarks = plan.plain_landmarks;
-        out.radius_applies = plan.radius_applies;
-        out.radius_given = plan.radius_given;
-        out.radius_note = plan.note;
+        out.radius = std::move(plan.radius);
       } else {
-        po.linearization_radius = out.linearization_radius;
+        po.linearization_radius = out.radius.radius;
         out.placement = placement::place_landmarks(input, po);
       }
       valid = out.placement.valid;

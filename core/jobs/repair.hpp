@@ -51,12 +51,7 @@ struct RepairResult {
   placement::Result placement;               // the last round's placement (empty when none ran)
   montecarlo::Result validation;             // the last round's Monte Carlo result
   std::vector<RepairRound> rounds;
-  double linearization_radius = 0.0;  // the one every placement used
-  int plain_landmarks = 0;            // round 0's first plan, before the radius
-  bool radius_applies = true;
-  bool radius_given = false;
-  std::string radius_note;
-  std::optional<montecarlo::LinearizationRadius> pilot;  // round 0's pilot, when it ran
+  RadiusReport radius;   // from the first placing round; every later one places with the same radius
   bool reached = false;  // the validation's verdict is "meets" (p_MC, or p_run for the run guarantee)
   std::string stop_reason;
 };

@@ -81,14 +81,13 @@ EpisodeModel make_episode_model(const estimation::Linearization& lin, std::span<
   m.landmarks = landmarks;
   double widest = 0.0;
   for (size_t j = 0; j < landmarks.size(); ++j) {
-    m.dz.push_back(dz.empty() ? lin.dz : dz[j]);
-    m.views.push_back(lin.view_at(m.dz.back()));
+    const double h = dz.empty() ? lin.dz : dz[j];
+    const auto v = lin.view_at(h);
+    m.views.push_back(v);
+    widest = std::max(widest, v.r_max);
     // Whatever the visibility rule, a row undefined at r = 0 is never evaluated there.
-    m.singular.push_back(model::singular_at_zero(lin.sensor, m.dz.back()) ? 1 : 0);
-    widest = std::max(widest, m.views.back().r_max);
-    const auto& v = m.views.back();
-    m.seen.push_back({landmarks[j].x(), landmarks[j].y(), v.r_min * v.r_min, v.r_max * v.r_max, m.dz.back(),
-                      v.r_max > 0.0, m.singular.back() != 0});
+    m.seen.push_back({landmarks[j].x(), landmarks[j].y(), v.r_min * v.r_min, v.r_max * v.r_max, h, v.r_max > 0.0,
+                      model::singular_at_zero(lin.sensor, h)});
   }
   m.Q_chol = chol_factor<2>(lin.Q);
   m.Sigma0_chol = chol_factor<3>(lin.Sigma0);
@@ -251,14 +250,15 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
           int row = 0;
           if (has_range) {
             const double xi = rng.normal();
-            draws.push_back({j, row++, xi});
+            if (cv) draws.push_back({j, row, xi});
+            ++row;
             const double r_true = std::sqrt(d2 + dz2), r_pred = std::sqrt(q + dz2);
             const Eigen::Vector3d h(-px / r_pred, -py / r_pred, 0.0);
             scalar_update(h, r_true + std::sqrt(var_r) * xi - r_pred - h.dot(mu - mu_bar), var_r, mu, Sigma);
           }
           if (has_bearing) {
             const double xi = rng.normal();
-            draws.push_back({j, row, xi});
+            if (cv) draws.push_back({j, row, xi});
             const Eigen::Vector3d h(py / q, -px / q, -1.0);
             const double turn = small_atan2(px * dy - py * dx, px * dx + py * dy);  // from (px, py) to (dx, dy)
             double y = model::wrap_angle(turn - (x[2] - mu_bar[2]) + std::sqrt(var_b) * xi);
@@ -266,12 +266,12 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
             scalar_update(h, y, var_b, mu, Sigma);
           }
         } else {
-          const auto truth = model::measure(lin.sensor, prof, x, l, model.dz[j]);
-          const auto pred = model::measure(lin.sensor, prof, mu_bar, l, model.dz[j]);
+          const auto truth = model::measure(lin.sensor, prof, x, l, lm.dz);
+          const auto pred = model::measure(lin.sensor, prof, mu_bar, l, lm.dz);
           for (int row = 0; row < truth.rows; ++row) {
             const bool angle = model::row_is_angle(lin.sensor, row);
             const double xi = rng.normal();
-            draws.push_back({j, row, xi});
+            if (cv) draws.push_back({j, row, xi});
             double z = truth.z[row] + std::sqrt(truth.r[row]) * xi;
             if (angle) z = model::wrap_angle(z);
             const Eigen::Vector3d h = pred.H.row(row).transpose();

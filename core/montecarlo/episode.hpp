@@ -20,16 +20,14 @@ namespace waymark::montecarlo {
 struct EpisodeModel {
   const estimation::Linearization* lin = nullptr;
   std::span<const Eigen::Vector2d> landmarks;
-  std::vector<double> dz;                                 // per landmark, its height above the sensor
   std::vector<model::Annulus> views;                      // per landmark, its field of view
-  std::vector<char> singular;                             // per landmark: a row undefined straight overhead
   Eigen::Matrix2d Q_chol = Eigen::Matrix2d::Zero();       // Q = Q_chol Q_chol'
   Eigen::Matrix3d Sigma0_chol = Eigen::Matrix3d::Zero();  // Sigma_0 likewise
   double margin = 0.5;                                    // m
   std::vector<int> near_begin;                            // CSR over t = 0..T
   std::vector<int> near;
-  // What the loop reads of landmark j at every step, side by side: position, squared view radii, height,
-  // and whether a row is undefined straight overhead (the vectors above, packed for the cache).
+  // What the loop reads of landmark j at every step, side by side: position, squared view radii, height
+  // above the sensor, and whether a row is undefined straight overhead.
   struct Seen {
     double x = 0.0, y = 0.0, r_min2 = 0.0, r_max2 = 0.0, dz = 0.0;
     bool visible = false;  // r_max > 0
