@@ -6,7 +6,7 @@
 #include "app/commands.hpp"
 #include "app/output.hpp"
 #include "core/estimation/analysis.hpp"
-#include "core/io/analysis_json.hpp"
+#include "core/exports/analysis_json.hpp"
 #include "core/project/project_file.hpp"
 
 namespace waymark::app {
@@ -25,7 +25,7 @@ void register_analyze(CLI::App& app) {
     const auto loaded = load_project_reporting(o->path);
     const auto& p = loaded.project;
     const auto analysis = estimation::analyze(p);
-    if (!o->json_out.empty()) write_json_output(o->json_out, io::analysis_json(p, analysis));
+    if (!o->json_out.empty()) write_json_output(o->json_out, exports::analysis_json(p, analysis));
     if (o->json_out != "-") print_analysis_summary(std::cout, p, analysis);
     return (o->strict && !analysis.guarantee_holds()) ? exit_guarantee : exit_ok;
   });

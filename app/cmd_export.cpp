@@ -9,8 +9,9 @@
 #include "core/base/error.hpp"
 #include "core/base/today.hpp"
 #include "core/estimation/analysis.hpp"
-#include "core/io/config_export.hpp"
-#include "core/io/export_plan.hpp"
+#include "core/exports/config_export.hpp"
+#include "core/installation/marker_codes.hpp"
+#include "core/jobs/export.hpp"
 #include "core/project/project_file.hpp"
 
 namespace waymark::app {
@@ -20,7 +21,7 @@ void register_export(CLI::App& app) {
       app.add_subcommand("export", "Write the configuration with computed results (landmarks, t_max, a_t, p_MC)");
   struct Options {
     std::string path, config_out;
-    // Issue 8: installation plans; all logic in io::export_plan.
+    // Issue 8: installation plans; all logic in exports::export_plan.
     std::string format, out, family, paper = "A4";
     std::optional<double> marker_size, reflector_size;
     std::string units = "m", reflector_type = "flat", revision, author;
@@ -69,38 +70,38 @@ void register_export(CLI::App& app) {
     if (o->config_out.empty() == o->format.empty()) throw Error("export: give --config OUT.json or --format F -o OUT");
     if (!o->format.empty()) {
       if (o->out.empty()) throw Error("export: --format needs -o OUT");
-      io::ExportOptions eo;
-      eo.sheet.paper = io::parse_paper(o->paper);
-      eo.sheet.scale = o->scale;
-      eo.sheet.fov = o->fov;
-      const auto format = io::parse_export_format(o->format);
-      const bool apriltag = format == io::ExportFormat::apriltag_ros || format == io::ExportFormat::apriltag_ros2;
-      eo.sheet.installation.family =
-          o->family.empty() ? io::default_marker_family(loaded.project, apriltag) : o->family;
-      eo.sheet.installation.marker_size = o->marker_size;
-      eo.dxf.millimetres = o->units == "mm";
-      eo.csv.excel = o->excel || o->decimal_comma;
-      eo.csv.decimal_comma = o->decimal_comma;
-      eo.nav350.type = o->reflector_type == "cylindrical" ? 2 : 1;
-      if (o->reflector_size) eo.nav350.size_mm = *o->reflector_size;
-      eo.nav350.layer = o->layer;
-      eo.nav350.subtype = o->subtype;
-      eo.sheet.revision = o->revision;
-      eo.sheet.author = o->author;
-      eo.sheet.date = loaded.project.sheet.date.empty() ? base::today_utc() : loaded.project.sheet.date;
-      eo.sheet.project_file = o->path;
-      const auto rep = io::export_plan(loaded.project, format, o->out, eo);
+      jobs::ExportRequest r;
+      r.format = o->format;
+      r.out = o->out;
+      r.project_file = o->path;
+      r.family = o->family;
+      r.marker_size = o->marker_size;
+      r.paper = o->paper;
+      r.scale = o->scale;
+      r.fov = o->fov;
+      r.millimetres = o->units == "mm";
+      r.excel = o->excel;
+      r.decimal_comma = o->decimal_comma;
+      r.cylindrical = o->reflector_type == "cylindrical";
+      r.reflector_size_mm = o->reflector_size;
+      r.layer = o->layer;
+      r.subtype = o->subtype;
+      r.revision = o->revision;
+      r.author = o->author;
+      r.today = base::today_utc();
+      const auto rep = jobs::run_export(loaded.project, r);
       for (const auto& n : rep.notes) std::cerr << "note: " << n << "\n";
       if (o->save_codes && rep.codes.changed) {
         auto p = loaded.project;
-        io::store_code_table(p, rep.codes);
+        installation::store_code_table(p, rep.codes);
         project::save_project(p, o->path);
       }
       std::cout << "wrote " << o->out << "\n";
       return exit_ok;
     }
     const auto analysis = estimation::analyze(loaded.project);
-    write_json_output(o->config_out, io::config_export_json(loaded.project, analysis));
+    write_json_output(o->config_out,
+                      exports::config_export_json(loaded.project, analysis, loaded.project.recorded_montecarlo()));
     return exit_ok;
   });
 }

@@ -5,18 +5,15 @@
 // All the work is in core/io; this file parses options and prints.
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include "app/commands.hpp"
 #include "app/output.hpp"
 #include "app/progress.hpp"
 #include "core/base/error.hpp"
 #include "core/base/progress.hpp"
-#include "core/io/asbuilt.hpp"
-#include "core/io/floorplan_import.hpp"
+#include "core/jobs/imports.hpp"
 
 namespace waymark::app {
 namespace {
@@ -76,7 +73,7 @@ void register_import_floorplan(CLI::App& app) {
   sub->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
   add_command(app, sub, [o]() {
     if (o->list_layers) {
-      for (const auto& [name, count] : io::dxf_layer_counts(o->file)) std::cout << name << "\t" << count << "\n";
+      for (const auto& [name, count] : imports::dxf_layer_counts(o->file)) std::cout << name << "\t" << count << "\n";
       return exit_ok;
     }
     if (o->out.empty()) {
@@ -84,7 +81,7 @@ void register_import_floorplan(CLI::App& app) {
       return exit_usage;
     }
     auto loaded = load_project_reporting(o->project);  // first: a bad project fails before the import
-    io::FloorplanImportOptions io_opts;
+    imports::FloorplanImportOptions io_opts;
     io_opts.units = o->units;
     io_opts.layers = o->layers;
     if (!o->origin.empty()) {
@@ -106,24 +103,20 @@ void register_import_floorplan(CLI::App& app) {
     base::ProgressFn progress;
     if (!o->quiet) progress = [&line](const base::Progress& p) { line(p); };
     InterruptToCancel interrupt;
-    const io::FloorplanLayer layer = io::import_floorplan(o->file, io_opts, interrupt.token(), progress);
+    const auto imported = jobs::import_floorplan(loaded.project, o->file, io_opts, o->out, o->forbid_occupied,
+                                                 interrupt.token(), progress);
     line.finish();
-    project::Project p = loaded.project;
-    io::attach_floorplan(p, layer, o->out);
-    if (o->forbid_occupied) {
-      if (layer.occupied.empty())
-        throw Error(o->file + ": --forbid-occupied: the plan has no occupied cells (a ROS map has)");
-      for (const auto& rect : layer.occupied) p.mounting.forbidden.push_back(rect);
-      std::cout << o->out << ": " << layer.occupied.size() << " occupied areas forbidden for mounting\n";
-    }
+    const project::Project& p = imported.project;
+    if (o->forbid_occupied)
+      std::cout << o->out << ": " << imported.forbidden << " occupied areas forbidden for mounting\n";
     project::save_project(p, o->out);
-    std::size_t points = 0;
-    for (const auto& l : layer.outlines) points += l.size();
-    std::cout << o->out << ": floor plan " << p.floorplan["path"].get<std::string>() << ", " << layer.outlines.size()
-              << " outlines, " << points << " points";
-    if (layer.ceiling_height) std::cout << ", ceiling " << *layer.ceiling_height << " m";
+    const project::Floorplan& plan = *p.floorplan;
+    std::cout << o->out << ": floor plan " << plan.path << ", " << plan.outline_count() << " outlines, "
+              << plan.point_count() << " points";
+    if (plan.ceiling_height) std::cout << ", ceiling " << *plan.ceiling_height << " m";
     std::cout << "\n";
-    for (const auto& n : layer.notes) std::cout << "note: " << n << "\n";
+    for (const auto& l : plan.layers) std::cout << "layer " << l.name << ": " << l.outlines.size() << " outlines\n";
+    for (const auto& n : plan.notes) std::cout << "note: " << n << "\n";
     return exit_ok;
   });
 }
@@ -150,20 +143,15 @@ void register_asbuilt(CLI::App& app) {
   sub->add_option("-o,--output", o->out, "Write the project with the as-built positions here");
   add_command(app, sub, [o]() {
     const auto loaded = load_project_reporting(o->project);
-    std::ifstream in(o->survey, std::ios::binary);
-    if (!in) throw Error(o->survey + ": cannot open the survey");
-    std::stringstream text;
-    text << in.rdbuf();
-    const auto survey = io::parse_survey_csv(text.str(), o->survey);
-    const auto r = io::check_as_built(loaded.project, survey, o->tolerance, o->family);
-    if (!o->json_out.empty()) write_json_output(o->json_out, io::as_built_json(r));
+    const auto r = jobs::check_as_built(loaded.project, o->survey, o->tolerance, o->family);
+    if (!o->json_out.empty()) write_json_output(o->json_out, imports::as_built_json(r));
     if (!o->out.empty()) {
       // A survey that matches no planned marker is the wrong file, not a site with none installed: writing
       // it would remove every marker (issue 19).
       const bool none_matched = !r.markers.empty() && std::none_of(r.markers.begin(), r.markers.end(),
                                                                    [](const auto& m) { return m.surveyed; });
       if (none_matched)
-        throw Error(o->survey + ": none of its " + std::to_string(survey.size()) + " ids is a marker of " + o->project +
+        throw Error(o->survey + ": none of its " + std::to_string(r.surveyed) + " ids is a marker of " + o->project +
                     " (wrong survey?); " + o->out + " not written");
       project::save_project(r.as_built, o->out);
     }
@@ -179,11 +167,11 @@ void register_asbuilt(CLI::App& app) {
         if (m.moved)
           std::printf("%s: MOVED %.3f m (planned %.3f, %.3f; surveyed %.3f, %.3f)\n", who.c_str(), m.displacement,
                       m.planned.x(), m.planned.y(), m.surveyed->x(), m.surveyed->y());
-        if (m.code == io::CodeCheck::swapped || m.code == io::CodeCheck::wrong)
+        if (m.code == imports::CodeCheck::swapped || m.code == imports::CodeCheck::wrong)
           std::cout << who << ": carries code " << code(m.surveyed_code)
-                    << (m.code == io::CodeCheck::swapped ? ", SWAPPED with " + m.code_of
-                        : m.code_of.empty()              ? ", WRONG CODE (none of the plan's)"
-                                                         : ", WRONG CODE (" + m.code_of + "'s)")
+                    << (m.code == imports::CodeCheck::swapped ? ", SWAPPED with " + m.code_of
+                        : m.code_of.empty()                   ? ", WRONG CODE (none of the plan's)"
+                                                              : ", WRONG CODE (" + m.code_of + "'s)")
                     << "; counted as not installed\n";
         if (m.by_code) std::cout << who << ": found by its code (the survey names it otherwise)\n";
       }
@@ -206,7 +194,7 @@ void register_asbuilt(CLI::App& app) {
         const auto& a = r.as_built_analysis.trajectories[i];
         std::printf("trajectory %zu: as built t_max %d of T %d (planned %d): %s\n", i, a.apriori.t_max,
                     a.trajectory.T(), r.planned_analysis.trajectories[i].apriori.t_max,
-                    a.guarantee_holds() ? "holds" : "FAILS");
+                    project::apriori_word(a.guarantee_holds()));
       }
       for (const auto& f : r.failures) {
         std::printf("trajectory %d: fails first at t %d (x %.2f, y %.2f)", f.trajectory, f.t, f.at.x(), f.at.y());
@@ -218,7 +206,7 @@ void register_asbuilt(CLI::App& app) {
           std::cout << "\n";
         }
       }
-      std::cout << "guarantee as built: " << (r.guarantee_holds() ? "holds" : "FAILS") << "\n";
+      std::cout << "guarantee as built: " << project::apriori_word(r.guarantee_holds()) << "\n";
     }
     // The identity problems first: a marker read as another misleads the robot even where the guarantee holds.
     if (r.code_problem_count() > 0) return exit_code_mismatch;

@@ -1,5 +1,5 @@
 // waymark import-layout PROJECT LAYOUT.json [--layout ID] [--vehicle-type ID] [--zone-d-max M]
-//                       [--zone-size M] -o OUT: routes from a VDMA LIF layout (core/io/lif_import.hpp).
+//                       [--zone-size M] -o OUT: routes from a VDMA LIF layout (core/imports/lif_import.hpp).
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -7,7 +7,7 @@
 
 #include "app/commands.hpp"
 #include "app/output.hpp"
-#include "core/io/lif_import.hpp"
+#include "core/jobs/imports.hpp"
 #include "core/project/project_file.hpp"
 
 namespace waymark::app {
@@ -36,14 +36,14 @@ void register_import_layout(CLI::App& app) {
       ->capture_default_str();
   add_command(app, sub, [o]() {
     auto loaded = load_project_reporting(o->project);  // first: a bad project fails before the import
-    io::LayoutImportOptions lo;
+    imports::LayoutImportOptions lo;
     lo.layout_id = o->layout_id;
     lo.vehicle_type = o->vehicle_type;
     lo.zone_d_max = o->zone_d_max;
     lo.zone_size = o->zone_size;
-    auto layout = io::import_lif(o->layout, lo);
-    project::Project p = loaded.project;
-    io::apply_layout(p, layout);
+    const auto imported = jobs::import_layout(loaded.project, o->layout, lo);
+    const project::Project& p = imported.project;
+    const imports::ImportedLayout& layout = imported.layout;
     project::save_project(p, o->out);
     std::cout << o->out << ": layout " << layout.layout_id
               << (layout.vehicle_type.empty() ? "" : " (vehicle type " + layout.vehicle_type + ")") << ", "

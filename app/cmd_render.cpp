@@ -11,7 +11,7 @@
 #include "core/base/error.hpp"
 #include "core/base/json_reader.hpp"
 #include "core/estimation/analysis.hpp"
-#include "core/io/floorplan_layer.hpp"
+#include "core/imports/floorplan_files.hpp"
 #include "core/scene/build.hpp"
 #ifdef WAYMARK_HAVE_UI
 #include "ui/render/image.hpp"
@@ -78,11 +78,11 @@ void register_render(CLI::App& app) {
     const auto& p = loaded.project;
     const auto analysis = estimation::analyze(p);
     auto in = scene::input_from_project(p, &analysis);
-    in.floorplan_picture = io::floorplan_picture(p.floorplan, a->path);
+    if (p.floorplan) in.floorplan_picture = imports::floorplan_picture(*p.floorplan, a->path);
     if (!a->validation.empty()) {
       std::ifstream f(a->validation);
       const nlohmann::json j = base::parse_json(f, a->validation);
-      in.montecarlo = scene::montecarlo_summary(j);
+      in.montecarlo = project::read_montecarlo_summary(j);
       if (!in.montecarlo) throw Error(a->validation + ": no p_mc in it");
     }
     const auto layers = scene::parse_layers(a->layers);

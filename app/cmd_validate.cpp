@@ -19,15 +19,6 @@
 namespace waymark::app {
 namespace {
 
-const char* verdict_text(montecarlo::Verdict v) {
-  switch (v) {
-    case montecarlo::Verdict::meets: return "meets p_min";
-    case montecarlo::Verdict::fails: return "FAILS p_min";
-    case montecarlo::Verdict::undecided: return "UNDECIDED (more episodes needed)";
-  }
-  return "";
-}
-
 void print_validation(std::ostream& os, const project::Project& p, const montecarlo::Result& r,
                       const montecarlo::Settings& s) {
   char buf[1024];
@@ -67,7 +58,8 @@ void print_validation(std::ostream& os, const project::Project& p, const monteca
                 r.interval_plain.hi, r.variance_reduction,
                 r.guarantee == montecarlo::Guarantee::run ? "guarantee run: p_run against p_min"
                                                           : "guarantee steps: p_MC against p_min",
-                verdict_text(r.decisive()), r.seconds, r.seconds > 0.0 ? episodes / r.seconds : 0.0, r.threads);
+                project::verdict_phrase(r.decisive()), r.seconds, r.seconds > 0.0 ? episodes / r.seconds : 0.0,
+                r.threads);
   os << buf;
 }
 

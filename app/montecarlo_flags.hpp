@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "core/project/montecarlo_section.hpp"
+#include "core/montecarlo/montecarlo.hpp"
 #include "core/project/project.hpp"
 
 namespace waymark::app {

@@ -12,11 +12,21 @@ waymark_layer(estimation DIR core/estimation DEPS project FORBID ${no_ui})
 waymark_layer(placement DIR core/placement DEPS estimation LIBS PkgConfig::NLOPT FORBID ${no_ui})
 waymark_layer(montecarlo DIR core/montecarlo DEPS estimation FORBID ${no_ui})
 waymark_layer(scene DIR core/scene DEPS estimation FORBID ${no_ui})
-# Floor plans in and installation plans out; dxflib is public because the tests read the DXF back.
-waymark_layer(io DIR core/io DEPS scene LIBS assimp::assimp PkgConfig::CAIRO PkgConfig::DXFLIB FORBID ${no_ui})
-target_include_directories(waymark_io PRIVATE ${STB_INCLUDE_DIR})
-# Orchestration above the algorithms: the editor's worker, placement + validation + repair, comparisons.
-waymark_layer(jobs DIR core/jobs DEPS placement montecarlo formation io FORBID ${no_ui})
+# What the installer puts up: the marker codes (assigned from estimation's "seen together" graph) and the
+# installation list every document shows.
+waymark_layer(installation DIR core/installation DEPS estimation FORBID ${no_ui})
+# What comes in: floor plans (assimp, stb_image, ROS maps), LIF layouts, as-built surveys.
+waymark_layer(imports DIR core/imports DEPS scene installation LIBS assimp::assimp FORBID ${no_ui})
+target_include_directories(waymark_imports PRIVATE ${STB_INCLUDE_DIR})
+# The plan's page layout and its two sinks (cairo for PDF, SVG with text as text).
+waymark_layer(sheet DIR core/sheet DEPS scene installation LIBS PkgConfig::CAIRO FORBID ${no_ui})
+target_include_directories(waymark_sheet PRIVATE ${STB_INCLUDE_DIR})
+# What goes out: documents, CAD, BIM, localizer maps, the configuration and analysis JSON. dxflib is public
+# because the tests read the DXF back.
+waymark_layer(exports DIR core/exports DEPS sheet LIBS assimp::assimp PkgConfig::DXFLIB FORBID ${no_ui})
+# Orchestration above the algorithms: the editor's worker and tasks, placement + validation + repair,
+# comparisons, and the use cases every front end calls (export, import, as-built).
+waymark_layer(jobs DIR core/jobs DEPS placement montecarlo formation imports exports FORBID ${no_ui})
 
 # The whole core, for the command line, the tests and the benchmarks.
 add_library(waymark_core INTERFACE)

@@ -75,10 +75,7 @@ std::string compare_text(const CompareTable& t) {
       out += buf;
       for (const auto& c : t.cells[i]) {
         char v[48];
-        std::snprintf(v, sizeof v, "%.4f %s", value(c),
-                      verdict_of(c) == montecarlo::Verdict::meets   ? "ok"
-                      : verdict_of(c) == montecarlo::Verdict::fails ? "FAIL"
-                                                                    : "?");
+        std::snprintf(v, sizeof v, "%.4f %s", value(c), project::verdict_mark(verdict_of(c)));
         cell_text(c.p_mc ? v : "-");
       }
       out += "\n";

@@ -80,10 +80,7 @@ RepairResult validate_and_repair(const project::Project& p, const RepairOptions&
     if (o.on_round) o.on_round(out.rounds.back());
     out.reached = out.validation.decisive() == montecarlo::Verdict::meets;
     if (out.reached) {
-      out.stop_reason = o.validation.guarantee == montecarlo::Guarantee::run
-                            ? "meets p_min for whole runs: p_run's 95% interval lies at or above p_min on every "
-                              "trajectory"
-                            : "meets p_min: the 95% interval over episodes lies at or above p_min on every trajectory";
+      out.stop_reason = project::meets_reason(o.validation.guarantee == montecarlo::Guarantee::run);
       break;
     }
     if (o.max_landmarks > 0 && static_cast<int>(work.landmarks.size()) >= o.max_landmarks) {

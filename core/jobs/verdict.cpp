@@ -27,10 +27,6 @@ Tone tone(montecarlo::Verdict v) {
   return Tone::unknown;
 }
 
-const char* word(montecarlo::Verdict v) {
-  return v == montecarlo::Verdict::meets ? "meets" : v == montecarlo::Verdict::fails ? "FAILS" : "undecided";
-}
-
 std::string numbers(double p_mc, const montecarlo::Interval& i, double p_run, const montecarlo::Interval& ri) {
   return "p_MC " + fmt("%.4f", p_mc) + " " + interval(i, "%.4f") + ", p_run " + fmt("%.3f", p_run) + " " +
          interval(ri, "%.3f");
@@ -63,7 +59,7 @@ std::vector<VerdictRow> verdict_rows(const project::Project& p, const estimation
         r.apriori_tone = Tone::good;
         const int w = ta.worst_t;
         const double d = ta.lin.d_max.empty() ? p.d_max : ta.lin.d_max[w];
-        r.apriori = "holds (closest at t " + std::to_string(w) + ": a " +
+        r.apriori = std::string(project::apriori_word(true)) + " (closest at t " + std::to_string(w) + ": a " +
                     base::compare_text(ta.apriori.a[w], "<=", d, "m") + ")";
       } else {
         const int f = ta.first_failure();
@@ -72,16 +68,18 @@ std::vector<VerdictRow> verdict_rows(const project::Project& p, const estimation
         r.apriori_tone = Tone::bad;
         r.fails_t = f;
         r.fails_at = Eigen::Vector2d(ta.trajectory.x[f].head<2>());
-        r.apriori = "FAILS at t " + std::to_string(f) + " (x " + fmt("%.2f", r.fails_at->x()) + ", y " +
-                    fmt("%.2f", r.fails_at->y()) + "): a " + base::compare_text(a, ">", d, "m");
+        r.apriori = std::string(project::apriori_word(false)) + " at t " + std::to_string(f) + " (x " +
+                    fmt("%.2f", r.fails_at->x()) + ", y " + fmt("%.2f", r.fails_at->y()) + "): a " +
+                    base::compare_text(a, ">", d, "m");
       }
     }
     if (mc && i < mc->trajectories.size()) {
       const auto& t = mc->trajectories[i];
       const montecarlo::Verdict v = run_decides ? t.run_verdict : t.verdict;
       r.montecarlo_tone = tone(v);
-      r.montecarlo = std::string(word(v)) + " p_min " + fmt("%.4g", mc->p_min) + (run_decides ? " (whole runs)" : "") +
-                     ": " + numbers(t.p_mc, t.interval, t.p_run, t.p_run_interval);
+      r.montecarlo = std::string(project::verdict_word(v)) + " p_min " + fmt("%.4g", mc->p_min) +
+                     (run_decides ? " (whole runs)" : "") + ": " +
+                     numbers(t.p_mc, t.interval, t.p_run, t.p_run_interval);
       // Disagreement: the a-priori check is the linearized model's; Monte Carlo runs the real loop.
       const bool apriori_ok = r.apriori_tone == Tone::good, apriori_bad = r.apriori_tone == Tone::bad;
       if (apriori_bad && v == montecarlo::Verdict::meets) {
@@ -109,8 +107,9 @@ std::vector<VerdictRow> verdict_rows(const project::Project& p, const estimation
     int ok = 0, broken = 0;
     for (const auto& ta : analysis->trajectories) ok += ta.guarantee_holds(), broken += !ta.broken.empty();
     all.apriori_tone = ok == static_cast<int>(n) ? Tone::good : Tone::bad;
-    all.apriori = (ok == static_cast<int>(n) ? "holds on all " : "FAILS: holds on ") + std::to_string(ok) + " of " +
-                  std::to_string(n) + " routes" +
+    all.apriori = (ok == static_cast<int>(n) ? std::string(project::apriori_word(true)) + " on all "
+                                             : std::string(project::apriori_word(false)) + ": holds on ") +
+                  std::to_string(ok) + " of " + std::to_string(n) + " routes" +
                   (broken ? "; " + std::to_string(broken) + " cannot be analysed (fix or delete them)" : "");
     for (const auto& r : rows)
       if (r.fails_at && !all.fails_at)
@@ -119,8 +118,9 @@ std::vector<VerdictRow> verdict_rows(const project::Project& p, const estimation
   if (mc) {
     const montecarlo::Verdict v = mc->decisive();
     all.montecarlo_tone = tone(v);
-    all.montecarlo = std::string(word(v)) + " p_min " + fmt("%.4g", mc->p_min) + (run_decides ? " (whole runs)" : "") +
-                     ": " + numbers(mc->p_mc, mc->interval, mc->p_run, mc->p_run_interval) + ", " +
+    all.montecarlo = std::string(project::verdict_word(v)) + " p_min " + fmt("%.4g", mc->p_min) +
+                     (run_decides ? " (whole runs)" : "") + ": " +
+                     numbers(mc->p_mc, mc->interval, mc->p_run, mc->p_run_interval) + ", " +
                      std::to_string(mc->episodes_done) + " episodes" + (mc->complete() ? "" : " so far");
     const montecarlo::Interval& overall = run_decides ? mc->p_run_interval : mc->interval;
     if (v == montecarlo::Verdict::fails && overall.hi >= mc->p_min) {

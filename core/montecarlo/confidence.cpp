@@ -5,15 +5,6 @@
 
 namespace waymark::montecarlo {
 
-std::string_view to_string(Verdict v) {
-  switch (v) {
-    case Verdict::meets: return "meets";
-    case Verdict::fails: return "fails";
-    case Verdict::undecided: return "undecided";
-  }
-  return "undecided";
-}
-
 Verdict verdict(const Interval& i, double p_min) {
   if (i.lo >= p_min) return Verdict::meets;
   if (i.hi < p_min) return Verdict::fails;

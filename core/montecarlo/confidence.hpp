@@ -7,14 +7,15 @@
 #include <string_view>
 
 #include "core/montecarlo/wilson.hpp"
+#include "core/project/verdict.hpp"
 
 namespace waymark::montecarlo {
 
 inline constexpr double z95 = 1.959963984540054;  // the intervals that are reported
 inline constexpr double z99 = 2.5758293035489;    // when to stop automatic runs (allows for repeated looks)
 
-enum class Verdict { meets, fails, undecided };
-std::string_view to_string(Verdict v);
+using Verdict = project::Verdict;  // core/project/verdict.hpp: typed and worded below every sink
+using project::to_string;
 
 // "meets" when lo >= p_min, "fails" when hi < p_min, else "undecided".
 Verdict verdict(const Interval& interval, double p_min);

@@ -243,6 +243,18 @@ std::vector<double> TrajectoryResult::miss_share() const {
   return s;
 }
 
+project::MonteCarloSummary Result::summary() const {
+  project::MonteCarloSummary m;
+  m.p_mc = p_mc;
+  m.interval = Eigen::Vector2d(interval.lo, interval.hi);
+  m.episodes = episodes_done;
+  m.p_run = p_run;
+  m.p_run_interval = Eigen::Vector2d(p_run_interval.lo, p_run_interval.hi);
+  m.verdict = decisive();
+  m.run_guarantee = guarantee == Guarantee::run;
+  return m;
+}
+
 Verdict Result::verdict_at(double z, Guarantee g) const {
   if (episodes_done <= 0 || trajectories.empty()) return Verdict::undecided;
   bool all_meet = true;

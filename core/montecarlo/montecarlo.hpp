@@ -18,8 +18,18 @@
 #include "core/montecarlo/wilson.hpp"
 #include "core/project/montecarlo_section.hpp"
 #include "core/project/project.hpp"
+#include "core/project/verdict.hpp"
 
 namespace waymark::montecarlo {
+
+// A run's settings are the project's "montecarlo" section, parsed with the project.
+using Settings = project::MonteCarloSettings;
+using Guarantee = project::Guarantee;
+using project::auto_batch;
+using project::default_max_episodes;
+using project::guarantee_from_string;
+using project::max_episodes;
+using project::validate;
 
 // The immutable input of a run: the linearized trajectories (x*, u*, A, B, L, d_max, noise) and the landmarks.
 struct Task {
@@ -113,6 +123,8 @@ struct Result {
   Verdict verdict_at(double z, Guarantee g = Guarantee::steps) const;
   // The verdict of the chosen guarantee: `verdict` (p_MC) or `run_verdict` (p_run).
   Verdict decisive() const { return guarantee == Guarantee::run ? run_verdict : verdict; }
+  // What every sink shows of the run (core/project/verdict.hpp).
+  project::MonteCarloSummary summary() const;
   // p_MC's verdict is "meets": the lower end of every trajectory's interval is at least p_min.
   bool meets_p_min() const { return verdict == Verdict::meets; }
 };

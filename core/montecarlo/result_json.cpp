@@ -16,7 +16,7 @@ json result_json(const Result& r, const Settings& s, bool per_step) {
   // p_run, p_run_interval and verdict are new, overall and per trajectory; so are run_verdict (p_run's
   // verdict) and "guarantee" (which of the two decides the exit code).
   j["waymark_validation"] = 2;
-  j["settings"] = to_json(s);
+  j["settings"] = project::montecarlo_settings_json(s);
   j["p_min"] = r.p_min;
   j["episodes"] = r.episodes_done;
   // p_mc and interval: the control-variate estimate when it ran (docs/model.md, Control variate); the plain

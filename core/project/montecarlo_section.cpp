@@ -3,7 +3,7 @@
 #include "core/base/error.hpp"
 #include "core/base/json_reader.hpp"
 
-namespace waymark::montecarlo {
+namespace waymark::project {
 
 std::string_view to_string(Guarantee g) { return g == Guarantee::run ? "run" : "steps"; }
 
@@ -13,7 +13,7 @@ Guarantee guarantee_from_string(std::string_view text) {
   throw Error("guarantee: expected \"steps\" (p_MC) or \"run\" (p_run), got \"" + std::string(text) + "\"");
 }
 
-void validate(const Settings& s) {
+void validate(const MonteCarloSettings& s) {
   if (s.episodes < 1 || s.episodes > max_episodes)
     throw Error("montecarlo: episodes must be in 1.." + std::to_string(max_episodes) + ", got " +
                 std::to_string(s.episodes));
@@ -21,13 +21,15 @@ void validate(const Settings& s) {
   if (s.batch < 0) throw Error("montecarlo: batch must be >= 0 (0: automatic)");
 }
 
-Settings read_settings(const nlohmann::json& section, const std::string& source, std::vector<std::string>* warnings) {
-  return read_section(section, source, warnings).settings;
+MonteCarloSettings read_montecarlo_settings(const nlohmann::json& section, const std::string& source,
+                                            std::vector<std::string>* warnings) {
+  return read_montecarlo_section(section, source, warnings).settings;
 }
 
-Section read_section(const nlohmann::json& section, const std::string& source, std::vector<std::string>* warnings) {
-  Section out;
-  Settings& s = out.settings;
+MonteCarloSection read_montecarlo_section(const nlohmann::json& section, const std::string& source,
+                                          std::vector<std::string>* warnings) {
+  MonteCarloSection out;
+  MonteCarloSettings& s = out.settings;
   base::JsonReader r(section, source, "/montecarlo", warnings);
   r.expect_object();
   auto count = [&](const char* key, long long lo, long long hi) -> long long {
@@ -71,10 +73,11 @@ Section read_section(const nlohmann::json& section, const std::string& source, s
     s.control_variate = v.value().get<bool>();
   }
   out.extra = r.unread();
+  out.recorded = read_montecarlo_summary(out.extra);
   return out;
 }
 
-nlohmann::json to_json(const Settings& s) {
+nlohmann::json montecarlo_settings_json(const MonteCarloSettings& s) {
   nlohmann::json j = {{"episodes", s.episodes}, {"seed", s.seed}, {"threads", s.threads}, {"batch", s.batch}};
   if (s.until_decided) j["episodes"] = "auto", j["max_episodes"] = s.episodes;
   if (s.guarantee == Guarantee::run) j["guarantee"] = "run";
@@ -82,10 +85,10 @@ nlohmann::json to_json(const Settings& s) {
   return j;
 }
 
-nlohmann::json section_json(const Section& s) {
+nlohmann::json montecarlo_section_json(const MonteCarloSection& s) {
   nlohmann::json j = s.extra;
-  j.update(to_json(s.settings));
+  j.update(montecarlo_settings_json(s.settings));
   return j;
 }
 
-}  // namespace waymark::montecarlo
+}  // namespace waymark::project

@@ -3,14 +3,18 @@
 //   "montecarlo": { "episodes": 1000 | "auto", "max_episodes": 100000, "seed": 1, "threads": 0, "batch": 0,
 //                   "guarantee": "steps" | "run", "control_variate": true }
 // The type lives in the project layer because the project file holds it, parsed once at load; the
-// Monte Carlo code (core/montecarlo) reads it from there.
+// Monte Carlo code (core/montecarlo) names it montecarlo::Settings. A run another tool recorded in the
+// section ("result") is kept verbatim and read once, typed, for the sinks that show it.
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
-namespace waymark::montecarlo {
+#include "core/project/verdict.hpp"
+
+namespace waymark::project {
 
 inline constexpr std::int64_t max_episodes = 10'000'000;
 
@@ -24,7 +28,7 @@ enum class Guarantee { steps, run };
 std::string_view to_string(Guarantee g);
 Guarantee guarantee_from_string(std::string_view text);  // throws waymark::Error
 
-struct Settings {
+struct MonteCarloSettings {
   std::int64_t episodes = 1000;  // per trajectory; 000 VI-C uses 1000; the cap when until_decided
   std::uint64_t seed = 1;
   int threads = 0;  // 0: all cores; the result does not depend on it
@@ -38,23 +42,26 @@ struct Settings {
 };
 
 // Throws waymark::Error naming the bad setting.
-void validate(const Settings& s);
+void validate(const MonteCarloSettings& s);
 
 // Reads the section; missing keys keep their defaults; unknown keys go to `warnings`.
 // Throws waymark::Error "<source>: /montecarlo/<key>: <problem>".
-Settings read_settings(const nlohmann::json& section, const std::string& source, std::vector<std::string>* warnings);
+MonteCarloSettings read_montecarlo_settings(const nlohmann::json& section, const std::string& source,
+                                            std::vector<std::string>* warnings);
 
-nlohmann::json to_json(const Settings& s);
+nlohmann::json montecarlo_settings_json(const MonteCarloSettings& s);
 
 // The section as the project holds it: the settings, and every key they do not use (a result another
 // tool recorded there, say), kept verbatim so that a save writes them back.
-struct Section {
-  Settings settings;
+struct MonteCarloSection {
+  MonteCarloSettings settings;
   nlohmann::json extra = nlohmann::json::object();
-  bool episodes_given = false;  // the file names "episodes" (a number or "auto")
+  bool episodes_given = false;                // the file names "episodes" (a number or "auto")
+  std::optional<MonteCarloSummary> recorded;  // read from `extra` ("p_mc", or "result": { "p_mc", ... })
 };
 
-Section read_section(const nlohmann::json& section, const std::string& source, std::vector<std::string>* warnings);
-nlohmann::json section_json(const Section& s);
+MonteCarloSection read_montecarlo_section(const nlohmann::json& section, const std::string& source,
+                                          std::vector<std::string>* warnings);
+nlohmann::json montecarlo_section_json(const MonteCarloSection& s);
 
-}  // namespace waymark::montecarlo
+}  // namespace waymark::project

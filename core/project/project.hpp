@@ -10,6 +10,7 @@
 #include "core/model/robot_profile.hpp"
 #include "core/model/sensor.hpp"
 #include "core/model/trajectory.hpp"
+#include "core/project/floorplan.hpp"
 #include "core/project/montecarlo_section.hpp"
 
 namespace waymark::project {
@@ -54,15 +55,18 @@ struct Project {
   std::vector<Landmark> landmarks;
   MountingConstraints mounting;
   // Feature sections, parsed once when the file is read, into the feature's own types.
-  std::optional<montecarlo::Section> montecarlo;         // absent: the defaults
+  std::optional<project::MonteCarloSection> montecarlo;  // absent: the defaults
   std::optional<formation::FormationSection> formation;  // absent: the project has no formation
-  // Sections kept as JSON: the floor plan and installation tables (core/io reads them), and "placement".
-  nlohmann::json floorplan = nlohmann::json::object();
+  std::optional<Floorplan> floorplan;                    // absent: no plan imported
+  std::optional<MarkerCodes> installation;               // the marker codes printed so far
+  // Kept as JSON: "placement" (no feature reads it yet).
   nlohmann::json placement = nlohmann::json::object();
   nlohmann::json extra = nlohmann::json::object();  // top-level keys this build does not know, verbatim
 
-  montecarlo::Settings montecarlo_settings() const {
-    return montecarlo ? montecarlo->settings : montecarlo::Settings{};
+  MonteCarloSettings montecarlo_settings() const { return montecarlo ? montecarlo->settings : MonteCarloSettings{}; }
+  // The run another tool recorded in the file, for the sinks that show one.
+  std::optional<MonteCarloSummary> recorded_montecarlo() const {
+    return montecarlo ? montecarlo->recorded : std::nullopt;
   }
 
   std::vector<Eigen::Vector2d> landmark_positions() const;

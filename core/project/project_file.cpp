@@ -174,24 +174,6 @@ json section(JsonReader& r, const std::string& key) {
   return s.value();
 }
 
-// The floor plan's outlines are cached geometry that every sink draws as it is: each number a coordinate.
-void check_outlines(const json& floorplan, const std::string& source) {
-  if (!floorplan.contains("outlines") || !floorplan["outlines"].is_array()) return;
-  const json& lines = floorplan["outlines"];
-  for (size_t i = 0; i < lines.size(); ++i) {
-    if (!lines[i].is_array()) continue;
-    for (size_t k = 0; k < lines[i].size(); ++k) {
-      const json& q = lines[i][k];
-      if (!q.is_array()) continue;
-      for (size_t c = 0; c < q.size(); ++c)
-        JsonReader(q[c], source,
-                   "/floorplan/outlines/" + std::to_string(i) + "/" + std::to_string(k) + "/" + std::to_string(c),
-                   nullptr)
-            .coordinate();
-    }
-  }
-}
-
 json point_json(const model::Point& p) { return json::array({p.x(), p.y()}); }
 json polygon_json(const model::Polygon& poly) {
   json a = json::array();
@@ -308,14 +290,24 @@ LoadResult from_json(const json& j, const std::string& source) {
     }
     if (r.has("montecarlo")) {
       r.accept("montecarlo");
-      p.montecarlo = montecarlo::read_section(j["montecarlo"], source, &out.warnings);
+      p.montecarlo = project::read_montecarlo_section(j["montecarlo"], source, &out.warnings);
     }
     if (r.has("formation")) {
       r.accept("formation");
       p.formation = formation::parse_formation_section(j["formation"], source, &out.warnings);
     }
-    p.floorplan = section(r, "floorplan");
-    check_outlines(p.floorplan, source);
+    if (r.has("installation")) {
+      JsonReader c = r.at("installation");
+      p.installation = read_marker_codes(c);
+    }
+    if (r.has("floorplan")) {
+      JsonReader f = r.at("floorplan");
+      f.expect_object();
+      // A version-1 section that held only the code table is no floor plan.
+      const bool codes_only = f.value().size() == 1 && f.has("installation");
+      Floorplan plan = read_floorplan(f, &p.installation);
+      if (!codes_only) p.floorplan = std::move(plan);
+    }
     p.placement = section(r, "placement");
     p.extra = r.unread();
   }
@@ -438,9 +430,10 @@ json to_json(const Project& p) {
   m["forbidden"] = json::array();
   for (const auto& poly : p.mounting.forbidden) m["forbidden"].push_back(polygon_json(poly));
   j["mounting"] = m;
-  if (p.montecarlo) j["montecarlo"] = montecarlo::section_json(*p.montecarlo);
+  if (p.montecarlo) j["montecarlo"] = project::montecarlo_section_json(*p.montecarlo);
   if (p.formation) j["formation"] = formation::formation_section_json(*p.formation);
-  if (!p.floorplan.empty()) j["floorplan"] = p.floorplan;
+  if (p.floorplan) j["floorplan"] = floorplan_json(*p.floorplan);
+  if (p.installation) j["installation"] = marker_codes_json(*p.installation);
   if (!p.placement.empty()) j["placement"] = p.placement;
   return j;
 }

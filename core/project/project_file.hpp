@@ -1,5 +1,5 @@
 #pragma once
-// The project file: versioned JSON ("format": "waymark-project", "version": 1).
+// The project file: versioned JSON ("format": "waymark-project", "version": 2).
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -8,7 +8,8 @@
 
 namespace waymark::project {
 
-inline constexpr int project_format_version = 1;
+// 2: the floor plan's outlines by layer, the marker codes at the top level (version 1 files still read).
+inline constexpr int project_format_version = 2;
 
 struct LoadResult {
   Project project;

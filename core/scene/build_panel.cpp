@@ -87,9 +87,12 @@ std::vector<Entry> entries(const SceneInput& in, const LayerSet& layers, const B
     e.push_back({std::to_string(p.landmarks.size()) + (p.landmarks.size() == 1 ? " landmark" : " landmarks")});
     if (in.montecarlo) {
       const auto& v = in.montecarlo->verdict;
-      const Color c = v == "meets" ? rgb(26, 120, 60) : v == "fails" ? failure_color : rgb(190, 110, 0);
-      e.push_back({montecarlo_verdict_line(*in.montecarlo), 13.0f, v.empty() ? ink : c});
-      e.push_back({montecarlo_numbers_line(*in.montecarlo)});
+      const Color c = !v                              ? ink
+                      : *v == project::Verdict::meets ? rgb(26, 120, 60)
+                      : *v == project::Verdict::fails ? failure_color
+                                                      : rgb(190, 110, 0);
+      e.push_back({project::montecarlo_verdict_line(*in.montecarlo), 13.0f, c});
+      e.push_back({project::montecarlo_numbers_line(*in.montecarlo)});
     } else {
       e.push_back({"p_MC not run", 13.0f, rgb(120, 120, 120)});
     }
@@ -97,7 +100,7 @@ std::vector<Entry> entries(const SceneInput& in, const LayerSet& layers, const B
       for (const auto& ta : in.analysis->trajectories) {
         const bool ok = ta.guarantee_holds();
         e.push_back({ta.trajectory.name + ": t_max " + std::to_string(ta.apriori.t_max) + " / " +
-                         std::to_string(ta.trajectory.T()) + (ok ? "  holds" : "  FAILS"),
+                         std::to_string(ta.trajectory.T()) + "  " + project::apriori_word(ok),
                      13.0f, ok ? rgb(26, 120, 60) : failure_color});
       }
   }

@@ -9,8 +9,8 @@
 #include <sstream>
 
 #include "cli/cli_run.hpp"
-#include "core/io/installation_list.hpp"
-#include "core/io/marker_codes.hpp"
+#include "core/installation/installation_list.hpp"
+#include "core/installation/marker_codes.hpp"
 #include "core/project/project_file.hpp"
 
 using namespace waymark;
@@ -32,10 +32,10 @@ std::pair<int, std::string> shell(const std::string& cmd) {
 
 const std::string python = "/usr/bin/python3";
 
-io::InstallationList list_of(const project::Project& p) {
-  io::InstallationOptions o;
-  o.family = io::default_marker_family(p);
-  return io::installation_list(p, o);
+installation::InstallationList list_of(const project::Project& p) {
+  installation::InstallationOptions o;
+  o.family = installation::default_marker_family(p);
+  return installation::installation_list(p, o);
 }
 
 }  // namespace

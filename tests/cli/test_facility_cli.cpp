@@ -5,8 +5,8 @@
 #include <fstream>
 
 #include "cli/cli_run.hpp"
-#include "core/io/asbuilt.hpp"
-#include "core/io/installation_list.hpp"
+#include "core/imports/asbuilt.hpp"
+#include "core/installation/installation_list.hpp"
 #include "core/project/project_file.hpp"
 #include "core/scene/input.hpp"
 
@@ -27,7 +27,7 @@ std::string dxf_line(double x0, double y0, double x1, double y1) {
 TEST(AsBuilt, Cli) {
   const fs::path dir = scratch("").parent_path();
   const auto p = project::load_project(example("t4-sweep-range-bearing.json")).project;
-  std::ofstream(dir / "survey.csv") << io::installation_csv(io::installation_list(p));
+  std::ofstream(dir / "survey.csv") << installation::installation_csv(installation::installation_list(p));
   const std::string proj = example("t4-sweep-range-bearing.json");
   const std::string base = std::string(WAYMARK_BINARY) + " asbuilt " + proj + " ";
   EXPECT_EQ(
@@ -35,7 +35,7 @@ TEST(AsBuilt, Cli) {
           (base + (dir / "survey.csv").string() + " --json " + (dir / "r.json").string() + " >/dev/null 2>&1").c_str()),
       0);
   // Move one marker by 5 m in the survey: flagged, and the exit code says the guarantee fails (3).
-  auto rows = io::parse_csv(io::installation_csv(io::installation_list(p)));
+  auto rows = installation::parse_csv(installation::installation_csv(installation::installation_list(p)));
   std::string text;
   // Rows 0 and 1 are the notes, 2 the header: move the first marker's x.
   for (size_t i = 0; i < rows.size(); ++i) {
@@ -50,7 +50,7 @@ TEST(AsBuilt, Cli) {
   const std::string out((std::istreambuf_iterator<char>(in)), {});
   EXPECT_NE(out.find(moved_id + " (#1, code "), std::string::npos) << out;
   EXPECT_NE(out.find("): MOVED 5.000 m"), std::string::npos) << out;
-  const auto r = io::check_as_built(p, io::parse_survey_csv(text, "moved.csv"));
+  const auto r = imports::check_as_built(p, imports::parse_survey_csv(text, "moved.csv"));
   EXPECT_EQ(WEXITSTATUS(rc), r.guarantee_holds() ? 0 : 3);
 }
 
@@ -81,7 +81,8 @@ TEST(Export, CliWritesEveryFormat) {
   }
   // --save-codes kept the table in the project.
   const auto p = project::load_project(proj).project;
-  EXPECT_EQ(p.floorplan["installation"]["codes"].size(), p.landmarks.size());
+  ASSERT_TRUE(p.installation);
+  EXPECT_EQ(p.installation->codes.size(), p.landmarks.size());
   const std::string bad = std::string(WAYMARK_BINARY) + " export " + proj.string() + " --format docx -o x 2>/dev/null";
   EXPECT_NE(std::system(bad.c_str()), 0);
 }
@@ -111,6 +112,7 @@ TEST(Floorplan, CliImportLeavesProjectUntouchedOnError) {
                            " --units mm --origin 0,0 --rotation 0 -q -o " + proj.string() + " >/dev/null";
   ASSERT_EQ(std::system(good.c_str()), 0);
   const auto p = project::load_project(proj).project;
-  EXPECT_EQ(p.floorplan["path"], "hall.dxf");
-  EXPECT_EQ(scene::floorplan_outlines(p.floorplan).size(), 1u);
+  ASSERT_TRUE(p.floorplan);
+  EXPECT_EQ(p.floorplan->path, "hall.dxf");
+  EXPECT_EQ(p.floorplan->outline_count(), 1u);
 }

@@ -13,7 +13,7 @@
 #include "ui/document/file_list.hpp"
 #include "ui/document/settings.hpp"
 
-namespace waymark::editor {
+namespace waymark::document {
 namespace {
 
 namespace fs = std::filesystem;
@@ -234,7 +234,7 @@ TEST(FileList, DirectoriesFirstJsonOnly) {
 }
 
 }  // namespace
-}  // namespace waymark::editor
+}  // namespace waymark::document
 
 // Auto-place ran on an older revision: the user's edits made meanwhile survive its result.
 TEST(RebasePlacement, UserEditsWinAndThePlacementsAdditionsComeIn) {
@@ -244,7 +244,7 @@ TEST(RebasePlacement, UserEditsWinAndThePlacementsAdditionsComeIn) {
   const std::vector<Landmark> placed = {{"L1", 1, 1}, {"L2", 2.5, 2}, {"L4", 4, 4}, {"L5", 5, 5}};
   // Meanwhile the user moved L1, deleted L2 and added a marker of their own called L4.
   std::vector<Landmark> current = {{"L1", 1.2, 1}, {"L3", 3, 3}, {"L4", 9, 9}};
-  const int kept = waymark::editor::rebase_placement(current, base, placed);
+  const int kept = waymark::document::rebase_placement(current, base, placed);
   EXPECT_EQ(kept, 3);
   ASSERT_EQ(current.size(), 4u);
   EXPECT_EQ(current[0].id, "L1");
@@ -257,6 +257,6 @@ TEST(RebasePlacement, UserEditsWinAndThePlacementsAdditionsComeIn) {
   // L2 stays deleted (the user's), L3 is pruned (untouched by the user, removed by the placement).
   // Nothing edited meanwhile: the result is the placement's, exactly.
   std::vector<Landmark> same = base;
-  EXPECT_EQ(waymark::editor::rebase_placement(same, base, placed), 0);
+  EXPECT_EQ(waymark::document::rebase_placement(same, base, placed), 0);
   EXPECT_EQ(same, placed);
 }

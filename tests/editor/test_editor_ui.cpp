@@ -92,7 +92,7 @@ TEST(EditorUi, LandmarkToolPlacesAndDeleteKeyRemoves) {
   s.canvas.tool = canvas::Tool::landmark;
   h.click({0.3, 0.3});
   ASSERT_EQ(s.doc.project().landmarks.size(), n + 1);
-  EXPECT_EQ(s.doc.selection.kind, editor::Selection::Kind::landmark);
+  EXPECT_EQ(s.doc.selection.kind, document::Selection::Kind::landmark);
   h.key(GLFW_KEY_DELETE);
   EXPECT_EQ(s.doc.project().landmarks.size(), n);
 }
@@ -145,7 +145,7 @@ TEST(EditorUi, TheLiveMonteCarloRunsUntilDecidedOnTheChosenGuarantee) {
   EXPECT_EQ(steps.guarantee, montecarlo::Guarantee::steps);
   EXPECT_NE(steps.decisive(), montecarlo::Verdict::undecided) << "an automatic run stops decided";
   s.doc.edit("guarantee", [](project::Project& p) {
-    montecarlo::Section m = p.montecarlo.value_or(montecarlo::Section{});
+    project::MonteCarloSection m = p.montecarlo.value_or(project::MonteCarloSection{});
     m.settings.guarantee = montecarlo::Guarantee::run;
     p.montecarlo = m;
   });
@@ -304,7 +304,7 @@ TEST(EditorUi, MessagesBelongToTheirProjectAndAutosaveCoversNone) {
   h.frame();
   s.profile_error = "d_max must be positive";
   s.layout.error = "no layout";
-  editor::notify(s, "optimized: trace 0.0123");
+  panels::notify(s, "optimized: trace 0.0123");
   const auto dir = std::filesystem::temp_directory_path() / ("waymark_msg_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   s.autosave.emplace(dir / "recovery.json", 0.2);
@@ -313,7 +313,7 @@ TEST(EditorUi, MessagesBelongToTheirProjectAndAutosaveCoversNone) {
   ASSERT_TRUE(std::filesystem::exists(dir / "recovery.json")) << "the autosave ran";
   EXPECT_EQ(s.message, "optimized: trace 0.0123") << "an autosave does not cover it";
   h.app->open(t1);
-  editor::notify(s, "opened again");
+  panels::notify(s, "opened again");
   h.frame();
   EXPECT_EQ(s.message, "opened again") << "a notice about the new project stays";
   EXPECT_TRUE(s.profile_error.empty());
@@ -323,7 +323,7 @@ TEST(EditorUi, MessagesBelongToTheirProjectAndAutosaveCoversNone) {
   // Opening names the file just opened (issue 21: it named the previous one after Open recent).
   EXPECT_EQ(s.message, "opened " + t1) << s.message;
   s.layout.error = "no layout";
-  editor::notify(s, "optimized again");
+  panels::notify(s, "optimized again");
   const std::string other = std::string(WAYMARK_SOURCE_DIR) + "/projects/t2-square-range.json";
   h.app->open(other);
   h.frame();
@@ -436,11 +436,11 @@ TEST(EditorUi, TheVerdictPanelShowsWhereTheGuaranteeFails) {
   ASSERT_TRUE(s.results && s.results->analysis);
   const auto& ta = s.results->analysis->trajectories[0];
   ASSERT_FALSE(ta.guarantee_holds());
-  ASSERT_FALSE(s.verdict_buttons.empty()) << "a failing route has its show button";
-  h.press(s.verdict_buttons.front());  // the overall row's: the first failing route
+  ASSERT_FALSE(h.items["verdict"].empty()) << "a failing route has its show button";
+  h.press(h.items["verdict"].front());  // the overall row's: the first failing route
   const Eigen::Vector2d fail = ta.trajectory.x[ta.first_failure()].head<2>();
   EXPECT_LT((s.canvas.view.centre - fail).norm(), 1e-9);
-  EXPECT_EQ(s.doc.selection.kind, editor::Selection::Kind::trajectory);
+  EXPECT_EQ(s.doc.selection.kind, document::Selection::Kind::trajectory);
   std::filesystem::remove(file);
 }
 
@@ -478,8 +478,8 @@ TEST(EditorUi, AStrayClickNeverStopsTheAnalysisAndIsDeletedInOneClick) {
   EXPECT_FALSE(s.results->analysis->trajectories.back().broken.empty());
   h.frame();
   // The broken route's buttons: "show", then "delete" (the last one the panel drew).
-  ASSERT_GE(s.verdict_buttons.size(), 2u);
-  h.press(s.verdict_buttons.back());
+  ASSERT_GE(h.items["verdict"].size(), 2u);
+  h.press(h.items["verdict"].back());
   EXPECT_EQ(s.doc.project().trajectories.size(), before);
   EXPECT_EQ(s.doc.undo_name(), "Delete broken route");
 }
@@ -495,10 +495,10 @@ TEST(EditorUi, AHalfDrawnRouteIsFinishedInOneClick) {
   ASSERT_TRUE(s.results && s.results->analysis);
   ASSERT_FALSE(s.results->analysis->trajectories.back().broken.empty());
   h.frame();
-  ASSERT_GE(s.verdict_buttons.size(), 3u);      // show, finish, delete
+  ASSERT_GE(h.items["verdict"].size(), 3u);     // show, finish, delete
   s.canvas.polygon = {{5, 5}, {6, 5}, {6, 6}};  // a forbidden zone half drawn with another tool
   const size_t zones = s.doc.project().mounting.forbidden.size();
-  h.press(s.verdict_buttons[s.verdict_buttons.size() - 2]);
+  h.press(h.items["verdict"][h.items["verdict"].size() - 2]);
   EXPECT_EQ(s.canvas.tool, canvas::Tool::trajectory);
   EXPECT_TRUE(s.canvas.polygon.empty()) << "the other tool's half-drawn shape goes, as on a tool change";
   h.click({4.0, 1.0});

@@ -12,8 +12,8 @@
 
 #include <stb_image_write.h>
 
-#include "core/io/export_plan.hpp"
-#include "core/io/floorplan_layer.hpp"
+#include "core/exports/export_plan.hpp"
+#include "core/imports/floorplan_files.hpp"
 #include "tests/editor/ui_harness.hpp"
 #include "ui/panels/panels.hpp"
 
@@ -74,10 +74,11 @@ TEST(FacilityDialogs, FloorPlanImportRunsInTheBackgroundAndIsOneUndoStep) {
   const auto before = s.doc.project().floorplan;
   import_hall(h);
   ASSERT_TRUE(s.floorplan.error.empty()) << s.floorplan.error;
-  const auto layer = io::parse_floorplan(s.doc.project().floorplan, "test");
-  ASSERT_FALSE(layer.outlines.empty());
+  ASSERT_TRUE(s.doc.project().floorplan);
+  const auto layer = *s.doc.project().floorplan;
+  ASSERT_GT(layer.outline_count(), 0u);
   double xmax = 0, ymax = 0;
-  for (const auto& o : layer.outlines)
+  for (const auto& o : layer.all_outlines())
     for (const auto& p : o) xmax = std::max(xmax, p.x()), ymax = std::max(ymax, p.y());
   EXPECT_NEAR(xmax, 12.0, 1e-6) << "millimetres became metres";
   EXPECT_NEAR(ymax, 6.0, 1e-6);
@@ -97,9 +98,9 @@ TEST(FacilityDialogs, TheFloorPlanIsMovedTurnedAndScaledOnTheCanvas) {
   import_hall(h);
   ASSERT_TRUE(s.floorplan.error.empty()) << s.floorplan.error;
   auto box = [&] {
-    const auto layer = io::parse_floorplan(s.doc.project().floorplan, "test");
+    const auto layer = *s.doc.project().floorplan;
     Eigen::AlignedBox2d b;
-    for (const auto& o : layer.outlines)
+    for (const auto& o : layer.all_outlines())
       for (const auto& q : o) b.extend(q);
     return std::pair{b, layer.transform};
   };
@@ -184,10 +185,10 @@ TEST(FacilityDialogs, TheDxfLayersAreListedWithCountsAndChosen) {
   panels::start_floorplan_import(s);
   frames_until(h, [&] { return !s.floorplan.running; });
   ASSERT_TRUE(s.floorplan.error.empty()) << s.floorplan.error;
-  const auto layer = io::parse_floorplan(s.doc.project().floorplan, "test");
-  EXPECT_EQ(layer.layers, std::vector<std::string>{"WALLS"});
+  const auto layer = *s.doc.project().floorplan;
+  EXPECT_EQ(layer.layer_names(), std::vector<std::string>{"WALLS"});
   EXPECT_EQ(layer.units, "mm") << "auto units follow $INSUNITS";
-  for (const auto& o : layer.outlines)
+  for (const auto& o : layer.all_outlines())
     for (const auto& q : o) EXPECT_FALSE(std::abs(q.y() - 3.0) < 1e-9) << "the FURNITURE line at y 3 m is out";
 }
 
@@ -206,12 +207,13 @@ TEST(FacilityDialogs, APngPlanIsPlacedByClickingTwoPointsOnItsPreview) {
   std::snprintf(s.floorplan.path, sizeof s.floorplan.path, "%s", png.c_str());
   // The image decodes in the background: wait for it by the clock, not by a frame count (a loaded machine).
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-  while (s.floorplan.preview_rect[2] <= 0 && std::chrono::steady_clock::now() < deadline) {
+  while (h.items["floorplan preview"].empty() && std::chrono::steady_clock::now() < deadline) {
     h.draw();
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   h.draw();  // one more frame at the final layout before clicking
-  const auto r = s.floorplan.preview_rect;
+  ASSERT_FALSE(h.items["floorplan preview"].empty()) << "the preview is drawn";
+  const auto r = h.items["floorplan preview"].front();
   ASSERT_GT(r[2], r[0]) << "the preview is drawn";
   const float k = (r[2] - r[0]) / w;
   auto click = [&](float x, float y) {
@@ -230,7 +232,7 @@ TEST(FacilityDialogs, APngPlanIsPlacedByClickingTwoPointsOnItsPreview) {
   panels::start_floorplan_import(s);
   frames_until(h, [&] { return !s.floorplan.running; });
   ASSERT_TRUE(s.floorplan.error.empty()) << s.floorplan.error;
-  const auto layer = io::parse_floorplan(s.doc.project().floorplan, "test");
+  const auto layer = *s.doc.project().floorplan;
   ASSERT_TRUE(layer.raster);
   // 15 m over the 300 px clicked: 0.05 m a pixel, whatever the preview's own scale.
   const double mpp = 15.0 / (layer.raster->p2 - layer.raster->p1).norm();
@@ -263,7 +265,7 @@ TEST(FacilityDialogs, EveryFormatExportsFromTheEditor) {
   // Every format of io's table, then the configuration; the localizers' maps with the family chosen
   // automatically (AprilTag for apriltag_ros) and the tag size given by the project.
   std::vector<std::string> names;
-  for (const auto& f : io::export_formats) names.push_back(f.name);
+  for (const auto& f : exports::export_formats) names.push_back(f.name);
   names.push_back("config");
   s.doc.edit("tag size", [](project::Project& p) { p.robot.marker_size = 0.16; });
   for (int f = 0; f < static_cast<int>(names.size()); ++f) {
@@ -298,7 +300,7 @@ TEST(FacilityDialogs, TheMonteCarloResultOnScreenGoesIntoTheExport) {
   ASSERT_TRUE(s.results && s.results->montecarlo);
   const fs::path out = scratch("with-mc.config.json");
   s.exporter.open = true;
-  s.exporter.format = static_cast<int>(std::size(io::export_formats));  // the configuration, after io's formats
+  s.exporter.format = static_cast<int>(std::size(exports::export_formats));  // the configuration, after io's formats
   std::snprintf(s.exporter.path, sizeof s.exporter.path, "%s", out.c_str());
   panels::start_export(s);
   frames_until(h, [&] { return !s.exporter.running; });

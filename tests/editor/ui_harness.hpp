@@ -4,12 +4,15 @@
 
 #include <array>
 #include <chrono>
+#include <map>
 #include <memory>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "ui/editor/editor_app.hpp"
 #include "ui/editor/run.hpp"
+#include "ui/panels/probe.hpp"
 #include "ui/render/offscreen.hpp"
 
 // A test that needs the harness skips where no GL context can be had.
@@ -27,6 +30,13 @@ struct UiHarness {
   int width = 1280, height = 800;
   double t = 0.0;
   render::Image last;
+  // The controls the panels reported in the last frame (panels::record_item), by name, in drawing order.
+  std::map<std::string, std::vector<panels::ItemRect>> items;
+
+  UiHarness() = default;
+  UiHarness(const UiHarness&) = delete;
+  UiHarness& operator=(const UiHarness&) = delete;
+  ~UiHarness() { panels::set_item_recorder(nullptr); }
 
   // Returns false (test should skip) when no GL context can be had.
   bool start() {
@@ -38,7 +48,10 @@ struct UiHarness {
     } catch (const std::exception&) {
       return false;
     }
-    with_io([](ImGuiIO&) { editor::apply_style(1.0f); });  // the window's and the screenshot's look
+    with_io([](ImGuiIO&) { editor::apply_style(1.0f); });
+    panels::set_item_recorder([this](const std::string& name, const panels::ItemRect& r) {
+      items[name].push_back(r);
+    });  // the window's and the screenshot's look
     editor::AppOptions ao;
     ao.montecarlo_threads = 1;
     app = std::make_unique<editor::EditorApp>(ao);
@@ -46,12 +59,14 @@ struct UiHarness {
     return true;
   }
   void frame() {
+    items.clear();
     last = renderer->render_frame(
         width, height, [&] { app->frame(t); }, waymark::editor::window_background);
     t += 1.0 / 60.0;
   }
   // A frame without the read-back (glFinish'ed): what a window's frame costs before the swap.
   void draw() {
+    items.clear();
     renderer->draw_frame(
         width, height, [&] { app->frame(t); }, waymark::editor::window_background);
     t += 1.0 / 60.0;

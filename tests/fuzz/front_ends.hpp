@@ -14,8 +14,8 @@
 #include <string>
 
 #include "core/base/error.hpp"
-#include "core/io/asbuilt.hpp"
-#include "core/io/floorplan_import.hpp"
+#include "core/imports/asbuilt.hpp"
+#include "core/imports/floorplan_import.hpp"
 #include "core/model/trajectory.hpp"
 #include "core/project/project_file.hpp"
 
@@ -51,7 +51,7 @@ inline void project_loader(const std::uint8_t* data, std::size_t size) {
 inline void survey_csv(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    for (const auto& m : io::parse_survey_csv(text, "survey.csv"))
+    for (const auto& m : imports::parse_survey_csv(text, "survey.csv"))
       if (!std::isfinite(m.x) || !std::isfinite(m.y)) std::abort();
   } catch (const Error&) {
   }
@@ -68,15 +68,15 @@ inline void floorplan(const std::uint8_t* data, std::size_t size) {
     std::ofstream out(path, std::ios::binary);
     out.write(reinterpret_cast<const char*>(data + 1), static_cast<std::streamsize>(size - 1));
   }
-  io::FloorplanImportOptions o;
+  imports::FloorplanImportOptions o;
   if (std::string(ext) == ".png") {
     o.pixels = Eigen::Vector4d(0, 0, 10, 0);
     o.distance_m = 1.0;
   }
   o.max_pixels = 4'000'000;
   try {
-    const auto layer = io::import_floorplan(path, o);
-    for (const auto& line : layer.outlines)
+    const auto layer = imports::import_floorplan(path, o);
+    for (const auto& line : layer.plan.all_outlines())
       for (const auto& p : line)
         if (!p.allFinite()) std::abort();
   } catch (const Error&) {

@@ -5,8 +5,8 @@
 
 #include <numbers>
 
-#include "core/io/cairo_sink.hpp"
 #include "core/scene/marker_geometry.hpp"
+#include "core/sheet/cairo_sink.hpp"
 #include "render/render_fixture.hpp"
 
 using namespace waymark;
@@ -62,7 +62,7 @@ TEST(MarkerSinks, GlAndCairoDrawTheSameSymbols) {
   cairo_t* cr = cairo_create(surface);
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
-  io::draw_items(cr, s.layers[0].items, view);
+  sheet::draw_items(cr, s.layers[0].items, view);
   cairo_surface_flush(surface);
   const unsigned char* data = cairo_image_surface_get_data(surface);
   const int stride = cairo_image_surface_get_stride(surface);

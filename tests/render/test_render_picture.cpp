@@ -6,8 +6,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/io/export_plan.hpp"
-#include "core/io/floorplan_import.hpp"
+#include "core/exports/export_plan.hpp"
+#include "core/imports/floorplan_import.hpp"
+#include "core/jobs/export.hpp"
 #include "core/project/project_file.hpp"
 #include "core/scene/build.hpp"
 #include "render_fixture.hpp"
@@ -45,14 +46,14 @@ struct PlanProject {
       }
     const fs::path png = scratch("hall.png");
     render::write_png(img, png);
-    io::FloorplanImportOptions o;
+    imports::FloorplanImportOptions o;
     o.pixels = Eigen::Vector4d(0, 0, 200, 0);
     o.distance_m = 10.0;
     o.origin = {2.0, 8.0};
     o.opacity = 0.5;
     p.name = "raster plan";
     p.bounds = {0, 0, 14, 10};
-    io::attach_floorplan(p, io::import_floorplan(png, o), file);
+    imports::attach_floorplan(p, imports::import_floorplan(png, o).plan, file);
     project::save_project(p, file);
   }
 };
@@ -61,7 +62,7 @@ struct PlanProject {
 
 TEST(RenderPicture, RasterPlanPixelsAtTheirWorldPlace) {
   PlanProject plan;
-  const auto pic = io::floorplan_picture(plan.p.floorplan, plan.file);
+  const auto pic = imports::floorplan_picture(*plan.p.floorplan, plan.file);
   ASSERT_TRUE(pic) << "the raster plan's pixels load";
   EXPECT_NEAR(pic->corners[0].x(), 2.0, 1e-9);
   EXPECT_NEAR(pic->corners[0].y(), 8.0, 1e-9);
@@ -86,20 +87,25 @@ TEST(RenderPicture, RasterPlanPixelsAtTheirWorldPlace) {
 
 TEST(RenderPicture, PrintedPlansEmbedTheImage) {
   PlanProject plan;
-  io::ExportOptions eo;
-  eo.sheet.project_file = plan.file;
-  const fs::path svg = scratch("plan.svg");
-  io::export_plan(plan.p, io::ExportFormat::svg, svg, eo);
+  // The export use case finds the plan's file from the project's.
+  jobs::ExportRequest r;
+  r.format = "svg";
+  r.out = scratch("plan.svg");
+  r.project_file = plan.file;
+  jobs::run_export(plan.p, r);
+  const fs::path svg = r.out;
   std::stringstream text;
   text << std::ifstream(svg).rdbuf();
   EXPECT_NE(text.str().find("<image"), std::string::npos) << "cairo embeds the raster plan";
   // Without the project file the plan cannot be found: the sheet shows its frame and says nothing false.
   const fs::path bare = scratch("bare.svg");
-  io::export_plan(plan.p, io::ExportFormat::svg, bare, {});
+  exports::export_plan(plan.p, exports::ExportFormat::svg, bare, {});
   std::stringstream bare_text;
   bare_text << std::ifstream(bare).rdbuf();
   EXPECT_EQ(bare_text.str().find("<image"), std::string::npos);
   const fs::path pdf = scratch("plan.pdf");
-  io::export_plan(plan.p, io::ExportFormat::pdf, pdf, eo);
+  r.format = "pdf";
+  r.out = pdf;
+  jobs::run_export(plan.p, r);
   EXPECT_GT(fs::file_size(pdf), 2000u);
 }

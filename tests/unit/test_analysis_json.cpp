@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "core/estimation/analysis.hpp"
-#include "core/io/analysis_json.hpp"
+#include "core/exports/analysis_json.hpp"
 #include "support/examples.hpp"
 
 using namespace waymark;
@@ -118,7 +118,7 @@ Recomputed recompute(const json& j, const json& tr) {
 
 void expect_recomputable(const std::string& example) {
   const auto p = test_support::load_example(example);
-  const json j = io::analysis_json(p, estimation::analyze(p));
+  const json j = exports::analysis_json(p, estimation::analyze(p));
   for (const char* key : {"sigma_p", "sigma_psi", "sensor_height", "r_min", "marker_yaw"})
     EXPECT_TRUE(j["robot"].contains(key)) << key;
   for (const auto& l : j["landmarks"])
@@ -139,7 +139,7 @@ TEST(AnalysisJson, SlantRangeRecursionFromTheJsonAlone) { expect_recomputable("w
 
 TEST(AnalysisJson, PlanarLandmarksHaveNoHeight) {
   const auto p = test_support::load_example("t1-figure-eight-range-bearing");
-  const json j = io::analysis_json(p, estimation::analyze(p));
+  const json j = exports::analysis_json(p, estimation::analyze(p));
   ASSERT_FALSE(j["landmarks"].empty());
   EXPECT_TRUE(j["landmarks"][0]["z"].is_null());
   EXPECT_DOUBLE_EQ(j["landmarks"][0]["r_max"].get<double>(), p.robot.fov);

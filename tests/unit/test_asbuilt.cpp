@@ -6,9 +6,9 @@
 #include <fstream>
 
 #include "core/base/error.hpp"
-#include "core/io/asbuilt.hpp"
-#include "core/io/installation_list.hpp"
-#include "core/io/marker_codes.hpp"
+#include "core/imports/asbuilt.hpp"
+#include "core/installation/installation_list.hpp"
+#include "core/installation/marker_codes.hpp"
 #include "core/project/project_file.hpp"
 
 namespace fs = std::filesystem;
@@ -23,30 +23,30 @@ project::Project placed() {
 }  // namespace
 
 TEST(AsBuilt, SurveyCsvColumnsAndErrors) {
-  const auto s = io::parse_survey_csv("Marker_ID,x_mm,y_mm,note\nL1,1500,-250,ok\n\"L,2\",0,1000,\n", "s.csv");
+  const auto s = imports::parse_survey_csv("Marker_ID,x_mm,y_mm,note\nL1,1500,-250,ok\n\"L,2\",0,1000,\n", "s.csv");
   ASSERT_EQ(s.size(), 2u);
   EXPECT_EQ(s[1].id, "L,2");
   EXPECT_DOUBLE_EQ(s[0].x, 1.5);
   EXPECT_DOUBLE_EQ(s[0].y, -0.25);
   try {
-    io::parse_survey_csv("id,x,y\nL1,1.0,abc\n", "s.csv");
+    imports::parse_survey_csv("id,x,y\nL1,1.0,abc\n", "s.csv");
     FAIL();
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("s.csv: line 2"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(io::parse_survey_csv("name,east,north\n", "s.csv"), Error);
+  EXPECT_THROW(imports::parse_survey_csv("name,east,north\n", "s.csv"), Error);
 }
 
 // Issues 17 and 19: Excel's byte order mark is no part of the header; hexadecimal, infinities and rows
 // with more fields than the header are errors that name the line, never numbers read shifted.
 TEST(AsBuilt, SurveyBomHexAndExtraFields) {
-  const auto bom = io::parse_survey_csv("\xEF\xBB\xBFid,x,y\nS\xC3\xA4ule 1,1.5,2\n", "excel.csv");
+  const auto bom = imports::parse_survey_csv("\xEF\xBB\xBFid,x,y\nS\xC3\xA4ule 1,1.5,2\n", "excel.csv");
   ASSERT_EQ(bom.size(), 1u);
   EXPECT_EQ(bom[0].id, "S\xC3\xA4ule 1");
   EXPECT_DOUBLE_EQ(bom[0].x, 1.5);
   auto error = [](const std::string& text) {
     try {
-      io::parse_survey_csv(text, "s.csv");
+      imports::parse_survey_csv(text, "s.csv");
     } catch (const Error& e) {
       return std::string(e.what());
     }
@@ -57,14 +57,15 @@ TEST(AsBuilt, SurveyBomHexAndExtraFields) {
   EXPECT_EQ(error("id,x,y\nL1,1e300,2\n"), "s.csv: line 2: \"1e300\" is not a decimal number");
   EXPECT_EQ(error("id,x,y\nL1,10,32,7\n"),
             "s.csv: line 2: 4 fields, the header has 3 (a comma inside an unquoted field?)");
-  EXPECT_DOUBLE_EQ(io::parse_survey_csv("id,x,y\nL1, -2.5e1 ,3\n", "s.csv")[0].x, -25.0) << "spaces around";
+  EXPECT_DOUBLE_EQ(imports::parse_survey_csv("id,x,y\nL1, -2.5e1 ,3\n", "s.csv")[0].x, -25.0) << "spaces around";
 }
 
 TEST(AsBuilt, InstalledAsPlannedKeepsTheGuarantee) {
   const auto p = placed();
   // The installation list itself, filled in as surveyed (positions within a few mm).
-  const auto survey = io::parse_survey_csv(io::installation_csv(io::installation_list(p)), "list.csv");
-  const auto r = io::check_as_built(p, survey, 0.05);
+  const auto survey =
+      imports::parse_survey_csv(installation::installation_csv(installation::installation_list(p)), "list.csv");
+  const auto r = imports::check_as_built(p, survey, 0.05);
   EXPECT_EQ(r.moved_count(), 0);
   EXPECT_EQ(r.missing_count(), 0);
   EXPECT_EQ(r.planned_analysis.guarantee_holds(), r.as_built_analysis.guarantee_holds());
@@ -76,14 +77,14 @@ TEST(AsBuilt, InstalledAsPlannedKeepsTheGuarantee) {
 TEST(AsBuilt, MovedMarkerIsFlaggedAndTheGuaranteeRechecked) {
   const auto p = placed();
   ASSERT_TRUE(estimation::analyze(p).guarantee_holds()) << "the example is a placed, valid plan";
-  std::vector<io::SurveyedMarker> survey;
+  std::vector<imports::SurveyedMarker> survey;
   for (const auto& l : p.landmarks) survey.push_back({l.id, l.x + 0.01, l.y - 0.01});  // 1.4 cm: in place
   // One marker put up 6 m away from its place, one never installed, one extra that is not in the plan.
   survey[2].x += 6.0;
   const std::string missing = survey[5].id;
   survey.erase(survey.begin() + 5);
   survey.push_back({"STRAY", 1.0, 1.0});
-  const auto r = io::check_as_built(p, survey, 0.10);
+  const auto r = imports::check_as_built(p, survey, 0.10);
   EXPECT_EQ(r.moved_count(), 1);
   EXPECT_TRUE(r.markers[2].moved);
   EXPECT_NEAR(r.markers[2].displacement, std::hypot(6.01, 0.01), 1e-9);
@@ -99,7 +100,7 @@ TEST(AsBuilt, MovedMarkerIsFlaggedAndTheGuaranteeRechecked) {
   EXPECT_NEAR(r.as_built.landmarks[2].x, p.landmarks[2].x + 6.01, 1e-12);
   // The greedy placement keeps no spare marker: with one moved and one missing the guarantee is lost somewhere.
   EXPECT_FALSE(r.guarantee_holds());
-  const auto j = io::as_built_json(r);
+  const auto j = imports::as_built_json(r);
   EXPECT_EQ(j["moved"], 1);
   EXPECT_EQ(j["as_built"]["holds"], false);
 }
@@ -108,16 +109,16 @@ TEST(AsBuilt, MovedMarkerIsFlaggedAndTheGuaranteeRechecked) {
 // their code; a second marker with a planned code is a stray, and a code on two markers a duplicate.
 TEST(AsBuilt, CodesSwappedWrongDuplicateAndStray) {
   const auto p = placed();
-  const auto list = io::installation_list(p, {io::default_marker_family(p)});
+  const auto list = installation::installation_list(p, {installation::default_marker_family(p)});
   auto survey_of = [&]() {
-    std::vector<io::SurveyedMarker> s;
+    std::vector<imports::SurveyedMarker> s;
     int line = 2;
     for (const auto& r : list.rows) s.push_back({r.id, r.x, r.y, r.code, line++});
     return s;
   };
-  auto as_planned = io::check_as_built(p, survey_of(), 0.05);
+  auto as_planned = imports::check_as_built(p, survey_of(), 0.05);
   EXPECT_EQ(as_planned.code_problem_count(), 0);
-  for (const auto& m : as_planned.markers) EXPECT_EQ(m.code, io::CodeCheck::matches) << m.id;
+  for (const auto& m : as_planned.markers) EXPECT_EQ(m.code, imports::CodeCheck::matches) << m.id;
 
   auto s = survey_of();
   std::swap(s[0].code, s[3].code);                                 // the crew swapped the prints of markers 1 and 4
@@ -125,16 +126,16 @@ TEST(AsBuilt, CodesSwappedWrongDuplicateAndStray) {
   s[6].id.clear();                                                 // the crew wrote no id: the code finds the marker
   s.push_back({"", s[1].x + 5.0, s[1].y, list.rows[1].code, 99});  // a second marker with 2's code
   s.push_back({"X1", 1.0, 1.0, s[2].code, 100});                   // and another, named, with 3's code
-  const auto r = io::check_as_built(p, s, 0.05);
+  const auto r = imports::check_as_built(p, s, 0.05);
   auto marker = [&](const std::string& id) {
     return *std::find_if(r.markers.begin(), r.markers.end(), [&](const auto& m) { return m.id == id; });
   };
-  EXPECT_EQ(marker(list.rows[0].id).code, io::CodeCheck::swapped);
-  EXPECT_EQ(marker(list.rows[3].id).code, io::CodeCheck::swapped);
-  EXPECT_EQ(marker(list.rows[5].id).code, io::CodeCheck::wrong);
+  EXPECT_EQ(marker(list.rows[0].id).code, imports::CodeCheck::swapped);
+  EXPECT_EQ(marker(list.rows[3].id).code, imports::CodeCheck::swapped);
+  EXPECT_EQ(marker(list.rows[5].id).code, imports::CodeCheck::wrong);
   EXPECT_EQ(r.code_problem_count(), 3);
   EXPECT_TRUE(marker(list.rows[6].id).by_code);
-  EXPECT_EQ(marker(list.rows[6].id).code, io::CodeCheck::matches);
+  EXPECT_EQ(marker(list.rows[6].id).code, imports::CodeCheck::matches);
   ASSERT_EQ(r.strays.size(), 2u);
   EXPECT_EQ(r.strays[0].carries, list.rows[1].id);
   EXPECT_EQ(r.strays[0].line, 99);
@@ -144,7 +145,7 @@ TEST(AsBuilt, CodesSwappedWrongDuplicateAndStray) {
   EXPECT_EQ(r.duplicate_codes[0].second.size(), 2u);
   // Wrongly coded markers count as not installed.
   EXPECT_EQ(r.as_built.landmarks.size(), p.landmarks.size() - 3);
-  const auto j = io::as_built_json(r);
+  const auto j = imports::as_built_json(r);
   EXPECT_EQ(j["code_problems"], 3);
   EXPECT_EQ(j["strays"][0]["carries_code_of"], list.rows[1].id);
 }
@@ -152,10 +153,10 @@ TEST(AsBuilt, CodesSwappedWrongDuplicateAndStray) {
 // Where the as-built guarantee fails, the report names the place and the markers whose return mends it.
 TEST(AsBuilt, SaysWhereTheGuaranteeFailsAndWhichMarkersCauseIt) {
   const auto p = placed();
-  std::vector<io::SurveyedMarker> survey;
+  std::vector<imports::SurveyedMarker> survey;
   for (const auto& l : p.landmarks) survey.push_back({l.id, l.x, l.y});
   survey[2].x += 6.0;
-  const auto r = io::check_as_built(p, survey, 0.10);
+  const auto r = imports::check_as_built(p, survey, 0.10);
   ASSERT_FALSE(r.guarantee_holds());
   ASSERT_FALSE(r.failures.empty());
   for (const auto& f : r.failures) {

@@ -16,10 +16,10 @@
 
 #include "core/base/error.hpp"
 #include "core/estimation/analysis.hpp"
-#include "core/io/asbuilt.hpp"
-#include "core/io/export_plan.hpp"
-#include "core/io/floorplan_import.hpp"
-#include "core/io/marker_codes.hpp"
+#include "core/exports/export_plan.hpp"
+#include "core/imports/asbuilt.hpp"
+#include "core/imports/floorplan_import.hpp"
+#include "core/installation/marker_codes.hpp"
 #include "core/project/project_file.hpp"
 #include "core/scene/geometry.hpp"
 #include "support/examples.hpp"
@@ -79,21 +79,21 @@ struct DxfCollector : DL_CreationAdapter {
 }  // namespace
 
 TEST(Export, FormatsParse) {
-  EXPECT_EQ(io::parse_export_format("PDF"), io::ExportFormat::pdf);
-  EXPECT_EQ(io::parse_export_format("nav350"), io::ExportFormat::nav350);
-  EXPECT_THROW(io::parse_export_format("docx"), Error);
-  EXPECT_EQ(io::marker_family("DICT_4X4_50").name, "aruco_4x4_50");
-  EXPECT_EQ(io::marker_family("tag36h11").size, 587);
-  EXPECT_THROW(io::marker_family("qr"), Error);
+  EXPECT_EQ(exports::parse_export_format("PDF"), exports::ExportFormat::pdf);
+  EXPECT_EQ(exports::parse_export_format("nav350"), exports::ExportFormat::nav350);
+  EXPECT_THROW(exports::parse_export_format("docx"), Error);
+  EXPECT_EQ(installation::marker_family("DICT_4X4_50").name, "aruco_4x4_50");
+  EXPECT_EQ(installation::marker_family("tag36h11").size, 587);
+  EXPECT_THROW(installation::marker_family("qr"), Error);
 }
 
 TEST(Export, CsvMatchesTheProject) {
   const auto p = example();
   const fs::path out = test_support::scratch_file("export", "list.csv");
-  io::ExportOptions o;
+  exports::ExportOptions o;
   o.sheet.installation.family = "apriltag_36h11";
-  io::export_plan(p, io::ExportFormat::csv, out, o);
-  auto rows = io::parse_csv(slurp(out));
+  exports::export_plan(p, exports::ExportFormat::csv, out, o);
+  auto rows = installation::parse_csv(slurp(out));
   // Two note lines: the units and frame, and where the reference points are.
   ASSERT_EQ(rows.size(), p.landmarks.size() + 3);
   EXPECT_EQ(rows[0][0].rfind("# units: metres", 0), 0u) << rows[0][0];
@@ -139,18 +139,18 @@ TEST(Export, CsvMatchesTheProject) {
 TEST(Export, CsvForExcel) {
   auto p = example();
   p.landmarks[0].label = "S\xC3\xA4ule 3; Halle 2";
-  auto list = io::installation_list(p, {});
-  io::CsvOptions o;
+  auto list = installation::installation_list(p, {});
+  installation::CsvOptions o;
   o.excel = true;
-  const std::string a = io::installation_csv(list, o);
+  const std::string a = installation::installation_csv(list, o);
   EXPECT_EQ(a.rfind("\xEF\xBB\xBF# units", 0), 0u);
   EXPECT_NE(a.find("\r\n"), std::string::npos);
   o.decimal_comma = true;
-  const std::string b = io::installation_csv(list, o);
+  const std::string b = installation::installation_csv(list, o);
   EXPECT_NE(b.find("number;marker_id;"), std::string::npos);
   EXPECT_NE(b.find("\"S\xC3\xA4ule 3; Halle 2\""), std::string::npos) << "a ';' in a field is quoted";
   for (const std::string& text : {a, b}) {
-    const auto survey = io::parse_survey_csv(text, "excel.csv");
+    const auto survey = imports::parse_survey_csv(text, "excel.csv");
     ASSERT_EQ(survey.size(), p.landmarks.size());
     for (const auto& row : list.rows) {
       const auto it = std::find_if(survey.begin(), survey.end(), [&](const auto& s) { return s.id == row.id; });
@@ -169,10 +169,10 @@ TEST(Export, CsvForExcelWritesFormulaLikeCellsAsText) {
   const std::vector<std::string> labels = {"=SUM(A1:A9)", "-2 m", "@here", "plain"};
   ASSERT_GE(p.landmarks.size(), labels.size());
   for (size_t i = 0; i < labels.size(); ++i) p.landmarks[i].label = labels[i];
-  const auto list = io::installation_list(p, {});
-  io::CsvOptions excel;
+  const auto list = installation::installation_list(p, {});
+  installation::CsvOptions excel;
   excel.excel = true;
-  const std::string a = io::installation_csv(list, excel), plain = io::installation_csv(list, {});
+  const std::string a = installation::installation_csv(list, excel), plain = installation::installation_csv(list, {});
   for (const auto& l : labels) {
     const bool formula = l[0] != 'p';
     EXPECT_NE(a.find("," + (formula ? "'" + l : l) + ","), std::string::npos) << l;
@@ -186,9 +186,9 @@ TEST(Export, TitleBlockCountsTheFailingRoutesOfAll) {
   auto p = example();
   p.landmarks.clear();  // nothing to localize by: the guarantee fails on every route
   const fs::path out = test_support::scratch_file("export", "failing.svg");
-  io::ExportOptions o;
+  exports::ExportOptions o;
   o.sheet.scale = 100;
-  io::export_plan(p, io::ExportFormat::svg, out, o);
+  exports::export_plan(p, exports::ExportFormat::svg, out, o);
   const std::string svg = slurp(out), n = std::to_string(p.trajectories.size());
   EXPECT_NE(svg.find("guarantee FAILS on " + n + " of " + n + " route"), std::string::npos);
   EXPECT_EQ(svg.find("FAILS on 0"), std::string::npos);
@@ -196,14 +196,14 @@ TEST(Export, TitleBlockCountsTheFailingRoutesOfAll) {
 
 TEST(Export, MarkerCodesStayForMarkersThatStay) {
   auto p = example("t4-sweep-range-bearing.json");
-  const auto first = io::assign_marker_codes(p, "aruco_4x4_50");
+  const auto first = installation::assign_marker_codes(p, "aruco_4x4_50");
   EXPECT_TRUE(first.changed);
   // Deterministic: the same ids give the same codes, whatever their order.
   auto shuffled = p;
   std::reverse(shuffled.landmarks.begin(), shuffled.landmarks.end());
-  EXPECT_EQ(io::assign_marker_codes(shuffled, "aruco_4x4_50").codes, first.codes);
-  io::store_code_table(p, first);
-  EXPECT_FALSE(io::assign_marker_codes(p, "aruco_4x4_50").changed);
+  EXPECT_EQ(installation::assign_marker_codes(shuffled, "aruco_4x4_50").codes, first.codes);
+  installation::store_code_table(p, first);
+  EXPECT_FALSE(installation::assign_marker_codes(p, "aruco_4x4_50").changed);
   // A re-plan: one marker goes, two come. The rest keep their codes.
   const std::string gone = p.landmarks[3].id;
   p.landmarks.erase(p.landmarks.begin() + 3);
@@ -213,7 +213,7 @@ TEST(Export, MarkerCodesStayForMarkersThatStay) {
     l.x = 1, l.y = 1;
     p.landmarks.push_back(l);
   }
-  const auto again = io::assign_marker_codes(p, "aruco_4x4_50");
+  const auto again = installation::assign_marker_codes(p, "aruco_4x4_50");
   EXPECT_TRUE(again.changed);
   for (const auto& [id, code] : first.codes) {
     if (id == gone) continue;
@@ -232,7 +232,7 @@ TEST(Export, MarkerCodesStayForMarkersThatStay) {
     p.landmarks.push_back(l);
   }
   try {
-    io::assign_marker_codes(p, "apriltag_16h5");
+    installation::assign_marker_codes(p, "apriltag_16h5");
     ADD_FAILURE() << "no error";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("needs at least"), std::string::npos) << e.what();
@@ -243,10 +243,10 @@ TEST(Export, MarkerCodesStayForMarkersThatStay) {
 TEST(Export, MarkerCodesAreReusedOnlyByMarkersNeverSeenTogether) {
   // The 60 m x 40 m warehouse: 139 markers, aruco_4x4_50 has 50 codes.
   const auto p = project::load_project(std::string(WAYMARK_SOURCE_DIR) + "/projects/warehouse-60x40.json").project;
-  const auto t = io::assign_marker_codes(p, "aruco_4x4_50");
+  const auto t = installation::assign_marker_codes(p, "aruco_4x4_50");
   ASSERT_TRUE(t.reused);
   EXPECT_EQ(t.codes.size(), p.landmarks.size());
-  const auto together = io::seen_together(p);
+  const auto together = installation::seen_together(p);
   int pairs = 0;
   for (size_t i = 0; i < p.landmarks.size(); ++i)
     for (int j : together[i]) {
@@ -267,9 +267,9 @@ TEST(Export, MarkerCodesAreReusedOnlyByMarkersNeverSeenTogether) {
   EXPECT_TRUE(std::find(n0.begin(), n0.end(), close[1]) != n0.end());
   // Stable under a local change: one marker moved far away keeps every other code.
   auto q = p;
-  io::store_code_table(q, t);
+  installation::store_code_table(q, t);
   q.landmarks[5].x += 0.05;
-  const auto again = io::assign_marker_codes(q, "aruco_4x4_50");
+  const auto again = installation::assign_marker_codes(q, "aruco_4x4_50");
   int kept = 0;
   for (const auto& [id, c] : t.codes) kept += again.codes.at(id) == c;
   EXPECT_EQ(kept, static_cast<int>(t.codes.size()));
@@ -278,7 +278,7 @@ TEST(Export, MarkerCodesAreReusedOnlyByMarkersNeverSeenTogether) {
 TEST(Export, JsonList) {
   const auto p = example();
   const fs::path out = test_support::scratch_file("export", "list.json");
-  io::export_plan(p, io::ExportFormat::json, out);
+  exports::export_plan(p, exports::ExportFormat::json, out);
   const auto j = nlohmann::json::parse(slurp(out));
   EXPECT_EQ(j["format"], "waymark-installation");
   ASSERT_EQ(j["markers"].size(), p.landmarks.size());
@@ -290,9 +290,9 @@ TEST(Export, JsonList) {
 TEST(Export, SvgIsWellFormedXmlOnA4) {
   const auto p = example();
   const fs::path out = test_support::scratch_file("export", "plan.svg");
-  io::ExportOptions o;
+  exports::ExportOptions o;
   o.sheet.scale = 100;
-  const auto rep = io::export_plan(p, io::ExportFormat::svg, out, o);
+  const auto rep = exports::export_plan(p, exports::ExportFormat::svg, out, o);
   const std::string svg = slurp(out);
   std::vector<test::XmlElement> els;
   ASSERT_NO_THROW(els = test::parse_xml(svg));
@@ -309,7 +309,7 @@ TEST(Export, SvgIsWellFormedXmlOnA4) {
   }
   EXPECT_GT(shapes, 50);  // hall, routes, zones, markers, table, title block
   // Issue 17: text is text (searchable), and each marker is a group with its number and code beside it.
-  const auto list = io::installation_list(p, o.sheet.installation);
+  const auto list = installation::installation_list(p, o.sheet.installation);
   for (const auto& r : list.rows) {
     EXPECT_TRUE(groups.count("marker-" + std::to_string(r.number))) << r.number;
     EXPECT_NE(svg.find(">" + std::to_string(r.number) + " #" + std::to_string(r.code) + "</text>"), std::string::npos)
@@ -325,17 +325,17 @@ TEST(Export, SvgIsWellFormedXmlOnA4) {
 // marked, one sheet per tile, every sheet numbered.
 TEST(Export, ALargeScaleIsTiledWithAnOverview) {
   const auto p = example();
-  io::SheetOptions o;
+  sheet::SheetOptions o;
   o.scale = 50;
   o.revision = "C";
   o.date = "2026-12-16";
-  const auto s = io::build_sheet(p, nullptr, o);
+  const auto s = sheet::build_sheet(p, nullptr, o);
   EXPECT_EQ(s.scale, 50);
   EXPECT_GT(s.overview_scale, 50);
   ASSERT_GE(s.tiles, 2);
   ASSERT_GE(s.pages.size(), static_cast<size_t>(s.tiles + 1));
   // Every marker is on some tile's drawing, inside its box.
-  const auto list = io::installation_list(p, o.installation);
+  const auto list = installation::installation_list(p, o.installation);
   for (const auto& r : list.rows) {
     int on = 0;
     for (int t = 1; t <= s.tiles; ++t) {
@@ -345,7 +345,7 @@ TEST(Export, ALargeScaleIsTiledWithAnOverview) {
     }
     EXPECT_GE(on, 1) << r.id;
   }
-  auto texts = [](const io::SheetPage& pg) {
+  auto texts = [](const sheet::SheetPage& pg) {
     std::string all;
     for (const auto& it : pg.items)
       if (const auto* t = std::get_if<scene::Text>(&it)) all += t->text + "\n";
@@ -367,13 +367,13 @@ TEST(Export, AFailingPlanCarriesABanner) {
   p.landmarks.resize(1);
   const auto a = estimation::analyze(p);
   ASSERT_FALSE(a.guarantee_holds());
-  const auto s = io::build_sheet(p, &a, {});
+  const auto s = sheet::build_sheet(p, &a, {});
   EXPECT_TRUE(s.fails);
   bool banner = false;
   for (const auto& it : s.pages[0].items)
     if (const auto* t = std::get_if<scene::Text>(&it)) banner |= t->text.rfind("FAILS:", 0) == 0;
   EXPECT_TRUE(banner);
-  EXPECT_FALSE(io::build_sheet(example(), nullptr, {}).fails);
+  EXPECT_FALSE(sheet::build_sheet(example(), nullptr, {}).fails);
 }
 
 // Labels are placed where they cover no route, zone outline, symbol or other label, on the paper examples.
@@ -381,7 +381,7 @@ TEST(Export, MarkerLabelsCoverNothing) {
   for (const char* name : {"t1-figure-eight-range", "t5-pick-place-range", "t2-square-bearing"}) {
     const auto p =
         project::load_project(fs::path(WAYMARK_SOURCE_DIR) / "projects" / (std::string(name) + ".json")).project;
-    const auto s = io::build_sheet(p, nullptr, {});
+    const auto s = sheet::build_sheet(p, nullptr, {});
     const auto& d = *s.pages[0].drawing;
     std::vector<Eigen::Vector4d> labels;
     for (const auto& g : d.groups)
@@ -407,7 +407,7 @@ TEST(Export, MarkerLabelsCoverNothing) {
 TEST(Export, PdfHasItsPagesAndTableContinues) {
   auto p = example();
   const fs::path out = test_support::scratch_file("export", "plan.pdf");
-  io::export_plan(p, io::ExportFormat::pdf, out);
+  exports::export_plan(p, exports::ExportFormat::pdf, out);
   std::string pdf = slurp(out);
   EXPECT_EQ(pdf.rfind("%PDF-1.", 0), 0u);
   EXPECT_NE(pdf.find("%%EOF"), std::string::npos);
@@ -423,10 +423,10 @@ TEST(Export, PdfHasItsPagesAndTableContinues) {
     l.x = 0.5 + (i % 12), l.y = 0.5 + i / 12;
     p.landmarks.push_back(l);
   }
-  io::ExportOptions o;
+  exports::ExportOptions o;
   o.sheet.installation.family = "aruco_4x4_250";
-  o.sheet.paper = io::Paper::a3;
-  io::export_plan(p, io::ExportFormat::pdf, out, o);
+  o.sheet.paper = sheet::Paper::a3;
+  exports::export_plan(p, exports::ExportFormat::pdf, out, o);
   pdf = slurp(out);
   EXPECT_GE(pages(pdf), 2);
   EXPECT_NE(pdf.find("/MediaBox [ 0 0 1190.55"), std::string::npos);
@@ -435,9 +435,9 @@ TEST(Export, PdfHasItsPagesAndTableContinues) {
 TEST(Export, DxfReadsBackWithDxflib) {
   const auto p = example();
   const fs::path out = test_support::scratch_file("export", "plan.dxf");
-  io::ExportOptions o;
+  exports::ExportOptions o;
   o.sheet.fov = true;
-  io::export_plan(p, io::ExportFormat::dxf, out, o);
+  exports::export_plan(p, exports::ExportFormat::dxf, out, o);
   DxfCollector c;
   DL_Dxf dxf;
   ASSERT_TRUE(dxf.in(out.string(), &c));
@@ -448,7 +448,7 @@ TEST(Export, DxfReadsBackWithDxflib) {
   EXPECT_GE(c.polylines["ZONES"], static_cast<int>(p.regions.size()));
   EXPECT_GE(c.polylines["FLOORPLAN"], 1);
   // One MARKER insert per marker at its position, with its number and code as attributes.
-  const auto list = io::installation_list(p, o.sheet.installation);
+  const auto list = installation::installation_list(p, o.sheet.installation);
   ASSERT_EQ(c.inserts.size(), list.rows.size());
   for (size_t i = 0; i < list.rows.size(); ++i) {
     const auto& r = list.rows[i];
@@ -468,15 +468,15 @@ TEST(Export, DxfInMillimetresWithHeights) {
   p.ceiling_height = 6.5;
   p.robot.marker_size = 0.16;
   const fs::path out = test_support::scratch_file("export", "plan-mm.dxf");
-  io::ExportOptions o;
+  exports::ExportOptions o;
   o.dxf.millimetres = true;
-  io::export_plan(p, io::ExportFormat::dxf, out, o);
+  exports::export_plan(p, exports::ExportFormat::dxf, out, o);
   const std::string text = slurp(out);
   EXPECT_NE(text.find("$INSUNITS\n 70\n4\n"), std::string::npos);
   DxfCollector c;
   DL_Dxf dxf;
   ASSERT_TRUE(dxf.in(out.string(), &c));
-  const auto list = io::installation_list(p, o.sheet.installation);
+  const auto list = installation::installation_list(p, o.sheet.installation);
   ASSERT_EQ(c.inserts.size(), list.rows.size());
   for (size_t i = 0; i < list.rows.size(); ++i) {
     EXPECT_NEAR(c.inserts[i].ipx, 1000 * list.rows[i].x, 1e-3);
@@ -499,15 +499,15 @@ TEST(Export, DxfInMillimetresWithHeights) {
 TEST(Export, DxfReadsBackThroughTheFloorPlanImport) {
   const auto p = example();
   const fs::path out = test_support::scratch_file("export", "plan-reimport.dxf");
-  io::export_plan(p, io::ExportFormat::dxf, out, {});
+  exports::export_plan(p, exports::ExportFormat::dxf, out, {});
   std::stringstream text;
   text << std::ifstream(out).rdbuf();
   EXPECT_NE(text.str().find("$ACADVER"), std::string::npos);
   EXPECT_NE(text.str().find("AC1015"), std::string::npos);
-  const auto layer = io::import_floorplan(out, {});
-  ASSERT_FALSE(layer.outlines.empty());
+  const auto outlines = imports::import_floorplan(out, {}).plan.all_outlines();
+  ASSERT_FALSE(outlines.empty());
   Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
-  for (const auto& o : layer.outlines)
+  for (const auto& o : outlines)
     for (const auto& q : o) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
   // The hall outline spans the project's bounds; every waypoint lies inside what was read.
   EXPECT_NEAR(lo.x(), p.bounds[0], 1e-6);
@@ -521,13 +521,13 @@ TEST(Export, DxfReadsBackThroughTheFloorPlanImport) {
 
 TEST(Export, GltfCeilingWithMarkersReadsBack) {
   const auto p = example();
-  const auto list = io::installation_list(p, {});
-  for (auto fmt : {io::ExportFormat::gltf, io::ExportFormat::glb}) {
+  const auto list = installation::installation_list(p, {});
+  for (auto fmt : {exports::ExportFormat::gltf, exports::ExportFormat::glb}) {
     const fs::path out =
-        test_support::scratch_file("export", fmt == io::ExportFormat::glb ? "ceiling.glb" : "ceiling.gltf");
-    io::ExportOptions o;
+        test_support::scratch_file("export", fmt == exports::ExportFormat::glb ? "ceiling.glb" : "ceiling.gltf");
+    exports::ExportOptions o;
     o.ceiling_height = 6.0;
-    io::export_plan(p, fmt, out, o);
+    exports::export_plan(p, fmt, out, o);
     Assimp::Importer imp;
     const aiScene* s = imp.ReadFile(out.string(), 0);
     ASSERT_TRUE(s) << imp.GetErrorString();
@@ -553,20 +553,20 @@ TEST(Export, GltfCeilingWithMarkersReadsBack) {
       ymax = std::max<double>(ymax, s->mMeshes[0]->mVertices[v].y);
     EXPECT_NEAR(ymax, 6.0, 1e-5);
     // No extension is declared that nothing uses.
-    if (fmt == io::ExportFormat::gltf) EXPECT_EQ(slurp(out).find("extensionsUsed"), std::string::npos);
+    if (fmt == exports::ExportFormat::gltf) EXPECT_EQ(slurp(out).find("extensionsUsed"), std::string::npos);
   }
 }
 
 TEST(Export, Nav350Layout) {
   const auto p = example();
   const fs::path out = test_support::scratch_file("export", "layout.txt");
-  io::ExportOptions o;
+  exports::ExportOptions o;
   o.nav350.type = 2;
   o.nav350.subtype = 3;
   o.nav350.size_mm = 80;
   o.nav350.layer = 4;
-  const auto rep = io::export_plan(p, io::ExportFormat::nav350, out, o);
-  const auto list = io::installation_list(p, {});
+  const auto rep = exports::export_plan(p, exports::ExportFormat::nav350, out, o);
+  const auto list = installation::installation_list(p, {});
   std::istringstream in(slurp(out));
   std::string line;
   ASSERT_TRUE(std::getline(in, line));

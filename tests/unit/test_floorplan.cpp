@@ -4,13 +4,16 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "core/base/error.hpp"
 #include "core/base/progress.hpp"
-#include "core/io/export_plan.hpp"
-#include "core/io/floorplan_import.hpp"
+#include "core/exports/export_plan.hpp"
+#include "core/imports/floorplan_import.hpp"
+#include "core/jobs/tasks.hpp"
 #include "core/project/project_file.hpp"
 #include "core/scene/input.hpp"
 #include "support/examples.hpp"
@@ -22,9 +25,9 @@ namespace {
 
 void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
 
-Eigen::Vector4d bbox(const io::FloorplanLayer& l) {
+Eigen::Vector4d bbox(const project::Floorplan& l) {
   Eigen::Vector4d b(1e300, 1e300, -1e300, -1e300);
-  for (const auto& line : l.outlines)
+  for (const auto& line : l.all_outlines())
     for (const auto& p : line)
       b = {std::min(b[0], p.x()), std::min(b[1], p.y()), std::max(b[2], p.x()), std::max(b[3], p.y())};
   return b;
@@ -137,25 +140,25 @@ fs::path plan_png() {
 }  // namespace
 
 TEST(Floorplan, UnitsTable) {
-  EXPECT_DOUBLE_EQ(io::metres_per_unit("mm"), 0.001);
-  EXPECT_DOUBLE_EQ(io::metres_per_unit("cm"), 0.01);
-  EXPECT_DOUBLE_EQ(io::metres_per_unit("m"), 1.0);
-  EXPECT_DOUBLE_EQ(io::metres_per_unit("inch"), 0.0254);
-  EXPECT_THROW(io::metres_per_unit("furlong"), Error);
+  EXPECT_DOUBLE_EQ(imports::metres_per_unit("mm"), 0.001);
+  EXPECT_DOUBLE_EQ(imports::metres_per_unit("cm"), 0.01);
+  EXPECT_DOUBLE_EQ(imports::metres_per_unit("m"), 1.0);
+  EXPECT_DOUBLE_EQ(imports::metres_per_unit("inch"), 0.0254);
+  EXPECT_THROW(imports::metres_per_unit("furlong"), Error);
 }
 
 TEST(Floorplan, DxfInMillimetresWithOriginAndRotation) {
-  io::FloorplanImportOptions o;
+  imports::FloorplanImportOptions o;
   o.units = "mm";
   o.origin = {1.0, 2.0};
   o.rotation_deg = 90.0;
-  const auto l = io::import_floorplan(hall_dxf(), o);
-  EXPECT_EQ(l.kind, io::FloorplanKind::model);
-  ASSERT_FALSE(l.outlines.empty());
+  const auto l = imports::import_floorplan(hall_dxf(), o).plan;
+  EXPECT_EQ(l.kind, project::FloorplanKind::model);
+  ASSERT_FALSE(l.all_outlines().empty());
   // The four LINEs share corners: one closed outline of five points.
-  ASSERT_EQ(l.outlines.size(), 1u);
-  EXPECT_EQ(l.outlines[0].size(), 5u);
-  EXPECT_LT((l.outlines[0].front() - l.outlines[0].back()).norm(), 1e-9);
+  ASSERT_EQ(l.all_outlines().size(), 1u);
+  EXPECT_EQ(l.all_outlines()[0].size(), 5u);
+  EXPECT_LT((l.all_outlines()[0].front() - l.all_outlines()[0].back()).norm(), 1e-9);
   // 10 m x 5 m turned 90 degrees counter-clockwise about the plan origin, which sits at (1, 2).
   const auto b = bbox(l);
   EXPECT_NEAR(b[0], 1.0 - 5.0, 1e-9);
@@ -171,7 +174,7 @@ TEST(Floorplan, DxfInMillimetresWithOriginAndRotation) {
 }
 
 TEST(Floorplan, ObjRoomIsCutToWallOutlinesWithCeiling) {
-  const auto l = io::import_floorplan(room_obj(), {});
+  const auto l = imports::import_floorplan(room_obj(), {}).plan;
   ASSERT_TRUE(l.ceiling_height);
   EXPECT_NEAR(*l.ceiling_height, 3.0, 1e-6);
   ASSERT_TRUE(l.cut_height);
@@ -179,7 +182,7 @@ TEST(Floorplan, ObjRoomIsCutToWallOutlinesWithCeiling) {
   // Each wall cut at 1.2 m is a 10 x 0.2 (or 0.2 x 7.6) rectangle; where walls touch, their outlines join,
   // so the test counts length, not pieces: 2 x 20.4 + 2 x 15.6 = 72 m.
   double length = 0;
-  for (const auto& line : l.outlines)
+  for (const auto& line : l.all_outlines())
     for (size_t i = 1; i < line.size(); ++i) length += (line[i] - line[i - 1]).norm();
   EXPECT_NEAR(length, 72.0, 1e-6);
   const auto b = bbox(l);
@@ -190,18 +193,18 @@ TEST(Floorplan, ObjRoomIsCutToWallOutlinesWithCeiling) {
 }
 
 TEST(Floorplan, ObjInCentimetresScales) {
-  io::FloorplanImportOptions o;
+  imports::FloorplanImportOptions o;
   o.units = "cm";
-  const auto l = io::import_floorplan(room_obj(), o);
+  const auto l = imports::import_floorplan(room_obj(), o).plan;
   const auto b = bbox(l);
   EXPECT_NEAR(b[2] - b[0], 0.10, 1e-8);
   EXPECT_FALSE(l.ceiling_height) << "3 cm of height is no hall: no ceiling";
 }
 
 TEST(Floorplan, IfcWall) {
-  io::FloorplanLayer l;
+  project::Floorplan l;
   try {
-    l = io::import_floorplan(wall_ifc(), {});
+    l = imports::import_floorplan(wall_ifc(), {}).plan;
   } catch (const Error& e) {
     FAIL() << e.what();
   }
@@ -213,12 +216,12 @@ TEST(Floorplan, IfcWall) {
 }
 
 TEST(Floorplan, PngPlacedByTwoPixelsAndDistance) {
-  io::FloorplanImportOptions o;
+  imports::FloorplanImportOptions o;
   o.pixels = Eigen::Vector4d(10, 50, 110, 50);  // 100 px apart
   o.distance_m = 5.0;                           // 0.05 m per pixel
   o.origin = {3.0, 4.0};                        // where pixel (10, 50) lands
-  const auto l = io::import_floorplan(plan_png(), o);
-  EXPECT_EQ(l.kind, io::FloorplanKind::raster);
+  const auto l = imports::import_floorplan(plan_png(), o).plan;
+  EXPECT_EQ(l.kind, project::FloorplanKind::raster);
   ASSERT_TRUE(l.raster);
   EXPECT_EQ(l.raster->width, 200);
   EXPECT_EQ(l.raster->height, 100);
@@ -231,13 +234,13 @@ TEST(Floorplan, PngPlacedByTwoPixelsAndDistance) {
   EXPECT_NEAR(b[2] - b[0], 10.0, 1e-9);
   EXPECT_NEAR(b[3] - b[1], 5.0, 1e-9);
   // Without the two pixels the image cannot be placed.
-  EXPECT_THROW(io::import_floorplan(plan_png(), {}), Error);
+  EXPECT_THROW(imports::import_floorplan(plan_png(), {}).plan, Error);
 }
 
 TEST(Floorplan, MissingUnreadableAndTooLargeFilesSayWhy) {
-  auto message = [](const fs::path& f, const io::FloorplanImportOptions& o) {
+  auto message = [](const fs::path& f, const imports::FloorplanImportOptions& o) {
     try {
-      io::import_floorplan(f, o);
+      imports::import_floorplan(f, o).plan;
     } catch (const Error& e) {
       return std::string(e.what());
     }
@@ -247,7 +250,7 @@ TEST(Floorplan, MissingUnreadableAndTooLargeFilesSayWhy) {
   const fs::path junk = test_support::scratch_file("floorplan", "junk.obj");
   write(junk, "this is not a model\n");
   EXPECT_NE(message(junk, {}).find("junk.obj"), std::string::npos);
-  io::FloorplanImportOptions small;
+  imports::FloorplanImportOptions small;
   small.max_bytes = 16;
   EXPECT_NE(message(hall_dxf(), small).find("too large"), std::string::npos);
   // Issue 19: an OBJ with NaN vertices imported with exit 0 and wrote null coordinates.
@@ -269,16 +272,24 @@ TEST(Floorplan, MissingUnreadableAndTooLargeFilesSayWhy) {
 TEST(Floorplan, CancelAndBackgroundWithProgress) {
   auto token = std::make_shared<base::CancelToken>();
   token->cancel();
-  EXPECT_THROW(io::import_floorplan(room_obj(), {}, token.get()), base::Cancelled);
+  EXPECT_THROW(imports::import_floorplan(room_obj(), {}, token.get()).plan, base::Cancelled);
   token->reset();
   std::atomic<int> calls{0};
   std::atomic<bool> done{false};
-  auto fut = io::import_floorplan_async(room_obj(), {}, token, [&](const base::Progress& p) {
-    ++calls;
-    if (p.stage == "done") done = true;
-  });
-  const auto l = fut.get();
-  EXPECT_FALSE(l.outlines.empty());
+  // As the editor runs it: a task, polled.
+  jobs::TaskRunner runner;
+  auto task = runner.run<imports::ImportedFloorplan>(
+      "import", [&](const base::CancelToken& cancel, const base::ProgressFn& progress) {
+        return imports::import_floorplan(room_obj(), {}, &cancel, [&](const base::Progress& p) {
+          ++calls;
+          if (p.stage == "done") done = true;
+          progress(p);
+        });
+      });
+  while (!task.done()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  EXPECT_EQ(task.progress().stage, "done");
+  const auto l = task.take().plan;
+  EXPECT_FALSE(l.all_outlines().empty());
   EXPECT_GT(calls.load(), 1);
   EXPECT_TRUE(done.load());
 }
@@ -286,34 +297,36 @@ TEST(Floorplan, CancelAndBackgroundWithProgress) {
 TEST(Floorplan, LayerRoundTripsThroughTheProjectFile) {
   auto loaded = project::load_project(fs::path(WAYMARK_SOURCE_DIR) / "projects/t1-figure-eight-range-bearing.json");
   project::Project p = loaded.project;
-  p.floorplan["installation"] = {{"family", "aruco_4x4_50"}, {"codes", {{"L1", 3}}}};  // kept beside the layer
-  io::FloorplanImportOptions o;
+  p.installation = project::MarkerCodes{"aruco_4x4_50", {{"L1", 3}}};  // the code table stays
+  imports::FloorplanImportOptions o;
   o.units = "mm";
   o.opacity = 0.3;
   const fs::path file = hall_dxf();
   const fs::path proj = file.parent_path() / "sub" / "hall-project.json";
   fs::create_directories(proj.parent_path());
-  io::attach_floorplan(p, io::import_floorplan(file, o), proj);
-  EXPECT_EQ(p.floorplan["path"], "../hall.dxf");
-  EXPECT_EQ(p.floorplan["installation"]["codes"]["L1"], 3);
+  imports::attach_floorplan(p, imports::import_floorplan(file, o).plan, proj);
+  EXPECT_EQ(p.floorplan->path, "../hall.dxf");
   project::save_project(p, proj);
   const auto back = project::load_project(proj);
-  std::vector<std::string> warnings;
-  const auto l = io::parse_floorplan(back.project.floorplan, proj.string(), &warnings);
-  EXPECT_TRUE(warnings.empty()) << warnings.front();
+  EXPECT_TRUE(back.warnings.empty()) << back.warnings.front();
+  ASSERT_TRUE(back.project.floorplan);
+  EXPECT_EQ(project::floorplan_json(*back.project.floorplan), project::floorplan_json(*p.floorplan))
+      << "the typed section comes back as it was written";
+  EXPECT_EQ(back.project.installation->codes.at("L1"), 3);
+  const auto& l = *back.project.floorplan;
   EXPECT_EQ(l.units, "mm");
   EXPECT_DOUBLE_EQ(l.opacity, 0.3);
   EXPECT_DOUBLE_EQ(l.transform.scale, 0.001);
-  EXPECT_EQ(io::resolve_from_project(l.path, proj).lexically_normal(), file.lexically_normal());
+  EXPECT_EQ(imports::resolve_from_project(l.path, proj).lexically_normal(), file.lexically_normal());
   // The scene reads the same outlines.
-  const auto outlines = scene::floorplan_outlines(back.project.floorplan);
+  const auto outlines = scene::input_from_project(back.project, nullptr).floorplan;
   ASSERT_EQ(outlines.size(), 1u);
   EXPECT_NEAR(outlines[0][2].x(), 10.0, 1e-9);
   // A bad value is named by its JSON pointer.
-  auto bad = back.project.floorplan;
-  bad["opacity"] = 2.0;
+  auto bad = project::to_json(back.project);
+  bad["floorplan"]["opacity"] = 2.0;
   try {
-    io::parse_floorplan(bad, "x.json");
+    project::from_json(bad, "x.json");
     FAIL();
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("x.json: /floorplan/opacity"), std::string::npos) << e.what();
@@ -328,10 +341,10 @@ TEST(Floorplan, DxfLwpolylinesComeThrough) {
         "0\nSECTION\n2\nENTITIES\n0\nLWPOLYLINE\n8\nWALLS\n90\n4\n70\n1\n"
         "10\n0.0\n20\n0.0\n10\n10000.0\n20\n0.0\n42\n0.5\n10\n10000.0\n20\n5000.0\n10\n0.0\n20\n5000.0\n"
         "0\nENDSEC\n0\nEOF\n");
-  io::FloorplanImportOptions o;
+  imports::FloorplanImportOptions o;
   o.units = "mm";
-  const auto lw = io::import_floorplan(p, o);
-  const auto lines = io::import_floorplan(hall_dxf(), o);
+  const auto lw = imports::import_floorplan(p, o).plan;
+  const auto lines = imports::import_floorplan(hall_dxf(), o).plan;
   const Eigen::Vector4d a = bbox(lw), b = bbox(lines);
   EXPECT_LT((a - b).norm(), 1e-9) << "LWPOLYLINE and LINE drawings of one hall agree";
   EXPECT_NEAR(a[2], 10.0, 1e-9);
@@ -352,19 +365,19 @@ TEST(Floorplan, DxfUnitsFromTheHeader) {
   };
   const auto mm = test_support::scratch_file("floorplan", "insunits-mm.dxf");
   write(mm, dxf("9\n$INSUNITS\n70\n4\n"));
-  auto l = io::import_floorplan(mm, {});
+  auto l = imports::import_floorplan(mm, {}).plan;
   EXPECT_EQ(l.units, "mm");
   EXPECT_NEAR(bbox(l)[2], 15.0, 1e-9) << "15,000 mm is 15 m, not a 15 km hall";
   EXPECT_TRUE(l.notes.empty() || l.notes[0].find("INSUNITS") == std::string::npos);
   const auto bare = test_support::scratch_file("floorplan", "insunits-none.dxf");
   write(bare, dxf(""));
-  l = io::import_floorplan(bare, {});
+  l = imports::import_floorplan(bare, {}).plan;
   EXPECT_EQ(l.units, "m");
   ASSERT_FALSE(l.notes.empty());
   EXPECT_NE(l.notes[0].find("no $INSUNITS"), std::string::npos) << l.notes[0];
-  io::FloorplanImportOptions o;
+  imports::FloorplanImportOptions o;
   o.units = "cm";
-  l = io::import_floorplan(mm, o);
+  l = imports::import_floorplan(mm, o).plan;
   EXPECT_NEAR(bbox(l)[2], 150.0, 1e-9);
   EXPECT_NE(l.notes[0].find("its header says mm"), std::string::npos) << l.notes[0];
 }
@@ -378,16 +391,17 @@ TEST(Floorplan, DxfLayersAreChosen) {
   };
   write(f, "0\nSECTION\n2\nENTITIES\n" + on("WALLS", 0, 0, 10, 0) + on("WALLS", 10, 0, 10, 5) +
                on("Racks", 2, 2, 4, 2) + on("TEXT", 50, 50, 60, 60) + "0\nENDSEC\n0\nEOF\n");
-  const auto counts = io::dxf_layer_counts(f);
+  const auto counts = imports::dxf_layer_counts(f);
   EXPECT_EQ(counts, (std::map<std::string, int>{{"Racks", 1}, {"TEXT", 1}, {"WALLS", 2}}));
-  io::FloorplanImportOptions o;
+  imports::FloorplanImportOptions o;
   o.layers = {"walls", "RACKS"};
-  auto l = io::import_floorplan(f, o);
+  auto l = imports::import_floorplan(f, o).plan;
   EXPECT_NEAR(bbox(l)[2], 10.0, 1e-9) << "the TEXT layer's line at x 60 is left out";
-  EXPECT_EQ(l.layers, (std::vector<std::string>{"RACKS", "WALLS"}));
+  EXPECT_EQ(l.layer_names(), (std::vector<std::string>{"RACKS", "WALLS"})) << "one layer each, with its own lines";
+  EXPECT_EQ(l.layers[1].outlines.size(), 1u) << "the two WALLS lines chain into one outline";
   o.layers = {"DOORS"};
   try {
-    io::import_floorplan(f, o);
+    imports::import_floorplan(f, o).plan;
     FAIL();
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("no layer \"DOORS\" in the DXF; its layers: Racks (1), TEXT (1), WALLS (2)"),
@@ -397,37 +411,38 @@ TEST(Floorplan, DxfLayersAreChosen) {
   // A plan exported by Waymark: its FLOORPLAN layer, not ROUTES, ZONES or MARKERS.
   auto p = project::load_project(fs::path(WAYMARK_SOURCE_DIR) / "projects/t5-pick-place-range.json").project;
   const auto out = test_support::scratch_file("floorplan", "waymark.dxf");
-  io::export_plan(p, io::ExportFormat::dxf, out, {});
-  l = io::import_floorplan(out, {});
-  EXPECT_EQ(l.layers, std::vector<std::string>{"FLOORPLAN"});
+  exports::export_plan(p, exports::ExportFormat::dxf, out, {});
+  l = imports::import_floorplan(out, {}).plan;
+  EXPECT_EQ(l.layer_names(), std::vector<std::string>{"FLOORPLAN"});
   const auto b = bbox(l);
   EXPECT_NEAR(b[0], p.bounds[0], 1e-6);
   EXPECT_NEAR(b[2], p.bounds[2], 1e-6);
   // Only the hall's outline: no route polyline came back as a wall.
-  EXPECT_EQ(l.outlines.size(), 1u);
+  EXPECT_EQ(l.all_outlines().size(), 1u);
 }
 
 // Issue 21: a plan placed wrongly is moved, turned and scaled afterwards, and lands where an import with
 // those settings would have put it.
 TEST(Floorplan, PlacedAgainAfterTheImport) {
-  io::FloorplanImportOptions o;
+  imports::FloorplanImportOptions o;
   o.units = "mm";
   project::Project p;
-  io::attach_floorplan(p, io::import_floorplan(hall_dxf(), o), test_support::scratch_file("floorplan", "p.json"));
-  io::PlanTransform t = io::parse_floorplan(p.floorplan, "p").transform;
+  imports::attach_floorplan(p, imports::import_floorplan(hall_dxf(), o).plan,
+                            test_support::scratch_file("floorplan", "p.json"));
+  project::PlanTransform t = p.floorplan->transform;
   t.origin = {1.0, 2.0};
   t.rotation_deg = 90.0;
-  io::place_floorplan(p, t);
+  imports::place_floorplan(p, t);
   o.origin = {1.0, 2.0};
   o.rotation_deg = 90.0;
-  const auto direct = io::import_floorplan(hall_dxf(), o);
-  const auto moved = io::parse_floorplan(p.floorplan, "p");
+  const auto direct = imports::import_floorplan(hall_dxf(), o).plan;
+  const auto moved = *p.floorplan;
   const auto a = bbox(moved), b = bbox(direct);
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(a[i], b[i], 1e-9) << i;
   t.scale *= 2.0;
-  io::place_floorplan(p, t);
-  const auto c = bbox(io::parse_floorplan(p.floorplan, "p"));
+  imports::place_floorplan(p, t);
+  const auto c = bbox(*p.floorplan);
   EXPECT_NEAR(c[3] - c[1], 2.0 * (b[3] - b[1]), 1e-9);
   project::Project none;
-  EXPECT_THROW(io::place_floorplan(none, t), Error);
+  EXPECT_THROW(imports::place_floorplan(none, t), Error);
 }

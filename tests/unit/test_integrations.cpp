@@ -11,9 +11,9 @@
 
 #include "core/base/error.hpp"
 #include "core/estimation/analysis.hpp"
-#include "core/io/export_plan.hpp"
-#include "core/io/floorplan_import.hpp"
-#include "core/io/lif_import.hpp"
+#include "core/exports/export_plan.hpp"
+#include "core/imports/floorplan_import.hpp"
+#include "core/imports/lif_import.hpp"
 #include "core/project/project_file.hpp"
 #include "support/examples.hpp"
 
@@ -31,16 +31,16 @@ json hall() {
   return json::parse(in);
 }
 
-std::string layout_error_of(const json& j, const io::LayoutImportOptions& o = {}) {
+std::string layout_error_of(const json& j, const imports::LayoutImportOptions& o = {}) {
   try {
-    io::read_lif(j, "hall.lif.json", o);
+    imports::read_lif(j, "hall.lif.json", o);
   } catch (const Error& e) {
     return e.what();
   }
   return "(no error)";
 }
 
-const model::TrajectorySpec* named(const io::ImportedLayout& l, const std::string& name) {
+const model::TrajectorySpec* named(const imports::ImportedLayout& l, const std::string& name) {
   for (const auto& t : l.trajectories)
     if (t.name == name) return &t;
   return nullptr;
@@ -54,17 +54,17 @@ TEST(Lif, NurbsIsEvaluatedExactly) {
   const std::vector<Eigen::Vector2d> P{{22, 2}, {25, 2}, {25, 5}};
   const std::vector<double> w{1, std::sqrt(0.5), 1};
   for (double u = 0.0; u <= 1.0; u += 0.05)
-    EXPECT_NEAR((io::nurbs_point(2, U, P, w, u) - Eigen::Vector2d(22, 5)).norm(), 3.0, 1e-12) << u;
+    EXPECT_NEAR((imports::nurbs_point(2, U, P, w, u) - Eigen::Vector2d(22, 5)).norm(), 3.0, 1e-12) << u;
   EXPECT_NEAR(
-      (io::nurbs_point(2, U, P, w, 0.5) - Eigen::Vector2d(22 + 3 * std::sqrt(0.5), 5 - 3 * std::sqrt(0.5))).norm(), 0.0,
-      1e-12);
+      (imports::nurbs_point(2, U, P, w, 0.5) - Eigen::Vector2d(22 + 3 * std::sqrt(0.5), 5 - 3 * std::sqrt(0.5))).norm(),
+      0.0, 1e-12);
   // Degree 1 is the control polygon itself.
-  EXPECT_NEAR((io::nurbs_point(1, {0, 0, 1, 1}, {{0, 0}, {4, 2}}, {1, 1}, 0.25) - Eigen::Vector2d(1, 0.5)).norm(), 0,
-              1e-12);
+  EXPECT_NEAR((imports::nurbs_point(1, {0, 0, 1, 1}, {{0, 0}, {4, 2}}, {1, 1}, 0.25) - Eigen::Vector2d(1, 0.5)).norm(),
+              0, 1e-12);
 }
 
 TEST(Lif, TheExampleHallBecomesALoopASpurAndAZone) {
-  const auto l = io::import_lif(hall_lif);
+  const auto l = imports::import_lif(hall_lif);
   EXPECT_EQ(l.layout_id, "hall-1");
   EXPECT_EQ(l.vehicle_type, "agv-1");
   ASSERT_EQ(l.trajectories.size(), 2u);
@@ -99,8 +99,8 @@ TEST(Lif, TheExampleHallBecomesALoopASpurAndAZone) {
 
 TEST(Lif, ImportedRoutesAreAnalyzedInAProject) {
   auto p = project::load_project(source / "projects/t1-figure-eight-range.json").project;
-  auto l = io::import_lif(hall_lif, {.zone_d_max = 0.25});
-  io::apply_layout(p, l);
+  auto l = imports::import_lif(hall_lif, {.zone_d_max = 0.25});
+  imports::apply_layout(p, l);
   ASSERT_EQ(p.trajectories.size(), 2u);
   EXPECT_LE(p.bounds[0], 0.0);
   EXPECT_GE(p.bounds[2], 27.0);
@@ -128,7 +128,7 @@ TEST(Lif, TheTwoPointZeroDraftReadsTheSame) {
   json v2 = json::parse(text);
   v2 = {{"metaInformation", v2["metaInformation"]}, {"origins", {{{"originId", "site"}, {"layouts", v2["layouts"]}}}}};
   v2["origins"][0]["layouts"][0]["edges"][0]["mobileRobotTypeEdgeProperties"][0]["corridor"] = {{"leftWidth", 0.5}};
-  const auto a = io::read_lif(hall(), "v1.json"), b = io::read_lif(v2, "v2.json");
+  const auto a = imports::read_lif(hall(), "v1.json"), b = imports::read_lif(v2, "v2.json");
   ASSERT_EQ(a.trajectories.size(), b.trajectories.size());
   for (size_t i = 0; i < a.trajectories.size(); ++i) EXPECT_EQ(a.trajectories[i], b.trajectories[i]);
 }
@@ -153,7 +153,7 @@ TEST(Lif, BadLayoutsNameTheirPlace) {
   j["layouts"][1]["layoutId"] = "hall-2";
   EXPECT_EQ(layout_error_of(j),
             "hall.lif.json: /: the file holds the layouts hall-1, hall-2: choose one with --layout");
-  EXPECT_EQ(io::read_lif(j, "x", {.layout_id = "hall-2"}).layout_id, "hall-2");
+  EXPECT_EQ(imports::read_lif(j, "x", {.layout_id = "hall-2"}).layout_id, "hall-2");
   // Edges for two vehicle types: one must be chosen; the other's edges are left out.
   j = hall();
   j["layouts"][0]["edges"][5]["vehicleTypeEdgeProperties"][0]["vehicleTypeId"] = "forklift";
@@ -161,7 +161,7 @@ TEST(Lif, BadLayoutsNameTheirPlace) {
   EXPECT_EQ(layout_error_of(j),
             "hall.lif.json: /layouts/0/edges: the edges name the vehicle types agv-1, forklift: choose one with "
             "--vehicle-type");
-  const auto agv = io::read_lif(j, "x", {.vehicle_type = "agv-1"});
+  const auto agv = imports::read_lif(j, "x", {.vehicle_type = "agv-1"});
   EXPECT_EQ(agv.trajectories.size(), 1u);
   EXPECT_EQ(agv.notes.front(), "2 edges for other vehicle types left out");
   EXPECT_NE(layout_error_of(json{{"layouts", json::array()}}).find("no layouts"), std::string::npos);
@@ -182,11 +182,11 @@ TEST(RosMap, OccupiedCellsArePlacedByResolutionAndOrigin) {
   std::ofstream(test_support::scratch_file("integrations", "map.yaml"))
       << "image: map.pgm  # beside the YAML\nmode: trinary\nresolution: 0.5\n"
          "origin: [-1.0, 2.0, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.25\n";
-  io::FloorplanImportOptions o;
+  imports::FloorplanImportOptions o;
   o.occupied_areas = true;
-  const auto l = io::import_floorplan(test_support::scratch_file("integrations", "map.yaml"), o);
+  const auto l = imports::import_floorplan(test_support::scratch_file("integrations", "map.yaml"), o);
   Eigen::Vector4d box(1e9, 1e9, -1e9, -1e9);
-  for (const auto& line : l.outlines)
+  for (const auto& line : l.plan.all_outlines())
     for (const auto& q : line)
       box = {std::min(box[0], q.x()), std::min(box[1], q.y()), std::max(box[2], q.x()), std::max(box[3], q.y())};
   EXPECT_NEAR(box[0], -1.0, 1e-9);
@@ -195,23 +195,24 @@ TEST(RosMap, OccupiedCellsArePlacedByResolutionAndOrigin) {
   EXPECT_NEAR(box[3], 2.0 + H * 0.5, 1e-9);
   // The pillar, row 3 from the top = row 6 from the bottom, column 5: a 0.5 m square at (1.5, 5).
   bool pillar = false;
-  for (const auto& line : l.outlines)
+  for (const auto& line : l.plan.all_outlines())
     if (line.size() == 5 && std::abs(line[0].x() - 1.5) + std::abs(line[0].y() - 5.0) < 0.51) pillar = true;
   EXPECT_TRUE(pillar);
+  EXPECT_EQ(l.plan.layer_names(), std::vector<std::string>{"occupied"}) << "a map's cells are one layer";
   // The occupied rectangles cover exactly the occupied cells.
   double area = 0.0;
   for (const auto& r : l.occupied) area += (r[1] - r[0]).norm() * (r[3] - r[0]).norm();
   EXPECT_NEAR(area, occupied * 0.25, 1e-9);
-  EXPECT_NE(l.notes.front().find("20 x 10 cells of 0.5 m, " + std::to_string(occupied) + " occupied"),
+  EXPECT_NE(l.plan.notes.front().find("20 x 10 cells of 0.5 m, " + std::to_string(occupied) + " occupied"),
             std::string::npos)
-      << l.notes.front();
+      << l.plan.notes.front();
   // Rotated by the map's yaw about its origin: the far corner turns with it.
   std::ofstream(test_support::scratch_file("integrations", "turned.yaml"))
       << "image: map.pgm\nresolution: 0.5\norigin: [0, 0, 1.5707963267948966]\n"
          "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.25\n";
-  const auto t = io::import_floorplan(test_support::scratch_file("integrations", "turned.yaml"), {});
+  const auto t = imports::import_floorplan(test_support::scratch_file("integrations", "turned.yaml"), {});
   double min_x = 1e9;
-  for (const auto& line : t.outlines)
+  for (const auto& line : t.plan.all_outlines())
     for (const auto& q : line) min_x = std::min(min_x, q.x());
   EXPECT_NEAR(min_x, -H * 0.5, 1e-9);
 }
@@ -220,7 +221,7 @@ TEST(RosMap, BadMapsSayWhy) {
   auto message = [](const std::string& yaml) {
     std::ofstream(test_support::scratch_file("integrations", "bad.yaml")) << yaml;
     try {
-      io::import_floorplan(test_support::scratch_file("integrations", "bad.yaml"), {});
+      imports::import_floorplan(test_support::scratch_file("integrations", "bad.yaml"), {});
     } catch (const Error& e) {
       return std::string(e.what());
     }
@@ -248,10 +249,10 @@ project::Project ceiling_plan() {
   return p;
 }
 
-io::InstallationList list_of(const project::Project& p, const std::string& family) {
-  io::InstallationOptions o;
+installation::InstallationList list_of(const project::Project& p, const std::string& family) {
+  installation::InstallationOptions o;
   o.family = family;
-  return io::installation_list(p, o);
+  return installation::installation_list(p, o);
 }
 
 }  // namespace
@@ -261,9 +262,9 @@ io::InstallationList list_of(const project::Project& p, const std::string& famil
 TEST(LocalizerMaps, AprilTagRosRoundTrip) {
   const auto p = ceiling_plan();
   const fs::path out = test_support::scratch_file("integrations", "tags.yaml");
-  io::ExportOptions o;
+  exports::ExportOptions o;
   o.sheet.installation.family = "apriltag_36h11";
-  io::export_plan(p, io::ExportFormat::apriltag_ros, out, o);
+  exports::export_plan(p, exports::ExportFormat::apriltag_ros, out, o);
   std::ifstream in(out);
   const std::string text((std::istreambuf_iterator<char>(in)), {});
   const auto list = list_of(p, "apriltag_36h11");
@@ -294,14 +295,14 @@ TEST(LocalizerMaps, AprilTagRosRoundTrip) {
 TEST(LocalizerMaps, AprilTagRos2AndFiducialSlam) {
   const auto p = ceiling_plan();
   const auto list = list_of(p, "apriltag_36h11");
-  const std::string ros2 = io::localizer_map(p, list, io::ExportFormat::apriltag_ros2, {});
+  const std::string ros2 = exports::localizer_map(p, list, exports::ExportFormat::apriltag_ros2, {});
   EXPECT_NE(ros2.find("    family: 36h11\n"), std::string::npos) << ros2;
   std::string ids;
   for (const auto& r : list.rows) ids += (ids.empty() ? "" : ", ") + std::to_string(r.code);
   EXPECT_NE(ros2.find("ids: [" + ids + "]"), std::string::npos) << ros2;
   // fiducial_slam's map.txt, read as its loader reads it: id x y z rx ry rz variance numObs.
   const auto aruco = list_of(p, "aruco_4x4_50");
-  std::istringstream lines(io::localizer_map(p, aruco, io::ExportFormat::fiducial_slam, {}));
+  std::istringstream lines(exports::localizer_map(p, aruco, exports::ExportFormat::fiducial_slam, {}));
   size_t k = 0;
   for (std::string line; std::getline(lines, line); ++k) {
     std::istringstream f(line);
@@ -323,7 +324,7 @@ TEST(LocalizerMaps, AprilTagRos2AndFiducialSlam) {
 TEST(LocalizerMaps, AFamilyTheLocalizerCannotReadIsAnError) {
   const auto p = ceiling_plan();
   try {
-    io::localizer_map(p, list_of(p, "aruco_4x4_50"), io::ExportFormat::apriltag_ros, {});
+    exports::localizer_map(p, list_of(p, "aruco_4x4_50"), exports::ExportFormat::apriltag_ros, {});
     FAIL();
   } catch (const Error& e) {
     EXPECT_EQ(std::string(e.what()),
@@ -332,15 +333,16 @@ TEST(LocalizerMaps, AFamilyTheLocalizerCannotReadIsAnError) {
   }
   auto no_size = p;
   no_size.robot.marker_size = 0.0;
-  EXPECT_THROW(io::localizer_map(no_size, list_of(no_size, "apriltag_36h11"), io::ExportFormat::apriltag_ros, {}),
-               Error);
-  io::InstallationOptions sized;
+  EXPECT_THROW(
+      exports::localizer_map(no_size, list_of(no_size, "apriltag_36h11"), exports::ExportFormat::apriltag_ros, {}),
+      Error);
+  installation::InstallationOptions sized;
   sized.family = "apriltag_36h11";
   sized.marker_size = 0.2;
-  EXPECT_NO_THROW(
-      io::localizer_map(no_size, io::installation_list(no_size, sized), io::ExportFormat::apriltag_ros, {}));
+  EXPECT_NO_THROW(exports::localizer_map(no_size, installation::installation_list(no_size, sized),
+                                         exports::ExportFormat::apriltag_ros, {}));
   // An AprilTag camera's project defaults to AprilTags.
-  EXPECT_EQ(io::default_marker_family(p),
+  EXPECT_EQ(installation::default_marker_family(p),
             p.robot.name.find("apriltag") != std::string::npos ? "apriltag_36h11" : "aruco_4x4_50");
-  EXPECT_EQ(io::default_marker_family(p, true), "apriltag_36h11");
+  EXPECT_EQ(installation::default_marker_family(p, true), "apriltag_36h11");
 }

@@ -294,20 +294,20 @@ TEST(MonteCarlo, DivergingEpisodesAreFailuresNotNaN) {
 
 TEST(MonteCarlo, ReadsTheProjectSection) {
   std::vector<std::string> warnings;
-  const auto s = montecarlo::read_settings(nlohmann::json{{"episodes", 250}, {"seed", 99}, {"colour", "red"}}, "p.json",
-                                           &warnings);
+  const auto s = project::read_montecarlo_settings(nlohmann::json{{"episodes", 250}, {"seed", 99}, {"colour", "red"}},
+                                                   "p.json", &warnings);
   EXPECT_EQ(s.episodes, 250);
   EXPECT_EQ(s.seed, 99u);
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_NE(warnings[0].find("/montecarlo/colour"), std::string::npos);
-  EXPECT_EQ(montecarlo::read_settings(nlohmann::json::object(), "p.json", nullptr).episodes, 1000);
+  EXPECT_EQ(project::read_montecarlo_settings(nlohmann::json::object(), "p.json", nullptr).episodes, 1000);
   try {
-    montecarlo::read_settings(nlohmann::json{{"episodes", -3}}, "p.json", nullptr);
+    project::read_montecarlo_settings(nlohmann::json{{"episodes", -3}}, "p.json", nullptr);
     FAIL();
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("p.json: /montecarlo/episodes"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(montecarlo::read_settings(nlohmann::json{{"seed", 1.5}}, "p.json", nullptr), Error);
+  EXPECT_THROW(project::read_montecarlo_settings(nlohmann::json{{"seed", 1.5}}, "p.json", nullptr), Error);
 }
 
 TEST(MonteCarlo, WithoutNoiseTheLoopFollowsTheDesiredPath) {
@@ -454,12 +454,13 @@ TEST(MonteCarloConfidence, TheRunGuaranteeJudgesPRunAndStopsOnIt) {
 }
 
 TEST(MonteCarlo, ReadsAndWritesTheGuarantee) {
-  const auto s = montecarlo::read_settings(nlohmann::json{{"guarantee", "run"}}, "p.json", nullptr);
+  const auto s = project::read_montecarlo_settings(nlohmann::json{{"guarantee", "run"}}, "p.json", nullptr);
   EXPECT_EQ(s.guarantee, montecarlo::Guarantee::run);
-  EXPECT_EQ(montecarlo::to_json(s)["guarantee"], "run");
-  EXPECT_FALSE(montecarlo::to_json(montecarlo::Settings{}).contains("guarantee")) << "steps, the default, is implied";
+  EXPECT_EQ(project::montecarlo_settings_json(s)["guarantee"], "run");
+  EXPECT_FALSE(project::montecarlo_settings_json(montecarlo::Settings{}).contains("guarantee"))
+      << "steps, the default, is implied";
   try {
-    montecarlo::read_settings(nlohmann::json{{"guarantee", "episodes"}}, "p.json", nullptr);
+    project::read_montecarlo_settings(nlohmann::json{{"guarantee", "episodes"}}, "p.json", nullptr);
     FAIL();
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("p.json: /montecarlo/guarantee: expected \"steps\" (p_MC) or \"run\""),

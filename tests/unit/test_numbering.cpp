@@ -6,7 +6,7 @@
 #include <set>
 
 #include "core/base/error.hpp"
-#include "core/io/installation_list.hpp"
+#include "core/installation/installation_list.hpp"
 #include "core/placement/placement.hpp"
 #include "core/project/numbering.hpp"
 #include "core/project/project_file.hpp"
@@ -90,10 +90,10 @@ TEST(Numbering, TheInstallationListFollowsTheNumbersAndAnAdditionMovesNone) {
   auto p = project::load_project(test_support::examples_dir + "t2-square-range.json").project;
   for (auto& l : p.landmarks) l.number = 0;
   project::number_landmarks(p);
-  const auto before = io::installation_list(p, {});
+  const auto before = installation::installation_list(p, {});
   for (size_t i = 0; i < before.rows.size(); ++i) EXPECT_EQ(before.rows[i].number, static_cast<int>(i) + 1);
   p.landmarks.insert(p.landmarks.begin(), project::Landmark{"new", 7.5, 7.5});
-  const auto after = io::installation_list(p, {});
+  const auto after = installation::installation_list(p, {});
   ASSERT_EQ(after.rows.size(), before.rows.size() + 1);
   for (size_t i = 0; i < before.rows.size(); ++i) {
     EXPECT_EQ(after.rows[i].id, before.rows[i].id);

@@ -64,7 +64,7 @@ TEST(ProjectFile, FullRoundTripKeepsEveryField) {
   p.mounting.allowed.push_back(model::rectangle(0, 0, 15, 15));
   p.mounting.forbidden.push_back(model::rectangle(4, 4, 5, 5));
   p.mounting.min_spacing = 0.5;
-  p.montecarlo = montecarlo::read_section({{"episodes", 500}, {"note", "kept"}}, "x", nullptr);
+  p.montecarlo = project::read_montecarlo_section({{"episodes", 500}, {"note", "kept"}}, "x", nullptr);
   const auto s = serialize_project(p);
   const auto back = parse_project(s, "x").project;
   EXPECT_EQ(serialize_project(back), s);
@@ -141,8 +141,10 @@ TEST(ProjectFile, WrongFormatAndNewerVersion) {
   j["format"] = "something";
   EXPECT_EQ(error_of(j), "t.json: /format: not a waymark project");
   j = minimal();
-  j["version"] = 2;
-  EXPECT_NE(error_of(j).find("t.json: /version: written by a newer Waymark (format version 2)"), std::string::npos);
+  j["version"] = project::project_format_version + 1;
+  EXPECT_NE(error_of(j).find("t.json: /version: written by a newer Waymark (format version " +
+                             std::to_string(project::project_format_version + 1) + ")"),
+            std::string::npos);
 }
 
 TEST(ProjectFile, ZeroLengthSegment) {

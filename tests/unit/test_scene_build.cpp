@@ -5,7 +5,7 @@
 #include <filesystem>
 
 #include "core/estimation/analysis.hpp"
-#include "core/io/config_export.hpp"
+#include "core/exports/config_export.hpp"
 #include "core/project/project_file.hpp"
 #include "core/scene/build.hpp"
 #include "core/scene/geometry.hpp"
@@ -143,10 +143,10 @@ TEST(SceneBuild, TitleBlockShowsTheGuaranteeAndPmcWhenKnown) {
   EXPECT_TRUE(any_text(s, "d_max 0.50 m"));
   EXPECT_TRUE(any_text(s, std::to_string(p.landmarks.size()) + " landmarks"));
   EXPECT_TRUE(any_text(s, "p_MC not run"));
-  p.montecarlo = montecarlo::Section{
-      {},
+  p.montecarlo = project::read_montecarlo_section(
       {{"result",
-        {{"p_mc", 0.99312}, {"interval", {0.991, 0.995}}, {"episodes", 500}, {"p_run", 0.95}, {"verdict", "meets"}}}}};
+        {{"p_mc", 0.99312}, {"interval", {0.991, 0.995}}, {"episodes", 500}, {"p_run", 0.95}, {"verdict", "meets"}}}},
+      "test", nullptr);
   in = input_from_project(p, &a);
   s = build_scene(in, View::fit(p.bounds, 1600, 900), parse_layers("title"));
   EXPECT_TRUE(any_text(s, "Monte Carlo meets p_min, 500 episodes"));
@@ -236,10 +236,12 @@ TEST(SceneBuild, PathNameKeepsClearOfLandmarks) {
 
 TEST(SceneBuild, FloorPlanAndRegionsFromTheProject) {
   auto p = project::load_project(test_support::examples_dir + "t5-pick-place-range-bearing.json").project;
-  p.floorplan = {{"outlines", {{{0, 0}, {20, 0}, {20, 16}}, {{1, 1}, {"bad"}, {2, 2}}}}};
+  project::Floorplan plan;
+  plan.layers = {{"WALLS", {{{0, 0}, {20, 0}, {20, 16}}}, {}}, {"RACKS", {{{1, 1}, {2, 2}}}, {}}};
+  p.floorplan = plan;
   const auto in = input_from_project(p, nullptr);
-  ASSERT_EQ(in.floorplan.size(), 2u);
-  EXPECT_EQ(in.floorplan[1].size(), 2u);  // the bad point is skipped
+  ASSERT_EQ(in.floorplan.size(), 2u);  // every layer's outlines
+  EXPECT_EQ(in.floorplan[1].size(), 2u);
   EXPECT_DOUBLE_EQ(content_bounds(in)[2], 20.0);
   const auto s = build_scene(in, View::fit(content_bounds(in), 800, 800), parse_layers("floorplan,regions"));
   EXPECT_EQ(items_of<Polyline>(s, LayerId::floorplan).size(), 2u);
@@ -262,9 +264,9 @@ TEST(SceneBuild, EveryExampleBuildsWithAllLayers) {
 
 TEST(ConfigExport, CarriesLandmarksTmaxAndASummary) {
   auto p = t4_with_landmarks();
-  p.montecarlo = montecarlo::Section{{}, {{"p_mc", 0.995}, {"episodes", 100}}};
+  p.montecarlo = project::read_montecarlo_section({{"p_mc", 0.995}, {"episodes", 100}}, "test", nullptr);
   const auto a = estimation::analyze(p);
-  const auto j = io::config_export_json(p, a);
+  const auto j = exports::config_export_json(p, a, p.recorded_montecarlo());
   EXPECT_EQ(j["waymark_config"], 1);
   EXPECT_EQ(j["landmarks"].size(), p.landmarks.size());
   EXPECT_EQ(j["landmarks"][0]["id"], "L1");
@@ -277,5 +279,5 @@ TEST(ConfigExport, CarriesLandmarksTmaxAndASummary) {
   EXPECT_EQ(j["guarantee_holds"], a.guarantee_holds());
   EXPECT_DOUBLE_EQ(j["montecarlo"]["p_mc"].get<double>(), 0.995);
   p.montecarlo.reset();
-  EXPECT_TRUE(io::config_export_json(p, a)["montecarlo"].is_null());
+  EXPECT_TRUE(exports::config_export_json(p, a, p.recorded_montecarlo())["montecarlo"].is_null());
 }

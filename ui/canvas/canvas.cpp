@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/io/floorplan_import.hpp"
-#include "core/io/floorplan_layer.hpp"
+#include "core/imports/floorplan_files.hpp"
+#include "core/imports/floorplan_import.hpp"
 #include "ui/canvas/hit_test.hpp"
 #include "ui/canvas/overlay.hpp"
 #include "ui/document/edits.hpp"
@@ -15,7 +15,7 @@
 
 namespace waymark::canvas {
 
-using K = editor::Selection::Kind;
+using K = document::Selection::Kind;
 using V2 = Eigen::Vector2d;
 
 const char* tool_name(Tool t) {
@@ -48,12 +48,12 @@ bool draggable(K k) {
          k == K::forbidden_vertex || k == K::region || k == K::allowed || k == K::forbidden;
 }
 
-std::string drag_key(const editor::Selection& s) {
+std::string drag_key(const document::Selection& s) {
   return "drag:" + std::to_string(static_cast<int>(s.kind)) + ":" + std::to_string(s.index) + ":" +
          std::to_string(s.sub);
 }
 
-void start_drag(Canvas& c, const editor::Selection& s, const V2& handle, const V2& world) {
+void start_drag(Canvas& c, const document::Selection& s, const V2& handle, const V2& world) {
   c.dragging = true;
   c.drag_moved = false;
   c.drag_target = s;
@@ -63,11 +63,11 @@ void start_drag(Canvas& c, const editor::Selection& s, const V2& handle, const V
 
 // The floor-plan tool: a drag moves the plan, with Shift it turns and with Ctrl it scales about the
 // plan's centre, from where the press found it (so the drag is one merged step, and Escape puts it back).
-void drag_floorplan(Canvas& c, editor::Document& doc, const V2& world) {
+void drag_floorplan(Canvas& c, document::Document& doc, const V2& world) {
   const ImGuiIO& io = ImGui::GetIO();
   const V2 from = c.plan_press - c.plan_pivot, to = world - c.plan_pivot;
-  const io::PlanTransform& start = c.plan_start->transform;
-  io::PlanTransform t;
+  const project::PlanTransform& start = c.plan_start->transform;
+  project::PlanTransform t;
   if (io.KeyShift || io.KeyCtrl) {
     // On the pivot itself a turn or a scale has no direction: the plan stays as the last frame left it.
     if (!(from.norm() > 1e-9 && to.norm() > 1e-9)) return;
@@ -80,7 +80,8 @@ void drag_floorplan(Canvas& c, editor::Document& doc, const V2& world) {
   const auto revision = doc.revision();
   try {
     doc.edit(
-        "Place floor plan", [&](project::Project& p) { io::place_floorplan(p, *c.plan_start, t); }, "drag:floorplan");
+        "Place floor plan", [&](project::Project& p) { imports::place_floorplan(p, *c.plan_start, t); },
+        "drag:floorplan");
   } catch (const std::exception&) {
     return;  // a scale beyond what a plan may have: the last good placement stays
   }
@@ -88,30 +89,30 @@ void drag_floorplan(Canvas& c, editor::Document& doc, const V2& world) {
 }
 
 // Applies the drag of the current frame as one merged step (the press started it, release ends it).
-void continue_drag(Canvas& c, editor::Document& doc, const V2& world, const CanvasSettings& s) {
+void continue_drag(Canvas& c, document::Document& doc, const V2& world, const CanvasSettings& s) {
   if (c.tool == Tool::floorplan) return c.plan_start ? drag_floorplan(c, doc, world) : void();
   const auto t = c.drag_target;
-  const V2 to = s.snap ? editor::snap(world + c.drag_offset, s.grid_step) : V2(world + c.drag_offset);
+  const V2 to = s.snap ? document::snap(world + c.drag_offset, s.grid_step) : V2(world + c.drag_offset);
   const std::string key = drag_key(t);
   const auto revision = doc.revision();
   switch (t.kind) {
     case K::waypoint:
       doc.edit(
-          "Move waypoint", [&](project::Project& p) { editor::move_waypoint(p, t.index, t.sub, to); }, key);
+          "Move waypoint", [&](project::Project& p) { document::move_waypoint(p, t.index, t.sub, to); }, key);
       break;
     case K::landmark:
       doc.edit(
-          "Move landmark", [&](project::Project& p) { editor::move_landmark(p, t.index, to); }, key);
+          "Move landmark", [&](project::Project& p) { document::move_landmark(p, t.index, to); }, key);
       break;
     case K::robot:
       doc.edit(
-          "Move robot", [&](project::Project& p) { editor::move_robot(p, t.index, to); }, key);
+          "Move robot", [&](project::Project& p) { document::move_robot(p, t.index, to); }, key);
       break;
     case K::region_vertex:
     case K::allowed_vertex:
     case K::forbidden_vertex:
       doc.edit(
-          "Move corner", [&](project::Project& p) { editor::move_vertex(p, t.kind, t.index, t.sub, to); }, key);
+          "Move corner", [&](project::Project& p) { document::move_vertex(p, t.kind, t.index, t.sub, to); }, key);
       break;
     case K::region:
     case K::allowed:
@@ -119,7 +120,7 @@ void continue_drag(Canvas& c, editor::Document& doc, const V2& world, const Canv
       const V2 delta = world - c.drag_last;
       c.drag_last = world;
       doc.edit(
-          "Move area", [&](project::Project& p) { editor::translate_polygon(p, t.kind, t.index, delta); }, key);
+          "Move area", [&](project::Project& p) { document::translate_polygon(p, t.kind, t.index, delta); }, key);
       break;
     }
     default: break;
@@ -127,24 +128,25 @@ void continue_drag(Canvas& c, editor::Document& doc, const V2& world, const Canv
   c.drag_moved = c.drag_moved || doc.revision() != revision;
 }
 
-void finish_polygon(Canvas& c, editor::Document& doc, const CanvasSettings& s) {
+void finish_polygon(Canvas& c, document::Document& doc, const CanvasSettings& s) {
   if (c.polygon.size() >= 3) {
     const auto poly = c.polygon;
     const Tool tool = c.tool;
-    doc.edit(tool == Tool::region_polygon ? "Add region"
-             : tool == Tool::allowed      ? "Add mounting area"
-                                          : "Add forbidden zone",
-             [&](project::Project& p) {
-               if (tool == Tool::region_polygon) {
-                 doc.selection = editor::Selection::of(K::region, editor::add_polygon_region(p, poly, s.region_d_max));
-               } else if (tool == Tool::allowed) {
-                 p.mounting.allowed.push_back(poly);
-                 doc.selection = editor::Selection::of(K::allowed, static_cast<int>(p.mounting.allowed.size()) - 1);
-               } else {
-                 p.mounting.forbidden.push_back(poly);
-                 doc.selection = editor::Selection::of(K::forbidden, static_cast<int>(p.mounting.forbidden.size()) - 1);
-               }
-             });
+    doc.edit(
+        tool == Tool::region_polygon ? "Add region"
+        : tool == Tool::allowed      ? "Add mounting area"
+                                     : "Add forbidden zone",
+        [&](project::Project& p) {
+          if (tool == Tool::region_polygon) {
+            doc.selection = document::Selection::of(K::region, document::add_polygon_region(p, poly, s.region_d_max));
+          } else if (tool == Tool::allowed) {
+            p.mounting.allowed.push_back(poly);
+            doc.selection = document::Selection::of(K::allowed, static_cast<int>(p.mounting.allowed.size()) - 1);
+          } else {
+            p.mounting.forbidden.push_back(poly);
+            doc.selection = document::Selection::of(K::forbidden, static_cast<int>(p.mounting.forbidden.size()) - 1);
+          }
+        });
   }
   c.polygon.clear();
 }
@@ -152,7 +154,7 @@ void finish_polygon(Canvas& c, editor::Document& doc, const CanvasSettings& s) {
 // One handler per tool: what a left click does (a drag continues in continue_drag).
 struct Press {
   Canvas& c;
-  editor::Document& doc;
+  document::Document& doc;
   const V2& world;  // where the click is
   const V2 pos;     // the same, snapped to the grid when snapping is on
   const Hit hit;
@@ -186,29 +188,29 @@ void press_trajectory(const Press& e) {
   }
   if (hit.what.kind == K::trajectory) {  // a click on a segment inserts a corner there
     const int ti = hit.what.index, seg = hit.what.sub;
-    const auto sel = editor::Selection::of(K::waypoint, ti, seg + 1);
+    const auto sel = document::Selection::of(K::waypoint, ti, seg + 1);
     doc.selection = sel;
     doc.edit(
-        "Insert waypoint", [&](project::Project& q) { editor::insert_waypoint(q, ti, seg, pos); }, drag_key(sel));
+        "Insert waypoint", [&](project::Project& q) { document::insert_waypoint(q, ti, seg, pos); }, drag_key(sel));
     c.active_trajectory = ti;
     start_drag(c, sel, pos, e.world);
     return;
   }
-  editor::Selection sel;
+  document::Selection sel;
   if (c.active_trajectory >= 0 && c.active_trajectory < static_cast<int>(p.trajectories.size()) &&
       !p.trajectories[c.active_trajectory].closed) {
     const int ti = c.active_trajectory;
-    sel = editor::Selection::of(K::waypoint, ti, static_cast<int>(p.trajectories[ti].waypoints.size()));
+    sel = document::Selection::of(K::waypoint, ti, static_cast<int>(p.trajectories[ti].waypoints.size()));
     doc.selection = sel;
     doc.edit(
-        "Add waypoint", [&](project::Project& q) { editor::add_waypoint(q, ti, pos); }, drag_key(sel));
+        "Add waypoint", [&](project::Project& q) { document::add_waypoint(q, ti, pos); }, drag_key(sel));
   } else {
     const int ti = static_cast<int>(p.trajectories.size());
-    sel = editor::Selection::of(K::waypoint, ti, 0);
+    sel = document::Selection::of(K::waypoint, ti, 0);
     doc.selection = sel;
     // A path of one point is not analysable yet; the worker reports it until the second click.
     doc.edit(
-        "New trajectory", [&](project::Project& q) { editor::add_trajectory(q, pos); }, drag_key(sel));
+        "New trajectory", [&](project::Project& q) { document::add_trajectory(q, pos); }, drag_key(sel));
     c.active_trajectory = ti;
   }
   start_drag(c, sel, pos, e.world);
@@ -220,10 +222,10 @@ void press_landmark(const Press& e) {
     start_drag(e.c, e.hit.what, e.hit.handle, e.world);
     return;
   }
-  const auto sel = editor::Selection::of(K::landmark, static_cast<int>(e.doc.project().landmarks.size()));
+  const auto sel = document::Selection::of(K::landmark, static_cast<int>(e.doc.project().landmarks.size()));
   e.doc.selection = sel;
   e.doc.edit(
-      "Add landmark", [&](project::Project& q) { editor::add_landmark(q, e.pos, e.s.new_landmark_fixed); },
+      "Add landmark", [&](project::Project& q) { document::add_landmark(q, e.pos, e.s.new_landmark_fixed); },
       drag_key(sel));
   start_drag(e.c, sel, e.pos, e.world);
 }
@@ -246,19 +248,17 @@ void press_polygon(const Press& e) {
 void press_floorplan(const Press& e) {
   auto& c = e.c;
   c.plan_start.reset();
-  try {
-    auto layer = io::parse_floorplan(e.doc.project().floorplan, "project");
-    V2 lo = V2::Constant(INFINITY), hi = V2::Constant(-INFINITY);
-    for (const auto& line : layer.outlines)
+  if (!e.doc.project().floorplan) return;  // the tool list offers the tool only with one
+  const project::Floorplan& layer = *e.doc.project().floorplan;
+  V2 lo = V2::Constant(INFINITY), hi = V2::Constant(-INFINITY);
+  for (const auto& l : layer.layers)
+    for (const auto& line : l.outlines)
       for (const auto& q : line) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
-    if (layer.raster)  // an image: the middle of its pixels
-      c.plan_pivot = layer.transform.apply(V2(0.5 * layer.raster->width, 0.5 * layer.raster->height));
-    else
-      c.plan_pivot = lo.allFinite() && hi.allFinite() ? V2(0.5 * (lo + hi)) : layer.transform.origin;
-    c.plan_start = std::move(layer);
-  } catch (const std::exception&) {
-    return;  // no floor plan (the tool list offers the tool only with one)
-  }
+  if (layer.raster)  // an image: the middle of its pixels
+    c.plan_pivot = layer.transform.apply(V2(0.5 * layer.raster->width, 0.5 * layer.raster->height));
+  else
+    c.plan_pivot = lo.allFinite() && hi.allFinite() ? V2(0.5 * (lo + hi)) : layer.transform.origin;
+  c.plan_start = layer;
   c.plan_press = e.world;
   start_drag(c, {}, e.world, e.world);
 }
@@ -274,7 +274,7 @@ void press_robot(const Press& e) {
   }
   if (ImGui::GetIO().KeyShift && c.edge_from >= 0 && c.edge_from != hit.what.index) {
     const int i = c.edge_from, j = hit.what.index;
-    e.doc.edit("Toggle edge", [&](project::Project& q) { editor::toggle_edge(q, i, j); });
+    e.doc.edit("Toggle edge", [&](project::Project& q) { document::toggle_edge(q, i, j); });
     return;
   }
   e.doc.selection = hit.what;
@@ -282,11 +282,11 @@ void press_robot(const Press& e) {
   start_drag(c, hit.what, hit.handle, e.world);
 }
 
-void press(Canvas& c, editor::Document& doc, const V2& world, double tol, const CanvasSettings& s) {
+void press(Canvas& c, document::Document& doc, const V2& world, double tol, const CanvasSettings& s) {
   const Press e{c,
                 doc,
                 world,
-                s.snap ? editor::snap(world, s.grid_step) : world,
+                s.snap ? document::snap(world, s.grid_step) : world,
                 hit_test(doc.project(), world, tol, c.tool == Tool::robot),
                 tol,
                 s};
@@ -304,12 +304,12 @@ void press(Canvas& c, editor::Document& doc, const V2& world, double tol, const 
   }
 }
 
-void release(Canvas& c, editor::Document& doc, const CanvasSettings& s) {
+void release(Canvas& c, document::Document& doc, const CanvasSettings& s) {
   if (c.tool == Tool::region_rect && c.drag_start && c.drag_now) {
     const V2 a = *c.drag_start, b = *c.drag_now;
     if (std::abs(a.x() - b.x()) > 1e-3 && std::abs(a.y() - b.y()) > 1e-3)
       doc.edit("Add region", [&](project::Project& q) {
-        doc.selection = editor::Selection::of(K::region, editor::add_rect_region(q, a, b, s.region_d_max));
+        doc.selection = document::Selection::of(K::region, document::add_rect_region(q, a, b, s.region_d_max));
       });
   }
   c.drag_start.reset();
@@ -318,7 +318,7 @@ void release(Canvas& c, editor::Document& doc, const CanvasSettings& s) {
   doc.end_merge();
 }
 
-void keys(Canvas& c, editor::Document& doc, const CanvasSettings& s) {
+void keys(Canvas& c, document::Document& doc, const CanvasSettings& s) {
   const ImGuiIO& io = ImGui::GetIO();
   if (io.WantTextInput || io.KeyCtrl) return;
   if (ImGui::IsKeyPressed(GLFW_KEY_F, false)) c.fit();
@@ -327,7 +327,7 @@ void keys(Canvas& c, editor::Document& doc, const CanvasSettings& s) {
     if (!c.polygon.empty()) {
       c.polygon.pop_back();
     } else if (!sel.empty()) {
-      doc.edit("Delete", [&](project::Project& q) { editor::delete_selected(q, sel); });
+      doc.edit("Delete", [&](project::Project& q) { document::delete_selected(q, sel); });
       doc.selection = {};
     }
   }
@@ -352,20 +352,20 @@ void keys(Canvas& c, editor::Document& doc, const CanvasSettings& s) {
 
 // Handles of the selection and the previews of the tool in use, over the scene.
 // Never waits: the first look starts the decode, a later frame finds the pixels (and rebuilds the scene).
-bool refresh_picture(Canvas& c, const editor::Document& doc) {
+bool refresh_picture(Canvas& c, const document::Document& doc) {
   if (c.picture_revision == doc.revision() && !c.picture_pending) return false;
   const bool was = c.picture.has_value();
   c.picture_revision = doc.revision();
   const auto& f = doc.project().floorplan;
-  const bool raster = f.is_object() && f.value("kind", std::string()) == "raster";
-  c.picture =
-      raster ? io::floorplan_picture(f, doc.path().empty() ? std::filesystem::path("untitled.json") : doc.path(), false)
-             : std::nullopt;
+  const bool raster = f && f->kind == project::FloorplanKind::raster;
+  c.picture = raster ? c.pictures.floorplan_picture(
+                           *f, doc.path().empty() ? std::filesystem::path("untitled.json") : doc.path())
+                     : std::nullopt;
   c.picture_pending = raster && !c.picture;
   return c.picture.has_value() || was;
 }
 
-void refresh_scene(Canvas& c, const editor::Document& doc, const jobs::Results* results, const CanvasSettings& s) {
+void refresh_scene(Canvas& c, const document::Document& doc, const jobs::Results* results, const CanvasSettings& s) {
   const bool picture_changed = refresh_picture(c, doc);
   Canvas::ResultsKey shown;
   if (results) {
@@ -413,7 +413,7 @@ void draw_layers(const Canvas& c, ImDrawList* dl, ImVec2 origin, const CanvasSet
 
 }  // namespace
 
-void draw_canvas(Canvas& c, editor::Document& doc, const jobs::Results* results, const CanvasSettings& s,
+void draw_canvas(Canvas& c, document::Document& doc, const jobs::Results* results, const CanvasSettings& s,
                  Eigen::Vector2f size) {
   ImGuiIO& io = ImGui::GetIO();
   const ImVec2 origin = ImGui::GetCursorScreenPos();
@@ -471,7 +471,7 @@ void draw_canvas(Canvas& c, editor::Document& doc, const jobs::Results* results,
   if (!c.panning && ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
     if (c.dragging && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 1.0f)) continue_drag(c, doc, world, s);
     if (c.drag_start) {
-      c.drag_now = s.snap ? editor::snap(world, s.grid_step) : world;
+      c.drag_now = s.snap ? document::snap(world, s.grid_step) : world;
       if (c.tool == Tool::measure) c.measure_b = c.drag_now;
     }
   }

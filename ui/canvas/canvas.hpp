@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/io/floorplan_layer.hpp"
+#include "core/jobs/picture_cache.hpp"
 #include "core/jobs/worker.hpp"
 #include "core/scene/layers.hpp"
 #include "core/scene/view.hpp"
@@ -53,13 +53,13 @@ struct Canvas {
   std::optional<Eigen::Vector2d> measure_a, measure_b;
   bool dragging = false;    // moving a handle
   bool drag_moved = false;  // the drag has changed the document (Escape then undoes it)
-  editor::Selection drag_target;
+  document::Selection drag_target;
   Eigen::Vector2d drag_offset{0, 0};  // handle minus cursor at press
   Eigen::Vector2d drag_last{0, 0};    // last cursor (world), for moving whole polygons
   bool panning = false;
   int edge_from = -1;  // formation: the robot an edge starts at
   // The floor-plan tool's drag: the plan and its centre at the press, and where the press was.
-  std::optional<io::FloorplanLayer> plan_start;
+  std::optional<project::Floorplan> plan_start;
   Eigen::Vector2d plan_pivot{0, 0}, plan_press{0, 0};
   std::optional<Eigen::Vector2d> cursor;     // world position under the mouse (for the status bar)
   std::optional<Eigen::Vector2d> locate;     // a point a plot asks to show (hover-to-locate)
@@ -69,6 +69,7 @@ struct Canvas {
   std::optional<scene::Picture> picture;
   std::uint64_t picture_revision = ~0ull;
   bool picture_pending = false;
+  jobs::PictureCache pictures;
   std::shared_ptr<render::TextureCache> textures = std::make_shared<render::TextureCache>();
 
   // Scene cache: rebuilt when the view, the document or the results change.
@@ -97,7 +98,7 @@ struct Canvas {
 
 // Draws the canvas in a region of `size` at the cursor position of the current window and handles its
 // input. `results`: the newest the worker published (may be older than the document).
-void draw_canvas(Canvas& c, editor::Document& doc, const jobs::Results* results, const CanvasSettings& s,
+void draw_canvas(Canvas& c, document::Document& doc, const jobs::Results* results, const CanvasSettings& s,
                  Eigen::Vector2f size);
 
 // Zoom by `factor` keeping the world point under `pixel` fixed.

@@ -27,15 +27,7 @@ scene::SceneInput canvas_input(const project::Project& p, const jobs::Results* r
   const estimation::ProjectAnalysis* analysis = with_results && r ? r->analysis.get() : nullptr;
   scene::SceneInput in = scene::input_from_project(p, analysis);
   if (with_results && r && r->montecarlo) {
-    scene::MonteCarloSummary mc;
-    mc.p_mc = r->montecarlo->p_mc;
-    mc.interval = Eigen::Vector2d(r->montecarlo->interval.lo, r->montecarlo->interval.hi);
-    mc.episodes = r->montecarlo->episodes_done;
-    mc.p_run = r->montecarlo->p_run;
-    mc.p_run_interval = Eigen::Vector2d(r->montecarlo->p_run_interval.lo, r->montecarlo->p_run_interval.hi);
-    mc.verdict = std::string(montecarlo::to_string(r->montecarlo->decisive()));
-    mc.run_guarantee = r->montecarlo->guarantee == montecarlo::Guarantee::run;
-    in.montecarlo = mc;
+    in.montecarlo = r->montecarlo->summary();
   }
   if (with_results && r && r->team) {
     in.formation = formation_input(*r->team, r->formation.get(), p.p_min);

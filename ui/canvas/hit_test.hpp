@@ -9,7 +9,7 @@
 namespace waymark::canvas {
 
 struct Hit {
-  editor::Selection what;        // kind none: nothing there
+  document::Selection what;      // kind none: nothing there
   Eigen::Vector2d handle{0, 0};  // the handle's world position (what a drag moves)
 };
 

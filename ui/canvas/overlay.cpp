@@ -8,7 +8,7 @@
 namespace waymark::canvas {
 namespace {
 
-using K = editor::Selection::Kind;
+using K = document::Selection::Kind;
 using V2 = Eigen::Vector2d;
 
 constexpr ImU32 accent = IM_COL32(255, 140, 0, 255), white = IM_COL32(255, 255, 255, 255);
@@ -40,7 +40,7 @@ struct Overlay {
   }
 };
 
-void selection(const Overlay& o, const editor::Selection& s) {
+void selection(const Overlay& o, const document::Selection& s) {
   const auto& p = o.p;
   switch (s.kind) {
     case K::trajectory:
@@ -59,7 +59,7 @@ void selection(const Overlay& o, const editor::Selection& s) {
     case K::allowed:
     case K::allowed_vertex:
     case K::forbidden:
-    case K::forbidden_vertex: o.polygon_handles(editor::polygon_of(p, s.kind, s.index), s.sub); break;
+    case K::forbidden_vertex: o.polygon_handles(document::polygon_of(p, s.kind, s.index), s.sub); break;
     case K::robot:
       if (const auto& f = p.formation; f && s.index >= 0 && s.index < f->team.size()) {
         const ImVec2 q = o.px(f->team.robots[s.index].position);
@@ -138,7 +138,7 @@ void locate(const Overlay& o) {
 
 }  // namespace
 
-void draw_overlay(const Canvas& c, const editor::Document& doc, ImDrawList* dl, const ImVec2& origin, float ui) {
+void draw_overlay(const Canvas& c, const document::Document& doc, ImDrawList* dl, const ImVec2& origin, float ui) {
   const Overlay o{c, doc.project(), dl, origin, ui};
   selection(o, doc.selection);
   trajectory_tool(o);

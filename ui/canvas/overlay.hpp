@@ -8,6 +8,6 @@
 
 namespace waymark::canvas {
 
-void draw_overlay(const Canvas& c, const editor::Document& doc, ImDrawList* dl, const ImVec2& origin, float ui);
+void draw_overlay(const Canvas& c, const document::Document& doc, ImDrawList* dl, const ImVec2& origin, float ui);
 
 }  // namespace waymark::canvas

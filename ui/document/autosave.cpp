@@ -8,7 +8,7 @@
 #include "core/project/project_file.hpp"
 #include "ui/document/settings.hpp"
 
-namespace waymark::editor {
+namespace waymark::document {
 
 std::filesystem::path default_recovery_path() { return config_directory() / "recovery.json"; }
 
@@ -60,4 +60,4 @@ std::optional<Recovery> Autosave::find(const std::filesystem::path& file) {
   }
 }
 
-}  // namespace waymark::editor
+}  // namespace waymark::document

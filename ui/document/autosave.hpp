@@ -8,7 +8,7 @@
 #include "core/project/project.hpp"
 #include "ui/document/document.hpp"
 
-namespace waymark::editor {
+namespace waymark::document {
 
 struct Recovery {
   project::Project project;
@@ -40,4 +40,4 @@ class Autosave {
 
 std::filesystem::path default_recovery_path();
 
-}  // namespace waymark::editor
+}  // namespace waymark::document

@@ -3,7 +3,7 @@
 #include "core/base/error.hpp"
 #include "core/project/project_file.hpp"
 
-namespace waymark::editor {
+namespace waymark::document {
 
 project::Project blank_project() {
   project::Project p;
@@ -127,4 +127,4 @@ void Document::restore(project::Project p, std::filesystem::path original_path) 
   reset(std::move(p), std::move(original_path), false);
 }
 
-}  // namespace waymark::editor
+}  // namespace waymark::document

@@ -15,7 +15,7 @@
 #include "core/project/project.hpp"
 #include "ui/document/selection.hpp"
 
-namespace waymark::editor {
+namespace waymark::document {
 
 struct Command {
   std::string name;       // "Move waypoint", shown as "Undo Move waypoint"
@@ -82,4 +82,4 @@ class Document {
 // A new, empty project: the reference robot, a 10 m x 8 m hall, no trajectories.
 project::Project blank_project();
 
-}  // namespace waymark::editor
+}  // namespace waymark::document

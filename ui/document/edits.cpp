@@ -9,7 +9,7 @@
 #include "core/formation/rpmg.hpp"
 #include "core/project/numbering.hpp"
 
-namespace waymark::editor {
+namespace waymark::document {
 namespace {
 
 bool valid_trajectory(const project::Project& p, int t) {
@@ -325,4 +325,4 @@ Point snap(const Point& p, double step) {
   return {std::round(p.x() / step) * step, std::round(p.y() / step) * step};
 }
 
-}  // namespace waymark::editor
+}  // namespace waymark::document

@@ -8,7 +8,7 @@
 #include "core/project/project.hpp"
 #include "ui/document/selection.hpp"
 
-namespace waymark::editor {
+namespace waymark::document {
 
 using Point = Eigen::Vector2d;
 
@@ -59,4 +59,4 @@ void toggle_absolute_sensor(project::Project& p, int robot, double sigma_alpha =
 // Snaps to the grid of `step` metres (step <= 0: unchanged).
 Point snap(const Point& p, double step);
 
-}  // namespace waymark::editor
+}  // namespace waymark::document

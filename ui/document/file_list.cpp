@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cctype>
 
-namespace waymark::editor {
+namespace waymark::document {
 
 std::vector<FileEntry> list_directory(const std::filesystem::path& dir, const std::vector<std::string>& extensions) {
   std::vector<FileEntry> out;
@@ -26,4 +26,4 @@ std::vector<FileEntry> list_directory(const std::filesystem::path& dir, const st
   return out;
 }
 
-}  // namespace waymark::editor
+}  // namespace waymark::document

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-namespace waymark::editor {
+namespace waymark::document {
 
 struct FileEntry {
   std::string name;
@@ -17,4 +17,4 @@ struct FileEntry {
 std::vector<FileEntry> list_directory(const std::filesystem::path& dir,
                                       const std::vector<std::string>& extensions = {".json"});
 
-}  // namespace waymark::editor
+}  // namespace waymark::document

@@ -1,6 +1,6 @@
 #pragma once
 // What is selected on the canvas: a kind and indices into the project's lists. Plain data, no ImGui.
-namespace waymark::editor {
+namespace waymark::document {
 
 struct Selection {
   enum class Kind {
@@ -25,4 +25,4 @@ struct Selection {
   friend bool operator==(const Selection&, const Selection&) = default;
 };
 
-}  // namespace waymark::editor
+}  // namespace waymark::document

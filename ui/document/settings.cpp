@@ -9,7 +9,7 @@
 #include "core/base/json_reader.hpp"
 #include "core/project/project_file.hpp"
 
-namespace waymark::editor {
+namespace waymark::document {
 
 std::filesystem::path config_directory() {
   if (const char* d = std::getenv("WAYMARK_CONFIG_DIR"); d && *d) return d;
@@ -77,4 +77,4 @@ void add_recent(Settings& s, const std::filesystem::path& file) {
   if (s.recent.size() > max_recent) s.recent.resize(max_recent);
 }
 
-}  // namespace waymark::editor
+}  // namespace waymark::document

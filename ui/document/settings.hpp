@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace waymark::editor {
+namespace waymark::document {
 
 struct Settings {
   int window_width = 1600, window_height = 1000;
@@ -32,4 +32,4 @@ Settings load_settings(const std::filesystem::path& path, std::string* warning =
 void save_settings(const Settings& s, const std::filesystem::path& path);  // atomic; throws waymark::Error
 void add_recent(Settings& s, const std::filesystem::path& file);
 
-}  // namespace waymark::editor
+}  // namespace waymark::document

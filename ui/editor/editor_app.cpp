@@ -14,7 +14,7 @@ namespace waymark::editor {
 
 namespace {
 // Save to the document's file, or ask where (Save As, or a document that has no file yet).
-void save_or_ask(EditorState& s, bool save_as) {
+void save_or_ask(panels::EditorState& s, bool save_as) {
   if (s.doc.path().empty() || save_as) {
     panels::open_file_browser(s, true);
     return;
@@ -22,9 +22,9 @@ void save_or_ask(EditorState& s, bool save_as) {
   try {
     s.doc.save();
     if (s.autosave) s.autosave->clear();
-    notify(s, "saved " + s.doc.path().string());
+    panels::notify(s, "saved " + s.doc.path().string());
   } catch (const std::exception& e) {
-    notify(s, e.what(), true);
+    panels::notify(s, e.what(), true);
   }
 }
 }  // namespace
@@ -33,11 +33,11 @@ EditorApp::EditorApp(const AppOptions& o) {
   state_.settings_path = o.settings_path;
   if (!o.settings_path.empty()) {
     std::string warning;
-    state_.settings = load_settings(o.settings_path, &warning);
-    if (!warning.empty()) notify(state_, warning, true);
+    state_.settings = document::load_settings(o.settings_path, &warning);
+    if (!warning.empty()) panels::notify(state_, warning, true);
   }
   if (!o.recovery_path.empty()) {
-    state_.recovery = Autosave::find(o.recovery_path);
+    state_.recovery = document::Autosave::find(o.recovery_path);
     state_.autosave.emplace(o.recovery_path, o.autosave_interval_s);
   }
   const int hw = static_cast<int>(std::thread::hardware_concurrency());
@@ -66,13 +66,13 @@ void EditorApp::shutdown() {
     st.ellipse_every = state_.canvas_settings.ellipse_every;
     st.show_fov = state_.canvas_settings.layers.has(scene::LayerId::fov);
     try {
-      save_settings(st, state_.settings_path);
+      document::save_settings(st, state_.settings_path);
     } catch (const std::exception&) {
     }
   }
 }
 
-void EditorApp::open(const std::filesystem::path& path) { open_project(state_, path); }
+void EditorApp::open(const std::filesystem::path& path) { panels::open_project(state_, path); }
 
 void EditorApp::set_ui_scale(float s) {
   state_.ui_scale = s;
@@ -128,9 +128,9 @@ void EditorApp::sync_worker() {
   if (auto job = s.worker->take_job_result()) {
     s.job_progress.reset();
     if (job->cancelled) {
-      notify(s, "cancelled");
+      panels::notify(s, "cancelled");
     } else if (!job->error.empty()) {
-      notify(s, job->error, true);
+      panels::notify(s, job->error, true);
     } else if (job->placement) {
       const auto& placed = job->placement->landmarks;
       int kept = 0;
@@ -140,22 +140,23 @@ void EditorApp::sync_worker() {
         if (!edited_meanwhile)
           p.landmarks = placed;
         else
-          kept = rebase_placement(p.landmarks, job->snapshot->project.landmarks, placed);
+          kept = document::rebase_placement(p.landmarks, job->snapshot->project.landmarks, placed);
         project::number_landmarks(p);  // the merge leaves the placement's additions clashing with none
       });
-      notify(s,
-             std::to_string(job->placement->placed_count) + " landmarks placed" +
-                 (kept > 0 ? " (merged with " + std::to_string(kept) + " edits made while it ran; check the result)"
-                  : job->placement->valid ? "; the guarantee holds"
-                                          : "; the guarantee does not hold everywhere") +
-                 (job->placement->infeasible ? " (" + job->placement->infeasible->message + ")" : ""),
-             !job->placement->valid);
+      panels::notify(
+          s,
+          std::to_string(job->placement->placed_count) + " landmarks placed" +
+              (kept > 0 ? " (merged with " + std::to_string(kept) + " edits made while it ran; check the result)"
+               : job->placement->valid ? "; the guarantee holds"
+                                       : "; the guarantee does not hold everywhere") +
+              (job->placement->infeasible ? " (" + job->placement->infeasible->message + ")" : ""),
+          !job->placement->valid);
     } else if (job->formation) {
       const auto team = job->formation->team;
       s.doc.edit("Optimize formation", [&](project::Project& p) {
         if (p.formation) p.formation->team.set_positions(team.stacked_positions());
       });
-      notify(s, "formation optimized: trace(P_inf) " + std::to_string(job->formation->trace));
+      panels::notify(s, "formation optimized: trace(P_inf) " + std::to_string(job->formation->trace));
     }
   }
 }
@@ -223,7 +224,7 @@ void EditorApp::menu_bar() {
             try {
               open(r);
             } catch (const std::exception& e) {
-              notify(state_, e.what(), true);
+              panels::notify(state_, e.what(), true);
             }
           });
       ImGui::EndMenu();
@@ -258,9 +259,9 @@ void EditorApp::menu_bar() {
     if (ImGui::MenuItem("Renumber markers along the routes", nullptr, false, !s.doc.project().landmarks.empty())) {
       int changed = 0;
       s.doc.edit("Renumber markers", [&](project::Project& p) { changed = project::renumber_landmarks(p); });
-      notify(s, changed == 0 ? "marker numbers already follow the routes"
-                             : std::to_string(changed) + " markers renumbered 1.." +
-                                   std::to_string(s.doc.project().landmarks.size()) + " along the routes");
+      panels::notify(s, changed == 0 ? "marker numbers already follow the routes"
+                                     : std::to_string(changed) + " markers renumbered 1.." +
+                                           std::to_string(s.doc.project().landmarks.size()) + " along the routes");
     }
     ImGui::EndMenu();
   }
@@ -314,7 +315,7 @@ void EditorApp::dialogs() {
         if (s.autosave) s.autosave->clear();
         proceed();
       } catch (const std::exception& e) {
-        notify(s, e.what(), true);
+        panels::notify(s, e.what(), true);
         s.confirm_discard = false;
         ImGui::CloseCurrentPopup();
       }
@@ -337,16 +338,16 @@ void EditorApp::dialogs() {
 
 void EditorApp::frame(double now_s) {
   auto& s = state_;
-  forget_other_projects_messages(s);
+  panels::forget_other_projects_messages(s);
   sync_worker();
   if (s.autosave && !s.recovery) {
     if (s.autosave->tick(now_s, s.doc)) {
       // A quiet notice: it never covers a result or an error the user has not read (issue 21).
       if (s.message.empty() || s.message.rfind("autosaved to ", 0) == 0)
-        notify(s, "autosaved to " + s.autosave->file().string());
+        panels::notify(s, "autosaved to " + s.autosave->file().string());
       s.autosave_error_shown.clear();
     } else if (const auto& e = s.autosave->last_error(); !e.empty() && e != s.autosave_error_shown) {
-      notify(s, e, true);  // once per new failure: the user must know their work is not being kept
+      panels::notify(s, e, true);  // once per new failure: the user must know their work is not being kept
       s.autosave_error_shown = e;
     }
   }

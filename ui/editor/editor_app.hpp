@@ -41,7 +41,7 @@ class EditorApp {
   bool should_quit() const { return state_.quit; }
   void shutdown();  // a clean quit: removes the recovery file, writes the settings
 
-  EditorState& state() { return state_; }
+  panels::EditorState& state() { return state_; }
   const Layout& layout() const { return layout_; }
   void set_ui_scale(float s);
 
@@ -50,7 +50,7 @@ class EditorApp {
   void shortcuts();
   void menu_bar();
   void dialogs();
-  EditorState state_;
+  panels::EditorState state_;
   Layout layout_;
   bool shut_down_ = false;
 };

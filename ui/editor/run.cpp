@@ -9,7 +9,7 @@
 #include <cmath>
 #include <iostream>
 
-#include "core/io/floorplan_layer.hpp"
+#include "core/imports/floorplan_files.hpp"
 #include "ui/editor/editor_app.hpp"
 #include "ui/render/fonts.hpp"
 #include "ui/render/gl.hpp"
@@ -60,8 +60,8 @@ void apply_style(float scale) {
 int run_window(const WindowOptions& o) {
   AppOptions ao;
   if (o.use_config) {
-    ao.settings_path = default_settings_path();
-    ao.recovery_path = default_recovery_path();
+    ao.settings_path = document::default_settings_path();
+    ao.recovery_path = document::default_recovery_path();
   }
   EditorApp app(ao);
   auto& st = app.state();
@@ -92,7 +92,7 @@ int run_window(const WindowOptions& o) {
     try {
       app.open(*o.project);
     } catch (const std::exception& e) {
-      notify(st, e.what(), true);
+      panels::notify(st, e.what(), true);
     }
   }
   glfwSetWindowTitle(win, ("Waymark - " + st.doc.title()).c_str());
@@ -141,7 +141,7 @@ int run_window(const WindowOptions& o) {
   int ww = 0, wh = 0;
   glfwGetWindowSize(win, &ww, &wh);
   if (ww > 0 && wh > 0) st.settings.window_width = ww, st.settings.window_height = wh;
-  if (st.doc.path().empty() == false) add_recent(st.settings, st.doc.path());
+  if (st.doc.path().empty() == false) document::add_recent(st.settings, st.doc.path());
   app.shutdown();
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
@@ -156,7 +156,8 @@ void write_screenshot(const ScreenshotOptions& o) {
   EditorApp app;  // no settings or recovery files: a screenshot must not depend on the user's config
   app.state().settings.montecarlo_episodes = o.montecarlo_episodes;
   app.open(o.project);
-  io::floorplan_picture(app.state().doc.project().floorplan, o.project);  // decoded now: the canvas finds it ready
+  if (const auto& plan = app.state().doc.project().floorplan)  // decoded now: the canvas finds it ready
+    app.state().canvas.pictures.floorplan_picture(*plan, o.project, true);
   ImGuiContext* previous = ImGui::GetCurrentContext();
   ImGui::SetCurrentContext(r.imgui_context());
   apply_style(1.0f);

@@ -5,7 +5,7 @@
 
 namespace waymark::panels {
 
-void draw_auto_place(editor::EditorState& s) {
+void draw_auto_place(panels::EditorState& s) {
   auto& w = *s.worker;
   const bool running = w.job_running();
   const auto st = w.status();
@@ -24,7 +24,7 @@ void draw_auto_place(editor::EditorState& s) {
       auto snap = std::make_shared<jobs::Snapshot>();
       snap->project = p;
       if (!w.start_placement(std::move(snap), s.doc.revision(), std::move(o)))
-        editor::notify(s, "a job is running", true);
+        panels::notify(s, "a job is running", true);
     };
     if (ImGui::Button("Auto-place landmarks", ImVec2(-1, 0))) start(s.placement);
     ImGui::TextDisabled("Fixed landmarks are kept; the others are replaced.");
@@ -45,7 +45,7 @@ void draw_auto_place(editor::EditorState& s) {
       formation::validate_section(*p.formation, p.name.empty() ? "project" : p.name);
       w.start_formation_optimize(p.formation->team, s.doc.revision(), p.formation->optimizer);
     } catch (const std::exception& e) {
-      editor::notify(s, e.what(), true);
+      panels::notify(s, e.what(), true);
     }
   }
 }

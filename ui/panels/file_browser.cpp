@@ -8,7 +8,7 @@
 
 namespace waymark::panels {
 
-void open_file_browser(editor::EditorState& s, bool saving) {
+void open_file_browser(panels::EditorState& s, bool saving) {
   auto& b = s.browser;
   b.open = true;
   b.saving = saving;
@@ -24,30 +24,30 @@ void open_file_browser(editor::EditorState& s, bool saving) {
   else
     b.directory = std::filesystem::current_path(ec);
   b.extensions = {".json"};
-  b.entries = editor::list_directory(b.directory, b.extensions);
+  b.entries = document::list_directory(b.directory, b.extensions);
   std::snprintf(b.name, sizeof b.name, "%s",
                 s.doc.path().empty() ? "project.json" : s.doc.path().filename().string().c_str());
 }
 
-void pick_file(editor::EditorState& s, std::string title, bool saving, const std::filesystem::path& start,
+void pick_file(panels::EditorState& s, std::string title, bool saving, const std::filesystem::path& start,
                std::function<void(const std::filesystem::path&)> done, std::function<void()> cancelled,
                std::vector<std::string> extensions) {
   open_file_browser(s, saving);
   auto& b = s.browser;
   b.extensions = std::move(extensions);
-  b.entries = editor::list_directory(b.directory, b.extensions);
+  b.entries = document::list_directory(b.directory, b.extensions);
   b.title = std::move(title);
   b.on_pick = std::move(done);
   b.on_cancel = std::move(cancelled);
   std::error_code ec;
   if (!start.empty() && std::filesystem::is_directory(std::filesystem::absolute(start, ec).parent_path(), ec)) {
     b.directory = std::filesystem::absolute(start, ec).parent_path();
-    b.entries = editor::list_directory(b.directory, b.extensions);
+    b.entries = document::list_directory(b.directory, b.extensions);
   }
   std::snprintf(b.name, sizeof b.name, "%s", start.filename().string().c_str());
 }
 
-void draw_file_browser(editor::EditorState& s) {
+void draw_file_browser(panels::EditorState& s) {
   auto& b = s.browser;
   const char* title = b.title.c_str();
   if (b.open && !ImGui::IsPopupOpen(title)) ImGui::OpenPopup(title);
@@ -61,7 +61,7 @@ void draw_file_browser(editor::EditorState& s) {
   }
   auto go = [&](const std::filesystem::path& d) {
     b.directory = d.lexically_normal();
-    b.entries = editor::list_directory(b.directory, b.extensions);
+    b.entries = document::list_directory(b.directory, b.extensions);
   };
   if (ImGui::Button("Up")) go(b.directory.parent_path());
   ImGui::BeginChild("entries", ImVec2(0, -ImGui::GetFrameHeightWithSpacing() * 2.5f), true);
@@ -95,11 +95,11 @@ void draw_file_browser(editor::EditorState& s) {
       } else if (b.saving) {
         s.doc.save_as(target);
         if (s.autosave) s.autosave->clear();
-        editor::notify(s, "saved " + target.string());
+        panels::notify(s, "saved " + target.string());
       } else {
-        editor::open_project(s, target);
+        panels::open_project(s, target);
       }
-      if (!picking) editor::add_recent(s.settings, target);
+      if (!picking) document::add_recent(s.settings, target);
       s.settings.last_directory = b.directory.string();
       b.open = false;
       ImGui::CloseCurrentPopup();

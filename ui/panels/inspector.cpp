@@ -5,18 +5,18 @@
 #include <cstdio>
 
 #include "core/base/compare_text.hpp"
-#include "core/io/floorplan_import.hpp"
-#include "core/io/floorplan_layer.hpp"
+#include "core/imports/floorplan_files.hpp"
+#include "core/imports/floorplan_import.hpp"
 #include "ui/document/edits.hpp"
 #include "ui/panels/panels.hpp"
 
 namespace waymark::panels {
 namespace {
 
-using K = editor::Selection::Kind;
+using K = document::Selection::Kind;
 
 // A field edit as one undo step: a slider or text drag merges until the item is let go.
-void commit(editor::EditorState& s, const char* name, const std::function<void(project::Project&)>& f) {
+void commit(panels::EditorState& s, const char* name, const std::function<void(project::Project&)>& f) {
   s.doc.edit(name, f, std::string("inspector:") + name);
   if (ImGui::IsItemDeactivatedAfterEdit() || !ImGui::IsItemActive()) s.doc.end_merge();
 }
@@ -29,7 +29,7 @@ bool input_text(const char* label, std::string& value) {
   return true;
 }
 
-void trajectory(editor::EditorState& s, int ti, int wi) {
+void trajectory(panels::EditorState& s, int ti, int wi) {
   const auto& t = s.doc.project().trajectories[ti];
   std::string name = t.name;
   if (input_text("Name", name))
@@ -51,7 +51,7 @@ void trajectory(editor::EditorState& s, int ti, int wi) {
     ImGui::Text("Waypoint %d", wi);
     double xy[2] = {t.waypoints[wi].p.x(), t.waypoints[wi].p.y()};
     if (ImGui::InputScalarN("x, y m", ImGuiDataType_Double, xy, 2, nullptr, nullptr, "%.3f"))
-      commit(s, "Move waypoint", [&](project::Project& p) { editor::move_waypoint(p, ti, wi, {xy[0], xy[1]}); });
+      commit(s, "Move waypoint", [&](project::Project& p) { document::move_waypoint(p, ti, wi, {xy[0], xy[1]}); });
     double dwell = t.waypoints[wi].dwell;
     if (ImGui::InputDouble("Dwell s", &dwell, 0.5, 1.0, "%.1f") && dwell >= 0)
       commit(s, "Dwell", [&](project::Project& p) { p.trajectories[ti].waypoints[wi].dwell = dwell; });
@@ -75,7 +75,7 @@ void trajectory(editor::EditorState& s, int ti, int wi) {
   }
 }
 
-void landmark(editor::EditorState& s, int li) {
+void landmark(panels::EditorState& s, int li) {
   const auto& l = s.doc.project().landmarks[li];
   if (l.number > 0)
     ImGui::Text("Marker %d (landmark %s)", l.number, l.id.c_str());
@@ -83,7 +83,7 @@ void landmark(editor::EditorState& s, int li) {
     ImGui::Text("Landmark %s", l.id.c_str());
   double xy[2] = {l.x, l.y};
   if (ImGui::InputScalarN("x, y m", ImGuiDataType_Double, xy, 2, nullptr, nullptr, "%.3f"))
-    commit(s, "Move landmark", [&](project::Project& p) { editor::move_landmark(p, li, {xy[0], xy[1]}); });
+    commit(s, "Move landmark", [&](project::Project& p) { document::move_landmark(p, li, {xy[0], xy[1]}); });
   bool fixed = l.fixed;
   if (ImGui::Checkbox("Fixed (installed)", &fixed))
     commit(s, "Fix landmark", [&](project::Project& p) { p.landmarks[li].fixed = fixed; });
@@ -92,7 +92,7 @@ void landmark(editor::EditorState& s, int li) {
     commit(s, "Label landmark", [&](project::Project& p) { p.landmarks[li].label = label; });
 }
 
-void region(editor::EditorState& s, int ri) {
+void region(panels::EditorState& s, int ri) {
   const auto& g = s.doc.project().regions[ri];
   std::string name = g.name;
   if (input_text("Name", name)) commit(s, "Rename region", [&](project::Project& p) { p.regions[ri].name = name; });
@@ -100,14 +100,14 @@ void region(editor::EditorState& s, int ri) {
   if (ImGui::InputDouble("d_max m", &d, 0.01, 0.1, "%.3f") && d > 0)
     commit(s, "Region d_max", [&](project::Project& p) { p.regions[ri].d_max = d; });
   if (ImGui::Button("Pick and place zone (0.2 m)"))
-    commit(s, "Region d_max", [&](project::Project& p) { p.regions[ri].d_max = editor::pick_and_place_d_max; });
+    commit(s, "Region d_max", [&](project::Project& p) { p.regions[ri].d_max = document::pick_and_place_d_max; });
   if (g.rect) ImGui::TextDisabled("A rectangle until a corner moves.");
 }
 
 // Any polygon (region, mounting area, forbidden zone): its size, every corner editable, the selected one
 // removable. `vertex`: the selected corner or -1.
-void polygon(editor::EditorState& s, K kind, int index, int vertex) {
-  const model::Polygon* poly = editor::polygon_of(s.doc.project(), kind, index);
+void polygon(panels::EditorState& s, K kind, int index, int vertex) {
+  const model::Polygon* poly = document::polygon_of(s.doc.project(), kind, index);
   if (!poly) return;
   ImGui::Text("%zu corners, area %.2f m^2, perimeter %.2f m", poly->size(), model::polygon_area(*poly),
               model::polygon_perimeter(*poly));
@@ -119,20 +119,22 @@ void polygon(editor::EditorState& s, K kind, int index, int vertex) {
       char label[32];
       std::snprintf(label, sizeof label, "%s%d", i == vertex ? "> corner " : "corner ", i);
       if (ImGui::InputScalarN(label, ImGuiDataType_Double, xy, 2, nullptr, nullptr, "%.3f"))
-        commit(s, "Move corner", [&](project::Project& p) { editor::move_vertex(p, kind, index, i, {xy[0], xy[1]}); });
+        commit(s, "Move corner", [&](project::Project& p) {
+          document::move_vertex(p, kind, index, i, {xy[0], xy[1]});
+        });
       ImGui::PopID();
     }
   }
   ImGui::EndChild();
   if (vertex >= 0 && vertex < static_cast<int>(poly->size()) && poly->size() > 3 && ImGui::Button("Remove corner")) {
-    editor::Selection corner{kind, index, vertex};
-    s.doc.edit("Remove corner", [&](project::Project& p) { editor::delete_selected(p, corner); });
+    document::Selection corner{kind, index, vertex};
+    s.doc.edit("Remove corner", [&](project::Project& p) { document::delete_selected(p, corner); });
     const K whole = kind == K::region_vertex ? K::region : kind == K::allowed_vertex ? K::allowed : K::forbidden;
-    s.doc.selection = editor::Selection::of(whole, index);
+    s.doc.selection = document::Selection::of(whole, index);
   }
 }
 
-void zone(editor::EditorState& s, K kind, int index, int vertex) {
+void zone(panels::EditorState& s, K kind, int index, int vertex) {
   const bool allowed = kind == K::allowed || kind == K::allowed_vertex;
   ImGui::Text("%s %d", allowed ? "Mounting area" : "Forbidden zone", index);
   ImGui::TextDisabled("%s", allowed ? "Auto-place puts landmarks only inside mounting areas."
@@ -140,7 +142,7 @@ void zone(editor::EditorState& s, K kind, int index, int vertex) {
   polygon(s, kind, index, vertex);
 }
 
-void robot(editor::EditorState& s, int i) {
+void robot(panels::EditorState& s, int i) {
   if (!s.doc.project().formation) return;
   formation::FormationSection f = *s.doc.project().formation;
   if (i >= f.team.size()) return;
@@ -149,7 +151,7 @@ void robot(editor::EditorState& s, int i) {
   bool changed = false;
   double xy[2] = {r.position.x(), r.position.y()};
   if (ImGui::InputScalarN("x, y m", ImGuiDataType_Double, xy, 2, nullptr, nullptr, "%.3f")) {
-    r.position = editor::enforce_d_min(f.team, i, {xy[0], xy[1]});
+    r.position = document::enforce_d_min(f.team, i, {xy[0], xy[1]});
     changed = true;
   }
   auto field = [&](const char* label, double& v, const char* fmt) {
@@ -175,40 +177,34 @@ void robot(editor::EditorState& s, int i) {
 }
 
 // The imported floor plan moved, turned or scaled afterwards; each change is one undo step.
-void floorplan(editor::EditorState& s) {
-  io::FloorplanLayer layer;
-  try {
-    layer = io::parse_floorplan(s.doc.project().floorplan, "project");
-  } catch (const std::exception& e) {
-    ImGui::TextWrapped("%s", e.what());
-    return;
-  }
-  io::PlanTransform t = layer.transform;
+void floorplan(panels::EditorState& s) {
+  const project::Floorplan& layer = *s.doc.project().floorplan;
+  project::PlanTransform t = layer.transform;
   bool changed = false;
   double origin[2] = {t.origin.x(), t.origin.y()};
   if (ImGui::InputScalarN("Origin x, y m", ImGuiDataType_Double, origin, 2, nullptr, nullptr, "%.3f"))
     t.origin = {origin[0], origin[1]}, changed = true;
   changed |= ImGui::InputDouble("Rotation deg", &t.rotation_deg, 0.5, 5.0, "%.2f");
   double scale = t.scale;
-  if (ImGui::InputDouble(layer.kind == io::FloorplanKind::raster ? "m per pixel" : "m per unit", &scale, 0.0, 0.0,
+  if (ImGui::InputDouble(layer.kind == project::FloorplanKind::raster ? "m per pixel" : "m per unit", &scale, 0.0, 0.0,
                          "%.6g") &&
       scale > 0.0)
     t.scale = scale, changed = true;
   ImGui::TextDisabled("%s, %zu outlines; origin: where the plan's (0, 0) lands", layer.path.c_str(),
-                      layer.outlines.size());
+                      layer.outline_count());
   ImGui::TextDisabled("On the canvas: the Floor plan tool (drag moves, shift turns, ctrl scales)");
   if (changed) {
     try {
-      commit(s, "Place floor plan", [&](project::Project& q) { io::place_floorplan(q, t); });
+      commit(s, "Place floor plan", [&](project::Project& q) { imports::place_floorplan(q, t); });
     } catch (const std::exception& e) {
-      editor::notify(s, e.what(), true);
+      panels::notify(s, e.what(), true);
     }
   }
 }
 
 }  // namespace
 
-void draw_inspector(editor::EditorState& s) {
+void draw_inspector(panels::EditorState& s) {
   const auto sel = s.doc.selection;
   const auto& p = s.doc.project();
   auto in = [](int i, size_t n) { return i >= 0 && i < static_cast<int>(n); };
@@ -244,7 +240,7 @@ void draw_inspector(editor::EditorState& s) {
     case K::none: {
       std::string name = p.name;
       if (input_text("Project", name)) commit(s, "Rename project", [&](project::Project& q) { q.name = name; });
-      if (p.floorplan.is_object() && !p.floorplan.empty() && ImGui::CollapsingHeader("Floor plan")) floorplan(s);
+      if (p.floorplan && ImGui::CollapsingHeader("Floor plan")) floorplan(s);
       if (ImGui::CollapsingHeader("Title block of the plans")) {
         auto field = [&](const char* label, const std::string& value, std::string project::SheetInfo::*member) {
           std::string v = value;
@@ -272,7 +268,7 @@ void draw_inspector(editor::EditorState& s) {
     }
   }
   if (!sel.empty() && ImGui::Button("Delete (Del)")) {
-    s.doc.edit("Delete", [&](project::Project& q) { editor::delete_selected(q, sel); });
+    s.doc.edit("Delete", [&](project::Project& q) { document::delete_selected(q, sel); });
     s.doc.selection = {};
   }
   ImGui::PopItemWidth();

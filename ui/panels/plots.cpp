@@ -59,7 +59,7 @@ void line(const Frame& f, const std::vector<double>& xs, const std::vector<doubl
 
 // a_t against d_max(x*_t) along the chosen trajectory; the stretch after t_max shaded; hovering shows
 // where on the path that step is (the canvas draws the marker).
-void guarantee_plot(editor::EditorState& s) {
+void guarantee_plot(panels::EditorState& s) {
   const auto& r = s.results;
   if (!r || !r->analysis || r->analysis->trajectories.empty()) {
     ImGui::TextDisabled("No analysis yet: draw a trajectory with at least two waypoints.");
@@ -68,7 +68,7 @@ void guarantee_plot(editor::EditorState& s) {
   const auto& list = r->analysis->trajectories;
   s.plot_trajectory = std::clamp(s.plot_trajectory, 0, static_cast<int>(list.size()) - 1);
   const auto sel = s.doc.selection;
-  if ((sel.kind == editor::Selection::Kind::trajectory || sel.kind == editor::Selection::Kind::waypoint) &&
+  if ((sel.kind == document::Selection::Kind::trajectory || sel.kind == document::Selection::Kind::waypoint) &&
       sel.index < static_cast<int>(list.size()))
     s.plot_trajectory = sel.index;
   const auto& a = list[s.plot_trajectory];
@@ -108,7 +108,7 @@ void guarantee_plot(editor::EditorState& s) {
   }
 }
 
-void montecarlo_plot(editor::EditorState& s) {
+void montecarlo_plot(panels::EditorState& s) {
   const auto& h = s.mc_history;
   if (h.empty()) {
     ImGui::TextDisabled("Monte Carlo has not reported yet.");
@@ -141,7 +141,7 @@ void montecarlo_plot(editor::EditorState& s) {
   f.dl->AddLine(f.at(f.x0, p_min), f.at(f.x1, p_min), IM_COL32(200, 40, 40, 200), 1.0f);
 }
 
-void trace_plot(editor::EditorState& s) {
+void trace_plot(panels::EditorState& s) {
   const auto& r = s.results;
   if (!r || !r->ekf || r->ekf->trace_P.empty()) {
     ImGui::TextDisabled("No formation EKF check yet.");
@@ -161,7 +161,7 @@ void trace_plot(editor::EditorState& s) {
 
 }  // namespace
 
-void draw_plots(editor::EditorState& s) {
+void draw_plots(panels::EditorState& s) {
   if (!ImGui::BeginTabBar("plots")) return;
   if (ImGui::BeginTabItem("a_t vs d_max")) {
     guarantee_plot(s);

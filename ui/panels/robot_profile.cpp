@@ -15,7 +15,7 @@ constexpr double deg = std::numbers::pi / 180.0;
 
 // Applies `p` when it passes the core's validation; otherwise keeps the reason and changes nothing,
 // so the project never holds a profile the analysis would reject.
-void apply(editor::EditorState& s, const project::Project& next, const char* what) {
+void apply(panels::EditorState& s, const project::Project& next, const char* what) {
   try {
     model::validate(next.robot);
     if (!(next.p_min > 0.0 && next.p_min < 1.0)) throw Error("p_min must lie in (0, 1)");
@@ -44,8 +44,8 @@ bool field(const char* label, double& v, const char* fmt, double scale = 1.0) {
 
 // What the Monte Carlo check must show against p_min, and how long it runs; both are the project's
 // ("montecarlo" section), so they travel with the file and undo like any edit.
-void montecarlo_choices(editor::EditorState& s, project::Project next) {
-  montecarlo::Section section = next.montecarlo.value_or(montecarlo::Section{});
+void montecarlo_choices(panels::EditorState& s, project::Project next) {
+  project::MonteCarloSection section = next.montecarlo.value_or(project::MonteCarloSection{});
   auto& mc = section.settings;
   const char* guarantees[] = {"steps: p_MC (000)", "whole runs: p_run"};
   int g = mc.guarantee == montecarlo::Guarantee::run ? 1 : 0;
@@ -74,7 +74,7 @@ void montecarlo_choices(editor::EditorState& s, project::Project next) {
 
 // The named hardware profiles (core/model/hardware_profiles): picking one sets the sensor, every figure
 // of the profile and, for a camera, the ceiling it was sized for (kept if the project has one).
-void hardware_picker(editor::EditorState& s, project::Project next) {
+void hardware_picker(panels::EditorState& s, project::Project next) {
   const auto& all = model::hardware_profiles();
   int current = -1;
   for (size_t i = 0; i < all.size(); ++i)
@@ -113,7 +113,7 @@ bool optional_field(const char* label, std::optional<double>& v, double fallback
   return changed;
 }
 
-void hardware_fields(editor::EditorState& s, project::Project& next) {
+void hardware_fields(panels::EditorState& s, project::Project& next) {
   auto& r = next.robot;
   if (optional_field("ceiling height m", next.ceiling_height, 4.0)) apply(s, next, "ceiling height");
   if (field("sensor height m", r.sensor_height, "%.2f")) apply(s, next, "sensor height");
@@ -138,7 +138,7 @@ void hardware_fields(editor::EditorState& s, project::Project& next) {
         "planar range row, where their linearization fails. On: 000's rule, which counts it.");
 }
 
-void draw_robot_profile(editor::EditorState& s) {
+void draw_robot_profile(panels::EditorState& s) {
   project::Project next = s.doc.project();
   auto& r = next.robot;
   ImGui::PushItemWidth(-150 * s.ui_scale);

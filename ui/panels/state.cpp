@@ -1,6 +1,6 @@
 #include "ui/panels/state.hpp"
 
-namespace waymark::editor {
+namespace waymark::panels {
 
 void notify(EditorState& s, std::string text, bool error) {
   s.message = std::move(text);
@@ -31,4 +31,4 @@ void open_project(EditorState& s, const std::filesystem::path& path) {
   notify(s, "opened " + path.string());
 }
 
-}  // namespace waymark::editor
+}  // namespace waymark::panels

@@ -16,7 +16,7 @@ ImVec4 verdict_colour(montecarlo::Verdict v) {
 
 }  // namespace
 
-void draw_status_bar(editor::EditorState& s) {
+void draw_status_bar(panels::EditorState& s) {
   const auto st = s.worker->status();
   const auto& r = s.results;
   const bool stale = r && r->revision != s.doc.revision();
@@ -41,9 +41,7 @@ void draw_status_bar(editor::EditorState& s) {
     const auto& m = *r->montecarlo;
     ImGui::SameLine(0, 24 * s.ui_scale);
     const montecarlo::Verdict v = m.decisive();
-    const char* what = v == montecarlo::Verdict::meets   ? "meets"
-                       : v == montecarlo::Verdict::fails ? "FAILS"
-                                                         : "undecided";
+    const char* what = project::verdict_word(v);
     ImGui::TextColored(
         stale ? ImVec4(0.5f, 0.5f, 0.5f, 1) : verdict_colour(v),
         "Monte Carlo%s: %s p_min %.4g: p_MC %.4f [%.4f, %.4f], p_run %.3f [%.3f, %.3f], %lld episodes%s%s",

@@ -5,13 +5,12 @@
 
 namespace waymark::panels {
 
-void draw_tools(editor::EditorState& s) {
+void draw_tools(panels::EditorState& s) {
   using canvas::Tool;
   auto& c = s.canvas;
   auto& cs = s.canvas_settings;
   const bool formation = s.doc.project().formation.has_value();
-  const auto& plan = s.doc.project().floorplan;
-  const bool floorplan = plan.is_object() && !plan.empty();
+  const bool floorplan = s.doc.project().floorplan.has_value();
   // Leaving formation mode (undo, another project) leaves no tool active that the list no longer shows.
   if ((c.tool == Tool::robot && !formation) || (c.tool == Tool::floorplan && !floorplan)) c.tool = Tool::select;
   const Tool tools[] = {Tool::select,  Tool::trajectory, Tool::landmark, Tool::region_rect, Tool::region_polygon,
@@ -46,21 +45,21 @@ void draw_tools(editor::EditorState& s) {
     ImGui::InputDouble("##dmax", &cs.region_d_max, 0.01, 0.1, "d_max %.2f m");
     cs.region_d_max = std::max(cs.region_d_max, 0.01);
     if (ImGui::Button("Pick and place zone (0.2 m)")) {
-      cs.region_d_max = editor::pick_and_place_d_max;
+      cs.region_d_max = document::pick_and_place_d_max;
       // A region already selected becomes one; otherwise the next one drawn is.
       const auto sel = s.doc.selection;
-      if ((sel.kind == editor::Selection::Kind::region || sel.kind == editor::Selection::Kind::region_vertex) &&
+      if ((sel.kind == document::Selection::Kind::region || sel.kind == document::Selection::Kind::region_vertex) &&
           sel.index >= 0 && sel.index < static_cast<int>(s.doc.project().regions.size())) {
         s.doc.edit("Pick-and-place zone",
-                   [&](project::Project& p) { p.regions[sel.index].d_max = editor::pick_and_place_d_max; });
-        editor::notify(
+                   [&](project::Project& p) { p.regions[sel.index].d_max = document::pick_and_place_d_max; });
+        panels::notify(
             s, "region \"" + s.doc.project().regions[sel.index].name + "\" is a pick-and-place zone: d_max 0.20 m");
       } else {
-        editor::notify(s, "drag a rectangle on the canvas: it becomes a pick-and-place zone with d_max 0.20 m");
+        panels::notify(s, "drag a rectangle on the canvas: it becomes a pick-and-place zone with d_max 0.20 m");
       }
     }
     ImGui::TextWrapped("next zone: d_max %.2f m%s", cs.region_d_max,
-                       cs.region_d_max == editor::pick_and_place_d_max ? " (pick and place)" : "");
+                       cs.region_d_max == document::pick_and_place_d_max ? " (pick and place)" : "");
   }
   if (c.tool == Tool::landmark) ImGui::Checkbox("New ones fixed", &cs.new_landmark_fixed);
   ImGui::Separator();

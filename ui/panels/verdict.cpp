@@ -4,6 +4,7 @@
 
 #include "core/jobs/verdict.hpp"
 #include "ui/panels/panels.hpp"
+#include "ui/panels/probe.hpp"
 
 namespace waymark::panels {
 namespace {
@@ -19,16 +20,16 @@ ImVec4 colour(jobs::Tone t, bool stale) {
   return {0.45f, 0.45f, 0.45f, 1};
 }
 
-void go_to(editor::EditorState& s, const Eigen::Vector2d& at, int trajectory) {
+void go_to(panels::EditorState& s, const Eigen::Vector2d& at, int trajectory) {
   s.canvas.view.centre = at;
   s.locate = at;
   if (trajectory >= 0 && trajectory < static_cast<int>(s.doc.project().trajectories.size()))
-    s.doc.selection = {editor::Selection::Kind::trajectory, trajectory, -1};
+    s.doc.selection = {document::Selection::Kind::trajectory, trajectory, -1};
 }
 
 }  // namespace
 
-void draw_verdict(editor::EditorState& s) {
+void draw_verdict(panels::EditorState& s) {
   const auto& r = s.results;
   if (s.doc.project().trajectories.empty()) {
     ImGui::TextDisabled(s.doc.project().formation ? "A formation: its trace(P_inf) is under Selection; no routes."
@@ -52,7 +53,6 @@ void draw_verdict(editor::EditorState& s) {
     if (row.trajectory >= 0 && row.apriori_tone != jobs::Tone::bad && row.montecarlo_tone != jobs::Tone::bad)
       order.push_back(&row);
   const float ui = s.ui_scale;
-  s.verdict_buttons.clear();
   ImGui::BeginChild("verdict", ImVec2(0, std::min(260.0f, 30.0f + 80.0f * order.size()) * ui), false);
   int id = 0;
   for (const auto* row : order) {
@@ -65,8 +65,7 @@ void draw_verdict(editor::EditorState& s) {
     ImGui::PopTextWrapPos();
     if (row->fails_at) {
       if (ImGui::SmallButton("show")) go_to(s, *row->fails_at, row->trajectory);
-      const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
-      s.verdict_buttons.push_back({a.x, a.y, b.x, b.y});
+      record_item("verdict");
     }
     if (row->broken) {
       // The one-click fixes: finish a route drawn half way (the Trajectory tool goes on adding to it), or
@@ -85,11 +84,10 @@ void draw_verdict(editor::EditorState& s) {
           // A closed loop of one point is extended only once it is open again.
           if (routes[ti].closed)
             s.doc.edit("Finish route", [ti](project::Project& p) { p.trajectories[ti].closed = false; });
-          s.doc.selection = editor::Selection::of(editor::Selection::Kind::trajectory, ti);
-          editor::notify(s, "click on the canvas to add waypoints to \"" + routes[ti].name + "\"");
+          s.doc.selection = document::Selection::of(document::Selection::Kind::trajectory, ti);
+          panels::notify(s, "click on the canvas to add waypoints to \"" + routes[ti].name + "\"");
         }
-        const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
-        s.verdict_buttons.push_back({a.x, a.y, b.x, b.y});
+        record_item("verdict");
       }
       ImGui::SameLine();
       if (ImGui::SmallButton("delete")) {
@@ -99,8 +97,7 @@ void draw_verdict(editor::EditorState& s) {
         });
         s.doc.selection = {};
       }
-      const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
-      s.verdict_buttons.push_back({a.x, a.y, b.x, b.y});
+      record_item("verdict");
     }
     ImGui::PushTextWrapPos(0.0f);
     ImGui::TextColored(colour(row->montecarlo_tone, stale), "Monte Carlo: %s",
@@ -133,7 +130,7 @@ void draw_verdict(editor::EditorState& s) {
     ImGui::PopTextWrapPos();
     if (ImGui::SmallButton("show marker")) {
       s.canvas.view.centre = p.landmarks[first].position();
-      s.doc.selection = editor::Selection::of(editor::Selection::Kind::landmark, first);
+      s.doc.selection = document::Selection::of(document::Selection::Kind::landmark, first);
     }
   }
   ImGui::EndChild();

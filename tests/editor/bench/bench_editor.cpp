@@ -168,7 +168,7 @@ void BM_EditToEllipsesT1(benchmark::State& state) {
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
     s.doc.edit("Move landmark", [&](waymark::project::Project& p) {
-      waymark::editor::move_landmark(p, 0, p.landmarks[0].position() + Eigen::Vector2d(++i % 2 ? 0.05 : -0.05, 0));
+      waymark::document::move_landmark(p, 0, p.landmarks[0].position() + Eigen::Vector2d(++i % 2 ? 0.05 : -0.05, 0));
     });
     do {
       h->draw();

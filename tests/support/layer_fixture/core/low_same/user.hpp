@@ -1,3 +1,3 @@
 // Includes beside the file and in its own layer pass.
-#include "sibling.hpp"
 #include <vector>
+#include "sibling.hpp"

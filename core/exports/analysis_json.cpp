@@ -1,0 +1,87 @@
+#include "core/exports/analysis_json.hpp"
+
+namespace waymark::exports {
+namespace {
+
+using nlohmann::json;
+
+template <class M>
+json matrix_json(const M& m) {
+  json rows = json::array();
+  for (int i = 0; i < m.rows(); ++i) {
+    json row = json::array();
+    for (int j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+}  // namespace
+
+json analysis_json(const project::Project& p, const estimation::ProjectAnalysis& a) {
+  const auto& r = p.robot;
+  json j;
+  j["waymark_analysis"] = 1;
+  j["p_min"] = p.p_min;
+  j["c"] = estimation::confidence_scale(p.p_min);
+  j["robot"] = {{"dt", r.dt},
+                {"sigma_v", r.sigma_v},
+                {"sigma_omega", r.sigma_omega},
+                {"sigma_r", r.sigma_r},
+                {"sigma_b", r.sigma_b},
+                {"fov", r.fov},
+                // The hardware sensors' figures (docs/model.md, Hardware sensors): what an outside check
+                // needs to recompute the slant-range and camera-marker recursions.
+                {"r_min", r.r_min},
+                {"sensor_height", r.sensor_height},
+                {"sigma_p", r.sigma_p},
+                {"sigma_psi", r.sigma_psi},
+                {"marker_yaw", r.marker_yaw},
+                {"opening_angle", r.opening_angle},
+                {"marker_size", r.marker_size},
+                {"paper_visibility", r.paper_visibility},
+                {"sensor", std::string(model::to_string(p.sensor))},
+                {"Sigma0", matrix_json(r.Sigma0())},
+                {"C", matrix_json(r.C())},
+                {"D", matrix_json(r.D())}};
+  j["landmarks"] = json::array();
+  // z: the mounting height the analysis used (its own, else the project's default; null: planar, at the
+  // sensor's height); r_min, r_max: its field of view, the horizontal annulus it is seen from.
+  const auto dz = p.landmark_dz();
+  const auto default_height = p.default_landmark_height();
+  for (size_t i = 0; i < p.landmarks.size(); ++i) {
+    const auto& l = p.landmarks[i];
+    const auto view = model::field_of_view(p.sensor, r, dz[i]);
+    const auto z = l.height ? l.height : default_height;
+    j["landmarks"].push_back({{"id", l.id},
+                              {"x", l.x},
+                              {"y", l.y},
+                              {"z", z ? json(*z) : json(nullptr)},
+                              {"yaw", l.yaw ? json(*l.yaw) : json(nullptr)},
+                              {"r_min", view.r_min},
+                              {"r_max", view.r_max}});
+  }
+  j["trajectories"] = json::array();
+  for (const auto& ta : a.trajectories) {
+    json steps = json::array();
+    const int T = ta.trajectory.T();
+    for (int t = 0; t <= T; ++t) {
+      const auto& x = ta.trajectory.x[t];
+      json visible = json::array();
+      if (t < static_cast<int>(ta.apriori.visible.size()))
+        for (int idx : ta.apriori.visible[t]) visible.push_back(p.landmarks[idx].id);
+      steps.push_back({{"t", t},
+                       {"x", {x[0], x[1], x[2]}},
+                       {"u", t == 0 ? json(nullptr) : json{ta.trajectory.u[t][0], ta.trajectory.u[t][1]}},
+                       {"S", matrix_json(ta.apriori.S[t])},
+                       {"a", ta.apriori.a[t]},
+                       {"d_max", ta.lin.d_max[t]},
+                       {"visible", visible}});
+    }
+    j["trajectories"].push_back(
+        {{"name", ta.trajectory.name}, {"T", T}, {"t_max", ta.apriori.t_max}, {"steps", std::move(steps)}});
+  }
+  return j;
+}
+
+}  // namespace waymark::exports

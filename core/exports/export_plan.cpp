@@ -1,0 +1,102 @@
+#include "core/exports/export_plan.hpp"
+
+#include <algorithm>
+#include <cctype>
+
+#include "core/base/atomic_file.hpp"
+#include "core/base/error.hpp"
+#include "core/project/project_file.hpp"
+#include "core/sheet/svg_sink.hpp"
+
+namespace waymark::exports {
+namespace {
+
+// The ceiling the glTF draws: asked for, the project's or the floor plan's, the highest marker's, the
+// profile's landmark height; none when nothing says (the caller draws 4 m and says so).
+std::optional<double> ceiling_for(const project::Project& p, const ExportOptions& o) {
+  if (o.ceiling_height) return o.ceiling_height;
+  if (const auto c = installation::ceiling_of(p)) return c;
+  double h = 0.0;
+  for (const auto& l : p.landmarks)
+    if (l.height) h = std::max(h, *l.height);
+  if (h > 0) return h;
+  return p.default_landmark_height();
+}
+
+}  // namespace
+
+ExportFormat parse_export_format(const std::string& s) {
+  std::string l = s;
+  std::transform(l.begin(), l.end(), l.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::string all;
+  for (const auto& f : export_formats) {
+    if (l == f.name) return f.format;
+    all += (all.empty() ? "" : ", ") + std::string(f.name);
+  }
+  throw Error("unknown export format \"" + s + "\": use one of " + all);
+}
+
+ExportReport export_plan(const project::Project& p, ExportFormat f, const std::filesystem::path& path,
+                         const ExportOptions& o, const estimation::ProjectAnalysis* analysis) {
+  ExportReport rep;
+  rep.path = path;
+  installation::InstallationOptions io = o.sheet.installation;
+  if (f == ExportFormat::nav350) io.family.clear();  // reflectors carry no code
+  const installation::InstallationList list = installation::installation_list(p, io);
+  rep.codes = list.codes;
+  if (list.codes.reused) rep.notes.push_back("marker codes: " + installation::code_rule(list.codes));
+  switch (f) {
+    case ExportFormat::csv: base::write_file_atomic(path, installation::installation_csv(list, o.csv)); break;
+    case ExportFormat::json:
+      base::write_file_atomic(path, installation::installation_json(p, list).dump(2) + "\n");
+      break;
+    case ExportFormat::nav350: {
+      base::write_file_atomic(path, detail::nav350_layout(list, o.nav350));
+      const auto n = detail::nav350_notes(p, list);
+      rep.notes.insert(rep.notes.end(), n.begin(), n.end());
+      break;
+    }
+    case ExportFormat::apriltag_ros:
+    case ExportFormat::apriltag_ros2:
+    case ExportFormat::fiducial_slam: base::write_file_atomic(path, localizer_map(p, list, f, o.localizer)); break;
+    case ExportFormat::svg:
+    case ExportFormat::pdf: {
+      estimation::ProjectAnalysis own;
+      if (!analysis) {
+        own = estimation::analyze(p);
+        analysis = &own;
+      }
+      const sheet::Sheet sheet = sheet::build_sheet(p, analysis, o.sheet);
+      rep.notes = sheet.notes;
+      if (f == ExportFormat::svg && sheet.pages.size() > 1)
+        rep.notes.push_back("an SVG holds sheet 1 of " + std::to_string(sheet.pages.size()) +
+                            (sheet.tiles > 0 ? " (the overview)" : "") + "; the PDF holds every sheet");
+      if (sheet.fails) rep.notes.push_back("the plan carries a FAILS banner: its guarantee or Monte Carlo check fails");
+      if (f == ExportFormat::svg)
+        base::write_file_atomic(path, sheet::sheet_svg(sheet));
+      else
+        base::write_via_temporary(path, [&](const auto& tmp) { detail::write_plan_pdf(sheet, tmp); });
+      break;
+    }
+    case ExportFormat::dxf:
+      base::write_via_temporary(path, [&](const auto& tmp) {
+        DxfOptions d = o.dxf;
+        d.fov = d.fov || o.sheet.fov;
+        detail::write_plan_dxf(p, list, d, tmp);
+      });
+      break;
+    case ExportFormat::gltf:
+    case ExportFormat::glb: {
+      const auto ceiling = ceiling_for(p, o);
+      base::write_via_temporary(path, [&](const auto& tmp) {
+        detail::write_plan_gltf(p, list, ceiling.value_or(4.0), f == ExportFormat::glb, tmp);
+      });
+      if (!ceiling)
+        rep.notes.push_back("the project gives no ceiling height: the ceiling is drawn at 4 m (set ceiling_height)");
+      break;
+    }
+  }
+  return rep;
+}
+
+}  // namespace waymark::exports

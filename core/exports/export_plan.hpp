@@ -1,0 +1,107 @@
+#pragma once
+// Plans out: one entry point for every installation export, so the CLI and the editor make the same call.
+//   csv, json  the installation list (installation_list.hpp)
+//   svg, pdf   the printable plan (plan_sheet.hpp drawn by cairo_sink.hpp)
+//   dxf        the scene's world geometry on CAD layers MARKERS, ROUTES, ZONES, FOV, FLOORPLAN (dxflib)
+//   gltf, glb  the ceiling with the markers for BIM viewers (assimp's exporter)
+//   nav350     a SICK NAV350 reflector layout
+//   apriltag-ros, apriltag-ros2, fiducial-slam  marker maps for the localizers (export_localizer.cpp)
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/estimation/analysis.hpp"
+#include "core/installation/installation_list.hpp"
+#include "core/project/project.hpp"
+#include "core/sheet/plan_sheet.hpp"
+
+namespace waymark::exports {
+
+enum class ExportFormat { csv, json, svg, pdf, dxf, gltf, glb, nav350, apriltag_ros, apriltag_ros2, fiducial_slam };
+
+struct FormatInfo {
+  ExportFormat format;
+  const char* name;       // as --format takes it
+  const char* extension;  // of the file it writes
+};
+// Every format, in the order the command line and the editor list them.
+inline constexpr FormatInfo export_formats[] = {{ExportFormat::csv, "csv", ".csv"},
+                                                {ExportFormat::json, "json", ".json"},
+                                                {ExportFormat::svg, "svg", ".svg"},
+                                                {ExportFormat::pdf, "pdf", ".pdf"},
+                                                {ExportFormat::dxf, "dxf", ".dxf"},
+                                                {ExportFormat::gltf, "gltf", ".gltf"},
+                                                {ExportFormat::glb, "glb", ".glb"},
+                                                {ExportFormat::nav350, "nav350", ".txt"},
+                                                {ExportFormat::apriltag_ros, "apriltag-ros", ".yaml"},
+                                                {ExportFormat::apriltag_ros2, "apriltag-ros2", ".yaml"},
+                                                {ExportFormat::fiducial_slam, "fiducial-slam", ".txt"}};
+
+// Throws waymark::Error listing the formats.
+ExportFormat parse_export_format(const std::string& s);
+
+struct Nav350Options {
+  int type = 1;           // reflector type as the NAV350 layout expects it: 1 flat, 2 cylindrical
+  int subtype = 1;        // e.g. the foil (flat) or the mounting (cylindrical)
+  double size_mm = 80.0;  // width of a flat reflector or diameter of a cylinder
+  int layer = 0;
+};
+
+struct DxfOptions {
+  bool millimetres = false;  // drawing units mm ($INSUNITS 4), as CAD users plot at 1:100; else m (6)
+  bool fov = false;
+};
+
+struct LocalizerOptions {
+  double position_sd = 0.005;  // m, fiducial_slam's variance is its square (placement's tolerance)
+};
+
+struct ExportOptions {
+  sheet::SheetOptions sheet;             // paper, scale, fov, and the installation options (family, reference points)
+  std::optional<double> ceiling_height;  // glTF: else the floor plan's, else the highest marker, else 4 m
+  Nav350Options nav350;
+  LocalizerOptions localizer;
+  DxfOptions dxf;  // its fov follows sheet.fov
+  installation::CsvOptions csv;
+};
+
+struct ExportReport {
+  std::filesystem::path path;
+  installation::CodeTable codes;   // the marker codes used; codes.changed: worth storing in the project
+  std::vector<std::string> notes;  // things the user should know (clipped drawing, ...)
+};
+
+// Writes `path` atomically (temporary name, then rename); throws waymark::Error naming the file.
+// `analysis` may be null: it is computed where a format shows it (svg, pdf).
+ExportReport export_plan(const project::Project& p, ExportFormat f, const std::filesystem::path& path,
+                         const ExportOptions& o = {}, const estimation::ProjectAnalysis* analysis = nullptr);
+
+namespace detail {
+// The writers behind export_plan; each writes `tmp`.
+void write_plan_pdf(const sheet::Sheet& sheet, const std::filesystem::path& tmp);
+void write_plan_dxf(const project::Project& p, const installation::InstallationList& list, const DxfOptions& o,
+                    const std::filesystem::path& tmp);
+void write_plan_gltf(const project::Project& p, const installation::InstallationList& list, double ceiling, bool binary,
+                     const std::filesystem::path& tmp);
+std::string nav350_layout(const installation::InstallationList& list, const Nav350Options& o);
+std::vector<std::string> nav350_notes(const project::Project& p, const installation::InstallationList& list);
+}  // namespace detail
+
+// A marker's pose in the plan's frame, as the localizers take it.
+struct MarkerPose {
+  int code = -1;
+  std::string name;  // the landmark id: the frame name
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  bool facing_down = false;                           // above the sensor: on the ceiling
+  Eigen::Vector3d rpy_deg = Eigen::Vector3d::Zero();  // roll, pitch, yaw (R = Rz Ry Rx)
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+};
+std::vector<MarkerPose> marker_poses(const project::Project& p, const installation::InstallationList& list);
+// The text of an apriltag-ros, apriltag-ros2 or fiducial-slam map; throws waymark::Error for a family
+// the localizer cannot read or a tag size that is not known.
+std::string localizer_map(const project::Project& p, const installation::InstallationList& list, ExportFormat f,
+                          const LocalizerOptions& o);
+
+}  // namespace waymark::exports

@@ -1,0 +1,191 @@
+#include "core/installation/installation_list.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <numeric>
+
+#include "core/base/json_reader.hpp"
+#include "core/model/geometry.hpp"
+#include "core/project/numbering.hpp"
+
+namespace waymark::installation {
+namespace {
+
+std::string mm(double v) {
+  char b[48];
+  std::snprintf(b, sizeof b, "%.3f", v);
+  return b;
+}
+
+std::string quoted(const std::string& s, char delimiter = ',') {
+  if (s.find_first_of(std::string(1, delimiter) + "\"\r\n") == std::string::npos) return s;
+  std::string o = "\"";
+  for (char c : s) o += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return o + "\"";
+}
+
+std::string zone_of(const project::Project& p, const Eigen::Vector2d& q) {
+  std::string z;
+  for (const auto& r : p.regions)
+    if (r.polygon.size() >= 3 && model::contains(r.polygon, q))
+      z += (z.empty() ? "" : "+") + (r.name.empty() ? std::string("region") : r.name);
+  return z;
+}
+
+}  // namespace
+
+std::optional<double> ceiling_of(const project::Project& p) {
+  if (p.ceiling_height) return *p.ceiling_height;  // the project's setting first
+  if (p.floorplan && p.floorplan->ceiling_height)
+    if (const double h = *p.floorplan->ceiling_height; h > 0.0 && h <= base::max_coordinate) return h;
+  return std::nullopt;
+}
+
+InstallationList installation_list(const project::Project& p, const InstallationOptions& o) {
+  InstallationList list;
+  if (!o.family.empty()) list.codes = assign_marker_codes(p, o.family);
+  list.family = list.codes.family;
+  list.ref_a = o.ref_a.value_or(ReferencePoint{"A", {p.bounds[0], p.bounds[1]}});
+  list.ref_b = o.ref_b.value_or(ReferencePoint{"B", {p.bounds[2], p.bounds[1]}});
+  list.marker_size = o.marker_size;
+  if (!list.marker_size && p.robot.marker_size > 0.0) list.marker_size = p.robot.marker_size;
+  const auto ceiling = ceiling_of(p);
+  // Markers the project has not numbered yet get the numbers they would get there, so a list is never
+  // without numbers; the rows follow the numbers, which follow the installer's walk.
+  std::vector<project::Landmark> numbered = p.landmarks;
+  project::number_landmarks(numbered, p.trajectories);
+  std::vector<int> order(numbered.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return numbered[a].number < numbered[b].number; });
+  for (int i : order) {
+    const auto& l = numbered[i];
+    InstallationRow r;
+    r.number = l.number;
+    r.id = l.id;
+    if (!o.family.empty()) r.code = list.codes.codes.at(l.id);
+    r.x = l.x, r.y = l.y;
+    r.height = l.height ? l.height : ceiling;
+    r.yaw = l.yaw;
+    r.label = l.label;
+    r.zone = zone_of(p, l.position());
+    r.dist_a = (l.position() - list.ref_a.p).norm();
+    r.dist_b = (l.position() - list.ref_b.p).norm();
+    list.rows.push_back(std::move(r));
+  }
+  return list;
+}
+
+std::string installation_csv(const InstallationList& list, const CsvOptions& o) {
+  const char d = o.decimal_comma ? ';' : ',';
+  const std::string eol = o.excel ? "\r\n" : "\n";
+  auto num = [&](double v) {
+    std::string s = mm(v);
+    if (o.decimal_comma) std::replace(s.begin(), s.end(), '.', ',');
+    return s;
+  };
+  auto point = [&](const ReferencePoint& q) { return q.name + " at x " + num(q.p.x()) + " y " + num(q.p.y()); };
+  // For Excel a text cell that begins like a formula (=, +, -, @, a tab or a carriage return) is written
+  // after an apostrophe, which Excel reads as "this is text" and does not show.
+  auto text = [&](const std::string& v) {
+    const bool formula = o.excel && !v.empty() && std::string("=+-@\t\r").find(v[0]) != std::string::npos;
+    return quoted(formula ? "'" + v : v, d);
+  };
+  std::string s = o.excel ? "\xEF\xBB\xBF" : "";
+  // The notes say what the numbers mean, so a printed list stands on its own (no delimiter in them).
+  s += quoted(
+           "# units: metres. x and y in the plan's frame (x to the right and y up on the plan). height above "
+           "the floor. size: a marker's side",
+           d) +
+       eol;
+  s += quoted("# reference points: " + point(list.ref_a) + " / " + point(list.ref_b) + ". dist_" + list.ref_a.name +
+                  "_m and dist_" + list.ref_b.name + "_m are straight distances from them on the floor",
+              d) +
+       eol;
+  const char* head[] = {"number", "marker_id", "family", "code", "x_m", "y_m", "height_m", "size_m", "label", "zone"};
+  for (const char* h : head) s += std::string(h) + d;
+  s += "dist_" + list.ref_a.name + "_m" + d + "dist_" + list.ref_b.name + "_m" + eol;
+  const std::string size = list.marker_size ? num(*list.marker_size) : "";
+  for (const auto& r : list.rows) {
+    const std::string fields[] = {std::to_string(r.number),
+                                  text(r.id),
+                                  list.family,
+                                  r.code >= 0 ? std::to_string(r.code) : "",
+                                  num(r.x),
+                                  num(r.y),
+                                  r.height ? num(*r.height) : "",
+                                  size,
+                                  text(r.label),
+                                  text(r.zone),
+                                  num(r.dist_a),
+                                  num(r.dist_b)};
+    for (size_t i = 0; i < std::size(fields); ++i)
+      s += fields[i] + (i + 1 < std::size(fields) ? std::string(1, d) : eol);
+  }
+  return s;
+}
+
+nlohmann::json installation_json(const project::Project& p, const InstallationList& list) {
+  using nlohmann::json;
+  json markers = json::array();
+  for (const auto& r : list.rows) {
+    json m{{"number", r.number}, {"marker_id", r.id},
+           {"code", r.code},     {"x", r.x},
+           {"y", r.y},           {"label", r.label},
+           {"zone", r.zone},     {"distances", {{list.ref_a.name, r.dist_a}, {list.ref_b.name, r.dist_b}}}};
+    m["height"] = r.height ? json(*r.height) : json(nullptr);
+    m["size"] = list.marker_size ? json(*list.marker_size) : json(nullptr);
+    markers.push_back(std::move(m));
+  }
+  auto ref = [](const ReferencePoint& q) { return json{{"name", q.name}, {"x", q.p.x()}, {"y", q.p.y()}}; };
+  return {{"format", "waymark-installation"},
+          {"version", 1},
+          {"project", p.name},
+          {"family", list.family},
+          {"code_rule", code_rule(list.codes)},
+          {"units", "m"},
+          {"reference_points", json::array({ref(list.ref_a), ref(list.ref_b)})},
+          {"markers", std::move(markers)}};
+}
+
+std::vector<std::vector<std::string>> parse_csv(const std::string& text, char delimiter) {
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> row;
+  std::string field;
+  bool quoted_field = false, in_quotes = false, any = false;
+  auto end_field = [&]() {
+    row.push_back(std::move(field));
+    field.clear();
+    quoted_field = false;
+  };
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    any = true;
+    if (in_quotes) {
+      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"')
+        field += '"', ++i;
+      else if (c == '"')
+        in_quotes = false;
+      else
+        field += c;
+    } else if (c == '"' && field.empty() && !quoted_field) {
+      in_quotes = quoted_field = true;
+    } else if (c == delimiter) {
+      end_field();
+    } else if (c == '\n' || c == '\r') {
+      if (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
+      end_field();
+      rows.push_back(std::move(row));
+      row.clear();
+      any = false;
+    } else {
+      field += c;
+    }
+  }
+  if (any) {
+    end_field();
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+}  // namespace waymark::installation

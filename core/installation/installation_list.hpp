@@ -1,0 +1,63 @@
+#pragma once
+// The installation list the installers carry up the ladder: one row per marker with its code, position,
+// mounting height, zone and the distances to two reference points they can measure from.
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/installation/marker_codes.hpp"
+#include "core/project/project.hpp"
+
+namespace waymark::installation {
+
+struct ReferencePoint {
+  std::string name;
+  Eigen::Vector2d p = Eigen::Vector2d::Zero();
+};
+
+struct InstallationOptions {
+  std::string family = "aruco_4x4_50";  // empty: no codes (formats that carry none, such as NAV350)
+  // Default: the hall's lower-left (A) and lower-right (B) corners, which a tape reaches from a wall.
+  std::optional<ReferencePoint> ref_a, ref_b;
+  std::optional<double> marker_size;  // m, a marker's side; default the profile's marker_size
+};
+
+struct InstallationRow {
+  int number = 0;  // 1.., the number printed beside the marker on the plan
+  std::string id;
+  int code = -1;  // -1: no code (no family asked)
+  double x = 0.0, y = 0.0;
+  std::optional<double> height;  // the landmark's own, else the floor plan's ceiling height
+  std::optional<double> yaw;     // rad, the landmark's own
+  std::string label, zone;
+  double dist_a = 0.0, dist_b = 0.0;
+};
+
+struct InstallationList {
+  std::string family;
+  ReferencePoint ref_a, ref_b;
+  std::optional<double> marker_size;  // m; none when neither the options nor the profile say
+  std::vector<InstallationRow> rows;  // by number
+  CodeTable codes;
+};
+
+InstallationList installation_list(const project::Project& p, const InstallationOptions& o = {});
+
+// The ceiling height: the project's setting, else the imported floor plan's; none when neither says.
+std::optional<double> ceiling_of(const project::Project& p);
+
+struct CsvOptions {
+  bool excel = false;          // a UTF-8 byte order mark and CRLF, so Excel reads umlauts and line ends
+  bool decimal_comma = false;  // ';' between fields and ',' in numbers, as a German or French Excel expects
+};
+// CSV: two '#' note lines (units, frame, reference points), the header, then one row per marker by number;
+// metres with millimetre precision; RFC 4180 quoting.
+std::string installation_csv(const InstallationList& list, const CsvOptions& o = {});
+nlohmann::json installation_json(const project::Project& p, const InstallationList& list);
+
+// Splits CSV text into rows of fields (RFC 4180: quotes, doubled quotes, CRLF); shared with the as-built reader.
+std::vector<std::vector<std::string>> parse_csv(const std::string& text, char delimiter = ',');
+
+}  // namespace waymark::installation

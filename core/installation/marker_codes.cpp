@@ -1,0 +1,187 @@
+#include "core/installation/marker_codes.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <set>
+
+#include "core/base/error.hpp"
+#include "core/estimation/analysis.hpp"
+#include "core/estimation/point_grid.hpp"
+
+namespace waymark::installation {
+namespace {
+
+const std::vector<MarkerFamily>& families() {
+  static const std::vector<MarkerFamily> f{
+      {"aruco_4x4_50", 50},     {"aruco_4x4_100", 100}, {"aruco_4x4_250", 250}, {"aruco_4x4_1000", 1000},
+      {"aruco_5x5_50", 50},     {"aruco_5x5_100", 100}, {"aruco_5x5_250", 250}, {"aruco_5x5_1000", 1000},
+      {"aruco_6x6_50", 50},     {"aruco_6x6_100", 100}, {"aruco_6x6_250", 250}, {"aruco_6x6_1000", 1000},
+      {"aruco_7x7_50", 50},     {"aruco_7x7_100", 100}, {"aruco_7x7_250", 250}, {"aruco_7x7_1000", 1000},
+      {"aruco_original", 1024}, {"apriltag_16h5", 30},  {"apriltag_25h9", 35},  {"apriltag_36h10", 2320},
+      {"apriltag_36h11", 587},
+  };
+  return f;
+}
+
+std::string normalise(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (s.rfind("dict_", 0) == 0) {
+    s = s.substr(5);
+    if (s.rfind("apriltag_", 0) == 0) return s;  // DICT_APRILTAG_36h11
+    return "aruco_" + s;                         // DICT_4X4_50
+  }
+  if (s.rfind("tag", 0) == 0) return "apriltag_" + s.substr(3);  // tag36h11
+  return s;
+}
+
+// FNV-1a, 64 bit: fixed by definition, so codes do not change with the compiler or the platform.
+std::uint64_t fnv1a(const std::string& s) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : s) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+}  // namespace
+
+std::vector<std::string> marker_family_names() {
+  std::vector<std::string> n;
+  for (const auto& f : families()) n.push_back(f.name);
+  return n;
+}
+
+MarkerFamily marker_family(const std::string& name) {
+  const std::string n = normalise(name);
+  for (const auto& f : families())
+    if (f.name == n) return f;
+  std::string known;
+  for (const auto& f : families()) known += (known.empty() ? "" : ", ") + f.name;
+  throw Error("unknown marker family \"" + name + "\"; known: " + known);
+}
+
+std::vector<std::vector<int>> seen_together(const project::Project& p) {
+  const int n = static_cast<int>(p.landmarks.size());
+  std::vector<std::set<int>> adj(n);
+  if (n > 1) {
+    const auto analysis = estimation::analyze(p);
+    double margin = 0.0;
+    for (const auto& ta : analysis.trajectories)
+      for (size_t t = 0; t < ta.apriori.a.size(); ++t) margin = std::max({margin, ta.apriori.a[t], ta.lin.d_max[t]});
+    const estimation::PointGrid grid(p.landmark_positions(), p.view().r_max + margin);
+    std::vector<int> near, seen, last;
+    for (const auto& ta : analysis.trajectories)
+      for (size_t t = 0; t < ta.lin.x.size(); ++t) {
+        // Visible from some point of the ellipse: within fov of it, so within fov + its major semi-axis.
+        const double r = p.view().r_max + std::max(ta.apriori.a[t], ta.lin.d_max[t]);
+        const Eigen::Vector2d x = ta.lin.x[t].head<2>();
+        grid.near(x, near);
+        seen.clear();
+        for (int i : near)
+          if ((p.landmarks[i].position() - x).norm() <= r) seen.push_back(i);
+        if (seen == last) continue;  // consecutive steps mostly see the same markers
+        for (size_t a = 0; a < seen.size(); ++a)
+          for (size_t b = a + 1; b < seen.size(); ++b) adj[seen[a]].insert(seen[b]), adj[seen[b]].insert(seen[a]);
+        last = seen;
+      }
+  }
+  std::vector<std::vector<int>> out(n);
+  for (int i = 0; i < n; ++i) out[i].assign(adj[i].begin(), adj[i].end());
+  return out;
+}
+
+std::string code_rule(const CodeTable& t) {
+  if (!t.reused) return "every marker has its own " + t.family + " code";
+  return "a code of " + t.family +
+         " is used again only by markers that are never seen together from any point of "
+         "any route: the code and the plan identify each marker";
+}
+
+std::string default_marker_family(const project::Project& p, bool apriltag) {
+  if (p.installation) {
+    const std::string& stored = p.installation->family;
+    if (!stored.empty() && (!apriltag || stored.rfind("apriltag_", 0) == 0)) return stored;
+  }
+  if (apriltag || p.robot.name.find("apriltag") != std::string::npos) return "apriltag_36h11";
+  return "aruco_4x4_50";
+}
+
+CodeTable assign_marker_codes(const project::Project& p, const std::string& family_name) {
+  const MarkerFamily fam = marker_family(family_name);
+  CodeTable t;
+  t.family = fam.name;
+  std::map<std::string, int> previous;
+  std::string previous_family;
+  if (p.installation) {
+    previous_family = p.installation->family;
+    previous = p.installation->codes;
+  }
+  const int n = static_cast<int>(p.landmarks.size());
+  t.reused = n > fam.size;
+  // Which codes a marker may not take: with unique codes every other marker's, else its neighbours'.
+  std::vector<std::vector<int>> together;
+  if (t.reused) together = seen_together(p);
+  std::map<std::string, int> index;
+  for (int i = 0; i < n; ++i) index[p.landmarks[i].id] = i;
+  std::vector<int> code(n, -1);
+  std::set<int> taken;  // unique codes: all codes in use
+  auto allowed = [&](int i, int c) {
+    if (!t.reused) return !taken.count(c);
+    for (int j : together[i])
+      if (code[j] == c) return false;
+    return true;
+  };
+  auto give = [&](int i, int c) {
+    code[i] = c;
+    taken.insert(c);
+  };
+  // Sorted ids: the same set of new landmarks gets the same codes whatever their order in the file.
+  std::vector<int> fresh;
+  for (const auto& [id, i] : index) {
+    auto it = previous.find(id);
+    if (previous_family == fam.name && it != previous.end() && it->second >= 0 && it->second < fam.size &&
+        allowed(i, it->second))
+      give(i, it->second);
+    else
+      fresh.push_back(i);
+  }
+  std::vector<int> uncoded;
+  for (int i : fresh) {
+    const int start = static_cast<int>(fnv1a(p.landmarks[i].id) % static_cast<std::uint64_t>(fam.size));
+    for (int k = 0; k < fam.size && code[i] < 0; ++k)
+      if (allowed(i, (start + k) % fam.size)) give(i, (start + k) % fam.size);
+    if (code[i] < 0) uncoded.push_back(i);
+  }
+  if (!uncoded.empty()) {
+    // How many codes a plan needs: a greedy colouring, most constrained markers first.
+    std::vector<int> order(n), colour(n, -1);
+    for (int i = 0; i < n; ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return together[a].size() > together[b].size(); });
+    int needed = 0;
+    for (int i : order) {
+      std::set<int> used;
+      for (int j : together[i]) used.insert(colour[j]);
+      int c = 0;
+      while (used.count(c)) ++c;
+      colour[i] = c;
+      needed = std::max(needed, c + 1);
+    }
+    std::string fits;
+    for (const auto& f : families())
+      if (f.size >= needed) fits += (fits.empty() ? "" : ", ") + f.name;
+    throw Error("marker family " + fam.name + " has " + std::to_string(fam.size) + " codes; this plan of " +
+                std::to_string(n) + " markers needs at least " + std::to_string(needed) +
+                " for the markers seen together (" + p.landmarks[uncoded.front()].id + " has none left)" +
+                (fits.empty() ? std::string("; no known family has that many") : "; families that fit: " + fits));
+  }
+  for (int i = 0; i < n; ++i) t.codes[p.landmarks[i].id] = code[i];
+  t.changed = previous_family != fam.name || previous != t.codes;
+  return t;
+}
+
+void store_code_table(project::Project& p, const CodeTable& t) {
+  p.installation = project::MarkerCodes{t.family, t.codes};
+}
+
+}  // namespace waymark::installation

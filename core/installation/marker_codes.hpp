@@ -1,0 +1,56 @@
+#pragma once
+// Marker codes: each landmark gets a code from a fiducial family (ArUco, AprilTag) that the installer
+// prints. Where the family has a code for every marker, codes are unique. On a site with more markers
+// than codes, a code is reused, as installers do, but never by two markers that can be seen together
+// from any point of any route (the field of view around every point of the p_min ellipse): code plus
+// map identify a marker. Codes follow from the landmark's id deterministically (a hash, then the next
+// code allowed), and the table is kept in the project ("installation"), so markers that stay
+// keep their code when the plan changes around them.
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/project/project.hpp"
+
+namespace waymark::installation {
+
+struct MarkerFamily {
+  std::string name;  // "aruco_4x4_50", "apriltag_36h11", ...
+  int size = 0;      // number of codes
+};
+
+// Known families (OpenCV's ArUco dictionaries and the AprilTag families); names case-insensitive,
+// "DICT_4X4_50" and "tag36h11" accepted too. Throws waymark::Error listing the known names.
+MarkerFamily marker_family(const std::string& name);
+std::vector<std::string> marker_family_names();
+
+struct CodeTable {
+  std::string family;
+  std::map<std::string, int> codes;  // landmark id -> code
+  bool changed = false;              // differs from what the project held
+  bool reused = false;               // some codes serve several markers (never seen together)
+};
+
+// The rule the codes follow, in one sentence for the installation list and the plan.
+std::string code_rule(const CodeTable& t);
+
+// For every landmark (by index), the landmarks that can be seen together with it: both within the
+// field of view of some point of the p_min ellipse around the same desired state x*_t of a route.
+std::vector<std::vector<int>> seen_together(const project::Project& p);
+
+// Keeps the project's codes for landmarks that stay (same family, still allowed), drops those of removed
+// landmarks and gives new landmarks hash(id) mod size, probing to the next code allowed: unused while the
+// family has a code for every marker, else not used by any marker seen together with it. Throws, naming
+// the codes the plan needs and the families that fit, when even reuse cannot code the plan.
+CodeTable assign_marker_codes(const project::Project& p, const std::string& family);
+
+// The family a plan uses when none is asked for: the one its stored code table has, else AprilTag 36h11
+// for an AprilTag camera profile (or when `apriltag` is asked: a localizer that reads only AprilTags),
+// else ArUco 4x4_50.
+std::string default_marker_family(const project::Project& p, bool apriltag = false);
+
+// The table into the project (project::MarkerCodes, "installation").
+void store_code_table(project::Project& p, const CodeTable& t);
+
+}  // namespace waymark::installation

@@ -1,0 +1,59 @@
+#include "core/jobs/imports.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "core/base/error.hpp"
+
+namespace waymark::jobs {
+
+FloorplanImport import_floorplan(const project::Project& p, const std::filesystem::path& file,
+                                 const imports::FloorplanImportOptions& options,
+                                 const std::filesystem::path& project_file, bool forbid_occupied,
+                                 const base::CancelToken* cancel, const base::ProgressFn& progress) {
+  FloorplanImport out{p, 0};
+  out.forbidden = apply_floorplan(out.project, imports::import_floorplan(file, options, cancel, progress), project_file,
+                                  forbid_occupied);
+  return out;
+}
+
+std::size_t apply_floorplan(project::Project& p, imports::ImportedFloorplan imported,
+                            const std::filesystem::path& project_file, bool forbid_occupied) {
+  std::size_t added = 0;
+  if (forbid_occupied) {
+    if (imported.occupied.empty())
+      throw Error(imported.plan.path + ": --forbid-occupied: the plan has no occupied cells (a ROS map has)");
+    added = imported.occupied.size();
+    for (auto& rect : imported.occupied) p.mounting.forbidden.push_back(std::move(rect));
+  }
+  imports::attach_floorplan(p, std::move(imported.plan), project_file);
+  return added;
+}
+
+LayoutImport import_layout(const project::Project& p, const std::filesystem::path& file,
+                           const imports::LayoutImportOptions& options) {
+  LayoutImport out{p, imports::import_lif(file, options)};
+  imports::apply_layout(out.project, out.layout);
+  return out;
+}
+
+imports::AsBuiltReport check_as_built(const project::Project& p, const std::filesystem::path& survey, double tolerance,
+                                      const std::string& family) {
+  constexpr std::uintmax_t max_survey_bytes = 64u << 20;  // a million markers in a CSV is 40 MB
+  std::error_code ec;
+  const auto status = std::filesystem::status(survey, ec);
+  if (!std::filesystem::exists(status)) throw Error(survey.string() + ": no such survey");
+  if (!std::filesystem::is_regular_file(status))
+    throw Error(survey.string() + ": not a regular file (a folder, device, pipe or socket); give the survey CSV");
+  const auto size = std::filesystem::file_size(survey, ec);
+  if (ec) throw Error(survey.string() + ": cannot read the survey: " + ec.message());
+  if (size > max_survey_bytes)
+    throw Error(survey.string() + ": " + std::to_string(size >> 20) + " MiB, more than the 64 MiB a survey may be");
+  std::ifstream in(survey, std::ios::binary);
+  if (!in) throw Error(survey.string() + ": cannot open the survey");
+  std::stringstream text;
+  text << in.rdbuf();
+  return imports::check_as_built(p, imports::parse_survey_csv(text.str(), survey.string()), tolerance, family);
+}
+
+}  // namespace waymark::jobs

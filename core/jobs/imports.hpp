@@ -1,0 +1,43 @@
+#pragma once
+// Imports and the as-built check, the use cases every front end calls: each reads its file, applies it to a
+// copy of the project and hands the copy back, so that a failed import leaves the project as it was.
+#include <filesystem>
+#include <string>
+
+#include "core/base/cancel.hpp"
+#include "core/base/progress.hpp"
+#include "core/imports/asbuilt.hpp"
+#include "core/imports/floorplan_import.hpp"
+#include "core/imports/lif_import.hpp"
+#include "core/project/project.hpp"
+
+namespace waymark::jobs {
+
+struct FloorplanImport {
+  project::Project project;   // with the plan, its path relative to the project file
+  std::size_t forbidden = 0;  // occupied cells made forbidden mounting zones
+};
+
+// Puts an imported plan into `p`, its path relative to `project_file`; with `forbid_occupied` a ROS map's
+// occupied cells become forbidden mounting zones (an error for a plan without any, `p` then untouched).
+// Returns how many zones it added.
+std::size_t apply_floorplan(project::Project& p, imports::ImportedFloorplan imported,
+                            const std::filesystem::path& project_file, bool forbid_occupied);
+// Reads `file` and applies it to a copy of `p`.
+FloorplanImport import_floorplan(const project::Project& p, const std::filesystem::path& file,
+                                 const imports::FloorplanImportOptions& options,
+                                 const std::filesystem::path& project_file, bool forbid_occupied,
+                                 const base::CancelToken* cancel = nullptr, const base::ProgressFn& progress = {});
+
+struct LayoutImport {
+  project::Project project;  // the layout's routes and station zones in place of the project's routes
+  imports::ImportedLayout layout;
+};
+LayoutImport import_layout(const project::Project& p, const std::filesystem::path& file,
+                           const imports::LayoutImportOptions& options);
+
+// Reads the survey (CSV, at most 64 MiB) and compares it with the plan.
+imports::AsBuiltReport check_as_built(const project::Project& p, const std::filesystem::path& survey, double tolerance,
+                                      const std::string& family);
+
+}  // namespace waymark::jobs

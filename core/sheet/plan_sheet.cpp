@@ -1,0 +1,556 @@
+#include "core/sheet/plan_sheet.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <unordered_map>
+
+#include "core/base/error.hpp"
+#include "core/project/numbering.hpp"
+#include "core/scene/build.hpp"
+#include "core/scene/geometry.hpp"
+#include "core/scene/input.hpp"
+
+namespace waymark::sheet {
+namespace {
+
+using scene::Anchor;
+using scene::Point;
+using scene::Space;
+
+constexpr double pt_per_mm = 72.0 / 25.4;
+constexpr scene::Color ink = scene::rgb(30, 30, 30), rule = scene::rgb(150, 150, 150);
+constexpr scene::Color red = scene::rgb(215, 25, 28), marker_ink = scene::rgb(20, 20, 20);
+constexpr scene::Color code_ink = scene::rgb(170, 20, 20), zone_ink = scene::rgb(230, 140, 20);
+constexpr scene::Color reference_ink = scene::rgb(20, 90, 170);
+constexpr float label_pt = 6.5f, marker_pt = 7.0f;
+
+std::string fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+scene::Text text(double x, double y, std::string s, float size, Anchor a = Anchor::top_left, scene::Color c = ink,
+                 Space space = Space::screen) {
+  scene::Text t;
+  t.space = space;
+  t.position = {x, y};
+  t.text = std::move(s);
+  t.size = size;
+  t.anchor = a;
+  t.color = c;
+  return t;
+}
+
+scene::Polyline line(Point a, Point b, float w, scene::Color c = rule) {
+  scene::Polyline l;
+  l.space = Space::screen;
+  l.points = {a, b};
+  l.stroke = {c, w};
+  return l;
+}
+
+scene::Polygon box(double x, double y, double w, double h, scene::Color fill, scene::Stroke s) {
+  scene::Polygon g;
+  g.space = Space::screen;
+  g.points = {{x, y}, {x + w, y}, {x + w, y + h}, {x, y + h}};
+  g.triangles = {{0, 1, 2}, {0, 2, 3}};
+  g.fill = fill;
+  g.outline = s;
+  return g;
+}
+
+scene::Marker symbol(Point at, scene::MarkerShape shape, float size, scene::Color fill, Space space) {
+  scene::Marker m;
+  m.position = at;
+  m.shape = shape;
+  m.size = size;
+  m.fill = fill;
+  m.outline = {scene::rgb(255, 255, 255), 0.8f};
+  m.space = space;
+  return m;
+}
+
+struct Document {
+  const project::Project* p = nullptr;
+  const estimation::ProjectAnalysis* analysis = nullptr;
+  installation::InstallationList list;
+  std::string author, revision, date;
+  Paper paper = Paper::a4;
+  std::optional<project::MonteCarloSummary> montecarlo;
+  bool apriori_fails = false, montecarlo_fails = false;
+};
+
+// ---- Labels that cover nothing: a grid of occupied boxes (pt) on the drawing.
+class Occupancy {
+ public:
+  void add(const Eigen::Vector4d& b) {
+    for_cells(b, [&](std::int64_t k) { cells_[k].push_back(b); });
+  }
+  double overlap(const Eigen::Vector4d& b) const {
+    double area = 0.0;
+    for_cells(b, [&](std::int64_t k) {
+      if (auto it = cells_.find(k); it != cells_.end())
+        for (const auto& o : it->second) {
+          const double w = std::min(b[2], o[2]) - std::max(b[0], o[0]), h = std::min(b[3], o[3]) - std::max(b[1], o[1]);
+          if (w > 0 && h > 0) area += w * h;
+        }
+    });
+    return area;
+  }
+
+ private:
+  static constexpr double cell = 24.0;
+  template <class F>
+  static void for_cells(const Eigen::Vector4d& b, F f) {
+    const long i0 = static_cast<long>(std::floor(b[0] / cell)), i1 = static_cast<long>(std::floor(b[2] / cell));
+    const long j0 = static_cast<long>(std::floor(b[1] / cell)), j1 = static_cast<long>(std::floor(b[3] / cell));
+    if (i1 - i0 > 64 || j1 - j0 > 64) return;
+    for (long i = i0; i <= i1; ++i)
+      for (long j = j0; j <= j1; ++j)
+        f(static_cast<std::int64_t>((std::uint64_t{static_cast<std::uint32_t>(i)} << 32) |
+                                    static_cast<std::uint32_t>(j)));
+  }
+  std::unordered_map<std::int64_t, std::vector<Eigen::Vector4d>> cells_;
+};
+
+// What labels keep clear of: the routes (sampled every 3 pt), the zones' outlines and labels, every
+// marker symbol and the reference points.
+Occupancy obstacles(const Document& d, const scene::View& v, const scene::Scene& s) {
+  Occupancy occ;
+  const double w = v.width, h = v.height;
+  auto inside = [&](const Point& q) { return q.x() > -50 && q.y() > -50 && q.x() < w + 50 && q.y() < h + 50; };
+  auto sample = [&](const std::vector<Point>& pts, bool closed, double half) {
+    const size_t n = pts.size();
+    for (size_t i = 0; i + 1 < n + (closed ? 1 : 0); ++i) {
+      const Point a = v.to_pixel(pts[i]), b = v.to_pixel(pts[(i + 1) % n]);
+      const int steps = std::min(100000, static_cast<int>((b - a).norm() / 3.0) + 1);
+      for (int k = 0; k <= steps; ++k) {
+        const Point q = a + (b - a) * (static_cast<double>(k) / steps);
+        if (inside(q)) occ.add({q.x() - half, q.y() - half, q.x() + half, q.y() + half});
+      }
+    }
+  };
+  for (const auto& t : d.p->trajectories) {
+    std::vector<Point> pts;
+    for (const auto& wp : t.waypoints) pts.push_back(wp.p);
+    sample(pts, t.closed, 2.0);
+  }
+  for (const auto& r : d.p->regions) sample(r.polygon, true, 1.0);
+  for (const auto& layer : s.layers)
+    if (layer.id == scene::LayerId::regions)
+      for (const auto& it : layer.items)
+        if (const auto* t = std::get_if<scene::Text>(&it)) occ.add(scene::estimated_text_box(*t, v));
+  const double half = 0.5 * marker_pt;
+  for (const auto& r : d.list.rows) {
+    const Point q = v.to_pixel({r.x, r.y});
+    if (inside(q)) occ.add({q.x() - half, q.y() - half, q.x() + half, q.y() + half});
+  }
+  return occ;
+}
+
+// Each marker's group: its symbol and "number #code" beside it, at the first of eight places around it that
+// covers nothing, else the one that covers least. `all_labels` false (an overview): a label that would
+// cover something is left out; the tiles and the table carry it.
+std::vector<SheetGroup> marker_groups(const Document& d, const scene::View& v, const scene::Scene& s, bool all_labels) {
+  Occupancy occ = obstacles(d, v, s);
+  std::vector<SheetGroup> out;
+  const double gap = 0.5 * marker_pt + 1.0;
+  struct Place {
+    Anchor anchor;
+    float dx, dy;
+  };
+  const Place places[] = {{Anchor::bottom_left, 1, -1}, {Anchor::top_left, 1, 1}, {Anchor::bottom_right, -1, -1},
+                          {Anchor::top_right, -1, 1},   {Anchor::left, 1.4f, 0},  {Anchor::right, -1.4f, 0},
+                          {Anchor::bottom, 0, -1.4f},   {Anchor::top, 0, 1.4f}};
+  for (const auto& r : d.list.rows) {
+    SheetGroup g;
+    g.id = "marker-" + std::to_string(r.number);
+    const Point at{r.x, r.y};
+    g.items.emplace_back(symbol(at, scene::MarkerShape::triangle, marker_pt, marker_ink, Space::world));
+    const Point q = v.to_pixel(at);
+    const bool on_sheet = q.x() >= 0 && q.y() >= 0 && q.x() <= v.width && q.y() <= v.height;
+    std::string label = std::to_string(r.number);
+    if (r.code >= 0) label += " #" + std::to_string(r.code);
+    std::optional<scene::Text> best;
+    double best_cover = 0.0;
+    for (const auto& pl : places) {
+      scene::Text t = text(r.x, r.y, label, label_pt, pl.anchor, code_ink, Space::world);
+      t.offset = {static_cast<float>(pl.dx * gap), static_cast<float>(pl.dy * gap)};
+      t.background = scene::rgb(255, 255, 255, 215);
+      const auto b = scene::estimated_text_box(t, v);
+      const double cover = occ.overlap(b);
+      if (!best || cover < best_cover) best = t, best_cover = cover;
+      if (cover == 0.0) break;
+    }
+    if (on_sheet && best && (all_labels || best_cover == 0.0)) {
+      occ.add(scene::estimated_text_box(*best, v));
+      g.items.emplace_back(*best);
+    }
+    out.push_back(std::move(g));
+  }
+  for (const auto* ref : {&d.list.ref_a, &d.list.ref_b}) {
+    SheetGroup g;
+    g.id = "reference-" + ref->name;
+    g.items.emplace_back(symbol(ref->p, scene::MarkerShape::diamond, 8.0f, reference_ink, Space::world));
+    scene::Text t = text(ref->p.x(), ref->p.y(), ref->name, 8.0f, Anchor::top_left, reference_ink, Space::world);
+    t.offset = {5.0f, 4.0f};
+    g.items.emplace_back(std::move(t));
+    out.push_back(std::move(g));
+  }
+  return out;
+}
+
+// ---- The page around the drawing.
+
+// North: an arrow in the drawing's top-right corner, turned by the project's north (0: up the sheet).
+void north_arrow(double north_deg, const Eigen::Vector4d& box, std::vector<scene::Item>& out) {
+  const double a = north_deg * M_PI / 180.0;
+  const Point c{box[0] + box[2] - 22.0, box[1] + 26.0};
+  const Point dir{-std::sin(a), -std::cos(a)}, side{dir.y(), -dir.x()};
+  scene::Polygon head;
+  head.space = Space::screen;
+  head.points = {c + 14.0 * dir, c - 8.0 * dir + 6.0 * side, c - 3.0 * dir, c - 8.0 * dir - 6.0 * side};
+  head.triangles = {{0, 1, 2}, {0, 2, 3}};
+  head.fill = ink;
+  out.emplace_back(std::move(head));
+  const Point n = c + 24.0 * dir;
+  out.emplace_back(text(n.x(), n.y(), "N", 9.0f, Anchor::centre));
+}
+
+void axis_titles(const Eigen::Vector4d& box, std::vector<scene::Item>& out) {
+  out.emplace_back(text(box[0] + 0.5 * box[2], box[1] + box[3] - 3.0, "x (m)", 7.5f, Anchor::bottom));
+  out.emplace_back(text(box[0] + 4.0, box[1] + 3.0, "y (m)", 7.5f, Anchor::top_left));
+}
+
+void fails_banner(const Document& d, const Eigen::Vector4d& frame, std::vector<scene::Item>& out) {
+  if (!d.apriori_fails && !d.montecarlo_fails) return;
+  std::string why = d.apriori_fails && d.montecarlo_fails ? "the a-priori guarantee and the Monte Carlo check fail"
+                    : d.apriori_fails                     ? "the a-priori guarantee fails"
+                                                          : "the Monte Carlo check fails";
+  const double w = std::min(frame[2] - 80.0, 420.0), x = frame[0] + 0.5 * (frame[2] - w), y = frame[1] + 8.0;
+  out.emplace_back(box(x, y, w, 20.0, red, {red, 1.0f}));
+  out.emplace_back(text(x + 0.5 * w, y + 10.0, "FAILS: " + why + "; do not install this plan", 10.0f, Anchor::centre,
+                        scene::rgb(255, 255, 255)));
+}
+
+// The legend: each symbol of the drawing with what it means. Returns its height.
+double legend(const Document& d, double x, double y, std::vector<scene::Item>& out) {
+  out.emplace_back(text(x, y, "Legend", 10.0f));
+  double yy = y + 15.0;
+  auto row = [&](auto&& draw_symbol, const std::string& what) {
+    draw_symbol(Point{x + 10.0, yy + 4.5});
+    out.emplace_back(text(x + 24.0, yy, what, 7.0f));
+    yy += 11.0;
+  };
+  row([&](Point c) { out.emplace_back(symbol(c, scene::MarkerShape::triangle, marker_pt, marker_ink, Space::screen)); },
+      "marker \"12 #48\": number 12, code 48 printed on it" +
+          (d.list.family.empty() ? std::string() : " (" + d.list.family + ")"));
+  row([&](Point c) { out.emplace_back(line(c - Point(8, 0), c + Point(8, 0), 1.8f, scene::trajectory_color(0))); },
+      "route the robot drives, with its p_min ellipses");
+  row(
+      [&](Point c) {
+        out.emplace_back(box(c.x() - 8, c.y() - 4, 16, 8, scene::with_alpha(zone_ink, 48), {zone_ink, 1.0f}));
+      },
+      "zone with its own d_max (pick and place)");
+  row([&](Point c) { out.emplace_back(symbol(c, scene::MarkerShape::diamond, 8.0f, reference_ink, Space::screen)); },
+      "reference points " + d.list.ref_a.name + ", " + d.list.ref_b.name + ": the table's distances start here");
+  if (d.apriori_fails)
+    row(
+        [&](Point c) {
+          scene::Marker m = symbol(c, scene::MarkerShape::cross, 8.0f, scene::none, Space::screen);
+          m.outline = {red, 1.5f};
+          out.emplace_back(m);
+        },
+        "where the guarantee first fails on a route");
+  return yy - y;
+}
+
+// The title block: what the plan is, the guarantee it was made for, and the document's fields.
+double title_block(const Document& d, int scale, int page, int pages, double x, double y_bottom, double w,
+                   std::vector<scene::Item>& out) {
+  const auto& p = *d.p;
+  struct Line {
+    std::string text;
+    float size;
+    bool fails = false;  // a verdict that fails: drawn red
+  };
+  std::vector<Line> lines;
+  lines.push_back({p.name.empty() ? std::string("Waymark project") : p.name, 12.0f});
+  lines.push_back({"Marker installation plan", 9.0f});
+  lines.push_back({"Scale 1:" + std::to_string(scale) + " on " + (d.paper == Paper::a3 ? "A3" : "A4") +
+                       " landscape; metres; north " +
+                       (p.sheet.north_deg == 0.0 ? "up the sheet" : fmt("%.1f deg", p.sheet.north_deg) + " from up"),
+                   8.0f});
+  lines.push_back({"Guarantee: p_min " + fmt("%.3g", p.p_min) + ", d_max " + fmt("%.2f m", p.d_max) +
+                       (p.regions.empty() ? "" : " (zones: their own d_max)"),
+                   8.0f});
+  if (const auto& mc = d.montecarlo) {
+    lines.push_back({project::montecarlo_verdict_line(*mc) + ": " + project::montecarlo_numbers_line(*mc), 8.0f,
+                     mc->verdict == project::Verdict::fails});
+  } else {
+    lines.push_back({"p_MC: not computed (waymark validate)", 8.0f});
+  }
+  if (d.analysis) {
+    int ok = 0;
+    for (const auto& t : d.analysis->trajectories) ok += t.guarantee_holds();
+    const int all = static_cast<int>(d.analysis->trajectories.size());
+    // The count that goes with the word: the routes it holds on, or the routes it fails on, of all.
+    const bool holds = d.analysis->guarantee_holds();
+    lines.push_back({"A-priori check: guarantee " + std::string(project::apriori_word(holds)) + " on " +
+                         std::to_string(holds ? ok : all - ok) + " of " + std::to_string(all) +
+                         (all == 1 ? " route" : " routes"),
+                     8.0f, !holds});
+  }
+  lines.push_back({std::to_string(d.list.rows.size()) + " markers" +
+                       (d.list.family.empty() ? "" : ", family " + d.list.family) +
+                       (d.list.marker_size ? ", " + fmt("%.0f mm", 1000.0 * *d.list.marker_size) + " side" : "") +
+                       (d.list.codes.reused ? ", codes reused (never two seen together)" : ""),
+                   8.0f});
+  lines.push_back({"Reference points: " + d.list.ref_a.name + " (" + fmt("%.2f", d.list.ref_a.p.x()) + ", " +
+                       fmt("%.2f", d.list.ref_a.p.y()) + "), " + d.list.ref_b.name + " (" +
+                       fmt("%.2f", d.list.ref_b.p.x()) + ", " + fmt("%.2f", d.list.ref_b.p.y()) + ")",
+                   8.0f});
+  auto or_dash = [](const std::string& s) { return s.empty() ? std::string("-") : s; };
+  lines.push_back(
+      {"Drawn by " + or_dash(d.author) + "   Revision " + or_dash(d.revision) + "   Date " + or_dash(d.date), 8.0f});
+  lines.push_back({"Sheet " + std::to_string(page) + " of " + std::to_string(pages), 9.0f});
+  double h = 8.0;
+  for (const auto& l : lines) h += l.size + 3.0;
+  const double y = y_bottom - h;
+  out.emplace_back(box(x, y, w, h, scene::rgb(255, 255, 255), {ink, 1.0f}));
+  double yy = y + 5.0;
+  for (const auto& l : lines) {
+    out.emplace_back(text(x + 6.0, yy, l.text, l.size, Anchor::top_left, l.fails ? red : ink));
+    yy += l.size + 3.0;
+  }
+  return h;
+}
+
+// A title strip for the sheets after the first: name, sheet number, revision and date, in the bottom right.
+void title_strip(const Document& d, const std::string& what, int page, int pages, double right, double bottom, double w,
+                 std::vector<scene::Item>& out) {
+  const double h = 42.0, x = right - w, y = bottom - h;
+  out.emplace_back(box(x, y, w, h, scene::rgb(255, 255, 255), {ink, 1.0f}));
+  out.emplace_back(text(x + 6.0, y + 4.0, d.p->name.empty() ? std::string("Waymark project") : d.p->name, 9.0f));
+  out.emplace_back(text(x + 6.0, y + 16.0, what, 7.5f));
+  out.emplace_back(text(x + 6.0, y + 28.0,
+                        "Sheet " + std::to_string(page) + " of " + std::to_string(pages) + "   Revision " +
+                            (d.revision.empty() ? "-" : d.revision) + "   Date " + (d.date.empty() ? "-" : d.date),
+                        7.5f));
+}
+
+constexpr float row_h = 9.5f, cell = 7.0f;
+
+// The marker table's rows from `first` on, as many as fit in `height`; returns the next row.
+size_t table(const installation::InstallationList& list, size_t first, double x, double y, double w, double height,
+             std::vector<scene::Item>& out) {
+  const std::string ha = "to " + list.ref_a.name + " m", hb = "to " + list.ref_b.name + " m";
+  // #, code, id, x, y, h, then the two distances sharing what is left.
+  const double widths[] = {16, 24, 40, 34, 34, 22};
+  double fixed = 0;
+  for (double cw : widths) fixed += cw;
+  const double rest = (w - fixed) / 2.0;
+  std::vector<double> xs{x};
+  for (double cw : widths) xs.push_back(xs.back() + cw);
+  xs.push_back(xs.back() + rest);
+  xs.push_back(xs.back() + rest);
+  std::vector<std::string> heads{"#", "code", "id", "x m", "y m", "h m", ha, hb};
+  std::vector<Anchor> align{Anchor::right, Anchor::right, Anchor::left,  Anchor::right,
+                            Anchor::right, Anchor::right, Anchor::right, Anchor::right};
+  auto row = [&](double yy, const std::vector<std::string>& cells, bool head) {
+    for (size_t i = 0; i < cells.size(); ++i) {
+      const bool right = align[i] == Anchor::right;
+      const double cx = right ? xs[i + 1] - 3.0 : xs[i] + 3.0;
+      out.emplace_back(text(cx, yy + 0.5 * row_h, cells[i], head ? cell + 0.5f : cell,
+                            right ? Anchor::right : Anchor::left, head ? ink : scene::rgb(20, 20, 20)));
+    }
+  };
+  out.emplace_back(box(x, y, w, row_h + 2, scene::rgb(230, 230, 225), {scene::none, 0}));
+  row(y + 1, heads, true);
+  double yy = y + row_h + 2;
+  size_t i = first;
+  for (; i < list.rows.size() && yy + row_h <= y + height; ++i, yy += row_h) {
+    const auto& r = list.rows[i];
+    if ((i - first) % 2 == 1) out.emplace_back(box(x, yy, w, row_h, scene::rgb(246, 246, 243), {scene::none, 0}));
+    row(yy,
+        {std::to_string(r.number), r.code >= 0 ? std::to_string(r.code) : "-", r.id, fmt("%.3f", r.x), fmt("%.3f", r.y),
+         r.height ? fmt("%.2f", *r.height) : std::string("-"), fmt("%.3f", r.dist_a), fmt("%.3f", r.dist_b)},
+        false);
+  }
+  out.emplace_back(line({x, yy}, {x + w, yy}, 0.8f));
+  return i;
+}
+
+const int standard_scales[] = {20,  25,  50,   75,   100,  125,  150,  200,  250,   300,  400,
+                               500, 750, 1000, 1250, 1500, 2000, 2500, 5000, 10000, 20000};
+
+}  // namespace
+
+Paper parse_paper(const std::string& s) {
+  std::string l = s;
+  std::transform(l.begin(), l.end(), l.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (l == "a4") return Paper::a4;
+  if (l == "a3") return Paper::a3;
+  throw Error("unknown paper \"" + s + "\": use A4 or A3");
+}
+
+Sheet build_sheet(const project::Project& p_in, const estimation::ProjectAnalysis* analysis, const SheetOptions& o) {
+  // Markers the project has not numbered yet carry the numbers the list gives them.
+  project::Project p = p_in;
+  project::number_landmarks(p);
+  Document d;
+  d.p = &p;
+  d.analysis = analysis;
+  d.list = installation::installation_list(p, o.installation);
+  d.author = o.author.empty() ? p.sheet.author : o.author;
+  d.revision = o.revision.empty() ? p.sheet.revision : o.revision;
+  d.date = o.date.empty() ? p.sheet.date : o.date;
+  d.paper = o.paper;
+  d.apriori_fails = analysis && !analysis->guarantee_holds();
+  d.montecarlo = o.montecarlo ? o.montecarlo : p.recorded_montecarlo();
+  d.montecarlo_fails = d.montecarlo && d.montecarlo->verdict == project::Verdict::fails;
+
+  Sheet s;
+  s.fails = d.apriori_fails || d.montecarlo_fails;
+  const bool a3 = o.paper == Paper::a3;
+  s.width = (a3 ? 420.0 : 297.0) * pt_per_mm;
+  s.height = (a3 ? 297.0 : 210.0) * pt_per_mm;
+  const double margin = 10.0 * pt_per_mm, column = a3 ? 300.0 : 250.0, gap = 10.0;
+  const Eigen::Vector4d drawing_box{margin, margin, s.width - 2 * margin - column - gap, s.height - 2 * margin};
+
+  scene::SceneInput in = scene::input_from_project(p, analysis);
+  in.montecarlo = d.montecarlo;
+  in.floorplan_picture = o.floorplan_picture;
+  Eigen::Vector4d content = scene::content_bounds(in);
+  for (const auto* r : {&d.list.ref_a, &d.list.ref_b})
+    content << std::min(content[0], r->p.x()), std::min(content[1], r->p.y()), std::max(content[2], r->p.x()),
+        std::max(content[3], r->p.y());
+  const double cw = content[2] - content[0], ch = content[3] - content[1];
+  const double inner = 16.0;  // pt kept free inside the drawing box
+  auto ppm_of = [](int n) { return 1000.0 * pt_per_mm / n; };
+  auto fits = [&](int n) {
+    return cw * ppm_of(n) <= drawing_box[2] - 2 * inner && ch * ppm_of(n) <= drawing_box[3] - 2 * inner;
+  };
+  if (o.scale < 0) throw Error("plan: the scale must be positive (1:N)");
+  int fit_scale = standard_scales[std::size(standard_scales) - 1];
+  for (int n : standard_scales)
+    if (fits(n)) {
+      fit_scale = n;
+      break;
+    }
+  s.scale = o.scale == 0 ? fit_scale : o.scale;
+  const bool tiled = !fits(s.scale);
+
+  scene::LayerSet layers = scene::LayerSet::none();
+  for (auto id : {scene::LayerId::floorplan, scene::LayerId::grid, scene::LayerId::regions,
+                  scene::LayerId::trajectories, scene::LayerId::scale_bar})
+    layers.set(id);
+  if (o.fov) layers.set(scene::LayerId::fov);
+  scene::BuildOptions bo;
+  bo.px = 0.6f;  // scene pixels -> pt: 12 px labels print at about 7 pt
+  auto drawing = [&](int scale, const Point& centre, bool all_labels) {
+    SheetDrawing dr;
+    dr.box = drawing_box;
+    dr.view.width = static_cast<int>(drawing_box[2]);
+    dr.view.height = static_cast<int>(drawing_box[3]);
+    dr.view.px_per_m = ppm_of(scale);
+    dr.view.centre = centre;
+    dr.scene = scene::build_scene(in, dr.view, layers, bo);
+    dr.groups = marker_groups(d, dr.view, dr.scene, all_labels);
+    return dr;
+  };
+  auto decorate = [&](SheetPage& page) {
+    page.items.emplace_back(
+        box(margin - 4, margin - 4, s.width - 2 * margin + 8, s.height - 2 * margin + 8, scene::none, {ink, 1.2f}));
+    page.items.emplace_back(
+        box(drawing_box[0], drawing_box[1], drawing_box[2], drawing_box[3], scene::none, {rule, 0.8f}));
+    north_arrow(p.sheet.north_deg, drawing_box, page.items);
+    axis_titles(drawing_box, page.items);
+    fails_banner(d, drawing_box, page.items);
+  };
+  const Point middle{0.5 * (content[0] + content[2]), 0.5 * (content[1] + content[3])};
+
+  // The tiles at the scale asked for: a grid over the content, row by row from the top-left.
+  struct Tile {
+    Eigen::Vector4d rect;  // world x0, y0, x1, y1
+    int row, col;
+  };
+  std::vector<Tile> tiles;
+  if (tiled) {
+    const double tw = (drawing_box[2] - 2 * inner) / ppm_of(s.scale),
+                 th = (drawing_box[3] - 2 * inner) / ppm_of(s.scale);
+    const int nx = static_cast<int>(std::ceil(cw / tw - 1e-9)), ny = static_cast<int>(std::ceil(ch / th - 1e-9));
+    constexpr int max_tiles = 400;
+    if (static_cast<long>(nx) * ny > max_tiles)
+      throw Error("plan: at 1:" + std::to_string(s.scale) + " the site needs " + std::to_string(nx * ny) +
+                  " sheets (more than " + std::to_string(max_tiles) +
+                  "); choose a smaller scale such as 1:" + std::to_string(fit_scale));
+    // Centred: the tiles' grid overhangs the content equally on both sides.
+    const double x0 = middle.x() - 0.5 * nx * tw, y1 = middle.y() + 0.5 * ny * th;
+    for (int r = 0; r < ny; ++r)
+      for (int c = 0; c < nx; ++c)
+        tiles.push_back({{x0 + c * tw, y1 - (r + 1) * th, x0 + (c + 1) * tw, y1 - r * th}, r, c});
+    s.tiles = static_cast<int>(tiles.size());
+    s.overview_scale = fit_scale;
+    s.notes.push_back("at 1:" + std::to_string(s.scale) + " the site does not fit on one " + (a3 ? "A3" : "A4") +
+                      " sheet: an overview at 1:" + std::to_string(fit_scale) + " and " + std::to_string(tiles.size()) +
+                      " tiles follow");
+  }
+
+  // Page 1: the drawing (or the overview with the tiles marked), legend, table start and title block.
+  SheetPage first;
+  first.drawing = drawing(tiled ? fit_scale : s.scale, middle, !tiled);
+  decorate(first);
+  if (tiled) {
+    const auto& v = first.drawing->view;
+    for (size_t i = 0; i < tiles.size(); ++i) {
+      const auto& t = tiles[i];
+      const Point a = v.to_pixel({t.rect[0], t.rect[3]}) + drawing_box.head<2>(),
+                  b = v.to_pixel({t.rect[2], t.rect[1]}) + drawing_box.head<2>();
+      first.items.emplace_back(box(a.x(), a.y(), b.x() - a.x(), b.y() - a.y(), scene::none, {reference_ink, 0.8f}));
+      first.items.emplace_back(
+          text(a.x() + 3, a.y() + 3, "sheet " + std::to_string(i + 2), 7.0f, Anchor::top_left, reference_ink));
+    }
+  }
+  const double cx = s.width - margin - column;
+  const double lh = legend(d, cx, margin, first.items);
+  // The number of sheets depends on how the table runs on; the title blocks are written once it is known.
+  std::vector<scene::Item> scratch;
+  const double tb_height = title_block(d, s.scale, 1, 1, cx, s.height - margin, column, scratch);
+  size_t next =
+      table(d.list, 0, cx, margin + lh + 18, column, s.height - 2 * margin - lh - 18 - tb_height - 8, first.items);
+  first.items.emplace_back(text(cx, margin + lh + 4, "Markers", 10.0f));
+  s.pages.push_back(std::move(first));
+
+  std::vector<std::string> what;  // the strip's text for each page after the first
+  for (size_t i = 0; i < tiles.size(); ++i) {
+    const auto& t = tiles[i];
+    SheetPage page;
+    page.drawing = drawing(s.scale, {0.5 * (t.rect[0] + t.rect[2]), 0.5 * (t.rect[1] + t.rect[3])}, true);
+    decorate(page);
+    legend(d, cx, margin, page.items);
+    s.pages.push_back(std::move(page));
+    what.push_back("Tile: row " + std::to_string(t.row + 1) + ", column " + std::to_string(t.col + 1) +
+                   " at 1:" + std::to_string(s.scale) + " (overview: sheet 1)");
+  }
+  while (next < d.list.rows.size()) {
+    SheetPage more;
+    more.items.emplace_back(
+        box(margin - 4, margin - 4, s.width - 2 * margin + 8, s.height - 2 * margin + 8, scene::none, {ink, 1.2f}));
+    more.items.emplace_back(text(margin, margin, "Markers (continued)", 10.0f));
+    next = table(d.list, next, margin, margin + 14, s.width - 2 * margin, s.height - 2 * margin - 14 - 40, more.items);
+    s.pages.push_back(std::move(more));
+    what.push_back("Marker table, continued");
+  }
+  const int pages = static_cast<int>(s.pages.size());
+  title_block(d, s.scale, 1, pages, cx, s.height - margin, column, s.pages[0].items);
+  for (int i = 1; i < pages; ++i)
+    title_strip(d, what[i - 1], i + 1, pages, s.width - margin, s.height - margin, column, s.pages[i].items);
+  return s;
+}
+
+}  // namespace waymark::sheet

@@ -1,0 +1,19 @@
+#pragma once
+// File > Import layout: a VDMA LIF file's routes and stations, read as a task (layout_dialog.cpp).
+#include <string>
+
+#include "core/imports/lif_import.hpp"
+#include "core/jobs/tasks.hpp"
+
+namespace waymark::panels {
+
+struct LayoutDialog {
+  bool open = false;
+  char path[1024] = {};
+  char layout_id[128] = {}, vehicle_type[128] = {};  // empty: the file's only one
+  double zone_d_max = 0.2, zone_size = 1.0;
+  std::string error;
+  jobs::Task<imports::ImportedLayout> running;
+};
+
+}  // namespace waymark::panels
