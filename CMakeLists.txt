@@ -36,7 +36,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 find_package(TBB REQUIRED)
 find_package(CLI11 REQUIRED)
-# The facility workflow (core/io): floor-plan import and glTF export, the printable plan, DXF.
+# The facility workflow (core/imports, core/sheet, core/exports): floor-plan import and glTF export, the printable plan, DXF.
 find_package(assimp 5.2 REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-svg cairo-pdf)
 pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)

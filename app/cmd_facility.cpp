@@ -2,7 +2,7 @@
 //   waymark import-floorplan PROJECT FILE [--units mm] [--origin x,y] [--rotation deg] [--pixels x1,y1,x2,y2
 //                            --distance m] [--opacity a] [--cut-height m] [--up auto|y|z] -o OUT
 //   waymark asbuilt PROJECT SURVEY.csv [--tolerance m] [--json OUT] [-o AS_BUILT_PROJECT]
-// All the work is in core/io; this file parses options and prints.
+// All the work is in core/jobs (imports.hpp) and core/imports; this file parses options and prints.
 #include <algorithm>
 #include <cstdio>
 #include <iostream>

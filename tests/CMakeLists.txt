@@ -59,7 +59,7 @@ add_test(NAME layer_table_of_the_architecture_doc_matches_the_build
                  -P ${CMAKE_SOURCE_DIR}/cmake/check_layer_doc.cmake)
 
 # The tests of the threaded code alone, for ThreadSanitizer runs (packaging/sanitizers.sh).
-add_executable(waymark_thread_tests unit/test_worker.cpp unit/test_montecarlo.cpp unit/test_placement.cpp
+add_executable(waymark_thread_tests unit/test_worker.cpp unit/test_tasks.cpp unit/test_montecarlo.cpp unit/test_placement.cpp
                unit/test_formation_optimizer.cpp support/thread_tests_main.cpp)
 waymark_unity(waymark_thread_tests)
 target_link_libraries(waymark_thread_tests PRIVATE waymark_jobs GTest::gtest)

@@ -1,4 +1,4 @@
-// Floor plans in: files the tests write themselves (ASCII DXF, OBJ, IFC, PNG), imported through core/io,
+// Floor plans in: files the tests write themselves (ASCII DXF, OBJ, IFC, PNG), imported through core/imports,
 // checked for geometry and scale; the layer's place in the project file; errors that leave the project alone.
 #include <cairo.h>
 #include <gtest/gtest.h>
