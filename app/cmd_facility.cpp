@@ -41,7 +41,8 @@ void register_import_floorplan(CLI::App& app) {
       "Import a floor plan (DXF, IFC, OBJ, glTF, STL, PLY, ...; PNG/JPG; ROS map YAML) into a project");
   struct Options {
     std::string project, file, out, units = "auto", origin, pixels, up = "auto";
-    std::vector<std::string> layers;
+    std::vector<std::string> layers, layer_heights;
+    std::string occluder_height = "full";
     bool list_layers = false;
     double rotation = 0.0, opacity = 0.5;
     std::optional<double> distance, cut_height;
@@ -60,6 +61,12 @@ void register_import_floorplan(CLI::App& app) {
   sub->add_option("--layers", o->layers,
                   "DXF: the layers to read, comma-separated (default all; of a Waymark DXF its FLOORPLAN)")
       ->delimiter(',');
+  sub->add_option("--layer-height", o->layer_heights,
+                  "Line of sight: LAYER=H (metres), LAYER=full or LAYER=none, repeatable; default: a layer named "
+                  "like a wall blocks at full height, a 3-D model's cut walls too, the others block nothing");
+  sub->add_option("--occluder-height", o->occluder_height,
+                  "Line of sight: how high a ROS map's occupied cells stand: H (metres), full or none")
+      ->capture_default_str();
   sub->add_flag("--list-layers", o->list_layers, "DXF: print its layers with their entity counts and stop");
   sub->add_option("--origin", o->origin, "World position x,y (m) of the plan's origin (images: of the first pixel)");
   sub->add_option("--rotation", o->rotation, "Rotation, degrees counter-clockwise")->capture_default_str();
@@ -88,6 +95,13 @@ void register_import_floorplan(CLI::App& app) {
       const auto v = numbers(o->origin, 2, "--origin");
       io_opts.origin = {v[0], v[1]};
     }
+    for (const auto& lh : o->layer_heights) {
+      const auto eq = lh.find('=');
+      if (eq == std::string::npos || eq == 0)
+        throw Error("--layer-height " + lh + ": expected LAYER=H, LAYER=full or LAYER=none");
+      io_opts.layer_heights[lh.substr(0, eq)] = lh.substr(eq + 1);
+    }
+    io_opts.occluder_height = o->occluder_height;
     io_opts.rotation_deg = o->rotation;
     io_opts.opacity = o->opacity;
     io_opts.up = o->up;
@@ -115,7 +129,7 @@ void register_import_floorplan(CLI::App& app) {
               << plan.point_count() << " points";
     if (plan.ceiling_height) std::cout << ", ceiling " << *plan.ceiling_height << " m";
     std::cout << "\n";
-    for (const auto& l : plan.layers) std::cout << "layer " << l.name << ": " << l.outlines.size() << " outlines\n";
+    for (const auto& line : imported.sight) std::cout << line << "\n";
     for (const auto& n : plan.notes) std::cout << "note: " << n << "\n";
     return exit_ok;
   });

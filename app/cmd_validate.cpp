@@ -28,6 +28,12 @@ void print_validation(std::ostream& os, const project::Project& p, const monteca
                 s.until_decided ? (r.stopped_early ? " (auto: decided)" : " (auto: reached the cap)") : "",
                 static_cast<unsigned long long>(s.seed));
   os << buf;
+  // What the real loop assumed of the detector and the walls (docs/model.md, Line of sight).
+  const auto occluders = p.floorplan ? p.floorplan->occluders().size() : 0u;
+  std::snprintf(buf, sizeof buf, "detections: p_detect %.4g (a landmark in view missed %.2f%% of the time); %zu %s\n",
+                p.robot.p_detect, 100.0 * (1.0 - p.robot.p_detect), occluders,
+                occluders == 1 ? "occluder blocks sight lines" : "occluders block sight lines");
+  os << buf;
   for (const auto& t : r.trajectories) {
     const auto& w = t.worst;
     std::snprintf(buf, sizeof buf,

@@ -33,12 +33,20 @@ model::Trajectory desired_trajectory(const project::Project& p, size_t i) {
 
 }  // namespace
 
+std::shared_ptr<const model::Occluders> project_occluders(const project::Project& p) {
+  if (!p.floorplan) return nullptr;
+  auto occ = std::make_shared<const model::Occluders>(p.floorplan->occluders());
+  return occ->empty() ? nullptr : occ;
+}
+
 std::vector<Linearization> linearize_project(const project::Project& p, std::vector<model::Trajectory>* trajectories) {
   check_work(p);
   std::vector<Linearization> out;
+  const auto occluders = project_occluders(p);
   for (size_t i = 0; i < p.trajectories.size(); ++i) {
     model::Trajectory tr = desired_trajectory(p, i);
     out.push_back(linearize(tr, p.robot, p.sensor, p.p_min, p.regions, p.d_max, p.default_dz()));
+    out.back().occluders = occluders;
     if (trajectories) trajectories->push_back(std::move(tr));
   }
   return out;
@@ -59,7 +67,7 @@ void run_recursion(TrajectoryAnalysis& ta, std::span<const Eigen::Vector2d> land
 // Everything but the trajectories and landmarks that the desired states and linearizations depend on.
 bool same_model(const project::Project& a, const project::Project& b) {
   return a.robot == b.robot && a.sensor == b.sensor && a.p_min == b.p_min && a.d_max == b.d_max &&
-         a.regions == b.regions && a.ceiling_height == b.ceiling_height;
+         a.regions == b.regions && a.ceiling_height == b.ceiling_height && a.floorplan == b.floorplan;
 }
 
 }  // namespace
@@ -113,6 +121,7 @@ ProjectAnalysis analyze(const project::Project& p, const project::Project& befor
       TrajectoryAnalysis ta;
       ta.trajectory = desired_trajectory(p, i);
       ta.lin = linearize(ta.trajectory, p.robot, p.sensor, p.p_min, p.regions, p.d_max, p.default_dz());
+      ta.lin.occluders = project_occluders(p);
       run_recursion(ta, landmarks, dz);
       out.trajectories.push_back(std::move(ta));
       continue;

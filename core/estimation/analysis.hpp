@@ -28,6 +28,9 @@ struct ProjectAnalysis {
 };
 
 // The desired trajectories and their linearizations (no landmarks needed).
+// The occluders of the project's floor plan (its layers that occlude), indexed once; null when none.
+std::shared_ptr<const model::Occluders> project_occluders(const project::Project& p);
+
 std::vector<Linearization> linearize_project(const project::Project& p,
                                              std::vector<model::Trajectory>* trajectories = nullptr);
 

@@ -57,8 +57,11 @@ AprioriResult apriori_covariances_joint(const Linearization& lin, std::span<cons
     const Eigen::Matrix3d S = top * J * top.transpose() + V * lin.Q * V.transpose();
     vis.clear();
     const VisibilityTest p_visible(S.topLeftCorner<2, 2>(), lin.x[t].head<2>(), lin.c, lin.view);
+    const std::optional<SightTest> sight = sight_test(lin, S, t);
     for (size_t i = 0; i < landmarks.size(); ++i)
-      if (p_visible(landmarks[i], lin.view_at(dz_of(i)))) vis.push_back(static_cast<int>(i));
+      if (p_visible(landmarks[i], lin.view_at(dz_of(i))) &&
+          !(sight && sight->blocked(landmarks[i], lin.profile.sensor_height + dz_of(i))))
+        vis.push_back(static_cast<int>(i));
     const int rows = model::measurement_rows(lin.sensor, lin.profile);
     const int m = rows * static_cast<int>(vis.size());
     MatrixXd H(m, 3);

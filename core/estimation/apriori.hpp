@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "core/estimation/linearization.hpp"
 #include "core/estimation/p_visibility.hpp"
 #include "core/estimation/point_grid.hpp"
+#include "core/estimation/sight.hpp"
 #include "core/model/sensor.hpp"
 
 namespace waymark::estimation {
@@ -54,6 +56,12 @@ inline double reach(const Linearization& lin, std::span<const double> dz = {}) {
   return std::max(r, 0.0);
 }
 
+// The line-of-sight test of step t from S_t, when the trajectory has occluders.
+inline std::optional<SightTest> sight_test(const Linearization& lin, const Eigen::Matrix3d& S, int t) {
+  if (!lin.occluders || lin.occluders->empty()) return std::nullopt;
+  return SightTest(*lin.occluders, S.topLeftCorner<2, 2>(), lin.x[t].head<2>(), lin.c, lin.profile.sensor_height);
+}
+
 // One step t >= 1 of 001 Alg. 1. Returns S_t (known before z_t) and advances `st` to t.
 // The landmarks are observed where p-visible from S_t, in ascending index order;
 // the indices of the visible ones (extra: -1) go to `visible` when it is given.
@@ -66,13 +74,16 @@ inline Eigen::Matrix3d decoupled_step(const Linearization& lin, int t, FilterSta
   const Eigen::Matrix3d Sbar = A * st.Sigma * A.transpose() + B * lin.Q * B.transpose();  // line 3
   const Eigen::Matrix3d S = Sbar + Mbar;
   const VisibilityTest p_visible(S.topLeftCorner<2, 2>(), lin.x[t].head<2>(), lin.c, lin.view);
+  const std::optional<SightTest> sight = sight_test(lin, S, t);
   Eigen::Matrix3d Sigma = Sbar;
   const bool own_heights = !set.dz.empty();
+  const double h_s = lin.profile.sensor_height;
   auto consider = [&](int i) {
     if (i == set.skip[0] || i == set.skip[1]) return;
     const double dz = own_heights ? set.dz[i] : lin.dz;
     if (!(own_heights && dz != lin.dz ? p_visible(set.landmarks[i], lin.view_at(dz)) : p_visible(set.landmarks[i])))
       return;
+    if (sight && sight->blocked(set.landmarks[i], h_s + dz)) return;
     observe(lin, t, set.landmarks[i], dz, Sigma);
     if (visible) visible->push_back(i);
   };
@@ -83,7 +94,7 @@ inline Eigen::Matrix3d decoupled_step(const Linearization& lin, int t, FilterSta
   } else {
     for (int i = 0; i < static_cast<int>(set.landmarks.size()); ++i) consider(i);
   }
-  if (set.extra && p_visible(*set.extra)) {
+  if (set.extra && p_visible(*set.extra) && !(sight && sight->blocked(*set.extra, h_s + lin.dz))) {
     observe(lin, t, *set.extra, lin.dz, Sigma);
     if (visible) visible->push_back(-1);
   }

@@ -2,8 +2,10 @@
 // Everything the a-priori recursions need about one trajectory, computed once: the Jacobians at the
 // desired states, the finite-horizon LQR gains, d_max along the path, and the noise models.
 #include <Eigen/Core>
+#include <memory>
 #include <vector>
 
+#include "core/model/occluders.hpp"
 #include "core/model/region.hpp"
 #include "core/model/robot_profile.hpp"
 #include "core/model/sensor.hpp"
@@ -28,6 +30,8 @@ struct Linearization {
   Eigen::Matrix3d Sigma0;
   double dz = 0.0;      // height above the sensor of a landmark without its own (0: planar)
   model::Annulus view;  // the field of view of such a landmark
+  // Walls and racks that block the view (docs/model.md, Line of sight); null: nothing does.
+  std::shared_ptr<const model::Occluders> occluders;
   model::Annulus view_at(double landmark_dz) const { return model::field_of_view(sensor, profile, landmark_dz); }
   int T() const { return static_cast<int>(x.size()) - 1; }
 };

@@ -1,5 +1,7 @@
 #include "core/exports/analysis_json.hpp"
 
+#include <cmath>
+
 namespace waymark::exports {
 namespace {
 
@@ -40,6 +42,7 @@ json analysis_json(const project::Project& p, const estimation::ProjectAnalysis&
                 {"opening_angle", r.opening_angle},
                 {"marker_size", r.marker_size},
                 {"paper_visibility", r.paper_visibility},
+                {"p_detect", r.p_detect},
                 {"sensor", std::string(model::to_string(p.sensor))},
                 {"Sigma0", matrix_json(r.Sigma0())},
                 {"C", matrix_json(r.C())},
@@ -81,6 +84,16 @@ json analysis_json(const project::Project& p, const estimation::ProjectAnalysis&
     j["trajectories"].push_back(
         {{"name", ta.trajectory.name}, {"T", T}, {"t_max", ta.apriori.t_max}, {"steps", std::move(steps)}});
   }
+  // Line of sight (docs/model.md): exactly the occluders the analysis used, in world m; height null: full.
+  j["occluders"] = json::array();
+  if (p.floorplan)
+    for (const auto& o : p.floorplan->occluders()) {
+      json pts = json::array();
+      for (const auto& q : o.points) pts.push_back({q.x(), q.y()});
+      j["occluders"].push_back({{"points", std::move(pts)},
+                                {"closed", o.closed},
+                                {"height", std::isinf(o.height) ? json(nullptr) : json(o.height)}});
+    }
   return j;
 }
 

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
 #include <map>
 #include <set>
 
@@ -53,8 +56,94 @@ ImportedFloorplan import_floorplan(const std::filesystem::path& file, const Floo
     l.kind = project::FloorplanKind::model;
     detail::import_model(file, o, l, cancel, progress);
   }
+  out.sight = decide_sight(l, o);
   if (progress) progress({"done", 1.0, std::to_string(l.outline_count()) + " outlines"});
   return out;
+}
+
+namespace {
+
+std::string upper(std::string s) {
+  for (auto& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// "full", "none" or a height in metres; throws naming `what`.
+std::optional<std::optional<double>> parse_height(const std::string& text, const std::string& what) {
+  if (text == "full") return std::optional<double>();
+  if (text == "none") return std::nullopt;
+  char* end = nullptr;
+  const double h = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end != 0 || !(h > 0.0) || !(h <= 1e3))
+    throw Error(what + ": the height must be \"full\", \"none\" or metres in (0, 1000], got \"" + text + "\"");
+  return std::optional<double>(h);
+}
+
+bool wall_like(const std::string& name) {
+  const std::string n = upper(name);
+  for (const char* w : {"WALL", "WAND", "WAENDE", "MUR", "PARED", "PARETE"})
+    if (n.find(w) != std::string::npos) return true;
+  return false;
+}
+
+bool rack_like(const std::string& name) {
+  const std::string n = upper(name);
+  for (const char* w : {"RACK", "REGAL", "SHELF", "SHELV", "COLUMN", "PILLAR", "STUETZ"})
+    if (n.find(w) != std::string::npos) return true;
+  return false;
+}
+
+std::string height_text(const std::optional<double>& h) {
+  if (!h) return "full height";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3g m high", *h);
+  return buf;
+}
+
+}  // namespace
+
+std::vector<std::string> decide_sight(project::Floorplan& plan, const FloorplanImportOptions& o) {
+  std::map<std::string, std::optional<std::optional<double>>> asked;
+  for (const auto& [name, text] : o.layer_heights) {
+    bool found = false;
+    for (const auto& l : plan.layers) found = found || upper(l.name) == upper(name);
+    if (!found) {
+      std::string all;
+      for (const auto& l : plan.layers) all += (all.empty() ? "" : ", ") + l.name;
+      throw Error("--layer-height " + name + ": the plan has no such layer; its layers: " + all);
+    }
+    asked[upper(name)] = parse_height(text, "--layer-height " + name);
+  }
+  std::vector<std::string> lines;
+  for (auto& l : plan.layers) {
+    std::optional<std::optional<double>> h;  // empty: does not occlude
+    std::string why;
+    if (auto it = asked.find(upper(l.name)); it != asked.end()) {
+      h = it->second;
+      why = "--layer-height";
+    } else if (l.name == "occupied") {
+      h = parse_height(o.occluder_height, "--occluder-height");
+      why = o.occluder_height == "full" ? "a map's occupied cells, by default" : "--occluder-height";
+    } else if (l.name == "model") {
+      h = std::optional<double>();
+      why = "a model's walls, cut";
+    } else if (wall_like(l.name)) {
+      h = std::optional<double>();
+      why = "named like a wall";
+    } else {
+      why = l.name == "frame" ? "an image's frame"
+            : rack_like(l.name)
+                ? "named like a rack, but its height is unknown: give --layer-height " + l.name + "=H"
+                : "give --layer-height " + l.name + "=H|full if it blocks the view";
+    }
+    l.sight_given = true;
+    l.occludes = h.has_value();
+    l.height = h ? *h : std::nullopt;
+    lines.push_back("layer " + l.name + ": " + std::to_string(l.outlines.size()) + " outlines, " +
+                    (l.occludes ? "occludes at " + height_text(l.height) : std::string("does not occlude")) + " (" +
+                    why + ")");
+  }
+  return lines;
 }
 
 void attach_floorplan(project::Project& p, project::Floorplan plan, const std::filesystem::path& project_file) {

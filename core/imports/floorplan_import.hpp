@@ -41,6 +41,11 @@ struct FloorplanImportOptions {
   // Raster plans: two pixels and their real distance in metres. Required for PNG/JPG.
   std::optional<Eigen::Vector4d> pixels;  // x1, y1, x2, y2
   std::optional<double> distance_m;
+  // Line of sight (docs/model.md): the layers' heights by name (case-insensitive): "full", metres, or
+  // "none" (the layer does not occlude). Layers not named: a layer named like a wall occludes at full
+  // height, a model's cut walls too, the others do not.
+  std::map<std::string, std::string> layer_heights;
+  std::string occluder_height = "full";  // a ROS map's occupied cells: "full", metres or "none"
   std::uintmax_t max_bytes = 256ull << 20;  // files over this are refused before anything is read
   long long max_pixels = 200'000'000;       // decoded image size limit
 };
@@ -54,7 +59,12 @@ std::map<std::string, int> dxf_layer_counts(const std::filesystem::path& file);
 struct ImportedFloorplan {
   project::Floorplan plan;
   std::vector<project::Outline> occupied;
+  std::vector<std::string> sight;  // per layer, what the import decided about its line of sight, and why
 };
+
+// Sets every layer's line of sight from `options` and the defaults above; one line per layer saying what
+// it decided and why. Throws waymark::Error for a height that is no height or a layer the plan lacks.
+std::vector<std::string> decide_sight(project::Floorplan& plan, const FloorplanImportOptions& options);
 
 // Reads `file` and returns the plan (path stored as given; the caller makes it relative to the project).
 // Throws waymark::Error naming the file for a missing, unreadable, too large or empty plan, and

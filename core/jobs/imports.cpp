@@ -11,9 +11,10 @@ FloorplanImport import_floorplan(const project::Project& p, const std::filesyste
                                  const imports::FloorplanImportOptions& options,
                                  const std::filesystem::path& project_file, bool forbid_occupied,
                                  const base::CancelToken* cancel, const base::ProgressFn& progress) {
-  FloorplanImport out{p, 0};
-  out.forbidden = apply_floorplan(out.project, imports::import_floorplan(file, options, cancel, progress), project_file,
-                                  forbid_occupied);
+  FloorplanImport out{p, 0, {}};
+  auto imported = imports::import_floorplan(file, options, cancel, progress);
+  out.sight = imported.sight;
+  out.forbidden = apply_floorplan(out.project, std::move(imported), project_file, forbid_occupied);
   return out;
 }
 

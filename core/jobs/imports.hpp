@@ -16,6 +16,7 @@ namespace waymark::jobs {
 struct FloorplanImport {
   project::Project project;   // with the plan, its path relative to the project file
   std::size_t forbidden = 0;  // occupied cells made forbidden mounting zones
+  std::vector<std::string> sight;  // per layer, whether it occludes and why (imports::decide_sight)
 };
 
 // Puts an imported plan into `p`, its path relative to `project_file`; with `forbid_occupied` a ROS map's

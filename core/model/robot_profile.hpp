@@ -32,6 +32,9 @@ struct RobotProfile {
   // Hardware (docs/model.md, Hardware sensors). The reference values keep the papers' planar models.
   double r_min = 0.0;                      // m, inner radius of the annulus field of view (r_max is fov)
   double sensor_height = 0.0;              // m, h_s above the floor
+  // The probability that a landmark in view is detected at a step (docs/model.md, Line of sight): the Monte
+  // Carlo loop draws every detection with it; the a-priori recursion assumes every p-visible one is measured.
+  double p_detect = 1.0;
   std::optional<double> landmark_height;   // m, of landmarks without their own (else the project's ceiling)
   double opening_angle = 0.0;              // rad, camera-marker lens; 0: the visible radius is fov
   double marker_size = 0.0;                // m, camera-marker: the side of a fiducial

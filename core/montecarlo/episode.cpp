@@ -128,6 +128,8 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
   const model::RobotProfile& prof = lin.profile;
   const double dt = prof.dt;
   const int T = lin.T();
+  const model::Occluders* occluders = lin.occluders && !lin.occluders->empty() ? lin.occluders.get() : nullptr;
+  const double h_s = prof.sensor_height, p_detect = prof.p_detect;
   const bool cv = fresh && !model.linear.row_begin.empty();
   const bool planar_rows = lin.sensor == model::SensorType::range || lin.sensor == model::SensorType::bearing ||
                            lin.sensor == model::SensorType::range_bearing;
@@ -239,6 +241,10 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
         const double dx = lm.x - x[0], dy = lm.y - x[1], d2 = dx * dx + dy * dy;
         if (!lm.visible || d2 > lm.r_max2 || d2 < lm.r_min2) return;
         const Eigen::Vector2d& l = model.landmarks[j];
+        // The sight line from where the robot truly is (docs/model.md, Line of sight), then the detector,
+        // which misses a landmark in view with probability 1 - p_detect (no draw when it never misses).
+        if (occluders && occluders->blocks(x.head<2>(), h_s, l, h_s + lm.dz)) return;
+        if (p_detect < 1.0 && !(rng.uniform() < p_detect)) return;
         const double px = lm.x - mu_bar[0], py = lm.y - mu_bar[1], q = px * px + py * py;
         if (lm.singular && (d2 == 0.0 || q == 0.0)) return;
         ++seen;

@@ -62,6 +62,19 @@ void read_layers(JsonReader& r, Floorplan& f) {
       PlanLayer l;
       l.name = item.string("name", "");
       if (item.has("outlines")) l.outlines = read_outlines(item.at("outlines"));
+      if (item.has("occludes")) {
+        l.occludes = item.boolean("occludes", false);
+        l.sight_given = true;
+      }
+      if (item.has("height")) {
+        auto h = item.at("height");
+        if (h.value().is_string()) {
+          if (h.string() != "full") h.fail("expected a height in metres or \"full\"");
+        } else {
+          l.height = h.positive();
+          if (*l.height > 1e3) h.fail("expected a height of at most 1,000 m (or \"full\")");
+        }
+      }
       l.extra = item.unread();
       f.layers.push_back(std::move(l));
     }
@@ -117,6 +130,24 @@ std::vector<Outline> Floorplan::all_outlines() const {
   std::vector<Outline> out;
   out.reserve(outline_count());
   for (const auto& l : layers) out.insert(out.end(), l.outlines.begin(), l.outlines.end());
+  return out;
+}
+
+std::vector<model::Occluder> Floorplan::occluders() const {
+  std::vector<model::Occluder> out;
+  for (const auto& l : layers) {
+    if (!l.occludes) continue;
+    for (const auto& o : l.outlines) {
+      if (o.size() < 2) continue;
+      // An outline whose ends meet is a footprint; its repeated last point is dropped.
+      const bool closed = o.size() > 3 && (o.front() - o.back()).norm() < 1e-6;
+      model::Occluder occ;
+      occ.points.assign(o.begin(), closed ? o.end() - 1 : o.end());
+      occ.closed = closed;
+      occ.height = l.height.value_or(model::full_height);
+      out.push_back(std::move(occ));
+    }
+  }
   return out;
 }
 
@@ -200,6 +231,8 @@ json floorplan_json(const Floorplan& f) {
     json jl = l.extra;
     jl["name"] = l.name;
     jl["outlines"] = outlines_json(l.outlines);
+    jl["occludes"] = l.occludes;
+    if (l.occludes) jl["height"] = l.height ? nlohmann::json(*l.height) : nlohmann::json("full");
     layers.push_back(std::move(jl));
   }
   j["layers"] = std::move(layers);

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "core/base/json_reader.hpp"
+#include "core/model/occluders.hpp"
 
 namespace waymark::project {
 
@@ -53,6 +54,12 @@ using Outline = std::vector<Eigen::Vector2d>;  // world m; closed when its ends 
 struct PlanLayer {
   std::string name;
   std::vector<Outline> outlines;
+  // Line of sight (docs/model.md): whether the layer's outlines block sight lines, and how high they stand
+  // (empty: full height, blocking every sight line). A closed outline is a footprint (a rack, a column),
+  // an open one a wall of no thickness.
+  bool occludes = false;
+  std::optional<double> height;
+  bool sight_given = false;  // the file said whether it occludes (else: a project from before line of sight)
   nlohmann::json extra = nlohmann::json::object();  // keys this build does not know, verbatim
   friend bool operator==(const PlanLayer&, const PlanLayer&) = default;
 };
@@ -77,6 +84,8 @@ struct Floorplan {
   std::vector<Outline> all_outlines() const;
   // The layers' names, in order ("WALLS, RACKS").
   std::vector<std::string> layer_names() const;
+  // The outlines of the layers that occlude, with their heights, in world m (exactly what the analysis uses).
+  std::vector<model::Occluder> occluders() const;
   friend bool operator==(const Floorplan&, const Floorplan&) = default;
 };
 

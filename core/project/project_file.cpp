@@ -90,6 +90,13 @@ model::RobotProfile read_robot(JsonReader r) {
   p.marker_yaw = r.boolean("marker_yaw", p.marker_yaw);
   p.paper_visibility = r.boolean("paper_visibility", p.paper_visibility);
   p.source = r.string("source", p.source);
+  if (r.has("p_detect")) {
+    auto v = r.at("p_detect");
+    p.p_detect = v.number();
+    if (!(p.p_detect > 0.0 && p.p_detect <= 1.0)) v.fail("p_detect must be in (0, 1]");
+  } else if (r.has("sensor_height")) {
+    p.p_detect = 1.0;  // a profile written in full before detections could fail: every one succeeded
+  }
   try {
     model::validate(p);
   } catch (const Error& e) {
@@ -306,6 +313,11 @@ LoadResult from_json(const json& j, const std::string& source) {
       // A version-1 section that held only the code table is no floor plan.
       const bool codes_only = f.value().size() == 1 && f.has("installation");
       Floorplan plan = read_floorplan(f, &p.installation);
+      const bool said = std::any_of(plan.layers.begin(), plan.layers.end(), [](const PlanLayer& l) { return l.sight_given; });
+      if (!codes_only && !plan.layers.empty() && !said)
+        out.warnings.push_back(source + ": /floorplan: its layers block no sight line (a project from before line of "
+                                        "sight); give them heights with 'waymark import-floorplan ... --layer-height "
+                                        "LAYER=H|full' or in the editor's inspector (Floor plan)");
       if (!codes_only) p.floorplan = std::move(plan);
     }
     p.placement = section(r, "placement");
@@ -372,6 +384,7 @@ json to_json(const Project& p) {
                         r.landmark_height != ref.landmark_height || r.opening_angle != ref.opening_angle ||
                         r.marker_size != ref.marker_size || r.sigma_p != ref.sigma_p || r.sigma_psi != ref.sigma_psi ||
                         r.marker_yaw != ref.marker_yaw || r.paper_visibility != ref.paper_visibility ||
+                        r.p_detect != ref.p_detect ||
                         r.source != ref.source || (r.name != ref.name && model::hardware_profile(r.name).has_value());
   if (hardware) {  // written in full, so that a named profile's later defaults never change this file's meaning
     auto& jr = j["robot"];
@@ -384,6 +397,7 @@ json to_json(const Project& p) {
     jr["sigma_psi"] = r.sigma_psi;
     jr["marker_yaw"] = r.marker_yaw;
     jr["paper_visibility"] = r.paper_visibility;
+    jr["p_detect"] = r.p_detect;
     if (!r.source.empty()) jr["source"] = r.source;
   }
   j["sensor"] = std::string(model::to_string(p.sensor));

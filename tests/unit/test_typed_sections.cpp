@@ -49,11 +49,16 @@ TEST(TypedSections, AVersionOneFloorPlanReadsAsOneLayerAndIsWrittenAsVersionTwo)
   EXPECT_DOUBLE_EQ(p.floorplan->opacity, 0.4);
   ASSERT_TRUE(p.installation) << "the code table moved out of the floor plan";
   EXPECT_EQ(p.installation->codes.at("L1"), 7);
-  // The unknown key is kept, and said so once, by its pointer.
-  ASSERT_EQ(loaded.warnings.size(), 1u);
-  EXPECT_NE(loaded.warnings[0].find("old.json: /floorplan/colour: unknown key, not used (kept when saved)"),
-            std::string::npos)
+  // The unknown key is kept, and said so once, by its pointer; and the plan, from before line of sight,
+  // blocks nothing and says how to make it block.
+  ASSERT_EQ(loaded.warnings.size(), 2u);
+  EXPECT_NE(loaded.warnings[0].find("old.json: /floorplan: its layers block no sight line"), std::string::npos)
       << loaded.warnings[0];
+  EXPECT_NE(loaded.warnings[0].find("--layer-height LAYER=H|full"), std::string::npos);
+  EXPECT_NE(loaded.warnings[1].find("old.json: /floorplan/colour: unknown key, not used (kept when saved)"),
+            std::string::npos)
+      << loaded.warnings[1];
+  EXPECT_FALSE(p.floorplan->layers[0].occludes);
   const json j = project::to_json(p);
   EXPECT_EQ(j["version"], 2);
   EXPECT_EQ(j["floorplan"]["layers"][0]["name"], "WALLS");
@@ -64,17 +69,29 @@ TEST(TypedSections, AVersionOneFloorPlanReadsAsOneLayerAndIsWrittenAsVersionTwo)
   EXPECT_EQ(j["installation"]["codes"]["L1"], 7);
   // And back: the same plan.
   const auto again = project::from_json(j, "new.json");
-  EXPECT_EQ(*again.project.floorplan, *p.floorplan);
+  EXPECT_EQ(project::floorplan_json(*again.project.floorplan), project::floorplan_json(*p.floorplan));
   EXPECT_EQ(*again.project.installation, *p.installation);
-  EXPECT_TRUE(again.warnings.size() == 1u) << "the kept key is still unknown";
+  EXPECT_EQ(again.warnings.size(), 1u) << "the kept key is still unknown; the layers now say they block nothing";
 }
 
 TEST(TypedSections, EveryLayerKeepsWhatItDoesNotKnowAndBadPointsNameTheirPlace) {
   auto j = project::to_json(project::from_json(version1_with_plan(), "old.json").project);
-  j["floorplan"]["layers"][0]["height"] = 9.5;  // a key a later build reads
+  j["floorplan"]["layers"][0]["surface_finish"] = "matte";  // a key a later build reads
+  j["floorplan"]["layers"][0]["occludes"] = true;
+  j["floorplan"]["layers"][0]["height"] = 9.5;
   const auto loaded = project::from_json(j, "t.json");
-  EXPECT_EQ(loaded.project.floorplan->layers[0].extra["height"], 9.5);
-  EXPECT_EQ(project::to_json(loaded.project)["floorplan"]["layers"][0]["height"], 9.5);
+  EXPECT_EQ(loaded.project.floorplan->layers[0].extra["surface_finish"], "matte");
+  EXPECT_EQ(*loaded.project.floorplan->layers[0].height, 9.5);
+  const auto back = project::to_json(loaded.project)["floorplan"]["layers"][0];
+  EXPECT_EQ(back["surface_finish"], "matte");
+  EXPECT_EQ(back["height"], 9.5);
+  EXPECT_EQ(back["occludes"], true);
+  j["floorplan"]["layers"][0]["height"] = "tall";
+  EXPECT_NE(error_of(j).find("t.json: /floorplan/layers/0/height: expected a height in metres or \"full\""),
+            std::string::npos)
+      << error_of(j);
+  j["floorplan"]["layers"][0]["height"] = "full";
+  EXPECT_FALSE(project::from_json(j, "t.json").project.floorplan->layers[0].height) << "full height";
   j["floorplan"]["layers"][0]["outlines"][1][1][0] = "x";
   EXPECT_NE(error_of(j).find("t.json: /floorplan/layers/0/outlines/1/1/0:"), std::string::npos) << error_of(j);
   j["floorplan"]["layers"][0]["outlines"][1][1][0] = 2e7;

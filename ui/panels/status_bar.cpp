@@ -31,10 +31,18 @@ void draw_status_bar(panels::EditorState& s) {
   } else {
     ImGui::TextDisabled("worker idle");
   }
+  // The background tasks (imports, exports, decoding), each by its name and its last report.
+  for (const auto& [name, progress] : s.tasks.running()) {
+    ImGui::SameLine(0, 24 * s.ui_scale);
+    if (progress.fraction >= 0.0 && !progress.stage.empty())
+      ImGui::Text("%s: %s %.0f%%", name.c_str(), progress.stage.c_str(), 100.0 * progress.fraction);
+    else
+      ImGui::Text("%s...", name.c_str());
+  }
   ImGui::SameLine(0, 24 * s.ui_scale);
   // The a-priori check and the Monte Carlo verdict are two different statements: each says which it is.
   if (r && r->analysis) {
-    ImGui::Text("a priori: %s%s", r->analysis->guarantee_holds() ? "guarantee holds" : "guarantee fails",
+    ImGui::Text("a priori: guarantee %s%s", project::apriori_word(r->analysis->guarantee_holds()),
                 stale ? " (older revision)" : "");
   }
   if (r && r->montecarlo) {

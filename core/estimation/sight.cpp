@@ -1,0 +1,121 @@
+#include "core/estimation/sight.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <array>
+#include <algorithm>
+#include <cmath>
+
+namespace waymark::estimation {
+namespace {
+
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+double distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d d = b - a;
+  const double dd = d.squaredNorm();
+  const double u = dd > 0.0 ? std::clamp((p - a).dot(d) / dd, 0.0, 1.0) : 0.0;
+  return (a + u * d - p).norm();
+}
+
+bool segments_meet(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                   const Eigen::Vector2d& d) {
+  const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a), d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
+  auto on = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r, double orient) {
+    return orient == 0.0 && std::min(p.x(), q.x()) <= r.x() && r.x() <= std::max(p.x(), q.x()) &&
+           std::min(p.y(), q.y()) <= r.y() && r.y() <= std::max(p.y(), q.y());
+  };
+  return on(a, b, c, d1) || on(a, b, d, d2) || on(c, d, a, d3) || on(c, d, b, d4);
+}
+
+// A convex polygon given in order (either orientation).
+bool segment_meets_convex(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const std::array<Eigen::Vector2d, 4>& q) {
+  double area = 0.0;
+  for (int i = 0; i < 4; ++i) area += cross(q[i], q[(i + 1) % 4]);
+  if (std::abs(area) < 1e-300) return false;  // degenerate: the discs cover it
+  const double sign = area > 0 ? 1.0 : -1.0;
+  auto inside = [&](const Eigen::Vector2d& p) {
+    for (int i = 0; i < 4; ++i)
+      if (sign * cross(q[(i + 1) % 4] - q[i], p - q[i]) < 0.0) return false;
+    return true;
+  };
+  if (inside(a) || inside(b)) return true;
+  for (int i = 0; i < 4; ++i)
+    if (segments_meet(a, b, q[i], q[(i + 1) % 4])) return true;
+  return false;
+}
+
+}  // namespace
+
+std::optional<std::pair<double, double>> below_range(double h_s, double l_z, double h_o) {
+  if (std::isinf(h_o)) return std::pair{0.0, 1.0};
+  if (l_z > h_s) {  // rising: below h_o up to s_o
+    if (h_s >= h_o) return std::nullopt;
+    return std::pair{0.0, std::min(1.0, (h_o - h_s) / (l_z - h_s))};
+  }
+  if (l_z < h_s) {  // falling: below h_o from s_o on
+    if (l_z >= h_o) return std::nullopt;
+    return std::pair{std::max(0.0, (h_s - h_o) / (h_s - l_z)), 1.0};
+  }
+  if (h_s < h_o) return std::pair{0.0, 1.0};
+  return std::nullopt;
+}
+
+bool segment_meets_disc_hull(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c1, double r1,
+                             const Eigen::Vector2d& c2, double r2) {
+  if (distance_to_segment(c1, a, b) <= r1 || distance_to_segment(c2, a, b) <= r2) return true;
+  const Eigen::Vector2d d = c2 - c1;
+  const double len = d.norm();
+  if (len <= std::abs(r1 - r2)) return false;  // one disc holds the other: the hull is the larger
+  const Eigen::Vector2d e = d / len, perp(-e.y(), e.x());
+  const double cs = (r1 - r2) / len, sn = std::sqrt(std::max(0.0, 1.0 - cs * cs));
+  const Eigen::Vector2d n1 = cs * e + sn * perp, n2 = cs * e - sn * perp;
+  return segment_meets_convex(a, b, {c1 + r1 * n1, c2 + r2 * n1, c2 + r2 * n2, c1 + r1 * n2});
+}
+
+SightTest::SightTest(const model::Occluders& occluders, const Eigen::Matrix2d& S_pos, const Eigen::Vector2d& centre,
+                     double c, double h_s)
+    : occ_(occluders), centre_(centre), h_s_(h_s) {
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig;
+  eig.computeDirect(0.5 * (S_pos + S_pos.transpose()));
+  // E = {centre + c R diag(sqrt(lambda)) w : |w| <= 1}; an eigenvalue at 0 (a degenerate ellipse) is kept off
+  // zero so that the frame exists.
+  const Eigen::Vector2d lambda = eig.eigenvalues().cwiseMax(1e-24);
+  const Eigen::Matrix2d R = eig.eigenvectors();
+  T_ = lambda.cwiseSqrt().cwiseInverse().asDiagonal() * R.transpose() / c;
+  half_box_ = Eigen::Vector2d(c * std::sqrt(std::max(0.0, S_pos(0, 0))), c * std::sqrt(std::max(0.0, S_pos(1, 1))));
+}
+
+bool SightTest::blocked(const Eigen::Vector2d& l, double l_z) const {
+  if (occ_.empty()) return false;
+  const Eigen::Vector2d lo = (centre_ - half_box_).cwiseMin(l), hi = (centre_ + half_box_).cwiseMax(l);
+  const Eigen::Vector2d l_disc = to_disc(l);
+  return occ_.for_edges_near(lo, hi, [&](const model::OccluderEdge& e) {
+    const auto range = below_range(h_s_, l_z, e.height);
+    if (!range) return false;
+    if (occ_.list()[static_cast<size_t>(e.occluder)].closed) {
+      if (!inside_) inside_ = occ_.footprints_containing(centre_);
+      if (std::find(inside_->begin(), inside_->end(), e.occluder) != inside_->end()) return false;
+    }
+    // The edge less its part within face_tolerance of l (a landmark on that face), as up to two pieces.
+    const Eigen::Vector2d d = e.b - e.a, f = e.a - l;
+    const double A = d.squaredNorm(), B = 2.0 * f.dot(d),
+                 C = f.squaredNorm() - model::face_tolerance * model::face_tolerance;
+    const double disc = B * B - 4.0 * A * C;
+    std::array<std::pair<double, double>, 2> pieces{{{0.0, 1.0}, {1.0, 1.0}}};
+    if (disc > 0.0) {
+      const double u0 = (-B - std::sqrt(disc)) / (2.0 * A), u1 = (-B + std::sqrt(disc)) / (2.0 * A);
+      if (u1 > 0.0 && u0 < 1.0) pieces = {{{0.0, std::max(0.0, u0)}, {std::min(1.0, u1), 1.0}}};
+    }
+    const auto [s1, s2] = *range;
+    for (const auto& [u_a, u_b] : pieces) {
+      if (!(u_b > u_a)) continue;
+      if (segment_meets_disc_hull(to_disc(e.a + u_a * d), to_disc(e.a + u_b * d), s1 * l_disc, 1.0 - s1,
+                                  s2 * l_disc, 1.0 - s2))
+        return true;
+    }
+    return false;
+  });
+}
+
+}  // namespace waymark::estimation

@@ -1,0 +1,103 @@
+#include "core/model/occluders.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace waymark::model {
+namespace {
+
+// Whether the segments p -> l and a -> b cross; s: the fraction of the way from p to l.
+bool crossing(const Eigen::Vector2d& p, const Eigen::Vector2d& l, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+              double& s) {
+  const Eigen::Vector2d r = l - p, q = b - a, w = a - p;
+  const double den = r.x() * q.y() - r.y() * q.x();
+  if (std::abs(den) < 1e-15) return false;  // parallel: no single crossing (a measure-zero case)
+  s = (w.x() * q.y() - w.y() * q.x()) / den;
+  const double u = (w.x() * r.y() - w.y() * r.x()) / den;
+  return s >= 0.0 && s <= 1.0 && u >= 0.0 && u <= 1.0;
+}
+
+bool point_in_polygon(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& p) {
+  bool in = false;
+  for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const auto &a = poly[i], &b = poly[j];
+    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
+      in = !in;
+  }
+  return in;
+}
+
+}  // namespace
+
+Occluders::Occluders(std::vector<Occluder> list, double cell) : list_(std::move(list)), cell_(cell) {
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (size_t k = 0; k < list_.size(); ++k) {
+    const auto& o = list_[k];
+    const size_t n = o.points.size();
+    if (n < 2 || !(o.height > 0.0)) continue;
+    for (size_t i = 0; i + 1 < n + (o.closed && n > 2 ? 1 : 0); ++i) {
+      const Eigen::Vector2d a = o.points[i], b = o.points[(i + 1) % n];
+      if ((a - b).norm() < 1e-12) continue;
+      edges_.push_back({a, b, o.height, static_cast<int>(k)});
+      lo = lo.cwiseMin(a).cwiseMin(b);
+      hi = hi.cwiseMax(a).cwiseMax(b);
+    }
+  }
+  if (edges_.empty()) return;
+  // A site of 240 m x 160 m in 2 m cells is 9,600 cells; a plan far larger gets larger cells.
+  const Eigen::Vector2d extent = (hi - lo).cwiseMax(1e-9);
+  cell_ = std::max(cell_, std::sqrt(extent.x() * extent.y() / 1e6));
+  origin_ = lo;
+  nx_ = static_cast<int>(extent.x() / cell_) + 1;
+  ny_ = static_cast<int>(extent.y() / cell_) + 1;
+  cells_.assign(static_cast<std::size_t>(nx_) * ny_, {});
+  for (size_t e = 0; e < edges_.size(); ++e) {
+    const auto& E = edges_[e];
+    const Eigen::Vector2d a = E.a.cwiseMin(E.b), b = E.a.cwiseMax(E.b);
+    for (int y = cell_y(a.y()); y <= cell_y(b.y()); ++y)
+      for (int x = cell_x(a.x()); x <= cell_x(b.x()); ++x)
+        cells_[static_cast<std::size_t>(y) * nx_ + x].push_back(static_cast<int>(e));
+  }
+}
+
+int Occluders::cell_x(double x) const {
+  return std::clamp(static_cast<int>(std::floor((x - origin_.x()) / cell_)), 0, nx_ - 1);
+}
+int Occluders::cell_y(double y) const {
+  return std::clamp(static_cast<int>(std::floor((y - origin_.y()) / cell_)), 0, ny_ - 1);
+}
+
+bool Occluders::inside_footprint(const Eigen::Vector2d& p, int occluder) const {
+  const auto& o = list_[static_cast<size_t>(occluder)];
+  return o.closed && o.points.size() >= 3 && point_in_polygon(o.points, p);
+}
+
+std::vector<int> Occluders::footprints_containing(const Eigen::Vector2d& p) const {
+  std::vector<int> out;
+  for (size_t k = 0; k < list_.size(); ++k)
+    if (inside_footprint(p, static_cast<int>(k))) out.push_back(static_cast<int>(k));
+  return out;
+}
+
+bool Occluders::blocks(const Eigen::Vector2d& p, double h_s, const Eigen::Vector2d& l, double l_z) const {
+  if (edges_.empty()) return false;
+  const double length = (l - p).norm();
+  // Whether p stands in a footprint, looked up once per footprint met.
+  thread_local std::vector<std::pair<int, bool>> inside;
+  inside.clear();
+  auto stands_in = [&](int k) {
+    for (const auto& [o, in] : inside)
+      if (o == k) return in;
+    inside.emplace_back(k, inside_footprint(p, k));
+    return inside.back().second;
+  };
+  return for_edges_near(p.cwiseMin(l), p.cwiseMax(l), [&](const OccluderEdge& e) {
+    double s = 0.0;
+    if (!crossing(p, l, e.a, e.b, s)) return false;
+    if ((1.0 - s) * length <= face_tolerance) return false;  // on the landmark's own face
+    if (!(h_s + s * (l_z - h_s) < e.height)) return false;   // the line passes above it
+    return !(list_[static_cast<size_t>(e.occluder)].closed && stands_in(e.occluder));
+  });
+}
+
+}  // namespace waymark::model
