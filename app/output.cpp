@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "core/base/atomic_file.hpp"
+#include "core/estimation/analysis.hpp"
 #include "core/estimation/deviation.hpp"
 
 namespace waymark::app {
@@ -26,6 +27,7 @@ project::LoadResult load_project_reporting(const std::string& path) {
   auto r = project::load_project(path);
   set_subject(path);
   for (const auto& w : r.warnings) std::cerr << "warning: " << w << "\n";
+  for (const auto& w : estimation::route_occluder_warnings(r.project)) std::cerr << "warning: " << path << ": " << w << "\n";
   return r;
 }
 

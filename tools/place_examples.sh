@@ -15,7 +15,12 @@ python3 tools/make_warehouse.py --size 240x160 --aisles 28 --blocks 2 --docks 12
 # The small warehouse with UWB anchors: slant range to anchors 3.5 m up (the uwb-anchors profile).
 python3 tools/make_warehouse.py --size 60x40 --aisles 8 --sensor range --profile uwb-anchors --ceiling 8 \
   --name "Warehouse 60 m x 40 m (UWB anchors)" -o projects/warehouse-60x40-uwb.json 2>/dev/null
-for f in projects/warehouse-60x40.json projects/distribution-centre-240x160.json projects/warehouse-60x40-uwb.json; do
+# The small warehouse for a SICK NAV350: reflectors in the 2 m scan plane, racks 10 m high and the outer
+# walls blocking the view (line of sight).
+python3 tools/make_warehouse.py --size 60x40 --aisles 8 --profile sick-nav350 --racks 10 \
+  --name "Warehouse 60 m x 40 m (NAV350 reflectors, 10 m racks)" -o projects/warehouse-60x40-nav350-racks.json 2>/dev/null
+for f in projects/warehouse-60x40.json projects/distribution-centre-240x160.json projects/warehouse-60x40-uwb.json \
+  projects/warehouse-60x40-nav350-racks.json; do
   summary=$("$waymark" place "$f" -o "$f" --threads 1 2>/dev/null)
   echo "$f: ${summary%%$'\n'*}"
 done

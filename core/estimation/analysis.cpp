@@ -1,6 +1,7 @@
 #include "core/estimation/analysis.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <map>
 #include <span>
 
@@ -37,6 +38,30 @@ std::shared_ptr<const model::Occluders> project_occluders(const project::Project
   if (!p.floorplan) return nullptr;
   auto occ = std::make_shared<const model::Occluders>(p.floorplan->occluders());
   return occ->empty() ? nullptr : occ;
+}
+
+std::vector<std::string> route_occluder_warnings(const project::Project& p) {
+  std::vector<std::string> out;
+  const auto occ = project_occluders(p);
+  if (!occ) return out;
+  for (size_t i = 0; i < p.trajectories.size(); ++i) {
+    model::Trajectory tr;
+    try {
+      tr = desired_trajectory(p, i);
+    } catch (const std::exception&) {
+      continue;  // the analysis says why
+    }
+    for (int t = 0; t <= tr.T(); ++t) {
+      const Eigen::Vector2d q = tr.x[t].head<2>();
+      if (occ->footprints_containing(q).empty()) continue;
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "at t %d (x %.2f, y %.2f)", t, q.x(), q.y());
+      out.push_back("route \"" + p.trajectories[i].name + "\" runs through an occluder's footprint " + buf +
+                    ": a route through a rack? The occluder is ignored where the robot is inside it");
+      break;
+    }
+  }
+  return out;
 }
 
 std::vector<Linearization> linearize_project(const project::Project& p, std::vector<model::Trajectory>* trajectories) {

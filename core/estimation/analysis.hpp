@@ -31,6 +31,10 @@ struct ProjectAnalysis {
 // The occluders of the project's floor plan (its layers that occlude), indexed once; null when none.
 std::shared_ptr<const model::Occluders> project_occluders(const project::Project& p);
 
+// A route that runs through an occluder's footprint (a rack on the route): one line per route, naming it and
+// the first place; the analysis treats that occluder as absent there (docs/model.md, Line of sight).
+std::vector<std::string> route_occluder_warnings(const project::Project& p);
+
 std::vector<Linearization> linearize_project(const project::Project& p,
                                              std::vector<model::Trajectory>* trajectories = nullptr);
 

@@ -93,7 +93,7 @@ bool SightTest::blocked(const Eigen::Vector2d& l, double l_z) const {
   return occ_.for_edges_near(lo, hi, [&](const model::OccluderEdge& e) {
     const auto range = below_range(h_s_, l_z, e.height);
     if (!range) return false;
-    if (occ_.list()[static_cast<size_t>(e.occluder)].closed) {
+    if (occ_.list()[static_cast<size_t>(e.occluder)].solid) {
       if (!inside_) inside_ = occ_.footprints_containing(centre_);
       if (std::find(inside_->begin(), inside_->end(), e.occluder) != inside_->end()) return false;
     }

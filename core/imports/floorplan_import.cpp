@@ -79,12 +79,6 @@ std::optional<std::optional<double>> parse_height(const std::string& text, const
   return std::optional<double>(h);
 }
 
-bool wall_like(const std::string& name) {
-  const std::string n = upper(name);
-  for (const char* w : {"WALL", "WAND", "WAENDE", "MUR", "PARED", "PARETE"})
-    if (n.find(w) != std::string::npos) return true;
-  return false;
-}
 
 bool rack_like(const std::string& name) {
   const std::string n = upper(name);
@@ -127,7 +121,7 @@ std::vector<std::string> decide_sight(project::Floorplan& plan, const FloorplanI
     } else if (l.name == "model") {
       h = std::optional<double>();
       why = "a model's walls, cut";
-    } else if (wall_like(l.name)) {
+    } else if (project::wall_like(l.name)) {
       h = std::optional<double>();
       why = "named like a wall";
     } else {

@@ -376,7 +376,7 @@ void import_model(const std::filesystem::path& file, const FloorplanImportOption
   for (auto& n : unit_notes) l.notes.push_back(std::move(n));
   for (auto& n : layer_notes) l.notes.push_back(std::move(n));
   for (const auto& [name, segs] : by_layer) {
-    project::PlanLayer layer{name, chain_segments(segs, 1e-6 * std::max(1.0, 1.0 / unit)), {}};
+    project::PlanLayer layer{.name = name, .outlines = chain_segments(segs, 1e-6 * std::max(1.0, 1.0 / unit))};
     for (auto& line : layer.outlines)
       for (auto& p : line) p = t.apply(p);
     l.layers.push_back(std::move(layer));

@@ -78,7 +78,7 @@ void import_raster(const std::filesystem::path& file, const FloorplanImportOptio
   for (const auto& c : {Eigen::Vector2d(0, 0), Eigen::Vector2d(w, 0), Eigen::Vector2d(w, h), Eigen::Vector2d(0, h),
                         Eigen::Vector2d(0, 0)})
     frame.push_back(t.apply(c));
-  l.layers.push_back({"frame", {std::move(frame)}, {}});
+  l.layers.push_back({.name = "frame", .outlines = {std::move(frame)}});
 }
 
 }  // namespace waymark::imports::detail

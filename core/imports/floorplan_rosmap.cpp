@@ -186,7 +186,7 @@ void import_ros_map(const std::filesystem::path& yaml, const FloorplanImportOpti
   l.up = "z";
   l.transform.origin = o.origin;
   l.transform.rotation_deg = o.rotation_deg;
-  l.layers.push_back({"occupied", chain_segments(segs, 1e-4 * m.resolution), {}});
+  l.layers.push_back({.name = "occupied", .outlines = chain_segments(segs, 1e-4 * m.resolution)});
   char buf[200];
   std::snprintf(buf, sizeof buf, "ROS map: %d x %d cells of %.3g m, %lld occupied (%s, occupied above %.3g)", W, H,
                 m.resolution, n_occupied, m.mode.c_str(), m.occupied_thresh);

@@ -51,6 +51,16 @@ Occluders::Occluders(std::vector<Occluder> list, double cell) : list_(std::move(
   nx_ = static_cast<int>(extent.x() / cell_) + 1;
   ny_ = static_cast<int>(extent.y() / cell_) + 1;
   cells_.assign(static_cast<std::size_t>(nx_) * ny_, {});
+  footprint_cells_.assign(cells_.size(), {});
+  for (size_t k = 0; k < list_.size(); ++k) {
+    const auto& o = list_[k];
+    if (!o.closed || !o.solid || o.points.size() < 3) continue;
+    Eigen::Vector2d a = o.points.front(), b = a;
+    for (const auto& q : o.points) a = a.cwiseMin(q), b = b.cwiseMax(q);
+    for (int y = cell_y(a.y()); y <= cell_y(b.y()); ++y)
+      for (int x = cell_x(a.x()); x <= cell_x(b.x()); ++x)
+        footprint_cells_[static_cast<std::size_t>(y) * nx_ + x].push_back(static_cast<int>(k));
+  }
   for (size_t e = 0; e < edges_.size(); ++e) {
     const auto& E = edges_[e];
     const Eigen::Vector2d a = E.a.cwiseMin(E.b), b = E.a.cwiseMax(E.b);
@@ -69,13 +79,16 @@ int Occluders::cell_y(double y) const {
 
 bool Occluders::inside_footprint(const Eigen::Vector2d& p, int occluder) const {
   const auto& o = list_[static_cast<size_t>(occluder)];
-  return o.closed && o.points.size() >= 3 && point_in_polygon(o.points, p);
+  return o.closed && o.solid && o.points.size() >= 3 && point_in_polygon(o.points, p);
 }
 
 std::vector<int> Occluders::footprints_containing(const Eigen::Vector2d& p) const {
   std::vector<int> out;
-  for (size_t k = 0; k < list_.size(); ++k)
-    if (inside_footprint(p, static_cast<int>(k))) out.push_back(static_cast<int>(k));
+  if (edges_.empty()) return out;
+  const Eigen::Vector2d far = origin_ + cell_ * Eigen::Vector2d(nx_, ny_);
+  if (p.x() < origin_.x() || p.y() < origin_.y() || p.x() > far.x() || p.y() > far.y()) return out;
+  for (int k : footprint_cells_[static_cast<std::size_t>(cell_y(p.y())) * nx_ + cell_x(p.x())])
+    if (inside_footprint(p, k)) out.push_back(k);
   return out;
 }
 
@@ -96,7 +109,7 @@ bool Occluders::blocks(const Eigen::Vector2d& p, double h_s, const Eigen::Vector
     if (!crossing(p, l, e.a, e.b, s)) return false;
     if ((1.0 - s) * length <= face_tolerance) return false;  // on the landmark's own face
     if (!(h_s + s * (l_z - h_s) < e.height)) return false;   // the line passes above it
-    return !(list_[static_cast<size_t>(e.occluder)].closed && stands_in(e.occluder));
+    return !(list_[static_cast<size_t>(e.occluder)].solid && stands_in(e.occluder));
   });
 }
 

@@ -15,7 +15,8 @@ inline constexpr double face_tolerance = 1e-3;  // m
 
 struct Occluder {
   std::vector<Eigen::Vector2d> points;  // world m
-  bool closed = false;                  // a footprint (its last point joins its first)
+  bool closed = false;                  // its last point joins its first
+  bool solid = false;                   // closed and filled: a footprint (a rack, a column), not walls around a room
   double height = full_height;          // m above the floor
 };
 
@@ -56,7 +57,8 @@ class Occluders {
   double cell_ = 2.0;
   Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
   int nx_ = 0, ny_ = 0;
-  std::vector<std::vector<int>> cells_;  // edge indices per cell
+  std::vector<std::vector<int>> cells_;            // edge indices per cell
+  std::vector<std::vector<int>> footprint_cells_;  // closed occluders whose box covers the cell
   int cell_x(double x) const;
   int cell_y(double y) const;
 };

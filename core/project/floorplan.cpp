@@ -1,6 +1,7 @@
 #include "core/project/floorplan.hpp"
 
 #include <Eigen/Geometry>
+#include <cctype>
 #include <cmath>
 #include <numbers>
 
@@ -133,6 +134,14 @@ std::vector<Outline> Floorplan::all_outlines() const {
   return out;
 }
 
+bool wall_like(const std::string& name) {
+  std::string n = name;
+  for (auto& c : n) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  for (const char* w : {"WALL", "WAND", "WAENDE", "MUR", "PARED", "PARETE"})
+    if (n.find(w) != std::string::npos) return true;
+  return false;
+}
+
 std::vector<model::Occluder> Floorplan::occluders() const {
   std::vector<model::Occluder> out;
   for (const auto& l : layers) {
@@ -144,6 +153,7 @@ std::vector<model::Occluder> Floorplan::occluders() const {
       model::Occluder occ;
       occ.points.assign(o.begin(), closed ? o.end() - 1 : o.end());
       occ.closed = closed;
+      occ.solid = closed && !wall_like(l.name);  // walls drawn around a room have no inside
       occ.height = l.height.value_or(model::full_height);
       out.push_back(std::move(occ));
     }

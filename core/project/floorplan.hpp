@@ -58,7 +58,7 @@ struct PlanLayer {
   // (empty: full height, blocking every sight line). A closed outline is a footprint (a rack, a column),
   // an open one a wall of no thickness.
   bool occludes = false;
-  std::optional<double> height;
+  std::optional<double> height{};
   bool sight_given = false;  // the file said whether it occludes (else: a project from before line of sight)
   nlohmann::json extra = nlohmann::json::object();  // keys this build does not know, verbatim
   friend bool operator==(const PlanLayer&, const PlanLayer&) = default;
@@ -96,6 +96,10 @@ struct MarkerCodes {
   std::map<std::string, int> codes;  // landmark id -> code
   friend bool operator==(const MarkerCodes&, const MarkerCodes&) = default;
 };
+
+// Whether a layer's name says it holds walls (WALL, WAND, MUR, PARED, in any case): they block at full height
+// by default, and their closed outlines are rooms, not solid footprints.
+bool wall_like(const std::string& layer_name);
 
 // `r` reads the section (r's pointer is "/floorplan"); throws waymark::Error "<source>: /floorplan/...".
 // A version-1 section's "installation" (the code table lived there) goes to `codes`.

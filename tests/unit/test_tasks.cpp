@@ -116,7 +116,9 @@ TEST(PictureCache, DecodesInTheBackgroundAndStaysBounded) {
   EXPECT_FALSE(cache.pixels(test_support::scratch_file("tasks", "none.png"), true)) << "no such file: no pixels";
   // Never blocks: a file it has not seen returns null at once, then its pixels once decoded.
   const auto first = cache.pixels(files[0]);
-  if (!first) EXPECT_TRUE(cache.pixels(files[0], true));
+  if (!first) {
+    EXPECT_TRUE(cache.pixels(files[0], true));
+  }
 }
 
 }  // namespace

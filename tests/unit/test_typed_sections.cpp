@@ -116,7 +116,7 @@ TEST(TypedSections, AFloorPlanSectionWithOnlyCodesIsNoFloorPlan) {
 
 TEST(TypedSections, TheSceneTakesTheOutlinesOfEveryLayer) {
   auto p = project::from_json(version1_with_plan(), "old.json").project;
-  p.floorplan->layers.push_back({"RACKS", {{{3, 3}, {4, 3}, {4, 4}, {3, 3}}}, {}});
+  p.floorplan->layers.push_back({.name = "RACKS", .outlines = {{{3, 3}, {4, 3}, {4, 4}, {3, 3}}}});
   const auto in = scene::input_from_project(p, nullptr);
   ASSERT_EQ(in.floorplan.size(), 3u);
   EXPECT_EQ(in.floorplan[2].size(), 4u);
