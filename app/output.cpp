@@ -27,7 +27,8 @@ project::LoadResult load_project_reporting(const std::string& path) {
   auto r = project::load_project(path);
   set_subject(path);
   for (const auto& w : r.warnings) std::cerr << "warning: " << w << "\n";
-  for (const auto& w : estimation::route_occluder_warnings(r.project)) std::cerr << "warning: " << path << ": " << w << "\n";
+  for (const auto& w : estimation::route_occluder_warnings(r.project))
+    std::cerr << "warning: " << path << ": " << w << "\n";
   return r;
 }
 

@@ -1,8 +1,8 @@
 #include "core/estimation/sight.hpp"
 
 #include <Eigen/Eigenvalues>
-#include <array>
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace waymark::estimation {
@@ -110,8 +110,8 @@ bool SightTest::blocked(const Eigen::Vector2d& l, double l_z) const {
     const auto [s1, s2] = *range;
     for (const auto& [u_a, u_b] : pieces) {
       if (!(u_b > u_a)) continue;
-      if (segment_meets_disc_hull(to_disc(e.a + u_a * d), to_disc(e.a + u_b * d), s1 * l_disc, 1.0 - s1,
-                                  s2 * l_disc, 1.0 - s2))
+      if (segment_meets_disc_hull(to_disc(e.a + u_a * d), to_disc(e.a + u_b * d), s1 * l_disc, 1.0 - s1, s2 * l_disc,
+                                  1.0 - s2))
         return true;
     }
     return false;

@@ -32,8 +32,8 @@ class SightTest {
   const model::Occluders& occ_;
   Eigen::Vector2d centre_;
   double h_s_;
-  Eigen::Matrix2d T_;         // world -> the frame where E is the unit disc about the origin
-  Eigen::Vector2d half_box_;  // E's bounding box, half extents
+  Eigen::Matrix2d T_;                               // world -> the frame where E is the unit disc about the origin
+  Eigen::Vector2d half_box_;                        // E's bounding box, half extents
   mutable std::optional<std::vector<int>> inside_;  // the footprints that contain the centre
 };
 

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <optional>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "core/base/error.hpp"
@@ -79,7 +79,6 @@ std::optional<std::optional<double>> parse_height(const std::string& text, const
   return std::optional<double>(h);
 }
 
-
 bool rack_like(const std::string& name) {
   const std::string n = upper(name);
   for (const char* w : {"RACK", "REGAL", "SHELF", "SHELV", "COLUMN", "PILLAR", "STUETZ"})
@@ -125,10 +124,9 @@ std::vector<std::string> decide_sight(project::Floorplan& plan, const FloorplanI
       h = std::optional<double>();
       why = "named like a wall";
     } else {
-      why = l.name == "frame" ? "an image's frame"
-            : rack_like(l.name)
-                ? "named like a rack, but its height is unknown: give --layer-height " + l.name + "=H"
-                : "give --layer-height " + l.name + "=H|full if it blocks the view";
+      why = l.name == "frame"   ? "an image's frame"
+            : rack_like(l.name) ? "named like a rack, but its height is unknown: give --layer-height " + l.name + "=H"
+                                : "give --layer-height " + l.name + "=H|full if it blocks the view";
     }
     l.sight_given = true;
     l.occludes = h.has_value();

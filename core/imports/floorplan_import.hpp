@@ -45,7 +45,7 @@ struct FloorplanImportOptions {
   // "none" (the layer does not occlude). Layers not named: a layer named like a wall occludes at full
   // height, a model's cut walls too, the others do not.
   std::map<std::string, std::string> layer_heights;
-  std::string occluder_height = "full";  // a ROS map's occupied cells: "full", metres or "none"
+  std::string occluder_height = "full";     // a ROS map's occupied cells: "full", metres or "none"
   std::uintmax_t max_bytes = 256ull << 20;  // files over this are refused before anything is read
   long long max_pixels = 200'000'000;       // decoded image size limit
 };

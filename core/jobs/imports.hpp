@@ -14,8 +14,8 @@
 namespace waymark::jobs {
 
 struct FloorplanImport {
-  project::Project project;   // with the plan, its path relative to the project file
-  std::size_t forbidden = 0;  // occupied cells made forbidden mounting zones
+  project::Project project;        // with the plan, its path relative to the project file
+  std::size_t forbidden = 0;       // occupied cells made forbidden mounting zones
   std::vector<std::string> sight;  // per layer, whether it occludes and why (imports::decide_sight)
 };
 

@@ -41,7 +41,7 @@ HardwareProfile nav350() {
   p.sigma_b = 0.1 * deg;  // assumed
   p.sensor_height = 2.0;  // reflectors are mounted in the scanner's plane (walls, posts): dz = 0
   p.landmark_height = 2.0;
-  p.p_detect = 0.98;      // assumed: a reflector hidden by a passing person or a forklift mast
+  p.p_detect = 0.98;  // assumed: a reflector hidden by a passing person or a forklift mast
   p.source =
       "SICK NAV350 operating instructions (reflectors from 0.5 m); 30 m range, sigma_r 15 mm, sigma_b 0.1 "
       "deg, the 2.0 m scan plane and p_detect 0.98 assumed";

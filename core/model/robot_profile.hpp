@@ -30,8 +30,8 @@ struct RobotProfile {
   double max_turn_rate = 1.0;                                // rad/s, bound on |omega*| of generated trajectories
   double path_tolerance = 0.25;  // m, how far the driven path may leave the drawn one in a corner
   // Hardware (docs/model.md, Hardware sensors). The reference values keep the papers' planar models.
-  double r_min = 0.0;                      // m, inner radius of the annulus field of view (r_max is fov)
-  double sensor_height = 0.0;              // m, h_s above the floor
+  double r_min = 0.0;          // m, inner radius of the annulus field of view (r_max is fov)
+  double sensor_height = 0.0;  // m, h_s above the floor
   // The probability that a landmark in view is detected at a step (docs/model.md, Line of sight): the Monte
   // Carlo loop draws every detection with it; the a-priori recursion assumes every p-visible one is measured.
   double p_detect = 1.0;

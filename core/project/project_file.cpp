@@ -313,11 +313,13 @@ LoadResult from_json(const json& j, const std::string& source) {
       // A version-1 section that held only the code table is no floor plan.
       const bool codes_only = f.value().size() == 1 && f.has("installation");
       Floorplan plan = read_floorplan(f, &p.installation);
-      const bool said = std::any_of(plan.layers.begin(), plan.layers.end(), [](const PlanLayer& l) { return l.sight_given; });
+      const bool said =
+          std::any_of(plan.layers.begin(), plan.layers.end(), [](const PlanLayer& l) { return l.sight_given; });
       if (!codes_only && !plan.layers.empty() && !said)
-        out.warnings.push_back(source + ": /floorplan: its layers block no sight line (a project from before line of "
-                                        "sight); give them heights with 'waymark import-floorplan ... --layer-height "
-                                        "LAYER=H|full' or in the editor's inspector (Floor plan)");
+        out.warnings.push_back(source +
+                               ": /floorplan: its layers block no sight line (a project from before line of "
+                               "sight); give them heights with 'waymark import-floorplan ... --layer-height "
+                               "LAYER=H|full' or in the editor's inspector (Floor plan)");
       if (!codes_only) p.floorplan = std::move(plan);
     }
     p.placement = section(r, "placement");
@@ -384,8 +386,8 @@ json to_json(const Project& p) {
                         r.landmark_height != ref.landmark_height || r.opening_angle != ref.opening_angle ||
                         r.marker_size != ref.marker_size || r.sigma_p != ref.sigma_p || r.sigma_psi != ref.sigma_psi ||
                         r.marker_yaw != ref.marker_yaw || r.paper_visibility != ref.paper_visibility ||
-                        r.p_detect != ref.p_detect ||
-                        r.source != ref.source || (r.name != ref.name && model::hardware_profile(r.name).has_value());
+                        r.p_detect != ref.p_detect || r.source != ref.source ||
+                        (r.name != ref.name && model::hardware_profile(r.name).has_value());
   if (hardware) {  // written in full, so that a named profile's later defaults never change this file's meaning
     auto& jr = j["robot"];
     jr["r_min"] = r.r_min;

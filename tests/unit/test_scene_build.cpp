@@ -237,7 +237,8 @@ TEST(SceneBuild, PathNameKeepsClearOfLandmarks) {
 TEST(SceneBuild, FloorPlanAndRegionsFromTheProject) {
   auto p = project::load_project(test_support::examples_dir + "t5-pick-place-range-bearing.json").project;
   project::Floorplan plan;
-  plan.layers = {{.name = "WALLS", .outlines = {{{0, 0}, {20, 0}, {20, 16}}}}, {.name = "RACKS", .outlines = {{{1, 1}, {2, 2}}}}};
+  plan.layers = {{.name = "WALLS", .outlines = {{{0, 0}, {20, 0}, {20, 16}}}},
+                 {.name = "RACKS", .outlines = {{{1, 1}, {2, 2}}}}};
   p.floorplan = plan;
   const auto in = input_from_project(p, nullptr);
   ASSERT_EQ(in.floorplan.size(), 2u);  // every layer's outlines

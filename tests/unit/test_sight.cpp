@@ -128,9 +128,9 @@ project::Project walled_corridor(bool wall) {
     "trajectories": [{"name": "aisle", "waypoints": [{"x": 1, "y": 1}, {"x": 19, "y": 1}]}],
     "landmarks": []})");
   if (wall)
-    j["floorplan"] = {{"path", "corridor.dxf"},
-                      {"layers", {{{"name", "WALLS"}, {"occludes", true}, {"height", "full"},
-                                   {"outlines", {{{0, 2}, {20, 2}}}}}}}};
+    j["floorplan"] = {
+        {"path", "corridor.dxf"},
+        {"layers", {{{"name", "WALLS"}, {"occludes", true}, {"height", "full"}, {"outlines", {{{0, 2}, {20, 2}}}}}}}};
   auto p = project::from_json(j, "corridor.json").project;
   for (int k = 0; k < 10; ++k)  // behind the wall, every 2 m
     p.landmarks.push_back({"B" + std::to_string(k), 1.0 + 2.0 * k, 2.6, {}, {}, false, "", 0});

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
-#include <fstream>
 #include <chrono>
+#include <fstream>
 #include <stdexcept>
 #include <thread>
 
@@ -19,7 +19,8 @@ namespace {
 template <class T>
 void wait_done(const jobs::Task<T>& t) {
   const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-  while (!t.done() && std::chrono::steady_clock::now() < until) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  while (!t.done() && std::chrono::steady_clock::now() < until)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   ASSERT_TRUE(t.done());
 }
 
@@ -102,7 +103,9 @@ TEST(PictureCache, DecodesInTheBackgroundAndStaysBounded) {
   std::vector<std::filesystem::path> files;
   for (int k = 1; k <= 3; ++k) {
     const auto f = test_support::scratch_file("tasks", "p" + std::to_string(k) + ".pgm");
-    std::ofstream(f, std::ios::binary) << "P5\n" << 8 * k << " 4\n255\n" << std::string(static_cast<size_t>(32 * k), '\xc8');
+    std::ofstream(f, std::ios::binary) << "P5\n"
+                                       << 8 * k << " 4\n255\n"
+                                       << std::string(static_cast<size_t>(32 * k), '\xc8');
     files.push_back(f);
   }
   jobs::PictureCache cache(2);
