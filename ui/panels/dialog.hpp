@@ -38,4 +38,13 @@ void browse(EditorState& s, bool& dialog_open, char (&path)[N], const char* titl
       [&dialog_open] { dialog_open = true; }, std::move(extensions));
 }
 
+// The dialog's file field with its Browse button.
+template <std::size_t N>
+void file_field(EditorState& s, bool& dialog_open, char (&path)[N], const char* title, bool saving,
+                std::vector<std::string> extensions = {}) {
+  ImGui::InputText("File", path, N);
+  ImGui::SameLine();
+  if (ImGui::Button("Browse...")) browse(s, dialog_open, path, title, saving, std::move(extensions));
+}
+
 }  // namespace waymark::panels

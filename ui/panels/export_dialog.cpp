@@ -95,9 +95,7 @@ void draw_export_plan(EditorState& s) {
     std::snprintf(d.path, sizeof d.path, "%s%s", (p.parent_path() / p.stem()).string().c_str(),
                   formats[static_cast<size_t>(d.format)].extension);
   }
-  ImGui::InputText("File", d.path, sizeof d.path);
-  ImGui::SameLine();
-  if (ImGui::Button("Browse...")) browse(s, d.open, d.path, "Export to", true);
+  file_field(s, d.open, d.path, "Export to", true);
   static const auto families = installation::marker_family_names();
   std::vector<const char*> names{"automatic"};
   for (const auto& n : families) names.push_back(n.c_str());

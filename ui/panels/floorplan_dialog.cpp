@@ -159,9 +159,7 @@ void draw_floorplan_import(EditorState& s) {
   ImGui::PushItemWidth(360 * ui);
   const bool busy = static_cast<bool>(d.running);
   ImGui::BeginDisabled(busy);
-  ImGui::InputText("File", d.path, sizeof d.path);
-  ImGui::SameLine();
-  if (ImGui::Button("Browse...")) browse(s, d.open, d.path, "Floor plan file", false, floorplan_extensions);
+  file_field(s, d.open, d.path, "Floor plan file", false, floorplan_extensions);
   ImGui::TextDisabled(
       "DXF (lines, polylines, 3D faces, blocks; no arcs, circles or text), IFC, OBJ, glTF,\n"
       "STL, PLY and the other formats assimp reads; PNG or JPG placed by two pixels;\n"

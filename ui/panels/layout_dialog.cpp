@@ -48,9 +48,7 @@ void draw_layout_import(EditorState& s) {
   ImGui::PushItemWidth(360 * ui);
   const bool busy = static_cast<bool>(d.running);
   ImGui::BeginDisabled(busy);
-  ImGui::InputText("File", d.path, sizeof d.path);
-  ImGui::SameLine();
-  if (ImGui::Button("Browse...")) browse(s, d.open, d.path, "LIF layout file", false, {".json", ".lif"});
+  file_field(s, d.open, d.path, "LIF layout file", false, {".json", ".lif"});
   ImGui::TextDisabled(
       "A VDMA LIF layout (1.0 or the 2.0 draft): its edges become the routes (they replace the\n"
       "project's), its stations pick-and-place zones. NURBS edges are followed exactly.");
