@@ -3,8 +3,11 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
+#include <ctime>
 #include <iostream>
 
 namespace waymark::app {
@@ -24,9 +27,28 @@ std::string duration_text(double s) {
 base::CancelToken interrupt_token;
 void (*previous_handler)(int) = SIG_DFL;
 
+// When the first interrupt came, monotonic ms (0: none yet); a lock-free atomic, safe in a handler.
+std::atomic<std::int64_t> first_interrupt_ms{0};
+static_assert(std::atomic<std::int64_t>::is_always_lock_free);
+
+double monotonic_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);  // async-signal-safe
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 extern "C" void on_interrupt(int) {
-  interrupt_token.cancel();
-  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the process at once
+  // A second Ctrl-C ends the process at once. `timeout -s INT` (and a terminal) can deliver one interrupt
+  // twice within microseconds, to the process and to its group: a repeat within half a second is the same.
+  const double now = monotonic_s();
+  if (!interrupt_token.cancelled()) {
+    interrupt_token.cancel();
+    first_interrupt_ms = static_cast<std::int64_t>(now * 1000.0);
+    return;
+  }
+  if (now * 1000.0 - static_cast<double>(first_interrupt_ms.load()) < 500.0) return;
+  std::signal(SIGINT, SIG_DFL);
+  std::raise(SIGINT);
 }
 
 }  // namespace
@@ -63,6 +85,7 @@ void ProgressLine::finish() {
 
 InterruptToCancel::InterruptToCancel() {
   interrupt_token.reset();
+  first_interrupt_ms = 0;
   previous_handler = std::signal(SIGINT, on_interrupt);
 }
 

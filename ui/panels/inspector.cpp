@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "core/base/compare_text.hpp"
 #include "core/imports/floorplan_files.hpp"
@@ -176,6 +177,39 @@ void robot(panels::EditorState& s, int i) {
   }
 }
 
+// Line of sight per layer (docs/model.md): whether its outlines block the view and how high they stand;
+// each change is one undo step, and the live analysis follows it.
+void sight_layers(panels::EditorState& s) {
+  const auto& layers = s.doc.project().floorplan->layers;
+  ImGui::TextUnformatted("Layers that block the view:");
+  for (size_t i = 0; i < layers.size(); ++i) {
+    const auto& l = layers[i];
+    ImGui::PushID(static_cast<int>(i));
+    bool occludes = l.occludes, full = !l.height;
+    double height = l.height.value_or(3.0);
+    bool edited = ImGui::Checkbox("##occludes", &occludes);
+    ImGui::SameLine();
+    ImGui::Text("%s (%zu outlines)", l.name.c_str(), l.outlines.size());
+    if (occludes) {
+      ImGui::SameLine();
+      edited |= ImGui::Checkbox("full height", &full);
+      if (!full) {
+        ImGui::SameLine();
+        ImGui::SetNextItemWidth(90 * s.ui_scale);
+        edited |= ImGui::InputDouble("m", &height, 0.5, 1.0, "%.2f", ImGuiInputTextFlags_EnterReturnsTrue);
+      }
+    }
+    if (edited && (full || (height > 0.0 && height <= 1e3)))
+      commit(s, "Layer height", [&](project::Project& q) {
+        auto& ql = q.floorplan->layers[i];
+        ql.occludes = occludes;
+        ql.sight_given = true;
+        ql.height = occludes && !full ? std::optional<double>(height) : std::nullopt;
+      });
+    ImGui::PopID();
+  }
+}
+
 // The imported floor plan moved, turned or scaled afterwards; each change is one undo step.
 void floorplan(panels::EditorState& s) {
   const project::Floorplan& layer = *s.doc.project().floorplan;
@@ -200,6 +234,7 @@ void floorplan(panels::EditorState& s) {
       panels::notify(s, e.what(), true);
     }
   }
+  sight_layers(s);
 }
 
 }  // namespace
