@@ -26,7 +26,9 @@ struct Site {
 const Site sites[] = {{"--size 30x20 --aisles 4"},
                       {"--size 60x40 --aisles 8"},
                       {"--size 120x80 --aisles 16 --docks 6"},
-                      {"--size 240x160 --aisles 28 --blocks 2 --docks 12"}};
+                      {"--size 240x160 --aisles 28 --blocks 2 --docks 12"},
+                      // The distribution centre with 10 m racks and full-height walls that block the view.
+                      {"--size 240x160 --aisles 28 --blocks 2 --docks 12 --racks 10"}};
 
 project::Project site(int i) {
   static std::map<int, project::Project> made;
@@ -96,6 +98,18 @@ void BM_PlaceSite(benchmark::State& state) {
   }
 }
 
+// Line of sight (docs/model.md): the same site with its racks and walls as occluders, against the site
+// without them placed in this run (BM_PlaceSite/3); the target is at most 2x.
+void BM_PlaceSiteWithRacks(benchmark::State& state) {
+  const auto p = site(4);
+  int count = 0;
+  double s = 0.0;
+  for (auto _ : state) s = place_seconds(p, &count);
+  state.counters["landmarks"] = count;
+  state.counters["occluders"] = static_cast<double>(p.floorplan ? p.floorplan->occluders().size() : 0);
+  if (measured.count(3)) state.counters["over_open"] = s / measured[3].second;
+}
+
 void BM_AnalyzeLargest(benchmark::State& state) {
   auto p = site(3);
   p.landmarks = placement::place_landmarks(p, {}).landmarks;
@@ -130,5 +144,6 @@ void BM_EditToEllipses(benchmark::State& state) {
 BENCHMARK(BM_EditToEllipses)->Iterations(5)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlaceT1Baseline)->Iterations(3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlaceSite)->DenseRange(0, 3)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlaceSiteWithRacks)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AnalyzeLargest)->Iterations(3)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
