@@ -136,6 +136,7 @@ ProjectAnalysis analyze(const project::Project& p, const project::Project& befor
 
   check_work(p);
   ProjectAnalysis out;
+  const auto occluders = project_occluders(p);  // indexed once for every route analysed anew
   std::vector<char> used(before.trajectories.size(), 0);
   for (size_t i = 0; i < p.trajectories.size(); ++i) {
     const auto& spec = p.trajectories[i];
@@ -146,7 +147,7 @@ ProjectAnalysis analyze(const project::Project& p, const project::Project& befor
       TrajectoryAnalysis ta;
       ta.trajectory = desired_trajectory(p, i);
       ta.lin = linearize(ta.trajectory, p.robot, p.sensor, p.p_min, p.regions, p.d_max, p.default_dz());
-      ta.lin.occluders = project_occluders(p);
+      ta.lin.occluders = occluders;
       run_recursion(ta, landmarks, dz);
       out.trajectories.push_back(std::move(ta));
       continue;
