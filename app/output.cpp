@@ -61,9 +61,8 @@ void print_analysis_summary(std::ostream& os, const project::Project& p, const e
     } else {
       const int f = ta.first_failure();
       const auto& xf = ta.trajectory.x[f];
-      std::snprintf(buf, sizeof buf, "fails first at t %d (%.2f, %.2f): a %.3f m > d_max %.3f m\n", f, xf[0], xf[1],
-                    ta.apriori.a[f], ta.lin.d_max[f]);
-      os << buf;
+      std::snprintf(buf, sizeof buf, "fails first at t %d (%.2f, %.2f): ", f, xf[0], xf[1]);
+      os << buf << ta.failure_reason(f) << "\n";
     }
   }
 }

@@ -1,5 +1,7 @@
 #include "core/estimation/analysis.hpp"
 
+#include "core/base/compare_text.hpp"
+
 #include <algorithm>
 #include <cstdio>
 #include <map>
@@ -75,6 +77,18 @@ std::vector<Linearization> linearize_project(const project::Project& p, std::vec
     if (trajectories) trajectories->push_back(std::move(tr));
   }
   return out;
+}
+
+bool TrajectoryAnalysis::holds_at(int t) const {
+  const int seen = t < static_cast<int>(apriori.seen.size()) ? apriori.seen[t] : 0;
+  return step_holds(t, apriori.a[t], lin.d_max[t], seen, lin.profile.min_visible);
+}
+
+std::string TrajectoryAnalysis::failure_reason(int t) const {
+  if (!(apriori.a[t] <= lin.d_max[t])) return "a " + base::compare_text(apriori.a[t], ">", lin.d_max[t], "m");
+  const int seen = t < static_cast<int>(apriori.seen.size()) ? apriori.seen[t] : 0;
+  return std::to_string(seen) + (seen == 1 ? " landmark" : " landmarks") + " in view < min_visible " +
+         std::to_string(lin.profile.min_visible);
 }
 
 namespace {

@@ -20,6 +20,10 @@ struct TrajectoryAnalysis {
   std::string broken;
   bool guarantee_holds() const { return broken.empty() && apriori.t_max == trajectory.T(); }
   int first_failure() const { return broken.empty() && !guarantee_holds() ? apriori.t_max + 1 : -1; }
+  // Whether the guarantee holds at step t (a_t against d_max, and the landmarks in view against min_visible).
+  bool holds_at(int t) const;
+  // Why it fails at t: "a 0.61 m > d_max 0.50 m" or "2 landmarks in view < min_visible 3".
+  std::string failure_reason(int t) const;
 };
 
 struct ProjectAnalysis {

@@ -5,9 +5,11 @@
 
 namespace waymark::estimation {
 
-int t_max(const std::vector<double>& a, const std::vector<double>& d_max) {
+int t_max(const std::vector<double>& a, const std::vector<double>& d_max, const std::vector<int>& seen,
+          int min_visible) {
+  const int need = seen.empty() ? 0 : min_visible;
   for (size_t t = 0; t < a.size(); ++t)
-    if (!(a[t] <= d_max[t])) return static_cast<int>(t) - 1;
+    if (!step_holds(static_cast<int>(t), a[t], d_max[t], need > 0 ? seen[t] : 0, need)) return static_cast<int>(t) - 1;
   return static_cast<int>(a.size()) - 1;
 }
 
@@ -17,6 +19,7 @@ AprioriResult apriori_covariances(const Linearization& lin, std::span<const Eige
   AprioriResult r;
   r.S.resize(T + 1);
   r.a.resize(T + 1);
+  r.seen.assign(T + 1, 0);
   if (record_visible) r.visible.resize(T + 1);
   FilterState st = FilterState::initial(lin);
   r.S[0] = st.Sigma + st.M;
@@ -26,8 +29,9 @@ AprioriResult apriori_covariances(const Linearization& lin, std::span<const Eige
   for (int t = 1; t <= T; ++t) {
     r.S[t] = decoupled_step(lin, t, st, set, record_visible ? &r.visible[t] : nullptr);
     r.a[t] = deviation_bound(r.S[t], lin.c);
+    r.seen[t] = st.seen;
   }
-  r.t_max = t_max(r.a, lin.d_max);
+  r.t_max = t_max(r.a, lin.d_max, r.seen, lin.profile.min_visible);
   return r;
 }
 
@@ -39,6 +43,7 @@ AprioriResult apriori_covariances_joint(const Linearization& lin, std::span<cons
   AprioriResult r;
   r.S.resize(T + 1);
   r.a.resize(T + 1);
+  r.seen.assign(T + 1, 0);
   if (record_visible) r.visible.resize(T + 1);
   Eigen::Matrix<double, 6, 6> J = Eigen::Matrix<double, 6, 6>::Zero();
   J.topLeftCorner<3, 3>() = lin.Sigma0;
@@ -62,6 +67,8 @@ AprioriResult apriori_covariances_joint(const Linearization& lin, std::span<cons
       if (p_visible(landmarks[i], lin.view_at(dz_of(i))) &&
           !(sight && sight->blocked(landmarks[i], lin.profile.sensor_height + dz_of(i))))
         vis.push_back(static_cast<int>(i));
+    r.seen[t] = static_cast<int>(vis.size());
+    if (r.seen[t] < lin.profile.min_visible) vis.clear();  // no fix from fewer (docs/model.md, Line of sight)
     const int rows = model::measurement_rows(lin.sensor, lin.profile);
     const int m = rows * static_cast<int>(vis.size());
     MatrixXd H(m, 3);
@@ -97,7 +104,7 @@ AprioriResult apriori_covariances_joint(const Linearization& lin, std::span<cons
     r.a[t] = deviation_bound(r.S[t], lin.c);
     if (record_visible) r.visible[t] = vis;
   }
-  r.t_max = t_max(r.a, lin.d_max);
+  r.t_max = t_max(r.a, lin.d_max, r.seen, lin.profile.min_visible);
   return r;
 }
 

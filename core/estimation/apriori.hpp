@@ -21,6 +21,7 @@ namespace waymark::estimation {
 struct FilterState {
   Eigen::Matrix3d Sigma = Eigen::Matrix3d::Zero();  // posterior covariance of the estimate
   Eigen::Matrix3d M = Eigen::Matrix3d::Zero();      // covariance of the estimate's deviation mu_t - x*_t
+  int seen = 0;                                     // landmarks p-visible at t (observed when min_visible are)
   static FilterState initial(const Linearization& lin) { return {lin.Sigma0, Eigen::Matrix3d::Zero()}; }
 };
 
@@ -75,17 +76,19 @@ inline Eigen::Matrix3d decoupled_step(const Linearization& lin, int t, FilterSta
   const Eigen::Matrix3d S = Sbar + Mbar;
   const VisibilityTest p_visible(S.topLeftCorner<2, 2>(), lin.x[t].head<2>(), lin.c, lin.view);
   const std::optional<SightTest> sight = sight_test(lin, S, t);
-  Eigen::Matrix3d Sigma = Sbar;
   const bool own_heights = !set.dz.empty();
   const double h_s = lin.profile.sensor_height;
+  // The p-visible landmarks first: a sensor that needs min_visible of them for a fix observes none when
+  // fewer are in view (docs/model.md, Line of sight).
+  thread_local std::vector<std::pair<int, double>> in_view;  // index (-1: extra), height above the sensor
+  in_view.clear();
   auto consider = [&](int i) {
     if (i == set.skip[0] || i == set.skip[1]) return;
     const double dz = own_heights ? set.dz[i] : lin.dz;
     if (!(own_heights && dz != lin.dz ? p_visible(set.landmarks[i], lin.view_at(dz)) : p_visible(set.landmarks[i])))
       return;
     if (sight && sight->blocked(set.landmarks[i], h_s + dz)) return;
-    observe(lin, t, set.landmarks[i], dz, Sigma);
-    if (visible) visible->push_back(i);
+    in_view.emplace_back(i, dz);
   };
   if (set.grid) {
     thread_local std::vector<int> near;
@@ -94,10 +97,15 @@ inline Eigen::Matrix3d decoupled_step(const Linearization& lin, int t, FilterSta
   } else {
     for (int i = 0; i < static_cast<int>(set.landmarks.size()); ++i) consider(i);
   }
-  if (set.extra && p_visible(*set.extra) && !(sight && sight->blocked(*set.extra, h_s + lin.dz))) {
-    observe(lin, t, *set.extra, lin.dz, Sigma);
-    if (visible) visible->push_back(-1);
-  }
+  if (set.extra && p_visible(*set.extra) && !(sight && sight->blocked(*set.extra, h_s + lin.dz)))
+    in_view.emplace_back(-1, lin.dz);
+  st.seen = static_cast<int>(in_view.size());
+  Eigen::Matrix3d Sigma = Sbar;
+  if (st.seen >= lin.profile.min_visible)
+    for (const auto& [i, dz] : in_view) {
+      observe(lin, t, i < 0 ? *set.extra : set.landmarks[i], dz, Sigma);
+      if (visible) visible->push_back(i);
+    }
   Sigma = 0.5 * (Sigma + Sigma.transpose()).eval();
   st.M = Mbar + (Sbar - Sigma);  // M_t = Mbar_t + K_t H_t Sbar_t
   st.M = 0.5 * (st.M + st.M.transpose()).eval();
@@ -108,12 +116,21 @@ inline Eigen::Matrix3d decoupled_step(const Linearization& lin, int t, FilterSta
 struct AprioriResult {
   std::vector<Eigen::Matrix3d> S;         // S_0..S_T
   std::vector<double> a;                  // a_t = c sqrt(lambda_max(S_t^pos))
-  std::vector<std::vector<int>> visible;  // p-visible landmark indices per step (when recorded)
+  std::vector<std::vector<int>> visible;  // observed landmark indices per step (when recorded)
+  std::vector<int> seen;                  // landmarks p-visible per step (observed when min_visible are)
   int t_max = -1;                         // 000 eq. 17
 };
 
-// t_max: the largest t with a_s <= d_max(x*_s) for all s <= t; -1 if it fails at t = 0.
-int t_max(const std::vector<double>& a, const std::vector<double>& d_max);
+// Whether the guarantee holds at step t: a_t <= d_max(x*_t) (000 eq. 16), and from t = 1 at least
+// min_visible landmarks p-visible (x*_0 observes nothing).
+inline bool step_holds(int t, double a, double d_max, int seen, int min_visible) {
+  return a <= d_max && (t == 0 || seen >= min_visible);
+}
+
+// t_max: the largest t at which the guarantee holds at every s <= t (000 eq. 17); -1 if it fails at t = 0.
+// `seen` (may be empty: no count required) and min_visible as in step_holds.
+int t_max(const std::vector<double>& a, const std::vector<double>& d_max, const std::vector<int>& seen = {},
+          int min_visible = 0);
 
 // 001 Alg. 1 over the whole trajectory; `dz` as in StepLandmarks.
 AprioriResult apriori_covariances(const Linearization& lin, std::span<const Eigen::Vector2d> landmarks,

@@ -43,6 +43,7 @@ json analysis_json(const project::Project& p, const estimation::ProjectAnalysis&
                 {"marker_size", r.marker_size},
                 {"paper_visibility", r.paper_visibility},
                 {"p_detect", r.p_detect},
+                {"min_visible", r.min_visible},
                 {"sensor", std::string(model::to_string(p.sensor))},
                 {"Sigma0", matrix_json(r.Sigma0())},
                 {"C", matrix_json(r.C())},

@@ -63,14 +63,11 @@ std::vector<VerdictRow> verdict_rows(const project::Project& p, const estimation
                     base::compare_text(ta.apriori.a[w], "<=", d, "m") + ")";
       } else {
         const int f = ta.first_failure();
-        const double a = ta.apriori.a[f];
-        const double d = ta.lin.d_max.empty() ? p.d_max : ta.lin.d_max[f];
         r.apriori_tone = Tone::bad;
         r.fails_t = f;
         r.fails_at = Eigen::Vector2d(ta.trajectory.x[f].head<2>());
         r.apriori = std::string(project::apriori_word(false)) + " at t " + std::to_string(f) + " (x " +
-                    fmt("%.2f", r.fails_at->x()) + ", y " + fmt("%.2f", r.fails_at->y()) + "): a " +
-                    base::compare_text(a, ">", d, "m");
+                    fmt("%.2f", r.fails_at->x()) + ", y " + fmt("%.2f", r.fails_at->y()) + "): " + ta.failure_reason(f);
       }
     }
     if (mc && i < mc->trajectories.size()) {

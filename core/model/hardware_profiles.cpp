@@ -42,8 +42,10 @@ HardwareProfile nav350() {
   p.sensor_height = 2.0;  // reflectors are mounted in the scanner's plane (walls, posts): dz = 0
   p.landmark_height = 2.0;
   p.p_detect = 0.98;  // assumed: a reflector hidden by a passing person or a forklift mast
+  p.min_visible = 3;  // SICK NAV350 operating instructions: navigation mode needs three reflectors in view
+  p.surface_mounted = true;
   p.source =
-      "SICK NAV350 operating instructions (reflectors from 0.5 m); 30 m range, sigma_r 15 mm, sigma_b 0.1 "
+      "SICK NAV350 operating instructions (reflectors from 0.5 m, three in view to navigate); 30 m range, sigma_r 15 mm, sigma_b 0.1 "
       "deg, the 2.0 m scan plane and p_detect 0.98 assumed";
   return {p, SensorType::range_bearing, "SICK NAV350 reflectors (range-bearing, 0.5-30 m)", std::nullopt};
 }
@@ -56,6 +58,7 @@ HardwareProfile uwb() {
   p.sensor_height = 0.5;    // assumed: the tag on the robot
   p.landmark_height = 3.5;  // anchors are mounted 3-4 m high (docs/model.md)
   p.p_detect = 0.95;        // assumed: a two-way ranging exchange lost to interference or a passing body
+  p.surface_mounted = true;
   p.source =
       "docs/model.md: anchors 3-4 m high, 25-30 m planning range; sigma_r 0.10 m, the tag at 0.5 m and "
       "p_detect 0.95 assumed";

@@ -43,6 +43,14 @@ Occluders::Occluders(std::vector<Occluder> list, double cell) : list_(std::move(
       hi = hi.cwiseMax(a).cwiseMax(b);
     }
   }
+  fingerprint_ = 1469598103934665603ull;  // FNV-1a over the edges' numbers
+  auto mix = [&](double v) {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &v, sizeof bits);
+    fingerprint_ = (fingerprint_ ^ bits) * 1099511628211ull;
+  };
+  for (const auto& e : edges_) mix(e.a.x()), mix(e.a.y()), mix(e.b.x()), mix(e.b.y()), mix(e.height);
+  for (const auto& o : list_) mix(o.solid ? 1.0 : 0.0);
   if (edges_.empty()) return;
   // A site of 240 m x 160 m in 2 m cells is 9,600 cells; a plan far larger gets larger cells.
   const Eigen::Vector2d extent = (hi - lo).cwiseMax(1e-9);

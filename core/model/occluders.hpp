@@ -4,6 +4,8 @@
 // (infinite: full height, blocking every sight line). The edges are kept in a uniform grid, so that a sight
 // test looks only at the edges near its line.
 #include <Eigen/Core>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -35,6 +37,8 @@ class Occluders {
   bool empty() const { return edges_.empty(); }
   const std::vector<Occluder>& list() const { return list_; }
   std::size_t edge_count() const { return edges_.size(); }
+  // A hash of the edges and heights: equal for equal occluders (the Monte Carlo memo keys a route by it).
+  std::uint64_t fingerprint() const { return fingerprint_; }
 
   // The plain rule: the sight line from the sensor at (p, h_s) to the landmark at (l, l_z) is blocked by
   // an edge its projection crosses at s in [0, 1] (more than face_tolerance from l) where the line's height
@@ -55,6 +59,7 @@ class Occluders {
   std::vector<Occluder> list_;
   std::vector<OccluderEdge> edges_;
   double cell_ = 2.0;
+  std::uint64_t fingerprint_ = 0;
   Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
   int nx_ = 0, ny_ = 0;
   std::vector<std::vector<int>> cells_;            // edge indices per cell

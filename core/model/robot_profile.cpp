@@ -55,6 +55,7 @@ void validate(const RobotProfile& p) {
   require(finite_nonnegative(p.r_min) && p.r_min < p.fov, "r_min must be >= 0 and below fov");
   require(std::isfinite(p.sensor_height), "sensor_height must be finite");
   require(p.p_detect > 0.0 && p.p_detect <= 1.0, "p_detect must be in (0, 1]");
+  require(p.min_visible >= 0 && p.min_visible <= 20, "min_visible must be in [0, 20]");
   require(!p.landmark_height || std::isfinite(*p.landmark_height), "landmark_height must be finite");
   require(finite_nonnegative(p.opening_angle) && p.opening_angle < M_PI, "opening_angle must be in [0, 180) deg");
   require(finite_nonnegative(p.marker_size), "marker_size must be >= 0");

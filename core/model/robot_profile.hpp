@@ -35,6 +35,13 @@ struct RobotProfile {
   // The probability that a landmark in view is detected at a step (docs/model.md, Line of sight): the Monte
   // Carlo loop draws every detection with it; the a-priori recursion assumes every p-visible one is measured.
   double p_detect = 1.0;
+  // The fewest landmarks that must be in view at once for the sensor to give a fix (a NAV350 in navigation
+  // mode needs 3): a step with fewer is no update in either recursion or the real loop, and the guarantee
+  // fails there (docs/model.md, Line of sight). 0: no such requirement.
+  int min_visible = 0;
+  // Landmarks mount on walls, columns and rack uprights (reflectors, anchors): placement takes its
+  // candidates along the floor plan's mounting surfaces when the project has them.
+  bool surface_mounted = false;
   std::optional<double> landmark_height;   // m, of landmarks without their own (else the project's ceiling)
   double opening_angle = 0.0;              // rad, camera-marker lens; 0: the visible radius is fov
   double marker_size = 0.0;                // m, camera-marker: the side of a fiducial

@@ -150,6 +150,7 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
   if (cv) count_linear(0);
   thread_local std::vector<Draw> draws;
   thread_local std::vector<int> off_path;
+  thread_local std::vector<int> detected;
   bool alive = true;  // the real loop has not diverged
 
   double max_dev2 = 0.0;  // the largest squared deviation so far
@@ -235,19 +236,24 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
       // prediction mu_bar and applied row by row (R diagonal): each row's innovation is taken against the
       // linearized prediction h(mu_bar) + H (mu - mu_bar), which equals the stacked update exactly.
       const Eigen::Vector3d mu_bar = mu;
-      auto observe = [&](int j) {
+      // Whether landmark j is detected from where the robot truly is.
+      auto detect = [&](int j) {
         const EpisodeModel::Seen& lm = model.seen[j];
         // True visibility: the landmark's horizontal distance from the true position (docs/model.md, Monte Carlo).
         const double dx = lm.x - x[0], dy = lm.y - x[1], d2 = dx * dx + dy * dy;
-        if (!lm.visible || d2 > lm.r_max2 || d2 < lm.r_min2) return;
-        const Eigen::Vector2d& l = model.landmarks[j];
+        if (!lm.visible || d2 > lm.r_max2 || d2 < lm.r_min2) return false;
         // The sight line from where the robot truly is (docs/model.md, Line of sight), then the detector,
         // which misses a landmark in view with probability 1 - p_detect (no draw when it never misses).
-        if (occluders && occluders->blocks(x.head<2>(), h_s, l, h_s + lm.dz)) return;
-        if (p_detect < 1.0 && !(rng.uniform() < p_detect)) return;
+        if (occluders && occluders->blocks(x.head<2>(), h_s, model.landmarks[j], h_s + lm.dz)) return false;
+        if (p_detect < 1.0 && !(rng.uniform() < p_detect)) return false;
         const double px = lm.x - mu_bar[0], py = lm.y - mu_bar[1], q = px * px + py * py;
-        if (lm.singular && (d2 == 0.0 || q == 0.0)) return;
-        ++seen;
+        return !(lm.singular && (d2 == 0.0 || q == 0.0));
+      };
+      auto update = [&](int j) {
+        const EpisodeModel::Seen& lm = model.seen[j];
+        const double dx = lm.x - x[0], dy = lm.y - x[1], d2 = dx * dx + dy * dy;
+        const Eigen::Vector2d& l = model.landmarks[j];
+        const double px = lm.x - mu_bar[0], py = lm.y - mu_bar[1], q = px * px + py * py;
         const double nees_before = probe ? nees() : 0.0;
         if (planar_rows) {
           // Range and bearing written out: z - h(mu_bar) needs one atan2, the angle from the predicted to
@@ -292,6 +298,18 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
           probe->updates.push_back(
               {static_cast<float>(std::sqrt(d2)), nees_before <= nees_q999_3dof && !(nees() <= nees_q999_3dof)});
       };
+      // A sensor that needs min_visible landmarks for a fix gives none from fewer (docs/model.md, Line of
+      // sight): the detections are gathered first. Otherwise each is applied as it is found.
+      const int need = prof.min_visible;
+      detected.clear();
+      auto observe = [&](int j) {
+        if (!detect(j)) return;
+        ++seen;
+        if (need > 1)
+          detected.push_back(j);
+        else
+          update(j);
+      };
       const double dev2 = (x.head<2>() - lin.x[t].head<2>()).squaredNorm();
       seen = 0;
       if (dev2 <= model.margin * model.margin) {
@@ -300,6 +318,8 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
         model.grid.near(x.head<2>(), off_path);  // off its path: the landmarks near where it truly is
         for (int j : off_path) observe(j);
       }
+      if (need > 1 && seen >= need)
+        for (int j : detected) update(j);
       Sigma = 0.5 * (Sigma + Sigma.transpose()).eval();
 
       if (!finite3(x) || !finite3(mu) || !Sigma.allFinite() || !(dev2 <= divergence_deviation * divergence_deviation))

@@ -68,7 +68,8 @@ std::uint64_t route_key(const Task& task, std::size_t i, const Settings& s, std:
   h.value(i), h.value(s.seed), h.value(s.control_variate), h.value(s.episodes), h.value(batch);
   h.value(lin.sensor), h.value(lin.c), h.value(lin.dz), h.value(pr.dt);
   h.value(pr.sigma_r), h.value(pr.sigma_b), h.value(pr.sigma_p), h.value(pr.sigma_psi), h.value(pr.marker_yaw);
-  h.value(pr.paper_visibility);
+  h.value(pr.paper_visibility), h.value(pr.p_detect), h.value(pr.min_visible), h.value(pr.sensor_height);
+  h.value(lin.occluders ? lin.occluders->fingerprint() : std::uint64_t{0});
   h.value(lin.view.r_min), h.value(lin.view.r_max), h.value(lin.view.exclude_inside), h.value(lin.view.margin);
   h.matrices(lin.x), h.matrices(lin.u), h.matrices(lin.A), h.matrices(lin.B), h.matrices(lin.L);
   h.bytes(lin.d_max.data(), lin.d_max.size() * sizeof(double));

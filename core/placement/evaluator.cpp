@@ -35,6 +35,13 @@ TrajectoryEvaluator::TrajectoryEvaluator(estimation::Linearization lin) : lin_(s
   set_ = estimation::PointGrid({}, r, &area_, true);
   states_.resize(lin_.T() + 1);
   a_.resize(lin_.T() + 1);
+  need_ = lin_.profile.min_visible;
+}
+
+Outcome TrajectoryEvaluator::outcome() const {
+  if (t_max_ == T()) return {T(), 0.0, 1.0, 0, need_};
+  const int t = t_max_ + 1;
+  return failing_at(t, a_[t], states_[t].seen);
 }
 
 void TrajectoryEvaluator::reset(std::span<const Eigen::Vector2d> set) {
@@ -48,16 +55,15 @@ void TrajectoryEvaluator::reset(std::span<const Eigen::Vector2d> set) {
     states_[t] = st;
     a_[t] = estimation::deviation_bound(S, lin_.c);
   }
-  t_max_ = estimation::t_max(a_, lin_.d_max);
+  int s = 0;
+  while (s <= T() && holds(s, a_[s], states_[s].seen)) ++s;
+  t_max_ = s - 1;
 }
 
 template <class OnStep>
 Outcome TrajectoryEvaluator::run(const Change& change, bool stop_at_failure, OnStep&& on_step) const {
   const int t_fail = t_max_ + 1;  // T + 1 when the stored set passes
-  const auto stored = [&]() -> Outcome {
-    if (t_max_ == T()) return {T(), 0.0, 1.0};
-    return {t_max_, a_[t_fail], lin_.d_max[t_fail]};
-  };
+  const auto stored = [&]() { return outcome(); };
   // The steps that can see a changed landmark (p-visibility needs it within the field of view of x*_t).
   std::vector<int> near, more;
   for (int j : change.removed)
@@ -87,7 +93,7 @@ Outcome TrajectoryEvaluator::run(const Change& change, bool stop_at_failure, OnS
     const bool back_on_stored = !in_sight && agrees(st, states_[t]);
     on_step(t, st, a);
     last = t;
-    if (stop_at_failure && !(a <= lin_.d_max[t])) return {t - 1, a, lin_.d_max[t]};
+    if (stop_at_failure && !holds(t, a, st.seen)) return failing_at(t, a, st.seen);
     if (!back_on_stored) {
       ++t;
       continue;
@@ -99,7 +105,7 @@ Outcome TrajectoryEvaluator::run(const Change& change, bool stop_at_failure, OnS
     st = states_[t - 1];
   }
   if (t_fail > last && t_fail <= T()) return stored();
-  return {T(), 0.0, 1.0};
+  return {T(), 0.0, 1.0, 0, need_};
 }
 
 Outcome TrajectoryEvaluator::with_change(const Change& change) const {
@@ -116,7 +122,7 @@ void TrajectoryEvaluator::commit(const Change& change) {
   // Steps before `first` are unchanged: so is a failure there; otherwise scan from `first`.
   if (t_max_ + 1 < first) return;
   int s = first;
-  while (s <= T() && a_[s] <= lin_.d_max[s]) ++s;
+  while (s <= T() && holds(s, a_[s], states_[s].seen)) ++s;
   t_max_ = s - 1;
 }
 
@@ -135,15 +141,15 @@ void TrajectoryEvaluator::remove(int j) {
 Outcome TrajectoryEvaluator::evaluate(std::span<const Eigen::Vector2d> set) const {
   FilterState st = FilterState::initial(lin_);
   const double a0 = estimation::deviation_bound(st.Sigma, lin_.c);
-  if (!(a0 <= lin_.d_max[0])) return {-1, a0, lin_.d_max[0]};
+  if (!holds(0, a0, 0)) return failing_at(0, a0, 0);
   const estimation::PointGrid grid(set, reach_);
   const estimation::StepLandmarks sl{set, &grid};
   for (int t = 1; t <= T(); ++t) {
     const Eigen::Matrix3d S = estimation::decoupled_step(lin_, t, st, sl, nullptr);
     const double a = estimation::deviation_bound(S, lin_.c);
-    if (!(a <= lin_.d_max[t])) return {t - 1, a, lin_.d_max[t]};
+    if (!holds(t, a, st.seen)) return failing_at(t, a, st.seen);
   }
-  return {T(), 0.0, 1.0};
+  return {T(), 0.0, 1.0, 0, need_};
 }
 
 bool guarantee_holds(std::span<const TrajectoryEvaluator> trajectories, std::span<const Eigen::Vector2d> set) {

@@ -5,6 +5,7 @@
 // from the stored state, and once the changed point is out of sight and the state has come back to the
 // stored one (the filter forgets), it jumps to the next step that can see the point again. So the cost
 // of a change follows the stretch of route near it, not the length of the route.
+#include <algorithm>
 #include <array>
 #include <span>
 #include <vector>
@@ -19,8 +20,15 @@ struct Outcome {
   int t_max = -1;
   double a_fail = 0.0;  // a_{t_max+1} (0 when t_max = T)
   double d_fail = 1.0;  // d_max(x*_{t_max+1})
-  // Larger is better: t_max first, then a smaller a at the first failing step (000 V-A).
-  double score() const { return a_fail > 0.0 ? t_max + d_fail / a_fail : t_max + 1.0; }
+  int seen_fail = 0;    // landmarks p-visible at t_max+1
+  int need = 0;         // the profile's min_visible
+  // Larger is better: t_max first, then a smaller a at the first failing step (000 V-A); with a
+  // min_visible, also more landmarks in view there (each half of the fraction).
+  double score() const {
+    if (!(a_fail > 0.0)) return t_max + 1.0;
+    if (need <= 0) return t_max + d_fail / a_fail;
+    return t_max + 0.5 * std::min(1.0, d_fail / a_fail) + 0.5 * std::min(seen_fail, need) / need;
+  }
 };
 
 // A change to the stored set: the landmarks at the indices `removed` (-1: none) taken out, `added`
@@ -39,6 +47,8 @@ class TrajectoryEvaluator {
   int T() const { return lin_.T(); }
   int t_max() const { return t_max_; }
   double a(int t) const { return a_[t]; }
+  // The stored set's outcome.
+  Outcome outcome() const;
 
   // Recomputes the stored states for the set (from scratch).
   void reset(std::span<const Eigen::Vector2d> set);
@@ -67,7 +77,10 @@ class TrajectoryEvaluator {
   estimation::PointGrid set_;                    // the stored landmarks, radius fov, cells over area_
   std::vector<estimation::FilterState> states_;  // after step t
   std::vector<double> a_;
+  int need_ = 0;  // min_visible
   int t_max_ = -1;
+  bool holds(int t, double a, int seen) const { return estimation::step_holds(t, a, lin_.d_max[t], seen, need_); }
+  Outcome failing_at(int t, double a, int seen) const { return {t - 1, a, lin_.d_max[t], seen, need_}; }
 };
 
 // Whether a set keeps the guarantee on every trajectory (each evaluated from scratch).

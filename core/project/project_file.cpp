@@ -97,6 +97,18 @@ model::RobotProfile read_robot(JsonReader r) {
   } else if (r.has("sensor_height")) {
     p.p_detect = 1.0;  // a profile written in full before detections could fail: every one succeeded
   }
+  if (r.has("min_visible")) {
+    auto v = r.at("min_visible");
+    const double n = v.number();
+    if (!(n >= 0.0 && n <= 20.0 && n == std::floor(n))) v.fail("min_visible must be a whole number in [0, 20]");
+    p.min_visible = static_cast<int>(n);
+  } else if (r.has("sensor_height")) {
+    p.min_visible = 0;  // written in full before the requirement existed
+  }
+  if (r.has("surface_mounted"))
+    p.surface_mounted = r.boolean("surface_mounted", p.surface_mounted);
+  else if (r.has("sensor_height"))
+    p.surface_mounted = false;
   try {
     model::validate(p);
   } catch (const Error& e) {
@@ -386,7 +398,8 @@ json to_json(const Project& p) {
                         r.landmark_height != ref.landmark_height || r.opening_angle != ref.opening_angle ||
                         r.marker_size != ref.marker_size || r.sigma_p != ref.sigma_p || r.sigma_psi != ref.sigma_psi ||
                         r.marker_yaw != ref.marker_yaw || r.paper_visibility != ref.paper_visibility ||
-                        r.p_detect != ref.p_detect || r.source != ref.source ||
+                        r.p_detect != ref.p_detect || r.min_visible != ref.min_visible ||
+                        r.surface_mounted != ref.surface_mounted || r.source != ref.source ||
                         (r.name != ref.name && model::hardware_profile(r.name).has_value());
   if (hardware) {  // written in full, so that a named profile's later defaults never change this file's meaning
     auto& jr = j["robot"];
@@ -400,6 +413,8 @@ json to_json(const Project& p) {
     jr["marker_yaw"] = r.marker_yaw;
     jr["paper_visibility"] = r.paper_visibility;
     jr["p_detect"] = r.p_detect;
+    jr["min_visible"] = r.min_visible;
+    jr["surface_mounted"] = r.surface_mounted;
     if (!r.source.empty()) jr["source"] = r.source;
   }
   j["sensor"] = std::string(model::to_string(p.sensor));

@@ -339,10 +339,7 @@ void build_failures(const Ctx& c, Layer& out) {
   for (const auto& ta : c.in.analysis->trajectories) {
     const auto& a = ta.apriori.a;
     const int T = std::min<int>(ta.trajectory.T(), static_cast<int>(a.size()) - 1);
-    auto fails = [&](int t) {
-      const double d = ta.lin.d_max.empty() ? c.in.project->d_max : ta.lin.d_max[t];
-      return a[t] > d;
-    };
+    auto fails = [&](int t) { return !ta.holds_at(t); };
     // Each failing stretch as one translucent red band along the path.
     for (int t = 0; t <= T;) {
       if (!fails(t)) {
@@ -363,8 +360,7 @@ void build_failures(const Ctx& c, Layer& out) {
     m.size = 16.0f * c.px;
     m.outline = Stroke{failure_color, 3.0f * c.px};
     put(out.items, m);
-    const double d = ta.lin.d_max.empty() ? c.in.project->d_max : ta.lin.d_max[f];
-    Text t = label(m.position, "fails at t " + std::to_string(f) + ": a " + base::compare_text(a[f], ">", d, "m"),
+    Text t = label(m.position, "fails at t " + std::to_string(f) + ": " + ta.failure_reason(f),
                    12.0f * c.px, failure_color, Anchor::bottom_left);
     t.offset = {10.0f * c.px, -8.0f * c.px};
     t.background = rgb(255, 255, 255, 210);

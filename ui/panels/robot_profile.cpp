@@ -131,6 +131,19 @@ void hardware_fields(panels::EditorState& s, project::Project& next) {
     ImGui::TextDisabled(radius > 0.0 ? "visible radius at the default height: %.2f m" : "markers never wholly in view",
                         radius);
   }
+  if (field("p_detect", r.p_detect, "%.3f") && r.p_detect > 0.0 && r.p_detect <= 1.0) apply(s, next, "p_detect");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("The chance that a landmark in view is detected at a step (the real loop draws it).");
+  int need = r.min_visible;
+  if (ImGui::InputInt("min in view", &need) && need >= 0 && need <= 20) {
+    r.min_visible = need;
+    apply(s, next, "min in view");
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("The fewest landmarks in view for a fix (3 for a NAV350 navigating); 0: no requirement.");
+  if (ImGui::Checkbox("mounted on surfaces", &r.surface_mounted)) apply(s, next, "surface mounting");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Placement puts landmarks on the floor plan's mounting surfaces (walls, racks, columns).");
   if (ImGui::Checkbox("000's p-visibility (reproduce Table I)", &r.paper_visibility)) apply(s, next, "visibility rule");
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip(
