@@ -27,6 +27,13 @@ void print_placement(std::ostream& os, const placement::Result& r, placement::Me
                 std::string(placement::to_string(method)).c_str(), r.placed_count, r.greedy_count, r.fixed_count,
                 r.seconds, r.valid ? "guarantee holds on every trajectory" : "NO valid set");
   os << buf;
+  if (r.surface_candidates > 0) {
+    std::string layers;
+    for (const auto& l : r.surface_layers) layers += (layers.empty() ? "" : ", ") + l;
+    std::snprintf(buf, sizeof buf, "mounting surfaces: %d candidates along %s\n", r.surface_candidates,
+                  layers.c_str());
+    os << buf;
+  }
   for (const auto& t : r.trajectories) {
     std::snprintf(buf, sizeof buf, "  %-24s t_max %6d / T %6d\n", quoted_name(t.name).c_str(), t.t_max, t.T);
     os << buf;

@@ -106,6 +106,8 @@ def site(W, H, aisles, blocks, docks, sensor, d_max, profile="reference", ceilin
         doc["ceiling_height"] = ceiling
     if rack_height is not None:
         doc["floorplan"] = floorplan(W, H, racks, rack_height)
+        # Reflectors and anchors mount on the walls and racks themselves (their faces are the surfaces).
+        doc["mounting"]["allowed"] = [rect(0.0, 0.0, W, H)]
     return doc, length
 
 

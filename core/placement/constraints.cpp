@@ -1,6 +1,10 @@
 #include "core/placement/constraints.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "core/estimation/analysis.hpp"
 
 namespace waymark::placement {
 
@@ -44,6 +48,96 @@ bool Constraints::admissible(const Eigen::Vector2d& l, std::span<const Eigen::Ve
   for (const auto& o : others)
     if ((o - l).squaredNorm() < spacing * spacing) return false;
   return true;
+}
+
+namespace {
+// A candidate stands this far in front of its face (docs/model.md, Line of sight).
+constexpr double face_offset = 0.02;  // m
+}  // namespace
+
+void Constraints::add_surfaces(const project::Project& p, std::span<const Eigen::Vector2d> states, double reach) {
+  const auto layers = p.mounting_surfaces();
+  if (layers.empty() || states.empty()) return;
+  const estimation::PointGrid route(states, reach);
+  const auto occluders = estimation::project_occluders(p);
+  const double spacing = p.mounting.surface_spacing;
+  std::vector<int> near;
+  // A face's point counts on a side some route passes within reach of: there a robot can see it.
+  auto seen_side = [&](const Eigen::Vector2d& f, const Eigen::Vector2d& n) {
+    route.near(f + face_offset * n, near);
+    for (int i : near)
+      if ((states[i] - f).dot(n) > face_offset) return true;
+    return false;
+  };
+  for (const auto* layer : layers) {
+    bool used = false;
+    for (const auto& outline : layer->outlines) {
+      const size_t m = outline.size();  // a closed outline repeats its first point: its last edge is here too
+      for (size_t i = 0; i + 1 < m; ++i) {
+        const Eigen::Vector2d a = outline[i], b = outline[i + 1], d = b - a;
+        const double len = d.norm();
+        if (!(len > 1e-6)) continue;
+        const Eigen::Vector2d n(-d.y() / len, d.x() / len);
+        const int k = std::max(1, static_cast<int>(std::lround(len / spacing)));
+        for (int j = 0; j < k; ++j) {
+          const Eigen::Vector2d f = a + d * ((j + 0.5) / k);
+          for (const Eigen::Vector2d side : {n, Eigen::Vector2d(-n)}) {
+            const Eigen::Vector2d q = f + face_offset * side;
+            if (!seen_side(f, side) || !mountable(q)) continue;
+            if (occluders && !occluders->footprints_containing(q).empty()) continue;  // inside the next rack
+            surface.push_back(q);
+            used = true;
+          }
+        }
+      }
+    }
+    if (used) surface_layers.push_back(layer->name);
+  }
+  surface_grid = estimation::PointGrid(surface, reach);
+}
+
+std::vector<Eigen::Vector2d> Constraints::spots(const Eigen::Vector2d& c, double r, double h,
+                                                std::span<const Eigen::Vector2d> others) const {
+  std::vector<Eigen::Vector2d> pts;
+  if (!on_surfaces()) {
+    const int n = static_cast<int>(std::floor(r / h));
+    for (int i = -n; i <= n; ++i)
+      for (int j = -n; j <= n; ++j) {
+        const Eigen::Vector2d q = c + h * Eigen::Vector2d(i, j);
+        if ((q - c).norm() <= r && admissible(q, others)) pts.push_back(q);
+      }
+    return pts;
+  }
+  thread_local std::vector<int> near;
+  surface_grid.near(c, near);
+  std::map<std::pair<long, long>, bool> taken;  // one point per cell of side h, the first in index order
+  for (int i : near) {
+    const Eigen::Vector2d& q = surface[i];
+    if ((q - c).norm() > r) continue;
+    const std::pair<long, long> cell{std::lround(std::floor((q.x() - c.x()) / h)),
+                                     std::lround(std::floor((q.y() - c.y()) / h))};
+    if (taken.count(cell) || !admissible(q, others)) continue;
+    taken[cell] = true;
+    pts.push_back(q);
+  }
+  return pts;
+}
+
+std::vector<Eigen::Vector2d> Constraints::surface_near(const Eigen::Vector2d& l, double h,
+                                                       std::span<const Eigen::Vector2d> others, int most) const {
+  std::vector<Eigen::Vector2d> pts;
+  thread_local std::vector<int> near;
+  surface_grid.near(l, near);
+  for (int i : near) {
+    const Eigen::Vector2d& q = surface[i];
+    const double d = (q - l).norm();
+    if (d > 0.0 && d <= h && admissible(q, others)) pts.push_back(q);
+  }
+  if (static_cast<int>(pts.size()) <= most) return pts;
+  std::vector<Eigen::Vector2d> spread;
+  const double stride = static_cast<double>(pts.size()) / most;
+  for (int k = 0; k < most; ++k) spread.push_back(pts[static_cast<size_t>(k * stride)]);
+  return spread;
 }
 
 }  // namespace waymark::placement

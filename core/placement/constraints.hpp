@@ -1,7 +1,8 @@
 #pragma once
 // Where a landmark may be mounted: inside the hall and the allowed area, outside forbidden zones,
-// at least min_spacing from every other landmark.
+// at least min_spacing from every other landmark; with mounting surfaces, only at their candidate points.
 #include <span>
+#include <string>
 #include <vector>
 
 #include "core/estimation/point_grid.hpp"
@@ -22,7 +23,22 @@ struct Constraints {
   estimation::PointGrid path;  // the desired positions of every route, radius the clearance
   double path_clearance = 0.0;
 
+  // Mounting surfaces (docs/model.md, Line of sight): when `surface` is not empty, a landmark goes only at
+  // one of these points, in a grid whose radius is the field of view.
+  std::vector<Eigen::Vector2d> surface;
+  estimation::PointGrid surface_grid;
+  std::vector<std::string> surface_layers;  // the layers they lie along
+
   static Constraints of(const project::Project& p);
+  // The project's surface candidates for routes through `states`, seen from `reach` at most.
+  void add_surfaces(const project::Project& p, std::span<const Eigen::Vector2d> states, double reach);
+  bool on_surfaces() const { return !surface.empty(); }
+  // Admissible places to try within r of c: a square grid of side h, or on surfaces one point per h-cell.
+  std::vector<Eigen::Vector2d> spots(const Eigen::Vector2d& c, double r, double h,
+                                     std::span<const Eigen::Vector2d> others) const;
+  // On surfaces: admissible points within h of `l` (l excluded), at most `most`, spread along the surface.
+  std::vector<Eigen::Vector2d> surface_near(const Eigen::Vector2d& l, double h, std::span<const Eigen::Vector2d> others,
+                                            int most) const;
   // Position alone (hall, allowed area, forbidden zones, the path's clearance).
   bool mountable(const Eigen::Vector2d& l) const;
   // Position and spacing to the landmarks already there.

@@ -23,6 +23,12 @@ Context::Context(const project::Project& p, const Options& o)
     fov = std::max(estimation::reach(lin), 1e-3);  // the default height's outer radius (all share it)
     trajectories.emplace_back(std::move(lin));
   }
+  {
+    std::vector<Eigen::Vector2d> states;
+    for (const auto& tr : trajectories)
+      for (const auto& x : tr.lin().x) states.push_back(x.head<2>());
+    constraints.add_surfaces(p, states, fov);
+  }
   if (o.linearization_radius > 0.0) {
     std::vector<Eigen::Vector2d> states;
     bool singular = false;

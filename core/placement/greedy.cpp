@@ -18,25 +18,20 @@ struct Candidate {
   bool ok = false;
 };
 
-// Candidates on a square grid inside the disk of radius r around c, admissible under the constraints.
-std::vector<Eigen::Vector2d> disk_grid(const Context& ctx, const Eigen::Vector2d& c, double r, double h,
-                                       std::span<const Eigen::Vector2d> set) {
-  std::vector<Eigen::Vector2d> pts;
-  const int n = static_cast<int>(std::floor(r / h));
-  for (int i = -n; i <= n; ++i)
-    for (int j = -n; j <= n; ++j) {
-      const Eigen::Vector2d q = c + h * Eigen::Vector2d(i, j);
-      if ((q - c).norm() <= r && ctx.constraints.admissible(q, set)) pts.push_back(q);
-    }
-  return pts;
-}
-
 bool better(const Candidate& a, const Candidate& b) { return a.ok && (!b.ok || a.outcome.score() > b.outcome.score()); }
 
-// Powell's BOBYQA on the score inside the box of half-width h around `start`.
+// Powell's BOBYQA on the score inside the box of half-width h around `start`; on mounting surfaces, the
+// surface's points within h instead (a landmark cannot leave its face).
 Candidate polish(const Context& ctx, const TrajectoryEvaluator& tr, const Candidate& start, double h,
                  std::span<const Eigen::Vector2d> set) {
   Candidate best = start;
+  if (ctx.constraints.on_surfaces()) {
+    for (const auto& q : ctx.constraints.surface_near(start.l, h, set, 10)) {
+      const Outcome o = tr.with_candidate(q);
+      if (o.score() > best.outcome.score()) best = {q, o, true};
+    }
+    return best;
+  }
   struct Data {
     const Context* ctx;
     const TrajectoryEvaluator* tr;
@@ -73,7 +68,7 @@ Candidate search(Context& ctx, int k, std::span<const Eigen::Vector2d> set) {
   const TrajectoryEvaluator& tr = ctx.trajectories[k];
   const Eigen::Vector2d centre = tr.lin().x[tr.t_max() + 1].head<2>();
   const double h = ctx.fov / 5.0;
-  const auto grid = disk_grid(ctx, centre, ctx.fov, h, set);
+  const auto grid = ctx.constraints.spots(centre, ctx.fov, h, set);
   std::vector<Candidate> scored(grid.size());
   ctx.parallel(static_cast<int>(grid.size()), [&](int i) { scored[i] = {grid[i], tr.with_candidate(grid[i]), true}; });
   std::vector<int> order(scored.size());

@@ -82,6 +82,16 @@ Result place_landmarks(const project::Project& p, const Options& options) {
 
   Result r;
   r.fixed_count = ctx.fixed_count;
+  r.surface_candidates = static_cast<int>(ctx.constraints.surface.size());
+  r.surface_layers = ctx.constraints.surface_layers;
+  if (!p.mounting_surfaces().empty() && !ctx.constraints.on_surfaces()) {
+    Infeasibility f;
+    f.message = "the mounting surfaces give no candidate: no route passes within the field of view of a face";
+    r.infeasible = f;
+    r.trajectories.clear();
+    r.landmarks = name_landmarks(p, set, ctx.fixed_count, options.extend);
+    return r;
+  }
   if (options.method == Method::greedy) {
     r.infeasible = greedy(ctx, set);
     if (!r.infeasible && options.redundancy) r.infeasible = make_redundant(ctx, set);

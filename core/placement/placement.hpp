@@ -68,6 +68,9 @@ struct Result {
   int fixed_count = 0;
   int greedy_count = 0;  // placed by the greedy (or the baseline) before pruning
   int placed_count = 0;  // placed after pruning and local search
+  // Mounting surfaces (docs/model.md, Line of sight): the candidate points along them; 0: none used.
+  int surface_candidates = 0;
+  std::vector<std::string> surface_layers;
   double seconds = 0.0;
   std::optional<Infeasibility> infeasible;
 };

@@ -73,18 +73,13 @@ std::optional<std::vector<Eigen::Vector2d>> removal_by_move(Context& ctx, std::s
   std::stable_sort(movers.begin(), movers.end(),
                    [&](int a, int b) { return (set[a] - centre).norm() < (set[b] - centre).norm(); });
   if (movers.size() > 3) movers.resize(3);
-  const double h = ctx.fov / 4.0;
+  // On surfaces the spots are the surface points, one per cell: larger cells keep their number near the grid's.
+  const double h = ctx.fov / (ctx.constraints.on_surfaces() ? 3.0 : 4.0);
   for (int i : movers) {
     std::vector<Eigen::Vector2d> rest;
     for (int m = 0; m < static_cast<int>(set.size()); ++m)
       if (m != i && m != j) rest.push_back(set[m]);
-    std::vector<Eigen::Vector2d> spots;
-    const int n = 4;
-    for (int a = -n; a <= n; ++a)
-      for (int b = -n; b <= n; ++b) {
-        const Eigen::Vector2d q = centre + h * Eigen::Vector2d(a, b);
-        if ((q - centre).norm() <= ctx.fov && ctx.constraints.admissible(q, rest)) spots.push_back(q);
-      }
+    const std::vector<Eigen::Vector2d> spots = ctx.constraints.spots(centre, ctx.fov, h, rest);
     std::vector<char> ok(spots.size(), 0);
     ctx.parallel(static_cast<int>(spots.size()), [&](int s) { ok[s] = ctx.holds_with({{j, i}, &spots[s]}); });
     for (size_t s = 0; s < spots.size(); ++s)

@@ -1,5 +1,7 @@
 #include "core/project/project.hpp"
 
+#include <algorithm>
+
 namespace waymark::project {
 
 std::vector<Eigen::Vector2d> Project::landmark_positions() const {
@@ -11,6 +13,17 @@ std::vector<Eigen::Vector2d> Project::landmark_positions() const {
 
 std::optional<double> Project::default_landmark_height() const {
   return robot.landmark_height ? robot.landmark_height : ceiling_height;
+}
+
+std::vector<const PlanLayer*> Project::mounting_surfaces() const {
+  std::vector<const PlanLayer*> out;
+  if (!robot.surface_mounted || !floorplan) return out;
+  for (const auto& layer : floorplan->layers) {
+    const bool named = mounting.surfaces && std::find(mounting.surfaces->begin(), mounting.surfaces->end(),
+                                                      layer.name) != mounting.surfaces->end();
+    if (mounting.surfaces ? named : layer.occludes) out.push_back(&layer);
+  }
+  return out;
 }
 
 double Project::default_dz() const {

@@ -31,6 +31,11 @@ struct MountingConstraints {
   std::vector<model::Polygon> allowed;    // empty: the whole hall
   std::vector<model::Polygon> forbidden;  // lights, sprinklers, skylights
   double min_spacing = 0.0;               // m between landmarks
+  // The floor-plan layers whose outlines carry landmarks (walls, columns, rack uprights): a surface-mounted
+  // profile's candidates lie along them (docs/model.md, Line of sight). Absent: the layers that occlude.
+  std::optional<std::vector<std::string>> surfaces;
+  double surface_spacing = 0.5;  // m between candidates along a surface
+  friend bool operator==(const MountingConstraints&, const MountingConstraints&) = default;
 };
 
 // What the printed plan's title block says of the document (JSON "sheet").
@@ -78,6 +83,9 @@ struct Project {
   std::vector<double> landmark_dz() const;
   // The field of view of a landmark at the default height (its r_max: how far the sensor reaches).
   model::Annulus view() const { return model::field_of_view(sensor, robot, default_dz()); }
+  // The floor-plan layers placement mounts landmarks on: none unless the profile is surface-mounted; then
+  // mounting.surfaces, or when it is absent the layers that occlude.
+  std::vector<const PlanLayer*> mounting_surfaces() const;
 };
 
 }  // namespace waymark::project

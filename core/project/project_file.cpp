@@ -99,9 +99,8 @@ model::RobotProfile read_robot(JsonReader r) {
   }
   if (r.has("min_visible")) {
     auto v = r.at("min_visible");
-    const double n = v.number();
-    if (!(n >= 0.0 && n <= 20.0 && n == std::floor(n))) v.fail("min_visible must be a whole number in [0, 20]");
-    p.min_visible = static_cast<int>(n);
+    p.min_visible = v.integer();
+    if (!(p.min_visible >= 0 && p.min_visible <= 20)) v.fail("min_visible must be in [0, 20]");
   } else if (r.has("sensor_height")) {
     p.min_visible = 0;  // written in full before the requirement existed
   }
@@ -306,6 +305,17 @@ LoadResult from_json(const json& j, const std::string& source) {
       if (m.has("allowed")) p.mounting.allowed = read_polygons(m.at("allowed"));
       if (m.has("forbidden")) p.mounting.forbidden = read_polygons(m.at("forbidden"));
       p.mounting.min_spacing = m.nonnegative("min_spacing", 0.0);
+      if (m.has("surfaces")) {
+        JsonReader list = m.at("surfaces");
+        auto& names = p.mounting.surfaces.emplace();
+        for (size_t i = 0; i < list.size(); ++i) names.push_back(list.at(i).string());
+      }
+      if (m.has("surface_spacing")) {
+        JsonReader v = m.at("surface_spacing");
+        p.mounting.surface_spacing = v.positive();
+        if (!(p.mounting.surface_spacing >= 0.01 && p.mounting.surface_spacing <= 100.0))
+          v.fail("surface_spacing must be in [0.01, 100] m");
+      }
     }
     if (r.has("montecarlo")) {
       r.accept("montecarlo");
@@ -333,6 +343,13 @@ LoadResult from_json(const json& j, const std::string& source) {
                                "sight); give them heights with 'waymark import-floorplan ... --layer-height "
                                "LAYER=H|full' or in the editor's inspector (Floor plan)");
       if (!codes_only) p.floorplan = std::move(plan);
+    }
+    if (p.mounting.surfaces) {
+      const auto names = p.floorplan ? p.floorplan->layer_names() : std::vector<std::string>{};
+      for (size_t i = 0; i < p.mounting.surfaces->size(); ++i)
+        if (std::find(names.begin(), names.end(), (*p.mounting.surfaces)[i]) == names.end())
+          out.warnings.push_back(source + ": /mounting/surfaces/" + std::to_string(i) + ": the floor plan has no layer \"" +
+                                 (*p.mounting.surfaces)[i] + "\"; it carries no landmark");
     }
     p.placement = section(r, "placement");
     p.extra = r.unread();
@@ -460,6 +477,9 @@ json to_json(const Project& p) {
   for (const auto& poly : p.mounting.allowed) m["allowed"].push_back(polygon_json(poly));
   m["forbidden"] = json::array();
   for (const auto& poly : p.mounting.forbidden) m["forbidden"].push_back(polygon_json(poly));
+  if (p.mounting.surfaces) m["surfaces"] = *p.mounting.surfaces;
+  if (p.mounting.surface_spacing != MountingConstraints{}.surface_spacing)
+    m["surface_spacing"] = p.mounting.surface_spacing;
   j["mounting"] = m;
   if (p.montecarlo) j["montecarlo"] = project::montecarlo_section_json(*p.montecarlo);
   if (p.formation) j["formation"] = formation::formation_section_json(*p.formation);
