@@ -11,6 +11,7 @@ else inside the walls (the mounting area, 1 m in from them).
   tools/make_warehouse.py --size 240x160 --aisles 28 --blocks 2 --docks 12 -o projects/distribution-centre-240x160.json
   tools/make_warehouse.py --length 1600 -o site.json     # the aisle count that gives about 1.6 km of routes
   tools/make_warehouse.py --size 60x40 --racks 10 -o site.json   # with racks 10 m high and walls that block the view
+  tools/make_warehouse.py --size 60x40 --inner-walls middle -o two-halls.json   # two halls, a wall between
 
 Prints the route length and the number of steps on stderr. The same arguments give the same file."""
 import argparse, json, math, sys
@@ -35,17 +36,23 @@ def closed(points):
     return points + [points[0]]
 
 
-def floorplan(W, H, rack_boxes, rack_height):
-    """The hall's outer walls (full height) and the racks (footprints of rack_height metres), as the layers
-    of a floor plan whose outlines block the view (docs/model.md, Line of sight)."""
+def floorplan(W, H, rack_boxes, rack_height, inner_walls):
+    """The hall's outer walls (full height), its inner walls (full height, open polylines) and the racks
+    (footprints of rack_height metres), as the layers of a floor plan whose outlines block the view
+    (docs/model.md, Line of sight)."""
+    layers = [{"name": "WALLS", "occludes": True, "height": "full", "outlines": [closed(rect(0.0, 0.0, W, H))]}]
+    if inner_walls:
+        layers.append({"name": "INNER WALLS", "occludes": True, "height": "full", "outlines": inner_walls})
+    if rack_height is not None:
+        layers.append({"name": "RACKS", "occludes": True, "height": rack_height,
+                       "outlines": [closed(rect(*b)) for b in rack_boxes]})
     return {"path": "tools/make_warehouse.py", "kind": "model", "units": "m", "up": "z",
             "transform": {"scale": 1.0, "rotation_deg": 0.0, "origin": [0.0, 0.0], "flip_y": False}, "opacity": 0.5,
-            "layers": [{"name": "WALLS", "occludes": True, "height": "full", "outlines": [closed(rect(0.0, 0.0, W, H))]},
-                       {"name": "RACKS", "occludes": True, "height": rack_height,
-                        "outlines": [closed(rect(*b)) for b in rack_boxes]}]}
+            "layers": layers}
 
 
-def site(W, H, aisles, blocks, docks, sensor, d_max, profile="reference", ceiling=None, rack_height=None):
+def site(W, H, aisles, blocks, docks, sensor, d_max, profile="reference", ceiling=None, rack_height=None,
+         inner="none"):
     margin = 4.0                      # perimeter road inside the walls
     dock_band = 8.0 if docks else 0.0  # the dock road along the bottom wall
     y_lo, y_hi = margin + dock_band, H - margin
@@ -79,6 +86,22 @@ def site(W, H, aisles, blocks, docks, sensor, d_max, profile="reference", ceilin
                 forbidden.append(rect(xc - 0.4, y - 0.4, xc + 0.4, y + 0.4))
                 y += 8.0
     per = [wp(x_lo - 2.0, y_lo - 2.0), wp(x_hi + 2.0, y_lo - 2.0), wp(x_hi + 2.0, y_hi + 2.0), wp(x_lo - 2.0, y_hi + 2.0)]
+    # Inner walls between neighbouring aisle loops, floor to ceiling, with a 4 m door where the perimeter
+    # road passes: "loops" puts one between every two loops, "middle" only the one nearest the hall's middle.
+    walls = []
+    centres = [x_lo + (k + 0.5) * pitch for k in range(aisles)]
+    between = [0.5 * (centres[2 * k + 1] + centres[2 * k + 2]) for k in range(aisles // 2 - 1)]
+    if inner == "middle" and between:
+        between = [min(between, key=lambda x: abs(x - 0.5 * W))]
+    if inner != "none":
+        doors = sorted([y_lo - 2.0, y_hi + 2.0] + ([margin + 2.0, margin + 5.0] if docks else []))
+        for x in between:
+            y = 0.0
+            for d in doors:
+                if d - 2.0 > y:
+                    walls.append([[round(x, 3), round(y, 3)], [round(x, 3), round(d - 2.0, 3)]])
+                y = d + 2.0
+            walls.append([[round(x, 3), round(y, 3)], [round(x, 3), H]])
     trajectories.append({"name": "perimeter", "closed": True, "waypoints": per})
     regions = []
     if docks:
@@ -104,8 +127,8 @@ def site(W, H, aisles, blocks, docks, sensor, d_max, profile="reference", ceilin
     }
     if ceiling is not None:
         doc["ceiling_height"] = ceiling
-    if rack_height is not None:
-        doc["floorplan"] = floorplan(W, H, racks, rack_height)
+    if rack_height is not None or walls:
+        doc["floorplan"] = floorplan(W, H, racks, rack_height, walls)
         # Reflectors and anchors mount on the walls and racks themselves (their faces are the surfaces).
         doc["mounting"]["allowed"] = [rect(0.0, 0.0, W, H)]
     return doc, length
@@ -127,6 +150,9 @@ def main():
     ap.add_argument("--racks", type=float, default=None, metavar="H",
                     help="also write the floor plan: racks H metres high and full-height outer walls, which block "
                          "the view (line of sight)")
+    ap.add_argument("--inner-walls", choices=["none", "middle", "loops"], default="none",
+                    help="full-height inner walls between aisle loops, with doors for the perimeter road: one in "
+                         "the middle (two halls) or one between every two loops; they block the view")
     ap.add_argument("-o", "--output", default="-")
     a = ap.parse_args()
     W, H = (float(v) for v in a.size.lower().split("x"))
@@ -137,7 +163,8 @@ def main():
             aisles += 2
     if aisles < 2 or aisles % 2:
         sys.exit("make_warehouse: --aisles must be even and at least 2")
-    doc, length = site(W, H, aisles, a.blocks, a.docks, a.sensor, a.d_max, a.profile, a.ceiling, a.racks)
+    doc, length = site(W, H, aisles, a.blocks, a.docks, a.sensor, a.d_max, a.profile, a.ceiling, a.racks,
+                       a.inner_walls)
     if a.name:
         doc["name"] = a.name
     text = json.dumps(doc, indent=1) + "\n"

@@ -19,8 +19,15 @@ python3 tools/make_warehouse.py --size 60x40 --aisles 8 --sensor range --profile
 # walls blocking the view (line of sight).
 python3 tools/make_warehouse.py --size 60x40 --aisles 8 --profile sick-nav350 --racks 10 \
   --name "Warehouse 60 m x 40 m (NAV350 reflectors, 10 m racks)" -o projects/warehouse-60x40-nav350-racks.json 2>/dev/null
+# A UWB hall whose inner walls (floor to ceiling) part the aisle loops: anchors on the walls.
+python3 tools/make_warehouse.py --size 60x40 --aisles 8 --sensor range --profile uwb-anchors --ceiling 8 \
+  --inner-walls loops --name "UWB hall 60 m x 40 m with inner walls" -o projects/warehouse-60x40-uwb-walls.json 2>/dev/null
+# Two halls of 30 m x 40 m read by a ceiling camera, a full-height wall between them.
+python3 tools/make_warehouse.py --size 60x40 --aisles 8 --sensor camera-marker --profile ceiling-camera-apriltag \
+  --ceiling 6 --inner-walls middle --name "Two camera halls 30 m x 40 m, a full-height wall between" \
+  -o projects/two-halls-60x40-camera.json 2>/dev/null
 for f in projects/warehouse-60x40.json projects/distribution-centre-240x160.json projects/warehouse-60x40-uwb.json \
-  projects/warehouse-60x40-nav350-racks.json; do
+  projects/warehouse-60x40-nav350-racks.json projects/warehouse-60x40-uwb-walls.json projects/two-halls-60x40-camera.json; do
   summary=$("$waymark" place "$f" -o "$f" --threads 1 2>/dev/null)
   echo "$f: ${summary%%$'\n'*}"
 done

@@ -1,6 +1,7 @@
 #include "core/installation/marker_codes.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cctype>
 #include <set>
 
@@ -70,16 +71,36 @@ std::vector<std::vector<int>> seen_together(const project::Project& p) {
     for (const auto& ta : analysis.trajectories)
       for (size_t t = 0; t < ta.apriori.a.size(); ++t) margin = std::max({margin, ta.apriori.a[t], ta.lin.d_max[t]});
     const estimation::PointGrid grid(p.landmark_positions(), p.view().r_max + margin);
+    // Line of sight (docs/model.md): a marker behind walls or racks from the whole neighbourhood of a step is
+    // not seen there. Hidden is decided on the safe side: blocked by the plain rule from the desired position
+    // and from 32 points on each of two circles around it (the ellipse's reach and 0.25 m beyond), so that
+    // a code is shared only across real walls, never across a gap a robot might see through.
+    const auto occluders = estimation::project_occluders(p);
+    const auto heights = p.landmark_dz();
+    const double h_s = p.robot.sensor_height;
+    auto hidden = [&](const Eigen::Vector2d& x, double r, int i) {
+      if (!occluders) return false;
+      const Eigen::Vector2d l = p.landmarks[i].position();
+      const double l_z = h_s + heights[i];
+      if (!occluders->blocks(x, h_s, l, l_z)) return false;
+      for (const double radius : {r, r + 0.25})
+        for (int k = 0; k < 32; ++k) {
+          const double a = 2.0 * M_PI * k / 32.0;
+          if (!occluders->blocks(x + radius * Eigen::Vector2d(std::cos(a), std::sin(a)), h_s, l, l_z)) return false;
+        }
+      return true;
+    };
     std::vector<int> near, seen, last;
     for (const auto& ta : analysis.trajectories)
       for (size_t t = 0; t < ta.lin.x.size(); ++t) {
         // Visible from some point of the ellipse: within fov of it, so within fov + its major semi-axis.
-        const double r = p.view().r_max + std::max(ta.apriori.a[t], ta.lin.d_max[t]);
+        const double ellipse = std::max(ta.apriori.a[t], ta.lin.d_max[t]);
+        const double r = p.view().r_max + ellipse;
         const Eigen::Vector2d x = ta.lin.x[t].head<2>();
         grid.near(x, near);
         seen.clear();
         for (int i : near)
-          if ((p.landmarks[i].position() - x).norm() <= r) seen.push_back(i);
+          if ((p.landmarks[i].position() - x).norm() <= r && !hidden(x, ellipse, i)) seen.push_back(i);
         if (seen == last) continue;  // consecutive steps mostly see the same markers
         for (size_t a = 0; a < seen.size(); ++a)
           for (size_t b = a + 1; b < seen.size(); ++b) adj[seen[a]].insert(seen[b]), adj[seen[b]].insert(seen[a]);
