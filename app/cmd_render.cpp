@@ -2,6 +2,7 @@
 //                [--layers LIST] [--ellipse-every K] [--samples N] [--headless | --backend B]
 // The scene of core/scene drawn by the GL renderer into an offscreen framebuffer, written as PNG.
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -24,6 +25,7 @@ namespace {
 
 struct RenderArgs {
   std::string path, out, size = "1920x1080", view = "fit", layers = "default", backend = "auto", validation;
+  std::string sight_of, sight_from;
   double scale = 0.0;
   int samples = 4, ellipse_every = 10;
   bool headless = false, verbose = false;
@@ -70,6 +72,9 @@ void register_render(CLI::App& app) {
       ->check(CLI::Range(1, 1000000));
   sub->add_option("--samples", a->samples, "MSAA samples (1: ImGui's anti-aliasing only)")->check(CLI::Range(1, 64));
   sub->add_option("--validation", a->validation, "A 'validate --json' result whose p_MC the title block shows");
+  sub->add_option("--sight-of", a->sight_of,
+                  "A landmark id or number: draw where it is seen from (its view less the shadows of walls and racks)");
+  sub->add_option("--sight-from", a->sight_from, "A point x,y in metres: draw the landmarks it sees and those hidden");
   sub->add_flag("--headless", a->headless, "Force EGL (no window even where a display exists)");
   sub->add_option("--backend", a->backend, "auto, window or egl");
   sub->add_flag("-v,--verbose", a->verbose, "Print which GL backend and font were used");
@@ -84,6 +89,19 @@ void register_render(CLI::App& app) {
       const nlohmann::json j = base::parse_json(f, a->validation);
       in.montecarlo = project::read_montecarlo_summary(j);
       if (!in.montecarlo) throw Error(a->validation + ": no p_mc in it");
+    }
+    if (!a->sight_of.empty()) {
+      for (size_t i = 0; i < p.landmarks.size() && !in.sight_landmark; ++i)
+        if (p.landmarks[i].id == a->sight_of || std::to_string(p.landmarks[i].number) == a->sight_of)
+          in.sight_landmark = static_cast<int>(i);
+      if (!in.sight_landmark) throw Error("--sight-of: no landmark with id or number \"" + a->sight_of + "\"");
+    }
+    if (!a->sight_from.empty()) {
+      double x = 0.0, y = 0.0;
+      char tail = 0;
+      if (std::sscanf(a->sight_from.c_str(), "%lf,%lf%c", &x, &y, &tail) != 2 || !std::isfinite(x) || !std::isfinite(y))
+        throw Error("--sight-from: expected x,y in metres, got \"" + a->sight_from + "\"");
+      in.sight_point = Eigen::Vector2d(x, y);
     }
     const auto layers = scene::parse_layers(a->layers);
     scene::BuildOptions bo;

@@ -107,7 +107,11 @@ Scene build_scene(const SceneInput& in, const View& view, const LayerSet& layers
   if (layers.has(LayerId::ellipses)) detail::build_ellipses(c, layer(LayerId::ellipses));
   if (layers.has(LayerId::trajectories)) detail::build_trajectories(c, paths, layer(LayerId::trajectories));
   if (layers.has(LayerId::failures)) detail::build_failures(c, layer(LayerId::failures));
-  if (layers.has(LayerId::landmarks)) detail::build_landmarks(c, layer(LayerId::landmarks));
+  if (layers.has(LayerId::landmarks)) {
+    Layer& l = layer(LayerId::landmarks);
+    detail::build_sight(c, l);  // under the markers
+    detail::build_landmarks(c, l);
+  }
   if (layers.has(LayerId::formation)) detail::build_formation(c, layer(LayerId::formation));
   if (layers.has(LayerId::scale_bar)) detail::build_scale_bar(c, layer(LayerId::scale_bar));
   // The title block first: the panel's box goes into the first of the two, under the legend.

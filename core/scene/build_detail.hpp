@@ -34,6 +34,9 @@ inline constexpr Color absolute_robot_color = rgb(0, 128, 128);
 std::vector<std::vector<Eigen::Vector3d>> desired_paths(const SceneInput& in);
 std::vector<std::string> trajectory_names(const SceneInput& in);
 
+// A filled polygon with its triangles (for the sinks that fill only triangles).
+Polygon shaded(const std::vector<Point>& pts, Color fill, Stroke outline);
+
 void build_floorplan(const Ctx& c, Layer& out);
 void build_regions(const Ctx& c, Layer& out);
 void build_fov(const Ctx& c, Layer& out);
@@ -41,6 +44,8 @@ void build_ellipses(const Ctx& c, Layer& out);
 void build_trajectories(const Ctx& c, const std::vector<std::vector<Eigen::Vector3d>>& paths, Layer& out);
 void build_failures(const Ctx& c, Layer& out);
 void build_landmarks(const Ctx& c, Layer& out);
+// The selected landmark's visibility region with its shadows, and what a clicked point sees.
+void build_sight(const Ctx& c, Layer& out);
 void build_formation(const Ctx& c, Layer& out);
 void build_grid(const Ctx& c, Layer& out);
 void build_scale_bar(const Ctx& c, Layer& out);

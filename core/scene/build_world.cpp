@@ -11,7 +11,6 @@
 #include "core/scene/geometry.hpp"
 
 namespace waymark::scene::detail {
-namespace {
 
 Polygon shaded(const std::vector<Point>& pts, Color fill, Stroke outline) {
   Polygon poly;
@@ -21,6 +20,8 @@ Polygon shaded(const std::vector<Point>& pts, Color fill, Stroke outline) {
   poly.outline = outline;
   return poly;
 }
+
+namespace {
 
 // The area centroid, where a region's label goes (the vertex mean for degenerate polygons).
 Point centroid(const std::vector<Point>& pts) {
@@ -56,6 +57,25 @@ void build_floorplan(const Ctx& c, Layer& out) {
   // The hall as an outline only: a tinted fill would cost a software renderer a full-screen fill per frame.
   if (c.in.floorplan_picture && c.in.floorplan_picture->pixels) put(out.items, *c.in.floorplan_picture);
   put(out.items, shaded(hall, none, {rgb(60, 60, 60), 2.0f * c.px}));
+  // Occluders shaded by height (docs/model.md, Line of sight): a footprint darker the taller it stands, full
+  // height darkest; a wall drawn heavier. Under the outlines.
+  if (const auto& plan = c.in.project->floorplan)
+    for (const auto& layer : plan->layers) {
+      if (!layer.occludes) continue;
+      const double h = layer.height.value_or(12.0);
+      const auto alpha = static_cast<std::uint8_t>(std::clamp(40.0 + 14.0 * h, 50.0, 210.0));
+      for (const auto& line : layer.outlines) {
+        const bool closed = line.size() > 3 && (line.front() - line.back()).norm() < 1e-9 && !project::wall_like(layer.name);
+        if (closed) {
+          put(out.items, shaded({line.begin(), line.end() - 1}, rgb(110, 110, 120, alpha), {}));
+        } else {
+          Polyline wall;
+          wall.points = line;
+          wall.stroke = {rgb(60, 60, 70, alpha), 4.0f * c.px};
+          put(out.items, std::move(wall));
+        }
+      }
+    }
   for (const auto& line : c.in.floorplan) {
     Polyline pl;
     pl.points = line;

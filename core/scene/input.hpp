@@ -1,6 +1,7 @@
 #pragma once
 // What the scene is built from: the project, its results (all optional) and the drawing options.
 #include <Eigen/Core>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,6 +21,18 @@ struct SceneInput {
   std::optional<FormationInput> formation;
   std::vector<std::vector<Point>> floorplan;  // outlines of an imported plan, world m (closed or open lines)
   std::optional<Picture> floorplan_picture;   // a raster plan's pixels (imports::floorplan_picture loads them)
+  // Line of sight (the editor): the landmark whose visibility region is drawn, the point whose view is.
+  std::optional<int> sight_landmark;
+  std::optional<Point> sight_point;
+  std::shared_ptr<const model::Occluders> occluders;  // the analysis's; null: indexed from the project
+};
+
+// What the editor asks to see of line of sight (SceneInput's sight fields, compared to rebuild on change).
+struct Sight {
+  std::optional<int> landmark;
+  std::optional<Point> point;
+  std::shared_ptr<const model::Occluders> occluders;
+  friend bool operator==(const Sight&, const Sight&) = default;
 };
 
 struct BuildOptions {

@@ -12,6 +12,7 @@
 #include "core/placement/evaluator.hpp"
 #include "core/placement/placement.hpp"
 #include "core/project/project_file.hpp"
+#include "core/scene/build.hpp"
 
 namespace waymark {
 namespace {
@@ -218,6 +219,52 @@ TEST(SightLoss, APlanMadeAsIfTheWallWereGlassCountsThroughIt) {
   const auto front = estimation::sight_loss(p);
   EXPECT_EQ(front.counted_hidden, 0);
   EXPECT_GT(front.counted, 0);
+}
+
+}  // namespace
+}  // namespace waymark
+
+namespace waymark {
+namespace {
+
+// Whether q lies in one of the scene's filled sight polygons (point in polygon).
+bool covered(const scene::Scene& s, const Vector2d& q) {
+  const scene::Layer* l = s.find(scene::LayerId::landmarks);
+  if (!l) return false;
+  for (const auto& it : l->items) {
+    const auto* poly = std::get_if<scene::Polygon>(&it);
+    if (!poly || poly->points.size() < 3) continue;
+    bool in = false;
+    const auto& P = poly->points;
+    for (size_t i = 0, j = P.size() - 1; i < P.size(); j = i++)
+      if ((P[i].y() > q.y()) != (P[j].y() > q.y()) &&
+          q.x() < (P[j].x() - P[i].x()) * (q.y() - P[i].y()) / (P[j].y() - P[i].y()) + P[i].x())
+        in = !in;
+    if (in) return true;
+  }
+  return false;
+}
+
+TEST(SightScene, ALandmarksRegionStopsAtTheWallAndAPointSeesOnlyItsSide) {
+  auto p = aisle(true);
+  p.landmarks = {{"front", 10.0, 1.0, {}, {}, false, "", 0}, {"back", 10.0, 2.4, {}, {}, false, "", 0}};
+  scene::SceneInput in = scene::input_from_project(p, nullptr);
+  in.sight_landmark = 0;
+  const auto view = scene::View::fit(p.bounds, 800, 400);
+  const auto s = scene::build_scene(in, view, scene::parse_layers("landmarks"));
+  EXPECT_TRUE(covered(s, {10.0, 0.0})) << "in front of the wall, within 2.5 m";
+  EXPECT_TRUE(covered(s, {11.5, 1.5}));
+  EXPECT_FALSE(covered(s, {10.0, 2.5})) << "behind the wall: its shadow";
+  EXPECT_FALSE(covered(s, {10.0, 3.4}));
+  EXPECT_FALSE(covered(s, {13.0, 1.0})) << "beyond the view";
+  // A clicked point: one landmark seen (a green line), one hidden (a red line), and the count.
+  in.sight_landmark.reset();
+  in.sight_point = Vector2d(10.0, 0.2);
+  const auto t = scene::build_scene(in, view, scene::parse_layers("landmarks"));
+  bool said = false;
+  for (const auto& it : t.find(scene::LayerId::landmarks)->items)
+    if (const auto* text = std::get_if<scene::Text>(&it)) said = said || text->text == "sees 1, 1 hidden";
+  EXPECT_TRUE(said);
 }
 
 }  // namespace

@@ -30,6 +30,7 @@ const char* tool_name(Tool t) {
     case Tool::measure: return "Measure";
     case Tool::robot: return "Formation";
     case Tool::floorplan: return "Floor plan";
+    case Tool::sight: return "Sight";
   }
   return "?";
 }
@@ -301,6 +302,7 @@ void press(Canvas& c, document::Document& doc, const V2& world, double tol, cons
     case Tool::forbidden: return press_polygon(e);
     case Tool::robot: return press_robot(e);
     case Tool::floorplan: return press_floorplan(e);
+    case Tool::sight: e.c.sight_point = e.world; return;
   }
 }
 
@@ -337,10 +339,11 @@ void keys(Canvas& c, document::Document& doc, const CanvasSettings& s) {
   }
   if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) {
     // Esc steps back one level: the shape being drawn, then the active path, then the selection.
-    if (!c.polygon.empty() || c.measure_a) {
+    if (!c.polygon.empty() || c.measure_a || c.sight_point) {
       c.polygon.clear();
       c.measure_a.reset();
       c.measure_b.reset();
+      c.sight_point.reset();
     } else if (c.active_trajectory >= 0) {
       c.active_trajectory = -1;
     } else {
@@ -372,17 +375,27 @@ void refresh_scene(Canvas& c, const document::Document& doc, const jobs::Results
     shown = {results->analysis.get(), results->formation.get(), results->team.get(),
              s.layers.has(scene::LayerId::title) ? results->montecarlo.get() : nullptr, results->revision};
   }
+  // Line of sight: the one selected landmark's region, the sight tool's point.
+  scene::Sight sight;
+  if (doc.selection.kind == document::Selection::Kind::landmark &&
+      doc.selection.index < static_cast<int>(doc.project().landmarks.size()))
+    sight.landmark = doc.selection.index;
+  if (c.tool == Tool::sight) sight.point = c.sight_point;
+  if (results && results->analysis && !results->analysis->trajectories.empty())
+    sight.occluders = results->analysis->trajectories.front().lin.occluders;
   const bool same_view = c.scene_view.centre == c.view.centre && c.scene_view.px_per_m == c.view.px_per_m &&
                          c.scene_view.width == c.view.width && c.scene_view.height == c.view.height;
   if (!picture_changed && same_view && c.scene_revision == doc.revision() && c.scene_results == shown &&
-      c.scene_layers == s.layers && c.scene_every == s.ellipse_every && c.scene_alpha == s.stale_alpha)
+      c.scene_layers == s.layers && c.scene_every == s.ellipse_every && c.scene_alpha == s.stale_alpha &&
+      c.scene_sight == sight)
     return;
   scene::BuildOptions bo;
   bo.ellipse_every = s.ellipse_every;
   bo.px = s.ui_scale;
   bo.grid_everywhere = true;
-  c.scene = build_canvas_scene(doc.project(), doc.revision(), results, c.view, s.layers, bo, c.picture);
+  c.scene = build_canvas_scene(doc.project(), doc.revision(), results, c.view, s.layers, bo, c.picture, sight);
   c.scene_view = c.view;
+  c.scene_sight = sight;
   c.scene_revision = doc.revision();
   c.scene_results = shown;
   c.scene_layers = s.layers;

@@ -27,7 +27,8 @@ enum class Tool {
   forbidden,
   measure,
   robot,
-  floorplan
+  floorplan,
+  sight
 };
 const char* tool_name(Tool t);
 
@@ -51,6 +52,7 @@ struct Canvas {
   std::vector<Eigen::Vector2d> polygon;                 // a polygon being drawn (region, mounting area, forbidden zone)
   std::optional<Eigen::Vector2d> drag_start, drag_now;  // rectangle and measuring tool
   std::optional<Eigen::Vector2d> measure_a, measure_b;
+  std::optional<Eigen::Vector2d> sight_point;  // the sight tool's point: which landmarks it sees
   bool dragging = false;    // moving a handle
   bool drag_moved = false;  // the drag has changed the document (Escape then undoes it)
   document::Selection drag_target;
@@ -89,6 +91,7 @@ struct Canvas {
   scene::View scene_view;
   scene::LayerSet scene_layers;
   int scene_every = 0;
+  scene::Sight scene_sight;
   std::uint64_t scene_serial = 0;  // counts rebuilds: the key of the drawn picture
   float scene_alpha = -1.0f;       // the stale results' alpha it was drawn with
   std::shared_ptr<render::CanvasCache> cache = std::make_shared<render::CanvasCache>();

@@ -39,12 +39,15 @@ scene::SceneInput canvas_input(const project::Project& p, const jobs::Results* r
 
 CanvasScene build_canvas_scene(const project::Project& p, std::uint64_t revision, const jobs::Results* results,
                                const scene::View& view, const scene::LayerSet& layers, const scene::BuildOptions& bo,
-                               const std::optional<scene::Picture>& floorplan_picture) {
+                               const std::optional<scene::Picture>& floorplan_picture, const scene::Sight& sight) {
   CanvasScene out;
   const bool fresh = results && results->revision == revision;
   auto input = [&](bool with_results) {
     auto in = canvas_input(p, results, with_results);
     in.floorplan_picture = floorplan_picture;
+    in.sight_landmark = sight.landmark;
+    in.sight_point = sight.point;
+    in.occluders = sight.occluders;
     return in;
   };
   if (fresh || !results) {
