@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <initializer_list>
 #include <map>
 
 #include "core/estimation/analysis.hpp"
@@ -28,7 +29,10 @@ const Site sites[] = {{"--size 30x20 --aisles 4"},
                       {"--size 120x80 --aisles 16 --docks 6"},
                       {"--size 240x160 --aisles 28 --blocks 2 --docks 12"},
                       // The distribution centre with 10 m racks and full-height walls that block the view.
-                      {"--size 240x160 --aisles 28 --blocks 2 --docks 12 --racks 10"}};
+                      {"--size 240x160 --aisles 28 --blocks 2 --docks 12 --racks 10"},
+                      // The two smaller sites with racks too: the growth exponent with line of sight.
+                      {"--size 60x40 --aisles 8 --racks 10"},
+                      {"--size 120x80 --aisles 16 --docks 6 --racks 10"}};
 
 project::Project site(int i) {
   static std::map<int, project::Project> made;
@@ -98,16 +102,43 @@ void BM_PlaceSite(benchmark::State& state) {
   }
 }
 
+// The fitted exponent of time against length (log-log least squares) over the given sites.
+double growth_exponent(std::initializer_list<int> which) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int n = 0;
+  for (int k : which) {
+    if (!measured.count(k)) continue;
+    const double x = std::log(measured[k].first), y = std::log(measured[k].second);
+    sx += x, sy += y, sxx += x * x, sxy += x * y, ++n;
+  }
+  return n >= 2 ? (n * sxy - sx * sy) / (n * sxx - sx * sx) : 0.0;
+}
+
+// The smaller sites with racks (for the growth exponent with line of sight).
+void BM_PlaceRackedSite(benchmark::State& state) {
+  const int i = static_cast<int>(state.range(0));
+  const auto p = site(i);
+  int count = 0;
+  double s = 0.0;
+  for (auto _ : state) s = place_seconds(p, &count);
+  measured[i] = {route_length(p), s};
+  state.counters["route_m"] = measured[i].first;
+  state.counters["landmarks"] = count;
+}
+
 // Line of sight (docs/model.md): the same site with its racks and walls as occluders, against the site
-// without them placed in this run (BM_PlaceSite/3); the target is at most 2x.
+// without them placed in this run (BM_PlaceSite/3); the target is at most 2x, and the growth exponent over
+// the racked sites (500 m, 1.7 km, 5.5 km) at most 1.2.
 void BM_PlaceSiteWithRacks(benchmark::State& state) {
   const auto p = site(4);
   int count = 0;
   double s = 0.0;
   for (auto _ : state) s = place_seconds(p, &count);
+  measured[4] = {route_length(p), s};
   state.counters["landmarks"] = count;
   state.counters["occluders"] = static_cast<double>(p.floorplan ? p.floorplan->occluders().size() : 0);
   if (measured.count(3)) state.counters["over_open"] = s / measured[3].second;
+  state.counters["growth_exponent_racked"] = growth_exponent({5, 6, 4});
 }
 
 void BM_AnalyzeLargest(benchmark::State& state) {
@@ -139,11 +170,35 @@ void BM_EditToEllipses(benchmark::State& state) {
   state.counters["full_over_incremental"] = full / incremental;
 }
 
+// The same edit on the NAV350 warehouse with its 10 m racks (line of sight in every step's test).
+void BM_EditToEllipsesWithRacks(benchmark::State& state) {
+  const auto before =
+      project::load_project(std::string(WAYMARK_SOURCE_DIR) + "/projects/warehouse-60x40-nav350-racks.json").project;
+  const auto previous = estimation::analyze(before);
+  auto after = before;
+  after.landmarks[20].x += 0.25;  // along its wall
+  double incremental = 0.0, full = 0.0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(estimation::analyze(after, before, previous));
+    const auto t1 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(estimation::analyze(after));
+    const auto t2 = std::chrono::steady_clock::now();
+    incremental = std::chrono::duration<double, std::milli>(t1 - t0).count();
+    full = std::chrono::duration<double, std::milli>(t2 - t1).count();
+  }
+  state.counters["incremental_ms"] = incremental;
+  state.counters["full_ms"] = full;
+  state.counters["full_over_incremental"] = full / incremental;
+}
+
 }  // namespace
 
+BENCHMARK(BM_EditToEllipsesWithRacks)->Iterations(5)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EditToEllipses)->Iterations(5)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlaceT1Baseline)->Iterations(3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlaceSite)->DenseRange(0, 3)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlaceRackedSite)->DenseRange(5, 6)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlaceSiteWithRacks)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AnalyzeLargest)->Iterations(3)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
