@@ -30,8 +30,7 @@ void print_placement(std::ostream& os, const placement::Result& r, placement::Me
   if (r.surface_candidates > 0) {
     std::string layers;
     for (const auto& l : r.surface_layers) layers += (layers.empty() ? "" : ", ") + l;
-    std::snprintf(buf, sizeof buf, "mounting surfaces: %d candidates along %s\n", r.surface_candidates,
-                  layers.c_str());
+    std::snprintf(buf, sizeof buf, "mounting surfaces: %d candidates along %s\n", r.surface_candidates, layers.c_str());
     os << buf;
   }
   for (const auto& t : r.trajectories) {

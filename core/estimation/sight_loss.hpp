@@ -8,11 +8,11 @@
 namespace waymark::estimation {
 
 struct SightLoss {
-  long steps = 0;             // steps of every route (t >= 1)
-  long steps_hidden = 0;      // of them, those that count at least one hidden landmark
-  long counted = 0;           // (step, landmark) pairs counted
-  long counted_hidden = 0;    // of them, those the exact hull rule rejects
-  int landmarks_hidden = 0;   // landmarks counted somewhere through an occluder
+  long steps = 0;            // steps of every route (t >= 1)
+  long steps_hidden = 0;     // of them, those that count at least one hidden landmark
+  long counted = 0;          // (step, landmark) pairs counted
+  long counted_hidden = 0;   // of them, those the exact hull rule rejects
+  int landmarks_hidden = 0;  // landmarks counted somewhere through an occluder
 };
 
 // The project analysed with its occluders ignored (`glass`, returned for the summary), and each counted

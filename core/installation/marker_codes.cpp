@@ -1,8 +1,8 @@
 #include "core/installation/marker_codes.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cctype>
+#include <cmath>
 #include <set>
 
 #include "core/base/error.hpp"

@@ -45,7 +45,8 @@ HardwareProfile nav350() {
   p.min_visible = 3;  // SICK NAV350 operating instructions: navigation mode needs three reflectors in view
   p.surface_mounted = true;
   p.source =
-      "SICK NAV350 operating instructions (reflectors from 0.5 m, three in view to navigate); 30 m range, sigma_r 15 mm, sigma_b 0.1 "
+      "SICK NAV350 operating instructions (reflectors from 0.5 m, three in view to navigate); 30 m range, sigma_r 15 "
+      "mm, sigma_b 0.1 "
       "deg, the 2.0 m scan plane and p_detect 0.98 assumed";
   return {p, SensorType::range_bearing, "SICK NAV350 reflectors (range-bearing, 0.5-30 m)", std::nullopt};
 }

@@ -126,8 +126,8 @@ std::optional<Infeasibility> greedy(Context& ctx, std::vector<Eigen::Vector2d>& 
     const bool raised = best.outcome.t_max > tr.t_max();
     // With a min_visible, one more landmark in view at the failing step is progress too.
     const Outcome now = tr.outcome();
-    const bool lowered = now.need > 0 ? best.outcome.score() > now.score() + 1e-9
-                                      : best.outcome.a_fail < tr.a(t_fail) * (1.0 - 1e-6);
+    const bool lowered =
+        now.need > 0 ? best.outcome.score() > now.score() + 1e-9 : best.outcome.a_fail < tr.a(t_fail) * (1.0 - 1e-6);
     stalled = raised ? 0 : stalled + 1;
     if (!raised && (!lowered || stalled > 8))
       return infeasible(ctx, k, best.outcome.a_fail, "the guarantee cannot be reached here");

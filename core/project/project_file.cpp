@@ -348,8 +348,9 @@ LoadResult from_json(const json& j, const std::string& source) {
       const auto names = p.floorplan ? p.floorplan->layer_names() : std::vector<std::string>{};
       for (size_t i = 0; i < p.mounting.surfaces->size(); ++i)
         if (std::find(names.begin(), names.end(), (*p.mounting.surfaces)[i]) == names.end())
-          out.warnings.push_back(source + ": /mounting/surfaces/" + std::to_string(i) + ": the floor plan has no layer \"" +
-                                 (*p.mounting.surfaces)[i] + "\"; it carries no landmark");
+          out.warnings.push_back(source + ": /mounting/surfaces/" + std::to_string(i) +
+                                 ": the floor plan has no layer \"" + (*p.mounting.surfaces)[i] +
+                                 "\"; it carries no landmark");
     }
     p.placement = section(r, "placement");
     p.extra = r.unread();
@@ -411,13 +412,12 @@ json to_json(const Project& p) {
                 {"max_turn_rate", r.max_turn_rate},
                 {"path_tolerance", r.path_tolerance}};
   const model::RobotProfile ref = model::reference_profile();
-  const bool hardware = r.r_min != ref.r_min || r.sensor_height != ref.sensor_height ||
-                        r.landmark_height != ref.landmark_height || r.opening_angle != ref.opening_angle ||
-                        r.marker_size != ref.marker_size || r.sigma_p != ref.sigma_p || r.sigma_psi != ref.sigma_psi ||
-                        r.marker_yaw != ref.marker_yaw || r.paper_visibility != ref.paper_visibility ||
-                        r.p_detect != ref.p_detect || r.min_visible != ref.min_visible ||
-                        r.surface_mounted != ref.surface_mounted || r.source != ref.source ||
-                        (r.name != ref.name && model::hardware_profile(r.name).has_value());
+  const bool hardware =
+      r.r_min != ref.r_min || r.sensor_height != ref.sensor_height || r.landmark_height != ref.landmark_height ||
+      r.opening_angle != ref.opening_angle || r.marker_size != ref.marker_size || r.sigma_p != ref.sigma_p ||
+      r.sigma_psi != ref.sigma_psi || r.marker_yaw != ref.marker_yaw || r.paper_visibility != ref.paper_visibility ||
+      r.p_detect != ref.p_detect || r.min_visible != ref.min_visible || r.surface_mounted != ref.surface_mounted ||
+      r.source != ref.source || (r.name != ref.name && model::hardware_profile(r.name).has_value());
   if (hardware) {  // written in full, so that a named profile's later defaults never change this file's meaning
     auto& jr = j["robot"];
     jr["r_min"] = r.r_min;

@@ -65,7 +65,8 @@ void build_floorplan(const Ctx& c, Layer& out) {
       const double h = layer.height.value_or(12.0);
       const auto alpha = static_cast<std::uint8_t>(std::clamp(40.0 + 14.0 * h, 50.0, 210.0));
       for (const auto& line : layer.outlines) {
-        const bool closed = line.size() > 3 && (line.front() - line.back()).norm() < 1e-9 && !project::wall_like(layer.name);
+        const bool closed =
+            line.size() > 3 && (line.front() - line.back()).norm() < 1e-9 && !project::wall_like(layer.name);
         if (closed) {
           put(out.items, shaded({line.begin(), line.end() - 1}, rgb(110, 110, 120, alpha), {}));
         } else {
@@ -380,8 +381,8 @@ void build_failures(const Ctx& c, Layer& out) {
     m.size = 16.0f * c.px;
     m.outline = Stroke{failure_color, 3.0f * c.px};
     put(out.items, m);
-    Text t = label(m.position, "fails at t " + std::to_string(f) + ": " + ta.failure_reason(f),
-                   12.0f * c.px, failure_color, Anchor::bottom_left);
+    Text t = label(m.position, "fails at t " + std::to_string(f) + ": " + ta.failure_reason(f), 12.0f * c.px,
+                   failure_color, Anchor::bottom_left);
     t.offset = {10.0f * c.px, -8.0f * c.px};
     t.background = rgb(255, 255, 255, 210);
     put(out.items, std::move(t));

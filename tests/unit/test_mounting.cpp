@@ -182,9 +182,9 @@ TEST(MarkerCodes, MarkersOnTwoSidesOfAWallAreNotSeenTogether) {
                        {"name": "south", "waypoints": [{"x": 2, "y": 1.5}, {"x": 28, "y": 1.5}]}],
       "landmarks": []})");
     if (wall)
-      j["floorplan"] = {{"path", "walls.dxf"},
-                        {"layers", {{{"name", "WALLS"}, {"occludes", true}, {"height", "full"},
-                                     {"outlines", {{{0, 3}, {30, 3}}}}}}}};
+      j["floorplan"] = {
+          {"path", "walls.dxf"},
+          {"layers", {{{"name", "WALLS"}, {"occludes", true}, {"height", "full"}, {"outlines", {{{0, 3}, {30, 3}}}}}}}};
     auto p = project::from_json(j, "two.json").project;
     for (int k = 0; k < 14; ++k) {
       p.landmarks.push_back({"n" + std::to_string(k), 2.0 + 2.0 * k, 5.4, {}, {}, false, "", 0});

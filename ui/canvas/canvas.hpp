@@ -53,8 +53,8 @@ struct Canvas {
   std::optional<Eigen::Vector2d> drag_start, drag_now;  // rectangle and measuring tool
   std::optional<Eigen::Vector2d> measure_a, measure_b;
   std::optional<Eigen::Vector2d> sight_point;  // the sight tool's point: which landmarks it sees
-  bool dragging = false;    // moving a handle
-  bool drag_moved = false;  // the drag has changed the document (Escape then undoes it)
+  bool dragging = false;                       // moving a handle
+  bool drag_moved = false;                     // the drag has changed the document (Escape then undoes it)
   document::Selection drag_target;
   Eigen::Vector2d drag_offset{0, 0};  // handle minus cursor at press
   Eigen::Vector2d drag_last{0, 0};    // last cursor (world), for moving whole polygons

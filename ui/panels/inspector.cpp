@@ -210,6 +210,35 @@ void sight_layers(panels::EditorState& s) {
   }
 }
 
+// Mounting surfaces (docs/model.md, Line of sight): which layers carry the landmarks of a surface-mounted
+// profile. Without a list the layers that occlude do; the first change writes the list.
+void surface_layers(panels::EditorState& s) {
+  const auto& p = s.doc.project();
+  if (!p.robot.surface_mounted) return;
+  ImGui::TextUnformatted("Layers that carry landmarks (walls, columns, rack faces):");
+  const auto chosen = p.mounting_surfaces();
+  for (size_t i = 0; i < p.floorplan->layers.size(); ++i) {
+    const auto& l = p.floorplan->layers[i];
+    bool on = std::find(chosen.begin(), chosen.end(), &l) != chosen.end();
+    ImGui::PushID(static_cast<int>(i) + 10000);
+    if (ImGui::Checkbox(l.name.c_str(), &on)) {
+      const std::string name = l.name;
+      commit(s, "Mounting surfaces", [&](project::Project& q) {
+        std::vector<std::string> names;
+        for (const auto* layer : q.mounting_surfaces())
+          if (layer->name != name) names.push_back(layer->name);
+        if (on) names.push_back(name);
+        q.mounting.surfaces = names;
+      });
+    }
+    ImGui::PopID();
+  }
+  double spacing = p.mounting.surface_spacing;
+  if (ImGui::InputDouble("spacing m", &spacing, 0.1, 0.5, "%.2f", ImGuiInputTextFlags_EnterReturnsTrue) &&
+      spacing >= 0.01 && spacing <= 100.0)
+    commit(s, "Surface spacing", [&](project::Project& q) { q.mounting.surface_spacing = spacing; });
+}
+
 // The imported floor plan moved, turned or scaled afterwards; each change is one undo step.
 void floorplan(panels::EditorState& s) {
   const project::Floorplan& layer = *s.doc.project().floorplan;
@@ -235,6 +264,7 @@ void floorplan(panels::EditorState& s) {
     }
   }
   sight_layers(s);
+  surface_layers(s);
 }
 
 }  // namespace

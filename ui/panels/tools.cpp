@@ -13,9 +13,9 @@ void draw_tools(panels::EditorState& s) {
   const bool floorplan = s.doc.project().floorplan.has_value();
   // Leaving formation mode (undo, another project) leaves no tool active that the list no longer shows.
   if ((c.tool == Tool::robot && !formation) || (c.tool == Tool::floorplan && !floorplan)) c.tool = Tool::select;
-  const Tool tools[] = {Tool::select,  Tool::trajectory, Tool::landmark, Tool::region_rect, Tool::region_polygon,
-                        Tool::allowed, Tool::forbidden,  Tool::measure,  Tool::robot,       Tool::floorplan,
-                        Tool::sight};
+  const Tool tools[] = {Tool::select,         Tool::trajectory, Tool::landmark,  Tool::region_rect,
+                        Tool::region_polygon, Tool::allowed,    Tool::forbidden, Tool::measure,
+                        Tool::robot,          Tool::floorplan,  Tool::sight};
   const char* keys[] = {"click: select, drag: move",
                         "click: add waypoint; on a segment: insert; on the first: close",
                         "click: place, drag: move",
