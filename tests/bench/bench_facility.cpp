@@ -148,13 +148,13 @@ void BM_AnalyzeLargest(benchmark::State& state) {
   state.counters["landmarks"] = static_cast<double>(p.landmarks.size());
 }
 
-// An edit in the editor: one landmark of the 500 m warehouse moved, the analysis recomputed from the last
-// one (what the worker does), against the full analysis of the same project in the same run.
-void BM_EditToEllipses(benchmark::State& state) {
-  const auto before = project::load_project(std::string(WAYMARK_SOURCE_DIR) + "/projects/warehouse-60x40.json").project;
+// An edit in the editor: one landmark of an example moved 0.25 m along x, the analysis recomputed from the
+// last one (what the worker does), against the full analysis of the same project in the same run.
+void edit_to_ellipses(benchmark::State& state, const std::string& example, int landmark) {
+  const auto before = project::load_project(std::string(WAYMARK_SOURCE_DIR) + "/projects/" + example + ".json").project;
   const auto previous = estimation::analyze(before);
   auto after = before;
-  after.landmarks[40].x += 0.25;
+  after.landmarks[landmark].x += 0.25;
   double incremental = 0.0, full = 0.0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -170,26 +170,13 @@ void BM_EditToEllipses(benchmark::State& state) {
   state.counters["full_over_incremental"] = full / incremental;
 }
 
-// The same edit on the NAV350 warehouse with its 10 m racks (line of sight in every step's test).
+// The 476 m warehouse.
+void BM_EditToEllipses(benchmark::State& state) { edit_to_ellipses(state, "warehouse-60x40", 40); }
+
+// The NAV350 warehouse with its 10 m racks (line of sight in every step's test); the reflector moves along
+// its wall.
 void BM_EditToEllipsesWithRacks(benchmark::State& state) {
-  const auto before =
-      project::load_project(std::string(WAYMARK_SOURCE_DIR) + "/projects/warehouse-60x40-nav350-racks.json").project;
-  const auto previous = estimation::analyze(before);
-  auto after = before;
-  after.landmarks[20].x += 0.25;  // along its wall
-  double incremental = 0.0, full = 0.0;
-  for (auto _ : state) {
-    const auto t0 = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(estimation::analyze(after, before, previous));
-    const auto t1 = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(estimation::analyze(after));
-    const auto t2 = std::chrono::steady_clock::now();
-    incremental = std::chrono::duration<double, std::milli>(t1 - t0).count();
-    full = std::chrono::duration<double, std::milli>(t2 - t1).count();
-  }
-  state.counters["incremental_ms"] = incremental;
-  state.counters["full_ms"] = full;
-  state.counters["full_over_incremental"] = full / incremental;
+  edit_to_ellipses(state, "warehouse-60x40-nav350-racks", 20);
 }
 
 }  // namespace
