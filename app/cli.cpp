@@ -10,6 +10,7 @@
 #include "app/output.hpp"
 #include "core/base/cancel.hpp"
 #include "core/base/error.hpp"
+#include "core/base/input_files.hpp"
 
 namespace waymark::app {
 namespace {
@@ -67,7 +68,11 @@ std::variant<std::vector<std::string>, int> editor_shorthand(const CLI::App& app
 int run_parsed(CLI::App& app) {
   try {
     for (auto& [sub, run] : runners())
-      if (sub->parsed()) return run();
+      if (sub->parsed()) {
+        // An output never replaces an input (core/base/input_files.hpp); the editor saves what it opened.
+        waymark::base::watch_inputs(sub->get_name() != "editor");
+        return run();
+      }
     // No subcommand: the main job.
     for (auto& [sub, run] : runners())
       if (sub->get_name() == "editor") return run();

@@ -7,6 +7,7 @@
 #include "app/commands.hpp"
 #include "app/output.hpp"
 #include "core/base/error.hpp"
+#include "core/base/input_files.hpp"
 #include "core/base/today.hpp"
 #include "core/estimation/analysis.hpp"
 #include "core/exports/config_export.hpp"
@@ -89,11 +90,12 @@ void register_export(CLI::App& app) {
       r.revision = o->revision;
       r.author = o->author;
       r.today = base::today_utc();
-      const auto rep = jobs::run_export(loaded.project, r);
+      const auto rep = jobs::run_export(loaded.project, r);  // its writes refuse the project (an input)
       for (const auto& n : rep.notes) std::cerr << "note: " << n << "\n";
       if (o->save_codes && rep.codes.changed) {
         auto p = loaded.project;
         installation::store_code_table(p, rep.codes);
+        base::allow_in_place(o->path);  // --save-codes writes the project in place by design
         project::save_project(p, o->path);
       }
       std::cout << "wrote " << o->out << "\n";

@@ -12,6 +12,7 @@
 #include "app/output.hpp"
 #include "app/progress.hpp"
 #include "core/base/error.hpp"
+#include "core/base/input_files.hpp"
 #include "core/base/progress.hpp"
 #include "core/jobs/imports.hpp"
 
@@ -87,6 +88,7 @@ void register_import_floorplan(CLI::App& app) {
       std::cerr << "waymark import-floorplan: -o,--output is required (only --list-layers goes without)\n";
       return exit_usage;
     }
+    base::allow_in_place(o->project);                  // -o may be the project itself (documented)
     auto loaded = load_project_reporting(o->project);  // first: a bad project fails before the import
     imports::FloorplanImportOptions io_opts;
     io_opts.units = o->units;
@@ -156,6 +158,7 @@ void register_asbuilt(CLI::App& app) {
       "not in the plan carries a planned code; 3 the guarantee fails as built; 1 bad input.");
   sub->add_option("-o,--output", o->out, "Write the project with the as-built positions here");
   add_command(app, sub, [o]() {
+    base::allow_in_place(o->project);  // -o may be the project itself (documented)
     const auto loaded = load_project_reporting(o->project);
     const auto r = jobs::check_as_built(loaded.project, o->survey, o->tolerance, o->family);
     if (!o->json_out.empty()) write_json_output(o->json_out, imports::as_built_json(r));

@@ -7,6 +7,7 @@
 
 #include "app/commands.hpp"
 #include "app/output.hpp"
+#include "core/base/input_files.hpp"
 #include "core/jobs/imports.hpp"
 #include "core/project/project_file.hpp"
 
@@ -35,6 +36,7 @@ void register_import_layout(CLI::App& app) {
       ->check(CLI::Range(0.01, 1000.0))
       ->capture_default_str();
   add_command(app, sub, [o]() {
+    base::allow_in_place(o->project);                  // -o may be the project itself (documented)
     auto loaded = load_project_reporting(o->project);  // first: a bad project fails before the import
     imports::LayoutImportOptions lo;
     lo.layout_id = o->layout_id;

@@ -12,6 +12,7 @@
 #include "app/output.hpp"
 #include "app/progress.hpp"
 #include "core/base/error.hpp"
+#include "core/base/input_files.hpp"
 #include "core/base/progress.hpp"
 #include "core/jobs/place.hpp"
 #include "core/jobs/repair.hpp"
@@ -170,6 +171,7 @@ void register_place(CLI::App& app) {
     // Ctrl-C cancels the placement (from here on, loading included): the exception ends the command
     // before anything is written.
     const InterruptToCancel interrupt;
+    base::allow_in_place(o->path);  // -o may be the project itself (documented)
     auto loaded = load_project_reporting(o->path);
     placement::Options opt;
     opt.extend = o->extend;
@@ -214,6 +216,7 @@ void register_renumber(CLI::App& app) {
   sub->add_option("project", o->project, "Project file (.json)")->required();
   sub->add_option("-o,--output", o->out, "Write the renumbered project here (may be PROJECT itself)")->required();
   add_command(app, sub, [o]() {
+    base::allow_in_place(o->project);  // -o may be the project itself (documented)
     auto loaded = load_project_reporting(o->project);
     project::Project& p = loaded.project;
     std::vector<int> before;

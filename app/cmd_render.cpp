@@ -10,6 +10,7 @@
 #include "app/commands.hpp"
 #include "app/output.hpp"
 #include "core/base/error.hpp"
+#include "core/base/input_files.hpp"
 #include "core/base/json_reader.hpp"
 #include "core/estimation/analysis.hpp"
 #include "core/imports/floorplan_files.hpp"
@@ -85,6 +86,7 @@ void register_render(CLI::App& app) {
     auto in = scene::input_from_project(p, &analysis);
     if (p.floorplan) in.floorplan_picture = imports::floorplan_picture(*p.floorplan, a->path);
     if (!a->validation.empty()) {
+      base::note_input(a->validation);
       std::ifstream f(a->validation);
       const nlohmann::json j = base::parse_json(f, a->validation);
       in.montecarlo = project::read_montecarlo_summary(j);

@@ -1,5 +1,7 @@
 #include "app/output.hpp"
 
+#include "core/base/input_files.hpp"
+
 #include <cstdio>
 #include <iostream>
 
@@ -37,6 +39,7 @@ void write_json_output(const std::string& path, const nlohmann::json& j) {
     std::cout << j.dump(2) << "\n";
     return;
   }
+  base::check_output(path, false);  // a report never replaces the project, even where -o may
   base::write_file_atomic(path, j.dump(2) + "\n");
   std::cerr << "wrote " << path << "\n";
 }

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "core/base/error.hpp"
+#include "core/base/input_files.hpp"
 
 namespace waymark::base {
 namespace {
@@ -41,6 +42,7 @@ void commit(const fs::path& path, const fs::path& tmp, int fd) {
 }  // namespace
 
 void write_file_atomic(const fs::path& path, const std::string& content) {
+  check_output(path);
   const fs::path tmp = temporary_for(path);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw Error(path.string() + ": cannot write (" + reason() + ")");
@@ -59,6 +61,7 @@ void write_file_atomic(const fs::path& path, const std::string& content) {
 }
 
 void write_via_temporary(const fs::path& path, const std::function<void(const fs::path&)>& write) {
+  check_output(path);
   const fs::path tmp = temporary_for(path);
   try {
     write(tmp);

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "core/base/error.hpp"
+#include "core/base/input_files.hpp"
 #include "core/base/progress.hpp"
 
 namespace waymark::imports {
@@ -28,6 +29,7 @@ ImportedFloorplan import_floorplan(const std::filesystem::path& file, const Floo
   // Checked before anything is read, so a wrong path or a huge file costs nothing and says why.
   if (!fs::exists(file, ec)) throw Error(file.string() + ": floor plan not found");
   if (!fs::is_regular_file(file, ec)) throw Error(file.string() + ": floor plan is not a regular file");
+  base::note_input(file);
   const auto bytes = fs::file_size(file, ec);
   if (ec) throw Error(file.string() + ": cannot read the floor plan: " + ec.message());
   if (bytes > o.max_bytes)

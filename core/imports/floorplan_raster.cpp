@@ -22,6 +22,7 @@
 #include <numbers>
 
 #include "core/base/error.hpp"
+#include "core/base/input_files.hpp"
 #include "core/imports/floorplan_import.hpp"
 
 namespace waymark::imports::detail {
@@ -29,6 +30,7 @@ namespace waymark::imports::detail {
 GreyImage load_grey(const std::filesystem::path& file, long long max_pixels) {
   GreyImage g;
   int comp = 0;
+  base::note_input(file);
   if (!stbi_info(file.string().c_str(), &g.width, &g.height, &comp))
     throw Error(file.string() + ": cannot read this image: " + stbi_failure_reason());
   if (static_cast<long long>(g.width) * g.height > max_pixels)

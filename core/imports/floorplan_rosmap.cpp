@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "core/base/error.hpp"
+#include "core/base/input_files.hpp"
 #include "core/base/json_reader.hpp"
 #include "core/imports/floorplan_import.hpp"
 
@@ -51,6 +52,7 @@ double number(const std::string& v, const std::string& where) {
 
 // The flat YAML map_server writes: one "key: value" a line, origin as a [x, y, yaw] list.
 MapYaml read_yaml(const std::filesystem::path& file) {
+  base::note_input(file);
   std::ifstream in(file);
   if (!in) throw Error(file.string() + ": cannot open the map's YAML");
   MapYaml m;

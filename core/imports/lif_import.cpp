@@ -9,6 +9,7 @@
 #include <set>
 
 #include "core/base/error.hpp"
+#include "core/base/input_files.hpp"
 #include "core/base/json_reader.hpp"
 
 namespace waymark::imports {
@@ -383,6 +384,7 @@ ImportedLayout import_lif(const std::filesystem::path& file, const LayoutImportO
   if (!std::filesystem::is_regular_file(file, ec)) throw Error(file.string() + ": no such layout file");
   const auto size = std::filesystem::file_size(file, ec);
   if (ec || size > (64u << 20)) throw Error(file.string() + ": cannot read, or larger than 64 MiB");
+  base::note_input(file);
   std::ifstream in(file, std::ios::binary);
   return read_lif(base::parse_json(in, file.string()), file.string(), o);
 }

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/base/error.hpp"
+#include "core/base/input_files.hpp"
 
 namespace waymark::jobs {
 
@@ -50,6 +51,7 @@ imports::AsBuiltReport check_as_built(const project::Project& p, const std::file
   if (ec) throw Error(survey.string() + ": cannot read the survey: " + ec.message());
   if (size > max_survey_bytes)
     throw Error(survey.string() + ": " + std::to_string(size >> 20) + " MiB, more than the 64 MiB a survey may be");
+  base::note_input(survey);
   std::ifstream in(survey, std::ios::binary);
   if (!in) throw Error(survey.string() + ": cannot open the survey");
   std::stringstream text;

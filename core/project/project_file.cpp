@@ -14,6 +14,7 @@
 
 #include "core/base/atomic_file.hpp"
 #include "core/base/error.hpp"
+#include "core/base/input_files.hpp"
 #include "core/base/json_reader.hpp"
 #include "core/model/hardware_profiles.hpp"
 
@@ -375,6 +376,7 @@ LoadResult load_project(const std::filesystem::path& path) {
   if (size > max_project_bytes)
     throw Error(path.string() + ": " + std::to_string(size >> 20) +
                 " MiB, larger than the 32 MiB a project may be; refused");
+  base::note_input(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path.string() + ": cannot open for reading");
   std::ostringstream ss;

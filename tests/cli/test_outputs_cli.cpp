@@ -1,0 +1,87 @@
+// An output never replaces an input (core/base/input_files.hpp): every command compares its outputs with
+// the files it read by identity, refuses the match unless it writes its project in place by design, and
+// writes only to regular files or new paths.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "cli/cli_run.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using test_cli::run_waymark;
+using test_cli::scratch;
+using test_cli::slurp;
+
+fs::path copy_of(const std::string& example, const std::string& name) {
+  const fs::path p = scratch(name);
+  fs::copy_file(test_cli::example(example), p, fs::copy_options::overwrite_existing);
+  return p;
+}
+
+TEST(Outputs, NoReportOrExportReplacesTheProject) {
+  const fs::path p = copy_of("t1-figure-eight-range.json", "p.json");
+  const std::string before = slurp(p);
+  for (const std::string args :
+       {"export " + p.string() + " --format dxf -o " + p.string(), "export " + p.string() + " --config " + p.string(),
+        "analyze " + p.string() + " --json " + p.string(),
+        "validate " + p.string() + " --episodes 20 --json " + p.string()}) {
+    const auto r = run_waymark(args);
+    EXPECT_NE(r.rc, 0) << args;
+    EXPECT_NE(r.err.find("is an input of this command"), std::string::npos) << args << ": " << r.err;
+    EXPECT_EQ(slurp(p), before) << args << " changed the project";
+  }
+}
+
+TEST(Outputs, IdentityNotSpellingDecides) {
+  // A hard link and a path through ".." name the same file.
+  const fs::path p = copy_of("t1-figure-eight-range.json", "p.json");
+  const fs::path link = scratch("link.json");
+  fs::remove(link);
+  fs::create_hard_link(p, link);
+  const std::string before = slurp(p);
+  const fs::path dotted = p.parent_path() / ".." / p.parent_path().filename() / "p.json";
+  for (const fs::path& out : {link, dotted}) {
+    const auto r = run_waymark("export " + p.string() + " --format csv -o " + out.string());
+    EXPECT_NE(r.rc, 0) << out;
+    EXPECT_EQ(slurp(p), before);
+  }
+}
+
+TEST(Outputs, TheOtherInputsAreProtectedToo) {
+  const fs::path p = copy_of("t1-figure-eight-range.json", "p.json");
+  const fs::path lif = scratch("l.lif.json");
+  fs::copy_file(test_cli::example("layouts/example-hall.lif.json"), lif, fs::copy_options::overwrite_existing);
+  const std::string layout = slurp(lif);
+  const auto r = run_waymark("import-layout " + p.string() + " " + lif.string() + " -o " + lif.string());
+  EXPECT_NE(r.rc, 0) << r.err;
+  EXPECT_EQ(slurp(lif), layout) << "the layout was replaced";
+}
+
+TEST(Outputs, ProjectsWrittenInPlaceByDesignStillAre) {
+  const fs::path p = copy_of("t1-figure-eight-range.json", "p.json");
+  const auto placed = run_waymark("place " + p.string() + " -o " + p.string() + " --linearization-radius 0");
+  EXPECT_EQ(placed.rc, 0) << placed.err;
+  const auto renumbered = run_waymark("renumber " + p.string() + " -o " + p.string());
+  EXPECT_EQ(renumbered.rc, 0) << renumbered.err;
+  // ... and the result loads.
+  EXPECT_EQ(run_waymark("analyze " + p.string()).rc, 0);
+}
+
+TEST(Outputs, OnlyRegularFilesOrNewPaths) {
+  const fs::path p = copy_of("t1-figure-eight-range.json", "p.json");
+  const fs::path fifo = scratch("fifo");
+  fs::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  for (const std::string out : {std::string("/dev/null"), fifo.string(), p.parent_path().string()}) {
+    const auto r = run_waymark("export " + p.string() + " --format csv -o " + out);
+    EXPECT_NE(r.rc, 0) << out;
+    EXPECT_NE(r.err.find("an output is written only to a regular file or a new path"), std::string::npos) << r.err;
+  }
+  EXPECT_TRUE(fs::is_fifo(fifo)) << "the FIFO is still a FIFO";
+  EXPECT_EQ(run_waymark("export " + p.string() + " --format csv -o " + scratch("new.csv").string()).rc, 0);
+}
+
+}  // namespace
