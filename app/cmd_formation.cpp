@@ -8,6 +8,7 @@
 #include "app/commands.hpp"
 #include "app/output.hpp"
 #include "core/base/error.hpp"
+#include "core/base/input_files.hpp"
 #include "core/formation/ekf_check.hpp"
 #include "core/formation/formation_json.hpp"
 #include "core/formation/optimizer.hpp"
@@ -64,6 +65,7 @@ void register_formation(CLI::App& app) {
   sub->add_option("-o,--output", o->out, "Write the project (with the optimized formation) here, atomically");
   sub->add_option("--json", o->json_out, "Write the result (waymark_formation 1) here; '-' for stdout");
   add_command(app, sub, [o]() {
+    base::allow_in_place(o->path);  // -o may be the project itself, like every writer of a project
     auto loaded = load_project_reporting(o->path);
     auto& p = loaded.project;
     if (!p.formation) throw Error(o->path + ": the project has no \"formation\" section");
