@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "app/commands.hpp"
 #include "app/output.hpp"
@@ -43,7 +44,9 @@ void register_analyze(CLI::App& app) {
       analysis = estimation::analyze(p);
     }
     // The JSON and the summary describe what was analysed: with --ignore-sight, no occluders.
-    const project::Project analysed = o->ignore_sight ? estimation::without_occluders(p) : p;
+    const std::optional<project::Project> glass =
+        o->ignore_sight ? std::optional(estimation::without_occluders(p)) : std::nullopt;
+    const project::Project& analysed = glass ? *glass : p;
     if (!o->json_out.empty()) write_json_output(o->json_out, exports::analysis_json(analysed, analysis));
     if (o->json_out != "-") print_analysis_summary(std::cout, analysed, analysis);
     return (o->strict && !analysis.guarantee_holds()) ? exit_guarantee : exit_ok;

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <map>
 
-#include "core/estimation/analysis.hpp"
+#include "core/model/occluders.hpp"
 
 namespace waymark::placement {
 
@@ -55,11 +55,11 @@ namespace {
 constexpr double face_offset = 0.02;  // m
 }  // namespace
 
-void Constraints::add_surfaces(const project::Project& p, std::span<const Eigen::Vector2d> states, double reach) {
+void Constraints::add_surfaces(const project::Project& p, std::span<const Eigen::Vector2d> states, double reach,
+                               const model::Occluders* occluders) {
   const auto layers = p.mounting_surfaces();
   if (layers.empty() || states.empty()) return;
   const estimation::PointGrid route(states, reach);
-  const auto occluders = estimation::project_occluders(p);
   const double spacing = p.mounting.surface_spacing;
   std::vector<int> near;
   // A face's point counts on a side some route passes within reach of: there a robot can see it.

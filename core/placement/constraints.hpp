@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/estimation/point_grid.hpp"
+#include "core/model/occluders.hpp"
 #include "core/project/project.hpp"
 
 namespace waymark::placement {
@@ -30,8 +31,10 @@ struct Constraints {
   std::vector<std::string> surface_layers;  // the layers they lie along
 
   static Constraints of(const project::Project& p);
-  // The project's surface candidates for routes through `states`, seen from `reach` at most.
-  void add_surfaces(const project::Project& p, std::span<const Eigen::Vector2d> states, double reach);
+  // The project's surface candidates for routes through `states`, seen from `reach` at most; `occluders`
+  // (may be null): the analysis's, so that no candidate falls inside a footprint.
+  void add_surfaces(const project::Project& p, std::span<const Eigen::Vector2d> states, double reach,
+                    const model::Occluders* occluders);
   bool on_surfaces() const { return !surface.empty(); }
   // Admissible places to try within r of c: a square grid of side h, or on surfaces one point per h-cell.
   std::vector<Eigen::Vector2d> spots(const Eigen::Vector2d& c, double r, double h,

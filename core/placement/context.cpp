@@ -27,7 +27,9 @@ Context::Context(const project::Project& p, const Options& o)
     std::vector<Eigen::Vector2d> states;
     for (const auto& tr : trajectories)
       for (const auto& x : tr.lin().x) states.push_back(x.head<2>());
-    constraints.add_surfaces(p, states, fov);
+    // The linearizations share the project's occluders, indexed once.
+    const auto* occluders = trajectories.empty() ? nullptr : trajectories.front().lin().occluders.get();
+    constraints.add_surfaces(p, states, fov, occluders);
   }
   if (o.linearization_radius > 0.0) {
     std::vector<Eigen::Vector2d> states;
