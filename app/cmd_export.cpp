@@ -27,7 +27,8 @@ void register_export(CLI::App& app) {
     std::optional<double> marker_size, reflector_size;
     std::string units = "m", reflector_type = "flat", revision, author;
     int scale = 0, layer = 0, subtype = 1;
-    bool fov = false, save_codes = false, excel = false, decimal_comma = false;
+    bool fov = false, save_codes = false, excel = false, decimal_comma = false, reuse_codes = false;
+    std::string node_name, map_frame = "map";
   };
   auto o = std::make_shared<Options>();
   sub->add_option("project", o->path, "Project file (.json)")->required();
@@ -39,6 +40,13 @@ void register_export(CLI::App& app) {
   sub->add_option("--family", o->family,
                   "Marker code family, e.g. aruco_4x4_50, apriltag_36h11 (default: the project's code table, else "
                   "apriltag_36h11 for AprilTag cameras and apriltag-ros, else aruco_4x4_50)");
+  sub->add_flag("--reuse-codes", o->reuse_codes,
+                "apriltag-ros, apriltag-ros2, fiducial-slam: write a plan whose markers share codes (refused "
+                "otherwise); only for a reader that tells markers apart by position");
+  sub->add_option("--node-name", o->node_name,
+                  "apriltag-ros2: the node the parameters are for, e.g. /apriltag/apriltag (default /**: every node)");
+  sub->add_option("--map-frame", o->map_frame, "apriltag-ros2: the parent frame of the markers' static transforms")
+      ->capture_default_str();
   sub->add_option("--marker-size", o->marker_size,
                   "The markers' side in metres, in every plan and marker map (default robot.marker_size)")
       ->check(CLI::Range(0.001, 10.0));
@@ -90,6 +98,9 @@ void register_export(CLI::App& app) {
       r.revision = o->revision;
       r.author = o->author;
       r.today = base::today_utc();
+      r.reuse_codes = o->reuse_codes;
+      r.node_name = o->node_name;
+      r.map_frame = o->map_frame;
       const auto rep = jobs::run_export(loaded.project, r);  // its writes refuse the project (an input)
       for (const auto& n : rep.notes) std::cerr << "note: " << n << "\n";
       if (o->save_codes && rep.codes.changed) {
@@ -99,6 +110,7 @@ void register_export(CLI::App& app) {
         project::save_project(p, o->path);
       }
       std::cout << "wrote " << o->out << "\n";
+      for (const auto& c : rep.companions) std::cout << "wrote " << c.string() << "\n";
       return exit_ok;
     }
     const auto analysis = estimation::analyze(loaded.project);

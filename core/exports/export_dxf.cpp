@@ -1,8 +1,10 @@
 // DXF for CAD through dxflib: the scene's world geometry, one CAD layer per scene layer, in metres or
 // millimetres ($INSUNITS says which). Screen-space items (grid labels, legend, scale bar) have no place in
-// a drawing and are left out. Each marker is an INSERT of the block MARKER (a square of the marker's side,
-// turned by its yaw, at Z = its mounting height) with the attributes a schedule is pulled from: ID (its
-// number on the plan), CODE, FAMILY, HEIGHT, SIZE, NAME (the landmark id) and LABEL. The header's extents
+// a drawing and are left out. Each marker is an INSERT of the block MARKER (a square of the marker's side
+// with a point on its top edge, turned so that the point faces where the printed image's top edge faces,
+// at Z = its mounting height) with the attributes a schedule is pulled from: ID (its number on the plan),
+// CODE, FAMILY, HEIGHT and SIZE (in the drawing's units), YAW (deg, the localizer maps' yaw), FACE (DOWN
+// or UP), NAME (the landmark id) and LABEL. The header's extents
 // and the active viewport frame the drawing, so a CAD program opens onto it.
 #include <dxflib/dl_dxf.h>
 
@@ -122,18 +124,21 @@ struct Attribute {
 };
 
 std::vector<Attribute> marker_attributes(const installation::InstallationRow& r,
-                                         const installation::InstallationList& list, double size) {
-  auto num = [](double v) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%.3f", v);
-    return std::string(b);
+                                         const installation::InstallationList& list, double size, double k) {
+  auto num = [](double v, int digits) {
+    std::string s(static_cast<size_t>(std::snprintf(nullptr, 0, "%.*f", digits, v)), '\0');
+    std::snprintf(s.data(), s.size() + 1, "%.*f", digits, v);
+    return s;
   };
   const double off = 0.5 * size + 0.05;
+  const int digits = k == 1.0 ? 3 : 0;  // millimetre precision in either unit
   return {{"ID", std::to_string(r.number), true, off, off},
           {"CODE", r.code >= 0 ? std::to_string(r.code) : "", true, off, -off - text_height},
           {"FAMILY", list.family, false, 0, 0},
-          {"HEIGHT", r.height ? num(*r.height) : "", false, 0, 0},
-          {"SIZE", list.marker_size ? num(*list.marker_size) : "", false, 0, 0},
+          {"HEIGHT", r.height ? num(k * *r.height, digits) : "", false, 0, 0},
+          {"SIZE", list.marker_size ? num(k * *list.marker_size, digits) : "", false, 0, 0},
+          {"YAW", num(installation::degrees(r.yaw), 3), false, 0, 0},
+          {"FACE", r.face_down ? "DOWN" : "UP", false, 0, 0},
           {"NAME", r.id, false, 0, 0},
           {"LABEL", r.label, false, 0, 0}};
 }
@@ -158,14 +163,15 @@ void attribute_text(DL_WriterA& dw, const char* type, const char* layer, double 
 void marker_block(DL_Dxf& dxf, DL_WriterA& dw) {
   dxf.writeBlock(dw, DL_BlockData("MARKER", 2, 0.0, 0.0, 0.0));  // 2: has attributes
   const DL_Attributes by_block("0", 0, -1, "BYBLOCK", 1.0);
-  // A unit square (scaled to the marker's side by the INSERT) with a cross at its centre.
-  dxf.writePolyline(dw, DL_PolylineData(4, 0, 0, 1), by_block);
-  for (const auto& [x, y] : {std::pair{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}})
+  // A unit square (scaled to the marker's side by the INSERT) with a point on its top edge (+y: the top of
+  // the printed image) and a cross at its centre: it looks different at every quarter turn.
+  dxf.writePolyline(dw, DL_PolylineData(5, 0, 0, 1), by_block);
+  for (const auto& [x, y] : {std::pair{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {0.0, 0.8}, {-0.5, 0.5}})
     dxf.writeVertex(dw, DL_VertexData(x, y, 0.0, 0.0));
   dxf.writePolylineEnd(dw);
   dxf.writeLine(dw, DL_LineData(-0.5, 0.0, 0.0, 0.5, 0.0, 0.0), by_block);
   dxf.writeLine(dw, DL_LineData(0.0, -0.5, 0.0, 0.0, 0.5, 0.0), by_block);
-  for (const char* tag : {"ID", "CODE", "FAMILY", "HEIGHT", "SIZE", "NAME", "LABEL"})
+  for (const char* tag : {"ID", "CODE", "FAMILY", "HEIGHT", "SIZE", "YAW", "FACE", "NAME", "LABEL"})
     attribute_text(dw, "ATTDEF", "0", 0.6, 0.6, 0.0, 0.2, "", tag,
                    tag == std::string("ID") || tag == std::string("CODE"));
   dxf.writeEndBlock(dw, "MARKER");
@@ -182,8 +188,9 @@ void marker_insert(DL_WriterA& dw, const installation::InstallationRow& r, const
   dw.dxfString(2, "MARKER");
   dw.coord(10, k * r.x, k * r.y, k * z);
   dw.dxfReal(41, k * size), dw.dxfReal(42, k * size), dw.dxfReal(43, k * size);
-  dw.dxfReal(50, r.yaw ? *r.yaw * 180.0 / M_PI : 0.0);
-  for (const auto& a : marker_attributes(r, list, size))
+  // The block's +y is the image's top edge: turned to where the top edge faces on the plan.
+  dw.dxfReal(50, installation::degrees(installation::top_edge(r) - 0.5 * M_PI));
+  for (const auto& a : marker_attributes(r, list, size, k))
     attribute_text(dw, "ATTRIB", "MARKERS", k * (r.x + a.dx), k * (r.y + a.dy), k * z, k * text_height, a.value, a.tag,
                    a.visible);
   dw.entity("SEQEND");

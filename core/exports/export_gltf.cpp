@@ -153,7 +153,7 @@ void write_plan_gltf(const project::Project& p, const installation::Installation
     const double h = (r.height ? *r.height : ceiling) - 0.01;
     aiMatrix4x4 scale, turn, move;
     aiMatrix4x4::Scaling(aiVector3D(static_cast<float>(side), 1.0f, static_cast<float>(side)), scale);
-    aiMatrix4x4::RotationY(static_cast<float>(r.yaw.value_or(0.0)), turn);  // plan yaw about +z is glTF yaw about +y
+    aiMatrix4x4::RotationY(static_cast<float>(r.yaw), turn);  // plan yaw about +z is glTF yaw about +y
     aiMatrix4x4::Translation(to_gltf(r.x, r.y, h), move);
     node->mTransformation = move * turn * scale;
     s->mRootNode->mChildren[i + 1] = node;

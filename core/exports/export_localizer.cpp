@@ -1,11 +1,15 @@
-// Marker maps for the localizers that read the markers back: apriltag_ros (ROS 1 tags.yaml, ROS 2
-// parameters) and UbiquityRobotics' fiducial_slam (map.txt). Each marker's pose comes from the plan: its
-// position, its height and, for a marker above the sensor (on the ceiling), a face turned down, with the
-// marker's yaw when the plan has one.
+// Marker maps for the localizers that read the markers back: apriltag_ros (ROS 1 tags.yaml with its
+// settings.yaml, ROS 2 node parameters with a launch file of static transforms) and UbiquityRobotics'
+// fiducial_slam (map.txt). Each marker's pose comes from the plan: its position, its height and, for a
+// marker above the sensor (on the ceiling), a face turned down, with the marker's yaw when the plan has one.
+// Every one of these readers keeps one marker per code, so a plan with shared codes is refused unless the
+// user asks for it (a reader that tells markers apart by position).
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <numbers>
-#include <unordered_map>
+#include <set>
 
 #include "core/base/error.hpp"
 #include "core/exports/export_plan.hpp"
@@ -13,11 +17,11 @@
 namespace waymark::exports {
 namespace {
 
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.4f", v);
-  std::string s = b;
-  if (s == "-0.0000") s = "0.0000";
+std::string num(double v, int digits = 4) {
+  if (!std::isfinite(v)) throw Error("a marker pose is not finite: " + std::to_string(v));
+  std::string s(static_cast<size_t>(std::snprintf(nullptr, 0, "%.*f", digits, v)), '\0');
+  std::snprintf(s.data(), s.size() + 1, "%.*f", digits, v);
+  if (s.find_first_not_of("-0.") == std::string::npos) s.erase(0, s[0] == '-' ? 1 : 0);
   return s;
 }
 
@@ -27,32 +31,197 @@ std::string quoted(const std::string& s) {
   return out + "\"";
 }
 
-// The codes a localizer reads: the family must be one it detects.
+std::string xml_escaped(const std::string& s) {
+  std::string out;
+  for (char c : s) out += c == '&' ? "&amp;" : c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '"' ? "&quot;" : std::string(1, c);
+  return out;
+}
+
+const char* reader_name(ExportFormat f) {
+  return f == ExportFormat::fiducial_slam ? "fiducial_slam (aruco_detect)" : "apriltag_ros";
+}
+
+// The families each reader detects: apriltag_ros links libapriltag's eight, aruco_detect takes OpenCV's
+// predefined dictionaries (OpenCV 4.6: ArUco and the four AprilTag 2 families).
+bool reads(ExportFormat f, const std::string& family) {
+  if (f == ExportFormat::fiducial_slam)
+    return family.rfind("aruco_", 0) == 0 || family == "apriltag_16h5" || family == "apriltag_25h9" ||
+           family == "apriltag_36h10" || family == "apriltag_36h11";
+  static const std::set<std::string> april{"apriltag_16h5",        "apriltag_25h9",        "apriltag_36h11",
+                                           "apriltag_circle21h7",  "apriltag_circle49h12", "apriltag_custom48h12",
+                                           "apriltag_standard41h12", "apriltag_standard52h13"};
+  return april.count(family) > 0;
+}
+
+// The families the reader detects with a code for each of `markers`, fewest codes first.
+std::string readable_fits(ExportFormat f, int markers) {
+  std::multimap<int, std::string> by_size;
+  for (const auto& name : installation::marker_family_names()) {
+    const auto fam = installation::marker_family(name);
+    if (fam.size >= markers && reads(f, name)) by_size.emplace(fam.size, name);
+  }
+  std::string s;
+  for (const auto& [size, name] : by_size) s += (s.empty() ? "" : ", ") + name + " (" + std::to_string(size) + ")";
+  return s;
+}
+
 void check_family(const installation::InstallationList& list, ExportFormat f) {
-  const std::string& fam = list.family;
-  if (f == ExportFormat::fiducial_slam) return;  // aruco_detect takes every OpenCV dictionary
-  for (const char* ok : {"apriltag_36h11", "apriltag_25h9", "apriltag_16h5"})
-    if (fam == ok) return;
-  throw Error("apriltag_ros detects the AprilTag families 36h11, 25h9 and 16h5, not \"" + fam +
-              "\": choose --family apriltag_36h11");
+  if (reads(f, list.family)) return;
+  std::string known;
+  for (const auto& name : installation::marker_family_names())
+    if (reads(f, name)) known += (known.empty() ? "" : ", ") + name;
+  const auto fits = installation::families_with_unique_codes(static_cast<int>(list.rows.size()), f != ExportFormat::fiducial_slam);
+  std::string suggest;
+  for (const auto& name : fits)
+    if (reads(f, name)) {
+      suggest = name;
+      break;
+    }
+  throw Error(std::string(reader_name(f)) + " detects " + known + ", not \"" + list.family + "\"" +
+              (suggest.empty() ? std::string() : ": choose --family " + suggest));
+}
+
+// A localizer keeps one marker per code (fiducial_slam: fiducials[id]; apriltag_ros: one description per id).
+void check_unique(const installation::InstallationList& list, ExportFormat f, const LocalizerOptions& o) {
+  if (!list.codes.reused || o.reuse_codes) return;
+  const int n = static_cast<int>(list.rows.size());
+  const auto sharing = installation::markers_sharing_codes(list.codes);
+  std::set<int> codes;
+  for (const auto& r : list.rows) codes.insert(r.code);
+  const std::string fits = readable_fits(f, n);
+  throw Error(std::to_string(sharing.size()) + " of " + std::to_string(n) + " markers share a code (" +
+              std::to_string(codes.size()) + " codes of " + list.family + ", e.g. " + sharing.front() + "): " +
+              reader_name(f) + " keeps one marker per code, so the others would be lost. " +
+              (fits.empty() ? std::string("No family it reads has a code for every marker")
+                            : "Families that give every marker its own code: " + fits +
+                                  " (--family F, with --save-codes so that every document uses them)") +
+              "; --reuse-codes writes the shared codes anyway, for a reader that tells markers apart by position");
+}
+
+// A TF frame name: letters, digits and '_' (tf2 rejects a leading '/', and spaces break launch arguments),
+// made unique by a suffix where two ids map to the same name.
+std::vector<std::string> frame_names(const std::vector<MarkerPose>& poses) {
+  std::vector<std::string> out;
+  std::set<std::string> used;
+  for (const auto& m : poses) {
+    std::string s = tf_frame_name(m.name);
+    std::string unique = s;
+    for (int k = 2; used.count(unique); ++k) unique = s + "_" + std::to_string(k);
+    used.insert(unique);
+    out.push_back(unique);
+  }
+  return out;
+}
+
+std::string apriltag_ros1(const project::Project& p, const installation::InstallationList& list,
+                          const std::vector<MarkerPose>& poses, double marker_size) {
+  // ROS 1 apriltag_ros config/tags.yaml: each tag alone, and the whole map as one bundle whose frame
+  // is the plan's (x east, y north, z up; metres).
+  const auto frames = frame_names(poses);
+  std::string s = "# apriltag_ros tags.yaml from Waymark: " + std::to_string(poses.size()) + " tags of " +
+                  num(marker_size) + " m; the family is in settings.yaml (tag_family: " +
+                  installation::apriltag_library_name(list.family) + ")\nstandalone_tags:\n  [\n";
+  for (size_t k = 0; k < poses.size(); ++k)
+    s += "    {id: " + std::to_string(poses[k].code) + ", size: " + num(marker_size) + ", name: " + quoted(frames[k]) +
+         "},\n";
+  s += "  ]\ntag_bundles:\n  [\n    {\n      name: " + quoted(tf_frame_name(p.name.empty() ? "waymark" : p.name)) +
+       ",\n      layout:\n        [\n";
+  for (const auto& m : poses)
+    s += "          {id: " + std::to_string(m.code) + ", size: " + num(marker_size) + ", x: " + num(m.position.x()) +
+         ", y: " + num(m.position.y()) + ", z: " + num(m.position.z()) + ", qw: " + num(m.q.w()) +
+         ", qx: " + num(m.q.x()) + ", qy: " + num(m.q.y()) + ", qz: " + num(m.q.z()) + "},\n";
+  return s + "        ]\n    }\n  ]\n";
+}
+
+// ROS 1 apriltag_ros config/settings.yaml: the detector reads its family here, not from tags.yaml.
+std::string apriltag_ros1_settings(const installation::InstallationList& list) {
+  return "# apriltag_ros settings.yaml from Waymark, beside tags.yaml\ntag_family: '" +
+         installation::apriltag_library_name(list.family) +
+         "'\ntag_threads: 2\ntag_decimate: 1.0\ntag_blur: 0.0\ntag_refine_edges: 1\ntag_debug: 0\n"
+         "max_hamming_dist: 2\npublish_tf: true\ntransport_hint: \"raw\"\n";
+}
+
+std::string parameter_key(const std::string& node_name) {
+  if (node_name.empty()) return "/**";
+  const std::string n = node_name[0] == '/' ? node_name : "/" + node_name;
+  // rcl's parameter file takes a fully qualified node name: /namespace/.../node, each token a ROS name.
+  bool ok = n.size() > 1 && n.back() != '/';
+  for (size_t i = 1; ok && i < n.size(); ++i) {
+    const char c = n[i];
+    ok = std::isalnum(static_cast<unsigned char>(c)) || c == '_' || (c == '/' && n[i - 1] != '/');
+    if (ok && std::isdigit(static_cast<unsigned char>(c)) && n[i - 1] == '/') ok = false;
+  }
+  if (!ok && n != "/**")
+    throw Error("--node-name \"" + node_name +
+                "\" is not a ROS node name: tokens of letters, digits and '_' separated by '/', none starting with a "
+                "digit (e.g. /apriltag/apriltag)");
+  return n;
+}
+
+std::string apriltag_ros2(const installation::InstallationList& list, const std::vector<MarkerPose>& poses,
+                          double marker_size, const LocalizerOptions& o) {
+  // ROS 2 apriltag_ros node parameters. The detector publishes camera -> FRAME_detected; the launch file
+  // beside this one publishes map -> FRAME. (One frame with both parents would break TF.)
+  const auto frames = frame_names(poses);
+  std::string ids, names, sizes;
+  for (size_t k = 0; k < poses.size(); ++k) {
+    ids += (ids.empty() ? "" : ", ") + std::to_string(poses[k].code);
+    names += (names.empty() ? "" : ", ") + quoted(frames[k] + "_detected");
+    sizes += (sizes.empty() ? "" : ", ") + num(marker_size);
+  }
+  return "# apriltag_ros (ROS 2) parameters from Waymark: " + std::to_string(poses.size()) + " tags of " +
+         num(marker_size) + " m\n" + parameter_key(o.node_name) +
+         ":\n  ros__parameters:\n    family: \"" + installation::apriltag_library_name(list.family).substr(3) +
+         "\"\n    size: " + num(marker_size) + "\n    tag:\n      ids: [" + ids + "]\n      frames: [" + names +
+         "]\n      sizes: [" + sizes + "]\n";
+}
+
+// A ROS 2 launch file (XML) with a static transform map -> FRAME for every marker, from tf2_ros.
+std::string static_transforms_launch(const std::vector<MarkerPose>& poses, const LocalizerOptions& o) {
+  const auto frames = frame_names(poses);
+  const std::string map = tf_frame_name(o.map_frame.empty() ? "map" : o.map_frame);
+  std::string s = "<?xml version=\"1.0\"?>\n<!-- Waymark: " + map + " -> marker for each of " +
+                  std::to_string(poses.size()) + " markers; ros2 launch this file -->\n<launch>\n";
+  for (size_t k = 0; k < poses.size(); ++k) {
+    const auto& m = poses[k];
+    s += "  <node pkg=\"tf2_ros\" exec=\"static_transform_publisher\" name=\"" + xml_escaped("tf_" + frames[k]) +
+         "\" args=\"--x " + num(m.position.x()) + " --y " + num(m.position.y()) + " --z " + num(m.position.z()) +
+         " --qx " + num(m.q.x(), 6) + " --qy " + num(m.q.y(), 6) + " --qz " + num(m.q.z(), 6) + " --qw " +
+         num(m.q.w(), 6) + " --frame-id " + xml_escaped(map) + " --child-frame-id " + xml_escaped(frames[k]) + "\"/>\n";
+  }
+  return s + "</launch>\n";
+}
+
+std::string fiducial_slam(const std::vector<MarkerPose>& poses, const LocalizerOptions& o) {
+  // fiducial_slam map.txt: id x y z rx ry rz variance numObs, angles in degrees (roll, pitch, yaw as
+  // tf composes them), the variance of an installed marker's position (the installation tolerance).
+  const double variance = o.position_sd * o.position_sd;
+  std::string s;
+  for (const auto& m : poses)
+    s += std::to_string(m.code) + " " + num(m.position.x()) + " " + num(m.position.y()) + " " + num(m.position.z()) +
+         " " + num(m.rpy_deg.x(), 3) + " " + num(m.rpy_deg.y(), 3) + " " + num(m.rpy_deg.z(), 3) + " " +
+         num(variance, 8) + " 1\n";
+  return s;
 }
 
 }  // namespace
 
+std::string tf_frame_name(const std::string& id) {
+  std::string s;
+  for (unsigned char c : id) s += std::isalnum(c) ? static_cast<char>(c) : '_';
+  if (s.empty() || std::isdigit(static_cast<unsigned char>(s[0]))) s = "m_" + s;
+  return s;
+}
+
 std::vector<MarkerPose> marker_poses(const project::Project& p, const installation::InstallationList& list) {
   std::vector<MarkerPose> out;
-  const double sensor_z = p.robot.sensor_height;
-  std::unordered_map<std::string, double> yaw_of;
-  for (const auto& l : p.landmarks)
-    if (l.yaw) yaw_of[l.id] = *l.yaw;
   for (const auto& r : list.rows) {
     MarkerPose m;
     m.code = r.code;
     m.name = r.id;
     m.position = {r.x, r.y, r.height.value_or(p.default_landmark_height().value_or(0.0))};
-    const auto it = yaw_of.find(r.id);
-    const double yaw = it == yaw_of.end() ? 0.0 : it->second;
-    m.facing_down = m.position.z() > sensor_z;
+    const double yaw = r.yaw;
+    m.facing_down = r.face_down;
     // A tag's z axis leaves its printed face. Facing down: R = Rz(yaw) Rx(pi); else R = Rz(yaw).
     m.rpy_deg = {m.facing_down ? 180.0 : 0.0, 0.0, yaw * 180.0 / std::numbers::pi};
     const double c = std::cos(0.5 * yaw), s = std::sin(0.5 * yaw);
@@ -62,60 +231,51 @@ std::vector<MarkerPose> marker_poses(const project::Project& p, const installati
   return out;
 }
 
-std::string localizer_map(const project::Project& p, const installation::InstallationList& list, ExportFormat f,
-                          const LocalizerOptions& o) {
+std::vector<LocalizerFile> localizer_files(const project::Project& p, const installation::InstallationList& list,
+                                           ExportFormat f, const LocalizerOptions& o, const std::filesystem::path& path) {
   const double marker_size = list.marker_size.value_or(0.0);
   check_family(list, f);
+  check_unique(list, f, o);
   if (f != ExportFormat::fiducial_slam && !(marker_size > 0.0))
     throw Error("/robot/marker_size: apriltag_ros needs the tags' size: set it in the project or give --marker-size");
   const auto poses = marker_poses(p, list);
-  std::string s;
+  std::vector<LocalizerFile> out;
   switch (f) {
-    case ExportFormat::apriltag_ros: {
-      // ROS 1 apriltag_ros config/tags.yaml: each tag alone, and the whole map as one bundle whose frame
-      // is the plan's (x east, y north, z up; metres).
-      s += "# apriltag_ros tags.yaml from Waymark: family " + list.family + ", " + std::to_string(poses.size()) +
-           " tags of " + num(marker_size) + " m\nstandalone_tags:\n  [\n";
-      for (const auto& m : poses)
-        s +=
-            "    {id: " + std::to_string(m.code) + ", size: " + num(marker_size) + ", name: " + quoted(m.name) + "},\n";
-      s += "  ]\ntag_bundles:\n  [\n    {\n      name: " + quoted(p.name.empty() ? "waymark" : p.name) +
-           ",\n      layout:\n        [\n";
-      for (const auto& m : poses)
-        s += "          {id: " + std::to_string(m.code) + ", size: " + num(marker_size) +
-             ", x: " + num(m.position.x()) + ", y: " + num(m.position.y()) + ", z: " + num(m.position.z()) +
-             ", qw: " + num(m.q.w()) + ", qx: " + num(m.q.x()) + ", qy: " + num(m.q.y()) + ", qz: " + num(m.q.z()) +
-             "},\n";
-      s += "        ]\n    }\n  ]\n";
+    case ExportFormat::apriltag_ros:
+      out.push_back({path, apriltag_ros1(p, list, poses, marker_size)});
+      out.push_back({path.parent_path() / "settings.yaml", apriltag_ros1_settings(list)});
       break;
-    }
     case ExportFormat::apriltag_ros2: {
-      // ROS 2 apriltag_ros parameters: the family without its prefix, one frame per tag.
-      std::string ids, frames, sizes;
-      for (const auto& m : poses) {
-        ids += (ids.empty() ? "" : ", ") + std::to_string(m.code);
-        frames += (frames.empty() ? "" : ", ") + quoted(m.name);
-        sizes += (sizes.empty() ? "" : ", ") + num(marker_size);
-      }
-      s += "# apriltag_ros (ROS 2) parameters from Waymark\napriltag:\n  ros__parameters:\n    family: " +
-           list.family.substr(std::string("apriltag_").size()) + "\n    size: " + num(marker_size) +
-           "\n    tag:\n      ids: [" + ids + "]\n      frames: [" + frames + "]\n      sizes: [" + sizes + "]\n";
+      out.push_back({path, apriltag_ros2(list, poses, marker_size, o)});
+      auto launch = path;
+      launch.replace_filename(path.stem().string() + "_tf.launch.xml");
+      out.push_back({launch, static_transforms_launch(poses, o)});
       break;
     }
-    default: {
-      // fiducial_slam map.txt: id x y z rx ry rz variance numObs, angles in degrees (roll, pitch, yaw as
-      // tf composes them), the variance of an installed marker's position (the installation tolerance).
-      const double variance = o.position_sd * o.position_sd;
-      for (const auto& m : poses) {
-        char b[256];
-        std::snprintf(b, sizeof b, "%d %.4f %.4f %.4f %.3f %.3f %.3f %.6g 1\n", m.code, m.position.x(), m.position.y(),
-                      m.position.z(), m.rpy_deg.x(), m.rpy_deg.y(), m.rpy_deg.z(), variance);
-        s += b;
-      }
-      break;
-    }
+    default: out.push_back({path, fiducial_slam(poses, o)}); break;
   }
-  return s;
+  for (size_t k = 1; k < out.size(); ++k)
+    if (out[k].path == path) throw Error(path.string() + ": the companion file " + out[k].path.string() + " has the same name");
+  return out;
+}
+
+std::string localizer_map(const project::Project& p, const installation::InstallationList& list, ExportFormat f,
+                          const LocalizerOptions& o) {
+  return localizer_files(p, list, f, o, "map").front().text;
+}
+
+std::vector<std::string> localizer_notes(const installation::InstallationList& list, ExportFormat f,
+                                         const LocalizerOptions& o) {
+  std::vector<std::string> n;
+  if (list.codes.reused && o.reuse_codes)
+    n.push_back(std::string("--reuse-codes: ") + reader_name(f) +
+                " keeps one marker per code; this map is only for a reader that tells markers apart by position");
+  if (f == ExportFormat::fiducial_slam)
+    if (const int d = installation::opencv_dictionary(list.family); d >= 0)
+      n.push_back("aruco_detect reads " + list.family + " with its parameter dictionary: " + std::to_string(d));
+  if (f == ExportFormat::apriltag_ros2)
+    n.push_back("the detector publishes camera -> FRAME_detected, the launch file map -> FRAME for every marker");
+  return n;
 }
 
 }  // namespace waymark::exports

@@ -58,7 +58,14 @@ ExportReport export_plan(const project::Project& p, ExportFormat f, const std::f
     }
     case ExportFormat::apriltag_ros:
     case ExportFormat::apriltag_ros2:
-    case ExportFormat::fiducial_slam: base::write_file_atomic(path, localizer_map(p, list, f, o.localizer)); break;
+    case ExportFormat::fiducial_slam: {
+      const auto files = localizer_files(p, list, f, o.localizer, path);
+      for (const auto& file : files) base::write_file_atomic(file.path, file.text);
+      for (size_t k = 1; k < files.size(); ++k) rep.companions.push_back(files[k].path);
+      const auto n = localizer_notes(list, f, o.localizer);
+      rep.notes.insert(rep.notes.end(), n.begin(), n.end());
+      break;
+    }
     case ExportFormat::svg:
     case ExportFormat::pdf: {
       estimation::ProjectAnalysis own;

@@ -56,6 +56,9 @@ struct DxfOptions {
 
 struct LocalizerOptions {
   double position_sd = 0.005;  // m, fiducial_slam's variance is its square (placement's tolerance)
+  bool reuse_codes = false;    // write shared codes anyway: only for a reader that tells markers apart by position
+  std::string node_name;       // ROS 2: the node the parameters are for, e.g. /apriltag/apriltag; empty: every node
+  std::string map_frame = "map";  // ROS 2: the parent of the markers' static transforms
 };
 
 struct ExportOptions {
@@ -69,6 +72,7 @@ struct ExportOptions {
 
 struct ExportReport {
   std::filesystem::path path;
+  std::vector<std::filesystem::path> companions;  // written beside path (ROS settings, a launch file)
   installation::CodeTable codes;   // the marker codes used; codes.changed: worth storing in the project
   std::vector<std::string> notes;  // things the user should know (clipped drawing, ...)
 };
@@ -99,9 +103,23 @@ struct MarkerPose {
   Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
 };
 std::vector<MarkerPose> marker_poses(const project::Project& p, const installation::InstallationList& list);
-// The text of an apriltag-ros, apriltag-ros2 or fiducial-slam map; throws waymark::Error for a family
-// the localizer cannot read or a tag size that is not known.
+// A localizer's files: the map at `path`, then its companions (ROS 1: settings.yaml beside it, which
+// names the family; ROS 2: STEM_tf.launch.xml, the static transforms map -> marker). Throws
+// waymark::Error for a family the localizer cannot read, codes shared by two markers (unless
+// o.reuse_codes), a tag size that is not known or a bad node name.
+struct LocalizerFile {
+  std::filesystem::path path;
+  std::string text;
+};
+std::vector<LocalizerFile> localizer_files(const project::Project& p, const installation::InstallationList& list,
+                                           ExportFormat f, const LocalizerOptions& o, const std::filesystem::path& path);
+// The map's text alone (the first of localizer_files).
 std::string localizer_map(const project::Project& p, const installation::InstallationList& list, ExportFormat f,
                           const LocalizerOptions& o);
+// What the user of a localizer export should know: the dictionary aruco_detect needs, the frames.
+std::vector<std::string> localizer_notes(const installation::InstallationList& list, ExportFormat f,
+                                         const LocalizerOptions& o);
+// A landmark id as a TF frame name: letters, digits and '_', never starting with a digit.
+std::string tf_frame_name(const std::string& id);
 
 }  // namespace waymark::exports

@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "core/base/json_reader.hpp"
+#include "core/model/angles.hpp"
 #include "core/model/geometry.hpp"
 #include "core/project/numbering.hpp"
 
@@ -41,6 +42,12 @@ std::optional<double> ceiling_of(const project::Project& p) {
   return std::nullopt;
 }
 
+double top_edge(const InstallationRow& r) {
+  return model::wrap_angle(r.yaw + (r.face_down ? -0.5 : 0.5) * M_PI);
+}
+
+double degrees(double rad) { return model::rad_to_deg(model::wrap_angle(rad)); }
+
 InstallationList installation_list(const project::Project& p, const InstallationOptions& o) {
   InstallationList list;
   if (!o.family.empty()) list.codes = assign_marker_codes(p, o.family);
@@ -65,7 +72,8 @@ InstallationList installation_list(const project::Project& p, const Installation
     if (!o.family.empty()) r.code = list.codes.codes.at(l.id);
     r.x = l.x, r.y = l.y;
     r.height = l.height ? l.height : ceiling;
-    r.yaw = l.yaw;
+    r.yaw = model::wrap_angle(l.yaw.value_or(0.0));
+    r.face_down = r.height.value_or(p.default_landmark_height().value_or(0.0)) > p.robot.sensor_height;
     r.label = l.label;
     r.zone = zone_of(p, l.position());
     r.dist_a = (l.position() - list.ref_a.p).norm();
@@ -80,6 +88,13 @@ std::string installation_csv(const InstallationList& list, const CsvOptions& o) 
   const std::string eol = o.excel ? "\r\n" : "\n";
   auto num = [&](double v) {
     std::string s = mm(v);
+    if (o.decimal_comma) std::replace(s.begin(), s.end(), '.', ',');
+    return s;
+  };
+  auto angle = [&](double deg) {
+    std::string s(16, '\0');
+    s.resize(static_cast<size_t>(std::snprintf(s.data(), s.size(), "%.1f", deg)));
+    if (s == "-0.0") s = "0.0";
     if (o.decimal_comma) std::replace(s.begin(), s.end(), '.', ',');
     return s;
   };
@@ -101,7 +116,14 @@ std::string installation_csv(const InstallationList& list, const CsvOptions& o) 
                   "_m and dist_" + list.ref_b.name + "_m are straight distances from them on the floor",
               d) +
        eol;
-  const char* head[] = {"number", "marker_id", "family", "code", "x_m", "y_m", "height_m", "size_m", "label", "zone"};
+  s += quoted(
+           "# yaw_deg: the marker's turn about the vertical (counter-clockwise seen from above) from the plan's +x "
+           "to the right-hand edge of its printed image: the localizer maps' yaw. top_edge_deg: where the top "
+           "edge of the printed image faces on the plan (face down on a ceiling: yaw - 90; face up: yaw + 90)",
+           d) +
+       eol;
+  const char* head[] = {"number", "marker_id", "family", "code",  "x_m",  "y_m",         "height_m",
+                        "size_m", "yaw_deg",   "top_edge_deg", "face", "label", "zone"};
   for (const char* h : head) s += std::string(h) + d;
   s += "dist_" + list.ref_a.name + "_m" + d + "dist_" + list.ref_b.name + "_m" + eol;
   const std::string size = list.marker_size ? num(*list.marker_size) : "";
@@ -114,6 +136,9 @@ std::string installation_csv(const InstallationList& list, const CsvOptions& o) 
                                   num(r.y),
                                   r.height ? num(*r.height) : "",
                                   size,
+                                  angle(degrees(r.yaw)),
+                                  angle(degrees(top_edge(r))),
+                                  r.face_down ? "down" : "up",
                                   text(r.label),
                                   text(r.zone),
                                   num(r.dist_a),
@@ -134,6 +159,9 @@ nlohmann::json installation_json(const project::Project& p, const InstallationLi
            {"zone", r.zone},     {"distances", {{list.ref_a.name, r.dist_a}, {list.ref_b.name, r.dist_b}}}};
     m["height"] = r.height ? json(*r.height) : json(nullptr);
     m["size"] = list.marker_size ? json(*list.marker_size) : json(nullptr);
+    m["yaw_deg"] = degrees(r.yaw);
+    m["top_edge_deg"] = degrees(top_edge(r));
+    m["face"] = r.face_down ? "down" : "up";
     markers.push_back(std::move(m));
   }
   auto ref = [](const ReferencePoint& q) { return json{{"name", q.name}, {"x", q.p.x()}, {"y", q.p.y()}}; };

@@ -30,10 +30,20 @@ struct InstallationRow {
   int code = -1;  // -1: no code (no family asked)
   double x = 0.0, y = 0.0;
   std::optional<double> height;  // the landmark's own, else the floor plan's ceiling height
-  std::optional<double> yaw;     // rad, the landmark's own
+  // The marker frame: x to the right of the printed image, y to its top edge, z out of its face. yaw: the
+  // turn of x about the vertical from the plan's +x, counter-clockwise seen from above, rad in (-pi, pi]:
+  // the landmark's own, else 0 (which the localizer maps then assume). A marker above the sensor hangs
+  // face down: R = Rz(yaw) Rx(pi), so its top edge faces yaw - 90 deg on the plan; face up, yaw + 90 deg.
+  double yaw = 0.0;
+  bool face_down = false;
   std::string label, zone;
   double dist_a = 0.0, dist_b = 0.0;
 };
+
+// Where the printed image's top edge faces on the plan, rad counter-clockwise from +x in (-pi, pi].
+double top_edge(const InstallationRow& r);
+// Degrees in (-180, 180], as every document prints them (0.1 deg).
+double degrees(double rad);
 
 struct InstallationList {
   std::string family;

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <set>
+#include <span>
 
 #include "core/base/error.hpp"
 #include "core/estimation/analysis.hpp"
@@ -20,6 +21,9 @@ const std::vector<MarkerFamily>& families() {
       {"aruco_7x7_50", 50},     {"aruco_7x7_100", 100}, {"aruco_7x7_250", 250}, {"aruco_7x7_1000", 1000},
       {"aruco_original", 1024}, {"apriltag_16h5", 30},  {"apriltag_25h9", 35},  {"apriltag_36h10", 2320},
       {"apriltag_36h11", 587},
+      // AprilTag 3 (libapriltag): apriltag_ros reads them, OpenCV 4.6's ArUco module does not.
+      {"apriltag_circle21h7", 38}, {"apriltag_circle49h12", 65535}, {"apriltag_custom48h12", 42211},
+      {"apriltag_standard41h12", 2115}, {"apriltag_standard52h13", 48714},
   };
   return f;
 }
@@ -119,13 +123,55 @@ std::string code_rule(const CodeTable& t) {
          "any route: the code and the plan identify each marker";
 }
 
+std::vector<std::string> families_with_unique_codes(int markers, bool apriltag) {
+  // Preferred first: the small ArUco grids read from farthest away; 36h11 is AprilTag's robust default.
+  static const char* const aruco[] = {"aruco_4x4_50",   "aruco_4x4_100",  "aruco_4x4_250",          "aruco_4x4_1000",
+                                      "apriltag_36h11", "apriltag_36h10", "apriltag_standard41h12", "apriltag_standard52h13"};
+  static const char* const april[] = {"apriltag_36h11", "apriltag_standard41h12", "apriltag_standard52h13"};
+  std::vector<std::string> out;
+  for (const char* f : apriltag ? std::span<const char* const>(april) : std::span<const char* const>(aruco))
+    if (marker_family(f).size >= markers) out.push_back(f);
+  return out;
+}
+
 std::string default_marker_family(const project::Project& p, bool apriltag) {
   if (p.installation) {
     const std::string& stored = p.installation->family;
     if (!stored.empty() && (!apriltag || stored.rfind("apriltag_", 0) == 0)) return stored;
   }
-  if (apriltag || p.robot.name.find("apriltag") != std::string::npos) return "apriltag_36h11";
-  return "aruco_4x4_50";
+  const bool april = apriltag || p.robot.name.find("apriltag") != std::string::npos;
+  const auto fits = families_with_unique_codes(static_cast<int>(p.landmarks.size()), april);
+  return fits.empty() ? std::string("apriltag_standard52h13") : fits.front();
+}
+
+std::string apriltag_library_name(const std::string& family) {
+  const std::string prefix = "apriltag_";
+  if (family.rfind(prefix, 0) != 0) return {};
+  std::string s = family.substr(prefix.size());
+  if (!s.empty() && std::isalpha(static_cast<unsigned char>(s[0])))
+    s[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(s[0])));
+  return "tag" + s;  // tag36h11, tagStandard41h12
+}
+
+int opencv_dictionary(const std::string& family) {
+  static const char* const order[] = {"aruco_4x4_50",   "aruco_4x4_100",  "aruco_4x4_250",  "aruco_4x4_1000",
+                                      "aruco_5x5_50",   "aruco_5x5_100",  "aruco_5x5_250",  "aruco_5x5_1000",
+                                      "aruco_6x6_50",   "aruco_6x6_100",  "aruco_6x6_250",  "aruco_6x6_1000",
+                                      "aruco_7x7_50",   "aruco_7x7_100",  "aruco_7x7_250",  "aruco_7x7_1000",
+                                      "aruco_original", "apriltag_16h5",  "apriltag_25h9",  "apriltag_36h10",
+                                      "apriltag_36h11"};
+  for (int k = 0; k < static_cast<int>(std::size(order)); ++k)
+    if (family == order[k]) return k;
+  return -1;
+}
+
+std::vector<std::string> markers_sharing_codes(const CodeTable& t) {
+  std::map<int, int> users;
+  for (const auto& [id, c] : t.codes) ++users[c];
+  std::vector<std::string> out;
+  for (const auto& [id, c] : t.codes)
+    if (users[c] > 1) out.push_back(id);
+  return out;
 }
 
 CodeTable assign_marker_codes(const project::Project& p, const std::string& family_name) {

@@ -45,10 +45,25 @@ std::vector<std::vector<int>> seen_together(const project::Project& p);
 // the codes the plan needs and the families that fit, when even reuse cannot code the plan.
 CodeTable assign_marker_codes(const project::Project& p, const std::string& family);
 
-// The family a plan uses when none is asked for: the one its stored code table has, else AprilTag 36h11
-// for an AprilTag camera profile (or when `apriltag` is asked: a localizer that reads only AprilTags),
-// else ArUco 4x4_50.
+// The families with a code for each of `markers` markers, preferred first: AprilTag 36h11 and the larger
+// AprilTag 3 families when `apriltag`, else ArUco 4x4 of the smallest size that fits, then AprilTag.
+std::vector<std::string> families_with_unique_codes(int markers, bool apriltag);
+
+// The family a plan uses when none is asked for: the one its stored code table has, else the first of
+// families_with_unique_codes, AprilTag for an AprilTag camera profile (or when `apriltag` is asked: a
+// localizer that reads only AprilTags). Codes are reused only when asked for (--family) or stored.
 std::string default_marker_family(const project::Project& p, bool apriltag = false);
+
+// The name libapriltag and apriltag_ros give an AprilTag family: "tag36h11", "tagStandard41h12"; empty
+// for a family that is not AprilTag.
+std::string apriltag_library_name(const std::string& family);
+
+// OpenCV's cv::aruco::PREDEFINED_DICTIONARY_NAME for a family (DICT_4X4_50 = 0 ... DICT_APRILTAG_36h11 = 20),
+// the number aruco_detect takes; -1 for a family OpenCV 4.6 does not have.
+int opencv_dictionary(const std::string& family);
+
+// The landmarks whose code another landmark uses too, by id.
+std::vector<std::string> markers_sharing_codes(const CodeTable& t);
 
 // The table into the project (project::MarkerCodes, "installation").
 void store_code_table(project::Project& p, const CodeTable& t);

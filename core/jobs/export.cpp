@@ -16,6 +16,9 @@ exports::ExportOptions export_options(const project::Project& p, const ExportReq
   const bool apriltag = format == exports::ExportFormat::apriltag_ros || format == exports::ExportFormat::apriltag_ros2;
   eo.sheet.installation.family = r.family.empty() ? installation::default_marker_family(p, apriltag) : r.family;
   eo.sheet.installation.marker_size = r.marker_size;
+  eo.localizer.reuse_codes = r.reuse_codes;
+  eo.localizer.node_name = r.node_name;
+  eo.localizer.map_frame = r.map_frame;
   eo.dxf.millimetres = r.millimetres;
   eo.csv.excel = r.excel || r.decimal_comma;
   eo.csv.decimal_comma = r.decimal_comma;

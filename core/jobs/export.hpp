@@ -30,6 +30,8 @@ struct ExportRequest {
   std::optional<double> reflector_size_mm;    // nav350
   int layer = 0, subtype = 1;                 // nav350
   std::string revision, author;               // the title block; empty: the project's
+  bool reuse_codes = false;                   // localizers: write shared codes anyway
+  std::string node_name, map_frame = "map";   // apriltag-ros2
   std::string today;                          // the date when the project names none (YYYY-MM-DD)
   // What the caller already holds for this revision; empty: the recorded run, and the analysis computed here.
   std::optional<project::MonteCarloSummary> montecarlo;

@@ -16,6 +16,7 @@
 #include "core/base/error.hpp"
 #include "core/base/input_files.hpp"
 #include "core/base/json_reader.hpp"
+#include "core/model/angles.hpp"
 #include "core/model/hardware_profiles.hpp"
 
 namespace waymark::project {
@@ -173,7 +174,7 @@ Landmark read_landmark(JsonReader r) {
   l.x = r.at("x").coordinate();
   l.y = r.at("y").coordinate();
   if (r.has("height")) l.height = r.at("height").coordinate();
-  if (r.has("yaw")) l.yaw = r.at("yaw").finite_number();
+  if (r.has("yaw")) l.yaw = model::wrap_angle(r.at("yaw").finite_number());  // (-pi, pi], as every export prints it
   l.fixed = r.boolean("fixed", false);
   l.label = r.string("label", "");
   return l;

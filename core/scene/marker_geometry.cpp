@@ -33,12 +33,16 @@ MarkerGeometry marker_geometry(const Marker& m, const Point& c) {
       if (visible(m.fill)) g.outline = {m.fill, std::max(m.outline.width, 1.5f)};
       g.fill = none;
       break;
-    case MarkerShape::arrow: {
+    case MarkerShape::arrow:
+    case MarkerShape::tag: {
       const double ca = std::cos(m.angle), sa = -std::sin(m.angle);  // screen y points down
       auto at = [&](double along, double across) {
         return Point(c.x() + along * ca - across * sa, c.y() + along * sa + across * ca);
       };
-      g.points = {at(h, 0), at(-h, 0.7 * h), at(-h, -0.7 * h)};
+      if (m.shape == MarkerShape::arrow)
+        g.points = {at(h, 0), at(-h, 0.7 * h), at(-h, -0.7 * h)};
+      else  // the square's top edge at 0.4 h, its point at h: the apex gives the angle exactly
+        g.points = {at(h, 0), at(0.4 * h, -0.75 * h), at(-h, -0.75 * h), at(-h, 0.75 * h), at(0.4 * h, 0.75 * h)};
       break;
     }
   }

@@ -62,10 +62,11 @@ struct Circle {
   Space space = Space::world;
 };
 
-enum class MarkerShape { triangle, circle, square, diamond, cross, arrow };
+// tag: a printed marker seen from above, a square with a point on its top edge (the edge above the image).
+enum class MarkerShape { triangle, circle, square, diamond, cross, arrow, tag };
 
-// A symbol of a fixed pixel size centred on `position`. `angle` turns arrows (rad, world
-// counter-clockwise from +x); the other shapes ignore it.
+// A symbol of a fixed pixel size centred on `position`. `angle` turns arrows (their point) and tags (their
+// top edge), rad, world counter-clockwise from +x; the other shapes ignore it.
 struct Marker {
   Point position = Point::Zero();
   MarkerShape shape = MarkerShape::circle;

@@ -170,7 +170,10 @@ std::vector<SheetGroup> marker_groups(const Document& d, const scene::View& v, c
     SheetGroup g;
     g.id = "marker-" + std::to_string(r.number);
     const Point at{r.x, r.y};
-    g.items.emplace_back(symbol(at, scene::MarkerShape::triangle, marker_pt, marker_ink, Space::world));
+    auto sym = symbol(at, r.code >= 0 ? scene::MarkerShape::tag : scene::MarkerShape::triangle, marker_pt, marker_ink,
+                      Space::world);
+    sym.angle = installation::top_edge(r);
+    g.items.emplace_back(sym);
     const Point q = v.to_pixel(at);
     const bool on_sheet = q.x() >= 0 && q.y() >= 0 && q.x() <= v.width && q.y() <= v.height;
     std::string label = std::to_string(r.number);
@@ -246,9 +249,23 @@ double legend(const Document& d, double x, double y, std::vector<scene::Item>& o
     out.emplace_back(text(x + 24.0, yy, what, 7.0f));
     yy += 11.0;
   };
-  row([&](Point c) { out.emplace_back(symbol(c, scene::MarkerShape::triangle, marker_pt, marker_ink, Space::screen)); },
-      "marker \"12 #48\": number 12, code 48 printed on it" +
-          (d.list.family.empty() ? std::string() : " (" + d.list.family + ")"));
+  if (d.list.family.empty()) {
+    row([&](Point c) { out.emplace_back(symbol(c, scene::MarkerShape::triangle, marker_pt, marker_ink, Space::screen)); },
+        "marker \"12\": number 12");
+  } else {
+    row(
+        [&](Point c) {
+          auto sym = symbol(c, scene::MarkerShape::tag, marker_pt, marker_ink, Space::screen);
+          sym.angle = 0.5 * M_PI;
+          out.emplace_back(sym);
+        },
+        "marker \"12 #48\": number 12, code 48 of " + d.list.family + " printed on it");
+    bool down = false, up = false;
+    for (const auto& r : d.list.rows) (r.face_down ? down : up) = true;
+    row([&](Point) {}, "  its point: the printed image's top edge (table: top deg)");
+    row([&](Point) {}, std::string("  mount it face ") + (down && up ? "down (up below the sensor)" : down ? "down" : "up") +
+                           ", the top edge toward the point");
+  }
   row([&](Point c) { out.emplace_back(line(c - Point(8, 0), c + Point(8, 0), 1.8f, scene::trajectory_color(0))); },
       "route the robot drives, with its p_min ellipses");
   row(
@@ -349,8 +366,8 @@ constexpr float row_h = 9.5f, cell = 7.0f;
 size_t table(const installation::InstallationList& list, size_t first, double x, double y, double w, double height,
              std::vector<scene::Item>& out) {
   const std::string ha = "to " + list.ref_a.name + " m", hb = "to " + list.ref_b.name + " m";
-  // #, code, id, x, y, h, then the two distances sharing what is left.
-  const double widths[] = {16, 24, 40, 34, 34, 22};
+  // #, code, id, x, y, h, top, then the two distances sharing what is left.
+  const double widths[] = {16, 24, 40, 32, 32, 22, 32};
   double fixed = 0;
   for (double cw : widths) fixed += cw;
   const double rest = (w - fixed) / 2.0;
@@ -358,8 +375,8 @@ size_t table(const installation::InstallationList& list, size_t first, double x,
   for (double cw : widths) xs.push_back(xs.back() + cw);
   xs.push_back(xs.back() + rest);
   xs.push_back(xs.back() + rest);
-  std::vector<std::string> heads{"#", "code", "id", "x m", "y m", "h m", ha, hb};
-  std::vector<Anchor> align{Anchor::right, Anchor::right, Anchor::left,  Anchor::right,
+  std::vector<std::string> heads{"#", "code", "id", "x m", "y m", "h m", "top deg", ha, hb};
+  std::vector<Anchor> align{Anchor::right, Anchor::right, Anchor::left,  Anchor::right, Anchor::right,
                             Anchor::right, Anchor::right, Anchor::right, Anchor::right};
   auto row = [&](double yy, const std::vector<std::string>& cells, bool head) {
     for (size_t i = 0; i < cells.size(); ++i) {
@@ -378,7 +395,9 @@ size_t table(const installation::InstallationList& list, size_t first, double x,
     if ((i - first) % 2 == 1) out.emplace_back(box(x, yy, w, row_h, scene::rgb(246, 246, 243), {scene::none, 0}));
     row(yy,
         {std::to_string(r.number), r.code >= 0 ? std::to_string(r.code) : "-", r.id, fmt("%.3f", r.x), fmt("%.3f", r.y),
-         r.height ? fmt("%.2f", *r.height) : std::string("-"), fmt("%.3f", r.dist_a), fmt("%.3f", r.dist_b)},
+         r.height ? fmt("%.2f", *r.height) : std::string("-"),
+         r.code >= 0 ? fmt("%.1f", installation::degrees(installation::top_edge(r))) : std::string("-"),
+         fmt("%.3f", r.dist_a), fmt("%.3f", r.dist_b)},
         false);
   }
   out.emplace_back(line({x, yy}, {x + w, yy}, 0.8f));

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <utility>
 
 namespace test_cli {
 
@@ -39,6 +40,19 @@ inline CliRun run_waymark(const std::string& args) {
   const int status = std::system(cmd.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
+
+inline bool have(const std::string& tool) {
+  return std::system(("command -v " + tool + " >/dev/null 2>&1").c_str()) == 0;
+}
+
+// A shell command's exit status and its stdout and stderr together.
+inline std::pair<int, std::string> shell(const std::string& cmd) {
+  const auto out = scratch("shell.out");
+  const int st = std::system((cmd + " >" + out.string() + " 2>&1").c_str());
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, slurp(out)};
+}
+
+inline const std::string python = "/usr/bin/python3";
 
 inline std::string example(const std::string& name) { return std::string(WAYMARK_SOURCE_DIR) + "/projects/" + name; }
 

@@ -15,22 +15,14 @@
 
 using namespace waymark;
 using test_cli::example;
+using test_cli::have;
+using test_cli::python;
+using test_cli::shell;
 using test_cli::run_waymark;
 using test_cli::scratch;
 using test_cli::slurp;
 
 namespace {
-
-bool have(const std::string& tool) { return std::system(("command -v " + tool + " >/dev/null 2>&1").c_str()) == 0; }
-
-// stdout of a shell command and its exit status.
-std::pair<int, std::string> shell(const std::string& cmd) {
-  const auto out = scratch("shell.out");
-  const int st = std::system((cmd + " >" + out.string() + " 2>&1").c_str());
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, slurp(out)};
-}
-
-const std::string python = "/usr/bin/python3";
 
 installation::InstallationList list_of(const project::Project& p) {
   installation::InstallationOptions o;

@@ -9,6 +9,7 @@ import ezdxf
 doc = ezdxf.readfile(sys.argv[1])
 auditor = doc.audit()
 print("errors", len(auditor.errors))
+print("fixes", len(auditor.fixes))
 print("insunits", doc.header.get("$INSUNITS", 0))
 print("extmin", *doc.header.get("$EXTMIN", (0, 0, 0))[:2])
 print("extmax", *doc.header.get("$EXTMAX", (0, 0, 0))[:2])
@@ -24,3 +25,5 @@ for insert in doc.modelspace().query('INSERT[name=="MARKER"]'):
     fields = [attribs.get("ID"), attribs.get("CODE"), attribs.get("NAME"), f"{x:.6f}", f"{y:.6f}", f"{z:.6f}",
               f"{insert.dxf.xscale:.6f}", attribs.get("HEIGHT"), attribs.get("SIZE"), attribs.get("FAMILY")]
     print("\t".join(["marker"] + [str(f) for f in fields]))  # tabs: an attribute may be empty
+    # The orientation: the YAW attribute and the block's turn (its +y is the printed image's top edge).
+    print("\t".join(["yaw", attribs.get("ID"), attribs.get("YAW"), attribs.get("FACE"), f"{insert.dxf.rotation:.6f}"]))

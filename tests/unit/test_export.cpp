@@ -94,14 +94,15 @@ TEST(Export, CsvMatchesTheProject) {
   o.sheet.installation.family = "apriltag_36h11";
   exports::export_plan(p, exports::ExportFormat::csv, out, o);
   auto rows = installation::parse_csv(slurp(out));
-  // Two note lines: the units and frame, and where the reference points are.
-  ASSERT_EQ(rows.size(), p.landmarks.size() + 3);
+  // Three note lines: the units and frame, where the reference points are, how the yaw is meant.
+  ASSERT_EQ(rows.size(), p.landmarks.size() + 4);
   EXPECT_EQ(rows[0][0].rfind("# units: metres", 0), 0u) << rows[0][0];
   EXPECT_NE(rows[1][0].find("A at x " + fmt3(p.bounds[0]) + " y " + fmt3(p.bounds[1])), std::string::npos)
       << rows[1][0];
   EXPECT_NE(rows[1][0].find("B at x " + fmt3(p.bounds[2]) + " y " + fmt3(p.bounds[1])), std::string::npos)
       << rows[1][0];
-  rows.erase(rows.begin(), rows.begin() + 2);
+  EXPECT_EQ(rows[2][0].rfind("# yaw_deg: ", 0), 0u) << rows[2][0];
+  rows.erase(rows.begin(), rows.begin() + 3);
   const auto& head = rows[0];
   auto col = [&](const std::string& n) { return std::find(head.begin(), head.end(), n) - head.begin(); };
   ASSERT_LT(col("dist_B_m"), static_cast<long>(head.size()));
@@ -482,8 +483,8 @@ TEST(Export, DxfInMillimetresWithHeights) {
     EXPECT_NEAR(c.inserts[i].ipx, 1000 * list.rows[i].x, 1e-3);
     EXPECT_NEAR(c.inserts[i].ipz, 6500.0, 1e-6);
     EXPECT_NEAR(c.inserts[i].sx, 160.0, 1e-6);
-    EXPECT_EQ(c.attributes[i]["HEIGHT"], "6.500");
-    EXPECT_EQ(c.attributes[i]["SIZE"], "0.160");
+    EXPECT_EQ(c.attributes[i]["HEIGHT"], "6500") << "in the drawing's units";
+    EXPECT_EQ(c.attributes[i]["SIZE"], "160");
   }
   // The extents hold the hall (in mm).
   const auto ext = text.find("$EXTMAX");

@@ -66,6 +66,7 @@ void draw_export_plan(EditorState& s) {
     try {
       const auto rep = d.running.take();
       d.done = "wrote " + rep.path.string();
+      for (const auto& c : rep.companions) d.done += "\nwrote " + c.string();
       for (const auto& n : rep.notes) d.done += "\nnote: " + n;
       notify(s, "wrote " + rep.path.string());
     } catch (const std::exception& e) {

@@ -1,0 +1,131 @@
+#!/usr/bin/python3
+"""Reads Waymark's ROS marker maps the way their consumers do, and prints one fact a line for
+tests/cli/test_localizer_readers.cpp to compare with the plan. Exits 1 with the reason where a consumer
+would refuse the file or silently ignore part of it.
+
+  check_ros.py ros1 TAGS.yaml SETTINGS.yaml
+      rosparam (PyYAML) loads both files into the node's namespace; apriltag_ros (ROS 1,
+      common_functions.cpp) takes tag_family from settings.yaml and the standalone tags and bundles
+      from tags.yaml.
+  check_ros.py ros2 PARAMS.yaml LAUNCH.xml NODE
+      rcl's parameter file parser: top-level keys are node names ("/**" matches every node), then
+      ros__parameters, nested keys joined by "."; arrays must be homogeneous. NODE is the fully
+      qualified name the node runs as (apriltag_ros' launch file: /apriltag/apriltag). apriltag_ros'
+      AprilTagNode then needs family among its eight, and tag.ids, tag.frames, tag.sizes of one length.
+      LAUNCH.xml is read as ros2 launch reads an XML launch file; each node must be tf2_ros'
+      static_transform_publisher with its named arguments."""
+import argparse
+import re
+import sys
+import xml.etree.ElementTree as ET
+
+import yaml
+
+FAMILIES_ROS1 = {"tag36h11", "tag25h9", "tag16h5", "tagCustom48h12", "tagCircle21h7", "tagCircle49h12",
+                 "tagStandard41h12", "tagStandard52h13"}
+FAMILIES_ROS2 = {f[3:] for f in FAMILIES_ROS1}
+FRAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")  # what tf2 and a launch argument take without quoting
+
+
+def fail(why):
+    print("refused", why)
+    sys.exit(1)
+
+
+def frame(name):
+    if not isinstance(name, str) or not FRAME.match(name):
+        fail(f"frame name {name!r} is not a TF frame name")
+    return name
+
+
+def ros1(tags_file, settings_file):
+    tags = yaml.safe_load(open(tags_file))
+    settings = yaml.safe_load(open(settings_file))
+    family = settings.get("tag_family")
+    if family not in FAMILIES_ROS1:
+        fail(f"tag_family {family!r}")
+    print("family", family)
+    seen = set()
+    for t in tags.get("standalone_tags", []):
+        if not isinstance(t["id"], int) or not isinstance(t["size"], float):
+            fail(f"standalone tag {t}")
+        if t["id"] in seen:
+            fail(f"id {t['id']} twice: the node keeps one description per id")
+        seen.add(t["id"])
+        print("tag", t["id"], frame(t["name"]), t["size"])
+    for b in tags.get("tag_bundles", []):
+        frame(b["name"])
+        ids = set()
+        for t in b["layout"]:
+            if t["id"] in ids:
+                fail(f"id {t['id']} twice in bundle {b['name']}")
+            ids.add(t["id"])
+            print("bundle", t["id"], *(float(t[k]) for k in ("size", "x", "y", "z", "qw", "qx", "qy", "qz")))
+
+
+def node_matches(key, node):
+    if key in ("/**", "**"):
+        return True
+    return ("/" + key.lstrip("/")) == node
+
+
+def flatten(prefix, value, out):
+    if isinstance(value, dict):
+        for k, v in value.items():
+            flatten(prefix + ("." if prefix else "") + str(k), v, out)
+    else:
+        out[prefix] = value
+
+
+def ros2(params_file, launch_file, node):
+    doc = yaml.safe_load(open(params_file))
+    params = {}
+    for key, body in doc.items():
+        if not isinstance(body, dict) or "ros__parameters" not in body:
+            fail(f"{key}: no ros__parameters")
+        if node_matches(key, node):
+            flatten("", body["ros__parameters"], params)
+    if not params:
+        fail(f"no parameters for node {node} (keys: {', '.join(doc)})")
+    for name, value in params.items():
+        if isinstance(value, list) and len({type(v) for v in value}) > 1:
+            fail(f"{name}: an array of mixed types")
+    family, size = params.get("family", "36h11"), params.get("size", 1.0)
+    if family not in FAMILIES_ROS2:
+        fail(f"family {family!r}")
+    if not isinstance(size, float) or size <= 0:
+        fail(f"size {size!r}")
+    ids, frames, sizes = params.get("tag.ids", []), params.get("tag.frames", []), params.get("tag.sizes", [])
+    if not (len(ids) == len(frames) == len(sizes)):
+        fail("tag.ids, tag.frames and tag.sizes differ in length")
+    if len(set(ids)) != len(ids):
+        fail("an id twice in tag.ids: the node maps each id to one frame")
+    print("family", family)
+    print("size", size)
+    for i, f, s in zip(ids, frames, sizes):
+        if not isinstance(i, int) or not isinstance(s, float):
+            fail(f"tag {i}: id or size of the wrong type")
+        print("tag", i, frame(f), s)
+    args = argparse.ArgumentParser(add_help=False)
+    for a in ("x", "y", "z", "qx", "qy", "qz", "qw", "roll", "pitch", "yaw"):
+        args.add_argument("--" + a, type=float)
+    args.add_argument("--frame-id", required=True)
+    args.add_argument("--child-frame-id", required=True)
+    root = ET.parse(launch_file).getroot()
+    if root.tag != "launch":
+        fail("the launch file's root is not <launch>")
+    names = set()
+    for n in root:
+        if n.tag != "node" or n.get("pkg") != "tf2_ros" or n.get("exec") != "static_transform_publisher":
+            fail(f"not a static_transform_publisher: {n.attrib}")
+        if n.get("name") in names:
+            fail(f"node name {n.get('name')} twice")
+        names.add(n.get("name"))
+        a = args.parse_args(n.get("args").split())
+        print("tf", frame(a.frame_id), frame(a.child_frame_id), a.x, a.y, a.z, a.qw, a.qx, a.qy, a.qz)
+
+
+if sys.argv[1] == "ros1":
+    ros1(sys.argv[2], sys.argv[3])
+else:
+    ros2(sys.argv[2], sys.argv[3], sys.argv[4])
