@@ -81,7 +81,11 @@ void register_import_floorplan(CLI::App& app) {
   sub->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
   add_command(app, sub, [o]() {
     if (o->list_layers) {
-      for (const auto& [name, count] : imports::dxf_layer_counts(o->file)) std::cout << name << "\t" << count << "\n";
+      const auto hidden = imports::dxf_hidden_layers(o->file);
+      for (const auto& [name, count] : imports::dxf_layer_counts(o->file)) {
+        const auto h = hidden.find(name);
+        std::cout << name << "\t" << count << (h == hidden.end() ? "" : "\t" + h->second) << "\n";
+      }
       return exit_ok;
     }
     if (o->out.empty()) {

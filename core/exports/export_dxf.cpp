@@ -11,7 +11,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <map>
 #include <memory>
+#include <sstream>
 
 #include "core/base/error.hpp"
 #include "core/exports/export_plan.hpp"
@@ -198,6 +202,45 @@ void marker_insert(DL_WriterA& dw, const installation::InstallationRow& r, const
   dw.dxfString(8, "MARKERS");
 }
 
+// dxflib writes the OBJECTS section without owners (group 330), which a reader repairs on every load
+// (ezdxf's audit: 13 fixes). The owner of each object is the dictionary that lists it (groups 350, 360,
+// and 340 for a default entry); the root dictionary's is 0. Written right after the object's handle (5),
+// where the DXF reference puts it.
+std::string with_object_owners(const std::string& dxf) {
+  std::vector<std::pair<std::string, std::string>> g;  // (code, value), the lines as written
+  std::istringstream in(dxf);
+  for (std::string code, value; std::getline(in, code) && std::getline(in, value);) g.emplace_back(code, value);
+  auto trimmed = [](const std::string& s) {
+    const auto a = s.find_first_not_of(" \r"), b = s.find_last_not_of(" \r");
+    return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
+  };
+  size_t begin = 0, end = 0;
+  for (size_t i = 0; i + 1 < g.size(); ++i)
+    if (trimmed(g[i].first) == "2" && trimmed(g[i].second) == "OBJECTS") begin = i + 1;
+  if (!begin) return dxf;
+  for (end = begin; end < g.size() && !(trimmed(g[end].first) == "0" && trimmed(g[end].second) == "ENDSEC"); ++end) {
+  }
+  std::map<std::string, std::string> owner;
+  std::string handle, type, root;  // root: the first object, the named-object dictionary
+  for (size_t i = begin; i < end; ++i) {
+    const std::string c = trimmed(g[i].first), v = trimmed(g[i].second);
+    if (c == "0") type = v, handle.clear();
+    if (c == "5") handle = v, root = root.empty() ? v : root;
+    if ((c == "350" || c == "360" || c == "340") && type.find("DICTIONARY") != std::string::npos && !handle.empty())
+      owner.emplace(v, handle);
+  }
+  std::string out;
+  for (size_t i = 0; i < g.size(); ++i) {
+    out += g[i].first + "\n" + g[i].second + "\n";
+    if (i < begin || i >= end || trimmed(g[i].first) != "5") continue;
+    if (i + 1 < g.size() && trimmed(g[i + 1].first) == "330") continue;
+    const std::string h = trimmed(g[i].second);
+    const auto o = owner.find(h);
+    out += "330\n" + (h == root ? std::string("0") : o != owner.end() ? o->second : root) + "\n";
+  }
+  return out;
+}
+
 }  // namespace
 
 void write_plan_dxf(const project::Project& p, const installation::InstallationList& list, const DxfOptions& o,
@@ -282,6 +325,16 @@ void write_plan_dxf(const project::Project& p, const installation::InstallationL
   dxf.writeObjectsEnd(*dw);
   dw->dxfEOF();
   dw->close();
+  dw.reset();
+  std::string text;
+  {
+    std::ifstream in(tmp, std::ios::binary);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+  out << with_object_owners(text);
+  out.flush();
+  if (!out) throw Error(tmp.string() + ": cannot write the drawing");
 }
 
 }  // namespace waymark::exports::detail

@@ -53,6 +53,9 @@ struct FloorplanImportOptions {
 // A DXF's layers with the number of entities on each (of the ENTITIES section), for choosing which to read.
 // Throws waymark::Error naming the file when it cannot be read.
 std::map<std::string, int> dxf_layer_counts(const std::filesystem::path& file);
+// The layers the DXF's LAYER table hides, by name as written: "frozen" (flag 70 bit 1) or "off" (a negative
+// colour 62). The import skips them unless --layers names them, as CAD does not draw them.
+std::map<std::string, std::string> dxf_hidden_layers(const std::filesystem::path& file);
 
 // What an import gives: the plan, and for a ROS map when asked, its occupied cells as rectangles in world m
 // (for forbidden mounting zones; not part of the plan).

@@ -295,7 +295,27 @@ void import_model(const std::filesystem::path& file, const FloorplanImportOption
       layer_notes.push_back("DXF: a Waymark drawing: only its FLOORPLAN layer read (give --layers for others)");
     }
   }
-  auto wanted = [&](const std::string& layer) { return layers.empty() || layers.count(upper(layer)) > 0; };
+  // Frozen and switched-off layers are not part of the drawing a CAD user sees (an old layout kept in the
+  // file): skipped unless asked for by name.
+  std::set<std::string> hidden;
+  if (dxf && layers.empty()) {
+    const auto counts = dxf_layer_counts(file);
+    std::string skipped;
+    int entities = 0;
+    for (const auto& [name, why] : dxf_hidden_layers(file)) {
+      hidden.insert(upper(name));
+      const auto c = counts.find(name);
+      if (c == counts.end()) continue;
+      skipped += (skipped.empty() ? "" : ", ") + name + " (" + why + ")";
+      entities += c->second;
+    }
+    if (!skipped.empty())
+      layer_notes.push_back("DXF: hidden layers skipped: " + skipped + ", " + std::to_string(entities) +
+                            " entities (name them in --layers to read them)");
+  }
+  auto wanted = [&](const std::string& layer) {
+    return layers.empty() ? !hidden.count(upper(layer)) : layers.count(upper(layer)) > 0;
+  };
   int bulges = 0;
   const LayerSegments lw = dxf ? dxf_lwpolylines(file, bulges, wanted) : LayerSegments{};
   // A drawing of LWPOLYLINEs alone is "no 3d data" to assimp, and still a plan.
@@ -412,6 +432,35 @@ std::map<std::string, int> dxf_layer_counts(const std::filesystem::path& file) {
     return true;
   });
   return counts;
+}
+
+std::map<std::string, std::string> dxf_hidden_layers(const std::filesystem::path& file) {
+  std::map<std::string, std::string> hidden;
+  bool tables = false, in_layer = false;
+  std::string name;
+  long flags = 0, colour = 0;
+  auto flush = [&] {
+    if (in_layer && !name.empty() && ((flags & 1) || colour < 0)) hidden[name] = (flags & 1) ? "frozen" : "off";
+    in_layer = false;
+    name.clear();
+    flags = colour = 0;
+  };
+  detail::for_each_dxf_group(file, [&](const std::string& code, const std::string& value) {
+    if (code == "0") {
+      flush();
+      if (value == "ENDSEC") tables = false;
+      in_layer = tables && value == "LAYER";
+      return true;
+    }
+    if (code == "2" && value == "TABLES") tables = true;
+    if (!in_layer) return true;
+    if (code == "2") name = value;
+    if (code == "70") flags = std::strtol(value.c_str(), nullptr, 10);
+    if (code == "62") colour = std::strtol(value.c_str(), nullptr, 10);
+    return true;
+  });
+  flush();
+  return hidden;
 }
 
 }  // namespace waymark::imports

@@ -52,10 +52,10 @@ TEST(ExportReaders, DxfThroughEzdxf) {
       std::istringstream f(line);
       std::string key;
       f >> key;
-      if (key == "errors") {
+      if (key == "errors" || key == "fixes") {
         int n = -1;
         f >> n;
-        EXPECT_EQ(n, 0) << "ezdxf's audit";
+        EXPECT_EQ(n, 0) << "ezdxf's audit: " << key;
       } else if (key == "insunits") {
         int u = 0;
         f >> u;

@@ -354,6 +354,40 @@ TEST(Floorplan, DxfLwpolylinesComeThrough) {
   EXPECT_TRUE(noted);
 }
 
+// Issue 32: an old layout kept on a frozen layer, and a switched-off one, are not part of the drawing CAD
+// shows: the import skips them and says so, unless --layers names them.
+TEST(Floorplan, DxfFrozenAndOffLayersAreSkipped) {
+  const fs::path p = test_support::scratch_file("floorplan", "hidden.dxf");
+  auto rect = [](const std::string& layer, double w) {
+    const std::string x = std::to_string(w);
+    return "0\nLWPOLYLINE\n8\n" + layer + "\n90\n4\n70\n1\n10\n0.0\n20\n0.0\n10\n" + x + "\n20\n0.0\n10\n" + x +
+           "\n20\n5.0\n10\n0.0\n20\n5.0\n";
+  };
+  write(p,
+        "0\nSECTION\n2\nTABLES\n0\nTABLE\n2\nLAYER\n70\n3\n"
+        "0\nLAYER\n2\nWALLS\n70\n0\n62\n7\n6\nCONTINUOUS\n"
+        "0\nLAYER\n2\nOLD_LAYOUT\n70\n1\n62\n3\n6\nCONTINUOUS\n"
+        "0\nLAYER\n2\nGHOST\n70\n0\n62\n-5\n6\nCONTINUOUS\n0\nENDTAB\n0\nENDSEC\n"
+        "0\nSECTION\n2\nENTITIES\n" +
+            rect("WALLS", 10.0) + rect("OLD_LAYOUT", 40.0) + rect("OLD_LAYOUT", 30.0) + rect("GHOST", 50.0) +
+            "0\nENDSEC\n0\nEOF\n");
+  const auto hidden = imports::dxf_hidden_layers(p);
+  ASSERT_EQ(hidden.size(), 2u);
+  EXPECT_EQ(hidden.at("OLD_LAYOUT"), "frozen");
+  EXPECT_EQ(hidden.at("GHOST"), "off");
+  imports::FloorplanImportOptions o;
+  o.units = "m";
+  const auto plan = imports::import_floorplan(p, o).plan;
+  EXPECT_NEAR(bbox(plan)[2], 10.0, 1e-9) << "only WALLS drawn";
+  bool noted = false;
+  for (const auto& n : plan.notes)
+    noted |= n == "DXF: hidden layers skipped: GHOST (off), OLD_LAYOUT (frozen), 3 entities (name them in --layers to "
+                  "read them)";
+  EXPECT_TRUE(noted) << (plan.notes.empty() ? "" : plan.notes[0]);
+  o.layers = {"WALLS", "OLD_LAYOUT"};
+  EXPECT_NEAR(bbox(imports::import_floorplan(p, o).plan)[2], 40.0, 1e-9) << "named: read";
+}
+
 // Issue 17: a DXF says its units in $INSUNITS; the import follows it, warns where it is missing, and keeps
 // the user's choice where they gave one.
 TEST(Floorplan, DxfUnitsFromTheHeader) {
