@@ -40,6 +40,7 @@ find_package(CLI11 REQUIRED)
 find_package(assimp 5.2 REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-svg cairo-pdf)
 pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)
+pkg_check_modules(APRILTAG REQUIRED IMPORTED_TARGET apriltag)
 find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
 
 add_compile_definitions(WAYMARK_VERSION="${PROJECT_VERSION}")

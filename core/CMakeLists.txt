@@ -21,9 +21,10 @@ target_include_directories(waymark_imports PRIVATE ${STB_INCLUDE_DIR})
 # The plan's page layout and its two sinks (cairo for PDF, SVG with text as text).
 waymark_layer(sheet DIR core/sheet DEPS scene installation LIBS PkgConfig::CAIRO FORBID ${no_ui})
 target_include_directories(waymark_sheet PRIVATE ${STB_INCLUDE_DIR})
-# What goes out: documents, CAD, BIM, localizer maps, the configuration and analysis JSON. dxflib is public
-# because the tests read the DXF back.
-waymark_layer(exports DIR core/exports DEPS sheet LIBS assimp::assimp PkgConfig::DXFLIB FORBID ${no_ui})
+# What goes out: documents, CAD, BIM, localizer maps, printed tags, the configuration and analysis JSON.
+# dxflib and libapriltag are public because the tests read the DXF back and detect the printed tags.
+waymark_layer(exports DIR core/exports DEPS sheet LIBS assimp::assimp PkgConfig::DXFLIB PkgConfig::APRILTAG
+              FORBID ${no_ui})
 # Orchestration above the algorithms: the editor's worker and tasks, placement + validation + repair,
 # comparisons, and the use cases every front end calls (export, import, as-built).
 waymark_layer(jobs DIR core/jobs DEPS placement montecarlo formation imports exports FORBID ${no_ui})

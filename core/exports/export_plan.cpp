@@ -85,6 +85,10 @@ ExportReport export_plan(const project::Project& p, ExportFormat f, const std::f
         base::write_via_temporary(path, [&](const auto& tmp) { detail::write_plan_pdf(sheet, tmp); });
       break;
     }
+    case ExportFormat::tags_pdf:
+      base::write_via_temporary(
+          path, [&](const auto& tmp) { detail::write_tags_pdf(p, list, o.sheet.paper, tmp, rep.notes); });
+      break;
     case ExportFormat::dxf:
       base::write_via_temporary(path, [&](const auto& tmp) {
         DxfOptions d = o.dxf;

@@ -2,6 +2,7 @@
 // Plans out: one entry point for every installation export, so the CLI and the editor make the same call.
 //   csv, json  the installation list (installation_list.hpp)
 //   svg, pdf   the printable plan (plan_sheet.hpp drawn by cairo_sink.hpp)
+//   tags-pdf   the markers themselves, printed at their size from libapriltag (export_tags.cpp)
 //   dxf        the scene's world geometry on CAD layers MARKERS, ROUTES, ZONES, FOV, FLOORPLAN (dxflib)
 //   gltf, glb  the ceiling with the markers for BIM viewers (assimp's exporter)
 //   nav350     a SICK NAV350 reflector layout
@@ -19,7 +20,20 @@
 
 namespace waymark::exports {
 
-enum class ExportFormat { csv, json, svg, pdf, dxf, gltf, glb, nav350, apriltag_ros, apriltag_ros2, fiducial_slam };
+enum class ExportFormat {
+  csv,
+  json,
+  svg,
+  pdf,
+  tags_pdf,
+  dxf,
+  gltf,
+  glb,
+  nav350,
+  apriltag_ros,
+  apriltag_ros2,
+  fiducial_slam
+};
 
 struct FormatInfo {
   ExportFormat format;
@@ -31,6 +45,7 @@ inline constexpr FormatInfo export_formats[] = {{ExportFormat::csv, "csv", ".csv
                                                 {ExportFormat::json, "json", ".json"},
                                                 {ExportFormat::svg, "svg", ".svg"},
                                                 {ExportFormat::pdf, "pdf", ".pdf"},
+                                                {ExportFormat::tags_pdf, "tags-pdf", ".pdf"},
                                                 {ExportFormat::dxf, "dxf", ".dxf"},
                                                 {ExportFormat::gltf, "gltf", ".gltf"},
                                                 {ExportFormat::glb, "glb", ".glb"},
@@ -85,6 +100,8 @@ ExportReport export_plan(const project::Project& p, ExportFormat f, const std::f
 namespace detail {
 // The writers behind export_plan; each writes `tmp`.
 void write_plan_pdf(const sheet::Sheet& sheet, const std::filesystem::path& tmp);
+void write_tags_pdf(const project::Project& p, const installation::InstallationList& list, sheet::Paper paper,
+                    const std::filesystem::path& tmp, std::vector<std::string>& notes);
 void write_plan_dxf(const project::Project& p, const installation::InstallationList& list, const DxfOptions& o,
                     const std::filesystem::path& tmp);
 void write_plan_gltf(const project::Project& p, const installation::InstallationList& list, double ceiling, bool binary,

@@ -13,7 +13,8 @@ exports::ExportOptions export_options(const project::Project& p, const ExportReq
   eo.sheet.paper = sheet::parse_paper(r.paper);
   eo.sheet.scale = r.scale;
   eo.sheet.fov = r.fov;
-  const bool apriltag = format == exports::ExportFormat::apriltag_ros || format == exports::ExportFormat::apriltag_ros2;
+  const bool apriltag = format == exports::ExportFormat::apriltag_ros ||
+                        format == exports::ExportFormat::apriltag_ros2 || format == exports::ExportFormat::tags_pdf;
   eo.sheet.installation.family = r.family.empty() ? installation::default_marker_family(p, apriltag) : r.family;
   eo.sheet.installation.marker_size = r.marker_size;
   eo.localizer.reuse_codes = r.reuse_codes;

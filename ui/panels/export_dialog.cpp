@@ -104,6 +104,7 @@ void draw_export_plan(EditorState& s) {
   ImGui::Combo("Marker codes", &choice, names.data(), static_cast<int>(names.size()));
   d.family = choice - 1;
   const std::string fmt = formats[static_cast<size_t>(d.format)].name;
+  if (fmt == "tags-pdf") ImGui::Combo("Paper (portrait)", &d.paper, papers.data(), static_cast<int>(papers.size()));
   if (fmt == "svg" || fmt == "pdf") {
     ImGui::Combo("Paper", &d.paper, papers.data(), static_cast<int>(papers.size()));
     ImGui::InputInt("Scale 1:N (0: fit)", &d.scale, 50, 100);

@@ -1,0 +1,173 @@
+// Printed tags: every marker's image at its exact physical size, from libapriltag's own code tables, with
+// what the installer needs beside it (number, code, family, mounting height, which edge is the top and
+// where it faces) and cut marks, as many to a portrait page as fit. The size printed is the marker's
+// side as the plan and the localizers take it: the edge of the black border (width_at_border cells);
+// the white border outside it is printed too, and the cut marks leave it on.
+#include <cairo-pdf.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "core/base/error.hpp"
+#include "core/exports/apriltag_families.hpp"
+#include "core/exports/export_plan.hpp"
+
+namespace waymark::exports::detail {
+namespace {
+
+constexpr double pt_per_mm = 72.0 / 25.4;
+
+std::string fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+void text(cairo_t* cr, double x, double y, double size_pt, const std::string& s, bool centred = true) {
+  cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, size_pt);
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, s.c_str(), &e);
+  cairo_move_to(cr, centred ? x - 0.5 * e.x_advance : x, y);
+  cairo_show_text(cr, s.c_str());
+}
+
+// The tag image, one cell per pixel of apriltag_to_image, black runs of a row as one rectangle, all in
+// one path so that neighbouring cells leave no seam when a printer rasterises them.
+void draw_tag(cairo_t* cr, apriltag_family_t* fam, int code, double x, double y, double cell) {
+  image_u8_t* im = apriltag_to_image(fam, code);
+  cairo_new_path(cr);
+  for (int r = 0; r < static_cast<int>(im->height); ++r)
+    for (int c = 0; c < static_cast<int>(im->width);) {
+      if (im->buf[r * im->stride + c] >= 128) {
+        ++c;
+        continue;
+      }
+      int e = c;
+      while (e < static_cast<int>(im->width) && im->buf[r * im->stride + e] < 128) ++e;
+      cairo_rectangle(cr, x + c * cell, y + r * cell, (e - c) * cell, cell);
+      c = e;
+    }
+  // Debian's libapriltag exports no image_u8_destroy; the image is two callocs (image_u8_create_stride).
+  std::free(im->buf);
+  std::free(im);
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_fill(cr);
+}
+
+void cut_marks(cairo_t* cr, double x, double y, double w) {
+  const double gap = 1.5 * pt_per_mm, len = 4.0 * pt_per_mm;
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_set_line_width(cr, 0.4);
+  for (const double cx : {x, x + w})
+    for (const double cy : {y, y + w}) {
+      const double sx = cx == x ? -1.0 : 1.0, sy = cy == y ? -1.0 : 1.0;
+      cairo_move_to(cr, cx + sx * gap, cy);
+      cairo_line_to(cr, cx + sx * (gap + len), cy);
+      cairo_move_to(cr, cx, cy + sy * gap);
+      cairo_line_to(cr, cx, cy + sy * (gap + len));
+    }
+  cairo_stroke(cr);
+}
+
+}  // namespace
+
+void write_tags_pdf(const project::Project& p, const installation::InstallationList& list, sheet::Paper paper,
+                    const std::filesystem::path& tmp, std::vector<std::string>& notes) {
+  const AprilTagFamily fam = apriltag_family(list.family);
+  if (!fam)
+    throw Error("tags-pdf prints AprilTags from libapriltag's code tables; \"" + list.family +
+                "\" is not one (ArUco dictionaries are OpenCV's, which this build does not link): choose --family "
+                "apriltag_36h11, apriltag_standard41h12 or apriltag_standard52h13");
+  if (!list.marker_size || !(*list.marker_size > 0.0))
+    throw Error("/robot/marker_size: printed tags need their size: set it in the project or give --marker-size");
+  for (const auto& r : list.rows)
+    if (r.code < 0 || r.code >= static_cast<int>(fam->ncodes))
+      throw Error("marker " + r.id + ": code " + std::to_string(r.code) + " is not in " + list.family);
+  const double side_mm = 1000.0 * *list.marker_size;
+  const double cell = side_mm / fam->width_at_border * pt_per_mm;  // pt
+  const double image = cell * fam->total_width;
+  const double margin = 10.0 * pt_per_mm, mark = 6.0 * pt_per_mm;  // room for the cut marks
+  const double above = 7.0 * pt_per_mm, below = 12.0 * pt_per_mm;   // the top arrow, the labels
+  const double block_w = std::max(image, 62.0 * pt_per_mm) + 2.0 * mark;
+  const double block_h = above + image + below + 2.0 * mark;
+  double page_w = 0, page_h = 0;
+  int cols = 0, rows = 0;
+  auto fit = [&](sheet::Paper on) {
+    const bool a3 = on == sheet::Paper::a3;
+    page_w = (a3 ? 297.0 : 210.0) * pt_per_mm, page_h = (a3 ? 420.0 : 297.0) * pt_per_mm;
+    cols = static_cast<int>((page_w - 2.0 * margin) / block_w);
+    rows = static_cast<int>((page_h - 2.0 * margin - 14.0) / block_h);
+    return cols >= 1 && rows >= 1;
+  };
+  if (!fit(paper)) {
+    if (paper == sheet::Paper::a4 && fit(sheet::Paper::a3))
+      notes.push_back("a " + fmt("%.0f", image / pt_per_mm) + " mm tag with its white border does not fit on A4: "
+                      "printed on A3");
+    else
+      throw Error("a " + fmt("%.3f", *list.marker_size) + " m tag of " + list.family + " prints " +
+                  fmt("%.0f", image / pt_per_mm) +
+                  " mm wide with its white border, too large for A3 (a print shop prints larger tags from a tile)");
+  }
+  const int per_page = cols * rows;
+  const int pages = (static_cast<int>(list.rows.size()) + per_page - 1) / per_page;
+
+  cairo_surface_t* surface = cairo_pdf_surface_create(tmp.c_str(), page_w, page_h);
+  if (cairo_surface_status(surface) != CAIRO_STATUS_SUCCESS) {
+    const std::string why = cairo_status_to_string(cairo_surface_status(surface));
+    cairo_surface_destroy(surface);
+    throw Error(tmp.string() + ": cannot create the tags: " + why);
+  }
+  cairo_t* cr = cairo_create(surface);
+  for (int page = 0; page < pages; ++page) {
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_paint(cr);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    text(cr, margin, margin + 7.0,
+         7.0, (p.name.empty() ? std::string("Waymark project") : p.name) + ": " + list.family + " tags, " +
+                  fmt("%.0f mm", side_mm) + " black border edge; print at 100% (no fit to page), sheet " +
+                  std::to_string(page + 1) + " of " + std::to_string(pages),
+         false);
+    for (int k = 0; k < per_page; ++k) {
+      const size_t i = static_cast<size_t>(page * per_page + k);
+      if (i >= list.rows.size()) break;
+      const auto& r = list.rows[i];
+      const double bx = margin + (k % cols) * block_w, by = margin + 14.0 + (k / cols) * block_h;
+      const double x = bx + 0.5 * (block_w - image), y = by + mark + above;
+      // The top edge: the arrow above the image; the text says where it faces on the plan.
+      const double ax = x + 0.5 * image, ay = y - 2.5 * pt_per_mm;
+      cairo_move_to(cr, ax, ay - 5.0 * pt_per_mm);
+      cairo_line_to(cr, ax - 2.2 * pt_per_mm, ay);
+      cairo_line_to(cr, ax + 2.2 * pt_per_mm, ay);
+      cairo_close_path(cr);
+      cairo_fill(cr);
+      text(cr, ax + 3.5 * pt_per_mm, ay - 0.5 * pt_per_mm, 7.0, "TOP", false);
+      draw_tag(cr, fam.get(), r.code, x, y, cell);
+      cut_marks(cr, x, y, image);
+      const double ty = y + image + mark;
+      text(cr, x + 0.5 * image, ty + 2.0, 10.0,
+           std::to_string(r.number) + "   #" + std::to_string(r.code) + "   " + list.family);
+      text(cr, x + 0.5 * image, ty + 12.0, 7.0,
+           "marker " + r.id + ", " + (r.height ? fmt("height %.2f m", *r.height) : std::string("height: see plan")) +
+               ", face " + (r.face_down ? "down" : "up"));
+      text(cr, x + 0.5 * image, ty + 20.5, 7.0,
+           "TOP edge faces " + fmt("%.1f", installation::degrees(installation::top_edge(r))) +
+               " deg on the plan (0 = +x, 90 = +y)");
+    }
+    cairo_show_page(cr);
+  }
+  const cairo_status_t st = cairo_status(cr);
+  cairo_destroy(cr);
+  cairo_surface_finish(surface);
+  const cairo_status_t fs = cairo_surface_status(surface);
+  cairo_surface_destroy(surface);
+  if (st != CAIRO_STATUS_SUCCESS || fs != CAIRO_STATUS_SUCCESS)
+    throw Error(tmp.string() + ": writing the tags failed: " +
+                cairo_status_to_string(st != CAIRO_STATUS_SUCCESS ? st : fs));
+  notes.push_back(std::to_string(list.rows.size()) + " tags on " + std::to_string(pages) + (pages == 1 ? " sheet" : " sheets") +
+                  ", " + std::to_string(per_page) + " to a sheet; print at 100% and measure one border edge: " +
+                  fmt("%.0f mm", side_mm));
+}
+
+}  // namespace waymark::exports::detail
