@@ -1,4 +1,6 @@
 // The command line's composition: every subcommand registered on one CLI11 app, and what runs the chosen one.
+#include <cmath>
+#include <cstdlib>
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
@@ -22,6 +24,25 @@ std::vector<std::pair<CLI::App*, Runner>>& runners() {
 
 void add_command(CLI::App&, CLI::App* sub, Runner run) { runners().emplace_back(sub, std::move(run)); }
 
+namespace {
+
+// Every number an option takes is finite: CLI::Range lets NaN through, as every comparison with it is false.
+void refuse_non_finite(CLI::App& app) {
+  const CLI::Validator finite(
+      [](std::string& s) {
+        char* end = nullptr;
+        const double v = std::strtod(s.c_str(), &end);
+        if (end != s.c_str() && *end == '\0' && !std::isfinite(v)) return "\"" + s + "\" is not a finite number";
+        return std::string();
+      },
+      "", "finite");
+  for (CLI::Option* opt : app.get_options())
+    if (opt->get_type_name().find("FLOAT") != std::string::npos) opt->check(finite);
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) refuse_non_finite(*sub);
+}
+
+}  // namespace
+
 void register_all(CLI::App& app) {
   runners().clear();
   app.set_version_flag("--version", std::string("waymark ") + WAYMARK_VERSION);
@@ -37,6 +58,7 @@ void register_all(CLI::App& app) {
   register_editor(app);
   register_facility(app);
   register_import_layout(app);
+  refuse_non_finite(app);
 }
 
 // `waymark FILE [options]`, like any desktop program given a file, means `waymark editor FILE [options]`.

@@ -3,6 +3,7 @@
 //                            --distance m] [--opacity a] [--cut-height m] [--up auto|y|z] -o OUT
 //   waymark asbuilt PROJECT SURVEY.csv [--tolerance m] [--json OUT] [-o AS_BUILT_PROJECT]
 // All the work is in core/jobs (imports.hpp) and core/imports; this file parses options and prints.
+#include <cmath>
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
@@ -27,7 +28,7 @@ std::vector<double> numbers(const std::string& s, size_t n, const char* what) {
     try {
       size_t used = 0;
       v.push_back(std::stod(part, &used));
-      if (used != part.size()) throw std::invalid_argument(part);
+      if (used != part.size() || !std::isfinite(v.back())) throw std::invalid_argument(part);
     } catch (const std::logic_error&) {
       throw Error(std::string(what) + ": \"" + s + "\" is not " + std::to_string(n) + " comma-separated numbers");
     }

@@ -66,7 +66,15 @@ model::RobotProfile read_robot(JsonReader r) {
   r.expect_object();
   // A named hardware profile gives the defaults; the file's keys override them.
   const std::string name = r.string("profile", "reference");
-  model::RobotProfile p = model::hardware_profile(name).value_or(model::reference_profile());
+  const auto named = model::hardware_profile(name);
+  if (!named && name != model::reference_profile().name) {
+    std::string known = model::reference_profile().name;
+    for (const auto& h : model::hardware_profiles())
+      if (h.profile.name != model::reference_profile().name) known += ", " + h.profile.name;
+    r.at("profile").fail("unknown profile \"" + name + "\"; known: " + known +
+                         " (for a robot of your own, keep \"reference\" and give the values that differ)");
+  }
+  model::RobotProfile p = named.value_or(model::reference_profile());
   p.name = name;
   p.dt = r.positive("dt", p.dt);
   p.sigma_v = r.nonnegative("sigma_v", p.sigma_v);
@@ -494,8 +502,24 @@ json to_json(const Project& p) {
 
 std::string serialize_project(const Project& p) { return to_json(p).dump(2) + "\n"; }
 
+void check_loads_again(const std::string& text, const std::filesystem::path& path) {
+  if (text.size() > max_project_bytes)
+    throw Error(path.string() + ": not written: the project would be " + std::to_string(text.size() >> 20) +
+                " MiB, over the 32 MiB the loader reads (a floor plan of that many outlines: import it with fewer "
+                "layers, a coarser map or a larger resolution)");
+  try {
+    parse_project(text, path.string());
+  } catch (const Error& e) {
+    std::string why = e.what();
+    if (why.rfind(path.string() + ": ", 0) == 0) why.erase(0, path.string().size() + 2);
+    throw Error(path.string() + ": not written, as the loader would refuse it: " + why);
+  }
+}
+
 void save_project(const Project& p, const std::filesystem::path& path) {
-  base::write_file_atomic(path, serialize_project(p));
+  const std::string text = serialize_project(p);
+  check_loads_again(text, path);
+  base::write_file_atomic(path, text);
 }
 
 }  // namespace waymark::project

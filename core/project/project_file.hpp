@@ -23,7 +23,11 @@ LoadResult load_project(const std::filesystem::path& path);
 
 nlohmann::json to_json(const Project& p);
 std::string serialize_project(const Project& p);
-// Atomic (base::write_file_atomic): a failed save leaves the old file as it was.
+// Throws waymark::Error, naming `path`, the limit and what to change, when load_project would refuse
+// `text` (the size limit, a bound, a NaN written as null): what is written always loads again.
+void check_loads_again(const std::string& text, const std::filesystem::path& path);
+// Checked by check_loads_again, then atomic (base::write_file_atomic): a refused or failed save leaves the
+// old file as it was.
 void save_project(const Project& p, const std::filesystem::path& path);
 
 }  // namespace waymark::project

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "cli/cli_run.hpp"
 
@@ -85,3 +86,41 @@ TEST(Outputs, OnlyRegularFilesOrNewPaths) {
 }
 
 }  // namespace
+
+// Issue 34 point 2: what a command writes as a project loads again. A layout whose speed makes a route of
+// millions of steps is refused before anything is written, naming the limit; the old output stays.
+TEST(Outputs, AWrittenProjectAlwaysLoads) {
+  const fs::path p = copy_of("t1-figure-eight-range.json", "p.json");
+  std::string lif = slurp(test_cli::example("layouts/example-hall.lif.json"));
+  for (size_t at = lif.find("\"maxSpeed\""); at != std::string::npos; at = lif.find("\"maxSpeed\"", at + 1)) {
+    const size_t colon = lif.find(':', at), end = lif.find_first_of(",}\n", colon);
+    lif.replace(colon + 1, end - colon - 1, " 0.0001");
+  }
+  const fs::path slow = scratch("slow.lif.json");
+  std::ofstream(slow) << lif;
+  const fs::path out = scratch("out.json");
+  std::ofstream(out) << "{\"old\": true}\n";
+  const auto r = run_waymark("import-layout " + p.string() + " " + slow.string() + " -o " + out.string());
+  EXPECT_EQ(r.rc, 1) << r.err;
+  EXPECT_NE(r.err.find(out.string() + ": not written, as the loader would refuse it: /trajectories/"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("more than the 2000000 a trajectory may have"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(out), "{\"old\": true}\n") << "the old output stays";
+}
+
+// Every number an option takes is finite: NaN passes a range check, so it is refused on its own.
+TEST(Outputs, NoOptionTakesNaNOrInfinity) {
+  const std::string t1 = test_cli::example("t1-figure-eight-range.json");
+  const std::string lif = test_cli::example("layouts/example-hall.lif.json");
+  const fs::path out = scratch("out.json");
+  for (const std::string args :
+       {"import-layout " + t1 + " " + lif + " --zone-size nan -o " + out.string(),
+        "export " + t1 + " --format nav350 --size nan -o " + out.string(),
+        "place " + t1 + " --install-tolerance nan -o " + out.string(),
+        "asbuilt " + t1 + " " + lif + " --tolerance -nan"}) {
+    const auto r = run_waymark(args);
+    EXPECT_EQ(r.rc, 2) << args << ": " << r.err;
+    EXPECT_NE(r.err.find("is not a finite number"), std::string::npos) << args << ": " << r.err;
+  }
+}

@@ -115,6 +115,7 @@ TEST(PrintedTags, AprilTagStandard41h12ReadsBackAtItsSize) { expect_printed("apr
 TEST(PrintedTags, WhatCannotBePrintedIsRefused) {
   const std::string proj = example("t1-figure-eight-camera-marker.json");
   const auto pdf = scratch("refused.pdf");
+  fs::remove(pdf);
   auto r = run_waymark("export " + proj + " --format tags-pdf --family aruco_4x4_50 -o " + pdf.string());
   EXPECT_EQ(r.rc, 1);
   EXPECT_NE(r.err.find("ArUco dictionaries are OpenCV's"), std::string::npos) << r.err;
@@ -123,7 +124,7 @@ TEST(PrintedTags, WhatCannotBePrintedIsRefused) {
   EXPECT_NE(r.err.find("prints 625 mm wide with its white border, too large for A3"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(pdf));
   // Too large for A4, not for A3: printed on A3, and said so.
-  r = run_waymark("export " + proj + " --format tags-pdf --marker-size 0.16 -o " + pdf.string());
+  r = run_waymark("export " + proj + " --format tags-pdf --marker-size 0.16 -o " + scratch("a3.pdf").string());
   EXPECT_EQ(r.rc, 0) << r.err;
   EXPECT_NE(r.err.find("does not fit on A4: printed on A3"), std::string::npos) << r.err;
 }

@@ -256,3 +256,21 @@ TEST(ProjectFile, HardwareProfilesHeightsAndTheCamera) {
   const auto c = from_json(cam, "c.json").project;
   EXPECT_NEAR(c.view().r_max, 3.6 * std::tan(M_PI / 6) - 0.2 / std::sqrt(2.0), 1e-12);
 }
+
+// Issue 34: a mistyped profile name no longer means the reference robot in silence.
+TEST(ProjectFile, AnUnknownProfileIsAnError) {
+  auto j = nlohmann::json::parse(std::ifstream(std::string(WAYMARK_SOURCE_DIR) + "/projects/t5-pick-place-range.json"));
+  j["robot"]["profile"] = "sick-nav35";
+  try {
+    project::from_json(j, "typo.json");
+    FAIL() << "loaded";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("typo.json: /robot/profile: unknown profile \"sick-nav35\"; known: reference, "
+                                          "ceiling-camera-apriltag",
+                                          0),
+              0u)
+        << e.what();
+  }
+  j["robot"]["profile"] = "sick-nav350";
+  EXPECT_NO_THROW(project::from_json(j, "ok.json"));
+}
