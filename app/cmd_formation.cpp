@@ -8,6 +8,7 @@
 #include "app/commands.hpp"
 #include "app/output.hpp"
 #include "core/base/error.hpp"
+#include "core/base/format.hpp"
 #include "core/base/input_files.hpp"
 #include "core/formation/ekf_check.hpp"
 #include "core/formation/formation_json.hpp"
@@ -21,22 +22,17 @@ namespace waymark::app {
 namespace {
 
 void print_formation(std::ostream& os, const formation::Team& t, const formation::SteadyState& ss) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "trace(P_inf) = %.6e m^2 (%zu RPMG edges%s)\n", ss.trace, ss.edges.size(),
+  os << base::format("trace(P_inf) = %.6e m^2 (%zu RPMG edges%s)\n", ss.trace, ss.edges.size(),
                 ss.by_iteration ? ", by the Riccati iteration" : "");
-  os << buf;
-  std::snprintf(buf, sizeof buf, "  %-12s %10s %10s %12s %12s %12s\n", "robot", "x [m]", "y [m]", "sd_x [m]",
+  os << base::format("  %-12s %10s %10s %12s %12s %12s\n", "robot", "x [m]", "y [m]", "sd_x [m]",
                 "sd_y [m]", "sigma_alpha");
-  os << buf;
   for (int r = 0; r < t.size(); ++r) {
     const auto& rb = t.robots[r];
     const Eigen::Matrix2d B = ss.block(r);
-    std::snprintf(buf, sizeof buf, "  %-12s %10.4f %10.4f %12.6f %12.6f ", rb.id.c_str(), rb.position.x(),
+    os << base::format("  %-12s %10.4f %10.4f %12.6f %12.6f ", rb.id.c_str(), rb.position.x(),
                   rb.position.y(), std::sqrt(B(0, 0)), std::sqrt(B(1, 1)));
-    os << buf;
     if (rb.sigma_alpha) {
-      std::snprintf(buf, sizeof buf, "%12.4g\n", *rb.sigma_alpha);
-      os << buf;
+      os << base::format("%12.4g\n", *rb.sigma_alpha);
     } else {
       os << "           -\n";
     }
@@ -75,11 +71,9 @@ void register_formation(CLI::App& app) {
     std::ostream& os = o->json_out == "-" ? std::cerr : std::cout;
     formation::Team& team = section.team;
     char buf[256];
-    std::snprintf(buf, sizeof buf,
-                  "formation: %d robots, RPMG %s, V_o %.3g m/s, phi_o %.3g deg, dt %.3g s, d_min %.3g m\n", team.size(),
+    os << base::format("formation: %d robots, RPMG %s, V_o %.3g m/s, phi_o %.3g deg, dt %.3g s, d_min %.3g m\n", team.size(),
                   formation::preset_name(team.rpmg.preset).c_str(), team.motion.V_o,
                   model::rad_to_deg(team.motion.phi_o), team.motion.dt, team.d_min);
-    os << buf;
 
     std::optional<formation::SteadyState> given;
     try {
@@ -99,15 +93,13 @@ void register_formation(CLI::App& app) {
       const auto opt = formation::optimize_formation(team, section.optimizer);
       team = opt.team;
       result = formation::steady_state(team);
-      std::snprintf(buf, sizeof buf, "optimized (seed %llu, %d starts, %d evaluations, %.2f s), closest pair %.4f m:\n",
+      os << base::format("optimized (seed %llu, %d starts, %d evaluations, %.2f s), closest pair %.4f m:\n",
                     static_cast<unsigned long long>(section.optimizer.seed), opt.starts, opt.evaluations, opt.seconds,
                     opt.min_distance);
-      os << buf;
       print_formation(os, team, result);
       if (given) {
-        std::snprintf(buf, sizeof buf, "trace(P_inf) %.6e -> %.6e m^2 (%+.2f %%)\n", given->trace, result.trace,
+        os << base::format("trace(P_inf) %.6e -> %.6e m^2 (%+.2f %%)\n", given->trace, result.trace,
                       100.0 * (result.trace / given->trace - 1.0));
-        os << buf;
       }
     }
     if (o->ekf) {

@@ -7,6 +7,7 @@
 
 #include "app/commands.hpp"
 #include "app/output.hpp"
+#include "core/base/format.hpp"
 #include "core/base/input_files.hpp"
 #include "core/jobs/imports.hpp"
 #include "core/project/project_file.hpp"
@@ -52,11 +53,8 @@ void register_import_layout(CLI::App& app) {
               << p.trajectories.size() << " routes, " << layout.zones.size() << " station zones\n";
     for (const auto& t : p.trajectories) {
       const double length = model::route_length(t);
-      char buf[256];
-      std::snprintf(buf, sizeof buf, "  %-40s %8.2f m%s", ("\"" + t.name + "\"").c_str(), length,
-                    t.closed ? ", closed" : "");
-      std::cout << buf;
-      if (t.cruise_speed) std::snprintf(buf, sizeof buf, ", %.2f m/s", *t.cruise_speed), std::cout << buf;
+      std::cout << base::format("  %-40s %8.2f m%s", ("\"" + t.name + "\"").c_str(), length, t.closed ? ", closed" : "");
+      if (t.cruise_speed) std::cout << base::format(", %.2f m/s", *t.cruise_speed);
       std::cout << "\n";
     }
     for (const auto& n : layout.notes) std::cout << "note: " << n << "\n";

@@ -12,6 +12,7 @@
 #include "app/output.hpp"
 #include "app/progress.hpp"
 #include "core/base/error.hpp"
+#include "core/base/format.hpp"
 #include "core/base/input_files.hpp"
 #include "core/base/progress.hpp"
 #include "core/jobs/place.hpp"
@@ -23,20 +24,16 @@
 namespace waymark::app {
 
 void print_placement(std::ostream& os, const placement::Result& r, placement::Method method) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "method %s: %d landmarks placed (%d before pruning), %d fixed, %.3f s, %s\n",
+  os << base::format("method %s: %d landmarks placed (%d before pruning), %d fixed, %.3f s, %s\n",
                 std::string(placement::to_string(method)).c_str(), r.placed_count, r.greedy_count, r.fixed_count,
                 r.seconds, r.valid ? "guarantee holds on every trajectory" : "NO valid set");
-  os << buf;
   if (r.surface_candidates > 0) {
     std::string layers;
     for (const auto& l : r.surface_layers) layers += (layers.empty() ? "" : ", ") + l;
-    std::snprintf(buf, sizeof buf, "mounting surfaces: %d candidates along %s\n", r.surface_candidates, layers.c_str());
-    os << buf;
+    os << base::format("mounting surfaces: %d candidates along %s\n", r.surface_candidates, layers.c_str());
   }
   for (const auto& t : r.trajectories) {
-    std::snprintf(buf, sizeof buf, "  %-24s t_max %6d / T %6d\n", quoted_name(t.name).c_str(), t.t_max, t.T);
-    os << buf;
+    os << base::format("  %-24s t_max %6d / T %6d\n", quoted_name(t.name).c_str(), t.t_max, t.T);
   }
   if (r.infeasible) os << "  infeasible: " << r.infeasible->message << "\n";
 }

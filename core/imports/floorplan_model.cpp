@@ -415,6 +415,8 @@ namespace waymark::imports {
 
 std::map<std::string, int> dxf_layer_counts(const std::filesystem::path& file) {
   if (!std::ifstream(file)) throw Error(file.string() + ": cannot open the DXF");
+  if (detail::dxf_truncated(file))
+    throw Error(file.string() + ": the DXF is truncated (it does not end with EOF): copy or export the file again");
   std::map<std::string, int> counts;
   bool entities = false, in_entity = false;
   detail::for_each_dxf_group(file, [&](const std::string& code, const std::string& value) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -231,4 +232,12 @@ TEST(ExportReaders, ImportListsTheLayersOfADxf) {
   EXPECT_NE(r.out.find("MARKERS\t" + std::to_string(p.landmarks.size()) + "\n"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("FLOORPLAN\t1\n"), std::string::npos) << r.out;
   EXPECT_EQ(run_waymark("import-floorplan " + example("t5-pick-place-range.json") + " " + dxf.string()).rc, 2);
+  // A truncated drawing is not listed as if it were whole.
+  const std::string text = slurp(dxf);
+  const auto cut = scratch("cut.dxf");
+  std::ofstream(cut) << text.substr(0, text.size() / 2);
+  const auto t =
+      run_waymark("import-floorplan " + example("t5-pick-place-range.json") + " " + cut.string() + " --list-layers");
+  EXPECT_EQ(t.rc, 1);
+  EXPECT_NE(t.err.find("the DXF is truncated"), std::string::npos) << t.err;
 }
