@@ -1,4 +1,4 @@
-// waymark formation PROJECT [--optimize] [--seed S] [--starts K] [--ekf] [-o OUT] [--json OUT]
+// waymark formation PROJECT [--optimize] [--seed S] [--starts K] [--time-limit S] [--ekf] [-o OUT] [--json OUT]
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -49,6 +49,7 @@ void register_formation(CLI::App& app) {
     bool optimize = false, ekf = false;
     std::optional<std::uint64_t> seed;
     std::optional<int> starts;
+    std::optional<double> time_limit;
   };
   auto o = std::make_shared<Options>();
   sub->add_option("project", o->path, "Project file (.json) with a \"formation\" section")->required();
@@ -57,6 +58,10 @@ void register_formation(CLI::App& app) {
       ->check(whole_number);
   sub->add_option("--starts", o->starts, "Number of multistart seeds (default: the project's, else 16 + 8 N)")
       ->check(CLI::Range(1, 100000));
+  sub->add_option("--time-limit", o->time_limit,
+                  "--optimize: stop after this many seconds with the best formation so far (default "
+                  "formation.optimizer.time_limit_s; 0: none, within the work limit)")
+      ->check(CLI::Range(0.0, 86400.0));
   sub->add_flag("--ekf", o->ekf, "Also run the team's EKF (003 Fig. 2) and compare trace(P_k) with trace(P_inf)");
   sub->add_option("-o,--output", o->out, "Write the project (with the optimized formation) here, atomically");
   sub->add_option("--json", o->json_out, "Write the result (waymark_formation 1) here; '-' for stdout");
@@ -67,7 +72,14 @@ void register_formation(CLI::App& app) {
     if (!p.formation) throw Error(o->path + ": the project has no \"formation\" section");
     formation::FormationSection section = *p.formation;
     formation::validate_section(section, o->path);
-    if (o->ekf) formation::check_ekf_work(section.team.size(), section.ekf);  // before anything is printed
+    if (o->optimize) {
+      if (o->seed) section.optimizer.seed = *o->seed;
+      if (o->starts) section.optimizer.starts = *o->starts;
+      if (o->time_limit) section.optimizer.time_limit_s = *o->time_limit;
+    }
+    // The work of what was asked, before anything is printed.
+    if (o->ekf) formation::check_ekf_work(section.team.size(), section.ekf);
+    if (o->optimize) formation::check_optimize_work(section.team.size(), section.optimizer);
     std::ostream& os = o->json_out == "-" ? std::cerr : std::cout;
     formation::Team& team = section.team;
     char buf[256];
@@ -88,8 +100,6 @@ void register_formation(CLI::App& app) {
     }
     formation::SteadyState result = given ? *given : formation::SteadyState{};
     if (o->optimize) {
-      if (o->seed) section.optimizer.seed = *o->seed;
-      if (o->starts) section.optimizer.starts = *o->starts;
       const auto opt = formation::optimize_formation(team, section.optimizer);
       team = opt.team;
       result = formation::steady_state(team);

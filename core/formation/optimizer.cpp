@@ -11,6 +11,7 @@
 #include <random>
 
 #include "core/base/error.hpp"
+#include "core/base/format.hpp"
 #include "core/base/progress.hpp"
 #include "core/formation/rpmg.hpp"
 #include "core/formation/trace_gradient.hpp"
@@ -119,7 +120,8 @@ Eigen::VectorXd make_feasible(const Problem& pb, Eigen::VectorXd X) {
   return X;
 }
 
-Candidate polish(Problem& pb, const Eigen::VectorXd& X0, int max_evaluations) {
+// max_time_s: 0 none, else NLopt stops the polish after this long with its best point.
+Candidate polish(Problem& pb, const Eigen::VectorXd& X0, int max_evaluations, double max_time_s = 0.0) {
   const int nv = 2 * (pb.n() - 1);
   nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(nv));
   opt.set_min_objective(objective, &pb);
@@ -128,6 +130,7 @@ Candidate polish(Problem& pb, const Eigen::VectorXd& X0, int max_evaluations) {
   opt.set_ftol_rel(1e-12);
   opt.set_xtol_rel(1e-9);
   opt.set_maxeval(max_evaluations);
+  if (max_time_s > 0.0) opt.set_maxtime(max_time_s);
   std::vector<double> v = pb.variables(X0);
   double f = 0.0;
   try {
@@ -215,9 +218,29 @@ Eigen::VectorXd swapped(const Problem& pb, const Eigen::VectorXd& X, int p, int 
 
 }  // namespace
 
+double optimize_work(int robots, const OptimizerOptions& options) {
+  const double starts = options.starts > 0 ? options.starts : 16 + 8 * robots;
+  const double state = 2.0 * robots;
+  return starts * options.max_evaluations * state * state * state;  // each evaluation solves a 2N x 2N DARE
+}
+
+void check_optimize_work(int robots, const OptimizerOptions& options) {
+  if (options.time_limit_s > 0.0) return;  // the limit bounds it
+  const double work = optimize_work(robots, options);
+  if (work <= max_optimize_work) return;
+  const double per_start = work / (options.starts > 0 ? options.starts : 16 + 8 * robots);
+  throw Error(base::format(
+      "/formation/optimizer: optimizing %d robots from %d starts is about %.2g operations, more than the %.2g it "
+      "may take without a time limit (about a minute): set formation.optimizer.time_limit_s (the best formation "
+      "found by then is the result) or starts to %d or fewer",
+      robots, options.starts > 0 ? options.starts : 16 + 8 * robots, work, max_optimize_work,
+      std::max(1, static_cast<int>(max_optimize_work / per_start))));
+}
+
 OptimizationResult optimize_formation(const Team& team, const OptimizerOptions& options,
                                       const base::ProgressFn& progress, const base::CancelToken* cancel) {
   validate(team);
+  check_optimize_work(team.size(), options);
   const auto t0 = Clock::now();
   const int n = team.size();
   int anchor = -1;
@@ -245,17 +268,22 @@ OptimizationResult optimize_formation(const Team& team, const OptimizerOptions& 
     if (progress) progress({"optimizing formation", fraction, detail});
   };
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  // With a time limit every polish stops at it (at least a short one for the first start), and so does
+  // the search: the best formation so far is the result.
+  const bool limited = options.time_limit_s > 0.0;
+  auto time_left = [&] { return limited ? std::max(options.time_limit_s - elapsed(), 0.05) : 0.0; };
+  auto out_of_time = [&] { return limited && elapsed() > options.time_limit_s; };
 
   Candidate best;
   for (int s = 0; s < starts; ++s) {
     base::check(cancel);
-    if (options.time_limit_s > 0.0 && s > 0 && elapsed() > options.time_limit_s) break;
+    if (s > 0 && out_of_time()) break;
     const Eigen::VectorXd X0 = seed_positions(pb, s, rng);
     if (s == 0 || !std::isfinite(best.trace)) {
       const auto f0 = trace_objective(team, X0, nullptr);
       if (f0) pb.f_scale = *f0;
     }
-    Candidate c = polish(pb, X0, options.max_evaluations);
+    Candidate c = polish(pb, X0, options.max_evaluations, time_left());
     if (c.trace < best.trace) best = std::move(c);
     ++out.starts;
     report(0.9 * (s + 1) / starts, "start " + std::to_string(s + 1) + "/" + std::to_string(starts) +
@@ -268,14 +296,15 @@ OptimizationResult optimize_formation(const Team& team, const OptimizerOptions& 
   // (a swap may only pay off once polished).
   auto try_move = [&](const Eigen::VectorXd& Xm) {
     base::check(cancel);
+    if (out_of_time()) return false;
     const auto t = trace_objective(team, Xm, nullptr);
     if (!t || *t >= best.trace * 1.003) return false;
-    Candidate c = polish(pb, Xm, options.max_evaluations);
+    Candidate c = polish(pb, Xm, options.max_evaluations, time_left());
     if (!(c.trace < best.trace * (1.0 - 1e-12))) return false;
     best = std::move(c);
     return true;
   };
-  for (int pass = 0, improved = 1; improved && pass < 4; ++pass) {
+  for (int pass = 0, improved = 1; improved && pass < 4 && !out_of_time(); ++pass) {
     improved = 0;
     for (int p = 0; p < n; ++p)
       for (int q = p + 1; q < n; ++q) improved |= try_move(swapped(pb, best.X, p, q));

@@ -17,7 +17,7 @@ namespace waymark::formation {
 struct OptimizerOptions {
   std::uint64_t seed = 1;
   int starts = 0;             // 0: 16 + 8 N
-  double time_limit_s = 0.0;  // 0: none; otherwise no new start after this long
+  double time_limit_s = 0.0;  // 0: none (the work limit applies); otherwise the search stops after this long
   int max_evaluations = 500;  // per local polish
   friend bool operator==(const OptimizerOptions&, const OptimizerOptions&) = default;
 };
@@ -30,6 +30,13 @@ struct OptimizationResult {
   double seconds = 0.0;
   double min_distance = 0.0;  // the closest pair, >= d_min
 };
+
+// The search's work, about starts x evaluations x (2N)^3, and its bound without a time limit (about a
+// minute on a 2-core machine: N = 20 with the default starts). check_optimize_work throws waymark::Error
+// naming /formation/optimizer and what to set when the work is over it; optimize_formation calls it first.
+inline constexpr double max_optimize_work = 6e9;
+double optimize_work(int robots, const OptimizerOptions& options);
+void check_optimize_work(int robots, const OptimizerOptions& options);
 
 OptimizationResult optimize_formation(const Team& team, const OptimizerOptions& options = {},
                                       const base::ProgressFn& progress = {}, const base::CancelToken* cancel = nullptr);

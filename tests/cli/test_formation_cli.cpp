@@ -69,3 +69,42 @@ TEST(FormationCli, OptimizeWritesTheProjectAndBadInputFails) {
   EXPECT_NE(run("formation " + bad, &err), 0);
   EXPECT_NE(err.find("no robot has an absolute position sensor"), std::string::npos) << err;
 }
+
+// Issue 34: --optimize is bounded. A team whose search would run for many minutes is refused before it
+// starts, saying what to set; with a time limit it stops there with the best formation found.
+TEST(FormationCli, OptimizeIsBoundedByWorkOrTime) {
+  std::ifstream in(test_cli::example("formation-n10.json"));
+  json j = json::parse(in);
+  const json base = j["formation"]["robots"];
+  json robots = json::array();
+  for (int k = 0; k < 40; ++k) {
+    json r = base[k % 10];
+    r["id"] = "r" + std::to_string(k + 1);
+    r["x"] = 2.0 * (k % 8);
+    r["y"] = 2.0 * (k / 8);
+    if (k > 0) r["sigma_alpha"] = nullptr;
+    robots.push_back(r);
+  }
+  j["formation"]["robots"] = robots;
+  const auto path = test_cli::scratch("f40.json");
+  std::ofstream(path) << j.dump(1);
+  std::string err;
+  EXPECT_EQ(run("formation " + path.string() + " --optimize", &err), 1);
+  EXPECT_NE(err.find("/formation/optimizer: optimizing 40 robots from 336 starts is about"), std::string::npos) << err;
+  EXPECT_NE(err.find("set formation.optimizer.time_limit_s"), std::string::npos) << err;
+  // Cut short: fewer starts than the 336 asked for (each start takes far longer than a second here).
+  auto starts_done = [](const std::string& out) {
+    const auto at = out.find("optimized (seed 1, ");
+    return at == std::string::npos ? -1 : std::stoi(out.substr(at + 19));
+  };
+  auto r = test_cli::run_waymark("formation " + path.string() + " --optimize --time-limit 1");
+  EXPECT_EQ(r.rc, 0) << r.err;
+  EXPECT_GE(starts_done(r.out), 1) << r.out;
+  EXPECT_LT(starts_done(r.out), 336) << r.out;
+  // The project's own limit is honoured as the option is.
+  j["formation"]["optimizer"]["time_limit_s"] = 1.0;
+  std::ofstream(path) << j.dump(1);
+  r = test_cli::run_waymark("formation " + path.string() + " --optimize");
+  EXPECT_EQ(r.rc, 0) << r.err;
+  EXPECT_LT(starts_done(r.out), 336) << r.out;
+}
