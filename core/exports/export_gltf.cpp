@@ -14,9 +14,11 @@
 #include <iterator>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 
 #include "core/base/error.hpp"
+#include "core/base/input_files.hpp"
 #include "core/exports/export_plan.hpp"
 
 namespace waymark::exports::detail {
@@ -83,7 +85,34 @@ void prune(nlohmann::json& j) {
     j["extensionsUsed"] = used;
 }
 
-void drop_unused_extensions(const std::filesystem::path& file, bool binary) {
+// assimp names a .gltf's buffer after the file it writes, the temporary one, and only where that name
+// holds ".gltf": the buffer is given the output's name (scene.gltf, scene.GLTF, scene: scene.bin) and the
+// uri follows. Returns the buffer's final path.
+std::optional<std::filesystem::path> name_buffer(nlohmann::json& j, const std::filesystem::path& tmp,
+                                                 const std::filesystem::path& out) {
+  if (!j.contains("buffers")) return std::nullopt;
+  std::optional<std::filesystem::path> written;
+  int k = 0;
+  for (auto& b : j["buffers"]) {
+    if (!b.contains("uri") || !b["uri"].is_string()) continue;
+    const std::string uri = b["uri"];
+    if (uri.rfind("data:", 0) == 0) continue;
+    const std::string stem = out.has_extension() ? out.stem().string() : out.filename().string();
+    const std::string name = stem + (k++ ? "-" + std::to_string(k) : "") + ".bin";
+    const auto from = tmp.parent_path() / uri, to = out.parent_path() / name;
+    base::check_output(to, false);
+    std::error_code ec;
+    std::filesystem::rename(from, to, ec);
+    if (ec) throw Error(out.string() + ": cannot write its buffer " + to.string() + " (" + ec.message() + ")");
+    b["uri"] = name;
+    written = to;
+  }
+  return written;
+}
+
+std::optional<std::filesystem::path> drop_unused_extensions(const std::filesystem::path& file, bool binary,
+                                                            const std::filesystem::path& out) {
+  std::optional<std::filesystem::path> buffer;
   std::ifstream in(file, std::ios::binary);
   std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   in.close();
@@ -92,11 +121,13 @@ void drop_unused_extensions(const std::filesystem::path& file, bool binary) {
     std::memcpy(&v, data.data() + at, 4);
     return v;
   };
-  std::string out;
+  std::string text_out;
+  const std::filesystem::path& out_path = out;
   if (!binary) {
     auto j = nlohmann::json::parse(data);
     prune(j);
-    out = j.dump(2);
+    buffer = name_buffer(j, file, out_path);
+    text_out = j.dump(2);
   } else {
     // GLB: a 12-byte header, then the JSON chunk (length, "JSON", text padded with spaces), then the rest.
     if (data.size() < 20 || u32(16) != 0x4E4F534Au) throw Error(file.string() + ": assimp wrote no GLB JSON chunk");
@@ -106,22 +137,25 @@ void drop_unused_extensions(const std::filesystem::path& file, bool binary) {
     std::string text = j.dump();
     text.append((4 - text.size() % 4) % 4, ' ');
     const std::string rest = data.substr(20 + json_len);
-    auto put = [&](std::uint32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); };
-    out = data.substr(0, 8);
+    auto put = [&](std::uint32_t v) { text_out.append(reinterpret_cast<const char*>(&v), 4); };
+    text_out = data.substr(0, 8);
     put(static_cast<std::uint32_t>(12 + 8 + text.size() + rest.size()));
     put(static_cast<std::uint32_t>(text.size()));
     put(0x4E4F534Au);
-    out += text + rest;
+    text_out += text + rest;
   }
   std::ofstream o(file, std::ios::binary | std::ios::trunc);
-  o << out;
-  if (!o.flush()) throw Error(file.string() + ": cannot rewrite the glTF");
+  o << text_out;
+  if (!o.flush()) throw Error(out.string() + ": cannot rewrite the glTF");
+  return buffer;
 }
 
 }  // namespace
 
-void write_plan_gltf(const project::Project& p, const installation::InstallationList& list, double ceiling, bool binary,
-                     const std::filesystem::path& tmp) {
+std::optional<std::filesystem::path> write_plan_gltf(const project::Project& p,
+                                                     const installation::InstallationList& list, double ceiling,
+                                                     bool binary, const std::filesystem::path& tmp,
+                                                     const std::filesystem::path& out) {
   auto s = std::make_unique<aiScene>();  // its destructor frees everything hung on it below
   s->mNumMaterials = 2;
   s->mMaterials =
@@ -161,8 +195,8 @@ void write_plan_gltf(const project::Project& p, const installation::Installation
 
   Assimp::Exporter ex;
   if (ex.Export(s.get(), binary ? "glb2" : "gltf2", tmp.string()) != aiReturn_SUCCESS)
-    throw Error(tmp.string() + ": glTF export failed: " + ex.GetErrorString());
-  drop_unused_extensions(tmp, binary);
+    throw Error(out.string() + ": glTF export failed: " + ex.GetErrorString());
+  return drop_unused_extensions(tmp, binary, out);
 }
 
 }  // namespace waymark::exports::detail

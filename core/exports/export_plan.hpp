@@ -104,8 +104,11 @@ void write_tags_pdf(const project::Project& p, const installation::InstallationL
                     const std::filesystem::path& tmp, std::vector<std::string>& notes);
 void write_plan_dxf(const project::Project& p, const installation::InstallationList& list, const DxfOptions& o,
                     const std::filesystem::path& tmp);
-void write_plan_gltf(const project::Project& p, const installation::InstallationList& list, double ceiling, bool binary,
-                     const std::filesystem::path& tmp);
+// Returns the .gltf's buffer file, written beside `out` under its name.
+std::optional<std::filesystem::path> write_plan_gltf(const project::Project& p,
+                                                     const installation::InstallationList& list, double ceiling,
+                                                     bool binary, const std::filesystem::path& tmp,
+                                                     const std::filesystem::path& out);
 std::string nav350_layout(const installation::InstallationList& list, const Nav350Options& o);
 std::vector<std::string> nav350_notes(const project::Project& p, const installation::InstallationList& list);
 }  // namespace detail

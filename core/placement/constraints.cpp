@@ -19,6 +19,21 @@ Constraints Constraints::of(const project::Project& p) {
   return c;
 }
 
+std::string Constraints::why_not(const Eigen::Vector2d& l) const {
+  if (mountable(l)) return {};
+  if (!(l.x() >= bounds[0] && l.x() <= bounds[2] && l.y() >= bounds[1] && l.y() <= bounds[3]))
+    return "outside the hall (/bounds)";
+  if (!allowed.empty()) {
+    bool in = false;
+    for (const auto& poly : allowed) in = in || model::contains(poly, l);
+    if (!in) return "outside the allowed area (/mounting/allowed)";
+  }
+  for (size_t i = 0; i < forbidden.size(); ++i)
+    if (model::contains(forbidden[i], l))
+      return "inside forbidden zone " + std::to_string(i + 1) + " (/mounting/forbidden/" + std::to_string(i) + ")";
+  return "within the clearance kept around the routes";
+}
+
 bool Constraints::mountable(const Eigen::Vector2d& l) const {
   if (!(l.x() >= bounds[0] && l.x() <= bounds[2] && l.y() >= bounds[1] && l.y() <= bounds[3])) return false;
   if (!allowed.empty()) {

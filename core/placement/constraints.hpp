@@ -44,6 +44,9 @@ struct Constraints {
                                             int most) const;
   // Position alone (hall, allowed area, forbidden zones, the path's clearance).
   bool mountable(const Eigen::Vector2d& l) const;
+  // Why `l` is not mountable, with the project's JSON pointer where one applies ("inside forbidden zone 2
+  // (/mounting/forbidden/1)"); empty when it is.
+  std::string why_not(const Eigen::Vector2d& l) const;
   // Position and spacing to the landmarks already there.
   bool admissible(const Eigen::Vector2d& l, std::span<const Eigen::Vector2d> others) const;
 };

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "cli/cli_run.hpp"
 
@@ -123,4 +124,22 @@ TEST(Outputs, NoOptionTakesNaNOrInfinity) {
     EXPECT_EQ(r.rc, 2) << args << ": " << r.err;
     EXPECT_NE(r.err.find("is not a finite number"), std::string::npos) << args << ": " << r.err;
   }
+}
+
+// Issue 34 point 5: temporary names never leak into what is written. assimp names a glTF's buffer after the
+// file it writes (the temporary one) unless that name holds ".gltf"; the buffer takes the output's name.
+TEST(Outputs, NoTemporaryNameLeaks) {
+  const fs::path dir = scratch("gltf");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const std::string name : {"scene.GLTF", "scene"}) {
+    const auto r = run_waymark("export " + test_cli::example("t1-figure-eight-camera-marker.json") +
+                               " --format gltf -o " + (dir / name).string());
+    ASSERT_EQ(r.rc, 0) << r.err;
+    EXPECT_NE(r.out.find("wrote " + (dir / "scene.bin").string()), std::string::npos) << r.out;
+    EXPECT_NE(slurp(dir / name).find("\"uri\": \"scene.bin\""), std::string::npos) << name;
+  }
+  std::set<std::string> files;
+  for (const auto& e : fs::directory_iterator(dir)) files.insert(e.path().filename().string());
+  EXPECT_EQ(files, (std::set<std::string>{"scene", "scene.GLTF", "scene.bin"}));
 }

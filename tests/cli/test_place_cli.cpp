@@ -10,6 +10,7 @@
 #include <iterator>
 
 #include "cli/cli_run.hpp"
+#include "core/base/format.hpp"
 #include "core/estimation/analysis.hpp"
 #include "core/project/project_file.hpp"
 #include "support/new_aisle.hpp"
@@ -37,6 +38,26 @@ TEST(PlaceExtend, KeepsEveryMarkerAndAddsWhereTheChangedSiteFails) {
     EXPECT_EQ(r.landmarks[i].fixed, p.landmarks[i].fixed) << r.landmarks[i].id;
   }
   EXPECT_TRUE(estimation::analyze(r).guarantee_holds());
+}
+
+// Issue 34: a kept marker that breaks a mounting constraint (a forbidden zone drawn over it since) is kept,
+// as --extend promises, and named with its place and the zone.
+TEST(PlaceExtend, SaysWhichKeptMarkersBreakAConstraint) {
+  auto p = project::load_project(test_cli::example("t1-figure-eight-range.json")).project;
+  ASSERT_FALSE(p.landmarks.empty());
+  const auto at = p.landmarks[0].position();
+  p.mounting.forbidden.push_back({at + Eigen::Vector2d(-0.5, -0.5), at + Eigen::Vector2d(0.5, -0.5),
+                                  at + Eigen::Vector2d(0.5, 0.5), at + Eigen::Vector2d(-0.5, 0.5)});
+  const auto in = test_cli::scratch("forbidden.json");
+  project::save_project(p, in);
+  const auto r = test_cli::run_waymark("place " + in.string() + " --extend");
+  EXPECT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: " + in.string() + ": /landmarks/0: kept marker " + p.landmarks[0].id +
+                       " at (" + base::format("%.2f, %.2f", at.x(), at.y()) +
+                       ") is inside forbidden zone 1 (/mounting/forbidden/0)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.out.find("1 kept marker breaks a mounting constraint"), std::string::npos) << r.out;
 }
 
 TEST(PlaceInterrupt, CtrlCStopsCleanlyAndWritesNothing) {
