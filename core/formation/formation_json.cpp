@@ -95,7 +95,11 @@ FormationSection parse_formation_section(const json& section, const std::string&
   t.motion.V_o = r.at("V_o").positive();
   t.motion.phi_o = r.number("phi_o", 0.0);
   t.motion.dt = r.at("dt").positive();
-  t.d_min = r.at("d_min").positive();
+  {
+    auto d = r.at("d_min");
+    t.d_min = d.positive();
+    if (t.d_min > 1000.0) d.fail("d_min must be at most 1000 m (the closest two robots may come)");
+  }
   {
     JsonReader rs = r.at("robots");
     const size_t n = rs.size();

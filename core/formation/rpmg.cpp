@@ -61,7 +61,7 @@ void require_localizable(const Team& team, const Eigen::VectorXd& X, const std::
   if (edges.empty())
     throw Error(team.rpmg.sensing_range ? "the RPMG has no edges within the sensing range: no robot measures another"
                                         : "the RPMG has no edges: no robot measures another");
-  const double scale = std::max(team.d_min, X.cwiseAbs().maxCoeff());
+  const double scale = std::max(1.0, X.cwiseAbs().maxCoeff());  // of the positions, not of d_min
   for (const Edge& e : edges)
     if (distance(X, e.i, e.j) <= 1e-9 * scale)
       throw Error("robots " + team.robots[e.i].id + " and " + team.robots[e.j].id +

@@ -46,7 +46,11 @@ ClosedForm closed_form(const std::vector<Eigen::Matrix2d>& Qh, const Eigen::Matr
 Eigen::MatrixXd updated_covariance(const Eigen::MatrixXd& P, const Eigen::MatrixXd& Y) {
   const int n = static_cast<int>(P.rows());
   Eigen::LLT<Eigen::MatrixXd> llt(P);
-  if (llt.info() != Eigen::Success) throw Error("the covariance lost positive definiteness");
+  if (llt.info() != Eigen::Success)
+    throw Error(
+        "/formation/robots: the Riccati iteration's covariance (003 eq. 19) lost positive definiteness: the robots' "
+        "noise figures (sigma_V, sigma_phi, sigma_rho, sigma_theta, sigma_alpha) are too many orders of magnitude "
+        "apart for double precision");
   const Eigen::MatrixXd L = llt.matrixL();
   const Eigen::MatrixXd M = Eigen::MatrixXd::Identity(n, n) + L.transpose() * Y * L;  // >= I: well conditioned
   const Eigen::MatrixXd S = L * M.llt().solve(L.transpose());

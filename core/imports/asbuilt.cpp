@@ -99,6 +99,7 @@ std::vector<SurveyedMarker> parse_survey_csv(const std::string& text_in, const s
                   " inside an unquoted field?)");
     SurveyedMarker m;
     m.line = line;
+    m.source = source;
     if (id) m.id = row[*id];
     if (code && !lower(row[*code]).empty()) {
       const double c = number(row[*code], where);
@@ -192,8 +193,9 @@ AsBuiltReport check_as_built(const project::Project& plan, const std::vector<Sur
   for (const auto& s : survey) {
     if (!s.id.empty() && row_of.count(s.id)) {
       if (matched.count(s.id))
-        throw Error("as-built: marker " + s.id + " surveyed twice (lines " + std::to_string(matched[s.id]->line) +
-                    " and " + std::to_string(s.line) + ")");
+        throw Error((s.source.empty() ? std::string("the survey") : s.source) + ": lines " +
+                    std::to_string(matched[s.id]->line) + " and " + std::to_string(s.line) + ": marker " + s.id +
+                    " surveyed twice; each marker is surveyed once: delete or correct one of the rows");
       matched[s.id] = &s;
     } else {
       rest.push_back(&s);

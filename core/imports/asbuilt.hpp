@@ -17,6 +17,7 @@ struct SurveyedMarker {
   double x = 0.0, y = 0.0;  // m
   std::optional<int> code;  // the code read off the marker, where the survey has a code column
   int line = 0;             // in the survey file, for messages
+  std::string source;       // the survey file, for messages
 };
 
 // Columns found by name (case-insensitive): the id as "marker_id" or "id"; positions as "x_m"/"y_m", "x"/"y"

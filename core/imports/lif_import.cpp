@@ -221,6 +221,7 @@ ImportedLayout read_lif(const json& j, const std::string& source, const LayoutIm
   JsonReader L = layouts[*chosen];
 
   ImportedLayout out;
+  out.where = source + ": " + L.where();
   out.layout_id = id_of(L, "layoutId");
   std::map<std::string, Vec2> node_at;
   JsonReader nodes = L.at("nodes");
@@ -393,13 +394,15 @@ void apply_layout(project::Project& p, ImportedLayout& layout) {
   std::vector<model::TrajectorySpec> routes;
   for (auto& t : layout.trajectories) {
     if (t.waypoints.size() < 2) {
-      layout.notes.push_back("route \"" + t.name + "\" has a single point, nothing to drive: left out");
+      layout.notes.push_back("route \"" + t.name + "\" has a single point (its nodes coincide), nothing to drive: "
+                             "left out");
       continue;
     }
     routes.push_back(t);
   }
   if (routes.empty())
-    throw Error("layout \"" + layout.layout_id + "\": no route with two points or more for the robot to drive");
+    throw Error((layout.where.empty() ? std::string() : layout.where + ": ") + "layout \"" + layout.layout_id +
+                "\": no route with two points or more for the robot to drive (every route's nodes coincide)");
   p.trajectories = std::move(routes);
   for (const auto& z : layout.zones) {
     auto it = std::find_if(p.regions.begin(), p.regions.end(), [&](const auto& r) { return r.name == z.name; });

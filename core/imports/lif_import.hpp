@@ -28,6 +28,7 @@ struct LayoutImportOptions {
 
 struct ImportedLayout {
   std::string layout_id, vehicle_type;
+  std::string where;  // "<source>: <JSON pointer>" of the layout, for messages
   std::vector<model::TrajectorySpec> trajectories;
   std::vector<model::Region> zones;
   std::vector<std::string> notes;

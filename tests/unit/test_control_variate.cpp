@@ -3,6 +3,8 @@
 // independent seeds, in a nearly linear loop and in a strongly non-linear one.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <numbers>
 #include <random>
