@@ -1,7 +1,7 @@
 // The command line's composition: every subcommand registered on one CLI11 app, and what runs the chosen one.
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <string>

@@ -3,8 +3,8 @@
 //                            --distance m] [--opacity a] [--cut-height m] [--up auto|y|z] -o OUT
 //   waymark asbuilt PROJECT SURVEY.csv [--tolerance m] [--json OUT] [-o AS_BUILT_PROJECT]
 // All the work is in core/jobs (imports.hpp) and core/imports; this file parses options and prints.
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>

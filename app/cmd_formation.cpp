@@ -23,14 +23,14 @@ namespace {
 
 void print_formation(std::ostream& os, const formation::Team& t, const formation::SteadyState& ss) {
   os << base::format("trace(P_inf) = %.6e m^2 (%zu RPMG edges%s)\n", ss.trace, ss.edges.size(),
-                ss.by_iteration ? ", by the Riccati iteration" : "");
-  os << base::format("  %-12s %10s %10s %12s %12s %12s\n", "robot", "x [m]", "y [m]", "sd_x [m]",
-                "sd_y [m]", "sigma_alpha");
+                     ss.by_iteration ? ", by the Riccati iteration" : "");
+  os << base::format("  %-12s %10s %10s %12s %12s %12s\n", "robot", "x [m]", "y [m]", "sd_x [m]", "sd_y [m]",
+                     "sigma_alpha");
   for (int r = 0; r < t.size(); ++r) {
     const auto& rb = t.robots[r];
     const Eigen::Matrix2d B = ss.block(r);
-    os << base::format("  %-12s %10.4f %10.4f %12.6f %12.6f ", rb.id.c_str(), rb.position.x(),
-                  rb.position.y(), std::sqrt(B(0, 0)), std::sqrt(B(1, 1)));
+    os << base::format("  %-12s %10.4f %10.4f %12.6f %12.6f ", rb.id.c_str(), rb.position.x(), rb.position.y(),
+                       std::sqrt(B(0, 0)), std::sqrt(B(1, 1)));
     if (rb.sigma_alpha) {
       os << base::format("%12.4g\n", *rb.sigma_alpha);
     } else {
@@ -83,9 +83,9 @@ void register_formation(CLI::App& app) {
     std::ostream& os = o->json_out == "-" ? std::cerr : std::cout;
     formation::Team& team = section.team;
     char buf[256];
-    os << base::format("formation: %d robots, RPMG %s, V_o %.3g m/s, phi_o %.3g deg, dt %.3g s, d_min %.3g m\n", team.size(),
-                  formation::preset_name(team.rpmg.preset).c_str(), team.motion.V_o,
-                  model::rad_to_deg(team.motion.phi_o), team.motion.dt, team.d_min);
+    os << base::format("formation: %d robots, RPMG %s, V_o %.3g m/s, phi_o %.3g deg, dt %.3g s, d_min %.3g m\n",
+                       team.size(), formation::preset_name(team.rpmg.preset).c_str(), team.motion.V_o,
+                       model::rad_to_deg(team.motion.phi_o), team.motion.dt, team.d_min);
 
     std::optional<formation::SteadyState> given;
     try {
@@ -104,12 +104,12 @@ void register_formation(CLI::App& app) {
       team = opt.team;
       result = formation::steady_state(team);
       os << base::format("optimized (seed %llu, %d starts, %d evaluations, %.2f s), closest pair %.4f m:\n",
-                    static_cast<unsigned long long>(section.optimizer.seed), opt.starts, opt.evaluations, opt.seconds,
-                    opt.min_distance);
+                         static_cast<unsigned long long>(section.optimizer.seed), opt.starts, opt.evaluations,
+                         opt.seconds, opt.min_distance);
       print_formation(os, team, result);
       if (given) {
         os << base::format("trace(P_inf) %.6e -> %.6e m^2 (%+.2f %%)\n", given->trace, result.trace,
-                      100.0 * (result.trace / given->trace - 1.0));
+                           100.0 * (result.trace / given->trace - 1.0));
       }
     }
     if (o->ekf) {

@@ -53,7 +53,8 @@ void register_import_layout(CLI::App& app) {
               << p.trajectories.size() << " routes, " << layout.zones.size() << " station zones\n";
     for (const auto& t : p.trajectories) {
       const double length = model::route_length(t);
-      std::cout << base::format("  %-40s %8.2f m%s", ("\"" + t.name + "\"").c_str(), length, t.closed ? ", closed" : "");
+      std::cout << base::format("  %-40s %8.2f m%s", ("\"" + t.name + "\"").c_str(), length,
+                                t.closed ? ", closed" : "");
       if (t.cruise_speed) std::cout << base::format(", %.2f m/s", *t.cruise_speed);
       std::cout << "\n";
     }

@@ -17,8 +17,8 @@
 #include "core/base/progress.hpp"
 #include "core/jobs/place.hpp"
 #include "core/jobs/repair.hpp"
-#include "core/placement/placement.hpp"
 #include "core/placement/constraints.hpp"
+#include "core/placement/placement.hpp"
 #include "core/project/numbering.hpp"
 #include "core/project/project_file.hpp"
 
@@ -26,8 +26,8 @@ namespace waymark::app {
 
 void print_placement(std::ostream& os, const placement::Result& r, placement::Method method) {
   os << base::format("method %s: %d landmarks placed (%d before pruning), %d fixed, %.3f s, %s\n",
-                std::string(placement::to_string(method)).c_str(), r.placed_count, r.greedy_count, r.fixed_count,
-                r.seconds, r.valid ? "guarantee holds on every trajectory" : "NO valid set");
+                     std::string(placement::to_string(method)).c_str(), r.placed_count, r.greedy_count, r.fixed_count,
+                     r.seconds, r.valid ? "guarantee holds on every trajectory" : "NO valid set");
   if (r.surface_candidates > 0) {
     std::string layers;
     for (const auto& l : r.surface_layers) layers += (layers.empty() ? "" : ", ") + l;
@@ -200,9 +200,10 @@ void register_place(CLI::App& app) {
         const std::string why = c.why_not(l.position());
         if (why.empty()) continue;
         ++broken;
-        std::cerr << base::format("warning: %s: /landmarks/%zu: kept marker %s at (%.2f, %.2f) is %s; --extend keeps "
-                                  "every marker: move or delete it\n",
-                                  o->path.c_str(), i, l.id.c_str(), l.x, l.y, why.c_str());
+        std::cerr << base::format(
+            "warning: %s: /landmarks/%zu: kept marker %s at (%.2f, %.2f) is %s; --extend keeps "
+            "every marker: move or delete it\n",
+            o->path.c_str(), i, l.id.c_str(), l.x, l.y, why.c_str());
       }
       if (broken)
         std::cout << broken << " kept " << (broken == 1 ? "marker breaks" : "markers break")

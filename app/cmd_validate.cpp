@@ -22,63 +22,64 @@ namespace {
 
 void print_validation(std::ostream& os, const project::Project& p, const montecarlo::Result& r,
                       const montecarlo::Settings& s) {
-  os << base::format("project %s: sensor %s, p_min %.4g, %zu landmarks, %lld episodes%s, seed %llu\n",
-                p.name.c_str(), std::string(model::to_string(p.sensor)).c_str(), p.p_min, p.landmarks.size(),
-                static_cast<long long>(r.episodes_done),
-                s.until_decided ? (r.stopped_early ? " (auto: decided)" : " (auto: reached the cap)") : "",
-                static_cast<unsigned long long>(s.seed));
+  os << base::format("project %s: sensor %s, p_min %.4g, %zu landmarks, %lld episodes%s, seed %llu\n", p.name.c_str(),
+                     std::string(model::to_string(p.sensor)).c_str(), p.p_min, p.landmarks.size(),
+                     static_cast<long long>(r.episodes_done),
+                     s.until_decided ? (r.stopped_early ? " (auto: decided)" : " (auto: reached the cap)") : "",
+                     static_cast<unsigned long long>(s.seed));
   // What the real loop assumed of the detector and the walls (docs/model.md, Line of sight).
   const auto occluders = p.floorplan ? p.floorplan->occluders().size() : 0u;
   os << base::format("detections: p_detect %.4g (a landmark in view missed %.2f%% of the time); %zu %s\n",
-                p.robot.p_detect, 100.0 * (1.0 - p.robot.p_detect), occluders,
-                occluders == 1 ? "occluder blocks sight lines" : "occluders block sight lines");
+                     p.robot.p_detect, 100.0 * (1.0 - p.robot.p_detect), occluders,
+                     occluders == 1 ? "occluder blocks sight lines" : "occluders block sight lines");
   for (const auto& t : r.trajectories) {
     const auto& w = t.worst;
-    os << base::format("  %-24s T %6d  p_MC %.5f [%.5f, %.5f] %s  p_run %.4f [%.4f, %.4f] %s  variance reduction %.1f\n"
-                  "  %-24s worst stretch t %d..%d (%.2f, %.2f) -> (%.2f, %.2f), %.2f m: %.2f%% of episodes "
-                  "outside d_max (peak %.2f%% at t %d)\n",
-                  quoted_name(t.name).c_str(), t.T, t.p_mc, t.interval.lo, t.interval.hi,
-                  std::string(montecarlo::to_string(t.verdict)).c_str(), t.p_run, t.p_run_interval.lo,
-                  t.p_run_interval.hi, std::string(montecarlo::to_string(t.run_verdict)).c_str(), t.variance_reduction,
-                  "", w.t_begin, w.t_end, w.from[0], w.from[1], w.to[0], w.to[1], w.length, 100.0 * w.mean_miss,
-                  100.0 * w.peak_miss, w.peak_t);
+    os << base::format(
+        "  %-24s T %6d  p_MC %.5f [%.5f, %.5f] %s  p_run %.4f [%.4f, %.4f] %s  variance reduction %.1f\n"
+        "  %-24s worst stretch t %d..%d (%.2f, %.2f) -> (%.2f, %.2f), %.2f m: %.2f%% of episodes "
+        "outside d_max (peak %.2f%% at t %d)\n",
+        quoted_name(t.name).c_str(), t.T, t.p_mc, t.interval.lo, t.interval.hi,
+        std::string(montecarlo::to_string(t.verdict)).c_str(), t.p_run, t.p_run_interval.lo, t.p_run_interval.hi,
+        std::string(montecarlo::to_string(t.run_verdict)).c_str(), t.variance_reduction, "", w.t_begin, w.t_end,
+        w.from[0], w.from[1], w.to[0], w.to[1], w.length, 100.0 * w.mean_miss, 100.0 * w.peak_miss, w.peak_t);
     if (t.diverged > 0) {
       os << base::format("  %-24s %lld episodes diverged (counted as misses), first: episode %lld\n", "",
-                    static_cast<long long>(t.diverged), static_cast<long long>(t.first_diverged));
+                         static_cast<long long>(t.diverged), static_cast<long long>(t.first_diverged));
     }
   }
   const double episodes = static_cast<double>(r.episodes_done) * static_cast<double>(r.trajectories.size());
-  os << base::format("overall p_MC %.5f [%.5f, %.5f] %s, p_run %.4f [%.4f, %.4f] %s (95%%, over episodes)\n"
-                "control variate: %s (plain p_MC %.5f [%.5f, %.5f], variance reduction %.1f)\n"
-                "verdict (%s): %s\n"
-                "time %.3f s, %.0f episodes/s, %d threads\n",
-                r.p_mc, r.interval.lo, r.interval.hi, std::string(montecarlo::to_string(r.verdict)).c_str(), r.p_run,
-                r.p_run_interval.lo, r.p_run_interval.hi, std::string(montecarlo::to_string(r.run_verdict)).c_str(),
-                s.control_variate ? "the linearized loop on the same draws" : "off", r.p_mc_plain, r.interval_plain.lo,
-                r.interval_plain.hi, r.variance_reduction,
-                r.guarantee == montecarlo::Guarantee::run ? "guarantee run: p_run against p_min"
-                                                          : "guarantee steps: p_MC against p_min",
-                project::verdict_phrase(r.decisive()), r.seconds, r.seconds > 0.0 ? episodes / r.seconds : 0.0,
-                r.threads);
+  os << base::format(
+      "overall p_MC %.5f [%.5f, %.5f] %s, p_run %.4f [%.4f, %.4f] %s (95%%, over episodes)\n"
+      "control variate: %s (plain p_MC %.5f [%.5f, %.5f], variance reduction %.1f)\n"
+      "verdict (%s): %s\n"
+      "time %.3f s, %.0f episodes/s, %d threads\n",
+      r.p_mc, r.interval.lo, r.interval.hi, std::string(montecarlo::to_string(r.verdict)).c_str(), r.p_run,
+      r.p_run_interval.lo, r.p_run_interval.hi, std::string(montecarlo::to_string(r.run_verdict)).c_str(),
+      s.control_variate ? "the linearized loop on the same draws" : "off", r.p_mc_plain, r.interval_plain.lo,
+      r.interval_plain.hi, r.variance_reduction,
+      r.guarantee == montecarlo::Guarantee::run ? "guarantee run: p_run against p_min"
+                                                : "guarantee steps: p_MC against p_min",
+      project::verdict_phrase(r.decisive()), r.seconds, r.seconds > 0.0 ? episodes / r.seconds : 0.0, r.threads);
 }
 
 void print_diagnosis(std::ostream& os, const montecarlo::Diagnosis& d) {
   char buf[1536];
-  os << base::format("diagnosis over the first %lld episodes of each route (seed %llu): shares of the steps outside d_max\n",
-                static_cast<long long>(d.episodes), static_cast<unsigned long long>(d.seed));
+  os << base::format(
+      "diagnosis over the first %lld episodes of each route (seed %llu): shares of the steps outside d_max\n",
+      static_cast<long long>(d.episodes), static_cast<unsigned long long>(d.seed));
   for (const auto& t : d.trajectories) {
-    os << base::format("  %-24s outside %lld of %lld steps: blind %.1f%% (the plan counts a landmark at %.1f%%), NEES over "
-                  "the 99.9%% quantile %.1f%% (inside: blind %.2f%%, NEES %.2f%%)\n"
-                  "  %-24s mean NEES %.2f in the first quarter, %.2f in the last (3 when consistent); rms heading "
-                  "error %.2f deg inside, %.2f deg outside\n"
-                  "  %-24s %lld excursions, %lld came back, %.0f steps each on average; the plan's best landmark "
-                  "has a slack of %.2f m (median), under d_max at %.1f%% of the steps\n",
-                  quoted_name(t.name).c_str(), static_cast<long long>(t.outside), static_cast<long long>(t.steps),
-                  100.0 * t.outside_blind, 100.0 * t.outside_planned_blind, 100.0 * t.outside_inconsistent,
-                  100.0 * t.inside_blind, 100.0 * t.inside_inconsistent, "", t.mean_nees_first_quarter,
-                  t.mean_nees_last_quarter, t.rms_heading_inside_deg, t.rms_heading_outside_deg, "",
-                  static_cast<long long>(t.exits), static_cast<long long>(t.recovered), t.mean_excursion_steps,
-                  t.slack_median, 100.0 * t.steps_slack_below_d_max);
+    os << base::format(
+        "  %-24s outside %lld of %lld steps: blind %.1f%% (the plan counts a landmark at %.1f%%), NEES over "
+        "the 99.9%% quantile %.1f%% (inside: blind %.2f%%, NEES %.2f%%)\n"
+        "  %-24s mean NEES %.2f in the first quarter, %.2f in the last (3 when consistent); rms heading "
+        "error %.2f deg inside, %.2f deg outside\n"
+        "  %-24s %lld excursions, %lld came back, %.0f steps each on average; the plan's best landmark "
+        "has a slack of %.2f m (median), under d_max at %.1f%% of the steps\n",
+        quoted_name(t.name).c_str(), static_cast<long long>(t.outside), static_cast<long long>(t.steps),
+        100.0 * t.outside_blind, 100.0 * t.outside_planned_blind, 100.0 * t.outside_inconsistent,
+        100.0 * t.inside_blind, 100.0 * t.inside_inconsistent, "", t.mean_nees_first_quarter, t.mean_nees_last_quarter,
+        t.rms_heading_inside_deg, t.rms_heading_outside_deg, "", static_cast<long long>(t.exits),
+        static_cast<long long>(t.recovered), t.mean_excursion_steps, t.slack_median, 100.0 * t.steps_slack_below_d_max);
     std::string line = "  " + std::string(24, ' ') + " updates that broke the filter, by the landmark's distance:";
     for (size_t b = 0; b < t.updates_by_range.size(); ++b) {
       if (t.updates_by_range[b] == 0) continue;

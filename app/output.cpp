@@ -47,16 +47,17 @@ void write_json_output(const std::string& path, const nlohmann::json& j) {
 
 void print_analysis_summary(std::ostream& os, const project::Project& p, const estimation::ProjectAnalysis& a) {
   char buf[512];
-  os << base::format("project %s: sensor %s, p_min %.4g (c = %.4f), d_max %.3g m, %zu landmarks\n",
-                p.name.c_str(), std::string(model::to_string(p.sensor)).c_str(), p.p_min,
-                estimation::confidence_scale(p.p_min), p.d_max, p.landmarks.size());
+  os << base::format("project %s: sensor %s, p_min %.4g (c = %.4f), d_max %.3g m, %zu landmarks\n", p.name.c_str(),
+                     std::string(model::to_string(p.sensor)).c_str(), p.p_min, estimation::confidence_scale(p.p_min),
+                     p.d_max, p.landmarks.size());
   for (const auto& ta : a.trajectories) {
     const int T = ta.trajectory.T();
     const auto& xw = ta.trajectory.x[ta.worst_t];
-    os << base::format("  %-24s T %6d  length %7.2f m  off the drawing %.3f m  t_max %6d  worst a/d_max %.3f at t %d "
-                  "(%.2f, %.2f)  ",
-                  ("\"" + ta.trajectory.name + "\"").c_str(), T, ta.trajectory.length, ta.trajectory.max_deviation,
-                  ta.apriori.t_max, ta.worst_ratio, ta.worst_t, xw[0], xw[1]);
+    os << base::format(
+        "  %-24s T %6d  length %7.2f m  off the drawing %.3f m  t_max %6d  worst a/d_max %.3f at t %d "
+        "(%.2f, %.2f)  ",
+        ("\"" + ta.trajectory.name + "\"").c_str(), T, ta.trajectory.length, ta.trajectory.max_deviation,
+        ta.apriori.t_max, ta.worst_ratio, ta.worst_t, xw[0], xw[1]);
     if (ta.guarantee_holds()) {
       os << "guarantee holds\n";
     } else {

@@ -1,8 +1,10 @@
-// The printable plan to PDF: a cairo surface in pt, one page per sheet, drawn by the cairo sink.
+// PDFs through cairo: the surface (pdf_surface.hpp), and the printable plan on it, one page per sheet, drawn
+// by the cairo sink.
 #include <cairo-pdf.h>
 
 #include "core/base/error.hpp"
 #include "core/exports/export_plan.hpp"
+#include "core/exports/pdf_surface.hpp"
 #include "core/sheet/cairo_sink.hpp"
 
 namespace waymark::exports::detail {
@@ -18,21 +20,21 @@ void draw_drawing(cairo_t* cr, const sheet::SheetDrawing& d) {
   cairo_restore(cr);
 }
 
-void write_plan_pdf(const sheet::Sheet& sheet, const std::filesystem::path& tmp) {
-  cairo_surface_t* surface = cairo_pdf_surface_create(tmp.c_str(), sheet.width, sheet.height);
+void write_pdf(const std::filesystem::path& tmp, double width_pt, double height_pt, const char* what,
+               const std::function<void(cairo_t*)>& draw) {
+  cairo_surface_t* surface = cairo_pdf_surface_create(tmp.c_str(), width_pt, height_pt);
   if (cairo_surface_status(surface) != CAIRO_STATUS_SUCCESS) {
     const std::string why = cairo_status_to_string(cairo_surface_status(surface));
     cairo_surface_destroy(surface);
-    throw Error(tmp.string() + ": cannot create the plan: " + why);
+    throw Error(tmp.string() + ": cannot create the " + what + ": " + why);
   }
   cairo_t* cr = cairo_create(surface);
-  const scene::View page_view;  // page items are all in screen space; the view is unused for them
-  for (const auto& page : sheet.pages) {
-    cairo_set_source_rgb(cr, 1, 1, 1);
-    cairo_paint(cr);
-    if (page.drawing) draw_drawing(cr, *page.drawing);
-    sheet::draw_items(cr, page.items, page_view);
-    cairo_show_page(cr);
+  try {
+    draw(cr);
+  } catch (...) {
+    cairo_destroy(cr);
+    cairo_surface_destroy(surface);
+    throw;
   }
   const cairo_status_t st = cairo_status(cr);
   cairo_destroy(cr);
@@ -40,8 +42,21 @@ void write_plan_pdf(const sheet::Sheet& sheet, const std::filesystem::path& tmp)
   const cairo_status_t fs = cairo_surface_status(surface);
   cairo_surface_destroy(surface);
   if (st != CAIRO_STATUS_SUCCESS || fs != CAIRO_STATUS_SUCCESS)
-    throw Error(tmp.string() +
-                ": writing the plan failed: " + cairo_status_to_string(st != CAIRO_STATUS_SUCCESS ? st : fs));
+    throw Error(tmp.string() + ": writing the " + what +
+                " failed: " + cairo_status_to_string(st != CAIRO_STATUS_SUCCESS ? st : fs));
+}
+
+void write_plan_pdf(const sheet::Sheet& sheet, const std::filesystem::path& tmp) {
+  write_pdf(tmp, sheet.width, sheet.height, "plan", [&](cairo_t* cr) {
+    const scene::View page_view;  // page items are all in screen space; the view is unused for them
+    for (const auto& page : sheet.pages) {
+      cairo_set_source_rgb(cr, 1, 1, 1);
+      cairo_paint(cr);
+      if (page.drawing) draw_drawing(cr, *page.drawing);
+      sheet::draw_items(cr, page.items, page_view);
+      cairo_show_page(cr);
+    }
+  });
 }
 
 }  // namespace waymark::exports::detail

@@ -33,7 +33,8 @@ std::string quoted(const std::string& s) {
 
 std::string xml_escaped(const std::string& s) {
   std::string out;
-  for (char c : s) out += c == '&' ? "&amp;" : c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '"' ? "&quot;" : std::string(1, c);
+  for (char c : s)
+    out += c == '&' ? "&amp;" : c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '"' ? "&quot;" : std::string(1, c);
   return out;
 }
 
@@ -47,8 +48,8 @@ bool reads(ExportFormat f, const std::string& family) {
   if (f == ExportFormat::fiducial_slam)
     return family.rfind("aruco_", 0) == 0 || family == "apriltag_16h5" || family == "apriltag_25h9" ||
            family == "apriltag_36h10" || family == "apriltag_36h11";
-  static const std::set<std::string> april{"apriltag_16h5",        "apriltag_25h9",        "apriltag_36h11",
-                                           "apriltag_circle21h7",  "apriltag_circle49h12", "apriltag_custom48h12",
+  static const std::set<std::string> april{"apriltag_16h5",          "apriltag_25h9",         "apriltag_36h11",
+                                           "apriltag_circle21h7",    "apriltag_circle49h12",  "apriltag_custom48h12",
                                            "apriltag_standard41h12", "apriltag_standard52h13"};
   return april.count(family) > 0;
 }
@@ -70,7 +71,8 @@ void check_family(const installation::InstallationList& list, ExportFormat f) {
   std::string known;
   for (const auto& name : installation::marker_family_names())
     if (reads(f, name)) known += (known.empty() ? "" : ", ") + name;
-  const auto fits = installation::families_with_unique_codes(static_cast<int>(list.rows.size()), f != ExportFormat::fiducial_slam);
+  const auto fits =
+      installation::families_with_unique_codes(static_cast<int>(list.rows.size()), f != ExportFormat::fiducial_slam);
   std::string suggest;
   for (const auto& name : fits)
     if (reads(f, name)) {
@@ -90,8 +92,8 @@ void check_unique(const installation::InstallationList& list, ExportFormat f, co
   for (const auto& r : list.rows) codes.insert(r.code);
   const std::string fits = readable_fits(f, n);
   throw Error(std::to_string(sharing.size()) + " of " + std::to_string(n) + " markers share a code (" +
-              std::to_string(codes.size()) + " codes of " + list.family + ", e.g. " + sharing.front() + "): " +
-              reader_name(f) + " keeps one marker per code, so the others would be lost. " +
+              std::to_string(codes.size()) + " codes of " + list.family + ", e.g. " + sharing.front() +
+              "): " + reader_name(f) + " keeps one marker per code, so the others would be lost. " +
               (fits.empty() ? std::string("No family it reads has a code for every marker")
                             : "Families that give every marker its own code: " + fits +
                                   " (--family F, with --save-codes so that every document uses them)") +
@@ -118,9 +120,10 @@ std::string apriltag_ros1(const project::Project& p, const installation::Install
   // ROS 1 apriltag_ros config/tags.yaml: each tag alone, and the whole map as one bundle whose frame
   // is the plan's (x east, y north, z up; metres).
   const auto frames = frame_names(poses);
-  std::string s = "# apriltag_ros tags.yaml from Waymark: " + std::to_string(poses.size()) + " tags of " +
-                  num(marker_size) + " m; the family is in settings.yaml (tag_family: " +
-                  installation::apriltag_library_name(list.family) + ")\nstandalone_tags:\n  [\n";
+  std::string s =
+      "# apriltag_ros tags.yaml from Waymark: " + std::to_string(poses.size()) + " tags of " + num(marker_size) +
+      " m; the family is in settings.yaml (tag_family: " + installation::apriltag_library_name(list.family) +
+      ")\nstandalone_tags:\n  [\n";
   for (size_t k = 0; k < poses.size(); ++k)
     s += "    {id: " + std::to_string(poses[k].code) + ", size: " + num(marker_size) + ", name: " + quoted(frames[k]) +
          "},\n";
@@ -170,10 +173,9 @@ std::string apriltag_ros2(const installation::InstallationList& list, const std:
     sizes += (sizes.empty() ? "" : ", ") + num(marker_size);
   }
   return "# apriltag_ros (ROS 2) parameters from Waymark: " + std::to_string(poses.size()) + " tags of " +
-         num(marker_size) + " m\n" + parameter_key(o.node_name) +
-         ":\n  ros__parameters:\n    family: \"" + installation::apriltag_library_name(list.family).substr(3) +
-         "\"\n    size: " + num(marker_size) + "\n    tag:\n      ids: [" + ids + "]\n      frames: [" + names +
-         "]\n      sizes: [" + sizes + "]\n";
+         num(marker_size) + " m\n" + parameter_key(o.node_name) + ":\n  ros__parameters:\n    family: \"" +
+         installation::apriltag_library_name(list.family).substr(3) + "\"\n    size: " + num(marker_size) +
+         "\n    tag:\n      ids: [" + ids + "]\n      frames: [" + names + "]\n      sizes: [" + sizes + "]\n";
 }
 
 // A ROS 2 launch file (XML) with a static transform map -> FRAME for every marker, from tf2_ros.
@@ -232,7 +234,8 @@ std::vector<MarkerPose> marker_poses(const project::Project& p, const installati
 }
 
 std::vector<LocalizerFile> localizer_files(const project::Project& p, const installation::InstallationList& list,
-                                           ExportFormat f, const LocalizerOptions& o, const std::filesystem::path& path) {
+                                           ExportFormat f, const LocalizerOptions& o,
+                                           const std::filesystem::path& path) {
   const double marker_size = list.marker_size.value_or(0.0);
   check_family(list, f);
   check_unique(list, f, o);
@@ -255,7 +258,8 @@ std::vector<LocalizerFile> localizer_files(const project::Project& p, const inst
     default: out.push_back({path, fiducial_slam(poses, o)}); break;
   }
   for (size_t k = 1; k < out.size(); ++k)
-    if (out[k].path == path) throw Error(path.string() + ": the companion file " + out[k].path.string() + " has the same name");
+    if (out[k].path == path)
+      throw Error(path.string() + ": the companion file " + out[k].path.string() + " has the same name");
   return out;
 }
 

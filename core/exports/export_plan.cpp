@@ -100,7 +100,8 @@ ExportReport export_plan(const project::Project& p, ExportFormat f, const std::f
     case ExportFormat::glb: {
       const auto ceiling = ceiling_for(p, o);
       base::write_via_temporary(path, [&](const auto& tmp) {
-        if (const auto buffer = detail::write_plan_gltf(p, list, ceiling.value_or(4.0), f == ExportFormat::glb, tmp, path))
+        if (const auto buffer =
+                detail::write_plan_gltf(p, list, ceiling.value_or(4.0), f == ExportFormat::glb, tmp, path))
           rep.companions.push_back(*buffer);
       });
       if (!ceiling)

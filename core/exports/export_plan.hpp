@@ -70,9 +70,9 @@ struct DxfOptions {
 };
 
 struct LocalizerOptions {
-  double position_sd = 0.005;  // m, fiducial_slam's variance is its square (placement's tolerance)
-  bool reuse_codes = false;    // write shared codes anyway: only for a reader that tells markers apart by position
-  std::string node_name;       // ROS 2: the node the parameters are for, e.g. /apriltag/apriltag; empty: every node
+  double position_sd = 0.005;     // m, fiducial_slam's variance is its square (placement's tolerance)
+  bool reuse_codes = false;       // write shared codes anyway: only for a reader that tells markers apart by position
+  std::string node_name;          // ROS 2: the node the parameters are for, e.g. /apriltag/apriltag; empty: every node
   std::string map_frame = "map";  // ROS 2: the parent of the markers' static transforms
 };
 
@@ -88,8 +88,8 @@ struct ExportOptions {
 struct ExportReport {
   std::filesystem::path path;
   std::vector<std::filesystem::path> companions;  // written beside path (ROS settings, a launch file)
-  installation::CodeTable codes;   // the marker codes used; codes.changed: worth storing in the project
-  std::vector<std::string> notes;  // things the user should know (clipped drawing, ...)
+  installation::CodeTable codes;                  // the marker codes used; codes.changed: worth storing in the project
+  std::vector<std::string> notes;                 // things the user should know (clipped drawing, ...)
 };
 
 // Writes `path` atomically (temporary name, then rename); throws waymark::Error naming the file.
@@ -132,7 +132,8 @@ struct LocalizerFile {
   std::string text;
 };
 std::vector<LocalizerFile> localizer_files(const project::Project& p, const installation::InstallationList& list,
-                                           ExportFormat f, const LocalizerOptions& o, const std::filesystem::path& path);
+                                           ExportFormat f, const LocalizerOptions& o,
+                                           const std::filesystem::path& path);
 // The map's text alone (the first of localizer_files).
 std::string localizer_map(const project::Project& p, const installation::InstallationList& list, ExportFormat f,
                           const LocalizerOptions& o);

@@ -3,7 +3,7 @@
 // where it faces) and cut marks, as many to a portrait page as fit. The size printed is the marker's
 // side as the plan and the localizers take it: the edge of the black border (width_at_border cells);
 // the white border outside it is printed too, and the cut marks leave it on.
-#include <cairo-pdf.h>
+#include <cairo.h>
 
 #include <cmath>
 #include <cstdio>
@@ -12,6 +12,7 @@
 #include "core/base/error.hpp"
 #include "core/exports/apriltag_families.hpp"
 #include "core/exports/export_plan.hpp"
+#include "core/exports/pdf_surface.hpp"
 
 namespace waymark::exports::detail {
 namespace {
@@ -89,7 +90,7 @@ void write_tags_pdf(const project::Project& p, const installation::InstallationL
   const double cell = side_mm / fam->width_at_border * pt_per_mm;  // pt
   const double image = cell * fam->total_width;
   const double margin = 10.0 * pt_per_mm, mark = 6.0 * pt_per_mm;  // room for the cut marks
-  const double above = 7.0 * pt_per_mm, below = 12.0 * pt_per_mm;   // the top arrow, the labels
+  const double above = 7.0 * pt_per_mm, below = 12.0 * pt_per_mm;  // the top arrow, the labels
   const double block_w = std::max(image, 62.0 * pt_per_mm) + 2.0 * mark;
   const double block_h = above + image + below + 2.0 * mark;
   double page_w = 0, page_h = 0;
@@ -103,7 +104,8 @@ void write_tags_pdf(const project::Project& p, const installation::InstallationL
   };
   if (!fit(paper)) {
     if (paper == sheet::Paper::a4 && fit(sheet::Paper::a3))
-      notes.push_back("a " + fmt("%.0f", image / pt_per_mm) + " mm tag with its white border does not fit on A4: "
+      notes.push_back("a " + fmt("%.0f", image / pt_per_mm) +
+                      " mm tag with its white border does not fit on A4: "
                       "printed on A3");
     else
       throw Error("a " + fmt("%.3f", *list.marker_size) + " m tag of " + list.family + " prints " +
@@ -113,61 +115,48 @@ void write_tags_pdf(const project::Project& p, const installation::InstallationL
   const int per_page = cols * rows;
   const int pages = (static_cast<int>(list.rows.size()) + per_page - 1) / per_page;
 
-  cairo_surface_t* surface = cairo_pdf_surface_create(tmp.c_str(), page_w, page_h);
-  if (cairo_surface_status(surface) != CAIRO_STATUS_SUCCESS) {
-    const std::string why = cairo_status_to_string(cairo_surface_status(surface));
-    cairo_surface_destroy(surface);
-    throw Error(tmp.string() + ": cannot create the tags: " + why);
-  }
-  cairo_t* cr = cairo_create(surface);
-  for (int page = 0; page < pages; ++page) {
-    cairo_set_source_rgb(cr, 1, 1, 1);
-    cairo_paint(cr);
-    cairo_set_source_rgb(cr, 0, 0, 0);
-    text(cr, margin, margin + 7.0,
-         7.0, (p.name.empty() ? std::string("Waymark project") : p.name) + ": " + list.family + " tags, " +
-                  fmt("%.0f mm", side_mm) + " black border edge; print at 100% (no fit to page), sheet " +
-                  std::to_string(page + 1) + " of " + std::to_string(pages),
-         false);
-    for (int k = 0; k < per_page; ++k) {
-      const size_t i = static_cast<size_t>(page * per_page + k);
-      if (i >= list.rows.size()) break;
-      const auto& r = list.rows[i];
-      const double bx = margin + (k % cols) * block_w, by = margin + 14.0 + (k / cols) * block_h;
-      const double x = bx + 0.5 * (block_w - image), y = by + mark + above;
-      // The top edge: the arrow above the image; the text says where it faces on the plan.
-      const double ax = x + 0.5 * image, ay = y - 2.5 * pt_per_mm;
-      cairo_move_to(cr, ax, ay - 5.0 * pt_per_mm);
-      cairo_line_to(cr, ax - 2.2 * pt_per_mm, ay);
-      cairo_line_to(cr, ax + 2.2 * pt_per_mm, ay);
-      cairo_close_path(cr);
-      cairo_fill(cr);
-      text(cr, ax + 3.5 * pt_per_mm, ay - 0.5 * pt_per_mm, 7.0, "TOP", false);
-      draw_tag(cr, fam.get(), r.code, x, y, cell);
-      cut_marks(cr, x, y, image);
-      const double ty = y + image + mark;
-      text(cr, x + 0.5 * image, ty + 2.0, 10.0,
-           std::to_string(r.number) + "   #" + std::to_string(r.code) + "   " + list.family);
-      text(cr, x + 0.5 * image, ty + 12.0, 7.0,
-           "marker " + r.id + ", " + (r.height ? fmt("height %.2f m", *r.height) : std::string("height: see plan")) +
-               ", face " + (r.face_down ? "down" : "up"));
-      text(cr, x + 0.5 * image, ty + 20.5, 7.0,
-           "TOP edge faces " + fmt("%.1f", installation::degrees(installation::top_edge(r))) +
-               " deg on the plan (0 = +x, 90 = +y)");
+  write_pdf(tmp, page_w, page_h, "tags", [&](cairo_t* cr) {
+    for (int page = 0; page < pages; ++page) {
+      cairo_set_source_rgb(cr, 1, 1, 1);
+      cairo_paint(cr);
+      cairo_set_source_rgb(cr, 0, 0, 0);
+      text(cr, margin, margin + 7.0, 7.0,
+           (p.name.empty() ? std::string("Waymark project") : p.name) + ": " + list.family + " tags, " +
+               fmt("%.0f mm", side_mm) + " black border edge; print at 100% (no fit to page), sheet " +
+               std::to_string(page + 1) + " of " + std::to_string(pages),
+           false);
+      for (int k = 0; k < per_page; ++k) {
+        const size_t i = static_cast<size_t>(page * per_page + k);
+        if (i >= list.rows.size()) break;
+        const auto& r = list.rows[i];
+        const double bx = margin + (k % cols) * block_w, by = margin + 14.0 + (k / cols) * block_h;
+        const double x = bx + 0.5 * (block_w - image), y = by + mark + above;
+        // The top edge: the arrow above the image; the text says where it faces on the plan.
+        const double ax = x + 0.5 * image, ay = y - 2.5 * pt_per_mm;
+        cairo_move_to(cr, ax, ay - 5.0 * pt_per_mm);
+        cairo_line_to(cr, ax - 2.2 * pt_per_mm, ay);
+        cairo_line_to(cr, ax + 2.2 * pt_per_mm, ay);
+        cairo_close_path(cr);
+        cairo_fill(cr);
+        text(cr, ax + 3.5 * pt_per_mm, ay - 0.5 * pt_per_mm, 7.0, "TOP", false);
+        draw_tag(cr, fam.get(), r.code, x, y, cell);
+        cut_marks(cr, x, y, image);
+        const double ty = y + image + mark;
+        text(cr, x + 0.5 * image, ty + 2.0, 10.0,
+             std::to_string(r.number) + "   #" + std::to_string(r.code) + "   " + list.family);
+        text(cr, x + 0.5 * image, ty + 12.0, 7.0,
+             "marker " + r.id + ", " + (r.height ? fmt("height %.2f m", *r.height) : std::string("height: see plan")) +
+                 ", face " + (r.face_down ? "down" : "up"));
+        text(cr, x + 0.5 * image, ty + 20.5, 7.0,
+             "TOP edge faces " + fmt("%.1f", installation::degrees(installation::top_edge(r))) +
+                 " deg on the plan (0 = +x, 90 = +y)");
+      }
+      cairo_show_page(cr);
     }
-    cairo_show_page(cr);
-  }
-  const cairo_status_t st = cairo_status(cr);
-  cairo_destroy(cr);
-  cairo_surface_finish(surface);
-  const cairo_status_t fs = cairo_surface_status(surface);
-  cairo_surface_destroy(surface);
-  if (st != CAIRO_STATUS_SUCCESS || fs != CAIRO_STATUS_SUCCESS)
-    throw Error(tmp.string() + ": writing the tags failed: " +
-                cairo_status_to_string(st != CAIRO_STATUS_SUCCESS ? st : fs));
-  notes.push_back(std::to_string(list.rows.size()) + " tags on " + std::to_string(pages) + (pages == 1 ? " sheet" : " sheets") +
-                  ", " + std::to_string(per_page) + " to a sheet; print at 100% and measure one border edge: " +
-                  fmt("%.0f mm", side_mm));
+  });
+  notes.push_back(std::to_string(list.rows.size()) + " tags on " + std::to_string(pages) +
+                  (pages == 1 ? " sheet" : " sheets") + ", " + std::to_string(per_page) +
+                  " to a sheet; print at 100% and measure one border edge: " + fmt("%.0f mm", side_mm));
 }
 
 }  // namespace waymark::exports::detail

@@ -394,7 +394,8 @@ void apply_layout(project::Project& p, ImportedLayout& layout) {
   std::vector<model::TrajectorySpec> routes;
   for (auto& t : layout.trajectories) {
     if (t.waypoints.size() < 2) {
-      layout.notes.push_back("route \"" + t.name + "\" has a single point (its nodes coincide), nothing to drive: "
+      layout.notes.push_back("route \"" + t.name +
+                             "\" has a single point (its nodes coincide), nothing to drive: "
                              "left out");
       continue;
     }

@@ -42,9 +42,7 @@ std::optional<double> ceiling_of(const project::Project& p) {
   return std::nullopt;
 }
 
-double top_edge(const InstallationRow& r) {
-  return model::wrap_angle(r.yaw + (r.face_down ? -0.5 : 0.5) * M_PI);
-}
+double top_edge(const InstallationRow& r) { return model::wrap_angle(r.yaw + (r.face_down ? -0.5 : 0.5) * M_PI); }
 
 double degrees(double rad) { return model::rad_to_deg(model::wrap_angle(rad)); }
 
@@ -122,7 +120,7 @@ std::string installation_csv(const InstallationList& list, const CsvOptions& o) 
            "edge of the printed image faces on the plan (face down on a ceiling: yaw - 90; face up: yaw + 90)",
            d) +
        eol;
-  const char* head[] = {"number", "marker_id", "family", "code",  "x_m",  "y_m",         "height_m",
+  const char* head[] = {"number", "marker_id", "family",       "code", "x_m",   "y_m", "height_m",
                         "size_m", "yaw_deg",   "top_edge_deg", "face", "label", "zone"};
   for (const char* h : head) s += std::string(h) + d;
   s += "dist_" + list.ref_a.name + "_m" + d + "dist_" + list.ref_b.name + "_m" + eol;

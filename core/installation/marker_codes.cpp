@@ -15,15 +15,33 @@ namespace {
 
 const std::vector<MarkerFamily>& families() {
   static const std::vector<MarkerFamily> f{
-      {"aruco_4x4_50", 50},     {"aruco_4x4_100", 100}, {"aruco_4x4_250", 250}, {"aruco_4x4_1000", 1000},
-      {"aruco_5x5_50", 50},     {"aruco_5x5_100", 100}, {"aruco_5x5_250", 250}, {"aruco_5x5_1000", 1000},
-      {"aruco_6x6_50", 50},     {"aruco_6x6_100", 100}, {"aruco_6x6_250", 250}, {"aruco_6x6_1000", 1000},
-      {"aruco_7x7_50", 50},     {"aruco_7x7_100", 100}, {"aruco_7x7_250", 250}, {"aruco_7x7_1000", 1000},
-      {"aruco_original", 1024}, {"apriltag_16h5", 30},  {"apriltag_25h9", 35},  {"apriltag_36h10", 2320},
+      {"aruco_4x4_50", 50},
+      {"aruco_4x4_100", 100},
+      {"aruco_4x4_250", 250},
+      {"aruco_4x4_1000", 1000},
+      {"aruco_5x5_50", 50},
+      {"aruco_5x5_100", 100},
+      {"aruco_5x5_250", 250},
+      {"aruco_5x5_1000", 1000},
+      {"aruco_6x6_50", 50},
+      {"aruco_6x6_100", 100},
+      {"aruco_6x6_250", 250},
+      {"aruco_6x6_1000", 1000},
+      {"aruco_7x7_50", 50},
+      {"aruco_7x7_100", 100},
+      {"aruco_7x7_250", 250},
+      {"aruco_7x7_1000", 1000},
+      {"aruco_original", 1024},
+      {"apriltag_16h5", 30},
+      {"apriltag_25h9", 35},
+      {"apriltag_36h10", 2320},
       {"apriltag_36h11", 587},
       // AprilTag 3 (libapriltag): apriltag_ros reads them, OpenCV 4.6's ArUco module does not.
-      {"apriltag_circle21h7", 38}, {"apriltag_circle49h12", 65535}, {"apriltag_custom48h12", 42211},
-      {"apriltag_standard41h12", 2115}, {"apriltag_standard52h13", 48714},
+      {"apriltag_circle21h7", 38},
+      {"apriltag_circle49h12", 65535},
+      {"apriltag_custom48h12", 42211},
+      {"apriltag_standard41h12", 2115},
+      {"apriltag_standard52h13", 48714},
   };
   return f;
 }
@@ -125,8 +143,9 @@ std::string code_rule(const CodeTable& t) {
 
 std::vector<std::string> families_with_unique_codes(int markers, bool apriltag) {
   // Preferred first: the small ArUco grids read from farthest away; 36h11 is AprilTag's robust default.
-  static const char* const aruco[] = {"aruco_4x4_50",   "aruco_4x4_100",  "aruco_4x4_250",          "aruco_4x4_1000",
-                                      "apriltag_36h11", "apriltag_36h10", "apriltag_standard41h12", "apriltag_standard52h13"};
+  static const char* const aruco[] = {"aruco_4x4_50",           "aruco_4x4_100",         "aruco_4x4_250",
+                                      "aruco_4x4_1000",         "apriltag_36h11",        "apriltag_36h10",
+                                      "apriltag_standard41h12", "apriltag_standard52h13"};
   static const char* const april[] = {"apriltag_36h11", "apriltag_standard41h12", "apriltag_standard52h13"};
   std::vector<std::string> out;
   for (const char* f : apriltag ? std::span<const char* const>(april) : std::span<const char* const>(aruco))
@@ -154,12 +173,11 @@ std::string apriltag_library_name(const std::string& family) {
 }
 
 int opencv_dictionary(const std::string& family) {
-  static const char* const order[] = {"aruco_4x4_50",   "aruco_4x4_100",  "aruco_4x4_250",  "aruco_4x4_1000",
-                                      "aruco_5x5_50",   "aruco_5x5_100",  "aruco_5x5_250",  "aruco_5x5_1000",
-                                      "aruco_6x6_50",   "aruco_6x6_100",  "aruco_6x6_250",  "aruco_6x6_1000",
-                                      "aruco_7x7_50",   "aruco_7x7_100",  "aruco_7x7_250",  "aruco_7x7_1000",
-                                      "aruco_original", "apriltag_16h5",  "apriltag_25h9",  "apriltag_36h10",
-                                      "apriltag_36h11"};
+  static const char* const order[] = {
+      "aruco_4x4_50",  "aruco_4x4_100",  "aruco_4x4_250", "aruco_4x4_1000", "aruco_5x5_50",   "aruco_5x5_100",
+      "aruco_5x5_250", "aruco_5x5_1000", "aruco_6x6_50",  "aruco_6x6_100",  "aruco_6x6_250",  "aruco_6x6_1000",
+      "aruco_7x7_50",  "aruco_7x7_100",  "aruco_7x7_250", "aruco_7x7_1000", "aruco_original", "apriltag_16h5",
+      "apriltag_25h9", "apriltag_36h10", "apriltag_36h11"};
   for (int k = 0; k < static_cast<int>(std::size(order)); ++k)
     if (family == order[k]) return k;
   return -1;

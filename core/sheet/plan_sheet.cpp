@@ -250,7 +250,10 @@ double legend(const Document& d, double x, double y, std::vector<scene::Item>& o
     yy += 11.0;
   };
   if (d.list.family.empty()) {
-    row([&](Point c) { out.emplace_back(symbol(c, scene::MarkerShape::triangle, marker_pt, marker_ink, Space::screen)); },
+    row(
+        [&](Point c) {
+          out.emplace_back(symbol(c, scene::MarkerShape::triangle, marker_pt, marker_ink, Space::screen));
+        },
         "marker \"12\": number 12");
   } else {
     row(
@@ -263,7 +266,10 @@ double legend(const Document& d, double x, double y, std::vector<scene::Item>& o
     bool down = false, up = false;
     for (const auto& r : d.list.rows) (r.face_down ? down : up) = true;
     row([&](Point) {}, "  its point: the printed image's top edge (table: top deg)");
-    row([&](Point) {}, std::string("  mount it face ") + (down && up ? "down (up below the sensor)" : down ? "down" : "up") +
+    row([&](Point) {}, std::string("  mount it face ") +
+                           (down && up ? "down (up below the sensor)"
+                            : down     ? "down"
+                                       : "up") +
                            ", the top edge toward the point");
   }
   row([&](Point c) { out.emplace_back(line(c - Point(8, 0), c + Point(8, 0), 1.8f, scene::trajectory_color(0))); },

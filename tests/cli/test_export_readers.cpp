@@ -18,9 +18,9 @@ using namespace waymark;
 using test_cli::example;
 using test_cli::have;
 using test_cli::python;
-using test_cli::shell;
 using test_cli::run_waymark;
 using test_cli::scratch;
+using test_cli::shell;
 using test_cli::slurp;
 
 namespace {

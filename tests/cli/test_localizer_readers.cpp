@@ -55,7 +55,9 @@ double yaw_deg(double qw, double qx, double qy, double qz) {
   return model::rad_to_deg(std::atan2(x.y(), x.x()));
 }
 
-double angle_error_deg(double a, double b) { return std::abs(model::rad_to_deg(model::wrap_angle(model::deg_to_rad(a - b)))); }
+double angle_error_deg(double a, double b) {
+  return std::abs(model::rad_to_deg(model::wrap_angle(model::deg_to_rad(a - b))));
+}
 
 }  // namespace
 
@@ -121,18 +123,18 @@ TEST(LocalizerReaders, RosTwoThroughRclApriltagNodeAndLaunch) {
     EXPECT_NEAR(std::stod(tf[k][3]), row.x, 1e-3);
     EXPECT_NEAR(std::stod(tf[k][4]), row.y, 1e-3);
     EXPECT_NEAR(std::stod(tf[k][5]), *row.height, 1e-3);
-    EXPECT_LT(angle_error_deg(yaw_deg(std::stod(tf[k][6]), std::stod(tf[k][7]), std::stod(tf[k][8]),
-                                      std::stod(tf[k][9])),
-                              installation::degrees(row.yaw)),
-              0.1)
+    EXPECT_LT(
+        angle_error_deg(yaw_deg(std::stod(tf[k][6]), std::stod(tf[k][7]), std::stod(tf[k][8]), std::stod(tf[k][9])),
+                        installation::degrees(row.yaw)),
+        0.1)
         << row.id;
   }
   // Under a node name of the user's: that node reads it, apriltag_ros' default name does not.
   r = run_waymark("export " + proj + " --format apriltag-ros2 --node-name /robot1/apriltag --map-frame site -o " +
                   params.string());
   ASSERT_EQ(r.rc, 0) << r.err;
-  EXPECT_EQ(shell(python + " " + reader + " ros2 " + params.string() + " " + launch.string() + " /robot1/apriltag").first,
-            0);
+  EXPECT_EQ(
+      shell(python + " " + reader + " ros2 " + params.string() + " " + launch.string() + " /robot1/apriltag").first, 0);
   const auto other =
       shell(python + " " + reader + " ros2 " + params.string() + " " + launch.string() + " /apriltag/apriltag");
   EXPECT_EQ(other.first, 1);
@@ -163,7 +165,8 @@ TEST(LocalizerReaders, ASiteGetsAFamilyWithACodeForEveryMarker) {
 
   const auto map = scratch("map.txt");
   std::filesystem::remove(map);
-  r = run_waymark("export " + dc + " --format apriltag-ros --marker-size 0.2 --family apriltag_36h11 -o " + map.string());
+  r = run_waymark("export " + dc + " --format apriltag-ros --marker-size 0.2 --family apriltag_36h11 -o " +
+                  map.string());
   EXPECT_EQ(r.rc, 1);
   EXPECT_NE(r.err.find("markers share a code"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("apriltag_standard41h12 (2115)"), std::string::npos) << r.err;

@@ -49,7 +49,9 @@ Plan yawed_plan() {
   return plan;
 }
 
-double error_deg(double a, double b) { return std::abs(model::rad_to_deg(model::wrap_angle(model::deg_to_rad(a - b)))); }
+double error_deg(double a, double b) {
+  return std::abs(model::rad_to_deg(model::wrap_angle(model::deg_to_rad(a - b))));
+}
 
 std::string exported(const Plan& plan, const std::string& format, const std::string& name) {
   const auto out = scratch(name);
@@ -76,8 +78,8 @@ TEST(MarkerYaw, CsvAndJsonThroughPython) {
   if (!have(python)) GTEST_SKIP() << "python3 is not installed";
   const auto plan = yawed_plan();
   for (const std::string format : {"csv", "json"}) {
-    const auto [rc, out] = shell(python + " " + readers + "check_yaw.py " + format + " " +
-                                 exported(plan, format, "plan." + format));
+    const auto [rc, out] =
+        shell(python + " " + readers + "check_yaw.py " + format + " " + exported(plan, format, "plan." + format));
     ASSERT_EQ(rc, 0) << out;
     std::istringstream in(out);
     size_t n = 0;
@@ -127,7 +129,8 @@ TEST(MarkerYaw, PdfTableThroughPoppler) {
   // The table's rows: # code id x y h top A B.
   std::istringstream in(out);
   std::string line;
-  while (std::getline(in, line) && !(line.find("code") != std::string::npos && line.find("top deg") != std::string::npos)) {
+  while (std::getline(in, line) &&
+         !(line.find("code") != std::string::npos && line.find("top deg") != std::string::npos)) {
   }
   size_t n = 0;
   for (; n < plan.list.rows.size() && std::getline(in, line); ++n) {

@@ -115,11 +115,10 @@ TEST(Outputs, NoOptionTakesNaNOrInfinity) {
   const std::string t1 = test_cli::example("t1-figure-eight-range.json");
   const std::string lif = test_cli::example("layouts/example-hall.lif.json");
   const fs::path out = scratch("out.json");
-  for (const std::string args :
-       {"import-layout " + t1 + " " + lif + " --zone-size nan -o " + out.string(),
-        "export " + t1 + " --format nav350 --size nan -o " + out.string(),
-        "place " + t1 + " --install-tolerance nan -o " + out.string(),
-        "asbuilt " + t1 + " " + lif + " --tolerance -nan"}) {
+  for (const std::string args : {"import-layout " + t1 + " " + lif + " --zone-size nan -o " + out.string(),
+                                 "export " + t1 + " --format nav350 --size nan -o " + out.string(),
+                                 "place " + t1 + " --install-tolerance nan -o " + out.string(),
+                                 "asbuilt " + t1 + " " + lif + " --tolerance -nan"}) {
     const auto r = run_waymark(args);
     EXPECT_EQ(r.rc, 2) << args << ": " << r.err;
     EXPECT_NE(r.err.find("is not a finite number"), std::string::npos) << args << ": " << r.err;

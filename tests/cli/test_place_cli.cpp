@@ -52,10 +52,10 @@ TEST(PlaceExtend, SaysWhichKeptMarkersBreakAConstraint) {
   project::save_project(p, in);
   const auto r = test_cli::run_waymark("place " + in.string() + " --extend");
   EXPECT_EQ(r.rc, 0) << r.err;
-  EXPECT_NE(r.err.find("warning: " + in.string() + ": /landmarks/0: kept marker " + p.landmarks[0].id +
-                       " at (" + base::format("%.2f, %.2f", at.x(), at.y()) +
-                       ") is inside forbidden zone 1 (/mounting/forbidden/0)"),
-            std::string::npos)
+  EXPECT_NE(
+      r.err.find("warning: " + in.string() + ": /landmarks/0: kept marker " + p.landmarks[0].id + " at (" +
+                 base::format("%.2f, %.2f", at.x(), at.y()) + ") is inside forbidden zone 1 (/mounting/forbidden/0)"),
+      std::string::npos)
       << r.err;
   EXPECT_NE(r.out.find("1 kept marker breaks a mounting constraint"), std::string::npos) << r.out;
 }

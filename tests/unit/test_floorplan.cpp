@@ -381,8 +381,9 @@ TEST(Floorplan, DxfFrozenAndOffLayersAreSkipped) {
   EXPECT_NEAR(bbox(plan)[2], 10.0, 1e-9) << "only WALLS drawn";
   bool noted = false;
   for (const auto& n : plan.notes)
-    noted |= n == "DXF: hidden layers skipped: GHOST (off), OLD_LAYOUT (frozen), 3 entities (name them in --layers to "
-                  "read them)";
+    noted |= n ==
+             "DXF: hidden layers skipped: GHOST (off), OLD_LAYOUT (frozen), 3 entities (name them in --layers to "
+             "read them)";
   EXPECT_TRUE(noted) << (plan.notes.empty() ? "" : plan.notes[0]);
   o.layers = {"WALLS", "OLD_LAYOUT"};
   EXPECT_NEAR(bbox(imports::import_floorplan(p, o).plan)[2], 40.0, 1e-9) << "named: read";

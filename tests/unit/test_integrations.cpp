@@ -240,4 +240,3 @@ TEST(RosMap, BadMapsSayWhy) {
   EXPECT_EQ(message("image: map.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nmode: fancy\n"),
             f + ": mode must be trinary, scale or raw, got \"fancy\"");
 }
-

@@ -201,7 +201,8 @@ TEST(LocalizerMaps, FrameNamesAreWhatTfTakes) {
   o.node_name = "1 bad";
   EXPECT_THROW(exports::localizer_map(p, list, exports::ExportFormat::apriltag_ros2, o), Error);
   o.node_name = "/robot1/apriltag";
-  EXPECT_EQ(exports::localizer_map(p, list, exports::ExportFormat::apriltag_ros2, o).find("\n/robot1/apriltag:\n  "
-                                                                                           "ros__parameters:"),
+  EXPECT_EQ(exports::localizer_map(p, list, exports::ExportFormat::apriltag_ros2, o)
+                .find("\n/robot1/apriltag:\n  "
+                      "ros__parameters:"),
             exports::localizer_map(p, list, exports::ExportFormat::apriltag_ros2, o).find('\n'));
 }

@@ -265,10 +265,11 @@ TEST(ProjectFile, AnUnknownProfileIsAnError) {
     project::from_json(j, "typo.json");
     FAIL() << "loaded";
   } catch (const Error& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("typo.json: /robot/profile: unknown profile \"sick-nav35\"; known: reference, "
-                                          "ceiling-camera-apriltag",
-                                          0),
-              0u)
+    EXPECT_EQ(
+        std::string(e.what()).rfind("typo.json: /robot/profile: unknown profile \"sick-nav35\"; known: reference, "
+                                    "ceiling-camera-apriltag",
+                                    0),
+        0u)
         << e.what();
   }
   j["robot"]["profile"] = "sick-nav350";
