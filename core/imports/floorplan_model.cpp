@@ -135,6 +135,23 @@ void for_each_dxf_group(const std::filesystem::path& file, F f) {
   }
 }
 
+// Every coordinate (group codes 10 to 39) a number: assimp reads "nan" as 0 and the LWPOLYLINE reader
+// would drop the vertex, either of which draws a wrong plan in silence.
+void dxf_check_coordinates(const std::filesystem::path& file) {
+  long line = 0;
+  for_each_dxf_group(file, [&](const std::string& code, const std::string& value) {
+    line += 2;
+    char* end = nullptr;
+    const long c = std::strtol(code.c_str(), &end, 10);
+    if (end == code.c_str() || *end != '\0' || c < 10 || c > 39) return true;
+    const double v = std::strtod(value.c_str(), &end);
+    if (end == value.c_str() || *end != '\0' || !std::isfinite(v))
+      throw Error(file.string() + ": line " + std::to_string(line) + ": coordinate (group " + code + ") \"" + value +
+                  "\" is not a finite number; nothing was imported");
+    return true;
+  });
+}
+
 std::string upper(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
   return s;
@@ -271,6 +288,7 @@ void import_model(const std::filesystem::path& file, const FloorplanImportOption
     throw Error(file.string() +
                 ": the DXF is truncated (it does not end with EOF); nothing was imported: copy or "
                 "export the file again");
+  if (ext == ".dxf") dxf_check_coordinates(file);
   Assimp::Importer importer;
   importer.SetProgressHandler(new Progress(cancel, progress));  // the importer owns and deletes it
   // Joined vertices make shared triangle edges share indices (boundary detection); no triangulation of

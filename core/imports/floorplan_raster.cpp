@@ -18,6 +18,7 @@
 #pragma GCC diagnostic pop
 
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <numbers>
 
@@ -27,10 +28,41 @@
 
 namespace waymark::imports::detail {
 
+// What stb_image would read wrongly in silence: a FIFO (it would wait for ever), a binary PGM/PPM whose
+// header promises more pixels than the file holds (stb fills the rest, shifting nothing into place), and a
+// header with no pixels at all.
+void check_image_file(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) throw Error(file.string() + ": cannot read this image: no such file");
+  if (!std::filesystem::is_regular_file(file, ec))
+    throw Error(file.string() + ": not a regular file (a folder, device, pipe or socket); give the image itself");
+  std::ifstream in(file, std::ios::binary);
+  std::string magic;
+  in >> magic;
+  if (magic != "P5" && magic != "P6") return;
+  long long v[3] = {0, 0, 0};
+  for (auto& x : v) {
+    while (in >> std::ws && in.peek() == '#') in.ignore(1 << 20, '\n');  // comments between the fields
+    if (!(in >> x)) throw Error(file.string() + ": the PNM header is broken");
+  }
+  in.get();  // the one whitespace before the pixels
+  const long long header = in.tellg();
+  if (v[0] <= 0 || v[1] <= 0 || v[2] <= 0 || v[2] > 65535)
+    throw Error(file.string() + ": the PNM header says " + std::to_string(v[0]) + " x " + std::to_string(v[1]) +
+                " px with maximum " + std::to_string(v[2]) + ": not an image");
+  const long long need = v[0] * v[1] * (magic == "P6" ? 3 : 1) * (v[2] > 255 ? 2 : 1);
+  const auto size = static_cast<long long>(std::filesystem::file_size(file, ec));
+  if (!ec && size - header < need)
+    throw Error(file.string() + ": the PNM header says " + std::to_string(v[0]) + " x " + std::to_string(v[1]) +
+                " px (" + std::to_string(need) + " bytes) but the file holds " + std::to_string(size - header) +
+                ": it is truncated; nothing was imported");
+}
+
 GreyImage load_grey(const std::filesystem::path& file, long long max_pixels) {
   GreyImage g;
   int comp = 0;
   base::note_input(file);
+  check_image_file(file);
   if (!stbi_info(file.string().c_str(), &g.width, &g.height, &comp))
     throw Error(file.string() + ": cannot read this image: " + stbi_failure_reason());
   if (static_cast<long long>(g.width) * g.height > max_pixels)
@@ -47,6 +79,7 @@ void import_raster(const std::filesystem::path& file, const FloorplanImportOptio
   if (!o.pixels || !o.distance_m)
     throw Error(file.string() + ": a raster plan needs two pixels (x1,y1,x2,y2) and their real distance in metres");
   int w = 0, h = 0, comp = 0;
+  check_image_file(file);
   // stbi_info reads the header only: the size limit is checked before the pixels are decoded.
   if (!stbi_info(file.string().c_str(), &w, &h, &comp))
     throw Error(file.string() + ": cannot read this image: " + stbi_failure_reason());

@@ -389,6 +389,21 @@ TEST(Floorplan, DxfFrozenAndOffLayersAreSkipped) {
   EXPECT_NEAR(bbox(imports::import_floorplan(p, o).plan)[2], 40.0, 1e-9) << "named: read";
 }
 
+// Issue 34: a coordinate that is not a number is refused with its line, not read as 0 or dropped.
+TEST(Floorplan, DxfNanCoordinatesAreRefused) {
+  const fs::path p = test_support::scratch_file("floorplan", "nan.dxf");
+  write(p,
+        "0\nSECTION\n2\nENTITIES\n0\nLWPOLYLINE\n8\nWALLS\n90\n3\n70\n1\n"
+        "10\n0.0\n20\n0.0\n10\nnan\n20\n0.0\n10\n10.0\n20\n5.0\n0\nENDSEC\n0\nEOF\n");
+  try {
+    imports::import_floorplan(p, {});
+    FAIL() << "imported";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              p.string() + ": line 18: coordinate (group 10) \"nan\" is not a finite number; nothing was imported");
+  }
+}
+
 // Issue 17: a DXF says its units in $INSUNITS; the import follows it, warns where it is missing, and keeps
 // the user's choice where they gave one.
 TEST(Floorplan, DxfUnitsFromTheHeader) {

@@ -1,6 +1,7 @@
 // Issue 18, the robots' formats: routes from VDMA LIF layouts and floor plans from ROS maps, each read
 // back and compared with the plan (the localizers' marker maps: test_localizer_maps.cpp).
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -239,4 +240,20 @@ TEST(RosMap, BadMapsSayWhy) {
       std::string::npos);
   EXPECT_EQ(message("image: map.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nmode: fancy\n"),
             f + ": mode must be trinary, scale or raw, got \"fancy\"");
+  // Issue 34: the header must match the data, and hold pixels.
+  const fs::path dir = fs::path(f).parent_path();
+  std::ofstream(dir / "short.pgm") << "P5\n# a comment\n14000 14000\n255\n" << std::string(100, '\0');
+  EXPECT_EQ(message("image: short.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n"),
+            (dir / "short.pgm").string() +
+                ": the PNM header says 14000 x 14000 px (196000000 bytes) but the file holds 100: it is truncated; "
+                "nothing was imported");
+  std::ofstream(dir / "empty.pgm") << "P5\n0 5\n255\n";
+  EXPECT_NE(message("image: empty.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n")
+                .find("0 x 5 px with maximum 255: not an image"),
+            std::string::npos);
+  ::unlink((dir / "fifo.pgm").c_str());
+  ASSERT_EQ(::mkfifo((dir / "fifo.pgm").c_str(), 0600), 0);
+  EXPECT_NE(message("image: fifo.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n").find("not a regular file"),
+            std::string::npos)
+      << "a FIFO is refused, not waited on";
 }
