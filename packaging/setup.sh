@@ -21,7 +21,7 @@ packages=(
   libgl1 libegl1 libegl-mesa0 libgl1-mesa-dri libglx-mesa0 fonts-dejavu-core
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth x11-apps netpbm
-  python3-ezdxf qpdf poppler-utils librsvg2-bin
+  python3-ezdxf python3-yaml qpdf poppler-utils librsvg2-bin
 )
 
 # The Debian package that provides what a CMake find_package, pkg-config module or header check names.
