@@ -27,6 +27,11 @@ struct Landmark {
   friend bool operator==(const Landmark&, const Landmark&) = default;
 };
 
+// The largest p_min a project may ask for, 1 - 1e-5 (c = 4.80): beyond it the ellipses grow on (c = 8.6 at
+// 1 - 1e-16, some thousands of markers on a warehouse) for a guarantee no Monte Carlo run of a practical size
+// can confirm (it needs of the order of 1 / (1 - p_min) episodes per route).
+inline constexpr double max_p_min = 0.99999;
+
 struct MountingConstraints {
   std::vector<model::Polygon> allowed;    // empty: the whole hall
   std::vector<model::Polygon> forbidden;  // lights, sprinklers, skylights
@@ -52,7 +57,7 @@ struct Project {
   Eigen::Vector4d bounds{0.0, 0.0, 15.0, 15.0};  // the hall: x0, y0, x1, y1 in m
   model::RobotProfile robot;
   model::SensorType sensor = model::SensorType::range_bearing;
-  double p_min = 0.99;
+  double p_min = 0.99;                   // in (0, max_p_min]
   double d_max = 0.5;                    // m, global
   std::optional<double> ceiling_height;  // m: ceiling markers, the camera model, glTF, installation list
   std::vector<model::TrajectorySpec> trajectories;

@@ -251,7 +251,14 @@ LoadResult from_json(const json& j, const std::string& source) {
         s.fail(e.what());
       }
     }
-    if (r.has("p_min")) p.p_min = r.at("p_min").probability();
+    if (r.has("p_min")) {
+      auto v = r.at("p_min");
+      p.p_min = v.probability();
+      if (p.p_min > max_p_min)
+        v.fail(
+            "p_min must be at most 0.99999 (1 - 1e-5): beyond it the ellipses grow for a guarantee no Monte "
+            "Carlo run of a practical size can confirm");
+    }
     p.d_max = r.positive("d_max", p.d_max);
     if (r.has("ceiling_height")) {
       const auto h = r.at("ceiling_height");

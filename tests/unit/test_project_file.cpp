@@ -275,3 +275,18 @@ TEST(ProjectFile, AnUnknownProfileIsAnError) {
   j["robot"]["profile"] = "sick-nav350";
   EXPECT_NO_THROW(project::from_json(j, "ok.json"));
 }
+
+// Issue 34: p_min has a documented upper bound, where a guarantee can still be confirmed.
+TEST(ProjectFile, PMinHasAnUpperBound) {
+  auto j =
+      nlohmann::json::parse(std::ifstream(std::string(WAYMARK_SOURCE_DIR) + "/projects/t1-figure-eight-range.json"));
+  j["p_min"] = 1.0 - 1e-16;
+  try {
+    project::from_json(j, "p.json");
+    FAIL() << "loaded";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("p.json: /p_min: p_min must be at most 0.99999", 0), 0u) << e.what();
+  }
+  j["p_min"] = project::max_p_min;
+  EXPECT_NO_THROW(project::from_json(j, "p.json"));
+}

@@ -18,7 +18,7 @@ constexpr double deg = std::numbers::pi / 180.0;
 void apply(panels::EditorState& s, const project::Project& next, const char* what) {
   try {
     model::validate(next.robot);
-    if (!(next.p_min > 0.0 && next.p_min < 1.0)) throw Error("p_min must lie in (0, 1)");
+    if (!(next.p_min > 0.0 && next.p_min <= project::max_p_min)) throw Error("p_min must lie in (0, 0.99999]");
     if (!(next.d_max > 0.0)) throw Error("d_max must be positive");
     if (next.sensor == model::SensorType::camera_marker && !(next.view().r_max > 0.0))
       throw Error(
