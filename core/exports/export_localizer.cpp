@@ -45,9 +45,7 @@ const char* reader_name(ExportFormat f) {
 // The families each reader detects: apriltag_ros links libapriltag's eight, aruco_detect takes OpenCV's
 // predefined dictionaries (OpenCV 4.6: ArUco and the four AprilTag 2 families).
 bool reads(ExportFormat f, const std::string& family) {
-  if (f == ExportFormat::fiducial_slam)
-    return family.rfind("aruco_", 0) == 0 || family == "apriltag_16h5" || family == "apriltag_25h9" ||
-           family == "apriltag_36h10" || family == "apriltag_36h11";
+  if (f == ExportFormat::fiducial_slam) return installation::opencv_dictionary(family) >= 0;
   static const std::set<std::string> april{"apriltag_16h5",          "apriltag_25h9",         "apriltag_36h11",
                                            "apriltag_circle21h7",    "apriltag_circle49h12",  "apriltag_custom48h12",
                                            "apriltag_standard41h12", "apriltag_standard52h13"};
@@ -116,10 +114,10 @@ std::vector<std::string> frame_names(const std::vector<MarkerPose>& poses) {
 }
 
 std::string apriltag_ros1(const project::Project& p, const installation::InstallationList& list,
-                          const std::vector<MarkerPose>& poses, double marker_size) {
+                          const std::vector<MarkerPose>& poses, const std::vector<std::string>& frames,
+                          double marker_size) {
   // ROS 1 apriltag_ros config/tags.yaml: each tag alone, and the whole map as one bundle whose frame
   // is the plan's (x east, y north, z up; metres).
-  const auto frames = frame_names(poses);
   std::string s =
       "# apriltag_ros tags.yaml from Waymark: " + std::to_string(poses.size()) + " tags of " + num(marker_size) +
       " m; the family is in settings.yaml (tag_family: " + installation::apriltag_library_name(list.family) +
@@ -162,10 +160,9 @@ std::string parameter_key(const std::string& node_name) {
 }
 
 std::string apriltag_ros2(const installation::InstallationList& list, const std::vector<MarkerPose>& poses,
-                          double marker_size, const LocalizerOptions& o) {
+                          const std::vector<std::string>& frames, double marker_size, const LocalizerOptions& o) {
   // ROS 2 apriltag_ros node parameters. The detector publishes camera -> FRAME_detected; the launch file
   // beside this one publishes map -> FRAME. (One frame with both parents would break TF.)
-  const auto frames = frame_names(poses);
   std::string ids, names, sizes;
   for (size_t k = 0; k < poses.size(); ++k) {
     ids += (ids.empty() ? "" : ", ") + std::to_string(poses[k].code);
@@ -179,8 +176,8 @@ std::string apriltag_ros2(const installation::InstallationList& list, const std:
 }
 
 // A ROS 2 launch file (XML) with a static transform map -> FRAME for every marker, from tf2_ros.
-std::string static_transforms_launch(const std::vector<MarkerPose>& poses, const LocalizerOptions& o) {
-  const auto frames = frame_names(poses);
+std::string static_transforms_launch(const std::vector<MarkerPose>& poses, const std::vector<std::string>& frames,
+                                     const LocalizerOptions& o) {
   const std::string map = tf_frame_name(o.map_frame.empty() ? "map" : o.map_frame);
   std::string s = "<?xml version=\"1.0\"?>\n<!-- Waymark: " + map + " -> marker for each of " +
                   std::to_string(poses.size()) + " markers; ros2 launch this file -->\n<launch>\n";
@@ -242,17 +239,18 @@ std::vector<LocalizerFile> localizer_files(const project::Project& p, const inst
   if (f != ExportFormat::fiducial_slam && !(marker_size > 0.0))
     throw Error("/robot/marker_size: apriltag_ros needs the tags' size: set it in the project or give --marker-size");
   const auto poses = marker_poses(p, list);
+  const auto frames = frame_names(poses);
   std::vector<LocalizerFile> out;
   switch (f) {
     case ExportFormat::apriltag_ros:
-      out.push_back({path, apriltag_ros1(p, list, poses, marker_size)});
+      out.push_back({path, apriltag_ros1(p, list, poses, frames, marker_size)});
       out.push_back({path.parent_path() / "settings.yaml", apriltag_ros1_settings(list)});
       break;
     case ExportFormat::apriltag_ros2: {
-      out.push_back({path, apriltag_ros2(list, poses, marker_size, o)});
+      out.push_back({path, apriltag_ros2(list, poses, frames, marker_size, o)});
       auto launch = path;
       launch.replace_filename(path.stem().string() + "_tf.launch.xml");
-      out.push_back({launch, static_transforms_launch(poses, o)});
+      out.push_back({launch, static_transforms_launch(poses, frames, o)});
       break;
     }
     default: out.push_back({path, fiducial_slam(poses, o)}); break;

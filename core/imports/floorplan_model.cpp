@@ -299,8 +299,8 @@ void import_model(const std::filesystem::path& file, const FloorplanImportOption
   std::set<std::string> layers;
   for (const auto& n : o.layers) layers.insert(upper(n));
   std::vector<std::string> layer_notes;
+  const auto counts = dxf ? dxf_layer_counts(file) : std::map<std::string, int>{};
   if (dxf) {
-    const auto counts = dxf_layer_counts(file);
     std::set<std::string> present;
     for (const auto& [n, c] : counts) present.insert(upper(n));
     std::string all;
@@ -317,7 +317,6 @@ void import_model(const std::filesystem::path& file, const FloorplanImportOption
   // file): skipped unless asked for by name.
   std::set<std::string> hidden;
   if (dxf && layers.empty()) {
-    const auto counts = dxf_layer_counts(file);
     std::string skipped;
     int entities = 0;
     for (const auto& [name, why] : dxf_hidden_layers(file)) {
