@@ -1,5 +1,6 @@
-// waymark import-layout PROJECT LAYOUT.json [--layout ID] [--vehicle-type ID] [--zone-d-max M]
-//                       [--zone-size M] -o OUT: routes from a VDMA LIF layout (core/imports/lif_import.hpp).
+// waymark import-layout PROJECT LAYOUT.json [--layout ID | --level L] [--vehicle-type T]
+//                       [--vehicle-width M] [--zone-d-max M] [--zone-size M] -o OUT: routes from a VDMA LIF layout
+//                       (core/imports/lif_import.hpp).
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -19,17 +20,26 @@ void register_import_layout(CLI::App& app) {
                                  "Routes from a VDMA LIF layout (edges, NURBS trajectories, stations) into a project");
   struct Options {
     std::string project, layout, out;
-    std::optional<std::string> layout_id, vehicle_type;
+    std::optional<std::string> layout_id, level, vehicle_type;
+    std::optional<double> vehicle_width;
     double zone_d_max = 0.2, zone_size = 1.0;
   };
   auto o = std::make_shared<Options>();
   sub->add_option("project", o->project, "Project file (.json)")->required();
-  sub->add_option("layout", o->layout, "LIF file (.json): LIF 1.0.0 or the 2.0 draft")->required();
+  sub->add_option("layout", o->layout, "LIF file (.json): LIF 1.0.0 or 2.0")->required();
   sub->add_option("-o,--output", o->out, "Write the project with the layout's routes here (may be PROJECT itself)")
       ->required();
-  sub->add_option("--layout", o->layout_id, "The layoutId to import, when the file has several");
+  auto* layout_opt = sub->add_option("--layout", o->layout_id,
+                                     "A layoutId: it and every other layout of its level, when the file has several");
+  sub->add_option("--level", o->level, "A layoutLevelId: every layout of that level, joined into one site")
+      ->excludes(layout_opt);
   sub->add_option("--vehicle-type", o->vehicle_type,
-                  "Whose edge properties (speed, trajectory), when edges name several");
+                  "Whose edge properties (speed, trajectory, corridor), when edges name several: a vehicleTypeId, "
+                  "or manufacturer/seriesName (a seriesName alone when it names one type)");
+  sub->add_option("--vehicle-width", o->vehicle_width,
+                  "The robot's width, m: a corridor given for the robot's contour leaves d_max = the narrower "
+                  "side less half of it")
+      ->check(CLI::Range(0.01, 100.0));
   sub->add_option("--zone-d-max", o->zone_d_max, "d_max of the pick-and-place zone at each station, m")
       ->check(CLI::Range(0.001, 100.0))
       ->capture_default_str();
@@ -41,7 +51,9 @@ void register_import_layout(CLI::App& app) {
     auto loaded = load_project_reporting(o->project);  // first: a bad project fails before the import
     imports::LayoutImportOptions lo;
     lo.layout_id = o->layout_id;
+    lo.level = o->level;
     lo.vehicle_type = o->vehicle_type;
+    lo.vehicle_width = o->vehicle_width;
     lo.zone_d_max = o->zone_d_max;
     lo.zone_size = o->zone_size;
     const auto imported = jobs::import_layout(loaded.project, o->layout, lo);
@@ -49,8 +61,11 @@ void register_import_layout(CLI::App& app) {
     const imports::ImportedLayout& layout = imported.layout;
     project::save_project(p, o->out);
     std::cout << o->out << ": layout " << layout.layout_id
+              << (layout.level.empty() ? "" : " (level " + layout.level + ")")
               << (layout.vehicle_type.empty() ? "" : " (vehicle type " + layout.vehicle_type + ")") << ", "
-              << p.trajectories.size() << " routes, " << layout.zones.size() << " station zones\n";
+              << p.trajectories.size() << " routes, " << layout.zones.size() << " station zones"
+              << (layout.corridors.empty() ? "" : ", " + std::to_string(layout.corridors.size()) + " corridor zones")
+              << "\n";
     for (const auto& t : p.trajectories) {
       const double length = model::route_length(t);
       std::cout << base::format("  %-40s %8.2f m%s", ("\"" + t.name + "\"").c_str(), length,

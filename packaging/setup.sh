@@ -21,6 +21,7 @@ packages=(
   libgl1 libegl1 libegl-mesa0 libgl1-mesa-dri libglx-mesa0 fonts-dejavu-core
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth x11-apps netpbm
+  libsdformat-dev
   python3-ezdxf python3-yaml qpdf poppler-utils librsvg2-bin
 )
 
@@ -47,6 +48,7 @@ debian_package_for() {
     imgui|IMGUI) echo libimgui-dev ;;
     GTest|GMock) echo "libgtest-dev libgmock-dev" ;;
     benchmark) echo libbenchmark-dev ;;
+    sdformat12|SDFORMAT) echo libsdformat-dev ;;
     *) return 1 ;;
   esac
 }

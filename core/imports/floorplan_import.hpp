@@ -57,6 +57,10 @@ std::map<std::string, int> dxf_layer_counts(const std::filesystem::path& file);
 // colour 62). The import skips them unless --layers names them, as CAD does not draw them.
 std::map<std::string, std::string> dxf_hidden_layers(const std::filesystem::path& file);
 
+// A ROS map's outlines and occupied rectangles at most (floorplan_rosmap.cpp): a project holds no more.
+inline constexpr size_t ros_max_boundary_segments = 400'000;
+inline constexpr size_t ros_max_occupied_areas = 100'000;
+
 // What an import gives: the plan, and for a ROS map when asked, its occupied cells as rectangles in world m
 // (for forbidden mounting zones; not part of the plan).
 struct ImportedFloorplan {

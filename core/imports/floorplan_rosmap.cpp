@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "core/base/error.hpp"
+#include "core/base/format.hpp"
 #include "core/base/input_files.hpp"
 #include "core/base/json_reader.hpp"
 #include "core/imports/floorplan_import.hpp"
@@ -132,6 +133,20 @@ void import_ros_map(const std::filesystem::path& yaml, const FloorplanImportOpti
   };
   std::vector<std::pair<Vec2, Vec2>> segs;
   long long n_occupied = 0;
+  // The work that follows from the cells is linear in them and capped: past the caps a project could
+  // not hold the outlines (32 MiB), so the import stops there and says why.
+  auto too_many = [&](const char* what, size_t cap) {
+    throw Error(
+        base::format("%s: the map's occupied cells give more than %zu %s (a %d x %d map of scattered "
+                     "cells: speckle, or a resolution finer than the plan needs); no project holds "
+                     "that many. Clean the map (remove isolated occupied cells) or coarsen it, and "
+                     "import again",
+                     yaml.string().c_str(), cap, what, W, H));
+  };
+  auto add_segment = [&](const Vec2& a, const Vec2& b) {
+    if (segs.size() >= ros_max_boundary_segments) too_many("boundary edges", ros_max_boundary_segments);
+    segs.emplace_back(a, b);
+  };
   // Boundaries between an occupied cell and a cell that is not, merged along rows and columns.
   for (int r = 0; r <= H; ++r)
     for (int i = 0; i < W;) {
@@ -142,7 +157,7 @@ void import_ros_map(const std::filesystem::path& yaml, const FloorplanImportOpti
       }
       int k = i + 1;
       while (k < W && occ(k, r - 1) == below && occ(k, r) == above) ++k;
-      segs.emplace_back(world(i, r), world(k, r));
+      add_segment(world(i, r), world(k, r));
       i = k;
     }
   for (int i = 0; i <= W; ++i)
@@ -154,13 +169,14 @@ void import_ros_map(const std::filesystem::path& yaml, const FloorplanImportOpti
       }
       int k = r + 1;
       while (k < H && occ(i - 1, k) == left && occ(i, k) == right) ++k;
-      segs.emplace_back(world(i, r), world(i, k));
+      add_segment(world(i, r), world(i, k));
       r = k;
     }
   // The occupied cells as rectangles: runs of a row, grown upwards while the next row has the same run.
   if (o.occupied_areas) {
     std::map<std::pair<int, int>, int> open;  // run [i0, i1) -> first row
     auto close = [&](const std::pair<int, int>& run, int r0, int r1) {
+      if (out.occupied.size() >= ros_max_occupied_areas) too_many("occupied rectangles", ros_max_occupied_areas);
       out.occupied.push_back(
           {world(run.first, r0), world(run.second, r0), world(run.second, r1), world(run.first, r1)});
     };

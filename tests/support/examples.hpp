@@ -9,6 +9,7 @@
 
 namespace waymark::test_support {
 
+inline const std::filesystem::path source_dir = WAYMARK_SOURCE_DIR;
 inline const std::string examples_dir = std::string(WAYMARK_SOURCE_DIR) + "/projects/";
 
 // projects/NAME.json

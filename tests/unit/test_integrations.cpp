@@ -24,8 +24,8 @@ using nlohmann::json;
 
 namespace {
 
-const fs::path source = WAYMARK_SOURCE_DIR;
-const fs::path hall_lif = source / "projects/layouts/example-hall.lif.json";
+using test_support::source_dir;
+const fs::path hall_lif = source_dir / "projects/layouts/example-hall.lif.json";
 
 json hall() {
   std::ifstream in(hall_lif);
@@ -99,7 +99,7 @@ TEST(Lif, TheExampleHallBecomesALoopASpurAndAZone) {
 }
 
 TEST(Lif, ImportedRoutesAreAnalyzedInAProject) {
-  auto p = project::load_project(source / "projects/t1-figure-eight-range.json").project;
+  auto p = project::load_project(source_dir / "projects/t1-figure-eight-range.json").project;
   auto l = imports::import_lif(hall_lif, {.zone_d_max = 0.25});
   imports::apply_layout(p, l);
   ASSERT_EQ(p.trajectories.size(), 2u);
@@ -128,16 +128,22 @@ TEST(Lif, TheTwoPointZeroDraftReadsTheSame) {
     text = std::regex_replace(text, std::regex(from), to);
   json v2 = json::parse(text);
   v2 = {{"metaInformation", v2["metaInformation"]}, {"origins", {{{"originId", "site"}, {"layouts", v2["layouts"]}}}}};
-  v2["origins"][0]["layouts"][0]["edges"][0]["mobileRobotTypeEdgeProperties"][0]["corridor"] = {{"leftWidth", 0.5}};
+  v2["origins"][0]["layouts"][0]["edges"][0]["mobileRobotTypeEdgeProperties"][0]["corridor"] = {
+      {"maximumLeftWidth", 0.5}, {"maximumRightWidth", 0.7}};
   const auto a = imports::read_lif(hall(), "v1.json"), b = imports::read_lif(v2, "v2.json");
   ASSERT_EQ(a.trajectories.size(), b.trajectories.size());
   for (size_t i = 0; i < a.trajectories.size(); ++i) EXPECT_EQ(a.trajectories[i], b.trajectories[i]);
+  // The corridor becomes a zone along its edge, with the d_max of its narrower side.
+  ASSERT_EQ(b.corridors.size(), 1u);
+  EXPECT_DOUBLE_EQ(b.corridors[0].d_max, 0.5);
 }
 
 TEST(Lif, BadLayoutsNameTheirPlace) {
   json j = hall();
   j["layouts"][0]["edges"][2]["endNodeId"] = "Z";
-  EXPECT_EQ(layout_error_of(j), "hall.lif.json: /layouts/0/edges/2/endNodeId: no node \"Z\" in layout \"hall-1\"");
+  EXPECT_EQ(layout_error_of(j),
+            "hall.lif.json: /layouts/0/edges/2/endNodeId: no node \"Z\" in layout \"hall-1\" or any other layout of "
+            "the file");
   j = hall();
   j["layouts"][0]["edges"][1]["vehicleTypeEdgeProperties"][0]["trajectory"]["knotVector"] = {0, 0, 1, 1};
   EXPECT_EQ(layout_error_of(j),
@@ -149,12 +155,20 @@ TEST(Lif, BadLayoutsNameTheirPlace) {
   j = hall();
   j["layouts"][0]["nodes"][3]["nodeId"] = "C";
   EXPECT_EQ(layout_error_of(j), "hall.lif.json: /layouts/0/nodes/3/nodeId: duplicate node \"C\"");
+  // Two levels: one is chosen. Two layouts of one level are one site, so their node ids must differ.
   j = hall();
   j["layouts"].push_back(j["layouts"][0]);
   j["layouts"][1]["layoutId"] = "hall-2";
+  EXPECT_EQ(layout_error_of(j), "hall.lif.json: /layouts/1/nodes/0/nodeId: duplicate node \"A\"");
+  j["layouts"][1]["layoutLevelId"] = "1";
+  EXPECT_EQ(layout_error_of(j),
+            "hall.lif.json: /: the file holds the levels 0 (hall-1), 1 (hall-2): choose one with --level (every "
+            "layout of a level is imported as one site), or a layout with --layout");
+  EXPECT_EQ(imports::read_lif(j, "x", {.layout_id = "hall-2"}).layout_id, "hall-2");
+  EXPECT_EQ(imports::read_lif(j, "x", {.level = "1"}).layout_id, "hall-2");
+  for (auto& l : j["layouts"]) l.erase("layoutLevelId");
   EXPECT_EQ(layout_error_of(j),
             "hall.lif.json: /: the file holds the layouts hall-1, hall-2: choose one with --layout");
-  EXPECT_EQ(imports::read_lif(j, "x", {.layout_id = "hall-2"}).layout_id, "hall-2");
   // Edges for two vehicle types: one must be chosen; the other's edges are left out.
   j = hall();
   j["layouts"][0]["edges"][5]["vehicleTypeEdgeProperties"][0]["vehicleTypeId"] = "forklift";

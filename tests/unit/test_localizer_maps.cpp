@@ -21,10 +21,10 @@ using namespace waymark;
 
 namespace {
 
-const fs::path source = WAYMARK_SOURCE_DIR;
+using test_support::source_dir;
 
 project::Project ceiling_plan() {
-  auto p = project::load_project(source / "projects/t1-figure-eight-camera-marker.json").project;
+  auto p = project::load_project(source_dir / "projects/t1-figure-eight-camera-marker.json").project;
   p.landmarks[1].yaw = 0.5;
   return p;
 }
@@ -145,7 +145,7 @@ TEST(LocalizerMaps, EveryMarkerHasItsOwnCodeUnlessAskedOtherwise) {
   EXPECT_EQ(installation::opencv_dictionary("apriltag_36h11"), 20);
   EXPECT_EQ(installation::opencv_dictionary("apriltag_standard41h12"), -1);
 
-  const auto p = project::load_project(source / "projects/warehouse-60x40.json").project;
+  const auto p = project::load_project(source_dir / "projects/warehouse-60x40.json").project;
   ASSERT_GT(p.landmarks.size(), 100u);
   const std::string family = installation::default_marker_family(p);
   EXPECT_EQ(family, "aruco_4x4_250");

@@ -1,0 +1,229 @@
+// LIF edges to routes and corridor zones, in time linear in the edges (up to logarithms): a site of
+// 100,000 edges is read in seconds.
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <unordered_map>
+
+#include "core/base/error.hpp"
+#include "core/base/format.hpp"
+#include "core/imports/lif_graph.hpp"
+
+namespace waymark::imports {
+namespace detail {
+namespace {
+
+using Vec2 = Eigen::Vector2d;
+
+bool same_path(const std::vector<Vec2>& a, const std::vector<Vec2>& b, bool reversed) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i)
+    if ((a[i] - b[reversed ? b.size() - 1 - i : i]).norm() > 1e-3) return false;
+  return true;
+}
+
+std::vector<model::Waypoint> waypoints_of(const std::vector<const LifEdge*>& chain) {
+  std::vector<model::Waypoint> w;
+  for (const LifEdge* e : chain)
+    for (const Vec2& q : e->path)
+      if (w.empty() || (q - w.back().p).norm() > 1e-4) w.push_back({q, 0.0});
+  return w;
+}
+
+// What the corridor leaves the robot's kinematic centre on its narrower side: the widths themselves for
+// the centre, less half the robot's width for its contour. Empty when the width is needed and unknown.
+std::optional<double> corridor_d_max(const LifEdge& e, const std::optional<double>& width) {
+  const LifCorridor& c = *e.corridor;
+  const double narrower = std::min(c.left, c.right);
+  if (!c.contour) return narrower;
+  if (!width) return std::nullopt;
+  const double d = narrower - 0.5 * *width;
+  if (!(d > 0.0))
+    throw Error(
+        base::format("edge %s: its corridor (%.3g m left, %.3g m right of the path, for the robot's contour) "
+                     "leaves a %.3g m wide robot no room to deviate",
+                     e.id.c_str(), c.left, c.right, *width));
+  return d;
+}
+
+// The corridor as a polygon: the path offset by the left width on its left, the right width on its
+// right (mitred at the corners), a millimetre longer at both ends so that the nodes lie inside.
+model::Polygon corridor_polygon(const std::vector<Vec2>& path, double left, double right) {
+  const size_t n = path.size();
+  std::vector<Vec2> dir(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2 in = i > 0 ? (path[i] - path[i - 1]).normalized() : Vec2::Zero();
+    const Vec2 out = i + 1 < n ? (path[i + 1] - path[i]).normalized() : Vec2::Zero();
+    const Vec2 sum = in + out;
+    dir[i] = sum.norm() > 1e-9 ? sum.normalized() : out.norm() > 0 ? out : in;  // a hairpin: the way out
+  }
+  std::vector<Vec2> l, r;
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2 normal(-dir[i].y(), dir[i].x());
+    const Vec2 seg = (i + 1 < n ? path[i + 1] - path[i] : path[i] - path[i - 1]).normalized();
+    const double miter = 1.0 / std::max(0.5, normal.dot(Vec2(-seg.y(), seg.x())));  // at most twice the width
+    Vec2 p = path[i];
+    if (i == 0) p -= 1e-3 * dir[i];
+    if (i + 1 == n) p += 1e-3 * dir[i];
+    l.push_back(p + left * miter * normal);
+    r.push_back(p - right * miter * normal);
+  }
+  model::Polygon poly(l.begin(), l.end());
+  poly.insert(poly.end(), r.rbegin(), r.rend());
+  return poly;
+}
+
+}  // namespace
+
+void build_routes(std::vector<LifEdge> edges, const LayoutImportOptions& o, ImportedLayout& out) {
+  // An edge and its reverse along the same path are one stretch of route, driven both ways and seen the
+  // same; so are two edges between the same nodes in the same direction along the same path.
+  std::map<std::pair<std::string, std::string>, std::vector<size_t>> between;
+  std::vector<const LifEdge*> kept;
+  int two_way = 0, parallel = 0;
+  for (size_t i = 0; i < edges.size(); ++i) {
+    const LifEdge& e = edges[i];
+    bool twin = false;
+    if (const auto it = between.find({e.to, e.from}); it != between.end())
+      for (const size_t k : it->second) twin = twin || same_path(edges[k].path, e.path, true);
+    if (twin) {
+      ++two_way;
+      continue;
+    }
+    bool copy = false;
+    if (const auto it = between.find({e.from, e.to}); it != between.end())
+      for (const size_t k : it->second) copy = copy || same_path(edges[k].path, e.path, false);
+    if (copy) {
+      ++parallel;
+      continue;
+    }
+    between[{e.from, e.to}].push_back(i);
+    kept.push_back(&e);
+  }
+  if (two_way > 0)
+    out.notes.push_back(std::to_string(two_way) + " two-way edge" + (two_way == 1 ? "" : "s") +
+                        " (the same path both ways) taken once");
+  if (parallel > 0)
+    out.notes.push_back(std::to_string(parallel) + " edge" + (parallel == 1 ? "" : "s") +
+                        " along the same path as another between the same nodes taken once");
+
+  // Chains: from every node that is not a plain pass-through (one edge in, one out), follow the edges
+  // through pass-through nodes. What is left over is loops.
+  std::unordered_map<std::string, int> in, outd;
+  std::unordered_map<std::string, const LifEdge*> leaving;  // the one edge out of a pass-through node
+  for (const LifEdge* e : kept) ++outd[e->from], ++in[e->to], leaving.emplace(e->from, e);
+  auto pass_through = [&](const std::string& n) { return in[n] == 1 && outd[n] == 1; };
+  std::unordered_map<const LifEdge*, bool> used;
+  auto next_unused = [&](const LifEdge* e) -> const LifEdge* {
+    const auto it = leaving.find(e->to);
+    return it == leaving.end() || used[it->second] ? nullptr : it->second;
+  };
+  int contour_unknown = 0;
+  auto emit = [&](const std::vector<const LifEdge*>& chain, bool closed) {
+    model::TrajectorySpec t;
+    const std::string first = chain.front()->from, last = chain.back()->to;
+    t.name = chain.front()->layout + ": " + (closed ? "loop at " + first : first + " -> " + last);
+    t.waypoints = waypoints_of(chain);
+    t.closed = closed;
+    if (closed && t.waypoints.size() > 1 && (t.waypoints.back().p - t.waypoints.front().p).norm() < 1e-4)
+      t.waypoints.pop_back();
+    for (const LifEdge* e : chain)
+      if (e->max_speed) t.cruise_speed = std::min(t.cruise_speed.value_or(*e->max_speed), *e->max_speed);
+    out.trajectories.push_back(std::move(t));
+    // Runs of edges with the same corridor become one zone.
+    for (size_t i = 0; i < chain.size();) {
+      if (!chain[i]->corridor) {
+        ++i;
+        continue;
+      }
+      const LifCorridor c = *chain[i]->corridor;
+      size_t k = i + 1;
+      while (k < chain.size() && chain[k]->corridor && chain[k]->corridor->left == c.left &&
+             chain[k]->corridor->right == c.right && chain[k]->corridor->contour == c.contour)
+        ++k;
+      const auto d = corridor_d_max(*chain[i], o.vehicle_width);
+      if (!d) {
+        contour_unknown += static_cast<int>(k - i);
+      } else {
+        std::vector<Vec2> path;
+        for (size_t m = i; m < k; ++m)
+          for (const Vec2& q : chain[m]->path)
+            if (path.empty() || (q - path.back()).norm() > 1e-4) path.push_back(q);
+        model::Region z;
+        z.name = "corridor " + chain[i]->id + (k - i > 1 ? " .. " + chain[k - 1]->id : "");
+        z.polygon = corridor_polygon(path, c.left, c.right);
+        z.d_max = *d;
+        out.corridors.push_back(std::move(z));
+      }
+      i = k;
+    }
+  };
+  for (const LifEdge* start : kept) {
+    if (used[start] || pass_through(start->from)) continue;
+    std::vector<const LifEdge*> chain{start};
+    used[start] = true;
+    while (pass_through(chain.back()->to) && next_unused(chain.back())) {
+      chain.push_back(next_unused(chain.back()));
+      used[chain.back()] = true;
+    }
+    emit(chain, chain.back()->to == chain.front()->from);  // back where it began: a loop through a junction
+  }
+  for (const LifEdge* start : kept) {
+    if (used[start]) continue;
+    std::vector<const LifEdge*> chain{start};
+    used[start] = true;
+    while (chain.back()->to != start->from && next_unused(chain.back())) {
+      chain.push_back(next_unused(chain.back()));
+      used[chain.back()] = true;
+    }
+    emit(chain, chain.back()->to == start->from);
+  }
+  if (contour_unknown > 0)
+    out.notes.push_back(base::format(
+        "%d edge%s a corridor for the robot's contour: its d_max needs the robot's width (--vehicle-width); "
+        "those edges keep the project's d_max",
+        contour_unknown, contour_unknown == 1 ? " has" : "s have"));
+  if (!out.corridors.empty())
+    out.notes.push_back(base::format("%zu corridor zone%s with the d_max the corridor leaves on its narrower side",
+                                     out.corridors.size(), out.corridors.size() == 1 ? "" : "s"));
+}
+
+}  // namespace detail
+
+void apply_layout(project::Project& p, ImportedLayout& layout) {
+  std::vector<model::TrajectorySpec> routes;
+  for (auto& t : layout.trajectories) {
+    if (t.waypoints.size() < 2) {
+      layout.notes.push_back("route \"" + t.name +
+                             "\" has a single point (its nodes coincide), nothing to drive: "
+                             "left out");
+      continue;
+    }
+    routes.push_back(t);
+  }
+  if (routes.empty())
+    throw Error((layout.where.empty() ? std::string() : layout.where + ": ") + "layout \"" + layout.layout_id +
+                "\": no route with two points or more for the robot to drive (every route's nodes coincide)");
+  p.trajectories = std::move(routes);
+  for (const auto* zones : {&layout.zones, &layout.corridors})
+    for (const auto& z : *zones) {
+      auto it = std::find_if(p.regions.begin(), p.regions.end(), [&](const auto& r) { return r.name == z.name; });
+      if (it != p.regions.end())
+        *it = z;
+      else
+        p.regions.push_back(z);
+    }
+  Eigen::Vector4d b = p.bounds;
+  auto grow = [&](const Eigen::Vector2d& q) {
+    b = {std::min(b[0], q.x() - 2.0), std::min(b[1], q.y() - 2.0), std::max(b[2], q.x() + 2.0),
+         std::max(b[3], q.y() + 2.0)};
+  };
+  for (const auto& t : p.trajectories)
+    for (const auto& w : t.waypoints) grow(w.p);
+  for (const auto* zones : {&layout.zones, &layout.corridors})
+    for (const auto& z : *zones)
+      for (const auto& q : z.polygon) grow(q);
+  p.bounds = b;
+}
+
+}  // namespace waymark::imports
