@@ -60,13 +60,13 @@ ProgressLine::~ProgressLine() { finish(); }
 void ProgressLine::operator()(const base::Progress& p) {
   const auto now = Clock::now();
   const double elapsed = std::chrono::duration<double>(now - start_).count();
+  const auto left = stage_clock_.left(p.stage, p.fraction, elapsed);  // every report, so a restart is seen
   // Plain lines for logs: one every 5 s at most. The terminal bar: 10 redraws a second at most.
   const double gap = std::chrono::duration<double>(now - last_).count();
   if (gap < (terminal_ ? 0.1 : 5.0)) return;
   last_ = now;
   std::string text = p.stage + ": " + p.detail + ", " + duration_text(elapsed) + " elapsed";
-  if (p.fraction > 0.02 && p.fraction < 1.0)
-    text += ", about " + duration_text(elapsed * (1.0 - p.fraction) / p.fraction) + " left";
+  if (left) text += ", about " + duration_text(*left) + " left";
   if (terminal_) {
     constexpr int width = 24;
     const int filled = p.fraction >= 0.0 ? static_cast<int>(p.fraction * width + 0.5) : 0;

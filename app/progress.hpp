@@ -7,6 +7,7 @@
 
 #include "core/base/cancel.hpp"
 #include "core/base/progress.hpp"
+#include "core/base/stage_clock.hpp"
 
 namespace waymark::app {
 
@@ -22,6 +23,7 @@ class ProgressLine {
   using Clock = std::chrono::steady_clock;
   bool terminal_;
   Clock::time_point start_, last_;
+  base::StageClock stage_clock_;
   bool drawn_ = false;
 };
 

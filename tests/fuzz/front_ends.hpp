@@ -11,11 +11,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "core/base/error.hpp"
 #include "core/imports/asbuilt.hpp"
+#include "core/base/json_reader.hpp"
 #include "core/imports/floorplan_import.hpp"
+#include "core/imports/lif_import.hpp"
 #include "core/model/trajectory.hpp"
 #include "core/project/project_file.hpp"
 
@@ -82,6 +85,54 @@ inline void floorplan(const std::uint8_t* data, std::size_t size) {
   } catch (const Error&) {
   }
   std::filesystem::remove(path);
+}
+
+// The LIF layout reader: the first byte picks the options (a level, a vehicle type, a width), the rest is
+// the file; it imports with finite routes and zones, or is refused.
+inline void lif_layout(const std::uint8_t* data, std::size_t size) {
+  if (size < 1) return;
+  imports::LayoutImportOptions o;
+  if (data[0] & 1) o.level = "0";
+  if (data[0] & 2) o.vehicle_type = "Series_1";
+  if (data[0] & 4) o.vehicle_width = 0.8;
+  const std::string text(reinterpret_cast<const char*>(data + 1), size - 1);
+  try {
+    std::istringstream in(text);
+    const auto l = imports::read_lif(base::parse_json(in, "fuzz.lif.json"), "fuzz.lif.json", o);
+    for (const auto& t : l.trajectories)
+      for (const auto& w : t.waypoints)
+        if (!w.p.allFinite()) std::abort();
+    for (const auto* zones : {&l.zones, &l.corridors})
+      for (const auto& z : *zones)
+        for (const auto& q : z.polygon)
+          if (!q.allFinite() || !std::isfinite(z.d_max) || !(z.d_max > 0)) std::abort();
+  } catch (const Error&) {
+  }
+}
+
+// The ROS map reader: two bytes give the length of the YAML, the rest is the image it names (written as
+// map.pgm beside it); it imports with finite outlines and rectangles, or is refused.
+inline void ros_map(const std::uint8_t* data, std::size_t size) {
+  if (size < 2) return;
+  const std::size_t n = std::min<std::size_t>(size - 2, data[0] | (data[1] << 8));
+  const auto dir = std::filesystem::temp_directory_path() / ("waymark-fuzz-ros-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "map.yaml", std::ios::binary).write(reinterpret_cast<const char*>(data + 2), n);
+  std::ofstream(dir / "map.pgm", std::ios::binary)
+      .write(reinterpret_cast<const char*>(data + 2 + n), static_cast<std::streamsize>(size - 2 - n));
+  imports::FloorplanImportOptions o;
+  o.occupied_areas = true;
+  o.max_pixels = 4'000'000;
+  try {
+    const auto m = imports::import_floorplan(dir / "map.yaml", o);
+    for (const auto& line : m.plan.all_outlines())
+      for (const auto& p : line)
+        if (!p.allFinite()) std::abort();
+    for (const auto& r : m.occupied)
+      for (const auto& p : r)
+        if (!p.allFinite()) std::abort();
+  } catch (const Error&) {
+  }
 }
 
 }  // namespace waymark::fuzz

@@ -1,5 +1,5 @@
 // Every input the fuzzers ever found (tests/fuzz/regressions/, named after the target: project_loader_*,
-// survey_csv_*, floorplan_*) replayed through the same front end in every test run, so a fixed crash
+// survey_csv_*, floorplan_*, lif_*, ros_map_*) replayed through the same front end in every test run, so a fixed crash
 // stays fixed under GCC and the CI sanitizers too, not only in a clang fuzzing session.
 #include <gtest/gtest.h>
 
@@ -32,6 +32,10 @@ TEST(FuzzRegressions, EveryFoundInputIsHandled) {
       waymark::fuzz::survey_csv(data.data(), data.size());
     else if (name.starts_with("floorplan_"))
       waymark::fuzz::floorplan(data.data(), data.size());
+    else if (name.starts_with("lif_"))
+      waymark::fuzz::lif_layout(data.data(), data.size());
+    else if (name.starts_with("ros_map_"))
+      waymark::fuzz::ros_map(data.data(), data.size());
     else
       ADD_FAILURE() << "no fuzz target is named by the prefix of " << name;
     ++replayed;
