@@ -1,5 +1,6 @@
 // waymark export PROJECT --config OUT.json: the configuration with its computed results, for pipelines.
-//        waymark export PROJECT --format csv|json|svg|pdf|dxf|gltf|glb|nav350 -o OUT: installation plans (issue 8).
+//        waymark export PROJECT --format csv|json|svg|pdf|tags-pdf|dxf|gltf|glb|sdf|nav350|... -o OUT: installation
+//        plans (issue 8), printed tags, a simulation world, marker maps.
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -34,8 +35,8 @@ void register_export(CLI::App& app) {
   sub->add_option("project", o->path, "Project file (.json)")->required();
   sub->add_option("--config", o->config_out, "Write the configuration (waymark_config 1) here; '-' for stdout");
   sub->add_option("--format", o->format,
-                  "Installation plan: csv, json, svg, pdf, dxf, gltf, glb, nav350; marker map for a localizer: "
-                  "apriltag-ros, apriltag-ros2, fiducial-slam (with -o)");
+                  "Installation plan: csv, json, svg, pdf, dxf, gltf, glb, nav350; printed tags: tags-pdf; a Gazebo "
+                  "world: sdf; marker map for a localizer: apriltag-ros, apriltag-ros2, fiducial-slam (with -o)");
   sub->add_option("-o,--output", o->out, "Where --format writes");
   sub->add_option("--family", o->family,
                   "Marker code family, e.g. aruco_4x4_50, apriltag_36h11 (default: the project's code table, else "

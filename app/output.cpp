@@ -1,12 +1,12 @@
 #include "app/output.hpp"
 
-#include "core/base/format.hpp"
-#include "core/base/input_files.hpp"
-
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "core/base/atomic_file.hpp"
+#include "core/base/format.hpp"
+#include "core/base/input_files.hpp"
 #include "core/estimation/analysis.hpp"
 #include "core/estimation/deviation.hpp"
 
@@ -23,6 +23,10 @@ void set_subject(const std::string& path) { subject() = path; }
 
 std::string with_subject(const std::string& message) {
   if (subject().empty() || message.empty() || message[0] != '/') return message;
+  // An absolute path that begins the message names its file already; a JSON pointer names no file.
+  const auto colon = message.find(": ");
+  std::error_code ec;
+  if (colon != std::string::npos && std::filesystem::exists(message.substr(0, colon), ec)) return message;
   return subject() + ": " + message;
 }
 

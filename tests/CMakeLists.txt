@@ -20,6 +20,15 @@ target_compile_definitions(waymark_cli_tests PRIVATE WAYMARK_SOURCE_DIR="${CMAKE
 add_dependencies(waymark_cli_tests waymark)
 gtest_discover_tests(waymark_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
+# Issue 32: the exported Gazebo world read by libsdformat, the library Gazebo loads worlds with.
+find_package(sdformat12 REQUIRED)
+add_executable(waymark_sdf_tests readers/test_sdf_world.cpp)
+target_link_libraries(waymark_sdf_tests PRIVATE waymark_core sdformat12::sdformat12 PkgConfig::APRILTAG GTest::gtest
+                                                GTest::gtest_main)
+target_include_directories(waymark_sdf_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(waymark_sdf_tests PRIVATE WAYMARK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(waymark_sdf_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
 # Issue 19's corpus of hostile inputs through every subcommand: it runs the release binary some 600
 # times, so the sanitizer passes leave it out (their unit tests cover the same loaders).
 add_executable(waymark_robustness_tests robustness/corpus/test_corpus.cpp)

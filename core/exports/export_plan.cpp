@@ -96,6 +96,15 @@ ExportReport export_plan(const project::Project& p, ExportFormat f, const std::f
         detail::write_plan_dxf(p, list, d, tmp);
       });
       break;
+    case ExportFormat::sdf: {
+      const auto ceiling = ceiling_for(p, o);
+      base::write_via_temporary(path, [&](const auto& tmp) {
+        const auto textures = detail::write_sdf_world(p, list, ceiling.value_or(4.0), tmp, path, rep.notes);
+        if (!textures.empty()) rep.companions.push_back(textures);
+      });
+      if (!ceiling) rep.notes.push_back("no ceiling height known: full-height walls drawn 4 m high");
+      break;
+    }
     case ExportFormat::gltf:
     case ExportFormat::glb: {
       const auto ceiling = ceiling_for(p, o);

@@ -5,6 +5,7 @@
 //   tags-pdf   the markers themselves, printed at their size from libapriltag (export_tags.cpp)
 //   dxf        the scene's world geometry on CAD layers MARKERS, ROUTES, ZONES, FOV, FLOORPLAN (dxflib)
 //   gltf, glb  the ceiling with the markers for BIM viewers (assimp's exporter)
+//   sdf        a Gazebo world: the occluders as walls, the markers as textured plates (export_sdf.cpp)
 //   nav350     a SICK NAV350 reflector layout
 //   apriltag-ros, apriltag-ros2, fiducial-slam  marker maps for the localizers (export_localizer.cpp)
 #include <Eigen/Geometry>
@@ -26,6 +27,7 @@ enum class ExportFormat {
   svg,
   pdf,
   tags_pdf,
+  sdf,
   dxf,
   gltf,
   glb,
@@ -49,6 +51,7 @@ inline constexpr FormatInfo export_formats[] = {{ExportFormat::csv, "csv", ".csv
                                                 {ExportFormat::dxf, "dxf", ".dxf"},
                                                 {ExportFormat::gltf, "gltf", ".gltf"},
                                                 {ExportFormat::glb, "glb", ".glb"},
+                                                {ExportFormat::sdf, "sdf", ".sdf"},
                                                 {ExportFormat::nav350, "nav350", ".txt"},
                                                 {ExportFormat::apriltag_ros, "apriltag-ros", ".yaml"},
                                                 {ExportFormat::apriltag_ros2, "apriltag-ros2", ".yaml"},
@@ -109,6 +112,10 @@ std::optional<std::filesystem::path> write_plan_gltf(const project::Project& p,
                                                      const installation::InstallationList& list, double ceiling,
                                                      bool binary, const std::filesystem::path& tmp,
                                                      const std::filesystem::path& out);
+// A Gazebo world at `tmp`; the markers' textures go into the folder it returns (OUT_STEM_tags beside `out`).
+std::filesystem::path write_sdf_world(const project::Project& p, const installation::InstallationList& list,
+                                      double ceiling, const std::filesystem::path& tmp,
+                                      const std::filesystem::path& out, std::vector<std::string>& notes);
 std::string nav350_layout(const installation::InstallationList& list, const Nav350Options& o);
 std::vector<std::string> nav350_notes(const project::Project& p, const installation::InstallationList& list);
 }  // namespace detail

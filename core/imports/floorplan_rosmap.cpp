@@ -90,8 +90,10 @@ MapYaml read_yaml(const std::filesystem::path& file) {
   }
   const std::string f = file.string();
   if (!has_image) throw Error(f + ": the map's YAML names no image");
-  if (!has_resolution || !(m.resolution > 0.0) || m.resolution > 100.0)
-    throw Error(f + ": the map needs a resolution in metres per cell, above 0 and at most 100");
+  // 0.1 mm at the finest: finer cells are no map a robot drives by, and at 1,000 km from the origin
+  // they would fall below what a coordinate resolves, collapsing the outlines.
+  if (!has_resolution || !(m.resolution >= 1e-4) || m.resolution > 100.0)
+    throw Error(f + ": the map needs a resolution in metres per cell, from 0.0001 to 100");
   if (!has_origin) throw Error(f + ": the map needs an origin [x, y, yaw]");
   if (m.origin.head<2>().cwiseAbs().maxCoeff() > base::max_coordinate)
     throw Error(f + ": the map's origin lies farther than 1,000 km");

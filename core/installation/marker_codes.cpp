@@ -5,8 +5,10 @@
 #include <cmath>
 #include <set>
 #include <span>
+#include <unordered_set>
 
 #include "core/base/error.hpp"
+#include "core/base/format.hpp"
 #include "core/estimation/analysis.hpp"
 #include "core/estimation/point_grid.hpp"
 
@@ -84,7 +86,18 @@ MarkerFamily marker_family(const std::string& name) {
   throw Error("unknown marker family \"" + name + "\"; known: " + known);
 }
 
-std::vector<std::vector<int>> seen_together(const project::Project& p) {
+// The error for a plan that needs more codes than `fam` has, with the families that have enough.
+static Error too_few_codes(const MarkerFamily& fam, const project::Project& p, int needed, const std::string& why) {
+  std::string fits;
+  for (const auto& f : families())
+    if (f.size >= needed) fits += (fits.empty() ? "" : ", ") + f.name;
+  return Error("/landmarks: marker family " + fam.name + " has " + std::to_string(fam.size) + " codes; this plan of " +
+               std::to_string(p.landmarks.size()) + " markers needs at least " + std::to_string(needed) +
+               " for the markers seen together (" + why + ")" +
+               (fits.empty() ? std::string("; no known family has that many") : "; families that fit: " + fits));
+}
+
+std::vector<std::vector<int>> seen_together(const project::Project& p, const MarkerFamily* fam) {
   const int n = static_cast<int>(p.landmarks.size());
   std::vector<std::set<int>> adj(n);
   if (n > 1) {
@@ -124,6 +137,12 @@ std::vector<std::vector<int>> seen_together(const project::Project& p) {
         for (int i : near)
           if ((p.landmarks[i].position() - x).norm() <= r && !hidden(x, ellipse, i)) seen.push_back(i);
         if (seen == last) continue;  // consecutive steps mostly see the same markers
+        // More markers seen at once than the family has codes: no assignment tells them apart, and the
+        // pairs would be quadratic in them (10,000 markers at one spot: 5 GiB).
+        if (fam && static_cast<int>(seen.size()) > fam->size)
+          throw too_few_codes(*fam, p, static_cast<int>(seen.size()),
+                              base::format("%zu markers are seen together near (%.2f, %.2f) on route \"%s\"",
+                                           seen.size(), x.x(), x.y(), ta.trajectory.name.c_str()));
         for (size_t a = 0; a < seen.size(); ++a)
           for (size_t b = a + 1; b < seen.size(); ++b) adj[seen[a]].insert(seen[b]), adj[seen[b]].insert(seen[a]);
         last = seen;
@@ -206,20 +225,18 @@ CodeTable assign_marker_codes(const project::Project& p, const std::string& fami
   t.reused = n > fam.size;
   // Which codes a marker may not take: with unique codes every other marker's, else its neighbours'.
   std::vector<std::vector<int>> together;
-  if (t.reused) together = seen_together(p);
+  if (t.reused) together = seen_together(p, &fam);
   std::map<std::string, int> index;
   for (int i = 0; i < n; ++i) index[p.landmarks[i].id] = i;
   std::vector<int> code(n, -1);
-  std::set<int> taken;  // unique codes: all codes in use
-  auto allowed = [&](int i, int c) {
-    if (!t.reused) return !taken.count(c);
-    for (int j : together[i])
-      if (code[j] == c) return false;
-    return true;
-  };
+  std::set<int> taken;                                // unique codes: all codes in use
+  std::vector<std::unordered_set<int>> forbidden(n);  // shared codes: those of the markers seen with it
+  auto allowed = [&](int i, int c) { return t.reused ? !forbidden[i].count(c) : !taken.count(c); };
   auto give = [&](int i, int c) {
     code[i] = c;
     taken.insert(c);
+    if (t.reused)
+      for (int j : together[i]) forbidden[j].insert(c);
   };
   // Sorted ids: the same set of new landmarks gets the same codes whatever their order in the file.
   std::vector<int> fresh;
@@ -252,13 +269,7 @@ CodeTable assign_marker_codes(const project::Project& p, const std::string& fami
       colour[i] = c;
       needed = std::max(needed, c + 1);
     }
-    std::string fits;
-    for (const auto& f : families())
-      if (f.size >= needed) fits += (fits.empty() ? "" : ", ") + f.name;
-    throw Error("marker family " + fam.name + " has " + std::to_string(fam.size) + " codes; this plan of " +
-                std::to_string(n) + " markers needs at least " + std::to_string(needed) +
-                " for the markers seen together (" + p.landmarks[uncoded.front()].id + " has none left)" +
-                (fits.empty() ? std::string("; no known family has that many") : "; families that fit: " + fits));
+    throw too_few_codes(fam, p, needed, p.landmarks[uncoded.front()].id + " has none left");
   }
   for (int i = 0; i < n; ++i) t.codes[p.landmarks[i].id] = code[i];
   t.changed = previous_family != fam.name || previous != t.codes;

@@ -37,7 +37,9 @@ std::string code_rule(const CodeTable& t);
 
 // For every landmark (by index), the landmarks that can be seen together with it: both within the
 // field of view of some point of the p_min ellipse around the same desired state x*_t of a route.
-std::vector<std::vector<int>> seen_together(const project::Project& p);
+// With `fam`, throws waymark::Error where more markers are seen at once than it has codes (no sharing
+// can tell them apart), before the pairs are counted.
+std::vector<std::vector<int>> seen_together(const project::Project& p, const MarkerFamily* fam = nullptr);
 
 // Keeps the project's codes for landmarks that stay (same family, still allowed), drops those of removed
 // landmarks and gives new landmarks hash(id) mod size, probing to the next code allowed: unused while the

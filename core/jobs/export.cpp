@@ -14,8 +14,14 @@ exports::ExportOptions export_options(const project::Project& p, const ExportReq
   eo.sheet.scale = r.scale;
   eo.sheet.fov = r.fov;
   const bool apriltag = format == exports::ExportFormat::apriltag_ros ||
-                        format == exports::ExportFormat::apriltag_ros2 || format == exports::ExportFormat::tags_pdf;
+                        format == exports::ExportFormat::apriltag_ros2 || format == exports::ExportFormat::tags_pdf ||
+                        format == exports::ExportFormat::sdf;  // its plates carry libapriltag's images
   eo.sheet.installation.family = r.family.empty() ? installation::default_marker_family(p, apriltag) : r.family;
+  // More markers than any family fiducial_slam reads has codes: its largest, 36h10, shared codes refused
+  // (or written with --reuse-codes), not a family it cannot detect.
+  if (r.family.empty() && format == exports::ExportFormat::fiducial_slam &&
+      installation::opencv_dictionary(eo.sheet.installation.family) < 0)
+    eo.sheet.installation.family = "apriltag_36h10";
   eo.sheet.installation.marker_size = r.marker_size;
   eo.localizer.reuse_codes = r.reuse_codes;
   eo.localizer.node_name = r.node_name;

@@ -15,6 +15,7 @@
 #include "core/installation/installation_list.hpp"
 #include "core/installation/marker_codes.hpp"
 #include "core/project/project_file.hpp"
+#include "support/pgm.hpp"
 
 namespace fs = std::filesystem;
 using namespace waymark;
@@ -28,26 +29,8 @@ namespace {
 
 constexpr int dpi = 300;
 
-struct Gray {
-  int width = 0, height = 0;
-  std::vector<uint8_t> pixels;
-};
-
-// A binary PGM (P5, maxval 255) as pdftoppm -gray writes it.
-Gray read_pgm(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string magic;
-  int maxval = 0;
-  Gray g;
-  in >> magic >> g.width >> g.height >> maxval;
-  in.get();
-  EXPECT_EQ(magic, "P5");
-  EXPECT_EQ(maxval, 255);
-  g.pixels.resize(static_cast<size_t>(g.width) * g.height);
-  in.read(reinterpret_cast<char*>(g.pixels.data()), static_cast<std::streamsize>(g.pixels.size()));
-  EXPECT_TRUE(in) << path;
-  return g;
-}
+using test_support::Gray;
+using test_support::read_pgm;
 
 struct Found {
   int id;

@@ -15,8 +15,8 @@
 #include <string>
 
 #include "core/base/error.hpp"
-#include "core/imports/asbuilt.hpp"
 #include "core/base/json_reader.hpp"
+#include "core/imports/asbuilt.hpp"
 #include "core/imports/floorplan_import.hpp"
 #include "core/imports/lif_import.hpp"
 #include "core/model/trajectory.hpp"

@@ -244,7 +244,7 @@ TEST(RosMap, BadMapsSayWhy) {
   };
   const std::string f = test_support::scratch_file("integrations", "bad.yaml").string();
   EXPECT_EQ(message("image: map.pgm\norigin: [0, 0, 0]\n"),
-            f + ": the map needs a resolution in metres per cell, above 0 and at most 100");
+            f + ": the map needs a resolution in metres per cell, from 0.0001 to 100");
   EXPECT_EQ(message("image: map.pgm\nresolution: 0.05\norigin: [0, 0]\n"),
             f + ": line 3 (origin): expected [x, y, yaw], three numbers");
   EXPECT_EQ(message("image: map.pgm\nresolution: fine\n"),

@@ -2,7 +2,10 @@
 // because they are large) replayed through every subcommand. Each run must end by exit, never by a
 // signal, with a documented exit status, within a memory bound, with a message that names the file when
 // it fails, with no NaN in what it prints or writes, and without touching a file it was told to
-// replace when it fails.
+// replace when it fails. Issue 34 (round three) adds: no output ever replaces an input (each command
+// is also run with its output naming the project), every project a command writes loads again, and the
+// classes it found (yaws of 1e300, unknown profiles, extreme p_min, 10,000 markers at one spot; surveys,
+// maps and layouts whose result no project could hold, truncated images, NaN in a DXF).
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/resource.h>
@@ -91,6 +94,9 @@ const std::vector<Case>& cases() {
       {"no-trajectories", false},
       {"unknown-key", false},
       {"lookahead-40", false},
+      {"yaw-1e300", false},  // wrapped at load: every writer prints a finite angle
+      {"profile-unknown", true},
+      {"p-min-extreme", true},
       {"bounds-1e250", true},
       {"duplicate-landmark-id", true},
       {"dwell-1e9", true},
@@ -120,6 +126,7 @@ const std::vector<Case>& cases() {
       {"generated-oversize", true},
       {"generated-folder", true},
       {"generated-fifo", true},
+      {"generated-markers-at-one-spot", false},  // 10,000: export csv|fiducial-slam took 86 s and 3.9 GiB
   };
   return c;
 }
@@ -148,6 +155,12 @@ fs::path make_project(const std::string& name, const fs::path& dir) {
     fs::create_directories(p);
   } else if (name == "generated-fifo") {
     mkfifo(p.c_str(), 0644);
+  } else if (name == "generated-markers-at-one-spot") {
+    std::ofstream f(p);
+    f << R"({"format": "waymark-project", "version": 1, "bounds": [0, 0, 20, 10], "sensor": "range", )"
+      << R"("trajectories": [{"name": "aisle", "waypoints": [{"x": 2, "y": 5}, {"x": 18, "y": 5}]}], "landmarks": [)";
+    for (int i = 0; i < 10'000; ++i) f << (i ? "," : "") << R"({"id": "L)" << i << R"(", "x": 5, "y": 7})";
+    f << "]}";
   } else {
     fs::copy_file(corpus / (name + ".json"), p);
   }
@@ -158,6 +171,7 @@ struct Command {
   std::vector<std::string> args;
   std::string writes;                // the file it replaces ("" when none): untouched unless it exits with
   std::set<int> writes_on{0, 3, 5};  // one of these: a report says "fails" (3) or "undecided" (5) too
+  bool names_input = false;          // its output names the project: refused (exit 1), nothing written
 };
 
 std::vector<Command> commands(const fs::path& project, const fs::path& d) {
@@ -176,8 +190,20 @@ std::vector<Command> commands(const fs::path& project, const fs::path& d) {
       // The as-built record is written when it fails the guarantee too: that is where the markers are.
       {{"asbuilt", P, (corpus / "survey-bom.csv").string(), "-o", P}, P, {0, 3}},
   };
-  for (const char* f : {"csv", "json", "svg", "pdf", "dxf", "gltf", "glb", "nav350"})
+  for (const char* f : {"csv", "json", "svg", "pdf", "dxf", "gltf", "glb", "nav350", "sdf"})
     c.push_back({{"export", P, "--format", f, "-o", D + "/plan." + f}, D + "/plan." + f});
+  c.push_back({{"export", P, "--format", "fiducial-slam", "--reuse-codes", "-o", D + "/map.txt"}, D + "/map.txt"});
+  // Issue 34: an output that names the input, spelled otherwise too, is refused and replaces nothing.
+  const std::string again = D + "/../" + d.filename().string() + "/" + project.filename().string();
+  for (std::vector<std::string> args :
+       std::vector<std::vector<std::string>>{{"export", P, "--format", "dxf", "-o", P},
+                                             {"export", P, "--format", "csv", "-o", again},
+                                             {"export", P, "--config", P},
+                                             {"analyze", P, "--json", P},
+                                             {"validate", P, "--episodes", "10", "--json", again},
+                                             {"compare", P, "--no-mc", "--json", P},
+                                             {"render", P, "-o", P, "--size", "320x200"}})
+    c.push_back({args, P, {}, true});
   return c;
 }
 
@@ -220,8 +246,13 @@ TEST_P(Corpus, EverySubcommandEndsWellAndLosesNothing) {
     std::vector<std::string> inputs = {project.string()};
     if (c.args[0] == "import-floorplan" || c.args[0] == "asbuilt") inputs.push_back(c.args[2]);
     expect_well_behaved(r, c, inputs);
-    if (k.refused) {
+    if (k.refused || (c.names_input && regular)) {
       EXPECT_EQ(r.rc, 1) << command_line(c) << "\n" << r.err;
+    }
+    // Every project a command writes loads again.
+    if (r.rc == 0 && c.writes == project.string() && !c.names_input) {
+      const CliRun load = run_waymark({"export", project.string(), "--config", "-"}, dir);
+      EXPECT_NE(load.rc, 1) << command_line(c) << " wrote a project the loader refuses:\n" << load.err;
     }
     if (!c.writes.empty() && !c.writes_on.count(r.rc)) {
       if (c.writes == project.string()) {
@@ -255,9 +286,48 @@ INSTANTIATE_TEST_SUITE_P(Inputs, Corpus, ::testing::ValuesIn(cases()), [](const 
 // The other inputs a command reads, each through the command that reads it, with -o equal to the
 // project: a survey or floor plan that fails leaves the project as it was.
 struct SideInput {
-  std::string file, command;
-  int rc;  // the exit status it must give
+  std::string file, command;  // file: in the corpus, or generated-* (made here: too large to keep)
+  int rc;                     // the exit status it must give
 };
+
+fs::path side_input(const std::string& name, const fs::path& dir) {
+  if (name.rfind("generated-", 0) != 0) return corpus / name;
+  const fs::path p = dir / name;
+  std::ofstream f(p, std::ios::binary);
+  if (name == "generated-checkerboard.yaml") {
+    // 1000 x 1000 cells of alternating occupancy: a 100 MiB project before the cap.
+    f << "image: generated-checkerboard.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n";
+    std::ofstream g(dir / "generated-checkerboard.pgm", std::ios::binary);
+    g << "P5\n1000 1000\n255\n";
+    for (int r = 0; r < 1000; ++r)
+      for (int c = 0; c < 1000; ++c) g << static_cast<char>((r + c) % 2 ? 0 : 254);
+  } else {
+    // LIF: a chain of 120,000 edges (past the limit), 1,002 separate routes, a NURBS of 20,000 points.
+    const int edges = name == "generated-chain.lif.json" ? 120'000 : name == "generated-routes.lif.json" ? 1'002 : 1;
+    const bool separate = name == "generated-routes.lif.json";
+    f << R"({"layouts": [{"layoutId": "g", "nodes": [)";
+    for (int i = 0; i <= edges * (separate ? 2 : 1); ++i)
+      f << (i ? "," : "") << R"({"nodeId": "N)" << i << R"(", "nodePosition": {"x": )" << (separate ? i % 2 : i)
+        << R"(, "y": )" << (separate ? i / 2 : 0) << "}}";
+    f << R"(], "edges": [)";
+    for (int i = 0; i < edges; ++i) {
+      const int a = separate ? 2 * i : i;
+      f << (i ? "," : "") << R"({"edgeId": "E)" << i << R"(", "startNodeId": "N)" << a << R"(", "endNodeId": "N)"
+        << a + 1 << R"(")";
+      if (name == "generated-nurbs.lif.json") {
+        f << R"(, "vehicleTypeEdgeProperties": [{"vehicleTypeId": "agv", "trajectory": {"degree": 2, "controlPoints": [)";
+        const int n = 20'000;
+        for (int k = 0; k < n; ++k) f << (k ? "," : "") << R"({"x": )" << k / (n - 1.0) << R"(, "y": 0})";
+        f << R"(], "knotVector": [0, 0, 0)";
+        for (int k = 1; k + 2 < n; ++k) f << "," << k / (n - 2.0);
+        f << ", 1, 1, 1]}}]";
+      }
+      f << "}";
+    }
+    f << "]}]}";
+  }
+  return p;
+}
 void PrintTo(const SideInput& s, std::ostream* os) { *os << s.command << " " << s.file; }
 
 class SideInputs : public ::testing::TestWithParam<SideInput> {};
@@ -269,32 +339,47 @@ TEST_P(SideInputs, AreJudgedAndLoseNothing) {
   fs::create_directories(dir);
   const fs::path project = make_project("control", dir);
   const std::string before = slurp(project);
-  const Command c{{s.command, project.string(), (corpus / s.file).string(), "-o", project.string()}, project.string()};
+  const fs::path file = side_input(s.file, dir);
+  const Command c{{s.command, project.string(), file.string(), "-o", project.string()}, project.string()};
   const CliRun r = run_waymark(c.args, dir);
-  expect_well_behaved(r, c, {project.string(), (corpus / s.file).string()});
+  fs::path image = file;  // a ROS map's message may name its image
+  image.replace_extension(".pgm");
+  expect_well_behaved(r, c, {project.string(), file.string(), image.string()});
   EXPECT_EQ(r.rc, s.rc) << command_line(c) << "\n" << r.err;
   if (r.rc != 0 && !(s.command == "asbuilt" && r.rc == 3)) {
     EXPECT_EQ(slurp(project), before) << command_line(c) << ": failed, and changed the project";
   } else {
     EXPECT_FALSE(has_nan(slurp(project))) << command_line(c);
+    const CliRun load = run_waymark({"export", project.string(), "--config", "-"}, dir);
+    EXPECT_NE(load.rc, 1) << command_line(c) << " wrote a project the loader refuses:\n" << load.err;
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Files, SideInputs,
-                         ::testing::Values(SideInput{"survey-unknown-ids.csv", "asbuilt", 1},
-                                           // The control's three hand-placed markers fail the guarantee.
-                                           SideInput{"survey-bom.csv", "asbuilt", 3},
-                                           SideInput{"survey-extra-field.csv", "asbuilt", 1},
-                                           SideInput{"survey-hex.csv", "asbuilt", 1},
-                                           SideInput{"survey-nan.csv", "asbuilt", 1},
-                                           SideInput{"plan-nan.obj", "import-floorplan", 1},
-                                           SideInput{"plan-garbage.png", "import-floorplan", 1},
-                                           SideInput{"plan-truncated.dxf", "import-floorplan", 1}),
-                         [](const auto& info) {
-                           std::string n = info.param.file;
-                           for (char& ch : n)
-                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-                           return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Files, SideInputs,
+    ::testing::Values(
+        SideInput{"survey-unknown-ids.csv", "asbuilt", 1},
+        // The control's three hand-placed markers fail the guarantee.
+        SideInput{"survey-bom.csv", "asbuilt", 3}, SideInput{"survey-extra-field.csv", "asbuilt", 1},
+        SideInput{"survey-hex.csv", "asbuilt", 1}, SideInput{"survey-nan.csv", "asbuilt", 1},
+        SideInput{"plan-nan.obj", "import-floorplan", 1}, SideInput{"plan-garbage.png", "import-floorplan", 1},
+        SideInput{"plan-truncated.dxf", "import-floorplan", 1},
+        // Issue 34: results no project could hold, images that lie.
+        SideInput{"survey-far.csv", "asbuilt", 1}, SideInput{"plan-nan-coordinate.dxf", "import-floorplan", 1},
+        SideInput{"map-short.yaml", "import-floorplan", 1}, SideInput{"map-half.yaml", "import-floorplan", 1},
+        SideInput{"map-width-zero.yaml", "import-floorplan", 1}, SideInput{"map-fine-far.yaml", "import-floorplan", 1},
+        SideInput{"generated-checkerboard.yaml", "import-floorplan", 1},
+        SideInput{"layout-crawling.lif.json", "import-layout", 1},
+        SideInput{"layout-weight-1e308.lif.json", "import-layout", 1},
+        SideInput{"layout-node-far.lif.json", "import-layout", 1},
+        SideInput{"generated-chain.lif.json", "import-layout", 1},
+        SideInput{"generated-routes.lif.json", "import-layout", 1},
+        SideInput{"generated-nurbs.lif.json", "import-layout", 1}),
+    [](const auto& info) {
+      std::string n = info.param.file;
+      for (char& ch : n)
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+      return n;
+    });
 
 }  // namespace

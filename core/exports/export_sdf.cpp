@@ -1,0 +1,157 @@
+// A simulation world (SDFormat 1.9, which Gazebo reads): the floor plan's occluding layers stand as static
+// walls to their heights, every marker is a thin plate at its pose textured with its printed image (the
+// same libapriltag image as tags-pdf, white border included), on a ground plane under a light. The
+// textures are PNG files in a folder beside the world, named in it relative to the world's folder.
+#include <cairo.h>
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include "core/base/atomic_file.hpp"
+#include "core/base/error.hpp"
+#include "core/base/format.hpp"
+#include "core/exports/apriltag_families.hpp"
+#include "core/exports/export_plan.hpp"
+
+namespace waymark::exports {
+namespace {
+
+constexpr double wall_thickness = 0.05;  // m: an outline is a wall of no thickness; the world gives it some
+constexpr double plate_thickness = 0.002;
+constexpr int px_per_cell = 16;  // a crisp texture: nearest-neighbour cells, no blur at any distance
+
+std::string xml_escape(const std::string& s) {
+  std::string out;
+  for (const char c : s) switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  return out;
+}
+
+// A texture: the tag's cells as apriltag_to_image gives them (white border, black border, data).
+void write_tag_png(apriltag_family_t* fam, int code, const std::filesystem::path& path) {
+  image_u8_t* im = apriltag_to_image(fam, code);
+  const int w = static_cast<int>(im->width) * px_per_cell, h = static_cast<int>(im->height) * px_per_cell;
+  cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+  cairo_t* cr = cairo_create(s);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  for (int r = 0; r < static_cast<int>(im->height); ++r)
+    for (int c = 0; c < static_cast<int>(im->width); ++c)
+      if (im->buf[r * im->stride + c] < 128)
+        cairo_rectangle(cr, c * px_per_cell, r * px_per_cell, px_per_cell, px_per_cell);
+  cairo_fill(cr);
+  // Debian's libapriltag exports no image_u8_destroy; the image is two callocs (image_u8_create_stride).
+  std::free(im->buf);
+  std::free(im);
+  cairo_destroy(cr);
+  base::write_via_temporary(path, [&](const std::filesystem::path& tmp) {
+    if (cairo_surface_write_to_png(s, tmp.c_str()) != CAIRO_STATUS_SUCCESS)
+      throw Error(path.string() + ": cannot write the texture");
+  });
+  cairo_surface_destroy(s);
+}
+
+std::string pose(double x, double y, double z, double roll, double pitch, double yaw) {
+  return base::format("<pose>%.6f %.6f %.6f %.9f %.9f %.9f</pose>", x, y, z, roll, pitch, yaw);
+}
+
+}  // namespace
+
+namespace detail {
+
+std::filesystem::path write_sdf_world(const project::Project& p, const installation::InstallationList& list,
+                                      double ceiling, const std::filesystem::path& tmp,
+                                      const std::filesystem::path& out, std::vector<std::string>& notes) {
+  if (!list.marker_size || !(*list.marker_size > 0.0))
+    throw Error(
+        "/robot/marker_size: the world's marker plates need their size: set it in the project or give "
+        "--marker-size");
+  const AprilTagFamily fam = apriltag_family(list.family);
+  const std::filesystem::path folder = out.parent_path() / (out.stem().string() + "_tags");
+  std::error_code ec;
+  if (fam) {
+    std::filesystem::create_directories(folder, ec);
+    if (ec) throw Error(folder.string() + ": cannot make the texture folder: " + ec.message());
+  } else {
+    notes.push_back("the marker plates are plain: their images are drawn from libapriltag, and \"" + list.family +
+                    "\" is not an AprilTag family (ArUco dictionaries are OpenCV's)");
+  }
+  // The plate is the printed image: the black border edge is the marker's size, the white border around.
+  const double plate = fam ? *list.marker_size * fam->total_width / fam->width_at_border : *list.marker_size;
+
+  std::ostringstream w;
+  w << "<?xml version=\"1.0\"?>\n<!-- Waymark: " << xml_escape(p.name.empty() ? "project" : p.name)
+    << ". Plan frame = world frame, metres; markers at their installation pose (docs: Which way a marker "
+       "hangs). -->\n"
+    << "<sdf version=\"1.9\">\n<world name=\"waymark\">\n"
+    << "  <light type=\"directional\" name=\"sun\"><cast_shadows>false</cast_shadows>" << pose(0, 0, 50, 0, 0, 0)
+    << "<diffuse>0.9 0.9 0.9 1</diffuse><specular>0.1 0.1 0.1 1</specular><direction>-0.3 0.2 -1</direction></light>\n"
+    << "  <model name=\"ground\"><static>true</static><link name=\"link\">"
+       "<collision name=\"collision\"><geometry><plane><normal>0 0 1</normal><size>1000 1000</size></plane></geometry>"
+       "</collision><visual name=\"visual\"><geometry><plane><normal>0 0 1</normal><size>1000 1000</size></plane>"
+       "</geometry><material><diffuse>0.7 0.7 0.7 1</diffuse></material></visual></link></model>\n";
+
+  // The occluders: each segment of an occluding layer's outlines a box, to the layer's height (else the
+  // ceiling's: a full-height wall).
+  int walls = 0;
+  if (p.floorplan) {
+    std::ostringstream links;
+    for (const auto& layer : p.floorplan->layers) {
+      if (!layer.occludes) continue;
+      const double h = layer.height.value_or(ceiling);
+      for (const auto& line : layer.outlines)
+        for (size_t i = 1; i < line.size(); ++i) {
+          const Eigen::Vector2d a = line[i - 1], b = line[i], m = 0.5 * (a + b);
+          const double len = (b - a).norm();
+          if (len < 1e-6) continue;
+          const double yaw = std::atan2(b.y() - a.y(), b.x() - a.x());
+          const std::string box = base::format("<geometry><box><size>%.6f %.6f %.6f</size></box></geometry>",
+                                               len + wall_thickness, wall_thickness, h);
+          links << "    <link name=\"wall_" << walls << "\">" << pose(m.x(), m.y(), 0.5 * h, 0, 0, yaw)
+                << "<collision name=\"collision\">" << box << "</collision><visual name=\"visual\">" << box
+                << "<material><diffuse>0.55 0.5 0.45 1</diffuse></material></visual></link>\n";
+          ++walls;
+        }
+    }
+    if (walls > 0) w << "  <model name=\"occluders\"><static>true</static>\n" << links.str() << "  </model>\n";
+  }
+
+  const auto poses = marker_poses(p, list);
+  std::vector<std::string> frames;
+  for (const auto& m : poses) frames.push_back(tf_frame_name(m.name));
+  for (size_t k = 0; k < poses.size(); ++k) {
+    const MarkerPose& m = poses[k];
+    const std::string name = "marker_" + frames[k] + "_" + std::to_string(k + 1);  // unique: k is the number
+    std::string material = "<material><diffuse>0.9 0.9 0.9 1</diffuse>";
+    if (fam && m.code >= 0 && m.code < static_cast<int>(fam->ncodes)) {
+      const std::string png = frames[k] + "_" + std::to_string(k + 1) + ".png";
+      write_tag_png(fam.get(), m.code, folder / png);
+      material += "<pbr><metal><albedo_map>" + xml_escape(folder.filename().string() + "/" + png) +
+                  "</albedo_map></metal></pbr>";
+    }
+    material += "</material>";
+    // A plate centred on the marker, its z out of the printed face: R = Rz(yaw) Rx(pi) face down.
+    const double roll = m.facing_down ? std::numbers::pi : 0.0, yaw = m.rpy_deg.z() * std::numbers::pi / 180.0;
+    const double z = m.position.z() + (m.facing_down ? 0.5 : -0.5) * plate_thickness;  // its face at the height
+    w << "  <model name=\"" << xml_escape(name) << "\"><static>true</static>"
+      << pose(m.position.x(), m.position.y(), z, roll, 0, yaw) << "<link name=\"link\"><visual name=\"visual\">"
+      << base::format("<geometry><box><size>%.6f %.6f %.6f</size></box></geometry>", plate, plate, plate_thickness)
+      << material << "</visual></link></model>\n";
+  }
+  w << "</world>\n</sdf>\n";
+  std::ofstream(tmp, std::ios::binary) << w.str();  // export_plan flushes and renames it
+  notes.push_back(base::format("%zu marker plates, %d wall segments%s", poses.size(), walls,
+                               fam ? (", textures in " + folder.filename().string() + "/").c_str() : ""));
+  return fam ? folder : std::filesystem::path();
+}
+
+}  // namespace detail
+}  // namespace waymark::exports
