@@ -50,6 +50,11 @@ void check_image_file(const std::filesystem::path& file) {
   if (v[0] <= 0 || v[1] <= 0 || v[2] <= 0 || v[2] > 65535)
     throw Error(file.string() + ": the PNM header says " + std::to_string(v[0]) + " x " + std::to_string(v[1]) +
                 " px with maximum " + std::to_string(v[2]) + ": not an image");
+  // stb_image as Debian ships it reads past its buffer converting 16-bit PNM (found by fuzz_ros_map);
+  // maps are 8-bit (map_saver writes maxval 255).
+  if (v[2] > 255)
+    throw Error(file.string() + ": a 16-bit PNM (maximum " + std::to_string(v[2]) +
+                "); save the map or image with 8 bits per sample (maximum 255)");
   const long long need = v[0] * v[1] * (magic == "P6" ? 3 : 1) * (v[2] > 255 ? 2 : 1);
   const auto size = static_cast<long long>(std::filesystem::file_size(file, ec));
   if (!ec && size - header < need)

@@ -35,9 +35,13 @@ std::vector<model::Waypoint> waypoints_of(const std::vector<const LifEdge*>& cha
 std::optional<double> corridor_d_max(const LifEdge& e, const std::optional<double>& width) {
   const LifCorridor& c = *e.corridor;
   const double narrower = std::min(c.left, c.right);
-  if (!c.contour) return narrower;
-  if (!width) return std::nullopt;
-  const double d = narrower - 0.5 * *width;
+  if (c.contour && !width) return std::nullopt;
+  const double d = c.contour ? narrower - 0.5 * *width : narrower;
+  if (!c.contour && !(d > 0.0))
+    throw Error(
+        base::format("edge %s: its corridor (%.3g m left, %.3g m right of the path, for the robot's "
+                     "kinematic centre) leaves the robot no room to deviate",
+                     e.id.c_str(), c.left, c.right));
   if (!(d > 0.0))
     throw Error(
         base::format("edge %s: its corridor (%.3g m left, %.3g m right of the path, for the robot's contour) "

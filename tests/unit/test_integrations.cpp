@@ -261,6 +261,9 @@ TEST(RosMap, BadMapsSayWhy) {
             (dir / "short.pgm").string() +
                 ": the PNM header says 14000 x 14000 px (196000000 bytes) but the file holds 100: it is truncated; "
                 "nothing was imported");
+  std::ofstream(dir / "deep.pgm") << "P5\n2 2\n65535\n" << std::string(8, '\0');  // stb overflows on 16 bits
+  EXPECT_NE(message("image: deep.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n").find("a 16-bit PNM (maximum 65535)"),
+            std::string::npos);
   std::ofstream(dir / "empty.pgm") << "P5\n0 5\n255\n";
   EXPECT_NE(message("image: empty.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n")
                 .find("0 x 5 px with maximum 255: not an image"),

@@ -414,6 +414,10 @@ TEST(Lif2, CorridorsSetTheRoutesDMax) {
                        "(--vehicle-width)"));
   EXPECT_NE(error_of(with_corridor(contour), {.vehicle_width = 1.2}).find("leaves a 1.2 m wide robot no room"),
             std::string::npos);
+  // A side of no width leaves the centre nothing (found by fuzz_lif_layout: a zone of d_max 0).
+  EXPECT_NE(error_of(with_corridor({{"maximumLeftWidth", 0.6}, {"maximumRightWidth", 0}}))
+                .find("for the robot's kinematic centre) leaves the robot no room to deviate"),
+            std::string::npos);
   EXPECT_NE(error_of(with_corridor(
                          {{"maximumLeftWidth", 0.6}, {"maximumRightWidth", 0.6}, {"corridorReferencePoint", "CENTRE"}}))
                 .find("corridorReferencePoint: expected KINEMATIC_CENTER or CONTOUR"),
