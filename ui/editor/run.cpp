@@ -11,6 +11,7 @@
 
 #include "core/imports/floorplan_files.hpp"
 #include "ui/editor/editor_app.hpp"
+#include "ui/editor/input_queue.hpp"
 #include "ui/render/fonts.hpp"
 #include "ui/render/gl.hpp"
 #include "ui/render/gl_context.hpp"
@@ -44,6 +45,31 @@ render::Image read_back(int w, int h) {
                 &img.rgba[static_cast<size_t>(y) * w * 4]);
   for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
   return img;
+}
+
+InputQueue* of(GLFWwindow* w) { return static_cast<InputQueue*>(glfwGetWindowUserPointer(w)); }
+
+// GLFW's events into the editor's queue (input_queue.hpp); the window's user pointer is the queue.
+void install_input_queue(GLFWwindow* win, InputQueue* q) {
+  glfwSetWindowUserPointer(win, q);
+  glfwSetKeyCallback(win, [](GLFWwindow* w, int key, int, int action, int) {
+    if (action != GLFW_REPEAT) of(w)->push({InputEvent::Kind::key, key, action == GLFW_PRESS});
+  });
+  glfwSetCharCallback(win, [](GLFWwindow* w, unsigned c) {
+    of(w)->push({InputEvent::Kind::character, static_cast<int>(c)});
+  });
+  glfwSetMouseButtonCallback(win, [](GLFWwindow* w, int button, int action, int) {
+    of(w)->push({InputEvent::Kind::button, button, action == GLFW_PRESS});
+  });
+  glfwSetCursorPosCallback(win, [](GLFWwindow* w, double x, double y) {
+    of(w)->push({InputEvent::Kind::move, 0, false, static_cast<float>(x), static_cast<float>(y)});
+  });
+  glfwSetCursorEnterCallback(win, [](GLFWwindow* w, int entered) {
+    if (!entered) of(w)->push({InputEvent::Kind::leave});
+  });
+  glfwSetScrollCallback(win, [](GLFWwindow* w, double dx, double dy) {
+    of(w)->push({InputEvent::Kind::scroll, 0, false, static_cast<float>(dx), static_cast<float>(dy)});
+  });
 }
 
 }  // namespace
@@ -85,7 +111,9 @@ int run_window(const WindowOptions& o) {
   rebuild_fonts(scale, false);
   apply_style(scale);
   app.set_ui_scale(scale);
-  ImGui_ImplGlfw_InitForOpenGL(win, true);
+  ImGui_ImplGlfw_InitForOpenGL(win, false);  // the editor queues GLFW's events itself
+  InputQueue input;
+  install_input_queue(win, &input);
   ImGui_ImplOpenGL3_Init("#version 330 core");
 
   if (o.project) {
@@ -116,6 +144,7 @@ int run_window(const WindowOptions& o) {
     if (last) st.worker->wait_for(st.doc.revision(), jobs::Stage::montecarlo, 20.0);  // capture with results shown
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
+    input.apply(io);  // after the backend: the queue's mouse and keys, not the state polled at this instant
     ImGui::NewFrame();
     app.frame(glfwGetTime());
     ImGui::Render();
