@@ -49,6 +49,10 @@ void build_sight(const Ctx& c, Layer& out);
 void build_formation(const Ctx& c, Layer& out);
 void build_grid(const Ctx& c, Layer& out);
 void build_scale_bar(const Ctx& c, Layer& out);
+// How many times the P_inf ellipses are drawn enlarged: 1, or the round factor (2, 5, 10, 20, ...) that
+// makes the largest a quarter of d_min (else of the robots' spacing), so that a drag shows; the legend
+// states it.
+double formation_exaggeration(const FormationInput& f);
 // The title block and the legend share one panel; `out_title` and `out_legend` may be the same layer.
 void build_panel(const Ctx& c, Layer* out_title, Layer* out_legend);
 

@@ -1,4 +1,6 @@
 // The formation layer (003): robots, their RPMG edges, the P_inf ellipses and the direction of travel.
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 
 #include "core/estimation/deviation.hpp"
@@ -6,6 +8,22 @@
 #include "core/scene/geometry.hpp"
 
 namespace waymark::scene::detail {
+
+double formation_exaggeration(const FormationInput& f) {
+  const double scale = estimation::confidence_scale(f.p);
+  double a = 0.0;  // the largest semi-axis drawn at 1:1
+  for (const auto& r : f.robots)
+    if (!r.P.isZero())
+      a = std::max(a, scale * std::sqrt(std::max(0.0, r.P.selfadjointView<Eigen::Lower>().eigenvalues().maxCoeff())));
+  double spacing = f.d_min > 0.0 ? f.d_min : 0.0;
+  if (spacing <= 0.0 && f.robots.size() > 1) spacing = (f.robots[1].position - f.robots[0].position).norm();
+  if (!(a > 0.0) || !(spacing > 0.0) || a >= 0.25 * spacing) return 1.0;
+  // A round factor that makes the largest ellipse a quarter of the spacing: a 2 cm ring under a robot dot
+  // shows no change when the robot is dragged.
+  for (double k = 1.0;; k *= 10.0)
+    for (const double m : {1.0, 2.0, 5.0})
+      if (k * m * a >= 0.25 * spacing || k * m >= 1e6) return k * m;
+}
 
 void build_formation(const Ctx& c, Layer& out) {
   if (!c.in.formation) return;
@@ -18,7 +36,7 @@ void build_formation(const Ctx& c, Layer& out) {
     e.stroke = {rgb(140, 140, 140), 1.5f * c.px};
     put(out.items, std::move(e));
   }
-  const double scale = estimation::confidence_scale(f.p);
+  const double scale = estimation::confidence_scale(f.p) * formation_exaggeration(f);
   for (const auto& r : f.robots) {
     if (r.P.isZero()) continue;
     Ellipse e = covariance_ellipse(r.position, r.P, scale);

@@ -137,7 +137,13 @@ std::vector<Entry> entries(const SceneInput& in, const LayerSet& layers, const B
     add("robot", marker_symbol(MarkerShape::circle, robot_color, none, 14.0f));
     add("robot with absolute sensor", marker_symbol(MarkerShape::circle, absolute_robot_color, none, 14.0f));
     add("relative measurement (RPMG)", line_symbol(rgb(140, 140, 140), 1.5f));
-    if (in.formation->trace_P >= 0) add("trace(P_inf) " + format("%.4g m^2", in.formation->trace_P), {});
+    const double k = formation_exaggeration(*in.formation);
+    if (in.formation->trace_P >= 0) {
+      add(format("%.4g", in.formation->p) + " ellipse of P_inf" + (k > 1.0 ? format(", drawn %gx", k) : ""),
+          marker_symbol(MarkerShape::circle, with_alpha(robot_color, 28), with_alpha(robot_color, 220), 14.0f));
+      add("trace(P_inf) " + format("%.4g m^2", in.formation->trace_P), {});
+    }
+    if (in.formation->d_min > 0) add("d_min " + format("%.3g m", in.formation->d_min) + " between robots", {});
   }
   return e;
 }

@@ -93,7 +93,8 @@ void drag_floorplan(Canvas& c, document::Document& doc, const V2& world) {
 void continue_drag(Canvas& c, document::Document& doc, const V2& world, const CanvasSettings& s) {
   if (c.tool == Tool::floorplan) return c.plan_start ? drag_floorplan(c, doc, world) : void();
   const auto t = c.drag_target;
-  const V2 to = s.snap ? document::snap(world + c.drag_offset, s.grid_step) : V2(world + c.drag_offset);
+  const bool snap = t.kind == K::robot ? s.snap_robots : s.snap;
+  const V2 to = snap ? document::snap(world + c.drag_offset, s.grid_step) : V2(world + c.drag_offset);
   const std::string key = drag_key(t);
   const auto revision = doc.revision();
   switch (t.kind) {
@@ -217,8 +218,10 @@ void press_trajectory(const Press& e) {
   start_drag(c, sel, pos, e.world);
 }
 
+// The Landmark tool places a landmark wherever it is pressed, on a dense site too; Alt (or the Select
+// tool) picks an existing one instead.
 void press_landmark(const Press& e) {
-  if (e.hit.what.kind == K::landmark) {
+  if (e.hit.what.kind == K::landmark && ImGui::GetIO().KeyAlt) {
     e.doc.selection = e.hit.what;
     start_drag(e.c, e.hit.what, e.hit.handle, e.world);
     return;
@@ -517,8 +520,10 @@ void draw_canvas(Canvas& c, document::Document& doc, const jobs::Results* result
   if (c.cursor) {
     char buf[96];
     std::snprintf(buf, sizeof buf, "x %.3f m  y %.3f m", c.cursor->x(), c.cursor->y());
-    const ImVec2 at(origin.x + 8 * s.ui_scale, origin.y + sz.y - ImGui::GetTextLineHeight() - 6 * s.ui_scale);
+    // Bottom right: the scale bar holds the bottom left corner.
     const ImVec2 ts = ImGui::CalcTextSize(buf);
+    const ImVec2 at(origin.x + sz.x - ts.x - 10 * s.ui_scale,
+                    origin.y + sz.y - ImGui::GetTextLineHeight() - 6 * s.ui_scale);
     dl->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + ts.x + 4, at.y + ts.y + 2),
                       IM_COL32(255, 255, 255, 210));
     dl->AddText(at, IM_COL32(30, 30, 30, 255), buf);

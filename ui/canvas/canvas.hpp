@@ -34,6 +34,7 @@ const char* tool_name(Tool t);
 
 struct CanvasSettings {
   bool snap = false;
+  bool snap_robots = false;   // a formation's robots snap only when asked: a grid left on for routes does not
   double grid_step = 0.5;     // m
   double region_d_max = 0.2;  // the region tool's d_max: the pick and place preset by default
   bool new_landmark_fixed = false;

@@ -135,7 +135,7 @@ void EditorApp::sync_worker() {
       const auto& placed = job->placement->landmarks;
       int kept = 0;
       const bool edited_meanwhile = job->revision != s.doc.revision() && job->snapshot;
-      s.doc.edit("Auto-place", [&](project::Project& p) {
+      s.doc.edit(s.placement_edit, [&](project::Project& p) {
         // Edits made while it ran are the newer intent: merge, never overwrite (JobResult::revision).
         if (!edited_meanwhile)
           p.landmarks = placed;

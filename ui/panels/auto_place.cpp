@@ -2,6 +2,7 @@
 
 #include "ui/document/edits.hpp"
 #include "ui/panels/panels.hpp"
+#include "ui/panels/probe.hpp"
 
 namespace waymark::panels {
 
@@ -21,13 +22,48 @@ void draw_auto_place(panels::EditorState& s) {
     ImGui::Checkbox("Prune and polish", &s.placement.prune);
     ImGui::Checkbox("Redundant (any one may fail)", &s.placement.redundancy);
     auto start = [&](placement::Options o) {
+      s.placement_edit = o.extend ? "Repair" : "Auto-place";
       auto snap = std::make_shared<jobs::Snapshot>();
       snap->project = p;
       if (!w.start_placement(std::move(snap), s.doc.revision(), std::move(o)))
         panels::notify(s, "a job is running", true);
     };
-    if (ImGui::Button("Auto-place landmarks", ImVec2(-1, 0))) start(s.placement);
+    int movable = 0;
+    for (const auto& l : p.landmarks) movable += !l.fixed;
+    const bool auto_place = ImGui::Button("Auto-place landmarks", ImVec2(-1, 0));
+    record_item("auto-place");
+    if (auto_place) {
+      if (movable == 0)
+        start(s.placement);
+      else
+        s.confirm_replace = true;  // a plan of 1,735 markers is not replaced without asking
+    }
     ImGui::TextDisabled("Fixed landmarks are kept; the others are replaced.");
+    if (s.confirm_replace) ImGui::OpenPopup("Replace the landmarks?");
+    if (ImGui::BeginPopupModal("Replace the landmarks?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+      ImGui::Text("The plan has %d landmarks that are not fixed.", movable);
+      ImGui::TextUnformatted(
+          "Auto-place replaces them with a new plan; Keep and add only adds where the\n"
+          "guarantee fails (a repair). Fixed landmarks are kept either way.");
+      const bool replace = ImGui::Button("Replace them");
+      record_item("replace landmarks");
+      ImGui::SameLine();
+      const bool keep = ImGui::Button("Keep them and add");
+      record_item("keep landmarks");
+      ImGui::SameLine();
+      const bool cancel = ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape));
+      if (replace || keep || cancel) {
+        s.confirm_replace = false;
+        ImGui::CloseCurrentPopup();
+      }
+      ImGui::EndPopup();
+      if (replace) start(s.placement);
+      if (keep) {
+        placement::Options o = s.placement;
+        o.extend = true;
+        start(std::move(o));
+      }
+    }
     // After an edit that breaks the guarantee (a new aisle, a moved rack): keep every marker, add where it fails.
     const bool fails = s.results && s.results->revision == s.doc.revision() && s.results->analysis &&
                        !s.results->analysis->guarantee_holds();

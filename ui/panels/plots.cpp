@@ -110,6 +110,15 @@ void guarantee_plot(panels::EditorState& s) {
 
 void montecarlo_plot(panels::EditorState& s) {
   const auto& h = s.mc_history;
+  const auto& p = s.doc.project();
+  if (h.empty() && p.formation && p.trajectories.empty()) {
+    // A formation has no route for the Monte Carlo of p_MC to drive: 003 checks it with the EKF.
+    ImGui::TextWrapped(
+        "A formation is checked with the EKF (003): trace(P_k) of the team's filter against the steady state "
+        "trace(P_inf), not with the Monte Carlo of p_MC, which drives routes.");
+    if (ImGui::Button("Show the EKF check")) s.plots_show_ekf = true;
+    return;
+  }
   if (h.empty()) {
     ImGui::TextDisabled("Monte Carlo has not reported yet.");
     return;
@@ -138,6 +147,11 @@ void montecarlo_plot(panels::EditorState& s) {
   line(f, xs, los, IM_COL32(30, 80, 220, 120), 1.0f);
   line(f, xs, his, IM_COL32(30, 80, 220, 120), 1.0f);
   line(f, xs, ps, IM_COL32(30, 80, 220, 255), 2.0f);
+  if (h.size() == 1) {  // one batch: its interval as a bar, so the band shows from the first report
+    const ImVec2 a = f.at(h[0].episodes, h[0].lo), b = f.at(h[0].episodes, h[0].hi);
+    f.dl->AddRectFilled(ImVec2(a.x - 4, b.y), ImVec2(a.x + 4, a.y), IM_COL32(30, 80, 220, 60));
+    f.dl->AddCircleFilled(f.at(h[0].episodes, h[0].p), 3.5f, IM_COL32(30, 80, 220, 255));
+  }
   f.dl->AddLine(f.at(f.x0, p_min), f.at(f.x1, p_min), IM_COL32(200, 40, 40, 200), 1.0f);
 }
 
@@ -171,7 +185,9 @@ void draw_plots(panels::EditorState& s) {
     montecarlo_plot(s);
     ImGui::EndTabItem();
   }
-  if (ImGui::BeginTabItem("trace(P_k)")) {
+  const bool show_ekf = s.plots_show_ekf;
+  s.plots_show_ekf = false;
+  if (ImGui::BeginTabItem("trace(P_k)", nullptr, show_ekf ? ImGuiTabItemFlags_SetSelected : 0)) {
     trace_plot(s);
     ImGui::EndTabItem();
   }

@@ -24,6 +24,8 @@ void open_project(EditorState& s, const std::filesystem::path& path) {
   add_recent(s.settings, path);
   s.settings.last_directory = std::filesystem::absolute(path).parent_path().string();
   s.canvas.fit();
+  // A tool armed for the last file does not act on this one.
+  s.canvas.tool = canvas::Tool::select;
   s.canvas.active_trajectory = -1;
   s.canvas.polygon.clear();
   s.mc_history.clear();

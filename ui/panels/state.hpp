@@ -53,7 +53,10 @@ struct EditorState {
   ExportDialog exporter;
   std::string profile_error;     // the robot profile panel: the last rejected value's reason
   int plot_trajectory = 0;       // the plots panel: the route shown
+  bool plots_show_ekf = false;   // the plots panel: bring the EKF check's tab forward next frame
   placement::Options placement;  // the auto-place panel: its options (progress and cancel set by the worker)
+  std::string placement_edit = "Auto-place";  // the running placement's undo name ("Repair" for a repair)
+  bool confirm_replace = false;               // Auto-place on a plan with markers: keep or replace them?
   // The shell's.
   bool confirm_discard = false;         // the unsaved-changes prompt is open
   std::function<void()> after_discard;  // what to do once the user agreed (new, open, quit)

@@ -18,7 +18,7 @@ void draw_tools(panels::EditorState& s) {
                         Tool::robot,          Tool::floorplan,  Tool::sight};
   const char* keys[] = {"click: select, drag: move",
                         "click: add waypoint; on a segment: insert; on the first: close",
-                        "click: place, drag: move",
+                        "click: place a landmark (on a marker too); alt+click or alt+drag: select or move one",
                         "drag a rectangle",
                         "click corners, Enter or the first corner closes",
                         "click corners, Enter closes",
@@ -40,6 +40,7 @@ void draw_tools(panels::EditorState& s) {
   }
   ImGui::Separator();
   ImGui::Checkbox("Snap to grid", &cs.snap);
+  if (formation) ImGui::Checkbox("Snap robots too", &cs.snap_robots);
   ImGui::SetNextItemWidth(-1);
   ImGui::InputDouble("##grid", &cs.grid_step, 0.05, 0.5, "grid %.2f m");
   if (cs.grid_step < 0.01) cs.grid_step = 0.01;

@@ -1,0 +1,97 @@
+// Issue 33 point 6 and 9: tools that do what they say. The Landmark tool places a landmark even on top
+// of one (a dense site: 2 clicks of 3 selected instead); Alt picks one. Opening a file disarms the tool.
+// A grid left on for routes does not snap a formation's robots. Auto-place asks before it replaces a
+// plan's markers, and a repair's undo step is called Repair.
+#include <GLFW/glfw3.h>
+#include <gtest/gtest.h>
+
+#include "tests/editor/ui_harness.hpp"
+
+namespace waymark {
+namespace {
+
+using testing::UiHarness;
+
+TEST(Tools, TheLandmarkToolPlacesOnAMarkerAndAltSelects) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->open(testing::t1);
+  h.frame();
+  auto& s = h.app->state();
+  const size_t n = s.doc.project().landmarks.size();
+  const auto on = s.doc.project().landmarks[0].position();
+  s.canvas.tool = canvas::Tool::landmark;
+  h.click(on);
+  ASSERT_EQ(s.doc.project().landmarks.size(), n + 1) << "a click on a marker places one";
+  EXPECT_EQ(s.doc.undo_name(), "Add landmark");
+  h.with_io([](ImGuiIO& io) { io.KeyAlt = true; });
+  h.click(on);
+  h.with_io([](ImGuiIO& io) { io.KeyAlt = false; });
+  EXPECT_EQ(s.doc.project().landmarks.size(), n + 1) << "alt+click selects";
+  EXPECT_EQ(s.doc.selection.kind, document::Selection::Kind::landmark);
+}
+
+TEST(Tools, OpeningAFileDisarmsTheTool) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->open(testing::t1);
+  h.frame();
+  auto& s = h.app->state();
+  s.canvas.tool = canvas::Tool::landmark;
+  h.app->open(testing::t1);
+  h.frame();
+  EXPECT_EQ(s.canvas.tool, canvas::Tool::select);
+  const size_t n = s.doc.project().landmarks.size();
+  h.click({0.3, 0.3});
+  EXPECT_EQ(s.doc.project().landmarks.size(), n) << "a click after opening selects, it places nothing";
+}
+
+TEST(Tools, AGridForRoutesDoesNotSnapRobots) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->open(std::string(WAYMARK_SOURCE_DIR) + "/projects/formation-n4.json");
+  h.frame();
+  h.frame();
+  auto& s = h.app->state();
+  s.canvas_settings.snap = true;
+  s.canvas_settings.grid_step = 1.0;
+  s.canvas.tool = canvas::Tool::robot;
+  const auto& team = s.doc.project().formation->team;
+  const Eigen::Vector2d from = team.robots[0].position;
+  const Eigen::Vector2d to = from + Eigen::Vector2d(0.37, 0.21);
+  h.drag(from, to);
+  const Eigen::Vector2d now = s.doc.project().formation->team.robots[0].position;
+  const double tol = 2.0 / s.canvas.view.px_per_m;
+  EXPECT_NEAR(now.x(), to.x(), tol) << "not snapped to the 1 m grid";
+  EXPECT_NEAR(now.y(), to.y(), tol);
+}
+
+TEST(Tools, AutoPlaceAsksBeforeReplacingMarkers) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  auto p = project::load_project(testing::t1).project;
+  p.landmarks.resize(2);  // the guarantee fails: a repair has something to add
+  const auto file = std::filesystem::temp_directory_path() / ("tools_" + std::to_string(::getpid()) + ".json");
+  project::save_project(p, file);
+  h.app->open(file);
+  h.frame();
+  h.frame();
+  auto& s = h.app->state();
+  const auto before = s.doc.project().landmarks;
+  ASSERT_FALSE(h.items["auto-place"].empty());
+  h.press(h.items["auto-place"].front());
+  h.frame();
+  EXPECT_FALSE(s.worker->job_running()) << "nothing starts before the answer";
+  ASSERT_FALSE(h.items["keep landmarks"].empty()) << "the question is asked";
+  h.press(h.items["keep landmarks"].front());
+  for (int i = 0; i < 2000 && (s.worker->job_running() || s.doc.undo_name() != "Repair"); ++i) {
+    h.draw();
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  EXPECT_EQ(s.doc.undo_name(), "Repair") << "a repair's undo step says what it was";
+  EXPECT_GT(s.doc.project().landmarks.size(), before.size());
+  for (size_t i = 0; i < before.size(); ++i) EXPECT_EQ(s.doc.project().landmarks[i].position(), before[i].position());
+}
+
+}  // namespace
+}  // namespace waymark
