@@ -49,6 +49,8 @@ void build_sight(const Ctx& c, Layer& out);
 void build_formation(const Ctx& c, Layer& out);
 void build_grid(const Ctx& c, Layer& out);
 void build_scale_bar(const Ctx& c, Layer& out);
+// a_t / d_max beyond which the ellipses are not drawn (the failing stretch is).
+inline constexpr double ellipse_cap_ratio = 3.0;
 // How many times the P_inf ellipses are drawn enlarged: 1, or the round factor (2, 5, 10, 20, ...) that
 // makes the largest a quarter of d_min (else of the robots' spacing), so that a drag shows; the legend
 // states it.

@@ -128,8 +128,11 @@ std::vector<Entry> entries(const SceneInput& in, const LayerSet& layers, const B
         marker_symbol(MarkerShape::circle, none, ratio_color(0.3), 14.0f));
     add("colour: a_t / d_max, 0 .. 1+", ratio_symbol());
   }
-  if (layers.has(LayerId::failures) && in.analysis && !in.analysis->guarantee_holds())
+  if (layers.has(LayerId::failures) && in.analysis && !in.analysis->guarantee_holds()) {
     add("a_t > d_max (fails)", line_symbol(with_alpha(failure_color, 110), 8.0f));
+    if (layers.has(LayerId::ellipses))
+      add(format("no ellipse past %gx d_max: the stretch shows it", ellipse_cap_ratio), {});
+  }
   if (layers.has(LayerId::fov) && !p.landmarks.empty())
     add("field of view " + format("%.2g m", p.view().r_max),
         marker_symbol(MarkerShape::circle, with_alpha(fov_color, 14), with_alpha(fov_color, 130), 18.0f));

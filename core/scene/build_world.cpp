@@ -247,6 +247,9 @@ void build_ellipses(const Ctx& c, Layer& out) {
       if (t % k != 0 && t != T) continue;
       const double d = ta.lin.d_max.empty() ? c.in.project->d_max : ta.lin.d_max[t];
       const double ratio = ta.apriori.a[t] / d;
+      // An ellipse many times d_max (a route whose robot is lost a priori) would cover the site: the
+      // failing stretch and its label say how far over it is instead.
+      if (!(ratio <= ellipse_cap_ratio)) continue;
       Ellipse e = covariance_ellipse(ta.trajectory.x[t].head<2>(), S[t].topLeftCorner<2, 2>(), c.c);
       e.outline = Stroke{with_alpha(ratio_color(ratio), 210), 1.2f * c.px};
       put(out.items, e);
@@ -381,8 +384,17 @@ void build_failures(const Ctx& c, Layer& out) {
     m.size = 16.0f * c.px;
     m.outline = Stroke{failure_color, 3.0f * c.px};
     put(out.items, m);
-    Text t = label(m.position, "fails at t " + std::to_string(f) + ": " + ta.failure_reason(f), 12.0f * c.px,
-                   failure_color, Anchor::bottom_left);
+    // The stretch from the first failure: where it ends and how far over d_max it goes.
+    int end = f;
+    double worst = 0.0;
+    for (int t = f; t <= T && !ta.holds_at(t); ++t) {
+      end = t;
+      const double d = ta.lin.d_max.empty() ? c.in.project->d_max : ta.lin.d_max[t];
+      if (d > 0) worst = std::max(worst, a[t] / d);
+    }
+    std::string text = "fails at t " + std::to_string(f) + ": " + ta.failure_reason(f);
+    if (end > f) text += "; to t " + std::to_string(end) + (worst > 1.5 ? format(", up to %.3gx d_max", worst) : "");
+    Text t = label(m.position, text, 12.0f * c.px, failure_color, Anchor::bottom_left);
     t.offset = {10.0f * c.px, -8.0f * c.px};
     t.background = rgb(255, 255, 255, 210);
     put(out.items, std::move(t));

@@ -14,8 +14,18 @@ struct Frame {
   ImVec2 p0, p1;
   double x0, x1, y0, y1;
   ImDrawList* dl;
+  // Above `knee` (> 0) the y axis is logarithmic, so that an a_t hundreds of times d_max shows its size
+  // and d_max keeps the lower half of the plot.
+  double knee = 0.0;
+  double fy_of(double y) const {
+    if (knee > 0.0 && y1 > knee) {
+      if (y <= knee) return 0.5 * (y - y0) / std::max(knee - y0, 1e-12);
+      return 0.5 + 0.5 * std::log(y / knee) / std::log(y1 / knee);
+    }
+    return (y - y0) / std::max(y1 - y0, 1e-12);
+  }
   ImVec2 at(double x, double y) const {
-    const double fx = (x - x0) / std::max(x1 - x0, 1e-12), fy = (y - y0) / std::max(y1 - y0, 1e-12);
+    const double fx = (x - x0) / std::max(x1 - x0, 1e-12), fy = fy_of(y);
     return {static_cast<float>(p0.x + fx * (p1.x - p0.x)), static_cast<float>(p1.y - fy * (p1.y - p0.y))};
   }
   double x_of(float px) const { return x0 + (px - p0.x) / std::max(p1.x - p0.x, 1.0f) * (x1 - x0); }
@@ -81,16 +91,38 @@ void guarantee_plot(panels::EditorState& s) {
   std::vector<double> ts(T + 1), at(a.apriori.a.begin(), a.apriori.a.end()),
       dmax(a.lin.d_max.begin(), a.lin.d_max.end());
   for (int t = 0; t <= T; ++t) ts[t] = t * dt;
-  double ymax = 0;
-  for (int t = 0; t <= T; ++t) ymax = std::max({ymax, std::isfinite(at[t]) ? at[t] : 0.0, dmax[t]});
-  ymax = std::min(ymax * 1.1, 4.0 * *std::max_element(dmax.begin(), dmax.end()));
+  double ymax = 0, worst = 0;
+  int worst_t = 0;
+  for (int t = 0; t <= T; ++t) {
+    const double v = std::isfinite(at[t]) ? at[t] : 0.0;
+    ymax = std::max({ymax, v, dmax[t]});
+    if (dmax[t] > 0 && v / dmax[t] > worst) worst = v / dmax[t], worst_t = t;
+  }
+  const double d_top = *std::max_element(dmax.begin(), dmax.end());
+  // Past 3 d_max the axis turns logarithmic: the size of a failure shows instead of being cut at the top.
+  const bool log_scale = ymax > 3.0 * d_top && d_top > 0;
+  ymax = log_scale ? ymax * 1.2 : ymax * 1.1;
   ImGui::Text("%s: t_max = %d of T = %d", a.trajectory.name.c_str(), a.apriori.t_max, T);
+  if (worst > 1.0) {
+    ImGui::SameLine();
+    ImGui::TextColored(ImVec4(0.85f, 0.15f, 0.1f, 1), "worst a_t %.3g m = %.3gx d_max at t = %d (%.1f s)", at[worst_t],
+                       worst, worst_t, worst_t * dt);
+  }
   ImGui::SameLine();
   ImGui::TextColored(ImVec4(0.1f, 0.3f, 0.85f, 1), "a_t");
   ImGui::SameLine();
   ImGui::TextColored(ImVec4(0.1f, 0.55f, 0.2f, 1), "d_max");
-  const Frame f =
-      begin_frame("##guarantee", 0, std::max(T * dt, dt), 0, std::max(ymax, 1e-3), "time along the path, s", "m");
+  Frame f = begin_frame("##guarantee", 0, std::max(T * dt, dt), 0, std::max(ymax, 1e-3), "time along the path, s",
+                        log_scale ? "m (log above d_max)" : "m");
+  if (log_scale) {
+    f.knee = d_top;
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", d_top);
+    const ImVec2 k = f.at(f.x0, d_top);
+    f.dl->AddLine(ImVec2(f.p0.x, k.y), ImVec2(f.p1.x, k.y), IM_COL32(160, 160, 160, 120), 1.0f);
+    f.dl->AddText(ImVec2(k.x - ImGui::CalcTextSize(buf).x - 4, k.y - ImGui::GetTextLineHeight() / 2),
+                  IM_COL32(90, 90, 90, 255), buf);
+  }
   // The failing stretch: every step with a_t > d_max(x*_t).
   for (int t = 0; t <= T; ++t)
     if (at[t] > dmax[t]) {
