@@ -37,8 +37,10 @@ void check_image_file(const std::filesystem::path& file) {
   if (!std::filesystem::is_regular_file(file, ec))
     throw Error(file.string() + ": not a regular file (a folder, device, pipe or socket); give the image itself");
   std::ifstream in(file, std::ios::binary);
-  std::string magic;
-  in >> magic;
+  // stb_image takes the first two bytes as the magic, whatever follows them ("P51 ..." is a PGM to it).
+  char m[2] = {0, 0};
+  in.read(m, 2);
+  const std::string magic(m, 2);
   if (magic != "P5" && magic != "P6") return;
   long long v[3] = {0, 0, 0};
   for (auto& x : v) {
@@ -47,7 +49,8 @@ void check_image_file(const std::filesystem::path& file) {
   }
   in.get();  // the one whitespace before the pixels
   const long long header = in.tellg();
-  if (v[0] <= 0 || v[1] <= 0 || v[2] <= 0 || v[2] > 65535)
+  // stb parses the numbers into an int, overflowing past 2^31 (found by fuzz_ros_map): refused first.
+  if (v[0] <= 0 || v[1] <= 0 || v[2] <= 0 || v[2] > 65535 || v[0] > 1'000'000 || v[1] > 1'000'000)
     throw Error(file.string() + ": the PNM header says " + std::to_string(v[0]) + " x " + std::to_string(v[1]) +
                 " px with maximum " + std::to_string(v[2]) + ": not an image");
   // stb_image as Debian ships it reads past its buffer converting 16-bit PNM (found by fuzz_ros_map);
