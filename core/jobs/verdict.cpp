@@ -92,6 +92,21 @@ std::vector<VerdictRow> verdict_rows(const project::Project& p, const estimation
             fmt("%.1f", 100.0 * t.worst.peak_miss) + "% of episodes outside at t " + std::to_string(t.worst.peak_t) +
             ")";
         r.look_at = t.worst.from;
+      } else if (v == montecarlo::Verdict::undecided) {
+        // Undecided explained: which interval, against which p_min, and about how many more episodes decide
+        // it (the interval narrows as 1 / sqrt(episodes)).
+        const auto& iv = run_decides ? t.p_run_interval : t.interval;
+        const double p_hat = run_decides ? t.p_run : t.p_mc, half = 0.5 * (iv.hi - iv.lo);
+        const double gap = std::abs(p_hat - mc->p_min);
+        const double n = static_cast<double>(mc->episodes_done);
+        r.why = "undecided: the 95% interval " + interval(iv, "%.4f") + " of " + (run_decides ? "p_run" : "p_MC") +
+                " still contains p_min " + fmt("%.4g", mc->p_min);
+        if (gap > 1e-12 && n > 0)
+          r.why += "; about " + fmt("%.0f", std::max(0.0, n * (half / gap) * (half / gap) - n)) +
+                   " more episodes would likely decide it";
+        if (mc->stopped_early && mc->verdict == montecarlo::Verdict::fails)
+          r.why += " (the run stopped at " + std::to_string(mc->episodes_done) +
+                   " episodes: another route already fails, which decides the plan)";
       }
     }
     rows.push_back(std::move(r));

@@ -92,3 +92,27 @@ TEST(Verdict, APessimisticLinearizationIsNamed) {
   EXPECT_NE(rows[0].why.find("pessimistic"), std::string::npos) << rows[0].why;
   EXPECT_EQ(rows[1].montecarlo_tone, jobs::Tone::good);
 }
+
+// Issue 33 point 5: an undecided route says which interval, against which p_min, about how many more
+// episodes, and why the run stopped when another route's failure decided the plan.
+TEST(Verdict, AnUndecidedRouteIsExplained) {
+  auto p = example();
+  const auto a = estimation::analyze(p);
+  montecarlo::Result mc;
+  mc.p_min = 0.99;
+  // p_MC 0.9895 [0.9880, 0.9910]: half-width 0.0015 at 250 episodes, 0.0005 from p_min: about
+  // 250 (0.0015 / 0.0005)^2 = 2250 episodes in all, 2000 more.
+  mc.trajectories = {route(0.9880, 0.9910, montecarlo::Verdict::undecided)};
+  mc.trajectories[0].p_mc = 0.9895;
+  mc.verdict = montecarlo::Verdict::fails;
+  mc.stopped_early = true;
+  mc.episodes_done = 250;
+  mc.episodes_total = 1000;
+  const auto rows = jobs::verdict_rows(p, &a, &mc);
+  const std::string& why = rows[1].why;
+  EXPECT_NE(why.find("undecided: the 95% interval [0.9880, 0.9910] of p_MC still contains p_min 0.99"),
+            std::string::npos)
+      << why;
+  EXPECT_NE(why.find("about 2000 more episodes would likely decide it"), std::string::npos) << why;
+  EXPECT_NE(why.find("the run stopped at 250 episodes: another route already fails"), std::string::npos) << why;
+}
