@@ -12,6 +12,7 @@
 #include <set>
 
 #include "core/base/error.hpp"
+#include "core/base/xml_escape.hpp"
 #include "core/exports/export_plan.hpp"
 
 namespace waymark::exports {
@@ -29,13 +30,6 @@ std::string quoted(const std::string& s) {
   std::string out = "\"";
   for (char c : s) out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
   return out + "\"";
-}
-
-std::string xml_escaped(const std::string& s) {
-  std::string out;
-  for (char c : s)
-    out += c == '&' ? "&amp;" : c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '"' ? "&quot;" : std::string(1, c);
-  return out;
 }
 
 const char* reader_name(ExportFormat f) {
@@ -183,10 +177,11 @@ std::string static_transforms_launch(const std::vector<MarkerPose>& poses, const
                   std::to_string(poses.size()) + " markers; ros2 launch this file -->\n<launch>\n";
   for (size_t k = 0; k < poses.size(); ++k) {
     const auto& m = poses[k];
-    s += "  <node pkg=\"tf2_ros\" exec=\"static_transform_publisher\" name=\"" + xml_escaped("tf_" + frames[k]) +
+    s += "  <node pkg=\"tf2_ros\" exec=\"static_transform_publisher\" name=\"" + base::xml_escape("tf_" + frames[k]) +
          "\" args=\"--x " + num(m.position.x()) + " --y " + num(m.position.y()) + " --z " + num(m.position.z()) +
          " --qx " + num(m.q.x(), 6) + " --qy " + num(m.q.y(), 6) + " --qz " + num(m.q.z(), 6) + " --qw " +
-         num(m.q.w(), 6) + " --frame-id " + xml_escaped(map) + " --child-frame-id " + xml_escaped(frames[k]) + "\"/>\n";
+         num(m.q.w(), 6) + " --frame-id " + base::xml_escape(map) + " --child-frame-id " + base::xml_escape(frames[k]) +
+         "\"/>\n";
   }
   return s + "</launch>\n";
 }

@@ -12,6 +12,7 @@
 #include "core/base/atomic_file.hpp"
 #include "core/base/error.hpp"
 #include "core/base/format.hpp"
+#include "core/base/xml_escape.hpp"
 #include "core/exports/apriltag_families.hpp"
 #include "core/exports/export_plan.hpp"
 
@@ -21,18 +22,6 @@ namespace {
 constexpr double wall_thickness = 0.05;  // m: an outline is a wall of no thickness; the world gives it some
 constexpr double plate_thickness = 0.002;
 constexpr int px_per_cell = 16;  // a crisp texture: nearest-neighbour cells, no blur at any distance
-
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (const char c : s) switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  return out;
-}
 
 // A texture: the tag's cells as apriltag_to_image gives them (white border, black border, data).
 void write_tag_png(apriltag_family_t* fam, int code, const std::filesystem::path& path) {
@@ -88,7 +77,9 @@ std::filesystem::path write_sdf_world(const project::Project& p, const installat
   const double plate = fam ? *list.marker_size * fam->total_width / fam->width_at_border : *list.marker_size;
 
   std::ostringstream w;
-  w << "<?xml version=\"1.0\"?>\n<!-- Waymark: " << xml_escape(p.name.empty() ? "project" : p.name)
+  std::string title = p.name.empty() ? "project" : p.name;  // in a comment, where "--" may not stand
+  for (auto at = title.find("--"); at != std::string::npos; at = title.find("--")) title.replace(at, 2, "- -");
+  w << "<?xml version=\"1.0\"?>\n<!-- Waymark: " << base::xml_escape(title)
     << ". Plan frame = world frame, metres; markers at their installation pose (docs: Which way a marker "
        "hangs). -->\n"
     << "<sdf version=\"1.9\">\n<world name=\"waymark\">\n"
@@ -134,14 +125,14 @@ std::filesystem::path write_sdf_world(const project::Project& p, const installat
     if (fam && m.code >= 0 && m.code < static_cast<int>(fam->ncodes)) {
       const std::string png = frames[k] + "_" + std::to_string(k + 1) + ".png";
       write_tag_png(fam.get(), m.code, folder / png);
-      material += "<pbr><metal><albedo_map>" + xml_escape(folder.filename().string() + "/" + png) +
+      material += "<pbr><metal><albedo_map>" + base::xml_escape(folder.filename().string() + "/" + png) +
                   "</albedo_map></metal></pbr>";
     }
     material += "</material>";
     // A plate centred on the marker, its z out of the printed face: R = Rz(yaw) Rx(pi) face down.
     const double roll = m.facing_down ? std::numbers::pi : 0.0, yaw = m.rpy_deg.z() * std::numbers::pi / 180.0;
     const double z = m.position.z() + (m.facing_down ? 0.5 : -0.5) * plate_thickness;  // its face at the height
-    w << "  <model name=\"" << xml_escape(name) << "\"><static>true</static>"
+    w << "  <model name=\"" << base::xml_escape(name) << "\"><static>true</static>"
       << pose(m.position.x(), m.position.y(), z, roll, 0, yaw) << "<link name=\"link\"><visual name=\"visual\">"
       << base::format("<geometry><box><size>%.6f %.6f %.6f</size></box></geometry>", plate, plate, plate_thickness)
       << material << "</visual></link></model>\n";

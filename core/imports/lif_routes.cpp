@@ -85,19 +85,19 @@ void build_routes(std::vector<LifEdge> edges, const LayoutImportOptions& o, Impo
   std::map<std::pair<std::string, std::string>, std::vector<size_t>> between;
   std::vector<const LifEdge*> kept;
   int two_way = 0, parallel = 0;
+  // Whether a kept edge from `a` to `b` runs along `path` (reversed: from b to a).
+  auto along = [&](const std::string& a, const std::string& b, const std::vector<Vec2>& path, bool reversed) {
+    const auto it = between.find({a, b});
+    return it != between.end() && std::any_of(it->second.begin(), it->second.end(),
+                                              [&](size_t k) { return same_path(edges[k].path, path, reversed); });
+  };
   for (size_t i = 0; i < edges.size(); ++i) {
     const LifEdge& e = edges[i];
-    bool twin = false;
-    if (const auto it = between.find({e.to, e.from}); it != between.end())
-      for (const size_t k : it->second) twin = twin || same_path(edges[k].path, e.path, true);
-    if (twin) {
+    if (along(e.to, e.from, e.path, true)) {
       ++two_way;
       continue;
     }
-    bool copy = false;
-    if (const auto it = between.find({e.from, e.to}); it != between.end())
-      for (const size_t k : it->second) copy = copy || same_path(edges[k].path, e.path, false);
-    if (copy) {
+    if (along(e.from, e.to, e.path, false)) {
       ++parallel;
       continue;
     }

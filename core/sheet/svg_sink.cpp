@@ -15,6 +15,7 @@
 #include <stb_image_write.h>
 #pragma GCC diagnostic pop
 
+#include "core/base/xml_escape.hpp"
 #include "core/scene/layers.hpp"
 #include "core/scene/marker_geometry.hpp"
 
@@ -28,20 +29,6 @@ std::string num(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.2f", v);
   return b;
-}
-
-std::string escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
-    }
-  }
-  return o;
 }
 
 std::string paint(const char* what, scene::Color c) {
@@ -154,7 +141,7 @@ class Writer {
             "\" height=\"" + num(m.height + pad) + "\"" + paint("fill", t.background) + "/>\n";
     }
     o_ += "<text x=\"" + num(x) + "\" y=\"" + num(y + m.ascent) + "\" font-family=\"DejaVu Sans\" font-size=\"" +
-          num(font) + "\"" + paint("fill", t.color) + ">" + escape(t.text) + "</text>\n";
+          num(font) + "\"" + paint("fill", t.color) + ">" + base::xml_escape(t.text) + "</text>\n";
   }
   void put(const scene::Picture& pic, const scene::View& v) {
     if (!pic.pixels || pic.pixels->width <= 0 || pic.pixels->height <= 0) return;
@@ -208,7 +195,7 @@ std::string sheet_svg(const Sheet& sheet, size_t page) {
       o += "</g>\n";
     }
     for (const auto& g : d.groups) {
-      o += "<g id=\"" + escape(g.id) + "\">\n";
+      o += "<g id=\"" + base::xml_escape(g.id) + "\">\n";
       w.items(g.items, d.view);
       o += "</g>\n";
     }
