@@ -93,9 +93,16 @@ std::optional<std::vector<Eigen::Vector2d>> removal_by_move(Context& ctx, std::s
 void prune(Context& ctx, std::vector<Eigen::Vector2d>& set) {
   const std::vector<Eigen::Vector2d> greedy_set = set;
   ctx.reset_all(set);
+  // Progress: the removal pass is the first half, the (at most three) local-search rounds the second;
+  // reported about every 1% so that the bar moves and the time left can be told.
+  const auto order = by_usefulness(ctx, set);
+  const size_t n = std::max<size_t>(order.size(), 1), every = std::max<size_t>(n / 100, 1);
+  auto report = [&](double fraction) { ctx.report("pruning", set, std::clamp(fraction, 0.0, 0.999)); };
   // Removal pass: each trial from the stored states of the current set.
-  for (const auto& l : by_usefulness(ctx, set)) {
+  size_t k = 0;
+  for (const auto& l : order) {
     ctx.check_cancel();
+    if (k++ % every == 0) report(0.5 * static_cast<double>(k) / static_cast<double>(n));
     const int j = index_of(set, l);
     if (!ctx.holds_with({{j, -1}, nullptr})) continue;
     auto trial = without(set, l);
@@ -107,14 +114,16 @@ void prune(Context& ctx, std::vector<Eigen::Vector2d>& set) {
   bool changed = true;
   for (int round = 0; changed && round < 3; ++round) {
     changed = false;
-    for (const auto& l : by_usefulness(ctx, set)) {
+    const auto candidates = by_usefulness(ctx, set);
+    for (size_t c = 0; c < candidates.size(); ++c) {
+      const auto& l = candidates[c];
       ctx.check_cancel();
+      if (c % every == 0) report(0.5 + (round + static_cast<double>(c) / static_cast<double>(candidates.size())) / 6.0);
       auto trial = removal_by_move(ctx, set, index_of(set, l));
       if (!trial || (ctx.options.redundancy && !acceptable(ctx, *trial))) continue;
       set = std::move(*trial);
       changed = true;
       ctx.reset_all(set);
-      ctx.report("pruning", set, -1.0);
       break;
     }
   }

@@ -1,5 +1,8 @@
 #include <imgui.h>
 
+#include <cmath>
+#include <string>
+
 #include "ui/document/edits.hpp"
 #include "ui/panels/panels.hpp"
 #include "ui/panels/probe.hpp"
@@ -12,7 +15,10 @@ void draw_auto_place(panels::EditorState& s) {
   const auto st = w.status();
   if (running) {
     const float f = st.progress.fraction >= 0 ? static_cast<float>(st.progress.fraction) : 0.0f;
-    const std::string label = st.progress.stage.empty() ? "starting" : st.progress.stage + " " + st.progress.detail;
+    std::string label = st.progress.stage.empty() ? "starting" : st.progress.stage + " " + st.progress.detail;
+    if (const auto left = s.job_clock.left(st.progress.stage, st.progress.fraction, ImGui::GetTime()))
+      label += *left < 90.0 ? " (about " + std::to_string(static_cast<int>(std::ceil(*left))) + " s left)"
+                            : " (about " + std::to_string(static_cast<int>(std::ceil(*left / 60.0))) + " min left)";
     ImGui::ProgressBar(f, ImVec2(-1, 0), label.c_str());
     if (ImGui::Button("Cancel", ImVec2(-1, 0))) w.cancel_job();
     return;

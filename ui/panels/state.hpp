@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/base/progress.hpp"
+#include "core/base/stage_clock.hpp"
 #include "core/jobs/tasks.hpp"
 #include "core/jobs/worker.hpp"
 #include "core/placement/placement.hpp"
@@ -57,6 +58,7 @@ struct EditorState {
   placement::Options placement;  // the auto-place panel: its options (progress and cancel set by the worker)
   std::string placement_edit = "Auto-place";  // the running placement's undo name ("Repair" for a repair)
   bool confirm_replace = false;               // Auto-place on a plan with markers: keep or replace them?
+  base::StageClock job_clock;                 // the running job's time left, stage by stage
   // The shell's.
   bool confirm_discard = false;         // the unsaved-changes prompt is open
   std::function<void()> after_discard;  // what to do once the user agreed (new, open, quit)
