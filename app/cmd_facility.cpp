@@ -48,7 +48,7 @@ void register_import_floorplan(CLI::App& app) {
     bool list_layers = false;
     double rotation = 0.0, opacity = 0.5;
     std::optional<double> distance, cut_height;
-    bool quiet = false, forbid_occupied = false;
+    bool quiet = false, forbid_occupied = false, add = false;
   };
   auto o = std::make_shared<Options>();
   sub->add_option("project", o->project, "Project file (.json)")->required();
@@ -79,6 +79,8 @@ void register_import_floorplan(CLI::App& app) {
   sub->add_option("--distance", o->distance, "Images: the real distance between the two pixels, m");
   sub->add_flag("--forbid-occupied", o->forbid_occupied,
                 "ROS maps: the occupied cells become areas where no marker may be mounted");
+  sub->add_flag("--add", o->add,
+                "Add the plan's layers to the project's floor plan (named FILE: LAYER) instead of replacing it");
   sub->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
   add_command(app, sub, [o]() {
     if (o->list_layers) {
@@ -125,7 +127,7 @@ void register_import_floorplan(CLI::App& app) {
     if (!o->quiet) progress = [&line](const base::Progress& p) { line(p); };
     InterruptToCancel interrupt;
     const auto imported = jobs::import_floorplan(loaded.project, o->file, io_opts, o->out, o->forbid_occupied,
-                                                 interrupt.token(), progress);
+                                                 interrupt.token(), progress, o->add);
     line.finish();
     const project::Project& p = imported.project;
     if (o->forbid_occupied)

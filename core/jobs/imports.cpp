@@ -1,5 +1,6 @@
 #include "core/jobs/imports.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -11,22 +12,41 @@ namespace waymark::jobs {
 FloorplanImport import_floorplan(const project::Project& p, const std::filesystem::path& file,
                                  const imports::FloorplanImportOptions& options,
                                  const std::filesystem::path& project_file, bool forbid_occupied,
-                                 const base::CancelToken* cancel, const base::ProgressFn& progress) {
+                                 const base::CancelToken* cancel, const base::ProgressFn& progress, bool add) {
   FloorplanImport out{p, 0, {}};
   auto imported = imports::import_floorplan(file, options, cancel, progress);
   out.sight = imported.sight;
-  out.forbidden = apply_floorplan(out.project, std::move(imported), project_file, forbid_occupied);
+  out.forbidden = apply_floorplan(out.project, std::move(imported), project_file, forbid_occupied, add);
   return out;
 }
 
 std::size_t apply_floorplan(project::Project& p, imports::ImportedFloorplan imported,
-                            const std::filesystem::path& project_file, bool forbid_occupied) {
+                            const std::filesystem::path& project_file, bool forbid_occupied, bool add) {
   std::size_t added = 0;
   if (forbid_occupied) {
     if (imported.occupied.empty())
       throw Error(imported.plan.path + ": --forbid-occupied: the plan has no occupied cells (a ROS map has)");
     added = imported.occupied.size();
     for (auto& rect : imported.occupied) p.mounting.forbidden.push_back(std::move(rect));
+  }
+  if (add && p.floorplan) {
+    auto& plan = *p.floorplan;
+    if (imported.plan.kind == project::FloorplanKind::raster)
+      throw Error(imported.plan.path +
+                  ": an image is a plan of its own (its pixels are drawn): replace the floor "
+                  "plan with it, or add a drawing");
+    const std::string file = std::filesystem::path(imported.plan.path).filename().string();
+    for (auto& layer : imported.plan.layers) {
+      std::string name = file + ": " + layer.name;
+      for (int k = 2;
+           std::any_of(plan.layers.begin(), plan.layers.end(), [&](const auto& l) { return l.name == name; }); ++k)
+        name = file + ": " + layer.name + " (" + std::to_string(k) + ")";
+      layer.name = std::move(name);
+      plan.layers.push_back(std::move(layer));
+    }
+    plan.notes.push_back("layers added from " + file + " (its outlines are kept; the plan's file stays " +
+                         std::filesystem::path(plan.path).filename().string() + ")");
+    return added;
   }
   imports::attach_floorplan(p, std::move(imported.plan), project_file);
   return added;

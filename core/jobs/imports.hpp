@@ -21,14 +21,16 @@ struct FloorplanImport {
 
 // Puts an imported plan into `p`, its path relative to `project_file`; with `forbid_occupied` a ROS map's
 // occupied cells become forbidden mounting zones (an error for a plan without any, `p` then untouched).
-// Returns how many zones it added.
+// With `add` and a plan already there, the new plan's layers join the first's (named "FILE: LAYER"; the
+// first's file, placement and picture stay) instead of replacing it. Returns how many zones it added.
 std::size_t apply_floorplan(project::Project& p, imports::ImportedFloorplan imported,
-                            const std::filesystem::path& project_file, bool forbid_occupied);
+                            const std::filesystem::path& project_file, bool forbid_occupied, bool add = false);
 // Reads `file` and applies it to a copy of `p`.
 FloorplanImport import_floorplan(const project::Project& p, const std::filesystem::path& file,
                                  const imports::FloorplanImportOptions& options,
                                  const std::filesystem::path& project_file, bool forbid_occupied,
-                                 const base::CancelToken* cancel = nullptr, const base::ProgressFn& progress = {});
+                                 const base::CancelToken* cancel = nullptr, const base::ProgressFn& progress = {},
+                                 bool add = false);
 
 struct LayoutImport {
   project::Project project;  // the layout's routes and station zones in place of the project's routes

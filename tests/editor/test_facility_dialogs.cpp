@@ -87,6 +87,40 @@ TEST(FacilityDialogs, FloorPlanImportRunsInTheBackgroundAndIsOneUndoStep) {
   EXPECT_EQ(s.doc.project().floorplan, before) << "one undo step takes it out again";
 }
 
+// Issue 33 point 8: a second floor plan asks whether to add its layers or replace the first; nothing
+// changes before the answer.
+TEST(FacilityDialogs, ASecondFloorPlanAsksToAddOrReplace) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->open(t1);
+  h.frame();
+  auto& s = h.app->state();
+  import_hall(h);
+  ASSERT_TRUE(s.doc.project().floorplan);
+  const auto first = *s.doc.project().floorplan;
+  const size_t depth = s.doc.undo_depth();
+  import_hall(h);  // the same drawing again, as a second plan
+  h.frame();
+  ASSERT_TRUE(s.floorplan.pending) << "held for the question";
+  EXPECT_EQ(*s.doc.project().floorplan, first) << "nothing changed before the answer";
+  ASSERT_FALSE(h.items["floorplan add"].empty());
+  h.press(h.items["floorplan add"].front());
+  EXPECT_FALSE(s.floorplan.pending);
+  const auto& both = *s.doc.project().floorplan;
+  EXPECT_EQ(both.path, first.path) << "the first plan's file stays";
+  ASSERT_EQ(both.layers.size(), 2 * first.layers.size());
+  EXPECT_EQ(both.layers.back().name, "hall.dxf: " + first.layers.back().name);
+  EXPECT_EQ(both.layers.back().outlines, first.layers.back().outlines);
+  EXPECT_EQ(s.doc.undo_name(), "Add floor plan layers");
+  EXPECT_EQ(s.doc.undo_depth(), depth + 1);
+  // Replace: the second plan alone.
+  import_hall(h);
+  h.frame();
+  ASSERT_FALSE(h.items["floorplan replace"].empty());
+  h.press(h.items["floorplan replace"].front());
+  EXPECT_EQ(s.doc.project().floorplan->layers.size(), first.layers.size());
+}
+
 // Issue 21: the imported plan is moved, turned and scaled on the canvas with the Floor plan tool, each drag
 // one undo step, Escape during a drag putting it back.
 TEST(FacilityDialogs, TheFloorPlanIsMovedTurnedAndScaledOnTheCanvas) {

@@ -77,28 +77,67 @@ imports::FloorplanImportOptions options_of(const FloorplanDialog& d) {
 }
 
 // The import's outcome, once: applied as one undo step, or its message shown with the project untouched.
-void finish_import(EditorState& s) {
+void finish_import(EditorState& s, imports::ImportedFloorplan imported, bool add) {
   auto& d = s.floorplan;
   try {
-    auto imported = d.running.take();
     const std::size_t outlines = imported.plan.outline_count();
     const auto notes = imported.plan.notes;
     std::size_t forbidden = 0;
     const bool forbid = d.forbid_occupied && is_ros_map(d.path);
-    s.doc.edit("Import floor plan", [&](project::Project& p) {
-      forbidden = jobs::apply_floorplan(p, std::move(imported), project_file(s), forbid);
+    s.doc.edit(add ? "Add floor plan layers" : "Import floor plan", [&](project::Project& p) {
+      forbidden = jobs::apply_floorplan(p, std::move(imported), project_file(s), forbid, add);
     });
-    std::string msg = "floor plan imported: " + std::to_string(outlines) + " outlines";
+    std::string msg = std::string(add ? "floor plan layers added: " : "floor plan imported: ") +
+                      std::to_string(outlines) + " outlines";
     if (forbid) msg += ", " + std::to_string(forbidden) + " occupied areas forbidden for mounting";
     for (const auto& n : notes) msg += "; " + n;
     notify(s, msg);
     s.canvas.fit();
     d.open = false;
+  } catch (const std::exception& e) {
+    d.error = e.what();
+  }
+}
+
+// A finished read: applied at once, or, when the project has a plan already, held for the question.
+void take_import(EditorState& s) {
+  auto& d = s.floorplan;
+  try {
+    auto imported = d.running.take();
+    if (s.doc.project().floorplan)
+      d.pending = std::move(imported);
+    else
+      finish_import(s, std::move(imported), false);
   } catch (const base::Cancelled&) {
     d.error = "cancelled";
   } catch (const std::exception& e) {
     d.error = e.what();
   }
+}
+
+// A second plan: add its layers to the first, or replace the first. Nothing changes until the answer.
+void ask_add_or_replace(EditorState& s) {
+  auto& d = s.floorplan;
+  if (!d.pending) return;
+  ImGui::OpenPopup("A floor plan is there already");
+  if (!ImGui::BeginPopupModal("A floor plan is there already", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  ImGui::Text("The project has %s. Add the layers of %s to it, or replace it?",
+              std::filesystem::path(s.doc.project().floorplan->path).filename().string().c_str(),
+              std::filesystem::path(d.pending->plan.path).filename().string().c_str());
+  const bool add = ImGui::Button("Add its layers");
+  record_item("floorplan add");
+  ImGui::SameLine();
+  const bool replace = ImGui::Button("Replace the plan");
+  record_item("floorplan replace");
+  ImGui::SameLine();
+  const bool cancel = ImGui::Button("Cancel");
+  if (add || replace || cancel) {
+    auto imported = std::move(*d.pending);
+    d.pending.reset();
+    ImGui::CloseCurrentPopup();
+    if (!cancel) finish_import(s, std::move(imported), add);
+  }
+  ImGui::EndPopup();
 }
 
 // The image with the two points the user clicks on it: pixel 1, then pixel 2, then pixel 1 again.
@@ -153,8 +192,9 @@ void start_floorplan_import(EditorState& s) {
 
 void draw_floorplan_import(EditorState& s) {
   auto& d = s.floorplan;
-  if (d.running && d.running.done()) finish_import(s);
+  if (d.running && d.running.done()) take_import(s);
   if (!begin_dialog("Import floor plan", d.open)) return;
+  ask_add_or_replace(s);
   const float ui = s.ui_scale;
   ImGui::PushItemWidth(360 * ui);
   const bool busy = static_cast<bool>(d.running);

@@ -3,6 +3,7 @@
 // and the import itself run as tasks; the import's outcome is applied on the UI thread as one undo step.
 #include <array>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "core/imports/floorplan_import.hpp"
@@ -28,6 +29,8 @@ struct FloorplanDialog {
   int next_pixel = 0;                                    // the preview's next click sets pixel 1 (0) or pixel 2 (1)
   std::string error;
   jobs::Task<imports::ImportedFloorplan> running;
+  // A plan read while the project has one already: held until the user says add or replace.
+  std::optional<imports::ImportedFloorplan> pending;
 };
 
 }  // namespace waymark::panels
