@@ -120,6 +120,14 @@ TEST(InputQueue, EachFrameTakesEventsUntilOneWouldUndoItsChanges) {
   q.apply(io);
   EXPECT_FLOAT_EQ(io.MouseWheel, 4.0f);
   EXPECT_TRUE(q.empty());
+  // Focus lost with Ctrl and a button held: both come up, so no stuck Ctrl when the window comes back.
+  q.push({InputEvent::Kind::key, GLFW_KEY_LEFT_CONTROL, true});
+  q.apply(io);
+  EXPECT_TRUE(io.KeyCtrl);
+  q.push({InputEvent::Kind::unfocus});
+  q.apply(io);
+  EXPECT_FALSE(io.KeyCtrl);
+  EXPECT_FALSE(io.MouseDown[1]);
   ImGui::DestroyContext(ctx);
 }
 

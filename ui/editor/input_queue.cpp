@@ -43,6 +43,12 @@ void InputQueue::apply(ImGuiIO& io) {
       if (button_changed) break;
       wheel_h += e.x;
       wheel += e.y;
+    } else if (e.kind == K::unfocus) {
+      // The window lost the keyboard: what was held is released (GLFW may never send those releases).
+      if (button_changed || !keys_changed.empty()) break;
+      keys_.fill(false);
+      buttons_.fill(false);
+      button_changed = true;
     } else if (e.kind == K::character) {
       if (e.code > 0 && e.code < 0x10000) io.AddInputCharacter(static_cast<unsigned>(e.code));
     }

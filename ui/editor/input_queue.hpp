@@ -15,7 +15,7 @@
 namespace waymark::editor {
 
 struct InputEvent {
-  enum class Kind { key, button, move, scroll, character, leave };
+  enum class Kind { key, button, move, scroll, character, leave, unfocus };  // unfocus: every key and button up
   Kind kind = Kind::move;
   int code = 0;  // GLFW key, mouse button (0..4) or the character
   bool down = false;

@@ -67,6 +67,9 @@ void install_input_queue(GLFWwindow* win, InputQueue* q) {
   glfwSetCursorEnterCallback(win, [](GLFWwindow* w, int entered) {
     if (!entered) of(w)->push({InputEvent::Kind::leave});
   });
+  glfwSetWindowFocusCallback(win, [](GLFWwindow* w, int focused) {
+    if (!focused) of(w)->push({InputEvent::Kind::unfocus});
+  });
   glfwSetScrollCallback(win, [](GLFWwindow* w, double dx, double dy) {
     of(w)->push({InputEvent::Kind::scroll, 0, false, static_cast<float>(dx), static_cast<float>(dy)});
   });
