@@ -6,6 +6,7 @@
 #include "core/base/error.hpp"
 #include "core/model/trajectory.hpp"
 #include "core/scene/build_detail.hpp"
+#include "core/scene/label_placer.hpp"
 
 namespace waymark::scene {
 namespace detail {
@@ -124,6 +125,7 @@ Scene build_scene(const SceneInput& in, const View& view, const LayerSet& layers
     if (l.id == LayerId::title) title = &l;
   }
   if (legend || title) detail::build_panel(c, title, legend);
+  s.labels_left_out = place_labels(s, view);
   return s;
 }
 

@@ -19,6 +19,7 @@ struct Scene {
   Color background = rgb(255, 255, 255);
   std::vector<Layer> layers;                          // drawn first to last
   Eigen::Vector4d content = Eigen::Vector4d::Zero();  // world x0, y0, x1, y1 of the drawn content
+  int labels_left_out = 0;  // labels the placer left out where they would overlap (label_placer.hpp)
 
   const Layer* find(LayerId id) const {
     for (const auto& l : layers)

@@ -517,6 +517,17 @@ void draw_canvas(Canvas& c, document::Document& doc, const jobs::Results* result
     c.cache->show(dl);
   }
   draw_overlay(c, doc, dl, origin, s.ui_scale);
+  if (const int n = c.scene.current.labels_left_out; n > 0) {
+    // What the label placer left out, so that a missing label is not mistaken for a missing thing.
+    const std::string text =
+        std::to_string(n) + (n == 1 ? " label" : " labels") + " left out where they would overlap: zoom in";
+    const ImVec2 ts = ImGui::CalcTextSize(text.c_str());
+    const ImVec2 at(origin.x + sz.x - ts.x - 10 * s.ui_scale,
+                    origin.y + sz.y - 2.0f * ImGui::GetTextLineHeight() - 12 * s.ui_scale);
+    dl->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + ts.x + 4, at.y + ts.y + 2),
+                      IM_COL32(255, 255, 255, 210));
+    dl->AddText(at, IM_COL32(90, 90, 90, 255), text.c_str());
+  }
   if (c.cursor) {
     char buf[96];
     std::snprintf(buf, sizeof buf, "x %.3f m  y %.3f m", c.cursor->x(), c.cursor->y());

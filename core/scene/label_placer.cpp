@@ -1,0 +1,107 @@
+#include "core/scene/label_placer.hpp"
+
+#include <array>
+#include <vector>
+
+#include "core/scene/geometry.hpp"
+
+namespace waymark::scene {
+namespace {
+
+bool overlaps(const Eigen::Vector4d& a, const Eigen::Vector4d& b) {
+  return a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3];
+}
+
+// The same label mirrored about its point: horizontally, vertically, both.
+Text mirrored(Text t, bool x, bool y) {
+  using A = Anchor;
+  auto flip_x = [](A a) {
+    switch (a) {
+      case A::top_left: return A::top_right;
+      case A::top_right: return A::top_left;
+      case A::left: return A::right;
+      case A::right: return A::left;
+      case A::bottom_left: return A::bottom_right;
+      case A::bottom_right: return A::bottom_left;
+      default: return a;
+    }
+  };
+  auto flip_y = [](A a) {
+    switch (a) {
+      case A::top_left: return A::bottom_left;
+      case A::bottom_left: return A::top_left;
+      case A::top: return A::bottom;
+      case A::bottom: return A::top;
+      case A::top_right: return A::bottom_right;
+      case A::bottom_right: return A::top_right;
+      default: return a;
+    }
+  };
+  if (x) t.anchor = flip_x(t.anchor), t.offset.x() = -t.offset.x();
+  if (y) t.anchor = flip_y(t.anchor), t.offset.y() = -t.offset.y();
+  return t;
+}
+
+int rank(LayerId id) {
+  switch (id) {
+    case LayerId::failures: return 0;
+    case LayerId::trajectories: return 1;
+    case LayerId::regions: return 2;
+    case LayerId::formation: return 3;
+    case LayerId::landmarks: return 4;
+    default: return -1;  // not placed
+  }
+}
+
+}  // namespace
+
+int place_labels(Scene& s, const View& v) {
+  std::vector<Eigen::Vector4d> taken;
+  for (const auto& l : s.layers)
+    for (const auto& item : l.items)
+      if (const auto* t = std::get_if<Text>(&item); t && t->space == Space::screen)
+        taken.push_back(estimated_text_box(*t, v));
+  struct Ref {
+    int rank;
+    size_t layer, item;
+  };
+  std::vector<Ref> order;
+  for (size_t li = 0; li < s.layers.size(); ++li) {
+    const int r = rank(s.layers[li].id);
+    if (r < 0) continue;
+    for (size_t i = 0; i < s.layers[li].items.size(); ++i)
+      if (const auto* t = std::get_if<Text>(&s.layers[li].items[i]); t && t->space == Space::world && !t->text.empty())
+        order.push_back({r, li, i});
+  }
+  std::stable_sort(order.begin(), order.end(), [](const Ref& a, const Ref& b) { return a.rank < b.rank; });
+  int left_out = 0;
+  std::vector<std::pair<size_t, size_t>> drop;
+  const Eigen::Vector4d screen(-50.0, -50.0, v.width + 50.0, v.height + 50.0);
+  for (const Ref& r : order) {
+    Text& t = std::get<Text>(s.layers[r.layer].items[r.item]);
+    const Eigen::Vector4d own = estimated_text_box(t, v);
+    if (!overlaps(own, screen)) continue;  // off the view: nothing to collide with
+    bool placed = false;
+    for (const auto& [mx, my] :
+         std::array<std::pair<bool, bool>, 4>{{{false, false}, {true, false}, {false, true}, {true, true}}}) {
+      const Text candidate = mirrored(t, mx, my);
+      const Eigen::Vector4d box = estimated_text_box(candidate, v);
+      if (std::any_of(taken.begin(), taken.end(), [&](const auto& b) { return overlaps(box, b); })) continue;
+      t = candidate;
+      taken.push_back(box);
+      placed = true;
+      break;
+    }
+    if (!placed) {
+      drop.emplace_back(r.layer, r.item);
+      ++left_out;
+    }
+  }
+  // Erased last to first within each layer, so that the indices stay valid.
+  std::sort(drop.begin(), drop.end(), [](const auto& a, const auto& b) { return a > b; });
+  for (const auto& [li, i] : drop)
+    s.layers[li].items.erase(s.layers[li].items.begin() + static_cast<std::ptrdiff_t>(i));
+  return left_out;
+}
+
+}  // namespace waymark::scene

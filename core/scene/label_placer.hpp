@@ -1,0 +1,15 @@
+#pragma once
+// Labels that never overlap (issue 33 point 7): one pass over the scene's world-space texts, most
+// important first (failures, then routes and dwells, regions, the formation, markers), each put where it
+// covers no label placed before it: at its own spot, else mirrored to the other side of its point (left,
+// right, above, below), else left out. Screen-space text (legend, title, scale bar) keeps its place and is
+// avoided. Every sink draws the same scene, so the canvas, the PNG, the SVG and the PDF agree.
+#include "core/scene/scene.hpp"
+#include "core/scene/view.hpp"
+
+namespace waymark::scene {
+
+// Returns how many labels were left out.
+int place_labels(Scene& s, const View& v);
+
+}  // namespace waymark::scene
