@@ -1,6 +1,10 @@
 #include "core/scene/label_placer.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "core/scene/geometry.hpp"
@@ -53,14 +57,38 @@ int rank(LayerId id) {
   }
 }
 
+// The placed boxes, bucketed in 64 px cells: a site's 1,700 labels are placed in linear time.
+class Taken {
+ public:
+  bool hits(const Eigen::Vector4d& b) const {
+    for (int i = cell(b[0]); i <= cell(b[2]); ++i)
+      for (int j = cell(b[1]); j <= cell(b[3]); ++j)
+        if (const auto it = cells_.find(key(i, j)); it != cells_.end())
+          for (const size_t k : it->second)
+            if (overlaps(b, boxes_[k])) return true;
+    return false;
+  }
+  void add(const Eigen::Vector4d& b) {
+    boxes_.push_back(b);
+    for (int i = cell(b[0]); i <= cell(b[2]); ++i)
+      for (int j = cell(b[1]); j <= cell(b[3]); ++j) cells_[key(i, j)].push_back(boxes_.size() - 1);
+  }
+
+ private:
+  static int cell(double px) { return static_cast<int>(std::floor(std::clamp(px, -1e6, 1e6) / 64.0)); }
+  static std::int64_t key(int i, int j) { return (static_cast<std::int64_t>(i) << 32) ^ static_cast<std::uint32_t>(j); }
+  std::vector<Eigen::Vector4d> boxes_;
+  std::unordered_map<std::int64_t, std::vector<size_t>> cells_;
+};
+
 }  // namespace
 
 int place_labels(Scene& s, const View& v) {
-  std::vector<Eigen::Vector4d> taken;
+  Taken taken;
   for (const auto& l : s.layers)
     for (const auto& item : l.items)
       if (const auto* t = std::get_if<Text>(&item); t && t->space == Space::screen)
-        taken.push_back(estimated_text_box(*t, v));
+        taken.add(estimated_text_box(*t, v));
   struct Ref {
     int rank;
     size_t layer, item;
@@ -79,16 +107,15 @@ int place_labels(Scene& s, const View& v) {
   const Eigen::Vector4d screen(-50.0, -50.0, v.width + 50.0, v.height + 50.0);
   for (const Ref& r : order) {
     Text& t = std::get<Text>(s.layers[r.layer].items[r.item]);
-    const Eigen::Vector4d own = estimated_text_box(t, v);
-    if (!overlaps(own, screen)) continue;  // off the view: nothing to collide with
+    if (!overlaps(estimated_text_box(t, v), screen)) continue;  // off the view: nothing to collide with
     bool placed = false;
     for (const auto& [mx, my] :
          std::array<std::pair<bool, bool>, 4>{{{false, false}, {true, false}, {false, true}, {true, true}}}) {
       const Text candidate = mirrored(t, mx, my);
       const Eigen::Vector4d box = estimated_text_box(candidate, v);
-      if (std::any_of(taken.begin(), taken.end(), [&](const auto& b) { return overlaps(box, b); })) continue;
+      if (taken.hits(box)) continue;
       t = candidate;
-      taken.push_back(box);
+      taken.add(box);
       placed = true;
       break;
     }
