@@ -110,6 +110,9 @@ void register_render(CLI::App& app) {
     bo.ellipse_every = a->ellipse_every;
     const auto view = choose_view(*a, size->count() > 0, in, layers, bo);
     const auto s = scene::build_scene(in, view, layers, bo);
+    if (s.labels_left_out > 0)
+      std::cerr << "note: " << s.labels_left_out
+                << " labels left out where they would overlap (a larger --size shows more)\n";
 #ifdef WAYMARK_HAVE_UI
     try {
       render::RenderOptions ro;

@@ -1,5 +1,7 @@
 #include "core/exports/apriltag_families.hpp"
 
+#include <cstdlib>
+
 #include <apriltag/tag16h5.h>
 #include <apriltag/tag25h9.h>
 #include <apriltag/tag36h10.h>
@@ -32,6 +34,29 @@ AprilTagFamily apriltag_family(const std::string& family) {
   for (const auto& k : known)
     if (family == k.name) return AprilTagFamily(k.create(), k.destroy);
   return AprilTagFamily(nullptr, [](apriltag_family_t*) {});
+}
+
+// The tag image, one cell per pixel of apriltag_to_image, black runs of a row as one rectangle, all in
+// one path so that neighbouring cells leave no seam when a printer rasterises them.
+void draw_tag(cairo_t* cr, apriltag_family_t* fam, int code, double x, double y, double cell) {
+  image_u8_t* im = apriltag_to_image(fam, code);
+  cairo_new_path(cr);
+  for (int r = 0; r < static_cast<int>(im->height); ++r)
+    for (int c = 0; c < static_cast<int>(im->width);) {
+      if (im->buf[r * im->stride + c] >= 128) {
+        ++c;
+        continue;
+      }
+      int e = c;
+      while (e < static_cast<int>(im->width) && im->buf[r * im->stride + e] < 128) ++e;
+      cairo_rectangle(cr, x + c * cell, y + r * cell, (e - c) * cell, cell);
+      c = e;
+    }
+  // Debian's libapriltag exports no image_u8_destroy; the image is two callocs (image_u8_create_stride).
+  std::free(im->buf);
+  std::free(im);
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_fill(cr);
 }
 
 }  // namespace waymark::exports

@@ -23,23 +23,14 @@ constexpr double wall_thickness = 0.05;  // m: an outline is a wall of no thickn
 constexpr double plate_thickness = 0.002;
 constexpr int px_per_cell = 16;  // a crisp texture: nearest-neighbour cells, no blur at any distance
 
-// A texture: the tag's cells as apriltag_to_image gives them (white border, black border, data).
+// A texture: the tag's whole image (white border, black border, data), px_per_cell pixels a cell.
 void write_tag_png(apriltag_family_t* fam, int code, const std::filesystem::path& path) {
-  image_u8_t* im = apriltag_to_image(fam, code);
-  const int w = static_cast<int>(im->width) * px_per_cell, h = static_cast<int>(im->height) * px_per_cell;
-  cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+  const int side = static_cast<int>(fam->total_width) * px_per_cell;
+  cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, side, side);
   cairo_t* cr = cairo_create(s);
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
-  cairo_set_source_rgb(cr, 0, 0, 0);
-  for (int r = 0; r < static_cast<int>(im->height); ++r)
-    for (int c = 0; c < static_cast<int>(im->width); ++c)
-      if (im->buf[r * im->stride + c] < 128)
-        cairo_rectangle(cr, c * px_per_cell, r * px_per_cell, px_per_cell, px_per_cell);
-  cairo_fill(cr);
-  // Debian's libapriltag exports no image_u8_destroy; the image is two callocs (image_u8_create_stride).
-  std::free(im->buf);
-  std::free(im);
+  draw_tag(cr, fam, code, 0.0, 0.0, px_per_cell);
   cairo_destroy(cr);
   base::write_via_temporary(path, [&](const std::filesystem::path& tmp) {
     if (cairo_surface_write_to_png(s, tmp.c_str()) != CAIRO_STATUS_SUCCESS)

@@ -34,29 +34,6 @@ void text(cairo_t* cr, double x, double y, double size_pt, const std::string& s,
   cairo_show_text(cr, s.c_str());
 }
 
-// The tag image, one cell per pixel of apriltag_to_image, black runs of a row as one rectangle, all in
-// one path so that neighbouring cells leave no seam when a printer rasterises them.
-void draw_tag(cairo_t* cr, apriltag_family_t* fam, int code, double x, double y, double cell) {
-  image_u8_t* im = apriltag_to_image(fam, code);
-  cairo_new_path(cr);
-  for (int r = 0; r < static_cast<int>(im->height); ++r)
-    for (int c = 0; c < static_cast<int>(im->width);) {
-      if (im->buf[r * im->stride + c] >= 128) {
-        ++c;
-        continue;
-      }
-      int e = c;
-      while (e < static_cast<int>(im->width) && im->buf[r * im->stride + e] < 128) ++e;
-      cairo_rectangle(cr, x + c * cell, y + r * cell, (e - c) * cell, cell);
-      c = e;
-    }
-  // Debian's libapriltag exports no image_u8_destroy; the image is two callocs (image_u8_create_stride).
-  std::free(im->buf);
-  std::free(im);
-  cairo_set_source_rgb(cr, 0, 0, 0);
-  cairo_fill(cr);
-}
-
 void cut_marks(cairo_t* cr, double x, double y, double w) {
   const double gap = 1.5 * pt_per_mm, len = 4.0 * pt_per_mm;
   cairo_set_source_rgb(cr, 0, 0, 0);
