@@ -1,6 +1,11 @@
 // waymark export PROJECT --config OUT.json: the configuration with its computed results, for pipelines.
 //        waymark export PROJECT --format csv|json|svg|pdf|tags-pdf|dxf|gltf|glb|sdf|nav350|... -o OUT: installation
 //        plans (issue 8), printed tags, a simulation world, marker maps.
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -17,6 +22,41 @@
 #include "core/project/project_file.hpp"
 
 namespace waymark::app {
+namespace {
+
+// A file of its own in the temporary directory, removed when done; its name keeps the format's extension,
+// which some writers go by.
+class TemporaryOutput {
+ public:
+  explicit TemporaryOutput(const std::string& format) {
+    std::string stem = (std::filesystem::temp_directory_path() / "waymark-export-XXXXXX").string();
+    const int fd = ::mkstemp(stem.data());
+    if (fd < 0) throw Error("export: cannot create a temporary file for -o -");
+    ::close(fd);
+    std::filesystem::remove(stem);
+    dir_ = stem;
+    std::filesystem::create_directory(dir_);
+    path = dir_ / ("out." + format);
+  }
+  ~TemporaryOutput() {
+    std::error_code ec;
+    std::filesystem::remove_all(dir_, ec);
+  }
+  TemporaryOutput(const TemporaryOutput&) = delete;
+  TemporaryOutput& operator=(const TemporaryOutput&) = delete;
+  void copy_to(std::ostream& out) const {
+    std::ifstream in(path, std::ios::binary);
+    out << in.rdbuf();
+    out.flush();
+    if (!out) throw Error("export: writing to stdout failed");
+  }
+  std::filesystem::path path;
+
+ private:
+  std::filesystem::path dir_;
+};
+
+}  // namespace
 
 void register_export(CLI::App& app) {
   auto* sub =
@@ -37,7 +77,7 @@ void register_export(CLI::App& app) {
   sub->add_option("--format", o->format,
                   "Installation plan: csv, json, svg, pdf, dxf, gltf, glb, nav350; printed tags: tags-pdf; a Gazebo "
                   "world: sdf; marker map for a localizer: apriltag-ros, apriltag-ros2, fiducial-slam (with -o)");
-  sub->add_option("-o,--output", o->out, "Where --format writes");
+  sub->add_option("-o,--output", o->out, "Where --format writes; - for stdout (formats that write one file)");
   sub->add_option("--family", o->family,
                   "Marker code family, e.g. aruco_4x4_50, apriltag_36h11 (default: the project's code table, else "
                   "apriltag_36h11 for AprilTag cameras and apriltag-ros, else aruco_4x4_50)");
@@ -72,7 +112,10 @@ void register_export(CLI::App& app) {
   sub->add_option("--revision", o->revision, "svg/pdf: the revision in the title block (default the project's)");
   sub->add_option("--author", o->author, "svg/pdf: the author in the title block (default the project's)");
   sub->add_option("--paper", o->paper, "svg/pdf: A4 or A3 (landscape)")->capture_default_str();
-  sub->add_option("--scale", o->scale, "svg/pdf: 1:N; 0 picks the largest that fits")->capture_default_str();
+  sub->add_option("--scale", o->scale,
+                  "svg/pdf: 1:N; 0 picks the largest at which the site fits one sheet, or, where labels would collide "
+                  "there, the largest at which none do (tiled)")
+      ->capture_default_str();
   sub->add_flag("--fov", o->fov, "svg/pdf/dxf: draw the fields of view");
   sub->add_flag("--save-codes", o->save_codes, "Store the marker code table in the project file");
   add_command(app, sub, [o]() {
@@ -80,9 +123,13 @@ void register_export(CLI::App& app) {
     if (o->config_out.empty() == o->format.empty()) throw Error("export: give --config OUT.json or --format F -o OUT");
     if (!o->format.empty()) {
       if (o->out.empty()) throw Error("export: --format needs -o OUT");
+      // "-o -": the one file to stdout, through a temporary (a format with companion files needs a path).
+      const bool to_stdout = o->out == "-";
+      std::optional<TemporaryOutput> tmp;
+      if (to_stdout) tmp.emplace(o->format);
       jobs::ExportRequest r;
       r.format = o->format;
-      r.out = o->out;
+      r.out = to_stdout ? tmp->path : std::filesystem::path(o->out);
       r.project_file = o->path;
       r.family = o->family;
       r.marker_size = o->marker_size;
@@ -109,6 +156,15 @@ void register_export(CLI::App& app) {
         installation::store_code_table(p, rep.codes);
         base::allow_in_place(o->path);  // --save-codes writes the project in place by design
         project::save_project(p, o->path);
+      }
+      if (to_stdout) {
+        if (!rep.companions.empty()) {
+          for (const auto& c : rep.companions) std::filesystem::remove(c);
+          throw Error("export: --format " + o->format + " writes " + std::to_string(rep.companions.size() + 1) +
+                      " files; give -o a path instead of -");
+        }
+        tmp->copy_to(std::cout);
+        return exit_ok;
       }
       std::cout << "wrote " << o->out << "\n";
       for (const auto& c : rep.companions) std::cout << "wrote " << c.string() << "\n";

@@ -42,6 +42,14 @@ std::optional<double> ceiling_of(const project::Project& p) {
   return std::nullopt;
 }
 
+std::optional<double> mounting_height(const project::Project& p) {
+  if (p.robot.landmark_height) return p.robot.landmark_height;  // the profile's, e.g. reflector posts
+  if (const auto c = ceiling_of(p)) return c;
+  // Without a height the model measures in the sensor's plane (dz = 0): a sensor above the floor says where.
+  if (p.robot.sensor_height > 0.0) return p.robot.sensor_height;
+  return std::nullopt;
+}
+
 double top_edge(const InstallationRow& r) { return model::wrap_angle(r.yaw + (r.face_down ? -0.5 : 0.5) * M_PI); }
 
 double degrees(double rad) { return model::rad_to_deg(model::wrap_angle(rad)); }
@@ -54,7 +62,7 @@ InstallationList installation_list(const project::Project& p, const Installation
   list.ref_b = o.ref_b.value_or(ReferencePoint{"B", {p.bounds[2], p.bounds[1]}});
   list.marker_size = o.marker_size;
   if (!list.marker_size && p.robot.marker_size > 0.0) list.marker_size = p.robot.marker_size;
-  const auto ceiling = ceiling_of(p);
+  const auto mounting = mounting_height(p);
   // Markers the project has not numbered yet get the numbers they would get there, so a list is never
   // without numbers; the rows follow the numbers, which follow the installer's walk.
   std::vector<project::Landmark> numbered = p.landmarks;
@@ -69,7 +77,7 @@ InstallationList installation_list(const project::Project& p, const Installation
     r.id = l.id;
     if (!o.family.empty()) r.code = list.codes.codes.at(l.id);
     r.x = l.x, r.y = l.y;
-    r.height = l.height ? l.height : ceiling;
+    r.height = l.height ? l.height : mounting;
     r.yaw = model::wrap_angle(l.yaw.value_or(0.0));
     r.face_down = r.height.value_or(p.default_landmark_height().value_or(0.0)) > p.robot.sensor_height;
     r.label = l.label;

@@ -29,7 +29,7 @@ struct InstallationRow {
   std::string id;
   int code = -1;  // -1: no code (no family asked)
   double x = 0.0, y = 0.0;
-  std::optional<double> height;  // the landmark's own, else the floor plan's ceiling height
+  std::optional<double> height;  // the landmark's own, else mounting_height()
   // The marker frame: x to the right of the printed image, y to its top edge, z out of its face. yaw: the
   // turn of x about the vertical from the plan's +x, counter-clockwise seen from above, rad in (-pi, pi]:
   // the landmark's own, else 0 (which the localizer maps then assume). A marker above the sensor hangs
@@ -57,6 +57,9 @@ InstallationList installation_list(const project::Project& p, const Installation
 
 // The ceiling height: the project's setting, else the imported floor plan's; none when neither says.
 std::optional<double> ceiling_of(const project::Project& p);
+// The height of a landmark without its own: the profile's landmark_height, else the ceiling, else the
+// sensor's height (the model then measures in the sensor's plane); none for a planar model on the floor.
+std::optional<double> mounting_height(const project::Project& p);
 
 struct CsvOptions {
   bool excel = false;          // a UTF-8 byte order mark and CRLF, so Excel reads umlauts and line ends

@@ -125,7 +125,7 @@ Scene build_scene(const SceneInput& in, const View& view, const LayerSet& layers
     if (l.id == LayerId::title) title = &l;
   }
   if (legend || title) detail::build_panel(c, title, legend);
-  s.labels_left_out = place_labels(s, view);
+  s.labels_left_out = place_labels(s, view, o);
   return s;
 }
 

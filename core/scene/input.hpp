@@ -1,6 +1,7 @@
 #pragma once
 // What the scene is built from: the project, its results (all optional) and the drawing options.
 #include <Eigen/Core>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -11,6 +12,7 @@
 #include "core/project/verdict.hpp"
 #include "core/scene/formation_input.hpp"
 #include "core/scene/primitives.hpp"
+#include "core/scene/view.hpp"
 
 namespace waymark::scene {
 
@@ -41,6 +43,11 @@ struct BuildOptions {
   double ellipse_min_spacing_px = 6.0;
   float px = 1.0f;               // multiplies every pixel size (widths, markers, text): print sizes, high DPI
   bool grid_everywhere = false;  // grid over the whole viewport (the editor) or only over the content (prints)
+  // Boxes (view px: x0, y0, x1, y1) that labels keep clear of: what a sink draws over the view, such as a
+  // sheet's north arrow and axis titles.
+  std::vector<Eigen::Vector4d> reserved;
+  // The box a text covers as the sink sets it (a sheet's font metrics); empty: estimated_text_box.
+  std::function<Eigen::Vector4d(const Text&, const View&)> text_box;
 };
 
 // A SceneInput with everything the project file itself holds; the caller adds analysis and formation.

@@ -83,12 +83,22 @@ class Taken {
 
 }  // namespace
 
-int place_labels(Scene& s, const View& v) {
+int place_labels(Scene& s, const View& v, const BuildOptions& o) {
+  auto text_box = [&](const Text& t) { return o.text_box ? o.text_box(t, v) : estimated_text_box(t, v); };
   Taken taken;
-  for (const auto& l : s.layers)
-    for (const auto& item : l.items)
-      if (const auto* t = std::get_if<Text>(&item); t && t->space == Space::screen)
-        taken.add(estimated_text_box(*t, v));
+  for (const auto& b : o.reserved) taken.add(b);
+  // Screen text keeps its place; a grid number that would run into a reserved box, or into another
+  // number, is left out (it repeats every step).
+  std::vector<std::pair<size_t, size_t>> drop;
+  for (size_t li = 0; li < s.layers.size(); ++li)
+    for (size_t i = 0; i < s.layers[li].items.size(); ++i)
+      if (const auto* t = std::get_if<Text>(&s.layers[li].items[i]); t && t->space == Space::screen) {
+        const auto b = text_box(*t);
+        if (s.layers[li].id == LayerId::grid && taken.hits(b))
+          drop.emplace_back(li, i);
+        else
+          taken.add(b);
+      }
   struct Ref {
     int rank;
     size_t layer, item;
@@ -103,16 +113,15 @@ int place_labels(Scene& s, const View& v) {
   }
   std::stable_sort(order.begin(), order.end(), [](const Ref& a, const Ref& b) { return a.rank < b.rank; });
   int left_out = 0;
-  std::vector<std::pair<size_t, size_t>> drop;
   const Eigen::Vector4d screen(-50.0, -50.0, v.width + 50.0, v.height + 50.0);
   for (const Ref& r : order) {
     Text& t = std::get<Text>(s.layers[r.layer].items[r.item]);
-    if (!overlaps(estimated_text_box(t, v), screen)) continue;  // off the view: nothing to collide with
+    if (!overlaps(text_box(t), screen)) continue;  // off the view: nothing to collide with
     bool placed = false;
     for (const auto& [mx, my] :
          std::array<std::pair<bool, bool>, 4>{{{false, false}, {true, false}, {false, true}, {true, true}}}) {
       const Text candidate = mirrored(t, mx, my);
-      const Eigen::Vector4d box = estimated_text_box(candidate, v);
+      const Eigen::Vector4d box = text_box(candidate);
       if (taken.hits(box)) continue;
       t = candidate;
       taken.add(box);

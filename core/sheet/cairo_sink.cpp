@@ -104,45 +104,63 @@ void draw(cairo_t* cr, const scene::Marker& m, const scene::View& v) {
   paint(cr, g.fill, g.outline);
 }
 
-void draw(cairo_t* cr, const scene::Text& t, const scene::View& v) {
-  if (t.text.empty()) return;
-  const Point p = to_page(v, t.position, t.space) + t.offset.cast<double>();
+// The font every sheet prints in; `size` is the line height, and DejaVu's line is about 1.16 em.
+void set_font(cairo_t* cr, float size) {
   cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-  // `size` is the line height; DejaVu's line is about 1.16 em.
-  cairo_set_font_size(cr, t.size / 1.16);
+  cairo_set_font_size(cr, size / 1.16);
+}
+
+// Where a text's box goes: its top-left, width and height, and the baseline's offset below the top.
+struct Placed {
+  double x, y, w, h, ascent;
+};
+
+// The text's advance, line height and ascent in its font.
+Eigen::Vector3d metrics(cairo_t* cr, const std::string& s, float size) {
+  set_font(cr, size);
   cairo_text_extents_t te;
   cairo_font_extents_t fe;
-  cairo_text_extents(cr, t.text.c_str(), &te);
+  cairo_text_extents(cr, s.c_str(), &te);
   cairo_font_extents(cr, &fe);
-  const double w = te.x_advance, h = fe.ascent + fe.descent;
-  double x = p.x(), y = p.y();  // top-left of the text box
+  return {te.x_advance, fe.ascent + fe.descent, fe.ascent};
+}
+
+Placed place(const scene::Text& t, const scene::View& v, const Eigen::Vector3d& m) {
+  const Point p = to_page(v, t.position, t.space) + t.offset.cast<double>();
+  Placed b{p.x(), p.y(), m[0], m[1], m[2]};
   using A = scene::Anchor;
   switch (t.anchor) {
     case A::top:
     case A::centre:
-    case A::bottom: x -= 0.5 * w; break;
+    case A::bottom: b.x -= 0.5 * b.w; break;
     case A::top_right:
     case A::right:
-    case A::bottom_right: x -= w; break;
+    case A::bottom_right: b.x -= b.w; break;
     default: break;
   }
   switch (t.anchor) {
     case A::left:
     case A::centre:
-    case A::right: y -= 0.5 * h; break;
+    case A::right: b.y -= 0.5 * b.h; break;
     case A::bottom_left:
     case A::bottom:
-    case A::bottom_right: y -= h; break;
+    case A::bottom_right: b.y -= b.h; break;
     default: break;
   }
+  return b;
+}
+
+void draw(cairo_t* cr, const scene::Text& t, const scene::View& v) {
+  if (t.text.empty()) return;
+  const Placed b = place(t, v, metrics(cr, t.text, t.size));
   if (scene::visible(t.background)) {
     const double pad = 0.15 * t.size;
-    cairo_rectangle(cr, x - pad, y - 0.5 * pad, w + 2 * pad, h + pad);
+    cairo_rectangle(cr, b.x - pad, b.y - 0.5 * pad, b.w + 2 * pad, b.h + pad);
     set_color(cr, t.background);
     cairo_fill(cr);
   }
   set_color(cr, t.color);
-  cairo_move_to(cr, x, y + fe.ascent);
+  cairo_move_to(cr, b.x, b.y + b.ascent);
   cairo_show_text(cr, t.text.c_str());
   cairo_new_path(cr);
 }
@@ -192,6 +210,26 @@ void draw_items(cairo_t* cr, const std::vector<scene::Item>& items, const scene:
 
 void draw_scene(cairo_t* cr, const scene::Scene& s, const scene::View& view) {
   for (const auto& layer : s.layers) draw_items(cr, layer.items, view);
+}
+
+TextMeasure::TextMeasure() : surface_(cairo_image_surface_create(CAIRO_FORMAT_A8, 1, 1)), cr_(cairo_create(surface_)) {}
+
+TextMeasure::~TextMeasure() {
+  cairo_destroy(cr_);
+  cairo_surface_destroy(surface_);
+}
+
+const Eigen::Vector3d& TextMeasure::metrics_of(const std::string& s, float size) const {
+  auto key = std::make_pair(s, size);
+  if (const auto it = cache_.find(key); it != cache_.end()) return it->second;
+  return cache_.emplace(std::move(key), metrics(cr_, s, size)).first->second;
+}
+
+double TextMeasure::width(const std::string& s, float size) const { return metrics_of(s, size)[0]; }
+
+Eigen::Vector4d TextMeasure::box(const scene::Text& t, const scene::View& v) const {
+  const Placed b = place(t, v, metrics_of(t.text, t.size));
+  return {b.x, b.y, b.x + b.w, b.y + b.h};
 }
 
 }  // namespace waymark::sheet

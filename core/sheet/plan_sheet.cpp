@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <unordered_map>
 
@@ -12,6 +13,7 @@
 #include "core/scene/build.hpp"
 #include "core/scene/geometry.hpp"
 #include "core/scene/input.hpp"
+#include "core/sheet/cairo_sink.hpp"
 
 namespace waymark::sheet {
 namespace {
@@ -82,7 +84,30 @@ struct Document {
   Paper paper = Paper::a4;
   std::optional<project::MonteCarloSummary> montecarlo;
   bool apriori_fails = false, montecarlo_fails = false;
+  const TextMeasure* measure = nullptr;
+  std::vector<double> column_widths;  // pt, the widest cell of each of the table's columns
 };
+
+// `s` broken at spaces into lines no wider than `width` as printed (a word wider than that alone on its line).
+std::vector<std::string> wrap(const TextMeasure& m, const std::string& s, float size, double width) {
+  std::vector<std::string> lines;
+  std::string line;
+  size_t i = 0;
+  while (i <= s.size()) {
+    const size_t j = std::min(s.find(' ', i), s.size());
+    const std::string word = s.substr(i, j - i);
+    const std::string longer = line.empty() ? word : line + " " + word;
+    if (!line.empty() && m.width(longer, size) > width) {
+      lines.push_back(line);
+      line = word;
+    } else {
+      line = longer;
+    }
+    i = j + 1;
+  }
+  if (!line.empty() || lines.empty()) lines.push_back(line);
+  return lines;
+}
 
 // ---- Labels that cover nothing: a grid of occupied boxes (pt) on the drawing.
 class Occupancy {
@@ -90,13 +115,17 @@ class Occupancy {
   void add(const Eigen::Vector4d& b) {
     for_cells(b, [&](std::int64_t k) { cells_[k].push_back(b); });
   }
-  double overlap(const Eigen::Vector4d& b) const {
+  // The area of `b` that placed boxes cover (counted once per box and cell); the count stops once it passes
+  // `enough`, so that a place already worse than the best found costs little (10,000 markers at one spot).
+  double overlap(const Eigen::Vector4d& b, double enough = std::numeric_limits<double>::infinity()) const {
     double area = 0.0;
     for_cells(b, [&](std::int64_t k) {
+      if (area > enough) return;
       if (auto it = cells_.find(k); it != cells_.end())
         for (const auto& o : it->second) {
           const double w = std::min(b[2], o[2]) - std::max(b[0], o[0]), h = std::min(b[3], o[3]) - std::max(b[1], o[1]);
           if (w > 0 && h > 0) area += w * h;
+          if (area > enough) return;
         }
     });
     return area;
@@ -117,10 +146,16 @@ class Occupancy {
   std::unordered_map<std::int64_t, std::vector<Eigen::Vector4d>> cells_;
 };
 
-// What labels keep clear of: the routes (sampled every 3 pt), the zones' outlines and labels, every
-// marker symbol and the reference points.
-Occupancy obstacles(const Document& d, const scene::View& v, const scene::Scene& s) {
-  Occupancy occ;
+// What marker labels keep clear of. Hard: every text of the scene, every marker symbol, the reference
+// points and what the page draws over the drawing (`reserved`); a label there is a collision. Soft: the
+// routes (sampled every 3 pt) and the zones' outlines, covered only where nothing else is free.
+struct Obstacles {
+  Occupancy hard, soft;
+};
+
+Obstacles obstacles(const Document& d, const scene::View& v, const scene::Scene& s,
+                    const std::vector<Eigen::Vector4d>& reserved) {
+  Obstacles occ;
   const double w = v.width, h = v.height;
   auto inside = [&](const Point& q) { return q.x() > -50 && q.y() > -50 && q.x() < w + 50 && q.y() < h + 50; };
   auto sample = [&](const std::vector<Point>& pts, bool closed, double half) {
@@ -130,7 +165,7 @@ Occupancy obstacles(const Document& d, const scene::View& v, const scene::Scene&
       const int steps = std::min(100000, static_cast<int>((b - a).norm() / 3.0) + 1);
       for (int k = 0; k <= steps; ++k) {
         const Point q = a + (b - a) * (static_cast<double>(k) / steps);
-        if (inside(q)) occ.add({q.x() - half, q.y() - half, q.x() + half, q.y() + half});
+        if (inside(q)) occ.soft.add({q.x() - half, q.y() - half, q.x() + half, q.y() + half});
       }
     }
   };
@@ -141,24 +176,54 @@ Occupancy obstacles(const Document& d, const scene::View& v, const scene::Scene&
   }
   for (const auto& r : d.p->regions) sample(r.polygon, true, 1.0);
   for (const auto& layer : s.layers)
-    if (layer.id == scene::LayerId::regions)
-      for (const auto& it : layer.items)
-        if (const auto* t = std::get_if<scene::Text>(&it)) occ.add(scene::estimated_text_box(*t, v));
+    for (const auto& it : layer.items)
+      if (const auto* t = std::get_if<scene::Text>(&it); t && !t->text.empty()) occ.hard.add(d.measure->box(*t, v));
+  for (const auto& b : reserved) occ.hard.add(b);
   const double half = 0.5 * marker_pt;
   for (const auto& r : d.list.rows) {
     const Point q = v.to_pixel({r.x, r.y});
-    if (inside(q)) occ.add({q.x() - half, q.y() - half, q.x() + half, q.y() + half});
+    if (inside(q)) occ.hard.add({q.x() - half, q.y() - half, q.x() + half, q.y() + half});
+  }
+  for (const auto* ref : {&d.list.ref_a, &d.list.ref_b}) {
+    const Point q = v.to_pixel(ref->p);
+    occ.hard.add({q.x() - 5, q.y() - 5, q.x() + 5, q.y() + 5});
   }
   return occ;
 }
 
+// A reference point's name: below right of its diamond, else the first corner around it that is free.
+scene::Text reference_label(const Document& d, const installation::ReferencePoint& ref, const scene::View& v,
+                            const Occupancy& taken) {
+  scene::Text t = text(ref.p.x(), ref.p.y(), ref.name, 8.0f, Anchor::top_left, reference_ink, Space::world);
+  const std::pair<Anchor, Eigen::Vector2f> corners[] = {{Anchor::top_left, {5.0f, 4.0f}},
+                                                        {Anchor::top_right, {-5.0f, 4.0f}},
+                                                        {Anchor::bottom_left, {5.0f, -4.0f}},
+                                                        {Anchor::bottom_right, {-5.0f, -4.0f}}};
+  for (const auto& [anchor, offset] : corners) {
+    t.anchor = anchor;
+    t.offset = offset;
+    if (taken.overlap(d.measure->box(t, v)) == 0.0) return t;
+  }
+  t.anchor = corners[0].first;
+  t.offset = corners[0].second;
+  return t;
+}
+
 // Each marker's group: its symbol and "number #code" beside it, at the first of eight places around it that
-// covers nothing, else the one that covers least. `all_labels` false (an overview): a label that would
-// cover something is left out; the tiles and the table carry it.
-std::vector<SheetGroup> marker_groups(const Document& d, const scene::View& v, const scene::Scene& s, bool all_labels) {
-  Occupancy occ = obstacles(d, v, s);
+// collides with nothing (no text, symbol or reserved box), covers no route and stays on the drawing; else
+// the place that collides least. `all_labels` false (an overview): a label that would collide is left out;
+// the tiles and the table carry it. `collisions`: the labels on the drawing that collide.
+std::vector<SheetGroup> marker_groups(const Document& d, const scene::View& v, const scene::Scene& s,
+                                      const std::vector<Eigen::Vector4d>& reserved, bool all_labels,
+                                      int* collisions = nullptr) {
+  Obstacles occ = obstacles(d, v, s, reserved);
+  std::vector<scene::Text> ref_labels;
+  for (const auto* ref : {&d.list.ref_a, &d.list.ref_b}) {
+    ref_labels.push_back(reference_label(d, *ref, v, occ.hard));
+    occ.hard.add(d.measure->box(ref_labels.back(), v));
+  }
   std::vector<SheetGroup> out;
-  const double gap = 0.5 * marker_pt + 1.0;
+  const double gap = 0.5 * marker_pt + 1.0, air = 0.6;  // pt kept free around a label
   struct Place {
     Anchor anchor;
     float dx, dy;
@@ -166,6 +231,13 @@ std::vector<SheetGroup> marker_groups(const Document& d, const scene::View& v, c
   const Place places[] = {{Anchor::bottom_left, 1, -1}, {Anchor::top_left, 1, 1}, {Anchor::bottom_right, -1, -1},
                           {Anchor::top_right, -1, 1},   {Anchor::left, 1.4f, 0},  {Anchor::right, -1.4f, 0},
                           {Anchor::bottom, 0, -1.4f},   {Anchor::top, 0, 1.4f}};
+  auto outside = [&](const Eigen::Vector4d& b) {
+    const double area = (b[2] - b[0]) * (b[3] - b[1]);
+    const double in_w = std::max(0.0, std::min(b[2], double(v.width)) - std::max(b[0], 0.0)),
+                 in_h = std::max(0.0, std::min(b[3], double(v.height)) - std::max(b[1], 0.0));
+    return area - in_w * in_h;
+  };
+  int collided = 0;
   for (const auto& r : d.list.rows) {
     SheetGroup g;
     g.id = "marker-" + std::to_string(r.number);
@@ -179,40 +251,65 @@ std::vector<SheetGroup> marker_groups(const Document& d, const scene::View& v, c
     std::string label = std::to_string(r.number);
     if (r.code >= 0) label += " #" + std::to_string(r.code);
     std::optional<scene::Text> best;
-    double best_cover = 0.0;
-    for (const auto& pl : places) {
-      scene::Text t = text(r.x, r.y, label, label_pt, pl.anchor, code_ink, Space::world);
-      t.offset = {static_cast<float>(pl.dx * gap), static_cast<float>(pl.dy * gap)};
-      t.background = scene::rgb(255, 255, 255, 215);
-      const auto b = scene::estimated_text_box(t, v);
-      const double cover = occ.overlap(b);
-      if (!best || cover < best_cover) best = t, best_cover = cover;
-      if (cover == 0.0) break;
-    }
-    if (on_sheet && best && (all_labels || best_cover == 0.0)) {
-      occ.add(scene::estimated_text_box(*best, v));
+    double best_hard = 0.0, best_cost = 1e300;
+    Eigen::Vector4d best_box;
+    // Beside the marker first; where a cluster leaves no room there, three times as far with a leader line.
+    int best_ring = 0;
+    for (int ring = 1; ring <= 2 && best_cost > 0.0; ++ring)
+      for (const auto& pl : places) {
+        const double reach = ring == 1 ? gap : 3.0 * gap;
+        scene::Text t = text(r.x, r.y, label, label_pt, pl.anchor, code_ink, Space::world);
+        t.offset = {static_cast<float>(pl.dx * reach), static_cast<float>(pl.dy * reach)};
+        t.background = scene::rgb(255, 255, 255, 215);
+        const Eigen::Vector4d tight = d.measure->box(t, v), b = tight + Eigen::Vector4d(-air, -air, air, air);
+        // A far label costs a little more than a near one that covers a route over a fifth of its box. The
+        // air around it is kept where it can be: touching another's air is no collision.
+        // Covered four times over is buried: counting further tells places apart no better.
+        const double buried = 4.0 * (b[2] - b[0]) * (b[3] - b[1]);
+        const double hard = occ.hard.overlap(tight, std::min(buried, best_cost / 1e3));
+        if (1e3 * hard >= best_cost) continue;
+        const double cost = 1e3 * hard + 10.0 * occ.hard.overlap(b, std::min(buried, best_cost / 10.0)) +
+                            occ.soft.overlap(b, std::min(buried, best_cost)) + 10.0 * outside(b) +
+                            (ring == 2 ? 0.2 * (b[2] - b[0]) * (b[3] - b[1]) : 0.0);
+        if (!best || cost < best_cost) best = t, best_hard = hard, best_cost = cost, best_box = tight, best_ring = ring;
+        if (cost == 0.0) break;
+      }
+    if (on_sheet && best && (all_labels || best_hard == 0.0)) {
+      collided += best_hard > 0.0;
+      occ.hard.add(best_box);
+      if (best_ring == 2) {
+        // The leader: from the symbol's edge to the label box's nearest point.
+        const Point c = q,
+                    near{std::clamp(c.x(), best_box[0], best_box[2]), std::clamp(c.y(), best_box[1], best_box[3])};
+        const Point from = c + (near - c).normalized() * (0.5 * marker_pt);
+        scene::Polyline lead;
+        lead.space = Space::world;
+        lead.points = {v.to_world(from), v.to_world(near)};
+        lead.stroke = {code_ink, 0.4f};
+        g.items.emplace_back(std::move(lead));
+      }
       g.items.emplace_back(*best);
     }
     out.push_back(std::move(g));
   }
-  for (const auto* ref : {&d.list.ref_a, &d.list.ref_b}) {
+  for (int k = 0; k < 2; ++k) {
+    const auto& ref = k == 0 ? d.list.ref_a : d.list.ref_b;
     SheetGroup g;
-    g.id = "reference-" + ref->name;
-    g.items.emplace_back(symbol(ref->p, scene::MarkerShape::diamond, 8.0f, reference_ink, Space::world));
-    scene::Text t = text(ref->p.x(), ref->p.y(), ref->name, 8.0f, Anchor::top_left, reference_ink, Space::world);
-    t.offset = {5.0f, 4.0f};
-    g.items.emplace_back(std::move(t));
+    g.id = "reference-" + ref.name;
+    g.items.emplace_back(symbol(ref.p, scene::MarkerShape::diamond, 8.0f, reference_ink, Space::world));
+    g.items.emplace_back(ref_labels[k]);
     out.push_back(std::move(g));
   }
+  if (collisions) *collisions = collided;
   return out;
 }
 
 // ---- The page around the drawing.
 
-// North: an arrow in the drawing's top-right corner, turned by the project's north (0: up the sheet).
-void north_arrow(double north_deg, const Eigen::Vector4d& box, std::vector<scene::Item>& out) {
+// North: an arrow about `c`, turned by the project's north (0: up the sheet), in the column beside the
+// scale bar, where it covers no marker.
+void north_arrow(double north_deg, const Point& c, std::vector<scene::Item>& out) {
   const double a = north_deg * M_PI / 180.0;
-  const Point c{box[0] + box[2] - 22.0, box[1] + 26.0};
   const Point dir{-std::sin(a), -std::cos(a)}, side{dir.y(), -dir.x()};
   scene::Polygon head;
   head.space = Space::screen;
@@ -241,13 +338,14 @@ void fails_banner(const Document& d, const Eigen::Vector4d& frame, std::vector<s
 }
 
 // The legend: each symbol of the drawing with what it means. Returns its height.
-double legend(const Document& d, double x, double y, std::vector<scene::Item>& out) {
+double legend(const Document& d, double x, double y, double w, std::vector<scene::Item>& out) {
   out.emplace_back(text(x, y, "Legend", 10.0f));
   double yy = y + 15.0;
   auto row = [&](auto&& draw_symbol, const std::string& what) {
     draw_symbol(Point{x + 10.0, yy + 4.5});
-    out.emplace_back(text(x + 24.0, yy, what, 7.0f));
-    yy += 11.0;
+    const auto lines = wrap(*d.measure, what, 7.0f, w - 24.0);
+    for (size_t i = 0; i < lines.size(); ++i) out.emplace_back(text(x + 24.0, yy + 8.5 * i, lines[i], 7.0f));
+    yy += 11.0 + 8.5 * (lines.size() - 1);
   };
   if (d.list.family.empty()) {
     row(
@@ -341,6 +439,11 @@ double title_block(const Document& d, int scale, int page, int pages, double x, 
   lines.push_back(
       {"Drawn by " + or_dash(d.author) + "   Revision " + or_dash(d.revision) + "   Date " + or_dash(d.date), 8.0f});
   lines.push_back({"Sheet " + std::to_string(page) + " of " + std::to_string(pages), 9.0f});
+  // Each line broken to the block's width, so nothing runs past its frame.
+  std::vector<Line> printed;
+  for (const auto& l : lines)
+    for (auto& part : wrap(*d.measure, l.text, l.size, w - 12.0)) printed.push_back({std::move(part), l.size, l.fails});
+  lines = std::move(printed);
   double h = 8.0;
   for (const auto& l : lines) h += l.size + 3.0;
   const double y = y_bottom - h;
@@ -368,20 +471,41 @@ void title_strip(const Document& d, const std::string& what, int page, int pages
 
 constexpr float row_h = 9.5f, cell = 7.0f;
 
-// The marker table's rows from `first` on, as many as fit in `height`; returns the next row.
-size_t table(const installation::InstallationList& list, size_t first, double x, double y, double w, double height,
+// The table's cells for a row, and what every row of the table says.
+std::vector<std::string> table_cells(const installation::InstallationRow& r) {
+  return {std::to_string(r.number),
+          r.code >= 0 ? std::to_string(r.code) : "-",
+          r.id,
+          fmt("%.3f", r.x),
+          fmt("%.3f", r.y),
+          r.height ? fmt("%.2f", *r.height) : std::string("-"),
+          r.code >= 0 ? fmt("%.1f", installation::degrees(installation::top_edge(r))) : std::string("-"),
+          fmt("%.3f", r.dist_a),
+          fmt("%.3f", r.dist_b)};
+}
+
+// The marker table's rows from `first` on, as many as fit in `height`; returns the next row. Each column
+// is as wide as its widest cell; what is left goes to the id column.
+size_t table(const Document& d, size_t first, double x, double y, double w, double height,
              std::vector<scene::Item>& out) {
-  const std::string ha = "to " + list.ref_a.name + " m", hb = "to " + list.ref_b.name + " m";
-  // #, code, id, x, y, h, top, then the two distances sharing what is left.
-  const double widths[] = {16, 24, 40, 32, 32, 22, 32};
-  double fixed = 0;
-  for (double cw : widths) fixed += cw;
-  const double rest = (w - fixed) / 2.0;
+  const auto& list = d.list;
+  std::vector<std::string> heads{"#",
+                                 "code",
+                                 "id",
+                                 "x m",
+                                 "y m",
+                                 "h m",
+                                 "top deg",
+                                 "to " + list.ref_a.name + " m",
+                                 "to " + list.ref_b.name + " m"};
+  std::vector<double> widths;
+  for (const auto& h : heads) widths.push_back(d.measure->width(h, cell + 0.5f) + 6.0);
+  for (size_t i = 0; i < widths.size(); ++i) widths[i] = std::max(widths[i], d.column_widths[i]);
+  double sum = 0;
+  for (double cw : widths) sum += cw;
+  if (sum < w) widths[2] += w - sum;
   std::vector<double> xs{x};
   for (double cw : widths) xs.push_back(xs.back() + cw);
-  xs.push_back(xs.back() + rest);
-  xs.push_back(xs.back() + rest);
-  std::vector<std::string> heads{"#", "code", "id", "x m", "y m", "h m", "top deg", ha, hb};
   std::vector<Anchor> align{Anchor::right, Anchor::right, Anchor::left,  Anchor::right, Anchor::right,
                             Anchor::right, Anchor::right, Anchor::right, Anchor::right};
   auto row = [&](double yy, const std::vector<std::string>& cells, bool head) {
@@ -397,19 +521,57 @@ size_t table(const installation::InstallationList& list, size_t first, double x,
   double yy = y + row_h + 2;
   size_t i = first;
   for (; i < list.rows.size() && yy + row_h <= y + height; ++i, yy += row_h) {
-    const auto& r = list.rows[i];
     if ((i - first) % 2 == 1) out.emplace_back(box(x, yy, w, row_h, scene::rgb(246, 246, 243), {scene::none, 0}));
-    row(yy,
-        {std::to_string(r.number), r.code >= 0 ? std::to_string(r.code) : "-", r.id, fmt("%.3f", r.x), fmt("%.3f", r.y),
-         r.height ? fmt("%.2f", *r.height) : std::string("-"),
-         r.code >= 0 ? fmt("%.1f", installation::degrees(installation::top_edge(r))) : std::string("-"),
-         fmt("%.3f", r.dist_a), fmt("%.3f", r.dist_b)},
-        false);
+    row(yy, table_cells(list.rows[i]), false);
   }
   out.emplace_back(line({x, yy}, {x + w, yy}, 0.8f));
   return i;
 }
 
+// The scale bar, in the column beside the drawing (never over a marker): a round length in halves, black
+// and white, with its ends numbered. Returns its height.
+double scale_bar(int scale, double x, double y, double w, std::vector<scene::Item>& out) {
+  const double ppm = 1000.0 * pt_per_mm / scale;
+  double len = 1.0;
+  for (double step : {1.0, 2.0, 5.0, 10.0, 20.0, 25.0, 50.0, 100.0, 200.0, 250.0, 500.0, 1000.0, 2000.0, 5000.0})
+    if (step * ppm <= 0.6 * w) len = step;
+  const double px = len * ppm, bar_y = y + 11.0, h = 5.0;
+  out.emplace_back(text(x, y, "Scale 1:" + std::to_string(scale), 7.5f));
+  for (int half = 0; half < 2; ++half)
+    out.emplace_back(
+        box(x + half * 0.5 * px, bar_y, 0.5 * px, h, half == 0 ? ink : scene::rgb(255, 255, 255), {ink, 0.6f}));
+  auto tick = [&](double at, const std::string& s) {
+    out.emplace_back(text(x + at, bar_y + h + 2, s, 6.5f, Anchor::top));
+  };
+  tick(0.0, "0");
+  tick(0.5 * px, fmt("%g", 0.5 * len));
+  tick(px, fmt("%g m", len));
+  return 11.0 + h + 2 + 8.0;
+}
+
+// What the page draws over the drawing (north arrow, axis titles, banner, the overview's tile names), as
+// boxes in the drawing's own coordinates, for its labels to keep clear of.
+std::vector<Eigen::Vector4d> over_the_drawing(const Document& d, const std::vector<scene::Item>& items,
+                                              const Eigen::Vector4d& box) {
+  std::vector<Eigen::Vector4d> out;
+  const scene::View page;
+  const Eigen::Vector4d shift(box[0], box[1], box[0], box[1]);
+  auto add = [&](const Eigen::Vector4d& b) {
+    if (b[2] > box[0] && b[0] < box[0] + box[2] && b[3] > box[1] && b[1] < box[1] + box[3]) out.push_back(b - shift);
+  };
+  for (const auto& it : items) {
+    if (const auto* t = std::get_if<scene::Text>(&it)) add(d.measure->box(*t, page));
+    if (const auto* g = std::get_if<scene::Polygon>(&it); g && scene::visible(g->fill)) {
+      Eigen::Vector4d b(1e300, 1e300, -1e300, -1e300);
+      for (const auto& q : g->points)
+        b << std::min(b[0], q.x()), std::min(b[1], q.y()), std::max(b[2], q.x()), std::max(b[3], q.y());
+      if ((b[2] - b[0]) * (b[3] - b[1]) < 0.25 * box[2] * box[3]) add(b);
+    }
+  }
+  return out;
+}
+
+constexpr long max_tiles = 400;
 const int standard_scales[] = {20,  25,  50,   75,   100,  125,  150,  200,  250,   300,  400,
                                500, 750, 1000, 1250, 1500, 2000, 2500, 5000, 10000, 20000};
 
@@ -439,6 +601,15 @@ Sheet build_sheet(const project::Project& p_in, const estimation::ProjectAnalysi
   d.montecarlo = o.montecarlo ? o.montecarlo : p.recorded_montecarlo();
   d.montecarlo_fails = d.montecarlo && d.montecarlo->verdict == project::Verdict::fails;
 
+  const TextMeasure measure;
+  d.measure = &measure;
+  d.column_widths.assign(9, 0.0);
+  for (const auto& r : d.list.rows) {
+    const auto cells = table_cells(r);
+    for (size_t i = 0; i < cells.size(); ++i)
+      d.column_widths[i] = std::max(d.column_widths[i], measure.width(cells[i], cell) + 6.0);
+  }
+
   Sheet s;
   s.fails = d.apriori_fails || d.montecarlo_fails;
   const bool a3 = o.paper == Paper::a3;
@@ -467,58 +638,95 @@ Sheet build_sheet(const project::Project& p_in, const estimation::ProjectAnalysi
       fit_scale = n;
       break;
     }
-  s.scale = o.scale == 0 ? fit_scale : o.scale;
-  const bool tiled = !fits(s.scale);
 
   scene::LayerSet layers = scene::LayerSet::none();
-  for (auto id : {scene::LayerId::floorplan, scene::LayerId::grid, scene::LayerId::regions,
-                  scene::LayerId::trajectories, scene::LayerId::scale_bar})
+  for (auto id :
+       {scene::LayerId::floorplan, scene::LayerId::grid, scene::LayerId::regions, scene::LayerId::trajectories})
     layers.set(id);
   if (o.fov) layers.set(scene::LayerId::fov);
   scene::BuildOptions bo;
   bo.px = 0.6f;  // scene pixels -> pt: 12 px labels print at about 7 pt
-  auto drawing = [&](int scale, const Point& centre, bool all_labels) {
+  bo.text_box = [&](const scene::Text& t, const scene::View& v) { return measure.box(t, v); };
+  const Point middle{0.5 * (content[0] + content[2]), 0.5 * (content[1] + content[3])};
+  // The drawing in its box; `over`: the page's items drawn over it, which its labels keep clear of.
+  auto drawing = [&](int scale, const Point& centre, bool all_labels, const std::vector<scene::Item>& over,
+                     int* collisions = nullptr) {
     SheetDrawing dr;
     dr.box = drawing_box;
     dr.view.width = static_cast<int>(drawing_box[2]);
     dr.view.height = static_cast<int>(drawing_box[3]);
     dr.view.px_per_m = ppm_of(scale);
     dr.view.centre = centre;
-    dr.scene = scene::build_scene(in, dr.view, layers, bo);
-    dr.groups = marker_groups(d, dr.view, dr.scene, all_labels);
+    scene::BuildOptions with = bo;
+    with.reserved = over_the_drawing(d, over, drawing_box);
+    dr.scene = scene::build_scene(in, dr.view, layers, with);
+    dr.groups = marker_groups(d, dr.view, dr.scene, with.reserved, all_labels, collisions);
     return dr;
   };
-  auto decorate = [&](SheetPage& page) {
-    page.items.emplace_back(
-        box(margin - 4, margin - 4, s.width - 2 * margin + 8, s.height - 2 * margin + 8, scene::none, {ink, 1.2f}));
-    page.items.emplace_back(
-        box(drawing_box[0], drawing_box[1], drawing_box[2], drawing_box[3], scene::none, {rule, 0.8f}));
-    north_arrow(p.sheet.north_deg, drawing_box, page.items);
-    axis_titles(drawing_box, page.items);
-    fails_banner(d, drawing_box, page.items);
+  // The labels that would collide with a text or a marker at 1:n, over the whole site at once.
+  auto collisions_at = [&](int n) {
+    scene::View v;
+    v.px_per_m = ppm_of(n);
+    v.width = static_cast<int>(std::ceil(cw * v.px_per_m + 2 * inner));
+    v.height = static_cast<int>(std::ceil(ch * v.px_per_m + 2 * inner));
+    v.centre = middle;
+    const scene::Scene sc = scene::build_scene(in, v, layers, bo);
+    int c = 0;
+    marker_groups(d, v, sc, {}, true, &c);
+    return c;
   };
-  const Point middle{0.5 * (content[0] + content[2]), 0.5 * (content[1] + content[3])};
-
-  // The tiles at the scale asked for: a grid over the content, row by row from the top-left.
+  // The tiles at 1:n: a grid over the content, row by row from the top-left, centred on it.
   struct Tile {
     Eigen::Vector4d rect;  // world x0, y0, x1, y1
     int row, col;
   };
-  std::vector<Tile> tiles;
-  if (tiled) {
-    const double tw = (drawing_box[2] - 2 * inner) / ppm_of(s.scale),
-                 th = (drawing_box[3] - 2 * inner) / ppm_of(s.scale);
-    const int nx = static_cast<int>(std::ceil(cw / tw - 1e-9)), ny = static_cast<int>(std::ceil(ch / th - 1e-9));
-    constexpr int max_tiles = 400;
-    if (static_cast<long>(nx) * ny > max_tiles)
-      throw Error("plan: at 1:" + std::to_string(s.scale) + " the site needs " + std::to_string(nx * ny) +
-                  " sheets (more than " + std::to_string(max_tiles) +
-                  "); choose a smaller scale such as 1:" + std::to_string(fit_scale));
-    // Centred: the tiles' grid overhangs the content equally on both sides.
+  auto tile_grid = [&](int n) {
+    const double tw = (drawing_box[2] - 2 * inner) / ppm_of(n), th = (drawing_box[3] - 2 * inner) / ppm_of(n);
+    const long nx = static_cast<long>(std::ceil(cw / tw - 1e-9)), ny = static_cast<long>(std::ceil(ch / th - 1e-9));
+    std::vector<Tile> tiles;
+    if (nx * ny > max_tiles) return std::pair{nx * ny, tiles};
     const double x0 = middle.x() - 0.5 * nx * tw, y1 = middle.y() + 0.5 * ny * th;
     for (int r = 0; r < ny; ++r)
       for (int c = 0; c < nx; ++c)
         tiles.push_back({{x0 + c * tw, y1 - (r + 1) * th, x0 + (c + 1) * tw, y1 - r * th}, r, c});
+    return std::pair{nx * ny, tiles};
+  };
+
+  // The scale: the one asked for; by default the largest at which the site fits one sheet, unless labels
+  // would collide there: then the largest standard scale at which none do, tiled, with an overview.
+  s.scale = o.scale == 0 ? fit_scale : o.scale;
+  if (o.scale == 0) {
+    const int at_fit = collisions_at(fit_scale);
+    if (at_fit > 0) {
+      // Down the standard scales until none collide, the tiles would be too many, or two steps in a row
+      // gain nothing (markers that coincide collide at every scale).
+      int chosen = fit_scale, least = at_fit, previous = at_fit, idle = 0;
+      for (auto it = std::find(std::rbegin(standard_scales), std::rend(standard_scales), fit_scale) + 1;
+           it != std::rend(standard_scales) && tile_grid(*it).first <= max_tiles && idle < 2; ++it) {
+        const int c = collisions_at(*it);
+        if (c < least) chosen = *it, least = c;
+        if (c == 0) break;
+        idle = c >= previous ? idle + 1 : 0;
+        previous = c;
+      }
+      s.scale = chosen;
+      s.notes.push_back(std::to_string(at_fit) + " labels would collide at 1:" + std::to_string(fit_scale) +
+                        (least == 0 ? "; none do at 1:" : "; fewest (" + std::to_string(least) + ") at 1:") +
+                        std::to_string(chosen));
+    }
+  } else if (const int c = collisions_at(s.scale); c > 0) {
+    s.notes.push_back(std::to_string(c) + " labels collide at 1:" + std::to_string(s.scale) +
+                      " (the default scale, --scale 0, tiles the site so that none do)");
+  }
+  const bool tiled = !fits(s.scale);
+  std::vector<Tile> tiles;
+  if (tiled) {
+    const auto [count, grid] = tile_grid(s.scale);
+    if (count > max_tiles)
+      throw Error("plan: at 1:" + std::to_string(s.scale) + " the site needs " + std::to_string(count) +
+                  " sheets (more than " + std::to_string(max_tiles) +
+                  "); choose a smaller scale such as 1:" + std::to_string(fit_scale));
+    tiles = grid;
     s.tiles = static_cast<int>(tiles.size());
     s.overview_scale = fit_scale;
     s.notes.push_back("at 1:" + std::to_string(s.scale) + " the site does not fit on one " + (a3 ? "A3" : "A4") +
@@ -526,12 +734,30 @@ Sheet build_sheet(const project::Project& p_in, const estimation::ProjectAnalysi
                       " tiles follow");
   }
 
+  auto decorate = [&](std::vector<scene::Item>& items) {
+    items.emplace_back(
+        box(margin - 4, margin - 4, s.width - 2 * margin + 8, s.height - 2 * margin + 8, scene::none, {ink, 1.2f}));
+    items.emplace_back(box(drawing_box[0], drawing_box[1], drawing_box[2], drawing_box[3], scene::none, {rule, 0.8f}));
+    axis_titles(drawing_box, items);
+    fails_banner(d, drawing_box, items);
+  };
+  const double cx = s.width - margin - column;
+  // Legend and scale bar at the top of the column; returns where the column goes on below them.
+  auto column_head = [&](int scale, std::vector<scene::Item>& items) {
+    const double lh = legend(d, cx, margin, column, items), y = margin + lh + 4;
+    north_arrow(p.sheet.north_deg, {cx + column - 24.0, y + 30.0}, items);
+    return y + std::max(58.0, scale_bar(scale, cx, y, column, items));
+  };
+
   // Page 1: the drawing (or the overview with the tiles marked), legend, table start and title block.
   SheetPage first;
-  first.drawing = drawing(tiled ? fit_scale : s.scale, middle, !tiled);
-  decorate(first);
+  decorate(first.items);
   if (tiled) {
-    const auto& v = first.drawing->view;
+    scene::View v;
+    v.width = static_cast<int>(drawing_box[2]);
+    v.height = static_cast<int>(drawing_box[3]);
+    v.px_per_m = ppm_of(fit_scale);
+    v.centre = middle;
     for (size_t i = 0; i < tiles.size(); ++i) {
       const auto& t = tiles[i];
       const Point a = v.to_pixel({t.rect[0], t.rect[3]}) + drawing_box.head<2>(),
@@ -541,23 +767,29 @@ Sheet build_sheet(const project::Project& p_in, const estimation::ProjectAnalysi
           text(a.x() + 3, a.y() + 3, "sheet " + std::to_string(i + 2), 7.0f, Anchor::top_left, reference_ink));
     }
   }
-  const double cx = s.width - margin - column;
-  const double lh = legend(d, cx, margin, first.items);
+  first.drawing = drawing(tiled ? fit_scale : s.scale, middle, !tiled, first.items);
+  const double table_y = column_head(tiled ? fit_scale : s.scale, first.items);
   // The number of sheets depends on how the table runs on; the title blocks are written once it is known.
   std::vector<scene::Item> scratch;
   const double tb_height = title_block(d, s.scale, 1, 1, cx, s.height - margin, column, scratch);
+  const bool heights_missing =
+      std::any_of(d.list.rows.begin(), d.list.rows.end(), [](const auto& r) { return !r.height; });
+  const double note_h = heights_missing ? 10.0 : 0.0;
   size_t next =
-      table(d.list, 0, cx, margin + lh + 18, column, s.height - 2 * margin - lh - 18 - tb_height - 8, first.items);
-  first.items.emplace_back(text(cx, margin + lh + 4, "Markers", 10.0f));
+      table(d, 0, cx, table_y + 14, column, s.height - margin - table_y - 14 - tb_height - 8 - note_h, first.items);
+  first.items.emplace_back(text(cx, table_y, "Markers", 10.0f));
+  if (heights_missing)
+    first.items.emplace_back(text(cx, s.height - margin - tb_height - 6,
+                                  "h m \"-\": no height set; mount in the sensor's plane", 6.5f, Anchor::bottom_left));
   s.pages.push_back(std::move(first));
 
   std::vector<std::string> what;  // the strip's text for each page after the first
   for (size_t i = 0; i < tiles.size(); ++i) {
     const auto& t = tiles[i];
     SheetPage page;
-    page.drawing = drawing(s.scale, {0.5 * (t.rect[0] + t.rect[2]), 0.5 * (t.rect[1] + t.rect[3])}, true);
-    decorate(page);
-    legend(d, cx, margin, page.items);
+    decorate(page.items);
+    page.drawing = drawing(s.scale, {0.5 * (t.rect[0] + t.rect[2]), 0.5 * (t.rect[1] + t.rect[3])}, true, page.items);
+    column_head(s.scale, page.items);
     s.pages.push_back(std::move(page));
     what.push_back("Tile: row " + std::to_string(t.row + 1) + ", column " + std::to_string(t.col + 1) +
                    " at 1:" + std::to_string(s.scale) + " (overview: sheet 1)");
@@ -567,7 +799,7 @@ Sheet build_sheet(const project::Project& p_in, const estimation::ProjectAnalysi
     more.items.emplace_back(
         box(margin - 4, margin - 4, s.width - 2 * margin + 8, s.height - 2 * margin + 8, scene::none, {ink, 1.2f}));
     more.items.emplace_back(text(margin, margin, "Markers (continued)", 10.0f));
-    next = table(d.list, next, margin, margin + 14, s.width - 2 * margin, s.height - 2 * margin - 14 - 40, more.items);
+    next = table(d, next, margin, margin + 14, s.width - 2 * margin, s.height - 2 * margin - 14 - 40, more.items);
     s.pages.push_back(std::move(more));
     what.push_back("Marker table, continued");
   }

@@ -124,7 +124,10 @@ TEST(MarkerYaw, DxfThroughEzdxf) {
 TEST(MarkerYaw, PdfTableThroughPoppler) {
   if (!have("pdftotext")) GTEST_SKIP() << "poppler-utils is not installed";
   const auto plan = yawed_plan();
-  const auto [rc, out] = shell("pdftotext -layout " + exported(plan, "pdf", "plan.pdf") + " -");
+  // The column right of the drawing (A4 landscape: from 563 pt), so that no grid number of the drawing
+  // shares a line with a row.
+  const auto [rc, out] =
+      shell("pdftotext -layout -f 1 -l 1 -x 560 -y 0 -W 282 -H 595 " + exported(plan, "pdf", "plan.pdf") + " -");
   ASSERT_EQ(rc, 0) << out;
   // The table's rows: # code id x y h top A B.
   std::istringstream in(out);

@@ -142,3 +142,21 @@ TEST(Outputs, NoTemporaryNameLeaks) {
   for (const auto& e : fs::directory_iterator(dir)) files.insert(e.path().filename().string());
   EXPECT_EQ(files, (std::set<std::string>{"scene", "scene.GLTF", "scene.bin"}));
 }
+
+// "-o -" writes the one file to stdout and nothing else there; a format with companion files is refused.
+TEST(Outputs, DashWritesTheFileToStdout) {
+  const std::string project = test_cli::example("warehouse-60x40-nav350-racks.json");
+  const fs::path file = scratch("plan.csv");
+  ASSERT_EQ(run_waymark("export " + project + " --format csv -o " + file.string()).rc, 0);
+  const auto r = run_waymark("export " + project + " --format csv -o -");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(r.out, slurp(file));
+  EXPECT_FALSE(fs::exists("-"));
+  const auto pdf = run_waymark("export " + project + " --format pdf -o -");
+  ASSERT_EQ(pdf.rc, 0) << pdf.err;
+  EXPECT_EQ(pdf.out.rfind("%PDF-", 0), 0u);
+  const auto gltf = run_waymark("export " + project + " --format gltf -o -");
+  EXPECT_EQ(gltf.rc, 1);
+  EXPECT_TRUE(gltf.out.empty());
+  EXPECT_NE(gltf.err.find("give -o a path"), std::string::npos) << gltf.err;
+}
