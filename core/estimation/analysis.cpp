@@ -42,6 +42,25 @@ std::shared_ptr<const model::Occluders> project_occluders(const project::Project
   return occ->empty() ? nullptr : occ;
 }
 
+std::vector<model::Crossing> route_crossings(const model::Trajectory& tr, const model::Occluders* occ) {
+  std::vector<model::Crossing> out;
+  if (!occ || occ->empty()) return out;
+  for (int t = 0; t < tr.T() && out.size() < max_route_crossings; ++t) {
+    const Eigen::Vector2d a = tr.x[t].head<2>(), b = tr.x[t + 1].head<2>();
+    double s = 0.0;
+    int k = 0;
+    if (occ->first_crossing(a, b, s, k)) out.push_back({t, a + s * (b - a), k});
+  }
+  return out;
+}
+
+std::string occluder_layer(const project::Project& p, const model::Occluders& occ, int occluder) {
+  const int layer = occ.list().at(static_cast<size_t>(occluder)).layer;
+  if (p.floorplan && layer >= 0 && layer < static_cast<int>(p.floorplan->layers.size()))
+    return p.floorplan->layers[static_cast<size_t>(layer)].name;
+  return "floor plan";
+}
+
 std::vector<std::string> route_occluder_warnings(const project::Project& p) {
   std::vector<std::string> out;
   const auto occ = project_occluders(p);
@@ -53,15 +72,17 @@ std::vector<std::string> route_occluder_warnings(const project::Project& p) {
     } catch (const std::exception&) {
       continue;  // the analysis says why
     }
-    for (int t = 0; t <= tr.T(); ++t) {
-      const Eigen::Vector2d q = tr.x[t].head<2>();
-      if (occ->footprints_containing(q).empty()) continue;
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "at t %d (x %.2f, y %.2f)", t, q.x(), q.y());
-      out.push_back("route \"" + p.trajectories[i].name + "\" runs through an occluder's footprint " + buf +
-                    ": a route through a rack? The occluder is ignored where the robot is inside it");
-      break;
-    }
+    const auto crossings = route_crossings(tr, occ.get());
+    if (crossings.empty()) continue;
+    const auto& c = crossings.front();
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "at t %d (x %.2f, y %.2f)", c.t, c.at.x(), c.at.y());
+    const std::string times = crossings.size() >= max_route_crossings ? "at least " + std::to_string(crossings.size())
+                                                                      : std::to_string(crossings.size());
+    out.push_back("route \"" + p.trajectories[i].name + "\" (/trajectories/" + std::to_string(i) +
+                  ") crosses layer \"" + occluder_layer(p, *occ, c.occluder) + "\" of the floor plan " + buf + " (" +
+                  times + (crossings.size() == 1 ? " crossing" : " crossings") +
+                  "): a robot cannot drive through it; move the route to the aisle or the plan's layer off occluding");
   }
   return out;
 }
@@ -120,6 +141,7 @@ ProjectAnalysis analyze(const project::Project& p) {
     TrajectoryAnalysis ta;
     ta.trajectory = std::move(trajectories[i]);
     ta.lin = std::move(lins[i]);
+    ta.crossings = route_crossings(ta.trajectory, ta.lin.occluders.get());
     run_recursion(ta, landmarks, p.landmark_dz());
     out.trajectories.push_back(std::move(ta));
   }
@@ -162,6 +184,7 @@ ProjectAnalysis analyze(const project::Project& p, const project::Project& befor
       ta.trajectory = desired_trajectory(p, i);
       ta.lin = linearize(ta.trajectory, p.robot, p.sensor, p.p_min, p.regions, p.d_max, p.default_dz());
       ta.lin.occluders = occluders;
+      ta.crossings = route_crossings(ta.trajectory, occluders.get());
       run_recursion(ta, landmarks, dz);
       out.trajectories.push_back(std::move(ta));
       continue;

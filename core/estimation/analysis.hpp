@@ -18,6 +18,9 @@ struct TrajectoryAnalysis {
   // Why the route could not be analysed ("/trajectories/2: needs at least two waypoints"); empty: it was.
   // The editor analyses the other routes around such a one; it neither holds nor fails anywhere.
   std::string broken;
+  // Where the desired path crosses a wall, rack or occupied cell of the floor plan (at most
+  // max_route_crossings): the robot cannot drive there, whatever the guarantee says.
+  std::vector<model::Crossing> crossings;
   bool guarantee_holds() const { return broken.empty() && apriori.t_max == trajectory.T(); }
   int first_failure() const { return broken.empty() && !guarantee_holds() ? apriori.t_max + 1 : -1; }
   // Whether the guarantee holds at step t (a_t against d_max, and the landmarks in view against min_visible).
@@ -35,8 +38,17 @@ struct ProjectAnalysis {
 // The occluders of the project's floor plan (its layers that occlude), indexed once; null when none.
 std::shared_ptr<const model::Occluders> project_occluders(const project::Project& p);
 
-// A route that runs through an occluder's footprint (a rack on the route): one line per route, naming it and
-// the first place; the analysis treats that occluder as absent there (docs/model.md, Line of sight).
+inline constexpr size_t max_route_crossings = 100;  // a route through a whole rack row says enough by then
+
+// Where `tr` crosses an edge of `occ` (may be null), step by step, at most max_route_crossings.
+std::vector<model::Crossing> route_crossings(const model::Trajectory& tr, const model::Occluders* occ);
+
+// The name of the plan layer an occluder of project_occluders(p) comes from.
+std::string occluder_layer(const project::Project& p, const model::Occluders& occ, int occluder);
+
+// A route that crosses a wall, a rack or an occupied cell of the floor plan: one line per route, naming it,
+// the layer and the first place. Where the robot stands inside a footprint the analysis treats it as absent
+// (docs/model.md, Line of sight).
 std::vector<std::string> route_occluder_warnings(const project::Project& p);
 
 std::vector<Linearization> linearize_project(const project::Project& p,

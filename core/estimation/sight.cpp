@@ -95,7 +95,7 @@ bool SightTest::blocked(const Eigen::Vector2d& l, double l_z) const {
     if (!range) return false;
     if (occ_.list()[static_cast<size_t>(e.occluder)].solid) {
       if (!inside_) inside_ = occ_.footprints_containing(centre_);
-      if (std::find(inside_->begin(), inside_->end(), e.occluder) != inside_->end()) return false;
+      if (occ_.in_material_of(*inside_, e.occluder)) return false;
     }
     // The edge less its part within face_tolerance of l (a landmark on that face), as up to two pieces.
     const Eigen::Vector2d d = e.b - e.a, f = e.a - l;

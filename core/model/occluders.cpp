@@ -100,17 +100,39 @@ std::vector<int> Occluders::footprints_containing(const Eigen::Vector2d& p) cons
   return out;
 }
 
+bool Occluders::in_material_of(const std::vector<int>& containing, int k) const {
+  if (std::find(containing.begin(), containing.end(), k) == containing.end()) return false;
+  const int layer = list_[static_cast<size_t>(k)].layer;
+  return std::count_if(containing.begin(), containing.end(),
+                       [&](int j) { return list_[static_cast<size_t>(j)].layer == layer; }) %
+             2 ==
+         1;
+}
+
+bool Occluders::in_material(const Eigen::Vector2d& p) const {
+  const auto containing = footprints_containing(p);
+  return std::any_of(containing.begin(), containing.end(), [&](int k) { return in_material_of(containing, k); });
+}
+
+bool Occluders::first_crossing(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double& s, int& occluder) const {
+  s = std::numeric_limits<double>::infinity();
+  for_edges_near(a.cwiseMin(b), a.cwiseMax(b), [&](const OccluderEdge& e) {
+    double f = 0.0;
+    if (crossing(a, b, e.a, e.b, f) && f < s) s = f, occluder = e.occluder;
+    return false;
+  });
+  return std::isfinite(s);
+}
+
 bool Occluders::blocks(const Eigen::Vector2d& p, double h_s, const Eigen::Vector2d& l, double l_z) const {
   if (edges_.empty()) return false;
   const double length = (l - p).norm();
-  // Whether p stands in a footprint, looked up once per footprint met.
-  thread_local std::vector<std::pair<int, bool>> inside;
-  inside.clear();
+  // Whether p stands in footprint k's material (not in a room its layer's walls enclose), looked up once.
+  thread_local std::vector<int> containing;
+  bool looked = false;
   auto stands_in = [&](int k) {
-    for (const auto& [o, in] : inside)
-      if (o == k) return in;
-    inside.emplace_back(k, inside_footprint(p, k));
-    return inside.back().second;
+    if (!looked) containing = footprints_containing(p), looked = true;
+    return in_material_of(containing, k);
   };
   return for_edges_near(p.cwiseMin(l), p.cwiseMax(l), [&](const OccluderEdge& e) {
     double s = 0.0;

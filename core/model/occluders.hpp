@@ -20,6 +20,17 @@ struct Occluder {
   bool closed = false;                  // its last point joins its first
   bool solid = false;                   // closed and filled: a footprint (a rack, a column), not walls around a room
   double height = full_height;          // m above the floor
+  // The plan layer it comes from. One layer's footprints may nest (a ROS map's walls: an outer boundary with
+  // a boundary inside it around each room): a point is in the material where an odd number of them hold it.
+  int layer = 0;
+};
+
+// Where a route crosses an occluder's edge: the step it crosses on, the point, and the occluder.
+struct Crossing {
+  int t = 0;  // between the desired states t and t + 1
+  Eigen::Vector2d at = Eigen::Vector2d::Zero();
+  int occluder = 0;
+  friend bool operator==(const Crossing&, const Crossing&) = default;
 };
 
 struct OccluderEdge {
@@ -49,6 +60,14 @@ class Occluders {
   // The closed footprints that contain p.
   bool inside_footprint(const Eigen::Vector2d& p, int occluder) const;
   std::vector<int> footprints_containing(const Eigen::Vector2d& p) const;
+  // Whether p stands in solid material (a rack, a column, an occupied cell): an odd number of one layer's
+  // footprints contain it; a room inside a ROS map's walls is inside two and so free.
+  bool in_material(const Eigen::Vector2d& p) const;
+  // Of the footprints `containing` a point (footprints_containing), whether k is one whose material holds it.
+  bool in_material_of(const std::vector<int>& containing, int k) const;
+  // The first crossing of the segment a -> b with any edge (whatever its height: the robot drives into
+  // it); false when there is none. `s`: the fraction of the way from a.
+  bool first_crossing(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double& s, int& occluder) const;
 
   // Calls f(edge) once for every edge whose cell range meets the box [lo, hi] (a superset of the edges that
   // meet it); f returns true to stop. Returns whether it stopped.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "core/estimation/analysis.hpp"
 #include "core/model/occluders.hpp"
 
 namespace waymark::placement {
@@ -16,6 +17,7 @@ Constraints Constraints::of(const project::Project& p) {
       box << std::min(box[0], q.x()), std::min(box[1], q.y()), std::max(box[2], q.x()), std::max(box[3], q.y());
     c.forbidden_boxes.push_back(box);
   }
+  if (!p.robot.surface_mounted) c.occupied = estimation::project_occluders(p);
   return c;
 }
 
@@ -31,6 +33,7 @@ std::string Constraints::why_not(const Eigen::Vector2d& l) const {
   for (size_t i = 0; i < forbidden.size(); ++i)
     if (model::contains(forbidden[i], l))
       return "inside forbidden zone " + std::to_string(i + 1) + " (/mounting/forbidden/" + std::to_string(i) + ")";
+  if (occupied && occupied->in_material(l)) return "on an occupied area of the floor plan (a rack, a column, a wall)";
   return "within the clearance kept around the routes";
 }
 
@@ -48,6 +51,7 @@ bool Constraints::mountable(const Eigen::Vector2d& l) const {
     }
     if (model::contains(forbidden[i], l)) return false;
   }
+  if (occupied && occupied->in_material(l)) return false;
   if (path_clearance > 0.0) {
     thread_local std::vector<int> near;
     path.near(l, near);
@@ -99,7 +103,7 @@ void Constraints::add_surfaces(const project::Project& p, std::span<const Eigen:
           for (const Eigen::Vector2d side : {n, Eigen::Vector2d(-n)}) {
             const Eigen::Vector2d q = f + face_offset * side;
             if (!seen_side(f, side) || !mountable(q)) continue;
-            if (occluders && !occluders->footprints_containing(q).empty()) continue;  // inside the next rack
+            if (occluders && occluders->in_material(q)) continue;  // inside the next rack
             surface.push_back(q);
             used = true;
           }

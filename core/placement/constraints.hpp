@@ -1,6 +1,7 @@
 #pragma once
 // Where a landmark may be mounted: inside the hall and the allowed area, outside forbidden zones,
 // at least min_spacing from every other landmark; with mounting surfaces, only at their candidate points.
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -23,6 +24,9 @@ struct Constraints {
   // it close enough to break its filter whether or not the plan counts it there (docs/model.md).
   estimation::PointGrid path;  // the desired positions of every route, radius the clearance
   double path_clearance = 0.0;
+  // The floor plan's racks, columns and occupied cells: no landmark stands in them (issue 33 point 8).
+  // Null for a surface-mounted profile, whose candidates lie on their faces by design.
+  std::shared_ptr<const model::Occluders> occupied;
 
   // Mounting surfaces (docs/model.md, Line of sight): when `surface` is not empty, a landmark goes only at
   // one of these points, in a grid whose radius is the field of view.
@@ -42,7 +46,7 @@ struct Constraints {
   // On surfaces: admissible points within h of `l` (l excluded), at most `most`, spread along the surface.
   std::vector<Eigen::Vector2d> surface_near(const Eigen::Vector2d& l, double h, std::span<const Eigen::Vector2d> others,
                                             int most) const;
-  // Position alone (hall, allowed area, forbidden zones, the path's clearance).
+  // Position alone (hall, allowed area, forbidden zones, occupied material, the path's clearance).
   bool mountable(const Eigen::Vector2d& l) const;
   // Why `l` is not mountable, with the project's JSON pointer where one applies ("inside forbidden zone 2
   // (/mounting/forbidden/1)"); empty when it is.

@@ -144,7 +144,8 @@ bool wall_like(const std::string& name) {
 
 std::vector<model::Occluder> Floorplan::occluders() const {
   std::vector<model::Occluder> out;
-  for (const auto& l : layers) {
+  for (size_t li = 0; li < layers.size(); ++li) {
+    const auto& l = layers[li];
     if (!l.occludes) continue;
     for (const auto& o : l.outlines) {
       if (o.size() < 2) continue;
@@ -155,6 +156,7 @@ std::vector<model::Occluder> Floorplan::occluders() const {
       occ.closed = closed;
       occ.solid = closed && !wall_like(l.name);  // walls drawn around a room have no inside
       occ.height = l.height.value_or(model::full_height);
+      occ.layer = static_cast<int>(li);
       out.push_back(std::move(occ));
     }
   }

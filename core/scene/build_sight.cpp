@@ -57,8 +57,7 @@ void build_sight(const Ctx& c, Layer& out) {
         for (int j = 0; j <= steps; ++j) {
           const Point q = l + (r0 + (j + 0.5) * dr) * dir;
           // Inside a rack no robot stands (the rule lets such a point see everything).
-          const bool seen =
-              j < steps && !blocked(q, *i) && !(occluders && !occluders->footprints_containing(q).empty());
+          const bool seen = j < steps && !blocked(q, *i) && !(occluders && occluders->in_material(q));
           if (seen && run < 0) run = j;
           if (!seen && run >= 0) runs.emplace_back(run, j), run = -1;
         }

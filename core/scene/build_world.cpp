@@ -358,8 +358,33 @@ void build_trajectories(const Ctx& c, const std::vector<std::vector<Eigen::Vecto
   }
 }
 
+// Where a route crosses a wall, rack or occupied cell: a ring at each crossing, and the first named.
+void build_crossings(const Ctx& c, const estimation::TrajectoryAnalysis& ta, Layer& out) {
+  if (ta.crossings.empty() || !ta.lin.occluders) return;
+  for (const auto& x : ta.crossings) {
+    Marker m;
+    m.position = x.at;
+    m.shape = MarkerShape::circle;
+    m.size = 12.0f * c.px;
+    m.outline = Stroke{failure_color, 2.5f * c.px};
+    put(out.items, m);
+  }
+  const auto& first = ta.crossings.front();
+  const size_t n = ta.crossings.size();
+  std::string text = "crosses " + estimation::occluder_layer(*c.in.project, *ta.lin.occluders, first.occluder) +
+                     " at t " + std::to_string(first.t);
+  if (n > 1)
+    text +=
+        " (" + std::string(n >= estimation::max_route_crossings ? "at least " : "") + std::to_string(n) + " crossings)";
+  Text t = label(first.at, text, 12.0f * c.px, failure_color, Anchor::top_left);
+  t.offset = {9.0f * c.px, 7.0f * c.px};
+  t.background = rgb(255, 255, 255, 210);
+  put(out.items, std::move(t));
+}
+
 void build_failures(const Ctx& c, Layer& out) {
   if (!c.in.analysis) return;
+  for (const auto& ta : c.in.analysis->trajectories) build_crossings(c, ta, out);
   for (const auto& ta : c.in.analysis->trajectories) {
     const auto& a = ta.apriori.a;
     const int T = std::min<int>(ta.trajectory.T(), static_cast<int>(a.size()) - 1);
