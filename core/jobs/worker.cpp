@@ -66,10 +66,10 @@ Worker::~Worker() {
   thread_.join();
 }
 
-void Worker::submit(std::shared_ptr<const Snapshot> snapshot, std::uint64_t revision) {
+void Worker::submit(std::shared_ptr<const Snapshot> snapshot, std::uint64_t revision, bool again) {
   {
     std::lock_guard lock(mutex_);
-    if (revision <= last_submitted_) return;
+    if (revision < last_submitted_ || (revision == last_submitted_ && !again)) return;
     last_submitted_ = revision;
     pending_ = std::move(snapshot);
     pending_revision_ = revision;

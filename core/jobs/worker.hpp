@@ -89,8 +89,9 @@ class Worker {
   Worker& operator=(const Worker&) = delete;
 
   // A new revision to compute; an older one still running is cancelled at its next check.
-  // Revisions must increase; an older or equal one is ignored.
-  void submit(std::shared_ptr<const Snapshot> snapshot, std::uint64_t revision);
+  // Revisions must increase; an older or equal one is ignored, except with `again`: the same revision with
+  // other settings ("Run more" episodes), whose Monte Carlo takes the batches already run from the memo.
+  void submit(std::shared_ptr<const Snapshot> snapshot, std::uint64_t revision, bool again = false);
 
   // The newest published result (null before the first). Non-blocking in practice: one pointer copy.
   std::shared_ptr<const Results> latest() const;

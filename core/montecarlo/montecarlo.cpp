@@ -37,6 +37,7 @@ struct RunMemo::Route {
   double reach = 0.0;                        // m beyond its view within which a landmark can have touched an episode
   double gamma = 1.0, widest_ellipse = 0.0;  // of its linear loop
   std::vector<std::shared_ptr<const detail::Tally>> after_batch;  // cumulative, one per batch
+  std::vector<std::int64_t> batch_end;                            // the episodes after each batch
 };
 
 namespace {
@@ -65,7 +66,9 @@ std::uint64_t route_key(const Task& task, std::size_t i, const Settings& s, std:
   const auto& lin = task.trajectories[i];
   const auto& pr = lin.profile;
   Hasher h;
-  h.value(i), h.value(s.seed), h.value(s.control_variate), h.value(s.episodes), h.value(batch);
+  // Not the episode count: batch b holds episodes b * batch .. in every run, so a longer run of the same
+  // batches takes a shorter one's as they are (each batch's end is checked where it is reused).
+  h.value(i), h.value(s.seed), h.value(s.control_variate), h.value(batch);
   h.value(lin.sensor), h.value(lin.c), h.value(lin.dz), h.value(pr.dt);
   h.value(pr.sigma_r), h.value(pr.sigma_b), h.value(pr.sigma_p), h.value(pr.sigma_psi), h.value(pr.marker_yaw);
   h.value(pr.paper_visibility), h.value(pr.p_detect), h.value(pr.min_visible), h.value(pr.sensor_height);
@@ -267,6 +270,14 @@ Verdict Result::verdict_at(double z, Guarantee g) const {
   return all_meet ? Verdict::meets : Verdict::undecided;
 }
 
+bool Result::every_route_decided(double z, Guarantee g) const {
+  if (episodes_done <= 0) return false;
+  return std::all_of(trajectories.begin(), trajectories.end(), [&](const TrajectoryResult& t) {
+    return montecarlo::verdict(g == Guarantee::run ? t.p_run_interval_at(z) : t.interval_at(z), p_min) !=
+           Verdict::undecided;
+  });
+}
+
 std::shared_ptr<const Task> make_task(const project::Project& p) {
   auto task = std::make_shared<Task>();
   task->trajectories = estimation::linearize_project(p);
@@ -301,7 +312,11 @@ Result run(std::shared_ptr<const Task> task_ptr, const Settings& settings, const
     if (old->key != keys[i] || !std::isfinite(old->reach)) continue;
     if (landmarks_within(task, i, old->reach) == landmarks_within(*reuse->task, i, old->reach)) reused[i] = old;
   }
-  auto cached = [&](std::size_t i, std::size_t b) { return reused[i] && b < reused[i]->after_batch.size(); };
+  // A batch is reused where the earlier run ended it where this one does (its last may have been cut short).
+  auto cached = [&](std::size_t i, std::size_t b) {
+    return reused[i] && b < reused[i]->after_batch.size() && b < reused[i]->batch_end.size() &&
+           reused[i]->batch_end[b] == std::min(total, static_cast<std::int64_t>(b + 1) * batch);
+  };
 
   std::vector<EpisodeModel> models(task.trajectories.size());
   std::vector<char> made(models.size(), 0);
@@ -325,6 +340,7 @@ Result run(std::shared_ptr<const Task> task_ptr, const Settings& settings, const
   }
   std::vector<Tally> totals = empty_tallies(task);
   std::vector<std::vector<std::shared_ptr<const Tally>>> after_batch(task.trajectories.size());
+  std::vector<std::int64_t> batch_ends;  // the episodes done after each batch
   int reused_count = 0;
   for (const auto& r : reused) reused_count += r != nullptr;
 
@@ -343,6 +359,7 @@ Result run(std::shared_ptr<const Task> task_ptr, const Settings& settings, const
       route->gamma = settings.control_variate ? gamma[i] : 1.0;
       route->widest_ellipse = widest[i];
       route->after_batch = after_batch[i];
+      route->batch_end = batch_ends;
       memo->routes.push_back(std::move(route));
     }
     r.memo = std::move(memo);
@@ -392,9 +409,12 @@ Result run(std::shared_ptr<const Task> task_ptr, const Settings& settings, const
       if (cached(i, static_cast<std::size_t>(b))) totals[i] = *reused[i]->after_batch[static_cast<std::size_t>(b)];
       after_batch[i].push_back(std::make_shared<const Tally>(totals[i]));
     }
+    batch_ends.push_back(k1);
     if (k1 < total && settings.until_decided) {
       Result so_far = finish(k1);
-      if (so_far.verdict_at(z99, settings.guarantee) != Verdict::undecided) {
+      const bool decided = settings.every_route ? so_far.every_route_decided(z99, settings.guarantee)
+                                                : so_far.verdict_at(z99, settings.guarantee) != Verdict::undecided;
+      if (decided) {
         so_far.episodes_total = k1;
         so_far.stopped_early = true;
         if (on_batch) on_batch(so_far);

@@ -121,6 +121,8 @@ struct Result {
   bool complete() const { return episodes_done == episodes_total; }
   // The verdict with every trajectory's interval at level z (z95 gives `verdict`, or `run_verdict`).
   Verdict verdict_at(double z, Guarantee g = Guarantee::steps) const;
+  // Whether every trajectory's own verdict at level z is decided (meets or fails).
+  bool every_route_decided(double z, Guarantee g = Guarantee::steps) const;
   // The verdict of the chosen guarantee: `verdict` (p_MC) or `run_verdict` (p_run).
   Verdict decisive() const { return guarantee == Guarantee::run ? run_verdict : verdict; }
   // What every sink shows of the run (core/project/verdict.hpp).

@@ -36,6 +36,10 @@ struct MonteCarloSettings {
   // "episodes": "auto": stop after the first batch whose verdict is decided at the 99% level
   // (docs/model.md, Confidence). Batches are fixed, so the stop does not depend on the thread count.
   bool until_decided = false;
+  // With until_decided: stop only once every route is decided, not as soon as the overall verdict is (one
+  // failing route decides "fails" while the others are still undecided). The editor's live run; not in
+  // the project file.
+  bool every_route = false;
   Guarantee guarantee = Guarantee::steps;  // the verdict that decides (and stops an automatic run)
   // p_MC by the control variate (docs/model.md, Control variate): the same expectation, a narrower interval.
   bool control_variate = true;

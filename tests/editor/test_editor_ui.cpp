@@ -2,7 +2,10 @@
 // the document checked afterwards.
 #include <GLFW/glfw3.h>  // key codes
 #include <gtest/gtest.h>
+
 #include <unistd.h>
+#include <chrono>
+#include <thread>
 
 #include <set>
 
@@ -158,6 +161,46 @@ TEST(EditorUi, TheLiveMonteCarloRunsUntilDecidedOnTheChosenGuarantee) {
   h.key(GLFW_KEY_Z, true);
   EXPECT_FALSE(s.doc.project().montecarlo &&
                s.doc.project().montecarlo->settings.guarantee == montecarlo::Guarantee::run);
+}
+
+// "Run more" in the p_MC tab runs the same revision on to twice its episodes, keeping the batches run:
+// the curve goes on from where it was, and the result is that of a run of that length.
+TEST(EditorUi, RunMoreContinuesTheLiveMonteCarlo) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->state().settings.montecarlo_episodes = -1;  // automatic
+  h.app->open(std::string(WAYMARK_SOURCE_DIR) + "/projects/t1-figure-eight-bearing.json");
+  auto& s = h.app->state();
+  h.frame();
+  ASSERT_TRUE(s.worker->wait_for(s.doc.revision(), jobs::Stage::done, 60.0));
+  h.frame();
+  ASSERT_TRUE(s.results && s.results->montecarlo);
+  const std::int64_t first = s.results->montecarlo->episodes_done;
+  const size_t points = s.mc_history.size();
+  ASSERT_FALSE(h.items["tab p_MC"].empty());
+  h.press(h.items["tab p_MC"].front());
+  h.frame();
+  ASSERT_FALSE(h.items["run more"].empty()) << "a finished run offers more";
+  h.press(h.items["run more"].front());
+  h.frame();
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!(s.results && s.results->montecarlo && s.results->montecarlo->episodes_done > first &&
+           s.results->montecarlo->complete()) &&
+         std::chrono::steady_clock::now() < until) {
+    h.frame();
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_TRUE(s.results && s.results->montecarlo);
+  const auto& m = *s.results->montecarlo;
+  EXPECT_EQ(s.results->revision, s.doc.revision());
+  EXPECT_GE(m.episodes_done, 2 * first);
+  EXPECT_EQ(m.reused_trajectories, static_cast<int>(m.trajectories.size())) << "the batches already run are kept";
+  EXPECT_GT(s.mc_history.size(), points) << "the curve goes on";
+  // The same numbers as a fresh run of that length with the same batches.
+  montecarlo::Settings fixed = s.doc.project().montecarlo_settings();
+  fixed.episodes = m.episodes_done, fixed.until_decided = false, fixed.batch = montecarlo::auto_batch;
+  const auto fresh = montecarlo::validate(s.doc.project(), fixed);
+  EXPECT_EQ(fresh.p_mc, m.p_mc);
 }
 
 TEST(EditorUi, AWarehouseCanvasIsDrawnWhole) {

@@ -215,3 +215,77 @@ TEST(MonteCarloReuse, OnlyTheRouteNearAnEditRunsAgainAndTheResultIsTheSame) {
   seeded.seed = 2;
   EXPECT_EQ(montecarlo::run(task, seeded, {}, nullptr, first.memo).reused_trajectories, 0);
 }
+
+namespace {
+estimation::Linearization straight_route(double y, double d_max) {
+  const auto profile = model::reference_profile();
+  model::TrajectorySpec spec;
+  spec.waypoints = {{{1.0, y}, 0.0}, {{9.0, y}, 0.0}};
+  auto lin = estimation::linearize(model::generate_trajectory(spec, profile), profile, model::SensorType::range_bearing,
+                                   0.99, {}, 0.5);
+  for (auto& d : lin.d_max) d = d_max;
+  return lin;
+}
+}  // namespace
+
+// "Run more" in the editor: a longer run of the same batches takes the shorter run's batches as they are
+// and gives, to the bit, what a fresh run of its length gives; a batch the shorter run cut short is run again.
+TEST(MonteCarloReuse, ALongerRunContinuesAShorterOne) {
+  auto task = std::make_shared<montecarlo::Task>();
+  task->trajectories = {straight_route(1.0, 0.05)};
+  task->names = {"south"};
+  for (double x = 1.5; x < 9.0; x += 1.5) task->landmarks.emplace_back(x, 2.0);
+  montecarlo::Settings s;
+  s.batch = 200;
+  s.episodes = 600;
+  const auto shorter = montecarlo::run(task, s);
+  s.episodes = 1000;
+  const auto longer = montecarlo::run(task, s, {}, nullptr, shorter.memo);
+  const auto fresh = montecarlo::run(task, s);
+  EXPECT_EQ(longer.reused_trajectories, 1);
+  EXPECT_EQ(longer.episodes_done, 1000);
+  EXPECT_EQ(longer.trajectories[0].inside, fresh.trajectories[0].inside);
+  EXPECT_EQ(longer.trajectories[0].inside_sq, fresh.trajectories[0].inside_sq);
+  EXPECT_EQ(longer.trajectories[0].misses, fresh.trajectories[0].misses);
+  EXPECT_EQ(longer.p_mc, fresh.p_mc);
+  EXPECT_NE(longer.trajectories[0].inside, shorter.trajectories[0].inside);
+  // 500 episodes end their third batch at 500: a run of 1000 runs that batch again, and still agrees.
+  s.episodes = 500;
+  const auto cut = montecarlo::run(task, s);
+  s.episodes = 1000;
+  const auto after_cut = montecarlo::run(task, s, {}, nullptr, cut.memo);
+  EXPECT_EQ(after_cut.trajectories[0].inside, fresh.trajectories[0].inside);
+  EXPECT_EQ(after_cut.trajectories[0].misses, fresh.trajectories[0].misses);
+}
+
+// The editor's automatic run goes on while a route is undecided, though one failing route already
+// decides the overall verdict; a plain automatic run stops there.
+TEST(MonteCarloReuse, AnEveryRouteRunGoesOnForTheUndecidedRoute) {
+  // The d_max at which the north route's p_MC is nearest p_min 0.99: undecided for a while.
+  auto task = std::make_shared<montecarlo::Task>();
+  for (double x = 1.5; x < 9.0; x += 1.5) task->landmarks.emplace_back(x, 2.0), task->landmarks.emplace_back(x, 41.0);
+  montecarlo::Settings probe;
+  probe.episodes = 1000;
+  double best = 0.0, gap = 1.0;
+  for (double d = 0.08; d <= 0.4; d += 0.01) {
+    auto one = std::make_shared<montecarlo::Task>(*task);
+    one->trajectories = {straight_route(40.0, d)};
+    one->names = {"north"};
+    const double p = montecarlo::run(one, probe).p_mc;
+    if (std::abs(p - 0.99) < gap) gap = std::abs(p - 0.99), best = d;
+  }
+  ASSERT_LT(gap, 0.005) << "no d_max puts the route near p_min";
+  task->trajectories = {straight_route(1.0, 0.03), straight_route(40.0, best)};
+  task->names = {"south", "north"};
+  montecarlo::Settings s;
+  s.until_decided = true;
+  s.episodes = 20000;
+  const auto plain = montecarlo::run(task, s);
+  EXPECT_EQ(plain.verdict, montecarlo::Verdict::fails);
+  EXPECT_EQ(plain.episodes_done, montecarlo::auto_batch) << "the failing route decides at once";
+  s.every_route = true;
+  const auto every = montecarlo::run(task, s);
+  EXPECT_GT(every.episodes_done, plain.episodes_done);
+  EXPECT_TRUE(every.every_route_decided(montecarlo::z99) || every.episodes_done == s.episodes);
+  EXPECT_FALSE(plain.every_route_decided(montecarlo::z99));
+}

@@ -92,7 +92,8 @@ void EditorApp::request_quit() {
 // Never blocks: latest() and take_job_result() only copy a pointer under a short-held lock.
 void EditorApp::sync_worker() {
   auto& s = state_;
-  if (s.doc.revision() != s.submitted) {
+  const bool more = s.mc_more_pending && s.mc_more_revision == s.doc.revision();
+  if (s.doc.revision() != s.submitted || more) {
     auto snap = std::make_shared<jobs::Snapshot>();
     snap->project = s.doc.project();
     const auto& p = s.doc.project();
@@ -102,11 +103,19 @@ void EditorApp::sync_worker() {
     } else if (!p.montecarlo || !p.montecarlo->episodes_given) {
       mc.episodes = montecarlo::default_max_episodes, mc.until_decided = true;  // auto unless the project says
     }
+    // While the user looks, an automatic run goes on until every route is decided, not only the verdict.
+    mc.every_route = true;
+    if (s.mc_more_episodes > 0 && s.mc_more_revision == s.doc.revision()) {
+      // "Run more": a fixed count, of which the batches already run come from the memo.
+      mc.episodes = s.mc_more_episodes, mc.until_decided = false;
+      if (mc.batch <= 0) mc.batch = montecarlo::auto_batch;
+    }
     mc.threads = s.montecarlo_threads;
     snap->montecarlo = mc;
-    snap->run_montecarlo = s.settings.montecarlo_episodes != 0;
-    s.worker->submit(std::move(snap), s.doc.revision());
+    snap->run_montecarlo = s.settings.montecarlo_episodes != 0 || more;
+    s.worker->submit(std::move(snap), s.doc.revision(), more);
     s.submitted = s.doc.revision();
+    s.mc_more_pending = false;
   }
   if (auto r = s.worker->latest(); r != s.results) {
     s.results = r;

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "ui/panels/panels.hpp"
+#include "ui/panels/probe.hpp"
 
 namespace waymark::panels {
 namespace {
@@ -140,6 +141,31 @@ void guarantee_plot(panels::EditorState& s) {
   }
 }
 
+// Why the run stopped, and a button that runs it on (the batches already run are kept).
+void more_episodes(panels::EditorState& s, const montecarlo::Result& m) {
+  if (!s.results || s.results->revision != s.doc.revision()) return;
+  if (!m.complete()) {
+    ImGui::TextDisabled("Running: %lld episodes so far; it goes on until every route is decided.",
+                        static_cast<long long>(m.episodes_done));
+    return;
+  }
+  ImGui::TextDisabled("%s", m.stopped_early
+                                ? "Stopped: every route is decided at the 99% level."
+                                : ("Ran the " + std::to_string(m.episodes_done) + " episodes asked for.").c_str());
+  const std::int64_t b = montecarlo::auto_batch;
+  const std::int64_t next = std::min<std::int64_t>(
+      montecarlo::max_episodes, (std::max<std::int64_t>(2 * m.episodes_done, m.episodes_done + 1000) + b - 1) / b * b);
+  if (next <= m.episodes_done) return;
+  ImGui::SameLine();
+  const bool pressed = ImGui::SmallButton(("Run " + std::to_string(next - m.episodes_done) + " more episodes").c_str());
+  record_item("run more");
+  if (pressed) {
+    s.mc_more_episodes = next;
+    s.mc_more_revision = s.doc.revision();
+    s.mc_more_pending = true;
+  }
+}
+
 void montecarlo_plot(panels::EditorState& s) {
   const auto& h = s.mc_history;
   const auto& p = s.doc.project();
@@ -168,6 +194,7 @@ void montecarlo_plot(panels::EditorState& s) {
                 static_cast<long long>(m.episodes_done * static_cast<std::int64_t>(m.trajectories.size())),
                 m.guarantee == montecarlo::Guarantee::run ? "whole runs" : "steps",
                 std::string(montecarlo::to_string(m.decisive())).c_str(), m.complete() ? "" : " so far");
+    more_episodes(s, m);
   }
   const Frame f = begin_frame("##pmc", 0, std::max(h.back().episodes, 1.0), lo, hi, "episodes", "p_MC");
   // The interval as a band: one quad per batch step (the band need not be convex).
@@ -213,7 +240,9 @@ void draw_plots(panels::EditorState& s) {
     guarantee_plot(s);
     ImGui::EndTabItem();
   }
-  if (ImGui::BeginTabItem("p_MC")) {
+  const bool montecarlo_open = ImGui::BeginTabItem("p_MC");
+  record_item("tab p_MC");
+  if (montecarlo_open) {
     montecarlo_plot(s);
     ImGui::EndTabItem();
   }

@@ -43,6 +43,11 @@ struct EditorState {
   std::uint64_t submitted = 0;                   // the document revision last sent to the worker
   std::vector<McPoint> mc_history;
   std::uint64_t mc_history_revision = 0;
+  // "Run more": the episodes per route asked for revision mc_more_revision (0: the automatic run), and
+  // whether that request still has to go to the worker.
+  std::int64_t mc_more_episodes = 0;
+  std::uint64_t mc_more_revision = 0;
+  bool mc_more_pending = false;
   int montecarlo_threads = 0;  // 0: leave one core to the UI
   std::optional<document::Autosave> autosave;
   std::string autosave_error_shown;            // the last autosave failure the status bar has shown
