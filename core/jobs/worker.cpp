@@ -310,6 +310,12 @@ void Worker::compute(const std::shared_ptr<const Snapshot>& snap, std::uint64_t 
     }
   }
   if (!mc) return;
+  if (snap->montecarlo_delay > 0.0) {
+    std::unique_lock lock(mutex_);
+    if (wake_.wait_for(lock, std::chrono::duration<double>(snap->montecarlo_delay),
+                       [&] { return stop_ || job_ || pending_ || live_cancel_.cancelled(); }))
+      return;  // something newer goes first
+  }
 
   // Stage 4: Monte Carlo batches (000 V-B), each published as a new immutable result of this revision.
   try {

@@ -33,6 +33,9 @@ struct Snapshot {
   bool run_montecarlo = true;
   std::optional<montecarlo::Settings> montecarlo;  // empty: the project's "montecarlo" section
   bool run_ekf_check = true;                       // formations: trace(P_k) against trace(P_inf)
+  // Seconds the Monte Carlo waits after the analysis is published for a newer revision to come instead:
+  // while a marker is dragged it leaves the cores to the analysis and the canvas (the editor).
+  double montecarlo_delay = 0.0;
 };
 
 enum class Stage { queued, analysing, formation, montecarlo, done, failed, cancelled };

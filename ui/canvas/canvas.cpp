@@ -404,7 +404,23 @@ void refresh_scene(Canvas& c, const document::Document& doc, const jobs::Results
   c.scene_layers = s.layers;
   c.scene_every = s.ellipse_every;
   c.scene_alpha = s.stale_alpha;
+  c.scene_built_at = std::chrono::steady_clock::now();
   ++c.scene_serial;
+}
+
+// After an edit (a marker dragged, say) the new revision's results are a worker's pass away: rebuilding
+// the scene without them first (their dimmed predecessors) costs a whole redraw on a site of 1,700
+// markers and delays the picture that matters. The last picture stays, with the overlay over it showing
+// the edit, until they come or this much time passes.
+constexpr double hold_after_edit = 0.25;  // s
+
+bool holds_last_picture(const Canvas& c, const document::Document& doc, const jobs::Results* results,
+                        const CanvasSettings& s, ImVec2 origin, ImVec2 sz) {
+  if (c.scene_revision == doc.revision() || (results && results->revision == doc.revision())) return false;
+  const bool same_view = c.scene_view.centre == c.view.centre && c.scene_view.px_per_m == c.view.px_per_m &&
+                         c.scene_view.width == c.view.width && c.scene_view.height == c.view.height;
+  if (!same_view || c.scene_layers != s.layers || !c.cache->holds(c.scene_serial, origin, sz)) return false;
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - c.scene_built_at).count() < hold_after_edit;
 }
 
 // The scene's layers, the older revision's results dimmed between the areas and the paths.
@@ -509,6 +525,8 @@ void draw_canvas(Canvas& c, document::Document& doc, const jobs::Results* result
     const V2 p1 = c.view.to_pixel(c.scene_view.to_world(V2(sz.x, sz.y)));
     c.cache->show_moved(dl, ImVec2(origin.x + static_cast<float>(p0.x()), origin.y + static_cast<float>(p0.y())),
                         ImVec2(origin.x + static_cast<float>(p1.x()), origin.y + static_cast<float>(p1.y())));
+  } else if (holds_last_picture(c, doc, results, s, origin, sz)) {
+    c.cache->show(dl);
   } else {
     refresh_scene(c, doc, results, s);
     const auto bg = c.scene.current.background;

@@ -2,6 +2,7 @@
 // The canvas: pan/zoom view of the scene and the editing tools. Drawn inside the current ImGui window
 // with an invisible button covering it, so ImGui's own hover and active logic decides who gets the mouse.
 #include <Eigen/Core>
+#include <chrono>
 #include <optional>
 #include <string>
 #include <vector>
@@ -94,7 +95,10 @@ struct Canvas {
   int scene_every = 0;
   scene::Sight scene_sight;
   std::uint64_t scene_serial = 0;  // counts rebuilds: the key of the drawn picture
-  float scene_alpha = -1.0f;       // the stale results' alpha it was drawn with
+  // When the scene was last rebuilt: after an edit the last picture stays (the overlay shows the edited
+  // item) until the new revision's results come, or hold_after_edit passes (issue 33 point 3).
+  std::chrono::steady_clock::time_point scene_built_at{};
+  float scene_alpha = -1.0f;  // the stale results' alpha it was drawn with
   std::shared_ptr<render::CanvasCache> cache = std::make_shared<render::CanvasCache>();
 
   void fit() { fit_pending = true; }

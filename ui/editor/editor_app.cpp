@@ -113,6 +113,7 @@ void EditorApp::sync_worker() {
     mc.threads = s.montecarlo_threads;
     snap->montecarlo = mc;
     snap->run_montecarlo = s.settings.montecarlo_episodes != 0 || more;
+    snap->montecarlo_delay = more ? 0.0 : 0.3;  // a drag's next step comes sooner: the cores go to it
     s.worker->submit(std::move(snap), s.doc.revision(), more);
     s.submitted = s.doc.revision();
     s.mc_more_pending = false;

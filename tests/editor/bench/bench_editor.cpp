@@ -5,6 +5,7 @@
 // A frame is drawn and glFinish'ed but not read back: what a window pays before its swap.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <iostream>
 #include <memory>
 
@@ -181,6 +182,69 @@ void BM_EditToEllipsesT1(benchmark::State& state) {
   h->height = 1080;
 }
 BENCHMARK(BM_EditToEllipsesT1)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(30);
+
+// Issue 33 point 3 on the distribution centre (1,651 markers), manual time: from a wheel step over the
+// canvas to the settled frame (the first that redraws nothing more; target < 150 ms), and from a marker
+// moved to the first frame that shows the new revision's ellipses (target < 100 ms).
+void BM_DistributionCentreWheelZoom(benchmark::State& state) {
+  auto* h = harness();
+  if (!h) return state.SkipWithError("no GL context");
+  auto& s = h->app->state();
+  open_example(*h, "distribution-centre-240x160.json");
+  h->draw();
+  const auto& l = h->app->layout();
+  const ImVec2 at(l.canvas_pos.x() + 0.5f * l.canvas_size.x(), l.canvas_pos.y() + 0.5f * l.canvas_size.y());
+  h->with_io([&](ImGuiIO& io) { io.MousePos = at; });
+  h->draw();
+  int i = 0, frames = 0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    h->with_io([&](ImGuiIO& io) { io.MouseWheel = ++i % 2 ? 1.0f : -1.0f; });
+    h->draw();  // the wheel's frame: the last picture, scaled
+    ++frames;
+    std::uint64_t renders = 0;
+    do {  // then until a frame redraws nothing more
+      renders = s.canvas.cache->renders();
+      h->draw();
+      ++frames;
+    } while (s.canvas.cache->renders() != renders);
+    state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  state.counters["frames"] = benchmark::Counter(frames, benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_DistributionCentreWheelZoom)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(20);
+
+void BM_DistributionCentreMarkerDragToEllipses(benchmark::State& state) {
+  auto* h = harness();
+  if (!h) return state.SkipWithError("no GL context");
+  auto& s = h->app->state();
+  // Arg 1: the live Monte Carlo off (Settings: 0 episodes), so that it does not share the two cores.
+  const int episodes = s.settings.montecarlo_episodes;
+  if (state.range(0) == 1) s.settings.montecarlo_episodes = 0;
+  open_example(*h, "distribution-centre-240x160.json");
+  int i = 0, frames = 0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    s.doc.edit("Move landmark", [&](waymark::project::Project& p) {
+      waymark::document::move_landmark(p, 409, p.landmarks[409].position() + Eigen::Vector2d(++i % 2 ? 0.3 : -0.3, 0));
+    });
+    do {
+      h->draw();
+      ++frames;
+    } while (!(s.results && s.results->revision == s.doc.revision() && s.results->analysis));
+    h->draw();  // the frame that shows them
+    ++frames;
+    state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  state.counters["frames"] = benchmark::Counter(frames, benchmark::Counter::kAvgIterations);
+  s.settings.montecarlo_episodes = episodes;
+}
+BENCHMARK(BM_DistributionCentreMarkerDragToEllipses)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseManualTime()
+    ->Iterations(20);
 
 }  // namespace
 
