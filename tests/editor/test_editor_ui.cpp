@@ -629,5 +629,32 @@ TEST(EditorUi, AFormationOpensOnItsRobotsAndItsToolGoesWithIt) {
   EXPECT_EQ(s.canvas.tool, canvas::Tool::select);
 }
 
+// A message longer than the status bar stops short of the cursor's readout (issue 33 point 7): no pixel
+// of the message's red is inside the readout's box.
+TEST(EditorUi, ALongMessageNeverCoversTheCursorReadout) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->open(t1);
+  auto& s = h.app->state();
+  std::string message = "import failed:";
+  while (message.size() < 600) message += " the floor plan's layer could not be read";
+  s.message = message;
+  s.message_is_error = true;
+  h.frame();
+  h.mouse(h.screen({5.0, 5.0}), false);  // the cursor over the canvas
+  h.frame();
+  ASSERT_FALSE(h.items["cursor readout"].empty());
+  const auto r = h.items["cursor readout"].back();
+  int red = 0, dark = 0;
+  for (int y = static_cast<int>(r[1]); y < static_cast<int>(r[3]); ++y)
+    for (int x = static_cast<int>(r[0]) - 8; x < static_cast<int>(r[2]); ++x) {
+      const auto c = h.last.at(x, y);
+      red += c.r > 150 && c.g < 110 && c.b < 110;
+      dark += c.r < 90 && c.g < 90 && c.b < 90;
+    }
+  EXPECT_EQ(red, 0) << "the message runs into the readout";
+  EXPECT_GT(dark, 20) << "the readout is drawn";
+}
+
 }  // namespace
 }  // namespace waymark::testing

@@ -408,6 +408,24 @@ void refresh_scene(Canvas& c, const document::Document& doc, const jobs::Results
   ++c.scene_serial;
 }
 
+// The scale bar's box on the canvas (px from its top-left), from the scene's own layer.
+std::optional<Eigen::Vector4f> scale_bar_box(const scene::Scene& sc) {
+  std::optional<Eigen::Vector4f> box;
+  for (const auto& layer : sc.layers) {
+    if (layer.id != scene::LayerId::scale_bar) continue;
+    for (const auto& it : layer.items)
+      if (const auto* g = std::get_if<scene::Polygon>(&it))
+        for (const auto& q : g->points) {
+          const Eigen::Vector4f p(static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(q.x()),
+                                  static_cast<float>(q.y()));
+          box = box ? Eigen::Vector4f(std::min((*box)[0], p[0]), std::min((*box)[1], p[1]), std::max((*box)[2], p[2]),
+                                      std::max((*box)[3], p[3]))
+                    : p;
+        }
+  }
+  return box;
+}
+
 // After an edit (a marker dragged, say) the new revision's results are a worker's pass away: rebuilding
 // the scene without them first (their dimmed predecessors) costs a whole redraw on a site of 1,700
 // markers and delays the picture that matters. The last picture stays, with the overlay over it showing
@@ -535,28 +553,29 @@ void draw_canvas(Canvas& c, document::Document& doc, const jobs::Results* result
     c.cache->show(dl);
   }
   draw_overlay(c, doc, dl, origin, s.ui_scale);
-  if (const int n = c.scene.current.labels_left_out; n > 0) {
-    // What the label placer left out, so that a missing label is not mistaken for a missing thing.
-    const std::string text =
-        std::to_string(n) + (n == 1 ? " label" : " labels") + " left out where they would overlap: zoom in";
+  // The readouts stack up from the bottom right; on a canvas too narrow for them beside the scale bar
+  // (bottom left) they go above it (issue 33 point 7).
+  const auto bar = scale_bar_box(c.scene.current);
+  float bottom = origin.y + sz.y - 6 * s.ui_scale;
+  auto readout = [&](const std::string& text, ImU32 colour) {
     const ImVec2 ts = ImGui::CalcTextSize(text.c_str());
-    const ImVec2 at(origin.x + sz.x - ts.x - 10 * s.ui_scale,
-                    origin.y + sz.y - 2.0f * ImGui::GetTextLineHeight() - 12 * s.ui_scale);
+    ImVec2 at(origin.x + sz.x - ts.x - 10 * s.ui_scale, bottom - ts.y);
+    if (bar && at.x - 4 < origin.x + (*bar)[2] && at.y + ts.y + 2 > origin.y + (*bar)[1])
+      at.y = origin.y + static_cast<float>((*bar)[1]) - ts.y - 6 * s.ui_scale;
     dl->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + ts.x + 4, at.y + ts.y + 2),
                       IM_COL32(255, 255, 255, 210));
-    dl->AddText(at, IM_COL32(90, 90, 90, 255), text.c_str());
-  }
+    dl->AddText(at, colour, text.c_str());
+    bottom = at.y - 6 * s.ui_scale;
+  };
   if (c.cursor) {
     char buf[96];
     std::snprintf(buf, sizeof buf, "x %.3f m  y %.3f m", c.cursor->x(), c.cursor->y());
-    // Bottom right: the scale bar holds the bottom left corner.
-    const ImVec2 ts = ImGui::CalcTextSize(buf);
-    const ImVec2 at(origin.x + sz.x - ts.x - 10 * s.ui_scale,
-                    origin.y + sz.y - ImGui::GetTextLineHeight() - 6 * s.ui_scale);
-    dl->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + ts.x + 4, at.y + ts.y + 2),
-                      IM_COL32(255, 255, 255, 210));
-    dl->AddText(at, IM_COL32(30, 30, 30, 255), buf);
+    readout(buf, IM_COL32(30, 30, 30, 255));
   }
+  // What the label placer left out, so that a missing label is not mistaken for a missing thing.
+  if (const int n = c.scene.current.labels_left_out; n > 0)
+    readout(std::to_string(n) + (n == 1 ? " label" : " labels") + " left out where they would overlap: zoom in",
+            IM_COL32(90, 90, 90, 255));
   dl->PopClipRect();
 }
 

@@ -1,6 +1,9 @@
 #include <imgui.h>
 
+#include <cstdio>
+
 #include "ui/panels/panels.hpp"
+#include "ui/panels/probe.hpp"
 
 namespace waymark::panels {
 namespace {
@@ -20,6 +23,17 @@ void draw_status_bar(panels::EditorState& s) {
   const auto st = s.worker->status();
   const auto& r = s.results;
   const bool stale = r && r->revision != s.doc.revision();
+  // The cursor's readout keeps the right end; everything else is clipped short of it, so that a long
+  // message never covers the coordinates (issue 33 point 7).
+  char readout[96] = "";
+  if (s.canvas.cursor)
+    std::snprintf(readout, sizeof readout, "%.3f, %.3f m   %s", s.canvas.cursor->x(), s.canvas.cursor->y(),
+                  canvas::tool_name(s.canvas.tool));
+  // As wide as the longest readout the hall can give, so that the clip does not jump with the digits.
+  const float readout_w = ImGui::CalcTextSize("-00000.000, -00000.000 m   Forbidden zone").x;
+  const ImVec2 win = ImGui::GetWindowPos();
+  const float clip_right = win.x + ImGui::GetWindowWidth() - readout_w - 24 * s.ui_scale;
+  ImGui::PushClipRect(win, ImVec2(clip_right, win.y + ImGui::GetWindowHeight()), true);
   // What the worker is doing, then what is shown, then the last message.
   if (st.job != jobs::JobKind::none) {
     ImGui::Text("%s: %s %s", st.job == jobs::JobKind::placement ? "auto-place" : "optimizing",
@@ -66,13 +80,16 @@ void draw_status_bar(panels::EditorState& s) {
     ImGui::TextColored(s.message_is_error ? ImVec4(0.85f, 0.2f, 0.1f, 1) : ImVec4(0.3f, 0.3f, 0.3f, 1), "%s",
                        s.message.c_str());
   }
-  if (s.canvas.cursor) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.3f, %.3f m   %s", s.canvas.cursor->x(), s.canvas.cursor->y(),
-                  canvas::tool_name(s.canvas.tool));
-    const float w = ImGui::CalcTextSize(buf).x;
-    ImGui::SameLine(std::max(ImGui::GetWindowWidth() - w - 12 * s.ui_scale, ImGui::GetCursorPosX() + 10));
-    ImGui::TextUnformatted(buf);
+  const bool clipped = ImGui::GetItemRectMax().x > clip_right;
+  ImGui::PopClipRect();
+  if (clipped && !s.message.empty() &&
+      ImGui::IsMouseHoveringRect(win, ImVec2(clip_right, win.y + ImGui::GetWindowHeight())))
+    ImGui::SetTooltip("%s", s.message.c_str());  // the whole of a message the bar cut short
+  if (readout[0]) {
+    const float w = ImGui::CalcTextSize(readout).x;
+    ImGui::SameLine(ImGui::GetWindowWidth() - w - 12 * s.ui_scale);
+    ImGui::TextUnformatted(readout);
+    record_item("cursor readout");
   }
 }
 
