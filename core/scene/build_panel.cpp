@@ -168,17 +168,15 @@ void build_panel(const Ctx& c, Layer* out_title, Layer* out_legend) {
   for (const auto& x : e) h += (x.size + line_gap) * px;
   if (out_legend && out_title) h += 10.0 * px;  // a gap between title block and legend
   // Right of the drawing when there is room, else over the top-right corner.
-  const double content_right = c.view.to_pixel({c.in.project->bounds[2], 0.0}).x();
   const double margin = 16.0 * px;
   const double x0 = c.view.width - w - margin;
-  const bool beside = x0 >= content_right + 8.0 * px;
   const double y0 = margin;
   Layer* first = out_title ? out_title : out_legend;
   Polygon box;
   box.space = Space::screen;
   box.points = {{x0, y0}, {x0 + w, y0}, {x0 + w, y0 + h}, {x0, y0 + h}};
   box.triangles = {{0, 1, 2}, {0, 2, 3}};
-  box.fill = rgb(255, 255, 255, beside ? 255 : 235);
+  box.fill = rgb(255, 255, 255);  // opaque: over the drawing, nothing shows through the legend
   box.outline = Stroke{rgb(170, 170, 170), 1.0f * px};
   put(first->items, std::move(box));
   double y = y0 + pad * px;

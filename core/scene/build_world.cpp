@@ -49,6 +49,16 @@ Text label(Point at, std::string s, float size, Color color, Anchor anchor) {
   return t;
 }
 
+// A ring or cross in the failure colour where a route cannot go on: a broken route's waypoints, a crossing.
+void put_failure_mark(const Ctx& c, const Point& at, MarkerShape shape, Layer& out) {
+  Marker m;
+  m.position = at;
+  m.shape = shape;
+  m.size = 12.0f * c.px;
+  m.outline = Stroke{failure_color, 2.5f * c.px};
+  put(out.items, m);
+}
+
 }  // namespace
 
 void build_floorplan(const Ctx& c, Layer& out) {
@@ -268,14 +278,7 @@ void build_trajectories(const Ctx& c, const std::vector<std::vector<Eigen::Vecto
     if (c.in.analysis && i < c.in.analysis->trajectories.size() && !c.in.analysis->trajectories[i].broken.empty() &&
         i < c.in.project->trajectories.size() && !c.in.project->trajectories[i].waypoints.empty()) {
       const auto& w = c.in.project->trajectories[i].waypoints;
-      for (const auto& q : w) {
-        Marker m;
-        m.position = q.p;
-        m.shape = MarkerShape::cross;
-        m.size = 12.0f * c.px;
-        m.outline = Stroke{failure_color, 2.5f * c.px};
-        put(out.items, m);
-      }
+      for (const auto& q : w) put_failure_mark(c, q.p, MarkerShape::cross, out);
       std::string why = c.in.analysis->trajectories[i].broken;
       if (const auto colon = why.find(": "); colon != std::string::npos) why = why.substr(colon + 2);
       Text t = label(w.front().p, "not analysed: " + why, 12.0f * c.px, failure_color, Anchor::bottom_left);
@@ -361,14 +364,7 @@ void build_trajectories(const Ctx& c, const std::vector<std::vector<Eigen::Vecto
 // Where a route crosses a wall, rack or occupied cell: a ring at each crossing, and the first named.
 void build_crossings(const Ctx& c, const estimation::TrajectoryAnalysis& ta, Layer& out) {
   if (ta.crossings.empty() || !ta.lin.occluders) return;
-  for (const auto& x : ta.crossings) {
-    Marker m;
-    m.position = x.at;
-    m.shape = MarkerShape::circle;
-    m.size = 12.0f * c.px;
-    m.outline = Stroke{failure_color, 2.5f * c.px};
-    put(out.items, m);
-  }
+  for (const auto& x : ta.crossings) put_failure_mark(c, x.at, MarkerShape::circle, out);
   const auto& first = ta.crossings.front();
   const size_t n = ta.crossings.size();
   std::string text = "crosses " + estimation::occluder_layer(*c.in.project, *ta.lin.occluders, first.occluder) +

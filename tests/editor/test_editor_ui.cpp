@@ -130,18 +130,27 @@ TEST(EditorUi, ResultsArriveWithoutBlockingAndPanelsArePainted) {
   EXPECT_GT(distinct(h.width - int(l.panel_w), int(l.menu_h) + 2, h.width, h.height / 2), 3u);
 }
 
+// Opens a project with the user's default Monte Carlo (the project's choice, else automatic) and draws
+// until its run is done.
+::testing::AssertionResult open_automatic(UiHarness& h, const std::string& project) {
+  h.app->state().settings.montecarlo_episodes = -1;
+  h.app->open(project);
+  auto& s = h.app->state();
+  h.frame();
+  if (!s.worker->wait_for(s.doc.revision(), jobs::Stage::done, 60.0))
+    return ::testing::AssertionFailure() << project << ": not done in 60 s";
+  h.frame();
+  if (!(s.results && s.results->montecarlo)) return ::testing::AssertionFailure() << project << ": no Monte Carlo";
+  return ::testing::AssertionSuccess();
+}
+
 // Unless the project names a count, the live Monte Carlo runs until its verdict is decided; the run
 // guarantee, chosen in the project, decides with p_run, and the choice is one undoable edit.
 TEST(EditorUi, TheLiveMonteCarloRunsUntilDecidedOnTheChosenGuarantee) {
   UiHarness h;
   START_OR_SKIP(h);
-  h.app->state().settings.montecarlo_episodes = -1;  // the user's default: the project's choice, else auto
-  h.app->open(std::string(WAYMARK_SOURCE_DIR) + "/projects/t1-figure-eight-bearing.json");
+  ASSERT_TRUE(open_automatic(h, std::string(WAYMARK_SOURCE_DIR) + "/projects/t1-figure-eight-bearing.json"));
   auto& s = h.app->state();
-  h.frame();
-  ASSERT_TRUE(s.worker->wait_for(s.doc.revision(), jobs::Stage::done, 60.0));
-  h.frame();
-  ASSERT_TRUE(s.results && s.results->montecarlo);
   const auto& steps = *s.results->montecarlo;
   EXPECT_TRUE(steps.stopped_early) << steps.episodes_done;
   EXPECT_EQ(steps.episodes_done % montecarlo::auto_batch, 0);
@@ -168,13 +177,8 @@ TEST(EditorUi, TheLiveMonteCarloRunsUntilDecidedOnTheChosenGuarantee) {
 TEST(EditorUi, RunMoreContinuesTheLiveMonteCarlo) {
   UiHarness h;
   START_OR_SKIP(h);
-  h.app->state().settings.montecarlo_episodes = -1;  // automatic
-  h.app->open(std::string(WAYMARK_SOURCE_DIR) + "/projects/t1-figure-eight-bearing.json");
+  ASSERT_TRUE(open_automatic(h, std::string(WAYMARK_SOURCE_DIR) + "/projects/t1-figure-eight-bearing.json"));
   auto& s = h.app->state();
-  h.frame();
-  ASSERT_TRUE(s.worker->wait_for(s.doc.revision(), jobs::Stage::done, 60.0));
-  h.frame();
-  ASSERT_TRUE(s.results && s.results->montecarlo);
   const std::int64_t first = s.results->montecarlo->episodes_done;
   const size_t points = s.mc_history.size();
   ASSERT_FALSE(h.items["tab p_MC"].empty());
