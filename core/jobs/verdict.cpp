@@ -53,6 +53,18 @@ std::vector<VerdictRow> verdict_rows(const project::Project& p, const estimation
       rows.push_back(std::move(r));
       continue;
     }
+    if (analysis && !analysis->trajectories[i].crossings.empty() && analysis->trajectories[i].lin.occluders) {
+      const auto& ta = analysis->trajectories[i];
+      const auto& c = ta.crossings.front();
+      const size_t k = ta.crossings.size();
+      r.crossing = "crosses " + estimation::occluder_layer(p, *ta.lin.occluders, c.occluder) + " at t " +
+                   std::to_string(c.t) + " (x " + fmt("%.2f", c.at.x()) + ", y " + fmt("%.2f", c.at.y()) + ")" +
+                   (k > 1 ? ", " + std::string(k >= estimation::max_route_crossings ? "at least " : "") +
+                                std::to_string(k) + " crossings"
+                          : "") +
+                   ": no robot drives it as drawn";
+      r.crossing_at = c.at;
+    }
     if (analysis) {
       const auto& ta = analysis->trajectories[i];
       if (ta.guarantee_holds()) {

@@ -28,6 +28,10 @@ struct VerdictRow {
   std::string montecarlo;  // "meets p_min 0.99: p_MC 0.9934 [0.9912, 0.9951], p_run 0.962 [0.950, 0.972]"
   std::string why;         // when a priori and Monte Carlo disagree: one line of why, and where to look
   std::optional<Eigen::Vector2d> look_at;  // the stretch `why` names
+  // Where the route crosses a wall, rack or occupied cell of the floor plan: "crosses WALLS at t 140 (x 8.00,
+  // y 5.00), 3 crossings: no robot drives it as drawn"; empty when it crosses none.
+  std::string crossing;
+  std::optional<Eigen::Vector2d> crossing_at;
 };
 
 // `analysis`, `mc` may be null (not computed yet).

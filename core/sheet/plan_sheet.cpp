@@ -146,6 +146,18 @@ class Occupancy {
   std::unordered_map<std::int64_t, std::vector<Eigen::Vector4d>> cells_;
 };
 
+// Each marker symbol's box on the drawing (pt), for the scene's own labels to keep clear of.
+std::vector<Eigen::Vector4d> symbol_boxes(const Document& d, const scene::View& v) {
+  std::vector<Eigen::Vector4d> out;
+  const double half = 0.5 * marker_pt;
+  for (const auto& r : d.list.rows) {
+    const Point q = v.to_pixel({r.x, r.y});
+    if (q.x() > -50 && q.y() > -50 && q.x() < v.width + 50 && q.y() < v.height + 50)
+      out.push_back({q.x() - half, q.y() - half, q.x() + half, q.y() + half});
+  }
+  return out;
+}
+
 // What marker labels keep clear of. Hard: every text of the scene, every marker symbol, the reference
 // points and what the page draws over the drawing (`reserved`); a label there is a collision. Soft: the
 // routes (sampled every 3 pt) and the zones' outlines, covered only where nothing else is free.
@@ -659,8 +671,13 @@ Sheet build_sheet(const project::Project& p_in, const estimation::ProjectAnalysi
     dr.view.centre = centre;
     scene::BuildOptions with = bo;
     with.reserved = over_the_drawing(d, over, drawing_box);
+    // The route and zone names keep clear of the marker symbols too, drawn over the scene afterwards.
+    const auto symbols = symbol_boxes(d, dr.view);
+    std::vector<Eigen::Vector4d> for_scene = with.reserved;
+    for_scene.insert(for_scene.end(), symbols.begin(), symbols.end());
+    std::swap(with.reserved, for_scene);
     dr.scene = scene::build_scene(in, dr.view, layers, with);
-    dr.groups = marker_groups(d, dr.view, dr.scene, with.reserved, all_labels, collisions);
+    dr.groups = marker_groups(d, dr.view, dr.scene, for_scene, all_labels, collisions);
     return dr;
   };
   // The labels that would collide with a text or a marker at 1:n, over the whole site at once.
@@ -670,7 +687,9 @@ Sheet build_sheet(const project::Project& p_in, const estimation::ProjectAnalysi
     v.width = static_cast<int>(std::ceil(cw * v.px_per_m + 2 * inner));
     v.height = static_cast<int>(std::ceil(ch * v.px_per_m + 2 * inner));
     v.centre = middle;
-    const scene::Scene sc = scene::build_scene(in, v, layers, bo);
+    scene::BuildOptions with = bo;
+    with.reserved = symbol_boxes(d, v);
+    const scene::Scene sc = scene::build_scene(in, v, layers, with);
     int c = 0;
     marker_groups(d, v, sc, {}, true, &c);
     return c;

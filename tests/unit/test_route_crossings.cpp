@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+
 #include "core/estimation/analysis.hpp"
+#include "core/jobs/verdict.hpp"
 #include "core/model/occluders.hpp"
 #include "core/placement/constraints.hpp"
 #include "core/project/project_file.hpp"
@@ -41,6 +44,14 @@ TEST(RouteCrossings, AWallAcrossTheRouteIsFlaggedWhereItCrosses) {
   ASSERT_EQ(w.size(), 1u);
   EXPECT_NE(w[0].find("route \"aisle\" (/trajectories/0) crosses layer \"WALLS\""), std::string::npos) << w[0];
   EXPECT_NE(w[0].find("x 8.00"), std::string::npos) << w[0];
+  // The verdict panel's row for the route says so, with where to look.
+  const auto rows = jobs::verdict_rows(p, &a, nullptr);
+  const auto row = std::find_if(rows.begin(), rows.end(), [](const auto& r) { return r.scope == "aisle"; });
+  ASSERT_NE(row, rows.end());
+  EXPECT_EQ(row->crossing.rfind("crosses WALLS at t " + std::to_string(c[0].t) + " (x 8.00, y 5.0", 0), 0u)
+      << row->crossing;
+  ASSERT_TRUE(row->crossing_at);
+  EXPECT_NEAR(row->crossing_at->x(), 8.0, 1e-9);
 
   // On the canvas: a ring at the crossing and its label in the failures layer.
   auto in = scene::input_from_project(p, &a);

@@ -99,6 +99,15 @@ void draw_verdict(panels::EditorState& s) {
       }
       record_item("verdict");
     }
+    if (!row->crossing.empty()) {
+      ImGui::PushTextWrapPos(0.0f);
+      ImGui::TextColored(colour(jobs::Tone::bad, stale), "route: %s", row->crossing.c_str());
+      ImGui::PopTextWrapPos();
+      if (row->crossing_at) {
+        if (ImGui::SmallButton("show crossing")) go_to(s, *row->crossing_at, row->trajectory);
+        record_item("verdict crossing");
+      }
+    }
     ImGui::PushTextWrapPos(0.0f);
     ImGui::TextColored(colour(row->montecarlo_tone, stale), "Monte Carlo: %s",
                        row->montecarlo.empty() ? "not run yet" : row->montecarlo.c_str());
