@@ -97,6 +97,27 @@ TEST(InputQueue, APressAndMoveWithinOneSlowFrameDragsTheMarker) {
   EXPECT_EQ(s.doc.selection.kind, document::Selection::Kind::landmark) << "still selected, not deselected";
 }
 
+// xdotool's "mousemove X Y click 1" under Xvfb: the pointer arrives over a tab and clicks it within one
+// frame. The queue shows the arrival a frame before the press, as a hand at 60 fps would.
+TEST(InputQueue, AClickOnArrivalWithinOneSlowFrameSelectsTheTab) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->open(testing::t1);
+  h.frame();
+  h.frame();
+  ASSERT_FALSE(h.items["tab p_MC"].empty());
+  ASSERT_TRUE(h.items["p_MC tab content"].empty()) << "the a_t tab is the one shown";
+  const auto r = h.items["tab p_MC"].front();
+  const ImVec2 tab{0.5f * (r[0] + r[2]), 0.5f * (r[1] + r[3])};
+  h.mouse({tab.x + 300.0f, tab.y - 200.0f}, false);  // the cursor rests elsewhere
+  editor::InputQueue q;
+  q.push({InputEvent::Kind::move, 0, false, tab.x, tab.y});
+  q.push({InputEvent::Kind::button, 0, true});
+  q.push({InputEvent::Kind::button, 0, false});
+  replay(h, q);
+  EXPECT_FALSE(h.items["p_MC tab content"].empty()) << "the click on arrival selected the p_MC tab";
+}
+
 TEST(InputQueue, EachFrameTakesEventsUntilOneWouldUndoItsChanges) {
   // Without a GL context: the queue alone, on a bare ImGui io.
   ImGuiContext* ctx = ImGui::CreateContext();

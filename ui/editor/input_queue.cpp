@@ -32,7 +32,10 @@ void InputQueue::apply(ImGuiIO& io) {
       keys_changed.insert(e.code);
     } else if (e.kind == K::button) {
       const bool held = e.code >= 0 && e.code < static_cast<int>(buttons_.size()) && buttons_[e.code];
-      if (button_changed || (moved && held && !e.down)) break;  // a drag's move is seen before its release
+      // A drag's move is seen before its release, and a move before the press that follows it: ImGui 1.86
+      // presses the item it found hovered, so the pointer must arrive a frame first (a tab clicked on
+      // arrival was missed).
+      if (button_changed || (moved && (e.down || held))) break;
       if (e.code >= 0 && e.code < static_cast<int>(buttons_.size())) buttons_[e.code] = e.down;
       button_changed = true;
     } else if (e.kind == K::move || e.kind == K::leave) {

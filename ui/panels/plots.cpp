@@ -145,8 +145,12 @@ void guarantee_plot(panels::EditorState& s) {
 void more_episodes(panels::EditorState& s, const montecarlo::Result& m) {
   if (!s.results || s.results->revision != s.doc.revision()) return;
   if (!m.complete()) {
-    ImGui::TextDisabled("Running: %lld episodes so far; it goes on until every route is decided.",
-                        static_cast<long long>(m.episodes_done));
+    if (s.mc_more_episodes > 0 && s.mc_more_revision == s.doc.revision())
+      ImGui::TextDisabled("Running: %lld of the %lld episodes asked for.", static_cast<long long>(m.episodes_done),
+                          static_cast<long long>(m.episodes_total));
+    else
+      ImGui::TextDisabled("Running: %lld episodes so far; it goes on until every route is decided.",
+                          static_cast<long long>(m.episodes_done));
     return;
   }
   ImGui::TextDisabled("%s", m.stopped_early
@@ -167,6 +171,8 @@ void more_episodes(panels::EditorState& s, const montecarlo::Result& m) {
 }
 
 void montecarlo_plot(panels::EditorState& s) {
+  ImGui::Dummy(ImVec2(0, 0));
+  record_item("p_MC tab content");
   const auto& h = s.mc_history;
   const auto& p = s.doc.project();
   if (h.empty() && p.formation && p.trajectories.empty()) {
