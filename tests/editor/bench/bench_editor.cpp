@@ -223,6 +223,7 @@ void BM_DistributionCentreMarkerDragToEllipses(benchmark::State& state) {
   if (state.range(0) == 1) s.settings.montecarlo_episodes = 0;
   open_example(*h, "distribution-centre-240x160.json");
   int i = 0, frames = 0;
+  double to_results = 0.0, redraw = 0.0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
     s.doc.edit("Move landmark", [&](waymark::project::Project& p) {
@@ -232,11 +233,18 @@ void BM_DistributionCentreMarkerDragToEllipses(benchmark::State& state) {
       h->draw();
       ++frames;
     } while (!(s.results && s.results->revision == s.doc.revision() && s.results->analysis));
+    const auto arrived = std::chrono::steady_clock::now();
     h->draw();  // the frame that shows them
     ++frames;
-    state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    const auto t1 = std::chrono::steady_clock::now();
+    state.SetIterationTime(std::chrono::duration<double>(t1 - t0).count());
+    to_results += std::chrono::duration<double>(arrived - t0).count();
+    redraw += std::chrono::duration<double>(t1 - arrived).count();
   }
   state.counters["frames"] = benchmark::Counter(frames, benchmark::Counter::kAvgIterations);
+  // Where the time goes: until the worker's analysis is seen, and the frame that redraws with it (ms).
+  state.counters["to_results_ms"] = benchmark::Counter(1e3 * to_results, benchmark::Counter::kAvgIterations);
+  state.counters["redraw_ms"] = benchmark::Counter(1e3 * redraw, benchmark::Counter::kAvgIterations);
   s.settings.montecarlo_episodes = episodes;
 }
 BENCHMARK(BM_DistributionCentreMarkerDragToEllipses)
