@@ -222,29 +222,49 @@ void BM_DistributionCentreMarkerDragToEllipses(benchmark::State& state) {
   const int episodes = s.settings.montecarlo_episodes;
   if (state.range(0) == 1) s.settings.montecarlo_episodes = 0;
   open_example(*h, "distribution-centre-240x160.json");
+  // A first move outside the timing: it cancels the Monte Carlo of the opened revision (a batch in
+  // flight), which a drag pays once, at its start.
+  s.doc.edit("Move landmark", [&](waymark::project::Project& p) {
+    waymark::document::move_landmark(p, 409, p.landmarks[409].position());
+  });
+  while (!(s.results && s.results->revision == s.doc.revision() && s.results->analysis)) h->draw();
+  h->draw();
   int i = 0, frames = 0;
-  double to_results = 0.0, redraw = 0.0;
+  double to_results = 0.0, redraw = 0.0, analysis = 0.0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
     s.doc.edit("Move landmark", [&](waymark::project::Project& p) {
       waymark::document::move_landmark(p, 409, p.landmarks[409].position() + Eigen::Vector2d(++i % 2 ? 0.3 : -0.3, 0));
     });
+    // Until a frame has drawn the canvas with this revision's analysis: the frame that takes the results
+    // up from the worker rebuilds the scene and draws them.
+    auto shown = [&] {
+      return s.results && s.results->revision == s.doc.revision() && s.results->analysis &&
+             s.canvas.scene_revision == s.doc.revision() &&
+             s.canvas.scene_results.analysis == s.results->analysis.get();
+    };
+    auto arrived = t0;
+    bool seen = false;
     do {
+      const auto before = std::chrono::steady_clock::now();
+      const bool had = s.results && s.results->revision == s.doc.revision() && s.results->analysis;
       h->draw();
       ++frames;
-    } while (!(s.results && s.results->revision == s.doc.revision() && s.results->analysis));
-    const auto arrived = std::chrono::steady_clock::now();
-    h->draw();  // the frame that shows them
-    ++frames;
+      if (!seen && !had && s.results && s.results->revision == s.doc.revision() && s.results->analysis)
+        seen = true, arrived = before;  // this frame took them up
+    } while (!shown());
     const auto t1 = std::chrono::steady_clock::now();
     state.SetIterationTime(std::chrono::duration<double>(t1 - t0).count());
     to_results += std::chrono::duration<double>(arrived - t0).count();
     redraw += std::chrono::duration<double>(t1 - arrived).count();
+    analysis += s.results->analysis_seconds;
   }
   state.counters["frames"] = benchmark::Counter(frames, benchmark::Counter::kAvgIterations);
-  // Where the time goes: until the worker's analysis is seen, and the frame that redraws with it (ms).
+  // Where the time goes (ms): the worker's analysis; from the edit to the start of the frame that takes its
+  // results up; and that frame, which rebuilds the scene and draws it.
   state.counters["to_results_ms"] = benchmark::Counter(1e3 * to_results, benchmark::Counter::kAvgIterations);
   state.counters["redraw_ms"] = benchmark::Counter(1e3 * redraw, benchmark::Counter::kAvgIterations);
+  state.counters["analysis_ms"] = benchmark::Counter(1e3 * analysis, benchmark::Counter::kAvgIterations);
   s.settings.montecarlo_episodes = episodes;
 }
 BENCHMARK(BM_DistributionCentreMarkerDragToEllipses)
