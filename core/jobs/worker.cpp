@@ -320,7 +320,9 @@ void Worker::compute(const std::shared_ptr<const Snapshot>& snap, std::uint64_t 
   // Stage 4: Monte Carlo batches (000 V-B), each published as a new immutable result of this revision.
   try {
     const montecarlo::Settings settings = snap->montecarlo ? *snap->montecarlo : p.montecarlo_settings();
-    auto task = montecarlo::make_task(r->broken.empty() ? p : sound);
+    // From the analysis just published: its linearizations are the Monte Carlo's (no second pass).
+    auto task =
+        r->analysis ? montecarlo::make_task(p, *r->analysis) : montecarlo::make_task(r->broken.empty() ? p : sound);
     auto on_batch = [&](const montecarlo::Result& batch) {
       montecarlo_memo_ = batch.memo;
       auto next = std::make_shared<Results>(*r);

@@ -278,6 +278,19 @@ bool Result::every_route_decided(double z, Guarantee g) const {
   });
 }
 
+std::shared_ptr<const Task> make_task(const project::Project& p, const estimation::ProjectAnalysis& analysis) {
+  auto task = std::make_shared<Task>();
+  for (size_t i = 0; i < analysis.trajectories.size() && i < p.trajectories.size(); ++i) {
+    if (!analysis.trajectories[i].broken.empty()) continue;
+    task->trajectories.push_back(analysis.trajectories[i].lin);
+    task->names.push_back(p.trajectories[i].name);
+  }
+  task->landmarks = p.landmark_positions();
+  task->dz = p.landmark_dz();
+  task->p_min = p.p_min;
+  return task;
+}
+
 std::shared_ptr<const Task> make_task(const project::Project& p) {
   auto task = std::make_shared<Task>();
   task->trajectories = estimation::linearize_project(p);
@@ -325,6 +338,7 @@ Result run(std::shared_ptr<const Task> task_ptr, const Settings& settings, const
     for (std::size_t i = 0; i < models.size(); ++i)
       if (!made[i] && !cached(i, b)) need.push_back(i);
     base::parallel_for(arena, std::size_t{0}, need.size(), [&](std::size_t n) {
+      base::check(cancel);  // a site's 30 routes take a while: an edit's cancel is not kept waiting
       const std::size_t i = need[n];
       models[i] = make_episode_model(task.trajectories[i], task.landmarks, task.dz, settings.control_variate);
       made[i] = 1;

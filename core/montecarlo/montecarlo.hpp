@@ -20,6 +20,10 @@
 #include "core/project/project.hpp"
 #include "core/project/verdict.hpp"
 
+namespace waymark::estimation {
+struct ProjectAnalysis;
+}  // namespace waymark::estimation
+
 namespace waymark::montecarlo {
 
 // A run's settings are the project's "montecarlo" section, parsed with the project.
@@ -54,6 +58,10 @@ struct RunMemo {
 
 // Linearizes every trajectory of the project; throws waymark::Error on a bad trajectory.
 std::shared_ptr<const Task> make_task(const project::Project& p);
+// The same from an analysis of `p` (its linearizations, not computed again: the editor's Monte Carlo starts
+// at once after an edit's analysis); routes the analysis could not analyse (`broken`) are left out, as
+// make_task of the project without them would.
+std::shared_ptr<const Task> make_task(const project::Project& p, const estimation::ProjectAnalysis& analysis);
 
 struct TrajectoryResult {
   std::string name;

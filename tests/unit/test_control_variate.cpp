@@ -9,10 +9,12 @@
 #include <numbers>
 #include <random>
 
+#include "core/estimation/analysis.hpp"
 #include "core/estimation/apriori.hpp"
 #include "core/montecarlo/episode.hpp"
 #include "core/montecarlo/inside_probability.hpp"
 #include "core/montecarlo/montecarlo.hpp"
+#include "core/project/project_file.hpp"
 
 using namespace waymark;
 
@@ -288,4 +290,25 @@ TEST(MonteCarloReuse, AnEveryRouteRunGoesOnForTheUndecidedRoute) {
   EXPECT_GT(every.episodes_done, plain.episodes_done);
   EXPECT_TRUE(every.every_route_decided(montecarlo::z99) || every.episodes_done == s.episodes);
   EXPECT_FALSE(plain.every_route_decided(montecarlo::z99));
+}
+
+// The editor's Monte Carlo takes its task from the analysis it just published: the same task, to the bit,
+// as linearizing the project again, with a route the analysis could not analyse left out.
+TEST(MonteCarloReuse, ATaskFromTheAnalysisIsTheProjectsTask) {
+  auto p = project::load_project(std::string(WAYMARK_SOURCE_DIR) + "/projects/t2-square-range-bearing.json").project;
+  const auto a = estimation::analyze(p);
+  montecarlo::Settings s;
+  s.episodes = 200;
+  const auto from_project = montecarlo::run(montecarlo::make_task(p), s);
+  const auto from_analysis = montecarlo::run(montecarlo::make_task(p, a), s);
+  ASSERT_EQ(from_analysis.trajectories.size(), from_project.trajectories.size());
+  for (size_t i = 0; i < from_project.trajectories.size(); ++i) {
+    EXPECT_EQ(from_analysis.trajectories[i].name, from_project.trajectories[i].name);
+    EXPECT_EQ(from_analysis.trajectories[i].inside, from_project.trajectories[i].inside);
+    EXPECT_EQ(from_analysis.trajectories[i].misses, from_project.trajectories[i].misses);
+  }
+  EXPECT_EQ(from_analysis.p_mc, from_project.p_mc);
+  auto broken = a;
+  broken.trajectories[0].broken = "/trajectories/0: needs at least two waypoints";
+  EXPECT_EQ(montecarlo::make_task(p, broken)->trajectories.size(), a.trajectories.size() - 1);
 }
