@@ -669,15 +669,14 @@ Sheet build_sheet(const project::Project& p_in, const estimation::ProjectAnalysi
     dr.view.height = static_cast<int>(drawing_box[3]);
     dr.view.px_per_m = ppm_of(scale);
     dr.view.centre = centre;
+    const auto page_boxes = over_the_drawing(d, over, drawing_box);
+    // The route and zone names keep clear of the page's items and of the marker symbols, drawn over the
+    // scene afterwards; the marker labels of the page's items (they find the symbols themselves).
     scene::BuildOptions with = bo;
-    with.reserved = over_the_drawing(d, over, drawing_box);
-    // The route and zone names keep clear of the marker symbols too, drawn over the scene afterwards.
-    const auto symbols = symbol_boxes(d, dr.view);
-    std::vector<Eigen::Vector4d> for_scene = with.reserved;
-    for_scene.insert(for_scene.end(), symbols.begin(), symbols.end());
-    std::swap(with.reserved, for_scene);
+    with.reserved = symbol_boxes(d, dr.view);
+    with.reserved.insert(with.reserved.end(), page_boxes.begin(), page_boxes.end());
     dr.scene = scene::build_scene(in, dr.view, layers, with);
-    dr.groups = marker_groups(d, dr.view, dr.scene, for_scene, all_labels, collisions);
+    dr.groups = marker_groups(d, dr.view, dr.scene, page_boxes, all_labels, collisions);
     return dr;
   };
   // The labels that would collide with a text or a marker at 1:n, over the whole site at once.

@@ -65,6 +65,14 @@ void import_hall(UiHarness& h) {
   frames_until(h, [&] { return !s.floorplan.running; });
 }
 
+// T1 opened and drawn once, with the hall imported as its floor plan.
+panels::EditorState& t1_with_hall(UiHarness& h) {
+  h.app->open(t1);
+  h.frame();
+  import_hall(h);
+  return h.app->state();
+}
+
 TEST(FacilityDialogs, FloorPlanImportRunsInTheBackgroundAndIsOneUndoStep) {
   UiHarness h;
   START_OR_SKIP(h);
@@ -92,10 +100,7 @@ TEST(FacilityDialogs, FloorPlanImportRunsInTheBackgroundAndIsOneUndoStep) {
 TEST(FacilityDialogs, ASecondFloorPlanAsksToAddOrReplace) {
   UiHarness h;
   START_OR_SKIP(h);
-  h.app->open(t1);
-  h.frame();
-  auto& s = h.app->state();
-  import_hall(h);
+  auto& s = t1_with_hall(h);
   ASSERT_TRUE(s.doc.project().floorplan);
   const auto first = *s.doc.project().floorplan;
   const size_t depth = s.doc.undo_depth();
@@ -126,10 +131,7 @@ TEST(FacilityDialogs, ASecondFloorPlanAsksToAddOrReplace) {
 TEST(FacilityDialogs, TheFloorPlanIsMovedTurnedAndScaledOnTheCanvas) {
   UiHarness h;
   START_OR_SKIP(h);
-  h.app->open(t1);
-  h.frame();
-  auto& s = h.app->state();
-  import_hall(h);
+  auto& s = t1_with_hall(h);
   ASSERT_TRUE(s.floorplan.error.empty()) << s.floorplan.error;
   auto box = [&] {
     const auto layer = *s.doc.project().floorplan;

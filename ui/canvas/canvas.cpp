@@ -371,6 +371,12 @@ bool refresh_picture(Canvas& c, const document::Document& doc) {
   return c.picture.has_value() || was;
 }
 
+// Whether the scene was built for the view shown now.
+bool scene_view_is_current(const Canvas& c) {
+  return c.scene_view.centre == c.view.centre && c.scene_view.px_per_m == c.view.px_per_m &&
+         c.scene_view.width == c.view.width && c.scene_view.height == c.view.height;
+}
+
 void refresh_scene(Canvas& c, const document::Document& doc, const jobs::Results* results, const CanvasSettings& s) {
   const bool picture_changed = refresh_picture(c, doc);
   Canvas::ResultsKey shown;
@@ -386,9 +392,7 @@ void refresh_scene(Canvas& c, const document::Document& doc, const jobs::Results
   if (c.tool == Tool::sight) sight.point = c.sight_point;
   if (results && results->analysis && !results->analysis->trajectories.empty())
     sight.occluders = results->analysis->trajectories.front().lin.occluders;
-  const bool same_view = c.scene_view.centre == c.view.centre && c.scene_view.px_per_m == c.view.px_per_m &&
-                         c.scene_view.width == c.view.width && c.scene_view.height == c.view.height;
-  if (!picture_changed && same_view && c.scene_revision == doc.revision() && c.scene_results == shown &&
+  if (!picture_changed && scene_view_is_current(c) && c.scene_revision == doc.revision() && c.scene_results == shown &&
       c.scene_layers == s.layers && c.scene_every == s.ellipse_every && c.scene_alpha == s.stale_alpha &&
       c.scene_sight == sight)
     return;
@@ -435,9 +439,8 @@ constexpr double hold_after_edit = 0.25;  // s
 bool holds_last_picture(const Canvas& c, const document::Document& doc, const jobs::Results* results,
                         const CanvasSettings& s, ImVec2 origin, ImVec2 sz) {
   if (c.scene_revision == doc.revision() || (results && results->revision == doc.revision())) return false;
-  const bool same_view = c.scene_view.centre == c.view.centre && c.scene_view.px_per_m == c.view.px_per_m &&
-                         c.scene_view.width == c.view.width && c.scene_view.height == c.view.height;
-  if (!same_view || c.scene_layers != s.layers || !c.cache->holds(c.scene_serial, origin, sz)) return false;
+  if (!scene_view_is_current(c) || c.scene_layers != s.layers || !c.cache->holds(c.scene_serial, origin, sz))
+    return false;
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - c.scene_built_at).count() < hold_after_edit;
 }
 

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "ui/document/edits.hpp"
+#include "ui/panels/dialog.hpp"
 #include "ui/panels/panels.hpp"
 #include "ui/panels/probe.hpp"
 
@@ -51,13 +52,10 @@ void draw_auto_place(panels::EditorState& s) {
       ImGui::TextUnformatted(
           "Auto-place replaces them with a new plan; Keep and add only adds where the\n"
           "guarantee fails (a repair). Fixed landmarks are kept either way.");
-      const bool replace = ImGui::Button("Replace them");
-      record_item("replace landmarks");
-      ImGui::SameLine();
-      const bool keep = ImGui::Button("Keep them and add");
-      record_item("keep landmarks");
-      ImGui::SameLine();
-      const bool cancel = ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape));
+      const Answer answer =
+          two_ways_or_cancel("Replace them", "replace landmarks", "Keep them and add", "keep landmarks");
+      const bool replace = answer == Answer::first, keep = answer == Answer::second;
+      const bool cancel = answer == Answer::cancel || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape));
       if (replace || keep || cancel) {
         s.confirm_replace = false;
         ImGui::CloseCurrentPopup();

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 
+#include "ui/panels/probe.hpp"
+
 namespace waymark::panels {
 
 bool begin_dialog(const char* title, bool open) {
@@ -22,6 +24,17 @@ void close_and_end(bool& open, bool busy) {
 
 void error_line(const std::string& e) {
   if (!e.empty()) ImGui::TextColored(ImVec4(0.85f, 0.1f, 0.1f, 1), "%s", e.c_str());
+}
+
+Answer two_ways_or_cancel(const char* first, const char* first_item, const char* second, const char* second_item) {
+  const bool a = ImGui::Button(first);
+  record_item(first_item);
+  ImGui::SameLine();
+  const bool b = ImGui::Button(second);
+  record_item(second_item);
+  ImGui::SameLine();
+  const bool cancel = ImGui::Button("Cancel");
+  return a ? Answer::first : b ? Answer::second : cancel ? Answer::cancel : Answer::none;
 }
 
 std::filesystem::path project_file(const EditorState& s) {

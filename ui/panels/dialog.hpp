@@ -19,6 +19,10 @@ bool begin_dialog(const char* title, bool open);
 // when the dialog was closed by either.
 void close_and_end(bool& open, bool busy);
 void error_line(const std::string& e);
+
+// A question's answer: two ways on, or Cancel. `first_item`, `second_item`: the names the UI tests press.
+enum class Answer { none, first, second, cancel };
+Answer two_ways_or_cancel(const char* first, const char* first_item, const char* second, const char* second_item);
 // The project's file, or "untitled.json" in the working folder for a project never saved.
 std::filesystem::path project_file(const EditorState& s);
 bool has_extension(const std::filesystem::path& p, const std::vector<std::string>& lower_case_extensions);

@@ -124,18 +124,12 @@ void ask_add_or_replace(EditorState& s) {
   ImGui::Text("The project has %s. Add the layers of %s to it, or replace it?",
               std::filesystem::path(s.doc.project().floorplan->path).filename().string().c_str(),
               std::filesystem::path(d.pending->plan.path).filename().string().c_str());
-  const bool add = ImGui::Button("Add its layers");
-  record_item("floorplan add");
-  ImGui::SameLine();
-  const bool replace = ImGui::Button("Replace the plan");
-  record_item("floorplan replace");
-  ImGui::SameLine();
-  const bool cancel = ImGui::Button("Cancel");
-  if (add || replace || cancel) {
+  const Answer answer = two_ways_or_cancel("Add its layers", "floorplan add", "Replace the plan", "floorplan replace");
+  if (answer != Answer::none) {
     auto imported = std::move(*d.pending);
     d.pending.reset();
     ImGui::CloseCurrentPopup();
-    if (!cancel) finish_import(s, std::move(imported), add);
+    if (answer != Answer::cancel) finish_import(s, std::move(imported), answer == Answer::first);
   }
   ImGui::EndPopup();
 }
