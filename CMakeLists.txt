@@ -41,6 +41,8 @@ find_package(assimp 5.2 REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-svg cairo-pdf)
 pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)
 pkg_check_modules(APRILTAG REQUIRED IMPORTED_TARGET apriltag)
+# The ArUco dictionaries' owner, for the printed tags and the simulation world's textures.
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc aruco)
 find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
 
 add_compile_definitions(WAYMARK_VERSION="${PROJECT_VERSION}")

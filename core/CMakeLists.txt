@@ -22,9 +22,10 @@ target_include_directories(waymark_imports PRIVATE ${STB_INCLUDE_DIR})
 waymark_layer(sheet DIR core/sheet DEPS scene installation LIBS PkgConfig::CAIRO FORBID ${no_ui})
 target_include_directories(waymark_sheet PRIVATE ${STB_INCLUDE_DIR})
 # What goes out: documents, CAD, BIM, localizer maps, printed tags, the configuration and analysis JSON.
-# dxflib and libapriltag are public because the tests read the DXF back and detect the printed tags.
+# dxflib, libapriltag and OpenCV's ArUco module are public because the tests read the DXF back and detect
+# the printed tags.
 waymark_layer(exports DIR core/exports DEPS sheet LIBS assimp::assimp PkgConfig::DXFLIB PkgConfig::APRILTAG
-              FORBID ${no_ui})
+              opencv_aruco opencv_imgproc opencv_core FORBID ${no_ui})
 # Orchestration above the algorithms: the editor's worker and tasks, placement + validation + repair,
 # comparisons, and the use cases every front end calls (export, import, as-built).
 waymark_layer(jobs DIR core/jobs DEPS placement montecarlo formation imports exports FORBID ${no_ui})

@@ -16,7 +16,7 @@ jobs="${WAYMARK_JOBS:-$(nproc)}"
 packages=(
   g++ make cmake ninja-build pkg-config git ca-certificates dpkg-dev file
   libeigen3-dev nlohmann-json3-dev libcli11-dev libnlopt-cxx-dev libtbb-dev
-  libassimp-dev libstb-dev libcairo2-dev libdxflib-dev libapriltag-dev
+  libassimp-dev libstb-dev libcairo2-dev libdxflib-dev libapriltag-dev libopencv-dev libopencv-contrib-dev
   libimgui-dev libglfw3-dev libegl-dev libgl-dev libopengl-dev libgles-dev
   libgl1 libegl1 libegl-mesa0 libgl1-mesa-dri libglx-mesa0 fonts-dejavu-core
   libgtest-dev libgmock-dev libbenchmark-dev
@@ -39,6 +39,7 @@ debian_package_for() {
     cairo|cairo-svg|cairo-pdf|CAIRO) echo libcairo2-dev ;;
     dxflib|DXFLIB) echo libdxflib-dev ;;
     apriltag|APRILTAG) echo libapriltag-dev ;;
+    OpenCV|opencv4) echo "libopencv-dev libopencv-contrib-dev" ;;
     STB_INCLUDE_DIR|stb_image.h|stb) echo libstb-dev ;;
     glfw3|glfw) echo libglfw3-dev ;;
     OpenGL|OPENGL_opengl_LIBRARY|OPENGL_gl_LIBRARY) echo "libopengl-dev libgl-dev" ;;

@@ -1,6 +1,7 @@
 #include "core/exports/apriltag_families.hpp"
 
 #include <cstdlib>
+#include <vector>
 
 #include <apriltag/tag16h5.h>
 #include <apriltag/tag25h9.h>
@@ -36,27 +37,27 @@ AprilTagFamily apriltag_family(const std::string& family) {
   return AprilTagFamily(nullptr, [](apriltag_family_t*) {});
 }
 
-// The tag image, one cell per pixel of apriltag_to_image, black runs of a row as one rectangle, all in
-// one path so that neighbouring cells leave no seam when a printer rasterises them.
-void draw_tag(cairo_t* cr, apriltag_family_t* fam, int code, double x, double y, double cell) {
-  image_u8_t* im = apriltag_to_image(fam, code);
-  cairo_new_path(cr);
-  for (int r = 0; r < static_cast<int>(im->height); ++r)
-    for (int c = 0; c < static_cast<int>(im->width);) {
-      if (im->buf[r * im->stride + c] >= 128) {
-        ++c;
-        continue;
-      }
-      int e = c;
-      while (e < static_cast<int>(im->width) && im->buf[r * im->stride + e] < 128) ++e;
-      cairo_rectangle(cr, x + c * cell, y + r * cell, (e - c) * cell, cell);
-      c = e;
-    }
-  // Debian's libapriltag exports no image_u8_destroy; the image is two callocs (image_u8_create_stride).
-  std::free(im->buf);
-  std::free(im);
-  cairo_set_source_rgb(cr, 0, 0, 0);
-  cairo_fill(cr);
+std::optional<TagFamily> apriltag_tag_family(const std::string& family) {
+  const std::shared_ptr<apriltag_family_t> fam = apriltag_family(family);  // keeps its destroy
+  if (!fam) return std::nullopt;
+  TagFamily f;
+  f.name = family;
+  f.owner = "libapriltag";
+  f.codes = static_cast<int>(fam->ncodes);
+  f.total_width = static_cast<int>(fam->total_width);
+  f.width_at_border = static_cast<int>(fam->width_at_border);
+  f.image = [fam](int code) {
+    image_u8_t* im = apriltag_to_image(fam.get(), code);
+    const int w = static_cast<int>(fam->total_width);
+    std::vector<bool> cells(static_cast<size_t>(w * w));
+    for (int r = 0; r < w; ++r)
+      for (int c = 0; c < w; ++c) cells[static_cast<size_t>(r * w + c)] = im->buf[r * im->stride + c] < 128;
+    // Debian's libapriltag exports no image_u8_destroy; the image is two callocs (image_u8_create_stride).
+    std::free(im->buf);
+    std::free(im);
+    return cells;
+  };
+  return f;
 }
 
 }  // namespace waymark::exports

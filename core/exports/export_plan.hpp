@@ -2,7 +2,7 @@
 // Plans out: one entry point for every installation export, so the CLI and the editor make the same call.
 //   csv, json  the installation list (installation_list.hpp)
 //   svg, pdf   the printable plan (plan_sheet.hpp drawn by cairo_sink.hpp)
-//   tags-pdf   the markers themselves, printed at their size from libapriltag (export_tags.cpp)
+//   tags-pdf   the markers themselves, printed at their size from libapriltag or OpenCV (export_tags.cpp)
 //   dxf        the scene's world geometry on CAD layers MARKERS, ROUTES, ZONES, FOV, FLOORPLAN (dxflib)
 //   gltf, glb  the ceiling with the markers for BIM viewers (assimp's exporter)
 //   sdf        a Gazebo world: the occluders as walls, the markers as textured plates (export_sdf.cpp)

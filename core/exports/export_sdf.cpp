@@ -1,6 +1,6 @@
 // A simulation world (SDFormat 1.9, which Gazebo reads): the floor plan's occluding layers stand as static
 // walls to their heights, every marker is a thin plate at its pose textured with its printed image (the
-// same libapriltag image as tags-pdf, white border included), on a ground plane under a light. The
+// same image as tags-pdf, white border included), on a ground plane under a light. The
 // textures are PNG files in a folder beside the world, named in it relative to the world's folder.
 #include <cairo.h>
 
@@ -13,8 +13,8 @@
 #include "core/base/error.hpp"
 #include "core/base/format.hpp"
 #include "core/base/xml_escape.hpp"
-#include "core/exports/apriltag_families.hpp"
 #include "core/exports/export_plan.hpp"
+#include "core/exports/tag_families.hpp"
 
 namespace waymark::exports {
 namespace {
@@ -24,8 +24,8 @@ constexpr double plate_thickness = 0.002;
 constexpr int px_per_cell = 16;  // a crisp texture: nearest-neighbour cells, no blur at any distance
 
 // A texture: the tag's whole image (white border, black border, data), px_per_cell pixels a cell.
-void write_tag_png(apriltag_family_t* fam, int code, const std::filesystem::path& path) {
-  const int side = static_cast<int>(fam->total_width) * px_per_cell;
+void write_tag_png(const TagFamily& fam, int code, const std::filesystem::path& path) {
+  const int side = fam.total_width * px_per_cell;
   cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, side, side);
   cairo_t* cr = cairo_create(s);
   cairo_set_source_rgb(cr, 1, 1, 1);
@@ -54,15 +54,15 @@ std::filesystem::path write_sdf_world(const project::Project& p, const installat
     throw Error(
         "/robot/marker_size: the world's marker plates need their size: set it in the project or give "
         "--marker-size");
-  const AprilTagFamily fam = apriltag_family(list.family);
+  const std::optional<TagFamily> fam = tag_family(list.family);
   const std::filesystem::path folder = out.parent_path() / (out.stem().string() + "_tags");
   std::error_code ec;
   if (fam) {
     std::filesystem::create_directories(folder, ec);
     if (ec) throw Error(folder.string() + ": cannot make the texture folder: " + ec.message());
   } else {
-    notes.push_back("the marker plates are plain: their images are drawn from libapriltag, and \"" + list.family +
-                    "\" is not an AprilTag family (ArUco dictionaries are OpenCV's)");
+    notes.push_back("the marker plates are plain: \"" + list.family +
+                    "\" is neither an AprilTag family nor an ArUco dictionary, so there is no image to draw");
   }
   // The plate is the printed image: the black border edge is the marker's size, the white border around.
   const double plate = fam ? *list.marker_size * fam->total_width / fam->width_at_border : *list.marker_size;
@@ -113,9 +113,9 @@ std::filesystem::path write_sdf_world(const project::Project& p, const installat
     const MarkerPose& m = poses[k];
     const std::string name = "marker_" + frames[k] + "_" + std::to_string(k + 1);  // unique: k is the number
     std::string material = "<material><diffuse>0.9 0.9 0.9 1</diffuse>";
-    if (fam && m.code >= 0 && m.code < static_cast<int>(fam->ncodes)) {
+    if (fam && m.code >= 0 && m.code < fam->codes) {
       const std::string png = frames[k] + "_" + std::to_string(k + 1) + ".png";
-      write_tag_png(fam.get(), m.code, folder / png);
+      write_tag_png(*fam, m.code, folder / png);
       material += "<pbr><metal><albedo_map>" + base::xml_escape(folder.filename().string() + "/" + png) +
                   "</albedo_map></metal></pbr>";
     }

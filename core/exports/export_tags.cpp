@@ -1,4 +1,5 @@
-// Printed tags: every marker's image at its exact physical size, from libapriltag's own code tables, with
+// Printed tags: every marker's image at its exact physical size, from the code tables of the library that
+// owns its family (libapriltag, OpenCV's ArUco module), with
 // what the installer needs beside it (number, code, family, mounting height, which edge is the top and
 // where it faces) and cut marks, as many to a portrait page as fit. The size printed is the marker's
 // side as the plan and the localizers take it: the edge of the black border (width_at_border cells);
@@ -10,9 +11,9 @@
 #include <cstdlib>
 
 #include "core/base/error.hpp"
-#include "core/exports/apriltag_families.hpp"
 #include "core/exports/export_plan.hpp"
 #include "core/exports/pdf_surface.hpp"
+#include "core/exports/tag_families.hpp"
 
 namespace waymark::exports::detail {
 namespace {
@@ -53,15 +54,14 @@ void cut_marks(cairo_t* cr, double x, double y, double w) {
 
 void write_tags_pdf(const project::Project& p, const installation::InstallationList& list, sheet::Paper paper,
                     const std::filesystem::path& tmp, std::vector<std::string>& notes) {
-  const AprilTagFamily fam = apriltag_family(list.family);
+  const std::optional<TagFamily> fam = tag_family(list.family);
   if (!fam)
-    throw Error("tags-pdf prints AprilTags from libapriltag's code tables; \"" + list.family +
-                "\" is not one (ArUco dictionaries are OpenCV's, which this build does not link): choose --family "
-                "apriltag_36h11, apriltag_standard41h12 or apriltag_standard52h13");
+    throw Error("tags-pdf prints the AprilTag families from libapriltag and the ArUco dictionaries from OpenCV; \"" +
+                list.family + "\" is neither");
   if (!list.marker_size || !(*list.marker_size > 0.0))
     throw Error("/robot/marker_size: printed tags need their size: set it in the project or give --marker-size");
   for (const auto& r : list.rows)
-    if (r.code < 0 || r.code >= static_cast<int>(fam->ncodes))
+    if (r.code < 0 || r.code >= fam->codes)
       throw Error("marker " + r.id + ": code " + std::to_string(r.code) + " is not in " + list.family);
   const double side_mm = 1000.0 * *list.marker_size;
   const double cell = side_mm / fam->width_at_border * pt_per_mm;  // pt
@@ -116,7 +116,7 @@ void write_tags_pdf(const project::Project& p, const installation::InstallationL
         cairo_close_path(cr);
         cairo_fill(cr);
         text(cr, ax + 3.5 * pt_per_mm, ay - 0.5 * pt_per_mm, 7.0, "TOP", false);
-        draw_tag(cr, fam.get(), r.code, x, y, cell);
+        draw_tag(cr, *fam, r.code, x, y, cell);
         cut_marks(cr, x, y, image);
         const double ty = y + image + mark;
         text(cr, x + 0.5 * image, ty + 2.0, 10.0,

@@ -13,9 +13,9 @@ exports::ExportOptions export_options(const project::Project& p, const ExportReq
   eo.sheet.paper = sheet::parse_paper(r.paper);
   eo.sheet.scale = r.scale;
   eo.sheet.fov = r.fov;
-  const bool apriltag = format == exports::ExportFormat::apriltag_ros ||
-                        format == exports::ExportFormat::apriltag_ros2 || format == exports::ExportFormat::tags_pdf ||
-                        format == exports::ExportFormat::sdf;  // its plates carry libapriltag's images
+  // apriltag_ros reads only AprilTags; the printed tags and the world's plates print the plan's own codes,
+  // whichever library owns them.
+  const bool apriltag = format == exports::ExportFormat::apriltag_ros || format == exports::ExportFormat::apriltag_ros2;
   eo.sheet.installation.family = r.family.empty() ? installation::default_marker_family(p, apriltag) : r.family;
   // More markers than any family fiducial_slam reads has codes: its largest, 36h10, shared codes refused
   // (or written with --reuse-codes), not a family it cannot detect.

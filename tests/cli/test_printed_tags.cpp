@@ -1,8 +1,12 @@
 // Issue 32: the printed tags are the real ones at their real size. Each sheet of `export --format tags-pdf`
-// is rasterised at print resolution by poppler, as a printer would, and libapriltag's own detector reads
-// it: every marker's code is found, on its sheet, and its black border measures the plan's size to 1%.
+// is rasterised at print resolution by poppler, as a printer would, and the detector of the library that
+// owns the family reads it (libapriltag's for AprilTag, OpenCV's ArUco module for ArUco, the one
+// aruco_detect runs): every marker's code is found, on its sheet, and its black border measures the
+// plan's size to 1%.
 #include <apriltag/apriltag.h>
 #include <gtest/gtest.h>
+
+#include <opencv2/aruco.hpp>
 
 #include <cmath>
 #include <filesystem>
@@ -14,6 +18,7 @@
 #include "core/exports/apriltag_families.hpp"
 #include "core/installation/installation_list.hpp"
 #include "core/installation/marker_codes.hpp"
+#include "core/jobs/export.hpp"
 #include "core/project/project_file.hpp"
 #include "support/pgm.hpp"
 
@@ -35,9 +40,37 @@ using test_support::read_pgm;
 struct Found {
   int id;
   double side_mm;
+  bool upright = true;  // the image's top edge at the top of the sheet, where the TOP arrow points
 };
 
+double mean_side_mm(const double (*p)[2]) {
+  double side = 0;
+  for (int k = 0; k < 4; ++k) side += std::hypot(p[(k + 1) % 4][0] - p[k][0], p[(k + 1) % 4][1] - p[k][1]);
+  return 0.25 * side * 25.4 / dpi;
+}
+
+std::vector<Found> detect_aruco(const Gray& g, const std::string& family) {
+  const auto dict = cv::aruco::getPredefinedDictionary(
+      static_cast<cv::aruco::PREDEFINED_DICTIONARY_NAME>(installation::opencv_dictionary(family)));
+  const cv::Mat im(g.height, g.width, CV_8UC1, const_cast<uint8_t*>(g.pixels.data()));
+  std::vector<std::vector<cv::Point2f>> corners;
+  std::vector<int> ids;
+  cv::aruco::detectMarkers(im, dict, corners, ids);
+  std::vector<Found> out;
+  for (size_t i = 0; i < ids.size(); ++i) {
+    double p[4][2];
+    for (int k = 0; k < 4; ++k) p[k][0] = corners[i][k].x, p[k][1] = corners[i][k].y;
+    // OpenCV gives the corners clockwise from the marker's own top left.
+    const auto& c = corners[i];
+    const bool upright =
+        c[1].x - c[0].x > 0.9 * std::abs(c[1].x - c[0].x) + 0.9 * std::abs(c[1].y - c[0].y) && c[3].y > c[0].y;
+    out.push_back({ids[i], mean_side_mm(p), upright});
+  }
+  return out;
+}
+
 std::vector<Found> detect(const Gray& g, const std::string& family) {
+  if (family.rfind("aruco_", 0) == 0) return detect_aruco(g, family);
   const auto fam = exports::apriltag_family(family);
   apriltag_detector_t* td = apriltag_detector_create();
   apriltag_detector_add_family(td, fam.get());
@@ -49,10 +82,7 @@ std::vector<Found> detect(const Gray& g, const std::string& family) {
   for (int i = 0; i < zarray_size(detections); ++i) {
     apriltag_detection_t* d = nullptr;
     zarray_get(detections, i, &d);
-    double side = 0;
-    for (int k = 0; k < 4; ++k)
-      side += std::hypot(d->p[(k + 1) % 4][0] - d->p[k][0], d->p[(k + 1) % 4][1] - d->p[k][1]);
-    out.push_back({d->id, 0.25 * side * 25.4 / dpi});
+    out.push_back({d->id, mean_side_mm(d->p)});
   }
   apriltag_detections_destroy(detections);
   apriltag_detector_destroy(td);
@@ -83,6 +113,7 @@ void expect_printed(const std::string& family, double size) {
       for (const auto& f : detect(read_pgm(e.path()), family)) {
         found.insert(f.id);
         EXPECT_NEAR(f.side_mm, 1000.0 * size, 0.01 * 1000.0 * size) << family << " code " << f.id << " on " << e.path();
+        EXPECT_TRUE(f.upright) << family << " code " << f.id << " is printed turned";
       }
     }
   EXPECT_GT(pages, 0);
@@ -95,14 +126,30 @@ TEST(PrintedTags, AprilTag36h11ReadsBackAtItsSize) { expect_printed("apriltag_36
 
 TEST(PrintedTags, AprilTagStandard41h12ReadsBackAtItsSize) { expect_printed("apriltag_standard41h12", 0.06); }
 
+TEST(PrintedTags, ArUco4x4ReadsBackAtItsSize) { expect_printed("aruco_4x4_50", 0.08); }
+
+TEST(PrintedTags, ArUcoOriginalReadsBackAtItsSize) { expect_printed("aruco_original", 0.06); }
+
+// Without --family the tags printed, the world's plates and the installation list carry the same codes:
+// the plan's, the stored ArUco dictionary here, not an AprilTag family chosen because it could be printed.
+TEST(PrintedTags, WithoutAFamilyPrintTheCodesOfTheList) {
+  auto p = project::load_project(example("two-halls-60x40-camera.json")).project;
+  p.installation = project::MarkerCodes{"aruco_5x5_250", {}};
+  jobs::ExportRequest r;
+  r.format = "csv";
+  const std::string list = jobs::export_options(p, r).sheet.installation.family;
+  EXPECT_EQ(list.rfind("aruco_", 0), 0u) << list;
+  for (const char* format : {"tags-pdf", "sdf", "pdf", "dxf"}) {
+    r.format = format;
+    EXPECT_EQ(jobs::export_options(p, r).sheet.installation.family, list) << format;
+  }
+}
+
 TEST(PrintedTags, WhatCannotBePrintedIsRefused) {
   const std::string proj = example("t1-figure-eight-camera-marker.json");
   const auto pdf = scratch("refused.pdf");
   fs::remove(pdf);
-  auto r = run_waymark("export " + proj + " --format tags-pdf --family aruco_4x4_50 -o " + pdf.string());
-  EXPECT_EQ(r.rc, 1);
-  EXPECT_NE(r.err.find("ArUco dictionaries are OpenCV's"), std::string::npos) << r.err;
-  r = run_waymark("export " + proj + " --format tags-pdf --marker-size 0.5 -o " + pdf.string());
+  auto r = run_waymark("export " + proj + " --format tags-pdf --marker-size 0.5 -o " + pdf.string());
   EXPECT_EQ(r.rc, 1);
   EXPECT_NE(r.err.find("prints 625 mm wide with its white border, too large for A3"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(pdf));

@@ -1,11 +1,14 @@
 // Issue 32 point 7: `export --format sdf` read by libsdformat (Debian's libsdformat-dev, the library
 // Gazebo loads worlds with): it loads without an error, holds a plate for every marker at the marker's
 // pose (position, face and yaw as the localizer maps have them), the occluding layers' walls to their
-// heights, and each plate's texture is the marker's own tag, which libapriltag's detector reads back.
+// heights, and each plate's texture is the marker's own tag, which the detector of the library that owns
+// its family reads back (libapriltag's, OpenCV's ArUco module).
 #include <apriltag/apriltag.h>
 #include <apriltag/tag36h11.h>
 #include <gtest/gtest.h>
 #include <sdf/sdf.hh>
+
+#include <opencv2/aruco.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -15,6 +18,7 @@
 
 #include "core/exports/export_plan.hpp"
 #include "core/installation/installation_list.hpp"
+#include "core/installation/marker_codes.hpp"
 #include "core/project/project_file.hpp"
 #include "support/pgm.hpp"
 
@@ -47,11 +51,12 @@ TEST(SdfWorld, GazebosReaderFindsEveryMarkerAtItsPoseAndTheWalls) {
   const fs::path out = scratch("two-halls.sdf");
   fs::remove_all(scratch("two-halls_tags"));
   exports::ExportOptions o;
-  o.sheet.installation.family = "apriltag_36h11";  // the project keeps ArUco codes, which give plain plates
-  const auto plain = exports::export_plan(p, exports::ExportFormat::sdf, out);
-  EXPECT_TRUE(plain.companions.empty());
-  EXPECT_TRUE(std::any_of(plain.notes.begin(), plain.notes.end(),
-                          [](const auto& n) { return n.find("the marker plates are plain") != std::string::npos; }));
+  o.sheet.installation.family = "apriltag_36h11";
+  // The project's own ArUco codes give textured plates too.
+  const auto aruco = exports::export_plan(p, exports::ExportFormat::sdf, out);
+  EXPECT_EQ(aruco.companions.size(), 1u);
+  EXPECT_FALSE(std::any_of(aruco.notes.begin(), aruco.notes.end(),
+                           [](const auto& n) { return n.find("the marker plates are plain") != std::string::npos; }));
   const auto rep = exports::export_plan(p, exports::ExportFormat::sdf, out, o);
   ASSERT_EQ(rep.companions.size(), 1u);
   EXPECT_EQ(rep.companions[0], scratch("two-halls_tags"));
@@ -108,38 +113,66 @@ TEST(SdfWorld, GazebosReaderFindsEveryMarkerAtItsPoseAndTheWalls) {
   }
 }
 
-TEST(SdfWorld, EachTextureIsItsMarkersTag) {
+// Each texture of T1's world as a grey image padded white, as the plate's surroundings would be, with the
+// code its marker has, for `family`.
+std::vector<std::pair<test_support::Gray, int>> textures(const std::string& family) {
   auto p = project::load_project(source / "projects/t1-figure-eight-camera-marker.json").project;
   const fs::path out = scratch("t1.sdf");
+  fs::remove_all(scratch("t1_tags"));
   exports::ExportOptions o;
-  o.sheet.installation.family = "apriltag_36h11";
+  o.sheet.installation.family = family;
   exports::export_plan(p, exports::ExportFormat::sdf, out, o);
   const auto list = installation::installation_list(p, o.sheet.installation);
-  apriltag_family_t* fam = tag36h11_create();
-  apriltag_detector_t* det = apriltag_detector_create();
-  apriltag_detector_add_family(det, fam);
+  std::vector<std::pair<test_support::Gray, int>> out_images;
   for (size_t k = 0; k < list.rows.size(); ++k) {
     const fs::path png =
         scratch("t1_tags") / (exports::tf_frame_name(list.rows[k].id) + "_" + std::to_string(k + 1) + ".png");
-    // The detector reads PNM: netpbm converts, and pads the texture as the plate's surroundings would.
+    // The detectors read grey pixels: netpbm converts.
     const fs::path pgm = png.string() + ".pgm";
-    ASSERT_EQ(std::system(("pngtopnm " + png.string() +
+    EXPECT_EQ(std::system(("pngtopnm " + png.string() +
                            " | ppmtopgm | pnmpad -white -left 64 -right 64 -top 64 "
                            "-bottom 64 > " +
                            pgm.string())
                               .c_str()),
-              0);
-    const test_support::Gray g = test_support::read_pgm(pgm);
-    image_u8_t im{g.width, g.height, g.width, const_cast<uint8_t*>(g.pixels.data())};
+              0)
+        << png;
+    out_images.emplace_back(test_support::read_pgm(pgm), list.rows[k].code);
+  }
+  EXPECT_EQ(out_images.size(), p.landmarks.size());
+  return out_images;
+}
+
+TEST(SdfWorld, EachTextureIsItsMarkersTag) {
+  apriltag_family_t* fam = tag36h11_create();
+  apriltag_detector_t* det = apriltag_detector_create();
+  apriltag_detector_add_family(det, fam);
+  for (auto& [g, code] : textures("apriltag_36h11")) {
+    image_u8_t im{g.width, g.height, g.width, g.pixels.data()};
     zarray_t* found = apriltag_detector_detect(det, &im);
-    ASSERT_EQ(zarray_size(found), 1) << png;
+    ASSERT_EQ(zarray_size(found), 1) << "code " << code;
     apriltag_detection_t* d = nullptr;
     zarray_get(found, 0, &d);
-    EXPECT_EQ(d->id, list.rows[k].code) << png;
+    EXPECT_EQ(d->id, code);
     apriltag_detections_destroy(found);
   }
   apriltag_detector_destroy(det);
   tag36h11_destroy(fam);
+}
+
+TEST(SdfWorld, EachArUcoTextureIsItsMarkersTag) {
+  const auto dict = cv::aruco::getPredefinedDictionary(
+      static_cast<cv::aruco::PREDEFINED_DICTIONARY_NAME>(installation::opencv_dictionary("aruco_5x5_100")));
+  for (auto& [g, code] : textures("aruco_5x5_100")) {
+    const cv::Mat im(g.height, g.width, CV_8UC1, g.pixels.data());
+    std::vector<std::vector<cv::Point2f>> corners;
+    std::vector<int> ids;
+    cv::aruco::detectMarkers(im, dict, corners, ids);
+    ASSERT_EQ(ids.size(), 1u) << "code " << code;
+    EXPECT_EQ(ids[0], code);
+    // The image's top is the marker's top edge: OpenCV's first corner is its top left.
+    EXPECT_LT(corners[0][0].y, corners[0][3].y);
+    EXPECT_LT(corners[0][0].x, corners[0][1].x);
+  }
 }
 
 }  // namespace
