@@ -29,6 +29,27 @@ bool contains(const Polygon& poly, const Point& p) {
   return inside;
 }
 
+bool segment_meets_rectangle(const Point& a, const Point& b, const Eigen::Vector4d& rect) {
+  const Point d = b - a;
+  double t0 = 0.0, t1 = 1.0;
+  // Each side: the part of the segment on its inner side, p t <= q.
+  const double p[4] = {-d.x(), d.x(), -d.y(), d.y()};
+  const double q[4] = {a.x() - rect[0], rect[2] - a.x(), a.y() - rect[1], rect[3] - a.y()};
+  for (int k = 0; k < 4; ++k) {
+    if (p[k] == 0.0) {
+      if (q[k] < 0.0) return false;  // parallel to the side and outside it
+      continue;
+    }
+    const double t = q[k] / p[k];
+    if (p[k] < 0.0)
+      t0 = std::max(t0, t);
+    else
+      t1 = std::min(t1, t);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
 Polygon rectangle(double x0, double y0, double x1, double y1) {
   return {Point(x0, y0), Point(x1, y0), Point(x1, y1), Point(x0, y1)};
 }

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "core/base/error.hpp"
+#include "core/model/geometry.hpp"
 #include "core/model/trajectory.hpp"
 #include "core/scene/build_detail.hpp"
 #include "core/scene/label_placer.hpp"
@@ -79,6 +80,42 @@ Eigen::Vector4d content_bounds(const SceneInput& in) {
   if (in.formation)
     for (const auto& r : in.formation->robots) add(r.position.x(), r.position.y());
   return b;
+}
+
+bool content_meets(const SceneInput& in, const Eigen::Vector4d& rect) {
+  const auto& p = *in.project;
+  auto inside = [&rect](const Point& q) {
+    return q.x() >= rect[0] && q.x() <= rect[2] && q.y() >= rect[1] && q.y() <= rect[3];
+  };
+  auto line_meets = [&rect](const std::vector<Point>& line, bool closed) {
+    const size_t n = line.size();
+    if (n == 1) return model::segment_meets_rectangle(line[0], line[0], rect);
+    const size_t edges = n < 2 ? 0 : closed && n > 2 ? n : n - 1;
+    for (size_t i = 0; i < edges; ++i)
+      if (model::segment_meets_rectangle(line[i], line[(i + 1) % n], rect)) return true;
+    return false;
+  };
+  for (const auto& l : p.landmarks)
+    if (inside({l.x, l.y})) return true;
+  for (const auto& path : detail::desired_paths(in)) {
+    std::vector<Point> line;
+    line.reserve(path.size());
+    for (const auto& x : path) line.emplace_back(x[0], x[1]);
+    if (line_meets(line, false)) return true;
+  }
+  const Point centre{0.5 * (rect[0] + rect[2]), 0.5 * (rect[1] + rect[3])};
+  for (const auto& r : p.regions)
+    if (line_meets(r.polygon, true) || model::contains(r.polygon, centre)) return true;
+  for (const auto& line : in.floorplan)
+    if (line_meets(line, false)) return true;
+  if (in.formation)
+    for (const auto& r : in.formation->robots)
+      if (inside(r.position)) return true;
+  if (in.floorplan_picture) {
+    const auto& c = in.floorplan_picture->corners;
+    if (line_meets({c[0], c[1], c[2], c[3]}, true) || model::contains({c[0], c[1], c[2], c[3]}, centre)) return true;
+  }
+  return false;
 }
 
 View default_view(const SceneInput& in, const LayerSet& layers, const BuildOptions& o, int width, int height) {

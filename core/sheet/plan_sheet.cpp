@@ -744,12 +744,23 @@ Sheet build_sheet(const project::Project& p_in, const estimation::ProjectAnalysi
       throw Error("plan: at 1:" + std::to_string(s.scale) + " the site needs " + std::to_string(count) +
                   " sheets (more than " + std::to_string(max_tiles) +
                   "); choose a smaller scale such as 1:" + std::to_string(fit_scale));
-    tiles = grid;
+    // A tile of empty floor is not printed; the others keep their row and column in the grid. A reference
+    // point is content: the crew measures from it.
+    auto holds_reference = [&](const Tile& t) {
+      for (const auto* r : {&d.list.ref_a, &d.list.ref_b})
+        if (r->p.x() >= t.rect[0] && r->p.x() <= t.rect[2] && r->p.y() >= t.rect[1] && r->p.y() <= t.rect[3])
+          return true;
+      return false;
+    };
+    for (const auto& t : grid)
+      if (scene::content_meets(in, t.rect) || holds_reference(t)) tiles.push_back(t);
+    const size_t empty = grid.size() - tiles.size();
     s.tiles = static_cast<int>(tiles.size());
     s.overview_scale = fit_scale;
     s.notes.push_back("at 1:" + std::to_string(s.scale) + " the site does not fit on one " + (a3 ? "A3" : "A4") +
                       " sheet: an overview at 1:" + std::to_string(fit_scale) + " and " + std::to_string(tiles.size()) +
-                      " tiles follow");
+                      (tiles.size() == 1 ? " tile follows" : " tiles follow") +
+                      (empty ? " (" + std::to_string(empty) + " of empty floor left out)" : std::string()));
   }
 
   auto decorate = [&](std::vector<scene::Item>& items) {

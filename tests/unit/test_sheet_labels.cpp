@@ -189,6 +189,32 @@ TEST_F(DistributionCentreSheet, ThePdfHoldsEverySheet) {
             sheet_->pages.size());
 }
 
+// T1's figure eight in one corner of a 100 m hall, at 1:100: the tiles over empty floor are left out, the
+// others keep their place in the grid, and every marker is still on a tile.
+TEST(SheetTiles, EmptyFloorIsNotPrinted) {
+  auto p = project::load_project(test_support::source_dir / "projects" / "t1-figure-eight-range-bearing.json").project;
+  p.bounds << 0.0, 0.0, 100.0, 100.0;
+  sheet::SheetOptions o;
+  o.scale = 100;
+  const auto s = sheet::build_sheet(p, nullptr, o);
+  ASSERT_GT(s.tiles, 0);
+  // A 1:100 tile of A4's drawing is under 20 m on a side: 100 m needs at least 6 x 6 of them.
+  const auto note = std::find_if(s.notes.begin(), s.notes.end(), [](const std::string& n) {
+    return n.find("of empty floor left out") != std::string::npos;
+  });
+  ASSERT_NE(note, s.notes.end());
+  const int left_out = std::stoi(note->substr(note->rfind('(') + 1));
+  EXPECT_GE(s.tiles + left_out, 36);
+  EXPECT_LE(s.tiles, 5) << "the 15 m figure eight lies on at most 2 x 2 tiles, reference point B on one more";
+  std::vector<int> labelled(p.landmarks.size() + 1, 0);
+  for (int t = 1; t <= s.tiles; ++t) {
+    const auto& g = s.pages[t].drawing->groups;
+    for (const auto& m : g)
+      if (m.id.rfind("marker-", 0) == 0) labelled.at(std::stoi(m.id.substr(7))) = 1;
+  }
+  EXPECT_EQ(std::count(labelled.begin() + 1, labelled.end(), 1), static_cast<long>(p.landmarks.size()));
+}
+
 // Heights come from what the model knows: the profile's sensor plane for reflectors (NAV350), else "-".
 TEST(SheetHeights, FilledFromTheProfileAndCeiling) {
   auto p = project::load_project(test_support::source_dir / "projects" / "warehouse-60x40-nav350-racks.json").project;
