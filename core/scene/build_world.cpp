@@ -289,13 +289,12 @@ void build_trajectories(const Ctx& c, const std::vector<std::vector<Eigen::Vecto
     if (x.empty()) continue;
     const Color col = trajectory_color(static_cast<int>(i));
     Polyline pl;
-    // Points closer than half a pixel to the last one kept add nothing on screen (a 5 km plan has 110,000).
-    const double min_gap = 0.5 / c.view.px_per_m;
-    for (size_t t = 0; t < x.size(); ++t) {
-      const Point q(x[t][0], x[t][1]);
-      if (t + 1 < x.size() && !pl.points.empty() && (q - pl.points.back()).norm() < min_gap) continue;
-      pl.points.push_back(q);
-    }
+    // A 5 km plan has 110,000 points, and each costs the anti-aliased stroke a joint: the line drawn keeps
+    // every point within a quarter pixel, and a straight aisle becomes its two ends.
+    std::vector<Point> all;
+    all.reserve(x.size());
+    for (const auto& q : x) all.emplace_back(q[0], q[1]);
+    pl.points = simplify_polyline(all, 0.25 / c.view.px_per_m);
     pl.stroke = {col, 2.5f * c.px};
     // Waypoints, small and hollow: where the path was drawn from; a dwell is a filled square with its time.
     if (i < c.in.project->trajectories.size())

@@ -1,5 +1,6 @@
 #include "core/scene/geometry.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -17,6 +18,40 @@ Ellipse covariance_ellipse(const Eigen::Vector2d& centre, const Eigen::Matrix2d&
   const double sxy = 0.5 * (S(0, 1) + S(1, 0));
   e.angle = 0.5 * std::atan2(2.0 * sxy, S(0, 0) - S(1, 1));
   return e;
+}
+
+std::vector<Point> simplify_polyline(const std::vector<Point>& pts, double tolerance) {
+  const size_t n = pts.size();
+  if (n < 3) return pts;
+  std::vector<char> keep(n, 0);
+  keep[0] = keep[n - 1] = 1;
+  // An explicit stack of spans: a path of 100,000 points must not recurse that deep.
+  std::vector<std::pair<size_t, size_t>> spans{{0, n - 1}};
+  const double tol2 = tolerance * tolerance;
+  while (!spans.empty()) {
+    const auto [a, b] = spans.back();
+    spans.pop_back();
+    if (b <= a + 1) continue;
+    const Point d = pts[b] - pts[a];
+    const double len2 = d.squaredNorm();
+    double worst = -1.0;
+    size_t at = a;
+    for (size_t i = a + 1; i < b; ++i) {
+      // The distance to the segment a-b (to the point a where a and b coincide: a closed loop).
+      const Point v = pts[i] - pts[a];
+      const double s = len2 > 0.0 ? std::clamp(v.dot(d) / len2, 0.0, 1.0) : 0.0;
+      const double e = (v - s * d).squaredNorm();
+      if (e > worst) worst = e, at = i;
+    }
+    if (worst <= tol2) continue;
+    keep[at] = 1;
+    spans.emplace_back(a, at);
+    spans.emplace_back(at, b);
+  }
+  std::vector<Point> out;
+  for (size_t i = 0; i < n; ++i)
+    if (keep[i]) out.push_back(pts[i]);
+  return out;
 }
 
 std::vector<Point> ellipse_points(const Ellipse& e, int n) {

@@ -17,6 +17,10 @@ Ellipse covariance_ellipse(const Eigen::Vector2d& centre, const Eigen::Matrix2d&
 // fewer triangles, never a crash.
 std::vector<std::array<int, 3>> triangulate(const std::vector<Point>& pts);
 
+// The points of a polyline that keep every dropped point within `tolerance` of the line through those
+// kept (Douglas-Peucker; the first and the last always stay). A straight run becomes its two ends.
+std::vector<Point> simplify_polyline(const std::vector<Point>& pts, double tolerance);
+
 // Points on an ellipse's outline, `n` of them (counter-clockwise, world).
 std::vector<Point> ellipse_points(const Ellipse& e, int n);
 

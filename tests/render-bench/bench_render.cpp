@@ -35,6 +35,24 @@ T4& t4() {
   return t;
 }
 
+// The distribution centre, 240 m x 160 m with 1,651 markers: the editor's site-scale canvas.
+struct Site {
+  project::Project p;
+  estimation::ProjectAnalysis a;
+  scene::SceneInput in;
+  Site()
+      : p(project::load_project(std::string(WAYMARK_SOURCE_DIR) + "/projects/distribution-centre-240x160.json")
+              .project) {
+    a = estimation::analyze(p);
+    in = scene::input_from_project(p, &a);
+  }
+};
+
+Site& site() {
+  static Site s;
+  return s;
+}
+
 // One renderer per MSAA setting (4x for prints; the editor's window relies on ImGui's anti-aliasing).
 render::OffscreenRenderer& renderer(int samples = 4) {
   static std::map<int, std::unique_ptr<render::OffscreenRenderer>> rs;
@@ -118,6 +136,39 @@ void BM_CanvasLayerT4_1080p(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_CanvasLayerT4_1080p)->DenseRange(0, scene::layer_count - 1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Where the distribution centre's canvas redraw goes, one layer at a time (arg: scene::LayerId; -1: all
+// the editor's default layers): the scene build alone, then build and draw.
+void site_layer(benchmark::State& state, bool draw) {
+  auto& d = site();
+  auto& r = renderer(1);
+  scene::BuildOptions bo;
+  bo.grid_everywhere = true;
+  scene::LayerSet layers = scene::LayerSet::defaults();
+  if (state.range(0) >= 0) {
+    const auto id = static_cast<scene::LayerId>(state.range(0));
+    state.SetLabel(std::string(scene::layer_name(id)));
+    layers = scene::LayerSet::none();
+    layers.set(id);
+  } else {
+    state.SetLabel("all");
+  }
+  const scene::View v = scene::default_view(d.in, scene::LayerSet::defaults(), bo, 1500, 900);
+  for (auto _ : state) {
+    const auto s = scene::build_scene(d.in, v, layers, bo);
+    if (draw)
+      r.draw_frame(1500, 900, [&] {
+        render::DrawOptions o;
+        o.background = false;
+        render::draw_scene(ImGui::GetBackgroundDrawList(), s, v, o);
+      });
+    state.counters["items"] = static_cast<double>(s.item_count());
+  }
+}
+void BM_SiteSceneBuild(benchmark::State& state) { site_layer(state, false); }
+void BM_SiteCanvasLayer(benchmark::State& state) { site_layer(state, true); }
+BENCHMARK(BM_SiteSceneBuild)->DenseRange(-1, scene::layer_count - 1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SiteCanvasLayer)->DenseRange(-1, scene::layer_count - 1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The floor: clearing and resolving an empty 1080p frame on this GL.
 void BM_EmptyFrame1080p(benchmark::State& state) {

@@ -8,6 +8,7 @@
 #include "core/exports/config_export.hpp"
 #include "core/project/project_file.hpp"
 #include "core/scene/build.hpp"
+#include "core/scene/build_detail.hpp"
 #include "core/scene/geometry.hpp"
 
 #include "support/examples.hpp"
@@ -36,7 +37,58 @@ bool any_text(const Scene& s, const std::string& needle) {
   return false;
 }
 
+// The distance from q to the polyline through pts.
+double distance_to_line(const Point& q, const std::vector<Point>& pts) {
+  double best = (q - pts.front()).norm();
+  for (size_t i = 1; i < pts.size(); ++i) {
+    const Point d = pts[i] - pts[i - 1];
+    const double s = d.squaredNorm() > 0 ? std::clamp((q - pts[i - 1]).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+    best = std::min(best, (q - pts[i - 1] - s * d).norm());
+  }
+  return best;
+}
+
 }  // namespace
+
+TEST(SimplifyPolyline, KeepsEveryPointWithinTheTolerance) {
+  std::vector<Point> straight;
+  for (int i = 0; i <= 1000; ++i) straight.emplace_back(0.01 * i, 2.0 - 0.005 * i);
+  const auto two = simplify_polyline(straight, 1e-6);
+  ASSERT_EQ(two.size(), 2u) << "a straight run is its two ends";
+  EXPECT_EQ(two.front(), straight.front());
+  EXPECT_EQ(two.back(), straight.back());
+  // A closed loop (first point = last) of radius 5, sampled every 0.36 deg, at 1 mm: the chord's sagitta
+  // r (1 - cos(theta / 2)) <= 1 mm gives theta <= 2 acos(1 - 0.0002), 2.29 deg, so at least 157 points.
+  std::vector<Point> loop;
+  for (int i = 0; i <= 1000; ++i)
+    loop.emplace_back(5.0 * std::cos(2.0 * M_PI * i / 1000.0), 5.0 * std::sin(2.0 * M_PI * i / 1000.0));
+  const auto kept = simplify_polyline(loop, 1e-3);
+  EXPECT_GE(kept.size(), 157u);
+  EXPECT_LT(kept.size(), 400u);
+  EXPECT_EQ(kept.front(), loop.front());
+  EXPECT_EQ(kept.back(), loop.back());
+  for (const auto& q : loop) EXPECT_LE(distance_to_line(q, kept), 1e-3 + 1e-12);
+  EXPECT_EQ(simplify_polyline({{1.0, 1.0}, {2.0, 2.0}}, 1.0).size(), 2u);
+}
+
+// The drawn path lies within a quarter pixel of every point of the desired one.
+TEST(SceneBuild, DrawnPathsKeepEveryPointWithinAQuarterPixel) {
+  const auto p = t4_with_landmarks();
+  const auto in = input_from_project(p, nullptr);
+  const View v = default_view(in, LayerSet::defaults(), {}, 1920, 1080);
+  LayerSet only = LayerSet::none();
+  only.set(LayerId::trajectories);
+  const auto lines = items_of<Polyline>(build_scene(in, v, only), LayerId::trajectories);
+  ASSERT_EQ(lines.size(), p.trajectories.size());
+  const auto paths = detail::desired_paths(in);
+  size_t samples = 0;
+  for (size_t i = 0; i < lines.size(); ++i) {
+    EXPECT_LT(lines[i].points.size(), paths[i].size() / 4) << "straight stretches are drawn as their ends";
+    for (const auto& x : paths[i]) EXPECT_LE(distance_to_line({x[0], x[1]}, lines[i].points) * v.px_per_m, 0.25 + 1e-9);
+    samples += paths[i].size();
+  }
+  EXPECT_GT(samples, 100u);
+}
 
 TEST(SceneBuild, LayersInDrawingOrderAsChosen) {
   const auto p = t4_with_landmarks();
