@@ -174,9 +174,12 @@ struct Painter {
     p.y = std::round(p.y);
     if (!visible(p, {p.x + size.x, p.y + size.y})) return;
     if (scene::visible(t.background)) {
+      // Small labels (marker numbers, by the thousand on a site) get square halos: a rounded one is an
+      // anti-aliased polygon of some thirty points, which took the site's markers 25 ms to draw instead of 15.
       const float pad = std::max(2.0f, 0.18f * t.size);
+      const float rounding = t.size >= 14.0f ? 0.25f * t.size : 0.0f;
       dl->AddRectFilled({p.x - pad, p.y - 0.5f * pad}, {p.x + size.x + pad, p.y + size.y + 0.5f * pad},
-                        col(t.background), 0.25f * t.size);
+                        col(t.background), rounding);
     }
     dl->AddText(font, t.size, p, col(t.color), b, e);
   }
@@ -214,7 +217,13 @@ void draw_marker(ImDrawList* dl, const scene::Marker& m, ImVec2 centre, float al
   for (const auto& p : g.points) pts.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));
   switch (g.kind) {
     case scene::MarkerGeometry::Kind::polygon:
-      if (fill) dl->AddConvexPolyFilled(pts.data(), static_cast<int>(pts.size()), fc);
+      if (fill) {
+        // As for ellipses: under an outline the fill's anti-aliased fringe is hidden anyway.
+        const ImDrawListFlags flags = dl->Flags;
+        if (line) dl->Flags &= ~ImDrawListFlags_AntiAliasedFill;
+        dl->AddConvexPolyFilled(pts.data(), static_cast<int>(pts.size()), fc);
+        dl->Flags = flags;
+      }
       if (line) dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), lc, ImDrawFlags_Closed, w);
       break;
     case scene::MarkerGeometry::Kind::circle: {
