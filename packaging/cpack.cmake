@@ -37,7 +37,7 @@ else()
   # Without dpkg-dev the list is written out: the Debian 12 packages of every library waymark links
   # (test_package.sh checks each NEEDED entry of the binary against it).
   set(CPACK_DEBIAN_PACKAGE_DEPENDS
-      "libc6, libstdc++6, libgcc-s1, libtbb12, libnlopt0, libassimp5, libdraco7, libcairo2, libdxflib3, libstb0, libglfw3, libopengl0, ${WAYMARK_RUNTIME_DEPENDS}")
+      "libc6, libstdc++6, libgcc-s1, libtbb12, libnlopt0, libassimp5, libdraco7, libcairo2, libdxflib3, libstb0, libapriltag3, libopencv-core406, libopencv-imgproc406, libopencv-contrib406, libglfw3, libopengl0, ${WAYMARK_RUNTIME_DEPENDS}")
 endif()
 
 include(CPack)

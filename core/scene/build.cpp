@@ -82,11 +82,25 @@ Eigen::Vector4d content_bounds(const SceneInput& in) {
   return b;
 }
 
-bool content_meets(const SceneInput& in, const Eigen::Vector4d& rect) {
+ContentIndex::ContentIndex(const SceneInput& in) {
   const auto& p = *in.project;
-  auto inside = [&rect](const Point& q) {
-    return q.x() >= rect[0] && q.x() <= rect[2] && q.y() >= rect[1] && q.y() <= rect[3];
-  };
+  for (const auto& l : p.landmarks) points_.emplace_back(l.x, l.y);
+  for (const auto& path : detail::desired_paths(in)) {
+    auto& line = lines_.emplace_back();
+    line.reserve(path.size());
+    for (const auto& x : path) line.emplace_back(x[0], x[1]);
+  }
+  for (const auto& r : p.regions) rings_.push_back(r.polygon);
+  for (const auto& line : in.floorplan) lines_.push_back(line);
+  if (in.formation)
+    for (const auto& r : in.formation->robots) points_.push_back(r.position);
+  if (in.floorplan_picture) {
+    const auto& c = in.floorplan_picture->corners;
+    rings_.push_back({c[0], c[1], c[2], c[3]});
+  }
+}
+
+bool ContentIndex::meets(const Eigen::Vector4d& rect) const {
   auto line_meets = [&rect](const std::vector<Point>& line, bool closed) {
     const size_t n = line.size();
     if (n == 1) return model::segment_meets_rectangle(line[0], line[0], rect);
@@ -95,26 +109,13 @@ bool content_meets(const SceneInput& in, const Eigen::Vector4d& rect) {
       if (model::segment_meets_rectangle(line[i], line[(i + 1) % n], rect)) return true;
     return false;
   };
-  for (const auto& l : p.landmarks)
-    if (inside({l.x, l.y})) return true;
-  for (const auto& path : detail::desired_paths(in)) {
-    std::vector<Point> line;
-    line.reserve(path.size());
-    for (const auto& x : path) line.emplace_back(x[0], x[1]);
+  for (const auto& q : points_)
+    if (model::segment_meets_rectangle(q, q, rect)) return true;
+  for (const auto& line : lines_)
     if (line_meets(line, false)) return true;
-  }
   const Point centre{0.5 * (rect[0] + rect[2]), 0.5 * (rect[1] + rect[3])};
-  for (const auto& r : p.regions)
-    if (line_meets(r.polygon, true) || model::contains(r.polygon, centre)) return true;
-  for (const auto& line : in.floorplan)
-    if (line_meets(line, false)) return true;
-  if (in.formation)
-    for (const auto& r : in.formation->robots)
-      if (inside(r.position)) return true;
-  if (in.floorplan_picture) {
-    const auto& c = in.floorplan_picture->corners;
-    if (line_meets({c[0], c[1], c[2], c[3]}, true) || model::contains({c[0], c[1], c[2], c[3]}, centre)) return true;
-  }
+  for (const auto& ring : rings_)
+    if (line_meets(ring, true) || (ring.size() > 2 && model::contains(ring, centre))) return true;
   return false;
 }
 

@@ -11,10 +11,18 @@ namespace waymark::scene {
 // formation robots (not the ellipses, which grow without bound where the guarantee fails).
 Eigen::Vector4d content_bounds(const SceneInput& in);
 
-// Whether any of that content lies in the world rectangle x0, y0, x1, y1: a landmark, a line of a path,
-// region or floor plan through it, a region around it, a formation robot, or a raster plan under it. A
-// rectangle with none of these holds at most the empty hall (a sheet's tile not worth printing).
-bool content_meets(const SceneInput& in, const Eigen::Vector4d& rect);
+// That content as points and lines, gathered once to ask of many rectangles (a sheet's tiles) whether
+// anything lies in them: a landmark, a line of a path, region or floor plan through it, a region around it,
+// a formation robot, or a raster plan under it. A rectangle with none of these holds at most empty floor.
+class ContentIndex {
+ public:
+  explicit ContentIndex(const SceneInput& in);
+  bool meets(const Eigen::Vector4d& rect) const;  // world x0, y0, x1, y1
+
+ private:
+  std::vector<Point> points_;
+  std::vector<std::vector<Point>> lines_, rings_;  // open lines; closed outlines, also met from inside
+};
 
 // The width in px of the legend and title panel (0 when neither layer is on).
 double panel_width(const SceneInput& in, const LayerSet& layers, const BuildOptions& o);

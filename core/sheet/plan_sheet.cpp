@@ -9,6 +9,7 @@
 #include <unordered_map>
 
 #include "core/base/error.hpp"
+#include "core/model/geometry.hpp"
 #include "core/project/numbering.hpp"
 #include "core/scene/build.hpp"
 #include "core/scene/geometry.hpp"
@@ -745,15 +746,17 @@ Sheet build_sheet(const project::Project& p_in, const estimation::ProjectAnalysi
                   " sheets (more than " + std::to_string(max_tiles) +
                   "); choose a smaller scale such as 1:" + std::to_string(fit_scale));
     // A tile of empty floor is not printed; the others keep their row and column in the grid. A reference
-    // point is content: the crew measures from it.
-    auto holds_reference = [&](const Tile& t) {
+    // point is content: the crew measures from it. The tile is looked at as far as its page shows, and
+    // as far again as a label reaches, so that nothing a neighbour would have shown is lost with it.
+    const double reach = (inner + 64.0) / ppm_of(s.scale);
+    auto shows_content = [&, index = scene::ContentIndex(in)](const Tile& t) {
+      const Eigen::Vector4d seen = t.rect + Eigen::Vector4d(-reach, -reach, reach, reach);
       for (const auto* r : {&d.list.ref_a, &d.list.ref_b})
-        if (r->p.x() >= t.rect[0] && r->p.x() <= t.rect[2] && r->p.y() >= t.rect[1] && r->p.y() <= t.rect[3])
-          return true;
-      return false;
+        if (model::segment_meets_rectangle(r->p, r->p, seen)) return true;
+      return index.meets(seen);
     };
     for (const auto& t : grid)
-      if (scene::content_meets(in, t.rect) || holds_reference(t)) tiles.push_back(t);
+      if (shows_content(t)) tiles.push_back(t);
     const size_t empty = grid.size() - tiles.size();
     s.tiles = static_cast<int>(tiles.size());
     s.overview_scale = fit_scale;

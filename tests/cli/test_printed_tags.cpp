@@ -6,8 +6,6 @@
 #include <apriltag/apriltag.h>
 #include <gtest/gtest.h>
 
-#include <opencv2/aruco.hpp>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -20,6 +18,7 @@
 #include "core/installation/marker_codes.hpp"
 #include "core/jobs/export.hpp"
 #include "core/project/project_file.hpp"
+#include "support/aruco.hpp"
 #include "support/pgm.hpp"
 
 namespace fs = std::filesystem;
@@ -40,7 +39,7 @@ using test_support::read_pgm;
 struct Found {
   int id;
   double side_mm;
-  bool upright = true;  // the image's top edge at the top of the sheet, where the TOP arrow points
+  bool upright;  // the image's top edge at the top of the sheet, where the TOP arrow points
 };
 
 double mean_side_mm(const double (*p)[2]) {
@@ -49,28 +48,18 @@ double mean_side_mm(const double (*p)[2]) {
   return 0.25 * side * 25.4 / dpi;
 }
 
-std::vector<Found> detect_aruco(const Gray& g, const std::string& family) {
-  const auto dict = cv::aruco::getPredefinedDictionary(
-      static_cast<cv::aruco::PREDEFINED_DICTIONARY_NAME>(installation::opencv_dictionary(family)));
-  const cv::Mat im(g.height, g.width, CV_8UC1, const_cast<uint8_t*>(g.pixels.data()));
-  std::vector<std::vector<cv::Point2f>> corners;
-  std::vector<int> ids;
-  cv::aruco::detectMarkers(im, dict, corners, ids);
+std::vector<Found> detect_aruco_tags(const Gray& g, const std::string& family) {
   std::vector<Found> out;
-  for (size_t i = 0; i < ids.size(); ++i) {
+  for (const auto& f : test_support::detect_aruco(g, family)) {
     double p[4][2];
-    for (int k = 0; k < 4; ++k) p[k][0] = corners[i][k].x, p[k][1] = corners[i][k].y;
-    // OpenCV gives the corners clockwise from the marker's own top left.
-    const auto& c = corners[i];
-    const bool upright =
-        c[1].x - c[0].x > 0.9 * std::abs(c[1].x - c[0].x) + 0.9 * std::abs(c[1].y - c[0].y) && c[3].y > c[0].y;
-    out.push_back({ids[i], mean_side_mm(p), upright});
+    for (int k = 0; k < 4; ++k) p[k][0] = f.corners[k].x, p[k][1] = f.corners[k].y;
+    out.push_back({f.id, mean_side_mm(p), test_support::upright(f.corners)});
   }
   return out;
 }
 
 std::vector<Found> detect(const Gray& g, const std::string& family) {
-  if (family.rfind("aruco_", 0) == 0) return detect_aruco(g, family);
+  if (family.rfind("aruco_", 0) == 0) return detect_aruco_tags(g, family);
   const auto fam = exports::apriltag_family(family);
   apriltag_detector_t* td = apriltag_detector_create();
   apriltag_detector_add_family(td, fam.get());
@@ -82,7 +71,13 @@ std::vector<Found> detect(const Gray& g, const std::string& family) {
   for (int i = 0; i < zarray_size(detections); ++i) {
     apriltag_detection_t* d = nullptr;
     zarray_get(detections, i, &d);
-    out.push_back({d->id, mean_side_mm(d->p)});
+    // libapriltag's corners wrap counter-clockwise from the tag's bottom left (tag coordinates (-1, 1),
+    // (1, 1), (1, -1), (-1, -1), y down): its top left is p[3], its top right p[2].
+    const std::vector<cv::Point2f> c{{static_cast<float>(d->p[3][0]), static_cast<float>(d->p[3][1])},
+                                     {static_cast<float>(d->p[2][0]), static_cast<float>(d->p[2][1])},
+                                     {static_cast<float>(d->p[1][0]), static_cast<float>(d->p[1][1])},
+                                     {static_cast<float>(d->p[0][0]), static_cast<float>(d->p[0][1])}};
+    out.push_back({d->id, mean_side_mm(d->p), test_support::upright(c)});
   }
   apriltag_detections_destroy(detections);
   apriltag_detector_destroy(td);

@@ -8,8 +8,6 @@
 #include <gtest/gtest.h>
 #include <sdf/sdf.hh>
 
-#include <opencv2/aruco.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -20,6 +18,7 @@
 #include "core/installation/installation_list.hpp"
 #include "core/installation/marker_codes.hpp"
 #include "core/project/project_file.hpp"
+#include "support/aruco.hpp"
 #include "support/pgm.hpp"
 
 namespace waymark {
@@ -160,18 +159,12 @@ TEST(SdfWorld, EachTextureIsItsMarkersTag) {
 }
 
 TEST(SdfWorld, EachArUcoTextureIsItsMarkersTag) {
-  const auto dict = cv::aruco::getPredefinedDictionary(
-      static_cast<cv::aruco::PREDEFINED_DICTIONARY_NAME>(installation::opencv_dictionary("aruco_5x5_100")));
   for (auto& [g, code] : textures("aruco_5x5_100")) {
-    const cv::Mat im(g.height, g.width, CV_8UC1, g.pixels.data());
-    std::vector<std::vector<cv::Point2f>> corners;
-    std::vector<int> ids;
-    cv::aruco::detectMarkers(im, dict, corners, ids);
-    ASSERT_EQ(ids.size(), 1u) << "code " << code;
-    EXPECT_EQ(ids[0], code);
-    // The image's top is the marker's top edge: OpenCV's first corner is its top left.
-    EXPECT_LT(corners[0][0].y, corners[0][3].y);
-    EXPECT_LT(corners[0][0].x, corners[0][1].x);
+    const auto found = test_support::detect_aruco(g, "aruco_5x5_100");
+    ASSERT_EQ(found.size(), 1u) << "code " << code;
+    EXPECT_EQ(found[0].id, code);
+    // The image's top is the marker's top edge.
+    EXPECT_TRUE(test_support::upright(found[0].corners)) << "code " << code;
   }
 }
 

@@ -218,9 +218,11 @@ void draw_marker(ImDrawList* dl, const scene::Marker& m, ImVec2 centre, float al
   switch (g.kind) {
     case scene::MarkerGeometry::Kind::polygon:
       if (fill) {
-        // As for ellipses: under an outline the fill's anti-aliased fringe is hidden anyway.
+        // As for ellipses: under an opaque outline of a pixel or more the fill's anti-aliased fringe is
+        // hidden anyway.
         const ImDrawListFlags flags = dl->Flags;
-        if (line) dl->Flags &= ~ImDrawListFlags_AntiAliasedFill;
+        if (line && w >= 1.0f && g.outline.color.a == 255 && alpha >= 1.0f)
+          dl->Flags &= ~ImDrawListFlags_AntiAliasedFill;
         dl->AddConvexPolyFilled(pts.data(), static_cast<int>(pts.size()), fc);
         dl->Flags = flags;
       }
