@@ -23,12 +23,12 @@ ImU32 faded(scene::Color c, float alpha) {
 }
 
 // Segments for a curve of this on-screen radius: as few as keep the chord within 0.3 px of the true curve
-// (sagitta r (1 - cos(pi / n))), 12 to 360. Vertex count is what the software renderer pays for.
+// (sagitta r (1 - cos(pi / n))), 8 to 360. Vertex count is what the software renderer pays for.
 int segments(double radius_px) {
   constexpr double tolerance_px = 0.3;
-  if (radius_px <= tolerance_px) return 12;
+  if (radius_px <= tolerance_px) return 8;
   const double n = std::numbers::pi / std::acos(1.0 - tolerance_px / radius_px);
-  return std::clamp(static_cast<int>(std::ceil(n)), 12, 360);
+  return std::clamp(static_cast<int>(std::ceil(n)), 8, 360);
 }
 
 using scene::Point;
