@@ -54,6 +54,10 @@ std::vector<model::Crossing> route_crossings(const model::Trajectory& tr, const 
   return out;
 }
 
+std::string crossing_count(size_t n) {
+  return (n >= max_route_crossings ? "at least " : "") + std::to_string(n) + (n == 1 ? " crossing" : " crossings");
+}
+
 std::string occluder_layer(const project::Project& p, const model::Occluders& occ, int occluder) {
   const int layer = occ.list().at(static_cast<size_t>(occluder)).layer;
   if (p.floorplan && layer >= 0 && layer < static_cast<int>(p.floorplan->layers.size()))
@@ -77,11 +81,9 @@ std::vector<std::string> route_occluder_warnings(const project::Project& p) {
     const auto& c = crossings.front();
     char buf[160];
     std::snprintf(buf, sizeof buf, "at t %d (x %.2f, y %.2f)", c.t, c.at.x(), c.at.y());
-    const std::string times = crossings.size() >= max_route_crossings ? "at least " + std::to_string(crossings.size())
-                                                                      : std::to_string(crossings.size());
     out.push_back("route \"" + p.trajectories[i].name + "\" (/trajectories/" + std::to_string(i) +
                   ") crosses layer \"" + occluder_layer(p, *occ, c.occluder) + "\" of the floor plan " + buf + " (" +
-                  times + (crossings.size() == 1 ? " crossing" : " crossings") +
+                  crossing_count(crossings.size()) +
                   "): a robot cannot drive through it; move the route to the aisle or the plan's layer off occluding");
   }
   return out;

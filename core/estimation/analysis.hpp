@@ -42,6 +42,9 @@ inline constexpr size_t max_route_crossings = 100;  // a route through a whole r
 
 // Where `tr` crosses an edge of `occ` (may be null), step by step, at most max_route_crossings.
 std::vector<model::Crossing> route_crossings(const model::Trajectory& tr, const model::Occluders* occ);
+// How many crossings a route_crossings list holds, in words: "1 crossing", "3 crossings", "at least 100
+// crossings" (a list cut short at max_route_crossings).
+std::string crossing_count(size_t n);
 
 // The name of the plan layer an occluder of project_occluders(p) comes from.
 std::string occluder_layer(const project::Project& p, const model::Occluders& occ, int occluder);

@@ -59,10 +59,7 @@ std::vector<VerdictRow> verdict_rows(const project::Project& p, const estimation
       const size_t k = ta.crossings.size();
       r.crossing = "crosses " + estimation::occluder_layer(p, *ta.lin.occluders, c.occluder) + " at t " +
                    std::to_string(c.t) + " (x " + fmt("%.2f", c.at.x()) + ", y " + fmt("%.2f", c.at.y()) + ")" +
-                   (k > 1 ? ", " + std::string(k >= estimation::max_route_crossings ? "at least " : "") +
-                                std::to_string(k) + " crossings"
-                          : "") +
-                   ": no robot drives it as drawn";
+                   (k > 1 ? ", " + estimation::crossing_count(k) : "") + ": no robot drives it as drawn";
       r.crossing_at = c.at;
     }
     if (analysis) {

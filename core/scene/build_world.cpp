@@ -368,9 +368,7 @@ void build_crossings(const Ctx& c, const estimation::TrajectoryAnalysis& ta, Lay
   const size_t n = ta.crossings.size();
   std::string text = "crosses " + estimation::occluder_layer(*c.in.project, *ta.lin.occluders, first.occluder) +
                      " at t " + std::to_string(first.t);
-  if (n > 1)
-    text +=
-        " (" + std::string(n >= estimation::max_route_crossings ? "at least " : "") + std::to_string(n) + " crossings)";
+  if (n > 1) text += " (" + estimation::crossing_count(n) + ")";
   Text t = label(first.at, text, 12.0f * c.px, failure_color, Anchor::top_left);
   t.offset = {9.0f * c.px, 7.0f * c.px};
   t.background = rgb(255, 255, 255, 210);

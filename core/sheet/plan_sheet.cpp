@@ -192,11 +192,7 @@ Obstacles obstacles(const Document& d, const scene::View& v, const scene::Scene&
     for (const auto& it : layer.items)
       if (const auto* t = std::get_if<scene::Text>(&it); t && !t->text.empty()) occ.hard.add(d.measure->box(*t, v));
   for (const auto& b : reserved) occ.hard.add(b);
-  const double half = 0.5 * marker_pt;
-  for (const auto& r : d.list.rows) {
-    const Point q = v.to_pixel({r.x, r.y});
-    if (inside(q)) occ.hard.add({q.x() - half, q.y() - half, q.x() + half, q.y() + half});
-  }
+  for (const auto& b : symbol_boxes(d, v)) occ.hard.add(b);
   for (const auto* ref : {&d.list.ref_a, &d.list.ref_b}) {
     const Point q = v.to_pixel(ref->p);
     occ.hard.add({q.x() - 5, q.y() - 5, q.x() + 5, q.y() + 5});

@@ -6,6 +6,7 @@
 
 #include "core/estimation/analysis.hpp"
 #include "core/exports/config_export.hpp"
+#include "core/model/geometry.hpp"
 #include "core/project/project_file.hpp"
 #include "core/scene/build.hpp"
 #include "core/scene/build_detail.hpp"
@@ -40,11 +41,7 @@ bool any_text(const Scene& s, const std::string& needle) {
 // The distance from q to the polyline through pts.
 double distance_to_line(const Point& q, const std::vector<Point>& pts) {
   double best = (q - pts.front()).norm();
-  for (size_t i = 1; i < pts.size(); ++i) {
-    const Point d = pts[i] - pts[i - 1];
-    const double s = d.squaredNorm() > 0 ? std::clamp((q - pts[i - 1]).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-    best = std::min(best, (q - pts[i - 1] - s * d).norm());
-  }
+  for (size_t i = 1; i < pts.size(); ++i) best = std::min(best, model::distance_to_segment(q, pts[i - 1], pts[i]));
   return best;
 }
 

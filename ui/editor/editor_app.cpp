@@ -105,7 +105,7 @@ void EditorApp::sync_worker() {
     }
     // While the user looks, an automatic run goes on until every route is decided, not only the verdict.
     mc.every_route = true;
-    if (s.mc_more_episodes > 0 && s.mc_more_revision == s.doc.revision()) {
+    if (s.runs_more()) {
       // "Run more": a fixed count, of which the batches already run come from the memo.
       mc.episodes = s.mc_more_episodes, mc.until_decided = false;
       if (mc.batch <= 0) mc.batch = montecarlo::auto_batch;

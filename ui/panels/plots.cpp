@@ -145,7 +145,7 @@ void guarantee_plot(panels::EditorState& s) {
 void more_episodes(panels::EditorState& s, const montecarlo::Result& m) {
   if (!s.results || s.results->revision != s.doc.revision()) return;
   if (!m.complete()) {
-    if (s.mc_more_episodes > 0 && s.mc_more_revision == s.doc.revision())
+    if (s.runs_more())
       ImGui::TextDisabled("Running: %lld of the %lld episodes asked for.", static_cast<long long>(m.episodes_done),
                           static_cast<long long>(m.episodes_total));
     else

@@ -48,6 +48,8 @@ struct EditorState {
   std::int64_t mc_more_episodes = 0;
   std::uint64_t mc_more_revision = 0;
   bool mc_more_pending = false;
+  // Whether "Run more" asked for episodes of the revision being edited.
+  bool runs_more() const { return mc_more_episodes > 0 && mc_more_revision == doc.revision(); }
   int montecarlo_threads = 0;  // 0: leave one core to the UI
   std::optional<document::Autosave> autosave;
   std::string autosave_error_shown;            // the last autosave failure the status bar has shown
