@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
+#include <limits>
 #include <optional>
 #include <span>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "core/estimation/p_visibility.hpp"
 #include "core/estimation/point_grid.hpp"
 #include "core/estimation/sight.hpp"
+#include "core/estimation/sight_clearance.hpp"
 #include "core/model/sensor.hpp"
 
 namespace waymark::estimation {
@@ -40,13 +42,16 @@ inline void observe(const Linearization& lin, int t, const Eigen::Vector2d& l, d
 // Which landmarks a step of the decoupled recursion observes: `landmarks` (through `grid` when given, a
 // PointGrid of the same points whose radius is the reach), less those at the indices `skip` (-1: none),
 // plus `extra` (may be null, at the default height lin.dz), which is observed last. `dz`: each landmark's
-// height above the sensor; empty: all at lin.dz.
+// height above the sensor; empty: all at lin.dz. `sight` (empty, or one per landmark, null for none) and
+// `extra_sight`: the landmarks' clearances, from which most sight tests are decided without the exact test.
 struct StepLandmarks {
   std::span<const Eigen::Vector2d> landmarks;
   const PointGrid* grid = nullptr;
   std::array<int, 2> skip{-1, -1};
   const Eigen::Vector2d* extra = nullptr;
   std::span<const double> dz = {};
+  std::span<const LandmarkSight* const> sight = {};
+  const LandmarkSight* extra_sight = nullptr;
 };
 
 // The largest horizontal distance at which any of the landmarks (heights dz; empty: all at lin.dz) can be
@@ -75,9 +80,19 @@ inline Eigen::Matrix3d decoupled_step(const Linearization& lin, int t, FilterSta
   const Eigen::Matrix3d Sbar = A * st.Sigma * A.transpose() + B * lin.Q * B.transpose();  // line 3
   const Eigen::Matrix3d S = Sbar + Mbar;
   const VisibilityTest p_visible(S.topLeftCorner<2, 2>(), lin.x[t].head<2>(), lin.c, lin.view);
-  const std::optional<SightTest> sight = sight_test(lin, S, t);
+  const bool occluded = lin.occluders && !lin.occluders->empty();
+  std::optional<SightTest> sight;  // built at the first landmark whose clearance does not decide
   const bool own_heights = !set.dz.empty();
   const double h_s = lin.profile.sensor_height;
+  // docs/model.md, Line of sight: a clearance below 0 blocks every ellipse, one above its major semi-axis none.
+  auto hidden = [&](const Eigen::Vector2d& l, double dz, const LandmarkSight* known) {
+    if (!occluded) return false;
+    const float clearance = known ? known->at(t) : std::numeric_limits<float>::quiet_NaN();
+    if (clearance < 0.0f) return true;
+    if (p_visible.major() < clearance) return false;
+    if (!sight) sight.emplace(*lin.occluders, S.topLeftCorner<2, 2>(), lin.x[t].head<2>(), lin.c, h_s);
+    return sight->blocked(l, h_s + dz);
+  };
   // The p-visible landmarks first: a sensor that needs min_visible of them for a fix observes none when
   // fewer are in view (docs/model.md, Line of sight).
   thread_local std::vector<std::pair<int, double>> in_view;  // index (-1: extra), height above the sensor
@@ -87,7 +102,7 @@ inline Eigen::Matrix3d decoupled_step(const Linearization& lin, int t, FilterSta
     const double dz = own_heights ? set.dz[i] : lin.dz;
     if (!(own_heights && dz != lin.dz ? p_visible(set.landmarks[i], lin.view_at(dz)) : p_visible(set.landmarks[i])))
       return;
-    if (sight && sight->blocked(set.landmarks[i], h_s + dz)) return;
+    if (hidden(set.landmarks[i], dz, set.sight.empty() ? nullptr : set.sight[i])) return;
     in_view.emplace_back(i, dz);
   };
   if (set.grid) {
@@ -97,8 +112,7 @@ inline Eigen::Matrix3d decoupled_step(const Linearization& lin, int t, FilterSta
   } else {
     for (int i = 0; i < static_cast<int>(set.landmarks.size()); ++i) consider(i);
   }
-  if (set.extra && p_visible(*set.extra) && !(sight && sight->blocked(*set.extra, h_s + lin.dz)))
-    in_view.emplace_back(-1, lin.dz);
+  if (set.extra && p_visible(*set.extra) && !hidden(*set.extra, lin.dz, set.extra_sight)) in_view.emplace_back(-1, lin.dz);
   st.seen = static_cast<int>(in_view.size());
   Eigen::Matrix3d Sigma = Sbar;
   if (st.seen >= lin.profile.min_visible)

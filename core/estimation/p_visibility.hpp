@@ -26,6 +26,8 @@ class VisibilityTest {
   bool operator()(const Eigen::Vector2d& landmark) const { return (*this)(landmark, view_); }
   // The same with another field of view (a landmark at another height).
   bool operator()(const Eigen::Vector2d& landmark, const model::Annulus& view) const;
+  // The ellipse's major semi-axis, c sqrt(lambda_max(S_pos)).
+  double major() const { return major_; }
 
  private:
   void principal_axes() const;

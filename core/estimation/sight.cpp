@@ -45,6 +45,37 @@ bool segment_meets_convex(const Eigen::Vector2d& a, const Eigen::Vector2d& b, co
   return false;
 }
 
+// The edge less its part within face_tolerance of l (a landmark on that face), as up to two pieces of the
+// fraction u along it; an empty piece has u_b <= u_a.
+std::array<std::pair<double, double>, 2> pieces_off_face(const model::OccluderEdge& e, const Eigen::Vector2d& l) {
+  const Eigen::Vector2d d = e.b - e.a, f = e.a - l;
+  const double A = d.squaredNorm(), B = 2.0 * f.dot(d), C = f.squaredNorm() - model::face_tolerance * model::face_tolerance;
+  const double disc = B * B - 4.0 * A * C;
+  std::array<std::pair<double, double>, 2> pieces{{{0.0, 1.0}, {1.0, 1.0}}};
+  if (disc > 0.0) {
+    const double u0 = (-B - std::sqrt(disc)) / (2.0 * A), u1 = (-B + std::sqrt(disc)) / (2.0 * A);
+    if (u1 > 0.0 && u0 < 1.0) pieces = {{{0.0, std::max(0.0, u0)}, {std::min(1.0, u1), 1.0}}};
+  }
+  return pieces;
+}
+
+// Whether the sensor standing at `centre` is in the material of footprint `occluder`, whose edges then block
+// nothing (a route through a rack is a modelling error, warned about elsewhere). `inside`: the footprints
+// that contain the centre, looked up once.
+bool stands_in(const model::Occluders& occ, std::optional<std::vector<int>>& inside, const Eigen::Vector2d& centre,
+               int occluder) {
+  if (!occ.list()[static_cast<size_t>(occluder)].solid) return false;
+  if (!inside) inside = occ.footprints_containing(centre);
+  return occ.in_material_of(*inside, occluder);
+}
+
+// Whether the segments a -> b and c -> d cross at a point inside both (no touching, no collinear overlap).
+bool cross_properly(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                    const Eigen::Vector2d& d) {
+  const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a), d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
+  return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
+}
+
 }  // namespace
 
 std::optional<std::pair<double, double>> below_range(double h_s, double l_z, double h_o) {
@@ -83,32 +114,19 @@ SightTest::SightTest(const model::Occluders& occluders, const Eigen::Matrix2d& S
   const Eigen::Vector2d lambda = eig.eigenvalues().cwiseMax(1e-24);
   const Eigen::Matrix2d R = eig.eigenvectors();
   T_ = lambda.cwiseSqrt().cwiseInverse().asDiagonal() * R.transpose() / c;
-  half_box_ = Eigen::Vector2d(c * std::sqrt(std::max(0.0, S_pos(0, 0))), c * std::sqrt(std::max(0.0, S_pos(1, 1))));
+  major_ = c * std::sqrt(lambda.maxCoeff());
 }
 
 bool SightTest::blocked(const Eigen::Vector2d& l, double l_z) const {
   if (occ_.empty()) return false;
-  const Eigen::Vector2d lo = (centre_ - half_box_).cwiseMin(l), hi = (centre_ + half_box_).cwiseMax(l);
   const Eigen::Vector2d l_disc = to_disc(l);
-  return occ_.for_edges_near(lo, hi, [&](const model::OccluderEdge& e) {
+  // The hull lies within `major` of the segment from the centre to l.
+  return occ_.for_edges_along(centre_, l, major_ + 1e-9, [&](const model::OccluderEdge& e) {
     const auto range = below_range(h_s_, l_z, e.height);
-    if (!range) return false;
-    if (occ_.list()[static_cast<size_t>(e.occluder)].solid) {
-      if (!inside_) inside_ = occ_.footprints_containing(centre_);
-      if (occ_.in_material_of(*inside_, e.occluder)) return false;
-    }
-    // The edge less its part within face_tolerance of l (a landmark on that face), as up to two pieces.
-    const Eigen::Vector2d d = e.b - e.a, f = e.a - l;
-    const double A = d.squaredNorm(), B = 2.0 * f.dot(d),
-                 C = f.squaredNorm() - model::face_tolerance * model::face_tolerance;
-    const double disc = B * B - 4.0 * A * C;
-    std::array<std::pair<double, double>, 2> pieces{{{0.0, 1.0}, {1.0, 1.0}}};
-    if (disc > 0.0) {
-      const double u0 = (-B - std::sqrt(disc)) / (2.0 * A), u1 = (-B + std::sqrt(disc)) / (2.0 * A);
-      if (u1 > 0.0 && u0 < 1.0) pieces = {{{0.0, std::max(0.0, u0)}, {std::min(1.0, u1), 1.0}}};
-    }
+    if (!range || stands_in(occ_, inside_, centre_, e.occluder)) return false;
     const auto [s1, s2] = *range;
-    for (const auto& [u_a, u_b] : pieces) {
+    const Eigen::Vector2d d = e.b - e.a;
+    for (const auto& [u_a, u_b] : pieces_off_face(e, l)) {
       if (!(u_b > u_a)) continue;
       if (segment_meets_disc_hull(to_disc(e.a + u_a * d), to_disc(e.a + u_b * d), s1 * l_disc, 1.0 - s1, s2 * l_disc,
                                   1.0 - s2))
@@ -116,6 +134,36 @@ bool SightTest::blocked(const Eigen::Vector2d& l, double l_z) const {
     }
     return false;
   });
+}
+
+double sight_clearance(const model::Occluders& occluders, const Eigen::Vector2d& centre, double h_s,
+                       const Eigen::Vector2d& l, double l_z, double cap) {
+  if (occluders.empty()) return cap;
+  std::optional<std::vector<int>> inside;
+  double clearance = cap;
+  const bool crossed = occluders.for_edges_along(centre, l, cap, [&](const model::OccluderEdge& e) {
+    const auto range = below_range(h_s, l_z, e.height);
+    if (!range || stands_in(occluders, inside, centre, e.occluder)) return false;
+    const auto [s1, s2] = *range;
+    const Eigen::Vector2d p = centre + s1 * (l - centre), q = centre + s2 * (l - centre);
+    const Eigen::Vector2d d = e.b - e.a;
+    for (const auto& [u_a, u_b] : pieces_off_face(e, l)) {
+      if (!(u_b > u_a)) continue;
+      const Eigen::Vector2d a = e.a + u_a * d, b = e.a + u_b * d;
+      if (cross_properly(p, q, a, b)) return true;
+      // The hull for a disc of radius r about the centre: conv(D(p, (1 - s1) r) u D(q, (1 - s2) r)).
+      auto meets = [&](double r) { return segment_meets_disc_hull(a, b, p, (1.0 - s1) * r, q, (1.0 - s2) * r); };
+      if (!meets(clearance)) continue;
+      double lo = 0.0, hi = clearance;  // lo never meets (a piece that touches at 0 is crossed or on the line)
+      for (int i = 0; i < 30 && hi - lo > 1e-6 * hi; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (meets(mid) ? hi : lo) = mid;
+      }
+      clearance = lo;
+    }
+    return false;
+  });
+  return crossed ? -1.0 : clearance;
 }
 
 }  // namespace waymark::estimation

@@ -33,9 +33,18 @@ class SightTest {
   Eigen::Vector2d centre_;
   double h_s_;
   Eigen::Matrix2d T_;                               // world -> the frame where E is the unit disc about the origin
-  Eigen::Vector2d half_box_;                        // E's bounding box, half extents
+  double major_ = 0.0;                              // E's major semi-axis: the sight lines' corridor
   mutable std::optional<std::vector<int>> inside_;  // the footprints that contain the centre
 };
+
+// The clearance of one sight line, from which the test above follows for most ellipses without looking at
+// an edge (docs/model.md, Line of sight, "Clearances"). Negative: the line from `centre` (the sensor at h_s)
+// to the landmark at (l, l_z) crosses an edge below that edge's height, so the test is blocked for every
+// ellipse around `centre` (the line's point at s lies in E_s). Otherwise the largest radius r, at most `cap`,
+// for which no edge meets the hull that the disc D(centre, r) gives: E lies in the disc of its major
+// semi-axis rho, so E's hull lies in that disc's, and an ellipse with rho below the clearance sees the landmark.
+double sight_clearance(const model::Occluders& occluders, const Eigen::Vector2d& centre, double h_s,
+                       const Eigen::Vector2d& l, double l_z, double cap);
 
 // Exact: whether the segment a -> b meets conv(D(c1, r1) u D(c2, r2)).
 bool segment_meets_disc_hull(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c1, double r1,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace waymark::model {
 namespace {
@@ -29,20 +30,94 @@ bool point_in_polygon(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vec
 
 }  // namespace
 
+namespace {
+
+double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// Whether b lies on the straight line a -> c, between them (a vertex a drawing tool left in a straight side).
+bool straight_through(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+  const Eigen::Vector2d u = b - a, v = c - b;
+  return u.dot(v) > 0.0 && std::abs(cross2(u, v)) <= 1e-9 * u.norm() * v.norm();
+}
+
+// One occluder's edges with every vertex in the middle of a straight side dropped.
+std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> straight_edges(const Occluder& o) {
+  std::vector<Eigen::Vector2d> pts;
+  for (const auto& q : o.points)
+    if (pts.empty() || (q - pts.back()).norm() >= 1e-12) pts.push_back(q);
+  const bool closed = o.closed && pts.size() > 2;
+  if (closed && (pts.front() - pts.back()).norm() < 1e-12) pts.pop_back();
+  std::vector<Eigen::Vector2d> kept;
+  const size_t n = pts.size();
+  for (size_t i = 0; i < n; ++i) {
+    const bool ends = !closed && (i == 0 || i + 1 == n);
+    if (ends || n < 3 || !straight_through(pts[(i + n - 1) % n], pts[i], pts[(i + 1) % n])) kept.push_back(pts[i]);
+  }
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> out;
+  const size_t m = kept.size();
+  for (size_t i = 0; i + 1 < m + (closed && m > 2 ? 1 : 0); ++i) out.emplace_back(kept[i], kept[(i + 1) % m]);
+  return out;
+}
+
+// Open edges of one layer and height that lie on one line and touch or overlap become one edge: a wall
+// drawn as a thousand short pieces is tested as the one edge it is. Closed footprints keep their own
+// edges, which say whose material a point is in.
+std::vector<OccluderEdge> merge_collinear(std::vector<OccluderEdge> open, const std::vector<Occluder>& list) {
+  struct Keyed {
+    int layer;
+    double height, angle, offset, from, to;
+    OccluderEdge e;
+  };
+  std::vector<Keyed> keyed;
+  keyed.reserve(open.size());
+  for (const auto& e : open) {
+    Eigen::Vector2d d = (e.b - e.a).normalized();
+    if (d.x() < 0.0 || (d.x() == 0.0 && d.y() < 0.0)) d = -d;  // one direction per line
+    const double u = d.dot(e.a), v = d.dot(e.b);
+    keyed.push_back({list[static_cast<size_t>(e.occluder)].layer, e.height, std::atan2(d.y(), d.x()), cross2(d, e.a),
+                     std::min(u, v), std::max(u, v), e});
+  }
+  std::sort(keyed.begin(), keyed.end(), [](const Keyed& a, const Keyed& b) {
+    return std::tie(a.layer, a.height, a.angle, a.offset, a.from) < std::tie(b.layer, b.height, b.angle, b.offset, b.from);
+  });
+  std::vector<OccluderEdge> out;
+  for (size_t i = 0; i < keyed.size();) {
+    const Keyed& first = keyed[i];
+    const Eigen::Vector2d d(std::cos(first.angle), std::sin(first.angle)), n(-d.y(), d.x());
+    double to = first.to;
+    size_t j = i + 1;
+    for (; j < keyed.size(); ++j) {
+      const Keyed& k = keyed[j];
+      const bool same_line = k.layer == first.layer && k.height == first.height &&
+                             std::abs(k.angle - first.angle) <= 1e-9 && std::abs(k.offset - first.offset) <= 1e-9;
+      if (!same_line || k.from > to + 1e-9) break;
+      to = std::max(to, k.to);
+    }
+    if (j == i + 1) {
+      out.push_back(first.e);
+    } else {
+      OccluderEdge e = first.e;
+      e.a = first.offset * n + first.from * d;
+      e.b = first.offset * n + to * d;
+      out.push_back(e);
+    }
+    i = j;
+  }
+  return out;
+}
+
+}  // namespace
+
 Occluders::Occluders(std::vector<Occluder> list, double cell) : list_(std::move(list)), cell_(cell) {
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  std::vector<OccluderEdge> open;
   for (size_t k = 0; k < list_.size(); ++k) {
     const auto& o = list_[k];
-    const size_t n = o.points.size();
-    if (n < 2 || !(o.height > 0.0)) continue;
-    for (size_t i = 0; i + 1 < n + (o.closed && n > 2 ? 1 : 0); ++i) {
-      const Eigen::Vector2d a = o.points[i], b = o.points[(i + 1) % n];
-      if ((a - b).norm() < 1e-12) continue;
-      edges_.push_back({a, b, o.height, static_cast<int>(k)});
-      lo = lo.cwiseMin(a).cwiseMin(b);
-      hi = hi.cwiseMax(a).cwiseMax(b);
-    }
+    if (o.points.size() < 2 || !(o.height > 0.0)) continue;
+    for (const auto& [a, b] : straight_edges(o)) (o.closed ? edges_ : open).push_back({a, b, o.height, static_cast<int>(k)});
   }
+  for (const auto& e : merge_collinear(std::move(open), list_)) edges_.push_back(e);
+  for (const auto& e : edges_) lo = lo.cwiseMin(e.a).cwiseMin(e.b), hi = hi.cwiseMax(e.a).cwiseMax(e.b);
   fingerprint_ = 1469598103934665603ull;  // FNV-1a over the edges' numbers
   auto mix = [&](double v) {
     std::uint64_t bits = 0;
@@ -69,13 +144,9 @@ Occluders::Occluders(std::vector<Occluder> list, double cell) : list_(std::move(
       for (int x = cell_x(a.x()); x <= cell_x(b.x()); ++x)
         footprint_cells_[static_cast<std::size_t>(y) * nx_ + x].push_back(static_cast<int>(k));
   }
-  for (size_t e = 0; e < edges_.size(); ++e) {
-    const auto& E = edges_[e];
-    const Eigen::Vector2d a = E.a.cwiseMin(E.b), b = E.a.cwiseMax(E.b);
-    for (int y = cell_y(a.y()); y <= cell_y(b.y()); ++y)
-      for (int x = cell_x(a.x()); x <= cell_x(b.x()); ++x)
-        cells_[static_cast<std::size_t>(y) * nx_ + x].push_back(static_cast<int>(e));
-  }
+  // An edge goes into the cells it passes through (a long diagonal one not into its whole box).
+  for (size_t e = 0; e < edges_.size(); ++e)
+    for_cells_along(edges_[e].a, edges_[e].b, 1e-9, [&](std::size_t c) { cells_[c].push_back(static_cast<int>(e)); });
 }
 
 int Occluders::cell_x(double x) const {
@@ -116,7 +187,7 @@ bool Occluders::in_material(const Eigen::Vector2d& p) const {
 
 bool Occluders::first_crossing(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double& s, int& occluder) const {
   s = std::numeric_limits<double>::infinity();
-  for_edges_near(a.cwiseMin(b), a.cwiseMax(b), [&](const OccluderEdge& e) {
+  for_edges_along(a, b, 0.0, [&](const OccluderEdge& e) {
     double f = 0.0;
     if (crossing(a, b, e.a, e.b, f) && f < s) s = f, occluder = e.occluder;
     return false;
@@ -134,7 +205,7 @@ bool Occluders::blocks(const Eigen::Vector2d& p, double h_s, const Eigen::Vector
     if (!looked) containing = footprints_containing(p), looked = true;
     return in_material_of(containing, k);
   };
-  return for_edges_near(p.cwiseMin(l), p.cwiseMax(l), [&](const OccluderEdge& e) {
+  return for_edges_along(p, l, 0.0, [&](const OccluderEdge& e) {
     double s = 0.0;
     if (!crossing(p, l, e.a, e.b, s)) return false;
     if ((1.0 - s) * length <= face_tolerance) return false;  // on the landmark's own face

@@ -4,6 +4,8 @@
 // (infinite: full height, blocking every sight line). The edges are kept in a uniform grid, so that a sight
 // test looks only at the edges near its line.
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -73,8 +75,18 @@ class Occluders {
   // meet it); f returns true to stop. Returns whether it stopped.
   template <class F>
   bool for_edges_near(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, F&& f) const;
+  // The same for the edges in the cells that the segment a -> b grown by r passes through: a sight line's
+  // corridor, not its whole box (a 30 m diagonal line's box holds a quarter of a warehouse).
+  template <class F>
+  bool for_edges_along(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double r, F&& f) const;
 
  private:
+  // Calls cell(index) for every cell that the segment a -> b grown by r meets (a superset: per row of cells,
+  // the columns its part in that row's band spans).
+  template <class F>
+  void for_cells_along(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double r, F&& cell) const;
+  // A stamp per call so that an edge met in several cells is visited once.
+  static unsigned next_visit(std::size_t edges, std::vector<unsigned>*& stamp);
   std::vector<Occluder> list_;
   std::vector<OccluderEdge> edges_;
   double cell_ = 2.0;
@@ -87,24 +99,69 @@ class Occluders {
   int cell_y(double y) const;
 };
 
+inline unsigned Occluders::next_visit(std::size_t edges, std::vector<unsigned>*& stamp) {
+  thread_local std::vector<unsigned> stamps;
+  thread_local unsigned tick = 0;
+  if (stamps.size() < edges) stamps.assign(edges, 0);
+  if (++tick == 0) std::fill(stamps.begin(), stamps.end(), 0), tick = 1;
+  stamp = &stamps;
+  return tick;
+}
+
 template <class F>
 bool Occluders::for_edges_near(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, F&& f) const {
   if (edges_.empty()) return false;
-  // An edge lies in every cell its box covers: one edge can be met in several cells, so a stamp per
-  // call keeps each to one visit.
-  thread_local std::vector<unsigned> stamp;
-  thread_local unsigned tick = 0;
-  if (stamp.size() < edges_.size()) stamp.assign(edges_.size(), 0);
-  if (++tick == 0) std::fill(stamp.begin(), stamp.end(), 0), tick = 1;
+  std::vector<unsigned>* stamp = nullptr;
+  const unsigned tick = next_visit(edges_.size(), stamp);
   const int x0 = cell_x(lo.x()), x1 = cell_x(hi.x()), y0 = cell_y(lo.y()), y1 = cell_y(hi.y());
   for (int y = y0; y <= y1; ++y)
     for (int x = x0; x <= x1; ++x)
       for (int e : cells_[static_cast<std::size_t>(y) * nx_ + x]) {
-        if (stamp[e] == tick) continue;
-        stamp[e] = tick;
+        if ((*stamp)[e] == tick) continue;
+        (*stamp)[e] = tick;
         if (f(edges_[e])) return true;
       }
   return false;
+}
+
+template <class F>
+void Occluders::for_cells_along(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double r, F&& cell) const {
+  const double ylo = std::min(a.y(), b.y()) - r, yhi = std::max(a.y(), b.y()) + r;
+  const double dy = b.y() - a.y();
+  for (int y = cell_y(ylo), y1 = cell_y(yhi); y <= y1; ++y) {
+    // The part of the segment whose height lies in this row's band grown by r (the whole segment when flat).
+    const double band0 = origin_.y() + y * cell_ - r, band1 = band0 + cell_ + 2.0 * r;
+    double u0 = 0.0, u1 = 1.0;
+    if (std::abs(dy) > 1e-12) {
+      const double s0 = (band0 - a.y()) / dy, s1 = (band1 - a.y()) / dy;
+      u0 = std::max(0.0, std::min(s0, s1));
+      u1 = std::min(1.0, std::max(s0, s1));
+      if (u0 > u1) continue;
+    }
+    const double xa = a.x() + u0 * (b.x() - a.x()), xb = a.x() + u1 * (b.x() - a.x());
+    for (int x = cell_x(std::min(xa, xb) - r), x1 = cell_x(std::max(xa, xb) + r); x <= x1; ++x)
+      cell(static_cast<std::size_t>(y) * nx_ + x);
+  }
+}
+
+template <class F>
+bool Occluders::for_edges_along(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double r, F&& f) const {
+  if (edges_.empty()) return false;
+  std::vector<unsigned>* stamp = nullptr;
+  const unsigned tick = next_visit(edges_.size(), stamp);
+  bool stopped = false;
+  for_cells_along(a, b, r, [&](std::size_t c) {
+    if (stopped) return;
+    for (int e : cells_[c]) {
+      if ((*stamp)[e] == tick) continue;
+      (*stamp)[e] = tick;
+      if (f(edges_[e])) {
+        stopped = true;
+        return;
+      }
+    }
+  });
+  return stopped;
 }
 
 }  // namespace waymark::model

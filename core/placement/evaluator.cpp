@@ -36,6 +36,24 @@ TrajectoryEvaluator::TrajectoryEvaluator(estimation::Linearization lin) : lin_(s
   states_.resize(lin_.T() + 1);
   a_.resize(lin_.T() + 1);
   need_ = lin_.profile.min_visible;
+  double d_max = 0.0;
+  for (double d : lin_.d_max) d_max = std::max(d_max, d);
+  sight_cap_ = 4.0 * d_max;
+}
+
+std::shared_ptr<const estimation::LandmarkSight> TrajectoryEvaluator::sight_of(const Eigen::Vector2d& l) {
+  if (!lin_.occluders || lin_.occluders->empty()) return nullptr;
+  auto& known = sight_cache_[{l.x(), l.y()}];
+  if (!known)
+    known = std::make_shared<const estimation::LandmarkSight>(lin_, steps_, l, lin_.profile.sensor_height + lin_.dz,
+                                                              sight_cap_);
+  return known;
+}
+
+estimation::StepLandmarks TrajectoryEvaluator::observed(const Change& change) const {
+  estimation::StepLandmarks sl{set_.points(), &set_, change.removed, change.added};
+  if (!sight_ptrs_.empty()) sl.sight = sight_ptrs_;
+  return sl;
 }
 
 Outcome TrajectoryEvaluator::outcome() const {
@@ -46,10 +64,15 @@ Outcome TrajectoryEvaluator::outcome() const {
 
 void TrajectoryEvaluator::reset(std::span<const Eigen::Vector2d> set) {
   set_ = estimation::PointGrid(set, reach_, &area_, true);
+  sight_.clear();
+  for (const auto& l : set) sight_.push_back(sight_of(l));
+  sight_ptrs_.clear();
+  if (lin_.occluders && !lin_.occluders->empty())
+    for (const auto& q : sight_) sight_ptrs_.push_back(q.get());
   FilterState st = FilterState::initial(lin_);
   states_[0] = st;
   a_[0] = estimation::deviation_bound(st.Sigma, lin_.c);
-  const estimation::StepLandmarks sl{set_.points(), &set_};
+  const estimation::StepLandmarks sl = observed({});
   for (int t = 1; t <= T(); ++t) {
     const Eigen::Matrix3d S = estimation::decoupled_step(lin_, t, st, sl, nullptr);
     states_[t] = st;
@@ -81,7 +104,7 @@ Outcome TrajectoryEvaluator::run(const Change& change, bool stop_at_failure, OnS
   if (near.empty()) return stored();
   if (stop_at_failure && t_fail < near.front()) return stored();  // t_fail = 0 included
 
-  const estimation::StepLandmarks sl{set_.points(), &set_, change.removed, change.added};
+  const estimation::StepLandmarks sl = observed(change);
   size_t k = 0;  // the first entry of `near` after the current step
   int t = near.front(), last = t;
   FilterState st = states_[t - 1];
@@ -129,6 +152,8 @@ void TrajectoryEvaluator::commit(const Change& change) {
 void TrajectoryEvaluator::add(const Eigen::Vector2d& l) {
   commit({{-1, -1}, &l});
   set_.push_back(l);
+  sight_.push_back(sight_of(l));
+  if (sight_.back()) sight_ptrs_.push_back(sight_.back().get());
 }
 
 void TrajectoryEvaluator::remove(int j) {
@@ -136,6 +161,8 @@ void TrajectoryEvaluator::remove(int j) {
   std::vector<Eigen::Vector2d> rest = set_.points();
   rest.erase(rest.begin() + j);
   set_ = estimation::PointGrid(rest, reach_, &area_, true);
+  sight_.erase(sight_.begin() + j);
+  if (!sight_ptrs_.empty()) sight_ptrs_.erase(sight_ptrs_.begin() + j);
 }
 
 Outcome TrajectoryEvaluator::evaluate(std::span<const Eigen::Vector2d> set) const {

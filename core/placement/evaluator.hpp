@@ -7,7 +7,10 @@
 // of a change follows the stretch of route near it, not the length of the route.
 #include <algorithm>
 #include <array>
+#include <map>
+#include <memory>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "core/estimation/apriori.hpp"
@@ -69,12 +72,21 @@ class TrajectoryEvaluator {
   template <class OnStep>
   Outcome run(const Change& change, bool stop_at_failure, OnStep&& on_step) const;
   void commit(const Change& change);
+  // The stored landmark's clearances (sight_), from the cache when it stood there before.
+  std::shared_ptr<const estimation::LandmarkSight> sight_of(const Eigen::Vector2d& l);
+  estimation::StepLandmarks observed(const Change& change) const;
 
   estimation::Linearization lin_;
   double reach_ = 0.0;                           // the radius of the grids: the field of view's outer radius
   estimation::PointGrid steps_;                  // x*_0..x*_T, radius fov
   Eigen::Vector4d area_;                         // the steps' box grown by the field of view
   estimation::PointGrid set_;                    // the stored landmarks, radius fov, cells over area_
+  // Per stored landmark, its clearance from the steps near it (null without occluders); kept by position
+  // across resets, since a landmark that stays in the set keeps its sight lines.
+  std::vector<std::shared_ptr<const estimation::LandmarkSight>> sight_;
+  std::vector<const estimation::LandmarkSight*> sight_ptrs_;
+  std::map<std::pair<double, double>, std::shared_ptr<const estimation::LandmarkSight>> sight_cache_;
+  double sight_cap_ = 0.0;  // m, the largest clearance worth knowing: beyond any deviation ellipse
   std::vector<estimation::FilterState> states_;  // after step t
   std::vector<double> a_;
   int need_ = 0;  // min_visible
