@@ -83,6 +83,17 @@ void print_linearization_radius(std::ostream& os, const jobs::RadiusReport& r) {
   os << buf;
 }
 
+// Where the time went, on stderr: a message, not a result.
+void print_stage_times(std::ostream& os, const jobs::PlacedPlan& plan) {
+  const auto& r = plan.result;
+  std::string line = base::format("time: greedy %.2f s, removals %.2f s, local search %.2f s", r.greedy_seconds,
+                                  r.removal_seconds, r.local_search_seconds);
+  if (plan.radius.pilot) line += base::format(", real-loop pilot %.2f s", plan.radius.pilot->seconds);
+  if (plan.radius.plain_seconds != r.seconds && plan.radius.pilot && plan.radius.radius > 0.0)
+    line += base::format(" (the plan without the radius before it %.2f s)", plan.radius.plain_seconds);
+  os << line << "\n";
+}
+
 template <class O>
 int place_validated(project::Project p, const placement::Options& opt, std::optional<double> radius, const O& o) {
   jobs::RepairOptions ro;
@@ -190,6 +201,7 @@ void register_place(CLI::App& app) {
     line->finish();
     print_placement(std::cout, r, opt.method);
     print_linearization_radius(std::cout, plan.radius);
+    print_stage_times(std::cerr, plan);
     if (o->extend) {
       std::cout << "extended: " << r.placed_count << " landmarks added to " << r.fixed_count << " kept\n";
       // --extend keeps every marker as it is: say which of them break a mounting constraint.

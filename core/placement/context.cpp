@@ -60,6 +60,24 @@ bool Context::holds_with(const Change& change) {
   return std::all_of(ok.begin(), ok.end(), [](char c) { return c != 0; });
 }
 
+bool Context::holds_with_from(const Change& change, int first) const {
+  const int n = static_cast<int>(trajectories.size());
+  for (int k = 0; k < n; ++k) {
+    const auto& tr = trajectories[(first + k) % n];
+    if (tr.with_change(change).t_max != tr.T()) return false;
+  }
+  return true;
+}
+
+void Context::apply(const Change& change, std::vector<Eigen::Vector2d>& set) {
+  parallel(static_cast<int>(trajectories.size()), [&](int i) { trajectories[i].apply(change); });
+  std::vector<Eigen::Vector2d> rest;
+  for (int i = 0; i < static_cast<int>(set.size()); ++i)
+    if (i != change.removed[0] && i != change.removed[1]) rest.push_back(set[i]);
+  if (change.added) rest.push_back(*change.added);
+  set = std::move(rest);
+}
+
 int Context::first_failing() const {
   for (size_t k = 0; k < trajectories.size(); ++k)
     if (trajectories[k].t_max() < trajectories[k].T()) return static_cast<int>(k);

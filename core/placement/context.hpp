@@ -22,6 +22,7 @@ struct Context {
   tbb::task_arena arena;
   double fov = 2.0;
   int fixed_count = 0;
+  double removal_seconds = 0.0, local_search_seconds = 0.0;  // prune's two stages, for Result
 
   Context(const project::Project& p, const Options& o);
 
@@ -30,6 +31,11 @@ struct Context {
   void add_all(const Eigen::Vector2d& l);
   // Whether the stored set with `change` keeps the guarantee on every trajectory (incremental).
   bool holds_with(const Change& change);
+  // The same, one trajectory after the other from `first` (the one most likely to fail), stopping at the
+  // first failure: for trials that run in parallel themselves.
+  bool holds_with_from(const Change& change, int first) const;
+  // The stored set with `change` made on every trajectory; `set` follows (the removed go, the added comes last).
+  void apply(const Change& change, std::vector<Eigen::Vector2d>& set);
   // The first trajectory whose guarantee fails with the stored set, or -1.
   int first_failing() const;
   void report(const std::string& stage, std::span<const Eigen::Vector2d> set, double fraction) const;

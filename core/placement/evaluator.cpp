@@ -165,6 +165,26 @@ void TrajectoryEvaluator::remove(int j) {
   if (!sight_ptrs_.empty()) sight_ptrs_.erase(sight_ptrs_.begin() + j);
 }
 
+void TrajectoryEvaluator::apply(const Change& change) {
+  commit(change);
+  std::vector<Eigen::Vector2d> rest;
+  std::vector<std::shared_ptr<const estimation::LandmarkSight>> sight;
+  for (int i = 0; i < set_.size(); ++i)
+    if (i != change.removed[0] && i != change.removed[1]) {
+      rest.push_back(set_.points()[i]);
+      sight.push_back(sight_[i]);
+    }
+  if (change.added) {
+    rest.push_back(*change.added);
+    sight.push_back(sight_of(*change.added));
+  }
+  set_ = estimation::PointGrid(rest, reach_, &area_, true);
+  sight_ = std::move(sight);
+  sight_ptrs_.clear();
+  if (lin_.occluders && !lin_.occluders->empty())
+    for (const auto& q : sight_) sight_ptrs_.push_back(q.get());
+}
+
 Outcome TrajectoryEvaluator::evaluate(std::span<const Eigen::Vector2d> set) const {
   FilterState st = FilterState::initial(lin_);
   const double a0 = estimation::deviation_bound(st.Sigma, lin_.c);

@@ -62,6 +62,9 @@ class TrajectoryEvaluator {
   Outcome with_candidate(const Eigen::Vector2d& l) const { return with_change({{-1, -1}, &l}); }
   // The stored set less landmark j, updated in place (later indices move down by one).
   void remove(int j);
+  // The stored set with `change` made, updated in place: the removed landmarks go (later indices move down),
+  // the added one comes last.
+  void apply(const Change& change);
   // A set evaluated from scratch, stopping at the first failure (no stored state used or changed).
   Outcome evaluate(std::span<const Eigen::Vector2d> set) const;
 

@@ -96,7 +96,10 @@ Result place_landmarks(const project::Project& p, const Options& options) {
     r.infeasible = greedy(ctx, set);
     if (!r.infeasible && options.redundancy) r.infeasible = make_redundant(ctx, set);
     r.greedy_count = static_cast<int>(set.size()) - ctx.fixed_count;
+    r.greedy_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!r.infeasible && options.prune) prune(ctx, set);
+    r.removal_seconds = ctx.removal_seconds;
+    r.local_search_seconds = ctx.local_search_seconds;
   } else {
     if (!baseline(ctx, options.method, set)) {
       Infeasibility f;

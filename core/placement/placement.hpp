@@ -72,6 +72,8 @@ struct Result {
   int surface_candidates = 0;
   std::vector<std::string> surface_layers;
   double seconds = 0.0;
+  // Where the time went: the greedy (or the baseline), the removal pass and the local search.
+  double greedy_seconds = 0.0, removal_seconds = 0.0, local_search_seconds = 0.0;
   std::optional<Infeasibility> infeasible;
 };
 

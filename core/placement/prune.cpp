@@ -2,6 +2,8 @@
 // landmarks so that further removals keep it. Never worse than the greedy alone: every change is
 // accepted only when the whole set still passes.
 #include <algorithm>
+#include <chrono>
+#include <map>
 #include <optional>
 
 #include "core/placement/context.hpp"
@@ -54,17 +56,22 @@ std::pair<int, int> first_failure_without(const Context& ctx, int j) {
   return {-1, -1};
 }
 
+// A removal made possible by a move: landmark j goes, and (unless i is -1) landmark i moves to `to`.
+struct Move {
+  int j = -1, i = -1;
+  Eigen::Vector2d to = Eigen::Vector2d::Zero();
+  Change change() const { return {{j, i}, i >= 0 ? &to : nullptr}; }
+};
+
 // Tries to make the stored set less landmark j valid by moving one other placed landmark near the
-// failure; returns the new set, or nothing. Every trial is incremental, from the stored states.
-std::optional<std::vector<Eigen::Vector2d>> removal_by_move(Context& ctx, std::span<const Eigen::Vector2d> set, int j) {
+// failure. Every trial is incremental, from the stored states, and tries the failing trajectory first.
+// A spot is tried for a mover only where the set less j plus that spot (no landmark moved away) holds:
+// taking the mover from its place can only lose information, so a spot that fails with the mover still
+// there fails without it (the guarantee is monotone in the landmark set, as the greedy assumes); that
+// bound is shared by the three movers and rules out most spots at the cost of one trial each.
+std::optional<Move> removal_by_move(Context& ctx, std::span<const Eigen::Vector2d> set, int j) {
   const auto [k, t] = first_failure_without(ctx, j);
-  auto moved = [&](int i, const Eigen::Vector2d& q) {
-    std::vector<Eigen::Vector2d> out(set.begin(), set.end());
-    if (i >= 0) out[i] = q;
-    out.erase(out.begin() + j);
-    return out;
-  };
-  if (k < 0) return moved(-1, {});
+  if (k < 0) return Move{j, -1, {}};
   if (t <= 0) return std::nullopt;
   const Eigen::Vector2d centre = ctx.trajectories[k].lin().x[t].head<2>();
   std::vector<int> movers;
@@ -75,23 +82,45 @@ std::optional<std::vector<Eigen::Vector2d>> removal_by_move(Context& ctx, std::s
   if (movers.size() > 3) movers.resize(3);
   // On surfaces the spots are the surface points, one per cell: larger cells keep their number near the grid's.
   const double h = ctx.fov / (ctx.constraints.on_surfaces() ? 3.0 : 4.0);
+  std::map<std::pair<double, double>, bool> bound;  // spot -> the set less j plus the spot holds
   for (int i : movers) {
     std::vector<Eigen::Vector2d> rest;
     for (int m = 0; m < static_cast<int>(set.size()); ++m)
       if (m != i && m != j) rest.push_back(set[m]);
     const std::vector<Eigen::Vector2d> spots = ctx.constraints.spots(centre, ctx.fov, h, rest);
-    std::vector<char> ok(spots.size(), 0);
-    ctx.parallel(static_cast<int>(spots.size()), [&](int s) { ok[s] = ctx.holds_with({{j, i}, &spots[s]}); });
-    for (size_t s = 0; s < spots.size(); ++s)
-      if (ok[s]) return moved(i, spots[s]);
+    std::vector<Eigen::Vector2d> unknown;
+    for (const auto& q : spots)
+      if (!bound.count({q.x(), q.y()})) unknown.push_back(q);
+    std::vector<char> holds(unknown.size(), 0);
+    ctx.parallel(static_cast<int>(unknown.size()),
+                 [&](int s) { holds[s] = ctx.holds_with_from({{j, -1}, &unknown[s]}, k); });
+    for (size_t s = 0; s < unknown.size(); ++s) bound[{unknown[s].x(), unknown[s].y()}] = holds[s] != 0;
+    std::vector<Eigen::Vector2d> hopeful;
+    for (const auto& q : spots)
+      if (bound[{q.x(), q.y()}]) hopeful.push_back(q);
+    std::vector<char> ok(hopeful.size(), 0);
+    ctx.parallel(static_cast<int>(hopeful.size()), [&](int s) { ok[s] = ctx.holds_with_from({{j, i}, &hopeful[s]}, k); });
+    for (size_t s = 0; s < hopeful.size(); ++s)
+      if (ok[s]) return Move{j, i, hopeful[s]};
   }
   return std::nullopt;
+}
+
+// The set after a move, for the from-scratch checks of redundancy.
+std::vector<Eigen::Vector2d> after(std::span<const Eigen::Vector2d> set, const Move& m) {
+  std::vector<Eigen::Vector2d> out;
+  for (int i = 0; i < static_cast<int>(set.size()); ++i)
+    if (i != m.j && i != m.i) out.push_back(set[i]);
+  if (m.i >= 0) out.push_back(m.to);
+  return out;
 }
 
 }  // namespace
 
 void prune(Context& ctx, std::vector<Eigen::Vector2d>& set) {
   const std::vector<Eigen::Vector2d> greedy_set = set;
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
   ctx.reset_all(set);
   // Progress: the removal pass is the first half, the (at most three) local-search rounds the second;
   // reported about every 1% so that the bar moves and the time left can be told.
@@ -110,21 +139,25 @@ void prune(Context& ctx, std::vector<Eigen::Vector2d>& set) {
     for (auto& tr : ctx.trajectories) tr.remove(j);
     set = std::move(trial);
   }
-  // Local search: a removal made possible by moving one other landmark.
+  const auto t1 = clock::now();
+  ctx.removal_seconds = std::chrono::duration<double>(t1 - t0).count();
+  // Local search: a removal made possible by moving one other landmark. A round tries every landmark once,
+  // least useful first, and goes on from each success with the changed set (its states updated in place,
+  // not recomputed); a round without one ends the search.
   bool changed = true;
   for (int round = 0; changed && round < 3; ++round) {
     changed = false;
     const auto candidates = by_usefulness(ctx, set);
     for (size_t c = 0; c < candidates.size(); ++c) {
-      const auto& l = candidates[c];
       ctx.check_cancel();
       if (c % every == 0) report(0.5 + (round + static_cast<double>(c) / static_cast<double>(candidates.size())) / 6.0);
-      auto trial = removal_by_move(ctx, set, index_of(set, l));
-      if (!trial || (ctx.options.redundancy && !acceptable(ctx, *trial))) continue;
-      set = std::move(*trial);
+      const int j = index_of(set, candidates[c]);
+      if (j < ctx.fixed_count) continue;  // moved or removed by an earlier success of this round
+      const auto move = removal_by_move(ctx, set, j);
+      if (!move || (ctx.options.redundancy && !acceptable(ctx, after(set, *move)))) continue;
+      const Move m = *move;
+      ctx.apply(m.change(), set);
       changed = true;
-      ctx.reset_all(set);
-      break;
     }
   }
   // The incremental trials agree with a recursion from scratch to 1e-10; confirm with one, and keep
@@ -134,6 +167,7 @@ void prune(Context& ctx, std::vector<Eigen::Vector2d>& set) {
     set = greedy_set;
     ctx.reset_all(set);
   }
+  ctx.local_search_seconds = std::chrono::duration<double>(clock::now() - t1).count();
 }
 
 std::optional<Infeasibility> make_redundant(Context& ctx, std::vector<Eigen::Vector2d>& set) {
