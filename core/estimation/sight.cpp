@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace waymark::estimation {
 namespace {
@@ -164,6 +165,11 @@ double sight_clearance(const model::Occluders& occluders, const Eigen::Vector2d&
     return false;
   });
   return crossed ? -1.0 : clearance;
+}
+
+float clearance_as_float(double clearance) {
+  const float f = static_cast<float>(clearance);
+  return f > clearance ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
 }
 
 }  // namespace waymark::estimation

@@ -45,6 +45,8 @@ class SightTest {
 // semi-axis rho, so E's hull lies in that disc's, and an ellipse with rho below the clearance sees the landmark.
 double sight_clearance(const model::Occluders& occluders, const Eigen::Vector2d& centre, double h_s,
                        const Eigen::Vector2d& l, double l_z, double cap);
+// A clearance kept as a float, rounded down: never more than it is.
+float clearance_as_float(double clearance);
 
 // Exact: whether the segment a -> b meets conv(D(c1, r1) u D(c2, r2)).
 bool segment_meets_disc_hull(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c1, double r1,

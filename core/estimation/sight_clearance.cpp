@@ -20,10 +20,8 @@ LandmarkSight::LandmarkSight(const Linearization& lin, const PointGrid& steps, c
       offset_.push_back(static_cast<int>(clearance_.size()));
     }
     last_.back() = t;
-    const double c = sight_clearance(*lin.occluders, lin.x[t].head<2>(), lin.profile.sensor_height, l, l_z, cap);
-    float f = static_cast<float>(c);
-    if (f > c) f = std::nextafter(f, -std::numeric_limits<float>::infinity());  // never more than it is
-    clearance_.push_back(f);
+    clearance_.push_back(
+        clearance_as_float(sight_clearance(*lin.occluders, lin.x[t].head<2>(), lin.profile.sensor_height, l, l_z, cap)));
   }
 }
 

@@ -113,10 +113,8 @@ EpisodeModel make_episode_model(const estimation::Linearization& lin, std::span<
       if (!occ.footprints_containing(xs).empty()) continue;
       for (int i = m.near_begin[t]; i < m.near_begin[t + 1]; ++i) {
         const int j = m.near[static_cast<size_t>(i)];
-        const double c = estimation::sight_clearance(occ, xs, h_s, landmarks[j], h_s + m.seen[j].dz, m.margin);
-        float f = static_cast<float>(c);
-        if (f > c) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
-        m.near_clear[static_cast<size_t>(i)] = f;
+        m.near_clear[static_cast<size_t>(i)] = estimation::clearance_as_float(
+            estimation::sight_clearance(occ, xs, h_s, landmarks[j], h_s + m.seen[j].dz, m.margin));
       }
     }
   }

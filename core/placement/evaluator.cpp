@@ -50,6 +50,12 @@ std::shared_ptr<const estimation::LandmarkSight> TrajectoryEvaluator::sight_of(c
   return known;
 }
 
+void TrajectoryEvaluator::point_at_sight() {
+  sight_ptrs_.clear();
+  if (lin_.occluders && !lin_.occluders->empty())
+    for (const auto& q : sight_) sight_ptrs_.push_back(q.get());
+}
+
 estimation::StepLandmarks TrajectoryEvaluator::observed(const Change& change) const {
   estimation::StepLandmarks sl{set_.points(), &set_, change.removed, change.added};
   if (!sight_ptrs_.empty()) sl.sight = sight_ptrs_;
@@ -66,9 +72,7 @@ void TrajectoryEvaluator::reset(std::span<const Eigen::Vector2d> set) {
   set_ = estimation::PointGrid(set, reach_, &area_, true);
   sight_.clear();
   for (const auto& l : set) sight_.push_back(sight_of(l));
-  sight_ptrs_.clear();
-  if (lin_.occluders && !lin_.occluders->empty())
-    for (const auto& q : sight_) sight_ptrs_.push_back(q.get());
+  point_at_sight();
   FilterState st = FilterState::initial(lin_);
   states_[0] = st;
   a_[0] = estimation::deviation_bound(st.Sigma, lin_.c);
@@ -180,9 +184,7 @@ void TrajectoryEvaluator::apply(const Change& change) {
   }
   set_ = estimation::PointGrid(rest, reach_, &area_, true);
   sight_ = std::move(sight);
-  sight_ptrs_.clear();
-  if (lin_.occluders && !lin_.occluders->empty())
-    for (const auto& q : sight_) sight_ptrs_.push_back(q.get());
+  point_at_sight();
 }
 
 Outcome TrajectoryEvaluator::evaluate(std::span<const Eigen::Vector2d> set) const {

@@ -77,6 +77,7 @@ class TrajectoryEvaluator {
   void commit(const Change& change);
   // The stored landmark's clearances (sight_), from the cache when it stood there before.
   std::shared_ptr<const estimation::LandmarkSight> sight_of(const Eigen::Vector2d& l);
+  void point_at_sight();  // sight_ptrs_ from sight_
   estimation::StepLandmarks observed(const Change& change) const;
 
   estimation::Linearization lin_;

@@ -66,9 +66,10 @@ struct Move {
 // Tries to make the stored set less landmark j valid by moving one other placed landmark near the
 // failure. Every trial is incremental, from the stored states, and tries the failing trajectory first.
 // A spot is tried for a mover only where the set less j plus that spot (no landmark moved away) holds:
-// taking the mover from its place can only lose information, so a spot that fails with the mover still
-// there fails without it (the guarantee is monotone in the landmark set, as the greedy assumes); that
-// bound is shared by the three movers and rules out most spots at the cost of one trial each.
+// taking the mover from its place loses its information, so a spot that fails with the mover still there
+// is taken to fail without it. The bound is shared by the three movers and rules out most spots at the
+// cost of one trial each; where the guarantee is not monotone in the set it can only leave a removal
+// untried, since every accepted move is a full trial.
 std::optional<Move> removal_by_move(Context& ctx, std::span<const Eigen::Vector2d> set, int j) {
   const auto [k, t] = first_failure_without(ctx, j);
   if (k < 0) return Move{j, -1, {}};
