@@ -121,8 +121,10 @@ SightTest::SightTest(const model::Occluders& occluders, const Eigen::Matrix2d& S
 bool SightTest::blocked(const Eigen::Vector2d& l, double l_z) const {
   if (occ_.empty()) return false;
   const Eigen::Vector2d l_disc = to_disc(l);
-  // The hull lies within `major` of the segment from the centre to l.
-  return occ_.for_edges_along(centre_, l, major_ + 1e-9, [&](const model::OccluderEdge& e) {
+  // The hull lies within `major` of the segment from the centre to l; its box is scanned whole, where a long
+  // edge that blocks is met in the first row (the corridor walk would reach it only at the crossing).
+  const Eigen::Vector2d lo = centre_.cwiseMin(l).array() - major_, hi = centre_.cwiseMax(l).array() + major_;
+  return occ_.for_edges_near(lo, hi, [&](const model::OccluderEdge& e) {
     const auto range = below_range(h_s_, l_z, e.height);
     if (!range || stands_in(occ_, inside_, centre_, e.occluder)) return false;
     const auto [s1, s2] = *range;

@@ -187,7 +187,7 @@ bool Occluders::in_material(const Eigen::Vector2d& p) const {
 
 bool Occluders::first_crossing(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double& s, int& occluder) const {
   s = std::numeric_limits<double>::infinity();
-  for_edges_along(a, b, 0.0, [&](const OccluderEdge& e) {
+  for_edges_near(a.cwiseMin(b), a.cwiseMax(b), [&](const OccluderEdge& e) {
     double f = 0.0;
     if (crossing(a, b, e.a, e.b, f) && f < s) s = f, occluder = e.occluder;
     return false;
@@ -205,7 +205,9 @@ bool Occluders::blocks(const Eigen::Vector2d& p, double h_s, const Eigen::Vector
     if (!looked) containing = footprints_containing(p), looked = true;
     return in_material_of(containing, k);
   };
-  return for_edges_along(p, l, 0.0, [&](const OccluderEdge& e) {
+  // The whole box, not the line's corridor: a long edge that blocks the line is met in the box's first
+  // row, where the corridor would reach it only at the crossing (the real loop's lines are mostly blocked).
+  return for_edges_near(p.cwiseMin(l), p.cwiseMax(l), [&](const OccluderEdge& e) {
     double s = 0.0;
     if (!crossing(p, l, e.a, e.b, s)) return false;
     if ((1.0 - s) * length <= face_tolerance) return false;  // on the landmark's own face

@@ -147,6 +147,10 @@ void Occluders::for_cells_along(const Eigen::Vector2d& a, const Eigen::Vector2d&
 template <class F>
 bool Occluders::for_edges_along(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double r, F&& f) const {
   if (edges_.empty()) return false;
+  // A small box is scanned faster whole than walked row by row.
+  const Eigen::Vector2d lo = a.cwiseMin(b).array() - r, hi = a.cwiseMax(b).array() + r;
+  if ((cell_x(hi.x()) - cell_x(lo.x()) + 1) * (cell_y(hi.y()) - cell_y(lo.y()) + 1) <= 64)
+    return for_edges_near(lo, hi, f);
   std::vector<unsigned>* stamp = nullptr;
   const unsigned tick = next_visit(edges_.size(), stamp);
   bool stopped = false;

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 
-#include "core/estimation/sight.hpp"
 #include "core/model/angles.hpp"
 #include "core/model/sensor.hpp"
 
@@ -103,21 +102,6 @@ EpisodeModel make_episode_model(const estimation::Linearization& lin, std::span<
     m.near.insert(m.near.end(), near.begin(), near.end());
   }
   m.near_begin.push_back(static_cast<int>(m.near.size()));
-  m.near_clear.assign(m.near.size(), std::numeric_limits<float>::quiet_NaN());
-  if (lin.occluders && !lin.occluders->empty()) {
-    const auto& occ = *lin.occluders;
-    const double h_s = lin.profile.sensor_height;
-    for (size_t t = 0; t < lin.x.size(); ++t) {
-      const Eigen::Vector2d xs = lin.x[t].head<2>();
-      // From inside a footprint the plain rule ignores that footprint, the clearance would not: none there.
-      if (!occ.footprints_containing(xs).empty()) continue;
-      for (int i = m.near_begin[t]; i < m.near_begin[t + 1]; ++i) {
-        const int j = m.near[static_cast<size_t>(i)];
-        m.near_clear[static_cast<size_t>(i)] = estimation::clearance_as_float(
-            estimation::sight_clearance(occ, xs, h_s, landmarks[j], h_s + m.seen[j].dz, m.margin));
-      }
-    }
-  }
   if (control_variate) {
     m.linear = make_linear_loop(lin, landmarks, dz);
     m.motion.assign(lin.x.size(), Eigen::Vector3d::Zero());
@@ -252,19 +236,15 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
       // prediction mu_bar and applied row by row (R diagonal): each row's innovation is taken against the
       // linearized prediction h(mu_bar) + H (mu - mu_bar), which equals the stacked update exactly.
       const Eigen::Vector3d mu_bar = mu;
-      const double dev2 = (x.head<2>() - lin.x[t].head<2>()).squaredNorm(), deviation = std::sqrt(dev2);
       // Whether landmark j is detected from where the robot truly is.
-      // clear: the sight line's clearance from x*_t (NaN: unknown); a robot within it needs no sight test.
-      auto detect = [&](int j, float clear) {
+      auto detect = [&](int j) {
         const EpisodeModel::Seen& lm = model.seen[j];
         // True visibility: the landmark's horizontal distance from the true position (docs/model.md, Monte Carlo).
         const double dx = lm.x - x[0], dy = lm.y - x[1], d2 = dx * dx + dy * dy;
         if (!lm.visible || d2 > lm.r_max2 || d2 < lm.r_min2) return false;
         // The sight line from where the robot truly is (docs/model.md, Line of sight), then the detector,
         // which misses a landmark in view with probability 1 - p_detect (no draw when it never misses).
-        if (occluders && !(deviation < clear) &&
-            occluders->blocks(x.head<2>(), h_s, model.landmarks[j], h_s + lm.dz))
-          return false;
+        if (occluders && occluders->blocks(x.head<2>(), h_s, model.landmarks[j], h_s + lm.dz)) return false;
         if (p_detect < 1.0 && !(rng.uniform() < p_detect)) return false;
         const double px = lm.x - mu_bar[0], py = lm.y - mu_bar[1], q = px * px + py * py;
         return !(lm.singular && (d2 == 0.0 || q == 0.0));
@@ -322,20 +302,21 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
       // sight): the detections are gathered first. Otherwise each is applied as it is found.
       const int need = prof.min_visible;
       detected.clear();
-      auto observe = [&](int j, float clear) {
-        if (!detect(j, clear)) return;
+      auto observe = [&](int j) {
+        if (!detect(j)) return;
         ++seen;
         if (need > 1)
           detected.push_back(j);
         else
           update(j);
       };
+      const double dev2 = (x.head<2>() - lin.x[t].head<2>()).squaredNorm();
       seen = 0;
       if (dev2 <= model.margin * model.margin) {
-        for (int i = model.near_begin[t]; i < model.near_begin[t + 1]; ++i) observe(model.near[i], model.near_clear[i]);
+        for (int i = model.near_begin[t]; i < model.near_begin[t + 1]; ++i) observe(model.near[i]);
       } else {
         model.grid.near(x.head<2>(), off_path);  // off its path: the landmarks near where it truly is
-        for (int j : off_path) observe(j, std::numeric_limits<float>::quiet_NaN());
+        for (int j : off_path) observe(j);
       }
       if (need > 1 && seen >= need)
         for (int j : detected) update(j);

@@ -26,9 +26,6 @@ struct EpisodeModel {
   double margin = 0.5;                                    // m
   std::vector<int> near_begin;                            // CSR over t = 0..T
   std::vector<int> near;
-  // Beside `near`: the sight line's clearance from x*_t (estimation::sight_clearance, at most `margin`): a
-  // robot nearer x*_t than it sees the landmark past every occluder without a test. NaN: not known.
-  std::vector<float> near_clear;
   // What the loop reads of landmark j at every step, side by side: position, squared view radii, height
   // above the sensor, and whether a row is undefined straight overhead.
   struct Seen {

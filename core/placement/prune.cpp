@@ -65,11 +65,13 @@ struct Move {
 
 // Tries to make the stored set less landmark j valid by moving one other placed landmark near the
 // failure. Every trial is incremental, from the stored states, and tries the failing trajectory first.
-// A spot is tried for a mover only where the set less j plus that spot (no landmark moved away) holds:
+// A spot is tried for a mover only where the set less j plus that spot (no landmark moved away) holds on
+// the failing trajectory:
 // taking the mover from its place loses its information, so a spot that fails with the mover still there
 // is taken to fail without it. The bound is shared by the three movers and rules out most spots at the
-// cost of one trial each; where the guarantee is not monotone in the set it can only leave a removal
-// untried, since every accepted move is a full trial.
+// cost of one trial each. Likewise the set less i plus the spot must hold on the trajectory where the set
+// less i fails: the spot has to fill both gaps. Where the guarantee is not monotone in the set these bounds
+// can only leave a removal untried, since every accepted move is a full trial.
 std::optional<Move> removal_by_move(Context& ctx, std::span<const Eigen::Vector2d> set, int j) {
   const auto [k, t] = first_failure_without(ctx, j);
   if (k < 0) return Move{j, -1, {}};
@@ -93,12 +95,26 @@ std::optional<Move> removal_by_move(Context& ctx, std::span<const Eigen::Vector2
     for (const auto& q : spots)
       if (!bound.count({q.x(), q.y()})) unknown.push_back(q);
     std::vector<char> holds(unknown.size(), 0);
-    ctx.parallel(static_cast<int>(unknown.size()),
-                 [&](int s) { holds[s] = ctx.holds_with_from({{j, -1}, &unknown[s]}, k); });
+    const TrajectoryEvaluator& failing = ctx.trajectories[k];
+    ctx.parallel(static_cast<int>(unknown.size()), [&](int s) {
+      holds[s] = failing.with_change({{j, -1}, &unknown[s]}).t_max == failing.T();
+    });
     for (size_t s = 0; s < unknown.size(); ++s) bound[{unknown[s].x(), unknown[s].y()}] = holds[s] != 0;
+    // The same bound for the mover's side: the set less i plus the spot must hold where the set less i fails.
+    const auto [k_i, t_i] = first_failure_without(ctx, i);
     std::vector<Eigen::Vector2d> hopeful;
     for (const auto& q : spots)
       if (bound[{q.x(), q.y()}]) hopeful.push_back(q);
+    if (k_i >= 0) {
+      const TrajectoryEvaluator& bare = ctx.trajectories[k_i];
+      std::vector<char> covers(hopeful.size(), 0);
+      ctx.parallel(static_cast<int>(hopeful.size()),
+                   [&](int s) { covers[s] = bare.with_change({{i, -1}, &hopeful[s]}).t_max == bare.T(); });
+      std::vector<Eigen::Vector2d> both;
+      for (size_t s = 0; s < hopeful.size(); ++s)
+        if (covers[s]) both.push_back(hopeful[s]);
+      hopeful = std::move(both);
+    }
     std::vector<char> ok(hopeful.size(), 0);
     ctx.parallel(static_cast<int>(hopeful.size()), [&](int s) { ok[s] = ctx.holds_with_from({{j, i}, &hopeful[s]}, k); });
     for (size_t s = 0; s < hopeful.size(); ++s)
@@ -142,24 +158,36 @@ void prune(Context& ctx, std::vector<Eigen::Vector2d>& set) {
   }
   const auto t1 = clock::now();
   ctx.removal_seconds = std::chrono::duration<double>(t1 - t0).count();
-  // Local search: a removal made possible by moving one other landmark. A round tries every landmark once,
-  // least useful first, and goes on from each success with the changed set (its states updated in place,
-  // not recomputed); a round without one ends the search.
+  // Local search: a removal made possible by moving one other landmark. The first round tries every
+  // landmark, least useful first, and goes on from each success with the changed set (its states updated in
+  // place, not recomputed). A later round tries again only the landmarks within reach of a change since
+  // their last trial (twice the field of view, the movers' radius, plus the field of view): elsewhere the
+  // states their trial reads are the ones it failed on (a heuristic: it only leaves removals untried, since
+  // every accepted move is a full trial). A round without a success ends the search.
+  std::vector<Eigen::Vector2d> changed_at;  // where landmarks went or left in the last round
   bool changed = true;
   for (int round = 0; changed && round < 3; ++round) {
     changed = false;
     const auto candidates = by_usefulness(ctx, set);
+    std::vector<Eigen::Vector2d> changes;
     for (size_t c = 0; c < candidates.size(); ++c) {
       ctx.check_cancel();
       if (c % every == 0) report(0.5 + (round + static_cast<double>(c) / static_cast<double>(candidates.size())) / 6.0);
       const int j = index_of(set, candidates[c]);
       if (j < ctx.fixed_count) continue;  // moved or removed by an earlier success of this round
+      if (round > 0 && std::none_of(changed_at.begin(), changed_at.end(), [&](const Eigen::Vector2d& q) {
+            return (q - set[j]).norm() <= 3.0 * ctx.fov;
+          }))
+        continue;
       const auto move = removal_by_move(ctx, set, j);
       if (!move || (ctx.options.redundancy && !acceptable(ctx, after(set, *move)))) continue;
       const Move m = *move;
+      changes.push_back(set[m.j]);
+      if (m.i >= 0) changes.push_back(set[m.i]), changes.push_back(m.to);
       ctx.apply(m.change(), set);
       changed = true;
     }
+    changed_at = std::move(changes);
   }
   // The incremental trials agree with a recursion from scratch to 1e-10; confirm with one, and keep
   // the greedy's set should a change have passed only within that tolerance.
