@@ -60,6 +60,13 @@ std::array<std::pair<double, double>, 2> pieces_off_face(const model::OccluderEd
   return pieces;
 }
 
+// Whether the segment a -> b is certainly farther than r from the segment p -> q (its midpoint's distance less
+// its half length): a few operations that spare the exact test most of a cluttered plan's edges.
+bool surely_farther(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& p,
+                    const Eigen::Vector2d& q, double r) {
+  return distance_to_segment(0.5 * (a + b), p, q) - 0.5 * (b - a).norm() > r;
+}
+
 // Whether the sensor standing at `centre` is in the material of footprint `occluder`, whose edges then block
 // nothing (a route through a rack is a modelling error, warned about elsewhere). `inside`: the footprints
 // that contain the centre, looked up once.
@@ -121,13 +128,13 @@ SightTest::SightTest(const model::Occluders& occluders, const Eigen::Matrix2d& S
 bool SightTest::blocked(const Eigen::Vector2d& l, double l_z) const {
   if (occ_.empty()) return false;
   const Eigen::Vector2d l_disc = to_disc(l);
-  // The hull lies within `major` of the segment from the centre to l; its box is scanned whole, where a long
-  // edge that blocks is met in the first row (the corridor walk would reach it only at the crossing).
-  const Eigen::Vector2d lo = centre_.cwiseMin(l).array() - major_, hi = centre_.cwiseMax(l).array() + major_;
-  return occ_.for_edges_near(lo, hi, [&](const model::OccluderEdge& e) {
+  // The hull lies within `major` of the segment from the centre to l.
+  return occ_.for_edges_along(centre_, l, major_ + 1e-9, [&](const model::OccluderEdge& e) {
     const auto range = below_range(h_s_, l_z, e.height);
     if (!range || stands_in(occ_, inside_, centre_, e.occluder)) return false;
     const auto [s1, s2] = *range;
+    // The hull lies within `major` of the line's part below the edge.
+    if (surely_farther(e.a, e.b, centre_ + s1 * (l - centre_), centre_ + s2 * (l - centre_), major_)) return false;
     const Eigen::Vector2d d = e.b - e.a;
     for (const auto& [u_a, u_b] : pieces_off_face(e, l)) {
       if (!(u_b > u_a)) continue;
@@ -149,6 +156,7 @@ double sight_clearance(const model::Occluders& occluders, const Eigen::Vector2d&
     if (!range || stands_in(occluders, inside, centre, e.occluder)) return false;
     const auto [s1, s2] = *range;
     const Eigen::Vector2d p = centre + s1 * (l - centre), q = centre + s2 * (l - centre);
+    if (surely_farther(e.a, e.b, p, q, clearance)) return false;  // no hull up to the clearance reaches it
     const Eigen::Vector2d d = e.b - e.a;
     for (const auto& [u_a, u_b] : pieces_off_face(e, l)) {
       if (!(u_b > u_a)) continue;

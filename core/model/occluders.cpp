@@ -129,7 +129,23 @@ Occluders::Occluders(std::vector<Occluder> list, double cell) : list_(std::move(
   if (edges_.empty()) return;
   // A site of 240 m x 160 m in 2 m cells is 9,600 cells; a plan far larger gets larger cells.
   const Eigen::Vector2d extent = (hi - lo).cwiseMax(1e-9);
-  cell_ = std::max(cell_, std::sqrt(extent.x() * extent.y() / 1e6));
+  const double least_cell = std::sqrt(extent.x() * extent.y() / 1e6);
+  cell_ = std::max(cell_, least_cell);
+  // Clutter (thousands of short pieces) gets smaller cells, about 8 edges to a cell where there are edges: a
+  // test then looks at the pieces near its line, not at a few hundred in each 2 m cell.
+  {
+    std::vector<int> count;
+    const int cx = static_cast<int>(extent.x() / cell_) + 1, cy = static_cast<int>(extent.y() / cell_) + 1;
+    count.assign(static_cast<std::size_t>(cx) * cy, 0);
+    for (const auto& e : edges_) {
+      const Eigen::Vector2d m = 0.5 * (e.a + e.b) - lo;
+      ++count[static_cast<std::size_t>(std::min(cy - 1, static_cast<int>(m.y() / cell_))) * cx +
+              std::min(cx - 1, static_cast<int>(m.x() / cell_))];
+    }
+    const auto occupied = std::count_if(count.begin(), count.end(), [](int c) { return c > 0; });
+    const double per_cell = static_cast<double>(edges_.size()) / std::max<long>(occupied, 1);
+    if (per_cell > 32.0) cell_ = std::max({0.25, least_cell, cell_ * std::sqrt(8.0 / per_cell)});
+  }
   origin_ = lo;
   nx_ = static_cast<int>(extent.x() / cell_) + 1;
   ny_ = static_cast<int>(extent.y() / cell_) + 1;
@@ -187,7 +203,7 @@ bool Occluders::in_material(const Eigen::Vector2d& p) const {
 
 bool Occluders::first_crossing(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double& s, int& occluder) const {
   s = std::numeric_limits<double>::infinity();
-  for_edges_near(a.cwiseMin(b), a.cwiseMax(b), [&](const OccluderEdge& e) {
+  for_edges_along(a, b, 0.0, [&](const OccluderEdge& e) {
     double f = 0.0;
     if (crossing(a, b, e.a, e.b, f) && f < s) s = f, occluder = e.occluder;
     return false;
@@ -205,9 +221,7 @@ bool Occluders::blocks(const Eigen::Vector2d& p, double h_s, const Eigen::Vector
     if (!looked) containing = footprints_containing(p), looked = true;
     return in_material_of(containing, k);
   };
-  // The whole box, not the line's corridor: a long edge that blocks the line is met in the box's first
-  // row, where the corridor would reach it only at the crossing (the real loop's lines are mostly blocked).
-  return for_edges_near(p.cwiseMin(l), p.cwiseMax(l), [&](const OccluderEdge& e) {
+  return for_edges_along(p, l, 0.0, [&](const OccluderEdge& e) {
     double s = 0.0;
     if (!crossing(p, l, e.a, e.b, s)) return false;
     if ((1.0 - s) * length <= face_tolerance) return false;  // on the landmark's own face

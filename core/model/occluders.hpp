@@ -76,7 +76,7 @@ class Occluders {
   template <class F>
   bool for_edges_near(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, F&& f) const;
   // The same for the edges in the cells that the segment a -> b grown by r passes through: a sight line's
-  // corridor, not its whole box (a 30 m diagonal line's box holds a quarter of a warehouse).
+  // corridor, not its whole box where that box is large.
   template <class F>
   bool for_edges_along(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double r, F&& f) const;
 
@@ -85,6 +85,9 @@ class Occluders {
   // the columns its part in that row's band spans).
   template <class F>
   void for_cells_along(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double r, F&& cell) const;
+  // Calls f for the edges of the cells [x0, x1] x [y0, y1], each once; f returns true to stop.
+  template <class F>
+  bool scan_cells(int x0, int x1, int y0, int y1, F&& f) const;
   // A stamp per call so that an edge met in several cells is visited once.
   static unsigned next_visit(std::size_t edges, std::vector<unsigned>*& stamp);
   std::vector<Occluder> list_;
@@ -109,11 +112,9 @@ inline unsigned Occluders::next_visit(std::size_t edges, std::vector<unsigned>*&
 }
 
 template <class F>
-bool Occluders::for_edges_near(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, F&& f) const {
-  if (edges_.empty()) return false;
+bool Occluders::scan_cells(int x0, int x1, int y0, int y1, F&& f) const {
   std::vector<unsigned>* stamp = nullptr;
   const unsigned tick = next_visit(edges_.size(), stamp);
-  const int x0 = cell_x(lo.x()), x1 = cell_x(hi.x()), y0 = cell_y(lo.y()), y1 = cell_y(hi.y());
   for (int y = y0; y <= y1; ++y)
     for (int x = x0; x <= x1; ++x)
       for (int e : cells_[static_cast<std::size_t>(y) * nx_ + x]) {
@@ -122,6 +123,12 @@ bool Occluders::for_edges_near(const Eigen::Vector2d& lo, const Eigen::Vector2d&
         if (f(edges_[e])) return true;
       }
   return false;
+}
+
+template <class F>
+bool Occluders::for_edges_near(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, F&& f) const {
+  if (edges_.empty()) return false;
+  return scan_cells(cell_x(lo.x()), cell_x(hi.x()), cell_y(lo.y()), cell_y(hi.y()), f);
 }
 
 template <class F>
@@ -147,10 +154,12 @@ void Occluders::for_cells_along(const Eigen::Vector2d& a, const Eigen::Vector2d&
 template <class F>
 bool Occluders::for_edges_along(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double r, F&& f) const {
   if (edges_.empty()) return false;
-  // A small box is scanned faster whole than walked row by row.
-  const Eigen::Vector2d lo = a.cwiseMin(b).array() - r, hi = a.cwiseMax(b).array() + r;
-  if ((cell_x(hi.x()) - cell_x(lo.x()) + 1) * (cell_y(hi.y()) - cell_y(lo.y()) + 1) <= 64)
-    return for_edges_near(lo, hi, f);
+  // A box of up to 400 cells (a 40 m line in 2 m cells) is scanned whole: a long edge that blocks the line is
+  // met in its first row, where the walk would reach it only at the crossing. Beyond (clutter's small
+  // cells), the walk visits far fewer edges.
+  const int x0 = cell_x(std::min(a.x(), b.x()) - r), x1 = cell_x(std::max(a.x(), b.x()) + r);
+  const int y0 = cell_y(std::min(a.y(), b.y()) - r), y1 = cell_y(std::max(a.y(), b.y()) + r);
+  if ((x1 - x0 + 1) * (y1 - y0 + 1) <= 400) return scan_cells(x0, x1, y0, y1, f);
   std::vector<unsigned>* stamp = nullptr;
   const unsigned tick = next_visit(edges_.size(), stamp);
   bool stopped = false;
