@@ -211,8 +211,9 @@ bool Occluders::first_crossing(const Eigen::Vector2d& a, const Eigen::Vector2d& 
   return std::isfinite(s);
 }
 
-bool Occluders::blocks(const Eigen::Vector2d& p, double h_s, const Eigen::Vector2d& l, double l_z) const {
-  if (edges_.empty()) return false;
+int Occluders::blocking_edge(const Eigen::Vector2d& p, double h_s, const Eigen::Vector2d& l, double l_z,
+                             int hint) const {
+  if (edges_.empty()) return -1;
   const double length = (l - p).norm();
   // Whether p stands in footprint k's material (not in a room its layer's walls enclose), looked up once.
   thread_local std::vector<int> containing;
@@ -221,13 +222,26 @@ bool Occluders::blocks(const Eigen::Vector2d& p, double h_s, const Eigen::Vector
     if (!looked) containing = footprints_containing(p), looked = true;
     return in_material_of(containing, k);
   };
-  return for_edges_along(p, l, 0.0, [&](const OccluderEdge& e) {
+  auto blocks_by = [&](const OccluderEdge& e) {
     double s = 0.0;
     if (!crossing(p, l, e.a, e.b, s)) return false;
     if ((1.0 - s) * length <= face_tolerance) return false;  // on the landmark's own face
     if (!(h_s + s * (l_z - h_s) < e.height)) return false;   // the line passes above it
     return !(list_[static_cast<size_t>(e.occluder)].solid && stands_in(e.occluder));
+  };
+  // The edge that blocked a line from nearby most likely blocks this one too: one edge in place of a scan.
+  if (hint >= 0 && hint < static_cast<int>(edges_.size()) && blocks_by(edges_[static_cast<size_t>(hint)])) return hint;
+  int found = -1;
+  for_edges_along(p, l, 0.0, [&](const OccluderEdge& e) {
+    if (!blocks_by(e)) return false;
+    found = static_cast<int>(&e - edges_.data());
+    return true;
   });
+  return found;
+}
+
+bool Occluders::blocks(const Eigen::Vector2d& p, double h_s, const Eigen::Vector2d& l, double l_z, int hint) const {
+  return blocking_edge(p, h_s, l, l_z, hint) >= 0;
 }
 
 }  // namespace waymark::model

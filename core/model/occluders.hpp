@@ -57,7 +57,10 @@ class Occluders {
   // an edge its projection crosses at s in [0, 1] (more than face_tolerance from l) where the line's height
   // h_s + s (l_z - h_s) is below the edge's height. A footprint that contains p blocks nothing (a route
   // through a rack is a modelling error, warned about elsewhere).
-  bool blocks(const Eigen::Vector2d& p, double h_s, const Eigen::Vector2d& l, double l_z) const;
+  // `hint`: an edge to try first (the one that blocked a line from nearby; -1: none). The answer is the same.
+  bool blocks(const Eigen::Vector2d& p, double h_s, const Eigen::Vector2d& l, double l_z, int hint = -1) const;
+  // The index of an edge that blocks that sight line by the plain rule, or -1.
+  int blocking_edge(const Eigen::Vector2d& p, double h_s, const Eigen::Vector2d& l, double l_z, int hint = -1) const;
 
   // The closed footprints that contain p.
   bool inside_footprint(const Eigen::Vector2d& p, int occluder) const;

@@ -102,6 +102,14 @@ EpisodeModel make_episode_model(const estimation::Linearization& lin, std::span<
     m.near.insert(m.near.end(), near.begin(), near.end());
   }
   m.near_begin.push_back(static_cast<int>(m.near.size()));
+  m.near_blocker.assign(m.near.size(), -1);
+  if (lin.occluders && !lin.occluders->empty())
+    for (size_t t = 0; t < lin.x.size(); ++t)
+      for (int i = m.near_begin[t]; i < m.near_begin[t + 1]; ++i) {
+        const int j = m.near[static_cast<size_t>(i)];
+        m.near_blocker[static_cast<size_t>(i)] = lin.occluders->blocking_edge(
+            lin.x[t].head<2>(), lin.profile.sensor_height, landmarks[j], lin.profile.sensor_height + m.seen[j].dz);
+      }
   if (control_variate) {
     m.linear = make_linear_loop(lin, landmarks, dz);
     m.motion.assign(lin.x.size(), Eigen::Vector3d::Zero());
@@ -237,14 +245,15 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
       // linearized prediction h(mu_bar) + H (mu - mu_bar), which equals the stacked update exactly.
       const Eigen::Vector3d mu_bar = mu;
       // Whether landmark j is detected from where the robot truly is.
-      auto detect = [&](int j) {
+      // blocker: the edge to try first (-1: none).
+      auto detect = [&](int j, int blocker) {
         const EpisodeModel::Seen& lm = model.seen[j];
         // True visibility: the landmark's horizontal distance from the true position (docs/model.md, Monte Carlo).
         const double dx = lm.x - x[0], dy = lm.y - x[1], d2 = dx * dx + dy * dy;
         if (!lm.visible || d2 > lm.r_max2 || d2 < lm.r_min2) return false;
         // The sight line from where the robot truly is (docs/model.md, Line of sight), then the detector,
         // which misses a landmark in view with probability 1 - p_detect (no draw when it never misses).
-        if (occluders && occluders->blocks(x.head<2>(), h_s, model.landmarks[j], h_s + lm.dz)) return false;
+        if (occluders && occluders->blocks(x.head<2>(), h_s, model.landmarks[j], h_s + lm.dz, blocker)) return false;
         if (p_detect < 1.0 && !(rng.uniform() < p_detect)) return false;
         const double px = lm.x - mu_bar[0], py = lm.y - mu_bar[1], q = px * px + py * py;
         return !(lm.singular && (d2 == 0.0 || q == 0.0));
@@ -302,8 +311,8 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
       // sight): the detections are gathered first. Otherwise each is applied as it is found.
       const int need = prof.min_visible;
       detected.clear();
-      auto observe = [&](int j) {
-        if (!detect(j)) return;
+      auto observe = [&](int j, int blocker) {
+        if (!detect(j, blocker)) return;
         ++seen;
         if (need > 1)
           detected.push_back(j);
@@ -313,10 +322,10 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
       const double dev2 = (x.head<2>() - lin.x[t].head<2>()).squaredNorm();
       seen = 0;
       if (dev2 <= model.margin * model.margin) {
-        for (int i = model.near_begin[t]; i < model.near_begin[t + 1]; ++i) observe(model.near[i]);
+        for (int i = model.near_begin[t]; i < model.near_begin[t + 1]; ++i) observe(model.near[i], model.near_blocker[i]);
       } else {
         model.grid.near(x.head<2>(), off_path);  // off its path: the landmarks near where it truly is
-        for (int j : off_path) observe(j);
+        for (int j : off_path) observe(j, -1);
       }
       if (need > 1 && seen >= need)
         for (int j : detected) update(j);

@@ -26,6 +26,9 @@ struct EpisodeModel {
   double margin = 0.5;                                    // m
   std::vector<int> near_begin;                            // CSR over t = 0..T
   std::vector<int> near;
+  // Beside `near`: the occluder edge that blocks the landmark from x*_t by the plain rule (-1: none), tried
+  // first from the true position nearby, where the same edge mostly blocks it too.
+  std::vector<int> near_blocker;
   // What the loop reads of landmark j at every step, side by side: position, squared view radii, height
   // above the sensor, and whether a row is undefined straight overhead.
   struct Seen {

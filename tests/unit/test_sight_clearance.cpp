@@ -142,6 +142,10 @@ TEST(OccluderIndex, TheCorridorWalkFindsEveryCrossedEdge) {
     }
     ASSERT_EQ(occ.blocks(p, 1.0, l, 1.0), want) << q;
     ASSERT_EQ(occ.first_crossing(p, l, s, which), want) << q;
+    // A hint (the edge that blocked a line from nearby, or any edge) changes nothing but the order.
+    const int blocker = occ.blocking_edge(p, 1.0, l, 1.0);
+    ASSERT_EQ(blocker >= 0, want) << q;
+    for (int hint : {blocker, q % 25000, -1}) ASSERT_EQ(occ.blocks(p, 1.0, l, 1.0, hint), want) << q << " hint " << hint;
   }
 }
 
