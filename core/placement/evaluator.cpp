@@ -91,8 +91,17 @@ template <class OnStep>
 Outcome TrajectoryEvaluator::run(const Change& change, bool stop_at_failure, OnStep&& on_step) const {
   const int t_fail = t_max_ + 1;  // T + 1 when the stored set passes
   const auto stored = [&]() { return outcome(); };
+  // A change outside the steps' box grown by the field of view is seen by no step: most trajectories of a
+  // large site, for any one change.
+  const auto in_area = [&](const Eigen::Vector2d& q) {
+    return q.x() >= area_[0] && q.y() >= area_[1] && q.x() <= area_[2] && q.y() <= area_[3];
+  };
+  bool seen_here = change.added && in_area(*change.added);
+  for (int j : change.removed) seen_here = seen_here || (j >= 0 && in_area(set_.points()[j]));
+  if (!seen_here) return stored();
   // The steps that can see a changed landmark (p-visibility needs it within the field of view of x*_t).
-  std::vector<int> near, more;
+  thread_local std::vector<int> near, more;
+  near.clear();
   for (int j : change.removed)
     if (j >= 0) {
       steps_.near(set_.points()[j], more);
