@@ -72,8 +72,15 @@ struct Move {
 // cost of one trial each. Likewise the set less i plus the spot must hold on the trajectory where the set
 // less i fails: the spot has to fill both gaps. Where the guarantee is not monotone in the set these bounds
 // can only leave a removal untried, since every accepted move is a full trial.
-std::optional<Move> removal_by_move(Context& ctx, std::span<const Eigen::Vector2d> set, int j) {
-  const auto [k, t] = first_failure_without(ctx, j);
+// `without`: first_failure_without for the stored set, per landmark index, filled as asked (-2: not yet);
+// valid until the set changes.
+std::optional<Move> removal_by_move(Context& ctx, std::span<const Eigen::Vector2d> set, int j,
+                                    std::vector<std::pair<int, int>>& without) {
+  auto failure_without = [&](int m) {
+    if (without[m].first == -2) without[m] = first_failure_without(ctx, m);
+    return without[m];
+  };
+  const auto [k, t] = failure_without(j);
   if (k < 0) return Move{j, -1, {}};
   if (t <= 0) return std::nullopt;
   const Eigen::Vector2d centre = ctx.trajectories[k].lin().x[t].head<2>();
@@ -101,7 +108,7 @@ std::optional<Move> removal_by_move(Context& ctx, std::span<const Eigen::Vector2
     });
     for (size_t s = 0; s < unknown.size(); ++s) bound[{unknown[s].x(), unknown[s].y()}] = holds[s] != 0;
     // The same bound for the mover's side: the set less i plus the spot must hold where the set less i fails.
-    const auto [k_i, t_i] = first_failure_without(ctx, i);
+    const auto [k_i, t_i] = failure_without(i);
     std::vector<Eigen::Vector2d> hopeful;
     for (const auto& q : spots)
       if (bound[{q.x(), q.y()}]) hopeful.push_back(q);
@@ -170,6 +177,7 @@ void prune(Context& ctx, std::vector<Eigen::Vector2d>& set) {
     changed = false;
     const auto candidates = by_usefulness(ctx, set);
     std::vector<Eigen::Vector2d> changes;
+    std::vector<std::pair<int, int>> without(set.size(), {-2, -2});
     for (size_t c = 0; c < candidates.size(); ++c) {
       ctx.check_cancel();
       if (c % every == 0) report(0.5 + (round + static_cast<double>(c) / static_cast<double>(candidates.size())) / 6.0);
@@ -179,12 +187,13 @@ void prune(Context& ctx, std::vector<Eigen::Vector2d>& set) {
             return (q - set[j]).norm() <= 3.0 * ctx.fov;
           }))
         continue;
-      const auto move = removal_by_move(ctx, set, j);
+      const auto move = removal_by_move(ctx, set, j, without);
       if (!move || (ctx.options.redundancy && !acceptable(ctx, after(set, *move)))) continue;
       const Move m = *move;
       changes.push_back(set[m.j]);
       if (m.i >= 0) changes.push_back(set[m.i]), changes.push_back(m.to);
       ctx.apply(m.change(), set);
+      without.assign(set.size(), {-2, -2});
       changed = true;
     }
     changed_at = std::move(changes);
