@@ -112,7 +112,8 @@ inline Eigen::Matrix3d decoupled_step(const Linearization& lin, int t, FilterSta
   } else {
     for (int i = 0; i < static_cast<int>(set.landmarks.size()); ++i) consider(i);
   }
-  if (set.extra && p_visible(*set.extra) && !hidden(*set.extra, lin.dz, set.extra_sight)) in_view.emplace_back(-1, lin.dz);
+  if (set.extra && p_visible(*set.extra) && !hidden(*set.extra, lin.dz, set.extra_sight))
+    in_view.emplace_back(-1, lin.dz);
   st.seen = static_cast<int>(in_view.size());
   Eigen::Matrix3d Sigma = Sbar;
   if (st.seen >= lin.profile.min_visible)

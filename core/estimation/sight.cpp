@@ -50,7 +50,8 @@ bool segment_meets_convex(const Eigen::Vector2d& a, const Eigen::Vector2d& b, co
 // fraction u along it; an empty piece has u_b <= u_a.
 std::array<std::pair<double, double>, 2> pieces_off_face(const model::OccluderEdge& e, const Eigen::Vector2d& l) {
   const Eigen::Vector2d d = e.b - e.a, f = e.a - l;
-  const double A = d.squaredNorm(), B = 2.0 * f.dot(d), C = f.squaredNorm() - model::face_tolerance * model::face_tolerance;
+  const double A = d.squaredNorm(), B = 2.0 * f.dot(d),
+               C = f.squaredNorm() - model::face_tolerance * model::face_tolerance;
   const double disc = B * B - 4.0 * A * C;
   std::array<std::pair<double, double>, 2> pieces{{{0.0, 1.0}, {1.0, 1.0}}};
   if (disc > 0.0) {

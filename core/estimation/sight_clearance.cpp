@@ -20,8 +20,8 @@ LandmarkSight::LandmarkSight(const Linearization& lin, const PointGrid& steps, c
       offset_.push_back(static_cast<int>(clearance_.size()));
     }
     last_.back() = t;
-    clearance_.push_back(
-        clearance_as_float(sight_clearance(*lin.occluders, lin.x[t].head<2>(), lin.profile.sensor_height, l, l_z, cap)));
+    clearance_.push_back(clearance_as_float(
+        sight_clearance(*lin.occluders, lin.x[t].head<2>(), lin.profile.sensor_height, l, l_z, cap)));
   }
 }
 

@@ -78,7 +78,8 @@ std::vector<OccluderEdge> merge_collinear(std::vector<OccluderEdge> open, const 
                      std::min(u, v), std::max(u, v), e});
   }
   std::sort(keyed.begin(), keyed.end(), [](const Keyed& a, const Keyed& b) {
-    return std::tie(a.layer, a.height, a.angle, a.offset, a.from) < std::tie(b.layer, b.height, b.angle, b.offset, b.from);
+    return std::tie(a.layer, a.height, a.angle, a.offset, a.from) <
+           std::tie(b.layer, b.height, b.angle, b.offset, b.from);
   });
   std::vector<OccluderEdge> out;
   for (size_t i = 0; i < keyed.size();) {
@@ -114,7 +115,8 @@ Occluders::Occluders(std::vector<Occluder> list, double cell) : list_(std::move(
   for (size_t k = 0; k < list_.size(); ++k) {
     const auto& o = list_[k];
     if (o.points.size() < 2 || !(o.height > 0.0)) continue;
-    for (const auto& [a, b] : straight_edges(o)) (o.closed ? edges_ : open).push_back({a, b, o.height, static_cast<int>(k)});
+    for (const auto& [a, b] : straight_edges(o))
+      (o.closed ? edges_ : open).push_back({a, b, o.height, static_cast<int>(k)});
   }
   for (const auto& e : merge_collinear(std::move(open), list_)) edges_.push_back(e);
   for (const auto& e : edges_) lo = lo.cwiseMin(e.a).cwiseMin(e.b), hi = hi.cwiseMax(e.a).cwiseMax(e.b);

@@ -322,7 +322,8 @@ EpisodeOutcome run_episode(const EpisodeModel& model, Rng& rng, std::span<std::u
       const double dev2 = (x.head<2>() - lin.x[t].head<2>()).squaredNorm();
       seen = 0;
       if (dev2 <= model.margin * model.margin) {
-        for (int i = model.near_begin[t]; i < model.near_begin[t + 1]; ++i) observe(model.near[i], model.near_blocker[i]);
+        for (int i = model.near_begin[t]; i < model.near_begin[t + 1]; ++i)
+          observe(model.near[i], model.near_blocker[i]);
       } else {
         model.grid.near(x.head<2>(), off_path);  // off its path: the landmarks near where it truly is
         for (int j : off_path) observe(j, -1);

@@ -81,16 +81,16 @@ class TrajectoryEvaluator {
   estimation::StepLandmarks observed(const Change& change) const;
 
   estimation::Linearization lin_;
-  double reach_ = 0.0;                           // the radius of the grids: the field of view's outer radius
-  estimation::PointGrid steps_;                  // x*_0..x*_T, radius fov
-  Eigen::Vector4d area_;                         // the steps' box grown by the field of view
-  estimation::PointGrid set_;                    // the stored landmarks, radius fov, cells over area_
+  double reach_ = 0.0;           // the radius of the grids: the field of view's outer radius
+  estimation::PointGrid steps_;  // x*_0..x*_T, radius fov
+  Eigen::Vector4d area_;         // the steps' box grown by the field of view
+  estimation::PointGrid set_;    // the stored landmarks, radius fov, cells over area_
   // Per stored landmark, its clearance from the steps near it (null without occluders); kept by position
   // across resets, since a landmark that stays in the set keeps its sight lines.
   std::vector<std::shared_ptr<const estimation::LandmarkSight>> sight_;
   std::vector<const estimation::LandmarkSight*> sight_ptrs_;
   std::map<std::pair<double, double>, std::shared_ptr<const estimation::LandmarkSight>> sight_cache_;
-  double sight_cap_ = 0.0;  // m, the largest clearance worth knowing: beyond any deviation ellipse
+  double sight_cap_ = 0.0;                       // m, the largest clearance worth knowing: beyond any deviation ellipse
   std::vector<estimation::FilterState> states_;  // after step t
   std::vector<double> a_;
   int need_ = 0;  // min_visible

@@ -65,12 +65,10 @@ struct Move {
 
 // Tries to make the stored set less landmark j valid by moving one other placed landmark near the
 // failure. Every trial is incremental, from the stored states, and tries the failing trajectory first.
-// A spot is tried for a mover only where the set less j plus that spot (no landmark moved away) holds on
-// the failing trajectory:
-// taking the mover from its place loses its information, so a spot that fails with the mover still there
-// is taken to fail without it. The bound is shared by the three movers and rules out most spots at the
-// cost of one trial each. Likewise the set less i plus the spot must hold on the trajectory where the set
-// less i fails: the spot has to fill both gaps. Where the guarantee is not monotone in the set these bounds
+// Two bounds spare most trials, each one trial on one trajectory: a spot is tried for mover i only where
+// the set less j plus the spot holds where the set less j fails, and the set less i plus the spot holds
+// where the set less i fails (the spot has to fill both gaps; with the mover still in place, or j, a spot
+// that fails is taken to fail without them). Where the guarantee is not monotone in the set, the bounds
 // can only leave a removal untried, since every accepted move is a full trial.
 // `without`: first_failure_without for the stored set, per landmark index, filled as asked (-2: not yet);
 // valid until the set changes.
@@ -115,15 +113,18 @@ std::optional<Move> removal_by_move(Context& ctx, std::span<const Eigen::Vector2
     if (k_i >= 0) {
       const TrajectoryEvaluator& bare = ctx.trajectories[k_i];
       std::vector<char> covers(hopeful.size(), 0);
-      ctx.parallel(static_cast<int>(hopeful.size()),
-                   [&](int s) { covers[s] = bare.with_change({{i, -1}, &hopeful[s]}).t_max == bare.T(); });
+      ctx.parallel(static_cast<int>(hopeful.size()), [&](int s) {
+        covers[s] = bare.with_change({{i, -1}, &hopeful[s]}).t_max == bare.T();
+      });
       std::vector<Eigen::Vector2d> both;
       for (size_t s = 0; s < hopeful.size(); ++s)
         if (covers[s]) both.push_back(hopeful[s]);
       hopeful = std::move(both);
     }
     std::vector<char> ok(hopeful.size(), 0);
-    ctx.parallel(static_cast<int>(hopeful.size()), [&](int s) { ok[s] = ctx.holds_with_from({{j, i}, &hopeful[s]}, k); });
+    ctx.parallel(static_cast<int>(hopeful.size()), [&](int s) {
+      ok[s] = ctx.holds_with_from({{j, i}, &hopeful[s]}, k);
+    });
     for (size_t s = 0; s < hopeful.size(); ++s)
       if (ok[s]) return Move{j, i, hopeful[s]};
   }
@@ -183,9 +184,8 @@ void prune(Context& ctx, std::vector<Eigen::Vector2d>& set) {
       if (c % every == 0) report(0.5 + (round + static_cast<double>(c) / static_cast<double>(candidates.size())) / 6.0);
       const int j = index_of(set, candidates[c]);
       if (j < ctx.fixed_count) continue;  // moved or removed by an earlier success of this round
-      if (round > 0 && std::none_of(changed_at.begin(), changed_at.end(), [&](const Eigen::Vector2d& q) {
-            return (q - set[j]).norm() <= 3.0 * ctx.fov;
-          }))
+      if (round > 0 && std::none_of(changed_at.begin(), changed_at.end(),
+                                    [&](const Eigen::Vector2d& q) { return (q - set[j]).norm() <= 3.0 * ctx.fov; }))
         continue;
       const auto move = removal_by_move(ctx, set, j, without);
       if (!move || (ctx.options.redundancy && !acceptable(ctx, after(set, *move)))) continue;

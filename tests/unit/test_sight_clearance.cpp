@@ -28,7 +28,8 @@ std::vector<model::Occluder> random_site(std::mt19937_64& rng) {
     const Vector2d b = a + Vector2d(side(rng), side(rng));
     out.push_back({{a, {b.x(), a.y()}, b, {a.x(), b.y()}}, true, true, h(rng)});
     const Vector2d c(u(rng), u(rng));
-    out.push_back({{c, c + Vector2d(side(rng), side(rng) - 2.0)}, false, false, k % 4 == 0 ? model::full_height : h(rng)});
+    out.push_back(
+        {{c, c + Vector2d(side(rng), side(rng) - 2.0)}, false, false, k % 4 == 0 ? model::full_height : h(rng)});
   }
   return out;
 }
@@ -145,7 +146,8 @@ TEST(OccluderIndex, TheCorridorWalkFindsEveryCrossedEdge) {
     // A hint (the edge that blocked a line from nearby, or any edge) changes nothing but the order.
     const int blocker = occ.blocking_edge(p, 1.0, l, 1.0);
     ASSERT_EQ(blocker >= 0, want) << q;
-    for (int hint : {blocker, q % 25000, -1}) ASSERT_EQ(occ.blocks(p, 1.0, l, 1.0, hint), want) << q << " hint " << hint;
+    for (int hint : {blocker, q % 25000, -1})
+      ASSERT_EQ(occ.blocks(p, 1.0, l, 1.0, hint), want) << q << " hint " << hint;
   }
 }
 
