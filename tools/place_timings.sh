@@ -6,9 +6,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 base="${1:?usage: tools/place_timings.sh BASELINE_WAYMARK [WAYMARK]}"
 new="${2:-build/app/waymark}"
-scratch=$(mktemp -d)
-trap 'rm -rf "$scratch"' EXIT
-landmarks() { python3 -c 'import json,sys; print(len(json.load(open(sys.argv[1]))["landmarks"]))' "$1"; }
+# shellcheck source=tools/common.sh
+source tools/common.sh
 echo "| site | build | seconds | landmarks |"
 echo "| --- | --- | --- | --- |"
 run() {  # name, extra arguments

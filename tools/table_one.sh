@@ -6,9 +6,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 waymark="${1:-build/app/waymark}"
-scratch=$(mktemp -d)
-trap 'rm -rf "$scratch"' EXIT
-landmarks() { python3 -c 'import json,sys; print(len(json.load(open(sys.argv[1]))["landmarks"]))' "$1"; }
+# shellcheck source=tools/common.sh
+source tools/common.sh
 echo "| task | sensor | landmarks | p_MC [95%] | p_run [95%] | --validate (steps) | --validate --guarantee run |"
 echo "| --- | --- | --- | --- | --- | --- | --- |"
 for f in projects/t[1-5]-*.json; do
