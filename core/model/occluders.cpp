@@ -149,6 +149,7 @@ Occluders::Occluders(std::vector<Occluder> list, double cell) : list_(std::move(
     if (per_cell > 32.0) cell_ = std::max({0.25, least_cell, cell_ * std::sqrt(8.0 / per_cell)});
   }
   origin_ = lo;
+  inv_cell_ = 1.0 / cell_;
   nx_ = static_cast<int>(extent.x() / cell_) + 1;
   ny_ = static_cast<int>(extent.y() / cell_) + 1;
   cells_.assign(static_cast<std::size_t>(nx_) * ny_, {});
@@ -167,12 +168,6 @@ Occluders::Occluders(std::vector<Occluder> list, double cell) : list_(std::move(
     for_cells_along(edges_[e].a, edges_[e].b, 1e-9, [&](std::size_t c) { cells_[c].push_back(static_cast<int>(e)); });
 }
 
-int Occluders::cell_x(double x) const {
-  return std::clamp(static_cast<int>(std::floor((x - origin_.x()) / cell_)), 0, nx_ - 1);
-}
-int Occluders::cell_y(double y) const {
-  return std::clamp(static_cast<int>(std::floor((y - origin_.y()) / cell_)), 0, ny_ - 1);
-}
 
 bool Occluders::inside_footprint(const Eigen::Vector2d& p, int occluder) const {
   const auto& o = list_[static_cast<size_t>(occluder)];

@@ -95,14 +95,19 @@ class Occluders {
   static unsigned next_visit(std::size_t edges, std::vector<unsigned>*& stamp);
   std::vector<Occluder> list_;
   std::vector<OccluderEdge> edges_;
-  double cell_ = 2.0;
+  double cell_ = 2.0, inv_cell_ = 0.5;
   std::uint64_t fingerprint_ = 0;
   Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
   int nx_ = 0, ny_ = 0;
   std::vector<std::vector<int>> cells_;            // edge indices per cell
   std::vector<std::vector<int>> footprint_cells_;  // closed occluders whose box covers the cell
-  int cell_x(double x) const;
-  int cell_y(double y) const;
+  // Inline: every sight test asks for four. Clamped as doubles, so a far point cannot overflow the int.
+  int cell_x(double x) const {
+    return static_cast<int>(std::clamp(std::floor((x - origin_.x()) * inv_cell_), 0.0, nx_ - 1.0));
+  }
+  int cell_y(double y) const {
+    return static_cast<int>(std::clamp(std::floor((y - origin_.y()) * inv_cell_), 0.0, ny_ - 1.0));
+  }
 };
 
 inline unsigned Occluders::next_visit(std::size_t edges, std::vector<unsigned>*& stamp) {
