@@ -42,8 +42,8 @@ inline void observe(const Linearization& lin, int t, const Eigen::Vector2d& l, d
 // Which landmarks a step of the decoupled recursion observes: `landmarks` (through `grid` when given, a
 // PointGrid of the same points whose radius is the reach), less those at the indices `skip` (-1: none),
 // plus `extra` (may be null, at the default height lin.dz), which is observed last. `dz`: each landmark's
-// height above the sensor; empty: all at lin.dz. `sight` (empty, or one per landmark, null for none) and
-// `extra_sight`: the landmarks' clearances, from which most sight tests are decided without the exact test.
+// height above the sensor; empty: all at lin.dz. `sight` (empty, or one per landmark): the landmarks'
+// clearances, from which most sight tests are decided without the exact test.
 struct StepLandmarks {
   std::span<const Eigen::Vector2d> landmarks;
   const PointGrid* grid = nullptr;
@@ -51,7 +51,6 @@ struct StepLandmarks {
   const Eigen::Vector2d* extra = nullptr;
   std::span<const double> dz = {};
   std::span<const LandmarkSight* const> sight = {};
-  const LandmarkSight* extra_sight = nullptr;
 };
 
 // The largest horizontal distance at which any of the landmarks (heights dz; empty: all at lin.dz) can be
@@ -112,8 +111,7 @@ inline Eigen::Matrix3d decoupled_step(const Linearization& lin, int t, FilterSta
   } else {
     for (int i = 0; i < static_cast<int>(set.landmarks.size()); ++i) consider(i);
   }
-  if (set.extra && p_visible(*set.extra) && !hidden(*set.extra, lin.dz, set.extra_sight))
-    in_view.emplace_back(-1, lin.dz);
+  if (set.extra && p_visible(*set.extra) && !hidden(*set.extra, lin.dz, nullptr)) in_view.emplace_back(-1, lin.dz);
   st.seen = static_cast<int>(in_view.size());
   Eigen::Matrix3d Sigma = Sbar;
   if (st.seen >= lin.profile.min_visible)

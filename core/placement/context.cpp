@@ -71,11 +71,7 @@ bool Context::holds_with_from(const Change& change, int first) const {
 
 void Context::apply(const Change& change, std::vector<Eigen::Vector2d>& set) {
   parallel(static_cast<int>(trajectories.size()), [&](int i) { trajectories[i].apply(change); });
-  std::vector<Eigen::Vector2d> rest;
-  for (int i = 0; i < static_cast<int>(set.size()); ++i)
-    if (i != change.removed[0] && i != change.removed[1]) rest.push_back(set[i]);
-  if (change.added) rest.push_back(*change.added);
-  set = std::move(rest);
+  set = changed_set(set, change);
 }
 
 int Context::first_failing() const {

@@ -41,25 +41,24 @@ TrajectoryEvaluator::TrajectoryEvaluator(estimation::Linearization lin) : lin_(s
   sight_cap_ = 4.0 * d_max;
 }
 
-std::shared_ptr<const estimation::LandmarkSight> TrajectoryEvaluator::sight_of(const Eigen::Vector2d& l) {
+const estimation::LandmarkSight* TrajectoryEvaluator::sight_of(const Eigen::Vector2d& l) {
   if (!lin_.occluders || lin_.occluders->empty()) return nullptr;
   auto& known = sight_cache_[{l.x(), l.y()}];
   if (!known)
-    known = std::make_shared<const estimation::LandmarkSight>(lin_, steps_, l, lin_.profile.sensor_height + lin_.dz,
+    known = std::make_unique<const estimation::LandmarkSight>(lin_, steps_, l, lin_.profile.sensor_height + lin_.dz,
                                                               sight_cap_);
-  return known;
+  return known.get();
 }
 
-void TrajectoryEvaluator::point_at_sight() {
-  sight_ptrs_.clear();
+void TrajectoryEvaluator::adopt(std::span<const Eigen::Vector2d> points) {
+  set_ = estimation::PointGrid(points, reach_, &area_, true);
+  sight_.clear();
   if (lin_.occluders && !lin_.occluders->empty())
-    for (const auto& q : sight_) sight_ptrs_.push_back(q.get());
+    for (const auto& l : points) sight_.push_back(sight_of(l));
 }
 
 estimation::StepLandmarks TrajectoryEvaluator::observed(const Change& change) const {
-  estimation::StepLandmarks sl{set_.points(), &set_, change.removed, change.added};
-  if (!sight_ptrs_.empty()) sl.sight = sight_ptrs_;
-  return sl;
+  return {set_.points(), &set_, change.removed, change.added, {}, sight_};
 }
 
 Outcome TrajectoryEvaluator::outcome() const {
@@ -69,10 +68,7 @@ Outcome TrajectoryEvaluator::outcome() const {
 }
 
 void TrajectoryEvaluator::reset(std::span<const Eigen::Vector2d> set) {
-  set_ = estimation::PointGrid(set, reach_, &area_, true);
-  sight_.clear();
-  for (const auto& l : set) sight_.push_back(sight_of(l));
-  point_at_sight();
+  adopt(set);
   FilterState st = FilterState::initial(lin_);
   states_[0] = st;
   a_[0] = estimation::deviation_bound(st.Sigma, lin_.c);
@@ -165,35 +161,22 @@ void TrajectoryEvaluator::commit(const Change& change) {
 void TrajectoryEvaluator::add(const Eigen::Vector2d& l) {
   commit({{-1, -1}, &l});
   set_.push_back(l);
-  sight_.push_back(sight_of(l));
-  if (sight_.back()) sight_ptrs_.push_back(sight_.back().get());
+  if (lin_.occluders && !lin_.occluders->empty()) sight_.push_back(sight_of(l));
 }
 
-void TrajectoryEvaluator::remove(int j) {
-  commit({{j, -1}, nullptr});
-  std::vector<Eigen::Vector2d> rest = set_.points();
-  rest.erase(rest.begin() + j);
-  set_ = estimation::PointGrid(rest, reach_, &area_, true);
-  sight_.erase(sight_.begin() + j);
-  if (!sight_ptrs_.empty()) sight_ptrs_.erase(sight_ptrs_.begin() + j);
-}
+void TrajectoryEvaluator::remove(int j) { apply({{j, -1}, nullptr}); }
 
 void TrajectoryEvaluator::apply(const Change& change) {
   commit(change);
-  std::vector<Eigen::Vector2d> rest;
-  std::vector<std::shared_ptr<const estimation::LandmarkSight>> sight;
-  for (int i = 0; i < set_.size(); ++i)
-    if (i != change.removed[0] && i != change.removed[1]) {
-      rest.push_back(set_.points()[i]);
-      sight.push_back(sight_[i]);
-    }
-  if (change.added) {
-    rest.push_back(*change.added);
-    sight.push_back(sight_of(*change.added));
-  }
-  set_ = estimation::PointGrid(rest, reach_, &area_, true);
-  sight_ = std::move(sight);
-  point_at_sight();
+  adopt(changed_set(set_.points(), change));
+}
+
+std::vector<Eigen::Vector2d> changed_set(std::span<const Eigen::Vector2d> set, const Change& change) {
+  std::vector<Eigen::Vector2d> out;
+  for (int i = 0; i < static_cast<int>(set.size()); ++i)
+    if (i != change.removed[0] && i != change.removed[1]) out.push_back(set[i]);
+  if (change.added) out.push_back(*change.added);
+  return out;
 }
 
 Outcome TrajectoryEvaluator::evaluate(std::span<const Eigen::Vector2d> set) const {

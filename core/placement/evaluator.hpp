@@ -75,9 +75,11 @@ class TrajectoryEvaluator {
   template <class OnStep>
   Outcome run(const Change& change, bool stop_at_failure, OnStep&& on_step) const;
   void commit(const Change& change);
-  // The stored landmark's clearances (sight_), from the cache when it stood there before.
-  std::shared_ptr<const estimation::LandmarkSight> sight_of(const Eigen::Vector2d& l);
-  void point_at_sight();  // sight_ptrs_ from sight_
+  // A landmark's clearances from this trajectory's steps, computed the first time it stands there; null
+  // without occluders.
+  const estimation::LandmarkSight* sight_of(const Eigen::Vector2d& l);
+  // `points` as the stored set, with their clearances (the states are the caller's).
+  void adopt(std::span<const Eigen::Vector2d> points);
   estimation::StepLandmarks observed(const Change& change) const;
 
   estimation::Linearization lin_;
@@ -85,11 +87,10 @@ class TrajectoryEvaluator {
   estimation::PointGrid steps_;  // x*_0..x*_T, radius fov
   Eigen::Vector4d area_;         // the steps' box grown by the field of view
   estimation::PointGrid set_;    // the stored landmarks, radius fov, cells over area_
-  // Per stored landmark, its clearance from the steps near it (null without occluders); kept by position
-  // across resets, since a landmark that stays in the set keeps its sight lines.
-  std::vector<std::shared_ptr<const estimation::LandmarkSight>> sight_;
-  std::vector<const estimation::LandmarkSight*> sight_ptrs_;
-  std::map<std::pair<double, double>, std::shared_ptr<const estimation::LandmarkSight>> sight_cache_;
+  // Per stored landmark, its clearances (empty without occluders), owned by the cache: kept by position
+  // across resets and changes, since a landmark that stays in the set keeps its sight lines.
+  std::vector<const estimation::LandmarkSight*> sight_;
+  std::map<std::pair<double, double>, std::unique_ptr<const estimation::LandmarkSight>> sight_cache_;
   double sight_cap_ = 0.0;                       // m, the largest clearance worth knowing: beyond any deviation ellipse
   std::vector<estimation::FilterState> states_;  // after step t
   std::vector<double> a_;
@@ -98,6 +99,9 @@ class TrajectoryEvaluator {
   bool holds(int t, double a, int seen) const { return estimation::step_holds(t, a, lin_.d_max[t], seen, need_); }
   Outcome failing_at(int t, double a, int seen) const { return {t - 1, a, lin_.d_max[t], seen, need_}; }
 };
+
+// The set after `change`: the removed landmarks go (later indices move down), the added one comes last.
+std::vector<Eigen::Vector2d> changed_set(std::span<const Eigen::Vector2d> set, const Change& change);
 
 // Whether a set keeps the guarantee on every trajectory (each evaluated from scratch).
 bool guarantee_holds(std::span<const TrajectoryEvaluator> trajectories, std::span<const Eigen::Vector2d> set);

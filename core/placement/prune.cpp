@@ -131,15 +131,6 @@ std::optional<Move> removal_by_move(Context& ctx, std::span<const Eigen::Vector2
   return std::nullopt;
 }
 
-// The set after a move, for the from-scratch checks of redundancy.
-std::vector<Eigen::Vector2d> after(std::span<const Eigen::Vector2d> set, const Move& m) {
-  std::vector<Eigen::Vector2d> out;
-  for (int i = 0; i < static_cast<int>(set.size()); ++i)
-    if (i != m.j && i != m.i) out.push_back(set[i]);
-  if (m.i >= 0) out.push_back(m.to);
-  return out;
-}
-
 }  // namespace
 
 void prune(Context& ctx, std::vector<Eigen::Vector2d>& set) {
@@ -188,7 +179,7 @@ void prune(Context& ctx, std::vector<Eigen::Vector2d>& set) {
                                     [&](const Eigen::Vector2d& q) { return (q - set[j]).norm() <= 3.0 * ctx.fov; }))
         continue;
       const auto move = removal_by_move(ctx, set, j, without);
-      if (!move || (ctx.options.redundancy && !acceptable(ctx, after(set, *move)))) continue;
+      if (!move || (ctx.options.redundancy && !acceptable(ctx, changed_set(set, move->change())))) continue;
       const Move m = *move;
       changes.push_back(set[m.j]);
       if (m.i >= 0) changes.push_back(set[m.i]), changes.push_back(m.to);
