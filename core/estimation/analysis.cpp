@@ -8,6 +8,9 @@
 #include <span>
 
 #include "core/base/error.hpp"
+#include "core/base/parallel.hpp"
+#include "core/estimation/entry_covariance.hpp"
+#include "core/estimation/lanes.hpp"
 
 namespace waymark::estimation {
 
@@ -18,11 +21,19 @@ bool ProjectAnalysis::guarantee_holds() const {
 namespace {
 
 // Errors name the trajectory's place in the project ("/trajectories/2: ..."); the caller adds the file.
-void check_work(const project::Project& p) {
+void check_work(const project::Project& p, const std::vector<LaneRoute>& lanes) {
   try {
     model::check_project_steps(p.trajectories, p.robot);
   } catch (const Error& e) {
     throw Error(std::string("/trajectories: ") + e.what());
+  }
+  if (lanes.empty()) return;
+  std::vector<model::TrajectorySpec> all = p.trajectories;
+  for (const auto& l : lanes) all.push_back(l.spec);
+  try {
+    model::check_project_steps(all, p.robot);
+  } catch (const Error& e) {
+    throw Error(std::string("/areas: with the areas' lanes, ") + e.what());
   }
 }
 
@@ -90,7 +101,8 @@ std::vector<std::string> route_occluder_warnings(const project::Project& p) {
 }
 
 std::vector<Linearization> linearize_project(const project::Project& p, std::vector<model::Trajectory>* trajectories) {
-  check_work(p);
+  const auto lanes = area_lanes(p);
+  check_work(p, lanes);
   std::vector<Linearization> out;
   const auto occluders = project_occluders(p);
   for (size_t i = 0; i < p.trajectories.size(); ++i) {
@@ -99,16 +111,44 @@ std::vector<Linearization> linearize_project(const project::Project& p, std::vec
     out.back().occluders = occluders;
     if (trajectories) trajectories->push_back(std::move(tr));
   }
+  const Eigen::Vector3d sd = entry_sd(p.robot);
+  for (const auto& lane : lanes) {
+    const double mu = entry_scale(p.robot, p.p_min, p.area_d_max(lane.area));
+    model::Trajectory tr;
+    try {
+      tr = model::generate_trajectory(lane.spec, p.robot);
+    } catch (const Error& e) {
+      throw Error("/areas/" + std::to_string(lane.area) + ": lane \"" + lane.spec.name + "\": " + e.what());
+    }
+    out.push_back(linearize(tr, p.robot, p.sensor, p.p_min, p.regions, p.area_d_max(lane.area), p.default_dz()));
+    auto& lin = out.back();
+    lin.occluders = occluders;
+    lin.area = lane.area;
+    lin.entry_sd = sd;
+    lin.entry_scale = mu;
+    lin.Sigma0 = mu * sd.cwiseAbs2().asDiagonal();
+    if (trajectories) trajectories->push_back(std::move(tr));
+  }
   return out;
+}
+
+double TrajectoryAnalysis::carry_at(int t) const {
+  return t < static_cast<int>(apriori.carry.size()) ? apriori.carry[t] : 0.0;
 }
 
 bool TrajectoryAnalysis::holds_at(int t) const {
   const int seen = t < static_cast<int>(apriori.seen.size()) ? apriori.seen[t] : 0;
-  return step_holds(t, apriori.a[t], lin.d_max[t], seen, lin.profile.min_visible);
+  return step_holds(t, guarantee_bound(lin, t, apriori.a[t], carry_at(t)), lin.d_max[t], seen,
+                    lin.profile.min_visible);
 }
 
 std::string TrajectoryAnalysis::failure_reason(int t) const {
   if (!(apriori.a[t] <= lin.d_max[t])) return "a " + base::compare_text(apriori.a[t], ">", lin.d_max[t], "m");
+  if (carry_at(t) > 1.0) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "the filter covariance leaves the entry covariance (x%.2f)", carry_at(t));
+    return buf;
+  }
   const int seen = t < static_cast<int>(apriori.seen.size()) ? apriori.seen[t] : 0;
   return std::to_string(seen) + (seen == 1 ? " landmark" : " landmarks") + " in view < min_visible " +
          std::to_string(lin.profile.min_visible);
@@ -116,14 +156,38 @@ std::string TrajectoryAnalysis::failure_reason(int t) const {
 
 namespace {
 
-void run_recursion(TrajectoryAnalysis& ta, std::span<const Eigen::Vector2d> landmarks, std::span<const double> dz) {
-  ta.apriori = apriori_covariances(ta.lin, landmarks, true, dz);
+void worst_step(TrajectoryAnalysis& ta) {
   ta.worst_ratio = 0.0;
   ta.worst_t = 0;
   for (int t = 0; t <= ta.lin.T(); ++t) {
     const double ratio = ta.apriori.a[t] / ta.lin.d_max[t];
     if (ratio > ta.worst_ratio) ta.worst_ratio = ratio, ta.worst_t = t;
   }
+}
+
+void run_recursion(TrajectoryAnalysis& ta, std::span<const Eigen::Vector2d> landmarks, std::span<const double> dz) {
+  ta.apriori = apriori_covariances(ta.lin, landmarks, true, dz);
+  worst_step(ta);
+}
+
+std::vector<AreaEntry> area_entries(const project::Project& p, const ProjectAnalysis& a) {
+  std::vector<AreaEntry> out(p.areas.size());
+  for (size_t i = 0; i < p.areas.size(); ++i) {
+    out[i].name = p.areas[i].name;
+    out[i].scale = entry_scale(p.robot, p.p_min, p.area_d_max(i));
+    out[i].Sigma_in = out[i].scale * entry_sd(p.robot).cwiseAbs2().asDiagonal();
+  }
+  for (size_t k = 0; k < a.trajectories.size(); ++k) {
+    const auto& ta = a.trajectories[k];
+    if (ta.lin.area < 0) continue;
+    AreaEntry& e = out[static_cast<size_t>(ta.lin.area)];
+    ++e.lanes;
+    e.holding += ta.guarantee_holds() ? 1 : 0;
+    e.length += ta.trajectory.length;
+    for (int t = 0; t < static_cast<int>(ta.apriori.carry.size()); ++t)
+      if (ta.apriori.carry[t] > e.carry) e.carry = ta.apriori.carry[t], e.worst_lane = static_cast<int>(k), e.worst_t = t;
+  }
+  return out;
 }
 
 // Everything but the trajectories and landmarks that the desired states and linearizations depend on.
@@ -139,19 +203,25 @@ ProjectAnalysis analyze(const project::Project& p) {
   std::vector<model::Trajectory> trajectories;
   std::vector<Linearization> lins = linearize_project(p, &trajectories);
   const auto landmarks = p.landmark_positions();
-  for (size_t i = 0; i < lins.size(); ++i) {
-    TrajectoryAnalysis ta;
+  const auto dz = p.landmark_dz();
+  out.trajectories.resize(lins.size());
+  tbb::task_arena arena;  // an area has thousands of lanes
+  base::parallel_for(arena, size_t{0}, lins.size(), [&](size_t i) {
+    TrajectoryAnalysis& ta = out.trajectories[i];
     ta.trajectory = std::move(trajectories[i]);
     ta.lin = std::move(lins[i]);
-    ta.crossings = route_crossings(ta.trajectory, ta.lin.occluders.get());
-    run_recursion(ta, landmarks, p.landmark_dz());
-    out.trajectories.push_back(std::move(ta));
-  }
+    if (ta.lin.area < 0) ta.crossings = route_crossings(ta.trajectory, ta.lin.occluders.get());  // lanes keep clear
+    run_recursion(ta, landmarks, dz);
+  });
+  out.areas = area_entries(p, out);
   return out;
 }
 
 ProjectAnalysis analyze(const project::Project& p, const project::Project& before, const ProjectAnalysis& previous) {
-  if (!same_model(p, before) || previous.trajectories.size() != before.trajectories.size()) return analyze(p);
+  // An area's lanes share one entry covariance that every landmark may change: they are analysed afresh.
+  if (!same_model(p, before) || previous.trajectories.size() != before.trajectories.size() || !p.areas.empty() ||
+      !before.areas.empty())
+    return analyze(p);
   const auto landmarks = p.landmark_positions();
   const auto dz = p.landmark_dz(), dz_before = before.landmark_dz();
   // Landmarks added, removed, moved or raised: those not present, with the same id, position and
@@ -172,7 +242,7 @@ ProjectAnalysis analyze(const project::Project& p, const project::Project& befor
   for (size_t i = 0; i < before.landmarks.size(); ++i)
     renumber[i] = new_index.count(before.landmarks[i].id) ? new_index[before.landmarks[i].id] : -1;
 
-  check_work(p);
+  check_work(p, {});
   ProjectAnalysis out;
   const auto occluders = project_occluders(p);  // indexed once for every route analysed anew
   std::vector<char> used(before.trajectories.size(), 0);

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/estimation/apriori.hpp"
+#include "core/estimation/entry_covariance.hpp"
 #include "core/project/project.hpp"
 
 namespace waymark::estimation {
@@ -23,18 +24,23 @@ struct TrajectoryAnalysis {
   std::vector<model::Crossing> crossings;
   bool guarantee_holds() const { return broken.empty() && apriori.t_max == trajectory.T(); }
   int first_failure() const { return broken.empty() && !guarantee_holds() ? apriori.t_max + 1 : -1; }
-  // Whether the guarantee holds at step t (a_t against d_max, and the landmarks in view against min_visible).
+  // Whether the guarantee holds at step t (a_t against d_max, and the landmarks in view against min_visible;
+  // on a lane also the filter covariance against the entry covariance).
   bool holds_at(int t) const;
+  double carry_at(int t) const;  // a lane's entry_carry at t; 0 for a drawn route
   // Why it fails at t: "a 0.61 m > d_max 0.50 m" or "2 landmarks in view < min_visible 3".
   std::string failure_reason(int t) const;
 };
 
 struct ProjectAnalysis {
+  // The drawn routes in the project's order, then the areas' lanes (lin.area >= 0) area by area.
   std::vector<TrajectoryAnalysis> trajectories;
+  std::vector<AreaEntry> areas;  // one per project area: its entry covariance
   bool guarantee_holds() const;
 };
 
-// The desired trajectories and their linearizations (no landmarks needed).
+// The desired trajectories and their linearizations (no landmarks needed): the drawn routes, then every
+// area's lanes with the entry covariance of mu = 1 (settle_entry settles it).
 // The occluders of the project's floor plan (its layers that occlude), indexed once; null when none.
 std::shared_ptr<const model::Occluders> project_occluders(const project::Project& p);
 

@@ -26,12 +26,21 @@ AprioriResult apriori_covariances(const Linearization& lin, std::span<const Eige
   r.a[0] = deviation_bound(r.S[0], lin.c);
   const PointGrid grid(landmarks, std::max(reach(lin, dz), 1e-3));
   const StepLandmarks set{landmarks, &grid, {-1, -1}, nullptr, dz};
+  const bool lane = lin.area >= 0;
+  if (lane) r.carry.assign(T + 1, 0.0);
   for (int t = 1; t <= T; ++t) {
     r.S[t] = decoupled_step(lin, t, st, set, record_visible ? &r.visible[t] : nullptr);
     r.a[t] = deviation_bound(r.S[t], lin.c);
     r.seen[t] = st.seen;
+    if (lane) r.carry[t] = entry_carry(lin, t, st.Sigma);
   }
-  r.t_max = t_max(r.a, lin.d_max, r.seen, lin.profile.min_visible);
+  if (lane) {
+    std::vector<double> bound(T + 1);
+    for (int t = 0; t <= T; ++t) bound[t] = guarantee_bound(lin, t, r.a[t], r.carry[t]);
+    r.t_max = t_max(bound, lin.d_max, r.seen, lin.profile.min_visible);
+  } else {
+    r.t_max = t_max(r.a, lin.d_max, r.seen, lin.profile.min_visible);
+  }
   return r;
 }
 

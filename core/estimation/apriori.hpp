@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/estimation/deviation.hpp"
+#include <Eigen/Eigenvalues>
 #include "core/estimation/linearization.hpp"
 #include "core/estimation/p_visibility.hpp"
 #include "core/estimation/point_grid.hpp"
@@ -132,7 +133,25 @@ struct AprioriResult {
   std::vector<std::vector<int>> visible;  // observed landmark indices per step (when recorded)
   std::vector<int> seen;                  // landmarks p-visible per step (observed when min_visible are)
   int t_max = -1;                         // 000 eq. 17
+  // A lane: entry_carry per step (docs/model.md, Free navigation); empty for a drawn route.
+  std::vector<double> carry;
 };
+
+// How far a lane's filter covariance after step t leaves its entry covariance: lambda_max(W Sigma W) / mu,
+// W = diag(entry_sd)^-1 (above 1: it leaves it). 0 for a drawn route and at t = 0, where it starts.
+inline double entry_carry(const Linearization& lin, int t, const Eigen::Matrix3d& Sigma) {
+  if (lin.area < 0 || t == 0) return 0.0;
+  const Eigen::Vector3d w = lin.entry_sd.cwiseInverse();
+  const Eigen::Matrix3d white = w.asDiagonal() * Sigma * w.asDiagonal();
+  return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(white, Eigen::EigenvaluesOnly).eigenvalues()[2] /
+         lin.entry_scale;
+}
+
+// What the guarantee compares with d_max at step t: a_t, and on a lane d_max sqrt(carry) where larger, so
+// that one comparison says both (a lane whose filter covariance leaves the entry covariance fails there).
+inline double guarantee_bound(const Linearization& lin, int t, double a, double carry) {
+  return carry > 1.0 ? std::max(a, lin.d_max[t] * std::sqrt(carry)) : a;
+}
 
 // Whether the guarantee holds at step t: a_t <= d_max(x*_t) (000 eq. 16), and from t = 1 at least
 // min_visible landmarks p-visible (x*_0 observes nothing).

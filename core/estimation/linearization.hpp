@@ -28,6 +28,11 @@ struct Linearization {
   std::vector<double> d_max;       // d_max(x*_t), t = 0..T
   Eigen::Matrix2d Q;
   Eigen::Matrix3d Sigma0;
+  // A lane of a free-navigation area (docs/model.md, Free navigation): its area (a drawn route: -1), and its
+  // entry covariance Sigma0 = entry_scale diag(entry_sd)^2, within which the filter covariance must stay.
+  int area = -1;
+  Eigen::Vector3d entry_sd = Eigen::Vector3d::Ones();
+  double entry_scale = 0.0;
   double dz = 0.0;      // height above the sensor of a landmark without its own (0: planar)
   model::Annulus view;  // the field of view of such a landmark
   // Walls and racks that block the view (docs/model.md, Line of sight); null: nothing does.

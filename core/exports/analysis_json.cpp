@@ -81,9 +81,28 @@ json analysis_json(const project::Project& p, const estimation::ProjectAnalysis&
                        {"a", ta.apriori.a[t]},
                        {"d_max", ta.lin.d_max[t]},
                        {"visible", visible}});
+      if (ta.lin.area >= 0) steps.back()["carry"] = ta.carry_at(t);
     }
-    j["trajectories"].push_back(
-        {{"name", ta.trajectory.name}, {"T", T}, {"t_max", ta.apriori.t_max}, {"steps", std::move(steps)}});
+    json jt = {{"name", ta.trajectory.name}, {"T", T}, {"t_max", ta.apriori.t_max}, {"steps", std::move(steps)}};
+    // A lane of a free-navigation area starts from the area's entry covariance, not the robot's Sigma0.
+    if (ta.lin.area >= 0) {
+      jt["area"] = p.areas.at(static_cast<size_t>(ta.lin.area)).name;
+      jt["Sigma0"] = matrix_json(ta.lin.Sigma0);
+    }
+    j["trajectories"].push_back(std::move(jt));
+  }
+  // docs/model.md, Free navigation: per area, its entry covariance, and how far the lanes' filter covariance
+  // comes to leaving it (above 1: it leaves it somewhere).
+  if (!a.areas.empty()) {
+    j["areas"] = json::array();
+    for (const auto& e : a.areas)
+      j["areas"].push_back({{"name", e.name},
+                            {"lanes", e.lanes},
+                            {"lanes_holding", e.holding},
+                            {"length", e.length},
+                            {"entry_scale", e.scale},
+                            {"Sigma_in", matrix_json(e.Sigma_in)},
+                            {"carry", e.carry}});
   }
   // Line of sight (docs/model.md): exactly the occluders the analysis used, in world m; height null: full.
   j["occluders"] = json::array();

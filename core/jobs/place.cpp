@@ -20,7 +20,11 @@ PlacedPlan place(const project::Project& p, const PlaceOptions& o) {
   out.result = placement::place_landmarks(p, po);
   out.radius.plain_landmarks = out.result.placed_count;
   out.radius.plain_seconds = out.result.seconds;
-  if (!out.result.valid || p.trajectories.empty()) return out;
+  if (!out.result.valid) return out;
+  if (p.trajectories.empty()) {
+    out.radius.note = "no pilot: the project has no drawn route (an area's truth is its missions in validate)";
+    return out;
+  }
 
   project::Project plain = p;
   plain.landmarks = out.result.landmarks;

@@ -52,6 +52,7 @@ void validate(const RobotProfile& p) {
   require(finite_positive(p.cruise_speed) && p.cruise_speed <= 20.0, "cruise_speed must be in (0, 20] m/s");
   require(finite_positive(p.max_turn_rate), "max_turn_rate must be > 0");
   require(finite_nonnegative(p.path_tolerance) && p.path_tolerance <= 100.0, "path_tolerance must be in [0, 100] m");
+  require(finite_nonnegative(p.radius) && p.radius <= 10.0, "radius must be in [0, 10] m");
   require(finite_nonnegative(p.r_min) && p.r_min < p.fov, "r_min must be >= 0 and below fov");
   require(std::isfinite(p.sensor_height), "sensor_height must be finite");
   require(p.p_detect > 0.0 && p.p_detect <= 1.0, "p_detect must be in (0, 1]");

@@ -29,6 +29,9 @@ struct RobotProfile {
   double cruise_speed = 0.5;                                 // m/s
   double max_turn_rate = 1.0;                                // rad/s, bound on |omega*| of generated trajectories
   double path_tolerance = 0.25;  // m, how far the driven path may leave the drawn one in a corner
+  // m, the clearance the robot keeps from walls, racks and an area's edge: free-navigation areas drive only
+  // where a disc of this radius fits (docs/model.md, Free navigation).
+  double radius = 0.3;
   // Hardware (docs/model.md, Hardware sensors). The reference values keep the papers' planar models.
   double r_min = 0.0;          // m, inner radius of the annulus field of view (r_max is fov)
   double sensor_height = 0.0;  // m, h_s above the floor

@@ -293,7 +293,9 @@ std::shared_ptr<const Task> make_task(const project::Project& p, const estimatio
 
 std::shared_ptr<const Task> make_task(const project::Project& p) {
   auto task = std::make_shared<Task>();
-  task->trajectories = estimation::linearize_project(p);
+  // The drawn routes; an area's truth is its missions, not its lanes.
+  for (auto& lin : estimation::linearize_project(p))
+    if (lin.area < 0) task->trajectories.push_back(std::move(lin));
   for (const auto& spec : p.trajectories) task->names.push_back(spec.name);
   task->landmarks = p.landmark_positions();
   task->dz = p.landmark_dz();

@@ -15,8 +15,10 @@ Context::Context(const project::Project& p, const Options& o)
     : constraints(Constraints::of(p)), options(o), arena(arena_threads(o.threads)), fov(p.robot.fov) {
   project::Project target = p;
   if (o.p_min) target.p_min = *o.p_min;
-  for (const auto& t : p.trajectories) names.push_back(t.name);
-  for (auto& lin : estimation::linearize_project(target)) {
+  std::vector<model::Trajectory> desired;
+  auto lins = estimation::linearize_project(target, &desired);
+  for (const auto& t : desired) names.push_back(t.name);  // the drawn routes', then the lanes'
+  for (auto& lin : lins) {
     for (double& d : lin.d_max) d *= o.target_scale;
     lin.view.margin = o.install_tolerance;
     if (lin.view.exclude_inside) lin.view.r_min = std::max(lin.view.r_min, o.linearization_radius);

@@ -76,7 +76,7 @@ void TrajectoryEvaluator::reset(std::span<const Eigen::Vector2d> set) {
   for (int t = 1; t <= T(); ++t) {
     const Eigen::Matrix3d S = estimation::decoupled_step(lin_, t, st, sl, nullptr);
     states_[t] = st;
-    a_[t] = estimation::deviation_bound(S, lin_.c);
+    a_[t] = bound(t, S, st);
   }
   int s = 0;
   while (s <= T() && holds(s, a_[s], states_[s].seen)) ++s;
@@ -119,7 +119,7 @@ Outcome TrajectoryEvaluator::run(const Change& change, bool stop_at_failure, OnS
   FilterState st = states_[t - 1];
   while (t <= T()) {
     const Eigen::Matrix3d S = estimation::decoupled_step(lin_, t, st, sl, nullptr);
-    const double a = estimation::deviation_bound(S, lin_.c);
+    const double a = bound(t, S, st);
     while (k < near.size() && near[k] <= t) ++k;
     const bool in_sight = near[k - 1] == t;
     const bool back_on_stored = !in_sight && agrees(st, states_[t]);
@@ -187,7 +187,7 @@ Outcome TrajectoryEvaluator::evaluate(std::span<const Eigen::Vector2d> set) cons
   const estimation::StepLandmarks sl{set, &grid};
   for (int t = 1; t <= T(); ++t) {
     const Eigen::Matrix3d S = estimation::decoupled_step(lin_, t, st, sl, nullptr);
-    const double a = estimation::deviation_bound(S, lin_.c);
+    const double a = bound(t, S, st);
     if (!holds(t, a, st.seen)) return failing_at(t, a, st.seen);
   }
   return {T(), 0.0, 1.0, 0, need_};

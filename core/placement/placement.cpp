@@ -71,7 +71,8 @@ std::vector<project::Landmark> name_landmarks(const project::Project& p, std::sp
 
 Result place_landmarks(const project::Project& p, const Options& options) {
   const auto start = std::chrono::steady_clock::now();
-  if (p.trajectories.empty()) throw Error("/trajectories: placement needs at least one trajectory; draw a route first");
+  if (p.trajectories.empty() && p.areas.empty())
+    throw Error("/trajectories: placement needs at least one trajectory or area; draw a route first");
   if (!(options.target_scale > 0.0 && options.target_scale <= 1.0))
     throw Error("placement: target_scale must be in (0, 1]");
   Context ctx(p, options);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/formation/formation_json.hpp"
+#include "core/model/area.hpp"
 #include "core/model/region.hpp"
 #include "core/model/robot_profile.hpp"
 #include "core/model/sensor.hpp"
@@ -62,6 +63,8 @@ struct Project {
   std::optional<double> ceiling_height;  // m: ceiling markers, the camera model, glTF, installation list
   std::vector<model::TrajectorySpec> trajectories;
   std::vector<model::Region> regions;
+  // Free-navigation areas: floors driven on any path (docs/model.md, Free navigation); absent in the file: none.
+  std::vector<model::Area> areas;
   std::vector<Landmark> landmarks;
   MountingConstraints mounting;
   // Feature sections, parsed once when the file is read, into the feature's own types.
@@ -80,6 +83,9 @@ struct Project {
   }
 
   std::vector<Eigen::Vector2d> landmark_positions() const;
+  // The deviation bound of area i: its own d_max, else the project's.
+  double area_d_max(size_t i) const { return areas.at(i).d_max.value_or(d_max); }
+  double area_speed(size_t i) const { return areas.at(i).speed.value_or(robot.cruise_speed); }
   // The mounting height of a landmark without its own: the profile's, else the ceiling's.
   std::optional<double> default_landmark_height() const;
   // Heights above the sensor (docs/model.md, Hardware sensors): of a landmark without its own height, and

@@ -88,6 +88,7 @@ model::RobotProfile read_robot(JsonReader r) {
   p.cruise_speed = r.positive("cruise_speed", p.cruise_speed);
   p.max_turn_rate = r.positive("max_turn_rate", p.max_turn_rate);
   p.path_tolerance = r.nonnegative("path_tolerance", p.path_tolerance);
+  p.radius = r.nonnegative("radius", p.radius);
   // Before routes followed the drawing, a pure-pursuit follower steered this far ahead.
   r.retire("lookahead", "no longer used: routes follow the drawing within robot.path_tolerance");
   p.r_min = r.nonnegative("r_min", p.r_min);
@@ -167,6 +168,49 @@ model::Region read_region(JsonReader r, size_t index) {
     g.polygon = read_polygon(r.at("polygon"));
   }
   return g;
+}
+
+model::Area read_area(JsonReader r, size_t index, const model::RobotProfile& robot) {
+  r.expect_object();
+  model::Area a;
+  a.name = r.string("name", "area " + std::to_string(index + 1));
+  if (a.name.empty()) r.at("name").fail("an area needs a name (its lanes are named after it)");
+  a.outline = read_polygon(r.at("outline"));
+  if (!(model::polygon_area(a.outline) > 1e-6)) r.at("outline").fail("the outline encloses no area");
+  if (r.has("holes")) {
+    JsonReader hs = r.at("holes");
+    for (size_t i = 0, n = hs.size(); i < n; ++i) {
+      a.holes.push_back(read_polygon(hs.at(i)));
+      if (!(model::polygon_area(a.holes.back()) > 1e-6)) hs.at(i).fail("the hole encloses no area");
+    }
+  }
+  if (r.has("d_max")) a.d_max = r.at("d_max").positive();
+  if (r.has("speed")) {
+    JsonReader v = r.at("speed");
+    a.speed = v.positive();
+    if (*a.speed > 20.0) v.fail("speed must be in (0, 20] m/s");
+  }
+  if (r.has("lane_spacing")) {
+    JsonReader v = r.at("lane_spacing");
+    a.lane_spacing = v.positive();
+    if (a.lane_spacing < model::min_lane_spacing || a.lane_spacing > model::max_lane_spacing)
+      v.fail("lane_spacing must be in [0.1, 20] m");
+  }
+  if (r.has("headings")) {
+    JsonReader v = r.at("headings");
+    a.headings = v.integer();
+    if (a.headings < 2 || a.headings > model::max_headings || a.headings % 2 != 0)
+      v.fail("headings must be an even number from 2 to 72 (every lane direction in both senses)");
+  }
+  // Bounded work before any lane is made: the lattice is about area / spacing metres per heading.
+  const double steps = model::polygon_area(a.outline) / a.lane_spacing * a.headings /
+                       (a.speed.value_or(robot.cruise_speed) * robot.dt);
+  if (steps > model::max_project_steps)
+    r.at(r.has("lane_spacing") ? "lane_spacing" : "outline")
+        .fail("its lanes would need about " + std::to_string(static_cast<long long>(steps)) +
+              " steps, more than the " + std::to_string(static_cast<long long>(model::max_project_steps)) +
+              " a project may have: widen lane_spacing, use fewer headings or split the floor");
+  return a;
 }
 
 Landmark read_landmark(JsonReader r) {
@@ -302,6 +346,15 @@ LoadResult from_json(const json& j, const std::string& source) {
       JsonReader rs = r.at("regions");
       for (size_t i = 0, n = rs.size(); i < n; ++i) p.regions.push_back(read_region(rs.at(i), i));
     }
+    if (r.has("areas")) {
+      JsonReader as = r.at("areas");
+      std::set<std::string> names;
+      for (size_t i = 0, n = as.size(); i < n; ++i) {
+        p.areas.push_back(read_area(as.at(i), i, p.robot));
+        if (!names.insert(p.areas.back().name).second)
+          as.at(i).at("name").fail("another area is called \"" + p.areas.back().name + "\"");
+      }
+    }
     if (r.has("landmarks")) {
       JsonReader ls = r.at("landmarks");
       const size_t n = ls.size();
@@ -429,6 +482,7 @@ json to_json(const Project& p) {
                 {"cruise_speed", r.cruise_speed},
                 {"max_turn_rate", r.max_turn_rate},
                 {"path_tolerance", r.path_tolerance}};
+  if (r.radius != model::RobotProfile{}.radius) j["robot"]["radius"] = r.radius;
   const model::RobotProfile ref = model::reference_profile();
   const bool hardware =
       r.r_min != ref.r_min || r.sensor_height != ref.sensor_height || r.landmark_height != ref.landmark_height ||
@@ -477,6 +531,21 @@ json to_json(const Project& p) {
     else
       jg["polygon"] = polygon_json(g.polygon);
     j["regions"].push_back(jg);
+  }
+  if (!p.areas.empty()) {
+    j["areas"] = json::array();
+    for (const auto& a : p.areas) {
+      json ja = {{"name", a.name}, {"outline", polygon_json(a.outline)}};
+      if (!a.holes.empty()) {
+        ja["holes"] = json::array();
+        for (const auto& h : a.holes) ja["holes"].push_back(polygon_json(h));
+      }
+      if (a.d_max) ja["d_max"] = *a.d_max;
+      if (a.speed) ja["speed"] = *a.speed;
+      ja["lane_spacing"] = a.lane_spacing;
+      ja["headings"] = a.headings;
+      j["areas"].push_back(ja);
+    }
   }
   j["landmarks"] = json::array();
   for (const auto& l : p.landmarks) {

@@ -15,7 +15,8 @@ namespace detail {
 std::vector<std::vector<Eigen::Vector3d>> desired_paths(const SceneInput& in) {
   std::vector<std::vector<Eigen::Vector3d>> out;
   if (in.analysis) {
-    for (const auto& ta : in.analysis->trajectories) out.push_back(ta.trajectory.x);
+    for (const auto& ta : in.analysis->trajectories)
+      if (ta.lin.area < 0) out.push_back(ta.trajectory.x);  // an area's lanes are the lanes layer's
     return out;
   }
   for (const auto& spec : in.project->trajectories) {
@@ -142,6 +143,8 @@ Scene build_scene(const SceneInput& in, const View& view, const LayerSet& layers
   if (layers.has(LayerId::floorplan)) detail::build_floorplan(c, layer(LayerId::floorplan));
   if (layers.has(LayerId::grid)) detail::build_grid(c, layer(LayerId::grid));
   if (layers.has(LayerId::regions)) detail::build_regions(c, layer(LayerId::regions));
+  if (layers.has(LayerId::coverage)) detail::build_coverage(c, layer(LayerId::coverage));
+  if (layers.has(LayerId::lanes)) detail::build_lanes(c, layer(LayerId::lanes));
   if (layers.has(LayerId::fov)) detail::build_fov(c, layer(LayerId::fov));
   if (layers.has(LayerId::ellipses)) detail::build_ellipses(c, layer(LayerId::ellipses));
   if (layers.has(LayerId::trajectories)) detail::build_trajectories(c, paths, layer(LayerId::trajectories));

@@ -34,11 +34,15 @@ inline constexpr Color absolute_robot_color = rgb(0, 128, 128);
 std::vector<std::vector<Eigen::Vector3d>> desired_paths(const SceneInput& in);
 std::vector<std::string> trajectory_names(const SceneInput& in);
 
+// A label at a world point.
+Text label(Point at, std::string s, float size, Color color, Anchor anchor);
 // A filled polygon with its triangles (for the sinks that fill only triangles).
 Polygon shaded(const std::vector<Point>& pts, Color fill, Stroke outline);
 
 void build_floorplan(const Ctx& c, Layer& out);
 void build_regions(const Ctx& c, Layer& out);
+void build_coverage(const Ctx& c, Layer& out);
+void build_lanes(const Ctx& c, Layer& out);
 void build_fov(const Ctx& c, Layer& out);
 void build_ellipses(const Ctx& c, Layer& out);
 void build_trajectories(const Ctx& c, const std::vector<std::vector<Eigen::Vector3d>>& paths, Layer& out);

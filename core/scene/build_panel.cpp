@@ -96,13 +96,21 @@ std::vector<Entry> entries(const SceneInput& in, const LayerSet& layers, const B
     } else {
       e.push_back({"p_MC not run", 13.0f, rgb(120, 120, 120)});
     }
-    if (in.analysis)
+    if (in.analysis) {
+      for (const auto& area : in.analysis->areas) {
+        const bool ok = area.holds();
+        char buf[160];
+        std::snprintf(buf, sizeof buf, " (area): %d of %d lanes hold, %.0f m  ", area.holding, area.lanes, area.length);
+        e.push_back({area.name + buf + project::apriori_word(ok), 13.0f, ok ? rgb(26, 120, 60) : failure_color});
+      }
       for (const auto& ta : in.analysis->trajectories) {
+        if (ta.lin.area >= 0) continue;
         const bool ok = ta.guarantee_holds();
         e.push_back({ta.trajectory.name + ": t_max " + std::to_string(ta.apriori.t_max) + " / " +
                          std::to_string(ta.trajectory.T()) + "  " + project::apriori_word(ok),
                      13.0f, ok ? rgb(26, 120, 60) : failure_color});
       }
+    }
   }
   if (!layers.has(LayerId::legend)) return e;
   auto add = [&e](std::string text, Symbol s) { e.push_back({std::move(text), 13.0f, ink, std::move(s), true}); };
@@ -117,6 +125,13 @@ std::vector<Entry> entries(const SceneInput& in, const LayerSet& layers, const B
     bool any_fixed = false;
     for (const auto& l : p.landmarks) any_fixed |= l.fixed;
     if (any_fixed) add("installed landmark", marker_symbol(MarkerShape::triangle, fixed_landmark_color, none, 14.0f));
+  }
+  if (layers.has(LayerId::coverage) && !p.areas.empty()) {
+    add("free-navigation area", line_symbol(rgb(40, 110, 160), 2.0f));
+    add("coverage: worst a / d_max over the lanes per cell", ratio_symbol());
+    if (p.robot.min_visible > 0)
+      add("blind cell: fewer than " + std::to_string(p.robot.min_visible) + " in view",
+          box_symbol(with_alpha(rgb(90, 40, 120), 170), rgb(90, 40, 120)));
   }
   if (layers.has(LayerId::regions) && !p.regions.empty())
     add("region with own d_max", box_symbol(with_alpha(region_color, 48), region_color));

@@ -21,6 +21,16 @@ Polygon shaded(const std::vector<Point>& pts, Color fill, Stroke outline) {
   return poly;
 }
 
+Text label(Point at, std::string s, float size, Color color, Anchor anchor) {
+  Text t;
+  t.position = at;
+  t.text = std::move(s);
+  t.size = size;
+  t.color = color;
+  t.anchor = anchor;
+  return t;
+}
+
 namespace {
 
 // The area centroid, where a region's label goes (the vertex mean for degenerate polygons).
@@ -39,15 +49,6 @@ Point centroid(const std::vector<Point>& pts) {
   return c / (3.0 * a);
 }
 
-Text label(Point at, std::string s, float size, Color color, Anchor anchor) {
-  Text t;
-  t.position = at;
-  t.text = std::move(s);
-  t.size = size;
-  t.color = color;
-  t.anchor = anchor;
-  return t;
-}
 
 // A ring or cross in the failure colour where a route cannot go on: a broken route's waypoints, a crossing.
 void put_failure_mark(const Ctx& c, const Point& at, MarkerShape shape, Layer& out) {
@@ -247,6 +248,7 @@ void build_fov(const Ctx& c, Layer& out) {
 void build_ellipses(const Ctx& c, Layer& out) {
   if (!c.in.analysis) return;
   for (const auto& ta : c.in.analysis->trajectories) {
+    if (ta.lin.area >= 0) continue;  // an area shows its coverage map
     const int T = ta.trajectory.T();
     // Level of detail: at least the user's stride, and drawn ellipses at least the asked pixels apart.
     const double step_px = T > 0 ? ta.trajectory.length / T * c.view.px_per_m : 0.0;
@@ -379,6 +381,7 @@ void build_failures(const Ctx& c, Layer& out) {
   if (!c.in.analysis) return;
   for (const auto& ta : c.in.analysis->trajectories) build_crossings(c, ta, out);
   for (const auto& ta : c.in.analysis->trajectories) {
+    if (ta.lin.area >= 0) continue;  // an area's failing cells are on its coverage map
     const auto& a = ta.apriori.a;
     const int T = std::min<int>(ta.trajectory.T(), static_cast<int>(a.size()) - 1);
     auto fails = [&](int t) { return !ta.holds_at(t); };

@@ -5,9 +5,9 @@
 namespace waymark::scene {
 namespace {
 
-constexpr std::array<std::string_view, layer_count> names = {"floorplan", "grid",         "regions",  "fov",
-                                                             "ellipses",  "trajectories", "failures", "landmarks",
-                                                             "formation", "scale",        "legend",   "title"};
+constexpr std::array<std::string_view, layer_count> names = {
+    "floorplan", "grid",     "regions",   "coverage",  "lanes", "fov",    "ellipses",
+    "trajectories", "failures", "landmarks", "formation", "scale", "legend", "title"};
 
 std::string known_names() {
   std::string s;
@@ -31,7 +31,7 @@ LayerSet LayerSet::all() {
   return s;
 }
 
-LayerSet LayerSet::defaults() { return all().set(LayerId::fov, false); }
+LayerSet LayerSet::defaults() { return all().set(LayerId::fov, false).set(LayerId::lanes, false); }
 
 LayerSet parse_layers(std::string_view list) {
   LayerSet out = LayerSet::defaults();

@@ -10,6 +10,8 @@ enum class LayerId {
   floorplan,     // the hall outline and the imported floor plan
   grid,          // metric grid with its labels
   regions,       // shaded regions labelled with their d_max
+  coverage,      // free-navigation areas: outline and coverage map (worst a/d_max per cell, blind cells)
+  lanes,         // the areas' lane lattice (on request)
   fov,           // field-of-view circles around the landmarks (on request)
   ellipses,      // p_min covariance ellipses every k-th step, coloured by a_t / d_max
   trajectories,  // desired paths with direction arrows
@@ -25,7 +27,7 @@ inline constexpr int layer_count = static_cast<int>(LayerId::title) + 1;
 
 std::string_view layer_name(LayerId id);
 
-// A set of layers. The default shows everything but the field-of-view circles.
+// A set of layers. The default shows everything but the field-of-view circles and the lanes.
 class LayerSet {
  public:
   static LayerSet all();

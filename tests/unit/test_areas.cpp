@@ -1,0 +1,201 @@
+// Free-navigation areas (docs/model.md, Free navigation): the lane lattice recomputed by hand, the file's
+// section and its errors, the entry covariance, placement over an area, and starts below the entry covariance.
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <random>
+
+#include "core/base/error.hpp"
+#include "core/estimation/analysis.hpp"
+#include "core/estimation/coverage.hpp"
+#include "core/estimation/lanes.hpp"
+#include "core/model/area.hpp"
+#include "core/placement/placement.hpp"
+#include "core/project/project_file.hpp"
+
+using namespace waymark;
+using nlohmann::json;
+
+namespace {
+
+model::Area rect_area(double w, double h, int headings = 4) {
+  model::Area a;
+  a.name = "floor";
+  a.outline = model::rectangle(0, 0, w, h);
+  a.headings = headings;
+  return a;
+}
+
+json area_project() {
+  return json::parse(R"({"format": "waymark-project", "version": 2, "name": "a", "bounds": [0, 0, 10, 6],
+    "areas": [{"name": "floor", "outline": [[0, 0], [10, 0], [10, 6], [0, 6]], "lane_spacing": 1.0, "headings": 4}]})");
+}
+
+std::string error_of(const json& j) {
+  try {
+    project::from_json(j, "t.json");
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+}  // namespace
+
+TEST(LaneLattice, RectangleGivesTheLinesOfTheSpacingInsideTheClearance) {
+  const auto lanes = model::lane_lattice(rect_area(10, 6), {}, 0.3);
+  // Heading 0 and 180: y = 1..5; heading 90 and 270: x = 1..9; each from 0.3 m off one wall to 0.3 m off the other.
+  ASSERT_EQ(lanes.size(), 2u * 5 + 2u * 9);
+  int seen[4] = {0, 0, 0, 0};
+  for (const auto& l : lanes) {
+    ++seen[l.heading_index];
+    const Eigen::Vector2d d(std::cos(l.heading_deg * M_PI / 180), std::sin(l.heading_deg * M_PI / 180));
+    EXPECT_NEAR((l.b - l.a).normalized().dot(d), 1.0, 1e-12) << "driven along its heading";
+    EXPECT_NEAR(l.length(), l.heading_index % 2 == 0 ? 9.4 : 5.4, 1e-9);
+    const Eigen::Vector2d n(-d.y(), d.x());
+    EXPECT_NEAR(n.dot(l.a), l.k * 1.0, 1e-9) << "on the line n . p = k spacing";
+  }
+  EXPECT_EQ(seen[0], 5);
+  EXPECT_EQ(seen[1], 9);
+  EXPECT_EQ(seen[2], 5);
+  EXPECT_EQ(seen[3], 9);
+}
+
+TEST(LaneLattice, RackAndHoleCutTheLanesWithTheRobotsClearance) {
+  model::Area a = rect_area(20, 4, 2);
+  a.holes = {model::rectangle(15, 0.5, 16, 1.5)};
+  model::Occluder rack;
+  rack.points = model::rectangle(8, 1, 12, 3);
+  rack.closed = rack.solid = true;
+  const auto obstacles = model::obstacles_of({rack});
+  const auto lanes = model::lane_lattice(a, obstacles, 0.3);
+  // Heading 0: y = 1, 2, 3. The rack (and its 0.3 m) cuts x in (7.7, 12.3) on all three; the hole cuts y = 1
+  // in (14.7, 16.3).
+  std::vector<std::pair<double, double>> y1, y2;
+  for (const auto& l : lanes)
+    if (l.heading_index == 0 && l.k == 1) y1.emplace_back(l.a.x(), l.b.x());
+    else if (l.heading_index == 0 && l.k == 2) y2.emplace_back(l.a.x(), l.b.x());
+  ASSERT_EQ(y1.size(), 3u);
+  EXPECT_NEAR(y1[0].first, 0.3, 1e-9);
+  EXPECT_NEAR(y1[0].second, 7.7, 1e-9);
+  EXPECT_NEAR(y1[1].first, 12.3, 1e-9);
+  EXPECT_NEAR(y1[1].second, 14.7, 1e-9);
+  EXPECT_NEAR(y1[2].first, 16.3, 1e-9);
+  EXPECT_NEAR(y1[2].second, 19.7, 1e-9);
+  ASSERT_EQ(y2.size(), 2u);
+  EXPECT_NEAR(y2[0].second, 7.7, 1e-9);
+  EXPECT_NEAR(y2[1].first, 12.3, 1e-9);
+  EXPECT_TRUE(model::drivable(a, obstacles, 0.3, {5, 2}));
+  EXPECT_FALSE(model::drivable(a, obstacles, 0.3, {10, 2})) << "inside the rack";
+  EXPECT_FALSE(model::drivable(a, obstacles, 0.3, {7.8, 2})) << "within the clearance of the rack";
+  EXPECT_FALSE(model::drivable(a, obstacles, 0.3, {15.5, 1})) << "inside the hole";
+  EXPECT_FALSE(model::drivable(a, obstacles, 0.3, {5, 0.1})) << "within the clearance of the outline";
+}
+
+TEST(AreasFile, RoundTripsAndAProjectWithoutAreasWritesNone) {
+  const auto p = project::from_json(area_project(), "t.json").project;
+  ASSERT_EQ(p.areas.size(), 1u);
+  EXPECT_EQ(p.areas[0].headings, 4);
+  EXPECT_FALSE(p.areas[0].d_max.has_value());
+  const auto again = project::parse_project(project::serialize_project(p), "again").project;
+  EXPECT_EQ(again.areas, p.areas);
+  json j = area_project();
+  j.erase("areas");
+  EXPECT_FALSE(project::to_json(project::from_json(j, "t.json").project).contains("areas"));
+}
+
+TEST(AreasFile, BadValuesNameTheirPlace) {
+  json j = area_project();
+  j["areas"][0]["headings"] = 3;
+  EXPECT_NE(error_of(j).find("t.json: /areas/0/headings: headings must be an even number"), std::string::npos)
+      << error_of(j);
+  j = area_project();
+  j["areas"][0]["lane_spacing"] = 0.01;
+  EXPECT_NE(error_of(j).find("/areas/0/lane_spacing: lane_spacing must be in [0.1, 20] m"), std::string::npos);
+  j = area_project();
+  j["areas"][0]["outline"] = json::parse("[[0, 0], [1, 1], [2, 2]]");
+  EXPECT_NE(error_of(j).find("/areas/0/outline: the outline encloses no area"), std::string::npos);
+  j = area_project();
+  j["areas"][0]["d_max"] = -1;
+  EXPECT_NE(error_of(j).find("/areas/0/d_max"), std::string::npos);
+  j = area_project();
+  j["areas"].push_back(j["areas"][0]);
+  EXPECT_NE(error_of(j).find("/areas/1/name: another area is called \"floor\""), std::string::npos);
+  j = area_project();
+  j["areas"][0]["outline"] = json::parse("[[0, 0], [10000, 0], [10000, 10000], [0, 10000]]");
+  j["areas"][0]["lane_spacing"] = 0.1;
+  EXPECT_NE(error_of(j).find("/areas/0/lane_spacing: its lanes would need about"), std::string::npos);
+  j = area_project();
+  j["robot"] = {{"radius", -0.1}};
+  EXPECT_NE(error_of(j).find("/robot"), std::string::npos);
+}
+
+TEST(AreasAnalysis, LanesAreNamedAndStartFromTheEntryCovariance) {
+  const auto p = project::from_json(area_project(), "t.json").project;
+  const auto a = estimation::analyze(p);
+  ASSERT_EQ(a.trajectories.size(), 28u);
+  EXPECT_EQ(a.trajectories[0].trajectory.name, "floor / heading 0 deg / lane 1");
+  EXPECT_EQ(a.trajectories[5].trajectory.name, "floor / heading 90 deg / lane 1");
+  // mu = (d_max / 2c)^2 / sigma0_xy^2: the entry ellipse takes half of d_max.
+  const double c = estimation::confidence_scale(p.p_min), half = p.d_max / (2 * c);
+  const double mu = half * half / (0.01 * 0.01);
+  ASSERT_EQ(a.areas.size(), 1u);
+  EXPECT_NEAR(a.areas[0].scale, mu, 1e-9 * mu);
+  EXPECT_NEAR(a.trajectories[0].apriori.a[0], p.d_max / 2, 1e-12);
+  EXPECT_NEAR(a.trajectories[0].lin.Sigma0(2, 2), mu * std::pow(M_PI / 180, 2), 1e-15);
+  // No landmark: the filter covariance leaves the entry covariance, and every lane fails.
+  EXPECT_EQ(a.areas[0].holding, 0);
+  EXPECT_GT(a.areas[0].carry, 1.0);
+  EXPECT_FALSE(a.guarantee_holds());
+}
+
+// Placement covers the area; the analysis of the plan holds on every lane with the filter covariance
+// within the entry covariance; and lanes started below the entry covariance stay below its deviation bound.
+TEST(AreasAnalysis, PlacedAreaHoldsAndStartsBelowTheEntryCovarianceStayWithin) {
+  auto p = project::from_json(area_project(), "t.json").project;
+  placement::Options o;
+  o.threads = 1;
+  const auto r = placement::place_landmarks(p, o);
+  ASSERT_TRUE(r.valid) << (r.infeasible ? r.infeasible->message : "");
+  p.landmarks = r.landmarks;
+  const auto a = estimation::analyze(p);
+  ASSERT_TRUE(a.guarantee_holds());
+  EXPECT_EQ(a.areas[0].holding, a.areas[0].lanes);
+  EXPECT_LE(a.areas[0].carry, 1.0);
+  const auto maps = estimation::coverage_maps(p, a);
+  ASSERT_EQ(maps.size(), 1u);
+  EXPECT_GT(maps[0].covered(), 40);
+  EXPECT_EQ(maps[0].failing(), 0);
+
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const auto landmarks = p.landmark_positions();
+  int worse = 0, runs = 0;
+  double largest_excess = 0.0;
+  for (const auto& ta : a.trajectories) {
+    const Eigen::Matrix3d L = ta.lin.Sigma0.llt().matrixL();
+    for (int k = 0; k < 4; ++k, ++runs) {
+      // Sigma' = L R L' with R = V diag(lambda in [0, 1]) V' random: at or below Sigma_in.
+      Eigen::Matrix3d G;
+      for (int i = 0; i < 9; ++i) G(i / 3, i % 3) = u(rng) - 0.5;
+      const Eigen::Matrix3d V = Eigen::HouseholderQR<Eigen::Matrix3d>(G).householderQ();
+      const Eigen::Matrix3d R = V * Eigen::Vector3d(u(rng), u(rng), u(rng)).asDiagonal() * V.transpose();
+      auto lin = ta.lin;
+      lin.Sigma0 = L * R * L.transpose();
+      const auto below = estimation::apriori_covariances(lin, landmarks);
+      for (int t = 0; t <= lin.T(); ++t) {
+        const double excess = below.a[t] - ta.apriori.a[t];
+        largest_excess = std::max(largest_excess, excess);
+        EXPECT_LE(below.a[t], ta.lin.d_max[t]) << ta.trajectory.name << " t " << t;
+        EXPECT_LE(below.carry[t], 1.0 + 1e-9) << ta.trajectory.name << " t " << t;
+      }
+      worse += largest_excess > 1e-9 ? 1 : 0;
+    }
+  }
+  EXPECT_GT(runs, 100);
+  // The deviation bound from a smaller start may exceed the lane's (S_t is not monotone in Sigma_0), but not
+  // by more than a few millimetres here; the guarantee above holds for every start regardless.
+  EXPECT_LT(largest_excess, 0.01) << worse << " of " << runs << " starts gave a larger a_t somewhere";
+  RecordProperty("largest_excess_m", std::to_string(largest_excess));
+}
