@@ -13,9 +13,11 @@
 #include "app/output.hpp"
 #include "core/base/error.hpp"
 #include "core/base/format.hpp"
+#include "core/jobs/missions.hpp"
 #include "core/montecarlo/diagnosis.hpp"
 #include "core/montecarlo/montecarlo.hpp"
 #include "core/montecarlo/result_json.hpp"
+#include "core/project/project_file.hpp"
 
 namespace waymark::app {
 namespace {
@@ -92,6 +94,51 @@ void print_diagnosis(std::ostream& os, const montecarlo::Diagnosis& d) {
   }
 }
 
+void print_areas(std::ostream& os, const std::vector<jobs::AreaMissions>& areas) {
+  for (const auto& a : areas) {
+    const auto& r = a.result;
+    os << base::format(
+        "area %s: %zu random missions, %lld episodes each: p_MC %.5f [%.5f, %.5f] %s, p_run %.4f [%.4f, %.4f] %s\n",
+        quoted_name(a.area).c_str(), a.missions.size(), static_cast<long long>(r.episodes_done), r.p_mc, r.interval.lo,
+        r.interval.hi, std::string(montecarlo::to_string(r.verdict)).c_str(), r.p_run, r.p_run_interval.lo,
+        r.p_run_interval.hi, std::string(montecarlo::to_string(r.run_verdict)).c_str());
+    std::string worst;
+    for (const auto& name : a.worst())
+      for (const auto& t : r.trajectories)
+        if (t.name == name)
+          worst += base::format("%s%s p_MC %.5f, p_run %.4f, worst stretch at (%.2f, %.2f)", worst.empty() ? "" : "; ",
+                                quoted_name(name).c_str(), t.p_mc, t.p_run, t.worst.from[0], t.worst.from[1]);
+    os << "  worst missions: " << worst << "\n";
+  }
+}
+
+nlohmann::json areas_json(const std::vector<jobs::AreaMissions>& areas) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& a : areas) {
+    const auto& r = a.result;
+    nlohmann::json missions = nlohmann::json::array();
+    for (const auto& t : r.trajectories)
+      missions.push_back({{"name", t.name},
+                          {"T", t.T},
+                          {"p_mc", t.p_mc},
+                          {"interval", {t.interval.lo, t.interval.hi}},
+                          {"p_run", t.p_run},
+                          {"verdict", std::string(montecarlo::to_string(t.verdict))}});
+    out.push_back({{"name", a.area},
+                   {"missions", a.missions.size()},
+                   {"episodes", r.episodes_done},
+                   {"p_mc", r.p_mc},
+                   {"interval", {r.interval.lo, r.interval.hi}},
+                   {"p_run", r.p_run},
+                   {"p_run_interval", {r.p_run_interval.lo, r.p_run_interval.hi}},
+                   {"verdict", std::string(montecarlo::to_string(r.verdict))},
+                   {"run_verdict", std::string(montecarlo::to_string(r.run_verdict))},
+                   {"worst", a.worst()},
+                   {"mission_results", std::move(missions)}});
+  }
+  return out;
+}
+
 }  // namespace
 
 void register_validate(CLI::App& app) {
@@ -104,6 +151,8 @@ void register_validate(CLI::App& app) {
     int threads = 0;
     bool strict = false;
     std::int64_t diagnose = 0;
+    int missions = jobs::default_missions;
+    std::string missions_out;
   };
   auto o = std::make_shared<Options>();
   sub->add_option("project", o->path, "Project file (.json)")->required();
@@ -116,11 +165,17 @@ void register_validate(CLI::App& app) {
                   "After the verdict, instrument the first N episodes of each route and say why they leave d_max "
                   "(blind, filter inconsistent, heading, the plan's slack)")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{100000}));
+  sub->add_option("--missions", o->missions,
+                  "Random missions per free-navigation area, driven by the real loop (docs/model.md, Free navigation)")
+      ->check(CLI::Range(1, 10000));
+  sub->add_option("--missions-out", o->missions_out,
+                  "Write the areas' missions as a project with them as routes, to replay them (atomic)");
   sub->add_flag("--strict", o->strict, "Accepted for old scripts: the exit code always carries the verdict");
   add_command(app, sub, [o, seed, threads]() {
     const auto loaded = load_project_reporting(o->path);
     const auto& p = loaded.project;
-    if (p.trajectories.empty()) throw Error(o->path + ": /trajectories: there is no trajectory to validate");
+    if (p.trajectories.empty() && p.areas.empty())
+      throw Error(o->path + ": /trajectories: there is no trajectory or area to validate");
     auto s = o->mc.apply(p);
     if (seed->count()) s.seed = o->seed;
     if (threads->count()) s.threads = o->threads;
@@ -132,13 +187,30 @@ void register_validate(CLI::App& app) {
                      static_cast<long long>(b.episodes_total), b.p_mc, b.interval.lo, b.interval.hi,
                      std::string(montecarlo::to_string(b.decisive())).c_str());
       };
-    const auto r = montecarlo::validate(p, s, progress);
+    std::optional<montecarlo::Result> routes;
+    if (!p.trajectories.empty()) routes = montecarlo::validate(p, s, progress);
+    const auto areas = jobs::validate_areas(p, s, o->missions, progress);
     if (isatty(2)) std::cerr << "\r\033[K";
-    if (!o->json_out.empty()) write_json_output(o->json_out, montecarlo::result_json(r, s));
-    if (o->json_out != "-") print_validation(std::cout, p, r, s);
-    if (o->diagnose > 0 && o->json_out != "-")
+    const auto verdict = jobs::overall_verdict(routes ? &*routes : nullptr, areas);
+    if (!o->json_out.empty()) {
+      nlohmann::json j =
+          routes ? montecarlo::result_json(*routes, s) : nlohmann::json{{"waymark_validation", 2}, {"p_min", p.p_min}};
+      if (!areas.empty()) {
+        j["areas"] = areas_json(areas);
+        j["overall_verdict"] = std::string(montecarlo::to_string(verdict));
+      }
+      write_json_output(o->json_out, j);
+    }
+    if (!o->missions_out.empty()) project::save_project(jobs::missions_project(p, areas), o->missions_out);
+    if (o->json_out != "-") {
+      if (routes) print_validation(std::cout, p, *routes, s);
+      print_areas(std::cout, areas);
+      if (!areas.empty())
+        std::cout << "verdict over the routes and the areas' missions: " << project::verdict_phrase(verdict) << "\n";
+    }
+    if (o->diagnose > 0 && o->json_out != "-" && routes)
       print_diagnosis(std::cout, montecarlo::diagnose(montecarlo::make_task(p), o->diagnose, s.seed, s.threads));
-    switch (r.decisive()) {
+    switch (verdict) {
       case montecarlo::Verdict::meets: return exit_ok;
       case montecarlo::Verdict::fails: return exit_guarantee;
       case montecarlo::Verdict::undecided: return exit_undecided;

@@ -138,8 +138,7 @@ double TrajectoryAnalysis::carry_at(int t) const {
 
 bool TrajectoryAnalysis::holds_at(int t) const {
   const int seen = t < static_cast<int>(apriori.seen.size()) ? apriori.seen[t] : 0;
-  return step_holds(t, guarantee_bound(lin, t, apriori.a[t], carry_at(t)), lin.d_max[t], seen,
-                    lin.profile.min_visible);
+  return step_holds(t, guarantee_bound(lin, t, apriori.a[t], carry_at(t)), lin.d_max[t], seen, lin.profile.min_visible);
 }
 
 std::string TrajectoryAnalysis::failure_reason(int t) const {
@@ -185,7 +184,8 @@ std::vector<AreaEntry> area_entries(const project::Project& p, const ProjectAnal
     e.holding += ta.guarantee_holds() ? 1 : 0;
     e.length += ta.trajectory.length;
     for (int t = 0; t < static_cast<int>(ta.apriori.carry.size()); ++t)
-      if (ta.apriori.carry[t] > e.carry) e.carry = ta.apriori.carry[t], e.worst_lane = static_cast<int>(k), e.worst_t = t;
+      if (ta.apriori.carry[t] > e.carry)
+        e.carry = ta.apriori.carry[t], e.worst_lane = static_cast<int>(k), e.worst_t = t;
   }
   return out;
 }

@@ -9,8 +9,8 @@
 #include <span>
 #include <vector>
 
-#include "core/estimation/deviation.hpp"
 #include <Eigen/Eigenvalues>
+#include "core/estimation/deviation.hpp"
 #include "core/estimation/linearization.hpp"
 #include "core/estimation/p_visibility.hpp"
 #include "core/estimation/point_grid.hpp"

@@ -46,7 +46,8 @@ std::vector<CoverageMap> coverage_maps(const project::Project& p, const ProjectA
       const float ratio =
           static_cast<float>(guarantee_bound(ta.lin, t, ta.apriori.a[t], ta.carry_at(t)) / ta.lin.d_max[t]);
       m.worst[c] = std::isnan(m.worst[c]) ? ratio : std::max(m.worst[c], ratio);
-      if (t > 0 && need > 0 && t < static_cast<int>(ta.apriori.seen.size()) && ta.apriori.seen[t] < need) m.blind[c] = 1;
+      if (t > 0 && need > 0 && t < static_cast<int>(ta.apriori.seen.size()) && ta.apriori.seen[t] < need)
+        m.blind[c] = 1;
     }
   }
   return out;

@@ -93,7 +93,8 @@ Obstacles obstacles_of(const std::vector<Occluder>& occluders) {
   for (const auto& o : occluders) {
     const size_t n = o.points.size();
     for (size_t i = 0; i + 1 < n; ++i) out.edges.emplace_back(o.points[i], o.points[i + 1]);
-    if (o.closed && n > 2 && o.points.front() != o.points.back()) out.edges.emplace_back(o.points.back(), o.points.front());
+    if (o.closed && n > 2 && o.points.front() != o.points.back())
+      out.edges.emplace_back(o.points.back(), o.points.front());
     if (!o.solid) continue;
     if (static_cast<int>(out.solids.size()) <= o.layer) out.solids.resize(o.layer + 1);
     out.solids[o.layer].push_back(o.points);

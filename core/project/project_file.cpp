@@ -203,12 +203,12 @@ model::Area read_area(JsonReader r, size_t index, const model::RobotProfile& rob
       v.fail("headings must be an even number from 2 to 72 (every lane direction in both senses)");
   }
   // Bounded work before any lane is made: the lattice is about area / spacing metres per heading.
-  const double steps = model::polygon_area(a.outline) / a.lane_spacing * a.headings /
-                       (a.speed.value_or(robot.cruise_speed) * robot.dt);
+  const double steps =
+      model::polygon_area(a.outline) / a.lane_spacing * a.headings / (a.speed.value_or(robot.cruise_speed) * robot.dt);
   if (steps > model::max_project_steps)
     r.at(r.has("lane_spacing") ? "lane_spacing" : "outline")
-        .fail("its lanes would need about " + std::to_string(static_cast<long long>(steps)) +
-              " steps, more than the " + std::to_string(static_cast<long long>(model::max_project_steps)) +
+        .fail("its lanes would need about " + std::to_string(static_cast<long long>(steps)) + " steps, more than the " +
+              std::to_string(static_cast<long long>(model::max_project_steps)) +
               " a project may have: widen lane_spacing, use fewer headings or split the floor");
   return a;
 }

@@ -33,7 +33,8 @@ void build_coverage(const Ctx& c, Layer& out) {
           }
           const Color col = cell_color(m.at(ix, iy), m.blind_at(ix, iy));
           int end = ix + 1;
-          while (end < m.nx && !std::isnan(m.at(end, iy)) && cell_color(m.at(end, iy), m.blind_at(end, iy)) == col) ++end;
+          while (end < m.nx && !std::isnan(m.at(end, iy)) && cell_color(m.at(end, iy), m.blind_at(end, iy)) == col)
+            ++end;
           const Point a = m.corner(ix, iy), b = m.corner(end, iy + 1);
           put(out.items, shaded({a, {b.x(), a.y()}, b, {a.x(), b.y()}}, col, {none, 0.0f}));
           ix = end;

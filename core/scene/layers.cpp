@@ -6,7 +6,7 @@ namespace waymark::scene {
 namespace {
 
 constexpr std::array<std::string_view, layer_count> names = {
-    "floorplan", "grid",     "regions",   "coverage",  "lanes", "fov",    "ellipses",
+    "floorplan",    "grid",     "regions",   "coverage",  "lanes", "fov",    "ellipses",
     "trajectories", "failures", "landmarks", "formation", "scale", "legend", "title"};
 
 std::string known_names() {

@@ -44,7 +44,8 @@ TEST(ValidateCli, AFixedCountAndBadCountsAndNothingToValidate) {
   std::ofstream(empty) << R"({"format": "waymark-project", "version": 1, "name": "empty"})";
   const auto none = test_cli::run_waymark("validate " + empty.string());
   EXPECT_EQ(none.rc, 1);
-  EXPECT_NE(none.err.find(empty.string() + ": /trajectories: there is no trajectory to validate"), std::string::npos)
+  EXPECT_NE(none.err.find(empty.string() + ": /trajectories: there is no trajectory or area to validate"),
+            std::string::npos)
       << none.err;
 }
 
@@ -78,4 +79,29 @@ TEST(ValidateCli, ASeedIsAWholeNumber) {
   const auto threads = test_cli::run_waymark("validate " + example("t5-pick-place-range.json") + " --threads -3");
   EXPECT_EQ(threads.rc, 2);
   EXPECT_EQ(threads.err.find("179769313486"), std::string::npos) << threads.err;
+}
+
+// An area's truth: its random missions in the real loop, per area in the JSON, the overall verdict including
+// them, and the missions written out as a project that validate replays with the same p_MC.
+TEST(ValidateCli, AreasAreDrivenByRandomMissionsAndTheMissionsReplay) {
+  const auto out = scratch("amr.json"), missions = scratch("missions.json"), again = scratch("again.json");
+  const auto r = test_cli::run_waymark("validate " + example("warehouse-60x40-amr.json") + " --missions 6 --json " +
+                                       out.string() + " --missions-out " + missions.string() + " --episodes 60");
+  const json j = json::parse(test_cli::slurp(out));
+  ASSERT_EQ(j["areas"].size(), 1u) << r.err;
+  const auto& a = j["areas"][0];
+  EXPECT_EQ(a["name"], "hall floor");
+  EXPECT_EQ(a["missions"], 6);
+  for (const char* key : {"p_mc", "interval", "p_run", "p_run_interval", "verdict", "run_verdict", "worst"})
+    EXPECT_TRUE(a.contains(key)) << key;
+  EXPECT_EQ(a["worst"].size(), 3u);
+  const std::string v = j["overall_verdict"];
+  EXPECT_EQ(r.rc, v == "meets" ? 0 : v == "fails" ? 3 : 5) << r.err;
+  EXPECT_NE(r.out.find("area \"hall floor\": 6 random missions"), std::string::npos) << r.out;
+  const auto replay =
+      test_cli::run_waymark("validate " + missions.string() + " --episodes 60 --json " + again.string());
+  const json k = json::parse(test_cli::slurp(again));
+  ASSERT_EQ(k["trajectories"].size(), 6u) << replay.err;
+  EXPECT_EQ(k["trajectories"][0]["name"], "hall floor / mission 1");
+  EXPECT_DOUBLE_EQ(k["p_mc"].get<double>(), a["p_mc"].get<double>()) << "the replay drives the same missions";
 }

@@ -11,6 +11,7 @@
 #include "core/estimation/coverage.hpp"
 #include "core/estimation/lanes.hpp"
 #include "core/model/area.hpp"
+#include "core/model/missions.hpp"
 #include "core/placement/placement.hpp"
 #include "core/project/project_file.hpp"
 
@@ -74,8 +75,10 @@ TEST(LaneLattice, RackAndHoleCutTheLanesWithTheRobotsClearance) {
   // in (14.7, 16.3).
   std::vector<std::pair<double, double>> y1, y2;
   for (const auto& l : lanes)
-    if (l.heading_index == 0 && l.k == 1) y1.emplace_back(l.a.x(), l.b.x());
-    else if (l.heading_index == 0 && l.k == 2) y2.emplace_back(l.a.x(), l.b.x());
+    if (l.heading_index == 0 && l.k == 1)
+      y1.emplace_back(l.a.x(), l.b.x());
+    else if (l.heading_index == 0 && l.k == 2)
+      y2.emplace_back(l.a.x(), l.b.x());
   ASSERT_EQ(y1.size(), 3u);
   EXPECT_NEAR(y1[0].first, 0.3, 1e-9);
   EXPECT_NEAR(y1[0].second, 7.7, 1e-9);
@@ -198,4 +201,29 @@ TEST(AreasAnalysis, PlacedAreaHoldsAndStartsBelowTheEntryCovarianceStayWithin) {
   // by more than a few millimetres here; the guarantee above holds for every start regardless.
   EXPECT_LT(largest_excess, 0.01) << worse << " of " << runs << " starts gave a larger a_t somewhere";
   RecordProperty("largest_excess_m", std::to_string(largest_excess));
+}
+
+TEST(Missions, AreSeededDrivableAndAtLeastTenMetresEndToEnd) {
+  model::Area a = rect_area(30, 12, 8);
+  model::Occluder rack;
+  rack.points = model::rectangle(8, 3, 22, 9);
+  rack.closed = rack.solid = true;
+  const auto obstacles = model::obstacles_of({rack});
+  const auto m = model::random_missions(a, 0, obstacles, 0.3, 1.0, 12, 5);
+  ASSERT_EQ(m.size(), 12u);
+  EXPECT_EQ(m[3].name, "floor / mission 4");
+  const auto again = model::random_missions(a, 0, obstacles, 0.3, 1.0, 12, 5);
+  for (size_t i = 0; i < m.size(); ++i) EXPECT_EQ(m[i], again[i]) << "the same seed draws the same missions";
+  EXPECT_NE(model::random_missions(a, 0, obstacles, 0.3, 1.0, 1, 6)[0], m[0]);
+  EXPECT_NE(model::random_missions(a, 1, obstacles, 0.3, 1.0, 1, 5)[0], m[0]) << "another area draws apart";
+  for (const auto& spec : m) {
+    EXPECT_GE((spec.waypoints.back().p - spec.waypoints.front().p).norm(), model::min_mission_distance);
+    EXPECT_EQ(spec.cruise_speed, 1.0);
+    // Every point of the drawn polyline is drivable: clear of the rack and the walls by the radius.
+    for (size_t i = 1; i < spec.waypoints.size(); ++i)
+      for (int k = 0; k <= 100; ++k) {
+        const auto q = spec.waypoints[i - 1].p + (spec.waypoints[i].p - spec.waypoints[i - 1].p) * (k / 100.0);
+        EXPECT_TRUE(model::drivable(a, obstacles, 0.3, q)) << spec.name << " at " << q.transpose();
+      }
+  }
 }

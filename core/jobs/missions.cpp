@@ -1,0 +1,64 @@
+#include "core/jobs/missions.hpp"
+
+#include <algorithm>
+
+#include "core/base/error.hpp"
+#include "core/estimation/lanes.hpp"
+#include "core/model/missions.hpp"
+
+namespace waymark::jobs {
+
+std::vector<std::string> AreaMissions::worst() const {
+  std::vector<const montecarlo::TrajectoryResult*> order;
+  for (const auto& t : result.trajectories) order.push_back(&t);
+  std::stable_sort(order.begin(), order.end(), [](auto* a, auto* b) { return a->p_mc < b->p_mc; });
+  std::vector<std::string> out;
+  for (size_t i = 0; i < order.size() && i < 3; ++i) out.push_back(order[i]->name);
+  return out;
+}
+
+std::vector<AreaMissions> validate_areas(const project::Project& p, const montecarlo::Settings& s, int missions,
+                                         const montecarlo::BatchFn& on_batch, const base::CancelToken* cancel) {
+  std::vector<AreaMissions> out;
+  const auto obstacles = estimation::project_obstacles(p);
+  for (size_t i = 0; i < p.areas.size(); ++i) {
+    AreaMissions m;
+    m.area = p.areas[i].name;
+    m.missions = model::random_missions(p.areas[i], static_cast<int>(i), obstacles, p.robot.radius, p.area_speed(i),
+                                        missions, s.seed);
+    if (m.missions.empty())
+      throw Error("/areas/" + std::to_string(i) + ": area \"" + m.area +
+                  "\" has no two connected drivable points 10 m apart for a mission");
+    project::Project q = p;
+    q.areas.clear();
+    q.trajectories = m.missions;
+    q.d_max = p.area_d_max(i);
+    m.result = montecarlo::validate(q, s, on_batch, cancel);
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
+project::Project missions_project(const project::Project& p, const std::vector<AreaMissions>& areas) {
+  project::Project q = p;
+  q.trajectories.clear();
+  for (const auto& m : areas) q.trajectories.insert(q.trajectories.end(), m.missions.begin(), m.missions.end());
+  for (size_t i = 0; i < p.areas.size(); ++i)
+    if (p.areas[i].d_max) q.regions.push_back({p.areas[i].name, p.areas[i].outline, std::nullopt, *p.areas[i].d_max});
+  q.areas.clear();
+  if (q.montecarlo) q.montecarlo->recorded.reset();  // a run of other routes
+  return q;
+}
+
+montecarlo::Verdict overall_verdict(const montecarlo::Result* routes, const std::vector<AreaMissions>& areas) {
+  std::vector<montecarlo::Verdict> all;
+  if (routes) all.push_back(routes->decisive());
+  for (const auto& a : areas) all.push_back(a.result.decisive());
+  if (std::any_of(all.begin(), all.end(), [](auto v) { return v == montecarlo::Verdict::fails; }))
+    return montecarlo::Verdict::fails;
+  if (!all.empty() && std::all_of(all.begin(), all.end(), [](auto v) { return v == montecarlo::Verdict::meets; }))
+    return montecarlo::Verdict::meets;
+  return montecarlo::Verdict::undecided;
+}
+
+}  // namespace waymark::jobs
