@@ -1,5 +1,6 @@
 #include "app/output.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -54,7 +55,7 @@ void print_analysis_summary(std::ostream& os, const project::Project& p, const e
   os << base::format("project %s: sensor %s, p_min %.4g (c = %.4f), d_max %.3g m, %zu landmarks\n", p.name.c_str(),
                      std::string(model::to_string(p.sensor)).c_str(), p.p_min, estimation::confidence_scale(p.p_min),
                      p.d_max, p.landmarks.size());
-  for (const auto& ta : a.trajectories) {
+  auto route_line = [&](const estimation::TrajectoryAnalysis& ta) {
     const int T = ta.trajectory.T();
     const auto& xw = ta.trajectory.x[ta.worst_t];
     os << base::format(
@@ -70,6 +71,22 @@ void print_analysis_summary(std::ostream& os, const project::Project& p, const e
       std::snprintf(buf, sizeof buf, "fails first at t %d (%.2f, %.2f): ", f, xf[0], xf[1]);
       os << buf << ta.failure_reason(f) << "\n";
     }
+  };
+  for (const auto& ta : a.trajectories)
+    if (ta.lin.area < 0) route_line(ta);
+  // An area: one line, then its failing lanes (the first few; analyze --json lists every lane).
+  constexpr int failing_lanes_shown = 10;
+  for (size_t i = 0; i < a.areas.size(); ++i) {
+    const auto& e = a.areas[i];
+    os << base::format(
+        "  area %s: %d lanes, %.0f m, entry covariance %.1f x Sigma_0 (%.3f m, %.2f deg), largest carry %.3f: "
+        "guarantee holds on %d of %d lanes\n",
+        quoted_name(e.name).c_str(), e.lanes, e.length, e.scale, std::sqrt(e.Sigma_in(0, 0)),
+        std::sqrt(e.Sigma_in(2, 2)) * 180.0 / M_PI, e.carry, e.holding, e.lanes);
+    int shown = 0;
+    for (const auto& ta : a.trajectories)
+      if (ta.lin.area == static_cast<int>(i) && !ta.guarantee_holds() && shown++ < failing_lanes_shown) route_line(ta);
+    if (shown > failing_lanes_shown) os << "  ... and " << shown - failing_lanes_shown << " more failing lanes\n";
   }
 }
 

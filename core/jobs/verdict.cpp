@@ -37,7 +37,8 @@ std::string numbers(double p_mc, const montecarlo::Interval& i, double p_run, co
 std::vector<VerdictRow> verdict_rows(const project::Project& p, const estimation::ProjectAnalysis* analysis,
                                      const montecarlo::Result* mc) {
   std::vector<VerdictRow> rows;
-  const size_t n = analysis ? analysis->trajectories.size() : p.trajectories.size();
+  // The drawn routes; an area's lanes follow them in the analysis and are summed up in the area's row.
+  const size_t n = analysis ? std::min(analysis->trajectories.size(), p.trajectories.size()) : p.trajectories.size();
   const bool run_decides = mc && mc->guarantee == montecarlo::Guarantee::run;
   for (size_t i = 0; i < n; ++i) {
     VerdictRow r;
@@ -120,17 +121,40 @@ std::vector<VerdictRow> verdict_rows(const project::Project& p, const estimation
     }
     rows.push_back(std::move(r));
   }
+  for (size_t a = 0; analysis && a < analysis->areas.size(); ++a) {
+    const auto& e = analysis->areas[a];
+    VerdictRow r;
+    r.area = static_cast<int>(a);
+    r.scope = e.name;
+    r.apriori_tone = e.holds() ? Tone::good : Tone::bad;
+    r.apriori = std::string(project::apriori_word(e.holds())) + " on " + std::to_string(e.holding) + " of " +
+                std::to_string(e.lanes) + " lanes";
+    for (const auto& ta : analysis->trajectories)
+      if (ta.lin.area == r.area && !ta.guarantee_holds() && ta.first_failure() >= 0) {
+        r.fails_t = ta.first_failure();
+        r.fails_at = Eigen::Vector2d(ta.trajectory.x[r.fails_t].head<2>());
+        r.apriori += "; first: \"" + ta.trajectory.name + "\" at t " + std::to_string(r.fails_t) + ": " +
+                     ta.failure_reason(r.fails_t);
+        break;
+      }
+    r.montecarlo = "its missions: waymark validate";
+    rows.push_back(std::move(r));
+  }
   // Overall: every route must hold; the Monte Carlo verdict is per route too, so an overall interval that
   // contains p_min can sit beside a failing verdict: the line says which route decides.
   VerdictRow all;
   all.scope = "overall";
   if (analysis) {
     int ok = 0, broken = 0;
-    for (const auto& ta : analysis->trajectories) ok += ta.guarantee_holds(), broken += !ta.broken.empty();
-    all.apriori_tone = ok == static_cast<int>(n) ? Tone::good : Tone::bad;
-    all.apriori = (ok == static_cast<int>(n) ? std::string(project::apriori_word(true)) + " on all "
-                                             : std::string(project::apriori_word(false)) + ": holds on ") +
-                  std::to_string(ok) + " of " + std::to_string(n) + " routes" +
+    for (size_t i = 0; i < n; ++i)
+      ok += analysis->trajectories[i].guarantee_holds(), broken += !analysis->trajectories[i].broken.empty();
+    for (const auto& e : analysis->areas) ok += e.holds();
+    const size_t total = n + analysis->areas.size();
+    all.apriori_tone = ok == static_cast<int>(total) ? Tone::good : Tone::bad;
+    all.apriori = (ok == static_cast<int>(total) ? std::string(project::apriori_word(true)) + " on all "
+                                                 : std::string(project::apriori_word(false)) + ": holds on ") +
+                  std::to_string(ok) + " of " + std::to_string(total) +
+                  (analysis->areas.empty() ? " routes" : " routes and areas") +
                   (broken ? "; " + std::to_string(broken) + " cannot be analysed (fix or delete them)" : "");
     for (const auto& r : rows)
       if (r.fails_at && !all.fails_at)

@@ -18,7 +18,8 @@ enum class Tone { good, bad, open, unknown };  // green, red, amber, grey
 
 struct VerdictRow {
   std::string scope;    // "overall" or the route's name
-  int trajectory = -1;  // -1: overall
+  int trajectory = -1;  // -1: overall or an area; else the route's index (an area's lanes get no row of their own)
+  int area = -1;        // a free-navigation area's row: its index; scope is its name
   Tone apriori_tone = Tone::unknown;
   std::string apriori;  // "holds (worst a_t / d_max 0.83)" or "fails at t 344 (x 3.20, y 4.10): a 0.5003 > 0.5000 m"
   std::optional<Eigen::Vector2d> fails_at;  // where to look: the first failing step's position

@@ -10,6 +10,7 @@
 #include "core/estimation/analysis.hpp"
 #include "core/estimation/coverage.hpp"
 #include "core/estimation/lanes.hpp"
+#include "core/jobs/verdict.hpp"
 #include "core/model/area.hpp"
 #include "core/model/missions.hpp"
 #include "core/placement/placement.hpp"
@@ -226,4 +227,19 @@ TEST(Missions, AreSeededDrivableAndAtLeastTenMetresEndToEnd) {
         EXPECT_TRUE(model::drivable(a, obstacles, 0.3, q)) << spec.name << " at " << q.transpose();
       }
   }
+}
+
+TEST(AreasVerdict, AnAreaIsOneRowNotOneRowPerLane) {
+  const auto p = project::from_json(area_project(), "t.json").project;
+  const auto a = estimation::analyze(p);
+  const auto rows = jobs::verdict_rows(p, &a, nullptr);
+  ASSERT_EQ(rows.size(), 2u) << "overall and the area; its 28 lanes get no rows";
+  EXPECT_EQ(rows[0].scope, "overall");
+  EXPECT_EQ(rows[0].apriori_tone, jobs::Tone::bad);
+  EXPECT_NE(rows[0].apriori.find("0 of 1 routes and areas"), std::string::npos) << rows[0].apriori;
+  EXPECT_EQ(rows[1].area, 0);
+  EXPECT_EQ(rows[1].scope, "floor");
+  EXPECT_NE(rows[1].apriori.find("0 of 28 lanes"), std::string::npos) << rows[1].apriori;
+  EXPECT_NE(rows[1].apriori.find("\"floor / heading 0 deg / lane 1\""), std::string::npos) << rows[1].apriori;
+  ASSERT_TRUE(rows[1].fails_at.has_value());
 }

@@ -31,7 +31,7 @@ void go_to(panels::EditorState& s, const Eigen::Vector2d& at, int trajectory) {
 
 void draw_verdict(panels::EditorState& s) {
   const auto& r = s.results;
-  if (s.doc.project().trajectories.empty()) {
+  if (s.doc.project().trajectories.empty() && s.doc.project().areas.empty()) {
     ImGui::TextDisabled(s.doc.project().formation ? "A formation: its trace(P_inf) is under Selection; no routes."
                                                   : "No routes yet: draw one with the Trajectory tool.");
     return;
@@ -45,19 +45,23 @@ void draw_verdict(panels::EditorState& s) {
   // Overall first, then the routes; a long list scrolls, failing routes first.
   std::vector<const jobs::VerdictRow*> order;
   for (const auto& row : rows)
-    if (row.trajectory < 0) order.push_back(&row);
+    if (row.trajectory < 0 && row.area < 0) order.push_back(&row);
   for (const auto& row : rows)
-    if (row.trajectory >= 0 && (row.apriori_tone == jobs::Tone::bad || row.montecarlo_tone == jobs::Tone::bad))
+    if ((row.trajectory >= 0 || row.area >= 0) &&
+        (row.apriori_tone == jobs::Tone::bad || row.montecarlo_tone == jobs::Tone::bad))
       order.push_back(&row);
   for (const auto& row : rows)
-    if (row.trajectory >= 0 && row.apriori_tone != jobs::Tone::bad && row.montecarlo_tone != jobs::Tone::bad)
+    if ((row.trajectory >= 0 || row.area >= 0) && row.apriori_tone != jobs::Tone::bad &&
+        row.montecarlo_tone != jobs::Tone::bad)
       order.push_back(&row);
   const float ui = s.ui_scale;
   ImGui::BeginChild("verdict", ImVec2(0, std::min(260.0f, 30.0f + 80.0f * order.size()) * ui), false);
   int id = 0;
   for (const auto* row : order) {
     ImGui::PushID(id++);
-    ImGui::TextUnformatted(row->scope == "overall" ? "Overall" : ("Route \"" + row->scope + "\"").c_str());
+    ImGui::TextUnformatted(row->trajectory < 0 && row->area < 0 ? "Overall"
+                           : row->area >= 0                     ? ("Area \"" + row->scope + "\"").c_str()
+                                                                : ("Route \"" + row->scope + "\"").c_str());
     ImGui::Indent(10 * ui);
     ImGui::PushTextWrapPos(0.0f);
     ImGui::TextColored(colour(row->apriori_tone, stale), "a priori: %s",
