@@ -245,7 +245,7 @@ void Worker::compute(const std::shared_ptr<const Snapshot>& snap, std::uint64_t 
   // Stage 1: the a-priori analysis, published at once so the ellipses redraw within a frame or two.
   project::Project sound;  // without the broken routes, when there are some
   try {
-    if (!p.trajectories.empty()) {
+    if (!p.trajectories.empty() || !p.areas.empty()) {
       r->analysis = std::make_shared<const estimation::ProjectAnalysis>(
           analysed_ && analysis_ ? estimation::analyze(p, analysed_->project, *analysis_) : estimation::analyze(p));
       analysed_ = snap;
@@ -281,7 +281,8 @@ void Worker::compute(const std::shared_ptr<const Snapshot>& snap, std::uint64_t 
       r->formation_error = e.what();
     }
   }
-  const bool mc = snap->run_montecarlo && r->analysis && r->analysis_error.empty();
+  // The live Monte Carlo runs the drawn routes; an area's truth is its missions (waymark validate).
+  const bool mc = snap->run_montecarlo && r->analysis && r->analysis_error.empty() && !p.trajectories.empty();
   r->stage = !r->analysis_error.empty() && !r->formation ? Stage::failed
              : r->formation                              ? Stage::formation
              : mc                                        ? Stage::montecarlo

@@ -25,7 +25,7 @@ void draw_auto_place(panels::EditorState& s) {
     return;
   }
   const auto& p = s.doc.project();
-  if (!p.trajectories.empty()) {
+  if (!p.trajectories.empty() || !p.areas.empty()) {
     ImGui::Checkbox("Prune and polish", &s.placement.prune);
     ImGui::Checkbox("Redundant (any one may fail)", &s.placement.redundancy);
     auto start = [&](placement::Options o) {
