@@ -105,3 +105,19 @@ TEST(ValidateCli, AreasAreDrivenByRandomMissionsAndTheMissionsReplay) {
   EXPECT_EQ(k["trajectories"][0]["name"], "hall floor / mission 1");
   EXPECT_DOUBLE_EQ(k["p_mc"].get<double>(), a["p_mc"].get<double>()) << "the replay drives the same missions";
 }
+
+// Missions drawn by a generator other than Waymark's (tests/readers/outside_missions.py: Python's random, an
+// any-angle visibility graph over the racks' corners, its own drivable part) meet on both AMR examples.
+TEST(ValidateCli, OutsideMissionsMeetOnTheAmrExamples) {
+  for (const char* name : {"warehouse-60x40-amr.json", "warehouse-60x40-nav350-amr.json"}) {
+    const auto missions = scratch(std::string("outside-") + name);
+    const auto [rc, out] =
+        test_cli::shell(test_cli::python + " " + std::string(WAYMARK_SOURCE_DIR) +
+                        "/tests/readers/outside_missions.py " + example(name) + " " + missions.string() + " 8 11");
+    ASSERT_EQ(rc, 0) << out;
+    EXPECT_EQ(out, "8\n") << "eight missions drawn";
+    const auto r = test_cli::run_waymark("validate " + missions.string());
+    EXPECT_EQ(r.rc, 0) << name << "\n" << r.out << r.err;
+    EXPECT_NE(r.out.find("verdict (guarantee steps: p_MC against p_min): meets p_min"), std::string::npos) << r.out;
+  }
+}
