@@ -6,20 +6,14 @@
 #include "core/model/trajectory.hpp"
 #include "core/project/project_file.hpp"
 #include "core/scene/view.hpp"
+#include "support/load_error.hpp"
 
 using namespace waymark;
 using nlohmann::json;
 
 namespace {
 
-std::string load_error_of(const json& j) {
-  try {
-    project::from_json(j, "big.json");
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+std::string load_error_of(const json& j) { return test_support::load_error(j, "big.json"); }
 
 json base() { return json{{"format", "waymark-project"}, {"version", 1}}; }
 

@@ -15,6 +15,7 @@
 #include "core/model/missions.hpp"
 #include "core/placement/placement.hpp"
 #include "core/project/project_file.hpp"
+#include "support/load_error.hpp"
 
 using namespace waymark;
 using nlohmann::json;
@@ -34,14 +35,7 @@ json area_project() {
     "areas": [{"name": "floor", "outline": [[0, 0], [10, 0], [10, 6], [0, 6]], "lane_spacing": 1.0, "headings": 4}]})");
 }
 
-std::string error_of(const json& j) {
-  try {
-    project::from_json(j, "t.json");
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+std::string error_of(const json& j) { return test_support::load_error(j); }
 
 }  // namespace
 

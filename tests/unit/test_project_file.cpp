@@ -7,6 +7,7 @@
 #include "core/base/error.hpp"
 #include "core/project/project_file.hpp"
 #include "support/examples.hpp"
+#include "support/load_error.hpp"
 
 using namespace waymark;
 using namespace waymark::project;
@@ -20,14 +21,7 @@ json minimal() {
     "landmarks": [{"id": "L1", "x": 2, "y": 2}]})");
 }
 
-std::string error_of(const json& j) {
-  try {
-    from_json(j, "t.json");
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+std::string error_of(const json& j) { return test_support::load_error(j); }
 
 TEST(ProjectFile, ExamplesRoundTripExactly) {
   int n = 0;

@@ -12,6 +12,7 @@
 #include "core/project/verdict.hpp"
 #include "core/scene/input.hpp"
 #include "support/examples.hpp"
+#include "support/load_error.hpp"
 
 namespace waymark {
 namespace {
@@ -29,14 +30,7 @@ json version1_with_plan() {
                   "installation": {"family": "aruco_4x4_50", "codes": {"L1": 7}}}})");
 }
 
-std::string error_of(const json& j) {
-  try {
-    project::from_json(j, "t.json");
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+std::string error_of(const json& j) { return test_support::load_error(j); }
 
 TEST(TypedSections, AVersionOneFloorPlanReadsAsOneLayerAndIsWrittenAsVersionTwo) {
   const auto loaded = project::from_json(version1_with_plan(), "old.json");
