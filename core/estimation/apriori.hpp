@@ -143,8 +143,10 @@ inline double entry_carry(const Linearization& lin, int t, const Eigen::Matrix3d
   if (lin.area < 0 || t == 0) return 0.0;
   const Eigen::Vector3d w = lin.entry_sd.cwiseInverse();
   const Eigen::Matrix3d white = w.asDiagonal() * Sigma * w.asDiagonal();
-  return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(white, Eigen::EigenvaluesOnly).eigenvalues()[2] /
-         lin.entry_scale;
+  // A whitened covariance is well scaled: the closed form is as exact as the iteration here, and cheaper.
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+  eig.computeDirect(white, Eigen::EigenvaluesOnly);
+  return eig.eigenvalues()[2] / lin.entry_scale;
 }
 
 // What the guarantee compares with d_max at step t: a_t, and on a lane d_max sqrt(carry) where larger, so

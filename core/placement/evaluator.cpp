@@ -43,6 +43,9 @@ TrajectoryEvaluator::TrajectoryEvaluator(estimation::Linearization lin) : lin_(s
 
 const estimation::LandmarkSight* TrajectoryEvaluator::sight_of(const Eigen::Vector2d& l) {
   if (!lin_.occluders || lin_.occluders->empty()) return nullptr;
+  // No step sees a landmark outside the steps' box grown by the field of view: it needs no clearances (an
+  // area's lanes are thousands, each far from most of the set).
+  if (!(l.x() >= area_[0] && l.y() >= area_[1] && l.x() <= area_[2] && l.y() <= area_[3])) return nullptr;
   auto& known = sight_cache_[{l.x(), l.y()}];
   if (!known)
     known = std::make_unique<const estimation::LandmarkSight>(lin_, steps_, l, lin_.profile.sensor_height + lin_.dz,
@@ -168,7 +171,15 @@ void TrajectoryEvaluator::remove(int j) { apply({{j, -1}, nullptr}); }
 
 void TrajectoryEvaluator::apply(const Change& change) {
   commit(change);
-  adopt(changed_set(set_.points(), change));
+  // The clearances follow their landmarks: the removed go (later ones move down), the added comes last.
+  std::vector<const estimation::LandmarkSight*> kept;
+  if (!sight_.empty() || change.added) {
+    for (int i = 0; i < static_cast<int>(sight_.size()); ++i)
+      if (i != change.removed[0] && i != change.removed[1]) kept.push_back(sight_[i]);
+    if (change.added && lin_.occluders && !lin_.occluders->empty()) kept.push_back(sight_of(*change.added));
+  }
+  set_ = estimation::PointGrid(changed_set(set_.points(), change), reach_, &area_, true);
+  sight_ = std::move(kept);
 }
 
 std::vector<Eigen::Vector2d> changed_set(std::span<const Eigen::Vector2d> set, const Change& change) {
