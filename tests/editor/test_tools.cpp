@@ -95,3 +95,36 @@ TEST(Tools, AutoPlaceAsksBeforeReplacingMarkers) {
 
 }  // namespace
 }  // namespace waymark
+
+namespace waymark {
+namespace {
+
+// Issue 43 point 5: an area drawn with its tool, selected by a click inside it, edited in the inspector's
+// terms (its fields) and deleted; the analysis then lists its lanes and the verdict gives it one row.
+TEST(Tools, TheAreaToolDrawsAFreeNavigationAreaThatIsSelectedAndDeleted) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->open(testing::t1);
+  h.frame();
+  auto& s = h.app->state();
+  s.canvas.tool = canvas::Tool::area;
+  for (const Eigen::Vector2d& q :
+       {Eigen::Vector2d(1, 1), Eigen::Vector2d(14, 1), Eigen::Vector2d(14, 14), Eigen::Vector2d(1, 14)})
+    h.click(q);
+  h.key(GLFW_KEY_ENTER);
+  ASSERT_EQ(s.doc.project().areas.size(), 1u);
+  EXPECT_EQ(s.doc.project().areas[0].name, "area 1");
+  EXPECT_EQ(s.doc.project().areas[0].outline.size(), 4u);
+  EXPECT_EQ(s.doc.undo_name(), "Add free-navigation area");
+  EXPECT_EQ(s.doc.selection.kind, document::Selection::Kind::area);
+  s.canvas.tool = canvas::Tool::select;
+  h.click({13.5, 13.5});  // inside the area, away from the route and the markers
+  EXPECT_EQ(s.doc.selection.kind, document::Selection::Kind::area);
+  h.key(GLFW_KEY_DELETE);
+  EXPECT_TRUE(s.doc.project().areas.empty());
+  h.key(GLFW_KEY_Z, true);
+  ASSERT_EQ(s.doc.project().areas.size(), 1u) << "the deletion undoes";
+}
+
+}  // namespace
+}  // namespace waymark

@@ -27,6 +27,7 @@ const char* tool_name(Tool t) {
     case Tool::landmark: return "Landmark";
     case Tool::allowed: return "Mounting area";
     case Tool::forbidden: return "Forbidden zone";
+    case Tool::area: return "Free-navigation area";
     case Tool::measure: return "Measure";
     case Tool::robot: return "Formation";
     case Tool::floorplan: return "Floor plan";
@@ -46,7 +47,8 @@ namespace {
 
 bool draggable(K k) {
   return k == K::waypoint || k == K::landmark || k == K::robot || k == K::region_vertex || k == K::allowed_vertex ||
-         k == K::forbidden_vertex || k == K::region || k == K::allowed || k == K::forbidden;
+         k == K::forbidden_vertex || k == K::region || k == K::allowed || k == K::forbidden || k == K::area ||
+         k == K::area_vertex;
 }
 
 std::string drag_key(const document::Selection& s) {
@@ -113,12 +115,14 @@ void continue_drag(Canvas& c, document::Document& doc, const V2& world, const Ca
     case K::region_vertex:
     case K::allowed_vertex:
     case K::forbidden_vertex:
+    case K::area_vertex:
       doc.edit(
           "Move corner", [&](project::Project& p) { document::move_vertex(p, t.kind, t.index, t.sub, to); }, key);
       break;
     case K::region:
     case K::allowed:
-    case K::forbidden: {
+    case K::forbidden:
+    case K::area: {
       const V2 delta = world - c.drag_last;
       c.drag_last = world;
       doc.edit(
@@ -137,10 +141,13 @@ void finish_polygon(Canvas& c, document::Document& doc, const CanvasSettings& s)
     doc.edit(
         tool == Tool::region_polygon ? "Add region"
         : tool == Tool::allowed      ? "Add mounting area"
+        : tool == Tool::area         ? "Add free-navigation area"
                                      : "Add forbidden zone",
         [&](project::Project& p) {
           if (tool == Tool::region_polygon) {
             doc.selection = document::Selection::of(K::region, document::add_polygon_region(p, poly, s.region_d_max));
+          } else if (tool == Tool::area) {
+            doc.selection = document::Selection::of(K::area, document::add_area(p, poly));
           } else if (tool == Tool::allowed) {
             p.mounting.allowed.push_back(poly);
             doc.selection = document::Selection::of(K::allowed, static_cast<int>(p.mounting.allowed.size()) - 1);
@@ -302,7 +309,8 @@ void press(Canvas& c, document::Document& doc, const V2& world, double tol, cons
     case Tool::measure: return press_span(e);
     case Tool::region_polygon:
     case Tool::allowed:
-    case Tool::forbidden: return press_polygon(e);
+    case Tool::forbidden:
+    case Tool::area: return press_polygon(e);
     case Tool::robot: return press_robot(e);
     case Tool::floorplan: return press_floorplan(e);
     case Tool::sight: e.c.sight_point = e.world; return;

@@ -26,6 +26,7 @@ enum class Tool {
   landmark,
   allowed,
   forbidden,
+  area,  // a free-navigation area's outline
   measure,
   robot,
   floorplan,

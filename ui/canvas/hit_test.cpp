@@ -36,6 +36,9 @@ Hit hit_test(const project::Project& p, const Eigen::Vector2d& at, double tolera
   corners(region_polys, K::region_vertex);
   corners(p.mounting.allowed, K::allowed_vertex);
   corners(p.mounting.forbidden, K::forbidden_vertex);
+  std::vector<model::Polygon> area_outlines;
+  for (const auto& a : p.areas) area_outlines.push_back(a.outline);
+  corners(area_outlines, K::area_vertex);
   if (!best.what.empty()) return best;
 
   for (int t = 0; t < static_cast<int>(p.trajectories.size()); ++t) {
@@ -49,6 +52,9 @@ Hit hit_test(const project::Project& p, const Eigen::Vector2d& at, double tolera
     if (model::contains(p.regions[i].polygon, at)) return {document::Selection::of(K::region, i), at};
   for (int i = static_cast<int>(p.mounting.allowed.size()) - 1; i >= 0; --i)
     if (model::contains(p.mounting.allowed[i], at)) return {document::Selection::of(K::allowed, i), at};
+  // Free-navigation areas under everything: they often cover the whole floor.
+  for (int i = static_cast<int>(p.areas.size()) - 1; i >= 0; --i)
+    if (model::contains(p.areas[i].outline, at)) return {document::Selection::of(K::area, i), at};
   return best;
 }
 

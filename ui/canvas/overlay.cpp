@@ -59,7 +59,9 @@ void selection(const Overlay& o, const document::Selection& s) {
     case K::allowed:
     case K::allowed_vertex:
     case K::forbidden:
-    case K::forbidden_vertex: o.polygon_handles(document::polygon_of(p, s.kind, s.index), s.sub); break;
+    case K::forbidden_vertex:
+    case K::area:
+    case K::area_vertex: o.polygon_handles(document::polygon_of(p, s.kind, s.index), s.sub); break;
     case K::robot:
       if (const auto& f = p.formation; f && s.index >= 0 && s.index < f->team.size()) {
         const ImVec2 q = o.px(f->team.robots[s.index].position);

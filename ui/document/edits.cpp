@@ -115,6 +115,19 @@ int add_rect_region(project::Project& p, const Point& a, const Point& b, double 
   return static_cast<int>(p.regions.size()) - 1;
 }
 
+int add_area(project::Project& p, const model::Polygon& outline) {
+  model::Area a;
+  a.outline = outline;
+  // The file refuses two areas of one name (their lanes are named after them).
+  for (int n = static_cast<int>(p.areas.size()) + 1; a.name.empty(); ++n) {
+    const std::string name = "area " + std::to_string(n);
+    if (std::none_of(p.areas.begin(), p.areas.end(), [&](const model::Area& b) { return b.name == name; }))
+      a.name = name;
+  }
+  p.areas.push_back(std::move(a));
+  return static_cast<int>(p.areas.size()) - 1;
+}
+
 int add_polygon_region(project::Project& p, const model::Polygon& poly, double d_max) {
   model::Region r;
   r.name = "zone " + std::to_string(p.regions.size() + 1);
@@ -130,6 +143,8 @@ model::Polygon* polygon_of(project::Project& p, Selection::Kind kind, int index)
     if (index < 0 || index >= static_cast<int>(list.size())) return nullptr;
     if constexpr (std::is_same_v<std::decay_t<decltype(list[0])>, model::Region>)
       return &list[index].polygon;
+    else if constexpr (std::is_same_v<std::decay_t<decltype(list[0])>, model::Area>)
+      return &list[index].outline;
     else
       return &list[index];
   };
@@ -140,6 +155,8 @@ model::Polygon* polygon_of(project::Project& p, Selection::Kind kind, int index)
     case K::allowed_vertex: return pick(p.mounting.allowed);
     case K::forbidden:
     case K::forbidden_vertex: return pick(p.mounting.forbidden);
+    case K::area:
+    case K::area_vertex: return pick(p.areas);
     default: return nullptr;
   }
 }
@@ -192,9 +209,11 @@ bool delete_selected(project::Project& p, const Selection& s) {
     case K::region: return erase(p.regions, s.index);
     case K::allowed: return erase(p.mounting.allowed, s.index);
     case K::forbidden: return erase(p.mounting.forbidden, s.index);
+    case K::area: return erase(p.areas, s.index);
     case K::region_vertex:
     case K::allowed_vertex:
-    case K::forbidden_vertex: {
+    case K::forbidden_vertex:
+    case K::area_vertex: {
       auto* poly = polygon_of(p, s.kind, s.index);
       if (!poly || poly->size() <= 3) return false;  // a polygon keeps three corners at least
       drop_rect(p, s.kind, s.index);

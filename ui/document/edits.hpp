@@ -32,6 +32,9 @@ void move_landmark(project::Project& p, int landmark, const Point& to);
 // Regions with their own d_max; a rectangle given by two corners in any order.
 int add_rect_region(project::Project& p, const Point& a, const Point& b, double d_max);
 int add_polygon_region(project::Project& p, const model::Polygon& poly, double d_max);
+// A free-navigation area of that outline with the defaults (docs/model.md, Free navigation), named
+// "area N" with a number no other area has; returns its index.
+int add_area(project::Project& p, const model::Polygon& outline);
 model::Polygon* polygon_of(project::Project& p, Selection::Kind kind, int index);  // region/allowed/forbidden
 const model::Polygon* polygon_of(const project::Project& p, Selection::Kind kind, int index);
 void move_vertex(project::Project& p, Selection::Kind kind, int index, int vertex, const Point& to);

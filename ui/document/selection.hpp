@@ -14,7 +14,9 @@ struct Selection {
     allowed_vertex,
     forbidden,
     forbidden_vertex,
-    robot
+    robot,
+    area,  // a free-navigation area (its outline)
+    area_vertex
   };
   Kind kind = Kind::none;
   int index = -1;  // trajectory, landmark, region, polygon or robot

@@ -105,6 +105,53 @@ void region(panels::EditorState& s, int ri) {
   if (g.rect) ImGui::TextDisabled("A rectangle until a corner moves.");
 }
 
+// A free-navigation area (docs/model.md, Free navigation): its fields, and what the analysis says of its lanes.
+void area(panels::EditorState& s, int ai) {
+  const auto& a = s.doc.project().areas[ai];
+  ImGui::Text("Free-navigation area %d", ai);
+  ImGui::TextDisabled("Robots drive anywhere inside; racks, walls and holes are left out, robot.radius clear.");
+  std::string name = a.name;
+  if (input_text("Name", name)) {
+    const auto& areas = s.doc.project().areas;
+    if (name.empty() || std::any_of(areas.begin(), areas.end(), [&](const model::Area& b) { return b.name == name; }))
+      panels::notify(s, "an area needs a name no other area has (its lanes are named after it)", true);
+    else
+      commit(s, "Rename area", [&](project::Project& p) { p.areas[ai].name = name; });
+  }
+  // A value the area may have of its own, else the project's.
+  auto optional_field = [&](const char* own_label, const char* label, std::optional<double> model::Area::*member,
+                            double fallback, double lo, double hi) {
+    bool own = (a.*member).has_value();
+    double v = (a.*member).value_or(fallback);
+    if (ImGui::Checkbox(own_label, &own))
+      commit(s, own_label,
+             [&](project::Project& p) { p.areas[ai].*member = own ? std::optional<double>(v) : std::nullopt; });
+    if (own && ImGui::InputDouble(label, &v, 0.01, 0.1, "%.3f") && v >= lo && v <= hi)
+      commit(s, label, [&](project::Project& p) { p.areas[ai].*member = v; });
+  };
+  const auto& pr = s.doc.project();
+  optional_field("Own d_max", "d_max m", &model::Area::d_max, pr.d_max, 1e-3, 100.0);
+  optional_field("Own speed", "speed m/s", &model::Area::speed, pr.robot.cruise_speed, 0.01, 20.0);
+  double spacing = a.lane_spacing;
+  if (ImGui::InputDouble("lane spacing m", &spacing, 0.1, 0.5, "%.2f") && spacing >= model::min_lane_spacing &&
+      spacing <= model::max_lane_spacing)
+    commit(s, "Lane spacing", [&](project::Project& p) { p.areas[ai].lane_spacing = spacing; });
+  int headings = a.headings;
+  if (ImGui::InputInt("headings", &headings, 2, 2) && headings >= 2 && headings <= model::max_headings &&
+      headings % 2 == 0)
+    commit(s, "Lane headings", [&](project::Project& p) { p.areas[ai].headings = headings; });
+  if (!a.holes.empty()) ImGui::Text("%zu holes", a.holes.size());
+  bool lanes = s.canvas_settings.layers.has(scene::LayerId::lanes);
+  if (ImGui::Checkbox("Show the lanes", &lanes)) s.canvas_settings.layers.set(scene::LayerId::lanes, lanes);
+  const auto& r = s.results;
+  if (r && r->analysis && ai < static_cast<int>(r->analysis->areas.size())) {
+    const auto& e = r->analysis->areas[ai];
+    ImGui::TextColored(e.holds() ? ImVec4(0.1f, 0.5f, 0.25f, 1) : ImVec4(0.85f, 0.15f, 0.1f, 1),
+                       "%d of %d lanes hold (%.0f m of lanes)", e.holding, e.lanes, e.length);
+    ImGui::TextDisabled("entry covariance %.1f x Sigma_0; largest carry %.3f", e.scale, e.carry);
+  }
+}
+
 // Any polygon (region, mounting area, forbidden zone): its size, every corner editable, the selected one
 // removable. `vertex`: the selected corner or -1.
 void polygon(panels::EditorState& s, K kind, int index, int vertex) {
@@ -130,7 +177,10 @@ void polygon(panels::EditorState& s, K kind, int index, int vertex) {
   if (vertex >= 0 && vertex < static_cast<int>(poly->size()) && poly->size() > 3 && ImGui::Button("Remove corner")) {
     document::Selection corner{kind, index, vertex};
     s.doc.edit("Remove corner", [&](project::Project& p) { document::delete_selected(p, corner); });
-    const K whole = kind == K::region_vertex ? K::region : kind == K::allowed_vertex ? K::allowed : K::forbidden;
+    const K whole = kind == K::region_vertex    ? K::region
+                    : kind == K::allowed_vertex ? K::allowed
+                    : kind == K::area_vertex    ? K::area
+                                                : K::forbidden;
     s.doc.selection = document::Selection::of(whole, index);
   }
 }
@@ -300,6 +350,13 @@ void draw_inspector(panels::EditorState& s) {
     case K::forbidden_vertex:
       if (in(sel.index, p.mounting.forbidden.size()))
         zone(s, sel.kind, sel.index, sel.kind == K::forbidden_vertex ? sel.sub : -1);
+      break;
+    case K::area:
+    case K::area_vertex:
+      if (in(sel.index, p.areas.size())) {
+        area(s, sel.index);
+        polygon(s, sel.kind, sel.index, sel.kind == K::area_vertex ? sel.sub : -1);
+      }
       break;
     case K::robot: robot(s, sel.index); break;
     case K::none: {

@@ -14,21 +14,24 @@ void draw_tools(panels::EditorState& s) {
   // Leaving formation mode (undo, another project) leaves no tool active that the list no longer shows.
   if ((c.tool == Tool::robot && !formation) || (c.tool == Tool::floorplan && !floorplan)) c.tool = Tool::select;
   const Tool tools[] = {Tool::select,         Tool::trajectory, Tool::landmark,  Tool::region_rect,
-                        Tool::region_polygon, Tool::allowed,    Tool::forbidden, Tool::measure,
-                        Tool::robot,          Tool::floorplan,  Tool::sight};
-  const char* keys[] = {"click: select, drag: move",
-                        "click: add waypoint; on a segment: insert; on the first: close",
-                        "click: place a landmark (on a marker too); alt+click or alt+drag: select or move one",
-                        "drag a rectangle",
-                        "click corners, Enter or the first corner closes",
-                        "click corners, Enter closes",
-                        "click corners, Enter closes",
-                        "drag to measure",
-                        "drag robots (d_min kept); shift+click: toggle edge",
-                        "drag: move the floor plan; shift+drag: turn it, ctrl+drag: scale it, about its centre; "
-                        "Esc during the drag puts it back",
-                        "click a point: the landmarks a robot there sees (green) and those walls or racks hide (red); "
-                        "select a landmark to see where it is seen from"};
+                        Tool::region_polygon, Tool::allowed,    Tool::forbidden, Tool::area,
+                        Tool::measure,        Tool::robot,      Tool::floorplan, Tool::sight};
+  const char* keys[] = {
+      "click: select, drag: move",
+      "click: add waypoint; on a segment: insert; on the first: close",
+      "click: place a landmark (on a marker too); alt+click or alt+drag: select or move one",
+      "drag a rectangle",
+      "click corners, Enter or the first corner closes",
+      "click corners, Enter closes",
+      "click corners, Enter closes",
+      "click the floor's corners, Enter closes: robots drive anywhere inside (racks and walls are left "
+      "out by themselves)",
+      "drag to measure",
+      "drag robots (d_min kept); shift+click: toggle edge",
+      "drag: move the floor plan; shift+drag: turn it, ctrl+drag: scale it, about its centre; "
+      "Esc during the drag puts it back",
+      "click a point: the landmarks a robot there sees (green) and those walls or racks hide (red); "
+      "select a landmark to see where it is seen from"};
   for (int i = 0; i < 11; ++i) {
     if ((tools[i] == Tool::robot && !formation) || (tools[i] == Tool::floorplan && !floorplan)) continue;
     if (ImGui::Selectable(canvas::tool_name(tools[i]), c.tool == tools[i])) {
