@@ -112,33 +112,6 @@ void print_areas(std::ostream& os, const std::vector<jobs::AreaMissions>& areas)
   }
 }
 
-nlohmann::json areas_json(const std::vector<jobs::AreaMissions>& areas) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const auto& a : areas) {
-    const auto& r = a.result;
-    nlohmann::json missions = nlohmann::json::array();
-    for (const auto& t : r.trajectories)
-      missions.push_back({{"name", t.name},
-                          {"T", t.T},
-                          {"p_mc", t.p_mc},
-                          {"interval", {t.interval.lo, t.interval.hi}},
-                          {"p_run", t.p_run},
-                          {"verdict", std::string(montecarlo::to_string(t.verdict))}});
-    out.push_back({{"name", a.area},
-                   {"missions", a.missions.size()},
-                   {"episodes", r.episodes_done},
-                   {"p_mc", r.p_mc},
-                   {"interval", {r.interval.lo, r.interval.hi}},
-                   {"p_run", r.p_run},
-                   {"p_run_interval", {r.p_run_interval.lo, r.p_run_interval.hi}},
-                   {"verdict", std::string(montecarlo::to_string(r.verdict))},
-                   {"run_verdict", std::string(montecarlo::to_string(r.run_verdict))},
-                   {"worst", a.worst()},
-                   {"mission_results", std::move(missions)}});
-  }
-  return out;
-}
-
 }  // namespace
 
 void register_validate(CLI::App& app) {
@@ -196,7 +169,7 @@ void register_validate(CLI::App& app) {
       nlohmann::json j =
           routes ? montecarlo::result_json(*routes, s) : nlohmann::json{{"waymark_validation", 2}, {"p_min", p.p_min}};
       if (!areas.empty()) {
-        j["areas"] = areas_json(areas);
+        j["areas"] = jobs::missions_json(areas);
         j["overall_verdict"] = std::string(montecarlo::to_string(verdict));
       }
       write_json_output(o->json_out, j);

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "core/estimation/apriori.hpp"
+#include "core/estimation/deviation.hpp"
 #include "core/project/project.hpp"
 
 namespace waymark::estimation {

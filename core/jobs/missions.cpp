@@ -50,6 +50,33 @@ project::Project missions_project(const project::Project& p, const std::vector<A
   return q;
 }
 
+nlohmann::json missions_json(const std::vector<AreaMissions>& areas) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& a : areas) {
+    const auto& r = a.result;
+    nlohmann::json missions = nlohmann::json::array();
+    for (const auto& t : r.trajectories)
+      missions.push_back({{"name", t.name},
+                          {"T", t.T},
+                          {"p_mc", t.p_mc},
+                          {"interval", {t.interval.lo, t.interval.hi}},
+                          {"p_run", t.p_run},
+                          {"verdict", std::string(montecarlo::to_string(t.verdict))}});
+    out.push_back({{"name", a.area},
+                   {"missions", a.missions.size()},
+                   {"episodes", r.episodes_done},
+                   {"p_mc", r.p_mc},
+                   {"interval", {r.interval.lo, r.interval.hi}},
+                   {"p_run", r.p_run},
+                   {"p_run_interval", {r.p_run_interval.lo, r.p_run_interval.hi}},
+                   {"verdict", std::string(montecarlo::to_string(r.verdict))},
+                   {"run_verdict", std::string(montecarlo::to_string(r.run_verdict))},
+                   {"worst", a.worst()},
+                   {"mission_results", std::move(missions)}});
+  }
+  return out;
+}
+
 montecarlo::Verdict overall_verdict(const montecarlo::Result* routes, const std::vector<AreaMissions>& areas) {
   std::vector<montecarlo::Verdict> all;
   if (routes) all.push_back(routes->decisive());

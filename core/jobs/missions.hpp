@@ -1,6 +1,7 @@
 #pragma once
 // The truth for free-navigation areas (docs/model.md, Free navigation, Missions): per area, random missions
 // driven by the real loop, with p_MC, p_run and the verdict pooled over their episodes and steps.
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,10 @@ std::vector<AreaMissions> validate_areas(const project::Project& p, const montec
 // The missions as a project to replay them: the project less its areas, with the missions as its routes and
 // each area with its own d_max as a region.
 project::Project missions_project(const project::Project& p, const std::vector<AreaMissions>& areas);
+
+// The areas' part of `validate --json`: per area its missions' p_MC, interval, p_run, verdicts and worst
+// missions, and each mission's own result.
+nlohmann::json missions_json(const std::vector<AreaMissions>& areas);
 
 // The verdict of routes and areas together: fails if one fails, meets if all meet, else undecided.
 montecarlo::Verdict overall_verdict(const montecarlo::Result* routes, const std::vector<AreaMissions>& areas);
