@@ -43,7 +43,7 @@ void register_import_floorplan(CLI::App& app) {
       "Import a floor plan (DXF, IFC, OBJ, glTF, STL, PLY, ...; PNG/JPG; ROS map YAML) into a project");
   struct Options {
     std::string project, file, out, units = "auto", origin, pixels, up = "auto";
-    std::vector<std::string> layers, layer_heights;
+    std::vector<std::string> layers, layer_heights, area_layers;
     std::string occluder_height = "full";
     bool list_layers = false;
     double rotation = 0.0, opacity = 0.5;
@@ -77,6 +77,10 @@ void register_import_floorplan(CLI::App& app) {
   sub->add_option("--cut-height", o->cut_height, "Height above the model's floor where walls are cut, m");
   sub->add_option("--pixels", o->pixels, "Images: two pixels x1,y1,x2,y2 whose real distance is --distance");
   sub->add_option("--distance", o->distance, "Images: the real distance between the two pixels, m");
+  sub->add_option("--area-layers", o->area_layers,
+                  "Free navigation: each closed outline of these layers becomes an area robots drive freely in, "
+                  "comma-separated (docs/model.md, Free navigation)")
+      ->delimiter(',');
   sub->add_flag("--forbid-occupied", o->forbid_occupied,
                 "ROS maps: the occupied cells become areas where no marker may be mounted");
   sub->add_flag("--add", o->add,
@@ -129,7 +133,11 @@ void register_import_floorplan(CLI::App& app) {
     const auto imported = jobs::import_floorplan(loaded.project, o->file, io_opts, o->out, o->forbid_occupied,
                                                  interrupt.token(), progress, o->add);
     line.finish();
-    const project::Project& p = imported.project;
+    project::Project p = imported.project;
+    const std::size_t areas = jobs::areas_from_layers(p, o->area_layers);
+    if (areas > 0)
+      std::cout << o->out << ": " << areas << " free-navigation areas from " << o->area_layers.size()
+                << (o->area_layers.size() == 1 ? " layer\n" : " layers\n");
     if (o->forbid_occupied)
       std::cout << o->out << ": " << imported.forbidden << " occupied areas forbidden for mounting\n";
     project::save_project(p, o->out);

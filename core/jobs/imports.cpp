@@ -52,6 +52,35 @@ std::size_t apply_floorplan(project::Project& p, imports::ImportedFloorplan impo
   return added;
 }
 
+std::size_t areas_from_layers(project::Project& p, const std::vector<std::string>& layers) {
+  if (layers.empty()) return 0;
+  if (!p.floorplan) throw Error("--area-layers: the project has no floor plan");
+  std::size_t added = 0;
+  for (const auto& name : layers) {
+    const auto& plan_layers = p.floorplan->layers;
+    const auto layer =
+        std::find_if(plan_layers.begin(), plan_layers.end(), [&](const auto& l) { return l.name == name; });
+    if (layer == plan_layers.end())
+      throw Error(p.floorplan->path + ": --area-layers: no layer \"" + name + "\" (the plan has " +
+                  std::to_string(plan_layers.size()) + " layers; --list-layers prints them)");
+    int k = 0;
+    for (const auto& outline : layer->outlines) {
+      if (outline.size() < 4 || (outline.front() - outline.back()).norm() > 1e-9) continue;  // open: a line
+      model::Area a;
+      a.outline.assign(outline.begin(), outline.end() - 1);
+      if (!(model::polygon_area(a.outline) > 1e-6)) continue;
+      do a.name = name + " " + std::to_string(++k);
+      while (std::any_of(p.areas.begin(), p.areas.end(), [&](const model::Area& b) { return b.name == a.name; }));
+      p.areas.push_back(std::move(a));
+      ++added;
+    }
+    if (k == 0)
+      throw Error(p.floorplan->path + ": --area-layers: layer \"" + name +
+                  "\" has no closed outline to drive in (an area needs a closed polygon)");
+  }
+  return added;
+}
+
 LayoutImport import_layout(const project::Project& p, const std::filesystem::path& file,
                            const imports::LayoutImportOptions& options) {
   LayoutImport out{p, imports::import_lif(file, options)};

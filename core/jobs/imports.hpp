@@ -32,6 +32,12 @@ FloorplanImport import_floorplan(const project::Project& p, const std::filesyste
                                  const base::CancelToken* cancel = nullptr, const base::ProgressFn& progress = {},
                                  bool add = false);
 
+// Free-navigation areas from a plan's layers (docs/model.md, Free navigation): each closed outline of each
+// named layer of p's floor plan becomes an area with the defaults, named "LAYER K" (K from 1; a name another
+// area has gets the next number). Throws waymark::Error naming the layer when the plan has no such layer or
+// it holds no closed outline. Returns how many it added.
+std::size_t areas_from_layers(project::Project& p, const std::vector<std::string>& layers);
+
 struct LayoutImport {
   project::Project project;  // the layout's routes and station zones in place of the project's routes
   imports::ImportedLayout layout;

@@ -116,3 +116,34 @@ TEST(Floorplan, CliImportLeavesProjectUntouchedOnError) {
   EXPECT_EQ(p.floorplan->path, "hall.dxf");
   EXPECT_EQ(p.floorplan->outline_count(), 1u);
 }
+
+// Issue 43 point 6: a DXF layer's closed outlines become free-navigation areas; a layer the plan does not have
+// is refused by name and nothing is written.
+TEST(Floorplan, CliAreaLayersBecomeFreeNavigationAreas) {
+  const fs::path proj = scratch("areas-project.json"), out = scratch("areas-out.json"), dxf = scratch("floor.dxf");
+  fs::copy_file(fs::path(WAYMARK_SOURCE_DIR) / "projects/t1-figure-eight-range-bearing.json", proj,
+                fs::copy_options::overwrite_existing);
+  auto rect = [](const std::string& layer, double x0, double y0, double x1, double y1) {
+    auto n = [](double v) { return std::to_string(v); };
+    return "0\nLWPOLYLINE\n8\n" + layer + "\n90\n4\n70\n1\n10\n" + n(x0) + "\n20\n" + n(y0) + "\n10\n" + n(x1) +
+           "\n20\n" + n(y0) + "\n10\n" + n(x1) + "\n20\n" + n(y1) + "\n10\n" + n(x0) + "\n20\n" + n(y1) + "\n";
+  };
+  std::ofstream(dxf) << "0\nSECTION\n2\nENTITIES\n"
+                     << rect("WALLS", 0, 0, 15, 15) << rect("FLOOR", 1, 1, 7, 14) << rect("FLOOR", 8, 1, 14, 14)
+                     << "0\nENDSEC\n0\nEOF\n";
+  const auto r = test_cli::run_waymark("import-floorplan " + proj.string() + " " + dxf.string() +
+                                       " --units m --area-layers FLOOR -q -o " + out.string());
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.out.find("2 free-navigation areas from 1 layer"), std::string::npos) << r.out;
+  const auto p = project::load_project(out).project;
+  ASSERT_EQ(p.areas.size(), 2u);
+  EXPECT_EQ(p.areas[0].name, "FLOOR 1");
+  EXPECT_EQ(p.areas[1].name, "FLOOR 2");
+  EXPECT_EQ(p.areas[1].outline.size(), 4u) << "the closing point is not a corner";
+  EXPECT_NEAR(model::polygon_area(p.areas[1].outline), 6.0 * 13.0, 1e-9);
+  const auto bad = test_cli::run_waymark("import-floorplan " + proj.string() + " " + dxf.string() +
+                                         " --units m --area-layers DOCK -q -o " + scratch("bad.json").string());
+  EXPECT_EQ(bad.rc, 1);
+  EXPECT_NE(bad.err.find("--area-layers: no layer \"DOCK\""), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(scratch("bad.json")));
+}
