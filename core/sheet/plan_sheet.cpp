@@ -386,6 +386,25 @@ double legend(const Document& d, double x, double y, double w, std::vector<scene
         out.emplace_back(box(c.x() - 8, c.y() - 4, 16, 8, scene::with_alpha(zone_ink, 48), {zone_ink, 1.0f}));
       },
       "zone with its own d_max (pick and place)");
+  if (!d.p->areas.empty()) {
+    row([&](Point c) { out.emplace_back(line(c - Point(8, 0), c + Point(8, 0), 1.5f, scene::rgb(40, 110, 160))); },
+        "free-navigation area: robots drive any path inside");
+    // The coverage band: the ratio colours from 0 to past 1, as the drawing fills the area's cells.
+    row(
+        [&](Point c) {
+          for (int i = 0; i < 8; ++i)
+            out.emplace_back(box(c.x() - 8 + 2.0 * i, c.y() - 4, 2.0, 8,
+                                 scene::with_alpha(scene::ratio_color(1.5 * (i + 0.5) / 8), 150), {scene::none, 0.0f}));
+        },
+        "coverage: the worst a / d_max of the area's lanes in each cell, green 0 to orange 1, red beyond");
+    if (d.p->robot.min_visible > 0)
+      row(
+          [&](Point c) {
+            out.emplace_back(
+                box(c.x() - 8, c.y() - 4, 16, 8, scene::with_alpha(scene::rgb(90, 40, 120), 170), {scene::none, 0.0f}));
+          },
+          "blind cell: fewer than " + std::to_string(d.p->robot.min_visible) + " landmarks in view");
+  }
   row([&](Point c) { out.emplace_back(symbol(c, scene::MarkerShape::diamond, 8.0f, reference_ink, Space::screen)); },
       "reference points " + d.list.ref_a.name + ", " + d.list.ref_b.name + ": the table's distances start here");
   if (d.apriori_fails)
@@ -425,15 +444,24 @@ double title_block(const Document& d, int scale, int page, int pages, double x, 
     lines.push_back({"p_MC: not computed (waymark validate)", 8.0f});
   }
   if (d.analysis) {
-    int ok = 0;
-    for (const auto& t : d.analysis->trajectories) ok += t.guarantee_holds();
-    const int all = static_cast<int>(d.analysis->trajectories.size());
-    // The count that goes with the word: the routes it holds on, or the routes it fails on, of all.
+    // The count that goes with the word: the routes (and areas) it holds on, or those it fails on, of all.
     const bool holds = d.analysis->guarantee_holds();
-    lines.push_back({"A-priori check: guarantee " + std::string(project::apriori_word(holds)) + " on " +
-                         std::to_string(holds ? ok : all - ok) + " of " + std::to_string(all) +
-                         (all == 1 ? " route" : " routes"),
-                     8.0f, !holds});
+    int ok = 0, all = 0, lanes = 0;
+    for (const auto& t : d.analysis->trajectories)
+      if (t.lin.area < 0) ok += t.guarantee_holds(), ++all;
+    auto count = [&](int good, int n, const char* one, const char* many) {
+      return std::to_string(holds ? good : n - good) + " of " + std::to_string(n) + (n == 1 ? one : many);
+    };
+    std::string what = all > 0 || d.analysis->areas.empty() ? count(ok, all, " route", " routes") : "";
+    if (!d.analysis->areas.empty()) {
+      int good = 0;
+      for (const auto& e : d.analysis->areas) good += e.holds(), lanes += e.lanes;
+      what += (what.empty() ? "" : " and ") +
+              count(good, static_cast<int>(d.analysis->areas.size()), " area", " areas") + " (" +
+              std::to_string(lanes) + " lanes)";
+    }
+    lines.push_back(
+        {"A-priori check: guarantee " + std::string(project::apriori_word(holds)) + " on " + what, 8.0f, !holds});
   }
   lines.push_back({std::to_string(d.list.rows.size()) + " markers" +
                        (d.list.family.empty() ? "" : ", family " + d.list.family) +
@@ -652,6 +680,7 @@ Sheet build_sheet(const project::Project& p_in, const estimation::ProjectAnalysi
   for (auto id :
        {scene::LayerId::floorplan, scene::LayerId::grid, scene::LayerId::regions, scene::LayerId::trajectories})
     layers.set(id);
+  if (!p.areas.empty()) layers.set(scene::LayerId::coverage);
   if (o.fov) layers.set(scene::LayerId::fov);
   scene::BuildOptions bo;
   bo.px = 0.6f;  // scene pixels -> pt: 12 px labels print at about 7 pt

@@ -160,3 +160,17 @@ TEST(Outputs, DashWritesTheFileToStdout) {
   EXPECT_TRUE(gltf.out.empty());
   EXPECT_NE(gltf.err.find("give -o a path"), std::string::npos) << gltf.err;
 }
+
+// Issue 43 point 5: the printed plan of a free-navigation area draws its coverage map with a legend band, and
+// its title block counts areas and lanes, not lanes as routes.
+TEST(PlanSheet, AnAreasPlanShowsItsCoverageLegendAndCountsAreas) {
+  const auto out = test_cli::scratch("amr.svg");
+  const auto r = test_cli::run_waymark("export " + test_cli::example("warehouse-60x40-nav350-amr.json") +
+                                       " --format svg -o " + out.string());
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const std::string svg = test_cli::slurp(out);
+  EXPECT_NE(svg.find("free-navigation area: robots drive any path inside"), std::string::npos);
+  EXPECT_NE(svg.find("coverage: the worst a / d_max of the area"), std::string::npos);
+  EXPECT_NE(svg.find("blind cell: fewer than 3 landmarks in view"), std::string::npos);
+  EXPECT_NE(svg.find("A-priori check: guarantee holds on 1 of 1 area (1886 lanes)"), std::string::npos);
+}
