@@ -58,6 +58,29 @@ TEST(InputQueue, AQuickCtrlZWithinOneSlowFrameUndoes) {
   EXPECT_EQ(s.doc.undo_depth(), 0u);
 }
 
+// xdotool's "key ctrl+z" lets go of Ctrl before Z, in the same instant. When Ctrl went down a frame before Z,
+// the frame that took Z's press also took Ctrl's release, and ImGui saw a plain Z: one undo of a burst lost.
+TEST(InputQueue, CtrlLetGoInTheInstantZGoesDownStillUndoes) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->open(testing::t1);
+  h.frame();
+  h.frame();
+  auto& s = h.app->state();
+  const auto start = s.doc.project().landmarks[0].position();
+  h.drag(start, start + Eigen::Vector2d(1.0, 0.0));
+  ASSERT_NE(s.doc.project().landmarks[0].position(), start);
+  editor::InputQueue q;
+  q.push({InputEvent::Kind::key, GLFW_KEY_LEFT_CONTROL, true});
+  h.with_io([&](ImGuiIO& io) { q.apply(io); });
+  h.frame();
+  for (const auto& [key, down] :
+       std::vector<std::pair<int, bool>>{{GLFW_KEY_Z, true}, {GLFW_KEY_LEFT_CONTROL, false}, {GLFW_KEY_Z, false}})
+    q.push({InputEvent::Kind::key, key, down});
+  replay(h, q);
+  EXPECT_EQ(s.doc.project().landmarks[0].position(), start) << "Ctrl+Z undid the drag";
+}
+
 TEST(InputQueue, APressAndMoveWithinOneSlowFrameDragsTheMarker) {
   UiHarness h;
   START_OR_SKIP(h);

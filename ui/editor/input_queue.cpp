@@ -17,7 +17,7 @@ void InputQueue::push(const InputEvent& e) {
 
 void InputQueue::apply(ImGuiIO& io) {
   std::set<int> keys_changed;
-  bool button_changed = false, moved = false;
+  bool button_changed = false, moved = false, key_pressed = false;
   float wheel = 0.0f, wheel_h = 0.0f;
   while (!q_.empty()) {
     const InputEvent& e = q_.front();
@@ -27,9 +27,12 @@ void InputQueue::apply(ImGuiIO& io) {
         q_.pop_front();
         continue;
       }
-      if (keys_changed.count(e.code) || button_changed) break;
+      // A key pressed this frame is seen with the keys held as it went down: a release after it waits (xdotool
+      // lets go of Ctrl before Z, in the same instant; in one frame Ctrl+Z was a plain Z).
+      if (keys_changed.count(e.code) || button_changed || (key_pressed && !e.down)) break;
       keys_[e.code] = e.down;
       keys_changed.insert(e.code);
+      key_pressed = key_pressed || e.down;
     } else if (e.kind == K::button) {
       const bool held = e.code >= 0 && e.code < static_cast<int>(buttons_.size()) && buttons_[e.code];
       // A drag's move is seen before its release, and a move before the press that follows it: ImGui 1.86

@@ -4,7 +4,8 @@
 // looks (a quick Ctrl+Z did nothing), and a press followed by a move is seen at the end of the move (the
 // marker under the press was missed). The window's GLFW callbacks push events here instead, and each
 // frame takes the events up to the first that would undo a change the frame already holds: a release of
-// what was pressed, a second button change, a move or scroll after a button change, the release of a
+// what was pressed, any key release after a key press (the press is seen with the keys held when it
+// happened), a second button change, a move or scroll after a button change, the release of a
 // button held through a move of this frame. A tap or a
 // press-and-move in one slow frame then acts over the next frames as it would at 60 fps.
 #include <imgui.h>
