@@ -20,7 +20,7 @@ packages=(
   libimgui-dev libglfw3-dev libegl-dev libgl-dev libopengl-dev libgles-dev
   libgl1 libegl1 libegl-mesa0 libgl1-mesa-dri libglx-mesa0 fonts-dejavu-core
   libgtest-dev libgmock-dev libbenchmark-dev
-  xvfb xauth x11-apps netpbm
+  xvfb xauth x11-apps netpbm xdotool
   libsdformat-dev
   python3-ezdxf python3-yaml qpdf poppler-utils librsvg2-bin
 )
