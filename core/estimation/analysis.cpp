@@ -155,18 +155,14 @@ std::string TrajectoryAnalysis::failure_reason(int t) const {
 
 namespace {
 
-void worst_step(TrajectoryAnalysis& ta) {
+void run_recursion(TrajectoryAnalysis& ta, std::span<const Eigen::Vector2d> landmarks, std::span<const double> dz) {
+  ta.apriori = apriori_covariances(ta.lin, landmarks, true, dz);
   ta.worst_ratio = 0.0;
   ta.worst_t = 0;
   for (int t = 0; t <= ta.lin.T(); ++t) {
     const double ratio = ta.apriori.a[t] / ta.lin.d_max[t];
     if (ratio > ta.worst_ratio) ta.worst_ratio = ratio, ta.worst_t = t;
   }
-}
-
-void run_recursion(TrajectoryAnalysis& ta, std::span<const Eigen::Vector2d> landmarks, std::span<const double> dz) {
-  ta.apriori = apriori_covariances(ta.lin, landmarks, true, dz);
-  worst_step(ta);
 }
 
 std::vector<AreaEntry> area_entries(const project::Project& p, const ProjectAnalysis& a) {
@@ -176,16 +172,13 @@ std::vector<AreaEntry> area_entries(const project::Project& p, const ProjectAnal
     out[i].scale = entry_scale(p.robot, p.p_min, p.area_d_max(i));
     out[i].Sigma_in = out[i].scale * entry_sd(p.robot).cwiseAbs2().asDiagonal();
   }
-  for (size_t k = 0; k < a.trajectories.size(); ++k) {
-    const auto& ta = a.trajectories[k];
+  for (const auto& ta : a.trajectories) {
     if (ta.lin.area < 0) continue;
     AreaEntry& e = out[static_cast<size_t>(ta.lin.area)];
     ++e.lanes;
     e.holding += ta.guarantee_holds() ? 1 : 0;
     e.length += ta.trajectory.length;
-    for (int t = 0; t < static_cast<int>(ta.apriori.carry.size()); ++t)
-      if (ta.apriori.carry[t] > e.carry)
-        e.carry = ta.apriori.carry[t], e.worst_lane = static_cast<int>(k), e.worst_t = t;
+    for (double c : ta.apriori.carry) e.carry = std::max(e.carry, c);
   }
   return out;
 }

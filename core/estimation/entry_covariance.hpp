@@ -31,11 +31,9 @@ struct AreaEntry {
   int lanes = 0;
   int holding = 0;      // lanes whose guarantee holds at every step
   double length = 0.0;  // m of lanes
-  // The largest lambda_max(W Sigma_t W) / mu over the lanes' steps, and where: above 1 the filter covariance
-  // leaves the entry covariance there.
+  // The largest lambda_max(W Sigma_t W) / mu over the lanes' steps: above 1 the filter covariance leaves the
+  // entry covariance somewhere (analyze names the lanes where).
   double carry = 0.0;
-  int worst_lane = -1;  // index into the analysis' trajectories
-  int worst_t = 0;
   bool holds() const { return holding == lanes; }
 };
 
