@@ -18,7 +18,7 @@ set -eu
 ed=$!
 win=""
 for i in $(seq 100); do win=$(xdotool search --name '^Waymark' 2>/dev/null | head -1) && [ -n "$win" ] && break; sleep 0.1; done
-[ -n "$win" ] || { echo "no editor window"; kill $ed; exit 1; }
+[ -n "$win" ] || { echo "no editor window; its output:"; cat "$WORK/editor.log"; kill $ed 2>/dev/null; exit 1; }
 sleep 2
 title() { xdotool getwindowname "$win"; }
 xdotool mousemove 50 87; sleep 0.3; xdotool click 1; sleep 0.3  # the Landmark tool
@@ -33,7 +33,8 @@ sleep 2.5
 echo "after the second burst: $(title)"
 kill $ed
 DRIVE
-out=$(HOME="$(mktemp -d)" WAYMARK="$waymark" WORK="$work" xvfb-run -a -s "-screen 0 1600x1000x24" sh "$work/drive.sh")
+out=$(HOME="$(mktemp -d)" WAYMARK="$waymark" WORK="$work" xvfb-run -a -s "-screen 0 1600x1000x24" sh "$work/drive.sh") ||
+  { echo "$out"; exit 1; }
 echo "$out"
 after_clicks=$(echo "$out" | sed -n 's/^after the clicks: //p')
 after_first=$(echo "$out" | sed -n 's/^after the first burst: //p')
