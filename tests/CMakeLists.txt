@@ -108,13 +108,15 @@ if(WAYMARK_BUILD_UI)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/editor/xvfb_screenshot.sh $<TARGET_FILE:waymark>
                    ${CMAKE_SOURCE_DIR}/projects/t1-figure-eight-range-bearing.json
                    ${CMAKE_CURRENT_BINARY_DIR}/editor_xvfb_screenshot.png)
-  set_tests_properties(editor_xvfb_screenshot PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+  # One X server at a time: two 'xvfb-run -a' started together can pick the same display, and the first to end
+  # takes the other's server down with it (the editor of the other test then dies with its window).
+  set_tests_properties(editor_xvfb_screenshot PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 RESOURCE_LOCK xvfb)
   # Every key press counts under a real X server (xdotool bursts 10 ms apart), on a site whose frames are slow.
   add_test(NAME editor_xvfb_undo_burst
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/editor/xvfb_undo_burst.sh $<TARGET_FILE:waymark>
                    ${CMAKE_SOURCE_DIR}/projects/warehouse-60x40-nav350-amr.json
                    ${CMAKE_CURRENT_BINARY_DIR}/editor_xvfb_undo_burst)
-  set_tests_properties(editor_xvfb_undo_burst PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+  set_tests_properties(editor_xvfb_undo_burst PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 RESOURCE_LOCK xvfb)
   if(WAYMARK_BUILD_BENCHMARKS)
     add_executable(bench_editor ${CMAKE_CURRENT_SOURCE_DIR}/editor/bench/bench_editor.cpp)
     target_link_libraries(bench_editor PRIVATE waymark_ui benchmark::benchmark)
