@@ -17,31 +17,38 @@ std::vector<std::string> AreaMissions::worst() const {
   return out;
 }
 
-std::vector<AreaMissions> validate_areas(const project::Project& p, const montecarlo::Settings& s, int missions,
-                                         const montecarlo::BatchFn& on_batch, const base::CancelToken* cancel) {
+std::vector<AreaMissions> draw_missions(const project::Project& p, std::uint64_t seed, int missions) {
   std::vector<AreaMissions> out;
   const auto obstacles = estimation::project_obstacles(p);
   for (size_t i = 0; i < p.areas.size(); ++i) {
     AreaMissions m;
     m.area = p.areas[i].name;
     m.missions = model::random_missions(p.areas[i], static_cast<int>(i), obstacles, p.robot.radius, p.area_speed(i),
-                                        missions, s.seed);
+                                        missions, seed);
     if (m.missions.empty())
       throw Error("/areas/" + std::to_string(i) + ": area \"" + m.area +
                   "\" has no two connected drivable points 10 m apart for a mission");
-    project::Project q = p;
-    q.areas.clear();
-    q.trajectories = m.missions;
-    q.d_max = p.area_d_max(i);
-    m.result = montecarlo::validate(q, s, on_batch, cancel);
     out.push_back(std::move(m));
   }
   return out;
 }
 
-project::Project missions_project(const project::Project& p, const std::vector<AreaMissions>& areas) {
+std::vector<AreaMissions> validate_areas(const project::Project& p, const montecarlo::Settings& s, int missions,
+                                         const montecarlo::BatchFn& on_batch, const base::CancelToken* cancel) {
+  auto out = draw_missions(p, s.seed, missions);
+  for (size_t i = 0; i < out.size(); ++i) {
+    project::Project q = p;
+    q.areas.clear();
+    q.trajectories = out[i].missions;
+    q.d_max = p.area_d_max(i);
+    out[i].result = montecarlo::validate(q, s, on_batch, cancel);
+  }
+  return out;
+}
+
+project::Project missions_project(const project::Project& p, const std::vector<AreaMissions>& areas, bool keep_routes) {
   project::Project q = p;
-  q.trajectories.clear();
+  if (!keep_routes) q.trajectories.clear();
   for (const auto& m : areas) q.trajectories.insert(q.trajectories.end(), m.missions.begin(), m.missions.end());
   for (size_t i = 0; i < p.areas.size(); ++i)
     if (p.areas[i].d_max) q.regions.push_back({p.areas[i].name, p.areas[i].outline, std::nullopt, *p.areas[i].d_max});

@@ -19,15 +19,20 @@ struct AreaMissions {
   std::vector<std::string> worst() const;
 };
 
+// The missions of every area, drawn with `seed` (results left empty). Throws waymark::Error naming the area
+// when it has no two connected drivable points 10 m apart.
+std::vector<AreaMissions> draw_missions(const project::Project& p, std::uint64_t seed, int missions);
+
 // The missions of every area, drawn with the settings' seed, each area validated on its own: the project's
 // landmarks, robot and floor plan, the area's d_max, the robot starting at rest with its sigma0.
 std::vector<AreaMissions> validate_areas(const project::Project& p, const montecarlo::Settings& s, int missions,
                                          const montecarlo::BatchFn& on_batch = {},
                                          const base::CancelToken* cancel = nullptr);
 
-// The missions as a project to replay them: the project less its areas, with the missions as its routes and
-// each area with its own d_max as a region.
-project::Project missions_project(const project::Project& p, const std::vector<AreaMissions>& areas);
+// The missions as a project to replay them: the project less its areas, with the missions as its routes (after
+// its drawn ones with `keep_routes`) and each area with its own d_max as a region.
+project::Project missions_project(const project::Project& p, const std::vector<AreaMissions>& areas,
+                                  bool keep_routes = false);
 
 // The areas' part of `validate --json`: per area its missions' p_MC, interval, p_run, verdicts and worst
 // missions, and each mission's own result.

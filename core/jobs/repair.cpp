@@ -4,6 +4,7 @@
 #include <set>
 
 #include "core/base/error.hpp"
+#include "core/jobs/missions.hpp"
 
 namespace waymark::jobs {
 namespace {
@@ -43,6 +44,10 @@ RepairResult validate_and_repair(const project::Project& p, const RepairOptions&
   double scale = o.placement.target_scale;
   double p_min_internal = o.placement.p_min.value_or(p.p_min);
   bool placed_once = false;  // the first round that places runs the pilot (jobs::place)
+  // Free-navigation areas are judged by their random missions (docs/model.md, Free navigation), drawn once:
+  // each round's Monte Carlo drives the routes and the missions together, so a mission that fails where the
+  // lattice holds tightens the next round's target like a failing route.
+  const auto missions = draw_missions(p, o.validation.seed, default_missions);
   for (int round = 0; round < o.max_rounds; ++round) {
     base::check(o.cancel);
     int added = 0;
@@ -75,7 +80,8 @@ RepairResult validate_and_repair(const project::Project& p, const RepairOptions&
       work.landmarks = out.placement.landmarks;
       for (auto& l : work.landmarks) l.fixed = fixed_ids.count(l.id) > 0;
     }
-    out.validation = montecarlo::validate(work, o.validation, {}, o.cancel);
+    out.validation = montecarlo::validate(missions.empty() ? work : missions_project(work, missions, true),
+                                          o.validation, {}, o.cancel);
     out.rounds.push_back(summarise_round(round, work.landmarks, added, scale, p_min_internal, valid, out.validation));
     if (o.on_round) o.on_round(out.rounds.back());
     out.reached = out.validation.decisive() == montecarlo::Verdict::meets;

@@ -121,3 +121,15 @@ TEST(ValidateCli, OutsideMissionsMeetOnTheAmrExamples) {
     EXPECT_NE(r.out.find("verdict (guarantee steps: p_MC against p_min): meets p_min"), std::string::npos) << r.out;
   }
 }
+
+// Issue 43 point 4: place --validate judges an area by its missions (before, an area alone validated nothing
+// and tightened its target round after round); the camera hall meets in its first round.
+TEST(ValidateCli, PlaceValidateDrivesTheAreasMissions) {
+  const auto out = scratch("placed.json");
+  const auto r =
+      test_cli::run_waymark("place " + example("warehouse-60x40-amr.json") + " --validate -o " + out.string());
+  EXPECT_EQ(r.rc, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("round 0: 110 landmarks"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("worst \"hall floor / mission"), std::string::npos) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(out));
+}
