@@ -149,6 +149,15 @@ inline double entry_carry(const Linearization& lin, int t, const Eigen::Matrix3d
   return eig.eigenvalues()[2] / lin.entry_scale;
 }
 
+// entry_carry where it may exceed 1, else 0 (the same guarantee_bound): the whitened covariance's trace bounds
+// its largest eigenvalue, so most steps of a placement's trials need no eigenvalues.
+inline double entry_carry_above_one(const Linearization& lin, int t, const Eigen::Matrix3d& Sigma) {
+  if (lin.area < 0 || t == 0) return 0.0;
+  const Eigen::Vector3d w = lin.entry_sd.cwiseInverse();
+  const double trace = Sigma(0, 0) * w[0] * w[0] + Sigma(1, 1) * w[1] * w[1] + Sigma(2, 2) * w[2] * w[2];
+  return trace <= lin.entry_scale ? 0.0 : entry_carry(lin, t, Sigma);
+}
+
 // What the guarantee compares with d_max at step t: a_t, and on a lane d_max sqrt(carry) where larger, so
 // that one comparison says both (a lane whose filter covariance leaves the entry covariance fails there).
 inline double guarantee_bound(const Linearization& lin, int t, double a, double carry) {

@@ -146,6 +146,32 @@ double nearest_ellipse_distance(double a, double b, double l1, double l2) {
   return std::hypot(y0 - a2 * y0 / (t + a2), y1 - b2 * y1 / (t + b2));
 }
 
+namespace {
+
+// Whether nearest_ellipse_distance(a, b, l1, l2) < r, by the same bisection stopped as soon as its bracket
+// decides: along the bracket the distance t sqrt((y0 / (t + a^2))^2 + (y1 / (t + b^2))^2) grows with t, so the
+// bracket's ends bound the distance at the root.
+bool nearest_ellipse_distance_below(double a, double b, double l1, double l2, double r) {
+  const double y0 = std::abs(l1), y1 = std::abs(l2);
+  if (b <= 0.0 || (y0 / a) * (y0 / a) + (y1 / b) * (y1 / b) <= 1.0) return nearest_ellipse_distance(a, b, l1, l2) < r;
+  const double a2 = a * a, b2 = b * b;
+  auto F = [&](double t) {
+    const double u = a * y0 / (t + a2), v = b * y1 / (t + b2);
+    return u * u + v * v - 1.0;
+  };
+  auto distance = [&](double t) { return std::hypot(y0 * t / (t + a2), y1 * t / (t + b2)); };
+  double lo = 0.0, hi = std::hypot(a * y0, b * y1);
+  for (int i = 0; i < 200 && hi - lo > 1e-15 * hi; ++i) {
+    if (distance(hi) < r) return true;
+    if (distance(lo) >= r) return false;
+    const double mid = 0.5 * (lo + hi);
+    (F(mid) > 0.0 ? lo : hi) = mid;
+  }
+  return nearest_ellipse_distance(a, b, l1, l2) < r;
+}
+
+}  // namespace
+
 VisibilityTest::VisibilityTest(const Eigen::Matrix2d& S_pos, const Eigen::Vector2d& centre, double c,
                                const model::Annulus& view)
     : S_(S_pos), centre_(centre), c_(c), view_(view) {
@@ -184,22 +210,27 @@ bool VisibilityTest::operator()(const Eigen::Vector2d& landmark, const model::An
   // 000 IV-C: the principal-axis transform of the landmark, then the nearest and farthest ellipse points.
   const double l1 = cs_ * rel.x() + sn_ * rel.y();
   const double l2 = -sn_ * rel.x() + cs_ * rel.y();
+  // The ellipse's radius towards the landmark: the nearest ellipse point is no farther than d less it (and no
+  // nearer than d less the major semi-axis), which decides most nearest-distance tests without the bisection.
+  const double towards = d > 0.0 && minor_ > 0.0
+                             ? 1.0 / std::sqrt((l1 / d) * (l1 / d) / (major_ * major_) +
+                                               (l2 / d) * (l2 / d) / (minor_ * minor_))
+                             : 0.0;
+  auto nearer_than = [&](double r) {
+    return d - towards < r || (d - major_ < r && nearest_ellipse_distance_below(major_, minor_, l1, l2, r));
+  };
   if (near && view.exclude_inside) {
     // docs/model.md: inside or on the ellipse, a bearing or planar range row is undefined somewhere.
-    const bool inside = view.margin > 0.0 ? nearest_ellipse_distance(major_, minor_, l1, l2) < view.margin
+    const bool inside = view.margin > 0.0 ? nearer_than(view.margin)
                         : minor_ > 0.0    ? (l1 / major_) * (l1 / major_) + (l2 / minor_) * (l2 / minor_) <= 1.0
                                           : l2 == 0.0 && std::abs(l1) <= major_;
     if (inside) return false;
   }
-  if (inner && nearest_ellipse_distance(major_, minor_, l1, l2) < r_min) return false;
+  if (inner && nearer_than(r_min)) return false;
   if (!far) return true;
   // The ellipse point straight behind the centre (seen from the landmark) is at least as far as d plus
   // the ellipse's radius in that direction: a cheap rejection before the quartic.
-  if (d > 0.0 && minor_ > 0.0) {
-    const double u1 = l1 / d, u2 = l2 / d;
-    const double radius = 1.0 / std::sqrt(u1 * u1 / (major_ * major_) + u2 * u2 / (minor_ * minor_));
-    if (d + radius > fov) return false;
-  }
+  if (towards > 0.0 && d + towards > fov) return false;
   return farthest_ellipse_distance(major_, minor_, l1, l2) <= fov;
 }
 

@@ -47,6 +47,19 @@ void PointGrid::push_back(const Eigen::Vector2d& p) {
     outside_.push_back(i);
 }
 
+void PointGrid::erase(int j) {
+  if (j < 0 || j >= size()) return;
+  points_.erase(points_.begin() + j);
+  auto renumber = [j](std::vector<int>& indices) {
+    size_t kept = 0;
+    for (int k : indices)
+      if (k != j) indices[kept++] = k > j ? k - 1 : k;
+    indices.resize(kept);
+  };
+  for (auto& cell : cells_) renumber(cell);
+  renumber(outside_);
+}
+
 void PointGrid::near(const Eigen::Vector2d& x, std::vector<int>& out) const {
   out.clear();
   const double r2 = radius_ * radius_;
@@ -56,6 +69,13 @@ void PointGrid::near(const Eigen::Vector2d& x, std::vector<int>& out) const {
     return;
   }
   const long cx = column(x.x()), cy = row(x.y());
+  if (cx <= 1 && cx >= nx_ - 2 && cy <= 1 && cy >= ny_ - 2) {
+    // The 3x3 cells around x are all the cells (a long reach over a small site): every point is a
+    // candidate, and a scan in index order needs no sort.
+    for (int i = 0; i < size(); ++i)
+      if ((points_[i] - x).squaredNorm() <= r2) out.push_back(i);
+    return;
+  }
   for (long j = std::max(cy - 1, 0L); j <= std::min(cy + 1, ny_ - 1); ++j)
     for (long i = std::max(cx - 1, 0L); i <= std::min(cx + 1, nx_ - 1); ++i)
       for (int k : cells_[static_cast<size_t>(j * nx_ + i)])

@@ -1,6 +1,7 @@
 #include "core/placement/context.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 
 #include "core/estimation/analysis.hpp"
@@ -56,10 +57,21 @@ void Context::add_all(const Eigen::Vector2d& l) {
 }
 
 bool Context::holds_with(const Change& change) {
-  std::vector<char> ok(trajectories.size(), 0);
-  parallel(static_cast<int>(trajectories.size()),
-           [&](int i) { ok[i] = trajectories[i].with_change(change).t_max == trajectories[i].T(); });
-  return std::all_of(ok.begin(), ok.end(), [](char c) { return c != 0; });
+  // Most trials fail: once one trajectory fails the others need not run (the answer is the same). They are
+  // taken from the one that failed last, the likeliest to fail again; that order changes only the work.
+  std::atomic<bool> failed{false};
+  std::atomic<int> failing{likely_failing};
+  const int n = static_cast<int>(trajectories.size()), first = likely_failing;
+  parallel(n, [&](int i) {
+    if (failed.load(std::memory_order_relaxed)) return;
+    const int k = (first + i) % n;
+    if (trajectories[k].with_change(change).t_max != trajectories[k].T()) {
+      failing.store(k, std::memory_order_relaxed);
+      failed.store(true, std::memory_order_relaxed);
+    }
+  });
+  likely_failing = failing.load();
+  return !failed.load();
 }
 
 bool Context::holds_with_from(const Change& change, int first) const {

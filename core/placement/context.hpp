@@ -23,6 +23,7 @@ struct Context {
   double fov = 2.0;
   int fixed_count = 0;
   double removal_seconds = 0.0, local_search_seconds = 0.0;  // prune's two stages, for Result
+  int likely_failing = 0;  // the trajectory that failed holds_with's last trial (where the next one starts)
 
   Context(const project::Project& p, const Options& o);
 

@@ -171,15 +171,18 @@ void TrajectoryEvaluator::remove(int j) { apply({{j, -1}, nullptr}); }
 
 void TrajectoryEvaluator::apply(const Change& change) {
   commit(change);
-  // The clearances follow their landmarks: the removed go (later ones move down), the added comes last.
-  std::vector<const estimation::LandmarkSight*> kept;
-  if (!sight_.empty() || change.added) {
-    for (int i = 0; i < static_cast<int>(sight_.size()); ++i)
-      if (i != change.removed[0] && i != change.removed[1]) kept.push_back(sight_[i]);
-    if (change.added && lin_.occluders && !lin_.occluders->empty()) kept.push_back(sight_of(*change.added));
+  // changed_set's order: the removed go (the higher index first, so the other keeps its), the added comes last;
+  // the clearances follow their landmarks.
+  const auto [r0, r1] = std::minmax(change.removed[0], change.removed[1]);
+  for (int j : {r1, r0 != r1 ? r0 : -1}) {
+    if (j < 0) continue;
+    set_.erase(j);
+    if (!sight_.empty()) sight_.erase(sight_.begin() + j);
   }
-  set_ = estimation::PointGrid(changed_set(set_.points(), change), reach_, &area_, true);
-  sight_ = std::move(kept);
+  if (change.added) {
+    set_.push_back(*change.added);
+    if (lin_.occluders && !lin_.occluders->empty()) sight_.push_back(sight_of(*change.added));
+  }
 }
 
 std::vector<Eigen::Vector2d> changed_set(std::span<const Eigen::Vector2d> set, const Change& change) {

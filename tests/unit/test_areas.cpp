@@ -148,6 +148,31 @@ TEST(AreasAnalysis, LanesAreNamedAndStartFromTheEntryCovariance) {
   EXPECT_FALSE(a.guarantee_holds());
 }
 
+// The placement's carry: the whitened trace spares the eigenvalues only where the carry cannot exceed 1.
+TEST(AreasAnalysis, TheCarryAboveOneIsTheCarryWhereItMatters) {
+  const auto p = project::from_json(area_project(), "t.json").project;
+  const auto a = estimation::analyze(p);
+  const auto& lin = a.trajectories[0].lin;
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> n(0.0, 1.0);
+  int above = 0, below = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    Eigen::Matrix3d G;
+    for (int i = 0; i < 9; ++i) G(i / 3, i % 3) = n(rng) * lin.entry_sd[i % 3] * std::sqrt(lin.entry_scale) * 0.45;
+    const Eigen::Matrix3d Sigma = G * G.transpose();
+    const double exact = estimation::entry_carry(lin, 1, Sigma), fast = estimation::entry_carry_above_one(lin, 1, Sigma);
+    if (exact > 1.0) {
+      ASSERT_EQ(fast, exact);
+      ++above;
+    } else {
+      ASSERT_LE(fast, 1.0);
+      ++below;
+    }
+  }
+  EXPECT_GT(above, 100);
+  EXPECT_GT(below, 100);
+}
+
 // Placement covers the area; the analysis of the plan holds on every lane with the filter covariance
 // within the entry covariance; and lanes started below the entry covariance stay below its deviation bound.
 TEST(AreasAnalysis, PlacedAreaHoldsAndStartsBelowTheEntryCovarianceStayWithin) {

@@ -182,3 +182,44 @@ TEST(Quartic, KnownRoots) {
 }
 
 }  // namespace
+
+// With the install margin the boundaries move inwards and the inside rule reaches the margin's width
+// around the ellipse; the cheap bounds that spare most bisections must not change a decision.
+TEST(PVisibility, TheMarginMatchesSampling) {
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.0, 1.0);
+  const double c = confidence_scale(0.99);
+  const waymark::model::Annulus view{0.5, 2.0, true, 0.05};
+  int seen = 0, excluded_margin = 0, excluded_inner = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const double s1 = 0.05 * pos(rng) + 1e-6, s2 = s1 * pos(rng);
+    const Eigen::Matrix2d S = covariance(s1, s2, M_PI * u(rng));
+    const Eigen::Vector2d centre(5 * u(rng), 5 * u(rng));
+    const double dist = trial % 3 == 0 ? 0.8 * pos(rng) : 2.6 * pos(rng);
+    const double dir = M_PI * u(rng);
+    const Eigen::Vector2d l = centre + dist * Eigen::Vector2d(std::cos(dir), std::sin(dir));
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(S);
+    double near = 1e300, far = 0.0;
+    for (int k = 0; k < 4000; ++k) {
+      const double phi = 2 * M_PI * k / 4000.0;
+      const Eigen::Vector2d q = centre + c * es.eigenvectors() *
+                                             Eigen::Vector2d(std::sqrt(es.eigenvalues()[0]) * std::cos(phi),
+                                                             std::sqrt(es.eigenvalues()[1]) * std::sin(phi));
+      near = std::min(near, (q - l).norm());
+      far = std::max(far, (q - l).norm());
+    }
+    const Eigen::Vector2d rel = es.eigenvectors().transpose() * (l - centre);
+    if (std::pow(rel[0], 2) / (c * c * es.eigenvalues()[0]) + std::pow(rel[1], 2) / (c * c * es.eigenvalues()[1]) <= 1.0)
+      near = 0.0;
+    const double r_min = view.r_min + view.margin, r_max = view.r_max - view.margin;
+    if (std::abs(far - r_max) < 1e-4 || std::abs(near - r_min) < 1e-4 || std::abs(near - view.margin) < 1e-4) continue;
+    const bool expected = near >= view.margin && near >= r_min && far <= r_max;
+    ASSERT_EQ(p_visible(S, centre, l, c, view), expected) << "trial " << trial << " near " << near << " far " << far;
+    seen += expected;
+    excluded_margin += near < view.margin;
+    excluded_inner += near >= view.margin && near < r_min;
+  }
+  EXPECT_GT(seen, 300);
+  EXPECT_GT(excluded_margin, 20);
+  EXPECT_GT(excluded_inner, 100);
+}
