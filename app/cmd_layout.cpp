@@ -23,6 +23,7 @@ void register_import_layout(CLI::App& app) {
     std::optional<std::string> layout_id, level, vehicle_type;
     std::optional<double> vehicle_width;
     double zone_d_max = 0.2, zone_size = 1.0;
+    std::string corridors = "zone";
   };
   auto o = std::make_shared<Options>();
   sub->add_option("project", o->project, "Project file (.json)")->required();
@@ -46,6 +47,12 @@ void register_import_layout(CLI::App& app) {
   sub->add_option("--zone-size", o->zone_size, "Side of the square zone around each station, m")
       ->check(CLI::Range(0.01, 1000.0))
       ->capture_default_str();
+  sub->add_option("--corridors", o->corridors,
+                  "What a corridor becomes: zone (a d_max region along its edge, what it leaves the robot on its "
+                  "narrower side) or area (a free-navigation area: the band it allows, driven freely; "
+                  "docs/model.md, Free navigation)")
+      ->check(CLI::IsMember({"zone", "area"}))
+      ->capture_default_str();
   add_command(app, sub, [o]() {
     base::allow_in_place(o->project);                  // -o may be the project itself (documented)
     auto loaded = load_project_reporting(o->project);  // first: a bad project fails before the import
@@ -56,6 +63,7 @@ void register_import_layout(CLI::App& app) {
     lo.vehicle_width = o->vehicle_width;
     lo.zone_d_max = o->zone_d_max;
     lo.zone_size = o->zone_size;
+    lo.corridors_as_areas = o->corridors == "area";
     const auto imported = jobs::import_layout(loaded.project, o->layout, lo);
     const project::Project& p = imported.project;
     const imports::ImportedLayout& layout = imported.layout;
@@ -65,6 +73,7 @@ void register_import_layout(CLI::App& app) {
               << (layout.vehicle_type.empty() ? "" : " (vehicle type " + layout.vehicle_type + ")") << ", "
               << p.trajectories.size() << " routes, " << layout.zones.size() << " station zones"
               << (layout.corridors.empty() ? "" : ", " + std::to_string(layout.corridors.size()) + " corridor zones")
+              << (layout.areas.empty() ? "" : ", " + std::to_string(layout.areas.size()) + " corridor areas")
               << "\n";
     for (const auto& t : p.trajectories) {
       const double length = model::route_length(t);

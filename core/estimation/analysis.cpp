@@ -112,8 +112,12 @@ std::vector<Linearization> linearize_project(const project::Project& p, std::vec
     if (trajectories) trajectories->push_back(std::move(tr));
   }
   const Eigen::Vector3d sd = entry_sd(p.robot);
+  const size_t first_lane = out.size();
+  // The entry covariance takes half of the smallest d_max the area's lanes meet: the area's, or a tighter
+  // region's inside it (a pick zone), so that one entry covariance serves every lane of the area.
+  std::vector<double> entry_d_max(p.areas.size());
+  for (size_t i = 0; i < p.areas.size(); ++i) entry_d_max[i] = p.area_d_max(i);
   for (const auto& lane : lanes) {
-    const double mu = entry_scale(p.robot, p.p_min, p.area_d_max(lane.area));
     model::Trajectory tr;
     try {
       tr = model::generate_trajectory(lane.spec, p.robot);
@@ -125,9 +129,13 @@ std::vector<Linearization> linearize_project(const project::Project& p, std::vec
     lin.occluders = occluders;
     lin.area = lane.area;
     lin.entry_sd = sd;
-    lin.entry_scale = mu;
-    lin.Sigma0 = mu * sd.cwiseAbs2().asDiagonal();
+    for (double d : lin.d_max) entry_d_max[lane.area] = std::min(entry_d_max[lane.area], d);
     if (trajectories) trajectories->push_back(std::move(tr));
+  }
+  for (size_t k = first_lane; k < out.size(); ++k) {
+    auto& lin = out[k];
+    lin.entry_scale = entry_scale(p.robot, p.p_min, entry_d_max[lin.area]);
+    lin.Sigma0 = lin.entry_scale * sd.cwiseAbs2().asDiagonal();
   }
   return out;
 }
@@ -175,6 +183,8 @@ std::vector<AreaEntry> area_entries(const project::Project& p, const ProjectAnal
   for (const auto& ta : a.trajectories) {
     if (ta.lin.area < 0) continue;
     AreaEntry& e = out[static_cast<size_t>(ta.lin.area)];
+    e.scale = ta.lin.entry_scale;  // linearize_project's: from the smallest d_max the lanes meet
+    e.Sigma_in = ta.lin.Sigma0;
     ++e.lanes;
     e.holding += ta.guarantee_holds() ? 1 : 0;
     e.length += ta.trajectory.length;

@@ -9,7 +9,8 @@
 // left out, with a note. Edges become routes: NURBS trajectories evaluated exactly (sampled so the
 // polyline stays within a millimetre), straight edges where there is none; chains of edges become one
 // trajectory, a loop a closed one, maximumSpeed the cruise speed, stations pick-and-place zones, and
-// corridors zones whose d_max is what the corridor leaves the robot on its narrower side. LIF carries
+// corridors zones whose d_max is what the corridor leaves the robot on its narrower side, or (asked for)
+// free-navigation areas: the band the corridor allows, driven freely. LIF carries
 // no localization data, so nothing is written back into it.
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -18,6 +19,7 @@
 #include <vector>
 
 #include "core/imports/nurbs.hpp"
+#include "core/model/area.hpp"
 #include "core/model/region.hpp"
 #include "core/model/trajectory.hpp"
 #include "core/project/project.hpp"
@@ -34,6 +36,11 @@ struct LayoutImportOptions {
   double zone_d_max = 0.2;                   // m, the d_max of a station's zone
   double zone_size = 1.0;                    // m, the side of the square zone around a station
   double chord_tolerance = 0.001;            // m, NURBS polyline to curve
+  // --corridors area: a corridor becomes a free-navigation area (its band, driven freely) instead of a zone.
+  bool corridors_as_areas = false;
+  // m, the project's robot.radius: an area's drivable part keeps that far from its outline, so the band of a
+  // corridor for the kinematic centre is widened by it (one for the contour is the outline as it stands).
+  double robot_radius = 0.3;
 };
 
 // What a layout import reads at most: larger files are refused before the work they would cause.
@@ -50,6 +57,7 @@ struct ImportedLayout {
   std::vector<model::TrajectorySpec> trajectories;
   std::vector<model::Region> zones;      // around the stations
   std::vector<model::Region> corridors;  // along the edges that have one, with the d_max it leaves
+  std::vector<model::Area> areas;        // with corridors_as_areas: the corridors' bands instead
   std::vector<std::string> notes;
 };
 
@@ -59,7 +67,7 @@ ImportedLayout read_lif(const nlohmann::json& j, const std::string& source, cons
 ImportedLayout import_lif(const std::filesystem::path& file, const LayoutImportOptions& o = {});
 
 // The layout's routes replace the project's trajectories; its zones and corridors replace regions of
-// the same name and are added otherwise; the bounds grow to hold everything. A route of a single point
+// the same name and are added otherwise, its areas likewise areas; the bounds grow to hold everything. A route of a single point
 // is left out, with a note.
 void apply_layout(project::Project& p, ImportedLayout& layout);
 

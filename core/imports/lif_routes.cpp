@@ -77,6 +77,36 @@ model::Polygon corridor_polygon(const std::vector<Vec2>& path, double left, doub
   return poly;
 }
 
+// The path of the run of edges [i, k) of a chain.
+std::vector<Vec2> run_path(const std::vector<const LifEdge*>& chain, size_t i, size_t k) {
+  std::vector<Vec2> path;
+  for (size_t m = i; m < k; ++m)
+    for (const Vec2& q : chain[m]->path)
+      if (path.empty() || (q - path.back()).norm() > 1e-4) path.push_back(q);
+  return path;
+}
+
+// A run of edges with one corridor as a free-navigation area: the band it allows the kinematic centre, as an
+// outline whose drivable part (robot_radius in from it) is that band; a corridor for the contour is that
+// outline itself. Lanes half the band's width apart (at most 1 m) so that a narrow band has two along it.
+model::Area corridor_area(const std::vector<const LifEdge*>& chain, size_t i, size_t k, double robot_radius) {
+  const LifCorridor& c = *chain[i]->corridor;
+  const double grow = c.contour ? 0.0 : robot_radius;
+  const double band = c.left + c.right + 2.0 * grow - 2.0 * robot_radius;  // the drivable width
+  if (!(band > 0.0))
+    throw Error(base::format("edge %s: its corridor (%.3g m left, %.3g m right of the path, for the robot's %s) "
+                             "leaves no room for a robot of radius %.3g m (robot.radius)",
+                             chain[i]->id.c_str(), c.left, c.right, c.contour ? "contour" : "kinematic centre",
+                             robot_radius));
+  model::Area a;
+  a.name = "corridor " + chain[i]->id + (k - i > 1 ? " .. " + chain[k - 1]->id : "");
+  a.outline = corridor_polygon(run_path(chain, i, k), c.left + grow, c.right + grow);
+  for (size_t m = i; m < k; ++m)
+    if (chain[m]->max_speed) a.speed = std::min(a.speed.value_or(*chain[m]->max_speed), *chain[m]->max_speed);
+  a.lane_spacing = std::clamp(0.5 * band, model::min_lane_spacing, 1.0);
+  return a;
+}
+
 }  // namespace
 
 void build_routes(std::vector<LifEdge> edges, const LayoutImportOptions& o, ImportedLayout& out) {
@@ -145,14 +175,16 @@ void build_routes(std::vector<LifEdge> edges, const LayoutImportOptions& o, Impo
       while (k < chain.size() && chain[k]->corridor && chain[k]->corridor->left == c.left &&
              chain[k]->corridor->right == c.right && chain[k]->corridor->contour == c.contour)
         ++k;
+      if (o.corridors_as_areas) {
+        out.areas.push_back(corridor_area(chain, i, k, o.robot_radius));
+        i = k;
+        continue;
+      }
       const auto d = corridor_d_max(*chain[i], o.vehicle_width);
       if (!d) {
         contour_unknown += static_cast<int>(k - i);
       } else {
-        std::vector<Vec2> path;
-        for (size_t m = i; m < k; ++m)
-          for (const Vec2& q : chain[m]->path)
-            if (path.empty() || (q - path.back()).norm() > 1e-4) path.push_back(q);
+        const std::vector<Vec2> path = run_path(chain, i, k);
         model::Region z;
         z.name = "corridor " + chain[i]->id + (k - i > 1 ? " .. " + chain[k - 1]->id : "");
         z.polygon = corridor_polygon(path, c.left, c.right);
@@ -187,6 +219,10 @@ void build_routes(std::vector<LifEdge> edges, const LayoutImportOptions& o, Impo
         "%d edge%s a corridor for the robot's contour: its d_max needs the robot's width (--vehicle-width); "
         "those edges keep the project's d_max",
         contour_unknown, contour_unknown == 1 ? " has" : "s have"));
+  if (!out.areas.empty())
+    out.notes.push_back(base::format("%zu corridor%s free-navigation area%s, driven freely within the band they allow",
+                                     out.areas.size(), out.areas.size() == 1 ? " is a" : "s are",
+                                     out.areas.size() == 1 ? "" : "s"));
   if (!out.corridors.empty())
     out.notes.push_back(base::format("%zu corridor zone%s with the d_max the corridor leaves on its narrower side",
                                      out.corridors.size(), out.corridors.size() == 1 ? "" : "s"));
@@ -217,6 +253,13 @@ void apply_layout(project::Project& p, ImportedLayout& layout) {
       else
         p.regions.push_back(z);
     }
+  for (const auto& a : layout.areas) {
+    auto it = std::find_if(p.areas.begin(), p.areas.end(), [&](const auto& q) { return q.name == a.name; });
+    if (it != p.areas.end())
+      *it = a;
+    else
+      p.areas.push_back(a);
+  }
   Eigen::Vector4d b = p.bounds;
   auto grow = [&](const Eigen::Vector2d& q) {
     b = {std::min(b[0], q.x() - 2.0), std::min(b[1], q.y() - 2.0), std::max(b[2], q.x() + 2.0),
@@ -227,6 +270,8 @@ void apply_layout(project::Project& p, ImportedLayout& layout) {
   for (const auto* zones : {&layout.zones, &layout.corridors})
     for (const auto& z : *zones)
       for (const auto& q : z.polygon) grow(q);
+  for (const auto& a : layout.areas)
+    for (const auto& q : a.outline) grow(q);
   p.bounds = b;
 }
 

@@ -83,7 +83,9 @@ std::size_t areas_from_layers(project::Project& p, const std::vector<std::string
 
 LayoutImport import_layout(const project::Project& p, const std::filesystem::path& file,
                            const imports::LayoutImportOptions& options) {
-  LayoutImport out{p, imports::import_lif(file, options)};
+  imports::LayoutImportOptions o = options;
+  o.robot_radius = p.robot.radius;
+  LayoutImport out{p, imports::import_lif(file, o)};
   imports::apply_layout(out.project, out.layout);
   return out;
 }

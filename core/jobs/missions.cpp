@@ -27,7 +27,8 @@ std::vector<AreaMissions> draw_missions(const project::Project& p, std::uint64_t
                                         missions, seed);
     if (m.missions.empty())
       throw Error("/areas/" + std::to_string(i) + ": area \"" + m.area +
-                  "\" has no two connected drivable points 10 m apart for a mission");
+                  "\" has no two connected drivable points apart enough for a mission (10 m, or half the "
+                  "drivable part's diagonal)");
     out.push_back(std::move(m));
   }
   return out;

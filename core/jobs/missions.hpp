@@ -20,7 +20,7 @@ struct AreaMissions {
 };
 
 // The missions of every area, drawn with `seed` (results left empty). Throws waymark::Error naming the area
-// when it has no two connected drivable points 10 m apart.
+// when it has no two connected drivable points apart enough (model::random_missions).
 std::vector<AreaMissions> draw_missions(const project::Project& p, std::uint64_t seed, int missions);
 
 // The missions of every area, drawn with the settings' seed, each area validated on its own: the project's

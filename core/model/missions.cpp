@@ -121,12 +121,18 @@ std::vector<TrajectorySpec> random_missions(const Area& area, int area_index, co
     }
     return false;
   };
+  // A small area (a corridor's band, a bay) has missions as long as half its free cells' diagonal allows.
+  Point free_lo = hi, free_hi = lo;
+  for (int iy = 0; iy < g.ny; ++iy)
+    for (int ix = 0; ix < g.nx; ++ix)
+      if (g.ok(ix, iy)) free_lo = free_lo.cwiseMin(g.centre(ix, iy)), free_hi = free_hi.cwiseMax(g.centre(ix, iy));
+  const double apart = std::min(min_mission_distance, 0.5 * (free_hi - free_lo).cwiseMax(0.0).norm());
   int tries = 0;
   while (static_cast<int>(out.size()) < n && tries++ < mission_draws_per_mission * n) {
     Point a, b;
     int ca = 0, cb = 0;
     if (!draw(a, ca) || !draw(b, cb)) break;
-    if ((b - a).norm() < min_mission_distance) continue;
+    if ((b - a).norm() < apart || !(apart > 0.0)) continue;
     const auto cells = shortest(g, ca, cb);
     if (cells.empty()) continue;  // not connected to the first point
     std::vector<Point> pts{a};

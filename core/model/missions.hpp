@@ -13,7 +13,8 @@
 namespace waymark::model {
 
 inline constexpr double mission_cell = 0.25;           // m, the planning grid
-inline constexpr double min_mission_distance = 10.0;   // m between a mission's ends
+// m between a mission's ends; in an area whose free cells' box has a diagonal under twice this, half that diagonal
+inline constexpr double min_mission_distance = 10.0;
 inline constexpr int mission_draws_per_mission = 200;  // draws of an end pair before the area is given up
 
 // n missions named "AREA / mission K" (K from 1) at `speed`, drawn with the seed (and the area's index, so

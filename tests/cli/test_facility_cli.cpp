@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "cli/cli_run.hpp"
 #include "core/imports/asbuilt.hpp"
 #include "core/installation/installation_list.hpp"
@@ -146,4 +148,41 @@ TEST(Floorplan, CliAreaLayersBecomeFreeNavigationAreas) {
   EXPECT_EQ(bad.rc, 1);
   EXPECT_NE(bad.err.find("--area-layers: no layer \"DOCK\""), std::string::npos) << bad.err;
   EXPECT_FALSE(fs::exists(scratch("bad.json")));
+}
+
+// Issue 43 point 6: `import-layout --corridors area` makes each LIF corridor a free-navigation area, which
+// places and validates with its missions; the default keeps today's zones.
+TEST(Layout, CliCorridorsBecomeAreasOnRequest) {
+  auto lif = nlohmann::json::parse(std::ifstream(fs::path(WAYMARK_SOURCE_DIR) / "projects/layouts/example-hall.lif.json"));
+  for (auto& e : lif["layouts"][0]["edges"])
+    e["vehicleTypeEdgeProperties"][0]["corridor"] = {{"maximumLeftWidth", 1.0}, {"maximumRightWidth", 1.0}};
+  const fs::path file = scratch("corridors.lif.json"), zones = scratch("corridor-zones.json"),
+                 areas = scratch("corridor-areas.json"), placed = scratch("corridor-placed.json");
+  std::ofstream(file) << lif.dump();
+  const std::string t1 = example("t1-figure-eight-range-bearing.json");
+  const auto z = test_cli::run_waymark("import-layout " + t1 + " " + file.string() + " -o " + zones.string());
+  ASSERT_EQ(z.rc, 0) << z.err;
+  EXPECT_NE(z.out.find("2 corridor zones"), std::string::npos) << z.out;
+  EXPECT_TRUE(project::load_project(zones).project.areas.empty());
+  const auto a =
+      test_cli::run_waymark("import-layout " + t1 + " " + file.string() + " --corridors area -o " + areas.string());
+  ASSERT_EQ(a.rc, 0) << a.err;
+  EXPECT_NE(a.out.find("2 corridor areas"), std::string::npos) << a.out;
+  const auto p = project::load_project(areas).project;
+  ASSERT_EQ(p.areas.size(), 2u);
+  EXPECT_EQ(p.areas[1].name, "corridor ES");
+  EXPECT_DOUBLE_EQ(*p.areas[1].speed, 0.3);
+  EXPECT_EQ(p.regions.size(), 1u) << "the station's zone only";
+  const auto pl = test_cli::run_waymark("place " + areas.string() + " -o " + placed.string());
+  ASSERT_EQ(pl.rc, 0) << pl.err;
+  // The short spur's band (10.8 m) has missions too, half its drivable diagonal long.
+  const auto v = test_cli::run_waymark("validate " + placed.string() + " --missions 10 --json -");
+  ASSERT_EQ(v.rc, 0) << v.err;
+  const auto j = nlohmann::json::parse(v.out);
+  ASSERT_EQ(j["areas"].size(), 2u);
+  EXPECT_EQ(j["areas"][1]["name"], "corridor ES");
+  EXPECT_EQ(j["areas"][1]["missions"], 10);
+  const auto bad =
+      test_cli::run_waymark("import-layout " + t1 + " " + file.string() + " --corridors lanes -o " + areas.string());
+  EXPECT_NE(bad.rc, 0);
 }

@@ -148,6 +148,24 @@ TEST(AreasAnalysis, LanesAreNamedAndStartFromTheEntryCovariance) {
   EXPECT_FALSE(a.guarantee_holds());
 }
 
+// A pick zone with a tighter d_max inside the area sets the entry covariance of every lane: a lane that starts
+// in the zone starts within it, and the area's lanes share one entry covariance.
+TEST(AreasAnalysis, ATighterZoneInsideSetsTheEntryCovariance) {
+  json j = area_project();
+  j["d_max"] = 0.5;
+  j["regions"] = json::parse(R"([{"name": "pick", "d_max": 0.2, "rect": [0, 0, 2, 6]}])");
+  const auto p = project::from_json(j, "t.json").project;
+  const auto a = estimation::analyze(p);
+  const double c = estimation::confidence_scale(p.p_min), half = 0.2 / (2 * c);
+  const double mu = half * half / (0.01 * 0.01);
+  ASSERT_EQ(a.areas.size(), 1u);
+  EXPECT_NEAR(a.areas[0].scale, mu, 1e-9 * mu);
+  for (const auto& t : a.trajectories) {
+    EXPECT_NEAR(t.lin.entry_scale, mu, 1e-9 * mu) << t.trajectory.name;
+    EXPECT_LE(t.apriori.a[0], 0.1 + 1e-12) << t.trajectory.name << " starts within the zone's d_max";
+  }
+}
+
 // The placement's carry: the whitened trace spares the eigenvalues only where the carry cannot exceed 1.
 TEST(AreasAnalysis, TheCarryAboveOneIsTheCarryWhereItMatters) {
   const auto p = project::from_json(area_project(), "t.json").project;

@@ -138,6 +138,67 @@ TEST(Lif, TheTwoPointZeroDraftReadsTheSame) {
   EXPECT_DOUBLE_EQ(b.corridors[0].d_max, 0.5);
 }
 
+// --corridors area: a corridor is the band it allows, driven freely; its lanes stay inside it.
+TEST(Lif, CorridorsAsAreasAreTheirBandsDrivenFreely) {
+  json j = hall();
+  auto& edges = j["layouts"][0]["edges"];
+  edges[0]["vehicleTypeEdgeProperties"][0]["corridor"] = {{"maximumLeftWidth", 0.5}, {"maximumRightWidth", 0.7}};
+  edges[2]["vehicleTypeEdgeProperties"][0]["corridor"] = {
+      {"maximumLeftWidth", 1.0}, {"maximumRightWidth", 1.0}, {"corridorReferencePoint", "CONTOUR"}};
+  const auto zones = imports::read_lif(j, "hall.json");
+  EXPECT_EQ(zones.corridors.size(), 1u) << "a contour corridor without --vehicle-width is no zone";
+  EXPECT_TRUE(zones.areas.empty());
+  auto l = imports::read_lif(j, "hall.json", {.corridors_as_areas = true, .robot_radius = 0.3});
+  EXPECT_TRUE(l.corridors.empty());
+  ASSERT_EQ(l.areas.size(), 2u);
+  EXPECT_EQ(l.areas[0].name, "corridor AB");
+  EXPECT_EQ(l.areas[1].name, "corridor CD");
+  EXPECT_DOUBLE_EQ(*l.areas[0].speed, 1.0);
+  EXPECT_DOUBLE_EQ(l.areas[0].lane_spacing, 0.6);  // half the 1.2 m band
+  EXPECT_DOUBLE_EQ(l.areas[1].lane_spacing, 0.7);  // the contour's 2 m less the robot's 0.6 m, halved
+
+  auto p = project::load_project(source_dir / "projects/t1-figure-eight-range.json").project;
+  p.robot.radius = 0.3;
+  imports::apply_layout(p, l);
+  ASSERT_EQ(p.areas.size(), 2u);
+  const auto a = estimation::analyze(p);
+  int along_ab = 0, in_ab = 0, in_cd = 0;
+  for (const auto& t : a.trajectories) {
+    if (t.lin.area < 0) continue;
+    for (const auto& x : t.lin.x) {
+      if (t.trajectory.name.rfind("corridor AB", 0) == 0) {
+        // A-B runs along +x at y = 2: 0.5 m to its left, 0.7 m to its right, the kinematic centre's band.
+        ASSERT_GE(x.y(), 2.0 - 0.7 - 1e-6);
+        ASSERT_LE(x.y(), 2.0 + 0.5 + 1e-6);
+        ASSERT_GE(x.x(), 2.0 - 1e-3 - 0.3);
+        ASSERT_LE(x.x(), 22.0 + 1e-3 + 0.3);
+        ++in_ab;
+      } else {
+        // C-D runs along +y at x = 25: the contour within 1 m each side, the centre within 0.7 m.
+        ASSERT_GE(x.x(), 25.0 - 0.7 - 1e-6);
+        ASSERT_LE(x.x(), 25.0 + 0.7 + 1e-6);
+        ++in_cd;
+      }
+    }
+    along_ab += t.trajectory.name.rfind("corridor AB / heading 0 deg", 0) == 0;
+  }
+  EXPECT_GE(along_ab, 2) << "two lanes along a narrow band";
+  EXPECT_GT(in_ab, 0);
+  EXPECT_GT(in_cd, 0);
+  // A contour corridor narrower than the robot is refused with the edge's name.
+  edges[2]["vehicleTypeEdgeProperties"][0]["corridor"] = {
+      {"maximumLeftWidth", 0.2}, {"maximumRightWidth", 0.3}, {"corridorReferencePoint", "CONTOUR"}};
+  try {
+    imports::read_lif(j, "hall.json", {.corridors_as_areas = true, .robot_radius = 0.3});
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("edge CD: its corridor (0.2 m left, 0.3 m right of the path, for the "
+                                         "robot's contour) leaves no room for a robot of radius 0.3 m"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Lif, BadLayoutsNameTheirPlace) {
   json j = hall();
   j["layouts"][0]["edges"][2]["endNodeId"] = "Z";
