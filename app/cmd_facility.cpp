@@ -44,6 +44,7 @@ void register_import_floorplan(CLI::App& app) {
   struct Options {
     std::string project, file, out, units = "auto", origin, pixels, up = "auto";
     std::vector<std::string> layers, layer_heights, area_layers;
+    std::string area_from_free;
     std::string occluder_height = "full";
     bool list_layers = false;
     double rotation = 0.0, opacity = 0.5;
@@ -77,6 +78,9 @@ void register_import_floorplan(CLI::App& app) {
   sub->add_option("--cut-height", o->cut_height, "Height above the model's floor where walls are cut, m");
   sub->add_option("--pixels", o->pixels, "Images: two pixels x1,y1,x2,y2 whose real distance is --distance");
   sub->add_option("--distance", o->distance, "Images: the real distance between the two pixels, m");
+  sub->add_option("--area-from-free", o->area_from_free,
+                  "ROS maps: the free cells become the free-navigation area NAME (each connected part of 1 m^2 or more "
+                  "one area, NAME 1, NAME 2, ... largest first; the robot keeps robot.radius from every obstacle)");
   sub->add_option("--area-layers", o->area_layers,
                   "Free navigation: each closed outline of these layers becomes an area robots drive freely in, "
                   "comma-separated (docs/model.md, Free navigation)")
@@ -125,6 +129,7 @@ void register_import_floorplan(CLI::App& app) {
     }
     io_opts.distance_m = o->distance;
     io_opts.occupied_areas = o->forbid_occupied;
+    io_opts.free_regions = !o->area_from_free.empty();
     // A bar on a terminal, plain lines in a log; cleared (its destructor) before any error is printed.
     ProgressLine line;
     base::ProgressFn progress;
@@ -134,6 +139,11 @@ void register_import_floorplan(CLI::App& app) {
                                                  interrupt.token(), progress, o->add);
     line.finish();
     project::Project p = imported.project;
+    if (!o->area_from_free.empty()) {
+      const std::size_t made = jobs::areas_from_free(p, imported.free, o->area_from_free, o->file);
+      std::cout << o->out << ": " << made << (made == 1 ? " free-navigation area" : " free-navigation areas")
+                << " from the map's free cells\n";
+    }
     const std::size_t areas = jobs::areas_from_layers(p, o->area_layers);
     if (areas > 0)
       std::cout << o->out << ": " << areas << " free-navigation areas from " << o->area_layers.size()

@@ -8,6 +8,7 @@
 // only. ARC, CIRCLE, ELLIPSE, SPLINE, TEXT/MTEXT, HATCH, dimensions and LWPOLYLINE bulges (arc segments)
 // are NOT read; the import says so in its notes when the file contains them.
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -17,6 +18,7 @@
 #include "core/base/cancel.hpp"
 #include "core/base/progress.hpp"
 #include "core/imports/floorplan_files.hpp"
+#include "core/model/geometry.hpp"
 #include "core/project/project.hpp"
 
 namespace waymark::imports {
@@ -38,6 +40,8 @@ struct FloorplanImportOptions {
   std::optional<double> cut_height;  // m above the model's floor; default min(1.2 m, 0.5 * model height)
   // ROS maps: also return the occupied cells as rectangles (ImportedFloorplan::occupied), for mounting.
   bool occupied_areas = false;
+  // ROS maps: also return the free cells' connected parts as polygons (ImportedFloorplan::free), for areas.
+  bool free_regions = false;
   // Raster plans: two pixels and their real distance in metres. Required for PNG/JPG.
   std::optional<Eigen::Vector4d> pixels;  // x1, y1, x2, y2
   std::optional<double> distance_m;
@@ -61,11 +65,22 @@ std::map<std::string, std::string> dxf_hidden_layers(const std::filesystem::path
 inline constexpr size_t ros_max_boundary_segments = 400'000;
 inline constexpr size_t ros_max_occupied_areas = 100'000;
 
+// A ROS map's connected part of free cells (4-connected), in world m: its outer boundary and the boundaries
+// of the obstacles inside it, along the cells' edges, straightened within 1.5 cells.
+struct FreeRegion {
+  model::Polygon outline;
+  std::vector<model::Polygon> holes;
+  long cells = 0;
+};
+// A ROS map's free parts of at least 1 m^2, largest first.
+inline constexpr double ros_min_free_area = 1.0;  // m^2
+
 // What an import gives: the plan, and for a ROS map when asked, its occupied cells as rectangles in world m
-// (for forbidden mounting zones; not part of the plan).
+// (for forbidden mounting zones; not part of the plan) and its free parts (for free-navigation areas).
 struct ImportedFloorplan {
   project::Floorplan plan;
   std::vector<project::Outline> occupied;
+  std::vector<FreeRegion> free;
   std::vector<std::string> sight;  // per layer, what the import decided about its line of sight, and why
 };
 
@@ -102,6 +117,10 @@ struct GreyImage {
   std::vector<unsigned char> pixels;
 };
 GreyImage load_grey(const std::filesystem::path& file, long long max_pixels);
+// The free cells' 4-connected parts of at least min_cells cells, largest first (floorplan_free.cpp); `free`
+// row-major from the bottom row, `world` maps a cell corner (column, row) to the project frame.
+std::vector<FreeRegion> trace_free_regions(const std::vector<char>& free, int W, int H, long min_cells,
+                                           const std::function<Eigen::Vector2d(double, double)>& world);
 // Joins segments that share end points (within `tolerance`) into polylines.
 std::vector<std::vector<Eigen::Vector2d>> chain_segments(
     const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>& segments, double tolerance);

@@ -113,6 +113,13 @@ bool occupied(unsigned char v, const MapYaml& m) {
   return p > m.occupied_thresh;
 }
 
+// The same rule's free cells: occupancy below free_thresh (unknown cells are neither).
+bool free_cell(unsigned char v, const MapYaml& m) {
+  if (m.mode == "raw") return v / 100.0 < m.free_thresh;
+  const double p = m.negate ? v / 255.0 : (255.0 - v) / 255.0;
+  return p < m.free_thresh;
+}
+
 }  // namespace
 
 void import_ros_map(const std::filesystem::path& yaml, const FloorplanImportOptions& o, ImportedFloorplan& out) {
@@ -202,6 +209,13 @@ void import_ros_map(const std::filesystem::path& yaml, const FloorplanImportOpti
   }
   for (int r = 0; r < H; ++r)
     for (int i = 0; i < W; ++i) n_occupied += occ(i, r);
+  if (o.free_regions) {
+    std::vector<char> free(static_cast<size_t>(W) * H);
+    for (int r = 0; r < H; ++r)
+      for (int i = 0; i < W; ++i) free[static_cast<size_t>(r) * W + i] = free_cell(g.pixels[static_cast<size_t>(H - 1 - r) * W + i], m);
+    const long min_cells = static_cast<long>(std::ceil(ros_min_free_area / (m.resolution * m.resolution)));
+    out.free = trace_free_regions(free, W, H, min_cells, world);
+  }
   l.units = "m";
   l.up = "z";
   l.transform.origin = o.origin;

@@ -13,9 +13,10 @@ FloorplanImport import_floorplan(const project::Project& p, const std::filesyste
                                  const imports::FloorplanImportOptions& options,
                                  const std::filesystem::path& project_file, bool forbid_occupied,
                                  const base::CancelToken* cancel, const base::ProgressFn& progress, bool add) {
-  FloorplanImport out{p, 0, {}};
+  FloorplanImport out{p, 0, {}, {}};
   auto imported = imports::import_floorplan(file, options, cancel, progress);
   out.sight = imported.sight;
+  out.free = imported.free;
   out.forbidden = apply_floorplan(out.project, std::move(imported), project_file, forbid_occupied, add);
   return out;
 }
@@ -79,6 +80,25 @@ std::size_t areas_from_layers(project::Project& p, const std::vector<std::string
                   "\" has no closed outline to drive in (an area needs a closed polygon)");
   }
   return added;
+}
+
+std::size_t areas_from_free(project::Project& p, const std::vector<imports::FreeRegion>& free, const std::string& name,
+                            const std::string& file) {
+  if (free.empty())
+    throw Error(file + ": --area-from-free: no free part of at least 1 m^2 (a ROS map's free cells: check negate and "
+                       "free_thresh; other plans have none)");
+  for (size_t k = 0; k < free.size(); ++k) {
+    model::Area a;
+    a.name = free.size() == 1 ? name : name + " " + std::to_string(k + 1);
+    a.outline = free[k].outline;
+    a.holes = free[k].holes;
+    const auto same = std::find_if(p.areas.begin(), p.areas.end(), [&](const model::Area& b) { return b.name == a.name; });
+    if (same != p.areas.end())
+      *same = std::move(a);
+    else
+      p.areas.push_back(std::move(a));
+  }
+  return free.size();
 }
 
 LayoutImport import_layout(const project::Project& p, const std::filesystem::path& file,

@@ -17,6 +17,7 @@ struct FloorplanImport {
   project::Project project;        // with the plan, its path relative to the project file
   std::size_t forbidden = 0;       // occupied cells made forbidden mounting zones
   std::vector<std::string> sight;  // per layer, whether it occludes and why (imports::decide_sight)
+  std::vector<imports::FreeRegion> free;  // a ROS map's free parts, when the options ask for them
 };
 
 // Puts an imported plan into `p`, its path relative to `project_file`; with `forbid_occupied` a ROS map's
@@ -37,6 +38,12 @@ FloorplanImport import_floorplan(const project::Project& p, const std::filesyste
 // area has gets the next number). Throws waymark::Error naming the layer when the plan has no such layer or
 // it holds no closed outline. Returns how many it added.
 std::size_t areas_from_layers(project::Project& p, const std::vector<std::string>& layers);
+
+// Free-navigation areas from a ROS map's free parts (FloorplanImport::free): the one part is the area NAME, several
+// are NAME 1, NAME 2, ... largest first; an area of that name is replaced. Throws waymark::Error naming `file`
+// when there is no part. Returns how many it made.
+std::size_t areas_from_free(project::Project& p, const std::vector<imports::FreeRegion>& free, const std::string& name,
+                            const std::string& file);
 
 struct LayoutImport {
   project::Project project;  // the layout's routes and station zones in place of the project's routes

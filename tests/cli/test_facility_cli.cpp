@@ -186,3 +186,38 @@ TEST(Layout, CliCorridorsBecomeAreasOnRequest) {
       test_cli::run_waymark("import-layout " + t1 + " " + file.string() + " --corridors lanes -o " + areas.string());
   EXPECT_NE(bad.rc, 0);
 }
+
+// Issue 43 point 6: `import-floorplan --area-from-free NAME` makes a ROS map's free cells an area; a plan
+// without free cells (a DXF) is refused by name and nothing is written.
+TEST(Floorplan, CliFreeCellsOfARosMapBecomeAnArea) {
+  const fs::path dir = scratch("").parent_path();
+  const int W = 120, H = 80;  // 6 m x 4 m of 5 cm cells, walled, a 1 m pillar in the middle
+  std::string pgm = "P5\n" + std::to_string(W) + " " + std::to_string(H) + "\n255\n";
+  for (int row = 0; row < H; ++row)
+    for (int c = 0; c < W; ++c) {
+      const bool wall = row == 0 || c == 0 || row == H - 1 || c == W - 1 || (c >= 50 && c < 70 && row >= 30 && row < 50);
+      pgm += static_cast<char>(wall ? 0 : 254);
+    }
+  std::ofstream(dir / "room.pgm", std::ios::binary) << pgm;
+  std::ofstream(dir / "room.yaml") << "image: room.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\n"
+                                      "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  const fs::path out = scratch("room-area.json");
+  const std::string t1 = example("t1-figure-eight-range-bearing.json");
+  const auto r = test_cli::run_waymark("import-floorplan " + t1 + " " + (dir / "room.yaml").string() +
+                                       " --area-from-free room -q -o " + out.string());
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.out.find("1 free-navigation area from the map's free cells"), std::string::npos) << r.out;
+  const auto p = project::load_project(out).project;
+  ASSERT_EQ(p.areas.size(), 1u);
+  EXPECT_EQ(p.areas[0].name, "room");
+  EXPECT_NEAR(model::polygon_area(p.areas[0].outline), 5.9 * 3.9, 1e-9);
+  ASSERT_EQ(p.areas[0].holes.size(), 1u);
+  EXPECT_NEAR(model::polygon_area(p.areas[0].holes[0]), 1.0, 1e-9);
+  const fs::path dxf = scratch("lines.dxf"), bad = scratch("room-bad.json");
+  std::ofstream(dxf) << "0\nSECTION\n2\nENTITIES\n" << dxf_line(0, 0, 5, 0) << "0\nENDSEC\n0\nEOF\n";
+  const auto no = test_cli::run_waymark("import-floorplan " + t1 + " " + dxf.string() +
+                                        " --units m --area-from-free room -q -o " + bad.string());
+  EXPECT_EQ(no.rc, 1);
+  EXPECT_NE(no.err.find("--area-from-free: no free part"), std::string::npos) << no.err;
+  EXPECT_FALSE(fs::exists(bad));
+}

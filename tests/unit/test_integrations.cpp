@@ -243,6 +243,64 @@ TEST(Lif, BadLayoutsNameTheirPlace) {
   EXPECT_NE(layout_error_of(json{{"layouts", json::array()}}).find("no layouts"), std::string::npos);
 }
 
+// --area-from-free: a 10 m x 6 m map of 5 cm cells; a wall at x = 8 m parts a closet off the floor, a diagonal
+// wall cuts the floor's lower right corner, a 1 m pillar stands in the floor, an unknown patch sits in its upper
+// left corner with two free cells inside (speckle, left out).
+TEST(RosMap, FreeCellsBecomeAreasWithTheirObstaclesAsHoles) {
+  const int W = 200, H = 120;
+  const double res = 0.05;
+  auto cell = [&](int c, int r) -> unsigned char {  // r from the bottom
+    const double x = (c + 0.5) * res, y = (r + 0.5) * res;
+    if (c == 0 || r == 0 || c == W - 1 || r == H - 1 || c == 160) return 0;
+    if (x > 4.0 && x < 5.0 && y > 2.0 && y < 3.0) return 0;
+    if (x > 6.0 && x < 8.0 && y < x - 6.0) return 0;  // the diagonal wall's far side, solid
+    if (x < 1.0 && y > 5.0) return (c == 5 && (r == 110 || r == 111)) ? 254 : 205;
+    return 254;
+  };
+  std::string pgm = "P5\n" + std::to_string(W) + " " + std::to_string(H) + "\n255\n";
+  for (int row = 0; row < H; ++row)
+    for (int c = 0; c < W; ++c) pgm += static_cast<char>(cell(c, H - 1 - row));
+  std::ofstream(test_support::scratch_file("integrations", "free.pgm"), std::ios::binary) << pgm;
+  std::ofstream(test_support::scratch_file("integrations", "free.yaml"))
+      << "image: free.pgm\nmode: trinary\nresolution: 0.05\norigin: [0.0, 0.0, 0.0]\nnegate: 0\n"
+         "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  imports::FloorplanImportOptions o;
+  o.free_regions = true;
+  const auto l = imports::import_floorplan(test_support::scratch_file("integrations", "free.yaml"), o);
+  ASSERT_EQ(l.free.size(), 2u) << "the floor and the closet; the speckle is left out";
+  const auto& floor = l.free[0];
+  const auto& closet = l.free[1];
+  // Along the cells' edges: the floor from x 0.05 to 8.0, y 0.05 to 5.95, less the unknown corner and the cut.
+  const double cut = 0.5 * 2.0 * 2.0, unknown = 0.95 * 0.95;
+  EXPECT_NEAR(model::polygon_area(floor.outline), 7.95 * 5.9 - unknown - cut, 0.3);
+  EXPECT_LT(floor.outline.size(), 16u) << "straightened: the diagonal is one edge, not a staircase";
+  ASSERT_EQ(floor.holes.size(), 1u);
+  EXPECT_NEAR(model::polygon_area(floor.holes[0]), 1.0, 0.1);
+  EXPECT_TRUE(closet.holes.empty());
+  EXPECT_NEAR(model::polygon_area(closet.outline), (9.95 - 8.05) * 5.9, 1e-9);
+  // As areas of a project, the lanes keep robot.radius from the pillar and from every wall.
+  auto p = project::load_project(source_dir / "projects/t1-figure-eight-range.json").project;
+  p.trajectories.clear();
+  p.landmarks.clear();
+  p.bounds = {0, 0, 10, 6};
+  p.robot.radius = 0.3;
+  for (size_t k = 0; k < l.free.size(); ++k)
+    p.areas.push_back({.name = "floor " + std::to_string(k + 1), .outline = l.free[k].outline, .holes = l.free[k].holes});
+  const auto lins = estimation::linearize_project(p);
+  int on_floor = 0;
+  for (const auto& lin : lins) {
+    on_floor += lin.area == 0;
+    for (const auto& x : lin.x) {
+      const Eigen::Vector2d q = x.head<2>();
+      ASSERT_FALSE(q.x() > 4.0 - 0.3 + 0.06 && q.x() < 5.0 + 0.3 - 0.06 && q.y() > 2.0 - 0.3 + 0.06 &&
+                   q.y() < 3.0 + 0.3 - 0.06)
+          << "a lane through the pillar's clearance at " << q.transpose();
+      ASSERT_GT(std::min({q.x() - 0.05, q.y() - 0.05, 5.95 - q.y()}), 0.3 - 0.06);
+    }
+  }
+  EXPECT_GT(on_floor, 20);
+}
+
 // A map_server map: 20 x 10 cells of 0.5 m, a wall around it and a pillar, origin (-1, 2).
 TEST(RosMap, OccupiedCellsArePlacedByResolutionAndOrigin) {
   const int W = 20, H = 10;
