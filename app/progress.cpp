@@ -60,7 +60,8 @@ ProgressLine::~ProgressLine() { finish(); }
 void ProgressLine::operator()(const base::Progress& p) {
   const auto now = Clock::now();
   const double elapsed = std::chrono::duration<double>(now - start_).count();
-  const auto left = stage_clock_.left(p.stage, p.fraction, elapsed);  // every report, so a restart is seen
+  auto left = stage_clock_.left(p.stage, p.fraction, elapsed);  // every report, so a restart is seen
+  if (p.timed) left = p.left_s >= 0.0 ? std::optional<double>(p.left_s) : std::nullopt;  // the whole job's
   // Plain lines for logs: one every 5 s at most. The terminal bar: 10 redraws a second at most.
   const double gap = std::chrono::duration<double>(now - last_).count();
   if (gap < (terminal_ ? 0.1 : 5.0)) return;

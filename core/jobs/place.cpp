@@ -1,12 +1,45 @@
 #include "core/jobs/place.hpp"
 
+#include <chrono>
 #include <cstdio>
+#include <functional>
+#include <memory>
+
+#include "core/jobs/place_clock.hpp"
 
 namespace waymark::jobs {
+
+namespace {
+
+// Whether a pilot, and so likely a second plan, will follow the plain one: drawn routes, and a landmark row
+// undefined straight overhead (montecarlo::has_singular_rows, from the profile before any plan exists).
+bool pilot_expected(const project::Project& p) {
+  return !p.trajectories.empty() && model::field_of_view(p.sensor, p.robot, p.default_dz()).exclude_inside;
+}
+
+}  // namespace
 
 PlacedPlan place(const project::Project& p, const PlaceOptions& o) {
   PlacedPlan out;
   placement::Options po = o.placement;
+  // Every report carries the whole job's fraction and time left (PlaceClock), not the stage's alone.
+  const auto start = std::chrono::steady_clock::now();
+  auto clock = std::make_shared<PlaceClock>(!o.linearization_radius && pilot_expected(p), !p.areas.empty());
+  auto since_start = [start] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  const placement::GrowthFn user = po.progress;
+  auto for_plan = [&](int plan) -> placement::GrowthFn {
+    if (!user) return {};
+    return [user, clock, since_start, plan](const placement::Growth& g) {
+      placement::Growth h = g;
+      using S = PlaceClock::Stage;
+      const bool pruning = g.stage == "pruning", removing = pruning && g.fraction < 0.5;
+      const S stage = !pruning ? S::greedy : removing ? S::removals : S::local_search;
+      const double f = !pruning ? g.fraction : removing ? 2.0 * g.fraction : 2.0 * g.fraction - 1.0;
+      clock->report(plan, stage, f, since_start(), h);
+      user(h);
+    };
+  };
+  po.progress = for_plan(0);
   if (o.linearization_radius) {
     po.linearization_radius = *o.linearization_radius;
     out.result = placement::place_landmarks(p, po);
@@ -33,10 +66,18 @@ PlacedPlan place(const project::Project& p, const PlaceOptions& o) {
     out.radius.applies = false;
     return out;
   }
-  if (po.progress) po.progress({{"real-loop pilot", -1.0, "measuring where the filter's updates stay linear"}, {}});
-  out.radius.pilot = montecarlo::measure_linearization_radius(task, o.pilot_seed, po.threads, po.cancel);
+  std::function<void(double)> pilot_done;
+  if (user)
+    pilot_done = [&](double f) {
+      placement::Growth g{{"real-loop pilot", f, "measuring where the filter's updates stay linear"}, {}};
+      clock->report(0, PlaceClock::Stage::pilot, f, since_start(), g);
+      user(g);
+    };
+  if (pilot_done) pilot_done(0.0);
+  out.radius.pilot = montecarlo::measure_linearization_radius(task, o.pilot_seed, po.threads, po.cancel, pilot_done);
   out.radius.radius = out.radius.pilot->radius;
   if (out.radius.radius <= 0.0) return out;
+  po.progress = for_plan(1);
 
   po.linearization_radius = out.radius.radius;
   const double first = out.result.seconds;

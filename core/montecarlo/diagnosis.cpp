@@ -70,7 +70,7 @@ double share(std::int64_t a, std::int64_t b) { return b > 0 ? static_cast<double
 }  // namespace
 
 Diagnosis diagnose(std::shared_ptr<const Task> task_ptr, std::int64_t episodes, std::uint64_t seed, int threads,
-                   const base::CancelToken* cancel) {
+                   const base::CancelToken* cancel, const std::function<void(double)>& done) {
   if (!task_ptr) throw Error("montecarlo: no task");
   if (episodes < 1) throw Error("diagnose: at least one episode is needed");
   const Task& task = *task_ptr;
@@ -78,6 +78,8 @@ Diagnosis diagnose(std::shared_ptr<const Task> task_ptr, std::int64_t episodes, 
   Diagnosis out;
   out.episodes = episodes;
   out.seed = seed;
+  std::int64_t pairs = 0, pairs_done = 0;
+  for (const auto& lin : task.trajectories) pairs += episodes * (lin.T() + 1);
   for (size_t i = 0; i < task.trajectories.size(); ++i) {
     const auto& lin = task.trajectories[i];
     const int T = lin.T();
@@ -101,13 +103,20 @@ Diagnosis diagnose(std::shared_ptr<const Task> task_ptr, std::int64_t episodes, 
     }
 
     std::vector<EpisodeTally> per(static_cast<size_t>(episodes));
-    base::parallel_for(arena, std::int64_t{0}, episodes, [&](std::int64_t k) {
-      Rng rng(seed, static_cast<std::uint64_t>(i), static_cast<std::uint64_t>(k));
-      std::vector<std::uint32_t> misses(T + 1, 0);
-      EpisodeProbe probe;
-      run_episode(model, rng, misses, cancel, &probe);
-      per[static_cast<size_t>(k)] = tally(probe, lin.d_max, planned, T);
-    });
+    // In batches, so that progress can be told between them; each episode keeps its own seed and slot.
+    const std::int64_t batch = done ? std::max<std::int64_t>(1, (episodes + 19) / 20) : episodes;
+    for (std::int64_t b0 = 0; b0 < episodes; b0 += batch) {
+      const std::int64_t b1 = std::min(episodes, b0 + batch);
+      base::parallel_for(arena, b0, b1, [&](std::int64_t k) {
+        Rng rng(seed, static_cast<std::uint64_t>(i), static_cast<std::uint64_t>(k));
+        std::vector<std::uint32_t> misses(T + 1, 0);
+        EpisodeProbe probe;
+        run_episode(model, rng, misses, cancel, &probe);
+        per[static_cast<size_t>(k)] = tally(probe, lin.d_max, planned, T);
+      });
+      pairs_done += (b1 - b0) * (T + 1);
+      if (done) done(static_cast<double>(pairs_done) / static_cast<double>(std::max<std::int64_t>(pairs, 1)));
+    }
 
     EpisodeTally s;
     for (const auto& e : per) {

@@ -4,6 +4,7 @@
 // (NEES), heading errors growing past the linearization, the robot losing every landmark from its true field
 // of view while the plan counts some, and plans whose landmarks sit at the edge of the view.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -48,7 +49,9 @@ struct Diagnosis {
 };
 
 // Runs `episodes` episodes per trajectory with the run's seeds (the same episodes as validate's first ones).
+// `done` (may be empty) hears the share of (episode, step) pairs run, from the calling thread, about twenty
+// times a trajectory.
 Diagnosis diagnose(std::shared_ptr<const Task> task, std::int64_t episodes, std::uint64_t seed, int threads,
-                   const base::CancelToken* cancel = nullptr);
+                   const base::CancelToken* cancel = nullptr, const std::function<void(double)>& done = {});
 
 }  // namespace waymark::montecarlo

@@ -16,7 +16,8 @@ bool has_singular_rows(const Task& task) {
 }
 
 LinearizationRadius measure_linearization_radius(std::shared_ptr<const Task> task, std::uint64_t seed, int threads,
-                                                 const base::CancelToken* cancel, std::int64_t step_budget,
+                                                 const base::CancelToken* cancel,
+                                                 const std::function<void(double)>& done, std::int64_t step_budget,
                                                  std::int64_t min_episodes, std::int64_t max_episodes) {
   LinearizationRadius out;
   out.bin = range_bin;
@@ -26,7 +27,7 @@ LinearizationRadius measure_linearization_radius(std::shared_ptr<const Task> tas
   double r_max = 0.0;
   for (const auto& lin : task->trajectories) steps += lin.T() + 1, r_max = std::max(r_max, lin.view.r_max);
   out.episodes = std::clamp((step_budget + steps - 1) / std::max<std::int64_t>(steps, 1), min_episodes, max_episodes);
-  const Diagnosis d = diagnose(task, out.episodes, seed, threads, cancel);
+  const Diagnosis d = diagnose(task, out.episodes, seed, threads, cancel, done);
   for (const auto& t : d.trajectories) {
     if (t.updates_by_range.size() > out.updates.size())
       out.updates.resize(t.updates_by_range.size(), 0), out.breaks.resize(t.updates_by_range.size(), 0);

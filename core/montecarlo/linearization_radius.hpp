@@ -6,6 +6,7 @@
 // every landmark and drifts blind. The radius is the distance below which the pilot's updates break the
 // filter measurably more often than the updates in the outer half of the field of view do.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -30,8 +31,10 @@ bool has_singular_rows(const Task& task);
 
 // Runs the pilot: enough episodes per trajectory for about `step_budget` (episode, step) pairs in all,
 // between `min_episodes` and `max_episodes`, seeded by `seed`.
+// `done` (may be empty) hears the share of the pilot run, from the calling thread.
 LinearizationRadius measure_linearization_radius(std::shared_ptr<const Task> task, std::uint64_t seed, int threads,
                                                  const base::CancelToken* cancel = nullptr,
+                                                 const std::function<void(double)>& done = {},
                                                  std::int64_t step_budget = 3'000'000, std::int64_t min_episodes = 30,
                                                  std::int64_t max_episodes = 500);
 

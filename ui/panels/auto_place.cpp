@@ -17,7 +17,10 @@ void draw_auto_place(panels::EditorState& s) {
   if (running) {
     const float f = st.progress.fraction >= 0 ? static_cast<float>(st.progress.fraction) : 0.0f;
     std::string label = st.progress.stage.empty() ? "starting" : st.progress.stage + " " + st.progress.detail;
-    if (const auto left = s.job_clock.left(st.progress.stage, st.progress.fraction, ImGui::GetTime()))
+    auto left = s.job_clock.left(st.progress.stage, st.progress.fraction, ImGui::GetTime());
+    if (st.progress.timed)  // the whole placement's time left, pilot and second plan included
+      left = st.progress.left_s >= 0.0 ? std::optional<double>(st.progress.left_s) : std::nullopt;
+    if (left)
       label += *left < 90.0 ? " (about " + std::to_string(static_cast<int>(std::ceil(*left))) + " s left)"
                             : " (about " + std::to_string(static_cast<int>(std::ceil(*left / 60.0))) + " min left)";
     ImGui::ProgressBar(f, ImVec2(-1, 0), label.c_str());

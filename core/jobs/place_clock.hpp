@@ -1,0 +1,41 @@
+#pragma once
+// The time left of a whole placement (jobs::place), not of its current stage alone: the plain plan's greedy and
+// pruning, the real-loop pilot, and the plan again with the pilot's radius. A stage that has run a while is
+// timed by its own rate; one to come is estimated from those measured (README, Performance: the bar's time
+// left). The fraction it reports is the whole job's: elapsed over elapsed plus left.
+#include <array>
+
+#include "core/base/progress.hpp"
+
+namespace waymark::jobs {
+
+class PlaceClock {
+ public:
+  // Pruning reports its removal pass as the first half of its fraction and the local search as the second: each
+  // is a stage here.
+  enum class Stage { greedy, removals, local_search, pilot };
+  // `two_plans`: a pilot and a second plan are expected (drawn routes, a sensor with rows undefined straight
+  // overhead, no radius given).
+  // `areas`: the project has free-navigation areas, whose lanes overlap so that each removal trial runs many.
+  explicit PlaceClock(bool two_plans, bool areas = false) : two_plans_(two_plans), areas_(areas) {}
+  // A report of plan 0 or 1 (the pilot: plan 0) at `now_s`, seconds since the job began, with the stage's own
+  // fraction: sets out.fraction to the whole job's and out.left_s (negative while nothing can tell).
+  void report(int plan, Stage stage, double fraction, double now_s, base::Progress& out);
+
+  // A stage whose own rate is not yet told (below 5% of it, or 0.3 s) is estimated: the removals and the local
+  // search as these shares of their plan's greedy, the pilot as this share of the first plan. From the shipped
+  // sites (README, Performance).
+  static constexpr double removals_share = 0.3, removals_share_areas = 0.9, local_search_share = 0.4,
+                          pilot_share = 0.4;
+
+ private:
+  double estimate(int plan, Stage stage) const;  // total seconds of a stage, from what is known; < 0: unknown
+  bool two_plans_, areas_;
+  static constexpr int stages = 4;
+  std::array<std::array<double, stages>, 2> measured_{{{-1, -1, -1, -1}, {-1, -1, -1, -1}}};  // of ended stages, s
+  int plan_ = -1;
+  Stage stage_ = Stage::greedy;
+  double stage_start_ = 0.0, fraction_ = 0.0, now_ = 0.0;
+};
+
+}  // namespace waymark::jobs

@@ -1,0 +1,57 @@
+// The placement's whole-job time left (jobs::PlaceClock) on a made-up timeline: the stages' own rates, the
+// estimates for the stages to come, and the fraction of the whole job.
+#include <gtest/gtest.h>
+
+#include "core/jobs/place_clock.hpp"
+
+using waymark::base::Progress;
+using waymark::jobs::PlaceClock;
+using Stage = PlaceClock::Stage;
+
+namespace {
+Progress at(PlaceClock& c, int plan, Stage s, double f, double t) {
+  Progress p;
+  c.report(plan, s, f, t, p);
+  return p;
+}
+}  // namespace
+
+TEST(PlaceClock, OnePlanIsItsGreedyAndItsPruning) {
+  PlaceClock c(false);
+  EXPECT_LT(at(c, 0, Stage::greedy, 0.01, 0.1).left_s, 0.0) << "too early to tell";
+  EXPECT_TRUE(at(c, 0, Stage::greedy, 0.01, 0.1).timed);
+  // 40% of the greedy in 2 s: 3 s more of it, then the removals and the local search as shares of a 5 s greedy.
+  Progress p = at(c, 0, Stage::greedy, 0.4, 2.0);
+  const double after = (PlaceClock::removals_share + PlaceClock::local_search_share) * 5.0;
+  EXPECT_NEAR(p.left_s, 3.0 + after, 1e-12);
+  EXPECT_NEAR(p.fraction, 2.0 / (2.0 + p.left_s), 1e-12);
+  // The greedy took 5 s; the removals run at their own rate (a quarter in 1 s: 3 s more).
+  at(c, 0, Stage::removals, 0.0, 5.0);
+  p = at(c, 0, Stage::removals, 0.25, 6.0);
+  EXPECT_NEAR(p.left_s, 3.0 + PlaceClock::local_search_share * 5.0, 1e-12);
+  // The local search never below its prior (2 s), then at its own rate when slower (half in 4 s: 4 s more).
+  at(c, 0, Stage::local_search, 0.0, 9.0);
+  p = at(c, 0, Stage::local_search, 0.4, 9.5);
+  EXPECT_NEAR(p.left_s, 1.5, 1e-12);
+  p = at(c, 0, Stage::local_search, 0.5, 13.0);
+  EXPECT_NEAR(p.left_s, 4.0, 1e-12);
+}
+
+TEST(PlaceClock, TwoPlansCountThePilotAndTheSecondPlan) {
+  PlaceClock c(true);
+  // Greedy 4 s, removals 0.5 s, local search 1.5 s, measured; the pilot then at 0.4 of 6 s, the second plan as
+  // the first.
+  at(c, 0, Stage::greedy, 0.5, 2.0);
+  at(c, 0, Stage::removals, 0.0, 4.0);
+  at(c, 0, Stage::local_search, 0.0, 4.5);
+  Progress p = at(c, 0, Stage::pilot, 0.0, 6.0);
+  EXPECT_NEAR(p.left_s, PlaceClock::pilot_share * 6.0 + 6.0, 1e-12);
+  // The pilot's own rate: a quarter in 1 s.
+  p = at(c, 0, Stage::pilot, 0.25, 7.0);
+  EXPECT_NEAR(p.left_s, 3.0 + 6.0, 1e-12);
+  // The second greedy at its own rate, its pruning scaled from the first's by the greedies' times.
+  at(c, 1, Stage::greedy, 0.0, 10.0);
+  p = at(c, 1, Stage::greedy, 0.5, 11.0);
+  EXPECT_NEAR(p.left_s, 1.0 + 2.0 * 2.0 / 4.0, 1e-12);
+  EXPECT_NEAR(p.fraction, 11.0 / (11.0 + p.left_s), 1e-12);
+}
