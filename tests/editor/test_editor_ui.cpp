@@ -342,6 +342,29 @@ TEST(EditorUi, AFailingAutosaveIsShown) {
   EXPECT_NE(s.message.find("autosave failed"), std::string::npos) << s.message;
 }
 
+// Issue 47 point 2: "4 landmarks placed; the guarantee holds" stayed after every marker was deleted, and
+// "opened ...json" for 13 minutes. A message goes with the revision it describes; a notice after a few seconds.
+TEST(EditorUi, TheStatusGoesWithTheRevisionItDescribes) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  const std::string t5 = std::string(WAYMARK_SOURCE_DIR) + "/projects/t5-pick-place-range.json";
+  h.app->open(t5);
+  auto& s = h.app->state();
+  h.frame();
+  EXPECT_EQ(s.message, "opened " + t5);
+  for (int i = 0; i < static_cast<int>(60 * (panels::notice_seconds + 1)); ++i) h.frame();
+  EXPECT_TRUE(s.message.empty()) << "a notice goes after a few seconds: " << s.message;
+  panels::notify(s, "4 landmarks placed; the guarantee holds");
+  h.frame();
+  EXPECT_FALSE(s.message.empty());
+  s.doc.edit("Delete", [](project::Project& p) { p.landmarks.clear(); });
+  h.frame();
+  EXPECT_TRUE(s.message.empty()) << "it described the revision before the delete: " << s.message;
+  panels::notify(s, "autosave failed: disk full", true);
+  for (int i = 0; i < static_cast<int>(60 * (panels::notice_seconds + 1)); ++i) h.frame();
+  EXPECT_EQ(s.message, "autosave failed: disk full") << "an error stays until the document changes";
+}
+
 // Issue 21: messages stayed across projects, and "autosaved" covered the optimizer's result.
 TEST(EditorUi, MessagesBelongToTheirProjectAndAutosaveCoversNone) {
   UiHarness h;
@@ -351,11 +374,11 @@ TEST(EditorUi, MessagesBelongToTheirProjectAndAutosaveCoversNone) {
   h.frame();
   s.profile_error = "d_max must be positive";
   s.layout.error = "no layout";
-  panels::notify(s, "optimized: trace 0.0123");
   const auto dir = std::filesystem::temp_directory_path() / ("waymark_msg_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   s.autosave.emplace(dir / "recovery.json", 0.2);
-  s.doc.edit("Move landmark", [](project::Project& p) { p.landmarks[0].x += 0.1; });
+  s.doc.edit("Optimize formation", [](project::Project& p) { p.landmarks[0].x += 0.1; });
+  panels::notify(s, "optimized: trace 0.0123");  // as a job does: its edit, then its message
   for (int i = 0; i < 60; ++i) h.frame();
   ASSERT_TRUE(std::filesystem::exists(dir / "recovery.json")) << "the autosave ran";
   EXPECT_EQ(s.message, "optimized: trace 0.0123") << "an autosave does not cover it";

@@ -349,6 +349,7 @@ void EditorApp::dialogs() {
 void EditorApp::frame(double now_s) {
   auto& s = state_;
   panels::forget_other_projects_messages(s);
+  panels::expire_messages(s, now_s);
   sync_worker();
   if (s.autosave && !s.recovery) {
     if (s.autosave->tick(now_s, s.doc)) {

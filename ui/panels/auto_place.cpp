@@ -16,7 +16,8 @@ void draw_auto_place(panels::EditorState& s) {
   const auto st = w.status();
   if (running) {
     const float f = st.progress.fraction >= 0 ? static_cast<float>(st.progress.fraction) : 0.0f;
-    std::string label = st.progress.stage.empty() ? "starting" : st.progress.stage + " " + st.progress.detail;
+    // The bar holds the stage and the time left; the detail wraps below it (issue 47: "ng 401 placed" was cut).
+    std::string label = st.progress.stage.empty() ? "starting" : st.progress.stage;
     auto left = s.job_clock.left(st.progress.stage, st.progress.fraction, ImGui::GetTime());
     if (st.progress.timed)  // the whole placement's time left, pilot and second plan included
       left = st.progress.left_s >= 0.0 ? std::optional<double>(st.progress.left_s) : std::nullopt;
@@ -24,6 +25,7 @@ void draw_auto_place(panels::EditorState& s) {
       label += *left < 90.0 ? " (about " + std::to_string(static_cast<int>(std::ceil(*left))) + " s left)"
                             : " (about " + std::to_string(static_cast<int>(std::ceil(*left / 60.0))) + " min left)";
     ImGui::ProgressBar(f, ImVec2(-1, 0), label.c_str());
+    if (!st.progress.detail.empty()) ImGui::TextWrapped("%s", st.progress.detail.c_str());
     if (ImGui::Button("Cancel", ImVec2(-1, 0))) w.cancel_job();
     return;
   }

@@ -6,6 +6,16 @@ void notify(EditorState& s, std::string text, bool error) {
   s.message = std::move(text);
   s.message_is_error = error;
   s.message_generation = s.doc.generation();
+  s.message_revision = s.doc.revision();
+  s.message_shown_s = -1.0;
+}
+
+void expire_messages(EditorState& s, double now_s) {
+  if (s.message.empty()) return;
+  if (s.message_shown_s < 0.0) s.message_shown_s = now_s;
+  const bool stale = s.message_revision != s.doc.revision() && s.message_generation == s.doc.generation();
+  if (stale || (!s.message_is_error && now_s - s.message_shown_s > notice_seconds))
+    s.message.clear(), s.message_is_error = false;
 }
 
 void forget_other_projects_messages(EditorState& s) {

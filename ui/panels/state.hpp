@@ -73,6 +73,8 @@ struct EditorState {
   std::string message;                  // the last error or notice, for the status bar
   bool message_is_error = false;
   std::uint64_t message_generation = 0;  // the document generation the message is about
+  std::uint64_t message_revision = 0;    // the revision it describes: an edit after it makes it stale
+  double message_shown_s = -1.0;         // the frame time it first showed (negative: not yet)
   std::uint64_t seen_generation = 0;     // the last one the frame cleared messages for
   std::optional<base::Progress> job_progress;
   float ui_scale = 1.0f;
@@ -83,7 +85,12 @@ struct EditorState {
   jobs::TaskRunner tasks;
 };
 
+// A status-bar message about the current revision (issue 47: "4 landmarks placed; the guarantee holds" outlived the
+// markers it counted). It goes when that revision does; a notice also after notice_seconds, an error stays.
 void notify(EditorState& s, std::string text, bool error = false);
+inline constexpr double notice_seconds = 6.0;
+// Once per frame: clears the message that no longer describes the document, or a notice shown long enough.
+void expire_messages(EditorState& s, double now_s);
 // Opens a project into the editor: the document, the recent list, the view fitted, the last one's state gone.
 // Throws waymark::Error as Document::open does, leaving everything as it was.
 void open_project(EditorState& s, const std::filesystem::path& path);
