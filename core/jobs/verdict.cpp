@@ -111,9 +111,13 @@ std::vector<VerdictRow> verdict_rows(const project::Project& p, const estimation
         const double n = static_cast<double>(mc->episodes_done);
         r.why = "undecided: the 95% interval " + interval(iv, "%.4f") + " of " + (run_decides ? "p_run" : "p_MC") +
                 " still contains p_min " + fmt("%.4g", mc->p_min);
-        if (gap > 1e-12 && n > 0)
-          r.why += "; about " + fmt("%.0f", std::max(0.0, n * (half / gap) * (half / gap) - n)) +
-                   " more episodes would likely decide it";
+        // At p = 1 the interval does not narrow as 1 / sqrt(n): its lower end is n / (n + z^2) (Wilson), which
+        // passes p_min after z^2 p_min / (1 - p_min) episodes. Where no more are needed by either, nothing is said
+        // (issue 47: "about 0 more episodes").
+        double more = n * (half / gap) * (half / gap) - n;
+        if (p_hat >= 1.0 - 1e-12 && mc->p_min < 1.0) more = 1.96 * 1.96 * mc->p_min / (1.0 - mc->p_min) - n;
+        if (gap > 1e-12 && n > 0 && more >= 0.5)
+          r.why += "; about " + fmt("%.0f", more) + " more episodes would likely decide it";
         if (mc->stopped_early && mc->verdict == montecarlo::Verdict::fails)
           r.why += " (the run stopped at " + std::to_string(mc->episodes_done) +
                    " episodes: another route already fails, which decides the plan)";

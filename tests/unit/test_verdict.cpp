@@ -115,4 +115,14 @@ TEST(Verdict, AnUndecidedRouteIsExplained) {
       << why;
   EXPECT_NE(why.find("about 2000 more episodes would likely decide it"), std::string::npos) << why;
   EXPECT_NE(why.find("the run stopped at 250 episodes: another route already fails"), std::string::npos) << why;
+  // Issue 47: p_MC 1.0000 [0.9849, 1.0000] at 250 episodes said "about 0 more episodes". At p = 1 the lower end
+  // n / (n + 1.96^2) passes 0.99 after 380 episodes: 130 more; past them, nothing is said.
+  mc.trajectories = {route(0.9849, 1.0, montecarlo::Verdict::undecided)};
+  mc.trajectories[0].p_mc = 1.0;
+  mc.stopped_early = false;
+  const std::string at_one = jobs::verdict_rows(p, &a, &mc)[1].why;
+  EXPECT_NE(at_one.find("about 130 more episodes would likely decide it"), std::string::npos) << at_one;
+  mc.episodes_done = 400;
+  const std::string past = jobs::verdict_rows(p, &a, &mc)[1].why;
+  EXPECT_EQ(past.find("more episodes"), std::string::npos) << past;
 }
