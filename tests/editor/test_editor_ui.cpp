@@ -7,6 +7,8 @@
 #include <chrono>
 #include <thread>
 
+#include "ui/panels/wrap_text.hpp"
+
 #include <set>
 
 #include "core/project/project_file.hpp"
@@ -340,6 +342,28 @@ TEST(EditorUi, AFailingAutosaveIsShown) {
   for (int i = 0; i < 90; ++i) h.frame();
   EXPECT_TRUE(s.message_is_error);
   EXPECT_NE(s.message.find("autosave failed"), std::string::npos) << s.message;
+}
+
+// Issue 47 point 3: the verdict panel wrapped inside numbers ("a 0.502 > 0." / "500 m", "[0." / "9849]"). Its
+// lines break at spaces only and keep each number with its unit.
+TEST(EditorUi, VerdictLinesBreakAtSpacesAndKeepNumbersWithUnits) {
+  const auto chars = [](std::string_view s) { return static_cast<float>(s.size()); };
+  const std::string text = "a priori: fails at t 812 (31.20, 4.05): a 0.502 > 0.500 m; p_MC 0.9875 [0.9849, 0.9901]";
+  for (float width = 8; width <= 60; width += 1) {
+    const auto lines = panels::wrap_at_spaces(text, width, chars);
+    std::string joined;
+    for (const auto& l : lines) {
+      joined += (joined.empty() ? "" : " ") + l;
+      EXPECT_TRUE(l.size() <= width || l.find(' ') == std::string::npos || l == "0.500 m;") << "'" << l << "' at " << width;
+      EXPECT_NE(l.front(), 'm') << "a unit never starts a line: '" << l << "'";
+      EXPECT_NE(l.back(), '.') << "no number is cut at its point: '" << l << "'";
+    }
+    EXPECT_EQ(joined, text) << "nothing lost or reordered at width " << width;
+  }
+  const auto lines = panels::wrap_at_spaces(text, 30, chars);
+  ASSERT_GE(lines.size(), 3u);
+  EXPECT_NE(std::find_if(lines.begin(), lines.end(), [](const std::string& l) { return l.find("0.500 m;") != std::string::npos; }),
+            lines.end());
 }
 
 // Issue 47 point 2: "4 landmarks placed; the guarantee holds" stayed after every marker was deleted, and

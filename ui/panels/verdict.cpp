@@ -5,6 +5,7 @@
 #include "core/jobs/verdict.hpp"
 #include "ui/panels/panels.hpp"
 #include "ui/panels/probe.hpp"
+#include "ui/panels/wrap_text.hpp"
 
 namespace waymark::panels {
 namespace {
@@ -63,10 +64,7 @@ void draw_verdict(panels::EditorState& s) {
                            : row->area >= 0                     ? ("Area \"" + row->scope + "\"").c_str()
                                                                 : ("Route \"" + row->scope + "\"").c_str());
     ImGui::Indent(10 * ui);
-    ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextColored(colour(row->apriori_tone, stale), "a priori: %s",
-                       row->apriori.empty() ? "not computed yet" : row->apriori.c_str());
-    ImGui::PopTextWrapPos();
+    wrapped_text(colour(row->apriori_tone, stale), "a priori: " + (row->apriori.empty() ? "not computed yet" : row->apriori));
     if (row->fails_at) {
       if (ImGui::SmallButton("show")) go_to(s, *row->fails_at, row->trajectory);
       record_item("verdict");
@@ -104,25 +102,24 @@ void draw_verdict(panels::EditorState& s) {
       record_item("verdict");
     }
     if (!row->crossing.empty()) {
-      ImGui::PushTextWrapPos(0.0f);
-      ImGui::TextColored(colour(jobs::Tone::bad, stale), "route: %s", row->crossing.c_str());
-      ImGui::PopTextWrapPos();
+      wrapped_text(colour(jobs::Tone::bad, stale), "route: " + row->crossing);
       if (row->crossing_at) {
         if (ImGui::SmallButton("show crossing")) go_to(s, *row->crossing_at, row->trajectory);
         record_item("verdict crossing");
       }
     }
-    ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextColored(colour(row->montecarlo_tone, stale), "Monte Carlo: %s",
-                       row->montecarlo.empty() ? "not run yet" : row->montecarlo.c_str());
+    wrapped_text(colour(row->montecarlo_tone, stale),
+                 "Monte Carlo: " + (row->montecarlo.empty() ? "not run yet" : row->montecarlo));
     if (!row->why.empty()) {
-      ImGui::TextColored(colour(jobs::Tone::open, stale), "why: %s", row->why.c_str());
+      const float last = wrapped_text(colour(jobs::Tone::open, stale), "why: " + row->why);
       if (row->look_at) {
-        ImGui::SameLine();
+        // Beside the last line where the button fits, else below it (issue 47: it was cut off at the right).
+        const ImGuiStyle& style = ImGui::GetStyle();
+        const float button = ImGui::CalcTextSize("look").x + 2 * style.FramePadding.x;
+        if (last + style.ItemSpacing.x + button <= ImGui::GetContentRegionAvail().x) ImGui::SameLine();
         if (ImGui::SmallButton("look")) go_to(s, *row->look_at, row->trajectory);
       }
     }
-    ImGui::PopTextWrapPos();
     ImGui::Unindent(10 * ui);
     ImGui::PopID();
   }
