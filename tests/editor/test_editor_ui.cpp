@@ -344,6 +344,18 @@ TEST(EditorUi, AFailingAutosaveIsShown) {
   EXPECT_NE(s.message.find("autosave failed"), std::string::npos) << s.message;
 }
 
+// Issue 47 point 4: the menus were translucent (the light style's 0.98), so the canvas's text showed through.
+TEST(EditorUi, MenusAndPopupsAreOpaque) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.with_io([](ImGuiIO&) {
+    const ImGuiStyle& style = ImGui::GetStyle();
+    EXPECT_EQ(style.Colors[ImGuiCol_PopupBg].w, 1.0f);
+    EXPECT_EQ(style.Colors[ImGuiCol_MenuBarBg].w, 1.0f);
+    EXPECT_EQ(style.Colors[ImGuiCol_WindowBg].w, 1.0f);
+  });
+}
+
 // Issue 47 point 3: the verdict panel wrapped inside numbers ("a 0.502 > 0." / "500 m", "[0." / "9849]"). Its
 // lines break at spaces only and keep each number with its unit.
 TEST(EditorUi, VerdictLinesBreakAtSpacesAndKeepNumbersWithUnits) {

@@ -80,6 +80,9 @@ void install_input_queue(GLFWwindow* win, InputQueue* q) {
 void apply_style(float scale) {
   ImGuiStyle style;
   ImGui::StyleColorsLight(&style);
+  // Menus, popups and tooltips opaque: the light style's 0.98 let the canvas's text show through (issue 47).
+  for (const ImGuiCol c : {ImGuiCol_PopupBg, ImGuiCol_MenuBarBg, ImGuiCol_WindowBg, ImGuiCol_ChildBg})
+    if (style.Colors[c].w > 0.0f) style.Colors[c].w = 1.0f;
   style.WindowRounding = 0.0f;
   style.FrameRounding = 2.0f;
   style.ScaleAllSizes(scale);
