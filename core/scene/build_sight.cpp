@@ -2,6 +2,7 @@
 // real loop, from a robot whose sensor is at the profile's height.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -27,6 +28,19 @@ Polygon sector(const Point& l, double a0, double a1, double r0, double r1, Color
     poly.points.push_back(l + r0 * Point(std::cos(a), std::sin(a)));
   }
   return shaded(poly.points, fill, {});
+}
+
+// The nearest point to q outside every rack and wall (rings 5 cm apart, 64 directions a ring, out to 10 m).
+std::optional<Point> nearest_free_point(const model::Occluders& occluders, const Point& q) {
+  for (int ring = 1; ring <= 200; ++ring) {
+    const double r = 0.05 * ring;
+    for (int k = 0; k < 64; ++k) {
+      const double a = 2.0 * M_PI * k / 64.0;
+      const Point p = q + r * Point(std::cos(a), std::sin(a));
+      if (!occluders.in_material(p)) return p;
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -80,7 +94,34 @@ void build_sight(const Ctx& c, Layer& out) {
       put(out.items, ring);
     }
   }
-  if (const auto q = c.in.sight_point) {
+  if (const auto clicked = c.in.sight_point) {
+    // A point in a rack or a wall is no place for a robot (its lines would pass through the rack): what a robot
+    // sees from the nearest free point is drawn instead, with a warning (issue 47).
+    std::optional<Point> q = clicked;
+    const bool in_material = occluders && occluders->in_material(*clicked);
+    if (in_material) q = nearest_free_point(*occluders, *clicked);
+    if (in_material) {
+      Text warn;
+      warn.position = *clicked;
+      warn.text = q ? "inside a rack or wall: seen from the nearest free point" : "inside a rack or wall: no robot stands here";
+      warn.size = 12.0f * c.px;
+      warn.color = hidden_color;
+      warn.anchor = Anchor::top_left;
+      warn.offset = {8.0f * c.px, 6.0f * c.px};
+      warn.background = rgb(255, 255, 255, 210);
+      put(out.items, std::move(warn));
+      Marker x;
+      x.position = *clicked;
+      x.shape = MarkerShape::cross;
+      x.size = 9.0f * c.px;
+      x.outline = Stroke{hidden_color, 1.5f * c.px};
+      put(out.items, x);
+      if (!q) return;
+      Polyline to;
+      to.points = {*clicked, *q};
+      to.stroke = Stroke{with_alpha(hidden_color, 160), 1.0f * c.px};
+      put(out.items, std::move(to));
+    }
     // The landmarks a robot here sees (green) and those in range that walls or racks hide (red).
     int seen = 0, hidden = 0;
     for (int i = 0; i < static_cast<int>(p.landmarks.size()); ++i) {

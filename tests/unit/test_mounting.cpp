@@ -267,5 +267,32 @@ TEST(SightScene, ALandmarksRegionStopsAtTheWallAndAPointSeesOnlyItsSide) {
   EXPECT_TRUE(said);
 }
 
+// Issue 47 point 5: a Sight point inside a rack was taken as it was, its lines through the rack. It warns, and
+// shows what a robot sees from the nearest free point (the rack's face 0.5 m away).
+TEST(SightScene, APointInsideARackIsSeenFromTheNearestFreePoint) {
+  auto p = aisle(false, true);
+  scene::SceneInput in = scene::input_from_project(p, nullptr);
+  in.sight_point = Vector2d(10.0, -1.1);
+  const auto view = scene::View::fit(p.bounds, 800, 400);
+  const auto s = scene::build_scene(in, view, scene::parse_layers("landmarks"));
+  bool warned = false;
+  std::optional<Vector2d> from;
+  for (const auto& it : s.find(scene::LayerId::landmarks)->items) {
+    if (const auto* text = std::get_if<scene::Text>(&it))
+      warned = warned || text->text == "inside a rack or wall: seen from the nearest free point";
+    if (const auto* m = std::get_if<scene::Marker>(&it); m && m->shape == scene::MarkerShape::circle) from = m->position;
+  }
+  EXPECT_TRUE(warned);
+  ASSERT_TRUE(from);
+  EXPECT_NEAR(std::abs(from->y() - (-1.1)), 0.5, 0.051) << from->transpose();
+  const auto occ = estimation::project_occluders(p);
+  EXPECT_FALSE(occ->in_material(*from));
+  // Every sight line starts at the free point, not inside the rack.
+  for (const auto& it : s.find(scene::LayerId::landmarks)->items)
+    if (const auto* line = std::get_if<scene::Polyline>(&it); line && line->points.size() == 2 &&
+                                                              line->points[0] != Vector2d(10.0, -1.1))
+      EXPECT_EQ(line->points[0], *from);
+}
+
 }  // namespace
 }  // namespace waymark
