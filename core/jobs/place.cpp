@@ -66,14 +66,17 @@ PlacedPlan place(const project::Project& p, const PlaceOptions& o) {
     out.radius.applies = false;
     return out;
   }
-  std::function<void(double)> pilot_done;
+  std::function<void(double, bool)> pilot_done;
+  int looks = 0, radii = 0;  // the pilot's looks at its episodes so far, and those that found a radius
   if (user)
-    pilot_done = [&](double f) {
+    pilot_done = [&](double f, bool radius) {
       placement::Growth g{{"real-loop pilot", f, "measuring where the filter's updates stay linear"}, {}};
+      if (f > 0.0) ++looks, radii += radius;
+      if (looks > 0) clock->second_plan_weight(static_cast<double>(radii) / looks);  // will the plan be made again?
       clock->report(0, PlaceClock::Stage::pilot, f, since_start(), g);
       user(g);
     };
-  if (pilot_done) pilot_done(0.0);
+  if (pilot_done) pilot_done(0.0, true);
   out.radius.pilot = montecarlo::measure_linearization_radius(task, o.pilot_seed, po.threads, po.cancel, pilot_done);
   out.radius.radius = out.radius.pilot->radius;
   if (out.radius.radius <= 0.0) return out;

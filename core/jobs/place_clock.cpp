@@ -14,7 +14,10 @@ double PlaceClock::estimate(int plan, Stage stage) const {
   if (known >= 0.0) return known;
   const bool current = plan == plan_ && stage == stage_;
   const double elapsed = current ? now_ - stage_start_ : 0.0;
-  const double own = current && fraction_ >= 0.05 && elapsed >= 0.3 ? elapsed / fraction_ : -1.0;
+  // The local search's fraction counts three rounds, a third each, but a later round only retries the landmarks
+  // near the changes of the one before, in a fraction of the time: timed by its first round.
+  const double done = stage == Stage::local_search ? std::min(1.0, 3.0 * fraction_) : fraction_;
+  const double own = current && done >= 0.05 && elapsed >= 0.3 ? elapsed / done : -1.0;
   double prior = -1.0;
   switch (stage) {
     case Stage::greedy:
@@ -38,8 +41,7 @@ double PlaceClock::estimate(int plan, Stage stage) const {
       break;
     }
   }
-  // The local search's rounds end when one finds nothing: its fraction may jump, never below the prior.
-  if (own >= 0.0) return stage == Stage::local_search && prior >= 0.0 ? std::max(own, prior) : own;
+  if (own >= 0.0) return own;
   return prior >= 0.0 ? std::max(prior, elapsed) : -1.0;
 }
 
@@ -55,10 +57,14 @@ void PlaceClock::report(int plan, Stage stage, double fraction, double now_s, ba
   struct Step {
     int plan;
     Stage stage;
+    double weight = 1.0;
   };
   std::vector<Step> order{{0, Stage::greedy}, {0, Stage::removals}, {0, Stage::local_search}};
   if (two_plans_)
-    order.insert(order.end(), {{0, Stage::pilot}, {1, Stage::greedy}, {1, Stage::removals}, {1, Stage::local_search}});
+    order.insert(order.end(), {{0, Stage::pilot},
+                               {1, Stage::greedy, second_weight_},
+                               {1, Stage::removals, second_weight_},
+                               {1, Stage::local_search, second_weight_}});
   else if (stage == Stage::pilot) order.push_back({0, Stage::pilot});
   double left = 0.0;
   bool after = false, known = true;
@@ -71,7 +77,7 @@ void PlaceClock::report(int plan, Stage stage, double fraction, double now_s, ba
     } else if (after) {
       const double total = estimate(s.plan, s.stage);
       known = known && total >= 0.0;
-      left += std::max(0.0, total);
+      left += s.weight * std::max(0.0, total);
     }
   }
   out.timed = true;

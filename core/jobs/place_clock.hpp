@@ -17,20 +17,28 @@ class PlaceClock {
   // `two_plans`: a pilot and a second plan are expected (drawn routes, a sensor with rows undefined straight
   // overhead, no radius given).
   // `areas`: the project has free-navigation areas, whose lanes overlap so that each removal trial runs many.
-  explicit PlaceClock(bool two_plans, bool areas = false) : two_plans_(two_plans), areas_(areas) {}
+  explicit PlaceClock(bool two_plans, bool areas = false)
+      : two_plans_(two_plans), areas_(areas), second_weight_(two_plans ? prior_second_plan : 0.0) {}
   // A report of plan 0 or 1 (the pilot: plan 0) at `now_s`, seconds since the job began, with the stage's own
   // fraction: sets out.fraction to the whole job's and out.left_s (negative while nothing can tell).
   void report(int plan, Stage stage, double fraction, double now_s, base::Progress& out);
+  // What the pilot's episodes so far say: the share of its looks at them that found a radius, the weight the
+  // second plan's time gets in the time left (a chance excess in a few looks weighs little).
+  void second_plan_weight(double w) { second_weight_ = w; }
 
   // A stage whose own rate is not yet told (below 5% of it, or 0.3 s) is estimated: the removals and the local
   // search as these shares of their plan's greedy, the pilot as this share of the first plan. From the shipped
   // sites (README, Performance).
+  // Before the pilot has looked at its episodes a second plan is as likely as not (the shipped sites: the centre
+  // and the warehouse make one, the NAV350 racks do not).
+  static constexpr double prior_second_plan = 0.5;
   static constexpr double removals_share = 0.3, removals_share_areas = 0.9, local_search_share = 0.4,
                           pilot_share = 0.4;
 
  private:
   double estimate(int plan, Stage stage) const;  // total seconds of a stage, from what is known; < 0: unknown
   bool two_plans_, areas_;
+  double second_weight_;
   static constexpr int stages = 4;
   std::array<std::array<double, stages>, 2> measured_{{{-1, -1, -1, -1}, {-1, -1, -1, -1}}};  // of ended stages, s
   int plan_ = -1;

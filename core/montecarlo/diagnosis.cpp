@@ -70,7 +70,7 @@ double share(std::int64_t a, std::int64_t b) { return b > 0 ? static_cast<double
 }  // namespace
 
 Diagnosis diagnose(std::shared_ptr<const Task> task_ptr, std::int64_t episodes, std::uint64_t seed, int threads,
-                   const base::CancelToken* cancel, const std::function<void(double)>& done) {
+                   const base::CancelToken* cancel, const std::function<void(const RangeTally&)>& done) {
   if (!task_ptr) throw Error("montecarlo: no task");
   if (episodes < 1) throw Error("diagnose: at least one episode is needed");
   const Task& task = *task_ptr;
@@ -79,6 +79,7 @@ Diagnosis diagnose(std::shared_ptr<const Task> task_ptr, std::int64_t episodes, 
   out.episodes = episodes;
   out.seed = seed;
   std::int64_t pairs = 0, pairs_done = 0;
+  RangeTally so_far;
   for (const auto& lin : task.trajectories) pairs += episodes * (lin.T() + 1);
   for (size_t i = 0; i < task.trajectories.size(); ++i) {
     const auto& lin = task.trajectories[i];
@@ -115,7 +116,16 @@ Diagnosis diagnose(std::shared_ptr<const Task> task_ptr, std::int64_t episodes, 
         per[static_cast<size_t>(k)] = tally(probe, lin.d_max, planned, T);
       });
       pairs_done += (b1 - b0) * (T + 1);
-      if (done) done(static_cast<double>(pairs_done) / static_cast<double>(std::max<std::int64_t>(pairs, 1)));
+      if (done) {
+        for (std::int64_t k = b0; k < b1; ++k) {
+          const auto& e = per[static_cast<size_t>(k)];
+          if (e.updates.size() > so_far.updates.size())
+            so_far.updates.resize(e.updates.size(), 0), so_far.breaks.resize(e.updates.size(), 0);
+          for (size_t b = 0; b < e.updates.size(); ++b) so_far.updates[b] += e.updates[b], so_far.breaks[b] += e.breaks[b];
+        }
+        so_far.fraction = static_cast<double>(pairs_done) / static_cast<double>(std::max<std::int64_t>(pairs, 1));
+        done(so_far);
+      }
     }
 
     EpisodeTally s;

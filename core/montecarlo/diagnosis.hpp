@@ -49,9 +49,15 @@ struct Diagnosis {
 };
 
 // Runs `episodes` episodes per trajectory with the run's seeds (the same episodes as validate's first ones).
-// `done` (may be empty) hears the share of (episode, step) pairs run, from the calling thread, about twenty
-// times a trajectory.
+// What a run has tallied so far: the share of its (episode, step) pairs, and the filter's updates and breaks by
+// the landmark's range bin, summed over the episodes done.
+struct RangeTally {
+  double fraction = 0.0;
+  std::vector<std::int64_t> updates, breaks;
+};
+// `done` (may be empty) hears the tally so far, from the calling thread, about twenty times a trajectory.
 Diagnosis diagnose(std::shared_ptr<const Task> task, std::int64_t episodes, std::uint64_t seed, int threads,
-                   const base::CancelToken* cancel = nullptr, const std::function<void(double)>& done = {});
+                   const base::CancelToken* cancel = nullptr,
+                   const std::function<void(const RangeTally&)>& done = {});
 
 }  // namespace waymark::montecarlo

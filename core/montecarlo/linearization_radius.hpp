@@ -31,10 +31,11 @@ bool has_singular_rows(const Task& task);
 
 // Runs the pilot: enough episodes per trajectory for about `step_budget` (episode, step) pairs in all,
 // between `min_episodes` and `max_episodes`, seeded by `seed`.
-// `done` (may be empty) hears the share of the pilot run, from the calling thread.
+// `done` (may be empty) hears, from the calling thread, the share of the pilot run and whether the episodes so
+// far, by the same rule, find a radius (so that a front end can tell whether a second plan will follow).
 LinearizationRadius measure_linearization_radius(std::shared_ptr<const Task> task, std::uint64_t seed, int threads,
                                                  const base::CancelToken* cancel = nullptr,
-                                                 const std::function<void(double)>& done = {},
+                                                 const std::function<void(double, bool)>& done = {},
                                                  std::int64_t step_budget = 3'000'000, std::int64_t min_episodes = 30,
                                                  std::int64_t max_episodes = 500);
 

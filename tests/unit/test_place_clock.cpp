@@ -29,16 +29,18 @@ TEST(PlaceClock, OnePlanIsItsGreedyAndItsPruning) {
   at(c, 0, Stage::removals, 0.0, 5.0);
   p = at(c, 0, Stage::removals, 0.25, 6.0);
   EXPECT_NEAR(p.left_s, 3.0 + PlaceClock::local_search_share * 5.0, 1e-12);
-  // The local search never below its prior (2 s), then at its own rate when slower (half in 4 s: 4 s more).
+  // The local search timed by its first round, a third of its fraction: a sixth in 2 s, so 2 s more; past the
+  // first round only a little is left.
   at(c, 0, Stage::local_search, 0.0, 9.0);
-  p = at(c, 0, Stage::local_search, 0.4, 9.5);
-  EXPECT_NEAR(p.left_s, 1.5, 1e-12);
-  p = at(c, 0, Stage::local_search, 0.5, 13.0);
-  EXPECT_NEAR(p.left_s, 4.0, 1e-12);
+  p = at(c, 0, Stage::local_search, 1.0 / 6.0, 11.0);
+  EXPECT_NEAR(p.left_s, 2.0, 1e-12);
+  p = at(c, 0, Stage::local_search, 0.4, 13.5);
+  EXPECT_NEAR(p.left_s, 0.0, 1e-12);
 }
 
 TEST(PlaceClock, TwoPlansCountThePilotAndTheSecondPlan) {
   PlaceClock c(true);
+  c.second_plan_weight(1.0);  // as the pilot's looks would say where each finds a radius
   // Greedy 4 s, removals 0.5 s, local search 1.5 s, measured; the pilot then at 0.4 of 6 s, the second plan as
   // the first.
   at(c, 0, Stage::greedy, 0.5, 2.0);
@@ -54,4 +56,19 @@ TEST(PlaceClock, TwoPlansCountThePilotAndTheSecondPlan) {
   p = at(c, 1, Stage::greedy, 0.5, 11.0);
   EXPECT_NEAR(p.left_s, 1.0 + 2.0 * 2.0 / 4.0, 1e-12);
   EXPECT_NEAR(p.fraction, 11.0 / (11.0 + p.left_s), 1e-12);
+}
+
+// Before the pilot a second plan counts at half its time; the pilot's looks set the weight.
+TEST(PlaceClock, TheSecondPlanWeighsWhatThePilotSays) {
+  PlaceClock c(true);
+  at(c, 0, Stage::greedy, 0.5, 2.0);
+  at(c, 0, Stage::removals, 0.0, 4.0);
+  Progress p = at(c, 0, Stage::local_search, 0.0, 4.5);
+  // Local search at its prior 1.6 s, the pilot at 0.4 of 6.1 s, the second plan 6.1 s at half weight.
+  const double plan = 4.0 + 0.5 + PlaceClock::local_search_share * 4.0;
+  EXPECT_NEAR(p.left_s, PlaceClock::local_search_share * 4.0 + PlaceClock::pilot_share * plan + 0.5 * plan, 1e-12);
+  c.second_plan_weight(0.0);
+  p = at(c, 0, Stage::local_search, 0.2, 5.3);  // 0.8 s for 60% of its first round: 1.33 s in all
+  const double local = 0.8 / 0.6;
+  EXPECT_NEAR(p.left_s, (local - 0.8) + PlaceClock::pilot_share * (4.0 + 0.5 + local), 1e-12);
 }
