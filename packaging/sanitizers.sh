@@ -18,7 +18,10 @@ configure() {
 # The coverage test runs 200,000 episodes of plain arithmetic: a statistics check, not a memory one, and
 # minutes under ASan. The same code paths run under ASan in every other Monte Carlo test.
 # The packaging tests build a .deb and run the set-up script: nothing of ours for a sanitizer to see.
-slow_statistics='MonteCarloConfidence.(EpisodeIntervalCoversTheTrueValue|AutoStopsEarly|TheRunGuarantee)|ControlVariate.IntervalCoversTheTruthOverSeeds|MonteCarloRepair.TheRunGuarantee|LinearGaussian.SampleCovarianceMatchesApriori|packaging_|setup_'
+# The areas' whole-command runs (place, then validate with missions on the AMR sites) are the real loop over
+# thousands of lanes and episodes, minutes under ASan (CI went past 30 minutes); their code runs under ASan in
+# the unit tests of areas, missions and placement.
+slow_statistics='MonteCarloConfidence.(EpisodeIntervalCoversTheTrueValue|AutoStopsEarly|TheRunGuarantee)|ControlVariate.IntervalCoversTheTruthOverSeeds|MonteCarloRepair.TheRunGuarantee|LinearGaussian.SampleCovarianceMatchesApriori|ValidateCli.(OutsideMissionsMeetOnTheAmrExamples|PlaceValidateDrivesTheAreasMissions)|Layout.CliCorridorsBecomeAreasOnRequest|packaging_|setup_'
 phase "ASan + UBSan: build"
 configure build-address address
 cmake --build build-address -j"$jobs" --target waymark_tests waymark_cli_tests waymark
