@@ -253,13 +253,7 @@ void apply_layout(project::Project& p, ImportedLayout& layout) {
       else
         p.regions.push_back(z);
     }
-  for (const auto& a : layout.areas) {
-    auto it = std::find_if(p.areas.begin(), p.areas.end(), [&](const auto& q) { return q.name == a.name; });
-    if (it != p.areas.end())
-      *it = a;
-    else
-      p.areas.push_back(a);
-  }
+  for (const auto& a : layout.areas) p.put_area(a);
   Eigen::Vector4d b = p.bounds;
   auto grow = [&](const Eigen::Vector2d& q) {
     b = {std::min(b[0], q.x() - 2.0), std::min(b[1], q.y() - 2.0), std::max(b[2], q.x() + 2.0),

@@ -92,11 +92,7 @@ std::size_t areas_from_free(project::Project& p, const std::vector<imports::Free
     a.name = free.size() == 1 ? name : name + " " + std::to_string(k + 1);
     a.outline = free[k].outline;
     a.holes = free[k].holes;
-    const auto same = std::find_if(p.areas.begin(), p.areas.end(), [&](const model::Area& b) { return b.name == a.name; });
-    if (same != p.areas.end())
-      *same = std::move(a);
-    else
-      p.areas.push_back(std::move(a));
+    p.put_area(std::move(a));
   }
   return free.size();
 }

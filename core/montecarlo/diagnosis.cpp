@@ -117,12 +117,9 @@ Diagnosis diagnose(std::shared_ptr<const Task> task_ptr, std::int64_t episodes, 
       });
       pairs_done += (b1 - b0) * (T + 1);
       if (done) {
-        for (std::int64_t k = b0; k < b1; ++k) {
-          const auto& e = per[static_cast<size_t>(k)];
-          if (e.updates.size() > so_far.updates.size())
-            so_far.updates.resize(e.updates.size(), 0), so_far.breaks.resize(e.updates.size(), 0);
-          for (size_t b = 0; b < e.updates.size(); ++b) so_far.updates[b] += e.updates[b], so_far.breaks[b] += e.breaks[b];
-        }
+        for (std::int64_t k = b0; k < b1; ++k)
+          add_range_bins(so_far.updates, so_far.breaks, per[static_cast<size_t>(k)].updates,
+                         per[static_cast<size_t>(k)].breaks);
         so_far.fraction = static_cast<double>(pairs_done) / static_cast<double>(std::max<std::int64_t>(pairs, 1));
         done(so_far);
       }
@@ -136,9 +133,7 @@ Diagnosis diagnose(std::shared_ptr<const Task> task_ptr, std::int64_t episodes, 
       s.exits += e.exits, s.recovered += e.recovered, s.excursion_steps += e.excursion_steps;
       s.nees_first += e.nees_first, s.nees_last += e.nees_last, s.n_first += e.n_first, s.n_last += e.n_last;
       s.heading_in_sq += e.heading_in_sq, s.heading_out_sq += e.heading_out_sq;
-      if (e.updates.size() > s.updates.size())
-        s.updates.resize(e.updates.size(), 0), s.breaks.resize(e.updates.size(), 0);
-      for (size_t b = 0; b < e.updates.size(); ++b) s.updates[b] += e.updates[b], s.breaks[b] += e.breaks[b];
+      add_range_bins(s.updates, s.breaks, e.updates, e.breaks);
     }
     TrajectoryDiagnosis d;
     d.name = i < task.names.size() ? task.names[i] : std::string();

@@ -55,6 +55,12 @@ struct RangeTally {
   double fraction = 0.0;
   std::vector<std::int64_t> updates, breaks;
 };
+// Adds updates and breaks by range bin to a running sum (bins past its end are appended).
+inline void add_range_bins(std::vector<std::int64_t>& updates, std::vector<std::int64_t>& breaks,
+                           const std::vector<std::int64_t>& more_updates, const std::vector<std::int64_t>& more_breaks) {
+  if (more_updates.size() > updates.size()) updates.resize(more_updates.size(), 0), breaks.resize(more_updates.size(), 0);
+  for (size_t b = 0; b < more_updates.size(); ++b) updates[b] += more_updates[b], breaks[b] += more_breaks[b];
+}
 // `done` (may be empty) hears the tally so far, from the calling thread, about twenty times a trajectory.
 Diagnosis diagnose(std::shared_ptr<const Task> task, std::int64_t episodes, std::uint64_t seed, int threads,
                    const base::CancelToken* cancel = nullptr,

@@ -63,12 +63,7 @@ LinearizationRadius measure_linearization_radius(std::shared_ptr<const Task> tas
       done(t.fraction, so_far.radius > 0.0);
     };
   const Diagnosis d = diagnose(task, out.episodes, seed, threads, cancel, partial);
-  for (const auto& t : d.trajectories) {
-    if (t.updates_by_range.size() > out.updates.size())
-      out.updates.resize(t.updates_by_range.size(), 0), out.breaks.resize(t.updates_by_range.size(), 0);
-    for (size_t b = 0; b < t.updates_by_range.size(); ++b)
-      out.updates[b] += t.updates_by_range[b], out.breaks[b] += t.breaks_by_range[b];
-  }
+  for (const auto& t : d.trajectories) add_range_bins(out.updates, out.breaks, t.updates_by_range, t.breaks_by_range);
   apply_rule(out, r_max);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;

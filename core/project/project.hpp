@@ -85,6 +85,15 @@ struct Project {
   std::vector<Eigen::Vector2d> landmark_positions() const;
   // The deviation bound of area i: its own d_max, else the project's.
   double area_d_max(size_t i) const { return areas.at(i).d_max.value_or(d_max); }
+  // An imported area: it replaces the area of its name, or is added (import-layout, import-floorplan).
+  void put_area(model::Area a) {
+    for (auto& b : areas)
+      if (b.name == a.name) {
+        b = std::move(a);
+        return;
+      }
+    areas.push_back(std::move(a));
+  }
   double area_speed(size_t i) const { return areas.at(i).speed.value_or(robot.cruise_speed); }
   // The mounting height of a landmark without its own: the profile's, else the ceiling's.
   std::optional<double> default_landmark_height() const;

@@ -25,6 +25,29 @@ double sampled_farthest(const Eigen::Matrix2d& S, const Eigen::Vector2d& centre,
   return best;
 }
 
+// The nearest and farthest distance from l to the filled c-ellipse of S about `centre`, from 4,000 boundary
+// points (0 nearest where l lies inside or on it).
+struct Extremes {
+  double near = 1e300, far = 0.0;
+  bool inside = false;
+};
+Extremes sampled_extremes(const Eigen::Matrix2d& S, const Eigen::Vector2d& centre, const Eigen::Vector2d& l, double c) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(S);
+  Extremes e;
+  for (int k = 0; k < 4000; ++k) {
+    const double phi = 2 * M_PI * k / 4000.0;
+    const Eigen::Vector2d q = centre + c * es.eigenvectors() *
+                                           Eigen::Vector2d(std::sqrt(es.eigenvalues()[0]) * std::cos(phi),
+                                                           std::sqrt(es.eigenvalues()[1]) * std::sin(phi));
+    e.near = std::min(e.near, (q - l).norm());
+    e.far = std::max(e.far, (q - l).norm());
+  }
+  const Eigen::Vector2d rel = es.eigenvectors().transpose() * (l - centre);
+  e.inside = std::pow(rel[0], 2) / (c * c * es.eigenvalues()[0]) + std::pow(rel[1], 2) / (c * c * es.eigenvalues()[1]) <= 1.0;
+  if (e.inside) e.near = 0.0;
+  return e;
+}
+
 Eigen::Matrix2d covariance(double l1, double l2, double angle) {
   const Eigen::Matrix2d R = Eigen::Rotation2Dd(angle).toRotationMatrix();
   return R * Eigen::Vector2d(l1, l2).asDiagonal() * R.transpose();
@@ -132,22 +155,7 @@ TEST(PVisibility, TheAnnulusAndTheInsideRuleMatchSampling) {
     const double dist = trial % 3 == 0 ? 0.8 * pos(rng) : 2.6 * pos(rng);
     const double dir = M_PI * u(rng);
     const Eigen::Vector2d l = centre + dist * Eigen::Vector2d(std::cos(dir), std::sin(dir));
-    // Sample the filled ellipse: its boundary and centre give the extremes of the distance.
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(S);
-    double near = 1e300, far = 0.0;
-    for (int k = 0; k < 4000; ++k) {
-      const double phi = 2 * M_PI * k / 4000.0;
-      const Eigen::Vector2d q = centre + c * es.eigenvectors() *
-                                             Eigen::Vector2d(std::sqrt(es.eigenvalues()[0]) * std::cos(phi),
-                                                             std::sqrt(es.eigenvalues()[1]) * std::sin(phi));
-      near = std::min(near, (q - l).norm());
-      far = std::max(far, (q - l).norm());
-    }
-    const Eigen::Vector2d rel = es.eigenvectors().transpose() * (l - centre);
-    const bool inside =
-        std::pow(rel[0], 2) / (c * c * es.eigenvalues()[0]) + std::pow(rel[1], 2) / (c * c * es.eigenvalues()[1]) <=
-        1.0;
-    if (inside) near = 0.0;
+    const auto [near, far, inside] = sampled_extremes(S, centre, l, c);
     if (std::abs(far - view.r_max) < 1e-4 || std::abs(near - view.r_min) < 1e-4) continue;
     const bool expected = !inside && near >= view.r_min && far <= view.r_max;
     ASSERT_EQ(p_visible(S, centre, l, c, view), expected) << "trial " << trial << " near " << near << " far " << far;
@@ -198,19 +206,7 @@ TEST(PVisibility, TheMarginMatchesSampling) {
     const double dist = trial % 3 == 0 ? 0.8 * pos(rng) : 2.6 * pos(rng);
     const double dir = M_PI * u(rng);
     const Eigen::Vector2d l = centre + dist * Eigen::Vector2d(std::cos(dir), std::sin(dir));
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(S);
-    double near = 1e300, far = 0.0;
-    for (int k = 0; k < 4000; ++k) {
-      const double phi = 2 * M_PI * k / 4000.0;
-      const Eigen::Vector2d q = centre + c * es.eigenvectors() *
-                                             Eigen::Vector2d(std::sqrt(es.eigenvalues()[0]) * std::cos(phi),
-                                                             std::sqrt(es.eigenvalues()[1]) * std::sin(phi));
-      near = std::min(near, (q - l).norm());
-      far = std::max(far, (q - l).norm());
-    }
-    const Eigen::Vector2d rel = es.eigenvectors().transpose() * (l - centre);
-    if (std::pow(rel[0], 2) / (c * c * es.eigenvalues()[0]) + std::pow(rel[1], 2) / (c * c * es.eigenvalues()[1]) <= 1.0)
-      near = 0.0;
+    const auto [near, far, inside] = sampled_extremes(S, centre, l, c);
     const double r_min = view.r_min + view.margin, r_max = view.r_max - view.margin;
     if (std::abs(far - r_max) < 1e-4 || std::abs(near - r_min) < 1e-4 || std::abs(near - view.margin) < 1e-4) continue;
     const bool expected = near >= view.margin && near >= r_min && far <= r_max;
