@@ -126,6 +126,9 @@ void register_export(CLI::App& app) {
       if (o->out.empty()) throw Error("export: --format needs -o OUT");
       // "-o -": the one file to stdout, through a temporary (a format with companion files needs a path).
       const bool to_stdout = o->out == "-";
+      if (to_stdout && exports::writes_companions(exports::parse_export_format(o->format)))
+        throw Error("export: --format " + o->format +
+                    " writes files beside the one named (nothing goes to stdout); give -o a path instead of -");
       std::optional<TemporaryOutput> tmp;
       if (to_stdout) tmp.emplace(o->format);
       jobs::ExportRequest r;
@@ -159,11 +162,6 @@ void register_export(CLI::App& app) {
         project::save_project(p, o->path);
       }
       if (to_stdout) {
-        if (!rep.companions.empty()) {
-          for (const auto& c : rep.companions) std::filesystem::remove(c);
-          throw Error("export: --format " + o->format + " writes " + std::to_string(rep.companions.size() + 1) +
-                      " files; give -o a path instead of -");
-        }
         tmp->copy_to(std::cout);
         return exit_ok;
       }

@@ -184,6 +184,7 @@ void register_asbuilt(CLI::App& app) {
   sub->add_option("-o,--output", o->out, "Write the project with the as-built positions here");
   add_command(app, sub, [o]() {
     base::allow_in_place(o->project);  // -o may be the project itself (documented)
+    claim_outputs({{"-o", o->out}, {"--json", o->json_out}});
     const auto loaded = load_project_reporting(o->project);
     const auto r = jobs::check_as_built(loaded.project, o->survey, o->tolerance, o->family);
     if (!o->json_out.empty()) write_json_output(o->json_out, imports::as_built_json(r));

@@ -67,6 +67,8 @@ void register_formation(CLI::App& app) {
   sub->add_option("--json", o->json_out, "Write the result (waymark_formation 1) here; '-' for stdout");
   add_command(app, sub, [o]() {
     base::allow_in_place(o->path);  // -o may be the project itself, like every writer of a project
+    claim_outputs({{"-o", o->out}, {"--json", o->json_out}});
+    const InterruptToCancel interrupt;
     auto loaded = load_project_reporting(o->path);
     auto& p = loaded.project;
     if (!p.formation) throw Error(o->path + ": the project has no \"formation\" section");
@@ -100,7 +102,7 @@ void register_formation(CLI::App& app) {
     }
     formation::SteadyState result = given ? *given : formation::SteadyState{};
     if (o->optimize) {
-      const auto opt = formation::optimize_formation(team, section.optimizer);
+      const auto opt = formation::optimize_formation(team, section.optimizer, {}, interrupt.token());
       team = opt.team;
       result = formation::steady_state(team);
       os << base::format("optimized (seed %llu, %d starts, %d evaluations, %.2f s), closest pair %.4f m:\n",
@@ -113,7 +115,7 @@ void register_formation(CLI::App& app) {
       }
     }
     if (o->ekf) {
-      const auto check = formation::ekf_check(team, section.ekf);
+      const auto check = formation::ekf_check(team, section.ekf, interrupt.token());
       std::snprintf(
           buf, sizeof buf,
           "EKF check (%d steps, seed %llu): trace(P_k) settles at %.6e m^2, trace(P_inf) %.6e m^2 (%+.2f %%); "

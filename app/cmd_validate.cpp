@@ -145,6 +145,8 @@ void register_validate(CLI::App& app) {
                   "Write the areas' missions as a project with them as routes, to replay them (atomic)");
   sub->add_flag("--strict", o->strict, "Accepted for old scripts: the exit code always carries the verdict");
   add_command(app, sub, [o, seed, threads]() {
+    claim_outputs({{"--json", o->json_out}, {"--missions-out", o->missions_out}});
+    const InterruptToCancel interrupt;
     const auto loaded = load_project_reporting(o->path);
     const auto& p = loaded.project;
     if (p.trajectories.empty() && p.areas.empty())
@@ -161,8 +163,8 @@ void register_validate(CLI::App& app) {
                      std::string(montecarlo::to_string(b.decisive())).c_str());
       };
     std::optional<montecarlo::Result> routes;
-    if (!p.trajectories.empty()) routes = montecarlo::validate(p, s, progress);
-    const auto areas = jobs::validate_areas(p, s, o->missions, progress);
+    if (!p.trajectories.empty()) routes = montecarlo::validate(p, s, progress, interrupt.token());
+    const auto areas = jobs::validate_areas(p, s, o->missions, progress, interrupt.token());
     if (isatty(2)) std::cerr << "\r\033[K";
     const auto verdict = jobs::overall_verdict(routes ? &*routes : nullptr, areas);
     if (!o->json_out.empty()) {
@@ -182,7 +184,8 @@ void register_validate(CLI::App& app) {
         std::cout << "verdict over the routes and the areas' missions: " << project::verdict_phrase(verdict) << "\n";
     }
     if (o->diagnose > 0 && o->json_out != "-" && routes)
-      print_diagnosis(std::cout, montecarlo::diagnose(montecarlo::make_task(p), o->diagnose, s.seed, s.threads));
+      print_diagnosis(std::cout,
+                      montecarlo::diagnose(montecarlo::make_task(p), o->diagnose, s.seed, s.threads, interrupt.token()));
     switch (verdict) {
       case montecarlo::Verdict::meets: return exit_ok;
       case montecarlo::Verdict::fails: return exit_guarantee;

@@ -1,5 +1,6 @@
 // waymark: the command line (subcommands) and the editor start-up.
 #include <algorithm>
+#include <csignal>
 #include <iostream>
 #include <string>
 #include <variant>
@@ -9,6 +10,9 @@
 
 int main(int argc, char** argv) {
   using namespace waymark::app;
+  // A file-size limit (ulimit -f) then fails the write with EFBIG, which every writer reports and cleans up
+  // after, instead of killing the process and leaving a temporary behind.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"Waymark: where to put landmarks so a robot stays on its path, and how to arrange a robot team."};
   register_all(app);
   auto args = editor_shorthand(app, argc, argv);

@@ -6,6 +6,8 @@
 #include <iostream>
 
 #include "core/base/atomic_file.hpp"
+#include "core/base/error.hpp"
+#include "core/base/output_set.hpp"
 #include "core/base/format.hpp"
 #include "core/base/input_files.hpp"
 #include "core/estimation/analysis.hpp"
@@ -38,6 +40,18 @@ project::LoadResult load_project_reporting(const std::string& path) {
   for (const auto& w : estimation::route_occluder_warnings(r.project))
     std::cerr << "warning: " << path << ": " << w << "\n";
   return r;
+}
+
+void claim_outputs(const std::vector<std::pair<std::string, std::string>>& outputs) {
+  std::vector<std::pair<std::string, std::string>> named;
+  for (const auto& o : outputs)
+    if (!o.second.empty() && o.second != "-") named.push_back(o);
+  for (size_t i = 0; i < named.size(); ++i)
+    for (size_t k = 0; k < i; ++k)
+      if (base::same_file(named[i].second, named[k].second))
+        throw Error(named[i].second + ": both " + named[k].first + " and " + named[i].first +
+                    " name this one file; give each its own (nothing was written)");
+  for (const auto& o : named) base::check_not_stdout(o.second);
 }
 
 void write_json_output(const std::string& path, const nlohmann::json& j) {

@@ -3,6 +3,8 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/estimation/analysis.hpp"
 #include "core/project/project_file.hpp"
@@ -16,6 +18,10 @@ project::LoadResult load_project_reporting(const std::string& path);
 // ("/trajectories/2: ..."); shown to the user, it gets the file in front, as the loader's errors have.
 void set_subject(const std::string& path);
 std::string with_subject(const std::string& message);
+// The files a command will write, each with the option that names it ("-o", "--json"), checked before
+// anything is written: no two are one file, and none is the command's stdout. Empty and '-' are skipped.
+// (Each write still refuses an input, when it happens.)
+void claim_outputs(const std::vector<std::pair<std::string, std::string>>& outputs);
 // '-' writes to stdout; anything else atomically to that file.
 void write_json_output(const std::string& path, const nlohmann::json& j);
 // A route's name in quotes for a table line, cut to `most` characters (with "...") so the line fits its buffer.

@@ -25,7 +25,8 @@ std::string duration_text(double s) {
 }
 
 base::CancelToken interrupt_token;
-void (*previous_handler)(int) = SIG_DFL;
+void (*previous_int)(int) = SIG_DFL;
+void (*previous_term)(int) = SIG_DFL;
 
 // When the first interrupt came, monotonic ms (0: none yet); a lock-free atomic, safe in a handler.
 std::atomic<std::int64_t> first_interrupt_ms{0};
@@ -37,7 +38,7 @@ double monotonic_s() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-extern "C" void on_interrupt(int) {
+extern "C" void on_interrupt(int sig) {
   // A second Ctrl-C ends the process at once. `timeout -s INT` (and a terminal) can deliver one interrupt
   // twice within microseconds, to the process and to its group: a repeat within half a second is the same.
   const double now = monotonic_s();
@@ -47,8 +48,8 @@ extern "C" void on_interrupt(int) {
     return;
   }
   if (now * 1000.0 - static_cast<double>(first_interrupt_ms.load()) < 500.0) return;
-  std::signal(SIGINT, SIG_DFL);
-  std::raise(SIGINT);
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
 }
 
 }  // namespace
@@ -87,10 +88,14 @@ void ProgressLine::finish() {
 InterruptToCancel::InterruptToCancel() {
   interrupt_token.reset();
   first_interrupt_ms = 0;
-  previous_handler = std::signal(SIGINT, on_interrupt);
+  previous_int = std::signal(SIGINT, on_interrupt);
+  previous_term = std::signal(SIGTERM, on_interrupt);
 }
 
-InterruptToCancel::~InterruptToCancel() { std::signal(SIGINT, previous_handler); }
+InterruptToCancel::~InterruptToCancel() {
+  std::signal(SIGINT, previous_int);
+  std::signal(SIGTERM, previous_term);
+}
 
 const base::CancelToken* InterruptToCancel::token() const { return &interrupt_token; }
 

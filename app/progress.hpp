@@ -1,7 +1,7 @@
 #pragma once
 // Progress of a long command on stderr: a bar redrawn in place on a terminal, plain lines (at most one
 // every few seconds) otherwise; elapsed and estimated time left from the fraction done. And Ctrl-C as a
-// clean stop: the first SIGINT cancels the job through its token, so nothing half-written is left.
+// clean stop: the first SIGINT (or SIGTERM) cancels the job through its token, so nothing half-written is left.
 #include <chrono>
 #include <string>
 
@@ -27,7 +27,8 @@ class ProgressLine {
   bool drawn_ = false;
 };
 
-// While alive, SIGINT cancels `token()` instead of killing the process (a second Ctrl-C kills it).
+// While alive, SIGINT and SIGTERM cancel `token()` instead of killing the process (a second one kills it); the
+// command then ends with "interrupted; nothing was written" and exit status 130.
 class InterruptToCancel {
  public:
   InterruptToCancel();

@@ -1,6 +1,7 @@
 #pragma once
-// The one way Waymark writes a file: beside the target, flushed to disk, renamed over it. A failure at
-// any step (a full disk, a vanished folder) throws and leaves the old file exactly as it was.
+// One file written as an OutputSet of one (core/base/output_set.hpp): beside the target, flushed to disk,
+// renamed over it. A failure at any step (a full disk, a vanished folder) throws and leaves the old file
+// exactly as it was.
 #include <filesystem>
 #include <functional>
 #include <string>

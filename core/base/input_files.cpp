@@ -17,7 +17,7 @@ using Identity = std::pair<dev_t, ino_t>;
 struct Watch {
   std::mutex m;
   bool on = false;
-  std::set<Identity> inputs, in_place;
+  std::set<Identity> inputs, in_place, written;
 };
 
 Watch& watch() {
@@ -33,6 +33,18 @@ bool identity(const std::filesystem::path& p, Identity& id, struct stat* st = nu
   return true;
 }
 
+// stdout when it is a regular file (a redirect to a file), else none.
+bool stdout_identity(Identity& id) {
+  struct stat s {};
+  if (::fstat(1, &s) != 0 || !S_ISREG(s.st_mode)) return false;
+  id = {s.st_dev, s.st_ino};
+  return true;
+}
+
+std::string stdout_clash(const std::filesystem::path& out) {
+  return out.string() + ": is also this command's stdout; one would overwrite the other (nothing was written)";
+}
+
 }  // namespace
 
 void watch_inputs(bool on) {
@@ -40,13 +52,25 @@ void watch_inputs(bool on) {
   watch().on = on;
   watch().inputs.clear();
   watch().in_place.clear();
+  watch().written.clear();
 }
 
 void note_input(const std::filesystem::path& p) {
   auto& w = watch();
   std::lock_guard lock(w.m);
+  Identity id, out;
+  if (!w.on || !identity(p, id)) return;
+  if (stdout_identity(out) && out == id)
+    throw Error(p.string() + ": is also this command's stdout; what it prints would corrupt it (redirect the "
+                "output to another file; nothing was written)");
+  w.inputs.insert(id);
+}
+
+void note_written(const std::filesystem::path& p) {
+  auto& w = watch();
+  std::lock_guard lock(w.m);
   Identity id;
-  if (w.on && identity(p, id)) w.inputs.insert(id);
+  if (w.on && identity(p, id)) w.written.insert(id);
 }
 
 void allow_in_place(const std::filesystem::path& p) {
@@ -68,12 +92,28 @@ void check_output(const std::filesystem::path& out, bool in_place_ok) {
     throw Error(out.string() + ": is " + std::string(what) +
                 "; an output is written only to a regular file or a new path (nothing was written)");
   }
+  check_output_identity(out, in_place_ok);
+}
+
+void check_not_stdout(const std::filesystem::path& out) {
+  Identity id, so;
+  if (identity(out, id) && stdout_identity(so) && so == id) throw Error(stdout_clash(out));
+}
+
+void check_output_identity(const std::filesystem::path& out, bool in_place_ok) {
+  Identity id, so;
+  if (!identity(out, id)) return;  // a new path
   auto& w = watch();
   std::lock_guard lock(w.m);
-  if (w.on && w.inputs.count(id) && !(in_place_ok && w.in_place.count(id)))
+  if (!w.on) return;
+  if (w.inputs.count(id) && !(in_place_ok && w.in_place.count(id)))
     throw Error(out.string() +
                 ": is an input of this command; writing it would replace what was read (choose another output "
                 "file; nothing was written)");
+  if (stdout_identity(so) && so == id) throw Error(stdout_clash(out));
+  if (w.written.count(id))
+    throw Error(out.string() + ": was written already by this command; a second output to it would lose the "
+                "first (give each output its own name)");
 }
 
 }  // namespace waymark::base

@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include "core/base/error.hpp"
+#include "core/base/text_escape.hpp"
 #include "core/exports/export_plan.hpp"
 #include "core/scene/build.hpp"
 #include "core/scene/input.hpp"
@@ -84,7 +85,7 @@ class Writer {
     const double x = k_ * (t.position.x() + (below ? 0.0 : 1.2 * marker_radius));
     const double y = k_ * (t.position.y() + (below ? -(marker_radius + text_height) : 1.2 * marker_radius));
     const double h = k_ * text_height;
-    dxf_.writeText(dw_, DL_TextData(x, y, 0.0, x, y, 0.0, h, 1.0, 0, 0, 0, t.text, "standard", 0.0), a);
+    dxf_.writeText(dw_, DL_TextData(x, y, 0.0, x, y, 0.0, h, 1.0, 0, 0, 0, base::dxf_text(t.text), "standard", 0.0), a);
   }
 
   DL_Dxf& dxf_;
@@ -156,7 +157,7 @@ void attribute_text(DL_WriterA& dw, const char* type, const char* layer, double 
   dw.dxfString(100, "AcDbText");
   dw.coord(10, x, y, z);
   dw.dxfReal(40, h);
-  dw.dxfString(1, value);
+  dw.dxfString(1, base::dxf_text(value));
   dw.dxfString(7, "standard");
   dw.dxfString(100, std::string(type) == "ATTDEF" ? "AcDbAttributeDefinition" : "AcDbAttribute");
   if (std::string(type) == "ATTDEF") dw.dxfString(3, tag);  // the prompt
@@ -243,8 +244,9 @@ std::string with_object_owners(const std::string& dxf) {
 
 }  // namespace
 
-void write_plan_dxf(const project::Project& p, const installation::InstallationList& list, const DxfOptions& o,
-                    const std::filesystem::path& tmp) {
+std::string plan_dxf(const project::Project& p, const installation::InstallationList& list, const DxfOptions& o,
+                     const std::filesystem::path& scratch, const std::filesystem::path& out) {
+  const std::filesystem::path& tmp = scratch;
   const double k = o.millimetres ? 1000.0 : 1.0;
   scene::SceneInput in = scene::input_from_project(p, nullptr);
   scene::LayerSet layers = scene::LayerSet::none();
@@ -331,10 +333,12 @@ void write_plan_dxf(const project::Project& p, const installation::InstallationL
     std::ifstream in(tmp, std::ios::binary);
     text.assign(std::istreambuf_iterator<char>(in), {});
   }
-  std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-  out << with_object_owners(text);
-  out.flush();
-  if (!out) throw Error(tmp.string() + ": cannot write the drawing");
+  // dxflib's stream does not say when a write fails (a full disk): a drawing without its end is cut short.
+  const std::string end = "\nEOF\n";
+  if (text.size() < end.size() || text.compare(text.size() - end.size(), end.size(), end) != 0)
+    throw Error(out.string() + ": write failed (the drawing was cut short: is the disk full?); the old file is "
+                "untouched");
+  return with_object_owners(text);
 }
 
 }  // namespace waymark::exports::detail

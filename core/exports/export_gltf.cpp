@@ -86,33 +86,28 @@ void prune(nlohmann::json& j) {
 }
 
 // assimp names a .gltf's buffer after the file it writes, the temporary one, and only where that name
-// holds ".gltf": the buffer is given the output's name (scene.gltf, scene.GLTF, scene: scene.bin) and the
-// uri follows. Returns the buffer's final path.
-std::optional<std::filesystem::path> name_buffer(nlohmann::json& j, const std::filesystem::path& tmp,
-                                                 const std::filesystem::path& out) {
-  if (!j.contains("buffers")) return std::nullopt;
-  std::optional<std::filesystem::path> written;
-  int k = 0;
+// holds ".gltf": the buffer is staged under the output's name (scene.gltf, scene.GLTF, scene: scene.bin) and
+// the uri follows. assimp writes one buffer.
+void name_buffer(nlohmann::json& j, const std::filesystem::path& tmp, const std::filesystem::path& out,
+                 base::OutputSet& outputs) {
+  if (!j.contains("buffers")) return;
+  bool named = false;
   for (auto& b : j["buffers"]) {
     if (!b.contains("uri") || !b["uri"].is_string()) continue;
     const std::string uri = b["uri"];
     if (uri.rfind("data:", 0) == 0) continue;
-    const std::string stem = out.has_extension() ? out.stem().string() : out.filename().string();
-    const std::string name = stem + (k++ ? "-" + std::to_string(k) : "") + ".bin";
-    const auto from = tmp.parent_path() / uri, to = out.parent_path() / name;
-    base::check_output(to, false);
+    if (named) throw Error(out.string() + ": assimp wrote more than one glTF buffer");
+    const auto from = tmp.parent_path() / uri, to = gltf_buffer_path(out);
     std::error_code ec;
-    std::filesystem::rename(from, to, ec);
+    std::filesystem::rename(from, outputs.stage(to), ec);
     if (ec) throw Error(out.string() + ": cannot write its buffer " + to.string() + " (" + ec.message() + ")");
-    b["uri"] = name;
-    written = to;
+    b["uri"] = to.filename().string();
+    named = true;
   }
-  return written;
 }
 
-std::optional<std::filesystem::path> drop_unused_extensions(const std::filesystem::path& file, bool binary,
-                                                            const std::filesystem::path& out) {
-  std::optional<std::filesystem::path> buffer;
+void drop_unused_extensions(const std::filesystem::path& file, bool binary, const std::filesystem::path& out,
+                            base::OutputSet& outputs) {
   std::ifstream in(file, std::ios::binary);
   std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   in.close();
@@ -126,7 +121,7 @@ std::optional<std::filesystem::path> drop_unused_extensions(const std::filesyste
   if (!binary) {
     auto j = nlohmann::json::parse(data);
     prune(j);
-    buffer = name_buffer(j, file, out_path);
+    name_buffer(j, file, out_path, outputs);
     text_out = j.dump(2);
   } else {
     // GLB: a 12-byte header, then the JSON chunk (length, "JSON", text padded with spaces), then the rest.
@@ -144,18 +139,19 @@ std::optional<std::filesystem::path> drop_unused_extensions(const std::filesyste
     put(0x4E4F534Au);
     text_out += text + rest;
   }
-  std::ofstream o(file, std::ios::binary | std::ios::trunc);
-  o << text_out;
-  if (!o.flush()) throw Error(out.string() + ": cannot rewrite the glTF");
-  return buffer;
+  outputs.put(out, text_out);
 }
 
 }  // namespace
 
-std::optional<std::filesystem::path> write_plan_gltf(const project::Project& p,
-                                                     const installation::InstallationList& list, double ceiling,
-                                                     bool binary, const std::filesystem::path& tmp,
-                                                     const std::filesystem::path& out) {
+std::filesystem::path gltf_buffer_path(const std::filesystem::path& out) {
+  const std::string stem = out.has_extension() ? out.stem().string() : out.filename().string();
+  return out.parent_path() / (stem + ".bin");
+}
+
+void write_plan_gltf(const project::Project& p, const installation::InstallationList& list, double ceiling,
+                     bool binary, base::OutputSet& outputs, const std::filesystem::path& out) {
+  const std::filesystem::path tmp = outputs.stage(out);
   auto s = std::make_unique<aiScene>();  // its destructor frees everything hung on it below
   s->mNumMaterials = 2;
   s->mMaterials =
@@ -196,7 +192,7 @@ std::optional<std::filesystem::path> write_plan_gltf(const project::Project& p,
   Assimp::Exporter ex;
   if (ex.Export(s.get(), binary ? "glb2" : "gltf2", tmp.string()) != aiReturn_SUCCESS)
     throw Error(out.string() + ": glTF export failed: " + ex.GetErrorString());
-  return drop_unused_extensions(tmp, binary, out);
+  drop_unused_extensions(tmp, binary, out, outputs);
 }
 
 }  // namespace waymark::exports::detail

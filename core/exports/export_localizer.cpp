@@ -12,7 +12,7 @@
 #include <set>
 
 #include "core/base/error.hpp"
-#include "core/base/xml_escape.hpp"
+#include "core/base/text_escape.hpp"
 #include "core/exports/export_plan.hpp"
 
 namespace waymark::exports {
@@ -24,12 +24,6 @@ std::string num(double v, int digits = 4) {
   std::snprintf(s.data(), s.size() + 1, "%.*f", digits, v);
   if (s.find_first_not_of("-0.") == std::string::npos) s.erase(0, s[0] == '-' ? 1 : 0);
   return s;
-}
-
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
-  return out + "\"";
 }
 
 const char* reader_name(ExportFormat f) {
@@ -117,9 +111,9 @@ std::string apriltag_ros1(const project::Project& p, const installation::Install
       " m; the family is in settings.yaml (tag_family: " + installation::apriltag_library_name(list.family) +
       ")\nstandalone_tags:\n  [\n";
   for (size_t k = 0; k < poses.size(); ++k)
-    s += "    {id: " + std::to_string(poses[k].code) + ", size: " + num(marker_size) + ", name: " + quoted(frames[k]) +
+    s += "    {id: " + std::to_string(poses[k].code) + ", size: " + num(marker_size) + ", name: " + base::yaml_quoted(frames[k]) +
          "},\n";
-  s += "  ]\ntag_bundles:\n  [\n    {\n      name: " + quoted(tf_frame_name(p.name.empty() ? "waymark" : p.name)) +
+  s += "  ]\ntag_bundles:\n  [\n    {\n      name: " + base::yaml_quoted(tf_frame_name(p.name.empty() ? "waymark" : p.name)) +
        ",\n      layout:\n        [\n";
   for (const auto& m : poses)
     s += "          {id: " + std::to_string(m.code) + ", size: " + num(marker_size) + ", x: " + num(m.position.x()) +
@@ -160,7 +154,7 @@ std::string apriltag_ros2(const installation::InstallationList& list, const std:
   std::string ids, names, sizes;
   for (size_t k = 0; k < poses.size(); ++k) {
     ids += (ids.empty() ? "" : ", ") + std::to_string(poses[k].code);
-    names += (names.empty() ? "" : ", ") + quoted(frames[k] + "_detected");
+    names += (names.empty() ? "" : ", ") + base::yaml_quoted(frames[k] + "_detected");
     sizes += (sizes.empty() ? "" : ", ") + num(marker_size);
   }
   return "# apriltag_ros (ROS 2) parameters from Waymark: " + std::to_string(poses.size()) + " tags of " +

@@ -59,10 +59,15 @@ ExportReport export_plan(const project::Project& p, ExportFormat f, const std::f
     case ExportFormat::apriltag_ros:
     case ExportFormat::apriltag_ros2:
     case ExportFormat::fiducial_slam: {
+      // Every file and every refusal first, then all files at once.
       const auto files = localizer_files(p, list, f, o.localizer, path);
-      for (const auto& file : files) base::write_file_atomic(file.path, file.text);
-      for (size_t k = 1; k < files.size(); ++k) rep.companions.push_back(files[k].path);
       const auto n = localizer_notes(list, f, o.localizer);
+      std::vector<base::OutputTarget> targets{{path, "-o"}};
+      for (size_t k = 1; k < files.size(); ++k) targets.push_back({files[k].path, "its companion file"});
+      base::OutputSet out(targets);
+      for (const auto& file : files) out.put(file.path, file.text);
+      out.commit();
+      for (size_t k = 1; k < files.size(); ++k) rep.companions.push_back(files[k].path);
       rep.notes.insert(rep.notes.end(), n.begin(), n.end());
       break;
     }
@@ -89,30 +94,38 @@ ExportReport export_plan(const project::Project& p, ExportFormat f, const std::f
       base::write_via_temporary(
           path, [&](const auto& tmp) { detail::write_tags_pdf(p, list, o.sheet.paper, tmp, rep.notes); });
       break;
-    case ExportFormat::dxf:
-      base::write_via_temporary(path, [&](const auto& tmp) {
-        DxfOptions d = o.dxf;
-        d.fov = d.fov || o.sheet.fov;
-        detail::write_plan_dxf(p, list, d, tmp);
-      });
+    case ExportFormat::dxf: {
+      base::OutputSet out({{path, "-o"}});
+      DxfOptions d = o.dxf;
+      d.fov = d.fov || o.sheet.fov;
+      out.put(path, detail::plan_dxf(p, list, d, out.stage(path), path));
+      out.commit();
       break;
+    }
     case ExportFormat::sdf: {
       const auto ceiling = ceiling_for(p, o);
-      base::write_via_temporary(path, [&](const auto& tmp) {
-        const auto textures = detail::write_sdf_world(p, list, ceiling.value_or(4.0), tmp, path, rep.notes);
-        if (!textures.empty()) rep.companions.push_back(textures);
-      });
+      const bool textures = detail::sdf_has_textures(list);
+      const auto folder = detail::sdf_texture_folder(path);
+      std::vector<base::OutputTarget> targets{{path, "-o"}};
+      if (textures) targets.push_back({folder, "the textures' folder", true});
+      base::OutputSet out(targets);
+      const auto staged = textures ? out.stage_folder(folder) : std::filesystem::path();
+      out.put(path, detail::sdf_world(p, list, ceiling.value_or(4.0), staged, path, rep.notes));
+      out.commit();
+      if (textures) rep.companions.push_back(folder);
       if (!ceiling) rep.notes.push_back("no ceiling height known: full-height walls drawn 4 m high");
       break;
     }
     case ExportFormat::gltf:
     case ExportFormat::glb: {
       const auto ceiling = ceiling_for(p, o);
-      base::write_via_temporary(path, [&](const auto& tmp) {
-        if (const auto buffer =
-                detail::write_plan_gltf(p, list, ceiling.value_or(4.0), f == ExportFormat::glb, tmp, path))
-          rep.companions.push_back(*buffer);
-      });
+      const bool binary = f == ExportFormat::glb;
+      std::vector<base::OutputTarget> targets{{path, "-o"}};
+      if (!binary) targets.push_back({detail::gltf_buffer_path(path), "the glTF's buffer"});
+      base::OutputSet out(targets);
+      detail::write_plan_gltf(p, list, ceiling.value_or(4.0), binary, out, path);
+      out.commit();
+      if (!binary) rep.companions.push_back(targets[1].path);
       if (!ceiling)
         rep.notes.push_back("the project gives no ceiling height: the ceiling is drawn at 4 m (set ceiling_height)");
       break;

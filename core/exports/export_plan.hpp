@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "core/base/output_set.hpp"
 #include "core/estimation/analysis.hpp"
 #include "core/installation/installation_list.hpp"
 #include "core/project/project.hpp"
@@ -59,6 +60,11 @@ inline constexpr FormatInfo export_formats[] = {{ExportFormat::csv, "csv", ".csv
 
 // Throws waymark::Error listing the formats.
 ExportFormat parse_export_format(const std::string& s);
+// Formats that write files beside the one named (a buffer, textures, settings, a launch file): never to stdout.
+inline bool writes_companions(ExportFormat f) {
+  return f == ExportFormat::gltf || f == ExportFormat::sdf || f == ExportFormat::apriltag_ros ||
+         f == ExportFormat::apriltag_ros2;
+}
 
 struct Nav350Options {
   int type = 1;           // reflector type as the NAV350 layout expects it: 1 flat, 2 cylindrical
@@ -105,17 +111,23 @@ namespace detail {
 void write_plan_pdf(const sheet::Sheet& sheet, const std::filesystem::path& tmp);
 void write_tags_pdf(const project::Project& p, const installation::InstallationList& list, sheet::Paper paper,
                     const std::filesystem::path& tmp, std::vector<std::string>& notes);
-void write_plan_dxf(const project::Project& p, const installation::InstallationList& list, const DxfOptions& o,
-                    const std::filesystem::path& tmp);
-// Returns the .gltf's buffer file, written beside `out` under its name.
-std::optional<std::filesystem::path> write_plan_gltf(const project::Project& p,
-                                                     const installation::InstallationList& list, double ceiling,
-                                                     bool binary, const std::filesystem::path& tmp,
-                                                     const std::filesystem::path& out);
-// A Gazebo world at `tmp`; the markers' textures go into the folder it returns (OUT_STEM_tags beside `out`).
-std::filesystem::path write_sdf_world(const project::Project& p, const installation::InstallationList& list,
-                                      double ceiling, const std::filesystem::path& tmp,
-                                      const std::filesystem::path& out, std::vector<std::string>& notes);
+// The drawing's text; dxflib writes `scratch` first. Throws, naming `out`, when dxflib's write was cut short.
+std::string plan_dxf(const project::Project& p, const installation::InstallationList& list, const DxfOptions& o,
+                     const std::filesystem::path& scratch, const std::filesystem::path& out);
+// The .gltf's buffer, beside `out` under its name (scene.gltf, scene: scene.bin).
+std::filesystem::path gltf_buffer_path(const std::filesystem::path& out);
+// Stages the scene (and a .gltf's buffer, declared as gltf_buffer_path(out)) in `outputs`.
+void write_plan_gltf(const project::Project& p, const installation::InstallationList& list, double ceiling,
+                     bool binary, base::OutputSet& outputs, const std::filesystem::path& out);
+// The folder of the world's marker textures: OUT_STEM_tags beside `out`.
+std::filesystem::path sdf_texture_folder(const std::filesystem::path& out);
+// A Gazebo world's text; the markers' textures go into `textures` (staged for sdf_texture_folder(out)), or
+// nowhere when `textures` is empty (the plates are plain).
+std::string sdf_world(const project::Project& p, const installation::InstallationList& list, double ceiling,
+                      const std::filesystem::path& textures, const std::filesystem::path& out,
+                      std::vector<std::string>& notes);
+// Whether sdf_world draws the plates' images: the family is one Waymark can draw.
+bool sdf_has_textures(const installation::InstallationList& list);
 std::string nav350_layout(const installation::InstallationList& list, const Nav350Options& o);
 std::vector<std::string> nav350_notes(const project::Project& p, const installation::InstallationList& list);
 }  // namespace detail

@@ -12,7 +12,7 @@
 #include "core/base/atomic_file.hpp"
 #include "core/base/error.hpp"
 #include "core/base/format.hpp"
-#include "core/base/xml_escape.hpp"
+#include "core/base/text_escape.hpp"
 #include "core/exports/export_plan.hpp"
 #include "core/exports/tag_families.hpp"
 
@@ -47,23 +47,24 @@ std::string pose(double x, double y, double z, double roll, double pitch, double
 
 namespace detail {
 
-std::filesystem::path write_sdf_world(const project::Project& p, const installation::InstallationList& list,
-                                      double ceiling, const std::filesystem::path& tmp,
-                                      const std::filesystem::path& out, std::vector<std::string>& notes) {
+std::filesystem::path sdf_texture_folder(const std::filesystem::path& out) {
+  return out.parent_path() / (out.stem().string() + "_tags");
+}
+
+bool sdf_has_textures(const installation::InstallationList& list) { return tag_family(list.family).has_value(); }
+
+std::string sdf_world(const project::Project& p, const installation::InstallationList& list, double ceiling,
+                      const std::filesystem::path& textures, const std::filesystem::path& out,
+                      std::vector<std::string>& notes) {
   if (!list.marker_size || !(*list.marker_size > 0.0))
     throw Error(
         "/robot/marker_size: the world's marker plates need their size: set it in the project or give "
         "--marker-size");
-  const std::optional<TagFamily> fam = tag_family(list.family);
-  const std::filesystem::path folder = out.parent_path() / (out.stem().string() + "_tags");
-  std::error_code ec;
-  if (fam) {
-    std::filesystem::create_directories(folder, ec);
-    if (ec) throw Error(folder.string() + ": cannot make the texture folder: " + ec.message());
-  } else {
+  const std::optional<TagFamily> fam = textures.empty() ? std::nullopt : tag_family(list.family);
+  const std::filesystem::path folder = sdf_texture_folder(out);
+  if (!fam)
     notes.push_back("the marker plates are plain: \"" + list.family +
                     "\" is neither an AprilTag family nor an ArUco dictionary, so there is no image to draw");
-  }
   // The plate is the printed image: the black border edge is the marker's size, the white border around.
   const double plate = fam ? *list.marker_size * fam->total_width / fam->width_at_border : *list.marker_size;
 
@@ -115,7 +116,7 @@ std::filesystem::path write_sdf_world(const project::Project& p, const installat
     std::string material = "<material><diffuse>0.9 0.9 0.9 1</diffuse>";
     if (fam && m.code >= 0 && m.code < fam->codes) {
       const std::string png = frames[k] + "_" + std::to_string(k + 1) + ".png";
-      write_tag_png(*fam, m.code, folder / png);
+      write_tag_png(*fam, m.code, textures / png);
       material += "<pbr><metal><albedo_map>" + base::xml_escape(folder.filename().string() + "/" + png) +
                   "</albedo_map></metal></pbr>";
     }
@@ -129,10 +130,9 @@ std::filesystem::path write_sdf_world(const project::Project& p, const installat
       << material << "</visual></link></model>\n";
   }
   w << "</world>\n</sdf>\n";
-  std::ofstream(tmp, std::ios::binary) << w.str();  // export_plan flushes and renames it
   notes.push_back(base::format("%zu marker plates, %d wall segments%s", poses.size(), walls,
                                fam ? (", textures in " + folder.filename().string() + "/").c_str() : ""));
-  return fam ? folder : std::filesystem::path();
+  return w.str();
 }
 
 }  // namespace detail

@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "core/base/json_reader.hpp"
+#include "core/base/text_escape.hpp"
 #include "core/model/angles.hpp"
 #include "core/model/geometry.hpp"
 #include "core/project/numbering.hpp"
@@ -16,13 +17,6 @@ std::string mm(double v) {
   char b[48];
   std::snprintf(b, sizeof b, "%.3f", v);
   return b;
-}
-
-std::string quoted(const std::string& s, char delimiter = ',') {
-  if (s.find_first_of(std::string(1, delimiter) + "\"\r\n") == std::string::npos) return s;
-  std::string o = "\"";
-  for (char c : s) o += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return o + "\"";
 }
 
 std::string zone_of(const project::Project& p, const Eigen::Vector2d& q) {
@@ -109,20 +103,20 @@ std::string installation_csv(const InstallationList& list, const CsvOptions& o) 
   // after an apostrophe, which Excel reads as "this is text" and does not show.
   auto text = [&](const std::string& v) {
     const bool formula = o.excel && !v.empty() && std::string("=+-@\t\r").find(v[0]) != std::string::npos;
-    return quoted(formula ? "'" + v : v, d);
+    return base::csv_field(formula ? "'" + v : v, d);
   };
   std::string s = o.excel ? "\xEF\xBB\xBF" : "";
   // The notes say what the numbers mean, so a printed list stands on its own (no delimiter in them).
-  s += quoted(
+  s += base::csv_field(
            "# units: metres. x and y in the plan's frame (x to the right and y up on the plan). height above "
            "the floor. size: a marker's side",
            d) +
        eol;
-  s += quoted("# reference points: " + point(list.ref_a) + " / " + point(list.ref_b) + ". dist_" + list.ref_a.name +
+  s += base::csv_field("# reference points: " + point(list.ref_a) + " / " + point(list.ref_b) + ". dist_" + list.ref_a.name +
                   "_m and dist_" + list.ref_b.name + "_m are straight distances from them on the floor",
               d) +
        eol;
-  s += quoted(
+  s += base::csv_field(
            "# yaw_deg: the marker's turn about the vertical (counter-clockwise seen from above) from the plan's +x "
            "to the right-hand edge of its printed image: the localizer maps' yaw. top_edge_deg: where the top "
            "edge of the printed image faces on the plan (face down on a ceiling: yaw - 90; face up: yaw + 90)",

@@ -15,7 +15,7 @@
 #include <stb_image_write.h>
 #pragma GCC diagnostic pop
 
-#include "core/base/xml_escape.hpp"
+#include "core/base/text_escape.hpp"
 #include "core/scene/layers.hpp"
 #include "core/scene/marker_geometry.hpp"
 
