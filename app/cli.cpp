@@ -93,7 +93,11 @@ int run_parsed(CLI::App& app) {
       if (sub->parsed()) {
         // An output never replaces an input (core/base/input_files.hpp); the editor saves what it opened.
         waymark::base::watch_inputs(sub->get_name() != "editor");
-        return run();
+        const int code = run();
+        // Results go to stdout: a full disk or a closed pipe there is a failed command, not a success.
+        std::cout.flush();
+        if (!std::cout) throw waymark::Error("writing the results to stdout failed (a full disk or a closed pipe)");
+        return code;
       }
     // No subcommand: the main job.
     for (auto& [sub, run] : runners())

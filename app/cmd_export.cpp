@@ -116,6 +116,7 @@ void register_export(CLI::App& app) {
   sub->add_option("--scale", o->scale,
                   "svg/pdf: 1:N; 0 picks the largest at which the site fits one sheet, or, where labels would collide "
                   "there, the largest at which none do (tiled)")
+      ->check(CLI::Range(0, 1000000))
       ->capture_default_str();
   sub->add_flag("--fov", o->fov, "svg/pdf/dxf: draw the fields of view");
   sub->add_flag("--save-codes", o->save_codes, "Store the marker code table in the project file");

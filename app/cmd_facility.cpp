@@ -4,7 +4,9 @@
 //   waymark asbuilt PROJECT SURVEY.csv [--tolerance m] [--json OUT] [-o AS_BUILT_PROJECT]
 // All the work is in core/jobs (imports.hpp) and core/imports; this file parses options and prints.
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -72,12 +74,18 @@ void register_import_floorplan(CLI::App& app) {
       ->capture_default_str();
   sub->add_flag("--list-layers", o->list_layers, "DXF: print its layers with their entity counts and stop");
   sub->add_option("--origin", o->origin, "World position x,y (m) of the plan's origin (images: of the first pixel)");
-  sub->add_option("--rotation", o->rotation, "Rotation, degrees counter-clockwise")->capture_default_str();
-  sub->add_option("--opacity", o->opacity, "Opacity of the layer, 0..1")->capture_default_str();
+  sub->add_option("--rotation", o->rotation, "Rotation, degrees counter-clockwise")
+      ->check(CLI::Range(-3600.0, 3600.0))
+      ->capture_default_str();
+  sub->add_option("--opacity", o->opacity, "Opacity of the layer, 0..1")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   sub->add_option("--up", o->up, "Vertical axis of a 3-D model: auto, y or z")->capture_default_str();
-  sub->add_option("--cut-height", o->cut_height, "Height above the model's floor where walls are cut, m");
+  sub->add_option("--cut-height", o->cut_height, "Height above the model's floor where walls are cut, m")
+      ->check(CLI::Range(0.0, 1000.0));
   sub->add_option("--pixels", o->pixels, "Images: two pixels x1,y1,x2,y2 whose real distance is --distance");
-  sub->add_option("--distance", o->distance, "Images: the real distance between the two pixels, m");
+  sub->add_option("--distance", o->distance, "Images: the real distance between the two pixels, m")
+      ->check(CLI::Range(1e-6, 1e5));
   sub->add_option("--area-from-free", o->area_from_free,
                   "ROS maps: the free cells become the free-navigation area NAME (each connected part of 1 m^2 or more "
                   "one area, NAME 1, NAME 2, ... largest first; the robot keeps robot.radius from every obstacle)");
@@ -92,6 +100,15 @@ void register_import_floorplan(CLI::App& app) {
   sub->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
   add_command(app, sub, [o]() {
     if (o->list_layers) {
+      std::string ext = std::filesystem::path(o->file).extension().string();
+      for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      if (ext != ".dxf")
+        throw Error(o->file + ": --list-layers lists a DXF's layers; this is " +
+                    (ext == ".yaml" || ext == ".yml" ? std::string("a ROS map")
+                     : ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".pgm" || ext == ".bmp"
+                         ? std::string("an image")
+                         : "not a DXF (\"" + ext + "\")") +
+                    ", which imports as one layer: there are no layers to choose");
       const auto hidden = imports::dxf_hidden_layers(o->file);
       for (const auto& [name, count] : imports::dxf_layer_counts(o->file)) {
         const auto h = hidden.find(name);
@@ -174,6 +191,7 @@ void register_asbuilt(CLI::App& app) {
                   "Surveyed positions: CSV with marker_id (or id) and/or code, and x_m, y_m (or x, y; x_mm, y_mm)")
       ->required();
   sub->add_option("--tolerance", o->tolerance, "A marker further than this from its plan position is moved, m")
+      ->check(CLI::Range(1e-6, 1000.0))
       ->capture_default_str();
   sub->add_option("--json", o->json_out, "Write the comparison (waymark-asbuilt 1) here; '-' for stdout");
   sub->add_option("--family", o->family, "The marker codes' family (default: the project's code table)");

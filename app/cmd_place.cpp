@@ -37,6 +37,9 @@ void print_placement(std::ostream& os, const placement::Result& r, placement::Me
     os << base::format("  %-24s t_max %6d / T %6d\n", quoted_name(t.name).c_str(), t.t_max, t.T);
   }
   if (r.infeasible) os << "  infeasible: " << r.infeasible->message << "\n";
+  if (!r.fallback.empty())
+    os << "  the greedy gave up (" << r.greedy_gave_up << "); the " << r.fallback
+       << " baseline found a set, pruned to the count above\n";
 }
 
 namespace {
@@ -194,6 +197,7 @@ void register_place(CLI::App& app) {
     opt.cancel = interrupt.token();
     auto line = std::make_shared<ProgressLine>();
     opt.progress = [line](const base::Progress& p) { (*line)(p); };
+    for (const auto& w : placement::mounting_warnings(loaded.project)) std::cerr << "warning: " << with_subject(w) << "\n";
     const auto radius = parse_radius(o->linearization_radius);
     if (o->validate) return place_validated(loaded.project, opt, radius, *o);
     const auto plan = jobs::place(loaded.project, {opt, radius, o->seed});

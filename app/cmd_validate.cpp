@@ -151,6 +151,11 @@ void register_validate(CLI::App& app) {
     const auto& p = loaded.project;
     if (p.trajectories.empty() && p.areas.empty())
       throw Error(o->path + ": /trajectories: there is no trajectory or area to validate");
+    std::shared_ptr<const montecarlo::Task> diagnosis_task;
+    if (o->diagnose > 0 && !p.trajectories.empty()) {  // its limit before anything runs
+      diagnosis_task = montecarlo::make_task(p);
+      montecarlo::check_diagnose_work(*diagnosis_task, o->diagnose);
+    }
     auto s = o->mc.apply(p);
     if (seed->count()) s.seed = o->seed;
     if (threads->count()) s.threads = o->threads;
@@ -185,7 +190,7 @@ void register_validate(CLI::App& app) {
     }
     if (o->diagnose > 0 && o->json_out != "-" && routes)
       print_diagnosis(std::cout,
-                      montecarlo::diagnose(montecarlo::make_task(p), o->diagnose, s.seed, s.threads, interrupt.token()));
+                      montecarlo::diagnose(diagnosis_task, o->diagnose, s.seed, s.threads, interrupt.token()));
     switch (verdict) {
       case montecarlo::Verdict::meets: return exit_ok;
       case montecarlo::Verdict::fails: return exit_guarantee;

@@ -31,8 +31,11 @@ gtest_discover_tests(waymark_sdf_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 3
 
 # Issue 19's corpus of hostile inputs through every subcommand: it runs the release binary some 600
 # times, so the sanitizer passes leave it out (their unit tests cover the same loaders).
-add_executable(waymark_robustness_tests robustness/corpus/test_corpus.cpp)
-target_link_libraries(waymark_robustness_tests PRIVATE GTest::gtest GTest::gtest_main)
+# Issue 45's round four (robustness/round_four) runs the binary the same way.
+file(GLOB WAYMARK_ROUND_FOUR CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/robustness/round_four/*.cpp)
+add_executable(waymark_robustness_tests robustness/corpus/test_corpus.cpp ${WAYMARK_ROUND_FOUR})
+target_link_libraries(waymark_robustness_tests PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+target_include_directories(waymark_robustness_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(waymark_robustness_tests PRIVATE WAYMARK_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                            WAYMARK_BINARY="$<TARGET_FILE:waymark>")
 add_dependencies(waymark_robustness_tests waymark)

@@ -1,5 +1,7 @@
 #include "core/base/json_reader.hpp"
 
+#include "core/base/format.hpp"
+
 #include <sstream>
 
 #include <climits>
@@ -128,6 +130,16 @@ double JsonReader::nonnegative() const {
   const double v = finite_number();
   if (!(v >= 0.0)) fail("expected a number >= 0, got " + j_.dump());
   return v;
+}
+double JsonReader::within(double lo, double hi, const std::string& unit) const {
+  const double v = finite_number();
+  if (!(v >= lo && v <= hi))
+    fail("expected a value in [" + format("%g", lo) + ", " + format("%g", hi) + "]" + (unit.empty() ? "" : " " + unit) +
+         ", got " + j_.dump());
+  return v;
+}
+double JsonReader::within(const std::string& key, double fallback, double lo, double hi, const std::string& unit) {
+  return has(key) ? at(key).within(lo, hi, unit) : fallback;
 }
 double JsonReader::probability() const {
   const double v = finite_number();

@@ -51,6 +51,10 @@ class JsonReader {
   double positive() const;
   double nonnegative() const;
   double probability() const;  // in (0, 1)
+  // A physical quantity in its stated range [lo, hi] (`unit` for the message, e.g. "m"), so that nothing
+  // computed from it overflows to inf or NaN.
+  double within(double lo, double hi, const std::string& unit) const;
+  double within(const std::string& key, double fallback, double lo, double hi, const std::string& unit);
   int integer() const;
   bool boolean() const;
   std::string string() const;

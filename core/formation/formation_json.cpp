@@ -1,5 +1,6 @@
 #include "core/formation/formation_json.hpp"
 
+#include <cmath>
 #include <map>
 
 #include "core/base/error.hpp"
@@ -18,13 +19,14 @@ Robot read_robot(JsonReader r, size_t index) {
   out.id = r.string("id", std::to_string(index + 1));
   if (out.id.empty()) r.at("id").fail("a robot id must not be empty");
   out.position = {r.at("x").finite_number(), r.at("y").finite_number()};
-  out.sigma_V = r.at("sigma_V").positive();
-  out.sigma_phi = r.at("sigma_phi").positive();
-  out.sigma_rho = r.at("sigma_rho").positive();
-  out.sigma_theta = r.at("sigma_theta").positive();
+  // Ranges far beyond any robot, so that no product of them overflows (issue 45: sigma_0 1e200 gave -nan).
+  out.sigma_V = r.at("sigma_V").within(1e-9, 100.0, "m/s");
+  out.sigma_phi = r.at("sigma_phi").within(1e-9, M_PI, "rad");
+  out.sigma_rho = r.at("sigma_rho").within(1e-9, 1000.0, "m");
+  out.sigma_theta = r.at("sigma_theta").within(1e-9, M_PI, "rad");
   if (r.has("sigma_alpha")) {
     JsonReader a = r.at("sigma_alpha");
-    if (!a.value().is_null()) out.sigma_alpha = a.positive();
+    if (!a.value().is_null()) out.sigma_alpha = a.within(1e-9, 1000.0, "m");
   }
   return out;
 }
@@ -92,9 +94,9 @@ FormationSection parse_formation_section(const json& section, const std::string&
   JsonReader r(section, source, "/formation", warnings);
   r.expect_object();
   Team& t = out.team;
-  t.motion.V_o = r.at("V_o").positive();
-  t.motion.phi_o = r.number("phi_o", 0.0);
-  t.motion.dt = r.at("dt").positive();
+  t.motion.V_o = r.at("V_o").within(1e-6, 100.0, "m/s");
+  t.motion.phi_o = r.within("phi_o", 0.0, -2.0 * M_PI, 2.0 * M_PI, "rad");
+  t.motion.dt = r.at("dt").within(1e-4, 10.0, "s");
   {
     auto d = r.at("d_min");
     t.d_min = d.positive();
@@ -127,7 +129,7 @@ FormationSection parse_formation_section(const json& section, const std::string&
       out.optimizer.starts = s.integer();
       if (out.optimizer.starts < 0) s.fail("expected an integer >= 0 (0: automatic)");
     }
-    out.optimizer.time_limit_s = o.nonnegative("time_limit_s", 0.0);
+    out.optimizer.time_limit_s = o.within("time_limit_s", 0.0, 0.0, 86400.0, "s");
   }
   if (r.has("ekf")) {
     JsonReader e = r.at("ekf");
@@ -142,7 +144,7 @@ FormationSection parse_formation_section(const json& section, const std::string&
       if (!s.value().is_number_unsigned()) s.fail("expected an integer >= 0");
       out.ekf.seed = s.value().get<std::uint64_t>();
     }
-    out.ekf.sigma_0 = e.positive("sigma_0", out.ekf.sigma_0);
+    out.ekf.sigma_0 = e.within("sigma_0", out.ekf.sigma_0, 1e-9, 1000.0, "m");
   }
   out.extra = r.unread();
   return out;

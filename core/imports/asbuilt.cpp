@@ -59,8 +59,16 @@ std::vector<SurveyedMarker> parse_survey_csv(const std::string& text_in, const s
     ++skipped;
   const std::vector<std::vector<std::string>> rows(all.begin() + static_cast<long>(skipped), all.end());
   if (rows.empty()) throw Error(source + ": the survey is empty");
+  const std::string header_line = source + ": line " + std::to_string(skipped + 1);
   std::map<std::string, size_t> col;
-  for (size_t i = 0; i < rows[0].size(); ++i) col.emplace(lower(rows[0][i]), i);
+  for (size_t i = 0; i < rows[0].size(); ++i) {
+    const std::string name = lower(rows[0][i]);
+    const auto [at, fresh] = col.emplace(name, i);
+    // The crew's surveyed columns appended after the planned ones: which is the survey? Never the first silently.
+    if (!fresh && !name.empty())
+      throw Error(header_line + ": columns " + std::to_string(at->second + 1) + " and " + std::to_string(i + 1) +
+                  " are both \"" + rows[0][i] + "\"; keep one (the surveyed values) and rename or remove the other");
+  }
   auto find = [&](std::initializer_list<const char*> names) -> std::optional<size_t> {
     for (const char* n : names)
       if (auto it = col.find(n); it != col.end()) return it->second;
@@ -74,7 +82,6 @@ std::vector<SurveyedMarker> parse_survey_csv(const std::string& text_in, const s
     x = find({"x_mm"}), y = find({"y_mm"});
     scale = 0.001;
   }
-  const std::string header_line = source + ": line " + std::to_string(skipped + 1);
   if ((!id && !code) || !x || !y)
     throw Error(header_line +
                 ": the header needs an id column (marker_id or id) or a code column, and x, y columns "

@@ -17,6 +17,7 @@
 #include <stb_image.h>
 #pragma GCC diagnostic pop
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -30,8 +31,8 @@ namespace waymark::imports::detail {
 
 // What stb_image would read wrongly in silence: a FIFO (it would wait for ever), a binary PGM/PPM whose
 // header promises more pixels than the file holds (stb fills the rest, shifting nothing into place), and a
-// header with no pixels at all.
-void check_image_file(const std::filesystem::path& file) {
+// header with no pixels at all. Returns a PNM's maximum sample value (255 for every other image).
+int check_image_file(const std::filesystem::path& file) {
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) throw Error(file.string() + ": cannot read this image: no such file");
   if (!std::filesystem::is_regular_file(file, ec))
@@ -41,7 +42,7 @@ void check_image_file(const std::filesystem::path& file) {
   char m[2] = {0, 0};
   in.read(m, 2);
   const std::string magic(m, 2);
-  if (magic != "P5" && magic != "P6") return;
+  if (magic != "P5" && magic != "P6") return 255;
   long long v[3] = {0, 0, 0};
   for (auto& x : v) {
     while (in >> std::ws && in.peek() == '#') in.ignore(1 << 20, '\n');  // comments between the fields
@@ -64,13 +65,14 @@ void check_image_file(const std::filesystem::path& file) {
     throw Error(file.string() + ": the PNM header says " + std::to_string(v[0]) + " x " + std::to_string(v[1]) +
                 " px (" + std::to_string(need) + " bytes) but the file holds " + std::to_string(size - header) +
                 ": it is truncated; nothing was imported");
+  return static_cast<int>(v[2]);
 }
 
 GreyImage load_grey(const std::filesystem::path& file, long long max_pixels) {
   GreyImage g;
   int comp = 0;
   base::note_input(file);
-  check_image_file(file);
+  const int maxval = check_image_file(file);
   if (!stbi_info(file.string().c_str(), &g.width, &g.height, &comp))
     throw Error(file.string() + ": cannot read this image: " + stbi_failure_reason());
   if (static_cast<long long>(g.width) * g.height > max_pixels)
@@ -80,6 +82,10 @@ GreyImage load_grey(const std::filesystem::path& file, long long max_pixels) {
   if (!data) throw Error(file.string() + ": cannot read this image: " + stbi_failure_reason());
   g.pixels.assign(data, data + static_cast<size_t>(g.width) * g.height);
   stbi_image_free(data);
+  // stb keeps a PNM's samples as they are; map_server (GraphicsMagick) reads them as a fraction of the
+  // header's maximum: a map saved with maximum 100 has its white at 100.
+  if (maxval < 255)
+    for (auto& v : g.pixels) v = static_cast<unsigned char>(std::min(255, (std::min<int>(v, maxval) * 255 + maxval / 2) / maxval));
   return g;
 }
 

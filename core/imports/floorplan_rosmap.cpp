@@ -79,7 +79,13 @@ MapYaml read_yaml(const std::filesystem::path& file) {
       if (v.size() != 3) throw Error(where + " (origin): expected [x, y, yaw], three numbers");
       m.origin = {v[0], v[1], v[2]}, has_origin = true;
     } else if (key == "negate") {
-      m.negate = value == "1" || value == "true" || value == "True";
+      // map_server reads an integer and negates for any but 0; YAML's booleans read as 1 and 0.
+      if (value == "true" || value == "True" || value == "TRUE")
+        m.negate = true;
+      else if (value == "false" || value == "False" || value == "FALSE")
+        m.negate = false;
+      else
+        m.negate = number(value, where + " (negate)") != 0.0;
     } else if (key == "occupied_thresh") {
       m.occupied_thresh = number(value, where + " (occupied_thresh)");
     } else if (key == "free_thresh") {

@@ -245,13 +245,17 @@ void apply_layout(project::Project& p, ImportedLayout& layout) {
     throw Error((layout.where.empty() ? std::string() : layout.where + ": ") + "layout \"" + layout.layout_id +
                 "\": no route with two points or more for the robot to drive (every route's nodes coincide)");
   p.trajectories = std::move(routes);
+  // A zone replaces the project's region of its name, else joins them: by an index, as a layout may
+  // hold 200,000 stations (issue 45: linear work).
+  std::unordered_map<std::string, size_t> by_name;
+  for (size_t i = 0; i < p.regions.size(); ++i) by_name.emplace(p.regions[i].name, i);
   for (const auto* zones : {&layout.zones, &layout.corridors})
     for (const auto& z : *zones) {
-      auto it = std::find_if(p.regions.begin(), p.regions.end(), [&](const auto& r) { return r.name == z.name; });
-      if (it != p.regions.end())
-        *it = z;
-      else
+      const auto [it, fresh] = by_name.emplace(z.name, p.regions.size());
+      if (fresh)
         p.regions.push_back(z);
+      else
+        p.regions[it->second] = z;
     }
   for (const auto& a : layout.areas) p.put_area(a);
   Eigen::Vector4d b = p.bounds;

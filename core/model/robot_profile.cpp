@@ -50,7 +50,7 @@ void validate(const RobotProfile& p) {
   for (int i = 0; i < 2; ++i)
     require(finite_positive(p.lqr_d[i]) && p.lqr_d[i] <= 1e6, "LQR weight D must be in (0, 1e6]");
   require(finite_positive(p.cruise_speed) && p.cruise_speed <= 20.0, "cruise_speed must be in (0, 20] m/s");
-  require(finite_positive(p.max_turn_rate), "max_turn_rate must be > 0");
+  require(finite_positive(p.max_turn_rate) && p.max_turn_rate <= 100.0, "max_turn_rate must be in (0, 100] rad/s");
   require(finite_nonnegative(p.path_tolerance) && p.path_tolerance <= 100.0, "path_tolerance must be in [0, 100] m");
   require(finite_nonnegative(p.radius) && p.radius <= 10.0, "radius must be in [0, 10] m");
   require(finite_nonnegative(p.r_min) && p.r_min < p.fov, "r_min must be >= 0 and below fov");
@@ -59,7 +59,7 @@ void validate(const RobotProfile& p) {
   require(p.min_visible >= 0 && p.min_visible <= 20, "min_visible must be in [0, 20]");
   require(!p.landmark_height || std::isfinite(*p.landmark_height), "landmark_height must be finite");
   require(finite_nonnegative(p.opening_angle) && p.opening_angle < M_PI, "opening_angle must be in [0, 180) deg");
-  require(finite_nonnegative(p.marker_size), "marker_size must be >= 0");
+  require(finite_nonnegative(p.marker_size) && p.marker_size <= 10.0, "marker_size must be in [0, 10] m");
   require(finite_positive(p.sigma_p) && p.sigma_p <= 1000.0, "sigma_p must be in (0, 1000] m");
   require(finite_positive(p.sigma_psi) && p.sigma_psi <= M_PI, "sigma_psi must be in (0, 180] deg");
 }

@@ -1,5 +1,7 @@
 #include "core/montecarlo/diagnosis.hpp"
 
+#include "core/base/format.hpp"
+
 #include <tbb/info.h>
 #include <tbb/task_arena.h>
 
@@ -69,6 +71,18 @@ double share(std::int64_t a, std::int64_t b) { return b > 0 ? static_cast<double
 
 }  // namespace
 
+void check_diagnose_work(const Task& task, std::int64_t episodes) {
+  double pairs = 0.0;
+  for (const auto& lin : task.trajectories) pairs += static_cast<double>(episodes) * (lin.T() + 1);
+  if (pairs <= max_diagnose_steps) return;
+  const double per_episode = pairs / static_cast<double>(episodes);
+  throw Error(base::format(
+      "--diagnose %lld: that many episodes of each of the %zu routes are %.3g steps, more than the %.3g a diagnosis "
+      "drives (some minutes on two cores); give at most %lld",
+      static_cast<long long>(episodes), task.trajectories.size(), pairs, max_diagnose_steps,
+      std::max(1LL, static_cast<long long>(max_diagnose_steps / per_episode))));
+}
+
 Diagnosis diagnose(std::shared_ptr<const Task> task_ptr, std::int64_t episodes, std::uint64_t seed, int threads,
                    const base::CancelToken* cancel, const std::function<void(const RangeTally&)>& done) {
   if (!task_ptr) throw Error("montecarlo: no task");
@@ -81,6 +95,7 @@ Diagnosis diagnose(std::shared_ptr<const Task> task_ptr, std::int64_t episodes, 
   std::int64_t pairs = 0, pairs_done = 0;
   RangeTally so_far;
   for (const auto& lin : task.trajectories) pairs += episodes * (lin.T() + 1);
+  check_diagnose_work(task, episodes);
   for (size_t i = 0; i < task.trajectories.size(); ++i) {
     const auto& lin = task.trajectories[i];
     const int T = lin.T();

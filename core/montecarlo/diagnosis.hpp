@@ -61,6 +61,10 @@ inline void add_range_bins(std::vector<std::int64_t>& updates, std::vector<std::
   if (more_updates.size() > updates.size()) updates.resize(more_updates.size(), 0), breaks.resize(more_updates.size(), 0);
   for (size_t b = 0; b < more_updates.size(); ++b) updates[b] += more_updates[b], breaks[b] += more_breaks[b];
 }
+// The most episode steps (episodes x every route's steps) one diagnosis drives: some minutes on two cores.
+inline constexpr double max_diagnose_steps = 1e9;
+// Throws waymark::Error, naming --diagnose and the most episodes that fit, when `episodes` would drive more.
+void check_diagnose_work(const Task& task, std::int64_t episodes);
 // `done` (may be empty) hears the tally so far, from the calling thread, about twenty times a trajectory.
 Diagnosis diagnose(std::shared_ptr<const Task> task, std::int64_t episodes, std::uint64_t seed, int threads,
                    const base::CancelToken* cancel = nullptr,

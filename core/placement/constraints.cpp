@@ -17,8 +17,22 @@ Constraints Constraints::of(const project::Project& p) {
       box << std::min(box[0], q.x()), std::min(box[1], q.y()), std::max(box[2], q.x()), std::max(box[3], q.y());
     c.forbidden_boxes.push_back(box);
   }
-  if (!p.robot.surface_mounted) c.occupied = estimation::project_occluders(p);
+  // A surface-mounted profile's candidates stand in front of their faces, outside; the baselines and the
+  // markers --extend keeps are held to the material as well (issue 45).
+  c.occupied = estimation::project_occluders(p);
   return c;
+}
+
+std::vector<std::string> mounting_warnings(const project::Project& p) {
+  std::vector<std::string> out;
+  if (!p.robot.surface_mounted || !p.mounting_surfaces().empty()) return out;
+  const std::string why = !p.floorplan                        ? "the project has no floor plan"
+                          : p.mounting.surfaces && p.mounting.surfaces->empty() ? "/mounting/surfaces is empty"
+                                                                               : "no layer of the floor plan occludes";
+  out.push_back("/robot: profile \"" + p.robot.name + "\" mounts its landmarks on surfaces (walls, posts, racks), but " +
+                why + ": they are placed at free spots instead, on the routes themselves included (import the floor "
+                "plan, or name its layers in mounting.surfaces)");
+  return out;
 }
 
 std::string Constraints::why_not(const Eigen::Vector2d& l) const {

@@ -25,7 +25,6 @@ struct Constraints {
   estimation::PointGrid path;  // the desired positions of every route, radius the clearance
   double path_clearance = 0.0;
   // The floor plan's racks, columns and occupied cells: no landmark stands in them (issue 33 point 8).
-  // Null for a surface-mounted profile, whose candidates lie on their faces by design.
   std::shared_ptr<const model::Occluders> occupied;
 
   // Mounting surfaces (docs/model.md, Line of sight): when `surface` is not empty, a landmark goes only at
@@ -54,5 +53,9 @@ struct Constraints {
   // Position and spacing to the landmarks already there.
   bool admissible(const Eigen::Vector2d& l, std::span<const Eigen::Vector2d> others) const;
 };
+
+// What placement will do that the user may not expect from the project: a surface-mounted profile (reflectors)
+// with no surface to mount on places at free spots, on the routes themselves included.
+std::vector<std::string> mounting_warnings(const project::Project& p);
 
 }  // namespace waymark::placement

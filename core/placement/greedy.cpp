@@ -93,9 +93,17 @@ Infeasibility infeasible(const Context& ctx, int k, double best_a, const std::st
   f.where = tr.lin().x[t].head<2>();
   f.d_max = tr.lin().d_max[t];
   f.best_a = best_a;
-  char buf[256];
-  std::snprintf(buf, sizeof buf, " at step %d (%.2f, %.2f): d_max %.3f m asked, the best landmark reaches a = %.3f m",
-                t, f.where.x(), f.where.y(), f.d_max, best_a);
+  char buf[320];
+  const Outcome now = tr.outcome();
+  if (now.need > 0 && now.seen_fail < now.need && best_a <= f.d_max)
+    // The bound is met: what fails is the count in view.
+    std::snprintf(buf, sizeof buf,
+                  " at step %d (%.2f, %.2f): %d landmarks in view, min_visible %d asked (a = %.3f m is within d_max "
+                  "%.3f m)",
+                  t, f.where.x(), f.where.y(), now.seen_fail, now.need, best_a, f.d_max);
+  else
+    std::snprintf(buf, sizeof buf, " at step %d (%.2f, %.2f): d_max %.3f m asked, the best landmark reaches a = %.3f m",
+                  t, f.where.x(), f.where.y(), f.d_max, best_a);
   f.message = "trajectory \"" + f.trajectory + "\": " + why + buf;
   return f;
 }

@@ -95,6 +95,20 @@ Result place_landmarks(const project::Project& p, const Options& options) {
   }
   if (options.method == Method::greedy) {
     r.infeasible = greedy(ctx, set);
+    // The greedy adds one landmark at a time where the bound is worst; a min_visible of many may need several
+    // at once, which the baselines' dense sets give. It should not give up where one of them succeeds.
+    if (r.infeasible && p.robot.min_visible > 1) {
+      for (const Method m : {Method::on_grid, Method::random}) {
+        std::vector<Eigen::Vector2d> tried(set.begin(), set.begin() + ctx.fixed_count);
+        if (!baseline(ctx, m, tried)) continue;
+        r.greedy_gave_up = r.infeasible->message;
+        r.fallback = std::string(to_string(m));
+        r.infeasible.reset();
+        set = std::move(tried);
+        ctx.reset_all(set);
+        break;
+      }
+    }
     if (!r.infeasible && options.redundancy) r.infeasible = make_redundant(ctx, set);
     r.greedy_count = static_cast<int>(set.size()) - ctx.fixed_count;
     r.greedy_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

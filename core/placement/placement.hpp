@@ -75,6 +75,9 @@ struct Result {
   // Where the time went: the greedy (or the baseline), the removal pass and the local search.
   double greedy_seconds = 0.0, removal_seconds = 0.0, local_search_seconds = 0.0;
   std::optional<Infeasibility> infeasible;
+  // Where the greedy gave up on a min_visible it could not raise and a baseline found a set (then pruned):
+  // the baseline's name and the greedy's message, said beside the result. Empty otherwise.
+  std::string fallback, greedy_gave_up;
 };
 
 // Places landmarks for every trajectory of the project (one shared set). Fixed landmarks are kept and used;

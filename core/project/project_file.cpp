@@ -144,7 +144,7 @@ model::TrajectorySpec read_trajectory(JsonReader r, size_t index) {
     wi.expect_object();
     model::Waypoint wp;
     wp.p = {wi.at("x").coordinate(), wi.at("y").coordinate()};
-    wp.dwell = wi.nonnegative("dwell", 0.0);
+    wp.dwell = wi.within("dwell", 0.0, 0.0, 86400.0, "s");
     if (i > 0 && (wp.p - t.waypoints.back().p).norm() < 1e-6)
       wi.fail("repeats waypoint " + std::to_string(i - 1) + " (zero-length segment)");
     t.waypoints.push_back(wp);

@@ -20,7 +20,13 @@
 #include "core/imports/floorplan_import.hpp"
 #include "core/imports/lif_import.hpp"
 #include "core/model/trajectory.hpp"
+#include "core/base/text_escape.hpp"
+#include "core/estimation/analysis.hpp"
+#include "core/exports/export_plan.hpp"
+#include "core/installation/installation_list.hpp"
 #include "core/project/project_file.hpp"
+#include "core/sheet/plan_sheet.hpp"
+#include "core/sheet/svg_sink.hpp"
 
 namespace waymark::fuzz {
 
@@ -133,6 +139,106 @@ inline void ros_map(const std::uint8_t* data, std::size_t size) {
         if (!p.allFinite()) std::abort();
   } catch (const Error&) {
   }
+}
+
+// A text XML 1.0 can hold: no control character but tab, newline and return, and every '<' opens a tag,
+// a comment or a declaration, every '&' an entity.
+inline bool xml_text_ok(const std::string& x) {
+  for (size_t i = 0; i < x.size(); ++i) {
+    const auto c = static_cast<unsigned char>(x[i]);
+    if (c < 0x20 && c != '\t' && c != '\n' && c != '\r') return false;
+    if (c == '<' && i + 1 < x.size() && !(std::isalpha(static_cast<unsigned char>(x[i + 1])) || x[i + 1] == '/' ||
+                                           x[i + 1] == '!' || x[i + 1] == '?'))
+      return false;
+    if (c == '&') {
+      const auto semi = x.find(';', i);
+      if (semi == std::string::npos || semi - i > 10) return false;
+    }
+  }
+  return true;
+}
+
+// A DXF is pairs of lines, a group code (an integer) then its value, ending with 0 / EOF and nowhere before.
+inline bool dxf_pairs_ok(const std::string& d) {
+  std::istringstream in(d);
+  std::string code, value;
+  bool ended = false;
+  while (std::getline(in, code)) {
+    if (ended || !std::getline(in, value)) return false;
+    size_t k = code.find_first_not_of(' ');
+    if (k == std::string::npos || code.find_first_not_of("-0123456789", k) != std::string::npos) return false;
+    if (std::stoi(code.substr(k)) == 0 && value == "EOF") ended = true;
+  }
+  return ended;
+}
+
+// Issue 45: a label, a route's name and the author (the input, split at its first two zero bytes) go into
+// every text format; each stays well formed, and the CSV gives the label back as csv_field cleaned it.
+inline void label_formats(const std::uint8_t* data, std::size_t size) {
+  static const project::Project base = [] {
+    return project::parse_project(
+               R"({"format": "waymark-project", "version": 2, "name": "fuzz", "sensor": "range-bearing",
+                   "bounds": [0, 0, 10, 10], "d_max": 0.5, "p_min": 0.99,
+                   "robot": {"marker_size": 0.1},
+                   "trajectories": [{"name": "r", "waypoints": [{"x": 1, "y": 1}, {"x": 9, "y": 1}]}],
+                   "landmarks": [{"id": "L1", "x": 5, "y": 2}, {"id": "L2", "x": 3, "y": 0.5}]})",
+               "fuzz.json")
+        .project;
+  }();
+  std::string parts[3];
+  for (size_t i = 0, k = 0; i < size; ++i) {
+    if (data[i] == 0 && k < 2) {
+      ++k;
+      continue;
+    }
+    parts[k] += static_cast<char>(data[i]);
+  }
+  project::Project p = base;
+  p.landmarks[0].label = parts[0];
+  p.trajectories[0].name = parts[1].empty() ? "r" : parts[1];
+  p.name = parts[2];
+  installation::InstallationOptions io;
+  io.family = "apriltag_36h11";
+  const auto list = installation::installation_list(p, io);
+
+  const auto rows = installation::parse_csv(installation::installation_csv(list));
+  size_t header = 0;
+  while (header < rows.size() && !rows[header].empty() && !rows[header][0].empty() && rows[header][0][0] == '#') ++header;
+  if (rows.size() < header + 3) std::abort();
+  size_t label_col = rows[header].size();
+  for (size_t c = 0; c < rows[header].size(); ++c)
+    if (rows[header][c] == "label") label_col = c;
+  if (label_col == rows[header].size()) std::abort();
+  for (size_t r = header + 1; r < rows.size(); ++r)
+    if (rows[r].size() != rows[header].size()) std::abort();
+  std::string expect = base::csv_field(parts[0]);
+  if (!expect.empty() && expect.front() == '"') {  // the field as a reader gives it back
+    std::string un;
+    for (size_t i = 1; i + 1 < expect.size(); ++i) {
+      un += expect[i];
+      if (expect[i] == '"') ++i;
+    }
+    expect = un;
+  }
+  bool found = false;
+  for (size_t r = header + 1; r < rows.size(); ++r) found = found || rows[r][label_col] == expect;
+  if (!found) std::abort();
+
+  const auto a = estimation::analyze(p);
+  sheet::SheetOptions so;
+  so.author = parts[2];
+  so.revision = parts[0];
+  if (!xml_text_ok(sheet::sheet_svg(sheet::build_sheet(p, &a, so)))) std::abort();
+  std::vector<std::string> notes;
+  if (!xml_text_ok(exports::detail::sdf_world(p, list, 4.0, {}, "w.sdf", notes))) std::abort();
+  const std::string yaml = exports::localizer_map(p, list, exports::ExportFormat::apriltag_ros, {});
+  for (const char c : yaml)
+    if (static_cast<unsigned char>(c) < 0x20 && c != '\n') std::abort();
+  const auto scratch =
+      std::filesystem::temp_directory_path() / ("waymark-fuzz-dxf-" + std::to_string(::getpid()) + ".dxf");
+  const std::string dxf = exports::detail::plan_dxf(p, list, {}, scratch, "plan.dxf");
+  std::filesystem::remove(scratch);
+  if (!dxf_pairs_ok(dxf)) std::abort();
 }
 
 }  // namespace waymark::fuzz

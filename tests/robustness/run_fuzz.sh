@@ -11,7 +11,7 @@ build=build-fuzz
 cmake -S . -B "$build" -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWAYMARK_FUZZ=ON \
   -DWAYMARK_BUILD_UI=OFF -DWAYMARK_BUILD_TESTS=OFF -DWAYMARK_BUILD_BENCHMARKS=OFF >/dev/null
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(fuzz_project_loader fuzz_survey_csv fuzz_floorplan fuzz_cli fuzz_lif_layout fuzz_ros_map)
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_project_loader fuzz_survey_csv fuzz_floorplan fuzz_cli fuzz_lif_layout fuzz_ros_map fuzz_label_formats)
 cmake --build "$build" -j"${WAYMARK_JOBS:-2}" --target "${targets[@]}"
 mkdir -p "$build/artifacts"
 status=0
@@ -25,6 +25,7 @@ for t in "${targets[@]}"; do
     fuzz_cli) cp tests/fuzz/corpus/cli/* "$corpus/" ;;
     fuzz_lif_layout) cp tests/fuzz/corpus/lif/* $(ls tests/fuzz/regressions/lif_* 2>/dev/null) "$corpus/" ;;
     fuzz_ros_map) cp tests/fuzz/corpus/ros_map/* $(ls tests/fuzz/regressions/ros_map_* 2>/dev/null) "$corpus/" ;;
+    fuzz_label_formats) cp tests/fuzz/corpus/label_formats/* tests/fuzz/regressions/label_formats_* "$corpus/" ;;
   esac
   echo "fuzz: $t for ${seconds}s" >&2
   # packaging/lsan.supp: the third-party leaks we know of (fontconfig caches, assimp's OBJ importer).

@@ -1,5 +1,5 @@
 // Every input the fuzzers ever found (tests/fuzz/regressions/, named after the target: project_loader_*,
-// survey_csv_*, floorplan_*, lif_*, ros_map_*) replayed through the same front end in every test run, so a fixed crash
+// survey_csv_*, floorplan_*, lif_*, ros_map_*, label_formats_*) replayed through the same front end in every test run, so a fixed crash
 // stays fixed under GCC and the CI sanitizers too, not only in a clang fuzzing session.
 #include <gtest/gtest.h>
 
@@ -36,6 +36,8 @@ TEST(FuzzRegressions, EveryFoundInputIsHandled) {
       waymark::fuzz::lif_layout(data.data(), data.size());
     else if (name.starts_with("ros_map_"))
       waymark::fuzz::ros_map(data.data(), data.size());
+    else if (name.starts_with("label_formats_"))
+      waymark::fuzz::label_formats(data.data(), data.size());
     else
       ADD_FAILURE() << "no fuzz target is named by the prefix of " << name;
     ++replayed;

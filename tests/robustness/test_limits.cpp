@@ -77,7 +77,10 @@ TEST(Limits, TheProjectsTotalStepsAreBoundedAtLoad) {
             "may have: split the site into several projects, or lengthen robot.dt");
   // One trajectory over its own limit is named by its pointer.
   j["trajectories"] = json::array(
-      {ts[0], {{"name", "nap"}, {"waypoints", {{{"x", 0.0}, {"y", 0.0}, {"dwell", 1e9}}, {{"x", 5.0}, {"y", 0.0}}}}}});
+      {ts[0], {{"name", "nap"},
+               {"waypoints",
+                {{{"x", 0.0}, {"y", 0.0}, {"dwell", 86400.0}}, {{"x", 5.0}, {"y", 0.0}, {"dwell", 86400.0}},
+                 {{"x", 5.0}, {"y", 5.0}, {"dwell", 86400.0}}}}}});
   EXPECT_NE(load_error_of(j).find("big.json: /trajectories/1: trajectory \"nap\": its dwell times need"),
             std::string::npos)
       << load_error_of(j);

@@ -65,10 +65,10 @@ TEST(FormationErrors, BadValuesNameFileAndPointer) {
   EXPECT_NE(ekf_error_of(s).find("/formation/d_min: expected a positive number"), std::string::npos);
   s = fig1_section(4);
   s["robots"][1]["sigma_V"] = -0.1;
-  EXPECT_EQ(ekf_error_of(s), "t.json: /formation/robots/1/sigma_V: expected a positive number, got -0.1");
+  EXPECT_EQ(ekf_error_of(s), "t.json: /formation/robots/1/sigma_V: expected a value in [1e-09, 100] m/s, got -0.1");
   s = fig1_section(4);
   s["robots"][2]["sigma_alpha"] = -0.2;
-  EXPECT_EQ(ekf_error_of(s), "t.json: /formation/robots/2/sigma_alpha: expected a positive number, got -0.2");
+  EXPECT_EQ(ekf_error_of(s), "t.json: /formation/robots/2/sigma_alpha: expected a value in [1e-09, 1000] m, got -0.2");
   s = fig1_section(4);
   s["robots"] = json::array({s["robots"][0]});
   EXPECT_EQ(ekf_error_of(s), "t.json: /formation/robots: a formation needs at least 2 robots, got 1");

@@ -103,9 +103,11 @@ TEST(RouteCrossings, NoMarkerIsPlacedInOccupiedMaterial) {
   EXPECT_FALSE(c.mountable({10, 7}));
   EXPECT_NE(c.why_not({10, 7}).find("occupied area of the floor plan"), std::string::npos) << c.why_not({10, 7});
   EXPECT_TRUE(c.mountable({10, 9}));
-  EXPECT_TRUE(placement::Constraints::of(hall_with("racks", {{{6, 6}, {14, 6}, {14, 8}, {6, 8}, {6, 6}}}, true))
-                  .mountable({10, 7}))
-      << "a surface-mounted profile's candidates are on the faces by design";
+  // A surface-mounted profile's candidates stand 2 cm in front of the faces; inside the rack nothing goes,
+  // whichever method places (issue 45: the baselines put reflectors inside racks).
+  const auto surface = placement::Constraints::of(hall_with("racks", {{{6, 6}, {14, 6}, {14, 8}, {6, 8}, {6, 6}}}, true));
+  EXPECT_FALSE(surface.mountable({10, 7}));
+  EXPECT_TRUE(surface.mountable({10, 8.02}));
   const auto room = placement::Constraints::of(hall_with("occupied", ring_walls()));
   EXPECT_TRUE(room.mountable({10, 7}));
   EXPECT_FALSE(room.mountable({0.25, 7}));
