@@ -81,7 +81,14 @@ void register_formation(CLI::App& app) {
     }
     // The work of what was asked, before anything is printed.
     if (o->ekf) formation::check_ekf_work(section.team.size(), section.ekf);
-    if (o->optimize) formation::check_optimize_work(section.team.size(), section.optimizer);
+    if (o->optimize) try {
+        formation::check_optimize_work(section.team.size(), section.optimizer);
+      } catch (const Error& e) {
+        // A limit given on the command line is named as the option the user typed.
+        const std::string what = e.what(), key = "/formation/optimizer/time_limit_s";
+        if (!o->time_limit || what.rfind(key, 0) != 0) throw;
+        throw Error("--time-limit" + what.substr(key.size()));
+      }
     std::ostream& os = o->json_out == "-" ? std::cerr : std::cout;
     formation::Team& team = section.team;
     char buf[256];

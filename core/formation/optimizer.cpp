@@ -224,8 +224,25 @@ double optimize_work(int robots, const OptimizerOptions& options) {
   return starts * options.max_evaluations * state * state * state;  // each evaluation solves a 2N x 2N DARE
 }
 
+double slsqp_step_seconds(int robots) {
+  // SLSQP's least-squares step over 2(N-1) variables and N(N-1)/2 pair constraints: about pairs x variables^2
+  // operations, at 5e8 a second (150 robots measured at about 1 s a step on this 2-core machine idle, 2 s
+  // loaded: the loaded figure).
+  const double vars = 2.0 * (robots - 1), pairs = 0.5 * robots * (robots - 1);
+  return pairs * vars * vars / 5e8;
+}
+
 void check_optimize_work(int robots, const OptimizerOptions& options) {
-  if (options.time_limit_s > 0.0) return;  // the limit bounds it
+  if (options.time_limit_s > 0.0) {
+    // The limit is checked between steps: a step longer than half the limit cannot keep it (issue 45).
+    const double step = slsqp_step_seconds(robots);
+    if (step > 0.5 * options.time_limit_s)
+      throw Error(base::format(
+          "/formation/optimizer/time_limit_s: %g s cannot be kept with %d robots: one step of the search takes "
+          "about %.2g s and is not interrupted; give at least %.2g s",
+          options.time_limit_s, robots, step, 2.0 * step));
+    return;
+  }
   const double work = optimize_work(robots, options);
   if (work <= max_optimize_work) return;
   const double per_start = work / (options.starts > 0 ? options.starts : 16 + 8 * robots);

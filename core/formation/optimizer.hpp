@@ -34,8 +34,10 @@ struct OptimizationResult {
 // The search's work, about starts x evaluations x (2N)^3, and its bound without a time limit (about a
 // minute on a 2-core machine: N = 20 with the default starts). check_optimize_work throws waymark::Error
 // naming /formation/optimizer and what to set when the work is over it; optimize_formation calls it first.
+// With a time limit, it refuses a limit shorter than twice one SLSQP step, which nothing interrupts.
 inline constexpr double max_optimize_work = 6e9;
 double optimize_work(int robots, const OptimizerOptions& options);
+double slsqp_step_seconds(int robots);
 void check_optimize_work(int robots, const OptimizerOptions& options);
 
 OptimizationResult optimize_formation(const Team& team, const OptimizerOptions& options = {},

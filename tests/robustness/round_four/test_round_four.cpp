@@ -443,6 +443,26 @@ TEST(BoundedWork, ADiagnosisBeyondItsLimitIsRefusedBeforeItStarts) {
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 30.0);
 }
 
+TEST(BoundedWork, ATimeLimitOneSearchStepWouldOverrunIsRefusedNamingTheOption) {
+  auto j = load(example("formation-n10.json"));
+  auto& robots = j["formation"]["robots"];
+  const auto first = robots;
+  for (int i = 10; i < 150; ++i) {
+    auto r = first[i % 10];
+    r["id"] = "r" + std::to_string(i + 1);
+    r["x"] = 0.9 * (i % 15);
+    r["y"] = 0.9 * (i / 15);
+    r["sigma_alpha"] = nullptr;
+    robots.push_back(r);
+  }
+  const auto project = scratch("team150.json");
+  save(project, j);
+  const auto r = run_waymark("formation " + project.string() + " --optimize --time-limit 1");
+  EXPECT_EQ(r.rc, 1) << r.out;
+  EXPECT_NE(r.err.find("--time-limit: 1 s cannot be kept with 150 robots"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("give at least"), std::string::npos) << r.err;
+}
+
 TEST(BoundedWork, TwoHundredThousandStationsImportInLinearTime) {
   nlohmann::json lif = {
       {"metaInformation", {{"projectIdentification", "stations"}, {"creator", "test"}, {"exportTimestamp", "2026-12-24T00:00:00Z"}, {"lifVersion", "2.0.0"}}},
