@@ -155,7 +155,7 @@ double sight_clearance(const model::Occluders& occluders, const Eigen::Vector2d&
   const bool crossed = occluders.for_edges_along(centre, l, cap, [&](const model::OccluderEdge& e) {
     const auto range = below_range(h_s, l_z, e.height);
     if (!range || stands_in(occluders, inside, centre, e.occluder)) return false;
-    const auto [s1, s2] = *range;
+    const double s1 = range->first, s2 = range->second;  // plain names: clang 14 captures no structured binding
     const Eigen::Vector2d p = centre + s1 * (l - centre), q = centre + s2 * (l - centre);
     if (surely_farther(e.a, e.b, p, q, clearance)) return false;  // no hull up to the clearance reaches it
     const Eigen::Vector2d d = e.b - e.a;

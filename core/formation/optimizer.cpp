@@ -234,8 +234,14 @@ double slsqp_step_seconds(int robots) {
 
 void check_optimize_work(int robots, const OptimizerOptions& options) {
   if (options.time_limit_s > 0.0) {
-    // The limit is checked between steps: a step longer than half the limit cannot keep it (issue 45).
+    // The limit is checked between steps, so it is kept to within one step: a step longer than a second, or
+    // than half the limit, cannot keep it (issue 45).
     const double step = slsqp_step_seconds(robots);
+    if (step > 1.0)
+      throw Error(base::format(
+          "/formation/optimizer/time_limit_s: no time limit can be kept with %d robots: one step of the search "
+          "takes about %.2g s and is not interrupted (at most about 120 robots keep a limit to within a second)",
+          robots, step));
     if (step > 0.5 * options.time_limit_s)
       throw Error(base::format(
           "/formation/optimizer/time_limit_s: %g s cannot be kept with %d robots: one step of the search takes "

@@ -457,10 +457,16 @@ TEST(BoundedWork, ATimeLimitOneSearchStepWouldOverrunIsRefusedNamingTheOption) {
   }
   const auto project = scratch("team150.json");
   save(project, j);
-  const auto r = run_waymark("formation " + project.string() + " --optimize --time-limit 1");
+  const auto r = run_waymark("formation " + project.string() + " --optimize --time-limit 10");
   EXPECT_EQ(r.rc, 1) << r.out;
-  EXPECT_NE(r.err.find("--time-limit: 1 s cannot be kept with 150 robots"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("give at least"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--time-limit: no time limit can be kept with 150 robots"), std::string::npos) << r.err;
+  // 100 robots: a step of about 0.4 s keeps 1 s within a second, but not 0.5 s.
+  robots.erase(robots.begin() + 100, robots.end());
+  save(project, j);
+  const auto r2 = run_waymark("formation " + project.string() + " --optimize --time-limit 0.5");
+  EXPECT_EQ(r2.rc, 1) << r2.out;
+  EXPECT_NE(r2.err.find("--time-limit: 0.5 s cannot be kept with 100 robots"), std::string::npos) << r2.err;
+  EXPECT_NE(r2.err.find("give at least"), std::string::npos) << r2.err;
 }
 
 TEST(BoundedWork, TwoHundredThousandStationsImportInLinearTime) {
