@@ -78,7 +78,8 @@ std::optional<Move> removal_by_move(Context& ctx, std::span<const Eigen::Vector2
     if (without[m].first == -2) without[m] = first_failure_without(ctx, m);
     return without[m];
   };
-  const auto [k, t] = failure_without(j);
+  const auto failing = failure_without(j);
+  const int k = failing.first, t = failing.second;  // plain names: clang 14 captures no structured binding
   if (k < 0) return Move{j, -1, {}};
   if (t <= 0) return std::nullopt;
   const Eigen::Vector2d centre = ctx.trajectories[k].lin().x[t].head<2>();
