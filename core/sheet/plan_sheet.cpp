@@ -275,7 +275,8 @@ std::vector<SheetGroup> marker_groups(const Document& d, const scene::View& v, c
         // air around it is kept where it can be: touching another's air is no collision.
         // Covered four times over is buried: counting further tells places apart no better.
         const double buried = 4.0 * (b[2] - b[0]) * (b[3] - b[1]);
-        const double hard = occ.hard.overlap(tight, std::min(buried, best_cost / 1e3));
+        // What would stand outside the drawing is cut off by its frame: as bad as covering a marker.
+        const double hard = occ.hard.overlap(tight, std::min(buried, best_cost / 1e3)) + outside(tight);
         if (1e3 * hard >= best_cost) continue;
         const double cost = 1e3 * hard + 10.0 * occ.hard.overlap(b, std::min(buried, best_cost / 10.0)) +
                             occ.soft.overlap(b, std::min(buried, best_cost)) + 10.0 * outside(b) +
@@ -419,8 +420,9 @@ double legend(const Document& d, double x, double y, double w, std::vector<scene
 }
 
 // The title block: what the plan is, the guarantee it was made for, and the document's fields.
-double title_block(const Document& d, int scale, int page, int pages, double x, double y_bottom, double w,
-                   std::vector<scene::Item>& out) {
+// `scale`: this sheet's own (the overview's where tiled); `tile_scale`: the tiles' (0: not tiled).
+double title_block(const Document& d, int scale, int tile_scale, int page, int pages, double x, double y_bottom,
+                   double w, std::vector<scene::Item>& out) {
   const auto& p = *d.p;
   struct Line {
     std::string text;
@@ -430,8 +432,9 @@ double title_block(const Document& d, int scale, int page, int pages, double x, 
   std::vector<Line> lines;
   lines.push_back({p.name.empty() ? std::string("Waymark project") : p.name, 12.0f});
   lines.push_back({"Marker installation plan", 9.0f});
-  lines.push_back({"Scale 1:" + std::to_string(scale) + " on " + (d.paper == Paper::a3 ? "A3" : "A4") +
-                       " landscape; metres; north " +
+  lines.push_back({"Scale 1:" + std::to_string(scale) +
+                       (tile_scale > 0 ? " (overview; the tiles 1:" + std::to_string(tile_scale) + ")" : "") + " on " +
+                       (d.paper == Paper::a3 ? "A3" : "A4") + " landscape; metres; north " +
                        (p.sheet.north_deg == 0.0 ? "up the sheet" : fmt("%.1f deg", p.sheet.north_deg) + " from up"),
                    8.0f});
   lines.push_back({"Guarantee: p_min " + fmt("%.3g", p.p_min) + ", d_max " + fmt("%.2f m", p.d_max) +
@@ -828,16 +831,17 @@ Sheet build_sheet(const project::Project& p_in, const estimation::ProjectAnalysi
   const double table_y = column_head(tiled ? fit_scale : s.scale, first.items);
   // The number of sheets depends on how the table runs on; the title blocks are written once it is known.
   std::vector<scene::Item> scratch;
-  const double tb_height = title_block(d, s.scale, 1, 1, cx, s.height - margin, column, scratch);
+  const int sheet_scale = tiled ? fit_scale : s.scale, tile_scale = tiled ? s.scale : 0;
+  const double tb_height = title_block(d, sheet_scale, tile_scale, 1, 1, cx, s.height - margin, column, scratch);
   const bool heights_missing =
       std::any_of(d.list.rows.begin(), d.list.rows.end(), [](const auto& r) { return !r.height; });
   const double note_h = heights_missing ? 10.0 : 0.0;
   size_t next =
       table(d, 0, cx, table_y + 14, column, s.height - margin - table_y - 14 - tb_height - 8 - note_h, first.items);
   first.items.emplace_back(text(cx, table_y, "Markers", 10.0f));
+  const std::string no_height = "h m \"-\": no height set; mount in the sensor's plane";
   if (heights_missing)
-    first.items.emplace_back(text(cx, s.height - margin - tb_height - 6,
-                                  "h m \"-\": no height set; mount in the sensor's plane", 6.5f, Anchor::bottom_left));
+    first.items.emplace_back(text(cx, s.height - margin - tb_height - 6, no_height, 6.5f, Anchor::bottom_left));
   s.pages.push_back(std::move(first));
 
   std::vector<std::string> what;  // the strip's text for each page after the first
@@ -856,12 +860,15 @@ Sheet build_sheet(const project::Project& p_in, const estimation::ProjectAnalysi
     more.items.emplace_back(
         box(margin - 4, margin - 4, s.width - 2 * margin + 8, s.height - 2 * margin + 8, scene::none, {ink, 1.2f}));
     more.items.emplace_back(text(margin, margin, "Markers (continued)", 10.0f));
+    // Each table sheet says why its heights are "-": a crew member may hold this sheet alone.
+    if (heights_missing)
+      more.items.emplace_back(text(s.width - margin, margin, no_height, 6.5f, Anchor::top_right));
     next = table(d, next, margin, margin + 14, s.width - 2 * margin, s.height - 2 * margin - 14 - 40, more.items);
     s.pages.push_back(std::move(more));
     what.push_back("Marker table, continued");
   }
   const int pages = static_cast<int>(s.pages.size());
-  title_block(d, s.scale, 1, pages, cx, s.height - margin, column, s.pages[0].items);
+  title_block(d, sheet_scale, tile_scale, 1, pages, cx, s.height - margin, column, s.pages[0].items);
   for (int i = 1; i < pages; ++i)
     title_strip(d, what[i - 1], i + 1, pages, s.width - margin, s.height - margin, column, s.pages[i].items);
   return s;

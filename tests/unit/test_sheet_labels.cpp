@@ -156,6 +156,52 @@ TEST_F(DistributionCentreSheet, TextStaysInsideTheFrameAndItsBlock) {
   EXPECT_GE(inside, 9);
 }
 
+// Issue 47 point 7: no marker label is cut by the drawing's frame (the overview printed "65 #939" for
+// "1665 #939" at its left edge): a label is printed whole inside the drawing, or not at all.
+TEST_F(DistributionCentreSheet, NoMarkerLabelIsCutByTheFrame) {
+  const sheet::TextMeasure m;
+  int labels = 0;
+  for (size_t i = 0; i < sheet_->pages.size(); ++i) {
+    const auto& page = sheet_->pages[i];
+    if (!page.drawing) continue;
+    const auto& d = *page.drawing;
+    for (const auto& g : d.groups)
+      for (const auto& it : g.items)
+        if (const auto* t = std::get_if<scene::Text>(&it); t && !t->text.empty()) {
+          const auto b = m.box(*t, d.view);
+          const bool shows = b[2] > 0 && b[0] < d.box[2] && b[3] > 0 && b[1] < d.box[3];
+          if (!shows) continue;
+          ++labels;
+          EXPECT_TRUE(b[0] >= -0.5 && b[1] >= -0.5 && b[2] <= d.box[2] + 0.5 && b[3] <= d.box[3] + 0.5)
+              << "sheet " << i + 1 << ": \"" << t->text << "\" runs over the frame";
+        }
+  }
+  EXPECT_GT(labels, static_cast<int>(project_->landmarks.size()));
+}
+
+// Issue 47 point 7: each sheet's title block or strip gives its own scale (the overview said 1:200, the
+// tiles' scale), and every sheet of the marker table says why its heights are "-".
+TEST_F(DistributionCentreSheet, EachSheetGivesItsOwnScaleAndWhyHeightsAreMissing) {
+  auto texts_of = [](const sheet::SheetPage& page) {
+    std::string all;
+    for (const auto& it : page.items)
+      if (const auto* t = std::get_if<scene::Text>(&it)) all += t->text + "\n";
+    return all;
+  };
+  const std::string first = texts_of(sheet_->pages[0]);
+  EXPECT_NE(first.find("Scale 1:1500 (overview; the tiles 1:" + std::to_string(sheet_->scale) + ")"), std::string::npos)
+      << first;
+  int tables = 0;
+  for (size_t i = 1; i < sheet_->pages.size(); ++i) {
+    const std::string page = texts_of(sheet_->pages[i]);
+    if (page.find("Markers (continued)") == std::string::npos) continue;
+    ++tables;
+    EXPECT_NE(page.find("no height set"), std::string::npos) << "sheet " << i + 1;
+  }
+  EXPECT_GT(tables, 10);
+  EXPECT_NE(first.find("no height set"), std::string::npos);
+}
+
 // The scale bar is in the column, never on the drawing where it could cover a marker.
 TEST_F(DistributionCentreSheet, TheScaleBarIsBesideTheDrawing) {
   for (size_t i = 0; i <= static_cast<size_t>(sheet_->tiles); ++i) {
