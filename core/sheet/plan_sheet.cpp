@@ -712,8 +712,9 @@ Sheet build_sheet(const project::Project& p_in, const estimation::ProjectAnalysi
   auto collisions_at = [&](int n) {
     scene::View v;
     v.px_per_m = ppm_of(n);
-    v.width = static_cast<int>(std::ceil(cw * v.px_per_m + 2 * inner));
-    v.height = static_cast<int>(std::ceil(ch * v.px_per_m + 2 * inner));
+    // At least the drawing's box: a label beside the content, within the box, is no collision with the frame.
+    v.width = static_cast<int>(std::max(drawing_box[2], std::ceil(cw * v.px_per_m + 2 * inner)));
+    v.height = static_cast<int>(std::max(drawing_box[3], std::ceil(ch * v.px_per_m + 2 * inner)));
     v.centre = middle;
     scene::BuildOptions with = bo;
     with.reserved = symbol_boxes(d, v);
