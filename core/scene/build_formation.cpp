@@ -36,7 +36,14 @@ void build_formation(const Ctx& c, Layer& out) {
     e.stroke = {rgb(140, 140, 140), 1.5f * c.px};
     put(out.items, std::move(e));
   }
-  const double scale = estimation::confidence_scale(f.p) * formation_exaggeration(f);
+  // During a drag the factor stays the one it began with: the old outline and the live ellipse compare.
+  const double scale = estimation::confidence_scale(f.p) *
+                       (f.before && f.before->exaggeration > 0.0 ? f.before->exaggeration : formation_exaggeration(f));
+  if (f.before && !f.before->P.isZero()) {
+    Ellipse e = covariance_ellipse(f.before->position, f.before->P, scale);
+    e.outline = Stroke{with_alpha(robot_color, 110), 1.0f * c.px};
+    put(out.items, e);
+  }
   for (const auto& r : f.robots) {
     if (r.P.isZero()) continue;
     Ellipse e = covariance_ellipse(r.position, r.P, scale);

@@ -3,6 +3,7 @@
 // does not compute anything about formations itself.
 #include <Eigen/Core>
 #include <string>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -22,6 +23,14 @@ struct FormationInput {
   double heading = 0.0;                    // phi_o, rad: an arrow shows the direction of travel
   double trace_P = -1.0;                   // trace(P_inf) for the legend; < 0: not shown
   double d_min = -1.0;                     // for the legend; < 0: not shown
+  // A robot being dragged: where it stood and its P block when the drag began, drawn as a faint outline
+  // under its live ellipse, so that the change shows as it happens.
+  struct Before {
+    Eigen::Vector2d position = Eigen::Vector2d::Zero();
+    Eigen::Matrix2d P = Eigen::Matrix2d::Zero();
+    double exaggeration = 0.0;  // the ellipses' factor when the drag began, kept for its duration
+  };
+  std::optional<Before> before;
 };
 
 }  // namespace waymark::scene

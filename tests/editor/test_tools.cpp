@@ -5,6 +5,9 @@
 #include <GLFW/glfw3.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
+
 #include "tests/editor/ui_harness.hpp"
 
 namespace waymark {
@@ -64,6 +67,52 @@ TEST(Tools, AGridForRoutesDoesNotSnapRobots) {
   const double tol = 2.0 / s.canvas.view.px_per_m;
   EXPECT_NEAR(now.x(), to.x(), tol) << "not snapped to the 1 m grid";
   EXPECT_NEAR(now.y(), to.y(), tol);
+}
+
+// Issue 47 point 6: the Select tool grabs a formation's robots, and while one is dragged the canvas keeps
+// its ellipse from before the drag (a faint outline in the scene) and says how trace(P_inf) changes.
+TEST(Tools, SelectDragsARobotAndShowsTheChangeAsItHappens) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->open(std::string(WAYMARK_SOURCE_DIR) + "/projects/formation-n4.json");
+  h.frame();
+  auto& s = h.app->state();
+  ASSERT_EQ(s.canvas.tool, canvas::Tool::select);
+  // The steady state of the team as opened.
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (!(s.results && s.results->revision == s.doc.revision() && s.results->formation) &&
+         std::chrono::steady_clock::now() < until) {
+    h.draw();
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_TRUE(s.results && s.results->formation);
+  const double trace0 = s.results->formation->trace;
+  const Eigen::Vector2d from = s.doc.project().formation->team.robots[1].position;
+  const Eigen::Vector2d to = from + Eigen::Vector2d(0.6, 0.4);
+  h.mouse(h.screen(from), false);
+  h.mouse(h.screen(from), true);
+  for (int i = 1; i <= 6; ++i) h.mouse(h.screen(from + (to - from) * (i / 6.0)), true);
+  // Still held: the worker catches up with the moved robot.
+  for (int i = 0; i < 200 && !(s.results && s.results->revision == s.doc.revision()); ++i) {
+    h.mouse(h.screen(to), true);
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  h.mouse(h.screen(to), true);
+  ASSERT_TRUE(s.canvas.robot_before.has_value()) << "the robot's ellipse from before the drag is kept";
+  EXPECT_NEAR((s.canvas.robot_before->position - from).norm(), 0.0, 1e-9);
+  EXPECT_EQ(s.canvas.drag_readout, canvas::drag_readout(trace0, s.results->formation->trace));
+  EXPECT_NE(s.results->formation->trace, trace0) << "the moved robot changes the steady state";
+  // The faint outline is in the scene: one ellipse more than the team's four.
+  int ellipses = 0;
+  for (const auto& layer : s.canvas.scene.current.layers)
+    if (layer.id == scene::LayerId::formation)
+      for (const auto& it : layer.items) ellipses += std::holds_alternative<scene::Ellipse>(it);
+  EXPECT_EQ(ellipses, 5);
+  h.mouse(h.screen(to), false);
+  const double tol = 2.0 / s.canvas.view.px_per_m;
+  EXPECT_NEAR((s.doc.project().formation->team.robots[1].position - to).norm(), 0.0, tol) << "Select moved the robot";
+  EXPECT_FALSE(s.canvas.robot_before.has_value());
+  EXPECT_TRUE(s.canvas.drag_readout.empty());
 }
 
 TEST(Tools, AutoPlaceAsksBeforeReplacingMarkers) {

@@ -8,6 +8,7 @@
 
 #include "core/imports/floorplan_files.hpp"
 #include "core/imports/floorplan_import.hpp"
+#include "core/scene/build_detail.hpp"
 #include "ui/canvas/hit_test.hpp"
 #include "ui/canvas/overlay.hpp"
 #include "ui/document/edits.hpp"
@@ -379,6 +380,39 @@ bool refresh_picture(Canvas& c, const document::Document& doc) {
   return c.picture.has_value() || was;
 }
 
+}  // namespace
+
+std::string drag_readout(double trace_before, double trace_now) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "trace(P_inf) %.4g -> %.4g m^2 (%+.2f %%)", trace_before, trace_now,
+                trace_before > 0.0 ? 100.0 * (trace_now / trace_before - 1.0) : 0.0);
+  return buf;
+}
+
+namespace {
+
+// A robot drag: what the team was when it began (the results then), and the change since (issue 47 point 6).
+void follow_robot_drag(Canvas& c, const jobs::Results* results, double p_min) {
+  if (!c.dragging || c.drag_target.kind != K::robot) {
+    c.robot_before.reset();
+    c.drag_readout.clear();
+    return;
+  }
+  const int i = c.drag_target.index;
+  const bool known = results && results->formation && results->team && i >= 0 && i < results->team->size() &&
+                     results->formation->P_inf.rows() == 2 * results->team->size();
+  if (!known) return;
+  if (!c.robot_before) {
+    scene::FormationInput::Before b;
+    b.position = results->team->robots[i].position;
+    b.P = results->formation->block(i);
+    b.exaggeration = scene::detail::formation_exaggeration(formation_input(*results->team, results->formation.get(), p_min));
+    c.robot_before = b;
+    c.trace_before = results->formation->trace;
+  }
+  c.drag_readout = drag_readout(c.trace_before, results->formation->trace);
+}
+
 // Whether the scene was built for the view shown now.
 bool scene_view_is_current(const Canvas& c) {
   return c.scene_view.centre == c.view.centre && c.scene_view.px_per_m == c.view.px_per_m &&
@@ -402,13 +436,15 @@ void refresh_scene(Canvas& c, const document::Document& doc, const jobs::Results
     sight.occluders = results->analysis->trajectories.front().lin.occluders;
   if (!picture_changed && scene_view_is_current(c) && c.scene_revision == doc.revision() && c.scene_results == shown &&
       c.scene_layers == s.layers && c.scene_every == s.ellipse_every && c.scene_alpha == s.stale_alpha &&
-      c.scene_sight == sight)
+      c.scene_sight == sight && c.scene_before == c.robot_before.has_value())
     return;
   scene::BuildOptions bo;
   bo.ellipse_every = s.ellipse_every;
   bo.px = s.ui_scale;
   bo.grid_everywhere = true;
-  c.scene = build_canvas_scene(doc.project(), doc.revision(), results, c.view, s.layers, bo, c.picture, sight);
+  c.scene = build_canvas_scene(doc.project(), doc.revision(), results, c.view, s.layers, bo, c.picture, sight,
+                               c.robot_before);
+  c.scene_before = c.robot_before.has_value();
   c.scene_view = c.view;
   c.scene_sight = sight;
   c.scene_revision = doc.revision();
@@ -543,6 +579,7 @@ void draw_canvas(Canvas& c, document::Document& doc, const jobs::Results* result
   }
   if (ImGui::IsWindowFocused() || hovered) keys(c, doc, s);
 
+  follow_robot_drag(c, results, doc.project().p_min);
   // Draw: the scene from the cache (redrawn only when it changed), then the live overlay on top. While the
   // view moves, the last picture moves with it and the redraw waits until the view settles.
   ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -564,6 +601,17 @@ void draw_canvas(Canvas& c, document::Document& doc, const jobs::Results* result
     c.cache->show(dl);
   }
   draw_overlay(c, doc, dl, origin, s.ui_scale);
+  if (!c.drag_readout.empty() && c.cursor) {
+    const V2 q = c.view.to_pixel(*c.cursor);
+    const ImVec2 ts = ImGui::CalcTextSize(c.drag_readout.c_str());
+    // Beside the cursor, kept on the canvas.
+    ImVec2 at(origin.x + static_cast<float>(q.x()) + 16 * s.ui_scale, origin.y + static_cast<float>(q.y()) + 12 * s.ui_scale);
+    at.x = std::min(at.x, origin.x + sz.x - ts.x - 6 * s.ui_scale);
+    at.y = std::min(at.y, origin.y + sz.y - ts.y - 6 * s.ui_scale);
+    dl->AddRectFilled(ImVec2(at.x - 3, at.y - 2), ImVec2(at.x + ts.x + 3, at.y + ts.y + 2), IM_COL32(255, 255, 255, 230),
+                      3.0f);
+    dl->AddText(at, IM_COL32(20, 20, 20, 255), c.drag_readout.c_str());
+  }
   // The readouts stack up from the bottom right; on a canvas too narrow for them beside the scale bar
   // (bottom left) they go above it (issue 33 point 7).
   const auto bar = scale_bar_box(c.scene.current);

@@ -63,6 +63,11 @@ struct Canvas {
   Eigen::Vector2d drag_last{0, 0};    // last cursor (world), for moving whole polygons
   bool panning = false;
   int edge_from = -1;  // formation: the robot an edge starts at
+  // A robot being dragged (issue 47 point 6): its ellipse and the team's trace(P_inf) when the drag began,
+  // the outline drawn faint under the live ellipses, and the change as text beside the cursor.
+  std::optional<scene::FormationInput::Before> robot_before;
+  double trace_before = 0.0;
+  std::string drag_readout;  // "trace(P_inf) 3.173e-03 -> 3.285e-03 m^2 (+3.53 %)"; empty: no robot dragged
   // The floor-plan tool's drag: the plan and its centre at the press, and where the press was.
   std::optional<project::Floorplan> plan_start;
   Eigen::Vector2d plan_pivot{0, 0}, plan_press{0, 0};
@@ -95,6 +100,7 @@ struct Canvas {
   scene::LayerSet scene_layers;
   int scene_every = 0;
   scene::Sight scene_sight;
+  bool scene_before = false;  // the scene holds a dragged robot's old outline
   std::uint64_t scene_serial = 0;  // counts rebuilds: the key of the drawn picture
   // When the scene was last rebuilt: after an edit the last picture stays (the overlay shows the edited
   // item) until the new revision's results come, or hold_after_edit passes (issue 33 point 3).
@@ -107,6 +113,9 @@ struct Canvas {
 
 // Draws the canvas in a region of `size` at the cursor position of the current window and handles its
 // input. `results`: the newest the worker published (may be older than the document).
+// The change a robot drag makes, beside the cursor: "trace(P_inf) 3.173e-03 -> 3.285e-03 m^2 (+3.53 %)".
+std::string drag_readout(double trace_before, double trace_now);
+
 void draw_canvas(Canvas& c, document::Document& doc, const jobs::Results* results, const CanvasSettings& s,
                  Eigen::Vector2f size);
 

@@ -39,7 +39,8 @@ scene::SceneInput canvas_input(const project::Project& p, const jobs::Results* r
 
 CanvasScene build_canvas_scene(const project::Project& p, std::uint64_t revision, const jobs::Results* results,
                                const scene::View& view, const scene::LayerSet& layers, const scene::BuildOptions& bo,
-                               const std::optional<scene::Picture>& floorplan_picture, const scene::Sight& sight) {
+                               const std::optional<scene::Picture>& floorplan_picture, const scene::Sight& sight,
+                               const std::optional<scene::FormationInput::Before>& before) {
   CanvasScene out;
   const bool fresh = results && results->revision == revision;
   auto input = [&](bool with_results) {
@@ -48,6 +49,7 @@ CanvasScene build_canvas_scene(const project::Project& p, std::uint64_t revision
     in.sight_landmark = sight.landmark;
     in.sight_point = sight.point;
     in.occluders = sight.occluders;
+    if (in.formation) in.formation->before = before;
     return in;
   };
   if (fresh || !results) {

@@ -23,6 +23,7 @@ scene::SceneInput canvas_input(const project::Project& p, const jobs::Results* r
 CanvasScene build_canvas_scene(const project::Project& p, std::uint64_t revision, const jobs::Results* results,
                                const scene::View& view, const scene::LayerSet& layers, const scene::BuildOptions& bo,
                                const std::optional<scene::Picture>& floorplan_picture = std::nullopt,
-                               const scene::Sight& sight = {});
+                               const scene::Sight& sight = {},
+                               const std::optional<scene::FormationInput::Before>& before = std::nullopt);
 
 }  // namespace waymark::canvas

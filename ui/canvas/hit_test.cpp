@@ -20,7 +20,11 @@ Hit hit_test(const project::Project& p, const Eigen::Vector2d& at, double tolera
         consider(p.formation->team.robots[i].position, document::Selection::of(K::robot, i));
     return best;
   }
-  // Handles first: a corner or a waypoint wins over the line or area it belongs to.
+  // Handles first: a corner or a waypoint wins over the line or area it belongs to. The Select tool moves
+  // a formation's robots too (issue 47 point 6); the Formation tool alone edits their edges.
+  if (p.formation)
+    for (int i = 0; i < p.formation->team.size(); ++i)
+      consider(p.formation->team.robots[i].position, document::Selection::of(K::robot, i));
   for (int i = 0; i < static_cast<int>(p.landmarks.size()); ++i)
     consider(p.landmarks[i].position(), document::Selection::of(K::landmark, i));
   for (int t = 0; t < static_cast<int>(p.trajectories.size()); ++t)
