@@ -6,7 +6,9 @@
 #include <unistd.h>
 #include <chrono>
 #include <thread>
+#include <tuple>
 
+#include "ui/panels/panels.hpp"
 #include "ui/panels/wrap_text.hpp"
 
 #include <set>
@@ -717,6 +719,19 @@ TEST(EditorUi, ALongMessageNeverCoversTheCursorReadout) {
     }
   EXPECT_EQ(red, 0) << "the message runs into the readout";
   EXPECT_GT(dark, 20) << "the readout is drawn";
+}
+
+// Issue 47 point 4: in the trace(P_k) plot "0.00756" ran into the frame, over its unit "m^2": the frame
+// starts after the widest y tick.
+TEST(Plots, AYTickNeverRunsIntoTheFrame) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.frame();
+  h.with_io([](ImGuiIO&) {
+    for (const auto& [y0, y1, text] : {std::tuple{0.0, 0.00756, "0.00756"}, std::tuple{0.0, 1.0, "1"},
+                                       std::tuple{-0.00123, 0.5, "-0.00123"}})
+      EXPECT_GE(panels::y_axis_margin(y0, y1), ImGui::CalcTextSize(text).x + 6) << text;
+  });
 }
 
 }  // namespace

@@ -10,6 +10,8 @@ void draw_verdict(panels::EditorState& s);        // pass or fail, per route and
 void draw_robot_profile(panels::EditorState& s);  // the robot profile and the guarantee, with validation
 void draw_auto_place(panels::EditorState& s);     // auto-place with progress and cancel; formation optimizer
 void draw_plots(panels::EditorState& s);          // a_t vs d_max, p_MC over episodes, trace(P_k) vs trace(P_inf)
+// The room left of a plot for its y ticks y0 and y1 (as printed, %.3g), px: the frame starts after the widest.
+float y_axis_margin(double y0, double y1);
 void draw_status_bar(panels::EditorState& s);     // what the worker is doing
 void draw_file_browser(panels::EditorState& s);   // the in-app open / save-as dialog
 void open_file_browser(panels::EditorState& s, bool saving);

@@ -32,11 +32,28 @@ struct Frame {
   double x_of(float px) const { return x0 + (px - p0.x) / std::max(p1.x - p0.x, 1.0f) * (x1 - x0); }
 };
 
+}  // namespace
+
+float y_axis_margin(double y0, double y1) {
+  char top[32], low[32];
+  std::snprintf(top, sizeof top, "%.3g", y1);
+  std::snprintf(low, sizeof low, "%.3g", y0);
+  // As wide as the widest tick ("0.00756" is wider than "0.000"): a tick never runs into the frame, where
+  // the axis's unit stands (issue 47 point 4).
+  return std::max({ImGui::CalcTextSize("0.000 ").x, ImGui::CalcTextSize(top).x + 6, ImGui::CalcTextSize(low).x + 6}) +
+         4;
+}
+
+namespace {
+
 Frame begin_frame(const char* id, double x0, double x1, double y0, double y1, const char* xlabel, const char* ylabel) {
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   ImGui::InvisibleButton(id, ImVec2(std::max(avail.x, 50.0f), std::max(avail.y, 40.0f)));
-  const float left = ImGui::CalcTextSize("0.000 ").x + 4, bottom = ImGui::GetTextLineHeight() + 6;
+  char top[32], low[32];
+  std::snprintf(top, sizeof top, "%.3g", y1);
+  std::snprintf(low, sizeof low, "%.3g", y0);
+  const float left = y_axis_margin(y0, y1), bottom = ImGui::GetTextLineHeight() + 6;
   Frame f{ImVec2(origin.x + left, origin.y + 4),
           ImVec2(origin.x + avail.x - 8, origin.y + avail.y - bottom),
           x0,
@@ -48,10 +65,8 @@ Frame begin_frame(const char* id, double x0, double x1, double y0, double y1, co
   f.dl->AddRect(f.p0, f.p1, IM_COL32(120, 120, 120, 255));
   char buf[64];
   const ImU32 grey = IM_COL32(90, 90, 90, 255);
-  std::snprintf(buf, sizeof buf, "%.3g", y1);
-  f.dl->AddText(ImVec2(origin.x, f.p0.y), grey, buf);
-  std::snprintf(buf, sizeof buf, "%.3g", y0);
-  f.dl->AddText(ImVec2(origin.x, f.p1.y - ImGui::GetTextLineHeight()), grey, buf);
+  f.dl->AddText(ImVec2(origin.x, f.p0.y), grey, top);
+  f.dl->AddText(ImVec2(origin.x, f.p1.y - ImGui::GetTextLineHeight()), grey, low);
   std::snprintf(buf, sizeof buf, "%.4g", x0);
   f.dl->AddText(ImVec2(f.p0.x, f.p1.y + 2), grey, buf);
   std::snprintf(buf, sizeof buf, "%.4g", x1);
