@@ -174,13 +174,30 @@ void add_route_boxes(const Ctx& c, std::vector<Eigen::Vector4d>& boxes) {
   }
 }
 
-// The first of the candidate placements of a label that covers none of `avoid`; the first when all do.
+// The first of the candidate placements of a label that lies inside the view and covers none of `avoid`;
+// else the first inside the view; else the first, moved into the view ("perimeter" was cut to "rimeter" at
+// the canvas edge, issue 47 point 4).
 Text first_clear(const std::vector<Text>& candidates, const std::vector<Eigen::Vector4d>& avoid, const View& v) {
+  auto inside = [&](const Eigen::Vector4d& b) { return b[0] >= 0 && b[1] >= 0 && b[2] <= v.width && b[3] <= v.height; };
+  const Text* in_view = nullptr;
   for (const auto& t : candidates) {
     const auto box = estimated_text_box(t, v);
+    if (!inside(box)) continue;
     if (std::none_of(avoid.begin(), avoid.end(), [&](const auto& b) { return boxes_overlap(box, b); })) return t;
+    if (!in_view) in_view = &t;
   }
-  return candidates.front();
+  if (in_view) return *in_view;
+  Text t = candidates.front();
+  const auto b = estimated_text_box(t, v);
+  // A label whose anchor is in the view is shifted in whole; one whose anchor is off it stays with it.
+  const Point q = v.to_pixel(t.position);
+  if (q.x() >= 0 && q.y() >= 0 && q.x() <= v.width && q.y() <= v.height) {
+    const double dx = b[0] < 0 ? -b[0] : (b[2] > v.width ? v.width - b[2] : 0.0);
+    const double dy = b[1] < 0 ? -b[1] : (b[3] > v.height ? v.height - b[3] : 0.0);
+    t.offset.x() += static_cast<float>(dx);
+    t.offset.y() += static_cast<float>(dy);
+  }
+  return t;
 }
 
 void build_regions(const Ctx& c, Layer& out) {

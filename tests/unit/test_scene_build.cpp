@@ -331,3 +331,29 @@ TEST(ConfigExport, CarriesLandmarksTmaxAndASummary) {
   p.montecarlo.reset();
   EXPECT_TRUE(exports::config_export_json(p, a, p.recorded_montecarlo())["montecarlo"].is_null());
 }
+
+// Issue 47 point 4: a zone's name next to the canvas edge stays whole inside the view ("perimeter" was cut to
+// "rimeter"), wherever the zone's own placements would put it.
+TEST(SceneBuild, AZoneNameAtTheViewsEdgeStaysInside) {
+  auto p = t4_with_landmarks();
+  model::Region r;
+  r.name = "perimeter";
+  r.d_max = 0.2;
+  // A thin zone along the hall's left edge, its name wider than the room beside it.
+  r.polygon = {{p.bounds[0], p.bounds[1]}, {p.bounds[0] + 0.3, p.bounds[1]}, {p.bounds[0] + 0.3, p.bounds[3]},
+               {p.bounds[0], p.bounds[3]}};
+  p.regions = {r};
+  const View v = View::fit(Eigen::Vector4d(p.bounds[0] - 0.1, p.bounds[1] - 0.1, p.bounds[2], p.bounds[3] + 0.1), 600, 400);
+  const auto s = build_scene(input_from_project(p, nullptr), v, parse_layers("regions"));
+  int found = 0;
+  for (const auto& t : items_of<Text>(s, LayerId::regions)) {
+    if (t.text.find("perimeter") == std::string::npos) continue;
+    ++found;
+    const auto b = estimated_text_box(t, v);
+    EXPECT_GE(b[0], 0.0);
+    EXPECT_GE(b[1], 0.0);
+    EXPECT_LE(b[2], v.width);
+    EXPECT_LE(b[3], v.height);
+  }
+  EXPECT_EQ(found, 1);
+}
