@@ -14,6 +14,7 @@
 #include <set>
 
 #include "core/project/project_file.hpp"
+#include "core/scene/geometry.hpp"
 #include "tests/editor/ui_harness.hpp"
 #include "tests/support/new_aisle.hpp"
 #include "ui/document/edits.hpp"
@@ -732,6 +733,39 @@ TEST(Plots, AYTickNeverRunsIntoTheFrame) {
                                        std::tuple{-0.00123, 0.5, "-0.00123"}})
       EXPECT_GE(panels::y_axis_margin(y0, y1), ImGui::CalcTextSize(text).x + 6) << text;
   });
+}
+
+// Issue 47 point 4: the canvas's readouts (the cursor's position, "N labels left out") were drawn over marker
+// labels and axis numbers; their corner is kept clear by the label placer.
+TEST(CanvasLabels, NoLabelUnderTheReadouts) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->open(std::string(WAYMARK_SOURCE_DIR) + "/projects/warehouse-60x40.json");
+  h.frame();
+  h.frame();
+  auto& s = h.app->state();
+  // Zoomed in so that the hall's markers fill the canvas, its corner included.
+  s.canvas.view.px_per_m *= 4.0;
+  s.canvas.view.centre = {30.0, 8.0};
+  s.canvas.fitted = false;
+  h.frame();
+  h.frame();
+  std::vector<Eigen::Vector4d> corner;
+  h.with_io([&](ImGuiIO&) { corner = canvas::readout_corner(s.canvas.view, s.canvas_settings.ui_scale); });
+  int texts = 0;
+  for (const auto& layer : s.canvas.scene.current.layers)
+    for (const auto& it : layer.items)
+      if (const auto* t = std::get_if<scene::Text>(&it); t && !t->text.empty()) {
+        if (layer.id == scene::LayerId::legend || layer.id == scene::LayerId::title ||
+            layer.id == scene::LayerId::scale_bar)
+          continue;
+        ++texts;
+        const auto b = scene::estimated_text_box(*t, s.canvas.view);
+        for (const auto& r : corner)
+          EXPECT_FALSE(b[2] > r[0] && b[0] < r[2] && b[3] > r[1] && b[1] < r[3])
+              << "\"" << t->text << "\" lies under the readouts";
+      }
+  EXPECT_GT(texts, 20);
 }
 
 }  // namespace

@@ -413,6 +413,19 @@ void follow_robot_drag(Canvas& c, const jobs::Results* results, double p_min) {
   c.drag_readout = drag_readout(c.trace_before, results->formation->trace);
 }
 
+}  // namespace
+
+std::vector<Eigen::Vector4d> readout_corner(const scene::View& v, float ui) {
+  // The two readouts at the bottom right (the cursor's position, the labels left out), as wide as they get:
+  // the label placer keeps marker labels and axis numbers out of them (issue 47 point 4).
+  const double line = ImGui::GetTextLineHeight() + 4.0, gap = 6.0 * ui, w = v.width, h = v.height;
+  const double cursor_w = ImGui::CalcTextSize("x -0000.000 m  y -0000.000 m").x + 18.0 * ui;
+  const double left_out_w = ImGui::CalcTextSize("0000 labels left out where they would overlap: zoom in").x + 18.0 * ui;
+  return {{w - cursor_w, h - gap - line, w, h}, {w - left_out_w, h - 2.0 * (gap + line), w, h - gap - line}};
+}
+
+namespace {
+
 // Whether the scene was built for the view shown now.
 bool scene_view_is_current(const Canvas& c) {
   return c.scene_view.centre == c.view.centre && c.scene_view.px_per_m == c.view.px_per_m &&
@@ -442,6 +455,7 @@ void refresh_scene(Canvas& c, const document::Document& doc, const jobs::Results
   bo.ellipse_every = s.ellipse_every;
   bo.px = s.ui_scale;
   bo.grid_everywhere = true;
+  bo.reserved = readout_corner(c.view, s.ui_scale);
   c.scene = build_canvas_scene(doc.project(), doc.revision(), results, c.view, s.layers, bo, c.picture, sight,
                                c.robot_before);
   c.scene_before = c.robot_before.has_value();

@@ -113,6 +113,9 @@ struct Canvas {
 
 // Draws the canvas in a region of `size` at the cursor position of the current window and handles its
 // input. `results`: the newest the worker published (may be older than the document).
+// The canvas's bottom-right corner where its readouts go, in view px: labels keep clear of it.
+std::vector<Eigen::Vector4d> readout_corner(const scene::View& v, float ui);
+
 // The change a robot drag makes, beside the cursor: "trace(P_inf) 3.173e-03 -> 3.285e-03 m^2 (+3.53 %)".
 std::string drag_readout(double trace_before, double trace_now);
 
