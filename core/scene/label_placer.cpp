@@ -118,11 +118,14 @@ int place_labels(Scene& s, const View& v, const BuildOptions& o) {
     Text& t = std::get<Text>(s.layers[r.layer].items[r.item]);
     if (!overlaps(text_box(t), screen)) continue;  // off the view: nothing to collide with
     bool placed = false;
+    // Only a place wholly inside the view: a label the edge cuts reads as another ("rimeter" for the route
+    // "perimeter", "26" for marker 1266). One that fits nowhere inside is left out like a colliding one.
+    auto in_view = [&](const Eigen::Vector4d& b) { return b[0] >= 0 && b[1] >= 0 && b[2] <= v.width && b[3] <= v.height; };
     for (const auto& [mx, my] :
          std::array<std::pair<bool, bool>, 4>{{{false, false}, {true, false}, {false, true}, {true, true}}}) {
       const Text candidate = mirrored(t, mx, my);
       const Eigen::Vector4d box = text_box(candidate);
-      if (taken.hits(box)) continue;
+      if (taken.hits(box) || !in_view(box)) continue;
       t = candidate;
       taken.add(box);
       placed = true;

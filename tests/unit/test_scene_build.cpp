@@ -357,3 +357,29 @@ TEST(SceneBuild, AZoneNameAtTheViewsEdgeStaysInside) {
   }
   EXPECT_EQ(found, 1);
 }
+
+// Issue 47 point 4: on the distribution centre at the editor's fit, the route "perimeter" was mirrored by the
+// label placer past the canvas's left edge ("rimeter"), and markers at the edge read "26" for 1266. Every
+// label drawn lies wholly inside the view.
+TEST(SceneBuild, NoLabelIsMirroredOutOfTheView) {
+  const auto p = project::load_project(test_support::source_dir / "projects" / "distribution-centre-240x160.json").project;
+  for (const auto& [w, h] : {std::pair{850, 570}, std::pair{1200, 700}}) {
+    const View v = View::fit(p.bounds, w, h);
+    const auto s = build_scene(input_from_project(p, nullptr), v, LayerSet::defaults());
+    int inside = 0;
+    for (const auto& layer : s.layers)
+      for (const auto& it : layer.items) {
+        const auto* t = std::get_if<Text>(&it);
+        if (!t || t->text.empty() || t->space != Space::world) continue;
+        const Point q = v.to_pixel(t->position);
+        if (q.x() < 0 || q.y() < 0 || q.x() > v.width || q.y() > v.height) continue;
+        const auto b = estimated_text_box(*t, v);
+        if (b[0] >= 0 && b[1] >= 0 && b[2] <= v.width && b[3] <= v.height) {
+          ++inside;
+          continue;
+        }
+        ADD_FAILURE() << "\"" << t->text << "\" runs out of the " << w << " x " << h << " view";
+      }
+    EXPECT_GT(inside, 100);
+  }
+}
