@@ -6,6 +6,7 @@
 #include "app/commands.hpp"
 #include "app/montecarlo_flags.hpp"
 #include "app/output.hpp"
+#include "app/progress.hpp"
 #include "core/jobs/compare.hpp"
 #include "core/placement/placement.hpp"
 
@@ -35,7 +36,9 @@ void register_compare(CLI::App& app) {
       projects.push_back(load_project_reporting(path).project);
       estimation::linearize_project(projects.back(), nullptr);
     }
+    const InterruptToCancel interrupt;
     jobs::CompareOptions opt;
+    opt.cancel = interrupt.token();
     opt.threads = o->threads;
     opt.seed = o->seed;
     opt.run_montecarlo = !o->no_mc;

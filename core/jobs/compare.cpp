@@ -20,6 +20,7 @@ CompareTable compare_methods(const std::vector<project::Project>& projects, cons
       o.method = m;
       o.threads = options.threads;
       o.seed = options.seed;
+      o.cancel = options.cancel;
       const placement::Result r = placement::place_landmarks(p, o);
       CompareCell c;
       c.valid = r.valid;
@@ -31,7 +32,7 @@ CompareTable compare_methods(const std::vector<project::Project>& projects, cons
         montecarlo::Settings s = options.validation;
         s.seed = options.seed;
         s.threads = options.threads;
-        const auto mc = montecarlo::validate(planned, s);
+        const auto mc = montecarlo::validate(planned, s, {}, options.cancel);
         c.p_mc = mc.p_mc;
         c.p_mc_low = mc.interval.lo;
         c.p_mc_high = mc.interval.hi;

@@ -15,6 +15,7 @@ struct CompareOptions {
   std::uint64_t seed = 1;
   bool run_montecarlo = true;       // false: counts only
   montecarlo::Settings validation;  // of every valid plan (its seed and threads are the two above)
+  const base::CancelToken* cancel = nullptr;  // stops every placement and run (base::Cancelled)
 };
 
 struct CompareCell {

@@ -245,6 +245,15 @@ TEST_P(Interrupt, FormationOptimizeStopsWithinASecondWritingNothing) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST_P(Interrupt, CompareStopsWithinASecondWritingNothing) {
+  const auto out = scratch("c.json");
+  fs::remove(out);
+  const auto s = stop({"compare", example("warehouse-60x40-nav350-racks.json"), "--json", out.string()}, GetParam(), 2.0);
+  EXPECT_EQ(s.rc, 130);
+  EXPECT_LT(s.after_signal_s, 1.5);
+  EXPECT_FALSE(fs::exists(out));
+}
+
 INSTANTIATE_TEST_SUITE_P(Signals, Interrupt, ::testing::Values(SIGINT, SIGTERM),
                          [](const auto& info) { return std::string(info.param == SIGINT ? "SIGINT" : "SIGTERM"); });
 
