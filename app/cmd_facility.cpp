@@ -17,6 +17,7 @@
 #include "core/base/error.hpp"
 #include "core/base/input_files.hpp"
 #include "core/base/progress.hpp"
+#include "core/imports/floorplan_import.hpp"
 #include "core/jobs/imports.hpp"
 
 namespace waymark::app {
@@ -100,14 +101,14 @@ void register_import_floorplan(CLI::App& app) {
   sub->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
   add_command(app, sub, [o]() {
     if (o->list_layers) {
+      const auto kind = imports::floorplan_file_kind(o->file);
       std::string ext = std::filesystem::path(o->file).extension().string();
       for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-      if (ext != ".dxf")
+      if (kind != imports::FloorplanFileKind::model || ext != ".dxf")
         throw Error(o->file + ": --list-layers lists a DXF's layers; this is " +
-                    (ext == ".yaml" || ext == ".yml" ? std::string("a ROS map")
-                     : ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".pgm" || ext == ".bmp"
-                         ? std::string("an image")
-                         : "not a DXF (\"" + ext + "\")") +
+                    (kind == imports::FloorplanFileKind::ros_map ? std::string("a ROS map")
+                     : kind == imports::FloorplanFileKind::raster ? std::string("an image")
+                                                                  : "not a DXF (\"" + ext + "\")") +
                     ", which imports as one layer: there are no layers to choose");
       const auto hidden = imports::dxf_hidden_layers(o->file);
       for (const auto& [name, count] : imports::dxf_layer_counts(o->file)) {

@@ -48,14 +48,13 @@ void keep_mode(int fd, const fs::path& target) {
   if (::stat(target.c_str(), &st) == 0) ::fchmod(fd, st.st_mode & 07777);
 }
 
-void flush_and_close(const fs::path& shown, const fs::path& tmp, int fd) {
+void flush_and_close(const fs::path& shown, int fd) {
   if (::fsync(fd) != 0) {
     const std::string why = reason();
     ::close(fd);
     fail(shown, "flush failed (" + why + ")");
   }
   if (::close(fd) != 0) fail(shown, "flush failed (" + reason() + ")");
-  (void)tmp;
 }
 
 }  // namespace
@@ -127,7 +126,7 @@ void OutputSet::put(const fs::path& target, const std::string& content) {
     }
     done += static_cast<size_t>(n);
   }
-  flush_and_close(target, tmp, fd);
+  flush_and_close(target, fd);
 }
 
 fs::path OutputSet::stage(const fs::path& target) {
@@ -158,7 +157,7 @@ void OutputSet::commit() {
     const int fd = ::open(s.temporary.c_str(), O_RDWR | O_CLOEXEC);
     if (fd < 0) fail(s.target, "cannot reopen what was written (" + reason() + ")");
     keep_mode(fd, s.target);
-    flush_and_close(s.target, s.temporary, fd);
+    flush_and_close(s.target, fd);
   }
   // Folders first, so that a file naming a folder's contents never lands before them.
   for (const auto& s : staged_) {

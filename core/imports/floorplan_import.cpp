@@ -22,6 +22,16 @@ double metres_per_unit(const std::string& units) {
   return it->second;
 }
 
+FloorplanFileKind floorplan_file_kind(const std::filesystem::path& file) {
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  static const std::set<std::string> images{".png", ".jpg", ".jpeg", ".bmp", ".tga"};
+  if (images.count(ext)) return FloorplanFileKind::raster;
+  if (ext == ".yaml" || ext == ".yml") return FloorplanFileKind::ros_map;
+  return FloorplanFileKind::model;
+}
+
 ImportedFloorplan import_floorplan(const std::filesystem::path& file, const FloorplanImportOptions& o,
                                    const base::CancelToken* cancel, const base::ProgressFn& progress) {
   namespace fs = std::filesystem;
@@ -44,14 +54,11 @@ ImportedFloorplan import_floorplan(const std::filesystem::path& file, const Floo
   project::Floorplan& l = out.plan;
   l.path = file.generic_string();
   l.opacity = o.opacity;
-  std::string ext = file.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  static const std::set<std::string> images{".png", ".jpg", ".jpeg", ".bmp", ".tga"};
-  if (images.count(ext)) {
+  const FloorplanFileKind kind = floorplan_file_kind(file);
+  if (kind == FloorplanFileKind::raster) {
     l.kind = project::FloorplanKind::raster;
     detail::import_raster(file, o, l);
-  } else if (ext == ".yaml" || ext == ".yml") {
+  } else if (kind == FloorplanFileKind::ros_map) {
     l.kind = project::FloorplanKind::model;  // its outlines are the plan; the map image is not drawn under them
     detail::import_ros_map(file, o, out);
   } else {

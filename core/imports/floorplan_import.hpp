@@ -91,6 +91,11 @@ std::vector<std::string> decide_sight(project::Floorplan& plan, const FloorplanI
 // Reads `file` and returns the plan (path stored as given; the caller makes it relative to the project).
 // Throws waymark::Error naming the file for a missing, unreadable, too large or empty plan, and
 // base::Cancelled when `cancel` is set (checked between meshes and by assimp's progress callback).
+// What a floor-plan file is, by its extension (case-insensitive): an image, a ROS map's YAML, else a model
+// (DXF, OBJ, ...) for assimp.
+enum class FloorplanFileKind { raster, ros_map, model };
+FloorplanFileKind floorplan_file_kind(const std::filesystem::path& file);
+
 ImportedFloorplan import_floorplan(const std::filesystem::path& file, const FloorplanImportOptions& options,
                                    const base::CancelToken* cancel = nullptr, const base::ProgressFn& progress = {});
 

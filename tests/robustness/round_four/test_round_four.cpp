@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "cli/cli_run.hpp"
@@ -46,6 +47,25 @@ fs::path copy_example(const std::string& name, const std::string& as) {
 
 nlohmann::json load(const fs::path& p) { return nlohmann::json::parse(slurp(p)); }
 void save(const fs::path& p, const nlohmann::json& j) { std::ofstream(p) << j.dump(1); }
+
+// formation-n10's team grown to `n` robots, the added ones copies of the first ten at `at(i)`, without an
+// absolute sensor: a search that runs long.
+template <class At>
+nlohmann::json large_team(int n, At at) {
+  auto j = load(example("formation-n10.json"));
+  auto& robots = j["formation"]["robots"];
+  const auto first = robots;
+  for (int i = 10; i < n; ++i) {
+    auto r = first[i % 10];
+    const auto [x, y] = at(i);
+    r["id"] = "r" + std::to_string(i + 1);
+    r["x"] = x;
+    r["y"] = y;
+    r["sigma_alpha"] = nullptr;
+    robots.push_back(r);
+  }
+  return j;
+}
 
 // ---- 1. A failed write is a failure ---------------------------------------------------------------------
 
@@ -223,17 +243,7 @@ TEST_P(Interrupt, ValidateStopsWithinASecondWritingNothing) {
 
 TEST_P(Interrupt, FormationOptimizeStopsWithinASecondWritingNothing) {
   // A team large enough that its search runs for many seconds.
-  auto j = load(example("formation-n10.json"));
-  auto& robots = j["formation"]["robots"];
-  const auto first = robots;
-  for (int i = 10; i < 40; ++i) {
-    auto r = first[i % 10];
-    r["id"] = "r" + std::to_string(i + 1);
-    r["x"] = 0.9 * i;
-    r["y"] = (i % 3) * 1.1;
-    r["sigma_alpha"] = nullptr;
-    robots.push_back(r);
-  }
+  auto j = large_team(40, [](int i) { return std::pair{0.9 * i, (i % 3) * 1.1}; });
   j["formation"]["optimizer"]["time_limit_s"] = 600;
   const auto project = scratch("team.json");
   save(project, j);
@@ -453,17 +463,8 @@ TEST(BoundedWork, ADiagnosisBeyondItsLimitIsRefusedBeforeItStarts) {
 }
 
 TEST(BoundedWork, ATimeLimitOneSearchStepWouldOverrunIsRefusedNamingTheOption) {
-  auto j = load(example("formation-n10.json"));
+  auto j = large_team(150, [](int i) { return std::pair{0.9 * (i % 15), 0.9 * (i / 15)}; });
   auto& robots = j["formation"]["robots"];
-  const auto first = robots;
-  for (int i = 10; i < 150; ++i) {
-    auto r = first[i % 10];
-    r["id"] = "r" + std::to_string(i + 1);
-    r["x"] = 0.9 * (i % 15);
-    r["y"] = 0.9 * (i / 15);
-    r["sigma_alpha"] = nullptr;
-    robots.push_back(r);
-  }
   const auto project = scratch("team150.json");
   save(project, j);
   const auto r = run_waymark("formation " + project.string() + " --optimize --time-limit 10");
