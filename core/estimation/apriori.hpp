@@ -44,7 +44,9 @@ inline void observe(const Linearization& lin, int t, const Eigen::Vector2d& l, d
 // PointGrid of the same points whose radius is the reach), less those at the indices `skip` (-1: none),
 // plus `extra` (may be null, at the default height lin.dz), which is observed last. `dz`: each landmark's
 // height above the sensor; empty: all at lin.dz. `sight` (empty, or one per landmark): the landmarks'
-// clearances, from which most sight tests are decided without the exact test.
+// clearances, from which most sight tests are decided without the exact test. `near` (may be null): per
+// step, the landmarks within the reach as slots, ascending, and `index_of_slot` each slot's index: what `grid`
+// would find, kept by a caller that evaluates one set at the same steps again and again (placement's trials).
 struct StepLandmarks {
   std::span<const Eigen::Vector2d> landmarks;
   const PointGrid* grid = nullptr;
@@ -52,6 +54,8 @@ struct StepLandmarks {
   const Eigen::Vector2d* extra = nullptr;
   std::span<const double> dz = {};
   std::span<const LandmarkSight* const> sight = {};
+  const std::vector<std::vector<int>>* near = nullptr;
+  std::span<const int> index_of_slot = {};
 };
 
 // The largest horizontal distance at which any of the landmarks (heights dz; empty: all at lin.dz) can be
@@ -74,10 +78,9 @@ inline std::optional<SightTest> sight_test(const Linearization& lin, const Eigen
 inline Eigen::Matrix3d decoupled_step(const Linearization& lin, int t, FilterState& st, const StepLandmarks& set,
                                       std::vector<int>* visible) {
   const Eigen::Matrix3d& A = lin.A[t];
-  const Matrix32& B = lin.B[t];
-  const Eigen::Matrix3d ABL = A + B * lin.L[t];
-  const Eigen::Matrix3d Mbar = ABL * st.M * ABL.transpose();                              // line 2
-  const Eigen::Matrix3d Sbar = A * st.Sigma * A.transpose() + B * lin.Q * B.transpose();  // line 3
+  const Eigen::Matrix3d& ABL = lin.ABL[t];
+  const Eigen::Matrix3d Mbar = ABL * st.M * ABL.transpose();              // line 2
+  const Eigen::Matrix3d Sbar = A * st.Sigma * A.transpose() + lin.BQB[t];  // line 3
   const Eigen::Matrix3d S = Sbar + Mbar;
   const VisibilityTest p_visible(S.topLeftCorner<2, 2>(), lin.x[t].head<2>(), lin.c, lin.view);
   const bool occluded = lin.occluders && !lin.occluders->empty();
@@ -105,7 +108,9 @@ inline Eigen::Matrix3d decoupled_step(const Linearization& lin, int t, FilterSta
     if (hidden(set.landmarks[i], dz, set.sight.empty() ? nullptr : set.sight[i])) return;
     in_view.emplace_back(i, dz);
   };
-  if (set.grid) {
+  if (set.near) {
+    for (int slot : (*set.near)[t]) consider(set.index_of_slot[slot]);
+  } else if (set.grid) {
     thread_local std::vector<int> near;
     set.grid->near(lin.x[t].head<2>(), near);
     for (int i : near) consider(i);

@@ -21,6 +21,12 @@ void lqr_gains(Linearization& lin) {
     P = C + A.transpose() * P * (A + B * lin.L[t]);
     P = 0.5 * (P + P.transpose()).eval();
   }
+  lin.ABL.assign(T + 1, Eigen::Matrix3d::Identity());
+  lin.BQB.assign(T + 1, Eigen::Matrix3d::Zero());
+  for (int t = 1; t <= T; ++t) {
+    lin.ABL[t] = lin.A[t] + lin.B[t] * lin.L[t];
+    lin.BQB[t] = lin.B[t] * lin.Q * lin.B[t].transpose();
+  }
 }
 
 Linearization linearize(const model::Trajectory& traj, const model::RobotProfile& profile, model::SensorType sensor,
@@ -44,7 +50,7 @@ Linearization linearize(const model::Trajectory& traj, const model::RobotProfile
   for (int t = 0; t <= T; ++t) lin.d_max[t] = model::d_max_at(traj.x[t].head<2>(), regions, global_d_max);
   lin.Q = profile.Q();
   lin.Sigma0 = profile.Sigma0();
-  lqr_gains(lin);
+  lqr_gains(lin);  // after Q: it also gives BQB
   return lin;
 }
 

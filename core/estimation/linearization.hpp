@@ -25,6 +25,8 @@ struct Linearization {
   std::vector<Eigen::Matrix3d> A;  // index t = 1..T (0 unused)
   std::vector<Matrix32> B;         // = V_t
   std::vector<Matrix23> L;         // LQR gains
+  // Per step, what every run of the recursions needs unchanged: A + B L and B Q B' (by lqr_gains).
+  std::vector<Eigen::Matrix3d> ABL, BQB;
   std::vector<double> d_max;       // d_max(x*_t), t = 0..T
   Eigen::Matrix2d Q;
   Eigen::Matrix3d Sigma0;
@@ -42,6 +44,7 @@ struct Linearization {
 };
 
 // Finite-horizon LQR, backward (docs/model.md): P_T = C; L_t = -(B'PB + D)^-1 B'PA; P_{t-1} = C + A'P(A + BL).
+// Then ABL and BQB from the gains and Q.
 void lqr_gains(Linearization& lin);
 
 // `dz`: the height above the sensor of landmarks without their own (docs/model.md, Hardware sensors).

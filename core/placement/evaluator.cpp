@@ -53,15 +53,41 @@ const estimation::LandmarkSight* TrajectoryEvaluator::sight_of(const Eigen::Vect
   return known.get();
 }
 
+void TrajectoryEvaluator::slots_add(const Eigen::Vector2d& l) {
+  const int slot = static_cast<int>(index_of_slot_.size());
+  index_of_slot_.push_back(static_cast<int>(slot_of_index_.size()));
+  slot_of_index_.push_back(slot);
+  thread_local std::vector<int> steps;
+  steps_.near(l, steps);
+  for (int t : steps) near_slots_[t].push_back(slot);
+}
+
+void TrajectoryEvaluator::slots_erase(int j) {
+  const int slot = slot_of_index_[j];
+  thread_local std::vector<int> steps;
+  steps_.near(set_.points()[j], steps);
+  for (int t : steps) {
+    auto& at = near_slots_[t];
+    at.erase(std::find(at.begin(), at.end(), slot));
+  }
+  index_of_slot_[slot] = -1;
+  for (size_t k = j + 1; k < slot_of_index_.size(); ++k) --index_of_slot_[slot_of_index_[k]];
+  slot_of_index_.erase(slot_of_index_.begin() + j);
+}
+
 void TrajectoryEvaluator::adopt(std::span<const Eigen::Vector2d> points) {
   set_ = estimation::PointGrid(points, reach_, &area_, true);
+  near_slots_.assign(lin_.x.size(), {});
+  index_of_slot_.clear();
+  slot_of_index_.clear();
+  for (const auto& l : points) slots_add(l);
   sight_.clear();
   if (lin_.occluders && !lin_.occluders->empty())
     for (const auto& l : points) sight_.push_back(sight_of(l));
 }
 
 estimation::StepLandmarks TrajectoryEvaluator::observed(const Change& change) const {
-  return {set_.points(), &set_, change.removed, change.added, {}, sight_};
+  return {set_.points(), &set_, change.removed, change.added, {}, sight_, &near_slots_, index_of_slot_};
 }
 
 Outcome TrajectoryEvaluator::outcome() const {
@@ -163,6 +189,7 @@ void TrajectoryEvaluator::commit(const Change& change) {
 
 void TrajectoryEvaluator::add(const Eigen::Vector2d& l) {
   commit({{-1, -1}, &l});
+  slots_add(l);
   set_.push_back(l);
   if (lin_.occluders && !lin_.occluders->empty()) sight_.push_back(sight_of(l));
 }
@@ -176,10 +203,12 @@ void TrajectoryEvaluator::apply(const Change& change) {
   const auto [r0, r1] = std::minmax(change.removed[0], change.removed[1]);
   for (int j : {r1, r0 != r1 ? r0 : -1}) {
     if (j < 0) continue;
+    slots_erase(j);
     set_.erase(j);
     if (!sight_.empty()) sight_.erase(sight_.begin() + j);
   }
   if (change.added) {
+    slots_add(*change.added);
     set_.push_back(*change.added);
     if (lin_.occluders && !lin_.occluders->empty()) sight_.push_back(sight_of(*change.added));
   }

@@ -87,6 +87,13 @@ class TrajectoryEvaluator {
   estimation::PointGrid steps_;  // x*_0..x*_T, radius fov
   Eigen::Vector4d area_;         // the steps' box grown by the field of view
   estimation::PointGrid set_;    // the stored landmarks, radius fov, cells over area_
+  // Per step, the stored landmarks within reach as slots: a landmark's slot is given when it joins the set and
+  // never changes, so a removal renumbers only index_of_slot_ and the steps that could see it, and slots ascend
+  // with the set's order (a change adds last). Spares every trial step its grid query.
+  std::vector<std::vector<int>> near_slots_;
+  std::vector<int> index_of_slot_, slot_of_index_;
+  void slots_add(const Eigen::Vector2d& l);
+  void slots_erase(int j);
   // Per stored landmark, its clearances (empty without occluders), owned by the cache: kept by position
   // across resets and changes, since a landmark that stays in the set keeps its sight lines.
   std::vector<const estimation::LandmarkSight*> sight_;

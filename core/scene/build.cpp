@@ -1,5 +1,6 @@
 #include "core/scene/build.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -130,6 +131,31 @@ View default_view(const SceneInput& in, const LayerSet& layers, const BuildOptio
   return reserved.px_per_m >= 0.8 * plain.px_per_m ? reserved : plain;
 }
 
+namespace {
+
+// The placed names of zones, areas, routes and failures into the labels layer (after the formation, before the
+// scale bar): their own layers lie under the routes and markers, which would cross them (issue 47 point 4).
+void lift_labels(Scene& s) {
+  Layer labels{LayerId::labels, {}};
+  for (auto& l : s.layers) {
+    if (l.id != LayerId::regions && l.id != LayerId::coverage && l.id != LayerId::trajectories &&
+        l.id != LayerId::failures)
+      continue;
+    auto is_label = [](const Item& it) {
+      const auto* t = std::get_if<Text>(&it);
+      return t && t->space == Space::world && !t->text.empty();
+    };
+    std::vector<Item> kept;
+    for (auto& it : l.items) (is_label(it) ? labels.items : kept).push_back(std::move(it));
+    l.items = std::move(kept);
+  }
+  if (labels.items.empty()) return;
+  const auto after = std::find_if(s.layers.begin(), s.layers.end(), [](const Layer& l) { return l.id > LayerId::labels; });
+  s.layers.insert(after, std::move(labels));
+}
+
+}  // namespace
+
 Scene build_scene(const SceneInput& in, const View& view, const LayerSet& layers, const BuildOptions& o) {
   if (!in.project) throw Error("scene: no project given");
   Scene s;
@@ -167,6 +193,7 @@ Scene build_scene(const SceneInput& in, const View& view, const LayerSet& layers
   }
   if (legend || title) detail::build_panel(c, title, legend);
   s.labels_left_out = place_labels(s, view, o);
+  lift_labels(s);
   return s;
 }
 

@@ -90,6 +90,17 @@ int place_labels(Scene& s, const View& v, const BuildOptions& o) {
   // Screen text keeps its place; a grid number that would run into a reserved box, or into another
   // number, is left out (it repeats every step).
   std::vector<std::pair<size_t, size_t>> drop;
+  // The legend's and the title block's panels are drawn over the scene: a name under them is hidden ("block 2
+  // aisles 13-14" cut by the legend's box on the distribution centre).
+  for (const auto& l : s.layers)
+    if (l.id == LayerId::legend || l.id == LayerId::title)
+      for (const auto& it : l.items)
+        if (const auto* g = std::get_if<Polygon>(&it); g && g->space == Space::screen && !g->points.empty()) {
+          Eigen::Vector4d b(g->points[0].x(), g->points[0].y(), g->points[0].x(), g->points[0].y());
+          for (const auto& q : g->points)
+            b << std::min(b[0], q.x()), std::min(b[1], q.y()), std::max(b[2], q.x()), std::max(b[3], q.y());
+          taken.add(b);
+        }
   for (size_t li = 0; li < s.layers.size(); ++li)
     for (size_t i = 0; i < s.layers[li].items.size(); ++i)
       if (const auto* t = std::get_if<Text>(&s.layers[li].items[i]); t && t->space == Space::screen) {

@@ -7,11 +7,15 @@ namespace {
 
 constexpr std::array<std::string_view, layer_count> names = {
     "floorplan",    "grid",     "regions",   "coverage",  "lanes", "fov",    "ellipses",
-    "trajectories", "failures", "landmarks", "formation", "scale", "legend", "title"};
+    "trajectories", "failures", "landmarks", "formation", "labels", "scale", "legend", "title"};
+
+// The names a --layers list may use: every layer but `labels`, which follows the layers it labels.
+bool choosable(int i) { return i != static_cast<int>(LayerId::labels); }
 
 std::string known_names() {
   std::string s;
-  for (auto n : names) s += (s.empty() ? "" : ", ") + std::string(n);
+  for (int i = 0; i < layer_count; ++i)
+    if (choosable(i)) s += (s.empty() ? "" : ", ") + std::string(names[i]);
   return s + " (and all, none, default)";
 }
 
@@ -53,7 +57,8 @@ LayerSet parse_layers(std::string_view list) {
     }
     int found = -1;
     for (int i = 0; i < layer_count; ++i)
-      if (names[i] == tok || (tok == "scale_bar" && i == static_cast<int>(LayerId::scale_bar))) found = i;
+      if (choosable(i) && (names[i] == tok || (tok == "scale_bar" && i == static_cast<int>(LayerId::scale_bar))))
+        found = i;
     if (found < 0) throw Error("unknown layer '" + std::string(tok) + "'; known layers: " + known_names());
     if (sign == 0 && !replaced) {
       out = LayerSet::none();

@@ -18,6 +18,9 @@ enum class LayerId {
   failures,      // the steps where a_t > d_max
   landmarks,     // triangles with ids
   formation,     // robots, RPMG edges, P_inf ellipses
+  // The names of zones, areas, routes and failures, moved here once placed, so that no route or marker drawn
+  // after their own layer crosses them. Not chosen by itself: it holds what the chosen layers label.
+  labels,
   scale_bar,
   legend,
   title,

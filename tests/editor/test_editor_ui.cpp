@@ -768,5 +768,57 @@ TEST(CanvasLabels, NoLabelUnderTheReadouts) {
   EXPECT_GT(texts, 20);
 }
 
+// Issue 47 point 4: the selection's ring was drawn over the selected marker's own label (392 on the distribution
+// centre). No pixel of the ring's orange lies inside the label's box, and the label's ink is there.
+TEST(CanvasLabels, TheSelectionRingLeavesTheMarkersLabelReadable) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  h.app->open(std::string(WAYMARK_SOURCE_DIR) + "/projects/warehouse-60x40.json");
+  h.frame();
+  h.frame();
+  auto& s = h.app->state();
+  s.canvas.view.px_per_m *= 4.0;
+  s.canvas.view.centre = {30.0, 8.0};
+  s.canvas.fitted = false;
+  h.frame();
+  h.frame();
+  const auto& marks = s.doc.project().landmarks;
+  int chosen = -1;
+  Eigen::Vector4d box;
+  for (const auto& layer : s.canvas.scene.current.layers)
+    if (layer.id == scene::LayerId::landmarks)
+      for (const auto& it : layer.items)
+        if (const auto* t = std::get_if<scene::Text>(&it); t && chosen < 0 && t->space == scene::Space::world)
+          for (int i = 0; i < static_cast<int>(marks.size()); ++i)
+            if (marks[i].position() == t->position) {
+              const auto b = scene::estimated_text_box(*t, s.canvas.view);
+              if (b[0] < 40 || b[1] < 40 || b[2] > s.canvas.view.width - 40 || b[3] > s.canvas.view.height - 40) break;
+              // One whose box meets the ring's band, 10 to 12 px from the marker at this scale.
+              const Eigen::Vector2d m = s.canvas.view.to_pixel(t->position);
+              const double ui = s.canvas_settings.ui_scale;
+              const double nx = std::clamp(m.x(), b[0], b[2]), ny = std::clamp(m.y(), b[1], b[3]);
+              const double fx = std::max(std::abs(m.x() - b[0]), std::abs(m.x() - b[2]));
+              const double fy = std::max(std::abs(m.y() - b[1]), std::abs(m.y() - b[3]));
+              if (std::hypot(nx - m.x(), ny - m.y()) < 12.0 * ui && std::hypot(fx, fy) > 10.0 * ui) chosen = i, box = b;
+              break;
+            }
+  ASSERT_GE(chosen, 0) << "a labelled marker inside the canvas whose label the ring would cross";
+  s.doc.selection = document::Selection::of(document::Selection::Kind::landmark, chosen);
+  h.frame();
+  const Eigen::Vector2d at = marks[chosen].position();
+  const ImVec2 q = h.screen(at);
+  const Eigen::Vector2d p = s.canvas.view.to_pixel(at);
+  const double ox = q.x - p.x(), oy = q.y - p.y();
+  int orange = 0, ink = 0;
+  for (int y = static_cast<int>(std::ceil(box[1] + oy)); y < static_cast<int>(box[3] + oy); ++y)
+    for (int x = static_cast<int>(std::ceil(box[0] + ox)); x < static_cast<int>(box[2] + ox); ++x) {
+      const auto c = h.last.at(x, y);
+      orange += c.r > 200 && c.g > 90 && c.g < 190 && c.b < 80;
+      ink += c.r < 110 && c.g < 110 && c.b < 110;
+    }
+  EXPECT_EQ(orange, 0) << "the ring crosses marker " << marks[chosen].id << "'s label";
+  EXPECT_GT(ink, 5) << "the label is drawn";
+}
+
 }  // namespace
 }  // namespace waymark::testing

@@ -21,15 +21,24 @@ for i in $(seq 100); do win=$(xdotool search --name '^Waymark' 2>/dev/null | hea
 [ -n "$win" ] || { echo "no editor window; its output:"; cat "$WORK/editor.log"; kill $ed 2>/dev/null; exit 1; }
 sleep 2
 title() { xdotool getwindowname "$win"; }
+# Waits (up to 30 s: the suite runs beside other tests on two cores) until the title does ($1 = yes) or does
+# not ($1 = no) end in '*'. The presses are queued either way; only the check must not come too early.
+until_unsaved() {
+  for i in $(seq 120); do
+    case "$(title)" in *' *') [ "$1" = yes ] && return 0 ;; *) [ "$1" = no ] && return 0 ;; esac
+    sleep 0.25
+  done
+}
 xdotool mousemove 50 87; sleep 0.3; xdotool click 1; sleep 0.3  # the Landmark tool
 for x in 700 760 820 880; do xdotool mousemove $x 500; sleep 0.15; xdotool click 1; sleep 0.3; done
-sleep 1
+until_unsaved yes; sleep 1
 echo "after the clicks: $(title)"
 xdotool key --delay 10 ctrl+z ctrl+z ctrl+s
-sleep 2.5
+until_unsaved no; sleep 1
 echo "after the first burst: $(title)"
+# Back at the saved state the title reads as before the burst: no state to wait for, so a generous pause.
 xdotool key --delay 10 ctrl+z ctrl+z ctrl+y ctrl+y
-sleep 2.5
+sleep 5
 echo "after the second burst: $(title)"
 kill $ed
 DRIVE

@@ -56,6 +56,25 @@ TEST(LabelPlacer, LabelsAtOnePointGoToItsSidesAndTheRestIsCounted) {
       EXPECT_FALSE(overlap(estimated_text_box(placed[i], v), estimated_text_box(placed[j], v))) << i << " " << j;
 }
 
+// Issue 47 point 4: the legend's panel is drawn over the scene, so a name under its box (not only under its
+// text) is hidden: "block 2 aisles 13-14" under the distribution centre's legend. It moves beside its point.
+TEST(LabelPlacer, ANameUnderTheLegendsPanelMovesAside) {
+  Scene s;
+  s.layers.push_back({LayerId::trajectories, {label("block 2 aisles 13-14")}});
+  const View v = view();
+  const Eigen::Vector4d spot = estimated_text_box(std::get<Text>(s.layers[0].items[0]), v);
+  Polygon panel;  // covers the name's own spot, none of its mirrored ones
+  panel.space = Space::screen;
+  panel.points = {{spot[0] - 2, spot[1] - 2}, {spot[2] + 40, spot[1] - 2}, {spot[2] + 40, spot[3]}, {spot[0] - 2, spot[3]}};
+  s.layers.push_back({LayerId::legend, {panel}});
+  EXPECT_EQ(place_labels(s, v), 0);
+  const auto placed = texts(s);
+  ASSERT_EQ(placed.size(), 1u);
+  EXPECT_NE(placed[0].anchor, Anchor::bottom_left) << "the name stayed under the panel";
+  const Eigen::Vector4d box = estimated_text_box(placed[0], v);
+  EXPECT_FALSE(overlap(box, {spot[0] - 2, spot[1] - 2, spot[2] + 40, spot[3]}));
+}
+
 TEST(LabelPlacer, AFailureOutranksARouteNameAndScreenTextIsAvoided) {
   Scene s;
   s.layers.push_back({LayerId::trajectories, {label("aisle 8-9 aisle 8-9")}});

@@ -129,6 +129,40 @@ TEST(IncrementalEvaluator, CandidateOutcomeAgreesWithTheRecursionFromScratch) {
   }
 }
 
+// A candidate that mends the stored set's first failure runs on past it and must meet the later ones. At site
+// scale: the distribution centre's perimeter with its plan thinned
+// (every fourth marker gone), so that it fails on many stretches, each followed by stretches where the filter
+// forgets. Every removed marker, tried back as a candidate, must give the outcome of the recursion from scratch.
+TEST(IncrementalEvaluator, ACandidateOnAThinnedSitePlanAgreesWithTheRecursionFromScratch) {
+  const auto p =
+      project::load_project(std::string(WAYMARK_SOURCE_DIR) + "/projects/distribution-centre-240x160.json").project;
+  std::vector<model::Trajectory> desired;
+  auto lins = estimation::linearize_project(p, &desired);
+  size_t perimeter = 0;
+  while (perimeter < desired.size() && desired[perimeter].name != "perimeter") ++perimeter;
+  ASSERT_LT(perimeter, desired.size());
+  TrajectoryEvaluator tr(lins[perimeter]);
+  std::vector<Eigen::Vector2d> kept, removed;
+  for (size_t i = 0; i < p.landmarks.size(); ++i)
+    (i % 4 == 3 ? removed : kept).push_back(p.landmarks[i].position());
+  tr.reset(kept);
+  ASSERT_LT(tr.t_max(), tr.T());
+  int tried = 0, later_failures = 0;
+  for (const auto& l : removed) {
+    if (tried >= 60) break;
+    std::vector<Eigen::Vector2d> more = kept;
+    more.push_back(l);
+    const auto want = tr.evaluate(more);
+    if (want.t_max == tr.t_max()) continue;  // seen by no step before the first failure: nothing to compare
+    ++tried;
+    const auto got = tr.with_candidate(l);
+    ASSERT_EQ(got.t_max, want.t_max) << "candidate at (" << l.x() << ", " << l.y() << ")";
+    later_failures += want.t_max < tr.T();
+  }
+  EXPECT_GT(tried, 0);
+  EXPECT_GT(later_failures, 0);
+}
+
 TEST(PlacementAtScale, WarehouseResultIsValidAndIndependentOfThreads) {
   auto p = project::load_project(std::string(WAYMARK_SOURCE_DIR) + "/projects/warehouse-60x40.json").project;
   p.landmarks.clear();

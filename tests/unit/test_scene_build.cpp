@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <filesystem>
 
+#include <optional>
+
+#include "core/base/error.hpp"
 #include "core/estimation/analysis.hpp"
 #include "core/exports/config_export.hpp"
 #include "core/model/geometry.hpp"
@@ -248,7 +251,7 @@ TEST(SceneBuild, RegionLabelsKeepClearOfLandmarks) {
     const auto s = build_scene(in, v, layers);
     std::vector<Eigen::Vector4d> labels;
     for (const auto& l : s.layers)
-      if (l.id == LayerId::regions || l.id == LayerId::trajectories)
+      if (l.id == LayerId::labels)  // the zones' and the path's names, placed
         for (const auto& it : l.items)
           if (const auto* t = std::get_if<Text>(&it)) labels.push_back(estimated_text_box(*t, v));
     ASSERT_EQ(labels.size(), 5u) << "two zones, the path's name and its two dwells";
@@ -258,6 +261,36 @@ TEST(SceneBuild, RegionLabelsKeepClearOfLandmarks) {
       for (const auto& b : labels) EXPECT_FALSE(boxes_overlap(b, symbol)) << lm.id << " at " << w << "x" << h;
     }
   }
+}
+
+// Issue 47 point 4: zone and route names are drawn after every route line and marker, so that none crosses
+// them ("dock 7, d_max 0.20 m" under an aisle's line); the labels layer is not chosen by name.
+TEST(SceneBuild, NamesAreDrawnOverRoutesAndMarkers) {
+  const auto p =
+      project::load_project(std::string(WAYMARK_SOURCE_DIR) + "/projects/t5-pick-place-range-bearing.json").project;
+  const auto in = input_from_project(p, nullptr);
+  const auto layers = LayerSet::defaults();
+  const auto s = build_scene(in, default_view(in, layers, {}, 1400, 900), layers);
+  std::optional<size_t> routes, markers, labels;
+  int names = 0;
+  for (size_t i = 0; i < s.layers.size(); ++i) {
+    const auto& l = s.layers[i];
+    if (l.id == LayerId::trajectories) routes = i;
+    if (l.id == LayerId::landmarks) markers = i;
+    if (l.id == LayerId::labels) labels = i;
+    for (const auto& it : l.items)
+      if (const auto* t = std::get_if<Text>(&it);
+          t && t->space == Space::world && (t->text.find("d_max") != std::string::npos ||
+                                                        t->text.find(p.trajectories[0].name) != std::string::npos)) {
+        ++names;
+        EXPECT_EQ(l.id, LayerId::labels) << t->text;
+      }
+  }
+  ASSERT_TRUE(routes && markers && labels);
+  EXPECT_GT(*labels, *routes);
+  EXPECT_GT(*labels, *markers);
+  EXPECT_GE(names, 3) << "two zones and the path";
+  EXPECT_THROW(parse_layers("labels"), Error);
 }
 
 // T1's path starts beside landmark L4: its name goes to a free corner around the start.
@@ -270,7 +303,7 @@ TEST(SceneBuild, PathNameKeepsClearOfLandmarks) {
   const auto s = build_scene(in, v, layers);
   int names = 0;
   for (const auto& l : s.layers)
-    if (l.id == LayerId::trajectories)
+    if (l.id == LayerId::labels)
       for (const auto& it : l.items)
         if (const auto* t = std::get_if<Text>(&it)) {
           ++names;
@@ -346,7 +379,7 @@ TEST(SceneBuild, AZoneNameAtTheViewsEdgeStaysInside) {
   const View v = View::fit(Eigen::Vector4d(p.bounds[0] - 0.1, p.bounds[1] - 0.1, p.bounds[2], p.bounds[3] + 0.1), 600, 400);
   const auto s = build_scene(input_from_project(p, nullptr), v, parse_layers("regions"));
   int found = 0;
-  for (const auto& t : items_of<Text>(s, LayerId::regions)) {
+  for (const auto& t : items_of<Text>(s, LayerId::labels)) {
     if (t.text.find("perimeter") == std::string::npos) continue;
     ++found;
     const auto b = estimated_text_box(t, v);

@@ -75,6 +75,24 @@ void selection(const Overlay& o, const document::Selection& s) {
   }
 }
 
+// The selected marker's label once more, over the ring: the ring crossed its number (issue 47 point 4). The
+// label is the scene's own, where the label placer put it.
+void selected_label(const Overlay& o, const document::Selection& s) {
+  if (s.kind != K::landmark || s.index < 0 || s.index >= static_cast<int>(o.p.landmarks.size())) return;
+  const V2 at = o.p.landmarks[s.index].position();
+  for (const auto& layer : o.c.scene.current.layers) {
+    if (layer.id != scene::LayerId::landmarks) continue;
+    for (const auto& it : layer.items)
+      if (const auto* t = std::get_if<scene::Text>(&it); t && t->space == scene::Space::world && t->position == at) {
+        render::DrawOptions d;
+        d.origin = o.origin;
+        d.background = false;
+        render::draw_layer(o.dl, scene::Layer{layer.id, {*t}}, o.c.view, d);
+        return;
+      }
+  }
+}
+
 // The trajectory tool: the segment the next click adds.
 void trajectory_tool(const Overlay& o) {
   const auto& c = o.c;
@@ -143,6 +161,7 @@ void locate(const Overlay& o) {
 void draw_overlay(const Canvas& c, const document::Document& doc, ImDrawList* dl, const ImVec2& origin, float ui) {
   const Overlay o{c, doc.project(), dl, origin, ui};
   selection(o, doc.selection);
+  selected_label(o, doc.selection);
   trajectory_tool(o);
   polygon_tool(o);
   rectangle_tool(o);
