@@ -90,10 +90,11 @@ int place_labels(Scene& s, const View& v, const BuildOptions& o) {
   // Screen text keeps its place; a grid number that would run into a reserved box, or into another
   // number, is left out (it repeats every step).
   std::vector<std::pair<size_t, size_t>> drop;
-  // The legend's and the title block's panels are drawn over the scene: a name under them is hidden ("block 2
-  // aisles 13-14" cut by the legend's box on the distribution centre).
+  // The legend's, the title block's and the scale bar's panels are drawn over the scene: a name under them is
+  // hidden ("block 2 aisles 13-14" under the legend's box, "dock 6" under the scale bar's, on the distribution
+  // centre).
   for (const auto& l : s.layers)
-    if (l.id == LayerId::legend || l.id == LayerId::title)
+    if (l.id == LayerId::legend || l.id == LayerId::title || l.id == LayerId::scale_bar)
       for (const auto& it : l.items)
         if (const auto* g = std::get_if<Polygon>(&it); g && g->space == Space::screen && !g->points.empty()) {
           Eigen::Vector4d b(g->points[0].x(), g->points[0].y(), g->points[0].x(), g->points[0].y());
