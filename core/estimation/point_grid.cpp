@@ -47,19 +47,6 @@ void PointGrid::push_back(const Eigen::Vector2d& p) {
     outside_.push_back(i);
 }
 
-void PointGrid::erase(int j) {
-  if (j < 0 || j >= size()) return;
-  points_.erase(points_.begin() + j);
-  auto renumber = [j](std::vector<int>& indices) {
-    size_t kept = 0;
-    for (int k : indices)
-      if (k != j) indices[kept++] = k > j ? k - 1 : k;
-    indices.resize(kept);
-  };
-  for (auto& cell : cells_) renumber(cell);
-  renumber(outside_);
-}
-
 void PointGrid::near(const Eigen::Vector2d& x, std::vector<int>& out) const {
   out.clear();
   const double r2 = radius_ * radius_;

@@ -22,9 +22,6 @@ class PointGrid {
             bool area_holds_queries = false);
 
   void push_back(const Eigen::Vector2d& p);
-  // Takes point j out; the later points move down one index (as erasing from `points()` would), in place:
-  // a placement's trial changes keep their grids instead of building them again.
-  void erase(int j);
   int size() const { return static_cast<int>(points_.size()); }
   const std::vector<Eigen::Vector2d>& points() const { return points_; }
   double radius() const { return radius_; }

@@ -10,7 +10,11 @@
 namespace waymark::placement {
 
 Constraints Constraints::of(const project::Project& p) {
-  Constraints c{p.bounds, p.mounting.allowed, p.mounting.forbidden, p.mounting.min_spacing, {}, {}, 0.0};
+  Constraints c;
+  c.bounds = p.bounds;
+  c.allowed = p.mounting.allowed;
+  c.forbidden = p.mounting.forbidden;
+  c.min_spacing = p.mounting.min_spacing;
   for (const auto& poly : c.forbidden) {
     Eigen::Vector4d box(1e300, 1e300, -1e300, -1e300);
     for (const auto& q : poly)
@@ -114,7 +118,7 @@ void Constraints::add_surfaces(const project::Project& p, std::span<const Eigen:
         const int k = std::max(1, static_cast<int>(std::lround(len / spacing)));
         for (int j = 0; j < k; ++j) {
           const Eigen::Vector2d f = a + d * ((j + 0.5) / k);
-          for (const Eigen::Vector2d side : {n, Eigen::Vector2d(-n)}) {
+          for (const Eigen::Vector2d& side : {n, Eigen::Vector2d(-n)}) {
             const Eigen::Vector2d q = f + face_offset * side;
             if (!seen_side(f, side) || !mountable(q)) continue;
             if (occluders && occluders->in_material(q)) continue;  // inside the next rack

@@ -26,13 +26,12 @@ TrajectoryEvaluator::TrajectoryEvaluator(estimation::Linearization lin) : lin_(s
   for (const auto& x : lin_.x) xy.push_back(x.head<2>());
   reach_ = std::max(estimation::reach(lin_), 1e-3);  // every landmark placed here is at the default height
   steps_ = estimation::PointGrid(xy, reach_);
-  // Landmarks farther than the field of view from every step are never seen: the cells need not cover them.
+  // A landmark outside the steps' box grown by the field of view is seen by no step (area_).
   const double r = reach_;
   area_ << xy[0].x(), xy[0].y(), xy[0].x(), xy[0].y();
   for (const auto& q : xy)
     area_ << std::min(area_[0], q.x()), std::min(area_[1], q.y()), std::max(area_[2], q.x()), std::max(area_[3], q.y());
   area_ += Eigen::Vector4d(-r, -r, r, r);
-  set_ = estimation::PointGrid({}, r, &area_, true);
   states_.resize(lin_.T() + 1);
   a_.resize(lin_.T() + 1);
   need_ = lin_.profile.min_visible;
@@ -65,7 +64,7 @@ void TrajectoryEvaluator::slots_add(const Eigen::Vector2d& l) {
 void TrajectoryEvaluator::slots_erase(int j) {
   const int slot = slot_of_index_[j];
   thread_local std::vector<int> steps;
-  steps_.near(set_.points()[j], steps);
+  steps_.near(set_[j], steps);
   for (int t : steps) {
     auto& at = near_slots_[t];
     at.erase(std::find(at.begin(), at.end(), slot));
@@ -76,7 +75,7 @@ void TrajectoryEvaluator::slots_erase(int j) {
 }
 
 void TrajectoryEvaluator::adopt(std::span<const Eigen::Vector2d> points) {
-  set_ = estimation::PointGrid(points, reach_, &area_, true);
+  set_.assign(points.begin(), points.end());
   near_slots_.assign(lin_.x.size(), {});
   index_of_slot_.clear();
   slot_of_index_.clear();
@@ -87,7 +86,7 @@ void TrajectoryEvaluator::adopt(std::span<const Eigen::Vector2d> points) {
 }
 
 estimation::StepLandmarks TrajectoryEvaluator::observed(const Change& change) const {
-  return {set_.points(), &set_, change.removed, change.added, {}, sight_, &near_slots_, index_of_slot_};
+  return {set_, nullptr, change.removed, change.added, {}, sight_, &near_slots_, index_of_slot_};
 }
 
 Outcome TrajectoryEvaluator::outcome() const {
@@ -122,14 +121,14 @@ Outcome TrajectoryEvaluator::run(const Change& change, bool stop_at_failure, OnS
     return q.x() >= area_[0] && q.y() >= area_[1] && q.x() <= area_[2] && q.y() <= area_[3];
   };
   bool seen_here = change.added && in_area(*change.added);
-  for (int j : change.removed) seen_here = seen_here || (j >= 0 && in_area(set_.points()[j]));
+  for (int j : change.removed) seen_here = seen_here || (j >= 0 && in_area(set_[j]));
   if (!seen_here) return stored();
   // The steps that can see a changed landmark (p-visibility needs it within the field of view of x*_t).
   thread_local std::vector<int> near, more;
   near.clear();
   for (int j : change.removed)
     if (j >= 0) {
-      steps_.near(set_.points()[j], more);
+      steps_.near(set_[j], more);
       near.insert(near.end(), more.begin(), more.end());
     }
   if (change.added) {
@@ -204,7 +203,7 @@ void TrajectoryEvaluator::apply(const Change& change) {
   for (int j : {r1, r0 != r1 ? r0 : -1}) {
     if (j < 0) continue;
     slots_erase(j);
-    set_.erase(j);
+    set_.erase(set_.begin() + j);
     if (!sight_.empty()) sight_.erase(sight_.begin() + j);
   }
   if (change.added) {

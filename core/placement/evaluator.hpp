@@ -86,10 +86,10 @@ class TrajectoryEvaluator {
   double reach_ = 0.0;           // the radius of the grids: the field of view's outer radius
   estimation::PointGrid steps_;  // x*_0..x*_T, radius fov
   Eigen::Vector4d area_;         // the steps' box grown by the field of view
-  estimation::PointGrid set_;    // the stored landmarks, radius fov, cells over area_
+  std::vector<Eigen::Vector2d> set_;  // the stored landmarks
   // Per step, the stored landmarks within reach as slots: a landmark's slot is given when it joins the set and
   // never changes, so a removal renumbers only index_of_slot_ and the steps that could see it, and slots ascend
-  // with the set's order (a change adds last). Spares every trial step its grid query.
+  // with the set's order (a change adds last). Every trial step reads its landmarks here, with no grid query.
   std::vector<std::vector<int>> near_slots_;
   std::vector<int> index_of_slot_, slot_of_index_;
   void slots_add(const Eigen::Vector2d& l);

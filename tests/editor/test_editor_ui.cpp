@@ -735,21 +735,26 @@ TEST(Plots, AYTickNeverRunsIntoTheFrame) {
   });
 }
 
-// Issue 47 point 4: the canvas's readouts (the cursor's position, "N labels left out") were drawn over marker
-// labels and axis numbers; their corner is kept clear by the label placer.
-TEST(CanvasLabels, NoLabelUnderTheReadouts) {
-  UiHarness h;
-  START_OR_SKIP(h);
+// The 60 m x 40 m warehouse zoomed in so that its markers fill the canvas, its corner included.
+panels::EditorState& open_warehouse_zoomed(UiHarness& h) {
   h.app->open(std::string(WAYMARK_SOURCE_DIR) + "/projects/warehouse-60x40.json");
   h.frame();
   h.frame();
   auto& s = h.app->state();
-  // Zoomed in so that the hall's markers fill the canvas, its corner included.
   s.canvas.view.px_per_m *= 4.0;
   s.canvas.view.centre = {30.0, 8.0};
   s.canvas.fitted = false;
   h.frame();
   h.frame();
+  return s;
+}
+
+// Issue 47 point 4: the canvas's readouts (the cursor's position, "N labels left out") were drawn over marker
+// labels and axis numbers; their corner is kept clear by the label placer.
+TEST(CanvasLabels, NoLabelUnderTheReadouts) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  auto& s = open_warehouse_zoomed(h);
   std::vector<Eigen::Vector4d> corner;
   h.with_io([&](ImGuiIO&) { corner = canvas::readout_corner(s.canvas.view, s.canvas_settings.ui_scale); });
   int texts = 0;
@@ -773,15 +778,7 @@ TEST(CanvasLabels, NoLabelUnderTheReadouts) {
 TEST(CanvasLabels, TheSelectionRingLeavesTheMarkersLabelReadable) {
   UiHarness h;
   START_OR_SKIP(h);
-  h.app->open(std::string(WAYMARK_SOURCE_DIR) + "/projects/warehouse-60x40.json");
-  h.frame();
-  h.frame();
-  auto& s = h.app->state();
-  s.canvas.view.px_per_m *= 4.0;
-  s.canvas.view.centre = {30.0, 8.0};
-  s.canvas.fitted = false;
-  h.frame();
-  h.frame();
+  auto& s = open_warehouse_zoomed(h);
   const auto& marks = s.doc.project().landmarks;
   int chosen = -1;
   Eigen::Vector4d box;

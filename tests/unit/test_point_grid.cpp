@@ -1,5 +1,4 @@
-// The point grid against a scan of every point: after erasures in place, and where its cells are so few
-// that a query covers them all.
+// The point grid against a scan of every point where its cells are so few that a query covers them all.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -17,41 +16,7 @@ std::vector<int> brute_force(const std::vector<Eigen::Vector2d>& points, const E
   return out;
 }
 
-std::vector<Eigen::Vector2d> random_points(std::mt19937_64& rng, int n, double w, double h) {
-  std::uniform_real_distribution<double> ux(0.0, w), uy(0.0, h);
-  std::vector<Eigen::Vector2d> out;
-  for (int i = 0; i < n; ++i) out.emplace_back(ux(rng), uy(rng));
-  return out;
-}
-
 }  // namespace
-
-TEST(PointGrid, ErasuresInPlaceMatchAGridBuiltAfresh) {
-  std::mt19937_64 rng(5);
-  auto points = random_points(rng, 300, 60.0, 40.0);
-  const Eigen::Vector4d area(-4.0, -4.0, 64.0, 44.0);
-  PointGrid grid(points, 4.0, &area, true);
-  std::uniform_real_distribution<double> ux(0.0, 60.0), uy(0.0, 40.0);
-  for (int round = 0; round < 120; ++round) {
-    const int j = static_cast<int>(rng() % points.size());
-    grid.erase(j);
-    points.erase(points.begin() + j);
-    if (round % 3 == 0) {
-      points.emplace_back(ux(rng), uy(rng));
-      grid.push_back(points.back());
-    }
-    ASSERT_EQ(grid.points(), points);
-    std::vector<int> near;
-    for (int q = 0; q < 20; ++q) {
-      const Eigen::Vector2d x(ux(rng), uy(rng));
-      grid.near(x, near);
-      ASSERT_EQ(near, brute_force(points, x, 4.0)) << "round " << round;
-    }
-  }
-  grid.erase(-1);
-  grid.erase(grid.size());
-  EXPECT_EQ(grid.size(), static_cast<int>(points.size())) << "an index out of range erases nothing";
-}
 
 TEST(PointGrid, AReachWiderThanTheSiteScansInIndexOrder) {
   std::mt19937_64 rng(7);
