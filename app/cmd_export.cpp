@@ -144,6 +144,7 @@ void register_export(CLI::App& app) {
       r.millimetres = o->units == "mm";
       r.excel = o->excel;
       r.decimal_comma = o->decimal_comma;
+      r.companions = !to_stdout;
       r.cylindrical = o->reflector_type == "cylindrical";
       r.reflector_size_mm = o->reflector_size;
       r.layer = o->layer;

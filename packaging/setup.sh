@@ -22,7 +22,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth x11-apps netpbm xdotool
   libsdformat-dev
-  python3-ezdxf python3-yaml qpdf poppler-utils librsvg2-bin
+  python3-ezdxf python3-yaml python3-pandas python3-jsonschema qpdf poppler-utils librsvg2-bin
 )
 
 # The Debian package that provides what a CMake find_package, pkg-config module or header check names.

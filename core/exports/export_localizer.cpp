@@ -4,6 +4,7 @@
 // marker above the sensor (on the ceiling), a face turned down, with the marker's yaw when the plan has one.
 // Every one of these readers keeps one marker per code, so a plan with shared codes is refused unless the
 // user asks for it (a reader that tells markers apart by position).
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -26,47 +27,44 @@ std::string num(double v, int digits = 4) {
   return s;
 }
 
-const char* reader_name(ExportFormat f) {
-  return f == ExportFormat::fiducial_slam ? "fiducial_slam (aruco_detect)" : "apriltag_ros";
+installation::MarkerReader reader_of(ExportFormat f) {
+  return f == ExportFormat::fiducial_slam ? installation::MarkerReader::aruco_detect
+                                          : installation::MarkerReader::apriltag_ros;
 }
 
-// The families each reader detects: apriltag_ros links libapriltag's eight, aruco_detect takes OpenCV's
-// predefined dictionaries (OpenCV 4.6: ArUco and the four AprilTag 2 families).
-bool reads(ExportFormat f, const std::string& family) {
-  if (f == ExportFormat::fiducial_slam) return installation::opencv_dictionary(family) >= 0;
-  static const std::set<std::string> april{"apriltag_16h5",          "apriltag_25h9",         "apriltag_36h11",
-                                           "apriltag_circle21h7",    "apriltag_circle49h12",  "apriltag_custom48h12",
-                                           "apriltag_standard41h12", "apriltag_standard52h13"};
-  return april.count(family) > 0;
-}
+const char* reader_name(ExportFormat f) { return installation::reader_name(reader_of(f)); }
 
 // The families the reader detects with a code for each of `markers`, fewest codes first.
 std::string readable_fits(ExportFormat f, int markers) {
   std::multimap<int, std::string> by_size;
   for (const auto& name : installation::marker_family_names()) {
     const auto fam = installation::marker_family(name);
-    if (fam.size >= markers && reads(f, name)) by_size.emplace(fam.size, name);
+    if (fam.size >= markers && installation::reads(reader_of(f), name)) by_size.emplace(fam.size, name);
   }
   std::string s;
   for (const auto& [size, name] : by_size) s += (s.empty() ? "" : ", ") + name + " (" + std::to_string(size) + ")";
   return s;
 }
 
+// A reader that cannot detect the plan's family is refused, naming the family that every document's reader
+// detects (issue 46 point 3: one family in every document), else the one this reader does.
 void check_family(const installation::InstallationList& list, ExportFormat f) {
-  if (reads(f, list.family)) return;
+  if (installation::reads(reader_of(f), list.family)) return;
   std::string known;
   for (const auto& name : installation::marker_family_names())
-    if (reads(f, name)) known += (known.empty() ? "" : ", ") + name;
-  const auto fits =
-      installation::families_with_unique_codes(static_cast<int>(list.rows.size()), f != ExportFormat::fiducial_slam);
+    if (installation::reads(reader_of(f), name)) known += (known.empty() ? "" : ", ") + name;
+  const int n = static_cast<int>(list.rows.size());
+  const auto all = installation::families_with_unique_codes(n);
+  const auto reader = reader_of(f);
+  const auto mine = installation::families_with_unique_codes(n, &reader);
   std::string suggest;
-  for (const auto& name : fits)
-    if (reads(f, name)) {
-      suggest = name;
-      break;
-    }
-  throw Error(std::string(reader_name(f)) + " detects " + known + ", not \"" + list.family + "\"" +
-              (suggest.empty() ? std::string() : ": choose --family " + suggest));
+  if (!all.empty())
+    suggest = ": choose --family " + all.front() + ", which every document's reader detects (with --save-codes so that "
+              "every document uses it)";
+  else if (!mine.empty())
+    suggest = ": no family every reader detects has a code for each of the " + std::to_string(n) +
+              " markers; for this map choose --family " + mine.front();
+  throw Error(std::string(reader_name(f)) + " detects " + known + ", not \"" + list.family + "\"" + suggest);
 }
 
 // A localizer keeps one marker per code (fiducial_slam: fiducials[id]; apriltag_ros: one description per id).
@@ -74,12 +72,14 @@ void check_unique(const installation::InstallationList& list, ExportFormat f, co
   if (!list.codes.reused || o.reuse_codes) return;
   const int n = static_cast<int>(list.rows.size());
   const auto sharing = installation::markers_sharing_codes(list.codes);
-  std::set<int> codes;
-  for (const auto& r : list.rows) codes.insert(r.code);
+  std::map<int, int> users;
+  for (const auto& r : list.rows) ++users[r.code];
+  const auto shared = std::count_if(users.begin(), users.end(), [](const auto& u) { return u.second > 1; });
   const std::string fits = readable_fits(f, n);
-  throw Error(std::to_string(sharing.size()) + " of " + std::to_string(n) + " markers share a code (" +
-              std::to_string(codes.size()) + " codes of " + list.family + ", e.g. " + sharing.front() +
-              "): " + reader_name(f) + " keeps one marker per code, so the others would be lost. " +
+  throw Error(std::to_string(sharing.size()) + " of " + std::to_string(n) + " markers share " +
+              std::to_string(shared) + (shared == 1 ? " code" : " codes") + " of " + list.family + " (" +
+              std::to_string(users.size()) + " codes in use, e.g. by " + sharing.front() + "): " + reader_name(f) +
+              " keeps one marker per code, so the others would be lost. " +
               (fits.empty() ? std::string("No family it reads has a code for every marker")
                             : "Families that give every marker its own code: " + fits +
                                   " (--family F, with --save-codes so that every document uses them)") +
@@ -192,7 +192,32 @@ std::string fiducial_slam(const std::vector<MarkerPose>& poses, const LocalizerO
   return s;
 }
 
+// A ROS 1 launch file beside map.txt: aruco_detect with the markers' dictionary and side (its fiducial_len,
+// 0.14 m when not set, scales every pose it measures), and fiducial_slam reading this map. Without a known
+// side the argument has no default, so roslaunch asks for it rather than assume 0.14 m.
+std::string fiducial_slam_launch(const installation::InstallationList& list, const std::filesystem::path& map) {
+  const double side = list.marker_size.value_or(0.0);
+  const std::string len = side > 0.0 ? " default=\"" + num(side) + "\"" : std::string();
+  return "<?xml version=\"1.0\"?>\n<!-- Waymark: aruco_detect and fiducial_slam for " + std::to_string(list.rows.size()) +
+         " markers of " + list.family + (side > 0.0 ? ", " + num(side) + " m a side" : std::string(", side not known")) +
+         "; roslaunch this file" + (side > 0.0 ? "" : " fiducial_len:=SIDE_IN_METRES") +
+         " -->\n<launch>\n  <arg name=\"fiducial_len\"" + len +
+         "/>\n  <node pkg=\"aruco_detect\" type=\"aruco_detect\" name=\"aruco_detect\">\n"
+         "    <param name=\"dictionary\" value=\"" +
+         std::to_string(installation::opencv_dictionary(list.family)) +
+         "\"/>\n    <param name=\"fiducial_len\" value=\"$(arg fiducial_len)\"/>\n"
+         "    <param name=\"do_pose_estimation\" value=\"true\"/>\n  </node>\n"
+         "  <node pkg=\"fiducial_slam\" type=\"fiducial_slam\" name=\"fiducial_slam\">\n"
+         "    <param name=\"map_file\" value=\"$(dirname)/" +
+         base::xml_escape(map.filename().string()) + "\"/>\n  </node>\n</launch>\n";
+}
+
 }  // namespace
+
+std::filesystem::path fiducial_slam_launch_path(const std::filesystem::path& map) {
+  auto p = map;
+  return p.replace_filename(map.stem().string() + "_fiducials.launch");
+}
 
 std::string tf_frame_name(const std::string& id) {
   std::string s;
@@ -242,7 +267,10 @@ std::vector<LocalizerFile> localizer_files(const project::Project& p, const inst
       out.push_back({launch, static_transforms_launch(poses, frames, o)});
       break;
     }
-    default: out.push_back({path, fiducial_slam(poses, o)}); break;
+    default:
+      out.push_back({path, fiducial_slam(poses, o)});
+      if (o.launch_beside) out.push_back({fiducial_slam_launch_path(path), fiducial_slam_launch(list, path)});
+      break;
   }
   for (size_t k = 1; k < out.size(); ++k)
     if (out[k].path == path)
@@ -263,7 +291,11 @@ std::vector<std::string> localizer_notes(const installation::InstallationList& l
                 " keeps one marker per code; this map is only for a reader that tells markers apart by position");
   if (f == ExportFormat::fiducial_slam)
     if (const int d = installation::opencv_dictionary(list.family); d >= 0)
-      n.push_back("aruco_detect reads " + list.family + " with its parameter dictionary: " + std::to_string(d));
+      n.push_back("aruco_detect reads " + list.family + " with its parameters dictionary: " + std::to_string(d) +
+                  " and fiducial_len: " +
+                  (list.marker_size ? num(*list.marker_size) + " (the markers' side, m)"
+                                    : std::string("the markers' side in metres (not known: set robot.marker_size or "
+                                                  "give --marker-size; its default 0.14 scales every pose)")));
   if (f == ExportFormat::apriltag_ros2)
     n.push_back("the detector publishes camera -> FRAME_detected, the launch file map -> FRAME for every marker");
   return n;

@@ -25,6 +25,11 @@ std::optional<double> ceiling_for(const project::Project& p, const ExportOptions
 
 }  // namespace
 
+std::filesystem::path csv_notes_path(const std::filesystem::path& csv) {
+  auto p = csv;
+  return p.replace_filename(csv.stem().string() + "_notes.txt");
+}
+
 ExportFormat parse_export_format(const std::string& s) {
   std::string l = s;
   std::transform(l.begin(), l.end(), l.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -46,7 +51,23 @@ ExportReport export_plan(const project::Project& p, ExportFormat f, const std::f
   rep.codes = list.codes;
   if (list.codes.reused) rep.notes.push_back("marker codes: " + installation::code_rule(list.codes));
   switch (f) {
-    case ExportFormat::csv: base::write_file_atomic(path, installation::installation_csv(list, o.csv)); break;
+    case ExportFormat::csv: {
+      const auto notes = installation::installation_csv_notes(list);
+      if (!o.csv.notes_beside) {
+        base::write_file_atomic(path, installation::installation_csv(list, o.csv));
+        rep.notes.insert(rep.notes.end(), notes.begin(), notes.end());
+        break;
+      }
+      const auto beside = csv_notes_path(path);
+      base::OutputSet out({{path, "-o"}, {beside, "the list's notes"}});
+      std::string text = "Waymark installation list " + path.filename().string() + ": what its columns mean\n";
+      for (const auto& n : notes) text += n + "\n";
+      out.put(path, installation::installation_csv(list, o.csv));
+      out.put(beside, text);
+      out.commit();
+      rep.companions.push_back(beside);
+      break;
+    }
     case ExportFormat::json:
       base::write_file_atomic(path, installation::installation_json(p, list).dump(2) + "\n");
       break;

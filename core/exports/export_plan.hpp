@@ -60,6 +60,8 @@ inline constexpr FormatInfo export_formats[] = {{ExportFormat::csv, "csv", ".csv
 
 // Throws waymark::Error listing the formats.
 ExportFormat parse_export_format(const std::string& s);
+// The CSV list's notes beside it: plan.csv -> plan_notes.txt.
+std::filesystem::path csv_notes_path(const std::filesystem::path& csv);
 // Formats that write files beside the one named (a buffer, textures, settings, a launch file): never to stdout.
 inline bool writes_companions(ExportFormat f) {
   return f == ExportFormat::gltf || f == ExportFormat::sdf || f == ExportFormat::apriltag_ros ||
@@ -83,6 +85,7 @@ struct LocalizerOptions {
   bool reuse_codes = false;       // write shared codes anyway: only for a reader that tells markers apart by position
   std::string node_name;          // ROS 2: the node the parameters are for, e.g. /apriltag/apriltag; empty: every node
   std::string map_frame = "map";  // ROS 2: the parent of the markers' static transforms
+  bool launch_beside = true;      // fiducial_slam: STEM_fiducials.launch beside the map; false (stdout): none
 };
 
 struct ExportOptions {
@@ -143,7 +146,8 @@ struct MarkerPose {
 };
 std::vector<MarkerPose> marker_poses(const project::Project& p, const installation::InstallationList& list);
 // A localizer's files: the map at `path`, then its companions (ROS 1: settings.yaml beside it, which
-// names the family; ROS 2: STEM_tf.launch.xml, the static transforms map -> marker). Throws
+// names the family; ROS 2: STEM_tf.launch.xml, the static transforms map -> marker; fiducial_slam:
+// fiducial_slam_launch_path). Throws
 // waymark::Error for a family the localizer cannot read, codes shared by two markers (unless
 // o.reuse_codes), a tag size that is not known or a bad node name.
 struct LocalizerFile {
@@ -159,6 +163,9 @@ std::string localizer_map(const project::Project& p, const installation::Install
 // What the user of a localizer export should know: the dictionary aruco_detect needs, the frames.
 std::vector<std::string> localizer_notes(const installation::InstallationList& list, ExportFormat f,
                                          const LocalizerOptions& o);
+// fiducial_slam's companion: the ROS 1 launch file of aruco_detect (dictionary, fiducial_len) and
+// fiducial_slam (map_file) beside map.txt: map.txt -> map_fiducials.launch.
+std::filesystem::path fiducial_slam_launch_path(const std::filesystem::path& map);
 // A landmark id as a TF frame name: letters, digits and '_', never starting with a digit.
 std::string tf_frame_name(const std::string& id);
 

@@ -98,30 +98,15 @@ std::string installation_csv(const InstallationList& list, const CsvOptions& o) 
     if (o.decimal_comma) std::replace(s.begin(), s.end(), '.', ',');
     return s;
   };
-  auto point = [&](const ReferencePoint& q) { return q.name + " at x " + num(q.p.x()) + " y " + num(q.p.y()); };
   // For Excel a text cell that begins like a formula (=, +, -, @, a tab or a carriage return) is written
   // after an apostrophe, which Excel reads as "this is text" and does not show.
   auto text = [&](const std::string& v) {
     const bool formula = o.excel && !v.empty() && std::string("=+-@\t\r").find(v[0]) != std::string::npos;
     return base::csv_field(formula ? "'" + v : v, d);
   };
+  // The header is the first line, as Python's csv, pandas and spreadsheets take it; what the columns mean
+  // is in installation_csv_notes.
   std::string s = o.excel ? "\xEF\xBB\xBF" : "";
-  // The notes say what the numbers mean, so a printed list stands on its own (no delimiter in them).
-  s += base::csv_field(
-           "# units: metres. x and y in the plan's frame (x to the right and y up on the plan). height above "
-           "the floor. size: a marker's side",
-           d) +
-       eol;
-  s += base::csv_field("# reference points: " + point(list.ref_a) + " / " + point(list.ref_b) + ". dist_" + list.ref_a.name +
-                  "_m and dist_" + list.ref_b.name + "_m are straight distances from them on the floor",
-              d) +
-       eol;
-  s += base::csv_field(
-           "# yaw_deg: the marker's turn about the vertical (counter-clockwise seen from above) from the plan's +x "
-           "to the right-hand edge of its printed image: the localizer maps' yaw. top_edge_deg: where the top "
-           "edge of the printed image faces on the plan (face down on a ceiling: yaw - 90; face up: yaw + 90)",
-           d) +
-       eol;
   const char* head[] = {"number", "marker_id", "family",       "code", "x_m",   "y_m", "height_m",
                         "size_m", "yaw_deg",   "top_edge_deg", "face", "label", "zone"};
   for (const char* h : head) s += std::string(h) + d;
@@ -147,6 +132,18 @@ std::string installation_csv(const InstallationList& list, const CsvOptions& o) 
       s += fields[i] + (i + 1 < std::size(fields) ? std::string(1, d) : eol);
   }
   return s;
+}
+
+std::vector<std::string> installation_csv_notes(const InstallationList& list) {
+  auto point = [&](const ReferencePoint& q) { return q.name + " at x " + mm(q.p.x()) + " y " + mm(q.p.y()); };
+  return {"units: metres. x_m and y_m in the plan's frame (x to the right and y up on the plan). height_m above the "
+          "floor. size_m: a marker's side",
+          "reference points: " + point(list.ref_a) + " / " + point(list.ref_b) + ". dist_" + list.ref_a.name +
+              "_m and dist_" + list.ref_b.name + "_m are straight distances from them on the floor",
+          "yaw_deg: the marker's turn about the vertical (counter-clockwise seen from above) from the plan's +x to "
+          "the right-hand edge of its printed image: the localizer maps' yaw. top_edge_deg: where the top edge of "
+          "the printed image faces on the plan (face down on a ceiling: yaw - 90; face up: yaw + 90)",
+          "codes: " + (list.family.empty() ? std::string("none (the markers carry no code)") : code_rule(list.codes))};
 }
 
 nlohmann::json installation_json(const project::Project& p, const InstallationList& list) {

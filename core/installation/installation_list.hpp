@@ -64,10 +64,14 @@ std::optional<double> mounting_height(const project::Project& p);
 struct CsvOptions {
   bool excel = false;          // a UTF-8 byte order mark and CRLF, so Excel reads umlauts and line ends
   bool decimal_comma = false;  // ';' between fields and ',' in numbers, as a German or French Excel expects
+  bool notes_beside = true;    // the notes in STEM_notes.txt beside the list; false (stdout): in the export's notes
 };
-// CSV: two '#' note lines (units, frame, reference points), the header, then one row per marker by number;
-// metres with millimetre precision; RFC 4180 quoting.
+// CSV: the header, then one row per marker by number; metres with millimetre precision; RFC 4180 quoting.
+// Nothing precedes the header (readers take the first line as it): the notes go beside it.
 std::string installation_csv(const InstallationList& list, const CsvOptions& o = {});
+// What the columns mean, a line each (units and frame, the reference points, the yaw, the code rule): the
+// CSV's companion STEM_notes.txt, or the export's notes when the list goes to stdout.
+std::vector<std::string> installation_csv_notes(const InstallationList& list);
 nlohmann::json installation_json(const project::Project& p, const InstallationList& list);
 
 // Splits CSV text into rows of fields (RFC 4180: quotes, doubled quotes, CRLF); shared with the as-built reader.

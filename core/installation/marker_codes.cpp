@@ -4,7 +4,6 @@
 #include <cctype>
 #include <cmath>
 #include <set>
-#include <span>
 #include <unordered_set>
 
 #include "core/base/error.hpp"
@@ -160,25 +159,40 @@ std::string code_rule(const CodeTable& t) {
          "any route: the code and the plan identify each marker";
 }
 
-std::vector<std::string> families_with_unique_codes(int markers, bool apriltag) {
-  // Preferred first: the small ArUco grids read from farthest away; 36h11 is AprilTag's robust default.
-  static const char* const aruco[] = {"aruco_4x4_50",           "aruco_4x4_100",         "aruco_4x4_250",
-                                      "aruco_4x4_1000",         "apriltag_36h11",        "apriltag_36h10",
-                                      "apriltag_standard41h12", "apriltag_standard52h13"};
-  static const char* const april[] = {"apriltag_36h11", "apriltag_standard41h12", "apriltag_standard52h13"};
+const char* reader_name(MarkerReader r) {
+  return r == MarkerReader::aruco_detect ? "fiducial_slam (aruco_detect)" : "apriltag_ros";
+}
+
+bool reads(MarkerReader r, const std::string& family) {
+  if (r == MarkerReader::aruco_detect) return opencv_dictionary(family) >= 0;
+  static const std::set<std::string> april{"apriltag_16h5",          "apriltag_25h9",         "apriltag_36h11",
+                                           "apriltag_circle21h7",    "apriltag_circle49h12",  "apriltag_custom48h12",
+                                           "apriltag_standard41h12", "apriltag_standard52h13"};
+  return april.count(family) > 0;
+}
+
+std::vector<std::string> families_with_unique_codes(int markers, const MarkerReader* reader) {
+  // 36h11 is AprilTag's robust default and the one family both localizers read; the small ArUco grids read
+  // from farthest away where only OpenCV reads them.
+  static const char* const preferred[] = {"apriltag_36h11", "apriltag_standard41h12", "apriltag_standard52h13",
+                                          "aruco_4x4_50",   "aruco_4x4_100",          "aruco_4x4_250",
+                                          "aruco_4x4_1000", "apriltag_36h10"};
   std::vector<std::string> out;
-  for (const char* f : apriltag ? std::span<const char* const>(april) : std::span<const char* const>(aruco))
-    if (marker_family(f).size >= markers) out.push_back(f);
+  for (const char* f : preferred) {
+    const bool read = reader ? reads(*reader, f)
+                             : std::all_of(std::begin(marker_readers), std::end(marker_readers),
+                                           [&](MarkerReader r) { return reads(r, f); });
+    if (read && marker_family(f).size >= markers) out.push_back(f);
+  }
   return out;
 }
 
-std::string default_marker_family(const project::Project& p, bool apriltag) {
-  if (p.installation) {
-    const std::string& stored = p.installation->family;
-    if (!stored.empty() && (!apriltag || stored.rfind("apriltag_", 0) == 0)) return stored;
-  }
-  const bool april = apriltag || p.robot.name.find("apriltag") != std::string::npos;
-  const auto fits = families_with_unique_codes(static_cast<int>(p.landmarks.size()), april);
+std::string default_marker_family(const project::Project& p) {
+  if (p.installation && !p.installation->family.empty()) return p.installation->family;
+  const int n = static_cast<int>(p.landmarks.size());
+  if (const auto all = families_with_unique_codes(n); !all.empty()) return all.front();
+  const MarkerReader april = MarkerReader::apriltag_ros;
+  const auto fits = families_with_unique_codes(n, &april);
   return fits.empty() ? std::string("apriltag_standard52h13") : fits.front();
 }
 

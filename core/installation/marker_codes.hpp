@@ -47,14 +47,25 @@ std::vector<std::vector<int>> seen_together(const project::Project& p, const Mar
 // the codes the plan needs and the families that fit, when even reuse cannot code the plan.
 CodeTable assign_marker_codes(const project::Project& p, const std::string& family);
 
-// The families with a code for each of `markers` markers, preferred first: AprilTag 36h11 and the larger
-// AprilTag 3 families when `apriltag`, else ArUco 4x4 of the smallest size that fits, then AprilTag.
-std::vector<std::string> families_with_unique_codes(int markers, bool apriltag);
+// The documents' readers that detect only some families. The printed tags, the lists, the plans and the
+// worlds carry any family; the localizers' maps are read by these.
+enum class MarkerReader { apriltag_ros, aruco_detect };
+inline constexpr MarkerReader marker_readers[] = {MarkerReader::apriltag_ros, MarkerReader::aruco_detect};
+const char* reader_name(MarkerReader r);  // "apriltag_ros", "fiducial_slam (aruco_detect)"
+// apriltag_ros links libapriltag's eight families; aruco_detect takes OpenCV 4.6's predefined dictionaries
+// (ArUco and the four AprilTag 2 families).
+bool reads(MarkerReader r, const std::string& family);
 
-// The family a plan uses when none is asked for: the one its stored code table has, else the first of
-// families_with_unique_codes, AprilTag for an AprilTag camera profile (or when `apriltag` is asked: a
-// localizer that reads only AprilTags). Codes are reused only when asked for (--family) or stored.
-std::string default_marker_family(const project::Project& p, bool apriltag = false);
+// The families with a code for each of `markers` markers that `reader` detects (null: every reader),
+// preferred first: AprilTag 36h11 (the one family both read), the larger AprilTag 3 families, then
+// OpenCV's 4x4 ArUco grids and AprilTag 36h10.
+std::vector<std::string> families_with_unique_codes(int markers, const MarkerReader* reader = nullptr);
+
+// The family every document of a plan uses when none is asked for, decided once: the one its stored code
+// table has, else the first family every reader detects with a code for each marker, else (more markers
+// than any such family has codes) the first that apriltag_ros detects. Codes are reused only when asked for
+// (--family) or stored.
+std::string default_marker_family(const project::Project& p);
 
 // The name libapriltag and apriltag_ros give an AprilTag family: "tag36h11", "tagStandard41h12"; empty
 // for a family that is not AprilTag.

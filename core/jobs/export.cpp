@@ -13,15 +13,9 @@ exports::ExportOptions export_options(const project::Project& p, const ExportReq
   eo.sheet.paper = sheet::parse_paper(r.paper);
   eo.sheet.scale = r.scale;
   eo.sheet.fov = r.fov;
-  // apriltag_ros reads only AprilTags; the printed tags and the world's plates print the plan's own codes,
-  // whichever library owns them.
-  const bool apriltag = format == exports::ExportFormat::apriltag_ros || format == exports::ExportFormat::apriltag_ros2;
-  eo.sheet.installation.family = r.family.empty() ? installation::default_marker_family(p, apriltag) : r.family;
-  // More markers than any family fiducial_slam reads has codes: its largest, 36h10, shared codes refused
-  // (or written with --reuse-codes), not a family it cannot detect.
-  if (r.family.empty() && format == exports::ExportFormat::fiducial_slam &&
-      installation::opencv_dictionary(eo.sheet.installation.family) < 0)
-    eo.sheet.installation.family = "apriltag_36h10";
+  // One family for every document of the plan (issue 46 point 3): a map whose reader cannot detect it is
+  // refused there, naming the family that works for all.
+  eo.sheet.installation.family = r.family.empty() ? installation::default_marker_family(p) : r.family;
   eo.sheet.installation.marker_size = r.marker_size;
   eo.localizer.reuse_codes = r.reuse_codes;
   eo.localizer.node_name = r.node_name;
@@ -29,6 +23,8 @@ exports::ExportOptions export_options(const project::Project& p, const ExportReq
   eo.dxf.millimetres = r.millimetres;
   eo.csv.excel = r.excel || r.decimal_comma;
   eo.csv.decimal_comma = r.decimal_comma;
+  eo.csv.notes_beside = r.companions;
+  eo.localizer.launch_beside = r.companions;
   eo.nav350.type = r.cylindrical ? 2 : 1;
   if (r.reflector_size_mm) eo.nav350.size_mm = *r.reflector_size_mm;
   eo.nav350.layer = r.layer;

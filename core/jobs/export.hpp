@@ -26,6 +26,7 @@ struct ExportRequest {
   bool fov = false;                           // svg, pdf, dxf
   bool millimetres = false;                   // dxf
   bool excel = false, decimal_comma = false;  // csv
+  bool companions = true;                     // false (stdout): a format that can go without them writes none
   bool cylindrical = false;                   // nav350: reflector type
   std::optional<double> reflector_size_mm;    // nav350
   int layer = 0, subtype = 1;                 // nav350

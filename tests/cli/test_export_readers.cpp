@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -141,43 +142,68 @@ TEST(ExportReaders, SvgThroughLibrsvg) {
   EXPECT_GT(slurp(png).size(), 10000u);
 }
 
-TEST(ExportReaders, CsvThroughPython) {
+// Issue 46 point 6: the header is the first line, so Python's DictReader and pandas read the list as they
+// read any CSV (nothing skipped, nothing told), a label with the delimiter in it included; the notes are
+// in the companion STEM_notes.txt.
+TEST(ExportReaders, CsvThroughPythonAndPandas) {
   if (!have(python)) GTEST_SKIP() << "python3 is not installed";
-  const auto p = project::load_project(example("t2-square-range.json")).project;
+  auto p = project::load_project(example("t2-square-range.json")).project;
+  p.landmarks[0].label = "S\xC3\xA4ule 3; Halle \"2\"";
+  const auto project_file = scratch("labelled.json");
+  project::save_project(p, project_file);
   const auto list = list_of(p);
+  const bool pandas = shell(python + " -c 'import pandas'").first == 0;
   for (const std::string flags : {"", "--excel", "--decimal-comma"}) {
     const auto csv = scratch("list.csv");
-    ASSERT_EQ(
-        run_waymark("export " + example("t2-square-range.json") + " --format csv " + flags + " -o " + csv.string()).rc,
-        0);
-    // What a spreadsheet user's script does: utf-8-sig drops Excel's byte order mark; '#' lines are notes.
+    const auto notes = scratch("list_notes.txt");
+    std::filesystem::remove(notes);
+    ASSERT_EQ(run_waymark("export " + project_file.string() + " --format csv " + flags + " -o " + csv.string()).rc, 0);
+    // What a spreadsheet user's script does: utf-8-sig drops Excel's byte order mark, and nothing else.
     const std::string script =
         "import csv,sys\n"
-        "d = ';' if sys.argv[2] == '--decimal-comma' else ','\n"
-        "rows = [r for r in csv.reader(open(sys.argv[1], encoding='utf-8-sig', newline=''), delimiter=d) "
-        "if r and not r[0].startswith('#')]\n"
-        "h = rows[0]\n"
-        "for r in rows[1:]:\n"
-        "    print(r[h.index('number')], r[h.index('code')], r[h.index('x_m')].replace(',', '.'), "
-        "r[h.index('y_m')].replace(',', '.'))\n";
+        "dc = sys.argv[2] == '--decimal-comma'\n"
+        "d = ';' if dc else ','\n"
+        "def show(n, c, x, y, label):\n"
+        "    print(sys.argv[3], n, c, str(x).replace(',', '.'), str(y).replace(',', '.'), 'h' + label.encode().hex())\n"
+        "if sys.argv[3] == 'csv':\n"
+        "    for r in csv.DictReader(open(sys.argv[1], encoding='utf-8-sig', newline=''), delimiter=d):\n"
+        "        show(r['number'], r['code'], r['x_m'], r['y_m'], r['label'])\n"
+        "else:\n"
+        "    import pandas\n"
+        "    f = pandas.read_csv(sys.argv[1], sep=d, decimal=',' if dc else '.', encoding='utf-8-sig',\n"
+        "                        keep_default_na=False)\n"
+        "    for _, r in f.iterrows():\n"
+        "        show(int(r['number']), int(r['code']), float(r['x_m']), float(r['y_m']), str(r['label']))\n";
     const auto py = scratch("read.py");
     std::ofstream(py) << script;
-    const auto [rc, out] = shell(python + " " + py.string() + " " + csv.string() + " '" + flags + "'");
-    ASSERT_EQ(rc, 0) << out;
-    std::istringstream in(out);
-    for (const auto& r : list.rows) {
-      int number = 0, code = 0;
-      double x = 0, y = 0;
-      ASSERT_TRUE(in >> number >> code >> x >> y) << flags << "\n" << out;
-      EXPECT_EQ(number, r.number);
-      EXPECT_EQ(code, r.code);
-      EXPECT_NEAR(x, r.x, 5e-4);
-      EXPECT_NEAR(y, r.y, 5e-4);
+    for (const std::string reader : {"csv", "pandas"}) {
+      if (reader == "pandas" && !pandas) {
+        ADD_FAILURE() << "python3-pandas is not installed (packaging/setup.sh test installs it)";
+        continue;
+      }
+      const auto [rc, out] = shell(python + " " + py.string() + " " + csv.string() + " '" + flags + "' " + reader);
+      ASSERT_EQ(rc, 0) << out;
+      std::istringstream in(out);
+      for (const auto& r : list.rows) {
+        std::string who, hex;
+        int number = 0, code = 0;
+        double x = 0, y = 0;
+        ASSERT_TRUE(in >> who >> number >> code >> x >> y >> hex) << reader << " " << flags << "\n" << out;
+        EXPECT_EQ(number, r.number) << reader << " " << flags;
+        EXPECT_EQ(code, r.code) << reader << " " << flags;
+        EXPECT_NEAR(x, r.x, 5e-4) << reader << " " << flags;
+        EXPECT_NEAR(y, r.y, 5e-4) << reader << " " << flags;
+        std::string label;
+        for (size_t k = 1; k + 1 < hex.size(); k += 2) label += static_cast<char>(std::stoi(hex.substr(k, 2), nullptr, 16));
+        EXPECT_EQ(label, r.label) << reader << " " << flags;
+      }
+      std::string extra;
+      EXPECT_FALSE(in >> extra) << reader << " reads rows that are no marker: " << extra;
     }
-    if (flags.empty())
-      EXPECT_NE(slurp(csv).substr(0, 3), "\xEF\xBB\xBF");
-    else
-      EXPECT_EQ(slurp(csv).substr(0, 3), "\xEF\xBB\xBF");
+    const std::string text = slurp(csv);
+    EXPECT_EQ(text.substr(0, flags.empty() ? 6 : 9), (flags.empty() ? "" : "\xEF\xBB\xBF") + std::string("number"));
+    ASSERT_TRUE(std::filesystem::exists(notes)) << flags;
+    EXPECT_NE(slurp(notes).find("reference points: A at x"), std::string::npos) << slurp(notes);
   }
 }
 

@@ -5,9 +5,11 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "cli/cli_run.hpp"
 #include "core/installation/installation_list.hpp"
@@ -72,7 +74,7 @@ TEST(LocalizerReaders, RosOneThroughRosparamAndApriltagRos) {
   const auto [rc, out] = shell(python + " " + reader + " ros1 " + tags.string() + " " + settings.string());
   ASSERT_EQ(rc, 0) << out;
   installation::InstallationOptions io;
-  io.family = installation::default_marker_family(p, true);
+  io.family = installation::default_marker_family(p);
   const auto list = installation::installation_list(p, io);
   EXPECT_EQ(lines_of(out, "family").at(0).at(1), installation::apriltag_library_name(list.family));
   const auto standalone = lines_of(out, "tag"), bundle = lines_of(out, "bundle");
@@ -107,7 +109,7 @@ TEST(LocalizerReaders, RosTwoThroughRclApriltagNodeAndLaunch) {
       shell(python + " " + reader + " ros2 " + params.string() + " " + launch.string() + " /apriltag/apriltag");
   ASSERT_EQ(rc, 0) << out;
   installation::InstallationOptions io;
-  io.family = installation::default_marker_family(p, true);
+  io.family = installation::default_marker_family(p);
   const auto list = installation::installation_list(p, io);
   EXPECT_EQ(lines_of(out, "family").at(0).at(1), installation::apriltag_library_name(list.family).substr(3));
   EXPECT_NEAR(std::stod(lines_of(out, "size").at(0).at(1)), p.robot.marker_size, 1e-9);
@@ -168,10 +170,51 @@ TEST(LocalizerReaders, ASiteGetsAFamilyWithACodeForEveryMarker) {
   r = run_waymark("export " + dc + " --format apriltag-ros --marker-size 0.2 --family apriltag_36h11 -o " +
                   map.string());
   EXPECT_EQ(r.rc, 1);
-  EXPECT_NE(r.err.find("markers share a code"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(" markers share "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("apriltag_standard41h12 (2115)"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(map)) << "nothing written";
+  // Issue 46 point 3: the centre's one family is Standard41h12, which aruco_detect cannot detect: refused,
+  // naming the family fiducial_slam reads with a code for every marker, not a silent other family.
   r = run_waymark("export " + dc + " --format fiducial-slam -o " + map.string());
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.err.find("not \"apriltag_standard41h12\": no family every reader detects has a code for each of the " +
+                       std::to_string(project::load_project(dc).project.landmarks.size()) +
+                       " markers; for this map choose --family apriltag_36h10"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(map)) << "nothing written";
+  r = run_waymark("export " + dc + " --format fiducial-slam --family apriltag_36h10 --marker-size 0.2 -o " +
+                  map.string());
   ASSERT_EQ(r.rc, 0) << r.err;
-  EXPECT_NE(r.err.find("parameter dictionary: 19"), std::string::npos) << r.err;  // DICT_APRILTAG_36h10
+  EXPECT_NE(r.err.find("parameters dictionary: 19 and fiducial_len: 0.2000"), std::string::npos)
+      << r.err;  // DICT_APRILTAG_36h10
+}
+
+// Issue 46 point 4: map.txt cannot carry the markers' side, and aruco_detect's fiducial_len (0.14 m unless
+// set) scales every pose it measures. The launch file beside the map sets it and the dictionary, read as
+// roslaunch reads it; without a known side roslaunch asks for it instead of assuming 0.14 m.
+TEST(LocalizerReaders, FiducialSlamLaunchGivesTheMarkersSideAndDictionary) {
+  if (!have_yaml()) GTEST_SKIP() << "python3-yaml is not installed";
+  const std::string wh = example("warehouse-60x40.json");
+  const auto map = scratch("map.txt"), launch = scratch("map_fiducials.launch");
+  auto r = run_waymark("export " + wh + " --format fiducial-slam -o " + map.string());
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.out.find("wrote " + launch.string()), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("parameters dictionary: 20 and fiducial_len: the markers' side in metres (not known"),
+            std::string::npos)
+      << r.err;
+  auto [rc, out] = shell(python + " " + reader + " fiducial " + launch.string());
+  EXPECT_EQ(rc, 1) << out;
+  EXPECT_NE(out.find("arg 'fiducial_len' is not set"), std::string::npos) << out;
+  std::tie(rc, out) = shell(python + " " + reader + " fiducial " + launch.string() + " fiducial_len:=0.16");
+  ASSERT_EQ(rc, 0) << out;
+  EXPECT_EQ(lines_of(out, "dictionary").at(0).at(1), "20") << "DICT_APRILTAG_36h11, the plan's one family";
+  EXPECT_EQ(lines_of(out, "map_file").at(0).at(1), std::filesystem::absolute(map).string());
+
+  r = run_waymark("export " + wh + " --format fiducial-slam --marker-size 0.16 -o " + map.string());
+  ASSERT_EQ(r.rc, 0) << r.err;
+  std::tie(rc, out) = shell(python + " " + reader + " fiducial " + launch.string());
+  ASSERT_EQ(rc, 0) << out;
+  EXPECT_NEAR(std::stod(lines_of(out, "fiducial_len").at(0).at(1)), 0.16, 1e-9);
+  EXPECT_EQ(lines_of(out, "dictionary").at(0).at(1), "20");
 }

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "cli/cli_run.hpp"
+#include "core/exports/export_plan.hpp"
 
 namespace {
 
@@ -152,6 +153,9 @@ TEST(Outputs, DashWritesTheFileToStdout) {
   ASSERT_EQ(r.rc, 0) << r.err;
   EXPECT_EQ(r.out, slurp(file));
   EXPECT_FALSE(fs::exists("-"));
+  // The list's notes, a file beside it otherwise, go to stderr with the list on stdout.
+  EXPECT_TRUE(fs::exists(exports::csv_notes_path(file)));
+  EXPECT_NE(r.err.find("note: units: metres"), std::string::npos) << r.err;
   const auto pdf = run_waymark("export " + project + " --format pdf -o -");
   ASSERT_EQ(pdf.rc, 0) << pdf.err;
   EXPECT_EQ(pdf.out.rfind("%PDF-", 0), 0u);

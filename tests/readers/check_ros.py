@@ -13,7 +13,12 @@ would refuse the file or silently ignore part of it.
       qualified name the node runs as (apriltag_ros' launch file: /apriltag/apriltag). apriltag_ros'
       AprilTagNode then needs family among its eight, and tag.ids, tag.frames, tag.sizes of one length.
       LAUNCH.xml is read as ros2 launch reads an XML launch file; each node must be tf2_ros'
-      static_transform_publisher with its named arguments."""
+      static_transform_publisher with its named arguments.
+  check_ros.py fiducial LAUNCH [NAME:=VALUE ...]
+      roslaunch (ROS 1, xmlloader.py) reads the launch file beside fiducial_slam's map.txt: an <arg>
+      without a default must be given on the command line, $(arg NAME) and $(dirname) are substituted,
+      and a <param> value is typed as roslaunch types it (int, float, bool, else str). aruco_detect needs
+      an int dictionary among OpenCV's 21 and a float fiducial_len; fiducial_slam a map_file."""
 import argparse
 import re
 import sys
@@ -125,7 +130,53 @@ def ros2(params_file, launch_file, node):
         print("tf", frame(a.frame_id), frame(a.child_frame_id), a.x, a.y, a.z, a.qw, a.qx, a.qy, a.qz)
 
 
+def typed(text):
+    for kind in (int, float):
+        try:
+            return kind(text)
+        except ValueError:
+            pass
+    return {"true": True, "false": False}.get(text.strip().lower(), text)
+
+
+def fiducial(launch_file, given):
+    import os
+    root = ET.parse(launch_file).getroot()
+    if root.tag != "launch":
+        fail("the root is not <launch>")
+    args = {}
+    for a in root.findall("arg"):
+        name = a.get("name")
+        if name in given:
+            args[name] = given[name]
+        elif a.get("value") is not None or a.get("default") is not None:
+            args[name] = a.get("value") if a.get("value") is not None else a.get("default")
+    def resolve(text):
+        def arg(m):
+            if m.group(1) not in args:
+                fail(f"arg '{m.group(1)}' is not set")
+            return args[m.group(1)]
+        text = re.sub(r"\$\(arg ([A-Za-z_][A-Za-z0-9_]*)\)", arg, text)
+        return text.replace("$(dirname)", os.path.dirname(os.path.abspath(launch_file)))
+    params = {}
+    for n in root.findall("node"):
+        key = f"{n.get('pkg')}/{n.get('type')}"
+        params[key] = {p.get("name"): typed(resolve(p.get("value"))) for p in n.findall("param")}
+    detect, slam = params.get("aruco_detect/aruco_detect"), params.get("fiducial_slam/fiducial_slam")
+    if detect is None or slam is None:
+        fail(f"aruco_detect and fiducial_slam are not both launched: {sorted(params)}")
+    if not isinstance(detect.get("dictionary"), int) or not 0 <= detect["dictionary"] <= 20:
+        fail(f"dictionary {detect.get('dictionary')!r} is not one of OpenCV's")
+    if not isinstance(detect.get("fiducial_len"), (int, float)) or detect["fiducial_len"] <= 0:
+        fail(f"fiducial_len {detect.get('fiducial_len')!r} is not a length")
+    print("dictionary", detect["dictionary"])
+    print("fiducial_len", float(detect["fiducial_len"]))
+    print("map_file", slam.get("map_file"))
+
+
 if sys.argv[1] == "ros1":
     ros1(sys.argv[2], sys.argv[3])
+elif sys.argv[1] == "fiducial":
+    fiducial(sys.argv[2], dict(a.split(":=", 1) for a in sys.argv[3:]))
 else:
     ros2(sys.argv[2], sys.argv[3], sys.argv[4])

@@ -94,15 +94,19 @@ TEST(Export, CsvMatchesTheProject) {
   o.sheet.installation.family = "apriltag_36h11";
   exports::export_plan(p, exports::ExportFormat::csv, out, o);
   auto rows = installation::parse_csv(slurp(out));
-  // Three note lines: the units and frame, where the reference points are, how the yaw is meant.
-  ASSERT_EQ(rows.size(), p.landmarks.size() + 4);
-  EXPECT_EQ(rows[0][0].rfind("# units: metres", 0), 0u) << rows[0][0];
-  EXPECT_NE(rows[1][0].find("A at x " + fmt3(p.bounds[0]) + " y " + fmt3(p.bounds[1])), std::string::npos)
-      << rows[1][0];
-  EXPECT_NE(rows[1][0].find("B at x " + fmt3(p.bounds[2]) + " y " + fmt3(p.bounds[1])), std::string::npos)
-      << rows[1][0];
-  EXPECT_EQ(rows[2][0].rfind("# yaw_deg: ", 0), 0u) << rows[2][0];
-  rows.erase(rows.begin(), rows.begin() + 3);
+  // Issue 46 point 6: the header first, one row per marker, nothing after them; the notes beside the list.
+  ASSERT_EQ(rows.size(), p.landmarks.size() + 1);
+  std::vector<std::string> notes;
+  std::istringstream notes_text(slurp(exports::csv_notes_path(out)));
+  for (std::string line; std::getline(notes_text, line);) notes.push_back(line);
+  ASSERT_EQ(notes.size(), 5u);
+  EXPECT_EQ(notes[1].rfind("units: metres", 0), 0u) << notes[1];
+  EXPECT_NE(notes[2].find("A at x " + fmt3(p.bounds[0]) + " y " + fmt3(p.bounds[1])), std::string::npos)
+      << notes[2];
+  EXPECT_NE(notes[2].find("B at x " + fmt3(p.bounds[2]) + " y " + fmt3(p.bounds[1])), std::string::npos)
+      << notes[2];
+  EXPECT_EQ(notes[3].rfind("yaw_deg: ", 0), 0u) << notes[3];
+  EXPECT_EQ(notes[4], "codes: every marker has its own apriltag_36h11 code");
   const auto& head = rows[0];
   auto col = [&](const std::string& n) { return std::find(head.begin(), head.end(), n) - head.begin(); };
   ASSERT_LT(col("dist_B_m"), static_cast<long>(head.size()));
@@ -144,11 +148,11 @@ TEST(Export, CsvForExcel) {
   installation::CsvOptions o;
   o.excel = true;
   const std::string a = installation::installation_csv(list, o);
-  EXPECT_EQ(a.rfind("\xEF\xBB\xBF# units", 0), 0u);
+  EXPECT_EQ(a.rfind("\xEF\xBB\xBFnumber,marker_id,", 0), 0u);
   EXPECT_NE(a.find("\r\n"), std::string::npos);
   o.decimal_comma = true;
   const std::string b = installation::installation_csv(list, o);
-  EXPECT_NE(b.find("number;marker_id;"), std::string::npos);
+  EXPECT_EQ(b.rfind("\xEF\xBB\xBFnumber;marker_id;", 0), 0u);
   EXPECT_NE(b.find("\"S\xC3\xA4ule 3; Halle 2\""), std::string::npos) << "a ';' in a field is quoted";
   for (const std::string& text : {a, b}) {
     const auto survey = imports::parse_survey_csv(text, "excel.csv");

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -110,7 +111,8 @@ TEST(LocalizerMaps, AFamilyTheLocalizerCannotReadIsAnError) {
     EXPECT_EQ(std::string(e.what()),
               "apriltag_ros detects apriltag_16h5, apriltag_25h9, apriltag_36h11, apriltag_circle21h7, "
               "apriltag_circle49h12, apriltag_custom48h12, apriltag_standard41h12, apriltag_standard52h13, not "
-              "\"aruco_4x4_50\": choose --family apriltag_36h11");
+              "\"aruco_4x4_50\": choose --family apriltag_36h11, which every document's reader detects (with "
+              "--save-codes so that every document uses it)");
   }
   auto no_size = p;
   no_size.robot.marker_size = 0.0;
@@ -122,21 +124,27 @@ TEST(LocalizerMaps, AFamilyTheLocalizerCannotReadIsAnError) {
   sized.marker_size = 0.2;
   EXPECT_NO_THROW(exports::localizer_map(no_size, installation::installation_list(no_size, sized),
                                          exports::ExportFormat::apriltag_ros, {}));
-  // An AprilTag camera's project defaults to AprilTags.
-  EXPECT_EQ(installation::default_marker_family(p),
-            p.robot.name.find("apriltag") != std::string::npos ? "apriltag_36h11" : "aruco_4x4_50");
-  EXPECT_EQ(installation::default_marker_family(p, true), "apriltag_36h11");
+  // Issue 46 point 3: one default family, the one both localizers read, whatever the camera.
+  EXPECT_EQ(installation::default_marker_family(p), "apriltag_36h11");
+  auto aruco_camera = p;
+  aruco_camera.robot.name = "ceiling camera (ArUco)";
+  EXPECT_EQ(installation::default_marker_family(aruco_camera), "apriltag_36h11");
+  aruco_camera.installation = project::MarkerCodes{"aruco_4x4_50", {}};
+  EXPECT_EQ(installation::default_marker_family(aruco_camera), "aruco_4x4_50") << "a stored table decides";
 }
 
 // Without --family every marker gets its own code, in a family the localizer reads; asked for a family
 // that is too small, a localizer export refuses and names the families that fit.
 TEST(LocalizerMaps, EveryMarkerHasItsOwnCodeUnlessAskedOtherwise) {
-  EXPECT_EQ(installation::families_with_unique_codes(50, false).front(), "aruco_4x4_50");
-  EXPECT_EQ(installation::families_with_unique_codes(139, false).front(), "aruco_4x4_250");
-  EXPECT_EQ(installation::families_with_unique_codes(1200, false).front(), "apriltag_36h10");
-  EXPECT_EQ(installation::families_with_unique_codes(600, true).front(), "apriltag_standard41h12");
-  EXPECT_EQ(installation::families_with_unique_codes(3000, true).front(), "apriltag_standard52h13");
-  EXPECT_TRUE(installation::families_with_unique_codes(60000, true).empty());
+  const auto april = installation::MarkerReader::apriltag_ros, aruco = installation::MarkerReader::aruco_detect;
+  EXPECT_EQ(installation::families_with_unique_codes(50), std::vector<std::string>{"apriltag_36h11"});
+  EXPECT_EQ(installation::families_with_unique_codes(587), std::vector<std::string>{"apriltag_36h11"});
+  EXPECT_TRUE(installation::families_with_unique_codes(588).empty()) << "no family both read has more codes";
+  EXPECT_EQ(installation::families_with_unique_codes(1200, &aruco).front(), "apriltag_36h10");
+  EXPECT_EQ(installation::families_with_unique_codes(700, &aruco).front(), "aruco_4x4_1000");
+  EXPECT_EQ(installation::families_with_unique_codes(600, &april).front(), "apriltag_standard41h12");
+  EXPECT_EQ(installation::families_with_unique_codes(3000, &april).front(), "apriltag_standard52h13");
+  EXPECT_TRUE(installation::families_with_unique_codes(60000, &april).empty());
   EXPECT_EQ(installation::marker_family("tagStandard41h12").size, 2115);
   EXPECT_EQ(installation::marker_family("tagStandard52h13").size, 48714);
   EXPECT_EQ(installation::apriltag_library_name("apriltag_standard41h12"), "tagStandard41h12");
@@ -148,7 +156,7 @@ TEST(LocalizerMaps, EveryMarkerHasItsOwnCodeUnlessAskedOtherwise) {
   const auto p = project::load_project(source_dir / "projects/warehouse-60x40.json").project;
   ASSERT_GT(p.landmarks.size(), 100u);
   const std::string family = installation::default_marker_family(p);
-  EXPECT_EQ(family, "aruco_4x4_250");
+  EXPECT_EQ(family, "apriltag_36h11");
   const auto unique = list_of(p, family);
   EXPECT_FALSE(unique.codes.reused);
   EXPECT_TRUE(installation::markers_sharing_codes(unique.codes).empty());
@@ -165,8 +173,15 @@ TEST(LocalizerMaps, EveryMarkerHasItsOwnCodeUnlessAskedOtherwise) {
     const std::string m = e.what();
     std::set<int> codes;
     for (const auto& r : shared.rows) codes.insert(r.code);
+    // Issue 46 point 3: the shared codes are counted, not all the codes in use.
+    std::map<int, int> users;
+    for (const auto& r : shared.rows) ++users[r.code];
+    int twice = 0;
+    for (const auto& [code, n] : users) twice += n > 1;
+    ASSERT_LT(twice, static_cast<int>(codes.size())) << "the plan has codes used once, or the counts cannot differ";
     EXPECT_EQ(m.rfind(std::to_string(sharing.size()) + " of " + std::to_string(p.landmarks.size()) +
-                          " markers share a code (" + std::to_string(codes.size()) + " codes of aruco_4x4_50",
+                          " markers share " + std::to_string(twice) + " codes of aruco_4x4_50 (" +
+                          std::to_string(codes.size()) + " codes in use, e.g. by ",
                       0),
               0u)
         << m;
