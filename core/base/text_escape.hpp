@@ -33,16 +33,12 @@ inline std::string xml_escape(const std::string& s) {
 }
 
 // A DXF group value is one line: a line break would start a new group code (a label "x\n0\nEOF" ends the
-// drawing). Line breaks and control characters become spaces.
-inline std::string dxf_text(const std::string& s) {
-  std::string out;
-  out.reserve(s.size());
-  for (const char c : s) {
-    const auto u = static_cast<unsigned char>(c);
-    out += (c == '\n' || c == '\r' || c == '\t' || is_control(u)) ? ' ' : c;
-  }
-  return out;
-}
+// drawing). Line breaks and control characters become spaces. The drawing is AC1015, whose text is in the
+// code page of $DWGCODEPAGE (ANSI_1252, written by the DXF export), not UTF-8: U+00A0..U+00FF are that
+// page's own bytes, every other non-ASCII character the DXF escape \U+XXXX (AutoCAD and ezdxf's recover
+// decode it); a backslash that would start one is escaped too. Invalid UTF-8 and characters beyond U+FFFF
+// (which \U+ cannot name) become U+FFFD.
+std::string dxf_text(const std::string& s);
 
 // A YAML double-quoted scalar: quote and backslash escaped, control characters as \xNN, so that a name
 // reads back exactly.

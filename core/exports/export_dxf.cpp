@@ -269,6 +269,9 @@ std::string plan_dxf(const project::Project& p, const installation::Installation
   if (!dw) throw Error(tmp.string() + ": cannot open for writing");
   // The DXF boilerplate a reader (LibreCAD, AutoCAD) expects: header, tables, blocks, then the entities.
   dxf.writeHeader(*dw);
+  // AC1015's text is in this code page; base::dxf_text writes what it lacks as \U+XXXX.
+  dw->dxfString(9, "$DWGCODEPAGE");
+  dw->dxfString(3, "ANSI_1252");
   dw->dxfString(9, "$INSUNITS");
   dw->dxfInt(70, o.millimetres ? 4 : 6);
   dw->dxfString(9, "$MEASUREMENT");

@@ -142,6 +142,57 @@ TEST(ExportReaders, SvgThroughLibrsvg) {
   EXPECT_GT(slurp(png).size(), 10000u);
 }
 
+// Issue 46 point 5: the DXF names its code page, so ezdxf and AutoCAD read a German label as written, and
+// a label in a script the page lacks (Chinese) as \U+XXXX escapes, which ezdxf's recover reader and its
+// decode_dxf_unicode turn back into the label; quotes and a backslash before "U+" survive too.
+TEST(ExportReaders, DxfLabelsInAnyLanguageThroughEzdxf) {
+  if (shell(python + " -c 'import ezdxf'").first != 0) GTEST_SKIP() << "python3-ezdxf is not installed";
+  auto p = project::load_project(example("t2-square-range.json")).project;
+  const std::vector<std::string> labels = {"S\xC3\xA4ule 3", "\xE4\xB8\xAD\xE5\xA4\xAE\xE9\x80\x9A\xE9\x81\x93 7",
+                                           "Tor \"Nord\" 2", "C:\\U+0041", "\xE2\x82\xAC 5"};
+  ASSERT_GE(p.landmarks.size(), labels.size());
+  for (size_t k = 0; k < labels.size(); ++k) p.landmarks[k].label = labels[k];
+  const auto project_file = scratch("labels.json");
+  project::save_project(p, project_file);
+  const auto dxf = scratch("labels.dxf");
+  ASSERT_EQ(run_waymark("export " + project_file.string() + " --format dxf -o " + dxf.string()).rc, 0);
+  const std::string script =
+      "import sys, ezdxf, ezdxf.recover\n"
+      "plain = ezdxf.readfile(sys.argv[1])\n"
+      "print('encoding', plain.encoding)\n"
+      "recovered, auditor = ezdxf.recover.readfile(sys.argv[1])\n"
+      "for how, doc in (('plain', plain), ('recover', recovered)):\n"
+      "    for insert in doc.modelspace().query('INSERT[name==\"MARKER\"]'):\n"
+      "        a = {t.dxf.tag: t.dxf.text for t in insert.attribs}\n"
+      "        label = a.get('LABEL', '')\n"
+      "        if how == 'plain':\n"
+      "            label = ezdxf.decode_dxf_unicode(label)\n"
+      "        print(how, a['NAME'], 'h' + label.encode('utf-8').hex())\n";
+  const auto py = scratch("labels.py");
+  std::ofstream(py) << script;
+  const auto [rc, out] = shell(python + " " + py.string() + " " + dxf.string());
+  ASSERT_EQ(rc, 0) << out;
+  EXPECT_NE(out.find("encoding cp1252"), std::string::npos) << out;
+  std::map<std::string, std::map<std::string, std::string>> read;  // how -> id -> label
+  std::istringstream in(out);
+  for (std::string how, id, hex; in >> how;) {
+    if (how == "encoding") {
+      in >> id;
+      continue;
+    }
+    in >> id >> hex;
+    std::string label;
+    for (size_t k = 1; k + 1 < hex.size(); k += 2) label += static_cast<char>(std::stoi(hex.substr(k, 2), nullptr, 16));
+    read[how][id] = label;
+  }
+  for (const std::string how : {"plain", "recover"})
+    for (const auto& l : p.landmarks) EXPECT_EQ(read[how][l.id], l.label) << how << " " << l.id;
+  // The German label is in the code page itself: a reader that decodes no escape reads it too.
+  const std::string text = slurp(dxf);
+  EXPECT_NE(text.find("S\xE4ule 3"), std::string::npos);
+  EXPECT_NE(text.find("\\U+4E2D\\U+592E"), std::string::npos);
+}
+
 // Issue 46 point 6: the header is the first line, so Python's DictReader and pandas read the list as they
 // read any CSV (nothing skipped, nothing told), a label with the delimiter in it included; the notes are
 // in the companion STEM_notes.txt.
