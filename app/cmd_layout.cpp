@@ -24,10 +24,11 @@ void register_import_layout(CLI::App& app) {
     std::optional<double> vehicle_width;
     double zone_d_max = 0.2, zone_size = 1.0;
     std::string corridors = "zone";
+    bool ignore_allowed_deviation = false;
   };
   auto o = std::make_shared<Options>();
   sub->add_option("project", o->project, "Project file (.json)")->required();
-  sub->add_option("layout", o->layout, "LIF file (.json): LIF 1.0.0 or 2.0")->required();
+  sub->add_option("layout", o->layout, "LIF file (.json): LIF 1.0.0 or the LIF 2 draft")->required();
   sub->add_option("-o,--output", o->out, "Write the project with the layout's routes here (may be PROJECT itself)")
       ->required();
   auto* layout_opt = sub->add_option("--layout", o->layout_id,
@@ -35,8 +36,9 @@ void register_import_layout(CLI::App& app) {
   sub->add_option("--level", o->level, "A layoutLevelId: every layout of that level, joined into one site")
       ->excludes(layout_opt);
   sub->add_option("--vehicle-type", o->vehicle_type,
-                  "Whose edge properties (speed, trajectory, corridor), when edges name several: a vehicleTypeId, "
-                  "or manufacturer/seriesName (a seriesName alone when it names one type)");
+                  "Whose edge properties (speed, trajectory, corridor, allowed deviation), when edges name several: a "
+                  "vehicleTypeId, or the part of one after or before its '.' (manufacturer.seriesName) when that "
+                  "names one type");
   sub->add_option("--vehicle-width", o->vehicle_width,
                   "The robot's width, m: a corridor given for the robot's contour leaves d_max = the narrower "
                   "side less half of it")
@@ -53,6 +55,9 @@ void register_import_layout(CLI::App& app) {
                   "docs/model.md, Free navigation)")
       ->check(CLI::IsMember({"zone", "area"}))
       ->capture_default_str();
+  sub->add_flag("--ignore-allowed-deviation", o->ignore_allowed_deviation,
+                "A node's or edge's allowedDeviationXY sets no d_max zone (by default: an ellipse around the node, "
+                "a band along the edge, d_max its semi-minor axis)");
   add_command(app, sub, [o]() {
     base::allow_in_place(o->project);                  // -o may be the project itself (documented)
     auto loaded = load_project_reporting(o->project);  // first: a bad project fails before the import
@@ -64,6 +69,7 @@ void register_import_layout(CLI::App& app) {
     lo.zone_d_max = o->zone_d_max;
     lo.zone_size = o->zone_size;
     lo.corridors_as_areas = o->corridors == "area";
+    lo.ignore_allowed_deviation = o->ignore_allowed_deviation;
     const auto imported = jobs::import_layout(loaded.project, o->layout, lo);
     const project::Project& p = imported.project;
     const imports::ImportedLayout& layout = imported.layout;
@@ -74,6 +80,8 @@ void register_import_layout(CLI::App& app) {
               << p.trajectories.size() << " routes, " << layout.zones.size() << " station zones"
               << (layout.corridors.empty() ? "" : ", " + std::to_string(layout.corridors.size()) + " corridor zones")
               << (layout.areas.empty() ? "" : ", " + std::to_string(layout.areas.size()) + " corridor areas")
+              << (layout.deviations.empty() ? ""
+                                            : ", " + std::to_string(layout.deviations.size()) + " allowed-deviation zones")
               << "\n";
     for (const auto& t : p.trajectories) {
       const double length = model::route_length(t);

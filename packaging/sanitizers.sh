@@ -22,12 +22,18 @@ configure() {
 # thousands of lanes and episodes, minutes under ASan (CI went past 30 minutes); their code runs under ASan in
 # the unit tests of areas, missions and placement.
 slow_statistics='MonteCarloConfidence.(EpisodeIntervalCoversTheTrueValue|AutoStopsEarly|TheRunGuarantee)|ControlVariate.IntervalCoversTheTruthOverSeeds|MonteCarloRepair.TheRunGuarantee|LinearGaussian.SampleCovarianceMatchesApriori|ValidateCli.(OutsideMissionsMeetOnTheAmrExamples|PlaceValidateDrivesTheAreasMissions)|Layout.CliCorridorsBecomeAreasOnRequest|packaging_|setup_'
+# Whole-site runs that take 15 s to 110 s each under ASan (measured on 2 cores, 2026-12-25: together 470 of
+# the phase's 755 test-seconds; CI went past 30 minutes again). The code each one runs is exercised under
+# ASan by the smaller tests beside it: MinVisible's and Placement's on the T1-T5 sites, PlaceExtend.Says...,
+# MonteCarloReuse's on T1, one of the centre's sheet tests (NoTwoLabelsOverlapOnAnySheet builds every sheet),
+# the warehouse's scenes, occluder and compare tests.
+slow_sites='MinVisible.PlacementKeepsThreeInViewAtEveryStep|Placement.GreedyHoldsBeatsBaselinesAndTableI|PlaceExtend.KeepsEveryMarkerAndAddsWhereTheChangedSiteFails|MonteCarloReuse.AnEveryRouteRunGoesOnForTheUndecidedRoute|DistributionCentreSheet.(ThePdfHoldsEverySheet|TextStaysInsideTheFrameAndItsBlock|NoMarkerLabelIsCutByTheFrame|TheScaleBarIsBesideTheDrawing|EachSheetGivesItsOwnScaleAndWhyHeightsAreMissing|TilesAtALegibleScaleWithAnOverview)|ValidateCli.TheRunGuaranteeDecidesTheExitCode|PlacementAtScale.WarehouseResultIsValidAndIndependentOfThreads|SceneBuild.EveryExampleBuildsWithAllLayers|OccluderIndex.CollinearPiecesBecomeOneEdge|CompareCli.EveryValidPlanCarriesPMcPRunAndTheirVerdicts|PlanSheet.AnAreasPlanShowsItsCoverageLegendAndCountsAreas'
 phase "ASan + UBSan: build"
 configure build-address address
 cmake --build build-address -j"$jobs" --target waymark_tests waymark_cli_tests waymark
-phase "ASan + UBSan: all unit tests but the slow statistics"
+phase "ASan + UBSan: all unit tests but the slow statistics and whole sites"
 LSAN_OPTIONS=suppressions=$PWD/packaging/lsan.supp ASAN_OPTIONS=abort_on_error=1:detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build-address --output-on-failure -j"$jobs" -E "$slow_statistics|_NOT_BUILT"
+  ctest --test-dir build-address --output-on-failure -j"$jobs" -E "$slow_statistics|$slow_sites|_NOT_BUILT"
 
 phase "TSan: build"
 configure build-thread thread

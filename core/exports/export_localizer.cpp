@@ -64,7 +64,9 @@ void check_family(const installation::InstallationList& list, ExportFormat f) {
   else if (!mine.empty())
     suggest = ": no family every reader detects has a code for each of the " + std::to_string(n) +
               " markers; for this map choose --family " + mine.front();
-  throw Error(std::string(reader_name(f)) + " detects " + known + ", not \"" + list.family + "\"" + suggest);
+  // The pointer names where the plan's family is kept (--save-codes), so the message names the project too.
+  throw Error("/installation/family: " + std::string(reader_name(f)) + " detects " + known + ", not \"" + list.family +
+              "\"" + suggest);
 }
 
 // A localizer keeps one marker per code (fiducial_slam: fiducials[id]; apriltag_ros: one description per id).

@@ -46,7 +46,7 @@ ExportReport export_plan(const project::Project& p, ExportFormat f, const std::f
   ExportReport rep;
   rep.path = path;
   installation::InstallationOptions io = o.sheet.installation;
-  if (f == ExportFormat::nav350) io.family.clear();  // reflectors carry no code
+  if (f == ExportFormat::nav350) io.family = "";  // reflectors carry no code
   const installation::InstallationList list = installation::installation_list(p, io);
   rep.codes = list.codes;
   if (list.codes.reused) rep.notes.push_back("marker codes: " + installation::code_rule(list.codes));

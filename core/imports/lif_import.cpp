@@ -136,41 +136,60 @@ std::vector<const Layout*> choose(const std::vector<Layout>& all, JsonReader& ro
   return chosen;
 }
 
-// The vehicle types an edge property applies to: a vehicleTypeId or mobileRobotTypeId, or LIF 2.0's
-// mobileRobotTypes[] named "manufacturer/seriesName". Empty: it applies to every vehicle.
+// Names no LIF document uses (Waymark read them before issue 46), refused with the draft's spelling rather
+// than read as something the file's author did not write.
+void refuse_invented_names(JsonReader r) {
+  static const std::pair<const char*, const char*> invented[] = {
+      {"mobileRobotTypeEdgeProperties", "vehicleTypeEdgeProperties"},
+      {"mobileRobotTypeNodeProperties", "vehicleTypeNodeProperties"},
+      {"mobileRobotTypeId", "vehicleTypeIds"},
+      {"mobileRobotTypes", "vehicleTypeIds"},
+      {"maximumSpeed", "maxSpeed"}};
+  for (const auto& [old, draft] : invented)
+    if (r.has(old))
+      r.at(old).fail(std::string("\"") + old + "\" is no LIF name (earlier Waymark versions read it); the LIF 2 draft writes \"" +
+                     draft + "\"");
+}
+
+// The vehicle types a property applies to: the draft's vehicleTypeIds[] (LIF.md) and vehicleTypeId (its
+// schema and examples, LIF 1.0). Empty: it applies to every vehicle.
 std::vector<std::string> types_of(JsonReader& q) {
   q.expect_object();
-  if (const auto k = key_of(q, {"vehicleTypeId", "mobileRobotTypeId"})) return {id_of(q, k->c_str())};
+  refuse_invented_names(q);
   std::vector<std::string> out;
-  if (q.has("mobileRobotTypes")) {
-    JsonReader ts = q.at("mobileRobotTypes");
-    for (size_t i = 0; i < ts.size(); ++i) {
-      JsonReader t = ts.at(i);
-      t.expect_object();
-      out.push_back(id_of(t, "manufacturer") + "/" + id_of(t, "seriesName"));
-    }
-    if (out.empty()) ts.fail("mobileRobotTypes names no type");
+  if (q.has("vehicleTypeIds")) {
+    JsonReader ts = q.at("vehicleTypeIds");
+    for (size_t i = 0; i < ts.size(); ++i) out.push_back(id_text(ts.at(i)));
+    if (out.empty()) ts.fail("vehicleTypeIds names no type");
+  }
+  if (q.has("vehicleTypeId")) {
+    std::string t = id_of(q, "vehicleTypeId");
+    if (std::find(out.begin(), out.end(), t) == out.end()) out.push_back(std::move(t));
   }
   return out;
 }
 
 std::optional<std::string> properties_key(const JsonReader& e) {
-  return key_of(e, {"vehicleTypeEdgeProperties", "mobileRobotTypeEdgeProperties"});
+  refuse_invented_names(e);
+  if (e.has("vehicleTypeEdgeProperties")) return std::string("vehicleTypeEdgeProperties");
+  return std::nullopt;
 }
 
-// The type --vehicle-type means: exact, or the one type whose series (or manufacturer) it names.
+// The type --vehicle-type means: exact, or the one type it names by its series or its manufacturer (the
+// draft suggests ids "manufacturer.seriesName").
 std::string resolve_type(const std::string& asked, const std::set<std::string>& types, const JsonReader& where) {
   if (types.count(asked)) return asked;
   std::set<std::string> match;
   for (const auto& t : types) {
-    const auto slash = t.find('/');
-    if (slash == std::string::npos) continue;
-    if (t.substr(slash + 1) == asked || t.substr(0, slash) == asked) match.insert(t);
+    const bool series = t.size() > asked.size() && t.compare(t.size() - asked.size(), asked.size(), asked) == 0 &&
+                        t[t.size() - asked.size() - 1] == '.';
+    const bool maker = t.size() > asked.size() && t.compare(0, asked.size(), asked) == 0 && t[asked.size()] == '.';
+    if (series || maker) match.insert(t);
   }
   if (match.size() == 1) return *match.begin();
   if (match.size() > 1)
     where.fail("--vehicle-type \"" + asked + "\" names several types: " + list_of(match) +
-               " (give manufacturer/seriesName)");
+               " (give the whole vehicleTypeId)");
   where.fail("no edge has properties for vehicle type \"" + asked + "\"; the layout names " +
              (types.empty() ? std::string("none") : list_of(types)));
 }
@@ -253,6 +272,46 @@ std::optional<detail::LifCorridor> read_corridor(JsonReader& prop) {
   }
   if (k.left > 1000.0 || k.right > 1000.0) c.fail("a corridor wider than 1 km");
   return k;
+}
+
+// allowedDeviationXY {a, b, theta}: the ellipse, around a node, within which the vehicle counts as passing
+// it. Zero semi-axes ask for "as precisely as the vehicle can", which leaves no deviation to plan for.
+std::optional<detail::LifDeviation> read_deviation(JsonReader& holder) {
+  if (!holder.has("allowedDeviationXY") || holder.value()["allowedDeviationXY"].is_null()) return std::nullopt;
+  JsonReader d = holder.at("allowedDeviationXY");
+  d.expect_object();
+  detail::LifDeviation x;
+  x.a = d.at("a").nonnegative();
+  x.b = d.at("b").nonnegative();
+  x.theta = d.has("theta") ? d.at("theta").finite_number() : 0.0;
+  if (x.a > 1000.0 || x.b > 1000.0) d.fail("an allowed deviation over 1 km");
+  x.where = d.where();
+  return x;
+}
+
+// A node's allowed deviation for `vehicle`: its vehicleTypeNodeProperty's allowedDeviationXY or
+// maximumAllowedDeviation (a circle), else the nodePosition's allowedDeviationXY (as VDA 5050 places it).
+std::optional<detail::LifDeviation> node_deviation(JsonReader n, const std::string& vehicle) {
+  n.expect_object();
+  refuse_invented_names(n);
+  if (n.has("vehicleTypeNodeProperties")) {
+    JsonReader props = n.at("vehicleTypeNodeProperties");
+    for (size_t i = 0; i < props.size(); ++i) {
+      JsonReader q = props.at(i);
+      const auto types = types_of(q);
+      if (!types.empty() && std::find(types.begin(), types.end(), vehicle) == types.end()) continue;
+      if (auto d = read_deviation(q)) return d;
+      if (q.has("maximumAllowedDeviation")) {
+        detail::LifDeviation d;
+        d.a = d.b = q.at("maximumAllowedDeviation").nonnegative();
+        if (d.a > 1000.0) q.at("maximumAllowedDeviation").fail("an allowed deviation over 1 km");
+        d.where = q.at("maximumAllowedDeviation").where();
+        return d;
+      }
+    }
+  }
+  JsonReader at = n.at("nodePosition");
+  return read_deviation(at);
 }
 
 struct NodeAt {
@@ -365,7 +424,9 @@ ImportedLayout read_lif(const json& j, const std::string& source, const LayoutIm
       }
       const Vec2 a = node_at.at(edge.from).p, b = node_at.at(edge.to).p;
       if (prop) {
-        if (const auto s = key_of(*prop, {"maxSpeed", "maximumSpeed"})) edge.max_speed = prop->at(*s).positive();
+        if (prop->has("maxSpeed")) edge.max_speed = prop->at("maxSpeed").positive();
+        if (!o.ignore_allowed_deviation)
+          if (const auto d = read_deviation(*prop)) edge.deviation = d;
         edge.corridor = read_corridor(*prop);
         if (prop->has("trajectory") && !prop->value()["trajectory"].is_null()) {
           edge.path = read_trajectory(prop->at("trajectory"), o.chord_tolerance, budget);
@@ -396,6 +457,18 @@ ImportedLayout read_lif(const json& j, const std::string& source, const LayoutIm
     out.notes.push_back(s + "): the routes end at the lift or ramp; import that level with --level");
   }
 
+  if (!o.ignore_allowed_deviation) {
+    std::vector<detail::LifNodeDeviation> nodes;
+    for (const Layout* l : chosen) {
+      JsonReader ns = JsonReader(l->r).at("nodes");
+      for (size_t i = 0; i < ns.size(); ++i)
+        if (auto d = node_deviation(ns.at(i), out.vehicle_type)) {
+          const std::string id = id_of(ns.at(i), "nodeId");
+          nodes.push_back({id, node_at.at(id).p, std::move(*d)});
+        }
+    }
+    detail::deviation_zones(nodes, kept, out);
+  }
   detail::build_routes(std::move(kept), o, out);
 
   for (const Layout* l : chosen) {

@@ -1,8 +1,10 @@
 #pragma once
 // Routes from a VDMA Layout Interchange Format (LIF) file, the layout an AGV fleet runs on. Read: LIF
 // 1.0.0 (layouts[], nodes[] with nodePosition, edges[] with vehicleTypeEdgeProperties[] and their NURBS
-// trajectory, stations[]) and 2.0 (origins[].layouts, mobileRobotType...Properties naming
-// mobileRobotTypes[] by manufacturer and seriesName, maximumSpeed, corridor, ...Descriptor).
+// trajectory, stations[]) and the LIF 2 draft (VDMA's dev/V2: origins[].layouts, layoutLevelId, properties
+// for vehicleTypeIds[] or a vehicleTypeId, maxSpeed, corridor, allowedDeviationXY). The names earlier
+// Waymark versions read and no LIF document uses (mobileRobotType..., maximumSpeed) are refused, naming
+// the draft's.
 //
 // One level is imported as one site: every layout of that level (layoutLevelId, within one origin) with
 // the edges between them joined. An edge to a node on another level is a transition (a lift, a ramp):
@@ -41,6 +43,8 @@ struct LayoutImportOptions {
   // m, the project's robot.radius: an area's drivable part keeps that far from its outline, so the band of a
   // corridor for the kinematic centre is widened by it (one for the contour is the outline as it stands).
   double robot_radius = 0.3;
+  // --ignore-allowed-deviation: a node's or edge's allowedDeviationXY sets no d_max zone.
+  bool ignore_allowed_deviation = false;
 };
 
 // What a layout import reads at most: larger files are refused before the work they would cause.
@@ -58,6 +62,9 @@ struct ImportedLayout {
   std::vector<model::Region> zones;      // around the stations
   std::vector<model::Region> corridors;  // along the edges that have one, with the d_max it leaves
   std::vector<model::Area> areas;        // with corridors_as_areas: the corridors' bands instead
+  // allowedDeviationXY: an ellipse around each node that has one, a band along each edge, d_max its
+  // semi-minor axis (the deviation allowed in every direction)
+  std::vector<model::Region> deviations;
   std::vector<std::string> notes;
 };
 

@@ -107,7 +107,53 @@ model::Area corridor_area(const std::vector<const LifEdge*>& chain, size_t i, si
   return a;
 }
 
+model::Region zone_of(const std::string& name, model::Polygon polygon, double d_max) {
+  model::Region z;
+  z.name = name;
+  z.polygon = std::move(polygon);
+  Eigen::Vector4d box(1e300, 1e300, -1e300, -1e300);
+  for (const Vec2& q : z.polygon) box = {std::min(box[0], q.x()), std::min(box[1], q.y()), std::max(box[2], q.x()),
+                                         std::max(box[3], q.y())};
+  z.rect = box;
+  z.d_max = d_max;
+  return z;
+}
+
 }  // namespace
+
+void deviation_zones(const std::vector<LifNodeDeviation>& nodes, const std::vector<LifEdge>& edges,
+                     ImportedLayout& out) {
+  int exact = 0;
+  for (const auto& n : nodes) {
+    const LifDeviation& d = n.deviation;
+    if (!(std::min(d.a, d.b) > 0.0)) {
+      ++exact;
+      continue;
+    }
+    // The ellipse, a millimetre larger so that the node's own steps lie inside at every turn of it.
+    model::Polygon ellipse;
+    const Vec2 u(std::cos(d.theta), std::sin(d.theta)), v(-u.y(), u.x());
+    for (int k = 0; k < 32; ++k) {
+      const double t = 2.0 * M_PI * k / 32.0;
+      ellipse.push_back(n.at + (d.a + 1e-3) * std::cos(t) * u + (d.b + 1e-3) * std::sin(t) * v);
+    }
+    out.deviations.push_back(zone_of("allowed deviation " + n.node, std::move(ellipse), std::min(d.a, d.b)));
+  }
+  for (const auto& e : edges) {
+    if (!e.deviation) continue;
+    const LifDeviation& d = *e.deviation;
+    if (!(std::min(d.a, d.b) > 0.0)) {
+      ++exact;
+      continue;
+    }
+    const double w = std::max(d.a, d.b);
+    out.deviations.push_back(zone_of("allowed deviation " + e.id, corridor_polygon(e.path, w, w), std::min(d.a, d.b)));
+  }
+  if (exact > 0)
+    out.notes.push_back(base::format("%d allowed deviation%s of 0 (as precisely as the vehicle can): no zone, the "
+                                     "project's d_max applies there",
+                                     exact, exact == 1 ? "" : "s"));
+}
 
 void build_routes(std::vector<LifEdge> edges, const LayoutImportOptions& o, ImportedLayout& out) {
   // An edge and its reverse along the same path are one stretch of route, driven both ways and seen the
@@ -249,7 +295,7 @@ void apply_layout(project::Project& p, ImportedLayout& layout) {
   // hold 200,000 stations (issue 45: linear work).
   std::unordered_map<std::string, size_t> by_name;
   for (size_t i = 0; i < p.regions.size(); ++i) by_name.emplace(p.regions[i].name, i);
-  for (const auto* zones : {&layout.zones, &layout.corridors})
+  for (const auto* zones : {&layout.zones, &layout.corridors, &layout.deviations})
     for (const auto& z : *zones) {
       const auto [it, fresh] = by_name.emplace(z.name, p.regions.size());
       if (fresh)
@@ -265,7 +311,7 @@ void apply_layout(project::Project& p, ImportedLayout& layout) {
   };
   for (const auto& t : p.trajectories)
     for (const auto& w : t.waypoints) grow(w.p);
-  for (const auto* zones : {&layout.zones, &layout.corridors})
+  for (const auto* zones : {&layout.zones, &layout.corridors, &layout.deviations})
     for (const auto& z : *zones)
       for (const auto& q : z.polygon) grow(q);
   for (const auto& a : layout.areas)

@@ -50,7 +50,8 @@ double degrees(double rad) { return model::rad_to_deg(model::wrap_angle(rad)); }
 
 InstallationList installation_list(const project::Project& p, const InstallationOptions& o) {
   InstallationList list;
-  if (!o.family.empty()) list.codes = assign_marker_codes(p, o.family);
+  const std::string family = o.family ? *o.family : default_marker_family(p);
+  if (!family.empty()) list.codes = assign_marker_codes(p, family);
   list.family = list.codes.family;
   list.ref_a = o.ref_a.value_or(ReferencePoint{"A", {p.bounds[0], p.bounds[1]}});
   list.ref_b = o.ref_b.value_or(ReferencePoint{"B", {p.bounds[2], p.bounds[1]}});
@@ -69,7 +70,7 @@ InstallationList installation_list(const project::Project& p, const Installation
     InstallationRow r;
     r.number = l.number;
     r.id = l.id;
-    if (!o.family.empty()) r.code = list.codes.codes.at(l.id);
+    if (!family.empty()) r.code = list.codes.codes.at(l.id);
     r.x = l.x, r.y = l.y;
     r.height = l.height ? l.height : mounting;
     r.yaw = model::wrap_angle(l.yaw.value_or(0.0));

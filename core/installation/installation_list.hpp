@@ -18,7 +18,8 @@ struct ReferencePoint {
 };
 
 struct InstallationOptions {
-  std::string family = "aruco_4x4_50";  // empty: no codes (formats that carry none, such as NAV350)
+  // none: the plan's one family (default_marker_family); empty: no codes (formats that carry none, NAV350)
+  std::optional<std::string> family;
   // Default: the hall's lower-left (A) and lower-right (B) corners, which a tape reaches from a wall.
   std::optional<ReferencePoint> ref_a, ref_b;
   std::optional<double> marker_size;  // m, a marker's side; default the profile's marker_size

@@ -224,7 +224,8 @@ scene::Text reference_label(const Document& d, const installation::ReferencePoin
 // the tiles and the table carry it. `collisions`: the labels on the drawing that collide.
 std::vector<SheetGroup> marker_groups(const Document& d, const scene::View& v, const scene::Scene& s,
                                       const std::vector<Eigen::Vector4d>& reserved, bool all_labels,
-                                      int* collisions = nullptr) {
+                                      int* collisions = nullptr,
+                                      std::vector<Eigen::Vector4d>* collided_boxes = nullptr) {
   Obstacles occ = obstacles(d, v, s, reserved);
   std::vector<scene::Text> ref_labels;
   for (const auto* ref : {&d.list.ref_a, &d.list.ref_b}) {
@@ -286,6 +287,7 @@ std::vector<SheetGroup> marker_groups(const Document& d, const scene::View& v, c
       }
     if (on_sheet && best && (all_labels || best_hard == 0.0)) {
       collided += best_hard > 0.0;
+      if (best_hard > 0.0 && collided_boxes) collided_boxes->push_back(best_box);
       occ.hard.add(best_box);
       if (best_ring == 2) {
         // The leader: from the symbol's edge to the label box's nearest point.
@@ -705,7 +707,15 @@ Sheet build_sheet(const project::Project& p_in, const estimation::ProjectAnalysi
     with.reserved = symbol_boxes(d, dr.view);
     with.reserved.insert(with.reserved.end(), page_boxes.begin(), page_boxes.end());
     dr.scene = scene::build_scene(in, dr.view, layers, with);
-    dr.groups = marker_groups(d, dr.view, dr.scene, page_boxes, all_labels, collisions);
+    std::vector<Eigen::Vector4d> collided;
+    dr.groups = marker_groups(d, dr.view, dr.scene, page_boxes, all_labels, collisions, &collided);
+    if (!collided.empty()) {
+      // A marker's label that found no free place takes its place first: the route and zone names, which
+      // the scene places anywhere along their shapes, make way for it.
+      with.reserved.insert(with.reserved.end(), collided.begin(), collided.end());
+      dr.scene = scene::build_scene(in, dr.view, layers, with);
+      dr.groups = marker_groups(d, dr.view, dr.scene, page_boxes, all_labels, collisions);
+    }
     return dr;
   };
   // The labels that would collide with a text or a marker at 1:n, over the whole site at once.

@@ -39,13 +39,13 @@ TEST(AsBuilt, Cli) {
   // Move one marker by 5 m in the survey: flagged, and the exit code says the guarantee fails (3).
   auto rows = installation::parse_csv(installation::installation_csv(installation::installation_list(p)));
   std::string text;
-  // Rows 0 to 2 are the notes, 3 the header: move the first marker's x.
+  // Row 0 is the header: move the first marker's x.
   for (size_t i = 0; i < rows.size(); ++i) {
-    if (i == 4) rows[i][4] = std::to_string(std::stod(rows[i][4]) + 5.0);
+    if (i == 1) rows[i][4] = std::to_string(std::stod(rows[i][4]) + 5.0);
     for (size_t k = 0; k < rows[i].size(); ++k) text += (k ? "," : "") + rows[i][k];
     text += "\n";
   }
-  const std::string moved_id = rows[4][1];
+  const std::string moved_id = rows[1][1];
   std::ofstream(dir / "moved.csv") << text;
   const int rc = std::system((base + (dir / "moved.csv").string() + " > " + (dir / "out.txt").string()).c_str());
   std::ifstream in(dir / "out.txt");

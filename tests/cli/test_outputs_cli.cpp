@@ -154,7 +154,7 @@ TEST(Outputs, DashWritesTheFileToStdout) {
   EXPECT_EQ(r.out, slurp(file));
   EXPECT_FALSE(fs::exists("-"));
   // The list's notes, a file beside it otherwise, go to stderr with the list on stdout.
-  EXPECT_TRUE(fs::exists(exports::csv_notes_path(file)));
+  EXPECT_TRUE(fs::exists(waymark::exports::csv_notes_path(file)));
   EXPECT_NE(r.err.find("note: units: metres"), std::string::npos) << r.err;
   const auto pdf = run_waymark("export " + project + " --format pdf -o -");
   ASSERT_EQ(pdf.rc, 0) << pdf.err;

@@ -132,11 +132,11 @@ TEST(PrintedTags, WithoutAFamilyPrintTheCodesOfTheList) {
   p.installation = project::MarkerCodes{"aruco_5x5_250", {}};
   jobs::ExportRequest r;
   r.format = "csv";
-  const std::string list = jobs::export_options(p, r).sheet.installation.family;
+  const std::string list = jobs::export_options(p, r).sheet.installation.family.value_or("(none)");
   EXPECT_EQ(list.rfind("aruco_", 0), 0u) << list;
   for (const char* format : {"tags-pdf", "sdf", "pdf", "dxf"}) {
     r.format = format;
-    EXPECT_EQ(jobs::export_options(p, r).sheet.installation.family, list) << format;
+    EXPECT_EQ(jobs::export_options(p, r).sheet.installation.family.value_or("(none)"), list) << format;
   }
 }
 

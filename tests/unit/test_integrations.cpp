@@ -116,26 +116,121 @@ TEST(Lif, ImportedRoutesAreAnalyzedInAProject) {
   EXPECT_DOUBLE_EQ(again.regions.back().d_max, 0.25);
 }
 
-// The 2.0 draft's names give the same routes.
-TEST(Lif, TheTwoPointZeroDraftReadsTheSame) {
-  std::string text = hall().dump();
-  for (const auto& [from, to] :
-       std::vector<std::pair<std::string, std::string>>{{"vehicleTypeEdgeProperties", "mobileRobotTypeEdgeProperties"},
-                                                        {"vehicleTypeNodeProperties", "mobileRobotTypeNodeProperties"},
-                                                        {"vehicleTypeId", "mobileRobotTypeId"},
-                                                        {"maxSpeed", "maximumSpeed"},
-                                                        {"layoutDescription", "layoutDescriptor"}})
-    text = std::regex_replace(text, std::regex(from), to);
-  json v2 = json::parse(text);
+// Issue 46 point 1: the LIF 2 draft's names (VDMA dev/V2: origins, vehicleTypeIds[], maxSpeed) give the same
+// routes; the names earlier Waymark versions read and no LIF document uses are refused, naming the draft's.
+TEST(Lif, TheLifTwoDraftReadsTheSame) {
+  json v2 = hall();
+  for (auto& l : v2["layouts"]) {
+    for (auto& n : l["nodes"])
+      for (auto& q : n["vehicleTypeNodeProperties"]) q["vehicleTypeIds"] = {q["vehicleTypeId"]}, q.erase("vehicleTypeId");
+    for (auto& e : l["edges"])
+      for (auto& q : e["vehicleTypeEdgeProperties"]) q["vehicleTypeIds"] = {q["vehicleTypeId"]}, q.erase("vehicleTypeId");
+  }
   v2 = {{"metaInformation", v2["metaInformation"]}, {"origins", {{{"originId", "site"}, {"layouts", v2["layouts"]}}}}};
-  v2["origins"][0]["layouts"][0]["edges"][0]["mobileRobotTypeEdgeProperties"][0]["corridor"] = {
-      {"maximumLeftWidth", 0.5}, {"maximumRightWidth", 0.7}};
+  v2["origins"][0]["layouts"][0]["edges"][0]["vehicleTypeEdgeProperties"][0]["corridor"] = {
+      {"maximumLeftWidth", 0.5}, {"maximumRightWidth", 0.7}, {"corridorReferencePoint", "KINEMATIC_CENTER"}};
   const auto a = imports::read_lif(hall(), "v1.json"), b = imports::read_lif(v2, "v2.json");
   ASSERT_EQ(a.trajectories.size(), b.trajectories.size());
   for (size_t i = 0; i < a.trajectories.size(); ++i) EXPECT_EQ(a.trajectories[i], b.trajectories[i]);
   // The corridor becomes a zone along its edge, with the d_max of its narrower side.
   ASSERT_EQ(b.corridors.size(), 1u);
   EXPECT_DOUBLE_EQ(b.corridors[0].d_max, 0.5);
+  auto renamed = [&](const std::string& from, const std::string& to) {
+    return json::parse(std::regex_replace(v2.dump(), std::regex("\"" + from + "\""), "\"" + to + "\""));
+  };
+  auto error_of = [](const json& j) {
+    try {
+      imports::read_lif(j, "old.json");
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error_of(renamed("vehicleTypeEdgeProperties", "mobileRobotTypeEdgeProperties")),
+            "old.json: /origins/0/layouts/0/edges/0/mobileRobotTypeEdgeProperties: \"mobileRobotTypeEdgeProperties\" "
+            "is no LIF name (earlier Waymark versions read it); the LIF 2 draft writes \"vehicleTypeEdgeProperties\"");
+  EXPECT_NE(error_of(renamed("vehicleTypeIds", "mobileRobotTypes")).find("the LIF 2 draft writes \"vehicleTypeIds\""),
+            std::string::npos);
+  json fast = v2;
+  fast["origins"][0]["layouts"][0]["edges"][0]["vehicleTypeEdgeProperties"][0]["maximumSpeed"] = 1.0;
+  EXPECT_NE(error_of(fast).find("vehicleTypeEdgeProperties/0/maximumSpeed: \"maximumSpeed\" is no LIF name"),
+            std::string::npos)
+      << error_of(fast);
+}
+
+// Issue 46 point 1: an edge with properties for two vehicle types (the draft's vehicleTypeIds), written in
+// either order: without a choice the import refuses, listing the types; with one, that type's speed and
+// corridor, whatever the order (before, the first property silently won: 0.80 or 1.00 m/s by the order).
+TEST(Lif, TwoVehicleTypesOnAnEdgeNeedAChoiceAndGiveTheirOwnSpeed) {
+  for (const bool swapped : {false, true}) {
+    json j = hall();
+    for (auto& l : j["layouts"])
+      for (auto& e : l["edges"]) {
+        json amr = {{"vehicleTypeIds", {"acme.amr1"}}, {"maxSpeed", 1.0},
+                    {"corridor", {{"maximumLeftWidth", 0.6}, {"maximumRightWidth", 0.6}}}};
+        json tug = {{"vehicleTypeIds", {"acme.tug2", "other.tug"}}, {"maxSpeed", 0.8},
+                    {"corridor", {{"maximumLeftWidth", 0.3}, {"maximumRightWidth", 0.3}}}};
+        e["vehicleTypeEdgeProperties"] = swapped ? json::array({tug, amr}) : json::array({amr, tug});
+      }
+    for (auto& l : j["layouts"])
+      for (auto& n : l["nodes"]) n["vehicleTypeNodeProperties"] = {{{"vehicleTypeIds", {"acme.amr1", "acme.tug2"}}}};
+    try {
+      imports::read_lif(j, "two.json", {.level = "0"});
+      ADD_FAILURE() << "no vehicle type chosen, yet imported";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("the edges name the vehicle types acme.amr1, acme.tug2, other.tug: choose "
+                                           "one with --vehicle-type"),
+                std::string::npos)
+          << e.what();
+    }
+    for (const auto& [asked, speed, d_max] :
+         {std::tuple{"acme.amr1", 1.0, 0.6}, std::tuple{"amr1", 1.0, 0.6}, std::tuple{"acme.tug2", 0.8, 0.3}}) {
+      const auto l = imports::read_lif(j, "two.json", {.level = "0", .vehicle_type = asked});
+      ASSERT_FALSE(l.trajectories.empty());
+      for (const auto& t : l.trajectories) EXPECT_DOUBLE_EQ(*t.cruise_speed, speed) << asked << " " << swapped;
+      ASSERT_FALSE(l.corridors.empty());
+      for (const auto& c : l.corridors) EXPECT_DOUBLE_EQ(c.d_max, d_max) << asked << " " << swapped;
+    }
+  }
+}
+
+// Issue 46 point 1: allowedDeviationXY, on a node (its vehicle type's property, or its nodePosition) and on
+// an edge, is the deviation allowed there: a d_max zone, an ellipse around the node, a band along the edge,
+// d_max the semi-minor axis; none with --ignore-allowed-deviation, none for a zero ("as precisely as it can").
+TEST(Lif, AllowedDeviationsBecomeDMaxZones) {
+  json j = hall();
+  auto& nodes = j["layouts"][0]["nodes"];
+  auto& edges = j["layouts"][0]["edges"];
+  nodes[0]["vehicleTypeNodeProperties"][0]["allowedDeviationXY"] = {{"a", 0.4}, {"b", 0.15}, {"theta", 0.5}};
+  nodes[1]["nodePosition"]["allowedDeviationXY"] = {{"a", 0.1}, {"b", 0.1}, {"theta", 0.0}};
+  nodes[2]["vehicleTypeNodeProperties"][0]["allowedDeviationXY"] = {{"a", 0.0}, {"b", 0.0}, {"theta", 0.0}};
+  edges[1]["vehicleTypeEdgeProperties"][0]["allowedDeviationXY"] = {{"a", 0.25}, {"b", 0.25}, {"theta", 0.0}};
+  const auto l = imports::read_lif(j, "dev.json", {.level = "0"});
+  ASSERT_EQ(l.deviations.size(), 3u);
+  const std::string n0 = nodes[0]["nodeId"], n1 = nodes[1]["nodeId"], e1 = edges[1]["edgeId"];
+  const Eigen::Vector2d p0(nodes[0]["nodePosition"]["x"], nodes[0]["nodePosition"]["y"]);
+  EXPECT_EQ(l.deviations[0].name, "allowed deviation " + n0);
+  EXPECT_DOUBLE_EQ(l.deviations[0].d_max, 0.15);
+  // The ellipse: 0.39 m along its major axis (theta 0.5 rad) lies inside, 0.2 m across it does not.
+  const Eigen::Vector2d major(std::cos(0.5), std::sin(0.5)), minor(-std::sin(0.5), std::cos(0.5));
+  EXPECT_TRUE(model::contains(l.deviations[0].polygon, p0 + 0.39 * major));
+  EXPECT_FALSE(model::contains(l.deviations[0].polygon, p0 + 0.2 * minor));
+  EXPECT_EQ(l.deviations[1].name, "allowed deviation " + n1);
+  EXPECT_DOUBLE_EQ(l.deviations[1].d_max, 0.1);
+  EXPECT_EQ(l.deviations[2].name, "allowed deviation " + e1);
+  EXPECT_DOUBLE_EQ(l.deviations[2].d_max, 0.25);
+  EXPECT_NE(std::find(l.notes.begin(), l.notes.end(),
+                      "1 allowed deviation of 0 (as precisely as the vehicle can): no zone, the project's d_max "
+                      "applies there"),
+            l.notes.end());
+  EXPECT_TRUE(imports::read_lif(j, "dev.json", {.level = "0", .ignore_allowed_deviation = true}).deviations.empty());
+  // Into the project: zones of their own names.
+  project::Project p;
+  auto imported = imports::read_lif(j, "dev.json", {.level = "0"});
+  imports::apply_layout(p, imported);
+  EXPECT_EQ(std::count_if(p.regions.begin(), p.regions.end(),
+                          [](const auto& r) { return r.name.rfind("allowed deviation ", 0) == 0; }),
+            3);
 }
 
 // --corridors area: a corridor is the band it allows, driven freely; its lanes stay inside it.

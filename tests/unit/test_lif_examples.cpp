@@ -1,9 +1,9 @@
 // Issue 32 point 4: every concrete example of the LIF specification (1.0.0 section 10, 2.0 section 11)
 // imports, or is refused with the specification's reason. The files are written here in the spec's
 // shapes (the same nodes, edges, vehicle types and stations; our own numbers), each in its LIF 1.0 form
-// and converted to its 2.0 form (origins, mobileRobotTypes by manufacturer and series, maximumSpeed).
-// Plus what 2.0 adds: series chosen by --vehicle-type, corridors, and the limits on edges and control
-// points.
+// and converted to the form of the LIF 2 draft (VDMA dev/V2's LIF.md: origins, vehicleTypeIds[] as
+// "manufacturer.seriesName", maxSpeed). Plus what the draft adds: a type chosen by --vehicle-type,
+// corridors, allowed deviations, and the limits on edges and control points.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -81,8 +81,8 @@ json lif1(std::vector<json> layouts) {
           {"layouts", layouts}};
 }
 
-// The 2.0 form: each level its own origin (as 2.0 example 5 has it), vehicle types as
-// mobileRobotTypes[{manufacturer, seriesName}], the 2.0 names of the properties.
+// The draft's form: each level its own origin (as its example 5 has it), vehicle types as vehicleTypeIds[]
+// "Manufacturer_A.Series_N" (LIF.md's tables; its examples and schema write one vehicleTypeId).
 json to_v2(const json& v1) {
   json origins = json::array();
   for (json l : v1["layouts"]) {
@@ -90,23 +90,12 @@ json to_v2(const json& v1) {
     auto type_of = [](json& q) {
       const std::string t = q["vehicleTypeId"];
       q.erase("vehicleTypeId");
-      q["mobileRobotTypes"] = {{{"manufacturer", "Manufacturer_A"}, {"seriesName", "Series_" + t.substr(13)}}};
+      q["vehicleTypeIds"] = {"Manufacturer_A.Series_" + t.substr(13)};
     };
-    for (auto& n : l["nodes"]) {
-      n["mobileRobotTypeNodeProperties"] = n["vehicleTypeNodeProperties"];
-      n.erase("vehicleTypeNodeProperties");
-      for (auto& q : n["mobileRobotTypeNodeProperties"]) type_of(q);
-    }
-    for (auto& e : l["edges"]) {
-      e["mobileRobotTypeEdgeProperties"] = e["vehicleTypeEdgeProperties"];
-      e.erase("vehicleTypeEdgeProperties");
-      for (auto& q : e["mobileRobotTypeEdgeProperties"]) {
-        type_of(q);
-        if (q.contains("maxSpeed")) q["maximumSpeed"] = q["maxSpeed"], q.erase("maxSpeed");
-      }
-    }
-    l["layoutDescriptor"] = l["layoutDescription"];
-    l.erase("layoutDescription");
+    for (auto& n : l["nodes"])
+      for (auto& q : n["vehicleTypeNodeProperties"]) type_of(q);
+    for (auto& e : l["edges"])
+      for (auto& q : e["vehicleTypeEdgeProperties"]) type_of(q);
     auto it = std::find_if(origins.begin(), origins.end(),
                            [&](const json& o) { return o["originId"] == "Origin_Level_" + level; });
     if (it == origins.end()) {
@@ -115,12 +104,16 @@ json to_v2(const json& v1) {
     }
     (*it)["layouts"].push_back(l);
   }
-  return {{"metaInformation", {{"lifId", "LIF_Example"}, {"creator", "test"}, {"lifVersion", "2.0.0"}}},
+  return {{"metaInformation",
+           {{"projectIdentification", "LIF Example"},
+            {"creator", "test"},
+            {"exportTimestamp", "2026-12-22T10:00:00.00Z"},
+            {"lifVersion", "2.0.0"}}},
           {"origins", origins}};
 }
 
-// 1.0's "Vehicle_Type_2" is 2.0's "Manufacturer_A/Series_2".
-std::string type_in(const std::string& t, bool v2) { return v2 ? "Manufacturer_A/Series_" + t.substr(13) : t; }
+// 1.0's "Vehicle_Type_2" is the draft's "Manufacturer_A.Series_2".
+std::string type_in(const std::string& t, bool v2) { return v2 ? "Manufacturer_A.Series_" + t.substr(13) : t; }
 
 std::string error_of(const json& j, const LayoutImportOptions& o = {}) {
   try {
@@ -356,16 +349,16 @@ INSTANTIATE_TEST_SUITE_P(Lif, Examples, ::testing::Values(false, true),
 
 json two_series() {
   json f = to_v2(lif1({layout("L", nullptr, line, {{"N1-N2", "N1", "N2", {"Vehicle_Type_1", "Vehicle_Type_2"}}})}));
-  auto& props = f["origins"][0]["layouts"][0]["edges"][0]["mobileRobotTypeEdgeProperties"];
-  props[0]["maximumSpeed"] = 1.5;
-  props[1]["maximumSpeed"] = 0.4;
+  auto& props = f["origins"][0]["layouts"][0]["edges"][0]["vehicleTypeEdgeProperties"];
+  props[0]["maxSpeed"] = 1.5;
+  props[1]["maxSpeed"] = 0.4;
   return f;
 }
 
 TEST(Lif2, TheSeriesChosenGivesItsOwnSpeed) {
-  for (const char* asked : {"Manufacturer_A/Series_2", "Series_2"}) {
+  for (const char* asked : {"Manufacturer_A.Series_2", "Series_2"}) {
     const auto l = imports::read_lif(two_series(), "x.json", {.vehicle_type = asked});
-    EXPECT_EQ(l.vehicle_type, "Manufacturer_A/Series_2");
+    EXPECT_EQ(l.vehicle_type, "Manufacturer_A.Series_2");
     ASSERT_EQ(l.trajectories.size(), 1u);
     EXPECT_DOUBLE_EQ(*l.trajectories[0].cruise_speed, 0.4) << asked;
   }
@@ -373,13 +366,11 @@ TEST(Lif2, TheSeriesChosenGivesItsOwnSpeed) {
       *imports::read_lif(two_series(), "x.json", {.vehicle_type = "Series_1"}).trajectories[0].cruise_speed, 1.5);
   // One property may list several types; a series of two manufacturers must be named in full.
   json f = two_series();
-  f["origins"][0]["layouts"][0]["edges"][0]["mobileRobotTypeEdgeProperties"][1]["mobileRobotTypes"][0]["manufacturer"] =
-      "Manufacturer_B";
-  f["origins"][0]["layouts"][0]["edges"][0]["mobileRobotTypeEdgeProperties"][1]["mobileRobotTypes"][0]["seriesName"] =
-      "Series_1";
+  f["origins"][0]["layouts"][0]["edges"][0]["vehicleTypeEdgeProperties"][1]["vehicleTypeIds"][0] =
+      "Manufacturer_B.Series_1";
   EXPECT_NE(error_of(f, {.vehicle_type = "Series_1"})
-                .find("--vehicle-type \"Series_1\" names several types: Manufacturer_A/Series_1, "
-                      "Manufacturer_B/Series_1 (give manufacturer/seriesName)"),
+                .find("--vehicle-type \"Series_1\" names several types: Manufacturer_A.Series_1, "
+                      "Manufacturer_B.Series_1 (give the whole vehicleTypeId)"),
             std::string::npos);
   EXPECT_NE(error_of(f, {.vehicle_type = "Series_9"}).find("no edge has properties for vehicle type \"Series_9\""),
             std::string::npos);
@@ -387,7 +378,7 @@ TEST(Lif2, TheSeriesChosenGivesItsOwnSpeed) {
 
 json with_corridor(const json& corridor) {
   json f = to_v2(lif1({layout("L", nullptr, line, both_ways)}));
-  for (auto& e : f["origins"][0]["layouts"][0]["edges"]) e["mobileRobotTypeEdgeProperties"][0]["corridor"] = corridor;
+  for (auto& e : f["origins"][0]["layouts"][0]["edges"]) e["vehicleTypeEdgeProperties"][0]["corridor"] = corridor;
   return f;
 }
 

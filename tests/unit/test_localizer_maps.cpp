@@ -109,7 +109,7 @@ TEST(LocalizerMaps, AFamilyTheLocalizerCannotReadIsAnError) {
     FAIL();
   } catch (const Error& e) {
     EXPECT_EQ(std::string(e.what()),
-              "apriltag_ros detects apriltag_16h5, apriltag_25h9, apriltag_36h11, apriltag_circle21h7, "
+              "/installation/family: apriltag_ros detects apriltag_16h5, apriltag_25h9, apriltag_36h11, apriltag_circle21h7, "
               "apriltag_circle49h12, apriltag_custom48h12, apriltag_standard41h12, apriltag_standard52h13, not "
               "\"aruco_4x4_50\": choose --family apriltag_36h11, which every document's reader detects (with "
               "--save-codes so that every document uses it)");
