@@ -143,7 +143,7 @@ std::vector<Attribute> marker_attributes(const installation::InstallationRow& r,
           {"HEIGHT", r.height ? num(k * *r.height, digits) : "", false, 0, 0},
           {"SIZE", list.marker_size ? num(k * *list.marker_size, digits) : "", false, 0, 0},
           {"YAW", num(installation::degrees(r.yaw), 3), false, 0, 0},
-          {"FACE", r.face_down ? "DOWN" : "UP", false, 0, 0},
+          {"FACE", r.facing == installation::Facing::down ? "DOWN" : r.facing == installation::Facing::up ? "UP" : "VERTICAL", false, 0, 0},
           {"NAME", r.id, false, 0, 0},
           {"LABEL", r.label, false, 0, 0}};
 }
@@ -184,7 +184,7 @@ void marker_block(DL_Dxf& dxf, DL_WriterA& dw) {
 
 void marker_insert(DL_WriterA& dw, const installation::InstallationRow& r, const installation::InstallationList& list,
                    double size, double k) {
-  const double z = r.height.value_or(0.0);
+  const double z = r.z;  // the face's centre, as in every document
   dw.entity("INSERT");
   dw.dxfString(100, "AcDbEntity");
   dw.dxfString(8, "MARKERS");

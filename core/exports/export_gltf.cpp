@@ -7,6 +7,8 @@
 #include <assimp/scene.h>
 #include <assimp/Exporter.hpp>
 
+#include <Eigen/Geometry>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -179,12 +181,20 @@ void write_plan_gltf(const project::Project& p, const installation::Installation
     std::string name = std::to_string(r.number) + " " + r.id;
     if (r.code >= 0) name += " (" + list.family + " " + std::to_string(r.code) + ")";
     aiNode* node = child(1, name);
-    // Just below the ceiling (or at its own height), so it is not hidden inside the ceiling plane.
-    const double h = (r.height ? *r.height : ceiling) - 0.01;
+    // At the marker's pose (installation_list): the node's origin is the face's centre, its turn the marker
+    // frame's. The shared square faces down (-z of the plan) in its own frame: turned by Rx(pi) first, its
+    // face is the marker's +z. In glTF's frame (x, z_plan, -y_plan): C M C^T.
+    Eigen::Matrix3d C;
+    C << 1, 0, 0, 0, 0, 1, 0, -1, 0;
+    const Eigen::Matrix3d M =
+        C * installation::marker_rotation(r) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix() *
+        C.transpose();
     aiMatrix4x4 scale, turn, move;
     aiMatrix4x4::Scaling(aiVector3D(static_cast<float>(side), 1.0f, static_cast<float>(side)), scale);
-    aiMatrix4x4::RotationY(static_cast<float>(r.yaw), turn);  // plan yaw about +z is glTF yaw about +y
-    aiMatrix4x4::Translation(to_gltf(r.x, r.y, h), move);
+    turn = aiMatrix4x4(aiMatrix3x3(static_cast<float>(M(0, 0)), static_cast<float>(M(0, 1)), static_cast<float>(M(0, 2)),
+                                   static_cast<float>(M(1, 0)), static_cast<float>(M(1, 1)), static_cast<float>(M(1, 2)),
+                                   static_cast<float>(M(2, 0)), static_cast<float>(M(2, 1)), static_cast<float>(M(2, 2))));
+    aiMatrix4x4::Translation(to_gltf(r.x, r.y, r.z), move);
     node->mTransformation = move * turn * scale;
     s->mRootNode->mChildren[i + 1] = node;
   }

@@ -234,13 +234,17 @@ std::vector<MarkerPose> marker_poses(const project::Project& p, const installati
     MarkerPose m;
     m.code = r.code;
     m.name = r.id;
-    m.position = {r.x, r.y, r.height.value_or(p.default_landmark_height().value_or(0.0))};
-    const double yaw = r.yaw;
-    m.facing_down = r.face_down;
-    // A tag's z axis leaves its printed face. Facing down: R = Rz(yaw) Rx(pi); else R = Rz(yaw).
-    m.rpy_deg = {m.facing_down ? 180.0 : 0.0, 0.0, yaw * 180.0 / std::numbers::pi};
-    const double c = std::cos(0.5 * yaw), s = std::sin(0.5 * yaw);
-    m.q = m.facing_down ? Eigen::Quaterniond(0.0, c, s, 0.0) : Eigen::Quaterniond(c, 0.0, 0.0, s);
+    // The one pose of installation_list: the face's centre, R = Rz(yaw) Rx(roll) with roll pi (face down),
+    // pi/2 (vertical) or 0 (face up).
+    m.position = {r.x, r.y, r.z};
+    m.facing = r.facing;
+    m.R = installation::marker_rotation(r);
+    const double roll = r.facing == installation::Facing::down       ? 180.0
+                        : r.facing == installation::Facing::vertical ? 90.0
+                                                                     : 0.0;
+    m.rpy_deg = {roll, 0.0, r.yaw * 180.0 / std::numbers::pi};
+    m.q = Eigen::AngleAxisd(r.yaw, Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(roll * std::numbers::pi / 180.0, Eigen::Vector3d::UnitX());
     out.push_back(m);
   }
   return out;

@@ -140,7 +140,8 @@ struct MarkerPose {
   int code = -1;
   std::string name;  // the landmark id: the frame name
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
-  bool facing_down = false;                           // above the sensor: on the ceiling
+  installation::Facing facing = installation::Facing::up;
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();    // installation::marker_rotation: the marker frame's axes
   Eigen::Vector3d rpy_deg = Eigen::Vector3d::Zero();  // roll, pitch, yaw (R = Rz Ry Rx)
   Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
 };

@@ -121,11 +121,12 @@ std::string sdf_world(const project::Project& p, const installation::Installatio
                   "</albedo_map></metal></pbr>";
     }
     material += "</material>";
-    // A plate centred on the marker, its z out of the printed face: R = Rz(yaw) Rx(pi) face down.
-    const double roll = m.facing_down ? std::numbers::pi : 0.0, yaw = m.rpy_deg.z() * std::numbers::pi / 180.0;
-    const double z = m.position.z() + (m.facing_down ? 0.5 : -0.5) * plate_thickness;  // its face at the height
+    // A plate in the marker frame (its z out of the printed face), its face at the marker's pose: the plate's
+    // centre half its thickness behind the face.
+    const double roll = m.rpy_deg.x() * std::numbers::pi / 180.0, yaw = m.rpy_deg.z() * std::numbers::pi / 180.0;
+    const Eigen::Vector3d c = m.position - 0.5 * plate_thickness * m.R.col(2);
     w << "  <model name=\"" << base::xml_escape(name) << "\"><static>true</static>"
-      << pose(m.position.x(), m.position.y(), z, roll, 0, yaw) << "<link name=\"link\"><visual name=\"visual\">"
+      << pose(c.x(), c.y(), c.z(), roll, 0, yaw) << "<link name=\"link\"><visual name=\"visual\">"
       << base::format("<geometry><box><size>%.6f %.6f %.6f</size></box></geometry>", plate, plate, plate_thickness)
       << material << "</visual></link></model>\n";
   }

@@ -123,10 +123,12 @@ void write_tags_pdf(const project::Project& p, const installation::InstallationL
              std::to_string(r.number) + "   #" + std::to_string(r.code) + "   " + list.family);
         text(cr, x + 0.5 * image, ty + 12.0, 7.0,
              "marker " + r.id + ", " + (r.height ? fmt("height %.2f m", *r.height) : std::string("height: see plan")) +
-                 ", face " + (r.face_down ? "down" : "up"));
+                 ", face " + installation::to_string(r.facing));
+        const std::string faces = fmt("%.1f", installation::degrees(installation::top_edge(r)));
         text(cr, x + 0.5 * image, ty + 20.5, 7.0,
-             "TOP edge faces " + fmt("%.1f", installation::degrees(installation::top_edge(r))) +
-                 " deg on the plan (0 = +x, 90 = +y)");
+             r.facing == installation::Facing::vertical
+                 ? "upright, TOP edge up, face toward " + faces + " deg on the plan (0 = +x, 90 = +y)"
+                 : "TOP edge faces " + faces + " deg on the plan (0 = +x, 90 = +y)");
       }
       cairo_show_page(cr);
     }

@@ -1,8 +1,11 @@
 #include "core/installation/installation_list.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <numeric>
+
+#include <Eigen/Geometry>
 
 #include "core/base/json_reader.hpp"
 #include "core/base/text_escape.hpp"
@@ -27,6 +30,30 @@ std::string zone_of(const project::Project& p, const Eigen::Vector2d& q) {
   return z;
 }
 
+// The nearest point of the drawn routes and the areas' outlines to q; none in a project with neither (or
+// one that lies on q itself).
+std::optional<Eigen::Vector2d> nearest_driven_point(const project::Project& p, const Eigen::Vector2d& q) {
+  std::optional<Eigen::Vector2d> best;
+  double best_d = 1e300;
+  auto polyline = [&](const std::vector<Eigen::Vector2d>& pts, bool closed) {
+    const size_t n = pts.size();
+    for (size_t i = 0; i + 1 < n + (closed && n > 2 ? 1 : 0); ++i) {
+      const Eigen::Vector2d a = pts[i], b = pts[(i + 1) % n], ab = b - a;
+      const double t = ab.squaredNorm() > 0.0 ? std::clamp((q - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+      const Eigen::Vector2d c = a + t * ab;
+      if (const double d = (c - q).squaredNorm(); d < best_d && d > 1e-12) best_d = d, best = c;
+    }
+  };
+  std::vector<Eigen::Vector2d> pts;
+  for (const auto& t : p.trajectories) {
+    pts.clear();
+    for (const auto& w : t.waypoints) pts.push_back(w.p);
+    polyline(pts, t.closed);
+  }
+  for (const auto& a : p.areas) polyline({a.outline.begin(), a.outline.end()}, true);
+  return best;
+}
+
 }  // namespace
 
 std::optional<double> ceiling_of(const project::Project& p) {
@@ -44,7 +71,21 @@ std::optional<double> mounting_height(const project::Project& p) {
   return std::nullopt;
 }
 
-double top_edge(const InstallationRow& r) { return model::wrap_angle(r.yaw + (r.face_down ? -0.5 : 0.5) * M_PI); }
+const char* to_string(Facing f) { return f == Facing::down ? "down" : f == Facing::up ? "up" : "vertical"; }
+
+Eigen::Matrix3d marker_rotation(const InstallationRow& r) {
+  const Eigen::Matrix3d Rz = Eigen::AngleAxisd(r.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  switch (r.facing) {
+    case Facing::down: return Rz * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    case Facing::vertical: return Rz * Eigen::AngleAxisd(0.5 * M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    case Facing::up: break;
+  }
+  return Rz;
+}
+
+double top_edge(const InstallationRow& r) {
+  return model::wrap_angle(r.yaw + (r.facing == Facing::up ? 0.5 : -0.5) * M_PI);
+}
 
 double degrees(double rad) { return model::rad_to_deg(model::wrap_angle(rad)); }
 
@@ -65,6 +106,7 @@ InstallationList installation_list(const project::Project& p, const Installation
   std::vector<int> order(numbered.size());
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](int a, int b) { return numbered[a].number < numbered[b].number; });
+  const bool camera = p.sensor == model::SensorType::camera_marker;
   for (int i : order) {
     const auto& l = numbered[i];
     InstallationRow r;
@@ -73,8 +115,17 @@ InstallationList installation_list(const project::Project& p, const Installation
     if (!family.empty()) r.code = list.codes.codes.at(l.id);
     r.x = l.x, r.y = l.y;
     r.height = l.height ? l.height : mounting;
-    r.yaw = model::wrap_angle(l.yaw.value_or(0.0));
-    r.face_down = r.height.value_or(p.default_landmark_height().value_or(0.0)) > p.robot.sensor_height;
+    r.z = r.height.value_or(p.robot.sensor_height);
+    if (camera) {
+      r.facing = r.z > p.robot.sensor_height ? Facing::down : Facing::up;
+      r.yaw = model::wrap_angle(l.yaw.value_or(0.0));
+    } else {
+      r.facing = Facing::vertical;
+      // Its face toward the nearest point the robot drives: the normal R e_z points to yaw - 90 deg.
+      const auto toward = nearest_driven_point(p, l.position());
+      const double normal = toward ? std::atan2(toward->y() - l.y, toward->x() - l.x) : -0.5 * M_PI;
+      r.yaw = model::wrap_angle(l.yaw.value_or(normal + 0.5 * M_PI));
+    }
     r.label = l.label;
     r.zone = zone_of(p, l.position());
     r.dist_a = (l.position() - list.ref_a.p).norm();
@@ -124,7 +175,7 @@ std::string installation_csv(const InstallationList& list, const CsvOptions& o) 
                                   size,
                                   angle(degrees(r.yaw)),
                                   angle(degrees(top_edge(r))),
-                                  r.face_down ? "down" : "up",
+                                  to_string(r.facing),
                                   text(r.label),
                                   text(r.zone),
                                   num(r.dist_a),
@@ -143,7 +194,11 @@ std::vector<std::string> installation_csv_notes(const InstallationList& list) {
               "_m and dist_" + list.ref_b.name + "_m are straight distances from them on the floor",
           "yaw_deg: the marker's turn about the vertical (counter-clockwise seen from above) from the plan's +x to "
           "the right-hand edge of its printed image: the localizer maps' yaw. top_edge_deg: where the top edge of "
-          "the printed image faces on the plan (face down on a ceiling: yaw - 90; face up: yaw + 90)",
+          "the printed image faces on the plan (face down on a ceiling: yaw - 90; face up: yaw + 90); a vertical "
+          "plate (face vertical: on a wall or post, its top edge up) faces yaw - 90, toward the nearest route",
+          "the pose every document writes (localizer maps, world, 3D model, drawing) has its reference point at the "
+          "centre of the printed face, at x_m, y_m and height_m; where height_m is empty the plan states no height "
+          "and every document puts the face in the sensor's plane",
           "codes: " + (list.family.empty() ? std::string("none (the markers carry no code)") : code_rule(list.codes))};
 }
 
@@ -159,7 +214,8 @@ nlohmann::json installation_json(const project::Project& p, const InstallationLi
     m["size"] = list.marker_size ? json(*list.marker_size) : json(nullptr);
     m["yaw_deg"] = degrees(r.yaw);
     m["top_edge_deg"] = degrees(top_edge(r));
-    m["face"] = r.face_down ? "down" : "up";
+    m["face"] = to_string(r.facing);
+    m["z"] = r.z;
     markers.push_back(std::move(m));
   }
   auto ref = [](const ReferencePoint& q) { return json{{"name", q.name}, {"x", q.p.x()}, {"y", q.p.y()}}; };

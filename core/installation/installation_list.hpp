@@ -25,23 +25,36 @@ struct InstallationOptions {
   std::optional<double> marker_size;  // m, a marker's side; default the profile's marker_size
 };
 
+// How a marker's printed face is mounted (docs/model.md, Marker pose): a camera's fiducials face it (down from a
+// ceiling above it, up from a floor below it); every other sensor's landmarks (reflectors, beacons) hang
+// vertically on a wall, a column or a post, their face toward the nearest route or area.
+enum class Facing { down, up, vertical };
+const char* to_string(Facing f);  // "down", "up", "vertical"
+
 struct InstallationRow {
   int number = 0;  // 1.., the number printed beside the marker on the plan
   std::string id;
   int code = -1;  // -1: no code (no family asked)
   double x = 0.0, y = 0.0;
-  std::optional<double> height;  // the landmark's own, else mounting_height()
-  // The marker frame: x to the right of the printed image, y to its top edge, z out of its face. yaw: the
-  // turn of x about the vertical from the plan's +x, counter-clockwise seen from above, rad in (-pi, pi]:
-  // the landmark's own, else 0 (which the localizer maps then assume). A marker above the sensor hangs
-  // face down: R = Rz(yaw) Rx(pi), so its top edge faces yaw - 90 deg on the plan; face up, yaw + 90 deg.
+  std::optional<double> height;  // the landmark's own, else mounting_height(); none: the plan states none
+  // The marker's pose, the one every document writes: its reference point is the centre of the printed face,
+  // at (x, y, z); z is the height, or the sensor's plane where the plan states none. The marker frame: x to
+  // the right of the printed image, y to its top edge, z out of its face. yaw: the turn of x about the
+  // vertical from the plan's +x, counter-clockwise seen from above, rad in (-pi, pi]. R = Rz(yaw) Rx(pi)
+  // face down, Rz(yaw) face up, Rz(yaw) Rx(pi/2) vertical (its face toward yaw - 90 deg). The landmark's own
+  // yaw where it has one; else 0 for a camera's fiducials (the localizer maps then assume it) and, for a
+  // vertical plate, the turn that faces the nearest route or area.
+  double z = 0.0;
   double yaw = 0.0;
-  bool face_down = false;
+  Facing facing = Facing::up;
   std::string label, zone;
   double dist_a = 0.0, dist_b = 0.0;
 };
 
-// Where the printed image's top edge faces on the plan, rad counter-clockwise from +x in (-pi, pi].
+// The marker frame's axes in the plan's frame (columns x, y, z of R).
+Eigen::Matrix3d marker_rotation(const InstallationRow& r);
+// Where the printed image's top edge faces on the plan, rad counter-clockwise from +x in (-pi, pi]; for a
+// vertical plate (whose top edge points up), where its face looks.
 double top_edge(const InstallationRow& r);
 // Degrees in (-180, 180], as every document prints them (0.1 deg).
 double degrees(double rad);

@@ -373,14 +373,17 @@ double legend(const Document& d, double x, double y, double w, std::vector<scene
           out.emplace_back(sym);
         },
         "marker \"12 #48\": number 12, code 48 of " + d.list.family + " printed on it");
-    bool down = false, up = false;
-    for (const auto& r : d.list.rows) (r.face_down ? down : up) = true;
-    row([&](Point) {}, "  its point: the printed image's top edge (table: top deg)");
-    row([&](Point) {}, std::string("  mount it face ") +
-                           (down && up ? "down (up below the sensor)"
-                            : down     ? "down"
-                                       : "up") +
-                           ", the top edge toward the point");
+    bool down = false, up = false, vertical = false;
+    for (const auto& r : d.list.rows)
+      (r.facing == installation::Facing::down ? down : r.facing == installation::Facing::up ? up : vertical) = true;
+    row([&](Point) {}, vertical && !down && !up ? "  its point: where its face looks (table: top deg)"
+                                                : "  its point: the printed image's top edge (table: top deg)");
+    row([&](Point) {}, vertical && !down && !up ? std::string("  mount it upright, its face toward the point")
+                                                : std::string("  mount it face ") +
+                                                      (down && up ? "down (up below the sensor)"
+                                                       : down     ? "down"
+                                                                  : "up") +
+                                                      ", the top edge toward the point");
   }
   row([&](Point c) { out.emplace_back(line(c - Point(8, 0), c + Point(8, 0), 1.8f, scene::trajectory_color(0))); },
       "route the robot drives, with its p_min ellipses");

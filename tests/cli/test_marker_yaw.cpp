@@ -65,7 +65,7 @@ std::string exported(const Plan& plan, const std::string& format, const std::str
 TEST(MarkerYaw, ThePlanHasEveryKindOfMarker) {
   const auto plan = yawed_plan();
   int down = 0, up = 0;
-  for (const auto& r : plan.list.rows) (r.face_down ? down : up)++;
+  for (const auto& r : plan.list.rows) (r.facing == installation::Facing::down ? down : up)++;
   EXPECT_GT(down, 0);
   EXPECT_EQ(up, 1);
   for (const auto& r : plan.list.rows) {
@@ -92,7 +92,7 @@ TEST(MarkerYaw, CsvAndJsonThroughPython) {
       const auto& r = *plan.by_number.at(number);
       EXPECT_LT(error_deg(yaw, installation::degrees(r.yaw)), 0.1) << format << " " << line;
       EXPECT_LT(error_deg(top, installation::degrees(installation::top_edge(r))), 0.1) << format << " " << line;
-      EXPECT_EQ(face, r.face_down ? "down" : "up");
+      EXPECT_EQ(face, installation::to_string(r.facing));
     }
     EXPECT_EQ(n, plan.list.rows.size()) << format;
   }
@@ -113,7 +113,7 @@ TEST(MarkerYaw, DxfThroughEzdxf) {
     ASSERT_EQ(v.size(), 5u) << line;
     const auto& r = *plan.by_number.at(std::stoi(v[1]));
     EXPECT_LT(error_deg(std::stod(v[2]), installation::degrees(r.yaw)), 0.1) << line;
-    EXPECT_EQ(v[3], r.face_down ? "DOWN" : "UP");
+    EXPECT_EQ(v[3], r.facing == installation::Facing::down ? "DOWN" : "UP");
     // The block's +y (its point) turned by the insert's rotation is the top edge.
     EXPECT_LT(error_deg(std::stod(v[4]) + 90.0, installation::degrees(installation::top_edge(r))), 0.1) << line;
     ++n;
@@ -179,7 +179,7 @@ TEST(MarkerYaw, FiducialSlamRz) {
     ASSERT_TRUE(f >> id >> x >> y >> z >> rx >> ry >> rz >> var >> obs) << line;
     const auto& r = plan.list.rows.at(k);
     EXPECT_LT(error_deg(rz, installation::degrees(r.yaw)), 0.1) << line;
-    EXPECT_DOUBLE_EQ(rx, r.face_down ? 180.0 : 0.0);
+    EXPECT_DOUBLE_EQ(rx, r.facing == installation::Facing::down ? 180.0 : 0.0);
   }
   EXPECT_EQ(k, plan.list.rows.size());
 }

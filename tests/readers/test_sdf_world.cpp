@@ -84,7 +84,7 @@ TEST(SdfWorld, GazebosReaderFindsEveryMarkerAtItsPoseAndTheWalls) {
     const auto pose = markers[name]->RawPose();
     EXPECT_NEAR(pose.Pos().X(), poses[k].position.x(), 1e-6) << name;
     EXPECT_NEAR(pose.Pos().Y(), poses[k].position.y(), 1e-6) << name;
-    EXPECT_NEAR(pose.Pos().Z(), poses[k].position.z() + (poses[k].facing_down ? 0.001 : -0.001), 1e-6) << name;
+    EXPECT_NEAR(pose.Pos().Z(), (poses[k].position - 0.001 * poses[k].R.col(2)).z(), 1e-6) << name;
     EXPECT_LT(angle_between(rotation_of(pose), poses[k].q.toRotationMatrix()), 1e-6) << name;
     // The plate is the printed image: 10 cells of 36h11 for the 8 of the black border's 0.2 m.
     const sdf::Visual* v = markers[name]->LinkByIndex(0)->VisualByIndex(0);

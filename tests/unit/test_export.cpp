@@ -99,14 +99,15 @@ TEST(Export, CsvMatchesTheProject) {
   std::vector<std::string> notes;
   std::istringstream notes_text(slurp(exports::csv_notes_path(out)));
   for (std::string line; std::getline(notes_text, line);) notes.push_back(line);
-  ASSERT_EQ(notes.size(), 5u);
+  ASSERT_EQ(notes.size(), 6u);
   EXPECT_EQ(notes[1].rfind("units: metres", 0), 0u) << notes[1];
   EXPECT_NE(notes[2].find("A at x " + fmt3(p.bounds[0]) + " y " + fmt3(p.bounds[1])), std::string::npos)
       << notes[2];
   EXPECT_NE(notes[2].find("B at x " + fmt3(p.bounds[2]) + " y " + fmt3(p.bounds[1])), std::string::npos)
       << notes[2];
   EXPECT_EQ(notes[3].rfind("yaw_deg: ", 0), 0u) << notes[3];
-  EXPECT_EQ(notes[4], "codes: every marker has its own apriltag_36h11 code");
+  EXPECT_EQ(notes[4].rfind("the pose every document writes", 0), 0u) << notes[4];
+  EXPECT_EQ(notes[5], "codes: every marker has its own apriltag_36h11 code");
   const auto& head = rows[0];
   auto col = [&](const std::string& n) { return std::find(head.begin(), head.end(), n) - head.begin(); };
   ASSERT_LT(col("dist_B_m"), static_cast<long>(head.size()));
@@ -537,7 +538,8 @@ TEST(Export, GltfCeilingWithMarkersReadsBack) {
     const aiScene* s = imp.ReadFile(out.string(), 0);
     ASSERT_TRUE(s) << imp.GetErrorString();
     EXPECT_EQ(s->mNumMeshes, 2u) << "the ceiling and one marker mesh that every marker node shares";
-    // Each marker is a node whose transform puts its pivot at the marker's centre, just below the ceiling.
+    // Each marker is a node whose transform puts its pivot at the marker's pose, the centre of its face (issue
+    // 46 point 2): at the height the plan gives it, not under the ceiling drawn at 6 m.
     std::map<std::string, aiMatrix4x4> nodes;
     std::function<void(const aiNode*)> walk = [&](const aiNode* n) {
       nodes[n->mName.C_Str()] = n->mTransformation;
@@ -550,7 +552,7 @@ TEST(Export, GltfCeilingWithMarkersReadsBack) {
       ASSERT_TRUE(nodes.count(name)) << name;
       const auto& m = nodes[name];
       EXPECT_NEAR(m.a4, r.x, 1e-5);
-      EXPECT_NEAR(m.b4, 5.99, 1e-5);
+      EXPECT_NEAR(m.b4, r.z, 1e-5);
       EXPECT_NEAR(m.c4, -r.y, 1e-5);
     }
     double ymax = -1;
