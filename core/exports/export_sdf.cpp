@@ -72,8 +72,9 @@ std::string sdf_world(const project::Project& p, const installation::Installatio
   std::string title = p.name.empty() ? "project" : p.name;  // in a comment, where "--" may not stand
   for (auto at = title.find("--"); at != std::string::npos; at = title.find("--")) title.replace(at, 2, "- -");
   w << "<?xml version=\"1.0\"?>\n<!-- Waymark: " << base::xml_escape(title)
-    << ". Plan frame = world frame, metres; markers at their installation pose (docs: Which way a marker "
-       "hangs). -->\n"
+    << ". Plan frame = world frame, metres; markers at their installation pose, each pose the centre of its "
+       "printed face (docs: Which way a marker hangs); codes of "
+    << (list.family.empty() ? std::string("no family") : base::xml_escape(list.family)) << ". -->\n"
     << "<sdf version=\"1.9\">\n<world name=\"waymark\">\n"
     << "  <light type=\"directional\" name=\"sun\"><cast_shadows>false</cast_shadows>" << pose(0, 0, 50, 0, 0, 0)
     << "<diffuse>0.9 0.9 0.9 1</diffuse><specular>0.1 0.1 0.1 1</specular><direction>-0.3 0.2 -1</direction></light>\n"
