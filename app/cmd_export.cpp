@@ -79,9 +79,9 @@ void register_export(CLI::App& app) {
                   "world: sdf; marker map for a localizer: apriltag-ros, apriltag-ros2, fiducial-slam (with -o)");
   sub->add_option("-o,--output", o->out, "Where --format writes; - for stdout (formats that write one file)");
   sub->add_option("--family", o->family,
-                  "Marker code family, e.g. aruco_4x4_50, apriltag_36h11 (default: the project's code table, else the "
-                  "first family with a code for every marker: apriltag_36h11, standard41h12, standard52h13 for "
-                  "AprilTag cameras and apriltag-ros, else aruco_4x4 of 50 to 1000, then AprilTag)");
+                  "Marker code family, e.g. aruco_4x4_50, apriltag_36h11 (default, the same for every document: the "
+                  "project's code table, else apriltag_36h11, which apriltag_ros and aruco_detect both read; for "
+                  "more than 587 markers apriltag_standard41h12, then standard52h13)");
   sub->add_flag("--reuse-codes", o->reuse_codes,
                 "apriltag-ros, apriltag-ros2, fiducial-slam: write a plan whose markers share codes (refused "
                 "otherwise); only for a reader that tells markers apart by position");

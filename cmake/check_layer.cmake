@@ -4,10 +4,12 @@
 #   cmake -DROOT=<source dir> -DDIR=core/placement -DALLOWED="core/placement|core/base" [-DFORBID=regex]
 #         [-DSTAMP=file] -P check_layer.cmake
 # Every include form counts: "core/x/y.hpp" and <core/x/y.hpp> name a project header by its path from the
-# root; a quoted path that exists beside the including file ("y.hpp", "../x/y.hpp") is resolved to its
+# root, after "./" and ".." in it are resolved; a quoted path that exists beside the including file ("y.hpp", "../x/y.hpp") is resolved to its
 # folder; any other include is a library's, checked against FORBID whether quoted ("imgui.h") or not.
 string(REPLACE "|" ";" allowed "${ALLOWED}")
-file(GLOB_RECURSE files ${ROOT}/${DIR}/*.cpp ${ROOT}/${DIR}/*.hpp)
+# Every C++ source and header form, inline definition files included.
+file(GLOB_RECURSE files ${ROOT}/${DIR}/*.cpp ${ROOT}/${DIR}/*.cc ${ROOT}/${DIR}/*.cxx ${ROOT}/${DIR}/*.hpp
+     ${ROOT}/${DIR}/*.h ${ROOT}/${DIR}/*.hh ${ROOT}/${DIR}/*.hxx ${ROOT}/${DIR}/*.inl ${ROOT}/${DIR}/*.ipp)
 set(errors 0)
 
 # The layer folder a path from the root lies in: core/x and ui/x, else its first component.
@@ -31,9 +33,11 @@ foreach(f ${files})
     endif()
     set(quote "${CMAKE_MATCH_1}")
     set(target "${CMAKE_MATCH_2}")
+    # "./" and ".." resolved first: <core/base/../../ui/x.hpp> is ui/x.hpp, <./ui/x.hpp> too.
+    cmake_path(SET normal NORMALIZE "${target}")
     set(project_path "")
-    if(target MATCHES "^(core|ui|app|tests)/")
-      set(project_path "${target}")
+    if(normal MATCHES "^(core|ui|app|tests)/")
+      set(project_path "${normal}")
     elseif(quote STREQUAL "\"" AND EXISTS "${here}/${target}")
       get_filename_component(resolved "${here}/${target}" ABSOLUTE)
       file(RELATIVE_PATH project_path ${ROOT} ${resolved})
@@ -46,7 +50,7 @@ foreach(f ${files})
                            "${DIR} may include: ${allowed} (docs/architecture.md)")
         math(EXPR errors "${errors} + 1")
       endif()
-    elseif(FORBID AND target MATCHES "^(${FORBID})")
+    elseif(FORBID AND normal MATCHES "^(${FORBID})")
       message(SEND_ERROR "${rel}: '${line}': ${DIR} must not include ${target} (docs/architecture.md)")
       math(EXPR errors "${errors} + 1")
     endif()

@@ -54,3 +54,6 @@ function(waymark_layer name)
   add_custom_target(waymark_${name}_layer_check DEPENDS ${stamp})
   add_dependencies(waymark_${name} waymark_${name}_layer_check)
 endfunction()
+
+# The headers no core layer may include: the editor's toolkit and every way to reach OpenGL (loaders too).
+set(WAYMARK_NO_UI "imgui|backends/|GLFW/|GL/|GLES/|GLES2/|GLES3/|EGL/|KHR/|glad/|epoxy/")

@@ -1,6 +1,6 @@
 # The core, one library per layer, lowest first (docs/architecture.md). No layer of the core draws or
 # touches a window: ImGui, GLFW, GL and EGL are forbidden throughout.
-set(no_ui "imgui|backends/|GLFW/|GL/|EGL/")
+set(no_ui "${WAYMARK_NO_UI}")
 
 waymark_layer(base DIR core/base LIBS TBB::tbb Threads::Threads nlohmann_json::nlohmann_json FORBID ${no_ui})
 waymark_layer(model DIR core/model DEPS base LIBS Eigen3::Eigen FORBID ${no_ui})

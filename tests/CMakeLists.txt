@@ -57,6 +57,14 @@ foreach(form angle relative sub ui)
                    -DALLOWED=core/low_${form} -DFORBID=imgui|backends/ -P ${CMAKE_SOURCE_DIR}/cmake/check_layer.cmake)
   set_tests_properties(layer_check_rejects_the_${form}_form PROPERTIES WILL_FAIL TRUE)
 endforeach()
+# Issue 48 point 5: ".." and "./" inside a project path are resolved before the layer is read; .h and .inl
+# files are read; the GL loaders and OpenGL ES count as the editor's (the core layers' own FORBID).
+foreach(form dotdot dot h inl gles3 glad epoxy)
+  add_test(NAME layer_check_rejects_the_${form}_form
+           COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/support/layer_fixture -DDIR=core/low_${form}
+                   -DALLOWED=core/low_${form} "-DFORBID=${WAYMARK_NO_UI}" -P ${CMAKE_SOURCE_DIR}/cmake/check_layer.cmake)
+  set_tests_properties(layer_check_rejects_the_${form}_form PROPERTIES WILL_FAIL TRUE)
+endforeach()
 add_test(NAME layer_check_accepts_includes_beside_the_file
          COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/support/layer_fixture -DDIR=core/low_same
                  -DALLOWED=core/low_same -DFORBID=imgui|backends/ -P ${CMAKE_SOURCE_DIR}/cmake/check_layer.cmake)

@@ -19,7 +19,7 @@ struct ExportRequest {
   std::string format;  // a name of exports::export_formats, or "config" (waymark_config 1)
   std::filesystem::path out;
   std::filesystem::path project_file;         // where the project lives: a raster plan's file is found from it
-  std::string family;                         // marker codes; empty: the project's table, else what its camera reads
+  std::string family;                         // marker codes; empty: the plan's one (default_marker_family)
   std::optional<double> marker_size;          // m; empty: the robot profile's
   std::string paper = "A4";                   // svg, pdf
   int scale = 0;                              // svg, pdf: 1:N; 0 fits

@@ -1,0 +1,2 @@
+// "./" before a project path: still core/high.
+#include <./core/high/above.hpp>

@@ -1,0 +1,2 @@
+// A GL loader is OpenGL.
+#include "epoxy/gl.h"

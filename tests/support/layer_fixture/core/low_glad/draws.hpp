@@ -1,0 +1,2 @@
+// A GL loader is OpenGL.
+#include <glad/gl.h>

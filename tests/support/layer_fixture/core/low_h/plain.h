@@ -1,0 +1,2 @@
+// A C header is read too.
+#include "core/high/above.hpp"

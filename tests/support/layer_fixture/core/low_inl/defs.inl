@@ -1,0 +1,2 @@
+// An inline definition file is read too.
+#include <core/high/above.hpp>
