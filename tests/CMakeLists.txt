@@ -68,6 +68,17 @@ endforeach()
 add_test(NAME layer_check_accepts_includes_beside_the_file
          COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/support/layer_fixture -DDIR=core/low_same
                  -DALLOWED=core/low_same -DFORBID=imgui|backends/ -P ${CMAKE_SOURCE_DIR}/cmake/check_layer.cmake)
+# Issue 48 point 4 (its check): the README and docs name only files, subcommands and options that exist.
+find_program(WAYMARK_PYTHON3 python3)
+if(WAYMARK_PYTHON3)
+  add_test(NAME docs_name_only_what_exists
+           COMMAND ${WAYMARK_PYTHON3} ${CMAKE_SOURCE_DIR}/tools/check_docs.py ${CMAKE_SOURCE_DIR} $<TARGET_FILE:waymark>)
+  # The check itself: a missing link, file, subcommand and option must fail it.
+  add_test(NAME docs_check_rejects_what_does_not_exist
+           COMMAND ${WAYMARK_PYTHON3} ${CMAKE_SOURCE_DIR}/tools/check_docs.py
+                   ${CMAKE_CURRENT_SOURCE_DIR}/support/docs_fixture $<TARGET_FILE:waymark>)
+  set_tests_properties(docs_check_rejects_what_does_not_exist PROPERTIES WILL_FAIL TRUE)
+endif()
 # The table of docs/architecture.md is the build's layer order: neither can change without the other.
 get_property(layer_table GLOBAL PROPERTY WAYMARK_LAYER_TABLE)
 file(WRITE ${CMAKE_BINARY_DIR}/layer_table.txt "")
