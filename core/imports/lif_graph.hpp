@@ -17,7 +17,6 @@ struct LifCorridor {
 
 struct LifDeviation {
   double a = 0.0, b = 0.0, theta = 0.0;  // m, m, rad: LIF allowedDeviationXY's ellipse
-  std::string where;                     // its JSON pointer
 };
 
 struct LifEdge {

@@ -194,10 +194,10 @@ std::string resolve_type(const std::string& asked, const std::set<std::string>& 
              (types.empty() ? std::string("none") : list_of(types)));
 }
 
-std::optional<JsonReader> property_for(JsonReader& e, const std::string& vehicle) {
-  const auto key = properties_key(e);
-  if (!key) return std::nullopt;
-  JsonReader props = e.at(*key);
+// The first of `holder`'s properties under `key` that applies to `vehicle` (one naming no type applies to all).
+std::optional<JsonReader> property_for(JsonReader& holder, const std::string& key, const std::string& vehicle) {
+  if (!holder.has(key)) return std::nullopt;
+  JsonReader props = holder.at(key);
   for (size_t i = 0; i < props.size(); ++i) {
     JsonReader q = props.at(i);
     const auto types = types_of(q);
@@ -285,7 +285,6 @@ std::optional<detail::LifDeviation> read_deviation(JsonReader& holder) {
   x.b = d.at("b").nonnegative();
   x.theta = d.has("theta") ? d.at("theta").finite_number() : 0.0;
   if (x.a > 1000.0 || x.b > 1000.0) d.fail("an allowed deviation over 1 km");
-  x.where = d.where();
   return x;
 }
 
@@ -294,20 +293,13 @@ std::optional<detail::LifDeviation> read_deviation(JsonReader& holder) {
 std::optional<detail::LifDeviation> node_deviation(JsonReader n, const std::string& vehicle) {
   n.expect_object();
   refuse_invented_names(n);
-  if (n.has("vehicleTypeNodeProperties")) {
-    JsonReader props = n.at("vehicleTypeNodeProperties");
-    for (size_t i = 0; i < props.size(); ++i) {
-      JsonReader q = props.at(i);
-      const auto types = types_of(q);
-      if (!types.empty() && std::find(types.begin(), types.end(), vehicle) == types.end()) continue;
-      if (auto d = read_deviation(q)) return d;
-      if (q.has("maximumAllowedDeviation")) {
-        detail::LifDeviation d;
-        d.a = d.b = q.at("maximumAllowedDeviation").nonnegative();
-        if (d.a > 1000.0) q.at("maximumAllowedDeviation").fail("an allowed deviation over 1 km");
-        d.where = q.at("maximumAllowedDeviation").where();
-        return d;
-      }
+  if (auto q = property_for(n, "vehicleTypeNodeProperties", vehicle)) {
+    if (auto d = read_deviation(*q)) return d;
+    if (q->has("maximumAllowedDeviation")) {
+      detail::LifDeviation d;
+      d.a = d.b = q->at("maximumAllowedDeviation").nonnegative();
+      if (d.a > 1000.0) q->at("maximumAllowedDeviation").fail("an allowed deviation over 1 km");
+      return d;
     }
   }
   JsonReader at = n.at("nodePosition");
@@ -411,8 +403,9 @@ ImportedLayout read_lif(const json& j, const std::string& source, const LayoutIm
             .fail("edge \"" + edge.id + "\" starts at node \"" + edge.from + "\" of layout \"" + other->id +
                   "\" (another level): LIF starts an edge in its own layout");
       }
-      auto prop = property_for(e, out.vehicle_type);
-      if (properties_key(e) && !types.empty() && !prop) {
+      const auto key = properties_key(e);
+      auto prop = property_for(e, key.value_or(""), out.vehicle_type);
+      if (key && !types.empty() && !prop) {
         ++skipped;  // this edge is for other vehicles
         continue;
       }

@@ -32,6 +32,14 @@ installation::InstallationList list_of(const project::Project& p) {
   return installation::installation_list(p, o);
 }
 
+// A text the Python readers print as "h" and its UTF-8 bytes in hex (so that an empty or spaced label stays
+// one word), back to the bytes.
+std::string from_hex(const std::string& h) {
+  std::string s;
+  for (size_t k = 1; k + 1 < h.size(); k += 2) s += static_cast<char>(std::stoi(h.substr(k, 2), nullptr, 16));
+  return s;
+}
+
 }  // namespace
 
 TEST(ExportReaders, DxfThroughEzdxf) {
@@ -181,9 +189,7 @@ TEST(ExportReaders, DxfLabelsInAnyLanguageThroughEzdxf) {
       continue;
     }
     in >> id >> hex;
-    std::string label;
-    for (size_t k = 1; k + 1 < hex.size(); k += 2) label += static_cast<char>(std::stoi(hex.substr(k, 2), nullptr, 16));
-    read[how][id] = label;
+    read[how][id] = from_hex(hex);
   }
   for (const std::string how : {"plain", "recover"})
     for (const auto& l : p.landmarks) EXPECT_EQ(read[how][l.id], l.label) << how << " " << l.id;
@@ -244,9 +250,7 @@ TEST(ExportReaders, CsvThroughPythonAndPandas) {
         EXPECT_EQ(code, r.code) << reader << " " << flags;
         EXPECT_NEAR(x, r.x, 5e-4) << reader << " " << flags;
         EXPECT_NEAR(y, r.y, 5e-4) << reader << " " << flags;
-        std::string label;
-        for (size_t k = 1; k + 1 < hex.size(); k += 2) label += static_cast<char>(std::stoi(hex.substr(k, 2), nullptr, 16));
-        EXPECT_EQ(label, r.label) << reader << " " << flags;
+        EXPECT_EQ(from_hex(hex), r.label) << reader << " " << flags;
       }
       std::string extra;
       EXPECT_FALSE(in >> extra) << reader << " reads rows that are no marker: " << extra;

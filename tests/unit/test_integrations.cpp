@@ -138,24 +138,16 @@ TEST(Lif, TheLifTwoDraftReadsTheSame) {
   auto renamed = [&](const std::string& from, const std::string& to) {
     return json::parse(std::regex_replace(v2.dump(), std::regex("\"" + from + "\""), "\"" + to + "\""));
   };
-  auto error_of = [](const json& j) {
-    try {
-      imports::read_lif(j, "old.json");
-    } catch (const Error& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
-  EXPECT_EQ(error_of(renamed("vehicleTypeEdgeProperties", "mobileRobotTypeEdgeProperties")),
-            "old.json: /origins/0/layouts/0/edges/0/mobileRobotTypeEdgeProperties: \"mobileRobotTypeEdgeProperties\" "
+  EXPECT_EQ(layout_error_of(renamed("vehicleTypeEdgeProperties", "mobileRobotTypeEdgeProperties")),
+            "hall.lif.json: /origins/0/layouts/0/edges/0/mobileRobotTypeEdgeProperties: \"mobileRobotTypeEdgeProperties\" "
             "is no LIF name (earlier Waymark versions read it); the LIF 2 draft writes \"vehicleTypeEdgeProperties\"");
-  EXPECT_NE(error_of(renamed("vehicleTypeIds", "mobileRobotTypes")).find("the LIF 2 draft writes \"vehicleTypeIds\""),
+  EXPECT_NE(layout_error_of(renamed("vehicleTypeIds", "mobileRobotTypes")).find("the LIF 2 draft writes \"vehicleTypeIds\""),
             std::string::npos);
   json fast = v2;
   fast["origins"][0]["layouts"][0]["edges"][0]["vehicleTypeEdgeProperties"][0]["maximumSpeed"] = 1.0;
-  EXPECT_NE(error_of(fast).find("vehicleTypeEdgeProperties/0/maximumSpeed: \"maximumSpeed\" is no LIF name"),
+  EXPECT_NE(layout_error_of(fast).find("vehicleTypeEdgeProperties/0/maximumSpeed: \"maximumSpeed\" is no LIF name"),
             std::string::npos)
-      << error_of(fast);
+      << layout_error_of(fast);
 }
 
 // Issue 46 point 1: an edge with properties for two vehicle types (the draft's vehicleTypeIds), written in
