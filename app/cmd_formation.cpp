@@ -7,6 +7,7 @@
 
 #include "app/commands.hpp"
 #include "app/output.hpp"
+#include "app/progress.hpp"
 #include "core/base/error.hpp"
 #include "core/base/format.hpp"
 #include "core/base/input_files.hpp"

@@ -72,7 +72,7 @@ void print_linearization_radius(std::ostream& os, const jobs::RadiusReport& r) {
   } else if (r.radius > 0.0) {
     std::snprintf(buf, sizeof buf,
                   "linearization radius %.2f m, from a pilot of the real loop (%lld episodes per route on the plain "
-                  "plan of %d landmarks): updates nearer than it broke a consistent filter at %.3f%%, those in the "
+                  "plan of %d landmarks, before its local search): updates nearer than it broke a consistent filter at %.3f%%, those in the "
                   "outer half of the view at %.3f%%; placed again with it, no landmark that near any route (%.1f s for "
                   "the pilot)\n",
                   r.radius, static_cast<long long>(pilot->episodes), r.plain_landmarks, 100.0 * pilot->near_rate,

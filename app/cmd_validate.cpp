@@ -11,6 +11,7 @@
 #include "app/commands.hpp"
 #include "app/montecarlo_flags.hpp"
 #include "app/output.hpp"
+#include "app/progress.hpp"
 #include "core/base/error.hpp"
 #include "core/base/format.hpp"
 #include "core/jobs/missions.hpp"

@@ -72,41 +72,69 @@ inline std::optional<SightTest> sight_test(const Linearization& lin, const Eigen
   return SightTest(*lin.occluders, S.topLeftCorner<2, 2>(), lin.x[t].head<2>(), lin.c, lin.profile.sensor_height);
 }
 
+// The prediction of step t from the state after t - 1 (001 Alg. 1, lines 2-3): S_t = Sbar_t + Mbar_t.
+struct Prediction {
+  Eigen::Matrix3d Mbar, Sbar;
+  Eigen::Matrix3d S() const { return Sbar + Mbar; }
+};
+inline Prediction predict(const Linearization& lin, int t, const FilterState& st) {
+  const Eigen::Matrix3d& A = lin.A[t];
+  const Eigen::Matrix3d& ABL = lin.ABL[t];
+  return {ABL * st.M * ABL.transpose(), A * st.Sigma * A.transpose() + lin.BQB[t]};
+}
+
+// What step t sees from S_t: a landmark is in view where it is p-visible (000 IV-C) and, with occluders, not
+// hidden (docs/model.md, Line of sight). The sight test is built at the first landmark whose clearance does not
+// decide. `S` must outlive it.
+class StepView {
+ public:
+  StepView(const Linearization& lin, int t, const Eigen::Matrix3d& S)
+      : lin_(lin), t_(t), S_(S), p_visible_(S.topLeftCorner<2, 2>(), lin.x[t].head<2>(), lin.c, lin.view),
+        occluded_(lin.occluders && !lin.occluders->empty()) {}
+  // A landmark `dz` above the sensor; `known`: its clearances from this trajectory's steps (may be null).
+  bool sees(const Eigen::Vector2d& l, double dz, const LandmarkSight* known) const {
+    if (!(dz != lin_.dz ? p_visible_(l, lin_.view_at(dz)) : p_visible_(l))) return false;
+    return !hidden(l, dz, known);
+  }
+
+ private:
+  // docs/model.md, Line of sight: a clearance below 0 blocks every ellipse, one above its major semi-axis none.
+  bool hidden(const Eigen::Vector2d& l, double dz, const LandmarkSight* known) const {
+    if (!occluded_) return false;
+    const float clearance = known ? known->at(t_) : std::numeric_limits<float>::quiet_NaN();
+    if (clearance < 0.0f) return true;
+    if (p_visible_.major() < clearance) return false;
+    const double h_s = lin_.profile.sensor_height;
+    if (!sight_) sight_.emplace(*lin_.occluders, S_.topLeftCorner<2, 2>(), lin_.x[t_].head<2>(), lin_.c, h_s);
+    return sight_->blocked(l, h_s + dz);
+  }
+  const Linearization& lin_;
+  int t_;
+  const Eigen::Matrix3d& S_;
+  VisibilityTest p_visible_;
+  bool occluded_;
+  mutable std::optional<SightTest> sight_;
+};
+
 // One step t >= 1 of 001 Alg. 1. Returns S_t (known before z_t) and advances `st` to t.
-// The landmarks are observed where p-visible from S_t, in ascending index order;
+// The landmarks are observed where in view from S_t (StepView), in ascending index order;
 // the indices of the visible ones (extra: -1) go to `visible` when it is given.
 inline Eigen::Matrix3d decoupled_step(const Linearization& lin, int t, FilterState& st, const StepLandmarks& set,
                                       std::vector<int>* visible) {
-  const Eigen::Matrix3d& A = lin.A[t];
-  const Eigen::Matrix3d& ABL = lin.ABL[t];
-  const Eigen::Matrix3d Mbar = ABL * st.M * ABL.transpose();              // line 2
-  const Eigen::Matrix3d Sbar = A * st.Sigma * A.transpose() + lin.BQB[t];  // line 3
-  const Eigen::Matrix3d S = Sbar + Mbar;
-  const VisibilityTest p_visible(S.topLeftCorner<2, 2>(), lin.x[t].head<2>(), lin.c, lin.view);
-  const bool occluded = lin.occluders && !lin.occluders->empty();
-  std::optional<SightTest> sight;  // built at the first landmark whose clearance does not decide
+  const Prediction pred = predict(lin, t, st);
+  const Eigen::Matrix3d& Mbar = pred.Mbar;
+  const Eigen::Matrix3d& Sbar = pred.Sbar;
+  const Eigen::Matrix3d S = pred.S();
+  const StepView view(lin, t, S);
   const bool own_heights = !set.dz.empty();
-  const double h_s = lin.profile.sensor_height;
-  // docs/model.md, Line of sight: a clearance below 0 blocks every ellipse, one above its major semi-axis none.
-  auto hidden = [&](const Eigen::Vector2d& l, double dz, const LandmarkSight* known) {
-    if (!occluded) return false;
-    const float clearance = known ? known->at(t) : std::numeric_limits<float>::quiet_NaN();
-    if (clearance < 0.0f) return true;
-    if (p_visible.major() < clearance) return false;
-    if (!sight) sight.emplace(*lin.occluders, S.topLeftCorner<2, 2>(), lin.x[t].head<2>(), lin.c, h_s);
-    return sight->blocked(l, h_s + dz);
-  };
-  // The p-visible landmarks first: a sensor that needs min_visible of them for a fix observes none when
+  // The landmarks in view first: a sensor that needs min_visible of them for a fix observes none when
   // fewer are in view (docs/model.md, Line of sight).
   thread_local std::vector<std::pair<int, double>> in_view;  // index (-1: extra), height above the sensor
   in_view.clear();
   auto consider = [&](int i) {
     if (i == set.skip[0] || i == set.skip[1]) return;
     const double dz = own_heights ? set.dz[i] : lin.dz;
-    if (!(own_heights && dz != lin.dz ? p_visible(set.landmarks[i], lin.view_at(dz)) : p_visible(set.landmarks[i])))
-      return;
-    if (hidden(set.landmarks[i], dz, set.sight.empty() ? nullptr : set.sight[i])) return;
-    in_view.emplace_back(i, dz);
+    if (view.sees(set.landmarks[i], dz, set.sight.empty() ? nullptr : set.sight[i])) in_view.emplace_back(i, dz);
   };
   if (set.near) {
     for (int slot : (*set.near)[t]) consider(set.index_of_slot[slot]);
@@ -117,7 +145,7 @@ inline Eigen::Matrix3d decoupled_step(const Linearization& lin, int t, FilterSta
   } else {
     for (int i = 0; i < static_cast<int>(set.landmarks.size()); ++i) consider(i);
   }
-  if (set.extra && p_visible(*set.extra) && !hidden(*set.extra, lin.dz, nullptr)) in_view.emplace_back(-1, lin.dz);
+  if (set.extra && view.sees(*set.extra, lin.dz, nullptr)) in_view.emplace_back(-1, lin.dz);
   st.seen = static_cast<int>(in_view.size());
   Eigen::Matrix3d Sigma = Sbar;
   if (st.seen >= lin.profile.min_visible)

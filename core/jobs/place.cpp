@@ -49,22 +49,31 @@ PlacedPlan place(const project::Project& p, const PlaceOptions& o) {
     out.radius.plain_seconds = out.result.seconds;
     return out;
   }
+  // The pilot runs on the plain plan after pruning's removal pass, before its local search (docs/model.md,
+  // Linearization radius): the search is made only for the plan that is kept.
   po.linearization_radius = 0.0;
-  out.result = placement::place_landmarks(p, po);
-  out.radius.plain_landmarks = out.result.placed_count;
-  out.radius.plain_seconds = out.result.seconds;
-  if (!out.result.valid) return out;
+  placement::Planner plain(p, po);
+  plain.remove_landmarks();
+  out.radius.plain_seconds = plain.seconds();
+  auto keep_plain = [&] {
+    clock->second_plan_weight(0.0);
+    out.result = plain.finish();
+    out.radius.plain_landmarks = out.result.placed_count;
+    return out;
+  };
+  if (!plain.found()) return keep_plain();
   if (p.trajectories.empty()) {
     out.radius.note = "no pilot: the project has no drawn route (an area's truth is its missions in validate)";
-    return out;
+    return keep_plain();
   }
 
-  project::Project plain = p;
-  plain.landmarks = out.result.landmarks;
-  const auto task = montecarlo::make_task(plain);
+  project::Project pilot_plan = p;
+  pilot_plan.landmarks = plain.landmarks();
+  out.radius.plain_landmarks = static_cast<int>(pilot_plan.landmarks.size()) - plain.fixed_count();
+  const auto task = montecarlo::make_task(pilot_plan);
   if (!montecarlo::has_singular_rows(*task)) {
     out.radius.applies = false;
-    return out;
+    return keep_plain();
   }
   std::function<void(double, bool)> pilot_done;
   int looks = 0, radii = 0;  // the pilot's looks at its episodes so far, and those that found a radius
@@ -79,13 +88,13 @@ PlacedPlan place(const project::Project& p, const PlaceOptions& o) {
   if (pilot_done) pilot_done(0.0, true);
   out.radius.pilot = montecarlo::measure_linearization_radius(task, o.pilot_seed, po.threads, po.cancel, pilot_done);
   out.radius.radius = out.radius.pilot->radius;
-  if (out.radius.radius <= 0.0) return out;
+  if (out.radius.radius <= 0.0) return keep_plain();
+  clock->second_plan_weight(1.0);
   po.progress = for_plan(1);
 
   po.linearization_radius = out.radius.radius;
-  const double first = out.result.seconds;
   placement::Result again = placement::place_landmarks(p, po);
-  const double seconds = first + out.radius.pilot->seconds + again.seconds;
+  const double seconds = out.radius.plain_seconds + out.radius.pilot->seconds + again.seconds;
   if (again.valid) {
     out.result = std::move(again);
   } else {
@@ -95,6 +104,7 @@ PlacedPlan place(const project::Project& p, const PlaceOptions& o) {
                   out.radius.radius);
     out.radius.note = buf;
     out.radius.radius = 0.0;
+    out.result = plain.finish();
   }
   out.result.seconds = seconds;
   return out;

@@ -59,13 +59,15 @@ void PlaceClock::report(int plan, Stage stage, double fraction, double now_s, ba
     Stage stage;
     double weight = 1.0;
   };
-  std::vector<Step> order{{0, Stage::greedy}, {0, Stage::removals}, {0, Stage::local_search}};
+  // With a pilot (jobs::place): the first plan's greedy and removals, the pilot on that set, then either that
+  // plan's local search or the second plan, as the pilot's looks so far weigh them.
+  std::vector<Step> order{{0, Stage::greedy}, {0, Stage::removals}};
+  if (two_plans_ || stage == Stage::pilot) order.push_back({0, Stage::pilot});
+  order.push_back({0, Stage::local_search, two_plans_ ? 1.0 - second_weight_ : 1.0});
   if (two_plans_)
-    order.insert(order.end(), {{0, Stage::pilot},
-                               {1, Stage::greedy, second_weight_},
+    order.insert(order.end(), {{1, Stage::greedy, second_weight_},
                                {1, Stage::removals, second_weight_},
                                {1, Stage::local_search, second_weight_}});
-  else if (stage == Stage::pilot) order.push_back({0, Stage::pilot});
   double left = 0.0;
   bool after = false, known = true;
   for (const auto& s : order) {

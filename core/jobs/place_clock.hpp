@@ -1,6 +1,7 @@
 #pragma once
 // The time left of a whole placement (jobs::place), not of its current stage alone: the plain plan's greedy and
-// pruning, the real-loop pilot, and the plan again with the pilot's radius. A stage that has run a while is
+// removals, the real-loop pilot on its set, then that plan's local search or the plan again with the pilot's
+// radius. A stage that has run a while is
 // timed by its own rate; one to come is estimated from those measured (README, Performance: the bar's time
 // left). The fraction it reports is the whole job's: elapsed over elapsed plus left.
 #include <array>

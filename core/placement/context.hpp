@@ -54,8 +54,12 @@ struct Context {
 // The greedy of 000 Algorithm 1 from `set` (fixed landmarks first). Returns the infeasibility, if any.
 std::optional<Infeasibility> greedy(Context& ctx, std::vector<Eigen::Vector2d>& set);
 // Removes placed landmarks (never the first ctx.fixed_count) while the guarantee holds, then moves
-// single landmarks to allow further removals.
+// single landmarks to allow further removals: remove_landmarks, then local_search.
 void prune(Context& ctx, std::vector<Eigen::Vector2d>& set);
+void remove_landmarks(Context& ctx, std::vector<Eigen::Vector2d>& set);
+// Ends with a check from scratch; should a change have passed only within the incremental tolerance, the set
+// goes back to `greedy_set`.
+void local_search(Context& ctx, std::vector<Eigen::Vector2d>& set, std::span<const Eigen::Vector2d> greedy_set);
 // Adds landmarks until the guarantee holds with any one landmark missing.
 std::optional<Infeasibility> make_redundant(Context& ctx, std::vector<Eigen::Vector2d>& set);
 // The comparison baselines of 000 VI-D; false when no valid set was found within the cap.

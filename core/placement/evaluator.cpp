@@ -141,9 +141,19 @@ Outcome TrajectoryEvaluator::run(const Change& change, bool stop_at_failure, OnS
   if (near.empty()) return stored();
   if (stop_at_failure && t_fail < near.front()) return stored();  // t_fail = 0 included
 
+  // From entry k of `near` on, the first whose step has a changed landmark in view (or, removed, would have had
+  // it), up to the stored failure. Until then each step, entered on the stored state, is the stored one: only
+  // the changed landmarks' view is tested (the first steps in reach of a long-range sensor's landmark, or those
+  // behind a rack).
+  const auto first_seen = [&](size_t k) {
+    while (k < near.size() && !(stop_at_failure && near[k] > t_fail) && !sees_change(near[k], change)) ++k;
+    return k;
+  };
+  size_t k = first_seen(0);  // then: the first entry of `near` after the current step
+  if (k == near.size() || (stop_at_failure && near[k] > t_fail)) return stored();  // nothing seen before it
+
   const estimation::StepLandmarks sl = observed(change);
-  size_t k = 0;  // the first entry of `near` after the current step
-  int t = near.front(), last = t;
+  int t = near[k], last = t;
   FilterState st = states_[t - 1];
   while (t <= T()) {
     const Eigen::Matrix3d S = estimation::decoupled_step(lin_, t, st, sl, nullptr);
@@ -158,7 +168,8 @@ Outcome TrajectoryEvaluator::run(const Change& change, bool stop_at_failure, OnS
       ++t;
       continue;
     }
-    if (k == near.size()) break;  // nothing later can see the change
+    k = first_seen(k);
+    if (k == near.size()) break;  // nothing later sees the change
     const int next = near[k];
     if (stop_at_failure && t_fail > t && t_fail < next) return stored();
     t = next;
@@ -166,6 +177,15 @@ Outcome TrajectoryEvaluator::run(const Change& change, bool stop_at_failure, OnS
   }
   if (t_fail > last && t_fail <= T()) return stored();
   return {T(), 0.0, 1.0, 0, need_};
+}
+
+bool TrajectoryEvaluator::sees_change(int t, const Change& change) const {
+  const Eigen::Matrix3d S = estimation::predict(lin_, t, states_[t - 1]).S();
+  const estimation::StepView view(lin_, t, S);
+  if (change.added && view.sees(*change.added, lin_.dz, nullptr)) return true;
+  for (int j : change.removed)
+    if (j >= 0 && view.sees(set_[j], lin_.dz, sight_.empty() ? nullptr : sight_[j])) return true;
+  return false;
 }
 
 Outcome TrajectoryEvaluator::with_change(const Change& change) const {

@@ -81,6 +81,8 @@ class TrajectoryEvaluator {
   // `points` as the stored set, with their clearances (the states are the caller's).
   void adopt(std::span<const Eigen::Vector2d> points);
   estimation::StepLandmarks observed(const Change& change) const;
+  // Whether step t, predicted from the stored state before it, has a changed landmark in view.
+  bool sees_change(int t, const Change& change) const;
 
   estimation::Linearization lin_;
   double reach_ = 0.0;           // the radius of the grids: the field of view's outer radius

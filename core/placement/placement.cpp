@@ -69,19 +69,19 @@ std::vector<project::Landmark> name_landmarks(const project::Project& p, std::sp
 
 }  // namespace
 
-Result place_landmarks(const project::Project& p, const Options& options) {
-  const auto start = std::chrono::steady_clock::now();
+Planner::Planner(const project::Project& p, const Options& options)
+    : p_(p), options_(options), start_(std::chrono::steady_clock::now()) {
   if (p.trajectories.empty() && p.areas.empty())
     throw Error("/trajectories: placement needs at least one trajectory or area; draw a route first");
-  if (!(options.target_scale > 0.0 && options.target_scale <= 1.0))
+  if (!(options_.target_scale > 0.0 && options_.target_scale <= 1.0))
     throw Error("placement: target_scale must be in (0, 1]");
-  Context ctx(p, options);
-  std::vector<Eigen::Vector2d> set;
+  ctx_ = std::make_unique<Context>(p, options_);
+  Context& ctx = *ctx_;
   for (const auto& l : p.landmarks)
-    if (l.fixed || options.extend) set.push_back(l.position());
-  ctx.fixed_count = static_cast<int>(set.size());
+    if (l.fixed || options_.extend) set_.push_back(l.position());
+  ctx.fixed_count = static_cast<int>(set_.size());
 
-  Result r;
+  Result& r = r_;
   r.fixed_count = ctx.fixed_count;
   r.surface_candidates = static_cast<int>(ctx.constraints.surface.size());
   r.surface_layers = ctx.constraints.surface_layers;
@@ -90,48 +90,82 @@ Result place_landmarks(const project::Project& p, const Options& options) {
     f.message = "the mounting surfaces give no candidate: no route passes within the field of view of a face";
     r.infeasible = f;
     r.trajectories.clear();
-    r.landmarks = name_landmarks(p, set, ctx.fixed_count, options.extend);
-    return r;
+    r.landmarks = name_landmarks(p, set_, ctx.fixed_count, options_.extend);
+    early_ = true;
+    return;
   }
-  if (options.method == Method::greedy) {
-    r.infeasible = greedy(ctx, set);
+  if (options_.method == Method::greedy) {
+    r.infeasible = greedy(ctx, set_);
     // The greedy adds one landmark at a time where the bound is worst; a min_visible of many may need several
     // at once, which the baselines' dense sets give. It should not give up where one of them succeeds.
     if (r.infeasible && p.robot.min_visible > 1) {
       for (const Method m : {Method::on_grid, Method::random}) {
-        std::vector<Eigen::Vector2d> tried(set.begin(), set.begin() + ctx.fixed_count);
+        std::vector<Eigen::Vector2d> tried(set_.begin(), set_.begin() + ctx.fixed_count);
         if (!baseline(ctx, m, tried)) continue;
         r.greedy_gave_up = r.infeasible->message;
         r.fallback = std::string(to_string(m));
         r.infeasible.reset();
-        set = std::move(tried);
-        ctx.reset_all(set);
+        set_ = std::move(tried);
+        ctx.reset_all(set_);
         break;
       }
     }
-    if (!r.infeasible && options.redundancy) r.infeasible = make_redundant(ctx, set);
-    r.greedy_count = static_cast<int>(set.size()) - ctx.fixed_count;
-    r.greedy_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (!r.infeasible && options.prune) prune(ctx, set);
-    r.removal_seconds = ctx.removal_seconds;
-    r.local_search_seconds = ctx.local_search_seconds;
+    if (!r.infeasible && options_.redundancy) r.infeasible = make_redundant(ctx, set_);
+    r.greedy_count = static_cast<int>(set_.size()) - ctx.fixed_count;
+    r.greedy_seconds = seconds();
   } else {
-    if (!baseline(ctx, options.method, set)) {
+    if (!baseline(ctx, options_.method, set_)) {
       Infeasibility f;
-      f.message = std::string(to_string(options.method)) + " found no valid set within the cap of " +
-                  std::to_string(options.max_landmarks > 0 ? options.max_landmarks : 300) + " landmarks";
+      f.message = std::string(to_string(options_.method)) + " found no valid set within the cap of " +
+                  std::to_string(options_.max_landmarks > 0 ? options_.max_landmarks : 300) + " landmarks";
       r.infeasible = f;
     }
-    r.greedy_count = static_cast<int>(set.size()) - ctx.fixed_count;
+    r.greedy_count = static_cast<int>(set_.size()) - ctx.fixed_count;
   }
-  ctx.reset_all(set);
-  r.placed_count = static_cast<int>(set.size()) - ctx.fixed_count;
-  r.valid = !r.infeasible && acceptable(ctx, set);
+}
+
+Planner::~Planner() = default;
+
+bool Planner::found() const { return !r_.infeasible; }
+
+std::vector<project::Landmark> Planner::landmarks() const {
+  return name_landmarks(p_, set_, ctx_->fixed_count, options_.extend);
+}
+
+double Planner::seconds() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+bool Planner::prunes() const { return !early_ && options_.method == Method::greedy && !r_.infeasible && options_.prune; }
+
+void Planner::remove_landmarks() {
+  if (removed_) return;
+  removed_ = true;
+  if (!prunes()) return;
+  greedy_set_ = set_;
+  placement::remove_landmarks(*ctx_, set_);
+  r_.removal_seconds = ctx_->removal_seconds;
+}
+
+Result Planner::finish() {
+  if (early_) return r_;
+  Context& ctx = *ctx_;
+  Result& r = r_;
+  remove_landmarks();
+  if (prunes()) {
+    local_search(ctx, set_, greedy_set_);
+    r.local_search_seconds = ctx.local_search_seconds;
+  }
+  ctx.reset_all(set_);
+  r.placed_count = static_cast<int>(set_.size()) - ctx.fixed_count;
+  r.valid = !r.infeasible && acceptable(ctx, set_);
   for (size_t k = 0; k < ctx.trajectories.size(); ++k)
     r.trajectories.push_back({ctx.names[k], ctx.trajectories[k].T(), ctx.trajectories[k].t_max()});
-  r.landmarks = name_landmarks(p, set, ctx.fixed_count, options.extend);
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.landmarks = landmarks();
+  r.seconds = seconds();
   return r;
 }
+
+Result place_landmarks(const project::Project& p, const Options& options) { return Planner(p, options).finish(); }
 
 }  // namespace waymark::placement

@@ -1,6 +1,8 @@
 #pragma once
 // Landmark placement (000 V-A, Algorithm 1), its baselines (000 VI-D), pruning and constraints.
 #include <Eigen/Core>
+#include <chrono>
+#include <memory>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -83,5 +85,39 @@ struct Result {
 // Places landmarks for every trajectory of the project (one shared set). Fixed landmarks are kept and used;
 // landmarks that are not fixed are replaced. Throws base::Cancelled when cancelled.
 Result place_landmarks(const project::Project& p, const Options& options);
+
+struct Context;
+
+// place_landmarks in its two halves, so that a caller can look at the greedy's set before pruning makes it
+// smaller (jobs::place runs its pilot there, and prunes only the plan it keeps). `p` must outlive it.
+class Planner {
+ public:
+  // Runs the greedy (or the baseline). Throws as place_landmarks.
+  Planner(const project::Project& p, const Options& options);
+  ~Planner();
+  Planner(const Planner&) = delete;
+  Planner& operator=(const Planner&) = delete;
+  // Whether the greedy found a set (it may still fail the final check).
+  bool found() const;
+  // The greedy's set as the project would hold it: fixed first, then the placed ones, named.
+  std::vector<project::Landmark> landmarks() const;
+  int fixed_count() const { return r_.fixed_count; }
+  double seconds() const;  // so far
+  // Pruning's removal pass, where pruning is asked (once; finish makes it otherwise). landmarks() follows.
+  void remove_landmarks();
+  // Prunes (where asked) and checks the set: place_landmarks' result. Once.
+  Result finish();
+
+ private:
+  bool prunes() const;
+  const project::Project& p_;
+  Options options_;
+  std::unique_ptr<Context> ctx_;
+  std::vector<Eigen::Vector2d> set_, greedy_set_;
+  Result r_;
+  bool removed_ = false;
+  std::chrono::steady_clock::time_point start_;
+  bool early_ = false;  // the result is already final (no mounting candidate)
+};
 
 }  // namespace waymark::placement

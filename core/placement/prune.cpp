@@ -134,16 +134,22 @@ std::optional<Move> removal_by_move(Context& ctx, std::span<const Eigen::Vector2
 
 }  // namespace
 
-void prune(Context& ctx, std::vector<Eigen::Vector2d>& set) {
-  const std::vector<Eigen::Vector2d> greedy_set = set;
-  using clock = std::chrono::steady_clock;
-  const auto t0 = clock::now();
+namespace {
+using steady = std::chrono::steady_clock;
+// Progress of both passes: the removal pass is the first half, the (at most three) local-search rounds the
+// second; reported about every 1% of `n` so that the bar moves and the time left can be told.
+size_t report_every(size_t n) { return std::max<size_t>(std::max<size_t>(n, 1) / 100, 1); }
+void report_pruning(const Context& ctx, std::span<const Eigen::Vector2d> set, double fraction) {
+  ctx.report("pruning", set, std::clamp(fraction, 0.0, 0.999));
+}
+}  // namespace
+
+void remove_landmarks(Context& ctx, std::vector<Eigen::Vector2d>& set) {
+  const auto t0 = steady::now();
   ctx.reset_all(set);
-  // Progress: the removal pass is the first half, the (at most three) local-search rounds the second;
-  // reported about every 1% so that the bar moves and the time left can be told.
   const auto order = by_usefulness(ctx, set);
-  const size_t n = std::max<size_t>(order.size(), 1), every = std::max<size_t>(n / 100, 1);
-  auto report = [&](double fraction) { ctx.report("pruning", set, std::clamp(fraction, 0.0, 0.999)); };
+  const size_t n = std::max<size_t>(order.size(), 1), every = report_every(n);
+  auto report = [&](double fraction) { report_pruning(ctx, set, fraction); };
   // Removal pass: each trial from the stored states of the current set.
   size_t k = 0;
   for (const auto& l : order) {
@@ -156,8 +162,13 @@ void prune(Context& ctx, std::vector<Eigen::Vector2d>& set) {
     for (auto& tr : ctx.trajectories) tr.remove(j);
     set = std::move(trial);
   }
-  const auto t1 = clock::now();
-  ctx.removal_seconds = std::chrono::duration<double>(t1 - t0).count();
+  ctx.removal_seconds = std::chrono::duration<double>(steady::now() - t0).count();
+}
+
+void local_search(Context& ctx, std::vector<Eigen::Vector2d>& set, std::span<const Eigen::Vector2d> greedy_set) {
+  const auto t1 = steady::now();
+  const size_t every = report_every(set.size() - ctx.fixed_count);
+  auto report = [&](double fraction) { report_pruning(ctx, set, fraction); };
   // Local search: a removal made possible by moving one other landmark. The first round tries every
   // landmark, least useful first, and goes on from each success with the changed set (its states updated in
   // place, not recomputed). A later round tries again only the landmarks within reach of a change since
@@ -194,10 +205,16 @@ void prune(Context& ctx, std::vector<Eigen::Vector2d>& set) {
   // the greedy's set should a change have passed only within that tolerance.
   ctx.reset_all(set);
   if (ctx.first_failing() >= 0) {
-    set = greedy_set;
+    set.assign(greedy_set.begin(), greedy_set.end());
     ctx.reset_all(set);
   }
-  ctx.local_search_seconds = std::chrono::duration<double>(clock::now() - t1).count();
+  ctx.local_search_seconds = std::chrono::duration<double>(steady::now() - t1).count();
+}
+
+void prune(Context& ctx, std::vector<Eigen::Vector2d>& set) {
+  const std::vector<Eigen::Vector2d> greedy_set = set;
+  remove_landmarks(ctx, set);
+  local_search(ctx, set, greedy_set);
 }
 
 std::optional<Infeasibility> make_redundant(Context& ctx, std::vector<Eigen::Vector2d>& set) {

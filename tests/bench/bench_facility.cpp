@@ -13,6 +13,7 @@
 #include <map>
 
 #include "core/estimation/analysis.hpp"
+#include "core/jobs/place.hpp"
 #include "core/placement/placement.hpp"
 #include "core/project/project_file.hpp"
 
@@ -181,6 +182,34 @@ void BM_EditToEllipsesWithRacks(benchmark::State& state) {
 
 }  // namespace
 
+// What `waymark place` does by default (jobs::place: the plain plan, the real-loop pilot, the plan again with its
+// radius where it finds one) on the shipped sites, against T1 range-and-bearing placed the same way in this run
+// (issue 44: the distribution centre within 30x, the NAV350 racks within 100x).
+double seconds_t1_job = 0.0;
+double place_job_seconds(const char* example, int* count) {
+  const auto p = project::load_project(std::string(WAYMARK_SOURCE_DIR) + "/projects/" + example + ".json").project;
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto r = jobs::place(p, {});
+  *count = r.result.placed_count;
+  if (!r.result.valid) throw std::runtime_error(std::string(example) + ": placement found no valid set");
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+void BM_PlaceJobT1(benchmark::State& state) {
+  int count = 0;
+  for (auto _ : state) seconds_t1_job = place_job_seconds("t1-figure-eight-range-bearing", &count);
+  state.counters["landmarks"] = count;
+}
+const char* const job_sites[] = {"distribution-centre-240x160", "warehouse-60x40-nav350-racks", "warehouse-60x40"};
+void BM_PlaceJob(benchmark::State& state) {
+  int count = 0;
+  double s = 0.0;
+  for (auto _ : state) s = place_job_seconds(job_sites[state.range(0)], &count);
+  state.SetLabel(job_sites[state.range(0)]);
+  state.counters["landmarks"] = count;
+  state.counters["over_T1"] = seconds_t1_job > 0 ? s / seconds_t1_job : 0.0;
+}
+BENCHMARK(BM_PlaceJobT1)->Iterations(5)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlaceJob)->DenseRange(0, 2)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EditToEllipsesWithRacks)->Iterations(5)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EditToEllipses)->Iterations(5)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlaceT1Baseline)->Iterations(3)->Unit(benchmark::kMillisecond);

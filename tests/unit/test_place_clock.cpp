@@ -41,34 +41,37 @@ TEST(PlaceClock, OnePlanIsItsGreedyAndItsPruning) {
 TEST(PlaceClock, TwoPlansCountThePilotAndTheSecondPlan) {
   PlaceClock c(true);
   c.second_plan_weight(1.0);  // as the pilot's looks would say where each finds a radius
-  // Greedy 4 s, removals 0.5 s, local search 1.5 s, measured; the pilot then at 0.4 of 6 s, the second plan as
-  // the first.
+  // Greedy 4 s and removals 0.5 s, measured; the pilot runs on that set, at 0.4 of the plan with its local search
+  // at its prior; the first plan's local search is then not made, and the second plan counts as the first.
   at(c, 0, Stage::greedy, 0.5, 2.0);
   at(c, 0, Stage::removals, 0.0, 4.0);
-  at(c, 0, Stage::local_search, 0.0, 4.5);
-  Progress p = at(c, 0, Stage::pilot, 0.0, 6.0);
-  EXPECT_NEAR(p.left_s, PlaceClock::pilot_share * 6.0 + 6.0, 1e-12);
+  Progress p = at(c, 0, Stage::pilot, 0.0, 4.5);
+  const double plan = 4.0 + 0.5 + PlaceClock::local_search_share * 4.0;
+  EXPECT_NEAR(p.left_s, PlaceClock::pilot_share * plan + plan, 1e-12);
   // The pilot's own rate: a quarter in 1 s.
-  p = at(c, 0, Stage::pilot, 0.25, 7.0);
-  EXPECT_NEAR(p.left_s, 3.0 + 6.0, 1e-12);
-  // The second greedy at its own rate, its pruning scaled from the first's by the greedies' times.
-  at(c, 1, Stage::greedy, 0.0, 10.0);
-  p = at(c, 1, Stage::greedy, 0.5, 11.0);
-  EXPECT_NEAR(p.left_s, 1.0 + 2.0 * 2.0 / 4.0, 1e-12);
-  EXPECT_NEAR(p.fraction, 11.0 / (11.0 + p.left_s), 1e-12);
+  p = at(c, 0, Stage::pilot, 0.25, 5.5);
+  EXPECT_NEAR(p.left_s, 3.0 + plan, 1e-12);
+  // The second greedy at its own rate, its removals scaled from the first's by the greedies' times, its local
+  // search as its prior share.
+  at(c, 1, Stage::greedy, 0.0, 9.5);
+  p = at(c, 1, Stage::greedy, 0.5, 10.5);
+  EXPECT_NEAR(p.left_s, 1.0 + 0.5 * 2.0 / 4.0 + PlaceClock::local_search_share * 2.0, 1e-12);
+  EXPECT_NEAR(p.fraction, 10.5 / (10.5 + p.left_s), 1e-12);
 }
 
-// Before the pilot a second plan counts at half its time; the pilot's looks set the weight.
+// Before the pilot a second plan counts at half its time, and so does the first plan's local search; the pilot's
+// looks set the weight.
 TEST(PlaceClock, TheSecondPlanWeighsWhatThePilotSays) {
   PlaceClock c(true);
   at(c, 0, Stage::greedy, 0.5, 2.0);
   at(c, 0, Stage::removals, 0.0, 4.0);
-  Progress p = at(c, 0, Stage::local_search, 0.0, 4.5);
-  // Local search at its prior 1.6 s, the pilot at 0.4 of 6.1 s, the second plan 6.1 s at half weight.
-  const double plan = 4.0 + 0.5 + PlaceClock::local_search_share * 4.0;
-  EXPECT_NEAR(p.left_s, PlaceClock::local_search_share * 4.0 + PlaceClock::pilot_share * plan + 0.5 * plan, 1e-12);
+  Progress p = at(c, 0, Stage::pilot, 0.0, 4.5);
+  const double local = PlaceClock::local_search_share * 4.0, plan = 4.0 + 0.5 + local;
+  EXPECT_NEAR(p.left_s, PlaceClock::pilot_share * plan + 0.5 * local + 0.5 * plan, 1e-12);
   c.second_plan_weight(0.0);
-  p = at(c, 0, Stage::local_search, 0.2, 5.3);  // 0.8 s for 60% of its first round: 1.33 s in all
-  const double local = 0.8 / 0.6;
-  EXPECT_NEAR(p.left_s, (local - 0.8) + PlaceClock::pilot_share * (4.0 + 0.5 + local), 1e-12);
+  p = at(c, 0, Stage::pilot, 0.5, 5.5);  // half the pilot in 1 s: 1 s more, then the first plan's local search
+  EXPECT_NEAR(p.left_s, 1.0 + local, 1e-12);
+  at(c, 0, Stage::local_search, 0.0, 6.5);
+  p = at(c, 0, Stage::local_search, 0.2, 7.3);  // 0.8 s for 60% of its first round: 1.33 s in all
+  EXPECT_NEAR(p.left_s, 0.8 / 0.6 - 0.8, 1e-12);
 }
