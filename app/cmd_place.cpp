@@ -209,21 +209,9 @@ void register_place(CLI::App& app) {
     if (o->extend) {
       std::cout << "extended: " << r.placed_count << " landmarks added to " << r.fixed_count << " kept\n";
       // --extend keeps every marker as it is: say which of them break a mounting constraint.
-      const auto c = placement::Constraints::of(loaded.project);
-      int broken = 0;
-      for (size_t i = 0; i < loaded.project.landmarks.size(); ++i) {
-        const auto& l = loaded.project.landmarks[i];
-        const std::string why = c.why_not(l.position());
-        if (why.empty()) continue;
-        ++broken;
-        std::cerr << base::format(
-            "warning: %s: /landmarks/%zu: kept marker %s at (%.2f, %.2f) is %s; --extend keeps "
-            "every marker: move or delete it\n",
-            o->path.c_str(), i, l.id.c_str(), l.x, l.y, why.c_str());
-      }
-      if (broken)
-        std::cout << broken << " kept " << (broken == 1 ? "marker breaks" : "markers break")
-                  << " a mounting constraint (see the warnings)\n";
+      const auto kept = placement::kept_marker_warnings(loaded.project);
+      for (const auto& w : kept.each) std::cerr << "warning: " << o->path << ": " << w << "\n";
+      if (!kept.summary.empty()) std::cout << kept.summary << "\n";
     }
     if (!o->out.empty() && !r.valid) {
       // An incomplete plan never replaces a file: with -o equal to the input it would wipe the markers.

@@ -15,6 +15,7 @@
 #include "core/base/error.hpp"
 #include "core/base/format.hpp"
 #include "core/jobs/missions.hpp"
+#include "core/jobs/verdict.hpp"
 #include "core/montecarlo/diagnosis.hpp"
 #include "core/montecarlo/montecarlo.hpp"
 #include "core/montecarlo/result_json.hpp"
@@ -184,7 +185,14 @@ void register_validate(CLI::App& app) {
     }
     if (!o->missions_out.empty()) project::save_project(jobs::missions_project(p, areas), o->missions_out);
     if (o->json_out != "-") {
-      if (routes) print_validation(std::cout, p, *routes, s);
+      if (routes) {
+        print_validation(std::cout, p, *routes, s);
+        // The editor's verdict panel in the same words (jobs::verdict_rows): the a-priori check beside the real
+        // loop, and why they disagree where they do.
+        const auto analysis = estimation::analyze(p);
+        std::cout << "the verdict per route, as the editor's verdict panel says it:\n"
+                  << jobs::verdict_text(jobs::verdict_rows(p, &analysis, &*routes), false);
+      }
       print_areas(std::cout, areas);
       if (!areas.empty())
         std::cout << "verdict over the routes and the areas' missions: " << project::verdict_phrase(verdict) << "\n";

@@ -36,18 +36,14 @@ void MonteCarloFlags::add_to(CLI::App* sub, const std::string& fallback) {
 }
 
 montecarlo::Settings MonteCarloFlags::apply(const project::Project& p) const {
-  auto s = p.montecarlo_settings();
+  auto choice = [](const std::string& text) {
+    return text == "auto" ? project::EpisodeChoice::automatic()
+                          : project::EpisodeChoice::fixed(parse_count(text, "--episodes", montecarlo::max_episodes));
+  };
   const bool given = episodes_option && episodes_option->count();
-  const std::string& text =
-      given ? episodes : (p.montecarlo && p.montecarlo->episodes_given ? std::string() : fallback_);
-  if (text == "auto") {
-    s.until_decided = true;
-    s.episodes = max_episodes;
-  } else if (!text.empty()) {
-    s.until_decided = false;
-    s.episodes = parse_count(text, "--episodes", montecarlo::max_episodes);
-  }
-  if (max_episodes_option && max_episodes_option->count() && s.until_decided) s.episodes = max_episodes;
+  auto s = project::episode_settings(
+      p.montecarlo, given ? choice(episodes) : project::EpisodeChoice{}, choice(fallback_),
+      max_episodes_option && max_episodes_option->count() ? std::optional<std::int64_t>(max_episodes) : std::nullopt);
   if (guarantee_option && guarantee_option->count()) s.guarantee = montecarlo::guarantee_from_string(guarantee);
   if (no_control_variate) s.control_variate = false;
   return s;

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Whole `waymark place` commands on the shipped sites, two builds interleaved in one run (one run each,
-# 2 threads): the README's placement-time row. Writes nothing into the projects.
+# 2 threads): the placement-time row of docs/performance.md. Writes nothing into the projects.
 #   tools/place_timings.sh BASELINE_WAYMARK [WAYMARK]
 set -euo pipefail
 cd "$(dirname "$0")/.."

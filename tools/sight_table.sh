@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# The README's line-of-sight table: each line-of-sight example placed as if its walls and racks were glass
-# and as shipped, the old plan's steps counted through an occluder, and both plans in the real loop with
-# occlusion on. Usage: tools/sight_table.sh [waymark] [episodes]
+# The line-of-sight table of docs/line-of-sight.md: each line-of-sight example placed as if its walls and
+# racks were glass and as shipped, the old plan's steps counted through an occluder, and both plans in the
+# real loop with occlusion on. Usage: tools/sight_table.sh [waymark] [episodes]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 waymark="${1:-build/app/waymark}"

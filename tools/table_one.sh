@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The README's comparison with 000 Table I, every figure from the example projects T1..T5 x 3 sensors:
+# The comparison with 000 Table I in docs/table-one.md, every figure from the example projects T1..T5 x 3 sensors:
 # the plain plan's landmarks, p_MC and p_run (`waymark validate`, 1000 episodes, seed 1), then the
 # landmarks `waymark place --validate` needs for each guarantee (steps: p_MC meets p_min; run: p_run
 # meets p_min; automatic episodes, seed 1). Writes nothing into the projects. Markdown on stdout.

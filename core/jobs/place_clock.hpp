@@ -2,7 +2,7 @@
 // The time left of a whole placement (jobs::place), not of its current stage alone: the plain plan's greedy and
 // removals, the real-loop pilot on its set, then that plan's local search or the plan again with the pilot's
 // radius. A stage that has run a while is
-// timed by its own rate; one to come is estimated from those measured (README, Performance: the bar's time
+// timed by its own rate; one to come is estimated from those measured (docs/performance.md: the bar's time
 // left). The fraction it reports is the whole job's: elapsed over elapsed plus left.
 #include <array>
 
@@ -29,7 +29,7 @@ class PlaceClock {
 
   // A stage whose own rate is not yet told (below 5% of it, or 0.3 s) is estimated: the removals and the local
   // search as these shares of their plan's greedy, the pilot as this share of the first plan. From the shipped
-  // sites (README, Performance).
+  // sites (docs/performance.md).
   // Before the pilot has looked at its episodes a second plan is as likely as not (the shipped sites: the centre
   // and the warehouse make one, the NAV350 racks do not).
   static constexpr double prior_second_plan = 0.5;

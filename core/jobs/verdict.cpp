@@ -193,4 +193,19 @@ std::vector<VerdictRow> verdict_rows(const project::Project& p, const estimation
   return rows;
 }
 
+std::string verdict_text(const std::vector<VerdictRow>& rows, bool areas) {
+  std::string out;
+  auto line = [&](const VerdictRow& r, const char* what, const std::string& text) {
+    if (!text.empty()) out += "  " + r.scope + ": " + what + ": " + text + "\n";
+  };
+  for (const auto& r : rows) {
+    if (r.area >= 0 && !areas) continue;
+    line(r, "a priori", r.apriori);
+    line(r, "real loop", r.montecarlo);
+    line(r, "floor plan", r.crossing);
+    line(r, "why", r.why);
+  }
+  return out;
+}
+
 }  // namespace waymark::jobs

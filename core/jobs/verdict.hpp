@@ -39,4 +39,10 @@ struct VerdictRow {
 std::vector<VerdictRow> verdict_rows(const project::Project& p, const estimation::ProjectAnalysis* analysis,
                                      const montecarlo::Result* mc);
 
+// The rows as `waymark validate` prints them, in the words of the editor's verdict panel: per row its a-priori
+// check, its real-loop verdict, where it crosses the floor plan and why the two disagree, one line each
+// ("  overall: a priori: holds on all 3 of 3 routes"). Area rows are left out where `areas` is false (validate
+// prints their missions itself).
+std::string verdict_text(const std::vector<VerdictRow>& rows, bool areas = true);
+
 }  // namespace waymark::jobs

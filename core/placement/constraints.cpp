@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "core/base/format.hpp"
 #include "core/estimation/analysis.hpp"
 #include "core/model/occluders.hpp"
 
@@ -36,6 +37,24 @@ std::vector<std::string> mounting_warnings(const project::Project& p) {
   out.push_back("/robot: profile \"" + p.robot.name + "\" mounts its landmarks on surfaces (walls, posts, racks), but " +
                 why + ": they are placed at free spots instead, on the routes themselves included (import the floor "
                 "plan, or name its layers in mounting.surfaces)");
+  return out;
+}
+
+KeptMarkerWarnings kept_marker_warnings(const project::Project& p) {
+  KeptMarkerWarnings out;
+  const auto c = Constraints::of(p);
+  for (size_t i = 0; i < p.landmarks.size(); ++i) {
+    const auto& l = p.landmarks[i];
+    const std::string why = c.why_not(l.position());
+    if (!why.empty())
+      out.each.push_back(base::format("/landmarks/%zu: kept marker %s at (%.2f, %.2f) is %s; an extension keeps every "
+                                      "marker: move or delete it",
+                                      i, l.id.c_str(), l.x, l.y, why.c_str()));
+  }
+  const size_t n = out.each.size();
+  if (n > 0)
+    out.summary = std::to_string(n) + " kept " + (n == 1 ? "marker breaks" : "markers break") +
+                  " a mounting constraint (see the warnings)";
   return out;
 }
 

@@ -58,4 +58,13 @@ struct Constraints {
 // with no surface to mount on places at free spots, on the routes themselves included.
 std::vector<std::string> mounting_warnings(const project::Project& p);
 
+// The markers an extension (place --extend, the editor's Keep and add and Repair here) keeps although they break a
+// mounting constraint, one warning each ("/landmarks/I: kept marker ID at (x, y) is WHY; ..."), and the line that
+// counts them (empty when none does): the same words in both front ends.
+struct KeptMarkerWarnings {
+  std::vector<std::string> each;
+  std::string summary;
+};
+KeptMarkerWarnings kept_marker_warnings(const project::Project& p);
+
 }  // namespace waymark::placement

@@ -154,7 +154,9 @@ void remove_landmarks(Context& ctx, std::vector<Eigen::Vector2d>& set) {
   size_t k = 0;
   for (const auto& l : order) {
     ctx.check_cancel();
-    if (k++ % every == 0) report(0.5 * static_cast<double>(k) / static_cast<double>(n));
+    // Below one half, always: a half is the local search's (and jobs::place runs its pilot in between).
+    if (k % every == 0) report(0.5 * static_cast<double>(k) / static_cast<double>(n));
+    ++k;
     const int j = index_of(set, l);
     if (!ctx.holds_with({{j, -1}, nullptr})) continue;
     auto trial = without(set, l);

@@ -91,4 +91,24 @@ nlohmann::json montecarlo_section_json(const MonteCarloSection& s) {
   return j;
 }
 
+MonteCarloSettings episode_settings(const std::optional<MonteCarloSection>& section, EpisodeChoice asked,
+                                    EpisodeChoice fallback, std::optional<std::int64_t> max_episodes) {
+  MonteCarloSettings s = section ? section->settings : MonteCarloSettings{};
+  const EpisodeChoice choice =
+      asked.kind != EpisodeChoice::Kind::project ? asked : section && section->episodes_given ? asked : fallback;
+  switch (choice.kind) {
+    case EpisodeChoice::Kind::automatic:
+      s.until_decided = true;
+      s.episodes = max_episodes.value_or(default_max_episodes);
+      break;
+    case EpisodeChoice::Kind::count:
+      s.until_decided = false;
+      s.episodes = choice.count;
+      break;
+    case EpisodeChoice::Kind::project: break;
+  }
+  if (max_episodes && s.until_decided) s.episodes = *max_episodes;
+  return s;
+}
+
 }  // namespace waymark::project

@@ -66,6 +66,22 @@ struct MonteCarloSection {
 
 MonteCarloSection read_montecarlo_section(const nlohmann::json& section, const std::string& source,
                                           std::vector<std::string>* warnings);
+
+// An episode count as a front end asks for it: the project's, an automatic run, or a fixed count.
+struct EpisodeChoice {
+  enum class Kind { project, automatic, count };
+  Kind kind = Kind::project;
+  std::int64_t count = 0;
+  static EpisodeChoice automatic() { return {Kind::automatic, 0}; }
+  static EpisodeChoice fixed(std::int64_t n) { return {Kind::count, n}; }
+};
+
+// The one rule for how many episodes a run makes (validate, place --validate, compare and the editor's live
+// check): what the front end asks, else the section's "episodes" where the file names them, else `fallback`.
+// An automatic run goes in batches until decided, up to `max_episodes` (default_max_episodes when not given); a
+// given `max_episodes` caps every automatic run, the project's own included. The section's other settings stay.
+MonteCarloSettings episode_settings(const std::optional<MonteCarloSection>& section, EpisodeChoice asked,
+                                    EpisodeChoice fallback, std::optional<std::int64_t> max_episodes = std::nullopt);
 nlohmann::json montecarlo_section_json(const MonteCarloSection& s);
 
 }  // namespace waymark::project

@@ -20,7 +20,7 @@ TEST(CompareCli, EveryValidPlanCarriesPMcPRunAndTheirVerdicts) {
   EXPECT_EQ(j["until_decided"], false);
   ASSERT_EQ(j["methods"].size(), 4u);
   EXPECT_EQ(j["methods"][0]["method"], "greedy");
-  EXPECT_EQ(j["methods"][0]["cells"][0]["landmarks"], 6) << "T5 range, as in the README";
+  EXPECT_EQ(j["methods"][0]["cells"][0]["landmarks"], 6) << "T5 range, as in docs/table-one.md";
   int valid = 0;
   for (const auto& m : j["methods"])
     for (const auto& c : m["cells"]) {

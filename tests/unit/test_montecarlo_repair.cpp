@@ -22,7 +22,7 @@ TEST(MonteCarloRepair, RaisesBearingOnlyPlanToPMin) {
   ASSERT_GE(r.rounds.size(), 2u) << "the plain plan should fall short (000 Table I: bearing-only below p_min)";
   EXPECT_LT(r.rounds.front().p_mc, p.p_min);
   // docs/model.md's rule (the default) needs no repair on T1: its plan meets p_min as placed. (T2's own is
-  // undecided, p_MC 0.9882 [0.9849, 0.9915] at 1000 episodes: see the README.)
+  // undecided, p_MC 0.9882 [0.9849, 0.9915] at 1000 episodes: see docs/table-one.md.)
   auto t1 = project::load_project(std::string(WAYMARK_SOURCE_DIR) + "/projects/t1-figure-eight-bearing.json").project;
   auto plain_options = o;
   plain_options.on_round = {};

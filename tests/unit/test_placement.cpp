@@ -50,7 +50,7 @@ TEST(Placement, GreedyHoldsBeatsBaselinesAndTableI) {
       ASSERT_TRUE(r.valid) << name;
       EXPECT_TRUE(holds_from_scratch(p, r.landmarks)) << name;
       EXPECT_LE(r.placed_count, r.greedy_count) << name;
-      EXPECT_EQ(r.placed_count, counts[s][k]) << name << ": the counts the README reports";
+      EXPECT_EQ(r.placed_count, counts[s][k]) << name << ": the counts docs/table-one.md reports";
       // 000's own p-visibility rule (a landmark inside the ellipse may count) reproduces Table I or beats it.
       auto paper = p;
       paper.robot.paper_visibility = true;

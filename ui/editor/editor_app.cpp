@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "core/base/error.hpp"
+#include "core/placement/constraints.hpp"
 #include "core/project/numbering.hpp"
 #include "ui/document/edits.hpp"
 #include "ui/panels/panels.hpp"
@@ -97,12 +98,11 @@ void EditorApp::sync_worker() {
     auto snap = std::make_shared<jobs::Snapshot>();
     snap->project = s.doc.project();
     const auto& p = s.doc.project();
-    montecarlo::Settings mc = p.montecarlo_settings();  // checked when the file was read
-    if (s.settings.montecarlo_episodes > 0) {
-      mc.episodes = s.settings.montecarlo_episodes, mc.until_decided = false;
-    } else if (!p.montecarlo || !p.montecarlo->episodes_given) {
-      mc.episodes = montecarlo::default_max_episodes, mc.until_decided = true;  // auto unless the project says
-    }
+    // The settings' count where it gives one, else the project's, else an automatic run (as `validate`).
+    const long long asked = s.settings.montecarlo_episodes;
+    montecarlo::Settings mc = project::episode_settings(
+        p.montecarlo, asked > 0 ? project::EpisodeChoice::fixed(asked) : project::EpisodeChoice{},
+        project::EpisodeChoice::automatic());
     // While the user looks, an automatic run goes on until every route is decided, not only the verdict.
     mc.every_route = true;
     if (s.runs_more()) {
@@ -161,6 +161,11 @@ void EditorApp::sync_worker() {
                                        : "; the guarantee does not hold everywhere") +
               (job->placement->infeasible ? " (" + job->placement->infeasible->message + ")" : ""),
           !job->placement->valid);
+      // An extension keeps every marker: say, as `place --extend` does, which of them break a mounting constraint.
+      if (s.placement_edit == "Repair" && job->snapshot) {
+        const auto kept = placement::kept_marker_warnings(job->snapshot->project);
+        if (!kept.summary.empty()) panels::notify(s, kept.summary + ": " + kept.each.front(), true);
+      }
     } else if (job->formation) {
       const auto team = job->formation->team;
       s.doc.edit("Optimize formation", [&](project::Project& p) {
