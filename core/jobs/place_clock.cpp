@@ -15,8 +15,10 @@ double PlaceClock::estimate(int plan, Stage stage) const {
   const bool current = plan == plan_ && stage == stage_;
   const double elapsed = current ? now_ - stage_start_ : 0.0;
   // The local search's fraction counts three rounds, a third each, but a later round only retries the landmarks
-  // near the changes of the one before, in a fraction of the time: timed by its first round.
-  const double done = stage == Stage::local_search ? std::min(1.0, 3.0 * fraction_) : fraction_;
+  // near the changes of the one before: the first round is taken as 1 - later_rounds_share of its time.
+  const double first = std::min(1.0, 3.0 * fraction_), later = std::clamp((3.0 * fraction_ - 1.0) / 2.0, 0.0, 1.0);
+  const double done =
+      stage == Stage::local_search ? (1.0 - later_rounds_share) * first + later_rounds_share * later : fraction_;
   const double own = current && done >= 0.05 && elapsed >= 0.3 ? elapsed / done : -1.0;
   double prior = -1.0;
   switch (stage) {

@@ -33,6 +33,8 @@ class PlaceClock {
   // Before the pilot has looked at its episodes a second plan is as likely as not (the shipped sites: the centre
   // and the warehouse make one, the NAV350 racks do not).
   static constexpr double prior_second_plan = 0.5;
+  // The local search's rounds after its first, as a share of its time (the NAV350 racks: 1.0 of 2.5 s).
+  static constexpr double later_rounds_share = 0.4;
   static constexpr double removals_share = 0.3, removals_share_areas = 0.9, local_search_share = 0.4,
                           pilot_share = 0.4;
 

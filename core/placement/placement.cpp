@@ -153,12 +153,14 @@ Result Planner::finish() {
   Result& r = r_;
   remove_landmarks();
   if (prunes()) {
-    local_search(ctx, set_, greedy_set_);
+    local_search(ctx, set_, greedy_set_);  // ends with the states from scratch
     r.local_search_seconds = ctx.local_search_seconds;
+  } else {
+    ctx.reset_all(set_);
   }
-  ctx.reset_all(set_);
   r.placed_count = static_cast<int>(set_.size()) - ctx.fixed_count;
-  r.valid = !r.infeasible && acceptable(ctx, set_);
+  // The states are the set's from scratch: their t_max is what a recursion from scratch gives.
+  r.valid = !r.infeasible && (options_.redundancy ? acceptable(ctx, set_) : ctx.first_failing() < 0);
   for (size_t k = 0; k < ctx.trajectories.size(); ++k)
     r.trajectories.push_back({ctx.names[k], ctx.trajectories[k].T(), ctx.trajectories[k].t_max()});
   r.landmarks = landmarks();

@@ -29,13 +29,14 @@ TEST(PlaceClock, OnePlanIsItsGreedyAndItsPruning) {
   at(c, 0, Stage::removals, 0.0, 5.0);
   p = at(c, 0, Stage::removals, 0.25, 6.0);
   EXPECT_NEAR(p.left_s, 3.0 + PlaceClock::local_search_share * 5.0, 1e-12);
-  // The local search timed by its first round, a third of its fraction: a sixth in 2 s, so 2 s more; past the
-  // first round only a little is left.
+  // The local search timed by its first round, a third of its fraction and 1 - later_rounds_share of its time:
+  // half of it in 2 s; past the first round, the later rounds at the rate they show.
+  const double q = PlaceClock::later_rounds_share;
   at(c, 0, Stage::local_search, 0.0, 9.0);
   p = at(c, 0, Stage::local_search, 1.0 / 6.0, 11.0);
-  EXPECT_NEAR(p.left_s, 2.0, 1e-12);
-  p = at(c, 0, Stage::local_search, 0.4, 13.5);
-  EXPECT_NEAR(p.left_s, 0.0, 1e-12);
+  EXPECT_NEAR(p.left_s, 2.0 / (0.5 * (1.0 - q)) - 2.0, 1e-12);
+  p = at(c, 0, Stage::local_search, 0.4, 13.5);  // the first round and a tenth of the later ones in 4.5 s
+  EXPECT_NEAR(p.left_s, 4.5 / ((1.0 - q) + 0.1 * q) - 4.5, 1e-12);
 }
 
 TEST(PlaceClock, TwoPlansCountThePilotAndTheSecondPlan) {
@@ -72,6 +73,6 @@ TEST(PlaceClock, TheSecondPlanWeighsWhatThePilotSays) {
   p = at(c, 0, Stage::pilot, 0.5, 5.5);  // half the pilot in 1 s: 1 s more, then the first plan's local search
   EXPECT_NEAR(p.left_s, 1.0 + local, 1e-12);
   at(c, 0, Stage::local_search, 0.0, 6.5);
-  p = at(c, 0, Stage::local_search, 0.2, 7.3);  // 0.8 s for 60% of its first round: 1.33 s in all
-  EXPECT_NEAR(p.left_s, 0.8 / 0.6 - 0.8, 1e-12);
+  p = at(c, 0, Stage::local_search, 0.2, 7.3);  // 0.8 s for 60% of its first round
+  EXPECT_NEAR(p.left_s, 0.8 / (0.6 * (1.0 - PlaceClock::later_rounds_share)) - 0.8, 1e-12);
 }
