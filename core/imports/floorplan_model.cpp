@@ -266,87 +266,65 @@ std::string model_units(const std::filesystem::path& file, bool dxf, const std::
   return "m";
 }
 
-}  // namespace
+// Which way is up: asked, or by the format. assimp turns DXF, IFC, OBJ, glTF, FBX, Collada into its y-up frame;
+// STL, PLY, OFF and 3MF carry no convention and come from CAD or scanners, which are z-up.
+bool z_is_up(const std::string& up, const std::string& ext) {
+  if (up == "auto") return ext == ".stl" || ext == ".ply" || ext == ".off" || ext == ".3mf";
+  if (up != "y" && up != "z") throw Error("floor plan: --up must be auto, y or z, got \"" + up + "\"");
+  return up == "z";
+}
 
-void import_model(const std::filesystem::path& file, const FloorplanImportOptions& o, project::Floorplan& l,
-                  const base::CancelToken* cancel, const base::ProgressFn& progress) {
-  const std::string ext = lower_extension(file);
-  const bool dxf = ext == ".dxf";
-  std::vector<std::string> unit_notes;
-  const std::string units = model_units(file, dxf, o.units, unit_notes);
-  const double unit = metres_per_unit(units);
-  bool z_up = o.up == "z";
-  if (o.up == "auto") {
-    // assimp turns DXF, IFC, OBJ, glTF, FBX, Collada into its y-up frame; STL, PLY, OFF and 3MF carry no
-    // convention and come from CAD or scanners, which are z-up.
-    z_up = ext == ".stl" || ext == ".ply" || ext == ".off" || ext == ".3mf";
-  } else if (o.up != "y" && o.up != "z") {
-    throw Error("floor plan: --up must be auto, y or z, got \"" + o.up + "\"");
+// A DXF's layers to read: those asked for; by default all, but of a drawing Waymark wrote only its floor plan,
+// and not the frozen or switched-off ones (an old layout kept in the file) unless asked for by name.
+struct DxfLayers {
+  std::set<std::string> asked, hidden;  // upper case
+  std::vector<std::string> notes;
+  std::map<std::string, int> counts;
+  bool wanted(const std::string& layer) const {
+    return asked.empty() ? !hidden.count(upper(layer)) : asked.count(upper(layer)) > 0;
   }
+};
 
-  if (ext == ".dxf" && dxf_truncated(file))
-    throw Error(file.string() +
-                ": the DXF is truncated (it does not end with EOF); nothing was imported: copy or "
-                "export the file again");
-  if (ext == ".dxf") dxf_check_coordinates(file);
-  Assimp::Importer importer;
-  importer.SetProgressHandler(new Progress(cancel, progress));  // the importer owns and deletes it
-  // Joined vertices make shared triangle edges share indices (boundary detection); no triangulation of
-  // lines: aiProcess_Triangulate leaves line and point primitives alone.
-  const aiScene* scene = importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
-  base::check(cancel);
-  // DXF layers: those asked for; by default all, but of a drawing Waymark wrote only its floor plan.
-  std::set<std::string> layers;
-  for (const auto& n : o.layers) layers.insert(upper(n));
-  std::vector<std::string> layer_notes;
-  const auto counts = dxf ? dxf_layer_counts(file) : std::map<std::string, int>{};
-  if (dxf) {
-    std::set<std::string> present;
-    for (const auto& [n, c] : counts) present.insert(upper(n));
-    std::string all;
-    for (const auto& [n, c] : counts) all += (all.empty() ? "" : ", ") + n + " (" + std::to_string(c) + ")";
-    for (const auto& n : o.layers)
-      if (!present.count(upper(n)))
-        throw Error(file.string() + ": no layer \"" + n + "\" in the DXF; its layers: " + (all.empty() ? "none" : all));
-    if (layers.empty() && present.count("FLOORPLAN") && present.count("ROUTES") && present.count("MARKERS")) {
-      layers.insert("FLOORPLAN");
-      layer_notes.push_back("DXF: a Waymark drawing: only its FLOORPLAN layer read (give --layers for others)");
-    }
+DxfLayers choose_layers(const std::filesystem::path& file, bool dxf, const FloorplanImportOptions& o) {
+  DxfLayers d;
+  for (const auto& n : o.layers) d.asked.insert(upper(n));
+  if (!dxf) return d;
+  d.counts = dxf_layer_counts(file);
+  std::set<std::string> present;
+  for (const auto& [n, c] : d.counts) present.insert(upper(n));
+  std::string all;
+  for (const auto& [n, c] : d.counts) all += (all.empty() ? "" : ", ") + n + " (" + std::to_string(c) + ")";
+  for (const auto& n : o.layers)
+    if (!present.count(upper(n)))
+      throw Error(file.string() + ": no layer \"" + n + "\" in the DXF; its layers: " + (all.empty() ? "none" : all));
+  if (d.asked.empty() && present.count("FLOORPLAN") && present.count("ROUTES") && present.count("MARKERS")) {
+    d.asked.insert("FLOORPLAN");
+    d.notes.push_back("DXF: a Waymark drawing: only its FLOORPLAN layer read (give --layers for others)");
   }
-  // Frozen and switched-off layers are not part of the drawing a CAD user sees (an old layout kept in the
-  // file): skipped unless asked for by name.
-  std::set<std::string> hidden;
-  if (dxf && layers.empty()) {
-    std::string skipped;
-    int entities = 0;
-    for (const auto& [name, why] : dxf_hidden_layers(file)) {
-      hidden.insert(upper(name));
-      const auto c = counts.find(name);
-      if (c == counts.end()) continue;
-      skipped += (skipped.empty() ? "" : ", ") + name + " (" + why + ")";
-      entities += c->second;
-    }
-    if (!skipped.empty())
-      layer_notes.push_back("DXF: hidden layers skipped: " + skipped + ", " + std::to_string(entities) +
-                            " entities (name them in --layers to read them)");
+  if (!d.asked.empty()) return d;
+  std::string skipped;
+  int entities = 0;
+  for (const auto& [name, why] : dxf_hidden_layers(file)) {
+    d.hidden.insert(upper(name));
+    const auto c = d.counts.find(name);
+    if (c == d.counts.end()) continue;
+    skipped += (skipped.empty() ? "" : ", ") + name + " (" + why + ")";
+    entities += c->second;
   }
-  auto wanted = [&](const std::string& layer) {
-    return layers.empty() ? !hidden.count(upper(layer)) : layers.count(upper(layer)) > 0;
-  };
-  int bulges = 0;
-  const LayerSegments lw = dxf ? dxf_lwpolylines(file, bulges, wanted) : LayerSegments{};
-  // A drawing of LWPOLYLINEs alone is "no 3d data" to assimp, and still a plan.
-  if ((!scene || !scene->mRootNode) && lw.empty())
-    throw Error(file.string() + ": cannot read this floor plan: " + importer.GetErrorString());
+  if (!skipped.empty())
+    d.notes.push_back("DXF: hidden layers skipped: " + skipped + ", " + std::to_string(entities) +
+                      " entities (name them in --layers to read them)");
+  return d;
+}
 
+// The scene's meshes of the wanted layers (assimp names each DXF mesh after its layer), every vertex a number
+// within the coordinates a project can hold, so no NaN reaches the plan.
+std::vector<Mesh3> wanted_meshes(const std::filesystem::path& file, const aiScene* scene, bool z_up, bool dxf,
+                                 const DxfLayers& layers, double unit) {
   std::vector<Mesh3> meshes;
   if (scene && scene->mRootNode) collect(scene, scene->mRootNode, aiMatrix4x4(), z_up, meshes);
-  // assimp names each DXF mesh after its layer.
   if (dxf)
-    meshes.erase(
-        std::remove_if(meshes.begin(), meshes.end(), [&](const Mesh3& m) { return !wanted(m.mesh->mName.C_Str()); }),
-        meshes.end());
-  // Every vertex a number within the coordinates a project can hold, so no NaN reaches the plan.
+    std::erase_if(meshes, [&](const Mesh3& m) { return !layers.wanted(m.mesh->mName.C_Str()); });
   for (const auto& m : meshes)
     for (size_t k = 0; k < m.v.size(); ++k)
       if (!m.v[k].allFinite() || m.v[k].cwiseAbs().maxCoeff() * unit > base::max_coordinate)
@@ -354,26 +332,13 @@ void import_model(const std::filesystem::path& file, const FloorplanImportOption
                     std::to_string(k + 1) + ": " +
                     (m.v[k].allFinite() ? "farther than 1,000 km from the origin" : "not a number (NaN or infinite)") +
                     "; nothing was imported");
-  double hmin = std::numeric_limits<double>::infinity(), hmax = -hmin;
-  bool any_triangles = false;
-  for (const auto& m : meshes) {
-    for (const auto& v : m.v) hmin = std::min(hmin, v.z()), hmax = std::max(hmax, v.z());
-    if (m.mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) any_triangles = true;
-  }
-  if (meshes.empty() && !lw.empty()) hmin = hmax = 0.0;
-  if ((meshes.empty() && lw.empty()) || !std::isfinite(hmin))
-    throw Error(file.string() + (layers.empty() ? ": the floor plan has no geometry"
-                                                : ": the layers chosen hold no lines the import reads"));
+  return meshes;
+}
 
-  const double height_m = (hmax - hmin) * unit;
-  // A model with real height (walls) has a ceiling; a drawing is flat.
-  if (height_m > 0.5) l.ceiling_height = height_m;
-  const double cut_m = o.cut_height ? *o.cut_height : std::min(1.2, 0.5 * height_m);
-  const double cut = hmin + cut_m / unit;
-  if (any_triangles && height_m > 1e-6) l.cut_height = cut_m;
-
-  // A drawing's layers are its own; a model is one layer of walls.
-  LayerSegments by_layer = lw;
+// The meshes from above, added to `by_layer` (a drawing's layers are its own; a model is one layer of walls):
+// lines projected, triangles cut at `cut`, and flat meshes (a floor slab, 3DFACEs) by their outline.
+void cut_meshes(const std::vector<Mesh3>& meshes, bool dxf, double cut, double height_m, double unit,
+                LayerSegments& by_layer, const base::CancelToken* cancel, const base::ProgressFn& progress) {
   for (size_t i = 0; i < meshes.size(); ++i) {
     base::check(cancel);
     if (progress) progress({"cutting", 0.8 + 0.15 * double(i) / double(meshes.size()), "cutting the model"});
@@ -393,14 +358,65 @@ void import_model(const std::filesystem::path& file, const FloorplanImportOption
     if (!cut_segs.empty()) {
       segs.insert(segs.end(), cut_segs.begin(), cut_segs.end());
     } else if (m.mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) {
-      // Flat meshes (a floor slab, 3DFACEs of a drawing) or ones entirely above or below the cut:
-      // their outline from above, so a 2-D plan made of faces still shows.
+      // Flat meshes or ones entirely above or below the cut: their outline from above, so a 2-D plan made of
+      // faces still shows.
       double lo = std::numeric_limits<double>::infinity(), hi = -lo;
       for (const auto& v : m.v) lo = std::min(lo, v.z()), hi = std::max(hi, v.z());
       if ((hi - lo) * unit < 0.05) boundary_edges(m, segs);
     }
   }
   std::erase_if(by_layer, [](const auto& entry) { return entry.second.empty(); });
+}
+
+}  // namespace
+
+void import_model(const std::filesystem::path& file, const FloorplanImportOptions& o, project::Floorplan& l,
+                  const base::CancelToken* cancel, const base::ProgressFn& progress) {
+  const std::string ext = lower_extension(file);
+  const bool dxf = ext == ".dxf";
+  std::vector<std::string> unit_notes;
+  const std::string units = model_units(file, dxf, o.units, unit_notes);
+  const double unit = metres_per_unit(units);
+  const bool z_up = z_is_up(o.up, ext);
+
+  if (dxf && dxf_truncated(file))
+    throw Error(file.string() +
+                ": the DXF is truncated (it does not end with EOF); nothing was imported: copy or "
+                "export the file again");
+  if (dxf) dxf_check_coordinates(file);
+  Assimp::Importer importer;
+  importer.SetProgressHandler(new Progress(cancel, progress));  // the importer owns and deletes it
+  // Joined vertices make shared triangle edges share indices (boundary detection); no triangulation of
+  // lines: aiProcess_Triangulate leaves line and point primitives alone.
+  const aiScene* scene = importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+  base::check(cancel);
+  const DxfLayers layers = choose_layers(file, dxf, o);
+  int bulges = 0;
+  const LayerSegments lw =
+      dxf ? dxf_lwpolylines(file, bulges, [&](const std::string& n) { return layers.wanted(n); }) : LayerSegments{};
+  // A drawing of LWPOLYLINEs alone is "no 3d data" to assimp, and still a plan.
+  if ((!scene || !scene->mRootNode) && lw.empty())
+    throw Error(file.string() + ": cannot read this floor plan: " + importer.GetErrorString());
+
+  const std::vector<Mesh3> meshes = wanted_meshes(file, scene, z_up, dxf, layers, unit);
+  double hmin = std::numeric_limits<double>::infinity(), hmax = -hmin;
+  bool any_triangles = false;
+  for (const auto& m : meshes) {
+    for (const auto& v : m.v) hmin = std::min(hmin, v.z()), hmax = std::max(hmax, v.z());
+    if (m.mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) any_triangles = true;
+  }
+  if (meshes.empty() && !lw.empty()) hmin = hmax = 0.0;
+  if ((meshes.empty() && lw.empty()) || !std::isfinite(hmin))
+    throw Error(file.string() + (layers.asked.empty() ? ": the floor plan has no geometry"
+                                                      : ": the layers chosen hold no lines the import reads"));
+
+  const double height_m = (hmax - hmin) * unit;
+  // A model with real height (walls) has a ceiling; a drawing is flat.
+  if (height_m > 0.5) l.ceiling_height = height_m;
+  const double cut_m = o.cut_height ? *o.cut_height : std::min(1.2, 0.5 * height_m);
+  if (any_triangles && height_m > 1e-6) l.cut_height = cut_m;
+  LayerSegments by_layer = lw;
+  cut_meshes(meshes, dxf, hmin + cut_m / unit, height_m, unit, by_layer, cancel, progress);
   if (by_layer.empty()) throw Error(file.string() + ": the floor plan has no lines or walls to show from above");
 
   project::PlanTransform t;
@@ -411,14 +427,14 @@ void import_model(const std::filesystem::path& file, const FloorplanImportOption
   l.units = units;
   l.up = z_up ? "z" : "y";
   for (auto& n : unit_notes) l.notes.push_back(std::move(n));
-  for (auto& n : layer_notes) l.notes.push_back(std::move(n));
+  for (const auto& n : layers.notes) l.notes.push_back(n);
   for (const auto& [name, segs] : by_layer) {
     project::PlanLayer layer{.name = name, .outlines = chain_segments(segs, 1e-6 * std::max(1.0, 1.0 / unit))};
     for (auto& line : layer.outlines)
       for (auto& p : line) p = t.apply(p);
     l.layers.push_back(std::move(layer));
   }
-  if (ext == ".dxf") {
+  if (dxf) {
     for (auto& n : dxf_unread_entities(file)) l.notes.push_back(std::move(n));
     if (bulges > 0)
       l.notes.push_back("DXF: " + std::to_string(bulges) + " arc segment" + (bulges == 1 ? "" : "s") +

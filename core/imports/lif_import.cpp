@@ -311,25 +311,14 @@ struct NodeAt {
   std::string layout;
 };
 
-}  // namespace
-
-ImportedLayout read_lif(const json& j, const std::string& source, const LayoutImportOptions& o) {
-  JsonReader root(j, source, "", nullptr);
-  root.expect_object();
-  const std::vector<Layout> all = layouts_of(root);
-  const std::vector<const Layout*> chosen = choose(all, root, o);
-
-  ImportedLayout out;
-  out.where = source + ": " + chosen.front()->r.where();
-  for (const Layout* l : chosen) out.layout_id += (out.layout_id.empty() ? "" : " + ") + l->id;
-  out.level = chosen.front()->level;
-  if (chosen.size() > 1)
-    out.notes.push_back(base::format("level %s: %zu layouts imported as one site (%s)", out.level.c_str(),
-                                     chosen.size(), out.layout_id.c_str()));
-
-  // The level's nodes; the others' only to tell a transition from a dangling edge.
-  std::unordered_map<std::string, NodeAt> node_at;
+// The level's nodes, and the other levels' only to tell a transition from a dangling edge.
+struct LevelNodes {
+  std::unordered_map<std::string, NodeAt> here;
   std::unordered_map<std::string, const Layout*> elsewhere;
+};
+
+LevelNodes index_nodes(const std::vector<Layout>& all, const std::vector<const Layout*>& chosen) {
+  LevelNodes out;
   for (const Layout& l : all) {
     const bool here = std::find(chosen.begin(), chosen.end(), &l) != chosen.end();
     JsonReader nodes = JsonReader(l.r).at("nodes");
@@ -338,21 +327,26 @@ ImportedLayout read_lif(const json& j, const std::string& source, const LayoutIm
       n.expect_object();
       const std::string id = id_of(n, "nodeId");
       if (!here) {
-        elsewhere.emplace(id, &l);
+        out.elsewhere.emplace(id, &l);
         continue;
       }
-      if (!node_at.emplace(id, NodeAt{position(n.at("nodePosition")), l.id}).second)
+      if (!out.here.emplace(id, NodeAt{position(n.at("nodePosition")), l.id}).second)
         n.at("nodeId").fail("duplicate node \"" + id + "\"");
     }
   }
+  return out;
+}
 
+// The vehicle type the import follows: the one asked for, or the only one the edges name (several: refused,
+// listing them). Returns every type the edges name.
+std::set<std::string> choose_vehicle_type(const std::vector<const Layout*>& chosen, const LayoutImportOptions& o,
+                                          ImportedLayout& out) {
   size_t n_edges = 0;
   for (const Layout* l : chosen) n_edges += JsonReader(l->r).at("edges").size();
   if (n_edges > lif_max_edges)
     JsonReader(chosen.front()->r)
         .at("edges")
         .fail(base::format("%zu edges: a layout import reads at most %zu", n_edges, lif_max_edges));
-
   std::set<std::string> types;
   for (const Layout* l : chosen) {
     JsonReader edges = JsonReader(l->r).at("edges");
@@ -376,94 +370,114 @@ ImportedLayout read_lif(const json& j, const std::string& source, const LayoutIm
   } else if (types.size() == 1) {
     out.vehicle_type = *types.begin();
   }
+  return types;
+}
 
+// The edges the chosen vehicle drives on this level, each with its speed, corridor, allowed deviation and path;
+// the notes say how many were for other vehicles and which lead to another level.
+struct EdgeReader {
+  const LevelNodes& nodes;
+  const std::set<std::string>& types;
+  const LayoutImportOptions& o;
+  ImportedLayout& out;
   std::vector<LifEdge> kept;
   int skipped = 0;
   std::vector<std::string> transitions;
   std::set<std::string> edge_ids;
   Budget budget;
-  for (const Layout* l : chosen) {
-    JsonReader edges = JsonReader(l->r).at("edges");
-    for (size_t i = 0; i < edges.size(); ++i) {
-      JsonReader e = edges.at(i);
-      LifEdge edge;
-      edge.id = id_of(e, "edgeId");
-      edge.layout = l->id;
-      if (!edge_ids.insert(edge.id).second) e.at("edgeId").fail("duplicate edge \"" + edge.id + "\"");
-      edge.from = id_of(e, "startNodeId");
-      edge.to = id_of(e, "endNodeId");
-      const bool start_here = node_at.count(edge.from), end_here = node_at.count(edge.to);
-      for (const auto& [end, key, here] :
-           {std::tuple{edge.from, "startNodeId", start_here}, std::tuple{edge.to, "endNodeId", end_here}})
-        if (!here && !elsewhere.count(end))
-          e.at(key).fail("no node \"" + end + "\" in layout \"" + l->id + "\" or any other layout of the file");
-      if (!start_here) {
-        const Layout* other = elsewhere.at(edge.from);
-        e.at("startNodeId")
-            .fail("edge \"" + edge.id + "\" starts at node \"" + edge.from + "\" of layout \"" + other->id +
-                  "\" (another level): LIF starts an edge in its own layout");
-      }
-      const auto key = properties_key(e);
-      auto prop = property_for(e, key.value_or(""), out.vehicle_type);
-      if (key && !types.empty() && !prop) {
-        ++skipped;  // this edge is for other vehicles
-        continue;
-      }
-      if (!end_here) {
-        const Layout* other = elsewhere.at(edge.to);
-        transitions.push_back("edge " + edge.id + " to node " + edge.to + " of layout " + other->id +
-                              (other->level.empty() ? std::string() : " (level " + other->level + ")"));
-        continue;
-      }
-      const Vec2 a = node_at.at(edge.from).p, b = node_at.at(edge.to).p;
-      if (prop) {
-        if (prop->has("maxSpeed")) edge.max_speed = prop->at("maxSpeed").positive();
-        if (!o.ignore_allowed_deviation)
-          if (const auto d = read_deviation(*prop)) edge.deviation = d;
-        edge.corridor = read_corridor(*prop);
-        if (prop->has("trajectory") && !prop->value()["trajectory"].is_null()) {
-          edge.path = read_trajectory(prop->at("trajectory"), o.chord_tolerance, budget);
-          edge.curved = true;
-          // The curve runs between the two nodes: its ends are put exactly on them.
-          const double da = (edge.path.front() - a).norm(), db = (edge.path.back() - b).norm();
-          if (da > 0.01 || db > 0.01)
-            out.notes.push_back(
-                base::format("edge %s: its trajectory ends %.3f m and %.3f m from its nodes", edge.id.c_str(), da, db));
-          edge.path.front() = a;
-          edge.path.back() = b;
-        }
-      }
-      if (edge.path.empty()) edge.path = {a, b};
-      if (edge.from == edge.to && !edge.curved)
-        e.fail("edge \"" + edge.id + "\" starts and ends at node \"" + edge.from + "\" with no trajectory");
-      kept.push_back(std::move(edge));
-    }
-  }
-  if (skipped > 0)
-    out.notes.push_back(std::to_string(skipped) + " edge" + (skipped == 1 ? "" : "s") +
-                        " for other vehicle types left out");
-  if (!transitions.empty()) {
-    std::string s = base::format("%zu transition%s to another level left out (", transitions.size(),
-                                 transitions.size() == 1 ? "" : "s");
-    for (size_t i = 0; i < std::min<size_t>(transitions.size(), 3); ++i) s += (i ? "; " : "") + transitions[i];
-    if (transitions.size() > 3) s += base::format("; and %zu more", transitions.size() - 3);
-    out.notes.push_back(s + "): the routes end at the lift or ramp; import that level with --level");
-  }
 
-  if (!o.ignore_allowed_deviation) {
-    std::vector<detail::LifNodeDeviation> nodes;
+  void read(const std::vector<const Layout*>& chosen) {
     for (const Layout* l : chosen) {
-      JsonReader ns = JsonReader(l->r).at("nodes");
-      for (size_t i = 0; i < ns.size(); ++i)
-        if (auto d = node_deviation(ns.at(i), out.vehicle_type)) {
-          const std::string id = id_of(ns.at(i), "nodeId");
-          nodes.push_back({id, node_at.at(id).p, std::move(*d)});
-        }
+      JsonReader edges = JsonReader(l->r).at("edges");
+      for (size_t i = 0; i < edges.size(); ++i) read_edge(edges.at(i), *l);
     }
-    detail::deviation_zones(nodes, kept, out);
+    if (skipped > 0)
+      out.notes.push_back(std::to_string(skipped) + " edge" + (skipped == 1 ? "" : "s") +
+                          " for other vehicle types left out");
+    if (!transitions.empty()) {
+      std::string s = base::format("%zu transition%s to another level left out (", transitions.size(),
+                                   transitions.size() == 1 ? "" : "s");
+      for (size_t i = 0; i < std::min<size_t>(transitions.size(), 3); ++i) s += (i ? "; " : "") + transitions[i];
+      if (transitions.size() > 3) s += base::format("; and %zu more", transitions.size() - 3);
+      out.notes.push_back(s + "): the routes end at the lift or ramp; import that level with --level");
+    }
   }
-  detail::build_routes(std::move(kept), o, out);
 
+  void read_edge(JsonReader e, const Layout& l) {
+    LifEdge edge;
+    edge.id = id_of(e, "edgeId");
+    edge.layout = l.id;
+    if (!edge_ids.insert(edge.id).second) e.at("edgeId").fail("duplicate edge \"" + edge.id + "\"");
+    edge.from = id_of(e, "startNodeId");
+    edge.to = id_of(e, "endNodeId");
+    const bool start_here = nodes.here.count(edge.from), end_here = nodes.here.count(edge.to);
+    for (const auto& [end, key, here] :
+         {std::tuple{edge.from, "startNodeId", start_here}, std::tuple{edge.to, "endNodeId", end_here}})
+      if (!here && !nodes.elsewhere.count(end))
+        e.at(key).fail("no node \"" + end + "\" in layout \"" + l.id + "\" or any other layout of the file");
+    if (!start_here) {
+      const Layout* other = nodes.elsewhere.at(edge.from);
+      e.at("startNodeId")
+          .fail("edge \"" + edge.id + "\" starts at node \"" + edge.from + "\" of layout \"" + other->id +
+                "\" (another level): LIF starts an edge in its own layout");
+    }
+    const auto key = properties_key(e);
+    auto prop = property_for(e, key.value_or(""), out.vehicle_type);
+    if (key && !types.empty() && !prop) {
+      ++skipped;  // this edge is for other vehicles
+      return;
+    }
+    if (!end_here) {
+      const Layout* other = nodes.elsewhere.at(edge.to);
+      transitions.push_back("edge " + edge.id + " to node " + edge.to + " of layout " + other->id +
+                            (other->level.empty() ? std::string() : " (level " + other->level + ")"));
+      return;
+    }
+    const Vec2 a = nodes.here.at(edge.from).p, b = nodes.here.at(edge.to).p;
+    if (prop) read_property(*prop, a, b, edge);
+    if (edge.path.empty()) edge.path = {a, b};
+    if (edge.from == edge.to && !edge.curved)
+      e.fail("edge \"" + edge.id + "\" starts and ends at node \"" + edge.from + "\" with no trajectory");
+    kept.push_back(std::move(edge));
+  }
+
+  // The vehicle type's edge property: maxSpeed, allowedDeviationXY, the corridor and the trajectory.
+  void read_property(JsonReader& prop, const Vec2& a, const Vec2& b, LifEdge& edge) {
+    if (prop.has("maxSpeed")) edge.max_speed = prop.at("maxSpeed").positive();
+    if (!o.ignore_allowed_deviation)
+      if (const auto d = read_deviation(prop)) edge.deviation = d;
+    edge.corridor = read_corridor(prop);
+    if (!prop.has("trajectory") || prop.value()["trajectory"].is_null()) return;
+    edge.path = read_trajectory(prop.at("trajectory"), o.chord_tolerance, budget);
+    edge.curved = true;
+    // The curve runs between the two nodes: its ends are put exactly on them.
+    const double da = (edge.path.front() - a).norm(), db = (edge.path.back() - b).norm();
+    if (da > 0.01 || db > 0.01)
+      out.notes.push_back(
+          base::format("edge %s: its trajectory ends %.3f m and %.3f m from its nodes", edge.id.c_str(), da, db));
+    edge.path.front() = a;
+    edge.path.back() = b;
+  }
+};
+
+// The nodes' allowed deviations for the chosen vehicle, as zones beside the edges'.
+void deviation_zones(const std::vector<const Layout*>& chosen, const LevelNodes& nodes, std::vector<LifEdge>& kept,
+                     ImportedLayout& out) {
+  std::vector<detail::LifNodeDeviation> devs;
+  for (const Layout* l : chosen) {
+    JsonReader ns = JsonReader(l->r).at("nodes");
+    for (size_t i = 0; i < ns.size(); ++i)
+      if (auto d = node_deviation(ns.at(i), out.vehicle_type)) {
+        const std::string id = id_of(ns.at(i), "nodeId");
+        devs.push_back({id, nodes.here.at(id).p, std::move(*d)});
+      }
+  }
+  detail::deviation_zones(devs, kept, out);
+}
+
+// The stations as pick-and-place zones, each at its stationPosition or the centre of its interaction nodes.
+void read_stations(const std::vector<const Layout*>& chosen, const LevelNodes& nodes, const LayoutImportOptions& o,
+                   ImportedLayout& out) {
   for (const Layout* l : chosen) {
     JsonReader L = l->r;
     if (!L.has("stations")) continue;
@@ -481,8 +495,8 @@ ImportedLayout read_lif(const json& j, const std::string& source, const LayoutIm
         c.setZero();
         for (size_t k = 0; k < ns.size(); ++k) {
           const std::string n = id_text(ns.at(k));
-          if (!node_at.count(n)) ns.at(k).fail("no node \"" + n + "\" on this level");
-          c += node_at.at(n).p;
+          if (!nodes.here.count(n)) ns.at(k).fail("no node \"" + n + "\" on this level");
+          c += nodes.here.at(n).p;
         }
         c /= static_cast<double>(ns.size());
       }
@@ -495,10 +509,35 @@ ImportedLayout read_lif(const json& j, const std::string& source, const LayoutIm
       out.zones.push_back(std::move(z));
     }
   }
+}
+
+}  // namespace
+
+ImportedLayout read_lif(const json& j, const std::string& source, const LayoutImportOptions& o) {
+  JsonReader root(j, source, "", nullptr);
+  root.expect_object();
+  const std::vector<Layout> all = layouts_of(root);
+  const std::vector<const Layout*> chosen = choose(all, root, o);
+
+  ImportedLayout out;
+  out.where = source + ": " + chosen.front()->r.where();
+  for (const Layout* l : chosen) out.layout_id += (out.layout_id.empty() ? "" : " + ") + l->id;
+  out.level = chosen.front()->level;
+  if (chosen.size() > 1)
+    out.notes.push_back(base::format("level %s: %zu layouts imported as one site (%s)", out.level.c_str(),
+                                     chosen.size(), out.layout_id.c_str()));
+
+  const LevelNodes nodes = index_nodes(all, chosen);
+  const std::set<std::string> types = choose_vehicle_type(chosen, o, out);
+  EdgeReader edges{nodes, types, o, out};
+  edges.read(chosen);
+  if (!o.ignore_allowed_deviation) deviation_zones(chosen, nodes, edges.kept, out);
+  detail::build_routes(std::move(edges.kept), o, out);
+  read_stations(chosen, nodes, o, out);
   if (out.trajectories.empty())
     JsonReader(chosen.front()->r)
         .fail("layout \"" + out.layout_id + "\" has no edge to drive" +
-              (transitions.empty() ? "" : " on this level (only transitions)"));
+              (edges.transitions.empty() ? "" : " on this level (only transitions)"));
   return out;
 }
 

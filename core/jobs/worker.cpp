@@ -232,6 +232,21 @@ montecarlo::Result with_placeholders(montecarlo::Result r, const std::vector<std
   return r;
 }
 
+// Stage 2 of compute: the formation's steady state (003 eq. 21), cheap enough to go with the analysis.
+formation::FormationSection steady_formation(const project::Project& p, Results& r) {
+  formation::FormationSection section;
+  if (!p.formation) return section;
+  try {
+    section = *p.formation;
+    formation::validate_section(section, p.name.empty() ? "project" : p.name);
+    r.team = std::make_shared<const formation::Team>(section.team);
+    r.formation = std::make_shared<const formation::SteadyState>(formation::steady_state(section.team));
+  } catch (const std::exception& e) {
+    r.formation_error = e.what();
+  }
+  return section;
+}
+
 }  // namespace
 
 void Worker::compute(const std::shared_ptr<const Snapshot>& snap, std::uint64_t revision) {
@@ -242,45 +257,11 @@ void Worker::compute(const std::shared_ptr<const Snapshot>& snap, std::uint64_t 
   r->snapshot = snap;
   r->has_formation = p.formation.has_value();
 
-  // Stage 1: the a-priori analysis, published at once so the ellipses redraw within a frame or two.
-  project::Project sound;  // without the broken routes, when there are some
-  try {
-    if (!p.trajectories.empty() || !p.areas.empty()) {
-      r->analysis = std::make_shared<const estimation::ProjectAnalysis>(
-          analysed_ && analysis_ ? estimation::analyze(p, analysed_->project, *analysis_) : estimation::analyze(p));
-      analysed_ = snap;
-      analysis_ = r->analysis;
-    }
-  } catch (const std::exception& e) {
-    // One stray click (a one-point route) must not stop the analysis of every other route.
-    r->broken = broken_routes(p);
-    if (r->broken.empty() || r->broken.size() == p.trajectories.size()) {
-      r->analysis_error = e.what();
-    } else {
-      try {
-        sound = without_broken(p, r->broken);
-        r->analysis = std::make_shared<const estimation::ProjectAnalysis>(
-            with_placeholders(estimation::analyze(sound), r->broken));
-      } catch (const std::exception& again) {
-        r->analysis_error = again.what();
-      }
-    }
-  }
+  const project::Project sound = analyse(snap, *r);
   r->analysis_seconds = seconds_since(t0);
   if (live_cancel_.cancelled()) return;  // a newer revision is waiting: this one would only flash
 
-  // Stage 2: the formation's steady state (003 eq. 21), cheap enough to go with the analysis.
-  formation::FormationSection section;
-  if (p.formation) {
-    try {
-      section = *p.formation;
-      formation::validate_section(section, p.name.empty() ? "project" : p.name);
-      r->team = std::make_shared<const formation::Team>(section.team);
-      r->formation = std::make_shared<const formation::SteadyState>(formation::steady_state(section.team));
-    } catch (const std::exception& e) {
-      r->formation_error = e.what();
-    }
-  }
+  const formation::FormationSection section = steady_formation(p, *r);
   // The live Monte Carlo runs the drawn routes; an area's truth is its missions (waymark validate).
   const bool mc = snap->run_montecarlo && r->analysis && r->analysis_error.empty() && !p.trajectories.empty();
   r->stage = !r->analysis_error.empty() && !r->formation ? Stage::failed
@@ -290,37 +271,71 @@ void Worker::compute(const std::shared_ptr<const Snapshot>& snap, std::uint64_t 
   if (r->stage == Stage::formation && !(snap->run_ekf_check) && !mc) r->stage = Stage::done;
   publish(r);
 
-  // Stage 3: the EKF check of the formation (003 Fig. 2).
-  if (r->formation && snap->run_ekf_check) {
-    try {
-      auto ekf =
-          std::make_shared<const formation::EkfCheck>(formation::ekf_check(section.team, section.ekf, &live_cancel_));
-      auto next = std::make_shared<Results>(*r);
-      next->ekf = std::move(ekf);
-      next->stage = mc ? Stage::montecarlo : Stage::done;
-      r = next;
-      publish(r);
-    } catch (const base::Cancelled&) {
-      return;
-    } catch (const std::exception& e) {
-      auto next = std::make_shared<Results>(*r);
-      next->formation_error = e.what();
-      next->stage = mc ? Stage::montecarlo : Stage::done;
-      r = next;
-      publish(r);
+  if (r->formation && snap->run_ekf_check && !check_ekf(r, section, mc)) return;
+  if (!mc || newer_comes_first(snap->montecarlo_delay)) return;
+  run_montecarlo(*snap, sound, r);
+}
+
+// Stage 1: the a-priori analysis, published at once so the ellipses redraw within a frame or two. Returns the
+// project without its broken routes where some had to be left out (else an empty one).
+project::Project Worker::analyse(const std::shared_ptr<const Snapshot>& snap, Results& r) {
+  const project::Project& p = snap->project;
+  project::Project sound;
+  try {
+    if (!p.trajectories.empty() || !p.areas.empty()) {
+      r.analysis = std::make_shared<const estimation::ProjectAnalysis>(
+          analysed_ && analysis_ ? estimation::analyze(p, analysed_->project, *analysis_) : estimation::analyze(p));
+      analysed_ = snap;
+      analysis_ = r.analysis;
+    }
+  } catch (const std::exception& e) {
+    // One stray click (a one-point route) must not stop the analysis of every other route.
+    r.broken = broken_routes(p);
+    if (r.broken.empty() || r.broken.size() == p.trajectories.size()) {
+      r.analysis_error = e.what();
+    } else {
+      try {
+        sound = without_broken(p, r.broken);
+        r.analysis = std::make_shared<const estimation::ProjectAnalysis>(
+            with_placeholders(estimation::analyze(sound), r.broken));
+      } catch (const std::exception& again) {
+        r.analysis_error = again.what();
+      }
     }
   }
-  if (!mc) return;
-  if (snap->montecarlo_delay > 0.0) {
-    std::unique_lock lock(mutex_);
-    if (wake_.wait_for(lock, std::chrono::duration<double>(snap->montecarlo_delay),
-                       [&] { return stop_ || job_ || pending_ || live_cancel_.cancelled(); }))
-      return;  // something newer goes first
-  }
+  return sound;
+}
 
-  // Stage 4: Monte Carlo batches (000 V-B), each published as a new immutable result of this revision.
+// Stage 3: the EKF check of the formation (003 Fig. 2). False: cancelled by a newer revision.
+bool Worker::check_ekf(std::shared_ptr<Results>& r, const formation::FormationSection& section, bool then_montecarlo) {
+  auto next = std::make_shared<Results>(*r);
   try {
-    const montecarlo::Settings settings = snap->montecarlo ? *snap->montecarlo : p.montecarlo_settings();
+    next->ekf =
+        std::make_shared<const formation::EkfCheck>(formation::ekf_check(section.team, section.ekf, &live_cancel_));
+  } catch (const base::Cancelled&) {
+    return false;
+  } catch (const std::exception& e) {
+    next->formation_error = e.what();
+  }
+  next->stage = then_montecarlo ? Stage::montecarlo : Stage::done;
+  r = next;
+  publish(r);
+  return true;
+}
+
+// Whether something newer (a revision, a job, a stop) comes within `delay` seconds: then the Monte Carlo waits.
+bool Worker::newer_comes_first(double delay) {
+  if (delay <= 0.0) return false;
+  std::unique_lock lock(mutex_);
+  return wake_.wait_for(lock, std::chrono::duration<double>(delay),
+                        [&] { return stop_ || job_ || pending_ || live_cancel_.cancelled(); });
+}
+
+// Stage 4: Monte Carlo batches (000 V-B), each published as a new immutable result of this revision.
+void Worker::run_montecarlo(const Snapshot& snap, const project::Project& sound, std::shared_ptr<Results> r) {
+  const project::Project& p = snap.project;
+  try {
+    const montecarlo::Settings settings = snap.montecarlo ? *snap.montecarlo : p.montecarlo_settings();
     // From the analysis just published: its linearizations are the Monte Carlo's (no second pass).
     auto task =
         r->analysis ? montecarlo::make_task(p, *r->analysis) : montecarlo::make_task(r->broken.empty() ? p : sound);

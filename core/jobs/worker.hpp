@@ -116,6 +116,11 @@ class Worker {
   struct PendingJob;
   void loop();
   void compute(const std::shared_ptr<const Snapshot>& snap, std::uint64_t revision);
+  // compute's stages, each publishing what it adds (worker.cpp says what each does).
+  project::Project analyse(const std::shared_ptr<const Snapshot>& snap, Results& r);
+  bool check_ekf(std::shared_ptr<Results>& r, const formation::FormationSection& section, bool then_montecarlo);
+  bool newer_comes_first(double delay);
+  void run_montecarlo(const Snapshot& snap, const project::Project& sound, std::shared_ptr<Results> r);
   void run_job(PendingJob& job);
   void publish(std::shared_ptr<const Results> r);
 

@@ -303,147 +303,193 @@ std::shared_ptr<const Task> make_task(const project::Project& p) {
   return task;
 }
 
-Result run(std::shared_ptr<const Task> task_ptr, const Settings& settings, const BatchFn& on_batch,
-           const base::CancelToken* cancel, std::shared_ptr<const RunMemo> reuse) {
-  validate(settings);
-  if (!task_ptr) throw Error("montecarlo: no task");
-  const Task& task = *task_ptr;
-  const auto start = std::chrono::steady_clock::now();
-  const int threads = settings.threads > 0 ? settings.threads : tbb::info::default_concurrency();
-  const std::int64_t total = settings.episodes;
-  const std::int64_t batch = settings.batch > 0       ? settings.batch
-                             : settings.until_decided ? auto_batch
-                                                      : std::max<std::int64_t>(64, (total + 19) / 20);
-  const std::int64_t n_traj = static_cast<std::int64_t>(task.trajectories.size());
+namespace {
 
-  tbb::task_arena arena(threads);
+// A run in batches (docs/model.md, Monte Carlo validation): the routes whose batches an earlier run's memo holds,
+// the episode models of the others, then batch after batch of every route's episodes until the count, or with
+// until_decided the verdict, is reached. Each batch's tallies go into the memo for the next run.
+class BatchedRun {
+ public:
+  BatchedRun(std::shared_ptr<const Task> task_ptr, const Settings& settings, const base::CancelToken* cancel,
+             const std::shared_ptr<const RunMemo>& reuse)
+      : task_ptr_(std::move(task_ptr)), task_(*task_ptr_), settings_(settings), cancel_(cancel),
+        start_(std::chrono::steady_clock::now()),
+        threads_(settings.threads > 0 ? settings.threads : tbb::info::default_concurrency()),
+        total_(settings.episodes),
+        batch_(settings.batch > 0       ? settings.batch
+               : settings.until_decided ? auto_batch
+                                        : std::max<std::int64_t>(64, (total_ + 19) / 20)),
+        arena_(threads_), keys_(task_.trajectories.size()), reused_(task_.trajectories.size()),
+        models_(task_.trajectories.size()), made_(task_.trajectories.size(), 0),
+        widest_(task_.trajectories.size(), 0.0), totals_(empty_tallies(task_)),
+        after_batch_(task_.trajectories.size()) {
+    find_reusable(reuse);
+    make_models(0);
+    linear_figures();
+  }
+
+  Result run(const BatchFn& on_batch) {
+    for (std::int64_t k0 = 0, b = 0; k0 < total_; k0 += batch_, ++b) {
+      base::check(cancel_);
+      const std::int64_t k1 = std::min(total_, k0 + batch_);
+      run_batch(static_cast<std::size_t>(b), k0, k1);
+      if (k1 < total_ && settings_.until_decided) {
+        Result so_far = summary(k1);
+        const bool decided = settings_.every_route ? so_far.every_route_decided(z99, settings_.guarantee)
+                                                   : so_far.verdict_at(z99, settings_.guarantee) != Verdict::undecided;
+        if (decided) {
+          so_far.episodes_total = k1;
+          so_far.stopped_early = true;
+          if (on_batch) on_batch(so_far);
+          return so_far;
+        }
+        if (on_batch) on_batch(so_far);
+        continue;
+      }
+      if (on_batch && k1 < total_) on_batch(summary(k1));
+    }
+    Result r = summary(total_);
+    if (on_batch) on_batch(r);
+    return r;
+  }
+
+ private:
   // A route whose inputs are those of the previous run takes its batches from the memo.
-  std::vector<std::uint64_t> keys(task.trajectories.size());
-  std::vector<std::shared_ptr<const RunMemo::Route>> reused(task.trajectories.size());
-  for (std::size_t i = 0; i < keys.size(); ++i) {
-    keys[i] = route_key(task, i, settings, batch);
-    if (!reuse || !reuse->task || i >= reuse->routes.size() || !reuse->routes[i]) continue;
-    const auto& old = reuse->routes[i];
-    if (old->key != keys[i] || !std::isfinite(old->reach)) continue;
-    if (landmarks_within(task, i, old->reach) == landmarks_within(*reuse->task, i, old->reach)) reused[i] = old;
+  void find_reusable(const std::shared_ptr<const RunMemo>& reuse) {
+    for (std::size_t i = 0; i < keys_.size(); ++i) {
+      keys_[i] = route_key(task_, i, settings_, batch_);
+      if (!reuse || !reuse->task || i >= reuse->routes.size() || !reuse->routes[i]) continue;
+      const auto& old = reuse->routes[i];
+      if (old->key != keys_[i] || !std::isfinite(old->reach)) continue;
+      if (landmarks_within(task_, i, old->reach) == landmarks_within(*reuse->task, i, old->reach)) reused_[i] = old;
+    }
+    for (const auto& r : reused_) reused_count_ += r != nullptr;
   }
+
   // A batch is reused where the earlier run ended it where this one does (its last may have been cut short).
-  auto cached = [&](std::size_t i, std::size_t b) {
-    return reused[i] && b < reused[i]->after_batch.size() && b < reused[i]->batch_end.size() &&
-           reused[i]->batch_end[b] == std::min(total, static_cast<std::int64_t>(b + 1) * batch);
-  };
-
-  std::vector<EpisodeModel> models(task.trajectories.size());
-  std::vector<char> made(models.size(), 0);
-  auto make_models = [&](std::size_t b) {
-    std::vector<std::size_t> need;
-    for (std::size_t i = 0; i < models.size(); ++i)
-      if (!made[i] && !cached(i, b)) need.push_back(i);
-    base::parallel_for(arena, std::size_t{0}, need.size(), [&](std::size_t n) {
-      base::check(cancel);  // a site's 30 routes take a while: an edit's cancel is not kept waiting
-      const std::size_t i = need[n];
-      models[i] = make_episode_model(task.trajectories[i], task.landmarks, task.dz, settings.control_variate);
-      made[i] = 1;
-    });
-  };
-  make_models(0);
-  // A reused route brings its linear loop's figures; the others have them from their models.
-  std::vector<double> gamma, widest(models.size(), 0.0);
-  for (std::size_t i = 0; i < models.size(); ++i) {
-    const bool from_memo = !made[i] && reused[i];
-    if (settings.control_variate) gamma.push_back(from_memo ? reused[i]->gamma : models[i].linear.gamma);
-    widest[i] = from_memo ? reused[i]->widest_ellipse : models[i].linear.widest_ellipse;
+  bool cached(std::size_t i, std::size_t b) const {
+    return reused_[i] && b < reused_[i]->after_batch.size() && b < reused_[i]->batch_end.size() &&
+           reused_[i]->batch_end[b] == std::min(total_, static_cast<std::int64_t>(b + 1) * batch_);
   }
-  std::vector<Tally> totals = empty_tallies(task);
-  std::vector<std::vector<std::shared_ptr<const Tally>>> after_batch(task.trajectories.size());
-  std::vector<std::int64_t> batch_ends;  // the episodes done after each batch
-  int reused_count = 0;
-  for (const auto& r : reused) reused_count += r != nullptr;
 
-  auto finish = [&](std::int64_t done) {
-    Result r = summarise(task, totals, gamma, done, total);
-    r.guarantee = settings.guarantee;
-    r.threads = threads;
-    r.reused_trajectories = reused_count;
-    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // The episode models of the routes batch b runs that have none yet.
+  void make_models(std::size_t b) {
+    std::vector<std::size_t> need;
+    for (std::size_t i = 0; i < models_.size(); ++i)
+      if (!made_[i] && !cached(i, b)) need.push_back(i);
+    base::parallel_for(arena_, std::size_t{0}, need.size(), [&](std::size_t n) {
+      base::check(cancel_);  // a site's 30 routes take a while: an edit's cancel is not kept waiting
+      const std::size_t i = need[n];
+      models_[i] = make_episode_model(task_.trajectories[i], task_.landmarks, task_.dz, settings_.control_variate);
+      made_[i] = 1;
+    });
+  }
+
+  // A reused route brings its linear loop's figures; the others have them from their models.
+  void linear_figures() {
+    for (std::size_t i = 0; i < models_.size(); ++i) {
+      const bool from_memo = !made_[i] && reused_[i];
+      if (settings_.control_variate) gamma_.push_back(from_memo ? reused_[i]->gamma : models_[i].linear.gamma);
+      widest_[i] = from_memo ? reused_[i]->widest_ellipse : models_[i].linear.widest_ellipse;
+    }
+  }
+
+  // Episodes k0..k1-1 of every route the memo does not hold, into the totals; then every route's totals after it.
+  void run_batch(std::size_t b, std::int64_t k0, std::int64_t k1) {
+    const std::int64_t per_traj = k1 - k0;
+    make_models(b);
+    std::vector<std::int64_t> active;
+    for (std::int64_t i = 0; i < static_cast<std::int64_t>(task_.trajectories.size()); ++i)
+      if (!cached(static_cast<std::size_t>(i), b)) active.push_back(i);
+    const std::int64_t n_active = static_cast<std::int64_t>(active.size());
+    // Every batch runs every trajectory; a trajectory's episodes are neighbours, so a thread keeps its path data in
+    // cache.
+    tbb::enumerable_thread_specific<std::vector<Tally>> local([&] { return empty_tallies(task_); });
+    base::parallel_chunks(arena_, std::int64_t{0}, per_traj * n_active, std::int64_t{1},
+                          [&](const tbb::blocked_range<std::int64_t>& range) {
+                            auto& mine = local.local();
+                            for (std::int64_t i = range.begin(); i != range.end(); ++i)
+                              run_one(active[i / per_traj], k0 + i % per_traj, mine);
+                          });
+    for (const auto& v : local)
+      for (std::int64_t i : active) merge(totals_[i], v[i]);
+    for (std::size_t i = 0; i < totals_.size(); ++i) {
+      if (cached(i, b)) totals_[i] = *reused_[i]->after_batch[b];
+      after_batch_[i].push_back(std::make_shared<const Tally>(totals_[i]));
+    }
+    batch_ends_.push_back(k1);
+  }
+
+  // Episode k of trajectory `traj`, its seeds fixed by (seed, traj, k) so that no thread count changes it.
+  void run_one(std::int64_t traj, std::int64_t k, std::vector<Tally>& mine) const {
+    Rng rng(settings_.seed, static_cast<std::uint64_t>(traj), static_cast<std::uint64_t>(k));
+    // The linear loop's own draws come from a stream of their own, so the real loop's draws are the same with and
+    // without the control variate.
+    Rng fresh(settings_.seed, static_cast<std::uint64_t>(traj) | fresh_stream, static_cast<std::uint64_t>(k));
+    Tally& ta = mine[traj];
+    const EpisodeOutcome o = run_episode(models_[traj], rng, ta.misses, cancel_, nullptr, &fresh);
+    ta.inside += o.inside;
+    ta.inside_sq += static_cast<std::int64_t>(o.inside) * o.inside;
+    ta.linear += o.inside_linear;
+    ta.linear_sq += static_cast<std::int64_t>(o.inside_linear) * o.inside_linear;
+    ta.cross += static_cast<std::int64_t>(o.inside) * o.inside_linear;
+    if (o.inside == static_cast<std::int64_t>(ta.misses.size())) ++ta.clean;
+    ta.max_deviation = std::max(ta.max_deviation, o.max_deviation);
+    if (o.diverged_at >= 0) {
+      ++ta.diverged;
+      if (ta.first_diverged < 0 || k < ta.first_diverged) ta.first_diverged = k;
+    }
+  }
+
+  // The result after `done` episodes per route, with the memo of every batch so far.
+  Result summary(std::int64_t done) const {
+    Result r = summarise(task_, totals_, gamma_, done, total_);
+    r.guarantee = settings_.guarantee;
+    r.threads = threads_;
+    r.reused_trajectories = reused_count_;
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     auto memo = std::make_shared<RunMemo>();
-    memo->task = task_ptr;
-    for (std::size_t i = 0; i < after_batch.size(); ++i) {
+    memo->task = task_ptr_;
+    for (std::size_t i = 0; i < after_batch_.size(); ++i) {
       auto route = std::make_shared<RunMemo::Route>();
-      route->key = keys[i];
-      route->reach = std::max(totals[i].max_deviation, widest[i]) + 1e-6;
-      route->gamma = settings.control_variate ? gamma[i] : 1.0;
-      route->widest_ellipse = widest[i];
-      route->after_batch = after_batch[i];
-      route->batch_end = batch_ends;
+      route->key = keys_[i];
+      route->reach = std::max(totals_[i].max_deviation, widest_[i]) + 1e-6;
+      route->gamma = settings_.control_variate ? gamma_[i] : 1.0;
+      route->widest_ellipse = widest_[i];
+      route->after_batch = after_batch_[i];
+      route->batch_end = batch_ends_;
       memo->routes.push_back(std::move(route));
     }
     r.memo = std::move(memo);
     return r;
-  };
-
-  for (std::int64_t k0 = 0, b = 0; k0 < total; k0 += batch, ++b) {
-    base::check(cancel);
-    const std::int64_t k1 = std::min(total, k0 + batch);
-    const std::int64_t per_traj = k1 - k0;
-    make_models(static_cast<std::size_t>(b));
-    std::vector<std::int64_t> active;
-    for (std::int64_t i = 0; i < n_traj; ++i)
-      if (!cached(static_cast<std::size_t>(i), static_cast<std::size_t>(b))) active.push_back(i);
-    const std::int64_t n_active = static_cast<std::int64_t>(active.size());
-    // Every batch runs every trajectory; a trajectory's episodes are neighbours, so a thread keeps its path data in
-    // cache.
-    tbb::enumerable_thread_specific<std::vector<Tally>> local([&] { return empty_tallies(task); });
-    base::parallel_chunks(
-        arena, std::int64_t{0}, per_traj * n_active, std::int64_t{1},
-        [&](const tbb::blocked_range<std::int64_t>& range) {
-          auto& mine = local.local();
-          for (std::int64_t i = range.begin(); i != range.end(); ++i) {
-            const std::int64_t traj = active[i / per_traj], k = k0 + i % per_traj;
-            Rng rng(settings.seed, static_cast<std::uint64_t>(traj), static_cast<std::uint64_t>(k));
-            // The linear loop's own draws come from a stream of their own, so the real
-            // loop's draws are the same with and without the control variate.
-            Rng fresh(settings.seed, static_cast<std::uint64_t>(traj) | fresh_stream, static_cast<std::uint64_t>(k));
-            Tally& ta = mine[traj];
-            const EpisodeOutcome o = run_episode(models[traj], rng, ta.misses, cancel, nullptr, &fresh);
-            ta.inside += o.inside;
-            ta.inside_sq += static_cast<std::int64_t>(o.inside) * o.inside;
-            ta.linear += o.inside_linear;
-            ta.linear_sq += static_cast<std::int64_t>(o.inside_linear) * o.inside_linear;
-            ta.cross += static_cast<std::int64_t>(o.inside) * o.inside_linear;
-            if (o.inside == static_cast<std::int64_t>(ta.misses.size())) ++ta.clean;
-            ta.max_deviation = std::max(ta.max_deviation, o.max_deviation);
-            if (o.diverged_at >= 0) {
-              ++ta.diverged;
-              if (ta.first_diverged < 0 || k < ta.first_diverged) ta.first_diverged = k;
-            }
-          }
-        });
-    for (const auto& v : local)
-      for (std::int64_t i : active) merge(totals[i], v[i]);
-    for (std::size_t i = 0; i < totals.size(); ++i) {
-      if (cached(i, static_cast<std::size_t>(b))) totals[i] = *reused[i]->after_batch[static_cast<std::size_t>(b)];
-      after_batch[i].push_back(std::make_shared<const Tally>(totals[i]));
-    }
-    batch_ends.push_back(k1);
-    if (k1 < total && settings.until_decided) {
-      Result so_far = finish(k1);
-      const bool decided = settings.every_route ? so_far.every_route_decided(z99, settings.guarantee)
-                                                : so_far.verdict_at(z99, settings.guarantee) != Verdict::undecided;
-      if (decided) {
-        so_far.episodes_total = k1;
-        so_far.stopped_early = true;
-        if (on_batch) on_batch(so_far);
-        return so_far;
-      }
-      if (on_batch) on_batch(so_far);
-      continue;
-    }
-    if (on_batch && k1 < total) on_batch(finish(k1));
   }
-  Result r = finish(total);
-  if (on_batch) on_batch(r);
-  return r;
+
+  std::shared_ptr<const Task> task_ptr_;
+  const Task& task_;
+  const Settings& settings_;
+  const base::CancelToken* cancel_;
+  const std::chrono::steady_clock::time_point start_;
+  const int threads_;
+  const std::int64_t total_, batch_;
+  tbb::task_arena arena_;
+  std::vector<std::uint64_t> keys_;
+  std::vector<std::shared_ptr<const RunMemo::Route>> reused_;
+  int reused_count_ = 0;
+  std::vector<EpisodeModel> models_;
+  std::vector<char> made_;
+  std::vector<double> gamma_, widest_;
+  std::vector<Tally> totals_;
+  std::vector<std::vector<std::shared_ptr<const Tally>>> after_batch_;
+  std::vector<std::int64_t> batch_ends_;  // the episodes done after each batch
+};
+
+}  // namespace
+
+Result run(std::shared_ptr<const Task> task_ptr, const Settings& settings, const BatchFn& on_batch,
+           const base::CancelToken* cancel, std::shared_ptr<const RunMemo> reuse) {
+  validate(settings);
+  if (!task_ptr) throw Error("montecarlo: no task");
+  return BatchedRun(std::move(task_ptr), settings, cancel, reuse).run(on_batch);
 }
 
 Result validate(const project::Project& p, const Settings& settings, const BatchFn& on_batch,

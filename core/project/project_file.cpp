@@ -259,134 +259,40 @@ json vector_json(const V& v) {
   return a;
 }
 
-}  // namespace
+// The project file's reader, one section after the other in the file's order of checks (a later section may read
+// an earlier one: the camera's height needs the robot, the areas the robot's radius, the surfaces the floor plan).
+struct ProjectReader {
+  const json& j;
+  const std::string& source;
+  LoadResult& out;
+  Project& p;
+  JsonReader r;
 
-LoadResult from_json(const json& j, const std::string& source) {
-  LoadResult out;
-  Project& p = out.project;
-  {
-    JsonReader r(j, source, "", &out.warnings);
-    r.expect_object();
-    if (r.at("format").string() != "waymark-project") r.at("format").fail("not a waymark project");
-    const int version = r.at("version").integer();
-    if (version > project_format_version)
-      r.at("version").fail("written by a newer Waymark (format version " + std::to_string(version) +
-                           "); this build reads version " + std::to_string(project_format_version) +
-                           " and will not half-read it");
-    if (version < 1) r.at("version").fail("unknown format version " + std::to_string(version));
-    p.name = r.string("name", "");
-    p.description = r.string("description", "");
-    if (r.has("sheet")) {
-      JsonReader sh = r.at("sheet");
-      sh.expect_object();
-      p.sheet.author = sh.string("author", "");
-      p.sheet.revision = sh.string("revision", "");
-      p.sheet.date = sh.string("date", "");
-      if (sh.has("north")) p.sheet.north_deg = sh.at("north").finite_number();
-    }
+  ProjectReader(const json& j, const std::string& source, LoadResult& out)
+      : j(j), source(source), out(out), p(out.project), r(j, source, "", &out.warnings) {}
+
+  void read() {
+    header();
+    if (r.has("sheet")) sheet(r.at("sheet"));
     if (r.has("bounds")) p.bounds = read_rect(r.at("bounds"));
     if (r.has("robot")) p.robot = read_robot(r.at("robot"));
-    if (r.has("sensor")) {
-      JsonReader s = r.at("sensor");
-      const std::string name = s.string();  // its own error already names the place
-      try {
-        p.sensor = model::sensor_from_string(name);
-      } catch (const Error& e) {
-        s.fail(e.what());
-      }
-    }
-    if (r.has("p_min")) {
-      auto v = r.at("p_min");
-      p.p_min = v.probability();
-      if (p.p_min > max_p_min)
-        v.fail(
-            "p_min must be at most 0.99999 (1 - 1e-5): beyond it the ellipses grow for a guarantee no Monte "
-            "Carlo run of a practical size can confirm");
-    }
+    if (r.has("sensor")) sensor(r.at("sensor"));
+    if (r.has("p_min")) p_min(r.at("p_min"));
     p.d_max = r.positive("d_max", p.d_max);
     if (r.has("ceiling_height")) {
       const auto h = r.at("ceiling_height");
       if (!(h.coordinate() > 0.0)) h.fail("expected a positive height in metres");
       p.ceiling_height = h.coordinate();
     }
-    if (p.sensor == model::SensorType::camera_marker) {
-      // The camera sees a marker within a circle set by its height: without one it sees nothing.
-      const auto h = p.default_landmark_height();
-      const char* key = r.has("ceiling_height") ? "ceiling_height" : r.has("robot") ? "robot" : "sensor";
-      if (!h)
-        r.at(key).fail(
-            "the camera-marker sensor needs the markers' height: set ceiling_height (or "
-            "robot.landmark_height)");
-      const double radius = model::camera_visible_radius(p.robot, *h - p.robot.sensor_height);
-      if (!(radius > 0.0))
-        r.at(key).fail("a marker " + std::to_string(*h - p.robot.sensor_height) +
-                       " m above the camera is never wholly in view (visible radius " + std::to_string(radius) +
-                       " m): raise the ceiling height, widen the opening angle or use smaller markers");
-    }
-    if (r.has("trajectories")) {
-      JsonReader ts = r.at("trajectories");
-      const size_t n = ts.size();
-      if (n > max_trajectories) ts.fail("more than " + std::to_string(max_trajectories) + " trajectories");
-      // Bounded work before anything is generated: per trajectory, then over the project.
-      for (size_t i = 0; i < n; ++i) {
-        p.trajectories.push_back(read_trajectory(ts.at(i), i));
-        try {
-          model::check_step_bound(p.trajectories.back(), p.robot);
-        } catch (const Error& e) {
-          ts.at(i).fail(e.what());
-        }
-      }
-      try {
-        model::check_project_steps(p.trajectories, p.robot);
-      } catch (const Error& e) {
-        ts.fail(e.what());
-      }
-    }
+    if (p.sensor == model::SensorType::camera_marker) camera_sees_markers();
+    if (r.has("trajectories")) trajectories(r.at("trajectories"));
     if (r.has("regions")) {
       JsonReader rs = r.at("regions");
       for (size_t i = 0, n = rs.size(); i < n; ++i) p.regions.push_back(read_region(rs.at(i), i));
     }
-    if (r.has("areas")) {
-      JsonReader as = r.at("areas");
-      std::set<std::string> names;
-      for (size_t i = 0, n = as.size(); i < n; ++i) {
-        p.areas.push_back(read_area(as.at(i), i, p.robot));
-        if (!names.insert(p.areas.back().name).second)
-          as.at(i).at("name").fail("another area is called \"" + p.areas.back().name + "\"");
-      }
-    }
-    if (r.has("landmarks")) {
-      JsonReader ls = r.at("landmarks");
-      const size_t n = ls.size();
-      if (n > max_landmarks) ls.fail("more than " + std::to_string(max_landmarks) + " landmarks");
-      std::set<std::string> ids;
-      std::map<int, std::string> numbers;
-      for (size_t i = 0; i < n; ++i) {
-        const Landmark& l = p.landmarks.emplace_back(read_landmark(ls.at(i)));
-        if (!ids.insert(l.id).second) ls.at(i).fail("duplicate landmark id \"" + l.id + "\"");
-        if (l.number > 0 && !numbers.emplace(l.number, l.id).second)
-          ls.at(i).at("number").fail("marker number " + std::to_string(l.number) + " is also " + numbers[l.number] +
-                                     "'s");
-      }
-    }
-    if (r.has("mounting")) {
-      JsonReader m = r.at("mounting");
-      m.expect_object();
-      if (m.has("allowed")) p.mounting.allowed = read_polygons(m.at("allowed"));
-      if (m.has("forbidden")) p.mounting.forbidden = read_polygons(m.at("forbidden"));
-      p.mounting.min_spacing = m.nonnegative("min_spacing", 0.0);
-      if (m.has("surfaces")) {
-        JsonReader list = m.at("surfaces");
-        auto& names = p.mounting.surfaces.emplace();
-        for (size_t i = 0; i < list.size(); ++i) names.push_back(list.at(i).string());
-      }
-      if (m.has("surface_spacing")) {
-        JsonReader v = m.at("surface_spacing");
-        p.mounting.surface_spacing = v.positive();
-        if (!(p.mounting.surface_spacing >= 0.01 && p.mounting.surface_spacing <= 100.0))
-          v.fail("surface_spacing must be in [0.01, 100] m");
-      }
-    }
+    if (r.has("areas")) areas(r.at("areas"));
+    if (r.has("landmarks")) landmarks(r.at("landmarks"));
+    if (r.has("mounting")) mounting(r.at("mounting"));
     if (r.has("montecarlo")) {
       r.accept("montecarlo");
       p.montecarlo = project::read_montecarlo_section(j["montecarlo"], source, &out.warnings);
@@ -399,32 +305,155 @@ LoadResult from_json(const json& j, const std::string& source) {
       JsonReader c = r.at("installation");
       p.installation = read_marker_codes(c);
     }
-    if (r.has("floorplan")) {
-      JsonReader f = r.at("floorplan");
-      f.expect_object();
-      // A version-1 section that held only the code table is no floor plan.
-      const bool codes_only = f.value().size() == 1 && f.has("installation");
-      Floorplan plan = read_floorplan(f, &p.installation);
-      const bool said =
-          std::any_of(plan.layers.begin(), plan.layers.end(), [](const PlanLayer& l) { return l.sight_given; });
-      if (!codes_only && !plan.layers.empty() && !said)
-        out.warnings.push_back(source +
-                               ": /floorplan: its layers block no sight line (a project from before line of "
-                               "sight); give them heights with 'waymark import-floorplan ... --layer-height "
-                               "LAYER=H|full' or in the editor's inspector (Floor plan)");
-      if (!codes_only) p.floorplan = std::move(plan);
-    }
-    if (p.mounting.surfaces) {
-      const auto names = p.floorplan ? p.floorplan->layer_names() : std::vector<std::string>{};
-      for (size_t i = 0; i < p.mounting.surfaces->size(); ++i)
-        if (std::find(names.begin(), names.end(), (*p.mounting.surfaces)[i]) == names.end())
-          out.warnings.push_back(source + ": /mounting/surfaces/" + std::to_string(i) +
-                                 ": the floor plan has no layer \"" + (*p.mounting.surfaces)[i] +
-                                 "\"; it carries no landmark");
-    }
+    if (r.has("floorplan")) floorplan(r.at("floorplan"));
+    if (p.mounting.surfaces) surfaces_on_the_plan();
     p.placement = section(r, "placement");
     p.extra = r.unread();
   }
+
+  void header() {
+    r.expect_object();
+    if (r.at("format").string() != "waymark-project") r.at("format").fail("not a waymark project");
+    const int version = r.at("version").integer();
+    if (version > project_format_version)
+      r.at("version").fail("written by a newer Waymark (format version " + std::to_string(version) +
+                           "); this build reads version " + std::to_string(project_format_version) +
+                           " and will not half-read it");
+    if (version < 1) r.at("version").fail("unknown format version " + std::to_string(version));
+    p.name = r.string("name", "");
+    p.description = r.string("description", "");
+  }
+
+  void sheet(JsonReader sh) {
+    sh.expect_object();
+    p.sheet.author = sh.string("author", "");
+    p.sheet.revision = sh.string("revision", "");
+    p.sheet.date = sh.string("date", "");
+    if (sh.has("north")) p.sheet.north_deg = sh.at("north").finite_number();
+  }
+
+  void sensor(JsonReader s) {
+    const std::string name = s.string();  // its own error already names the place
+    try {
+      p.sensor = model::sensor_from_string(name);
+    } catch (const Error& e) {
+      s.fail(e.what());
+    }
+  }
+
+  void p_min(JsonReader v) {
+    p.p_min = v.probability();
+    if (p.p_min > max_p_min)
+      v.fail(
+          "p_min must be at most 0.99999 (1 - 1e-5): beyond it the ellipses grow for a guarantee no Monte "
+          "Carlo run of a practical size can confirm");
+  }
+
+  // The camera sees a marker within a circle set by its height: without one it sees nothing.
+  void camera_sees_markers() {
+    const auto h = p.default_landmark_height();
+    const char* key = r.has("ceiling_height") ? "ceiling_height" : r.has("robot") ? "robot" : "sensor";
+    if (!h)
+      r.at(key).fail(
+          "the camera-marker sensor needs the markers' height: set ceiling_height (or "
+          "robot.landmark_height)");
+    const double radius = model::camera_visible_radius(p.robot, *h - p.robot.sensor_height);
+    if (!(radius > 0.0))
+      r.at(key).fail("a marker " + std::to_string(*h - p.robot.sensor_height) +
+                     " m above the camera is never wholly in view (visible radius " + std::to_string(radius) +
+                     " m): raise the ceiling height, widen the opening angle or use smaller markers");
+  }
+
+  void trajectories(JsonReader ts) {
+    const size_t n = ts.size();
+    if (n > max_trajectories) ts.fail("more than " + std::to_string(max_trajectories) + " trajectories");
+    // Bounded work before anything is generated: per trajectory, then over the project.
+    for (size_t i = 0; i < n; ++i) {
+      p.trajectories.push_back(read_trajectory(ts.at(i), i));
+      try {
+        model::check_step_bound(p.trajectories.back(), p.robot);
+      } catch (const Error& e) {
+        ts.at(i).fail(e.what());
+      }
+    }
+    try {
+      model::check_project_steps(p.trajectories, p.robot);
+    } catch (const Error& e) {
+      ts.fail(e.what());
+    }
+  }
+
+  void areas(JsonReader as) {
+    std::set<std::string> names;
+    for (size_t i = 0, n = as.size(); i < n; ++i) {
+      p.areas.push_back(read_area(as.at(i), i, p.robot));
+      if (!names.insert(p.areas.back().name).second)
+        as.at(i).at("name").fail("another area is called \"" + p.areas.back().name + "\"");
+    }
+  }
+
+  void landmarks(JsonReader ls) {
+    const size_t n = ls.size();
+    if (n > max_landmarks) ls.fail("more than " + std::to_string(max_landmarks) + " landmarks");
+    std::set<std::string> ids;
+    std::map<int, std::string> numbers;
+    for (size_t i = 0; i < n; ++i) {
+      const Landmark& l = p.landmarks.emplace_back(read_landmark(ls.at(i)));
+      if (!ids.insert(l.id).second) ls.at(i).fail("duplicate landmark id \"" + l.id + "\"");
+      if (l.number > 0 && !numbers.emplace(l.number, l.id).second)
+        ls.at(i).at("number").fail("marker number " + std::to_string(l.number) + " is also " + numbers[l.number] +
+                                   "'s");
+    }
+  }
+
+  void mounting(JsonReader m) {
+    m.expect_object();
+    if (m.has("allowed")) p.mounting.allowed = read_polygons(m.at("allowed"));
+    if (m.has("forbidden")) p.mounting.forbidden = read_polygons(m.at("forbidden"));
+    p.mounting.min_spacing = m.nonnegative("min_spacing", 0.0);
+    if (m.has("surfaces")) {
+      JsonReader list = m.at("surfaces");
+      auto& names = p.mounting.surfaces.emplace();
+      for (size_t i = 0; i < list.size(); ++i) names.push_back(list.at(i).string());
+    }
+    if (m.has("surface_spacing")) {
+      JsonReader v = m.at("surface_spacing");
+      p.mounting.surface_spacing = v.positive();
+      if (!(p.mounting.surface_spacing >= 0.01 && p.mounting.surface_spacing <= 100.0))
+        v.fail("surface_spacing must be in [0.01, 100] m");
+    }
+  }
+
+  void floorplan(JsonReader f) {
+    f.expect_object();
+    // A version-1 section that held only the code table is no floor plan.
+    const bool codes_only = f.value().size() == 1 && f.has("installation");
+    Floorplan plan = read_floorplan(f, &p.installation);
+    const bool said =
+        std::any_of(plan.layers.begin(), plan.layers.end(), [](const PlanLayer& l) { return l.sight_given; });
+    if (!codes_only && !plan.layers.empty() && !said)
+      out.warnings.push_back(source +
+                             ": /floorplan: its layers block no sight line (a project from before line of "
+                             "sight); give them heights with 'waymark import-floorplan ... --layer-height "
+                             "LAYER=H|full' or in the editor's inspector (Floor plan)");
+    if (!codes_only) p.floorplan = std::move(plan);
+  }
+
+  void surfaces_on_the_plan() {
+    const auto names = p.floorplan ? p.floorplan->layer_names() : std::vector<std::string>{};
+    for (size_t i = 0; i < p.mounting.surfaces->size(); ++i)
+      if (std::find(names.begin(), names.end(), (*p.mounting.surfaces)[i]) == names.end())
+        out.warnings.push_back(source + ": /mounting/surfaces/" + std::to_string(i) +
+                               ": the floor plan has no layer \"" + (*p.mounting.surfaces)[i] +
+                               "\"; it carries no landmark");
+  }
+};
+
+}  // namespace
+
+LoadResult from_json(const json& j, const std::string& source) {
+  LoadResult out;
+  ProjectReader(j, source, out).read();
   return out;
 }
 
@@ -453,36 +482,33 @@ LoadResult load_project(const std::filesystem::path& path) {
   return parse_project(ss.str(), path.string());
 }
 
-json to_json(const Project& p) {
-  json j = p.extra;
-  j["format"] = "waymark-project";
-  j["version"] = project_format_version;
-  j["name"] = p.name;
-  if (!p.description.empty()) j["description"] = p.description;
-  if (p.sheet != SheetInfo{}) {
-    json sh = json::object();
-    if (!p.sheet.author.empty()) sh["author"] = p.sheet.author;
-    if (!p.sheet.revision.empty()) sh["revision"] = p.sheet.revision;
-    if (!p.sheet.date.empty()) sh["date"] = p.sheet.date;
-    if (p.sheet.north_deg != 0.0) sh["north"] = p.sheet.north_deg;
-    j["sheet"] = sh;
-  }
-  j["bounds"] = vector_json(p.bounds);
-  const auto& r = p.robot;
-  j["robot"] = {{"profile", r.name},
-                {"dt", r.dt},
-                {"sigma_v", r.sigma_v},
-                {"sigma_omega", r.sigma_omega},
-                {"sigma_r", r.sigma_r},
-                {"sigma_b", r.sigma_b},
-                {"fov", r.fov},
-                {"sigma0", vector_json(r.sigma0)},
-                {"lqr_c", vector_json(r.lqr_c)},
-                {"lqr_d", vector_json(r.lqr_d)},
-                {"cruise_speed", r.cruise_speed},
-                {"max_turn_rate", r.max_turn_rate},
-                {"path_tolerance", r.path_tolerance}};
-  if (r.radius != model::RobotProfile{}.radius) j["robot"]["radius"] = r.radius;
+namespace {
+
+// The project file's writer, one function a section.
+json sheet_json(const SheetInfo& s) {
+  json sh = json::object();
+  if (!s.author.empty()) sh["author"] = s.author;
+  if (!s.revision.empty()) sh["revision"] = s.revision;
+  if (!s.date.empty()) sh["date"] = s.date;
+  if (s.north_deg != 0.0) sh["north"] = s.north_deg;
+  return sh;
+}
+
+json robot_json(const model::RobotProfile& r) {
+  json jr = {{"profile", r.name},
+             {"dt", r.dt},
+             {"sigma_v", r.sigma_v},
+             {"sigma_omega", r.sigma_omega},
+             {"sigma_r", r.sigma_r},
+             {"sigma_b", r.sigma_b},
+             {"fov", r.fov},
+             {"sigma0", vector_json(r.sigma0)},
+             {"lqr_c", vector_json(r.lqr_c)},
+             {"lqr_d", vector_json(r.lqr_d)},
+             {"cruise_speed", r.cruise_speed},
+             {"max_turn_rate", r.max_turn_rate},
+             {"path_tolerance", r.path_tolerance}};
+  if (r.radius != model::RobotProfile{}.radius) jr["radius"] = r.radius;
   const model::RobotProfile ref = model::reference_profile();
   const bool hardware =
       r.r_min != ref.r_min || r.sensor_height != ref.sensor_height || r.landmark_height != ref.landmark_height ||
@@ -490,28 +516,27 @@ json to_json(const Project& p) {
       r.sigma_psi != ref.sigma_psi || r.marker_yaw != ref.marker_yaw || r.paper_visibility != ref.paper_visibility ||
       r.p_detect != ref.p_detect || r.min_visible != ref.min_visible || r.surface_mounted != ref.surface_mounted ||
       r.source != ref.source || (r.name != ref.name && model::hardware_profile(r.name).has_value());
-  if (hardware) {  // written in full, so that a named profile's later defaults never change this file's meaning
-    auto& jr = j["robot"];
-    jr["r_min"] = r.r_min;
-    jr["sensor_height"] = r.sensor_height;
-    if (r.landmark_height) jr["landmark_height"] = *r.landmark_height;
-    jr["opening_angle"] = r.opening_angle;
-    jr["marker_size"] = r.marker_size;
-    jr["sigma_p"] = r.sigma_p;
-    jr["sigma_psi"] = r.sigma_psi;
-    jr["marker_yaw"] = r.marker_yaw;
-    jr["paper_visibility"] = r.paper_visibility;
-    jr["p_detect"] = r.p_detect;
-    jr["min_visible"] = r.min_visible;
-    jr["surface_mounted"] = r.surface_mounted;
-    if (!r.source.empty()) jr["source"] = r.source;
-  }
-  j["sensor"] = std::string(model::to_string(p.sensor));
-  j["p_min"] = p.p_min;
-  j["d_max"] = p.d_max;
-  if (p.ceiling_height) j["ceiling_height"] = *p.ceiling_height;
-  j["trajectories"] = json::array();
-  for (const auto& t : p.trajectories) {
+  if (!hardware) return jr;
+  // Written in full, so that a named profile's later defaults never change this file's meaning.
+  jr["r_min"] = r.r_min;
+  jr["sensor_height"] = r.sensor_height;
+  if (r.landmark_height) jr["landmark_height"] = *r.landmark_height;
+  jr["opening_angle"] = r.opening_angle;
+  jr["marker_size"] = r.marker_size;
+  jr["sigma_p"] = r.sigma_p;
+  jr["sigma_psi"] = r.sigma_psi;
+  jr["marker_yaw"] = r.marker_yaw;
+  jr["paper_visibility"] = r.paper_visibility;
+  jr["p_detect"] = r.p_detect;
+  jr["min_visible"] = r.min_visible;
+  jr["surface_mounted"] = r.surface_mounted;
+  if (!r.source.empty()) jr["source"] = r.source;
+  return jr;
+}
+
+json trajectories_json(const std::vector<model::TrajectorySpec>& trajectories) {
+  json out = json::array();
+  for (const auto& t : trajectories) {
     json jt = {{"name", t.name}, {"closed", t.closed}};
     if (t.cruise_speed) jt["cruise_speed"] = *t.cruise_speed;
     json w = json::array();
@@ -521,34 +546,44 @@ json to_json(const Project& p) {
       w.push_back(jw);
     }
     jt["waypoints"] = w;
-    j["trajectories"].push_back(jt);
+    out.push_back(jt);
   }
-  j["regions"] = json::array();
-  for (const auto& g : p.regions) {
+  return out;
+}
+
+json regions_json(const std::vector<model::Region>& regions) {
+  json out = json::array();
+  for (const auto& g : regions) {
     json jg = {{"name", g.name}, {"d_max", g.d_max}};
     if (g.rect)
       jg["rect"] = vector_json(*g.rect);
     else
       jg["polygon"] = polygon_json(g.polygon);
-    j["regions"].push_back(jg);
+    out.push_back(jg);
   }
-  if (!p.areas.empty()) {
-    j["areas"] = json::array();
-    for (const auto& a : p.areas) {
-      json ja = {{"name", a.name}, {"outline", polygon_json(a.outline)}};
-      if (!a.holes.empty()) {
-        ja["holes"] = json::array();
-        for (const auto& h : a.holes) ja["holes"].push_back(polygon_json(h));
-      }
-      if (a.d_max) ja["d_max"] = *a.d_max;
-      if (a.speed) ja["speed"] = *a.speed;
-      ja["lane_spacing"] = a.lane_spacing;
-      ja["headings"] = a.headings;
-      j["areas"].push_back(ja);
+  return out;
+}
+
+json areas_json(const std::vector<model::Area>& areas) {
+  json out = json::array();
+  for (const auto& a : areas) {
+    json ja = {{"name", a.name}, {"outline", polygon_json(a.outline)}};
+    if (!a.holes.empty()) {
+      ja["holes"] = json::array();
+      for (const auto& h : a.holes) ja["holes"].push_back(polygon_json(h));
     }
+    if (a.d_max) ja["d_max"] = *a.d_max;
+    if (a.speed) ja["speed"] = *a.speed;
+    ja["lane_spacing"] = a.lane_spacing;
+    ja["headings"] = a.headings;
+    out.push_back(ja);
   }
-  j["landmarks"] = json::array();
-  for (const auto& l : p.landmarks) {
+  return out;
+}
+
+json landmarks_json(const std::vector<Landmark>& landmarks) {
+  json out = json::array();
+  for (const auto& l : landmarks) {
     json jl = {{"id", l.id}};
     if (l.number > 0) jl["number"] = l.number;
     jl["x"] = l.x;
@@ -557,17 +592,42 @@ json to_json(const Project& p) {
     if (l.yaw) jl["yaw"] = *l.yaw;
     if (l.fixed) jl["fixed"] = true;
     if (!l.label.empty()) jl["label"] = l.label;
-    j["landmarks"].push_back(jl);
+    out.push_back(jl);
   }
-  json m = {{"min_spacing", p.mounting.min_spacing}};
+  return out;
+}
+
+json mounting_json(const MountingConstraints& mounting) {
+  json m = {{"min_spacing", mounting.min_spacing}};
   m["allowed"] = json::array();
-  for (const auto& poly : p.mounting.allowed) m["allowed"].push_back(polygon_json(poly));
+  for (const auto& poly : mounting.allowed) m["allowed"].push_back(polygon_json(poly));
   m["forbidden"] = json::array();
-  for (const auto& poly : p.mounting.forbidden) m["forbidden"].push_back(polygon_json(poly));
-  if (p.mounting.surfaces) m["surfaces"] = *p.mounting.surfaces;
-  if (p.mounting.surface_spacing != MountingConstraints{}.surface_spacing)
-    m["surface_spacing"] = p.mounting.surface_spacing;
-  j["mounting"] = m;
+  for (const auto& poly : mounting.forbidden) m["forbidden"].push_back(polygon_json(poly));
+  if (mounting.surfaces) m["surfaces"] = *mounting.surfaces;
+  if (mounting.surface_spacing != MountingConstraints{}.surface_spacing) m["surface_spacing"] = mounting.surface_spacing;
+  return m;
+}
+
+}  // namespace
+
+json to_json(const Project& p) {
+  json j = p.extra;
+  j["format"] = "waymark-project";
+  j["version"] = project_format_version;
+  j["name"] = p.name;
+  if (!p.description.empty()) j["description"] = p.description;
+  if (p.sheet != SheetInfo{}) j["sheet"] = sheet_json(p.sheet);
+  j["bounds"] = vector_json(p.bounds);
+  j["robot"] = robot_json(p.robot);
+  j["sensor"] = std::string(model::to_string(p.sensor));
+  j["p_min"] = p.p_min;
+  j["d_max"] = p.d_max;
+  if (p.ceiling_height) j["ceiling_height"] = *p.ceiling_height;
+  j["trajectories"] = trajectories_json(p.trajectories);
+  j["regions"] = regions_json(p.regions);
+  if (!p.areas.empty()) j["areas"] = areas_json(p.areas);
+  j["landmarks"] = landmarks_json(p.landmarks);
+  j["mounting"] = mounting_json(p.mounting);
   if (p.montecarlo) j["montecarlo"] = project::montecarlo_section_json(*p.montecarlo);
   if (p.formation) j["formation"] = formation::formation_section_json(*p.formation);
   if (p.floorplan) j["floorplan"] = floorplan_json(*p.floorplan);
