@@ -233,6 +233,7 @@ class Episode {
   // Otherwise each is applied as it is found.
   void measure(int t) {
     mu_bar_ = mu_;
+    nees_now_ = std::numeric_limits<double>::quiet_NaN();  // the prediction moved the state
     const int need = prof_.min_visible;
     detected_.clear();
     seen_ = 0;
@@ -277,14 +278,16 @@ class Episode {
     const EpisodeModel::Seen& lm = model_.seen[j];
     const double dx = lm.x - x_[0], dy = lm.y - x_[1], d2 = dx * dx + dy * dy;
     const double px = lm.x - mu_bar_[0], py = lm.y - mu_bar_[1], q = px * px + py * py;
-    const double nees_before = probe_ ? nees() : 0.0;
+    // The NEES after one update of a step is the next one's before: the same state, the same number.
+    const double nees_before = !probe_ ? 0.0 : std::isnan(nees_now_) ? nees() : nees_now_;
     if (planar_rows_)
       update_planar(j, lm, dx, dy, d2, px, py, q);
     else
       update_rows(j, lm);
-    if (probe_)
-      probe_->updates.push_back(
-          {static_cast<float>(std::sqrt(d2)), nees_before <= nees_q999_3dof && !(nees() <= nees_q999_3dof)});
+    if (!probe_) return;
+    nees_now_ = nees();
+    probe_->updates.push_back(
+        {static_cast<float>(std::sqrt(d2)), nees_before <= nees_q999_3dof && !(nees_now_ <= nees_q999_3dof)});
   }
 
   // Range and bearing written out: z - h(mu_bar) needs one atan2, the angle from the predicted to the true
@@ -432,6 +435,7 @@ class Episode {
   bool alive_ = true;      // the real loop has not diverged
   double max_dev2_ = 0.0;  // the largest squared deviation so far
   int seen_ = 0;           // landmarks truly in view at the current step
+  double nees_now_ = 0.0;  // with a probe: the NEES after this step's last update (NaN before its first)
   // Scratch kept across episodes of a thread: the step's draws (for the linearized loop), the landmarks near an
   // off-path robot, and the detections waiting for min_visible.
   static thread_local std::vector<Draw> draws_;
