@@ -111,11 +111,11 @@ TEST(EditorUi, ResultsArriveWithoutBlockingAndPanelsArePainted) {
   h.app->open(t1);
   auto& s = h.app->state();
   h.frame();
-  ASSERT_TRUE(s.worker->wait_for(s.doc.revision(), jobs::Stage::done, 60.0));
+  ASSERT_TRUE(s.live.worker().wait_for(s.doc.revision(), jobs::Stage::done, 60.0));
   h.frame();
-  ASSERT_TRUE(s.results);
-  EXPECT_EQ(s.results->revision, s.doc.revision());
-  ASSERT_FALSE(s.mc_history.empty());
+  ASSERT_TRUE(s.live.results());
+  EXPECT_EQ(s.live.results()->revision, s.doc.revision());
+  ASSERT_FALSE(s.live.mc_history().empty());
   // The canvas shows more than its background, and each panel paints its rectangle.
   const auto& l = h.app->layout();
   const auto& img = h.last;
@@ -142,10 +142,10 @@ TEST(EditorUi, ResultsArriveWithoutBlockingAndPanelsArePainted) {
   h.app->open(project);
   auto& s = h.app->state();
   h.frame();
-  if (!s.worker->wait_for(s.doc.revision(), jobs::Stage::done, 60.0))
+  if (!s.live.worker().wait_for(s.doc.revision(), jobs::Stage::done, 60.0))
     return ::testing::AssertionFailure() << project << ": not done in 60 s";
   h.frame();
-  if (!(s.results && s.results->montecarlo)) return ::testing::AssertionFailure() << project << ": no Monte Carlo";
+  if (!(s.live.results() && s.live.results()->montecarlo)) return ::testing::AssertionFailure() << project << ": no Monte Carlo";
   return ::testing::AssertionSuccess();
 }
 
@@ -156,7 +156,7 @@ TEST(EditorUi, TheLiveMonteCarloRunsUntilDecidedOnTheChosenGuarantee) {
   START_OR_SKIP(h);
   ASSERT_TRUE(open_automatic(h, std::string(WAYMARK_SOURCE_DIR) + "/projects/t1-figure-eight-bearing.json"));
   auto& s = h.app->state();
-  const auto& steps = *s.results->montecarlo;
+  const auto& steps = *s.live.results()->montecarlo;
   EXPECT_TRUE(steps.stopped_early) << steps.episodes_done;
   EXPECT_EQ(steps.episodes_done % montecarlo::auto_batch, 0);
   EXPECT_EQ(steps.guarantee, montecarlo::Guarantee::steps);
@@ -167,11 +167,11 @@ TEST(EditorUi, TheLiveMonteCarloRunsUntilDecidedOnTheChosenGuarantee) {
     p.montecarlo = m;
   });
   h.frame();
-  ASSERT_TRUE(s.worker->wait_for(s.doc.revision(), jobs::Stage::done, 60.0));
+  ASSERT_TRUE(s.live.worker().wait_for(s.doc.revision(), jobs::Stage::done, 60.0));
   h.frame();
-  ASSERT_TRUE(s.results && s.results->montecarlo);
-  EXPECT_EQ(s.results->montecarlo->guarantee, montecarlo::Guarantee::run);
-  EXPECT_EQ(s.results->montecarlo->decisive(), s.results->montecarlo->run_verdict);
+  ASSERT_TRUE(s.live.results() && s.live.results()->montecarlo);
+  EXPECT_EQ(s.live.results()->montecarlo->guarantee, montecarlo::Guarantee::run);
+  EXPECT_EQ(s.live.results()->montecarlo->decisive(), s.live.results()->montecarlo->run_verdict);
   h.key(GLFW_KEY_Z, true);
   EXPECT_FALSE(s.doc.project().montecarlo &&
                s.doc.project().montecarlo->settings.guarantee == montecarlo::Guarantee::run);
@@ -184,8 +184,8 @@ TEST(EditorUi, RunMoreContinuesTheLiveMonteCarlo) {
   START_OR_SKIP(h);
   ASSERT_TRUE(open_automatic(h, std::string(WAYMARK_SOURCE_DIR) + "/projects/t1-figure-eight-bearing.json"));
   auto& s = h.app->state();
-  const std::int64_t first = s.results->montecarlo->episodes_done;
-  const size_t points = s.mc_history.size();
+  const std::int64_t first = s.live.results()->montecarlo->episodes_done;
+  const size_t points = s.live.mc_history().size();
   ASSERT_FALSE(h.items["tab p_MC"].empty());
   h.press(h.items["tab p_MC"].front());
   h.frame();
@@ -193,18 +193,18 @@ TEST(EditorUi, RunMoreContinuesTheLiveMonteCarlo) {
   h.press(h.items["run more"].front());
   h.frame();
   const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (!(s.results && s.results->montecarlo && s.results->montecarlo->episodes_done > first &&
-           s.results->montecarlo->complete()) &&
+  while (!(s.live.results() && s.live.results()->montecarlo && s.live.results()->montecarlo->episodes_done > first &&
+           s.live.results()->montecarlo->complete()) &&
          std::chrono::steady_clock::now() < until) {
     h.frame();
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  ASSERT_TRUE(s.results && s.results->montecarlo);
-  const auto& m = *s.results->montecarlo;
-  EXPECT_EQ(s.results->revision, s.doc.revision());
+  ASSERT_TRUE(s.live.results() && s.live.results()->montecarlo);
+  const auto& m = *s.live.results()->montecarlo;
+  EXPECT_EQ(s.live.results()->revision, s.doc.revision());
   EXPECT_GE(m.episodes_done, 2 * first);
   EXPECT_EQ(m.reused_trajectories, static_cast<int>(m.trajectories.size())) << "the batches already run are kept";
-  EXPECT_GT(s.mc_history.size(), points) << "the curve goes on";
+  EXPECT_GT(s.live.mc_history().size(), points) << "the curve goes on";
   // The same numbers as a fresh run of that length with the same batches.
   montecarlo::Settings fixed = s.doc.project().montecarlo_settings();
   fixed.episodes = m.episodes_done, fixed.until_decided = false, fixed.batch = montecarlo::auto_batch;
@@ -220,7 +220,7 @@ TEST(EditorUi, AWarehouseCanvasIsDrawnWhole) {
   h.app->open(std::string(WAYMARK_SOURCE_DIR) + "/projects/warehouse-60x40.json");
   auto& s = h.app->state();
   h.frame();
-  ASSERT_TRUE(s.worker->wait_for(s.doc.revision(), jobs::Stage::done, 120.0));
+  ASSERT_TRUE(s.live.worker().wait_for(s.doc.revision(), jobs::Stage::done, 120.0));
   h.frame();
   h.frame();
   const auto& l = h.app->layout();
@@ -258,10 +258,10 @@ TEST(EditorUi, AutoPlaceShowsLandmarksAsTheyAreAddedThenAppliesThem) {
   s.placement.prune = false;
   auto snap = std::make_shared<jobs::Snapshot>();
   snap->project = s.doc.project();
-  ASSERT_TRUE(s.worker->start_placement(snap, s.doc.revision(), s.placement));
+  ASSERT_TRUE(s.live.worker().start_placement(snap, s.doc.revision(), s.placement));
   size_t most = 0;
   int growing = 0;
-  for (int i = 0; i < 20000 && (s.worker->job_running() || most == 0); ++i) {
+  for (int i = 0; i < 20000 && (s.live.worker().job_running() || most == 0); ++i) {
     const size_t before = s.canvas.provisional.size();
     h.draw();
     if (s.canvas.provisional.size() > before) ++growing;
@@ -282,17 +282,17 @@ TEST(EditorUi, RepairHereKeepsEveryMarkerAndAddsWhereTheEditBrokeTheGuarantee) {
   const auto before = s.doc.project().landmarks;
   s.doc.edit("New aisle", [](project::Project& p) { p.trajectories.push_back(test_support::new_aisle()); });
   h.frame();
-  ASSERT_TRUE(s.worker->wait_for(s.doc.revision(), jobs::Stage::done, 120.0));
+  ASSERT_TRUE(s.live.worker().wait_for(s.doc.revision(), jobs::Stage::done, 120.0));
   h.frame();
-  ASSERT_TRUE(s.results && s.results->analysis);
-  ASSERT_FALSE(s.results->analysis->guarantee_holds());
+  ASSERT_TRUE(s.live.results() && s.live.results()->analysis);
+  ASSERT_FALSE(s.live.results()->analysis->guarantee_holds());
   // What the "Repair here" button starts: the placement with every landmark kept.
   placement::Options o = s.placement;
   o.extend = true;
   auto snap = std::make_shared<jobs::Snapshot>();
   snap->project = s.doc.project();
-  ASSERT_TRUE(s.worker->start_placement(snap, s.doc.revision(), o));
-  for (int i = 0; i < 20000 && s.worker->job_running(); ++i) h.draw();
+  ASSERT_TRUE(s.live.worker().start_placement(snap, s.doc.revision(), o));
+  for (int i = 0; i < 20000 && s.live.worker().job_running(); ++i) h.draw();
   h.frame();
   const auto& after = s.doc.project().landmarks;
   ASSERT_GT(after.size(), before.size());
@@ -301,9 +301,9 @@ TEST(EditorUi, RepairHereKeepsEveryMarkerAndAddsWhereTheEditBrokeTheGuarantee) {
     EXPECT_EQ(after[i].position(), before[i].position());
   }
   h.frame();  // submits the applied revision
-  ASSERT_TRUE(s.worker->wait_for(s.doc.revision(), jobs::Stage::done, 120.0));
+  ASSERT_TRUE(s.live.worker().wait_for(s.doc.revision(), jobs::Stage::done, 120.0));
   h.frame();
-  EXPECT_TRUE(s.results->analysis->guarantee_holds());
+  EXPECT_TRUE(s.live.results()->analysis->guarantee_holds());
 }
 
 // JobResult::revision: a landmark moved while auto-place runs keeps the user's position; the placement's
@@ -321,11 +321,11 @@ TEST(EditorUi, AnEditDuringAutoPlaceSurvives) {
   o.extend = true;
   auto snap = std::make_shared<jobs::Snapshot>();
   snap->project = s.doc.project();
-  ASSERT_TRUE(s.worker->start_placement(snap, s.doc.revision(), o));
+  ASSERT_TRUE(s.live.worker().start_placement(snap, s.doc.revision(), o));
   // The user drags L1 by 2 m while the job runs.
   s.doc.edit("Move landmark", [](project::Project& p) { p.landmarks[0].x += 2.0; });
   const double moved_x = s.doc.project().landmarks[0].x;
-  for (int i = 0; i < 20000 && s.worker->job_running(); ++i) h.draw();
+  for (int i = 0; i < 20000 && s.live.worker().job_running(); ++i) h.draw();
   h.frame();
   const auto& after = s.doc.project().landmarks;
   ASSERT_GT(after.size(), before.size()) << "the placement's additions arrived";
@@ -483,7 +483,7 @@ TEST(EditorUi, PanMovesThePictureAndRedrawsWhenItSettles) {
   h.app->open(t1);
   auto& s = h.app->state();
   h.frame();
-  ASSERT_TRUE(s.worker->wait_for(s.doc.revision(), jobs::Stage::done, 60.0));
+  ASSERT_TRUE(s.live.worker().wait_for(s.doc.revision(), jobs::Stage::done, 60.0));
   h.frame();
   const auto& l = h.app->layout();
   const ImVec2 start(l.canvas_pos.x() + 0.5f * l.canvas_size.x(), l.canvas_pos.y() + 0.5f * l.canvas_size.y());
@@ -513,18 +513,18 @@ TEST(EditorUi, FormationRobotDragKeepsDMinAndUpdatesPinf) {
   h.app->open(std::string(WAYMARK_SOURCE_DIR) + "/projects/formation-n3.json");
   auto& s = h.app->state();
   h.frame();
-  ASSERT_TRUE(s.worker->wait_for(s.doc.revision(), jobs::Stage::formation, 30.0));
+  ASSERT_TRUE(s.live.worker().wait_for(s.doc.revision(), jobs::Stage::formation, 30.0));
   h.frame();
-  const double trace0 = s.results->formation->trace;
+  const double trace0 = s.live.results()->formation->trace;
   s.canvas.tool = canvas::Tool::robot;
   const auto f = *s.doc.project().formation;
   h.drag(f.team.robots[1].position, f.team.robots[2].position);  // onto robot 3
   const auto g = *s.doc.project().formation;
   EXPECT_GE((g.team.robots[1].position - g.team.robots[2].position).norm(), g.team.d_min * 0.999);
-  ASSERT_TRUE(s.worker->wait_for(s.doc.revision(), jobs::Stage::formation, 30.0));
+  ASSERT_TRUE(s.live.worker().wait_for(s.doc.revision(), jobs::Stage::formation, 30.0));
   h.frame();
-  EXPECT_EQ(s.results->revision, s.doc.revision());
-  EXPECT_NE(s.results->formation->trace, trace0);
+  EXPECT_EQ(s.live.results()->revision, s.doc.revision());
+  EXPECT_NE(s.live.results()->formation->trace, trace0);
 }
 
 // Issue 21: the verdict panel is on screen whatever is selected, and its "show" button, pressed through
@@ -539,11 +539,11 @@ TEST(EditorUi, TheVerdictPanelShowsWhereTheGuaranteeFails) {
   h.app->open(file);
   h.frame();
   auto& s = h.app->state();
-  ASSERT_TRUE(s.worker->wait_for(s.doc.revision(), jobs::Stage::done, 60.0));
+  ASSERT_TRUE(s.live.worker().wait_for(s.doc.revision(), jobs::Stage::done, 60.0));
   h.frame();
   h.frame();
-  ASSERT_TRUE(s.results && s.results->analysis);
-  const auto& ta = s.results->analysis->trajectories[0];
+  ASSERT_TRUE(s.live.results() && s.live.results()->analysis);
+  const auto& ta = s.live.results()->analysis->trajectories[0];
   ASSERT_FALSE(ta.guarantee_holds());
   ASSERT_FALSE(h.items["verdict"].empty()) << "a failing route has its show button";
   h.press(h.items["verdict"].front());  // the overall row's: the first failing route
@@ -559,7 +559,7 @@ size_t leave_a_one_point_route(UiHarness& h) {
   h.app->open(t1);
   h.frame();
   auto& s = h.app->state();
-  EXPECT_TRUE(s.worker->wait_for(s.doc.revision(), jobs::Stage::done, 60.0));
+  EXPECT_TRUE(s.live.worker().wait_for(s.doc.revision(), jobs::Stage::done, 60.0));
   const size_t before = s.doc.project().trajectories.size();
   s.canvas.tool = canvas::Tool::trajectory;
   h.click({1.0, 1.0});
@@ -577,14 +577,14 @@ TEST(EditorUi, AStrayClickNeverStopsTheAnalysisAndIsDeletedInOneClick) {
   START_OR_SKIP(h);
   auto& s = h.app->state();
   const size_t before = leave_a_one_point_route(h);
-  ASSERT_TRUE(s.worker->wait_for(s.doc.revision(), jobs::Stage::analysing, 60.0) ||
-              s.worker->wait_for(s.doc.revision(), jobs::Stage::done, 60.0));
-  for (int i = 0; i < 200 && !(s.results && s.results->revision == s.doc.revision()); ++i) h.draw();
-  ASSERT_TRUE(s.results && s.results->analysis) << (s.results ? s.results->analysis_error : "no results");
-  EXPECT_TRUE(s.results->analysis_error.empty()) << s.results->analysis_error;
-  ASSERT_EQ(s.results->analysis->trajectories.size(), before + 1);
-  EXPECT_TRUE(s.results->analysis->trajectories.front().broken.empty()) << "the good route is analysed";
-  EXPECT_FALSE(s.results->analysis->trajectories.back().broken.empty());
+  ASSERT_TRUE(s.live.worker().wait_for(s.doc.revision(), jobs::Stage::analysing, 60.0) ||
+              s.live.worker().wait_for(s.doc.revision(), jobs::Stage::done, 60.0));
+  for (int i = 0; i < 200 && !(s.live.results() && s.live.results()->revision == s.doc.revision()); ++i) h.draw();
+  ASSERT_TRUE(s.live.results() && s.live.results()->analysis) << (s.live.results() ? s.live.results()->analysis_error : "no results");
+  EXPECT_TRUE(s.live.results()->analysis_error.empty()) << s.live.results()->analysis_error;
+  ASSERT_EQ(s.live.results()->analysis->trajectories.size(), before + 1);
+  EXPECT_TRUE(s.live.results()->analysis->trajectories.front().broken.empty()) << "the good route is analysed";
+  EXPECT_FALSE(s.live.results()->analysis->trajectories.back().broken.empty());
   h.frame();
   // The broken route's buttons: "show", then "delete" (the last one the panel drew).
   ASSERT_GE(h.items["verdict"].size(), 2u);
@@ -601,8 +601,8 @@ TEST(EditorUi, AHalfDrawnRouteIsFinishedInOneClick) {
   auto& s = h.app->state();
   const size_t before = leave_a_one_point_route(h);
   h.wait_for_analysis();
-  ASSERT_TRUE(s.results && s.results->analysis);
-  ASSERT_FALSE(s.results->analysis->trajectories.back().broken.empty());
+  ASSERT_TRUE(s.live.results() && s.live.results()->analysis);
+  ASSERT_FALSE(s.live.results()->analysis->trajectories.back().broken.empty());
   h.frame();
   ASSERT_GE(h.items["verdict"].size(), 3u);     // show, finish, delete
   s.canvas.polygon = {{5, 5}, {6, 5}, {6, 6}};  // a forbidden zone half drawn with another tool
@@ -615,9 +615,9 @@ TEST(EditorUi, AHalfDrawnRouteIsFinishedInOneClick) {
   ASSERT_EQ(s.doc.project().trajectories.size(), before + 1) << "the click went to the half-drawn route";
   EXPECT_EQ(s.doc.project().trajectories.back().waypoints.size(), 2u);
   h.wait_for_analysis();
-  ASSERT_TRUE(s.results && s.results->analysis && s.results->revision == s.doc.revision());
-  EXPECT_TRUE(s.results->analysis->trajectories.back().broken.empty())
-      << s.results->analysis->trajectories.back().broken;
+  ASSERT_TRUE(s.live.results() && s.live.results()->analysis && s.live.results()->revision == s.doc.revision());
+  EXPECT_TRUE(s.live.results()->analysis->trajectories.back().broken.empty())
+      << s.live.results()->analysis->trajectories.back().broken;
 }
 
 // Issue 21: a route drawn with the tool is driven along what was drawn: a rectangle's corners rounded
@@ -639,8 +639,8 @@ TEST(EditorUi, ADrawnRouteIsDrivenAlongTheDrawing) {
   const auto drawn = s.doc.project().trajectories.back();
   ASSERT_EQ(drawn.waypoints.size(), 5u);
   h.wait_for_analysis();
-  ASSERT_TRUE(s.results && s.results->analysis && s.results->revision == s.doc.revision());
-  const auto& tr = s.results->analysis->trajectories.back().trajectory;
+  ASSERT_TRUE(s.live.results() && s.live.results()->analysis && s.live.results()->revision == s.doc.revision());
+  const auto& tr = s.live.results()->analysis->trajectories.back().trajectory;
   EXPECT_EQ(tr.tolerance, 0.25);
   // 16 cruise steps round a right angle: r = 0.05 / (2 sin(pi / 64)), r (sqrt 2 - 1) = 0.211 m from the corner
   // (the clicked corners are right angles to a pixel).
@@ -661,8 +661,8 @@ TEST(EditorUi, ADrawnRouteIsDrivenAlongTheDrawing) {
   s.doc.edit("Dwell", [&](project::Project& p) { p.trajectories[ti].waypoints[1].dwell = 2.0; });
   h.frame();
   h.wait_for_analysis();
-  ASSERT_TRUE(s.results && s.results->analysis && s.results->revision == s.doc.revision());
-  const auto& dwelt = s.results->analysis->trajectories.back().trajectory;
+  ASSERT_TRUE(s.live.results() && s.live.results()->analysis && s.live.results()->revision == s.doc.revision());
+  const auto& dwelt = s.live.results()->analysis->trajectories.back().trajectory;
   int still = 0;
   for (int t = 1; t <= dwelt.T(); ++t)
     if (dwelt.u[t][0] == 0.0 && dwelt.u[t][1] == 0.0) {

@@ -331,9 +331,9 @@ TEST(FacilityDialogs, TheMonteCarloResultOnScreenGoesIntoTheExport) {
   h.app->open(t1);
   auto& s = h.app->state();
   h.frame();  // submits the document to the worker
-  ASSERT_TRUE(s.worker->wait_for(s.doc.revision(), jobs::Stage::done, 120.0));
+  ASSERT_TRUE(s.live.worker().wait_for(s.doc.revision(), jobs::Stage::done, 120.0));
   for (int i = 0; i < 3; ++i) h.frame();
-  ASSERT_TRUE(s.results && s.results->montecarlo);
+  ASSERT_TRUE(s.live.results() && s.live.results()->montecarlo);
   const fs::path out = scratch("with-mc.config.json");
   s.exporter.open = true;
   s.exporter.format = static_cast<int>(std::size(exports::export_formats));  // the configuration, after io's formats
@@ -344,8 +344,8 @@ TEST(FacilityDialogs, TheMonteCarloResultOnScreenGoesIntoTheExport) {
   std::ifstream in(out);
   const auto j = nlohmann::json::parse(in);
   ASSERT_TRUE(j["montecarlo"].is_object()) << j["montecarlo"].dump();
-  EXPECT_DOUBLE_EQ(j["montecarlo"]["p_mc"].get<double>(), s.results->montecarlo->p_mc);
-  EXPECT_EQ(j["montecarlo"]["episodes"].get<long long>(), s.results->montecarlo->episodes_done);
+  EXPECT_DOUBLE_EQ(j["montecarlo"]["p_mc"].get<double>(), s.live.results()->montecarlo->p_mc);
+  EXPECT_EQ(j["montecarlo"]["episodes"].get<long long>(), s.live.results()->montecarlo->episodes_done);
 }
 
 // Issue 18: File > Import layout reads a LIF file in the background and applies its routes and stations as

@@ -80,28 +80,28 @@ TEST(Tools, SelectDragsARobotAndShowsTheChangeAsItHappens) {
   ASSERT_EQ(s.canvas.tool, canvas::Tool::select);
   // The steady state of the team as opened.
   const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-  while (!(s.results && s.results->revision == s.doc.revision() && s.results->formation) &&
+  while (!(s.live.results() && s.live.results()->revision == s.doc.revision() && s.live.results()->formation) &&
          std::chrono::steady_clock::now() < until) {
     h.draw();
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  ASSERT_TRUE(s.results && s.results->formation);
-  const double trace0 = s.results->formation->trace;
+  ASSERT_TRUE(s.live.results() && s.live.results()->formation);
+  const double trace0 = s.live.results()->formation->trace;
   const Eigen::Vector2d from = s.doc.project().formation->team.robots[1].position;
   const Eigen::Vector2d to = from + Eigen::Vector2d(0.6, 0.4);
   h.mouse(h.screen(from), false);
   h.mouse(h.screen(from), true);
   for (int i = 1; i <= 6; ++i) h.mouse(h.screen(from + (to - from) * (i / 6.0)), true);
   // Still held: the worker catches up with the moved robot.
-  for (int i = 0; i < 200 && !(s.results && s.results->revision == s.doc.revision()); ++i) {
+  for (int i = 0; i < 200 && !(s.live.results() && s.live.results()->revision == s.doc.revision()); ++i) {
     h.mouse(h.screen(to), true);
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   h.mouse(h.screen(to), true);
   ASSERT_TRUE(s.canvas.robot_before.has_value()) << "the robot's ellipse from before the drag is kept";
   EXPECT_NEAR((s.canvas.robot_before->position - from).norm(), 0.0, 1e-9);
-  EXPECT_EQ(s.canvas.drag_readout, canvas::drag_readout(trace0, s.results->formation->trace));
-  EXPECT_NE(s.results->formation->trace, trace0) << "the moved robot changes the steady state";
+  EXPECT_EQ(s.canvas.drag_readout, canvas::drag_readout(trace0, s.live.results()->formation->trace));
+  EXPECT_NE(s.live.results()->formation->trace, trace0) << "the moved robot changes the steady state";
   // The faint outline is in the scene: one ellipse more than the team's four.
   int ellipses = 0;
   for (const auto& layer : s.canvas.scene.current.layers)
@@ -130,10 +130,10 @@ TEST(Tools, AutoPlaceAsksBeforeReplacingMarkers) {
   ASSERT_FALSE(h.items["auto-place"].empty());
   h.press(h.items["auto-place"].front());
   h.frame();
-  EXPECT_FALSE(s.worker->job_running()) << "nothing starts before the answer";
+  EXPECT_FALSE(s.live.worker().job_running()) << "nothing starts before the answer";
   ASSERT_FALSE(h.items["keep landmarks"].empty()) << "the question is asked";
   h.press(h.items["keep landmarks"].front());
-  for (int i = 0; i < 2000 && (s.worker->job_running() || s.doc.undo_name() != "Repair"); ++i) {
+  for (int i = 0; i < 2000 && (s.live.worker().job_running() || s.doc.undo_name() != "Repair"); ++i) {
     h.draw();
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }

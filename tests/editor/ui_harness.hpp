@@ -102,7 +102,7 @@ struct UiHarness {
   bool wait_for_analysis(double seconds = 10.0) {
     auto& s = app->state();
     const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-    while (!(s.results && s.results->revision == s.doc.revision() && s.results->analysis)) {
+    while (!(s.live.results() && s.live.results()->revision == s.doc.revision() && s.live.results()->analysis)) {
       if (std::chrono::steady_clock::now() > until) return false;
       draw();
       std::this_thread::sleep_for(std::chrono::milliseconds(5));

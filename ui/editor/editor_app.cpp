@@ -49,7 +49,6 @@ EditorApp::EditorApp(const AppOptions& o) {
   cs.ellipse_every = state_.settings.ellipse_every;
   cs.layers.set(scene::LayerId::fov, state_.settings.show_fov);
   state_.placement.threads = state_.montecarlo_threads;
-  state_.worker = std::make_unique<jobs::Worker>();
 }
 
 EditorApp::~EditorApp() { shutdown(); }
@@ -57,7 +56,7 @@ EditorApp::~EditorApp() { shutdown(); }
 void EditorApp::shutdown() {
   if (shut_down_) return;
   shut_down_ = true;
-  state_.worker.reset();  // cancels and joins before the state it reads goes
+  state_.live.stop();  // cancels and joins the worker before the state it reads goes
   // A clean quit: keep the recovery file only while it still holds changes the user was never asked about.
   if (state_.autosave && !state_.recovery) state_.autosave->clear();
   if (!state_.settings_path.empty()) {
@@ -93,86 +92,53 @@ void EditorApp::request_quit() {
 // Never blocks: latest() and take_job_result() only copy a pointer under a short-held lock.
 void EditorApp::sync_worker() {
   auto& s = state_;
-  const bool more = s.mc_more_pending && s.mc_more_revision == s.doc.revision();
-  if (s.doc.revision() != s.submitted || more) {
-    auto snap = std::make_shared<jobs::Snapshot>();
-    snap->project = s.doc.project();
-    const auto& p = s.doc.project();
-    // The settings' count where it gives one, else the project's, else an automatic run (as `validate`).
-    const long long asked = s.settings.montecarlo_episodes;
-    montecarlo::Settings mc = project::episode_settings(
-        p.montecarlo, asked > 0 ? project::EpisodeChoice::fixed(asked) : project::EpisodeChoice{},
-        project::EpisodeChoice::automatic());
-    // While the user looks, an automatic run goes on until every route is decided, not only the verdict.
-    mc.every_route = true;
-    if (s.runs_more()) {
-      // "Run more": a fixed count, of which the batches already run come from the memo.
-      mc.episodes = s.mc_more_episodes, mc.until_decided = false;
-      if (mc.batch <= 0) mc.batch = montecarlo::auto_batch;
-    }
-    mc.threads = s.montecarlo_threads;
-    snap->montecarlo = mc;
-    snap->run_montecarlo = s.settings.montecarlo_episodes != 0 || more;
-    snap->montecarlo_delay = more ? 0.0 : 0.3;  // a drag's next step comes sooner: the cores go to it
-    s.worker->submit(std::move(snap), s.doc.revision(), more);
-    s.submitted = s.doc.revision();
-    s.mc_more_pending = false;
-  }
-  if (auto r = s.worker->latest(); r != s.results) {
-    s.results = r;
-    if (r && r->revision != s.mc_history_revision) {
-      s.mc_history.clear();
-      s.mc_history_revision = r->revision;
-    }
-    if (r && r->montecarlo && (s.mc_history.empty() || s.mc_history.back().episodes < r->montecarlo->episodes_done))
-      s.mc_history.push_back({static_cast<double>(r->montecarlo->episodes_done), r->montecarlo->p_mc,
-                              r->montecarlo->interval.lo, r->montecarlo->interval.hi});
-  }
-  // Auto-place shows its landmarks as they are added (the worker's progress carries the set so far).
-  if (s.worker->job_running()) {
-    auto st = s.worker->status();
-    if (st.job == jobs::JobKind::placement) s.canvas.provisional = std::move(st.provisional);
-  } else {
-    s.canvas.provisional.clear();
-  }
-  if (auto job = s.worker->take_job_result()) {
+  const auto events = s.live.sync(s.doc.project(), s.doc.revision(),
+                                  {s.settings.montecarlo_episodes, s.montecarlo_threads, 0.3});
+  s.canvas.provisional = s.live.provisional();
+  for (const auto& e : events) {
     s.job_progress.reset();
-    if (job->cancelled) {
-      panels::notify(s, "cancelled");
-    } else if (!job->error.empty()) {
-      panels::notify(s, job->error, true);
-    } else if (job->placement) {
-      const auto& placed = job->placement->landmarks;
-      int kept = 0;
-      const bool edited_meanwhile = job->revision != s.doc.revision() && job->snapshot;
-      s.doc.edit(s.placement_edit, [&](project::Project& p) {
-        // Edits made while it ran are the newer intent: merge, never overwrite (JobResult::revision).
-        if (!edited_meanwhile)
-          p.landmarks = placed;
-        else
-          kept = document::rebase_placement(p.landmarks, job->snapshot->project.landmarks, placed);
-        project::number_landmarks(p);  // the merge leaves the placement's additions clashing with none
-      });
-      panels::notify(
-          s,
-          std::to_string(job->placement->placed_count) + " landmarks placed" +
-              (kept > 0 ? " (merged with " + std::to_string(kept) + " edits made while it ran; check the result)"
-               : job->placement->valid ? "; the guarantee holds"
-                                       : "; the guarantee does not hold everywhere") +
-              (job->placement->infeasible ? " (" + job->placement->infeasible->message + ")" : ""),
-          !job->placement->valid);
-      // An extension keeps every marker: say, as `place --extend` does, which of them break a mounting constraint.
-      if (s.placement_edit == "Repair" && job->snapshot) {
-        const auto kept = placement::kept_marker_warnings(job->snapshot->project);
-        if (!kept.summary.empty()) panels::notify(s, kept.summary + ": " + kept.each.front(), true);
+    const auto& job = e.job;
+    switch (e.kind) {
+      case jobs::LiveEvent::Kind::cancelled: panels::notify(s, "cancelled"); break;
+      case jobs::LiveEvent::Kind::failed: panels::notify(s, e.message, true); break;
+      case jobs::LiveEvent::Kind::placed: apply_placement(*job); break;
+      case jobs::LiveEvent::Kind::formation_optimized: {
+        const auto team = job->formation->team;
+        s.doc.edit("Optimize formation", [&](project::Project& p) {
+          if (p.formation) p.formation->team.set_positions(team.stacked_positions());
+        });
+        panels::notify(s, "formation optimized: trace(P_inf) " + std::to_string(job->formation->trace));
+        break;
       }
-    } else if (job->formation) {
-      const auto team = job->formation->team;
-      s.doc.edit("Optimize formation", [&](project::Project& p) {
-        if (p.formation) p.formation->team.set_positions(team.stacked_positions());
-      });
-      panels::notify(s, "formation optimized: trace(P_inf) " + std::to_string(job->formation->trace));
     }
+  }
+}
+
+// A finished placement as one command: merged onto the edits made while it ran (JobResult::revision), which
+// are the newer intent, never overwritten.
+void EditorApp::apply_placement(const jobs::JobResult& job) {
+  auto& s = state_;
+  const auto& placed = job.placement->landmarks;
+  int kept = 0;
+  const bool edited_meanwhile = job.revision != s.doc.revision() && job.snapshot;
+  s.doc.edit(s.placement_edit, [&](project::Project& p) {
+    if (!edited_meanwhile)
+      p.landmarks = placed;
+    else
+      kept = document::rebase_placement(p.landmarks, job.snapshot->project.landmarks, placed);
+    project::number_landmarks(p);  // the merge leaves the placement's additions clashing with none
+  });
+  panels::notify(s,
+                 std::to_string(job.placement->placed_count) + " landmarks placed" +
+                     (kept > 0 ? " (merged with " + std::to_string(kept) + " edits made while it ran; check the result)"
+                      : job.placement->valid ? "; the guarantee holds"
+                                             : "; the guarantee does not hold everywhere") +
+                     (job.placement->infeasible ? " (" + job.placement->infeasible->message + ")" : ""),
+                 !job.placement->valid);
+  // An extension keeps every marker: say, as `place --extend` does, which of them break a mounting constraint.
+  if (s.placement_edit == "Repair" && job.snapshot) {
+    const auto kept_markers = placement::kept_marker_warnings(job.snapshot->project);
+    if (!kept_markers.summary.empty()) panels::notify(s, kept_markers.summary + ": " + kept_markers.each.front(), true);
   }
 }
 
@@ -401,7 +367,7 @@ void EditorApp::frame(double now_s) {
     layout_.canvas_pos = {p.x, p.y};
     layout_.canvas_size = {a.x, a.y};
     s.canvas.locate = s.locate;
-    canvas::draw_canvas(s.canvas, s.doc, s.results.get(), s.canvas_settings, layout_.canvas_size);
+    canvas::draw_canvas(s.canvas, s.doc, s.live.results().get(), s.canvas_settings, layout_.canvas_size);
   }
   ImGui::End();
   ImGui::PopStyleVar();

@@ -47,6 +47,7 @@ class EditorApp {
 
  private:
   void sync_worker();
+  void apply_placement(const jobs::JobResult& job);
   void shortcuts();
   void menu_bar();
   void dialogs();

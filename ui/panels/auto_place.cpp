@@ -11,7 +11,7 @@
 namespace waymark::panels {
 
 void draw_auto_place(panels::EditorState& s) {
-  auto& w = *s.worker;
+  auto& w = s.live.worker();
   const bool running = w.job_running();
   const auto st = w.status();
   if (running) {
@@ -74,8 +74,8 @@ void draw_auto_place(panels::EditorState& s) {
       }
     }
     // After an edit that breaks the guarantee (a new aisle, a moved rack): keep every marker, add where it fails.
-    const bool fails = s.results && s.results->revision == s.doc.revision() && s.results->analysis &&
-                       !s.results->analysis->guarantee_holds();
+    const bool fails = s.live.results() && s.live.results()->revision == s.doc.revision() && s.live.results()->analysis &&
+                       !s.live.results()->analysis->guarantee_holds();
     if (fails && !p.landmarks.empty()) {
       if (ImGui::Button("Repair here", ImVec2(-1, 0))) {
         placement::Options o = s.placement;

@@ -49,9 +49,9 @@ void start_export(EditorState& s) {
   r.today = base::today_utc();
   // What is on screen when it belongs to this revision (issue 21: the PDF said "not computed"); else the
   // export computes the analysis and reports the run recorded in the file.
-  if (s.results && s.results->revision == s.doc.revision()) {
-    r.analysis = s.results->analysis;
-    if (s.results->montecarlo) r.montecarlo = s.results->montecarlo->summary();
+  if (s.live.results() && s.live.results()->revision == s.doc.revision()) {
+    r.analysis = s.live.results()->analysis;
+    if (s.live.results()->montecarlo) r.montecarlo = s.live.results()->montecarlo->summary();
   }
   d.running = s.tasks.run<exports::ExportReport>(
       "writing " + r.out.filename().string(),

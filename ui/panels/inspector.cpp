@@ -58,7 +58,7 @@ void trajectory(panels::EditorState& s, int ti, int wi) {
       commit(s, "Dwell", [&](project::Project& p) { p.trajectories[ti].waypoints[wi].dwell = dwell; });
   }
   // Its analysis, when the results belong to this revision.
-  const auto& r = s.results;
+  const auto& r = s.live.results();
   if (r && r->analysis && ti < static_cast<int>(r->analysis->trajectories.size())) {
     const auto& a = r->analysis->trajectories[ti];
     ImGui::Separator();
@@ -143,7 +143,7 @@ void area(panels::EditorState& s, int ai) {
   if (!a.holes.empty()) ImGui::Text("%zu holes", a.holes.size());
   bool lanes = s.canvas_settings.layers.has(scene::LayerId::lanes);
   if (ImGui::Checkbox("Show the lanes", &lanes)) s.canvas_settings.layers.set(scene::LayerId::lanes, lanes);
-  const auto& r = s.results;
+  const auto& r = s.live.results();
   if (r && r->analysis && ai < static_cast<int>(r->analysis->areas.size())) {
     const auto& e = r->analysis->areas[ai];
     ImGui::TextColored(e.holds() ? ImVec4(0.1f, 0.5f, 0.25f, 1) : ImVec4(0.85f, 0.15f, 0.1f, 1),
@@ -220,7 +220,7 @@ void robot(panels::EditorState& s, int i) {
   }
   if (r.sigma_alpha) field("sigma_alpha m", *r.sigma_alpha, "%.3f");
   if (changed) commit(s, "Edit robot", [&](project::Project& p) { p.formation = f; });
-  const auto& res = s.results;
+  const auto& res = s.live.results();
   if (res && res->formation && i < res->formation->P_inf.rows() / 2) {
     const Eigen::Matrix2d P = res->formation->block(i);
     ImGui::Text("std dev x %.4f m, y %.4f m", std::sqrt(P(0, 0)), std::sqrt(P(1, 1)));
@@ -378,14 +378,14 @@ void draw_inspector(panels::EditorState& s) {
       }
       ImGui::Text("%zu trajectories, %zu landmarks, %zu regions", p.trajectories.size(), p.landmarks.size(),
                   p.regions.size());
-      if (s.results && s.results->analysis) {
-        const bool ok = s.results->analysis->guarantee_holds();
+      if (s.live.results() && s.live.results()->analysis) {
+        const bool ok = s.live.results()->analysis->guarantee_holds();
         ImGui::TextColored(ok ? ImVec4(0.1f, 0.6f, 0.2f, 1) : ImVec4(0.85f, 0.1f, 0.1f, 1), "%s",
                            ok ? "the guarantee holds on every path" : "the guarantee fails somewhere");
       }
-      if (s.results && s.results->formation) ImGui::Text("trace(P_inf) = %.5f m^2", s.results->formation->trace);
-      if (s.results && !s.results->formation_error.empty())
-        ImGui::TextWrapped("%s", s.results->formation_error.c_str());
+      if (s.live.results() && s.live.results()->formation) ImGui::Text("trace(P_inf) = %.5f m^2", s.live.results()->formation->trace);
+      if (s.live.results() && !s.live.results()->formation_error.empty())
+        ImGui::TextWrapped("%s", s.live.results()->formation_error.c_str());
       ImGui::TextDisabled("Click an item on the canvas to edit it.");
     }
   }

@@ -86,7 +86,7 @@ void line(const Frame& f, const std::vector<double>& xs, const std::vector<doubl
 // a_t against d_max(x*_t) along the chosen trajectory; the stretch after t_max shaded; hovering shows
 // where on the path that step is (the canvas draws the marker).
 void guarantee_plot(panels::EditorState& s) {
-  const auto& r = s.results;
+  const auto& r = s.live.results();
   if (!r || !r->analysis || r->analysis->trajectories.empty()) {
     ImGui::TextDisabled("No analysis yet: draw a trajectory with at least two waypoints.");
     return;
@@ -158,9 +158,9 @@ void guarantee_plot(panels::EditorState& s) {
 
 // Why the run stopped, and a button that runs it on (the batches already run are kept).
 void more_episodes(panels::EditorState& s, const montecarlo::Result& m) {
-  if (!s.results || s.results->revision != s.doc.revision()) return;
+  if (!s.live.results() || s.live.results()->revision != s.doc.revision()) return;
   if (!m.complete()) {
-    if (s.runs_more())
+    if (s.live.runs_more(s.doc.revision()))
       ImGui::TextDisabled("Running: %lld of the %lld episodes asked for.", static_cast<long long>(m.episodes_done),
                           static_cast<long long>(m.episodes_total));
     else
@@ -178,17 +178,13 @@ void more_episodes(panels::EditorState& s, const montecarlo::Result& m) {
   ImGui::SameLine();
   const bool pressed = ImGui::SmallButton(("Run " + std::to_string(next - m.episodes_done) + " more episodes").c_str());
   record_item("run more");
-  if (pressed) {
-    s.mc_more_episodes = next;
-    s.mc_more_revision = s.doc.revision();
-    s.mc_more_pending = true;
-  }
+  if (pressed) s.live.run_more(next, s.doc.revision());
 }
 
 void montecarlo_plot(panels::EditorState& s) {
   ImGui::Dummy(ImVec2(0, 0));
   record_item("p_MC tab content");
-  const auto& h = s.mc_history;
+  const auto& h = s.live.mc_history();
   const auto& p = s.doc.project();
   if (h.empty() && p.formation && p.trajectories.empty()) {
     // A formation has no route for the Monte Carlo of p_MC to drive: 003 checks it with the EKF.
@@ -202,14 +198,14 @@ void montecarlo_plot(panels::EditorState& s) {
     ImGui::TextDisabled("Monte Carlo has not reported yet.");
     return;
   }
-  const double p_min = s.results ? s.results->snapshot->project.p_min : 0.99;
+  const double p_min = s.live.results() ? s.live.results()->snapshot->project.p_min : 0.99;
   double lo = p_min, hi = 1.0;
   for (const auto& q : h) lo = std::min(lo, q.lo);
   lo = std::max(0.0, lo - 0.01);
   ImGui::Text("p_MC = %.4f  [%.4f, %.4f]  after %.0f episodes (p_min %.3f; band: 95%% over episodes)", h.back().p,
               h.back().lo, h.back().hi, h.back().episodes, p_min);
-  if (s.results && s.results->montecarlo) {
-    const auto& m = *s.results->montecarlo;
+  if (s.live.results() && s.live.results()->montecarlo) {
+    const auto& m = *s.live.results()->montecarlo;
     ImGui::Text("p_run = %.4f  [%.4f, %.4f]: %lld of %lld runs never left d_max. Verdict (%s): %s%s", m.p_run,
                 m.p_run_interval.lo, m.p_run_interval.hi, static_cast<long long>(m.clean),
                 static_cast<long long>(m.episodes_done * static_cast<std::int64_t>(m.trajectories.size())),
@@ -236,7 +232,7 @@ void montecarlo_plot(panels::EditorState& s) {
 }
 
 void trace_plot(panels::EditorState& s) {
-  const auto& r = s.results;
+  const auto& r = s.live.results();
   if (!r || !r->ekf || r->ekf->trace_P.empty()) {
     ImGui::TextDisabled("No formation EKF check yet.");
     return;

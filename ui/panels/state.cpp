@@ -38,7 +38,7 @@ void open_project(EditorState& s, const std::filesystem::path& path) {
   s.canvas.tool = canvas::Tool::select;
   s.canvas.active_trajectory = -1;
   s.canvas.polygon.clear();
-  s.mc_history.clear();
+  s.live.clear_history();
   // The status bar names the file just opened, whichever way it was opened (Open, Open recent, a file given).
   notify(s, "opened " + path.string());
 }

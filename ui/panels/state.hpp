@@ -14,6 +14,7 @@
 #include "core/base/progress.hpp"
 #include "core/base/stage_clock.hpp"
 #include "core/jobs/tasks.hpp"
+#include "core/jobs/live_session.hpp"
 #include "core/jobs/worker.hpp"
 #include "core/placement/placement.hpp"
 #include "ui/canvas/canvas.hpp"
@@ -27,29 +28,14 @@
 
 namespace waymark::panels {
 
-// p_MC after each batch of the shown revision (the plot of p_MC over episodes).
-struct McPoint {
-  double episodes = 0, p = 0, lo = 0, hi = 1;
-};
-
 struct EditorState {
   document::Document doc;
   document::Settings settings;
   std::filesystem::path settings_path;  // empty: settings are not written (tests)
   canvas::Canvas canvas;
   canvas::CanvasSettings canvas_settings;
-  std::unique_ptr<jobs::Worker> worker;
-  std::shared_ptr<const jobs::Results> results;  // the newest published (may be older than the document)
-  std::uint64_t submitted = 0;                   // the document revision last sent to the worker
-  std::vector<McPoint> mc_history;
-  std::uint64_t mc_history_revision = 0;
-  // "Run more": the episodes per route asked for revision mc_more_revision (0: the automatic run), and
-  // whether that request still has to go to the worker.
-  std::int64_t mc_more_episodes = 0;
-  std::uint64_t mc_more_revision = 0;
-  bool mc_more_pending = false;
-  // Whether "Run more" asked for episodes of the revision being edited.
-  bool runs_more() const { return mc_more_episodes > 0 && mc_more_revision == doc.revision(); }
+  // The worker, its newest results, the p_MC history and Run more (free of ImGui, unit-tested alone).
+  jobs::LiveSession live;
   int montecarlo_threads = 0;  // 0: leave one core to the UI
   std::optional<document::Autosave> autosave;
   std::string autosave_error_shown;            // the last autosave failure the status bar has shown

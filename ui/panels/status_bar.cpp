@@ -20,8 +20,8 @@ ImVec4 verdict_colour(montecarlo::Verdict v) {
 }  // namespace
 
 void draw_status_bar(panels::EditorState& s) {
-  const auto st = s.worker->status();
-  const auto& r = s.results;
+  const auto st = s.live.worker().status();
+  const auto& r = s.live.results();
   const bool stale = r && r->revision != s.doc.revision();
   // The cursor's readout keeps the right end; everything else is clipped short of it, so that a long
   // message never covers the coordinates (issue 33 point 7).

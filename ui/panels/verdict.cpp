@@ -31,7 +31,7 @@ void go_to(panels::EditorState& s, const Eigen::Vector2d& at, int trajectory) {
 }  // namespace
 
 void draw_verdict(panels::EditorState& s) {
-  const auto& r = s.results;
+  const auto& r = s.live.results();
   if (s.doc.project().trajectories.empty() && s.doc.project().areas.empty()) {
     ImGui::TextDisabled(s.doc.project().formation ? "A formation: its trace(P_inf) is under Selection; no routes."
                                                   : "No routes yet: draw one with the Trajectory tool.");

@@ -35,7 +35,7 @@ void open_example(UiHarness& h, const std::string& name) {
   auto& s = h.app->state();
   h.app->open(dir + name);
   h.draw();
-  s.worker->wait_for(s.doc.revision(), waymark::jobs::Stage::montecarlo, 60.0);
+  s.live.worker().wait_for(s.doc.revision(), waymark::jobs::Stage::montecarlo, 60.0);
 }
 
 void BM_EmptyGlFrame(benchmark::State& state) {
@@ -62,13 +62,13 @@ void BM_EditorFrameT4MonteCarlo(benchmark::State& state) {
   // Batches of 1000 episodes stream in through the measurement (T4: about one every half second here).
   s.settings.montecarlo_episodes = 20'000;
   open_example(*h, "t4-sweep-range-bearing.json");
-  const long long before = s.results && s.results->montecarlo ? s.results->montecarlo->episodes_done : 0;
+  const long long before = s.live.results() && s.live.results()->montecarlo ? s.live.results()->montecarlo->episodes_done : 0;
   for (auto _ : state) h->draw();
-  const auto st = s.worker->status();
+  const auto st = s.live.worker().status();
   state.counters["episodes_during"] =
-      static_cast<double>((s.results && s.results->montecarlo ? s.results->montecarlo->episodes_done : 0) - before);
+      static_cast<double>((s.live.results() && s.live.results()->montecarlo ? s.live.results()->montecarlo->episodes_done : 0) - before);
   state.counters["mc_running"] = st.busy && st.stage == waymark::jobs::Stage::montecarlo ? 1 : 0;
-  state.counters["episodes"] = s.results && s.results->montecarlo ? s.results->montecarlo->episodes_done : 0;
+  state.counters["episodes"] = s.live.results() && s.live.results()->montecarlo ? s.live.results()->montecarlo->episodes_done : 0;
   s.settings.montecarlo_episodes = 1000;
 }
 BENCHMARK(BM_EditorFrameT4MonteCarlo)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
@@ -174,7 +174,7 @@ void BM_EditToEllipsesT1(benchmark::State& state) {
     do {
       h->draw();
       ++frames;
-    } while (!(s.results && s.results->revision == s.doc.revision() && s.results->analysis));
+    } while (!(s.live.results() && s.live.results()->revision == s.doc.revision() && s.live.results()->analysis));
     state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
   state.counters["frames"] = benchmark::Counter(frames, benchmark::Counter::kAvgIterations);
@@ -227,7 +227,7 @@ void BM_DistributionCentreMarkerDragToEllipses(benchmark::State& state) {
   s.doc.edit("Move landmark", [&](waymark::project::Project& p) {
     waymark::document::move_landmark(p, 409, p.landmarks[409].position());
   });
-  while (!(s.results && s.results->revision == s.doc.revision() && s.results->analysis)) h->draw();
+  while (!(s.live.results() && s.live.results()->revision == s.doc.revision() && s.live.results()->analysis)) h->draw();
   h->draw();
   int i = 0, frames = 0;
   double to_results = 0.0, redraw = 0.0, analysis = 0.0;
@@ -239,25 +239,25 @@ void BM_DistributionCentreMarkerDragToEllipses(benchmark::State& state) {
     // Until a frame has drawn the canvas with this revision's analysis: the frame that takes the results
     // up from the worker rebuilds the scene and draws them.
     auto shown = [&] {
-      return s.results && s.results->revision == s.doc.revision() && s.results->analysis &&
+      return s.live.results() && s.live.results()->revision == s.doc.revision() && s.live.results()->analysis &&
              s.canvas.scene_revision == s.doc.revision() &&
-             s.canvas.scene_results.analysis == s.results->analysis.get();
+             s.canvas.scene_results.analysis == s.live.results()->analysis.get();
     };
     auto arrived = t0;
     bool seen = false;
     do {
       const auto before = std::chrono::steady_clock::now();
-      const bool had = s.results && s.results->revision == s.doc.revision() && s.results->analysis;
+      const bool had = s.live.results() && s.live.results()->revision == s.doc.revision() && s.live.results()->analysis;
       h->draw();
       ++frames;
-      if (!seen && !had && s.results && s.results->revision == s.doc.revision() && s.results->analysis)
+      if (!seen && !had && s.live.results() && s.live.results()->revision == s.doc.revision() && s.live.results()->analysis)
         seen = true, arrived = before;  // this frame took them up
     } while (!shown());
     const auto t1 = std::chrono::steady_clock::now();
     state.SetIterationTime(std::chrono::duration<double>(t1 - t0).count());
     to_results += std::chrono::duration<double>(arrived - t0).count();
     redraw += std::chrono::duration<double>(t1 - arrived).count();
-    analysis += s.results->analysis_seconds;
+    analysis += s.live.results()->analysis_seconds;
   }
   state.counters["frames"] = benchmark::Counter(frames, benchmark::Counter::kAvgIterations);
   // Where the time goes (ms): the worker's analysis; from the edit to the start of the frame that takes its
