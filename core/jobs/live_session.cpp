@@ -49,21 +49,14 @@ std::vector<LiveEvent> LiveSession::sync(const project::Project& p, std::uint64_
   // Auto-place shows its landmarks as they are added (the worker's progress carries the set so far).
   if (worker_->job_running()) {
     auto st = worker_->status();
-    if (st.job == JobKind::placement) provisional_ = std::move(st.provisional);
+    provisional_ = std::move(st.provisional);
   } else {
     provisional_.clear();
   }
   std::vector<LiveEvent> events;
   if (auto job = worker_->take_job_result()) {
     using K = LiveEvent::Kind;
-    if (job->cancelled)
-      events.push_back({K::cancelled, job, {}});
-    else if (!job->error.empty())
-      events.push_back({K::failed, job, job->error});
-    else if (job->placement)
-      events.push_back({K::placed, job, {}});
-    else if (job->formation)
-      events.push_back({K::formation_optimized, job, {}});
+    events.push_back({job->cancelled ? K::cancelled : job->error.empty() ? K::finished : K::failed, job, job->error});
   }
   return events;
 }

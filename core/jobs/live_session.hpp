@@ -16,9 +16,9 @@ struct McPoint {
   double episodes = 0, p = 0, lo = 0, hi = 1;
 };
 
-// What a sync() found, for the front end to act on: a finished job.
+// What a sync() found, for the front end to act on: a job that ended (its result: job->as<PlacementJob>(), ...).
 struct LiveEvent {
-  enum class Kind { placed, formation_optimized, cancelled, failed };
+  enum class Kind { finished, cancelled, failed };
   Kind kind = Kind::failed;
   std::shared_ptr<const JobResult> job;
   std::string message;  // failed: the job's error

@@ -1,7 +1,5 @@
 #include "core/jobs/worker.hpp"
 
-#include "core/jobs/place.hpp"
-
 #include <chrono>
 
 #include "core/formation/formation_json.hpp"
@@ -44,15 +42,6 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-struct Worker::PendingJob {
-  JobKind kind = JobKind::none;
-  std::uint64_t revision = 0;
-  std::shared_ptr<const Snapshot> snapshot;  // placement
-  placement::Options placement;
-  formation::Team team;  // formation optimize
-  formation::OptimizerOptions optimizer;
-};
-
 Worker::Worker() : thread_([this] { loop(); }) {}
 
 Worker::~Worker() {
@@ -88,35 +77,13 @@ Status Worker::status() const {
   return status_;
 }
 
-bool Worker::start_placement(std::shared_ptr<const Snapshot> snapshot, std::uint64_t revision,
-                             placement::Options options) {
+bool Worker::start(std::shared_ptr<Job> job, std::uint64_t revision) {
   {
     std::lock_guard lock(mutex_);
     if (job_ || job_active_) return false;
-    job_ = std::make_unique<PendingJob>();
-    job_->kind = JobKind::placement;
-    job_->revision = revision;
-    job_->snapshot = std::move(snapshot);
-    job_->placement = std::move(options);
+    job_ = std::make_unique<PendingJob>(PendingJob{std::move(job), revision});
     job_cancel_.reset();
     live_cancel_.cancel();  // the job goes first; the live revision is re-run after it
-  }
-  wake_.notify_all();
-  return true;
-}
-
-bool Worker::start_formation_optimize(formation::Team team, std::uint64_t revision,
-                                      formation::OptimizerOptions options) {
-  {
-    std::lock_guard lock(mutex_);
-    if (job_ || job_active_) return false;
-    job_ = std::make_unique<PendingJob>();
-    job_->kind = JobKind::formation_optimize;
-    job_->revision = revision;
-    job_->team = std::move(team);
-    job_->optimizer = options;
-    job_cancel_.reset();
-    live_cancel_.cancel();
   }
   wake_.notify_all();
   return true;
@@ -171,7 +138,7 @@ void Worker::loop() {
       status_.busy = true;
       status_.revision = job ? 0 : revision;
       status_.stage = Stage::analysing;
-      status_.job = job ? job->kind : JobKind::none;
+      status_.job = job ? std::string(job->job->name()) : std::string();
     }
     if (job) {
       run_job(*job);
@@ -186,7 +153,7 @@ void Worker::loop() {
     }
     std::lock_guard lock(mutex_);
     status_.busy = false;
-    status_.job = JobKind::none;
+    status_.job.clear();
   }
 }
 
@@ -375,35 +342,30 @@ void Worker::run_montecarlo(const Snapshot& snap, const project::Project& sound,
   }
 }
 
-void Worker::run_job(PendingJob& job) {
+void Worker::run_job(PendingJob& pending) {
   auto result = std::make_shared<JobResult>();
-  result->kind = job.kind;
-  result->revision = job.revision;
-  result->snapshot = job.snapshot;
-  auto progress = [this, kind = job.kind](const base::Progress& pr) {
+  result->revision = pending.revision;
+  const std::string name(pending.job->name());
+  JobContext context;
+  context.progress = [this, name](const base::Progress& pr) {
     std::lock_guard lock(mutex_);
     status_.busy = true;
-    status_.job = kind;
+    status_.job = name;
     status_.progress = pr;
   };
+  context.provisional = [this](std::vector<Eigen::Vector2d> set) {
+    std::lock_guard lock(mutex_);
+    status_.provisional = std::move(set);
+  };
+  context.cancel = &job_cancel_;
   try {
-    if (job.kind == JobKind::placement) {
-      job.placement.progress = [this, progress](const placement::Growth& g) {
-        progress(g);
-        std::lock_guard lock(mutex_);
-        status_.provisional = g.positions;
-      };
-      job.placement.cancel = &job_cancel_;
-      // Through the real-loop pilot, as `place` does (jobs/place.hpp).
-      result->placement = place(job.snapshot->project, {job.placement, std::nullopt, job.placement.seed}).result;
-    } else {
-      result->formation = formation::optimize_formation(job.team, job.optimizer, progress, &job_cancel_);
-    }
+    pending.job->run(context);
   } catch (const base::Cancelled&) {
     result->cancelled = true;
   } catch (const std::exception& e) {
     result->error = e.what();
   }
+  result->job = std::move(pending.job);
   std::lock_guard lock(mutex_);
   job_result_ = std::move(result);
   job_active_ = false;

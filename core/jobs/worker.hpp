@@ -21,6 +21,7 @@
 #include "core/formation/ekf_check.hpp"
 #include "core/formation/optimizer.hpp"
 #include "core/formation/steady_state.hpp"
+#include "core/jobs/job.hpp"
 #include "core/montecarlo/montecarlo.hpp"
 #include "core/placement/placement.hpp"
 #include "core/project/project.hpp"
@@ -61,17 +62,17 @@ struct Results {
   double analysis_seconds = 0.0;
 };
 
-enum class JobKind { none, placement, formation_optimize };
-
 // An explicit job's outcome; revision: the snapshot it started from (the UI applies it as one command).
 struct JobResult {
-  JobKind kind = JobKind::none;
   std::uint64_t revision = 0;
   bool cancelled = false;
   std::string error;
-  std::shared_ptr<const Snapshot> snapshot;  // placement: what it started from (to rebase onto later edits)
-  std::optional<placement::Result> placement;
-  std::optional<formation::OptimizationResult> formation;
+  std::shared_ptr<const Job> job;  // the job, its own result in it
+  // The job as one of the types a front end knows (null when it is another).
+  template <class J>
+  const J* as() const {
+    return dynamic_cast<const J*>(job.get());
+  }
 };
 
 // What the worker is doing, for the status bar.
@@ -79,7 +80,7 @@ struct Status {
   bool busy = false;
   std::uint64_t revision = 0;  // the revision being computed (live stages)
   Stage stage = Stage::queued;
-  JobKind job = JobKind::none;               // the explicit job running, if any
+  std::string job;                           // the explicit job running (its name), if any
   base::Progress progress;                   // of the explicit job, or of the Monte Carlo run
   std::vector<Eigen::Vector2d> provisional;  // auto-place: the landmark set so far, shown as it grows
 };
@@ -100,9 +101,9 @@ class Worker {
   std::shared_ptr<const Results> latest() const;
   Status status() const;
 
-  // Explicit jobs: false when one is already running or queued.
-  bool start_placement(std::shared_ptr<const Snapshot> snapshot, std::uint64_t revision, placement::Options options);
-  bool start_formation_optimize(formation::Team team, std::uint64_t revision, formation::OptimizerOptions options);
+  // An explicit job (job.hpp) for `revision`: false when one is already running or queued. The live revision
+  // waits and runs again after it.
+  bool start(std::shared_ptr<Job> job, std::uint64_t revision);
   void cancel_job();
   bool job_running() const;
   // Hands over a finished job's result once (null when none is waiting).
@@ -113,7 +114,10 @@ class Worker {
   bool wait_for(std::uint64_t r, Stage at_least, double timeout_s) const;
 
  private:
-  struct PendingJob;
+  struct PendingJob {
+    std::shared_ptr<Job> job;
+    std::uint64_t revision = 0;
+  };
   void loop();
   void compute(const std::shared_ptr<const Snapshot>& snap, std::uint64_t revision);
   // compute's stages, each publishing what it adds (worker.cpp says what each does).

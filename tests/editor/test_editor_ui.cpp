@@ -13,6 +13,7 @@
 
 #include <set>
 
+#include "core/jobs/editor_jobs.hpp"
 #include "core/project/project_file.hpp"
 #include "core/scene/geometry.hpp"
 #include "tests/editor/ui_harness.hpp"
@@ -258,7 +259,7 @@ TEST(EditorUi, AutoPlaceShowsLandmarksAsTheyAreAddedThenAppliesThem) {
   s.placement.prune = false;
   auto snap = std::make_shared<jobs::Snapshot>();
   snap->project = s.doc.project();
-  ASSERT_TRUE(s.live.worker().start_placement(snap, s.doc.revision(), s.placement));
+  ASSERT_TRUE(s.live.worker().start(std::make_shared<jobs::PlacementJob>(snap, s.placement), s.doc.revision()));
   size_t most = 0;
   int growing = 0;
   for (int i = 0; i < 20000 && (s.live.worker().job_running() || most == 0); ++i) {
@@ -291,7 +292,7 @@ TEST(EditorUi, RepairHereKeepsEveryMarkerAndAddsWhereTheEditBrokeTheGuarantee) {
   o.extend = true;
   auto snap = std::make_shared<jobs::Snapshot>();
   snap->project = s.doc.project();
-  ASSERT_TRUE(s.live.worker().start_placement(snap, s.doc.revision(), o));
+  ASSERT_TRUE(s.live.worker().start(std::make_shared<jobs::PlacementJob>(snap, o), s.doc.revision()));
   for (int i = 0; i < 20000 && s.live.worker().job_running(); ++i) h.draw();
   h.frame();
   const auto& after = s.doc.project().landmarks;
@@ -321,7 +322,7 @@ TEST(EditorUi, AnEditDuringAutoPlaceSurvives) {
   o.extend = true;
   auto snap = std::make_shared<jobs::Snapshot>();
   snap->project = s.doc.project();
-  ASSERT_TRUE(s.live.worker().start_placement(snap, s.doc.revision(), o));
+  ASSERT_TRUE(s.live.worker().start(std::make_shared<jobs::PlacementJob>(snap, o), s.doc.revision()));
   // The user drags L1 by 2 m while the job runs.
   s.doc.edit("Move landmark", [](project::Project& p) { p.landmarks[0].x += 2.0; });
   const double moved_x = s.doc.project().landmarks[0].x;

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <thread>
 
+#include "core/jobs/editor_jobs.hpp"
 #include "core/jobs/live_session.hpp"
 #include "core/project/project_file.hpp"
 
@@ -95,16 +96,17 @@ TEST(LiveSession, AFinishedPlacementIsOneEventAndItsProvisionalSetGoes) {
   snap->project = p;
   placement::Options o;
   o.threads = 2;
-  ASSERT_TRUE(live.worker().start_placement(snap, 1, o));
+  ASSERT_TRUE(live.worker().start(std::make_shared<jobs::PlacementJob>(snap, o), 1));
   const auto events = sync_until(live, p, 1, ls, [&] { return !live.worker().job_running(); });
   // The job's result may come with the sync after the one that saw it stop.
   auto more = live.sync(p, 1, ls);
   std::vector<jobs::LiveEvent> all = events;
   all.insert(all.end(), more.begin(), more.end());
   ASSERT_EQ(all.size(), 1u);
-  EXPECT_EQ(all[0].kind, jobs::LiveEvent::Kind::placed);
-  ASSERT_TRUE(all[0].job->placement);
-  EXPECT_TRUE(all[0].job->placement->valid);
+  EXPECT_EQ(all[0].kind, jobs::LiveEvent::Kind::finished);
+  const auto* placed = all[0].job->as<jobs::PlacementJob>();
+  ASSERT_TRUE(placed && placed->result());
+  EXPECT_TRUE(placed->result()->valid);
   EXPECT_EQ(all[0].job->revision, 1u);
   EXPECT_TRUE(live.provisional().empty());
   EXPECT_TRUE(live.sync(p, 1, ls).empty()) << "a job's result is handed over once";

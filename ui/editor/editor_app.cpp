@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "core/base/error.hpp"
+#include "core/jobs/editor_jobs.hpp"
 #include "core/placement/constraints.hpp"
 #include "core/project/numbering.hpp"
 #include "ui/document/edits.hpp"
@@ -97,47 +98,47 @@ void EditorApp::sync_worker() {
   s.canvas.provisional = s.live.provisional();
   for (const auto& e : events) {
     s.job_progress.reset();
-    const auto& job = e.job;
-    switch (e.kind) {
-      case jobs::LiveEvent::Kind::cancelled: panels::notify(s, "cancelled"); break;
-      case jobs::LiveEvent::Kind::failed: panels::notify(s, e.message, true); break;
-      case jobs::LiveEvent::Kind::placed: apply_placement(*job); break;
-      case jobs::LiveEvent::Kind::formation_optimized: {
-        const auto team = job->formation->team;
-        s.doc.edit("Optimize formation", [&](project::Project& p) {
-          if (p.formation) p.formation->team.set_positions(team.stacked_positions());
-        });
-        panels::notify(s, "formation optimized: trace(P_inf) " + std::to_string(job->formation->trace));
-        break;
-      }
+    if (e.kind == jobs::LiveEvent::Kind::cancelled) {
+      panels::notify(s, "cancelled");
+    } else if (e.kind == jobs::LiveEvent::Kind::failed) {
+      panels::notify(s, e.message, true);
+    } else if (const auto* placed = e.job->as<jobs::PlacementJob>(); placed && placed->result()) {
+      apply_placement(e.job->revision, *placed);
+    } else if (const auto* optimized = e.job->as<jobs::FormationOptimizeJob>(); optimized && optimized->result()) {
+      const auto team = optimized->result()->team;
+      s.doc.edit("Optimize formation", [&](project::Project& p) {
+        if (p.formation) p.formation->team.set_positions(team.stacked_positions());
+      });
+      panels::notify(s, "formation optimized: trace(P_inf) " + std::to_string(optimized->result()->trace));
     }
   }
 }
 
 // A finished placement as one command: merged onto the edits made while it ran (JobResult::revision), which
 // are the newer intent, never overwritten.
-void EditorApp::apply_placement(const jobs::JobResult& job) {
+void EditorApp::apply_placement(std::uint64_t revision, const jobs::PlacementJob& job) {
   auto& s = state_;
-  const auto& placed = job.placement->landmarks;
+  const placement::Result& r = *job.result();
+  const auto& placed = r.landmarks;
   int kept = 0;
-  const bool edited_meanwhile = job.revision != s.doc.revision() && job.snapshot;
+  const bool edited_meanwhile = revision != s.doc.revision() && job.snapshot();
   s.doc.edit(s.placement_edit, [&](project::Project& p) {
     if (!edited_meanwhile)
       p.landmarks = placed;
     else
-      kept = document::rebase_placement(p.landmarks, job.snapshot->project.landmarks, placed);
+      kept = document::rebase_placement(p.landmarks, job.snapshot()->project.landmarks, placed);
     project::number_landmarks(p);  // the merge leaves the placement's additions clashing with none
   });
   panels::notify(s,
-                 std::to_string(job.placement->placed_count) + " landmarks placed" +
+                 std::to_string(r.placed_count) + " landmarks placed" +
                      (kept > 0 ? " (merged with " + std::to_string(kept) + " edits made while it ran; check the result)"
-                      : job.placement->valid ? "; the guarantee holds"
+                      : r.valid ? "; the guarantee holds"
                                              : "; the guarantee does not hold everywhere") +
-                     (job.placement->infeasible ? " (" + job.placement->infeasible->message + ")" : ""),
-                 !job.placement->valid);
+                     (r.infeasible ? " (" + r.infeasible->message + ")" : ""),
+                 !r.valid);
   // An extension keeps every marker: say, as `place --extend` does, which of them break a mounting constraint.
-  if (s.placement_edit == "Repair" && job.snapshot) {
-    const auto kept_markers = placement::kept_marker_warnings(job.snapshot->project);
+  if (s.placement_edit == "Repair" && job.snapshot()) {
+    const auto kept_markers = placement::kept_marker_warnings(job.snapshot()->project);
     if (!kept_markers.summary.empty()) panels::notify(s, kept_markers.summary + ": " + kept_markers.each.front(), true);
   }
 }

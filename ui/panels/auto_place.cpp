@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/jobs/editor_jobs.hpp"
 #include "ui/document/edits.hpp"
 #include "ui/panels/dialog.hpp"
 #include "ui/panels/panels.hpp"
@@ -37,7 +38,7 @@ void draw_auto_place(panels::EditorState& s) {
       s.placement_edit = o.extend ? "Repair" : "Auto-place";
       auto snap = std::make_shared<jobs::Snapshot>();
       snap->project = p;
-      if (!w.start_placement(std::move(snap), s.doc.revision(), std::move(o)))
+      if (!w.start(std::make_shared<jobs::PlacementJob>(std::move(snap), std::move(o)), s.doc.revision()))
         panels::notify(s, "a job is running", true);
     };
     int movable = 0;
@@ -88,7 +89,7 @@ void draw_auto_place(panels::EditorState& s) {
   if (p.formation && ImGui::Button("Optimize formation", ImVec2(-1, 0))) {
     try {
       formation::validate_section(*p.formation, p.name.empty() ? "project" : p.name);
-      w.start_formation_optimize(p.formation->team, s.doc.revision(), p.formation->optimizer);
+      w.start(std::make_shared<jobs::FormationOptimizeJob>(p.formation->team, p.formation->optimizer), s.doc.revision());
     } catch (const std::exception& e) {
       panels::notify(s, e.what(), true);
     }

@@ -35,9 +35,8 @@ void draw_status_bar(panels::EditorState& s) {
   const float clip_right = win.x + ImGui::GetWindowWidth() - readout_w - 24 * s.ui_scale;
   ImGui::PushClipRect(win, ImVec2(clip_right, win.y + ImGui::GetWindowHeight()), true);
   // What the worker is doing, then what is shown, then the last message.
-  if (st.job != jobs::JobKind::none) {
-    ImGui::Text("%s: %s %s", st.job == jobs::JobKind::placement ? "auto-place" : "optimizing",
-                st.progress.stage.c_str(), st.progress.detail.c_str());
+  if (!st.job.empty()) {
+    ImGui::Text("%s: %s %s", st.job.c_str(), st.progress.stage.c_str(), st.progress.detail.c_str());
   } else if (st.busy) {
     ImGui::Text("worker: revision %llu, %s %s", static_cast<unsigned long long>(st.revision),
                 std::string(jobs::to_string(st.stage)).c_str(),

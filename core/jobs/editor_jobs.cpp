@@ -1,0 +1,21 @@
+#include "core/jobs/editor_jobs.hpp"
+
+#include "core/jobs/place.hpp"
+
+namespace waymark::jobs {
+
+void PlacementJob::run(const JobContext& context) {
+  placement::Options o = options_;
+  o.progress = [&context](const placement::Growth& g) {
+    if (context.progress) context.progress(g);
+    if (context.provisional) context.provisional(g.positions);
+  };
+  o.cancel = context.cancel;
+  result_ = place(snapshot_->project, {o, std::nullopt, o.seed}).result;
+}
+
+void FormationOptimizeJob::run(const JobContext& context) {
+  result_ = formation::optimize_formation(team_, options_, context.progress, context.cancel);
+}
+
+}  // namespace waymark::jobs
