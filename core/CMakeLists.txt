@@ -26,10 +26,13 @@ target_include_directories(waymark_sheet PRIVATE ${STB_INCLUDE_DIR})
 # the printed tags.
 waymark_layer(exports DIR core/exports DEPS sheet LIBS assimp::assimp PkgConfig::DXFLIB PkgConfig::APRILTAG
               opencv_aruco opencv_imgproc opencv_core FORBID ${no_ui})
-# Orchestration above the algorithms: the editor's worker and tasks, placement + validation + repair,
-# comparisons, and the use cases every front end calls (export, import, as-built).
+# The use cases every front end calls: placement with its pilot, validation + repair, comparisons, the verdict
+# rows, export, import, as-built, the areas' missions.
 waymark_layer(jobs DIR core/jobs DEPS placement montecarlo formation imports exports FORBID ${no_ui})
+# The editor's runtime, free of any window: the worker and its typed jobs, the live session, the task runner
+# and the picture cache.
+waymark_layer(session DIR core/session DEPS jobs FORBID ${no_ui})
 
 # The whole core, for the command line, the tests and the benchmarks.
 add_library(waymark_core INTERFACE)
-target_link_libraries(waymark_core INTERFACE waymark_jobs)
+target_link_libraries(waymark_core INTERFACE waymark_session)

@@ -93,7 +93,7 @@ add_test(NAME layer_table_of_the_architecture_doc_matches_the_build
 add_executable(waymark_thread_tests unit/test_worker.cpp unit/test_tasks.cpp unit/test_montecarlo.cpp unit/test_placement.cpp
                unit/test_formation_optimizer.cpp support/thread_tests_main.cpp)
 waymark_unity(waymark_thread_tests)
-target_link_libraries(waymark_thread_tests PRIVATE waymark_jobs GTest::gtest)
+target_link_libraries(waymark_thread_tests PRIVATE waymark_session GTest::gtest)
 target_include_directories(waymark_thread_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(waymark_thread_tests PRIVATE WAYMARK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 

@@ -8,7 +8,7 @@ waymark_layer(ui_document DIR ui/document DEPS project FORBID "imgui|backends/|G
 # The scene drawn through ImGui draw lists on GL, in a GLFW window or headless over EGL.
 waymark_layer(ui_render DIR ui/render DEPS scene
               LIBS PkgConfig::IMGUI glfw OpenGL::OpenGL OpenGL::EGL ${CMAKE_DL_LIBS})
-waymark_layer(ui_canvas DIR ui/canvas DEPS ui_document ui_render jobs)
+waymark_layer(ui_canvas DIR ui/canvas DEPS ui_document ui_render session)
 waymark_layer(ui_panels DIR ui/panels DEPS ui_canvas)
 # The shell: the window, the main loop, menus and shortcuts.
 waymark_layer(ui_editor DIR ui/editor DEPS ui_panels)

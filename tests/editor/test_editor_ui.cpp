@@ -13,7 +13,7 @@
 
 #include <set>
 
-#include "core/jobs/editor_jobs.hpp"
+#include "core/session/editor_jobs.hpp"
 #include "core/project/project_file.hpp"
 #include "core/scene/geometry.hpp"
 #include "tests/editor/ui_harness.hpp"
@@ -112,7 +112,7 @@ TEST(EditorUi, ResultsArriveWithoutBlockingAndPanelsArePainted) {
   h.app->open(t1);
   auto& s = h.app->state();
   h.frame();
-  ASSERT_TRUE(s.live.worker().wait_for(s.doc.revision(), jobs::Stage::done, 60.0));
+  ASSERT_TRUE(s.live.worker().wait_for(s.doc.revision(), session::Stage::done, 60.0));
   h.frame();
   ASSERT_TRUE(s.live.results());
   EXPECT_EQ(s.live.results()->revision, s.doc.revision());
@@ -143,7 +143,7 @@ TEST(EditorUi, ResultsArriveWithoutBlockingAndPanelsArePainted) {
   h.app->open(project);
   auto& s = h.app->state();
   h.frame();
-  if (!s.live.worker().wait_for(s.doc.revision(), jobs::Stage::done, 60.0))
+  if (!s.live.worker().wait_for(s.doc.revision(), session::Stage::done, 60.0))
     return ::testing::AssertionFailure() << project << ": not done in 60 s";
   h.frame();
   if (!(s.live.results() && s.live.results()->montecarlo)) return ::testing::AssertionFailure() << project << ": no Monte Carlo";
@@ -168,7 +168,7 @@ TEST(EditorUi, TheLiveMonteCarloRunsUntilDecidedOnTheChosenGuarantee) {
     p.montecarlo = m;
   });
   h.frame();
-  ASSERT_TRUE(s.live.worker().wait_for(s.doc.revision(), jobs::Stage::done, 60.0));
+  ASSERT_TRUE(s.live.worker().wait_for(s.doc.revision(), session::Stage::done, 60.0));
   h.frame();
   ASSERT_TRUE(s.live.results() && s.live.results()->montecarlo);
   EXPECT_EQ(s.live.results()->montecarlo->guarantee, montecarlo::Guarantee::run);
@@ -221,7 +221,7 @@ TEST(EditorUi, AWarehouseCanvasIsDrawnWhole) {
   h.app->open(std::string(WAYMARK_SOURCE_DIR) + "/projects/warehouse-60x40.json");
   auto& s = h.app->state();
   h.frame();
-  ASSERT_TRUE(s.live.worker().wait_for(s.doc.revision(), jobs::Stage::done, 120.0));
+  ASSERT_TRUE(s.live.worker().wait_for(s.doc.revision(), session::Stage::done, 120.0));
   h.frame();
   h.frame();
   const auto& l = h.app->layout();
@@ -257,9 +257,9 @@ TEST(EditorUi, AutoPlaceShowsLandmarksAsTheyAreAddedThenAppliesThem) {
   auto& s = h.app->state();
   h.frame();
   s.placement.prune = false;
-  auto snap = std::make_shared<jobs::Snapshot>();
+  auto snap = std::make_shared<session::Snapshot>();
   snap->project = s.doc.project();
-  ASSERT_TRUE(s.live.worker().start(std::make_shared<jobs::PlacementJob>(snap, s.placement), s.doc.revision()));
+  ASSERT_TRUE(s.live.worker().start(std::make_shared<session::PlacementJob>(snap, s.placement), s.doc.revision()));
   size_t most = 0;
   int growing = 0;
   for (int i = 0; i < 20000 && (s.live.worker().job_running() || most == 0); ++i) {
@@ -283,16 +283,16 @@ TEST(EditorUi, RepairHereKeepsEveryMarkerAndAddsWhereTheEditBrokeTheGuarantee) {
   const auto before = s.doc.project().landmarks;
   s.doc.edit("New aisle", [](project::Project& p) { p.trajectories.push_back(test_support::new_aisle()); });
   h.frame();
-  ASSERT_TRUE(s.live.worker().wait_for(s.doc.revision(), jobs::Stage::done, 120.0));
+  ASSERT_TRUE(s.live.worker().wait_for(s.doc.revision(), session::Stage::done, 120.0));
   h.frame();
   ASSERT_TRUE(s.live.results() && s.live.results()->analysis);
   ASSERT_FALSE(s.live.results()->analysis->guarantee_holds());
   // What the "Repair here" button starts: the placement with every landmark kept.
   placement::Options o = s.placement;
   o.extend = true;
-  auto snap = std::make_shared<jobs::Snapshot>();
+  auto snap = std::make_shared<session::Snapshot>();
   snap->project = s.doc.project();
-  ASSERT_TRUE(s.live.worker().start(std::make_shared<jobs::PlacementJob>(snap, o), s.doc.revision()));
+  ASSERT_TRUE(s.live.worker().start(std::make_shared<session::PlacementJob>(snap, o), s.doc.revision()));
   for (int i = 0; i < 20000 && s.live.worker().job_running(); ++i) h.draw();
   h.frame();
   const auto& after = s.doc.project().landmarks;
@@ -302,7 +302,7 @@ TEST(EditorUi, RepairHereKeepsEveryMarkerAndAddsWhereTheEditBrokeTheGuarantee) {
     EXPECT_EQ(after[i].position(), before[i].position());
   }
   h.frame();  // submits the applied revision
-  ASSERT_TRUE(s.live.worker().wait_for(s.doc.revision(), jobs::Stage::done, 120.0));
+  ASSERT_TRUE(s.live.worker().wait_for(s.doc.revision(), session::Stage::done, 120.0));
   h.frame();
   EXPECT_TRUE(s.live.results()->analysis->guarantee_holds());
 }
@@ -320,9 +320,9 @@ TEST(EditorUi, AnEditDuringAutoPlaceSurvives) {
   const auto before = s.doc.project().landmarks;
   placement::Options o = s.placement;
   o.extend = true;
-  auto snap = std::make_shared<jobs::Snapshot>();
+  auto snap = std::make_shared<session::Snapshot>();
   snap->project = s.doc.project();
-  ASSERT_TRUE(s.live.worker().start(std::make_shared<jobs::PlacementJob>(snap, o), s.doc.revision()));
+  ASSERT_TRUE(s.live.worker().start(std::make_shared<session::PlacementJob>(snap, o), s.doc.revision()));
   // The user drags L1 by 2 m while the job runs.
   s.doc.edit("Move landmark", [](project::Project& p) { p.landmarks[0].x += 2.0; });
   const double moved_x = s.doc.project().landmarks[0].x;
@@ -484,7 +484,7 @@ TEST(EditorUi, PanMovesThePictureAndRedrawsWhenItSettles) {
   h.app->open(t1);
   auto& s = h.app->state();
   h.frame();
-  ASSERT_TRUE(s.live.worker().wait_for(s.doc.revision(), jobs::Stage::done, 60.0));
+  ASSERT_TRUE(s.live.worker().wait_for(s.doc.revision(), session::Stage::done, 60.0));
   h.frame();
   const auto& l = h.app->layout();
   const ImVec2 start(l.canvas_pos.x() + 0.5f * l.canvas_size.x(), l.canvas_pos.y() + 0.5f * l.canvas_size.y());
@@ -514,7 +514,7 @@ TEST(EditorUi, FormationRobotDragKeepsDMinAndUpdatesPinf) {
   h.app->open(std::string(WAYMARK_SOURCE_DIR) + "/projects/formation-n3.json");
   auto& s = h.app->state();
   h.frame();
-  ASSERT_TRUE(s.live.worker().wait_for(s.doc.revision(), jobs::Stage::formation, 30.0));
+  ASSERT_TRUE(s.live.worker().wait_for(s.doc.revision(), session::Stage::formation, 30.0));
   h.frame();
   const double trace0 = s.live.results()->formation->trace;
   s.canvas.tool = canvas::Tool::robot;
@@ -522,7 +522,7 @@ TEST(EditorUi, FormationRobotDragKeepsDMinAndUpdatesPinf) {
   h.drag(f.team.robots[1].position, f.team.robots[2].position);  // onto robot 3
   const auto g = *s.doc.project().formation;
   EXPECT_GE((g.team.robots[1].position - g.team.robots[2].position).norm(), g.team.d_min * 0.999);
-  ASSERT_TRUE(s.live.worker().wait_for(s.doc.revision(), jobs::Stage::formation, 30.0));
+  ASSERT_TRUE(s.live.worker().wait_for(s.doc.revision(), session::Stage::formation, 30.0));
   h.frame();
   EXPECT_EQ(s.live.results()->revision, s.doc.revision());
   EXPECT_NE(s.live.results()->formation->trace, trace0);
@@ -540,7 +540,7 @@ TEST(EditorUi, TheVerdictPanelShowsWhereTheGuaranteeFails) {
   h.app->open(file);
   h.frame();
   auto& s = h.app->state();
-  ASSERT_TRUE(s.live.worker().wait_for(s.doc.revision(), jobs::Stage::done, 60.0));
+  ASSERT_TRUE(s.live.worker().wait_for(s.doc.revision(), session::Stage::done, 60.0));
   h.frame();
   h.frame();
   ASSERT_TRUE(s.live.results() && s.live.results()->analysis);
@@ -560,7 +560,7 @@ size_t leave_a_one_point_route(UiHarness& h) {
   h.app->open(t1);
   h.frame();
   auto& s = h.app->state();
-  EXPECT_TRUE(s.live.worker().wait_for(s.doc.revision(), jobs::Stage::done, 60.0));
+  EXPECT_TRUE(s.live.worker().wait_for(s.doc.revision(), session::Stage::done, 60.0));
   const size_t before = s.doc.project().trajectories.size();
   s.canvas.tool = canvas::Tool::trajectory;
   h.click({1.0, 1.0});
@@ -578,8 +578,8 @@ TEST(EditorUi, AStrayClickNeverStopsTheAnalysisAndIsDeletedInOneClick) {
   START_OR_SKIP(h);
   auto& s = h.app->state();
   const size_t before = leave_a_one_point_route(h);
-  ASSERT_TRUE(s.live.worker().wait_for(s.doc.revision(), jobs::Stage::analysing, 60.0) ||
-              s.live.worker().wait_for(s.doc.revision(), jobs::Stage::done, 60.0));
+  ASSERT_TRUE(s.live.worker().wait_for(s.doc.revision(), session::Stage::analysing, 60.0) ||
+              s.live.worker().wait_for(s.doc.revision(), session::Stage::done, 60.0));
   for (int i = 0; i < 200 && !(s.live.results() && s.live.results()->revision == s.doc.revision()); ++i) h.draw();
   ASSERT_TRUE(s.live.results() && s.live.results()->analysis) << (s.live.results() ? s.live.results()->analysis_error : "no results");
   EXPECT_TRUE(s.live.results()->analysis_error.empty()) << s.live.results()->analysis_error;

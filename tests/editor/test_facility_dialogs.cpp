@@ -331,7 +331,7 @@ TEST(FacilityDialogs, TheMonteCarloResultOnScreenGoesIntoTheExport) {
   h.app->open(t1);
   auto& s = h.app->state();
   h.frame();  // submits the document to the worker
-  ASSERT_TRUE(s.live.worker().wait_for(s.doc.revision(), jobs::Stage::done, 120.0));
+  ASSERT_TRUE(s.live.worker().wait_for(s.doc.revision(), session::Stage::done, 120.0));
   for (int i = 0; i < 3; ++i) h.frame();
   ASSERT_TRUE(s.live.results() && s.live.results()->montecarlo);
   const fs::path out = scratch("with-mc.config.json");

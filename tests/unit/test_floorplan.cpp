@@ -13,7 +13,7 @@
 #include "core/base/progress.hpp"
 #include "core/exports/export_plan.hpp"
 #include "core/imports/floorplan_import.hpp"
-#include "core/jobs/tasks.hpp"
+#include "core/session/tasks.hpp"
 #include "core/project/project_file.hpp"
 #include "core/scene/input.hpp"
 #include "support/examples.hpp"
@@ -277,7 +277,7 @@ TEST(Floorplan, CancelAndBackgroundWithProgress) {
   std::atomic<int> calls{0};
   std::atomic<bool> done{false};
   // As the editor runs it: a task, polled.
-  jobs::TaskRunner runner;
+  session::TaskRunner runner;
   auto task = runner.run<imports::ImportedFloorplan>(
       "import", [&](const base::CancelToken& cancel, const base::ProgressFn& progress) {
         return imports::import_floorplan(room_obj(), {}, &cancel, [&](const base::Progress& p) {

@@ -1,4 +1,4 @@
-// The task runner (core/jobs/tasks.hpp) and the picture cache built on it: typed results, errors, progress,
+// The task runner (core/session/tasks.hpp) and the picture cache built on it: typed results, errors, progress,
 // cancel, and no thread left behind.
 #include <gtest/gtest.h>
 
@@ -9,15 +9,15 @@
 #include <thread>
 
 #include "core/base/error.hpp"
-#include "core/jobs/picture_cache.hpp"
-#include "core/jobs/tasks.hpp"
+#include "core/session/picture_cache.hpp"
+#include "core/session/tasks.hpp"
 #include "support/examples.hpp"
 
 namespace waymark {
 namespace {
 
 template <class T>
-void wait_done(const jobs::Task<T>& t) {
+void wait_done(const session::Task<T>& t) {
   const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while (!t.done() && std::chrono::steady_clock::now() < until)
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -25,7 +25,7 @@ void wait_done(const jobs::Task<T>& t) {
 }
 
 TEST(Tasks, AResultAndItsProgressComeBackTyped) {
-  jobs::TaskRunner runner;
+  session::TaskRunner runner;
   auto t = runner.run<int>("sum", [](const base::CancelToken&, const base::ProgressFn& progress) {
     int sum = 0;
     for (int i = 1; i <= 100; ++i) sum += i;
@@ -41,7 +41,7 @@ TEST(Tasks, AResultAndItsProgressComeBackTyped) {
 }
 
 TEST(Tasks, AnErrorIsRethrownWhereTheResultIsTaken) {
-  jobs::TaskRunner runner;
+  session::TaskRunner runner;
   auto t = runner.run<int>("fails", [](const base::CancelToken&, const base::ProgressFn&) -> int {
     throw Error("plan.dxf: cannot read the floor plan");
   });
@@ -55,7 +55,7 @@ TEST(Tasks, AnErrorIsRethrownWhereTheResultIsTaken) {
 }
 
 TEST(Tasks, CancelStopsAPollingTaskAndSaysSo) {
-  jobs::TaskRunner runner;
+  session::TaskRunner runner;
   std::atomic<bool> started{false};
   auto t = runner.run<int>("spins", [&](const base::CancelToken& cancel, const base::ProgressFn&) {
     started = true;
@@ -78,7 +78,7 @@ TEST(Tasks, CancelStopsAPollingTaskAndSaysSo) {
 TEST(Tasks, ADroppedHandleCancelsAndTheRunnerJoinsWhatIsLeft) {
   std::atomic<int> finished{0};
   {
-    jobs::TaskRunner runner;
+    session::TaskRunner runner;
     for (int i = 0; i < 3; ++i) {
       // Handles dropped at once: each task is cancelled, and still runs to its end on a thread the runner owns.
       (void)runner.run<int>("walked away from", [&](const base::CancelToken& cancel, const base::ProgressFn&) {
@@ -108,7 +108,7 @@ TEST(PictureCache, DecodesInTheBackgroundAndStaysBounded) {
                                        << std::string(static_cast<size_t>(32 * k), '\xc8');
     files.push_back(f);
   }
-  jobs::PictureCache cache(2);
+  session::PictureCache cache(2);
   for (int k = 1; k <= 3; ++k) {
     const auto px = cache.pixels(files[k - 1], true);
     ASSERT_TRUE(px) << files[k - 1];

@@ -6,11 +6,11 @@
 #include <chrono>
 #include <thread>
 
-#include "core/jobs/editor_jobs.hpp"
-#include "core/jobs/worker.hpp"
+#include "core/session/editor_jobs.hpp"
+#include "core/session/worker.hpp"
 #include "core/project/project_file.hpp"
 
-namespace waymark::jobs {
+namespace waymark::session {
 namespace {
 
 project::Project load(const char* name) {
@@ -209,8 +209,8 @@ TEST(Worker, PlacementJobCancelsAndTheLiveRevisionResumes) {
   w.submit(snap, 1);
   placement::Options o;
   o.threads = 1;
-  ASSERT_TRUE(w.start(std::make_shared<jobs::PlacementJob>(snap, o), 1));
-  EXPECT_FALSE(w.start(std::make_shared<jobs::PlacementJob>(snap, o), 1)) << "one explicit job at a time";
+  ASSERT_TRUE(w.start(std::make_shared<session::PlacementJob>(snap, o), 1));
+  EXPECT_FALSE(w.start(std::make_shared<session::PlacementJob>(snap, o), 1)) << "one explicit job at a time";
   std::this_thread::sleep_for(std::chrono::milliseconds(30));
   w.cancel_job();
   std::shared_ptr<const JobResult> jr;
@@ -219,8 +219,8 @@ TEST(Worker, PlacementJobCancelsAndTheLiveRevisionResumes) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   ASSERT_TRUE(jr);
-  ASSERT_TRUE(jr->as<jobs::PlacementJob>()) << "the result is the job that ran";
-  EXPECT_TRUE(jr->cancelled || jr->as<jobs::PlacementJob>()->result().has_value());
+  ASSERT_TRUE(jr->as<session::PlacementJob>()) << "the result is the job that ran";
+  EXPECT_TRUE(jr->cancelled || jr->as<session::PlacementJob>()->result().has_value());
   EXPECT_FALSE(w.job_running());
   ASSERT_TRUE(w.wait_for(1, Stage::done, 60.0)) << "the revision cancelled for the job runs again";
   EXPECT_EQ(w.take_job_result(), nullptr) << "handed over once";
@@ -234,7 +234,7 @@ TEST(Worker, PlacementJobFinishes) {
   snap->run_montecarlo = false;
   placement::Options o;
   o.prune = false;
-  ASSERT_TRUE(w.start(std::make_shared<jobs::PlacementJob>(snap, o), 7));
+  ASSERT_TRUE(w.start(std::make_shared<session::PlacementJob>(snap, o), 7));
   std::shared_ptr<const JobResult> jr;
   for (int i = 0; i < 24000 && !jr; ++i) {
     jr = w.take_job_result();
@@ -243,11 +243,11 @@ TEST(Worker, PlacementJobFinishes) {
   ASSERT_TRUE(jr);
   EXPECT_EQ(jr->revision, 7u);
   EXPECT_TRUE(jr->error.empty()) << jr->error;
-  const auto* job = jr->as<jobs::PlacementJob>();
+  const auto* job = jr->as<session::PlacementJob>();
   ASSERT_TRUE(job && job->result());
   EXPECT_FALSE(job->result()->landmarks.empty());
   EXPECT_EQ(job->snapshot(), snap) << "it keeps what it started from, to rebase onto later edits";
-  EXPECT_FALSE(jr->as<jobs::FormationOptimizeJob>());
+  EXPECT_FALSE(jr->as<session::FormationOptimizeJob>());
 }
 
 TEST(Worker, FormationSteadyStateAndEkfCheck) {
@@ -279,4 +279,4 @@ TEST(Worker, BadProjectReportsInsteadOfThrowing) {
 }
 
 }  // namespace
-}  // namespace waymark::jobs
+}  // namespace waymark::session

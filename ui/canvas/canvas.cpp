@@ -392,7 +392,7 @@ std::string drag_readout(double trace_before, double trace_now) {
 namespace {
 
 // A robot drag: what the team was when it began (the results then), and the change since (issue 47 point 6).
-void follow_robot_drag(Canvas& c, const jobs::Results* results, double p_min) {
+void follow_robot_drag(Canvas& c, const session::Results* results, double p_min) {
   if (!c.dragging || c.drag_target.kind != K::robot) {
     c.robot_before.reset();
     c.drag_readout.clear();
@@ -432,7 +432,7 @@ bool scene_view_is_current(const Canvas& c) {
          c.scene_view.width == c.view.width && c.scene_view.height == c.view.height;
 }
 
-void refresh_scene(Canvas& c, const document::Document& doc, const jobs::Results* results, const CanvasSettings& s) {
+void refresh_scene(Canvas& c, const document::Document& doc, const session::Results* results, const CanvasSettings& s) {
   const bool picture_changed = refresh_picture(c, doc);
   Canvas::ResultsKey shown;
   if (results) {
@@ -494,7 +494,7 @@ std::optional<Eigen::Vector4f> scale_bar_box(const scene::Scene& sc) {
 // the edit, until they come or this much time passes.
 constexpr double hold_after_edit = 0.25;  // s
 
-bool holds_last_picture(const Canvas& c, const document::Document& doc, const jobs::Results* results,
+bool holds_last_picture(const Canvas& c, const document::Document& doc, const session::Results* results,
                         const CanvasSettings& s, ImVec2 origin, ImVec2 sz) {
   if (c.scene_revision == doc.revision() || (results && results->revision == doc.revision())) return false;
   if (!scene_view_is_current(c) || c.scene_layers != s.layers || !c.cache->holds(c.scene_serial, origin, sz))
@@ -524,7 +524,7 @@ void draw_layers(const Canvas& c, ImDrawList* dl, ImVec2 origin, const CanvasSet
 
 }  // namespace
 
-void draw_canvas(Canvas& c, document::Document& doc, const jobs::Results* results, const CanvasSettings& s,
+void draw_canvas(Canvas& c, document::Document& doc, const session::Results* results, const CanvasSettings& s,
                  Eigen::Vector2f size) {
   ImGuiIO& io = ImGui::GetIO();
   const ImVec2 origin = ImGui::GetCursorScreenPos();

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "core/jobs/picture_cache.hpp"
-#include "core/jobs/worker.hpp"
+#include "core/session/picture_cache.hpp"
+#include "core/session/worker.hpp"
 #include "core/scene/layers.hpp"
 #include "core/scene/view.hpp"
 #include "ui/canvas/canvas_scene.hpp"
@@ -79,7 +79,7 @@ struct Canvas {
   std::optional<scene::Picture> picture;
   std::uint64_t picture_revision = ~0ull;
   bool picture_pending = false;
-  jobs::PictureCache pictures;
+  session::PictureCache pictures;
   std::shared_ptr<render::TextureCache> textures = std::make_shared<render::TextureCache>();
 
   // Scene cache: rebuilt when the view, the document or the results change.
@@ -119,7 +119,7 @@ std::vector<Eigen::Vector4d> readout_corner(const scene::View& v, float ui);
 // The change a robot drag makes, beside the cursor: "trace(P_inf) 3.173e-03 -> 3.285e-03 m^2 (+3.53 %)".
 std::string drag_readout(double trace_before, double trace_now);
 
-void draw_canvas(Canvas& c, document::Document& doc, const jobs::Results* results, const CanvasSettings& s,
+void draw_canvas(Canvas& c, document::Document& doc, const session::Results* results, const CanvasSettings& s,
                  Eigen::Vector2f size);
 
 // Zoom by `factor` keeping the world point under `pixel` fixed.

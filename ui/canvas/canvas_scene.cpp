@@ -23,7 +23,7 @@ scene::FormationInput formation_input(const formation::Team& team, const formati
   return f;
 }
 
-scene::SceneInput canvas_input(const project::Project& p, const jobs::Results* r, bool with_results) {
+scene::SceneInput canvas_input(const project::Project& p, const session::Results* r, bool with_results) {
   const estimation::ProjectAnalysis* analysis = with_results && r ? r->analysis.get() : nullptr;
   scene::SceneInput in = scene::input_from_project(p, analysis);
   if (with_results && r && r->montecarlo) {
@@ -37,7 +37,7 @@ scene::SceneInput canvas_input(const project::Project& p, const jobs::Results* r
   return in;
 }
 
-CanvasScene build_canvas_scene(const project::Project& p, std::uint64_t revision, const jobs::Results* results,
+CanvasScene build_canvas_scene(const project::Project& p, std::uint64_t revision, const session::Results* results,
                                const scene::View& view, const scene::LayerSet& layers, const scene::BuildOptions& bo,
                                const std::optional<scene::Picture>& floorplan_picture, const scene::Sight& sight,
                                const std::optional<scene::FormationInput::Before>& before) {

@@ -4,7 +4,7 @@
 // old ellipses never appear as if they described the new layout (issue 7: dimmed, never mixed).
 #include <cstdint>
 
-#include "core/jobs/worker.hpp"
+#include "core/session/worker.hpp"
 #include "core/scene/build.hpp"
 
 namespace waymark::canvas {
@@ -18,9 +18,9 @@ struct CanvasScene {
 // The formation as the scene draws it, from the team and its steady state (P null: robots only).
 scene::FormationInput formation_input(const formation::Team& team, const formation::SteadyState* P, double p);
 
-scene::SceneInput canvas_input(const project::Project& p, const jobs::Results* r, bool with_results);
+scene::SceneInput canvas_input(const project::Project& p, const session::Results* r, bool with_results);
 
-CanvasScene build_canvas_scene(const project::Project& p, std::uint64_t revision, const jobs::Results* results,
+CanvasScene build_canvas_scene(const project::Project& p, std::uint64_t revision, const session::Results* results,
                                const scene::View& view, const scene::LayerSet& layers, const scene::BuildOptions& bo,
                                const std::optional<scene::Picture>& floorplan_picture = std::nullopt,
                                const scene::Sight& sight = {},

@@ -6,7 +6,7 @@
 #include <thread>
 
 #include "core/base/error.hpp"
-#include "core/jobs/editor_jobs.hpp"
+#include "core/session/editor_jobs.hpp"
 #include "core/placement/constraints.hpp"
 #include "core/project/numbering.hpp"
 #include "ui/document/edits.hpp"
@@ -98,13 +98,13 @@ void EditorApp::sync_worker() {
   s.canvas.provisional = s.live.provisional();
   for (const auto& e : events) {
     s.job_progress.reset();
-    if (e.kind == jobs::LiveEvent::Kind::cancelled) {
+    if (e.kind == session::LiveEvent::Kind::cancelled) {
       panels::notify(s, "cancelled");
-    } else if (e.kind == jobs::LiveEvent::Kind::failed) {
+    } else if (e.kind == session::LiveEvent::Kind::failed) {
       panels::notify(s, e.message, true);
-    } else if (const auto* placed = e.job->as<jobs::PlacementJob>(); placed && placed->result()) {
+    } else if (const auto* placed = e.job->as<session::PlacementJob>(); placed && placed->result()) {
       apply_placement(e.job->revision, *placed);
-    } else if (const auto* optimized = e.job->as<jobs::FormationOptimizeJob>(); optimized && optimized->result()) {
+    } else if (const auto* optimized = e.job->as<session::FormationOptimizeJob>(); optimized && optimized->result()) {
       const auto team = optimized->result()->team;
       s.doc.edit("Optimize formation", [&](project::Project& p) {
         if (p.formation) p.formation->team.set_positions(team.stacked_positions());
@@ -116,7 +116,7 @@ void EditorApp::sync_worker() {
 
 // A finished placement as one command: merged onto the edits made while it ran (JobResult::revision), which
 // are the newer intent, never overwritten.
-void EditorApp::apply_placement(std::uint64_t revision, const jobs::PlacementJob& job) {
+void EditorApp::apply_placement(std::uint64_t revision, const session::PlacementJob& job) {
   auto& s = state_;
   const placement::Result& r = *job.result();
   const auto& placed = r.landmarks;

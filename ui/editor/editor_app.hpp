@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "core/scene/color.hpp"
-#include "core/jobs/editor_jobs.hpp"
+#include "core/session/editor_jobs.hpp"
 #include "ui/panels/state.hpp"
 
 namespace waymark::editor {
@@ -48,7 +48,7 @@ class EditorApp {
 
  private:
   void sync_worker();
-  void apply_placement(std::uint64_t revision, const jobs::PlacementJob& job);
+  void apply_placement(std::uint64_t revision, const session::PlacementJob& job);
   void shortcuts();
   void menu_bar();
   void dialogs();

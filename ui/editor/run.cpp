@@ -147,7 +147,7 @@ int run_window(const WindowOptions& o) {
       app.set_ui_scale(scale);
     }
     const bool last = o.screenshot && frame + 1 >= std::max(o.frames, 2);
-    if (last) st.live.worker().wait_for(st.doc.revision(), jobs::Stage::montecarlo, 20.0);  // capture with results shown
+    if (last) st.live.worker().wait_for(st.doc.revision(), session::Stage::montecarlo, 20.0);  // capture with results shown
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     input.apply(io);  // after the backend: the queue's mouse and keys, not the state polled at this instant
@@ -199,7 +199,7 @@ void write_screenshot(const ScreenshotOptions& o) {
   ImGui::SetCurrentContext(previous);
   auto frame = [&] { app.frame(0.0); };
   r.render_frame(o.width, o.height, frame, window_background);  // submits the snapshot, lays the windows out
-  app.state().live.worker().wait_for(app.state().doc.revision(), jobs::Stage::done, o.wait_s);
+  app.state().live.worker().wait_for(app.state().doc.revision(), session::Stage::done, o.wait_s);
   r.render_frame(o.width, o.height, frame, window_background);
   const auto img = r.render_frame(o.width, o.height, frame, window_background);
   render::write_png(img, o.output);

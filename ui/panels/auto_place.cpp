@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "core/jobs/editor_jobs.hpp"
+#include "core/session/editor_jobs.hpp"
 #include "ui/document/edits.hpp"
 #include "ui/panels/dialog.hpp"
 #include "ui/panels/panels.hpp"
@@ -36,9 +36,9 @@ void draw_auto_place(panels::EditorState& s) {
     ImGui::Checkbox("Redundant (any one may fail)", &s.placement.redundancy);
     auto start = [&](placement::Options o) {
       s.placement_edit = o.extend ? "Repair" : "Auto-place";
-      auto snap = std::make_shared<jobs::Snapshot>();
+      auto snap = std::make_shared<session::Snapshot>();
       snap->project = p;
-      if (!w.start(std::make_shared<jobs::PlacementJob>(std::move(snap), std::move(o)), s.doc.revision()))
+      if (!w.start(std::make_shared<session::PlacementJob>(std::move(snap), std::move(o)), s.doc.revision()))
         panels::notify(s, "a job is running", true);
     };
     int movable = 0;
@@ -89,7 +89,7 @@ void draw_auto_place(panels::EditorState& s) {
   if (p.formation && ImGui::Button("Optimize formation", ImVec2(-1, 0))) {
     try {
       formation::validate_section(*p.formation, p.name.empty() ? "project" : p.name);
-      w.start(std::make_shared<jobs::FormationOptimizeJob>(p.formation->team, p.formation->optimizer), s.doc.revision());
+      w.start(std::make_shared<session::FormationOptimizeJob>(p.formation->team, p.formation->optimizer), s.doc.revision());
     } catch (const std::exception& e) {
       panels::notify(s, e.what(), true);
     }

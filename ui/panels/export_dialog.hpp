@@ -3,7 +3,7 @@
 #include <string>
 
 #include "core/exports/export_plan.hpp"
-#include "core/jobs/tasks.hpp"
+#include "core/session/tasks.hpp"
 
 namespace waymark::panels {
 
@@ -14,7 +14,7 @@ struct ExportDialog {
   int family = -1, paper = 0, scale = 0;  // family -1: automatic (installation::default_marker_family)
   bool fov = false, millimetres = false, excel = false, decimal_comma = false;
   std::string error, done;
-  jobs::Task<exports::ExportReport> running;
+  session::Task<exports::ExportReport> running;
 };
 
 }  // namespace waymark::panels

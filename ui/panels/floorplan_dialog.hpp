@@ -7,7 +7,7 @@
 #include <string>
 
 #include "core/imports/floorplan_import.hpp"
-#include "core/jobs/tasks.hpp"
+#include "core/session/tasks.hpp"
 
 namespace waymark::panels {
 
@@ -19,7 +19,7 @@ struct FloorplanDialog {
   // DXF: its layers with their entity counts (scanned as a task when the path changes), and which of them
   // the import reads.
   std::string layers_of;
-  jobs::Task<std::map<std::string, int>> layer_scan;
+  session::Task<std::map<std::string, int>> layer_scan;
   std::map<std::string, int> layer_counts;
   std::map<std::string, bool> layer_on;
   bool own_cut = false;
@@ -28,7 +28,7 @@ struct FloorplanDialog {
   double pixels[4] = {0, 0, 100, 0}, distance_m = 10.0;  // raster plans: two pixels and their distance
   int next_pixel = 0;                                    // the preview's next click sets pixel 1 (0) or pixel 2 (1)
   std::string error;
-  jobs::Task<imports::ImportedFloorplan> running;
+  session::Task<imports::ImportedFloorplan> running;
   // A plan read while the project has one already: held until the user says add or replace.
   std::optional<imports::ImportedFloorplan> pending;
 };

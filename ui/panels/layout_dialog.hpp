@@ -3,7 +3,7 @@
 #include <string>
 
 #include "core/imports/lif_import.hpp"
-#include "core/jobs/tasks.hpp"
+#include "core/session/tasks.hpp"
 
 namespace waymark::panels {
 
@@ -14,7 +14,7 @@ struct LayoutDialog {
   double zone_d_max = 0.2, zone_size = 1.0;
   double vehicle_width = 0.0;  // m; 0: unknown
   std::string error;
-  jobs::Task<imports::ImportedLayout> running;
+  session::Task<imports::ImportedLayout> running;
 };
 
 }  // namespace waymark::panels

@@ -13,9 +13,9 @@
 
 #include "core/base/progress.hpp"
 #include "core/base/stage_clock.hpp"
-#include "core/jobs/tasks.hpp"
-#include "core/jobs/live_session.hpp"
-#include "core/jobs/worker.hpp"
+#include "core/session/tasks.hpp"
+#include "core/session/live_session.hpp"
+#include "core/session/worker.hpp"
 #include "core/placement/placement.hpp"
 #include "ui/canvas/canvas.hpp"
 #include "ui/document/autosave.hpp"
@@ -35,7 +35,7 @@ struct EditorState {
   canvas::Canvas canvas;
   canvas::CanvasSettings canvas_settings;
   // The worker, its newest results, the p_MC history and Run more (free of ImGui, unit-tested alone).
-  jobs::LiveSession live;
+  session::LiveSession live;
   int montecarlo_threads = 0;  // 0: leave one core to the UI
   std::optional<document::Autosave> autosave;
   std::string autosave_error_shown;            // the last autosave failure the status bar has shown
@@ -68,7 +68,7 @@ struct EditorState {
   std::optional<Eigen::Vector2d> locate;
   // Imports, exports: named background tasks with progress and cancel. Last: destroyed first, so that no
   // task outlives what it was started from.
-  jobs::TaskRunner tasks;
+  session::TaskRunner tasks;
 };
 
 // A status-bar message about the current revision (issue 47: "4 landmarks placed; the guarantee holds" outlived the

@@ -39,8 +39,8 @@ void draw_status_bar(panels::EditorState& s) {
     ImGui::Text("%s: %s %s", st.job.c_str(), st.progress.stage.c_str(), st.progress.detail.c_str());
   } else if (st.busy) {
     ImGui::Text("worker: revision %llu, %s %s", static_cast<unsigned long long>(st.revision),
-                std::string(jobs::to_string(st.stage)).c_str(),
-                st.stage == jobs::Stage::montecarlo ? st.progress.detail.c_str() : "");
+                std::string(session::to_string(st.stage)).c_str(),
+                st.stage == session::Stage::montecarlo ? st.progress.detail.c_str() : "");
   } else {
     ImGui::TextDisabled("worker idle");
   }

@@ -35,7 +35,7 @@ void open_example(UiHarness& h, const std::string& name) {
   auto& s = h.app->state();
   h.app->open(dir + name);
   h.draw();
-  s.live.worker().wait_for(s.doc.revision(), waymark::jobs::Stage::montecarlo, 60.0);
+  s.live.worker().wait_for(s.doc.revision(), waymark::session::Stage::montecarlo, 60.0);
 }
 
 void BM_EmptyGlFrame(benchmark::State& state) {
@@ -67,7 +67,7 @@ void BM_EditorFrameT4MonteCarlo(benchmark::State& state) {
   const auto st = s.live.worker().status();
   state.counters["episodes_during"] =
       static_cast<double>((s.live.results() && s.live.results()->montecarlo ? s.live.results()->montecarlo->episodes_done : 0) - before);
-  state.counters["mc_running"] = st.busy && st.stage == waymark::jobs::Stage::montecarlo ? 1 : 0;
+  state.counters["mc_running"] = st.busy && st.stage == waymark::session::Stage::montecarlo ? 1 : 0;
   state.counters["episodes"] = s.live.results() && s.live.results()->montecarlo ? s.live.results()->montecarlo->episodes_done : 0;
   s.settings.montecarlo_episodes = 1000;
 }

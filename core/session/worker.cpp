@@ -1,11 +1,11 @@
-#include "core/jobs/worker.hpp"
+#include "core/session/worker.hpp"
 
 #include <chrono>
 
 #include "core/formation/formation_json.hpp"
 #include "core/project/montecarlo_section.hpp"
 
-namespace waymark::jobs {
+namespace waymark::session {
 
 std::string_view to_string(Stage s) {
   switch (s) {
@@ -371,4 +371,4 @@ void Worker::run_job(PendingJob& pending) {
   job_active_ = false;
 }
 
-}  // namespace waymark::jobs
+}  // namespace waymark::session

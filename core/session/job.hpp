@@ -10,7 +10,7 @@
 #include "core/base/cancel.hpp"
 #include "core/base/progress.hpp"
 
-namespace waymark::jobs {
+namespace waymark::session {
 
 struct JobContext {
   std::function<void(const base::Progress&)> progress;
@@ -26,4 +26,4 @@ class Job {
   virtual void run(const JobContext& context) = 0;
 };
 
-}  // namespace waymark::jobs
+}  // namespace waymark::session

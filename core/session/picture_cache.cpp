@@ -1,11 +1,11 @@
-#include "core/jobs/picture_cache.hpp"
+#include "core/session/picture_cache.hpp"
 
 #include <chrono>
 #include <thread>
 
 #include "core/imports/floorplan_files.hpp"
 
-namespace waymark::jobs {
+namespace waymark::session {
 
 std::shared_ptr<const scene::Pixels> PictureCache::pixels(const std::filesystem::path& file, bool wait) {
   const std::string key = imports::pixels_key(file);
@@ -44,4 +44,4 @@ std::optional<scene::Picture> PictureCache::floorplan_picture(const project::Flo
   return imports::place_pixels(plan, pixels(imports::resolve_from_project(plan.path, project_file), wait));
 }
 
-}  // namespace waymark::jobs
+}  // namespace waymark::session

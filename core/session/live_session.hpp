@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "core/jobs/worker.hpp"
+#include "core/session/worker.hpp"
 
-namespace waymark::jobs {
+namespace waymark::session {
 
 // p_MC after each batch of the shown revision (the plot of p_MC over episodes).
 struct McPoint {
@@ -75,4 +75,4 @@ class LiveSession {
   std::vector<Eigen::Vector2d> provisional_;
 };
 
-}  // namespace waymark::jobs
+}  // namespace waymark::session

@@ -1,8 +1,8 @@
-#include "core/jobs/editor_jobs.hpp"
+#include "core/session/editor_jobs.hpp"
 
 #include "core/jobs/place.hpp"
 
-namespace waymark::jobs {
+namespace waymark::session {
 
 void PlacementJob::run(const JobContext& context) {
   placement::Options o = options_;
@@ -11,11 +11,11 @@ void PlacementJob::run(const JobContext& context) {
     if (context.provisional) context.provisional(g.positions);
   };
   o.cancel = context.cancel;
-  result_ = place(snapshot_->project, {o, std::nullopt, o.seed}).result;
+  result_ = jobs::place(snapshot_->project, {o, std::nullopt, o.seed}).result;
 }
 
 void FormationOptimizeJob::run(const JobContext& context) {
   result_ = formation::optimize_formation(team_, options_, context.progress, context.cancel);
 }
 
-}  // namespace waymark::jobs
+}  // namespace waymark::session

@@ -10,11 +10,11 @@
 #include <optional>
 #include <string>
 
-#include "core/jobs/tasks.hpp"
+#include "core/session/tasks.hpp"
 #include "core/project/floorplan.hpp"
 #include "core/scene/primitives.hpp"
 
-namespace waymark::jobs {
+namespace waymark::session {
 
 class PictureCache {
  public:
@@ -40,4 +40,4 @@ class PictureCache {
   TaskRunner runner_;         // last: destroyed first, joining any decode before the entries go
 };
 
-}  // namespace waymark::jobs
+}  // namespace waymark::session

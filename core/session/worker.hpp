@@ -21,12 +21,12 @@
 #include "core/formation/ekf_check.hpp"
 #include "core/formation/optimizer.hpp"
 #include "core/formation/steady_state.hpp"
-#include "core/jobs/job.hpp"
+#include "core/session/job.hpp"
 #include "core/montecarlo/montecarlo.hpp"
 #include "core/placement/placement.hpp"
 #include "core/project/project.hpp"
 
-namespace waymark::jobs {
+namespace waymark::session {
 
 // What the worker computes from: a copy of the project and the run's switches.
 struct Snapshot {
@@ -153,4 +153,4 @@ class Worker {
   std::thread thread_;             // last: starts after every member is ready
 };
 
-}  // namespace waymark::jobs
+}  // namespace waymark::session

@@ -18,7 +18,7 @@
 #include "core/base/cancel.hpp"
 #include "core/base/progress.hpp"
 
-namespace waymark::jobs {
+namespace waymark::session {
 
 namespace detail {
 // What a task shares with its handle, whatever it returns.
@@ -134,4 +134,4 @@ class TaskRunner {
   std::vector<Entry> tasks_;
 };
 
-}  // namespace waymark::jobs
+}  // namespace waymark::session

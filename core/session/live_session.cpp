@@ -1,6 +1,6 @@
-#include "core/jobs/live_session.hpp"
+#include "core/session/live_session.hpp"
 
-namespace waymark::jobs {
+namespace waymark::session {
 
 LiveSession::LiveSession() : worker_(std::make_unique<Worker>()) {}
 LiveSession::~LiveSession() = default;
@@ -61,4 +61,4 @@ std::vector<LiveEvent> LiveSession::sync(const project::Project& p, std::uint64_
   return events;
 }
 
-}  // namespace waymark::jobs
+}  // namespace waymark::session

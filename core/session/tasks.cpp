@@ -1,8 +1,8 @@
-#include "core/jobs/tasks.hpp"
+#include "core/session/tasks.hpp"
 
 #include <algorithm>
 
-namespace waymark::jobs {
+namespace waymark::session {
 
 TaskRunner::~TaskRunner() { cancel_all(); }
 
@@ -49,4 +49,4 @@ void TaskRunner::cancel_all() {
   for (auto& e : all) e.thread.join();
 }
 
-}  // namespace waymark::jobs
+}  // namespace waymark::session

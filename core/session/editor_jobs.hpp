@@ -5,11 +5,11 @@
 #include <optional>
 
 #include "core/formation/optimizer.hpp"
-#include "core/jobs/job.hpp"
-#include "core/jobs/worker.hpp"
+#include "core/session/job.hpp"
+#include "core/session/worker.hpp"
 #include "core/placement/placement.hpp"
 
-namespace waymark::jobs {
+namespace waymark::session {
 
 // Placement through the real-loop pilot, as `waymark place` does (jobs/place.hpp), from a snapshot of the project.
 class PlacementJob final : public Job {
@@ -43,4 +43,4 @@ class FormationOptimizeJob final : public Job {
   std::optional<formation::OptimizationResult> result_;
 };
 
-}  // namespace waymark::jobs
+}  // namespace waymark::session
