@@ -108,19 +108,10 @@ int place_validated(project::Project p, const placement::Options& opt, std::opti
   ro.validation.threads = o.threads;
   ro.max_rounds = o.rounds;
   ro.max_landmarks = o.cap;
-  ro.on_round = [](const jobs::RepairRound& r) {
-    char buf[512];
-    std::snprintf(buf, sizeof buf,
-                  "round %d: %d landmarks (+%d), target %.3f x d_max, p_MC %.5f [%.5f, %.5f], p_run %.4f [%.4f, "
-                  "%.4f], %s, worst %s p_MC %.5f\n",
-                  r.round, r.landmarks, r.added, r.target_scale, r.p_mc, r.interval.lo, r.interval.hi, r.p_run,
-                  r.p_run_interval.lo, r.p_run_interval.hi, std::string(montecarlo::to_string(r.verdict)).c_str(),
-                  quoted_name(r.worst_trajectory).c_str(), r.worst_p_mc);
-    std::cout << buf << std::flush;
-  };
+  ro.on_round = [](const jobs::RepairRound& r) { std::cout << jobs::repair_round_text(r) << "\n" << std::flush; };
   const auto r = jobs::validate_and_repair(p, ro);
   print_linearization_radius(std::cout, r.radius);
-  std::cout << (r.reached ? r.stop_reason : "p_min not met: " + r.stop_reason) << "\n";
+  std::cout << jobs::repair_outcome_text(r) << "\n";
   if (!o.out.empty() && !r.reached) {
     std::cerr << o.out << ": not written: the plan does not meet p_min by Monte Carlo (the file, if any, is as it "
               << "was)\n";

@@ -104,8 +104,4 @@ void print_analysis_summary(std::ostream& os, const project::Project& p, const e
   }
 }
 
-std::string quoted_name(const std::string& name, std::size_t most) {
-  return "\"" + (name.size() > most ? name.substr(0, most) + "..." : name) + "\"";
-}
-
 }  // namespace waymark::app

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/base/text_escape.hpp"
 #include "core/estimation/analysis.hpp"
 #include "core/project/project_file.hpp"
 
@@ -24,8 +25,7 @@ std::string with_subject(const std::string& message);
 void claim_outputs(const std::vector<std::pair<std::string, std::string>>& outputs);
 // '-' writes to stdout; anything else atomically to that file.
 void write_json_output(const std::string& path, const nlohmann::json& j);
-// A route's name in quotes for a table line, cut to `most` characters (with "...") so the line fits its buffer.
-std::string quoted_name(const std::string& name, std::size_t most = 60);
+using base::quoted_name;
 void print_analysis_summary(std::ostream& os, const project::Project& p, const estimation::ProjectAnalysis& a);
 
 }  // namespace waymark::app

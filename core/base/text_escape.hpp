@@ -73,4 +73,9 @@ inline std::string csv_field(const std::string& s, char delimiter = ',') {
   return o + "\"";
 }
 
+// A route's name in quotes for a table line, cut to `most` characters (with "...") so the line fits its buffer.
+inline std::string quoted_name(const std::string& name, std::size_t most = 60) {
+  return "\"" + (name.size() > most ? name.substr(0, most) + "..." : name) + "\"";
+}
+
 }  // namespace waymark::base

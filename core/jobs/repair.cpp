@@ -4,6 +4,8 @@
 #include <set>
 
 #include "core/base/error.hpp"
+#include "core/base/format.hpp"
+#include "core/base/text_escape.hpp"
 #include "core/jobs/missions.hpp"
 
 namespace waymark::jobs {
@@ -103,6 +105,19 @@ RepairResult validate_and_repair(const project::Project& p, const RepairOptions&
   }
   out.landmarks = work.landmarks;
   return out;
+}
+
+std::string repair_round_text(const RepairRound& r) {
+  return base::format(
+      "round %d: %d landmarks (+%d), target %.3f x d_max, p_MC %.5f [%.5f, %.5f], p_run %.4f [%.4f, %.4f], %s, worst "
+      "%s p_MC %.5f",
+      r.round, r.landmarks, r.added, r.target_scale, r.p_mc, r.interval.lo, r.interval.hi, r.p_run, r.p_run_interval.lo,
+      r.p_run_interval.hi, std::string(montecarlo::to_string(r.verdict)).c_str(),
+      base::quoted_name(r.worst_trajectory).c_str(), r.worst_p_mc);
+}
+
+std::string repair_outcome_text(const RepairResult& r) {
+  return r.reached ? r.stop_reason : "p_min not met: " + r.stop_reason;
 }
 
 }  // namespace waymark::jobs

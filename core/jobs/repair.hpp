@@ -59,4 +59,9 @@ struct RepairResult {
 // Placement + validation + repair. Throws base::Cancelled, waymark::Error.
 RepairResult validate_and_repair(const project::Project& p, const RepairOptions& options);
 
+// The words both front ends say of a repair: one line per round ("round 1: 52 landmarks (+6), target 0.850 x
+// d_max, p_MC ..."), and its outcome ("meets p_min ..." or "p_min not met: round limit of 6 reached").
+std::string repair_round_text(const RepairRound& r);
+std::string repair_outcome_text(const RepairResult& r);
+
 }  // namespace waymark::jobs

@@ -1,13 +1,14 @@
 #pragma once
-// The jobs the editor starts on the worker's lane (job.hpp): auto-place (and its repair, an extension) through
-// jobs::place, and the formation optimizer.
+// The jobs the editor starts on the worker's lane (job.hpp): auto-place (and its extension) through jobs::place,
+// the repair of place --validate, and the formation optimizer.
 #include <memory>
 #include <optional>
 
 #include "core/formation/optimizer.hpp"
+#include "core/jobs/repair.hpp"
+#include "core/placement/placement.hpp"
 #include "core/session/job.hpp"
 #include "core/session/worker.hpp"
-#include "core/placement/placement.hpp"
 
 namespace waymark::session {
 
@@ -26,6 +27,24 @@ class PlacementJob final : public Job {
   std::shared_ptr<const Snapshot> snapshot_;
   placement::Options options_;
   std::optional<placement::Result> result_;
+};
+
+// The repair both front ends mean (place --validate; the editor's Repair here): every landmark kept, placed
+// where the guarantee fails, validated in the real loop, and repaired round by round until the verdict meets
+// p_min (jobs::validate_and_repair). Each round is a progress report in the words of repair_round_text.
+class RepairJob final : public Job {
+ public:
+  RepairJob(std::shared_ptr<const Snapshot> snapshot, jobs::RepairOptions options)
+      : snapshot_(std::move(snapshot)), options_(std::move(options)) {}
+  std::string_view name() const override { return "repair"; }
+  void run(const JobContext& context) override;
+  const std::shared_ptr<const Snapshot>& snapshot() const { return snapshot_; }
+  const std::optional<jobs::RepairResult>& result() const { return result_; }
+
+ private:
+  std::shared_ptr<const Snapshot> snapshot_;
+  jobs::RepairOptions options_;
+  std::optional<jobs::RepairResult> result_;
 };
 
 // 003's formation optimizer on a team.

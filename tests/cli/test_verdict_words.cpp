@@ -1,6 +1,6 @@
 // Issue 48 point 3: one rule in one place. `waymark validate` says the editor's verdict-panel words for the same
-// plan (jobs::verdict_rows, computed here in-process with the settings the command resolves), and both front ends
-// resolve the episode count by project::episode_settings.
+// plan (jobs::verdict_rows, computed here in-process with the settings the command resolves), both front ends
+// resolve the episode count by project::episode_settings, and a repair is the same job in both.
 #include <gtest/gtest.h>
 
 #include <sstream>
@@ -10,6 +10,7 @@
 #include "core/jobs/verdict.hpp"
 #include "core/montecarlo/montecarlo.hpp"
 #include "core/project/project_file.hpp"
+#include "core/session/editor_jobs.hpp"
 
 using namespace waymark;
 
@@ -76,4 +77,39 @@ TEST(VerdictWords, OneEpisodeRuleForTheCommandLineAndTheEditor) {
   const auto r = test_cli::run_waymark("validate " + test_cli::example("t5-pick-place-range.json") +
                                        " --episodes 40 --json -");
   EXPECT_NE(r.out.find("\"episodes\": 40"), std::string::npos) << r.out.substr(0, 400);
+}
+
+// "Repair" means one thing (issue 48 point 3): the editor's Repair here runs session::RepairJob, which is
+// jobs::validate_and_repair as `place --extend --validate` runs it, and both say its rounds and outcome in the
+// words of jobs::repair_round_text and repair_outcome_text.
+TEST(VerdictWords, RepairIsOneThingInBothFrontEnds) {
+  auto p = project::load_project(test_cli::example("t1-figure-eight-range-bearing.json")).project;
+  ASSERT_GT(p.landmarks.size(), 3u);
+  p.landmarks.erase(p.landmarks.begin() + 2);
+  const auto in = test_cli::scratch("to-repair.json");
+  project::save_project(p, in);
+  const auto r = test_cli::run_waymark("place " + in.string() + " --extend --validate --episodes 200 --threads 2");
+  ASSERT_NE(r.rc, -1) << r.err;
+
+  const auto loaded = project::load_project(in.string()).project;
+  jobs::RepairOptions o;
+  o.placement.extend = true;
+  o.placement.threads = 2;
+  o.validation = project::episode_settings(loaded.montecarlo, project::EpisodeChoice::fixed(200),
+                                           project::EpisodeChoice::automatic());
+  o.validation.threads = 2;
+  auto snap = std::make_shared<session::Snapshot>();
+  snap->project = loaded;
+  session::RepairJob job(snap, o);
+  std::vector<std::string> rounds;
+  session::JobContext context;
+  context.progress = [&](const base::Progress& pr) {
+    if (pr.stage == "repair") rounds.push_back(pr.detail);
+  };
+  job.run(context);
+  ASSERT_TRUE(job.result());
+  ASSERT_FALSE(rounds.empty());
+  for (const auto& line : rounds) EXPECT_NE(r.out.find(line + "\n"), std::string::npos) << line << "\n" << r.out;
+  EXPECT_NE(r.out.find(jobs::repair_outcome_text(*job.result()) + "\n"), std::string::npos) << r.out;
+  EXPECT_EQ(r.rc == 0, job.result()->reached);
 }

@@ -287,7 +287,7 @@ TEST(EditorUi, RepairHereKeepsEveryMarkerAndAddsWhereTheEditBrokeTheGuarantee) {
   h.frame();
   ASSERT_TRUE(s.live.results() && s.live.results()->analysis);
   ASSERT_FALSE(s.live.results()->analysis->guarantee_holds());
-  // What the "Repair here" button starts: the placement with every landmark kept.
+  // What "Keep them and add" starts: the placement with every landmark kept (an extension).
   placement::Options o = s.placement;
   o.extend = true;
   auto snap = std::make_shared<session::Snapshot>();

@@ -133,11 +133,11 @@ TEST(Tools, AutoPlaceAsksBeforeReplacingMarkers) {
   EXPECT_FALSE(s.live.worker().job_running()) << "nothing starts before the answer";
   ASSERT_FALSE(h.items["keep landmarks"].empty()) << "the question is asked";
   h.press(h.items["keep landmarks"].front());
-  for (int i = 0; i < 2000 && (s.live.worker().job_running() || s.doc.undo_name() != "Repair"); ++i) {
+  for (int i = 0; i < 2000 && (s.live.worker().job_running() || s.doc.undo_name() != "Extend"); ++i) {
     h.draw();
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  EXPECT_EQ(s.doc.undo_name(), "Repair") << "a repair's undo step says what it was";
+  EXPECT_EQ(s.doc.undo_name(), "Extend") << "an extension's undo step says what it was";
   EXPECT_GT(s.doc.project().landmarks.size(), before.size());
   for (size_t i = 0; i < before.size(); ++i) EXPECT_EQ(s.doc.project().landmarks[i].position(), before[i].position());
 }

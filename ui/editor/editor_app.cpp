@@ -104,6 +104,11 @@ void EditorApp::sync_worker() {
       panels::notify(s, e.message, true);
     } else if (const auto* placed = e.job->as<session::PlacementJob>(); placed && placed->result()) {
       apply_placement(e.job->revision, *placed);
+    } else if (const auto* repaired = e.job->as<session::RepairJob>(); repaired && repaired->result()) {
+      const auto& r = *repaired->result();
+      const int kept = apply_landmarks(e.job->revision, *repaired->snapshot(), r.landmarks);
+      panels::notify(s, "repair: " + jobs::repair_outcome_text(r) + merged_text(kept), !r.reached);
+      warn_kept_markers(*repaired->snapshot());
     } else if (const auto* optimized = e.job->as<session::FormationOptimizeJob>(); optimized && optimized->result()) {
       const auto team = optimized->result()->team;
       s.doc.edit("Optimize formation", [&](project::Project& p) {
@@ -114,33 +119,46 @@ void EditorApp::sync_worker() {
   }
 }
 
-// A finished placement as one command: merged onto the edits made while it ran (JobResult::revision), which
-// are the newer intent, never overwritten.
-void EditorApp::apply_placement(std::uint64_t revision, const session::PlacementJob& job) {
+// A finished job's landmarks as one command, merged onto the edits made while it ran (JobResult::revision),
+// which are the newer intent, never overwritten. Returns how many of those edits were kept.
+int EditorApp::apply_landmarks(std::uint64_t revision, const session::Snapshot& from,
+                               const std::vector<project::Landmark>& placed) {
   auto& s = state_;
-  const placement::Result& r = *job.result();
-  const auto& placed = r.landmarks;
   int kept = 0;
-  const bool edited_meanwhile = revision != s.doc.revision() && job.snapshot();
+  const bool edited_meanwhile = revision != s.doc.revision();
   s.doc.edit(s.placement_edit, [&](project::Project& p) {
     if (!edited_meanwhile)
       p.landmarks = placed;
     else
-      kept = document::rebase_placement(p.landmarks, job.snapshot()->project.landmarks, placed);
-    project::number_landmarks(p);  // the merge leaves the placement's additions clashing with none
+      kept = document::rebase_placement(p.landmarks, from.project.landmarks, placed);
+    project::number_landmarks(p);  // the merge leaves the job's additions clashing with none
   });
-  panels::notify(s,
+  return kept;
+}
+
+std::string EditorApp::merged_text(int kept) {
+  return kept > 0 ? " (merged with " + std::to_string(kept) + " edits made while it ran; check the result)" : "";
+}
+
+// An extension or a repair keeps every marker: say, as `place --extend` does, which of them break a mounting
+// constraint.
+void EditorApp::warn_kept_markers(const session::Snapshot& from) {
+  if (state_.placement_edit == "Auto-place") return;
+  const auto kept = placement::kept_marker_warnings(from.project);
+  if (!kept.summary.empty()) panels::notify(state_, kept.summary + ": " + kept.each.front(), true);
+}
+
+void EditorApp::apply_placement(std::uint64_t revision, const session::PlacementJob& job) {
+  const placement::Result& r = *job.result();
+  const int kept = apply_landmarks(revision, *job.snapshot(), r.landmarks);
+  panels::notify(state_,
                  std::to_string(r.placed_count) + " landmarks placed" +
-                     (kept > 0 ? " (merged with " + std::to_string(kept) + " edits made while it ran; check the result)"
+                     (kept > 0 ? merged_text(kept)
                       : r.valid ? "; the guarantee holds"
-                                             : "; the guarantee does not hold everywhere") +
+                                : "; the guarantee does not hold everywhere") +
                      (r.infeasible ? " (" + r.infeasible->message + ")" : ""),
                  !r.valid);
-  // An extension keeps every marker: say, as `place --extend` does, which of them break a mounting constraint.
-  if (s.placement_edit == "Repair" && job.snapshot()) {
-    const auto kept_markers = placement::kept_marker_warnings(job.snapshot()->project);
-    if (!kept_markers.summary.empty()) panels::notify(s, kept_markers.summary + ": " + kept_markers.each.front(), true);
-  }
+  warn_kept_markers(*job.snapshot());
 }
 
 void EditorApp::shortcuts() {

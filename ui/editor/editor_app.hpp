@@ -49,6 +49,10 @@ class EditorApp {
  private:
   void sync_worker();
   void apply_placement(std::uint64_t revision, const session::PlacementJob& job);
+  int apply_landmarks(std::uint64_t revision, const session::Snapshot& from,
+                      const std::vector<project::Landmark>& placed);
+  static std::string merged_text(int kept);
+  void warn_kept_markers(const session::Snapshot& from);
   void shortcuts();
   void menu_bar();
   void dialogs();

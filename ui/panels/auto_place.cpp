@@ -11,6 +11,29 @@
 
 namespace waymark::panels {
 
+namespace {
+
+// The repair of `place --validate` on the document: every landmark kept (an extension), validated in the real
+// loop with the live check's episode rule, and repaired round by round.
+void start_repair(panels::EditorState& s) {
+  const auto& p = s.doc.project();
+  jobs::RepairOptions o;
+  o.placement = s.placement;
+  o.placement.extend = true;
+  const long long asked = s.settings.montecarlo_episodes;
+  o.validation = project::episode_settings(
+      p.montecarlo, asked > 0 ? project::EpisodeChoice::fixed(asked) : project::EpisodeChoice{},
+      project::EpisodeChoice::automatic());
+  o.validation.threads = s.montecarlo_threads;
+  s.placement_edit = "Repair";
+  auto snap = std::make_shared<session::Snapshot>();
+  snap->project = p;
+  if (!s.live.worker().start(std::make_shared<session::RepairJob>(std::move(snap), std::move(o)), s.doc.revision()))
+    panels::notify(s, "a job is running", true);
+}
+
+}  // namespace
+
 void draw_auto_place(panels::EditorState& s) {
   auto& w = s.live.worker();
   const bool running = w.job_running();
@@ -35,7 +58,7 @@ void draw_auto_place(panels::EditorState& s) {
     ImGui::Checkbox("Prune and polish", &s.placement.prune);
     ImGui::Checkbox("Redundant (any one may fail)", &s.placement.redundancy);
     auto start = [&](placement::Options o) {
-      s.placement_edit = o.extend ? "Repair" : "Auto-place";
+      s.placement_edit = o.extend ? "Extend" : "Auto-place";
       auto snap = std::make_shared<session::Snapshot>();
       snap->project = p;
       if (!w.start(std::make_shared<session::PlacementJob>(std::move(snap), std::move(o)), s.doc.revision()))
@@ -78,12 +101,9 @@ void draw_auto_place(panels::EditorState& s) {
     const bool fails = s.live.results() && s.live.results()->revision == s.doc.revision() && s.live.results()->analysis &&
                        !s.live.results()->analysis->guarantee_holds();
     if (fails && !p.landmarks.empty()) {
-      if (ImGui::Button("Repair here", ImVec2(-1, 0))) {
-        placement::Options o = s.placement;
-        o.extend = true;
-        start(std::move(o));
-      }
-      ImGui::TextDisabled("Keeps every landmark; adds new ones only where the guarantee fails.");
+      if (ImGui::Button("Repair here", ImVec2(-1, 0))) start_repair(s);
+      ImGui::TextDisabled("Keeps every landmark, adds where the guarantee fails, and repairs until the real loop meets "
+                          "p_min (as place --validate).");
     }
   }
   if (p.formation && ImGui::Button("Optimize formation", ImVec2(-1, 0))) {

@@ -49,7 +49,9 @@ struct EditorState {
   int plot_trajectory = 0;       // the plots panel: the route shown
   bool plots_show_ekf = false;   // the plots panel: bring the EKF check's tab forward next frame
   placement::Options placement;  // the auto-place panel: its options (progress and cancel set by the worker)
-  std::string placement_edit = "Auto-place";  // the running placement's undo name ("Repair" for a repair)
+  // The running job's undo name: "Auto-place", "Extend" (every marker kept) or "Repair" (kept, then validated and
+  // repaired as place --validate does).
+  std::string placement_edit = "Auto-place";
   bool confirm_replace = false;               // Auto-place on a plan with markers: keep or replace them?
   base::StageClock job_clock;                 // the running job's time left, stage by stage
   // The shell's.
