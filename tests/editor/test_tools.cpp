@@ -176,4 +176,32 @@ TEST(Tools, TheAreaToolDrawsAFreeNavigationAreaThatIsSelectedAndDeleted) {
 }
 
 }  // namespace
+// Repair here (after an edit that breaks the guarantee) runs the repair of place --validate: every marker kept, and
+// the plan validated in the real loop, in one undo step called Repair.
+TEST(Tools, RepairHereKeepsEveryMarkerAndValidates) {
+  UiHarness h;
+  START_OR_SKIP(h);
+  auto p = project::load_project(testing::t1).project;
+  p.landmarks.resize(2);  // the guarantee fails
+  const auto file = std::filesystem::temp_directory_path() / ("tools_repair_" + std::to_string(::getpid()) + ".json");
+  project::save_project(p, file);
+  h.app->open(file);
+  auto& s = h.app->state();
+  const auto before = s.doc.project().landmarks;
+  for (int i = 0; i < 2000 && h.items["repair here"].empty(); ++i) {
+    h.draw();
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_FALSE(h.items["repair here"].empty()) << "offered once the analysis says the guarantee fails";
+  h.press(h.items["repair here"].front());
+  for (int i = 0; i < 12000 && (s.live.worker().job_running() || s.doc.undo_name() != "Repair"); ++i) {
+    h.draw();
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  EXPECT_EQ(s.doc.undo_name(), "Repair");
+  EXPECT_GT(s.doc.project().landmarks.size(), before.size());
+  for (size_t i = 0; i < before.size(); ++i) EXPECT_EQ(s.doc.project().landmarks[i].position(), before[i].position());
+  EXPECT_NE(s.message.find("repair: "), std::string::npos) << s.message;
+}
+
 }  // namespace waymark

@@ -101,7 +101,9 @@ void draw_auto_place(panels::EditorState& s) {
     const bool fails = s.live.results() && s.live.results()->revision == s.doc.revision() && s.live.results()->analysis &&
                        !s.live.results()->analysis->guarantee_holds();
     if (fails && !p.landmarks.empty()) {
-      if (ImGui::Button("Repair here", ImVec2(-1, 0))) start_repair(s);
+      const bool repair = ImGui::Button("Repair here", ImVec2(-1, 0));
+      record_item("repair here");
+      if (repair) start_repair(s);
       ImGui::TextDisabled("Keeps every landmark, adds where the guarantee fails, and repairs until the real loop meets "
                           "p_min (as place --validate).");
     }
