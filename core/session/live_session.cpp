@@ -2,6 +2,12 @@
 
 namespace waymark::session {
 
+montecarlo::Settings live_episodes(const project::Project& p, long long episodes) {
+  return project::episode_settings(
+      p.montecarlo, episodes > 0 ? project::EpisodeChoice::fixed(episodes) : project::EpisodeChoice{},
+      project::EpisodeChoice::automatic());
+}
+
 LiveSession::LiveSession() : worker_(std::make_unique<Worker>()) {}
 LiveSession::~LiveSession() = default;
 
@@ -16,11 +22,7 @@ std::vector<LiveEvent> LiveSession::sync(const project::Project& p, std::uint64_
   if (revision != submitted_ || more) {
     auto snap = std::make_shared<Snapshot>();
     snap->project = p;
-    // The settings' count where they give one, else the project's, else an automatic run (as `validate`).
-    const long long asked = ls.montecarlo_episodes;
-    montecarlo::Settings mc = project::episode_settings(
-        p.montecarlo, asked > 0 ? project::EpisodeChoice::fixed(asked) : project::EpisodeChoice{},
-        project::EpisodeChoice::automatic());
+    montecarlo::Settings mc = live_episodes(p, ls.montecarlo_episodes);
     // While the user looks, an automatic run goes on until every route is decided, not only the verdict.
     mc.every_route = true;
     if (runs_more(revision)) {

@@ -33,6 +33,10 @@ struct LiveSettings {
   double montecarlo_delay = 0.3;
 };
 
+// The live check's episode rule (project::episode_settings): `episodes` above 0 is a count, else the project's, else
+// an automatic run. The editor's repair validates by it too.
+montecarlo::Settings live_episodes(const project::Project& p, long long episodes);
+
 class LiveSession {
  public:
   LiveSession();

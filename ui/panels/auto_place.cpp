@@ -20,10 +20,7 @@ void start_repair(panels::EditorState& s) {
   jobs::RepairOptions o;
   o.placement = s.placement;
   o.placement.extend = true;
-  const long long asked = s.settings.montecarlo_episodes;
-  o.validation = project::episode_settings(
-      p.montecarlo, asked > 0 ? project::EpisodeChoice::fixed(asked) : project::EpisodeChoice{},
-      project::EpisodeChoice::automatic());
+  o.validation = session::live_episodes(p, s.settings.montecarlo_episodes);
   o.validation.threads = s.montecarlo_threads;
   s.placement_edit = "Repair";
   auto snap = std::make_shared<session::Snapshot>();
