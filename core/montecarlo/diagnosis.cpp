@@ -83,6 +83,81 @@ void check_diagnose_work(const Task& task, std::int64_t episodes) {
       std::max(1LL, static_cast<long long>(max_diagnose_steps / per_episode))));
 }
 
+namespace {
+
+// The plan's counted landmarks and the slack of the best one at each step.
+struct PlannedSight {
+  std::vector<char> planned;  // a landmark counted at step t
+  std::vector<double> slack;  // at the steps with one: r_max less the best one's distance
+  std::int64_t tight = 0;     // steps whose slack is under d_max
+};
+
+PlannedSight planned_sight(const Task& task, const estimation::Linearization& lin, const EpisodeModel& model) {
+  const int T = lin.T();
+  const auto apriori = estimation::apriori_covariances(lin, task.landmarks, true, task.dz);
+  PlannedSight s;
+  s.planned.assign(T + 1, 0);
+  for (int t = 0; t <= T; ++t) {
+    if (apriori.visible[t].empty()) continue;
+    s.planned[t] = 1;
+    double best = -1e300;
+    for (int j : apriori.visible[t]) {
+      const double r_max = model.views[j].r_max;
+      best = std::max(best, r_max - (task.landmarks[j] - lin.x[t].head<2>()).norm());
+    }
+    s.slack.push_back(best);
+    s.tight += best < lin.d_max[t];
+  }
+  return s;
+}
+
+EpisodeTally sum(const std::vector<EpisodeTally>& per) {
+  EpisodeTally s;
+  for (const auto& e : per) {
+    s.steps += e.steps, s.outside += e.outside, s.outside_blind += e.outside_blind;
+    s.outside_inconsistent += e.outside_inconsistent, s.outside_planned_blind += e.outside_planned_blind;
+    s.inside_blind += e.inside_blind, s.inside_inconsistent += e.inside_inconsistent;
+    s.exits += e.exits, s.recovered += e.recovered, s.excursion_steps += e.excursion_steps;
+    s.nees_first += e.nees_first, s.nees_last += e.nees_last, s.n_first += e.n_first, s.n_last += e.n_last;
+    s.heading_in_sq += e.heading_in_sq, s.heading_out_sq += e.heading_out_sq;
+    add_range_bins(s.updates, s.breaks, e.updates, e.breaks);
+  }
+  return s;
+}
+
+// One route's shares and means from the sum of its episodes' tallies.
+TrajectoryDiagnosis summarize(const EpisodeTally& s, PlannedSight sight, int T, std::int64_t episodes) {
+  TrajectoryDiagnosis d;
+  d.T = T;
+  d.episodes = episodes;
+  d.steps = s.steps;
+  d.outside = s.outside;
+  const std::int64_t inside = s.steps - s.outside;
+  d.outside_blind = share(s.outside_blind, s.outside);
+  d.outside_inconsistent = share(s.outside_inconsistent, s.outside);
+  d.outside_planned_blind = share(s.outside_planned_blind, s.outside);
+  d.inside_blind = share(s.inside_blind, inside);
+  d.inside_inconsistent = share(s.inside_inconsistent, inside);
+  d.mean_nees_first_quarter = s.n_first > 0 ? s.nees_first / static_cast<double>(s.n_first) : 0.0;
+  d.mean_nees_last_quarter = s.n_last > 0 ? s.nees_last / static_cast<double>(s.n_last) : 0.0;
+  const double deg = 180.0 / std::numbers::pi;
+  d.rms_heading_inside_deg = inside > 0 ? deg * std::sqrt(s.heading_in_sq / static_cast<double>(inside)) : 0.0;
+  d.rms_heading_outside_deg = s.outside > 0 ? deg * std::sqrt(s.heading_out_sq / static_cast<double>(s.outside)) : 0.0;
+  d.exits = s.exits;
+  d.recovered = s.recovered;
+  d.mean_excursion_steps = s.exits > 0 ? static_cast<double>(s.excursion_steps) / static_cast<double>(s.exits) : 0.0;
+  if (!sight.slack.empty()) {
+    std::nth_element(sight.slack.begin(), sight.slack.begin() + sight.slack.size() / 2, sight.slack.end());
+    d.slack_median = sight.slack[sight.slack.size() / 2];
+  }
+  d.steps_slack_below_d_max = share(sight.tight, T + 1);
+  d.updates_by_range = s.updates;
+  d.breaks_by_range = s.breaks;
+  return d;
+}
+
+}  // namespace
+
 Diagnosis diagnose(std::shared_ptr<const Task> task_ptr, std::int64_t episodes, std::uint64_t seed, int threads,
                    const base::CancelToken* cancel, const std::function<void(const RangeTally&)>& done) {
   if (!task_ptr) throw Error("montecarlo: no task");
@@ -100,24 +175,7 @@ Diagnosis diagnose(std::shared_ptr<const Task> task_ptr, std::int64_t episodes, 
     const auto& lin = task.trajectories[i];
     const int T = lin.T();
     const EpisodeModel model = make_episode_model(lin, task.landmarks, task.dz);
-    const auto apriori = estimation::apriori_covariances(lin, task.landmarks, true, task.dz);
-
-    // The plan's counted landmarks and the slack of the best one at each step.
-    std::vector<char> planned(T + 1, 0);
-    std::vector<double> slack;
-    std::int64_t tight = 0;
-    for (int t = 0; t <= T; ++t) {
-      if (apriori.visible[t].empty()) continue;
-      planned[t] = 1;
-      double best = -1e300;
-      for (int j : apriori.visible[t]) {
-        const double r_max = model.views[j].r_max;
-        best = std::max(best, r_max - (task.landmarks[j] - lin.x[t].head<2>()).norm());
-      }
-      slack.push_back(best);
-      tight += best < lin.d_max[t];
-    }
-
+    PlannedSight sight = planned_sight(task, lin, model);
     std::vector<EpisodeTally> per(static_cast<size_t>(episodes));
     // In batches, so that progress can be told between them; each episode keeps its own seed and slot.
     const std::int64_t batch = done ? std::max<std::int64_t>(1, (episodes + 19) / 20) : episodes;
@@ -128,7 +186,7 @@ Diagnosis diagnose(std::shared_ptr<const Task> task_ptr, std::int64_t episodes, 
         std::vector<std::uint32_t> misses(T + 1, 0);
         EpisodeProbe probe;
         run_episode(model, rng, misses, cancel, &probe);
-        per[static_cast<size_t>(k)] = tally(probe, lin.d_max, planned, T);
+        per[static_cast<size_t>(k)] = tally(probe, lin.d_max, sight.planned, T);
       });
       pairs_done += (b1 - b0) * (T + 1);
       if (done) {
@@ -139,45 +197,8 @@ Diagnosis diagnose(std::shared_ptr<const Task> task_ptr, std::int64_t episodes, 
         done(so_far);
       }
     }
-
-    EpisodeTally s;
-    for (const auto& e : per) {
-      s.steps += e.steps, s.outside += e.outside, s.outside_blind += e.outside_blind;
-      s.outside_inconsistent += e.outside_inconsistent, s.outside_planned_blind += e.outside_planned_blind;
-      s.inside_blind += e.inside_blind, s.inside_inconsistent += e.inside_inconsistent;
-      s.exits += e.exits, s.recovered += e.recovered, s.excursion_steps += e.excursion_steps;
-      s.nees_first += e.nees_first, s.nees_last += e.nees_last, s.n_first += e.n_first, s.n_last += e.n_last;
-      s.heading_in_sq += e.heading_in_sq, s.heading_out_sq += e.heading_out_sq;
-      add_range_bins(s.updates, s.breaks, e.updates, e.breaks);
-    }
-    TrajectoryDiagnosis d;
+    TrajectoryDiagnosis d = summarize(sum(per), std::move(sight), T, episodes);
     d.name = i < task.names.size() ? task.names[i] : std::string();
-    d.T = T;
-    d.episodes = episodes;
-    d.steps = s.steps;
-    d.outside = s.outside;
-    const std::int64_t inside = s.steps - s.outside;
-    d.outside_blind = share(s.outside_blind, s.outside);
-    d.outside_inconsistent = share(s.outside_inconsistent, s.outside);
-    d.outside_planned_blind = share(s.outside_planned_blind, s.outside);
-    d.inside_blind = share(s.inside_blind, inside);
-    d.inside_inconsistent = share(s.inside_inconsistent, inside);
-    d.mean_nees_first_quarter = s.n_first > 0 ? s.nees_first / static_cast<double>(s.n_first) : 0.0;
-    d.mean_nees_last_quarter = s.n_last > 0 ? s.nees_last / static_cast<double>(s.n_last) : 0.0;
-    const double deg = 180.0 / std::numbers::pi;
-    d.rms_heading_inside_deg = inside > 0 ? deg * std::sqrt(s.heading_in_sq / static_cast<double>(inside)) : 0.0;
-    d.rms_heading_outside_deg =
-        s.outside > 0 ? deg * std::sqrt(s.heading_out_sq / static_cast<double>(s.outside)) : 0.0;
-    d.exits = s.exits;
-    d.recovered = s.recovered;
-    d.mean_excursion_steps = s.exits > 0 ? static_cast<double>(s.excursion_steps) / static_cast<double>(s.exits) : 0.0;
-    if (!slack.empty()) {
-      std::nth_element(slack.begin(), slack.begin() + slack.size() / 2, slack.end());
-      d.slack_median = slack[slack.size() / 2];
-    }
-    d.steps_slack_below_d_max = share(tight, T + 1);
-    d.updates_by_range = s.updates;
-    d.breaks_by_range = s.breaks;
     out.trajectories.push_back(std::move(d));
   }
   return out;

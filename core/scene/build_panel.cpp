@@ -73,47 +73,49 @@ Symbol ratio_symbol() {
   };
 }
 
-std::vector<Entry> entries(const SceneInput& in, const LayerSet& layers, const BuildOptions& o) {
+// The title block: the project, its sensor and guarantee, the real loop's verdict and each route's or area's.
+void title_entries(const SceneInput& in, std::vector<Entry>& e) {
   const auto& p = *in.project;
-  std::vector<Entry> e;
-  if (layers.has(LayerId::title)) {
-    e.push_back({p.name.empty() ? std::string("(unnamed project)") : p.name, 18.0f});
-    e.push_back({"sensor " + std::string(model::to_string(p.sensor)) + ", fov " +
-                 (p.robot.r_min > 0.0 ? format("%.2g", p.robot.r_min) + "-" : std::string()) +
-                 format("%.2g m", p.view().r_max)});
-    std::string guarantee = "p_min " + format("%.4g", p.p_min) + ", d_max " + format("%.2f m", p.d_max);
-    if (!p.regions.empty()) guarantee += " (regions own)";
-    e.push_back({guarantee});
-    e.push_back({std::to_string(p.landmarks.size()) + (p.landmarks.size() == 1 ? " landmark" : " landmarks")});
-    if (in.montecarlo) {
-      const auto& v = in.montecarlo->verdict;
-      const Color c = !v                              ? ink
-                      : *v == project::Verdict::meets ? rgb(26, 120, 60)
-                      : *v == project::Verdict::fails ? failure_color
-                                                      : rgb(190, 110, 0);
-      e.push_back({project::montecarlo_verdict_line(*in.montecarlo), 13.0f, c});
-      e.push_back({project::montecarlo_numbers_line(*in.montecarlo)});
-    } else {
-      e.push_back({"p_MC not run", 13.0f, rgb(120, 120, 120)});
-    }
-    if (in.analysis) {
-      for (const auto& area : in.analysis->areas) {
-        const bool ok = area.holds();
-        char buf[160];
-        std::snprintf(buf, sizeof buf, " (area): %d of %d lanes hold, %.0f m  ", area.holding, area.lanes, area.length);
-        e.push_back({area.name + buf + project::apriori_word(ok), 13.0f, ok ? rgb(26, 120, 60) : failure_color});
-      }
-      for (const auto& ta : in.analysis->trajectories) {
-        if (ta.lin.area >= 0) continue;
-        const bool ok = ta.guarantee_holds();
-        e.push_back({ta.trajectory.name + ": t_max " + std::to_string(ta.apriori.t_max) + " / " +
-                         std::to_string(ta.trajectory.T()) + "  " + project::apriori_word(ok),
-                     13.0f, ok ? rgb(26, 120, 60) : failure_color});
-      }
-    }
+  e.push_back({p.name.empty() ? std::string("(unnamed project)") : p.name, 18.0f});
+  e.push_back({"sensor " + std::string(model::to_string(p.sensor)) + ", fov " +
+               (p.robot.r_min > 0.0 ? format("%.2g", p.robot.r_min) + "-" : std::string()) +
+               format("%.2g m", p.view().r_max)});
+  std::string guarantee = "p_min " + format("%.4g", p.p_min) + ", d_max " + format("%.2f m", p.d_max);
+  if (!p.regions.empty()) guarantee += " (regions own)";
+  e.push_back({guarantee});
+  e.push_back({std::to_string(p.landmarks.size()) + (p.landmarks.size() == 1 ? " landmark" : " landmarks")});
+  if (in.montecarlo) {
+    const auto& v = in.montecarlo->verdict;
+    const Color c = !v                              ? ink
+                    : *v == project::Verdict::meets ? rgb(26, 120, 60)
+                    : *v == project::Verdict::fails ? failure_color
+                                                    : rgb(190, 110, 0);
+    e.push_back({project::montecarlo_verdict_line(*in.montecarlo), 13.0f, c});
+    e.push_back({project::montecarlo_numbers_line(*in.montecarlo)});
+  } else {
+    e.push_back({"p_MC not run", 13.0f, rgb(120, 120, 120)});
   }
-  if (!layers.has(LayerId::legend)) return e;
-  auto add = [&e](std::string text, Symbol s) { e.push_back({std::move(text), 13.0f, ink, std::move(s), true}); };
+  if (!in.analysis) return;
+  for (const auto& area : in.analysis->areas) {
+    const bool ok = area.holds();
+    char buf[160];
+    std::snprintf(buf, sizeof buf, " (area): %d of %d lanes hold, %.0f m  ", area.holding, area.lanes, area.length);
+    e.push_back({area.name + buf + project::apriori_word(ok), 13.0f, ok ? rgb(26, 120, 60) : failure_color});
+  }
+  for (const auto& ta : in.analysis->trajectories) {
+    if (ta.lin.area >= 0) continue;
+    const bool ok = ta.guarantee_holds();
+    e.push_back({ta.trajectory.name + ": t_max " + std::to_string(ta.apriori.t_max) + " / " +
+                     std::to_string(ta.trajectory.T()) + "  " + project::apriori_word(ok),
+                 13.0f, ok ? rgb(26, 120, 60) : failure_color});
+  }
+}
+
+using AddEntry = std::function<void(std::string, Symbol)>;
+
+// The legend of the plan itself: routes, markers, areas, regions, ellipses, failures and the field of view.
+void plan_legend(const SceneInput& in, const LayerSet& layers, const BuildOptions& o, const AddEntry& add) {
+  const auto& p = *in.project;
   if (layers.has(LayerId::trajectories)) {
     const auto names = trajectory_names(in);
     for (size_t i = 0; i < names.size() && i < 6; ++i)
@@ -151,18 +153,29 @@ std::vector<Entry> entries(const SceneInput& in, const LayerSet& layers, const B
   if (layers.has(LayerId::fov) && !p.landmarks.empty())
     add("field of view " + format("%.2g m", p.view().r_max),
         marker_symbol(MarkerShape::circle, with_alpha(fov_color, 14), with_alpha(fov_color, 130), 18.0f));
-  if (layers.has(LayerId::formation) && in.formation) {
-    add("robot", marker_symbol(MarkerShape::circle, robot_color, none, 14.0f));
-    add("robot with absolute sensor", marker_symbol(MarkerShape::circle, absolute_robot_color, none, 14.0f));
-    add("relative measurement (RPMG)", line_symbol(rgb(140, 140, 140), 1.5f));
-    const double k = formation_exaggeration(*in.formation);
-    if (in.formation->trace_P >= 0) {
-      add(format("%.4g", in.formation->p) + " ellipse of P_inf" + (k > 1.0 ? format(", drawn %gx", k) : ""),
-          marker_symbol(MarkerShape::circle, with_alpha(robot_color, 28), with_alpha(robot_color, 220), 14.0f));
-      add("trace(P_inf) " + format("%.4g m^2", in.formation->trace_P), {});
-    }
-    if (in.formation->d_min > 0) add("d_min " + format("%.3g m", in.formation->d_min) + " between robots", {});
+}
+
+// The legend of a formation (003): robots, relative measurements and P_inf's ellipses.
+void formation_legend(const FormationInput& f, const AddEntry& add) {
+  add("robot", marker_symbol(MarkerShape::circle, robot_color, none, 14.0f));
+  add("robot with absolute sensor", marker_symbol(MarkerShape::circle, absolute_robot_color, none, 14.0f));
+  add("relative measurement (RPMG)", line_symbol(rgb(140, 140, 140), 1.5f));
+  const double k = formation_exaggeration(f);
+  if (f.trace_P >= 0) {
+    add(format("%.4g", f.p) + " ellipse of P_inf" + (k > 1.0 ? format(", drawn %gx", k) : ""),
+        marker_symbol(MarkerShape::circle, with_alpha(robot_color, 28), with_alpha(robot_color, 220), 14.0f));
+    add("trace(P_inf) " + format("%.4g m^2", f.trace_P), {});
   }
+  if (f.d_min > 0) add("d_min " + format("%.3g m", f.d_min) + " between robots", {});
+}
+
+std::vector<Entry> entries(const SceneInput& in, const LayerSet& layers, const BuildOptions& o) {
+  std::vector<Entry> e;
+  if (layers.has(LayerId::title)) title_entries(in, e);
+  if (!layers.has(LayerId::legend)) return e;
+  const AddEntry add = [&e](std::string text, Symbol s) { e.push_back({std::move(text), 13.0f, ink, std::move(s), true}); };
+  plan_legend(in, layers, o, add);
+  if (layers.has(LayerId::formation) && in.formation) formation_legend(*in.formation, add);
   return e;
 }
 

@@ -286,25 +286,102 @@ void build_ellipses(const Ctx& c, Layer& out) {
   }
 }
 
+namespace {
+
+// A route that cannot be analysed is flagged where it is drawn, with why (the others are analysed).
+void flag_not_analysed(const Ctx& c, size_t i, Layer& out) {
+  const auto& w = c.in.project->trajectories[i].waypoints;
+  for (const auto& q : w) put_failure_mark(c, q.p, MarkerShape::cross, out);
+  std::string why = c.in.analysis->trajectories[i].broken;
+  if (const auto colon = why.find(": "); colon != std::string::npos) why = why.substr(colon + 2);
+  Text t = label(w.front().p, "not analysed: " + why, 12.0f * c.px, failure_color, Anchor::bottom_left);
+  t.offset = {9.0f * c.px, -7.0f * c.px};
+  t.background = rgb(255, 255, 255, 210);
+  put(out.items, std::move(t));
+}
+
+// Waypoints, small and hollow: where the path was drawn from; a dwell is a filled square with its time.
+void waypoints(const Ctx& c, const model::TrajectorySpec& tr, Color col, const std::vector<Eigen::Vector4d>& avoid, Layer& out) {
+  for (const auto& w : tr.waypoints) {
+    Marker m;
+    m.position = w.p;
+    m.shape = w.dwell > 0 ? MarkerShape::square : MarkerShape::circle;
+    m.size = (w.dwell > 0 ? 10.0f : 7.0f) * c.px;
+    m.fill = w.dwell > 0 ? with_alpha(col, 160) : rgb(255, 255, 255);
+    m.outline = Stroke{with_alpha(col, 200), 1.2f * c.px};
+    put(out.items, m);
+    if (w.dwell <= 0) continue;
+    auto at = [&](Anchor a, float dx, float dy) {
+      Text t = label(w.p, "dwell " + format("%.3g s", w.dwell), 11.0f * c.px, col, a);
+      t.offset = {dx * c.px, dy * c.px};
+      t.background = rgb(255, 255, 255, 190);
+      return t;
+    };
+    put(out.items, first_clear({at(Anchor::top_left, 7, 5), at(Anchor::bottom_left, 7, -5),
+                                at(Anchor::top_right, -7, 5), at(Anchor::bottom_right, -7, -5)},
+                               avoid, c.view));
+  }
+}
+
+// Direction arrows about every arrow_every metres along the path.
+void arrows(const Ctx& c, const std::vector<Eigen::Vector3d>& x, Color col, double arrow_every, Layer& out) {
+  double run = 0.5 * arrow_every;
+  for (size_t t = 1; t < x.size(); ++t) {
+    run += std::hypot(x[t][0] - x[t - 1][0], x[t][1] - x[t - 1][1]);
+    if (run < arrow_every) continue;
+    run = 0.0;
+    Marker m;
+    m.position = {x[t][0], x[t][1]};
+    m.shape = MarkerShape::arrow;
+    m.size = 12.0f * c.px;
+    m.angle = x[t][2];
+    m.fill = col;
+    put(out.items, m);
+  }
+}
+
+// The start (a circle) and the end (a square), and the route's name below right of the start, else in another
+// corner around it: clear of landmarks and their ids.
+void ends_and_name(const Ctx& c, const std::vector<Eigen::Vector3d>& x, Color col, const std::string& name,
+                   const std::vector<Eigen::Vector4d>& avoid, Layer& out) {
+  Marker start;
+  start.position = {x.front()[0], x.front()[1]};
+  start.shape = MarkerShape::circle;
+  start.size = 11.0f * c.px;
+  start.fill = col;
+  start.outline = Stroke{rgb(255, 255, 255), 1.5f * c.px};
+  put(out.items, start);
+  Marker end = start;
+  end.position = {x.back()[0], x.back()[1]};
+  end.shape = MarkerShape::square;
+  end.size = 10.0f * c.px;
+  put(out.items, end);
+  if (name.empty()) return;
+  auto at = [&](Anchor a, float dx, float dy) {
+    Text t = label(start.position, name, 13.0f * c.px, col, a);
+    t.offset = {dx * c.px, dy * c.px};
+    return t;
+  };
+  Text t = first_clear({at(Anchor::top_left, 8, 6), at(Anchor::top_right, -8, 6), at(Anchor::bottom_left, 8, -6),
+                        at(Anchor::bottom_right, -8, -6)},
+                       avoid, c.view);
+  t.background = rgb(255, 255, 255, 190);
+  put(out.items, std::move(t));
+}
+
+}  // namespace
+
 void build_trajectories(const Ctx& c, const std::vector<std::vector<Eigen::Vector3d>>& paths, Layer& out) {
   const auto names = trajectory_names(c.in);
   const auto avoid = landmark_boxes(c);
   // Arrows about every 110 px on screen, but not closer than 0.5 m.
   const double arrow_every = std::max(0.5, 110.0 * c.px / c.view.px_per_m);
+  const auto& routes = c.in.project->trajectories;
   for (size_t i = 0; i < paths.size(); ++i) {
     const auto& x = paths[i];
-    // A route that cannot be analysed is flagged where it is drawn, with why (the others are analysed).
     if (c.in.analysis && i < c.in.analysis->trajectories.size() && !c.in.analysis->trajectories[i].broken.empty() &&
-        i < c.in.project->trajectories.size() && !c.in.project->trajectories[i].waypoints.empty()) {
-      const auto& w = c.in.project->trajectories[i].waypoints;
-      for (const auto& q : w) put_failure_mark(c, q.p, MarkerShape::cross, out);
-      std::string why = c.in.analysis->trajectories[i].broken;
-      if (const auto colon = why.find(": "); colon != std::string::npos) why = why.substr(colon + 2);
-      Text t = label(w.front().p, "not analysed: " + why, 12.0f * c.px, failure_color, Anchor::bottom_left);
-      t.offset = {9.0f * c.px, -7.0f * c.px};
-      t.background = rgb(255, 255, 255, 210);
-      put(out.items, std::move(t));
-    }
+        i < routes.size() && !routes[i].waypoints.empty())
+      flag_not_analysed(c, i, out);
     if (x.empty()) continue;
     const Color col = trajectory_color(static_cast<int>(i));
     Polyline pl;
@@ -315,67 +392,10 @@ void build_trajectories(const Ctx& c, const std::vector<std::vector<Eigen::Vecto
     for (const auto& q : x) all.emplace_back(q[0], q[1]);
     pl.points = simplify_polyline(all, 0.25 / c.view.px_per_m);
     pl.stroke = {col, 2.5f * c.px};
-    // Waypoints, small and hollow: where the path was drawn from; a dwell is a filled square with its time.
-    if (i < c.in.project->trajectories.size())
-      for (const auto& w : c.in.project->trajectories[i].waypoints) {
-        Marker m;
-        m.position = w.p;
-        m.shape = w.dwell > 0 ? MarkerShape::square : MarkerShape::circle;
-        m.size = (w.dwell > 0 ? 10.0f : 7.0f) * c.px;
-        m.fill = w.dwell > 0 ? with_alpha(col, 160) : rgb(255, 255, 255);
-        m.outline = Stroke{with_alpha(col, 200), 1.2f * c.px};
-        put(out.items, m);
-        if (w.dwell > 0) {
-          auto at = [&](Anchor a, float dx, float dy) {
-            Text t = label(w.p, "dwell " + format("%.3g s", w.dwell), 11.0f * c.px, col, a);
-            t.offset = {dx * c.px, dy * c.px};
-            t.background = rgb(255, 255, 255, 190);
-            return t;
-          };
-          put(out.items, first_clear({at(Anchor::top_left, 7, 5), at(Anchor::bottom_left, 7, -5),
-                                      at(Anchor::top_right, -7, 5), at(Anchor::bottom_right, -7, -5)},
-                                     avoid, c.view));
-        }
-      }
+    if (i < routes.size()) waypoints(c, routes[i], col, avoid, out);
     put(out.items, std::move(pl));
-    double run = 0.5 * arrow_every;
-    for (size_t t = 1; t < x.size(); ++t) {
-      run += std::hypot(x[t][0] - x[t - 1][0], x[t][1] - x[t - 1][1]);
-      if (run < arrow_every) continue;
-      run = 0.0;
-      Marker m;
-      m.position = {x[t][0], x[t][1]};
-      m.shape = MarkerShape::arrow;
-      m.size = 12.0f * c.px;
-      m.angle = x[t][2];
-      m.fill = col;
-      put(out.items, m);
-    }
-    Marker start;
-    start.position = {x.front()[0], x.front()[1]};
-    start.shape = MarkerShape::circle;
-    start.size = 11.0f * c.px;
-    start.fill = col;
-    start.outline = Stroke{rgb(255, 255, 255), 1.5f * c.px};
-    put(out.items, start);
-    Marker end = start;
-    end.position = {x.back()[0], x.back()[1]};
-    end.shape = MarkerShape::square;
-    end.size = 10.0f * c.px;
-    put(out.items, end);
-    if (i < names.size() && !names[i].empty()) {
-      // Below right of the start, else in another corner around it: clear of landmarks and their ids.
-      auto at = [&](Anchor a, float dx, float dy) {
-        Text t = label(start.position, names[i], 13.0f * c.px, col, a);
-        t.offset = {dx * c.px, dy * c.px};
-        return t;
-      };
-      Text t = first_clear({at(Anchor::top_left, 8, 6), at(Anchor::top_right, -8, 6), at(Anchor::bottom_left, 8, -6),
-                            at(Anchor::bottom_right, -8, -6)},
-                           avoid, c.view);
-      t.background = rgb(255, 255, 255, 190);
-      put(out.items, std::move(t));
-    }
+    arrows(c, x, col, arrow_every, out);
+    ends_and_name(c, x, col, i < names.size() ? names[i] : std::string(), avoid, out);
   }
 }
 
