@@ -260,64 +260,68 @@ void check_optimize_work(int robots, const OptimizerOptions& options) {
       std::max(1, static_cast<int>(max_optimize_work / per_start))));
 }
 
-OptimizationResult optimize_formation(const Team& team, const OptimizerOptions& options,
-                                      const base::ProgressFn& progress, const base::CancelToken* cancel) {
-  validate(team);
-  check_optimize_work(team.size(), options);
-  const auto t0 = Clock::now();
-  const int n = team.size();
-  int anchor = -1;
-  for (int r = 0; r < n && anchor < 0; ++r)
-    if (team.robots[r].sigma_alpha) anchor = r;
-  if (anchor < 0)
-    throw Error(
-        "/formation/robots: no robot has an absolute position sensor (sigma_alpha): the team cannot be localized");
-  if (team.rpmg.preset == GraphPreset::free) {
-    // The graph does not depend on the positions (up to the sensing range): a structural failure is final.
-    Team probe = team;
-    Eigen::VectorXd X = team.stacked_positions();
-    for (int r = 0; r < n; ++r) X.segment<2>(2 * r) = team.d_min * Eigen::Vector2d(r, 0.0);
-    probe.rpmg.sensing_range.reset();
-    require_localizable(probe, X, rpmg_edges(probe, X));
-  }
+namespace {
 
-  OptimizationResult out;
-  out.team = team;
-  out.initial_trace = trace_objective(team, team.stacked_positions(), nullptr);
-  Problem pb{team, anchor, team.robots[anchor].position, cancel};
-  std::mt19937_64 rng(options.seed);
-  const int starts = options.starts > 0 ? options.starts : 16 + 8 * n;
-  auto report = [&](double fraction, const std::string& detail) {
-    if (progress) progress({"optimizing formation", fraction, detail});
-  };
-  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
-  // With a time limit every polish stops at it (at least a short one for the first start), and so does
-  // the search: the best formation so far is the result.
-  const bool limited = options.time_limit_s > 0.0;
-  auto time_left = [&] { return limited ? std::max(options.time_limit_s - elapsed(), 0.05) : 0.0; };
-  auto out_of_time = [&] { return limited && elapsed() > options.time_limit_s; };
+// The robot whose absolute sensor anchors the search (the first with sigma_alpha).
+int anchor_robot(const Team& team) {
+  for (int r = 0; r < team.size(); ++r)
+    if (team.robots[r].sigma_alpha) return r;
+  throw Error("/formation/robots: no robot has an absolute position sensor (sigma_alpha): the team cannot be localized");
+}
 
+// A free graph does not depend on the positions (up to the sensing range): a structural failure is final.
+void require_structurally_localizable(const Team& team) {
+  if (team.rpmg.preset != GraphPreset::free) return;
+  Team probe = team;
+  Eigen::VectorXd X = team.stacked_positions();
+  for (int r = 0; r < team.size(); ++r) X.segment<2>(2 * r) = team.d_min * Eigen::Vector2d(r, 0.0);
+  probe.rpmg.sensing_range.reset();
+  require_localizable(probe, X, rpmg_edges(probe, X));
+}
+
+// The search: polished multistarts, then pairwise swaps of who stands where. With a time limit every polish stops
+// at it (at least a short one for the first start), and so does the search: the best formation so far is the
+// result.
+struct Search {
+  const Team& team;
+  const OptimizerOptions& options;
+  const base::ProgressFn& progress;
+  const base::CancelToken* cancel;
+  Problem pb;
+  Clock::time_point t0 = Clock::now();
   Candidate best;
-  for (int s = 0; s < starts; ++s) {
-    base::check(cancel);
-    if (s > 0 && out_of_time()) break;
-    const Eigen::VectorXd X0 = seed_positions(pb, s, rng);
-    if (s == 0 || !std::isfinite(best.trace)) {
-      const auto f0 = trace_objective(team, X0, nullptr);
-      if (f0) pb.f_scale = *f0;
-    }
-    Candidate c = polish(pb, X0, options.max_evaluations, time_left());
-    if (c.trace < best.trace) best = std::move(c);
-    ++out.starts;
-    report(0.9 * (s + 1) / starts, "start " + std::to_string(s + 1) + "/" + std::to_string(starts) +
-                                       ", best trace(P_inf) " + std::to_string(best.trace));
-  }
-  if (!std::isfinite(best.trace))
-    throw Error("/formation: the formation search found no formation that can be localized");
 
-  // Local search over who stands where: pairwise swaps of robots, each polished where it comes close
-  // (a swap may only pay off once polished).
-  auto try_move = [&](const Eigen::VectorXd& Xm) {
+  void report(double fraction, const std::string& detail) const {
+    if (progress) progress({"optimizing formation", fraction, detail});
+  }
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+  bool limited() const { return options.time_limit_s > 0.0; }
+  double time_left() const { return limited() ? std::max(options.time_limit_s - elapsed(), 0.05) : 0.0; }
+  bool out_of_time() const { return limited() && elapsed() > options.time_limit_s; }
+
+  // Returns the starts made.
+  int multistart(int starts) {
+    std::mt19937_64 rng(options.seed);
+    int made = 0;
+    for (int s = 0; s < starts; ++s) {
+      base::check(cancel);
+      if (s > 0 && out_of_time()) break;
+      const Eigen::VectorXd X0 = seed_positions(pb, s, rng);
+      if (s == 0 || !std::isfinite(best.trace)) {
+        const auto f0 = trace_objective(team, X0, nullptr);
+        if (f0) pb.f_scale = *f0;
+      }
+      Candidate c = polish(pb, X0, options.max_evaluations, time_left());
+      if (c.trace < best.trace) best = std::move(c);
+      ++made;
+      report(0.9 * (s + 1) / starts, "start " + std::to_string(s + 1) + "/" + std::to_string(starts) +
+                                         ", best trace(P_inf) " + std::to_string(best.trace));
+    }
+    return made;
+  }
+
+  // A swap polished where it comes close (it may only pay off once polished).
+  bool try_move(const Eigen::VectorXd& Xm) {
     base::check(cancel);
     if (out_of_time()) return false;
     const auto t = trace_objective(team, Xm, nullptr);
@@ -326,20 +330,45 @@ OptimizationResult optimize_formation(const Team& team, const OptimizerOptions& 
     if (!(c.trace < best.trace * (1.0 - 1e-12))) return false;
     best = std::move(c);
     return true;
-  };
-  for (int pass = 0, improved = 1; improved && pass < 4 && !out_of_time(); ++pass) {
-    improved = 0;
-    for (int p = 0; p < n; ++p)
-      for (int q = p + 1; q < n; ++q) improved |= try_move(swapped(pb, best.X, p, q));
-    report(0.9 + 0.025 * (pass + 1), "swapping robots, best trace(P_inf) " + std::to_string(best.trace));
   }
 
+  void swap_robots() {
+    const int n = team.size();
+    for (int pass = 0, improved = 1; improved && pass < 4 && !out_of_time(); ++pass) {
+      improved = 0;
+      for (int p = 0; p < n; ++p)
+        for (int q = p + 1; q < n; ++q) improved |= try_move(swapped(pb, best.X, p, q));
+      report(0.9 + 0.025 * (pass + 1), "swapping robots, best trace(P_inf) " + std::to_string(best.trace));
+    }
+  }
+};
+
+}  // namespace
+
+OptimizationResult optimize_formation(const Team& team, const OptimizerOptions& options,
+                                      const base::ProgressFn& progress, const base::CancelToken* cancel) {
+  validate(team);
+  check_optimize_work(team.size(), options);
+  const auto t0 = Clock::now();
+  const int anchor = anchor_robot(team);
+  require_structurally_localizable(team);
+
+  OptimizationResult out;
+  out.team = team;
+  out.initial_trace = trace_objective(team, team.stacked_positions(), nullptr);
+  Search search{team, options, progress, cancel, Problem{team, anchor, team.robots[anchor].position, cancel}, t0};
+  out.starts = search.multistart(options.starts > 0 ? options.starts : 16 + 8 * team.size());
+  if (!std::isfinite(search.best.trace))
+    throw Error("/formation: the formation search found no formation that can be localized");
+  search.swap_robots();
+
+  const Candidate& best = search.best;
   out.team.set_positions(best.X);
   out.trace = best.trace;
-  out.evaluations = pb.evaluations;
+  out.evaluations = search.pb.evaluations;
   out.min_distance = min_pair_distance(best.X);
-  out.seconds = elapsed();
-  report(1.0, "done");
+  out.seconds = search.elapsed();
+  search.report(1.0, "done");
   return out;
 }
 

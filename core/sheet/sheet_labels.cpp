@@ -132,6 +132,73 @@ scene::Text reference_label(const Document& d, const installation::ReferencePoin
   return t;
 }
 
+constexpr double label_gap = 0.5 * marker_pt + 1.0, label_air = 0.6;  // pt kept free around a label
+
+struct Place {
+  Anchor anchor;
+  float dx, dy;
+};
+constexpr Place places[] = {{Anchor::bottom_left, 1, -1}, {Anchor::top_left, 1, 1}, {Anchor::bottom_right, -1, -1},
+                            {Anchor::top_right, -1, 1},   {Anchor::left, 1.4f, 0},  {Anchor::right, -1.4f, 0},
+                            {Anchor::bottom, 0, -1.4f},   {Anchor::top, 0, 1.4f}};
+
+// The part of box b (pt) outside the drawing.
+double outside(const Eigen::Vector4d& b, const scene::View& v) {
+  const double area = (b[2] - b[0]) * (b[3] - b[1]);
+  const double in_w = std::max(0.0, std::min(b[2], double(v.width)) - std::max(b[0], 0.0)),
+               in_h = std::max(0.0, std::min(b[3], double(v.height)) - std::max(b[1], 0.0));
+  return area - in_w * in_h;
+}
+
+// A marker's label where it was placed: the text, its box, what it collides with and its ring.
+struct LabelPlace {
+  scene::Text text;
+  double hard = 0.0, cost = 1e300;
+  Eigen::Vector4d box;
+  int ring = 0;
+};
+
+// Of the eight places beside the marker, the least costly; where a cluster leaves no room there, three times as
+// far (ring 2, with a leader line).
+std::optional<LabelPlace> best_place(const Document& d, const scene::View& v, const Obstacles& occ,
+                                     const installation::InstallationRow& r, const std::string& label) {
+  std::optional<LabelPlace> best;
+  for (int ring = 1; ring <= 2 && (!best || best->cost > 0.0); ++ring)
+    for (const auto& pl : places) {
+      const double reach = ring == 1 ? label_gap : 3.0 * label_gap;
+      scene::Text t = text(r.x, r.y, label, label_pt, pl.anchor, code_ink, Space::world);
+      t.offset = {static_cast<float>(pl.dx * reach), static_cast<float>(pl.dy * reach)};
+      t.background = scene::rgb(255, 255, 255, 215);
+      const double air = label_air;
+      const Eigen::Vector4d tight = d.measure->box(t, v), b = tight + Eigen::Vector4d(-air, -air, air, air);
+      const double best_cost = best ? best->cost : 1e300;
+      // A far label costs a little more than a near one that covers a route over a fifth of its box. The
+      // air around it is kept where it can be: touching another's air is no collision.
+      // Covered four times over is buried: counting further tells places apart no better.
+      const double buried = 4.0 * (b[2] - b[0]) * (b[3] - b[1]);
+      // What would stand outside the drawing is cut off by its frame: as bad as covering a marker.
+      const double hard = occ.hard.overlap(tight, std::min(buried, best_cost / 1e3)) + outside(tight, v);
+      if (1e3 * hard >= best_cost) continue;
+      const double cost = 1e3 * hard + 10.0 * occ.hard.overlap(b, std::min(buried, best_cost / 10.0)) +
+                          occ.soft.overlap(b, std::min(buried, best_cost)) + 10.0 * outside(b, v) +
+                          (ring == 2 ? 0.2 * (b[2] - b[0]) * (b[3] - b[1]) : 0.0);
+      if (!best || cost < best_cost) best = LabelPlace{t, hard, cost, tight, ring};
+      if (cost == 0.0) break;
+    }
+  return best;
+}
+
+// The leader of a far label: from the symbol's edge (q, pt) to the label box's nearest point.
+scene::Polyline leader(const scene::View& v, const Point& q, const Eigen::Vector4d& box) {
+  const Point near{std::clamp(q.x(), box[0], box[2]), std::clamp(q.y(), box[1], box[3])};
+  const Point from = q + (near - q).normalized() * (0.5 * marker_pt);
+  scene::Polyline lead;
+  lead.space = Space::world;
+  lead.points = {v.to_world(from), v.to_world(near)};
+  lead.stroke = {code_ink, 0.4f};
+  return lead;
+}
+
 }  // namespace
 
 // Each marker's group: its symbol and "number #code" beside it, at the first of eight places around it that
@@ -148,20 +215,6 @@ std::vector<SheetGroup> marker_groups(const Document& d, const scene::View& v, c
     occ.hard.add(d.measure->box(ref_labels.back(), v));
   }
   std::vector<SheetGroup> out;
-  const double gap = 0.5 * marker_pt + 1.0, air = 0.6;  // pt kept free around a label
-  struct Place {
-    Anchor anchor;
-    float dx, dy;
-  };
-  const Place places[] = {{Anchor::bottom_left, 1, -1}, {Anchor::top_left, 1, 1}, {Anchor::bottom_right, -1, -1},
-                          {Anchor::top_right, -1, 1},   {Anchor::left, 1.4f, 0},  {Anchor::right, -1.4f, 0},
-                          {Anchor::bottom, 0, -1.4f},   {Anchor::top, 0, 1.4f}};
-  auto outside = [&](const Eigen::Vector4d& b) {
-    const double area = (b[2] - b[0]) * (b[3] - b[1]);
-    const double in_w = std::max(0.0, std::min(b[2], double(v.width)) - std::max(b[0], 0.0)),
-                 in_h = std::max(0.0, std::min(b[3], double(v.height)) - std::max(b[1], 0.0));
-    return area - in_w * in_h;
-  };
   int collided = 0;
   for (const auto& r : d.list.rows) {
     SheetGroup g;
@@ -175,47 +228,13 @@ std::vector<SheetGroup> marker_groups(const Document& d, const scene::View& v, c
     const bool on_sheet = q.x() >= 0 && q.y() >= 0 && q.x() <= v.width && q.y() <= v.height;
     std::string label = std::to_string(r.number);
     if (r.code >= 0) label += " #" + std::to_string(r.code);
-    std::optional<scene::Text> best;
-    double best_hard = 0.0, best_cost = 1e300;
-    Eigen::Vector4d best_box;
-    // Beside the marker first; where a cluster leaves no room there, three times as far with a leader line.
-    int best_ring = 0;
-    for (int ring = 1; ring <= 2 && best_cost > 0.0; ++ring)
-      for (const auto& pl : places) {
-        const double reach = ring == 1 ? gap : 3.0 * gap;
-        scene::Text t = text(r.x, r.y, label, label_pt, pl.anchor, code_ink, Space::world);
-        t.offset = {static_cast<float>(pl.dx * reach), static_cast<float>(pl.dy * reach)};
-        t.background = scene::rgb(255, 255, 255, 215);
-        const Eigen::Vector4d tight = d.measure->box(t, v), b = tight + Eigen::Vector4d(-air, -air, air, air);
-        // A far label costs a little more than a near one that covers a route over a fifth of its box. The
-        // air around it is kept where it can be: touching another's air is no collision.
-        // Covered four times over is buried: counting further tells places apart no better.
-        const double buried = 4.0 * (b[2] - b[0]) * (b[3] - b[1]);
-        // What would stand outside the drawing is cut off by its frame: as bad as covering a marker.
-        const double hard = occ.hard.overlap(tight, std::min(buried, best_cost / 1e3)) + outside(tight);
-        if (1e3 * hard >= best_cost) continue;
-        const double cost = 1e3 * hard + 10.0 * occ.hard.overlap(b, std::min(buried, best_cost / 10.0)) +
-                            occ.soft.overlap(b, std::min(buried, best_cost)) + 10.0 * outside(b) +
-                            (ring == 2 ? 0.2 * (b[2] - b[0]) * (b[3] - b[1]) : 0.0);
-        if (!best || cost < best_cost) best = t, best_hard = hard, best_cost = cost, best_box = tight, best_ring = ring;
-        if (cost == 0.0) break;
-      }
-    if (on_sheet && best && (all_labels || best_hard == 0.0)) {
-      collided += best_hard > 0.0;
-      if (best_hard > 0.0 && collided_boxes) collided_boxes->push_back(best_box);
-      occ.hard.add(best_box);
-      if (best_ring == 2) {
-        // The leader: from the symbol's edge to the label box's nearest point.
-        const Point c = q,
-                    near{std::clamp(c.x(), best_box[0], best_box[2]), std::clamp(c.y(), best_box[1], best_box[3])};
-        const Point from = c + (near - c).normalized() * (0.5 * marker_pt);
-        scene::Polyline lead;
-        lead.space = Space::world;
-        lead.points = {v.to_world(from), v.to_world(near)};
-        lead.stroke = {code_ink, 0.4f};
-        g.items.emplace_back(std::move(lead));
-      }
-      g.items.emplace_back(*best);
+    const auto best = best_place(d, v, occ, r, label);
+    if (on_sheet && best && (all_labels || best->hard == 0.0)) {
+      collided += best->hard > 0.0;
+      if (best->hard > 0.0 && collided_boxes) collided_boxes->push_back(best->box);
+      occ.hard.add(best->box);
+      if (best->ring == 2) g.items.emplace_back(leader(v, q, best->box));
+      g.items.emplace_back(best->text);
     }
     out.push_back(std::move(g));
   }
