@@ -522,33 +522,22 @@ void draw_layers(const Canvas& c, ImDrawList* dl, ImVec2 origin, const CanvasSet
   if (!stale_drawn && c.scene.has_stale) stale();
 }
 
-}  // namespace
-
-void draw_canvas(Canvas& c, document::Document& doc, const session::Results* results, const CanvasSettings& s,
-                 Eigen::Vector2f size) {
-  ImGuiIO& io = ImGui::GetIO();
-  const ImVec2 origin = ImGui::GetCursorScreenPos();
-  const ImVec2 sz(std::max(size.x(), 16.0f), std::max(size.y(), 16.0f));
-  ImGui::InvisibleButton(
-      "##canvas", sz,
-      ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight | ImGuiButtonFlags_MouseButtonMiddle);
-  const bool hovered = ImGui::IsItemHovered();
-  // A window manager may resize the window after the first frames: a view nobody moved yet follows it.
+// A window manager may resize the window after the first frames: a view nobody moved yet follows it.
+void follow_size(Canvas& c, const document::Document& doc, const ImVec2& sz, const CanvasSettings& s) {
   if (c.fitted && (c.view.width != static_cast<int>(sz.x) || c.view.height != static_cast<int>(sz.y)))
     c.fit_pending = true;
   c.view.width = static_cast<int>(sz.x);
   c.view.height = static_cast<int>(sz.y);
-  if (c.fit_pending) {
-    const auto rect = scene::content_bounds(canvas_input(doc.project(), nullptr, false));
-    c.view = scene::View::fit(rect, c.view.width, c.view.height, 40.0 * s.ui_scale);
-    c.fit_pending = false;
-    c.fitted = true;
-  }
-  const V2 mouse_px(io.MousePos.x - origin.x, io.MousePos.y - origin.y);
-  const V2 world = c.view.to_world(mouse_px);
-  c.cursor = hovered ? std::optional<V2>(world) : std::nullopt;
+  if (!c.fit_pending) return;
+  const auto rect = scene::content_bounds(canvas_input(doc.project(), nullptr, false));
+  c.view = scene::View::fit(rect, c.view.width, c.view.height, 40.0 * s.ui_scale);
+  c.fit_pending = false;
+  c.fitted = true;
+}
 
-  // Pan: middle or right drag, or space + left drag.
+// Pan: middle or right drag, or space + left drag; zoom: the wheel, about the cursor. Returns whether it zoomed.
+bool pan_and_zoom(Canvas& c, bool hovered, const V2& mouse_px) {
+  ImGuiIO& io = ImGui::GetIO();
   const bool space = ImGui::IsKeyDown(GLFW_KEY_SPACE) && !io.WantTextInput;
   if (hovered && (ImGui::IsMouseClicked(ImGuiMouseButton_Middle) || ImGui::IsMouseClicked(ImGuiMouseButton_Right) ||
                   (space && ImGui::IsMouseClicked(ImGuiMouseButton_Left))))
@@ -567,11 +556,13 @@ void draw_canvas(Canvas& c, document::Document& doc, const session::Results* res
     zoom_at(c.view, mouse_px, std::pow(1.2, static_cast<double>(io.MouseWheel)));
     c.fitted = false;
   }
+  return zooming;
+}
 
-  // Tools.
+// The tools: press, drag (Escape puts back what the drag moved), release, a polygon's double click, the keys.
+void use_tools(Canvas& c, document::Document& doc, const V2& world, bool hovered, const CanvasSettings& s) {
   const double tol = 8.0 * s.ui_scale / c.view.px_per_m;
   if (!c.panning && hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) press(c, doc, world, tol, s);
-  // Escape during a drag puts back what the drag moved and ends it; the release then does nothing.
   if ((c.dragging || c.drag_start) && ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) {
     if (c.dragging && c.drag_moved) doc.undo();
     c.dragging = c.drag_moved = false;
@@ -592,13 +583,12 @@ void draw_canvas(Canvas& c, document::Document& doc, const session::Results* res
     finish_polygon(c, doc, s);
   }
   if (ImGui::IsWindowFocused() || hovered) keys(c, doc, s);
+}
 
-  follow_robot_drag(c, results, doc.project().p_min);
-  // Draw: the scene from the cache (redrawn only when it changed), then the live overlay on top. While the
-  // view moves, the last picture moves with it and the redraw waits until the view settles.
-  ImDrawList* dl = ImGui::GetWindowDrawList();
-  dl->PushClipRect(origin, ImVec2(origin.x + sz.x, origin.y + sz.y), true);
-  const bool moving = c.panning || zooming;
+// The scene from the cache (redrawn only when it changed). While the view moves, the last picture moves with it
+// and the redraw waits until the view settles.
+void draw_scene(Canvas& c, const document::Document& doc, const session::Results* results, const CanvasSettings& s,
+                ImDrawList* dl, const ImVec2& origin, const ImVec2& sz, bool moving) {
   const bool same_size = c.scene_view.width == c.view.width && c.scene_view.height == c.view.height;
   if (moving && same_size && c.cache->holds(c.scene_serial, origin, sz)) {
     const V2 p0 = c.view.to_pixel(c.scene_view.to_world(V2(0, 0)));
@@ -614,11 +604,14 @@ void draw_canvas(Canvas& c, document::Document& doc, const session::Results* res
       draw_layers(c, c.cache->begin(c.scene_serial, origin, sz, IM_COL32(bg.r, bg.g, bg.b, 255)), origin, s);
     c.cache->show(dl);
   }
-  draw_overlay(c, doc, dl, origin, s.ui_scale);
+}
+
+// The drag's readout beside the cursor, kept on the canvas; then the readouts that stack up from the bottom
+// right. On a canvas too narrow for them beside the scale bar (bottom left) they go above it (issue 33 point 7).
+void draw_readouts(const Canvas& c, ImDrawList* dl, const ImVec2& origin, const ImVec2& sz, const CanvasSettings& s) {
   if (!c.drag_readout.empty() && c.cursor) {
     const V2 q = c.view.to_pixel(*c.cursor);
     const ImVec2 ts = ImGui::CalcTextSize(c.drag_readout.c_str());
-    // Beside the cursor, kept on the canvas.
     ImVec2 at(origin.x + static_cast<float>(q.x()) + 16 * s.ui_scale, origin.y + static_cast<float>(q.y()) + 12 * s.ui_scale);
     at.x = std::min(at.x, origin.x + sz.x - ts.x - 6 * s.ui_scale);
     at.y = std::min(at.y, origin.y + sz.y - ts.y - 6 * s.ui_scale);
@@ -626,8 +619,6 @@ void draw_canvas(Canvas& c, document::Document& doc, const session::Results* res
                       3.0f);
     dl->AddText(at, IM_COL32(20, 20, 20, 255), c.drag_readout.c_str());
   }
-  // The readouts stack up from the bottom right; on a canvas too narrow for them beside the scale bar
-  // (bottom left) they go above it (issue 33 point 7).
   const auto bar = scale_bar_box(c.scene.current);
   float bottom = origin.y + sz.y - 6 * s.ui_scale;
   auto readout = [&](const std::string& text, ImU32 colour) {
@@ -649,6 +640,32 @@ void draw_canvas(Canvas& c, document::Document& doc, const session::Results* res
   if (const int n = c.scene.current.labels_left_out; n > 0)
     readout(std::to_string(n) + (n == 1 ? " label" : " labels") + " left out where they would overlap: zoom in",
             IM_COL32(90, 90, 90, 255));
+}
+
+}  // namespace
+
+void draw_canvas(Canvas& c, document::Document& doc, const session::Results* results, const CanvasSettings& s,
+                 Eigen::Vector2f size) {
+  ImGuiIO& io = ImGui::GetIO();
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  const ImVec2 sz(std::max(size.x(), 16.0f), std::max(size.y(), 16.0f));
+  ImGui::InvisibleButton(
+      "##canvas", sz,
+      ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight | ImGuiButtonFlags_MouseButtonMiddle);
+  const bool hovered = ImGui::IsItemHovered();
+  follow_size(c, doc, sz, s);
+  const V2 mouse_px(io.MousePos.x - origin.x, io.MousePos.y - origin.y);
+  const V2 world = c.view.to_world(mouse_px);
+  c.cursor = hovered ? std::optional<V2>(world) : std::nullopt;
+  const bool zooming = pan_and_zoom(c, hovered, mouse_px);
+  use_tools(c, doc, world, hovered, s);
+  follow_robot_drag(c, results, doc.project().p_min);
+  // Draw: the scene, then the live overlay on top.
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->PushClipRect(origin, ImVec2(origin.x + sz.x, origin.y + sz.y), true);
+  draw_scene(c, doc, results, s, dl, origin, sz, c.panning || zooming);
+  draw_overlay(c, doc, dl, origin, s.ui_scale);
+  draw_readouts(c, dl, origin, sz, s);
   dl->PopClipRect();
 }
 

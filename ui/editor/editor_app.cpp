@@ -81,12 +81,7 @@ void EditorApp::set_ui_scale(float s) {
 }
 
 void EditorApp::request_quit() {
-  if (!state_.doc.dirty()) {
-    state_.quit = true;
-    return;
-  }
-  state_.confirm_discard = true;
-  state_.after_discard = [this] { state_.quit = true; };
+  unless_discarding([this] { state_.quit = true; });
 }
 
 // Hands the document to the worker when it changed and picks up what the worker published.
@@ -175,109 +170,101 @@ void EditorApp::shortcuts() {
   if (ImGui::IsKeyPressed(GLFW_KEY_S, false)) {
     save_or_ask(s, io.KeyShift);
   }
-  if (ImGui::IsKeyPressed(GLFW_KEY_O, false)) {
-    auto go = [this] { panels::open_file_browser(state_, false); };
-    if (s.doc.dirty()) {
-      s.confirm_discard = true;
-      s.after_discard = go;
-    } else {
-      go();
-    }
-  }
-  if (ImGui::IsKeyPressed(GLFW_KEY_N, false)) {
-    auto go = [this] {
-      state_.doc.new_project();
-      state_.canvas.fit();
-    };
-    if (s.doc.dirty()) {
-      s.confirm_discard = true;
-      s.after_discard = go;
-    } else {
-      go();
-    }
+  if (ImGui::IsKeyPressed(GLFW_KEY_O, false)) unless_discarding([this] { panels::open_file_browser(state_, false); });
+  if (ImGui::IsKeyPressed(GLFW_KEY_N, false)) unless_discarding([this] { new_project(); });
+}
+
+// Unsaved changes are not thrown away without asking: `go` runs now, or once the user agrees to discard them.
+void EditorApp::unless_discarding(std::function<void()> go) {
+  if (state_.doc.dirty()) {
+    state_.confirm_discard = true;
+    state_.after_discard = std::move(go);
+  } else {
+    go();
   }
 }
 
+void EditorApp::new_project() {
+  state_.doc.new_project();
+  state_.canvas.fit();
+}
+
 void EditorApp::menu_bar() {
-  auto& s = state_;
   if (!ImGui::BeginMainMenuBar()) return;
   layout_.menu_h = ImGui::GetWindowSize().y;
-  if (ImGui::BeginMenu("File")) {
-    auto guarded = [this](std::function<void()> go) {
-      if (state_.doc.dirty()) {
-        state_.confirm_discard = true;
-        state_.after_discard = std::move(go);
-      } else {
-        go();
-      }
-    };
-    if (ImGui::MenuItem("New", "Ctrl+N"))
-      guarded([this] {
-        state_.doc.new_project();
-        state_.canvas.fit();
-      });
-    if (ImGui::MenuItem("Open...", "Ctrl+O")) guarded([this] { panels::open_file_browser(state_, false); });
-    if (ImGui::BeginMenu("Open recent", !s.settings.recent.empty())) {
-      for (const auto& r : s.settings.recent)
-        if (ImGui::MenuItem(r.c_str()))
-          guarded([this, r] {
-            try {
-              open(r);
-            } catch (const std::exception& e) {
-              panels::notify(state_, e.what(), true);
-            }
-          });
-      ImGui::EndMenu();
-    }
-    if (ImGui::MenuItem("Save", "Ctrl+S", false, true)) {
-      save_or_ask(s, false);
-    }
-    if (ImGui::MenuItem("Save as...", "Ctrl+Shift+S")) panels::open_file_browser(s, true);
-    ImGui::Separator();
-    if (ImGui::MenuItem("Import floor plan...")) {
-      s.floorplan.open = true;
-      s.floorplan.error.clear();
-    }
-    if (ImGui::MenuItem("Import layout (VDMA LIF)...")) {
-      s.layout.open = true;
-      s.layout.error.clear();
-    }
-    if (ImGui::MenuItem("Export plan...")) {
-      s.exporter.open = true;
-      s.exporter.error.clear();
-      s.exporter.done.clear();
-    }
-    ImGui::Separator();
-    if (ImGui::MenuItem("Quit")) request_quit();
-    ImGui::EndMenu();
-  }
-  if (ImGui::BeginMenu("Edit")) {
-    const std::string u = "Undo " + s.doc.undo_name(), r = "Redo " + s.doc.redo_name();
-    if (ImGui::MenuItem(u.c_str(), "Ctrl+Z", false, s.doc.can_undo())) s.doc.undo();
-    if (ImGui::MenuItem(r.c_str(), "Ctrl+Y", false, s.doc.can_redo())) s.doc.redo();
-    ImGui::Separator();
-    if (ImGui::MenuItem("Renumber markers along the routes", nullptr, false, !s.doc.project().landmarks.empty())) {
-      int changed = 0;
-      s.doc.edit("Renumber markers", [&](project::Project& p) { changed = project::renumber_landmarks(p); });
-      panels::notify(s, changed == 0 ? "marker numbers already follow the routes"
-                                     : std::to_string(changed) + " markers renumbered 1.." +
-                                           std::to_string(s.doc.project().landmarks.size()) + " along the routes");
-    }
-    ImGui::EndMenu();
-  }
-  if (ImGui::BeginMenu("View")) {
-    if (ImGui::MenuItem("Fit", "F")) s.canvas.fit();
-    ImGui::MenuItem("Snap to grid", nullptr, &s.canvas_settings.snap);
-    for (int i = 0; i < scene::layer_count; ++i) {
-      const auto id = static_cast<scene::LayerId>(i);
-      bool on = s.canvas_settings.layers.has(id);
-      if (ImGui::MenuItem(std::string(scene::layer_name(id)).c_str(), nullptr, &on))
-        s.canvas_settings.layers.set(id, on);
-    }
-    ImGui::EndMenu();
-  }
-  ImGui::TextDisabled("  %s", s.doc.title().c_str());
+  file_menu();
+  edit_menu();
+  view_menu();
+  ImGui::TextDisabled("  %s", state_.doc.title().c_str());
   ImGui::EndMainMenuBar();
+}
+
+void EditorApp::file_menu() {
+  auto& s = state_;
+  if (!ImGui::BeginMenu("File")) return;
+  if (ImGui::MenuItem("New", "Ctrl+N")) unless_discarding([this] { new_project(); });
+  if (ImGui::MenuItem("Open...", "Ctrl+O")) unless_discarding([this] { panels::open_file_browser(state_, false); });
+  if (ImGui::BeginMenu("Open recent", !s.settings.recent.empty())) {
+    for (const auto& r : s.settings.recent)
+      if (ImGui::MenuItem(r.c_str()))
+        unless_discarding([this, r] {
+          try {
+            open(r);
+          } catch (const std::exception& e) {
+            panels::notify(state_, e.what(), true);
+          }
+        });
+    ImGui::EndMenu();
+  }
+  if (ImGui::MenuItem("Save", "Ctrl+S", false, true)) save_or_ask(s, false);
+  if (ImGui::MenuItem("Save as...", "Ctrl+Shift+S")) panels::open_file_browser(s, true);
+  ImGui::Separator();
+  if (ImGui::MenuItem("Import floor plan...")) {
+    s.floorplan.open = true;
+    s.floorplan.error.clear();
+  }
+  if (ImGui::MenuItem("Import layout (VDMA LIF)...")) {
+    s.layout.open = true;
+    s.layout.error.clear();
+  }
+  if (ImGui::MenuItem("Export plan...")) {
+    s.exporter.open = true;
+    s.exporter.error.clear();
+    s.exporter.done.clear();
+  }
+  ImGui::Separator();
+  if (ImGui::MenuItem("Quit")) request_quit();
+  ImGui::EndMenu();
+}
+
+void EditorApp::edit_menu() {
+  auto& s = state_;
+  if (!ImGui::BeginMenu("Edit")) return;
+  const std::string u = "Undo " + s.doc.undo_name(), r = "Redo " + s.doc.redo_name();
+  if (ImGui::MenuItem(u.c_str(), "Ctrl+Z", false, s.doc.can_undo())) s.doc.undo();
+  if (ImGui::MenuItem(r.c_str(), "Ctrl+Y", false, s.doc.can_redo())) s.doc.redo();
+  ImGui::Separator();
+  if (ImGui::MenuItem("Renumber markers along the routes", nullptr, false, !s.doc.project().landmarks.empty())) {
+    int changed = 0;
+    s.doc.edit("Renumber markers", [&](project::Project& p) { changed = project::renumber_landmarks(p); });
+    panels::notify(s, changed == 0 ? "marker numbers already follow the routes"
+                                   : std::to_string(changed) + " markers renumbered 1.." +
+                                         std::to_string(s.doc.project().landmarks.size()) + " along the routes");
+  }
+  ImGui::EndMenu();
+}
+
+void EditorApp::view_menu() {
+  auto& s = state_;
+  if (!ImGui::BeginMenu("View")) return;
+  if (ImGui::MenuItem("Fit", "F")) s.canvas.fit();
+  ImGui::MenuItem("Snap to grid", nullptr, &s.canvas_settings.snap);
+  for (int i = 0; i < scene::layer_count; ++i) {
+    const auto id = static_cast<scene::LayerId>(i);
+    bool on = s.canvas_settings.layers.has(id);
+    if (ImGui::MenuItem(std::string(scene::layer_name(id)).c_str(), nullptr, &on)) s.canvas_settings.layers.set(id, on);
+  }
+  ImGui::EndMenu();
 }
 
 void EditorApp::dialogs() {

@@ -2,6 +2,7 @@
 // The editor as one ImGui frame function: menu, tools, canvas, panels, plots, status bar and dialogs,
 // laid out in fixed rectangles (Debian's ImGui 1.86 has no docking). The same frame runs in the GLFW
 // window (app/cmd_editor.cpp) and in OffscreenRenderer::render_frame (screenshots, headless UI tests).
+#include <functional>
 #include <filesystem>
 #include <memory>
 
@@ -55,6 +56,11 @@ class EditorApp {
   void warn_kept_markers(const session::Snapshot& from);
   void shortcuts();
   void menu_bar();
+  void file_menu();
+  void edit_menu();
+  void view_menu();
+  void unless_discarding(std::function<void()> go);
+  void new_project();
   void dialogs();
   panels::EditorState state_;
   Layout layout_;

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <utility>
 
 #include "core/imports/floorplan_files.hpp"
 #include "ui/editor/editor_app.hpp"
@@ -89,6 +90,84 @@ void apply_style(float scale) {
   ImGui::GetStyle() = style;
 }
 
+namespace {
+
+// ImGui on the window, at the settings' scale, else the monitor's; returns the scale.
+float init_imgui(GLFWwindow* win, EditorApp& app, InputQueue& input) {
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // the layout is fixed; window size lives in settings.json
+  float sx = 1.0f, sy = 1.0f;
+  glfwGetWindowContentScale(win, &sx, &sy);
+  const float ui_scale = app.state().settings.ui_scale;
+  const float scale = ui_scale > 0 ? ui_scale : std::max(1.0f, sx);
+  rebuild_fonts(scale, false);
+  apply_style(scale);
+  app.set_ui_scale(scale);
+  ImGui_ImplGlfw_InitForOpenGL(win, false);  // the editor queues GLFW's events itself
+  install_input_queue(win, &input);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+  return scale;
+}
+
+// A move to a monitor of another scale: rebuild the fonts at the new size.
+void follow_content_scale(GLFWwindow* win, EditorApp& app, float& scale) {
+  float sx = 1.0f, sy = 1.0f;
+  glfwGetWindowContentScale(win, &sx, &sy);
+  if (app.state().settings.ui_scale > 0 || std::abs(std::max(1.0f, sx) - scale) <= 0.01f) return;
+  scale = std::max(1.0f, sx);
+  rebuild_fonts(scale, true);
+  apply_style(scale);
+  app.set_ui_scale(scale);
+}
+
+// One frame of ImGui, the editor and GL, not yet swapped; returns the framebuffer's size.
+std::pair<int, int> draw_frame(GLFWwindow* win, EditorApp& app, InputQueue& input) {
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  input.apply(ImGui::GetIO());  // after the backend: the queue's mouse and keys, not the state polled at this instant
+  ImGui::NewFrame();
+  app.frame(glfwGetTime());
+  ImGui::Render();
+  int fw = 0, fh = 0;
+  glfwGetFramebufferSize(win, &fw, &fh);
+  glViewport(0, 0, fw, fh);
+  glClearColor(window_background.r / 255.0f, window_background.g / 255.0f, window_background.b / 255.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  return {fw, fh};
+}
+
+// Frames until the editor quits (closing the window asks it first), o.frames are drawn, or the screenshot is taken.
+void main_loop(const WindowOptions& o, GLFWwindow* win, EditorApp& app, InputQueue& input, float scale) {
+  auto& st = app.state();
+  std::string title = st.doc.title();
+  glfwSetWindowTitle(win, ("Waymark - " + title).c_str());
+  for (int frame = 0; !app.should_quit(); ++frame) {
+    glfwPollEvents();
+    if (glfwWindowShouldClose(win)) {
+      glfwSetWindowShouldClose(win, GLFW_FALSE);  // the prompt decides
+      app.request_quit();
+    }
+    follow_content_scale(win, app, scale);
+    const bool last = o.screenshot && frame + 1 >= std::max(o.frames, 2);
+    if (last) st.live.worker().wait_for(st.doc.revision(), session::Stage::montecarlo, 20.0);  // capture with results shown
+    const auto [fw, fh] = draw_frame(win, app, input);
+    if (last) {
+      render::write_png(read_back(fw, fh), *o.screenshot);
+      std::cout << o.screenshot->string() << " " << fw << "x" << fh << "\n";
+      return;
+    }
+    glfwSwapBuffers(win);
+    if (st.doc.title() != title) {
+      title = st.doc.title();
+      glfwSetWindowTitle(win, ("Waymark - " + title).c_str());
+    }
+    if (o.frames > 0 && !o.screenshot && frame + 1 >= o.frames) return;
+  }
+}
+
+}  // namespace
+
 int run_window(const WindowOptions& o) {
   AppOptions ao;
   if (o.use_config) {
@@ -109,19 +188,8 @@ int run_window(const WindowOptions& o) {
 
   ImGuiContext* ctx = ImGui::CreateContext();
   ImGui::SetCurrentContext(ctx);
-  ImGuiIO& io = ImGui::GetIO();
-  io.IniFilename = nullptr;  // the layout is fixed; window size lives in settings.json
-  float sx = 1.0f, sy = 1.0f;
-  glfwGetWindowContentScale(win, &sx, &sy);
-  float scale = st.settings.ui_scale > 0 ? st.settings.ui_scale : std::max(1.0f, sx);
-  rebuild_fonts(scale, false);
-  apply_style(scale);
-  app.set_ui_scale(scale);
-  ImGui_ImplGlfw_InitForOpenGL(win, false);  // the editor queues GLFW's events itself
   InputQueue input;
-  install_input_queue(win, &input);
-  ImGui_ImplOpenGL3_Init("#version 330 core");
-
+  const float scale = init_imgui(win, app, input);
   if (o.project) {
     try {
       app.open(*o.project);
@@ -129,50 +197,7 @@ int run_window(const WindowOptions& o) {
       panels::notify(st, e.what(), true);
     }
   }
-  glfwSetWindowTitle(win, ("Waymark - " + st.doc.title()).c_str());
-  std::string title = st.doc.title();
-  int frame = 0, code = 0;
-  while (!app.should_quit()) {
-    glfwPollEvents();
-    if (glfwWindowShouldClose(win)) {
-      glfwSetWindowShouldClose(win, GLFW_FALSE);  // the prompt decides
-      app.request_quit();
-    }
-    // A move to a monitor of another scale: rebuild the fonts at the new size.
-    glfwGetWindowContentScale(win, &sx, &sy);
-    if (st.settings.ui_scale <= 0 && std::abs(std::max(1.0f, sx) - scale) > 0.01f) {
-      scale = std::max(1.0f, sx);
-      rebuild_fonts(scale, true);
-      apply_style(scale);
-      app.set_ui_scale(scale);
-    }
-    const bool last = o.screenshot && frame + 1 >= std::max(o.frames, 2);
-    if (last) st.live.worker().wait_for(st.doc.revision(), session::Stage::montecarlo, 20.0);  // capture with results shown
-    ImGui_ImplOpenGL3_NewFrame();
-    ImGui_ImplGlfw_NewFrame();
-    input.apply(io);  // after the backend: the queue's mouse and keys, not the state polled at this instant
-    ImGui::NewFrame();
-    app.frame(glfwGetTime());
-    ImGui::Render();
-    int fw = 0, fh = 0;
-    glfwGetFramebufferSize(win, &fw, &fh);
-    glViewport(0, 0, fw, fh);
-    glClearColor(window_background.r / 255.0f, window_background.g / 255.0f, window_background.b / 255.0f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    if (last) {
-      render::write_png(read_back(fw, fh), *o.screenshot);
-      std::cout << o.screenshot->string() << " " << fw << "x" << fh << "\n";
-      break;
-    }
-    glfwSwapBuffers(win);
-    if (st.doc.title() != title) {
-      title = st.doc.title();
-      glfwSetWindowTitle(win, ("Waymark - " + title).c_str());
-    }
-    ++frame;
-    if (o.frames > 0 && !o.screenshot && frame >= o.frames) break;
-  }
+  main_loop(o, win, app, input, scale);
   int ww = 0, wh = 0;
   glfwGetWindowSize(win, &ww, &wh);
   if (ww > 0 && wh > 0) st.settings.window_width = ww, st.settings.window_height = wh;
@@ -181,7 +206,7 @@ int run_window(const WindowOptions& o) {
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext(ctx);
-  return code;
+  return 0;
 }
 
 void write_screenshot(const ScreenshotOptions& o) {
