@@ -332,7 +332,7 @@ TEST(EditorUi, AnEditDuringAutoPlaceSurvives) {
   ASSERT_GT(after.size(), before.size()) << "the placement's additions arrived";
   EXPECT_EQ(after[0].id, before[0].id);
   EXPECT_EQ(after[0].x, moved_x) << "the edit made during auto-place survived";
-  EXPECT_NE(s.message.find("merged with 1 edit"), std::string::npos) << s.message;
+  EXPECT_NE(s.status.text.find("merged with 1 edit"), std::string::npos) << s.status.text;
 }
 
 // An autosave that cannot write says so in the status bar (it used to keep the error to itself).
@@ -344,8 +344,8 @@ TEST(EditorUi, AFailingAutosaveIsShown) {
   s.autosave.emplace("/proc/waymark-cannot-write-here/recovery.json", 0.5);
   s.doc.edit("Move landmark", [](project::Project& p) { p.landmarks[0].x += 0.1; });
   for (int i = 0; i < 90; ++i) h.frame();
-  EXPECT_TRUE(s.message_is_error);
-  EXPECT_NE(s.message.find("autosave failed"), std::string::npos) << s.message;
+  EXPECT_TRUE(s.status.error);
+  EXPECT_NE(s.status.text.find("autosave failed"), std::string::npos) << s.status.text;
 }
 
 // Issue 47 point 4: the menus were translucent (the light style's 0.98), so the canvas's text showed through.
@@ -391,18 +391,18 @@ TEST(EditorUi, TheStatusGoesWithTheRevisionItDescribes) {
   h.app->open(t5);
   auto& s = h.app->state();
   h.frame();
-  EXPECT_EQ(s.message, "opened " + t5);
+  EXPECT_EQ(s.status.text, "opened " + t5);
   for (int i = 0; i < static_cast<int>(60 * (panels::notice_seconds + 1)); ++i) h.frame();
-  EXPECT_TRUE(s.message.empty()) << "a notice goes after a few seconds: " << s.message;
+  EXPECT_TRUE(s.status.text.empty()) << "a notice goes after a few seconds: " << s.status.text;
   panels::notify(s, "4 landmarks placed; the guarantee holds");
   h.frame();
-  EXPECT_FALSE(s.message.empty());
+  EXPECT_FALSE(s.status.text.empty());
   s.doc.edit("Delete", [](project::Project& p) { p.landmarks.clear(); });
   h.frame();
-  EXPECT_TRUE(s.message.empty()) << "it described the revision before the delete: " << s.message;
+  EXPECT_TRUE(s.status.text.empty()) << "it described the revision before the delete: " << s.status.text;
   panels::notify(s, "autosave failed: disk full", true);
   for (int i = 0; i < static_cast<int>(60 * (panels::notice_seconds + 1)); ++i) h.frame();
-  EXPECT_EQ(s.message, "autosave failed: disk full") << "an error stays until the document changes";
+  EXPECT_EQ(s.status.text, "autosave failed: disk full") << "an error stays until the document changes";
 }
 
 // Issue 21: messages stayed across projects, and "autosaved" covered the optimizer's result.
@@ -421,23 +421,23 @@ TEST(EditorUi, MessagesBelongToTheirProjectAndAutosaveCoversNone) {
   panels::notify(s, "optimized: trace 0.0123");  // as a job does: its edit, then its message
   for (int i = 0; i < 60; ++i) h.frame();
   ASSERT_TRUE(std::filesystem::exists(dir / "recovery.json")) << "the autosave ran";
-  EXPECT_EQ(s.message, "optimized: trace 0.0123") << "an autosave does not cover it";
+  EXPECT_EQ(s.status.text, "optimized: trace 0.0123") << "an autosave does not cover it";
   h.app->open(t1);
   panels::notify(s, "opened again");
   h.frame();
-  EXPECT_EQ(s.message, "opened again") << "a notice about the new project stays";
+  EXPECT_EQ(s.status.text, "opened again") << "a notice about the new project stays";
   EXPECT_TRUE(s.profile_error.empty());
   EXPECT_TRUE(s.layout.error.empty());
   h.app->open(t1);
   h.frame();
   // Opening names the file just opened (issue 21: it named the previous one after Open recent).
-  EXPECT_EQ(s.message, "opened " + t1) << s.message;
+  EXPECT_EQ(s.status.text, "opened " + t1) << s.status.text;
   s.layout.error = "no layout";
   panels::notify(s, "optimized again");
   const std::string other = std::string(WAYMARK_SOURCE_DIR) + "/projects/t2-square-range.json";
   h.app->open(other);
   h.frame();
-  EXPECT_EQ(s.message, "opened " + other);
+  EXPECT_EQ(s.status.text, "opened " + other);
   EXPECT_TRUE(s.layout.error.empty());
 }
 
@@ -705,8 +705,8 @@ TEST(EditorUi, ALongMessageNeverCoversTheCursorReadout) {
   auto& s = h.app->state();
   std::string message = "import failed:";
   while (message.size() < 600) message += " the floor plan's layer could not be read";
-  s.message = message;
-  s.message_is_error = true;
+  s.status.text = message;
+  s.status.error = true;
   h.frame();
   h.mouse(h.screen({5.0, 5.0}), false);  // the cursor over the canvas
   h.frame();

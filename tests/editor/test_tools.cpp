@@ -201,7 +201,7 @@ TEST(Tools, RepairHereKeepsEveryMarkerAndValidates) {
   EXPECT_EQ(s.doc.undo_name(), "Repair");
   EXPECT_GT(s.doc.project().landmarks.size(), before.size());
   for (size_t i = 0; i < before.size(); ++i) EXPECT_EQ(s.doc.project().landmarks[i].position(), before[i].position());
-  EXPECT_NE(s.message.find("repair: "), std::string::npos) << s.message;
+  EXPECT_NE(s.status.text.find("repair: "), std::string::npos) << s.status.text;
 }
 
 }  // namespace waymark

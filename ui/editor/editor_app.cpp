@@ -331,7 +331,7 @@ void EditorApp::frame(double now_s) {
   if (s.autosave && !s.recovery) {
     if (s.autosave->tick(now_s, s.doc)) {
       // A quiet notice: it never covers a result or an error the user has not read (issue 21).
-      if (s.message.empty() || s.message.rfind("autosaved to ", 0) == 0)
+      if (s.status.text.empty() || s.status.text.rfind("autosaved to ", 0) == 0)
         panels::notify(s, "autosaved to " + s.autosave->file().string());
       s.autosave_error_shown.clear();
     } else if (const auto& e = s.autosave->last_error(); !e.empty() && e != s.autosave_error_shown) {

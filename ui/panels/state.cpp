@@ -2,26 +2,31 @@
 
 namespace waymark::panels {
 
-void notify(EditorState& s, std::string text, bool error) {
-  s.message = std::move(text);
-  s.message_is_error = error;
-  s.message_generation = s.doc.generation();
-  s.message_revision = s.doc.revision();
-  s.message_shown_s = -1.0;
+void StatusMessage::set(std::string t, bool is_error, std::uint64_t doc_generation, std::uint64_t doc_revision) {
+  text = std::move(t);
+  error = is_error;
+  generation = doc_generation;
+  revision = doc_revision;
+  shown_s = -1.0;
 }
 
-void expire_messages(EditorState& s, double now_s) {
-  if (s.message.empty()) return;
-  if (s.message_shown_s < 0.0) s.message_shown_s = now_s;
-  const bool stale = s.message_revision != s.doc.revision() && s.message_generation == s.doc.generation();
-  if (stale || (!s.message_is_error && now_s - s.message_shown_s > notice_seconds))
-    s.message.clear(), s.message_is_error = false;
+void StatusMessage::expire(std::uint64_t doc_generation, std::uint64_t doc_revision, double now_s) {
+  if (text.empty()) return;
+  if (shown_s < 0.0) shown_s = now_s;
+  const bool stale = revision != doc_revision && generation == doc_generation;
+  if (stale || (!error && now_s - shown_s > notice_seconds)) clear();
 }
+
+void notify(EditorState& s, std::string text, bool error) {
+  s.status.set(std::move(text), error, s.doc.generation(), s.doc.revision());
+}
+
+void expire_messages(EditorState& s, double now_s) { s.status.expire(s.doc.generation(), s.doc.revision(), now_s); }
 
 void forget_other_projects_messages(EditorState& s) {
   if (s.seen_generation == s.doc.generation()) return;
   s.seen_generation = s.doc.generation();
-  if (s.message_generation != s.doc.generation()) s.message.clear(), s.message_is_error = false;
+  if (s.status.generation != s.doc.generation()) s.status.clear();
   s.profile_error.clear();
   s.floorplan.error.clear();
   s.layout.error.clear();

@@ -28,6 +28,23 @@
 
 namespace waymark::panels {
 
+// The status bar's message. It is about one revision of one document (issue 47: "4 landmarks placed; the guarantee
+// holds" outlived the markers it counted): it goes when that revision does, or when another project is opened; a
+// notice also after notice_seconds, an error stays.
+struct StatusMessage {
+  std::string text;
+  bool error = false;
+  std::uint64_t generation = 0;  // the document generation it is about
+  std::uint64_t revision = 0;    // the revision it describes: an edit after it makes it stale
+  double shown_s = -1.0;         // the frame time it first showed (negative: not yet)
+
+  void set(std::string t, bool is_error, std::uint64_t doc_generation, std::uint64_t doc_revision);
+  void clear() { text.clear(), error = false; }
+  // Once per frame.
+  void expire(std::uint64_t doc_generation, std::uint64_t doc_revision, double now_s);
+};
+inline constexpr double notice_seconds = 6.0;
+
 struct EditorState {
   document::Document doc;
   document::Settings settings;
@@ -58,12 +75,8 @@ struct EditorState {
   bool confirm_discard = false;         // the unsaved-changes prompt is open
   std::function<void()> after_discard;  // what to do once the user agreed (new, open, quit)
   bool quit = false;                    // the window should close now
-  std::string message;                  // the last error or notice, for the status bar
-  bool message_is_error = false;
-  std::uint64_t message_generation = 0;  // the document generation the message is about
-  std::uint64_t message_revision = 0;    // the revision it describes: an edit after it makes it stale
-  double message_shown_s = -1.0;         // the frame time it first showed (negative: not yet)
-  std::uint64_t seen_generation = 0;     // the last one the frame cleared messages for
+  StatusMessage status;               // the last error or notice, for the status bar
+  std::uint64_t seen_generation = 0;  // the last document generation the frame cleared messages for
   std::optional<base::Progress> job_progress;
   float ui_scale = 1.0f;
   // Hover-to-locate: the plot or the verdict panel sets it each frame, the canvas shows it.
@@ -73,10 +86,8 @@ struct EditorState {
   session::TaskRunner tasks;
 };
 
-// A status-bar message about the current revision (issue 47: "4 landmarks placed; the guarantee holds" outlived the
-// markers it counted). It goes when that revision does; a notice also after notice_seconds, an error stays.
+// A status-bar message about the current revision (StatusMessage).
 void notify(EditorState& s, std::string text, bool error = false);
-inline constexpr double notice_seconds = 6.0;
 // Once per frame: clears the message that no longer describes the document, or a notice shown long enough.
 void expire_messages(EditorState& s, double now_s);
 // Opens a project into the editor: the document, the recent list, the view fitted, the last one's state gone.

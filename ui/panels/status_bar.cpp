@@ -74,16 +74,16 @@ void draw_status_bar(panels::EditorState& s) {
     ImGui::SameLine(0, 24 * s.ui_scale);
     ImGui::TextColored(ImVec4(0.85f, 0.2f, 0.1f, 1), "%s", r->analysis_error.c_str());
   }
-  if (!s.message.empty()) {
+  if (!s.status.text.empty()) {
     ImGui::SameLine(0, 24 * s.ui_scale);
-    ImGui::TextColored(s.message_is_error ? ImVec4(0.85f, 0.2f, 0.1f, 1) : ImVec4(0.3f, 0.3f, 0.3f, 1), "%s",
-                       s.message.c_str());
+    ImGui::TextColored(s.status.error ? ImVec4(0.85f, 0.2f, 0.1f, 1) : ImVec4(0.3f, 0.3f, 0.3f, 1), "%s",
+                       s.status.text.c_str());
   }
   const bool clipped = ImGui::GetItemRectMax().x > clip_right;
   ImGui::PopClipRect();
-  if (clipped && !s.message.empty() &&
+  if (clipped && !s.status.text.empty() &&
       ImGui::IsMouseHoveringRect(win, ImVec2(clip_right, win.y + ImGui::GetWindowHeight())))
-    ImGui::SetTooltip("%s", s.message.c_str());  // the whole of a message the bar cut short
+    ImGui::SetTooltip("%s", s.status.text.c_str());  // the whole of a message the bar cut short
   if (readout[0]) {
     const float w = ImGui::CalcTextSize(readout).x;
     ImGui::SameLine(ImGui::GetWindowWidth() - w - 12 * s.ui_scale);
