@@ -114,99 +114,129 @@ void print_areas(std::ostream& os, const std::vector<jobs::AreaMissions>& areas)
   }
 }
 
+struct ValidateArgs {
+  std::string path, json_out;
+  MonteCarloFlags mc;
+  std::uint64_t seed = 0;
+  int threads = 0;
+  bool strict = false;
+  std::int64_t diagnose = 0;
+  int missions = jobs::default_missions;
+  std::string missions_out;
+  CLI::Option* seed_option = nullptr;
+  CLI::Option* threads_option = nullptr;
+};
+
+void add_validate_options(CLI::App* sub, ValidateArgs& a) {
+  sub->add_option("project", a.path, "Project file (.json)")->required();
+  a.mc.add_to(sub, "auto");
+  a.seed_option = sub->add_option("--seed", a.seed, "Seed (default: the project's, else 1)")->check(whole_number);
+  a.threads_option =
+      sub->add_option("--threads", a.threads, "Worker threads (0: all cores); results do not depend on it")
+          ->check(CLI::Range(0, 4096));
+  sub->add_option("--json", a.json_out, "Write the result (waymark_validation 2) here; '-' for stdout");
+  sub->add_option("--diagnose", a.diagnose,
+                  "After the verdict, instrument the first N episodes of each route and say why they leave d_max "
+                  "(blind, filter inconsistent, heading, the plan's slack)")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{100000}));
+  sub->add_option("--missions", a.missions,
+                  "Random missions per free-navigation area, driven by the real loop (docs/model.md, Free navigation)")
+      ->check(CLI::Range(1, 10000));
+  sub->add_option("--missions-out", a.missions_out,
+                  "Write the areas' missions as a project with them as routes, to replay them (atomic)");
+  sub->add_flag("--strict", a.strict, "Accepted for old scripts: the exit code always carries the verdict");
+}
+
+montecarlo::Settings validation_settings(const ValidateArgs& a, const project::Project& p) {
+  auto s = a.mc.apply(p);
+  if (a.seed_option->count()) s.seed = a.seed;
+  if (a.threads_option->count()) s.threads = a.threads;
+  return s;
+}
+
+// The batches so far on a terminal's stderr, redrawn in place; nothing in a log.
+montecarlo::BatchFn validation_progress(bool auto_run) {
+  if (!isatty(2)) return {};
+  return [auto_run](const montecarlo::Result& b) {
+    std::fprintf(stderr, "\rvalidating: %lld %s %lld episodes, p_MC %.5f [%.5f, %.5f], %s\033[K",
+                 static_cast<long long>(b.episodes_done), auto_run ? "of at most" : "/",
+                 static_cast<long long>(b.episodes_total), b.p_mc, b.interval.lo, b.interval.hi,
+                 std::string(montecarlo::to_string(b.decisive())).c_str());
+  };
+}
+
+nlohmann::json validation_json(const project::Project& p, const std::optional<montecarlo::Result>& routes,
+                               const montecarlo::Settings& s, const std::vector<jobs::AreaMissions>& areas,
+                               montecarlo::Verdict verdict) {
+  nlohmann::json j =
+      routes ? montecarlo::result_json(*routes, s) : nlohmann::json{{"waymark_validation", 2}, {"p_min", p.p_min}};
+  if (!areas.empty()) {
+    j["areas"] = jobs::missions_json(areas);
+    j["overall_verdict"] = std::string(montecarlo::to_string(verdict));
+  }
+  return j;
+}
+
+void print_verdicts(std::ostream& os, const project::Project& p, const std::optional<montecarlo::Result>& routes,
+                    const montecarlo::Settings& s, const std::vector<jobs::AreaMissions>& areas,
+                    montecarlo::Verdict verdict) {
+  if (routes) {
+    print_validation(os, p, *routes, s);
+    // The editor's verdict panel in the same words (jobs::verdict_rows): the a-priori check beside the real
+    // loop, and why they disagree where they do.
+    const auto analysis = estimation::analyze(p);
+    os << "the verdict per route, as the editor's verdict panel says it:\n"
+       << jobs::verdict_text(jobs::verdict_rows(p, &analysis, &*routes), false);
+  }
+  print_areas(os, areas);
+  if (!areas.empty())
+    os << "verdict over the routes and the areas' missions: " << project::verdict_phrase(verdict) << "\n";
+}
+
+int verdict_exit(montecarlo::Verdict verdict) {
+  switch (verdict) {
+    case montecarlo::Verdict::meets: return exit_ok;
+    case montecarlo::Verdict::fails: return exit_guarantee;
+    case montecarlo::Verdict::undecided: return exit_undecided;
+  }
+  return exit_undecided;
+}
+
+int run_validate(const ValidateArgs& a) {
+  claim_outputs({{"--json", a.json_out}, {"--missions-out", a.missions_out}});
+  const InterruptToCancel interrupt;
+  const auto loaded = load_project_reporting(a.path);
+  const auto& p = loaded.project;
+  if (p.trajectories.empty() && p.areas.empty())
+    throw Error(a.path + ": /trajectories: there is no trajectory or area to validate");
+  std::shared_ptr<const montecarlo::Task> diagnosis_task;
+  if (a.diagnose > 0 && !p.trajectories.empty()) {  // its limit before anything runs
+    diagnosis_task = montecarlo::make_task(p);
+    montecarlo::check_diagnose_work(*diagnosis_task, a.diagnose);
+  }
+  const auto s = validation_settings(a, p);
+  const auto progress = validation_progress(s.until_decided);
+  std::optional<montecarlo::Result> routes;
+  if (!p.trajectories.empty()) routes = montecarlo::validate(p, s, progress, interrupt.token());
+  const auto areas = jobs::validate_areas(p, s, a.missions, progress, interrupt.token());
+  if (isatty(2)) std::cerr << "\r\033[K";
+  const auto verdict = jobs::overall_verdict(routes ? &*routes : nullptr, areas);
+  if (!a.json_out.empty()) write_json_output(a.json_out, validation_json(p, routes, s, areas, verdict));
+  if (!a.missions_out.empty()) project::save_project(jobs::missions_project(p, areas), a.missions_out);
+  if (a.json_out != "-") print_verdicts(std::cout, p, routes, s, areas, verdict);
+  if (a.diagnose > 0 && a.json_out != "-" && routes)
+    print_diagnosis(std::cout, montecarlo::diagnose(diagnosis_task, a.diagnose, s.seed, s.threads, interrupt.token()));
+  return verdict_exit(verdict);
+}
+
 }  // namespace
 
 void register_validate(CLI::App& app) {
   auto* sub =
       app.add_subcommand("validate", "Monte Carlo p_MC of the landmark plan in the real non-linear loop (000 V-B)");
-  struct Options {
-    std::string path, json_out;
-    MonteCarloFlags mc;
-    std::uint64_t seed = 0;
-    int threads = 0;
-    bool strict = false;
-    std::int64_t diagnose = 0;
-    int missions = jobs::default_missions;
-    std::string missions_out;
-  };
-  auto o = std::make_shared<Options>();
-  sub->add_option("project", o->path, "Project file (.json)")->required();
-  o->mc.add_to(sub, "auto");
-  auto* seed = sub->add_option("--seed", o->seed, "Seed (default: the project's, else 1)")->check(whole_number);
-  auto* threads = sub->add_option("--threads", o->threads, "Worker threads (0: all cores); results do not depend on it")
-                      ->check(CLI::Range(0, 4096));
-  sub->add_option("--json", o->json_out, "Write the result (waymark_validation 2) here; '-' for stdout");
-  sub->add_option("--diagnose", o->diagnose,
-                  "After the verdict, instrument the first N episodes of each route and say why they leave d_max "
-                  "(blind, filter inconsistent, heading, the plan's slack)")
-      ->check(CLI::Range(std::int64_t{1}, std::int64_t{100000}));
-  sub->add_option("--missions", o->missions,
-                  "Random missions per free-navigation area, driven by the real loop (docs/model.md, Free navigation)")
-      ->check(CLI::Range(1, 10000));
-  sub->add_option("--missions-out", o->missions_out,
-                  "Write the areas' missions as a project with them as routes, to replay them (atomic)");
-  sub->add_flag("--strict", o->strict, "Accepted for old scripts: the exit code always carries the verdict");
-  add_command(app, sub, [o, seed, threads]() {
-    claim_outputs({{"--json", o->json_out}, {"--missions-out", o->missions_out}});
-    const InterruptToCancel interrupt;
-    const auto loaded = load_project_reporting(o->path);
-    const auto& p = loaded.project;
-    if (p.trajectories.empty() && p.areas.empty())
-      throw Error(o->path + ": /trajectories: there is no trajectory or area to validate");
-    std::shared_ptr<const montecarlo::Task> diagnosis_task;
-    if (o->diagnose > 0 && !p.trajectories.empty()) {  // its limit before anything runs
-      diagnosis_task = montecarlo::make_task(p);
-      montecarlo::check_diagnose_work(*diagnosis_task, o->diagnose);
-    }
-    auto s = o->mc.apply(p);
-    if (seed->count()) s.seed = o->seed;
-    if (threads->count()) s.threads = o->threads;
-    montecarlo::BatchFn progress;
-    if (isatty(2))
-      progress = [auto_run = s.until_decided](const montecarlo::Result& b) {
-        std::fprintf(stderr, "\rvalidating: %lld %s %lld episodes, p_MC %.5f [%.5f, %.5f], %s\033[K",
-                     static_cast<long long>(b.episodes_done), auto_run ? "of at most" : "/",
-                     static_cast<long long>(b.episodes_total), b.p_mc, b.interval.lo, b.interval.hi,
-                     std::string(montecarlo::to_string(b.decisive())).c_str());
-      };
-    std::optional<montecarlo::Result> routes;
-    if (!p.trajectories.empty()) routes = montecarlo::validate(p, s, progress, interrupt.token());
-    const auto areas = jobs::validate_areas(p, s, o->missions, progress, interrupt.token());
-    if (isatty(2)) std::cerr << "\r\033[K";
-    const auto verdict = jobs::overall_verdict(routes ? &*routes : nullptr, areas);
-    if (!o->json_out.empty()) {
-      nlohmann::json j =
-          routes ? montecarlo::result_json(*routes, s) : nlohmann::json{{"waymark_validation", 2}, {"p_min", p.p_min}};
-      if (!areas.empty()) {
-        j["areas"] = jobs::missions_json(areas);
-        j["overall_verdict"] = std::string(montecarlo::to_string(verdict));
-      }
-      write_json_output(o->json_out, j);
-    }
-    if (!o->missions_out.empty()) project::save_project(jobs::missions_project(p, areas), o->missions_out);
-    if (o->json_out != "-") {
-      if (routes) {
-        print_validation(std::cout, p, *routes, s);
-        // The editor's verdict panel in the same words (jobs::verdict_rows): the a-priori check beside the real
-        // loop, and why they disagree where they do.
-        const auto analysis = estimation::analyze(p);
-        std::cout << "the verdict per route, as the editor's verdict panel says it:\n"
-                  << jobs::verdict_text(jobs::verdict_rows(p, &analysis, &*routes), false);
-      }
-      print_areas(std::cout, areas);
-      if (!areas.empty())
-        std::cout << "verdict over the routes and the areas' missions: " << project::verdict_phrase(verdict) << "\n";
-    }
-    if (o->diagnose > 0 && o->json_out != "-" && routes)
-      print_diagnosis(std::cout,
-                      montecarlo::diagnose(diagnosis_task, o->diagnose, s.seed, s.threads, interrupt.token()));
-    switch (verdict) {
-      case montecarlo::Verdict::meets: return exit_ok;
-      case montecarlo::Verdict::fails: return exit_guarantee;
-      case montecarlo::Verdict::undecided: return exit_undecided;
-    }
-    return exit_undecided;
-  });
+  auto a = std::make_shared<ValidateArgs>();
+  add_validate_options(sub, *a);
+  add_command(app, sub, [a]() { return run_validate(*a); });
 }
 
 }  // namespace waymark::app
