@@ -44,6 +44,51 @@ void print_placement(std::ostream& os, const placement::Result& r, placement::Me
 
 namespace {
 
+struct PlaceArgs {
+  std::string path, out, method = "greedy";
+  bool no_prune = false, redundant = false, validate = false, extend = false;
+  MonteCarloFlags mc;
+  int rounds = 6;
+  int threads = 0, cap = 0;
+  double tolerance = 0.005;
+  std::string linearization_radius = "auto";
+  std::uint64_t seed = 1;
+};
+
+void add_place_options(CLI::App* sub, PlaceArgs& a) {
+  sub->add_option("project", a.path, "Project file (.json)")->required();
+  sub->add_option("-o,--output", a.out, "Write the project with its landmarks here (atomic)");
+  sub->add_option("--method", a.method, "greedy | on-trajectory | on-grid | random")
+      ->check(CLI::IsMember({"greedy", "on-trajectory", "on-grid", "random"}));
+  sub->add_flag("--no-prune", a.no_prune, "Skip the pruning pass and local search after the greedy");
+  sub->add_flag("--redundant", a.redundant, "The guarantee must hold with any one landmark missing");
+  sub->add_flag("--extend", a.extend,
+                "Re-plan a changed site: keep every existing landmark (installed markers cannot move) and add the "
+                "fewest new ones where the guarantee now fails");
+  sub->add_option("--threads", a.threads, "Worker threads (0: all cores); results do not depend on it")
+      ->check(CLI::Range(0, 4096));
+  sub->add_option("--max-landmarks", a.cap, "Stop after N placed landmarks (default: no cap)")
+      ->check(CLI::Range(1, 10000));
+  sub->add_option("--install-tolerance", a.tolerance,
+                  "Metres a marker may be installed from its planned spot and still be seen wherever the plan "
+                  "counts on it (default 0.005)")
+      ->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--linearization-radius", a.linearization_radius,
+                  "auto: measure in a short pilot of the real loop the distance below which the filter's updates "
+                  "break it, and keep bearing and planar-range landmarks that far from the deviation ellipse; or "
+                  "metres (0: 000's plain rule)")
+      ->default_str("auto");
+  sub->add_option("--seed", a.seed, "Seed of the random baseline and the Monte Carlo episodes")->check(whole_number);
+  auto* validate = sub->add_flag(
+      "--validate", a.validate,
+      "Validate by Monte Carlo (000 V-B) and repair until the verdict is meets p_min: tighten the internal "
+      "target, add landmarks");
+  a.mc.add_to(sub, "auto");  // with --validate: every round's Monte Carlo run
+  for (auto* flag : {a.mc.episodes_option, a.mc.max_episodes_option, a.mc.guarantee_option}) flag->needs(validate);
+  sub->add_option("--rounds", a.rounds, "Repair rounds at most, the plain plan included (with --validate)")
+      ->check(CLI::Range(1, 100));
+}
+
 // "auto" (nullopt) or metres in [0, 10].
 std::optional<double> parse_radius(const std::string& text) {
   if (text == "auto") return std::nullopt;
@@ -97,124 +142,94 @@ void print_stage_times(std::ostream& os, const jobs::PlacedPlan& plan) {
   os << line << "\n";
 }
 
-template <class O>
-int place_validated(project::Project p, const placement::Options& opt, std::optional<double> radius, const O& o) {
+int place_validated(project::Project p, const placement::Options& opt, std::optional<double> radius,
+                    const PlaceArgs& a) {
   jobs::RepairOptions ro;
   ro.placement = opt;
   ro.linearization_radius = radius;
   ro.cancel = opt.cancel;  // Ctrl-C stops the Monte Carlo rounds too
-  ro.validation = o.mc.apply(p);
-  ro.validation.seed = o.seed;
-  ro.validation.threads = o.threads;
-  ro.max_rounds = o.rounds;
-  ro.max_landmarks = o.cap;
+  ro.validation = a.mc.apply(p);
+  ro.validation.seed = a.seed;
+  ro.validation.threads = a.threads;
+  ro.max_rounds = a.rounds;
+  ro.max_landmarks = a.cap;
   ro.on_round = [](const jobs::RepairRound& r) { std::cout << jobs::repair_round_text(r) << "\n" << std::flush; };
   const auto r = jobs::validate_and_repair(p, ro);
   print_linearization_radius(std::cout, r.radius);
   std::cout << jobs::repair_outcome_text(r) << "\n";
-  if (!o.out.empty() && !r.reached) {
-    std::cerr << o.out << ": not written: the plan does not meet p_min by Monte Carlo (the file, if any, is as it "
+  if (!a.out.empty() && !r.reached) {
+    std::cerr << a.out << ": not written: the plan does not meet p_min by Monte Carlo (the file, if any, is as it "
               << "was)\n";
-  } else if (!o.out.empty()) {
+  } else if (!a.out.empty()) {
     p.landmarks = r.landmarks;
-    project::save_project(p, o.out);
-    std::cerr << "wrote " << o.out << "\n";
+    project::save_project(p, a.out);
+    std::cerr << "wrote " << a.out << "\n";
   }
   if (r.reached) return exit_ok;
   return r.validation.decisive() == montecarlo::Verdict::undecided ? exit_undecided : exit_guarantee;
+}
+
+placement::Options placement_options(const PlaceArgs& a, const base::CancelToken* cancel) {
+  placement::Options opt;
+  opt.extend = a.extend;
+  opt.method = placement::method_from_string(a.method);
+  opt.prune = !a.no_prune;
+  opt.redundancy = a.redundant;
+  opt.threads = a.threads;
+  opt.max_landmarks = a.cap;
+  opt.seed = a.seed;
+  opt.install_tolerance = a.tolerance;
+  opt.cancel = cancel;
+  return opt;
+}
+
+// --extend keeps every marker as it is: say which of them break a mounting constraint.
+void print_kept_markers(const PlaceArgs& a, const project::Project& p, const placement::Result& r) {
+  std::cout << "extended: " << r.placed_count << " landmarks added to " << r.fixed_count << " kept\n";
+  const auto kept = placement::kept_marker_warnings(p);
+  for (const auto& w : kept.each) std::cerr << "warning: " << a.path << ": " << w << "\n";
+  if (!kept.summary.empty()) std::cout << kept.summary << "\n";
+}
+
+int run_place(const PlaceArgs& a) {
+  // Ctrl-C cancels the placement (from here on, loading included): the exception ends the command
+  // before anything is written.
+  const InterruptToCancel interrupt;
+  base::allow_in_place(a.path);  // -o may be the project itself (documented)
+  auto loaded = load_project_reporting(a.path);
+  placement::Options opt = placement_options(a, interrupt.token());
+  auto line = std::make_shared<ProgressLine>();
+  opt.progress = [line](const base::Progress& p) { (*line)(p); };
+  for (const auto& w : placement::mounting_warnings(loaded.project))
+    std::cerr << "warning: " << with_subject(w) << "\n";
+  const auto radius = parse_radius(a.linearization_radius);
+  if (a.validate) return place_validated(loaded.project, opt, radius, a);
+  const auto plan = jobs::place(loaded.project, {opt, radius, a.seed});
+  const auto& r = plan.result;
+  line->finish();
+  print_placement(std::cout, r, opt.method);
+  print_linearization_radius(std::cout, plan.radius);
+  print_stage_times(std::cerr, plan);
+  if (a.extend) print_kept_markers(a, loaded.project, r);
+  if (!a.out.empty() && !r.valid) {
+    // An incomplete plan never replaces a file: with -o equal to the input it would wipe the markers.
+    std::cerr << a.out << ": not written: the guarantee does not hold with this placement (the file, if any, is "
+              << "as it was)\n";
+  } else if (!a.out.empty()) {
+    loaded.project.landmarks = r.landmarks;
+    project::save_project(loaded.project, a.out);
+    std::cerr << "wrote " << a.out << "\n";
+  }
+  return r.valid ? exit_ok : exit_guarantee;
 }
 
 }  // namespace
 
 void register_place(CLI::App& app) {
   auto* sub = app.add_subcommand("place", "Place landmarks so the guarantee holds on every trajectory (000 Alg. 1)");
-  struct Options {
-    std::string path, out, method = "greedy";
-    bool no_prune = false, redundant = false, validate = false, extend = false;
-    MonteCarloFlags mc;
-    int rounds = 6;
-    int threads = 0, cap = 0;
-    double tolerance = 0.005;
-    std::string linearization_radius = "auto";
-    std::uint64_t seed = 1;
-  };
-  auto o = std::make_shared<Options>();
-  sub->add_option("project", o->path, "Project file (.json)")->required();
-  sub->add_option("-o,--output", o->out, "Write the project with its landmarks here (atomic)");
-  sub->add_option("--method", o->method, "greedy | on-trajectory | on-grid | random")
-      ->check(CLI::IsMember({"greedy", "on-trajectory", "on-grid", "random"}));
-  sub->add_flag("--no-prune", o->no_prune, "Skip the pruning pass and local search after the greedy");
-  sub->add_flag("--redundant", o->redundant, "The guarantee must hold with any one landmark missing");
-  sub->add_flag("--extend", o->extend,
-                "Re-plan a changed site: keep every existing landmark (installed markers cannot move) and add the "
-                "fewest new ones where the guarantee now fails");
-  sub->add_option("--threads", o->threads, "Worker threads (0: all cores); results do not depend on it")
-      ->check(CLI::Range(0, 4096));
-  sub->add_option("--max-landmarks", o->cap, "Stop after N placed landmarks (default: no cap)")
-      ->check(CLI::Range(1, 10000));
-  sub->add_option("--install-tolerance", o->tolerance,
-                  "Metres a marker may be installed from its planned spot and still be seen wherever the plan "
-                  "counts on it (default 0.005)")
-      ->check(CLI::Range(0.0, 1.0));
-  sub->add_option("--linearization-radius", o->linearization_radius,
-                  "auto: measure in a short pilot of the real loop the distance below which the filter's updates "
-                  "break it, and keep bearing and planar-range landmarks that far from the deviation ellipse; or "
-                  "metres (0: 000's plain rule)")
-      ->default_str("auto");
-  sub->add_option("--seed", o->seed, "Seed of the random baseline and the Monte Carlo episodes")->check(whole_number);
-  auto* validate = sub->add_flag(
-      "--validate", o->validate,
-      "Validate by Monte Carlo (000 V-B) and repair until the verdict is meets p_min: tighten the internal "
-      "target, add landmarks");
-  o->mc.add_to(sub, "auto");  // with --validate: every round's Monte Carlo run
-  for (auto* flag : {o->mc.episodes_option, o->mc.max_episodes_option, o->mc.guarantee_option}) flag->needs(validate);
-  sub->add_option("--rounds", o->rounds, "Repair rounds at most, the plain plan included (with --validate)")
-      ->check(CLI::Range(1, 100));
-  add_command(app, sub, [o]() -> int {
-    // Ctrl-C cancels the placement (from here on, loading included): the exception ends the command
-    // before anything is written.
-    const InterruptToCancel interrupt;
-    base::allow_in_place(o->path);  // -o may be the project itself (documented)
-    auto loaded = load_project_reporting(o->path);
-    placement::Options opt;
-    opt.extend = o->extend;
-    opt.method = placement::method_from_string(o->method);
-    opt.prune = !o->no_prune;
-    opt.redundancy = o->redundant;
-    opt.threads = o->threads;
-    opt.max_landmarks = o->cap;
-    opt.seed = o->seed;
-    opt.install_tolerance = o->tolerance;
-    opt.cancel = interrupt.token();
-    auto line = std::make_shared<ProgressLine>();
-    opt.progress = [line](const base::Progress& p) { (*line)(p); };
-    for (const auto& w : placement::mounting_warnings(loaded.project)) std::cerr << "warning: " << with_subject(w) << "\n";
-    const auto radius = parse_radius(o->linearization_radius);
-    if (o->validate) return place_validated(loaded.project, opt, radius, *o);
-    const auto plan = jobs::place(loaded.project, {opt, radius, o->seed});
-    const auto& r = plan.result;
-    line->finish();
-    print_placement(std::cout, r, opt.method);
-    print_linearization_radius(std::cout, plan.radius);
-    print_stage_times(std::cerr, plan);
-    if (o->extend) {
-      std::cout << "extended: " << r.placed_count << " landmarks added to " << r.fixed_count << " kept\n";
-      // --extend keeps every marker as it is: say which of them break a mounting constraint.
-      const auto kept = placement::kept_marker_warnings(loaded.project);
-      for (const auto& w : kept.each) std::cerr << "warning: " << o->path << ": " << w << "\n";
-      if (!kept.summary.empty()) std::cout << kept.summary << "\n";
-    }
-    if (!o->out.empty() && !r.valid) {
-      // An incomplete plan never replaces a file: with -o equal to the input it would wipe the markers.
-      std::cerr << o->out << ": not written: the guarantee does not hold with this placement (the file, if any, is "
-                << "as it was)\n";
-    } else if (!o->out.empty()) {
-      loaded.project.landmarks = r.landmarks;
-      project::save_project(loaded.project, o->out);
-      std::cerr << "wrote " << o->out << "\n";
-    }
-    return r.valid ? exit_ok : exit_guarantee;
-  });
+  auto a = std::make_shared<PlaceArgs>();
+  add_place_options(sub, *a);
+  add_command(app, sub, [a]() -> int { return run_place(*a); });
 }
 
 void register_renumber(CLI::App& app) {
