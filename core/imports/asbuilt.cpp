@@ -37,21 +37,60 @@ double number(const std::string& s, const std::string& where) {
   }
 }
 
-}  // namespace
-
-std::vector<SurveyedMarker> parse_survey_csv(const std::string& text_in, const std::string& source) {
-  // Excel's "CSV UTF-8" starts with a byte order mark; it is not part of the first column's name.
-  const std::string_view bom = "\xEF\xBB\xBF";
-  const std::string text = text_in.compare(0, bom.size(), bom) == 0 ? text_in.substr(bom.size()) : text_in;
-  // A German or French Excel separates with ';' and writes decimal commas: the header line tells.
+// A German or French Excel separates with ';' and writes decimal commas: the header line tells.
+char survey_delimiter(const std::string& text) {
   size_t header_at = 0;
   while (header_at < text.size() && text[header_at] == '#') {
     const size_t eol = text.find('\n', header_at);
     header_at = eol == std::string::npos ? text.size() : eol + 1;
   }
   const std::string header = text.substr(header_at, text.find('\n', header_at) - header_at);
-  const char delimiter =
-      std::count(header.begin(), header.end(), ';') > std::count(header.begin(), header.end(), ',') ? ';' : ',';
+  return std::count(header.begin(), header.end(), ';') > std::count(header.begin(), header.end(), ',') ? ';' : ',';
+}
+
+// The columns the survey is read from, by the header's names; x and y in metres times `scale`.
+struct SurveyColumns {
+  std::optional<size_t> id, code, x, y;
+  double scale = 1.0;
+};
+
+SurveyColumns survey_columns(const std::vector<std::string>& header, const std::string& header_line) {
+  std::map<std::string, size_t> col;
+  for (size_t i = 0; i < header.size(); ++i) {
+    const std::string name = lower(header[i]);
+    const auto [at, fresh] = col.emplace(name, i);
+    // The crew's surveyed columns appended after the planned ones: which is the survey? Never the first silently.
+    if (!fresh && !name.empty())
+      throw Error(header_line + ": columns " + std::to_string(at->second + 1) + " and " + std::to_string(i + 1) +
+                  " are both \"" + header[i] + "\"; keep one (the surveyed values) and rename or remove the other");
+  }
+  auto find = [&](std::initializer_list<const char*> names) -> std::optional<size_t> {
+    for (const char* n : names)
+      if (auto it = col.find(n); it != col.end()) return it->second;
+    return std::nullopt;
+  };
+  SurveyColumns c;
+  c.id = find({"marker_id", "id", "landmark"});
+  c.code = find({"code"});
+  c.x = find({"x_m", "x"}), c.y = find({"y_m", "y"});
+  if (!c.x || !c.y) {
+    c.x = find({"x_mm"}), c.y = find({"y_mm"});
+    c.scale = 0.001;
+  }
+  if ((!c.id && !c.code) || !c.x || !c.y)
+    throw Error(header_line +
+                ": the header needs an id column (marker_id or id) or a code column, and x, y columns "
+                "(x_m/y_m, x/y or x_mm/y_mm)");
+  return c;
+}
+
+}  // namespace
+
+std::vector<SurveyedMarker> parse_survey_csv(const std::string& text_in, const std::string& source) {
+  // Excel's "CSV UTF-8" starts with a byte order mark; it is not part of the first column's name.
+  const std::string_view bom = "\xEF\xBB\xBF";
+  const std::string text = text_in.compare(0, bom.size(), bom) == 0 ? text_in.substr(bom.size()) : text_in;
+  const char delimiter = survey_delimiter(text);
   auto all = installation::parse_csv(text, delimiter);
   // Line numbers as an editor shows them: note lines count, and rows are numbered from 1.
   size_t skipped = 0;
@@ -59,33 +98,8 @@ std::vector<SurveyedMarker> parse_survey_csv(const std::string& text_in, const s
     ++skipped;
   const std::vector<std::vector<std::string>> rows(all.begin() + static_cast<long>(skipped), all.end());
   if (rows.empty()) throw Error(source + ": the survey is empty");
-  const std::string header_line = source + ": line " + std::to_string(skipped + 1);
-  std::map<std::string, size_t> col;
-  for (size_t i = 0; i < rows[0].size(); ++i) {
-    const std::string name = lower(rows[0][i]);
-    const auto [at, fresh] = col.emplace(name, i);
-    // The crew's surveyed columns appended after the planned ones: which is the survey? Never the first silently.
-    if (!fresh && !name.empty())
-      throw Error(header_line + ": columns " + std::to_string(at->second + 1) + " and " + std::to_string(i + 1) +
-                  " are both \"" + rows[0][i] + "\"; keep one (the surveyed values) and rename or remove the other");
-  }
-  auto find = [&](std::initializer_list<const char*> names) -> std::optional<size_t> {
-    for (const char* n : names)
-      if (auto it = col.find(n); it != col.end()) return it->second;
-    return std::nullopt;
-  };
-  const auto id = find({"marker_id", "id", "landmark"});
-  const auto code = find({"code"});
-  auto x = find({"x_m", "x"}), y = find({"y_m", "y"});
-  double scale = 1.0;
-  if (!x || !y) {
-    x = find({"x_mm"}), y = find({"y_mm"});
-    scale = 0.001;
-  }
-  if ((!id && !code) || !x || !y)
-    throw Error(header_line +
-                ": the header needs an id column (marker_id or id) or a code column, and x, y columns "
-                "(x_m/y_m, x/y or x_mm/y_mm)");
+  const SurveyColumns cols = survey_columns(rows[0], source + ": line " + std::to_string(skipped + 1));
+  const auto& [id, code, x, y, scale] = cols;
   auto field = [&](const std::string& s) {
     std::string t = s;
     if (delimiter == ';') std::replace(t.begin(), t.end(), ',', '.');
@@ -176,6 +190,114 @@ void explain_failures(const project::Project& plan, AsBuiltReport& r) {
   }
 }
 
+// The planned markers by id and by code, and the survey row each planned marker is matched to.
+struct SurveyMatch {
+  std::map<std::string, const installation::InstallationRow*> row_of;
+  std::map<int, std::vector<std::string>> planned_with_code;  // a reused code has several markers
+  std::map<std::string, const SurveyedMarker*> matched;
+  std::map<std::string, bool> via_code;
+
+  explicit SurveyMatch(const installation::InstallationList& list) {
+    for (const auto& row : list.rows) row_of[row.id] = &row, planned_with_code[row.code].push_back(row.id);
+  }
+
+  // Each row to a planned marker: by id first; a row without a planned id by its code, when that code's
+  // marker is not surveyed by id already. The rows matched to none are the report's strays.
+  void match(const std::vector<SurveyedMarker>& survey, AsBuiltReport& r) {
+    std::vector<const SurveyedMarker*> rest;
+    for (const auto& s : survey) {
+      if (!s.id.empty() && row_of.count(s.id)) {
+        if (matched.count(s.id))
+          throw Error((s.source.empty() ? std::string("the survey") : s.source) + ": lines " +
+                      std::to_string(matched[s.id]->line) + " and " + std::to_string(s.line) + ": marker " + s.id +
+                      " surveyed twice; each marker is surveyed once: delete or correct one of the rows");
+        matched[s.id] = &s;
+      } else {
+        rest.push_back(&s);
+      }
+    }
+    for (const auto* s : rest) {
+      std::string carries;
+      if (s->code) {
+        const auto it = planned_with_code.find(*s->code);
+        if (it != planned_with_code.end()) {
+          // A reused code names the nearest planned marker with it.
+          auto distance = [&](const std::string& id) { return std::hypot(row_of[id]->x - s->x, row_of[id]->y - s->y); };
+          carries = *std::min_element(it->second.begin(), it->second.end(),
+                                      [&](const auto& a, const auto& b) { return distance(a) < distance(b); });
+          if (!matched.count(carries)) {
+            matched[carries] = s;
+            via_code[carries] = true;
+            continue;
+          }
+        }
+      }
+      r.strays.push_back({s->line, s->id, {s->x, s->y}, s->code, carries});
+    }
+  }
+
+  // Duplicate codes: two rows with one code that the plan gives to one marker only.
+  void duplicate_codes(const std::vector<SurveyedMarker>& survey, AsBuiltReport& r) const {
+    std::map<int, std::vector<int>> lines_with;
+    for (const auto& s : survey)
+      if (s.code) lines_with[*s.code].push_back(s.line);
+    for (const auto& [code, lines] : lines_with) {
+      const auto it = planned_with_code.find(code);
+      const size_t planned = it == planned_with_code.end() ? 0 : it->second.size();
+      if (lines.size() > std::max<size_t>(planned, 1)) r.duplicate_codes.emplace_back(code, lines);
+    }
+  }
+
+  // Every planned marker as the survey found it, in the plan's order.
+  void markers(const project::Project& plan, double tolerance, AsBuiltReport& r) const {
+    for (const auto& l : plan.landmarks) {
+      const installation::InstallationRow& row = *row_of.at(l.id);
+      AsBuiltMarker m;
+      m.id = l.id;
+      m.number = row.number;
+      m.planned_code = row.code;
+      m.planned = l.position();
+      if (auto it = matched.find(l.id); it != matched.end()) {
+        const SurveyedMarker& s = *it->second;
+        m.surveyed = Eigen::Vector2d(s.x, s.y);
+        m.displacement = (*m.surveyed - m.planned).norm();
+        m.moved = m.displacement > tolerance;
+        m.by_code = via_code.count(l.id) > 0;
+        m.surveyed_code = s.code;
+        if (s.code) m.code = *s.code == row.code ? CodeCheck::matches : CodeCheck::wrong;
+      }
+      r.markers.push_back(std::move(m));
+    }
+  }
+};
+
+// Swapped: A carries B's planned code and B carries A's.
+void mark_swapped_codes(std::vector<AsBuiltMarker>& markers) {
+  std::map<int, const AsBuiltMarker*> by_planned_code;
+  for (const auto& m : markers) by_planned_code[m.planned_code] = &m;
+  for (auto& m : markers)
+    if (m.code == CodeCheck::wrong)
+      if (const auto it = by_planned_code.find(*m.surveyed_code); it != by_planned_code.end()) {
+        m.code_of = it->second->id;
+        if (it->second->surveyed_code == m.planned_code) m.code = CodeCheck::swapped;
+      }
+}
+
+// The project as built: the plan with the markers that count, where they were surveyed.
+project::Project as_built_project(const project::Project& plan, const std::vector<AsBuiltMarker>& markers) {
+  project::Project b = plan;
+  b.landmarks.clear();
+  for (size_t i = 0; i < plan.landmarks.size(); ++i) {
+    const auto& m = markers[i];
+    if (!m.counts()) continue;
+    project::Landmark l = plan.landmarks[i];
+    l.x = m.surveyed->x(), l.y = m.surveyed->y();
+    l.fixed = true;  // it is installed now
+    b.landmarks.push_back(std::move(l));
+  }
+  return b;
+}
+
 }  // namespace
 
 AsBuiltReport check_as_built(const project::Project& plan, const std::vector<SurveyedMarker>& survey, double tolerance,
@@ -188,91 +310,12 @@ AsBuiltReport check_as_built(const project::Project& plan, const std::vector<Sur
   io.family = family.empty() ? installation::default_marker_family(plan) : family;
   const installation::InstallationList list = installation::installation_list(plan, io);
   r.family = list.family;
-  std::map<std::string, const installation::InstallationRow*> row_of;
-  std::map<int, std::vector<std::string>> planned_with_code;  // a reused code has several markers
-  for (const auto& row : list.rows) row_of[row.id] = &row, planned_with_code[row.code].push_back(row.id);
-
-  // Each row to a planned marker: by id first; a row without a planned id by its code, when that code's
-  // marker is not surveyed by id already.
-  std::map<std::string, const SurveyedMarker*> matched;
-  std::map<std::string, bool> via_code;
-  std::vector<const SurveyedMarker*> rest;
-  for (const auto& s : survey) {
-    if (!s.id.empty() && row_of.count(s.id)) {
-      if (matched.count(s.id))
-        throw Error((s.source.empty() ? std::string("the survey") : s.source) + ": lines " +
-                    std::to_string(matched[s.id]->line) + " and " + std::to_string(s.line) + ": marker " + s.id +
-                    " surveyed twice; each marker is surveyed once: delete or correct one of the rows");
-      matched[s.id] = &s;
-    } else {
-      rest.push_back(&s);
-    }
-  }
-  for (const auto* s : rest) {
-    std::string carries;
-    if (s->code) {
-      const auto it = planned_with_code.find(*s->code);
-      if (it != planned_with_code.end()) {
-        // A reused code names the nearest planned marker with it.
-        auto distance = [&](const std::string& id) { return std::hypot(row_of[id]->x - s->x, row_of[id]->y - s->y); };
-        carries = *std::min_element(it->second.begin(), it->second.end(),
-                                    [&](const auto& a, const auto& b) { return distance(a) < distance(b); });
-        if (!matched.count(carries)) {
-          matched[carries] = s;
-          via_code[carries] = true;
-          continue;
-        }
-      }
-    }
-    r.strays.push_back({s->line, s->id, {s->x, s->y}, s->code, carries});
-  }
-  // Duplicate codes: two rows with one code that the plan gives to one marker only.
-  std::map<int, std::vector<int>> lines_with;
-  for (const auto& s : survey)
-    if (s.code) lines_with[*s.code].push_back(s.line);
-  for (const auto& [code, lines] : lines_with) {
-    const auto it = planned_with_code.find(code);
-    const size_t planned = it == planned_with_code.end() ? 0 : it->second.size();
-    if (lines.size() > std::max<size_t>(planned, 1)) r.duplicate_codes.emplace_back(code, lines);
-  }
-
-  r.as_built = plan;
-  r.as_built.landmarks.clear();
-  for (const auto& l : plan.landmarks) {
-    const installation::InstallationRow& row = *row_of.at(l.id);
-    AsBuiltMarker m;
-    m.id = l.id;
-    m.number = row.number;
-    m.planned_code = row.code;
-    m.planned = l.position();
-    if (auto it = matched.find(l.id); it != matched.end()) {
-      const SurveyedMarker& s = *it->second;
-      m.surveyed = Eigen::Vector2d(s.x, s.y);
-      m.displacement = (*m.surveyed - m.planned).norm();
-      m.moved = m.displacement > tolerance;
-      m.by_code = via_code.count(l.id) > 0;
-      m.surveyed_code = s.code;
-      if (s.code) m.code = *s.code == row.code ? CodeCheck::matches : CodeCheck::wrong;
-    }
-    r.markers.push_back(std::move(m));
-  }
-  // Swapped: A carries B's planned code and B carries A's.
-  std::map<int, const AsBuiltMarker*> by_planned_code;
-  for (const auto& m : r.markers) by_planned_code[m.planned_code] = &m;
-  for (auto& m : r.markers)
-    if (m.code == CodeCheck::wrong)
-      if (const auto it = by_planned_code.find(*m.surveyed_code); it != by_planned_code.end()) {
-        m.code_of = it->second->id;
-        if (it->second->surveyed_code == m.planned_code) m.code = CodeCheck::swapped;
-      }
-  for (size_t i = 0; i < plan.landmarks.size(); ++i) {
-    const auto& m = r.markers[i];
-    if (!m.counts()) continue;
-    project::Landmark b = plan.landmarks[i];
-    b.x = m.surveyed->x(), b.y = m.surveyed->y();
-    b.fixed = true;  // it is installed now
-    r.as_built.landmarks.push_back(std::move(b));
-  }
+  SurveyMatch matching(list);
+  matching.match(survey, r);
+  matching.duplicate_codes(survey, r);
+  matching.markers(plan, tolerance, r);
+  mark_swapped_codes(r.markers);
+  r.as_built = as_built_project(plan, r.markers);
   r.planned_analysis = estimation::analyze(plan);
   r.as_built_analysis = estimation::analyze(r.as_built);
   explain_failures(plan, r);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <unordered_map>
 
 #include "core/imports/floorplan_import.hpp"
@@ -75,63 +76,27 @@ std::vector<Eigen::Vector2d> straightened(const std::vector<Cell>& ring, double 
   return out.size() >= 3 ? out : pts;
 }
 
-}  // namespace
+// A part's cell edges against every other cell, directed with the part on their left, by their start.
+struct PartEdges {
+  struct Edge {
+    Cell a, b;
+    bool used = false;
+  };
+  int W;
+  std::vector<Edge> edges;
+  std::unordered_multimap<std::int64_t, int> from;
 
-std::vector<FreeRegion> trace_free_regions(const std::vector<char>& free, int W, int H, long min_cells,
-                                           const std::function<Eigen::Vector2d(double, double)>& world) {
-  // 4-connected parts, labelled in scan order (row from the bottom, then column).
-  std::vector<int> label(free.size(), -1);
-  std::vector<long> size;
-  std::vector<int> stack;
-  auto is_free = [&](int i, int r) { return i >= 0 && r >= 0 && i < W && r < H && free[static_cast<size_t>(r) * W + i]; };
-  for (int r = 0; r < H; ++r)
-    for (int i = 0; i < W; ++i) {
-      const size_t c = static_cast<size_t>(r) * W + i;
-      if (!free[c] || label[c] >= 0) continue;
-      const int id = static_cast<int>(size.size());
-      size.push_back(0);
-      label[c] = id;
-      stack.assign(1, static_cast<int>(c));
-      while (!stack.empty()) {
-        const int k = stack.back();
-        stack.pop_back();
-        ++size[id];
-        const int ci = k % W, cr = k / W;
-        for (const auto& [di, dr] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
-          if (!is_free(ci + di, cr + dr)) continue;
-          const size_t n = static_cast<size_t>(cr + dr) * W + (ci + di);
-          if (label[n] < 0) label[n] = id, stack.push_back(static_cast<int>(n));
-        }
-      }
-    }
-  auto in = [&](int i, int r, int id) { return is_free(i, r) && label[static_cast<size_t>(r) * W + i] == id; };
+  std::int64_t key(const Cell& q) const { return static_cast<std::int64_t>(q.y()) * (W + 1) + q.x(); }
 
-  std::vector<FreeRegion> out;
-  for (int id = 0; id < static_cast<int>(size.size()); ++id) {
-    if (size[id] < min_cells) continue;
-    // The part's cell edges against every other cell, directed with the part on their left, by their start.
-    struct Edge {
-      Cell a, b;
-      bool used = false;
-    };
-    std::vector<Edge> edges;
-    std::unordered_multimap<std::int64_t, int> from;
-    auto key = [&](const Cell& q) { return static_cast<std::int64_t>(q.y()) * (W + 1) + q.x(); };
-    auto add = [&](Cell a, Cell b) {
-      from.emplace(key(a), static_cast<int>(edges.size()));
-      edges.push_back({a, b});
-    };
-    for (int r = 0; r < H; ++r)
-      for (int i = 0; i < W; ++i) {
-        if (!in(i, r, id)) continue;
-        if (!in(i, r - 1, id)) add({i, r}, {i + 1, r});
-        if (!in(i + 1, r, id)) add({i + 1, r}, {i + 1, r + 1});
-        if (!in(i, r + 1, id)) add({i + 1, r + 1}, {i, r + 1});
-        if (!in(i - 1, r, id)) add({i, r + 1}, {i, r});
-      }
-    // Rings: at a corner two parts touch only diagonally the sharpest left turn is taken, so that each ring
-    // hugs one side (free cells 4-connected, the rest 8-connected) and stays simple.
-    std::vector<std::vector<Cell>> rings;
+  void add(Cell a, Cell b) {
+    from.emplace(key(a), static_cast<int>(edges.size()));
+    edges.push_back({a, b});
+  }
+
+  // Rings: at a corner two parts touch only diagonally the sharpest left turn is taken, so that each ring
+  // hugs one side (free cells 4-connected, the rest 8-connected) and stays simple.
+  std::vector<std::vector<Cell>> rings() {
+    std::vector<std::vector<Cell>> out;
     for (size_t s = 0; s < edges.size(); ++s) {
       if (edges[s].used) continue;
       std::vector<Cell> ring;
@@ -150,24 +115,97 @@ std::vector<FreeRegion> trace_free_regions(const std::vector<char>& free, int W,
         }
         e = next;
       }
-      if (ring.size() >= 4) rings.push_back(std::move(ring));
+      if (ring.size() >= 4) out.push_back(std::move(ring));
     }
-    // The outer ring runs counter-clockwise (positive area), the obstacles' inside it clockwise.
-    size_t outer = 0;
-    for (size_t k = 1; k < rings.size(); ++k)
-      if (signed_area(rings[k]) > signed_area(rings[outer])) outer = k;
-    if (rings.empty() || !(signed_area(rings[outer]) > 0.0)) continue;
-    FreeRegion region;
-    region.cells = size[id];
-    auto to_world = [&](const std::vector<Eigen::Vector2d>& ring) {
-      model::Polygon poly;
-      for (const auto& q : ring) poly.push_back(world(q.x(), q.y()));
-      return poly;
-    };
-    region.outline = to_world(straightened(rings[outer], straighten_cells));
-    for (size_t k = 0; k < rings.size(); ++k)
-      if (k != outer && signed_area(rings[k]) < 0.0) region.holes.push_back(to_world(straightened(rings[k], straighten_cells)));
-    out.push_back(std::move(region));
+    return out;
+  }
+};
+
+// The free cells' 4-connected parts: each cell's part (-1: not free) and each part's size in cells.
+struct FreeParts {
+  const std::vector<char>& free;
+  int W, H;
+  std::vector<int> label;
+  std::vector<long> size;
+
+  FreeParts(const std::vector<char>& cells, int width, int height)
+      : free(cells), W(width), H(height), label(cells.size(), -1) {}
+
+  bool is_free(int i, int r) const {
+    return i >= 0 && r >= 0 && i < W && r < H && free[static_cast<size_t>(r) * W + i];
+  }
+  bool in(int i, int r, int id) const { return is_free(i, r) && label[static_cast<size_t>(r) * W + i] == id; }
+
+  // Labelled in scan order (row from the bottom, then column).
+  void label_all() {
+    std::vector<int> stack;
+    for (int r = 0; r < H; ++r)
+      for (int i = 0; i < W; ++i) {
+        const size_t c = static_cast<size_t>(r) * W + i;
+        if (!free[c] || label[c] >= 0) continue;
+        const int id = static_cast<int>(size.size());
+        size.push_back(0);
+        label[c] = id;
+        stack.assign(1, static_cast<int>(c));
+        while (!stack.empty()) {
+          const int k = stack.back();
+          stack.pop_back();
+          ++size[id];
+          const int ci = k % W, cr = k / W;
+          for (const auto& [di, dr] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+            if (!is_free(ci + di, cr + dr)) continue;
+            const size_t n = static_cast<size_t>(cr + dr) * W + (ci + di);
+            if (label[n] < 0) label[n] = id, stack.push_back(static_cast<int>(n));
+          }
+        }
+      }
+  }
+
+  PartEdges edges_of(int id) const {
+    PartEdges e{W, {}, {}};
+    for (int r = 0; r < H; ++r)
+      for (int i = 0; i < W; ++i) {
+        if (!in(i, r, id)) continue;
+        if (!in(i, r - 1, id)) e.add({i, r}, {i + 1, r});
+        if (!in(i + 1, r, id)) e.add({i + 1, r}, {i + 1, r + 1});
+        if (!in(i, r + 1, id)) e.add({i + 1, r + 1}, {i, r + 1});
+        if (!in(i - 1, r, id)) e.add({i, r + 1}, {i, r});
+      }
+    return e;
+  }
+};
+
+// A part's region from its rings: the outer ring runs counter-clockwise (positive area), the obstacles'
+// inside it clockwise. None when no ring encloses anything.
+std::optional<FreeRegion> region_of(const std::vector<std::vector<Cell>>& rings, long cells,
+                                    const std::function<Eigen::Vector2d(double, double)>& world) {
+  size_t outer = 0;
+  for (size_t k = 1; k < rings.size(); ++k)
+    if (signed_area(rings[k]) > signed_area(rings[outer])) outer = k;
+  if (rings.empty() || !(signed_area(rings[outer]) > 0.0)) return std::nullopt;
+  FreeRegion region;
+  region.cells = cells;
+  auto to_world = [&](const std::vector<Eigen::Vector2d>& ring) {
+    model::Polygon poly;
+    for (const auto& q : ring) poly.push_back(world(q.x(), q.y()));
+    return poly;
+  };
+  region.outline = to_world(straightened(rings[outer], straighten_cells));
+  for (size_t k = 0; k < rings.size(); ++k)
+    if (k != outer && signed_area(rings[k]) < 0.0) region.holes.push_back(to_world(straightened(rings[k], straighten_cells)));
+  return region;
+}
+
+}  // namespace
+
+std::vector<FreeRegion> trace_free_regions(const std::vector<char>& free, int W, int H, long min_cells,
+                                           const std::function<Eigen::Vector2d(double, double)>& world) {
+  FreeParts parts{free, W, H};
+  parts.label_all();
+  std::vector<FreeRegion> out;
+  for (int id = 0; id < static_cast<int>(parts.size.size()); ++id) {
+    if (parts.size[id] < min_cells) continue;
+    if (auto region = region_of(parts.edges_of(id).rings(), parts.size[id], world)) out.push_back(std::move(*region));
   }
   std::stable_sort(out.begin(), out.end(), [](const FreeRegion& a, const FreeRegion& b) { return a.cells > b.cells; });
   return out;

@@ -126,74 +126,78 @@ bool free_cell(unsigned char v, const MapYaml& m) {
   return p < m.free_thresh;
 }
 
-}  // namespace
-
-void import_ros_map(const std::filesystem::path& yaml, const FloorplanImportOptions& o, ImportedFloorplan& out) {
-  project::Floorplan& l = out.plan;
-  const MapYaml m = read_yaml(yaml);
-  std::filesystem::path image = m.image;
-  if (image.is_relative()) image = yaml.parent_path() / image;  // map_server: relative to the YAML's folder
-  const GreyImage g = load_grey(image, o.max_pixels);
+// The map's cells, placed in the project frame: what the outlines, the occupied rectangles and the free
+// parts are read from.
+struct RosCells {
+  const std::filesystem::path& yaml;
+  const MapYaml& m;
+  const GreyImage& g;
+  const FloorplanImportOptions& o;
   const int W = g.width, H = g.height;
+  const Eigen::Rotation2Dd R_map{m.origin.z()}, R_user{o.rotation_deg * std::numbers::pi / 180.0};
+
   // occ(i, r): cell column i, row r counted from the bottom (the map's y up).
-  auto occ = [&](int i, int r) {
+  bool occ(int i, int r) const {
     return i >= 0 && r >= 0 && i < W && r < H && occupied(g.pixels[static_cast<size_t>(H - 1 - r) * W + i], m);
-  };
+  }
+
   // Cell corner (cx, cy) in cells from the lower-left -> map frame -> the project frame.
-  const double yaw = m.origin.z(), rot = o.rotation_deg * std::numbers::pi / 180.0;
-  const Eigen::Rotation2Dd R_map(yaw), R_user(rot);
-  auto world = [&](double cx, double cy) -> Vec2 {
+  Vec2 world(double cx, double cy) const {
     const Vec2 map_xy = m.origin.head<2>() + R_map * Vec2(cx * m.resolution, cy * m.resolution);
     return o.origin + R_user * map_xy;
-  };
-  std::vector<std::pair<Vec2, Vec2>> segs;
-  long long n_occupied = 0;
+  }
+
   // The work that follows from the cells is linear in them and capped: past the caps a project could
   // not hold the outlines (32 MiB), so the import stops there and says why.
-  auto too_many = [&](const char* what, size_t cap) {
+  void too_many(const char* what, size_t cap) const {
     throw Error(
         base::format("%s: the map's occupied cells give more than %zu %s (a %d x %d map of scattered "
                      "cells: speckle, or a resolution finer than the plan needs); no project holds "
                      "that many. Clean the map (remove isolated occupied cells) or coarsen it, and "
                      "import again",
                      yaml.string().c_str(), cap, what, W, H));
-  };
-  auto add_segment = [&](const Vec2& a, const Vec2& b) {
-    if (segs.size() >= ros_max_boundary_segments) too_many("boundary edges", ros_max_boundary_segments);
-    segs.emplace_back(a, b);
-  };
+  }
+
   // Boundaries between an occupied cell and a cell that is not, merged along rows and columns.
-  for (int r = 0; r <= H; ++r)
-    for (int i = 0; i < W;) {
-      const bool below = occ(i, r - 1), above = occ(i, r);
-      if (below == above) {
-        ++i;
-        continue;
+  std::vector<std::pair<Vec2, Vec2>> boundaries() const {
+    std::vector<std::pair<Vec2, Vec2>> segs;
+    auto add_segment = [&](const Vec2& a, const Vec2& b) {
+      if (segs.size() >= ros_max_boundary_segments) too_many("boundary edges", ros_max_boundary_segments);
+      segs.emplace_back(a, b);
+    };
+    for (int r = 0; r <= H; ++r)
+      for (int i = 0; i < W;) {
+        const bool below = occ(i, r - 1), above = occ(i, r);
+        if (below == above) {
+          ++i;
+          continue;
+        }
+        int k = i + 1;
+        while (k < W && occ(k, r - 1) == below && occ(k, r) == above) ++k;
+        add_segment(world(i, r), world(k, r));
+        i = k;
       }
-      int k = i + 1;
-      while (k < W && occ(k, r - 1) == below && occ(k, r) == above) ++k;
-      add_segment(world(i, r), world(k, r));
-      i = k;
-    }
-  for (int i = 0; i <= W; ++i)
-    for (int r = 0; r < H;) {
-      const bool left = occ(i - 1, r), right = occ(i, r);
-      if (left == right) {
-        ++r;
-        continue;
+    for (int i = 0; i <= W; ++i)
+      for (int r = 0; r < H;) {
+        const bool left = occ(i - 1, r), right = occ(i, r);
+        if (left == right) {
+          ++r;
+          continue;
+        }
+        int k = r + 1;
+        while (k < H && occ(i - 1, k) == left && occ(i, k) == right) ++k;
+        add_segment(world(i, r), world(i, k));
+        r = k;
       }
-      int k = r + 1;
-      while (k < H && occ(i - 1, k) == left && occ(i, k) == right) ++k;
-      add_segment(world(i, r), world(i, k));
-      r = k;
-    }
+    return segs;
+  }
+
   // The occupied cells as rectangles: runs of a row, grown upwards while the next row has the same run.
-  if (o.occupied_areas) {
+  void occupied_rectangles(std::vector<project::Outline>& occupied) const {
     std::map<std::pair<int, int>, int> open;  // run [i0, i1) -> first row
     auto close = [&](const std::pair<int, int>& run, int r0, int r1) {
-      if (out.occupied.size() >= ros_max_occupied_areas) too_many("occupied rectangles", ros_max_occupied_areas);
-      out.occupied.push_back(
-          {world(run.first, r0), world(run.second, r0), world(run.second, r1), world(run.first, r1)});
+      if (occupied.size() >= ros_max_occupied_areas) too_many("occupied rectangles", ros_max_occupied_areas);
+      occupied.push_back({world(run.first, r0), world(run.second, r0), world(run.second, r1), world(run.first, r1)});
     };
     for (int r = 0; r <= H; ++r) {
       std::map<std::pair<int, int>, int> next;
@@ -213,15 +217,37 @@ void import_ros_map(const std::filesystem::path& yaml, const FloorplanImportOpti
       open = std::move(next);
     }
   }
-  for (int r = 0; r < H; ++r)
-    for (int i = 0; i < W; ++i) n_occupied += occ(i, r);
-  if (o.free_regions) {
+
+  long long occupied_count() const {
+    long long n = 0;
+    for (int r = 0; r < H; ++r)
+      for (int i = 0; i < W; ++i) n += occ(i, r);
+    return n;
+  }
+
+  std::vector<FreeRegion> free_regions() const {
     std::vector<char> free(static_cast<size_t>(W) * H);
     for (int r = 0; r < H; ++r)
       for (int i = 0; i < W; ++i) free[static_cast<size_t>(r) * W + i] = free_cell(g.pixels[static_cast<size_t>(H - 1 - r) * W + i], m);
     const long min_cells = static_cast<long>(std::ceil(ros_min_free_area / (m.resolution * m.resolution)));
-    out.free = trace_free_regions(free, W, H, min_cells, world);
+    return trace_free_regions(free, W, H, min_cells, [this](double cx, double cy) { return world(cx, cy); });
   }
+};
+
+}  // namespace
+
+void import_ros_map(const std::filesystem::path& yaml, const FloorplanImportOptions& o, ImportedFloorplan& out) {
+  project::Floorplan& l = out.plan;
+  const MapYaml m = read_yaml(yaml);
+  std::filesystem::path image = m.image;
+  if (image.is_relative()) image = yaml.parent_path() / image;  // map_server: relative to the YAML's folder
+  const GreyImage g = load_grey(image, o.max_pixels);
+  const RosCells cells{yaml, m, g, o};
+  const int W = cells.W, H = cells.H;
+  const std::vector<std::pair<Vec2, Vec2>> segs = cells.boundaries();
+  if (o.occupied_areas) cells.occupied_rectangles(out.occupied);
+  const long long n_occupied = cells.occupied_count();
+  if (o.free_regions) out.free = cells.free_regions();
   l.units = "m";
   l.up = "z";
   l.transform.origin = o.origin;

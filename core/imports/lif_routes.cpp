@@ -119,6 +119,152 @@ model::Region zone_of(const std::string& name, model::Polygon polygon, double d_
   return z;
 }
 
+// An edge and its reverse along the same path are one stretch of route, driven both ways and seen the
+// same; so are two edges between the same nodes in the same direction along the same path.
+std::vector<const LifEdge*> distinct_edges(const std::vector<LifEdge>& edges, ImportedLayout& out) {
+  std::map<std::pair<std::string, std::string>, std::vector<size_t>> between;
+  std::vector<const LifEdge*> kept;
+  int two_way = 0, parallel = 0;
+  // Whether a kept edge from `a` to `b` runs along `path` (reversed: from b to a).
+  auto along = [&](const std::string& a, const std::string& b, const std::vector<Vec2>& path, bool reversed) {
+    const auto it = between.find({a, b});
+    return it != between.end() && std::any_of(it->second.begin(), it->second.end(),
+                                              [&](size_t k) { return same_path(edges[k].path, path, reversed); });
+  };
+  for (size_t i = 0; i < edges.size(); ++i) {
+    const LifEdge& e = edges[i];
+    if (along(e.to, e.from, e.path, true)) {
+      ++two_way;
+      continue;
+    }
+    if (along(e.from, e.to, e.path, false)) {
+      ++parallel;
+      continue;
+    }
+    between[{e.from, e.to}].push_back(i);
+    kept.push_back(&e);
+  }
+  if (two_way > 0)
+    out.notes.push_back(std::to_string(two_way) + " two-way edge" + (two_way == 1 ? "" : "s") +
+                        " (the same path both ways) taken once");
+  if (parallel > 0)
+    out.notes.push_back(std::to_string(parallel) + " edge" + (parallel == 1 ? "" : "s") +
+                        " along the same path as another between the same nodes taken once");
+  return kept;
+}
+
+// Chains: from every node that is not a plain pass-through (one edge in, one out), follow the edges
+// through pass-through nodes. What is left over is loops. Each chain is a route, its corridors zones.
+class RouteChains {
+ public:
+  RouteChains(std::vector<const LifEdge*> kept, const LayoutImportOptions& o, ImportedLayout& out)
+      : kept_(std::move(kept)), o_(o), out_(out) {
+    for (const LifEdge* e : kept_) ++outd_[e->from], ++in_[e->to], leaving_.emplace(e->from, e);
+  }
+
+  void follow() {
+    for (const LifEdge* start : kept_) {
+      if (used_[start] || pass_through(start->from)) continue;
+      std::vector<const LifEdge*> chain{start};
+      used_[start] = true;
+      while (pass_through(chain.back()->to) && next_unused(chain.back())) {
+        chain.push_back(next_unused(chain.back()));
+        used_[chain.back()] = true;
+      }
+      emit(chain, chain.back()->to == chain.front()->from);  // back where it began: a loop through a junction
+    }
+    for (const LifEdge* start : kept_) {
+      if (used_[start]) continue;
+      std::vector<const LifEdge*> chain{start};
+      used_[start] = true;
+      while (chain.back()->to != start->from && next_unused(chain.back())) {
+        chain.push_back(next_unused(chain.back()));
+        used_[chain.back()] = true;
+      }
+      emit(chain, chain.back()->to == start->from);
+    }
+  }
+
+  int contour_unknown() const { return contour_unknown_; }
+
+ private:
+  bool pass_through(const std::string& n) { return in_[n] == 1 && outd_[n] == 1; }
+
+  const LifEdge* next_unused(const LifEdge* e) {
+    const auto it = leaving_.find(e->to);
+    return it == leaving_.end() || used_[it->second] ? nullptr : it->second;
+  }
+
+  void emit(const std::vector<const LifEdge*>& chain, bool closed) {
+    model::TrajectorySpec t;
+    const std::string first = chain.front()->from, last = chain.back()->to;
+    t.name = chain.front()->layout + ": " + (closed ? "loop at " + first : first + " -> " + last);
+    t.waypoints = waypoints_of(chain);
+    t.closed = closed;
+    if (closed && t.waypoints.size() > 1 && (t.waypoints.back().p - t.waypoints.front().p).norm() < 1e-4)
+      t.waypoints.pop_back();
+    for (const LifEdge* e : chain)
+      if (e->max_speed) t.cruise_speed = std::min(t.cruise_speed.value_or(*e->max_speed), *e->max_speed);
+    out_.trajectories.push_back(std::move(t));
+    corridor_zones(chain);
+  }
+
+  // Runs of edges with the same corridor become one zone.
+  void corridor_zones(const std::vector<const LifEdge*>& chain) {
+    for (size_t i = 0; i < chain.size();) {
+      if (!chain[i]->corridor) {
+        ++i;
+        continue;
+      }
+      const LifCorridor c = *chain[i]->corridor;
+      size_t k = i + 1;
+      while (k < chain.size() && chain[k]->corridor && chain[k]->corridor->left == c.left &&
+             chain[k]->corridor->right == c.right && chain[k]->corridor->contour == c.contour)
+        ++k;
+      if (o_.corridors_as_areas) {
+        out_.areas.push_back(corridor_area(chain, i, k, o_.robot_radius));
+        i = k;
+        continue;
+      }
+      const auto d = corridor_d_max(*chain[i], o_.vehicle_width);
+      if (!d) {
+        contour_unknown_ += static_cast<int>(k - i);
+      } else {
+        const std::vector<Vec2> path = run_path(chain, i, k);
+        model::Region z;
+        z.name = "corridor " + chain[i]->id + (k - i > 1 ? " .. " + chain[k - 1]->id : "");
+        z.polygon = corridor_polygon(path, c.left, c.right);
+        z.d_max = *d;
+        out_.corridors.push_back(std::move(z));
+      }
+      i = k;
+    }
+  }
+
+  const std::vector<const LifEdge*> kept_;
+  const LayoutImportOptions& o_;
+  ImportedLayout& out_;
+  std::unordered_map<std::string, int> in_, outd_;
+  std::unordered_map<std::string, const LifEdge*> leaving_;  // the one edge out of a pass-through node
+  std::unordered_map<const LifEdge*, bool> used_;
+  int contour_unknown_ = 0;
+};
+
+void route_notes(int contour_unknown, ImportedLayout& out) {
+  if (contour_unknown > 0)
+    out.notes.push_back(base::format(
+        "%d edge%s a corridor for the robot's contour: its d_max needs the robot's width (--vehicle-width); "
+        "those edges keep the project's d_max",
+        contour_unknown, contour_unknown == 1 ? " has" : "s have"));
+  if (!out.areas.empty())
+    out.notes.push_back(base::format("%zu corridor%s free-navigation area%s, driven freely within the band they allow",
+                                     out.areas.size(), out.areas.size() == 1 ? " is a" : "s are",
+                                     out.areas.size() == 1 ? "" : "s"));
+  if (!out.corridors.empty())
+    out.notes.push_back(base::format("%zu corridor zone%s with the d_max the corridor leaves on its narrower side",
+                                     out.corridors.size(), out.corridors.size() == 1 ? "" : "s"));
+}
+
 }  // namespace
 
 void deviation_zones(const std::vector<LifNodeDeviation>& nodes, const std::vector<LifEdge>& edges,
@@ -156,122 +302,9 @@ void deviation_zones(const std::vector<LifNodeDeviation>& nodes, const std::vect
 }
 
 void build_routes(std::vector<LifEdge> edges, const LayoutImportOptions& o, ImportedLayout& out) {
-  // An edge and its reverse along the same path are one stretch of route, driven both ways and seen the
-  // same; so are two edges between the same nodes in the same direction along the same path.
-  std::map<std::pair<std::string, std::string>, std::vector<size_t>> between;
-  std::vector<const LifEdge*> kept;
-  int two_way = 0, parallel = 0;
-  // Whether a kept edge from `a` to `b` runs along `path` (reversed: from b to a).
-  auto along = [&](const std::string& a, const std::string& b, const std::vector<Vec2>& path, bool reversed) {
-    const auto it = between.find({a, b});
-    return it != between.end() && std::any_of(it->second.begin(), it->second.end(),
-                                              [&](size_t k) { return same_path(edges[k].path, path, reversed); });
-  };
-  for (size_t i = 0; i < edges.size(); ++i) {
-    const LifEdge& e = edges[i];
-    if (along(e.to, e.from, e.path, true)) {
-      ++two_way;
-      continue;
-    }
-    if (along(e.from, e.to, e.path, false)) {
-      ++parallel;
-      continue;
-    }
-    between[{e.from, e.to}].push_back(i);
-    kept.push_back(&e);
-  }
-  if (two_way > 0)
-    out.notes.push_back(std::to_string(two_way) + " two-way edge" + (two_way == 1 ? "" : "s") +
-                        " (the same path both ways) taken once");
-  if (parallel > 0)
-    out.notes.push_back(std::to_string(parallel) + " edge" + (parallel == 1 ? "" : "s") +
-                        " along the same path as another between the same nodes taken once");
-
-  // Chains: from every node that is not a plain pass-through (one edge in, one out), follow the edges
-  // through pass-through nodes. What is left over is loops.
-  std::unordered_map<std::string, int> in, outd;
-  std::unordered_map<std::string, const LifEdge*> leaving;  // the one edge out of a pass-through node
-  for (const LifEdge* e : kept) ++outd[e->from], ++in[e->to], leaving.emplace(e->from, e);
-  auto pass_through = [&](const std::string& n) { return in[n] == 1 && outd[n] == 1; };
-  std::unordered_map<const LifEdge*, bool> used;
-  auto next_unused = [&](const LifEdge* e) -> const LifEdge* {
-    const auto it = leaving.find(e->to);
-    return it == leaving.end() || used[it->second] ? nullptr : it->second;
-  };
-  int contour_unknown = 0;
-  auto emit = [&](const std::vector<const LifEdge*>& chain, bool closed) {
-    model::TrajectorySpec t;
-    const std::string first = chain.front()->from, last = chain.back()->to;
-    t.name = chain.front()->layout + ": " + (closed ? "loop at " + first : first + " -> " + last);
-    t.waypoints = waypoints_of(chain);
-    t.closed = closed;
-    if (closed && t.waypoints.size() > 1 && (t.waypoints.back().p - t.waypoints.front().p).norm() < 1e-4)
-      t.waypoints.pop_back();
-    for (const LifEdge* e : chain)
-      if (e->max_speed) t.cruise_speed = std::min(t.cruise_speed.value_or(*e->max_speed), *e->max_speed);
-    out.trajectories.push_back(std::move(t));
-    // Runs of edges with the same corridor become one zone.
-    for (size_t i = 0; i < chain.size();) {
-      if (!chain[i]->corridor) {
-        ++i;
-        continue;
-      }
-      const LifCorridor c = *chain[i]->corridor;
-      size_t k = i + 1;
-      while (k < chain.size() && chain[k]->corridor && chain[k]->corridor->left == c.left &&
-             chain[k]->corridor->right == c.right && chain[k]->corridor->contour == c.contour)
-        ++k;
-      if (o.corridors_as_areas) {
-        out.areas.push_back(corridor_area(chain, i, k, o.robot_radius));
-        i = k;
-        continue;
-      }
-      const auto d = corridor_d_max(*chain[i], o.vehicle_width);
-      if (!d) {
-        contour_unknown += static_cast<int>(k - i);
-      } else {
-        const std::vector<Vec2> path = run_path(chain, i, k);
-        model::Region z;
-        z.name = "corridor " + chain[i]->id + (k - i > 1 ? " .. " + chain[k - 1]->id : "");
-        z.polygon = corridor_polygon(path, c.left, c.right);
-        z.d_max = *d;
-        out.corridors.push_back(std::move(z));
-      }
-      i = k;
-    }
-  };
-  for (const LifEdge* start : kept) {
-    if (used[start] || pass_through(start->from)) continue;
-    std::vector<const LifEdge*> chain{start};
-    used[start] = true;
-    while (pass_through(chain.back()->to) && next_unused(chain.back())) {
-      chain.push_back(next_unused(chain.back()));
-      used[chain.back()] = true;
-    }
-    emit(chain, chain.back()->to == chain.front()->from);  // back where it began: a loop through a junction
-  }
-  for (const LifEdge* start : kept) {
-    if (used[start]) continue;
-    std::vector<const LifEdge*> chain{start};
-    used[start] = true;
-    while (chain.back()->to != start->from && next_unused(chain.back())) {
-      chain.push_back(next_unused(chain.back()));
-      used[chain.back()] = true;
-    }
-    emit(chain, chain.back()->to == start->from);
-  }
-  if (contour_unknown > 0)
-    out.notes.push_back(base::format(
-        "%d edge%s a corridor for the robot's contour: its d_max needs the robot's width (--vehicle-width); "
-        "those edges keep the project's d_max",
-        contour_unknown, contour_unknown == 1 ? " has" : "s have"));
-  if (!out.areas.empty())
-    out.notes.push_back(base::format("%zu corridor%s free-navigation area%s, driven freely within the band they allow",
-                                     out.areas.size(), out.areas.size() == 1 ? " is a" : "s are",
-                                     out.areas.size() == 1 ? "" : "s"));
-  if (!out.corridors.empty())
-    out.notes.push_back(base::format("%zu corridor zone%s with the d_max the corridor leaves on its narrower side",
-                                     out.corridors.size(), out.corridors.size() == 1 ? "" : "s"));
+  RouteChains chains(distinct_edges(edges, out), o, out);
+  chains.follow();
+  route_notes(chains.contour_unknown(), out);
 }
 
 }  // namespace detail
