@@ -242,6 +242,82 @@ std::string with_object_owners(const std::string& dxf) {
   return out;
 }
 
+// `box` and `top` (the highest marker's height) in drawing units.
+void drawing_header(DL_Dxf& dxf, DL_WriterA& dw, const Eigen::Vector4d& box, double top, bool millimetres) {
+  dxf.writeHeader(dw);
+  // AC1015's text is in this code page; base::dxf_text writes what it lacks as \U+XXXX.
+  dw.dxfString(9, "$DWGCODEPAGE");
+  dw.dxfString(3, "ANSI_1252");
+  dw.dxfString(9, "$INSUNITS");
+  dw.dxfInt(70, millimetres ? 4 : 6);
+  dw.dxfString(9, "$MEASUREMENT");
+  dw.dxfInt(70, 1);  // metric
+  dw.dxfString(9, "$EXTMIN");
+  dw.coord(10, box[0], box[1], 0.0);
+  dw.dxfString(9, "$EXTMAX");
+  dw.coord(10, box[2], box[3], top);
+  dw.dxfString(9, "$LIMMIN");
+  dw.coord(10, box[0], box[1]);
+  dw.dxfString(9, "$LIMMAX");
+  dw.coord(10, box[2], box[3]);
+  dw.sectionEnd();
+}
+
+void drawing_tables(DL_Dxf& dxf, DL_WriterA& dw, const Eigen::Vector4d& box) {
+  dw.sectionTables();
+  active_viewport(dw, box);
+  dw.tableLinetypes(3);
+  dxf.writeLinetype(dw, DL_LinetypeData("BYBLOCK", "BYBLOCK", 0, 0, 0.0));
+  dxf.writeLinetype(dw, DL_LinetypeData("BYLAYER", "BYLAYER", 0, 0, 0.0));
+  dxf.writeLinetype(dw, DL_LinetypeData("CONTINUOUS", "Continuous", 0, 0, 0.0));
+  dw.tableEnd();
+  dw.tableLayers(static_cast<int>(std::size(cad_layers)) + 1);
+  dxf.writeLayer(dw, DL_LayerData("0", 0), DL_Attributes("", 7, 100, "CONTINUOUS", 1.0));
+  for (const auto& l : cad_layers)
+    dxf.writeLayer(dw, DL_LayerData(l.name, 0), DL_Attributes("", l.color, 100, "CONTINUOUS", 1.0));
+  dw.tableEnd();
+  dw.tableStyle(1);
+  dxf.writeStyle(dw, DL_StyleData("standard", 0, 0.0, 1.0, 0.0, 0, text_height, "txt", ""));
+  dw.tableEnd();
+  dxf.writeView(dw);
+  dxf.writeUcs(dw);
+  dw.tableAppid(1);
+  dxf.writeAppid(dw, "ACAD");
+  dw.tableEnd();
+  dxf.writeDimStyle(dw, 0.1, 0.1, 0.1, 0.1, text_height);
+  dxf.writeBlockRecord(dw);
+  dxf.writeBlockRecord(dw, "MARKER");
+  dw.tableEnd();
+  dw.sectionEnd();
+}
+
+void drawing_blocks(DL_Dxf& dxf, DL_WriterA& dw) {
+  dw.sectionBlocks();
+  dxf.writeBlock(dw, DL_BlockData("*Model_Space", 0, 0.0, 0.0, 0.0));
+  dxf.writeEndBlock(dw, "*Model_Space");
+  dxf.writeBlock(dw, DL_BlockData("*Paper_Space", 0, 0.0, 0.0, 0.0));
+  dxf.writeEndBlock(dw, "*Paper_Space");
+  dxf.writeBlock(dw, DL_BlockData("*Paper_Space0", 0, 0.0, 0.0, 0.0));
+  dxf.writeEndBlock(dw, "*Paper_Space0");
+  marker_block(dxf, dw);
+  dw.sectionEnd();
+}
+
+// The drawing dxflib wrote to `tmp`, read back whole.
+std::string written_drawing(const std::filesystem::path& tmp, const std::filesystem::path& out) {
+  std::string text;
+  {
+    std::ifstream in(tmp, std::ios::binary);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  // dxflib's stream does not say when a write fails (a full disk): a drawing without its end is cut short.
+  const std::string end = "\nEOF\n";
+  if (text.size() < end.size() || text.compare(text.size() - end.size(), end.size(), end) != 0)
+    throw Error(out.string() + ": write failed (the drawing was cut short: is the disk full?); the old file is "
+                "untouched");
+  return text;
+}
+
 }  // namespace
 
 std::string plan_dxf(const project::Project& p, const installation::InstallationList& list, const DxfOptions& o,
@@ -268,57 +344,9 @@ std::string plan_dxf(const project::Project& p, const installation::Installation
   std::unique_ptr<DL_WriterA> dw(dxf.out(tmp.c_str(), DL_Codes::AC1015));
   if (!dw) throw Error(tmp.string() + ": cannot open for writing");
   // The DXF boilerplate a reader (LibreCAD, AutoCAD) expects: header, tables, blocks, then the entities.
-  dxf.writeHeader(*dw);
-  // AC1015's text is in this code page; base::dxf_text writes what it lacks as \U+XXXX.
-  dw->dxfString(9, "$DWGCODEPAGE");
-  dw->dxfString(3, "ANSI_1252");
-  dw->dxfString(9, "$INSUNITS");
-  dw->dxfInt(70, o.millimetres ? 4 : 6);
-  dw->dxfString(9, "$MEASUREMENT");
-  dw->dxfInt(70, 1);  // metric
-  dw->dxfString(9, "$EXTMIN");
-  dw->coord(10, box[0], box[1], 0.0);
-  dw->dxfString(9, "$EXTMAX");
-  dw->coord(10, box[2], box[3], k * top);
-  dw->dxfString(9, "$LIMMIN");
-  dw->coord(10, box[0], box[1]);
-  dw->dxfString(9, "$LIMMAX");
-  dw->coord(10, box[2], box[3]);
-  dw->sectionEnd();
-  dw->sectionTables();
-  active_viewport(*dw, box);
-  dw->tableLinetypes(3);
-  dxf.writeLinetype(*dw, DL_LinetypeData("BYBLOCK", "BYBLOCK", 0, 0, 0.0));
-  dxf.writeLinetype(*dw, DL_LinetypeData("BYLAYER", "BYLAYER", 0, 0, 0.0));
-  dxf.writeLinetype(*dw, DL_LinetypeData("CONTINUOUS", "Continuous", 0, 0, 0.0));
-  dw->tableEnd();
-  dw->tableLayers(static_cast<int>(std::size(cad_layers)) + 1);
-  dxf.writeLayer(*dw, DL_LayerData("0", 0), DL_Attributes("", 7, 100, "CONTINUOUS", 1.0));
-  for (const auto& l : cad_layers)
-    dxf.writeLayer(*dw, DL_LayerData(l.name, 0), DL_Attributes("", l.color, 100, "CONTINUOUS", 1.0));
-  dw->tableEnd();
-  dw->tableStyle(1);
-  dxf.writeStyle(*dw, DL_StyleData("standard", 0, 0.0, 1.0, 0.0, 0, text_height, "txt", ""));
-  dw->tableEnd();
-  dxf.writeView(*dw);
-  dxf.writeUcs(*dw);
-  dw->tableAppid(1);
-  dxf.writeAppid(*dw, "ACAD");
-  dw->tableEnd();
-  dxf.writeDimStyle(*dw, 0.1, 0.1, 0.1, 0.1, text_height);
-  dxf.writeBlockRecord(*dw);
-  dxf.writeBlockRecord(*dw, "MARKER");
-  dw->tableEnd();
-  dw->sectionEnd();
-  dw->sectionBlocks();
-  dxf.writeBlock(*dw, DL_BlockData("*Model_Space", 0, 0.0, 0.0, 0.0));
-  dxf.writeEndBlock(*dw, "*Model_Space");
-  dxf.writeBlock(*dw, DL_BlockData("*Paper_Space", 0, 0.0, 0.0, 0.0));
-  dxf.writeEndBlock(*dw, "*Paper_Space");
-  dxf.writeBlock(*dw, DL_BlockData("*Paper_Space0", 0, 0.0, 0.0, 0.0));
-  dxf.writeEndBlock(*dw, "*Paper_Space0");
-  marker_block(dxf, *dw);
-  dw->sectionEnd();
+  drawing_header(dxf, *dw, box, k * top, o.millimetres);
+  drawing_tables(dxf, *dw, box);
+  drawing_blocks(dxf, *dw);
   dw->sectionEntities();
   Writer w(dxf, *dw, k);
   for (const auto& layer : s.layers)
@@ -331,17 +359,7 @@ std::string plan_dxf(const project::Project& p, const installation::Installation
   dw->dxfEOF();
   dw->close();
   dw.reset();
-  std::string text;
-  {
-    std::ifstream in(tmp, std::ios::binary);
-    text.assign(std::istreambuf_iterator<char>(in), {});
-  }
-  // dxflib's stream does not say when a write fails (a full disk): a drawing without its end is cut short.
-  const std::string end = "\nEOF\n";
-  if (text.size() < end.size() || text.compare(text.size() - end.size(), end.size(), end) != 0)
-    throw Error(out.string() + ": write failed (the drawing was cut short: is the disk full?); the old file is "
-                "untouched");
-  return with_object_owners(text);
+  return with_object_owners(written_drawing(tmp, out));
 }
 
 }  // namespace waymark::exports::detail

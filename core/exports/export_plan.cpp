@@ -41,6 +41,91 @@ ExportFormat parse_export_format(const std::string& s) {
   throw Error("unknown export format \"" + s + "\": use one of " + all);
 }
 
+namespace {
+
+void write_csv(const installation::InstallationList& list, const std::filesystem::path& path, const ExportOptions& o,
+               ExportReport& rep) {
+  const auto notes = installation::installation_csv_notes(list);
+  if (!o.csv.notes_beside) {
+    base::write_file_atomic(path, installation::installation_csv(list, o.csv));
+    rep.notes.insert(rep.notes.end(), notes.begin(), notes.end());
+    return;
+  }
+  const auto beside = csv_notes_path(path);
+  base::OutputSet out({{path, "-o"}, {beside, "the list's notes"}});
+  std::string text = "Waymark installation list " + path.filename().string() + ": what its columns mean\n";
+  for (const auto& n : notes) text += n + "\n";
+  out.put(path, installation::installation_csv(list, o.csv));
+  out.put(beside, text);
+  out.commit();
+  rep.companions.push_back(beside);
+}
+
+void write_localizer(const project::Project& p, const installation::InstallationList& list, ExportFormat f,
+                     const std::filesystem::path& path, const ExportOptions& o, ExportReport& rep) {
+  // Every file and every refusal first, then all files at once.
+  const auto files = localizer_files(p, list, f, o.localizer, path);
+  const auto n = localizer_notes(list, f, o.localizer);
+  std::vector<base::OutputTarget> targets{{path, "-o"}};
+  for (size_t k = 1; k < files.size(); ++k) targets.push_back({files[k].path, "its companion file"});
+  base::OutputSet out(targets);
+  for (const auto& file : files) out.put(file.path, file.text);
+  out.commit();
+  for (size_t k = 1; k < files.size(); ++k) rep.companions.push_back(files[k].path);
+  rep.notes.insert(rep.notes.end(), n.begin(), n.end());
+}
+
+// The plan sheet as SVG or PDF; its notes replace the report's.
+void write_sheet(const project::Project& p, ExportFormat f, const std::filesystem::path& path, const ExportOptions& o,
+                 const estimation::ProjectAnalysis* analysis, ExportReport& rep) {
+  estimation::ProjectAnalysis own;
+  if (!analysis) {
+    own = estimation::analyze(p);
+    analysis = &own;
+  }
+  const sheet::Sheet sheet = sheet::build_sheet(p, analysis, o.sheet);
+  rep.notes = sheet.notes;
+  if (f == ExportFormat::svg && sheet.pages.size() > 1)
+    rep.notes.push_back("an SVG holds sheet 1 of " + std::to_string(sheet.pages.size()) +
+                        (sheet.tiles > 0 ? " (the overview)" : "") + "; the PDF holds every sheet");
+  if (sheet.fails) rep.notes.push_back("the plan carries a FAILS banner: its guarantee or Monte Carlo check fails");
+  if (f == ExportFormat::svg)
+    base::write_file_atomic(path, sheet::sheet_svg(sheet));
+  else
+    base::write_via_temporary(path, [&](const auto& tmp) { detail::write_plan_pdf(sheet, tmp); });
+}
+
+void write_sdf(const project::Project& p, const installation::InstallationList& list, const std::filesystem::path& path,
+               const ExportOptions& o, ExportReport& rep) {
+  const auto ceiling = ceiling_for(p, o);
+  const bool textures = detail::sdf_has_textures(list);
+  const auto folder = detail::sdf_texture_folder(path);
+  std::vector<base::OutputTarget> targets{{path, "-o"}};
+  if (textures) targets.push_back({folder, "the textures' folder", true});
+  base::OutputSet out(targets);
+  const auto staged = textures ? out.stage_folder(folder) : std::filesystem::path();
+  out.put(path, detail::sdf_world(p, list, ceiling.value_or(4.0), staged, path, rep.notes));
+  out.commit();
+  if (textures) rep.companions.push_back(folder);
+  if (!ceiling) rep.notes.push_back("no ceiling height known: full-height walls drawn 4 m high");
+}
+
+void write_gltf(const project::Project& p, const installation::InstallationList& list, ExportFormat f,
+                const std::filesystem::path& path, const ExportOptions& o, ExportReport& rep) {
+  const auto ceiling = ceiling_for(p, o);
+  const bool binary = f == ExportFormat::glb;
+  std::vector<base::OutputTarget> targets{{path, "-o"}};
+  if (!binary) targets.push_back({detail::gltf_buffer_path(path), "the glTF's buffer"});
+  base::OutputSet out(targets);
+  detail::write_plan_gltf(p, list, ceiling.value_or(4.0), binary, out, path);
+  out.commit();
+  if (!binary) rep.companions.push_back(targets[1].path);
+  if (!ceiling)
+    rep.notes.push_back("the project gives no ceiling height: the ceiling is drawn at 4 m (set ceiling_height)");
+}
+
+}  // namespace
+
 ExportReport export_plan(const project::Project& p, ExportFormat f, const std::filesystem::path& path,
                          const ExportOptions& o, const estimation::ProjectAnalysis* analysis) {
   ExportReport rep;
@@ -51,23 +136,7 @@ ExportReport export_plan(const project::Project& p, ExportFormat f, const std::f
   rep.codes = list.codes;
   if (list.codes.reused) rep.notes.push_back("marker codes: " + installation::code_rule(list.codes));
   switch (f) {
-    case ExportFormat::csv: {
-      const auto notes = installation::installation_csv_notes(list);
-      if (!o.csv.notes_beside) {
-        base::write_file_atomic(path, installation::installation_csv(list, o.csv));
-        rep.notes.insert(rep.notes.end(), notes.begin(), notes.end());
-        break;
-      }
-      const auto beside = csv_notes_path(path);
-      base::OutputSet out({{path, "-o"}, {beside, "the list's notes"}});
-      std::string text = "Waymark installation list " + path.filename().string() + ": what its columns mean\n";
-      for (const auto& n : notes) text += n + "\n";
-      out.put(path, installation::installation_csv(list, o.csv));
-      out.put(beside, text);
-      out.commit();
-      rep.companions.push_back(beside);
-      break;
-    }
+    case ExportFormat::csv: write_csv(list, path, o, rep); break;
     case ExportFormat::json:
       base::write_file_atomic(path, installation::installation_json(p, list).dump(2) + "\n");
       break;
@@ -79,38 +148,9 @@ ExportReport export_plan(const project::Project& p, ExportFormat f, const std::f
     }
     case ExportFormat::apriltag_ros:
     case ExportFormat::apriltag_ros2:
-    case ExportFormat::fiducial_slam: {
-      // Every file and every refusal first, then all files at once.
-      const auto files = localizer_files(p, list, f, o.localizer, path);
-      const auto n = localizer_notes(list, f, o.localizer);
-      std::vector<base::OutputTarget> targets{{path, "-o"}};
-      for (size_t k = 1; k < files.size(); ++k) targets.push_back({files[k].path, "its companion file"});
-      base::OutputSet out(targets);
-      for (const auto& file : files) out.put(file.path, file.text);
-      out.commit();
-      for (size_t k = 1; k < files.size(); ++k) rep.companions.push_back(files[k].path);
-      rep.notes.insert(rep.notes.end(), n.begin(), n.end());
-      break;
-    }
+    case ExportFormat::fiducial_slam: write_localizer(p, list, f, path, o, rep); break;
     case ExportFormat::svg:
-    case ExportFormat::pdf: {
-      estimation::ProjectAnalysis own;
-      if (!analysis) {
-        own = estimation::analyze(p);
-        analysis = &own;
-      }
-      const sheet::Sheet sheet = sheet::build_sheet(p, analysis, o.sheet);
-      rep.notes = sheet.notes;
-      if (f == ExportFormat::svg && sheet.pages.size() > 1)
-        rep.notes.push_back("an SVG holds sheet 1 of " + std::to_string(sheet.pages.size()) +
-                            (sheet.tiles > 0 ? " (the overview)" : "") + "; the PDF holds every sheet");
-      if (sheet.fails) rep.notes.push_back("the plan carries a FAILS banner: its guarantee or Monte Carlo check fails");
-      if (f == ExportFormat::svg)
-        base::write_file_atomic(path, sheet::sheet_svg(sheet));
-      else
-        base::write_via_temporary(path, [&](const auto& tmp) { detail::write_plan_pdf(sheet, tmp); });
-      break;
-    }
+    case ExportFormat::pdf: write_sheet(p, f, path, o, analysis, rep); break;
     case ExportFormat::tags_pdf:
       base::write_via_temporary(
           path, [&](const auto& tmp) { detail::write_tags_pdf(p, list, o.sheet.paper, tmp, rep.notes); });
@@ -123,34 +163,9 @@ ExportReport export_plan(const project::Project& p, ExportFormat f, const std::f
       out.commit();
       break;
     }
-    case ExportFormat::sdf: {
-      const auto ceiling = ceiling_for(p, o);
-      const bool textures = detail::sdf_has_textures(list);
-      const auto folder = detail::sdf_texture_folder(path);
-      std::vector<base::OutputTarget> targets{{path, "-o"}};
-      if (textures) targets.push_back({folder, "the textures' folder", true});
-      base::OutputSet out(targets);
-      const auto staged = textures ? out.stage_folder(folder) : std::filesystem::path();
-      out.put(path, detail::sdf_world(p, list, ceiling.value_or(4.0), staged, path, rep.notes));
-      out.commit();
-      if (textures) rep.companions.push_back(folder);
-      if (!ceiling) rep.notes.push_back("no ceiling height known: full-height walls drawn 4 m high");
-      break;
-    }
+    case ExportFormat::sdf: write_sdf(p, list, path, o, rep); break;
     case ExportFormat::gltf:
-    case ExportFormat::glb: {
-      const auto ceiling = ceiling_for(p, o);
-      const bool binary = f == ExportFormat::glb;
-      std::vector<base::OutputTarget> targets{{path, "-o"}};
-      if (!binary) targets.push_back({detail::gltf_buffer_path(path), "the glTF's buffer"});
-      base::OutputSet out(targets);
-      detail::write_plan_gltf(p, list, ceiling.value_or(4.0), binary, out, path);
-      out.commit();
-      if (!binary) rep.companions.push_back(targets[1].path);
-      if (!ceiling)
-        rep.notes.push_back("the project gives no ceiling height: the ceiling is drawn at 4 m (set ceiling_height)");
-      break;
-    }
+    case ExportFormat::glb: write_gltf(p, list, f, path, o, rep); break;
   }
   return rep;
 }

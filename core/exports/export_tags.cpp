@@ -6,9 +6,11 @@
 // the white border outside it is printed too, and the cut marks leave it on.
 #include <cairo.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 
 #include "core/base/error.hpp"
 #include "core/exports/export_plan.hpp"
@@ -50,11 +52,9 @@ void cut_marks(cairo_t* cr, double x, double y, double w) {
   cairo_stroke(cr);
 }
 
-}  // namespace
-
-void write_tags_pdf(const project::Project& p, const installation::InstallationList& list, sheet::Paper paper,
-                    const std::filesystem::path& tmp, std::vector<std::string>& notes) {
-  const std::optional<TagFamily> fam = tag_family(list.family);
+// The family the tags are drawn from; refused when the family, the size or a code cannot be printed.
+TagFamily printable_family(const installation::InstallationList& list) {
+  std::optional<TagFamily> fam = tag_family(list.family);
   if (!fam)
     throw Error("tags-pdf prints the AprilTag families from libapriltag and the ArUco dictionaries from OpenCV; \"" +
                 list.family + "\" is neither");
@@ -63,79 +63,102 @@ void write_tags_pdf(const project::Project& p, const installation::InstallationL
   for (const auto& r : list.rows)
     if (r.code < 0 || r.code >= fam->codes)
       throw Error("marker " + r.id + ": code " + std::to_string(r.code) + " is not in " + list.family);
-  const double side_mm = 1000.0 * *list.marker_size;
-  const double cell = side_mm / fam->width_at_border * pt_per_mm;  // pt
-  const double image = cell * fam->total_width;
-  const double margin = 10.0 * pt_per_mm, mark = 6.0 * pt_per_mm;  // room for the cut marks
-  const double above = 7.0 * pt_per_mm, below = 12.0 * pt_per_mm;  // the top arrow, the labels
-  const double block_w = std::max(image, 62.0 * pt_per_mm) + 2.0 * mark;
-  const double block_h = above + image + below + 2.0 * mark;
+  return std::move(*fam);
+}
+
+// A sheet of tags, in pt: each tag a block of its image with the top arrow above it, the labels below and
+// room for the cut marks around, as many columns and rows of them as fit on the page.
+struct TagSheet {
+  static constexpr double margin = 10.0 * pt_per_mm, mark = 6.0 * pt_per_mm;  // room for the cut marks
+  static constexpr double above = 7.0 * pt_per_mm, below = 12.0 * pt_per_mm;  // the top arrow, the labels
+  double side_mm, cell, image, block_w, block_h;
   double page_w = 0, page_h = 0;
   int cols = 0, rows = 0;
-  auto fit = [&](sheet::Paper on) {
+
+  TagSheet(const TagFamily& fam, double marker_size)
+      : side_mm(1000.0 * marker_size),
+        cell(side_mm / fam.width_at_border * pt_per_mm),
+        image(cell * fam.total_width),
+        block_w(std::max(image, 62.0 * pt_per_mm) + 2.0 * mark),
+        block_h(above + image + below + 2.0 * mark) {}
+
+  bool fit(sheet::Paper on) {
     const bool a3 = on == sheet::Paper::a3;
     page_w = (a3 ? 297.0 : 210.0) * pt_per_mm, page_h = (a3 ? 420.0 : 297.0) * pt_per_mm;
     cols = static_cast<int>((page_w - 2.0 * margin) / block_w);
     rows = static_cast<int>((page_h - 2.0 * margin - 14.0) / block_h);
     return cols >= 1 && rows >= 1;
-  };
-  if (!fit(paper)) {
-    if (paper == sheet::Paper::a4 && fit(sheet::Paper::a3))
-      notes.push_back("a " + fmt("%.0f", image / pt_per_mm) +
+  }
+
+  // The k-th tag of a page: its image, its top arrow, its cut marks and what the installer reads below.
+  void draw(cairo_t* cr, int k, const TagFamily& fam, const installation::InstallationRow& r,
+            const std::string& family) const {
+    const double bx = margin + (k % cols) * block_w, by = margin + 14.0 + (k / cols) * block_h;
+    const double x = bx + 0.5 * (block_w - image), y = by + mark + above;
+    // The top edge: the arrow above the image; the text says where it faces on the plan.
+    const double ax = x + 0.5 * image, ay = y - 2.5 * pt_per_mm;
+    cairo_move_to(cr, ax, ay - 5.0 * pt_per_mm);
+    cairo_line_to(cr, ax - 2.2 * pt_per_mm, ay);
+    cairo_line_to(cr, ax + 2.2 * pt_per_mm, ay);
+    cairo_close_path(cr);
+    cairo_fill(cr);
+    text(cr, ax + 3.5 * pt_per_mm, ay - 0.5 * pt_per_mm, 7.0, "TOP", false);
+    draw_tag(cr, fam, r.code, x, y, cell);
+    cut_marks(cr, x, y, image);
+    const double ty = y + image + mark;
+    text(cr, x + 0.5 * image, ty + 2.0, 10.0,
+         std::to_string(r.number) + "   #" + std::to_string(r.code) + "   " + family);
+    text(cr, x + 0.5 * image, ty + 12.0, 7.0,
+         "marker " + r.id + ", " + (r.height ? fmt("height %.2f m", *r.height) : std::string("height: see plan")) +
+             ", face " + installation::to_string(r.facing));
+    const std::string faces = fmt("%.1f", installation::degrees(installation::top_edge(r)));
+    text(cr, x + 0.5 * image, ty + 20.5, 7.0,
+         r.facing == installation::Facing::vertical
+             ? "upright, TOP edge up, face toward " + faces + " deg on the plan (0 = +x, 90 = +y)"
+             : "TOP edge faces " + faces + " deg on the plan (0 = +x, 90 = +y)");
+  }
+};
+
+}  // namespace
+
+void write_tags_pdf(const project::Project& p, const installation::InstallationList& list, sheet::Paper paper,
+                    const std::filesystem::path& tmp, std::vector<std::string>& notes) {
+  const TagFamily fam = printable_family(list);
+  TagSheet s(fam, *list.marker_size);
+  if (!s.fit(paper)) {
+    if (paper == sheet::Paper::a4 && s.fit(sheet::Paper::a3))
+      notes.push_back("a " + fmt("%.0f", s.image / pt_per_mm) +
                       " mm tag with its white border does not fit on A4: "
                       "printed on A3");
     else
       throw Error("a " + fmt("%.3f", *list.marker_size) + " m tag of " + list.family + " prints " +
-                  fmt("%.0f", image / pt_per_mm) +
+                  fmt("%.0f", s.image / pt_per_mm) +
                   " mm wide with its white border, too large for A3 (a print shop prints larger tags from a tile)");
   }
-  const int per_page = cols * rows;
+  const int per_page = s.cols * s.rows;
   const int pages = (static_cast<int>(list.rows.size()) + per_page - 1) / per_page;
 
-  write_pdf(tmp, page_w, page_h, "tags", [&](cairo_t* cr) {
+  write_pdf(tmp, s.page_w, s.page_h, "tags", [&](cairo_t* cr) {
     for (int page = 0; page < pages; ++page) {
       cairo_set_source_rgb(cr, 1, 1, 1);
       cairo_paint(cr);
       cairo_set_source_rgb(cr, 0, 0, 0);
-      text(cr, margin, margin + 7.0, 7.0,
+      text(cr, TagSheet::margin, TagSheet::margin + 7.0, 7.0,
            (p.name.empty() ? std::string("Waymark project") : p.name) + ": " + list.family + " tags, " +
-               fmt("%.0f mm", side_mm) + " black border edge; print at 100% (no fit to page), sheet " +
+               fmt("%.0f mm", s.side_mm) + " black border edge; print at 100% (no fit to page), sheet " +
                std::to_string(page + 1) + " of " + std::to_string(pages),
            false);
       for (int k = 0; k < per_page; ++k) {
         const size_t i = static_cast<size_t>(page * per_page + k);
         if (i >= list.rows.size()) break;
-        const auto& r = list.rows[i];
-        const double bx = margin + (k % cols) * block_w, by = margin + 14.0 + (k / cols) * block_h;
-        const double x = bx + 0.5 * (block_w - image), y = by + mark + above;
-        // The top edge: the arrow above the image; the text says where it faces on the plan.
-        const double ax = x + 0.5 * image, ay = y - 2.5 * pt_per_mm;
-        cairo_move_to(cr, ax, ay - 5.0 * pt_per_mm);
-        cairo_line_to(cr, ax - 2.2 * pt_per_mm, ay);
-        cairo_line_to(cr, ax + 2.2 * pt_per_mm, ay);
-        cairo_close_path(cr);
-        cairo_fill(cr);
-        text(cr, ax + 3.5 * pt_per_mm, ay - 0.5 * pt_per_mm, 7.0, "TOP", false);
-        draw_tag(cr, *fam, r.code, x, y, cell);
-        cut_marks(cr, x, y, image);
-        const double ty = y + image + mark;
-        text(cr, x + 0.5 * image, ty + 2.0, 10.0,
-             std::to_string(r.number) + "   #" + std::to_string(r.code) + "   " + list.family);
-        text(cr, x + 0.5 * image, ty + 12.0, 7.0,
-             "marker " + r.id + ", " + (r.height ? fmt("height %.2f m", *r.height) : std::string("height: see plan")) +
-                 ", face " + installation::to_string(r.facing));
-        const std::string faces = fmt("%.1f", installation::degrees(installation::top_edge(r)));
-        text(cr, x + 0.5 * image, ty + 20.5, 7.0,
-             r.facing == installation::Facing::vertical
-                 ? "upright, TOP edge up, face toward " + faces + " deg on the plan (0 = +x, 90 = +y)"
-                 : "TOP edge faces " + faces + " deg on the plan (0 = +x, 90 = +y)");
+        s.draw(cr, k, fam, list.rows[i], list.family);
       }
       cairo_show_page(cr);
     }
   });
   notes.push_back(std::to_string(list.rows.size()) + " tags on " + std::to_string(pages) +
                   (pages == 1 ? " sheet" : " sheets") + ", " + std::to_string(per_page) +
-                  " to a sheet; print at 100% and measure one border edge: " + fmt("%.0f mm", side_mm));
+                  " to a sheet; print at 100% and measure one border edge: " + fmt("%.0f mm", s.side_mm));
 }
 
 }  // namespace waymark::exports::detail
