@@ -78,6 +78,13 @@ if(WAYMARK_PYTHON3)
            COMMAND ${WAYMARK_PYTHON3} ${CMAKE_SOURCE_DIR}/tools/check_docs.py
                    ${CMAKE_CURRENT_SOURCE_DIR}/support/docs_fixture $<TARGET_FILE:waymark>)
   set_tests_properties(docs_check_rejects_what_does_not_exist PROPERTIES WILL_FAIL TRUE)
+  # Issue 48 point 1 (its check): no product function over 80 lines without a comment saying why.
+  add_test(NAME no_function_over_80_lines_without_why
+           COMMAND ${WAYMARK_PYTHON3} ${CMAKE_SOURCE_DIR}/tools/long_functions.py ${CMAKE_SOURCE_DIR} --check)
+  add_test(NAME long_functions_check_rejects_a_long_function
+           COMMAND ${WAYMARK_PYTHON3} ${CMAKE_SOURCE_DIR}/tools/long_functions.py
+                   ${CMAKE_CURRENT_SOURCE_DIR}/support/long_function_fixture --check)
+  set_tests_properties(long_functions_check_rejects_a_long_function PROPERTIES WILL_FAIL TRUE)
 endif()
 # The table of docs/architecture.md is the build's layer order: neither can change without the other.
 get_property(layer_table GLOBAL PROPERTY WAYMARK_LAYER_TABLE)

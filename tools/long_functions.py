@@ -4,7 +4,8 @@ it must be one). Reads the C++ of core/, ui/ and app/, strips comments and strin
 block opened at namespace or class level after a parameter list as a function (lambdas and inner blocks count
 towards the function that holds them). A function whose definition is preceded by a comment line holding
 "one function:" is listed as justified and not counted.
-Usage: long_functions.py [SOURCE_DIR] [--max N] [--quiet]   (prints the count last; exit 0)"""
+Usage: long_functions.py [SOURCE_DIR] [--max N] [--quiet] [--check]
+(prints the count last; exit 0, or with --check 1 when a function is over the limit without a reason)"""
 import os
 import re
 import sys
@@ -16,6 +17,7 @@ if "--max" in sys.argv:
     args = [a for a in args if a != str(limit)]
     root = args[0] if args else root
 quiet = "--quiet" in sys.argv
+check = "--check" in sys.argv
 container = re.compile(r"^\s*(template\s*<[^{]*>\s*)?(namespace|class|struct|enum|union|extern)\b")
 
 
@@ -108,3 +110,4 @@ for length, p, start, name in sorted(justified, reverse=True):
     if not quiet:
         print(f"{length:5d}  {p}:{start}  {name}  (justified)")
 print(f"{len(long)} functions over {limit} lines ({len(justified)} more with a comment saying why)")
+sys.exit(1 if check and long else 0)
