@@ -356,7 +356,7 @@ OptimizationResult optimize_formation(const Team& team, const OptimizerOptions& 
   OptimizationResult out;
   out.team = team;
   out.initial_trace = trace_objective(team, team.stacked_positions(), nullptr);
-  Search search{team, options, progress, cancel, Problem{team, anchor, team.robots[anchor].position, cancel}, t0};
+  Search search{team, options, progress, cancel, Problem{team, anchor, team.robots[anchor].position, cancel}, t0, {}};
   out.starts = search.multistart(options.starts > 0 ? options.starts : 16 + 8 * team.size());
   if (!std::isfinite(search.best.trace))
     throw Error("/formation: the formation search found no formation that can be localized");
