@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/estimation/analysis.hpp"
+#include "core/model/geometry.hpp"
 #include "core/scene/build_detail.hpp"
 
 namespace waymark::scene::detail {
@@ -31,14 +32,24 @@ Polygon sector(const Point& l, double a0, double a1, double r0, double r1, Color
   return shaded(poly.points, fill, {});
 }
 
-// The nearest point to q outside every rack and wall (rings 5 cm apart, 64 directions a ring, out to 10 m).
-std::optional<Point> nearest_free_point(const model::Occluders& occluders, const Point& q) {
+// Whether a robot of the given radius can stand with its centre at p: outside every rack, and that far from every
+// edge of a rack or a wall (docs/model.md, Free navigation: the drivable part's clearance).
+bool room_for_robot(const model::Occluders& occluders, const Point& p, double radius) {
+  if (occluders.in_material(p)) return false;
+  const Point r(radius, radius);
+  return !occluders.for_edges_near(p - r, p + r, [&](const model::OccluderEdge& e) {
+    return model::distance_to_segment(p, e.a, e.b) < radius;
+  });
+}
+
+// The nearest point to q where a robot can stand (rings 5 cm apart, 64 directions a ring, out to 10 m).
+std::optional<Point> nearest_free_point(const model::Occluders& occluders, const Point& q, double radius) {
   for (int ring = 1; ring <= 200; ++ring) {
     const double r = 0.05 * ring;
     for (int k = 0; k < 64; ++k) {
       const double a = 2.0 * M_PI * k / 64.0;
       const Point p = q + r * Point(std::cos(a), std::sin(a));
-      if (!occluders.in_material(p)) return p;
+      if (room_for_robot(occluders, p, radius)) return p;
     }
   }
   return std::nullopt;
@@ -98,12 +109,14 @@ void seen_from(const Ctx& c, const SightRule& rule, int i, Layer& out) {
 }
 
 // A point in a rack or a wall is no place for a robot (its lines would pass through the rack): what a robot
-// sees from the nearest free point is drawn instead, with a warning (issue 47). Returns that point, if any.
+// sees from the nearest point it can stand on (robot.radius clear of racks and walls: at the rack's face its sight
+// lines would graze the rack) is drawn instead, with a warning (issue 47). Returns that point, if any.
 std::optional<Point> warn_in_material(const Ctx& c, const SightRule& rule, const Point& clicked, Layer& out) {
-  const std::optional<Point> q = nearest_free_point(*rule.occluders, clicked);
+  const std::optional<Point> q = nearest_free_point(*rule.occluders, clicked, rule.p.robot.radius);
   Text warn;
   warn.position = clicked;
-  warn.text = q ? "inside a rack or wall: seen from the nearest free point" : "inside a rack or wall: no robot stands here";
+  warn.text = q ? "inside a rack or wall: seen from where the robot fits"
+                 : "inside a rack or wall: no room for the robot within 10 m";
   warn.size = 12.0f * c.px;
   warn.color = hidden_color;
   warn.anchor = Anchor::top_left;

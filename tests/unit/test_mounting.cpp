@@ -268,8 +268,9 @@ TEST(SightScene, ALandmarksRegionStopsAtTheWallAndAPointSeesOnlyItsSide) {
 }
 
 // Issue 47 point 5: a Sight point inside a rack was taken as it was, its lines through the rack. It warns, and
-// shows what a robot sees from the nearest free point (the rack's face 0.5 m away).
-TEST(SightScene, APointInsideARackIsSeenFromTheNearestFreePoint) {
+// shows what a robot sees from the nearest point a robot stands on: robot.radius clear of the rack's face 0.5 m
+// away (at the face itself every sight line grazes the rack).
+TEST(SightScene, APointInsideARackIsSeenFromTheNearestPointARobotStandsOn) {
   auto p = aisle(false, true);
   scene::SceneInput in = scene::input_from_project(p, nullptr);
   in.sight_point = Vector2d(10.0, -1.1);
@@ -279,14 +280,15 @@ TEST(SightScene, APointInsideARackIsSeenFromTheNearestFreePoint) {
   std::optional<Vector2d> from;
   for (const auto& it : s.find(scene::LayerId::landmarks)->items) {
     if (const auto* text = std::get_if<scene::Text>(&it))
-      warned = warned || text->text == "inside a rack or wall: seen from the nearest free point";
+      warned = warned || text->text == "inside a rack or wall: seen from where the robot fits";
     if (const auto* m = std::get_if<scene::Marker>(&it); m && m->shape == scene::MarkerShape::circle) from = m->position;
   }
   EXPECT_TRUE(warned);
   ASSERT_TRUE(from);
-  EXPECT_NEAR(std::abs(from->y() - (-1.1)), 0.5, 0.051) << from->transpose();
+  EXPECT_NEAR(std::abs(from->y() - (-1.1)), 0.5 + p.robot.radius, 0.051) << from->transpose();
   const auto occ = estimation::project_occluders(p);
   EXPECT_FALSE(occ->in_material(*from));
+  EXPECT_GE(std::min(std::abs(from->y() - (-0.6)), std::abs(from->y() - (-1.6))), p.robot.radius - 1e-9);
   // Every sight line starts at the free point, not inside the rack.
   for (const auto& it : s.find(scene::LayerId::landmarks)->items)
     if (const auto* line = std::get_if<scene::Polyline>(&it); line && line->points.size() == 2 &&
