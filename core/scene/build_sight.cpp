@@ -122,6 +122,7 @@ std::optional<Point> warn_in_material(const Ctx& c, const SightRule& rule, const
   warn.anchor = Anchor::top_left;
   warn.offset = {8.0f * c.px, 6.0f * c.px};
   warn.background = rgb(255, 255, 255, 210);
+  warn.keep = true;
   put(out.items, std::move(warn));
   Marker x;
   x.position = clicked;
@@ -168,6 +169,7 @@ void lines_of_sight(const Ctx& c, const SightRule& rule, const Point& q, Layer& 
   t.anchor = Anchor::bottom_left;
   t.offset = {8.0f * c.px, -6.0f * c.px};
   t.background = rgb(255, 255, 255, 210);
+  t.keep = true;
   put(out.items, std::move(t));
 }
 

@@ -121,7 +121,7 @@ int place_labels(Scene& s, const View& v, const BuildOptions& o) {
     if (r < 0) continue;
     for (size_t i = 0; i < s.layers[li].items.size(); ++i)
       if (const auto* t = std::get_if<Text>(&s.layers[li].items[i]); t && t->space == Space::world && !t->text.empty())
-        order.push_back({r, li, i});
+        order.push_back({t->keep ? -1 : r, li, i});
   }
   std::stable_sort(order.begin(), order.end(), [](const Ref& a, const Ref& b) { return a.rank < b.rank; });
   int left_out = 0;
@@ -143,7 +143,9 @@ int place_labels(Scene& s, const View& v, const BuildOptions& o) {
       placed = true;
       break;
     }
-    if (!placed) {
+    if (!placed && t.keep) {
+      taken.add(text_box(t));
+    } else if (!placed) {
       drop.emplace_back(r.layer, r.item);
       ++left_out;
     }

@@ -89,6 +89,9 @@ struct Text {
   Eigen::Vector2f offset = Eigen::Vector2f::Zero();
   Color background = none;  // a box behind the text, for labels over busy content
   Space space = Space::world;
+  // What the user asked to see (the Sight tool's count and warning): the label placer places it first and never
+  // leaves it out, where it fits nowhere it stays where it was put.
+  bool keep = false;
 };
 
 // Decoded image pixels: RGBA8, row-major, top row first.

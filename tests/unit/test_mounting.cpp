@@ -296,5 +296,25 @@ TEST(SightScene, APointInsideARackIsSeenFromTheNearestPointARobotStandsOn) {
       EXPECT_EQ(line->points[0], *from);
 }
 
+// The Sight tool's warning and count are what the user asked for: on a view too narrow for them among the
+// markers' labels the label placer left the warning out, and the lines then started from nowhere the user
+// clicked. They are placed first and never left out.
+TEST(SightScene, TheWarningAndTheCountStayOnANarrowView) {
+  auto p = aisle(false, true);
+  scene::SceneInput in = scene::input_from_project(p, nullptr);
+  in.sight_point = Vector2d(10.0, -1.1);
+  const auto view = scene::View::fit(p.bounds, 260, 140);
+  const auto s = scene::build_scene(in, view, scene::parse_layers("landmarks"));
+  bool warned = false, counted = false;
+  for (const auto& it : s.find(scene::LayerId::landmarks)->items)
+    if (const auto* text = std::get_if<scene::Text>(&it)) {
+      warned = warned || text->text == "inside a rack or wall: seen from where the robot fits";
+      counted = counted || text->text.rfind("sees ", 0) == 0;
+    }
+  EXPECT_TRUE(warned);
+  EXPECT_TRUE(counted);
+  EXPECT_GT(s.labels_left_out, 0) << "the view is narrow enough that marker labels give way";
+}
+
 }  // namespace
 }  // namespace waymark
