@@ -174,8 +174,11 @@ bool nearest_ellipse_distance_below(double a, double b, double l1, double l2, do
 
 VisibilityTest::VisibilityTest(const Eigen::Matrix2d& S_pos, const Eigen::Vector2d& centre, double c,
                                const model::Annulus& view)
-    : S_(S_pos), centre_(centre), c_(c), view_(view) {
-  major_ = c * std::sqrt(eigenvalues_sym2(S_pos)[0]);
+    : S_(S_pos), centre_(centre), c_(c), view_(view) {}
+
+double VisibilityTest::major() const {
+  if (major_ < 0.0) major_ = c_ * std::sqrt(eigenvalues_sym2(S_)[0]);
+  return major_;
 }
 
 void VisibilityTest::principal_axes() const {
@@ -202,6 +205,7 @@ bool VisibilityTest::operator()(const Eigen::Vector2d& landmark, const model::An
   if (d2 > fov * fov) return false;  // the centre itself does not see it
   const double d = std::sqrt(d2);
   const double r_min = view.r_min > 0.0 ? view.r_min + view.margin : 0.0;
+  major();
   const bool near = d <= major_ + view.margin;  // may lie inside the ellipse (or within the margin of it)
   const bool inner = r_min > 0.0 && d - major_ < r_min;
   const bool far = d + major_ > fov;

@@ -26,8 +26,9 @@ class VisibilityTest {
   bool operator()(const Eigen::Vector2d& landmark) const { return (*this)(landmark, view_); }
   // The same with another field of view (a landmark at another height).
   bool operator()(const Eigen::Vector2d& landmark, const model::Annulus& view) const;
-  // The ellipse's major semi-axis, c sqrt(lambda_max(S_pos)).
-  double major() const { return major_; }
+  // The ellipse's major semi-axis, c sqrt(lambda_max(S_pos)); computed at the first landmark in range (most
+  // steps of a placement trial test one landmark, often out of range).
+  double major() const;
 
  private:
   void principal_axes() const;
@@ -35,7 +36,7 @@ class VisibilityTest {
   Eigen::Vector2d centre_;
   double c_;
   model::Annulus view_;
-  double major_;
+  mutable double major_ = -1.0;
   mutable bool axes_ = false;
   mutable double minor_ = 0.0, cs_ = 1.0, sn_ = 0.0;
 };
