@@ -205,10 +205,10 @@ bool VisibilityTest::operator()(const Eigen::Vector2d& landmark, const model::An
   if (d2 > fov * fov) return false;  // the centre itself does not see it
   const double d = std::sqrt(d2);
   const double r_min = view.r_min > 0.0 ? view.r_min + view.margin : 0.0;
-  major();
-  const bool near = d <= major_ + view.margin;  // may lie inside the ellipse (or within the margin of it)
-  const bool inner = r_min > 0.0 && d - major_ < r_min;
-  const bool far = d + major_ > fov;
+  const double major = this->major();
+  const bool near = d <= major + view.margin;  // may lie inside the ellipse (or within the margin of it)
+  const bool inner = r_min > 0.0 && d - major < r_min;
+  const bool far = d + major > fov;
   if (!near && !inner && !far) return true;  // the whole ellipse lies within `major` of the centre
   if (!axes_) principal_axes();
   // 000 IV-C: the principal-axis transform of the landmark, then the nearest and farthest ellipse points.
@@ -217,17 +217,17 @@ bool VisibilityTest::operator()(const Eigen::Vector2d& landmark, const model::An
   // The ellipse's radius towards the landmark: the nearest ellipse point is no farther than d less it (and no
   // nearer than d less the major semi-axis), which decides most nearest-distance tests without the bisection.
   const double towards = d > 0.0 && minor_ > 0.0
-                             ? 1.0 / std::sqrt((l1 / d) * (l1 / d) / (major_ * major_) +
+                             ? 1.0 / std::sqrt((l1 / d) * (l1 / d) / (major * major) +
                                                (l2 / d) * (l2 / d) / (minor_ * minor_))
                              : 0.0;
   auto nearer_than = [&](double r) {
-    return d - towards < r || (d - major_ < r && nearest_ellipse_distance_below(major_, minor_, l1, l2, r));
+    return d - towards < r || (d - major < r && nearest_ellipse_distance_below(major, minor_, l1, l2, r));
   };
   if (near && view.exclude_inside) {
     // docs/model.md: inside or on the ellipse, a bearing or planar range row is undefined somewhere.
     const bool inside = view.margin > 0.0 ? nearer_than(view.margin)
-                        : minor_ > 0.0    ? (l1 / major_) * (l1 / major_) + (l2 / minor_) * (l2 / minor_) <= 1.0
-                                          : l2 == 0.0 && std::abs(l1) <= major_;
+                        : minor_ > 0.0    ? (l1 / major) * (l1 / major) + (l2 / minor_) * (l2 / minor_) <= 1.0
+                                          : l2 == 0.0 && std::abs(l1) <= major;
     if (inside) return false;
   }
   if (inner && nearer_than(r_min)) return false;
@@ -235,7 +235,7 @@ bool VisibilityTest::operator()(const Eigen::Vector2d& landmark, const model::An
   // The ellipse point straight behind the centre (seen from the landmark) is at least as far as d plus
   // the ellipse's radius in that direction: a cheap rejection before the quartic.
   if (towards > 0.0 && d + towards > fov) return false;
-  return farthest_ellipse_distance(major_, minor_, l1, l2) <= fov;
+  return farthest_ellipse_distance(major, minor_, l1, l2) <= fov;
 }
 
 bool p_visible(const Eigen::Matrix2d& S_pos, const Eigen::Vector2d& centre, const Eigen::Vector2d& landmark, double c,

@@ -13,6 +13,16 @@ namespace waymark::panels {
 
 namespace {
 
+// A job J on the document as it stands, whose result becomes the undo step `edit`.
+template <class J, class Options>
+void start_document_job(panels::EditorState& s, std::string edit, Options o) {
+  s.placement_edit = std::move(edit);
+  auto snap = std::make_shared<session::Snapshot>();
+  snap->project = s.doc.project();
+  if (!s.live.worker().start(std::make_shared<J>(std::move(snap), std::move(o)), s.doc.revision()))
+    panels::notify(s, "a job is running", true);
+}
+
 // The repair of `place --validate` on the document: every landmark kept (an extension), validated in the real
 // loop with the live check's episode rule, and repaired round by round.
 void start_repair(panels::EditorState& s) {
@@ -22,19 +32,12 @@ void start_repair(panels::EditorState& s) {
   o.placement.extend = true;
   o.validation = session::live_episodes(p, s.settings.montecarlo_episodes);
   o.validation.threads = s.montecarlo_threads;
-  s.placement_edit = "Repair";
-  auto snap = std::make_shared<session::Snapshot>();
-  snap->project = p;
-  if (!s.live.worker().start(std::make_shared<session::RepairJob>(std::move(snap), std::move(o)), s.doc.revision()))
-    panels::notify(s, "a job is running", true);
+  start_document_job<session::RepairJob>(s, "Repair", std::move(o));
 }
 
 void start_placement(panels::EditorState& s, placement::Options o) {
-  s.placement_edit = o.extend ? "Extend" : "Auto-place";
-  auto snap = std::make_shared<session::Snapshot>();
-  snap->project = s.doc.project();
-  if (!s.live.worker().start(std::make_shared<session::PlacementJob>(std::move(snap), std::move(o)), s.doc.revision()))
-    panels::notify(s, "a job is running", true);
+  std::string edit = o.extend ? "Extend" : "Auto-place";
+  start_document_job<session::PlacementJob>(s, std::move(edit), std::move(o));
 }
 
 // The running job: its stage and time left in the bar, the detail wrapped below it (issue 47: "ng 401 placed"
