@@ -93,10 +93,10 @@ void print_analysis_summary(std::ostream& os, const project::Project& p, const e
   for (size_t i = 0; i < a.areas.size(); ++i) {
     const auto& e = a.areas[i];
     os << base::format(
-        "  area %s: %d lanes, %.0f m, entry covariance %.1f x Sigma_0 (%.3f m, %.2f deg), largest carry %.3f: "
-        "guarantee holds on %d of %d lanes\n",
-        quoted_name(e.name).c_str(), e.lanes, e.length, e.scale, std::sqrt(e.Sigma_in(0, 0)),
-        std::sqrt(e.Sigma_in(2, 2)) * 180.0 / M_PI, e.carry, e.holding, e.lanes);
+        "  area %s: %d lanes, %d turns, %.0f m, entry covariance %.1f x Sigma_0 (%.3f m, %.2f deg), largest carry "
+        "%.3f: guarantee holds on %s\n",
+        quoted_name(e.name).c_str(), e.lanes, e.turns, e.length, e.scale, std::sqrt(e.Sigma_in(0, 0)),
+        std::sqrt(e.Sigma_in(2, 2)) * 180.0 / M_PI, e.carry, e.holding_text().c_str());
     int shown = 0;
     for (const auto& ta : a.trajectories)
       if (ta.lin.area == static_cast<int>(i) && !ta.guarantee_holds() && shown++ < failing_lanes_shown) route_line(ta);

@@ -128,6 +128,7 @@ std::vector<Linearization> linearize_project(const project::Project& p, std::vec
     auto& lin = out.back();
     lin.occluders = occluders;
     lin.area = lane.area;
+    lin.turn = lane.turn;
     lin.entry_sd = sd;
     for (double d : lin.d_max) entry_d_max[lane.area] = std::min(entry_d_max[lane.area], d);
     if (trajectories) trajectories->push_back(std::move(tr));
@@ -185,8 +186,8 @@ std::vector<AreaEntry> area_entries(const project::Project& p, const ProjectAnal
     AreaEntry& e = out[static_cast<size_t>(ta.lin.area)];
     e.scale = ta.lin.entry_scale;  // linearize_project's: from the smallest d_max the lanes meet
     e.Sigma_in = ta.lin.Sigma0;
-    ++e.lanes;
-    e.holding += ta.guarantee_holds() ? 1 : 0;
+    (ta.lin.turn ? e.turns : e.lanes) += 1;
+    (ta.lin.turn ? e.turns_holding : e.holding) += ta.guarantee_holds() ? 1 : 0;
     e.length += ta.trajectory.length;
     for (double c : ta.apriori.carry) e.carry = std::max(e.carry, c);
   }

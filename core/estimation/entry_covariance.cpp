@@ -16,3 +16,13 @@ double entry_scale(const model::RobotProfile& profile, double p_min, double d_ma
 }
 
 }  // namespace waymark::estimation
+
+namespace waymark::estimation {
+
+std::string AreaEntry::holding_text() const {
+  std::string out = std::to_string(holding) + " of " + std::to_string(lanes) + " lanes";
+  if (turns > 0) out += " and " + std::to_string(turns_holding) + " of " + std::to_string(turns) + " turns";
+  return out;
+}
+
+}  // namespace waymark::estimation

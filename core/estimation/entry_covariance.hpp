@@ -30,11 +30,14 @@ struct AreaEntry {
   Eigen::Matrix3d Sigma_in = Eigen::Matrix3d::Zero();
   int lanes = 0;
   int holding = 0;      // lanes whose guarantee holds at every step
-  double length = 0.0;  // m of lanes
+  int turns = 0, turns_holding = 0;
+  double length = 0.0;  // m of lanes and turns
   // The largest lambda_max(W Sigma_t W) / mu over the lanes' steps: above 1 the filter covariance leaves the
   // entry covariance somewhere (analyze names the lanes where).
   double carry = 0.0;
-  bool holds() const { return holding == lanes; }
+  bool holds() const { return holding == lanes && turns_holding == turns; }
+  // "1830 of 1832 lanes and 6012 of 6012 turns" (no turns: the lanes alone).
+  std::string holding_text() const;
 };
 
 }  // namespace waymark::estimation

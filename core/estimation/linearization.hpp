@@ -33,6 +33,7 @@ struct Linearization {
   // A lane of a free-navigation area (docs/model.md, Free navigation): its area (a drawn route: -1), and its
   // entry covariance Sigma0 = entry_scale diag(entry_sd)^2, within which the filter covariance must stay.
   int area = -1;
+  bool turn = false;  // one of its turns at a crossing (docs/model.md, Free navigation, Turns), not a lane
   Eigen::Vector3d entry_sd = Eigen::Vector3d::Ones();
   double entry_scale = 0.0;
   double dz = 0.0;      // height above the sensor of a landmark without its own (0: planar)

@@ -124,6 +124,8 @@ json analysis_json(const project::Project& p, const estimation::ProjectAnalysis&
       j["areas"].push_back({{"name", e.name},
                             {"lanes", e.lanes},
                             {"lanes_holding", e.holding},
+                            {"turns", e.turns},
+                            {"turns_holding", e.turns_holding},
                             {"length", e.length},
                             {"entry_scale", e.scale},
                             {"Sigma_in", matrix_json(e.Sigma_in)},

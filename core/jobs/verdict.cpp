@@ -129,8 +129,7 @@ VerdictRow area_row(const estimation::ProjectAnalysis& analysis, size_t a) {
   r.area = static_cast<int>(a);
   r.scope = e.name;
   r.apriori_tone = e.holds() ? Tone::good : Tone::bad;
-  r.apriori = std::string(project::apriori_word(e.holds())) + " on " + std::to_string(e.holding) + " of " +
-              std::to_string(e.lanes) + " lanes";
+  r.apriori = std::string(project::apriori_word(e.holds())) + " on " + e.holding_text();
   for (const auto& ta : analysis.trajectories)
     if (ta.lin.area == r.area && !ta.guarantee_holds() && ta.first_failure() >= 0) {
       r.fails_t = ta.first_failure();

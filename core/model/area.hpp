@@ -52,6 +52,31 @@ struct Lane {
 // heading, then k, then along the line.
 std::vector<Lane> lane_lattice(const Area& area, const Obstacles& obstacles, double radius);
 
+// A robot turns from one lattice line to another only at a crossing of two turn lines: the lines whose k is a
+// multiple of turn_line_every (docs/model.md, Free navigation, Turns), so turns are about turn_spacing apart.
+inline constexpr double turn_spacing = 3.0;  // m
+int turn_line_every(const Area& area);
+// A turn piece's legs are at least this long: a crossing nearer a lane's end has no turn there.
+inline constexpr double min_turn_leg = 0.05;  // m
+
+// A turn at a crossing c of two turn lanes: from a, the cut before c on the lane it leaves, through c to b,
+// the cut after c on the lane it takes.
+struct LaneTurn {
+  int from_heading = 0, to_heading = 0;  // heading indices
+  double from_deg = 0.0, to_deg = 0.0;
+  Point a = Point::Zero(), c = Point::Zero(), b = Point::Zero();
+};
+
+// The lattice with its turns: every lane of a turn line is cut at the midpoints between its crossings with
+// the other turn lines, so that each piece holds one crossing; every turn runs from the cut before its
+// crossing to the cut after it. Pieces in lattice order; turns by the lane they leave, then along it, then
+// by the lane they take.
+struct Lattice {
+  std::vector<Lane> lanes;
+  std::vector<LaneTurn> turns;
+};
+Lattice lattice_with_turns(const Area& area, const Obstacles& obstacles, double radius);
+
 // Whether p lies in the drivable part (docs/model.md): inside the outline, outside every hole and solid,
 // and at least `radius` from every edge.
 bool drivable(const Area& area, const Obstacles& obstacles, double radius, const Point& p);

@@ -70,7 +70,10 @@ void build_lanes(const Ctx& c, Layer& out) {
   for (const auto& ta : c.in.analysis->trajectories) {
     if (ta.lin.area < 0 || ta.trajectory.x.empty()) continue;
     Polyline pl;
-    pl.points = {ta.trajectory.x.front().head<2>(), ta.trajectory.x.back().head<2>()};
+    if (ta.lin.turn)  // its corner as driven
+      for (const auto& x : ta.trajectory.x) pl.points.push_back(x.head<2>());
+    else
+      pl.points = {ta.trajectory.x.front().head<2>(), ta.trajectory.x.back().head<2>()};
     pl.stroke = {with_alpha(area_color, 90), 1.0f * c.px};
     put(out.items, std::move(pl));
   }

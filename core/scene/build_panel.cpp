@@ -98,9 +98,10 @@ void title_entries(const SceneInput& in, std::vector<Entry>& e) {
   if (!in.analysis) return;
   for (const auto& area : in.analysis->areas) {
     const bool ok = area.holds();
-    char buf[160];
-    std::snprintf(buf, sizeof buf, " (area): %d of %d lanes hold, %.0f m  ", area.holding, area.lanes, area.length);
-    e.push_back({area.name + buf + project::apriori_word(ok), 13.0f, ok ? rgb(26, 120, 60) : failure_color});
+    char buf[64];
+    std::snprintf(buf, sizeof buf, " hold, %.0f m  ", area.length);
+    e.push_back({area.name + " (area): " + area.holding_text() + buf + project::apriori_word(ok), 13.0f,
+                 ok ? rgb(26, 120, 60) : failure_color});
   }
   for (const auto& ta : in.analysis->trajectories) {
     if (ta.lin.area >= 0) continue;

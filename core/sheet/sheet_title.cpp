@@ -48,7 +48,7 @@ double title_block(const Document& d, int scale, int tile_scale, int page, int p
   if (d.analysis) {
     // The count that goes with the word: the routes (and areas) it holds on, or those it fails on, of all.
     const bool holds = d.analysis->guarantee_holds();
-    int ok = 0, all = 0, lanes = 0;
+    int ok = 0, all = 0, lanes = 0, turns = 0;
     for (const auto& t : d.analysis->trajectories)
       if (t.lin.area < 0) ok += t.guarantee_holds(), ++all;
     auto count = [&](int good, int n, const char* one, const char* many) {
@@ -57,10 +57,10 @@ double title_block(const Document& d, int scale, int tile_scale, int page, int p
     std::string what = all > 0 || d.analysis->areas.empty() ? count(ok, all, " route", " routes") : "";
     if (!d.analysis->areas.empty()) {
       int good = 0;
-      for (const auto& e : d.analysis->areas) good += e.holds(), lanes += e.lanes;
+      for (const auto& e : d.analysis->areas) good += e.holds(), lanes += e.lanes, turns += e.turns;
       what += (what.empty() ? "" : " and ") +
               count(good, static_cast<int>(d.analysis->areas.size()), " area", " areas") + " (" +
-              std::to_string(lanes) + " lanes)";
+              std::to_string(lanes) + " lanes" + (turns > 0 ? ", " + std::to_string(turns) + " turns" : "") + ")";
     }
     lines.push_back(
         {"A-priori check: guarantee " + std::string(project::apriori_word(holds)) + " on " + what, 8.0f, !holds});

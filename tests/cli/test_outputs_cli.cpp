@@ -176,5 +176,5 @@ TEST(PlanSheet, AnAreasPlanShowsItsCoverageLegendAndCountsAreas) {
   EXPECT_NE(svg.find("free-navigation area: robots drive any path inside"), std::string::npos);
   EXPECT_NE(svg.find("coverage: the worst a / d_max of the area"), std::string::npos);
   EXPECT_NE(svg.find("blind cell: fewer than 3 landmarks in view"), std::string::npos);
-  EXPECT_NE(svg.find("A-priori check: guarantee holds on 1 of 1 area (1886 lanes)"), std::string::npos);
+  EXPECT_NE(svg.find("A-priori check: guarantee holds on 1 of 1 area (3310 lanes, 4072 turns)"), std::string::npos);
 }

@@ -58,6 +58,44 @@ TEST(LaneLattice, RectangleGivesTheLinesOfTheSpacingInsideTheClearance) {
   EXPECT_EQ(seen[3], 9);
 }
 
+// Turns (docs/model.md, Free navigation, Turns): on a 10 x 6 floor with 4 headings the turn lines are y = 3 and
+// x = 3, 6, 9 (every third line); each crossing has 8 turns, each from the cut before it to the cut after it.
+TEST(LaneLattice, TurnsRunBetweenTheCutsAroundEachCrossingOfTurnLines) {
+  const model::Area a = rect_area(10, 6);
+  EXPECT_EQ(model::turn_line_every(a), 3);
+  const auto lattice = model::lattice_with_turns(a, {}, 0.3);
+  ASSERT_EQ(lattice.lanes.size(), 28u + 4u) << "y = 3, both senses, cut into three pieces";
+  ASSERT_EQ(lattice.turns.size(), 3u * 8u);
+  // y = 3 heading 0 from x 0.3 to 9.7, its crossings at x 3, 6, 9: cuts at 0.3, 4.5, 7.5, 9.7.
+  std::vector<double> cuts;
+  for (const auto& l : lattice.lanes)
+    if (l.heading_index == 0 && l.k == 3) cuts.push_back(l.a.x()), cuts.push_back(l.b.x());
+  ASSERT_EQ(cuts.size(), 6u);
+  const double want[6] = {0.3, 4.5, 4.5, 7.5, 7.5, 9.7};
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(cuts[i], want[i], 1e-9);
+  const auto& first = lattice.turns.front();  // leaving heading 0 at x = 3, onto heading 90
+  EXPECT_EQ(first.from_heading, 0);
+  EXPECT_EQ(first.to_heading, 1);
+  EXPECT_NEAR((first.a - model::Point(0.3, 3)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((first.c - model::Point(3, 3)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((first.b - model::Point(3, 5.7)).norm(), 0.0, 1e-9) << "x = 3 has one crossing: its end is the cut";
+  // Every turn leaves from where a piece of its first heading starts and ends where one of its second ends, so a
+  // chain of pieces can always go on from where a turn ends.
+  auto near_any = [&](const model::Point& p, int heading, bool start) {
+    for (const auto& l : lattice.lanes)
+      if (l.heading_index == heading && ((start ? l.a : l.b) - p).norm() < 1e-9) return true;
+    return false;
+  };
+  for (const auto& t : lattice.turns) {
+    EXPECT_NE(t.from_heading % 2, t.to_heading % 2) << "a turn changes lines";
+    EXPECT_TRUE(near_any(t.a, t.from_heading, true));
+    EXPECT_TRUE(near_any(t.b, t.to_heading, false));
+    EXPECT_TRUE(near_any(t.b, t.to_heading, true) || std::abs(t.b.x() - 0.3) < 1e-9 || std::abs(t.b.x() - 9.7) < 1e-9 ||
+                std::abs(t.b.y() - 0.3) < 1e-9 || std::abs(t.b.y() - 5.7) < 1e-9)
+        << "a turn ends where the next piece starts, or at the lane's end";
+  }
+}
+
 TEST(LaneLattice, RackAndHoleCutTheLanesWithTheRobotsClearance) {
   model::Area a = rect_area(20, 4, 2);
   a.holes = {model::rectangle(15, 0.5, 16, 1.5)};
@@ -132,9 +170,13 @@ TEST(AreasFile, BadValuesNameTheirPlace) {
 TEST(AreasAnalysis, LanesAreNamedAndStartFromTheEntryCovariance) {
   const auto p = project::from_json(area_project(), "t.json").project;
   const auto a = estimation::analyze(p);
-  ASSERT_EQ(a.trajectories.size(), 28u);
+  // 28 lanes, four more where y = 3 is cut between its crossings with x = 3, 6 and 9, then 8 turns at each.
+  ASSERT_EQ(a.trajectories.size(), 32u + 24u);
   EXPECT_EQ(a.trajectories[0].trajectory.name, "floor / heading 0 deg / lane 1");
-  EXPECT_EQ(a.trajectories[5].trajectory.name, "floor / heading 90 deg / lane 1");
+  EXPECT_EQ(a.trajectories[7].trajectory.name, "floor / heading 90 deg / lane 1");
+  EXPECT_EQ(a.trajectories[32].trajectory.name, "floor / turn 0 to 90 deg / 1");
+  EXPECT_TRUE(a.trajectories[32].lin.turn);
+  EXPECT_EQ(a.trajectories[32].lin.Sigma0, a.trajectories[0].lin.Sigma0) << "a turn starts from the entry covariance";
   // mu = (d_max / 2c)^2 / sigma0_xy^2: the entry ellipse takes half of d_max.
   const double c = estimation::confidence_scale(p.p_min), half = p.d_max / (2 * c);
   const double mu = half * half / (0.01 * 0.01);
@@ -144,6 +186,9 @@ TEST(AreasAnalysis, LanesAreNamedAndStartFromTheEntryCovariance) {
   EXPECT_NEAR(a.trajectories[0].lin.Sigma0(2, 2), mu * std::pow(M_PI / 180, 2), 1e-15);
   // No landmark: the filter covariance leaves the entry covariance, and every lane fails.
   EXPECT_EQ(a.areas[0].holding, 0);
+  EXPECT_EQ(a.areas[0].lanes, 32);
+  EXPECT_EQ(a.areas[0].turns, 24);
+  EXPECT_EQ(a.areas[0].turns_holding, 0);
   EXPECT_GT(a.areas[0].carry, 1.0);
   EXPECT_FALSE(a.guarantee_holds());
 }
@@ -203,6 +248,8 @@ TEST(AreasAnalysis, PlacedAreaHoldsAndStartsBelowTheEntryCovarianceStayWithin) {
   const auto a = estimation::analyze(p);
   ASSERT_TRUE(a.guarantee_holds());
   EXPECT_EQ(a.areas[0].holding, a.areas[0].lanes);
+  EXPECT_EQ(a.areas[0].turns_holding, a.areas[0].turns);
+  EXPECT_GT(a.areas[0].turns, 0);
   EXPECT_LE(a.areas[0].carry, 1.0);
   const auto maps = estimation::coverage_maps(p, a);
   ASSERT_EQ(maps.size(), 1u);
@@ -270,13 +317,13 @@ TEST(AreasVerdict, AnAreaIsOneRowNotOneRowPerLane) {
   const auto p = project::from_json(area_project(), "t.json").project;
   const auto a = estimation::analyze(p);
   const auto rows = jobs::verdict_rows(p, &a, nullptr);
-  ASSERT_EQ(rows.size(), 2u) << "overall and the area; its 28 lanes get no rows";
+  ASSERT_EQ(rows.size(), 2u) << "overall and the area; its lanes and turns get no rows";
   EXPECT_EQ(rows[0].scope, "overall");
   EXPECT_EQ(rows[0].apriori_tone, jobs::Tone::bad);
   EXPECT_NE(rows[0].apriori.find("0 of 1 routes and areas"), std::string::npos) << rows[0].apriori;
   EXPECT_EQ(rows[1].area, 0);
   EXPECT_EQ(rows[1].scope, "floor");
-  EXPECT_NE(rows[1].apriori.find("0 of 28 lanes"), std::string::npos) << rows[1].apriori;
+  EXPECT_NE(rows[1].apriori.find("0 of 32 lanes and 0 of 24 turns"), std::string::npos) << rows[1].apriori;
   EXPECT_NE(rows[1].apriori.find("\"floor / heading 0 deg / lane 1\""), std::string::npos) << rows[1].apriori;
   ASSERT_TRUE(rows[1].fails_at.has_value());
 }

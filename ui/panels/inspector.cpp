@@ -147,7 +147,7 @@ void area(panels::EditorState& s, int ai) {
   if (r && r->analysis && ai < static_cast<int>(r->analysis->areas.size())) {
     const auto& e = r->analysis->areas[ai];
     ImGui::TextColored(e.holds() ? ImVec4(0.1f, 0.5f, 0.25f, 1) : ImVec4(0.85f, 0.15f, 0.1f, 1),
-                       "%d of %d lanes hold (%.0f m of lanes)", e.holding, e.lanes, e.length);
+                       "%s hold (%.0f m)", e.holding_text().c_str(), e.length);
     ImGui::TextDisabled("entry covariance %.1f x Sigma_0; largest carry %.3f", e.scale, e.carry);
   }
 }
