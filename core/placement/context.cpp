@@ -27,6 +27,11 @@ Context::Context(const project::Project& p, const Options& o)
     trajectories.emplace_back(std::move(lin));
   }
   {
+    std::vector<Eigen::Vector4d> boxes;
+    for (const auto& tr : trajectories) boxes.push_back(tr.box());
+    index = TrajectoryIndex(boxes);
+  }
+  {
     std::vector<Eigen::Vector2d> states;
     for (const auto& tr : trajectories)
       for (const auto& x : tr.lin().x) states.push_back(x.head<2>());
@@ -48,23 +53,52 @@ Context::Context(const project::Project& p, const Options& o)
   }
 }
 
+void Context::note_stored() {
+  stored_failing.clear();
+  for (int k = 0; k < static_cast<int>(trajectories.size()); ++k)
+    if (trajectories[k].t_max() < trajectories[k].T()) stored_failing.push_back(k);
+}
+
 void Context::reset_all(std::span<const Eigen::Vector2d> set) {
   parallel(static_cast<int>(trajectories.size()), [&](int i) { trajectories[i].reset(set); });
+  stored.assign(set.begin(), set.end());
+  note_stored();
 }
 
 void Context::add_all(const Eigen::Vector2d& l) {
   parallel(static_cast<int>(trajectories.size()), [&](int i) { trajectories[i].add(l); });
+  stored.push_back(l);
+  note_stored();
+}
+
+std::vector<int> Context::affected(const Change& change) const {
+  std::vector<int> out;
+  for (int j : change.removed)
+    if (j >= 0) index.near(stored[j], out);
+  if (change.added) index.near(*change.added, out);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+std::vector<int> Context::may_fail(const Change& change) const {
+  std::vector<int> out = affected(change), both;
+  std::set_union(out.begin(), out.end(), stored_failing.begin(), stored_failing.end(), std::back_inserter(both));
+  return both;
 }
 
 bool Context::holds_with(const Change& change) {
+  // A trajectory the change cannot reach keeps its stored outcome.
+  const std::vector<int> ks = may_fail(change);
   // Most trials fail: once one trajectory fails the others need not run (the answer is the same). They are
   // taken from the one that failed last, the likeliest to fail again; that order changes only the work.
   std::atomic<bool> failed{false};
   std::atomic<int> failing{likely_failing};
-  const int n = static_cast<int>(trajectories.size()), first = likely_failing;
+  const int n = static_cast<int>(ks.size());
+  const int first = static_cast<int>(std::lower_bound(ks.begin(), ks.end(), likely_failing) - ks.begin());
   parallel(n, [&](int i) {
     if (failed.load(std::memory_order_relaxed)) return;
-    const int k = (first + i) % n;
+    const int k = ks[(first + i) % n];
     if (trajectories[k].with_change(change).t_max != trajectories[k].T()) {
       failing.store(k, std::memory_order_relaxed);
       failed.store(true, std::memory_order_relaxed);
@@ -75,9 +109,11 @@ bool Context::holds_with(const Change& change) {
 }
 
 bool Context::holds_with_from(const Change& change, int first) const {
-  const int n = static_cast<int>(trajectories.size());
-  for (int k = 0; k < n; ++k) {
-    const auto& tr = trajectories[(first + k) % n];
+  const std::vector<int> ks = may_fail(change);
+  const int n = static_cast<int>(ks.size());
+  const int start = static_cast<int>(std::lower_bound(ks.begin(), ks.end(), first) - ks.begin());
+  for (int i = 0; i < n; ++i) {
+    const auto& tr = trajectories[ks[(start + i) % n]];
     if (tr.with_change(change).t_max != tr.T()) return false;
   }
   return true;
@@ -86,6 +122,8 @@ bool Context::holds_with_from(const Change& change, int first) const {
 void Context::apply(const Change& change, std::vector<Eigen::Vector2d>& set) {
   parallel(static_cast<int>(trajectories.size()), [&](int i) { trajectories[i].apply(change); });
   set = changed_set(set, change);
+  stored = changed_set(stored, change);
+  note_stored();
 }
 
 int Context::first_failing() const {

@@ -11,6 +11,7 @@
 #include "core/placement/constraints.hpp"
 #include "core/placement/evaluator.hpp"
 #include "core/placement/placement.hpp"
+#include "core/placement/trajectory_index.hpp"
 
 namespace waymark::placement {
 
@@ -24,6 +25,14 @@ struct Context {
   int fixed_count = 0;
   double removal_seconds = 0.0, local_search_seconds = 0.0;  // prune's two stages, for Result
   int likely_failing = 0;  // the trajectory that failed holds_with's last trial (where the next one starts)
+  TrajectoryIndex index;   // the trajectories' boxes
+  // The stored set, as every trajectory holds it, and the trajectories where it fails (ascending).
+  std::vector<Eigen::Vector2d> stored;
+  std::vector<int> stored_failing;
+  // The trajectories `change` can alter (ascending): those whose box holds a removed or added landmark.
+  std::vector<int> affected(const Change& change) const;
+  // The affected, and every other where the stored set fails: all that can fail with the change.
+  std::vector<int> may_fail(const Change& change) const;
 
   Context(const project::Project& p, const Options& o);
 
@@ -39,6 +48,7 @@ struct Context {
   void apply(const Change& change, std::vector<Eigen::Vector2d>& set);
   // The first trajectory whose guarantee fails with the stored set, or -1.
   int first_failing() const;
+  void note_stored();  // stored_failing after a change
   void report(const std::string& stage, std::span<const Eigen::Vector2d> set, double fraction) const;
   void check_cancel() const { base::check(options.cancel); }
   // Runs f(i) for i in [0, n) in the arena; f writes results by index, so they do not depend on threads.

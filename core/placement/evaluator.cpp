@@ -44,7 +44,7 @@ const estimation::LandmarkSight* TrajectoryEvaluator::sight_of(const Eigen::Vect
   if (!lin_.occluders || lin_.occluders->empty()) return nullptr;
   // No step sees a landmark outside the steps' box grown by the field of view: it needs no clearances (an
   // area's lanes are thousands, each far from most of the set).
-  if (!(l.x() >= area_[0] && l.y() >= area_[1] && l.x() <= area_[2] && l.y() <= area_[3])) return nullptr;
+  if (!in_area(l)) return nullptr;
   auto& known = sight_cache_[{l.x(), l.y()}];
   if (!known)
     known = std::make_unique<const estimation::LandmarkSight>(lin_, steps_, l, lin_.profile.sensor_height + lin_.dz,
@@ -52,41 +52,55 @@ const estimation::LandmarkSight* TrajectoryEvaluator::sight_of(const Eigen::Vect
   return known.get();
 }
 
-void TrajectoryEvaluator::slots_add(const Eigen::Vector2d& l) {
+void TrajectoryEvaluator::local_add(const Eigen::Vector2d& l) {
+  const int j = set_size_++;
+  if (!in_area(l)) return;
   const int slot = static_cast<int>(index_of_slot_.size());
-  index_of_slot_.push_back(static_cast<int>(slot_of_index_.size()));
-  slot_of_index_.push_back(slot);
+  index_of_slot_.push_back(static_cast<int>(local_.size()));
+  slot_of_local_.push_back(slot);
+  set_index_.push_back(j);
+  local_.push_back(l);
+  if (lin_.occluders && !lin_.occluders->empty()) sight_.push_back(sight_of(l));
   thread_local std::vector<int> steps;
   steps_.near(l, steps);
   for (int t : steps) near_slots_[t].push_back(slot);
 }
 
-void TrajectoryEvaluator::slots_erase(int j) {
-  const int slot = slot_of_index_[j];
+void TrajectoryEvaluator::local_erase(int j) {
+  --set_size_;
+  const int k = local_of(j);
+  const auto later = std::upper_bound(set_index_.begin(), set_index_.end(), j);
+  for (auto it = later; it != set_index_.end(); ++it) --*it;
+  if (k < 0) return;
+  const int slot = slot_of_local_[k];
   thread_local std::vector<int> steps;
-  steps_.near(set_[j], steps);
+  steps_.near(local_[k], steps);
   for (int t : steps) {
     auto& at = near_slots_[t];
     at.erase(std::find(at.begin(), at.end(), slot));
   }
   index_of_slot_[slot] = -1;
-  for (size_t k = j + 1; k < slot_of_index_.size(); ++k) --index_of_slot_[slot_of_index_[k]];
-  slot_of_index_.erase(slot_of_index_.begin() + j);
+  for (size_t i = k + 1; i < slot_of_local_.size(); ++i) --index_of_slot_[slot_of_local_[i]];
+  slot_of_local_.erase(slot_of_local_.begin() + k);
+  set_index_.erase(set_index_.begin() + k);
+  local_.erase(local_.begin() + k);
+  if (!sight_.empty()) sight_.erase(sight_.begin() + k);
 }
 
 void TrajectoryEvaluator::adopt(std::span<const Eigen::Vector2d> points) {
-  set_.assign(points.begin(), points.end());
+  set_size_ = 0;
+  set_index_.clear();
+  local_.clear();
+  sight_.clear();
   near_slots_.assign(lin_.x.size(), {});
   index_of_slot_.clear();
-  slot_of_index_.clear();
-  for (const auto& l : points) slots_add(l);
-  sight_.clear();
-  if (lin_.occluders && !lin_.occluders->empty())
-    for (const auto& l : points) sight_.push_back(sight_of(l));
+  slot_of_local_.clear();
+  for (const auto& l : points) local_add(l);
 }
 
 estimation::StepLandmarks TrajectoryEvaluator::observed(const Change& change) const {
-  return {set_, nullptr, change.removed, change.added, {}, sight_, &near_slots_, index_of_slot_};
+  return {local_, nullptr, {local_of(change.removed[0]), local_of(change.removed[1])}, change.added, {}, sight_,
+          &near_slots_, index_of_slot_};
 }
 
 Outcome TrajectoryEvaluator::outcome() const {
@@ -117,18 +131,15 @@ Outcome TrajectoryEvaluator::run(const Change& change, bool stop_at_failure, OnS
   const auto stored = [&]() { return outcome(); };
   // A change outside the steps' box grown by the field of view is seen by no step: most trajectories of a
   // large site, for any one change.
-  const auto in_area = [&](const Eigen::Vector2d& q) {
-    return q.x() >= area_[0] && q.y() >= area_[1] && q.x() <= area_[2] && q.y() <= area_[3];
-  };
   bool seen_here = change.added && in_area(*change.added);
-  for (int j : change.removed) seen_here = seen_here || (j >= 0 && in_area(set_[j]));
+  for (int j : change.removed) seen_here = seen_here || (j >= 0 && local_of(j) >= 0);
   if (!seen_here) return stored();
   // The steps that can see a changed landmark (p-visibility needs it within the field of view of x*_t).
   thread_local std::vector<int> near, more;
   near.clear();
   for (int j : change.removed)
-    if (j >= 0) {
-      steps_.near(set_[j], more);
+    if (const int k = j >= 0 ? local_of(j) : -1; k >= 0) {
+      steps_.near(local_[k], more);
       near.insert(near.end(), more.begin(), more.end());
     }
   if (change.added) {
@@ -184,7 +195,8 @@ bool TrajectoryEvaluator::sees_change(int t, const Change& change) const {
   const estimation::StepView view(lin_, t, S);
   if (change.added && view.sees(*change.added, lin_.dz, nullptr)) return true;
   for (int j : change.removed)
-    if (j >= 0 && view.sees(set_[j], lin_.dz, sight_.empty() ? nullptr : sight_[j])) return true;
+    if (const int k = j >= 0 ? local_of(j) : -1; k >= 0 && view.sees(local_[k], lin_.dz, sight_.empty() ? nullptr : sight_[k]))
+      return true;
   return false;
 }
 
@@ -208,9 +220,7 @@ void TrajectoryEvaluator::commit(const Change& change) {
 
 void TrajectoryEvaluator::add(const Eigen::Vector2d& l) {
   commit({{-1, -1}, &l});
-  slots_add(l);
-  set_.push_back(l);
-  if (lin_.occluders && !lin_.occluders->empty()) sight_.push_back(sight_of(l));
+  local_add(l);
 }
 
 void TrajectoryEvaluator::remove(int j) { apply({{j, -1}, nullptr}); }
@@ -220,17 +230,9 @@ void TrajectoryEvaluator::apply(const Change& change) {
   // changed_set's order: the removed go (the higher index first, so the other keeps its), the added comes last;
   // the clearances follow their landmarks.
   const auto [r0, r1] = std::minmax(change.removed[0], change.removed[1]);
-  for (int j : {r1, r0 != r1 ? r0 : -1}) {
-    if (j < 0) continue;
-    slots_erase(j);
-    set_.erase(set_.begin() + j);
-    if (!sight_.empty()) sight_.erase(sight_.begin() + j);
-  }
-  if (change.added) {
-    slots_add(*change.added);
-    set_.push_back(*change.added);
-    if (lin_.occluders && !lin_.occluders->empty()) sight_.push_back(sight_of(*change.added));
-  }
+  for (int j : {r1, r0 != r1 ? r0 : -1})
+    if (j >= 0) local_erase(j);
+  if (change.added) local_add(*change.added);
 }
 
 std::vector<Eigen::Vector2d> changed_set(std::span<const Eigen::Vector2d> set, const Change& change) {

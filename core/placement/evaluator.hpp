@@ -52,6 +52,8 @@ class TrajectoryEvaluator {
   double a(int t) const { return a_[t]; }
   // The stored set's outcome.
   Outcome outcome() const;
+  // The steps' box grown by the field of view, (x0, y0, x1, y1): a landmark outside it changes nothing here.
+  const Eigen::Vector4d& box() const { return area_; }
 
   // Recomputes the stored states for the set (from scratch).
   void reset(std::span<const Eigen::Vector2d> set);
@@ -88,15 +90,29 @@ class TrajectoryEvaluator {
   double reach_ = 0.0;           // the radius of the grids: the field of view's outer radius
   estimation::PointGrid steps_;  // x*_0..x*_T, radius fov
   Eigen::Vector4d area_;         // the steps' box grown by the field of view
-  std::vector<Eigen::Vector2d> set_;  // the stored landmarks
-  // Per step, the stored landmarks within reach as slots: a landmark's slot is given when it joins the set and
-  // never changes, so a removal renumbers only index_of_slot_ and the steps that could see it, and slots ascend
-  // with the set's order (a change adds last). Every trial step reads its landmarks here, with no grid query.
+  // Whether q is in area_: a landmark outside is within reach of no step.
+  bool in_area(const Eigen::Vector2d& q) const {
+    return q.x() >= area_[0] && q.y() >= area_[1] && q.x() <= area_[2] && q.y() <= area_[3];
+  }
+  // The stored set is kept only where a step can see it: its landmarks in area_ ("local"), in the set's order,
+  // each with its index in the whole set (ascending), so that a change far away costs this trajectory nothing
+  // beyond a search (an area's lanes are thousands, each near few of the landmarks).
+  int set_size_ = 0;
+  std::vector<int> set_index_;
+  std::vector<Eigen::Vector2d> local_;
+  // The local landmark at index j of the set, or -1 where j is not local.
+  int local_of(int j) const {
+    const auto it = std::lower_bound(set_index_.begin(), set_index_.end(), j);
+    return it != set_index_.end() && *it == j ? static_cast<int>(it - set_index_.begin()) : -1;
+  }
+  void local_add(const Eigen::Vector2d& l);
+  void local_erase(int j);
+  // Per step, the local landmarks within reach as slots: a landmark's slot is given when it joins and never
+  // changes, so a removal renumbers only index_of_slot_ and the steps that could see it, and slots ascend with
+  // the set's order (a change adds last). Every trial step reads its landmarks here, with no grid query.
   std::vector<std::vector<int>> near_slots_;
-  std::vector<int> index_of_slot_, slot_of_index_;
-  void slots_add(const Eigen::Vector2d& l);
-  void slots_erase(int j);
-  // Per stored landmark, its clearances (empty without occluders), owned by the cache: kept by position
+  std::vector<int> index_of_slot_, slot_of_local_;
+  // Per local landmark, its clearances (empty without occluders), owned by the cache: kept by position
   // across resets and changes, since a landmark that stays in the set keeps its sight lines.
   std::vector<const estimation::LandmarkSight*> sight_;
   std::map<std::pair<double, double>, std::unique_ptr<const estimation::LandmarkSight>> sight_cache_;

@@ -49,9 +49,9 @@ int index_of(std::span<const Eigen::Vector2d> set, const Eigen::Vector2d& l) {
 
 // With landmark j removed from the stored set: (trajectory, step) of the first failure, or (-1, -1).
 std::pair<int, int> first_failure_without(const Context& ctx, int j) {
-  for (size_t k = 0; k < ctx.trajectories.size(); ++k) {
+  for (int k : ctx.may_fail({{j, -1}, nullptr})) {
     const auto o = ctx.trajectories[k].with_change({{j, -1}, nullptr});
-    if (o.t_max < ctx.trajectories[k].T()) return {static_cast<int>(k), o.t_max + 1};
+    if (o.t_max < ctx.trajectories[k].T()) return {k, o.t_max + 1};
   }
   return {-1, -1};
 }
@@ -159,10 +159,8 @@ void remove_landmarks(Context& ctx, std::vector<Eigen::Vector2d>& set) {
     ++k;
     const int j = index_of(set, l);
     if (!ctx.holds_with({{j, -1}, nullptr})) continue;
-    auto trial = without(set, l);
-    if (ctx.options.redundancy && !acceptable(ctx, trial)) continue;
-    for (auto& tr : ctx.trajectories) tr.remove(j);
-    set = std::move(trial);
+    if (ctx.options.redundancy && !acceptable(ctx, without(set, l))) continue;
+    ctx.apply({{j, -1}, nullptr}, set);
   }
   ctx.removal_seconds = std::chrono::duration<double>(steady::now() - t0).count();
 }
