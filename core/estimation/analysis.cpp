@@ -222,9 +222,10 @@ ProjectAnalysis analyze(const project::Project& p) {
 }
 
 ProjectAnalysis analyze(const project::Project& p, const project::Project& before, const ProjectAnalysis& previous) {
-  // An area's lanes share one entry covariance that every landmark may change: they are analysed afresh.
-  if (!same_model(p, before) || previous.trajectories.size() != before.trajectories.size() || !p.areas.empty() ||
-      !before.areas.empty())
+  // An area's lanes and turns follow from the model and the areas alone (their entry covariance too), after
+  // the drawn routes in `previous`.
+  if (!same_model(p, before) || p.areas != before.areas || previous.trajectories.size() < before.trajectories.size() ||
+      (p.areas.empty() && previous.trajectories.size() != before.trajectories.size()))
     return analyze(p);
   const auto landmarks = p.landmark_positions();
   const auto dz = p.landmark_dz(), dz_before = before.landmark_dz();
@@ -246,7 +247,26 @@ ProjectAnalysis analyze(const project::Project& p, const project::Project& befor
   for (size_t i = 0; i < before.landmarks.size(); ++i)
     renumber[i] = new_index.count(before.landmarks[i].id) ? new_index[before.landmarks[i].id] : -1;
 
-  check_work(p, {});
+  // With the routes and areas as before, their steps passed the check before.
+  const bool same_work = p.trajectories == before.trajectories;
+  check_work(p, p.areas.empty() || same_work ? std::vector<LaneRoute>{} : area_lanes(p));
+  // A trajectory analysed before: again where a changed landmark is within reach of a step, else renumbered.
+  const auto again = [&](TrajectoryAnalysis ta) {
+    bool touched = false;
+    const double r = std::max(reach(ta.lin, dz), reach(ta.lin, dz_before));
+    for (const auto& q : changed)
+      for (size_t t = 0; t < ta.lin.x.size() && !touched; ++t)
+        touched = (ta.lin.x[t].head<2>() - q).squaredNorm() <= r * r;
+    if (touched) {
+      run_recursion(ta, landmarks, dz);
+    } else {
+      for (auto& vis : ta.apriori.visible) {
+        for (int& i : vis) i = renumber[i];
+        std::sort(vis.begin(), vis.end());
+      }
+    }
+    return ta;
+  };
   ProjectAnalysis out;
   const auto occluders = project_occluders(p);  // indexed once for every route analysed anew
   std::vector<char> used(before.trajectories.size(), 0);
@@ -266,22 +286,16 @@ ProjectAnalysis analyze(const project::Project& p, const project::Project& befor
       continue;
     }
     used[match] = 1;
-    TrajectoryAnalysis ta = previous.trajectories[match];
-    bool touched = false;
-    const double r = std::max(reach(ta.lin, dz), reach(ta.lin, dz_before));
-    for (const auto& q : changed)
-      for (size_t t = 0; t < ta.lin.x.size() && !touched; ++t)
-        touched = (ta.lin.x[t].head<2>() - q).squaredNorm() <= r * r;
-    if (touched) {
-      run_recursion(ta, landmarks, dz);
-    } else {
-      for (auto& vis : ta.apriori.visible) {
-        for (int& i : vis) i = renumber[i];
-        std::sort(vis.begin(), vis.end());
-      }
-    }
-    out.trajectories.push_back(std::move(ta));
+    out.trajectories.push_back(again(previous.trajectories[match]));
   }
+  // The lanes and turns, in the order linearize_project gives them.
+  out.trajectories.resize(out.trajectories.size() + previous.trajectories.size() - before.trajectories.size());
+  tbb::task_arena arena;  // an area has thousands of lanes
+  const size_t first = p.trajectories.size(), first_before = before.trajectories.size();
+  base::parallel_for(arena, first, out.trajectories.size(), [&](size_t i) {
+    out.trajectories[i] = again(previous.trajectories[first_before + i - first]);
+  });
+  out.areas = area_entries(p, out);
   return out;
 }
 

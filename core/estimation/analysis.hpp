@@ -40,7 +40,7 @@ struct ProjectAnalysis {
 };
 
 // The desired trajectories and their linearizations (no landmarks needed): the drawn routes, then every
-// area's lanes with the entry covariance of mu = 1 (settle_entry settles it).
+// area's lanes and turns, each from its area's entry covariance.
 // The occluders of the project's floor plan (its layers that occlude), indexed once; null when none.
 std::shared_ptr<const model::Occluders> project_occluders(const project::Project& p);
 

@@ -147,6 +147,10 @@ bool SightTest::blocked(const Eigen::Vector2d& l, double l_z) const {
   });
 }
 
+namespace {
+constexpr double clearance_tolerance = 1e-2;  // relative
+}  // namespace
+
 double sight_clearance(const model::Occluders& occluders, const Eigen::Vector2d& centre, double h_s,
                        const Eigen::Vector2d& l, double l_z, double cap) {
   if (occluders.empty()) return cap;
@@ -166,8 +170,11 @@ double sight_clearance(const model::Occluders& occluders, const Eigen::Vector2d&
       // The hull for a disc of radius r about the centre: conv(D(p, (1 - s1) r) u D(q, (1 - s2) r)).
       auto meets = [&](double r) { return segment_meets_disc_hull(a, b, p, (1.0 - s1) * r, q, (1.0 - s2) * r); };
       if (!meets(clearance)) continue;
-      double lo = 0.0, hi = clearance;  // lo never meets (a piece that touches at 0 is crossed or on the line)
-      for (int i = 0; i < 30 && hi - lo > 1e-6 * hi; ++i) {
+      // lo never meets (a piece that touches at 0 is crossed or on the line). The clearance is a lower bound
+      // that spares the exact test where the ellipse stays inside it, so 1% of it is close enough: an ellipse
+      // between lo and the true clearance is tested exactly, with the same answer.
+      double lo = 0.0, hi = clearance;
+      for (int i = 0; i < 30 && hi - lo > clearance_tolerance * hi; ++i) {
         const double mid = 0.5 * (lo + hi);
         (meets(mid) ? hi : lo) = mid;
       }

@@ -41,7 +41,7 @@ class SightTest {
 // an edge (docs/model.md, Line of sight, "Clearances"). Negative: the line from `centre` (the sensor at h_s)
 // to the landmark at (l, l_z) crosses an edge below that edge's height, so the test is blocked for every
 // ellipse around `centre` (the line's point at s lies in E_s). Otherwise the largest radius r, at most `cap`,
-// for which no edge meets the hull that the disc D(centre, r) gives: E lies in the disc of its major
+// for which no edge meets the hull that the disc D(centre, r) gives, to within 1% below it: E lies in the disc of its major
 // semi-axis rho, so E's hull lies in that disc's, and an ellipse with rho below the clearance sees the landmark.
 double sight_clearance(const model::Occluders& occluders, const Eigen::Vector2d& centre, double h_s,
                        const Eigen::Vector2d& l, double l_z, double cap);

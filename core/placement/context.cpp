@@ -66,7 +66,7 @@ void Context::reset_all(std::span<const Eigen::Vector2d> set) {
 }
 
 void Context::add_all(const Eigen::Vector2d& l) {
-  parallel(static_cast<int>(trajectories.size()), [&](int i) { trajectories[i].add(l); });
+  apply_all({{-1, -1}, &l});
   stored.push_back(l);
   note_stored();
 }
@@ -119,8 +119,18 @@ bool Context::holds_with_from(const Change& change, int first) const {
   return true;
 }
 
+void Context::apply_all(const Change& change) {
+  const std::vector<int> near = affected(change);
+  parallel(static_cast<int>(trajectories.size()), [&](int i) {
+    if (std::binary_search(near.begin(), near.end(), i))
+      trajectories[i].apply(change);
+    else
+      trajectories[i].apply_far(change);
+  });
+}
+
 void Context::apply(const Change& change, std::vector<Eigen::Vector2d>& set) {
-  parallel(static_cast<int>(trajectories.size()), [&](int i) { trajectories[i].apply(change); });
+  apply_all(change);
   set = changed_set(set, change);
   stored = changed_set(stored, change);
   note_stored();

@@ -235,6 +235,13 @@ void TrajectoryEvaluator::apply(const Change& change) {
   if (change.added) local_add(*change.added);
 }
 
+void TrajectoryEvaluator::apply_far(const Change& change) {
+  const auto [r0, r1] = std::minmax(change.removed[0], change.removed[1]);
+  for (int j : {r1, r0 != r1 ? r0 : -1})
+    if (j >= 0) local_erase(j);
+  if (change.added) ++set_size_;
+}
+
 std::vector<Eigen::Vector2d> changed_set(std::span<const Eigen::Vector2d> set, const Change& change) {
   std::vector<Eigen::Vector2d> out;
   for (int i = 0; i < static_cast<int>(set.size()); ++i)

@@ -67,6 +67,8 @@ class TrajectoryEvaluator {
   // The stored set with `change` made, updated in place: the removed landmarks go (later indices move down),
   // the added one comes last.
   void apply(const Change& change);
+  // The same where no changed landmark is in box(): no step sees it, so only the set's indices move.
+  void apply_far(const Change& change);
   // A set evaluated from scratch, stopping at the first failure (no stored state used or changed).
   Outcome evaluate(std::span<const Eigen::Vector2d> set) const;
 

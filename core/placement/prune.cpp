@@ -2,6 +2,7 @@
 // landmarks so that further removals keep it. Never worse than the greedy alone: every change is
 // accepted only when the whole set still passes.
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <map>
 #include <optional>
@@ -12,18 +13,19 @@ namespace waymark::placement {
 namespace {
 
 // How many (trajectory, step) pairs observe each landmark.
-std::vector<long> usefulness(const Context& ctx, std::span<const Eigen::Vector2d> set) {
-  std::vector<long> uses(set.size(), 0);
-  for (const auto& tr : ctx.trajectories) {
-    const auto r = estimation::apriori_covariances(tr.lin(), set, true);
+std::vector<long> usefulness(Context& ctx, std::span<const Eigen::Vector2d> set) {
+  // Integer counts: their sum does not depend on the order the threads add them in.
+  std::vector<std::atomic<long>> uses(set.size());
+  ctx.parallel(static_cast<int>(ctx.trajectories.size()), [&](int k) {
+    const auto r = estimation::apriori_covariances(ctx.trajectories[k].lin(), set, true);
     for (const auto& vis : r.visible)
-      for (int i : vis) ++uses[i];
-  }
-  return uses;
+      for (int i : vis) uses[i].fetch_add(1, std::memory_order_relaxed);
+  });
+  return {uses.begin(), uses.end()};
 }
 
 // Placed landmarks ordered least useful first (ties: later placed first).
-std::vector<Eigen::Vector2d> by_usefulness(const Context& ctx, std::span<const Eigen::Vector2d> set) {
+std::vector<Eigen::Vector2d> by_usefulness(Context& ctx, std::span<const Eigen::Vector2d> set) {
   const auto uses = usefulness(ctx, set);
   std::vector<int> idx;
   for (int i = ctx.fixed_count; i < static_cast<int>(set.size()); ++i) idx.push_back(i);

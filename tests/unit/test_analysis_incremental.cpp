@@ -53,3 +53,40 @@ TEST(IncrementalAnalysis, EveryKindOfEditAgreesWithAFullAnalysis) {
     expect_same(estimation::analyze(p, before, previous), estimation::analyze(p), what);
   }
 }
+
+// A free-navigation area's lanes and turns are kept from the analysis before, and analysed again only where a
+// changed landmark is within reach; the areas' summary follows.
+TEST(IncrementalAnalysis, AnAreasLanesAndTurnsAgreeWithAFullAnalysis) {
+  auto before = project::load_project(std::string(WAYMARK_SOURCE_DIR) + "/projects/warehouse-60x40-amr.json").project;
+  before.areas[0].outline = model::rectangle(0, 0, 20, 12);  // a corner of the hall: quick, with racks and turns
+  before.trajectories = warehouse().trajectories;
+  before.trajectories.resize(1);
+  const auto previous = estimation::analyze(before);
+  ASSERT_GT(previous.areas.at(0).turns, 0);
+  const std::vector<std::pair<const char*, std::function<void(project::Project&)>>> edits{
+      {"nothing", [](project::Project&) {}},
+      {"landmark moved", [](project::Project& p) { p.landmarks[3].x += 0.4; }},
+      {"landmark removed", [](project::Project& p) { p.landmarks.erase(p.landmarks.begin()); }},
+      {"landmark added",
+       [](project::Project& p) {
+         project::Landmark l;
+         l.id = "NEW";
+         l.x = 6.0, l.y = 5.0;
+         p.landmarks.insert(p.landmarks.begin(), l);
+       }},
+      {"waypoint moved", [](project::Project& p) { p.trajectories[0].waypoints[1].p.x() += 0.5; }},
+      {"area changed", [](project::Project& p) { p.areas[0].outline[2].x() -= 2.0; }},
+      {"robot radius changed", [](project::Project& p) { p.robot.radius += 0.1; }},
+  };
+  for (const auto& [what, edit] : edits) {
+    auto p = before;
+    edit(p);
+    const auto got = estimation::analyze(p, before, previous), want = estimation::analyze(p);
+    expect_same(got, want, what);
+    ASSERT_EQ(got.areas.size(), want.areas.size()) << what;
+    EXPECT_EQ(got.areas[0].holding_text(), want.areas[0].holding_text()) << what;
+    EXPECT_EQ(got.areas[0].carry, want.areas[0].carry) << what;
+    EXPECT_EQ(got.areas[0].length, want.areas[0].length) << what;
+    EXPECT_EQ(got.trajectories.back().trajectory.name, want.trajectories.back().trajectory.name) << what;
+  }
+}

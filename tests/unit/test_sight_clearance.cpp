@@ -73,7 +73,8 @@ TEST(SightClearance, DecidesTheHullTestWhereItSaysItDoes) {
 }
 
 TEST(SightClearance, IsTheLargestClearRadius) {
-  // For a disc-shaped ellipse the clearance is exact: a disc 0.1% larger than it meets an edge's hull.
+  // For a disc-shaped ellipse the clearance is the largest clear radius to within 1% below: a disc 1.1% larger
+  // than it meets an edge's hull.
   std::mt19937_64 rng(5);
   const model::Occluders occ(random_site(rng));
   std::uniform_real_distribution<double> u(0.0, 40.0), z(0.0, 5.0);
@@ -87,7 +88,7 @@ TEST(SightClearance, IsTheLargestClearRadius) {
     ++checked;
     auto disc = [&](double rho) { return Matrix2d::Identity() * (rho / c) * (rho / c); };
     EXPECT_FALSE(estimation::SightTest(occ, disc(0.999 * clearance), centre, c, h_s).blocked(l, l_z)) << trial;
-    EXPECT_TRUE(estimation::SightTest(occ, disc(1.001 * clearance), centre, c, h_s).blocked(l, l_z)) << trial;
+    EXPECT_TRUE(estimation::SightTest(occ, disc(1.011 * clearance), centre, c, h_s).blocked(l, l_z)) << trial;
   }
   EXPECT_GT(checked, 200);
 }
