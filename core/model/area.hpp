@@ -53,7 +53,8 @@ struct Lane {
 std::vector<Lane> lane_lattice(const Area& area, const Obstacles& obstacles, double radius);
 
 // A robot turns from one lattice line to another only at a crossing of two turn lines: the lines whose k is a
-// multiple of turn_line_every (docs/model.md, Free navigation, Turns), so turns are about turn_spacing apart.
+// multiple of turn_line_every (docs/model.md, Free navigation, Turns), so that turn lines are about turn_spacing
+// apart with up to 8 headings, and that times headings / 8 with more.
 inline constexpr double turn_spacing = 3.0;  // m
 int turn_line_every(const Area& area);
 // A turn piece's legs are at least this long: a crossing nearer a lane's end has no turn there.

@@ -72,7 +72,10 @@ std::pair<double, double> around(const std::vector<double>& cuts, double s) {
 }  // namespace
 
 int turn_line_every(const Area& area) {
-  return std::max(1, static_cast<int>(std::lround(turn_spacing / area.lane_spacing)));
+  // With more directions than 4 lines, each line crosses more of the others: turns are kept as many per square
+  // metre as with 8 headings by spacing the turn lines wider.
+  const double lines = 0.5 * area.headings;
+  return std::max(1, static_cast<int>(std::lround(turn_spacing * std::max(1.0, lines / 4.0) / area.lane_spacing)));
 }
 
 Lattice lattice_with_turns(const Area& area, const Obstacles& obstacles, double radius) {

@@ -202,9 +202,10 @@ model::Area read_area(JsonReader r, size_t index, const model::RobotProfile& rob
     if (a.headings < 2 || a.headings > model::max_headings || a.headings % 2 != 0)
       v.fail("headings must be an even number from 2 to 72 (every lane direction in both senses)");
   }
-  // Bounded work before any lane is made: the lattice is about area / spacing metres per heading.
-  const double steps =
-      model::polygon_area(a.outline) / a.lane_spacing * a.headings / (a.speed.value_or(robot.cruise_speed) * robot.dt);
+  // Bounded work before any lane is made: the lattice is about area / spacing metres per heading, and its turns
+  // add about 2 / m of that (m: turn_line_every; 8 turns per crossing, each about the gap between crossings).
+  const double steps = model::polygon_area(a.outline) / a.lane_spacing * a.headings *
+                       (1.0 + 2.0 / model::turn_line_every(a)) / (a.speed.value_or(robot.cruise_speed) * robot.dt);
   if (steps > model::max_project_steps)
     r.at(r.has("lane_spacing") ? "lane_spacing" : "outline")
         .fail("its lanes would need about " + std::to_string(static_cast<long long>(steps)) + " steps, more than the " +

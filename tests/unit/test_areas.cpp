@@ -63,6 +63,9 @@ TEST(LaneLattice, RectangleGivesTheLinesOfTheSpacingInsideTheClearance) {
 TEST(LaneLattice, TurnsRunBetweenTheCutsAroundEachCrossingOfTurnLines) {
   const model::Area a = rect_area(10, 6);
   EXPECT_EQ(model::turn_line_every(a), 3);
+  model::Area fine = a;
+  fine.headings = 72;  // 36 lines through a point: every 27th line turns, as many turns per square metre as 8 give
+  EXPECT_EQ(model::turn_line_every(fine), 27);
   const auto lattice = model::lattice_with_turns(a, {}, 0.3);
   ASSERT_EQ(lattice.lanes.size(), 28u + 4u) << "y = 3, both senses, cut into three pieces";
   ASSERT_EQ(lattice.turns.size(), 3u * 8u);
