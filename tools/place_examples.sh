@@ -31,3 +31,10 @@ for f in projects/warehouse-60x40.json projects/distribution-centre-240x160.json
   summary=$("$waymark" place "$f" -o "$f" --threads 1 2>/dev/null)
   echo "$f: ${summary%%$'\n'*}"
 done
+# The free-navigation examples: the 60x40 hall as one area, ceiling camera markers and NAV350 reflectors
+# (tools/make_amr_examples.py writes them without landmarks).
+python3 tools/make_amr_examples.py >/dev/null
+for f in projects/warehouse-60x40-amr.json projects/warehouse-60x40-nav350-amr.json; do
+  summary=$("$waymark" place "$f" -o "$f" --threads 1 2>/dev/null)
+  echo "$f: ${summary%%$'\n'*}"
+done
