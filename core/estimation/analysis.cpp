@@ -292,9 +292,8 @@ ProjectAnalysis analyze(const project::Project& p, const project::Project& befor
   out.trajectories.resize(out.trajectories.size() + previous.trajectories.size() - before.trajectories.size());
   tbb::task_arena arena;  // an area has thousands of lanes
   const size_t first = p.trajectories.size(), first_before = before.trajectories.size();
-  base::parallel_for(arena, first, out.trajectories.size(), [&](size_t i) {
-    out.trajectories[i] = again(previous.trajectories[first_before + i - first]);
-  });
+  base::parallel_for(arena, first, out.trajectories.size(),
+                     [&](size_t i) { out.trajectories[i] = again(previous.trajectories[first_before + i - first]); });
   out.areas = area_entries(p, out);
   return out;
 }

@@ -27,16 +27,16 @@ std::vector<Meet> meets(const Area& area, const std::vector<Lane>& lanes, int ev
   const int half = area.headings / 2;  // H and H + 180 share their lines
   const double w = area.lane_spacing;
   std::vector<Meet> out;
-  for (const auto& [line, from] : on_line)
-    for (size_t i : from) {
+  for (const auto& line : on_line)
+    for (size_t i : line.second) {
       const Lane& l = lanes[i];
       const Point d = direction(l.heading_deg);
       for (int j = 0; j < area.headings; ++j) {
         if (j % half == l.heading_index % half) continue;
         const Point d2 = direction(360.0 * j / area.headings), n2(-d2.y(), d2.x());
         const double u0 = n2.dot(l.a), u1 = n2.dot(l.b);
-        for (int k = static_cast<int>(std::ceil(std::min(u0, u1) / w)); k <= static_cast<int>(std::floor(std::max(u0, u1) / w));
-             ++k) {
+        for (int k = static_cast<int>(std::ceil(std::min(u0, u1) / w));
+             k <= static_cast<int>(std::floor(std::max(u0, u1) / w)); ++k) {
           if (k % every != 0) continue;
           const auto other = on_line.find({j, k});
           if (other == on_line.end()) continue;

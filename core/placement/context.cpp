@@ -133,7 +133,7 @@ void Context::apply_all(const Change& change) {
 void Context::apply(const Change& change, std::vector<Eigen::Vector2d>& set) {
   apply_all(change);
   set = changed_set(set, change);
-  stored = changed_set(stored, change);
+  stored = set;
   note_stored();
 }
 

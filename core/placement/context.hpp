@@ -48,7 +48,7 @@ struct Context {
   void apply(const Change& change, std::vector<Eigen::Vector2d>& set);
   // The first trajectory whose guarantee fails with the stored set, or -1.
   int first_failing() const;
-  void note_stored();  // stored_failing after a change
+  void note_stored();                    // stored_failing after a change
   void apply_all(const Change& change);  // on every trajectory; `stored` follows in the caller
   void report(const std::string& stage, std::span<const Eigen::Vector2d> set, double fraction) const;
   void check_cancel() const { base::check(options.cancel); }

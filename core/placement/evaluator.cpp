@@ -99,8 +99,9 @@ void TrajectoryEvaluator::adopt(std::span<const Eigen::Vector2d> points) {
 }
 
 estimation::StepLandmarks TrajectoryEvaluator::observed(const Change& change) const {
-  return {local_, nullptr, {local_of(change.removed[0]), local_of(change.removed[1])}, change.added, {}, sight_,
-          &near_slots_, index_of_slot_};
+  return {
+      local_,       nullptr,       {local_of(change.removed[0]), local_of(change.removed[1])}, change.added, {}, sight_,
+      &near_slots_, index_of_slot_};
 }
 
 Outcome TrajectoryEvaluator::outcome() const {
@@ -195,7 +196,8 @@ bool TrajectoryEvaluator::sees_change(int t, const Change& change) const {
   const estimation::StepView view(lin_, t, S);
   if (change.added && view.sees(*change.added, lin_.dz, nullptr)) return true;
   for (int j : change.removed)
-    if (const int k = j >= 0 ? local_of(j) : -1; k >= 0 && view.sees(local_[k], lin_.dz, sight_.empty() ? nullptr : sight_[k]))
+    if (const int k = j >= 0 ? local_of(j) : -1;
+        k >= 0 && view.sees(local_[k], lin_.dz, sight_.empty() ? nullptr : sight_[k]))
       return true;
   return false;
 }
@@ -227,19 +229,20 @@ void TrajectoryEvaluator::remove(int j) { apply({{j, -1}, nullptr}); }
 
 void TrajectoryEvaluator::apply(const Change& change) {
   commit(change);
+  store(change);
+}
+
+// No step sees the change, so the states stay: only the stored set follows it (a landmark outside box() is
+// just counted).
+void TrajectoryEvaluator::apply_far(const Change& change) { store(change); }
+
+void TrajectoryEvaluator::store(const Change& change) {
   // changed_set's order: the removed go (the higher index first, so the other keeps its), the added comes last;
   // the clearances follow their landmarks.
   const auto [r0, r1] = std::minmax(change.removed[0], change.removed[1]);
   for (int j : {r1, r0 != r1 ? r0 : -1})
     if (j >= 0) local_erase(j);
   if (change.added) local_add(*change.added);
-}
-
-void TrajectoryEvaluator::apply_far(const Change& change) {
-  const auto [r0, r1] = std::minmax(change.removed[0], change.removed[1]);
-  for (int j : {r1, r0 != r1 ? r0 : -1})
-    if (j >= 0) local_erase(j);
-  if (change.added) ++set_size_;
 }
 
 std::vector<Eigen::Vector2d> changed_set(std::span<const Eigen::Vector2d> set, const Change& change) {

@@ -108,6 +108,7 @@ class TrajectoryEvaluator {
     return it != set_index_.end() && *it == j ? static_cast<int>(it - set_index_.begin()) : -1;
   }
   void local_add(const Eigen::Vector2d& l);
+  void store(const Change& change);  // the stored set after `change`, the states as they are
   void local_erase(int j);
   // Per step, the local landmarks within reach as slots: a landmark's slot is given when it joins and never
   // changes, so a removal renumbers only index_of_slot_ and the steps that could see it, and slots ascend with

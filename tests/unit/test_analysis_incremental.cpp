@@ -27,26 +27,37 @@ void expect_same(const estimation::ProjectAnalysis& got, const estimation::Proje
   }
 }
 
+using Edit = std::pair<const char*, std::function<void(project::Project&)>>;
+
+// No edit, then landmark `moved` shifted by dx, landmark `removed` taken out, and one added at `at`.
+std::vector<Edit> marker_edits(size_t moved, double dx, size_t removed, Eigen::Vector2d at) {
+  return {
+      {"nothing", [](project::Project&) {}},
+      {"landmark moved", [=](project::Project& p) { p.landmarks[moved].x += dx; }},
+      {"landmark removed",
+       [=](project::Project& p) { p.landmarks.erase(p.landmarks.begin() + static_cast<long>(removed)); }},
+      {"landmark added",
+       [=](project::Project& p) {
+         project::Landmark l;
+         l.id = "NEW";
+         l.x = at.x(), l.y = at.y();
+         p.landmarks.insert(p.landmarks.begin(), l);
+       }},
+  };
+}
+
 }  // namespace
 
 TEST(IncrementalAnalysis, EveryKindOfEditAgreesWithAFullAnalysis) {
   const auto before = warehouse();
   const auto previous = estimation::analyze(before);
-  const std::vector<std::pair<const char*, std::function<void(project::Project&)>>> edits{
-      {"nothing", [](project::Project&) {}},
-      {"landmark moved", [](project::Project& p) { p.landmarks[7].x += 0.3; }},
-      {"landmark removed", [](project::Project& p) { p.landmarks.erase(p.landmarks.begin() + 2); }},
-      {"landmark added",
-       [](project::Project& p) {
-         project::Landmark l;
-         l.id = "NEW";
-         l.x = 30.0, l.y = 20.0;
-         p.landmarks.insert(p.landmarks.begin(), l);
-       }},
-      {"waypoint moved", [](project::Project& p) { p.trajectories[1].waypoints[2].p.x() += 0.5; }},
-      {"trajectory removed", [](project::Project& p) { p.trajectories.erase(p.trajectories.begin()); }},
-      {"robot changed", [](project::Project& p) { p.robot.sigma_r *= 1.1; }},
-  };
+  auto edits = marker_edits(7, 0.3, 2, {30.0, 20.0});
+  edits.insert(edits.end(),
+               {
+                   {"waypoint moved", [](project::Project& p) { p.trajectories[1].waypoints[2].p.x() += 0.5; }},
+                   {"trajectory removed", [](project::Project& p) { p.trajectories.erase(p.trajectories.begin()); }},
+                   {"robot changed", [](project::Project& p) { p.robot.sigma_r *= 1.1; }},
+               });
   for (const auto& [what, edit] : edits) {
     auto p = before;
     edit(p);
@@ -63,21 +74,13 @@ TEST(IncrementalAnalysis, AnAreasLanesAndTurnsAgreeWithAFullAnalysis) {
   before.trajectories.resize(1);
   const auto previous = estimation::analyze(before);
   ASSERT_GT(previous.areas.at(0).turns, 0);
-  const std::vector<std::pair<const char*, std::function<void(project::Project&)>>> edits{
-      {"nothing", [](project::Project&) {}},
-      {"landmark moved", [](project::Project& p) { p.landmarks[3].x += 0.4; }},
-      {"landmark removed", [](project::Project& p) { p.landmarks.erase(p.landmarks.begin()); }},
-      {"landmark added",
-       [](project::Project& p) {
-         project::Landmark l;
-         l.id = "NEW";
-         l.x = 6.0, l.y = 5.0;
-         p.landmarks.insert(p.landmarks.begin(), l);
-       }},
-      {"waypoint moved", [](project::Project& p) { p.trajectories[0].waypoints[1].p.x() += 0.5; }},
-      {"area changed", [](project::Project& p) { p.areas[0].outline[2].x() -= 2.0; }},
-      {"robot radius changed", [](project::Project& p) { p.robot.radius += 0.1; }},
-  };
+  auto edits = marker_edits(3, 0.4, 0, {6.0, 5.0});
+  edits.insert(edits.end(),
+               {
+                   {"waypoint moved", [](project::Project& p) { p.trajectories[0].waypoints[1].p.x() += 0.5; }},
+                   {"area changed", [](project::Project& p) { p.areas[0].outline[2].x() -= 2.0; }},
+                   {"robot radius changed", [](project::Project& p) { p.robot.radius += 0.1; }},
+               });
   for (const auto& [what, edit] : edits) {
     auto p = before;
     edit(p);
