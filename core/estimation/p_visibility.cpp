@@ -216,10 +216,10 @@ bool VisibilityTest::operator()(const Eigen::Vector2d& landmark, const model::An
   const double l2 = -sn_ * rel.x() + cs_ * rel.y();
   // The ellipse's radius towards the landmark: the nearest ellipse point is no farther than d less it (and no
   // nearer than d less the major semi-axis), which decides most nearest-distance tests without the bisection.
-  const double towards = d > 0.0 && minor_ > 0.0
-                             ? 1.0 / std::sqrt((l1 / d) * (l1 / d) / (major * major) +
-                                               (l2 / d) * (l2 / d) / (minor_ * minor_))
-                             : 0.0;
+  const double towards =
+      d > 0.0 && minor_ > 0.0
+          ? 1.0 / std::sqrt((l1 / d) * (l1 / d) / (major * major) + (l2 / d) * (l2 / d) / (minor_ * minor_))
+          : 0.0;
   auto nearer_than = [&](double r) {
     return d - towards < r || (d - major < r && nearest_ellipse_distance_below(major, minor_, l1, l2, r));
   };
@@ -235,6 +235,10 @@ bool VisibilityTest::operator()(const Eigen::Vector2d& landmark, const model::An
   // The ellipse point straight behind the centre (seen from the landmark) is at least as far as d plus
   // the ellipse's radius in that direction: a cheap rejection before the quartic.
   if (towards > 0.0 && d + towards > fov) return false;
+  // And no point is farther than sqrt(d^2 + 2 |(a l1, b l2)| + a^2) (Cauchy-Schwarz on the cross term of
+  // |(a cos phi, b sin phi) - l|^2), which accepts most of the rest before the quartic.
+  const double cross = std::hypot(major * l1, minor_ * l2);
+  if (d2 + 2.0 * cross + major * major <= fov * fov) return true;
   return farthest_ellipse_distance(major, minor_, l1, l2) <= fov;
 }
 

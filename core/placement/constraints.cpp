@@ -16,26 +16,73 @@ Constraints Constraints::of(const project::Project& p) {
   c.allowed = p.mounting.allowed;
   c.forbidden = p.mounting.forbidden;
   c.min_spacing = p.mounting.min_spacing;
-  for (const auto& poly : c.forbidden) {
-    Eigen::Vector4d box(1e300, 1e300, -1e300, -1e300);
-    for (const auto& q : poly)
-      box << std::min(box[0], q.x()), std::min(box[1], q.y()), std::max(box[2], q.x()), std::max(box[3], q.y());
-    c.forbidden_boxes.push_back(box);
-  }
+  c.index_forbidden();
   // A surface-mounted profile's candidates stand in front of their faces, outside; the baselines and the
   // markers --extend keeps are held to the material as well (issue 45).
   c.occupied = estimation::project_occluders(p);
   return c;
 }
 
+void Constraints::index_forbidden() {
+  forbidden_boxes.clear();
+  for (const auto& poly : forbidden) {
+    Eigen::Vector4d box(1e300, 1e300, -1e300, -1e300);
+    for (const auto& q : poly)
+      box << std::min(box[0], q.x()), std::min(box[1], q.y()), std::max(box[2], q.x()), std::max(box[3], q.y());
+    forbidden_boxes.push_back(box);
+  }
+  forbidden_cells.clear();
+  const double w = bounds[2] - bounds[0], h = bounds[3] - bounds[1];
+  if (forbidden.size() < 16 || !(w > 0.0 && h > 0.0)) return;  // a few zones: four comparisons each
+  // About as many cells as zones, so that a cell holds few of them (at most 512 x 512).
+  forbidden_cell = std::max(std::sqrt(w * h / static_cast<double>(forbidden.size())), std::max(w, h) / 512.0);
+  forbidden_columns = static_cast<int>(std::floor(w / forbidden_cell)) + 1;
+  const int rows = static_cast<int>(std::floor(h / forbidden_cell)) + 1;
+  forbidden_cells.assign(static_cast<size_t>(forbidden_columns) * rows, {});
+  const auto cell = [&](double v, double origin, int n) {
+    return std::clamp(static_cast<int>(std::floor((v - origin) / forbidden_cell)), 0, n - 1);
+  };
+  for (size_t i = 0; i < forbidden_boxes.size(); ++i) {
+    const auto& b = forbidden_boxes[i];
+    if (b[2] < bounds[0] || b[0] > bounds[2] || b[3] < bounds[1] || b[1] > bounds[3]) continue;  // outside the hall
+    for (int r = cell(b[1], bounds[1], rows); r <= cell(b[3], bounds[1], rows); ++r)
+      for (int k = cell(b[0], bounds[0], forbidden_columns); k <= cell(b[2], bounds[0], forbidden_columns); ++k)
+        forbidden_cells[static_cast<size_t>(r) * forbidden_columns + k].push_back(static_cast<int>(i));
+  }
+}
+
+bool Constraints::in_forbidden(const Eigen::Vector2d& l) const {
+  const auto inside = [&](size_t i) {
+    if (i < forbidden_boxes.size()) {
+      const auto& b = forbidden_boxes[i];
+      if (l.x() < b[0] || l.x() > b[2] || l.y() < b[1] || l.y() > b[3]) return false;
+    }
+    return model::contains(forbidden[i], l);
+  };
+  if (forbidden_cells.empty()) {
+    for (size_t i = 0; i < forbidden.size(); ++i)
+      if (inside(i)) return true;
+    return false;
+  }
+  // l is inside the hall here (mountable tests it first).
+  const int rows = static_cast<int>(forbidden_cells.size()) / forbidden_columns;
+  const int r = std::clamp(static_cast<int>(std::floor((l.y() - bounds[1]) / forbidden_cell)), 0, rows - 1);
+  const int k =
+      std::clamp(static_cast<int>(std::floor((l.x() - bounds[0]) / forbidden_cell)), 0, forbidden_columns - 1);
+  for (int i : forbidden_cells[static_cast<size_t>(r) * forbidden_columns + k])
+    if (inside(i)) return true;
+  return false;
+}
+
 std::vector<std::string> mounting_warnings(const project::Project& p) {
   std::vector<std::string> out;
   if (!p.robot.surface_mounted || !p.mounting_surfaces().empty()) return out;
-  const std::string why = !p.floorplan                        ? "the project has no floor plan"
+  const std::string why = !p.floorplan                                          ? "the project has no floor plan"
                           : p.mounting.surfaces && p.mounting.surfaces->empty() ? "/mounting/surfaces is empty"
-                                                                               : "no layer of the floor plan occludes";
-  out.push_back("/robot: profile \"" + p.robot.name + "\" mounts its landmarks on surfaces (walls, posts, racks), but " +
-                why + ": they are placed at free spots instead, on the routes themselves included (import the floor "
+                                                                                : "no layer of the floor plan occludes";
+  out.push_back("/robot: profile \"" + p.robot.name +
+                "\" mounts its landmarks on surfaces (walls, posts, racks), but " + why +
+                ": they are placed at free spots instead, on the routes themselves included (import the floor "
                 "plan, or name its layers in mounting.surfaces)");
   return out;
 }
@@ -47,9 +94,10 @@ KeptMarkerWarnings kept_marker_warnings(const project::Project& p) {
     const auto& l = p.landmarks[i];
     const std::string why = c.why_not(l.position());
     if (!why.empty())
-      out.each.push_back(base::format("/landmarks/%zu: kept marker %s at (%.2f, %.2f) is %s; an extension keeps every "
-                                      "marker: move or delete it",
-                                      i, l.id.c_str(), l.x, l.y, why.c_str()));
+      out.each.push_back(
+          base::format("/landmarks/%zu: kept marker %s at (%.2f, %.2f) is %s; an extension keeps every "
+                       "marker: move or delete it",
+                       i, l.id.c_str(), l.x, l.y, why.c_str()));
   }
   const size_t n = out.each.size();
   if (n > 0)
@@ -81,13 +129,7 @@ bool Constraints::mountable(const Eigen::Vector2d& l) const {
     for (const auto& poly : allowed) in = in || model::contains(poly, l);
     if (!in) return false;
   }
-  for (size_t i = 0; i < forbidden.size(); ++i) {
-    if (i < forbidden_boxes.size()) {
-      const auto& b = forbidden_boxes[i];
-      if (l.x() < b[0] || l.x() > b[2] || l.y() < b[1] || l.y() > b[3]) continue;
-    }
-    if (model::contains(forbidden[i], l)) return false;
-  }
+  if (in_forbidden(l)) return false;
   if (occupied && occupied->in_material(l)) return false;
   if (path_clearance > 0.0) {
     thread_local std::vector<int> near;
@@ -99,11 +141,19 @@ bool Constraints::mountable(const Eigen::Vector2d& l) const {
 
 bool Constraints::admissible(const Eigen::Vector2d& l, std::span<const Eigen::Vector2d> others) const {
   if (!mountable(l)) return false;
-  // Two landmarks at one spot are one landmark: never stack them even with no spacing asked.
-  const double spacing = std::max(min_spacing, 1e-3);
+  const double d = spacing();
   for (const auto& o : others)
-    if ((o - l).squaredNorm() < spacing * spacing) return false;
+    if ((o - l).squaredNorm() < d * d) return false;
   return true;
+}
+
+std::vector<Eigen::Vector2d> Constraints::spacing_neighbours(const Eigen::Vector2d& c, double r,
+                                                             std::span<const Eigen::Vector2d> others) const {
+  const double reach = r + spacing();
+  std::vector<Eigen::Vector2d> out;
+  for (const auto& o : others)
+    if ((o - c).squaredNorm() <= reach * reach) out.push_back(o);
+  return out;
 }
 
 namespace {

@@ -64,10 +64,13 @@ Candidate polish(const Context& ctx, const TrajectoryEvaluator& tr, const Candid
 }
 
 // The best landmark for trajectory k, searched around x*_{t_max+1}.
-Candidate search(Context& ctx, int k, std::span<const Eigen::Vector2d> set) {
+Candidate search(Context& ctx, int k, std::span<const Eigen::Vector2d> all) {
   const TrajectoryEvaluator& tr = ctx.trajectories[k];
   const Eigen::Vector2d centre = tr.lin().x[tr.t_max() + 1].head<2>();
   const double h = ctx.fov / 5.0;
+  // Every point tried lies within fov of the centre plus a polish box's diagonal (h sqrt 2).
+  const std::vector<Eigen::Vector2d> near = ctx.constraints.spacing_neighbours(centre, ctx.fov + 2.0 * h, all);
+  const std::span<const Eigen::Vector2d> set = near;
   const auto grid = ctx.constraints.spots(centre, ctx.fov, h, set);
   std::vector<Candidate> scored(grid.size());
   ctx.parallel(static_cast<int>(grid.size()), [&](int i) { scored[i] = {grid[i], tr.with_candidate(grid[i]), true}; });

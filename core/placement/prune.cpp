@@ -94,10 +94,15 @@ std::optional<Move> removal_by_move(Context& ctx, std::span<const Eigen::Vector2
   // On surfaces the spots are the surface points, one per cell: larger cells keep their number near the grid's.
   const double h = ctx.fov / (ctx.constraints.on_surfaces() ? 3.0 : 4.0);
   std::map<std::pair<double, double>, bool> bound;  // spot -> the set less j plus the spot holds
+  // The spots' spacing is to the set less i and j, and only its landmarks near the spots can be too near.
+  std::vector<int> near;
+  const double reach = ctx.fov + ctx.constraints.spacing();
+  for (int m = 0; m < static_cast<int>(set.size()); ++m)
+    if (m != j && (set[m] - centre).squaredNorm() <= reach * reach) near.push_back(m);
   for (int i : movers) {
     std::vector<Eigen::Vector2d> rest;
-    for (int m = 0; m < static_cast<int>(set.size()); ++m)
-      if (m != i && m != j) rest.push_back(set[m]);
+    for (int m : near)
+      if (m != i) rest.push_back(set[m]);
     const std::vector<Eigen::Vector2d> spots = ctx.constraints.spots(centre, ctx.fov, h, rest);
     std::vector<Eigen::Vector2d> unknown;
     for (const auto& q : spots)
