@@ -59,12 +59,12 @@ bool Constraints::in_forbidden(const Eigen::Vector2d& l) const {
     }
     return model::contains(forbidden[i], l);
   };
-  if (forbidden_cells.empty()) {
+  const bool in_hall = l.x() >= bounds[0] && l.x() <= bounds[2] && l.y() >= bounds[1] && l.y() <= bounds[3];
+  if (forbidden_cells.empty() || !in_hall) {  // the grid covers the hall (mountable asks only there)
     for (size_t i = 0; i < forbidden.size(); ++i)
       if (inside(i)) return true;
     return false;
   }
-  // l is inside the hall here (mountable tests it first).
   const int rows = static_cast<int>(forbidden_cells.size()) / forbidden_columns;
   const int r = std::clamp(static_cast<int>(std::floor((l.y() - bounds[1]) / forbidden_cell)), 0, rows - 1);
   const int k =

@@ -55,7 +55,7 @@ struct Constraints {
                                             int most) const;
   // Position alone (hall, allowed area, forbidden zones, occupied material, the path's clearance).
   bool mountable(const Eigen::Vector2d& l) const;
-  // Whether l (inside the hall) is inside a forbidden zone.
+  // Whether l is inside a forbidden zone.
   bool in_forbidden(const Eigen::Vector2d& l) const;
   // Why `l` is not mountable, with the project's JSON pointer where one applies ("inside forbidden zone 2
   // (/mounting/forbidden/1)"); empty when it is.

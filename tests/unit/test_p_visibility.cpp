@@ -43,7 +43,8 @@ Extremes sampled_extremes(const Eigen::Matrix2d& S, const Eigen::Vector2d& centr
     e.far = std::max(e.far, (q - l).norm());
   }
   const Eigen::Vector2d rel = es.eigenvectors().transpose() * (l - centre);
-  e.inside = std::pow(rel[0], 2) / (c * c * es.eigenvalues()[0]) + std::pow(rel[1], 2) / (c * c * es.eigenvalues()[1]) <= 1.0;
+  e.inside =
+      std::pow(rel[0], 2) / (c * c * es.eigenvalues()[0]) + std::pow(rel[1], 2) / (c * c * es.eigenvalues()[1]) <= 1.0;
   if (e.inside) e.near = 0.0;
   return e;
 }
@@ -218,4 +219,31 @@ TEST(PVisibility, TheMarginMatchesSampling) {
   EXPECT_GT(seen, 300);
   EXPECT_GT(excluded_margin, 20);
   EXPECT_GT(excluded_inner, 100);
+}
+
+// The shortcut before the quartic: sqrt(d^2 + 2 |(a l1, b l2)| + a^2) bounds the farthest ellipse point, so a
+// landmark it accepts is visible by the exact rule too. Landmarks in the band where the quartic decides (the
+// ellipse reaches past the field of view along its major axis, not towards the landmark).
+TEST(PVisibility, TheFarthestPointBoundAgreesWithTheQuartic) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.0, 1.0);
+  const double c = confidence_scale(0.99), fov = 2.0;
+  int by_bound = 0, by_quartic = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const double a = 0.6 * pos(rng) + 1e-3, b = a * pos(rng);
+    double l1 = 2.5 * u(rng), l2 = 2.5 * u(rng);
+    const double d = std::hypot(l1, l2);
+    const double far = farthest_ellipse_distance(a, b, l1, l2);
+    const double bound = std::sqrt(d * d + 2.0 * std::hypot(a * l1, b * l2) + a * a);
+    ASSERT_GE(bound, far - 1e-12) << a << " " << b << " " << l1 << " " << l2;
+    if (d > fov || d + a <= fov) continue;  // decided before the band
+    const double angle = M_PI * u(rng);
+    const Eigen::Matrix2d S = covariance(a * a / (c * c), b * b / (c * c), angle);
+    const Eigen::Vector2d l = Eigen::Rotation2Dd(angle).toRotationMatrix() * Eigen::Vector2d(l1, l2);
+    if (std::abs(far - fov) < 1e-9) continue;  // on the boundary: the eigen-decomposition's rounding decides
+    ASSERT_EQ(p_visible(S, Eigen::Vector2d::Zero(), l, c, fov), far <= fov) << "trial " << trial;
+    (bound <= fov ? by_bound : by_quartic)++;
+  }
+  EXPECT_GT(by_bound, 500);
+  EXPECT_GT(by_quartic, 500);
 }

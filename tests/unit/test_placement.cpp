@@ -2,9 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <random>
 
 #include "core/base/progress.hpp"
 #include "core/estimation/analysis.hpp"
+#include "core/placement/constraints.hpp"
 #include "core/placement/placement.hpp"
 #include "core/project/project_file.hpp"
 #include "support/examples.hpp"
@@ -227,6 +229,35 @@ TEST(Placement, IdsAreStableAcrossReplans) {
   ASSERT_EQ(again.landmarks.size(), first.landmarks.size());
   for (size_t i = 0; i < first.landmarks.size(); ++i) EXPECT_EQ(again.landmarks[i].id, first.landmarks[i].id);
   EXPECT_EQ(again.landmarks[0].label, "by the door");
+}
+
+// A distribution centre's hundreds of lights and sprinklers are found through a grid over the hall: every point
+// gets the answer of testing every zone, on zone edges and corners, across cell borders and beyond the hall too.
+TEST(Placement, ForbiddenZonesThroughTheirGridGiveEveryZonesAnswer) {
+  project::Project p;
+  p.bounds = {0.0, 0.0, 60.0, 40.0};
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> x(-2.0, 62.0), y(-2.0, 42.0), size(0.05, 6.0);
+  for (int i = 0; i < 300; ++i) {
+    const double x0 = x(rng), y0 = y(rng);
+    p.mounting.forbidden.push_back(model::rectangle(x0, y0, x0 + size(rng), y0 + 0.3 * size(rng)));
+  }
+  p.mounting.forbidden.push_back({{10, 10}, {20, 12}, {12, 25}});  // not a box
+  const auto c = placement::Constraints::of(p);
+  ASSERT_FALSE(c.forbidden_cells.empty());
+  std::uniform_real_distribution<double> px(0.0, 60.0), py(0.0, 40.0);
+  std::vector<Eigen::Vector2d> points;
+  for (int i = 0; i < 5000; ++i) points.emplace_back(px(rng), py(rng));
+  for (const auto& zone : p.mounting.forbidden) points.insert(points.end(), zone.begin(), zone.end());
+  for (double v = 0.0; v <= 60.0; v += c.forbidden_cell) points.emplace_back(v, 0.5 * v), points.emplace_back(v, 40.0);
+  int inside = 0;
+  for (const auto& q : points) {
+    bool any = false;
+    for (const auto& zone : p.mounting.forbidden) any = any || model::contains(zone, q);
+    ASSERT_EQ(c.in_forbidden(q), any) << q.transpose();
+    inside += any;
+  }
+  EXPECT_GT(inside, 250);
 }
 
 }  // namespace
