@@ -34,6 +34,7 @@ class JobProgress {
       const bool pruning = g.stage == "pruning", removing = pruning && g.fraction < 0.5;
       const S stage = !pruning ? S::greedy : removing ? S::removals : S::local_search;
       const double f = !pruning ? g.fraction : removing ? 2.0 * g.fraction : 2.0 * g.fraction - 1.0;
+      if (g.local_search_s >= 0.0) clock->local_search_forecast(k, g.local_search_s);
       clock->report(k, stage, f, since(start), h);
       user(h);
     };
@@ -78,8 +79,8 @@ void run_pilot(const project::Project& p, placement::Planner& plain, const Place
   }
   const auto done = progress.pilot();
   if (done) done(0.0, true);
-  report.pilot = montecarlo::measure_linearization_radius(task, o.pilot_seed, o.placement.threads,
-                                                          o.placement.cancel, done);
+  report.pilot =
+      montecarlo::measure_linearization_radius(task, o.pilot_seed, o.placement.threads, o.placement.cancel, done);
   report.radius = report.pilot->radius;
 }
 

@@ -14,6 +14,7 @@ double PlaceClock::estimate(int plan, Stage stage) const {
   if (known >= 0.0) return known;
   const bool current = plan == plan_ && stage == stage_;
   const double elapsed = current ? now_ - stage_start_ : 0.0;
+  if (stage == Stage::local_search && forecast_[plan] >= 0.0) return std::max(forecast_[plan], elapsed);
   // The local search's fraction counts three rounds, a third each, but a later round only retries the landmarks
   // near the changes of the one before: the first round is taken as 1 - later_rounds_share of its time.
   const double first = std::min(1.0, 3.0 * fraction_), later = std::clamp((3.0 * fraction_ - 1.0) / 2.0, 0.0, 1.0);
@@ -28,12 +29,18 @@ double PlaceClock::estimate(int plan, Stage stage) const {
     case Stage::removals:
     case Stage::local_search: {
       // The second plan's from the first's, scaled by their greedies; the first's from its greedy.
-      const double g = estimate(plan, Stage::greedy), first = measured_[0][index(stage)];
+      // Plan 0's local search is not made where a second plan follows: its forecast stands for it.
+      const double known0 = measured_[0][index(stage)];
+      const double g = estimate(plan, Stage::greedy),
+                   first = known0 >= 0.0 || stage != Stage::local_search ? known0 : forecast_[0];
       const double g0 = estimate(0, Stage::greedy);
       if (plan == 1 && first >= 0.0 && g0 > 0.0 && g >= 0.0)
         prior = first * g / g0;
       else if (g >= 0.0)
-        prior = (stage == Stage::local_search ? local_search_share : areas_ ? removals_share_areas : removals_share) * g;
+        prior = (stage == Stage::local_search ? local_search_share
+                 : areas_                     ? removals_share_areas
+                                              : removals_share) *
+                g;
       break;
     }
     case Stage::pilot: {

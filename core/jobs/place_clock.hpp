@@ -26,6 +26,9 @@ class PlaceClock {
   // What the pilot's episodes so far say: the share of its looks at them that found a radius, the weight the
   // second plan's time gets in the time left (a chance excess in a few looks weighs little).
   void second_plan_weight(double w) { second_weight_ = w; }
+  // Pruning's forecast of plan 0 or 1's whole local search (placement::Growth::local_search_s): from the removal
+  // pass on, it replaces the prior share and the search's own rate.
+  void local_search_forecast(int plan, double s) { forecast_[plan] = s; }
 
   // A stage whose own rate is not yet told (below 5% of it, or 0.3 s) is estimated: the removals and the local
   // search as these shares of their plan's greedy, the pilot as this share of the first plan. From the shipped
@@ -35,13 +38,13 @@ class PlaceClock {
   static constexpr double prior_second_plan = 0.5;
   // The local search's rounds after its first, as a share of its time (the NAV350 racks: 1.0 of 2.5 s).
   static constexpr double later_rounds_share = 0.4;
-  static constexpr double removals_share = 0.3, removals_share_areas = 0.9, local_search_share = 0.4,
-                          pilot_share = 0.4;
+  static constexpr double removals_share = 0.3, removals_share_areas = 0.9, local_search_share = 0.4, pilot_share = 0.4;
 
  private:
   double estimate(int plan, Stage stage) const;  // total seconds of a stage, from what is known; < 0: unknown
   bool two_plans_, areas_;
   double second_weight_;
+  std::array<double, 2> forecast_{-1.0, -1.0};
   static constexpr int stages = 4;
   std::array<std::array<double, stages>, 2> measured_{{{-1, -1, -1, -1}, {-1, -1, -1, -1}}};  // of ended stages, s
   int plan_ = -1;

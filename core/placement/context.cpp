@@ -143,14 +143,15 @@ int Context::first_failing() const {
   return -1;
 }
 
-void Context::report(const std::string& stage, std::span<const Eigen::Vector2d> set, double fraction) const {
+void Context::report(const std::string& stage, std::span<const Eigen::Vector2d> set, double fraction,
+                     double local_search_s) const {
   if (!options.progress) return;
   long done = 0, total = 0;
   for (const auto& tr : trajectories) done += std::max(tr.t_max(), 0), total += tr.T();
   char covered[64];
   std::snprintf(covered, sizeof covered, ", %.1f%% of the routes covered", total > 0 ? 100.0 * done / total : 100.0);
   const std::string detail = std::to_string(set.size() - fixed_count) + " placed" + covered;
-  options.progress({{stage, fraction, detail}, {set.begin(), set.end()}});
+  options.progress({{stage, fraction, detail}, {set.begin(), set.end()}, local_search_s});
 }
 
 bool acceptable(const Context& ctx, std::span<const Eigen::Vector2d> set) {

@@ -11,6 +11,7 @@
 #include "core/placement/constraints.hpp"
 #include "core/placement/evaluator.hpp"
 #include "core/placement/placement.hpp"
+#include "core/placement/search_forecast.hpp"
 #include "core/placement/trajectory_index.hpp"
 
 namespace waymark::placement {
@@ -24,6 +25,7 @@ struct Context {
   double fov = 2.0;
   int fixed_count = 0;
   double removal_seconds = 0.0, local_search_seconds = 0.0;  // prune's two stages, for Result
+  SearchForecast forecast;                                   // the local search's time, as pruning measures it
   int likely_failing = 0;  // the trajectory that failed holds_with's last trial (where the next one starts)
   TrajectoryIndex index;   // the trajectories' boxes
   // The stored set, as every trajectory holds it, and the trajectories where it fails (ascending).
@@ -50,7 +52,9 @@ struct Context {
   int first_failing() const;
   void note_stored();                    // stored_failing after a change
   void apply_all(const Change& change);  // on every trajectory; `stored` follows in the caller
-  void report(const std::string& stage, std::span<const Eigen::Vector2d> set, double fraction) const;
+  // `local_search_s`: pruning's forecast of its local search (Growth), negative where none is made.
+  void report(const std::string& stage, std::span<const Eigen::Vector2d> set, double fraction,
+              double local_search_s = -1.0) const;
   void check_cancel() const { base::check(options.cancel); }
   // Runs f(i) for i in [0, n) in the arena; f writes results by index, so they do not depend on threads.
   template <class F>

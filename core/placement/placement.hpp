@@ -2,9 +2,9 @@
 // Landmark placement (000 V-A, Algorithm 1), its baselines (000 VI-D), pruning and constraints.
 #include <Eigen/Core>
 #include <chrono>
-#include <memory>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,6 +22,9 @@ Method method_from_string(std::string_view name);  // throws waymark::Error
 // Progress of a placement, with the landmark set so far (fixed first) so that a view can show it grow.
 struct Growth : base::Progress {
   std::vector<Eigen::Vector2d> positions;
+  // Pruning's forecast of its local search's whole time in seconds, from the removal pass on (negative: none yet);
+  // jobs::PlaceClock counts it in the time left.
+  double local_search_s = -1.0;
 };
 using GrowthFn = std::function<void(const Growth&)>;
 

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "core/placement/context.hpp"
+#include "core/placement/search_forecast.hpp"
 
 namespace waymark::placement {
 namespace {
@@ -143,12 +144,15 @@ std::optional<Move> removal_by_move(Context& ctx, std::span<const Eigen::Vector2
 
 namespace {
 using steady = std::chrono::steady_clock;
+double since(steady::time_point t) { return std::chrono::duration<double>(steady::now() - t).count(); }
 // Progress of both passes: the removal pass is the first half, the (at most three) local-search rounds the
 // second; reported about every 1% of `n` so that the bar moves and the time left can be told.
 size_t report_every(size_t n) { return std::max<size_t>(std::max<size_t>(n, 1) / 100, 1); }
-void report_pruning(const Context& ctx, std::span<const Eigen::Vector2d> set, double fraction) {
-  ctx.report("pruning", set, std::clamp(fraction, 0.0, 0.999));
+void report_pruning(const Context& ctx, std::span<const Eigen::Vector2d> set, double fraction,
+                    double local_search_s = -1.0) {
+  ctx.report("pruning", set, std::clamp(fraction, 0.0, 0.999), local_search_s);
 }
+
 }  // namespace
 
 void remove_landmarks(Context& ctx, std::vector<Eigen::Vector2d>& set) {
@@ -175,7 +179,13 @@ void remove_landmarks(Context& ctx, std::vector<Eigen::Vector2d>& set) {
 void local_search(Context& ctx, std::vector<Eigen::Vector2d>& set, std::span<const Eigen::Vector2d> greedy_set) {
   const auto t1 = steady::now();
   const size_t every = report_every(set.size() - ctx.fixed_count);
-  auto report = [&](double fraction) { report_pruning(ctx, set, fraction); };
+  // The forecast of the whole search: the time so far and what its trials so far say is left.
+  int first_left = 0, later_left = 0, analyses_left = 0;
+  auto report = [&](double fraction) {
+    const double left =
+        ctx.forecast.left(static_cast<int>(set.size()) - ctx.fixed_count, first_left, later_left, analyses_left);
+    report_pruning(ctx, set, fraction, left >= 0.0 ? since(t1) + left : -1.0);
+  };
   // Local search: a removal made possible by moving one other landmark. The first round tries every
   // landmark, least useful first, and goes on from each success with the changed set (its states updated in
   // place, not recomputed). A later round tries again only the landmarks within reach of a change since
@@ -186,18 +196,31 @@ void local_search(Context& ctx, std::vector<Eigen::Vector2d>& set, std::span<con
   bool changed = true;
   for (int round = 0; changed && round < 3; ++round) {
     changed = false;
+    const auto ordered = steady::now();
     const auto candidates = by_usefulness(ctx, set);
+    ctx.forecast.analysis(since(ordered), static_cast<int>(set.size()) - ctx.fixed_count);
+    // Which candidates this round tries: in the first, all; later, those near a change of the round before.
+    std::vector<char> tried(candidates.size(), 1);
+    if (round > 0)
+      for (size_t c = 0; c < candidates.size(); ++c)
+        tried[c] = std::any_of(changed_at.begin(), changed_at.end(),
+                               [&](const Eigen::Vector2d& q) { return (q - candidates[c]).norm() <= 3.0 * ctx.fov; });
+    int to_try = static_cast<int>(std::count(tried.begin(), tried.end(), 1));
     std::vector<Eigen::Vector2d> changes;
     std::vector<std::pair<int, int>> without(set.size(), {-2, -2});
     for (size_t c = 0; c < candidates.size(); ++c) {
       ctx.check_cancel();
+      // Left: this round's candidates; after the first, the later rounds the moves so far call for; the analyses.
+      first_left = round == 0 ? to_try : 0;
+      later_left = round == 0 ? -1 : to_try;
+      analyses_left = 1 + (round == 0 && changed ? 2 : round == 1 && changed ? 1 : 0);
       if (c % every == 0) report(0.5 + (round + static_cast<double>(c) / static_cast<double>(candidates.size())) / 6.0);
+      to_try -= tried[c];
       const int j = index_of(set, candidates[c]);
-      if (j < ctx.fixed_count) continue;  // moved or removed by an earlier success of this round
-      if (round > 0 && std::none_of(changed_at.begin(), changed_at.end(),
-                                    [&](const Eigen::Vector2d& q) { return (q - set[j]).norm() <= 3.0 * ctx.fov; }))
-        continue;
+      if (j < ctx.fixed_count || !tried[c]) continue;  // moved or removed by an earlier success of this round
+      const auto trial = steady::now();
       const auto move = removal_by_move(ctx, set, j, without);
+      ctx.forecast.candidate(since(trial), move.has_value());
       if (!move || (ctx.options.redundancy && !acceptable(ctx, changed_set(set, move->change())))) continue;
       const Move m = *move;
       changes.push_back(set[m.j]);

@@ -76,3 +76,28 @@ TEST(PlaceClock, TheSecondPlanWeighsWhatThePilotSays) {
   p = at(c, 0, Stage::local_search, 0.2, 7.3);  // 0.8 s for 60% of its first round
   EXPECT_NEAR(p.left_s, 0.8 / (0.6 * (1.0 - PlaceClock::later_rounds_share)) - 0.8, 1e-12);
 }
+
+// Pruning's forecast of its local search (placement::Growth::local_search_s) replaces the prior share and the
+// search's own rate; where a second plan follows, plan 0's forecast, scaled by the greedies, stands for the second
+// plan's local search until that one forecasts its own.
+TEST(PlaceClock, TheLocalSearchsForecastReplacesItsPriorAndItsRate) {
+  PlaceClock one(false);
+  at(one, 0, Stage::greedy, 0.5, 2.0);
+  at(one, 0, Stage::removals, 0.0, 4.0);
+  at(one, 0, Stage::local_search, 0.0, 5.0);
+  one.local_search_forecast(0, 3.0);
+  Progress p = at(one, 0, Stage::local_search, 1.0 / 6.0, 6.0);  // 1 s of a 3 s search
+  EXPECT_NEAR(p.left_s, 2.0, 1e-12);
+  p = at(one, 0, Stage::local_search, 0.9, 9.0);  // past its forecast: nothing more is known to be left
+  EXPECT_NEAR(p.left_s, 0.0, 1e-12);
+
+  PlaceClock two(true);
+  two.second_plan_weight(1.0);
+  at(two, 0, Stage::greedy, 0.5, 2.0);
+  at(two, 0, Stage::removals, 0.0, 4.0);
+  two.local_search_forecast(0, 0.8);  // the removal pass's, before the pilot
+  at(two, 0, Stage::pilot, 0.0, 4.5);
+  at(two, 1, Stage::greedy, 0.0, 6.0);
+  p = at(two, 1, Stage::greedy, 0.5, 7.0);  // a 2 s greedy against the first's 4 s
+  EXPECT_NEAR(p.left_s, 1.0 + 0.5 * 2.0 / 4.0 + 0.8 * 2.0 / 4.0, 1e-12);
+}
