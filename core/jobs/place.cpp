@@ -35,6 +35,9 @@ class JobProgress {
       const S stage = !pruning ? S::greedy : removing ? S::removals : S::local_search;
       const double f = !pruning ? g.fraction : removing ? 2.0 * g.fraction : 2.0 * g.fraction - 1.0;
       if (g.local_search_s >= 0.0) clock->local_search_forecast(k, g.local_search_s);
+      if (k == 0 && g.analysis_step_s >= 0.0 && g.route_steps > 0)
+        clock->pilot_forecast(static_cast<double>(montecarlo::pilot_episodes(g.route_steps) * g.route_steps),
+                              g.analysis_step_s);
       clock->report(k, stage, f, since(start), h);
       user(h);
     };

@@ -46,7 +46,10 @@ double PlaceClock::estimate(int plan, Stage stage) const {
     case Stage::pilot: {
       const double g = estimate(0, Stage::greedy), r = estimate(0, Stage::removals),
                    l = estimate(0, Stage::local_search);
-      if (g >= 0.0 && r >= 0.0 && l >= 0.0) prior = pilot_share * (g + r + l);
+      if (pilot_s_ >= 0.0)
+        prior = pilot_s_;
+      else if (g >= 0.0 && r >= 0.0 && l >= 0.0)
+        prior = pilot_share * (g + r + l);
       break;
     }
   }

@@ -29,6 +29,12 @@ class PlaceClock {
   // Pruning's forecast of plan 0 or 1's whole local search (placement::Growth::local_search_s): from the removal
   // pass on, it replaces the prior share and the search's own rate.
   void local_search_forecast(int plan, double s) { forecast_[plan] = s; }
+  // The pilot's (episode, step) pairs and the seconds per step of the plan's a-priori analysis: from then on the
+  // pilot is estimated as that many pairs, each pilot_pair_cost analysis steps, in place of its share of the plan.
+  void pilot_forecast(double pairs, double analysis_step_s) { pilot_s_ = pairs * analysis_step_s * pilot_pair_cost; }
+  // A pair of the real loop costs 1.0 to 2.6 steps of the a-priori analysis of the same plan on the shipped
+  // sites (T1 and T4 1.0, the NAV350 racks 1.0, the warehouse 1.4, the centre 2.0-2.6): this, within 1.6 x of each.
+  static constexpr double pilot_pair_cost = 1.6;
 
   // A stage whose own rate is not yet told (below 5% of it, or 0.3 s) is estimated: the removals and the local
   // search as these shares of their plan's greedy, the pilot as this share of the first plan. From the shipped
@@ -45,6 +51,7 @@ class PlaceClock {
   bool two_plans_, areas_;
   double second_weight_;
   std::array<double, 2> forecast_{-1.0, -1.0};
+  double pilot_s_ = -1.0;
   static constexpr int stages = 4;
   std::array<std::array<double, stages>, 2> measured_{{{-1, -1, -1, -1}, {-1, -1, -1, -1}}};  // of ended stages, s
   int plan_ = -1;

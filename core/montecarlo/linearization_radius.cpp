@@ -41,10 +41,16 @@ void apply_rule(LinearizationRadius& out, double r_max, double z = 1.95996398454
 
 }  // namespace
 
+std::int64_t pilot_episodes(std::int64_t steps, std::int64_t step_budget, std::int64_t min_episodes,
+                            std::int64_t max_episodes) {
+  return std::clamp((step_budget + steps - 1) / std::max<std::int64_t>(steps, 1), min_episodes, max_episodes);
+}
+
 LinearizationRadius measure_linearization_radius(std::shared_ptr<const Task> task, std::uint64_t seed, int threads,
                                                  const base::CancelToken* cancel,
-                                                 const std::function<void(double, bool)>& done, std::int64_t step_budget,
-                                                 std::int64_t min_episodes, std::int64_t max_episodes) {
+                                                 const std::function<void(double, bool)>& done,
+                                                 std::int64_t step_budget, std::int64_t min_episodes,
+                                                 std::int64_t max_episodes) {
   LinearizationRadius out;
   out.bin = range_bin;
   if (!task || task->trajectories.empty() || task->landmarks.empty() || !has_singular_rows(*task)) return out;
@@ -52,7 +58,7 @@ LinearizationRadius measure_linearization_radius(std::shared_ptr<const Task> tas
   std::int64_t steps = 0;
   double r_max = 0.0;
   for (const auto& lin : task->trajectories) steps += lin.T() + 1, r_max = std::max(r_max, lin.view.r_max);
-  out.episodes = std::clamp((step_budget + steps - 1) / std::max<std::int64_t>(steps, 1), min_episodes, max_episodes);
+  out.episodes = pilot_episodes(steps, step_budget, min_episodes, max_episodes);
   std::function<void(const RangeTally&)> partial;
   if (done)
     partial = [&](const RangeTally& t) {

@@ -29,6 +29,11 @@ struct LinearizationRadius {
 // Whether any landmark of the task has a row undefined straight overhead (else the radius is 0 by definition).
 bool has_singular_rows(const Task& task);
 
+// The pilot's episodes per trajectory for routes of `steps` (episode, step) pairs per episode in all: about
+// `step_budget` pairs, between `min_episodes` and `max_episodes` per trajectory.
+std::int64_t pilot_episodes(std::int64_t steps, std::int64_t step_budget = 3'000'000, std::int64_t min_episodes = 30,
+                            std::int64_t max_episodes = 500);
+
 // Runs the pilot: enough episodes per trajectory for about `step_budget` (episode, step) pairs in all,
 // between `min_episodes` and `max_episodes`, seeded by `seed`.
 // `done` (may be empty) hears, from the calling thread, the share of the pilot run and whether the episodes so

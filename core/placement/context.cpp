@@ -25,6 +25,7 @@ Context::Context(const project::Project& p, const Options& o)
     lin.view.margin = o.install_tolerance;
     if (lin.view.exclude_inside) lin.view.r_min = std::max(lin.view.r_min, o.linearization_radius);
     fov = std::max(estimation::reach(lin), 1e-3);  // the default height's outer radius (all share it)
+    if (lin.area < 0) route_steps += lin.T() + 1;
     trajectories.emplace_back(std::move(lin));
   }
   {
@@ -151,7 +152,7 @@ void Context::report(const std::string& stage, std::span<const Eigen::Vector2d> 
   char covered[64];
   std::snprintf(covered, sizeof covered, ", %.1f%% of the routes covered", total > 0 ? 100.0 * done / total : 100.0);
   const std::string detail = std::to_string(set.size() - fixed_count) + " placed" + covered;
-  options.progress({{stage, fraction, detail}, {set.begin(), set.end()}, local_search_s});
+  options.progress({{stage, fraction, detail}, {set.begin(), set.end()}, local_search_s, analysis_step_s, route_steps});
 }
 
 bool acceptable(const Context& ctx, std::span<const Eigen::Vector2d> set) {

@@ -26,8 +26,10 @@ struct Context {
   int fixed_count = 0;
   double removal_seconds = 0.0, local_search_seconds = 0.0;  // prune's two stages, for Result
   SearchForecast forecast;                                   // the local search's time, as pruning measures it
-  int likely_failing = 0;  // the trajectory that failed holds_with's last trial (where the next one starts)
-  TrajectoryIndex index;   // the trajectories' boxes
+  double analysis_step_s = -1.0;  // s per step of one analysis of the set (reset_all), as pruning timed it
+  std::int64_t route_steps = 0;   // of the drawn routes (the lanes left out)
+  int likely_failing = 0;         // the trajectory that failed holds_with's last trial (where the next one starts)
+  TrajectoryIndex index;          // the trajectories' boxes
   // The stored set, as every trajectory holds it, and the trajectories where it fails (ascending).
   std::vector<Eigen::Vector2d> stored;
   std::vector<int> stored_failing;

@@ -25,6 +25,10 @@ struct Growth : base::Progress {
   // Pruning's forecast of its local search's whole time in seconds, from the removal pass on (negative: none yet);
   // jobs::PlaceClock counts it in the time left.
   double local_search_s = -1.0;
+  // Seconds per step of one a-priori analysis of the set, as pruning timed it (negative: not yet), and the drawn
+  // routes' steps: what the real-loop pilot's time is estimated from (jobs::PlaceClock).
+  double analysis_step_s = -1.0;
+  std::int64_t route_steps = 0;
 };
 using GrowthFn = std::function<void(const Growth&)>;
 

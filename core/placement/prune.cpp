@@ -158,6 +158,11 @@ void report_pruning(const Context& ctx, std::span<const Eigen::Vector2d> set, do
 void remove_landmarks(Context& ctx, std::vector<Eigen::Vector2d>& set) {
   const auto t0 = steady::now();
   ctx.reset_all(set);
+  {
+    std::int64_t steps = 0;
+    for (const auto& tr : ctx.trajectories) steps += tr.T() + 1;
+    ctx.analysis_step_s = since(t0) / static_cast<double>(std::max<std::int64_t>(steps, 1));
+  }
   const auto order = by_usefulness(ctx, set);
   const size_t n = std::max<size_t>(order.size(), 1), every = report_every(n);
   auto report = [&](double fraction) { report_pruning(ctx, set, fraction); };

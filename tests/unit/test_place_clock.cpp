@@ -101,3 +101,18 @@ TEST(PlaceClock, TheLocalSearchsForecastReplacesItsPriorAndItsRate) {
   p = at(two, 1, Stage::greedy, 0.5, 7.0);  // a 2 s greedy against the first's 4 s
   EXPECT_NEAR(p.left_s, 1.0 + 0.5 * 2.0 / 4.0 + 0.8 * 2.0 / 4.0, 1e-12);
 }
+
+// Once pruning has timed an analysis of the plan, the pilot is its (episode, step) pairs at pilot_pair_cost
+// analysis steps each, not a share of the plan; its own rate takes over as before.
+TEST(PlaceClock, ThePilotIsItsPairsAtTheAnalysissCostPerStep) {
+  PlaceClock c(true);
+  c.second_plan_weight(0.0);
+  at(c, 0, Stage::greedy, 0.5, 2.0);
+  at(c, 0, Stage::removals, 0.0, 4.0);
+  c.pilot_forecast(3e6, 1e-6);  // 3 million pairs, 1 us per analysis step
+  Progress p = at(c, 0, Stage::pilot, 0.0, 4.5);
+  const double pilot = 3.0 * PlaceClock::pilot_pair_cost, local = PlaceClock::local_search_share * 4.0;
+  EXPECT_NEAR(p.left_s, pilot + local, 1e-12);
+  p = at(c, 0, Stage::pilot, 0.25, 5.5);  // a quarter in 1 s: 3 s more
+  EXPECT_NEAR(p.left_s, 3.0 + local, 1e-12);
+}
