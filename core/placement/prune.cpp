@@ -152,7 +152,6 @@ void report_pruning(const Context& ctx, std::span<const Eigen::Vector2d> set, do
                     double local_search_s = -1.0) {
   ctx.report("pruning", set, std::clamp(fraction, 0.0, 0.999), local_search_s);
 }
-
 }  // namespace
 
 void remove_landmarks(Context& ctx, std::vector<Eigen::Vector2d>& set) {
@@ -222,7 +221,8 @@ void local_search(Context& ctx, std::vector<Eigen::Vector2d>& set, std::span<con
       if (c % every == 0) report(0.5 + (round + static_cast<double>(c) / static_cast<double>(candidates.size())) / 6.0);
       to_try -= tried[c];
       const int j = index_of(set, candidates[c]);
-      if (j < ctx.fixed_count || !tried[c]) continue;  // moved or removed by an earlier success of this round
+      // Moved or removed by an earlier success of this round, or not near a change of the round before.
+      if (j < ctx.fixed_count || !tried[c]) continue;
       const auto trial = steady::now();
       const auto move = removal_by_move(ctx, set, j, without);
       ctx.forecast.candidate(since(trial), move.has_value());
