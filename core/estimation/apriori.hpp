@@ -31,7 +31,8 @@ struct FilterState {
 // Observes one landmark at x*_t into the posterior Sigma (sequential scalar updates, which equal the
 // stacked update of 001 Alg. 1 because R is diagonal and W = I).
 inline void observe(const Linearization& lin, int t, const Eigen::Vector2d& l, double dz, Eigen::Matrix3d& Sigma) {
-  const auto m = model::measurement_jacobian(lin.sensor, lin.profile, lin.x[t], l, dz);
+  const auto m = model::measurement_jacobian(lin.sensor, lin.profile, lin.x[t], l, dz,
+                                             t < static_cast<int>(lin.heading.size()) ? &lin.heading[t] : nullptr);
   for (int row = 0; row < m.rows; ++row) {
     const Eigen::RowVector3d h = m.H.row(row);
     const Eigen::Vector3d Sh = Sigma * h.transpose();

@@ -38,6 +38,8 @@ Linearization linearize(const model::Trajectory& traj, const model::RobotProfile
   lin.view = lin.view_at(dz);
   lin.c = confidence_scale(p_min);
   lin.x = traj.x;
+  lin.heading.reserve(lin.x.size());
+  for (const auto& q : lin.x) lin.heading.emplace_back(std::cos(q[2]), std::sin(q[2]));
   lin.u = traj.u;
   const int T = lin.T();
   lin.A.assign(T + 1, Eigen::Matrix3d::Identity());

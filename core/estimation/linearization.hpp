@@ -30,6 +30,8 @@ struct Linearization {
   std::vector<double> d_max;       // d_max(x*_t), t = 0..T
   Eigen::Matrix2d Q;
   Eigen::Matrix3d Sigma0;
+  // (cos, sin) of x*_t's heading, t = 0..T: a camera's rows rotate by it at every observation of every trial.
+  std::vector<Eigen::Vector2d> heading;
   // A lane of a free-navigation area (docs/model.md, Free navigation): its area (a drawn route: -1), and its
   // entry covariance Sigma0 = entry_scale diag(entry_sd)^2, within which the filter covariance must stay.
   int area = -1;

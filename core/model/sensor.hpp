@@ -66,8 +66,9 @@ struct Measurement {
 // h(x, l) (when `with_z`) and H = dh/dx at x for a landmark dz above the sensor. No clamp: a row that is
 // singular at zero (singular_at_zero) must not be asked for with the landmark at the robot's position;
 // callers decide visibility first (docs/model.md, p-visibility).
+// `heading` (may be null): cos and sin of x's heading, where the caller keeps them.
 inline Measurement measure(SensorType sensor, const RobotProfile& p, const Eigen::Vector3d& x, const Eigen::Vector2d& l,
-                           double dz = 0.0, bool with_z = true) {
+                           double dz = 0.0, bool with_z = true, const Eigen::Vector2d* heading = nullptr) {
   const double dx = l[0] - x[0], dy = l[1] - x[1];
   const double q = dx * dx + dy * dy;
   Measurement m;
@@ -98,7 +99,7 @@ inline Measurement measure(SensorType sensor, const RobotProfile& p, const Eigen
       break;
     case SensorType::camera_marker: {
       // docs/model.md, camera-marker: z_p = R(theta)' (l - p), rows [-c, -s, -s dx + c dy], [s, -c, -c dx - s dy].
-      const double c = std::cos(x[2]), s = std::sin(x[2]);
+      const double c = heading ? (*heading)[0] : std::cos(x[2]), s = heading ? (*heading)[1] : std::sin(x[2]);
       if (with_z) m.z.head<2>() << c * dx + s * dy, -s * dx + c * dy;
       m.H.row(0) << -c, -s, -s * dx + c * dy;
       m.H.row(1) << s, -c, -c * dx - s * dy;
@@ -120,8 +121,9 @@ inline Measurement measure(SensorType sensor, const RobotProfile& p, const Eigen
 
 // H = dh/dx and the noise variances only (what the a-priori recursions need; no angles computed).
 inline Measurement measurement_jacobian(SensorType sensor, const RobotProfile& p, const Eigen::Vector3d& x,
-                                        const Eigen::Vector2d& l, double dz = 0.0) {
-  return measure(sensor, p, x, l, dz, false);
+                                        const Eigen::Vector2d& l, double dz = 0.0,
+                                        const Eigen::Vector2d* heading = nullptr) {
+  return measure(sensor, p, x, l, dz, false, heading);
 }
 
 // Whether a landmark row measures an angle (its innovation must be wrapped).
