@@ -29,7 +29,7 @@ double PlaceClock::estimate(int plan, Stage stage) const {
     case Stage::removals:
     case Stage::local_search: {
       // The second plan's from the first's, scaled by their greedies; the first's from its greedy.
-      // Plan 0's local search is not made where a second plan follows: its forecast stands for it.
+      // Where plan 0's local search has forecast itself but not ended, its forecast stands for its time.
       const double known0 = measured_[0][index(stage)];
       const double g = estimate(plan, Stage::greedy),
                    first = known0 >= 0.0 || stage != Stage::local_search ? known0 : forecast_[0];

@@ -26,8 +26,8 @@ class PlaceClock {
   // What the pilot's episodes so far say: the share of its looks at them that found a radius, the weight the
   // second plan's time gets in the time left (a chance excess in a few looks weighs little).
   void second_plan_weight(double w) { second_weight_ = w; }
-  // Pruning's forecast of plan 0 or 1's whole local search (placement::Growth::local_search_s): from the removal
-  // pass on, it replaces the prior share and the search's own rate.
+  // Plan 0 or 1's local search's forecast of its whole time (placement::Growth::local_search_s): once it is made,
+  // it replaces the prior share and the search's own rate.
   void local_search_forecast(int plan, double s) { forecast_[plan] = s; }
   // The pilot's (episode, step) pairs and the seconds per step of the plan's a-priori analysis: from then on the
   // pilot is estimated as that many pairs, each pilot_pair_cost analysis steps, in place of its share of the plan.

@@ -29,10 +29,14 @@ struct LinearizationRadius {
 // Whether any landmark of the task has a row undefined straight overhead (else the radius is 0 by definition).
 bool has_singular_rows(const Task& task);
 
+// The pilot's size: about this many (episode, step) pairs in all, between these episodes per trajectory.
+inline constexpr std::int64_t pilot_step_budget = 3'000'000, pilot_min_episodes = 30, pilot_max_episodes = 500;
+
 // The pilot's episodes per trajectory for routes of `steps` (episode, step) pairs per episode in all: about
 // `step_budget` pairs, between `min_episodes` and `max_episodes` per trajectory.
-std::int64_t pilot_episodes(std::int64_t steps, std::int64_t step_budget = 3'000'000, std::int64_t min_episodes = 30,
-                            std::int64_t max_episodes = 500);
+std::int64_t pilot_episodes(std::int64_t steps, std::int64_t step_budget = pilot_step_budget,
+                            std::int64_t min_episodes = pilot_min_episodes,
+                            std::int64_t max_episodes = pilot_max_episodes);
 
 // Runs the pilot: enough episodes per trajectory for about `step_budget` (episode, step) pairs in all,
 // between `min_episodes` and `max_episodes`, seeded by `seed`.
@@ -41,7 +45,8 @@ std::int64_t pilot_episodes(std::int64_t steps, std::int64_t step_budget = 3'000
 LinearizationRadius measure_linearization_radius(std::shared_ptr<const Task> task, std::uint64_t seed, int threads,
                                                  const base::CancelToken* cancel = nullptr,
                                                  const std::function<void(double, bool)>& done = {},
-                                                 std::int64_t step_budget = 3'000'000, std::int64_t min_episodes = 30,
-                                                 std::int64_t max_episodes = 500);
+                                                 std::int64_t step_budget = pilot_step_budget,
+                                                 std::int64_t min_episodes = pilot_min_episodes,
+                                                 std::int64_t max_episodes = pilot_max_episodes);
 
 }  // namespace waymark::montecarlo

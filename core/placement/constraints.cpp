@@ -39,16 +39,22 @@ void Constraints::index_forbidden() {
   forbidden_columns = static_cast<int>(std::floor(w / forbidden_cell)) + 1;
   const int rows = static_cast<int>(std::floor(h / forbidden_cell)) + 1;
   forbidden_cells.assign(static_cast<size_t>(forbidden_columns) * rows, {});
-  const auto cell = [&](double v, double origin, int n) {
-    return std::clamp(static_cast<int>(std::floor((v - origin) / forbidden_cell)), 0, n - 1);
-  };
   for (size_t i = 0; i < forbidden_boxes.size(); ++i) {
     const auto& b = forbidden_boxes[i];
     if (b[2] < bounds[0] || b[0] > bounds[2] || b[3] < bounds[1] || b[1] > bounds[3]) continue;  // outside the hall
-    for (int r = cell(b[1], bounds[1], rows); r <= cell(b[3], bounds[1], rows); ++r)
-      for (int k = cell(b[0], bounds[0], forbidden_columns); k <= cell(b[2], bounds[0], forbidden_columns); ++k)
+    for (int r = forbidden_row(b[1]); r <= forbidden_row(b[3]); ++r)
+      for (int k = forbidden_column(b[0]); k <= forbidden_column(b[2]); ++k)
         forbidden_cells[static_cast<size_t>(r) * forbidden_columns + k].push_back(static_cast<int>(i));
   }
+}
+
+int Constraints::forbidden_column(double x) const {
+  return std::clamp(static_cast<int>(std::floor((x - bounds[0]) / forbidden_cell)), 0, forbidden_columns - 1);
+}
+
+int Constraints::forbidden_row(double y) const {
+  const int rows = static_cast<int>(forbidden_cells.size()) / forbidden_columns;
+  return std::clamp(static_cast<int>(std::floor((y - bounds[1]) / forbidden_cell)), 0, rows - 1);
 }
 
 bool Constraints::in_forbidden(const Eigen::Vector2d& l) const {
@@ -65,11 +71,7 @@ bool Constraints::in_forbidden(const Eigen::Vector2d& l) const {
       if (inside(i)) return true;
     return false;
   }
-  const int rows = static_cast<int>(forbidden_cells.size()) / forbidden_columns;
-  const int r = std::clamp(static_cast<int>(std::floor((l.y() - bounds[1]) / forbidden_cell)), 0, rows - 1);
-  const int k =
-      std::clamp(static_cast<int>(std::floor((l.x() - bounds[0]) / forbidden_cell)), 0, forbidden_columns - 1);
-  for (int i : forbidden_cells[static_cast<size_t>(r) * forbidden_columns + k])
+  for (int i : forbidden_cells[static_cast<size_t>(forbidden_row(l.y())) * forbidden_columns + forbidden_column(l.x())])
     if (inside(i)) return true;
   return false;
 }

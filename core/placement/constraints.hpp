@@ -57,6 +57,9 @@ struct Constraints {
   bool mountable(const Eigen::Vector2d& l) const;
   // Whether l is inside a forbidden zone.
   bool in_forbidden(const Eigen::Vector2d& l) const;
+  // The cell of forbidden_cells holding x (a column) or y (a row), clamped to the grid.
+  int forbidden_column(double x) const;
+  int forbidden_row(double y) const;
   // Why `l` is not mountable, with the project's JSON pointer where one applies ("inside forbidden zone 2
   // (/mounting/forbidden/1)"); empty when it is.
   std::string why_not(const Eigen::Vector2d& l) const;

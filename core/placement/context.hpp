@@ -54,7 +54,7 @@ struct Context {
   int first_failing() const;
   void note_stored();                    // stored_failing after a change
   void apply_all(const Change& change);  // on every trajectory; `stored` follows in the caller
-  // `local_search_s`: pruning's forecast of its local search (Growth), negative where none is made.
+  // `local_search_s`: the local search's forecast of itself (Growth), negative where none is made.
   void report(const std::string& stage, std::span<const Eigen::Vector2d> set, double fraction,
               double local_search_s = -1.0) const;
   void check_cancel() const { base::check(options.cancel); }

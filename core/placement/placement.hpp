@@ -22,7 +22,7 @@ Method method_from_string(std::string_view name);  // throws waymark::Error
 // Progress of a placement, with the landmark set so far (fixed first) so that a view can show it grow.
 struct Growth : base::Progress {
   std::vector<Eigen::Vector2d> positions;
-  // Pruning's forecast of its local search's whole time in seconds, from the removal pass on (negative: none yet);
+  // The local search's forecast of its whole time in seconds, from its own trials (negative: none yet);
   // jobs::PlaceClock counts it in the time left.
   double local_search_s = -1.0;
   // Seconds per step of one a-priori analysis of the set, as pruning timed it (negative: not yet), and the drawn
