@@ -68,7 +68,7 @@ void Context::reset_all(std::span<const Eigen::Vector2d> set) {
 }
 
 void Context::add_all(const Eigen::Vector2d& l) {
-  apply_all({{-1, -1}, &l});
+  apply_all({{-1, -1}, &l}, true);
   stored.push_back(l);
   note_stored();
 }
@@ -121,13 +121,15 @@ bool Context::holds_with_from(const Change& change, int first) const {
   return true;
 }
 
-void Context::apply_all(const Change& change) {
+void Context::apply_all(const Change& change, bool to_failure) {
   const std::vector<int> near = affected(change);
   parallel(static_cast<int>(trajectories.size()), [&](int i) {
-    if (std::binary_search(near.begin(), near.end(), i))
-      trajectories[i].apply(change);
-    else
+    if (!std::binary_search(near.begin(), near.end(), i))
       trajectories[i].apply_far(change);
+    else if (to_failure)
+      trajectories[i].add_to_failure(*change.added);
+    else
+      trajectories[i].apply(change);
   });
 }
 

@@ -41,7 +41,8 @@ struct Context {
   Context(const project::Project& p, const Options& o);
 
   void reset_all(std::span<const Eigen::Vector2d> set);
-  // The stored set plus l on every trajectory, each updated from the first step that can see l.
+  // The stored set plus l on every trajectory, each updated from the first step that can see l up to its new
+  // first failure (TrajectoryEvaluator::add_to_failure: the greedy's next trials read no further).
   void add_all(const Eigen::Vector2d& l);
   // Whether the stored set with `change` keeps the guarantee on every trajectory (incremental).
   bool holds_with(const Change& change);
@@ -53,7 +54,9 @@ struct Context {
   // The first trajectory whose guarantee fails with the stored set, or -1.
   int first_failing() const;
   void note_stored();                    // stored_failing after a change
-  void apply_all(const Change& change);  // on every trajectory; `stored` follows in the caller
+  // On every trajectory; `stored` follows in the caller. `to_failure`: an addition, each updated up to its first
+  // failure only.
+  void apply_all(const Change& change, bool to_failure = false);
   // `local_search_s`: the local search's forecast of itself (Growth), negative where none is made.
   void report(const std::string& stage, std::span<const Eigen::Vector2d> set, double fraction,
               double local_search_s = -1.0) const;

@@ -124,6 +124,18 @@ void TrajectoryEvaluator::reset(std::span<const Eigen::Vector2d> set) {
   int s = 0;
   while (s <= T() && holds(s, a_[s], states_[s].seen)) ++s;
   t_max_ = s - 1;
+  exact_ = T();
+}
+
+void TrajectoryEvaluator::complete() {
+  FilterState st = states_[exact_];
+  const estimation::StepLandmarks sl = observed({});
+  for (int t = exact_ + 1; t <= T(); ++t) {
+    const Eigen::Matrix3d S = estimation::decoupled_step(lin_, t, st, sl, nullptr);
+    states_[t] = st;
+    a_[t] = bound(t, S, st);
+  }
+  exact_ = T();  // the first failure, at or before the old exact_, stays
 }
 
 template <class OnStep>
@@ -172,7 +184,9 @@ Outcome TrajectoryEvaluator::run(const Change& change, bool stop_at_failure, OnS
     const double a = bound(t, S, st);
     while (k < near.size() && near[k] <= t) ++k;
     const bool in_sight = near[k - 1] == t;
-    const bool back_on_stored = !in_sight && agrees(st, states_[t]);
+    // Past the stored failure a trial has mended it: the stored steps after it may fail again, so it runs on to
+    // its own failure (and the states there may be stale: add_to_failure).
+    const bool back_on_stored = !in_sight && (!stop_at_failure || t < t_fail) && agrees(st, states_[t]);
     on_step(t, st, a);
     last = t;
     if (stop_at_failure && !holds(t, a, st.seen)) return failing_at(t, a, st.seen);
@@ -207,6 +221,7 @@ Outcome TrajectoryEvaluator::with_change(const Change& change) const {
 }
 
 void TrajectoryEvaluator::commit(const Change& change) {
+  if (exact_ < T()) complete();
   int first = T() + 1;
   run(change, false, [&](int t, const FilterState& st, double a) {
     first = std::min(first, t);
@@ -222,6 +237,17 @@ void TrajectoryEvaluator::commit(const Change& change) {
 
 void TrajectoryEvaluator::add(const Eigen::Vector2d& l) {
   commit({{-1, -1}, &l});
+  local_add(l);
+}
+
+void TrajectoryEvaluator::add_to_failure(const Eigen::Vector2d& l) {
+  // A trial's states are the changed set's up to where it stops, at its first failure or on the stored outcome.
+  const Outcome o = run({{-1, -1}, &l}, true, [&](int t, const FilterState& st, double a) {
+    states_[t] = st;
+    a_[t] = a;
+  });
+  t_max_ = o.t_max;
+  exact_ = std::min(T(), o.t_max + 1);
   local_add(l);
 }
 

@@ -59,6 +59,10 @@ class TrajectoryEvaluator {
   void reset(std::span<const Eigen::Vector2d> set);
   // The stored set plus one landmark, updated in place from the first step that can see it.
   void add(const Eigen::Vector2d& l);
+  // The same with the states updated only up to the new first failure: the greedy's next trials read no
+  // further, and on the frontier a change never comes back on the stored states, so a full update would run to
+  // the route's end at every landmark. The steps after it are recomputed when a full change needs them.
+  void add_to_failure(const Eigen::Vector2d& l);
   // The stored set with one change, from the stored states, stopping at the first failure.
   Outcome with_change(const Change& change) const;
   Outcome with_candidate(const Eigen::Vector2d& l) const { return with_change({{-1, -1}, &l}); }
@@ -122,6 +126,11 @@ class TrajectoryEvaluator {
   double sight_cap_ = 0.0;                       // m, the largest clearance worth knowing: beyond any deviation ellipse
   std::vector<estimation::FilterState> states_;  // after step t
   std::vector<double> a_;
+  // The last step whose stored state is the stored set's (T but after add_to_failure; never below the first
+  // failure, which is all a trial stopping there reads).
+  int exact_ = 0;
+  // The stored states from exact_ on, so that all are the stored set's.
+  void complete();
   int need_ = 0;  // min_visible
   int t_max_ = -1;
   // a_t, or on a lane where the filter covariance leaves the entry covariance, the bound that says so.

@@ -129,7 +129,7 @@ TEST(ValidateCli, PlaceValidateDrivesTheAreasMissions) {
   const auto r =
       test_cli::run_waymark("place " + example("warehouse-60x40-amr.json") + " --validate -o " + out.string());
   EXPECT_EQ(r.rc, 0) << r.out << r.err;
-  EXPECT_NE(r.out.find("round 0: 119 landmarks"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("round 0: 116 landmarks"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("worst \"hall floor / mission"), std::string::npos) << r.out;
   EXPECT_TRUE(std::filesystem::exists(out));
 }

@@ -16,6 +16,7 @@
 
 #include "core/estimation/analysis.hpp"
 #include "core/estimation/point_grid.hpp"
+#include "core/model/trajectory.hpp"
 #include "core/placement/evaluator.hpp"
 #include "core/placement/placement.hpp"
 #include "core/project/project_file.hpp"
@@ -74,6 +75,69 @@ TEST(IncrementalEvaluator, AddingLandmarksAgreesWithTheRecursionFromScratch) {
   EXPECT_LT(relative_gap(tr, fresh), 1e-8);
   EXPECT_EQ(tr.t_max(), fresh.t_max);
   EXPECT_GT(fresh.t_max, 0);
+}
+
+// The greedy's add updates the states only up to the new first failure; its trials must not tell the
+// difference, and a full change afterwards (pruning's) must find every state right.
+TEST(IncrementalEvaluator, AddingUpToTheFailureGivesTheTrialsOfAFullAdd) {
+  Walk w;
+  TrajectoryEvaluator full(w.lin), lazy(w.lin);
+  full.reset({});
+  lazy.reset({});
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> u(0.0, 15.0);
+  int failing = 0;
+  for (const auto& l : w.set) {
+    full.add(l);
+    lazy.add_to_failure(l);
+    ASSERT_EQ(lazy.t_max(), full.t_max());
+    failing += full.t_max() < full.T();
+    for (int trial = 0; trial < 5; ++trial) {
+      const Eigen::Vector2d q(u(rng), u(rng));
+      const auto want = full.with_candidate(q), got = lazy.with_candidate(q);
+      ASSERT_EQ(got.t_max, want.t_max);
+      ASSERT_NEAR(got.a_fail, want.a_fail, 1e-9 * std::max(want.a_fail, 1.0));
+    }
+  }
+  EXPECT_GT(failing, 10) << "the adds must leave failures behind, or the lazy states are never stale";
+  lazy.remove(3);
+  std::vector<Eigen::Vector2d> less = w.set;
+  less.erase(less.begin() + 3);
+  const auto fresh = estimation::apriori_covariances(w.lin, less);
+  EXPECT_LT(relative_gap(lazy, fresh), 1e-8);
+  EXPECT_EQ(lazy.t_max(), fresh.t_max);
+}
+
+// A trial that mends the stored set's first failure and comes back on the stored states must still find the
+// stored set's next failure: a 60 m aisle with a marker every metre, less one at a third and one at two thirds.
+TEST(IncrementalEvaluator, ATrialMendingTheFirstFailureFindsTheNext) {
+  model::TrajectorySpec spec;
+  spec.name = "aisle";
+  for (double x : {0.0, 60.0}) spec.waypoints.push_back({model::Point(x, 0.0), 0.0});
+  const auto profile = model::reference_profile();
+  const auto lin = estimation::linearize(model::generate_trajectory(spec, profile), profile,
+                                         model::SensorType::range_bearing, 0.99, {}, 0.5);
+  TrajectoryEvaluator tr(lin);
+  std::vector<Eigen::Vector2d> line;
+  for (double x = 0.5; x < 60.0; x += 1.0) line.emplace_back(x, 1.0);
+  ASSERT_EQ(tr.evaluate(line).t_max, tr.T()) << "the whole line must hold";
+  // d_max just above the line's a_t at every step: then a missing marker is a failure.
+  const auto a = estimation::apriori_covariances(lin, line).a;
+  auto tight_lin = lin;
+  for (size_t t = 0; t < a.size(); ++t) tight_lin.d_max[t] = a[t] * 1.0001;
+  TrajectoryEvaluator aisle(tight_lin);
+  const int j1 = 20, j2 = 40;
+  std::vector<Eigen::Vector2d> without_j2 = line;
+  without_j2.erase(without_j2.begin() + j2);
+  const auto want = aisle.evaluate(without_j2);
+  ASSERT_LT(want.t_max, aisle.T()) << "the second gap must fail alone";
+  std::vector<Eigen::Vector2d> stored = without_j2;
+  stored.erase(stored.begin() + j1);
+  aisle.reset(stored);
+  ASSERT_LT(aisle.t_max(), want.t_max) << "the first gap must fail first";
+  const auto got = aisle.with_candidate(line[j1]);
+  EXPECT_EQ(got.t_max, want.t_max);
+  EXPECT_NEAR(got.a_fail, want.a_fail, 1e-9);
 }
 
 TEST(IncrementalEvaluator, RemovalAndMoveAgreeWithTheRecursionFromScratch) {
