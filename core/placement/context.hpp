@@ -53,7 +53,7 @@ struct Context {
   void apply(const Change& change, std::vector<Eigen::Vector2d>& set);
   // The first trajectory whose guarantee fails with the stored set, or -1.
   int first_failing() const;
-  void note_stored();                    // stored_failing after a change
+  void note_stored();  // stored_failing after a change
   // On every trajectory; `stored` follows in the caller. `to_failure`: an addition, each updated up to its first
   // failure only.
   void apply_all(const Change& change, bool to_failure = false);

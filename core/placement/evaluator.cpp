@@ -141,7 +141,12 @@ void TrajectoryEvaluator::complete() {
 template <class OnStep>
 Outcome TrajectoryEvaluator::run(const Change& change, bool stop_at_failure, OnStep&& on_step) const {
   const int t_fail = t_max_ + 1;  // T + 1 when the stored set passes
-  const auto stored = [&]() { return outcome(); };
+  // The stored set's first failure that the trial has not passed: a trial that holds there has mended it, and
+  // the stored steps after it may fail again.
+  int ahead = t_fail;
+  const auto stored = [&]() {
+    return ahead > T() ? Outcome{T(), 0.0, 1.0, 0, need_} : failing_at(ahead, a_[ahead], states_[ahead].seen);
+  };
   // A change outside the steps' box grown by the field of view is seen by no step: most trajectories of a
   // large site, for any one change.
   bool seen_here = change.added && in_area(*change.added);
@@ -170,7 +175,7 @@ Outcome TrajectoryEvaluator::run(const Change& change, bool stop_at_failure, OnS
   // the changed landmarks' view is tested (the first steps in reach of a long-range sensor's landmark, or those
   // behind a rack).
   const auto first_seen = [&](size_t k) {
-    while (k < near.size() && !(stop_at_failure && near[k] > t_fail) && !sees_change(near[k], change)) ++k;
+    while (k < near.size() && !(stop_at_failure && near[k] > ahead) && !sees_change(near[k], change)) ++k;
     return k;
   };
   size_t k = first_seen(0);  // then: the first entry of `near` after the current step
@@ -184,12 +189,12 @@ Outcome TrajectoryEvaluator::run(const Change& change, bool stop_at_failure, OnS
     const double a = bound(t, S, st);
     while (k < near.size() && near[k] <= t) ++k;
     const bool in_sight = near[k - 1] == t;
-    // Past the stored failure a trial has mended it: the stored steps after it may fail again, so it runs on to
-    // its own failure (and the states there may be stale: add_to_failure).
-    const bool back_on_stored = !in_sight && (!stop_at_failure || t < t_fail) && agrees(st, states_[t]);
+    // From exact_ on the stored states may not be the stored set's (add_to_failure): every step is run.
+    const bool back_on_stored = !in_sight && (t < exact_ || exact_ == T()) && agrees(st, states_[t]);
     on_step(t, st, a);
     last = t;
     if (stop_at_failure && !holds(t, a, st.seen)) return failing_at(t, a, st.seen);
+    if (stop_at_failure && t == ahead) ahead = stored_failure_from(t + 1);
     if (!back_on_stored) {
       ++t;
       continue;
@@ -197,12 +202,17 @@ Outcome TrajectoryEvaluator::run(const Change& change, bool stop_at_failure, OnS
     k = first_seen(k);
     if (k == near.size()) break;  // nothing later sees the change
     const int next = near[k];
-    if (stop_at_failure && t_fail > t && t_fail < next) return stored();
+    if (stop_at_failure && ahead > t && ahead < next) return stored();
     t = next;
     st = states_[t - 1];
   }
-  if (t_fail > last && t_fail <= T()) return stored();
+  if (ahead > last && ahead <= T()) return stored();
   return {T(), 0.0, 1.0, 0, need_};
+}
+
+int TrajectoryEvaluator::stored_failure_from(int s) const {
+  while (s <= exact_ && s <= T() && holds(s, a_[s], states_[s].seen)) ++s;
+  return s;  // after exact_ (add_to_failure) unknown: no trial comes back on a stored state there
 }
 
 bool TrajectoryEvaluator::sees_change(int t, const Change& change) const {

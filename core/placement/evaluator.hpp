@@ -89,6 +89,8 @@ class TrajectoryEvaluator {
   // `points` as the stored set, with their clearances (the states are the caller's).
   void adopt(std::span<const Eigen::Vector2d> points);
   estimation::StepLandmarks observed(const Change& change) const;
+  // The stored set's first failing step from s on, known up to exact_ (exact_ + 1 where it is not).
+  int stored_failure_from(int s) const;
   // Whether step t, predicted from the stored state before it, has a changed landmark in view.
   bool sees_change(int t, const Change& change) const;
 

@@ -207,8 +207,7 @@ TEST(IncrementalEvaluator, ACandidateOnAThinnedSitePlanAgreesWithTheRecursionFro
   ASSERT_LT(perimeter, desired.size());
   TrajectoryEvaluator tr(lins[perimeter]);
   std::vector<Eigen::Vector2d> kept, removed;
-  for (size_t i = 0; i < p.landmarks.size(); ++i)
-    (i % 4 == 3 ? removed : kept).push_back(p.landmarks[i].position());
+  for (size_t i = 0; i < p.landmarks.size(); ++i) (i % 4 == 3 ? removed : kept).push_back(p.landmarks[i].position());
   tr.reset(kept);
   ASSERT_LT(tr.t_max(), tr.T());
   int tried = 0, later_failures = 0;
