@@ -4,6 +4,7 @@
 #include <nlopt.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -20,10 +21,19 @@ struct Candidate {
 
 bool better(const Candidate& a, const Candidate& b) { return a.ok && (!b.ok || a.outcome.score() > b.outcome.score()); }
 
+// BOBYQA's first points: `start` and a step of half the box along each axis either way (its initial
+// interpolation set, for the initial step polish sets).
+std::array<Eigen::Vector2d, 4> first_steps(const Eigen::Vector2d& start, double h) {
+  const double r = 0.5 * h;
+  return {Eigen::Vector2d(start.x() + r, start.y()), Eigen::Vector2d(start.x(), start.y() + r),
+          Eigen::Vector2d(start.x() - r, start.y()), Eigen::Vector2d(start.x(), start.y() - r)};
+}
+
 // Powell's BOBYQA on the score inside the box of half-width h around `start`; on mounting surfaces, the
-// surface's points within h instead (a landmark cannot leave its face).
+// surface's points within h instead (a landmark cannot leave its face). `known`: points already scored (the
+// start's first steps), taken where BOBYQA asks for exactly that point.
 Candidate polish(const Context& ctx, const TrajectoryEvaluator& tr, const Candidate& start, double h,
-                 std::span<const Eigen::Vector2d> set) {
+                 std::span<const Eigen::Vector2d> set, std::span<const Candidate> known) {
   Candidate best = start;
   if (ctx.constraints.on_surfaces()) {
     for (const auto& q : ctx.constraints.surface_near(start.l, h, set, 10)) {
@@ -36,13 +46,17 @@ Candidate polish(const Context& ctx, const TrajectoryEvaluator& tr, const Candid
     const Context* ctx;
     const TrajectoryEvaluator* tr;
     std::span<const Eigen::Vector2d> set;
+    const Candidate* start;
+    std::span<const Candidate> known;
     Candidate* best;
-  } data{&ctx, &tr, set, &best};
+  } data{&ctx, &tr, set, &start, known, &best};
   auto objective = [](unsigned, const double* x, double*, void* d) -> double {
     auto& D = *static_cast<Data*>(d);
     const Eigen::Vector2d l(x[0], x[1]);
     if (!D.ctx->constraints.admissible(l, D.set)) return -1.0;  // below every real score
-    const Outcome o = D.tr->with_candidate(l);
+    const Candidate* seen = l == D.start->l ? D.start : nullptr;
+    for (const auto& c : D.known) seen = !seen && c.ok && c.l == l ? &c : seen;
+    const Outcome o = seen ? seen->outcome : D.tr->with_candidate(l);
     if (o.score() > D.best->outcome.score()) *D.best = {l, o, true};
     return o.score();
   };
@@ -79,8 +93,18 @@ Candidate search(Context& ctx, int k, std::span<const Eigen::Vector2d> all) {
   std::stable_sort(order.begin(), order.end(),
                    [&](int a, int b) { return scored[a].outcome.score() > scored[b].outcome.score(); });
   const int starts = std::min<int>(3, static_cast<int>(order.size()));
+  // The polishes' first steps are scored together: three chains of BOBYQA on two threads leave one idle.
+  std::vector<Candidate> first(ctx.constraints.on_surfaces() ? 0 : 4 * starts);
+  ctx.parallel(static_cast<int>(first.size()), [&](int i) {
+    const Eigen::Vector2d l = first_steps(scored[order[i / 4]].l, h)[i % 4];
+    if (ctx.constraints.admissible(l, set)) first[i] = {l, tr.with_candidate(l), true};
+  });
   std::vector<Candidate> polished(starts);
-  ctx.parallel(starts, [&](int i) { polished[i] = polish(ctx, tr, scored[order[i]], h, set); });
+  ctx.parallel(starts, [&](int i) {
+    const std::span<const Candidate> known =
+        first.empty() ? std::span<const Candidate>{} : std::span<const Candidate>(first).subspan(4 * i, 4);
+    polished[i] = polish(ctx, tr, scored[order[i]], h, set, known);
+  });
   Candidate best;
   for (const auto& c : polished)
     if (better(c, best)) best = c;
