@@ -78,10 +78,25 @@ struct Prediction {
   Eigen::Matrix3d Mbar, Sbar;
   Eigen::Matrix3d S() const { return Sbar + Mbar; }
 };
+// A S A' for the unicycle's A_t, the identity but for A(0, 2) and A(1, 2) (model::motion_jacobian_state): the
+// same doubles as the dense product, whose other terms are exact products by 0 and 1, in 12 multiplications
+// instead of 54 (the placement trials spend a tenth of their time predicting).
+inline Eigen::Matrix3d unicycle_congruence(const Eigen::Matrix3d& A, const Eigen::Matrix3d& S) {
+  const double a = A(0, 2), b = A(1, 2);
+  Eigen::Matrix3d X;  // A S
+  X.row(0) = S.row(0) + a * S.row(2);
+  X.row(1) = S.row(1) + b * S.row(2);
+  X.row(2) = S.row(2);
+  Eigen::Matrix3d P;  // (A S) A'
+  P.col(0) = X.col(0) + a * X.col(2);
+  P.col(1) = X.col(1) + b * X.col(2);
+  P.col(2) = X.col(2);
+  return P;
+}
+
 inline Prediction predict(const Linearization& lin, int t, const FilterState& st) {
-  const Eigen::Matrix3d& A = lin.A[t];
   const Eigen::Matrix3d& ABL = lin.ABL[t];
-  return {ABL * st.M * ABL.transpose(), A * st.Sigma * A.transpose() + lin.BQB[t]};
+  return {ABL * st.M * ABL.transpose(), unicycle_congruence(lin.A[t], st.Sigma) + lin.BQB[t]};
 }
 
 // What step t sees from S_t: a landmark is in view where it is p-visible (000 IV-C) and, with occluders, not
@@ -90,7 +105,10 @@ inline Prediction predict(const Linearization& lin, int t, const FilterState& st
 class StepView {
  public:
   StepView(const Linearization& lin, int t, const Eigen::Matrix3d& S)
-      : lin_(lin), t_(t), S_(S), p_visible_(S.topLeftCorner<2, 2>(), lin.x[t].head<2>(), lin.c, lin.view),
+      : lin_(lin),
+        t_(t),
+        S_(S),
+        p_visible_(S.topLeftCorner<2, 2>(), lin.x[t].head<2>(), lin.c, lin.view),
         occluded_(lin.occluders && !lin.occluders->empty()) {}
   // A landmark `dz` above the sensor; `known`: its clearances from this trajectory's steps (may be null).
   bool sees(const Eigen::Vector2d& l, double dz, const LandmarkSight* known) const {

@@ -106,3 +106,19 @@ TEST(Deviation, ConfidenceScale) {
 }
 
 }  // namespace
+
+// The prediction's structured A S A' gives the dense product's doubles, bit for bit, at every step of random
+// trajectories (every A_t there comes from the motion model), from covariances a real recursion reaches.
+TEST(Prediction, TheUnicycleCongruenceIsTheDenseProductExactly) {
+  std::mt19937_64 rng(77);
+  for (int k = 0; k < 5; ++k) {
+    const auto lin = test_support::random_linearization(rng, 100.0);
+    const auto set = test_support::random_landmarks(rng, 20);
+    const auto r = estimation::apriori_covariances(lin, set);
+    for (int t = 1; t <= lin.T(); ++t) {
+      const Eigen::Matrix3d& S = r.S[t - 1];
+      const Eigen::Matrix3d dense = lin.A[t] * S * lin.A[t].transpose();
+      ASSERT_TRUE((estimation::unicycle_congruence(lin.A[t], S).array() == dense.array()).all()) << "t " << t;
+    }
+  }
+}
