@@ -155,17 +155,22 @@ Outcome TrajectoryEvaluator::run(const Change& change, bool stop_at_failure, OnS
   // The steps that can see a changed landmark (p-visibility needs it within the field of view of x*_t).
   thread_local std::vector<int> near, more;
   near.clear();
+  int lists = 0;  // one grid query's steps come ascending and once each: only a merge needs the sort
   for (int j : change.removed)
     if (const int k = j >= 0 ? local_of(j) : -1; k >= 0) {
       steps_.near(local_[k], more);
       near.insert(near.end(), more.begin(), more.end());
+      ++lists;
     }
   if (change.added) {
     steps_.near(*change.added, more);
     near.insert(near.end(), more.begin(), more.end());
+    ++lists;
   }
-  std::sort(near.begin(), near.end());
-  near.erase(std::unique(near.begin(), near.end()), near.end());
+  if (lists > 1) {
+    std::sort(near.begin(), near.end());
+    near.erase(std::unique(near.begin(), near.end()), near.end());
+  }
   if (!near.empty() && near.front() == 0) near.erase(near.begin());  // x*_0 observes nothing
   if (near.empty()) return stored();
   if (stop_at_failure && t_fail < near.front()) return stored();  // t_fail = 0 included
