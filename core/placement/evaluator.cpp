@@ -176,7 +176,7 @@ Outcome TrajectoryEvaluator::run(const Change& change, bool stop_at_failure, OnS
   if (stop_at_failure && t_fail < near.front()) return stored();  // t_fail = 0 included
 
   // From entry k of `near` on, the first whose step has a changed landmark in view (or, removed, would have had
-  // it), up to the stored failure. Until then each step, entered on the stored state, is the stored one: only
+  // it), up to the stored failure ahead. Until then each step, entered on the stored state, is the stored one: only
   // the changed landmarks' view is tested (the first steps in reach of a long-range sensor's landmark, or those
   // behind a rack).
   const auto first_seen = [&](size_t k) {
