@@ -111,6 +111,9 @@ class StepView {
         p_visible_(S.topLeftCorner<2, 2>(), lin.x[t].head<2>(), lin.c, lin.view),
         occluded_(lin.occluders && !lin.occluders->empty()) {}
   // A landmark `dz` above the sensor; `known`: its clearances from this trajectory's steps (may be null).
+  // a_t = c sqrt(lambda_max(S_t^pos)) (000 eq. 16): the ellipse's major semi-axis, computed once for the
+  // view's tests and the guarantee (the same doubles as deviation_bound).
+  double a() const { return p_visible_.major(); }
   bool sees(const Eigen::Vector2d& l, double dz, const LandmarkSight* known) const {
     if (!(dz != lin_.dz ? p_visible_(l, lin_.view_at(dz)) : p_visible_(l))) return false;
     return !hidden(l, dz, known);
@@ -137,9 +140,9 @@ class StepView {
 
 // One step t >= 1 of 001 Alg. 1. Returns S_t (known before z_t) and advances `st` to t.
 // The landmarks are observed where in view from S_t (StepView), in ascending index order;
-// the indices of the visible ones (extra: -1) go to `visible` when it is given.
+// the indices of the visible ones (extra: -1) go to `visible` when it is given, and a_t of S_t to `a`.
 inline Eigen::Matrix3d decoupled_step(const Linearization& lin, int t, FilterState& st, const StepLandmarks& set,
-                                      std::vector<int>* visible) {
+                                      std::vector<int>* visible, double* a = nullptr) {
   const Prediction pred = predict(lin, t, st);
   const Eigen::Matrix3d& Mbar = pred.Mbar;
   const Eigen::Matrix3d& Sbar = pred.Sbar;
@@ -165,6 +168,7 @@ inline Eigen::Matrix3d decoupled_step(const Linearization& lin, int t, FilterSta
     for (int i = 0; i < static_cast<int>(set.landmarks.size()); ++i) consider(i);
   }
   if (set.extra && view.sees(*set.extra, lin.dz, nullptr)) in_view.emplace_back(-1, lin.dz);
+  if (a) *a = view.a();
   st.seen = static_cast<int>(in_view.size());
   Eigen::Matrix3d Sigma = Sbar;
   if (st.seen >= lin.profile.min_visible)

@@ -117,9 +117,10 @@ void TrajectoryEvaluator::reset(std::span<const Eigen::Vector2d> set) {
   a_[0] = estimation::deviation_bound(st.Sigma, lin_.c);
   const estimation::StepLandmarks sl = observed({});
   for (int t = 1; t <= T(); ++t) {
-    const Eigen::Matrix3d S = estimation::decoupled_step(lin_, t, st, sl, nullptr);
+    double a_t = 0.0;
+    estimation::decoupled_step(lin_, t, st, sl, nullptr, &a_t);
     states_[t] = st;
-    a_[t] = bound(t, S, st);
+    a_[t] = bound(t, a_t, st);
   }
   int s = 0;
   while (s <= T() && holds(s, a_[s], states_[s].seen)) ++s;
@@ -131,9 +132,10 @@ void TrajectoryEvaluator::complete() {
   FilterState st = states_[exact_];
   const estimation::StepLandmarks sl = observed({});
   for (int t = exact_ + 1; t <= T(); ++t) {
-    const Eigen::Matrix3d S = estimation::decoupled_step(lin_, t, st, sl, nullptr);
+    double a_t = 0.0;
+    estimation::decoupled_step(lin_, t, st, sl, nullptr, &a_t);
     states_[t] = st;
-    a_[t] = bound(t, S, st);
+    a_[t] = bound(t, a_t, st);
   }
   exact_ = T();  // the first failure, at or before the old exact_, stays
 }
@@ -190,8 +192,9 @@ Outcome TrajectoryEvaluator::run(const Change& change, bool stop_at_failure, OnS
   int t = near[k], last = t;
   FilterState st = states_[t - 1];
   while (t <= T()) {
-    const Eigen::Matrix3d S = estimation::decoupled_step(lin_, t, st, sl, nullptr);
-    const double a = bound(t, S, st);
+    double a_t = 0.0;
+    estimation::decoupled_step(lin_, t, st, sl, nullptr, &a_t);
+    const double a = bound(t, a_t, st);
     while (k < near.size() && near[k] <= t) ++k;
     const bool in_sight = near[k - 1] == t;
     // From exact_ on the stored states may not be the stored set's (add_to_failure): every step is run.
@@ -301,8 +304,9 @@ Outcome TrajectoryEvaluator::evaluate(std::span<const Eigen::Vector2d> set) cons
   const estimation::PointGrid grid(set, reach_);
   const estimation::StepLandmarks sl{set, &grid};
   for (int t = 1; t <= T(); ++t) {
-    const Eigen::Matrix3d S = estimation::decoupled_step(lin_, t, st, sl, nullptr);
-    const double a = bound(t, S, st);
+    double a_t = 0.0;
+    estimation::decoupled_step(lin_, t, st, sl, nullptr, &a_t);
+    const double a = bound(t, a_t, st);
     if (!holds(t, a, st.seen)) return failing_at(t, a, st.seen);
   }
   return {T(), 0.0, 1.0, 0, need_};

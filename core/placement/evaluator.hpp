@@ -136,9 +136,8 @@ class TrajectoryEvaluator {
   int need_ = 0;  // min_visible
   int t_max_ = -1;
   // a_t, or on a lane where the filter covariance leaves the entry covariance, the bound that says so.
-  double bound(int t, const Eigen::Matrix3d& S, const estimation::FilterState& st) const {
-    return estimation::guarantee_bound(lin_, t, estimation::deviation_bound(S, lin_.c),
-                                       estimation::entry_carry_above_one(lin_, t, st.Sigma));
+  double bound(int t, double a_t, const estimation::FilterState& st) const {
+    return estimation::guarantee_bound(lin_, t, a_t, estimation::entry_carry_above_one(lin_, t, st.Sigma));
   }
   bool holds(int t, double a, int seen) const { return estimation::step_holds(t, a, lin_.d_max[t], seen, need_); }
   Outcome failing_at(int t, double a, int seen) const { return {t - 1, a, lin_.d_max[t], seen, need_}; }
