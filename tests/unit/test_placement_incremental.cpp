@@ -41,6 +41,16 @@ double relative_gap(const TrajectoryEvaluator& a, const estimation::AprioriResul
   return worst;
 }
 
+// Landmark j removed from the walk's stored set, committed: the stored states follow a recursion from scratch.
+void expect_removal_matches_scratch(TrajectoryEvaluator& tr, const Walk& w, int j) {
+  tr.remove(j);
+  std::vector<Eigen::Vector2d> less = w.set;
+  less.erase(less.begin() + j);
+  const auto fresh = estimation::apriori_covariances(w.lin, less);
+  EXPECT_LT(relative_gap(tr, fresh), 1e-8);
+  EXPECT_EQ(tr.t_max(), fresh.t_max);
+}
+
 }  // namespace
 
 TEST(PointGrid, NearMatchesALinearScan) {
@@ -100,12 +110,7 @@ TEST(IncrementalEvaluator, AddingUpToTheFailureGivesTheTrialsOfAFullAdd) {
     }
   }
   EXPECT_GT(failing, 10) << "the adds must leave failures behind, or the lazy states are never stale";
-  lazy.remove(3);
-  std::vector<Eigen::Vector2d> less = w.set;
-  less.erase(less.begin() + 3);
-  const auto fresh = estimation::apriori_covariances(w.lin, less);
-  EXPECT_LT(relative_gap(lazy, fresh), 1e-8);
-  EXPECT_EQ(lazy.t_max(), fresh.t_max);
+  expect_removal_matches_scratch(lazy, w, 3);
 }
 
 // A trial that mends the stored set's first failure and comes back on the stored states must still find the
@@ -167,12 +172,7 @@ TEST(IncrementalEvaluator, RemovalAndMoveAgreeWithTheRecursionFromScratch) {
   }
   EXPECT_GT(changed_outcomes, 0) << "some removals must matter, or the test shows nothing";
   // And committed: the stored states follow the smaller set.
-  tr.remove(3);
-  std::vector<Eigen::Vector2d> less = w.set;
-  less.erase(less.begin() + 3);
-  const auto fresh = estimation::apriori_covariances(w.lin, less);
-  EXPECT_LT(relative_gap(tr, fresh), 1e-8);
-  EXPECT_EQ(tr.t_max(), fresh.t_max);
+  expect_removal_matches_scratch(tr, w, 3);
 }
 
 TEST(IncrementalEvaluator, CandidateOutcomeAgreesWithTheRecursionFromScratch) {
